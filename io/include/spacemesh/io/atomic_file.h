@@ -1,0 +1,29 @@
+// Outputs are written to a temporary file beside the target and renamed into place, so a failed
+// run never leaves half a file and never clobbers an existing output.
+#pragma once
+
+#include <string>
+
+namespace spacemesh {
+
+class AtomicOutput {
+ public:
+  explicit AtomicOutput(const std::string& target_path);
+  ~AtomicOutput();  // removes the temporary file unless commit() succeeded
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+
+  const std::string& temp_path() const { return temp_path_; }
+  const std::string& target_path() const { return target_path_; }
+  void commit();  // renames the temporary file onto the target; throws Error on failure
+
+ private:
+  std::string target_path_;
+  std::string temp_path_;
+  bool committed_ = false;
+};
+
+// Writes `bytes` to `path` atomically.
+void write_file_atomically(const std::string& path, const std::string& bytes);
+
+}  // namespace spacemesh

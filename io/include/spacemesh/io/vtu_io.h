@@ -1,0 +1,34 @@
+// Space-meshes as VTK XML unstructured grids (.vtu) and their boundaries as poly data (.vtp).
+// Layout (see README "File layout of the .vtu"):
+//   points            chart coordinates
+//   cells             VTK_TETRA, positively oriented
+//   point data        "embedding" (4 comps), "w"
+//   cell data         "radius_edge_ratio", "min_dihedral_deg" (in R^4),
+//                     "face_boundary_id" (4 comps: boundary id of local face f, or -1),
+//                     "prism_id" (only for meshes built from prisms)
+//   field data        "space", "parameters" (JSON), "options" (JSON), "spec" (TOML),
+//                     "boundary_names", "prism_vertices" (only for prism meshes)
+#pragma once
+
+#include <string>
+
+#include "spacemesh/meshing/space_mesh.h"
+
+namespace spacemesh {
+
+struct VtuWriteOptions {
+  bool compress = false;        // zlib-compress the appended data
+  bool write_quality = true;    // cell data quality arrays
+};
+
+void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOptions& options = {});
+
+// Reads and validates a .vtu written by write_vtu (or any tetrahedral .vtu with an "embedding"
+// array). Throws Error naming the file and what is wrong. Recomputes neighbours.
+SpaceMesh read_vtu(const std::string& path);
+
+// Boundary triangles with cell data "boundary_id" and field data "boundary_names"; points are
+// chart coordinates with point data "embedding".
+void write_boundary_vtp(const SpaceMesh& mesh, const std::string& path);
+
+}  // namespace spacemesh

@@ -1,0 +1,60 @@
+#include "spacemesh/io/atomic_file.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "spacemesh/meshing/error.h"
+
+namespace spacemesh {
+
+namespace fs = std::filesystem;
+
+AtomicOutput::AtomicOutput(const std::string& target_path) : target_path_(target_path) {
+  if (target_path.empty()) throw Error("output path is empty");
+  const fs::path target(target_path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw Error(target_path + ": the output directory '" + dir.string() + "' does not exist");
+  if (fs::is_directory(target, ec)) throw Error(target_path + ": is a directory");
+  // Same directory as the target, so the final rename cannot cross file systems. The extension
+  // is kept because some writers (VTK) look at it.
+  std::random_device rd;
+  const std::string tag = std::to_string(getpid()) + "-" + std::to_string(rd() % 1000000);
+  temp_path_ = (dir / ("." + target.stem().string() + ".tmp-" + tag + target.extension().string()))
+                   .string();
+}
+
+AtomicOutput::~AtomicOutput() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove(temp_path_, ec);
+  }
+}
+
+void AtomicOutput::commit() {
+  std::error_code ec;
+  if (!fs::is_regular_file(temp_path_, ec))
+    throw Error(target_path_ + ": nothing was written (the writer produced no file)");
+  fs::rename(temp_path_, target_path_, ec);
+  if (ec) throw Error(target_path_ + ": cannot move the finished file into place: " + ec.message());
+  committed_ = true;
+}
+
+void write_file_atomically(const std::string& path, const std::string& bytes) {
+  AtomicOutput out(path);
+  {
+    std::ofstream f(out.temp_path(), std::ios::binary);
+    if (!f) throw Error(path + ": cannot open for writing");
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    f.flush();
+    if (!f) throw Error(path + ": write failed (disk full?)");
+  }
+  out.commit();
+}
+
+}  // namespace spacemesh

@@ -1,0 +1,305 @@
+// .vtu and boundary .vtp through VTK's XML writers and readers.
+#include "spacemesh/io/vtu_io.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "spacemesh/io/atomic_file.h"
+#include "spacemesh/meshing/error.h"
+#include "spacemesh/meshing/quality.h"
+#include "vtk_errors.h"
+
+namespace spacemesh {
+
+namespace {
+
+template <typename T>
+vtkSmartPointer<T> make() {
+  return vtkSmartPointer<T>::New();
+}
+
+vtkSmartPointer<vtkStringArray> string_array(const char* name, const std::string& value) {
+  auto a = make<vtkStringArray>();
+  a->SetName(name);
+  a->InsertNextValue(value);
+  return a;
+}
+
+vtkSmartPointer<vtkPoints> chart_points(const SpaceMesh& mesh) {
+  auto points = make<vtkPoints>();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.chart.size()));
+  for (size_t i = 0; i < mesh.chart.size(); ++i)
+    points->SetPoint(static_cast<vtkIdType>(i), mesh.chart[i].data());
+  return points;
+}
+
+vtkSmartPointer<vtkDoubleArray> embedding_array(const SpaceMesh& mesh) {
+  auto e = make<vtkDoubleArray>();
+  e->SetName("embedding");
+  e->SetNumberOfComponents(4);
+  e->SetNumberOfTuples(static_cast<vtkIdType>(mesh.embedding.size()));
+  for (size_t i = 0; i < mesh.embedding.size(); ++i)
+    e->SetTypedTuple(static_cast<vtkIdType>(i), mesh.embedding[i].data());
+  return e;
+}
+
+vtkSmartPointer<vtkStringArray> boundary_names_array(const SpaceMesh& mesh) {
+  auto names = make<vtkStringArray>();
+  names->SetName("boundary_names");
+  for (const std::string& n : mesh.boundary_names) names->InsertNextValue(n);
+  return names;
+}
+
+void write_with(vtkXMLWriter* writer, const std::string& path) {
+  AtomicOutput out(path);
+  auto errors = vtkSmartPointer<VtkErrorCollector>::New();
+  errors->watch(writer);
+  writer->SetFileName(out.temp_path().c_str());
+  if (writer->Write() != 1 || !errors->messages.empty())
+    throw Error(path + ": VTK could not write the file: " + errors->messages);
+  out.commit();
+}
+
+std::string field_string(vtkFieldData* fd, const char* name) {
+  if (!fd) return "";
+  auto* a = vtkStringArray::SafeDownCast(fd->GetAbstractArray(name));
+  if (!a || a->GetNumberOfValues() < 1) return "";
+  return a->GetValue(0);
+}
+
+}  // namespace
+
+void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOptions& options) {
+  auto grid = make<vtkUnstructuredGrid>();
+  grid->SetPoints(chart_points(mesh));
+  auto cells = make<vtkCellArray>();
+  cells->AllocateExact(static_cast<vtkIdType>(mesh.tets.size()),
+                       static_cast<vtkIdType>(4 * mesh.tets.size()));
+  for (const Tet& t : mesh.tets) {
+    const vtkIdType ids[4] = {t[0], t[1], t[2], t[3]};
+    cells->InsertNextCell(4, ids);
+  }
+  grid->SetCells(VTK_TETRA, cells);
+
+  grid->GetPointData()->AddArray(embedding_array(mesh));
+  auto w = make<vtkDoubleArray>();
+  w->SetName("w");
+  w->SetNumberOfTuples(static_cast<vtkIdType>(mesh.embedding.size()));
+  for (size_t i = 0; i < mesh.embedding.size(); ++i)
+    w->SetValue(static_cast<vtkIdType>(i), mesh.embedding[i][3]);
+  grid->GetPointData()->AddArray(w);
+
+  // Boundary ids per local face: lets a .vtu alone carry the tagged boundary.
+  auto face_ids = make<vtkIntArray>();
+  face_ids->SetName("face_boundary_id");
+  face_ids->SetNumberOfComponents(4);
+  face_ids->SetNumberOfTuples(static_cast<vtkIdType>(mesh.tets.size()));
+  face_ids->Fill(-1);
+  for (const BoundaryFace& f : mesh.boundary_faces)
+    if (f.tet >= 0 && f.local_face >= 0)
+      face_ids->SetComponent(f.tet, f.local_face, f.boundary_id);
+  grid->GetCellData()->AddArray(face_ids);
+
+  if (options.write_quality) {
+    auto ratio = make<vtkDoubleArray>();
+    ratio->SetName("radius_edge_ratio");
+    auto dihedral = make<vtkDoubleArray>();
+    dihedral->SetName("min_dihedral_deg");
+    ratio->SetNumberOfTuples(static_cast<vtkIdType>(mesh.tets.size()));
+    dihedral->SetNumberOfTuples(static_cast<vtkIdType>(mesh.tets.size()));
+    for (size_t t = 0; t < mesh.tets.size(); ++t) {
+      const TetQuality q = tet_quality(mesh, static_cast<int32_t>(t));
+      ratio->SetValue(static_cast<vtkIdType>(t), q.radius_edge_ratio);
+      dihedral->SetValue(static_cast<vtkIdType>(t), q.min_dihedral_deg);
+    }
+    grid->GetCellData()->AddArray(ratio);
+    grid->GetCellData()->AddArray(dihedral);
+  }
+
+  vtkFieldData* fd = grid->GetFieldData();
+  fd->AddArray(string_array("space", mesh.metadata.space));
+  fd->AddArray(string_array("parameters", nlohmann::json(mesh.metadata.parameters).dump()));
+  fd->AddArray(string_array("options", nlohmann::json(mesh.metadata.options).dump()));
+  fd->AddArray(string_array("spec", mesh.metadata.spec_toml));
+  fd->AddArray(boundary_names_array(mesh));
+  if (!mesh.prisms.prism_vertices.empty()) {
+    auto prism_id = make<vtkIntArray>();
+    prism_id->SetName("prism_id");
+    prism_id->SetNumberOfTuples(static_cast<vtkIdType>(mesh.prisms.tet_prism.size()));
+    for (size_t t = 0; t < mesh.prisms.tet_prism.size(); ++t)
+      prism_id->SetValue(static_cast<vtkIdType>(t), mesh.prisms.tet_prism[t]);
+    grid->GetCellData()->AddArray(prism_id);
+    auto prisms = make<vtkIntArray>();
+    prisms->SetName("prism_vertices");
+    prisms->SetNumberOfComponents(6);
+    prisms->SetNumberOfTuples(static_cast<vtkIdType>(mesh.prisms.prism_vertices.size()));
+    for (size_t p = 0; p < mesh.prisms.prism_vertices.size(); ++p)
+      for (int k = 0; k < 6; ++k)
+        prisms->SetComponent(static_cast<vtkIdType>(p), k, mesh.prisms.prism_vertices[p][k]);
+    fd->AddArray(prisms);
+  }
+
+  auto writer = make<vtkXMLUnstructuredGridWriter>();
+  writer->SetInputData(grid);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();  // raw binary, not base64
+  if (options.compress)
+    writer->SetCompressorTypeToZLib();
+  else
+    writer->SetCompressorTypeToNone();
+  write_with(writer, path);
+}
+
+SpaceMesh read_vtu(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such file");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    char head[6] = {};
+    probe.read(head, 5);
+    if (std::string(head, 5) != "<?xml" && std::string(head, 5).rfind("<VTK", 0) != 0)
+      throw Error(path + ": not a VTK XML file (it does not start with '<?xml')");
+  }
+  auto reader = make<vtkXMLUnstructuredGridReader>();
+  auto errors = vtkSmartPointer<VtkErrorCollector>::New();
+  errors->watch(reader);
+  if (!reader->CanReadFile(path.c_str()))
+    throw Error(path + ": not a VTK XML unstructured grid (.vtu)");
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  if (!errors->messages.empty() || !grid)
+    throw Error(path + ": VTK could not read it: " + errors->messages);
+
+  SpaceMesh mesh;
+  const vtkIdType np = grid->GetNumberOfPoints();
+  const vtkIdType nc = grid->GetNumberOfCells();
+  if (np == 0 || nc == 0) throw Error(path + ": the grid has no points or no cells");
+  mesh.chart.resize(np);
+  for (vtkIdType i = 0; i < np; ++i) {
+    grid->GetPoint(i, mesh.chart[i].data());
+    for (double c : mesh.chart[i])
+      if (!std::isfinite(c))
+        throw Error(path + ": point " + std::to_string(i) + " has a non-finite coordinate");
+  }
+  vtkDataArray* emb = grid->GetPointData()->GetArray("embedding");
+  if (!emb) throw Error(path + ": point data array \"embedding\" is missing");
+  if (emb->GetNumberOfComponents() != 4 || emb->GetNumberOfTuples() != np)
+    throw Error(path + ": \"embedding\" must have 4 components and one tuple per point (has " +
+                std::to_string(emb->GetNumberOfComponents()) + " x " +
+                std::to_string(emb->GetNumberOfTuples()) + ")");
+  mesh.embedding.resize(np);
+  for (vtkIdType i = 0; i < np; ++i) {
+    emb->GetTuple(i, mesh.embedding[i].data());
+    for (double c : mesh.embedding[i])
+      if (!std::isfinite(c))
+        throw Error(path + ": \"embedding\" of point " + std::to_string(i) + " is not finite");
+  }
+  mesh.tets.resize(nc);
+  for (vtkIdType c = 0; c < nc; ++c) {
+    if (grid->GetCellType(c) != VTK_TETRA)
+      throw Error(path + ": cell " + std::to_string(c) + " has VTK cell type " +
+                  std::to_string(grid->GetCellType(c)) + "; only VTK_TETRA (10) is supported");
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    grid->GetCellPoints(c, n, ids);
+    if (n != 4) throw Error(path + ": cell " + std::to_string(c) + " does not have 4 points");
+    for (int k = 0; k < 4; ++k) {
+      if (ids[k] < 0 || ids[k] >= np)
+        throw Error(path + ": cell " + std::to_string(c) + " names point " +
+                    std::to_string(ids[k]) + ", which does not exist");
+      mesh.tets[c][k] = static_cast<int32_t>(ids[k]);
+    }
+  }
+
+  vtkFieldData* fd = grid->GetFieldData();
+  mesh.metadata.space = field_string(fd, "space");
+  mesh.metadata.spec_toml = field_string(fd, "spec");
+  try {
+    const std::string params = field_string(fd, "parameters");
+    if (!params.empty())
+      mesh.metadata.parameters = nlohmann::json::parse(params).get<std::map<std::string, double>>();
+    const std::string opts = field_string(fd, "options");
+    if (!opts.empty())
+      mesh.metadata.options = nlohmann::json::parse(opts).get<std::map<std::string, std::string>>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(path + ": field data \"parameters\"/\"options\" is not valid JSON: " + e.what());
+  }
+  if (auto* names = vtkStringArray::SafeDownCast(fd ? fd->GetAbstractArray("boundary_names") : nullptr))
+    for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
+      mesh.boundary_names.push_back(names->GetValue(i));
+  if (mesh.boundary_names.empty()) mesh.boundary_names.push_back("boundary");
+
+  compute_neighbors(mesh);
+  // Boundary tags from "face_boundary_id", when present; otherwise every face gets id 0.
+  vtkDataArray* face_ids = grid->GetCellData()->GetArray("face_boundary_id");
+  if (face_ids && (face_ids->GetNumberOfComponents() != 4 || face_ids->GetNumberOfTuples() != nc))
+    throw Error(path + ": cell data \"face_boundary_id\" must have 4 components per cell");
+  rebuild_boundary_faces(mesh, 0);
+  if (face_ids) {
+    for (BoundaryFace& f : mesh.boundary_faces) {
+      const double id = face_ids->GetComponent(f.tet, f.local_face);
+      if (!(id >= 0) || id >= static_cast<double>(mesh.boundary_names.size()))
+        throw Error(path + ": boundary face " + std::to_string(f.local_face) + " of cell " +
+                    std::to_string(f.tet) + " has boundary id " + std::to_string(id) +
+                    ", but there are " + std::to_string(mesh.boundary_names.size()) +
+                    " boundary names");
+      f.boundary_id = static_cast<int32_t>(id);
+    }
+  }
+  vtkDataArray* prism_id = grid->GetCellData()->GetArray("prism_id");
+  auto* prisms = vtkIntArray::SafeDownCast(fd ? fd->GetAbstractArray("prism_vertices") : nullptr);
+  if (prism_id && prisms && prisms->GetNumberOfComponents() == 6 &&
+      prism_id->GetNumberOfTuples() == nc) {
+    mesh.prisms.tet_prism.resize(nc);
+    for (vtkIdType c = 0; c < nc; ++c)
+      mesh.prisms.tet_prism[c] = static_cast<int32_t>(prism_id->GetComponent(c, 0));
+    mesh.prisms.prism_vertices.resize(prisms->GetNumberOfTuples());
+    for (vtkIdType p = 0; p < prisms->GetNumberOfTuples(); ++p)
+      for (int k = 0; k < 6; ++k) mesh.prisms.prism_vertices[p][k] = prisms->GetTypedComponent(p, k);
+  }
+  return mesh;
+}
+
+void write_boundary_vtp(const SpaceMesh& mesh, const std::string& path) {
+  auto poly = make<vtkPolyData>();
+  poly->SetPoints(chart_points(mesh));
+  auto tris = make<vtkCellArray>();
+  auto ids = make<vtkIntArray>();
+  ids->SetName("boundary_id");
+  for (const BoundaryFace& f : mesh.boundary_faces) {
+    const vtkIdType v[3] = {f.vertices[0], f.vertices[1], f.vertices[2]};
+    tris->InsertNextCell(3, v);
+    ids->InsertNextValue(f.boundary_id);
+  }
+  poly->SetPolys(tris);
+  poly->GetCellData()->AddArray(ids);
+  poly->GetPointData()->AddArray(embedding_array(mesh));
+  poly->GetFieldData()->AddArray(boundary_names_array(mesh));
+  poly->GetFieldData()->AddArray(string_array("space", mesh.metadata.space));
+  auto writer = make<vtkXMLPolyDataWriter>();
+  writer->SetInputData(poly);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  write_with(writer, path);
+}
+
+}  // namespace spacemesh

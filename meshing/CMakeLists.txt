@@ -1,0 +1,8 @@
+# meshing: the space-mesh model, chart domains, embeddings, TetGen and CGAL adapters, checks.
+file(GLOB MESHING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(spacemesh_meshing ${MESHING_SOURCES})
+add_library(spacemesh::meshing ALIAS spacemesh_meshing)
+target_include_directories(spacemesh_meshing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(spacemesh_meshing
+  PRIVATE spacemesh_warnings spacemesh_tetgen CGAL::CGAL muparser::muparser
+          tomlplusplus::tomlplusplus Eigen3::Eigen Threads::Threads)

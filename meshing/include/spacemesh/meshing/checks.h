@@ -1,0 +1,36 @@
+// Mesh validity checks. Each check counts its violations and keeps the first offenders by id.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "spacemesh/meshing/space_mesh.h"
+
+namespace spacemesh {
+
+struct CheckResult {
+  std::string name;         // e.g. "chart_orientation"
+  std::string description;  // what it verifies
+  bool applicable = true;   // e.g. prism splits only for meshes built from prisms
+  size_t violations = 0;
+  std::vector<int64_t> first_offenders;  // tet, face, vertex or prism ids (see `offender_kind`)
+  std::string offender_kind;             // "tet", "face", "vertex", "edge", "prism"
+  std::string note;                      // e.g. which orientation mode was used
+  bool passed() const { return violations == 0; }
+};
+
+struct CheckOptions {
+  double min_relative_volume = 1e-8;  // R^4 volume / (rms edge)^3, normalised so regular = 1
+  size_t max_offenders = 10;
+};
+
+struct CheckReport {
+  std::vector<CheckResult> results;
+  double seconds = 0;
+  bool passed() const;
+  std::string summary() const;  // human-readable, one line per check
+};
+
+CheckReport check_mesh(const SpaceMesh& mesh, const CheckOptions& options = {});
+
+}  // namespace spacemesh

@@ -1,0 +1,37 @@
+// Summary statistics of a space-mesh for `spacemesh info`.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "spacemesh/meshing/space_mesh.h"
+
+namespace spacemesh {
+
+struct HistogramBin {
+  double lo, hi;
+  size_t count;
+};
+
+struct BoundarySummary {
+  int32_t id;
+  std::string name;
+  size_t faces;
+  double area;  // in R^4
+};
+
+struct MeshInfo {
+  size_t vertices = 0, tets = 0, boundary_faces = 0, interior_faces = 0;
+  Vec3 chart_min{}, chart_max{};
+  Vec4 embedding_min{}, embedding_max{};
+  double chart_volume = 0, embedding_volume = 0;
+  std::vector<HistogramBin> min_dihedral_histogram;  // degrees, 10-degree bins
+  std::vector<HistogramBin> radius_edge_histogram;
+  double worst_min_dihedral_deg = 0, worst_radius_edge = 0;
+  std::vector<BoundarySummary> boundaries;
+};
+
+MeshInfo mesh_info(const SpaceMesh& mesh);
+
+}  // namespace spacemesh

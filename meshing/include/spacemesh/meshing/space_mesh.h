@@ -1,0 +1,91 @@
+// The space-mesh data model: a tetrahedral mesh of a 3D chart domain whose vertices are also
+// placed in R^4 by an embedding. Connectivity (tets, neighbours, boundary faces) is kept apart
+// from geometry (chart and embedding coordinates) so algorithms can take only what they need.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace spacemesh {
+
+using Vec3 = std::array<double, 3>;
+using Vec4 = std::array<double, 4>;
+using Tet = std::array<int32_t, 4>;
+using Tri = std::array<int32_t, 3>;
+
+// Local face f of a tet is the face opposite local vertex f. kTetFaceVertices[f] lists it so that
+// its normal (right-hand rule) points out of a positively oriented tet.
+inline constexpr int kTetFaceVertices[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
+inline constexpr int32_t kNoNeighbor = -1;
+
+// A triangle on the boundary of the mesh, oriented outward.
+struct BoundaryFace {
+  Tri vertices{};
+  int32_t tet = -1;         // the tet it belongs to
+  int8_t local_face = -1;   // which local face of that tet
+  int32_t boundary_id = 0;  // index into SpaceMesh::boundary_names
+};
+
+// Everything needed to reproduce a mesh: the generator, its parameters and options, and the spec
+// (TOML text) that produced it.
+struct MeshMetadata {
+  std::string space;                          // e.g. "blackhole"
+  std::map<std::string, double> parameters;   // e.g. rs = 1
+  std::map<std::string, std::string> options; // e.g. max_volume = "0.01", chart = "..."
+  std::string spec_toml;                      // the full spec, reproducible with --spec
+};
+
+// Optional record of how tets were produced from prisms by extrusion (see meshing/extrude.h).
+// prism_vertices[p] = (bottom a,b,c, top a',b',c'); tet_prism[t] = the prism that tet t came from.
+struct PrismRecord {
+  std::vector<std::array<int32_t, 6>> prism_vertices;
+  std::vector<int32_t> tet_prism;
+};
+
+struct SpaceMesh {
+  // Geometry, one entry per vertex.
+  std::vector<Vec3> chart;      // coordinates in the chart that was tetrahedralized
+  std::vector<Vec4> embedding;  // position in R^4
+
+  // Connectivity.
+  std::vector<Tet> tets;             // positively oriented in the chart (VTK convention)
+  std::vector<Tet> neighbors;        // neighbors[t][f]: tet across local face f, or kNoNeighbor
+  std::vector<BoundaryFace> boundary_faces;
+  std::vector<std::string> boundary_names;  // boundary id -> name ("outer", "inner", ...)
+
+  PrismRecord prisms;  // empty unless built from prisms
+  MeshMetadata metadata;
+
+  size_t vertex_count() const { return chart.size(); }
+  size_t tet_count() const { return tets.size(); }
+};
+
+// Recomputes `neighbors` from `tets` by matching faces. Faces shared by more than two tets are
+// left unmatched beyond the first pair; check_mesh reports them.
+void compute_neighbors(SpaceMesh& mesh);
+
+// Rebuilds `boundary_faces` from the unmatched faces, keeping the boundary id of any face whose
+// vertex triple was already tagged, and giving `default_id` to the rest.
+void rebuild_boundary_faces(SpaceMesh& mesh, int32_t default_id = 0);
+
+// Makes every tet positively oriented in the chart by swapping two vertices where needed.
+// Returns how many tets were flipped.
+size_t orient_tets_positively(SpaceMesh& mesh);
+
+// Signed volume of tet t in the chart: positive for the VTK convention.
+double chart_volume(const SpaceMesh& mesh, int32_t t);
+
+// Unsigned 3-volume of tet t in R^4 (Gram determinant of its edge vectors).
+double embedding_volume(const SpaceMesh& mesh, int32_t t);
+
+// Area of a boundary face in R^4.
+double embedding_area(const SpaceMesh& mesh, const BoundaryFace& face);
+
+// Index of a boundary by name, or -1.
+int32_t boundary_id_of(const SpaceMesh& mesh, const std::string& name);
+
+}  // namespace spacemesh

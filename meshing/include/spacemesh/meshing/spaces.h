@@ -1,0 +1,93 @@
+// Named spaces and the generate pipeline: spec -> chart domain -> TetGen -> lift to R^4 ->
+// (error-driven refinement) -> checks.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "spacemesh/meshing/checks.h"
+#include "spacemesh/meshing/domain.h"
+#include "spacemesh/meshing/space_mesh.h"
+
+namespace spacemesh {
+
+struct Resolution {
+  double max_volume = 0;   // chart volume bound per tet (TetGen -a); 0 = none
+  double quality = 1.5;    // TetGen radius-edge bound (-q); 0 = no quality refinement
+  double max_edge = 0;     // bound on every tet's longest edge, measured in R^4; 0 = none
+  double tolerance = 0;    // bound on embedding vs linear interpolation, in R^4; 0 = none
+  int sphere_subdivisions = -1;  // icosphere level for ball/shell boundaries; -1 = from sizes
+  int max_refine_passes = 20;
+};
+
+// A space as a user specifies it, on the command line or in a TOML spec file.
+struct SpaceSpec {
+  std::string space = "flat";  // see list_spaces()
+  std::map<std::string, double> parameters;  // space parameters, e.g. rs, r_in, r_out, k
+  std::string domain;          // "box:...", "ball:R", "shell:R0,R1"; empty = the space's default
+  std::string w_expression;    // expr/surfaces: w = f(x,y,z,r; params)
+  std::vector<std::string> map_expressions;  // expr: four expressions for (X,Y,Z,W) instead
+  std::string outer_surface;   // surfaces: file of the outer boundary
+  std::vector<std::string> inner_surfaces;   // surfaces: files of holes
+  Resolution resolution;
+  // Extrusion recipes (meshing/extrude.h) read these; others ignore them.
+  int steps = 0;
+  std::string spacing;         // "linear" | "quadratic"
+  int subdivisions = -1;
+};
+
+struct ParameterInfo {
+  std::string name;
+  double default_value;
+  std::string meaning;
+};
+
+struct SpaceInfo {
+  std::string name;
+  std::string summary;
+  std::string chart;  // how chart coordinates relate to the embedding
+  std::vector<ParameterInfo> parameters;
+  std::string default_domain;  // empty when the space fixes its own domain
+  std::vector<std::string> boundaries;
+};
+
+const std::vector<SpaceInfo>& list_spaces();
+const SpaceInfo& space_info(const std::string& name);  // throws Error for unknown names
+
+struct GenerateOptions {
+  bool quiet = false;
+  std::function<void(const std::string&)> progress;  // called with one-line progress messages
+  bool run_checks = true;
+  CheckOptions check_options;
+};
+
+struct GenerateResult {
+  SpaceMesh mesh;
+  CheckReport checks;
+  double tetgen_seconds = 0;    // time inside TetGen
+  double overhead_seconds = 0;  // everything else: domain, lift, refinement bookkeeping
+  double max_deviation = 0;     // achieved max |embedding - linear interpolation| (sampled)
+  int refine_passes = 0;
+};
+
+// Loads surfaces for kSurfaces specs: set by io (OpenMesh) so meshing stays free of it.
+using SurfaceLoader = std::function<TriangleSurface(const std::string& path)>;
+
+GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& options = {},
+                              const SurfaceLoader& load_surface = {});
+
+// The embedding of a named space with its parameters (throws for unknown spaces).
+struct Embedding;
+Embedding space_embedding(const SpaceSpec& spec);
+
+// Max sampled deviation of the embedding from each tet's linear interpolation, per tet.
+std::vector<double> tet_deviations(const SpaceMesh& mesh, const Embedding& embedding);
+
+// TOML spec files (toml++). Unknown keys, wrong types and missing values name the key.
+SpaceSpec parse_spec_file(const std::string& path);
+SpaceSpec parse_spec_text(const std::string& text, const std::string& source_name);
+std::string spec_to_toml(const SpaceSpec& spec);
+
+}  // namespace spacemesh

@@ -1,0 +1,44 @@
+// A closed triangle surface in chart coordinates: the boundary of a chart domain.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "spacemesh/meshing/space_mesh.h"
+
+namespace spacemesh {
+
+struct TriangleSurface {
+  std::vector<Vec3> vertices;
+  std::vector<Tri> faces;
+  std::string source;  // file name or generator, for messages
+};
+
+// Problems found on a surface, each with the offending face (or vertex) ids.
+struct SurfaceReport {
+  bool closed = true;
+  bool manifold = true;
+  bool self_intersecting = false;
+  std::vector<int32_t> border_faces;       // faces with an edge that has no partner
+  std::vector<int32_t> non_manifold_faces; // faces on an edge shared by more than two faces
+  std::vector<std::pair<int32_t, int32_t>> intersecting_pairs;
+  bool ok() const { return closed && manifold && !self_intersecting && !empty; }
+  bool empty = false;
+  std::string describe() const;  // one paragraph naming the offenders
+};
+
+// Checks a surface with CGAL Polygon_mesh_processing before it is handed to TetGen.
+SurfaceReport check_surface(const TriangleSurface& surface);
+
+// Whether every vertex of `inner` lies strictly inside the closed surface `outer` (CGAL
+// Side_of_triangle_mesh), and `inner` does not intersect `outer`.
+bool surface_inside(const TriangleSurface& inner, const TriangleSurface& outer);
+
+// A point strictly inside a closed surface (for TetGen's hole list).
+Vec3 interior_point(const TriangleSurface& surface);
+
+// Generators of chart boundaries.
+TriangleSurface make_icosphere(double radius, int subdivisions);
+TriangleSurface make_box_surface(const Vec3& lo, const Vec3& hi, int cells_per_side);
+
+}  // namespace spacemesh

@@ -1,0 +1,42 @@
+// The TetGen corner, behind a plain interface: no tetgen.h here.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "spacemesh/meshing/space_mesh.h"
+#include "spacemesh/meshing/surface.h"
+
+namespace spacemesh {
+
+// A piecewise-linear complex: triangle facets with boundary ids, plus hole points.
+struct Plc {
+  std::vector<Vec3> points;
+  std::vector<Tri> facets;
+  std::vector<int32_t> facet_boundary;  // boundary id per facet
+  std::vector<Vec3> holes;
+};
+
+// Decides, from a tet's four chart corners, whether TetGen must split it further (TetGen's
+// tetunsuitable hook; it is consulted during quality refinement).
+using TetUnsuitable = std::function<bool(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)>;
+
+struct TetgenOptions {
+  double quality = 1.5;    // radius-edge bound, 0 = none
+  double max_volume = 0;   // 0 = none
+  bool quiet = true;
+  TetUnsuitable unsuitable;  // optional user refinement criterion
+};
+
+// Tetrahedralizes the PLC: fills chart, tets (positively oriented), neighbors and tagged
+// boundary faces. Embedding is left empty. Throws Error with TetGen's reason on failure.
+SpaceMesh tetrahedralize_plc(const Plc& plc, const TetgenOptions& options, double* seconds);
+
+// Refines an existing mesh (TetGen -r), keeping boundary tags, with per-tet volume bounds (-a;
+// volume_bounds[t] <= 0 means none for tet t; an empty vector means no bounds at all) and the
+// options' quality bound and unsuitable criterion.
+SpaceMesh refine_mesh(const SpaceMesh& mesh, const std::vector<double>& volume_bounds,
+                      const TetgenOptions& options, double* seconds);
+
+}  // namespace spacemesh

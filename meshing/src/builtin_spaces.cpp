@@ -1,0 +1,273 @@
+// The built-in TetGen spaces: their parameters, charts, embeddings and default resolutions.
+#include "builtin_spaces.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "spacemesh/meshing/error.h"
+#include "spacemesh/meshing/recipes.h"
+
+namespace spacemesh {
+
+namespace {
+
+double norm3(const Vec3& p) { return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]); }
+
+std::vector<SpaceInfo> make_tetgen_spaces() {
+  std::vector<SpaceInfo> s;
+  s.push_back({"flat",
+               "Euclidean space, w = 0: the control case where geodesics are straight lines.",
+               "chart = (x, y, z); embedding (x, y, z, 0)",
+               {},
+               "box:-1,-1,-1,1,1,1",
+               {"outer"}});
+  s.push_back({"blackhole",
+               "Flamm's paraboloid: the spatial slice (t = const) of a Schwarzschild black hole.",
+               "chart = areal position p with r_in <= |p| <= r_out; embedding "
+               "(p, 2 sqrt(rs (|p| - rs)))",
+               {{"rs", 1.0, "Schwarzschild radius"},
+                {"r_in", 1.0, "inner chart radius (>= rs; default rs, the horizon)"},
+                {"r_out", 10.0, "outer chart radius (default 10 rs)"}},
+               "",
+               {"outer", "inner"}});
+  s.push_back({"wormhole",
+               "Two Flamm sheets glued at the throat r = rs (Einstein-Rosen bridge), with mouths "
+               "at areal radius r_out on both sides.",
+               "isotropic chart: rho = |p| with r(rho) = rho (1 + rs/(4 rho))^2; the throat is the "
+               "sphere rho = rs/4, sheet A is rho > rs/4, sheet B is rho < rs/4; embedding "
+               "(p/|p| r(rho), 2 sqrt(rs) (sqrt(rho) - rs/(4 sqrt(rho)))). The chart is conformal "
+               "to the space, so tets keep their shape in R^4.",
+               {{"rs", 1.0, "Schwarzschild radius (throat areal radius)"},
+                {"r_out", 10.0, "areal radius of both mouths"}},
+               "",
+               {"mouth_a", "mouth_b"}});
+  s.push_back({"hypercone",
+               "The hyper-cone w = k |p|: a cone over the 2-sphere, curved everywhere but flat "
+               "along rays from its apex.",
+               "chart = (x, y, z); embedding (x, y, z, k |p|)",
+               {{"k", 1.0, "slope of the cone"}},
+               "shell:0.2,1",
+               {"outer", "inner"}});
+  s.push_back({"expr",
+               "Any graph w = f(x, y, z, r; params) or full map to R^4 given as muparser "
+               "expressions (--w, --map) over a box, ball or shell.",
+               "chart = (x, y, z); embedding (x, y, z, w) or (X, Y, Z, W) from --map",
+               {},
+               "box:-1,-1,-1,1,1,1",
+               {"outer", "inner"}});
+  s.push_back({"surfaces",
+               "The region bounded by an outer surface and optional inner surfaces (holes), read "
+               "with OpenMesh (OFF/OBJ/STL/PLY); optional --w embedding, flat by default.",
+               "chart = (x, y, z); embedding (x, y, z, w) with w = 0 unless --w is given",
+               {},
+               "",
+               {"outer", "inner_1", "..."}});
+  return s;
+}
+
+double param(const SpaceSpec& spec, const std::string& name, double fallback) {
+  auto it = spec.parameters.find(name);
+  return it == spec.parameters.end() ? fallback : it->second;
+}
+
+void require_known_parameters(const SpaceSpec& spec, const SpaceInfo& info) {
+  for (const auto& kv : spec.parameters) {
+    const bool known = std::any_of(info.parameters.begin(), info.parameters.end(),
+                                   [&](const ParameterInfo& p) { return p.name == kv.first; });
+    if (!known) {
+      std::string list;
+      for (const auto& p : info.parameters) list += (list.empty() ? "" : ", ") + p.name;
+      throw Error("space '" + spec.space + "' has no parameter '" + kv.first + "'" +
+                  (list.empty() ? " (it takes none)" : " (it takes " + list + ")"));
+    }
+  }
+}
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw Error(message);
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+Domain domain_or_default(const SpaceSpec& spec, const SpaceInfo& info) {
+  return parse_domain(spec.domain.empty() ? info.default_domain : spec.domain, "domain");
+}
+
+double domain_volume(const Domain& d) {
+  switch (d.kind) {
+    case Domain::Kind::kBox:
+      return (d.box_max[0] - d.box_min[0]) * (d.box_max[1] - d.box_min[1]) *
+             (d.box_max[2] - d.box_min[2]);
+    case Domain::Kind::kBall: return 4.0 / 3.0 * M_PI * std::pow(d.outer_radius, 3);
+    case Domain::Kind::kShell:
+      return 4.0 / 3.0 * M_PI * (std::pow(d.outer_radius, 3) - std::pow(d.inner_radius, 3));
+    case Domain::Kind::kSurfaces: return 0;
+  }
+  return 0;
+}
+
+// Shell and ball domains have their boundaries on chart spheres; ids 0 = outer, 1 = inner.
+void plan_domain_spheres(BuiltinSpace& s) {
+  if (s.domain.kind == Domain::Kind::kBall || s.domain.kind == Domain::Kind::kShell)
+    s.spheres.push_back({0, s.domain.outer_radius, s.domain.outer_radius});
+  if (s.domain.kind == Domain::Kind::kShell)
+    s.spheres.push_back({1, s.domain.inner_radius, s.domain.inner_radius, true});
+  s.boundary_names = {"outer"};
+  if (s.domain.kind == Domain::Kind::kShell) s.boundary_names.push_back("inner");
+}
+
+void default_volume(BuiltinSpace& s, double tets) {
+  const Resolution& r = s.resolution;
+  if (r.max_volume <= 0 && r.max_edge <= 0 && r.tolerance <= 0) {
+    const double v = domain_volume(s.domain);
+    if (v > 0) s.resolution.max_volume = v / tets;
+  }
+}
+
+}  // namespace
+
+const std::vector<SpaceInfo>& list_spaces() {
+  static const std::vector<SpaceInfo> all = [] {
+    std::vector<SpaceInfo> s = make_tetgen_spaces();
+    for (const SpaceInfo& r : extrusion_recipes()) s.push_back(r);
+    return s;
+  }();
+  return all;
+}
+
+const SpaceInfo& space_info(const std::string& name) {
+  for (const SpaceInfo& s : list_spaces())
+    if (s.name == name) return s;
+  std::string names;
+  for (const SpaceInfo& s : list_spaces()) names += (names.empty() ? "" : ", ") + s.name;
+  throw Error("unknown space '" + name + "' (known: " + names + ")");
+}
+
+BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
+  const SpaceInfo& info = space_info(spec.space);
+  BuiltinSpace s;
+  s.resolution = spec.resolution;
+  const std::string& name = spec.space;
+  if (name != "expr" && name != "surfaces") require_known_parameters(spec, info);
+  for (const ParameterInfo& p : info.parameters) s.parameters[p.name] = param(spec, p.name, p.default_value);
+
+  if (name == "flat") {
+    s.domain = domain_or_default(spec, info);
+    plan_domain_spheres(s);
+    s.embedding.map = [](const Vec3& p) { return Vec4{p[0], p[1], p[2], 0.0}; };
+    s.embedding.linear = true;
+    s.chart = info.chart;
+    default_volume(s, 3000);
+  } else if (name == "blackhole") {
+    const double rs = param(spec, "rs", 1.0);
+    const double r_in = param(spec, "r_in", rs);
+    const double r_out = param(spec, "r_out", 10.0 * rs);
+    require(rs > 0, "blackhole: rs must be > 0, got " + number(rs));
+    require(r_in >= rs, "blackhole: r_in must be >= rs (" + number(rs) + "), got " + number(r_in));
+    require(r_out > r_in, "blackhole: r_out must be > r_in, got " + number(r_out));
+    require(spec.domain.empty(), "blackhole fixes its own domain (the shell r_in..r_out); use "
+                                 "--r-in/--r-out instead of --domain");
+    s.parameters = {{"rs", rs}, {"r_in", r_in}, {"r_out", r_out}};
+    s.domain.kind = Domain::Kind::kShell;
+    s.domain.inner_radius = r_in;
+    s.domain.outer_radius = r_out;
+    s.boundary_names = {"outer", "inner"};
+    s.spheres = {{0, r_out, r_out, false}, {1, r_in, r_in, true}};
+    s.embedding.map = [rs](const Vec3& p) {
+      const double r = norm3(p);
+      return Vec4{p[0], p[1], p[2], 2.0 * std::sqrt(rs * std::max(0.0, r - rs))};
+    };
+    s.chart = info.chart;
+    if (s.resolution.max_volume <= 0 && s.resolution.max_edge <= 0 && s.resolution.tolerance <= 0)
+      s.resolution.max_edge = r_out / 8.0;
+  } else if (name == "wormhole") {
+    const double rs = param(spec, "rs", 1.0);
+    const double r_out = param(spec, "r_out", 10.0 * rs);
+    require(rs > 0, "wormhole: rs must be > 0, got " + number(rs));
+    require(r_out > rs, "wormhole: r_out must be > rs, got " + number(r_out));
+    require(spec.domain.empty(), "wormhole fixes its own domain; use --r-out instead of --domain");
+    s.parameters = {{"rs", rs}, {"r_out", r_out}};
+    // Isotropic radius of the mouth on sheet A: rho (1 + rs/(4 rho))^2 = r_out, i.e.
+    // rho^2 - (r_out - rs/2) rho + rs^2/16 = 0, larger root; sheet B's mouth is its inversion.
+    const double b = r_out - rs / 2.0;
+    const double rho_a = 0.5 * (b + std::sqrt(b * b - rs * rs / 4.0));
+    const double rho_b = rs * rs / (16.0 * rho_a);
+    s.domain.kind = Domain::Kind::kShell;
+    s.domain.inner_radius = rho_b;
+    s.domain.outer_radius = rho_a;
+    s.boundary_names = {"mouth_a", "mouth_b"};
+    s.spheres = {{0, rho_a, r_out, false}, {1, rho_b, r_out, true}};
+    s.embedding.map = [rs](const Vec3& p) {
+      const double rho = norm3(p);
+      const double areal = rho * std::pow(1.0 + rs / (4.0 * rho), 2);
+      const double w = 2.0 * std::sqrt(rs) * (std::sqrt(rho) - rs / (4.0 * std::sqrt(rho)));
+      const double scale = areal / rho;
+      return Vec4{p[0] * scale, p[1] * scale, p[2] * scale, w};
+    };
+    s.chart = info.chart + " Mouth radii in the chart: rho_a = " + number(rho_a) +
+              ", rho_b = " + number(rho_b) + ".";
+    if (s.resolution.max_volume <= 0 && s.resolution.max_edge <= 0 && s.resolution.tolerance <= 0)
+      s.resolution.max_edge = r_out / 8.0;
+  } else if (name == "hypercone") {
+    const double k = param(spec, "k", 1.0);
+    require(std::isfinite(k), "hypercone: k must be finite");
+    s.domain = domain_or_default(spec, info);
+    require(s.domain.kind != Domain::Kind::kBox, "hypercone: --domain must be ball:R or shell:R0,R1");
+    plan_domain_spheres(s);
+    s.embedding.map = [k](const Vec3& p) { return Vec4{p[0], p[1], p[2], k * norm3(p)}; };
+    s.chart = info.chart;
+    default_volume(s, 4000);
+  } else if (name == "expr" || name == "surfaces") {
+    ExpressionSpec e;
+    e.parameters = spec.parameters;
+    if (!spec.map_expressions.empty()) {
+      require(spec.map_expressions.size() == 4,
+              "--map needs four expressions X;Y;Z;W, got " +
+                  std::to_string(spec.map_expressions.size()));
+      for (int c = 0; c < 4; ++c) e.components[c] = spec.map_expressions[c];
+    } else {
+      e.w = spec.w_expression;
+    }
+    if (name == "expr") {
+      require(!e.w.empty() || !spec.map_expressions.empty(),
+              "space 'expr' needs --w EXPR or --map X;Y;Z;W");
+      s.domain = domain_or_default(spec, info);
+      s.embedding = make_expression_embedding(e);
+      plan_domain_spheres(s);
+      default_volume(s, 3000);
+    } else {
+      require(!spec.outer_surface.empty(), "space 'surfaces' needs --outer FILE");
+      s.domain.kind = Domain::Kind::kSurfaces;
+      s.domain.surface_files.push_back(spec.outer_surface);
+      for (const std::string& f : spec.inner_surfaces) s.domain.surface_files.push_back(f);
+      if (e.w.empty() && spec.map_expressions.empty()) {
+        s.embedding.map = [](const Vec3& p) { return Vec4{p[0], p[1], p[2], 0.0}; };
+        s.embedding.linear = true;
+      } else {
+        s.embedding = make_expression_embedding(e);
+      }
+      s.boundary_names = {"outer"};
+      for (size_t i = 0; i < spec.inner_surfaces.size(); ++i)
+        s.boundary_names.push_back("inner_" + std::to_string(i + 1));
+    }
+    s.parameters = spec.parameters;
+    s.chart = info.chart;
+  } else {
+    throw Error("space '" + name + "' is not a TetGen space");
+  }
+  const Resolution& r = s.resolution;
+  require(r.max_volume >= 0, "max_volume must be >= 0, got " + number(r.max_volume));
+  require(r.max_edge >= 0, "max_edge must be >= 0, got " + number(r.max_edge));
+  require(r.tolerance >= 0, "tolerance must be >= 0, got " + number(r.tolerance));
+  require(r.quality == 0 || r.quality >= 1.0,
+          "quality (radius-edge bound) must be 0 (off) or >= 1, got " + number(r.quality));
+  return s;
+}
+
+}  // namespace spacemesh

@@ -1,0 +1,99 @@
+#include "spacemesh/meshing/space_mesh.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "face_key.h"
+
+namespace spacemesh {
+
+void compute_neighbors(SpaceMesh& mesh) {
+  const size_t n = mesh.tets.size();
+  mesh.neighbors.assign(n, Tet{kNoNeighbor, kNoNeighbor, kNoNeighbor, kNoNeighbor});
+  std::vector<FaceSlot> slots = sorted_face_slots(mesh.tets);
+  for (size_t i = 0; i < slots.size();) {
+    size_t j = i + 1;
+    while (j < slots.size() && slots[j].key == slots[i].key) ++j;
+    if (j - i >= 2) {  // pair the first two; a third one is a manifoldness violation
+      const FaceSlot& a = slots[i];
+      const FaceSlot& b = slots[i + 1];
+      mesh.neighbors[a.tet][a.face] = b.tet;
+      mesh.neighbors[b.tet][b.face] = a.tet;
+    }
+    i = j;
+  }
+}
+
+void rebuild_boundary_faces(SpaceMesh& mesh, int32_t default_id) {
+  std::unordered_map<FaceKey, int32_t, FaceKeyHash> old_ids;
+  old_ids.reserve(mesh.boundary_faces.size() * 2);
+  for (const BoundaryFace& f : mesh.boundary_faces)
+    old_ids[make_face_key(f.vertices[0], f.vertices[1], f.vertices[2])] = f.boundary_id;
+  mesh.boundary_faces.clear();
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    for (int f = 0; f < 4; ++f) {
+      if (mesh.neighbors[t][f] != kNoNeighbor) continue;
+      BoundaryFace face;
+      for (int k = 0; k < 3; ++k) face.vertices[k] = mesh.tets[t][kTetFaceVertices[f][k]];
+      face.tet = static_cast<int32_t>(t);
+      face.local_face = static_cast<int8_t>(f);
+      auto it = old_ids.find(make_face_key(face.vertices[0], face.vertices[1], face.vertices[2]));
+      face.boundary_id = it == old_ids.end() ? default_id : it->second;
+      mesh.boundary_faces.push_back(face);
+    }
+  }
+}
+
+double chart_volume(const SpaceMesh& mesh, int32_t t) {
+  const Tet& v = mesh.tets[t];
+  Eigen::Matrix3d m;
+  for (int k = 0; k < 3; ++k)
+    for (int c = 0; c < 3; ++c) m(c, k) = mesh.chart[v[k + 1]][c] - mesh.chart[v[0]][c];
+  return m.determinant() / 6.0;
+}
+
+size_t orient_tets_positively(SpaceMesh& mesh) {
+  size_t flipped = 0;
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    if (chart_volume(mesh, static_cast<int32_t>(t)) < 0) {
+      std::swap(mesh.tets[t][2], mesh.tets[t][3]);
+      if (t < mesh.neighbors.size()) std::swap(mesh.neighbors[t][2], mesh.neighbors[t][3]);
+      ++flipped;
+    }
+  }
+  return flipped;
+}
+
+namespace {
+Eigen::Vector4d to_eigen(const Vec4& p) { return {p[0], p[1], p[2], p[3]}; }
+}  // namespace
+
+double embedding_volume(const SpaceMesh& mesh, int32_t t) {
+  const Tet& v = mesh.tets[t];
+  Eigen::Matrix<double, 4, 3> e;
+  const Eigen::Vector4d p0 = to_eigen(mesh.embedding[v[0]]);
+  for (int k = 0; k < 3; ++k) e.col(k) = to_eigen(mesh.embedding[v[k + 1]]) - p0;
+  // QR keeps full precision for nearly flat tets, where the Gram determinant (the square of the
+  // volume) would lose half the digits.
+  const Eigen::HouseholderQR<Eigen::Matrix<double, 4, 3>> qr(e);
+  const auto& r = qr.matrixQR();
+  return std::abs(r(0, 0) * r(1, 1) * r(2, 2)) / 6.0;
+}
+
+double embedding_area(const SpaceMesh& mesh, const BoundaryFace& face) {
+  const Eigen::Vector4d p0 = to_eigen(mesh.embedding[face.vertices[0]]);
+  const Eigen::Vector4d a = to_eigen(mesh.embedding[face.vertices[1]]) - p0;
+  const Eigen::Vector4d b = to_eigen(mesh.embedding[face.vertices[2]]) - p0;
+  const double gram = a.squaredNorm() * b.squaredNorm() - a.dot(b) * a.dot(b);
+  return 0.5 * std::sqrt(std::max(0.0, gram));
+}
+
+int32_t boundary_id_of(const SpaceMesh& mesh, const std::string& name) {
+  for (size_t i = 0; i < mesh.boundary_names.size(); ++i)
+    if (mesh.boundary_names[i] == name) return static_cast<int32_t>(i);
+  return -1;
+}
+
+}  // namespace spacemesh

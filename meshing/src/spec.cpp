@@ -1,0 +1,224 @@
+// TOML space files (toml++): strict parsing that names the file and key of every problem.
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "spacemesh/meshing/error.h"
+#include "spacemesh/meshing/spaces.h"
+
+namespace spacemesh {
+
+namespace {
+
+class SpecReader {
+ public:
+  explicit SpecReader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw Error(source_ + ": " + (key.empty() ? "" : "key '" + key + "': ") + what);
+  }
+
+  void only_keys(const toml::table& t, const std::string& prefix,
+                 const std::set<std::string>& allowed) const {
+    for (const auto& [k, v] : t) {
+      const std::string key(k.str());
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(prefix + key, "unknown key (allowed here: " + list + ")");
+      }
+    }
+  }
+
+  const toml::table* table(const toml::table& t, const std::string& key) const {
+    const toml::node* n = t.get(key);
+    if (!n) return nullptr;
+    if (!n->is_table()) fail(key, "must be a table [" + key + "]");
+    return n->as_table();
+  }
+
+  double number(const toml::node& n, const std::string& key) const {
+    if (auto i = n.value_exact<int64_t>()) return static_cast<double>(*i);
+    if (auto d = n.value_exact<double>()) {
+      if (!std::isfinite(*d)) fail(key, "must be a finite number");
+      return *d;
+    }
+    fail(key, "must be a number, got " + type_name(n));
+  }
+
+  int64_t integer(const toml::node& n, const std::string& key) const {
+    if (auto i = n.value_exact<int64_t>()) return *i;
+    fail(key, "must be an integer, got " + type_name(n));
+  }
+
+  std::string string(const toml::node& n, const std::string& key) const {
+    if (auto s = n.value_exact<std::string>()) return *s;
+    fail(key, "must be a string, got " + type_name(n));
+  }
+
+  std::vector<std::string> strings(const toml::node& n, const std::string& key) const {
+    const toml::array* a = n.as_array();
+    if (!a) fail(key, "must be an array of strings, got " + type_name(n));
+    std::vector<std::string> out;
+    for (size_t i = 0; i < a->size(); ++i)
+      out.push_back(string(*a->get(i), key + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
+ private:
+  static std::string type_name(const toml::node& n) {
+    switch (n.type()) {
+      case toml::node_type::string: return "a string";
+      case toml::node_type::integer: return "an integer";
+      case toml::node_type::floating_point: return "a float";
+      case toml::node_type::boolean: return "a boolean";
+      case toml::node_type::array: return "an array";
+      case toml::node_type::table: return "a table";
+      default: return "a date or time";
+    }
+  }
+  std::string source_;
+};
+
+SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
+                          const std::filesystem::path& base_dir) {
+  SpecReader in(source);
+  in.only_keys(root, "", {"space", "domain", "parameters", "embedding", "surfaces", "resolution",
+                          "extrusion"});
+  SpaceSpec spec;
+  const toml::node* space = root.get("space");
+  if (!space) in.fail("space", "missing (the name of a space, e.g. space = \"blackhole\")");
+  spec.space = in.string(*space, "space");
+  if (const toml::node* d = root.get("domain")) spec.domain = in.string(*d, "domain");
+  if (const toml::table* p = in.table(root, "parameters"))
+    for (const auto& [k, v] : *p)
+      spec.parameters[std::string(k.str())] = in.number(v, "parameters." + std::string(k.str()));
+  if (const toml::table* e = in.table(root, "embedding")) {
+    in.only_keys(*e, "embedding.", {"w", "map"});
+    if (const toml::node* w = e->get("w")) spec.w_expression = in.string(*w, "embedding.w");
+    if (const toml::node* m = e->get("map")) {
+      spec.map_expressions = in.strings(*m, "embedding.map");
+      if (spec.map_expressions.size() != 4)
+        in.fail("embedding.map", "needs exactly four expressions [X, Y, Z, W]");
+    }
+  }
+  auto resolve = [&](const std::string& file) {
+    const std::filesystem::path p(file);
+    return p.is_absolute() ? file : (base_dir / p).lexically_normal().string();
+  };
+  if (const toml::table* s = in.table(root, "surfaces")) {
+    in.only_keys(*s, "surfaces.", {"outer", "inner"});
+    if (const toml::node* o = s->get("outer"))
+      spec.outer_surface = resolve(in.string(*o, "surfaces.outer"));
+    if (const toml::node* i = s->get("inner"))
+      for (const auto& f : in.strings(*i, "surfaces.inner")) spec.inner_surfaces.push_back(resolve(f));
+  }
+  if (const toml::table* r = in.table(root, "resolution")) {
+    in.only_keys(*r, "resolution.", {"max_volume", "max_edge", "quality", "tolerance",
+                                     "sphere_subdivisions", "max_refine_passes"});
+    Resolution& res = spec.resolution;
+    if (auto n = r->get("max_volume")) res.max_volume = in.number(*n, "resolution.max_volume");
+    if (auto n = r->get("max_edge")) res.max_edge = in.number(*n, "resolution.max_edge");
+    if (auto n = r->get("quality")) res.quality = in.number(*n, "resolution.quality");
+    if (auto n = r->get("tolerance")) res.tolerance = in.number(*n, "resolution.tolerance");
+    if (auto n = r->get("sphere_subdivisions"))
+      res.sphere_subdivisions = static_cast<int>(in.integer(*n, "resolution.sphere_subdivisions"));
+    if (auto n = r->get("max_refine_passes"))
+      res.max_refine_passes = static_cast<int>(in.integer(*n, "resolution.max_refine_passes"));
+    if (res.max_volume < 0) in.fail("resolution.max_volume", "must be >= 0");
+    if (res.max_edge < 0) in.fail("resolution.max_edge", "must be >= 0");
+    if (res.tolerance < 0) in.fail("resolution.tolerance", "must be >= 0");
+    if (res.sphere_subdivisions > 8) in.fail("resolution.sphere_subdivisions", "must be <= 8");
+    if (res.max_refine_passes < 0) in.fail("resolution.max_refine_passes", "must be >= 0");
+  }
+  if (const toml::table* x = in.table(root, "extrusion")) {
+    in.only_keys(*x, "extrusion.", {"steps", "spacing", "subdivisions"});
+    if (auto n = x->get("steps")) spec.steps = static_cast<int>(in.integer(*n, "extrusion.steps"));
+    if (auto n = x->get("spacing")) spec.spacing = in.string(*n, "extrusion.spacing");
+    if (auto n = x->get("subdivisions"))
+      spec.subdivisions = static_cast<int>(in.integer(*n, "extrusion.subdivisions"));
+    if (spec.steps < 0) in.fail("extrusion.steps", "must be > 0");
+  }
+  return spec;
+}
+
+}  // namespace
+
+SpaceSpec parse_spec_text(const std::string& text, const std::string& source_name) {
+  try {
+    const toml::table root = toml::parse(text, source_name);
+    return spec_from_table(root, source_name, std::filesystem::path("."));
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << source_name << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
+        << e.description();
+    throw Error(msg.str());
+  }
+}
+
+SpaceSpec parse_spec_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such spec file");
+  try {
+    const toml::table root = toml::parse_file(path);
+    return spec_from_table(root, path, std::filesystem::path(path).parent_path());
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
+        << e.description();
+    throw Error(msg.str());
+  }
+}
+
+std::string spec_to_toml(const SpaceSpec& spec) {
+  toml::table root;
+  root.insert("space", spec.space);
+  if (!spec.domain.empty()) root.insert("domain", spec.domain);
+  if (!spec.parameters.empty()) {
+    toml::table p;
+    for (const auto& [k, v] : spec.parameters) p.insert(k, v);
+    root.insert("parameters", p);
+  }
+  if (!spec.w_expression.empty() || !spec.map_expressions.empty()) {
+    toml::table e;
+    if (!spec.w_expression.empty()) e.insert("w", spec.w_expression);
+    if (!spec.map_expressions.empty()) {
+      toml::array a;
+      for (const auto& m : spec.map_expressions) a.push_back(m);
+      e.insert("map", a);
+    }
+    root.insert("embedding", e);
+  }
+  if (!spec.outer_surface.empty()) {
+    toml::table s;
+    s.insert("outer", spec.outer_surface);
+    toml::array inner;
+    for (const auto& f : spec.inner_surfaces) inner.push_back(f);
+    if (!inner.empty()) s.insert("inner", inner);
+    root.insert("surfaces", s);
+  }
+  const Resolution& r = spec.resolution;
+  toml::table res;
+  if (r.max_volume > 0) res.insert("max_volume", r.max_volume);
+  if (r.max_edge > 0) res.insert("max_edge", r.max_edge);
+  res.insert("quality", r.quality);
+  if (r.tolerance > 0) res.insert("tolerance", r.tolerance);
+  if (r.sphere_subdivisions >= 0) res.insert("sphere_subdivisions", r.sphere_subdivisions);
+  res.insert("max_refine_passes", r.max_refine_passes);
+  root.insert("resolution", res);
+  if (spec.steps > 0 || !spec.spacing.empty() || spec.subdivisions >= 0) {
+    toml::table x;
+    if (spec.steps > 0) x.insert("steps", spec.steps);
+    if (!spec.spacing.empty()) x.insert("spacing", spec.spacing);
+    if (spec.subdivisions >= 0) x.insert("subdivisions", spec.subdivisions);
+    root.insert("extrusion", x);
+  }
+  std::ostringstream out;
+  out << root << "\n";
+  return out.str();
+}
+
+}  // namespace spacemesh

@@ -1,0 +1,33 @@
+# Tracer tests: host-compiled kernel unit tests, flat-space exactness, OpenCL vs CPU, black hole
+# symmetry and lensing, render geometry, the .bases file, and spacetrace CLI behaviour.
+function(spacemesh_tracer_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
+                        spacemesh_walk_kernel spacemesh_warnings Eigen3::Eigen GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE SPACEMESH_DATA_DIR="${SPACEMESH_DATA_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracer)
+endfunction()
+
+spacemesh_tracer_test(test_walk_kernel)
+spacemesh_tracer_test(test_flat_space)
+spacemesh_tracer_test(test_bases_file)
+spacemesh_tracer_test(test_opencl)
+spacemesh_tracer_test(test_blackhole)
+spacemesh_tracer_test(test_render)
+
+# The spacetrace executable end to end (JSON parsed, files written, exit codes 0/1/2).
+add_executable(test_spacetrace_cli test_spacetrace_cli.cpp)
+target_link_libraries(test_spacetrace_cli PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
+                      spacemesh_warnings nlohmann_json::nlohmann_json OpenEXR::OpenEXR
+                      GTest::gtest_main)
+target_compile_definitions(test_spacetrace_cli PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>")
+add_dependencies(test_spacetrace_cli spacetrace)
+gtest_discover_tests(test_spacetrace_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "tracer;cli")
+
+# Plain ctest checks of the binary itself.
+add_test(NAME spacetrace_help_states_the_physics COMMAND spacetrace --help)
+set_tests_properties(spacetrace_help_states_the_physics PROPERTIES
+                     PASS_REGULAR_EXPRESSION "not light in spacetime" LABELS "tracer;cli")
+add_test(NAME spacetrace_without_subcommand_is_a_usage_error COMMAND spacetrace)
+set_tests_properties(spacetrace_without_subcommand_is_a_usage_error PROPERTIES WILL_FAIL TRUE
+                     LABELS "tracer;cli")

@@ -1,0 +1,111 @@
+// The OpenCL kernel (PoCL here) against the CPU reference on 12k seeded rays each in the black
+// hole and the wormhole: the same statuses and hits within 1e-4 (float device vs the host's float
+// build of the same kernel, and double vs double to 1e-9). Skips only where no OpenCL platform
+// exists at all.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "space_fixtures.h"
+#include "test_meshes.h"
+#include "spacemesh/meshing/error.h"
+#include "tracer_test_util.h"
+
+namespace spacemesh::test {
+namespace {
+
+struct Comparison {
+  size_t status_mismatches = 0;
+  size_t far_hits = 0;  // boundary hits more than the tolerance apart in R^4
+  double max_distance = 0;
+};
+
+Comparison compare(const PackedMesh& mesh, const std::vector<RayHit>& a, const std::vector<RayHit>& b,
+                   double tolerance) {
+  Comparison c;
+  for (size_t n = 0; n < a.size(); ++n) {
+    if (a[n].status != b[n].status) {
+      ++c.status_mismatches;
+      continue;
+    }
+    if (a[n].status != RayStatus::kBoundary) continue;
+    EXPECT_EQ(a[n].boundary_id, b[n].boundary_id);
+    const double d = distance(embedding_point(mesh, a[n].base, a[n].position),
+                              embedding_point(mesh, b[n].base, b[n].position));
+    const double dc = distance(chart_point(mesh, a[n].base, a[n].position),
+                               chart_point(mesh, b[n].base, b[n].position));
+    c.max_distance = std::max({c.max_distance, d, dc});
+    if (d > tolerance || dc > tolerance || std::abs(a[n].length - b[n].length) > tolerance) ++c.far_hits;
+  }
+  return c;
+}
+
+class OpenClAgainstCpu : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  }
+  const PackedMesh& mesh() const {
+    return GetParam() == "blackhole" ? blackhole_mesh() : wormhole_mesh();
+  }
+  std::vector<RayStart> rays() const {
+    return GetParam() == "blackhole" ? seeded_rays(mesh(), 12000, 1.2, 9.5, 41)
+                                     : seeded_rays(mesh(), 12000, 0.3, 9.0, 43);
+  }
+};
+
+TEST_P(OpenClAgainstCpu, FloatKernelMatchesTheFloatCpuBuild) {
+  const auto starts = rays();
+  const auto device = make_opencl_walker(mesh(), 0, 0, Precision::kFloat)->walk(starts, 20000);
+  const auto host = make_cpu_walker(mesh(), Precision::kFloat)->walk(starts, 20000);
+  const Comparison c = compare(mesh(), device, host, 1e-4);
+  std::printf("%s float OpenCL vs float CPU: %zu status mismatches, %zu far hits, max %.3g\n",
+              GetParam().c_str(), c.status_mismatches, c.far_hits, c.max_distance);
+  EXPECT_EQ(c.status_mismatches, 0u);
+  EXPECT_EQ(c.far_hits, 0u);
+}
+
+// Float against double cannot agree on every ray: the mesh's curvature sits on its edges, so a
+// ray that passes within float resolution (~1e-5 of a tet) of an edge may go round the other
+// side in float and then diverge like any ray near a conical singularity. We measured 1-2 such
+// rays in 12000; more than 0.2% would mean a real precision problem.
+TEST_P(OpenClAgainstCpu, FloatKernelMatchesTheDoubleReferenceExceptNearEdges) {
+  const auto starts = rays();
+  const auto device = make_opencl_walker(mesh(), 0, 0, Precision::kFloat)->walk(starts, 20000);
+  const auto reference = make_cpu_walker(mesh(), Precision::kDouble)->walk(starts, 20000);
+  const Comparison c = compare(mesh(), device, reference, 1e-4);
+  std::printf("%s float OpenCL vs double CPU: %zu status mismatches, %zu far hits, max %.3g\n",
+              GetParam().c_str(), c.status_mismatches, c.far_hits, c.max_distance);
+  EXPECT_EQ(c.status_mismatches, 0u);
+  EXPECT_LE(c.far_hits, starts.size() / 500);
+}
+
+TEST_P(OpenClAgainstCpu, DoubleKernelMatchesTheDoubleReference) {
+  if (!list_opencl_devices()[0].has_fp64) GTEST_SKIP() << "device has no cl_khr_fp64";
+  const auto starts = rays();
+  const auto device = make_opencl_walker(mesh(), 0, 0, Precision::kDouble)->walk(starts, 20000);
+  const auto reference = make_cpu_walker(mesh(), Precision::kDouble)->walk(starts, 20000);
+  const Comparison c = compare(mesh(), device, reference, 1e-9);
+  std::printf("%s double OpenCL vs double CPU: %zu status mismatches, %zu far hits, max %.3g\n",
+              GetParam().c_str(), c.status_mismatches, c.far_hits, c.max_distance);
+  EXPECT_EQ(c.status_mismatches, 0u);
+  EXPECT_EQ(c.far_hits, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Spaces, OpenClAgainstCpu, ::testing::Values("blackhole", "wormhole"));
+
+TEST(OpenCl, BadDeviceIndicesAreUsageErrors) {
+  if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const PackedMesh mesh = pack_bases(grid_mesh({0, 0, 0}, {1, 1, 1}, {2, 2, 2}));
+  try {
+    make_walker(mesh, "opencl:7:0", std::nullopt, {});
+    FAIL() << "opencl:7:0 was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exit_code(), 2);
+  }
+  EXPECT_THROW(make_walker(mesh, "gpu", std::nullopt, {}), Error);
+  EXPECT_THROW(make_walker(mesh, "opencl:0", std::nullopt, {}), Error);
+}
+
+}  // namespace
+}  // namespace spacemesh::test

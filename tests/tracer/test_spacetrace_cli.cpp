@@ -1,0 +1,169 @@
+// The spacetrace executable end to end: JSON output parsed, files written, exit codes (usage 2,
+// invalid input 1). SPACETRACE is the path of the built binary.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "spacemesh/io/image_io.h"
+#include "spacemesh/io/vtu_io.h"
+#include "spacemesh/meshing/spaces.h"
+#include "spacemesh/tracer/bases.h"
+
+namespace spacemesh::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code;
+  std::string out;
+};
+
+// Runs spacetrace with `arguments` (already shell-quoted), capturing stdout; stderr goes to a
+// file so that it can be shown on failure.
+CommandResult spacetrace(const std::string& arguments) {
+  const std::string command = std::string("'") + SPACETRACE + "' " + arguments + " 2>/tmp/spacetrace_cli_stderr";
+  FILE* pipe = popen(command.c_str(), "r");
+  CommandResult run{-1, ""};
+  if (!pipe) return run;
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+class SpacetraceCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(fs::temp_directory_path() / ("spacetrace_cli_" + std::to_string(getpid())));
+    fs::create_directories(*dir_);
+    SpaceSpec spec;
+    spec.space = "flat";
+    spec.resolution.max_volume = 0.01;
+    GenerateOptions options;
+    options.quiet = true;
+    const SpaceMesh mesh = generate_space(spec, options).mesh;
+    write_vtu(mesh, (*dir_ / "box.vtu").string());
+    write_bases_file(mesh, (*dir_ / "box.bases").string());
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+  }
+  static std::string file(const std::string& name) { return "'" + (*dir_ / name).string() + "'"; }
+  static inline fs::path* dir_ = nullptr;
+};
+
+TEST_F(SpacetraceCli, RayJsonReportsTheStraightLineAnswer) {
+  for (const char* mesh : {"box.bases", "box.vtu"}) {
+    const CommandResult run = spacetrace("ray " + file(mesh) + " --from 0.1,0.2,0.3 --dir 1,0.5,0.25 --json");
+    ASSERT_EQ(run.exit_code, 0) << run.out;
+    const auto j = nlohmann::json::parse(run.out);
+    EXPECT_EQ(j["status"], "boundary");
+    EXPECT_EQ(j["hit"]["boundary"], "outer");
+    // x reaches 1 after t = 0.9: (1, 0.65, 0.525), length 0.9 * |(1, 0.5, 0.25)|.
+    EXPECT_NEAR(j["hit"]["chart"][0].get<double>(), 1.0, 1e-9);
+    EXPECT_NEAR(j["hit"]["chart"][1].get<double>(), 0.65, 1e-9);
+    EXPECT_NEAR(j["hit"]["chart"][2].get<double>(), 0.525, 1e-9);
+    EXPECT_NEAR(j["hit"]["embedding"][3].get<double>(), 0.0, 1e-12);
+    EXPECT_NEAR(j["length"].get<double>(), 0.9 * std::sqrt(1 + 0.25 + 0.0625), 1e-9);
+    EXPECT_GT(j["crossings"].get<int>(), 0);
+    EXPECT_GE(j["hit"]["tet"].get<int>(), 0);
+  }
+}
+
+TEST_F(SpacetraceCli, RaysFileGivesOneJsonObjectPerLine) {
+  {
+    std::ofstream rays((*dir_ / "rays.txt").string());
+    rays << "0 0 0 1 0 0\n0 0 0 0 -1 0\n5 5 5 1 0 0\n0 0 0 0 0 0\n";
+  }
+  const CommandResult run = spacetrace("ray " + file("box.bases") + " --rays " + file("rays.txt") + " --json");
+  ASSERT_EQ(run.exit_code, 0);
+  std::istringstream lines(run.out);
+  std::vector<nlohmann::json> objects;
+  for (std::string line; std::getline(lines, line);) objects.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(objects.size(), 4u);
+  EXPECT_NEAR(objects[0]["hit"]["chart"][0].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(objects[1]["hit"]["chart"][1].get<double>(), -1.0, 1e-9);
+  EXPECT_EQ(objects[2]["status"], "outside");
+  EXPECT_TRUE(objects[2]["hit"].is_null());
+  EXPECT_EQ(objects[3]["status"], "degenerate");
+}
+
+TEST_F(SpacetraceCli, RenderAndPathWriteTheirFiles) {
+  const CommandResult render = spacetrace("render " + file("box.bases") +
+                                " --eye 0,0,0 --look 1,0,0 --size 40x30 --device cpu -o " +
+                                file("view.png") + " --hits " + file("view.exr"));
+  ASSERT_EQ(render.exit_code, 0);
+  const RgbImage image = read_image((*dir_ / "view.png").string());
+  EXPECT_EQ(image.width, 40);
+  EXPECT_EQ(image.height, 30);
+  // Looking along +x from the centre with a 60 degree FOV, every pixel hits the face x = 1.
+  Imf::InputFile hits((*dir_ / "view.exr").string().c_str());
+  for (const char* name : {"embedding.x", "embedding.y", "embedding.z", "embedding.w", "chart.x",
+                           "chart.y", "chart.z", "boundary", "length", "crossings", "status"})
+    EXPECT_NE(hits.header().channels().findChannel(name), nullptr) << name;
+  std::vector<float> chart_x(40 * 30), status(40 * 30);
+  Imf::FrameBuffer frame;
+  frame.insert("chart.x", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(chart_x.data()), 4, 4 * 40));
+  frame.insert("status", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(status.data()), 4, 4 * 40));
+  hits.setFrameBuffer(frame);
+  hits.readPixels(0, 29);
+  for (size_t n = 0; n < chart_x.size(); ++n) {
+    EXPECT_NEAR(chart_x[n], 1.0f, 1e-5f);
+    EXPECT_EQ(status[n], 1.0f);
+  }
+  const CommandResult path = spacetrace("path " + file("box.vtu") + " --from 0,0,0 --dir 1,1,1 -o " + file("line.vtp"));
+  ASSERT_EQ(path.exit_code, 0);
+  std::ifstream vtp((*dir_ / "line.vtp").string());
+  const std::string text((std::istreambuf_iterator<char>(vtp)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("Name=\"embedding\""), std::string::npos);
+  EXPECT_NE(text.find("Name=\"length\""), std::string::npos);
+  EXPECT_NE(text.find("<Lines>"), std::string::npos);
+}
+
+TEST_F(SpacetraceCli, ExitCodesSeparateUsageFromInvalidInput) {
+  // Usage errors: 2.
+  EXPECT_EQ(spacetrace("").exit_code, 2);
+  EXPECT_EQ(spacetrace("frobnicate").exit_code, 2);
+  EXPECT_EQ(spacetrace("ray " + file("box.bases") + " --from 0,0 --dir 1,0,0").exit_code, 2);
+  EXPECT_EQ(spacetrace("ray " + file("box.bases") + " --from 0,0,0").exit_code, 2);
+  EXPECT_EQ(spacetrace("render " + file("box.bases") + " --eye 0,0,0 --look 1,0,0 -o " +
+                       file("x.png") + " --shade plaid").exit_code,
+            2);
+  EXPECT_EQ(spacetrace("render " + file("box.bases") + " --eye 0,0,0 --look 0,0,1 -o " + file("x.png"))
+                .exit_code,
+            2);  // look parallel to the default up
+  EXPECT_EQ(spacetrace("render " + file("box.bases") + " --eye 0,0,0 --look 1,0,0 --device gpu -o " +
+                       file("x.png")).exit_code,
+            2);
+  // Invalid input: 1.
+  EXPECT_EQ(spacetrace("render " + file("box.bases") + " --eye 3,0,0 --look 1,0,0 -o " + file("x.png"))
+                .exit_code,
+            1);  // camera outside the mesh
+  EXPECT_FALSE(fs::exists(*dir_ / "x.png"));
+  EXPECT_EQ(spacetrace("ray " + file("missing.bases") + " --from 0,0,0 --dir 1,0,0").exit_code, 1);
+  {
+    std::ofstream junk((*dir_ / "junk.bases").string());
+    junk << "not a bases file at all, but long enough to have a header and a trailer........";
+  }
+  EXPECT_EQ(spacetrace("ray " + file("junk.bases") + " --from 0,0,0 --dir 1,0,0").exit_code, 1);
+  EXPECT_EQ(spacetrace("--help").exit_code, 0);
+  const CommandResult help = spacetrace("render --help");
+  EXPECT_NE(help.out.find("not light in spacetime"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace spacemesh::test

@@ -1,0 +1,78 @@
+// From chart coordinates to rays in bases: locating points, converting chart vectors to
+// barycentric directions through each tet's affine chart map, and a pinhole camera whose frame is
+// orthonormal in the tet's R^4 metric (the metric the walk measures lengths in).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "spacemesh/tracer/bases.h"
+#include "spacemesh/tracer/walker.h"
+
+namespace spacemesh {
+
+struct PointLocation {
+  int32_t tet = -1;
+  std::array<double, 4> weights{};  // barycentric weights of the tet's local vertices 0..3
+};
+
+// Finds the tet that contains a chart point, through a uniform grid of tet bounding boxes.
+// Points on faces, edges and vertices are found too: among the candidate tets the one whose
+// smallest barycentric weight is largest wins, and weights down to -1e-9 count as inside.
+class PointLocator {
+ public:
+  explicit PointLocator(const PackedMesh& mesh);
+  std::optional<PointLocation> locate(const Vec3& point) const;
+
+ private:
+  const PackedMesh& mesh_;
+  Vec3 lower_{}, cell_size_{};
+  std::array<int, 3> cells_{};
+  std::vector<int32_t> cell_start_;  // CSR: tets of cell c are cell_tets_[start[c]..start[c+1])
+  std::vector<int32_t> cell_tets_;
+  int cell_index(const Vec3& p, int axis) const;
+};
+
+// The base every chart ray starts in: slot 0 of the containing tet.
+inline constexpr int kStartSlot = 0;
+
+// A ray from a chart point along a chart vector, normalised to unit R^4 length so that the walk
+// parameter is arc length. Returns nullopt if the point is outside the mesh; throws Error
+// (naming `what`) for a zero or non-finite vector.
+std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& locator,
+                                  const Vec3& from, const Vec3& direction, const char* what = "--dir");
+
+struct CameraSpec {
+  Vec3 eye{0, 0, 0};
+  Vec3 look{1, 0, 0};
+  Vec3 up{0, 0, 1};
+  double fov_degrees = 60;  // horizontal
+  int width = 640;
+  int height = 480;
+};
+
+// A pinhole camera: pixel (x, y) (x right, y down, centres at +0.5) looks along
+// F + sx R + sy U with sx = (2(x+0.5)/W - 1) tan(fov/2) and sy = (1 - 2(y+0.5)/H) tan(fov/2) H/W,
+// where F, U, R are the look, up and right (= look x up) vectors made orthonormal in the eye
+// tet's R^4 metric.
+class Camera {
+ public:
+  // Throws Error for an eye outside the mesh, zero or parallel look/up, a bad FOV or size.
+  Camera(const PackedMesh& mesh, const PointLocator& locator, const CameraSpec& spec);
+  RayStart pixel_ray(int x, int y) const;
+  std::vector<RayStart> all_rays() const;  // row-major, top row first
+  int width() const { return spec_.width; }
+  int height() const { return spec_.height; }
+  int32_t eye_tet() const { return start_.base / kBasesPerTet; }
+
+ private:
+  CameraSpec spec_;
+  RayStart start_;  // eye position in its base
+  std::array<double, 3> forward_{}, right_{}, up_{};  // barycentric, unit in the R^4 metric
+  std::array<double, 9> metric_{};  // R^4 Gram matrix of the eye base's edges, row-major
+  double tan_half_fov_ = 0;
+};
+
+}  // namespace spacemesh

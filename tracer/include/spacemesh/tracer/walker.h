@@ -1,0 +1,97 @@
+// Walking many rays through packed bases, on the CPU reference (all cores, double or float) or
+// on an OpenCL device (float, or double where cl_khr_fp64 exists). Both run the same walk code
+// (tracer/kernels/walk.h). These are geodesics of a spatial slice (a Riemannian 3-space), not
+// light in spacetime.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spacemesh/tracer/bases.h"
+
+namespace spacemesh {
+
+enum class RayStatus : int32_t {
+  kBoundary = 1,    // left the mesh through a boundary face
+  kMaxSteps = 2,    // step cap reached (closed or looping spaces)
+  kDegenerate = 3,  // zero/non-finite direction or a ray lost to rounding
+  kOutside = 4,     // the start point is not in the mesh (set by the host, never by a walk)
+};
+const char* ray_status_name(RayStatus status);
+
+// A ray in a base: barycentric position and barycentric direction (see walk.h).
+struct RayStart {
+  int32_t base = 0;
+  std::array<double, 3> position{};
+  std::array<double, 3> direction{};
+};
+
+struct RayHit {
+  RayStatus status = RayStatus::kDegenerate;
+  int32_t base = -1;                 // where the walk stopped
+  std::array<double, 3> position{};  // barycentric in `base`; on its base face at a boundary
+  double length = 0;                 // geodesic length, in R^4 units
+  int32_t crossings = 0;             // interior faces crossed
+  int32_t steps = 0;                 // exit selections made
+  int32_t boundary_id = -1;          // boundary id of the exit face, or -1
+};
+
+enum class Precision { kFloat, kDouble };
+Precision parse_precision(const std::string& text);  // "float" | "double"; Error (usage) else
+
+using ProgressCallback = std::function<void(size_t done, size_t total)>;
+
+class Walker {
+ public:
+  virtual ~Walker() = default;
+  // Walks every ray up to max_steps exit selections each.
+  virtual std::vector<RayHit> walk(const std::vector<RayStart>& rays, int32_t max_steps,
+                                   const ProgressCallback& progress = {}) = 0;
+  virtual std::string description() const = 0;  // e.g. "CPU reference (double, 2 threads)"
+};
+
+// The CPU reference; threads = 0 means all hardware threads.
+std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh, Precision precision = Precision::kDouble,
+                                        unsigned threads = 0);
+
+struct OpenClDeviceInfo {
+  int platform = 0;
+  int device = 0;
+  std::string platform_name;
+  std::string device_name;
+  bool has_fp64 = false;
+};
+// Every OpenCL device of every platform; empty when there is no OpenCL platform at all.
+std::vector<OpenClDeviceInfo> list_opencl_devices();
+
+// Builds the walk kernel for platform/device (indices as in list_opencl_devices). Throws Error
+// with the OpenCL build log if compilation fails, or if double is asked of a device without
+// cl_khr_fp64.
+std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform, int device,
+                                           Precision precision = Precision::kFloat);
+
+// --device auto|cpu|opencl[:P:D]. auto takes the first OpenCL device, else the CPU reference
+// and calls `notice` to say so. Without a precision the CPU reference runs in double and OpenCL
+// in float.
+std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const std::string& device_spec,
+                                    std::optional<Precision> precision,
+                                    const std::function<void(const std::string&)>& notice);
+
+// One ray, recording every face crossing: points[0] is the start, the last the end.
+struct PathPoint {
+  int32_t base = -1;
+  std::array<double, 3> position{};  // barycentric in `base`
+  double length = 0;                 // geodesic length from the start
+};
+struct TracedPath {
+  RayHit hit;
+  std::vector<PathPoint> points;
+};
+TracedPath trace_path(const PackedMesh& mesh, const RayStart& ray, int32_t max_steps);
+
+}  // namespace spacemesh

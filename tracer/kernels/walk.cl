@@ -1,0 +1,27 @@
+/* OpenCL entry point of the geodesic walk. The walk itself is in walk.h, shared with the C++ CPU
+ * reference. The host builds this with -DSM_REAL=float (or double plus -DSM_USE_DOUBLE where the
+ * device has cl_khr_fp64). At build time CMake inlines the two includes below into the embedded
+ * source; with SPACEMESH_KERNEL_DIR set, the host passes -I <dir> instead. */
+#include "walk_common.h"
+#include "walk.h"
+
+/* One work-item per ray. */
+__kernel void sm_walk_rays(__global const sm_base* bases, __global const int* face_boundary,
+                           const int base_count, __global const sm_ray_start* starts,
+                           __global sm_ray_hit* hits, const int ray_count, const int max_steps) {
+  const int id = (int)get_global_id(0);
+  if (id >= ray_count) return;
+  hits[id] = sm_walk_ray(bases, face_boundary, base_count, starts[id], max_steps);
+}
+
+/* Reports the device's struct layout so the host can refuse a device whose compiler lays the
+ * shared structs out differently from the host (the host static_asserts its own). */
+__kernel void sm_layout(__global int* out) {
+  sm_base b;
+  sm_ray_hit hit;
+  out[0] = (int)sizeof(sm_base);
+  out[1] = (int)sizeof(sm_ray_start);
+  out[2] = (int)sizeof(sm_ray_hit);
+  out[3] = (int)((__private char*)&b.cpair - (__private char*)&b);
+  out[4] = (int)((__private char*)&hit.steps - (__private char*)&hit);
+}

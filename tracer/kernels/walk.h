@@ -1,0 +1,255 @@
+/* The geodesic walk through a space-mesh, written once in the C subset shared by OpenCL C and
+ * C++ (see walk_common.h for the macro layer). SM_REAL must be defined (float or double) before
+ * inclusion. The host includes this file once per precision, inside a separate namespace, so it
+ * deliberately has no include guard.
+ *
+ * Frames (docs/tracer.md): a base is a half-edge a->b of face (a,b,c) of a tet whose fourth
+ * vertex (apex) is e. In its local Cartesian frame a = 0, b = (d,0,0), c = (g,h,0), e = (i,j,k)
+ * with d, h, k > 0. A barycentric triple (u,v,w) holds the weights of b, c and e; the weight of a
+ * is 1-u-v-w. A direction (du,dv,dw) is a combination of the edge vectors b-a, c-a, e-a, so its
+ * implied weight change at a is -(du+dv+dw). */
+
+typedef struct {
+  SM_REAL d;          /* x of b */
+  SM_REAL g, h;       /* x, y of c */
+  SM_REAL i, j, k;    /* x, y, z of the apex e */
+  SM_INT next, prev;  /* b->c and c->a in the same face */
+  SM_INT pair;        /* b->a in the other face of this tet that holds edge ab */
+  SM_INT cpair;       /* b->a in the face-adjacent tet (same face, opposite orientation), or -1 */
+} sm_base;
+
+typedef struct {
+  SM_REAL u, v, w;
+} sm_vec3;
+
+/* A ray as the host hands it over: a base and a barycentric position and direction in it. */
+typedef struct {
+  SM_REAL u, v, w;
+  SM_REAL du, dv, dw;
+  SM_INT base;
+  SM_INT padding; /* keeps the layout identical on host and device */
+} sm_ray_start;
+
+/* What a walk ends with: the base it stopped in, the barycentric position in that base (on the
+ * base face when status is boundary), the geodesic length and the counters. */
+typedef struct {
+  SM_REAL u, v, w;
+  SM_REAL length;
+  SM_INT base;
+  SM_INT status;
+  SM_INT crossings; /* interior faces passed through */
+  SM_INT boundary;  /* boundary id of the exit face, or -1 */
+  SM_INT steps;     /* tets visited (exit selections made) */
+  SM_INT padding;
+} sm_ray_hit;
+
+/* The running state of one ray. */
+typedef struct {
+  sm_vec3 pos;
+  sm_vec3 dir;
+  SM_REAL length;
+  SM_INT base;
+  SM_INT status;
+  SM_INT crossings;
+  SM_INT boundary;
+  SM_INT steps;
+} sm_ray;
+
+SM_FUNC sm_vec3 sm_vec(SM_REAL u, SM_REAL v, SM_REAL w) {
+  sm_vec3 r;
+  r.u = u;
+  r.v = v;
+  r.w = w;
+  return r;
+}
+
+/* Barycentric direction or position -> local Cartesian (x, y, z) in the frame of `b`. */
+SM_FUNC sm_vec3 sm_to_cartesian(const SM_GLOBAL sm_base* b, sm_vec3 p) {
+  return sm_vec(b->d * p.u + b->g * p.v + b->i * p.w, b->h * p.v + b->j * p.w, b->k * p.w);
+}
+
+/* Local Cartesian -> barycentric in the frame of `b`: back-substitution of the triangular map. */
+SM_FUNC sm_vec3 sm_to_barycentric(const SM_GLOBAL sm_base* b, sm_vec3 c) {
+  const SM_REAL w = c.w / b->k;
+  const SM_REAL v = (c.v - b->j * w) / b->h;
+  const SM_REAL u = (c.u - b->g * v - b->i * w) / b->d;
+  return sm_vec(u, v, w);
+}
+
+SM_FUNC SM_REAL sm_cartesian_norm(const SM_GLOBAL sm_base* b, sm_vec3 dir) {
+  const sm_vec3 c = sm_to_cartesian(b, dir);
+  return SM_SQRT(c.u * c.u + c.v * c.v + c.w * c.w);
+}
+
+/* Frame rotations inside one tet. They only permute the four vertex weights: the base a->b
+ * (face a,b,c; apex e) has weights (a,b,c,e) = (1-u-v-w, u, v, w).
+ *   next = b->c (face b,c,a; apex e): (u,v,w) <- (c, a, e)
+ *   prev = c->a (face c,a,b; apex e): (u,v,w) <- (a, b, e)
+ *   pair = b->a (face b,a,e; apex c): (u,v,w) <- (a, e, c)
+ * Directions are weight changes summing to zero, so the weight change at a is -(du+dv+dw). */
+SM_FUNC sm_vec3 sm_position_to_next(sm_vec3 p) {
+  return sm_vec(p.v, (SM_REAL)1 - p.u - p.v - p.w, p.w);
+}
+SM_FUNC sm_vec3 sm_position_to_prev(sm_vec3 p) {
+  return sm_vec((SM_REAL)1 - p.u - p.v - p.w, p.u, p.w);
+}
+SM_FUNC sm_vec3 sm_position_to_pair(sm_vec3 p) {
+  return sm_vec((SM_REAL)1 - p.u - p.v - p.w, p.w, p.v);
+}
+SM_FUNC sm_vec3 sm_direction_to_next(sm_vec3 d) { return sm_vec(d.v, -d.u - d.v - d.w, d.w); }
+SM_FUNC sm_vec3 sm_direction_to_prev(sm_vec3 d) { return sm_vec(-d.u - d.v - d.w, d.u, d.w); }
+SM_FUNC sm_vec3 sm_direction_to_pair(sm_vec3 d) { return sm_vec(-d.u - d.v - d.w, d.w, d.v); }
+
+/* Frame passage across the base face into cpair (b->a in the neighbour, same third vertex c).
+ * The shared triangle is congruent on both sides, so the neighbour's frame is this frame turned
+ * half a revolution about the line x = d/2 in the face plane: x -> d - x, y -> y, z -> -z (the
+ * neighbour's apex lies on the other side of the face). Positions on the face therefore go
+ * (u, v, 0) -> (1-u-v, v, 0); Cartesian directions go (x, y, z) -> (-x, y, -z). */
+SM_FUNC sm_vec3 sm_position_passage(sm_vec3 p) {
+  return sm_vec((SM_REAL)1 - p.u - p.v, p.v, (SM_REAL)0);
+}
+SM_FUNC sm_vec3 sm_direction_passage(const SM_GLOBAL sm_base* crossed,
+                                     const SM_GLOBAL sm_base* cpair, sm_vec3 d) {
+  const sm_vec3 c = sm_to_cartesian(crossed, d);
+  return sm_to_barycentric(cpair, sm_vec(-c.u, c.v, -c.w));
+}
+
+/* Door-out selection: which face the ray leaves through and after what parameter t. Candidate
+ * faces are those whose weight decreases along the ray (negative rate); the door-in face has a
+ * positive rate after a passage and so is never chosen again. Weights that are slightly negative
+ * from rounding count as zero, so t >= 0. Ties (the ray meets an edge or a vertex) go to the
+ * first face in the fixed order SM_EXIT_BASE, PAIR, PREV_PAIR, NEXT_PAIR: deterministic, and any
+ * face incident on the edge or vertex is a valid door. Returns -1 if no weight decreases (a zero
+ * or non-finite direction). */
+SM_FUNC SM_INT sm_select_exit(sm_vec3 p, sm_vec3 d, SM_REAL* t_exit) {
+  SM_REAL weight[4];
+  SM_REAL rate[4];
+  weight[SM_EXIT_BASE] = p.w;
+  rate[SM_EXIT_BASE] = d.w;
+  weight[SM_EXIT_PAIR] = p.v;
+  rate[SM_EXIT_PAIR] = d.v;
+  weight[SM_EXIT_PREV_PAIR] = p.u;
+  rate[SM_EXIT_PREV_PAIR] = d.u;
+  weight[SM_EXIT_NEXT_PAIR] = (SM_REAL)1 - p.u - p.v - p.w;
+  rate[SM_EXIT_NEXT_PAIR] = -(d.u + d.v + d.w);
+  SM_INT best = -1;
+  SM_REAL best_t = SM_INFINITY;
+  for (SM_INT f = 0; f < 4; ++f) {
+    if (rate[f] < (SM_REAL)0) {
+      const SM_REAL t = weight[f] > (SM_REAL)0 ? -weight[f] / rate[f] : (SM_REAL)0;
+      if (t < best_t) {
+        best_t = t;
+        best = f;
+      }
+    }
+  }
+  *t_exit = best_t;
+  return best;
+}
+
+/* Puts a position that rounding pushed slightly outside the face triangle back into it. */
+SM_FUNC sm_vec3 sm_clamp_to_face(sm_vec3 p) {
+  SM_REAL u = p.u > (SM_REAL)0 ? p.u : (SM_REAL)0;
+  SM_REAL v = p.v > (SM_REAL)0 ? p.v : (SM_REAL)0;
+  const SM_REAL sum = u + v;
+  if (sum > (SM_REAL)1) {
+    u = u / sum;
+    v = v / sum;
+  }
+  return sm_vec(u, v, (SM_REAL)0);
+}
+
+SM_FUNC void sm_ray_init(sm_ray* ray, sm_ray_start start, SM_INT base_count) {
+  ray->pos = sm_vec(start.u, start.v, start.w);
+  ray->dir = sm_vec(start.du, start.dv, start.dw);
+  ray->base = start.base;
+  ray->length = (SM_REAL)0;
+  ray->crossings = 0;
+  ray->boundary = -1;
+  ray->steps = 0;
+  ray->status = SM_STATUS_RUNNING;
+  if (start.base < 0 || start.base >= base_count) ray->status = SM_STATUS_DEGENERATE;
+}
+
+/* One step: choose the door-out face, move to it, rotate the frame to a base of that face, then
+ * either stop on the boundary or pass into the neighbouring tet. */
+SM_FUNC void sm_walk_step(const SM_GLOBAL sm_base* bases, const SM_GLOBAL SM_INT* face_boundary,
+                          sm_ray* ray) {
+  ray->steps += 1;
+  SM_REAL t;
+  const SM_INT exit_face = sm_select_exit(ray->pos, ray->dir, &t);
+  if (exit_face < 0 || !SM_ISFINITE(t)) {
+    ray->status = SM_STATUS_DEGENERATE;
+    return;
+  }
+  const SM_GLOBAL sm_base* b = &bases[ray->base];
+  ray->length += t * sm_cartesian_norm(b, ray->dir);
+  sm_vec3 p = sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v,
+                     ray->pos.w + t * ray->dir.w);
+  sm_vec3 d = ray->dir;
+  SM_INT h = ray->base;
+  if (exit_face == SM_EXIT_PREV_PAIR) {
+    p = sm_position_to_prev(p);
+    d = sm_direction_to_prev(d);
+    h = b->prev;
+  } else if (exit_face == SM_EXIT_NEXT_PAIR) {
+    p = sm_position_to_next(p);
+    d = sm_direction_to_next(d);
+    h = b->next;
+  }
+  if (exit_face != SM_EXIT_BASE) {
+    p = sm_position_to_pair(p);
+    d = sm_direction_to_pair(d);
+    h = bases[h].pair;
+  }
+  p = sm_clamp_to_face(p); /* the exit face is now the base face: w = 0 exactly */
+  const SM_INT next_base = bases[h].cpair;
+  if (next_base < 0) {
+    ray->pos = p;
+    ray->dir = d;
+    ray->base = h;
+    ray->boundary = face_boundary[h / 3];
+    ray->status = SM_STATUS_BOUNDARY;
+    return;
+  }
+  d = sm_direction_passage(&bases[h], &bases[next_base], d);
+  ray->pos = sm_position_passage(p);
+  ray->dir = d;
+  ray->base = next_base;
+  ray->crossings += 1;
+  /* After a passage the ray must head into the new tet; anything else means the direction lost
+   * all meaning to rounding (e.g. a ray grazing along the face). */
+  if (!(d.w > (SM_REAL)0) || !SM_ISFINITE(d.u) || !SM_ISFINITE(d.v))
+    ray->status = SM_STATUS_DEGENERATE;
+}
+
+SM_FUNC sm_ray_hit sm_ray_result(const sm_ray* ray) {
+  sm_ray_hit hit;
+  hit.u = ray->pos.u;
+  hit.v = ray->pos.v;
+  hit.w = ray->pos.w;
+  hit.length = ray->length;
+  hit.base = ray->base;
+  hit.status = ray->status;
+  hit.crossings = ray->crossings;
+  hit.boundary = ray->boundary;
+  hit.steps = ray->steps;
+  hit.padding = 0;
+  return hit;
+}
+
+/* The whole walk of one ray, up to max_steps exit selections. */
+SM_FUNC sm_ray_hit sm_walk_ray(const SM_GLOBAL sm_base* bases,
+                               const SM_GLOBAL SM_INT* face_boundary, SM_INT base_count,
+                               sm_ray_start start, SM_INT max_steps) {
+  sm_ray ray;
+  sm_ray_init(&ray, start, base_count);
+  while (ray.status == SM_STATUS_RUNNING) {
+    if (ray.steps >= max_steps) {
+      ray.status = SM_STATUS_MAX_STEPS;
+      break;
+    }
+    sm_walk_step(bases, face_boundary, &ray);
+  }
+  return sm_ray_result(&ray);
+}

@@ -1,0 +1,37 @@
+// Host (C++) instantiations of the shared walk kernel: once in double (the CPU reference) and
+// once in float (the same arithmetic as the default OpenCL build), each in its own namespace.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "walk_common.h"
+
+namespace spacemesh::kernel_double {
+#define SM_REAL double
+#include "walk.h"
+#undef SM_REAL
+}  // namespace spacemesh::kernel_double
+
+namespace spacemesh::kernel_float {
+#define SM_REAL float
+#include "walk.h"
+#undef SM_REAL
+}  // namespace spacemesh::kernel_float
+
+namespace spacemesh {
+// The layouts the .bases loader, the OpenCL buffers and walk.cl's sm_layout all rely on.
+static_assert(sizeof(kernel_double::sm_base) == 64, "sm_base<double> layout");
+static_assert(offsetof(kernel_double::sm_base, next) == 48, "sm_base<double> layout");
+static_assert(offsetof(kernel_double::sm_base, cpair) == 60, "sm_base<double> layout");
+static_assert(sizeof(kernel_float::sm_base) == 40, "sm_base<float> layout");
+static_assert(offsetof(kernel_float::sm_base, cpair) == 36, "sm_base<float> layout");
+static_assert(sizeof(kernel_float::sm_ray_start) == 32, "sm_ray_start<float> layout");
+static_assert(offsetof(kernel_float::sm_ray_start, base) == 24, "sm_ray_start<float> layout");
+static_assert(sizeof(kernel_double::sm_ray_start) == 56, "sm_ray_start<double> layout");
+static_assert(sizeof(kernel_float::sm_ray_hit) == 40, "sm_ray_hit<float> layout");
+static_assert(offsetof(kernel_float::sm_ray_hit, steps) == 32, "sm_ray_hit<float> layout");
+static_assert(sizeof(kernel_double::sm_ray_hit) == 56, "sm_ray_hit<double> layout");
+static_assert(offsetof(kernel_double::sm_ray_hit, steps) == 48, "sm_ray_hit<double> layout");
+}  // namespace spacemesh

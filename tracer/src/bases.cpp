@@ -1,0 +1,285 @@
+#include "spacemesh/tracer/bases.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "spacemesh/meshing/error.h"
+#include "walk_host.h"
+
+namespace spacemesh {
+
+static_assert(sizeof(PackedBase) == sizeof(kernel_double::sm_base), "PackedBase mirrors sm_base");
+static_assert(offsetof(PackedBase, next) == offsetof(kernel_double::sm_base, next), "layout");
+static_assert(offsetof(PackedBase, cpair) == offsetof(kernel_double::sm_base, cpair), "layout");
+
+BaseVertices base_vertices(int slot) {
+  const int face = slot / 3;
+  const int edge = slot % 3;
+  return {kTetFaceVertices[face][edge], kTetFaceVertices[face][(edge + 1) % 3],
+          kTetFaceVertices[face][(edge + 2) % 3], face};
+}
+
+namespace {
+
+// Slot of the half-edge from local vertex `from` to local vertex `to` in local face `face`.
+int slot_of_half_edge(int face, int from, int to) {
+  for (int edge = 0; edge < 3; ++edge)
+    if (kTetFaceVertices[face][edge] == from && kTetFaceVertices[face][(edge + 1) % 3] == to)
+      return face * 3 + edge;
+  return -1;
+}
+
+struct CanonicalLinks {
+  int next, prev, pair;  // slots within the same tet
+};
+
+// next/prev/pair are fixed by the layout; computed once.
+const std::array<CanonicalLinks, kBasesPerTet>& canonical_links() {
+  static const std::array<CanonicalLinks, kBasesPerTet> links = [] {
+    std::array<CanonicalLinks, kBasesPerTet> result{};
+    for (int slot = 0; slot < kBasesPerTet; ++slot) {
+      const int face = slot / 3;
+      const int edge = slot % 3;
+      const BaseVertices v = base_vertices(slot);
+      // The other face holding edge ab is the one opposite c; it runs the edge as b->a.
+      result[slot] = {face * 3 + (edge + 1) % 3, face * 3 + (edge + 2) % 3,
+                      slot_of_half_edge(v.c, v.b, v.a)};
+    }
+    return result;
+  }();
+  return links;
+}
+
+Eigen::Vector4d to_eigen(const Vec4& p) { return {p[0], p[1], p[2], p[3]}; }
+
+// The frame of one slot from the R^4 positions of the tet's vertices. The rows of the Cholesky
+// factor of the Gram matrix of (b-a, c-a, e-a) are exactly b, c, e in the local frame.
+bool frame_of_slot(const std::array<Vec4, 4>& corners, int slot, PackedBase& out) {
+  const BaseVertices v = base_vertices(slot);
+  Eigen::Matrix<double, 4, 3> edges;
+  edges.col(0) = to_eigen(corners[v.b]) - to_eigen(corners[v.a]);
+  edges.col(1) = to_eigen(corners[v.c]) - to_eigen(corners[v.a]);
+  edges.col(2) = to_eigen(corners[v.e]) - to_eigen(corners[v.a]);
+  const Eigen::Matrix3d gram = edges.transpose() * edges;
+  const Eigen::LLT<Eigen::Matrix3d> llt(gram);
+  if (llt.info() != Eigen::Success) return false;
+  const Eigen::Matrix3d l = llt.matrixL();
+  out.d = l(0, 0);
+  out.g = l(1, 0);
+  out.h = l(1, 1);
+  out.i = l(2, 0);
+  out.j = l(2, 1);
+  out.k = l(2, 2);
+  // A tet that is flat in R^4 has a (near-)zero pivot; relative to its size it is degenerate.
+  const double scale = std::sqrt(gram.trace());
+  return std::isfinite(out.k) && out.d > 1e-12 * scale && out.h > 1e-12 * scale &&
+         out.k > 1e-12 * scale;
+}
+
+std::array<Vec4, 4> tet_corners(const std::vector<Vec4>& embedding, const Tet& tet) {
+  return {embedding[tet[0]], embedding[tet[1]], embedding[tet[2]], embedding[tet[3]]};
+}
+
+// The half-edge b->a (global vertex ids) with third vertex c in tet `tet`, or -1.
+int32_t find_matching_base(const std::vector<Tet>& tets, int32_t tet, int32_t global_a,
+                           int32_t global_b, int32_t global_c) {
+  const Tet& v = tets[tet];
+  for (int slot = 0; slot < kBasesPerTet; ++slot) {
+    const BaseVertices local = base_vertices(slot);
+    if (v[local.a] == global_b && v[local.b] == global_a && v[local.c] == global_c)
+      return tet * kBasesPerTet + slot;
+  }
+  return -1;
+}
+
+std::string describe_tet(const Tet& v) {
+  std::ostringstream s;
+  s << "(" << v[0] << ", " << v[1] << ", " << v[2] << ", " << v[3] << ")";
+  return s.str();
+}
+
+}  // namespace
+
+PackedMesh pack_bases(const SpaceMesh& mesh) {
+  const size_t tet_count = mesh.tets.size();
+  if (mesh.embedding.size() != mesh.chart.size())
+    throw Error("space-mesh has " + std::to_string(mesh.chart.size()) + " chart positions but " +
+                std::to_string(mesh.embedding.size()) + " embedding positions");
+  if (mesh.neighbors.size() != tet_count)
+    throw Error("space-mesh has no neighbour information (compute_neighbors was not run)");
+  PackedMesh packed;
+  packed.tets = mesh.tets;
+  packed.chart = mesh.chart;
+  packed.embedding = mesh.embedding;
+  packed.boundary_names = mesh.boundary_names;
+  packed.space = mesh.metadata.space;
+  packed.bases.resize(tet_count * kBasesPerTet);
+  packed.face_boundary.assign(tet_count * 4, -1);
+
+  for (const Tet& tet : mesh.tets)
+    for (int32_t vertex : tet)
+      if (vertex < 0 || static_cast<size_t>(vertex) >= mesh.chart.size())
+        throw Error("space-mesh tet " + describe_tet(tet) + " names vertex " +
+                    std::to_string(vertex) + ", out of range");
+
+  const auto& links = canonical_links();
+  for (size_t t = 0; t < tet_count; ++t) {
+    const Tet& tet = mesh.tets[t];
+    const std::array<Vec4, 4> corners = tet_corners(mesh.embedding, tet);
+    const int32_t first = static_cast<int32_t>(t) * kBasesPerTet;
+    for (int slot = 0; slot < kBasesPerTet; ++slot) {
+      PackedBase& base = packed.bases[first + slot];
+      if (!frame_of_slot(corners, slot, base))
+        throw Error("space-mesh tet " + std::to_string(t) + " " + describe_tet(tet) +
+                    " is degenerate in R^4 (zero volume); the tracer cannot build its frames");
+      base.next = first + links[slot].next;
+      base.prev = first + links[slot].prev;
+      base.pair = first + links[slot].pair;
+      base.cpair = -1;
+      const int face = slot / 3;
+      const int32_t neighbor = mesh.neighbors[t][face];
+      if (neighbor == kNoNeighbor) continue;
+      if (neighbor < 0 || static_cast<size_t>(neighbor) >= tet_count)
+        throw Error("space-mesh neighbour " + std::to_string(neighbor) + " of tet " +
+                    std::to_string(t) + " is out of range");
+      const BaseVertices v = base_vertices(slot);
+      base.cpair = find_matching_base(mesh.tets, neighbor, tet[v.a], tet[v.b], tet[v.c]);
+      if (base.cpair < 0)
+        throw Error("space-mesh tets " + std::to_string(t) + " and " + std::to_string(neighbor) +
+                    " are neighbours but do not share face " + std::to_string(face) +
+                    " with opposite orientation (inconsistently oriented tets?)");
+    }
+  }
+  for (const BoundaryFace& face : mesh.boundary_faces) {
+    if (face.tet < 0 || static_cast<size_t>(face.tet) >= tet_count || face.local_face < 0 ||
+        face.local_face > 3)
+      throw Error("space-mesh boundary face names tet " + std::to_string(face.tet) +
+                  " face " + std::to_string(face.local_face) + ", out of range");
+    packed.face_boundary[4 * face.tet + face.local_face] = face.boundary_id;
+  }
+  // Boundary half-faces the mesh did not tag still end rays; they get boundary 0.
+  for (size_t t = 0; t < tet_count; ++t)
+    for (int face = 0; face < 4; ++face)
+      if (mesh.neighbors[t][face] == kNoNeighbor && packed.face_boundary[4 * t + face] < 0)
+        packed.face_boundary[4 * t + face] = 0;
+  validate_packed_mesh(packed, "space-mesh");
+  return packed;
+}
+
+void validate_packed_mesh(const PackedMesh& packed, const std::string& source) {
+  auto fail = [&](const std::string& what) { throw Error(source + ": " + what); };
+  const size_t tet_count = packed.tets.size();
+  const size_t vertex_count = packed.chart.size();
+  if (packed.bases.size() != tet_count * kBasesPerTet)
+    fail(std::to_string(packed.bases.size()) + " bases for " + std::to_string(tet_count) +
+         " tets (need 12 per tet)");
+  if (packed.face_boundary.size() != tet_count * 4)
+    fail(std::to_string(packed.face_boundary.size()) + " face boundary ids for " +
+         std::to_string(tet_count) + " tets (need 4 per tet)");
+  if (packed.embedding.size() != vertex_count)
+    fail(std::to_string(vertex_count) + " chart positions but " +
+         std::to_string(packed.embedding.size()) + " embedding positions");
+  if (tet_count == 0) fail("the mesh has no tets");
+  if (tet_count * kBasesPerTet > static_cast<size_t>(INT32_MAX))
+    fail("too many tets for 32-bit base indices");
+  for (size_t p = 0; p < vertex_count; ++p) {
+    for (double x : packed.chart[p])
+      if (!std::isfinite(x)) fail("chart position of vertex " + std::to_string(p) + " is not finite");
+    for (double x : packed.embedding[p])
+      if (!std::isfinite(x))
+        fail("embedding position of vertex " + std::to_string(p) + " is not finite");
+  }
+  for (size_t t = 0; t < tet_count; ++t)
+    for (int32_t vertex : packed.tets[t])
+      if (vertex < 0 || static_cast<size_t>(vertex) >= vertex_count)
+        fail("tet " + std::to_string(t) + " names vertex " + std::to_string(vertex) +
+             ", out of range [0, " + std::to_string(vertex_count) + ")");
+
+  const auto& links = canonical_links();
+  const int32_t base_count = static_cast<int32_t>(packed.bases.size());
+  for (int32_t index = 0; index < base_count; ++index) {
+    const PackedBase& base = packed.bases[index];
+    const int32_t tet = index / kBasesPerTet;
+    const int slot = index % kBasesPerTet;
+    const std::string name = "base " + std::to_string(index) + " (tet " + std::to_string(tet) + ")";
+    for (double x : {base.d, base.g, base.h, base.i, base.j, base.k})
+      if (!std::isfinite(x)) fail(name + " has a non-finite frame value");
+    if (!(base.d > 0) || !(base.h > 0) || !(base.k > 0))
+      fail(name + " has d, h, k = " + std::to_string(base.d) + ", " + std::to_string(base.h) +
+           ", " + std::to_string(base.k) + "; all must be > 0");
+    const int32_t first = tet * kBasesPerTet;
+    if (base.next != first + links[slot].next || base.prev != first + links[slot].prev ||
+        base.pair != first + links[slot].pair)
+      fail(name + " has next/prev/pair " + std::to_string(base.next) + "/" +
+           std::to_string(base.prev) + "/" + std::to_string(base.pair) +
+           " that break the tet-major layout");
+    // Frames must be those of the stored embedding: recompute and compare.
+    PackedBase expected{};
+    if (!frame_of_slot(tet_corners(packed.embedding, packed.tets[tet]), slot, expected))
+      fail("tet " + std::to_string(tet) + " is degenerate in R^4");
+    const double tolerance = 1e-9 * (expected.d + std::abs(expected.g) + expected.h +
+                                     std::abs(expected.i) + std::abs(expected.j) + expected.k);
+    if (std::abs(base.d - expected.d) > tolerance || std::abs(base.g - expected.g) > tolerance ||
+        std::abs(base.h - expected.h) > tolerance || std::abs(base.i - expected.i) > tolerance ||
+        std::abs(base.j - expected.j) > tolerance || std::abs(base.k - expected.k) > tolerance)
+      fail(name + " has a frame that does not match the R^4 positions of its tet");
+
+    const int32_t boundary = packed.face_boundary[index / 3];
+    if (base.cpair == -1) {
+      if (boundary < 0)
+        fail(name + " is on the boundary (cpair = -1) but its face has no boundary id");
+      if (!packed.boundary_names.empty() &&
+          static_cast<size_t>(boundary) >= packed.boundary_names.size())
+        fail(name + " has boundary id " + std::to_string(boundary) + " but there are only " +
+             std::to_string(packed.boundary_names.size()) + " boundary names");
+      continue;
+    }
+    if (base.cpair < 0 || base.cpair >= base_count)
+      fail(name + " has cpair " + std::to_string(base.cpair) + ", out of range");
+    if (boundary != -1)
+      fail(name + " has a neighbour (cpair " + std::to_string(base.cpair) +
+           ") but its face has boundary id " + std::to_string(boundary));
+    const PackedBase& other = packed.bases[base.cpair];
+    if (base.cpair / kBasesPerTet == tet) fail(name + " has cpair in its own tet");
+    if (other.cpair != index)
+      fail(name + " has cpair " + std::to_string(base.cpair) + " whose cpair is " +
+           std::to_string(other.cpair) + " (cpair∘cpair must be the identity)");
+    const BaseVertices here = base_vertices(slot);
+    const BaseVertices there = base_vertices(base.cpair % kBasesPerTet);
+    const Tet& here_tet = packed.tets[tet];
+    const Tet& there_tet = packed.tets[base.cpair / kBasesPerTet];
+    if (here_tet[here.a] != there_tet[there.b] || here_tet[here.b] != there_tet[there.a] ||
+        here_tet[here.c] != there_tet[there.c])
+      fail(name + " and its cpair " + std::to_string(base.cpair) +
+           " do not run the same edge in opposite directions on the same face");
+    if (packed.bases[base.next].cpair != other.prev)
+      fail(name + ": the cpair links of its face are not consistent (cpair(next) != "
+                  "prev(cpair))");
+  }
+}
+
+Vec3 chart_point(const PackedMesh& packed, int32_t base, const std::array<double, 3>& uvw) {
+  const BaseVertices v = base_vertices(base % kBasesPerTet);
+  const Tet& tet = packed.tets[base / kBasesPerTet];
+  const double weights[4] = {1.0 - uvw[0] - uvw[1] - uvw[2], uvw[0], uvw[1], uvw[2]};
+  const int locals[4] = {v.a, v.b, v.c, v.e};
+  Vec3 result{0, 0, 0};
+  for (int n = 0; n < 4; ++n)
+    for (int c = 0; c < 3; ++c) result[c] += weights[n] * packed.chart[tet[locals[n]]][c];
+  return result;
+}
+
+Vec4 embedding_point(const PackedMesh& packed, int32_t base, const std::array<double, 3>& uvw) {
+  const BaseVertices v = base_vertices(base % kBasesPerTet);
+  const Tet& tet = packed.tets[base / kBasesPerTet];
+  const double weights[4] = {1.0 - uvw[0] - uvw[1] - uvw[2], uvw[0], uvw[1], uvw[2]};
+  const int locals[4] = {v.a, v.b, v.c, v.e};
+  Vec4 result{0, 0, 0, 0};
+  for (int n = 0; n < 4; ++n)
+    for (int c = 0; c < 4; ++c) result[c] += weights[n] * packed.embedding[tet[locals[n]]][c];
+  return result;
+}
+
+}  // namespace spacemesh

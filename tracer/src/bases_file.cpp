@@ -1,0 +1,353 @@
+// The .bases file: see docs/bases_format.md. Every multi-byte value is encoded little-endian
+// explicitly, so files are portable whatever the host byte order.
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "spacemesh/io/atomic_file.h"
+#include "spacemesh/io/vtu_io.h"
+#include "spacemesh/meshing/error.h"
+#include "spacemesh/tracer/bases.h"
+
+namespace spacemesh {
+namespace {
+
+constexpr char kMagic[8] = {'S', 'M', 'B', 'A', 'S', 'E', 'S', '\0'};
+constexpr uint32_t kVersion = 1;
+constexpr size_t kHeaderSize = 64;
+constexpr size_t kSectionEntrySize = 24;
+constexpr size_t kTrailerSize = 8;
+constexpr uint32_t kMaxSections = 64;
+
+enum SectionId : uint32_t {
+  kSectionBases = 1,
+  kSectionTets = 2,
+  kSectionFaceBoundary = 3,
+  kSectionChart = 4,
+  kSectionEmbedding = 5,
+  kSectionBoundaryNames = 6,
+  kSectionMetadata = 7,
+};
+
+constexpr size_t kBaseRecordSize = 6 * 8 + 4 * 4;
+
+uint64_t fnv1a64(const char* data, size_t size) {
+  uint64_t hash = 0xcbf29ce484222325ull;
+  for (size_t n = 0; n < size; ++n) {
+    hash ^= static_cast<unsigned char>(data[n]);
+    hash *= 0x100000001b3ull;
+  }
+  return hash;
+}
+
+class ByteWriter {
+ public:
+  void u32(uint32_t x) {
+    for (int n = 0; n < 4; ++n) bytes_.push_back(static_cast<char>((x >> (8 * n)) & 0xff));
+  }
+  void u64(uint64_t x) {
+    for (int n = 0; n < 8; ++n) bytes_.push_back(static_cast<char>((x >> (8 * n)) & 0xff));
+  }
+  void i32(int32_t x) { u32(static_cast<uint32_t>(x)); }
+  void f64(double x) {
+    uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    u64(bits);
+  }
+  void raw(const std::string& s) { bytes_ += s; }
+  void align8() {
+    while (bytes_.size() % 8) bytes_.push_back('\0');
+  }
+  size_t size() const { return bytes_.size(); }
+  std::string& bytes() { return bytes_; }
+  void patch_u64(size_t at, uint64_t x) {
+    for (int n = 0; n < 8; ++n) bytes_[at + n] = static_cast<char>((x >> (8 * n)) & 0xff);
+  }
+
+ private:
+  std::string bytes_;
+};
+
+// Reads little-endian values from a range already checked to lie inside the file.
+class ByteReader {
+ public:
+  ByteReader(const std::string& bytes, size_t offset) : bytes_(bytes), at_(offset) {}
+  uint32_t u32() {
+    uint32_t x = 0;
+    for (int n = 0; n < 4; ++n) x |= static_cast<uint32_t>(byte(at_ + n)) << (8 * n);
+    at_ += 4;
+    return x;
+  }
+  uint64_t u64() {
+    uint64_t x = 0;
+    for (int n = 0; n < 8; ++n) x |= static_cast<uint64_t>(byte(at_ + n)) << (8 * n);
+    at_ += 8;
+    return x;
+  }
+  int32_t i32() { return static_cast<int32_t>(u32()); }
+  double f64() {
+    const uint64_t bits = u64();
+    double x;
+    std::memcpy(&x, &bits, sizeof x);
+    return x;
+  }
+  size_t position() const { return at_; }
+  void skip(size_t count) { at_ += count; }
+
+ private:
+  unsigned char byte(size_t at) const { return static_cast<unsigned char>(bytes_[at]); }
+  const std::string& bytes_;
+  size_t at_;
+};
+
+struct Section {
+  uint32_t id = 0;
+  uint32_t element_size = 0;
+  uint64_t offset = 0;
+  uint64_t size = 0;
+};
+
+std::string encode_strings(const std::vector<std::string>& strings) {
+  ByteWriter w;
+  w.u32(static_cast<uint32_t>(strings.size()));
+  for (const std::string& s : strings) {
+    w.u32(static_cast<uint32_t>(s.size()));
+    w.raw(s);
+  }
+  return w.bytes();
+}
+
+}  // namespace
+
+void write_bases_file(const PackedMesh& packed, const std::string& path) {
+  validate_packed_mesh(packed, path);
+  std::vector<std::pair<Section, std::string>> sections;
+  auto add = [&](uint32_t id, uint32_t element_size, std::string payload) {
+    Section s;
+    s.id = id;
+    s.element_size = element_size;
+    s.size = payload.size();
+    sections.emplace_back(s, std::move(payload));
+  };
+  {
+    ByteWriter w;
+    for (const PackedBase& b : packed.bases) {
+      for (double x : {b.d, b.g, b.h, b.i, b.j, b.k}) w.f64(x);
+      for (int32_t x : {b.next, b.prev, b.pair, b.cpair}) w.i32(x);
+    }
+    add(kSectionBases, kBaseRecordSize, std::move(w.bytes()));
+  }
+  {
+    ByteWriter w;
+    for (const Tet& t : packed.tets)
+      for (int32_t x : t) w.i32(x);
+    add(kSectionTets, 16, std::move(w.bytes()));
+  }
+  {
+    ByteWriter w;
+    for (int32_t x : packed.face_boundary) w.i32(x);
+    add(kSectionFaceBoundary, 4, std::move(w.bytes()));
+  }
+  {
+    ByteWriter w;
+    for (const Vec3& p : packed.chart)
+      for (double x : p) w.f64(x);
+    add(kSectionChart, 24, std::move(w.bytes()));
+  }
+  {
+    ByteWriter w;
+    for (const Vec4& p : packed.embedding)
+      for (double x : p) w.f64(x);
+    add(kSectionEmbedding, 32, std::move(w.bytes()));
+  }
+  add(kSectionBoundaryNames, 1, encode_strings(packed.boundary_names));
+  add(kSectionMetadata, 1, encode_strings({"space=" + packed.space}));
+
+  ByteWriter out;
+  out.raw(std::string(kMagic, sizeof kMagic));
+  out.u32(kVersion);
+  out.u32(static_cast<uint32_t>(sections.size()));
+  out.u64(packed.tets.size());
+  out.u64(packed.chart.size());
+  out.u64(packed.boundary_names.size());
+  const size_t file_size_at = out.size();
+  out.u64(0);  // file size, patched below
+  out.u64(0);  // reserved
+  out.u64(0);  // reserved
+  uint64_t offset = kHeaderSize + kSectionEntrySize * sections.size();
+  for (auto& [section, payload] : sections) {
+    offset = (offset + 7) / 8 * 8;
+    section.offset = offset;
+    offset += payload.size();
+    out.u32(section.id);
+    out.u32(section.element_size);
+    out.u64(section.offset);
+    out.u64(section.size);
+  }
+  for (const auto& [section, payload] : sections) {
+    out.align8();
+    out.raw(payload);
+  }
+  out.patch_u64(file_size_at, out.size() + kTrailerSize);
+  out.u64(fnv1a64(out.bytes().data(), out.size()));
+  write_file_atomically(path, out.bytes());
+}
+
+void write_bases_file(const SpaceMesh& mesh, const std::string& path) {
+  write_bases_file(pack_bases(mesh), path);
+}
+
+PackedMesh read_bases_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open the .bases file");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw Error(path + ": read error");
+  auto fail = [&](const std::string& what) { throw Error(path + ": " + what); };
+
+  if (bytes.size() < kHeaderSize + kTrailerSize)
+    fail("too short for a .bases file (" + std::to_string(bytes.size()) + " bytes)");
+  if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    fail("not a .bases file (bad magic number)");
+  ByteReader header(bytes, sizeof kMagic);
+  const uint32_t version = header.u32();
+  if (version != kVersion)
+    fail("unsupported .bases version " + std::to_string(version) + " (this build reads " +
+         std::to_string(kVersion) + ")");
+  const uint32_t section_count = header.u32();
+  const uint64_t tet_count = header.u64();
+  const uint64_t vertex_count = header.u64();
+  const uint64_t name_count = header.u64();
+  const uint64_t file_size = header.u64();
+  if (file_size != bytes.size())
+    fail("header says " + std::to_string(file_size) + " bytes but the file has " +
+         std::to_string(bytes.size()) + " (truncated or extended)");
+  const uint64_t stored_checksum = ByteReader(bytes, bytes.size() - kTrailerSize).u64();
+  if (fnv1a64(bytes.data(), bytes.size() - kTrailerSize) != stored_checksum)
+    fail("checksum mismatch: the file is corrupt");
+  if (section_count > kMaxSections) fail("implausible section count " + std::to_string(section_count));
+  const uint64_t table_end = kHeaderSize + kSectionEntrySize * uint64_t{section_count};
+  const uint64_t payload_end = bytes.size() - kTrailerSize;
+  if (table_end > payload_end) fail("section table runs past the end of the file");
+
+  std::vector<Section> table(section_count);
+  ByteReader table_reader(bytes, kHeaderSize);
+  for (Section& s : table) {
+    s.id = table_reader.u32();
+    s.element_size = table_reader.u32();
+    s.offset = table_reader.u64();
+    s.size = table_reader.u64();
+    if (s.offset < table_end || s.offset > payload_end || s.size > payload_end - s.offset)
+      fail("section " + std::to_string(s.id) + " lies outside the file");
+  }
+  auto find = [&](uint32_t id, uint32_t element_size, uint64_t expected_count,
+                  const char* name) -> const Section& {
+    for (const Section& s : table) {
+      if (s.id != id) continue;
+      if (s.element_size != element_size)
+        fail(std::string("section ") + name + " has element size " +
+             std::to_string(s.element_size) + ", expected " + std::to_string(element_size));
+      // Checked before any allocation, so a wrong count cannot make us allocate or read wildly.
+      if (expected_count != UINT64_MAX && s.size != expected_count * element_size)
+        fail(std::string("section ") + name + " has " + std::to_string(s.size) +
+             " bytes, expected " + std::to_string(expected_count * element_size));
+      return s;
+    }
+    throw Error(path + ": missing section " + name);
+  };
+  if (tet_count > payload_end / (kBaseRecordSize * kBasesPerTet) || vertex_count > payload_end / 24)
+    fail("counts in the header do not fit in the file");
+
+  PackedMesh packed;
+  {
+    const Section& s = find(kSectionBases, kBaseRecordSize, tet_count * kBasesPerTet, "bases");
+    ByteReader r(bytes, s.offset);
+    packed.bases.resize(tet_count * kBasesPerTet);
+    for (PackedBase& b : packed.bases) {
+      b.d = r.f64();
+      b.g = r.f64();
+      b.h = r.f64();
+      b.i = r.f64();
+      b.j = r.f64();
+      b.k = r.f64();
+      b.next = r.i32();
+      b.prev = r.i32();
+      b.pair = r.i32();
+      b.cpair = r.i32();
+    }
+  }
+  {
+    const Section& s = find(kSectionTets, 16, tet_count, "tets");
+    ByteReader r(bytes, s.offset);
+    packed.tets.resize(tet_count);
+    for (Tet& t : packed.tets)
+      for (int32_t& x : t) x = r.i32();
+  }
+  {
+    const Section& s = find(kSectionFaceBoundary, 4, tet_count * 4, "face_boundary");
+    ByteReader r(bytes, s.offset);
+    packed.face_boundary.resize(tet_count * 4);
+    for (int32_t& x : packed.face_boundary) x = r.i32();
+  }
+  {
+    const Section& s = find(kSectionChart, 24, vertex_count, "chart");
+    ByteReader r(bytes, s.offset);
+    packed.chart.resize(vertex_count);
+    for (Vec3& p : packed.chart)
+      for (double& x : p) x = r.f64();
+  }
+  {
+    const Section& s = find(kSectionEmbedding, 32, vertex_count, "embedding");
+    ByteReader r(bytes, s.offset);
+    packed.embedding.resize(vertex_count);
+    for (Vec4& p : packed.embedding)
+      for (double& x : p) x = r.f64();
+  }
+  auto read_strings = [&](const Section& s, const char* name) {
+    std::vector<std::string> strings;
+    ByteReader r(bytes, s.offset);
+    const uint64_t end = s.offset + s.size;
+    if (s.size < 4) fail(std::string("section ") + name + " is too short");
+    const uint32_t count = r.u32();
+    if (count > s.size / 4) fail(std::string("section ") + name + " has an implausible count");
+    for (uint32_t n = 0; n < count; ++n) {
+      if (end - r.position() < 4) fail(std::string("section ") + name + " is truncated");
+      const uint32_t length = r.u32();
+      if (length > end - r.position()) fail(std::string("section ") + name + " is truncated");
+      strings.emplace_back(bytes.substr(r.position(), length));
+      r.skip(length);
+    }
+    return strings;
+  };
+  packed.boundary_names =
+      read_strings(find(kSectionBoundaryNames, 1, UINT64_MAX, "boundary_names"), "boundary_names");
+  if (packed.boundary_names.size() != name_count)
+    fail("header says " + std::to_string(name_count) + " boundary names, section has " +
+         std::to_string(packed.boundary_names.size()));
+  for (const Section& s : table) {
+    if (s.id != kSectionMetadata) continue;
+    for (const std::string& entry : read_strings(s, "metadata"))
+      if (entry.rfind("space=", 0) == 0) packed.space = entry.substr(6);
+  }
+  validate_packed_mesh(packed, path);
+  return packed;
+}
+
+PackedMesh load_tracer_mesh(const std::string& path) {
+  auto ends_with = [&](const std::string& suffix) {
+    return path.size() >= suffix.size() &&
+           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends_with(".bases")) return read_bases_file(path);
+  if (ends_with(".vtu")) {
+    const SpaceMesh mesh = read_vtu(path);
+    try {
+      return pack_bases(mesh);
+    } catch (const Error& e) {
+      throw Error(path + ": " + e.what());
+    }
+  }
+  throw Error(path + ": unknown mesh file type (expected .bases or .vtu)");
+}
+
+}  // namespace spacemesh

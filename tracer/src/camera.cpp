@@ -1,0 +1,241 @@
+#include "spacemesh/tracer/camera.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "spacemesh/meshing/error.h"
+
+namespace spacemesh {
+namespace {
+
+Eigen::Vector3d to_eigen(const Vec3& p) { return {p[0], p[1], p[2]}; }
+Eigen::Vector4d to_eigen(const Vec4& p) { return {p[0], p[1], p[2], p[3]}; }
+
+std::string format(const Vec3& p) {
+  std::ostringstream s;
+  s.precision(10);
+  s << p[0] << "," << p[1] << "," << p[2];
+  return s.str();
+}
+
+// The affine chart map of a tet in the frame of base slot `slot`: chart point = a + M (u,v,w).
+struct ChartFrame {
+  Eigen::Vector3d origin;
+  Eigen::Matrix3d edges;    // columns b-a, c-a, e-a in the chart
+  Eigen::Matrix3d metric;   // Gram matrix of the same edges in R^4
+};
+
+ChartFrame chart_frame(const PackedMesh& mesh, int32_t tet, int slot) {
+  const BaseVertices v = base_vertices(slot);
+  const Tet& t = mesh.tets[tet];
+  ChartFrame f;
+  f.origin = to_eigen(mesh.chart[t[v.a]]);
+  Eigen::Matrix<double, 4, 3> r4;
+  const int others[3] = {v.b, v.c, v.e};
+  for (int n = 0; n < 3; ++n) {
+    f.edges.col(n) = to_eigen(mesh.chart[t[others[n]]]) - f.origin;
+    r4.col(n) = to_eigen(mesh.embedding[t[others[n]]]) - to_eigen(mesh.embedding[t[v.a]]);
+  }
+  f.metric = r4.transpose() * r4;
+  return f;
+}
+
+double metric_dot(const Eigen::Matrix3d& g, const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
+  return x.dot(g * y);
+}
+
+Eigen::Vector3d chart_to_barycentric(const ChartFrame& f, const Vec3& vector, const char* what) {
+  const Eigen::Vector3d v = to_eigen(vector);
+  if (!v.allFinite()) throw Error(std::string(what) + " " + format(vector) + " is not finite", ErrorKind::kUsage);
+  if (v.norm() == 0) throw Error(std::string(what) + " must not be the zero vector", ErrorKind::kUsage);
+  return f.edges.partialPivLu().solve(v);
+}
+
+}  // namespace
+
+PointLocator::PointLocator(const PackedMesh& mesh) : mesh_(mesh) {
+  Vec3 upper{};
+  for (int c = 0; c < 3; ++c) {
+    lower_[c] = INFINITY;
+    upper[c] = -INFINITY;
+  }
+  for (const Vec3& p : mesh.chart)
+    for (int c = 0; c < 3; ++c) {
+      lower_[c] = std::min(lower_[c], p[c]);
+      upper[c] = std::max(upper[c], p[c]);
+    }
+  const int per_axis = std::clamp(
+      static_cast<int>(std::ceil(std::cbrt(static_cast<double>(mesh.tet_count()) / 2.0))), 1, 200);
+  for (int c = 0; c < 3; ++c) {
+    cells_[c] = per_axis;
+    const double extent = std::max(upper[c] - lower_[c], 1e-300);
+    cell_size_[c] = extent / per_axis;
+  }
+  const size_t cell_count = static_cast<size_t>(cells_[0]) * cells_[1] * cells_[2];
+  // Two passes (count, then fill) build a compact cell -> tets table.
+  std::vector<std::array<int, 6>> ranges(mesh.tet_count());
+  std::vector<int32_t> counts(cell_count + 1, 0);
+  for (size_t t = 0; t < mesh.tet_count(); ++t) {
+    Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+    for (int32_t v : mesh.tets[t])
+      for (int c = 0; c < 3; ++c) {
+        lo[c] = std::min(lo[c], mesh.chart[v][c]);
+        hi[c] = std::max(hi[c], mesh.chart[v][c]);
+      }
+    for (int c = 0; c < 3; ++c) {
+      ranges[t][c] = cell_index(lo, c);
+      ranges[t][c + 3] = cell_index(hi, c);
+    }
+    for (int x = ranges[t][0]; x <= ranges[t][3]; ++x)
+      for (int y = ranges[t][1]; y <= ranges[t][4]; ++y)
+        for (int z = ranges[t][2]; z <= ranges[t][5]; ++z)
+          ++counts[(static_cast<size_t>(z) * cells_[1] + y) * cells_[0] + x + 1];
+  }
+  for (size_t c = 0; c < cell_count; ++c) counts[c + 1] += counts[c];
+  cell_start_ = counts;
+  cell_tets_.resize(counts[cell_count]);
+  std::vector<int32_t> fill(counts.begin(), counts.end() - 1);
+  for (size_t t = 0; t < mesh.tet_count(); ++t)
+    for (int x = ranges[t][0]; x <= ranges[t][3]; ++x)
+      for (int y = ranges[t][1]; y <= ranges[t][4]; ++y)
+        for (int z = ranges[t][2]; z <= ranges[t][5]; ++z)
+          cell_tets_[fill[(static_cast<size_t>(z) * cells_[1] + y) * cells_[0] + x]++] =
+              static_cast<int32_t>(t);
+}
+
+int PointLocator::cell_index(const Vec3& p, int axis) const {
+  const int i = static_cast<int>(std::floor((p[axis] - lower_[axis]) / cell_size_[axis]));
+  return std::clamp(i, 0, cells_[axis] - 1);
+}
+
+std::optional<PointLocation> PointLocator::locate(const Vec3& point) const {
+  for (double x : point)
+    if (!std::isfinite(x)) return std::nullopt;
+  // Slack for points on the bounding box itself (rounding in the cell index).
+  constexpr double kSlack = 1e-9;
+  for (int c = 0; c < 3; ++c) {
+    const double extent = cell_size_[c] * cells_[c];
+    if (point[c] < lower_[c] - kSlack * extent || point[c] > lower_[c] + extent * (1 + kSlack))
+      return std::nullopt;
+  }
+  const size_t cell =
+      (static_cast<size_t>(cell_index(point, 2)) * cells_[1] + cell_index(point, 1)) * cells_[0] +
+      cell_index(point, 0);
+  std::optional<PointLocation> best;
+  double best_min_weight = -INFINITY;
+  const Eigen::Vector3d p = to_eigen(point);
+  for (int32_t n = cell_start_[cell]; n < cell_start_[cell + 1]; ++n) {
+    const int32_t t = cell_tets_[n];
+    const Tet& tet = mesh_.tets[t];
+    Eigen::Matrix3d m;
+    const Eigen::Vector3d origin = to_eigen(mesh_.chart[tet[0]]);
+    for (int k = 0; k < 3; ++k) m.col(k) = to_eigen(mesh_.chart[tet[k + 1]]) - origin;
+    const Eigen::Vector3d w = m.partialPivLu().solve(p - origin);
+    if (!w.allFinite()) continue;
+    const std::array<double, 4> weights{1.0 - w.sum(), w[0], w[1], w[2]};
+    const double min_weight = *std::min_element(weights.begin(), weights.end());
+    if (min_weight > best_min_weight) {
+      best_min_weight = min_weight;
+      best = PointLocation{t, weights};
+    }
+  }
+  if (!best || best_min_weight < -1e-9) return std::nullopt;
+  // Snap rounding noise so the walk starts exactly inside the tet.
+  double sum = 0;
+  for (double& w : best->weights) sum += (w = std::max(w, 0.0));
+  for (double& w : best->weights) w /= sum;
+  return best;
+}
+
+namespace {
+
+RayStart start_at(const PointLocation& where) {
+  const BaseVertices v = base_vertices(kStartSlot);
+  RayStart start;
+  start.base = where.tet * kBasesPerTet + kStartSlot;
+  start.position = {where.weights[v.b], where.weights[v.c], where.weights[v.e]};
+  return start;
+}
+
+}  // namespace
+
+std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& locator,
+                                  const Vec3& from, const Vec3& direction, const char* what) {
+  const auto where = locator.locate(from);
+  if (!where) return std::nullopt;
+  const ChartFrame frame = chart_frame(mesh, where->tet, kStartSlot);
+  Eigen::Vector3d d = chart_to_barycentric(frame, direction, what);
+  d /= std::sqrt(metric_dot(frame.metric, d, d));
+  RayStart start = start_at(*where);
+  start.direction = {d[0], d[1], d[2]};
+  return start;
+}
+
+Camera::Camera(const PackedMesh& mesh, const PointLocator& locator, const CameraSpec& spec)
+    : spec_(spec) {
+  if (!(spec.fov_degrees > 0 && spec.fov_degrees < 180))
+    throw Error("--fov must be between 0 and 180 degrees (exclusive), got " +
+                    std::to_string(spec.fov_degrees),
+                ErrorKind::kUsage);
+  if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384)
+    throw Error("--size must be WxH with 1..16384 pixels per side, got " +
+                    std::to_string(spec.width) + "x" + std::to_string(spec.height),
+                ErrorKind::kUsage);
+  const auto where = locator.locate(spec.eye);
+  if (!where)
+    throw Error("camera eye " + format(spec.eye) + " is outside the mesh (chart coordinates)");
+  const ChartFrame frame = chart_frame(mesh, where->tet, kStartSlot);
+  const Eigen::Matrix3d& g = frame.metric;
+  const Eigen::Vector3d look = chart_to_barycentric(frame, spec.look, "--look");
+  const Eigen::Vector3d up = chart_to_barycentric(frame, spec.up, "--up");
+  const Eigen::Vector3d side =
+      frame.edges.partialPivLu().solve(to_eigen(spec.look).cross(to_eigen(spec.up)));
+  // Gram-Schmidt in the R^4 metric of the eye's tet.
+  const Eigen::Vector3d f = look / std::sqrt(metric_dot(g, look, look));
+  Eigen::Vector3d u = up - metric_dot(g, up, f) * f;
+  const double up_norm = std::sqrt(metric_dot(g, up, up));
+  const Eigen::Vector3d chart_cross = to_eigen(spec.look).cross(to_eigen(spec.up));
+  if (!(std::sqrt(metric_dot(g, u, u)) > 1e-9 * up_norm) ||
+      !(chart_cross.norm() > 1e-9 * to_eigen(spec.look).norm() * to_eigen(spec.up).norm()))
+    throw Error("--look " + format(spec.look) + " and --up " + format(spec.up) +
+                    " are parallel; the camera has no up direction",
+                ErrorKind::kUsage);
+  u /= std::sqrt(metric_dot(g, u, u));
+  Eigen::Vector3d r = side - metric_dot(g, side, f) * f - metric_dot(g, side, u) * u;
+  r /= std::sqrt(metric_dot(g, r, r));
+  forward_ = {f[0], f[1], f[2]};
+  up_ = {u[0], u[1], u[2]};
+  right_ = {r[0], r[1], r[2]};
+  tan_half_fov_ = std::tan(spec.fov_degrees * M_PI / 360.0);
+  start_ = start_at(*where);
+  // Normalising each pixel's direction needs the metric; keep it with the start.
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) metric_[3 * row + col] = g(row, col);
+}
+
+RayStart Camera::pixel_ray(int x, int y) const {
+  const double sx = (2.0 * (x + 0.5) / spec_.width - 1.0) * tan_half_fov_;
+  const double sy = (1.0 - 2.0 * (y + 0.5) / spec_.height) * tan_half_fov_ * spec_.height /
+                    spec_.width;
+  std::array<double, 3> d{};
+  for (int c = 0; c < 3; ++c) d[c] = forward_[c] + sx * right_[c] + sy * up_[c];
+  double norm2 = 0;
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) norm2 += d[row] * metric_[3 * row + col] * d[col];
+  const double scale = 1.0 / std::sqrt(norm2);
+  RayStart ray = start_;
+  for (int c = 0; c < 3; ++c) ray.direction[c] = d[c] * scale;
+  return ray;
+}
+
+std::vector<RayStart> Camera::all_rays() const {
+  std::vector<RayStart> rays;
+  rays.reserve(static_cast<size_t>(spec_.width) * spec_.height);
+  for (int y = 0; y < spec_.height; ++y)
+    for (int x = 0; x < spec_.width; ++x) rays.push_back(pixel_ray(x, y));
+  return rays;
+}
+
+}  // namespace spacemesh

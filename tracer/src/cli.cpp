@@ -1,0 +1,271 @@
+// The spacetrace subcommands: render, ray and path.
+#include "spacemesh/tracer/cli.h"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "spacemesh/io/path_io.h"
+#include "spacemesh/meshing/error.h"
+#include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/render.h"
+
+namespace spacemesh {
+
+namespace {
+
+double parse_number(const std::string& text, const std::string& what) {
+  size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(value))
+    throw Error(what + ": '" + text + "' is not a finite number", ErrorKind::kUsage);
+  return value;
+}
+
+std::optional<Precision> precision_of(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  return parse_precision(text);
+}
+
+void check_max_steps(int max_steps) {
+  if (max_steps < 1)
+    throw Error("--max-steps must be at least 1, got " + std::to_string(max_steps), ErrorKind::kUsage);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Prints "traced N/M rays" roughly every 10%, from whichever thread reports.
+ProgressCallback progress_printer(std::ostream& log, const std::string& what) {
+  auto state = std::make_shared<std::pair<std::mutex, int>>();
+  state->second = -1;
+  return [&log, what, state](size_t done, size_t total) {
+    const int decile = total ? static_cast<int>(10 * done / total) : 10;
+    std::lock_guard<std::mutex> lock(state->first);
+    if (decile <= state->second) return;
+    state->second = decile;
+    log << "spacetrace: " << what << " " << done << "/" << total << " rays (" << 10 * decile
+        << "%)\n" << std::flush;
+  };
+}
+
+nlohmann::json boundary_label(const PackedMesh& mesh, int32_t id) {
+  if (id >= 0 && static_cast<size_t>(id) < mesh.boundary_names.size() &&
+      !mesh.boundary_names[id].empty())
+    return mesh.boundary_names[id];
+  return id;
+}
+
+nlohmann::json ray_json(const PackedMesh& mesh, const RayHit& hit) {
+  nlohmann::json j;
+  j["status"] = ray_status_name(hit.status);
+  if (hit.status == RayStatus::kOutside || hit.base < 0) {
+    j["hit"] = nullptr;
+  } else {
+    const Vec3 c = chart_point(mesh, hit.base, hit.position);
+    const Vec4 e = embedding_point(mesh, hit.base, hit.position);
+    j["hit"] = {{"chart", {c[0], c[1], c[2]}},
+                {"embedding", {e[0], e[1], e[2], e[3]}},
+                {"boundary", hit.status == RayStatus::kBoundary ? boundary_label(mesh, hit.boundary_id)
+                                                                 : nlohmann::json(nullptr)},
+                {"tet", hit.base / kBasesPerTet}};
+  }
+  j["length"] = hit.length;
+  j["crossings"] = hit.crossings;
+  return j;
+}
+
+std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
+  std::ostringstream s;
+  s << std::setprecision(10) << ray_status_name(hit.status);
+  if (hit.status == RayStatus::kOutside) {
+    s << ": the start point is outside the mesh";
+    return s.str();
+  }
+  const Vec3 c = chart_point(mesh, hit.base, hit.position);
+  const Vec4 e = embedding_point(mesh, hit.base, hit.position);
+  if (hit.status == RayStatus::kBoundary) s << " " << boundary_label(mesh, hit.boundary_id).dump();
+  s << " at chart (" << c[0] << ", " << c[1] << ", " << c[2] << "), R^4 (" << e[0] << ", " << e[1]
+    << ", " << e[2] << ", " << e[3] << "), tet " << hit.base / kBasesPerTet << "; length "
+    << hit.length << ", " << hit.crossings << " crossings";
+  return s.str();
+}
+
+struct Size {
+  int width, height;
+};
+
+Size parse_size(const std::string& text) {
+  const size_t x = text.find('x');
+  if (x == std::string::npos) throw Error("--size must be WxH, not '" + text + "'", ErrorKind::kUsage);
+  const double w = parse_number(text.substr(0, x), "--size width");
+  const double h = parse_number(text.substr(x + 1), "--size height");
+  if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > 16384 || h > 16384)
+    throw Error("--size must be WxH with whole numbers 1..16384, not '" + text + "'", ErrorKind::kUsage);
+  return {static_cast<int>(w), static_cast<int>(h)};
+}
+
+}  // namespace
+
+Vec3 parse_vec3(const std::string& text, const std::string& option) {
+  Vec3 v{};
+  std::stringstream s(text);
+  std::string part;
+  int n = 0;
+  while (std::getline(s, part, ',')) {
+    if (n == 3) throw Error(option + " must be X,Y,Z (three numbers), not '" + text + "'", ErrorKind::kUsage);
+    v[n++] = parse_number(part, option);
+  }
+  if (n != 3) throw Error(option + " must be X,Y,Z (three numbers), not '" + text + "'", ErrorKind::kUsage);
+  return v;
+}
+
+void run_render(const RenderCommand& command, std::ostream& log) {
+  if (command.output.empty()) throw Error("render needs -o out.png", ErrorKind::kUsage);
+  check_max_steps(command.max_steps);
+  const ShadeSpec shade = parse_shade(command.shade);
+  const Size size = parse_size(command.size);
+  CameraSpec spec;
+  spec.eye = parse_vec3(command.eye, "--eye");
+  spec.look = parse_vec3(command.look, "--look");
+  spec.up = parse_vec3(command.up, "--up");
+  spec.fov_degrees = command.fov_degrees;
+  spec.width = size.width;
+  spec.height = size.height;
+  const std::optional<Precision> precision = precision_of(command.precision);
+
+  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const PointLocator locator(mesh);
+  const Camera camera(mesh, locator, spec);
+  auto walker = make_walker(mesh, command.device, precision,
+                            [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; });
+  log << "spacetrace: rendering " << size.width << "x" << size.height << " on "
+      << walker->description() << " (geodesics of a spatial slice, not light in spacetime)\n";
+  const std::vector<RayStart> rays = camera.all_rays();
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<RayHit> hits = walker->walk(rays, command.max_steps, progress_printer(log, "traced"));
+  const double seconds = seconds_since(start);
+  size_t counts[5] = {0, 0, 0, 0, 0};
+  double crossings = 0;
+  for (const RayHit& h : hits) {
+    ++counts[static_cast<int>(h.status)];
+    crossings += h.crossings;
+  }
+  write_png(shade_hits(mesh, hits, size.width, size.height, shade), command.output);
+  if (!command.hits.empty()) write_hits_exr(mesh, hits, size.width, size.height, command.hits);
+  log << "spacetrace: wrote " << command.output << ": " << counts[1] << " boundary, " << counts[2]
+      << " max_steps, " << counts[3] << " degenerate rays in " << std::setprecision(3) << seconds
+      << " s (" << hits.size() / std::max(seconds, 1e-9) << " rays/s, "
+      << crossings / std::max(seconds, 1e-9) << " crossings/s)\n";
+}
+
+void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
+  check_max_steps(command.max_steps);
+  const bool many = !command.rays_file.empty();
+  if (many && (!command.from.empty() || !command.dir.empty()))
+    throw Error("ray takes either --from/--dir or --rays, not both", ErrorKind::kUsage);
+  if (many && !command.json) throw Error("ray --rays needs --json (one JSON object per line)", ErrorKind::kUsage);
+  if (!many && (command.from.empty() || command.dir.empty()))
+    throw Error("ray needs --from X,Y,Z and --dir DX,DY,DZ (or --rays FILE --json)", ErrorKind::kUsage);
+  const std::optional<Precision> precision = precision_of(command.precision);
+
+  // Parse all input before the (possibly slow) mesh load, so bad input fails fast.
+  std::vector<std::pair<Vec3, Vec3>> requests;
+  if (many) {
+    std::ifstream in(command.rays_file);
+    if (!in) throw Error(command.rays_file + ": cannot open the rays file");
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+      std::istringstream fields(line);
+      std::vector<std::string> words;
+      for (std::string w; fields >> w;) words.push_back(w);
+      if (words.empty()) throw Error(command.rays_file + ":" + std::to_string(number) + ": empty line");
+      if (words.size() != 6)
+        throw Error(command.rays_file + ":" + std::to_string(number) + ": expected 'x y z dx dy dz', got " +
+                    std::to_string(words.size()) + " fields");
+      Vec3 from{}, dir{};
+      for (int c = 0; c < 3; ++c) {
+        const std::string where = command.rays_file + ":" + std::to_string(number);
+        try {
+          from[c] = parse_number(words[c], where);
+          dir[c] = parse_number(words[c + 3], where);
+        } catch (const Error& e) {
+          throw Error(e.what(), ErrorKind::kInvalidInput);  // bad file content, not bad usage
+        }
+      }
+      requests.emplace_back(from, dir);
+    }
+  } else {
+    requests.emplace_back(parse_vec3(command.from, "--from"), parse_vec3(command.dir, "--dir"));
+    const Vec3& d = requests[0].second;
+    if (d[0] == 0 && d[1] == 0 && d[2] == 0)
+      throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
+  }
+
+  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const PointLocator locator(mesh);
+  std::vector<RayStart> starts;
+  std::vector<int> start_of(requests.size(), -1);  // index into starts, or -1 for outside/zero
+  for (size_t n = 0; n < requests.size(); ++n) {
+    const Vec3& d = requests[n].second;
+    if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;  // reported as degenerate
+    if (auto ray = chart_ray(mesh, locator, requests[n].first, d)) {
+      start_of[n] = static_cast<int>(starts.size());
+      starts.push_back(*ray);
+    }
+  }
+  auto walker = make_walker(mesh, command.device, precision,
+                            [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; });
+  const std::vector<RayHit> hits =
+      walker->walk(starts, command.max_steps, many ? progress_printer(log, "traced") : ProgressCallback{});
+  for (size_t n = 0; n < requests.size(); ++n) {
+    RayHit hit;
+    if (start_of[n] >= 0) {
+      hit = hits[start_of[n]];
+    } else {
+      const Vec3& d = requests[n].second;
+      hit.status = (d[0] == 0 && d[1] == 0 && d[2] == 0) && locator.locate(requests[n].first)
+                       ? RayStatus::kDegenerate
+                       : RayStatus::kOutside;
+      hit.base = -1;
+    }
+    if (command.json)
+      out << ray_json(mesh, hit).dump() << "\n";
+    else
+      out << ray_text(mesh, hit) << "\n";
+  }
+}
+
+void run_path(const PathCommand& command, std::ostream& log) {
+  if (command.output.empty()) throw Error("path needs -o path.vtp", ErrorKind::kUsage);
+  check_max_steps(command.max_steps);
+  const Vec3 from = parse_vec3(command.from, "--from");
+  const Vec3 dir = parse_vec3(command.dir, "--dir");
+  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const PointLocator locator(mesh);
+  const auto ray = chart_ray(mesh, locator, from, dir);
+  if (!ray) throw Error("--from " + command.from + " is outside the mesh (chart coordinates)");
+  const TracedPath path = trace_path(mesh, *ray, command.max_steps);
+  GeodesicPolyline line;
+  for (const PathPoint& p : path.points) {
+    line.chart.push_back(chart_point(mesh, p.base, p.position));
+    line.embedding.push_back(embedding_point(mesh, p.base, p.position));
+    line.length.push_back(p.length);
+  }
+  write_path_vtp(line, command.output);
+  log << "spacetrace: wrote " << command.output << ": " << line.chart.size() << " points, "
+      << ray_status_name(path.hit.status) << ", length " << path.hit.length << "\n";
+}
+
+}  // namespace spacemesh

@@ -1,0 +1,292 @@
+// The OpenCL host: builds walk.cl (embedded at build time, or from SPACEMESH_KERNEL_DIR for
+// kernel development), uploads the packed bases once and walks rays in chunks.
+#ifndef CL_TARGET_OPENCL_VERSION
+#define CL_TARGET_OPENCL_VERSION 120
+#endif
+#include <CL/cl.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "kernel_buffers.h"
+#include "spacemesh/meshing/error.h"
+#include "spacemesh/tracer/walker.h"
+
+namespace spacemesh {
+namespace {
+
+void check(cl_int status, const char* what) {
+  if (status != CL_SUCCESS)
+    throw Error(std::string("OpenCL: ") + what + " failed with error " + std::to_string(status));
+}
+
+std::vector<cl_platform_id> platforms() {
+  cl_uint count = 0;
+  // No ICD or no platform registered reads as "no OpenCL here", not as an error.
+  if (clGetPlatformIDs(0, nullptr, &count) != CL_SUCCESS || count == 0) return {};
+  std::vector<cl_platform_id> ids(count);
+  if (clGetPlatformIDs(count, ids.data(), nullptr) != CL_SUCCESS) return {};
+  return ids;
+}
+
+std::vector<cl_device_id> devices(cl_platform_id platform) {
+  cl_uint count = 0;
+  if (clGetDeviceIDs(platform, CL_DEVICE_TYPE_ALL, 0, nullptr, &count) != CL_SUCCESS || count == 0)
+    return {};
+  std::vector<cl_device_id> ids(count);
+  if (clGetDeviceIDs(platform, CL_DEVICE_TYPE_ALL, count, ids.data(), nullptr) != CL_SUCCESS)
+    return {};
+  return ids;
+}
+
+std::string platform_string(cl_platform_id id, cl_platform_info what) {
+  size_t size = 0;
+  clGetPlatformInfo(id, what, 0, nullptr, &size);
+  std::string s(size, '\0');
+  clGetPlatformInfo(id, what, size, s.data(), nullptr);
+  while (!s.empty() && s.back() == '\0') s.pop_back();
+  return s;
+}
+
+std::string device_string(cl_device_id id, cl_device_info what) {
+  size_t size = 0;
+  clGetDeviceInfo(id, what, 0, nullptr, &size);
+  std::string s(size, '\0');
+  clGetDeviceInfo(id, what, size, s.data(), nullptr);
+  while (!s.empty() && s.back() == '\0') s.pop_back();
+  return s;
+}
+
+bool device_has_fp64(cl_device_id id) {
+  return device_string(id, CL_DEVICE_EXTENSIONS).find("cl_khr_fp64") != std::string::npos;
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("SPACEMESH_KERNEL_DIR: cannot read " + path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+template <typename K>
+class OpenClWalker : public Walker {
+ public:
+  OpenClWalker(const PackedMesh& mesh, cl_platform_id platform, cl_device_id device,
+               const std::string& device_name, bool use_double)
+      : device_name_(device_name), use_double_(use_double) {
+    cl_int status = CL_SUCCESS;
+    const cl_context_properties properties[] = {
+        CL_CONTEXT_PLATFORM, reinterpret_cast<cl_context_properties>(platform), 0};
+    context_ = clCreateContext(properties, 1, &device, nullptr, nullptr, &status);
+    check(status, "clCreateContext");
+    queue_ = clCreateCommandQueue(context_, device, 0, &status);
+    check(status, "clCreateCommandQueue");
+    build_program(device);
+    walk_kernel_ = clCreateKernel(program_, "sm_walk_rays", &status);
+    check(status, "clCreateKernel(sm_walk_rays)");
+    check_layout();
+
+    const auto bases = kernel_bases<K>(mesh);
+    base_count_ = static_cast<cl_int>(bases.size());
+    bases_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                            bases.size() * sizeof(bases[0]), const_cast<void*>(static_cast<const void*>(bases.data())),
+                            &status);
+    check(status, "clCreateBuffer(bases)");
+    std::vector<cl_int> face_boundary(mesh.face_boundary.begin(), mesh.face_boundary.end());
+    face_boundary_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                                    face_boundary.size() * sizeof(cl_int), face_boundary.data(),
+                                    &status);
+    check(status, "clCreateBuffer(face_boundary)");
+  }
+
+  ~OpenClWalker() override {
+    if (bases_) clReleaseMemObject(bases_);
+    if (face_boundary_) clReleaseMemObject(face_boundary_);
+    if (walk_kernel_) clReleaseKernel(walk_kernel_);
+    if (program_) clReleaseProgram(program_);
+    if (queue_) clReleaseCommandQueue(queue_);
+    if (context_) clReleaseContext(context_);
+  }
+
+  std::vector<RayHit> walk(const std::vector<RayStart>& rays, int32_t max_steps,
+                           const ProgressCallback& progress) override {
+    std::vector<RayHit> hits(rays.size());
+    constexpr size_t kChunk = size_t{1} << 16;  // rays per launch: a progress report each
+    std::vector<typename K::sm_ray_start> starts;
+    std::vector<typename K::sm_ray_hit> results;
+    for (size_t first = 0; first < rays.size(); first += kChunk) {
+      const size_t count = std::min(kChunk, rays.size() - first);
+      starts.resize(count);
+      results.resize(count);
+      for (size_t n = 0; n < count; ++n) starts[n] = to_kernel_start<K>(rays[first + n]);
+      cl_int status = CL_SUCCESS;
+      cl_mem start_buffer = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                                           count * sizeof(starts[0]), starts.data(), &status);
+      check(status, "clCreateBuffer(rays)");
+      cl_mem hit_buffer = clCreateBuffer(context_, CL_MEM_WRITE_ONLY, count * sizeof(results[0]),
+                                         nullptr, &status);
+      if (status != CL_SUCCESS) clReleaseMemObject(start_buffer);
+      check(status, "clCreateBuffer(hits)");
+      const cl_int ray_count = static_cast<cl_int>(count);
+      const cl_int steps = max_steps;
+      status = clSetKernelArg(walk_kernel_, 0, sizeof(cl_mem), &bases_);
+      status |= clSetKernelArg(walk_kernel_, 1, sizeof(cl_mem), &face_boundary_);
+      status |= clSetKernelArg(walk_kernel_, 2, sizeof(cl_int), &base_count_);
+      status |= clSetKernelArg(walk_kernel_, 3, sizeof(cl_mem), &start_buffer);
+      status |= clSetKernelArg(walk_kernel_, 4, sizeof(cl_mem), &hit_buffer);
+      status |= clSetKernelArg(walk_kernel_, 5, sizeof(cl_int), &ray_count);
+      status |= clSetKernelArg(walk_kernel_, 6, sizeof(cl_int), &steps);
+      const size_t global = count;
+      if (status == CL_SUCCESS)
+        status = clEnqueueNDRangeKernel(queue_, walk_kernel_, 1, nullptr, &global, nullptr, 0,
+                                        nullptr, nullptr);
+      if (status == CL_SUCCESS)
+        status = clEnqueueReadBuffer(queue_, hit_buffer, CL_TRUE, 0, count * sizeof(results[0]),
+                                     results.data(), 0, nullptr, nullptr);
+      clReleaseMemObject(start_buffer);
+      clReleaseMemObject(hit_buffer);
+      check(status, "running sm_walk_rays");
+      for (size_t n = 0; n < count; ++n) hits[first + n] = from_kernel_hit(results[n]);
+      if (progress) progress(first + count, rays.size());
+    }
+    return hits;
+  }
+
+  std::string description() const override {
+    return "OpenCL " + device_name_ + " (" + (use_double_ ? "double" : "float") + ")";
+  }
+
+ private:
+  void build_program(cl_device_id device) {
+    std::string source;
+    // Correctly rounded division and sqrt, as on the host (OpenCL's float default allows 2.5 ulp).
+    std::string options = use_double_ ? "-DSM_REAL=double -DSM_USE_DOUBLE"
+                                      : "-DSM_REAL=float -cl-fp32-correctly-rounded-divide-sqrt";
+    if (const char* dir = std::getenv("SPACEMESH_KERNEL_DIR"); dir && *dir) {
+      source = read_text_file(std::string(dir) + "/walk.cl");
+      options += std::string(" -I ") + dir;
+    } else {
+      source = embedded_walk_kernel_source();
+    }
+    const char* text = source.c_str();
+    const size_t length = source.size();
+    cl_int status = CL_SUCCESS;
+    program_ = clCreateProgramWithSource(context_, 1, &text, &length, &status);
+    check(status, "clCreateProgramWithSource");
+    status = clBuildProgram(program_, 1, &device, options.c_str(), nullptr, nullptr);
+    if (status != CL_SUCCESS) {
+      size_t size = 0;
+      clGetProgramBuildInfo(program_, device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &size);
+      std::string log(size, '\0');
+      clGetProgramBuildInfo(program_, device, CL_PROGRAM_BUILD_LOG, size, log.data(), nullptr);
+      throw Error("OpenCL: building the walk kernel failed (error " + std::to_string(status) +
+                  ", options '" + options + "'). Build log:\n" + log);
+    }
+  }
+
+  // The device must lay the shared structs out exactly as the host does.
+  void check_layout() {
+    cl_int status = CL_SUCCESS;
+    cl_kernel layout = clCreateKernel(program_, "sm_layout", &status);
+    check(status, "clCreateKernel(sm_layout)");
+    cl_mem out = clCreateBuffer(context_, CL_MEM_WRITE_ONLY, 5 * sizeof(cl_int), nullptr, &status);
+    check(status, "clCreateBuffer(layout)");
+    cl_int sizes[5] = {0, 0, 0, 0, 0};
+    const size_t one = 1;
+    status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
+    if (status == CL_SUCCESS)
+      status = clEnqueueNDRangeKernel(queue_, layout, 1, nullptr, &one, nullptr, 0, nullptr, nullptr);
+    if (status == CL_SUCCESS)
+      status = clEnqueueReadBuffer(queue_, out, CL_TRUE, 0, sizeof sizes, sizes, 0, nullptr, nullptr);
+    clReleaseMemObject(out);
+    clReleaseKernel(layout);
+    check(status, "running sm_layout");
+    const cl_int expected[5] = {
+        static_cast<cl_int>(sizeof(typename K::sm_base)),
+        static_cast<cl_int>(sizeof(typename K::sm_ray_start)),
+        static_cast<cl_int>(sizeof(typename K::sm_ray_hit)),
+        static_cast<cl_int>(offsetof(typename K::sm_base, cpair)),
+        static_cast<cl_int>(offsetof(typename K::sm_ray_hit, steps))};
+    for (int n = 0; n < 5; ++n)
+      if (sizes[n] != expected[n])
+        throw Error("OpenCL: device " + device_name_ + " lays out the kernel structs differently "
+                    "from the host (field " + std::to_string(n) + ": " + std::to_string(sizes[n]) +
+                    " vs " + std::to_string(expected[n]) + " bytes)");
+  }
+
+  std::string device_name_;
+  bool use_double_;
+  cl_context context_ = nullptr;
+  cl_command_queue queue_ = nullptr;
+  cl_program program_ = nullptr;
+  cl_kernel walk_kernel_ = nullptr;
+  cl_mem bases_ = nullptr;
+  cl_mem face_boundary_ = nullptr;
+  cl_int base_count_ = 0;
+};
+
+}  // namespace
+
+std::vector<OpenClDeviceInfo> list_opencl_devices() {
+  std::vector<OpenClDeviceInfo> result;
+  const auto platform_ids = platforms();
+  for (size_t p = 0; p < platform_ids.size(); ++p) {
+    const auto device_ids = devices(platform_ids[p]);
+    for (size_t d = 0; d < device_ids.size(); ++d)
+      result.push_back({static_cast<int>(p), static_cast<int>(d),
+                        platform_string(platform_ids[p], CL_PLATFORM_NAME),
+                        device_string(device_ids[d], CL_DEVICE_NAME), device_has_fp64(device_ids[d])});
+  }
+  return result;
+}
+
+std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform, int device,
+                                           Precision precision) {
+  const auto platform_ids = platforms();
+  if (platform_ids.empty()) throw Error("OpenCL: no OpenCL platform is installed");
+  if (platform < 0 || static_cast<size_t>(platform) >= platform_ids.size())
+    throw Error("OpenCL: no platform " + std::to_string(platform) + " (there are " +
+                    std::to_string(platform_ids.size()) + ")",
+                ErrorKind::kUsage);
+  const auto device_ids = devices(platform_ids[platform]);
+  if (device < 0 || static_cast<size_t>(device) >= device_ids.size())
+    throw Error("OpenCL: platform " + std::to_string(platform) + " has no device " +
+                    std::to_string(device) + " (it has " + std::to_string(device_ids.size()) + ")",
+                ErrorKind::kUsage);
+  const cl_device_id id = device_ids[device];
+  const std::string name = device_string(id, CL_DEVICE_NAME);
+  if (precision == Precision::kDouble) {
+    if (!device_has_fp64(id))
+      throw Error("OpenCL: device " + name + " has no cl_khr_fp64; use --precision float");
+    return std::make_unique<OpenClWalker<KernelDouble>>(mesh, platform_ids[platform], id, name, true);
+  }
+  return std::make_unique<OpenClWalker<KernelFloat>>(mesh, platform_ids[platform], id, name, false);
+}
+
+std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const std::string& device_spec,
+                                    std::optional<Precision> precision,
+                                    const std::function<void(const std::string&)>& notice) {
+  const Precision cpu_precision = precision.value_or(Precision::kDouble);
+  const Precision device_precision = precision.value_or(Precision::kFloat);
+  if (device_spec == "cpu") return make_cpu_walker(mesh, cpu_precision);
+  if (device_spec == "auto") {
+    if (list_opencl_devices().empty()) {
+      if (notice) notice("no OpenCL device found; using the CPU reference");
+      return make_cpu_walker(mesh, cpu_precision);
+    }
+    return make_opencl_walker(mesh, 0, 0, device_precision);
+  }
+  if (device_spec == "opencl") return make_opencl_walker(mesh, 0, 0, device_precision);
+  if (device_spec.rfind("opencl:", 0) == 0) {
+    int platform = -1, device = -1;
+    char trailing = 0;
+    if (std::sscanf(device_spec.c_str() + 7, "%d:%d%c", &platform, &device, &trailing) == 2)
+      return make_opencl_walker(mesh, platform, device, device_precision);
+  }
+  throw Error("--device must be auto, cpu, opencl or opencl:P:D, not '" + device_spec + "'",
+              ErrorKind::kUsage);
+}
+
+}  // namespace spacemesh
