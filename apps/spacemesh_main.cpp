@@ -1,5 +1,6 @@
 // spacemesh: generate, check and summarise space-meshes. Options in, library calls, exit codes out.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -135,14 +136,16 @@ int main(int argc, char** argv) {
       std::cerr << result.checks.summary();
       if (!result.checks.passed() && !no_check)
         throw Error(output + ": not written, the mesh fails its checks (use --no-check to force)");
+      const auto write_start = std::chrono::steady_clock::now();
       write_vtu(result.mesh, output, {compress, true});
       if (!boundary_out.empty()) write_boundary_vtp(result.mesh, boundary_out);
       if (!bases_out.empty()) write_bases_file(result.mesh, bases_out);
-      std::printf("%s: %zu vertices, %zu tets; TetGen %.3f s, overhead %.3f s, checks %.3f s; max "
-                  "embedding deviation %.3g\n",
+      const std::chrono::duration<double> writing = std::chrono::steady_clock::now() - write_start;
+      std::printf("%s: %zu vertices, %zu tets; TetGen %.3f s, overhead %.3f s, checks %.3f s, "
+                  "write %.3f s; max embedding deviation %.3g\n",
                   output.c_str(), result.mesh.chart.size(), result.mesh.tets.size(),
                   result.tetgen_seconds, result.overhead_seconds, result.checks.seconds,
-                  result.max_deviation);
+                  writing.count(), result.max_deviation);
       return 0;
     }
     const SpaceMesh mesh = read_vtu(mesh_file);

@@ -66,17 +66,23 @@ TEST(Surfaces, MeshesBetweenOuterAndInnerSurfacesReadByOpenMesh) {
   spec.outer_surface = outer;
   spec.inner_surfaces = {inner};
   spec.w_expression = "0.1*x";
-  spec.resolution.max_volume = 0.1;
-  GenerateOptions options;
-  options.quiet = true;
-  const GenerateResult r = generate_space(spec, options, read_surface);
-  EXPECT_TRUE(r.checks.passed()) << r.checks.summary();
-  EXPECT_EQ(r.mesh.boundary_names, (std::vector<std::string>{"outer", "inner_1"}));
-  double volume = 0;
-  for (size_t t = 0; t < r.mesh.tets.size(); ++t) volume += chart_volume(r.mesh, int32_t(t));
-  // The box minus the inscribed polyhedral sphere.
-  EXPECT_NEAR(volume, 64.0 - 4.0 / 3.0 * M_PI, 0.15);
-  EXPECT_LT(volume, 64.0 - 3.9);
+  size_t previous = 0;
+  for (double max_volume : {0.2, 0.05}) {  // two resolutions
+    spec.resolution.max_volume = max_volume;
+    GenerateOptions options;
+    options.quiet = true;
+    const GenerateResult r = generate_space(spec, options, read_surface);
+    EXPECT_TRUE(r.checks.passed()) << r.checks.summary();
+    EXPECT_EQ(r.mesh.boundary_names, (std::vector<std::string>{"outer", "inner_1"}));
+    EXPECT_GT(r.mesh.tets.size(), previous);
+    previous = r.mesh.tets.size();
+    double volume = 0;
+    for (size_t t = 0; t < r.mesh.tets.size(); ++t) volume += chart_volume(r.mesh, int32_t(t));
+    // The box minus the inscribed polyhedral sphere (level 2, a little under 4/3 pi).
+    EXPECT_NEAR(volume, 64.0 - 4.0 / 3.0 * M_PI, 0.15);
+    EXPECT_LT(volume, 64.0 - 3.9);
+    for (const Vec4& e : r.mesh.embedding) EXPECT_NEAR(e[3], 0.1 * e[0], 1e-15);
+  }
   std::filesystem::remove(outer);
   std::filesystem::remove(inner);
 }

@@ -1,0 +1,50 @@
+# Command-line behaviour of `spacemesh`: exit codes 0 / 1 (invalid input, failed check) / 2 (usage),
+# messages that name the problem, and no partial outputs.
+set(SM $<TARGET_FILE:spacemesh>)
+set(W ${CMAKE_CURRENT_BINARY_DIR})
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+
+function(cli_test name rc)
+  cmake_parse_arguments(T "" "OUTPUT;ABSENT;PRESENT;JSON_PASSED" "CMD" ${ARGN})
+  set(defs -DRC=${rc})
+  foreach(key OUTPUT ABSENT PRESENT JSON_PASSED)
+    if(DEFINED T_${key})
+      list(APPEND defs "-D${key}=${T_${key}}")
+    endif()
+  endforeach()
+  string(REPLACE ";" "|" cmd "${T_CMD}")
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs} -P ${EXPECT})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+cli_test(generate_flat 0 CMD ${SM} generate flat --max-volume 0.05 --quiet -o ${W}/flat.vtu
+         --boundary ${W}/flat_boundary.vtp PRESENT ${W}/flat_boundary.vtp)
+cli_test(check_flat_json 0 CMD ${SM} check ${W}/flat.vtu --json JSON_PASSED ON)
+set_tests_properties(cli.check_flat_json PROPERTIES DEPENDS cli.generate_flat)
+cli_test(info_flat 0 CMD ${SM} info ${W}/flat.vtu OUTPUT "tets +[0-9]+.*outer")
+set_tests_properties(cli.info_flat PROPERTIES DEPENDS cli.generate_flat)
+cli_test(generate_spec_blackhole 0
+         CMD ${SM} generate --spec ${PROJECT_SOURCE_DIR}/data/spaces/blackhole.toml --max-edge 4
+             --quiet -o ${W}/bh.vtu PRESENT ${W}/bh.vtu)
+cli_test(generate_expr_params 0
+         CMD ${SM} generate expr --domain ball:1 --w a*r^2 --param a=0.3 --quiet -o ${W}/e.vtu
+         PRESENT ${W}/e.vtu)
+
+cli_test(usage_no_subcommand 2 CMD ${SM})
+cli_test(usage_missing_output 2 CMD ${SM} generate flat)
+cli_test(usage_bad_number 2 CMD ${SM} generate flat --max-volume lots -o ${W}/x.vtu ABSENT ${W}/x.vtu)
+cli_test(usage_bad_param 2 CMD ${SM} generate expr --w x --param a -o ${W}/x.vtu OUTPUT "NAME=VALUE")
+
+cli_test(unknown_space 1 CMD ${SM} generate torus -o ${W}/t.vtu OUTPUT "unknown space 'torus'"
+         ABSENT ${W}/t.vtu)
+cli_test(bad_domain 1 CMD ${SM} generate flat --domain ball:-1 -o ${W}/d.vtu OUTPUT "ball:-1"
+         ABSENT ${W}/d.vtu)
+cli_test(expr_parse_error 1 CMD ${SM} generate expr --w "x+*y" -o ${W}/p.vtu
+         OUTPUT "expression w = \"x\\+\\*y\".*position" ABSENT ${W}/p.vtu)
+cli_test(expr_nan 1 CMD ${SM} generate expr --w "sqrt(x)" -o ${W}/n.vtu
+         OUTPUT "NaN.*at vertex [0-9]+, chart point" ABSENT ${W}/n.vtu)
+cli_test(expr_divide_by_zero 1 CMD ${SM} generate expr --w "1/x" --domain box:-1,-1,-1,1,1,1
+         -o ${W}/z.vtu OUTPUT "infinite|NaN" ABSENT ${W}/z.vtu)
+cli_test(check_missing_file 1 CMD ${SM} check ${W}/does_not_exist.vtu OUTPUT "does_not_exist.vtu")
+cli_test(spec_unknown_key 1 CMD ${SM} generate --spec ${CMAKE_CURRENT_SOURCE_DIR}/bad_spec.toml
+         -o ${W}/s.vtu OUTPUT "bad_spec.toml.*resolution.max_vol" ABSENT ${W}/s.vtu)
