@@ -73,6 +73,8 @@ int main(int argc, char** argv) {
   gen->add_option("--inner", spec.inner_surfaces, "surfaces: a hole's boundary (repeatable)");
   gen->add_option("--max-volume", spec.resolution.max_volume, "TetGen max tet volume (chart)");
   gen->add_option("--quality", spec.resolution.quality, "TetGen radius-edge bound (0 = off)");
+  gen->add_option("--min-dihedral", spec.resolution.min_dihedral,
+                  "TetGen minimum dihedral angle, degrees (against slivers)");
   gen->add_option("--max-edge", spec.resolution.max_edge, "max tet edge length, in R^4");
   gen->add_option("--tolerance", spec.resolution.tolerance,
                   "refine until |embedding - linear interpolation| <= E inside every tet");
@@ -110,6 +112,7 @@ int main(int argc, char** argv) {
         if (!cli.domain.empty()) spec.domain = cli.domain;
         if (gen->count("--max-volume")) spec.resolution.max_volume = cli.resolution.max_volume;
         if (gen->count("--quality")) spec.resolution.quality = cli.resolution.quality;
+        if (gen->count("--min-dihedral")) spec.resolution.min_dihedral = cli.resolution.min_dihedral;
         if (gen->count("--max-edge")) spec.resolution.max_edge = cli.resolution.max_edge;
         if (gen->count("--tolerance")) spec.resolution.tolerance = cli.resolution.tolerance;
         if (gen->count("--steps")) spec.steps = cli.steps;

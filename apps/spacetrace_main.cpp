@@ -28,18 +28,23 @@ int main(int argc, char** argv) {
   spacemesh::RayCommand ray;
   spacemesh::PathCommand path;
 
-  CLI::App* render_app = app.add_subcommand("render", "Render a pinhole image from inside the mesh");
+  CLI::App* render_app =
+      app.add_subcommand("render", "Render a pinhole image from inside the mesh");
   render_app->add_option("MESH", render.mesh, "space-mesh: .bases or .vtu")->required();
   render_app->add_option("--eye", render.eye, "camera position X,Y,Z (chart)")->required();
   render_app->add_option("--look", render.look, "view direction DX,DY,DZ (chart)")->required();
   render_app->add_option("--up", render.up, "up direction UX,UY,UZ (chart)")->capture_default_str();
-  render_app->add_option("--fov", render.fov_degrees, "horizontal field of view, degrees")->capture_default_str();
+  render_app->add_option("--fov", render.fov_degrees, "horizontal field of view, degrees")
+      ->capture_default_str();
   render_app->add_option("--size", render.size, "image size WxH")->capture_default_str();
   render_app->add_option("-o,--output", render.output, "output PNG")->required();
-  render_app->add_option("--shade", render.shade,
-                         "checker | position | boundary | depth | steps | texture:FILE")->capture_default_str();
+  render_app
+      ->add_option("--shade", render.shade,
+                   "checker | position | boundary | depth | steps | texture:FILE")
+      ->capture_default_str();
   render_app->add_option("--hits", render.hits, "also write per-pixel floats (OpenEXR)");
-  render_app->add_option("--max-steps", render.max_steps, "step cap per ray")->capture_default_str();
+  render_app->add_option("--max-steps", render.max_steps, "step cap per ray")
+      ->capture_default_str();
   add_device_options(render_app, render.device, render.precision);
 
   CLI::App* ray_app = app.add_subcommand("ray", "Trace single rays and report where they end");

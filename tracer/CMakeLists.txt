@@ -20,9 +20,6 @@ target_include_directories(spacemesh_tracer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
                            PRIVATE ${TRACER_KERNEL_DIR})
 target_compile_definitions(spacemesh_tracer PRIVATE CL_TARGET_OPENCL_VERSION=120
                            SPACEMESH_SOURCE_KERNEL_DIR="${TRACER_KERNEL_DIR}")
-if(SPACEMESH_KERNEL_BOUNDS_CHECKS)
-  target_compile_definitions(spacemesh_tracer PRIVATE SM_BOUNDS_CHECKS=1)
-endif()
 target_link_libraries(spacemesh_tracer
   PUBLIC spacemesh::meshing spacemesh::io
   PRIVATE spacemesh_warnings OpenCL::OpenCL Threads::Threads Eigen3::Eigen

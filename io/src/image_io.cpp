@@ -40,9 +40,9 @@ void write_png(const RgbImage& image, const std::string& path) {
   writer->Write();
   if (writer->GetErrorCode() != 0 || !errors->messages.empty())
     throw Error(path + ": cannot write PNG: " +
-                (errors->messages.empty() ? std::string("VTK error code ") +
-                                                std::to_string(writer->GetErrorCode())
-                                          : errors->messages));
+                (errors->messages.empty()
+                     ? std::string("VTK error code ") + std::to_string(writer->GetErrorCode())
+                     : errors->messages));
   output.commit();
 }
 

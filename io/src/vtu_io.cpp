@@ -35,10 +35,15 @@ vtkSmartPointer<T> make() {
   return vtkSmartPointer<T>::New();
 }
 
-vtkSmartPointer<vtkStringArray> string_array(const char* name, const std::string& value) {
-  auto a = make<vtkStringArray>();
+// Text metadata goes into UInt8 DataArrays (UTF-8 bytes) rather than vtkStringArray: VTK writes
+// string arrays as <Array> elements that other readers of raw appended data (meshio) cannot
+// locate, so such files would be unreadable outside VTK.
+vtkSmartPointer<vtkUnsignedCharArray> text_array(const char* name, const std::string& text) {
+  auto a = make<vtkUnsignedCharArray>();
   a->SetName(name);
-  a->InsertNextValue(value);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(text.size()));
+  for (size_t i = 0; i < text.size(); ++i)
+    a->SetValue(static_cast<vtkIdType>(i), static_cast<unsigned char>(text[i]));
   return a;
 }
 
@@ -61,11 +66,8 @@ vtkSmartPointer<vtkDoubleArray> embedding_array(const SpaceMesh& mesh) {
   return e;
 }
 
-vtkSmartPointer<vtkStringArray> boundary_names_array(const SpaceMesh& mesh) {
-  auto names = make<vtkStringArray>();
-  names->SetName("boundary_names");
-  for (const std::string& n : mesh.boundary_names) names->InsertNextValue(n);
-  return names;
+vtkSmartPointer<vtkUnsignedCharArray> boundary_names_array(const SpaceMesh& mesh) {
+  return text_array("boundary_names", nlohmann::json(mesh.boundary_names).dump());
 }
 
 void write_with(vtkXMLWriter* writer, const std::string& path) {
@@ -78,11 +80,16 @@ void write_with(vtkXMLWriter* writer, const std::string& path) {
   out.commit();
 }
 
-std::string field_string(vtkFieldData* fd, const char* name) {
+std::string field_text(vtkFieldData* fd, const char* name) {
   if (!fd) return "";
-  auto* a = vtkStringArray::SafeDownCast(fd->GetAbstractArray(name));
-  if (!a || a->GetNumberOfValues() < 1) return "";
-  return a->GetValue(0);
+  vtkAbstractArray* a = fd->GetAbstractArray(name);
+  if (auto* s = vtkStringArray::SafeDownCast(a)) return s->GetNumberOfValues() ? s->GetValue(0) : "";
+  auto* bytes = vtkUnsignedCharArray::SafeDownCast(a);
+  if (!bytes) return "";
+  std::string text(static_cast<size_t>(bytes->GetNumberOfValues()), '\0');
+  for (vtkIdType i = 0; i < bytes->GetNumberOfValues(); ++i)
+    text[static_cast<size_t>(i)] = static_cast<char>(bytes->GetValue(i));
+  return text;
 }
 
 }  // namespace
@@ -135,10 +142,10 @@ void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOpt
   }
 
   vtkFieldData* fd = grid->GetFieldData();
-  fd->AddArray(string_array("space", mesh.metadata.space));
-  fd->AddArray(string_array("parameters", nlohmann::json(mesh.metadata.parameters).dump()));
-  fd->AddArray(string_array("options", nlohmann::json(mesh.metadata.options).dump()));
-  fd->AddArray(string_array("spec", mesh.metadata.spec_toml));
+  fd->AddArray(text_array("space", mesh.metadata.space));
+  fd->AddArray(text_array("parameters", nlohmann::json(mesh.metadata.parameters).dump()));
+  fd->AddArray(text_array("options", nlohmann::json(mesh.metadata.options).dump()));
+  fd->AddArray(text_array("spec", mesh.metadata.spec_toml));
   fd->AddArray(boundary_names_array(mesh));
   if (!mesh.prisms.prism_vertices.empty()) {
     auto prism_id = make<vtkIntArray>();
@@ -231,21 +238,21 @@ SpaceMesh read_vtu(const std::string& path) {
   }
 
   vtkFieldData* fd = grid->GetFieldData();
-  mesh.metadata.space = field_string(fd, "space");
-  mesh.metadata.spec_toml = field_string(fd, "spec");
+  mesh.metadata.space = field_text(fd, "space");
+  mesh.metadata.spec_toml = field_text(fd, "spec");
   try {
-    const std::string params = field_string(fd, "parameters");
+    const std::string names = field_text(fd, "boundary_names");
+    if (!names.empty()) mesh.boundary_names = nlohmann::json::parse(names).get<std::vector<std::string>>();
+    const std::string params = field_text(fd, "parameters");
     if (!params.empty())
       mesh.metadata.parameters = nlohmann::json::parse(params).get<std::map<std::string, double>>();
-    const std::string opts = field_string(fd, "options");
+    const std::string opts = field_text(fd, "options");
     if (!opts.empty())
       mesh.metadata.options = nlohmann::json::parse(opts).get<std::map<std::string, std::string>>();
   } catch (const nlohmann::json::exception& e) {
-    throw Error(path + ": field data \"parameters\"/\"options\" is not valid JSON: " + e.what());
+    throw Error(path + ": field data \"boundary_names\", \"parameters\" or \"options\" is not "
+                "the JSON spacemesh writes: " + std::string(e.what()));
   }
-  if (auto* names = vtkStringArray::SafeDownCast(fd ? fd->GetAbstractArray("boundary_names") : nullptr))
-    for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
-      mesh.boundary_names.push_back(names->GetValue(i));
   if (mesh.boundary_names.empty()) mesh.boundary_names.push_back("boundary");
 
   compute_neighbors(mesh);
@@ -294,7 +301,7 @@ void write_boundary_vtp(const SpaceMesh& mesh, const std::string& path) {
   poly->GetCellData()->AddArray(ids);
   poly->GetPointData()->AddArray(embedding_array(mesh));
   poly->GetFieldData()->AddArray(boundary_names_array(mesh));
-  poly->GetFieldData()->AddArray(string_array("space", mesh.metadata.space));
+  poly->GetFieldData()->AddArray(text_array("space", mesh.metadata.space));
   auto writer = make<vtkXMLPolyDataWriter>();
   writer->SetInputData(poly);
   writer->SetDataModeToAppended();

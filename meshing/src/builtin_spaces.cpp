@@ -267,6 +267,8 @@ BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
   require(r.tolerance >= 0, "tolerance must be >= 0, got " + number(r.tolerance));
   require(r.quality == 0 || r.quality >= 1.0,
           "quality (radius-edge bound) must be 0 (off) or >= 1, got " + number(r.quality));
+  require(r.min_dihedral >= 0 && r.min_dihedral < 30,
+          "min_dihedral must be in [0, 30) degrees, got " + number(r.min_dihedral));
   return s;
 }
 

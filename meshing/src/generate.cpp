@@ -222,6 +222,7 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     const bool by_deviation = res.tolerance > 0 && !space.embedding.linear;
     TetgenOptions tg;
     tg.quality = res.quality;
+    tg.min_dihedral = res.min_dihedral;
     tg.max_volume = res.max_volume;
     if (by_edge || by_deviation)
       tg.unsuitable = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
@@ -276,6 +277,7 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     opt("max_edge", res.max_edge);
     opt("tolerance", res.tolerance);
     opt("quality", res.quality);
+    opt("min_dihedral", res.min_dihedral);
     meta.options["max_deviation"] = fmt(result.max_deviation);
     result.mesh = std::move(mesh);
   }

@@ -117,12 +117,14 @@ SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
       for (const auto& f : in.strings(*i, "surfaces.inner")) spec.inner_surfaces.push_back(resolve(f));
   }
   if (const toml::table* r = in.table(root, "resolution")) {
-    in.only_keys(*r, "resolution.", {"max_volume", "max_edge", "quality", "tolerance",
+    in.only_keys(*r, "resolution.", {"max_volume", "max_edge", "quality", "min_dihedral", "tolerance",
                                      "sphere_subdivisions", "max_refine_passes"});
     Resolution& res = spec.resolution;
     if (auto n = r->get("max_volume")) res.max_volume = in.number(*n, "resolution.max_volume");
     if (auto n = r->get("max_edge")) res.max_edge = in.number(*n, "resolution.max_edge");
     if (auto n = r->get("quality")) res.quality = in.number(*n, "resolution.quality");
+    if (auto n = r->get("min_dihedral"))
+      res.min_dihedral = in.number(*n, "resolution.min_dihedral");
     if (auto n = r->get("tolerance")) res.tolerance = in.number(*n, "resolution.tolerance");
     if (auto n = r->get("sphere_subdivisions"))
       res.sphere_subdivisions = static_cast<int>(in.integer(*n, "resolution.sphere_subdivisions"));
@@ -205,6 +207,7 @@ std::string spec_to_toml(const SpaceSpec& spec) {
   if (r.max_volume > 0) res.insert("max_volume", r.max_volume);
   if (r.max_edge > 0) res.insert("max_edge", r.max_edge);
   res.insert("quality", r.quality);
+  res.insert("min_dihedral", r.min_dihedral);
   if (r.tolerance > 0) res.insert("tolerance", r.tolerance);
   if (r.sphere_subdivisions >= 0) res.insert("sphere_subdivisions", r.sphere_subdivisions);
   res.insert("max_refine_passes", r.max_refine_passes);

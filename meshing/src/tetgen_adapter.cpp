@@ -20,7 +20,7 @@ std::string tetgen_switches(const TetgenOptions& options, bool refine, bool volu
   s << (refine ? "r" : "p") << "z";  // zero-based indices
   // The unsuitable hook is only consulted during quality refinement, so it needs -q.
   if (options.quality > 0)
-    s << "q" << options.quality;
+    s << "q" << options.quality << "/" << options.min_dihedral;
   else if (options.unsuitable)
     s << "q" << 1e3;
   if (volume_list) s << "a";  // per-tet bounds from tetrahedronvolumelist

@@ -19,8 +19,9 @@ class BasesFile : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("spacemesh_bases_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+           ("spacemesh_bases_test_" +
+            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     SpaceMesh space = grid_mesh({-1, -1, -1}, {1, 1, 1}, {3, 3, 3}, bumpy_embedding);
     // Two boundary ids, to see them survive the trip.
@@ -52,11 +53,13 @@ class BasesFile : public ::testing::Test {
       hash ^= static_cast<unsigned char>(bytes[n]);
       hash *= 0x100000001b3ull;
     }
-    for (int n = 0; n < 8; ++n) bytes[bytes.size() - 8 + n] = static_cast<char>((hash >> (8 * n)) & 0xff);
+    for (int n = 0; n < 8; ++n)
+      bytes[bytes.size() - 8 + n] = static_cast<char>((hash >> (8 * n)) & 0xff);
   }
   static uint64_t u64_at(const std::string& bytes, size_t at) {
     uint64_t x = 0;
-    for (int n = 0; n < 8; ++n) x |= static_cast<uint64_t>(static_cast<unsigned char>(bytes[at + n])) << (8 * n);
+    for (int n = 0; n < 8; ++n)
+      x |= static_cast<uint64_t>(static_cast<unsigned char>(bytes[at + n])) << (8 * n);
     return x;
   }
   // Byte offset of section `id` from the section table.
@@ -187,8 +190,9 @@ TEST_F(BasesFile, BadIndicesAreRejectedEvenWithAValidChecksum) {
 }
 
 TEST(BasesPacking, DegenerateTetsAndBrokenNeighboursAreErrors) {
-  SpaceMesh flat_in_r4 = grid_mesh({0, 0, 0}, {1, 1, 1}, {1, 1, 1},
-                                   [](const Vec3& p) { return Vec4{p[0], p[1], 0.0, 0.0}; });
+  SpaceMesh flat_in_r4 = grid_mesh({0, 0, 0}, {1, 1, 1}, {1, 1, 1}, [](const Vec3& p) {
+    return Vec4{p[0], p[1], 0.0, 0.0};
+  });
   EXPECT_THROW(pack_bases(flat_in_r4), Error);
   SpaceMesh no_neighbors = grid_mesh({0, 0, 0}, {1, 1, 1}, {1, 1, 1});
   no_neighbors.neighbors.clear();

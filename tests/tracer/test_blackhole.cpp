@@ -24,7 +24,8 @@ double tet_size(const PackedMesh& mesh, int32_t base) {
   const Tet& t = mesh.tets[base / kBasesPerTet];
   double longest = 0;
   for (int a = 0; a < 4; ++a)
-    for (int b = a + 1; b < 4; ++b) longest = std::max(longest, distance(mesh.chart[t[a]], mesh.chart[t[b]]));
+    for (int b = a + 1; b < 4; ++b)
+      longest = std::max(longest, distance(mesh.chart[t[a]], mesh.chart[t[b]]));
   return longest;
 }
 
@@ -34,9 +35,9 @@ TEST(BlackHole, RotatedRaysHitRotatedPoints) {
   auto walker = make_cpu_walker(mesh);
   std::mt19937 rng(101);
   const std::vector<std::pair<Vec3, Vec3>> base_rays = {
-      {{-6, 4, 0.5}, {1, 0, 0}},       // passes the hole at about r = 4
-      {{3, -4, 2}, {-0.2, 1, 0.1}},    // a tangential start
-      {{0, 0, -7}, {0.02, 0.03, 1}},   // almost radial: falls in
+      {{-6, 4, 0.5}, {1, 0, 0}},      // passes the hole at about r = 4
+      {{3, -4, 2}, {-0.2, 1, 0.1}},   // a tangential start
+      {{0, 0, -7}, {0.02, 0.03, 1}},  // almost radial: falls in
   };
   for (const auto& [from, dir] : base_rays) {
     std::vector<RayStart> rays;
@@ -56,7 +57,8 @@ TEST(BlackHole, RotatedRaysHitRotatedPoints) {
     for (size_t n = 0; n < hits.size(); ++n) {
       ASSERT_EQ(hits[n].status, RayStatus::kBoundary);
       EXPECT_EQ(hits[n].boundary_id, hits[0].boundary_id) << "rotation " << n;
-      back.push_back(rotated(Eigen::Matrix3d(rotations[n].transpose()), chart_point(mesh, hits[n].base, hits[n].position)));
+      back.push_back(rotated(Eigen::Matrix3d(rotations[n].transpose()),
+                             chart_point(mesh, hits[n].base, hits[n].position)));
       for (int c = 0; c < 3; ++c) mean[c] += back.back()[c] / hits.size();
     }
     double spread = 0, length_spread = 0, tolerance = 0;
@@ -66,9 +68,10 @@ TEST(BlackHole, RotatedRaysHitRotatedPoints) {
       length_spread = std::max(length_spread, std::abs(hits[n].length - hits[0].length));
     }
     const double radius = std::sqrt(mean[0] * mean[0] + mean[1] * mean[1] + mean[2] * mean[2]);
-    std::printf("rotated rays from (%g,%g,%g): hit radius %.3f, spread %.4f (hit tet size %.3f), "
-                "length spread %.4f\n",
-                from[0], from[1], from[2], radius, spread, tolerance, length_spread);
+    std::printf(
+        "rotated rays from (%g,%g,%g): hit radius %.3f, spread %.4f (hit tet size %.3f), "
+        "length spread %.4f\n",
+        from[0], from[1], from[2], radius, spread, tolerance, length_spread);
     // The mesh is not symmetric, so rotated rays cross different tets: they must land within
     // one tet of each other, and their lengths within 3%.
     EXPECT_LT(spread, tolerance);
@@ -86,7 +89,7 @@ double exact_exit_angle(const Vec3& from, const Vec3& dir) {
   const double tangential = (from[0] * dir[1] - from[1] * dir[0]) / r;
   const double f = 1 - kRs / r;
   const double speed = std::sqrt(radial * radial / f + tangential * tangential);
-  double pr = radial / speed / f;            // p_r = g_rr dr/ds
+  double pr = radial / speed / f;              // p_r = g_rr dr/ds
   const double pphi = r * tangential / speed;  // conserved (Clairaut)
   auto deriv = [&](double rr, double prr, double* dr, double* dpr, double* dphi) {
     *dr = (1 - kRs / rr) * prr;

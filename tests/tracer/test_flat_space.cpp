@@ -2,6 +2,8 @@
 // Double must match it to 1e-9 and float to 1e-4, on paths of 1000+ face crossings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <random>
 
 #include "spacemesh/meshing/spaces.h"
@@ -19,7 +21,8 @@ struct StraightAnswer {
 };
 
 // Where the line from `from` along `dir` leaves the box [lower, upper].
-StraightAnswer straight_exit(const Vec3& lower, const Vec3& upper, const Vec3& from, const Vec3& dir) {
+StraightAnswer straight_exit(const Vec3& lower, const Vec3& upper, const Vec3& from,
+                             const Vec3& dir) {
   double t = INFINITY;
   for (int c = 0; c < 3; ++c) {
     if (dir[c] > 0) t = std::min(t, (upper[c] - from[c]) / dir[c]);
@@ -38,7 +41,8 @@ StraightAnswer straight_exit(const Vec3& lower, const Vec3& upper, const Vec3& f
 class LongFlatSlab : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    mesh_ = new PackedMesh(pack_bases(grid_mesh(kLower, kUpper, {400, 3, 3}, rotated_flat_embedding)));
+    mesh_ =
+        new PackedMesh(pack_bases(grid_mesh(kLower, kUpper, {400, 3, 3}, rotated_flat_embedding)));
   }
   static void TearDownTestSuite() { delete mesh_; }
 
@@ -58,15 +62,21 @@ class LongFlatSlab : public ::testing::Test {
       answers.push_back(straight_exit(kLower, kUpper, from, dir));
     }
     const auto hits = walker->walk(rays, 100000);
-    int long_paths = 0;
+    int long_paths = 0, min_crossings = INT32_MAX;
+    double worst = 0;
     for (size_t n = 0; n < hits.size(); ++n) {
       ASSERT_EQ(hits[n].status, RayStatus::kBoundary) << "ray " << n;
       const Vec3 end = chart_point(*mesh_, hits[n].base, hits[n].position);
+      worst = std::max(
+          {worst, distance(end, answers[n].end), std::abs(hits[n].length - answers[n].length)});
+      min_crossings = std::min(min_crossings, hits[n].crossings);
       EXPECT_LT(distance(end, answers[n].end), tolerance) << "ray " << n;
       EXPECT_NEAR(hits[n].length, answers[n].length, tolerance) << "ray " << n;
       EXPECT_NEAR(end[0], kUpper[0], tolerance) << "ray " << n << " must leave through the far end";
       if (hits[n].crossings >= 1000) ++long_paths;
     }
+    std::printf("slab: worst endpoint/length error %.3g over >= %d crossings\n", worst,
+                min_crossings);
     EXPECT_EQ(long_paths, 64) << "every ray must cross at least 1000 faces";
   }
 
@@ -75,8 +85,12 @@ class LongFlatSlab : public ::testing::Test {
   static inline PackedMesh* mesh_ = nullptr;
 };
 
-TEST_F(LongFlatSlab, DoubleMatchesStraightLinesTo1e9) { check(Precision::kDouble, 1e-9); }
-TEST_F(LongFlatSlab, FloatMatchesStraightLinesTo1e4) { check(Precision::kFloat, 1e-4); }
+TEST_F(LongFlatSlab, DoubleMatchesStraightLinesTo1e9) {
+  check(Precision::kDouble, 1e-9);
+}
+TEST_F(LongFlatSlab, FloatMatchesStraightLinesTo1e4) {
+  check(Precision::kFloat, 1e-4);
+}
 
 // Random rays in every direction through a cube grid, start points anywhere (faces included).
 TEST(FlatSpace, RandomRaysInAGridCubeAreStraight) {
@@ -132,14 +146,20 @@ TEST(FlatSpace, TetGenBoxRaysAreStraight) {
     const double tolerance = precision == Precision::kDouble ? 1e-9 : 1e-4;
     const auto hits = make_cpu_walker(mesh, precision)->walk(rays, 100000);
     int long_paths = 0;
+    double worst = 0;
     for (size_t n = 0; n < hits.size(); ++n) {
       ASSERT_EQ(hits[n].status, RayStatus::kBoundary) << "ray " << n;
       const Vec3 end = chart_point(mesh, hits[n].base, hits[n].position);
+      worst = std::max(
+          {worst, distance(end, answers[n].end), std::abs(hits[n].length - answers[n].length)});
       EXPECT_LT(distance(end, answers[n].end), tolerance);
       EXPECT_NEAR(end[0], 5.0, tolerance) << "ray " << n << " must leave through the far end";
       EXPECT_NEAR(hits[n].length, answers[n].length, tolerance);
       if (hits[n].crossings >= 1000) ++long_paths;
     }
+    std::printf(
+        "TetGen box (%zu tets), %s: worst error %.3g, %d of 200 rays with >= 1000 crossings\n",
+        mesh.tet_count(), precision == Precision::kDouble ? "double" : "float", worst, long_paths);
     EXPECT_GE(long_paths, 190) << "nearly every ray must cross at least 1000 faces";
   }
 }

@@ -12,7 +12,9 @@ namespace spacemesh::test {
 
 using EmbeddingFn = std::function<Vec4(const Vec3&)>;
 
-inline Vec4 flat_embedding(const Vec3& p) { return {p[0], p[1], p[2], 0.0}; }
+inline Vec4 flat_embedding(const Vec3& p) {
+  return {p[0], p[1], p[2], 0.0};
+}
 
 // A box [lower, upper] cut into cells[0] x cells[1] x cells[2] cells, every cell into 6 tets
 // around its main diagonal; boundary faces get boundary 0, named "outer".
@@ -54,7 +56,8 @@ inline SpaceMesh grid_mesh(const Vec3& lower, const Vec3& upper, const std::arra
 
 // A gently curved graph embedding w = f(x, y, z), for tests that need real curvature.
 inline Vec4 bumpy_embedding(const Vec3& p) {
-  return {p[0], p[1], p[2], 0.3 * std::sin(1.3 * p[0] + 0.4) * std::cos(0.9 * p[1]) + 0.2 * p[2] * p[2]};
+  return {p[0], p[1], p[2],
+          0.3 * std::sin(1.3 * p[0] + 0.4) * std::cos(0.9 * p[1]) + 0.2 * p[2] * p[2]};
 }
 
 // The flat box moved into a generic 3-plane of R^4 by a rotation: still flat, but w != 0.

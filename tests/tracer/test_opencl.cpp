@@ -7,8 +7,8 @@
 #include <algorithm>
 
 #include "space_fixtures.h"
-#include "test_meshes.h"
 #include "spacemesh/meshing/error.h"
+#include "test_meshes.h"
 #include "tracer_test_util.h"
 
 namespace spacemesh::test {
@@ -20,8 +20,8 @@ struct Comparison {
   double max_distance = 0;
 };
 
-Comparison compare(const PackedMesh& mesh, const std::vector<RayHit>& a, const std::vector<RayHit>& b,
-                   double tolerance) {
+Comparison compare(const PackedMesh& mesh, const std::vector<RayHit>& a,
+                   const std::vector<RayHit>& b, double tolerance) {
   Comparison c;
   for (size_t n = 0; n < a.size(); ++n) {
     if (a[n].status != b[n].status) {
@@ -35,7 +35,8 @@ Comparison compare(const PackedMesh& mesh, const std::vector<RayHit>& a, const s
     const double dc = distance(chart_point(mesh, a[n].base, a[n].position),
                                chart_point(mesh, b[n].base, b[n].position));
     c.max_distance = std::max({c.max_distance, d, dc});
-    if (d > tolerance || dc > tolerance || std::abs(a[n].length - b[n].length) > tolerance) ++c.far_hits;
+    if (d > tolerance || dc > tolerance || std::abs(a[n].length - b[n].length) > tolerance)
+      ++c.far_hits;
   }
   return c;
 }

@@ -22,7 +22,9 @@ Vec3 normalized(const Vec3& v) {
 Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot3(const Vec3& a, const Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 // Where the straight ray from `eye` along `d` leaves the box [-1, 1]^3.
 Vec3 box_exit(const Vec3& eye, const Vec3& d) {
@@ -79,7 +81,8 @@ TEST_F(FlatBoxRender, PixelsHitWhereTheAnalyticPinholeProjectionPutsThem) {
   // The analytic camera: Gram-Schmidt in the chart (flat, so the R^4 metric is the chart's).
   const Vec3 f = normalized(spec.look);
   const double uf = dot3(spec.up, f);
-  const Vec3 u = normalized({spec.up[0] - uf * f[0], spec.up[1] - uf * f[1], spec.up[2] - uf * f[2]});
+  const Vec3 u =
+      normalized({spec.up[0] - uf * f[0], spec.up[1] - uf * f[1], spec.up[2] - uf * f[2]});
   const Vec3 r = cross(f, u);
   const double tan_half = std::tan(spec.fov_degrees * M_PI / 360);
   int checked = 0, transitions = 0, previous_parity = -1;
@@ -87,7 +90,8 @@ TEST_F(FlatBoxRender, PixelsHitWhereTheAnalyticPinholeProjectionPutsThem) {
     for (int x = 0; x < spec.width; ++x) {
       const double sx = (2.0 * (x + 0.5) / spec.width - 1) * tan_half;
       const double sy = (1 - 2.0 * (y + 0.5) / spec.height) * tan_half * spec.height / spec.width;
-      const Vec3 d{f[0] + sx * r[0] + sy * u[0], f[1] + sx * r[1] + sy * u[1], f[2] + sx * r[2] + sy * u[2]};
+      const Vec3 d{f[0] + sx * r[0] + sy * u[0], f[1] + sx * r[1] + sy * u[1],
+                   f[2] + sx * r[2] + sy * u[2]};
       const Vec3 expected = box_exit(spec.eye, d);
       const RayHit& hit = hits[static_cast<size_t>(y) * spec.width + x];
       ASSERT_EQ(hit.status, RayStatus::kBoundary);
@@ -143,7 +147,8 @@ TEST(Render, PngRoundTripsThroughTheWriterAndReader) {
   image.width = 7;
   image.height = 5;
   for (int n = 0; n < 7 * 5 * 3; ++n) image.pixels.push_back(static_cast<uint8_t>(n * 37 % 256));
-  const auto path = (std::filesystem::temp_directory_path() / "spacemesh_render_roundtrip.png").string();
+  const auto path =
+      (std::filesystem::temp_directory_path() / "spacemesh_render_roundtrip.png").string();
   write_png(image, path);
   const RgbImage back = read_image(path);
   EXPECT_EQ(back.width, 7);

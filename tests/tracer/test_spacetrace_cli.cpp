@@ -1,12 +1,11 @@
 // The spacetrace executable end to end: JSON output parsed, files written, exit codes (usage 2,
 // invalid input 1). SPACETRACE is the path of the built binary.
-#include <gtest/gtest.h>
-#include <sys/wait.h>
-
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -32,7 +31,8 @@ struct CommandResult {
 // Runs spacetrace with `arguments` (already shell-quoted), capturing stdout; stderr goes to a
 // file so that it can be shown on failure.
 CommandResult spacetrace(const std::string& arguments) {
-  const std::string command = std::string("'") + SPACETRACE + "' " + arguments + " 2>/tmp/spacetrace_cli_stderr";
+  const std::string command =
+      std::string("'") + SPACETRACE + "' " + arguments + " 2>/tmp/spacetrace_cli_stderr";
   FILE* pipe = popen(command.c_str(), "r");
   CommandResult run{-1, ""};
   if (!pipe) return run;
@@ -68,7 +68,8 @@ class SpacetraceCli : public ::testing::Test {
 
 TEST_F(SpacetraceCli, RayJsonReportsTheStraightLineAnswer) {
   for (const char* mesh : {"box.bases", "box.vtu"}) {
-    const CommandResult run = spacetrace("ray " + file(mesh) + " --from 0.1,0.2,0.3 --dir 1,0.5,0.25 --json");
+    const CommandResult run =
+        spacetrace("ray " + file(mesh) + " --from 0.1,0.2,0.3 --dir 1,0.5,0.25 --json");
     ASSERT_EQ(run.exit_code, 0) << run.out;
     const auto j = nlohmann::json::parse(run.out);
     EXPECT_EQ(j["status"], "boundary");
@@ -89,7 +90,8 @@ TEST_F(SpacetraceCli, RaysFileGivesOneJsonObjectPerLine) {
     std::ofstream rays((*dir_ / "rays.txt").string());
     rays << "0 0 0 1 0 0\n0 0 0 0 -1 0\n5 5 5 1 0 0\n0 0 0 0 0 0\n";
   }
-  const CommandResult run = spacetrace("ray " + file("box.bases") + " --rays " + file("rays.txt") + " --json");
+  const CommandResult run =
+      spacetrace("ray " + file("box.bases") + " --rays " + file("rays.txt") + " --json");
   ASSERT_EQ(run.exit_code, 0);
   std::istringstream lines(run.out);
   std::vector<nlohmann::json> objects;
@@ -103,9 +105,9 @@ TEST_F(SpacetraceCli, RaysFileGivesOneJsonObjectPerLine) {
 }
 
 TEST_F(SpacetraceCli, RenderAndPathWriteTheirFiles) {
-  const CommandResult render = spacetrace("render " + file("box.bases") +
-                                " --eye 0,0,0 --look 1,0,0 --size 40x30 --device cpu -o " +
-                                file("view.png") + " --hits " + file("view.exr"));
+  const CommandResult render = spacetrace(
+      "render " + file("box.bases") + " --eye 0,0,0 --look 1,0,0 --size 40x30 --device cpu -o " +
+      file("view.png") + " --hits " + file("view.exr"));
   ASSERT_EQ(render.exit_code, 0);
   const RgbImage image = read_image((*dir_ / "view.png").string());
   EXPECT_EQ(image.width, 40);
@@ -117,7 +119,8 @@ TEST_F(SpacetraceCli, RenderAndPathWriteTheirFiles) {
     EXPECT_NE(hits.header().channels().findChannel(name), nullptr) << name;
   std::vector<float> chart_x(40 * 30), status(40 * 30);
   Imf::FrameBuffer frame;
-  frame.insert("chart.x", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(chart_x.data()), 4, 4 * 40));
+  frame.insert("chart.x",
+               Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(chart_x.data()), 4, 4 * 40));
   frame.insert("status", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(status.data()), 4, 4 * 40));
   hits.setFrameBuffer(frame);
   hits.readPixels(0, 29);
@@ -125,7 +128,8 @@ TEST_F(SpacetraceCli, RenderAndPathWriteTheirFiles) {
     EXPECT_NEAR(chart_x[n], 1.0f, 1e-5f);
     EXPECT_EQ(status[n], 1.0f);
   }
-  const CommandResult path = spacetrace("path " + file("box.vtu") + " --from 0,0,0 --dir 1,1,1 -o " + file("line.vtp"));
+  const CommandResult path =
+      spacetrace("path " + file("box.vtu") + " --from 0,0,0 --dir 1,1,1 -o " + file("line.vtp"));
   ASSERT_EQ(path.exit_code, 0);
   std::ifstream vtp((*dir_ / "line.vtp").string());
   const std::string text((std::istreambuf_iterator<char>(vtp)), std::istreambuf_iterator<char>());
@@ -141,18 +145,22 @@ TEST_F(SpacetraceCli, ExitCodesSeparateUsageFromInvalidInput) {
   EXPECT_EQ(spacetrace("ray " + file("box.bases") + " --from 0,0 --dir 1,0,0").exit_code, 2);
   EXPECT_EQ(spacetrace("ray " + file("box.bases") + " --from 0,0,0").exit_code, 2);
   EXPECT_EQ(spacetrace("render " + file("box.bases") + " --eye 0,0,0 --look 1,0,0 -o " +
-                       file("x.png") + " --shade plaid").exit_code,
-            2);
-  EXPECT_EQ(spacetrace("render " + file("box.bases") + " --eye 0,0,0 --look 0,0,1 -o " + file("x.png"))
+                       file("x.png") + " --shade plaid")
                 .exit_code,
-            2);  // look parallel to the default up
-  EXPECT_EQ(spacetrace("render " + file("box.bases") + " --eye 0,0,0 --look 1,0,0 --device gpu -o " +
-                       file("x.png")).exit_code,
+            2);
+  EXPECT_EQ(
+      spacetrace("render " + file("box.bases") + " --eye 0,0,0 --look 0,0,1 -o " + file("x.png"))
+          .exit_code,
+      2);  // look parallel to the default up
+  EXPECT_EQ(spacetrace("render " + file("box.bases") +
+                       " --eye 0,0,0 --look 1,0,0 --device gpu -o " + file("x.png"))
+                .exit_code,
             2);
   // Invalid input: 1.
-  EXPECT_EQ(spacetrace("render " + file("box.bases") + " --eye 3,0,0 --look 1,0,0 -o " + file("x.png"))
-                .exit_code,
-            1);  // camera outside the mesh
+  EXPECT_EQ(
+      spacetrace("render " + file("box.bases") + " --eye 3,0,0 --look 1,0,0 -o " + file("x.png"))
+          .exit_code,
+      1);  // camera outside the mesh
   EXPECT_FALSE(fs::exists(*dir_ / "x.png"));
   EXPECT_EQ(spacetrace("ray " + file("missing.bases") + " --from 0,0,0 --dir 1,0,0").exit_code, 1);
   {

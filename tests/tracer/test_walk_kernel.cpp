@@ -17,8 +17,8 @@ namespace K = kernel_double;
 SpaceMesh single_tet() {
   SpaceMesh mesh;
   mesh.chart = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  mesh.embedding = {{0.1, -0.2, 0.3, 0.0}, {1.2, 0.1, 0.2, 0.4}, {0.3, 0.9, -0.1, 0.2},
-                    {0.0, 0.2, 1.1, -0.3}};
+  mesh.embedding = {
+      {0.1, -0.2, 0.3, 0.0}, {1.2, 0.1, 0.2, 0.4}, {0.3, 0.9, -0.1, 0.2}, {0.0, 0.2, 1.1, -0.3}};
   mesh.tets = {{0, 1, 2, 3}};
   compute_neighbors(mesh);
   rebuild_boundary_faces(mesh, 0);
@@ -126,8 +126,8 @@ TEST(WalkKernel, RotationsComposeToTheIdentity) {
   const auto bases = double_bases(mesh);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> any(-1, 1);
-  const std::vector<std::vector<int>> cycles = {{0, 0, 0}, {1, 1, 1}, {0, 1}, {1, 0}, {2, 2},
-                                                {1, 2, 1, 2, 1, 2}, {0, 2, 0, 2, 0, 2}};
+  const std::vector<std::vector<int>> cycles = {
+      {0, 0, 0}, {1, 1, 1}, {0, 1}, {1, 0}, {2, 2}, {1, 2, 1, 2, 1, 2}, {0, 2, 0, 2, 0, 2}};
   for (int slot = 0; slot < kBasesPerTet; ++slot)
     for (const auto& cycle : cycles) {
       const Bary p0{any(rng), any(rng), any(rng)}, d0{any(rng), any(rng), any(rng)};
@@ -274,11 +274,11 @@ TEST(WalkKernel, RaysThroughVerticesEdgesAndAlongFacesAreDeterministicAndStraigh
     Vec3 from, dir;
   };
   const std::vector<Case> cases = {
-      {{0.1, 0.05, 0.02}, {0.4, 0.45, 0.48}},    // through the vertex (0.5, 0.5, 0.5)
-      {{0.0, 0.0, 0.0}, {1, 1, 1}},              // starts on a vertex, runs along edges
-      {{0.0, 0.25, 0.1}, {1, 0, 0.3}},           // inside the grid plane y = 0.25
-      {{0.3, 0.5, 0.5}, {1, 0, 0}},              // along a grid line (edges)
-      {{-0.5, -0.5, 0.13}, {1, 1, 0}},           // along face diagonals in z = 0.13
+      {{0.1, 0.05, 0.02}, {0.4, 0.45, 0.48}},  // through the vertex (0.5, 0.5, 0.5)
+      {{0.0, 0.0, 0.0}, {1, 1, 1}},            // starts on a vertex, runs along edges
+      {{0.0, 0.25, 0.1}, {1, 0, 0.3}},         // inside the grid plane y = 0.25
+      {{0.3, 0.5, 0.5}, {1, 0, 0}},            // along a grid line (edges)
+      {{-0.5, -0.5, 0.13}, {1, 1, 0}},         // along face diagonals in z = 0.13
   };
   for (const Case& test_case : cases) {
     // Locate the start by brute force: any tet that contains it.
@@ -309,8 +309,10 @@ TEST(WalkKernel, RaysThroughVerticesEdgesAndAlongFacesAreDeterministicAndStraigh
         }
         return out;
       };
-      const Bary p = solve({test_case.from[0] - a[0], test_case.from[1] - a[1], test_case.from[2] - a[2]});
-      if (p[0] < -1e-12 || p[1] < -1e-12 || p[2] < -1e-12 || p[0] + p[1] + p[2] > 1 + 1e-12) continue;
+      const Bary p =
+          solve({test_case.from[0] - a[0], test_case.from[1] - a[1], test_case.from[2] - a[2]});
+      if (p[0] < -1e-12 || p[1] < -1e-12 || p[2] < -1e-12 || p[0] + p[1] + p[2] > 1 + 1e-12)
+        continue;
       ray.base = static_cast<int32_t>(t) * kBasesPerTet;
       ray.position = p;
       ray.direction = solve(test_case.dir);
@@ -326,15 +328,17 @@ TEST(WalkKernel, RaysThroughVerticesEdgesAndAlongFacesAreDeterministicAndStraigh
     // Straight-line answer in the chart (the embedding is an isometry of the chart).
     double t_exit = INFINITY;
     for (int c = 0; c < 3; ++c) {
-      if (test_case.dir[c] > 0) t_exit = std::min(t_exit, (1 - test_case.from[c]) / test_case.dir[c]);
-      if (test_case.dir[c] < 0) t_exit = std::min(t_exit, (-1 - test_case.from[c]) / test_case.dir[c]);
+      if (test_case.dir[c] > 0)
+        t_exit = std::min(t_exit, (1 - test_case.from[c]) / test_case.dir[c]);
+      if (test_case.dir[c] < 0)
+        t_exit = std::min(t_exit, (-1 - test_case.from[c]) / test_case.dir[c]);
     }
     Vec3 expected{};
     for (int c = 0; c < 3; ++c) expected[c] = test_case.from[c] + t_exit * test_case.dir[c];
     EXPECT_LT(distance(chart_point(mesh, first.base, first.position), expected), 1e-9);
-    const double dir_norm = std::sqrt(test_case.dir[0] * test_case.dir[0] +
-                                      test_case.dir[1] * test_case.dir[1] +
-                                      test_case.dir[2] * test_case.dir[2]);
+    const double dir_norm =
+        std::sqrt(test_case.dir[0] * test_case.dir[0] + test_case.dir[1] * test_case.dir[1] +
+                  test_case.dir[2] * test_case.dir[2]);
     EXPECT_NEAR(first.length, t_exit * dir_norm, 1e-9);
   }
 }

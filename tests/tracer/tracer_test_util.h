@@ -21,8 +21,12 @@ inline std::vector<kernel_double::sm_base> double_bases(const PackedMesh& mesh) 
   return out;
 }
 
-inline kernel_double::sm_vec3 to_vec(const Bary& b) { return {b[0], b[1], b[2]}; }
-inline Bary to_bary(const kernel_double::sm_vec3& v) { return {v.u, v.v, v.w}; }
+inline kernel_double::sm_vec3 to_vec(const Bary& b) {
+  return {b[0], b[1], b[2]};
+}
+inline Bary to_bary(const kernel_double::sm_vec3& v) {
+  return {v.u, v.v, v.w};
+}
 
 // The R^4 vector of a barycentric direction: du (b-a) + dv (c-a) + dw (e-a).
 inline Vec4 r4_direction(const PackedMesh& mesh, int32_t base, const Bary& d) {
@@ -47,7 +51,9 @@ inline double distance(const Vec3& a, const Vec3& b) {
   for (int c = 0; c < 3; ++c) s += (a[c] - b[c]) * (a[c] - b[c]);
   return std::sqrt(s);
 }
-inline double norm(const Vec4& a) { return distance(a, Vec4{0, 0, 0, 0}); }
+inline double norm(const Vec4& a) {
+  return distance(a, Vec4{0, 0, 0, 0});
+}
 inline double dot(const Vec4& a, const Vec4& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
 }

@@ -52,7 +52,9 @@ const std::array<CanonicalLinks, kBasesPerTet>& canonical_links() {
   return links;
 }
 
-Eigen::Vector4d to_eigen(const Vec4& p) { return {p[0], p[1], p[2], p[3]}; }
+Eigen::Vector4d to_eigen(const Vec4& p) {
+  return {p[0], p[1], p[2], p[3]};
+}
 
 // The frame of one slot from the R^4 positions of the tet's vertices. The rows of the Cholesky
 // factor of the Gram matrix of (b-a, c-a, e-a) are exactly b, c, e in the local frame.
@@ -155,8 +157,8 @@ PackedMesh pack_bases(const SpaceMesh& mesh) {
   for (const BoundaryFace& face : mesh.boundary_faces) {
     if (face.tet < 0 || static_cast<size_t>(face.tet) >= tet_count || face.local_face < 0 ||
         face.local_face > 3)
-      throw Error("space-mesh boundary face names tet " + std::to_string(face.tet) +
-                  " face " + std::to_string(face.local_face) + ", out of range");
+      throw Error("space-mesh boundary face names tet " + std::to_string(face.tet) + " face " +
+                  std::to_string(face.local_face) + ", out of range");
     packed.face_boundary[4 * face.tet + face.local_face] = face.boundary_id;
   }
   // Boundary half-faces the mesh did not tag still end rays; they get boundary 0.
@@ -186,7 +188,8 @@ void validate_packed_mesh(const PackedMesh& packed, const std::string& source) {
     fail("too many tets for 32-bit base indices");
   for (size_t p = 0; p < vertex_count; ++p) {
     for (double x : packed.chart[p])
-      if (!std::isfinite(x)) fail("chart position of vertex " + std::to_string(p) + " is not finite");
+      if (!std::isfinite(x))
+        fail("chart position of vertex " + std::to_string(p) + " is not finite");
     for (double x : packed.embedding[p])
       if (!std::isfinite(x))
         fail("embedding position of vertex " + std::to_string(p) + " is not finite");
@@ -255,8 +258,9 @@ void validate_packed_mesh(const PackedMesh& packed, const std::string& source) {
       fail(name + " and its cpair " + std::to_string(base.cpair) +
            " do not run the same edge in opposite directions on the same face");
     if (packed.bases[base.next].cpair != other.prev)
-      fail(name + ": the cpair links of its face are not consistent (cpair(next) != "
-                  "prev(cpair))");
+      fail(name +
+           ": the cpair links of its face are not consistent (cpair(next) != "
+           "prev(cpair))");
   }
 }
 

@@ -225,7 +225,8 @@ PackedMesh read_bases_file(const std::string& path) {
   const uint64_t stored_checksum = ByteReader(bytes, bytes.size() - kTrailerSize).u64();
   if (fnv1a64(bytes.data(), bytes.size() - kTrailerSize) != stored_checksum)
     fail("checksum mismatch: the file is corrupt");
-  if (section_count > kMaxSections) fail("implausible section count " + std::to_string(section_count));
+  if (section_count > kMaxSections)
+    fail("implausible section count " + std::to_string(section_count));
   const uint64_t table_end = kHeaderSize + kSectionEntrySize * uint64_t{section_count};
   const uint64_t payload_end = bytes.size() - kTrailerSize;
   if (table_end > payload_end) fail("section table runs past the end of the file");

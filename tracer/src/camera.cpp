@@ -10,8 +10,12 @@
 namespace spacemesh {
 namespace {
 
-Eigen::Vector3d to_eigen(const Vec3& p) { return {p[0], p[1], p[2]}; }
-Eigen::Vector4d to_eigen(const Vec4& p) { return {p[0], p[1], p[2], p[3]}; }
+Eigen::Vector3d to_eigen(const Vec3& p) {
+  return {p[0], p[1], p[2]};
+}
+Eigen::Vector4d to_eigen(const Vec4& p) {
+  return {p[0], p[1], p[2], p[3]};
+}
 
 std::string format(const Vec3& p) {
   std::ostringstream s;
@@ -23,8 +27,8 @@ std::string format(const Vec3& p) {
 // The affine chart map of a tet in the frame of base slot `slot`: chart point = a + M (u,v,w).
 struct ChartFrame {
   Eigen::Vector3d origin;
-  Eigen::Matrix3d edges;    // columns b-a, c-a, e-a in the chart
-  Eigen::Matrix3d metric;   // Gram matrix of the same edges in R^4
+  Eigen::Matrix3d edges;   // columns b-a, c-a, e-a in the chart
+  Eigen::Matrix3d metric;  // Gram matrix of the same edges in R^4
 };
 
 ChartFrame chart_frame(const PackedMesh& mesh, int32_t tet, int slot) {
@@ -48,8 +52,10 @@ double metric_dot(const Eigen::Matrix3d& g, const Eigen::Vector3d& x, const Eige
 
 Eigen::Vector3d chart_to_barycentric(const ChartFrame& f, const Vec3& vector, const char* what) {
   const Eigen::Vector3d v = to_eigen(vector);
-  if (!v.allFinite()) throw Error(std::string(what) + " " + format(vector) + " is not finite", ErrorKind::kUsage);
-  if (v.norm() == 0) throw Error(std::string(what) + " must not be the zero vector", ErrorKind::kUsage);
+  if (!v.allFinite())
+    throw Error(std::string(what) + " " + format(vector) + " is not finite", ErrorKind::kUsage);
+  if (v.norm() == 0)
+    throw Error(std::string(what) + " must not be the zero vector", ErrorKind::kUsage);
   return f.edges.partialPivLu().solve(v);
 }
 
@@ -217,8 +223,8 @@ Camera::Camera(const PackedMesh& mesh, const PointLocator& locator, const Camera
 
 RayStart Camera::pixel_ray(int x, int y) const {
   const double sx = (2.0 * (x + 0.5) / spec_.width - 1.0) * tan_half_fov_;
-  const double sy = (1.0 - 2.0 * (y + 0.5) / spec_.height) * tan_half_fov_ * spec_.height /
-                    spec_.width;
+  const double sy =
+      (1.0 - 2.0 * (y + 0.5) / spec_.height) * tan_half_fov_ * spec_.height / spec_.width;
   std::array<double, 3> d{};
   for (int c = 0; c < 3; ++c) d[c] = forward_[c] + sx * right_[c] + sy * up_[c];
   double norm2 = 0;

@@ -39,7 +39,8 @@ std::optional<Precision> precision_of(const std::string& text) {
 
 void check_max_steps(int max_steps) {
   if (max_steps < 1)
-    throw Error("--max-steps must be at least 1, got " + std::to_string(max_steps), ErrorKind::kUsage);
+    throw Error("--max-steps must be at least 1, got " + std::to_string(max_steps),
+                ErrorKind::kUsage);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -56,30 +57,32 @@ ProgressCallback progress_printer(std::ostream& log, const std::string& what) {
     if (decile <= state->second) return;
     state->second = decile;
     log << "spacetrace: " << what << " " << done << "/" << total << " rays (" << 10 * decile
-        << "%)\n" << std::flush;
+        << "%)\n"
+        << std::flush;
   };
 }
 
-nlohmann::json boundary_label(const PackedMesh& mesh, int32_t id) {
+nlohmann::ordered_json boundary_label(const PackedMesh& mesh, int32_t id) {
   if (id >= 0 && static_cast<size_t>(id) < mesh.boundary_names.size() &&
       !mesh.boundary_names[id].empty())
     return mesh.boundary_names[id];
   return id;
 }
 
-nlohmann::json ray_json(const PackedMesh& mesh, const RayHit& hit) {
-  nlohmann::json j;
+nlohmann::ordered_json ray_json(const PackedMesh& mesh, const RayHit& hit) {
+  nlohmann::ordered_json j;
   j["status"] = ray_status_name(hit.status);
   if (hit.status == RayStatus::kOutside || hit.base < 0) {
     j["hit"] = nullptr;
   } else {
     const Vec3 c = chart_point(mesh, hit.base, hit.position);
     const Vec4 e = embedding_point(mesh, hit.base, hit.position);
-    j["hit"] = {{"chart", {c[0], c[1], c[2]}},
-                {"embedding", {e[0], e[1], e[2], e[3]}},
-                {"boundary", hit.status == RayStatus::kBoundary ? boundary_label(mesh, hit.boundary_id)
-                                                                 : nlohmann::json(nullptr)},
-                {"tet", hit.base / kBasesPerTet}};
+    j["hit"] = {
+        {"chart", {c[0], c[1], c[2]}},
+        {"embedding", {e[0], e[1], e[2], e[3]}},
+        {"boundary", hit.status == RayStatus::kBoundary ? boundary_label(mesh, hit.boundary_id)
+                                                        : nlohmann::ordered_json(nullptr)},
+        {"tet", hit.base / kBasesPerTet}};
   }
   j["length"] = hit.length;
   j["crossings"] = hit.crossings;
@@ -108,11 +111,13 @@ struct Size {
 
 Size parse_size(const std::string& text) {
   const size_t x = text.find('x');
-  if (x == std::string::npos) throw Error("--size must be WxH, not '" + text + "'", ErrorKind::kUsage);
+  if (x == std::string::npos)
+    throw Error("--size must be WxH, not '" + text + "'", ErrorKind::kUsage);
   const double w = parse_number(text.substr(0, x), "--size width");
   const double h = parse_number(text.substr(x + 1), "--size height");
   if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw Error("--size must be WxH with whole numbers 1..16384, not '" + text + "'", ErrorKind::kUsage);
+    throw Error("--size must be WxH with whole numbers 1..16384, not '" + text + "'",
+                ErrorKind::kUsage);
   return {static_cast<int>(w), static_cast<int>(h)};
 }
 
@@ -124,10 +129,12 @@ Vec3 parse_vec3(const std::string& text, const std::string& option) {
   std::string part;
   int n = 0;
   while (std::getline(s, part, ',')) {
-    if (n == 3) throw Error(option + " must be X,Y,Z (three numbers), not '" + text + "'", ErrorKind::kUsage);
+    if (n == 3)
+      throw Error(option + " must be X,Y,Z (three numbers), not '" + text + "'", ErrorKind::kUsage);
     v[n++] = parse_number(part, option);
   }
-  if (n != 3) throw Error(option + " must be X,Y,Z (three numbers), not '" + text + "'", ErrorKind::kUsage);
+  if (n != 3)
+    throw Error(option + " must be X,Y,Z (three numbers), not '" + text + "'", ErrorKind::kUsage);
   return v;
 }
 
@@ -148,13 +155,15 @@ void run_render(const RenderCommand& command, std::ostream& log) {
   const PackedMesh mesh = load_tracer_mesh(command.mesh);
   const PointLocator locator(mesh);
   const Camera camera(mesh, locator, spec);
-  auto walker = make_walker(mesh, command.device, precision,
-                            [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; });
+  auto walker = make_walker(mesh, command.device, precision, [&log](const std::string& notice) {
+    log << "spacetrace: " << notice << "\n";
+  });
   log << "spacetrace: rendering " << size.width << "x" << size.height << " on "
       << walker->description() << " (geodesics of a spatial slice, not light in spacetime)\n";
   const std::vector<RayStart> rays = camera.all_rays();
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<RayHit> hits = walker->walk(rays, command.max_steps, progress_printer(log, "traced"));
+  const std::vector<RayHit> hits =
+      walker->walk(rays, command.max_steps, progress_printer(log, "traced"));
   const double seconds = seconds_since(start);
   size_t counts[5] = {0, 0, 0, 0, 0};
   double crossings = 0;
@@ -175,9 +184,11 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
   const bool many = !command.rays_file.empty();
   if (many && (!command.from.empty() || !command.dir.empty()))
     throw Error("ray takes either --from/--dir or --rays, not both", ErrorKind::kUsage);
-  if (many && !command.json) throw Error("ray --rays needs --json (one JSON object per line)", ErrorKind::kUsage);
+  if (many && !command.json)
+    throw Error("ray --rays needs --json (one JSON object per line)", ErrorKind::kUsage);
   if (!many && (command.from.empty() || command.dir.empty()))
-    throw Error("ray needs --from X,Y,Z and --dir DX,DY,DZ (or --rays FILE --json)", ErrorKind::kUsage);
+    throw Error("ray needs --from X,Y,Z and --dir DX,DY,DZ (or --rays FILE --json)",
+                ErrorKind::kUsage);
   const std::optional<Precision> precision = precision_of(command.precision);
 
   // Parse all input before the (possibly slow) mesh load, so bad input fails fast.
@@ -190,10 +201,11 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       std::istringstream fields(line);
       std::vector<std::string> words;
       for (std::string w; fields >> w;) words.push_back(w);
-      if (words.empty()) throw Error(command.rays_file + ":" + std::to_string(number) + ": empty line");
+      if (words.empty())
+        throw Error(command.rays_file + ":" + std::to_string(number) + ": empty line");
       if (words.size() != 6)
-        throw Error(command.rays_file + ":" + std::to_string(number) + ": expected 'x y z dx dy dz', got " +
-                    std::to_string(words.size()) + " fields");
+        throw Error(command.rays_file + ":" + std::to_string(number) +
+                    ": expected 'x y z dx dy dz', got " + std::to_string(words.size()) + " fields");
       Vec3 from{}, dir{};
       for (int c = 0; c < 3; ++c) {
         const std::string where = command.rays_file + ":" + std::to_string(number);
@@ -225,10 +237,11 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       starts.push_back(*ray);
     }
   }
-  auto walker = make_walker(mesh, command.device, precision,
-                            [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; });
-  const std::vector<RayHit> hits =
-      walker->walk(starts, command.max_steps, many ? progress_printer(log, "traced") : ProgressCallback{});
+  auto walker = make_walker(mesh, command.device, precision, [&log](const std::string& notice) {
+    log << "spacetrace: " << notice << "\n";
+  });
+  const std::vector<RayHit> hits = walker->walk(
+      starts, command.max_steps, many ? progress_printer(log, "traced") : ProgressCallback{});
   for (size_t n = 0; n < requests.size(); ++n) {
     RayHit hit;
     if (start_of[n] >= 0) {

@@ -12,10 +12,14 @@ namespace spacemesh {
 
 const char* ray_status_name(RayStatus status) {
   switch (status) {
-    case RayStatus::kBoundary: return "boundary";
-    case RayStatus::kMaxSteps: return "max_steps";
-    case RayStatus::kDegenerate: return "degenerate";
-    case RayStatus::kOutside: return "outside";
+    case RayStatus::kBoundary:
+      return "boundary";
+    case RayStatus::kMaxSteps:
+      return "max_steps";
+    case RayStatus::kDegenerate:
+      return "degenerate";
+    case RayStatus::kOutside:
+      return "outside";
   }
   return "degenerate";
 }

@@ -11,24 +11,24 @@
 namespace spacemesh {
 
 // Namespaces cannot be template arguments, so each instantiation is wrapped in a traits struct.
-#define SPACEMESH_KERNEL_TRAITS(TRAITS, NS, REAL)                                              \
-  struct TRAITS {                                                                              \
-    using real = REAL;                                                                         \
-    using sm_base = NS::sm_base;                                                               \
-    using sm_ray_start = NS::sm_ray_start;                                                     \
-    using sm_ray_hit = NS::sm_ray_hit;                                                         \
-    using sm_ray = NS::sm_ray;                                                                 \
-    static sm_ray_hit sm_walk_ray(const sm_base* bases, const int32_t* face_boundary,          \
-                                  int32_t base_count, sm_ray_start start, int32_t max_steps) { \
-      return NS::sm_walk_ray(bases, face_boundary, base_count, start, max_steps);              \
-    }                                                                                          \
-    static void sm_ray_init(sm_ray* ray, sm_ray_start start, int32_t base_count) {             \
-      NS::sm_ray_init(ray, start, base_count);                                                 \
-    }                                                                                          \
+#define SPACEMESH_KERNEL_TRAITS(TRAITS, NS, REAL)                                               \
+  struct TRAITS {                                                                               \
+    using real = REAL;                                                                          \
+    using sm_base = NS::sm_base;                                                                \
+    using sm_ray_start = NS::sm_ray_start;                                                      \
+    using sm_ray_hit = NS::sm_ray_hit;                                                          \
+    using sm_ray = NS::sm_ray;                                                                  \
+    static sm_ray_hit sm_walk_ray(const sm_base* bases, const int32_t* face_boundary,           \
+                                  int32_t base_count, sm_ray_start start, int32_t max_steps) {  \
+      return NS::sm_walk_ray(bases, face_boundary, base_count, start, max_steps);               \
+    }                                                                                           \
+    static void sm_ray_init(sm_ray* ray, sm_ray_start start, int32_t base_count) {              \
+      NS::sm_ray_init(ray, start, base_count);                                                  \
+    }                                                                                           \
     static void sm_walk_step(const sm_base* bases, const int32_t* face_boundary, sm_ray* ray) { \
-      NS::sm_walk_step(bases, face_boundary, ray);                                             \
-    }                                                                                          \
-    static sm_ray_hit sm_ray_result(const sm_ray* ray) { return NS::sm_ray_result(ray); }      \
+      NS::sm_walk_step(bases, face_boundary, ray);                                              \
+    }                                                                                           \
+    static sm_ray_hit sm_ray_result(const sm_ray* ray) { return NS::sm_ray_result(ray); }       \
   };
 SPACEMESH_KERNEL_TRAITS(KernelDouble, kernel_double, double)
 SPACEMESH_KERNEL_TRAITS(KernelFloat, kernel_float, float)
@@ -40,9 +40,16 @@ std::vector<typename K::sm_base> kernel_bases(const PackedMesh& mesh) {
   std::vector<typename K::sm_base> out(mesh.bases.size());
   for (size_t n = 0; n < out.size(); ++n) {
     const PackedBase& b = mesh.bases[n];
-    out[n] = {static_cast<R>(b.d), static_cast<R>(b.g), static_cast<R>(b.h),
-              static_cast<R>(b.i), static_cast<R>(b.j), static_cast<R>(b.k),
-              b.next, b.prev, b.pair, b.cpair};
+    out[n] = {static_cast<R>(b.d),
+              static_cast<R>(b.g),
+              static_cast<R>(b.h),
+              static_cast<R>(b.i),
+              static_cast<R>(b.j),
+              static_cast<R>(b.k),
+              b.next,
+              b.prev,
+              b.pair,
+              b.cpair};
   }
   return out;
 }
@@ -66,9 +73,15 @@ template <typename Hit>
 RayHit from_kernel_hit(const Hit& hit) {
   RayHit out;
   switch (hit.status) {
-    case SM_STATUS_BOUNDARY: out.status = RayStatus::kBoundary; break;
-    case SM_STATUS_MAX_STEPS: out.status = RayStatus::kMaxSteps; break;
-    default: out.status = RayStatus::kDegenerate; break;
+    case SM_STATUS_BOUNDARY:
+      out.status = RayStatus::kBoundary;
+      break;
+    case SM_STATUS_MAX_STEPS:
+      out.status = RayStatus::kMaxSteps;
+      break;
+    default:
+      out.status = RayStatus::kDegenerate;
+      break;
   }
   out.base = hit.base;
   out.position = {static_cast<double>(hit.u), static_cast<double>(hit.v),

@@ -91,13 +91,13 @@ class OpenClWalker : public Walker {
     const auto bases = kernel_bases<K>(mesh);
     base_count_ = static_cast<cl_int>(bases.size());
     bases_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                            bases.size() * sizeof(bases[0]), const_cast<void*>(static_cast<const void*>(bases.data())),
-                            &status);
+                            bases.size() * sizeof(bases[0]),
+                            const_cast<void*>(static_cast<const void*>(bases.data())), &status);
     check(status, "clCreateBuffer(bases)");
     std::vector<cl_int> face_boundary(mesh.face_boundary.begin(), mesh.face_boundary.end());
-    face_boundary_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                                    face_boundary.size() * sizeof(cl_int), face_boundary.data(),
-                                    &status);
+    face_boundary_ =
+        clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                       face_boundary.size() * sizeof(cl_int), face_boundary.data(), &status);
     check(status, "clCreateBuffer(face_boundary)");
   }
 
@@ -125,8 +125,8 @@ class OpenClWalker : public Walker {
       cl_mem start_buffer = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
                                            count * sizeof(starts[0]), starts.data(), &status);
       check(status, "clCreateBuffer(rays)");
-      cl_mem hit_buffer = clCreateBuffer(context_, CL_MEM_WRITE_ONLY, count * sizeof(results[0]),
-                                         nullptr, &status);
+      cl_mem hit_buffer =
+          clCreateBuffer(context_, CL_MEM_WRITE_ONLY, count * sizeof(results[0]), nullptr, &status);
       if (status != CL_SUCCESS) clReleaseMemObject(start_buffer);
       check(status, "clCreateBuffer(hits)");
       const cl_int ray_count = static_cast<cl_int>(count);
@@ -197,23 +197,26 @@ class OpenClWalker : public Walker {
     const size_t one = 1;
     status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
     if (status == CL_SUCCESS)
-      status = clEnqueueNDRangeKernel(queue_, layout, 1, nullptr, &one, nullptr, 0, nullptr, nullptr);
+      status =
+          clEnqueueNDRangeKernel(queue_, layout, 1, nullptr, &one, nullptr, 0, nullptr, nullptr);
     if (status == CL_SUCCESS)
-      status = clEnqueueReadBuffer(queue_, out, CL_TRUE, 0, sizeof sizes, sizes, 0, nullptr, nullptr);
+      status =
+          clEnqueueReadBuffer(queue_, out, CL_TRUE, 0, sizeof sizes, sizes, 0, nullptr, nullptr);
     clReleaseMemObject(out);
     clReleaseKernel(layout);
     check(status, "running sm_layout");
-    const cl_int expected[5] = {
-        static_cast<cl_int>(sizeof(typename K::sm_base)),
-        static_cast<cl_int>(sizeof(typename K::sm_ray_start)),
-        static_cast<cl_int>(sizeof(typename K::sm_ray_hit)),
-        static_cast<cl_int>(offsetof(typename K::sm_base, cpair)),
-        static_cast<cl_int>(offsetof(typename K::sm_ray_hit, steps))};
+    const cl_int expected[5] = {static_cast<cl_int>(sizeof(typename K::sm_base)),
+                                static_cast<cl_int>(sizeof(typename K::sm_ray_start)),
+                                static_cast<cl_int>(sizeof(typename K::sm_ray_hit)),
+                                static_cast<cl_int>(offsetof(typename K::sm_base, cpair)),
+                                static_cast<cl_int>(offsetof(typename K::sm_ray_hit, steps))};
     for (int n = 0; n < 5; ++n)
       if (sizes[n] != expected[n])
-        throw Error("OpenCL: device " + device_name_ + " lays out the kernel structs differently "
-                    "from the host (field " + std::to_string(n) + ": " + std::to_string(sizes[n]) +
-                    " vs " + std::to_string(expected[n]) + " bytes)");
+        throw Error("OpenCL: device " + device_name_ +
+                    " lays out the kernel structs differently "
+                    "from the host (field " +
+                    std::to_string(n) + ": " + std::to_string(sizes[n]) + " vs " +
+                    std::to_string(expected[n]) + " bytes)");
   }
 
   std::string device_name_;
@@ -237,7 +240,8 @@ std::vector<OpenClDeviceInfo> list_opencl_devices() {
     for (size_t d = 0; d < device_ids.size(); ++d)
       result.push_back({static_cast<int>(p), static_cast<int>(d),
                         platform_string(platform_ids[p], CL_PLATFORM_NAME),
-                        device_string(device_ids[d], CL_DEVICE_NAME), device_has_fp64(device_ids[d])});
+                        device_string(device_ids[d], CL_DEVICE_NAME),
+                        device_has_fp64(device_ids[d])});
   }
   return result;
 }
@@ -260,7 +264,8 @@ std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform,
   if (precision == Precision::kDouble) {
     if (!device_has_fp64(id))
       throw Error("OpenCL: device " + name + " has no cl_khr_fp64; use --precision float");
-    return std::make_unique<OpenClWalker<KernelDouble>>(mesh, platform_ids[platform], id, name, true);
+    return std::make_unique<OpenClWalker<KernelDouble>>(mesh, platform_ids[platform], id, name,
+                                                        true);
   }
   return std::make_unique<OpenClWalker<KernelFloat>>(mesh, platform_ids[platform], id, name, false);
 }

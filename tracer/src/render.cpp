@@ -15,11 +15,16 @@ namespace spacemesh {
 
 ShadeSpec parse_shade(const std::string& text) {
   ShadeSpec spec;
-  if (text == "checker") spec.kind = ShadeKind::kChecker;
-  else if (text == "position") spec.kind = ShadeKind::kPosition;
-  else if (text == "boundary") spec.kind = ShadeKind::kBoundary;
-  else if (text == "depth") spec.kind = ShadeKind::kDepth;
-  else if (text == "steps") spec.kind = ShadeKind::kSteps;
+  if (text == "checker")
+    spec.kind = ShadeKind::kChecker;
+  else if (text == "position")
+    spec.kind = ShadeKind::kPosition;
+  else if (text == "boundary")
+    spec.kind = ShadeKind::kBoundary;
+  else if (text == "depth")
+    spec.kind = ShadeKind::kDepth;
+  else if (text == "steps")
+    spec.kind = ShadeKind::kSteps;
   else if (text.rfind("texture:", 0) == 0 && text.size() > 8) {
     spec.kind = ShadeKind::kTexture;
     spec.texture_path = text.substr(8);
@@ -103,7 +108,8 @@ RgbImage shade_hits(const PackedMesh& mesh, const std::vector<RayHit>& hits, int
   if (shade.kind == ShadeKind::kTexture) texture = read_image(shade.texture_path);
 
   // Ranges for the normalised shades.
-  Vec4 lower{INFINITY, INFINITY, INFINITY, INFINITY}, upper{-INFINITY, -INFINITY, -INFINITY, -INFINITY};
+  Vec4 lower{INFINITY, INFINITY, INFINITY, INFINITY},
+      upper{-INFINITY, -INFINITY, -INFINITY, -INFINITY};
   for (const Vec4& p : mesh.embedding)
     for (int c = 0; c < 4; ++c) {
       lower[c] = std::min(lower[c], p[c]);
@@ -153,16 +159,19 @@ RgbImage shade_hits(const PackedMesh& mesh, const std::vector<RayHit>& hits, int
           break;
         }
         case ShadeKind::kSteps: {
-          const double t = max_crossings > 0 ? static_cast<double>(hit.crossings) / max_crossings : 0;
+          const double t =
+              max_crossings > 0 ? static_cast<double>(hit.crossings) / max_crossings : 0;
           put(px, t, 1 - std::abs(2 * t - 1), 1 - t);
           break;
         }
         case ShadeKind::kTexture: {
           // Equirectangular: longitude across, latitude down, seen from the boundary's centre.
-          const Angles a = angles_about(chart_point(mesh, hit.base, hit.position), centres[hit.boundary_id]);
-          const int tx = std::clamp(static_cast<int>((a.phi + M_PI) / (2 * M_PI) * texture.width), 0,
-                                    texture.width - 1);
-          const int ty = std::clamp(static_cast<int>(a.theta / M_PI * texture.height), 0, texture.height - 1);
+          const Angles a =
+              angles_about(chart_point(mesh, hit.base, hit.position), centres[hit.boundary_id]);
+          const int tx = std::clamp(static_cast<int>((a.phi + M_PI) / (2 * M_PI) * texture.width),
+                                    0, texture.width - 1);
+          const int ty =
+              std::clamp(static_cast<int>(a.theta / M_PI * texture.height), 0, texture.height - 1);
           std::copy(texture.at(tx, ty), texture.at(tx, ty) + 3, px);
           break;
         }
@@ -176,9 +185,9 @@ void write_hits_exr(const PackedMesh& mesh, const std::vector<RayHit>& hits, int
   if (hits.size() != static_cast<size_t>(width) * height)
     throw Error(path + ": " + std::to_string(hits.size()) + " hits for a " + std::to_string(width) +
                 "x" + std::to_string(height) + " image");
-  const char* names[] = {"embedding.x", "embedding.y", "embedding.z", "embedding.w", "chart.x",
-                         "chart.y",     "chart.z",     "boundary",    "length",      "crossings",
-                         "status"};
+  const char* names[] = {"embedding.x", "embedding.y", "embedding.z", "embedding.w",
+                         "chart.x",     "chart.y",     "chart.z",     "boundary",
+                         "length",      "crossings",   "status"};
   constexpr int kChannels = 11;
   std::vector<std::vector<float>> layers(kChannels, std::vector<float>(hits.size(), NAN));
   for (size_t n = 0; n < hits.size(); ++n) {

@@ -16,6 +16,7 @@ namespace spacemesh {
 struct Resolution {
   double max_volume = 0;   // chart volume bound per tet (TetGen -a); 0 = none
   double quality = 1.5;    // TetGen radius-edge bound (-q); 0 = no quality refinement
+  double min_dihedral = 10;  // TetGen minimum dihedral angle in degrees (-q R/D), against slivers
   double max_edge = 0;     // bound on every tet's longest edge, measured in R^4; 0 = none
   double tolerance = 0;    // bound on embedding vs linear interpolation, in R^4; 0 = none
   int sphere_subdivisions = -1;  // icosphere level for ball/shell boundaries; -1 = from sizes

@@ -24,6 +24,7 @@ using TetUnsuitable = std::function<bool(const Vec3& a, const Vec3& b, const Vec
 
 struct TetgenOptions {
   double quality = 1.5;    // radius-edge bound, 0 = none
+  double min_dihedral = 10;  // degrees; TetGen's -q R/D second value, removes chart slivers
   double max_volume = 0;   // 0 = none
   bool quiet = true;
   TetUnsuitable unsuitable;  // optional user refinement criterion

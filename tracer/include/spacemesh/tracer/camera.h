@@ -42,7 +42,8 @@ inline constexpr int kStartSlot = 0;
 // parameter is arc length. Returns nullopt if the point is outside the mesh; throws Error
 // (naming `what`) for a zero or non-finite vector.
 std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& locator,
-                                  const Vec3& from, const Vec3& direction, const char* what = "--dir");
+                                  const Vec3& from, const Vec3& direction,
+                                  const char* what = "--dir");
 
 struct CameraSpec {
   Vec3 eye{0, 0, 0};
@@ -69,7 +70,7 @@ class Camera {
 
  private:
   CameraSpec spec_;
-  RayStart start_;  // eye position in its base
+  RayStart start_;                                    // eye position in its base
   std::array<double, 3> forward_{}, right_{}, up_{};  // barycentric, unit in the R^4 metric
   std::array<double, 9> metric_{};  // R^4 Gram matrix of the eye base's edges, row-major
   double tan_half_fov_ = 0;

@@ -56,7 +56,8 @@ class Walker {
 };
 
 // The CPU reference; threads = 0 means all hardware threads.
-std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh, Precision precision = Precision::kDouble,
+std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh,
+                                        Precision precision = Precision::kDouble,
                                         unsigned threads = 0);
 
 struct OpenClDeviceInfo {
