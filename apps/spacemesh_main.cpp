@@ -49,7 +49,8 @@ void split_param(const std::string& text, SpaceSpec& spec) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"spacemesh: build piecewise-linear space-meshes of curved 3D spaces embedded in R^4"};
+  CLI::App app{
+      "spacemesh: build piecewise-linear space-meshes of curved 3D spaces embedded in R^4"};
   app.require_subcommand(1);
   app.footer(spaces_help());
 
@@ -112,7 +113,8 @@ int main(int argc, char** argv) {
         if (!cli.domain.empty()) spec.domain = cli.domain;
         if (gen->count("--max-volume")) spec.resolution.max_volume = cli.resolution.max_volume;
         if (gen->count("--quality")) spec.resolution.quality = cli.resolution.quality;
-        if (gen->count("--min-dihedral")) spec.resolution.min_dihedral = cli.resolution.min_dihedral;
+        if (gen->count("--min-dihedral"))
+          spec.resolution.min_dihedral = cli.resolution.min_dihedral;
         if (gen->count("--max-edge")) spec.resolution.max_edge = cli.resolution.max_edge;
         if (gen->count("--tolerance")) spec.resolution.tolerance = cli.resolution.tolerance;
         if (gen->count("--steps")) spec.steps = cli.steps;
@@ -123,8 +125,14 @@ int main(int argc, char** argv) {
       if (space_name.empty() && spec_file.empty())
         throw Error("generate needs a space name or --spec FILE", ErrorKind::kUsage);
       for (const std::string& p : params) split_param(p, spec);
-      const struct { const char* option; const char* name; double value; } sugar[] = {
-          {"--rs", "rs", rs}, {"--r-in", "r_in", r_in}, {"--r-out", "r_out", r_out}, {"--k", "k", k}};
+      const struct {
+        const char* option;
+        const char* name;
+        double value;
+      } sugar[] = {{"--rs", "rs", rs},
+                   {"--r-in", "r_in", r_in},
+                   {"--r-out", "r_out", r_out},
+                   {"--k", "k", k}};
       for (const auto& s : sugar)
         if (gen->count(s.option)) spec.parameters[s.name] = s.value;
       if (!map_text.empty()) {
@@ -144,11 +152,11 @@ int main(int argc, char** argv) {
       if (!boundary_out.empty()) write_boundary_vtp(result.mesh, boundary_out);
       if (!bases_out.empty()) write_bases_file(result.mesh, bases_out);
       const std::chrono::duration<double> writing = std::chrono::steady_clock::now() - write_start;
-      std::printf("%s: %zu vertices, %zu tets; TetGen %.3f s, overhead %.3f s, checks %.3f s, "
-                  "write %.3f s; max embedding deviation %.3g\n",
-                  output.c_str(), result.mesh.chart.size(), result.mesh.tets.size(),
-                  result.tetgen_seconds, result.overhead_seconds, result.checks.seconds,
-                  writing.count(), result.max_deviation);
+      std::printf(
+          "%s: %zu vertices, %zu tets; TetGen %.3f s, overhead %.3f s, checks %.3f s, "
+          "write %.3f s; max embedding deviation %.3g\n",
+          output.c_str(), result.mesh.chart.size(), result.mesh.tets.size(), result.tetgen_seconds,
+          result.overhead_seconds, result.checks.seconds, writing.count(), result.max_deviation);
       return 0;
     }
     const SpaceMesh mesh = read_vtu(mesh_file);

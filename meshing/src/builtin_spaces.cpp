@@ -12,7 +12,9 @@ namespace spacemesh {
 
 namespace {
 
-double norm3(const Vec3& p) { return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]); }
+double norm3(const Vec3& p) {
+  return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+}
 
 std::vector<SpaceInfo> make_tetgen_spaces() {
   std::vector<SpaceInfo> s;
@@ -104,10 +106,12 @@ double domain_volume(const Domain& d) {
     case Domain::Kind::kBox:
       return (d.box_max[0] - d.box_min[0]) * (d.box_max[1] - d.box_min[1]) *
              (d.box_max[2] - d.box_min[2]);
-    case Domain::Kind::kBall: return 4.0 / 3.0 * M_PI * std::pow(d.outer_radius, 3);
+    case Domain::Kind::kBall:
+      return 4.0 / 3.0 * M_PI * std::pow(d.outer_radius, 3);
     case Domain::Kind::kShell:
       return 4.0 / 3.0 * M_PI * (std::pow(d.outer_radius, 3) - std::pow(d.inner_radius, 3));
-    case Domain::Kind::kSurfaces: return 0;
+    case Domain::Kind::kSurfaces:
+      return 0;
   }
   return 0;
 }
@@ -155,7 +159,8 @@ BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
   s.resolution = spec.resolution;
   const std::string& name = spec.space;
   if (name != "expr" && name != "surfaces") require_known_parameters(spec, info);
-  for (const ParameterInfo& p : info.parameters) s.parameters[p.name] = param(spec, p.name, p.default_value);
+  for (const ParameterInfo& p : info.parameters)
+    s.parameters[p.name] = param(spec, p.name, p.default_value);
 
   if (name == "flat") {
     s.domain = domain_or_default(spec, info);
@@ -171,8 +176,9 @@ BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
     require(rs > 0, "blackhole: rs must be > 0, got " + number(rs));
     require(r_in >= rs, "blackhole: r_in must be >= rs (" + number(rs) + "), got " + number(r_in));
     require(r_out > r_in, "blackhole: r_out must be > r_in, got " + number(r_out));
-    require(spec.domain.empty(), "blackhole fixes its own domain (the shell r_in..r_out); use "
-                                 "--r-in/--r-out instead of --domain");
+    require(spec.domain.empty(),
+            "blackhole fixes its own domain (the shell r_in..r_out); use "
+            "--r-in/--r-out instead of --domain");
     s.parameters = {{"rs", rs}, {"r_in", r_in}, {"r_out", r_out}};
     s.domain.kind = Domain::Kind::kShell;
     s.domain.inner_radius = r_in;
@@ -218,7 +224,8 @@ BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
     const double k = param(spec, "k", 1.0);
     require(std::isfinite(k), "hypercone: k must be finite");
     s.domain = domain_or_default(spec, info);
-    require(s.domain.kind != Domain::Kind::kBox, "hypercone: --domain must be ball:R or shell:R0,R1");
+    require(s.domain.kind != Domain::Kind::kBox,
+            "hypercone: --domain must be ball:R or shell:R0,R1");
     plan_domain_spheres(s);
     s.embedding.map = [k](const Vec3& p) { return Vec4{p[0], p[1], p[2], k * norm3(p)}; };
     s.chart = info.chart;
@@ -227,9 +234,8 @@ BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
     ExpressionSpec e;
     e.parameters = spec.parameters;
     if (!spec.map_expressions.empty()) {
-      require(spec.map_expressions.size() == 4,
-              "--map needs four expressions X;Y;Z;W, got " +
-                  std::to_string(spec.map_expressions.size()));
+      require(spec.map_expressions.size() == 4, "--map needs four expressions X;Y;Z;W, got " +
+                                                    std::to_string(spec.map_expressions.size()));
       for (int c = 0; c < 4; ++c) e.components[c] = spec.map_expressions[c];
     } else {
       e.w = spec.w_expression;

@@ -22,11 +22,11 @@ struct SpherePlan {
 struct BuiltinSpace {
   Domain domain;
   Embedding embedding;
-  std::vector<std::string> boundary_names;  // by boundary id
-  std::vector<SpherePlan> spheres;          // boundaries that lie on chart spheres
-  Resolution resolution;                    // the spec's, with the space's defaults filled in
-  std::map<std::string, double> parameters; // resolved parameters, defaults included
-  std::string chart;                        // description for metadata
+  std::vector<std::string> boundary_names;   // by boundary id
+  std::vector<SpherePlan> spheres;           // boundaries that lie on chart spheres
+  Resolution resolution;                     // the spec's, with the space's defaults filled in
+  std::map<std::string, double> parameters;  // resolved parameters, defaults included
+  std::string chart;                         // description for metadata
 };
 
 BuiltinSpace resolve_builtin_space(const SpaceSpec& spec);

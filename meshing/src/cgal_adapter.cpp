@@ -97,7 +97,8 @@ SurfaceReport check_surface(const TriangleSurface& surface) {
   std::map<std::pair<int32_t, int32_t>, std::vector<int32_t>> edge_faces;
   for (size_t f = 0; f < surface.faces.size(); ++f)
     for (int k = 0; k < 3; ++k) {
-      const std::pair<int32_t, int32_t> e = std::minmax(surface.faces[f][k], surface.faces[f][(k + 1) % 3]);
+      const std::pair<int32_t, int32_t> e =
+          std::minmax(surface.faces[f][k], surface.faces[f][(k + 1) % 3]);
       edge_faces[e].push_back(static_cast<int32_t>(f));
     }
   for (const auto& [edge, faces] : edge_faces) {
@@ -106,8 +107,7 @@ SurfaceReport check_surface(const TriangleSurface& surface) {
       report.border_faces.push_back(faces[0]);
     } else if (faces.size() > 2) {
       report.manifold = false;
-      report.non_manifold_faces.insert(report.non_manifold_faces.end(), faces.begin(),
-                                       faces.end());
+      report.non_manifold_faces.insert(report.non_manifold_faces.end(), faces.begin(), faces.end());
     }
   }
   auto unique_sorted = [](std::vector<int32_t>& v) {

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
@@ -73,9 +73,9 @@ CheckResult check_finite(const SpaceMesh& m, const CheckOptions& o) {
 }
 
 CheckResult check_orientation(const SpaceMesh& m, const CheckOptions& o) {
-  CheckResult r = make("chart_orientation",
-                       "every tet is positively oriented in the chart (CGAL exact orientation)",
-                       "tet");
+  CheckResult r =
+      make("chart_orientation",
+           "every tet is positively oriented in the chart (CGAL exact orientation)", "tet");
   Recorder rec{r, o.max_offenders};
   const std::vector<int8_t> signs = cgal::exact_tet_orientations(m.chart, m.tets);
   for (size_t t = 0; t < signs.size(); ++t)
@@ -294,9 +294,9 @@ CheckResult check_vertex_links(const SpaceMesh& m, const CheckOptions& o) {
 // For meshes built from prisms: every quad shared by two prisms is split by the same diagonal on
 // both sides, and each prism's tets use exactly one diagonal per quad.
 CheckResult check_prism_splits(const SpaceMesh& m, const CheckOptions& o) {
-  CheckResult r = make("prism_splits",
-                       "every quad shared by two prisms is split by the same diagonal on both sides",
-                       "prism");
+  CheckResult r =
+      make("prism_splits",
+           "every quad shared by two prisms is split by the same diagonal on both sides", "prism");
   Recorder rec{r, o.max_offenders};
   const PrismRecord& pr = m.prisms;
   if (pr.prism_vertices.empty()) {
@@ -400,8 +400,7 @@ CheckReport check_mesh(const SpaceMesh& mesh, const CheckOptions& options) {
     skipped.applicable = false;
     report.results.push_back(skipped);
   }
-  report.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }
 

@@ -74,9 +74,15 @@ std::string format_domain(const Domain& d) {
       s << "box:" << d.box_min[0] << "," << d.box_min[1] << "," << d.box_min[2] << ","
         << d.box_max[0] << "," << d.box_max[1] << "," << d.box_max[2];
       break;
-    case Domain::Kind::kBall: s << "ball:" << d.outer_radius; break;
-    case Domain::Kind::kShell: s << "shell:" << d.inner_radius << "," << d.outer_radius; break;
-    case Domain::Kind::kSurfaces: s << "surfaces"; break;
+    case Domain::Kind::kBall:
+      s << "ball:" << d.outer_radius;
+      break;
+    case Domain::Kind::kShell:
+      s << "shell:" << d.inner_radius << "," << d.outer_radius;
+      break;
+    case Domain::Kind::kSurfaces:
+      s << "surfaces";
+      break;
   }
   return s.str();
 }

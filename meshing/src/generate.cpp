@@ -38,7 +38,9 @@ int sphere_level(double radius, double target_edge) {
   return std::clamp(level, 2, 6);
 }
 
-double regular_edge_for_volume(double volume) { return std::cbrt(6.0 * std::sqrt(2.0) * volume); }
+double regular_edge_for_volume(double volume) {
+  return std::cbrt(6.0 * std::sqrt(2.0) * volume);
+}
 
 Plc build_plc(const BuiltinSpace& space, const SurfaceLoader& load_surface) {
   Plc plc;
@@ -75,8 +77,10 @@ Plc build_plc(const BuiltinSpace& space, const SurfaceLoader& load_surface) {
       }
       for (size_t i = 1; i < surfaces.size(); ++i) {
         if (!surface_inside(surfaces[i], surfaces[0]))
-          throw Error(d.surface_files[i] + ": the inner surface is not strictly inside the outer "
-                      "surface " + d.surface_files[0] + " (it pokes out or touches it)");
+          throw Error(d.surface_files[i] +
+                      ": the inner surface is not strictly inside the outer "
+                      "surface " +
+                      d.surface_files[0] + " (it pokes out or touches it)");
         for (size_t j = 1; j < i; ++j)
           if (surface_inside(surfaces[i], surfaces[j]) || surface_inside(surfaces[j], surfaces[i]))
             throw Error(d.surface_files[i] + " and " + d.surface_files[j] +
@@ -199,7 +203,9 @@ std::vector<double> tet_deviations(const SpaceMesh& mesh, const Embedding& embed
   return dev;
 }
 
-Embedding space_embedding(const SpaceSpec& spec) { return resolve_builtin_space(spec).embedding; }
+Embedding space_embedding(const SpaceSpec& spec) {
+  return resolve_builtin_space(spec).embedding;
+}
 
 GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& options,
                               const SurfaceLoader& load_surface) {
@@ -244,9 +250,9 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     for (int pass = 0; (by_edge || by_deviation) && pass < res.max_refine_passes; ++pass) {
       size_t flagged = 0;
       for (const Tet& t : mesh.tets)
-        if (tet_needs_refinement({mesh.chart[t[0]], mesh.chart[t[1]], mesh.chart[t[2]],
-                                  mesh.chart[t[3]]},
-                                 space.embedding, res))
+        if (tet_needs_refinement(
+                {mesh.chart[t[0]], mesh.chart[t[1]], mesh.chart[t[2]], mesh.chart[t[3]]},
+                space.embedding, res))
           ++flagged;
       if (flagged == 0) break;
       const size_t before = mesh.tets.size();

@@ -67,7 +67,9 @@ size_t orient_tets_positively(SpaceMesh& mesh) {
 }
 
 namespace {
-Eigen::Vector4d to_eigen(const Vec4& p) { return {p[0], p[1], p[2], p[3]}; }
+Eigen::Vector4d to_eigen(const Vec4& p) {
+  return {p[0], p[1], p[2], p[3]};
+}
 }  // namespace
 
 double embedding_volume(const SpaceMesh& mesh, int32_t t) {

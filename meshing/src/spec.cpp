@@ -71,13 +71,20 @@ class SpecReader {
  private:
   static std::string type_name(const toml::node& n) {
     switch (n.type()) {
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a float";
-      case toml::node_type::boolean: return "a boolean";
-      case toml::node_type::array: return "an array";
-      case toml::node_type::table: return "a table";
-      default: return "a date or time";
+      case toml::node_type::string:
+        return "a string";
+      case toml::node_type::integer:
+        return "an integer";
+      case toml::node_type::floating_point:
+        return "a float";
+      case toml::node_type::boolean:
+        return "a boolean";
+      case toml::node_type::array:
+        return "an array";
+      case toml::node_type::table:
+        return "a table";
+      default:
+        return "a date or time";
     }
   }
   std::string source_;
@@ -86,8 +93,9 @@ class SpecReader {
 SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
                           const std::filesystem::path& base_dir) {
   SpecReader in(source);
-  in.only_keys(root, "", {"space", "domain", "parameters", "embedding", "surfaces", "resolution",
-                          "extrusion"});
+  in.only_keys(
+      root, "",
+      {"space", "domain", "parameters", "embedding", "surfaces", "resolution", "extrusion"});
   SpaceSpec spec;
   const toml::node* space = root.get("space");
   if (!space) in.fail("space", "missing (the name of a space, e.g. space = \"blackhole\")");
@@ -114,11 +122,13 @@ SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
     if (const toml::node* o = s->get("outer"))
       spec.outer_surface = resolve(in.string(*o, "surfaces.outer"));
     if (const toml::node* i = s->get("inner"))
-      for (const auto& f : in.strings(*i, "surfaces.inner")) spec.inner_surfaces.push_back(resolve(f));
+      for (const auto& f : in.strings(*i, "surfaces.inner"))
+        spec.inner_surfaces.push_back(resolve(f));
   }
   if (const toml::table* r = in.table(root, "resolution")) {
-    in.only_keys(*r, "resolution.", {"max_volume", "max_edge", "quality", "min_dihedral", "tolerance",
-                                     "sphere_subdivisions", "max_refine_passes"});
+    in.only_keys(*r, "resolution.",
+                 {"max_volume", "max_edge", "quality", "min_dihedral", "tolerance",
+                  "sphere_subdivisions", "max_refine_passes"});
     Resolution& res = spec.resolution;
     if (auto n = r->get("max_volume")) res.max_volume = in.number(*n, "resolution.max_volume");
     if (auto n = r->get("max_edge")) res.max_edge = in.number(*n, "resolution.max_edge");

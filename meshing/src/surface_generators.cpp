@@ -24,14 +24,14 @@ TriangleSurface make_icosphere(double radius, int subdivisions) {
     throw Error("icosphere subdivisions must be in [0, 8], got " + std::to_string(subdivisions));
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   TriangleSurface s;
-  s.source = "icosphere(r=" + std::to_string(radius) + ", level=" + std::to_string(subdivisions) +
-             ")";
-  const Vec3 base[12] = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  s.source =
+      "icosphere(r=" + std::to_string(radius) + ", level=" + std::to_string(subdivisions) + ")";
+  const Vec3 base[12] = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
   for (const Vec3& p : base) s.vertices.push_back(scaled_unit(p, radius));
-  s.faces = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+  s.faces = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
              {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-             {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+             {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for (int level = 0; level < subdivisions; ++level) {
     std::map<std::pair<int32_t, int32_t>, int32_t> midpoint;
     auto mid = [&](int32_t a, int32_t b) {

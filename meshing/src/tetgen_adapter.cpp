@@ -59,13 +59,27 @@ void run_tetgen(const std::string& switches, tetgenio& in, tetgenio& out, double
   } catch (int code) {
     std::string reason;
     switch (code) {
-      case 1: reason = "out of memory"; break;
-      case 2: reason = "internal error"; break;
-      case 3: reason = "a self-intersection was detected in the input surfaces"; break;
-      case 4: reason = "a very small input feature size was detected"; break;
-      case 5: reason = "two very close input facets were detected"; break;
-      case 10: reason = "an input error was detected"; break;
-      default: reason = "exit code " + std::to_string(code); break;
+      case 1:
+        reason = "out of memory";
+        break;
+      case 2:
+        reason = "internal error";
+        break;
+      case 3:
+        reason = "a self-intersection was detected in the input surfaces";
+        break;
+      case 4:
+        reason = "a very small input feature size was detected";
+        break;
+      case 5:
+        reason = "two very close input facets were detected";
+        break;
+      case 10:
+        reason = "an input error was detected";
+        break;
+      default:
+        reason = "exit code " + std::to_string(code);
+        break;
     }
     throw Error("TetGen failed (switches '" + switches + "'): " + reason);
   }

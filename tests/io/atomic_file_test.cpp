@@ -1,10 +1,11 @@
 // Outputs appear whole or not at all.
+#include "spacemesh/io/atomic_file.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/error.h"
 

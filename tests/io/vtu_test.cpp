@@ -29,7 +29,7 @@ SpaceMesh sample(const std::string& space, double max_edge) {
 void expect_same_mesh(const SpaceMesh& a, const SpaceMesh& b) {
   ASSERT_EQ(a.chart.size(), b.chart.size());
   ASSERT_EQ(a.tets.size(), b.tets.size());
-  EXPECT_EQ(a.chart, b.chart);          // bit-identical: binary appended data
+  EXPECT_EQ(a.chart, b.chart);  // bit-identical: binary appended data
   EXPECT_EQ(a.embedding, b.embedding);
   EXPECT_EQ(a.tets, b.tets);
   EXPECT_EQ(a.neighbors, b.neighbors);
@@ -77,7 +77,8 @@ TEST(Vtu, SpecInFieldDataRegeneratesTheSameMesh) {
   const SpaceMesh back = read_vtu(path);
   GenerateOptions o;
   o.quiet = true;
-  const SpaceMesh again = generate_space(parse_spec_text(back.metadata.spec_toml, "field data"), o).mesh;
+  const SpaceMesh again =
+      generate_space(parse_spec_text(back.metadata.spec_toml, "field data"), o).mesh;
   EXPECT_EQ(again.tets, m.tets);
   EXPECT_EQ(again.chart, m.chart);
   fs::remove(path);
@@ -89,12 +90,18 @@ std::string ascii_vtu(const std::string& cell_type, const std::string& point_dat
   return "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
          "<UnstructuredGrid><Piece NumberOfPoints=\"4\" NumberOfCells=\"1\">\n"
-         "<PointData>" + point_data + "</PointData>\n"
-         "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">" + coords +
+         "<PointData>" +
+         point_data +
+         "</PointData>\n"
+         "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">" +
+         coords +
          "</DataArray></Points>\n"
-         "<Cells><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2 3</DataArray>"
+         "<Cells><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2 "
+         "3</DataArray>"
          "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">4</DataArray>"
-         "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">" + cell_type + "</DataArray>"
+         "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">" +
+         cell_type +
+         "</DataArray>"
          "</Cells></Piece></UnstructuredGrid></VTKFile>\n";
 }
 
@@ -141,7 +148,8 @@ TEST(Vtu, WrongCellTypeIsRejected) {
 }
 
 TEST(Vtu, NaNPointIsRejected) {
-  const std::string m = read_error("nan.vtu", ascii_vtu("10", kEmbedding, "0 0 0  1 0 0  0 nan 0  0 0 1"));
+  const std::string m =
+      read_error("nan.vtu", ascii_vtu("10", kEmbedding, "0 0 0  1 0 0  0 nan 0  0 0 1"));
   EXPECT_NE(m.find("point 2"), std::string::npos) << m;
 }
 

@@ -1,10 +1,11 @@
 // Each check rejects a mesh broken in exactly the way it looks for, and passes a good one.
+#include "spacemesh/meshing/checks.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "spacemesh/meshing/checks.h"
 #include "test_meshes.h"
 
 namespace spacemesh {
@@ -70,7 +71,8 @@ TEST(Checks, DegenerateTetInR4FailsNonDegeneracy) {
   const CheckReport r = check_mesh(m);
   const CheckResult& d = result(r, "embedding_nondegenerate");
   EXPECT_GT(d.violations, 0u);
-  EXPECT_NE(std::find(d.first_offenders.begin(), d.first_offenders.end(), 0), d.first_offenders.end());
+  EXPECT_NE(std::find(d.first_offenders.begin(), d.first_offenders.end(), 0),
+            d.first_offenders.end());
   EXPECT_TRUE(result(r, "chart_orientation").passed());
 }
 

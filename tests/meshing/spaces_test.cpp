@@ -1,5 +1,7 @@
 // Every built-in TetGen space generates at two resolutions and passes every check; each space's
 // defining property holds at every vertex.
+#include "spacemesh/meshing/spaces.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,12 +10,13 @@
 
 #include "spacemesh/meshing/embedding.h"
 #include "spacemesh/meshing/error.h"
-#include "spacemesh/meshing/spaces.h"
 
 namespace spacemesh {
 namespace {
 
-double norm3(const Vec3& p) { return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]); }
+double norm3(const Vec3& p) {
+  return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+}
 
 GenerateResult generate(SpaceSpec spec) {
   GenerateOptions options;

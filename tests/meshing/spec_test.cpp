@@ -66,7 +66,8 @@ TEST(Spec, EveryShippedSpecParsesAndNamesAKnownSpace) {
   }
   // One per built-in space at least.
   for (const char* name : {"flat", "blackhole", "wormhole", "hypercone", "expr", "surfaces"})
-    EXPECT_TRUE(std::filesystem::exists(std::string(SPACEMESH_DATA_DIR "/spaces/") + name + ".toml"))
+    EXPECT_TRUE(
+        std::filesystem::exists(std::string(SPACEMESH_DATA_DIR "/spaces/") + name + ".toml"))
         << name;
   EXPECT_GE(count, 6u);
 }

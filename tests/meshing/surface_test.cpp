@@ -1,5 +1,7 @@
 // Surfaces: generators are closed and outward; the surfaces space meshes between surfaces read
 // with OpenMesh; bad surfaces are reported with their offending faces before TetGen sees them.
+#include "spacemesh/meshing/surface.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include "spacemesh/io/surface_io.h"
 #include "spacemesh/meshing/error.h"
 #include "spacemesh/meshing/spaces.h"
-#include "spacemesh/meshing/surface.h"
 
 namespace spacemesh {
 namespace {
@@ -18,7 +19,8 @@ double signed_volume(const TriangleSurface& s) {
   for (const Tri& f : s.faces) {
     const Vec3 &a = s.vertices[f[0]], &b = s.vertices[f[1]], &c = s.vertices[f[2]];
     v += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-          a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
+          a[2] * (b[0] * c[1] - b[1] * c[0])) /
+         6.0;
   }
   return v;
 }

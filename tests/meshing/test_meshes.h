@@ -8,7 +8,9 @@ namespace spacemesh::testing {
 // A structured n^3 grid of the unit cube, 6 positive tets per cell, w = 0, boundary "outer".
 inline SpaceMesh cube_grid(int n) {
   SpaceMesh m;
-  auto id = [n](int i, int j, int k) { return static_cast<int32_t>((i * (n + 1) + j) * (n + 1) + k); };
+  auto id = [n](int i, int j, int k) {
+    return static_cast<int32_t>((i * (n + 1) + j) * (n + 1) + k);
+  };
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j)
       for (int k = 0; k <= n; ++k) {
