@@ -18,8 +18,7 @@ add_library(spacemesh_tracer ${TRACER_SOURCES} ${TRACER_EMBEDDED_KERNEL})
 add_library(spacemesh::tracer ALIAS spacemesh_tracer)
 target_include_directories(spacemesh_tracer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${TRACER_KERNEL_DIR})
-target_compile_definitions(spacemesh_tracer PRIVATE CL_TARGET_OPENCL_VERSION=120
-                           SPACEMESH_SOURCE_KERNEL_DIR="${TRACER_KERNEL_DIR}")
+target_compile_definitions(spacemesh_tracer PRIVATE CL_TARGET_OPENCL_VERSION=120)
 target_link_libraries(spacemesh_tracer
   PUBLIC spacemesh::meshing spacemesh::io
   PRIVATE spacemesh_warnings OpenCL::OpenCL Threads::Threads Eigen3::Eigen

@@ -78,7 +78,7 @@ INSTANTIATE_TEST_SUITE_P(Spaces, BuiltinSpaces,
                                            Case{"wormhole", 3.0, 1.8, true},
                                            Case{"hypercone", 0.02, 0.005, false},
                                            Case{"expr", 0.05, 0.01, false}),
-                         [](const auto& info) { return std::string(info.param.space); });
+                         [](const auto& param_info) { return std::string(param_info.param.space); });
 
 TEST(Flat, EveryWIsZeroAndBoxIsCovered) {
   SpaceSpec spec;

@@ -6,7 +6,8 @@ function(spacemesh_tracer_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
                         spacemesh_walk_kernel spacemesh_warnings Eigen3::Eigen GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE SPACEMESH_DATA_DIR="${SPACEMESH_DATA_DIR}")
+  target_compile_definitions(${name} PRIVATE SPACEMESH_DATA_DIR="${SPACEMESH_DATA_DIR}"
+                             SPACEMESH_KERNEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tracer/kernels")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracer)
 endfunction()
 

@@ -3,8 +3,12 @@
 // build of the same kernel, and double vs double to 1e-9). Skips only where no OpenCL platform
 // exists at all.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "space_fixtures.h"
 #include "spacemesh/meshing/error.h"
@@ -106,6 +110,31 @@ TEST(OpenCl, BadDeviceIndicesAreUsageErrors) {
   }
   EXPECT_THROW(make_walker(mesh, "gpu", std::nullopt, {}), Error);
   EXPECT_THROW(make_walker(mesh, "opencl:0", std::nullopt, {}), Error);
+}
+
+// SPACEMESH_KERNEL_DIR loads the kernel from disk; a kernel that does not compile must report
+// the OpenCL build log.
+TEST(OpenCl, KernelDirOverrideLoadsFromDiskAndReportsTheBuildLog) {
+  if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const PackedMesh mesh = pack_bases(grid_mesh({0, 0, 0}, {1, 1, 1}, {2, 2, 2}));
+  ASSERT_EQ(setenv("SPACEMESH_KERNEL_DIR", SPACEMESH_KERNEL_SOURCE_DIR, 1), 0);
+  EXPECT_NO_THROW(make_opencl_walker(mesh, 0, 0, Precision::kFloat));
+  const std::filesystem::path broken = std::filesystem::temp_directory_path() /
+                                       ("spacemesh_broken_kernel_" + std::to_string(getpid()));
+  std::filesystem::create_directories(broken);
+  {
+    std::ofstream cl(broken / "walk.cl");
+    cl << "__kernel void sm_walk_rays(__global int* x) { this is not OpenCL C; }\n";
+  }
+  ASSERT_EQ(setenv("SPACEMESH_KERNEL_DIR", broken.c_str(), 1), 0);
+  try {
+    make_opencl_walker(mesh, 0, 0, Precision::kFloat);
+    ADD_FAILURE() << "a broken kernel was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("Build log"), std::string::npos) << e.what();
+  }
+  unsetenv("SPACEMESH_KERNEL_DIR");
+  std::filesystem::remove_all(broken);
 }
 
 }  // namespace
