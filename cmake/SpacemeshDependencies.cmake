@@ -11,6 +11,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(muparser REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(OpenEXR REQUIRED)  # --hits files (Debian: libopenexr-dev)
 
 # TetGen (Debian's libtet1.5-dev) ships no CMake config: a header and libtet.so.
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)

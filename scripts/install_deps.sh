@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config
   libcgal-dev libtet1.5-dev libopenmesh-dev libeigen3-dev libvtk9-dev
   pocl-opencl-icd ocl-icd-opencl-dev opencl-clhpp-headers opencl-c-headers clinfo
-  libcli11-dev libmuparser-dev libtomlplusplus-dev nlohmann-json3-dev libboost-dev
+  libcli11-dev libmuparser-dev libtomlplusplus-dev nlohmann-json3-dev libboost-dev libopenexr-dev
   libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-meshio
 )

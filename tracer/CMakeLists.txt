@@ -1,6 +1,5 @@
 # tracer: packed bases, the shared walk kernel, the CPU reference, the OpenCL host, the camera,
 # rendering and the spacetrace subcommands.
-find_package(OpenEXR REQUIRED)  # --hits files; Debian: libopenexr-dev
 
 set(TRACER_KERNEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/kernels)
 set(TRACER_EMBEDDED_KERNEL ${CMAKE_CURRENT_BINARY_DIR}/embedded_walk_kernel.cpp)

@@ -1,6 +1,5 @@
 # Tracer tests: host-compiled kernel unit tests, flat-space exactness, OpenCL vs CPU, black hole
 # symmetry and lensing, render geometry, the .bases file, and spacetrace CLI behaviour.
-find_package(OpenEXR REQUIRED)  # reading --hits files back (see tracer/CMakeLists.txt)
 
 function(spacemesh_tracer_test name)
   add_executable(${name} ${name}.cpp)
