@@ -2,6 +2,7 @@
 #include <tetgen.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <unordered_map>
@@ -107,10 +108,17 @@ SpaceMesh mesh_from_tetgen(const tetgenio& out) {
     mesh.boundary_faces.push_back(face);
   }
   rebuild_boundary_faces(mesh, -1);
-  for (const BoundaryFace& f : mesh.boundary_faces)
-    if (f.boundary_id < 0)
-      throw Error("TetGen produced a boundary face without a boundary marker (tet " +
-                  std::to_string(f.tet) + ")");
+  // Every face TetGen leaves unmatched must be one of its marked boundary faces; anything else
+  // means its output has a gap (seen with TetGen 1.5.0 under aggressive refinement hooks).
+  const auto unmarked = std::count_if(mesh.boundary_faces.begin(), mesh.boundary_faces.end(),
+                                      [](const BoundaryFace& f) { return f.boundary_id < 0; });
+  if (unmarked > 0)
+    throw Error("TetGen returned an invalid mesh: " + std::to_string(unmarked) +
+                " unmatched faces that are not on the boundary (first in tet " +
+                std::to_string(std::find_if(mesh.boundary_faces.begin(), mesh.boundary_faces.end(),
+                                            [](const BoundaryFace& f) { return f.boundary_id < 0; })
+                                   ->tet) +
+                "); try a slightly different --tolerance, --max-edge or --quality");
   return mesh;
 }
 
