@@ -4,5 +4,5 @@ target_link_libraries(spacemesh PRIVATE spacemesh::meshing spacemesh::io spaceme
                       spacemesh_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(spacetrace spacetrace_main.cpp)
-target_link_libraries(spacetrace PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
+target_link_libraries(spacetrace PRIVATE spacemesh::tracer spacemesh::bench spacemesh::io spacemesh::meshing
                       spacemesh_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "spacemesh/bench/bench_cli11.h"
 #include "spacemesh/meshing/error.h"
 #include "spacemesh/tracer/cli.h"
 
@@ -64,7 +65,12 @@ int main(int argc, char** argv) {
   path_app->add_option("-o,--output", path.output, "output .vtp")->required();
   path_app->add_option("--max-steps", path.max_steps, "step cap")->capture_default_str();
 
-  for (CLI::App* command : {render_app, ray_app, path_app}) command->footer(kPhysicsNote);
+  spacemesh::bench::BenchCommand bench;
+  spacemesh::bench::FidelityCommand fidelity;
+  const auto bench_apps = spacemesh::bench::add_bench_subcommands(app, bench, fidelity);
+
+  for (CLI::App* command : {render_app, ray_app, path_app, bench_apps.bench})
+    command->footer(kPhysicsNote);
 
   try {
     app.parse(argc, argv);
@@ -77,6 +83,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    if (bench_apps.fidelity->parsed())
+      return spacemesh::bench::run_fidelity_command(fidelity, std::cout, std::cerr);
+    if (bench_apps.bench->parsed())
+      return spacemesh::bench::run_bench_command(bench, std::cout, std::cerr);
     if (render_app->parsed()) spacemesh::run_render(render, std::cerr);
     if (ray_app->parsed()) spacemesh::run_ray(ray, std::cout, std::cerr);
     if (path_app->parsed()) spacemesh::run_path(path, std::cerr);

@@ -13,6 +13,20 @@ if(TARGET spacemesh::tracer)
   target_link_libraries(extrude_tracer_tests
     PRIVATE spacemesh::tracer spacemesh::meshing spacemesh_warnings GTest::gtest_main)
   gtest_discover_tests(extrude_tracer_tests TEST_PREFIX "extrude." DISCOVERY_TIMEOUT 60)
+
+  # The extruded black hole against the TetGen one and against the exact geodesic reference
+  # (tracer/reference). Nothing above this folder adds that library to the build yet, so it is
+  # added here unless someone already has.
+  if(NOT TARGET spacemesh::reference AND EXISTS ${PROJECT_SOURCE_DIR}/tracer/reference/CMakeLists.txt)
+    add_subdirectory(${PROJECT_SOURCE_DIR}/tracer/reference ${CMAKE_CURRENT_BINARY_DIR}/reference)
+  endif()
+  if(TARGET spacemesh::reference)
+    add_executable(extrude_vs_tetgen_tests extrude_vs_tetgen_test.cpp)
+    target_link_libraries(extrude_vs_tetgen_tests
+      PRIVATE spacemesh::tracer spacemesh::meshing spacemesh::reference spacemesh_warnings
+              GTest::gtest_main)
+    gtest_discover_tests(extrude_vs_tetgen_tests TEST_PREFIX "extrude." DISCOVERY_TIMEOUT 60)
+  endif()
 endif()
 
 # The recipes through the command line: generate (which checks), then check the written file.

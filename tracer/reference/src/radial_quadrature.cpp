@@ -3,6 +3,8 @@
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
 #include <limits>
+#include <queue>
+#include <vector>
 
 #include "reference_internal.h"
 #include "spacemesh/reference/radial_geodesic.h"
@@ -10,6 +12,48 @@
 namespace spacemesh::reference {
 
 namespace {
+
+// Global-adaptive Gauss-Kronrod (QUADPACK QAG style): keep splitting the piece with the largest
+// error estimate until the summed estimate meets tolerance * |integral|. Boost's G15/K31 rule
+// does the evaluation; its own recursive driver is not used because in Boost 1.74 it compares
+// the unscaled [-1, 1] error with a tolerance scaled to the interval, so on short intervals it
+// never accepts a piece and recurses to max_depth (an exponential hang).
+template <class F>
+double adaptive_gauss_kronrod(F f, double a, double b, const QuadratureOptions& options) {
+  using GK = boost::math::quadrature::gauss_kronrod<double, 31>;
+  struct Piece {
+    double a, b, value, error;
+    bool operator<(const Piece& o) const { return error < o.error; }
+  };
+  auto evaluate = [&](double lo, double hi) {
+    double err = 0;
+    const double v = GK::integrate(f, lo, hi, 0, 0.0, &err);
+    // The rule reports the error of the [-1, 1] integral; scale it to [lo, hi].
+    return Piece{lo, hi, v, err * 0.5 * (hi - lo)};
+  };
+  std::priority_queue<Piece> pieces;
+  Piece first = evaluate(a, b);
+  double value = first.value, error = first.error;
+  pieces.push(first);
+  const double eps = std::numeric_limits<double>::epsilon();
+  while (error > options.tolerance * std::abs(value) && pieces.size() < options.max_intervals) {
+    const Piece worst = pieces.top();
+    // Rounding floor: a piece this small or this accurate cannot be improved by splitting.
+    if (worst.error <= 4 * eps * std::abs(worst.value) || worst.b - worst.a <= 8 * eps * std::abs(worst.a))
+      break;
+    pieces.pop();
+    const double mid = 0.5 * (worst.a + worst.b);
+    const Piece l = evaluate(worst.a, mid), r = evaluate(mid, worst.b);
+    value += l.value + r.value - worst.value;
+    error += l.error + r.error - worst.error;
+    pieces.push(l);
+    pieces.push(r);
+  }
+  // Re-sum: the running updates accumulate rounding over thousands of splits.
+  double sum = 0;
+  while (!pieces.empty()) sum += pieces.top().value, pieces.pop();
+  return sum;
+}
 
 struct SegmentIntegrals {
   double phi = 0;
@@ -53,23 +97,22 @@ SegmentIntegrals leg(const RadialProfile& profile, double L, double r_lo, double
     if (singular) den *= std::sqrt(gap_s0 + tt);
     return 2.0 * t * profile.sqrt_a_regular(r) / den;
   };
-  using GK = boost::math::quadrature::gauss_kronrod<double, 31>;
   if (L > 0) {
-    out.phi = GK::integrate(
+    out.phi = adaptive_gauss_kronrod(
         [&](double t) {
           double r;
           const double c = common(t, r);
           return c * L / r;
         },
-        t_lo, t_hi, options.max_depth, options.tolerance);
+        t_lo, t_hi, options);
   }
-  out.length = GK::integrate(
+  out.length = adaptive_gauss_kronrod(
       [&](double t) {
         double r;
         const double c = common(t, r);
         return c * r;
       },
-      t_lo, t_hi, options.max_depth, options.tolerance);
+      t_lo, t_hi, options);
   return out;
 }
 

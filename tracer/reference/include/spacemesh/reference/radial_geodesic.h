@@ -106,8 +106,8 @@ struct ExitResult {
 };
 
 struct QuadratureOptions {
-  double tolerance = 1e-14;  // relative, per Gauss-Kronrod integral
-  unsigned max_depth = 30;   // bisection depth of the adaptive Gauss-Kronrod
+  double tolerance = 1e-14;     // relative, per integral (estimated error / |integral|)
+  unsigned max_intervals = 4000;  // cap on the global-adaptive Gauss-Kronrod subdivision
 };
 
 struct OdeOptions {

@@ -1,0 +1,168 @@
+// Google Benchmark micro-benchmarks of the walk kernel's pieces: the exit selection, the passage
+// into the neighbouring tet, a whole walk step, and the base computation (pack_bases).
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "spacemesh/meshing/spaces.h"
+#include "spacemesh/tracer/bases.h"
+#include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/walker.h"
+#include "walk_host.h"
+
+namespace {
+
+namespace kd = spacemesh::kernel_double;
+namespace kf = spacemesh::kernel_float;
+
+// One mesh for all benchmarks: the default-resolution black hole (~12k tets), built once.
+const spacemesh::GenerateResult& mesh() {
+  static const spacemesh::GenerateResult m = [] {
+    spacemesh::SpaceSpec spec;
+    spec.space = "blackhole";
+    spec.resolution.max_edge = 3.5;
+    spacemesh::GenerateOptions o;
+    o.quiet = true;
+    o.run_checks = false;
+    return spacemesh::generate_space(spec, o);
+  }();
+  return m;
+}
+const spacemesh::PackedMesh& packed() {
+  static const spacemesh::PackedMesh p = spacemesh::pack_bases(mesh().mesh);
+  return p;
+}
+
+template <typename Base>
+std::vector<Base> kernel_bases() {
+  using R = decltype(Base{}.d);
+  std::vector<Base> out;
+  for (const spacemesh::PackedBase& b : packed().bases)
+    out.push_back({static_cast<R>(b.d), static_cast<R>(b.g), static_cast<R>(b.h),
+                   static_cast<R>(b.i), static_cast<R>(b.j), static_cast<R>(b.k), b.next, b.prev,
+                   b.pair, b.cpair});
+  return out;
+}
+
+// Random interior positions and directions: what the selection sees in the middle of a walk.
+template <typename Vec>
+void random_states(std::vector<Vec>& p, std::vector<Vec>& d, size_t n) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1), s(-1, 1);
+  for (size_t k = 0; k < n; ++k) {
+    double a = u(rng), b = u(rng), c = u(rng);
+    while (a + b + c > 1) a = u(rng), b = u(rng), c = u(rng);
+    p.push_back({static_cast<decltype(Vec{}.u)>(a), static_cast<decltype(Vec{}.u)>(b),
+                 static_cast<decltype(Vec{}.u)>(c)});
+    d.push_back({static_cast<decltype(Vec{}.u)>(s(rng)), static_cast<decltype(Vec{}.u)>(s(rng)),
+                 static_cast<decltype(Vec{}.u)>(s(rng))});
+  }
+}
+
+void BM_SelectExitDouble(benchmark::State& state) {
+  std::vector<kd::sm_vec3> p, d;
+  random_states(p, d, 4096);
+  size_t k = 0;
+  for (auto _ : state) {
+    double t;
+    benchmark::DoNotOptimize(kd::sm_select_exit(p[k], d[k], &t));
+    benchmark::DoNotOptimize(t);
+    k = (k + 1) & 4095;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SelectExitDouble);
+
+void BM_SelectExitFloat(benchmark::State& state) {
+  std::vector<kf::sm_vec3> p, d;
+  random_states(p, d, 4096);
+  size_t k = 0;
+  for (auto _ : state) {
+    float t;
+    benchmark::DoNotOptimize(kf::sm_select_exit(p[k], d[k], &t));
+    benchmark::DoNotOptimize(t);
+    k = (k + 1) & 4095;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SelectExitFloat);
+
+// The passage: a direction through a shared face into the neighbour's base frame.
+void BM_PassageDouble(benchmark::State& state) {
+  const std::vector<kd::sm_base> bases = kernel_bases<kd::sm_base>();
+  std::vector<int32_t> inner;
+  for (size_t n = 0; n < bases.size(); ++n)
+    if (bases[n].cpair >= 0) inner.push_back(static_cast<int32_t>(n));
+  std::vector<kd::sm_vec3> p, d;
+  random_states(p, d, 4096);
+  size_t k = 0;
+  for (auto _ : state) {
+    const kd::sm_base& b = bases[inner[k % inner.size()]];
+    benchmark::DoNotOptimize(kd::sm_direction_passage(&b, &bases[b.cpair], d[k & 4095]));
+    benchmark::DoNotOptimize(kd::sm_position_passage(p[k & 4095]));
+    ++k;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PassageDouble);
+
+// Whole walks on the mesh, counted per face crossing (selection + frame turns + passage).
+template <typename K, typename Base, typename Start, typename Ray>
+void walk_benchmark(benchmark::State& state) {
+  const std::vector<Base> bases = kernel_bases<Base>();
+  const spacemesh::PointLocator locator(packed());
+  spacemesh::CameraSpec c;
+  c.eye = {0, -8, 0.5};
+  c.look = {0, 1, 0};
+  c.width = 64;
+  c.height = 36;
+  c.fov_degrees = 90;
+  const spacemesh::Camera camera(packed(), locator, c);
+  const std::vector<spacemesh::RayStart> rays = camera.all_rays();
+  using R = decltype(Start{}.u);
+  int64_t crossings = 0;
+  size_t k = 0;
+  for (auto _ : state) {
+    const spacemesh::RayStart& r = rays[k++ % rays.size()];
+    Start s{static_cast<R>(r.position[0]), static_cast<R>(r.position[1]), static_cast<R>(r.position[2]),
+            static_cast<R>(r.direction[0]), static_cast<R>(r.direction[1]),
+            static_cast<R>(r.direction[2]), r.base, 0};
+    const auto hit = K::sm_walk_ray(bases.data(), packed().face_boundary.data(),
+                                    static_cast<int32_t>(bases.size()), s, 100000);
+    crossings += hit.crossings;
+  }
+  state.SetItemsProcessed(crossings);
+  state.counters["crossings/ray"] =
+      benchmark::Counter(static_cast<double>(crossings) / static_cast<double>(state.iterations()));
+}
+
+struct KD {
+  static kd::sm_ray_hit sm_walk_ray(const kd::sm_base* b, const int32_t* f, int32_t n,
+                                    kd::sm_ray_start s, int32_t m) {
+    return kd::sm_walk_ray(b, f, n, s, m);
+  }
+};
+struct KF {
+  static kf::sm_ray_hit sm_walk_ray(const kf::sm_base* b, const int32_t* f, int32_t n,
+                                    kf::sm_ray_start s, int32_t m) {
+    return kf::sm_walk_ray(b, f, n, s, m);
+  }
+};
+void BM_WalkRayDouble(benchmark::State& s) { walk_benchmark<KD, kd::sm_base, kd::sm_ray_start, kd::sm_ray>(s); }
+void BM_WalkRayFloat(benchmark::State& s) { walk_benchmark<KF, kf::sm_base, kf::sm_ray_start, kf::sm_ray>(s); }
+BENCHMARK(BM_WalkRayDouble);
+BENCHMARK(BM_WalkRayFloat);
+
+// The base computation: 12 frames per tet from R^4 edge lengths, plus the cpair links.
+void BM_PackBases(benchmark::State& state) {
+  const spacemesh::SpaceMesh& m = mesh().mesh;
+  for (auto _ : state) benchmark::DoNotOptimize(spacemesh::pack_bases(m));
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.tet_count()));
+  state.SetLabel(std::to_string(m.tet_count()) + " tets");
+}
+BENCHMARK(BM_PackBases)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,459 @@
+// The fidelity study: seeded rays, exact exits by quadrature, mesh exits from the walk kernel on
+// the CPU (double, float) and OpenCL (float), compared per resolution.
+#include "spacemesh/bench/fidelity.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "bench_internal.h"
+#include "spacemesh/meshing/spaces.h"
+#include "spacemesh/reference/radial_geodesic.h"
+#include "spacemesh/tracer/bases.h"
+#include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/walker.h"
+#include "walk_host.h"
+
+namespace spacemesh::bench {
+
+namespace ref = spacemesh::reference;
+namespace kd = spacemesh::kernel_double;
+
+std::vector<double> default_uniform_series(const std::string& space) {
+  // R^4 edge bounds; TetGen's sphere subdivision levels follow from them, so tet counts grow
+  // unevenly and the order is measured against tets^(-1/3), not against the bound.
+  // Chosen so the tet counts grow monotonically (some neighbouring bounds give coarser meshes).
+  if (space == "blackhole") return {5.0, 3.5, 1.8, 1.25, 0.9};
+  if (space == "hypercone") return {0.45, 0.3, 0.2, 0.16};
+  throw std::invalid_argument("fidelity: no default series for '" + space + "'");
+}
+
+std::vector<double> default_tolerance_series(const std::string& space) {
+  if (space == "blackhole") return {0.3, 0.2, 0.15, 0.1};
+  if (space == "hypercone") return {0.03, 0.01, 0.003, 0.001};
+  throw std::invalid_argument("fidelity: no default series for '" + space + "'");
+}
+
+std::vector<double> quick_uniform_series(const std::string& space) {
+  // Steps of 1.5x or more in tets^(1/3): with a few hundred rays the median's sampling noise is
+  // a few per cent, so finer steps than that could invert by chance.
+  if (space == "blackhole") return {10.0, 3.5, 1.8, 1.25};
+  if (space == "hypercone") return {0.6, 0.35, 0.25, 0.2};
+  throw std::invalid_argument("fidelity: no quick series for '" + space + "'");
+}
+
+namespace {
+
+struct StudyRay {
+  Vec3 start, direction;
+  bool near = false;
+};
+
+Vec3 random_unit(std::mt19937_64& rng) {
+  std::normal_distribution<double> n;
+  for (;;) {
+    const Vec3 v{n(rng), n(rng), n(rng)};
+    const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (l > 1e-3) return {v[0] / l, v[1] / l, v[2] / l};
+  }
+}
+
+// Uniform rays start in the middle of the shell (away from both polyhedral boundaries, which
+// sit inside the exact spheres) in uniform directions. Near rays start further out and aim
+// inward with angular momentum L = r_in (1 + delta), |delta| <= 0.1: half graze past the inner
+// sphere (for the black hole: turn just above the horizon), half hit it at a grazing angle.
+std::vector<StudyRay> study_rays(const ref::RadialSpace& s, int count, double near_fraction,
+                                 uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double span = s.r_out - s.r_in;
+  std::vector<StudyRay> rays;
+  const int near_count = static_cast<int>(std::lround(near_fraction * count));
+  for (int n = 0; n < count; ++n) {
+    StudyRay ray;
+    if (n >= count - near_count && s.r_in > 0) {
+      const double r0 = s.r_in + span * (0.35 + 0.5 * u(rng));
+      const double L = s.r_in * (1.0 + 0.2 * (u(rng) - 0.5));
+      const Vec3 e1 = random_unit(rng);
+      Vec3 t = random_unit(rng);
+      const double d = t[0] * e1[0] + t[1] * e1[1] + t[2] * e1[2];
+      for (int i = 0; i < 3; ++i) t[i] -= d * e1[i];
+      const double tn = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+      // Metric angle alpha with sin(alpha) = L / r0, inward: chart components v_r =
+      // cos(alpha) / sqrt(A), v_t = sin(alpha).
+      const double sin_a = L / r0, cos_a = -std::sqrt(1 - sin_a * sin_a);
+      const double vr = cos_a * std::sqrt(s.profile.inverse_metric_a(r0));
+      for (int i = 0; i < 3; ++i) {
+        ray.start[i] = r0 * e1[i];
+        ray.direction[i] = vr * e1[i] + sin_a * t[i] / tn;
+      }
+      ray.near = true;
+    } else {
+      const double r0 = s.r_in + span * (0.2 + 0.6 * u(rng));
+      const Vec3 e = random_unit(rng);
+      ray.start = {r0 * e[0], r0 * e[1], r0 * e[2]};
+      ray.direction = random_unit(rng);
+    }
+    rays.push_back(ray);
+  }
+  return rays;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  // Nearest rank.
+  const size_t k = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
+}
+
+double angle3(const Vec3& a, const Vec3& b) { return ref::angle_between(a, b); }
+
+// The R^4 vector of barycentric direction (du, dv, dw) in `base`: du (B-A) + dv (C-A) + dw (E-A).
+Vec4 base_direction(const PackedMesh& packed, int32_t base, const double d[3]) {
+  const BaseVertices v = base_vertices(base % kBasesPerTet);
+  const Tet& tet = packed.tets[base / kBasesPerTet];
+  const Vec4& a = packed.embedding[tet[v.a]];
+  const Vec4* others[3] = {&packed.embedding[tet[v.b]], &packed.embedding[tet[v.c]],
+                           &packed.embedding[tet[v.e]]};
+  Vec4 out{0, 0, 0, 0};
+  for (int k = 0; k < 3; ++k)
+    for (int c = 0; c < 4; ++c) out[c] += d[k] * ((*others[k])[c] - a[c]);
+  return out;
+}
+
+// The walk kernel in double, run here rather than through the Walker API because the study
+// also needs the final direction, which RayHit does not carry. It is the same code
+// (tracer/kernels/walk.h) that make_cpu_walker runs; the ctest checks the hits agree.
+struct KernelExit {
+  bool ok = false;
+  Vec4 direction{};
+};
+std::vector<KernelExit> kernel_exit_directions(const PackedMesh& packed,
+                                               const std::vector<std::optional<RayStart>>& starts,
+                                               int32_t max_steps) {
+  std::vector<kd::sm_base> bases(packed.bases.size());
+  for (size_t n = 0; n < bases.size(); ++n) {
+    const PackedBase& b = packed.bases[n];
+    bases[n] = {b.d, b.g, b.h, b.i, b.j, b.k, b.next, b.prev, b.pair, b.cpair};
+  }
+  std::vector<KernelExit> out(starts.size());
+  for (size_t n = 0; n < starts.size(); ++n) {
+    if (!starts[n]) continue;
+    const RayStart& r = *starts[n];
+    kd::sm_ray_start s{r.position[0], r.position[1], r.position[2], r.direction[0],
+                       r.direction[1], r.direction[2], r.base, 0};
+    kd::sm_ray ray;
+    kd::sm_ray_init(&ray, s, static_cast<int32_t>(bases.size()));
+    while (ray.status == SM_STATUS_RUNNING && ray.steps < max_steps)
+      kd::sm_walk_step(bases.data(), packed.face_boundary.data(), &ray);
+    if (ray.status != SM_STATUS_BOUNDARY) continue;
+    const double d[3] = {ray.dir.u, ray.dir.v, ray.dir.w};
+    out[n] = {true, base_direction(packed, ray.base, d)};
+  }
+  return out;
+}
+
+constexpr int32_t kMaxSteps = 200000;
+
+// The chart vector whose smooth R^4 image is closest to the mesh ray's first R^4 direction D:
+// the least-squares v = g^-1 J^T D with J = [I; f' rhat^T] and g^-1 = I - f'^2/(1+f'^2) rhat rhat^T.
+// Exact geodesics from it measure the walk's propagation error alone, without the O(h) error
+// of turning the chart direction into a direction in the start tet.
+Vec3 matched_chart_direction(const ref::RadialProfile& profile, const PackedMesh& packed,
+                             const Vec3& start, const RayStart& ray) {
+  const double d[3] = {ray.direction[0], ray.direction[1], ray.direction[2]};
+  const Vec4 D = base_direction(packed, ray.base, d);
+  const double r = std::sqrt(start[0] * start[0] + start[1] * start[1] + start[2] * start[2]);
+  const Vec3 rhat{start[0] / r, start[1] / r, start[2] / r};
+  const double fp = profile.df(r);
+  const double w = std::isfinite(fp) ? fp : 0.0;
+  Vec3 jt{D[0] + rhat[0] * w * D[3], D[1] + rhat[1] * w * D[3], D[2] + rhat[2] * w * D[3]};
+  const double c = w * w / (1 + w * w);
+  const double dr = jt[0] * rhat[0] + jt[1] * rhat[1] + jt[2] * rhat[2];
+  return {jt[0] - c * dr * rhat[0], jt[1] - c * dr * rhat[1], jt[2] - c * dr * rhat[2]};
+}
+
+ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
+                   const std::vector<ref::ExitResult>& exact,
+                   const std::vector<std::optional<RayStart>>& starts,
+                   const std::vector<RayHit>& hits, const std::vector<KernelExit>* directions) {
+  ErrorStats s;
+  std::vector<double> pos, dir, len, near_pos;
+  size_t hit_index = 0;
+  for (size_t n = 0; n < rays.size(); ++n) {
+    if (!starts[n] || exact[n].boundary == ref::ExitBoundary::kNoExit) {
+      ++s.failed;
+      continue;
+    }
+    const RayHit& h = hits[hit_index++];
+    if (h.status != RayStatus::kBoundary) {
+      ++s.failed;
+      continue;
+    }
+    if (h.boundary_id != static_cast<int32_t>(exact[n].boundary)) {
+      ++s.mismatched;
+      continue;
+    }
+    const Vec3 p = chart_point(packed, h.base, h.position);
+    const double e_pos = angle3(p, exact[n].point);
+    pos.push_back(e_pos);
+    if (rays[n].near) near_pos.push_back(e_pos);
+    len.push_back(std::abs(h.length - exact[n].length) / exact[n].length);
+    if (directions && (*directions)[n].ok)
+      dir.push_back(ref::angle_between((*directions)[n].direction, exact[n].tangent));
+  }
+  s.rays = pos.size();
+  s.position_median = quantile(pos, 0.5);
+  s.position_p95 = quantile(pos, 0.95);
+  s.length_median = quantile(len, 0.5);
+  s.length_p95 = quantile(len, 0.95);
+  s.near_position_median = quantile(near_pos, 0.5);
+  if (directions) {
+    s.direction_median = quantile(dir, 0.5);
+    s.direction_p95 = quantile(dir, 0.95);
+  }
+  return s;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double order(double e_prev, double e, size_t n_prev, size_t n) {
+  // Undefined when the mesh barely changed (the tolerance series of the black hole keeps the same
+  // ~10k tets over several tolerances): a tiny log(h) ratio turns noise into huge "orders".
+  if (!(e_prev > 0) || !(e > 0) || static_cast<double>(n) < 1.2 * static_cast<double>(n_prev)) return 0;
+  // h ~ n^(-1/3): log(h_prev / h) = log(n / n_prev) / 3.
+  return std::log(e_prev / e) / (std::log(static_cast<double>(n) / static_cast<double>(n_prev)) / 3.0);
+}
+
+}  // namespace
+
+FidelityTable run_fidelity_study(const FidelityOptions& options) {
+  FidelityTable table;
+  table.rays = options.rays;
+  table.seed = options.seed;
+  table.machine = machine_description();
+  std::optional<OpenClDeviceInfo> device;
+  if (options.opencl) {
+    const std::vector<OpenClDeviceInfo> devices = list_opencl_devices();
+    if (!devices.empty()) {
+      device = devices.front();
+      table.opencl_device = device->platform_name + " / " + device->device_name;
+    }
+  }
+  auto say = [&](const std::string& line) {
+    if (options.progress) options.progress(line);
+  };
+
+  for (const std::string& space : options.spaces) {
+    const ref::RadialSpace radial = ref::radial_space(space, {});
+    const std::vector<StudyRay> rays =
+        study_rays(radial, options.rays, options.near_fraction, options.seed);
+    // The exact exits do not depend on the mesh: once per space.
+    std::vector<ref::ExitResult> exact;
+    exact.reserve(rays.size());
+    for (const StudyRay& r : rays) exact.push_back(ref::exact_exit(radial, r.start, r.direction));
+
+    for (const std::string series : {"uniform", "tolerance"}) {
+      const auto& given = series == std::string("uniform") ? options.uniform : options.tolerance;
+      auto it = given.find(space);
+      const std::vector<double> values =
+          it != given.end() ? it->second
+                            : (series == std::string("uniform") ? default_uniform_series(space)
+                                                                : default_tolerance_series(space));
+      // An index, not a pointer: table.rows grows (and reallocates) inside the loop.
+      long previous_index = -1;
+      for (double value : values) {
+        FidelityRow row;
+        row.space = space;
+        row.series = series;
+        row.parameter = value;
+        SpaceSpec spec;
+        spec.space = space;
+        if (row.series == "uniform") spec.resolution.max_edge = value;
+        else spec.resolution.tolerance = value;
+        GenerateOptions gen;
+        gen.quiet = true;
+        gen.run_checks = false;  // the meshing tests check these meshes; the study measures
+        auto t0 = std::chrono::steady_clock::now();
+        GenerateResult result = generate_space(spec, gen);
+        row.mesh_seconds = seconds_since(t0);
+        row.achieved_deviation = result.max_deviation;
+        row.tets = result.mesh.tet_count();
+        row.vertices = result.mesh.vertex_count();
+        const PackedMesh packed = pack_bases(result.mesh);
+        const PointLocator locator(packed);
+        std::vector<std::optional<RayStart>> starts;
+        std::vector<RayStart> walk_rays;
+        for (const StudyRay& r : rays) {
+          starts.push_back(chart_ray(packed, locator, r.start, r.direction));
+          if (starts.back()) walk_rays.push_back(*starts.back());
+        }
+
+        auto run = [&](Walker& walker, const std::vector<KernelExit>* dirs) {
+          auto t = std::chrono::steady_clock::now();
+          const std::vector<RayHit> hits = walker.walk(walk_rays, kMaxSteps);
+          const double secs = seconds_since(t);
+          ErrorStats s = compare(packed, rays, exact, starts, hits, dirs);
+          s.trace_seconds = secs;
+          return s;
+        };
+        const std::vector<KernelExit> dirs = kernel_exit_directions(packed, starts, kMaxSteps);
+        {
+          auto cpu = make_cpu_walker(packed, Precision::kDouble, options.threads);
+          auto t = std::chrono::steady_clock::now();
+          const std::vector<RayHit> hits = cpu->walk(walk_rays, kMaxSteps);
+          const double secs = seconds_since(t);
+          row.engines["cpu-double"] = compare(packed, rays, exact, starts, hits, &dirs);
+          row.engines["cpu-double"].trace_seconds = secs;
+          // The same hits against exact geodesics started along the mesh's own first direction.
+          std::vector<ref::ExitResult> matched(rays.size());
+          for (size_t n = 0; n < rays.size(); ++n)
+            matched[n] = starts[n] ? ref::exact_exit(radial, rays[n].start,
+                                                     matched_chart_direction(radial.profile, packed,
+                                                                             rays[n].start, *starts[n]))
+                                   : exact[n];
+          row.engines["cpu-double-matched-start"] = compare(packed, rays, matched, starts, hits, &dirs);
+        }
+        if (options.cpu_float)
+          row.engines["cpu-float"] =
+              run(*make_cpu_walker(packed, Precision::kFloat, options.threads), nullptr);
+        if (device)
+          row.engines["opencl-float"] = run(
+              *make_opencl_walker(packed, device->platform, device->device, Precision::kFloat),
+              nullptr);
+        if (previous_index >= 0) {
+          const FidelityRow* previous = &table.rows[static_cast<size_t>(previous_index)];
+          const ErrorStats& a = previous->engines.at("cpu-double");
+          const ErrorStats& b = row.engines.at("cpu-double");
+          row.order_position = order(a.position_median, b.position_median, previous->tets, row.tets);
+          row.order_direction = order(a.direction_median, b.direction_median, previous->tets, row.tets);
+          row.order_length = order(a.length_median, b.length_median, previous->tets, row.tets);
+          row.order_position_matched =
+              order(previous->engines.at("cpu-double-matched-start").position_median,
+                    row.engines.at("cpu-double-matched-start").position_median, previous->tets,
+                    row.tets);
+        }
+        std::ostringstream line;
+        line << space << " " << series << " " << value << ": " << row.tets << " tets, median "
+             << "position error " << row.engines.at("cpu-double").position_median << " rad";
+        say(line.str());
+        table.rows.push_back(row);
+        previous_index = static_cast<long>(table.rows.size()) - 1;
+      }
+    }
+  }
+  return table;
+}
+
+namespace {
+std::string sci(double v, int digits = 3) {
+  if (v < 0) return "-";
+  std::ostringstream s;
+  s << std::setprecision(digits) << v;
+  return s.str();
+}
+std::string fixed(double v, int digits = 2) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+}  // namespace
+
+std::string fidelity_markdown(const FidelityTable& table) {
+  std::ostringstream md;
+  md << "Rays: " << table.rays << " per space (seed " << table.seed
+     << "), the same set at every resolution. Machine: " << table.machine << ". OpenCL: "
+     << (table.opencl_device.empty() ? "none" : table.opencl_device) << ".\n\n";
+  md << "Errors of the CPU reference in double (the kernel's own arithmetic). pos = angle between "
+        "the mesh exit point and the exact one, seen from the centre, on the boundary sphere; dir "
+        "= angle between the exit directions in R^4; len = relative length error. p = observed "
+        "order against h ~ tets^(-1/3), from the previous row.\n\n";
+  md << "| space | series | parameter | tets | pos median | pos p95 | dir median | dir p95 | len "
+        "median | len p95 | near pos median | pos median, start matched | p(pos) | p(dir) | p(len) | "
+        "p(pos, start matched) | mismatched | failed |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const FidelityRow& r : table.rows) {
+    const ErrorStats& e = r.engines.at("cpu-double");
+    const ErrorStats& m = r.engines.at("cpu-double-matched-start");
+    md << "| " << r.space << " | " << r.series << " | " << r.parameter << " | " << r.tets << " | "
+       << sci(e.position_median) << " | " << sci(e.position_p95) << " | " << sci(e.direction_median)
+       << " | " << sci(e.direction_p95) << " | " << sci(e.length_median) << " | "
+       << sci(e.length_p95) << " | " << sci(e.near_position_median) << " | "
+       << sci(m.position_median) << " | "
+       << (r.order_position != 0 ? fixed(r.order_position) : "") << " | "
+       << (r.order_direction != 0 ? fixed(r.order_direction) : "") << " | "
+       << (r.order_length != 0 ? fixed(r.order_length) : "") << " | "
+       << (r.order_position_matched != 0 ? fixed(r.order_position_matched) : "") << " | "
+       << e.mismatched << " | "
+       << e.failed << " |\n";
+  }
+  md << "\nThe same rays in float, on the CPU reference and on OpenCL (position and length "
+        "medians):\n\n";
+  md << "| space | series | parameter | tets | cpu-double pos | cpu-float pos | opencl-float pos | "
+        "cpu-double len | cpu-float len | opencl-float len |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const FidelityRow& r : table.rows) {
+    auto cell = [&](const char* engine, bool position) {
+      auto it = r.engines.find(engine);
+      if (it == r.engines.end()) return std::string("-");
+      return sci(position ? it->second.position_median : it->second.length_median);
+    };
+    md << "| " << r.space << " | " << r.series << " | " << r.parameter << " | " << r.tets << " | "
+       << cell("cpu-double", true) << " | " << cell("cpu-float", true) << " | "
+       << cell("opencl-float", true) << " | " << cell("cpu-double", false) << " | "
+       << cell("cpu-float", false) << " | " << cell("opencl-float", false) << " |\n";
+  }
+  return md.str();
+}
+
+std::string fidelity_json(const FidelityTable& table) {
+  nlohmann::json j;
+  j["rays"] = table.rays;
+  j["seed"] = table.seed;
+  j["machine"] = table.machine;
+  j["opencl_device"] = table.opencl_device;
+  j["rows"] = nlohmann::json::array();
+  for (const FidelityRow& r : table.rows) {
+    nlohmann::json row{{"space", r.space},
+                       {"series", r.series},
+                       {"parameter", r.parameter},
+                       {"tets", r.tets},
+                       {"vertices", r.vertices},
+                       {"mesh_seconds", r.mesh_seconds},
+                       {"achieved_deviation", r.achieved_deviation},
+                       {"order_position", r.order_position},
+                       {"order_direction", r.order_direction},
+                       {"order_length", r.order_length},
+                       {"order_position_start_matched", r.order_position_matched}};
+    for (const auto& [name, e] : r.engines) {
+      nlohmann::json s{{"rays", e.rays},
+                       {"mismatched", e.mismatched},
+                       {"failed", e.failed},
+                       {"position_median_rad", e.position_median},
+                       {"position_p95_rad", e.position_p95},
+                       {"length_rel_median", e.length_median},
+                       {"length_rel_p95", e.length_p95},
+                       {"near_position_median_rad", e.near_position_median},
+                       {"trace_seconds", e.trace_seconds}};
+      if (e.direction_median >= 0) {
+        s["direction_median_rad"] = e.direction_median;
+        s["direction_p95_rad"] = e.direction_p95;
+      }
+      row["engines"][name] = s;
+    }
+    j["rows"].push_back(row);
+  }
+  return j.dump(2) + "\n";
+}
+
+}  // namespace spacemesh::bench

@@ -1,0 +1,497 @@
+// The speed benchmark (see speed.h). Every figure in one report comes from this one process.
+#include "spacemesh/bench/speed.h"
+
+#include <malloc.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "bench_internal.h"
+#include "spacemesh/io/vtu_io.h"
+#include "spacemesh/meshing/checks.h"
+#include "spacemesh/meshing/spaces.h"
+#include "spacemesh/reference/radial_geodesic.h"
+#include "spacemesh/tracer/bases.h"
+#include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/walker.h"
+
+namespace spacemesh::bench {
+
+namespace ref = spacemesh::reference;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+constexpr int32_t kMaxSteps = 100000;
+
+// Heap bytes in use (small-block arena plus mmapped chunks): large vectors are mmapped.
+size_t heap_bytes() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
+}
+
+struct Mesh {
+  std::string space;
+  double max_edge = 0;
+  GenerateResult result;
+  PackedMesh packed;
+  std::unique_ptr<PointLocator> locator;
+  double locator_bytes = 0;
+};
+
+std::unique_ptr<Mesh> make_mesh(const std::string& space, double max_edge) {
+  auto m = std::make_unique<Mesh>();
+  m->space = space;
+  m->max_edge = max_edge;
+  SpaceSpec spec;
+  spec.space = space;
+  spec.resolution.max_edge = max_edge;
+  GenerateOptions gen;
+  gen.quiet = true;
+  gen.run_checks = false;
+  m->result = generate_space(spec, gen);
+  m->packed = pack_bases(m->result.mesh);
+  const size_t before = heap_bytes();
+  m->locator = std::make_unique<PointLocator>(m->packed);
+  m->locator_bytes = static_cast<double>(heap_bytes() - std::min(heap_bytes(), before));
+  return m;
+}
+
+// The chart vector of barycentric direction d in `base` (the inverse of chart_ray's mapping).
+Vec3 chart_direction(const PackedMesh& packed, const RayStart& r) {
+  const BaseVertices v = base_vertices(r.base % kBasesPerTet);
+  const Tet& tet = packed.tets[r.base / kBasesPerTet];
+  const Vec3& a = packed.chart[tet[v.a]];
+  const Vec3* o[3] = {&packed.chart[tet[v.b]], &packed.chart[tet[v.c]], &packed.chart[tet[v.e]]};
+  Vec3 out{0, 0, 0};
+  for (int k = 0; k < 3; ++k)
+    for (int c = 0; c < 3; ++c) out[c] += r.direction[k] * ((*o[k])[c] - a[c]);
+  return out;
+}
+
+struct Timed {
+  std::vector<RayHit> hits;
+  double seconds = 0;  // per pass
+  double crossings = 0;
+};
+
+Timed time_walk(Walker& walker, const std::vector<RayStart>& rays, double min_seconds) {
+  Timed t;
+  // One untimed pass: first-touch page faults, OpenCL buffer creation and kernel warm-up.
+  t.hits = walker.walk(rays, kMaxSteps);
+  int passes = 0;
+  double total = 0;
+  do {
+    const auto t0 = Clock::now();
+    t.hits = walker.walk(rays, kMaxSteps);
+    total += since(t0);
+    ++passes;
+  } while (total < min_seconds && passes < 50);
+  t.seconds = total / passes;
+  for (const RayHit& h : t.hits) t.crossings += h.crossings;
+  return t;
+}
+
+TracingEntry entry(const std::string& engine, const Mesh& m, unsigned threads,
+                   const std::string& precision, size_t rays, const Timed& t) {
+  TracingEntry e;
+  e.engine = engine;
+  e.space = m.space;
+  e.tets = m.packed.tet_count();
+  e.threads = threads;
+  e.precision = precision;
+  e.rays = rays;
+  e.crossings = t.crossings;
+  e.seconds = t.seconds;
+  e.rays_per_s = static_cast<double>(rays) / t.seconds;
+  e.crossings_per_s = t.crossings / t.seconds;
+  e.ns_per_crossing = t.crossings > 0 ? 1e9 * t.seconds / t.crossings : 0;
+  return e;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+CameraSpec camera_for(const std::string& space, int width, int height) {
+  CameraSpec c;
+  // Inside the shell (black hole r_out = 10, wormhole mouth at isotropic radius ~9.5), looking
+  // at the centre, so the frame holds rays that lens around the throat and rays that fall in.
+  c.eye = space == "blackhole" ? Vec3{0, -8, 0.5} : Vec3{0, -6, 0.5};
+  c.look = {0, 1, 0};
+  c.up = {0, 0, 1};
+  c.fov_degrees = 90;
+  c.width = width;
+  c.height = height;
+  return c;
+}
+
+}  // namespace
+
+SpeedReport run_speed_benchmark(const SpeedOptions& o) {
+  SpeedReport report;
+  report.machine = machine_description();
+  auto say = [&](const std::string& s) {
+    if (o.progress) o.progress(s);
+  };
+  std::optional<OpenClDeviceInfo> device;
+  if (o.opencl) {
+    const auto devices = list_opencl_devices();
+    if (!devices.empty()) {
+      device = devices.front();
+      report.opencl_device = device->platform_name + " / " + device->device_name;
+    }
+  }
+  const unsigned all_threads = std::max(1u, std::thread::hardware_concurrency());
+  const int cam_w = o.quick ? 160 : 480, cam_h = o.quick ? 90 : 270;
+
+  auto trace_engines = [&](Mesh& m, std::vector<RayStart>& rays, Timed* one_thread_out,
+                           std::unique_ptr<Walker>* all_out, std::unique_ptr<Walker>* cl_out) {
+    auto w1 = make_cpu_walker(m.packed, Precision::kDouble, 1);
+    Timed t1 = time_walk(*w1, rays, o.min_seconds);
+    report.tracing.push_back(entry("cpu-1thread", m, 1, "double", rays.size(), t1));
+    say(m.space + ": cpu-1thread " + std::to_string(report.tracing.back().crossings_per_s) + " crossings/s");
+    auto wa = make_cpu_walker(m.packed, Precision::kDouble, 0);
+    Timed ta = time_walk(*wa, rays, o.min_seconds);
+    report.tracing.push_back(entry("cpu-all-threads", m, all_threads, "double", rays.size(), ta));
+    say(m.space + ": cpu-all-threads " + std::to_string(report.tracing.back().crossings_per_s) + " crossings/s");
+    if (device) {
+      auto wc = make_opencl_walker(m.packed, device->platform, device->device, Precision::kFloat);
+      Timed tc = time_walk(*wc, rays, o.min_seconds);
+      report.tracing.push_back(entry("opencl", m, all_threads, "float", rays.size(), tc));
+      say(m.space + ": opencl " + std::to_string(report.tracing.back().crossings_per_s) + " crossings/s");
+      if (cl_out) *cl_out = std::move(wc);
+    }
+    if (one_thread_out) *one_thread_out = std::move(t1);
+    if (all_out) *all_out = std::move(wa);
+  };
+
+  auto memory_of = [&](const Mesh& m) {
+    MemoryEntry e;
+    e.space = m.space;
+    e.tets = m.packed.tet_count();
+    e.vertices = m.packed.vertex_count();
+    const double t = static_cast<double>(e.tets);
+    e.packed_bases = static_cast<double>(m.packed.bases.size() * sizeof(PackedBase)) / t;
+    e.kernel_float_bases = static_cast<double>(m.packed.bases.size()) * 40.0 / t;  // sm_base<float>
+    e.face_boundary = static_cast<double>(m.packed.face_boundary.size() * sizeof(int32_t)) / t;
+    e.connectivity = static_cast<double>(m.packed.tets.size() * sizeof(Tet)) / t;
+    e.vertex_data = static_cast<double>(e.vertices * (sizeof(Vec3) + sizeof(Vec4))) / t;
+    e.locator = m.locator_bytes / t;
+    const size_t before = heap_bytes();
+    auto w = make_cpu_walker(m.packed, Precision::kDouble, 1);
+    e.cpu_walker = static_cast<double>(heap_bytes() - std::min(heap_bytes(), before)) / t;
+    return e;
+  };
+
+  // ---- Black hole: tracing, and odeint at the mesh tracer's accuracy ----
+  {
+    auto m = make_mesh("blackhole", o.quick ? 3.5 : 1.25);
+    say("blackhole: " + std::to_string(m->packed.tet_count()) + " tets");
+    const Camera camera(m->packed, *m->locator, camera_for("blackhole", cam_w, cam_h));
+    std::vector<RayStart> rays = camera.all_rays();
+    Timed t1;
+    trace_engines(*m, rays, &t1, nullptr, nullptr);
+    report.memory.push_back(memory_of(*m));
+
+    // The accuracy the mesh tracer reaches on these rays, against the exact reference.
+    const ref::RadialSpace radial = ref::radial_space("blackhole", {});
+    const Vec3 eye = camera_for("blackhole", cam_w, cam_h).eye;
+    const size_t sample = o.quick ? 300 : 2000;
+    const size_t stride = std::max<size_t>(1, rays.size() / sample);
+    std::vector<size_t> picked;
+    std::vector<Vec3> dirs;
+    std::vector<ref::ExitResult> exact;
+    std::vector<double> mesh_err;
+    double sample_crossings = 0;
+    for (size_t n = 0; n < rays.size(); n += stride) {
+      const RayHit& h = t1.hits[n];
+      const Vec3 d = chart_direction(m->packed, rays[n]);
+      const ref::ExitResult e = ref::exact_exit(radial, eye, d);
+      if (h.status != RayStatus::kBoundary || h.boundary_id != static_cast<int32_t>(e.boundary))
+        continue;
+      picked.push_back(n);
+      dirs.push_back(d);
+      exact.push_back(e);
+      mesh_err.push_back(ref::angle_between(chart_point(m->packed, h.base, h.position), e.point));
+      sample_crossings += h.crossings;
+    }
+    const double mesh_median = median(mesh_err);
+    for (TracingEntry& e : report.tracing)
+      if (e.space == "blackhole") e.median_error = mesh_median;
+    // The loosest odeint tolerance whose median error is no worse than the mesh's.
+    double matched = 1e-12, matched_err = 0;
+    // Half-decade steps from 1e-1: the mesh tracer's error (1e-2 rad) is reached at loose
+    // tolerances already, where each factor changes odeint's cost noticeably.
+    for (double tol = 1e-1; tol >= 1e-12; tol /= std::sqrt(10.0)) {
+      ref::OdeOptions oo;
+      oo.abs_tolerance = oo.rel_tolerance = tol;
+      std::vector<double> err;
+      for (size_t k = 0; k < picked.size(); ++k) {
+        const ref::ExitResult r = ref::odeint_exit(radial, eye, dirs[k], oo);
+        err.push_back(r.boundary == exact[k].boundary ? ref::angle_between(r.point, exact[k].point)
+                                                      : M_PI);
+      }
+      matched_err = median(err);
+      if (matched_err <= mesh_median) {
+        matched = tol;
+        break;
+      }
+    }
+    ref::OdeOptions oo;
+    oo.abs_tolerance = oo.rel_tolerance = matched;
+    double total = 0;
+    int passes = 0;
+    int64_t steps = 0;
+    do {
+      steps = 0;
+      const auto t0 = Clock::now();
+      for (size_t k = 0; k < picked.size(); ++k) steps += ref::odeint_exit(radial, eye, dirs[k], oo).steps;
+      total += since(t0);
+      ++passes;
+    } while (total < o.min_seconds && passes < 50);
+    TracingEntry e;
+    e.engine = "odeint";
+    e.space = "blackhole";
+    e.tets = m->packed.tet_count();
+    e.threads = 1;
+    e.precision = "double";
+    e.rays = picked.size();
+    e.crossings = sample_crossings;
+    e.seconds = total / passes;
+    e.rays_per_s = static_cast<double>(picked.size()) / e.seconds;
+    // Per crossing of the mesh tracer on the same rays: the cost of the same stretch of geodesic.
+    e.crossings_per_s = sample_crossings / e.seconds;
+    e.ns_per_crossing = sample_crossings > 0 ? 1e9 * e.seconds / sample_crossings : 0;
+    e.median_error = matched_err;
+    e.tolerance = matched;
+    e.steps_per_ray = picked.empty() ? 0 : static_cast<double>(steps) / static_cast<double>(picked.size());
+    report.tracing.push_back(e);
+    say("blackhole: odeint at tolerance " + std::to_string(matched) + ", " +
+        std::to_string(e.rays_per_s) + " rays/s");
+  }
+
+  // ---- Wormhole (~100k tets): tracing and the 1080p frame ----
+  {
+    auto m = make_mesh("wormhole", o.quick ? 3.0 : 1.7);
+    say("wormhole: " + std::to_string(m->packed.tet_count()) + " tets");
+    const Camera camera(m->packed, *m->locator, camera_for("wormhole", cam_w, cam_h));
+    std::vector<RayStart> rays = camera.all_rays();
+    std::unique_ptr<Walker> all, cl;
+    trace_engines(*m, rays, nullptr, &all, &cl);
+    report.memory.push_back(memory_of(*m));
+    const int fw = o.quick ? 480 : 1920, fh = o.quick ? 270 : 1080;
+    for (auto* w : {all.get(), cl.get()}) {
+      if (!w) continue;
+      FrameEntry f;
+      f.engine = w == all.get() ? "cpu-all-threads" : "opencl";
+      f.space = "wormhole";
+      f.tets = m->packed.tet_count();
+      f.width = fw;
+      f.height = fh;
+      const auto t0 = Clock::now();
+      const Camera frame(m->packed, *m->locator, camera_for("wormhole", fw, fh));
+      const std::vector<RayStart> frame_rays = frame.all_rays();
+      f.ray_setup_seconds = since(t0);
+      const auto t1 = Clock::now();
+      w->walk(frame_rays, kMaxSteps);
+      f.walk_seconds = since(t1);
+      f.total_seconds = f.ray_setup_seconds + f.walk_seconds;
+      report.frames.push_back(f);
+      say("wormhole: " + std::to_string(fw) + "x" + std::to_string(fh) + " frame on " + f.engine +
+          " in " + std::to_string(f.total_seconds) + " s");
+    }
+  }
+
+  // ---- Meshing: TetGen vs spacemesh's overhead ----
+  std::vector<double> edges = o.quick ? std::vector<double>{5.0, 3.5} : std::vector<double>{3.5, 1.25};
+  if (o.meshing_1m) edges.push_back(0.6);
+  const std::string vtu = (std::filesystem::temp_directory_path() /
+                           ("spacemesh_bench_" + std::to_string(::getpid()) + ".vtu")).string();
+  for (double edge : edges) {
+    MeshingEntry e;
+    e.space = "blackhole";
+    e.parameter = edge;
+    SpaceSpec spec;
+    spec.space = "blackhole";
+    spec.resolution.max_edge = edge;
+    GenerateOptions gen;
+    gen.quiet = true;
+    gen.run_checks = true;
+    GenerateResult r = generate_space(spec, gen);
+    e.tets = r.mesh.tet_count();
+    e.tetgen_seconds = r.tetgen_seconds;
+    e.lift_refine_seconds = r.overhead_seconds;
+    e.check_seconds = r.checks.seconds;
+    auto t0 = Clock::now();
+    const PackedMesh packed = pack_bases(r.mesh);
+    e.bases_seconds = since(t0);
+    t0 = Clock::now();
+    write_vtu(r.mesh, vtu);
+    e.vtu_seconds = since(t0);
+    e.overhead_seconds = e.lift_refine_seconds + e.check_seconds + e.bases_seconds + e.vtu_seconds;
+    e.overhead_ratio = e.tetgen_seconds > 0 ? e.overhead_seconds / e.tetgen_seconds : 0;
+    // check throughput on its own, outside generate.
+    t0 = Clock::now();
+    const CheckReport checks = check_mesh(r.mesh);
+    const double check_s = since(t0);
+    e.check_tets_per_s = static_cast<double>(e.tets) / check_s;
+    report.meshing.push_back(e);
+    say("meshing: " + std::to_string(e.tets) + " tets, TetGen " + std::to_string(e.tetgen_seconds) +
+        " s, overhead " + std::to_string(e.overhead_seconds) + " s" +
+        (checks.passed() ? "" : " (checks FAILED)"));
+  }
+  std::error_code ignored;
+  std::filesystem::remove(vtu, ignored);
+
+  // ---- Ratios and targets ----
+  auto find = [&](const std::string& engine, const std::string& space) -> const TracingEntry* {
+    for (const TracingEntry& e : report.tracing)
+      if (e.engine == engine && e.space == space) return &e;
+    return nullptr;
+  };
+  const TracingEntry* w1 = find("cpu-1thread", "wormhole");
+  const TracingEntry* wa = find("cpu-all-threads", "wormhole");
+  const TracingEntry* wc = find("opencl", "wormhole");
+  const TracingEntry* b1 = find("cpu-1thread", "blackhole");
+  const TracingEntry* bo = find("odeint", "blackhole");
+  if (w1 && wa) report.all_threads_vs_1thread = wa->crossings_per_s / w1->crossings_per_s;
+  if (w1 && wc) report.opencl_vs_1thread = wc->crossings_per_s / w1->crossings_per_s;
+  if (b1 && bo) report.mesh_vs_odeint = b1->rays_per_s / bo->rays_per_s;
+  if (wc) {
+    report.targets.push_back({"OpenCL crossings/s (wormhole)", wc->crossings_per_s, 1e8,
+                              wc->crossings_per_s >= 1e8});
+    report.targets.push_back({"OpenCL / 1-thread reference", report.opencl_vs_1thread, 3.0,
+                              report.opencl_vs_1thread >= 3.0});
+  }
+  for (const FrameEntry& f : report.frames)
+    if (f.engine == "opencl" || !wc)
+      report.targets.push_back({"frame seconds (" + f.engine + ", " + std::to_string(f.width) + "x" +
+                                    std::to_string(f.height) + ")",
+                                f.total_seconds, 1.0, f.total_seconds <= 1.0});
+  for (const MeshingEntry& e : report.meshing) {
+    report.targets.push_back({"meshing overhead / TetGen (" + std::to_string(e.tets) + " tets)",
+                              e.overhead_ratio, 0.5, e.overhead_ratio <= 0.5});
+    report.targets.push_back({"check tets/s (" + std::to_string(e.tets) + " tets)",
+                              e.check_tets_per_s, 2e6, e.check_tets_per_s >= 2e6});
+  }
+  return report;
+}
+
+namespace {
+std::string g(double v, int digits = 3) {
+  std::ostringstream s;
+  s << std::setprecision(digits) << v;
+  return s.str();
+}
+}  // namespace
+
+std::string speed_markdown(const SpeedReport& r) {
+  std::ostringstream md;
+  md << "Machine: " << r.machine << ". OpenCL: " << (r.opencl_device.empty() ? "none" : r.opencl_device)
+     << ".\n\n### Tracing\n\n";
+  md << "| engine | space | tets | threads | precision | rays | rays/s | crossings/s | ns/crossing "
+        "| median error (rad) | odeint tolerance | odeint steps/ray |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const TracingEntry& e : r.tracing)
+    md << "| " << e.engine << " | " << e.space << " | " << e.tets << " | " << e.threads << " | "
+       << e.precision << " | " << e.rays << " | " << g(e.rays_per_s) << " | " << g(e.crossings_per_s)
+       << " | " << g(e.ns_per_crossing) << " | " << (e.median_error >= 0 ? g(e.median_error) : "")
+       << " | " << (e.tolerance > 0 ? g(e.tolerance) : "") << " | "
+       << (e.steps_per_ray > 0 ? g(e.steps_per_ray) : "") << " |\n";
+  md << "\nRatios in this run: OpenCL / 1-thread " << g(r.opencl_vs_1thread)
+     << "x, all threads / 1 thread " << g(r.all_threads_vs_1thread)
+     << "x (wormhole crossings/s); mesh tracer (1 thread) / odeint at equal median error "
+     << g(r.mesh_vs_odeint) << "x (black hole rays/s).\n\n### Frame\n\n";
+  md << "| engine | space | tets | size | ray setup (s) | walk (s) | total (s) |\n|---|---|---|---|---|---|---|\n";
+  for (const FrameEntry& f : r.frames)
+    md << "| " << f.engine << " | " << f.space << " | " << f.tets << " | " << f.width << "x" << f.height
+       << " | " << g(f.ray_setup_seconds) << " | " << g(f.walk_seconds) << " | " << g(f.total_seconds)
+       << " |\n";
+  md << "\n### Memory (bytes per tet)\n\n";
+  md << "| space | tets | packed bases (double) | float bases (OpenCL / float walker) | face boundary "
+        "| tets | vertex data | point locator | CPU walker copy |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const MemoryEntry& m : r.memory)
+    md << "| " << m.space << " | " << m.tets << " | " << g(m.packed_bases) << " | "
+       << g(m.kernel_float_bases) << " | " << g(m.face_boundary) << " | " << g(m.connectivity)
+       << " | " << g(m.vertex_data) << " | " << g(m.locator) << " | " << g(m.cpu_walker) << " |\n";
+  md << "\n### Meshing (black hole)\n\n";
+  md << "| max_edge | tets | TetGen (s) | lift+refine (s) | checks (s) | bases (s) | .vtu (s) | "
+        "overhead (s) | overhead / TetGen | check tets/s |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const MeshingEntry& e : r.meshing)
+    md << "| " << e.parameter << " | " << e.tets << " | " << g(e.tetgen_seconds) << " | "
+       << g(e.lift_refine_seconds) << " | " << g(e.check_seconds) << " | " << g(e.bases_seconds)
+       << " | " << g(e.vtu_seconds) << " | " << g(e.overhead_seconds) << " | " << g(e.overhead_ratio)
+       << " | " << g(e.check_tets_per_s) << " |\n";
+  md << "\n### Targets (reported, not enforced)\n\n| target | value | goal | met |\n|---|---|---|---|\n";
+  for (const Target& t : r.targets)
+    md << "| " << t.name << " | " << g(t.value) << " | " << g(t.goal) << " | " << (t.met ? "yes" : "no")
+       << " |\n";
+  return md.str();
+}
+
+std::string speed_json(const SpeedReport& r) {
+  nlohmann::json j;
+  j["machine"] = r.machine;
+  j["opencl_device"] = r.opencl_device;
+  j["tracing"] = nlohmann::json::array();
+  for (const TracingEntry& e : r.tracing) {
+    nlohmann::json t{{"engine", e.engine},         {"space", e.space},
+                     {"tets", e.tets},             {"threads", e.threads},
+                     {"precision", e.precision},   {"rays", e.rays},
+                     {"rays_per_s", e.rays_per_s}, {"crossings_per_s", e.crossings_per_s},
+                     {"ns_per_crossing", e.ns_per_crossing}, {"seconds_per_pass", e.seconds}};
+    if (e.median_error >= 0) t["median_error_rad"] = e.median_error;
+    if (e.tolerance > 0) t["tolerance"] = e.tolerance;
+    if (e.steps_per_ray > 0) t["steps_per_ray"] = e.steps_per_ray;
+    j["tracing"].push_back(t);
+  }
+  j["frames"] = nlohmann::json::array();
+  for (const FrameEntry& f : r.frames)
+    j["frames"].push_back({{"engine", f.engine}, {"space", f.space}, {"tets", f.tets},
+                           {"width", f.width}, {"height", f.height},
+                           {"ray_setup_seconds", f.ray_setup_seconds},
+                           {"walk_seconds", f.walk_seconds}, {"seconds", f.total_seconds}});
+  j["memory"] = nlohmann::json::array();
+  for (const MemoryEntry& m : r.memory)
+    j["memory"].push_back({{"space", m.space}, {"tets", m.tets}, {"vertices", m.vertices},
+                           {"packed_bases_bytes_per_tet", m.packed_bases},
+                           {"float_bases_bytes_per_tet", m.kernel_float_bases},
+                           {"face_boundary_bytes_per_tet", m.face_boundary},
+                           {"tets_bytes_per_tet", m.connectivity},
+                           {"vertex_data_bytes_per_tet", m.vertex_data},
+                           {"locator_bytes_per_tet", m.locator},
+                           {"cpu_walker_bytes_per_tet", m.cpu_walker}});
+  j["meshing"] = nlohmann::json::array();
+  for (const MeshingEntry& e : r.meshing)
+    j["meshing"].push_back({{"space", e.space}, {"max_edge", e.parameter}, {"tets", e.tets},
+                            {"tetgen_seconds", e.tetgen_seconds},
+                            {"lift_refine_seconds", e.lift_refine_seconds},
+                            {"check_seconds", e.check_seconds}, {"bases_seconds", e.bases_seconds},
+                            {"vtu_seconds", e.vtu_seconds}, {"overhead_seconds", e.overhead_seconds},
+                            {"overhead_ratio", e.overhead_ratio},
+                            {"check_tets_per_s", e.check_tets_per_s}});
+  j["ratios"] = {{"opencl_vs_1thread", r.opencl_vs_1thread},
+                 {"all_threads_vs_1thread", r.all_threads_vs_1thread},
+                 {"mesh_1thread_vs_odeint_rays", r.mesh_vs_odeint}};
+  j["targets"] = nlohmann::json::array();
+  for (const Target& t : r.targets)
+    j["targets"].push_back({{"name", t.name}, {"value", t.value}, {"goal", t.goal}, {"met", t.met}});
+  return j.dump(2) + "\n";
+}
+
+}  // namespace spacemesh::bench

@@ -1,0 +1,132 @@
+// The fidelity study on coarse meshes: the mesh tracer's error against the exact reference must
+// fall with refinement, at an observed order above 0.5, and the OpenCL path must reproduce the
+// CPU table. The documented run (docs/fidelity.md) uses finer meshes and more rays.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "spacemesh/bench/bench_cli.h"
+#include "spacemesh/bench/fidelity.h"
+
+namespace bench = spacemesh::bench;
+
+namespace {
+
+class Fidelity : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    bench::FidelityOptions o;
+    o.rays = 300;
+    for (const std::string& s : o.spaces) {
+      o.uniform[s] = bench::quick_uniform_series(s);
+      o.tolerance[s] = {};
+    }
+    table_ = new bench::FidelityTable(bench::run_fidelity_study(o));
+  }
+  static void TearDownTestSuite() {
+    delete table_;
+    table_ = nullptr;
+  }
+  static std::vector<const bench::FidelityRow*> rows(const std::string& space) {
+    std::vector<const bench::FidelityRow*> out;
+    for (const bench::FidelityRow& r : table_->rows)
+      if (r.space == space) out.push_back(&r);
+    return out;
+  }
+  static bench::FidelityTable* table_;
+};
+bench::FidelityTable* Fidelity::table_ = nullptr;
+
+}  // namespace
+
+TEST_F(Fidelity, ErrorFallsWithRefinementAtOrderAboveOneHalf) {
+  for (const std::string space : {"blackhole", "hypercone"}) {
+    SCOPED_TRACE(space);
+    const auto series = rows(space);
+    ASSERT_GE(series.size(), 4u);
+    for (size_t n = 0; n < series.size(); ++n) {
+      const bench::ErrorStats& e = series[n]->engines.at("cpu-double");
+      EXPECT_GE(e.rays, 240u);  // nearly every ray started and left by the right boundary
+      EXPECT_EQ(e.failed, 0u);
+      if (n == 0) continue;
+      const bench::ErrorStats& p = series[n - 1]->engines.at("cpu-double");
+      EXPECT_GT(series[n]->tets, series[n - 1]->tets);
+      EXPECT_LT(e.position_median, p.position_median) << "row " << n;
+      EXPECT_LT(e.direction_median, p.direction_median) << "row " << n;
+      EXPECT_LT(e.length_median, p.length_median) << "row " << n;
+    }
+    const bench::ErrorStats& first = series.front()->engines.at("cpu-double");
+    const bench::ErrorStats& last = series.back()->engines.at("cpu-double");
+    const double h_ratio = std::cbrt(static_cast<double>(series.back()->tets) /
+                                     static_cast<double>(series.front()->tets));
+    const double order = std::log(first.position_median / last.position_median) / std::log(h_ratio);
+    EXPECT_GT(order, 0.5);
+    // Errors are real numbers of the right scale, not zeros from a comparison that never ran.
+    EXPECT_GT(last.position_median, 1e-5);
+    EXPECT_LT(last.position_median, 0.1);
+  }
+}
+
+TEST_F(Fidelity, OpenClReproducesTheCpuTable) {
+  if (table_->opencl_device.empty()) GTEST_SKIP() << "no OpenCL platform";
+  for (const bench::FidelityRow& r : table_->rows) {
+    SCOPED_TRACE(r.space + " " + std::to_string(r.parameter));
+    const bench::ErrorStats& cl = r.engines.at("opencl-float");
+    const bench::ErrorStats& cf = r.engines.at("cpu-float");
+    const bench::ErrorStats& cd = r.engines.at("cpu-double");
+    // The same float arithmetic (no FMA contraction on either side): equal to rounding noise.
+    EXPECT_NEAR(cl.position_median, cf.position_median, 1e-4 * cf.position_median);
+    EXPECT_NEAR(cl.length_median, cf.length_median, 1e-4 * cf.length_median);
+    EXPECT_EQ(cl.rays, cf.rays);
+    // Against double: float noise (1e-7 relative per step) is far below the discretisation error.
+    EXPECT_NEAR(cl.position_median, cd.position_median, 0.02 * cd.position_median);
+    EXPECT_NEAR(cl.position_p95, cd.position_p95, 0.05 * cd.position_p95);
+    EXPECT_NEAR(cl.length_median, cd.length_median, 0.02 * cd.length_median);
+  }
+}
+
+TEST(FidelityTables, CarryEveryRowAndEngine) {
+  // Its own tiny study (2 meshes, 40 rays), so this test does not pay for the fixture's.
+  bench::FidelityOptions o;
+  o.spaces = {"hypercone"};
+  o.rays = 40;
+  o.uniform["hypercone"] = {0.6, 0.35};
+  o.tolerance["hypercone"] = {0.03};
+  const bench::FidelityTable table = bench::run_fidelity_study(o);
+  ASSERT_EQ(table.rows.size(), 3u);
+  const nlohmann::json j = nlohmann::json::parse(bench::fidelity_json(table));
+  ASSERT_EQ(j["rows"].size(), 3u);
+  EXPECT_EQ(j["rows"][2]["series"], "tolerance");
+  EXPECT_TRUE(j["rows"][0]["engines"]["cpu-double"].contains("direction_median_rad"));
+  EXPECT_TRUE(j["rows"][0]["engines"].contains("cpu-double-matched-start"));
+  EXPECT_GT(j["rows"][1]["order_position"].get<double>(), 0.0);
+  const std::string md = bench::fidelity_markdown(table);
+  EXPECT_NE(md.find("| hypercone | uniform | 0.6 |"), std::string::npos);
+  EXPECT_NE(md.find("| hypercone | tolerance | 0.03 |"), std::string::npos);
+}
+
+TEST(FidelityDocs, GeneratedSectionIsReplacedAndTheRestKept) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "spacemesh_fidelity_section_test.md").string();
+  std::filesystem::remove(path);
+  bench::update_generated_section(path, "t", "# Title", "one\n");
+  {
+    std::ofstream add(path, std::ios::app);
+    add << "hand-written notes\n";
+  }
+  bench::update_generated_section(path, "t", "# Title", "two\n");
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  const std::string text = s.str();
+  EXPECT_NE(text.find("# Title"), std::string::npos);
+  EXPECT_NE(text.find("two\n"), std::string::npos);
+  EXPECT_EQ(text.find("one\n"), std::string::npos);
+  EXPECT_NE(text.find("hand-written notes"), std::string::npos);
+  std::filesystem::remove(path);
+}
