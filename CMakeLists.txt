@@ -11,7 +11,6 @@ endif()
 
 option(SPACEMESH_BUILD_TESTS "Build the test suite" ON)
 option(SPACEMESH_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
-option(SPACEMESH_KERNEL_BOUNDS_CHECKS "Bounds assertions inside the walk kernel (CPU path)" OFF)
 
 # Warnings on for our own targets only; third-party headers are included as SYSTEM.
 add_library(spacemesh_warnings INTERFACE)
@@ -20,11 +19,15 @@ target_compile_options(spacemesh_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SpacemeshDependencies)
+# SPACEMESH_SANITIZE / SPACEMESH_FUZZ; before the targets, since they add compile options.
+include(Sanitizers)
 
 # The pipeline, in order.
 add_subdirectory(meshing)
 add_subdirectory(io)
 add_subdirectory(tracer)
+add_subdirectory(tracer/reference)
+add_subdirectory(bench)
 add_subdirectory(apps)
 
 if(SPACEMESH_BUILD_TESTS)

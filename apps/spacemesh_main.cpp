@@ -4,12 +4,15 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <sstream>
 
+#include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/reports.h"
 #include "spacemesh/io/surface_io.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/error.h"
+#include "spacemesh/meshing/limits.h"
 #include "spacemesh/meshing/mesh_info.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/bases.h"
@@ -18,33 +21,14 @@ using namespace spacemesh;
 
 namespace {
 
-std::string spaces_help() {
-  std::ostringstream s;
-  s << "Spaces:\n";
-  for (const SpaceInfo& info : list_spaces()) {
-    s << "  " << info.name << ": " << info.summary << "\n    chart: " << info.chart << "\n";
-    for (const ParameterInfo& p : info.parameters)
-      s << "    --param " << p.name << "=" << p.default_value << "  " << p.meaning << "\n";
-    if (!info.default_domain.empty()) s << "    default domain: " << info.default_domain << "\n";
-  }
-  return s.str();
-}
-
-void split_param(const std::string& text, SpaceSpec& spec) {
-  const size_t eq = text.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw Error("--param expects NAME=VALUE, got '" + text + "'", ErrorKind::kUsage);
-  const std::string value = text.substr(eq + 1);
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(value, &used);
-  } catch (const std::exception&) {
-  }
-  if (used == 0 || used != value.size() || !std::isfinite(v))
-    throw Error("--param " + text + ": '" + value + "' is not a finite number");
-  spec.parameters[text.substr(0, eq)] = v;
-}
+// A bound given on the command line must bound something (leaving the option out means none).
+const CLI::Validator kPositive(
+    [](std::string& text) {
+      double v = 0;
+      const bool ok = CLI::detail::lexical_cast(text, v) && v > 0 && std::isfinite(v);
+      return ok ? std::string() : "must be a finite number > 0, got '" + text + "'";
+    },
+    "> 0", "positive");
 
 }  // namespace
 
@@ -52,35 +36,45 @@ int main(int argc, char** argv) {
   CLI::App app{
       "spacemesh: build piecewise-linear space-meshes of curved 3D spaces embedded in R^4"};
   app.require_subcommand(1);
-  app.footer(spaces_help());
+  app.footer(spaces_help_text());
 
   SpaceSpec spec;
-  std::string space_name, spec_file, output, boundary_out, bases_out, map_text;
+  std::string space_name, spec_file, output, boundary_out, bases_out, map_text, max_memory;
   std::vector<std::string> params;
-  double rs = 0, r_in = 0, r_out = 0, k = 0;
   bool no_check = false, quiet = false, compress = false;
   auto* gen = app.add_subcommand("generate", "generate a space-mesh and write it as .vtu");
   gen->add_option("space", space_name, "space name (see below); optional with --spec");
   gen->add_option("--spec", spec_file, "TOML space file (data/spaces/*.toml)");
   gen->add_option("--domain", spec.domain, "box:X0,Y0,Z0,X1,Y1,Z1 | ball:R | shell:R0,R1");
   gen->add_option("--param", params, "space or expression parameter NAME=VALUE (repeatable)");
-  gen->add_option("--rs", rs, "Schwarzschild radius (same as --param rs=...)");
-  gen->add_option("--r-in", r_in, "inner radius (same as --param r_in=...)");
-  gen->add_option("--r-out", r_out, "outer radius (same as --param r_out=...)");
-  gen->add_option("--k", k, "hypercone slope (same as --param k=...)");
+  const char* const sugar[][3] = {{"--rs", "rs", "Schwarzschild radius"},
+                                  {"--r-in", "r_in", "inner radius"},
+                                  {"--r-out", "r_out", "outer radius"},
+                                  {"--k", "k", "hypercone slope"}};
+  std::map<std::string, double> sugar_values;
+  for (const auto& [option, name, meaning] : sugar)
+    gen->add_option(option, sugar_values[name],
+                    std::string(meaning) + " (same as --param " + name + "=...)");
   gen->add_option("--w", spec.w_expression, "expr/surfaces: w = f(x,y,z,r; params) (muparser)");
   gen->add_option("--map", map_text, "expr: full map \"X;Y;Z;W\" of four expressions");
   gen->add_option("--outer", spec.outer_surface, "surfaces: outer boundary (OFF/OBJ/STL/PLY)");
   gen->add_option("--inner", spec.inner_surfaces, "surfaces: a hole's boundary (repeatable)");
-  gen->add_option("--max-volume", spec.resolution.max_volume, "TetGen max tet volume (chart)");
+  gen->add_option("--max-volume", spec.resolution.max_volume, "TetGen max tet volume (chart)")
+      ->check(kPositive);
   gen->add_option("--quality", spec.resolution.quality, "TetGen radius-edge bound (0 = off)");
   gen->add_option("--min-dihedral", spec.resolution.min_dihedral,
                   "TetGen minimum dihedral angle, degrees (against slivers)");
-  gen->add_option("--max-edge", spec.resolution.max_edge, "max tet edge length, in R^4");
+  gen->add_option("--max-edge", spec.resolution.max_edge, "max tet edge length, in R^4")
+      ->check(kPositive);
   gen->add_option("--tolerance", spec.resolution.tolerance,
-                  "refine until |embedding - linear interpolation| <= E inside every tet");
+                  "refine until |embedding - linear interpolation| <= E inside every tet")
+      ->check(kPositive);
   gen->add_option("--sphere-subdivisions", spec.resolution.sphere_subdivisions,
-                  "icosphere level of spherical boundaries");
+                  "icosphere level of spherical boundaries")
+      ->check(CLI::Range(0, 8));
+  gen->add_option("--max-memory", max_memory,
+                  "refuse meshes estimated to need more memory than SIZE (512M, 4G; default: $" +
+                      std::string(kMaxMemoryVariable) + " or half the RAM)");
   gen->add_option("--steps", spec.steps, "extrusion recipes: number of extrusion steps");
   gen->add_option("--spacing", spec.spacing, "extrusion recipes: linear | quadratic");
   gen->add_option("--subdivisions", spec.subdivisions, "extrusion recipes: icosphere/cube level");
@@ -108,49 +102,40 @@ int main(int argc, char** argv) {
   try {
     if (*gen) {
       if (!spec_file.empty()) {
-        const SpaceSpec cli = spec;  // command-line resolution and names override the file
+        // The file first, then the same command line again on top of it: CLI11 assigns only the
+        // options that were given, so every option after --spec overrides the file.
         spec = parse_spec_file(spec_file);
-        if (!cli.domain.empty()) spec.domain = cli.domain;
-        if (gen->count("--max-volume")) spec.resolution.max_volume = cli.resolution.max_volume;
-        if (gen->count("--quality")) spec.resolution.quality = cli.resolution.quality;
-        if (gen->count("--min-dihedral"))
-          spec.resolution.min_dihedral = cli.resolution.min_dihedral;
-        if (gen->count("--max-edge")) spec.resolution.max_edge = cli.resolution.max_edge;
-        if (gen->count("--tolerance")) spec.resolution.tolerance = cli.resolution.tolerance;
-        if (gen->count("--steps")) spec.steps = cli.steps;
-        if (gen->count("--spacing")) spec.spacing = cli.spacing;
-        if (gen->count("--subdivisions")) spec.subdivisions = cli.subdivisions;
+        app.parse(argc, argv);
       }
       if (!space_name.empty()) spec.space = space_name;
       if (space_name.empty() && spec_file.empty())
         throw Error("generate needs a space name or --spec FILE", ErrorKind::kUsage);
-      for (const std::string& p : params) split_param(p, spec);
-      const struct {
-        const char* option;
-        const char* name;
-        double value;
-      } sugar[] = {{"--rs", "rs", rs},
-                   {"--r-in", "r_in", r_in},
-                   {"--r-out", "r_out", r_out},
-                   {"--k", "k", k}};
-      for (const auto& s : sugar)
-        if (gen->count(s.option)) spec.parameters[s.name] = s.value;
+      for (const std::string& p : params) set_parameter(spec, p, "--param");
+      for (const auto& [option, name, meaning] : sugar)
+        if (gen->count(option)) spec.parameters[name] = sugar_values[name];
       if (!map_text.empty()) {
         std::stringstream in(map_text);
         std::string part;
         while (std::getline(in, part, ';')) spec.map_expressions.push_back(part);
       }
+      // Bad output paths fail now rather than after a long generation (nothing is created).
+      for (const std::string* path : {&output, &boundary_out, &bases_out})
+        if (!path->empty()) AtomicOutput probe(*path);
       GenerateOptions options;
       options.quiet = quiet;
+      if (!max_memory.empty())
+        options.max_memory_bytes = parse_memory_size(max_memory, "--max-memory");
       options.progress = [](const std::string& m) { std::cerr << "spacemesh: " << m << std::endl; };
       const GenerateResult result = generate_space(spec, options, read_surface);
       std::cerr << result.checks.summary();
       if (!result.checks.passed() && !no_check)
         throw Error(output + ": not written, the mesh fails its checks (use --no-check to force)");
       const auto write_start = std::chrono::steady_clock::now();
+      // Packed before anything is written, so a mesh the tracer cannot use leaves no .vtu either.
+      const PackedMesh packed = bases_out.empty() ? PackedMesh{} : pack_bases(result.mesh);
       write_vtu(result.mesh, output, {compress, true});
       if (!boundary_out.empty()) write_boundary_vtp(result.mesh, boundary_out);
-      if (!bases_out.empty()) write_bases_file(result.mesh, bases_out);
+      if (!bases_out.empty()) write_bases_file(packed, bases_out);
       const std::chrono::duration<double> writing = std::chrono::steady_clock::now() - write_start;
       std::printf(
           "%s: %zu vertices, %zu tets; TetGen %.3f s, overhead %.3f s, checks %.3f s, "

@@ -4,7 +4,9 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <cmath>
 #include <filesystem>
+#include <mutex>
 #include <sstream>
 
 #include "spacemesh/io/atomic_file.h"
@@ -19,26 +21,51 @@ struct DoubleTraits : public OpenMesh::DefaultTraits {
 };
 using Mesh = OpenMesh::TriMesh_ArrayKernelT<DoubleTraits>;
 
-// OpenMesh reports problems on omerr(); collect them for the message instead of printing.
+// OpenMesh reports problems on omerr(); collect them for the message instead of printing. Its
+// stream allocates a target on every connect() and never frees it on disconnect()
+// (OpenMesh/Core/System/mostream.hh), so instead of reconnecting per call, which leaked two
+// targets per surface read, one capture buffer replaces std::cerr once for the whole process. A
+// mutex keeps concurrent reads from sharing it.
 class OpenMeshMessages {
  public:
-  OpenMeshMessages() {
-    omerr().disconnect(std::cerr);
-    omerr().connect(buffer_);
+  OpenMeshMessages() : lock_(mutex()) {
+    buffer().str("");
     omlog().disable();
   }
-  ~OpenMeshMessages() {
-    omerr().disconnect(buffer_);
-    omerr().connect(std::cerr);
-    omlog().enable();
-  }
-  std::string text() const { return buffer_.str(); }
+  ~OpenMeshMessages() { omlog().enable(); }
+  std::string text() const { return buffer().str(); }
 
  private:
-  std::ostringstream buffer_;
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  // Never destroyed: OpenMesh's global stream keeps a reference to it until exit.
+  static std::ostringstream& buffer() {
+    static std::ostringstream* const captured = [] {
+      auto* b = new std::ostringstream;
+      omerr().disconnect(std::cerr);
+      omerr().connect(*b);
+      return b;
+    }();
+    return *captured;
+  }
+  std::lock_guard<std::mutex> lock_;
 };
 
 }  // namespace
+
+// Disconnecting std::cerr from omerr() above drops OpenMesh's own target for it without freeing
+// it (16 bytes, once per process). LeakSanitizer would fail every sanitized run that reads a
+// surface, so this file, which causes it, tells LSan to ignore exactly that library's leaks.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SPACEMESH_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(SPACEMESH_ASAN)
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOpenMeshCore\n"; }
+#endif
 
 TriangleSurface read_surface(const std::string& path) {
   std::error_code ec;
@@ -72,6 +99,22 @@ TriangleSurface read_surface(const std::string& path) {
     }
     s.faces.push_back(t);
   }
+  for (size_t v = 0; v < s.vertices.size(); ++v)
+    for (double c : s.vertices[v])
+      if (!std::isfinite(c))
+        throw Error(path + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
+  // OpenMesh drops a face it cannot add (a bad vertex index, a malformed line) with only a message
+  // on omerr; the surface is then not the one in the file. Complex (non-manifold) faces are kept
+  // and flagged, and reported by face id below.
+  const std::string complaints = messages.text();
+  if (!complaints.empty() && non_manifold.empty()) {
+    const std::string first = complaints.substr(0, complaints.find('\n'));
+    size_t lines = 0;
+    for (char c : complaints) lines += c == '\n';
+    throw Error(path + ": OpenMesh could not read the surface as written (" +
+                std::to_string(s.faces.size()) + " faces kept): " + first +
+                (lines > 1 ? " (" + std::to_string(lines) + " messages)" : ""));
+  }
   if (!non_manifold.empty()) {
     std::ostringstream msg;
     msg << path << ": the surface is non-manifold; faces on complex edges or vertices:";
@@ -79,10 +122,9 @@ TriangleSurface read_surface(const std::string& path) {
     if (non_manifold.size() > 10) msg << " ... (" << non_manifold.size() << " in all)";
     throw Error(msg.str());
   }
-  if (s.faces.empty()) throw Error(path + ": the surface has no faces");
-  for (const Vec3& p : s.vertices)
-    for (double c : p)
-      if (!std::isfinite(c)) throw Error(path + ": a vertex has a non-finite coordinate");
+  if (s.faces.empty())
+    throw Error(path + ": the surface has no faces (" + std::to_string(s.vertices.size()) +
+                " vertices)");
   return s;
 }
 

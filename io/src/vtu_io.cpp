@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/meshing/error.h"
@@ -90,6 +91,13 @@ std::string field_text(vtkFieldData* fd, const char* name) {
   for (vtkIdType i = 0; i < bytes->GetNumberOfValues(); ++i)
     text[static_cast<size_t>(i)] = static_cast<char>(bytes->GetValue(i));
   return text;
+}
+
+// Shortest text for a value read from a file ("5", "0.5", "nan"), for messages.
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
 }
 
 }  // namespace
@@ -266,7 +274,7 @@ SpaceMesh read_vtu(const std::string& path) {
       const double id = face_ids->GetComponent(f.tet, f.local_face);
       if (!(id >= 0) || id >= static_cast<double>(mesh.boundary_names.size()))
         throw Error(path + ": boundary face " + std::to_string(f.local_face) + " of cell " +
-                    std::to_string(f.tet) + " has boundary id " + std::to_string(id) +
+                    std::to_string(f.tet) + " has boundary id " + number_text(id) +
                     ", but there are " + std::to_string(mesh.boundary_names.size()) +
                     " boundary names");
       f.boundary_id = static_cast<int32_t>(id);

@@ -130,6 +130,8 @@ void default_volume(BuiltinSpace& s, double tets) {
   const Resolution& r = s.resolution;
   if (r.max_volume <= 0 && r.max_edge <= 0 && r.tolerance <= 0) {
     const double v = domain_volume(s.domain);
+    require(std::isfinite(v), "the chart domain's volume is not finite (" + number(v) +
+                                  "); use a bounded domain");
     if (v > 0) s.resolution.max_volume = v / tets;
   }
 }
@@ -143,6 +145,18 @@ const std::vector<SpaceInfo>& list_spaces() {
     return s;
   }();
   return all;
+}
+
+std::string spaces_help_text() {
+  std::ostringstream s;
+  s << "Spaces:\n";
+  for (const SpaceInfo& info : list_spaces()) {
+    s << "  " << info.name << ": " << info.summary << "\n    chart: " << info.chart << "\n";
+    for (const ParameterInfo& p : info.parameters)
+      s << "    --param " << p.name << "=" << p.default_value << "  " << p.meaning << "\n";
+    if (!info.default_domain.empty()) s << "    default domain: " << info.default_domain << "\n";
+  }
+  return s.str();
 }
 
 const SpaceInfo& space_info(const std::string& name) {
@@ -268,11 +282,20 @@ BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
     throw Error("space '" + name + "' is not a TetGen space");
   }
   const Resolution& r = s.resolution;
-  require(r.max_volume >= 0, "max_volume must be >= 0, got " + number(r.max_volume));
-  require(r.max_edge >= 0, "max_edge must be >= 0, got " + number(r.max_edge));
-  require(r.tolerance >= 0, "tolerance must be >= 0, got " + number(r.tolerance));
-  require(r.quality == 0 || r.quality >= 1.0,
+  // Finite as well as non-negative: an infinite bound would reach TetGen's switches as "inf".
+  require(r.max_volume >= 0 && std::isfinite(r.max_volume),
+          "max_volume must be a finite number >= 0, got " + number(r.max_volume));
+  require(r.max_edge >= 0 && std::isfinite(r.max_edge),
+          "max_edge must be a finite number >= 0, got " + number(r.max_edge));
+  require(r.tolerance >= 0 && std::isfinite(r.tolerance),
+          "tolerance must be a finite number >= 0, got " + number(r.tolerance));
+  require(r.quality == 0 || (r.quality >= 1.0 && std::isfinite(r.quality)),
           "quality (radius-edge bound) must be 0 (off) or >= 1, got " + number(r.quality));
+  // Level L has 20 * 4^L triangles: 8 is already 1.3 million, and larger levels overflow.
+  require(r.sphere_subdivisions >= -1 && r.sphere_subdivisions <= 8,
+          "sphere_subdivisions must be in [0, 8], got " + std::to_string(r.sphere_subdivisions));
+  require(r.max_refine_passes >= 0, "max_refine_passes must be >= 0, got " +
+                                        std::to_string(r.max_refine_passes));
   require(r.min_dihedral >= 0 && r.min_dihedral < 30,
           "min_dihedral must be in [0, 30) degrees, got " + number(r.min_dihedral));
   return s;

@@ -36,9 +36,14 @@ struct ExpressionProgram {
       p->Eval();  // forces the parse, so syntax errors and unknown names surface here
     } catch (mu::Parser::exception_type& e) {
       std::ostringstream msg;
-      msg << "expression " << label << " = \"" << text << "\": " << e.GetMsg();
-      if (e.GetPos() >= 0 && e.GetPos() <= static_cast<int>(text.size()))
-        msg << " at position " << e.GetPos() + 1;
+      // muparser's text may end in its own 0-based " at position N."; where the position is
+      // in the text, ours (1-based) replaces it rather than contradicting it.
+      std::string what = e.GetMsg();
+      const bool in_text = e.GetPos() >= 0 && e.GetPos() <= static_cast<int>(text.size());
+      const size_t own_position = what.rfind(" at position ");
+      if (in_text && own_position != std::string::npos) what.erase(own_position);
+      msg << "expression " << label << " = \"" << text << "\": " << what;
+      if (in_text) msg << " at position " << e.GetPos() + 1;
       if (!e.GetToken().empty()) msg << " (token '" << e.GetToken() << "')";
       msg << "; variables are x, y, z, r";
       if (!parameters.empty()) {

@@ -3,10 +3,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "builtin_spaces.h"
+#include "cgal_adapter.h"
 #include "spacemesh/meshing/error.h"
+#include "spacemesh/meshing/limits.h"
 #include "spacemesh/meshing/quality.h"
 #include "spacemesh/meshing/recipes.h"
 #include "spacemesh/meshing/spaces.h"
@@ -109,6 +114,10 @@ Vec3 clamp_to_hole_spheres(const Vec3& p, const std::vector<SpherePlan>& spheres
 // Steiner points that TetGen put on a sphere's flat facets are moved onto the true sphere.
 void project_sphere_boundaries(SpaceMesh& mesh, const std::vector<SpherePlan>& spheres) {
   if (spheres.empty()) return;
+  const std::vector<Vec3> before = mesh.chart;
+  std::vector<char> on_boundary(mesh.chart.size(), 0);
+  for (const BoundaryFace& f : mesh.boundary_faces)
+    for (int32_t v : f.vertices) on_boundary[v] = 1;
   for (Vec3& p : mesh.chart) p = clamp_to_hole_spheres(p, spheres);
   for (const BoundaryFace& f : mesh.boundary_faces) {
     for (const SpherePlan& s : spheres) {
@@ -117,6 +126,23 @@ void project_sphere_boundaries(SpaceMesh& mesh, const std::vector<SpherePlan>& s
         Vec3& p = mesh.chart[v];
         const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
         for (double& c : p) c *= s.chart_radius / n;
+      }
+    }
+  }
+  // A vertex moved by less than a sagitta can still invert a thin tet. Such moves are undone,
+  // interior vertices first; a boundary vertex keeps its facet position only where its own move
+  // would invert a tet (judged by CGAL's exact predicate, as the checks do).
+  for (int round = 0; round < 2; ++round) {
+    for (bool reverted = true; reverted;) {
+      reverted = false;
+      const std::vector<int8_t> signs = cgal::exact_tet_orientations(mesh.chart, mesh.tets);
+      for (size_t t = 0; t < mesh.tets.size(); ++t) {
+        if (signs[t] == 1) continue;
+        for (int32_t v : mesh.tets[t])
+          if ((round == 1 || !on_boundary[v]) && mesh.chart[v] != before[v]) {
+            mesh.chart[v] = before[v];
+            reverted = true;
+          }
       }
     }
   }
@@ -187,6 +213,187 @@ std::string fmt(double v) {
   return s.str();
 }
 
+// --- Memory estimates, made before TetGen or an extrusion allocates anything large. -----------
+// The constants were measured on this pipeline (docs/errors.md, "Resource limits"); they only
+// need to be right within a small factor, since they guard against absurd requests.
+
+// Peak resident bytes per tet of a generate run: TetGen's pools, the SpaceMesh arrays, the checks'
+// face and link maps, VTK's copy for the writer and the 12 packed bases of a .bases output.
+constexpr double kBytesPerTet = 3200;
+// TetGen with -a V (radius-edge 1.5, 10 degrees) makes about this many tets per V of volume.
+constexpr double kTetsPerVolumeBound = 2.0;
+// With every R^4 edge at most h, about this many tets per volume of a regular tet of edge h.
+constexpr double kTetsPerEdgeBound = 5.0;
+// TetGen's own resident bytes per tet while it refines (its pools, before spacemesh copies the
+// mesh out); a tenth of the whole run's peak, which comes after TetGen.
+constexpr double kTetgenBytesPerTet = 150;
+
+double regular_tet_volume(double edge) { return edge * edge * edge / (6.0 * std::sqrt(2.0)); }
+
+// Volume enclosed by the facets of one boundary id (a closed surface), by the divergence theorem.
+double enclosed_volume(const Plc& plc, int32_t boundary_id) {
+  double six_volume = 0;
+  const Vec3* origin = nullptr;
+  for (size_t f = 0; f < plc.facets.size(); ++f) {
+    if (plc.facet_boundary[f] != boundary_id) continue;
+    const Vec3& a = plc.points[plc.facets[f][0]];
+    const Vec3& b = plc.points[plc.facets[f][1]];
+    const Vec3& c = plc.points[plc.facets[f][2]];
+    if (!origin) origin = &a;  // a point on the surface keeps the sum well conditioned
+    const Vec3& o = *origin;
+    const double u[3] = {a[0] - o[0], a[1] - o[1], a[2] - o[2]};
+    const double v[3] = {b[0] - o[0], b[1] - o[1], b[2] - o[2]};
+    const double w[3] = {c[0] - o[0], c[1] - o[1], c[2] - o[2]};
+    six_volume += u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+                  u[2] * (v[0] * w[1] - v[1] * w[0]);
+  }
+  return std::abs(six_volume) / 6.0;
+}
+
+// The chart domain's volume: the outer surface (boundary id 0) minus the holes.
+double plc_volume(const Plc& plc) {
+  int32_t max_id = 0;
+  for (int32_t id : plc.facet_boundary) max_id = std::max(max_id, id);
+  double volume = enclosed_volume(plc, 0);
+  for (int32_t id = 1; id <= max_id; ++id) volume -= enclosed_volume(plc, id);
+  return std::max(volume, 0.0);
+}
+
+// The domain's volume measured in R^4: a coarse Delaunay mesh of the PLC (no quality bound, so
+// it has about as many tets as the boundary has points), each tet lifted linearly. Points where
+// the embedding fails are skipped; lift_vertices reports them later with their vertex id.
+double embedded_volume(const Plc& plc, const Embedding& embedding) {
+  TetgenOptions coarse;
+  coarse.quality = 0;
+  const SpaceMesh mesh = tetrahedralize_plc(plc, coarse, nullptr);
+  std::vector<Vec4> lifted(mesh.chart.size());
+  std::vector<char> ok(mesh.chart.size(), 1);
+  for (size_t v = 0; v < mesh.chart.size(); ++v) {
+    try {
+      lifted[v] = embedding.map(mesh.chart[v]);
+    } catch (const Error&) {
+      ok[v] = 0;
+    }
+    for (double c : lifted[v]) ok[v] = ok[v] && std::isfinite(c);
+  }
+  double volume = 0;
+  for (const Tet& t : mesh.tets) {
+    if (!ok[t[0]] || !ok[t[1]] || !ok[t[2]] || !ok[t[3]]) continue;
+    double e[3][4], g[3][3];
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 4; ++c) e[k][c] = lifted[t[k + 1]][c] - lifted[t[0]][c];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        g[i][j] = 0;
+        for (int c = 0; c < 4; ++c) g[i][j] += e[i][c] * e[j][c];
+      }
+    const double det = g[0][0] * (g[1][1] * g[2][2] - g[1][2] * g[2][1]) -
+                       g[0][1] * (g[1][0] * g[2][2] - g[1][2] * g[2][0]) +
+                       g[0][2] * (g[1][0] * g[2][1] - g[1][1] * g[2][0]);
+    volume += std::sqrt(std::max(det, 0.0)) / 6.0;
+  }
+  return volume;
+}
+
+// Refuses a TetGen space whose tet count, estimated from its volume and edge bounds, would not
+// fit in `limit` bytes. The cheap estimates come first, so an absurd request is refused before
+// even the coarse mesh for the R^4 volume is built.
+void require_tetgen_memory(const Plc& plc, const BuiltinSpace& space, uint64_t limit) {
+  const Resolution& res = space.resolution;
+  const double chart_volume = plc_volume(plc);
+  if (!std::isfinite(chart_volume))
+    throw Error("the chart domain's volume is not finite (" + fmt(chart_volume) +
+                "); use a bounded domain");
+  double tets = static_cast<double>(plc.facets.size());
+  if (res.max_volume > 0)
+    tets = std::max(tets, kTetsPerVolumeBound * chart_volume / res.max_volume);
+  require_memory(tets * kBytesPerTet, limit,
+                 "meshing " + fmt(chart_volume) + " of chart volume with max_volume " +
+                     fmt(res.max_volume) + " (about " + fmt(tets) + " tets)",
+                 "use a larger max_volume");
+  if (res.max_edge > 0) {
+    const double volume = embedded_volume(plc, space.embedding);
+    tets = std::max(tets, kTetsPerEdgeBound * volume / regular_tet_volume(res.max_edge));
+    require_memory(tets * kBytesPerTet, limit,
+                   "meshing " + fmt(volume) + " of R^4 volume with max_edge " +
+                       fmt(res.max_edge) + " (about " + fmt(tets) + " tets)",
+                   "use a larger max_edge");
+  }
+}
+
+// TetGen's part is a tenth of the run's peak: with its tets counted, the rest (lift, checks,
+// writers) is refused before it allocates.
+void require_mesh_memory(const SpaceMesh& mesh, uint64_t limit) {
+  const double tets = static_cast<double>(mesh.tets.size());
+  require_memory(tets * kBytesPerTet, limit, "the mesh TetGen made (" + fmt(tets) + " tets)",
+                 "use a coarser resolution");
+}
+
+// Tets an extrusion recipe will make: generator triangles x layers x 3 (a prism splits into three
+// tets), with the recipes' documented defaults (extrude_recipes.cpp) where the spec leaves steps
+// or the level out. Values outside a recipe's ranges are left for the recipe to report.
+double estimate_recipe_tets(const SpaceSpec& spec) {
+  struct Defaults {
+    const char* name;
+    int steps, level, sheets, max_level;
+  };
+  const Defaults table[] = {{"blackhole-extruded", 16, 2, 1, 6},
+                            {"wormhole-extruded", 12, 2, 2, 6},
+                            {"cubic-wormhole", 4, 2, 2, 64},
+                            {"hypercone-extruded", 8, 2, 1, 6}};
+  for (const Defaults& d : table) {
+    if (spec.space != d.name) continue;
+    const bool cube = spec.space == "cubic-wormhole";
+    const int steps = spec.steps != 0 ? spec.steps : d.steps;
+    const int level = spec.subdivisions >= 0 ? spec.subdivisions : d.level;
+    if (steps < 1 || steps > 1000 || level > d.max_level) return 0;
+    const double triangles = cube ? 12.0 * level * level : 20.0 * std::pow(4.0, level);
+    double layers = static_cast<double>(d.sheets) * steps;
+    if (cube) {  // the tunnel gets steps * length / (mouth - throat) layers
+      auto get = [&](const char* name, double fallback) {
+        const auto it = spec.parameters.find(name);
+        return it == spec.parameters.end() ? fallback : it->second;
+      };
+      const double throat = get("throat", 1), mouth = get("mouth", 3), length = get("length", 2);
+      if (mouth > throat && length > 0) layers += std::max(1.0, steps * length / (mouth - throat));
+    }
+    return 3.0 * triangles * layers;
+  }
+  return 0;
+}
+
+// Resident memory of this process (Linux /proc); 0 where it cannot be read.
+double resident_bytes() {
+  long pages = 0, resident = 0;
+  FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  const bool ok = std::fscanf(f, "%ld %ld", &pages, &resident) == 2;
+  std::fclose(f);
+  return ok ? static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGE_SIZE)) : 0;
+}
+
+// Stops TetGen's refinement (by throwing through it, as TetGen's own errors do) once the memory it
+// has grown by implies a finished mesh over the bound. This catches what no estimate can: a
+// tolerance so small that refinement would not end. Sampled every 1024 "split" answers of the
+// hook, so reading /proc costs nothing measurable.
+class RefinementGuard {
+ public:
+  explicit RefinementGuard(uint64_t limit) : limit_(limit), start_(resident_bytes()) {}
+  void on_split() {
+    if (++splits_ % 1024 != 0) return;
+    const double tets = (resident_bytes() - start_) / kTetgenBytesPerTet;
+    require_memory(tets * kBytesPerTet, limit_,
+                   "refinement for max_edge/tolerance was stopped: TetGen's mesh had grown to "
+                   "about " + fmt(tets) + " tets, and the finished mesh",
+                   "use a larger max_edge or tolerance");
+  }
+
+ private:
+  uint64_t limit_;
+  double start_;
+  long splits_ = 0;
+};
+
 }  // namespace
 
 std::vector<double> tet_deviations(const SpaceMesh& mesh, const Embedding& embedding) {
@@ -214,32 +421,44 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     if (!options.quiet && options.progress) options.progress(message);
   };
   GenerateResult result;
+  const uint64_t memory_limit =
+      options.max_memory_bytes ? options.max_memory_bytes : default_memory_limit();
   const auto& recipes = extrusion_recipes();
   const bool is_recipe = std::any_of(recipes.begin(), recipes.end(),
                                      [&](const SpaceInfo& r) { return r.name == spec.space; });
   if (is_recipe) {
+    const double tets = estimate_recipe_tets(spec);
+    require_memory(tets * kBytesPerTet, memory_limit,
+                   spec.space + " (about " + fmt(tets) + " tets)",
+                   "use fewer --steps or a lower --subdivisions level");
     progress("building extrusion recipe " + spec.space);
     result.mesh = build_extrusion_recipe(spec, options);
   } else {
     const BuiltinSpace space = resolve_builtin_space(spec);
     const Resolution& res = space.resolution;
     const Plc plc = build_plc(space, load_surface);
+    require_tetgen_memory(plc, space, memory_limit);
     const bool by_edge = res.max_edge > 0;
     const bool by_deviation = res.tolerance > 0 && !space.embedding.linear;
     TetgenOptions tg;
     tg.quality = res.quality;
     tg.min_dihedral = res.min_dihedral;
     tg.max_volume = res.max_volume;
+    RefinementGuard guard(memory_limit);
     if (by_edge || by_deviation)
       tg.unsuitable = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
         const auto& sp = space.spheres;
-        return tet_needs_refinement({clamp_to_hole_spheres(a, sp), clamp_to_hole_spheres(b, sp),
-                                     clamp_to_hole_spheres(c, sp), clamp_to_hole_spheres(d, sp)},
-                                    space.embedding, res);
+        const bool split = tet_needs_refinement(
+            {clamp_to_hole_spheres(a, sp), clamp_to_hole_spheres(b, sp),
+             clamp_to_hole_spheres(c, sp), clamp_to_hole_spheres(d, sp)},
+            space.embedding, res);
+        if (split) guard.on_split();
+        return split;
       };
     progress("tetrahedralizing " + spec.space + " (" + std::to_string(plc.facets.size()) +
              " boundary facets)");
     SpaceMesh mesh = tetrahedralize_plc(plc, tg, &result.tetgen_seconds);
+    require_mesh_memory(mesh, memory_limit);
     mesh.boundary_names = space.boundary_names;
     project_sphere_boundaries(mesh, space.spheres);
     lift_vertices(mesh, space.embedding);
@@ -255,13 +474,28 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
                 space.embedding, res))
           ++flagged;
       if (flagged == 0) break;
+      // Moving points onto a sphere can invert tets smaller than the gap between the sphere and
+      // its facets. TetGen -r aborts the whole process (an assertion in insertpoint) on such
+      // input, so stop here and let the chart_orientation check name the tets.
+      size_t inverted = 0;
+      for (size_t t = 0; t < mesh.tets.size(); ++t)
+        inverted += chart_volume(mesh, static_cast<int32_t>(t)) <= 0;
+      if (inverted > 0) {
+        progress("warning: refinement stopped after pass " + std::to_string(pass) + ": " +
+                 std::to_string(inverted) +
+                 " tets were inverted by moving boundary points onto the true sphere; a larger "
+                 "tolerance/max_edge or --sphere-subdivisions avoids it");
+        break;
+      }
       const size_t before = mesh.tets.size();
       mesh = refine_mesh(mesh, {}, tg, &result.tetgen_seconds);
+      require_mesh_memory(mesh, memory_limit);
       project_sphere_boundaries(mesh, space.spheres);
       lift_vertices(mesh, space.embedding);
       result.refine_passes = pass + 1;
       progress("refine pass " + std::to_string(pass + 1) + ": " + std::to_string(flagged) +
-               " tets over the bounds; now " + std::to_string(mesh.tets.size()) + " tets");
+               " tets were over the bounds after projection; now " +
+               std::to_string(mesh.tets.size()) + " tets");
       if (mesh.tets.size() == before) break;  // TetGen can do no more
     }
     const std::vector<double> dev = tet_deviations(mesh, space.embedding);

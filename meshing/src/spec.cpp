@@ -49,9 +49,27 @@ class SpecReader {
     fail(key, "must be a number, got " + type_name(n));
   }
 
-  int64_t integer(const toml::node& n, const std::string& key) const {
-    if (auto i = n.value_exact<int64_t>()) return *i;
-    fail(key, "must be an integer, got " + type_name(n));
+  // Every integer setting is stored in an int; range-checking here keeps a huge value from
+  // wrapping around into a small, plausible one.
+  int integer(const toml::node& n, const std::string& key, int64_t lo, int64_t hi) const {
+    const auto i = n.value_exact<int64_t>();
+    if (!i) fail(key, "must be an integer, got " + type_name(n));
+    if (*i < lo || *i > hi)
+      fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                    std::to_string(*i));
+    return static_cast<int>(*i);
+  }
+
+  // A bound that is given must bound something: 0 and negatives are refused (leaving the key
+  // out means no bound).
+  double positive(const toml::node& n, const std::string& key) const {
+    const double v = number(n, key);
+    if (!(v > 0)) {
+      std::ostringstream text;
+      text << v;
+      fail(key, "must be > 0, got " + text.str() + " (leave it out for no bound)");
+    }
+    return v;
   }
 
   std::string string(const toml::node& n, const std::string& key) const {
@@ -130,34 +148,44 @@ SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
                  {"max_volume", "max_edge", "quality", "min_dihedral", "tolerance",
                   "sphere_subdivisions", "max_refine_passes"});
     Resolution& res = spec.resolution;
-    if (auto n = r->get("max_volume")) res.max_volume = in.number(*n, "resolution.max_volume");
-    if (auto n = r->get("max_edge")) res.max_edge = in.number(*n, "resolution.max_edge");
+    if (auto n = r->get("max_volume")) res.max_volume = in.positive(*n, "resolution.max_volume");
+    if (auto n = r->get("max_edge")) res.max_edge = in.positive(*n, "resolution.max_edge");
     if (auto n = r->get("quality")) res.quality = in.number(*n, "resolution.quality");
     if (auto n = r->get("min_dihedral"))
       res.min_dihedral = in.number(*n, "resolution.min_dihedral");
-    if (auto n = r->get("tolerance")) res.tolerance = in.number(*n, "resolution.tolerance");
+    if (auto n = r->get("tolerance")) res.tolerance = in.positive(*n, "resolution.tolerance");
     if (auto n = r->get("sphere_subdivisions"))
-      res.sphere_subdivisions = static_cast<int>(in.integer(*n, "resolution.sphere_subdivisions"));
+      res.sphere_subdivisions = in.integer(*n, "resolution.sphere_subdivisions", 0, 8);
     if (auto n = r->get("max_refine_passes"))
-      res.max_refine_passes = static_cast<int>(in.integer(*n, "resolution.max_refine_passes"));
-    if (res.max_volume < 0) in.fail("resolution.max_volume", "must be >= 0");
-    if (res.max_edge < 0) in.fail("resolution.max_edge", "must be >= 0");
-    if (res.tolerance < 0) in.fail("resolution.tolerance", "must be >= 0");
-    if (res.sphere_subdivisions > 8) in.fail("resolution.sphere_subdivisions", "must be <= 8");
-    if (res.max_refine_passes < 0) in.fail("resolution.max_refine_passes", "must be >= 0");
+      res.max_refine_passes = in.integer(*n, "resolution.max_refine_passes", 0, 1000);
   }
   if (const toml::table* x = in.table(root, "extrusion")) {
     in.only_keys(*x, "extrusion.", {"steps", "spacing", "subdivisions"});
-    if (auto n = x->get("steps")) spec.steps = static_cast<int>(in.integer(*n, "extrusion.steps"));
+    if (auto n = x->get("steps")) spec.steps = in.integer(*n, "extrusion.steps", 1, 1000);
     if (auto n = x->get("spacing")) spec.spacing = in.string(*n, "extrusion.spacing");
     if (auto n = x->get("subdivisions"))
-      spec.subdivisions = static_cast<int>(in.integer(*n, "extrusion.subdivisions"));
-    if (spec.steps < 0) in.fail("extrusion.steps", "must be > 0");
+      spec.subdivisions = in.integer(*n, "extrusion.subdivisions", 0, 64);
   }
   return spec;
 }
 
 }  // namespace
+
+void set_parameter(SpaceSpec& spec, const std::string& text, const std::string& option) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw Error(option + " expects NAME=VALUE, got '" + text + "'", ErrorKind::kUsage);
+  const std::string value = text.substr(eq + 1);
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(value, &used);
+  } catch (const std::exception&) {
+  }
+  if (used == 0 || used != value.size() || !std::isfinite(v))
+    throw Error(option + " " + text + ": '" + value + "' is not a finite number");
+  spec.parameters[text.substr(0, eq)] = v;
+}
 
 SpaceSpec parse_spec_text(const std::string& text, const std::string& source_name) {
   try {

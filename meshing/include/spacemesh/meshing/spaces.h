@@ -2,6 +2,7 @@
 // (error-driven refinement) -> checks.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <string>
@@ -56,12 +57,20 @@ struct SpaceInfo {
 
 const std::vector<SpaceInfo>& list_spaces();
 const SpaceInfo& space_info(const std::string& name);  // throws Error for unknown names
+std::string spaces_help_text();  // every space with its parameters, for --help
+
+// Sets one parameter from "NAME=VALUE" (VALUE a finite number). A missing NAME or '=' is a usage
+// error, a VALUE that is not a finite number invalid input; both name `option` and the text.
+void set_parameter(SpaceSpec& spec, const std::string& name_equals_value, const std::string& option);
 
 struct GenerateOptions {
   bool quiet = false;
   std::function<void(const std::string&)> progress;  // called with one-line progress messages
   bool run_checks = true;
   CheckOptions check_options;
+  // Generation is refused, before TetGen or an extrusion runs, when the mesh's memory estimate
+  // exceeds this many bytes; 0 means default_memory_limit() (meshing/limits.h).
+  uint64_t max_memory_bytes = 0;
 };
 
 struct GenerateResult {

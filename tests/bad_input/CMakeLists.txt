@@ -1,0 +1,338 @@
+# The matrix of bad inputs (issue 6; docs/errors.md lists every row with the tests that cover it).
+# Each row runs one of the CLIs on one malformed input and asserts the exit code (1 invalid input,
+# 2 usage), that the message names the file, field or value, and that the run wrote nothing: its
+# output path holds an older file that must survive untouched (KEEP) and no temporary file may be
+# left beside it. Hand-made inputs live in data/; make_bad_inputs generates the binary ones
+# (.bases edits, a truncated and a NaN .vtu) into the build tree.
+set(SM $<TARGET_FILE:spacemesh>)
+set(ST $<TARGET_FILE:spacetrace>)
+set(D ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(W ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(SURFACES ${PROJECT_SOURCE_DIR}/data/surfaces)
+file(MAKE_DIRECTORY ${W})
+
+function(bad_input_test name rc)
+  cmake_parse_arguments(T "" "OUTPUT;ABSENT;KEEP;PRESENT" "CMD" ${ARGN})
+  set(defs -DRC=${rc} -DCLI_EXPECT=${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
+  foreach(key OUTPUT ABSENT KEEP PRESENT)
+    if(DEFINED T_${key})
+      list(APPEND defs "-D${key}=${T_${key}}")
+    endif()
+  endforeach()
+  string(REPLACE ";" "|" cmd "${T_CMD}")
+  add_test(NAME bad_input.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_no_output.cmake)
+  set_tests_properties(bad_input.${name} PROPERTIES LABELS bad_input)
+endfunction()
+
+# Generated inputs, made once before the rows that read them.
+add_executable(make_bad_inputs make_bad_inputs.cpp)
+target_link_libraries(make_bad_inputs PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
+                      spacemesh_warnings)
+add_test(NAME bad_input.make_inputs COMMAND make_bad_inputs ${W})
+set_tests_properties(bad_input.make_inputs PROPERTIES FIXTURES_SETUP bad_inputs LABELS bad_input)
+function(needs_generated_inputs)
+  foreach(name ${ARGN})
+    set_tests_properties(bad_input.${name} PROPERTIES FIXTURES_REQUIRED bad_inputs)
+  endforeach()
+endfunction()
+
+# A camera inside the box, for rows whose failure comes from the mesh file.
+set(RENDER render --eye 0.1,0.1,0.1 --look 1,0,0 --size 8x8)
+
+# --- .bases: truncated, corrupt, wrong version, bad indices, broken involutions, NaN/Inf,
+# zero-volume records. Every row renders to a PNG that must stay untouched.
+set(bases_rows
+    "truncated|truncated or extended"
+    "too_short|too short for a .bases file"
+    "extended|truncated or extended"
+    "empty|too short for a .bases file \\(0 bytes\\)"
+    "bad_magic|bad magic number"
+    "wrong_version|unsupported .bases version 2"
+    "flipped_byte|checksum mismatch"
+    "implausible_section_count|implausible section count 100000"
+    "section_outside_file|section 1 lies outside the file"
+    "huge_tet_count|counts in the header do not fit"
+    "missing_section|missing section chart"
+    "wrong_element_size|section tets has element size 12, expected 16"
+    "name_count_mismatch|header says [0-9]+ boundary names"
+    "name_length_past_end|section boundary_names is truncated"
+    "tet_vertex_out_of_range|tet 0 names vertex [0-9]+"
+    "tet_vertex_negative|tet 1 names vertex -5"
+    "next_out_of_range|base 5 \\(tet 0\\) has next/prev/pair -7/"
+    "cpair_out_of_range|has cpair [0-9]+, out of range"
+    "pair_not_involution|base 0 \\(tet 0\\) has next/prev/pair [0-9]+/[0-9]+/4"
+    "cpair_not_involution|whose cpair is [-0-9]+ \\(cpair.+cpair must be the identity\\)"
+    "nan_frame|base 2 \\(tet 0\\) has a non-finite frame value"
+    "inf_chart|chart position of vertex 0 is not finite"
+    "nan_embedding|embedding position of vertex 1 is not finite"
+    "zero_volume_record|base 3 \\(tet 0\\) has d, h, k = .*0.000000. all must be > 0"
+    "collapsed_tet|tet 0 is degenerate in R\\^4|does not match the R\\^4 positions"
+    "boundary_id_out_of_range|has boundary id 50 but there are only"
+    "interior_face_with_boundary_id|has a neighbour \\(cpair [0-9]+\\) but its face has boundary id 0")
+foreach(row ${bases_rows})
+  string(FIND "${row}" "|" bar)
+  string(SUBSTRING "${row}" 0 ${bar} name)
+  math(EXPR rest "${bar} + 1")
+  string(SUBSTRING "${row}" ${rest} -1 message)
+  bad_input_test(bases_${name} 1 CMD ${ST} ${RENDER} ${W}/bases/${name}.bases -o ${W}/bases_${name}.png
+                 OUTPUT "${name}.bases: .*(${message})" KEEP ${W}/bases_${name}.png)
+  needs_generated_inputs(bases_${name})
+endforeach()
+bad_input_test(bases_missing_file 1 CMD ${ST} ${RENDER} ${W}/no_such.bases -o ${W}/bases_missing.png
+               OUTPUT "no_such.bases: cannot open" KEEP ${W}/bases_missing.png)
+bad_input_test(mesh_unknown_extension 1 CMD ${ST} ${RENDER} ${D}/garbage.off -o ${W}/ext.png
+               OUTPUT "garbage.off: unknown mesh file type" KEEP ${W}/ext.png)
+
+# --- .vtu: not XML, broken XML, truncated, missing "embedding", wrong/mixed cell types, NaN
+# points, indices out of range, zero-volume tets. Read by `spacemesh check` and by spacetrace.
+set(vtu_rows
+    "not_xml|not a VTK XML file"
+    "broken_xml|VTK could not read it"
+    "poly_data|not a VTK XML unstructured grid"
+    "missing_embedding|point data array \"embedding\" is missing"
+    "embedding_3_components|\"embedding\" must have 4 components"
+    "inf_embedding|VTK could not read it.*\"embedding\""
+    "wrong_cell_type|cell 0 has VTK cell type 12. only VTK_TETRA \\(10\\)"
+    "mixed_cells|cell 1 has VTK cell type 5. only VTK_TETRA \\(10\\)"
+    "nan_point|point 2 has a non-finite coordinate"
+    "point_out_of_range|cell 0 names point 9, which does not exist"
+    "bad_boundary_id|boundary face 0 of cell 0 has boundary id 5, but there are 1")
+foreach(row ${vtu_rows})
+  string(FIND "${row}" "|" bar)
+  string(SUBSTRING "${row}" 0 ${bar} name)
+  math(EXPR rest "${bar} + 1")
+  string(SUBSTRING "${row}" ${rest} -1 message)
+  bad_input_test(vtu_check_${name} 1 CMD ${SM} check ${D}/${name}.vtu OUTPUT "${name}.vtu: ${message}")
+  bad_input_test(vtu_render_${name} 1 CMD ${ST} ${RENDER} ${D}/${name}.vtu -o ${W}/vtu_${name}.png
+                 OUTPUT "${name}.vtu: ${message}" KEEP ${W}/vtu_${name}.png)
+endforeach()
+bad_input_test(vtu_check_truncated 1 CMD ${SM} check ${W}/truncated.vtu
+               OUTPUT "truncated.vtu: VTK could not read it")
+bad_input_test(vtu_check_nan_embedding 1 CMD ${SM} check ${W}/nan_embedding.vtu
+               OUTPUT "nan_embedding.vtu: \"embedding\" of point 3 is not finite")
+bad_input_test(vtu_render_nan_embedding 1 CMD ${ST} ${RENDER} ${W}/nan_embedding.vtu
+               -o ${W}/vtu_nan_embedding.png OUTPUT "nan_embedding.vtu: \"embedding\" of point 3"
+               KEEP ${W}/vtu_nan_embedding.png)
+needs_generated_inputs(vtu_check_truncated vtu_check_nan_embedding vtu_render_nan_embedding)
+# A zero-volume tet is read, then fails its check (exit 1) and cannot be traced.
+bad_input_test(vtu_check_zero_volume_tet 1 CMD ${SM} check ${D}/zero_volume_tet.vtu
+               OUTPUT "FAIL +embedding_nondegenerate: 1 violation. first tets: 0")
+bad_input_test(vtu_render_zero_volume_tet 1
+               CMD ${ST} ${RENDER} ${D}/zero_volume_tet.vtu -o ${W}/vtu_zero.png
+               OUTPUT "zero_volume_tet.vtu: space-mesh tet 0 .* is degenerate in R\\^4"
+               KEEP ${W}/vtu_zero.png)
+
+# --- Surfaces: open, non-manifold, self-intersecting, empty, unreadable, an inner surface that
+# pokes out of the outer one.
+set(surface_rows
+    "open_cube.off|the surface is open. faces on its border: 2, 4, 10"
+    "non_manifold.off|the surface is non-manifold. faces on complex edges or vertices: 12"
+    "self_intersecting.off|the surface intersects itself. intersecting face pairs: \\([0-9]+,[0-9]+\\)"
+    "empty.off|the surface has no faces \\(0 vertices\\)"
+    "bad_index.off|OpenMesh could not read the surface as written \\(11 faces kept\\): .*invalid vertex index"
+    "nan_vertex.off|OpenMesh could not read the surface as written"
+    "garbage.off|OpenMesh could not read the surface"
+    "garbage.stl|the surface has no faces"
+    "missing.off|no such surface file")
+foreach(row ${surface_rows})
+  string(FIND "${row}" "|" bar)
+  string(SUBSTRING "${row}" 0 ${bar} file)
+  math(EXPR rest "${bar} + 1")
+  string(SUBSTRING "${row}" ${rest} -1 message)
+  string(REPLACE "." "_" name "${file}")
+  bad_input_test(surface_${name} 1 CMD ${SM} generate surfaces --outer ${D}/${file} --quiet
+                 -o ${W}/surface_${name}.vtu --bases ${W}/surface_${name}.bases
+                 OUTPUT "${file}: ${message}" KEEP ${W}/surface_${name}.vtu
+                 ABSENT ${W}/surface_${name}.bases)
+endforeach()
+bad_input_test(surface_inner_pokes_out 1
+               CMD ${SM} generate surfaces --outer ${SURFACES}/cube_outer.off --inner ${D}/big_cube.off
+                   --quiet -o ${W}/surface_poke.vtu
+               OUTPUT "big_cube.off: the inner surface is not strictly inside the outer surface .*cube_outer.off"
+               KEEP ${W}/surface_poke.vtu)
+bad_input_test(surface_bad_inner 1
+               CMD ${SM} generate surfaces --outer ${SURFACES}/cube_outer.off --inner ${D}/open_cube.off
+                   --quiet -o ${W}/surface_bad_inner.vtu
+               OUTPUT "open_cube.off: the surface is open" KEEP ${W}/surface_bad_inner.vtu)
+
+# --- Expressions (parse errors, NaN from sqrt(x) and 1/x are rows of tests/cli; a --map with
+# three parts is the spec row map_three, since CMake lists cannot carry its ';').
+# Regexes here use '.' where the message has ';', which CMake would take as a list separator.
+bad_input_test(expr_unknown_variable 1 CMD ${SM} generate expr --w "q*x" --quiet -o ${W}/expr_var.vtu
+               OUTPUT "expression w = \"q\\*x\": Unexpected token \"q\" found at position 1 \\(token 'q'\\). variables are x, y, z, r"
+               KEEP ${W}/expr_var.vtu)
+bad_input_test(expr_unknown_function 1 CMD ${SM} generate expr --w "frob(x)" --quiet -o ${W}/expr_fn.vtu
+               OUTPUT "expression w = \"frob\\(x\\)\".*position" KEEP ${W}/expr_fn.vtu)
+bad_input_test(expr_sqrt_negative_in_shell 1
+               CMD ${SM} generate expr --domain shell:0.5,1 --w "sqrt(0.7-r)" --quiet -o ${W}/expr_sqrt.vtu
+               OUTPUT "the embedding is NaN in component W at vertex [0-9]+, chart point \\("
+               KEEP ${W}/expr_sqrt.vtu)
+bad_input_test(expr_divide_by_zero_at_a_vertex 1
+               CMD ${SM} generate expr --w "1/(x*y*z)" --quiet -o ${W}/expr_div.vtu
+               OUTPUT "the embedding is (infinite|NaN) in component W at vertex [0-9]+"
+               KEEP ${W}/expr_div.vtu)
+bad_input_test(expr_parameter_hides_variable 1
+               CMD ${SM} generate expr --w "x" --param x=1 --quiet -o ${W}/expr_hide.vtu
+               OUTPUT "parameter 'x' would hide the chart variable" KEEP ${W}/expr_hide.vtu)
+bad_input_test(expr_param_not_finite 1 CMD ${SM} generate expr --w "a*x" --param a=inf --quiet
+               -o ${W}/expr_inf.vtu OUTPUT "--param a=inf: 'inf' is not a finite number"
+               KEEP ${W}/expr_inf.vtu)
+
+# --- TOML specs (an unknown key is a row of tests/cli).
+set(spec_rows
+    "wrong_type|key 'resolution.max_volume': must be a number, got a string"
+    "missing_space|key 'space': missing"
+    "unknown_table|key 'meshing': unknown key"
+    "syntax_error|syntax_error.toml:2:12:"
+    "zero_max_volume|key 'resolution.max_volume': must be > 0, got 0"
+    "negative_tolerance|key 'resolution.tolerance': must be > 0, got -0.1"
+    "huge_steps|key 'extrusion.steps': must be in \\[1, 1000\\], got 4294967297"
+    "sphere_level|key 'resolution.sphere_subdivisions': must be in \\[0, 8\\], got 40"
+    "map_three|key 'embedding.map': needs exactly four expressions"
+    "parameter_string|key 'parameters.a': must be a number, got a string"
+    "nan_parameter|key 'parameters.a': must be a finite number"
+    "missing_surface|missing_outer.off: no such surface file")
+foreach(row ${spec_rows})
+  string(FIND "${row}" "|" bar)
+  string(SUBSTRING "${row}" 0 ${bar} name)
+  math(EXPR rest "${bar} + 1")
+  string(SUBSTRING "${row}" ${rest} -1 message)
+  bad_input_test(spec_${name} 1 CMD ${SM} generate --spec ${D}/${name}.toml --quiet
+                 -o ${W}/spec_${name}.vtu OUTPUT "${message}" KEEP ${W}/spec_${name}.vtu)
+endforeach()
+bad_input_test(spec_missing_file 1 CMD ${SM} generate --spec ${D}/no_such.toml -o ${W}/spec_nf.vtu
+               OUTPUT "no_such.toml: no such spec file" KEEP ${W}/spec_nf.vtu)
+# A spec whose max_volume is absurd is refused; an option after --spec overrides the file.
+bad_input_test(spec_absurd_volume 1 CMD ${SM} generate --spec ${D}/absurd_volume.toml --quiet
+               -o ${W}/spec_absurd.vtu OUTPUT "max_volume 1e-12 .* more than the bound"
+               KEEP ${W}/spec_absurd.vtu)
+bad_input_test(spec_absurd_volume_overridden 0
+               CMD ${SM} generate --spec ${D}/absurd_volume.toml --max-volume 0.5 --quiet
+                   -o ${W}/spec_override.vtu
+               PRESENT ${W}/spec_override.vtu)
+
+# --- Resolution parameters: zero, negative, non-finite, out of range.
+foreach(option max-volume max-edge tolerance)
+  foreach(value 0 -1 nan)
+    bad_input_test(resolution_${option}_${value} 2 CMD ${SM} generate flat --${option} ${value}
+                   -o ${W}/res_${option}_${value}.vtu
+                   OUTPUT "--${option}: must be a finite number > 0, got '${value}'"
+                   KEEP ${W}/res_${option}_${value}.vtu)
+  endforeach()
+endforeach()
+bad_input_test(resolution_quality 1 CMD ${SM} generate flat --quality 0.5 --quiet -o ${W}/res_q.vtu
+               OUTPUT "quality \\(radius-edge bound\\) must be 0 \\(off\\) or >= 1, got 0.5"
+               KEEP ${W}/res_q.vtu)
+bad_input_test(resolution_min_dihedral 1 CMD ${SM} generate flat --min-dihedral 45 --quiet
+               -o ${W}/res_d.vtu OUTPUT "min_dihedral must be in .0, 30. degrees, got 45"
+               KEEP ${W}/res_d.vtu)
+bad_input_test(resolution_sphere_level 2 CMD ${SM} generate hypercone --sphere-subdivisions 40
+               -o ${W}/res_s.vtu OUTPUT "--sphere-subdivisions: Value 40 not in range 0 to 8"
+               KEEP ${W}/res_s.vtu)
+bad_input_test(resolution_steps 1 CMD ${SM} generate blackhole-extruded --steps -3 --quiet
+               -o ${W}/res_steps.vtu OUTPUT "steps must be in \\[1, 1000\\], got -3"
+               KEEP ${W}/res_steps.vtu)
+bad_input_test(resolution_subdivisions 1 CMD ${SM} generate wormhole-extruded --subdivisions 40
+               --quiet -o ${W}/res_sub.vtu OUTPUT "subdivisions .* must be in \\[0, 6\\], got 40"
+               KEEP ${W}/res_sub.vtu)
+bad_input_test(domain_not_finite 1 CMD ${SM} generate flat --domain box:-1e300,-1e300,-1e300,1e300,1e300,1e300
+               --quiet -o ${W}/dom_inf.vtu OUTPUT "the chart domain's volume is not finite"
+               KEEP ${W}/dom_inf.vtu)
+
+# --- Resource limits: refused before TetGen or an extrusion allocates, with the estimate.
+bad_input_test(memory_max_volume 1 CMD ${SM} generate flat --max-volume 1e-9 --quiet -o ${W}/mem_v.vtu
+               OUTPUT "max_volume 1e-09 \\(about 1.6e\\+10 tets\\) needs about [0-9.]+ TiB of memory, more than the bound"
+               KEEP ${W}/mem_v.vtu)
+bad_input_test(memory_max_edge 1 CMD ${SM} generate wormhole --max-edge 0.01 --max-memory 1G --quiet
+               -o ${W}/mem_e.vtu OUTPUT "of R\\^4 volume with max_edge 0.01 .* more than the bound of 1.00 GiB"
+               KEEP ${W}/mem_e.vtu)
+bad_input_test(memory_recipe 1 CMD ${SM} generate blackhole-extruded --steps 1000 --subdivisions 6
+               --quiet -o ${W}/mem_r.vtu OUTPUT "blackhole-extruded \\(about 2.458e\\+08 tets\\) needs about"
+               KEEP ${W}/mem_r.vtu)
+bad_input_test(memory_tunnel 1 CMD ${SM} generate cubic-wormhole --param length=1e9 --quiet
+               -o ${W}/mem_t.vtu OUTPUT "cubic-wormhole \\(about [0-9.e+]+ tets\\) needs about"
+               KEEP ${W}/mem_t.vtu)
+bad_input_test(memory_small_bound 1 CMD ${SM} generate flat --max-volume 0.0001 --max-memory 100M
+               --quiet -o ${W}/mem_s.vtu OUTPUT "more than the bound of 100.00 MiB. use a larger max_volume"
+               KEEP ${W}/mem_s.vtu)
+bad_input_test(memory_refinement_stopped 1
+               CMD ${SM} generate expr --w "sin(5*x)" --tolerance 0.0005 --max-memory 200M --quiet
+                   -o ${W}/mem_tol.vtu
+               OUTPUT "refinement for max_edge/tolerance was stopped: TetGen's mesh had grown to about"
+               KEEP ${W}/mem_tol.vtu)
+bad_input_test(memory_bad_option 2 CMD ${SM} generate flat --max-memory lots -o ${W}/mem_o.vtu
+               OUTPUT "--max-memory: 'lots' is not a memory size" KEEP ${W}/mem_o.vtu)
+bad_input_test(memory_bad_environment 1
+               CMD ${CMAKE_COMMAND} -E env SPACEMESH_MAX_MEMORY=-5G ${SM} generate flat -o ${W}/mem_env.vtu
+               OUTPUT "SPACEMESH_MAX_MEMORY: '-5G' is not a memory size" KEEP ${W}/mem_env.vtu)
+bad_input_test(memory_environment_bound 1
+               CMD ${CMAKE_COMMAND} -E env SPACEMESH_MAX_MEMORY=1M ${SM} generate flat --quiet -o ${W}/mem_env2.vtu
+               OUTPUT "more than the bound of 1.00 MiB" KEEP ${W}/mem_env2.vtu)
+
+# --- Outputs: a missing directory or a directory as the target fail before generation, and a
+# later output that fails leaves the earlier ones unwritten.
+bad_input_test(output_missing_directory 1
+               CMD ${SM} generate flat -o ${W}/out_dir.vtu --bases ${W}/no/such/dir/x.bases
+               OUTPUT "x.bases: the output directory '.*no/such/dir' does not exist"
+               KEEP ${W}/out_dir.vtu)
+bad_input_test(output_is_directory 1 CMD ${SM} generate flat --quiet -o ${W}
+               OUTPUT "is a directory")
+
+# --- Camera (outside the mesh and a zero look vector are rows of tests/tracer; a camera on a
+# vertex, edge or face is camera_on_features_test.cpp).
+set(EYE ${ST} render ${W}/box.bases --size 8x8)
+bad_input_test(camera_outside 1 CMD ${EYE} --eye 3,0,0 --look -1,0,0 -o ${W}/cam_out.png
+               OUTPUT "camera eye 3,0,0 is outside the mesh" KEEP ${W}/cam_out.png)
+bad_input_test(camera_zero_up 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --up 0,0,0 -o ${W}/cam_up.png
+               OUTPUT "--up must not be the zero vector" KEEP ${W}/cam_up.png)
+bad_input_test(camera_parallel 2 CMD ${EYE} --eye 0,0,0 --look 0,0,-3 -o ${W}/cam_par.png
+               OUTPUT "--look .* and --up .* are parallel" KEEP ${W}/cam_par.png)
+bad_input_test(camera_not_finite 2 CMD ${EYE} --eye 0,nan,0 --look 1,0,0 -o ${W}/cam_nan.png
+               OUTPUT "--eye: 'nan' is not a finite number" KEEP ${W}/cam_nan.png)
+foreach(fov 0 -10 180 200)
+  bad_input_test(camera_fov_${fov} 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --fov=${fov}
+                 -o ${W}/cam_fov_${fov}.png KEEP ${W}/cam_fov_${fov}.png
+                 OUTPUT "--fov must be between 0 and 180 degrees \\(exclusive\\), got ${fov}")
+endforeach()
+bad_input_test(camera_on_corner 0 CMD ${EYE} --eye 1,1,1 --look -1,-1,-1 -o ${W}/cam_corner.png
+               PRESENT ${W}/cam_corner.png)
+needs_generated_inputs(camera_outside camera_zero_up camera_parallel camera_not_finite
+                       camera_fov_0 camera_fov_-10 camera_fov_180 camera_fov_200 camera_on_corner)
+
+# --- Absurd image sizes and step caps.
+foreach(size 0x0 100000x100000 -4x4 8x 1.5x8)
+  string(MAKE_C_IDENTIFIER "${size}" id)
+  bad_input_test(size_${id} 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --size=${size} -o ${W}/size_${id}.png
+                 OUTPUT "--size" KEEP ${W}/size_${id}.png)
+  needs_generated_inputs(size_${id})
+endforeach()
+bad_input_test(max_steps_zero 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --max-steps 0 -o ${W}/steps.png
+               OUTPUT "--max-steps must be at least 1, got 0" KEEP ${W}/steps.png)
+bad_input_test(path_outside 1 CMD ${ST} path ${W}/box.bases --from 5,5,5 --dir 1,0,0 -o ${W}/path.vtp
+               OUTPUT "--from 5,5,5 is outside the mesh" KEEP ${W}/path.vtp)
+needs_generated_inputs(max_steps_zero path_outside)
+
+# --- Ray files (spacetrace ray --rays FILE --json).
+set(ray_rows
+    "empty_line|empty_line.rays:2: empty line"
+    "five_fields|five_fields.rays:1: expected 'x y z dx dy dz', got 5 fields"
+    "not_a_number|not_a_number.rays:1: 'abc' is not a finite number"
+    "nan_field|nan_field.rays:2: 'nan' is not a finite number"
+    "no_such|no_such.rays: cannot open the rays file")
+foreach(row ${ray_rows})
+  string(FIND "${row}" "|" bar)
+  string(SUBSTRING "${row}" 0 ${bar} name)
+  math(EXPR rest "${bar} + 1")
+  string(SUBSTRING "${row}" ${rest} -1 message)
+  bad_input_test(rays_${name} 1 CMD ${ST} ray ${W}/box.bases --rays ${D}/${name}.rays --json
+                 OUTPUT "${message}")
+  needs_generated_inputs(rays_${name})
+endforeach()
+
+# Cameras exactly on vertices, edges and faces, through the library.
+add_executable(bad_input_tests camera_on_features_test.cpp)
+target_link_libraries(bad_input_tests PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
+                      spacemesh_warnings GTest::gtest_main)
+gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS bad_input)

@@ -1,0 +1,39 @@
+# Fuzz targets for every loader of untrusted input (issue 6). With SPACEMESH_FUZZ=ON (clang) they
+# are libFuzzer executables; .ci/run runs each for a bounded time, seeded from corpus/<target>.
+# Otherwise they link a replay main, and in both cases ctest replays the seed corpus once, so the
+# ordinary suite catches a regression on any input that was ever interesting.
+#
+# crashes/<target>/ holds reproducers of findings in code this folder cannot fix (see
+# docs/errors.md); they are not replayed here until the fix lands and they move to corpus/.
+set(FUZZ_TARGETS bases_file vtu spec surface rays)
+
+if(SPACEMESH_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND
+   CMAKE_CXX_COMPILER_VERSION VERSION_LESS 16)
+  # clang < 16 cannot compile meshing/src/extrude_recipes.cpp: a lambda there captures a
+  # structured binding, which C++17 does not allow (gcc accepts it). No fuzz target needs the
+  # extrusion recipes or generate_space, so this build leaves that file out; the static library's
+  # other objects link without it. Remove once that file captures a plain variable instead.
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/meshing/src/extrude_recipes.cpp
+                              DIRECTORY ${PROJECT_SOURCE_DIR}/meshing
+                              PROPERTIES HEADER_FILE_ONLY ON)
+endif()
+foreach(target ${FUZZ_TARGETS})
+  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
+                        spacemesh_warnings)
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+  if(SPACEMESH_FUZZ)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    # -runs=0: execute every corpus input once, then stop.
+    add_test(NAME fuzz.${target}.corpus COMMAND fuzz_${target} -runs=0 ${corpus})
+  else()
+    target_sources(fuzz_${target} PRIVATE fuzz_replay_main.cpp)
+    add_test(NAME fuzz.${target}.corpus COMMAND fuzz_${target} ${corpus})
+  endif()
+  set_tests_properties(fuzz.${target}.corpus PROPERTIES LABELS fuzz)
+endforeach()
+# The ray-file target traces against a fixed box mesh from the .bases corpus.
+target_compile_definitions(fuzz_rays PRIVATE
+                           SPACEMESH_FUZZ_BOX="${CMAKE_CURRENT_SOURCE_DIR}/corpus/bases_file/flat_tiny.bases")
+list(TRANSFORM FUZZ_TARGETS PREPEND fuzz_ OUTPUT_VARIABLE fuzz_executables)
+add_custom_target(fuzz_targets DEPENDS ${fuzz_executables})
