@@ -5,9 +5,13 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/meshing/error.h"
@@ -53,6 +57,192 @@ class OpenMeshMessages {
   std::lock_guard<std::mutex> lock_;
 };
 
+// OpenMesh's PLY reader loops forever, printing to omerr, on some malformed headers (tests/fuzz
+// found "element ve z"), so the header is checked here first: every line up to end_header must be
+// one that the PLY format defines, with its counts as numbers.
+void check_ply_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  int number = 0;
+  auto fail = [&](const std::string& why) {
+    throw Error(path + ": malformed PLY header, line " + std::to_string(number) + " ('" +
+                line.substr(0, 60) + "'): " + why);
+  };
+  // Enough data must follow the header: OpenMesh also loops forever when the file ends before
+  // the elements it announced (tests/fuzz). Counted per element as lines (ascii) or as the
+  // smallest number of bytes its properties can take (binary).
+  std::string format;
+  uint64_t records = 0, min_bytes = 0, element_count = 0, element_bytes = 0;
+  auto type_size = [](const std::string& t) -> uint64_t {
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if (t == "double" || t == "float64") return 8;
+    return 4;
+  };
+  auto close_element = [&] {
+    records += element_count;
+    min_bytes += element_count * element_bytes;
+    element_count = element_bytes = 0;
+  };
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) w.push_back(word);
+    if (number == 1) {
+      if (line != "ply") fail("the first line must be 'ply'");
+      continue;
+    }
+    if (w.empty()) fail("empty line");
+    if (w[0] == "end_header") {
+      close_element();
+      if (format == "ascii") {
+        uint64_t data_lines = 0;
+        for (std::string data; data_lines < records && std::getline(in, data);)
+          data_lines += data.find_first_not_of(" \t\r") != std::string::npos;
+        if (data_lines < records)
+          fail("the header announces " + std::to_string(records) + " element lines, the file has " +
+               std::to_string(data_lines));
+      } else {
+        const std::streamoff here = in.tellg();
+        in.seekg(0, std::ios::end);
+        const uint64_t left = static_cast<uint64_t>(in.tellg() - here);
+        if (left < min_bytes)
+          fail("the header announces at least " + std::to_string(min_bytes) +
+               " bytes of elements, the file has " + std::to_string(left));
+      }
+      return;
+    }
+    if (w[0] == "format" && w.size() == 3) format = w[1];
+    if (w[0] == "element" && w.size() == 3) {
+      close_element();
+      element_count = std::strtoull(w[2].c_str(), nullptr, 10);
+    }
+    if (w[0] == "property" && w.size() == 3) element_bytes += type_size(w[1]);
+    if (w[0] == "property" && w.size() == 5) element_bytes += type_size(w[2]);
+    if (w[0] == "comment" || w[0] == "obj_info") continue;
+    for (char c : line)
+      if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126)
+        fail("the header must be printable ASCII");
+    static const std::set<std::string> kTypes = {
+        "char",  "uchar", "short", "ushort", "int",    "uint",   "float",   "double",
+        "int8",  "uint8", "int16", "uint16", "int32",  "uint32", "float32", "float64"};
+    const bool count = w.size() == 3 && w[2].size() <= 9 &&
+                       w[2].find_first_not_of("0123456789") == std::string::npos;
+    if (w[0] == "format" && w.size() == 3 && w[2] == "1.0" &&
+        (w[1] == "ascii" || w[1] == "binary_little_endian" || w[1] == "binary_big_endian"))
+      continue;
+    if (w[0] == "element" && count) continue;
+    if (w[0] == "property" && w.size() == 3 && kTypes.count(w[1])) continue;
+    if (w[0] == "property" && w.size() == 5 && w[1] == "list" && kTypes.count(w[2]) &&
+        kTypes.count(w[3]))
+      continue;
+    fail("expected format, element NAME COUNT, property TYPE NAME, comment or end_header");
+  }
+  fail("no end_header");
+}
+
+// OpenMesh's ASCII OFF reader never returns on some truncated face lines (tests/fuzz found
+// "3 0" with the indices missing), so OFF files are checked here first: plain "OFF", the three
+// counts, one line of three finite coordinates per vertex, then one line per face holding its
+// vertex count (>= 3) and that many indices into the vertices (a colour may follow).
+void check_off_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  int number = 0;
+  auto fail = [&](const std::string& why) {
+    throw Error(path + ": malformed OFF file, line " + std::to_string(number) + " ('" +
+                line.substr(0, 60) + "'): " + why);
+  };
+  // The next line that is neither empty nor a comment, split into words.
+  auto next = [&](std::vector<std::string>& w) {
+    while (std::getline(in, line)) {
+      ++number;
+      for (char c : line)
+        if (static_cast<unsigned char>(c) < 32 && c != '\t' && c != '\r')
+          fail("an ASCII OFF file holds no control characters");
+      w.clear();
+      std::istringstream words(line.substr(0, line.find('#')));
+      for (std::string word; words >> word;) w.push_back(word);
+      if (!w.empty()) return true;
+    }
+    return false;
+  };
+  auto integer = [&](const std::string& word, long long lo, long long hi) {
+    char* end = nullptr;
+    const long long v = std::strtoll(word.c_str(), &end, 10);
+    if (end == word.c_str() || end != word.c_str() + word.size() || v < lo || v > hi)
+      fail("'" + word + "' is not an integer in [" + std::to_string(lo) + ", " +
+           std::to_string(hi) + "]");
+    return v;
+  };
+  std::vector<std::string> w;
+  if (!next(w) || w[0] != "OFF") fail("only plain ASCII OFF (first word 'OFF') is supported");
+  w.erase(w.begin());
+  if (w.empty() && !next(w)) fail("missing the vertex, face and edge counts");
+  if (w.size() < 2) fail("expected the vertex, face and edge counts");
+  const long long vertices = integer(w[0], 0, 100000000);
+  const long long faces = integer(w[1], 0, 100000000);
+  for (long long v = 0; v < vertices; ++v) {
+    if (!next(w)) fail("the file ends after " + std::to_string(v) + " of " +
+                       std::to_string(vertices) + " vertices");
+    if (w.size() < 3) fail("a vertex needs three coordinates");
+    for (int c = 0; c < 3; ++c) {
+      char* end = nullptr;
+      const double x = std::strtod(w[c].c_str(), &end);
+      if (end == w[c].c_str() || end != w[c].c_str() + w[c].size() || !std::isfinite(x))
+        fail("vertex " + std::to_string(v) + " has a coordinate '" + w[c] +
+             "' that is not a finite number");
+    }
+  }
+  for (long long f = 0; f < faces; ++f) {
+    if (!next(w)) fail("the file ends after " + std::to_string(f) + " of " +
+                       std::to_string(faces) + " faces");
+    const long long corners = integer(w[0], 3, 1000);
+    if (static_cast<long long>(w.size()) < corners + 1)
+      fail("face " + std::to_string(f) + " lists fewer than its " + std::to_string(corners) +
+           " vertices");
+    for (long long k = 1; k <= corners; ++k) integer(w[k], 0, vertices - 1);
+  }
+}
+
+// OpenMesh's OBJ reader aborts the process (an assertion) on a face without usable vertices
+// (tests/fuzz), so faces are checked here first: at least three references, each a vertex index
+// (1-based, or negative and relative) that exists where the face is read.
+void check_obj_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  long long number = 0, vertices = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    for (char c : line)
+      if (static_cast<unsigned char>(c) < 32 && c != '\t' && c != '\r')
+        throw Error(path + ": malformed OBJ file, line " + std::to_string(number) +
+                    ": an OBJ file holds no control characters");
+    std::istringstream words(line.substr(0, line.find('#')));
+    std::string keyword;
+    if (!(words >> keyword)) continue;
+    if (keyword == "v") ++vertices;
+    if (keyword != "f") continue;
+    int corners = 0;
+    for (std::string ref; words >> ref; ++corners) {
+      char* end = nullptr;
+      const long long index = std::strtoll(ref.c_str(), &end, 10);
+      const bool ok = end != ref.c_str() &&
+                      (end == ref.c_str() + ref.size() || *end == '/') && index != 0 &&
+                      (index > 0 ? index <= vertices : -index <= vertices);
+      if (!ok)
+        throw Error(path + ": malformed OBJ face, line " + std::to_string(number) + ": '" +
+                    ref.substr(0, 40) + "' is not one of the " + std::to_string(vertices) +
+                    " vertices read so far");
+    }
+    if (corners < 3)
+      throw Error(path + ": malformed OBJ face, line " + std::to_string(number) + ": " +
+                  std::to_string(corners) + " vertices (at least 3)");
+  }
+}
+
 }  // namespace
 
 // Disconnecting std::cerr from omerr() above drops OpenMesh's own target for it without freeing
@@ -70,6 +260,10 @@ extern "C" const char* __lsan_default_suppressions() { return "leak:libOpenMeshC
 TriangleSurface read_surface(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such surface file");
+  const std::string extension = std::filesystem::path(path).extension().string();
+  if (extension == ".ply" || extension == ".PLY") check_ply_header(path);
+  if (extension == ".off" || extension == ".OFF") check_off_file(path);
+  if (extension == ".obj" || extension == ".OBJ") check_obj_file(path);
   Mesh mesh;
   mesh.request_face_status();
   mesh.request_edge_status();

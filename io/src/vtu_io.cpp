@@ -16,11 +16,16 @@
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/meshing/error.h"
@@ -98,6 +103,127 @@ std::string number_text(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
+}
+
+// The unsigned integer of every `name="..."` attribute in `xml`.
+std::vector<uint64_t> attribute_values(const std::string& xml, const std::string& name) {
+  std::vector<uint64_t> values;
+  const std::string key = name + "=\"";
+  for (size_t at = xml.find(key); at != std::string::npos; at = xml.find(key, at + 1)) {
+    const char* begin = xml.c_str() + at + key.size();
+    char* end = nullptr;
+    const unsigned long long v = std::strtoull(begin, &end, 10);
+    // A sign or a huge value is left for VTK to reject; it is clamped here so it is refused.
+    values.push_back(*begin == '-' ? UINT64_MAX : static_cast<uint64_t>(v));
+  }
+  return values;
+}
+
+// VTK sizes its arrays from counts in the XML (NumberOfPoints, NumberOfCells, NumberOfTuples) and,
+// for compressed data, from the block count at the start of each array, before it reads any data:
+// a few corrupt bytes make it allocate gigabytes (tests/fuzz found one asking for 3.4 GB). No
+// genuine file declares more than it holds, so the counts are bounded by the file size first: a
+// point or a cell takes at least a byte even compressed, zlib never exceeds 1032:1, and each
+// compressed block has a size entry in the header.
+void check_declared_sizes(const std::string& path) {
+  std::error_code ec;
+  const uint64_t file_size = std::filesystem::file_size(path, ec);
+  if (ec) throw Error(path + ": cannot read its size: " + ec.message());
+  std::ifstream in(path, std::ios::binary);
+  std::string xml;  // everything before the appended data
+  size_t appended = std::string::npos;
+  for (std::string chunk(1 << 20, '\0'); in;) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    xml.append(chunk.data(), static_cast<size_t>(in.gcount()));
+    appended = xml.find("<AppendedData", xml.size() > chunk.size() + 13 ? xml.size() - chunk.size() - 13 : 0);
+    if (appended != std::string::npos) break;
+  }
+  auto refuse = [&](const std::string& what, uint64_t value, uint64_t bound) {
+    throw Error(path + ": declares " + what + " " + std::to_string(value) + ", more than a file of " +
+                std::to_string(file_size) + " bytes can hold (at most " + std::to_string(bound) +
+                ")");
+  };
+  // VTK dereferences null arrays for elements it does not expect where it looks for arrays
+  // (tests/fuzz: a "<DaArray" in a Piece), so the element structure is checked first: known
+  // names, arrays only inside the five array containers, every end tag matching its start.
+  static const std::set<std::string> kElements = {
+      "VTKFile", "UnstructuredGrid", "Piece", "PointData", "CellData", "FieldData", "Points",
+      "Cells", "DataArray", "Array", "InformationKey", "Value", "Information", "AppendedData"};
+  static const std::set<std::string> kArrayParents = {"PointData", "CellData", "FieldData",
+                                                      "Points", "Cells"};
+  std::vector<std::string> open_elements;
+  for (size_t at = xml.find('<'); at != std::string::npos && at < appended;
+       at = xml.find('<', at + 1)) {
+    if (xml.compare(at, 2, "<?") == 0 || xml.compare(at, 4, "<!--") == 0) continue;
+    const bool closing = xml.compare(at, 2, "</") == 0;
+    const size_t name_begin = at + (closing ? 2 : 1);
+    const size_t name_end = xml.find_first_of(" \t\r\n/>", name_begin);
+    const std::string name = xml.substr(name_begin, name_end == std::string::npos
+                                                        ? std::string::npos
+                                                        : name_end - name_begin);
+    if (!kElements.count(name))
+      throw Error(path + ": unexpected XML element <" + (closing ? "/" : "") + name.substr(0, 40) +
+                  "> for a VTK unstructured grid");
+    if (closing) {
+      if (open_elements.empty() || open_elements.back() != name)
+        throw Error(path + ": </" + name + "> does not close " +
+                    (open_elements.empty() ? std::string("any element") : "<" + open_elements.back() + ">"));
+      open_elements.pop_back();
+      continue;
+    }
+    if ((name == "DataArray" || name == "Array") &&
+        (open_elements.empty() || !kArrayParents.count(open_elements.back())))
+      throw Error(path + ": a <" + name + "> outside PointData, CellData, FieldData, Points or Cells");
+    const size_t tag_end = xml.find('>', at);
+    if (tag_end == std::string::npos) break;  // VTK reports the truncated tag
+    if (name == "DataArray") {
+      // VTK dereferences a null array for a missing or unknown type (tests/fuzz: "UINt8", and
+      // an attribute spelled "typE").
+      static const std::set<std::string> kTypes = {
+          "Int8",  "UInt8",  "Int16",   "UInt16",  "Int32",  "UInt32", "Int64",
+          "UInt64", "Float32", "Float64", "String", "Bit",    "Char",   "IdType"};
+      const std::string tag = xml.substr(at, tag_end - at);
+      const size_t type_at = tag.find(" type=\"");
+      const size_t type_end = type_at == std::string::npos ? type_at : tag.find('"', type_at + 7);
+      const std::string type =
+          type_end == std::string::npos ? "" : tag.substr(type_at + 7, type_end - type_at - 7);
+      if (!kTypes.count(type))
+        throw Error(path + ": a DataArray has " +
+                    (type_at == std::string::npos ? std::string("no type attribute")
+                                                  : "the unknown type \"" + type + "\""));
+    }
+    if (xml[tag_end - 1] != '/') open_elements.push_back(name);
+  }
+  for (const char* name : {"NumberOfPoints", "NumberOfCells"})
+    for (uint64_t v : attribute_values(xml, name))
+      if (v > file_size) refuse(name, v, file_size);
+  const uint64_t max_tuples = file_size > UINT64_MAX / 1032 ? UINT64_MAX : 1032 * file_size;
+  for (uint64_t v : attribute_values(xml, "NumberOfTuples"))
+    if (v > max_tuples) refuse("NumberOfTuples", v, max_tuples);
+  if (appended == std::string::npos || xml.find("compressor=\"") == std::string::npos) return;
+  // Raw appended data starts after the first '_' following <AppendedData ...>; each array's
+  // offset attribute is relative to it and begins with its block count.
+  const size_t open_end = xml.find('>', appended);
+  if (open_end == std::string::npos) return;  // VTK reports the broken element
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(open_end + 1));
+  for (char c = 0; in.get(c) && c != '_';) {
+  }
+  if (!in) return;
+  const uint64_t data_start = static_cast<uint64_t>(in.tellg());
+  const int word = xml.find("header_type=\"UInt64\"") != std::string::npos ? 8 : 4;
+  for (uint64_t offset : attribute_values(xml.substr(0, appended), "offset")) {
+    if (offset >= file_size - std::min(file_size, data_start)) continue;  // VTK reports it
+    in.clear();
+    in.seekg(static_cast<std::streamoff>(data_start + offset));
+    unsigned char bytes[8] = {};
+    if (!in.read(reinterpret_cast<char*>(bytes), word)) continue;
+    const bool big_endian = xml.find("byte_order=\"BigEndian\"") != std::string::npos;
+    uint64_t blocks = 0;
+    for (int n = 0; n < word; ++n) blocks = (blocks << 8) | bytes[big_endian ? n : word - 1 - n];
+    if (blocks > file_size / static_cast<uint64_t>(word))
+      refuse("a compressed array of blocks", blocks, file_size / static_cast<uint64_t>(word));
+  }
 }
 
 }  // namespace
@@ -193,13 +319,20 @@ SpaceMesh read_vtu(const std::string& path) {
     if (std::string(head, 5) != "<?xml" && std::string(head, 5).rfind("<VTK", 0) != 0)
       throw Error(path + ": not a VTK XML file (it does not start with '<?xml')");
   }
+  check_declared_sizes(path);
   auto reader = make<vtkXMLUnstructuredGridReader>();
   auto errors = vtkSmartPointer<VtkErrorCollector>::New();
   errors->watch(reader);
   if (!reader->CanReadFile(path.c_str()))
     throw Error(path + ": not a VTK XML unstructured grid (.vtu)");
   reader->SetFileName(path.c_str());
-  reader->Update();
+  // A corrupt offsets array makes VTK ask for exabytes; the failed allocation is the file's fault.
+  try {
+    reader->Update();
+  } catch (const std::bad_alloc&) {
+    throw Error(path + ": VTK could not allocate the arrays this file declares (corrupt sizes?)" +
+                (errors->messages.empty() ? std::string() : ": " + errors->messages));
+  }
   vtkUnstructuredGrid* grid = reader->GetOutput();
   if (!errors->messages.empty() || !grid)
     throw Error(path + ": VTK could not read it: " + errors->messages);

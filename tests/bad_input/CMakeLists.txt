@@ -90,7 +90,7 @@ bad_input_test(mesh_unknown_extension 1 CMD ${ST} ${RENDER} ${D}/garbage.off -o 
 set(vtu_rows
     "not_xml|not a VTK XML file"
     "broken_xml|VTK could not read it"
-    "poly_data|not a VTK XML unstructured grid"
+    "poly_data|unexpected XML element <PolyData> for a VTK unstructured grid"
     "missing_embedding|point data array \"embedding\" is missing"
     "embedding_3_components|\"embedding\" must have 4 components"
     "inf_embedding|VTK could not read it.*\"embedding\""
@@ -98,7 +98,9 @@ set(vtu_rows
     "mixed_cells|cell 1 has VTK cell type 5. only VTK_TETRA \\(10\\)"
     "nan_point|point 2 has a non-finite coordinate"
     "point_out_of_range|cell 0 names point 9, which does not exist"
-    "bad_boundary_id|boundary face 0 of cell 0 has boundary id 5, but there are 1")
+    "bad_boundary_id|boundary face 0 of cell 0 has boundary id 5, but there are 1"
+    "unknown_type|a DataArray has the unknown type \"Float46\""
+    "huge_count|declares NumberOfPoints 4000000000, more than a file of [0-9]+ bytes can hold")
 foreach(row ${vtu_rows})
   string(FIND "${row}" "|" bar)
   string(SUBSTRING "${row}" 0 ${bar} name)
@@ -131,11 +133,13 @@ set(surface_rows
     "non_manifold.off|the surface is non-manifold. faces on complex edges or vertices: 12"
     "self_intersecting.off|the surface intersects itself. intersecting face pairs: \\([0-9]+,[0-9]+\\)"
     "empty.off|the surface has no faces \\(0 vertices\\)"
-    "bad_index.off|OpenMesh could not read the surface as written \\(11 faces kept\\): .*invalid vertex index"
-    "nan_vertex.off|OpenMesh could not read the surface as written"
-    "garbage.off|OpenMesh could not read the surface"
+    "bad_index.off|malformed OFF file, line 12 \\('3 0 6 99'\\): '99' is not an integer in .0, 7."
+    "nan_vertex.off|malformed OFF file, line 10 \\('1 1 nan'\\): vertex 7 has a coordinate 'nan' that is not a finite number"
+    "garbage.off|malformed OFF file, line 1 .*only plain ASCII OFF"
     "garbage.stl|the surface has no faces"
-    "missing.off|no such surface file")
+    "missing.off|no such surface file"
+    "truncated_face.off|malformed OFF file, line 12 \\('3 0'\\): face 1 lists fewer than its 3 vertices"
+    "bad_header.ply|malformed PLY header, line 3 \\('element ve z'\\)")
 foreach(row ${surface_rows})
   string(FIND "${row}" "|" bar)
   string(SUBSTRING "${row}" 0 ${bar} file)
@@ -258,7 +262,7 @@ bad_input_test(memory_small_bound 1 CMD ${SM} generate flat --max-volume 0.0001 
                --quiet -o ${W}/mem_s.vtu OUTPUT "more than the bound of 100.00 MiB. use a larger max_volume"
                KEEP ${W}/mem_s.vtu)
 bad_input_test(memory_refinement_stopped 1
-               CMD ${SM} generate expr --w "sin(5*x)" --tolerance 0.0005 --max-memory 200M --quiet
+               CMD ${SM} generate expr --w "sin(5*x)" --tolerance 0.00001 --max-memory 200M --quiet
                    -o ${W}/mem_tol.vtu
                OUTPUT "refinement for max_edge/tolerance was stopped: TetGen's mesh had grown to about"
                KEEP ${W}/mem_tol.vtu)

@@ -30,7 +30,10 @@ foreach(target ${FUZZ_TARGETS})
     target_sources(fuzz_${target} PRIVATE fuzz_replay_main.cpp)
     add_test(NAME fuzz.${target}.corpus COMMAND fuzz_${target} ${corpus})
   endif()
-  set_tests_properties(fuzz.${target}.corpus PROPERTIES LABELS fuzz)
+  # Under ASan, an allocation beyond the address space (a corrupt count in the corpus) fails as it
+  # does in a release build instead of aborting; see tests/fuzz/lsan.supp for the leak list.
+  set_tests_properties(fuzz.${target}.corpus PROPERTIES LABELS fuzz ENVIRONMENT
+      "ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endforeach()
 # The ray-file target traces against a fixed box mesh from the .bases corpus.
 target_compile_definitions(fuzz_rays PRIVATE
