@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The hardening stages of CI (issue 6): a second build with ASan + UBSan that runs the whole ctest
 # suite, then the libFuzzer targets (clang), each for a bounded time from its seed corpus.
-# .ci/run calls this when SPACEMESH_CI_HARDENING=1; run it by hand with: bash scripts/ci_hardening.sh
+# .ci/run calls this after the README's test command (SPACEMESH_CI_HARDENING=0 skips it); run it
+# by hand with: bash scripts/ci_hardening.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)

@@ -73,12 +73,20 @@ void check_ply_header(const std::string& path) {
   // smallest number of bytes its properties can take (binary).
   std::string format;
   uint64_t records = 0, min_bytes = 0, element_count = 0, element_bytes = 0;
+  bool seen_element = false;
   auto type_size = [](const std::string& t) -> uint64_t {
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
     if (t == "double" || t == "float64") return 8;
     return 4;
   };
+  struct PlyElement {
+    std::string name;
+    uint64_t count = 0;
+    std::vector<bool> lists;  // per property: a list (count, then values) or one value
+  };
+  std::vector<PlyElement> elements;
+  uint64_t vertex_count = 0;
   auto close_element = [&] {
     records += element_count;
     min_bytes += element_count * element_bytes;
@@ -98,12 +106,47 @@ void check_ply_header(const std::string& path) {
     if (w[0] == "end_header") {
       close_element();
       if (format == "ascii") {
-        uint64_t data_lines = 0;
-        for (std::string data; data_lines < records && std::getline(in, data);)
-          data_lines += data.find_first_not_of(" \t\r") != std::string::npos;
-        if (data_lines < records)
-          fail("the header announces " + std::to_string(records) + " element lines, the file has " +
-               std::to_string(data_lines));
+        // OpenMesh's ascii reader also runs away on malformed element lines (tests/fuzz: a face
+        // with a negative count), so each line must hold exactly its properties: numbers, lists
+        // as a count and that many numbers, face lists as indices of existing vertices.
+        for (const PlyElement& e : elements)
+          for (uint64_t n = 0; n < e.count; ++n) {
+            std::vector<std::string> d;
+            do {
+              if (!std::getline(in, line))
+                fail("the file ends inside element '" + e.name + "' (" + std::to_string(n) + " of " +
+                     std::to_string(e.count) + " lines)");
+              ++number;
+              std::istringstream data(line);
+              d.clear();
+              for (std::string word; data >> word;) d.push_back(word);
+            } while (d.empty());
+            size_t at = 0;
+            auto value = [&](double lo, double hi) {
+              if (at >= d.size()) fail("too few values for element '" + e.name + "'");
+              const std::string& word = d[at++];
+              char* end = nullptr;
+              const double v = std::strtod(word.c_str(), &end);
+              if (end == word.c_str() || end != word.c_str() + word.size() || !std::isfinite(v) ||
+                  v < lo || v > hi)
+                fail("'" + word + "' is not a number in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+              return v;
+            };
+            for (bool list : e.lists) {
+              if (!list) {
+                value(-1e300, 1e300);
+                continue;
+              }
+              const double corners = value(0, 1000);
+              for (int k = 0; k < static_cast<int>(corners); ++k)
+                if (e.name == "face")
+                  value(0, static_cast<double>(vertex_count) - 1);
+                else
+                  value(-1e300, 1e300);
+            }
+            if (at != d.size()) fail("more values than element '" + e.name + "' has properties");
+          }
       } else {
         const std::streamoff here = in.tellg();
         in.seekg(0, std::ios::end);
@@ -118,7 +161,14 @@ void check_ply_header(const std::string& path) {
     if (w[0] == "element" && w.size() == 3) {
       close_element();
       element_count = std::strtoull(w[2].c_str(), nullptr, 10);
+      elements.push_back({w[1], element_count, {}});
+      if (w[1] == "vertex") vertex_count = element_count;
     }
+    if (w[0] == "property" && !elements.empty()) elements.back().lists.push_back(w.size() == 5);
+    // OpenMesh's PLY reader dereferences a missing element for a property before any element
+    // (tests/fuzz: SEGV in _PLYReader_::can_u_read).
+    if (w[0] == "property" && !seen_element) fail("a property before any element");
+    if (w[0] == "element") seen_element = true;
     if (w[0] == "property" && w.size() == 3) element_bytes += type_size(w[1]);
     if (w[0] == "property" && w.size() == 5) element_bytes += type_size(w[2]);
     if (w[0] == "comment" || w[0] == "obj_info") continue;
@@ -145,8 +195,8 @@ void check_ply_header(const std::string& path) {
 
 // OpenMesh's ASCII OFF reader never returns on some truncated face lines (tests/fuzz found
 // "3 0" with the indices missing), so OFF files are checked here first: plain "OFF", the three
-// counts, one line of three finite coordinates per vertex, then one line per face holding its
-// vertex count (>= 3) and that many indices into the vertices (a colour may follow).
+// counts, one line of exactly three finite coordinates per vertex, then one line per face holding
+// its vertex count (>= 3) and that many indices into the vertices (an RGB/RGBA colour may follow).
 void check_off_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
@@ -187,7 +237,9 @@ void check_off_file(const std::string& path) {
   for (long long v = 0; v < vertices; ++v) {
     if (!next(w)) fail("the file ends after " + std::to_string(v) + " of " +
                        std::to_string(vertices) + " vertices");
-    if (w.size() < 3) fail("a vertex needs three coordinates");
+    // Exactly three: OpenMesh reads the tokens as a stream, so an extra one would shift every
+    // later line (and send its reader into the loop this check exists to prevent).
+    if (w.size() != 3) fail("a vertex line of plain OFF holds exactly three coordinates");
     for (int c = 0; c < 3; ++c) {
       char* end = nullptr;
       const double x = std::strtod(w[c].c_str(), &end);
@@ -200,9 +252,13 @@ void check_off_file(const std::string& path) {
     if (!next(w)) fail("the file ends after " + std::to_string(f) + " of " +
                        std::to_string(faces) + " faces");
     const long long corners = integer(w[0], 3, 1000);
-    if (static_cast<long long>(w.size()) < corners + 1)
+    const long long extra = static_cast<long long>(w.size()) - corners - 1;
+    if (extra < 0)
       fail("face " + std::to_string(f) + " lists fewer than its " + std::to_string(corners) +
            " vertices");
+    if (extra != 0 && extra != 3 && extra != 4)
+      fail("face " + std::to_string(f) + " has " + std::to_string(extra) +
+           " words after its vertices (only an RGB or RGBA colour may follow)");
     for (long long k = 1; k <= corners; ++k) integer(w[k], 0, vertices - 1);
   }
 }

@@ -372,26 +372,37 @@ double resident_bytes() {
   return ok ? static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGE_SIZE)) : 0;
 }
 
-// Stops TetGen's refinement (by throwing through it, as TetGen's own errors do) once the memory it
-// has grown by implies a finished mesh over the bound. This catches what no estimate can: a
-// tolerance so small that refinement would not end. Sampled every 1024 "split" answers of the
-// hook, so reading /proc costs nothing measurable.
+// Stops TetGen's refinement once the memory it has grown by implies a finished mesh over the
+// bound. This catches what no estimate can: a tolerance so small that refinement would not end.
+// From then on the hook answers "suitable", so TetGen finishes its (bounded) quality pass and
+// returns, and generate_space refuses the mesh: throwing through TetGen instead would leak its
+// refinement queues (LeakSanitizer found 2.5 MB). Sampled every 1024 "split" answers of the hook,
+// so reading /proc costs nothing measurable.
 class RefinementGuard {
  public:
   explicit RefinementGuard(uint64_t limit) : limit_(limit), start_(resident_bytes()) {}
+  bool stopped() const { return !message_.empty(); }
   void on_split() {
-    if (++splits_ % 1024 != 0) return;
+    if (stopped() || ++splits_ % 1024 != 0) return;
     const double tets = (resident_bytes() - start_) / kTetgenBytesPerTet;
-    require_memory(tets * kBytesPerTet, limit_,
-                   "refinement for max_edge/tolerance was stopped: TetGen's mesh had grown to "
-                   "about " + fmt(tets) + " tets, and the finished mesh",
-                   "use a larger max_edge or tolerance");
+    try {
+      require_memory(tets * kBytesPerTet, limit_,
+                     "refinement for max_edge/tolerance was stopped: TetGen's mesh had grown to "
+                     "about " + fmt(tets) + " tets, and the finished mesh",
+                     "use a larger max_edge or tolerance");
+    } catch (const Error& e) {
+      message_ = e.what();
+    }
+  }
+  void throw_if_stopped() const {
+    if (stopped()) throw Error(message_);
   }
 
  private:
   uint64_t limit_;
   double start_;
   long splits_ = 0;
+  std::string message_;
 };
 
 }  // namespace
@@ -447,6 +458,7 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     RefinementGuard guard(memory_limit);
     if (by_edge || by_deviation)
       tg.unsuitable = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+        if (guard.stopped()) return false;
         const auto& sp = space.spheres;
         const bool split = tet_needs_refinement(
             {clamp_to_hole_spheres(a, sp), clamp_to_hole_spheres(b, sp),
@@ -458,6 +470,7 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     progress("tetrahedralizing " + spec.space + " (" + std::to_string(plc.facets.size()) +
              " boundary facets)");
     SpaceMesh mesh = tetrahedralize_plc(plc, tg, &result.tetgen_seconds);
+    guard.throw_if_stopped();
     require_mesh_memory(mesh, memory_limit);
     mesh.boundary_names = space.boundary_names;
     project_sphere_boundaries(mesh, space.spheres);
@@ -489,6 +502,7 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
       }
       const size_t before = mesh.tets.size();
       mesh = refine_mesh(mesh, {}, tg, &result.tetgen_seconds);
+      guard.throw_if_stopped();
       require_mesh_memory(mesh, memory_limit);
       project_sphere_boundaries(mesh, space.spheres);
       lift_vertices(mesh, space.embedding);

@@ -21,6 +21,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // CGAL's self-intersection test is quadratic at worst; the fuzzer's inputs are small.
   const spacemesh::SurfaceReport report = spacemesh::check_surface(surface);
   report.describe();
-  if (report.ok()) spacemesh::interior_point(surface);
+  // A closed but degenerate surface (all of it flat, say) has no interior point: an Error that
+  // generate reports, as it does every other rejection.
+  try {
+    if (report.ok()) spacemesh::interior_point(surface);
+  } catch (const spacemesh::Error&) {
+  }
   return 0;
 }
