@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
                    "checker | position | boundary | depth | steps | texture:FILE")
       ->capture_default_str();
   render_app->add_option("--hits", render.hits, "also write per-pixel floats (OpenEXR)");
+  render_app->add_option("--max-memory", render.max_memory,
+                         "refuse frames needing more (e.g. 4G; default $SPACEMESH_MAX_MEMORY, "
+                         "else half the RAM)");
   render_app->add_option("--max-steps", render.max_steps, "step cap per ray")
       ->capture_default_str();
   add_device_options(render_app, render.device, render.precision);

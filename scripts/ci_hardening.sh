@@ -8,10 +8,11 @@ cd "$(dirname "$0")/.."
 start=$(date +%s)
 
 # Second build: AddressSanitizer and UndefinedBehaviorSanitizer on every target; the whole ctest
-# suite runs again in it, and any sanitizer report fails its test (docs/errors.md).
+# suite runs again in it, and any sanitizer report fails its test (docs/errors.md). The walk
+# kernel's bounds assertions are on in this build too.
 stage=$(date +%s)
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DSPACEMESH_SANITIZE="address;undefined" \
-  -DSPACEMESH_BUILD_BENCHMARKS=OFF
+  -DSPACEMESH_KERNEL_BOUNDS_CHECKS=ON -DSPACEMESH_BUILD_BENCHMARKS=OFF
 cmake --build build-sanitize -j2
 echo ".ci/run: sanitizer build finished in $(( $(date +%s) - stage )) s"
 stage=$(date +%s)

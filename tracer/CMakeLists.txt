@@ -26,3 +26,11 @@ target_link_libraries(spacemesh_tracer
 # The kernel headers, for host-compiled unit tests of the shared walk code.
 add_library(spacemesh_walk_kernel INTERFACE)
 target_include_directories(spacemesh_walk_kernel INTERFACE ${TRACER_KERNEL_DIR})
+
+# Bounds assertions inside the walk kernel on the CPU reference path (walk_common.h); the
+# sanitizer build turns them on. PUBLIC so every translation unit that compiles walk.h agrees.
+option(SPACEMESH_KERNEL_BOUNDS_CHECKS "assert every index the CPU walk kernel reads" OFF)
+if(SPACEMESH_KERNEL_BOUNDS_CHECKS)
+  target_compile_definitions(spacemesh_tracer PUBLIC SM_BOUNDS_CHECKS)
+  target_compile_definitions(spacemesh_walk_kernel INTERFACE SM_BOUNDS_CHECKS)
+endif()

@@ -51,17 +51,24 @@ struct Mesh {
   double locator_bytes = 0;
 };
 
-std::unique_ptr<Mesh> make_mesh(const std::string& space, double max_edge) {
+// `result` given: packs that mesh (for the ablation's TetGen-order baseline) instead of
+// generating one.
+std::unique_ptr<Mesh> make_mesh(const std::string& space, double max_edge,
+                                const GenerateResult* result = nullptr) {
   auto m = std::make_unique<Mesh>();
   m->space = space;
   m->max_edge = max_edge;
-  SpaceSpec spec;
-  spec.space = space;
-  spec.resolution.max_edge = max_edge;
-  GenerateOptions gen;
-  gen.quiet = true;
-  gen.run_checks = false;
-  m->result = generate_space(spec, gen);
+  if (result) {
+    m->result = *result;
+  } else {
+    SpaceSpec spec;
+    spec.space = space;
+    spec.resolution.max_edge = max_edge;
+    GenerateOptions gen;
+    gen.quiet = true;
+    gen.run_checks = false;
+    m->result = generate_space(spec, gen);
+  }
   m->packed = pack_bases(m->result.mesh);
   const size_t before = heap_bytes();
   m->locator = std::make_unique<PointLocator>(m->packed);
@@ -125,6 +132,15 @@ double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
+}
+
+// The rays of a camera in the order trace_frame walks them (8x8 tiles).
+std::vector<RayStart> tiled_rays(const Camera& camera) {
+  std::vector<RayStart> rays;
+  for (uint32_t pixel : frame_walk_order(camera.width(), camera.height()))
+    rays.push_back(camera.pixel_ray(static_cast<int>(pixel % camera.width()),
+                                    static_cast<int>(pixel / camera.width())));
+  return rays;
 }
 
 CameraSpec camera_for(const std::string& space, int width, int height) {
@@ -203,7 +219,7 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
     auto m = make_mesh("blackhole", o.quick ? 3.5 : 1.25);
     say("blackhole: " + std::to_string(m->packed.tet_count()) + " tets");
     const Camera camera(m->packed, *m->locator, camera_for("blackhole", cam_w, cam_h));
-    std::vector<RayStart> rays = camera.all_rays();
+    std::vector<RayStart> rays = tiled_rays(camera);
     Timed t1;
     trace_engines(*m, rays, &t1, nullptr, nullptr);
     report.memory.push_back(memory_of(*m));
@@ -287,13 +303,58 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
 
   // ---- Wormhole (~100k tets): tracing and the 1080p frame ----
   {
-    auto m = make_mesh("wormhole", o.quick ? 3.0 : 1.7);
+    // Generated in TetGen's order for the ablation's baseline, then renumbered as generate does.
+    const double edge = o.quick ? 3.0 : 1.7;
+    GenerateResult tetgen_order;
+    {
+      SpaceSpec spec;
+      spec.space = "wormhole";
+      spec.resolution.max_edge = edge;
+      GenerateOptions gen;
+      gen.quiet = true;
+      gen.run_checks = false;
+      gen.reorder_for_locality = false;
+      tetgen_order = generate_space(spec, gen);
+    }
+    GenerateResult morton_order = tetgen_order;
+    reorder_tets_for_locality(morton_order.mesh);
+    auto m = make_mesh("wormhole", edge, &morton_order);
     say("wormhole: " + std::to_string(m->packed.tet_count()) + " tets");
     const Camera camera(m->packed, *m->locator, camera_for("wormhole", cam_w, cam_h));
-    std::vector<RayStart> rays = camera.all_rays();
+    std::vector<RayStart> rays = tiled_rays(camera);
     std::unique_ptr<Walker> all, cl;
     trace_engines(*m, rays, nullptr, &all, &cl);
     report.memory.push_back(memory_of(*m));
+
+    // Ablation: each locality change against the configuration without it, in this run.
+    {
+      auto base = make_mesh("wormhole", edge, &tetgen_order);
+      const Camera base_camera(base->packed, *base->locator, camera_for("wormhole", cam_w, cam_h));
+      const std::vector<RayStart> base_scan = base_camera.all_rays();
+      const std::vector<RayStart> morton_scan = camera.all_rays();
+      auto rate = [&](const PackedMesh& packed, const std::vector<RayStart>& r, bool opencl) {
+        std::unique_ptr<Walker> w =
+            opencl ? make_opencl_walker(packed, device->platform, device->device, Precision::kFloat)
+                   : make_cpu_walker(packed, Precision::kDouble, 1);
+        const Timed t = time_walk(*w, r, o.min_seconds);
+        return t.crossings / t.seconds;
+      };
+      for (bool opencl : {false, true}) {
+        if (opencl && !device) continue;
+        const std::string engine = opencl ? "opencl" : "cpu-1thread";
+        const double scan_tetgen = rate(base->packed, base_scan, opencl);
+        const double scan_morton = rate(m->packed, morton_scan, opencl);
+        const double tiled_morton = rate(m->packed, rays, opencl);
+        report.ablation.push_back({"tets in Morton order (scanline rays)", engine, scan_tetgen,
+                                   scan_morton, scan_morton / scan_tetgen});
+        report.ablation.push_back({"rays in 8x8 tiles (Morton tets)", engine, scan_morton,
+                                   tiled_morton, tiled_morton / scan_morton});
+        report.ablation.push_back({"both (TetGen order, scanline = before)", engine, scan_tetgen,
+                                   tiled_morton, tiled_morton / scan_tetgen});
+        say("wormhole ablation (" + engine + "): " + std::to_string(scan_tetgen) + " -> " +
+            std::to_string(scan_morton) + " -> " + std::to_string(tiled_morton) + " crossings/s");
+      }
+    }
     const int fw = o.quick ? 480 : 1920, fh = o.quick ? 270 : 1080;
     for (auto* w : {all.get(), cl.get()}) {
       if (!w) continue;
@@ -303,12 +364,14 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
       f.tets = m->packed.tet_count();
       f.width = fw;
       f.height = fh;
+      // trace_frame makes the rays chunk by chunk as it walks them, so the frame is timed whole.
       const auto t0 = Clock::now();
       const Camera frame(m->packed, *m->locator, camera_for("wormhole", fw, fh));
-      const std::vector<RayStart> frame_rays = frame.all_rays();
       f.ray_setup_seconds = since(t0);
       const auto t1 = Clock::now();
-      w->walk(frame_rays, kMaxSteps);
+      FrameOptions fo;
+      fo.max_steps = kMaxSteps;
+      trace_frame(frame, *w, fo);
       f.walk_seconds = since(t1);
       f.total_seconds = f.ray_setup_seconds + f.walk_seconds;
       report.frames.push_back(f);
@@ -417,7 +480,7 @@ std::string speed_markdown(const SpeedReport& r) {
      << "x, all threads / 1 thread " << g(r.all_threads_vs_1thread)
      << "x (wormhole crossings/s); mesh tracer (1 thread) / odeint at equal median error "
      << g(r.mesh_vs_odeint) << "x (black hole rays/s).\n\n### Frame\n\n";
-  md << "| engine | space | tets | size | ray setup (s) | walk (s) | total (s) |\n|---|---|---|---|---|---|---|\n";
+  md << "| engine | space | tets | size | camera setup (s) | rays + walk (s) | total (s) |\n|---|---|---|---|---|---|---|\n";
   for (const FrameEntry& f : r.frames)
     md << "| " << f.engine << " | " << f.space << " | " << f.tets << " | " << f.width << "x" << f.height
        << " | " << g(f.ray_setup_seconds) << " | " << g(f.walk_seconds) << " | " << g(f.total_seconds)
@@ -437,6 +500,13 @@ std::string speed_markdown(const SpeedReport& r) {
        << g(e.lift_refine_seconds) << " | " << g(e.check_seconds) << " | " << g(e.bases_seconds)
        << " | " << g(e.vtu_seconds) << " | " << g(e.overhead_seconds) << " | " << g(e.overhead_ratio)
        << " | " << g(e.check_tets_per_s) << " |\n";
+  if (!r.ablation.empty()) {
+    md << "\n### Optimisations, each against its baseline in this run (wormhole, 480x270 rays)\n\n";
+    md << "| change | engine | before (crossings/s) | after (crossings/s) | gain |\n|---|---|---|---|---|\n";
+    for (const AblationEntry& a : r.ablation)
+      md << "| " << a.change << " | " << a.engine << " | " << g(a.before_crossings_per_s) << " | "
+         << g(a.after_crossings_per_s) << " | " << g(a.gain) << "x |\n";
+  }
   md << "\n### Targets (reported, not enforced)\n\n| target | value | goal | met |\n|---|---|---|---|\n";
   for (const Target& t : r.targets)
     md << "| " << t.name << " | " << g(t.value) << " | " << g(t.goal) << " | " << (t.met ? "yes" : "no")
@@ -485,6 +555,11 @@ std::string speed_json(const SpeedReport& r) {
                             {"vtu_seconds", e.vtu_seconds}, {"overhead_seconds", e.overhead_seconds},
                             {"overhead_ratio", e.overhead_ratio},
                             {"check_tets_per_s", e.check_tets_per_s}});
+  j["ablation"] = nlohmann::json::array();
+  for (const AblationEntry& a : r.ablation)
+    j["ablation"].push_back({{"change", a.change}, {"engine", a.engine},
+                             {"before_crossings_per_s", a.before_crossings_per_s},
+                             {"after_crossings_per_s", a.after_crossings_per_s}, {"gain", a.gain}});
   j["ratios"] = {{"opencl_vs_1thread", r.opencl_vs_1thread},
                  {"all_threads_vs_1thread", r.all_threads_vs_1thread},
                  {"mesh_1thread_vs_odeint_rays", r.mesh_vs_odeint}};

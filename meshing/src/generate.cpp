@@ -538,6 +538,7 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
   SpaceSpec reproducible = spec;
   result.mesh.metadata.spec_toml = spec_to_toml(reproducible);
   if (result.mesh.metadata.space.empty()) result.mesh.metadata.space = spec.space;
+  if (options.reorder_for_locality) reorder_tets_for_locality(result.mesh);
   const double before_checks = seconds_since(start);
   if (options.run_checks) {
     progress("checking " + std::to_string(result.mesh.tets.size()) + " tets");

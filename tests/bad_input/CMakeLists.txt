@@ -287,6 +287,9 @@ bad_input_test(output_is_directory 1 CMD ${SM} generate flat --quiet -o ${W}
 # --- Camera (outside the mesh and a zero look vector are rows of tests/tracer; a camera on a
 # vertex, edge or face is camera_on_features_test.cpp).
 set(EYE ${ST} render ${W}/box.bases --size 8x8)
+# Without --size, for the rows that give their own (CLI11 refuses a second --size, which would
+# otherwise pass for the size check).
+set(EYE_ANY_SIZE ${ST} render ${W}/box.bases)
 bad_input_test(camera_outside 1 CMD ${EYE} --eye 3,0,0 --look -1,0,0 -o ${W}/cam_out.png
                OUTPUT "camera eye 3,0,0 is outside the mesh" KEEP ${W}/cam_out.png)
 bad_input_test(camera_zero_up 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --up 0,0,0 -o ${W}/cam_up.png
@@ -308,10 +311,23 @@ needs_generated_inputs(camera_outside camera_zero_up camera_parallel camera_not_
 # --- Absurd image sizes and step caps.
 foreach(size 0x0 100000x100000 -4x4 8x 1.5x8)
   string(MAKE_C_IDENTIFIER "${size}" id)
-  bad_input_test(size_${id} 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --size=${size} -o ${W}/size_${id}.png
-                 OUTPUT "--size" KEEP ${W}/size_${id}.png)
+  bad_input_test(size_${id} 2 CMD ${EYE_ANY_SIZE} --eye 0,0,0 --look 1,0,0 --size=${size}
+                 -o ${W}/size_${id}.png KEEP ${W}/size_${id}.png
+                 OUTPUT "spacetrace: error: --size")
   needs_generated_inputs(size_${id})
 endforeach()
+# Sizes within the per-side bound whose frame would not fit in memory are refused before the mesh
+# is read, with the estimate and the bound (explicit, and from the environment).
+bad_input_test(size_over_memory 1 CMD ${EYE_ANY_SIZE} --eye 0,0,0 --look 1,0,0 --size=16384x16384
+               --max-memory 1G -o ${W}/size_mem.png
+               OUTPUT "a 16384x16384 frame needs about .* more than the bound of 1.00 GiB"
+               KEEP ${W}/size_mem.png)
+bad_input_test(size_over_memory_with_hits 1 CMD ${EYE_ANY_SIZE} --eye 0,0,0 --look 1,0,0 --size=4000x4000
+               --max-memory 1500M --hits ${W}/size_mem.exr -o ${W}/size_mem_hits.png
+               OUTPUT "a 4000x4000 frame needs about" KEEP ${W}/size_mem_hits.png)
+bad_input_test(size_bad_max_memory 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --max-memory 12Q
+               -o ${W}/size_mm.png OUTPUT "--max-memory" KEEP ${W}/size_mm.png)
+needs_generated_inputs(size_over_memory size_over_memory_with_hits size_bad_max_memory)
 bad_input_test(max_steps_zero 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --max-steps 0 -o ${W}/steps.png
                OUTPUT "--max-steps must be at least 1, got 0" KEEP ${W}/steps.png)
 bad_input_test(path_outside 1 CMD ${ST} path ${W}/box.bases --from 5,5,5 --dir 1,0,0 -o ${W}/path.vtp

@@ -171,5 +171,57 @@ TEST(Render, ShadesColourMaxStepsRaysApartAndRejectUnknownNames) {
   EXPECT_THROW(parse_shade("texture:"), Error);
 }
 
+// trace_frame walks in 8x8 tiles and in chunks; the hits must land on the same pixels as a plain
+// row-major walk, for every chunk size and for sizes that are not multiples of the tile.
+TEST_F(FlatBoxRender, TiledChunkedFrameEqualsRowMajorWalk) {
+  CameraSpec spec;
+  spec.eye = {0.3, -0.2, 0.1};
+  spec.look = {1, 0.2, -0.1};
+  spec.fov_degrees = 100;
+  spec.width = 37;
+  spec.height = 21;
+  const PointLocator locator(*mesh_);
+  const Camera camera(*mesh_, locator, spec);
+  auto walker = make_cpu_walker(*mesh_, Precision::kDouble, 2);
+  const std::vector<RayHit> reference = walker->walk(camera.all_rays(), 10000);
+  for (size_t chunk : {size_t{64}, size_t{200}, size_t{1} << 16}) {
+    FrameOptions options;
+    options.max_steps = 10000;
+    options.chunk_rays = chunk;
+    size_t reported = 0;
+    options.progress = [&](size_t done, size_t total) {
+      EXPECT_EQ(total, reference.size());
+      EXPECT_GT(done, reported);
+      reported = done;
+    };
+    const std::vector<RayHit> hits = trace_frame(camera, *walker, options);
+    ASSERT_EQ(hits.size(), reference.size());
+    EXPECT_EQ(reported, reference.size());
+    for (size_t n = 0; n < hits.size(); ++n) {
+      EXPECT_EQ(hits[n].base, reference[n].base) << "pixel " << n << ", chunk " << chunk;
+      EXPECT_EQ(hits[n].position, reference[n].position) << "pixel " << n;
+      EXPECT_EQ(hits[n].crossings, reference[n].crossings) << "pixel " << n;
+    }
+  }
+}
+
+TEST(Render, FrameWalkOrderIsAPermutationInTiles) {
+  const std::vector<uint32_t> order = frame_walk_order(19, 10);
+  ASSERT_EQ(order.size(), 190u);
+  std::vector<int> seen(190, 0);
+  for (uint32_t p : order) ++seen.at(p);
+  for (int s : seen) EXPECT_EQ(s, 1);
+  // The first tile is the top-left 8x8 block, row by row.
+  for (int n = 0; n < 64; ++n) EXPECT_EQ(order[n], static_cast<uint32_t>((n / 8) * 19 + n % 8));
+}
+
+TEST(Render, FrameMemoryGrowsWithPixelsAndLayers) {
+  const double small = frame_memory_bytes(100, 100);
+  const double large = frame_memory_bytes(1000, 1000);
+  EXPECT_GT(large - small, 99.0 * (small - frame_memory_bytes(0, 0)) * 0.99);
+  EXPECT_GT(frame_memory_bytes(1000, 1000, 88), large + 88e6 * 0.99);
+  EXPECT_GT(frame_memory_bytes(16384, 16384), 12e9);  // over the default bound on 24 GB
+}
+
 }  // namespace
 }  // namespace spacemesh::test

@@ -43,7 +43,7 @@ typedef struct {
   SM_INT padding;
 } sm_ray_hit;
 
-/* The running state of one ray. */
+/* The running state of one ray (private to a work-item; never in a shared buffer). */
 typedef struct {
   sm_vec3 pos;
   sm_vec3 dir;
@@ -53,6 +53,7 @@ typedef struct {
   SM_INT crossings;
   SM_INT boundary;
   SM_INT steps;
+  SM_INT base_count; /* for SM_CHECK_INDEX in bounds-checked host builds */
 } sm_ray;
 
 SM_FUNC sm_vec3 sm_vec(SM_REAL u, SM_REAL v, SM_REAL w) {
@@ -168,6 +169,7 @@ SM_FUNC void sm_ray_init(sm_ray* ray, sm_ray_start start, SM_INT base_count) {
   ray->boundary = -1;
   ray->steps = 0;
   ray->status = SM_STATUS_RUNNING;
+  ray->base_count = base_count;
   if (start.base < 0 || start.base >= base_count) ray->status = SM_STATUS_DEGENERATE;
 }
 
@@ -182,6 +184,7 @@ SM_FUNC void sm_walk_step(const SM_GLOBAL sm_base* bases, const SM_GLOBAL SM_INT
     ray->status = SM_STATUS_DEGENERATE;
     return;
   }
+  SM_CHECK_INDEX(ray->base, ray->base_count, "base");
   const SM_GLOBAL sm_base* b = &bases[ray->base];
   ray->length += t * sm_cartesian_norm(b, ray->dir);
   sm_vec3 p = sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v,
@@ -192,19 +195,23 @@ SM_FUNC void sm_walk_step(const SM_GLOBAL sm_base* bases, const SM_GLOBAL SM_INT
     p = sm_position_to_prev(p);
     d = sm_direction_to_prev(d);
     h = b->prev;
+    SM_CHECK_INDEX(h, ray->base_count, "prev");
   } else if (exit_face == SM_EXIT_NEXT_PAIR) {
     p = sm_position_to_next(p);
     d = sm_direction_to_next(d);
     h = b->next;
+    SM_CHECK_INDEX(h, ray->base_count, "next");
   }
   if (exit_face != SM_EXIT_BASE) {
     p = sm_position_to_pair(p);
     d = sm_direction_to_pair(d);
     h = bases[h].pair;
+    SM_CHECK_INDEX(h, ray->base_count, "pair");
   }
   p = sm_clamp_to_face(p); /* the exit face is now the base face: w = 0 exactly */
   const SM_INT next_base = bases[h].cpair;
   if (next_base < 0) {
+    SM_CHECK_INDEX(h / 3, ray->base_count / 3, "face_boundary index");
     ray->pos = p;
     ray->dir = d;
     ray->base = h;
@@ -212,6 +219,7 @@ SM_FUNC void sm_walk_step(const SM_GLOBAL sm_base* bases, const SM_GLOBAL SM_INT
     ray->status = SM_STATUS_BOUNDARY;
     return;
   }
+  SM_CHECK_INDEX(next_base, ray->base_count, "cpair");
   d = sm_direction_passage(&bases[h], &bases[next_base], d);
   ray->pos = sm_position_passage(p);
   ray->dir = d;

@@ -18,6 +18,8 @@
 #define SM_SQRT(x) sqrt(x)
 #define SM_ISFINITE(x) isfinite(x)
 #define SM_INFINITY INFINITY
+/* The device relies on the loader: every index in a validated mesh is in range. */
+#define SM_CHECK_INDEX(index, count, what)
 #else
 /* ---- C++ host: the includer provides <cmath>, <cstdint> and `using std::...` ---- */
 #define SM_GLOBAL
@@ -26,6 +28,24 @@
 #define SM_SQRT(x) std::sqrt(x)
 #define SM_ISFINITE(x) std::isfinite(x)
 #define SM_INFINITY INFINITY
+/* Debug builds of the CPU reference (cmake -DSPACEMESH_KERNEL_BOUNDS_CHECKS=ON, on in the
+ * sanitizer build) assert every index the walk reads through, so a loader that let a bad index
+ * through fails loudly at the read instead of reading another tet's data. */
+#ifdef SM_BOUNDS_CHECKS
+#include <cstdio>
+#include <cstdlib>
+#define SM_CHECK_INDEX(index, count, what)                                                   \
+  do {                                                                                      \
+    if ((index) < 0 || (index) >= (count)) {                                                \
+      std::fprintf(stderr, "walk kernel bounds check: %s %ld outside [0, %ld) at %s:%d\n", \
+                   what, static_cast<long>(index), static_cast<long>(count), __FILE__,      \
+                   __LINE__);                                                               \
+      std::abort();                                                                         \
+    }                                                                                       \
+  } while (0)
+#else
+#define SM_CHECK_INDEX(index, count, what)
+#endif
 #endif
 
 /* Per-ray status codes; 0 means the ray is still walking. */

@@ -244,4 +244,46 @@ std::vector<RayStart> Camera::all_rays() const {
   return rays;
 }
 
+std::vector<uint32_t> frame_walk_order(int width, int height) {
+  std::vector<uint32_t> order;
+  order.reserve(static_cast<size_t>(width) * static_cast<size_t>(height));
+  for (int ty = 0; ty < height; ty += kFrameTile)
+    for (int tx = 0; tx < width; tx += kFrameTile)
+      for (int y = ty; y < std::min(height, ty + kFrameTile); ++y)
+        for (int x = tx; x < std::min(width, tx + kFrameTile); ++x)
+          order.push_back(static_cast<uint32_t>(y) * static_cast<uint32_t>(width) +
+                          static_cast<uint32_t>(x));
+  return order;
+}
+
+std::vector<RayHit> trace_frame(const Camera& camera, Walker& walker, const FrameOptions& options) {
+  const size_t width = static_cast<size_t>(camera.width());
+  const size_t pixels = width * static_cast<size_t>(camera.height());
+  const std::vector<uint32_t> order = frame_walk_order(camera.width(), camera.height());
+  const size_t tile = static_cast<size_t>(kFrameTile) * kFrameTile;
+  const size_t chunk = std::max(tile, options.chunk_rays / tile * tile);
+  std::vector<RayHit> hits(pixels);
+  std::vector<RayStart> rays;
+  for (size_t first = 0; first < pixels; first += chunk) {
+    const size_t count = std::min(chunk, pixels - first);
+    rays.resize(count);
+    for (size_t n = 0; n < count; ++n) {
+      const uint32_t pixel = order[first + n];
+      rays[n] = camera.pixel_ray(static_cast<int>(pixel % width), static_cast<int>(pixel / width));
+    }
+    const std::vector<RayHit> part = walker.walk(rays, options.max_steps);
+    for (size_t n = 0; n < count; ++n) hits[order[first + n]] = part[n];
+    if (options.progress) options.progress(first + count, pixels);
+  }
+  return hits;
+}
+
+double frame_memory_bytes(int width, int height, double bytes_per_pixel_extra) {
+  const double pixels = static_cast<double>(width) * static_cast<double>(height);
+  // The hits, the walk order, the RGB image; one chunk of rays and its hits besides.
+  const double per_pixel = sizeof(RayHit) + sizeof(uint32_t) + 3 + bytes_per_pixel_extra;
+  const double chunk = static_cast<double>(size_t{1} << 16) * (sizeof(RayStart) + 2 * sizeof(RayHit));
+  return pixels * per_pixel + chunk;
+}
+
 }  // namespace spacemesh

@@ -12,6 +12,7 @@
 
 #include "spacemesh/io/path_io.h"
 #include "spacemesh/meshing/error.h"
+#include "spacemesh/meshing/limits.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/render.h"
 
@@ -151,6 +152,14 @@ void run_render(const RenderCommand& command, std::ostream& log) {
   spec.width = size.width;
   spec.height = size.height;
   const std::optional<Precision> precision = precision_of(command.precision);
+  // Refused before the mesh is loaded or anything per pixel is allocated.
+  const uint64_t memory_limit = command.max_memory.empty()
+                                    ? default_memory_limit()
+                                    : parse_memory_size(command.max_memory, "--max-memory");
+  const double exr_bytes_per_pixel = command.hits.empty() ? 0 : 11 * sizeof(float) * 2;
+  require_memory(frame_memory_bytes(size.width, size.height, exr_bytes_per_pixel), memory_limit,
+                 "a " + std::to_string(size.width) + "x" + std::to_string(size.height) + " frame",
+                 "use a smaller --size");
 
   const PackedMesh mesh = load_tracer_mesh(command.mesh);
   const PointLocator locator(mesh);
@@ -160,10 +169,11 @@ void run_render(const RenderCommand& command, std::ostream& log) {
   });
   log << "spacetrace: rendering " << size.width << "x" << size.height << " on "
       << walker->description() << " (geodesics of a spatial slice, not light in spacetime)\n";
-  const std::vector<RayStart> rays = camera.all_rays();
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<RayHit> hits =
-      walker->walk(rays, command.max_steps, progress_printer(log, "traced"));
+  FrameOptions frame;
+  frame.max_steps = command.max_steps;
+  frame.progress = progress_printer(log, "traced");
+  const std::vector<RayHit> hits = trace_frame(camera, *walker, frame);
   const double seconds = seconds_since(start);
   size_t counts[5] = {0, 0, 0, 0, 0};
   double crossings = 0;

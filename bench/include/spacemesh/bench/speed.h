@@ -40,8 +40,8 @@ struct FrameEntry {
   std::string engine, space;
   size_t tets = 0;
   int width = 1920, height = 1080;
-  double ray_setup_seconds = 0;  // Camera::all_rays
-  double walk_seconds = 0;
+  double ray_setup_seconds = 0;  // the Camera (eye location and frame)
+  double walk_seconds = 0;       // trace_frame: making the rays and walking them
   double total_seconds = 0;
 };
 
@@ -69,6 +69,15 @@ struct MeshingEntry {
   double check_tets_per_s = 0;
 };
 
+// One optimisation measured against its baseline in the same run: the wormhole frame rays
+// (480x270) on one engine, with the change off (before) and on (after), all else equal.
+struct AblationEntry {
+  std::string change;  // e.g. "tets in Morton order"
+  std::string engine;  // "cpu-1thread" | "opencl"
+  double before_crossings_per_s = 0, after_crossings_per_s = 0;
+  double gain = 0;  // after / before
+};
+
 struct Target {
   std::string name;
   double value = 0, goal = 0;
@@ -81,6 +90,7 @@ struct SpeedReport {
   std::vector<FrameEntry> frames;
   std::vector<MemoryEntry> memory;
   std::vector<MeshingEntry> meshing;
+  std::vector<AblationEntry> ablation;
   std::vector<Target> targets;
   // Ratios within this run.
   double opencl_vs_1thread = 0, all_threads_vs_1thread = 0, mesh_vs_odeint = 0;

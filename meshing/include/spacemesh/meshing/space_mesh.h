@@ -89,3 +89,15 @@ double embedding_area(const SpaceMesh& mesh, const BoundaryFace& face);
 int32_t boundary_id_of(const SpaceMesh& mesh, const std::string& name);
 
 }  // namespace spacemesh
+
+namespace spacemesh {
+
+// Renumbers the tets along a Morton (Z-order) curve through their chart centroids, so that tets
+// close in space are close in memory. A ray walks from a tet to a face neighbour, and in a frame
+// neighbouring rays walk neighbouring tets, so this order turns most of the tracer's neighbour
+// reads into cache hits (docs/performance.md gives the gain). Neighbours, boundary faces and the
+// prism record follow the new numbering; vertices keep theirs (the prism splits depend on the
+// global vertex order). Returns the permutation: new tet n was old tet order[n].
+std::vector<int32_t> reorder_tets_for_locality(SpaceMesh& mesh);
+
+}  // namespace spacemesh

@@ -71,6 +71,8 @@ struct GenerateOptions {
   // Generation is refused, before TetGen or an extrusion runs, when the mesh's memory estimate
   // exceeds this many bytes; 0 means default_memory_limit() (meshing/limits.h).
   uint64_t max_memory_bytes = 0;
+  // Renumber the tets along a Morton curve (reorder_tets_for_locality) for the tracer's caches.
+  bool reorder_for_locality = true;
 };
 
 struct GenerateResult {

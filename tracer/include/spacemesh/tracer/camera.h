@@ -76,4 +76,26 @@ class Camera {
   double tan_half_fov_ = 0;
 };
 
+// The pixel order a frame is walked in: kFrameTile x kFrameTile tiles, row-major inside a tile
+// and tile by tile. Rays of one tile walk nearly the same tets one after another, so the tile
+// order keeps the walk's neighbour reads in cache where scanlines would evict them
+// (docs/performance.md gives the gain). Entry n is the row-major pixel index walked n-th.
+inline constexpr int kFrameTile = 8;
+std::vector<uint32_t> frame_walk_order(int width, int height);
+
+// Walks a whole frame and returns its hits row-major. Rays are made and walked in tile order, in
+// chunks of at most `chunk_rays` (whole tiles), so the rays in flight stay bounded for any size;
+// on OpenCL each chunk is one launch (tiling a large frame).
+struct FrameOptions {
+  int32_t max_steps = 100000;
+  size_t chunk_rays = size_t{1} << 16;
+  ProgressCallback progress;
+};
+std::vector<RayHit> trace_frame(const Camera& camera, Walker& walker, const FrameOptions& options);
+
+// Bytes a frame of width x height needs in memory while it is traced and shaded (the hits, the
+// image and a chunk of rays), plus `bytes_per_pixel_extra` per pixel for other layers (the
+// OpenEXR floats). Used to refuse absurd sizes before anything is allocated.
+double frame_memory_bytes(int width, int height, double bytes_per_pixel_extra = 0);
+
 }  // namespace spacemesh
