@@ -11,10 +11,26 @@
 #include "spacemesh/tracer/walker.h"
 #include "walk_host.h"
 
+// The division-based selection and passage, as the baseline of the division-free kernel.
+namespace baseline_double {
+#define SM_WALK_DIVIDING_BASELINE
+#define SM_REAL double
+#include "walk.h"
+#undef SM_REAL
+}  // namespace baseline_double
+namespace baseline_float {
+#define SM_REAL float
+#include "walk.h"
+#undef SM_REAL
+#undef SM_WALK_DIVIDING_BASELINE
+}  // namespace baseline_float
+
 namespace {
 
 namespace kd = spacemesh::kernel_double;
 namespace kf = spacemesh::kernel_float;
+namespace bd = baseline_double;
+namespace bf = baseline_float;
 
 // One mesh for all benchmarks: the default-resolution black hole (~12k tets), built once.
 const spacemesh::GenerateResult& mesh() {
@@ -36,13 +52,7 @@ const spacemesh::PackedMesh& packed() {
 
 template <typename Base>
 std::vector<Base> kernel_bases() {
-  using R = decltype(Base{}.d);
-  std::vector<Base> out;
-  for (const spacemesh::PackedBase& b : packed().bases)
-    out.push_back({static_cast<R>(b.d), static_cast<R>(b.g), static_cast<R>(b.h),
-                   static_cast<R>(b.i), static_cast<R>(b.j), static_cast<R>(b.k), b.next, b.prev,
-                   b.pair, b.cpair});
-  return out;
+  return spacemesh::make_kernel_bases<Base>(packed().bases);
 }
 
 // Random interior positions and directions: what the selection sees in the middle of a walk.
@@ -88,6 +98,20 @@ void BM_SelectExitFloat(benchmark::State& state) {
 }
 BENCHMARK(BM_SelectExitFloat);
 
+void BM_SelectExitDoubleDividingBaseline(benchmark::State& state) {
+  std::vector<bd::sm_vec3> p, d;
+  random_states(p, d, 4096);
+  size_t k = 0;
+  for (auto _ : state) {
+    double t;
+    benchmark::DoNotOptimize(bd::sm_select_exit(p[k], d[k], &t));
+    benchmark::DoNotOptimize(t);
+    k = (k + 1) & 4095;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SelectExitDoubleDividingBaseline);
+
 // The passage: a direction through a shared face into the neighbour's base frame.
 void BM_PassageDouble(benchmark::State& state) {
   const std::vector<kd::sm_base> bases = kernel_bases<kd::sm_base>();
@@ -106,6 +130,24 @@ void BM_PassageDouble(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_PassageDouble);
+
+void BM_PassageDoubleDividingBaseline(benchmark::State& state) {
+  const std::vector<bd::sm_base> bases = kernel_bases<bd::sm_base>();
+  std::vector<int32_t> inner;
+  for (size_t n = 0; n < bases.size(); ++n)
+    if (bases[n].cpair >= 0) inner.push_back(static_cast<int32_t>(n));
+  std::vector<bd::sm_vec3> p, d;
+  random_states(p, d, 4096);
+  size_t k = 0;
+  for (auto _ : state) {
+    const bd::sm_base& b = bases[inner[k % inner.size()]];
+    benchmark::DoNotOptimize(bd::sm_direction_passage(&b, &bases[b.cpair], d[k & 4095]));
+    benchmark::DoNotOptimize(bd::sm_position_passage(p[k & 4095]));
+    ++k;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PassageDoubleDividingBaseline);
 
 // Whole walks on the mesh, counted per face crossing (selection + frame turns + passage).
 template <typename K, typename Base, typename Start, typename Ray>
@@ -149,6 +191,22 @@ struct KF {
     return kf::sm_walk_ray(b, f, n, s, m);
   }
 };
+struct BD {
+  static bd::sm_ray_hit sm_walk_ray(const bd::sm_base* b, const int32_t* f, int32_t n,
+                                    bd::sm_ray_start s, int32_t m) {
+    return bd::sm_walk_ray(b, f, n, s, m);
+  }
+};
+struct BF {
+  static bf::sm_ray_hit sm_walk_ray(const bf::sm_base* b, const int32_t* f, int32_t n,
+                                    bf::sm_ray_start s, int32_t m) {
+    return bf::sm_walk_ray(b, f, n, s, m);
+  }
+};
+void BM_WalkRayDoubleDividingBaseline(benchmark::State& s) { walk_benchmark<BD, bd::sm_base, bd::sm_ray_start, bd::sm_ray>(s); }
+void BM_WalkRayFloatDividingBaseline(benchmark::State& s) { walk_benchmark<BF, bf::sm_base, bf::sm_ray_start, bf::sm_ray>(s); }
+BENCHMARK(BM_WalkRayDoubleDividingBaseline);
+BENCHMARK(BM_WalkRayFloatDividingBaseline);
 void BM_WalkRayDouble(benchmark::State& s) { walk_benchmark<KD, kd::sm_base, kd::sm_ray_start, kd::sm_ray>(s); }
 void BM_WalkRayFloat(benchmark::State& s) { walk_benchmark<KF, kf::sm_base, kf::sm_ray_start, kf::sm_ray>(s); }
 BENCHMARK(BM_WalkRayDouble);

@@ -139,11 +139,7 @@ struct KernelExit {
 std::vector<KernelExit> kernel_exit_directions(const PackedMesh& packed,
                                                const std::vector<std::optional<RayStart>>& starts,
                                                int32_t max_steps) {
-  std::vector<kd::sm_base> bases(packed.bases.size());
-  for (size_t n = 0; n < bases.size(); ++n) {
-    const PackedBase& b = packed.bases[n];
-    bases[n] = {b.d, b.g, b.h, b.i, b.j, b.k, b.next, b.prev, b.pair, b.cpair};
-  }
+  const std::vector<kd::sm_base> bases = make_kernel_bases<kd::sm_base>(packed.bases);
   std::vector<KernelExit> out(starts.size());
   for (size_t n = 0; n < starts.size(); ++n) {
     if (!starts[n]) continue;

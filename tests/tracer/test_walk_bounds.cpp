@@ -19,6 +19,7 @@
 #define SM_BOUNDS_CHECKS
 #endif
 #include "walk_common.h"
+#include "kernel_records.h"
 namespace spacemesh::test::checked {
 #define SM_REAL double
 #include "walk.h"
@@ -31,10 +32,7 @@ namespace {
 namespace C = checked;
 
 std::vector<C::sm_base> checked_bases(const PackedMesh& mesh) {
-  static_assert(sizeof(C::sm_base) == sizeof(PackedBase));
-  std::vector<C::sm_base> out(mesh.bases.size());
-  std::memcpy(out.data(), mesh.bases.data(), out.size() * sizeof(PackedBase));
-  return out;
+  return make_kernel_bases<C::sm_base>(mesh.bases);
 }
 
 struct CorruptSlab {

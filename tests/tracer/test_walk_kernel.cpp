@@ -105,19 +105,52 @@ TEST(WalkKernel, SingleTetExitsThroughTheFaceItAimsAt) {
 
 // Applies rotation `op` (0 next, 1 prev, 2 pair) to a ray state in place.
 void rotate(const std::vector<K::sm_base>& bases, int op, int32_t& base, Bary& p, Bary& d) {
-  const K::sm_base& b = bases[base];
+  (void)bases;
   if (op == 0) {
     p = to_bary(K::sm_position_to_next(to_vec(p)));
     d = to_bary(K::sm_direction_to_next(to_vec(d)));
-    base = b.next;
+    base = K::sm_next(base);
   } else if (op == 1) {
     p = to_bary(K::sm_position_to_prev(to_vec(p)));
     d = to_bary(K::sm_direction_to_prev(to_vec(d)));
-    base = b.prev;
+    base = K::sm_prev(base);
   } else {
     p = to_bary(K::sm_position_to_pair(to_vec(p)));
     d = to_bary(K::sm_direction_to_pair(to_vec(d)));
-    base = b.pair;
+    base = K::sm_pair(base);
+  }
+}
+
+// The kernel implies next, prev and pair from the slot (walk.h); they must be exactly the links
+// pack_bases stores, in every tet, and the exit table their compositions.
+TEST(WalkKernel, SlotTablesMatchThePackedLinks) {
+  const PackedMesh mesh = pack_bases(grid_mesh({0, 0, 0}, {2, 1, 1}, {2, 1, 1}));
+  ASSERT_EQ(mesh.bases.size(), 12u * 12u);
+  for (int32_t n = 0; n < static_cast<int32_t>(mesh.bases.size()); ++n) {
+    const PackedBase& b = mesh.bases[n];
+    EXPECT_EQ(K::sm_next(n), b.next) << "base " << n;
+    EXPECT_EQ(K::sm_prev(n), b.prev) << "base " << n;
+    EXPECT_EQ(K::sm_pair(n), b.pair) << "base " << n;
+    const int slot = n % kBasesPerTet, first = n - slot;
+    EXPECT_EQ(first + K::sm_exit_slot[4 * slot + SM_EXIT_BASE], n);
+    EXPECT_EQ(first + K::sm_exit_slot[4 * slot + SM_EXIT_PAIR], b.pair);
+    EXPECT_EQ(first + K::sm_exit_slot[4 * slot + SM_EXIT_PREV_PAIR], mesh.bases[b.prev].pair);
+    EXPECT_EQ(first + K::sm_exit_slot[4 * slot + SM_EXIT_NEXT_PAIR], mesh.bases[b.next].pair);
+  }
+}
+
+// The precomputed reciprocals and apex-height ratio are what the division-free passage assumes.
+TEST(WalkKernel, KernelRecordsHoldReciprocalsAndTheApexRatio) {
+  const PackedMesh mesh = pack_bases(grid_mesh({0, 0, 0}, {2, 2, 2}, {2, 2, 2}, bumpy_embedding));
+  const auto bases = double_bases(mesh);
+  for (size_t n = 0; n < bases.size(); ++n) {
+    EXPECT_DOUBLE_EQ(bases[n].inv_d * mesh.bases[n].d, 1.0);
+    EXPECT_DOUBLE_EQ(bases[n].inv_h * mesh.bases[n].h, 1.0);
+    const int32_t c = mesh.bases[n].cpair;
+    if (c < 0)
+      EXPECT_EQ(bases[n].k_ratio, 0.0);
+    else
+      EXPECT_DOUBLE_EQ(bases[n].k_ratio, mesh.bases[n].k / mesh.bases[c].k);
   }
 }
 

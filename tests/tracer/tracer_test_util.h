@@ -15,10 +15,7 @@ namespace spacemesh::test {
 using Bary = std::array<double, 3>;
 
 inline std::vector<kernel_double::sm_base> double_bases(const PackedMesh& mesh) {
-  std::vector<kernel_double::sm_base> out(mesh.bases.size());
-  static_assert(sizeof(PackedBase) == sizeof(kernel_double::sm_base));
-  std::memcpy(out.data(), mesh.bases.data(), out.size() * sizeof(PackedBase));
-  return out;
+  return make_kernel_bases<kernel_double::sm_base>(mesh.bases);
 }
 
 inline kernel_double::sm_vec3 to_vec(const Bary& b) {

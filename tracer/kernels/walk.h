@@ -7,16 +7,39 @@
  * vertex (apex) is e. In its local Cartesian frame a = 0, b = (d,0,0), c = (g,h,0), e = (i,j,k)
  * with d, h, k > 0. A barycentric triple (u,v,w) holds the weights of b, c and e; the weight of a
  * is 1-u-v-w. A direction (du,dv,dw) is a combination of the edge vectors b-a, c-a, e-a, so its
- * implied weight change at a is -(du+dv+dw). */
+ * implied weight change at a is -(du+dv+dw).
+ *
+ * SM_WALK_DIVIDING_BASELINE selects the earlier division-based exit selection and passage; only
+ * the micro-benchmarks define it, to measure the division-free versions against it in one run. */
 
 typedef struct {
-  SM_REAL d;          /* x of b */
-  SM_REAL g, h;       /* x, y of c */
-  SM_REAL i, j, k;    /* x, y, z of the apex e */
-  SM_INT next, prev;  /* b->c and c->a in the same face */
-  SM_INT pair;        /* b->a in the other face of this tet that holds edge ab */
-  SM_INT cpair;       /* b->a in the face-adjacent tet (same face, opposite orientation), or -1 */
+  SM_REAL d;       /* x of b */
+  SM_REAL g, h;    /* x, y of c */
+  SM_REAL i, j, k; /* x, y, z of the apex e */
+  /* Precomputed so that a passage needs no division (walk time is bound by the dependent chain
+   * of divisions otherwise): 1/d and 1/h of this frame, and k / k' with k' the apex height of
+   * the cpair frame across the base face (0 on the boundary). */
+  SM_REAL inv_d, inv_h, k_ratio;
+  SM_INT cpair; /* b->a in the face-adjacent tet (same face, opposite orientation), or -1 */
 } sm_base;
+
+/* next (b->c), prev (c->a) and pair (b->a in the other face of the tet holding edge ab) are not
+ * stored: every base of tet t is 12 t + slot, and the loader checks that every mesh uses this
+ * fixed layout (validate_packed_mesh), so they are slots of the same tet. The packed bases keep
+ * them as indices (docs/bases_format.md); tests check these tables against them. */
+SM_CONSTANT SM_INT sm_slot_next[12] = {1, 2, 0, 4, 5, 3, 7, 8, 6, 10, 11, 9};
+SM_CONSTANT SM_INT sm_slot_prev[12] = {2, 0, 1, 5, 3, 4, 8, 6, 7, 11, 9, 10};
+SM_CONSTANT SM_INT sm_slot_pair[12] = {10, 4, 7, 8, 1, 9, 11, 2, 3, 5, 0, 6};
+/* The slot whose base face is exit face f (SM_EXIT_*) of slot s, at 4 s + f: s itself, pair(s),
+ * pair(prev(s)) and pair(next(s)). */
+SM_CONSTANT SM_INT sm_exit_slot[48] = {0,  10, 7,  4,  1,  4,  10, 7,  2,  7,  4,  10,
+                                       3,  8,  9,  1,  4,  1,  8,  9,  5,  9,  1,  8,
+                                       6,  11, 3,  2,  7,  2,  11, 3,  8,  3,  2,  11,
+                                       9,  5,  6,  0,  10, 0,  5,  6,  11, 6,  0,  5};
+
+SM_FUNC SM_INT sm_next(SM_INT base) { return base - base % 12 + sm_slot_next[base % 12]; }
+SM_FUNC SM_INT sm_prev(SM_INT base) { return base - base % 12 + sm_slot_prev[base % 12]; }
+SM_FUNC SM_INT sm_pair(SM_INT base) { return base - base % 12 + sm_slot_pair[base % 12]; }
 
 typedef struct {
   SM_REAL u, v, w;
@@ -112,7 +135,17 @@ SM_FUNC sm_vec3 sm_position_passage(sm_vec3 p) {
 SM_FUNC sm_vec3 sm_direction_passage(const SM_GLOBAL sm_base* crossed,
                                      const SM_GLOBAL sm_base* cpair, sm_vec3 d) {
   const sm_vec3 c = sm_to_cartesian(crossed, d);
+#ifdef SM_WALK_DIVIDING_BASELINE
+  /* The plain back-substitution with three dependent divisions (benchmarks only). */
   return sm_to_barycentric(cpair, sm_vec(-c.u, c.v, -c.w));
+#else
+  /* The same back-substitution, division-free: -z / k' = -(k / k') d.w, and the shared face has
+   * the same h and d on both sides. */
+  const SM_REAL w = -crossed->k_ratio * d.w;
+  const SM_REAL v = (c.v - cpair->j * w) * cpair->inv_h;
+  const SM_REAL u = (-c.u - cpair->g * v - cpair->i * w) * cpair->inv_d;
+  return sm_vec(u, v, w);
+#endif
 }
 
 /* Door-out selection: which face the ray leaves through and after what parameter t. Candidate
@@ -133,6 +166,10 @@ SM_FUNC SM_INT sm_select_exit(sm_vec3 p, sm_vec3 d, SM_REAL* t_exit) {
   rate[SM_EXIT_PREV_PAIR] = d.u;
   weight[SM_EXIT_NEXT_PAIR] = (SM_REAL)1 - p.u - p.v - p.w;
   rate[SM_EXIT_NEXT_PAIR] = -(d.u + d.v + d.w);
+  /* The candidate with the smallest t = weight / -rate, compared by cross-multiplication
+   * (both denominators are positive) so that only the winner costs a division. */
+#ifdef SM_WALK_DIVIDING_BASELINE
+  /* One division per candidate (benchmarks only). */
   SM_INT best = -1;
   SM_REAL best_t = SM_INFINITY;
   for (SM_INT f = 0; f < 4; ++f) {
@@ -146,6 +183,22 @@ SM_FUNC SM_INT sm_select_exit(sm_vec3 p, sm_vec3 d, SM_REAL* t_exit) {
   }
   *t_exit = best_t;
   return best;
+#else
+  SM_INT best = -1;
+  SM_REAL best_weight = (SM_REAL)0, best_rate = (SM_REAL)0;
+  for (SM_INT f = 0; f < 4; ++f) {
+    if (rate[f] < (SM_REAL)0) {
+      const SM_REAL w = weight[f] > (SM_REAL)0 ? weight[f] : (SM_REAL)0;
+      if (best < 0 || w * best_rate > best_weight * rate[f]) {
+        best = f;
+        best_weight = w;
+        best_rate = rate[f];
+      }
+    }
+  }
+  *t_exit = best < 0 ? SM_INFINITY : best_weight / -best_rate;
+  return best;
+#endif
 }
 
 /* Puts a position that rounding pushed slightly outside the face triangle back into it. */
@@ -190,24 +243,19 @@ SM_FUNC void sm_walk_step(const SM_GLOBAL sm_base* bases, const SM_GLOBAL SM_INT
   sm_vec3 p = sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v,
                      ray->pos.w + t * ray->dir.w);
   sm_vec3 d = ray->dir;
-  SM_INT h = ray->base;
   if (exit_face == SM_EXIT_PREV_PAIR) {
     p = sm_position_to_prev(p);
     d = sm_direction_to_prev(d);
-    h = b->prev;
-    SM_CHECK_INDEX(h, ray->base_count, "prev");
   } else if (exit_face == SM_EXIT_NEXT_PAIR) {
     p = sm_position_to_next(p);
     d = sm_direction_to_next(d);
-    h = b->next;
-    SM_CHECK_INDEX(h, ray->base_count, "next");
   }
   if (exit_face != SM_EXIT_BASE) {
     p = sm_position_to_pair(p);
     d = sm_direction_to_pair(d);
-    h = bases[h].pair;
-    SM_CHECK_INDEX(h, ray->base_count, "pair");
   }
+  const SM_INT slot = ray->base % 12;
+  const SM_INT h = ray->base - slot + sm_exit_slot[4 * slot + exit_face];
   p = sm_clamp_to_face(p); /* the exit face is now the base face: w = 0 exactly */
   const SM_INT next_base = bases[h].cpair;
   if (next_base < 0) {

@@ -13,6 +13,7 @@
  * OpenCL device match the host's float build bit for bit, not merely to rounding. */
 #pragma OPENCL FP_CONTRACT OFF
 #define SM_GLOBAL __global
+#define SM_CONSTANT __constant
 #define SM_FUNC static inline
 #define SM_INT int
 #define SM_SQRT(x) sqrt(x)
@@ -23,6 +24,7 @@
 #else
 /* ---- C++ host: the includer provides <cmath>, <cstdint> and `using std::...` ---- */
 #define SM_GLOBAL
+#define SM_CONSTANT static const
 #define SM_FUNC inline
 #define SM_INT int32_t
 #define SM_SQRT(x) std::sqrt(x)

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-
+#include "kernel_records.h"
 #include "walk_common.h"
 
 namespace spacemesh::kernel_double {
@@ -22,9 +22,10 @@ namespace spacemesh::kernel_float {
 
 namespace spacemesh {
 // The layouts the .bases loader, the OpenCL buffers and walk.cl's sm_layout all rely on.
-static_assert(sizeof(kernel_double::sm_base) == 64, "sm_base<double> layout");
-static_assert(offsetof(kernel_double::sm_base, next) == 48, "sm_base<double> layout");
-static_assert(offsetof(kernel_double::sm_base, cpair) == 60, "sm_base<double> layout");
+static_assert(sizeof(kernel_double::sm_base) == 80, "sm_base<double> layout");
+static_assert(offsetof(kernel_double::sm_base, inv_d) == 48, "sm_base<double> layout");
+static_assert(offsetof(kernel_double::sm_base, cpair) == 72, "sm_base<double> layout");
+static_assert(offsetof(kernel_float::sm_base, inv_d) == 24, "sm_base<float> layout");
 static_assert(sizeof(kernel_float::sm_base) == 40, "sm_base<float> layout");
 static_assert(offsetof(kernel_float::sm_base, cpair) == 36, "sm_base<float> layout");
 static_assert(sizeof(kernel_float::sm_ray_start) == 32, "sm_ray_start<float> layout");

@@ -10,9 +10,8 @@
 
 namespace spacemesh {
 
-static_assert(sizeof(PackedBase) == sizeof(kernel_double::sm_base), "PackedBase mirrors sm_base");
-static_assert(offsetof(PackedBase, next) == offsetof(kernel_double::sm_base, next), "layout");
-static_assert(offsetof(PackedBase, cpair) == offsetof(kernel_double::sm_base, cpair), "layout");
+// The kernel implies next, prev and pair from the slot; the packed bases must agree with it.
+static_assert(sizeof(PackedBase) == 64, "PackedBase is the .bases record (docs/bases_format.md)");
 
 BaseVertices base_vertices(int slot) {
   const int face = slot / 3;

@@ -36,22 +36,7 @@ SPACEMESH_KERNEL_TRAITS(KernelFloat, kernel_float, float)
 
 template <typename K>
 std::vector<typename K::sm_base> kernel_bases(const PackedMesh& mesh) {
-  using R = typename K::real;
-  std::vector<typename K::sm_base> out(mesh.bases.size());
-  for (size_t n = 0; n < out.size(); ++n) {
-    const PackedBase& b = mesh.bases[n];
-    out[n] = {static_cast<R>(b.d),
-              static_cast<R>(b.g),
-              static_cast<R>(b.h),
-              static_cast<R>(b.i),
-              static_cast<R>(b.j),
-              static_cast<R>(b.k),
-              b.next,
-              b.prev,
-              b.pair,
-              b.cpair};
-  }
-  return out;
+  return make_kernel_bases<typename K::sm_base>(mesh.bases);
 }
 
 template <typename K>

@@ -99,6 +99,15 @@ class OpenClWalker : public Walker {
         clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
                        face_boundary.size() * sizeof(cl_int), face_boundary.data(), &status);
     check(status, "clCreateBuffer(face_boundary)");
+    // Tuning knob for the work-group size (docs/performance.md); 0 or unset: the driver's choice.
+    if (const char* text = std::getenv("SPACEMESH_OPENCL_LOCAL_SIZE"); text && *text) {
+      char* end = nullptr;
+      const long value = std::strtol(text, &end, 10);
+      if (*end != '\0' || value < 0 || value > 4096)
+        throw Error(std::string("SPACEMESH_OPENCL_LOCAL_SIZE must be a whole number 0..4096, not '") +
+                    text + "'");
+      local_size_ = static_cast<size_t>(value);
+    }
   }
 
   ~OpenClWalker() override {
@@ -138,10 +147,13 @@ class OpenClWalker : public Walker {
       status |= clSetKernelArg(walk_kernel_, 4, sizeof(cl_mem), &hit_buffer);
       status |= clSetKernelArg(walk_kernel_, 5, sizeof(cl_int), &ray_count);
       status |= clSetKernelArg(walk_kernel_, 6, sizeof(cl_int), &steps);
-      const size_t global = count;
+      // A work-group size of 0 leaves the choice to the implementation; with one, the global
+      // size is rounded up to a whole number of groups (the kernel skips ids >= ray_count).
+      const size_t local = local_size_;
+      const size_t global = local ? (count + local - 1) / local * local : count;
       if (status == CL_SUCCESS)
-        status = clEnqueueNDRangeKernel(queue_, walk_kernel_, 1, nullptr, &global, nullptr, 0,
-                                        nullptr, nullptr);
+        status = clEnqueueNDRangeKernel(queue_, walk_kernel_, 1, nullptr, &global,
+                                        local ? &local : nullptr, 0, nullptr, nullptr);
       if (status == CL_SUCCESS)
         status = clEnqueueReadBuffer(queue_, hit_buffer, CL_TRUE, 0, count * sizeof(results[0]),
                                      results.data(), 0, nullptr, nullptr);
@@ -228,6 +240,7 @@ class OpenClWalker : public Walker {
   cl_mem bases_ = nullptr;
   cl_mem face_boundary_ = nullptr;
   cl_int base_count_ = 0;
+  size_t local_size_ = 0;
 };
 
 }  // namespace

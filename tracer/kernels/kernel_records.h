@@ -1,0 +1,37 @@
+// Host side: the walk kernel's per-base records built from the packed bases. Kept apart from
+// walk_host.h so that a translation unit with its own instance of walk.h (the bounds-check test)
+// can build records without pulling in the library's instances.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "spacemesh/tracer/bases.h"
+
+namespace spacemesh {
+// The kernel's per-base records (walk.h's sm_base, in either precision) from the packed bases:
+// the frame, its reciprocals and the apex-height ratio across the base face, computed in double
+// and then rounded once. Base is kernel_double::sm_base or kernel_float::sm_base (or another
+// instance of walk.h with the same fields).
+template <typename Base>
+std::vector<Base> make_kernel_bases(const std::vector<PackedBase>& packed) {
+  using R = decltype(Base{}.d);
+  std::vector<Base> out(packed.size());
+  for (size_t n = 0; n < packed.size(); ++n) {
+    const PackedBase& b = packed[n];
+    Base& k = out[n];
+    k.d = static_cast<R>(b.d);
+    k.g = static_cast<R>(b.g);
+    k.h = static_cast<R>(b.h);
+    k.i = static_cast<R>(b.i);
+    k.j = static_cast<R>(b.j);
+    k.k = static_cast<R>(b.k);
+    k.inv_d = static_cast<R>(1.0 / b.d);
+    k.inv_h = static_cast<R>(1.0 / b.h);
+    const bool inside = b.cpair >= 0 && static_cast<size_t>(b.cpair) < packed.size();
+    k.k_ratio = inside ? static_cast<R>(b.k / packed[static_cast<size_t>(b.cpair)].k) : R(0);
+    k.cpair = b.cpair;
+  }
+  return out;
+}
+}  // namespace spacemesh
