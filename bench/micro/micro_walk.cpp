@@ -219,7 +219,7 @@ void BM_PackBases(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.tet_count()));
   state.SetLabel(std::to_string(m.tet_count()) + " tets");
 }
-BENCHMARK(BM_PackBases)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PackBases)->Unit(benchmark::kMillisecond)->UseRealTime();  // it runs on all cores
 
 }  // namespace
 

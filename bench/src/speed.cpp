@@ -354,6 +354,23 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
         say("wormhole ablation (" + engine + "): " + std::to_string(scan_tetgen) + " -> " +
             std::to_string(scan_morton) + " -> " + std::to_string(tiled_morton) + " crossings/s");
       }
+      // PoCL's work-group size against the driver's own choice (the shipped default is
+      // kDefaultWorkGroupSize), on the production configuration.
+      if (device) {
+        auto cl_rate = [&](size_t local) {
+          auto w = make_opencl_walker(m->packed, device->platform, device->device,
+                                      Precision::kFloat, local);
+          const Timed t = time_walk(*w, rays, o.min_seconds);
+          return t.crossings / t.seconds;
+        };
+        const double driver = cl_rate(0);
+        for (size_t local : {size_t{1}, size_t{8}, size_t{64}}) {
+          const double r = cl_rate(local);
+          report.ablation.push_back({"OpenCL work-group size " + std::to_string(local) +
+                                         " (vs the driver's choice)",
+                                     "opencl", driver, r, r / driver});
+        }
+      }
     }
     const int fw = o.quick ? 480 : 1920, fh = o.quick ? 270 : 1080;
     for (auto* w : {all.get(), cl.get()}) {

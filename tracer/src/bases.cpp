@@ -1,11 +1,11 @@
 #include "spacemesh/tracer/bases.h"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "spacemesh/meshing/error.h"
+#include "spacemesh/meshing/parallel.h"
 #include "walk_host.h"
 
 namespace spacemesh {
@@ -51,32 +51,42 @@ const std::array<CanonicalLinks, kBasesPerTet>& canonical_links() {
   return links;
 }
 
-Eigen::Vector4d to_eigen(const Vec4& p) {
-  return {p[0], p[1], p[2], p[3]};
-}
-
-// The frame of one slot from the R^4 positions of the tet's vertices. The rows of the Cholesky
-// factor of the Gram matrix of (b-a, c-a, e-a) are exactly b, c, e in the local frame.
+// The frame of one slot from the R^4 positions of the tet's vertices, written out as the
+// dissertation's construction (§4.3.1): with the edge vectors B = b-a, C = c-a, E = e-a,
+//   d = |B|, g = C.B / d, h = sqrt(|C|^2 - g^2),
+//   i = E.B / d, j = (E.C - g i) / h, k = sqrt(|E|^2 - i^2 - j^2),
+// which is the Cholesky factor of the Gram matrix of (B, C, E). Spelled out rather than through
+// a general 3x3 factorisation because it runs 12 times per tet on every load (validation
+// recomputes it), where the general routine dominated pack_bases.
 bool frame_of_slot(const std::array<Vec4, 4>& corners, int slot, PackedBase& out) {
   const BaseVertices v = base_vertices(slot);
-  Eigen::Matrix<double, 4, 3> edges;
-  edges.col(0) = to_eigen(corners[v.b]) - to_eigen(corners[v.a]);
-  edges.col(1) = to_eigen(corners[v.c]) - to_eigen(corners[v.a]);
-  edges.col(2) = to_eigen(corners[v.e]) - to_eigen(corners[v.a]);
-  const Eigen::Matrix3d gram = edges.transpose() * edges;
-  const Eigen::LLT<Eigen::Matrix3d> llt(gram);
-  if (llt.info() != Eigen::Success) return false;
-  const Eigen::Matrix3d l = llt.matrixL();
-  out.d = l(0, 0);
-  out.g = l(1, 0);
-  out.h = l(1, 1);
-  out.i = l(2, 0);
-  out.j = l(2, 1);
-  out.k = l(2, 2);
+  double edge_b[4], edge_c[4], edge_e[4];
+  for (int n = 0; n < 4; ++n) {
+    edge_b[n] = corners[v.b][n] - corners[v.a][n];
+    edge_c[n] = corners[v.c][n] - corners[v.a][n];
+    edge_e[n] = corners[v.e][n] - corners[v.a][n];
+  }
+  auto dot = [](const double* x, const double* y) {
+    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2] + x[3] * y[3];
+  };
+  const double bb = dot(edge_b, edge_b), cc = dot(edge_c, edge_c), ee = dot(edge_e, edge_e);
+  const double cb = dot(edge_c, edge_b), eb = dot(edge_e, edge_b), ec = dot(edge_e, edge_c);
   // A tet that is flat in R^4 has a (near-)zero pivot; relative to its size it is degenerate.
-  const double scale = std::sqrt(gram.trace());
-  return std::isfinite(out.k) && out.d > 1e-12 * scale && out.h > 1e-12 * scale &&
-         out.k > 1e-12 * scale;
+  const double scale = std::sqrt(bb + cc + ee);
+  const double floor = 1e-12 * scale;
+  if (!(bb > 0)) return false;
+  out.d = std::sqrt(bb);
+  out.g = cb / out.d;
+  const double hh = cc - out.g * out.g;
+  if (!(hh > 0)) return false;
+  out.h = std::sqrt(hh);
+  out.i = eb / out.d;
+  out.j = (ec - out.g * out.i) / out.h;
+  const double kk = ee - out.i * out.i - out.j * out.j;
+  if (!(kk > 0)) return false;
+  out.k = std::sqrt(kk);
+  return std::isfinite(out.k) && std::isfinite(out.j) && out.d > floor && out.h > floor &&
+         out.k > floor;
 }
 
 std::array<Vec4, 4> tet_corners(const std::vector<Vec4>& embedding, const Tet& tet) {
@@ -100,6 +110,10 @@ std::string describe_tet(const Tet& v) {
   s << "(" << v[0] << ", " << v[1] << ", " << v[2] << ", " << v[3] << ")";
   return s.str();
 }
+
+// validate_packed_mesh, with the frame recomputation optional (pack_bases has just made them).
+void validate_packed_structure(const PackedMesh& packed, const std::string& source,
+                               bool recompute_frames);
 
 }  // namespace
 
@@ -126,7 +140,9 @@ PackedMesh pack_bases(const SpaceMesh& mesh) {
                     std::to_string(vertex) + ", out of range");
 
   const auto& links = canonical_links();
-  for (size_t t = 0; t < tet_count; ++t) {
+  // Tets are independent (each writes only its own 12 bases), so they are packed in parallel;
+  // the first error is the serial loop's.
+  parallel_for(tet_count, [&](size_t t) {
     const Tet& tet = mesh.tets[t];
     const std::array<Vec4, 4> corners = tet_corners(mesh.embedding, tet);
     const int32_t first = static_cast<int32_t>(t) * kBasesPerTet;
@@ -152,7 +168,7 @@ PackedMesh pack_bases(const SpaceMesh& mesh) {
                     " are neighbours but do not share face " + std::to_string(face) +
                     " with opposite orientation (inconsistently oriented tets?)");
     }
-  }
+  });
   for (const BoundaryFace& face : mesh.boundary_faces) {
     if (face.tet < 0 || static_cast<size_t>(face.tet) >= tet_count || face.local_face < 0 ||
         face.local_face > 3)
@@ -165,11 +181,20 @@ PackedMesh pack_bases(const SpaceMesh& mesh) {
     for (int face = 0; face < 4; ++face)
       if (mesh.neighbors[t][face] == kNoNeighbor && packed.face_boundary[4 * t + face] < 0)
         packed.face_boundary[4 * t + face] = 0;
-  validate_packed_mesh(packed, "space-mesh");
+  // The frames were just computed by frame_of_slot; recomputing them to compare would be a
+  // tautology, so only the structure is checked here.
+  validate_packed_structure(packed, "space-mesh", /*recompute_frames=*/false);
   return packed;
 }
 
 void validate_packed_mesh(const PackedMesh& packed, const std::string& source) {
+  validate_packed_structure(packed, source, /*recompute_frames=*/true);
+}
+
+namespace {
+
+void validate_packed_structure(const PackedMesh& packed, const std::string& source,
+                               bool recompute_frames) {
   auto fail = [&](const std::string& what) { throw Error(source + ": " + what); };
   const size_t tet_count = packed.tets.size();
   const size_t vertex_count = packed.chart.size();
@@ -201,67 +226,80 @@ void validate_packed_mesh(const PackedMesh& packed, const std::string& source) {
 
   const auto& links = canonical_links();
   const int32_t base_count = static_cast<int32_t>(packed.bases.size());
-  for (int32_t index = 0; index < base_count; ++index) {
-    const PackedBase& base = packed.bases[index];
-    const int32_t tet = index / kBasesPerTet;
-    const int slot = index % kBasesPerTet;
-    const std::string name = "base " + std::to_string(index) + " (tet " + std::to_string(tet) + ")";
-    for (double x : {base.d, base.g, base.h, base.i, base.j, base.k})
-      if (!std::isfinite(x)) fail(name + " has a non-finite frame value");
-    if (!(base.d > 0) || !(base.h > 0) || !(base.k > 0))
-      fail(name + " has d, h, k = " + std::to_string(base.d) + ", " + std::to_string(base.h) +
-           ", " + std::to_string(base.k) + "; all must be > 0");
-    const int32_t first = tet * kBasesPerTet;
-    if (base.next != first + links[slot].next || base.prev != first + links[slot].prev ||
-        base.pair != first + links[slot].pair)
-      fail(name + " has next/prev/pair " + std::to_string(base.next) + "/" +
-           std::to_string(base.prev) + "/" + std::to_string(base.pair) +
-           " that break the tet-major layout");
-    // Frames must be those of the stored embedding: recompute and compare.
-    PackedBase expected{};
-    if (!frame_of_slot(tet_corners(packed.embedding, packed.tets[tet]), slot, expected))
-      fail("tet " + std::to_string(tet) + " is degenerate in R^4");
-    const double tolerance = 1e-9 * (expected.d + std::abs(expected.g) + expected.h +
-                                     std::abs(expected.i) + std::abs(expected.j) + expected.k);
-    if (std::abs(base.d - expected.d) > tolerance || std::abs(base.g - expected.g) > tolerance ||
-        std::abs(base.h - expected.h) > tolerance || std::abs(base.i - expected.i) > tolerance ||
-        std::abs(base.j - expected.j) > tolerance || std::abs(base.k - expected.k) > tolerance)
-      fail(name + " has a frame that does not match the R^4 positions of its tet");
+  // Per tet in parallel (every check reads only), reporting the serial loop's first failure.
+  parallel_for(tet_count, [&](size_t tet_index) {
+    const int32_t tet = static_cast<int32_t>(tet_index);
+    const std::array<Vec4, 4> corners = tet_corners(packed.embedding, packed.tets[tet]);
+    for (int slot = 0; slot < kBasesPerTet; ++slot) {
+      const int32_t index = tet * kBasesPerTet + slot;
+      const PackedBase& base = packed.bases[index];
+      // Built only for a message: a string per base would cost more than the checks.
+      auto name_of = [&] {
+        return "base " + std::to_string(index) + " (tet " + std::to_string(tet) + ")";
+      };
+      for (double x : {base.d, base.g, base.h, base.i, base.j, base.k})
+        if (!std::isfinite(x)) fail(name_of() + " has a non-finite frame value");
+      if (!(base.d > 0) || !(base.h > 0) || !(base.k > 0))
+        fail(name_of() + " has d, h, k = " + std::to_string(base.d) + ", " +
+             std::to_string(base.h) + ", " + std::to_string(base.k) + "; all must be > 0");
+      const int32_t first = tet * kBasesPerTet;
+      if (base.next != first + links[slot].next || base.prev != first + links[slot].prev ||
+          base.pair != first + links[slot].pair)
+        fail(name_of() + " has next/prev/pair " + std::to_string(base.next) + "/" +
+             std::to_string(base.prev) + "/" + std::to_string(base.pair) +
+             " that break the tet-major layout");
+      // Frames must be those of the stored embedding: recompute and compare.
+      PackedBase expected{};
+      if (recompute_frames) {
+        if (!frame_of_slot(corners, slot, expected))
+          fail("tet " + std::to_string(tet) + " is degenerate in R^4");
+        const double tolerance = 1e-9 * (expected.d + std::abs(expected.g) + expected.h +
+                                         std::abs(expected.i) + std::abs(expected.j) + expected.k);
+        if (std::abs(base.d - expected.d) > tolerance ||
+            std::abs(base.g - expected.g) > tolerance ||
+            std::abs(base.h - expected.h) > tolerance ||
+            std::abs(base.i - expected.i) > tolerance ||
+            std::abs(base.j - expected.j) > tolerance || std::abs(base.k - expected.k) > tolerance)
+          fail(name_of() + " has a frame that does not match the R^4 positions of its tet");
+      }
 
-    const int32_t boundary = packed.face_boundary[index / 3];
-    if (base.cpair == -1) {
-      if (boundary < 0)
-        fail(name + " is on the boundary (cpair = -1) but its face has no boundary id");
-      if (!packed.boundary_names.empty() &&
-          static_cast<size_t>(boundary) >= packed.boundary_names.size())
-        fail(name + " has boundary id " + std::to_string(boundary) + " but there are only " +
-             std::to_string(packed.boundary_names.size()) + " boundary names");
-      continue;
+      const int32_t boundary = packed.face_boundary[index / 3];
+      if (base.cpair == -1) {
+        if (boundary < 0)
+          fail(name_of() + " is on the boundary (cpair = -1) but its face has no boundary id");
+        if (!packed.boundary_names.empty() &&
+            static_cast<size_t>(boundary) >= packed.boundary_names.size())
+          fail(name_of() + " has boundary id " + std::to_string(boundary) + " but there are only " +
+               std::to_string(packed.boundary_names.size()) + " boundary names");
+        continue;
+      }
+      if (base.cpair < 0 || base.cpair >= base_count)
+        fail(name_of() + " has cpair " + std::to_string(base.cpair) + ", out of range");
+      if (boundary != -1)
+        fail(name_of() + " has a neighbour (cpair " + std::to_string(base.cpair) +
+             ") but its face has boundary id " + std::to_string(boundary));
+      const PackedBase& other = packed.bases[base.cpair];
+      if (base.cpair / kBasesPerTet == tet) fail(name_of() + " has cpair in its own tet");
+      if (other.cpair != index)
+        fail(name_of() + " has cpair " + std::to_string(base.cpair) + " whose cpair is " +
+             std::to_string(other.cpair) + " (cpair∘cpair must be the identity)");
+      const BaseVertices here = base_vertices(slot);
+      const BaseVertices there = base_vertices(base.cpair % kBasesPerTet);
+      const Tet& here_tet = packed.tets[tet];
+      const Tet& there_tet = packed.tets[base.cpair / kBasesPerTet];
+      if (here_tet[here.a] != there_tet[there.b] || here_tet[here.b] != there_tet[there.a] ||
+          here_tet[here.c] != there_tet[there.c])
+        fail(name_of() + " and its cpair " + std::to_string(base.cpair) +
+             " do not run the same edge in opposite directions on the same face");
+      if (packed.bases[base.next].cpair != other.prev)
+        fail(name_of() +
+             ": the cpair links of its face are not consistent (cpair(next) != "
+             "prev(cpair))");
     }
-    if (base.cpair < 0 || base.cpair >= base_count)
-      fail(name + " has cpair " + std::to_string(base.cpair) + ", out of range");
-    if (boundary != -1)
-      fail(name + " has a neighbour (cpair " + std::to_string(base.cpair) +
-           ") but its face has boundary id " + std::to_string(boundary));
-    const PackedBase& other = packed.bases[base.cpair];
-    if (base.cpair / kBasesPerTet == tet) fail(name + " has cpair in its own tet");
-    if (other.cpair != index)
-      fail(name + " has cpair " + std::to_string(base.cpair) + " whose cpair is " +
-           std::to_string(other.cpair) + " (cpair∘cpair must be the identity)");
-    const BaseVertices here = base_vertices(slot);
-    const BaseVertices there = base_vertices(base.cpair % kBasesPerTet);
-    const Tet& here_tet = packed.tets[tet];
-    const Tet& there_tet = packed.tets[base.cpair / kBasesPerTet];
-    if (here_tet[here.a] != there_tet[there.b] || here_tet[here.b] != there_tet[there.a] ||
-        here_tet[here.c] != there_tet[there.c])
-      fail(name + " and its cpair " + std::to_string(base.cpair) +
-           " do not run the same edge in opposite directions on the same face");
-    if (packed.bases[base.next].cpair != other.prev)
-      fail(name +
-           ": the cpair links of its face are not consistent (cpair(next) != "
-           "prev(cpair))");
-  }
+  });
 }
+
+}  // namespace
 
 Vec3 chart_point(const PackedMesh& packed, int32_t base, const std::array<double, 3>& uvw) {
   const BaseVertices v = base_vertices(base % kBasesPerTet);

@@ -74,8 +74,8 @@ template <typename K>
 class OpenClWalker : public Walker {
  public:
   OpenClWalker(const PackedMesh& mesh, cl_platform_id platform, cl_device_id device,
-               const std::string& device_name, bool use_double)
-      : device_name_(device_name), use_double_(use_double) {
+               const std::string& device_name, bool use_double, size_t work_group_size)
+      : device_name_(device_name), use_double_(use_double), local_size_(work_group_size) {
     cl_int status = CL_SUCCESS;
     const cl_context_properties properties[] = {
         CL_CONTEXT_PLATFORM, reinterpret_cast<cl_context_properties>(platform), 0};
@@ -99,15 +99,6 @@ class OpenClWalker : public Walker {
         clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
                        face_boundary.size() * sizeof(cl_int), face_boundary.data(), &status);
     check(status, "clCreateBuffer(face_boundary)");
-    // Tuning knob for the work-group size (docs/performance.md); 0 or unset: the driver's choice.
-    if (const char* text = std::getenv("SPACEMESH_OPENCL_LOCAL_SIZE"); text && *text) {
-      char* end = nullptr;
-      const long value = std::strtol(text, &end, 10);
-      if (*end != '\0' || value < 0 || value > 4096)
-        throw Error(std::string("SPACEMESH_OPENCL_LOCAL_SIZE must be a whole number 0..4096, not '") +
-                    text + "'");
-      local_size_ = static_cast<size_t>(value);
-    }
   }
 
   ~OpenClWalker() override {
@@ -260,7 +251,8 @@ std::vector<OpenClDeviceInfo> list_opencl_devices() {
 }
 
 std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform, int device,
-                                           Precision precision) {
+                                           Precision precision,
+                                           std::optional<size_t> work_group_size) {
   const auto platform_ids = platforms();
   if (platform_ids.empty()) throw Error("OpenCL: no OpenCL platform is installed");
   if (platform < 0 || static_cast<size_t>(platform) >= platform_ids.size())
@@ -274,13 +266,25 @@ std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform,
                 ErrorKind::kUsage);
   const cl_device_id id = device_ids[device];
   const std::string name = device_string(id, CL_DEVICE_NAME);
+  size_t local = kDefaultWorkGroupSize;
+  if (work_group_size) {
+    local = *work_group_size;
+  } else if (const char* text = std::getenv("SPACEMESH_OPENCL_LOCAL_SIZE"); text && *text) {
+    char* end = nullptr;
+    const long value = std::strtol(text, &end, 10);
+    if (*end != '\0' || value < 0 || value > 4096)
+      throw Error(std::string("SPACEMESH_OPENCL_LOCAL_SIZE must be a whole number 0..4096, not '") +
+                  text + "'");
+    local = static_cast<size_t>(value);
+  }
   if (precision == Precision::kDouble) {
     if (!device_has_fp64(id))
       throw Error("OpenCL: device " + name + " has no cl_khr_fp64; use --precision float");
     return std::make_unique<OpenClWalker<KernelDouble>>(mesh, platform_ids[platform], id, name,
-                                                        true);
+                                                        true, local);
   }
-  return std::make_unique<OpenClWalker<KernelFloat>>(mesh, platform_ids[platform], id, name, false);
+  return std::make_unique<OpenClWalker<KernelFloat>>(mesh, platform_ids[platform], id, name, false,
+                                                     local);
 }
 
 std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const std::string& device_spec,

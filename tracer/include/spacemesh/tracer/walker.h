@@ -73,8 +73,13 @@ std::vector<OpenClDeviceInfo> list_opencl_devices();
 // Builds the walk kernel for platform/device (indices as in list_opencl_devices). Throws Error
 // with the OpenCL build log if compilation fails, or if double is asked of a device without
 // cl_khr_fp64.
+// work_group_size: rays per work-group, 0 for the driver's choice; without it,
+// $SPACEMESH_OPENCL_LOCAL_SIZE, else kDefaultWorkGroupSize (docs/performance.md measures the
+// choice).
+inline constexpr size_t kDefaultWorkGroupSize = 0;
 std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform, int device,
-                                           Precision precision = Precision::kFloat);
+                                           Precision precision = Precision::kFloat,
+                                           std::optional<size_t> work_group_size = std::nullopt);
 
 // --device auto|cpu|opencl[:P:D]. auto takes the first OpenCL device, else the CPU reference
 // and calls `notice` to say so. Without a precision the CPU reference runs in double and OpenCL
