@@ -41,8 +41,29 @@ uint64_t fnv1a64(const char* data, size_t size) {
   return hash;
 }
 
+bool host_is_little_endian() {
+  const uint32_t probe = 1;
+  unsigned char first = 0;
+  std::memcpy(&first, &probe, 1);
+  return first == 1;
+}
+
 class ByteWriter {
  public:
+  void reserve(size_t bytes) { bytes_.reserve(bytes); }
+  // An array of records made only of little-endian fixed-width fields without padding (checked
+  // by the callers' static_asserts): on a little-endian host its memory is already the file's
+  // encoding, so it is copied whole; elsewhere `encode` writes each record field by field.
+  template <typename T, typename Encode>
+  void records(const std::vector<T>& items, const Encode& encode) {
+    if (host_is_little_endian()) {
+      const size_t at = bytes_.size();
+      bytes_.resize(at + items.size() * sizeof(T));
+      if (!items.empty()) std::memcpy(&bytes_[at], items.data(), items.size() * sizeof(T));
+    } else {
+      for (const T& item : items) encode(*this, item);
+    }
+  }
   void u32(uint32_t x) {
     for (int n = 0; n < 4; ++n) bytes_.push_back(static_cast<char>((x >> (8 * n)) & 0xff));
   }
@@ -130,41 +151,51 @@ void write_bases_file(const PackedMesh& packed, const std::string& path) {
     s.size = payload.size();
     sections.emplace_back(s, std::move(payload));
   };
+  // The in-memory records are exactly the file's records (no padding), so on little-endian
+  // hosts they are copied whole: byte-at-a-time encoding dominated writing large meshes.
+  static_assert(sizeof(PackedBase) == kBaseRecordSize, "PackedBase is the .bases record");
+  static_assert(sizeof(Tet) == 16 && sizeof(Vec3) == 24 && sizeof(Vec4) == 32, "packed records");
   {
     ByteWriter w;
-    for (const PackedBase& b : packed.bases) {
-      for (double x : {b.d, b.g, b.h, b.i, b.j, b.k}) w.f64(x);
-      for (int32_t x : {b.next, b.prev, b.pair, b.cpair}) w.i32(x);
-    }
+    w.records(packed.bases, [](ByteWriter& out, const PackedBase& b) {
+      for (double x : {b.d, b.g, b.h, b.i, b.j, b.k}) out.f64(x);
+      for (int32_t x : {b.next, b.prev, b.pair, b.cpair}) out.i32(x);
+    });
     add(kSectionBases, kBaseRecordSize, std::move(w.bytes()));
   }
   {
     ByteWriter w;
-    for (const Tet& t : packed.tets)
-      for (int32_t x : t) w.i32(x);
+    w.records(packed.tets, [](ByteWriter& out, const Tet& t) {
+      for (int32_t x : t) out.i32(x);
+    });
     add(kSectionTets, 16, std::move(w.bytes()));
   }
   {
     ByteWriter w;
-    for (int32_t x : packed.face_boundary) w.i32(x);
+    w.records(packed.face_boundary, [](ByteWriter& out, int32_t x) { out.i32(x); });
     add(kSectionFaceBoundary, 4, std::move(w.bytes()));
   }
   {
     ByteWriter w;
-    for (const Vec3& p : packed.chart)
-      for (double x : p) w.f64(x);
+    w.records(packed.chart, [](ByteWriter& out, const Vec3& p) {
+      for (double x : p) out.f64(x);
+    });
     add(kSectionChart, 24, std::move(w.bytes()));
   }
   {
     ByteWriter w;
-    for (const Vec4& p : packed.embedding)
-      for (double x : p) w.f64(x);
+    w.records(packed.embedding, [](ByteWriter& out, const Vec4& p) {
+      for (double x : p) out.f64(x);
+    });
     add(kSectionEmbedding, 32, std::move(w.bytes()));
   }
   add(kSectionBoundaryNames, 1, encode_strings(packed.boundary_names));
   add(kSectionMetadata, 1, encode_strings({"space=" + packed.space}));
 
   ByteWriter out;
+  size_t total = kHeaderSize + kSectionEntrySize * sections.size() + kTrailerSize;
+  for (const auto& section : sections) total += section.second.size() + 8;
+  out.reserve(total);
   out.raw(std::string(kMagic, sizeof kMagic));
   out.u32(kVersion);
   out.u32(static_cast<uint32_t>(sections.size()));
@@ -259,51 +290,48 @@ PackedMesh read_bases_file(const std::string& path) {
   if (tet_count > payload_end / (kBaseRecordSize * kBasesPerTet) || vertex_count > payload_end / 24)
     fail("counts in the header do not fit in the file");
 
-  PackedMesh packed;
-  {
-    const Section& s = find(kSectionBases, kBaseRecordSize, tet_count * kBasesPerTet, "bases");
-    ByteReader r(bytes, s.offset);
-    packed.bases.resize(tet_count * kBasesPerTet);
-    for (PackedBase& b : packed.bases) {
-      b.d = r.f64();
-      b.g = r.f64();
-      b.h = r.f64();
-      b.i = r.f64();
-      b.j = r.f64();
-      b.k = r.f64();
-      b.next = r.i32();
-      b.prev = r.i32();
-      b.pair = r.i32();
-      b.cpair = r.i32();
+  // As in the writer: on a little-endian host the section bytes are the records themselves.
+  auto read_records = [&](const Section& s, auto& items, const auto& decode) {
+    if (host_is_little_endian()) {
+      if (!items.empty())
+        std::memcpy(items.data(), bytes.data() + s.offset, items.size() * sizeof(items[0]));
+      return;
     }
-  }
-  {
-    const Section& s = find(kSectionTets, 16, tet_count, "tets");
     ByteReader r(bytes, s.offset);
-    packed.tets.resize(tet_count);
-    for (Tet& t : packed.tets)
-      for (int32_t& x : t) x = r.i32();
-  }
-  {
-    const Section& s = find(kSectionFaceBoundary, 4, tet_count * 4, "face_boundary");
-    ByteReader r(bytes, s.offset);
-    packed.face_boundary.resize(tet_count * 4);
-    for (int32_t& x : packed.face_boundary) x = r.i32();
-  }
-  {
-    const Section& s = find(kSectionChart, 24, vertex_count, "chart");
-    ByteReader r(bytes, s.offset);
-    packed.chart.resize(vertex_count);
-    for (Vec3& p : packed.chart)
-      for (double& x : p) x = r.f64();
-  }
-  {
-    const Section& s = find(kSectionEmbedding, 32, vertex_count, "embedding");
-    ByteReader r(bytes, s.offset);
-    packed.embedding.resize(vertex_count);
-    for (Vec4& p : packed.embedding)
-      for (double& x : p) x = r.f64();
-  }
+    for (auto& item : items) decode(r, item);
+  };
+  PackedMesh packed;
+  packed.bases.resize(tet_count * kBasesPerTet);
+  read_records(find(kSectionBases, kBaseRecordSize, tet_count * kBasesPerTet, "bases"),
+               packed.bases, [](ByteReader& r, PackedBase& b) {
+                 b.d = r.f64();
+                 b.g = r.f64();
+                 b.h = r.f64();
+                 b.i = r.f64();
+                 b.j = r.f64();
+                 b.k = r.f64();
+                 b.next = r.i32();
+                 b.prev = r.i32();
+                 b.pair = r.i32();
+                 b.cpair = r.i32();
+               });
+  packed.tets.resize(tet_count);
+  read_records(find(kSectionTets, 16, tet_count, "tets"), packed.tets, [](ByteReader& r, Tet& t) {
+    for (int32_t& x : t) x = r.i32();
+  });
+  packed.face_boundary.resize(tet_count * 4);
+  read_records(find(kSectionFaceBoundary, 4, tet_count * 4, "face_boundary"), packed.face_boundary,
+               [](ByteReader& r, int32_t& x) { x = r.i32(); });
+  packed.chart.resize(vertex_count);
+  read_records(find(kSectionChart, 24, vertex_count, "chart"), packed.chart,
+               [](ByteReader& r, Vec3& p) {
+                 for (double& x : p) x = r.f64();
+               });
+  packed.embedding.resize(vertex_count);
+  read_records(find(kSectionEmbedding, 32, vertex_count, "embedding"), packed.embedding,
+               [](ByteReader& r, Vec4& p) {
+                 for (double& x : p) x = r.f64();
+               });
   auto read_strings = [&](const Section& s, const char* name) {
     std::vector<std::string> strings;
     ByteReader r(bytes, s.offset);
