@@ -57,25 +57,26 @@ namespace cgal {
 
 std::vector<int8_t> exact_tet_orientations(const std::vector<Vec3>& chart,
                                            const std::vector<Tet>& tets) {
+  std::vector<int8_t> signs(tets.size());
+  exact_tet_orientations(chart, tets.data(), tets.size(), signs.data());
+  return signs;
+}
+
+void exact_tet_orientations(const std::vector<Vec3>& chart, const Tet* tets, size_t count,
+                            int8_t* signs) {
   // CGAL's sign convention, calibrated on the unit tet, which is positive for VTK.
   const CGAL::Orientation positive =
       CGAL::orientation(Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1));
-  std::vector<int8_t> signs(tets.size());
-  for (size_t t = 0; t < tets.size(); ++t) {
+  for (size_t t = 0; t < count; ++t) {
     const Tet& v = tets[t];
     auto P = [&](int k) { return Point(chart[v[k]][0], chart[v[k]][1], chart[v[k]][2]); };
     const CGAL::Orientation o = CGAL::orientation(P(0), P(1), P(2), P(3));
     signs[t] = o == CGAL::COPLANAR ? 0 : (o == positive ? 1 : -1);
   }
-  return signs;
 }
 
-bool is_closed_oriented_surface(const std::vector<Vec3>& points, const std::vector<Tri>& faces) {
-  if (faces.empty()) return false;
-  TriangleSurface s{points, faces, ""};
-  Mesh mesh;
-  if (!build_mesh(s, mesh)) return false;
-  return CGAL::is_closed(mesh);
+bool is_polygon_mesh_soup(const std::vector<Tri>& faces) {
+  return !faces.empty() && PMP::is_polygon_soup_a_polygon_mesh(to_polygons(faces));
 }
 
 }  // namespace cgal

@@ -12,9 +12,12 @@ namespace spacemesh::cgal {
 // > 0), -1 for inverted, 0 for flat.
 std::vector<int8_t> exact_tet_orientations(const std::vector<Vec3>& chart,
                                            const std::vector<Tet>& tets);
+// The same for `count` tets from `tets`, written to `signs`: lets callers split the work.
+void exact_tet_orientations(const std::vector<Vec3>& chart, const Tet* tets, size_t count,
+                            int8_t* signs);
 
-// Whether the triangle soup is a consistently oriented, vertex- and edge-manifold polygon mesh
-// (PMP::is_polygon_soup_a_polygon_mesh) that is closed (CGAL::is_closed).
-bool is_closed_oriented_surface(const std::vector<Vec3>& points, const std::vector<Tri>& faces);
+// Whether the triangles (indices into any vertex numbering) form a consistently oriented, vertex-
+// and edge-manifold polygon mesh: PMP::is_polygon_soup_a_polygon_mesh, without building one.
+bool is_polygon_mesh_soup(const std::vector<Tri>& faces);
 
 }  // namespace spacemesh::cgal

@@ -1,12 +1,18 @@
 // The mesh validity checks of `spacemesh check`.
+//
+// Speed: one pass over the tets feeds the orientation and R^4 volume checks, and one pass over
+// the vertex stars (the tets around each vertex) feeds both the face checks and the vertex-link
+// check, without sorting all 4n face slots. Both passes run on a few threads over blocks of ids
+// whose results are merged in block order, so the report never depends on the thread count.
 #include "spacemesh/meshing/checks.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <numeric>
 #include <sstream>
+#include <thread>
 #include <unordered_map>
 
 #include "cgal_adapter.h"
@@ -31,6 +37,290 @@ CheckResult make(const char* name, const char* description, const char* kind) {
   r.description = description;
   r.offender_kind = kind;
   return r;
+}
+
+// Splits [0, n) into blocks of `block_size` items and runs them on up to one thread per core:
+// make_worker() gives each thread its callable worker(block, begin, end), with whatever scratch
+// it keeps, and the threads take the next block as they finish one, so a thread slowed down by
+// other jobs on the machine simply takes fewer. Callers keep one result per block and merge
+// them in block order, so the outcome does not depend on the scheduling. Small inputs stay on
+// the calling thread, where starting threads would cost more than it saves.
+size_t block_count(size_t n, size_t block_size) {
+  return (n + block_size - 1) / block_size;
+}
+
+template <typename MakeWorker>
+void parallel_blocks(size_t n, size_t block_size, const MakeWorker& make_worker) {
+  constexpr size_t kMinItemsPerThread = 8192;
+  const size_t blocks = block_count(n, block_size);
+  const size_t hardware = std::max(1u, std::thread::hardware_concurrency());
+  const size_t threads =
+      std::clamp<size_t>(n / kMinItemsPerThread, 1, std::min<size_t>({hardware, blocks, 8}));
+  std::atomic<size_t> next{0};
+  auto run = [&] {
+    auto worker = make_worker();
+    for (size_t b; (b = next++) < blocks;)
+      worker(b, b * block_size, std::min(n, (b + 1) * block_size));
+  };
+  std::vector<std::thread> helpers;
+  for (size_t t = 1; t < threads; ++t) helpers.emplace_back(run);
+  run();
+  for (std::thread& t : helpers) t.join();
+}
+
+// Runs body(begin, end) over [0, n) in parallel, for loops whose items write disjoint outputs.
+template <typename Body>
+void parallel_for(size_t n, const Body& body) {
+  parallel_blocks(n, 4096,
+                  [&] { return [&](size_t, size_t begin, size_t end) { body(begin, end); }; });
+}
+
+// A directed or undirected vertex pair as one sortable integer.
+uint64_t pack_pair(int32_t a, int32_t b) {
+  return static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32 | static_cast<uint32_t>(b);
+}
+
+// Offenders found in one range of ids: merged in range order, they are what one sequential pass
+// would have recorded.
+struct Offenders {
+  size_t count = 0;
+  std::vector<int64_t> first;
+  void add(int64_t id, size_t max) {
+    if (first.size() < max) first.push_back(id);
+    ++count;
+  }
+  void merge_into(Recorder& rec) const {
+    for (int64_t id : first)
+      if (rec.r.first_offenders.size() < rec.max) rec.r.first_offenders.push_back(id);
+    rec.r.violations += count;
+  }
+};
+
+// Vertex -> the tets around it, in tet order (CSR).
+struct Stars {
+  std::vector<int32_t> start, tets;
+  size_t count(size_t v) const { return static_cast<size_t>(start[v + 1] - start[v]); }
+  const int32_t* of(size_t v) const { return tets.data() + start[v]; }
+};
+
+Stars vertex_stars(const SpaceMesh& m) {
+  Stars s;
+  s.start.assign(m.chart.size() + 1, 0);
+  for (const Tet& t : m.tets)
+    for (int32_t v : t) ++s.start[v + 1];
+  std::partial_sum(s.start.begin(), s.start.end(), s.start.begin());
+  s.tets.resize(s.start.back());
+  std::vector<int32_t> fill(s.start.begin(), s.start.end() - 1);
+  for (size_t t = 0; t < m.tets.size(); ++t)
+    for (int32_t v : m.tets[t]) s.tets[fill[v]++] = static_cast<int32_t>(t);
+  return s;
+}
+
+struct OpenFace {
+  FaceKey key;
+  Tri oriented;  // outward
+};
+
+// What the face checks need from the faces whose smallest vertex lies in one range, in key order:
+// the triangles in more than two tets (by their first tet), the shared faces whose two tets
+// induce the same orientation on them (by the first tet) and the faces of one tet only.
+struct FaceScan {
+  Offenders non_manifold, inconsistent;
+  std::vector<OpenFace> open;
+};
+
+// The star of a vertex a holds everything the face and link checks need about it. Tet t around a
+// with opposite face (x, y, z) (outward) has the outward faces (a, y, x), (a, z, y), (a, x, z):
+// the face through a and link edge x -> y is (a, y, x). So a face's tets are the uses of its link
+// edge, and two of them orient the face oppositely exactly when they run the edge oppositely.
+// Each face is handled in the star of its smallest vertex; walking the vertices in order and each
+// star's faces sorted by (middle, largest vertex, tet) gives the faces in key order, as a global
+// sort of all 4n face slots would, for the cost of sorting a few dozen per vertex.
+class StarScanner {
+ public:
+  explicit StarScanner(size_t vertex_count) : local_(vertex_count, -1) {}
+
+  // Adds the faces whose smallest vertex is a to `faces`; returns whether the link of a is a
+  // sphere or a disc.
+  bool scan(const SpaceMesh& m, int32_t a, const int32_t* star, size_t count, FaceScan& faces,
+            size_t max_offenders) {
+    verts_.clear();
+    edges_.clear();
+    own_faces_.clear();
+    // Gather the tets first: a tight loop of independent loads overlaps their cache misses,
+    // which dominate otherwise (a tet is met once from each of its four scattered vertices).
+    tets_.resize(count);
+    for (size_t i = 0; i < count; ++i) tets_[i] = m.tets[star[i]];
+    for (size_t i = 0; i < count; ++i) {
+      const Tet& t = tets_[i];
+      int own = 0;
+      while (t[own] != a) ++own;
+      const Tri tri{t[kTetFaceVertices[own][0]], t[kTetFaceVertices[own][1]],
+                    t[kTetFaceVertices[own][2]]};
+      int32_t corner[3];
+      for (int k = 0; k < 3; ++k) {
+        const int32_t x = tri[k];
+        if (local_[x] < 0) {
+          local_[x] = static_cast<int32_t>(verts_.size());
+          verts_.push_back(x);
+        }
+        corner[k] = local_[x];
+      }
+      for (int k = 0; k < 3; ++k) {
+        const auto [lo, hi] = std::minmax(corner[k], corner[(k + 1) % 3]);
+        edges_.push_back({lo, hi});
+        const int32_t x = tri[k], y = tri[(k + 1) % 3];
+        if (x > a && y > a)
+          own_faces_.push_back({x < y ? pack_pair(x, y) : pack_pair(y, x), star[i], x < y});
+      }
+    }
+    for (int32_t x : verts_) local_[x] = -1;  // leave `local_` all -1 for the next vertex
+    scan_own_faces(a, faces, max_offenders);
+    return link_is_manifold(count);
+  }
+
+ private:
+  struct FaceUse {
+    uint64_t rest;  // (middle, largest) vertex
+    int32_t tet;
+    bool forward;  // the tet runs the link edge from the middle to the largest vertex
+  };
+
+  void scan_own_faces(int32_t a, FaceScan& faces, size_t max_offenders) {
+    // A tet has each face once, so (vertices, tet) orders the uses totally.
+    std::sort(own_faces_.begin(), own_faces_.end(), [](const FaceUse& p, const FaceUse& q) {
+      return p.rest != q.rest ? p.rest < q.rest : p.tet < q.tet;
+    });
+    for (size_t i = 0; i < own_faces_.size();) {
+      size_t j = i + 1;
+      while (j < own_faces_.size() && own_faces_[j].rest == own_faces_[i].rest) ++j;
+      const FaceUse& f = own_faces_[i];
+      const auto b = static_cast<int32_t>(f.rest >> 32);
+      const auto c = static_cast<int32_t>(f.rest & 0xFFFFFFFFu);
+      if (j - i == 1)  // link edge b -> c gives the face (a, c, b)
+        faces.open.push_back({FaceKey{a, b, c}, f.forward ? Tri{a, c, b} : Tri{a, b, c}});
+      else if (j - i == 2 && own_faces_[i + 1].forward == f.forward)
+        faces.inconsistent.add(f.tet, max_offenders);
+      else if (j - i > 2)
+        faces.non_manifold.add(f.tet, max_offenders);
+      i = j;
+    }
+  }
+
+  // How often each link edge is used: once on the border, twice inside, never more.
+  struct EdgeUse {
+    size_t distinct = 0, border = 0;
+    bool over_used = false, connected = false;
+  };
+
+  // The link of an interior vertex must be a sphere (closed, connected, Euler characteristic 2)
+  // and that of a boundary vertex a disc (connected, with border, Euler characteristic 1).
+  bool link_is_manifold(size_t triangles) const {
+    const EdgeUse use = verts_.size() <= kSmall ? small_link_use() : large_link_use();
+    const long euler = static_cast<long>(verts_.size()) - static_cast<long>(use.distinct) +
+                       static_cast<long>(triangles);
+    const bool sphere = use.border == 0 && euler == 2;
+    const bool disc = use.border > 0 && euler == 1;
+    return !use.over_used && use.connected && (sphere || disc);
+  }
+
+  // Typical links have a few dozen vertices: with one bit per link vertex, edge uses are counted
+  // in bit planes and connectedness found by flooding the adjacency masks.
+  EdgeUse small_link_use() const {
+    const size_t n = verts_.size();
+    uint64_t once[kSmall], twice[kSmall], adjacent[kSmall];
+    std::fill_n(once, n, 0);
+    std::fill_n(twice, n, 0);
+    std::fill_n(adjacent, n, 0);
+    EdgeUse use;
+    for (const auto& [p, q] : edges_) {  // p < q
+      const uint64_t bit = uint64_t{1} << q;
+      if (twice[p] & bit)
+        use.over_used = true;
+      else if (once[p] & bit)
+        twice[p] |= bit;
+      else
+        once[p] |= bit;
+      adjacent[p] |= bit;
+      adjacent[q] |= uint64_t{1} << p;
+    }
+    for (size_t p = 0; p < n; ++p) {
+      use.distinct += static_cast<size_t>(__builtin_popcountll(once[p]));
+      use.border += static_cast<size_t>(__builtin_popcountll(once[p] & ~twice[p]));
+    }
+    uint64_t reached = 1, frontier = 1;
+    while (frontier) {
+      uint64_t next = 0;
+      for (uint64_t f = frontier; f; f &= f - 1) next |= adjacent[__builtin_ctzll(f)];
+      frontier = next & ~reached;
+      reached |= frontier;
+    }
+    use.connected = reached == (n == kSmall ? ~uint64_t{0} : (uint64_t{1} << n) - 1);
+    return use;
+  }
+
+  // Any link: union-find for connectedness, sorted edges for their uses.
+  EdgeUse large_link_use() const {
+    std::vector<int32_t> parent(verts_.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](int32_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    size_t components = verts_.size();
+    for (const auto& [p, q] : edges_) {
+      const int32_t rp = find(p), rq = find(q);
+      if (rp != rq) {
+        parent[rp] = rq;
+        --components;
+      }
+    }
+    std::vector<std::pair<int32_t, int32_t>> edges = edges_;
+    std::sort(edges.begin(), edges.end());
+    EdgeUse use;
+    use.connected = components == 1;
+    for (size_t i = 0; i < edges.size();) {
+      size_t j = i + 1;
+      while (j < edges.size() && edges[j] == edges[i]) ++j;
+      ++use.distinct;
+      use.border += j - i == 1;
+      use.over_used = use.over_used || j - i > 2;
+      i = j;
+    }
+    return use;
+  }
+
+  static constexpr size_t kSmall = 64;  // link vertices that fit the bits of a uint64_t
+  std::vector<int32_t> local_;          // mesh vertex -> link vertex; -1 between calls
+  std::vector<int32_t> verts_;
+  std::vector<std::pair<int32_t, int32_t>> edges_;  // (smaller, larger) link vertex
+  std::vector<FaceUse> own_faces_;
+  std::vector<Tet> tets_;
+};
+
+struct VertexScan {
+  std::vector<FaceScan> faces;  // one per block of vertices, in order
+  std::vector<uint8_t> manifold_link;
+};
+
+VertexScan scan_vertices(const SpaceMesh& m, size_t max_offenders) {
+  constexpr size_t kBlock = 1024;
+  const Stars stars = vertex_stars(m);
+  const size_t nv = m.chart.size();
+  VertexScan scan;
+  scan.faces.resize(block_count(nv, kBlock));
+  scan.manifold_link.resize(nv);
+  parallel_blocks(nv, kBlock, [&] {
+    return [&, scanner = StarScanner(nv)](size_t block, size_t begin, size_t end) mutable {
+      FaceScan faces;  // filled locally: blocks' results share cache lines in `scan.faces`
+      for (size_t v = begin; v < end; ++v)  // a vertex no tet uses fails too
+        scan.manifold_link[v] =
+            stars.count(v) > 0 && scanner.scan(m, static_cast<int32_t>(v), stars.of(v),
+                                               stars.count(v), faces, max_offenders);
+      scan.faces[block] = std::move(faces);
+    };
+  });
+  return scan;
 }
 
 CheckResult check_indices(const SpaceMesh& m, const CheckOptions& o) {
@@ -72,12 +362,11 @@ CheckResult check_finite(const SpaceMesh& m, const CheckOptions& o) {
   return r;
 }
 
-CheckResult check_orientation(const SpaceMesh& m, const CheckOptions& o) {
+CheckResult check_orientation(const std::vector<int8_t>& signs, const CheckOptions& o) {
   CheckResult r =
       make("chart_orientation",
            "every tet is positively oriented in the chart (CGAL exact orientation)", "tet");
   Recorder rec{r, o.max_offenders};
-  const std::vector<int8_t> signs = cgal::exact_tet_orientations(m.chart, m.tets);
   for (size_t t = 0; t < signs.size(); ++t)
     if (signs[t] != 1) rec.add(static_cast<int64_t>(t));
   return r;
@@ -85,50 +374,82 @@ CheckResult check_orientation(const SpaceMesh& m, const CheckOptions& o) {
 
 // Adjacent tets must induce opposite orientations on their shared face: this holds for any
 // orientable mesh, whether or not a global chart exists.
-CheckResult check_face_consistency(const SpaceMesh& m, const std::vector<FaceSlot>& slots,
-                                   const CheckOptions& o) {
+CheckResult check_face_consistency(const std::vector<FaceScan>& faces, const CheckOptions& o) {
   CheckResult r = make("orientation_consistency",
                        "adjacent tets induce opposite orientations on their shared face", "tet");
   Recorder rec{r, o.max_offenders};
-  auto oriented = [&](const FaceSlot& s) {
-    const Tet& v = m.tets[s.tet];
-    return Tri{v[kTetFaceVertices[s.face][0]], v[kTetFaceVertices[s.face][1]],
-               v[kTetFaceVertices[s.face][2]]};
-  };
-  auto even_rotation = [](const Tri& a, const Tri& b) {  // b is a cyclic shift of a
-    for (int s = 0; s < 3; ++s)
-      if (a[0] == b[s] && a[1] == b[(s + 1) % 3] && a[2] == b[(s + 2) % 3]) return true;
-    return false;
-  };
-  for (size_t i = 0; i + 1 < slots.size(); ++i) {
-    if (!(slots[i].key == slots[i + 1].key)) continue;
-    if (i + 2 < slots.size() && slots[i + 2].key == slots[i].key) continue;  // non-manifold
-    if (i > 0 && slots[i - 1].key == slots[i].key) continue;
-    if (even_rotation(oriented(slots[i]), oriented(slots[i + 1]))) rec.add(slots[i].tet);
-  }
+  for (const FaceScan& part : faces) part.inconsistent.merge_into(rec);
   return r;
 }
 
-CheckResult check_embedding_volume(const SpaceMesh& m, const CheckOptions& o) {
+// Six times the R^4 volume of the tet p0..p3. By Cauchy-Binet, the squared 3-volume spanned by
+// the edges e1, e2, e3 is the sum of the squares of the four 3x3 minors of [e1 e2 e3]. Each minor
+// comes straight from the edge coordinates, so a nearly flat tet keeps the absolute precision of
+// a QR factorisation, which the Gram determinant (the squared volume) would lose, at a fraction
+// of QR's cost.
+double six_embedding_volume(const Vec4& p0, const Vec4& p1, const Vec4& p2, const Vec4& p3) {
+  double u[4], v[4], w[4];
+  for (int c = 0; c < 4; ++c) {
+    u[c] = p1[c] - p0[c];
+    v[c] = p2[c] - p0[c];
+    w[c] = p3[c] - p0[c];
+  }
+  auto vw = [&](int i, int j) { return v[i] * w[j] - v[j] * w[i]; };
+  const double m01 = vw(0, 1), m02 = vw(0, 2), m03 = vw(0, 3), m12 = vw(1, 2), m13 = vw(1, 3),
+               m23 = vw(2, 3);
+  const double d012 = u[0] * m12 - u[1] * m02 + u[2] * m01;
+  const double d013 = u[0] * m13 - u[1] * m03 + u[3] * m01;
+  const double d023 = u[0] * m23 - u[2] * m03 + u[3] * m02;
+  const double d123 = u[1] * m23 - u[2] * m13 + u[3] * m12;
+  return std::sqrt(d012 * d012 + d013 * d013 + d023 * d023 + d123 * d123);
+}
+
+// The R^4 volume of tet t relative to its edges: volume * 6 sqrt(2) / (rms edge)^3, which is 1
+// for a regular tet.
+double relative_embedding_volume(const SpaceMesh& m, size_t t) {
+  const Tet& v = m.tets[t];
+  const Vec4* p[4] = {&m.embedding[v[0]], &m.embedding[v[1]], &m.embedding[v[2]],
+                      &m.embedding[v[3]]};
+  double sum_sq = 0;
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b)
+      for (int c = 0; c < 4; ++c) {
+        const double d = (*p[a])[c] - (*p[b])[c];
+        sum_sq += d * d;
+      }
+  const double rms = std::sqrt(sum_sq / 6.0);
+  return rms > 0
+             ? six_embedding_volume(*p[0], *p[1], *p[2], *p[3]) * std::sqrt(2.0) / (rms * rms * rms)
+             : 0.0;
+}
+
+// The per-tet verdicts, computed in one parallel pass: each pass starts threads, which can take
+// a while to be scheduled on a busy machine.
+struct TetScan {
+  std::vector<int8_t> chart_signs;       // cgal::exact_tet_orientations
+  std::vector<double> relative_volumes;  // relative_embedding_volume
+};
+
+TetScan scan_tets(const SpaceMesh& m) {
+  TetScan scan;
+  scan.chart_signs.resize(m.tets.size());
+  scan.relative_volumes.resize(m.tets.size());
+  parallel_for(m.tets.size(), [&](size_t begin, size_t end) {
+    cgal::exact_tet_orientations(m.chart, m.tets.data() + begin, end - begin,
+                                 scan.chart_signs.data() + begin);
+    for (size_t t = begin; t < end; ++t) scan.relative_volumes[t] = relative_embedding_volume(m, t);
+  });
+  return scan;
+}
+
+CheckResult check_embedding_volume(const std::vector<double>& relative, const CheckOptions& o) {
   CheckResult r = make("embedding_nondegenerate",
                        "every tet's R^4 volume is above a threshold relative to its edges", "tet");
   Recorder rec{r, o.max_offenders};
   double worst = INFINITY;
-  for (size_t t = 0; t < m.tets.size(); ++t) {
-    const Tet& v = m.tets[t];
-    double sum_sq = 0;
-    for (int a = 0; a < 4; ++a)
-      for (int b = a + 1; b < 4; ++b)
-        for (int c = 0; c < 4; ++c) {
-          const double d = m.embedding[v[a]][c] - m.embedding[v[b]][c];
-          sum_sq += d * d;
-        }
-    const double rms = std::sqrt(sum_sq / 6.0);
-    const double relative = rms > 0 ? embedding_volume(m, static_cast<int32_t>(t)) * 6.0 *
-                                          std::sqrt(2.0) / (rms * rms * rms)
-                                    : 0.0;
-    worst = std::min(worst, relative);
-    if (!(relative > o.min_relative_volume)) rec.add(static_cast<int64_t>(t));
+  for (size_t t = 0; t < relative.size(); ++t) {
+    worst = std::min(worst, relative[t]);
+    if (!(relative[t] > o.min_relative_volume)) rec.add(static_cast<int64_t>(t));
   }
   std::ostringstream note;
   note << "threshold " << o.min_relative_volume << " (regular tet = 1); smallest " << worst;
@@ -136,74 +457,79 @@ CheckResult check_embedding_volume(const SpaceMesh& m, const CheckOptions& o) {
   return r;
 }
 
-CheckResult check_face_manifold(const std::vector<FaceSlot>& slots, const CheckOptions& o) {
+CheckResult check_face_manifold(const std::vector<FaceScan>& faces, const CheckOptions& o) {
   CheckResult r = make("face_manifold", "each triangle belongs to at most two tets", "tet");
   Recorder rec{r, o.max_offenders};
-  for (size_t i = 0; i < slots.size();) {
-    size_t j = i + 1;
-    while (j < slots.size() && slots[j].key == slots[i].key) ++j;
-    if (j - i > 2) rec.add(slots[i].tet);
-    i = j;
-  }
+  for (const FaceScan& part : faces) part.non_manifold.merge_into(rec);
   return r;
 }
 
-CheckResult check_boundary(const SpaceMesh& m, const std::vector<FaceSlot>& slots,
+CheckResult check_boundary(const SpaceMesh& m, const std::vector<FaceScan>& faces,
                            const CheckOptions& o) {
   CheckResult r = make("boundary",
                        "boundary triangles form closed, consistently oriented 2-manifolds, each "
                        "tagged with its boundary",
                        "face");
   Recorder rec{r, o.max_offenders};
-  // The faces used by exactly one tet, oriented outward.
-  std::unordered_map<FaceKey, Tri, FaceKeyHash> open_faces;
-  for (size_t i = 0; i < slots.size();) {
-    size_t j = i + 1;
-    while (j < slots.size() && slots[j].key == slots[i].key) ++j;
-    if (j - i == 1) {
-      const Tet& v = m.tets[slots[i].tet];
-      const int f = slots[i].face;
-      open_faces[slots[i].key] = {v[kTetFaceVertices[f][0]], v[kTetFaceVertices[f][1]],
-                                  v[kTetFaceVertices[f][2]]};
+  // The faces used by exactly one tet, oriented outward, in key order.
+  std::vector<FaceKey> open_keys;
+  std::vector<Tri> open_tris;
+  for (const FaceScan& part : faces)
+    for (const OpenFace& f : part.open) {
+      open_keys.push_back(f.key);
+      open_tris.push_back(f.oriented);
     }
-    i = j;
-  }
   std::vector<std::string> problems;
   // Every open face is tagged exactly once, with a valid id.
-  std::unordered_map<FaceKey, size_t, FaceKeyHash> tagged;
-  std::map<int32_t, std::vector<Tri>> faces_by_id;
+  std::vector<bool> tagged(open_keys.size(), false);
+  std::vector<std::vector<Tri>> faces_by_id(m.boundary_names.size());
   for (size_t f = 0; f < m.boundary_faces.size(); ++f) {
     const BoundaryFace& bf = m.boundary_faces[f];
     const FaceKey key = make_face_key(bf.vertices[0], bf.vertices[1], bf.vertices[2]);
     const bool valid_id =
         bf.boundary_id >= 0 && static_cast<size_t>(bf.boundary_id) < m.boundary_names.size();
-    if (!open_faces.count(key) || tagged.count(key) || !valid_id) {
+    const auto it = std::lower_bound(open_keys.begin(), open_keys.end(), key);
+    const bool open = it != open_keys.end() && *it == key;
+    const auto index = static_cast<size_t>(it - open_keys.begin());
+    if (!open || tagged[index] || !valid_id) {
       rec.add(static_cast<int64_t>(f));
       continue;
     }
-    tagged[key] = f;
-    faces_by_id[bf.boundary_id].push_back(open_faces[key]);
+    tagged[index] = true;
+    faces_by_id[bf.boundary_id].push_back(open_tris[index]);
   }
-  size_t untagged = 0;
-  for (const auto& kv : open_faces)
-    if (!tagged.count(kv.first)) ++untagged;
+  const auto untagged = static_cast<size_t>(std::count(tagged.begin(), tagged.end(), false));
   if (untagged) {
     r.violations += untagged;
     problems.push_back(std::to_string(untagged) + " boundary triangles carry no boundary tag");
   }
   // Each tagged boundary is closed and consistently oriented: every directed edge is matched
   // by exactly one reversed edge within the same boundary.
-  for (const auto& [id, tris] : faces_by_id) {
-    std::map<std::pair<int32_t, int32_t>, int> directed;
+  std::vector<uint64_t> directed;
+  for (size_t id = 0; id < faces_by_id.size(); ++id) {
+    const std::vector<Tri>& tris = faces_by_id[id];
+    if (tris.empty()) continue;
+    directed.clear();
     for (const Tri& t : tris)
-      for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
+      for (int k = 0; k < 3; ++k) directed.push_back(pack_pair(t[k], t[(k + 1) % 3]));
+    std::sort(directed.begin(), directed.end());
+    auto uses = [&](uint64_t e) {
+      const auto [lo, hi] = std::equal_range(directed.begin(), directed.end(), e);
+      return hi - lo;
+    };
     size_t bad_edges = 0;
-    for (const auto& [e, count] : directed) {
-      auto rev = directed.find({e.second, e.first});
-      if (count != 1 || rev == directed.end() || rev->second != 1) ++bad_edges;
+    for (size_t i = 0; i < directed.size();) {
+      size_t j = i + 1;
+      while (j < directed.size() && directed[j] == directed[i]) ++j;
+      const uint64_t e = directed[i];
+      const uint64_t reversed = e << 32 | e >> 32;
+      if (j - i != 1 || uses(reversed) != 1) ++bad_edges;
+      i = j;
     }
-    const bool cgal_ok = cgal::is_closed_oriented_surface(m.chart, tris);
-    if (bad_edges || !cgal_ok) {
+    // Matched edges make the surface closed; CGAL's is_polygon_soup_a_polygon_mesh judges the
+    // rest (consistent orientation, edge- and vertex-manifoldness) without building a mesh,
+    // which would cost more than every other boundary test together.
+    if (bad_edges || !cgal::is_polygon_mesh_soup(tris)) {
       r.violations += std::max<size_t>(bad_edges, 1);
       problems.push_back("boundary '" + m.boundary_names[id] + "' is not a closed, oriented " +
                          "2-manifold (" + std::to_string(bad_edges) + " unmatched edges)");
@@ -213,83 +539,24 @@ CheckResult check_boundary(const SpaceMesh& m, const std::vector<FaceSlot>& slot
   return r;
 }
 
-// The link of an interior vertex must be a sphere (closed, connected, Euler characteristic 2)
-// and that of a boundary vertex a disc (connected, with border, Euler characteristic 1).
-CheckResult check_vertex_links(const SpaceMesh& m, const CheckOptions& o) {
+CheckResult check_vertex_links(const SpaceMesh& m, const VertexScan& scan, const CheckOptions& o) {
   CheckResult r = make("vertex_manifold",
                        "the link of every interior vertex is a sphere, of every boundary vertex a "
                        "disc",
                        "vertex");
   Recorder rec{r, o.max_offenders};
-  const size_t nv = m.chart.size();
-  std::vector<int32_t> start(nv + 1, 0);
-  for (const Tet& t : m.tets)
-    for (int32_t v : t) ++start[v + 1];
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<int32_t> incident(start.back());
-  std::vector<int32_t> fill(start.begin(), start.end() - 1);
-  for (size_t t = 0; t < m.tets.size(); ++t)
-    for (int32_t v : m.tets[t]) incident[fill[v]++] = static_cast<int32_t>(t);
-
-  std::vector<std::pair<int32_t, int32_t>> edges;
-  std::vector<int32_t> verts, parent;
-  std::vector<std::array<int32_t, 3>> tris;
-  for (size_t v = 0; v < nv; ++v) {
-    const int32_t begin = start[v], end = start[v + 1];
-    if (begin == end) {  // a vertex no tet uses
-      rec.add(static_cast<int64_t>(v));
-      continue;
-    }
-    tris.clear();
-    for (int32_t i = begin; i < end; ++i) {
-      const Tet& t = m.tets[incident[i]];
-      int local = 0;
-      while (t[local] != static_cast<int32_t>(v)) ++local;
-      tris.push_back({t[kTetFaceVertices[local][0]], t[kTetFaceVertices[local][1]],
-                      t[kTetFaceVertices[local][2]]});
-    }
-    edges.clear();
-    verts.clear();
-    for (const auto& t : tris)
-      for (int k = 0; k < 3; ++k) {
-        edges.push_back(std::minmax(t[k], t[(k + 1) % 3]));
-        verts.push_back(t[k]);
-      }
-    std::sort(verts.begin(), verts.end());
-    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-    // Union-find over link vertices joined by link edges: connectedness of the link.
-    parent.resize(verts.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    auto index = [&](int32_t x) {
-      return static_cast<int32_t>(std::lower_bound(verts.begin(), verts.end(), x) - verts.begin());
-    };
-    auto find = [&](int32_t x) {
-      while (parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
-    for (const auto& e : edges) parent[find(index(e.first))] = find(index(e.second));
-    std::sort(edges.begin(), edges.end());
-    size_t distinct = 0, border = 0;
-    bool over_used = false;
-    for (size_t i = 0; i < edges.size();) {
-      size_t j = i + 1;
-      while (j < edges.size() && edges[j] == edges[i]) ++j;
-      ++distinct;
-      if (j - i == 1) ++border;
-      if (j - i > 2) over_used = true;
-      i = j;
-    }
-    size_t components = 0;
-    for (size_t i = 0; i < verts.size(); ++i)
-      if (find(static_cast<int32_t>(i)) == static_cast<int32_t>(i)) ++components;
-    const long euler = static_cast<long>(verts.size()) - static_cast<long>(distinct) +
-                       static_cast<long>(tris.size());
-    const bool sphere = border == 0 && euler == 2;
-    const bool disc = border > 0 && euler == 1;
-    if (over_used || components != 1 || !(sphere || disc)) rec.add(static_cast<int64_t>(v));
-  }
+  for (size_t v = 0; v < m.chart.size(); ++v)
+    if (!scan.manifold_link[v]) rec.add(static_cast<int64_t>(v));
   return r;
 }
+
+struct QuadHash {
+  size_t operator()(const std::array<int32_t, 4>& q) const {
+    uint64_t h = 0;
+    for (int32_t x : q) h = (h ^ static_cast<uint32_t>(x)) * 0x9E3779B97F4A7C15ull;
+    return static_cast<size_t>(h ^ (h >> 29));
+  }
+};
 
 // For meshes built from prisms: every quad shared by two prisms is split by the same diagonal on
 // both sides, and each prism's tets use exactly one diagonal per quad.
@@ -310,45 +577,52 @@ CheckResult check_prism_splits(const SpaceMesh& m, const CheckOptions& o) {
     ++r.violations;
     return r;
   }
-  std::vector<std::vector<int32_t>> tets_of(pr.prism_vertices.size());
+  // Prism -> its tets, in tet order (CSR).
+  const size_t np = pr.prism_vertices.size();
+  std::vector<int32_t> start(np + 1, 0);
   for (size_t t = 0; t < m.tets.size(); ++t) {
     const int32_t p = pr.tet_prism[t];
     if (p == -1) continue;  // a tet not made from a prism (e.g. a welded apex)
-    if (p < 0 || static_cast<size_t>(p) >= tets_of.size()) {
+    if (p < 0 || static_cast<size_t>(p) >= np) {
       rec.add(-1);
       continue;
     }
-    tets_of[p].push_back(static_cast<int32_t>(t));
+    ++start[p + 1];
   }
-  auto has_edge = [&](int32_t p, int32_t a, int32_t b) {
-    for (int32_t t : tets_of[p]) {
-      const Tet& v = m.tets[t];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<int32_t> tets_of(start.back());
+  std::vector<int32_t> fill(start.begin(), start.end() - 1);
+  for (size_t t = 0; t < m.tets.size(); ++t) {
+    const int32_t p = pr.tet_prism[t];
+    if (p >= 0 && static_cast<size_t>(p) < np) tets_of[fill[p]++] = static_cast<int32_t>(t);
+  }
+  auto has_edge = [&](size_t p, int32_t a, int32_t b) {
+    for (int32_t i = start[p]; i < start[p + 1]; ++i) {
+      const Tet& v = m.tets[tets_of[i]];
       if (std::count(v.begin(), v.end(), a) && std::count(v.begin(), v.end(), b)) return true;
     }
     return false;
   };
-  // quad (sorted corners) -> (prism, diagonal) of the first prism seen
-  std::map<std::array<int32_t, 4>, std::pair<int32_t, std::pair<int32_t, int32_t>>> seen;
-  for (size_t p = 0; p < pr.prism_vertices.size(); ++p) {
+  // quad (sorted corners) -> diagonal of the first prism seen
+  std::unordered_map<std::array<int32_t, 4>, uint64_t, QuadHash> seen;
+  seen.reserve(np * 3);
+  for (size_t p = 0; p < np; ++p) {
     const auto& v = pr.prism_vertices[p];
-    bool bad = tets_of[p].size() != 3;
+    bool bad = start[p + 1] - start[p] != 3;
     for (int q = 0; q < 3 && !bad; ++q) {
       const int32_t a = v[q], b = v[(q + 1) % 3], a2 = v[q + 3], b2 = v[(q + 1) % 3 + 3];
-      const bool d1 = has_edge(static_cast<int32_t>(p), a, b2);
-      const bool d2 = has_edge(static_cast<int32_t>(p), b, a2);
+      const bool d1 = has_edge(p, a, b2);
+      const bool d2 = has_edge(p, b, a2);
       if (d1 == d2) {
         bad = true;
         break;
       }
-      const std::pair<int32_t, int32_t> diagonal = d1 ? std::minmax(a, b2) : std::minmax(b, a2);
+      const auto [lo, hi] = d1 ? std::minmax(a, b2) : std::minmax(b, a2);
+      const uint64_t diagonal = pack_pair(lo, hi);
       std::array<int32_t, 4> key{a, b, a2, b2};
       std::sort(key.begin(), key.end());
-      auto it = seen.find(key);
-      if (it == seen.end()) {
-        seen.emplace(key, std::make_pair(static_cast<int32_t>(p), diagonal));
-      } else if (it->second.second != diagonal) {
-        bad = true;
-      }
+      const auto [it, inserted] = seen.emplace(key, diagonal);
+      if (!inserted && it->second != diagonal) bad = true;
     }
     if (bad) rec.add(static_cast<int64_t>(p));
   }
@@ -385,13 +659,14 @@ CheckReport check_mesh(const SpaceMesh& mesh, const CheckOptions& options) {
   report.results.push_back(check_indices(mesh, options));
   report.results.push_back(check_finite(mesh, options));
   if (report.results[0].passed()) {
-    const std::vector<FaceSlot> slots = sorted_face_slots(mesh.tets);
-    report.results.push_back(check_orientation(mesh, options));
-    report.results.push_back(check_face_consistency(mesh, slots, options));
-    report.results.push_back(check_embedding_volume(mesh, options));
-    report.results.push_back(check_face_manifold(slots, options));
-    report.results.push_back(check_boundary(mesh, slots, options));
-    report.results.push_back(check_vertex_links(mesh, options));
+    const TetScan tets = scan_tets(mesh);
+    const VertexScan vertices = scan_vertices(mesh, options.max_offenders);
+    report.results.push_back(check_orientation(tets.chart_signs, options));
+    report.results.push_back(check_face_consistency(vertices.faces, options));
+    report.results.push_back(check_embedding_volume(tets.relative_volumes, options));
+    report.results.push_back(check_face_manifold(vertices.faces, options));
+    report.results.push_back(check_boundary(mesh, vertices.faces, options));
+    report.results.push_back(check_vertex_links(mesh, vertices, options));
     report.results.push_back(check_prism_splits(mesh, options));
   } else {
     CheckResult skipped;

@@ -2,6 +2,8 @@
 #include <tetgen.h>
 
 #include <chrono>
+#include <csignal>
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
@@ -50,12 +52,33 @@ struct UnsuitableScope {
   ~UnsuitableScope() { active_unsuitable = nullptr; }
 };
 
+// Debian's libtet is built with assertions, and TetGen 1.5 can fail one deep in refinement
+// (seen with hook-driven refinement near a horizon). An assertion calls abort(), which no
+// exception can catch; while TetGen runs, SIGABRT therefore prints what happened and exits with
+// status 1 (invalid input) instead of dumping core. Nothing has been written by then: outputs
+// are only created after meshing. Only async-signal-safe calls are made in the handler.
+extern "C" void tetgen_abort_handler(int) {
+  static const char message[] =
+      "spacemesh: error: TetGen stopped on an internal assertion while meshing (see its message "
+      "above); try a different --max-edge, --tolerance, --quality or --min-dihedral\n";
+  const ssize_t ignored = write(STDERR_FILENO, message, sizeof message - 1);
+  (void)ignored;
+  _exit(1);
+}
+
+struct AbortAsErrorScope {
+  AbortAsErrorScope() { previous = std::signal(SIGABRT, tetgen_abort_handler); }
+  ~AbortAsErrorScope() { std::signal(SIGABRT, previous); }
+  void (*previous)(int) = SIG_DFL;
+};
+
 // Runs TetGen, turning its exit codes (thrown as int with TETLIBRARY) into Errors.
 void run_tetgen(const std::string& switches, tetgenio& in, tetgenio& out, double* seconds) {
   std::vector<char> buffer(switches.begin(), switches.end());
   buffer.push_back('\0');
   const auto start = std::chrono::steady_clock::now();
   try {
+    const AbortAsErrorScope abort_scope;
     tetrahedralize(buffer.data(), &in, &out);
   } catch (int code) {
     std::string reason;
