@@ -266,10 +266,10 @@ void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOpt
     dihedral->SetName("min_dihedral_deg");
     ratio->SetNumberOfTuples(static_cast<vtkIdType>(mesh.tets.size()));
     dihedral->SetNumberOfTuples(static_cast<vtkIdType>(mesh.tets.size()));
+    const std::vector<TetQuality> qualities = all_tet_qualities(mesh);  // in parallel
     for (size_t t = 0; t < mesh.tets.size(); ++t) {
-      const TetQuality q = tet_quality(mesh, static_cast<int32_t>(t));
-      ratio->SetValue(static_cast<vtkIdType>(t), q.radius_edge_ratio);
-      dihedral->SetValue(static_cast<vtkIdType>(t), q.min_dihedral_deg);
+      ratio->SetValue(static_cast<vtkIdType>(t), qualities[t].radius_edge_ratio);
+      dihedral->SetValue(static_cast<vtkIdType>(t), qualities[t].min_dihedral_deg);
     }
     grid->GetCellData()->AddArray(ratio);
     grid->GetCellData()->AddArray(dihedral);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "spacemesh/meshing/error.h"
+#include "spacemesh/meshing/parallel.h"
 
 namespace spacemesh {
 
@@ -83,6 +84,7 @@ Embedding make_expression_embedding(const ExpressionSpec& spec) {
   const bool full_map = !spec.components[0].empty() || !spec.components[1].empty() ||
                         !spec.components[2].empty() || !spec.components[3].empty();
   Embedding e;
+  e.thread_safe = false;  // muparser evaluates through the parser's own stack
   if (full_map) {
     static const char* kNames[4] = {"X", "Y", "Z", "W"};
     for (int c = 0; c < 4; ++c) {
@@ -105,21 +107,24 @@ Embedding make_expression_embedding(const ExpressionSpec& spec) {
 
 void lift_vertices(SpaceMesh& mesh, const Embedding& embedding) {
   mesh.embedding.resize(mesh.chart.size());
-  for (size_t v = 0; v < mesh.chart.size(); ++v) {
-    Vec4 q;
-    try {
-      q = embedding.map(mesh.chart[v]);
-    } catch (const Error& e) {
-      throw Error(std::string(e.what()) + " at vertex " + std::to_string(v) + ", chart point " +
-                  point_text(mesh.chart[v]));
-    }
-    for (int c = 0; c < 4; ++c)
-      if (!std::isfinite(q[c]))
-        throw Error("the embedding is " + std::string(std::isnan(q[c]) ? "NaN" : "infinite") +
-                    " in component " + "XYZW"[c] + " at vertex " + std::to_string(v) +
-                    ", chart point " + point_text(mesh.chart[v]));
-    mesh.embedding[v] = q;
-  }
+  parallel_for(
+      mesh.chart.size(),
+      [&](size_t v) {
+        Vec4 q;
+        try {
+          q = embedding.map(mesh.chart[v]);
+        } catch (const Error& e) {
+          throw Error(std::string(e.what()) + " at vertex " + std::to_string(v) + ", chart point " +
+                      point_text(mesh.chart[v]));
+        }
+        for (int c = 0; c < 4; ++c)
+          if (!std::isfinite(q[c]))
+            throw Error("the embedding is " + std::string(std::isnan(q[c]) ? "NaN" : "infinite") +
+                        " in component " + "XYZW"[c] + " at vertex " + std::to_string(v) +
+                        ", chart point " + point_text(mesh.chart[v]));
+        mesh.embedding[v] = q;
+      },
+      embedding.thread_safe ? 0 : 1);
 }
 
 }  // namespace spacemesh

@@ -12,6 +12,7 @@
 #include "cgal_adapter.h"
 #include "spacemesh/meshing/error.h"
 #include "spacemesh/meshing/limits.h"
+#include "spacemesh/meshing/parallel.h"
 #include "spacemesh/meshing/quality.h"
 #include "spacemesh/meshing/recipes.h"
 #include "spacemesh/meshing/spaces.h"
@@ -410,14 +411,14 @@ class RefinementGuard {
 std::vector<double> tet_deviations(const SpaceMesh& mesh, const Embedding& embedding) {
   std::vector<double> dev(mesh.tets.size(), 0.0);
   if (embedding.linear) return dev;
-  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+  parallel_for(mesh.tets.size(), [&](size_t t) {
     const Tet& v = mesh.tets[t];
     const std::array<Vec3, 4> corners{mesh.chart[v[0]], mesh.chart[v[1]], mesh.chart[v[2]],
                                       mesh.chart[v[3]]};
     const Vec4 e[4] = {mesh.embedding[v[0]], mesh.embedding[v[1]], mesh.embedding[v[2]],
                        mesh.embedding[v[3]]};
     dev[t] = sampled_deviation(corners, e, embedding);
-  }
+  }, embedding.thread_safe ? 0 : 1);
   return dev;
 }
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "spacemesh/meshing/parallel.h"
+
 namespace spacemesh {
 
 namespace {
@@ -63,7 +65,7 @@ TetQuality tet_quality(const SpaceMesh& mesh, int32_t t) {
 
 std::vector<TetQuality> all_tet_qualities(const SpaceMesh& mesh) {
   std::vector<TetQuality> q(mesh.tets.size());
-  for (size_t t = 0; t < q.size(); ++t) q[t] = tet_quality(mesh, static_cast<int32_t>(t));
+  parallel_for(q.size(), [&](size_t t) { q[t] = tet_quality(mesh, static_cast<int32_t>(t)); });
   return q;
 }
 

@@ -15,6 +15,10 @@ namespace spacemesh {
 struct Embedding {
   std::function<Vec4(const Vec3&)> map;
   bool linear = false;
+  // Whether `map` may be called from several threads at once (built-in formulas: yes; muparser
+  // expressions keep evaluation state in the parser: no). Per-vertex and per-tet passes over the
+  // embedding run in parallel only when it is.
+  bool thread_safe = true;
 };
 
 // User embeddings from muparser expressions in x, y, z, r and named parameters. Either `w` alone
