@@ -7,3 +7,9 @@ target_link_libraries(spacemesh_io
   PUBLIC spacemesh::meshing
   PRIVATE spacemesh_warnings spacemesh_openmesh ${VTK_LIBRARIES} nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS spacemesh_io MODULES ${VTK_LIBRARIES})
+# GCC 12 reports a false -Wmaybe-uninitialized inside OpenMesh's PropertyT<Vec3d>::push_back,
+# inlined into this file; the code is OpenMesh's, so the warning is silenced for this file only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/surface_io.cpp
+                              PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()

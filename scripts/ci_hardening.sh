@@ -37,21 +37,30 @@ CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DSPACE
   -DSPACEMESH_SANITIZE="address;undefined" -DSPACEMESH_BUILD_BENCHMARKS=OFF
 cmake --build build-fuzz -j2 --target fuzz_targets
 ctest --test-dir build-fuzz --output-on-failure -L fuzz
-fuzz_seconds=${SPACEMESH_FUZZ_SECONDS:-30}
+# CI fuzzing is a reproducible regression run: a fixed seed and a fixed number of runs per target
+# (about 30 s each here), from the checked-in seeds and an emptied scratch corpus, so a clean run
+# on one machine is a clean run on any machine with the same toolchain. Finding new bugs is the
+# job of the long campaigns run by hand (docs/errors.md gives their totals);
+# SPACEMESH_FUZZ_SCALE multiplies the runs (e.g. 10 for a longer local check).
 fuzz_work=build-fuzz/fuzz-work
+rm -rf "$fuzz_work"
+scale=${SPACEMESH_FUZZ_SCALE:-1}
 # A request beyond the address space fails (VTK then reports an error, as it does in release
 # builds) instead of aborting ASan; the RSS limit still catches memory that is really used.
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
-for target in bases_file vtu spec surface rays; do
-  # New inputs go to a scratch corpus and reproducers to the artifact folder; the checked-in
+for entry in bases_file:40000 vtu:2500 spec:250000 surface:40000 rays:50000; do
+  target=${entry%%:*}
+  runs=$(( ${entry##*:} * scale ))
+  # New inputs go to the scratch corpus and reproducers to the artifact folder; the checked-in
   # seeds are only read.
   mkdir -p "$fuzz_work/$target" "$fuzz_work/artifacts"
   dict=()
   if [ -f "tests/fuzz/$target.dict" ]; then dict=(-dict="tests/fuzz/$target.dict"); fi
-  "build-fuzz/tests/fuzz/fuzz_$target" -max_total_time="$fuzz_seconds" -timeout=30 \
-    -rss_limit_mb=2560 -malloc_limit_mb=1048576 -print_final_stats=1 -artifact_prefix="$fuzz_work/artifacts/$target-" \
-    "${dict[@]}" "$fuzz_work/$target" "tests/fuzz/corpus/$target"
+  "build-fuzz/tests/fuzz/fuzz_$target" -seed=1 -runs="$runs" -max_total_time=600 -timeout=30 \
+    -rss_limit_mb=2560 -malloc_limit_mb=1048576 -print_final_stats=1 \
+    -artifact_prefix="$fuzz_work/artifacts/$target-" "${dict[@]}" "$fuzz_work/$target" \
+    "tests/fuzz/corpus/$target"
 done
 echo ".ci/run: fuzz build and fuzzing finished in $(( $(date +%s) - stage )) s"
 echo ".ci/run: finished in $(( $(date +%s) - start )) s"

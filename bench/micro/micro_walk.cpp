@@ -70,88 +70,68 @@ void random_states(std::vector<Vec>& p, std::vector<Vec>& d, size_t n) {
   }
 }
 
-void BM_SelectExitDouble(benchmark::State& state) {
-  std::vector<kd::sm_vec3> p, d;
+// The exit selection on random interior states, for one instance of walk.h.
+template <typename Vec, typename Real, typename Select>
+void select_benchmark(benchmark::State& state, const Select& select) {
+  std::vector<Vec> p, d;
   random_states(p, d, 4096);
   size_t k = 0;
   for (auto _ : state) {
-    double t;
-    benchmark::DoNotOptimize(kd::sm_select_exit(p[k], d[k], &t));
+    Real t;
+    benchmark::DoNotOptimize(select(p[k], d[k], &t));
     benchmark::DoNotOptimize(t);
     k = (k + 1) & 4095;
   }
   state.SetItemsProcessed(state.iterations());
+}
+void BM_SelectExitDouble(benchmark::State& s) {
+  select_benchmark<kd::sm_vec3, double>(s, [](auto p, auto d, double* t) { return kd::sm_select_exit(p, d, t); });
+}
+void BM_SelectExitFloat(benchmark::State& s) {
+  select_benchmark<kf::sm_vec3, float>(s, [](auto p, auto d, float* t) { return kf::sm_select_exit(p, d, t); });
+}
+void BM_SelectExitDoubleDividingBaseline(benchmark::State& s) {
+  select_benchmark<bd::sm_vec3, double>(s, [](auto p, auto d, double* t) { return bd::sm_select_exit(p, d, t); });
 }
 BENCHMARK(BM_SelectExitDouble);
-
-void BM_SelectExitFloat(benchmark::State& state) {
-  std::vector<kf::sm_vec3> p, d;
-  random_states(p, d, 4096);
-  size_t k = 0;
-  for (auto _ : state) {
-    float t;
-    benchmark::DoNotOptimize(kf::sm_select_exit(p[k], d[k], &t));
-    benchmark::DoNotOptimize(t);
-    k = (k + 1) & 4095;
-  }
-  state.SetItemsProcessed(state.iterations());
-}
 BENCHMARK(BM_SelectExitFloat);
-
-void BM_SelectExitDoubleDividingBaseline(benchmark::State& state) {
-  std::vector<bd::sm_vec3> p, d;
-  random_states(p, d, 4096);
-  size_t k = 0;
-  for (auto _ : state) {
-    double t;
-    benchmark::DoNotOptimize(bd::sm_select_exit(p[k], d[k], &t));
-    benchmark::DoNotOptimize(t);
-    k = (k + 1) & 4095;
-  }
-  state.SetItemsProcessed(state.iterations());
-}
 BENCHMARK(BM_SelectExitDoubleDividingBaseline);
 
 // The passage: a direction through a shared face into the neighbour's base frame.
-void BM_PassageDouble(benchmark::State& state) {
-  const std::vector<kd::sm_base> bases = kernel_bases<kd::sm_base>();
+template <typename Base, typename Vec, typename Passage, typename PositionPassage>
+void passage_benchmark(benchmark::State& state, const Passage& passage,
+                       const PositionPassage& position_passage) {
+  const std::vector<Base> bases = kernel_bases<Base>();
   std::vector<int32_t> inner;
   for (size_t n = 0; n < bases.size(); ++n)
     if (bases[n].cpair >= 0) inner.push_back(static_cast<int32_t>(n));
-  std::vector<kd::sm_vec3> p, d;
+  std::vector<Vec> p, d;
   random_states(p, d, 4096);
   size_t k = 0;
   for (auto _ : state) {
-    const kd::sm_base& b = bases[inner[k % inner.size()]];
-    benchmark::DoNotOptimize(kd::sm_direction_passage(&b, &bases[b.cpair], d[k & 4095]));
-    benchmark::DoNotOptimize(kd::sm_position_passage(p[k & 4095]));
+    const Base& b = bases[inner[k % inner.size()]];
+    benchmark::DoNotOptimize(passage(&b, &bases[b.cpair], d[k & 4095]));
+    benchmark::DoNotOptimize(position_passage(p[k & 4095]));
     ++k;
   }
   state.SetItemsProcessed(state.iterations());
+}
+void BM_PassageDouble(benchmark::State& s) {
+  passage_benchmark<kd::sm_base, kd::sm_vec3>(
+      s, [](auto* a, auto* b, auto d) { return kd::sm_direction_passage(a, b, d); },
+      [](auto p) { return kd::sm_position_passage(p); });
+}
+void BM_PassageDoubleDividingBaseline(benchmark::State& s) {
+  passage_benchmark<bd::sm_base, bd::sm_vec3>(
+      s, [](auto* a, auto* b, auto d) { return bd::sm_direction_passage(a, b, d); },
+      [](auto p) { return bd::sm_position_passage(p); });
 }
 BENCHMARK(BM_PassageDouble);
-
-void BM_PassageDoubleDividingBaseline(benchmark::State& state) {
-  const std::vector<bd::sm_base> bases = kernel_bases<bd::sm_base>();
-  std::vector<int32_t> inner;
-  for (size_t n = 0; n < bases.size(); ++n)
-    if (bases[n].cpair >= 0) inner.push_back(static_cast<int32_t>(n));
-  std::vector<bd::sm_vec3> p, d;
-  random_states(p, d, 4096);
-  size_t k = 0;
-  for (auto _ : state) {
-    const bd::sm_base& b = bases[inner[k % inner.size()]];
-    benchmark::DoNotOptimize(bd::sm_direction_passage(&b, &bases[b.cpair], d[k & 4095]));
-    benchmark::DoNotOptimize(bd::sm_position_passage(p[k & 4095]));
-    ++k;
-  }
-  state.SetItemsProcessed(state.iterations());
-}
 BENCHMARK(BM_PassageDoubleDividingBaseline);
 
 // Whole walks on the mesh, counted per face crossing (selection + frame turns + passage).
-template <typename K, typename Base, typename Start, typename Ray>
-void walk_benchmark(benchmark::State& state) {
+template <typename Base, typename Start, typename Walk>
+void walk_benchmark(benchmark::State& state, const Walk& walk_ray) {
   const std::vector<Base> bases = kernel_bases<Base>();
   const spacemesh::PointLocator locator(packed());
   spacemesh::CameraSpec c;
@@ -170,8 +150,8 @@ void walk_benchmark(benchmark::State& state) {
     Start s{static_cast<R>(r.position[0]), static_cast<R>(r.position[1]), static_cast<R>(r.position[2]),
             static_cast<R>(r.direction[0]), static_cast<R>(r.direction[1]),
             static_cast<R>(r.direction[2]), r.base, 0};
-    const auto hit = K::sm_walk_ray(bases.data(), packed().face_boundary.data(),
-                                    static_cast<int32_t>(bases.size()), s, 100000);
+    const auto hit = walk_ray(bases.data(), packed().face_boundary.data(),
+                              static_cast<int32_t>(bases.size()), s, 100000);
     crossings += hit.crossings;
   }
   state.SetItemsProcessed(crossings);
@@ -179,38 +159,20 @@ void walk_benchmark(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(crossings) / static_cast<double>(state.iterations()));
 }
 
-struct KD {
-  static kd::sm_ray_hit sm_walk_ray(const kd::sm_base* b, const int32_t* f, int32_t n,
-                                    kd::sm_ray_start s, int32_t m) {
-    return kd::sm_walk_ray(b, f, n, s, m);
-  }
-};
-struct KF {
-  static kf::sm_ray_hit sm_walk_ray(const kf::sm_base* b, const int32_t* f, int32_t n,
-                                    kf::sm_ray_start s, int32_t m) {
-    return kf::sm_walk_ray(b, f, n, s, m);
-  }
-};
-struct BD {
-  static bd::sm_ray_hit sm_walk_ray(const bd::sm_base* b, const int32_t* f, int32_t n,
-                                    bd::sm_ray_start s, int32_t m) {
-    return bd::sm_walk_ray(b, f, n, s, m);
-  }
-};
-struct BF {
-  static bf::sm_ray_hit sm_walk_ray(const bf::sm_base* b, const int32_t* f, int32_t n,
-                                    bf::sm_ray_start s, int32_t m) {
-    return bf::sm_walk_ray(b, f, n, s, m);
-  }
-};
-void BM_WalkRayDoubleDividingBaseline(benchmark::State& s) { walk_benchmark<BD, bd::sm_base, bd::sm_ray_start, bd::sm_ray>(s); }
-void BM_WalkRayFloatDividingBaseline(benchmark::State& s) { walk_benchmark<BF, bf::sm_base, bf::sm_ray_start, bf::sm_ray>(s); }
-BENCHMARK(BM_WalkRayDoubleDividingBaseline);
-BENCHMARK(BM_WalkRayFloatDividingBaseline);
-void BM_WalkRayDouble(benchmark::State& s) { walk_benchmark<KD, kd::sm_base, kd::sm_ray_start, kd::sm_ray>(s); }
-void BM_WalkRayFloat(benchmark::State& s) { walk_benchmark<KF, kf::sm_base, kf::sm_ray_start, kf::sm_ray>(s); }
-BENCHMARK(BM_WalkRayDouble);
-BENCHMARK(BM_WalkRayFloat);
+// Each instance's sm_walk_ray, as a callable (the four namespaces share no type).
+#define SPACEMESH_WALK_BENCHMARK(NAME, NS)                                                      \
+  void NAME(benchmark::State& s) {                                                              \
+    walk_benchmark<NS::sm_base, NS::sm_ray_start>(                                              \
+        s, [](const auto* b, const int32_t* f, int32_t n, auto start, int32_t m) {              \
+          return NS::sm_walk_ray(b, f, n, start, m);                                            \
+        });                                                                                     \
+  }                                                                                             \
+  BENCHMARK(NAME);
+SPACEMESH_WALK_BENCHMARK(BM_WalkRayDoubleDividingBaseline, bd)
+SPACEMESH_WALK_BENCHMARK(BM_WalkRayFloatDividingBaseline, bf)
+SPACEMESH_WALK_BENCHMARK(BM_WalkRayDouble, kd)
+SPACEMESH_WALK_BENCHMARK(BM_WalkRayFloat, kf)
+#undef SPACEMESH_WALK_BENCHMARK
 
 // The base computation: 12 frames per tet from R^4 edge lengths, plus the cpair links.
 void BM_PackBases(benchmark::State& state) {

@@ -229,11 +229,16 @@ void check_off_file(const std::string& path) {
   };
   std::vector<std::string> w;
   if (!next(w) || w[0] != "OFF") fail("only plain ASCII OFF (first word 'OFF') is supported");
-  w.erase(w.begin());
-  if (w.empty() && !next(w)) fail("missing the vertex, face and edge counts");
-  if (w.size() < 2) fail("expected the vertex, face and edge counts");
+  // OpenMesh consumes the whole header line and reads the counts from the lines after it, so
+  // counts written beside "OFF" would be skipped and the first vertex read as the counts
+  // (tests/fuzz: "OFF 01 0" and "OFF\r8 12 0" made it reserve 137 GB from a "-1" or "-2").
+  if (w.size() != 1) fail("'OFF' must stand alone on its line, with the counts on the next");
+  if (!next(w)) fail("missing the vertex, face and edge counts");
+  // All three, as OpenMesh reads three numbers from the stream.
+  if (w.size() != 3) fail("expected exactly the vertex, face and edge counts");
   const long long vertices = integer(w[0], 0, 100000000);
   const long long faces = integer(w[1], 0, 100000000);
+  integer(w[2], 0, 300000000);
   for (long long v = 0; v < vertices; ++v) {
     if (!next(w)) fail("the file ends after " + std::to_string(v) + " of " +
                        std::to_string(vertices) + " vertices");

@@ -20,6 +20,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -207,9 +209,21 @@ void check_declared_sizes(const std::string& path) {
   if (open_end == std::string::npos) return;  // VTK reports the broken element
   in.clear();
   in.seekg(static_cast<std::streamoff>(open_end + 1));
-  for (char c = 0; in.get(c) && c != '_';) {
+  // Only whitespace may come before the '_'. On anything else VTK warns, guesses a different
+  // start and reads its block counts from there (tests/fuzz: a 3.4 GB allocation), so such a
+  // file is refused rather than measured from where VTK would not look.
+  for (char c = 0;;) {
+    if (!in.get(c)) return;  // VTK reports the missing data
+    if (c == '_') break;
+    if (c != ' ' && c != '\t' && c != '\r' && c != '\n')
+    {
+      char shown[8];
+      std::snprintf(shown, sizeof shown, std::isprint(static_cast<unsigned char>(c)) ? "'%c'" : "0x%02x",
+                    std::isprint(static_cast<unsigned char>(c)) ? c : static_cast<unsigned char>(c));
+      throw Error(path + ": the appended data does not start with '_' (found " + shown +
+                  " first); the file is corrupt");
+    }
   }
-  if (!in) return;
   const uint64_t data_start = static_cast<uint64_t>(in.tellg());
   const int word = xml.find("header_type=\"UInt64\"") != std::string::npos ? 8 : 4;
   for (uint64_t offset : attribute_values(xml.substr(0, appended), "offset")) {

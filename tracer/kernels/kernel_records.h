@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "spacemesh/meshing/parallel.h"
 #include "spacemesh/tracer/bases.h"
 
 namespace spacemesh {
@@ -17,7 +18,7 @@ template <typename Base>
 std::vector<Base> make_kernel_bases(const std::vector<PackedBase>& packed) {
   using R = decltype(Base{}.d);
   std::vector<Base> out(packed.size());
-  for (size_t n = 0; n < packed.size(); ++n) {
+  parallel_for(packed.size(), [&](size_t n) {
     const PackedBase& b = packed[n];
     Base& k = out[n];
     k.d = static_cast<R>(b.d);
@@ -31,7 +32,7 @@ std::vector<Base> make_kernel_bases(const std::vector<PackedBase>& packed) {
     const bool inside = b.cpair >= 0 && static_cast<size_t>(b.cpair) < packed.size();
     k.k_ratio = inside ? static_cast<R>(b.k / packed[static_cast<size_t>(b.cpair)].k) : R(0);
     k.cpair = b.cpair;
-  }
+  });
   return out;
 }
 }  // namespace spacemesh
