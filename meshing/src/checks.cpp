@@ -68,9 +68,10 @@ void parallel_blocks(size_t n, size_t block_size, const MakeWorker& make_worker)
   for (std::thread& t : helpers) t.join();
 }
 
-// Runs body(begin, end) over [0, n) in parallel, for loops whose items write disjoint outputs.
+// Runs body(begin, end) over [0, n) in parallel, for loops whose items write disjoint outputs
+// (ranges, where spacemesh::parallel_for in meshing/parallel.h hands out single items).
 template <typename Body>
-void parallel_for(size_t n, const Body& body) {
+void parallel_ranges(size_t n, const Body& body) {
   parallel_blocks(n, 4096,
                   [&] { return [&](size_t, size_t begin, size_t end) { body(begin, end); }; });
 }
@@ -434,7 +435,7 @@ TetScan scan_tets(const SpaceMesh& m) {
   TetScan scan;
   scan.chart_signs.resize(m.tets.size());
   scan.relative_volumes.resize(m.tets.size());
-  parallel_for(m.tets.size(), [&](size_t begin, size_t end) {
+  parallel_ranges(m.tets.size(), [&](size_t begin, size_t end) {
     cgal::exact_tet_orientations(m.chart, m.tets.data() + begin, end - begin,
                                  scan.chart_signs.data() + begin);
     for (size_t t = begin; t < end; ++t) scan.relative_volumes[t] = relative_embedding_volume(m, t);
