@@ -51,6 +51,19 @@ struct Mesh {
   double locator_bytes = 0;
 };
 
+// A built-in space meshed to an R^4 edge bound, quietly.
+GenerateResult generate_at_edge(const std::string& space, double max_edge, bool run_checks,
+                                bool reorder_for_locality = true) {
+  SpaceSpec spec;
+  spec.space = space;
+  spec.resolution.max_edge = max_edge;
+  GenerateOptions gen;
+  gen.quiet = true;
+  gen.run_checks = run_checks;
+  gen.reorder_for_locality = reorder_for_locality;
+  return generate_space(spec, gen);
+}
+
 // `result` given: packs that mesh (for the ablation's TetGen-order baseline) instead of
 // generating one.
 std::unique_ptr<Mesh> make_mesh(const std::string& space, double max_edge,
@@ -58,17 +71,7 @@ std::unique_ptr<Mesh> make_mesh(const std::string& space, double max_edge,
   auto m = std::make_unique<Mesh>();
   m->space = space;
   m->max_edge = max_edge;
-  if (result) {
-    m->result = *result;
-  } else {
-    SpaceSpec spec;
-    spec.space = space;
-    spec.resolution.max_edge = max_edge;
-    GenerateOptions gen;
-    gen.quiet = true;
-    gen.run_checks = false;
-    m->result = generate_space(spec, gen);
-  }
+  m->result = result ? *result : generate_at_edge(space, max_edge, /*run_checks=*/false);
   m->packed = pack_bases(m->result.mesh);
   const size_t before = heap_bytes();
   m->locator = std::make_unique<PointLocator>(m->packed);
@@ -305,17 +308,8 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
   {
     // Generated in TetGen's order for the ablation's baseline, then renumbered as generate does.
     const double edge = o.quick ? 3.0 : 1.7;
-    GenerateResult tetgen_order;
-    {
-      SpaceSpec spec;
-      spec.space = "wormhole";
-      spec.resolution.max_edge = edge;
-      GenerateOptions gen;
-      gen.quiet = true;
-      gen.run_checks = false;
-      gen.reorder_for_locality = false;
-      tetgen_order = generate_space(spec, gen);
-    }
+    const GenerateResult tetgen_order =
+        generate_at_edge("wormhole", edge, /*run_checks=*/false, /*reorder_for_locality=*/false);
     GenerateResult morton_order = tetgen_order;
     reorder_tets_for_locality(morton_order.mesh);
     auto m = make_mesh("wormhole", edge, &morton_order);
@@ -406,13 +400,7 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
     MeshingEntry e;
     e.space = "blackhole";
     e.parameter = edge;
-    SpaceSpec spec;
-    spec.space = "blackhole";
-    spec.resolution.max_edge = edge;
-    GenerateOptions gen;
-    gen.quiet = true;
-    gen.run_checks = true;
-    GenerateResult r = generate_space(spec, gen);
+    GenerateResult r = generate_at_edge("blackhole", edge, /*run_checks=*/true);
     e.tets = r.mesh.tet_count();
     e.tetgen_seconds = r.tetgen_seconds;
     e.lift_refine_seconds = r.overhead_seconds;

@@ -100,7 +100,8 @@ set(vtu_rows
     "point_out_of_range|cell 0 names point 9, which does not exist"
     "bad_boundary_id|boundary face 0 of cell 0 has boundary id 5, but there are 1"
     "unknown_type|a DataArray has the unknown type \"Float46\""
-    "huge_count|declares NumberOfPoints 4000000000, more than a file of [0-9]+ bytes can hold")
+    "huge_count|declares NumberOfPoints 4000000000, more than a file of [0-9]+ bytes can hold"
+    "appended_not_underscore|the appended data does not start with '_' \\(found '\"' first\\)")
 foreach(row ${vtu_rows})
   string(FIND "${row}" "|" bar)
   string(SUBSTRING "${row}" 0 ${bar} name)
@@ -139,7 +140,9 @@ set(surface_rows
     "garbage.stl|the surface has no faces"
     "missing.off|no such surface file"
     "truncated_face.off|malformed OFF file, line 12 \\('3 0'\\): face 1 lists fewer than its 3 vertices"
-    "bad_header.ply|malformed PLY header, line 3 \\('element ve z'\\)")
+    "bad_header.ply|malformed PLY header, line 3 \\('element ve z'\\)"
+    "counts_beside_header.off|malformed OFF file, line 1 .*'OFF' must stand alone on its line"
+    "counts_after_cr.off|malformed OFF file, line 1 .*'OFF' must stand alone on its line")
 foreach(row ${surface_rows})
   string(FIND "${row}" "|" bar)
   string(SUBSTRING "${row}" 0 ${bar} file)
