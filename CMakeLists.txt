@@ -22,7 +22,8 @@ include(SpacemeshDependencies)
 # SPACEMESH_SANITIZE / SPACEMESH_FUZZ; before the targets, since they add compile options.
 include(Sanitizers)
 
-# The pipeline, in order.
+# The pipeline, in order, on the shared util layer.
+add_subdirectory(util)
 add_subdirectory(meshing)
 add_subdirectory(io)
 add_subdirectory(tracer)

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "spacemesh/bench/bench_cli11.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/cli.h"
 
 namespace {

@@ -4,5 +4,6 @@ add_library(spacemesh_meshing ${MESHING_SOURCES})
 add_library(spacemesh::meshing ALIAS spacemesh_meshing)
 target_include_directories(spacemesh_meshing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(spacemesh_meshing
+  PUBLIC spacemesh::util
   PRIVATE spacemesh_warnings spacemesh_tetgen CGAL::CGAL muparser::muparser
           tomlplusplus::tomlplusplus Eigen3::Eigen Threads::Threads)

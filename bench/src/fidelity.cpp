@@ -19,6 +19,7 @@
 #include "spacemesh/tracer/bases.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/timing.h"
 #include "walk_host.h"
 
 namespace spacemesh::bench {
@@ -114,7 +115,9 @@ double quantile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
 }
 
-double angle3(const Vec3& a, const Vec3& b) { return ref::angle_between(a, b); }
+double angle3(const Vec3& a, const Vec3& b) {
+  return ref::angle_between(a, b);
+}
 
 // The R^4 vector of barycentric direction (du, dv, dw) in `base`: du (B-A) + dv (C-A) + dw (E-A).
 Vec4 base_direction(const PackedMesh& packed, int32_t base, const double d[3]) {
@@ -144,8 +147,8 @@ std::vector<KernelExit> kernel_exit_directions(const PackedMesh& packed,
   for (size_t n = 0; n < starts.size(); ++n) {
     if (!starts[n]) continue;
     const RayStart& r = *starts[n];
-    kd::sm_ray_start s{r.position[0], r.position[1], r.position[2], r.direction[0],
-                       r.direction[1], r.direction[2], r.base, 0};
+    kd::sm_ray_start s{r.position[0],  r.position[1],  r.position[2], r.direction[0],
+                       r.direction[1], r.direction[2], r.base,        0};
     kd::sm_ray ray;
     kd::sm_ray_init(&ray, s, static_cast<int32_t>(bases.size()));
     while (ray.status == SM_STATUS_RUNNING && ray.steps < max_steps)
@@ -160,9 +163,9 @@ std::vector<KernelExit> kernel_exit_directions(const PackedMesh& packed,
 constexpr int32_t kMaxSteps = 200000;
 
 // The chart vector whose smooth R^4 image is closest to the mesh ray's first R^4 direction D:
-// the least-squares v = g^-1 J^T D with J = [I; f' rhat^T] and g^-1 = I - f'^2/(1+f'^2) rhat rhat^T.
-// Exact geodesics from it measure the walk's propagation error alone, without the O(h) error
-// of turning the chart direction into a direction in the start tet.
+// the least-squares v = g^-1 J^T D with J = [I; f' rhat^T] and g^-1 = I - f'^2/(1+f'^2) rhat
+// rhat^T. Exact geodesics from it measure the walk's propagation error alone, without the O(h)
+// error of turning the chart direction into a direction in the start tet.
 Vec3 matched_chart_direction(const ref::RadialProfile& profile, const PackedMesh& packed,
                              const Vec3& start, const RayStart& ray) {
   const double d[3] = {ray.direction[0], ray.direction[1], ray.direction[2]};
@@ -219,16 +222,14 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
   return s;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 double order(double e_prev, double e, size_t n_prev, size_t n) {
   // Undefined when the mesh barely changed (the tolerance series of the black hole keeps the same
   // ~10k tets over several tolerances): a tiny log(h) ratio turns noise into huge "orders".
-  if (!(e_prev > 0) || !(e > 0) || static_cast<double>(n) < 1.2 * static_cast<double>(n_prev)) return 0;
+  if (!(e_prev > 0) || !(e > 0) || static_cast<double>(n) < 1.2 * static_cast<double>(n_prev))
+    return 0;
   // h ~ n^(-1/3): log(h_prev / h) = log(n / n_prev) / 3.
-  return std::log(e_prev / e) / (std::log(static_cast<double>(n) / static_cast<double>(n_prev)) / 3.0);
+  return std::log(e_prev / e) /
+         (std::log(static_cast<double>(n) / static_cast<double>(n_prev)) / 3.0);
 }
 
 }  // namespace
@@ -275,8 +276,10 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
         row.parameter = value;
         SpaceSpec spec;
         spec.space = space;
-        if (row.series == "uniform") spec.resolution.max_edge = value;
-        else spec.resolution.tolerance = value;
+        if (row.series == "uniform")
+          spec.resolution.max_edge = value;
+        else
+          spec.resolution.tolerance = value;
         GenerateOptions gen;
         gen.quiet = true;
         gen.run_checks = false;  // the meshing tests check these meshes; the study measures
@@ -314,30 +317,33 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
           // The same hits against exact geodesics started along the mesh's own first direction.
           std::vector<ref::ExitResult> matched(rays.size());
           for (size_t n = 0; n < rays.size(); ++n)
-            matched[n] = starts[n] ? ref::exact_exit(radial, rays[n].start,
-                                                     matched_chart_direction(radial.profile, packed,
-                                                                             rays[n].start, *starts[n]))
-                                   : exact[n];
-          row.engines["cpu-double-matched-start"] = compare(packed, rays, matched, starts, hits, &dirs);
+            matched[n] = starts[n]
+                             ? ref::exact_exit(radial, rays[n].start,
+                                               matched_chart_direction(radial.profile, packed,
+                                                                       rays[n].start, *starts[n]))
+                             : exact[n];
+          row.engines["cpu-double-matched-start"] =
+              compare(packed, rays, matched, starts, hits, &dirs);
         }
         if (options.cpu_float)
           row.engines["cpu-float"] =
               run(*make_cpu_walker(packed, Precision::kFloat, options.threads), nullptr);
         if (device)
-          row.engines["opencl-float"] = run(
-              *make_opencl_walker(packed, device->platform, device->device, Precision::kFloat),
-              nullptr);
+          row.engines["opencl-float"] =
+              run(*make_opencl_walker(packed, device->platform, device->device, Precision::kFloat),
+                  nullptr);
         if (previous_index >= 0) {
           const FidelityRow* previous = &table.rows[static_cast<size_t>(previous_index)];
           const ErrorStats& a = previous->engines.at("cpu-double");
           const ErrorStats& b = row.engines.at("cpu-double");
-          row.order_position = order(a.position_median, b.position_median, previous->tets, row.tets);
-          row.order_direction = order(a.direction_median, b.direction_median, previous->tets, row.tets);
+          row.order_position =
+              order(a.position_median, b.position_median, previous->tets, row.tets);
+          row.order_direction =
+              order(a.direction_median, b.direction_median, previous->tets, row.tets);
           row.order_length = order(a.length_median, b.length_median, previous->tets, row.tets);
-          row.order_position_matched =
-              order(previous->engines.at("cpu-double-matched-start").position_median,
-                    row.engines.at("cpu-double-matched-start").position_median, previous->tets,
-                    row.tets);
+          row.order_position_matched = order(
+              previous->engines.at("cpu-double-matched-start").position_median,
+              row.engines.at("cpu-double-matched-start").position_median, previous->tets, row.tets);
         }
         std::ostringstream line;
         line << space << " " << series << " " << value << ": " << row.tets << " tets, median "
@@ -368,14 +374,15 @@ std::string fixed(double v, int digits = 2) {
 std::string fidelity_markdown(const FidelityTable& table) {
   std::ostringstream md;
   md << "Rays: " << table.rays << " per space (seed " << table.seed
-     << "), the same set at every resolution. Machine: " << table.machine << ". OpenCL: "
-     << (table.opencl_device.empty() ? "none" : table.opencl_device) << ".\n\n";
+     << "), the same set at every resolution. Machine: " << table.machine
+     << ". OpenCL: " << (table.opencl_device.empty() ? "none" : table.opencl_device) << ".\n\n";
   md << "Errors of the CPU reference in double (the kernel's own arithmetic). pos = angle between "
         "the mesh exit point and the exact one, seen from the centre, on the boundary sphere; dir "
         "= angle between the exit directions in R^4; len = relative length error. p = observed "
         "order against h ~ tets^(-1/3), from the previous row.\n\n";
   md << "| space | series | parameter | tets | pos median | pos p95 | dir median | dir p95 | len "
-        "median | len p95 | near pos median | pos median, start matched | p(pos) | p(dir) | p(len) | "
+        "median | len p95 | near pos median | pos median, start matched | p(pos) | p(dir) | p(len) "
+        "| "
         "p(pos, start matched) | mismatched | failed |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const FidelityRow& r : table.rows) {
@@ -385,13 +392,11 @@ std::string fidelity_markdown(const FidelityTable& table) {
        << sci(e.position_median) << " | " << sci(e.position_p95) << " | " << sci(e.direction_median)
        << " | " << sci(e.direction_p95) << " | " << sci(e.length_median) << " | "
        << sci(e.length_p95) << " | " << sci(e.near_position_median) << " | "
-       << sci(m.position_median) << " | "
-       << (r.order_position != 0 ? fixed(r.order_position) : "") << " | "
-       << (r.order_direction != 0 ? fixed(r.order_direction) : "") << " | "
+       << sci(m.position_median) << " | " << (r.order_position != 0 ? fixed(r.order_position) : "")
+       << " | " << (r.order_direction != 0 ? fixed(r.order_direction) : "") << " | "
        << (r.order_length != 0 ? fixed(r.order_length) : "") << " | "
        << (r.order_position_matched != 0 ? fixed(r.order_position_matched) : "") << " | "
-       << e.mismatched << " | "
-       << e.failed << " |\n";
+       << e.mismatched << " | " << e.failed << " |\n";
   }
   md << "\nThe same rays in float, on the CPU reference and on OpenCL (position and length "
         "medians):\n\n";

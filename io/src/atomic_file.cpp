@@ -7,7 +7,7 @@
 #include <fstream>
 #include <random>
 
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 

@@ -12,7 +12,7 @@
 #include <filesystem>
 
 #include "spacemesh/io/atomic_file.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "vtk_errors.h"
 
 namespace spacemesh {

@@ -10,7 +10,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include "spacemesh/io/atomic_file.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "vtk_errors.h"
 
 namespace spacemesh {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "spacemesh/io/atomic_file.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 

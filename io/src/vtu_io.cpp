@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "spacemesh/io/atomic_file.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/quality.h"
 #include "vtk_errors.h"
 

@@ -15,7 +15,7 @@
 #include <map>
 #include <sstream>
 
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/surface.h"
 
 namespace spacemesh {

@@ -1,9 +1,11 @@
 #include "spacemesh/meshing/domain.h"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/numbers.h"
 
 namespace spacemesh {
 
@@ -15,17 +17,12 @@ std::vector<double> parse_numbers(const std::string& list, const std::string& fi
   std::stringstream in(list);
   std::string item;
   while (std::getline(in, item, ',')) {
-    size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
-    if (item.empty() || used != item.size() || !std::isfinite(v))
-      throw Error(field + ": '" + item + "' in '" + text + "' is not a finite number");
-    values.push_back(v);
+    // Spaces around an item are fine ("0, 1"); anything else after the number is not.
+    size_t last = item.size();
+    while (last > 0 && std::isspace(static_cast<unsigned char>(item[last - 1]))) --last;
+    const std::optional<double> v = try_parse_finite(item.substr(0, last));
+    if (!v) throw Error(field + ": '" + item + "' in '" + text + "' is not a finite number");
+    values.push_back(*v);
   }
   return values;
 }

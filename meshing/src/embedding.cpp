@@ -6,8 +6,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "spacemesh/meshing/error.h"
-#include "spacemesh/meshing/parallel.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/parallel.h"
 
 namespace spacemesh {
 

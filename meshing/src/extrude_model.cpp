@@ -8,7 +8,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/extrude.h"
 
 namespace spacemesh {

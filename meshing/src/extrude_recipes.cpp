@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/extrude.h"
 #include "spacemesh/meshing/recipes.h"
 

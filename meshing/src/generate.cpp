@@ -1,32 +1,29 @@
 // The generate pipeline: spec -> chart domain (PLC) -> TetGen -> lift to R^4 -> refinement driven
 // by R^4 edge length and embedding deviation -> checks.
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include <unistd.h>
-
 #include "builtin_spaces.h"
 #include "cgal_adapter.h"
-#include "spacemesh/meshing/error.h"
-#include "spacemesh/meshing/limits.h"
-#include "spacemesh/meshing/parallel.h"
 #include "spacemesh/meshing/quality.h"
 #include "spacemesh/meshing/recipes.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/meshing/tetrahedralize.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/limits.h"
+#include "spacemesh/util/parallel.h"
+#include "spacemesh/util/timing.h"
 
 namespace spacemesh {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using Clock = SteadyClock;
 
 void append_surface(Plc& plc, const TriangleSurface& s, int32_t boundary_id) {
   const auto offset = static_cast<int32_t>(plc.points.size());
@@ -229,7 +226,9 @@ constexpr double kTetsPerEdgeBound = 5.0;
 // mesh out); a tenth of the whole run's peak, which comes after TetGen.
 constexpr double kTetgenBytesPerTet = 150;
 
-double regular_tet_volume(double edge) { return edge * edge * edge / (6.0 * std::sqrt(2.0)); }
+double regular_tet_volume(double edge) {
+  return edge * edge * edge / (6.0 * std::sqrt(2.0));
+}
 
 // Volume enclosed by the facets of one boundary id (a closed surface), by the divergence theorem.
 double enclosed_volume(const Plc& plc, int32_t boundary_id) {
@@ -316,8 +315,8 @@ void require_tetgen_memory(const Plc& plc, const BuiltinSpace& space, uint64_t l
     const double volume = embedded_volume(plc, space.embedding);
     tets = std::max(tets, kTetsPerEdgeBound * volume / regular_tet_volume(res.max_edge));
     require_memory(tets * kBytesPerTet, limit,
-                   "meshing " + fmt(volume) + " of R^4 volume with max_edge " +
-                       fmt(res.max_edge) + " (about " + fmt(tets) + " tets)",
+                   "meshing " + fmt(volume) + " of R^4 volume with max_edge " + fmt(res.max_edge) +
+                       " (about " + fmt(tets) + " tets)",
                    "use a larger max_edge");
   }
 }
@@ -389,7 +388,8 @@ class RefinementGuard {
     try {
       require_memory(tets * kBytesPerTet, limit_,
                      "refinement for max_edge/tolerance was stopped: TetGen's mesh had grown to "
-                     "about " + fmt(tets) + " tets, and the finished mesh",
+                     "about " +
+                         fmt(tets) + " tets, and the finished mesh",
                      "use a larger max_edge or tolerance");
     } catch (const Error& e) {
       message_ = e.what();
@@ -411,14 +411,17 @@ class RefinementGuard {
 std::vector<double> tet_deviations(const SpaceMesh& mesh, const Embedding& embedding) {
   std::vector<double> dev(mesh.tets.size(), 0.0);
   if (embedding.linear) return dev;
-  parallel_for(mesh.tets.size(), [&](size_t t) {
-    const Tet& v = mesh.tets[t];
-    const std::array<Vec3, 4> corners{mesh.chart[v[0]], mesh.chart[v[1]], mesh.chart[v[2]],
-                                      mesh.chart[v[3]]};
-    const Vec4 e[4] = {mesh.embedding[v[0]], mesh.embedding[v[1]], mesh.embedding[v[2]],
-                       mesh.embedding[v[3]]};
-    dev[t] = sampled_deviation(corners, e, embedding);
-  }, embedding.thread_safe ? 0 : 1);
+  parallel_for(
+      mesh.tets.size(),
+      [&](size_t t) {
+        const Tet& v = mesh.tets[t];
+        const std::array<Vec3, 4> corners{mesh.chart[v[0]], mesh.chart[v[1]], mesh.chart[v[2]],
+                                          mesh.chart[v[3]]};
+        const Vec4 e[4] = {mesh.embedding[v[0]], mesh.embedding[v[1]], mesh.embedding[v[2]],
+                           mesh.embedding[v[3]]};
+        dev[t] = sampled_deviation(corners, e, embedding);
+      },
+      embedding.thread_safe ? 0 : 1);
   return dev;
 }
 
@@ -461,10 +464,10 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
       tg.unsuitable = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
         if (guard.stopped()) return false;
         const auto& sp = space.spheres;
-        const bool split = tet_needs_refinement(
-            {clamp_to_hole_spheres(a, sp), clamp_to_hole_spheres(b, sp),
-             clamp_to_hole_spheres(c, sp), clamp_to_hole_spheres(d, sp)},
-            space.embedding, res);
+        const bool split =
+            tet_needs_refinement({clamp_to_hole_spheres(a, sp), clamp_to_hole_spheres(b, sp),
+                                  clamp_to_hole_spheres(c, sp), clamp_to_hole_spheres(d, sp)},
+                                 space.embedding, res);
         if (split) guard.on_split();
         return split;
       };

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/extrude.h"
 
 namespace spacemesh {

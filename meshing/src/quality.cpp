@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "spacemesh/meshing/parallel.h"
+#include "spacemesh/util/parallel.h"
 
 namespace spacemesh {
 

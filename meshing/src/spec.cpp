@@ -6,8 +6,9 @@
 #include <set>
 #include <sstream>
 
-#include "spacemesh/meshing/error.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/numbers.h"
 
 namespace spacemesh {
 
@@ -176,15 +177,7 @@ void set_parameter(SpaceSpec& spec, const std::string& text, const std::string& 
   if (eq == std::string::npos || eq == 0)
     throw Error(option + " expects NAME=VALUE, got '" + text + "'", ErrorKind::kUsage);
   const std::string value = text.substr(eq + 1);
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(value, &used);
-  } catch (const std::exception&) {
-  }
-  if (used == 0 || used != value.size() || !std::isfinite(v))
-    throw Error(option + " " + text + ": '" + value + "' is not a finite number");
-  spec.parameters[text.substr(0, eq)] = v;
+  spec.parameters[text.substr(0, eq)] = parse_finite(value, option + " " + text);
 }
 
 SpaceSpec parse_spec_text(const std::string& text, const std::string& source_name) {

@@ -4,7 +4,7 @@
 #include <map>
 #include <utility>
 
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/surface.h"
 
 namespace spacemesh {

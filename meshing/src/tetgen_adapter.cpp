@@ -10,7 +10,7 @@
 #include <unordered_map>
 
 #include "face_key.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/tetrahedralize.h"
 
 namespace spacemesh {

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/bases.h"
 #include "spacemesh/tracer/camera.h"

@@ -7,7 +7,7 @@
 #include <set>
 
 #include "spacemesh/meshing/checks.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/extrude.h"
 
 namespace spacemesh {

@@ -7,7 +7,7 @@
 #include <queue>
 
 #include "spacemesh/meshing/checks.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/recipes.h"
 #include "spacemesh/meshing/spaces.h"
 

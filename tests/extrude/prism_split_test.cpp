@@ -7,7 +7,7 @@
 #include <numeric>
 #include <set>
 
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/extrude.h"
 
 namespace spacemesh {

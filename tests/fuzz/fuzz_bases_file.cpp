@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "fuzz_input_file.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/bases.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"

@@ -4,7 +4,7 @@
 // OpenMesh chooses its reader by the file extension.
 #include "fuzz_input_file.h"
 #include "spacemesh/io/surface_io.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/surface.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -4,7 +4,7 @@
 #include "fuzz_input_file.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/checks.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/mesh_info.h"
 #include "spacemesh/tracer/bases.h"
 

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "spacemesh/io/vtu_io.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 namespace {

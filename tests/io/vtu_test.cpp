@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "spacemesh/io/vtu_io.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/spaces.h"
 
 namespace spacemesh {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "spacemesh/meshing/checks.h"
-#include "spacemesh/meshing/parallel.h"
+#include "spacemesh/util/parallel.h"
 #include "spacemesh/meshing/recipes.h"
 #include "spacemesh/meshing/space_mesh.h"
 #include "spacemesh/meshing/spaces.h"

@@ -9,7 +9,7 @@
 #include <queue>
 
 #include "spacemesh/meshing/embedding.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/spaces.h"
 
 namespace spacemesh {

@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "spacemesh/io/surface_io.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/spaces.h"
 
 namespace spacemesh {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/bases.h"
 #include "test_meshes.h"
 

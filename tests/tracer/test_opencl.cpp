@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "space_fixtures.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "test_meshes.h"
 #include "tracer_test_util.h"
 

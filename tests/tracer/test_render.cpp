@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "spacemesh/io/image_io.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/render.h"

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <string>
 
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/bases.h"
 #include "spacemesh/tracer/camera.h"
 #include "test_meshes.h"

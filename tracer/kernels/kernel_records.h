@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "spacemesh/meshing/parallel.h"
+#include "spacemesh/util/parallel.h"
 #include "spacemesh/tracer/bases.h"
 
 namespace spacemesh {

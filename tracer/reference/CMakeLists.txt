@@ -4,4 +4,4 @@ file(GLOB REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.
 add_library(spacemesh_reference ${REFERENCE_SOURCES})
 add_library(spacemesh::reference ALIAS spacemesh_reference)
 target_include_directories(spacemesh_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(spacemesh_reference PRIVATE spacemesh_warnings Eigen3::Eigen Boost::headers)
+target_link_libraries(spacemesh_reference PUBLIC spacemesh::util PRIVATE spacemesh_warnings Eigen3::Eigen Boost::headers)

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "spacemesh/meshing/error.h"
-#include "spacemesh/meshing/parallel.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/parallel.h"
 #include "walk_host.h"
 
 namespace spacemesh {

@@ -7,7 +7,7 @@
 
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/vtu_io.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/bases.h"
 
 namespace spacemesh {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 namespace {

@@ -11,26 +11,19 @@
 #include <sstream>
 
 #include "spacemesh/io/path_io.h"
-#include "spacemesh/meshing/error.h"
-#include "spacemesh/meshing/limits.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/render.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/limits.h"
+#include "spacemesh/util/numbers.h"
+#include "spacemesh/util/timing.h"
 
 namespace spacemesh {
 
 namespace {
 
 double parse_number(const std::string& text, const std::string& what) {
-  size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(value))
-    throw Error(what + ": '" + text + "' is not a finite number", ErrorKind::kUsage);
-  return value;
+  return parse_finite(text, what, ErrorKind::kUsage);
 }
 
 std::optional<Precision> precision_of(const std::string& text) {
@@ -42,10 +35,6 @@ void check_max_steps(int max_steps) {
   if (max_steps < 1)
     throw Error("--max-steps must be at least 1, got " + std::to_string(max_steps),
                 ErrorKind::kUsage);
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // Prints "traced N/M rays" roughly every 10%, from whichever thread reports.

@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "kernel_buffers.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/walker.h"
 
 namespace spacemesh {

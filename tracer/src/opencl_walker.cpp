@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "kernel_buffers.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/walker.h"
 
 namespace spacemesh {

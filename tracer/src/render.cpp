@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "spacemesh/io/atomic_file.h"
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 

@@ -1,4 +1,4 @@
-// Pieces shared by the quadrature and the ODE reference: small vector helpers, the orbital-plane
+// Pieces shared by the quadrature and the ODE reference: the orbital-plane
 // frame of a start, and the conversion of an exit (r, phi) back to chart and R^4 quantities.
 #pragma once
 
@@ -8,11 +8,11 @@
 
 namespace spacemesh::reference::detail {
 
-inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-inline Vec3 scale(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-inline Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+using spacemesh::add;
+using spacemesh::dot;
+using spacemesh::norm;
+using spacemesh::scale;
+using spacemesh::sub;
 
 // The orbital plane of a start: position r0 e1, direction in span(e1, e2) with positive e2
 // component, so phi grows along the geodesic. alpha is the metric angle to the radial direction.

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "spacemesh/util/vec.h"
+
 namespace spacemesh {
 
-using Vec3 = std::array<double, 3>;
-using Vec4 = std::array<double, 4>;
 using Tet = std::array<int32_t, 4>;
 using Tri = std::array<int32_t, 3>;
 
@@ -33,10 +33,10 @@ struct BoundaryFace {
 // Everything needed to reproduce a mesh: the generator, its parameters and options, and the spec
 // (TOML text) that produced it.
 struct MeshMetadata {
-  std::string space;                          // e.g. "blackhole"
-  std::map<std::string, double> parameters;   // e.g. rs = 1
-  std::map<std::string, std::string> options; // e.g. max_volume = "0.01", chart = "..."
-  std::string spec_toml;                      // the full spec, reproducible with --spec
+  std::string space;                           // e.g. "blackhole"
+  std::map<std::string, double> parameters;    // e.g. rs = 1
+  std::map<std::string, std::string> options;  // e.g. max_volume = "0.01", chart = "..."
+  std::string spec_toml;                       // the full spec, reproducible with --spec
 };
 
 // Optional record of how tets were produced from prisms by extrusion (see meshing/extrude.h).
@@ -52,8 +52,8 @@ struct SpaceMesh {
   std::vector<Vec4> embedding;  // position in R^4
 
   // Connectivity.
-  std::vector<Tet> tets;             // positively oriented in the chart (VTK convention)
-  std::vector<Tet> neighbors;        // neighbors[t][f]: tet across local face f, or kNoNeighbor
+  std::vector<Tet> tets;       // positively oriented in the chart (VTK convention)
+  std::vector<Tet> neighbors;  // neighbors[t][f]: tet across local face f, or kNoNeighbor
   std::vector<BoundaryFace> boundary_faces;
   std::vector<std::string> boundary_names;  // boundary id -> name ("outer", "inner", ...)
 

@@ -18,12 +18,12 @@
 #include <map>
 #include <string>
 
+#include "spacemesh/util/vec.h"
+
 namespace spacemesh::reference {
 
-// The same layout as spacemesh::Vec3 / Vec4 (meshing/space_mesh.h), so values pass straight
-// through, without making this library depend on meshing.
-using Vec3 = std::array<double, 3>;
-using Vec4 = std::array<double, 4>;
+using spacemesh::Vec3;
+using spacemesh::Vec4;
 
 enum class ProfileKind { kFlat, kBlackhole, kHypercone };
 
@@ -32,19 +32,19 @@ enum class ProfileKind { kFlat, kBlackhole, kHypercone };
 class RadialProfile {
  public:
   static RadialProfile flat();
-  static RadialProfile blackhole(double rs);   // Flamm: f = 2 sqrt(rs (r - rs)), r >= rs
-  static RadialProfile hypercone(double k);    // f = k r
+  static RadialProfile blackhole(double rs);  // Flamm: f = 2 sqrt(rs (r - rs)), r >= rs
+  static RadialProfile hypercone(double k);   // f = k r
 
   ProfileKind kind() const { return kind_; }
   std::string name() const;
   double parameter() const { return p_; }  // rs or k (0 for flat)
 
-  double f(double r) const;    // embedding height
-  double df(double r) const;   // f'(r); +inf at the horizon
-  double d2f(double r) const;  // f''(r)
-  double metric_a(double r) const;      // A = 1 + f'^2 (+inf at the horizon)
+  double f(double r) const;                 // embedding height
+  double df(double r) const;                // f'(r); +inf at the horizon
+  double d2f(double r) const;               // f''(r)
+  double metric_a(double r) const;          // A = 1 + f'^2 (+inf at the horizon)
   double inverse_metric_a(double r) const;  // 1/A, exactly 0 at the horizon
-  double slope_sign() const;   // sign of f' (0 for flat): fixes the sign of dw/ds
+  double slope_sign() const;                // sign of f' (0 for flat): fixes the sign of dw/ds
 
   // A(r) = sqrt_a_regular(r)^2 / (r - singular_radius()) for the black hole (sqrt_a_regular =
   // sqrt(r), singular_radius = rs); for the others singular_radius() = -inf and
@@ -73,7 +73,7 @@ class RadialProfile {
 // A spherically symmetric space restricted to the chart shell r_in <= |p| <= r_out.
 struct RadialSpace {
   RadialProfile profile = RadialProfile::flat();
-  double r_in = 0;   // 0: a ball (no inner boundary)
+  double r_in = 0;  // 0: a ball (no inner boundary)
   double r_out = 1;
 };
 
@@ -84,7 +84,7 @@ struct RadialSpace {
 RadialSpace radial_space(const std::string& space, const std::map<std::string, double>& parameters);
 
 enum class ExitBoundary : int32_t {
-  kOuter = 0,    // same ids as the generator: outer = 0, inner = 1
+  kOuter = 0,  // same ids as the generator: outer = 0, inner = 1
   kInner = 1,
   kNoExit = -1,  // did not leave within max_length (only the degenerate L = r_in = rs orbit)
 };
@@ -92,11 +92,11 @@ const char* exit_boundary_name(ExitBoundary b);
 
 struct ExitResult {
   ExitBoundary boundary = ExitBoundary::kNoExit;
-  Vec3 point{};           // exit point in the chart, on the sphere |p| = r_in or r_out
-  Vec4 position{};        // the same point in R^4: (point, f(|point|))
-  Vec4 tangent{};         // unit R^4 tangent of the geodesic at the exit (unit in the metric)
-  Vec3 chart_direction{}; // the same tangent's chart part, normalised in the Euclidean chart
-  double length = 0;      // geodesic length from start to exit
+  Vec3 point{};                 // exit point in the chart, on the sphere |p| = r_in or r_out
+  Vec4 position{};              // the same point in R^4: (point, f(|point|))
+  Vec4 tangent{};               // unit R^4 tangent of the geodesic at the exit (unit in the metric)
+  Vec3 chart_direction{};       // the same tangent's chart part, normalised in the Euclidean chart
+  double length = 0;            // geodesic length from start to exit
   double angular_momentum = 0;  // L = r0 sin(alpha)
   double swept_angle = 0;       // phi at the exit, in the orbital plane, from the start radius
   bool turned = false;          // passed a radial turning point r = L
@@ -106,16 +106,16 @@ struct ExitResult {
 };
 
 struct QuadratureOptions {
-  double tolerance = 1e-14;     // relative, per integral (estimated error / |integral|)
+  double tolerance = 1e-14;       // relative, per integral (estimated error / |integral|)
   unsigned max_intervals = 4000;  // cap on the global-adaptive Gauss-Kronrod subdivision
 };
 
 struct OdeOptions {
   double abs_tolerance = 1e-13;
   double rel_tolerance = 1e-13;
-  double max_length = 0;       // 0: 1000 r_out
-  bool polish_event = true;    // re-integrate to the located crossing and Newton-correct it
-  bool track_drift = false;    // record max_angular_momentum_drift (costs a little per step)
+  double max_length = 0;     // 0: 1000 r_out
+  bool polish_event = true;  // re-integrate to the located crossing and Newton-correct it
+  bool track_drift = false;  // record max_angular_momentum_drift (costs a little per step)
 };
 
 // The geodesic from chart point `start` (r_in <= |start| <= r_out) along chart vector

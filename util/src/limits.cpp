@@ -1,5 +1,5 @@
 // Memory bounds: parsing sizes, the default bound, and the refusal message.
-#include "spacemesh/meshing/limits.h"
+#include "spacemesh/util/limits.h"
 
 #include <unistd.h>
 
@@ -8,16 +8,16 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "spacemesh/meshing/error.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 
 uint64_t parse_memory_size(const std::string& text, const std::string& what, bool usage) {
   const ErrorKind kind = usage ? ErrorKind::kUsage : ErrorKind::kInvalidInput;
   auto bad = [&](const std::string& why) {
-    return Error(what + ": '" + text + "' " + why +
-                     " (expected bytes or a size such as 512M, 4G, 1.5G)",
-                 kind);
+    return Error(
+        what + ": '" + text + "' " + why + " (expected bytes or a size such as 512M, 4G, 1.5G)",
+        kind);
   };
   size_t used = 0;
   double value = 0;
