@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
       const std::chrono::duration<double> writing = std::chrono::steady_clock::now() - write_start;
       std::printf(
           "%s: %zu vertices, %zu tets; TetGen %.3f s, overhead %.3f s, checks %.3f s, "
-          "write %.3f s; max embedding deviation %.3g\n",
+          "write %.3f s; max distance from the space %.3g\n",
           output.c_str(), result.mesh.chart.size(), result.mesh.tets.size(), result.tetgen_seconds,
           result.overhead_seconds, result.checks.seconds, writing.count(), result.max_deviation);
       return 0;

@@ -50,6 +50,13 @@ int run_fidelity_command(const FidelityCommand& command, std::ostream& out, std:
         options.tolerance[s] = {};
       }
     }
+    if (!command.spaces.empty()) options.spaces = command.spaces;
+    for (const std::string& s : options.spaces) {
+      if (!command.uniform.empty()) options.uniform[s] = command.uniform;
+      if (!command.tolerance.empty()) options.tolerance[s] = command.tolerance;
+      if (command.skip_uniform) options.uniform[s] = {};
+      if (command.skip_tolerance) options.tolerance[s] = {};
+    }
     const FidelityTable table = run_fidelity_study(options);
     const std::string md = fidelity_markdown(table);
     const std::string json = fidelity_json(table);

@@ -17,11 +17,11 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
-#include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -30,8 +30,8 @@
 #include <vector>
 
 #include "spacemesh/io/atomic_file.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/quality.h"
+#include "spacemesh/util/error.h"
 #include "vtk_errors.h"
 
 namespace spacemesh {
@@ -74,6 +74,60 @@ vtkSmartPointer<vtkDoubleArray> embedding_array(const SpaceMesh& mesh) {
   return e;
 }
 
+// Per-vertex smooth data: `normal` (4 components) and `jacobian` (12, J_x then J_y then J_z).
+vtkSmartPointer<vtkDoubleArray> normal_array(const SpaceMesh& mesh) {
+  auto a = make<vtkDoubleArray>();
+  a->SetName("normal");
+  a->SetNumberOfComponents(4);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(mesh.vertex_normals.size()));
+  for (size_t i = 0; i < mesh.vertex_normals.size(); ++i)
+    a->SetTypedTuple(static_cast<vtkIdType>(i), mesh.vertex_normals[i].data());
+  return a;
+}
+
+vtkSmartPointer<vtkDoubleArray> jacobian_array(const SpaceMesh& mesh) {
+  auto a = make<vtkDoubleArray>();
+  a->SetName("jacobian");
+  a->SetNumberOfComponents(12);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(mesh.vertex_jacobians.size()));
+  for (size_t i = 0; i < mesh.vertex_jacobians.size(); ++i)
+    for (int column = 0; column < 3; ++column)
+      for (int c = 0; c < 4; ++c)
+        a->SetTypedComponent(static_cast<vtkIdType>(i), 4 * column + c,
+                             mesh.vertex_jacobians[i][column][c]);
+  return a;
+}
+
+// Reads point data `name` with `components` per point into `out` (absent: left empty). Each
+// point's tuple is all finite or all NaN (a vertex without a smooth normal); whether the values
+// are unit and orthogonal is for `spacemesh check` (vertex_normals) to report.
+void read_smooth_array(vtkUnstructuredGrid* grid, const std::string& path, const char* name,
+                       int components, std::vector<double>& out) {
+  vtkDataArray* a = grid->GetPointData()->GetArray(name);
+  if (!a) return;
+  const vtkIdType np = grid->GetNumberOfPoints();
+  if (a->GetNumberOfComponents() != components || a->GetNumberOfTuples() != np)
+    throw Error(path + ": point data \"" + name + "\" must have " + std::to_string(components) +
+                " components and one tuple per point (has " +
+                std::to_string(a->GetNumberOfComponents()) + " x " +
+                std::to_string(a->GetNumberOfTuples()) + ", for " + std::to_string(np) +
+                " points)");
+  out.resize(static_cast<size_t>(np) * components);
+  for (vtkIdType i = 0; i < np; ++i) {
+    int nan = 0, finite = 0;
+    for (int c = 0; c < components; ++c) {
+      const double v = a->GetComponent(i, c);
+      out[static_cast<size_t>(i) * components + c] = v;
+      nan += std::isnan(v);
+      finite += std::isfinite(v);
+    }
+    if (nan != components && finite != components)
+      throw Error(path + ": point data \"" + name + "\" of point " + std::to_string(i) +
+                  " is neither all finite nor all NaN (all NaN marks a vertex without a smooth "
+                  "normal)");
+  }
+}
+
 vtkSmartPointer<vtkUnsignedCharArray> boundary_names_array(const SpaceMesh& mesh) {
   return text_array("boundary_names", nlohmann::json(mesh.boundary_names).dump());
 }
@@ -91,7 +145,8 @@ void write_with(vtkXMLWriter* writer, const std::string& path) {
 std::string field_text(vtkFieldData* fd, const char* name) {
   if (!fd) return "";
   vtkAbstractArray* a = fd->GetAbstractArray(name);
-  if (auto* s = vtkStringArray::SafeDownCast(a)) return s->GetNumberOfValues() ? s->GetValue(0) : "";
+  if (auto* s = vtkStringArray::SafeDownCast(a))
+    return s->GetNumberOfValues() ? s->GetValue(0) : "";
   auto* bytes = vtkUnsignedCharArray::SafeDownCast(a);
   if (!bytes) return "";
   std::string text(static_cast<size_t>(bytes->GetNumberOfValues()), '\0');
@@ -137,20 +192,25 @@ void check_declared_sizes(const std::string& path) {
   for (std::string chunk(1 << 20, '\0'); in;) {
     in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
     xml.append(chunk.data(), static_cast<size_t>(in.gcount()));
-    appended = xml.find("<AppendedData", xml.size() > chunk.size() + 13 ? xml.size() - chunk.size() - 13 : 0);
+    appended = xml.find("<AppendedData",
+                        xml.size() > chunk.size() + 13 ? xml.size() - chunk.size() - 13 : 0);
     if (appended != std::string::npos) break;
   }
   auto refuse = [&](const std::string& what, uint64_t value, uint64_t bound) {
-    throw Error(path + ": declares " + what + " " + std::to_string(value) + ", more than a file of " +
-                std::to_string(file_size) + " bytes can hold (at most " + std::to_string(bound) +
-                ")");
+    throw Error(path + ": declares " + what + " " + std::to_string(value) +
+                ", more than a file of " + std::to_string(file_size) + " bytes can hold (at most " +
+                std::to_string(bound) + ")");
   };
   // VTK dereferences null arrays for elements it does not expect where it looks for arrays
   // (tests/fuzz: a "<DaArray" in a Piece), so the element structure is checked first: known
   // names, arrays only inside the five array containers, every end tag matching its start.
-  static const std::set<std::string> kElements = {
-      "VTKFile", "UnstructuredGrid", "Piece", "PointData", "CellData", "FieldData", "Points",
-      "Cells", "DataArray", "Array", "InformationKey", "Value", "Information", "AppendedData"};
+  static const std::set<std::string> kElements = {"VTKFile",        "UnstructuredGrid",
+                                                  "Piece",          "PointData",
+                                                  "CellData",       "FieldData",
+                                                  "Points",         "Cells",
+                                                  "DataArray",      "Array",
+                                                  "InformationKey", "Value",
+                                                  "Information",    "AppendedData"};
   static const std::set<std::string> kArrayParents = {"PointData", "CellData", "FieldData",
                                                       "Points", "Cells"};
   std::vector<std::string> open_elements;
@@ -160,30 +220,31 @@ void check_declared_sizes(const std::string& path) {
     const bool closing = xml.compare(at, 2, "</") == 0;
     const size_t name_begin = at + (closing ? 2 : 1);
     const size_t name_end = xml.find_first_of(" \t\r\n/>", name_begin);
-    const std::string name = xml.substr(name_begin, name_end == std::string::npos
-                                                        ? std::string::npos
-                                                        : name_end - name_begin);
+    const std::string name = xml.substr(
+        name_begin, name_end == std::string::npos ? std::string::npos : name_end - name_begin);
     if (!kElements.count(name))
       throw Error(path + ": unexpected XML element <" + (closing ? "/" : "") + name.substr(0, 40) +
                   "> for a VTK unstructured grid");
     if (closing) {
       if (open_elements.empty() || open_elements.back() != name)
         throw Error(path + ": </" + name + "> does not close " +
-                    (open_elements.empty() ? std::string("any element") : "<" + open_elements.back() + ">"));
+                    (open_elements.empty() ? std::string("any element")
+                                           : "<" + open_elements.back() + ">"));
       open_elements.pop_back();
       continue;
     }
     if ((name == "DataArray" || name == "Array") &&
         (open_elements.empty() || !kArrayParents.count(open_elements.back())))
-      throw Error(path + ": a <" + name + "> outside PointData, CellData, FieldData, Points or Cells");
+      throw Error(path + ": a <" + name +
+                  "> outside PointData, CellData, FieldData, Points or Cells");
     const size_t tag_end = xml.find('>', at);
     if (tag_end == std::string::npos) break;  // VTK reports the truncated tag
     if (name == "DataArray") {
       // VTK dereferences a null array for a missing or unknown type (tests/fuzz: "UINt8", and
       // an attribute spelled "typE").
       static const std::set<std::string> kTypes = {
-          "Int8",  "UInt8",  "Int16",   "UInt16",  "Int32",  "UInt32", "Int64",
-          "UInt64", "Float32", "Float64", "String", "Bit",    "Char",   "IdType"};
+          "Int8",   "UInt8",   "Int16",   "UInt16", "Int32", "UInt32", "Int64",
+          "UInt64", "Float32", "Float64", "String", "Bit",   "Char",   "IdType"};
       const std::string tag = xml.substr(at, tag_end - at);
       const size_t type_at = tag.find(" type=\"");
       const size_t type_end = type_at == std::string::npos ? type_at : tag.find('"', type_at + 7);
@@ -215,11 +276,11 @@ void check_declared_sizes(const std::string& path) {
   for (char c = 0;;) {
     if (!in.get(c)) return;  // VTK reports the missing data
     if (c == '_') break;
-    if (c != ' ' && c != '\t' && c != '\r' && c != '\n')
-    {
+    if (c != ' ' && c != '\t' && c != '\r' && c != '\n') {
       char shown[8];
-      std::snprintf(shown, sizeof shown, std::isprint(static_cast<unsigned char>(c)) ? "'%c'" : "0x%02x",
-                    std::isprint(static_cast<unsigned char>(c)) ? c : static_cast<unsigned char>(c));
+      std::snprintf(
+          shown, sizeof shown, std::isprint(static_cast<unsigned char>(c)) ? "'%c'" : "0x%02x",
+          std::isprint(static_cast<unsigned char>(c)) ? c : static_cast<unsigned char>(c));
       throw Error(path + ": the appended data does not start with '_' (found " + shown +
                   " first); the file is corrupt");
     }
@@ -261,6 +322,8 @@ void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOpt
   for (size_t i = 0; i < mesh.embedding.size(); ++i)
     w->SetValue(static_cast<vtkIdType>(i), mesh.embedding[i][3]);
   grid->GetPointData()->AddArray(w);
+  if (!mesh.vertex_normals.empty()) grid->GetPointData()->AddArray(normal_array(mesh));
+  if (!mesh.vertex_jacobians.empty()) grid->GetPointData()->AddArray(jacobian_array(mesh));
 
   // Boundary ids per local face: lets a .vtu alone carry the tagged boundary.
   auto face_ids = make<vtkIntArray>();
@@ -269,8 +332,7 @@ void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOpt
   face_ids->SetNumberOfTuples(static_cast<vtkIdType>(mesh.tets.size()));
   face_ids->Fill(-1);
   for (const BoundaryFace& f : mesh.boundary_faces)
-    if (f.tet >= 0 && f.local_face >= 0)
-      face_ids->SetComponent(f.tet, f.local_face, f.boundary_id);
+    if (f.tet >= 0 && f.local_face >= 0) face_ids->SetComponent(f.tet, f.local_face, f.boundary_id);
   grid->GetCellData()->AddArray(face_ids);
 
   if (options.write_quality) {
@@ -375,6 +437,18 @@ SpaceMesh read_vtu(const std::string& path) {
       if (!std::isfinite(c))
         throw Error(path + ": \"embedding\" of point " + std::to_string(i) + " is not finite");
   }
+  std::vector<double> values;
+  read_smooth_array(grid, path, "normal", 4, values);
+  mesh.vertex_normals.resize(values.size() / 4);
+  for (size_t i = 0; i < mesh.vertex_normals.size(); ++i)
+    std::copy_n(values.begin() + 4 * i, 4, mesh.vertex_normals[i].begin());
+  values.clear();
+  read_smooth_array(grid, path, "jacobian", 12, values);
+  mesh.vertex_jacobians.resize(values.size() / 12);
+  for (size_t i = 0; i < mesh.vertex_jacobians.size(); ++i)
+    for (int column = 0; column < 3; ++column)
+      std::copy_n(values.begin() + 12 * i + 4 * column, 4,
+                  mesh.vertex_jacobians[i][column].begin());
   mesh.tets.resize(nc);
   for (vtkIdType c = 0; c < nc; ++c) {
     if (grid->GetCellType(c) != VTK_TETRA)
@@ -397,7 +471,8 @@ SpaceMesh read_vtu(const std::string& path) {
   mesh.metadata.spec_toml = field_text(fd, "spec");
   try {
     const std::string names = field_text(fd, "boundary_names");
-    if (!names.empty()) mesh.boundary_names = nlohmann::json::parse(names).get<std::vector<std::string>>();
+    if (!names.empty())
+      mesh.boundary_names = nlohmann::json::parse(names).get<std::vector<std::string>>();
     const std::string params = field_text(fd, "parameters");
     if (!params.empty())
       mesh.metadata.parameters = nlohmann::json::parse(params).get<std::map<std::string, double>>();
@@ -405,8 +480,10 @@ SpaceMesh read_vtu(const std::string& path) {
     if (!opts.empty())
       mesh.metadata.options = nlohmann::json::parse(opts).get<std::map<std::string, std::string>>();
   } catch (const nlohmann::json::exception& e) {
-    throw Error(path + ": field data \"boundary_names\", \"parameters\" or \"options\" is not "
-                "the JSON spacemesh writes: " + std::string(e.what()));
+    throw Error(path +
+                ": field data \"boundary_names\", \"parameters\" or \"options\" is not "
+                "the JSON spacemesh writes: " +
+                std::string(e.what()));
   }
   if (mesh.boundary_names.empty()) mesh.boundary_names.push_back("boundary");
 
@@ -436,7 +513,8 @@ SpaceMesh read_vtu(const std::string& path) {
       mesh.prisms.tet_prism[c] = static_cast<int32_t>(prism_id->GetComponent(c, 0));
     mesh.prisms.prism_vertices.resize(prisms->GetNumberOfTuples());
     for (vtkIdType p = 0; p < prisms->GetNumberOfTuples(); ++p)
-      for (int k = 0; k < 6; ++k) mesh.prisms.prism_vertices[p][k] = prisms->GetTypedComponent(p, k);
+      for (int k = 0; k < 6; ++k)
+        mesh.prisms.prism_vertices[p][k] = prisms->GetTypedComponent(p, k);
   }
   return mesh;
 }

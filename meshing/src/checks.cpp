@@ -17,6 +17,7 @@
 
 #include "cgal_adapter.h"
 #include "face_key.h"
+#include "spacemesh/meshing/smooth_data.h"
 
 namespace spacemesh {
 
@@ -630,6 +631,80 @@ CheckResult check_prism_splits(const SpaceMesh& m, const CheckOptions& o) {
   return r;
 }
 
+// The smooth data, where the mesh carries it: every vertex's normal and Jacobian pass
+// vertex_smooth_data_problem, and the normal lies within kMaxNormalFacetAngleDeg of the
+// volume-weighted mean of the R^4 normals of the tets around the vertex (README, "Checks", gives
+// the bound's reasons and the angles the built-in spaces reach).
+CheckResult check_vertex_normals(const SpaceMesh& m, const CheckOptions& o) {
+  CheckResult r = make("vertex_normals",
+                       "vertex normals are finite (or all-NaN where undefined), unit within 1e-6, "
+                       "orthogonal to the Jacobian within 1e-6 and within 30 degrees of the "
+                       "mean R^4 normal of the incident tets",
+                       "vertex");
+  Recorder rec{r, o.max_offenders};
+  const size_t nv = m.chart.size();
+  const bool has_normals = !m.vertex_normals.empty(), has_jacobians = !m.vertex_jacobians.empty();
+  if (!has_normals && !has_jacobians) {
+    r.applicable = false;
+    r.note = "the mesh carries no vertex normals";
+    return r;
+  }
+  if ((has_normals && m.vertex_normals.size() != nv) ||
+      (has_jacobians && m.vertex_jacobians.size() != nv)) {
+    r.note = std::to_string(m.vertex_normals.size()) + " normals and " +
+             std::to_string(m.vertex_jacobians.size()) + " Jacobians for " + std::to_string(nv) +
+             " vertices";
+    ++r.violations;
+    return r;
+  }
+  std::vector<uint8_t> bad(nv, 0);
+  std::vector<uint8_t> defined(nv, 0);
+  parallel_ranges(nv, [&](size_t begin, size_t end) {
+    for (size_t v = begin; v < end; ++v) {
+      const Vec4* normal = has_normals ? &m.vertex_normals[v] : nullptr;
+      bad[v] = !vertex_smooth_data_problem(normal, has_jacobians ? &m.vertex_jacobians[v] : nullptr)
+                    .empty();
+      defined[v] = !bad[v] && normal && std::isfinite((*normal)[0]);
+    }
+  });
+  // The angle between each vertex's normal and the mesh's own normal there: the mean of the R^4
+  // normals of the tets around it, weighted by their 3-volumes.
+  std::vector<Vec4> mesh_normal(nv, Vec4{0, 0, 0, 0});
+  if (has_normals) {
+    for (size_t t = 0; t < m.tets.size(); ++t) {
+      const Tet& tet = m.tets[t];
+      const Vec4& e0 = m.embedding[tet[0]];
+      const Vec4 facet = hyperplane_normal(
+          sub(m.embedding[tet[1]], e0), sub(m.embedding[tet[2]], e0), sub(m.embedding[tet[3]], e0));
+      const Vec4 weighted = scale(facet, embedding_volume(m, static_cast<int32_t>(t)));
+      for (int32_t v : tet) mesh_normal[v] = add(mesh_normal[v], weighted);
+    }
+  }
+  std::vector<double> worst(nv, 0.0);
+  for (size_t v = 0; v < nv; ++v) {
+    if (!defined[v] || norm(mesh_normal[v]) == 0) continue;  // degenerate tets: reported above
+    const double cosine =
+        std::clamp(dot(normalized(mesh_normal[v]), m.vertex_normals[v]), -1.0, 1.0);
+    worst[v] = std::acos(cosine) * 180.0 / M_PI;
+  }
+  size_t worst_vertex = 0, undefined = 0;
+  for (size_t v = 0; v < nv; ++v) {
+    if (worst[v] > worst[worst_vertex]) worst_vertex = v;
+    undefined += !bad[v] && !defined[v] && has_normals;
+    if (bad[v] || worst[v] > kMaxNormalFacetAngleDeg) rec.add(static_cast<int64_t>(v));
+  }
+  std::ostringstream note;
+  note.precision(3);
+  if (has_normals)
+    note << "largest angle to the mean normal of the incident tets " << worst[worst_vertex]
+         << " deg at vertex " << worst_vertex << " (bound " << kMaxNormalFacetAngleDeg << " deg); "
+         << undefined << " vertices without a smooth normal";
+  else
+    note << "Jacobians only";
+  r.note = note.str();
+  return r;
+}
+
 }  // namespace
 
 bool CheckReport::passed() const {
@@ -669,6 +744,7 @@ CheckReport check_mesh(const SpaceMesh& mesh, const CheckOptions& options) {
     report.results.push_back(check_boundary(mesh, vertices.faces, options));
     report.results.push_back(check_vertex_links(mesh, vertices, options));
     report.results.push_back(check_prism_splits(mesh, options));
+    report.results.push_back(check_vertex_normals(mesh, options));
   } else {
     CheckResult skipped;
     skipped.name = "remaining_checks";

@@ -12,6 +12,7 @@
 #include "cgal_adapter.h"
 #include "spacemesh/meshing/quality.h"
 #include "spacemesh/meshing/recipes.h"
+#include "spacemesh/meshing/smooth_data.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/meshing/tetrahedralize.h"
 #include "spacemesh/util/error.h"
@@ -163,11 +164,24 @@ const std::vector<std::array<double, 4>>& deviation_samples() {
   return samples;
 }
 
-// Largest |embedding(x) - linear interpolation(x)| over the lattice samples of one tet; stops
-// early once `stop_above` is exceeded.
+// How far the linear tet is from the embedded space at chart point x, whose linear image is
+// `linear`: the offset X(x) - L(x) measured along the space's unit normal n(x), which is the
+// distance from L(x) to the hypersurface to first order. The offset itself can be unbounded
+// where the chart is singular (the black hole's w = 2 sqrt(rs (r - rs)) at the horizon, where
+// the hypersurface is smooth but vertical in w), while its normal part is not. Where the
+// Jacobian gives no normal (not finite, or rank < 3) the whole offset is taken.
+double normal_distance(const Vec3& x, const Vec4& linear, const Embedding& embedding) {
+  const Vec4 offset = sub(embedding.map(x), linear);
+  const std::array<Vec4, 3> j = embedding_jacobian(embedding, x);
+  const Vec4 n = hyperplane_normal(j[0], j[1], j[2]);
+  return norm(n) > 0 ? std::abs(dot(offset, n)) : norm(offset);
+}
+
+// Largest normal distance (normal_distance) of the tet's linear interpolation from the embedded
+// space over the lattice samples of one tet; stops early once `stop_above` is exceeded.
 double sampled_deviation(const std::array<Vec3, 4>& corners, const Vec4 (&e)[4],
                          const Embedding& embedding, double stop_above = INFINITY) {
-  double worst_sq = 0;
+  double worst = 0;
   for (const auto& lambda : deviation_samples()) {
     Vec3 x{0, 0, 0};
     Vec4 linear{0, 0, 0, 0};
@@ -175,18 +189,15 @@ double sampled_deviation(const std::array<Vec3, 4>& corners, const Vec4 (&e)[4],
       for (int c = 0; c < 3; ++c) x[c] += lambda[k] * corners[k][c];
       for (int c = 0; c < 4; ++c) linear[c] += lambda[k] * e[k][c];
     }
-    const Vec4 exact = embedding.map(x);
-    double sq = 0;
-    for (int c = 0; c < 4; ++c) sq += (exact[c] - linear[c]) * (exact[c] - linear[c]);
-    worst_sq = std::max(worst_sq, sq);
-    if (worst_sq > stop_above * stop_above) break;
+    worst = std::max(worst, normal_distance(x, linear, embedding));
+    if (worst > stop_above) break;
   }
-  return std::sqrt(worst_sq);
+  return worst;
 }
 
 // The refinement criterion, shared by TetGen's hook and the checks after it: a tet is split if
-// an R^4 edge is longer than max_edge or the embedding leaves the tet's linear interpolation by
-// more than the tolerance at any lattice sample.
+// an R^4 edge is longer than max_edge or the tet's linear interpolation lies farther than the
+// tolerance from the embedded space (along its normal) at any lattice sample.
 bool tet_needs_refinement(const std::array<Vec3, 4>& corners, const Embedding& embedding,
                           const Resolution& res) {
   Vec4 e[4];

@@ -49,7 +49,7 @@ set(bases_rows
     "extended|truncated or extended"
     "empty|too short for a .bases file \\(0 bytes\\)"
     "bad_magic|bad magic number"
-    "wrong_version|unsupported .bases version 2"
+    "wrong_version|unsupported .bases version 3"
     "flipped_byte|checksum mismatch"
     "implausible_section_count|implausible section count 100000"
     "section_outside_file|section 1 lies outside the file"
@@ -70,7 +70,8 @@ set(bases_rows
     "zero_volume_record|base 3 \\(tet 0\\) has d, h, k = .*0.000000. all must be > 0"
     "collapsed_tet|tet 0 is degenerate in R\\^4|does not match the R\\^4 positions"
     "boundary_id_out_of_range|has boundary id 50 but there are only"
-    "interior_face_with_boundary_id|has a neighbour \\(cpair [0-9]+\\) but its face has boundary id 0")
+    "interior_face_with_boundary_id|has a neighbour \\(cpair [0-9]+\\) but its face has boundary id 0"
+    "non_unit_normal|vertex 1: the normal is not unit: its length is 2 \\(tolerance 1e-06\\)")
 foreach(row ${bases_rows})
   string(FIND "${row}" "|" bar)
   string(SUBSTRING "${row}" 0 ${bar} name)
@@ -93,6 +94,7 @@ set(vtu_rows
     "poly_data|unexpected XML element <PolyData> for a VTK unstructured grid"
     "missing_embedding|point data array \"embedding\" is missing"
     "embedding_3_components|\"embedding\" must have 4 components"
+    "normal_3_components|point data \"normal\" must have 4 components and one tuple per point \\(has 3 x 4"
     "inf_embedding|VTK could not read it.*\"embedding\""
     "wrong_cell_type|cell 0 has VTK cell type 12. only VTK_TETRA \\(10\\)"
     "mixed_cells|cell 1 has VTK cell type 5. only VTK_TETRA \\(10\\)"

@@ -54,8 +54,12 @@ void put_u64(std::string& b, size_t at, uint64_t x) {
 void put_u32(std::string& b, size_t at, uint32_t x) {
   for (int n = 0; n < 4; ++n) b[at + n] = static_cast<char>((x >> (8 * n)) & 0xff);
 }
-void put_i32(std::string& b, size_t at, int32_t x) { put_u32(b, at, static_cast<uint32_t>(x)); }
-int32_t get_i32(const std::string& b, size_t at) { return static_cast<int32_t>(get_u32(b, at)); }
+void put_i32(std::string& b, size_t at, int32_t x) {
+  put_u32(b, at, static_cast<uint32_t>(x));
+}
+int32_t get_i32(const std::string& b, size_t at) {
+  return static_cast<int32_t>(get_u32(b, at));
+}
 double get_f64(const std::string& b, size_t at) {
   const uint64_t bits = get_u64(b, at);
   double x;
@@ -85,10 +89,12 @@ size_t section_entry(const std::string& b, uint32_t id) {
     if (get_u32(b, 64 + 24 * n) == id) return 64 + 24 * n;
   throw std::runtime_error("no section " + std::to_string(id));
 }
-size_t section(const std::string& b, uint32_t id) { return get_u64(b, section_entry(b, id) + 8); }
+size_t section(const std::string& b, uint32_t id) {
+  return get_u64(b, section_entry(b, id) + 8);
+}
 
-constexpr uint32_t kBases = 1, kTets = 2, kFaceBoundary = 3, kChart = 4, kEmbedding = 5,
-                   kNames = 6;
+constexpr uint32_t kBases = 1, kTets = 2, kFaceBoundary = 3, kChart = 4, kEmbedding = 5, kNames = 6,
+                   kVertexNormals = 8;
 constexpr size_t kRecord = 64;  // one base: f64 d g h i j k, i32 next prev pair cpair
 constexpr size_t kCpair = 60, kPair = 56, kNext = 48, kFrameK = 40;
 
@@ -108,9 +114,11 @@ void write_bases_rows(const fs::path& dir, const std::string& good) {
   write_file(dir / "truncated.bases", good.substr(0, good.size() / 2));
   write_file(dir / "too_short.bases", good.substr(0, 40));
   write_file(dir / "extended.bases", good + std::string(8, '\0'));
-  row("bad_magic", [](std::string& b) { b[0] = 'X'; }, false);
-  row("wrong_version", [](std::string& b) { put_u32(b, 8, 2); });
-  row("flipped_byte", [&](std::string& b) { b[bases + 100] ^= 0x20; }, false);
+  row(
+      "bad_magic", [](std::string& b) { b[0] = 'X'; }, false);
+  row("wrong_version", [](std::string& b) { put_u32(b, 8, 3); });
+  row(
+      "flipped_byte", [&](std::string& b) { b[bases + 100] ^= 0x20; }, false);
   write_file(dir / "empty.bases", "");
 
   // Structure: sections, counts and sizes that would make a reader allocate or read wildly.
@@ -187,9 +195,8 @@ void write_bases_rows(const fs::path& dir, const std::string& good) {
         return;
       }
   });
-  row("interior_face_with_boundary_id", [&](std::string& b) {
-    put_i32(b, section(b, kFaceBoundary) + 4 * (interior / 3), 0);
-  });
+  row("interior_face_with_boundary_id",
+      [&](std::string& b) { put_i32(b, section(b, kFaceBoundary) + 4 * (interior / 3), 0); });
 }
 
 }  // namespace
@@ -211,6 +218,17 @@ int main(int argc, char** argv) {
     write_vtu(mesh, (dir / "box.vtu").string());
     write_bases_file(mesh, (dir / "box.bases").string());
     write_bases_rows(dir / "bases", read_file(dir / "box.bases"));
+    // A version-2 file whose vertex 1 has a normal of length 2: the flat box's normal is e_w
+    // and its Jacobian the identity.
+    SpaceMesh smooth = mesh;
+    smooth.vertex_normals.assign(mesh.chart.size(), Vec4{0, 0, 0, 1});
+    smooth.vertex_jacobians.assign(mesh.chart.size(),
+                                   {Vec4{1, 0, 0, 0}, Vec4{0, 1, 0, 0}, Vec4{0, 0, 1, 0}});
+    write_bases_file(smooth, (dir / "box_smooth.bases").string());
+    std::string non_unit = read_file(dir / "box_smooth.bases");
+    put_f64(non_unit, section(non_unit, kVertexNormals) + 32 * 1 + 24, 2.0);
+    reseal(non_unit);
+    write_file(dir / "bases" / "non_unit_normal.bases", non_unit);
 
     // .vtu rows that need binary data or a real file: a NaN in the embedding (ASCII VTK cannot
     // spell it) and a file cut in half in transit.

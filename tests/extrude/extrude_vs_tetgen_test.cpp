@@ -49,9 +49,10 @@ double angle_between(const Vec3& a, const Vec3& b) {
 
 // How closely a mesh follows the smooth space at each radius. Per tet: its chart radius range,
 // its longest chart edge and how far the smooth embedding strays from the tet's linear
-// interpolation (tet_deviations, sampled inside the tet). Both charts are xyz, so that deviation
-// is all in w. A surface that is off by dw in w at areal radius r sits where the smooth one has
-// radius r + dw / w'(r), with w'(r) = sqrt(rs / (r - rs)) for Flamm; and a chord of length h
+// interpolation along its normal (tet_deviations, sampled inside the tet). A surface that is off
+// by d along the normal at areal radius r sits where the smooth one has radius
+// r + d sqrt(1 + w'^2) / w' = r + d sqrt(r / rs), with w'(r) = sqrt(rs / (r - rs)) for Flamm
+// (the normal leans from the horizontal by atan(1 / w')); and a chord of length h
 // across the sphere |p| = r sags inside it by h^2 / (8 r). Taking each tet's worst radius for
 // either (the deviation may sit anywhere in it), the largest sum among the tets that reach r is
 // how far the mesh may have moved a feature (a turning point, the horizon) at r.
@@ -61,8 +62,8 @@ struct MeshScale {
     double worst = 0;
     for (size_t t = 0; t < edge.size(); ++t)
       if (r_min[t] <= r && r <= r_max[t])
-        worst = std::max(worst, deviation[t] * std::sqrt((r_max[t] - kRs) / kRs) +
-                                    edge[t] * edge[t] / (8 * r_min[t]));
+        worst = std::max(
+            worst, deviation[t] * std::sqrt(r_max[t] / kRs) + edge[t] * edge[t] / (8 * r_min[t]));
     return worst;
   }
   // The longest edge of the tets with a face on the outer sphere: seen from the centre, the

@@ -6,14 +6,15 @@
 // check. So inputs long enough to have a header get the header's file size and the trailing
 // FNV-1a checksum rewritten before loading: the fuzzer then explores the validation behind them.
 // (The checksum and size checks themselves are covered by tests/tracer and tests/bad_input.)
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
 #include "fuzz_input_file.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/bases.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/error.h"
 
 namespace {
 
@@ -41,7 +42,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const spacemesh::Error&) {
     return 0;  // rejected with a message: the expected outcome for almost every input
   }
-  // Accepted: every tet's centroid must be locatable and a short walk from it must stay inside
+  // Accepted: the smooth data (version 2) is per vertex or absent, since the walk indexes it by
+  // vertex id.
+  const size_t vertices = mesh.chart.size();
+  if ((!mesh.vertex_normals.empty() && mesh.vertex_normals.size() != vertices) ||
+      (!mesh.vertex_jacobians.empty() && mesh.vertex_jacobians.size() != vertices))
+    std::abort();
+  // Every tet's centroid must be locatable and a short walk from it must stay inside
   // the buffers (ASan would see an out-of-range base index).
   const spacemesh::PointLocator locator(mesh);
   std::vector<spacemesh::RayStart> rays;
@@ -50,7 +57,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (int32_t v : mesh.tets[t])
       for (int c = 0; c < 3; ++c) centre[c] += 0.25 * mesh.chart[v][c];
     try {
-      if (auto ray = spacemesh::chart_ray(mesh, locator, centre, {1, 0.3, 0.1})) rays.push_back(*ray);
+      if (auto ray = spacemesh::chart_ray(mesh, locator, centre, {1, 0.3, 0.1}))
+        rays.push_back(*ray);
     } catch (const spacemesh::Error&) {
     }
   }

@@ -19,3 +19,41 @@ assert emb.shape == (len(p), 4), f"{path}: embedding has shape {emb.shape}"
 assert np.allclose(emb[:, 3], mesh.point_data["w"]), f"{path}: w differs from embedding[:, 3]"
 assert np.isfinite(emb).all()
 print(f"{path}: {len(tets)} tets, all positive (min volume {volumes.min():.3g}), meshio {meshio.__version__}")
+
+# The smooth data, where the file has it: "normal" (4 components) and "jacobian" (12: J_x, J_y,
+# J_z). Rows that are all NaN mark vertices without a smooth normal; every other normal must be
+# unit, orthogonal to its Jacobian's columns, oriented with them (det(J_x, J_y, J_z, n) > 0), and
+# within 30 degrees of the R^4 normal of every tet around it (computed here from the embedding).
+if "normal" in mesh.point_data:
+    n = mesh.point_data["normal"]
+    assert n.shape == (len(p), 4), f"{path}: normal has shape {n.shape}"
+    undefined = np.isnan(n).all(axis=1)
+    defined = np.isfinite(n).all(axis=1)
+    assert (undefined | defined).all(), f"{path}: normals mixing NaN and numbers"
+    lengths = np.linalg.norm(n[defined], axis=1)
+    assert np.abs(lengths - 1).max() <= 1e-6, f"{path}: normal lengths up to {lengths.max()}"
+    if "jacobian" in mesh.point_data:
+        jac = mesh.point_data["jacobian"]
+        assert jac.shape == (len(p), 12), f"{path}: jacobian has shape {jac.shape}"
+        columns = jac.reshape(len(p), 3, 4)
+        assert np.isnan(jac[undefined]).all() and np.isfinite(jac[defined]).all()
+        along = np.abs(np.einsum("vk,vck->vc", n[defined], columns[defined]))
+        assert (along <= 1e-6 * np.linalg.norm(columns[defined], axis=2)).all(), \
+            f"{path}: normals off their Jacobians by up to {along.max()}"
+        frames = np.concatenate([columns[defined], n[defined][:, None, :]], axis=1)
+        assert (np.linalg.det(frames) > 0).all(), f"{path}: normals against the Jacobian's orientation"
+    # Each tet's R^4 normal: the last right-singular vector of its edge matrix, oriented like the
+    # chart's positive orientation (det(edges, n) > 0).
+    edges = np.stack([emb[tets[:, k]] - emb[tets[:, 0]] for k in (1, 2, 3)], axis=1)
+    facet = np.linalg.svd(edges)[2][:, 3, :]
+    sign = np.sign(np.linalg.det(np.concatenate([edges, facet[:, None, :]], axis=1)))
+    facet *= sign[:, None]
+    worst = 0.0
+    for k in range(4):
+        v = tets[:, k]
+        ok = defined[v]
+        cosines = np.clip(np.einsum("tk,tk->t", facet[ok], n[v[ok]]), -1, 1)
+        worst = max(worst, float(np.degrees(np.arccos(cosines)).max(initial=0)))
+    assert worst <= 30, f"{path}: a vertex normal is {worst:.1f} deg from an incident tet's normal"
+    print(f"{path}: {int(defined.sum())} vertex normals, {int(undefined.sum())} undefined, "
+          f"largest angle to a tet's normal {worst:.2f} deg")

@@ -1,4 +1,5 @@
-# Generates meshes with the CLI, then lets meshio read them back.
+# Generates meshes with the CLI, then lets meshio read them back; and a small curved mesh with
+# vertex normals and Jacobians, whose smooth data meshio checks on its own.
 file(MAKE_DIRECTORY ${WORK})
 foreach(args "blackhole;--max-edge;3" "wormhole;--max-edge;3" "flat;--max-volume;0.05")
   list(GET args 0 space)
@@ -12,3 +13,16 @@ foreach(args "blackhole;--max-edge;3" "wormhole;--max-edge;3" "flat;--max-volume
     message(FATAL_ERROR "meshio rejected ${space}.vtu (${rc})")
   endif()
 endforeach()
+execute_process(COMMAND ${SMOOTH_SAMPLE} ${WORK}/smooth_sample.vtu RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "write_smooth_sample failed (${rc})")
+endif()
+execute_process(COMMAND ${PYTHON} ${SCRIPT} ${WORK}/smooth_sample.vtu
+                OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+message("${out}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "meshio rejected smooth_sample.vtu (${rc})")
+endif()
+if(NOT out MATCHES "vertex normals, 1 undefined")
+  message(FATAL_ERROR "meshio did not find the smooth data in smooth_sample.vtu")
+endif()

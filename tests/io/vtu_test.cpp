@@ -1,12 +1,14 @@
 // .vtu round trip through VTK's writer and reader, and the reader's refusal of bad files.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
+#include "../meshing/test_meshes.h"
 #include "spacemesh/io/vtu_io.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 namespace {
@@ -151,6 +153,79 @@ TEST(Vtu, NaNPointIsRejected) {
   const std::string m =
       read_error("nan.vtu", ascii_vtu("10", kEmbedding, "0 0 0  1 0 0  0 nan 0  0 0 1"));
   EXPECT_NE(m.find("point 2"), std::string::npos) << m;
+}
+
+TEST(Vtu, RoundTripKeepsVertexNormalsAndJacobians) {
+  SpaceMesh m = testing::curved_graph_grid(3);
+  m.vertex_normals[4].fill(NAN);  // a vertex without a smooth normal stays all-NaN
+  for (Vec4& column : m.vertex_jacobians[4]) column.fill(NAN);
+  for (bool compress : {false, true}) {
+    const std::string path = temp(compress ? "smooth_z.vtu" : "smooth.vtu");
+    write_vtu(m, path, {compress, false});
+    const SpaceMesh back = read_vtu(path);
+    expect_same_mesh(m, back);
+    ASSERT_EQ(back.vertex_normals.size(), m.vertex_normals.size());
+    ASSERT_EQ(back.vertex_jacobians.size(), m.vertex_jacobians.size());
+    for (size_t v = 0; v < m.chart.size(); ++v) {
+      for (int c = 0; c < 4; ++c) {
+        if (v == 4) {
+          EXPECT_TRUE(std::isnan(back.vertex_normals[v][c]));
+          continue;
+        }
+        EXPECT_EQ(back.vertex_normals[v][c], m.vertex_normals[v][c]) << v;
+        for (int axis = 0; axis < 3; ++axis)  // J_x, J_y, J_z keep their order
+          EXPECT_EQ(back.vertex_jacobians[v][axis][c], m.vertex_jacobians[v][axis][c]) << v;
+      }
+    }
+    fs::remove(path);
+  }
+}
+
+TEST(Vtu, MeshWithoutSmoothDataReadsBackEmpty) {
+  const std::string path = temp("plain.vtu");
+  write_vtu(testing::cube_grid(2), path);
+  const SpaceMesh back = read_vtu(path);
+  EXPECT_TRUE(back.vertex_normals.empty());
+  EXPECT_TRUE(back.vertex_jacobians.empty());
+  fs::remove(path);
+}
+
+const std::string kUnitNormals = "0 0 0 1  0 0 0 1  0 0 0 1  0 0 0 1";
+
+std::string point_array(const std::string& name, int components, const std::string& values) {
+  return "<DataArray type=\"Float64\" Name=\"" + name + "\" NumberOfComponents=\"" +
+         std::to_string(components) + "\" format=\"ascii\">" + values + "</DataArray>";
+}
+
+TEST(Vtu, HandWrittenNormalsAreRead) {
+  const std::string path = temp("normals.vtu");
+  std::ofstream(path) << ascii_vtu("10", kEmbedding + point_array("normal", 4, kUnitNormals));
+  const SpaceMesh m = read_vtu(path);
+  ASSERT_EQ(m.vertex_normals.size(), 4u);
+  EXPECT_EQ(m.vertex_normals[2], (Vec4{0, 0, 0, 1}));
+  EXPECT_TRUE(m.vertex_jacobians.empty());
+  fs::remove(path);
+}
+
+TEST(Vtu, NormalWithThreeComponentsIsRejected) {
+  const std::string m = read_error(
+      "normal3.vtu",
+      ascii_vtu("10", kEmbedding + point_array("normal", 3, "0 0 1  0 0 1  0 0 1  0 0 1")));
+  EXPECT_NE(m.find("\"normal\" must have 4 components"), std::string::npos) << m;
+}
+
+TEST(Vtu, JacobianWithFourComponentsIsRejected) {
+  const std::string m = read_error(
+      "jacobian4.vtu", ascii_vtu("10", kEmbedding + point_array("jacobian", 4, kUnitNormals)));
+  EXPECT_NE(m.find("\"jacobian\" must have 12 components"), std::string::npos) << m;
+}
+
+TEST(Vtu, NormalMixingNaNAndNumbersIsRejected) {
+  const std::string m = read_error(
+      "normal_nan.vtu",
+      ascii_vtu("10",
+                kEmbedding + point_array("normal", 4, "0 0 0 1  0 0 0 1  0 nan 0 1  0 0 0 1")));
+  EXPECT_NE(m.find("\"normal\" of point 2"), std::string::npos) << m;
 }
 
 TEST(Vtu, MissingFileIsNamed) {

@@ -177,5 +177,84 @@ TEST(Checks, InconsistentPrismSplitFails) {
   EXPECT_FALSE(r.passed());
 }
 
+// --- vertex_normals: the smooth data, where a mesh carries it. -----------------------------------
+
+using testing::curved_graph_grid;
+
+TEST(VertexNormals, NotApplicableWithoutSmoothData) {
+  const CheckResult& c = result(check_mesh(cube_grid(2)), "vertex_normals");
+  EXPECT_FALSE(c.applicable);
+  EXPECT_TRUE(c.passed());
+}
+
+TEST(VertexNormals, ExactNormalsOfACurvedGraphPass) {
+  const CheckReport r = check_mesh(curved_graph_grid(4));
+  const CheckResult& c = result(r, "vertex_normals");
+  EXPECT_TRUE(c.applicable);
+  EXPECT_TRUE(r.passed()) << r.summary();
+  EXPECT_NE(c.note.find("largest angle"), std::string::npos) << c.note;
+}
+
+TEST(VertexNormals, AllNaNMarksAVertexWithoutANormalAndPasses) {
+  SpaceMesh m = curved_graph_grid(3);
+  m.vertex_normals[7].fill(NAN);
+  for (Vec4& column : m.vertex_jacobians[7]) column.fill(NAN);
+  const CheckResult& c = result(check_mesh(m), "vertex_normals");
+  EXPECT_TRUE(c.passed()) << c.note;
+  EXPECT_NE(c.note.find("1 vertices without a smooth normal"), std::string::npos) << c.note;
+}
+
+// Each corruption of vertex 5's data must be reported with exactly that vertex.
+void expect_only_vertex_5_fails(const SpaceMesh& m, const char* what) {
+  const CheckReport r = check_mesh(m);
+  const CheckResult& c = result(r, "vertex_normals");
+  EXPECT_EQ(c.violations, 1u) << what << "\n" << r.summary();
+  EXPECT_EQ(c.first_offenders, std::vector<int64_t>{5}) << what;
+  EXPECT_FALSE(r.passed()) << what;
+}
+
+TEST(VertexNormals, CorruptedNormalsFailByVertex) {
+  const SpaceMesh good = curved_graph_grid(3);
+  SpaceMesh m = good;
+  m.vertex_normals[5] = scale(m.vertex_normals[5], -1.0);
+  expect_only_vertex_5_fails(m, "flipped normal");
+  m = good;
+  m.vertex_normals[5] = scale(m.vertex_normals[5], 1.001);
+  expect_only_vertex_5_fails(m, "non-unit normal");
+  m = good;
+  m.vertex_normals[5][1] = NAN;
+  expect_only_vertex_5_fails(m, "one NaN component");
+  m = good;
+  m.vertex_normals[5][0] = INFINITY;
+  expect_only_vertex_5_fails(m, "an infinite component");
+  m = good;
+  m.vertex_normals[5].fill(NAN);  // the Jacobian still says the vertex has a normal
+  expect_only_vertex_5_fails(m, "NaN normal with a finite Jacobian");
+  m = good;
+  m.vertex_jacobians[5][2][3] += 0.1;  // J_z no longer orthogonal to n
+  expect_only_vertex_5_fails(m, "Jacobian not orthogonal to the normal");
+}
+
+TEST(VertexNormals, UnitButWrongNormalFailsTheFacetAngle) {
+  // A unit normal that is no normal of the space here: 40 degrees off, turned in the (x, w)
+  // plane. With the Jacobians dropped only the angle to the tets' R^4 normals can catch it.
+  SpaceMesh m = curved_graph_grid(3);
+  m.vertex_jacobians.clear();
+  const Vec4 n = m.vertex_normals[5];
+  const double a = 40 * M_PI / 180;
+  m.vertex_normals[5] = normalized(Vec4{n[0] * std::cos(a) - n[3] * std::sin(a), n[1], n[2],
+                                        n[0] * std::sin(a) + n[3] * std::cos(a)});
+  expect_only_vertex_5_fails(m, "normal turned by 40 degrees");
+}
+
+TEST(VertexNormals, WrongCountIsReported) {
+  SpaceMesh m = curved_graph_grid(2);
+  m.vertex_normals.pop_back();
+  const CheckResult& c = result(check_mesh(m), "vertex_normals");
+  EXPECT_FALSE(c.passed());
+  EXPECT_NE(c.note.find("for " + std::to_string(m.chart.size()) + " vertices"), std::string::npos)
+      << c.note;
+}
+
 }  // namespace
 }  // namespace spacemesh

@@ -6,9 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <queue>
 
+#include "spacemesh/meshing/checks.h"
 #include "spacemesh/meshing/embedding.h"
+#include "spacemesh/meshing/smooth_data.h"
 #include "spacemesh/util/error.h"
 
 namespace spacemesh {
@@ -72,13 +76,12 @@ TEST_P(BuiltinSpaces, GenerateAndPassEveryCheckAtTwoResolutions) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Spaces, BuiltinSpaces,
-                         ::testing::Values(Case{"flat", 0.05, 0.01, false},
-                                           Case{"blackhole", 3.0, 1.8, true},
-                                           Case{"wormhole", 3.0, 1.8, true},
-                                           Case{"hypercone", 0.02, 0.005, false},
-                                           Case{"expr", 0.05, 0.01, false}),
-                         [](const auto& param_info) { return std::string(param_info.param.space); });
+INSTANTIATE_TEST_SUITE_P(
+    Spaces, BuiltinSpaces,
+    ::testing::Values(Case{"flat", 0.05, 0.01, false}, Case{"blackhole", 3.0, 1.8, true},
+                      Case{"wormhole", 3.0, 1.8, true}, Case{"hypercone", 0.02, 0.005, false},
+                      Case{"expr", 0.05, 0.01, false}),
+    [](const auto& param_info) { return std::string(param_info.param.space); });
 
 TEST(Flat, EveryWIsZeroAndBoxIsCovered) {
   SpaceSpec spec;
@@ -166,6 +169,114 @@ TEST(Tolerance, MeetsItsBoundWithFewerTetsThanUniformRefinement) {
   const GenerateResult u = generate(uniform);
   EXPECT_GE(u.mesh.tets.size(), a.mesh.tets.size());
   EXPECT_GT(u.max_deviation, tolerance);
+}
+
+// The distance from a point (rho, w) of a meridian half-plane to the Flamm paraboloid
+// r = rs + w^2 / (4 rs), w >= 0 (rs = 1), by direct minimisation of the squared distance
+// D(t) = (1 + t^2/4 - rho)^2 + (t - w)^2 over the curve's height t: a scan in steps of 0.1 (the
+// shell reaches t = 6), then Newton steps on D'. Independent of the generator's formula.
+double distance_to_flamm(double rho, double w) {
+  auto squared = [&](double t) {
+    const double dr = 1 + t * t / 4 - rho, dw = t - w;
+    return dr * dr + dw * dw;
+  };
+  double t = 0;
+  for (double scan = 0; scan <= 8; scan += 0.1)
+    if (squared(scan) < squared(t)) t = scan;
+  for (int step = 0; step < 30; ++step) {
+    const double dr = 1 + t * t / 4 - rho;
+    const double half_slope = dr * t / 2 + (t - w);        // D'(t) / 2
+    const double half_curvature = t * t / 4 + dr / 2 + 1;  // D''(t) / 2
+    if (half_curvature <= 0) break;
+    t = std::max(0.0, t - half_slope / half_curvature);
+  }
+  return std::sqrt(squared(t));
+}
+
+// The tolerance bounds the first-order normal distance |(X(p) - L(p)) . n(p)| at 31 lattice
+// samples per tet. On the black hole that tracks the true distance from the linear tet to the
+// embedded space (the Flamm paraboloid, smooth at the horizon where w's slope is infinite),
+// measured here at the same samples: at tolerance 0.2 the first-order figure is never more than
+// 6e-4 below the true distance (and up to 0.012 above it), so the bound holds as stated.
+TEST(Tolerance, NormalDistanceTracksTheTrueDistanceOnTheBlackHole) {
+  SpaceSpec spec;
+  spec.space = "blackhole";
+  spec.resolution.tolerance = 0.2;
+  const GenerateResult a = generate(spec);
+  const std::vector<double> first_order = tet_deviations(a.mesh, space_embedding(spec));
+  double worst_excess = 0, worst_shortfall = 0, largest_true = 0;
+  for (size_t t = 0; t < a.mesh.tets.size(); ++t) {
+    const Tet& tet = a.mesh.tets[t];
+    double true_distance = 0;
+    for (int i = 0; i <= 4; ++i)
+      for (int j = 0; i + j <= 4; ++j)
+        for (int k = 0; i + j + k <= 4; ++k) {
+          const int l = 4 - i - j - k;
+          if (std::max({i, j, k, l}) == 4) continue;
+          const double weight[4] = {i / 4.0, j / 4.0, k / 4.0, l / 4.0};
+          Vec4 linear{0, 0, 0, 0};
+          for (int n = 0; n < 4; ++n)
+            for (int c = 0; c < 4; ++c) linear[c] += weight[n] * a.mesh.embedding[tet[n]][c];
+          const double rho =
+              std::sqrt(linear[0] * linear[0] + linear[1] * linear[1] + linear[2] * linear[2]);
+          true_distance = std::max(true_distance, distance_to_flamm(rho, linear[3]));
+        }
+    largest_true = std::max(largest_true, true_distance);
+    worst_excess = std::max(worst_excess, true_distance - first_order[t]);
+    worst_shortfall = std::max(worst_shortfall, first_order[t] - true_distance);
+  }
+  std::printf(
+      "tolerance 0.2: %zu tets; largest true distance %.4f; true - first order up to "
+      "%.4f, first order - true up to %.4f\n",
+      a.mesh.tets.size(), largest_true, worst_excess, worst_shortfall);
+  EXPECT_LE(largest_true, 0.2 * 1.1);
+  EXPECT_LE(worst_excess, 0.02);
+}
+
+// The vertex_normals check on the built-in curved spaces with their exact normals: for the graphs
+// w = f(r) n = (-f'(r) r^, 1) / sqrt(1 + f'^2), which for the black hole (rs = 1) is
+// (-sqrt(1/r) r^, sqrt((r - 1)/r)), finite at the horizon where f' is not (so no Jacobian there);
+// for the wormhole the normal of the Jacobian by central differences. Exact data must pass, and
+// the printed angle shows how far below the 30 degree bound valid meshes stay. Coarse meshes
+// here; SPACEMESH_NORMALS_AT_DEFAULT_RESOLUTION=1 measures the default resolutions instead (the
+// figures in README's "Checks").
+TEST(VertexNormals, BuiltinSpacesWithTheirOwnNormalsPassTheCheck) {
+  const bool default_resolution = std::getenv("SPACEMESH_NORMALS_AT_DEFAULT_RESOLUTION") != nullptr;
+  for (const std::string name : {"blackhole", "wormhole", "hypercone"}) {
+    SpaceSpec spec;
+    spec.space = name;
+    if (!default_resolution) spec.resolution.max_edge = 4.0;
+    GenerateOptions options;
+    options.quiet = true;
+    options.run_checks = false;
+    SpaceMesh mesh = generate_space(spec, options).mesh;
+    const Embedding embedding = space_embedding(spec);
+    mesh.vertex_normals.clear();
+    mesh.vertex_jacobians.clear();
+    for (const Vec3& p : mesh.chart) {
+      const double r = norm3(p);
+      const Vec3 radial{p[0] / r, p[1] / r, p[2] / r};
+      if (name == "blackhole") {
+        const double at = std::max(r, 1.0);  // points TetGen left inside the horizon sphere
+        const double a = std::sqrt(1 / at), b = std::sqrt((at - 1) / at);
+        mesh.vertex_normals.push_back({-a * radial[0], -a * radial[1], -a * radial[2], b});
+      } else if (name == "hypercone") {  // w = k r, k = 1
+        const double c = 1 / std::sqrt(2.0);
+        mesh.vertex_normals.push_back({-c * radial[0], -c * radial[1], -c * radial[2], c});
+      } else {
+        const std::array<Vec4, 3> j = embedding_jacobian(embedding, p);
+        mesh.vertex_jacobians.push_back(j);
+        mesh.vertex_normals.push_back(hyperplane_normal(j[0], j[1], j[2]));
+      }
+    }
+    const CheckReport report = check_mesh(mesh);
+    for (const CheckResult& r : report.results)
+      if (r.name == "vertex_normals") {
+        std::printf("%s, %zu tets: %s\n", name.c_str(), mesh.tets.size(), r.note.c_str());
+        EXPECT_TRUE(r.applicable && r.passed()) << name << ": " << r.note;
+      }
+    EXPECT_TRUE(report.passed()) << name << "\n" << report.summary();
+  }
 }
 
 TEST(Expr, FullMapAndParameters) {

@@ -13,6 +13,9 @@ endfunction()
 spacemesh_tracer_test(test_walk_kernel)
 spacemesh_tracer_test(test_flat_space)
 spacemesh_tracer_test(test_bases_file)
+# A committed version-1 file (written before the smooth data), to prove old files still load.
+target_compile_definitions(test_bases_file PRIVATE
+                           SPACEMESH_VERSION1_BASES="${CMAKE_CURRENT_SOURCE_DIR}/data/version1_flat_tiny.bases")
 spacemesh_tracer_test(test_opencl)
 spacemesh_tracer_test(test_blackhole)
 spacemesh_tracer_test(test_render)

@@ -1,13 +1,17 @@
 // The .bases file: round trip, and rejection of corrupt files with errors that name the problem.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
-#include "spacemesh/util/error.h"
+#include "spacemesh/meshing/embedding.h"
+#include "spacemesh/meshing/smooth_data.h"
 #include "spacemesh/tracer/bases.h"
+#include "spacemesh/util/error.h"
 #include "test_meshes.h"
 
 namespace spacemesh::test {
@@ -32,6 +36,17 @@ class BasesFile : public ::testing::Test {
       if (top) f.boundary_id = 1;
     }
     space.metadata.space = "bumpy";
+    // The smooth data of the same graph (Jacobian by central differences), with one vertex
+    // marked as having no smooth normal.
+    Embedding bumpy;
+    bumpy.map = bumpy_embedding;
+    for (const Vec3& p : space.chart) {
+      const std::array<Vec4, 3> j = embedding_jacobian(bumpy, p);
+      space.vertex_jacobians.push_back(j);
+      space.vertex_normals.push_back(hyperplane_normal(j[0], j[1], j[2]));
+    }
+    space.vertex_normals[kVertexWithoutNormal].fill(NAN);
+    for (Vec4& column : space.vertex_jacobians[kVertexWithoutNormal]) column.fill(NAN);
     packed_ = pack_bases(space);
     path_ = (dir_ / "mesh.bases").string();
     write_bases_file(packed_, path_);
@@ -82,6 +97,7 @@ class BasesFile : public ::testing::Test {
     }
   }
 
+  static constexpr size_t kVertexWithoutNormal = 6;
   fs::path dir_;
   std::string path_;
   PackedMesh packed_;
@@ -109,6 +125,17 @@ TEST_F(BasesFile, RoundTripKeepsEverything) {
   EXPECT_EQ(back.embedding, packed_.embedding);
   EXPECT_EQ(back.boundary_names, packed_.boundary_names);
   EXPECT_EQ(back.space, "bumpy");
+  ASSERT_EQ(back.vertex_normals.size(), packed_.chart.size());
+  ASSERT_EQ(back.vertex_jacobians.size(), packed_.chart.size());
+  for (size_t v = 0; v < packed_.chart.size(); ++v) {
+    if (v == kVertexWithoutNormal) {
+      EXPECT_TRUE(std::isnan(back.vertex_normals[v][0]) &&
+                  std::isnan(back.vertex_jacobians[v][2][3]));
+      continue;
+    }
+    EXPECT_EQ(back.vertex_normals[v], packed_.vertex_normals[v]) << v;
+    EXPECT_EQ(back.vertex_jacobians[v], packed_.vertex_jacobians[v]) << v;
+  }
   int top_faces = 0;
   for (int32_t id : back.face_boundary) top_faces += id == 1;
   EXPECT_EQ(top_faces, 2 * 3 * 3);
@@ -187,6 +214,91 @@ TEST_F(BasesFile, BadIndicesAreRejectedEvenWithAValidChecksum) {
     write_bytes(bad);
     expect_error_containing("does not match");
   }
+}
+
+// Version 2's smooth data: sections 8 (normals) and 9 (Jacobians), flagged in the header word at
+// byte 48.
+TEST_F(BasesFile, NonUnitNormalIsRejectedByVertex) {
+  std::string bad = read_bytes();
+  const size_t normals = section_offset(bad, 8);
+  ASSERT_GT(normals, 0u);
+  const double doubled_w = 2.0 * packed_.vertex_normals[3][3];
+  std::memcpy(&bad[normals + 3 * 32 + 3 * 8], &doubled_w, 8);  // little-endian host, as the writer
+  reseal(bad);
+  write_bytes(bad);
+  expect_error_containing("vertex 3: the normal is not unit");
+}
+
+TEST_F(BasesFile, NormalNotOrthogonalToTheJacobianIsRejected) {
+  std::string bad = read_bytes();
+  const size_t jacobians = section_offset(bad, 9);
+  ASSERT_GT(jacobians, 0u);
+  const double tilted = packed_.vertex_jacobians[2][1][3] + 0.25;  // J_y's w component
+  std::memcpy(&bad[jacobians + 2 * 96 + 1 * 32 + 3 * 8], &tilted, 8);
+  reseal(bad);
+  write_bytes(bad);
+  expect_error_containing("vertex 2: the normal is not orthogonal to the Jacobian column J_y");
+}
+
+TEST_F(BasesFile, PartlyNaNNormalIsRejected) {
+  std::string bad = read_bytes();
+  const size_t normals = section_offset(bad, 8);
+  const double nan = NAN;
+  std::memcpy(&bad[normals + 4 * 32 + 8], &nan, 8);
+  reseal(bad);
+  write_bytes(bad);
+  expect_error_containing("vertex 4: the normal mixes NaN");
+}
+
+TEST_F(BasesFile, SmoothDataFlagsMustMatchTheSections) {
+  const std::string good = read_bytes();
+  ASSERT_EQ(u64_at(good, 48), 3u);  // normals and Jacobians
+  std::string bad = good;
+  bad[48] = 1;  // Jacobians present but not flagged
+  reseal(bad);
+  write_bytes(bad);
+  expect_error_containing("section vertex_jacobians is present but not flagged");
+  bad = good;
+  bad[48] = 7;
+  reseal(bad);
+  write_bytes(bad);
+  expect_error_containing("unknown flags 7");
+}
+
+TEST_F(BasesFile, FileWithoutSmoothDataLoadsWithEmptyArrays) {
+  PackedMesh plain = packed_;
+  plain.vertex_normals.clear();
+  plain.vertex_jacobians.clear();
+  write_bases_file(plain, path_);
+  std::string bytes = read_bytes();
+  EXPECT_EQ(u64_at(bytes, 48), 0u);
+  EXPECT_EQ(section_offset(bytes, 8), 0u);
+  EXPECT_TRUE(read_bases_file(path_).vertex_normals.empty());
+  // The same bytes as version 1 wrote them: version 1, and the flags word reserved as zero.
+  bytes[8] = 1;
+  reseal(bytes);
+  write_bytes(bytes);
+  const PackedMesh back = read_bases_file(path_);
+  EXPECT_TRUE(back.vertex_normals.empty());
+  EXPECT_TRUE(back.vertex_jacobians.empty());
+  EXPECT_EQ(back.embedding, packed_.embedding);
+}
+
+TEST(BasesVersion1, CommittedVersion1FileLoads) {
+  std::ifstream in(SPACEMESH_VERSION1_BASES, std::ios::binary);
+  std::string head(12, '\0');
+  in.read(head.data(), 12);
+  ASSERT_EQ(head[8], 1) << "the committed file must stay a version-1 file";
+  const PackedMesh m = read_bases_file(SPACEMESH_VERSION1_BASES);
+  EXPECT_GT(m.tet_count(), 0u);
+  EXPECT_TRUE(m.vertex_normals.empty());
+  EXPECT_TRUE(m.vertex_jacobians.empty());
+}
+
+TEST(BasesPacking, SmoothDataOfTheWrongSizeIsRefused) {
+  SpaceMesh m = grid_mesh({0, 0, 0}, {1, 1, 1}, {1, 1, 1}, bumpy_embedding);
+  m.vertex_normals.assign(m.chart.size() - 1, Vec4{0, 0, 0, 1});
+  EXPECT_THROW(pack_bases(m), Error);
 }
 
 TEST(BasesPacking, DegenerateTetsAndBrokenNeighboursAreErrors) {

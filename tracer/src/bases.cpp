@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "spacemesh/meshing/smooth_data.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/parallel.h"
 #include "walk_host.h"
@@ -128,6 +129,8 @@ PackedMesh pack_bases(const SpaceMesh& mesh) {
   packed.tets = mesh.tets;
   packed.chart = mesh.chart;
   packed.embedding = mesh.embedding;
+  packed.vertex_normals = mesh.vertex_normals;
+  packed.vertex_jacobians = mesh.vertex_jacobians;
   packed.boundary_names = mesh.boundary_names;
   packed.space = mesh.metadata.space;
   packed.bases.resize(tet_count * kBasesPerTet);
@@ -208,6 +211,18 @@ void validate_packed_structure(const PackedMesh& packed, const std::string& sour
     fail(std::to_string(vertex_count) + " chart positions but " +
          std::to_string(packed.embedding.size()) + " embedding positions");
   if (tet_count == 0) fail("the mesh has no tets");
+  if (!packed.vertex_normals.empty() && packed.vertex_normals.size() != vertex_count)
+    fail(std::to_string(packed.vertex_normals.size()) + " vertex normals for " +
+         std::to_string(vertex_count) + " vertices (need one per vertex, or none)");
+  if (!packed.vertex_jacobians.empty() && packed.vertex_jacobians.size() != vertex_count)
+    fail(std::to_string(packed.vertex_jacobians.size()) + " vertex Jacobians for " +
+         std::to_string(vertex_count) + " vertices (need one per vertex, or none)");
+  for (size_t p = 0; p < packed.vertex_normals.size() || p < packed.vertex_jacobians.size(); ++p) {
+    const std::string problem = vertex_smooth_data_problem(
+        packed.vertex_normals.empty() ? nullptr : &packed.vertex_normals[p],
+        packed.vertex_jacobians.empty() ? nullptr : &packed.vertex_jacobians[p]);
+    if (!problem.empty()) fail("vertex " + std::to_string(p) + ": " + problem);
+  }
   if (tet_count * kBasesPerTet > static_cast<size_t>(INT32_MAX))
     fail("too many tets for 32-bit base indices");
   for (size_t p = 0; p < vertex_count; ++p) {

@@ -1,5 +1,6 @@
 // The .bases file: see docs/bases_format.md. Every multi-byte value is encoded little-endian
 // explicitly, so files are portable whatever the host byte order.
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -7,14 +8,19 @@
 
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/vtu_io.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/bases.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'M', 'B', 'A', 'S', 'E', 'S', '\0'};
-constexpr uint32_t kVersion = 1;
+// Version 2 adds the per-vertex smooth data (sections 8 and 9, flagged in the header); version 1
+// files, without it, still load.
+constexpr uint32_t kVersion = 2;
+constexpr uint32_t kOldestVersion = 1;
+constexpr uint64_t kFlagVertexNormals = 1;
+constexpr uint64_t kFlagVertexJacobians = 2;
 constexpr size_t kHeaderSize = 64;
 constexpr size_t kSectionEntrySize = 24;
 constexpr size_t kTrailerSize = 8;
@@ -28,6 +34,8 @@ enum SectionId : uint32_t {
   kSectionEmbedding = 5,
   kSectionBoundaryNames = 6,
   kSectionMetadata = 7,
+  kSectionVertexNormals = 8,
+  kSectionVertexJacobians = 9,
 };
 
 constexpr size_t kBaseRecordSize = 6 * 8 + 4 * 4;
@@ -191,6 +199,25 @@ void write_bases_file(const PackedMesh& packed, const std::string& path) {
   }
   add(kSectionBoundaryNames, 1, encode_strings(packed.boundary_names));
   add(kSectionMetadata, 1, encode_strings({"space=" + packed.space}));
+  static_assert(sizeof(std::array<Vec4, 3>) == 96, "Jacobian record");
+  uint64_t flags = 0;
+  if (!packed.vertex_normals.empty()) {
+    ByteWriter w;
+    w.records(packed.vertex_normals, [](ByteWriter& out, const Vec4& n) {
+      for (double x : n) out.f64(x);
+    });
+    add(kSectionVertexNormals, 32, std::move(w.bytes()));
+    flags |= kFlagVertexNormals;
+  }
+  if (!packed.vertex_jacobians.empty()) {
+    ByteWriter w;
+    w.records(packed.vertex_jacobians, [](ByteWriter& out, const std::array<Vec4, 3>& j) {
+      for (const Vec4& column : j)
+        for (double x : column) out.f64(x);
+    });
+    add(kSectionVertexJacobians, 96, std::move(w.bytes()));
+    flags |= kFlagVertexJacobians;
+  }
 
   ByteWriter out;
   size_t total = kHeaderSize + kSectionEntrySize * sections.size() + kTrailerSize;
@@ -204,7 +231,7 @@ void write_bases_file(const PackedMesh& packed, const std::string& path) {
   out.u64(packed.boundary_names.size());
   const size_t file_size_at = out.size();
   out.u64(0);  // file size, patched below
-  out.u64(0);  // reserved
+  out.u64(flags);
   out.u64(0);  // reserved
   uint64_t offset = kHeaderSize + kSectionEntrySize * sections.size();
   for (auto& [section, payload] : sections) {
@@ -242,20 +269,26 @@ PackedMesh read_bases_file(const std::string& path) {
     fail("not a .bases file (bad magic number)");
   ByteReader header(bytes, sizeof kMagic);
   const uint32_t version = header.u32();
-  if (version != kVersion)
+  if (version < kOldestVersion || version > kVersion)
     fail("unsupported .bases version " + std::to_string(version) + " (this build reads " +
-         std::to_string(kVersion) + ")");
+         std::to_string(kOldestVersion) + " to " + std::to_string(kVersion) + ")");
   const uint32_t section_count = header.u32();
   const uint64_t tet_count = header.u64();
   const uint64_t vertex_count = header.u64();
   const uint64_t name_count = header.u64();
   const uint64_t file_size = header.u64();
+  // Version 1 wrote zeros here; version 2 flags the optional smooth-data sections.
+  const uint64_t flags = version >= 2 ? header.u64() : 0;
   if (file_size != bytes.size())
     fail("header says " + std::to_string(file_size) + " bytes but the file has " +
          std::to_string(bytes.size()) + " (truncated or extended)");
   const uint64_t stored_checksum = ByteReader(bytes, bytes.size() - kTrailerSize).u64();
   if (fnv1a64(bytes.data(), bytes.size() - kTrailerSize) != stored_checksum)
     fail("checksum mismatch: the file is corrupt");
+  if (flags & ~(kFlagVertexNormals | kFlagVertexJacobians))
+    fail("unknown flags " + std::to_string(flags) +
+         " in the header (this build knows 1: vertex "
+         "normals, 2: vertex Jacobians)");
   if (section_count > kMaxSections)
     fail("implausible section count " + std::to_string(section_count));
   const uint64_t table_end = kHeaderSize + kSectionEntrySize * uint64_t{section_count};
@@ -353,6 +386,30 @@ PackedMesh read_bases_file(const std::string& path) {
   if (packed.boundary_names.size() != name_count)
     fail("header says " + std::to_string(name_count) + " boundary names, section has " +
          std::to_string(packed.boundary_names.size()));
+  auto flagged_section = [&](uint64_t flag, uint32_t id, const char* name) {
+    const bool present =
+        std::any_of(table.begin(), table.end(), [&](const Section& s) { return s.id == id; });
+    if (present != ((flags & flag) != 0))
+      fail(std::string("section ") + name +
+           (present ? " is present but not flagged in the header"
+                    : " is flagged in the header but missing"));
+    return present;
+  };
+  if (flagged_section(kFlagVertexNormals, kSectionVertexNormals, "vertex_normals")) {
+    packed.vertex_normals.resize(vertex_count);
+    read_records(find(kSectionVertexNormals, 32, vertex_count, "vertex_normals"),
+                 packed.vertex_normals, [](ByteReader& r, Vec4& n) {
+                   for (double& x : n) x = r.f64();
+                 });
+  }
+  if (flagged_section(kFlagVertexJacobians, kSectionVertexJacobians, "vertex_jacobians")) {
+    packed.vertex_jacobians.resize(vertex_count);
+    read_records(find(kSectionVertexJacobians, 96, vertex_count, "vertex_jacobians"),
+                 packed.vertex_jacobians, [](ByteReader& r, std::array<Vec4, 3>& j) {
+                   for (Vec4& column : j)
+                     for (double& x : column) x = r.f64();
+                 });
+  }
   for (const Section& s : table) {
     if (s.id != kSectionMetadata) continue;
     for (const std::string& entry : read_strings(s, "metadata"))

@@ -52,6 +52,17 @@ ProgressCallback progress_printer(std::ostream& log, const std::string& what) {
   };
 }
 
+// Loads a mesh for tracing and says, in one line, when it carries no vertex normals (a version-1
+// .bases file): its rays then follow the flat model whatever is asked.
+PackedMesh load_mesh_for_tracing(const std::string& path, std::ostream& log) {
+  PackedMesh mesh = load_tracer_mesh(path);
+  if (mesh.vertex_normals.empty())
+    log << "spacetrace: " << path
+        << " carries no vertex normals (a version-1 .bases file, or a .vtu without them): flat "
+           "geodesics will be used\n";
+  return mesh;
+}
+
 nlohmann::ordered_json boundary_label(const PackedMesh& mesh, int32_t id) {
   if (id >= 0 && static_cast<size_t>(id) < mesh.boundary_names.size() &&
       !mesh.boundary_names[id].empty())
@@ -150,7 +161,7 @@ void run_render(const RenderCommand& command, std::ostream& log) {
                  "a " + std::to_string(size.width) + "x" + std::to_string(size.height) + " frame",
                  "use a smaller --size");
 
-  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const PackedMesh mesh = load_mesh_for_tracing(command.mesh, log);
   const PointLocator locator(mesh);
   const Camera camera(mesh, locator, spec);
   auto walker = make_walker(mesh, command.device, precision, [&log](const std::string& notice) {
@@ -224,7 +235,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
   }
 
-  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const PackedMesh mesh = load_mesh_for_tracing(command.mesh, log);
   const PointLocator locator(mesh);
   std::vector<RayStart> starts;
   std::vector<int> start_of(requests.size(), -1);  // index into starts, or -1 for outside/zero
@@ -264,7 +275,7 @@ void run_path(const PathCommand& command, std::ostream& log) {
   check_max_steps(command.max_steps);
   const Vec3 from = parse_vec3(command.from, "--from");
   const Vec3 dir = parse_vec3(command.dir, "--dir");
-  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const PackedMesh mesh = load_mesh_for_tracing(command.mesh, log);
   const PointLocator locator(mesh);
   const auto ray = chart_ray(mesh, locator, from, dir);
   if (!ray) throw Error("--from " + command.from + " is outside the mesh (chart coordinates)");

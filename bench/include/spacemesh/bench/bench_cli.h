@@ -6,15 +6,21 @@
 #include <cstdint>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 namespace spacemesh::bench {
 
 struct FidelityCommand {
   int rays = 1000;
   uint64_t seed = 20240605;
-  bool quick = false;       // the ctest's coarse series (seconds, not minutes)
-  bool opencl = true;       // false: skip the OpenCL path even if a platform exists
-  bool json = false;        // print the JSON instead of the markdown table
+  bool quick = false;  // the ctest's coarse series (seconds, not minutes)
+  bool opencl = true;  // false: skip the OpenCL path even if a platform exists
+  bool json = false;   // print the JSON instead of the markdown table
+  // Custom studies: the spaces (empty: both), and series that replace the defaults for each of
+  // them (empty: the default series; skip_*: none).
+  std::vector<std::string> spaces;
+  std::vector<double> uniform, tolerance;
+  bool skip_uniform = false, skip_tolerance = false;
   // Files updated: the generated part of the markdown (between the fidelity markers, the rest
   // of the file is kept) and the JSON copy. Empty: write nothing.
   std::string markdown = "docs/fidelity.md";
@@ -23,12 +29,12 @@ struct FidelityCommand {
 int run_fidelity_command(const FidelityCommand& command, std::ostream& out, std::ostream& log);
 
 struct BenchCommand {
-  bool json = false;          // print one JSON object instead of the table
-  bool quick = false;         // smaller meshes and ray counts (for smoke tests)
-  bool meshing_1m = false;    // also the ~1M-tet meshing case (about a minute of TetGen here)
+  bool json = false;        // print one JSON object instead of the table
+  bool quick = false;       // smaller meshes and ray counts (for smoke tests)
+  bool meshing_1m = false;  // also the ~1M-tet meshing case (about a minute of TetGen here)
   bool opencl = true;
-  std::string markdown;       // if set, update the generated part of this file (performance.md)
-  std::string json_file;      // if set, also write the JSON object there
+  std::string markdown;   // if set, update the generated part of this file (performance.md)
+  std::string json_file;  // if set, also write the JSON object there
 };
 int run_bench_command(const BenchCommand& command, std::ostream& out, std::ostream& log);
 

@@ -1,6 +1,6 @@
 // Header-only CLI11 wiring of the bench subcommands, shared by spacemesh_bench and (once wired)
-// spacetrace: `bench [--json] [--quick] [--meshing-1m] [--no-opencl] [--markdown F] [--json-file F]`
-// and `bench fidelity [--rays N] [--seed S] [--quick] [--no-opencl] [--json] [--markdown F]
+// spacetrace: `bench [--json] [--quick] [--meshing-1m] [--no-opencl] [--markdown F] [--json-file
+// F]` and `bench fidelity [--rays N] [--seed S] [--quick] [--no-opencl] [--json] [--markdown F]
 // [--json-file F]`.
 #pragma once
 
@@ -33,6 +33,13 @@ inline BenchApps add_bench_subcommands(CLI::App& parent, BenchCommand& bench,
   apps.fidelity->add_flag("--quick", fidelity.quick, "coarse series only");
   apps.fidelity->add_flag("!--no-opencl", fidelity.opencl, "skip OpenCL");
   apps.fidelity->add_flag("--json", fidelity.json, "print the JSON instead of the table");
+  apps.fidelity->add_option("--space", fidelity.spaces, "only these spaces (repeatable)");
+  apps.fidelity->add_option("--uniform", fidelity.uniform, "max_edge series for every space")
+      ->delimiter(',');
+  apps.fidelity->add_option("--tolerance", fidelity.tolerance, "tolerance series for every space")
+      ->delimiter(',');
+  apps.fidelity->add_flag("--no-uniform", fidelity.skip_uniform, "no uniform series");
+  apps.fidelity->add_flag("--no-tolerance", fidelity.skip_tolerance, "no tolerance series");
   apps.fidelity->add_option("--markdown", fidelity.markdown, "markdown file to update ('' = none)")
       ->capture_default_str();
   apps.fidelity->add_option("--json-file", fidelity.json_file, "JSON copy ('' = none)")

@@ -2,7 +2,9 @@
 // Layout (see README "File layout of the .vtu"):
 //   points            chart coordinates
 //   cells             VTK_TETRA, positively oriented
-//   point data        "embedding" (4 comps), "w"
+//   point data        "embedding" (4 comps), "w", and where the mesh has them "normal"
+//                     (4 comps) and "jacobian" (12 comps: J_x, then J_y, then J_z), all-NaN
+//                     for a vertex without a smooth normal
 //   cell data         "radius_edge_ratio", "min_dihedral_deg" (in R^4),
 //                     "face_boundary_id" (4 comps: boundary id of local face f, or -1),
 //                     "prism_id" (only for meshes built from prisms)

@@ -19,6 +19,12 @@ struct CheckResult {
   bool passed() const { return violations == 0; }
 };
 
+// The vertex_normals check's bound on the angle between a vertex normal and the R^4 normal of a
+// tet around it. A tet's flat normal differs from the smooth one by about its size times the
+// curvature, so valid meshes stay well below it (README, "Checks", gives the measured angles),
+// while a flipped normal (180 deg) or one of another vertex (far more on curved meshes) exceeds it.
+inline constexpr double kMaxNormalFacetAngleDeg = 30.0;
+
 struct CheckOptions {
   double min_relative_volume = 1e-8;  // R^4 volume / (rms edge)^3, normalised so regular = 1
   size_t max_offenders = 10;

@@ -14,6 +14,8 @@ namespace spacemesh {
 // A chart -> R^4 map. `linear` lets refinement skip the deviation test for affine maps.
 struct Embedding {
   std::function<Vec4(const Vec3&)> map;
+  // d map / d chart at a chart point (columns for x, y, z); empty: central differences of `map`.
+  std::function<std::array<Vec4, 3>(const Vec3&)> jacobian;
   bool linear = false;
   // Whether `map` may be called from several threads at once (built-in formulas: yes; muparser
   // expressions keep evaluation state in the parser: no). Per-vertex and per-tet passes over the

@@ -15,28 +15,28 @@
 namespace spacemesh {
 
 struct Resolution {
-  double max_volume = 0;   // chart volume bound per tet (TetGen -a); 0 = none
-  double quality = 1.5;    // TetGen radius-edge bound (-q); 0 = no quality refinement
+  double max_volume = 0;     // chart volume bound per tet (TetGen -a); 0 = none
+  double quality = 1.5;      // TetGen radius-edge bound (-q); 0 = no quality refinement
   double min_dihedral = 10;  // TetGen minimum dihedral angle in degrees (-q R/D), against slivers
-  double max_edge = 0;     // bound on every tet's longest edge, measured in R^4; 0 = none
-  double tolerance = 0;    // bound on embedding vs linear interpolation, in R^4; 0 = none
+  double max_edge = 0;       // bound on every tet's longest edge, measured in R^4; 0 = none
+  double tolerance = 0;      // bound on embedding vs linear interpolation, in R^4; 0 = none
   int sphere_subdivisions = -1;  // icosphere level for ball/shell boundaries; -1 = from sizes
   int max_refine_passes = 20;
 };
 
 // A space as a user specifies it, on the command line or in a TOML spec file.
 struct SpaceSpec {
-  std::string space = "flat";  // see list_spaces()
+  std::string space = "flat";                // see list_spaces()
   std::map<std::string, double> parameters;  // space parameters, e.g. rs, r_in, r_out, k
-  std::string domain;          // "box:...", "ball:R", "shell:R0,R1"; empty = the space's default
-  std::string w_expression;    // expr/surfaces: w = f(x,y,z,r; params)
+  std::string domain;        // "box:...", "ball:R", "shell:R0,R1"; empty = the space's default
+  std::string w_expression;  // expr/surfaces: w = f(x,y,z,r; params)
   std::vector<std::string> map_expressions;  // expr: four expressions for (X,Y,Z,W) instead
-  std::string outer_surface;   // surfaces: file of the outer boundary
+  std::string outer_surface;                 // surfaces: file of the outer boundary
   std::vector<std::string> inner_surfaces;   // surfaces: files of holes
   Resolution resolution;
   // Extrusion recipes (meshing/extrude.h) read these; others ignore them.
   int steps = 0;
-  std::string spacing;         // "linear" | "quadratic"
+  std::string spacing;  // "linear" | "quadratic"
   int subdivisions = -1;
 };
 
@@ -61,7 +61,8 @@ std::string spaces_help_text();  // every space with its parameters, for --help
 
 // Sets one parameter from "NAME=VALUE" (VALUE a finite number). A missing NAME or '=' is a usage
 // error, a VALUE that is not a finite number invalid input; both name `option` and the text.
-void set_parameter(SpaceSpec& spec, const std::string& name_equals_value, const std::string& option);
+void set_parameter(SpaceSpec& spec, const std::string& name_equals_value,
+                   const std::string& option);
 
 struct GenerateOptions {
   bool quiet = false;
@@ -80,7 +81,7 @@ struct GenerateResult {
   CheckReport checks;
   double tetgen_seconds = 0;    // time inside TetGen
   double overhead_seconds = 0;  // everything else: domain, lift, refinement bookkeeping
-  double max_deviation = 0;     // achieved max |embedding - linear interpolation| (sampled)
+  double max_deviation = 0;     // achieved max normal distance of the tets from the space
   int refine_passes = 0;
 };
 
@@ -94,7 +95,9 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
 struct Embedding;
 Embedding space_embedding(const SpaceSpec& spec);
 
-// Max sampled deviation of the embedding from each tet's linear interpolation, per tet.
+// Per tet, the largest distance of its linear interpolation from the embedded space, measured
+// along the space's normal (to first order) at lattice samples inside the tet: what the
+// tolerance bounds.
 std::vector<double> tet_deviations(const SpaceMesh& mesh, const Embedding& embedding);
 
 // TOML spec files (toml++). Unknown keys, wrong types and missing values name the key.
