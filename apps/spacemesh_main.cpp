@@ -11,11 +11,11 @@
 #include "spacemesh/io/reports.h"
 #include "spacemesh/io/surface_io.h"
 #include "spacemesh/io/vtu_io.h"
-#include "spacemesh/util/error.h"
-#include "spacemesh/util/limits.h"
 #include "spacemesh/meshing/mesh_info.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/bases.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/limits.h"
 
 using namespace spacemesh;
 

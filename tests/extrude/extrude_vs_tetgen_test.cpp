@@ -109,15 +109,15 @@ BuiltMesh build(const SpaceSpec& spec) {
   return out;
 }
 
-// TetGen with error-driven refinement: the embedding tolerance crowds tets at the horizon, where
-// w = 2 sqrt(rs (r - rs)) has an infinite slope, much as the extrusion's quadratic spacing crowds
-// its layers there.
+// TetGen with error-driven refinement: the tolerance on the tets' normal distance from Flamm's
+// paraboloid refines where it bends most, near the horizon, much as the extrusion's quadratic
+// spacing crowds its layers there. Tolerance 0.05 gives a tet count comparable to the extrusion's.
 const BuiltMesh& tetgen_blackhole() {
   static const BuiltMesh mesh = [] {
     SpaceSpec spec;
     spec.space = "blackhole";
     spec.resolution.max_edge = 2;
-    spec.resolution.tolerance = 0.2;
+    spec.resolution.tolerance = 0.05;
     return build(spec);
   }();
   return mesh;

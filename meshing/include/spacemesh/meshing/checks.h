@@ -19,10 +19,11 @@ struct CheckResult {
   bool passed() const { return violations == 0; }
 };
 
-// The vertex_normals check's bound on the angle between a vertex normal and the R^4 normal of a
-// tet around it. A tet's flat normal differs from the smooth one by about its size times the
-// curvature, so valid meshes stay well below it (README, "Checks", gives the measured angles),
-// while a flipped normal (180 deg) or one of another vertex (far more on curved meshes) exceeds it.
+// The vertex_normals check's bound on the angle between a vertex normal and the mesh's normal
+// there (the 3-volume-weighted mean of the R^4 normals of the tets around it). One tet's normal
+// is off the smooth one by about its size times the curvature, up to 103 deg on the default
+// black hole; the mean stays within 19 deg on the built-in spaces (README, "Checks"), while a
+// flipped normal (180 deg) or a garbage one (about 90 deg) exceeds the bound.
 inline constexpr double kMaxNormalFacetAngleDeg = 30.0;
 
 struct CheckOptions {
