@@ -23,7 +23,9 @@ print(f"{path}: {len(tets)} tets, all positive (min volume {volumes.min():.3g}),
 # The smooth data, where the file has it: "normal" (4 components) and "jacobian" (12: J_x, J_y,
 # J_z). Rows that are all NaN mark vertices without a smooth normal; every other normal must be
 # unit, orthogonal to its Jacobian's columns, oriented with them (det(J_x, J_y, J_z, n) > 0), and
-# within 30 degrees of the R^4 normal of every tet around it (computed here from the embedding).
+# within 30 degrees of the mesh's own normal there: the 3-volume-weighted mean of the R^4 normals
+# of the tets around it (one tet's normal may be far more off on a valid coarse mesh), computed
+# here from the embedding alone.
 if "normal" in mesh.point_data:
     n = mesh.point_data["normal"]
     assert n.shape == (len(p), 4), f"{path}: normal has shape {n.shape}"
@@ -48,12 +50,14 @@ if "normal" in mesh.point_data:
     facet = np.linalg.svd(edges)[2][:, 3, :]
     sign = np.sign(np.linalg.det(np.concatenate([edges, facet[:, None, :]], axis=1)))
     facet *= sign[:, None]
-    worst = 0.0
+    volumes = np.sqrt(np.maximum(np.linalg.det(np.einsum("tik,tjk->tij", edges, edges)), 0)) / 6
+    mean = np.zeros((len(p), 4))
     for k in range(4):
-        v = tets[:, k]
-        ok = defined[v]
-        cosines = np.clip(np.einsum("tk,tk->t", facet[ok], n[v[ok]]), -1, 1)
-        worst = max(worst, float(np.degrees(np.arccos(cosines)).max(initial=0)))
-    assert worst <= 30, f"{path}: a vertex normal is {worst:.1f} deg from an incident tet's normal"
+        np.add.at(mean, tets[:, k], facet * volumes[:, None])
+    lengths = np.linalg.norm(mean, axis=1)
+    ok = defined & (lengths > 0)
+    cosines = np.clip(np.einsum("vk,vk->v", mean[ok] / lengths[ok][:, None], n[ok]), -1, 1)
+    worst = float(np.degrees(np.arccos(cosines)).max(initial=0))
+    assert worst <= 30, f"{path}: a vertex normal is {worst:.1f} deg from the mesh's normal there"
     print(f"{path}: {int(defined.sum())} vertex normals, {int(undefined.sum())} undefined, "
-          f"largest angle to a tet's normal {worst:.2f} deg")
+          f"largest angle to the mesh's normal {worst:.2f} deg")

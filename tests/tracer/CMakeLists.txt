@@ -26,7 +26,8 @@ add_executable(test_spacetrace_cli test_spacetrace_cli.cpp)
 target_link_libraries(test_spacetrace_cli PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
                       spacemesh_warnings nlohmann_json::nlohmann_json OpenEXR::OpenEXR
                       GTest::gtest_main)
-target_compile_definitions(test_spacetrace_cli PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>")
+target_compile_definitions(test_spacetrace_cli PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>"
+                           SPACEMESH_VERSION1_BASES="${CMAKE_CURRENT_SOURCE_DIR}/data/version1_flat_tiny.bases")
 add_dependencies(test_spacetrace_cli spacetrace)
 gtest_discover_tests(test_spacetrace_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "tracer;cli")
 

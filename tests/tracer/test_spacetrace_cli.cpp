@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -65,6 +66,42 @@ class SpacetraceCli : public ::testing::Test {
   static std::string file(const std::string& name) { return "'" + (*dir_ / name).string() + "'"; }
   static inline fs::path* dir_ = nullptr;
 };
+
+std::string last_stderr() {
+  std::ifstream in("/tmp/spacetrace_cli_stderr");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A mesh without vertex normals (a version-1 .bases file) still traces, with a one-line notice
+// that flat geodesics will be used; a version-2 file that carries them gets no notice.
+TEST_F(SpacetraceCli, MeshWithoutNormalsTracesWithANoticeOfFlatGeodesics) {
+  const std::string notice = "carries no vertex normals";
+  ASSERT_EQ(spacetrace("ray '" + std::string(SPACEMESH_VERSION1_BASES) +
+                       "' --from 0.5,0.5,0.5 --dir 1,0,0 --json")
+                .exit_code,
+            0);
+  const std::string err = last_stderr();
+  EXPECT_NE(err.find(notice), std::string::npos) << err;
+  EXPECT_NE(err.find("flat geodesics will be used"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+
+  SpaceSpec spec;
+  spec.space = "flat";
+  spec.resolution.max_volume = 0.05;
+  GenerateOptions options;
+  options.quiet = true;
+  SpaceMesh mesh = generate_space(spec, options).mesh;
+  mesh.vertex_normals.assign(mesh.chart.size(), Vec4{0, 0, 0, 1});
+  mesh.vertex_jacobians.assign(mesh.chart.size(),
+                               {Vec4{1, 0, 0, 0}, Vec4{0, 1, 0, 0}, Vec4{0, 0, 1, 0}});
+  write_bases_file(mesh, (*dir_ / "smooth.bases").string());
+  ASSERT_EQ(spacetrace("ray " + file("smooth.bases") + " --from 0.5,0.5,0.5 --dir 1,0,0 --json")
+                .exit_code,
+            0);
+  EXPECT_EQ(last_stderr().find(notice), std::string::npos) << last_stderr();
+}
 
 TEST_F(SpacetraceCli, RayJsonReportsTheStraightLineAnswer) {
   for (const char* mesh : {"box.bases", "box.vtu"}) {
