@@ -19,8 +19,8 @@
 namespace spacemesh {
 
 struct VtuWriteOptions {
-  bool compress = false;        // zlib-compress the appended data
-  bool write_quality = true;    // cell data quality arrays
+  bool compress = false;      // zlib-compress the appended data
+  bool write_quality = true;  // cell data quality arrays
 };
 
 void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOptions& options = {});
