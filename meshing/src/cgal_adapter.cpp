@@ -183,6 +183,12 @@ bool surface_inside(const TriangleSurface& inner, const TriangleSurface& outer) 
   return !PMP::do_intersect(inner_mesh, outer_mesh);
 }
 
+bool surfaces_intersect(const TriangleSurface& a, const TriangleSurface& b) {
+  Mesh a_mesh, b_mesh;
+  if (!build_mesh(a, a_mesh) || !build_mesh(b, b_mesh)) return true;
+  return PMP::do_intersect(a_mesh, b_mesh);
+}
+
 Vec3 interior_point(const TriangleSurface& surface) {
   Mesh mesh;
   if (!build_mesh(surface, mesh)) throw Error(surface.source + ": not a closed surface");

@@ -84,10 +84,16 @@ Plc build_plc(const BuiltinSpace& space, const SurfaceLoader& load_surface) {
                       ": the inner surface is not strictly inside the outer "
                       "surface " +
                       d.surface_files[0] + " (it pokes out or touches it)");
-        for (size_t j = 1; j < i; ++j)
+        for (size_t j = 1; j < i; ++j) {
+          // Crossing holes would give TetGen intersecting facets, which it cannot mesh (it
+          // crashed on them), so they are refused here with both names.
+          if (surfaces_intersect(surfaces[i], surfaces[j]))
+            throw Error(d.surface_files[i] + " and " + d.surface_files[j] +
+                        ": inner surfaces must not cross, touch or coincide");
           if (surface_inside(surfaces[i], surfaces[j]) || surface_inside(surfaces[j], surfaces[i]))
             throw Error(d.surface_files[i] + " and " + d.surface_files[j] +
                         ": inner surfaces must not be nested");
+        }
         plc.holes.push_back(interior_point(surfaces[i]));
       }
       for (size_t i = 0; i < surfaces.size(); ++i)

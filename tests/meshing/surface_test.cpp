@@ -108,6 +108,40 @@ TEST(Surfaces, InnerSurfacePokingOutIsRejected) {
   std::filesystem::remove(inner);
 }
 
+// Two holes that cross each other (or the same file given twice) used to reach TetGen, which
+// crashed in its memory pool; they are refused first, naming both files.
+TEST(Surfaces, CrossingOrRepeatedInnerSurfacesAreRejected) {
+  const std::string outer = temp_file("outer3.off"), a = temp_file("inner3a.off"),
+                    b = temp_file("inner3b.off");
+  write_surface(make_box_surface({-3, -3, -3}, {3, 3, 3}, 2), outer);
+  write_surface(make_icosphere(1.0, 2), a);
+  TriangleSurface shifted = make_icosphere(1.0, 2);
+  for (Vec3& p : shifted.vertices) p[0] += 0.8;
+  write_surface(shifted, b);
+  EXPECT_TRUE(surfaces_intersect(read_surface(a), read_surface(b)));
+  EXPECT_TRUE(surfaces_intersect(read_surface(a), read_surface(a)));
+  TriangleSurface apart = make_icosphere(0.5, 1);
+  for (Vec3& p : apart.vertices) p[0] += 2.0;
+  EXPECT_FALSE(surfaces_intersect(read_surface(a), apart));
+  for (const std::vector<std::string>& inner :
+       {std::vector<std::string>{a, b}, std::vector<std::string>{a, a}}) {
+    SpaceSpec spec;
+    spec.space = "surfaces";
+    spec.outer_surface = outer;
+    spec.inner_surfaces = inner;
+    try {
+      generate_space(spec, {}, read_surface);
+      FAIL() << "crossing inner surfaces were meshed";
+    } catch (const Error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(inner[0]), std::string::npos) << m;
+      EXPECT_NE(m.find(inner[1]), std::string::npos) << m;
+      EXPECT_NE(m.find("must not cross"), std::string::npos) << m;
+    }
+  }
+  for (const std::string& f : {outer, a, b}) std::filesystem::remove(f);
+}
+
 TEST(Surfaces, OpenSurfaceFileIsReportedBeforeTetGen) {
   const std::string path = temp_file("open.off");
   TriangleSurface s = make_box_surface({0, 0, 0}, {1, 1, 1}, 1);

@@ -34,6 +34,11 @@ SurfaceReport check_surface(const TriangleSurface& surface);
 // Side_of_triangle_mesh), and `inner` does not intersect `outer`.
 bool surface_inside(const TriangleSurface& inner, const TriangleSurface& outer);
 
+// Whether two closed surfaces cross or touch (CGAL Polygon_mesh_processing::do_intersect on their
+// triangles; coinciding surfaces touch everywhere). Surfaces that are disjoint, nested or not,
+// do not intersect.
+bool surfaces_intersect(const TriangleSurface& a, const TriangleSurface& b);
+
 // A point strictly inside a closed surface (for TetGen's hole list).
 Vec3 interior_point(const TriangleSurface& surface);
 
