@@ -1,6 +1,5 @@
-# The fidelity study and the speed benchmark (issue 5), as a library that the spacetrace CLI can
-# call, a stand-alone spacemesh_bench executable that writes the tables, and Google Benchmark
-# micro-benchmarks of the walk kernel's pieces.
+# The fidelity study and the speed benchmark (issue 5), as a library that `spacetrace bench`
+# calls, and Google Benchmark micro-benchmarks of the walk kernel's pieces.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(spacemesh_bench ${BENCH_SOURCES})
 add_library(spacemesh::bench ALIAS spacemesh_bench)
@@ -9,10 +8,6 @@ target_link_libraries(spacemesh_bench
   PUBLIC spacemesh::tracer spacemesh::meshing
   PRIVATE spacemesh::reference spacemesh::io spacemesh_walk_kernel spacemesh_warnings
           nlohmann_json::nlohmann_json Threads::Threads)
-
-add_executable(spacemesh_bench_tool spacemesh_bench_main.cpp)
-set_target_properties(spacemesh_bench_tool PROPERTIES OUTPUT_NAME spacemesh_bench)
-target_link_libraries(spacemesh_bench_tool PRIVATE spacemesh::bench spacemesh_warnings CLI11::CLI11)
 
 if(SPACEMESH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

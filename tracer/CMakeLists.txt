@@ -1,5 +1,5 @@
-# tracer: packed bases, the shared walk kernel, the CPU reference, the OpenCL host, the camera,
-# rendering and the spacetrace subcommands.
+# tracer: the shared walk kernel, the CPU reference, the OpenCL host, the camera and rendering
+# into in-memory images, on the meshing model and util only (no file formats: those are io's).
 
 set(TRACER_KERNEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/kernels)
 set(TRACER_EMBEDDED_KERNEL ${CMAKE_CURRENT_BINARY_DIR}/embedded_walk_kernel.cpp)
@@ -19,9 +19,8 @@ target_include_directories(spacemesh_tracer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
                            PRIVATE ${TRACER_KERNEL_DIR})
 target_compile_definitions(spacemesh_tracer PRIVATE CL_TARGET_OPENCL_VERSION=120)
 target_link_libraries(spacemesh_tracer
-  PUBLIC spacemesh::meshing spacemesh::io
-  PRIVATE spacemesh_warnings OpenCL::OpenCL Threads::Threads Eigen3::Eigen
-          nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
+  PUBLIC spacemesh::meshing spacemesh::util
+  PRIVATE spacemesh_warnings OpenCL::OpenCL Threads::Threads Eigen3::Eigen)
 
 # The kernel headers, for host-compiled unit tests of the shared walk code.
 add_library(spacemesh_walk_kernel INTERFACE)

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "spacemesh/meshing/spaces.h"
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
 #include "walk_host.h"

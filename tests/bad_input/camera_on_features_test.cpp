@@ -9,7 +9,7 @@
 
 #include "spacemesh/util/error.h"
 #include "spacemesh/meshing/spaces.h"
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
 

@@ -18,7 +18,7 @@
 
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/spaces.h"
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/io/bases_file.h"
 
 namespace fs = std::filesystem;
 using namespace spacemesh;

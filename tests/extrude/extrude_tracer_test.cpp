@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "spacemesh/meshing/recipes.h"
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
 

@@ -11,7 +11,7 @@
 
 #include "fuzz_input_file.h"
 #include "spacemesh/util/error.h"
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/io/bases_file.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
 

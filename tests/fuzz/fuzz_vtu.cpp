@@ -6,7 +6,7 @@
 #include "spacemesh/meshing/checks.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/meshing/mesh_info.h"
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/meshing/packed_bases.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = spacemesh::fuzz::write_input("input.vtu", data, size);

@@ -7,7 +7,7 @@
 #include <iterator>
 
 #include "spacemesh/util/error.h"
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/io/bases_file.h"
 #include "test_meshes.h"
 
 namespace spacemesh::test {

@@ -134,7 +134,7 @@ TEST_F(FlatBoxRender, CameraErrorsAreClear) {
   expect_error(parallel, 2, "parallel");
   CameraSpec fov;
   fov.fov_degrees = 180;
-  expect_error(fov, 2, "--fov");
+  expect_error(fov, 2, "fov must be between 0 and 180");
   // On a face of the mesh is inside.
   CameraSpec on_boundary;
   on_boundary.eye = {1, 0.1, 0.2};

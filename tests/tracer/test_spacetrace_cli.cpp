@@ -16,7 +16,7 @@
 #include "spacemesh/io/image_io.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/spaces.h"
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/io/bases_file.h"
 
 namespace spacemesh::test {
 namespace {

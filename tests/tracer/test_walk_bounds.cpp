@@ -11,7 +11,7 @@
 #include <string>
 
 #include "spacemesh/util/error.h"
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/io/bases_file.h"
 #include "spacemesh/tracer/camera.h"
 #include "test_meshes.h"
 

@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/walker.h"
 #include "test_meshes.h"
 #include "tracer_test_util.h"

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <vector>
 
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/meshing/packed_bases.h"
 #include "walk_host.h"
 
 namespace spacemesh::test {

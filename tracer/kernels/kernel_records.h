@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "spacemesh/util/parallel.h"
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/meshing/packed_bases.h"
 
 namespace spacemesh {
 // The kernel's per-base records (walk.h's sm_base, in either precision) from the packed bases:

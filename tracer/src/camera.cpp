@@ -182,11 +182,11 @@ std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& lo
 Camera::Camera(const PackedMesh& mesh, const PointLocator& locator, const CameraSpec& spec)
     : spec_(spec) {
   if (!(spec.fov_degrees > 0 && spec.fov_degrees < 180))
-    throw Error("--fov must be between 0 and 180 degrees (exclusive), got " +
+    throw Error("fov must be between 0 and 180 degrees (exclusive), got " +
                     std::to_string(spec.fov_degrees),
                 ErrorKind::kUsage);
   if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384)
-    throw Error("--size must be WxH with 1..16384 pixels per side, got " +
+    throw Error("width and height must be 1..16384 pixels each, got " +
                     std::to_string(spec.width) + "x" + std::to_string(spec.height),
                 ErrorKind::kUsage);
   const auto where = locator.locate(spec.eye);
@@ -194,8 +194,8 @@ Camera::Camera(const PackedMesh& mesh, const PointLocator& locator, const Camera
     throw Error("camera eye " + format(spec.eye) + " is outside the mesh (chart coordinates)");
   const ChartFrame frame = chart_frame(mesh, where->tet, kStartSlot);
   const Eigen::Matrix3d& g = frame.metric;
-  const Eigen::Vector3d look = chart_to_barycentric(frame, spec.look, "--look");
-  const Eigen::Vector3d up = chart_to_barycentric(frame, spec.up, "--up");
+  const Eigen::Vector3d look = chart_to_barycentric(frame, spec.look, "look");
+  const Eigen::Vector3d up = chart_to_barycentric(frame, spec.up, "up");
   const Eigen::Vector3d side =
       frame.edges.partialPivLu().solve(to_eigen(spec.look).cross(to_eigen(spec.up)));
   // Gram-Schmidt in the R^4 metric of the eye's tet.
@@ -205,7 +205,7 @@ Camera::Camera(const PackedMesh& mesh, const PointLocator& locator, const Camera
   const Eigen::Vector3d chart_cross = to_eigen(spec.look).cross(to_eigen(spec.up));
   if (!(std::sqrt(metric_dot(g, u, u)) > 1e-9 * up_norm) ||
       !(chart_cross.norm() > 1e-9 * to_eigen(spec.look).norm() * to_eigen(spec.up).norm()))
-    throw Error("--look " + format(spec.look) + " and --up " + format(spec.up) +
+    throw Error("look " + format(spec.look) + " and up " + format(spec.up) +
                     " are parallel; the camera has no up direction",
                 ErrorKind::kUsage);
   u /= std::sqrt(metric_dot(g, u, u));

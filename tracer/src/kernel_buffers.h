@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/walker.h"
 #include "walk_host.h"
 

@@ -1,40 +1,11 @@
 #include "spacemesh/tracer/render.h"
 
-#include <ImfChannelList.h>
-#include <ImfFrameBuffer.h>
-#include <ImfHeader.h>
-#include <ImfOutputFile.h>
-
 #include <algorithm>
 #include <cmath>
 
-#include "spacemesh/io/atomic_file.h"
 #include "spacemesh/util/error.h"
 
 namespace spacemesh {
-
-ShadeSpec parse_shade(const std::string& text) {
-  ShadeSpec spec;
-  if (text == "checker")
-    spec.kind = ShadeKind::kChecker;
-  else if (text == "position")
-    spec.kind = ShadeKind::kPosition;
-  else if (text == "boundary")
-    spec.kind = ShadeKind::kBoundary;
-  else if (text == "depth")
-    spec.kind = ShadeKind::kDepth;
-  else if (text == "steps")
-    spec.kind = ShadeKind::kSteps;
-  else if (text.rfind("texture:", 0) == 0 && text.size() > 8) {
-    spec.kind = ShadeKind::kTexture;
-    spec.texture_path = text.substr(8);
-  } else {
-    throw Error("--shade must be checker, position, boundary, depth, steps or texture:FILE, not '" +
-                    text + "'",
-                ErrorKind::kUsage);
-  }
-  return spec;
-}
 
 namespace {
 
@@ -104,8 +75,12 @@ RgbImage shade_hits(const PackedMesh& mesh, const std::vector<RayHit>& hits, int
   image.height = height;
   image.pixels.assign(3 * hits.size(), 0);
   const std::vector<Vec3> centres = boundary_centres(mesh);
-  RgbImage texture;
-  if (shade.kind == ShadeKind::kTexture) texture = read_image(shade.texture_path);
+  const RgbImage& texture = shade.texture;
+  if (shade.kind == ShadeKind::kTexture &&
+      (texture.width < 1 || texture.height < 1 ||
+       texture.pixels.size() != 3 * static_cast<size_t>(texture.width) * texture.height))
+    throw Error("texture: the texture shade needs a non-empty RGB image, got " +
+                std::to_string(texture.width) + "x" + std::to_string(texture.height));
 
   // Ranges for the normalised shades.
   Vec4 lower{INFINITY, INFINITY, INFINITY, INFINITY},
@@ -180,44 +155,33 @@ RgbImage shade_hits(const PackedMesh& mesh, const std::vector<RayHit>& hits, int
   return image;
 }
 
-void write_hits_exr(const PackedMesh& mesh, const std::vector<RayHit>& hits, int width, int height,
-                    const std::string& path) {
+FloatImage hit_layers(const PackedMesh& mesh, const std::vector<RayHit>& hits, int width,
+                      int height) {
   if (hits.size() != static_cast<size_t>(width) * height)
-    throw Error(path + ": " + std::to_string(hits.size()) + " hits for a " + std::to_string(width) +
-                "x" + std::to_string(height) + " image");
-  const char* names[] = {"embedding.x", "embedding.y", "embedding.z", "embedding.w",
-                         "chart.x",     "chart.y",     "chart.z",     "boundary",
-                         "length",      "crossings",   "status"};
-  constexpr int kChannels = 11;
-  std::vector<std::vector<float>> layers(kChannels, std::vector<float>(hits.size(), NAN));
+    throw Error("hit_layers: " + std::to_string(hits.size()) + " hits for a " +
+                std::to_string(width) + "x" + std::to_string(height) + " image");
+  const char* const names[kHitLayerCount] = {
+      "embedding.x", "embedding.y", "embedding.z", "embedding.w", "chart.x",  "chart.y",
+      "chart.z",     "boundary",    "length",      "crossings",   "status"};
+  FloatImage image;
+  image.width = width;
+  image.height = height;
+  for (const char* name : names) image.channels.push_back({name, std::vector<float>(hits.size(), NAN)});
+  auto layer = [&image](int k) -> std::vector<float>& { return image.channels[k].values; };
   for (size_t n = 0; n < hits.size(); ++n) {
     const RayHit& h = hits[n];
     if (h.status == RayStatus::kBoundary) {
       const Vec4 e = embedding_point(mesh, h.base, h.position);
       const Vec3 c = chart_point(mesh, h.base, h.position);
-      for (int k = 0; k < 4; ++k) layers[k][n] = static_cast<float>(e[k]);
-      for (int k = 0; k < 3; ++k) layers[4 + k][n] = static_cast<float>(c[k]);
-      layers[7][n] = static_cast<float>(h.boundary_id);
+      for (int k = 0; k < 4; ++k) layer(k)[n] = static_cast<float>(e[k]);
+      for (int k = 0; k < 3; ++k) layer(4 + k)[n] = static_cast<float>(c[k]);
+      layer(7)[n] = static_cast<float>(h.boundary_id);
     }
-    layers[8][n] = static_cast<float>(h.length);
-    layers[9][n] = static_cast<float>(h.crossings);
-    layers[10][n] = static_cast<float>(static_cast<int>(h.status));
+    layer(8)[n] = static_cast<float>(h.length);
+    layer(9)[n] = static_cast<float>(h.crossings);
+    layer(10)[n] = static_cast<float>(static_cast<int>(h.status));
   }
-  AtomicOutput output(path);
-  try {
-    Imf::Header header(width, height);
-    for (const char* name : names) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
-    Imf::OutputFile file(output.temp_path().c_str(), header);
-    Imf::FrameBuffer frame;
-    for (int k = 0; k < kChannels; ++k)
-      frame.insert(names[k], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(layers[k].data()),
-                                        sizeof(float), sizeof(float) * width));
-    file.setFrameBuffer(frame);
-    file.writePixels(height);
-  } catch (const std::exception& e) {
-    throw Error(path + ": cannot write OpenEXR hits: " + e.what());
-  }
-  output.commit();
+  return image;
 }
 
 }  // namespace spacemesh

@@ -181,15 +181,6 @@ RadialSpace radial_space(const std::string& space, const std::map<std::string, d
   return s;
 }
 
-const char* exit_boundary_name(ExitBoundary b) {
-  switch (b) {
-    case ExitBoundary::kOuter: return "outer";
-    case ExitBoundary::kInner: return "inner";
-    case ExitBoundary::kNoExit: return "none";
-  }
-  return "?";
-}
-
 double angle_between(const Vec4& a, const Vec4& b) {
   // atan2(|a x b|, a.b) via the Lagrange identity |a|^2|b|^2 - (a.b)^2 loses accuracy near 0;
   // the half-angle form 2 atan(|a/|a| - b/|b|| / |a/|a| + b/|b||) stays exact there.

@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/walker.h"
 
 namespace spacemesh {
@@ -43,7 +43,7 @@ inline constexpr int kStartSlot = 0;
 // (naming `what`) for a zero or non-finite vector.
 std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& locator,
                                   const Vec3& from, const Vec3& direction,
-                                  const char* what = "--dir");
+                                  const char* what = "dir");
 
 struct CameraSpec {
   Vec3 eye{0, 0, 0};
@@ -66,7 +66,6 @@ class Camera {
   std::vector<RayStart> all_rays() const;  // row-major, top row first
   int width() const { return spec_.width; }
   int height() const { return spec_.height; }
-  int32_t eye_tet() const { return start_.base / kBasesPerTet; }
 
  private:
   CameraSpec spec_;

@@ -1,11 +1,11 @@
-// Turning per-pixel ray hits into pictures (PNG through io) and per-pixel float layers.
+// Turning per-pixel ray hits into an in-memory picture and per-pixel float layers; io writes them.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "spacemesh/io/image_io.h"
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/util/image.h"
+#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/walker.h"
 
 namespace spacemesh {
@@ -14,11 +14,8 @@ enum class ShadeKind { kChecker, kPosition, kBoundary, kDepth, kSteps, kTexture 
 
 struct ShadeSpec {
   ShadeKind kind = ShadeKind::kChecker;
-  std::string texture_path;  // for kTexture
+  RgbImage texture;  // for kTexture: equirectangular, longitude across and latitude down
 };
-
-// "checker|position|boundary|depth|steps|texture:FILE"; Error (usage) otherwise.
-ShadeSpec parse_shade(const std::string& text);
 
 // Colours for rays that did not reach a boundary.
 inline constexpr uint8_t kMaxStepsColor[3] = {255, 0, 255};
@@ -33,14 +30,16 @@ int checker_parity(const Vec3& chart_hit, const Vec3& boundary_centre);
 // Chart centre of every boundary id (index = id), from the boundary faces' vertices.
 std::vector<Vec3> boundary_centres(const PackedMesh& mesh);
 
-// Shades width x height hits (row-major, top row first).
+// Shades width x height hits (row-major, top row first). Throws Error naming `texture` for the
+// texture shade without a texture.
 RgbImage shade_hits(const PackedMesh& mesh, const std::vector<RayHit>& hits, int width, int height,
                     const ShadeSpec& shade);
 
-// Per-pixel floats of a render: OpenEXR, channels embedding.{x,y,z,w}, chart.{x,y,z},
-// boundary, length, crossings, status (1 boundary, 2 max_steps, 3 degenerate), all FLOAT;
-// boundary and the positions are NaN where the ray did not reach a boundary. Written atomically.
-void write_hits_exr(const PackedMesh& mesh, const std::vector<RayHit>& hits, int width, int height,
-                    const std::string& path);
+// Per-pixel floats of a render, in this order: embedding.{x,y,z,w}, chart.{x,y,z}, boundary,
+// length, crossings, status (1 boundary, 2 max_steps, 3 degenerate); boundary and the positions
+// are NaN where the ray did not reach a boundary.
+inline constexpr int kHitLayerCount = 11;
+FloatImage hit_layers(const PackedMesh& mesh, const std::vector<RayHit>& hits, int width,
+                      int height);
 
 }  // namespace spacemesh

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/meshing/packed_bases.h"
 
 namespace spacemesh {
 

@@ -88,7 +88,6 @@ enum class ExitBoundary : int32_t {
   kInner = 1,
   kNoExit = -1,  // did not leave within max_length (only the degenerate L = r_in = rs orbit)
 };
-const char* exit_boundary_name(ExitBoundary b);
 
 struct ExitResult {
   ExitBoundary boundary = ExitBoundary::kNoExit;

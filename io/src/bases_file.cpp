@@ -1,5 +1,7 @@
 // The .bases file: see docs/bases_format.md. Every multi-byte value is encoded little-endian
 // explicitly, so files are portable whatever the host byte order.
+#include "spacemesh/io/bases_file.h"
+
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -8,7 +10,6 @@
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/util/error.h"
-#include "spacemesh/tracer/bases.h"
 
 namespace spacemesh {
 namespace {

@@ -1,4 +1,4 @@
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/meshing/packed_bases.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +6,9 @@
 
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/parallel.h"
-#include "walk_host.h"
 
 namespace spacemesh {
 
-// The kernel implies next, prev and pair from the slot; the packed bases must agree with it.
 static_assert(sizeof(PackedBase) == 64, "PackedBase is the .bases record (docs/bases_format.md)");
 
 BaseVertices base_vertices(int slot) {
@@ -30,14 +28,10 @@ int slot_of_half_edge(int face, int from, int to) {
   return -1;
 }
 
-struct CanonicalLinks {
-  int next, prev, pair;  // slots within the same tet
-};
-
 // next/prev/pair are fixed by the layout; computed once.
-const std::array<CanonicalLinks, kBasesPerTet>& canonical_links() {
-  static const std::array<CanonicalLinks, kBasesPerTet> links = [] {
-    std::array<CanonicalLinks, kBasesPerTet> result{};
+const std::array<SlotLinks, kBasesPerTet>& canonical_links() {
+  static const std::array<SlotLinks, kBasesPerTet> links = [] {
+    std::array<SlotLinks, kBasesPerTet> result{};
     for (int slot = 0; slot < kBasesPerTet; ++slot) {
       const int face = slot / 3;
       const int edge = slot % 3;
@@ -116,6 +110,13 @@ void validate_packed_structure(const PackedMesh& packed, const std::string& sour
                                bool recompute_frames);
 
 }  // namespace
+
+SlotLinks slot_links(int slot) {
+  if (slot < 0 || slot >= kBasesPerTet)
+    throw Error("slot must be in 0.." + std::to_string(kBasesPerTet - 1) + ", got " +
+                std::to_string(slot));
+  return canonical_links()[slot];
+}
 
 PackedMesh pack_bases(const SpaceMesh& mesh) {
   const size_t tet_count = mesh.tets.size();

@@ -1,5 +1,5 @@
 // The spacetrace subcommands: render, ray and path.
-#include "spacemesh/tracer/cli.h"
+#include "spacemesh/app/trace_commands.h"
 
 #include <chrono>
 #include <cmath>
@@ -10,6 +10,9 @@
 #include <ostream>
 #include <sstream>
 
+#include "spacemesh/app/options.h"
+#include "spacemesh/io/bases_file.h"
+#include "spacemesh/io/image_io.h"
 #include "spacemesh/io/path_io.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/render.h"
@@ -18,23 +21,13 @@
 #include "spacemesh/util/numbers.h"
 #include "spacemesh/util/timing.h"
 
-namespace spacemesh {
+namespace spacemesh::app {
 
 namespace {
-
-double parse_number(const std::string& text, const std::string& what) {
-  return parse_finite(text, what, ErrorKind::kUsage);
-}
 
 std::optional<Precision> precision_of(const std::string& text) {
   if (text.empty()) return std::nullopt;
   return parse_precision(text);
-}
-
-void check_max_steps(int max_steps) {
-  if (max_steps < 1)
-    throw Error("--max-steps must be at least 1, got " + std::to_string(max_steps),
-                ErrorKind::kUsage);
 }
 
 // Prints "traced N/M rays" roughly every 10%, from whichever thread reports.
@@ -95,44 +88,13 @@ std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
   return s.str();
 }
 
-struct Size {
-  int width, height;
-};
-
-Size parse_size(const std::string& text) {
-  const size_t x = text.find('x');
-  if (x == std::string::npos)
-    throw Error("--size must be WxH, not '" + text + "'", ErrorKind::kUsage);
-  const double w = parse_number(text.substr(0, x), "--size width");
-  const double h = parse_number(text.substr(x + 1), "--size height");
-  if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw Error("--size must be WxH with whole numbers 1..16384, not '" + text + "'",
-                ErrorKind::kUsage);
-  return {static_cast<int>(w), static_cast<int>(h)};
-}
-
 }  // namespace
-
-Vec3 parse_vec3(const std::string& text, const std::string& option) {
-  Vec3 v{};
-  std::stringstream s(text);
-  std::string part;
-  int n = 0;
-  while (std::getline(s, part, ',')) {
-    if (n == 3)
-      throw Error(option + " must be X,Y,Z (three numbers), not '" + text + "'", ErrorKind::kUsage);
-    v[n++] = parse_number(part, option);
-  }
-  if (n != 3)
-    throw Error(option + " must be X,Y,Z (three numbers), not '" + text + "'", ErrorKind::kUsage);
-  return v;
-}
 
 void run_render(const RenderCommand& command, std::ostream& log) {
   if (command.output.empty()) throw Error("render needs -o out.png", ErrorKind::kUsage);
-  check_max_steps(command.max_steps);
-  const ShadeSpec shade = parse_shade(command.shade);
-  const Size size = parse_size(command.size);
+  require_positive_steps(command.max_steps, "--max-steps");
+  const ShadeChoice shade_choice = parse_shade(command.shade, "--shade");
+  const ImageSize size = parse_size(command.size, "--size");
   CameraSpec spec;
   spec.eye = parse_vec3(command.eye, "--eye");
   spec.look = parse_vec3(command.look, "--look");
@@ -150,9 +112,20 @@ void run_render(const RenderCommand& command, std::ostream& log) {
                  "a " + std::to_string(size.width) + "x" + std::to_string(size.height) + " frame",
                  "use a smaller --size");
 
+  ShadeSpec shade;
+  shade.kind = shade_choice.kind;
+  // Read before the mesh is loaded and the frame traced, so a bad texture fails fast.
+  if (shade.kind == ShadeKind::kTexture) shade.texture = read_image(shade_choice.texture_path);
+
   const PackedMesh mesh = load_tracer_mesh(command.mesh);
   const PointLocator locator(mesh);
-  const Camera camera(mesh, locator, spec);
+  const Camera camera = [&] {
+    try {
+      return Camera(mesh, locator, spec);
+    } catch (const Error& e) {
+      throw with_flag_names(e, {{"fov", "--fov"}, {"look", "--look"}, {"up", "--up"}});
+    }
+  }();
   auto walker = make_walker(mesh, command.device, precision, [&log](const std::string& notice) {
     log << "spacetrace: " << notice << "\n";
   });
@@ -171,7 +144,7 @@ void run_render(const RenderCommand& command, std::ostream& log) {
     crossings += h.crossings;
   }
   write_png(shade_hits(mesh, hits, size.width, size.height, shade), command.output);
-  if (!command.hits.empty()) write_hits_exr(mesh, hits, size.width, size.height, command.hits);
+  if (!command.hits.empty()) write_exr(hit_layers(mesh, hits, size.width, size.height), command.hits);
   log << "spacetrace: wrote " << command.output << ": " << counts[1] << " boundary, " << counts[2]
       << " max_steps, " << counts[3] << " degenerate rays in " << std::setprecision(3) << seconds
       << " s (" << hits.size() / std::max(seconds, 1e-9) << " rays/s, "
@@ -179,7 +152,7 @@ void run_render(const RenderCommand& command, std::ostream& log) {
 }
 
 void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
-  check_max_steps(command.max_steps);
+  require_positive_steps(command.max_steps, "--max-steps");
   const bool many = !command.rays_file.empty();
   if (many && (!command.from.empty() || !command.dir.empty()))
     throw Error("ray takes either --from/--dir or --rays, not both", ErrorKind::kUsage);
@@ -208,12 +181,8 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       Vec3 from{}, dir{};
       for (int c = 0; c < 3; ++c) {
         const std::string where = command.rays_file + ":" + std::to_string(number);
-        try {
-          from[c] = parse_number(words[c], where);
-          dir[c] = parse_number(words[c + 3], where);
-        } catch (const Error& e) {
-          throw Error(e.what(), ErrorKind::kInvalidInput);  // bad file content, not bad usage
-        }
+        from[c] = parse_finite(words[c], where);  // bad file content: invalid input, not usage
+        dir[c] = parse_finite(words[c + 3], where);
       }
       requests.emplace_back(from, dir);
     }
@@ -231,7 +200,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
   for (size_t n = 0; n < requests.size(); ++n) {
     const Vec3& d = requests[n].second;
     if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;  // reported as degenerate
-    if (auto ray = chart_ray(mesh, locator, requests[n].first, d)) {
+    if (auto ray = chart_ray(mesh, locator, requests[n].first, d, "--dir")) {
       start_of[n] = static_cast<int>(starts.size());
       starts.push_back(*ray);
     }
@@ -261,12 +230,12 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
 
 void run_path(const PathCommand& command, std::ostream& log) {
   if (command.output.empty()) throw Error("path needs -o path.vtp", ErrorKind::kUsage);
-  check_max_steps(command.max_steps);
+  require_positive_steps(command.max_steps, "--max-steps");
   const Vec3 from = parse_vec3(command.from, "--from");
   const Vec3 dir = parse_vec3(command.dir, "--dir");
   const PackedMesh mesh = load_tracer_mesh(command.mesh);
   const PointLocator locator(mesh);
-  const auto ray = chart_ray(mesh, locator, from, dir);
+  const auto ray = chart_ray(mesh, locator, from, dir, "--dir");
   if (!ray) throw Error("--from " + command.from + " is outside the mesh (chart coordinates)");
   const TracedPath path = trace_path(mesh, *ray, command.max_steps);
   GeodesicPolyline line;
@@ -280,4 +249,4 @@ void run_path(const PathCommand& command, std::ostream& log) {
       << ray_status_name(path.hit.status) << ", length " << path.hit.length << "\n";
 }
 
-}  // namespace spacemesh
+}  // namespace spacemesh::app

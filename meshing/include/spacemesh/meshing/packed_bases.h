@@ -1,4 +1,5 @@
-// Packed bases: the tracer's view of a space-mesh. Every tet has 12 bases, one per half-edge
+// Packed bases: the intrinsic geometry of a space-mesh, as the tracer walks it. Every tet has
+// 12 bases, one per half-edge
 // (dissertation §4.3.1), stored tet-major: base index = 12*tet + 3*face + edge, where `face` is
 // the local face (opposite local vertex `face`, listed outward by kTetFaceVertices) and `edge`
 // the half-edge kTetFaceVertices[face][edge] -> kTetFaceVertices[face][(edge+1)%3]. Hence
@@ -16,7 +17,8 @@ namespace spacemesh {
 
 inline constexpr int kBasesPerTet = 12;
 
-// One frame, laid out exactly like the kernel's sm_base with SM_REAL = double (walk.h).
+// One frame: the .bases file's 64-byte record (docs/bases_format.md). The walk kernel's sm_base
+// adds the reciprocals and the apex-height ratio the tracer derives from it.
 struct PackedBase {
   double d, g, h;      // b = (d,0,0), c = (g,h,0)
   double i, j, k;      // apex e = (i,j,k)
@@ -31,6 +33,14 @@ struct BaseVertices {
   int a, b, c, e;
 };
 BaseVertices base_vertices(int slot);
+
+// The links every tet's bases share, fixed by the slot layout: next (b->c) and prev (c->a) in the
+// same face, and pair (b->a in the other face holding edge ab), as slots 0..11 of the same tet.
+// The walk kernel has the same tables (sm_slot_next/prev/pair); the tracer tests that they agree.
+struct SlotLinks {
+  int next, prev, pair;
+};
+SlotLinks slot_links(int slot);
 
 struct PackedMesh {
   std::vector<PackedBase> bases;            // 12 per tet
@@ -54,16 +64,6 @@ PackedMesh pack_bases(const SpaceMesh& mesh);
 // tet, matching vertices and congruent faces), boundary ids, finite values and d, h, k > 0.
 // Throws Error starting with `source` (a file name) and naming what is wrong.
 void validate_packed_mesh(const PackedMesh& packed, const std::string& source);
-
-// The .bases file (docs/bases_format.md), written atomically.
-void write_bases_file(const PackedMesh& packed, const std::string& path);
-void write_bases_file(const SpaceMesh& mesh, const std::string& path);
-
-// Reads and fully validates a .bases file; corrupt or truncated files throw Error.
-PackedMesh read_bases_file(const std::string& path);
-
-// Loads what spacetrace can trace: a .bases file, or a .vtu space-mesh (bases computed on load).
-PackedMesh load_tracer_mesh(const std::string& path);
 
 // Chart and R^4 positions of a barycentric point (u,v,w) in base `base`.
 Vec3 chart_point(const PackedMesh& packed, int32_t base, const std::array<double, 3>& uvw);

@@ -1,17 +1,13 @@
-// The spacetrace subcommands as library calls, so apps/spacetrace_main.cpp only parses options.
-// Every failure is a spacemesh::Error (usage errors: ErrorKind::kUsage).
+// The spacetrace subcommands as calls, so apps/spacetrace_main.cpp only declares its options.
+// Each command holds the option text as given; the calls convert it to the libraries' typed
+// options, naming the flag on bad text. Every failure is a spacemesh::Error (usage errors:
+// ErrorKind::kUsage) whose message speaks in flags.
 #pragma once
 
 #include <iosfwd>
-#include <optional>
 #include <string>
 
-#include "spacemesh/meshing/space_mesh.h"
-
-namespace spacemesh {
-
-// "X,Y,Z" -> Vec3; Error (usage) naming `option` otherwise.
-Vec3 parse_vec3(const std::string& text, const std::string& option);
+namespace spacemesh::app {
 
 inline constexpr int kDefaultMaxSteps = 100000;
 
@@ -49,4 +45,4 @@ struct PathCommand {
 };
 void run_path(const PathCommand& command, std::ostream& log);
 
-}  // namespace spacemesh
+}  // namespace spacemesh::app

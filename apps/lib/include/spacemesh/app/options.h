@@ -1,0 +1,44 @@
+// Command-line text to typed values, for both CLIs. Errors name the flag the text came from
+// (ErrorKind::kUsage), since only apps/ speaks in flags.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "spacemesh/tracer/render.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/vec.h"
+
+namespace spacemesh::app {
+
+// "X,Y,Z" -> Vec3.
+Vec3 parse_vec3(const std::string& text, const std::string& flag);
+
+struct ImageSize {
+  int width = 0, height = 0;
+};
+inline constexpr int kMaxImageSide = 16384;
+// "WxH" with whole numbers 1..kMaxImageSide.
+ImageSize parse_size(const std::string& text, const std::string& flag);
+
+// "checker|position|boundary|depth|steps|texture:FILE". The texture itself is read by the caller
+// (through io) into ShadeSpec::texture.
+struct ShadeChoice {
+  ShadeKind kind = ShadeKind::kChecker;
+  std::string texture_path;  // for kTexture
+};
+ShadeChoice parse_shade(const std::string& text, const std::string& flag);
+
+void require_positive_steps(int max_steps, const std::string& flag);
+
+// A library parameter name and the flag that sets it.
+using FlagNames = std::vector<std::pair<std::string, std::string>>;
+
+// Library errors name parameters (`look`, `fov`); a CLI reports flags. Returns `error` with every
+// known parameter name that opens the message, or follows " and ", replaced by its flag (so
+// "look (1, 0, 0) and up (0, 0, 1) are parallel" reads "--look ... and --up ..."); the kind is
+// kept. Other words are left alone, so a parameter name inside the prose is not rewritten.
+Error with_flag_names(const Error& error, const FlagNames& flags);
+
+}  // namespace spacemesh::app

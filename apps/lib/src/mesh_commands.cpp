@@ -1,0 +1,80 @@
+// The spacemesh subcommands: generate, check and info.
+#include "spacemesh/app/mesh_commands.h"
+
+#include <chrono>
+#include <cstdio>
+#include <ostream>
+#include <sstream>
+
+#include "spacemesh/io/atomic_file.h"
+#include "spacemesh/io/bases_file.h"
+#include "spacemesh/io/reports.h"
+#include "spacemesh/io/surface_io.h"
+#include "spacemesh/io/vtu_io.h"
+#include "spacemesh/meshing/checks.h"
+#include "spacemesh/meshing/mesh_info.h"
+#include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/limits.h"
+#include "spacemesh/util/timing.h"
+
+namespace spacemesh::app {
+
+void run_generate(const GenerateCommand& command, std::ostream& out, std::ostream& log) {
+  SpaceSpec spec = command.spec;
+  if (!command.space_name.empty()) spec.space = command.space_name;
+  if (command.space_name.empty() && !command.has_spec_file)
+    throw Error("generate needs a space name or --spec FILE", ErrorKind::kUsage);
+  for (const std::string& p : command.params) set_parameter(spec, p, "--param");
+  for (const auto& [name, value] : command.shortcuts) spec.parameters[name] = value;
+  if (!command.map_text.empty()) {
+    std::stringstream in(command.map_text);
+    std::string part;
+    while (std::getline(in, part, ';')) spec.map_expressions.push_back(part);
+  }
+  // Bad output paths fail now rather than after a long generation (nothing is created).
+  for (const std::string* path : {&command.output, &command.boundary_output, &command.bases_output})
+    if (!path->empty()) AtomicOutput probe(*path);
+  GenerateOptions options;
+  options.quiet = command.quiet;
+  if (!command.max_memory.empty())
+    options.max_memory_bytes = parse_memory_size(command.max_memory, "--max-memory");
+  options.progress = [&log](const std::string& m) { log << "spacemesh: " << m << std::endl; };
+  const GenerateResult result = generate_space(spec, options, read_surface);
+  log << result.checks.summary();
+  if (!result.checks.passed() && !command.no_check)
+    throw Error(command.output +
+                ": not written, the mesh fails its checks (use --no-check to force)");
+  const auto write_start = std::chrono::steady_clock::now();
+  // Packed before anything is written, so a mesh the tracer cannot use leaves no .vtu either.
+  const PackedMesh packed =
+      command.bases_output.empty() ? PackedMesh{} : pack_bases(result.mesh);
+  write_vtu(result.mesh, command.output, {command.compress, true});
+  if (!command.boundary_output.empty()) write_boundary_vtp(result.mesh, command.boundary_output);
+  if (!command.bases_output.empty()) write_bases_file(packed, command.bases_output);
+  const double writing = seconds_since(write_start);
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s: %zu vertices, %zu tets; TetGen %.3f s, overhead %.3f s, checks %.3f s, "
+                "write %.3f s; max embedding deviation %.3g\n",
+                command.output.c_str(), result.mesh.chart.size(), result.mesh.tets.size(),
+                result.tetgen_seconds, result.overhead_seconds, result.checks.seconds, writing,
+                result.max_deviation);
+  out << line << std::flush;
+}
+
+bool run_check(const std::string& mesh_path, bool json, std::ostream& out) {
+  const SpaceMesh mesh = read_vtu(mesh_path);
+  const CheckReport report = check_mesh(mesh);
+  out << (json ? check_report_json(report, mesh_path) + "\n" : report.summary());
+  return report.passed();
+}
+
+void run_info(const std::string& mesh_path, bool json, std::ostream& out) {
+  const SpaceMesh mesh = read_vtu(mesh_path);
+  const MeshInfo summary = mesh_info(mesh);
+  out << (json ? mesh_info_json(summary, mesh.metadata) + "\n"
+               : mesh_info_text(summary, mesh.metadata));
+}
+
+}  // namespace spacemesh::app

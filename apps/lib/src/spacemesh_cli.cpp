@@ -1,0 +1,107 @@
+#include "spacemesh/app/spacemesh_cli.h"
+
+#include <cmath>
+#include <ostream>
+
+#include "spacemesh/app/exit_codes.h"
+#include "spacemesh/meshing/spaces.h"
+#include "spacemesh/util/limits.h"
+
+namespace spacemesh::app {
+
+namespace {
+
+// A bound given on the command line must bound something (leaving the option out means none).
+const CLI::Validator kPositive(
+    [](std::string& text) {
+      double v = 0;
+      const bool ok = CLI::detail::lexical_cast(text, v) && v > 0 && std::isfinite(v);
+      return ok ? std::string() : "must be a finite number > 0, got '" + text + "'";
+    },
+    "> 0", "positive");
+
+// Flags that set one space parameter: the flag, the parameter, what it means.
+constexpr const char* kParameterShortcuts[][3] = {{"--rs", "rs", "Schwarzschild radius"},
+                                                  {"--r-in", "r_in", "inner radius"},
+                                                  {"--r-out", "r_out", "outer radius"},
+                                                  {"--k", "k", "hypercone slope"}};
+
+}  // namespace
+
+SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) {
+  app.description(
+      "spacemesh: build piecewise-linear space-meshes of curved 3D spaces embedded in R^4");
+  app.require_subcommand(1);
+  app.footer(spaces_help_text());
+  SpacemeshApps apps;
+  GenerateCommand& g = commands.generate;
+  SpaceSpec& spec = g.spec;
+  CLI::App* gen = apps.generate =
+      app.add_subcommand("generate", "generate a space-mesh and write it as .vtu");
+  gen->add_option("space", g.space_name, "space name (see below); optional with --spec");
+  gen->add_option("--spec", commands.spec_file, "TOML space file (data/spaces/*.toml)");
+  gen->add_option("--domain", spec.domain, "box:X0,Y0,Z0,X1,Y1,Z1 | ball:R | shell:R0,R1");
+  gen->add_option("--param", g.params, "space or expression parameter NAME=VALUE (repeatable)");
+  for (const auto& [option, name, meaning] : kParameterShortcuts)
+    gen->add_option(option, commands.shortcut_values[name],
+                    std::string(meaning) + " (same as --param " + name + "=...)");
+  gen->add_option("--w", spec.w_expression, "expr/surfaces: w = f(x,y,z,r; params) (muparser)");
+  gen->add_option("--map", g.map_text, "expr: full map \"X;Y;Z;W\" of four expressions");
+  gen->add_option("--outer", spec.outer_surface, "surfaces: outer boundary (OFF/OBJ/STL/PLY)");
+  gen->add_option("--inner", spec.inner_surfaces, "surfaces: a hole's boundary (repeatable)");
+  gen->add_option("--max-volume", spec.resolution.max_volume, "TetGen max tet volume (chart)")
+      ->check(kPositive);
+  gen->add_option("--quality", spec.resolution.quality, "TetGen radius-edge bound (0 = off)");
+  gen->add_option("--min-dihedral", spec.resolution.min_dihedral,
+                  "TetGen minimum dihedral angle, degrees (against slivers)");
+  gen->add_option("--max-edge", spec.resolution.max_edge, "max tet edge length, in R^4")
+      ->check(kPositive);
+  gen->add_option("--tolerance", spec.resolution.tolerance,
+                  "refine until |embedding - linear interpolation| <= E inside every tet")
+      ->check(kPositive);
+  gen->add_option("--sphere-subdivisions", spec.resolution.sphere_subdivisions,
+                  "icosphere level of spherical boundaries")
+      ->check(CLI::Range(0, 8));
+  gen->add_option("--max-memory", g.max_memory,
+                  "refuse meshes estimated to need more memory than SIZE (512M, 4G; default: $" +
+                      std::string(kMaxMemoryVariable) + " or half the RAM)");
+  gen->add_option("--steps", spec.steps, "extrusion recipes: number of extrusion steps");
+  gen->add_option("--spacing", spec.spacing, "extrusion recipes: linear | quadratic");
+  gen->add_option("--subdivisions", spec.subdivisions, "extrusion recipes: icosphere/cube level");
+  gen->add_option("-o,--output", g.output, "output .vtu")->required();
+  gen->add_option("--boundary", g.boundary_output, "also write the boundary faces as .vtp");
+  gen->add_option("--bases", g.bases_output, "also write the tracer's packed bases (.bases)");
+  gen->add_flag("--compress", g.compress, "zlib-compress the .vtu appended data");
+  gen->add_flag("--no-check", g.no_check, "write the mesh even if a check fails");
+  gen->add_flag("--quiet", g.quiet, "no progress on stderr");
+
+  apps.check = app.add_subcommand("check", "run every validity check; exit 0 only if all pass");
+  apps.check->add_option("mesh", commands.mesh, "mesh .vtu")->required();
+  apps.check->add_flag("--json", commands.json, "print the report as JSON");
+  apps.info = app.add_subcommand("info", "counts, bounding boxes, quality and boundaries");
+  apps.info->add_option("mesh", commands.mesh, "mesh .vtu")->required();
+  apps.info->add_flag("--json", commands.json, "print as JSON");
+  return apps;
+}
+
+int run_spacemesh(CLI::App& app, const SpacemeshApps& apps, SpacemeshCommands& commands, int argc,
+                  char** argv, std::ostream& out, std::ostream& log) {
+  if (apps.generate->parsed()) {
+    GenerateCommand& g = commands.generate;
+    if (!commands.spec_file.empty()) {
+      g.spec = parse_spec_file(commands.spec_file);
+      g.has_spec_file = true;
+      app.parse(argc, argv);
+    }
+    for (const auto& [option, name, meaning] : kParameterShortcuts)
+      if (apps.generate->count(option)) g.shortcuts[name] = commands.shortcut_values[name];
+    run_generate(g, out, log);
+    return kExitOk;
+  }
+  if (apps.check->parsed())
+    return run_check(commands.mesh, commands.json, out) ? kExitOk : kExitInvalidInput;
+  run_info(commands.mesh, commands.json, out);
+  return kExitOk;
+}
+
+}  // namespace spacemesh::app

@@ -1,0 +1,88 @@
+#include "spacemesh/app/spacetrace_cli.h"
+
+#include <ostream>
+#include <string>
+
+#include "spacemesh/app/exit_codes.h"
+
+namespace spacemesh::app {
+
+namespace {
+
+constexpr const char* kPhysicsNote =
+    "Rays are geodesics of a spatial slice (a Riemannian 3-space embedded in R^4), walked tet by "
+    "tet in barycentric coordinates; they are not light in spacetime (no time, no redshift).";
+
+void add_device_options(CLI::App* command, std::string& device, std::string& precision) {
+  command->add_option("--device", device, "auto | cpu | opencl | opencl:P:D (platform:device)");
+  command->add_option("--precision", precision,
+                      "float | double (default: float on OpenCL, double on the CPU reference)");
+}
+
+}  // namespace
+
+SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& commands) {
+  app.description(std::string("spacetrace: render what an observer inside a space-mesh sees.\n") +
+                  kPhysicsNote);
+  app.require_subcommand(1);
+  SpacetraceApps apps;
+  RenderCommand& render = commands.render;
+  apps.render = app.add_subcommand("render", "Render a pinhole image from inside the mesh");
+  apps.render->add_option("MESH", render.mesh, "space-mesh: .bases or .vtu")->required();
+  apps.render->add_option("--eye", render.eye, "camera position X,Y,Z (chart)")->required();
+  apps.render->add_option("--look", render.look, "view direction DX,DY,DZ (chart)")->required();
+  apps.render->add_option("--up", render.up, "up direction UX,UY,UZ (chart)")
+      ->capture_default_str();
+  apps.render->add_option("--fov", render.fov_degrees, "horizontal field of view, degrees")
+      ->capture_default_str();
+  apps.render->add_option("--size", render.size, "image size WxH")->capture_default_str();
+  apps.render->add_option("-o,--output", render.output, "output PNG")->required();
+  apps.render
+      ->add_option("--shade", render.shade,
+                   "checker | position | boundary | depth | steps | texture:FILE")
+      ->capture_default_str();
+  apps.render->add_option("--hits", render.hits, "also write per-pixel floats (OpenEXR)");
+  apps.render->add_option("--max-memory", render.max_memory,
+                          "refuse frames needing more (e.g. 4G; default $SPACEMESH_MAX_MEMORY, "
+                          "else half the RAM)");
+  apps.render->add_option("--max-steps", render.max_steps, "step cap per ray")
+      ->capture_default_str();
+  add_device_options(apps.render, render.device, render.precision);
+
+  RayCommand& ray = commands.ray;
+  apps.ray = app.add_subcommand("ray", "Trace single rays and report where they end");
+  apps.ray->add_option("MESH", ray.mesh, "space-mesh: .bases or .vtu")->required();
+  apps.ray->add_option("--from", ray.from, "start X,Y,Z (chart)");
+  apps.ray->add_option("--dir", ray.dir, "direction DX,DY,DZ (chart vector at the start)");
+  apps.ray->add_option("--rays", ray.rays_file, "file of 'x y z dx dy dz' lines (needs --json)");
+  apps.ray->add_flag("--json", ray.json, "one JSON object per ray");
+  apps.ray->add_option("--max-steps", ray.max_steps, "step cap per ray")->capture_default_str();
+  ray.device = "cpu";
+  add_device_options(apps.ray, ray.device, ray.precision);
+
+  PathCommand& path = commands.path;
+  apps.path = app.add_subcommand("path", "Write one geodesic as a VTK polyline (.vtp)");
+  apps.path->add_option("MESH", path.mesh, "space-mesh: .bases or .vtu")->required();
+  apps.path->add_option("--from", path.from, "start X,Y,Z (chart)")->required();
+  apps.path->add_option("--dir", path.dir, "direction DX,DY,DZ (chart)")->required();
+  apps.path->add_option("-o,--output", path.output, "output .vtp")->required();
+  apps.path->add_option("--max-steps", path.max_steps, "step cap")->capture_default_str();
+
+  apps.bench = add_bench_subcommands(app, commands.bench, commands.fidelity);
+  for (CLI::App* command : {apps.render, apps.ray, apps.path, apps.bench.bench})
+    command->footer(kPhysicsNote);
+  return apps;
+}
+
+int run_spacetrace(const SpacetraceApps& apps, const SpacetraceCommands& commands,
+                   std::ostream& out, std::ostream& log) {
+  if (apps.bench.fidelity->parsed())
+    return bench::run_fidelity_command(commands.fidelity, out, log);
+  if (apps.bench.bench->parsed()) return bench::run_bench_command(commands.bench, out, log);
+  if (apps.render->parsed()) run_render(commands.render, log);
+  if (apps.ray->parsed()) run_ray(commands.ray, out, log);
+  if (apps.path->parsed()) run_path(commands.path, log);
+  return kExitOk;
+}
+
+}  // namespace spacemesh::app

@@ -1,0 +1,45 @@
+// OpenEXR output of named float channels (declared in image_io.h with the other image files).
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
+
+#include <exception>
+
+#include "spacemesh/io/atomic_file.h"
+#include "spacemesh/io/image_io.h"
+#include "spacemesh/util/error.h"
+
+namespace spacemesh {
+
+void write_exr(const FloatImage& image, const std::string& path) {
+  const size_t pixels = static_cast<size_t>(image.width) * image.height;
+  if (image.width < 1 || image.height < 1)
+    throw Error(path + ": cannot write a " + std::to_string(image.width) + "x" +
+                std::to_string(image.height) + " OpenEXR image");
+  for (const FloatChannel& channel : image.channels)
+    if (channel.values.size() != pixels)
+      throw Error(path + ": channel '" + channel.name + "' has " +
+                  std::to_string(channel.values.size()) + " values for a " +
+                  std::to_string(image.width) + "x" + std::to_string(image.height) + " image");
+  AtomicOutput output(path);
+  try {
+    Imf::Header header(image.width, image.height);
+    for (const FloatChannel& channel : image.channels)
+      header.channels().insert(channel.name, Imf::Channel(Imf::FLOAT));
+    Imf::OutputFile file(output.temp_path().c_str(), header);
+    Imf::FrameBuffer frame;
+    for (const FloatChannel& channel : image.channels)
+      frame.insert(channel.name,
+                   Imf::Slice(Imf::FLOAT,
+                              reinterpret_cast<char*>(const_cast<float*>(channel.values.data())),
+                              sizeof(float), sizeof(float) * image.width));
+    file.setFrameBuffer(frame);
+    file.writePixels(image.height);
+  } catch (const std::exception& e) {
+    throw Error(path + ": cannot write OpenEXR: " + e.what());
+  }
+  output.commit();
+}
+
+}  // namespace spacemesh
