@@ -48,3 +48,8 @@ cli_test(expr_divide_by_zero 1 CMD ${SM} generate expr --w "1/x" --domain box:-1
 cli_test(check_missing_file 1 CMD ${SM} check ${W}/does_not_exist.vtu OUTPUT "does_not_exist.vtu")
 cli_test(spec_unknown_key 1 CMD ${SM} generate --spec ${CMAKE_CURRENT_SOURCE_DIR}/bad_spec.toml
          -o ${W}/s.vtu OUTPUT "bad_spec.toml.*resolution.max_vol" ABSENT ${W}/s.vtu)
+
+# The app library's option parsing, flag naming and exit-code policy, without a process.
+add_executable(app_options_test app_options_test.cpp)
+target_link_libraries(app_options_test PRIVATE spacemesh::app spacemesh_warnings GTest::gtest_main)
+gtest_discover_tests(app_options_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

@@ -35,7 +35,9 @@ foreach(target ${FUZZ_TARGETS})
   set_tests_properties(fuzz.${target}.corpus PROPERTIES LABELS fuzz ENVIRONMENT
       "ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endforeach()
-# The ray-file target traces against a fixed box mesh from the .bases corpus.
+# The ray-file target drives spacetrace's ray command (the app library) against a fixed box mesh
+# from the .bases corpus.
+target_link_libraries(fuzz_rays PRIVATE spacemesh::app)
 target_compile_definitions(fuzz_rays PRIVATE
                            SPACEMESH_FUZZ_BOX="${CMAKE_CURRENT_SOURCE_DIR}/corpus/bases_file/flat_tiny.bases")
 list(TRANSFORM FUZZ_TARGETS PREPEND fuzz_ OUTPUT_VARIABLE fuzz_executables)

@@ -7,17 +7,17 @@
 
 #include "fuzz_input_file.h"
 #include "spacemesh/util/error.h"
-#include "spacemesh/tracer/cli.h"
+#include "spacemesh/app/trace_commands.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  spacemesh::RayCommand command;
+  spacemesh::app::RayCommand command;
   command.mesh = SPACEMESH_FUZZ_BOX;
   command.rays_file = spacemesh::fuzz::write_input("input.rays", data, size);
   command.json = true;
   command.max_steps = 200;
   std::ostringstream out, log;
   try {
-    spacemesh::run_ray(command, out, log);
+    spacemesh::app::run_ray(command, out, log);
   } catch (const spacemesh::Error&) {
   }
   return 0;

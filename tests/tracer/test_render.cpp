@@ -2,6 +2,7 @@
 // colour must be where an analytic pinhole projection puts them.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "spacemesh/io/image_io.h"
@@ -158,17 +159,56 @@ TEST(Render, PngRoundTripsThroughTheWriterAndReader) {
   EXPECT_THROW(read_image(path), Error);
 }
 
-TEST(Render, ShadesColourMaxStepsRaysApartAndRejectUnknownNames) {
+TEST(Render, ShadesColourMaxStepsRaysApartAndTheTextureShadeNeedsATexture) {
   const PackedMesh mesh = pack_bases(grid_mesh({-1, -1, -1}, {1, 1, 1}, {2, 2, 2}));
   RayHit capped;
   capped.status = RayStatus::kMaxSteps;
   capped.base = 0;
-  for (const char* name : {"checker", "position", "boundary", "depth", "steps"}) {
-    const RgbImage image = shade_hits(mesh, {capped}, 1, 1, parse_shade(name));
-    EXPECT_EQ(image.pixels, std::vector<uint8_t>(kMaxStepsColor, kMaxStepsColor + 3)) << name;
+  for (ShadeKind kind : {ShadeKind::kChecker, ShadeKind::kPosition, ShadeKind::kBoundary,
+                         ShadeKind::kDepth, ShadeKind::kSteps}) {
+    ShadeSpec shade;
+    shade.kind = kind;
+    const RgbImage image = shade_hits(mesh, {capped}, 1, 1, shade);
+    EXPECT_EQ(image.pixels, std::vector<uint8_t>(kMaxStepsColor, kMaxStepsColor + 3))
+        << static_cast<int>(kind);
   }
-  EXPECT_THROW(parse_shade("plaid"), Error);
-  EXPECT_THROW(parse_shade("texture:"), Error);
+  ShadeSpec no_texture;
+  no_texture.kind = ShadeKind::kTexture;
+  try {
+    shade_hits(mesh, {capped}, 1, 1, no_texture);
+    FAIL() << "the texture shade accepted an empty texture";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("texture", 0), 0u) << e.what();
+  }
+}
+
+TEST(Render, HitLayersAreNamedFloatChannelsNaNOffTheBoundary) {
+  const PackedMesh mesh = pack_bases(grid_mesh({-1, -1, -1}, {1, 1, 1}, {2, 2, 2}));
+  RayHit boundary;
+  boundary.status = RayStatus::kBoundary;
+  boundary.base = 0;
+  boundary.position = {0.25, 0.25, 0.25};
+  boundary.boundary_id = 0;
+  boundary.length = 1.5;
+  boundary.crossings = 3;
+  RayHit capped;
+  capped.status = RayStatus::kMaxSteps;
+  capped.base = 0;
+  capped.length = 2.5;
+  const FloatImage layers = hit_layers(mesh, {boundary, capped}, 2, 1);
+  ASSERT_EQ(layers.channels.size(), static_cast<size_t>(kHitLayerCount));
+  EXPECT_EQ(layers.width, 2);
+  EXPECT_EQ(layers.height, 1);
+  const Vec3 chart = chart_point(mesh, 0, boundary.position);
+  EXPECT_EQ(layers.channels[4].name, "chart.x");
+  EXPECT_FLOAT_EQ(layers.channels[4].values[0], static_cast<float>(chart[0]));
+  EXPECT_TRUE(std::isnan(layers.channels[4].values[1]));
+  EXPECT_EQ(layers.channels[8].name, "length");
+  EXPECT_FLOAT_EQ(layers.channels[8].values[1], 2.5f);
+  EXPECT_EQ(layers.channels[10].name, "status");
+  EXPECT_FLOAT_EQ(layers.channels[10].values[0], 1.0f);
+  EXPECT_FLOAT_EQ(layers.channels[10].values[1], 2.0f);
+  EXPECT_THROW(hit_layers(mesh, {boundary}, 2, 1), Error);
 }
 
 // trace_frame walks in 8x8 tiles and in chunks; the hits must land on the same pixels as a plain

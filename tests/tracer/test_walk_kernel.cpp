@@ -4,6 +4,7 @@
 #include <random>
 
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/walker.h"
 #include "test_meshes.h"
 #include "tracer_test_util.h"
@@ -137,6 +138,14 @@ TEST(WalkKernel, SlotTablesMatchThePackedLinks) {
     EXPECT_EQ(first + K::sm_exit_slot[4 * slot + SM_EXIT_PREV_PAIR], mesh.bases[b.prev].pair);
     EXPECT_EQ(first + K::sm_exit_slot[4 * slot + SM_EXIT_NEXT_PAIR], mesh.bases[b.next].pair);
   }
+  // meshing states the same tables without the kernel (packed_bases.h's slot_links).
+  for (int slot = 0; slot < kBasesPerTet; ++slot) {
+    const SlotLinks links = slot_links(slot);
+    EXPECT_EQ(links.next, K::sm_slot_next[slot]) << "slot " << slot;
+    EXPECT_EQ(links.prev, K::sm_slot_prev[slot]) << "slot " << slot;
+    EXPECT_EQ(links.pair, K::sm_slot_pair[slot]) << "slot " << slot;
+  }
+  EXPECT_THROW(slot_links(kBasesPerTet), Error);
 }
 
 // The precomputed reciprocals and apex-height ratio are what the division-free passage assumes.

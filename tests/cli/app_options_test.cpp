@@ -1,0 +1,99 @@
+// The app library's option text -> typed values, its flag naming of library errors, and the one
+// exit-code policy both CLIs share.
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <stdexcept>
+
+#include "spacemesh/app/exit_codes.h"
+#include "spacemesh/app/options.h"
+
+using namespace spacemesh;
+using namespace spacemesh::app;
+
+namespace {
+
+// The message and kind of the Error `f` throws.
+template <typename F>
+std::pair<std::string, ErrorKind> error_of(F f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return {e.what(), e.kind()};
+  }
+  ADD_FAILURE() << "no Error thrown";
+  return {"", ErrorKind::kInvalidInput};
+}
+
+}  // namespace
+
+TEST(AppOptions, Vec3AndSizeParseOrNameTheFlag) {
+  const Vec3 v = parse_vec3("1,-2.5,3e2", "--eye");
+  EXPECT_EQ(v[0], 1);
+  EXPECT_EQ(v[1], -2.5);
+  EXPECT_EQ(v[2], 300);
+  for (const char* bad : {"1,2", "1,2,3,4", "1,x,3", "nan,0,0", ""}) {
+    const auto [message, kind] = error_of([&] { parse_vec3(bad, "--eye"); });
+    EXPECT_EQ(message.rfind("--eye", 0), 0u) << bad << ": " << message;
+    EXPECT_EQ(kind, ErrorKind::kUsage) << bad;
+  }
+  const ImageSize size = parse_size("640x480", "--size");
+  EXPECT_EQ(size.width, 640);
+  EXPECT_EQ(size.height, 480);
+  for (const char* bad : {"640", "0x10", "10x16385", "1.5x2", "axb"}) {
+    const auto [message, kind] = error_of([&] { parse_size(bad, "--size"); });
+    EXPECT_EQ(message.rfind("--size", 0), 0u) << bad << ": " << message;
+    EXPECT_EQ(kind, ErrorKind::kUsage) << bad;
+  }
+}
+
+TEST(AppOptions, ShadeNamesAndTheTexturePath) {
+  EXPECT_EQ(parse_shade("depth", "--shade").kind, ShadeKind::kDepth);
+  EXPECT_EQ(parse_shade("steps", "--shade").kind, ShadeKind::kSteps);
+  const ShadeChoice texture = parse_shade("texture:sky.png", "--shade");
+  EXPECT_EQ(texture.kind, ShadeKind::kTexture);
+  EXPECT_EQ(texture.texture_path, "sky.png");
+  for (const char* bad : {"plaid", "texture:", "Checker"}) {
+    const auto [message, kind] = error_of([&] { parse_shade(bad, "--shade"); });
+    EXPECT_NE(message.find("--shade must be checker"), std::string::npos) << message;
+    EXPECT_EQ(kind, ErrorKind::kUsage);
+  }
+  EXPECT_NO_THROW(require_positive_steps(1, "--max-steps"));
+  EXPECT_EQ(error_of([] { require_positive_steps(0, "--max-steps"); }).first,
+            "--max-steps must be at least 1, got 0");
+}
+
+TEST(AppOptions, LibraryParameterNamesBecomeFlagsOnlyWhereTheyNameTheParameter) {
+  const FlagNames flags = {{"look", "--look"}, {"up", "--up"}, {"fov", "--fov"}};
+  const Error parallel("look (0, 0, 1) and up (0, 0, 2) are parallel; the camera has no up "
+                       "direction",
+                       ErrorKind::kUsage);
+  const Error mapped = with_flag_names(parallel, flags);
+  EXPECT_STREQ(mapped.what(),
+               "--look (0, 0, 1) and --up (0, 0, 2) are parallel; the camera has no up direction");
+  EXPECT_EQ(mapped.kind(), ErrorKind::kUsage);
+  EXPECT_STREQ(with_flag_names(Error("fov must be between 0 and 180"), flags).what(),
+               "--fov must be between 0 and 180");
+  EXPECT_EQ(with_flag_names(Error("fov must be..."), flags).kind(), ErrorKind::kInvalidInput);
+  // Not a parameter: a longer word, or the name in the middle of the prose.
+  EXPECT_STREQ(with_flag_names(Error("lookup failed and upwards"), flags).what(),
+               "lookup failed and upwards");
+  EXPECT_STREQ(with_flag_names(Error("camera eye is outside; up is fine"), flags).what(),
+               "camera eye is outside; up is fine");
+}
+
+TEST(AppExitCodes, ErrorsMapToTheirKindAndOtherExceptionsToOne) {
+  std::ostringstream log;
+  EXPECT_EQ(run_with_exit_code("tool", [] { return 0; }, log), kExitOk);
+  EXPECT_EQ(run_with_exit_code("tool", [] { return 1; }, log), kExitInvalidInput);
+  EXPECT_EQ(run_with_exit_code(
+                "tool", []() -> int { throw Error("x.vtu: bad", ErrorKind::kInvalidInput); }, log),
+            kExitInvalidInput);
+  EXPECT_EQ(run_with_exit_code(
+                "tool", []() -> int { throw Error("--size is bad", ErrorKind::kUsage); }, log),
+            kExitUsage);
+  EXPECT_EQ(run_with_exit_code("tool", []() -> int { throw std::logic_error("oops"); }, log),
+            kExitInvalidInput);
+  EXPECT_EQ(log.str(),
+            "tool: error: x.vtu: bad\ntool: error: --size is bad\ntool: internal error: oops\n");
+}
