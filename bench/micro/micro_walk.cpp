@@ -5,8 +5,8 @@
 #include <random>
 #include <vector>
 
-#include "spacemesh/meshing/spaces.h"
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
 #include "walk_host.h"
@@ -85,13 +85,16 @@ void select_benchmark(benchmark::State& state, const Select& select) {
   state.SetItemsProcessed(state.iterations());
 }
 void BM_SelectExitDouble(benchmark::State& s) {
-  select_benchmark<kd::sm_vec3, double>(s, [](auto p, auto d, double* t) { return kd::sm_select_exit(p, d, t); });
+  select_benchmark<kd::sm_vec3, double>(
+      s, [](auto p, auto d, double* t) { return kd::sm_select_exit(p, d, t); });
 }
 void BM_SelectExitFloat(benchmark::State& s) {
-  select_benchmark<kf::sm_vec3, float>(s, [](auto p, auto d, float* t) { return kf::sm_select_exit(p, d, t); });
+  select_benchmark<kf::sm_vec3, float>(
+      s, [](auto p, auto d, float* t) { return kf::sm_select_exit(p, d, t); });
 }
 void BM_SelectExitDoubleDividingBaseline(benchmark::State& s) {
-  select_benchmark<bd::sm_vec3, double>(s, [](auto p, auto d, double* t) { return bd::sm_select_exit(p, d, t); });
+  select_benchmark<bd::sm_vec3, double>(
+      s, [](auto p, auto d, double* t) { return bd::sm_select_exit(p, d, t); });
 }
 BENCHMARK(BM_SelectExitDouble);
 BENCHMARK(BM_SelectExitFloat);
@@ -147,9 +150,14 @@ void walk_benchmark(benchmark::State& state, const Walk& walk_ray) {
   size_t k = 0;
   for (auto _ : state) {
     const spacemesh::RayStart& r = rays[k++ % rays.size()];
-    Start s{static_cast<R>(r.position[0]), static_cast<R>(r.position[1]), static_cast<R>(r.position[2]),
-            static_cast<R>(r.direction[0]), static_cast<R>(r.direction[1]),
-            static_cast<R>(r.direction[2]), r.base, 0};
+    Start s{static_cast<R>(r.position[0]),
+            static_cast<R>(r.position[1]),
+            static_cast<R>(r.position[2]),
+            static_cast<R>(r.direction[0]),
+            static_cast<R>(r.direction[1]),
+            static_cast<R>(r.direction[2]),
+            r.base,
+            0};
     const auto hit = walk_ray(bases.data(), packed().face_boundary.data(),
                               static_cast<int32_t>(bases.size()), s, 100000);
     crossings += hit.crossings;
@@ -160,13 +168,13 @@ void walk_benchmark(benchmark::State& state, const Walk& walk_ray) {
 }
 
 // Each instance's sm_walk_ray, as a callable (the four namespaces share no type).
-#define SPACEMESH_WALK_BENCHMARK(NAME, NS)                                                      \
-  void NAME(benchmark::State& s) {                                                              \
-    walk_benchmark<NS::sm_base, NS::sm_ray_start>(                                              \
-        s, [](const auto* b, const int32_t* f, int32_t n, auto start, int32_t m) {              \
-          return NS::sm_walk_ray(b, f, n, start, m);                                            \
-        });                                                                                     \
-  }                                                                                             \
+#define SPACEMESH_WALK_BENCHMARK(NAME, NS)                                         \
+  void NAME(benchmark::State& s) {                                                 \
+    walk_benchmark<NS::sm_base, NS::sm_ray_start>(                                 \
+        s, [](const auto* b, const int32_t* f, int32_t n, auto start, int32_t m) { \
+          return NS::sm_walk_ray(b, f, n, start, m);                               \
+        });                                                                        \
+  }                                                                                \
   BENCHMARK(NAME);
 SPACEMESH_WALK_BENCHMARK(BM_WalkRayDoubleDividingBaseline, bd)
 SPACEMESH_WALK_BENCHMARK(BM_WalkRayFloatDividingBaseline, bf)

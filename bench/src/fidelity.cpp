@@ -14,9 +14,9 @@
 #include <stdexcept>
 
 #include "bench_internal.h"
+#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/reference/radial_geodesic.h"
-#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/timing.h"

@@ -30,10 +30,10 @@ void write_exr(const FloatImage& image, const std::string& path) {
     Imf::OutputFile file(output.temp_path().c_str(), header);
     Imf::FrameBuffer frame;
     for (const FloatChannel& channel : image.channels)
-      frame.insert(channel.name,
-                   Imf::Slice(Imf::FLOAT,
-                              reinterpret_cast<char*>(const_cast<float*>(channel.values.data())),
-                              sizeof(float), sizeof(float) * image.width));
+      frame.insert(
+          channel.name,
+          Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(channel.values.data())),
+                     sizeof(float), sizeof(float) * image.width));
     file.setFrameBuffer(frame);
     file.writePixels(image.height);
   } catch (const std::exception& e) {

@@ -65,9 +65,10 @@ TEST(AppOptions, ShadeNamesAndTheTexturePath) {
 
 TEST(AppOptions, LibraryParameterNamesBecomeFlagsOnlyWhereTheyNameTheParameter) {
   const FlagNames flags = {{"look", "--look"}, {"up", "--up"}, {"fov", "--fov"}};
-  const Error parallel("look (0, 0, 1) and up (0, 0, 2) are parallel; the camera has no up "
-                       "direction",
-                       ErrorKind::kUsage);
+  const Error parallel(
+      "look (0, 0, 1) and up (0, 0, 2) are parallel; the camera has no up "
+      "direction",
+      ErrorKind::kUsage);
   const Error mapped = with_flag_names(parallel, flags);
   EXPECT_STREQ(mapped.what(),
                "--look (0, 0, 1) and --up (0, 0, 2) are parallel; the camera has no up direction");
@@ -84,15 +85,20 @@ TEST(AppOptions, LibraryParameterNamesBecomeFlagsOnlyWhereTheyNameTheParameter) 
 
 TEST(AppExitCodes, ErrorsMapToTheirKindAndOtherExceptionsToOne) {
   std::ostringstream log;
-  EXPECT_EQ(run_with_exit_code("tool", [] { return 0; }, log), kExitOk);
-  EXPECT_EQ(run_with_exit_code("tool", [] { return 1; }, log), kExitInvalidInput);
+  EXPECT_EQ(run_with_exit_code(
+                "tool", [] { return 0; }, log),
+            kExitOk);
+  EXPECT_EQ(run_with_exit_code(
+                "tool", [] { return 1; }, log),
+            kExitInvalidInput);
   EXPECT_EQ(run_with_exit_code(
                 "tool", []() -> int { throw Error("x.vtu: bad", ErrorKind::kInvalidInput); }, log),
             kExitInvalidInput);
   EXPECT_EQ(run_with_exit_code(
                 "tool", []() -> int { throw Error("--size is bad", ErrorKind::kUsage); }, log),
             kExitUsage);
-  EXPECT_EQ(run_with_exit_code("tool", []() -> int { throw std::logic_error("oops"); }, log),
+  EXPECT_EQ(run_with_exit_code(
+                "tool", []() -> int { throw std::logic_error("oops"); }, log),
             kExitInvalidInput);
   EXPECT_EQ(log.str(),
             "tool: error: x.vtu: bad\ntool: error: --size is bad\ntool: internal error: oops\n");

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "spacemesh/meshing/recipes.h"
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/meshing/recipes.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
 

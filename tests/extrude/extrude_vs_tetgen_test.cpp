@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "spacemesh/meshing/embedding.h"
+#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/reference/radial_geodesic.h"
-#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
 

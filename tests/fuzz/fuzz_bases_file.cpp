@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "fuzz_input_file.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/io/bases_file.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/error.h"
 
 namespace {
 
@@ -50,7 +50,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (int32_t v : mesh.tets[t])
       for (int c = 0; c < 3; ++c) centre[c] += 0.25 * mesh.chart[v][c];
     try {
-      if (auto ray = spacemesh::chart_ray(mesh, locator, centre, {1, 0.3, 0.1})) rays.push_back(*ray);
+      if (auto ray = spacemesh::chart_ray(mesh, locator, centre, {1, 0.3, 0.1}))
+        rays.push_back(*ray);
     } catch (const spacemesh::Error&) {
     }
   }

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "fuzz_input_file.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/app/trace_commands.h"
+#include "spacemesh/util/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   spacemesh::app::RayCommand command;

@@ -4,9 +4,9 @@
 #include "fuzz_input_file.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/checks.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/mesh_info.h"
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/util/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = spacemesh::fuzz::write_input("input.vtu", data, size);

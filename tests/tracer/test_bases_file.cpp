@@ -6,8 +6,8 @@
 #include <fstream>
 #include <iterator>
 
-#include "spacemesh/util/error.h"
 #include "spacemesh/io/bases_file.h"
+#include "spacemesh/util/error.h"
 #include "test_meshes.h"
 
 namespace spacemesh::test {

@@ -6,10 +6,10 @@
 #include <filesystem>
 
 #include "spacemesh/io/image_io.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/render.h"
+#include "spacemesh/util/error.h"
 #include "test_meshes.h"
 #include "tracer_test_util.h"
 

@@ -13,10 +13,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "spacemesh/io/bases_file.h"
 #include "spacemesh/io/image_io.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/spaces.h"
-#include "spacemesh/io/bases_file.h"
 
 namespace spacemesh::test {
 namespace {

@@ -4,8 +4,8 @@
 #include <random>
 
 #include "spacemesh/meshing/packed_bases.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/error.h"
 #include "test_meshes.h"
 #include "tracer_test_util.h"
 

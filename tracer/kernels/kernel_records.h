@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "spacemesh/util/parallel.h"
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/util/parallel.h"
 
 namespace spacemesh {
 // The kernel's per-base records (walk.h's sm_base, in either precision) from the packed bases:

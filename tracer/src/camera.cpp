@@ -186,8 +186,8 @@ Camera::Camera(const PackedMesh& mesh, const PointLocator& locator, const Camera
                     std::to_string(spec.fov_degrees),
                 ErrorKind::kUsage);
   if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384)
-    throw Error("width and height must be 1..16384 pixels each, got " +
-                    std::to_string(spec.width) + "x" + std::to_string(spec.height),
+    throw Error("width and height must be 1..16384 pixels each, got " + std::to_string(spec.width) +
+                    "x" + std::to_string(spec.height),
                 ErrorKind::kUsage);
   const auto where = locator.locate(spec.eye);
   if (!where)
@@ -282,7 +282,8 @@ double frame_memory_bytes(int width, int height, double bytes_per_pixel_extra) {
   const double pixels = static_cast<double>(width) * static_cast<double>(height);
   // The hits, the walk order, the RGB image; one chunk of rays and its hits besides.
   const double per_pixel = sizeof(RayHit) + sizeof(uint32_t) + 3 + bytes_per_pixel_extra;
-  const double chunk = static_cast<double>(size_t{1} << 16) * (sizeof(RayStart) + 2 * sizeof(RayHit));
+  const double chunk =
+      static_cast<double>(size_t{1} << 16) * (sizeof(RayStart) + 2 * sizeof(RayHit));
   return pixels * per_pixel + chunk;
 }
 

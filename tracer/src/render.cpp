@@ -161,12 +161,13 @@ FloatImage hit_layers(const PackedMesh& mesh, const std::vector<RayHit>& hits, i
     throw Error("hit_layers: " + std::to_string(hits.size()) + " hits for a " +
                 std::to_string(width) + "x" + std::to_string(height) + " image");
   const char* const names[kHitLayerCount] = {
-      "embedding.x", "embedding.y", "embedding.z", "embedding.w", "chart.x",  "chart.y",
+      "embedding.x", "embedding.y", "embedding.z", "embedding.w", "chart.x", "chart.y",
       "chart.z",     "boundary",    "length",      "crossings",   "status"};
   FloatImage image;
   image.width = width;
   image.height = height;
-  for (const char* name : names) image.channels.push_back({name, std::vector<float>(hits.size(), NAN)});
+  for (const char* name : names)
+    image.channels.push_back({name, std::vector<float>(hits.size(), NAN)});
   auto layer = [&image](int k) -> std::vector<float>& { return image.channels[k].values; };
   for (size_t n = 0; n < hits.size(); ++n) {
     const RayHit& h = hits[n];

@@ -47,8 +47,7 @@ void run_generate(const GenerateCommand& command, std::ostream& out, std::ostrea
                 ": not written, the mesh fails its checks (use --no-check to force)");
   const auto write_start = std::chrono::steady_clock::now();
   // Packed before anything is written, so a mesh the tracer cannot use leaves no .vtu either.
-  const PackedMesh packed =
-      command.bases_output.empty() ? PackedMesh{} : pack_bases(result.mesh);
+  const PackedMesh packed = command.bases_output.empty() ? PackedMesh{} : pack_bases(result.mesh);
   write_vtu(result.mesh, command.output, {command.compress, true});
   if (!command.boundary_output.empty()) write_boundary_vtp(result.mesh, command.boundary_output);
   if (!command.bases_output.empty()) write_bases_file(packed, command.bases_output);

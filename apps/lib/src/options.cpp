@@ -38,10 +38,10 @@ ImageSize parse_size(const std::string& text, const std::string& flag) {
 
 ShadeChoice parse_shade(const std::string& text, const std::string& flag) {
   static const std::pair<const char*, ShadeKind> kNames[] = {{"checker", ShadeKind::kChecker},
-                                                            {"position", ShadeKind::kPosition},
-                                                            {"boundary", ShadeKind::kBoundary},
-                                                            {"depth", ShadeKind::kDepth},
-                                                            {"steps", ShadeKind::kSteps}};
+                                                             {"position", ShadeKind::kPosition},
+                                                             {"boundary", ShadeKind::kBoundary},
+                                                             {"depth", ShadeKind::kDepth},
+                                                             {"steps", ShadeKind::kSteps}};
   for (const auto& [name, kind] : kNames)
     if (text == name) return {kind, ""};
   const std::string texture_prefix = "texture:";

@@ -107,7 +107,7 @@ void run_render(const RenderCommand& command, std::ostream& log) {
   const uint64_t memory_limit = command.max_memory.empty()
                                     ? default_memory_limit()
                                     : parse_memory_size(command.max_memory, "--max-memory");
-  const double exr_bytes_per_pixel = command.hits.empty() ? 0 : 11 * sizeof(float) * 2;
+  const double exr_bytes_per_pixel = command.hits.empty() ? 0 : kHitLayerCount * sizeof(float) * 2;
   require_memory(frame_memory_bytes(size.width, size.height, exr_bytes_per_pixel), memory_limit,
                  "a " + std::to_string(size.width) + "x" + std::to_string(size.height) + " frame",
                  "use a smaller --size");
@@ -144,7 +144,8 @@ void run_render(const RenderCommand& command, std::ostream& log) {
     crossings += h.crossings;
   }
   write_png(shade_hits(mesh, hits, size.width, size.height, shade), command.output);
-  if (!command.hits.empty()) write_exr(hit_layers(mesh, hits, size.width, size.height), command.hits);
+  if (!command.hits.empty())
+    write_exr(hit_layers(mesh, hits, size.width, size.height), command.hits);
   log << "spacetrace: wrote " << command.output << ": " << counts[1] << " boundary, " << counts[2]
       << " max_steps, " << counts[3] << " degenerate rays in " << std::setprecision(3) << seconds
       << " s (" << hits.size() / std::max(seconds, 1e-9) << " rays/s, "

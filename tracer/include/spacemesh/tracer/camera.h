@@ -93,8 +93,8 @@ struct FrameOptions {
 std::vector<RayHit> trace_frame(const Camera& camera, Walker& walker, const FrameOptions& options);
 
 // Bytes a frame of width x height needs in memory while it is traced and shaded (the hits, the
-// image and a chunk of rays), plus `bytes_per_pixel_extra` per pixel for other layers (the
-// OpenEXR floats). Used to refuse absurd sizes before anything is allocated.
+// image and a chunk of rays), plus `bytes_per_pixel_extra` per pixel for other layers (the hit
+// layers). Used to refuse absurd sizes before anything is allocated.
 double frame_memory_bytes(int width, int height, double bytes_per_pixel_extra = 0);
 
 }  // namespace spacemesh

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "spacemesh/util/image.h"
 #include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/image.h"
 
 namespace spacemesh {
 

@@ -1,5 +1,6 @@
-// CLI11 wiring of spacetrace's bench subcommands: `bench [--json] [--quick] [--meshing-1m] [--no-opencl] [--markdown F] [--json-file F]`
-// and `bench fidelity [--rays N] [--seed S] [--quick] [--no-opencl] [--json] [--markdown F]
+// CLI11 wiring of spacetrace's bench subcommands: `bench [--json] [--quick] [--meshing-1m]
+// [--no-opencl] [--markdown F] [--json-file F]` and `bench fidelity [--rays N] [--seed S] [--quick]
+// [--no-opencl] [--json] [--markdown F]
 // [--json-file F]`.
 #pragma once
 
@@ -21,18 +22,22 @@ inline BenchApps add_bench_subcommands(CLI::App& parent, bench::BenchCommand& be
       "bench", "Speed benchmark: tracing, memory, meshing, one run with its baselines");
   apps.bench->add_flag("--json", bench_command.json, "print one JSON object");
   apps.bench->add_flag("--quick", bench_command.quick, "small meshes and ray counts (smoke test)");
-  apps.bench->add_flag("--meshing-1m", bench_command.meshing_1m, "also mesh ~1M tets (slow on 2 cores)");
+  apps.bench->add_flag("--meshing-1m", bench_command.meshing_1m,
+                       "also mesh ~1M tets (slow on 2 cores)");
   apps.bench->add_flag("!--no-opencl", bench_command.opencl, "skip OpenCL");
-  apps.bench->add_option("--markdown", bench_command.markdown, "update the generated part of this file");
+  apps.bench->add_option("--markdown", bench_command.markdown,
+                         "update the generated part of this file");
   apps.bench->add_option("--json-file", bench_command.json_file, "also write the JSON here");
   apps.fidelity = apps.bench->add_subcommand(
       "fidelity", "Convergence of the mesh tracer against exact geodesics (black hole, hypercone)");
-  apps.fidelity->add_option("--rays", fidelity_command.rays, "rays per space")->capture_default_str();
+  apps.fidelity->add_option("--rays", fidelity_command.rays, "rays per space")
+      ->capture_default_str();
   apps.fidelity->add_option("--seed", fidelity_command.seed, "ray seed")->capture_default_str();
   apps.fidelity->add_flag("--quick", fidelity_command.quick, "coarse series only");
   apps.fidelity->add_flag("!--no-opencl", fidelity_command.opencl, "skip OpenCL");
   apps.fidelity->add_flag("--json", fidelity_command.json, "print the JSON instead of the table");
-  apps.fidelity->add_option("--markdown", fidelity_command.markdown, "markdown file to update ('' = none)")
+  apps.fidelity
+      ->add_option("--markdown", fidelity_command.markdown, "markdown file to update ('' = none)")
       ->capture_default_str();
   apps.fidelity->add_option("--json-file", fidelity_command.json_file, "JSON copy ('' = none)")
       ->capture_default_str();

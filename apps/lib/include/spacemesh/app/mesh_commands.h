@@ -15,9 +15,9 @@ struct GenerateCommand {
   SpaceSpec spec;          // from --spec FILE (if given) with every other option applied on top
   std::string space_name;  // overrides spec.space when set
   bool has_spec_file = false;
-  std::vector<std::string> params;         // "NAME=VALUE", from --param
+  std::vector<std::string> params;          // "NAME=VALUE", from --param
   std::map<std::string, double> shortcuts;  // parameters given through --rs, --r-in, ...
-  std::string map_text;                    // "X;Y;Z;W"
+  std::string map_text;                     // "X;Y;Z;W"
   std::string output, boundary_output, bases_output;
   std::string max_memory;  // "4G"; empty: $SPACEMESH_MAX_MEMORY, else half the RAM
   bool compress = false, no_check = false, quiet = false;

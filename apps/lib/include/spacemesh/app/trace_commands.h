@@ -21,7 +21,7 @@ struct RenderCommand {
   std::string hits;  // optional .exr
   int max_steps = kDefaultMaxSteps;
   std::string device = "auto";
-  std::string precision;  // empty: float on OpenCL, double on the CPU
+  std::string precision;   // empty: float on OpenCL, double on the CPU
   std::string max_memory;  // "4G"; empty: $SPACEMESH_MAX_MEMORY, else half the RAM
 };
 void run_render(const RenderCommand& command, std::ostream& log);
