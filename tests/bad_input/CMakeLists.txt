@@ -336,6 +336,10 @@ bad_input_test(max_steps_zero 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --max-steps 
 bad_input_test(path_outside 1 CMD ${ST} path ${W}/box.bases --from 5,5,5 --dir 1,0,0 -o ${W}/path.vtp
                OUTPUT "--from 5,5,5 is outside the mesh" KEEP ${W}/path.vtp)
 needs_generated_inputs(max_steps_zero path_outside)
+# The texture is read before the mesh: with both missing, the message names the texture.
+bad_input_test(texture_missing 1 CMD ${ST} render ${W}/no_such_mesh.bases --size 8x8 --eye 0,0,0
+               --look 1,0,0 --shade texture:${W}/no_such_texture.png -o ${W}/texture.png
+               OUTPUT "no_such_texture.png" KEEP ${W}/texture.png)
 
 # --- Ray files (spacetrace ray --rays FILE --json).
 set(ray_rows
