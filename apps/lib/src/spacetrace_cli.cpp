@@ -79,7 +79,7 @@ int run_spacetrace(const SpacetraceApps& apps, const SpacetraceCommands& command
   if (apps.bench.fidelity->parsed())
     return bench::run_fidelity_command(commands.fidelity, out, log);
   if (apps.bench.bench->parsed()) return bench::run_bench_command(commands.bench, out, log);
-  if (apps.render->parsed()) run_render(commands.render, log);
+  if (apps.render->parsed()) run_render(render_options(commands.render), log);
   if (apps.ray->parsed()) run_ray(commands.ray, out, log);
   if (apps.path->parsed()) run_path(commands.path, log);
   return kExitOk;

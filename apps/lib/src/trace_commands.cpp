@@ -90,50 +90,61 @@ std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
 
 }  // namespace
 
-void run_render(const RenderCommand& command, std::ostream& log) {
+RenderOptions render_options(const RenderCommand& command) {
   if (command.output.empty()) throw Error("render needs -o out.png", ErrorKind::kUsage);
+  RenderOptions options;
   require_positive_steps(command.max_steps, "--max-steps");
-  const ShadeChoice shade_choice = parse_shade(command.shade, "--shade");
+  options.max_steps = command.max_steps;
+  options.shade = parse_shade(command.shade, "--shade");
   const ImageSize size = parse_size(command.size, "--size");
-  CameraSpec spec;
-  spec.eye = parse_vec3(command.eye, "--eye");
-  spec.look = parse_vec3(command.look, "--look");
-  spec.up = parse_vec3(command.up, "--up");
-  spec.fov_degrees = command.fov_degrees;
-  spec.width = size.width;
-  spec.height = size.height;
-  const std::optional<Precision> precision = precision_of(command.precision);
+  options.camera.eye = parse_vec3(command.eye, "--eye");
+  options.camera.look = parse_vec3(command.look, "--look");
+  options.camera.up = parse_vec3(command.up, "--up");
+  options.camera.fov_degrees = command.fov_degrees;
+  options.camera.width = size.width;
+  options.camera.height = size.height;
+  options.precision = precision_of(command.precision);
+  options.memory_limit = command.max_memory.empty()
+                             ? default_memory_limit()
+                             : parse_memory_size(command.max_memory, "--max-memory");
+  options.mesh = command.mesh;
+  options.output = command.output;
+  options.hits = command.hits;
+  options.device = command.device;
+  return options;
+}
+
+void run_render(const RenderOptions& options, std::ostream& log) {
+  const int width = options.camera.width, height = options.camera.height;
   // Refused before the mesh is loaded or anything per pixel is allocated.
-  const uint64_t memory_limit = command.max_memory.empty()
-                                    ? default_memory_limit()
-                                    : parse_memory_size(command.max_memory, "--max-memory");
-  const double exr_bytes_per_pixel = command.hits.empty() ? 0 : kHitLayerCount * sizeof(float) * 2;
-  require_memory(frame_memory_bytes(size.width, size.height, exr_bytes_per_pixel), memory_limit,
-                 "a " + std::to_string(size.width) + "x" + std::to_string(size.height) + " frame",
+  const double layer_bytes_per_pixel =
+      options.hits.empty() ? 0 : kHitLayerCount * sizeof(float) * 2;
+  require_memory(frame_memory_bytes(width, height, layer_bytes_per_pixel), options.memory_limit,
+                 "a " + std::to_string(width) + "x" + std::to_string(height) + " frame",
                  "use a smaller --size");
 
   ShadeSpec shade;
-  shade.kind = shade_choice.kind;
+  shade.kind = options.shade.kind;
   // Read before the mesh is loaded and the frame traced, so a bad texture fails fast.
-  if (shade.kind == ShadeKind::kTexture) shade.texture = read_image(shade_choice.texture_path);
+  if (shade.kind == ShadeKind::kTexture) shade.texture = read_image(options.shade.texture_path);
 
-  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const PackedMesh mesh = load_tracer_mesh(options.mesh);
   const PointLocator locator(mesh);
   const Camera camera = [&] {
     try {
-      return Camera(mesh, locator, spec);
+      return Camera(mesh, locator, options.camera);
     } catch (const Error& e) {
       throw with_flag_names(e, {{"fov", "--fov"}, {"look", "--look"}, {"up", "--up"}});
     }
   }();
-  auto walker = make_walker(mesh, command.device, precision, [&log](const std::string& notice) {
-    log << "spacetrace: " << notice << "\n";
-  });
-  log << "spacetrace: rendering " << size.width << "x" << size.height << " on "
-      << walker->description() << " (geodesics of a spatial slice, not light in spacetime)\n";
+  auto walker =
+      make_walker(mesh, options.device, options.precision,
+                  [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; });
+  log << "spacetrace: rendering " << width << "x" << height << " on " << walker->description()
+      << " (geodesics of a spatial slice, not light in spacetime)\n";
   const auto start = std::chrono::steady_clock::now();
   FrameOptions frame;
-  frame.max_steps = command.max_steps;
+  frame.max_steps = options.max_steps;
   frame.progress = progress_printer(log, "traced");
   const std::vector<RayHit> hits = trace_frame(camera, *walker, frame);
   const double seconds = seconds_since(start);
@@ -143,10 +154,9 @@ void run_render(const RenderCommand& command, std::ostream& log) {
     ++counts[static_cast<int>(h.status)];
     crossings += h.crossings;
   }
-  write_png(shade_hits(mesh, hits, size.width, size.height, shade), command.output);
-  if (!command.hits.empty())
-    write_exr(hit_layers(mesh, hits, size.width, size.height), command.hits);
-  log << "spacetrace: wrote " << command.output << ": " << counts[1] << " boundary, " << counts[2]
+  write_png(shade_hits(mesh, hits, width, height, shade), options.output);
+  if (!options.hits.empty()) write_exr(hit_layers(mesh, hits, width, height), options.hits);
+  log << "spacetrace: wrote " << options.output << ": " << counts[1] << " boundary, " << counts[2]
       << " max_steps, " << counts[3] << " degenerate rays in " << std::setprecision(3) << seconds
       << " s (" << hits.size() / std::max(seconds, 1e-9) << " rays/s, "
       << crossings / std::max(seconds, 1e-9) << " crossings/s)\n";

@@ -4,8 +4,14 @@
 // ErrorKind::kUsage) whose message speaks in flags.
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <string>
+
+#include "spacemesh/app/options.h"
+#include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/walker.h"
 
 namespace spacemesh::app {
 
@@ -24,7 +30,24 @@ struct RenderCommand {
   std::string precision;   // empty: float on OpenCL, double on the CPU
   std::string max_memory;  // "4G"; empty: $SPACEMESH_MAX_MEMORY, else half the RAM
 };
-void run_render(const RenderCommand& command, std::ostream& log);
+
+// What render does, in the libraries' types: the camera, the shade and the bounds, with the
+// files it reads and writes.
+struct RenderOptions {
+  std::string mesh;
+  CameraSpec camera;
+  ShadeChoice shade;
+  std::string output;
+  std::string hits;  // optional .exr
+  int max_steps = kDefaultMaxSteps;
+  std::string device = "auto";
+  std::optional<Precision> precision;  // nullopt: float on OpenCL, double on the CPU
+  uint64_t memory_limit = 0;           // bytes
+};
+// The option text converted, naming the flag of any bad value; reads no file.
+RenderOptions render_options(const RenderCommand& command);
+// Refuses a frame over the memory bound, reads the texture, then the mesh, and traces.
+void run_render(const RenderOptions& options, std::ostream& log);
 
 struct RayCommand {
   std::string mesh;
