@@ -6,16 +6,8 @@
 #include "spacemesh/app/spacetrace_cli.h"
 
 int main(int argc, char** argv) {
-  using namespace spacemesh::app;
-  CLI::App app;
-  SpacetraceCommands commands;
-  const SpacetraceApps apps = add_spacetrace_options(app, commands);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitUsage;
-  }
-  return run_with_exit_code(
-      "spacetrace", [&] { return run_spacetrace(apps, commands, std::cout, std::cerr); },
-      std::cerr);
+  spacemesh::app::SpacetraceCli cli;
+  if (const auto exit_code = cli.parse(argc, argv)) return *exit_code;
+  return spacemesh::app::run_with_exit_code(
+      "spacetrace", [&] { return cli.run(std::cout, std::cerr); }, std::cerr);
 }

@@ -1,9 +1,13 @@
 #include "spacemesh/app/spacemesh_cli.h"
 
+#include <CLI/CLI.hpp>
 #include <cmath>
+#include <map>
 #include <ostream>
+#include <string>
 
 #include "spacemesh/app/exit_codes.h"
+#include "spacemesh/app/mesh_commands.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/util/limits.h"
 
@@ -26,8 +30,21 @@ constexpr const char* kParameterShortcuts[][3] = {{"--rs", "rs", "Schwarzschild 
                                                   {"--r-out", "r_out", "outer radius"},
                                                   {"--k", "k", "hypercone slope"}};
 
-}  // namespace
+struct SpacemeshCommands {
+  GenerateCommand generate;
+  std::map<std::string, double> shortcut_values;  // every --rs, --r-in, ... (given or not)
+  std::string spec_file;
+  std::string mesh;  // check and info
+  bool json = false;
+};
 
+struct SpacemeshApps {
+  CLI::App* generate = nullptr;
+  CLI::App* check = nullptr;
+  CLI::App* info = nullptr;
+};
+
+// Declares the subcommands on `app`, writing what is given into `commands`.
 SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) {
   app.description(
       "spacemesh: build piecewise-linear space-meshes of curved 3D spaces embedded in R^4");
@@ -84,14 +101,39 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
   return apps;
 }
 
-int run_spacemesh(CLI::App& app, const SpacemeshApps& apps, SpacemeshCommands& commands, int argc,
-                  char** argv, std::ostream& out, std::ostream& log) {
+}  // namespace
+
+struct SpacemeshCli::Parser {
+  CLI::App app;
+  SpacemeshCommands commands;
+  SpacemeshApps apps = add_spacemesh_options(app, commands);
+  int argc = 0;
+  char** argv = nullptr;
+};
+
+SpacemeshCli::SpacemeshCli() : parser_(std::make_unique<Parser>()) {}
+SpacemeshCli::~SpacemeshCli() = default;
+
+std::optional<int> SpacemeshCli::parse(int argc, char** argv) {
+  parser_->argc = argc;
+  parser_->argv = argv;
+  try {
+    parser_->app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return parser_->app.exit(e) == 0 ? kExitOk : kExitUsage;
+  }
+  return std::nullopt;
+}
+
+int SpacemeshCli::run(std::ostream& out, std::ostream& log) {
+  const SpacemeshApps& apps = parser_->apps;
+  SpacemeshCommands& commands = parser_->commands;
   if (apps.generate->parsed()) {
     GenerateCommand& g = commands.generate;
     if (!commands.spec_file.empty()) {
       g.spec = parse_spec_file(commands.spec_file);
       g.has_spec_file = true;
-      app.parse(argc, argv);
+      parser_->app.parse(parser_->argc, parser_->argv);
     }
     for (const auto& [option, name, meaning] : kParameterShortcuts)
       if (apps.generate->count(option)) g.shortcuts[name] = commands.shortcut_values[name];

@@ -1,9 +1,13 @@
 #include "spacemesh/app/spacetrace_cli.h"
 
+#include <CLI/CLI.hpp>
 #include <ostream>
 #include <string>
 
+#include "bench_options.h"
 #include "spacemesh/app/exit_codes.h"
+#include "spacemesh/app/trace_commands.h"
+#include "spacemesh/bench/bench_cli.h"
 
 namespace spacemesh::app {
 
@@ -19,8 +23,22 @@ void add_device_options(CLI::App* command, std::string& device, std::string& pre
                       "float | double (default: float on OpenCL, double on the CPU reference)");
 }
 
-}  // namespace
+struct SpacetraceCommands {
+  RenderCommand render;
+  RayCommand ray;
+  PathCommand path;
+  bench::BenchCommand bench;
+  bench::FidelityCommand fidelity;
+};
 
+struct SpacetraceApps {
+  CLI::App* render = nullptr;
+  CLI::App* ray = nullptr;
+  CLI::App* path = nullptr;
+  BenchApps bench;
+};
+
+// Declares the subcommands on `app`, writing what is given into `commands`.
 SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& commands) {
   app.description(std::string("spacetrace: render what an observer inside a space-mesh sees.\n") +
                   kPhysicsNote);
@@ -74,8 +92,29 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   return apps;
 }
 
-int run_spacetrace(const SpacetraceApps& apps, const SpacetraceCommands& commands,
-                   std::ostream& out, std::ostream& log) {
+}  // namespace
+
+struct SpacetraceCli::Parser {
+  CLI::App app;
+  SpacetraceCommands commands;
+  SpacetraceApps apps = add_spacetrace_options(app, commands);
+};
+
+SpacetraceCli::SpacetraceCli() : parser_(std::make_unique<Parser>()) {}
+SpacetraceCli::~SpacetraceCli() = default;
+
+std::optional<int> SpacetraceCli::parse(int argc, char** argv) {
+  try {
+    parser_->app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return parser_->app.exit(e) == 0 ? kExitOk : kExitUsage;
+  }
+  return std::nullopt;
+}
+
+int SpacetraceCli::run(std::ostream& out, std::ostream& log) {
+  const SpacetraceApps& apps = parser_->apps;
+  const SpacetraceCommands& commands = parser_->commands;
   if (apps.bench.fidelity->parsed())
     return bench::run_fidelity_command(commands.fidelity, out, log);
   if (apps.bench.bench->parsed()) return bench::run_bench_command(commands.bench, out, log);

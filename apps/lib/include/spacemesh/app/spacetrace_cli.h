@@ -1,35 +1,26 @@
-// spacetrace's command line: its subcommands and options (CLI11), and the call each one makes.
+// spacetrace's command line: its subcommands and options, and the call each one makes. CLI11
+// stays inside the app library.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <iosfwd>
-
-#include "spacemesh/app/bench_options.h"
-#include "spacemesh/app/trace_commands.h"
-#include "spacemesh/bench/bench_cli.h"
+#include <memory>
+#include <optional>
 
 namespace spacemesh::app {
 
-struct SpacetraceCommands {
-  RenderCommand render;
-  RayCommand ray;
-  PathCommand path;
-  bench::BenchCommand bench;
-  bench::FidelityCommand fidelity;
+class SpacetraceCli {
+ public:
+  SpacetraceCli();
+  ~SpacetraceCli();
+  // Parses the command line. Returns the exit code when the run ends here (help: 0, a bad command
+  // line: 2, with CLI11's message printed), nullopt when run() should follow.
+  std::optional<int> parse(int argc, char** argv);
+  // Runs the parsed subcommand; returns its exit code, throws Error like the calls it makes.
+  int run(std::ostream& out, std::ostream& log);
+
+ private:
+  struct Parser;
+  std::unique_ptr<Parser> parser_;
 };
-
-struct SpacetraceApps {
-  CLI::App* render = nullptr;
-  CLI::App* ray = nullptr;
-  CLI::App* path = nullptr;
-  BenchApps bench;
-};
-
-// Declares the subcommands on `app`, writing what is given into `commands`.
-SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& commands);
-
-// Runs the parsed subcommand; returns its exit code, throws Error like the calls it makes.
-int run_spacetrace(const SpacetraceApps& apps, const SpacetraceCommands& commands,
-                   std::ostream& out, std::ostream& log);
 
 }  // namespace spacemesh::app
