@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/walker.h"
 
 namespace spacemesh {
@@ -43,7 +43,7 @@ inline constexpr int kStartSlot = 0;
 // (naming `what`) for a zero or non-finite vector.
 std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& locator,
                                   const Vec3& from, const Vec3& direction,
-                                  const char* what = "--dir");
+                                  const char* what = "dir");
 
 struct CameraSpec {
   Vec3 eye{0, 0, 0};
@@ -66,7 +66,6 @@ class Camera {
   std::vector<RayStart> all_rays() const;  // row-major, top row first
   int width() const { return spec_.width; }
   int height() const { return spec_.height; }
-  int32_t eye_tet() const { return start_.base / kBasesPerTet; }
 
  private:
   CameraSpec spec_;
@@ -94,8 +93,8 @@ struct FrameOptions {
 std::vector<RayHit> trace_frame(const Camera& camera, Walker& walker, const FrameOptions& options);
 
 // Bytes a frame of width x height needs in memory while it is traced and shaded (the hits, the
-// image and a chunk of rays), plus `bytes_per_pixel_extra` per pixel for other layers (the
-// OpenEXR floats). Used to refuse absurd sizes before anything is allocated.
+// image and a chunk of rays), plus `bytes_per_pixel_extra` per pixel for other layers (the hit
+// layers). Used to refuse absurd sizes before anything is allocated.
 double frame_memory_bytes(int width, int height, double bytes_per_pixel_extra = 0);
 
 }  // namespace spacemesh

@@ -1,5 +1,5 @@
 // The spacetrace subcommands: render, ray and path.
-#include "spacemesh/tracer/cli.h"
+#include "spacemesh/app/trace_commands.h"
 
 #include <chrono>
 #include <cmath>
@@ -10,6 +10,9 @@
 #include <ostream>
 #include <sstream>
 
+#include "spacemesh/app/options.h"
+#include "spacemesh/io/bases_file.h"
+#include "spacemesh/io/image_io.h"
 #include "spacemesh/io/path_io.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/render.h"
@@ -18,23 +21,13 @@
 #include "spacemesh/util/numbers.h"
 #include "spacemesh/util/timing.h"
 
-namespace spacemesh {
+namespace spacemesh::app {
 
 namespace {
-
-double parse_number(const std::string& text, const std::string& what) {
-  return parse_finite(text, what, ErrorKind::kUsage);
-}
 
 std::optional<Precision> precision_of(const std::string& text) {
   if (text.empty()) return std::nullopt;
   return parse_precision(text);
-}
-
-void check_max_steps(int max_steps) {
-  if (max_steps < 1)
-    throw Error("--max-steps must be at least 1, got " + std::to_string(max_steps),
-                ErrorKind::kUsage);
 }
 
 // Prints "traced N/M rays" roughly every 10%, from whichever thread reports.
@@ -95,72 +88,63 @@ std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
   return s.str();
 }
 
-struct Size {
-  int width, height;
-};
-
-Size parse_size(const std::string& text) {
-  const size_t x = text.find('x');
-  if (x == std::string::npos)
-    throw Error("--size must be WxH, not '" + text + "'", ErrorKind::kUsage);
-  const double w = parse_number(text.substr(0, x), "--size width");
-  const double h = parse_number(text.substr(x + 1), "--size height");
-  if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw Error("--size must be WxH with whole numbers 1..16384, not '" + text + "'",
-                ErrorKind::kUsage);
-  return {static_cast<int>(w), static_cast<int>(h)};
-}
-
 }  // namespace
 
-Vec3 parse_vec3(const std::string& text, const std::string& option) {
-  Vec3 v{};
-  std::stringstream s(text);
-  std::string part;
-  int n = 0;
-  while (std::getline(s, part, ',')) {
-    if (n == 3)
-      throw Error(option + " must be X,Y,Z (three numbers), not '" + text + "'", ErrorKind::kUsage);
-    v[n++] = parse_number(part, option);
-  }
-  if (n != 3)
-    throw Error(option + " must be X,Y,Z (three numbers), not '" + text + "'", ErrorKind::kUsage);
-  return v;
+RenderOptions render_options(const RenderCommand& command) {
+  if (command.output.empty()) throw Error("render needs -o out.png", ErrorKind::kUsage);
+  RenderOptions options;
+  require_positive_steps(command.max_steps, "--max-steps");
+  options.max_steps = command.max_steps;
+  options.shade = parse_shade(command.shade, "--shade");
+  const ImageSize size = parse_size(command.size, "--size");
+  options.camera.eye = parse_vec3(command.eye, "--eye");
+  options.camera.look = parse_vec3(command.look, "--look");
+  options.camera.up = parse_vec3(command.up, "--up");
+  options.camera.fov_degrees = command.fov_degrees;
+  options.camera.width = size.width;
+  options.camera.height = size.height;
+  options.precision = precision_of(command.precision);
+  options.memory_limit = command.max_memory.empty()
+                             ? default_memory_limit()
+                             : parse_memory_size(command.max_memory, "--max-memory");
+  options.mesh = command.mesh;
+  options.output = command.output;
+  options.hits = command.hits;
+  options.device = command.device;
+  return options;
 }
 
-void run_render(const RenderCommand& command, std::ostream& log) {
-  if (command.output.empty()) throw Error("render needs -o out.png", ErrorKind::kUsage);
-  check_max_steps(command.max_steps);
-  const ShadeSpec shade = parse_shade(command.shade);
-  const Size size = parse_size(command.size);
-  CameraSpec spec;
-  spec.eye = parse_vec3(command.eye, "--eye");
-  spec.look = parse_vec3(command.look, "--look");
-  spec.up = parse_vec3(command.up, "--up");
-  spec.fov_degrees = command.fov_degrees;
-  spec.width = size.width;
-  spec.height = size.height;
-  const std::optional<Precision> precision = precision_of(command.precision);
+void run_render(const RenderOptions& options, std::ostream& log) {
+  const int width = options.camera.width, height = options.camera.height;
   // Refused before the mesh is loaded or anything per pixel is allocated.
-  const uint64_t memory_limit = command.max_memory.empty()
-                                    ? default_memory_limit()
-                                    : parse_memory_size(command.max_memory, "--max-memory");
-  const double exr_bytes_per_pixel = command.hits.empty() ? 0 : 11 * sizeof(float) * 2;
-  require_memory(frame_memory_bytes(size.width, size.height, exr_bytes_per_pixel), memory_limit,
-                 "a " + std::to_string(size.width) + "x" + std::to_string(size.height) + " frame",
+  const double layer_bytes_per_pixel =
+      options.hits.empty() ? 0 : kHitLayerCount * sizeof(float) * 2;
+  require_memory(frame_memory_bytes(width, height, layer_bytes_per_pixel), options.memory_limit,
+                 "a " + std::to_string(width) + "x" + std::to_string(height) + " frame",
                  "use a smaller --size");
 
-  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  ShadeSpec shade;
+  shade.kind = options.shade.kind;
+  // Read before the mesh is loaded and the frame traced, so a bad texture fails fast.
+  if (shade.kind == ShadeKind::kTexture) shade.texture = read_image(options.shade.texture_path);
+
+  const PackedMesh mesh = load_tracer_mesh(options.mesh);
   const PointLocator locator(mesh);
-  const Camera camera(mesh, locator, spec);
-  auto walker = make_walker(mesh, command.device, precision, [&log](const std::string& notice) {
-    log << "spacetrace: " << notice << "\n";
-  });
-  log << "spacetrace: rendering " << size.width << "x" << size.height << " on "
-      << walker->description() << " (geodesics of a spatial slice, not light in spacetime)\n";
+  const Camera camera = [&] {
+    try {
+      return Camera(mesh, locator, options.camera);
+    } catch (const Error& e) {
+      throw with_flag_names(e, {{"fov", "--fov"}, {"look", "--look"}, {"up", "--up"}});
+    }
+  }();
+  auto walker =
+      make_walker(mesh, options.device, options.precision,
+                  [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; });
+  log << "spacetrace: rendering " << width << "x" << height << " on " << walker->description()
+      << " (geodesics of a spatial slice, not light in spacetime)\n";
   const auto start = std::chrono::steady_clock::now();
   FrameOptions frame;
-  frame.max_steps = command.max_steps;
+  frame.max_steps = options.max_steps;
   frame.progress = progress_printer(log, "traced");
   const std::vector<RayHit> hits = trace_frame(camera, *walker, frame);
   const double seconds = seconds_since(start);
@@ -170,16 +154,16 @@ void run_render(const RenderCommand& command, std::ostream& log) {
     ++counts[static_cast<int>(h.status)];
     crossings += h.crossings;
   }
-  write_png(shade_hits(mesh, hits, size.width, size.height, shade), command.output);
-  if (!command.hits.empty()) write_hits_exr(mesh, hits, size.width, size.height, command.hits);
-  log << "spacetrace: wrote " << command.output << ": " << counts[1] << " boundary, " << counts[2]
+  write_png(shade_hits(mesh, hits, width, height, shade), options.output);
+  if (!options.hits.empty()) write_exr(hit_layers(mesh, hits, width, height), options.hits);
+  log << "spacetrace: wrote " << options.output << ": " << counts[1] << " boundary, " << counts[2]
       << " max_steps, " << counts[3] << " degenerate rays in " << std::setprecision(3) << seconds
       << " s (" << hits.size() / std::max(seconds, 1e-9) << " rays/s, "
       << crossings / std::max(seconds, 1e-9) << " crossings/s)\n";
 }
 
 void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
-  check_max_steps(command.max_steps);
+  require_positive_steps(command.max_steps, "--max-steps");
   const bool many = !command.rays_file.empty();
   if (many && (!command.from.empty() || !command.dir.empty()))
     throw Error("ray takes either --from/--dir or --rays, not both", ErrorKind::kUsage);
@@ -208,12 +192,8 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       Vec3 from{}, dir{};
       for (int c = 0; c < 3; ++c) {
         const std::string where = command.rays_file + ":" + std::to_string(number);
-        try {
-          from[c] = parse_number(words[c], where);
-          dir[c] = parse_number(words[c + 3], where);
-        } catch (const Error& e) {
-          throw Error(e.what(), ErrorKind::kInvalidInput);  // bad file content, not bad usage
-        }
+        from[c] = parse_finite(words[c], where);  // bad file content: invalid input, not usage
+        dir[c] = parse_finite(words[c + 3], where);
       }
       requests.emplace_back(from, dir);
     }
@@ -231,7 +211,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
   for (size_t n = 0; n < requests.size(); ++n) {
     const Vec3& d = requests[n].second;
     if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;  // reported as degenerate
-    if (auto ray = chart_ray(mesh, locator, requests[n].first, d)) {
+    if (auto ray = chart_ray(mesh, locator, requests[n].first, d, "--dir")) {
       start_of[n] = static_cast<int>(starts.size());
       starts.push_back(*ray);
     }
@@ -261,12 +241,12 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
 
 void run_path(const PathCommand& command, std::ostream& log) {
   if (command.output.empty()) throw Error("path needs -o path.vtp", ErrorKind::kUsage);
-  check_max_steps(command.max_steps);
+  require_positive_steps(command.max_steps, "--max-steps");
   const Vec3 from = parse_vec3(command.from, "--from");
   const Vec3 dir = parse_vec3(command.dir, "--dir");
   const PackedMesh mesh = load_tracer_mesh(command.mesh);
   const PointLocator locator(mesh);
-  const auto ray = chart_ray(mesh, locator, from, dir);
+  const auto ray = chart_ray(mesh, locator, from, dir, "--dir");
   if (!ray) throw Error("--from " + command.from + " is outside the mesh (chart coordinates)");
   const TracedPath path = trace_path(mesh, *ray, command.max_steps);
   GeodesicPolyline line;
@@ -280,4 +260,4 @@ void run_path(const PathCommand& command, std::ostream& log) {
       << ray_status_name(path.hit.status) << ", length " << path.hit.length << "\n";
 }
 
-}  // namespace spacemesh
+}  // namespace spacemesh::app
