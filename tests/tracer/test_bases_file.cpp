@@ -8,9 +8,9 @@
 #include <fstream>
 #include <iterator>
 
+#include "spacemesh/io/bases_file.h"
 #include "spacemesh/meshing/embedding.h"
 #include "spacemesh/meshing/smooth_data.h"
-#include "spacemesh/tracer/bases.h"
 #include "spacemesh/util/error.h"
 #include "test_meshes.h"
 
