@@ -16,9 +16,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "spacemesh/io/bases_file.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/spaces.h"
-#include "spacemesh/io/bases_file.h"
 
 namespace fs = std::filesystem;
 using namespace spacemesh;
