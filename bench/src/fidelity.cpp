@@ -27,27 +27,34 @@ namespace spacemesh::bench {
 namespace ref = spacemesh::reference;
 namespace kd = spacemesh::kernel_double;
 
+namespace {
+
+// A series the registry (meshing's space table) states for a space, or an error naming it.
+std::vector<double> registered_series(const std::string& space, const char* kind,
+                                      std::vector<double> FidelityDefaults::*series) {
+  std::vector<double> values = space_info(space).fidelity.*series;
+  if (values.empty())
+    throw std::invalid_argument("fidelity: no " + std::string(kind) + " series for '" + space +
+                                "'");
+  return values;
+}
+
+}  // namespace
+
+std::vector<std::string> default_fidelity_spaces() {
+  return spaces_with_radial_reference();
+}
+
 std::vector<double> default_uniform_series(const std::string& space) {
-  // R^4 edge bounds; TetGen's sphere subdivision levels follow from them, so tet counts grow
-  // unevenly and the order is measured against tets^(-1/3), not against the bound.
-  // Chosen so the tet counts grow monotonically (some neighbouring bounds give coarser meshes).
-  if (space == "blackhole") return {5.0, 3.5, 1.8, 1.25, 0.9};
-  if (space == "hypercone") return {0.45, 0.3, 0.2, 0.16};
-  throw std::invalid_argument("fidelity: no default series for '" + space + "'");
+  return registered_series(space, "default", &FidelityDefaults::uniform_max_edges);
 }
 
 std::vector<double> default_tolerance_series(const std::string& space) {
-  if (space == "blackhole") return {0.3, 0.2, 0.15, 0.1};
-  if (space == "hypercone") return {0.03, 0.01, 0.003, 0.001};
-  throw std::invalid_argument("fidelity: no default series for '" + space + "'");
+  return registered_series(space, "default", &FidelityDefaults::tolerances);
 }
 
 std::vector<double> quick_uniform_series(const std::string& space) {
-  // Steps of 1.5x or more in tets^(1/3): with a few hundred rays the median's sampling noise is
-  // a few per cent, so finer steps than that could invert by chance.
-  if (space == "blackhole") return {10.0, 3.5, 1.8, 1.25};
-  if (space == "hypercone") return {0.6, 0.35, 0.25, 0.2};
-  throw std::invalid_argument("fidelity: no quick series for '" + space + "'");
+  return registered_series(space, "quick", &FidelityDefaults::quick_uniform_max_edges);
 }
 
 namespace {
@@ -252,7 +259,7 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
   };
 
   for (const std::string& space : options.spaces) {
-    const ref::RadialSpace radial = ref::radial_space(space, {});
+    const ref::RadialSpace radial = radial_reference(space);
     const std::vector<StudyRay> rays =
         study_rays(radial, options.rays, options.near_fraction, options.seed);
     // The exact exits do not depend on the mesh: once per space.

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "bench_internal.h"
@@ -32,7 +33,9 @@ namespace ref = spacemesh::reference;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 constexpr int32_t kMaxSteps = 100000;
 
@@ -146,14 +149,15 @@ std::vector<RayStart> tiled_rays(const Camera& camera) {
   return rays;
 }
 
+// The registry's view of the space (meshing/spaces.h), at the frame's size.
 CameraSpec camera_for(const std::string& space, int width, int height) {
+  const std::optional<ViewPoint>& view = space_info(space).view;
+  if (!view) throw std::invalid_argument("bench: space '" + space + "' has no default view");
   CameraSpec c;
-  // Inside the shell (black hole r_out = 10, wormhole mouth at isotropic radius ~9.5), looking
-  // at the centre, so the frame holds rays that lens around the throat and rays that fall in.
-  c.eye = space == "blackhole" ? Vec3{0, -8, 0.5} : Vec3{0, -6, 0.5};
-  c.look = {0, 1, 0};
-  c.up = {0, 0, 1};
-  c.fov_degrees = 90;
+  c.eye = view->eye;
+  c.look = view->look;
+  c.up = view->up;
+  c.fov_degrees = view->fov_degrees;
   c.width = width;
   c.height = height;
   return c;
@@ -183,16 +187,19 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
     auto w1 = make_cpu_walker(m.packed, Precision::kDouble, 1);
     Timed t1 = time_walk(*w1, rays, o.min_seconds);
     report.tracing.push_back(entry("cpu-1thread", m, 1, "double", rays.size(), t1));
-    say(m.space + ": cpu-1thread " + std::to_string(report.tracing.back().crossings_per_s) + " crossings/s");
+    say(m.space + ": cpu-1thread " + std::to_string(report.tracing.back().crossings_per_s) +
+        " crossings/s");
     auto wa = make_cpu_walker(m.packed, Precision::kDouble, 0);
     Timed ta = time_walk(*wa, rays, o.min_seconds);
     report.tracing.push_back(entry("cpu-all-threads", m, all_threads, "double", rays.size(), ta));
-    say(m.space + ": cpu-all-threads " + std::to_string(report.tracing.back().crossings_per_s) + " crossings/s");
+    say(m.space + ": cpu-all-threads " + std::to_string(report.tracing.back().crossings_per_s) +
+        " crossings/s");
     if (device) {
       auto wc = make_opencl_walker(m.packed, device->platform, device->device, Precision::kFloat);
       Timed tc = time_walk(*wc, rays, o.min_seconds);
       report.tracing.push_back(entry("opencl", m, all_threads, "float", rays.size(), tc));
-      say(m.space + ": opencl " + std::to_string(report.tracing.back().crossings_per_s) + " crossings/s");
+      say(m.space + ": opencl " + std::to_string(report.tracing.back().crossings_per_s) +
+          " crossings/s");
       if (cl_out) *cl_out = std::move(wc);
     }
     if (one_thread_out) *one_thread_out = std::move(t1);
@@ -228,7 +235,7 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
     report.memory.push_back(memory_of(*m));
 
     // The accuracy the mesh tracer reaches on these rays, against the exact reference.
-    const ref::RadialSpace radial = ref::radial_space("blackhole", {});
+    const ref::RadialSpace radial = radial_reference("blackhole");
     const Vec3 eye = camera_for("blackhole", cam_w, cam_h).eye;
     const size_t sample = o.quick ? 300 : 2000;
     const size_t stride = std::max<size_t>(1, rays.size() / sample);
@@ -279,7 +286,8 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
     do {
       steps = 0;
       const auto t0 = Clock::now();
-      for (size_t k = 0; k < picked.size(); ++k) steps += ref::odeint_exit(radial, eye, dirs[k], oo).steps;
+      for (size_t k = 0; k < picked.size(); ++k)
+        steps += ref::odeint_exit(radial, eye, dirs[k], oo).steps;
       total += since(t0);
       ++passes;
     } while (total < o.min_seconds && passes < 50);
@@ -298,7 +306,8 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
     e.ns_per_crossing = sample_crossings > 0 ? 1e9 * e.seconds / sample_crossings : 0;
     e.median_error = matched_err;
     e.tolerance = matched;
-    e.steps_per_ray = picked.empty() ? 0 : static_cast<double>(steps) / static_cast<double>(picked.size());
+    e.steps_per_ray =
+        picked.empty() ? 0 : static_cast<double>(steps) / static_cast<double>(picked.size());
     report.tracing.push_back(e);
     say("blackhole: odeint at tolerance " + std::to_string(matched) + ", " +
         std::to_string(e.rays_per_s) + " rays/s");
@@ -360,9 +369,9 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
         const double driver = cl_rate(0);
         for (size_t local : {size_t{1}, size_t{8}, size_t{64}}) {
           const double r = cl_rate(local);
-          report.ablation.push_back({"OpenCL work-group size " + std::to_string(local) +
-                                         " (vs the driver's choice)",
-                                     "opencl", driver, r, r / driver});
+          report.ablation.push_back(
+              {"OpenCL work-group size " + std::to_string(local) + " (vs the driver's choice)",
+               "opencl", driver, r, r / driver});
         }
       }
     }
@@ -392,10 +401,12 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
   }
 
   // ---- Meshing: TetGen vs spacemesh's overhead ----
-  std::vector<double> edges = o.quick ? std::vector<double>{5.0, 3.5} : std::vector<double>{3.5, 1.25};
+  std::vector<double> edges =
+      o.quick ? std::vector<double>{5.0, 3.5} : std::vector<double>{3.5, 1.25};
   if (o.meshing_1m) edges.push_back(0.6);
   const std::string vtu = (std::filesystem::temp_directory_path() /
-                           ("spacemesh_bench_" + std::to_string(::getpid()) + ".vtu")).string();
+                           ("spacemesh_bench_" + std::to_string(::getpid()) + ".vtu"))
+                              .string();
   for (double edge : edges) {
     MeshingEntry e;
     e.space = "blackhole";
@@ -441,15 +452,15 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
   if (w1 && wc) report.opencl_vs_1thread = wc->crossings_per_s / w1->crossings_per_s;
   if (b1 && bo) report.mesh_vs_odeint = b1->rays_per_s / bo->rays_per_s;
   if (wc) {
-    report.targets.push_back({"OpenCL crossings/s (wormhole)", wc->crossings_per_s, 1e8,
-                              wc->crossings_per_s >= 1e8});
+    report.targets.push_back(
+        {"OpenCL crossings/s (wormhole)", wc->crossings_per_s, 1e8, wc->crossings_per_s >= 1e8});
     report.targets.push_back({"OpenCL / 1-thread reference", report.opencl_vs_1thread, 3.0,
                               report.opencl_vs_1thread >= 3.0});
   }
   for (const FrameEntry& f : report.frames)
     if (f.engine == "opencl" || !wc)
-      report.targets.push_back({"frame seconds (" + f.engine + ", " + std::to_string(f.width) + "x" +
-                                    std::to_string(f.height) + ")",
+      report.targets.push_back({"frame seconds (" + f.engine + ", " + std::to_string(f.width) +
+                                    "x" + std::to_string(f.height) + ")",
                                 f.total_seconds, 1.0, f.total_seconds <= 1.0});
   for (const MeshingEntry& e : report.meshing) {
     report.targets.push_back({"meshing overhead / TetGen (" + std::to_string(e.tets) + " tets)",
@@ -470,52 +481,60 @@ std::string g(double v, int digits = 3) {
 
 std::string speed_markdown(const SpeedReport& r) {
   std::ostringstream md;
-  md << "Machine: " << r.machine << ". OpenCL: " << (r.opencl_device.empty() ? "none" : r.opencl_device)
+  md << "Machine: " << r.machine
+     << ". OpenCL: " << (r.opencl_device.empty() ? "none" : r.opencl_device)
      << ".\n\n### Tracing\n\n";
   md << "| engine | space | tets | threads | precision | rays | rays/s | crossings/s | ns/crossing "
         "| median error (rad) | odeint tolerance | odeint steps/ray |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const TracingEntry& e : r.tracing)
     md << "| " << e.engine << " | " << e.space << " | " << e.tets << " | " << e.threads << " | "
-       << e.precision << " | " << e.rays << " | " << g(e.rays_per_s) << " | " << g(e.crossings_per_s)
-       << " | " << g(e.ns_per_crossing) << " | " << (e.median_error >= 0 ? g(e.median_error) : "")
-       << " | " << (e.tolerance > 0 ? g(e.tolerance) : "") << " | "
+       << e.precision << " | " << e.rays << " | " << g(e.rays_per_s) << " | "
+       << g(e.crossings_per_s) << " | " << g(e.ns_per_crossing) << " | "
+       << (e.median_error >= 0 ? g(e.median_error) : "") << " | "
+       << (e.tolerance > 0 ? g(e.tolerance) : "") << " | "
        << (e.steps_per_ray > 0 ? g(e.steps_per_ray) : "") << " |\n";
   md << "\nRatios in this run: OpenCL / 1-thread " << g(r.opencl_vs_1thread)
      << "x, all threads / 1 thread " << g(r.all_threads_vs_1thread)
      << "x (wormhole crossings/s); mesh tracer (1 thread) / odeint at equal median error "
      << g(r.mesh_vs_odeint) << "x (black hole rays/s).\n\n### Frame\n\n";
-  md << "| engine | space | tets | size | camera setup (s) | rays + walk (s) | total (s) |\n|---|---|---|---|---|---|---|\n";
+  md << "| engine | space | tets | size | camera setup (s) | rays + walk (s) | total (s) "
+        "|\n|---|---|---|---|---|---|---|\n";
   for (const FrameEntry& f : r.frames)
-    md << "| " << f.engine << " | " << f.space << " | " << f.tets << " | " << f.width << "x" << f.height
-       << " | " << g(f.ray_setup_seconds) << " | " << g(f.walk_seconds) << " | " << g(f.total_seconds)
-       << " |\n";
+    md << "| " << f.engine << " | " << f.space << " | " << f.tets << " | " << f.width << "x"
+       << f.height << " | " << g(f.ray_setup_seconds) << " | " << g(f.walk_seconds) << " | "
+       << g(f.total_seconds) << " |\n";
   md << "\n### Memory (bytes per tet)\n\n";
-  md << "| space | tets | packed bases (double) | float bases (OpenCL / float walker) | face boundary "
-        "| tets | vertex data | point locator | CPU walker copy |\n|---|---|---|---|---|---|---|---|---|\n";
+  md << "| space | tets | packed bases (double) | float bases (OpenCL / float walker) | face "
+        "boundary "
+        "| tets | vertex data | point locator | CPU walker copy "
+        "|\n|---|---|---|---|---|---|---|---|---|\n";
   for (const MemoryEntry& m : r.memory)
     md << "| " << m.space << " | " << m.tets << " | " << g(m.packed_bases) << " | "
        << g(m.kernel_float_bases) << " | " << g(m.face_boundary) << " | " << g(m.connectivity)
        << " | " << g(m.vertex_data) << " | " << g(m.locator) << " | " << g(m.cpu_walker) << " |\n";
   md << "\n### Meshing (black hole)\n\n";
   md << "| max_edge | tets | TetGen (s) | lift+refine (s) | checks (s) | bases (s) | .vtu (s) | "
-        "overhead (s) | overhead / TetGen | check tets/s |\n|---|---|---|---|---|---|---|---|---|---|\n";
+        "overhead (s) | overhead / TetGen | check tets/s "
+        "|\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const MeshingEntry& e : r.meshing)
     md << "| " << e.parameter << " | " << e.tets << " | " << g(e.tetgen_seconds) << " | "
        << g(e.lift_refine_seconds) << " | " << g(e.check_seconds) << " | " << g(e.bases_seconds)
-       << " | " << g(e.vtu_seconds) << " | " << g(e.overhead_seconds) << " | " << g(e.overhead_ratio)
-       << " | " << g(e.check_tets_per_s) << " |\n";
+       << " | " << g(e.vtu_seconds) << " | " << g(e.overhead_seconds) << " | "
+       << g(e.overhead_ratio) << " | " << g(e.check_tets_per_s) << " |\n";
   if (!r.ablation.empty()) {
     md << "\n### Optimisations, each against its baseline in this run (wormhole, 480x270 rays)\n\n";
-    md << "| change | engine | before (crossings/s) | after (crossings/s) | gain |\n|---|---|---|---|---|\n";
+    md << "| change | engine | before (crossings/s) | after (crossings/s) | gain "
+          "|\n|---|---|---|---|---|\n";
     for (const AblationEntry& a : r.ablation)
       md << "| " << a.change << " | " << a.engine << " | " << g(a.before_crossings_per_s) << " | "
          << g(a.after_crossings_per_s) << " | " << g(a.gain) << "x |\n";
   }
-  md << "\n### Targets (reported, not enforced)\n\n| target | value | goal | met |\n|---|---|---|---|\n";
+  md << "\n### Targets (reported, not enforced)\n\n| target | value | goal | met "
+        "|\n|---|---|---|---|\n";
   for (const Target& t : r.targets)
-    md << "| " << t.name << " | " << g(t.value) << " | " << g(t.goal) << " | " << (t.met ? "yes" : "no")
-       << " |\n";
+    md << "| " << t.name << " | " << g(t.value) << " | " << g(t.goal) << " | "
+       << (t.met ? "yes" : "no") << " |\n";
   return md.str();
 }
 
@@ -525,11 +544,16 @@ std::string speed_json(const SpeedReport& r) {
   j["opencl_device"] = r.opencl_device;
   j["tracing"] = nlohmann::json::array();
   for (const TracingEntry& e : r.tracing) {
-    nlohmann::json t{{"engine", e.engine},         {"space", e.space},
-                     {"tets", e.tets},             {"threads", e.threads},
-                     {"precision", e.precision},   {"rays", e.rays},
-                     {"rays_per_s", e.rays_per_s}, {"crossings_per_s", e.crossings_per_s},
-                     {"ns_per_crossing", e.ns_per_crossing}, {"seconds_per_pass", e.seconds}};
+    nlohmann::json t{{"engine", e.engine},
+                     {"space", e.space},
+                     {"tets", e.tets},
+                     {"threads", e.threads},
+                     {"precision", e.precision},
+                     {"rays", e.rays},
+                     {"rays_per_s", e.rays_per_s},
+                     {"crossings_per_s", e.crossings_per_s},
+                     {"ns_per_crossing", e.ns_per_crossing},
+                     {"seconds_per_pass", e.seconds}};
     if (e.median_error >= 0) t["median_error_rad"] = e.median_error;
     if (e.tolerance > 0) t["tolerance"] = e.tolerance;
     if (e.steps_per_ray > 0) t["steps_per_ray"] = e.steps_per_ray;
@@ -537,13 +561,19 @@ std::string speed_json(const SpeedReport& r) {
   }
   j["frames"] = nlohmann::json::array();
   for (const FrameEntry& f : r.frames)
-    j["frames"].push_back({{"engine", f.engine}, {"space", f.space}, {"tets", f.tets},
-                           {"width", f.width}, {"height", f.height},
+    j["frames"].push_back({{"engine", f.engine},
+                           {"space", f.space},
+                           {"tets", f.tets},
+                           {"width", f.width},
+                           {"height", f.height},
                            {"ray_setup_seconds", f.ray_setup_seconds},
-                           {"walk_seconds", f.walk_seconds}, {"seconds", f.total_seconds}});
+                           {"walk_seconds", f.walk_seconds},
+                           {"seconds", f.total_seconds}});
   j["memory"] = nlohmann::json::array();
   for (const MemoryEntry& m : r.memory)
-    j["memory"].push_back({{"space", m.space}, {"tets", m.tets}, {"vertices", m.vertices},
+    j["memory"].push_back({{"space", m.space},
+                           {"tets", m.tets},
+                           {"vertices", m.vertices},
                            {"packed_bases_bytes_per_tet", m.packed_bases},
                            {"float_bases_bytes_per_tet", m.kernel_float_bases},
                            {"face_boundary_bytes_per_tet", m.face_boundary},
@@ -553,24 +583,31 @@ std::string speed_json(const SpeedReport& r) {
                            {"cpu_walker_bytes_per_tet", m.cpu_walker}});
   j["meshing"] = nlohmann::json::array();
   for (const MeshingEntry& e : r.meshing)
-    j["meshing"].push_back({{"space", e.space}, {"max_edge", e.parameter}, {"tets", e.tets},
+    j["meshing"].push_back({{"space", e.space},
+                            {"max_edge", e.parameter},
+                            {"tets", e.tets},
                             {"tetgen_seconds", e.tetgen_seconds},
                             {"lift_refine_seconds", e.lift_refine_seconds},
-                            {"check_seconds", e.check_seconds}, {"bases_seconds", e.bases_seconds},
-                            {"vtu_seconds", e.vtu_seconds}, {"overhead_seconds", e.overhead_seconds},
+                            {"check_seconds", e.check_seconds},
+                            {"bases_seconds", e.bases_seconds},
+                            {"vtu_seconds", e.vtu_seconds},
+                            {"overhead_seconds", e.overhead_seconds},
                             {"overhead_ratio", e.overhead_ratio},
                             {"check_tets_per_s", e.check_tets_per_s}});
   j["ablation"] = nlohmann::json::array();
   for (const AblationEntry& a : r.ablation)
-    j["ablation"].push_back({{"change", a.change}, {"engine", a.engine},
+    j["ablation"].push_back({{"change", a.change},
+                             {"engine", a.engine},
                              {"before_crossings_per_s", a.before_crossings_per_s},
-                             {"after_crossings_per_s", a.after_crossings_per_s}, {"gain", a.gain}});
+                             {"after_crossings_per_s", a.after_crossings_per_s},
+                             {"gain", a.gain}});
   j["ratios"] = {{"opencl_vs_1thread", r.opencl_vs_1thread},
                  {"all_threads_vs_1thread", r.all_threads_vs_1thread},
                  {"mesh_1thread_vs_odeint_rays", r.mesh_vs_odeint}};
   j["targets"] = nlohmann::json::array();
   for (const Target& t : r.targets)
-    j["targets"].push_back({{"name", t.name}, {"value", t.value}, {"goal", t.goal}, {"met", t.met}});
+    j["targets"].push_back(
+        {{"name", t.name}, {"value", t.value}, {"goal", t.goal}, {"met", t.met}});
   return j.dump(2) + "\n";
 }
 

@@ -1,90 +1,18 @@
-// The built-in TetGen spaces: their parameters, charts, embeddings and default resolutions.
+// The built-in TetGen spaces' builders (named by space_registry.cpp): chart domains, embeddings
+// and default resolutions.
 #include "builtin_spaces.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "space_registry.h"
 #include "spacemesh/util/error.h"
-#include "spacemesh/meshing/recipes.h"
+#include "spacemesh/util/vec.h"
 
 namespace spacemesh {
 
 namespace {
-
-double norm3(const Vec3& p) {
-  return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-}
-
-std::vector<SpaceInfo> make_tetgen_spaces() {
-  std::vector<SpaceInfo> s;
-  s.push_back({"flat",
-               "Euclidean space, w = 0: the control case where geodesics are straight lines.",
-               "chart = (x, y, z); embedding (x, y, z, 0)",
-               {},
-               "box:-1,-1,-1,1,1,1",
-               {"outer"}});
-  s.push_back({"blackhole",
-               "Flamm's paraboloid: the spatial slice (t = const) of a Schwarzschild black hole.",
-               "chart = areal position p with r_in <= |p| <= r_out; embedding "
-               "(p, 2 sqrt(rs (|p| - rs)))",
-               {{"rs", 1.0, "Schwarzschild radius"},
-                {"r_in", 1.0, "inner chart radius (>= rs; default rs, the horizon)"},
-                {"r_out", 10.0, "outer chart radius (default 10 rs)"}},
-               "",
-               {"outer", "inner"}});
-  s.push_back({"wormhole",
-               "Two Flamm sheets glued at the throat r = rs (Einstein-Rosen bridge), with mouths "
-               "at areal radius r_out on both sides.",
-               "isotropic chart: rho = |p| with r(rho) = rho (1 + rs/(4 rho))^2; the throat is the "
-               "sphere rho = rs/4, sheet A is rho > rs/4, sheet B is rho < rs/4; embedding "
-               "(p/|p| r(rho), 2 sqrt(rs) (sqrt(rho) - rs/(4 sqrt(rho)))). The chart is conformal "
-               "to the space, so tets keep their shape in R^4.",
-               {{"rs", 1.0, "Schwarzschild radius (throat areal radius)"},
-                {"r_out", 10.0, "areal radius of both mouths"}},
-               "",
-               {"mouth_a", "mouth_b"}});
-  s.push_back({"hypercone",
-               "The hyper-cone w = k |p|: a cone over the 2-sphere, curved everywhere but flat "
-               "along rays from its apex.",
-               "chart = (x, y, z); embedding (x, y, z, k |p|)",
-               {{"k", 1.0, "slope of the cone"}},
-               "shell:0.2,1",
-               {"outer", "inner"}});
-  s.push_back({"expr",
-               "Any graph w = f(x, y, z, r; params) or full map to R^4 given as muparser "
-               "expressions (--w, --map) over a box, ball or shell.",
-               "chart = (x, y, z); embedding (x, y, z, w) or (X, Y, Z, W) from --map",
-               {},
-               "box:-1,-1,-1,1,1,1",
-               {"outer", "inner"}});
-  s.push_back({"surfaces",
-               "The region bounded by an outer surface and optional inner surfaces (holes), read "
-               "with OpenMesh (OFF/OBJ/STL/PLY); optional --w embedding, flat by default.",
-               "chart = (x, y, z); embedding (x, y, z, w) with w = 0 unless --w is given",
-               {},
-               "",
-               {"outer", "inner_1", "..."}});
-  return s;
-}
-
-double param(const SpaceSpec& spec, const std::string& name, double fallback) {
-  auto it = spec.parameters.find(name);
-  return it == spec.parameters.end() ? fallback : it->second;
-}
-
-void require_known_parameters(const SpaceSpec& spec, const SpaceInfo& info) {
-  for (const auto& kv : spec.parameters) {
-    const bool known = std::any_of(info.parameters.begin(), info.parameters.end(),
-                                   [&](const ParameterInfo& p) { return p.name == kv.first; });
-    if (!known) {
-      std::string list;
-      for (const auto& p : info.parameters) list += (list.empty() ? "" : ", ") + p.name;
-      throw Error("space '" + spec.space + "' has no parameter '" + kv.first + "'" +
-                  (list.empty() ? " (it takes none)" : " (it takes " + list + ")"));
-    }
-  }
-}
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw Error(message);
@@ -97,8 +25,9 @@ std::string number(double v) {
   return s.str();
 }
 
-Domain domain_or_default(const SpaceSpec& spec, const SpaceInfo& info) {
-  return parse_domain(spec.domain.empty() ? info.default_domain : spec.domain, "domain");
+Domain domain_or_default(const SpaceSpec& spec) {
+  return parse_domain(spec.domain.empty() ? space_info(spec.space).default_domain : spec.domain,
+                      "domain");
 }
 
 double domain_volume(const Domain& d) {
@@ -126,161 +55,139 @@ void plan_domain_spheres(BuiltinSpace& s) {
   if (s.domain.kind == Domain::Kind::kShell) s.boundary_names.push_back("inner");
 }
 
+bool resolution_given(const Resolution& r) {
+  return r.max_volume > 0 || r.max_edge > 0 || r.tolerance > 0;
+}
+
+// Without any bound the domain is cut into about `tets` tets.
 void default_volume(BuiltinSpace& s, double tets) {
-  const Resolution& r = s.resolution;
-  if (r.max_volume <= 0 && r.max_edge <= 0 && r.tolerance <= 0) {
+  if (!resolution_given(s.resolution)) {
     const double v = domain_volume(s.domain);
-    require(std::isfinite(v), "the chart domain's volume is not finite (" + number(v) +
-                                  "); use a bounded domain");
+    require(std::isfinite(v),
+            "the chart domain's volume is not finite (" + number(v) + "); use a bounded domain");
     if (v > 0) s.resolution.max_volume = v / tets;
   }
 }
 
+ExpressionSpec expression_of(const SpaceSpec& spec) {
+  ExpressionSpec e;
+  e.parameters = spec.parameters;
+  if (!spec.map_expressions.empty()) {
+    require(spec.map_expressions.size() == 4, "map needs four expressions X;Y;Z;W, got " +
+                                                  std::to_string(spec.map_expressions.size()));
+    for (int c = 0; c < 4; ++c) e.components[c] = spec.map_expressions[c];
+  } else {
+    e.w = spec.w_expression;
+  }
+  return e;
+}
+
 }  // namespace
 
-const std::vector<SpaceInfo>& list_spaces() {
-  static const std::vector<SpaceInfo> all = [] {
-    std::vector<SpaceInfo> s = make_tetgen_spaces();
-    for (const SpaceInfo& r : extrusion_recipes()) s.push_back(r);
-    return s;
-  }();
-  return all;
+void flat_chart_space(const SpaceSpec& spec, const ParameterValues&, BuiltinSpace& s) {
+  s.domain = domain_or_default(spec);
+  plan_domain_spheres(s);
+  s.embedding.map = [](const Vec3& p) { return Vec4{p[0], p[1], p[2], 0.0}; };
+  s.embedding.linear = true;
+  default_volume(s, 3000);
 }
 
-std::string spaces_help_text() {
-  std::ostringstream s;
-  s << "Spaces:\n";
-  for (const SpaceInfo& info : list_spaces()) {
-    s << "  " << info.name << ": " << info.summary << "\n    chart: " << info.chart << "\n";
-    for (const ParameterInfo& p : info.parameters)
-      s << "    --param " << p.name << "=" << p.default_value << "  " << p.meaning << "\n";
-    if (!info.default_domain.empty()) s << "    default domain: " << info.default_domain << "\n";
+void blackhole_chart_space(const SpaceSpec& spec, const ParameterValues& values, BuiltinSpace& s) {
+  const double rs = values.at("rs");
+  const double r_in = values.at("r_in");
+  const double r_out = values.at("r_out");
+  require(rs > 0, "blackhole: rs must be > 0, got " + number(rs));
+  require(r_in >= rs, "blackhole: r_in must be >= rs (" + number(rs) + "), got " + number(r_in));
+  require(r_out > r_in, "blackhole: r_out must be > r_in, got " + number(r_out));
+  require(spec.domain.empty(),
+          "blackhole fixes its own domain (the shell r_in..r_out); set the parameters r_in and "
+          "r_out instead of a domain");
+  s.domain.kind = Domain::Kind::kShell;
+  s.domain.inner_radius = r_in;
+  s.domain.outer_radius = r_out;
+  s.boundary_names = {"outer", "inner"};
+  s.spheres = {{0, r_out, r_out, false}, {1, r_in, r_in, true}};
+  s.embedding.map = [rs](const Vec3& p) {
+    const double r = norm(p);
+    return Vec4{p[0], p[1], p[2], 2.0 * std::sqrt(rs * std::max(0.0, r - rs))};
+  };
+  if (!resolution_given(s.resolution)) s.resolution.max_edge = r_out / 8.0;
+}
+
+void wormhole_chart_space(const SpaceSpec& spec, const ParameterValues& values, BuiltinSpace& s) {
+  const double rs = values.at("rs");
+  const double r_out = values.at("r_out");
+  require(rs > 0, "wormhole: rs must be > 0, got " + number(rs));
+  require(r_out > rs, "wormhole: r_out must be > rs, got " + number(r_out));
+  require(spec.domain.empty(),
+          "wormhole fixes its own domain; set the parameter r_out instead of a domain");
+  // Isotropic radius of the mouth on sheet A: rho (1 + rs/(4 rho))^2 = r_out, i.e.
+  // rho^2 - (r_out - rs/2) rho + rs^2/16 = 0, larger root; sheet B's mouth is its inversion.
+  const double b = r_out - rs / 2.0;
+  const double rho_a = 0.5 * (b + std::sqrt(b * b - rs * rs / 4.0));
+  const double rho_b = rs * rs / (16.0 * rho_a);
+  s.domain.kind = Domain::Kind::kShell;
+  s.domain.inner_radius = rho_b;
+  s.domain.outer_radius = rho_a;
+  s.boundary_names = {"mouth_a", "mouth_b"};
+  s.spheres = {{0, rho_a, r_out, false}, {1, rho_b, r_out, true}};
+  s.embedding.map = [rs](const Vec3& p) {
+    const double rho = norm(p);
+    const double areal = rho * std::pow(1.0 + rs / (4.0 * rho), 2);
+    const double w = 2.0 * std::sqrt(rs) * (std::sqrt(rho) - rs / (4.0 * std::sqrt(rho)));
+    const double scale = areal / rho;
+    return Vec4{p[0] * scale, p[1] * scale, p[2] * scale, w};
+  };
+  s.chart +=
+      " Mouth radii in the chart: rho_a = " + number(rho_a) + ", rho_b = " + number(rho_b) + ".";
+  if (!resolution_given(s.resolution)) s.resolution.max_edge = r_out / 8.0;
+}
+
+void hypercone_chart_space(const SpaceSpec& spec, const ParameterValues& values, BuiltinSpace& s) {
+  const double k = values.at("k");
+  s.domain = domain_or_default(spec);
+  require(s.domain.kind != Domain::Kind::kBox,
+          "hypercone: the domain must be ball:R or shell:R0,R1, got '" + spec.domain + "'");
+  plan_domain_spheres(s);
+  s.embedding.map = [k](const Vec3& p) { return Vec4{p[0], p[1], p[2], k * norm(p)}; };
+  default_volume(s, 4000);
+}
+
+void expression_chart_space(const SpaceSpec& spec, const ParameterValues&, BuiltinSpace& s) {
+  const ExpressionSpec e = expression_of(spec);
+  require(!e.w.empty() || !spec.map_expressions.empty(),
+          "space 'expr' needs an embedding: w (w = f(x, y, z, r)) or map (X;Y;Z;W)");
+  s.domain = domain_or_default(spec);
+  s.embedding = make_expression_embedding(e);
+  plan_domain_spheres(s);
+  default_volume(s, 3000);
+}
+
+void surfaces_chart_space(const SpaceSpec& spec, const ParameterValues&, BuiltinSpace& s) {
+  const ExpressionSpec e = expression_of(spec);
+  require(!spec.outer_surface.empty(), "space 'surfaces' needs an outer surface file (outer)");
+  s.domain.kind = Domain::Kind::kSurfaces;
+  s.domain.surface_files.push_back(spec.outer_surface);
+  for (const std::string& f : spec.inner_surfaces) s.domain.surface_files.push_back(f);
+  if (e.w.empty() && spec.map_expressions.empty()) {
+    s.embedding.map = [](const Vec3& p) { return Vec4{p[0], p[1], p[2], 0.0}; };
+    s.embedding.linear = true;
+  } else {
+    s.embedding = make_expression_embedding(e);
   }
-  return s.str();
-}
-
-const SpaceInfo& space_info(const std::string& name) {
-  for (const SpaceInfo& s : list_spaces())
-    if (s.name == name) return s;
-  std::string names;
-  for (const SpaceInfo& s : list_spaces()) names += (names.empty() ? "" : ", ") + s.name;
-  throw Error("unknown space '" + name + "' (known: " + names + ")");
+  s.boundary_names = {"outer"};
+  for (size_t i = 0; i < spec.inner_surfaces.size(); ++i)
+    s.boundary_names.push_back("inner_" + std::to_string(i + 1));
 }
 
 BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
-  const SpaceInfo& info = space_info(spec.space);
+  const SpaceDefinition& definition = space_definition(spec.space);
+  if (!definition.chart_space) throw Error("space '" + spec.space + "' is not a TetGen space");
   BuiltinSpace s;
   s.resolution = spec.resolution;
-  const std::string& name = spec.space;
-  if (name != "expr" && name != "surfaces") require_known_parameters(spec, info);
-  for (const ParameterInfo& p : info.parameters)
-    s.parameters[p.name] = param(spec, p.name, p.default_value);
-
-  if (name == "flat") {
-    s.domain = domain_or_default(spec, info);
-    plan_domain_spheres(s);
-    s.embedding.map = [](const Vec3& p) { return Vec4{p[0], p[1], p[2], 0.0}; };
-    s.embedding.linear = true;
-    s.chart = info.chart;
-    default_volume(s, 3000);
-  } else if (name == "blackhole") {
-    const double rs = param(spec, "rs", 1.0);
-    const double r_in = param(spec, "r_in", rs);
-    const double r_out = param(spec, "r_out", 10.0 * rs);
-    require(rs > 0, "blackhole: rs must be > 0, got " + number(rs));
-    require(r_in >= rs, "blackhole: r_in must be >= rs (" + number(rs) + "), got " + number(r_in));
-    require(r_out > r_in, "blackhole: r_out must be > r_in, got " + number(r_out));
-    require(spec.domain.empty(),
-            "blackhole fixes its own domain (the shell r_in..r_out); use "
-            "--r-in/--r-out instead of --domain");
-    s.parameters = {{"rs", rs}, {"r_in", r_in}, {"r_out", r_out}};
-    s.domain.kind = Domain::Kind::kShell;
-    s.domain.inner_radius = r_in;
-    s.domain.outer_radius = r_out;
-    s.boundary_names = {"outer", "inner"};
-    s.spheres = {{0, r_out, r_out, false}, {1, r_in, r_in, true}};
-    s.embedding.map = [rs](const Vec3& p) {
-      const double r = norm3(p);
-      return Vec4{p[0], p[1], p[2], 2.0 * std::sqrt(rs * std::max(0.0, r - rs))};
-    };
-    s.chart = info.chart;
-    if (s.resolution.max_volume <= 0 && s.resolution.max_edge <= 0 && s.resolution.tolerance <= 0)
-      s.resolution.max_edge = r_out / 8.0;
-  } else if (name == "wormhole") {
-    const double rs = param(spec, "rs", 1.0);
-    const double r_out = param(spec, "r_out", 10.0 * rs);
-    require(rs > 0, "wormhole: rs must be > 0, got " + number(rs));
-    require(r_out > rs, "wormhole: r_out must be > rs, got " + number(r_out));
-    require(spec.domain.empty(), "wormhole fixes its own domain; use --r-out instead of --domain");
-    s.parameters = {{"rs", rs}, {"r_out", r_out}};
-    // Isotropic radius of the mouth on sheet A: rho (1 + rs/(4 rho))^2 = r_out, i.e.
-    // rho^2 - (r_out - rs/2) rho + rs^2/16 = 0, larger root; sheet B's mouth is its inversion.
-    const double b = r_out - rs / 2.0;
-    const double rho_a = 0.5 * (b + std::sqrt(b * b - rs * rs / 4.0));
-    const double rho_b = rs * rs / (16.0 * rho_a);
-    s.domain.kind = Domain::Kind::kShell;
-    s.domain.inner_radius = rho_b;
-    s.domain.outer_radius = rho_a;
-    s.boundary_names = {"mouth_a", "mouth_b"};
-    s.spheres = {{0, rho_a, r_out, false}, {1, rho_b, r_out, true}};
-    s.embedding.map = [rs](const Vec3& p) {
-      const double rho = norm3(p);
-      const double areal = rho * std::pow(1.0 + rs / (4.0 * rho), 2);
-      const double w = 2.0 * std::sqrt(rs) * (std::sqrt(rho) - rs / (4.0 * std::sqrt(rho)));
-      const double scale = areal / rho;
-      return Vec4{p[0] * scale, p[1] * scale, p[2] * scale, w};
-    };
-    s.chart = info.chart + " Mouth radii in the chart: rho_a = " + number(rho_a) +
-              ", rho_b = " + number(rho_b) + ".";
-    if (s.resolution.max_volume <= 0 && s.resolution.max_edge <= 0 && s.resolution.tolerance <= 0)
-      s.resolution.max_edge = r_out / 8.0;
-  } else if (name == "hypercone") {
-    const double k = param(spec, "k", 1.0);
-    require(std::isfinite(k), "hypercone: k must be finite");
-    s.domain = domain_or_default(spec, info);
-    require(s.domain.kind != Domain::Kind::kBox,
-            "hypercone: --domain must be ball:R or shell:R0,R1");
-    plan_domain_spheres(s);
-    s.embedding.map = [k](const Vec3& p) { return Vec4{p[0], p[1], p[2], k * norm3(p)}; };
-    s.chart = info.chart;
-    default_volume(s, 4000);
-  } else if (name == "expr" || name == "surfaces") {
-    ExpressionSpec e;
-    e.parameters = spec.parameters;
-    if (!spec.map_expressions.empty()) {
-      require(spec.map_expressions.size() == 4, "--map needs four expressions X;Y;Z;W, got " +
-                                                    std::to_string(spec.map_expressions.size()));
-      for (int c = 0; c < 4; ++c) e.components[c] = spec.map_expressions[c];
-    } else {
-      e.w = spec.w_expression;
-    }
-    if (name == "expr") {
-      require(!e.w.empty() || !spec.map_expressions.empty(),
-              "space 'expr' needs --w EXPR or --map X;Y;Z;W");
-      s.domain = domain_or_default(spec, info);
-      s.embedding = make_expression_embedding(e);
-      plan_domain_spheres(s);
-      default_volume(s, 3000);
-    } else {
-      require(!spec.outer_surface.empty(), "space 'surfaces' needs --outer FILE");
-      s.domain.kind = Domain::Kind::kSurfaces;
-      s.domain.surface_files.push_back(spec.outer_surface);
-      for (const std::string& f : spec.inner_surfaces) s.domain.surface_files.push_back(f);
-      if (e.w.empty() && spec.map_expressions.empty()) {
-        s.embedding.map = [](const Vec3& p) { return Vec4{p[0], p[1], p[2], 0.0}; };
-        s.embedding.linear = true;
-      } else {
-        s.embedding = make_expression_embedding(e);
-      }
-      s.boundary_names = {"outer"};
-      for (size_t i = 0; i < spec.inner_surfaces.size(); ++i)
-        s.boundary_names.push_back("inner_" + std::to_string(i + 1));
-    }
-    s.parameters = spec.parameters;
-    s.chart = info.chart;
-  } else {
-    throw Error("space '" + name + "' is not a TetGen space");
-  }
+  s.parameters = resolve_parameters(spec, definition);
+  s.chart = definition.info.chart;
+  definition.chart_space(spec, s.parameters, s);
   const Resolution& r = s.resolution;
   // Finite as well as non-negative: an infinite bound would reach TetGen's switches as "inf".
   require(r.max_volume >= 0 && std::isfinite(r.max_volume),
@@ -294,8 +201,8 @@ BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
   // Level L has 20 * 4^L triangles: 8 is already 1.3 million, and larger levels overflow.
   require(r.sphere_subdivisions >= -1 && r.sphere_subdivisions <= 8,
           "sphere_subdivisions must be in [0, 8], got " + std::to_string(r.sphere_subdivisions));
-  require(r.max_refine_passes >= 0, "max_refine_passes must be >= 0, got " +
-                                        std::to_string(r.max_refine_passes));
+  require(r.max_refine_passes >= 0,
+          "max_refine_passes must be >= 0, got " + std::to_string(r.max_refine_passes));
   require(r.min_dihedral >= 0 && r.min_dihedral < 30,
           "min_dihedral must be in [0, 30) degrees, got " + number(r.min_dihedral));
   return s;

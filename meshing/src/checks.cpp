@@ -17,6 +17,7 @@
 
 #include "cgal_adapter.h"
 #include "face_key.h"
+#include "spacemesh/util/parallel.h"
 
 namespace spacemesh {
 
@@ -39,12 +40,13 @@ CheckResult make(const char* name, const char* description, const char* kind) {
   return r;
 }
 
-// Splits [0, n) into blocks of `block_size` items and runs them on up to one thread per core:
-// make_worker() gives each thread its callable worker(block, begin, end), with whatever scratch
-// it keeps, and the threads take the next block as they finish one, so a thread slowed down by
-// other jobs on the machine simply takes fewer. Callers keep one result per block and merge
-// them in block order, so the outcome does not depend on the scheduling. Small inputs stay on
-// the calling thread, where starting threads would cost more than it saves.
+// Splits [0, n) into blocks of `block_size` items and runs them on up to one thread per core
+// (util's parallel_for starts the threads): make_worker() gives each thread its callable
+// worker(block, begin, end), with whatever scratch it keeps, and the threads take the next block
+// as they finish one, so a thread slowed down by other jobs on the machine simply takes fewer.
+// Callers keep one result per block and merge them in block order, so the outcome does not
+// depend on the scheduling. Small inputs stay on the calling thread, where starting threads
+// would cost more than it saves.
 size_t block_count(size_t n, size_t block_size) {
   return (n + block_size - 1) / block_size;
 }
@@ -57,19 +59,18 @@ void parallel_blocks(size_t n, size_t block_size, const MakeWorker& make_worker)
   const size_t threads =
       std::clamp<size_t>(n / kMinItemsPerThread, 1, std::min<size_t>({hardware, blocks, 8}));
   std::atomic<size_t> next{0};
-  auto run = [&] {
-    auto worker = make_worker();
-    for (size_t b; (b = next++) < blocks;)
-      worker(b, b * block_size, std::min(n, (b + 1) * block_size));
-  };
-  std::vector<std::thread> helpers;
-  for (size_t t = 1; t < threads; ++t) helpers.emplace_back(run);
-  run();
-  for (std::thread& t : helpers) t.join();
+  parallel_for(
+      threads,
+      [&](size_t) {
+        auto worker = make_worker();
+        for (size_t b; (b = next++) < blocks;)
+          worker(b, b * block_size, std::min(n, (b + 1) * block_size));
+      },
+      static_cast<unsigned>(threads), /*min_per_thread=*/1);
 }
 
 // Runs body(begin, end) over [0, n) in parallel, for loops whose items write disjoint outputs
-// (ranges, where spacemesh::parallel_for in meshing/parallel.h hands out single items).
+// (ranges, where parallel_for hands out single items).
 template <typename Body>
 void parallel_ranges(size_t n, const Body& body) {
   parallel_blocks(n, 4096,

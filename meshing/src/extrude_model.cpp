@@ -8,8 +8,9 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/extrude.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/vec.h"
 
 namespace spacemesh {
 
@@ -190,12 +191,8 @@ ChartRule chart_from_xyz() {
 
 namespace {
 
-double dot4(const Vec4& a, const Vec4& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-}
-
 Vec4 unit_direction(const Vec4& d) {
-  const double n = std::sqrt(dot4(d, d));
+  const double n = std::sqrt(dot(d, d));
   if (!(n > 0) || !std::isfinite(n)) throw Error("extrusion direction must be a non-zero vector");
   return {d[0] / n, d[1] / n, d[2] / n, d[3] / n};
 }
@@ -241,11 +238,11 @@ Vec4 extruded_position(const Vec4& base, const ExtrudeOptions& options, double t
   const Vec4 d = unit_direction(options.direction);
   Vec4 rel;
   for (int c = 0; c < 4; ++c) rel[c] = base[c] - options.center[c];
-  const double along = dot4(rel, d);
+  const double along = dot(rel, d);
   const double s = options.scale ? options.scale(t) : 1.0;
   Vec4 perp;
   for (int c = 0; c < 4; ++c) perp[c] = s * (rel[c] - along * d[c]);
-  const double r = std::sqrt(dot4(perp, perp));
+  const double r = std::sqrt(dot(perp, perp));
   const double h = options.offset ? options.offset(r, t) : along;
   Vec4 q;
   for (int c = 0; c < 4; ++c) q[c] = options.center[c] + perp[c] + h * d[c];

@@ -5,68 +5,17 @@
 #include <cmath>
 #include <sstream>
 
-#include "spacemesh/util/error.h"
+#include "space_registry.h"
 #include "spacemesh/meshing/extrude.h"
 #include "spacemesh/meshing/recipes.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/vec.h"
 
 namespace spacemesh {
 
 namespace {
 
-constexpr const char* kBlackhole = "blackhole-extruded";
-constexpr const char* kWormhole = "wormhole-extruded";
-constexpr const char* kCubicWormhole = "cubic-wormhole";
-constexpr const char* kHypercone = "hypercone-extruded";
 constexpr const char* kSplitRule = "dompierre: each quad split through its smallest vertex id";
-
-// Steps, spacing and generator level, with the recipe's defaults where the spec leaves them out.
-struct ExtrusionResolution {
-  int steps;
-  std::string spacing;
-  int subdivisions;
-};
-
-ExtrusionResolution resolve_resolution(const SpaceSpec& spec, ExtrusionResolution defaults,
-                                       int max_subdivisions, const char* subdivision_meaning) {
-  ExtrusionResolution r = defaults;
-  if (spec.steps != 0) r.steps = spec.steps;
-  if (!spec.spacing.empty()) r.spacing = spec.spacing;
-  if (spec.subdivisions >= 0) r.subdivisions = spec.subdivisions;
-  if (r.steps < 1 || r.steps > 1000)
-    throw Error(spec.space + ": steps must be in [1, 1000], got " + std::to_string(r.steps));
-  if (r.spacing != "linear" && r.spacing != "quadratic")
-    throw Error(spec.space + ": spacing must be \"linear\" or \"quadratic\", got \"" + r.spacing +
-                "\"");
-  const int min_subdivisions = std::string(spec.space) == kCubicWormhole ? 1 : 0;
-  if (r.subdivisions < min_subdivisions || r.subdivisions > max_subdivisions)
-    throw Error(spec.space + ": subdivisions (" + subdivision_meaning + ") must be in [" +
-                std::to_string(min_subdivisions) + ", " + std::to_string(max_subdivisions) +
-                "], got " + std::to_string(r.subdivisions));
-  return r;
-}
-
-// The recipe's parameters: the spec's values over the documented defaults. Unknown names are
-// rejected so that a typo does not silently fall back to a default.
-std::map<std::string, double> resolve_parameters(const SpaceSpec& spec, const SpaceInfo& info) {
-  std::map<std::string, double> values;
-  for (const auto& [name, value] : spec.parameters) {
-    const bool known = std::any_of(info.parameters.begin(), info.parameters.end(),
-                                   [&](const ParameterInfo& p) { return p.name == name; });
-    if (!known) {
-      std::string list;
-      for (const ParameterInfo& p : info.parameters) list += " " + p.name;
-      throw Error(spec.space + ": unknown parameter '" + name + "'; it takes" + list);
-    }
-    if (!std::isfinite(value)) throw Error(spec.space + ": parameter " + name + " must be finite");
-    values[name] = value;
-  }
-  return values;
-}
-
-double get(const std::map<std::string, double>& values, const std::string& name, double fallback) {
-  auto it = values.find(name);
-  return it == values.end() ? fallback : it->second;
-}
 
 StepDensity density(const std::string& spacing, StepDensity quadratic_density) {
   return spacing == "quadratic" ? quadratic_density : StepDensity::kUniform;
@@ -103,8 +52,9 @@ void fill_metadata(SpaceMesh& mesh, const std::string& space,
   m.spec_toml = toml.str();
 }
 
-double norm3(const Vec4& p) {
-  return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+// The areal radius |xyz| of an R^4 point.
+double xyz_norm(const Vec4& p) {
+  return norm(Vec3{p[0], p[1], p[2]});
 }
 double max_norm3(const Vec3& p) {
   return std::max({std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
@@ -112,45 +62,36 @@ double max_norm3(const Vec3& p) {
 double max_norm3(const Vec4& p) {
   return std::max({std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
 }
-Vec3 scaled(const Vec3& p, double s) {
-  return {p[0] * s, p[1] * s, p[2] * s};
-}
 
 // Places every lone face's vertex at height offset(|xyz|) along w: the surface the extrusion
 // starts from then already lies on the embedded space.
 void lift_lone_vertices(ExtrusionModel& model, const OffsetFunction& offset) {
-  for (Vec4& p : model.positions) p[3] = offset(norm3(p), 0);
+  for (Vec4& p : model.positions) p[3] = offset(xyz_norm(p), 0);
 }
 
 void report(const GenerateOptions& options, const std::string& message) {
   if (options.progress && !options.quiet) options.progress(message);
 }
 
-const SpaceInfo& recipe_info(const std::string& name) {
-  for (const SpaceInfo& info : extrusion_recipes())
-    if (info.name == name) return info;
-  throw Error("unknown extrusion recipe '" + name + "'");
-}
-
 // -- blackhole-extruded -------------------------------------------------------------------------
 
-SpaceMesh build_blackhole(const SpaceSpec& spec, const GenerateOptions& options) {
-  const SpaceInfo& info = recipe_info(kBlackhole);
-  std::map<std::string, double> p = resolve_parameters(spec, info);
-  const double rs = get(p, "rs", 1);
-  const double r_in = get(p, "r_in", rs);
-  const double r_out = get(p, "r_out", 10 * rs);
-  if (!(rs > 0)) throw Error(spec.space + ": rs must be > 0, got " + number_text(rs));
+}  // namespace
+
+SpaceMesh extrude_blackhole(const RecipeInput& input) {
+  const SpaceInfo& info = input.info;
+  const ParameterValues& p = input.parameters;
+  const ExtrusionResolution& res = input.resolution;
+  const std::string& name = info.name;
+  const double rs = p.at("rs");
+  const double r_in = p.at("r_in");
+  const double r_out = p.at("r_out");
+  if (!(rs > 0)) throw Error(name + ": rs must be > 0, got " + number_text(rs));
   if (!(r_in >= rs))
-    throw Error(spec.space +
+    throw Error(name +
                 ": r_in must be >= rs (Flamm's w is not real inside the horizon), got "
                 "r_in = " +
                 number_text(r_in));
-  if (!(r_out > r_in))
-    throw Error(spec.space + ": r_out must be > r_in, got " + number_text(r_out));
-  p = {{"rs", rs}, {"r_in", r_in}, {"r_out", r_out}};
-  const ExtrusionResolution res =
-      resolve_resolution(spec, {16, "quadratic", 2}, 6, "icosphere level");
+  if (!(r_out > r_in)) throw Error(name + ": r_out must be > r_in, got " + number_text(r_out));
 
   ExtrusionModel model = make_icosphere_model(r_out, res.subdivisions);
   lift_lone_vertices(model, flamm_offset(rs));
@@ -166,30 +107,28 @@ SpaceMesh build_blackhole(const SpaceSpec& spec, const GenerateOptions& options)
   set_boundary(model, sheet.bottom_faces, "outer");
   remove_lone_faces(model);
   SpaceMesh mesh = triangulate(model);
-  fill_metadata(mesh, kBlackhole, p, res, info.chart);
-  report(options, std::string(kBlackhole) + ": " + std::to_string(mesh.tet_count()) +
-                      " tets from " + std::to_string(mesh.prisms.prism_vertices.size()) +
-                      " prisms");
+  fill_metadata(mesh, name, p, res, info.chart);
+  report(input.options, name + ": " + std::to_string(mesh.tet_count()) + " tets from " +
+                            std::to_string(mesh.prisms.prism_vertices.size()) + " prisms");
   return mesh;
 }
 
 // -- wormhole-extruded --------------------------------------------------------------------------
 
-SpaceMesh build_wormhole(const SpaceSpec& spec, const GenerateOptions& options) {
-  const SpaceInfo& info = recipe_info(kWormhole);
-  std::map<std::string, double> p = resolve_parameters(spec, info);
-  const double rs = get(p, "rs", 1);
-  const double r_out = get(p, "r_out", 10 * rs);
-  if (!(rs > 0)) throw Error(spec.space + ": rs must be > 0, got " + number_text(rs));
-  if (!(r_out > rs)) throw Error(spec.space + ": r_out must be > rs, got " + number_text(r_out));
-  p = {{"rs", rs}, {"r_out", r_out}};
-  const ExtrusionResolution res =
-      resolve_resolution(spec, {12, "quadratic", 2}, 6, "icosphere level");
+SpaceMesh extrude_wormhole(const RecipeInput& input) {
+  const SpaceInfo& info = input.info;
+  const ParameterValues& p = input.parameters;
+  const ExtrusionResolution& res = input.resolution;
+  const std::string& name = info.name;
+  const double rs = p.at("rs");
+  const double r_out = p.at("r_out");
+  if (!(rs > 0)) throw Error(name + ": rs must be > 0, got " + number_text(rs));
+  if (!(r_out > rs)) throw Error(name + ": r_out must be > rs, got " + number_text(r_out));
 
   // Sheet A's chart is sheet B's inverted in the throat sphere (rho = rs^2 / r), so that the chart
   // radius grows monotonically from mouth_a through the throat to mouth_b.
   auto inverted = [rs](const Vec3&, const Vec4& q, double) {
-    const double r = norm3(q);
+    const double r = xyz_norm(q);
     return Vec3{q[0] * rs * rs / (r * r), q[1] * rs * rs / (r * r), q[2] * rs * rs / (r * r)};
   };
   ExtrusionModel model = make_icosphere_model(r_out, res.subdivisions);
@@ -217,36 +156,34 @@ SpaceMesh build_wormhole(const SpaceSpec& spec, const GenerateOptions& options) 
   set_boundary(model, b.top_faces, "mouth_b");
   remove_lone_faces(model);
   SpaceMesh mesh = triangulate(model);
-  fill_metadata(mesh, kWormhole, p, res, info.chart);
-  report(options, std::string(kWormhole) + ": " + std::to_string(mesh.tet_count()) + " tets");
+  fill_metadata(mesh, name, p, res, info.chart);
+  report(input.options, name + ": " + std::to_string(mesh.tet_count()) + " tets");
   return mesh;
 }
 
 // -- cubic-wormhole -----------------------------------------------------------------------------
 
-int tunnel_steps(int steps, double throat, double mouth, double length) {
+static int tunnel_steps(int steps, double throat, double mouth, double length) {
   return std::max(1, static_cast<int>(std::lround(steps * length / (mouth - throat))));
 }
 
-SpaceMesh build_cubic_wormhole(const SpaceSpec& spec, const GenerateOptions& options) {
-  const SpaceInfo& info = recipe_info(kCubicWormhole);
-  std::map<std::string, double> p = resolve_parameters(spec, info);
-  const double throat = get(p, "throat", 1);
-  const double mouth = get(p, "mouth", 3);
-  const double length = get(p, "length", 2);
-  if (!(throat > 0)) throw Error(spec.space + ": throat must be > 0, got " + number_text(throat));
-  if (!(mouth > throat))
-    throw Error(spec.space + ": mouth must be > throat, got " + number_text(mouth));
-  if (!(length > 0)) throw Error(spec.space + ": length must be > 0, got " + number_text(length));
-  p = {{"throat", throat}, {"mouth", mouth}, {"length", length}};
-  const ExtrusionResolution res =
-      resolve_resolution(spec, {4, "linear", 2}, 64, "cells per cube side");
+SpaceMesh extrude_cubic_wormhole(const RecipeInput& input) {
+  const SpaceInfo& info = input.info;
+  const ParameterValues& p = input.parameters;
+  const ExtrusionResolution& res = input.resolution;
+  const std::string& name = info.name;
+  const double throat = p.at("throat");
+  const double mouth = p.at("mouth");
+  const double length = p.at("length");
+  if (!(throat > 0)) throw Error(name + ": throat must be > 0, got " + number_text(throat));
+  if (!(mouth > throat)) throw Error(name + ": mouth must be > throat, got " + number_text(mouth));
+  if (!(length > 0)) throw Error(name + ": length must be > 0, got " + number_text(length));
 
   // Chart: the direction of the vertex on the unit cube surface (max-norm 1) times a radius that
   // grows along the path mouth_a -> throat -> tunnel -> throat -> mouth_b by the distance the
   // cube's half size (or w, in the tunnel) has moved, starting at `throat`.
   auto on_cube = [](const Vec3& base_chart, double radius) {
-    return scaled(base_chart, radius / max_norm3(base_chart));
+    return scale(base_chart, radius / max_norm3(base_chart));
   };
   ExtrusionModel model = make_cube_model(mouth, res.subdivisions);
   for (Vec3& c : model.chart) c = on_cube(c, throat);
@@ -280,25 +217,25 @@ SpaceMesh build_cubic_wormhole(const SpaceSpec& spec, const GenerateOptions& opt
   set_boundary(model, b.top_faces, "mouth_b");
   remove_lone_faces(model);
   SpaceMesh mesh = triangulate(model);
-  fill_metadata(mesh, kCubicWormhole, p, res, info.chart);
+  fill_metadata(mesh, name, p, res, info.chart);
   mesh.metadata.options["tunnel_steps"] = std::to_string(tunnel.steps);
-  report(options, std::string(kCubicWormhole) + ": " + std::to_string(mesh.tet_count()) + " tets");
+  report(input.options, name + ": " + std::to_string(mesh.tet_count()) + " tets");
   return mesh;
 }
 
 // -- hypercone-extruded -------------------------------------------------------------------------
 
-SpaceMesh build_hypercone(const SpaceSpec& spec, const GenerateOptions& options) {
-  const SpaceInfo& info = recipe_info(kHypercone);
-  std::map<std::string, double> p = resolve_parameters(spec, info);
-  const double k = get(p, "k", 1);
-  const double r_in = get(p, "r_in", 0.2);
-  const double r_out = get(p, "r_out", 1);
-  if (!(r_out > 0)) throw Error(spec.space + ": r_out must be > 0, got " + number_text(r_out));
+SpaceMesh extrude_hypercone(const RecipeInput& input) {
+  const SpaceInfo& info = input.info;
+  const ParameterValues& p = input.parameters;
+  const ExtrusionResolution& res = input.resolution;
+  const std::string& name = info.name;
+  const double k = p.at("k");
+  const double r_in = p.at("r_in");
+  const double r_out = p.at("r_out");
+  if (!(r_out > 0)) throw Error(name + ": r_out must be > 0, got " + number_text(r_out));
   if (!(r_in >= 0 && r_in < r_out))
-    throw Error(spec.space + ": r_in must be in [0, r_out), got " + number_text(r_in));
-  p = {{"k", k}, {"r_in", r_in}, {"r_out", r_out}};
-  const ExtrusionResolution res = resolve_resolution(spec, {8, "linear", 2}, 6, "icosphere level");
+    throw Error(name + ": r_in must be in [0, r_out), got " + number_text(r_in));
 
   const OffsetFunction cone = [k](double r, double) { return k * r; };
   ExtrusionModel model = make_icosphere_model(r_out, res.subdivisions);
@@ -319,82 +256,31 @@ SpaceMesh build_hypercone(const SpaceSpec& spec, const GenerateOptions& options)
   }
   remove_lone_faces(model);
   SpaceMesh mesh = triangulate(model);
-  fill_metadata(mesh, kHypercone, p, res, info.chart);
-  report(options, std::string(kHypercone) + ": " + std::to_string(mesh.tet_count()) + " tets");
+  fill_metadata(mesh, name, p, res, info.chart);
+  report(input.options, name + ": " + std::to_string(mesh.tet_count()) + " tets");
   return mesh;
 }
 
-}  // namespace
-
 const std::vector<SpaceInfo>& extrusion_recipes() {
-  static const std::vector<SpaceInfo> recipes = {
-      {kBlackhole,
-       "Flamm's paraboloid built by extrusion (dissertation blackhole3d()): an icosphere at r_out "
-       "extruded in --steps layers toward r_in with the Flamm offset w = 2 sqrt(rs (r - rs)); "
-       "--spacing quadratic crowds the layers at the horizon; --subdivisions is the icosphere "
-       "level (defaults: 16 steps, quadratic, level 2)",
-       "the xyz of each R^4 point, so |p| is the areal radius r; embedding (p, 2 sqrt(rs (|p| - "
-       "rs)))",
-       {{"rs", 1, "Schwarzschild radius"},
-        {"r_in", 1, "inner radius, >= rs (defaults to rs)"},
-        {"r_out", 10, "outer radius (defaults to 10 rs)"}},
-       "",
-       {"inner", "outer"}},
-      {kWormhole,
-       "two Flamm sheets made by extrusion (dissertation section 3.6): an icosphere at r_out "
-       "extruded to the throat r = rs at w >= 0, then a second, mirrored extrusion from the throat "
-       "back to r_out at w <= 0; one connected mesh without boundary at the throat; --steps "
-       "layers per sheet, --spacing quadratic crowds them at the throat, --subdivisions is the "
-       "icosphere level (defaults: 12 steps, quadratic, level 2)",
-       "a shell rs^2/r_out <= |c| <= r_out: sheet B (w <= 0, mouth_b) uses the xyz of the R^4 "
-       "point (|c| = r), sheet A (w >= 0, mouth_a) the same point inverted in the throat sphere "
-       "(c = p rs^2 / |p|^2); the throat is the sphere |c| = rs",
-       {{"rs", 1, "Schwarzschild radius: the throat"},
-        {"r_out", 10, "radius of both mouths (defaults to 10 rs)"}},
-       "",
-       {"mouth_a", "mouth_b"}},
-      {kCubicWormhole,
-       "a tesseract tunnel without its two caps (dissertation Figs. 4.12-4.13): the surface of "
-       "the cube of half size `mouth` shrinks in flat space (w = 0) to the throat cube, which is "
-       "extruded along w by `length`, then grows back to `mouth` in flat space at w = length; "
-       "--steps layers per flat sheet (the tunnel gets steps * length / (mouth - throat), at "
-       "least 1), --spacing quadratic crowds the sheets' layers at the throat, --subdivisions is "
-       "the number of cells per cube side (defaults: 4 steps, linear, 2 cells)",
-       "a cube shell: chart point = (direction on the unit cube, max-norm 1) x rho, where rho = "
-       "throat + (mouth - s) on sheet A (s = the layer's cube half size), mouth + w in the "
-       "tunnel, mouth + length + (s - throat) on sheet B; mouth_a is the inner cube max-norm = "
-       "throat, mouth_b the outer one, max-norm = 2 mouth - throat + length",
-       {{"throat", 1, "half size of the throat cube (the tunnel's cross-section)"},
-        {"mouth", 3, "half size of both mouth cubes, > throat"},
-        {"length", 2, "length of the tunnel along w"}},
-       "",
-       {"mouth_a", "mouth_b"}},
-      {kHypercone,
-       "the hyper-cone w = k |p| built by extrusion: an icosphere at r_out extruded toward r_in "
-       "with the offset k r; for r_in = 0 the last layer is welded into the apex, giving a ball "
-       "with the one boundary \"outer\" (\"inner\" exists only for r_in > 0); "
-       "--spacing quadratic crowds the layers toward r_in, --subdivisions is the icosphere "
-       "level (defaults: 8 steps, linear, level 2)",
-       "the xyz of each R^4 point (|p| = r); embedding (p, k |p|); a shell r_in <= |p| <= r_out, "
-       "or for r_in = 0 a ball with the apex at the origin",
-       {{"k", 1, "slope dw/dr of the cone"},
-        {"r_in", 0.2,
-         "inner radius (the default matches hypercone's shell:0.2,1); 0 welds the apex"},
-        {"r_out", 1, "outer radius"}},
-       "",
-       {"outer", "inner"}},
-  };
+  static const std::vector<SpaceInfo> recipes = [] {
+    std::vector<SpaceInfo> infos;
+    for (const SpaceInfo& info : list_spaces())
+      if (info.extrusion_recipe) infos.push_back(info);
+    return infos;
+  }();
   return recipes;
 }
 
 SpaceMesh build_extrusion_recipe(const SpaceSpec& spec, const GenerateOptions& options) {
-  if (spec.space == kBlackhole) return build_blackhole(spec, options);
-  if (spec.space == kWormhole) return build_wormhole(spec, options);
-  if (spec.space == kCubicWormhole) return build_cubic_wormhole(spec, options);
-  if (spec.space == kHypercone) return build_hypercone(spec, options);
-  std::string names;
-  for (const SpaceInfo& info : extrusion_recipes()) names += " " + info.name;
-  throw Error("unknown extrusion recipe '" + spec.space + "'; recipes are" + names);
+  const SpaceDefinition& definition = space_definition(spec.space);
+  if (!definition.is_recipe()) {
+    std::string names;
+    for (const SpaceInfo& info : extrusion_recipes()) names += " " + info.name;
+    throw Error("space '" + spec.space + "' is not an extrusion recipe; recipes are" + names);
+  }
+  const ParameterValues parameters = resolve_parameters(spec, definition);
+  const ExtrusionResolution resolution = resolve_extrusion_resolution(spec, definition);
+  return definition.extrude({definition.info, parameters, resolution, options});
 }
 
 }  // namespace spacemesh

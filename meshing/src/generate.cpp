@@ -10,14 +10,15 @@
 
 #include "builtin_spaces.h"
 #include "cgal_adapter.h"
+#include "space_registry.h"
 #include "spacemesh/meshing/quality.h"
-#include "spacemesh/meshing/recipes.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/meshing/tetrahedralize.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/limits.h"
 #include "spacemesh/util/parallel.h"
 #include "spacemesh/util/timing.h"
+#include "spacemesh/util/vec.h"
 
 namespace spacemesh {
 
@@ -102,7 +103,7 @@ Plc build_plc(const BuiltinSpace& space, const SurfaceLoader& load_surface) {
 // A point in the cap of a hole sphere (|p| < R) is moved radially onto it; this is what happens to
 // TetGen's Steiner points on that sphere's facets, and the refinement hook sees the same map.
 Vec3 clamp_to_hole_spheres(const Vec3& p, const std::vector<SpherePlan>& spheres) {
-  const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+  const double n = norm(p);
   for (const SpherePlan& s : spheres)
     if (s.hole && n < s.chart_radius && n > 0)
       return {p[0] * s.chart_radius / n, p[1] * s.chart_radius / n, p[2] * s.chart_radius / n};
@@ -122,7 +123,7 @@ void project_sphere_boundaries(SpaceMesh& mesh, const std::vector<SpherePlan>& s
       if (s.boundary_id != f.boundary_id) continue;
       for (int32_t v : f.vertices) {
         Vec3& p = mesh.chart[v];
-        const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+        const double n = norm(p);
         for (double& c : p) c *= s.chart_radius / n;
       }
     }
@@ -329,39 +330,6 @@ void require_mesh_memory(const SpaceMesh& mesh, uint64_t limit) {
                  "use a coarser resolution");
 }
 
-// Tets an extrusion recipe will make: generator triangles x layers x 3 (a prism splits into three
-// tets), with the recipes' documented defaults (extrude_recipes.cpp) where the spec leaves steps
-// or the level out. Values outside a recipe's ranges are left for the recipe to report.
-double estimate_recipe_tets(const SpaceSpec& spec) {
-  struct Defaults {
-    const char* name;
-    int steps, level, sheets, max_level;
-  };
-  const Defaults table[] = {{"blackhole-extruded", 16, 2, 1, 6},
-                            {"wormhole-extruded", 12, 2, 2, 6},
-                            {"cubic-wormhole", 4, 2, 2, 64},
-                            {"hypercone-extruded", 8, 2, 1, 6}};
-  for (const Defaults& d : table) {
-    if (spec.space != d.name) continue;
-    const bool cube = spec.space == "cubic-wormhole";
-    const int steps = spec.steps != 0 ? spec.steps : d.steps;
-    const int level = spec.subdivisions >= 0 ? spec.subdivisions : d.level;
-    if (steps < 1 || steps > 1000 || level > d.max_level) return 0;
-    const double triangles = cube ? 12.0 * level * level : 20.0 * std::pow(4.0, level);
-    double layers = static_cast<double>(d.sheets) * steps;
-    if (cube) {  // the tunnel gets steps * length / (mouth - throat) layers
-      auto get = [&](const char* name, double fallback) {
-        const auto it = spec.parameters.find(name);
-        return it == spec.parameters.end() ? fallback : it->second;
-      };
-      const double throat = get("throat", 1), mouth = get("mouth", 3), length = get("length", 2);
-      if (mouth > throat && length > 0) layers += std::max(1.0, steps * length / (mouth - throat));
-    }
-    return 3.0 * triangles * layers;
-  }
-  return 0;
-}
-
 // Resident memory of this process (Linux /proc); 0 where it cannot be read.
 double resident_bytes() {
   long pages = 0, resident = 0;
@@ -438,16 +406,16 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
   GenerateResult result;
   const uint64_t memory_limit =
       options.max_memory_bytes ? options.max_memory_bytes : default_memory_limit();
-  const auto& recipes = extrusion_recipes();
-  const bool is_recipe = std::any_of(recipes.begin(), recipes.end(),
-                                     [&](const SpaceInfo& r) { return r.name == spec.space; });
-  if (is_recipe) {
-    const double tets = estimate_recipe_tets(spec);
+  const SpaceDefinition& definition = space_definition(spec.space);
+  if (definition.is_recipe()) {
+    const ParameterValues parameters = resolve_parameters(spec, definition);
+    const ExtrusionResolution resolution = resolve_extrusion_resolution(spec, definition);
+    const double tets = definition.estimate_tets(parameters, resolution);
     require_memory(tets * kBytesPerTet, memory_limit,
                    spec.space + " (about " + fmt(tets) + " tets)",
-                   "use fewer --steps or a lower --subdivisions level");
+                   "use fewer steps or a lower subdivisions level");
     progress("building extrusion recipe " + spec.space);
-    result.mesh = build_extrusion_recipe(spec, options);
+    result.mesh = definition.extrude({definition.info, parameters, resolution, options});
   } else {
     const BuiltinSpace space = resolve_builtin_space(spec);
     const Resolution& res = space.resolution;

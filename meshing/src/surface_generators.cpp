@@ -4,15 +4,17 @@
 #include <map>
 #include <utility>
 
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/surface.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/vec.h"
 
 namespace spacemesh {
 
 namespace {
 
-Vec3 scaled_unit(const Vec3& p, double radius) {
-  const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+// p moved radially onto the sphere of `radius` about the origin.
+Vec3 on_sphere(const Vec3& p, double radius) {
+  const double n = norm(p);
   return {p[0] / n * radius, p[1] / n * radius, p[2] / n * radius};
 }
 
@@ -28,7 +30,7 @@ TriangleSurface make_icosphere(double radius, int subdivisions) {
       "icosphere(r=" + std::to_string(radius) + ", level=" + std::to_string(subdivisions) + ")";
   const Vec3 base[12] = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
                          {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
-  for (const Vec3& p : base) s.vertices.push_back(scaled_unit(p, radius));
+  for (const Vec3& p : base) s.vertices.push_back(on_sphere(p, radius));
   s.faces = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
              {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
              {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
@@ -41,7 +43,7 @@ TriangleSurface make_icosphere(double radius, int subdivisions) {
       const Vec3& p = s.vertices[a];
       const Vec3& q = s.vertices[b];
       s.vertices.push_back(
-          scaled_unit({(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2}, radius));
+          on_sphere({(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2}, radius));
       const int32_t id = static_cast<int32_t>(s.vertices.size() - 1);
       midpoint.emplace(key, id);
       return id;

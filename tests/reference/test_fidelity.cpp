@@ -3,6 +3,7 @@
 // CPU table. The documented run (docs/fidelity.md) uses finer meshes and more rays.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 
 #include "spacemesh/bench/bench_cli.h"
 #include "spacemesh/bench/fidelity.h"
+#include "spacemesh/meshing/spaces.h"
 
 namespace bench = spacemesh::bench;
 
@@ -129,4 +131,29 @@ TEST(FidelityDocs, GeneratedSectionIsReplacedAndTheRestKept) {
   EXPECT_EQ(text.find("one\n"), std::string::npos);
   EXPECT_NE(text.find("hand-written notes"), std::string::npos);
   std::filesystem::remove(path);
+}
+
+// The study's spaces and series are the registry's (meshing/spaces.h), not a list of its own.
+TEST(FidelityRegistry, SpacesAndSeriesComeFromTheSpaceTable) {
+  const std::vector<std::string> spaces = bench::FidelityOptions{}.spaces;
+  EXPECT_EQ(spaces, spacemesh::spaces_with_radial_reference());
+  ASSERT_FALSE(spaces.empty());
+  for (const spacemesh::SpaceInfo& info : spacemesh::list_spaces()) {
+    SCOPED_TRACE(info.name);
+    const bool listed = std::find(spaces.begin(), spaces.end(), info.name) != spaces.end();
+    EXPECT_EQ(listed, !info.fidelity.radial_reference.empty());
+    if (!listed) {
+      EXPECT_THROW(bench::default_uniform_series(info.name), std::invalid_argument);
+      continue;
+    }
+    EXPECT_EQ(bench::default_uniform_series(info.name), info.fidelity.uniform_max_edges);
+    EXPECT_EQ(bench::default_tolerance_series(info.name), info.fidelity.tolerances);
+    EXPECT_EQ(bench::quick_uniform_series(info.name), info.fidelity.quick_uniform_max_edges);
+    // Coarse to fine, with at least four resolutions, as the order estimate needs.
+    for (const auto* series : {&info.fidelity.uniform_max_edges, &info.fidelity.tolerances,
+                               &info.fidelity.quick_uniform_max_edges}) {
+      EXPECT_GE(series->size(), 4u);
+      EXPECT_TRUE(std::is_sorted(series->rbegin(), series->rend()));
+    }
+  }
 }

@@ -12,22 +12,25 @@
 
 namespace spacemesh::bench {
 
+// The spaces whose registry entry names an exact radial reference (meshing/spaces.h).
+std::vector<std::string> default_fidelity_spaces();
+
 struct FidelityOptions {
-  std::vector<std::string> spaces{"blackhole", "hypercone"};
+  std::vector<std::string> spaces = default_fidelity_spaces();
   // Refinement series per space; a space missing here gets default_series(). "uniform" values
   // are Resolution::max_edge (R^4 edge bound), "tolerance" values Resolution::tolerance.
   std::map<std::string, std::vector<double>> uniform;
   std::map<std::string, std::vector<double>> tolerance;
-  int rays = 1000;                 // per space, the same set at every resolution
+  int rays = 1000;  // per space, the same set at every resolution
   uint64_t seed = 20240605;
-  double near_fraction = 0.3;      // share of rays aimed to graze the inner sphere (the horizon)
-  bool opencl = true;              // also walk on the first OpenCL device, in float
-  bool cpu_float = true;           // also the CPU reference in float (what OpenCL computes)
-  unsigned threads = 0;            // CPU walker threads; 0 = all
+  double near_fraction = 0.3;  // share of rays aimed to graze the inner sphere (the horizon)
+  bool opencl = true;          // also walk on the first OpenCL device, in float
+  bool cpu_float = true;       // also the CPU reference in float (what OpenCL computes)
+  unsigned threads = 0;        // CPU walker threads; 0 = all
   std::function<void(const std::string&)> progress;  // one line per mesh
 };
 
-// The documented default series (4+ resolutions each, coarse to fine).
+// The documented default series (4+ resolutions each, coarse to fine), from the space registry.
 std::vector<double> default_uniform_series(const std::string& space);
 std::vector<double> default_tolerance_series(const std::string& space);
 // Cheap series for the ctest: 4 coarse resolutions.
@@ -52,8 +55,8 @@ struct ErrorStats {
 
 struct FidelityRow {
   std::string space;
-  std::string series;     // "uniform" | "tolerance"
-  double parameter = 0;   // max_edge or tolerance
+  std::string series;    // "uniform" | "tolerance"
+  double parameter = 0;  // max_edge or tolerance
   size_t tets = 0, vertices = 0;
   double mesh_seconds = 0;
   double achieved_deviation = 0;  // GenerateResult::max_deviation

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,35 +16,55 @@
 namespace spacemesh {
 
 struct Resolution {
-  double max_volume = 0;   // chart volume bound per tet (TetGen -a); 0 = none
-  double quality = 1.5;    // TetGen radius-edge bound (-q); 0 = no quality refinement
+  double max_volume = 0;     // chart volume bound per tet (TetGen -a); 0 = none
+  double quality = 1.5;      // TetGen radius-edge bound (-q); 0 = no quality refinement
   double min_dihedral = 10;  // TetGen minimum dihedral angle in degrees (-q R/D), against slivers
-  double max_edge = 0;     // bound on every tet's longest edge, measured in R^4; 0 = none
-  double tolerance = 0;    // bound on embedding vs linear interpolation, in R^4; 0 = none
+  double max_edge = 0;       // bound on every tet's longest edge, measured in R^4; 0 = none
+  double tolerance = 0;      // bound on embedding vs linear interpolation, in R^4; 0 = none
   int sphere_subdivisions = -1;  // icosphere level for ball/shell boundaries; -1 = from sizes
   int max_refine_passes = 20;
 };
 
 // A space as a user specifies it, on the command line or in a TOML spec file.
 struct SpaceSpec {
-  std::string space = "flat";  // see list_spaces()
+  std::string space = "flat";                // see list_spaces()
   std::map<std::string, double> parameters;  // space parameters, e.g. rs, r_in, r_out, k
-  std::string domain;          // "box:...", "ball:R", "shell:R0,R1"; empty = the space's default
-  std::string w_expression;    // expr/surfaces: w = f(x,y,z,r; params)
+  std::string domain;        // "box:...", "ball:R", "shell:R0,R1"; empty = the space's default
+  std::string w_expression;  // expr/surfaces: w = f(x,y,z,r; params)
   std::vector<std::string> map_expressions;  // expr: four expressions for (X,Y,Z,W) instead
-  std::string outer_surface;   // surfaces: file of the outer boundary
+  std::string outer_surface;                 // surfaces: file of the outer boundary
   std::vector<std::string> inner_surfaces;   // surfaces: files of holes
   Resolution resolution;
   // Extrusion recipes (meshing/extrude.h) read these; others ignore them.
   int steps = 0;
-  std::string spacing;         // "linear" | "quadratic"
+  std::string spacing;  // "linear" | "quadratic"
   int subdivisions = -1;
 };
 
 struct ParameterInfo {
   std::string name;
-  double default_value;
+  double default_value;  // the default when every other parameter has its default
   std::string meaning;
+  // When set, the default scales with this other parameter: default_value times its value over
+  // its own default (blackhole's r_out defaults to 10 rs).
+  std::string relative_to = {};
+};
+
+// What the fidelity study (bench/) needs of a space with an exact reference.
+struct FidelityDefaults {
+  // The reference::radial_space profile that gives exact geodesics; empty when there is none.
+  std::string radial_reference;
+  std::vector<double> uniform_max_edges;        // the documented max_edge series, coarse to fine
+  std::vector<double> tolerances;               // the documented tolerance series
+  std::vector<double> quick_uniform_max_edges;  // a coarse max_edge series for the ctest
+};
+
+// A camera placement that shows the space's interesting part (used by the bench's frames).
+struct ViewPoint {
+  Vec3 eye;
+  Vec3 look;
+  Vec3 up;
+  double fov_degrees;
 };
 
 struct SpaceInfo {
@@ -53,15 +74,27 @@ struct SpaceInfo {
   std::vector<ParameterInfo> parameters;
   std::string default_domain;  // empty when the space fixes its own domain
   std::vector<std::string> boundaries;
+  bool extrusion_recipe = false;  // built by extrusion (meshing/extrude.h) rather than TetGen
+  FidelityDefaults fidelity = {};
+  std::optional<ViewPoint> view = {};
 };
 
 const std::vector<SpaceInfo>& list_spaces();
 const SpaceInfo& space_info(const std::string& name);  // throws Error for unknown names
 std::string spaces_help_text();  // every space with its parameters, for --help
+// The spaces with an exact radial reference, in registry order (the fidelity study's list).
+std::vector<std::string> spaces_with_radial_reference();
+
+// The space's parameters with the spec's values over the defaults (relative defaults follow the
+// parameters they scale with). Unknown names, except for the expression spaces, and non-finite
+// values throw an Error naming the parameter.
+std::map<std::string, double> parameter_values(const std::string& space,
+                                               const std::map<std::string, double>& given = {});
 
 // Sets one parameter from "NAME=VALUE" (VALUE a finite number). A missing NAME or '=' is a usage
 // error, a VALUE that is not a finite number invalid input; both name `option` and the text.
-void set_parameter(SpaceSpec& spec, const std::string& name_equals_value, const std::string& option);
+void set_parameter(SpaceSpec& spec, const std::string& name_equals_value,
+                   const std::string& option);
 
 struct GenerateOptions {
   bool quiet = false;

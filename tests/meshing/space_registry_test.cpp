@@ -1,0 +1,176 @@
+// The space registry is the single source of what a space is: every entry has a shipped spec file
+// that names it and spells out its defaults, `generate --help` states those defaults, generated
+// meshes record them, and library errors name parameters rather than command-line flags.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "spacemesh/meshing/embedding.h"
+#include "spacemesh/meshing/recipes.h"
+#include "spacemesh/meshing/spaces.h"
+#include "spacemesh/util/error.h"
+
+namespace spacemesh {
+namespace {
+
+std::string spec_path(const std::string& space) {
+  return std::string(SPACEMESH_DATA_DIR) + "/spaces/" + space + ".toml";
+}
+
+std::string error_of(const std::function<void()>& run) {
+  try {
+    run();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+bool is_expression_space(const std::string& name) {
+  return name == "expr" || name == "surfaces";
+}
+
+TEST(SpaceRegistry, EverySpaceHasASpecFileThatNamesIt) {
+  ASSERT_FALSE(list_spaces().empty());
+  for (const SpaceInfo& info : list_spaces()) {
+    SCOPED_TRACE(info.name);
+    ASSERT_TRUE(std::filesystem::is_regular_file(spec_path(info.name)));
+    const SpaceSpec spec = parse_spec_file(spec_path(info.name));
+    EXPECT_EQ(spec.space, info.name);
+    EXPECT_EQ(&space_info(info.name), &info);
+    // The spec file spells out the registry's defaults for the parameters it sets.
+    if (!is_expression_space(info.name)) {
+      const std::map<std::string, double> defaults = parameter_values(info.name);
+      for (const auto& [name, value] : spec.parameters) EXPECT_EQ(value, defaults.at(name)) << name;
+    }
+  }
+}
+
+TEST(SpaceRegistry, HelpTextStatesEveryDefaultOnce) {
+  const std::string help = spaces_help_text();
+  for (const SpaceInfo& info : list_spaces()) {
+    SCOPED_TRACE(info.name);
+    EXPECT_NE(help.find("  " + info.name + ": " + info.summary), std::string::npos);
+    for (const ParameterInfo& p : info.parameters) {
+      std::ostringstream line;
+      line << "--param " << p.name << "=" << p.default_value << "  " << p.meaning << "\n";
+      EXPECT_NE(help.find(line.str()), std::string::npos) << line.str();
+    }
+    if (!info.default_domain.empty()) {
+      EXPECT_NE(help.find("default domain: " + info.default_domain), std::string::npos);
+    }
+  }
+}
+
+TEST(SpaceRegistry, RecipesAreTheEntriesMarkedAsRecipes) {
+  std::vector<std::string> marked, listed;
+  for (const SpaceInfo& info : list_spaces())
+    if (info.extrusion_recipe) marked.push_back(info.name);
+  for (const SpaceInfo& info : extrusion_recipes()) listed.push_back(info.name);
+  EXPECT_EQ(marked, listed);
+  EXPECT_FALSE(listed.empty());
+}
+
+TEST(SpaceRegistry, RelativeDefaultsFollowTheirParameter) {
+  const auto bh = parameter_values("blackhole", {{"rs", 2.5}});
+  EXPECT_EQ(bh.at("rs"), 2.5);
+  EXPECT_EQ(bh.at("r_in"), 2.5);
+  EXPECT_EQ(bh.at("r_out"), 25.0);
+  const auto given = parameter_values("blackhole", {{"rs", 2.0}, {"r_out", 7.0}});
+  EXPECT_EQ(given.at("r_out"), 7.0);
+  EXPECT_EQ(given.at("r_in"), 2.0);
+  EXPECT_EQ(parameter_values("wormhole-extruded", {{"rs", 0.5}}).at("r_out"), 5.0);
+  // Without a relation the default stays put.
+  EXPECT_EQ(parameter_values("hypercone-extruded", {{"k", 3.0}}).at("r_out"), 1.0);
+  // Every parameter gets a value, and at the defaults each is its stated default.
+  for (const SpaceInfo& info : list_spaces()) {
+    if (is_expression_space(info.name)) continue;
+    const auto values = parameter_values(info.name);
+    ASSERT_EQ(values.size(), info.parameters.size()) << info.name;
+    for (const ParameterInfo& p : info.parameters)
+      EXPECT_EQ(values.at(p.name), p.default_value) << info.name << " " << p.name;
+  }
+}
+
+TEST(SpaceRegistry, BadParametersAreNamed) {
+  const std::string unknown = error_of([] { parameter_values("wormhole", {{"mass", 1.0}}); });
+  EXPECT_NE(unknown.find("'mass'"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("rs, r_out"), std::string::npos) << unknown;
+  const std::string infinite = error_of([] {
+    parameter_values("hypercone", {{"k", std::numeric_limits<double>::infinity()}});
+  });
+  EXPECT_NE(infinite.find("parameter 'k' must be finite"), std::string::npos) << infinite;
+  // The expression spaces take whatever names their expressions use.
+  EXPECT_EQ(parameter_values("expr", {{"a", 0.5}}).at("a"), 0.5);
+  EXPECT_NE(error_of([] { space_info("torus"); }).find("unknown space 'torus'"), std::string::npos);
+}
+
+TEST(SpaceRegistry, GeneratedMeshesRecordTheRegistryDefaults) {
+  for (const char* name : {"blackhole", "wormhole", "cubic-wormhole"}) {
+    SCOPED_TRACE(name);
+    SpaceSpec spec;
+    spec.space = name;
+    spec.resolution.max_edge = 6;
+    GenerateOptions options;
+    options.quiet = true;
+    options.run_checks = false;
+    const GenerateResult result = generate_space(spec, options);
+    EXPECT_EQ(result.mesh.metadata.parameters, parameter_values(name));
+    EXPECT_GT(result.mesh.tet_count(), 0u);
+  }
+}
+
+// Library errors are read by other programs than the CLI: they name the parameter, never a flag.
+TEST(SpaceRegistry, SpaceErrorsNameParametersNotFlags) {
+  auto generate = [](SpaceSpec spec) {
+    return error_of([&] {
+      GenerateOptions options;
+      options.quiet = true;
+      options.run_checks = false;
+      generate_space(spec, options);
+    });
+  };
+  std::vector<std::pair<SpaceSpec, std::string>> cases;
+  SpaceSpec s;
+  s.space = "blackhole";
+  s.domain = "ball:3";
+  cases.push_back({s, "r_in and r_out"});
+  s.space = "wormhole";
+  cases.push_back({s, "r_out"});
+  s = {};
+  s.space = "hypercone";
+  s.domain = "box:-1,-1,-1,1,1,1";
+  cases.push_back({s, "domain must be ball:R or shell:R0,R1"});
+  s = {};
+  s.space = "expr";
+  cases.push_back({s, "needs an embedding: w"});
+  s.map_expressions = {"x", "y", "z"};
+  cases.push_back({s, "map needs four expressions"});
+  s = {};
+  s.space = "surfaces";
+  cases.push_back({s, "outer surface"});
+  s = {};
+  s.space = "cubic-wormhole";
+  s.subdivisions = 0;
+  cases.push_back({s, "subdivisions (cells per cube side) must be in [1, 64]"});
+  s = {};
+  s.space = "blackhole-extruded";
+  s.steps = 1000;
+  s.subdivisions = 6;
+  cases.push_back({s, "use fewer steps or a lower subdivisions level"});
+  for (const auto& [spec, expected] : cases) {
+    const std::string message = generate(spec);
+    EXPECT_NE(message.find(expected), std::string::npos) << spec.space << ": " << message;
+    // util's memory refusal adds how to raise the bound, in the CLI's terms; the space's part of
+    // the message comes before it.
+    const std::string own = message.substr(0, message.find(", or raise the bound"));
+    EXPECT_EQ(own.find("--"), std::string::npos) << spec.space << ": " << message;
+  }
+}
+
+}  // namespace
+}  // namespace spacemesh
