@@ -98,7 +98,8 @@ Embedding make_expression_embedding(const ExpressionSpec& spec) {
                   program->eval(3, p)};
     };
   } else {
-    if (spec.w.empty()) throw Error("an expression embedding needs --w or a full --map");
+    if (spec.w.empty())
+      throw Error("an expression embedding needs w or a full map (four expressions)");
     program->add("w", spec.w, spec.parameters);
     e.map = [program](const Vec3& p) { return Vec4{p[0], p[1], p[2], program->eval(0, p)}; };
   }

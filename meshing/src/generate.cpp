@@ -469,7 +469,7 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
         progress("warning: refinement stopped after pass " + std::to_string(pass) + ": " +
                  std::to_string(inverted) +
                  " tets were inverted by moving boundary points onto the true sphere; a larger "
-                 "tolerance/max_edge or --sphere-subdivisions avoids it");
+                 "tolerance/max_edge or sphere_subdivisions avoids it");
         break;
       }
       const size_t before = mesh.tets.size();

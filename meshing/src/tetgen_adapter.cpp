@@ -1,17 +1,17 @@
 // The only file that includes tetgen.h. Converts between Plc/SpaceMesh and tetgenio.
 #include <tetgen.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
-#include <unistd.h>
-#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <unordered_map>
 
 #include "face_key.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/tetrahedralize.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 
@@ -60,7 +60,7 @@ struct UnsuitableScope {
 extern "C" void tetgen_abort_handler(int) {
   static const char message[] =
       "spacemesh: error: TetGen stopped on an internal assertion while meshing (see its message "
-      "above); try a different --max-edge, --tolerance, --quality or --min-dihedral\n";
+      "above); try a different max_edge, tolerance, quality or min_dihedral\n";
   const ssize_t ignored = write(STDERR_FILENO, message, sizeof message - 1);
   (void)ignored;
   _exit(1);
@@ -141,7 +141,7 @@ SpaceMesh mesh_from_tetgen(const tetgenio& out) {
                 std::to_string(std::find_if(mesh.boundary_faces.begin(), mesh.boundary_faces.end(),
                                             [](const BoundaryFace& f) { return f.boundary_id < 0; })
                                    ->tet) +
-                "); try a slightly different --tolerance, --max-edge or --quality");
+                "); try a slightly different tolerance, max_edge or quality");
   return mesh;
 }
 

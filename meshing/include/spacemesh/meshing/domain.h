@@ -22,7 +22,7 @@ struct Domain {
 };
 
 // Parses "box:x0,y0,z0,x1,y1,z1", "ball:R" or "shell:R0,R1". Throws Error naming `field`.
-Domain parse_domain(const std::string& text, const std::string& field = "--domain");
+Domain parse_domain(const std::string& text, const std::string& field = "domain");
 std::string format_domain(const Domain& domain);
 
 }  // namespace spacemesh
