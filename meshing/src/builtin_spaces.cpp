@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "space_registry.h"
 #include "spacemesh/util/error.h"
+#include "spacemesh/util/numbers.h"
 #include "spacemesh/util/vec.h"
 
 namespace spacemesh {
@@ -19,10 +19,7 @@ void require(bool ok, const std::string& message) {
 }
 
 std::string number(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
+  return format_number(v, 12);
 }
 
 Domain domain_or_default(const SpaceSpec& spec) {

@@ -9,6 +9,7 @@
 #include "spacemesh/meshing/extrude.h"
 #include "spacemesh/meshing/recipes.h"
 #include "spacemesh/util/error.h"
+#include "spacemesh/util/numbers.h"
 #include "spacemesh/util/vec.h"
 
 namespace spacemesh {
@@ -22,10 +23,7 @@ StepDensity density(const std::string& spacing, StepDensity quadratic_density) {
 }
 
 std::string number_text(double value) {
-  std::ostringstream s;
-  s.precision(17);
-  s << value;
-  std::string text = s.str();
+  std::string text = format_number(value, 17);
   // TOML floats need a fraction or exponent; keep the type stable for the parser.
   if (text.find_first_of(".eE") == std::string::npos && text.find("inf") == std::string::npos &&
       text.find("nan") == std::string::npos)

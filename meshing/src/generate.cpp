@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 #include "builtin_spaces.h"
 #include "cgal_adapter.h"
@@ -16,6 +15,7 @@
 #include "spacemesh/meshing/tetrahedralize.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/limits.h"
+#include "spacemesh/util/numbers.h"
 #include "spacemesh/util/parallel.h"
 #include "spacemesh/util/timing.h"
 #include "spacemesh/util/vec.h"
@@ -206,10 +206,7 @@ bool tet_needs_refinement(const std::array<Vec3, 4>& corners, const Embedding& e
 }
 
 std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
+  return format_number(v, 4);
 }
 
 // --- Memory estimates, made before TetGen or an extrusion allocates anything large. -----------

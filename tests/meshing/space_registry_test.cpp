@@ -89,6 +89,14 @@ TEST(SpaceRegistry, RelativeDefaultsFollowTheirParameter) {
   // Every parameter gets a value, and at the defaults each is its stated default.
   for (const SpaceInfo& info : list_spaces()) {
     if (is_expression_space(info.name)) continue;
+    // A relative default scales with a parameter listed before it, which resolves first.
+    for (size_t k = 0; k < info.parameters.size(); ++k) {
+      const std::string& base = info.parameters[k].relative_to;
+      if (base.empty()) continue;
+      EXPECT_TRUE(std::any_of(info.parameters.begin(), info.parameters.begin() + k,
+                              [&](const ParameterInfo& p) { return p.name == base; }))
+          << info.name << " " << info.parameters[k].name;
+    }
     const auto values = parameter_values(info.name);
     ASSERT_EQ(values.size(), info.parameters.size()) << info.name;
     for (const ParameterInfo& p : info.parameters)

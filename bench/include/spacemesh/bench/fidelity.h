@@ -1,7 +1,7 @@
 // The fidelity study: how far the mesh tracer's geodesics land from the exact ones, as the mesh
-// is refined, for the spherically symmetric spaces that have an exact reference (black hole,
-// hypercone). These are geodesics of a spatial slice (a Riemannian 3-space), not light in
-// spacetime.
+// is refined, for the spherically symmetric spaces that the space registry gives an exact
+// reference (FidelityDefaults in meshing/spaces.h: black hole, hypercone). These are geodesics of a
+// spatial slice (a Riemannian 3-space), not light in spacetime.
 #pragma once
 
 #include <cstdint>
