@@ -119,10 +119,25 @@ SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
   const toml::node* space = root.get("space");
   if (!space) in.fail("space", "missing (the name of a space, e.g. space = \"blackhole\")");
   spec.space = in.string(*space, "space");
+  // The space and its parameter names are checked against the registry here, so that the
+  // message names the file and key.
+  try {
+    space_info(spec.space);
+  } catch (const Error& e) {
+    in.fail("space", e.what());
+  }
   if (const toml::node* d = root.get("domain")) spec.domain = in.string(*d, "domain");
   if (const toml::table* p = in.table(root, "parameters"))
-    for (const auto& [k, v] : *p)
-      spec.parameters[std::string(k.str())] = in.number(v, "parameters." + std::string(k.str()));
+    for (const auto& [k, v] : *p) {
+      const std::string key = "parameters." + std::string(k.str());
+      const double value = in.number(v, key);
+      try {
+        parameter_values(spec.space, {{std::string(k.str()), value}});
+      } catch (const Error& e) {
+        in.fail(key, e.what());
+      }
+      spec.parameters[std::string(k.str())] = value;
+    }
   if (const toml::table* e = in.table(root, "embedding")) {
     in.only_keys(*e, "embedding.", {"w", "map"});
     if (const toml::node* w = e->get("w")) spec.w_expression = in.string(*w, "embedding.w");

@@ -50,6 +50,25 @@ TEST(SpaceRegistry, EverySpaceHasASpecFileThatNamesIt) {
   }
 }
 
+TEST(SpaceRegistry, SpecFilesAreCheckedAgainstIt) {
+  auto error_of_text = [](const std::string& text) {
+    return error_of([&] { parse_spec_text(text, "test.toml"); });
+  };
+  const std::string space = error_of_text("space = \"torus\"\n");
+  EXPECT_NE(space.find("test.toml: key 'space': unknown space 'torus' (known: flat, "),
+            std::string::npos)
+      << space;
+  const std::string parameter = error_of_text("space = \"wormhole\"\n[parameters]\nr_in = 2\n");
+  EXPECT_NE(parameter.find("key 'parameters.r_in': space 'wormhole' has no parameter 'r_in' (it "
+                           "takes rs, r_out)"),
+            std::string::npos)
+      << parameter;
+  // Expression spaces take the names their expressions use.
+  EXPECT_EQ(
+      parse_spec_text("space = \"expr\"\n[parameters]\nbump = 2\n", "t").parameters.at("bump"),
+      2.0);
+}
+
 TEST(SpaceRegistry, HelpTextStatesEveryDefaultOnce) {
   const std::string help = spaces_help_text();
   for (const SpaceInfo& info : list_spaces()) {

@@ -130,7 +130,8 @@ Embedding space_embedding(const SpaceSpec& spec);
 // Max sampled deviation of the embedding from each tet's linear interpolation, per tet.
 std::vector<double> tet_deviations(const SpaceMesh& mesh, const Embedding& embedding);
 
-// TOML spec files (toml++). Unknown keys, wrong types and missing values name the key.
+// TOML spec files (toml++). Unknown keys, wrong types, missing values, unknown spaces and
+// parameter names the space does not take all name the key.
 SpaceSpec parse_spec_file(const std::string& path);
 SpaceSpec parse_spec_text(const std::string& text, const std::string& source_name);
 std::string spec_to_toml(const SpaceSpec& spec);
