@@ -7,16 +7,6 @@
 # docs/errors.md); they are not replayed here until the fix lands and they move to corpus/.
 set(FUZZ_TARGETS bases_file vtu spec surface rays)
 
-if(SPACEMESH_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND
-   CMAKE_CXX_COMPILER_VERSION VERSION_LESS 16)
-  # clang < 16 cannot compile meshing/src/extrude_recipes.cpp: a lambda there captures a
-  # structured binding, which C++17 does not allow (gcc accepts it). No fuzz target needs the
-  # extrusion recipes or generate_space, so this build leaves that file out; the static library's
-  # other objects link without it. Remove once that file captures a plain variable instead.
-  set_source_files_properties(${PROJECT_SOURCE_DIR}/meshing/src/extrude_recipes.cpp
-                              DIRECTORY ${PROJECT_SOURCE_DIR}/meshing
-                              PROPERTIES HEADER_FILE_ONLY ON)
-endif()
 foreach(target ${FUZZ_TARGETS})
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing

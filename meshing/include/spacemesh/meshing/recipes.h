@@ -1,5 +1,6 @@
-// Extrusion recipes (blackhole-extruded, wormhole-extruded, cubic-wormhole, hypercone-extruded)
-// plug into generate_space through this seam; they are implemented next to meshing/extrude.h.
+// Extrusion recipes (blackhole-extruded, wormhole-extruded, cubic-wormhole, hypercone-extruded):
+// entries of the space registry (meshing/src/space_registry.cpp) whose builders use
+// meshing/extrude.h. generate_space builds them like any other space; these reach them directly.
 #pragma once
 
 #include <vector>
@@ -8,7 +9,7 @@
 
 namespace spacemesh {
 
-// The recipes' descriptions, listed by list_spaces() after the TetGen spaces.
+// The registry entries marked extrusion_recipe, in registry order.
 const std::vector<SpaceInfo>& extrusion_recipes();
 
 // Builds a recipe's mesh (chart, embedding, tets, neighbours, boundary faces, prism record,
