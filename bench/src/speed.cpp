@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "bench_internal.h"
@@ -148,14 +149,15 @@ std::vector<RayStart> tiled_rays(const Camera& camera) {
   return rays;
 }
 
+// The registry's view of the space (meshing/spaces.h), at the frame's size.
 CameraSpec camera_for(const std::string& space, int width, int height) {
+  const std::optional<ViewPoint>& view = space_info(space).view;
+  if (!view) throw std::invalid_argument("bench: space '" + space + "' has no default view");
   CameraSpec c;
-  // Inside the shell (black hole r_out = 10, wormhole mouth at isotropic radius ~9.5), looking
-  // at the centre, so the frame holds rays that lens around the throat and rays that fall in.
-  c.eye = space == "blackhole" ? Vec3{0, -8, 0.5} : Vec3{0, -6, 0.5};
-  c.look = {0, 1, 0};
-  c.up = {0, 0, 1};
-  c.fov_degrees = 90;
+  c.eye = view->eye;
+  c.look = view->look;
+  c.up = view->up;
+  c.fov_degrees = view->fov_degrees;
   c.width = width;
   c.height = height;
   return c;
@@ -233,7 +235,7 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
     report.memory.push_back(memory_of(*m));
 
     // The accuracy the mesh tracer reaches on these rays, against the exact reference.
-    const ref::RadialSpace radial = ref::radial_space("blackhole", {});
+    const ref::RadialSpace radial = radial_reference("blackhole");
     const Vec3 eye = camera_for("blackhole", cam_w, cam_h).eye;
     const size_t sample = o.quick ? 300 : 2000;
     const size_t stride = std::max<size_t>(1, rays.size() / sample);
