@@ -50,15 +50,7 @@ std::vector<double> default_uniform_series(const std::string& space) {
 }
 
 std::vector<double> default_tolerance_series(const std::string& space) {
-<<<<<<< HEAD
-  // Normal distances (Resolution::tolerance). The black hole's default mesh already meets 0.1,
-  // so its series starts there.
-  if (space == "blackhole") return {0.1, 0.05, 0.03, 0.02, 0.015};
-  if (space == "hypercone") return {0.03, 0.01, 0.003, 0.001};
-  throw std::invalid_argument("fidelity: no default series for '" + space + "'");
-=======
   return registered_series(space, "default", &FidelityDefaults::tolerances);
->>>>>>> main
 }
 
 std::vector<double> quick_uniform_series(const std::string& space) {

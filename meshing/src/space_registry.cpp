@@ -78,8 +78,11 @@ std::vector<SpaceDefinition> make_definitions() {
   // R^4 edge bounds; TetGen's sphere levels follow from them, so tet counts grow unevenly and
   // the study measures order against tets^(-1/3). Chosen so the tet counts grow monotonically.
   // The quick series steps by 1.5x or more in tets^(1/3), above the median's sampling noise.
-  blackhole.fidelity = {
-      "blackhole", {5.0, 3.5, 1.8, 1.25, 0.9}, {0.3, 0.2, 0.15, 0.1}, {10.0, 3.5, 1.8, 1.25}};
+  // Tolerances are normal distances; the quality mesh before refinement already meets 0.2.
+  blackhole.fidelity = {"blackhole",
+                        {5.0, 3.5, 1.8, 1.25, 0.9},
+                        {0.1, 0.05, 0.03, 0.02, 0.015},
+                        {10.0, 3.5, 1.8, 1.25}};
   blackhole.view = view_from(-8);
   tetgen(blackhole, blackhole_chart_space);
 
