@@ -11,6 +11,9 @@ endif()
 
 option(SPACEMESH_BUILD_TESTS "Build the test suite" ON)
 option(SPACEMESH_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+# OFF builds the tracer on the CPU reference alone, with no OpenCL headers or library needed
+# (scripts/check_no_opencl.sh checks that this configuration builds and passes its tests).
+option(SPACEMESH_OPENCL "Build the OpenCL walker" ON)
 
 # Warnings on for our own targets only; third-party headers are included as SYSTEM.
 add_library(spacemesh_warnings INTERFACE)

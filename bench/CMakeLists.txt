@@ -7,7 +7,7 @@ add_library(spacemesh::bench ALIAS spacemesh_bench)
 target_include_directories(spacemesh_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(spacemesh_bench
   PUBLIC spacemesh::tracer spacemesh::meshing
-  PRIVATE spacemesh::reference spacemesh::io spacemesh_walk_kernel spacemesh_warnings
+  PRIVATE spacemesh::reference spacemesh::io spacemesh_warnings
           nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(spacemesh_bench_tool spacemesh_bench_main.cpp)

@@ -1,27 +1,36 @@
-# tracer: packed bases, the shared walk kernel, the CPU reference, the OpenCL host, the camera,
-# rendering and the spacetrace subcommands.
+# tracer: packed bases, the shared walk kernel, the CPU reference, the OpenCL host (with
+# SPACEMESH_OPENCL), the camera, rendering and the spacetrace subcommands.
 
 set(TRACER_KERNEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/kernels)
-set(TRACER_EMBEDDED_KERNEL ${CMAKE_CURRENT_BINARY_DIR}/embedded_walk_kernel.cpp)
-add_custom_command(
-  OUTPUT ${TRACER_EMBEDDED_KERNEL}
-  COMMAND ${CMAKE_COMMAND} -DKERNEL_DIR=${TRACER_KERNEL_DIR} -DOUTPUT=${TRACER_EMBEDDED_KERNEL}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
-  DEPENDS ${TRACER_KERNEL_DIR}/walk.cl ${TRACER_KERNEL_DIR}/walk.h
-          ${TRACER_KERNEL_DIR}/walk_common.h ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
-  COMMENT "Embedding the OpenCL walk kernel"
-  VERBATIM)
-
 file(GLOB TRACER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(spacemesh_tracer ${TRACER_SOURCES} ${TRACER_EMBEDDED_KERNEL})
+# The OpenCL host is added below, only when OpenCL is built.
+list(REMOVE_ITEM TRACER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/opencl_walker.cpp)
+add_library(spacemesh_tracer ${TRACER_SOURCES})
 add_library(spacemesh::tracer ALIAS spacemesh_tracer)
 target_include_directories(spacemesh_tracer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${TRACER_KERNEL_DIR})
-target_compile_definitions(spacemesh_tracer PRIVATE CL_TARGET_OPENCL_VERSION=120)
 target_link_libraries(spacemesh_tracer
   PUBLIC spacemesh::meshing spacemesh::io
-  PRIVATE spacemesh_warnings OpenCL::OpenCL Threads::Threads Eigen3::Eigen
-          nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
+  PRIVATE spacemesh_warnings Threads::Threads Eigen3::Eigen nlohmann_json::nlohmann_json
+          OpenEXR::OpenEXR)
+
+if(SPACEMESH_OPENCL)
+  set(TRACER_EMBEDDED_KERNEL ${CMAKE_CURRENT_BINARY_DIR}/embedded_walk_kernel.cpp)
+  add_custom_command(
+    OUTPUT ${TRACER_EMBEDDED_KERNEL}
+    COMMAND ${CMAKE_COMMAND} -DKERNEL_DIR=${TRACER_KERNEL_DIR} -DOUTPUT=${TRACER_EMBEDDED_KERNEL}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
+    DEPENDS ${TRACER_KERNEL_DIR}/walk.cl ${TRACER_KERNEL_DIR}/walk.h
+            ${TRACER_KERNEL_DIR}/walk_common.h ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
+    COMMENT "Embedding the OpenCL walk kernel"
+    VERBATIM)
+  target_sources(spacemesh_tracer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/opencl_walker.cpp
+                 ${TRACER_EMBEDDED_KERNEL})
+  # Private: only backends.cpp and the OpenCL host look at it; the public API is the same either way.
+  target_compile_definitions(spacemesh_tracer PRIVATE SPACEMESH_WITH_OPENCL
+                             CL_TARGET_OPENCL_VERSION=120)
+  target_link_libraries(spacemesh_tracer PRIVATE OpenCL::OpenCL)
+endif()
 
 # The kernel headers, for host-compiled unit tests of the shared walk code.
 add_library(spacemesh_walk_kernel INTERFACE)

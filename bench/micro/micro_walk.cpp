@@ -11,18 +11,21 @@
 #include "spacemesh/tracer/walker.h"
 #include "walk_host.h"
 
-// The division-based selection and passage, as the baseline of the division-free kernel.
+// The division-based selection and passage (bench/micro/dividing_walk.h), as the baseline of the
+// division-free kernel.
 namespace baseline_double {
-#define SM_WALK_DIVIDING_BASELINE
 #define SM_REAL double
 #include "walk.h"
+// after walk.h, whose types and frame turns it uses
+#include "dividing_walk.h"
 #undef SM_REAL
 }  // namespace baseline_double
 namespace baseline_float {
 #define SM_REAL float
 #include "walk.h"
+// after walk.h, whose types and frame turns it uses
+#include "dividing_walk.h"
 #undef SM_REAL
-#undef SM_WALK_DIVIDING_BASELINE
 }  // namespace baseline_float
 
 namespace {
@@ -85,13 +88,16 @@ void select_benchmark(benchmark::State& state, const Select& select) {
   state.SetItemsProcessed(state.iterations());
 }
 void BM_SelectExitDouble(benchmark::State& s) {
-  select_benchmark<kd::sm_vec3, double>(s, [](auto p, auto d, double* t) { return kd::sm_select_exit(p, d, t); });
+  select_benchmark<kd::sm_vec3, double>(
+      s, [](auto p, auto d, double* t) { return kd::sm_select_exit(p, d, t); });
 }
 void BM_SelectExitFloat(benchmark::State& s) {
-  select_benchmark<kf::sm_vec3, float>(s, [](auto p, auto d, float* t) { return kf::sm_select_exit(p, d, t); });
+  select_benchmark<kf::sm_vec3, float>(
+      s, [](auto p, auto d, float* t) { return kf::sm_select_exit(p, d, t); });
 }
 void BM_SelectExitDoubleDividingBaseline(benchmark::State& s) {
-  select_benchmark<bd::sm_vec3, double>(s, [](auto p, auto d, double* t) { return bd::sm_select_exit(p, d, t); });
+  select_benchmark<bd::sm_vec3, double>(
+      s, [](auto p, auto d, double* t) { return bd::sm_select_exit_dividing(p, d, t); });
 }
 BENCHMARK(BM_SelectExitDouble);
 BENCHMARK(BM_SelectExitFloat);
@@ -123,7 +129,7 @@ void BM_PassageDouble(benchmark::State& s) {
 }
 void BM_PassageDoubleDividingBaseline(benchmark::State& s) {
   passage_benchmark<bd::sm_base, bd::sm_vec3>(
-      s, [](auto* a, auto* b, auto d) { return bd::sm_direction_passage(a, b, d); },
+      s, [](auto* a, auto* b, auto d) { return bd::sm_direction_passage_dividing(a, b, d); },
       [](auto p) { return bd::sm_position_passage(p); });
 }
 BENCHMARK(BM_PassageDouble);
@@ -147,9 +153,14 @@ void walk_benchmark(benchmark::State& state, const Walk& walk_ray) {
   size_t k = 0;
   for (auto _ : state) {
     const spacemesh::RayStart& r = rays[k++ % rays.size()];
-    Start s{static_cast<R>(r.position[0]), static_cast<R>(r.position[1]), static_cast<R>(r.position[2]),
-            static_cast<R>(r.direction[0]), static_cast<R>(r.direction[1]),
-            static_cast<R>(r.direction[2]), r.base, 0};
+    Start s{static_cast<R>(r.position[0]),
+            static_cast<R>(r.position[1]),
+            static_cast<R>(r.position[2]),
+            static_cast<R>(r.direction[0]),
+            static_cast<R>(r.direction[1]),
+            static_cast<R>(r.direction[2]),
+            r.base,
+            0};
     const auto hit = walk_ray(bases.data(), packed().face_boundary.data(),
                               static_cast<int32_t>(bases.size()), s, 100000);
     crossings += hit.crossings;
@@ -159,19 +170,19 @@ void walk_benchmark(benchmark::State& state, const Walk& walk_ray) {
       benchmark::Counter(static_cast<double>(crossings) / static_cast<double>(state.iterations()));
 }
 
-// Each instance's sm_walk_ray, as a callable (the four namespaces share no type).
-#define SPACEMESH_WALK_BENCHMARK(NAME, NS)                                                      \
-  void NAME(benchmark::State& s) {                                                              \
-    walk_benchmark<NS::sm_base, NS::sm_ray_start>(                                              \
-        s, [](const auto* b, const int32_t* f, int32_t n, auto start, int32_t m) {              \
-          return NS::sm_walk_ray(b, f, n, start, m);                                            \
-        });                                                                                     \
-  }                                                                                             \
+// One walk function of one instance, as a callable (the four namespaces share no type).
+#define SPACEMESH_WALK_BENCHMARK(NAME, NS, WALK)                                   \
+  void NAME(benchmark::State& s) {                                                 \
+    walk_benchmark<NS::sm_base, NS::sm_ray_start>(                                 \
+        s, [](const auto* b, const int32_t* f, int32_t n, auto start, int32_t m) { \
+          return NS::WALK(b, f, n, start, m);                                      \
+        });                                                                        \
+  }                                                                                \
   BENCHMARK(NAME);
-SPACEMESH_WALK_BENCHMARK(BM_WalkRayDoubleDividingBaseline, bd)
-SPACEMESH_WALK_BENCHMARK(BM_WalkRayFloatDividingBaseline, bf)
-SPACEMESH_WALK_BENCHMARK(BM_WalkRayDouble, kd)
-SPACEMESH_WALK_BENCHMARK(BM_WalkRayFloat, kf)
+SPACEMESH_WALK_BENCHMARK(BM_WalkRayDoubleDividingBaseline, bd, sm_walk_ray_dividing)
+SPACEMESH_WALK_BENCHMARK(BM_WalkRayFloatDividingBaseline, bf, sm_walk_ray_dividing)
+SPACEMESH_WALK_BENCHMARK(BM_WalkRayDouble, kd, sm_walk_ray)
+SPACEMESH_WALK_BENCHMARK(BM_WalkRayFloat, kf, sm_walk_ray)
 #undef SPACEMESH_WALK_BENCHMARK
 
 // The base computation: 12 frames per tet from R^4 edge lengths, plus the cpair links.

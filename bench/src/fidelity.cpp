@@ -20,12 +20,10 @@
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/timing.h"
-#include "walk_host.h"
 
 namespace spacemesh::bench {
 
 namespace ref = spacemesh::reference;
-namespace kd = spacemesh::kernel_double;
 
 std::vector<double> default_uniform_series(const std::string& space) {
   // R^4 edge bounds; TetGen's sphere subdivision levels follow from them, so tet counts grow
@@ -119,47 +117,6 @@ double angle3(const Vec3& a, const Vec3& b) {
   return ref::angle_between(a, b);
 }
 
-// The R^4 vector of barycentric direction (du, dv, dw) in `base`: du (B-A) + dv (C-A) + dw (E-A).
-Vec4 base_direction(const PackedMesh& packed, int32_t base, const double d[3]) {
-  const BaseVertices v = base_vertices(base % kBasesPerTet);
-  const Tet& tet = packed.tets[base / kBasesPerTet];
-  const Vec4& a = packed.embedding[tet[v.a]];
-  const Vec4* others[3] = {&packed.embedding[tet[v.b]], &packed.embedding[tet[v.c]],
-                           &packed.embedding[tet[v.e]]};
-  Vec4 out{0, 0, 0, 0};
-  for (int k = 0; k < 3; ++k)
-    for (int c = 0; c < 4; ++c) out[c] += d[k] * ((*others[k])[c] - a[c]);
-  return out;
-}
-
-// The walk kernel in double, run here rather than through the Walker API because the study
-// also needs the final direction, which RayHit does not carry. It is the same code
-// (tracer/kernels/walk.h) that make_cpu_walker runs; the ctest checks the hits agree.
-struct KernelExit {
-  bool ok = false;
-  Vec4 direction{};
-};
-std::vector<KernelExit> kernel_exit_directions(const PackedMesh& packed,
-                                               const std::vector<std::optional<RayStart>>& starts,
-                                               int32_t max_steps) {
-  const std::vector<kd::sm_base> bases = make_kernel_bases<kd::sm_base>(packed.bases);
-  std::vector<KernelExit> out(starts.size());
-  for (size_t n = 0; n < starts.size(); ++n) {
-    if (!starts[n]) continue;
-    const RayStart& r = *starts[n];
-    kd::sm_ray_start s{r.position[0],  r.position[1],  r.position[2], r.direction[0],
-                       r.direction[1], r.direction[2], r.base,        0};
-    kd::sm_ray ray;
-    kd::sm_ray_init(&ray, s, static_cast<int32_t>(bases.size()));
-    while (ray.status == SM_STATUS_RUNNING && ray.steps < max_steps)
-      kd::sm_walk_step(bases.data(), packed.face_boundary.data(), &ray);
-    if (ray.status != SM_STATUS_BOUNDARY) continue;
-    const double d[3] = {ray.dir.u, ray.dir.v, ray.dir.w};
-    out[n] = {true, base_direction(packed, ray.base, d)};
-  }
-  return out;
-}
-
 constexpr int32_t kMaxSteps = 200000;
 
 // The chart vector whose smooth R^4 image is closest to the mesh ray's first R^4 direction D:
@@ -168,8 +125,7 @@ constexpr int32_t kMaxSteps = 200000;
 // error of turning the chart direction into a direction in the start tet.
 Vec3 matched_chart_direction(const ref::RadialProfile& profile, const PackedMesh& packed,
                              const Vec3& start, const RayStart& ray) {
-  const double d[3] = {ray.direction[0], ray.direction[1], ray.direction[2]};
-  const Vec4 D = base_direction(packed, ray.base, d);
+  const Vec4 D = tangent_direction(packed, ray.base, ray.direction).embedding;
   const double r = std::sqrt(start[0] * start[0] + start[1] * start[1] + start[2] * start[2]);
   const Vec3 rhat{start[0] / r, start[1] / r, start[2] / r};
   const double fp = profile.df(r);
@@ -183,7 +139,7 @@ Vec3 matched_chart_direction(const ref::RadialProfile& profile, const PackedMesh
 ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
                    const std::vector<ref::ExitResult>& exact,
                    const std::vector<std::optional<RayStart>>& starts,
-                   const std::vector<RayHit>& hits, const std::vector<KernelExit>* directions) {
+                   const std::vector<RayHit>& hits) {
   ErrorStats s;
   std::vector<double> pos, dir, len, near_pos;
   size_t hit_index = 0;
@@ -193,6 +149,10 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
       continue;
     }
     const RayHit& h = hits[hit_index++];
+    if (h.status == RayStatus::kMaxSteps) {
+      ++s.max_steps;
+      continue;
+    }
     if (h.status != RayStatus::kBoundary) {
       ++s.failed;
       continue;
@@ -206,8 +166,7 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
     pos.push_back(e_pos);
     if (rays[n].near) near_pos.push_back(e_pos);
     len.push_back(std::abs(h.length - exact[n].length) / exact[n].length);
-    if (directions && (*directions)[n].ok)
-      dir.push_back(ref::angle_between((*directions)[n].direction, exact[n].tangent));
+    dir.push_back(ref::angle_between(h.embedding_direction, exact[n].tangent));
   }
   s.rays = pos.size();
   s.position_median = quantile(pos, 0.5);
@@ -215,7 +174,7 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
   s.length_median = quantile(len, 0.5);
   s.length_p95 = quantile(len, 0.95);
   s.near_position_median = quantile(near_pos, 0.5);
-  if (directions) {
+  if (!dir.empty()) {
     s.direction_median = quantile(dir, 0.5);
     s.direction_p95 = quantile(dir, 0.95);
   }
@@ -298,21 +257,20 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
           if (starts.back()) walk_rays.push_back(*starts.back());
         }
 
-        auto run = [&](Walker& walker, const std::vector<KernelExit>* dirs) {
+        auto run = [&](Walker& walker) {
           auto t = std::chrono::steady_clock::now();
           const std::vector<RayHit> hits = walker.walk(walk_rays, kMaxSteps);
           const double secs = seconds_since(t);
-          ErrorStats s = compare(packed, rays, exact, starts, hits, dirs);
+          ErrorStats s = compare(packed, rays, exact, starts, hits);
           s.trace_seconds = secs;
           return s;
         };
-        const std::vector<KernelExit> dirs = kernel_exit_directions(packed, starts, kMaxSteps);
         {
           auto cpu = make_cpu_walker(packed, Precision::kDouble, options.threads);
           auto t = std::chrono::steady_clock::now();
           const std::vector<RayHit> hits = cpu->walk(walk_rays, kMaxSteps);
           const double secs = seconds_since(t);
-          row.engines["cpu-double"] = compare(packed, rays, exact, starts, hits, &dirs);
+          row.engines["cpu-double"] = compare(packed, rays, exact, starts, hits);
           row.engines["cpu-double"].trace_seconds = secs;
           // The same hits against exact geodesics started along the mesh's own first direction.
           std::vector<ref::ExitResult> matched(rays.size());
@@ -322,16 +280,14 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
                                                matched_chart_direction(radial.profile, packed,
                                                                        rays[n].start, *starts[n]))
                              : exact[n];
-          row.engines["cpu-double-matched-start"] =
-              compare(packed, rays, matched, starts, hits, &dirs);
+          row.engines["cpu-double-matched-start"] = compare(packed, rays, matched, starts, hits);
         }
         if (options.cpu_float)
           row.engines["cpu-float"] =
-              run(*make_cpu_walker(packed, Precision::kFloat, options.threads), nullptr);
+              run(*make_cpu_walker(packed, Precision::kFloat, options.threads));
         if (device)
           row.engines["opencl-float"] =
-              run(*make_opencl_walker(packed, device->platform, device->device, Precision::kFloat),
-                  nullptr);
+              run(*make_opencl_walker(packed, device->platform, device->device, Precision::kFloat));
         if (previous_index >= 0) {
           const FidelityRow* previous = &table.rows[static_cast<size_t>(previous_index)];
           const ErrorStats& a = previous->engines.at("cpu-double");
@@ -383,8 +339,8 @@ std::string fidelity_markdown(const FidelityTable& table) {
   md << "| space | series | parameter | tets | pos median | pos p95 | dir median | dir p95 | len "
         "median | len p95 | near pos median | pos median, start matched | p(pos) | p(dir) | p(len) "
         "| "
-        "p(pos, start matched) | mismatched | failed |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "p(pos, start matched) | mismatched | failed | max_steps |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const FidelityRow& r : table.rows) {
     const ErrorStats& e = r.engines.at("cpu-double");
     const ErrorStats& m = r.engines.at("cpu-double-matched-start");
@@ -396,7 +352,7 @@ std::string fidelity_markdown(const FidelityTable& table) {
        << " | " << (r.order_direction != 0 ? fixed(r.order_direction) : "") << " | "
        << (r.order_length != 0 ? fixed(r.order_length) : "") << " | "
        << (r.order_position_matched != 0 ? fixed(r.order_position_matched) : "") << " | "
-       << e.mismatched << " | " << e.failed << " |\n";
+       << e.mismatched << " | " << e.failed << " | " << e.max_steps << " |\n";
   }
   md << "\nThe same rays in float, on the CPU reference and on OpenCL (position and length "
         "medians):\n\n";
@@ -440,6 +396,7 @@ std::string fidelity_json(const FidelityTable& table) {
       nlohmann::json s{{"rays", e.rays},
                        {"mismatched", e.mismatched},
                        {"failed", e.failed},
+                       {"max_steps", e.max_steps},
                        {"position_median_rad", e.position_median},
                        {"position_p95_rad", e.position_p95},
                        {"length_rel_median", e.length_median},

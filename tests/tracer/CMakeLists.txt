@@ -6,14 +6,19 @@ function(spacemesh_tracer_test name)
   target_link_libraries(${name} PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
                         spacemesh_walk_kernel spacemesh_warnings Eigen3::Eigen GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SPACEMESH_DATA_DIR="${SPACEMESH_DATA_DIR}"
-                             SPACEMESH_KERNEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tracer/kernels")
+                             SPACEMESH_KERNEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tracer/kernels"
+                             SPACEMESH_TEST_OPENCL_BUILT=$<BOOL:${SPACEMESH_OPENCL}>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracer)
 endfunction()
 
 spacemesh_tracer_test(test_walk_kernel)
 spacemesh_tracer_test(test_flat_space)
 spacemesh_tracer_test(test_bases_file)
-spacemesh_tracer_test(test_opencl)
+# The OpenCL walker against the CPU reference, only where it is built.
+if(SPACEMESH_OPENCL)
+  spacemesh_tracer_test(test_opencl)
+endif()
+spacemesh_tracer_test(test_backends)
 spacemesh_tracer_test(test_blackhole)
 spacemesh_tracer_test(test_render)
 spacemesh_tracer_test(test_walk_bounds)
@@ -23,7 +28,8 @@ add_executable(test_spacetrace_cli test_spacetrace_cli.cpp)
 target_link_libraries(test_spacetrace_cli PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
                       spacemesh_warnings nlohmann_json::nlohmann_json OpenEXR::OpenEXR
                       GTest::gtest_main)
-target_compile_definitions(test_spacetrace_cli PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>")
+target_compile_definitions(test_spacetrace_cli PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>"
+                           SPACEMESH_TEST_OPENCL_BUILT=$<BOOL:${SPACEMESH_OPENCL}>)
 add_dependencies(test_spacetrace_cli spacetrace)
 gtest_discover_tests(test_spacetrace_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "tracer;cli")
 

@@ -29,6 +29,42 @@ double tet_size(const PackedMesh& mesh, int32_t base) {
   return longest;
 }
 
+// In a curved space the exit direction is a unit R^4 vector in the exit tet's 3-space, and the
+// chart vector maps onto it under the tet's affine map.
+TEST(BlackHole, ExitDirectionIsAUnitTangentOfTheExitTet) {
+  const PackedMesh& mesh = blackhole_mesh();
+  const PointLocator locator(mesh);
+  std::mt19937 rng(211);
+  std::uniform_real_distribution<double> radius(2.5, 8.0);
+  std::vector<RayStart> rays;
+  for (int n = 0; n < 200; ++n)
+    rays.push_back(
+        chart_ray(mesh, locator, scale(random_unit(rng), radius(rng)), random_unit(rng)).value());
+  const auto hits = make_cpu_walker(mesh)->walk(rays, 20000);
+  for (size_t n = 0; n < hits.size(); ++n) {
+    const RayHit& hit = hits[n];
+    ASSERT_EQ(hit.status, RayStatus::kBoundary) << "ray " << n;
+    const Vec4& d = hit.embedding_direction;
+    EXPECT_NEAR(norm(d), 1.0, 1e-12) << "ray " << n;
+    // Tangent to the exit tet: d lies in the span of its edge vectors (the residual of the
+    // least-squares fit vanishes).
+    const Tet& tet = mesh.tets[hit.base / kBasesPerTet];
+    Eigen::Matrix<double, 4, 3> edges;
+    Eigen::Matrix3d chart_edges;
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 4; ++c) {
+        edges(c, k) = mesh.embedding[tet[k + 1]][c] - mesh.embedding[tet[0]][c];
+        if (c < 3) chart_edges(c, k) = mesh.chart[tet[k + 1]][c] - mesh.chart[tet[0]][c];
+      }
+    const Eigen::Vector4d target(d[0], d[1], d[2], d[3]);
+    const Eigen::Vector3d weights = edges.colPivHouseholderQr().solve(target);
+    EXPECT_LT((edges * weights - target).norm(), 1e-10) << "ray " << n;
+    const Vec3& c = hit.chart_direction;
+    const Eigen::Vector3d chart_weights = chart_edges.lu().solve(Eigen::Vector3d(c[0], c[1], c[2]));
+    EXPECT_LT((edges * chart_weights - target).norm(), 1e-10) << "ray " << n;
+  }
+}
+
 TEST(BlackHole, RotatedRaysHitRotatedPoints) {
   const PackedMesh& mesh = blackhole_mesh();
   const PointLocator locator(mesh);

@@ -119,6 +119,35 @@ TEST(FlatSpace, RandomRaysInAGridCubeAreStraight) {
   }
 }
 
+// In flat space a geodesic keeps its direction: the exit direction RayHit carries is the launch
+// direction, as a unit chart vector and as its unit image in the rotated 3-plane of R^4.
+TEST(FlatSpace, ExitDirectionIsTheLaunchDirection) {
+  const Vec3 lower{-1, -1, -1}, upper{1, 1, 1};
+  const PackedMesh mesh = pack_bases(grid_mesh(lower, upper, {6, 6, 6}, rotated_flat_embedding));
+  const PointLocator locator(mesh);
+  auto walker = make_cpu_walker(mesh);
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> inside(-0.9, 0.9), any(-1, 1);
+  std::vector<RayStart> rays;
+  std::vector<Vec3> launch;
+  for (int n = 0; n < 300; ++n) {
+    const Vec3 from{inside(rng), inside(rng), inside(rng)};
+    const Vec3 dir{any(rng), any(rng), any(rng)};
+    rays.push_back(chart_ray(mesh, locator, from, dir).value());
+    launch.push_back(normalized(dir));
+  }
+  const auto hits = walker->walk(rays, 100000);
+  for (size_t n = 0; n < hits.size(); ++n) {
+    ASSERT_EQ(hits[n].status, RayStatus::kBoundary) << "ray " << n;
+    const Vec4 image =
+        normalized(sub(rotated_flat_embedding(launch[n]), rotated_flat_embedding({0, 0, 0})));
+    EXPECT_LT(distance(hits[n].chart_direction, launch[n]), 1e-12) << "ray " << n;
+    EXPECT_LT(distance(hits[n].embedding_direction, image), 1e-12) << "ray " << n;
+    // At a boundary the direction leaves through the exit base's face (w = 0): dw < 0.
+    EXPECT_LT(hits[n].direction[2], 0) << "ray " << n;
+  }
+}
+
 // The same in a TetGen mesh of a long box from generate_space("flat").
 TEST(FlatSpace, TetGenBoxRaysAreStraight) {
   SpaceSpec spec;

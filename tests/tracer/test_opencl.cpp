@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "space_fixtures.h"
+#include "spacemesh/tracer/backends.h"
 #include "spacemesh/util/error.h"
 #include "test_meshes.h"
 #include "tracer_test_util.h"
@@ -103,13 +104,13 @@ TEST(OpenCl, BadDeviceIndicesAreUsageErrors) {
   if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
   const PackedMesh mesh = pack_bases(grid_mesh({0, 0, 0}, {1, 1, 1}, {2, 2, 2}));
   try {
-    make_walker(mesh, "opencl:7:0", std::nullopt, {});
+    make_walker(mesh, parse_device_spec("opencl:7:0"), std::nullopt, {});
     FAIL() << "opencl:7:0 was accepted";
   } catch (const Error& e) {
     EXPECT_EQ(e.exit_code(), 2);
   }
-  EXPECT_THROW(make_walker(mesh, "gpu", std::nullopt, {}), Error);
-  EXPECT_THROW(make_walker(mesh, "opencl:0", std::nullopt, {}), Error);
+  EXPECT_THROW(parse_device_spec("gpu"), Error);
+  EXPECT_THROW(parse_device_spec("opencl:0"), Error);
 }
 
 // SPACEMESH_KERNEL_DIR loads the kernel from disk; a kernel that does not compile must report

@@ -82,6 +82,16 @@ TEST_F(SpacetraceCli, RayJsonReportsTheStraightLineAnswer) {
     EXPECT_NEAR(j["length"].get<double>(), 0.9 * std::sqrt(1 + 0.25 + 0.0625), 1e-9);
     EXPECT_GT(j["crossings"].get<int>(), 0);
     EXPECT_GE(j["hit"]["tet"].get<int>(), 0);
+    // Flat space: the exit direction is the launch direction, unit in the chart and in R^4
+    // (the flat generator embeds the chart as w = 0).
+    const double launch = std::sqrt(1 + 0.25 + 0.0625);
+    const double expected[3] = {1 / launch, 0.5 / launch, 0.25 / launch};
+    ASSERT_TRUE(j["direction"].is_object()) << run.out;
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(j["direction"]["chart"][c].get<double>(), expected[c], 1e-12);
+      EXPECT_NEAR(j["direction"]["embedding"][c].get<double>(), expected[c], 1e-12);
+    }
+    EXPECT_NEAR(j["direction"]["embedding"][3].get<double>(), 0.0, 1e-12);
   }
 }
 
@@ -101,7 +111,32 @@ TEST_F(SpacetraceCli, RaysFileGivesOneJsonObjectPerLine) {
   EXPECT_NEAR(objects[1]["hit"]["chart"][1].get<double>(), -1.0, 1e-9);
   EXPECT_EQ(objects[2]["status"], "outside");
   EXPECT_TRUE(objects[2]["hit"].is_null());
+  EXPECT_TRUE(objects[2]["direction"].is_null());
   EXPECT_EQ(objects[3]["status"], "degenerate");
+  EXPECT_TRUE(objects[3]["direction"].is_null());
+  EXPECT_NEAR(objects[1]["direction"]["chart"][1].get<double>(), -1.0, 1e-12);
+}
+
+std::string last_stderr() {
+  std::ifstream in("/tmp/spacetrace_cli_stderr");
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Device and precision errors from the library name parameters; the CLI shows its flags.
+TEST_F(SpacetraceCli, DeviceErrorsNameTheFlags) {
+  const std::string ray = "ray " + file("box.bases") + " --from 0,0,0 --dir 1,0,0";
+  EXPECT_EQ(spacetrace(ray + " --device gpu").exit_code, 2);
+  EXPECT_NE(last_stderr().find("--device must be auto, cpu, opencl or opencl:P:D, not 'gpu'"),
+            std::string::npos)
+      << last_stderr();
+  EXPECT_EQ(spacetrace(ray + " --precision half").exit_code, 2);
+  EXPECT_NE(last_stderr().find("--precision must be float or double, not 'half'"),
+            std::string::npos)
+      << last_stderr();
+  if (!SPACEMESH_TEST_OPENCL_BUILT) {
+    EXPECT_EQ(spacetrace(ray + " --device opencl").exit_code, 1);
+    EXPECT_NE(last_stderr().find("opencl: not built"), std::string::npos) << last_stderr();
+  }
 }
 
 TEST_F(SpacetraceCli, RenderAndPathWriteTheirFiles) {

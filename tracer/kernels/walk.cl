@@ -24,4 +24,5 @@ __kernel void sm_layout(__global int* out) {
   out[2] = (int)sizeof(sm_ray_hit);
   out[3] = (int)((__private char*)&b.cpair - (__private char*)&b);
   out[4] = (int)((__private char*)&hit.steps - (__private char*)&hit);
+  out[5] = (int)((__private char*)&hit.du - (__private char*)&hit);
 }

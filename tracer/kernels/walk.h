@@ -7,10 +7,7 @@
  * vertex (apex) is e. In its local Cartesian frame a = 0, b = (d,0,0), c = (g,h,0), e = (i,j,k)
  * with d, h, k > 0. A barycentric triple (u,v,w) holds the weights of b, c and e; the weight of a
  * is 1-u-v-w. A direction (du,dv,dw) is a combination of the edge vectors b-a, c-a, e-a, so its
- * implied weight change at a is -(du+dv+dw).
- *
- * SM_WALK_DIVIDING_BASELINE selects the earlier division-based exit selection and passage; only
- * the micro-benchmarks define it, to measure the division-free versions against it in one run. */
+ * implied weight change at a is -(du+dv+dw). */
 
 typedef struct {
   SM_REAL d;       /* x of b */
@@ -54,9 +51,11 @@ typedef struct {
 } sm_ray_start;
 
 /* What a walk ends with: the base it stopped in, the barycentric position in that base (on the
- * base face when status is boundary), the geodesic length and the counters. */
+ * base face when status is boundary), the barycentric direction there (at a boundary: arriving
+ * at the exit face, in the exit base's frame), the geodesic length and the counters. */
 typedef struct {
   SM_REAL u, v, w;
+  SM_REAL du, dv, dw;
   SM_REAL length;
   SM_INT base;
   SM_INT status;
@@ -135,17 +134,12 @@ SM_FUNC sm_vec3 sm_position_passage(sm_vec3 p) {
 SM_FUNC sm_vec3 sm_direction_passage(const SM_GLOBAL sm_base* crossed,
                                      const SM_GLOBAL sm_base* cpair, sm_vec3 d) {
   const sm_vec3 c = sm_to_cartesian(crossed, d);
-#ifdef SM_WALK_DIVIDING_BASELINE
-  /* The plain back-substitution with three dependent divisions (benchmarks only). */
-  return sm_to_barycentric(cpair, sm_vec(-c.u, c.v, -c.w));
-#else
-  /* The same back-substitution, division-free: -z / k' = -(k / k') d.w, and the shared face has
-   * the same h and d on both sides. */
+  /* The back-substitution of sm_to_barycentric, division-free: -z / k' = -(k / k') d.w, and the
+   * shared face has the same h and d on both sides. */
   const SM_REAL w = -crossed->k_ratio * d.w;
   const SM_REAL v = (c.v - cpair->j * w) * cpair->inv_h;
   const SM_REAL u = (-c.u - cpair->g * v - cpair->i * w) * cpair->inv_d;
   return sm_vec(u, v, w);
-#endif
 }
 
 /* Door-out selection: which face the ray leaves through and after what parameter t. Candidate
@@ -168,22 +162,6 @@ SM_FUNC SM_INT sm_select_exit(sm_vec3 p, sm_vec3 d, SM_REAL* t_exit) {
   rate[SM_EXIT_NEXT_PAIR] = -(d.u + d.v + d.w);
   /* The candidate with the smallest t = weight / -rate, compared by cross-multiplication
    * (both denominators are positive) so that only the winner costs a division. */
-#ifdef SM_WALK_DIVIDING_BASELINE
-  /* One division per candidate (benchmarks only). */
-  SM_INT best = -1;
-  SM_REAL best_t = SM_INFINITY;
-  for (SM_INT f = 0; f < 4; ++f) {
-    if (rate[f] < (SM_REAL)0) {
-      const SM_REAL t = weight[f] > (SM_REAL)0 ? -weight[f] / rate[f] : (SM_REAL)0;
-      if (t < best_t) {
-        best_t = t;
-        best = f;
-      }
-    }
-  }
-  *t_exit = best_t;
-  return best;
-#else
   SM_INT best = -1;
   SM_REAL best_weight = (SM_REAL)0, best_rate = (SM_REAL)0;
   for (SM_INT f = 0; f < 4; ++f) {
@@ -198,7 +176,6 @@ SM_FUNC SM_INT sm_select_exit(sm_vec3 p, sm_vec3 d, SM_REAL* t_exit) {
   }
   *t_exit = best < 0 ? SM_INFINITY : best_weight / -best_rate;
   return best;
-#endif
 }
 
 /* Puts a position that rounding pushed slightly outside the face triangle back into it. */
@@ -284,6 +261,9 @@ SM_FUNC sm_ray_hit sm_ray_result(const sm_ray* ray) {
   hit.u = ray->pos.u;
   hit.v = ray->pos.v;
   hit.w = ray->pos.w;
+  hit.du = ray->dir.u;
+  hit.dv = ray->dir.v;
+  hit.dw = ray->dir.w;
   hit.length = ray->length;
   hit.base = ray->base;
   hit.status = ray->status;
@@ -294,18 +274,23 @@ SM_FUNC sm_ray_hit sm_ray_result(const sm_ray* ray) {
   return hit;
 }
 
+/* Whether the walk goes on for another step; a running ray that has made max_steps exit
+ * selections becomes max_steps here. Host loops that look at every step use the same rule. */
+SM_FUNC SM_INT sm_walk_continues(sm_ray* ray, SM_INT max_steps) {
+  if (ray->status != SM_STATUS_RUNNING) return 0;
+  if (ray->steps >= max_steps) {
+    ray->status = SM_STATUS_MAX_STEPS;
+    return 0;
+  }
+  return 1;
+}
+
 /* The whole walk of one ray, up to max_steps exit selections. */
 SM_FUNC sm_ray_hit sm_walk_ray(const SM_GLOBAL sm_base* bases,
                                const SM_GLOBAL SM_INT* face_boundary, SM_INT base_count,
                                sm_ray_start start, SM_INT max_steps) {
   sm_ray ray;
   sm_ray_init(&ray, start, base_count);
-  while (ray.status == SM_STATUS_RUNNING) {
-    if (ray.steps >= max_steps) {
-      ray.status = SM_STATUS_MAX_STEPS;
-      break;
-    }
-    sm_walk_step(bases, face_boundary, &ray);
-  }
+  while (sm_walk_continues(&ray, max_steps)) sm_walk_step(bases, face_boundary, &ray);
   return sm_ray_result(&ray);
 }

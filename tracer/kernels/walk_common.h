@@ -50,7 +50,8 @@
 #endif
 #endif
 
-/* Per-ray status codes; 0 means the ray is still walking. */
+/* Per-ray status codes; 0 means the ray is still walking. The host's RayStatus (walker.h) takes
+ * these values; kernel_buffers.h static_asserts that the two agree. */
 #define SM_STATUS_RUNNING 0
 #define SM_STATUS_BOUNDARY 1
 #define SM_STATUS_MAX_STEPS 2

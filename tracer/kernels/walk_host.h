@@ -31,8 +31,10 @@ static_assert(offsetof(kernel_float::sm_base, cpair) == 36, "sm_base<float> layo
 static_assert(sizeof(kernel_float::sm_ray_start) == 32, "sm_ray_start<float> layout");
 static_assert(offsetof(kernel_float::sm_ray_start, base) == 24, "sm_ray_start<float> layout");
 static_assert(sizeof(kernel_double::sm_ray_start) == 56, "sm_ray_start<double> layout");
-static_assert(sizeof(kernel_float::sm_ray_hit) == 40, "sm_ray_hit<float> layout");
-static_assert(offsetof(kernel_float::sm_ray_hit, steps) == 32, "sm_ray_hit<float> layout");
-static_assert(sizeof(kernel_double::sm_ray_hit) == 56, "sm_ray_hit<double> layout");
-static_assert(offsetof(kernel_double::sm_ray_hit, steps) == 48, "sm_ray_hit<double> layout");
+static_assert(sizeof(kernel_float::sm_ray_hit) == 52, "sm_ray_hit<float> layout");
+static_assert(offsetof(kernel_float::sm_ray_hit, du) == 12, "sm_ray_hit<float> layout");
+static_assert(offsetof(kernel_float::sm_ray_hit, steps) == 44, "sm_ray_hit<float> layout");
+static_assert(sizeof(kernel_double::sm_ray_hit) == 80, "sm_ray_hit<double> layout");
+static_assert(offsetof(kernel_double::sm_ray_hit, du) == 24, "sm_ray_hit<double> layout");
+static_assert(offsetof(kernel_double::sm_ray_hit, steps) == 72, "sm_ray_hit<double> layout");
 }  // namespace spacemesh

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "spacemesh/io/path_io.h"
+#include "spacemesh/tracer/backends.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/render.h"
 #include "spacemesh/util/error.h"
@@ -26,9 +27,25 @@ double parse_number(const std::string& text, const std::string& what) {
   return parse_finite(text, what, ErrorKind::kUsage);
 }
 
+// Library errors name the parameter ("device must be ..."); the command line names the flag.
+template <typename Parse>
+auto parse_flag(const std::string& parameter, const std::string& flag, const Parse& parse) {
+  try {
+    return parse();
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    if (message.rfind(parameter, 0) != 0) throw;
+    throw Error(flag + message.substr(parameter.size()), e.kind());
+  }
+}
+
 std::optional<Precision> precision_of(const std::string& text) {
   if (text.empty()) return std::nullopt;
-  return parse_precision(text);
+  return parse_flag("precision", "--precision", [&] { return parse_precision(text); });
+}
+
+DeviceSpec device_of(const std::string& text) {
+  return parse_flag("device", "--device", [&] { return parse_device_spec(text); });
 }
 
 void check_max_steps(int max_steps) {
@@ -73,6 +90,13 @@ nlohmann::ordered_json ray_json(const PackedMesh& mesh, const RayHit& hit) {
         {"boundary", hit.status == RayStatus::kBoundary ? boundary_label(mesh, hit.boundary_id)
                                                         : nlohmann::ordered_json(nullptr)},
         {"tet", hit.base / kBasesPerTet}};
+  }
+  const Vec4& d = hit.embedding_direction;
+  if (j["hit"].is_null() || (d[0] == 0 && d[1] == 0 && d[2] == 0 && d[3] == 0)) {
+    j["direction"] = nullptr;
+  } else {
+    const Vec3& c = hit.chart_direction;
+    j["direction"] = {{"chart", {c[0], c[1], c[2]}}, {"embedding", {d[0], d[1], d[2], d[3]}}};
   }
   j["length"] = hit.length;
   j["crossings"] = hit.crossings;
@@ -141,6 +165,7 @@ void run_render(const RenderCommand& command, std::ostream& log) {
   spec.width = size.width;
   spec.height = size.height;
   const std::optional<Precision> precision = precision_of(command.precision);
+  const DeviceSpec device = device_of(command.device);
   // Refused before the mesh is loaded or anything per pixel is allocated.
   const uint64_t memory_limit = command.max_memory.empty()
                                     ? default_memory_limit()
@@ -153,7 +178,7 @@ void run_render(const RenderCommand& command, std::ostream& log) {
   const PackedMesh mesh = load_tracer_mesh(command.mesh);
   const PointLocator locator(mesh);
   const Camera camera(mesh, locator, spec);
-  auto walker = make_walker(mesh, command.device, precision, [&log](const std::string& notice) {
+  auto walker = make_walker(mesh, device, precision, [&log](const std::string& notice) {
     log << "spacetrace: " << notice << "\n";
   });
   log << "spacetrace: rendering " << size.width << "x" << size.height << " on "
@@ -164,16 +189,14 @@ void run_render(const RenderCommand& command, std::ostream& log) {
   frame.progress = progress_printer(log, "traced");
   const std::vector<RayHit> hits = trace_frame(camera, *walker, frame);
   const double seconds = seconds_since(start);
-  size_t counts[5] = {0, 0, 0, 0, 0};
+  const RayStatusCounts counts(hits);
   double crossings = 0;
-  for (const RayHit& h : hits) {
-    ++counts[static_cast<int>(h.status)];
-    crossings += h.crossings;
-  }
+  for (const RayHit& h : hits) crossings += h.crossings;
   write_png(shade_hits(mesh, hits, size.width, size.height, shade), command.output);
   if (!command.hits.empty()) write_hits_exr(mesh, hits, size.width, size.height, command.hits);
-  log << "spacetrace: wrote " << command.output << ": " << counts[1] << " boundary, " << counts[2]
-      << " max_steps, " << counts[3] << " degenerate rays in " << std::setprecision(3) << seconds
+  log << "spacetrace: wrote " << command.output << ": " << counts[RayStatus::kBoundary]
+      << " boundary, " << counts[RayStatus::kMaxSteps] << " max_steps, "
+      << counts[RayStatus::kDegenerate] << " degenerate rays in " << std::setprecision(3) << seconds
       << " s (" << hits.size() / std::max(seconds, 1e-9) << " rays/s, "
       << crossings / std::max(seconds, 1e-9) << " crossings/s)\n";
 }
@@ -189,6 +212,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
     throw Error("ray needs --from X,Y,Z and --dir DX,DY,DZ (or --rays FILE --json)",
                 ErrorKind::kUsage);
   const std::optional<Precision> precision = precision_of(command.precision);
+  const DeviceSpec device = device_of(command.device);
 
   // Parse all input before the (possibly slow) mesh load, so bad input fails fast.
   std::vector<std::pair<Vec3, Vec3>> requests;
@@ -236,7 +260,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       starts.push_back(*ray);
     }
   }
-  auto walker = make_walker(mesh, command.device, precision, [&log](const std::string& notice) {
+  auto walker = make_walker(mesh, device, precision, [&log](const std::string& notice) {
     log << "spacetrace: " << notice << "\n";
   });
   const std::vector<RayHit> hits = walker->walk(

@@ -5,8 +5,8 @@
 #include <thread>
 
 #include "kernel_buffers.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 
@@ -24,27 +24,21 @@ const char* ray_status_name(RayStatus status) {
   return "degenerate";
 }
 
-Precision parse_precision(const std::string& text) {
-  if (text == "float") return Precision::kFloat;
-  if (text == "double") return Precision::kDouble;
-  throw Error("--precision must be float or double, not '" + text + "'", ErrorKind::kUsage);
-}
-
 namespace {
 
 template <typename Kernel>
 class CpuWalker : public Walker {
  public:
   CpuWalker(const PackedMesh& mesh, unsigned threads, const char* precision_name)
-      : bases_(kernel_bases<Kernel>(mesh)),
-        face_boundary_(mesh.face_boundary),
+      : mesh_(mesh),
         threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
         precision_name_(precision_name) {}
 
   std::vector<RayHit> walk(const std::vector<RayStart>& rays, int32_t max_steps,
                            const ProgressCallback& progress) override {
     std::vector<RayHit> hits(rays.size());
-    const int32_t base_count = static_cast<int32_t>(bases_.size());
+    WalkOptions options;
+    options.max_steps = max_steps;
     // Rays are handed out in chunks from a shared counter so that threads which draw short rays
     // pick up more work.
     constexpr size_t kChunk = 256;
@@ -55,12 +49,7 @@ class CpuWalker : public Walker {
         const size_t first = next_chunk.fetch_add(kChunk);
         if (first >= rays.size()) break;
         const size_t last = std::min(rays.size(), first + kChunk);
-        for (size_t n = first; n < last; ++n) {
-          const auto start = to_kernel_start<Kernel>(rays[n]);
-          const auto hit = Kernel::sm_walk_ray(bases_.data(), face_boundary_.data(), base_count,
-                                               start, max_steps);
-          hits[n] = from_kernel_hit(hit);
-        }
+        for (size_t n = first; n < last; ++n) hits[n] = walk_ray(mesh_, rays[n], options);
         const size_t now = done.fetch_add(last - first) + (last - first);
         if (reports && progress) progress(now, rays.size());
       }
@@ -81,8 +70,7 @@ class CpuWalker : public Walker {
   }
 
  private:
-  std::vector<typename Kernel::sm_base> bases_;
-  std::vector<int32_t> face_boundary_;
+  KernelMesh<Kernel> mesh_;
   unsigned threads_;
   const char* precision_name_;
 };
@@ -96,25 +84,19 @@ std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh, Precision precis
   return std::make_unique<CpuWalker<KernelDouble>>(mesh, threads, "double");
 }
 
+TangentDirection tangent_direction(const PackedMesh& mesh, int32_t base,
+                                   const std::array<double, 3>& direction) {
+  return tangent_direction_in(mesh, base, direction);
+}
+
 TracedPath trace_path(const PackedMesh& mesh, const RayStart& ray, int32_t max_steps) {
-  using K = KernelDouble;
-  const std::vector<K::sm_base> bases = kernel_bases<K>(mesh);
+  const KernelMesh<KernelDouble> kernel_mesh(mesh);
+  WalkOptions options;
+  options.max_steps = max_steps;
   TracedPath path;
-  K::sm_ray state;
-  K::sm_ray_init(&state, to_kernel_start<K>(ray), static_cast<int32_t>(bases.size()));
-  auto record = [&] {
-    path.points.push_back({state.base, {state.pos.u, state.pos.v, state.pos.w}, state.length});
-  };
-  record();
-  while (state.status == SM_STATUS_RUNNING) {
-    if (state.steps >= max_steps) {
-      state.status = SM_STATUS_MAX_STEPS;
-      break;
-    }
-    K::sm_walk_step(bases.data(), mesh.face_boundary.data(), &state);
-    if (state.status != SM_STATUS_DEGENERATE) record();
-  }
-  path.hit = from_kernel_hit(K::sm_ray_result(&state));
+  path.points.push_back({ray.base, ray.position, 0.0});
+  path.hit = walk_ray(kernel_mesh, ray, options,
+                      [&path](const PathPoint& point) { path.points.push_back(point); });
   return path;
 }
 

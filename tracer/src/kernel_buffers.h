@@ -2,6 +2,8 @@
 // host instantiation of walk.h (double or float).
 #pragma once
 
+#include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "spacemesh/tracer/bases.h"
@@ -29,6 +31,9 @@ namespace spacemesh {
       NS::sm_walk_step(bases, face_boundary, ray);                                              \
     }                                                                                           \
     static sm_ray_hit sm_ray_result(const sm_ray* ray) { return NS::sm_ray_result(ray); }       \
+    static bool sm_walk_continues(sm_ray* ray, int32_t max_steps) {                             \
+      return NS::sm_walk_continues(ray, max_steps) != 0;                                        \
+    }                                                                                           \
   };
 SPACEMESH_KERNEL_TRAITS(KernelDouble, kernel_double, double)
 SPACEMESH_KERNEL_TRAITS(KernelFloat, kernel_float, float)
@@ -54,28 +59,111 @@ typename K::sm_ray_start to_kernel_start(const RayStart& ray) {
   return s;
 }
 
-template <typename Hit>
-RayHit from_kernel_hit(const Hit& hit) {
-  RayHit out;
-  switch (hit.status) {
-    case SM_STATUS_BOUNDARY:
-      out.status = RayStatus::kBoundary;
-      break;
-    case SM_STATUS_MAX_STEPS:
-      out.status = RayStatus::kMaxSteps;
-      break;
-    default:
-      out.status = RayStatus::kDegenerate;
-      break;
+// One status list: the host enum takes the kernel's codes.
+static_assert(static_cast<int32_t>(RayStatus::kBoundary) == SM_STATUS_BOUNDARY, "status codes");
+static_assert(static_cast<int32_t>(RayStatus::kMaxSteps) == SM_STATUS_MAX_STEPS, "status codes");
+static_assert(static_cast<int32_t>(RayStatus::kDegenerate) == SM_STATUS_DEGENERATE, "status codes");
+static_assert(static_cast<int32_t>(RayStatus::kOutside) > SM_STATUS_DEGENERATE,
+              "kOutside is the host's own code, after every kernel code");
+
+// What turning a barycentric direction into chart and R^4 vectors needs of a mesh: a PackedMesh,
+// or the walkers' copy of these three fields (TetGeometry).
+struct TetGeometry {
+  std::vector<Tet> tets;
+  std::vector<Vec3> chart;
+  std::vector<Vec4> embedding;
+  explicit TetGeometry(const PackedMesh& mesh)
+      : tets(mesh.tets), chart(mesh.chart), embedding(mesh.embedding) {}
+};
+
+// The direction d = du (b-a) + dv (c-a) + dw (e-a) of base `base`, in the chart and in R^4, both
+// divided by its R^4 length: the mesh is affine per tet, so that length is the chart vector's
+// metric length.
+template <typename Mesh>
+TangentDirection tangent_direction_in(const Mesh& mesh, int32_t base,
+                                      const std::array<double, 3>& d) {
+  const BaseVertices v = base_vertices(base % kBasesPerTet);
+  const Tet& tet = mesh.tets[static_cast<size_t>(base / kBasesPerTet)];
+  const int32_t towards[3] = {tet[v.b], tet[v.c], tet[v.e]};
+  const Vec3& chart_a = mesh.chart[tet[v.a]];
+  const Vec4& embedding_a = mesh.embedding[tet[v.a]];
+  TangentDirection out;
+  for (int k = 0; k < 3; ++k) {
+    for (int c = 0; c < 3; ++c) out.chart[c] += d[k] * (mesh.chart[towards[k]][c] - chart_a[c]);
+    for (int c = 0; c < 4; ++c)
+      out.embedding[c] += d[k] * (mesh.embedding[towards[k]][c] - embedding_a[c]);
   }
+  const double length = norm(out.embedding);
+  if (!(length > 0) || !std::isfinite(length)) return {};
+  for (double& x : out.chart) x /= length;
+  for (double& x : out.embedding) x /= length;
+  return out;
+}
+
+template <typename Hit>
+RayHit from_kernel_hit(const Hit& hit, const TetGeometry& geometry) {
+  RayHit out;
+  const bool walked = hit.status == SM_STATUS_BOUNDARY || hit.status == SM_STATUS_MAX_STEPS ||
+                      hit.status == SM_STATUS_DEGENERATE;
+  out.status = walked ? static_cast<RayStatus>(hit.status) : RayStatus::kDegenerate;
   out.base = hit.base;
   out.position = {static_cast<double>(hit.u), static_cast<double>(hit.v),
                   static_cast<double>(hit.w)};
+  out.direction = {static_cast<double>(hit.du), static_cast<double>(hit.dv),
+                   static_cast<double>(hit.dw)};
+  if (hit.base >= 0 && static_cast<size_t>(hit.base / kBasesPerTet) < geometry.tets.size()) {
+    const TangentDirection tangent = tangent_direction_in(geometry, hit.base, out.direction);
+    out.chart_direction = tangent.chart;
+    out.embedding_direction = tangent.embedding;
+  }
   out.length = static_cast<double>(hit.length);
   out.crossings = hit.crossings;
   out.steps = hit.steps;
   out.boundary_id = hit.boundary;
   return out;
+}
+
+// The walk kernel's bases in one precision, the face boundary ids and what turns an exit
+// direction into chart and R^4 vectors: everything walk_ray reads.
+template <typename K>
+struct KernelMesh {
+  std::vector<typename K::sm_base> bases;
+  std::vector<int32_t> face_boundary;
+  TetGeometry geometry;
+  explicit KernelMesh(const PackedMesh& mesh)
+      : bases(make_kernel_bases<typename K::sm_base>(mesh.bases)),
+        face_boundary(mesh.face_boundary),
+        geometry(mesh) {}
+};
+
+struct WalkOptions {
+  int32_t max_steps = 0;
+};
+
+// walk_ray's observer when nobody watches the steps (compiled out of the loop).
+struct NoStepObserver {
+  void operator()(const PathPoint&) const {}
+};
+
+// The host's walk loop, shared by the CPU walker and trace_path; the OpenCL device runs the same
+// rule (sm_walk_continues) in sm_walk_ray. `on_step` sees the ray after every step that leaves it
+// usable: each face crossing and, at a boundary, the exit point.
+template <typename K, typename StepObserver = NoStepObserver>
+RayHit walk_ray(const KernelMesh<K>& mesh, const RayStart& start, const WalkOptions& options,
+                StepObserver&& on_step = {}) {
+  typename K::sm_ray ray;
+  K::sm_ray_init(&ray, to_kernel_start<K>(start), static_cast<int32_t>(mesh.bases.size()));
+  while (K::sm_walk_continues(&ray, options.max_steps)) {
+    K::sm_walk_step(mesh.bases.data(), mesh.face_boundary.data(), &ray);
+    if constexpr (!std::is_same_v<std::decay_t<StepObserver>, NoStepObserver>) {
+      if (ray.status != SM_STATUS_DEGENERATE)
+        on_step(PathPoint{ray.base,
+                          {static_cast<double>(ray.pos.u), static_cast<double>(ray.pos.v),
+                           static_cast<double>(ray.pos.w)},
+                          static_cast<double>(ray.length)});
+    }
+  }
+  return from_kernel_hit(K::sm_ray_result(&ray), mesh.geometry);
 }
 
 // The embedded OpenCL source (generated at build time from tracer/kernels/walk.cl).

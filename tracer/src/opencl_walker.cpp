@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "kernel_buffers.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 namespace {
@@ -75,7 +75,10 @@ class OpenClWalker : public Walker {
  public:
   OpenClWalker(const PackedMesh& mesh, cl_platform_id platform, cl_device_id device,
                const std::string& device_name, bool use_double, size_t work_group_size)
-      : device_name_(device_name), use_double_(use_double), local_size_(work_group_size) {
+      : device_name_(device_name),
+        use_double_(use_double),
+        geometry_(mesh),
+        local_size_(work_group_size) {
     cl_int status = CL_SUCCESS;
     const cl_context_properties properties[] = {
         CL_CONTEXT_PLATFORM, reinterpret_cast<cl_context_properties>(platform), 0};
@@ -151,7 +154,7 @@ class OpenClWalker : public Walker {
       clReleaseMemObject(start_buffer);
       clReleaseMemObject(hit_buffer);
       check(status, "running sm_walk_rays");
-      for (size_t n = 0; n < count; ++n) hits[first + n] = from_kernel_hit(results[n]);
+      for (size_t n = 0; n < count; ++n) hits[first + n] = from_kernel_hit(results[n], geometry_);
       if (progress) progress(first + count, rays.size());
     }
     return hits;
@@ -194,9 +197,11 @@ class OpenClWalker : public Walker {
     cl_int status = CL_SUCCESS;
     cl_kernel layout = clCreateKernel(program_, "sm_layout", &status);
     check(status, "clCreateKernel(sm_layout)");
-    cl_mem out = clCreateBuffer(context_, CL_MEM_WRITE_ONLY, 5 * sizeof(cl_int), nullptr, &status);
+    constexpr int kFields = 6;
+    cl_mem out =
+        clCreateBuffer(context_, CL_MEM_WRITE_ONLY, kFields * sizeof(cl_int), nullptr, &status);
     check(status, "clCreateBuffer(layout)");
-    cl_int sizes[5] = {0, 0, 0, 0, 0};
+    cl_int sizes[kFields] = {0, 0, 0, 0, 0, 0};
     const size_t one = 1;
     status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
     if (status == CL_SUCCESS)
@@ -208,12 +213,13 @@ class OpenClWalker : public Walker {
     clReleaseMemObject(out);
     clReleaseKernel(layout);
     check(status, "running sm_layout");
-    const cl_int expected[5] = {static_cast<cl_int>(sizeof(typename K::sm_base)),
-                                static_cast<cl_int>(sizeof(typename K::sm_ray_start)),
-                                static_cast<cl_int>(sizeof(typename K::sm_ray_hit)),
-                                static_cast<cl_int>(offsetof(typename K::sm_base, cpair)),
-                                static_cast<cl_int>(offsetof(typename K::sm_ray_hit, steps))};
-    for (int n = 0; n < 5; ++n)
+    const cl_int expected[kFields] = {static_cast<cl_int>(sizeof(typename K::sm_base)),
+                                      static_cast<cl_int>(sizeof(typename K::sm_ray_start)),
+                                      static_cast<cl_int>(sizeof(typename K::sm_ray_hit)),
+                                      static_cast<cl_int>(offsetof(typename K::sm_base, cpair)),
+                                      static_cast<cl_int>(offsetof(typename K::sm_ray_hit, steps)),
+                                      static_cast<cl_int>(offsetof(typename K::sm_ray_hit, du))};
+    for (int n = 0; n < kFields; ++n)
       if (sizes[n] != expected[n])
         throw Error("OpenCL: device " + device_name_ +
                     " lays out the kernel structs differently "
@@ -224,6 +230,7 @@ class OpenClWalker : public Walker {
 
   std::string device_name_;
   bool use_double_;
+  TetGeometry geometry_;
   cl_context context_ = nullptr;
   cl_command_queue queue_ = nullptr;
   cl_program program_ = nullptr;
@@ -279,36 +286,12 @@ std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform,
   }
   if (precision == Precision::kDouble) {
     if (!device_has_fp64(id))
-      throw Error("OpenCL: device " + name + " has no cl_khr_fp64; use --precision float");
+      throw Error("OpenCL: device " + name + " has no cl_khr_fp64; use precision float");
     return std::make_unique<OpenClWalker<KernelDouble>>(mesh, platform_ids[platform], id, name,
                                                         true, local);
   }
   return std::make_unique<OpenClWalker<KernelFloat>>(mesh, platform_ids[platform], id, name, false,
                                                      local);
-}
-
-std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const std::string& device_spec,
-                                    std::optional<Precision> precision,
-                                    const std::function<void(const std::string&)>& notice) {
-  const Precision cpu_precision = precision.value_or(Precision::kDouble);
-  const Precision device_precision = precision.value_or(Precision::kFloat);
-  if (device_spec == "cpu") return make_cpu_walker(mesh, cpu_precision);
-  if (device_spec == "auto") {
-    if (list_opencl_devices().empty()) {
-      if (notice) notice("no OpenCL device found; using the CPU reference");
-      return make_cpu_walker(mesh, cpu_precision);
-    }
-    return make_opencl_walker(mesh, 0, 0, device_precision);
-  }
-  if (device_spec == "opencl") return make_opencl_walker(mesh, 0, 0, device_precision);
-  if (device_spec.rfind("opencl:", 0) == 0) {
-    int platform = -1, device = -1;
-    char trailing = 0;
-    if (std::sscanf(device_spec.c_str() + 7, "%d:%d%c", &platform, &device, &trailing) == 2)
-      return make_opencl_walker(mesh, platform, device, device_precision);
-  }
-  throw Error("--device must be auto, cpu, opencl or opencl:P:D, not '" + device_spec + "'",
-              ErrorKind::kUsage);
 }
 
 }  // namespace spacemesh

@@ -18,12 +18,12 @@ struct FidelityOptions {
   // are Resolution::max_edge (R^4 edge bound), "tolerance" values Resolution::tolerance.
   std::map<std::string, std::vector<double>> uniform;
   std::map<std::string, std::vector<double>> tolerance;
-  int rays = 1000;                 // per space, the same set at every resolution
+  int rays = 1000;  // per space, the same set at every resolution
   uint64_t seed = 20240605;
-  double near_fraction = 0.3;      // share of rays aimed to graze the inner sphere (the horizon)
-  bool opencl = true;              // also walk on the first OpenCL device, in float
-  bool cpu_float = true;           // also the CPU reference in float (what OpenCL computes)
-  unsigned threads = 0;            // CPU walker threads; 0 = all
+  double near_fraction = 0.3;  // share of rays aimed to graze the inner sphere (the horizon)
+  bool opencl = true;          // also walk on the first OpenCL device, in float
+  bool cpu_float = true;       // also the CPU reference in float (what OpenCL computes)
+  unsigned threads = 0;        // CPU walker threads; 0 = all
   std::function<void(const std::string&)> progress;  // one line per mesh
 };
 
@@ -38,12 +38,13 @@ struct ErrorStats {
   size_t rays = 0;        // rays compared (started in the mesh, left it through the same
                           // boundary as the exact geodesic)
   size_t mismatched = 0;  // left through the other boundary than the exact geodesic
-  size_t failed = 0;      // did not start (outside the mesh) or did not reach a boundary
+  size_t failed = 0;      // did not start (outside the mesh), or the walk ended degenerate
+  size_t max_steps = 0;   // the walk reached its step cap before any boundary
   // Exit position: the angle, seen from the centre, between the mesh exit point and the exact
   // one on the boundary sphere.
   double position_median = 0, position_p95 = 0;
-  // Exit direction: the angle between the mesh ray's last R^4 direction and the exact unit
-  // tangent. Only the CPU double engine reports it (the walker API returns no direction).
+  // Exit direction: the angle between the mesh ray's last R^4 direction (RayHit's) and the exact
+  // unit tangent; -1 when no ray was compared.
   double direction_median = -1, direction_p95 = -1;
   double length_median = 0, length_p95 = 0;  // |L_mesh - L_exact| / L_exact
   double near_position_median = 0;           // position error over the near-horizon rays only
@@ -52,8 +53,8 @@ struct ErrorStats {
 
 struct FidelityRow {
   std::string space;
-  std::string series;     // "uniform" | "tolerance"
-  double parameter = 0;   // max_edge or tolerance
+  std::string series;    // "uniform" | "tolerance"
+  double parameter = 0;  // max_edge or tolerance
   size_t tets = 0, vertices = 0;
   double mesh_seconds = 0;
   double achieved_deviation = 0;  // GenerateResult::max_deviation

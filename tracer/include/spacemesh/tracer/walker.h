@@ -16,12 +16,16 @@
 
 namespace spacemesh {
 
+// How a ray ended. The walk kernel's SM_STATUS_* codes (tracer/kernels/walk_common.h) have the
+// same values; the host static_asserts that they agree.
 enum class RayStatus : int32_t {
   kBoundary = 1,    // left the mesh through a boundary face
   kMaxSteps = 2,    // step cap reached (closed or looping spaces)
   kDegenerate = 3,  // zero/non-finite direction or a ray lost to rounding
   kOutside = 4,     // the start point is not in the mesh (set by the host, never by a walk)
 };
+inline constexpr std::array<RayStatus, 4> kRayStatuses = {
+    RayStatus::kBoundary, RayStatus::kMaxSteps, RayStatus::kDegenerate, RayStatus::kOutside};
 const char* ray_status_name(RayStatus status);
 
 // A ray in a base: barycentric position and barycentric direction (see walk.h).
@@ -35,14 +39,44 @@ struct RayHit {
   RayStatus status = RayStatus::kDegenerate;
   int32_t base = -1;                 // where the walk stopped
   std::array<double, 3> position{};  // barycentric in `base`; on its base face at a boundary
-  double length = 0;                 // geodesic length, in R^4 units
-  int32_t crossings = 0;             // interior faces crossed
-  int32_t steps = 0;                 // exit selections made
-  int32_t boundary_id = -1;          // boundary id of the exit face, or -1
+  // The direction where the walk stopped (at a boundary: arriving at the exit face), as the
+  // walk's barycentric direction in `base` (any length), as a chart vector of unit metric length
+  // and as a unit R^4 tangent of the exit tet. Both unit vectors are zero when the direction has
+  // no length (a degenerate ray, a ray that never started).
+  std::array<double, 3> direction{};
+  Vec3 chart_direction{};
+  Vec4 embedding_direction{};
+  double length = 0;         // geodesic length, in R^4 units
+  int32_t crossings = 0;     // interior faces crossed
+  int32_t steps = 0;         // exit selections made
+  int32_t boundary_id = -1;  // boundary id of the exit face, or -1
 };
 
+// How many hits ended in each status.
+class RayStatusCounts {
+ public:
+  RayStatusCounts() = default;
+  explicit RayStatusCounts(const std::vector<RayHit>& hits) {
+    for (const RayHit& hit : hits) add(hit.status);
+  }
+  void add(RayStatus status) { ++counts_[index(status)]; }
+  size_t operator[](RayStatus status) const { return counts_[index(status)]; }
+
+ private:
+  static size_t index(RayStatus status) { return static_cast<size_t>(status) - 1; }
+  std::array<size_t, kRayStatuses.size()> counts_{};
+};
+
+// The chart vector (unit metric length) and the unit R^4 tangent of barycentric direction
+// `direction` in base `base`; both zero when the direction has no length in R^4.
+struct TangentDirection {
+  Vec3 chart{};
+  Vec4 embedding{};
+};
+TangentDirection tangent_direction(const PackedMesh& mesh, int32_t base,
+                                   const std::array<double, 3>& direction);
+
 enum class Precision { kFloat, kDouble };
-Precision parse_precision(const std::string& text);  // "float" | "double"; Error (usage) else
 
 using ProgressCallback = std::function<void(size_t done, size_t total)>;
 
@@ -67,7 +101,8 @@ struct OpenClDeviceInfo {
   std::string device_name;
   bool has_fp64 = false;
 };
-// Every OpenCL device of every platform; empty when there is no OpenCL platform at all.
+// Every OpenCL device of every platform; empty when there is no OpenCL platform at all, and in a
+// build without OpenCL (SPACEMESH_OPENCL=OFF, see backends.h), where make_opencl_walker throws.
 std::vector<OpenClDeviceInfo> list_opencl_devices();
 
 // Builds the walk kernel for platform/device (indices as in list_opencl_devices). Throws Error
@@ -81,14 +116,8 @@ std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform,
                                            Precision precision = Precision::kFloat,
                                            std::optional<size_t> work_group_size = std::nullopt);
 
-// --device auto|cpu|opencl[:P:D]. auto takes the first OpenCL device, else the CPU reference
-// and calls `notice` to say so. Without a precision the CPU reference runs in double and OpenCL
-// in float.
-std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const std::string& device_spec,
-                                    std::optional<Precision> precision,
-                                    const std::function<void(const std::string&)>& notice);
-
-// One ray, recording every face crossing: points[0] is the start, the last the end.
+// One ray on the CPU reference in double, recording every face crossing: points[0] is the start,
+// the last the end.
 struct PathPoint {
   int32_t base = -1;
   std::array<double, 3> position{};  // barycentric in `base`

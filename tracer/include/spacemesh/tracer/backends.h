@@ -1,0 +1,48 @@
+// The walker backends: the CPU reference and, where the build has it, OpenCL. One table says
+// which exist, whether each is built in and how to make one; make_walker picks from it by a
+// DeviceSpec. Errors name the parameter (`device`, `precision`), never a command-line flag.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spacemesh/tracer/bases.h"
+#include "spacemesh/tracer/walker.h"
+
+namespace spacemesh {
+
+// Which walker to run: "auto" (the first OpenCL device, else the CPU reference), "cpu",
+// "opencl" (platform 0, device 0) or "opencl:P:D".
+struct DeviceSpec {
+  enum class Kind { kAuto, kCpu, kOpenCl };
+  Kind kind = Kind::kAuto;
+  int platform = 0;  // kOpenCl only
+  int device = 0;    // kOpenCl only
+};
+// Error (usage) naming `device` for anything but the forms above.
+DeviceSpec parse_device_spec(const std::string& text);
+// "float" | "double"; Error (usage) naming `precision` else.
+Precision parse_precision(const std::string& text);
+
+struct WalkerBackend {
+  const char* name;  // "cpu", "opencl"
+  bool built;        // compiled into this build (SPACEMESH_OPENCL for opencl)
+  // The precision a backend runs in when none is asked for.
+  Precision default_precision;
+  std::function<std::unique_ptr<Walker>(const PackedMesh&, const DeviceSpec&, Precision)> make;
+};
+// Every backend this code base knows, built in or not: cpu, then opencl.
+const std::vector<WalkerBackend>& walker_backends();
+const WalkerBackend& walker_backend(const std::string& name);  // Error if unknown
+
+// The walker for `spec`. `auto` takes the first OpenCL device if OpenCL is built and has one,
+// else the CPU reference, and calls `notice` to say so. A backend that is not built throws Error
+// (usage) "<name>: not built". Without a precision each backend runs its default.
+std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const DeviceSpec& spec,
+                                    std::optional<Precision> precision,
+                                    const std::function<void(const std::string&)>& notice);
+
+}  // namespace spacemesh
