@@ -60,7 +60,9 @@ TEST(Backends, TheTableListsCpuAndOpenClAsBuilt) {
   EXPECT_TRUE(backends[0].built);
   EXPECT_EQ(backends[0].default_precision, Precision::kDouble);
   EXPECT_STREQ(backends[1].name, "opencl");
+  EXPECT_EQ(backends[0].build_option, nullptr);
   EXPECT_EQ(backends[1].built, SPACEMESH_TEST_OPENCL_BUILT != 0);
+  EXPECT_STREQ(backends[1].build_option, "SPACEMESH_OPENCL");
   EXPECT_EQ(backends[1].default_precision, Precision::kFloat);
   EXPECT_EQ(&walker_backend("opencl"), &backends[1]);
   EXPECT_THROW(walker_backend("cuda"), Error);

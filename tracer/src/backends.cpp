@@ -11,14 +11,15 @@ namespace spacemesh {
 
 namespace {
 
-constexpr const char* kOpenClNotBuilt =
-    "opencl: not built (this build was configured with SPACEMESH_OPENCL=OFF)";
-
 #ifdef SPACEMESH_WITH_OPENCL
 constexpr bool kOpenClBuilt = true;
 #else
 constexpr bool kOpenClBuilt = false;
 #endif
+
+std::string not_built(const char* name, const char* option) {
+  return std::string(name) + ": not built (this build was configured with " + option + "=OFF)";
+}
 
 }  // namespace
 
@@ -29,7 +30,7 @@ std::vector<OpenClDeviceInfo> list_opencl_devices() {
 
 std::unique_ptr<Walker> make_opencl_walker(const PackedMesh&, int, int, Precision,
                                            std::optional<size_t>) {
-  throw Error(kOpenClNotBuilt);
+  throw Error(not_built("opencl", "SPACEMESH_OPENCL"));
 }
 #endif
 
@@ -59,11 +60,11 @@ Precision parse_precision(const std::string& text) {
 
 const std::vector<WalkerBackend>& walker_backends() {
   static const std::vector<WalkerBackend> backends = {
-      {"cpu", true, Precision::kDouble,
+      {"cpu", true, nullptr, Precision::kDouble,
        [](const PackedMesh& mesh, const DeviceSpec&, Precision precision) {
          return make_cpu_walker(mesh, precision);
        }},
-      {"opencl", kOpenClBuilt, Precision::kFloat,
+      {"opencl", kOpenClBuilt, "SPACEMESH_OPENCL", Precision::kFloat,
        [](const PackedMesh& mesh, const DeviceSpec& spec, Precision precision) {
          return make_opencl_walker(mesh, spec.platform, spec.device, precision);
        }},
@@ -83,7 +84,7 @@ std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const DeviceSpec& sp
   const WalkerBackend& cpu = walker_backend("cpu");
   const WalkerBackend& opencl = walker_backend("opencl");
   auto make = [&](const WalkerBackend& backend, const DeviceSpec& on) {
-    if (!backend.built) throw Error(std::string(backend.name) + ": not built in this build");
+    if (!backend.built) throw Error(not_built(backend.name, backend.build_option));
     return backend.make(mesh, on, precision.value_or(backend.default_precision));
   };
   switch (spec.kind) {
@@ -95,7 +96,7 @@ std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const DeviceSpec& sp
       break;
   }
   if (!opencl.built) {
-    if (notice) notice("opencl: not built; using the CPU reference");
+    if (notice) notice(not_built(opencl.name, opencl.build_option) + "; using the CPU reference");
     return make(cpu, spec);
   }
   if (list_opencl_devices().empty()) {

@@ -8,6 +8,7 @@
 
 #include "spacemesh/tracer/bases.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/vec.h"
 #include "walk_host.h"
 
 namespace spacemesh {

@@ -28,8 +28,9 @@ DeviceSpec parse_device_spec(const std::string& text);
 Precision parse_precision(const std::string& text);
 
 struct WalkerBackend {
-  const char* name;  // "cpu", "opencl"
-  bool built;        // compiled into this build (SPACEMESH_OPENCL for opencl)
+  const char* name;          // "cpu", "opencl"
+  bool built;                // compiled into this build
+  const char* build_option;  // the CMake option that builds it, or nullptr if always built
   // The precision a backend runs in when none is asked for.
   Precision default_precision;
   std::function<std::unique_ptr<Walker>(const PackedMesh&, const DeviceSpec&, Precision)> make;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "spacemesh/tracer/bases.h"
+#include "spacemesh/util/vec.h"
 
 namespace spacemesh {
 
