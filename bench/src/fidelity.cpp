@@ -117,8 +117,6 @@ double angle3(const Vec3& a, const Vec3& b) {
   return ref::angle_between(a, b);
 }
 
-constexpr int32_t kMaxSteps = 200000;
-
 // The chart vector whose smooth R^4 image is closest to the mesh ray's first R^4 direction D:
 // the least-squares v = g^-1 J^T D with J = [I; f' rhat^T] and g^-1 = I - f'^2/(1+f'^2) rhat
 // rhat^T. Exact geodesics from it measure the walk's propagation error alone, without the O(h)
@@ -259,7 +257,7 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
 
         auto run = [&](Walker& walker) {
           auto t = std::chrono::steady_clock::now();
-          const std::vector<RayHit> hits = walker.walk(walk_rays, kMaxSteps);
+          const std::vector<RayHit> hits = walker.walk(walk_rays, options.max_steps);
           const double secs = seconds_since(t);
           ErrorStats s = compare(packed, rays, exact, starts, hits);
           s.trace_seconds = secs;
@@ -268,7 +266,7 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
         {
           auto cpu = make_cpu_walker(packed, Precision::kDouble, options.threads);
           auto t = std::chrono::steady_clock::now();
-          const std::vector<RayHit> hits = cpu->walk(walk_rays, kMaxSteps);
+          const std::vector<RayHit> hits = cpu->walk(walk_rays, options.max_steps);
           const double secs = seconds_since(t);
           row.engines["cpu-double"] = compare(packed, rays, exact, starts, hits);
           row.engines["cpu-double"].trace_seconds = secs;

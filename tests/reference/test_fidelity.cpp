@@ -44,6 +44,25 @@ bench::FidelityTable* Fidelity::table_ = nullptr;
 
 }  // namespace
 
+// Rays cut off by the step cap are reported as max_steps, not compared and not called failed.
+TEST(FidelityStepCap, CappedRaysAreReportedAsMaxSteps) {
+  bench::FidelityOptions o;
+  o.spaces = {"blackhole"};
+  o.rays = 40;
+  o.uniform["blackhole"] = {10.0};
+  o.tolerance["blackhole"] = {};
+  o.opencl = false;
+  o.cpu_float = false;
+  o.max_steps = 2;  // nearly every ray crosses more faces than this before it leaves the shell
+  const bench::FidelityTable table = bench::run_fidelity_study(o);
+  ASSERT_EQ(table.rows.size(), 1u);
+  const bench::ErrorStats& e = table.rows[0].engines.at("cpu-double");
+  EXPECT_EQ(e.failed, 0u);
+  EXPECT_GT(e.max_steps, 30u);
+  EXPECT_EQ(e.rays + e.failed + e.mismatched + e.max_steps, 40u);
+  EXPECT_NE(bench::fidelity_json(table).find("\"max_steps\""), std::string::npos);
+}
+
 TEST_F(Fidelity, ErrorFallsWithRefinementAtOrderAboveOneHalf) {
   for (const std::string space : {"blackhole", "hypercone"}) {
     SCOPED_TRACE(space);
@@ -53,6 +72,7 @@ TEST_F(Fidelity, ErrorFallsWithRefinementAtOrderAboveOneHalf) {
       const bench::ErrorStats& e = series[n]->engines.at("cpu-double");
       EXPECT_GE(e.rays, 240u);  // nearly every ray started and left by the right boundary
       EXPECT_EQ(e.failed, 0u);
+      EXPECT_EQ(e.max_steps, 0u);  // counted apart from failed; none in these open shells
       if (n == 0) continue;
       const bench::ErrorStats& p = series[n - 1]->engines.at("cpu-double");
       EXPECT_GT(series[n]->tets, series[n - 1]->tets);

@@ -24,6 +24,7 @@ struct FidelityOptions {
   bool opencl = true;          // also walk on the first OpenCL device, in float
   bool cpu_float = true;       // also the CPU reference in float (what OpenCL computes)
   unsigned threads = 0;        // CPU walker threads; 0 = all
+  int32_t max_steps = 200000;  // step cap per ray; capped rays count as ErrorStats::max_steps
   std::function<void(const std::string&)> progress;  // one line per mesh
 };
 
