@@ -21,7 +21,7 @@ namespace {
 
 struct Comparison {
   size_t status_mismatches = 0;
-  size_t far_hits = 0;  // boundary hits more than the tolerance apart in R^4
+  size_t far_hits = 0;  // boundary hits more than the tolerance apart in R^4 (10x for directions)
   double max_distance = 0;
 };
 
@@ -39,8 +39,11 @@ Comparison compare(const PackedMesh& mesh, const std::vector<RayHit>& a,
                               embedding_point(mesh, b[n].base, b[n].position));
     const double dc = distance(chart_point(mesh, a[n].base, a[n].position),
                                chart_point(mesh, b[n].base, b[n].position));
-    c.max_distance = std::max({c.max_distance, d, dc});
-    if (d > tolerance || dc > tolerance || std::abs(a[n].length - b[n].length) > tolerance)
+    // The exit direction comes back from the device too (sm_ray_hit's du, dv, dw).
+    const double dd = distance(a[n].embedding_direction, b[n].embedding_direction);
+    c.max_distance = std::max({c.max_distance, d, dc, dd});
+    if (d > tolerance || dc > tolerance || dd > 10 * tolerance ||
+        std::abs(a[n].length - b[n].length) > tolerance)
       ++c.far_hits;
   }
   return c;
