@@ -6,7 +6,8 @@ function(spacemesh_tracer_test name)
   target_link_libraries(${name} PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
                         spacemesh_walk_kernel spacemesh_warnings Eigen3::Eigen GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SPACEMESH_DATA_DIR="${SPACEMESH_DATA_DIR}"
-                             SPACEMESH_KERNEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tracer/kernels")
+                             SPACEMESH_KERNEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tracer/kernels"
+                             SPACEMESH_TEST_OPENCL_BUILT=$<BOOL:${SPACEMESH_OPENCL}>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracer)
 endfunction()
 
@@ -16,7 +17,11 @@ spacemesh_tracer_test(test_bases_file)
 # A committed version-1 file (written before the smooth data), to prove old files still load.
 target_compile_definitions(test_bases_file PRIVATE
                            SPACEMESH_VERSION1_BASES="${CMAKE_CURRENT_SOURCE_DIR}/data/version1_flat_tiny.bases")
-spacemesh_tracer_test(test_opencl)
+# The OpenCL walker against the CPU reference, only where it is built.
+if(SPACEMESH_OPENCL)
+  spacemesh_tracer_test(test_opencl)
+endif()
+spacemesh_tracer_test(test_backends)
 spacemesh_tracer_test(test_blackhole)
 spacemesh_tracer_test(test_render)
 spacemesh_tracer_test(test_walk_bounds)
@@ -27,7 +32,8 @@ target_link_libraries(test_spacetrace_cli PRIVATE spacemesh::tracer spacemesh::i
                       spacemesh_warnings nlohmann_json::nlohmann_json OpenEXR::OpenEXR
                       GTest::gtest_main)
 target_compile_definitions(test_spacetrace_cli PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>"
-                           SPACEMESH_VERSION1_BASES="${CMAKE_CURRENT_SOURCE_DIR}/data/version1_flat_tiny.bases")
+                           SPACEMESH_VERSION1_BASES="${CMAKE_CURRENT_SOURCE_DIR}/data/version1_flat_tiny.bases"
+                           SPACEMESH_TEST_OPENCL_BUILT=$<BOOL:${SPACEMESH_OPENCL}>)
 add_dependencies(test_spacetrace_cli spacetrace)
 gtest_discover_tests(test_spacetrace_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "tracer;cli")
 

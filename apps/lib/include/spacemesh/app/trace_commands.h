@@ -10,6 +10,7 @@
 #include <string>
 
 #include "spacemesh/app/options.h"
+#include "spacemesh/tracer/backends.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
 
@@ -40,7 +41,7 @@ struct RenderOptions {
   std::string output;
   std::string hits;  // optional .exr
   int max_steps = kDefaultMaxSteps;
-  std::string device = "auto";
+  DeviceSpec device;
   std::optional<Precision> precision;  // nullopt: float on OpenCL, double on the CPU
   uint64_t memory_limit = 0;           // bytes
 };
