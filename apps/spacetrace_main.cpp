@@ -4,8 +4,8 @@
 #include <iostream>
 
 #include "spacemesh/bench/bench_cli11.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/cli.h"
+#include "spacemesh/util/error.h"
 
 namespace {
 
@@ -17,6 +17,14 @@ void add_device_options(CLI::App* command, std::string& device, std::string& pre
   command->add_option("--device", device, "auto | cpu | opencl | opencl:P:D (platform:device)");
   command->add_option("--precision", precision,
                       "float | double (default: float on OpenCL, double on the CPU reference)");
+}
+
+void add_model_options(CLI::App* command, std::string& geodesics, std::string& launch) {
+  command->add_option("--geodesics", geodesics,
+                      "flat | smooth | smooth-unlifted (default: smooth where the mesh has vertex "
+                      "normals, else flat)");
+  command->add_option("--launch", launch,
+                      "affine | smooth (default: smooth where the mesh has vertex Jacobians)");
 }
 
 }  // namespace
@@ -50,6 +58,7 @@ int main(int argc, char** argv) {
   render_app->add_option("--max-steps", render.max_steps, "step cap per ray")
       ->capture_default_str();
   add_device_options(render_app, render.device, render.precision);
+  add_model_options(render_app, render.geodesics, render.launch);
 
   CLI::App* ray_app = app.add_subcommand("ray", "Trace single rays and report where they end");
   ray_app->add_option("MESH", ray.mesh, "space-mesh: .bases or .vtu")->required();
@@ -60,6 +69,7 @@ int main(int argc, char** argv) {
   ray_app->add_option("--max-steps", ray.max_steps, "step cap per ray")->capture_default_str();
   ray.device = "cpu";
   add_device_options(ray_app, ray.device, ray.precision);
+  add_model_options(ray_app, ray.geodesics, ray.launch);
 
   CLI::App* path_app = app.add_subcommand("path", "Write one geodesic as a VTK polyline (.vtp)");
   path_app->add_option("MESH", path.mesh, "space-mesh: .bases or .vtu")->required();
@@ -67,6 +77,7 @@ int main(int argc, char** argv) {
   path_app->add_option("--dir", path.dir, "direction DX,DY,DZ (chart)")->required();
   path_app->add_option("-o,--output", path.output, "output .vtp")->required();
   path_app->add_option("--max-steps", path.max_steps, "step cap")->capture_default_str();
+  add_model_options(path_app, path.geodesics, path.launch);
 
   spacemesh::bench::BenchCommand bench;
   spacemesh::bench::FidelityCommand fidelity;

@@ -8,7 +8,8 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DKERNEL_DIR=${TRACER_KERNEL_DIR} -DOUTPUT=${TRACER_EMBEDDED_KERNEL}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
   DEPENDS ${TRACER_KERNEL_DIR}/walk.cl ${TRACER_KERNEL_DIR}/walk.h
-          ${TRACER_KERNEL_DIR}/walk_common.h ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
+          ${TRACER_KERNEL_DIR}/walk_common.h ${TRACER_KERNEL_DIR}/walk_smooth.h
+          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
   COMMENT "Embedding the OpenCL walk kernel"
   VERBATIM)
 

@@ -1,6 +1,7 @@
 // The bench commands: run, print, and update the docs' generated sections.
 #include "spacemesh/bench/bench_cli.h"
 
+#include <algorithm>
 #include <exception>
 #include <fstream>
 #include <iostream>
@@ -44,7 +45,12 @@ int run_fidelity_command(const FidelityCommand& command, std::ostream& out, std:
     options.seed = command.seed;
     options.opencl = command.opencl;
     options.progress = [&](const std::string& line) { log << "fidelity: " << line << std::endl; };
+    options.picture_width = command.picture_width;
+    options.picture_height = command.picture_height;
+    options.models = command.models;
     if (command.quick) {
+      options.picture_width = std::min(options.picture_width, 80);
+      options.picture_height = std::min(options.picture_height, 60);
       for (const std::string& s : options.spaces) {
         options.uniform[s] = quick_uniform_series(s);
         options.tolerance[s] = {};

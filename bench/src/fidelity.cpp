@@ -18,7 +18,10 @@
 #include "spacemesh/reference/radial_geodesic.h"
 #include "spacemesh/tracer/bases.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/parallel.h"
+#include "spacemesh/meshing/embedding.h"
 #include "spacemesh/util/timing.h"
 #include "walk_host.h"
 
@@ -48,6 +51,17 @@ std::vector<double> quick_uniform_series(const std::string& space) {
   if (space == "blackhole") return {10.0, 3.5, 1.8, 1.25};
   if (space == "hypercone") return {0.6, 0.35, 0.25, 0.2};
   throw std::invalid_argument("fidelity: no quick series for '" + space + "'");
+}
+
+const std::vector<FidelityEngine>& fidelity_model_engines() {
+  static const std::vector<FidelityEngine> engines{
+      {"cpu-double", "flat", "affine", false},
+      {"flat-smooth-launch", "flat", "smooth", false},
+      {"smooth", "smooth", "smooth", false},
+      {"smooth-unlifted", "smooth-unlifted", "smooth", false},
+      {"smooth-estimated-normals", "smooth", "smooth", true},
+  };
+  return engines;
 }
 
 namespace {
@@ -141,8 +155,15 @@ struct KernelExit {
 };
 std::vector<KernelExit> kernel_exit_directions(const PackedMesh& packed,
                                                const std::vector<std::optional<RayStart>>& starts,
-                                               int32_t max_steps) {
+                                               int32_t max_steps,
+                                               GeodesicModel model = GeodesicModel::kFlat) {
   const std::vector<kd::sm_base> bases = make_kernel_bases<kd::sm_base>(packed.bases);
+  const std::vector<kd::sm_tet_smooth> smooth =
+      model == GeodesicModel::kFlat ? std::vector<kd::sm_tet_smooth>{}
+                                    : make_kernel_smooth<kd::sm_tet_smooth>(smooth_tets(packed));
+  const int32_t model_code = model == GeodesicModel::kSmooth           ? SM_GEODESIC_SMOOTH
+                             : model == GeodesicModel::kSmoothUnlifted ? SM_GEODESIC_SMOOTH_UNLIFTED
+                                                                       : SM_GEODESIC_FLAT;
   std::vector<KernelExit> out(starts.size());
   for (size_t n = 0; n < starts.size(); ++n) {
     if (!starts[n]) continue;
@@ -151,8 +172,13 @@ std::vector<KernelExit> kernel_exit_directions(const PackedMesh& packed,
                        r.direction[1], r.direction[2], r.base,        0};
     kd::sm_ray ray;
     kd::sm_ray_init(&ray, s, static_cast<int32_t>(bases.size()));
-    while (ray.status == SM_STATUS_RUNNING && ray.steps < max_steps)
-      kd::sm_walk_step(bases.data(), packed.face_boundary.data(), &ray);
+    while (ray.status == SM_STATUS_RUNNING && ray.steps < max_steps) {
+      if (model == GeodesicModel::kFlat)
+        kd::sm_walk_step(bases.data(), packed.face_boundary.data(), &ray);
+      else
+        kd::sm_walk_step_smooth(bases.data(), smooth.data(), packed.face_boundary.data(), &ray,
+                                model_code);
+    }
     if (ray.status != SM_STATUS_BOUNDARY) continue;
     const double d[3] = {ray.dir.u, ray.dir.v, ray.dir.w};
     out[n] = {true, base_direction(packed, ray.base, d)};
@@ -187,6 +213,7 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
   ErrorStats s;
   std::vector<double> pos, dir, len, near_pos;
   size_t hit_index = 0;
+  s.near_mismatched = 0;
   for (size_t n = 0; n < rays.size(); ++n) {
     if (!starts[n] || exact[n].boundary == ref::ExitBoundary::kNoExit) {
       ++s.failed;
@@ -199,6 +226,7 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
     }
     if (h.boundary_id != static_cast<int32_t>(exact[n].boundary)) {
       ++s.mismatched;
+      if (rays[n].near) ++s.near_mismatched;
       continue;
     }
     const Vec3 p = chart_point(packed, h.base, h.position);
@@ -215,11 +243,91 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
   s.length_median = quantile(len, 0.5);
   s.length_p95 = quantile(len, 0.95);
   s.near_position_median = quantile(near_pos, 0.5);
+  s.near_position_p95 = quantile(near_pos, 0.95);
+  s.near_rays = near_pos.size();
   if (directions) {
     s.direction_median = quantile(dir, 0.5);
     s.direction_p95 = quantile(dir, 0.95);
   }
   return s;
+}
+
+// The picture row's fixed view of a space and the exact exit of every pixel's geodesic.
+struct Picture {
+  CameraSpec camera;
+  std::vector<ref::ExitResult> exact;  // row-major
+};
+
+// The eye sits at areal radius 7 in the black hole (where the ragged rings were seen) and
+// half-way through the shell elsewhere, looking at the centre. Each pixel's chart direction is
+// the Camera's formula with the frame orthonormal in the exact metric J^T J at the eye.
+Picture exact_picture(const std::string& space, const ref::RadialSpace& radial, int width,
+                      int height) {
+  Picture p;
+  const double eye_radius =
+      space == "blackhole" ? 7.0 : radial.r_in + 0.5 * (radial.r_out - radial.r_in);
+  p.camera.eye = {eye_radius, 0, 0};
+  p.camera.look = {-1, 0, 0};
+  p.camera.up = {0, 0, 1};
+  p.camera.fov_degrees = 60;
+  p.camera.width = width;
+  p.camera.height = height;
+  SpaceSpec spec;
+  spec.space = space;
+  const std::array<Vec4, 3> j = embedding_jacobian(space_embedding(spec), p.camera.eye);
+  auto image = [&](const Vec3& v) {
+    Vec4 out{0, 0, 0, 0};
+    for (int axis = 0; axis < 3; ++axis) out = add(out, scale(j[axis], v[axis]));
+    return out;
+  };
+  auto g = [&](const Vec3& a, const Vec3& b) { return dot(image(a), image(b)); };
+  const Vec3 f = scale(p.camera.look, 1 / std::sqrt(g(p.camera.look, p.camera.look)));
+  Vec3 u = sub(p.camera.up, scale(f, g(p.camera.up, f)));
+  u = scale(u, 1 / std::sqrt(g(u, u)));
+  const Vec3 side = cross(p.camera.look, p.camera.up);
+  Vec3 r = sub(sub(side, scale(f, g(side, f))), scale(u, g(side, u)));
+  r = scale(r, 1 / std::sqrt(g(r, r)));
+  const double t = std::tan(p.camera.fov_degrees * M_PI / 360.0);
+  p.exact.resize(static_cast<size_t>(width) * static_cast<size_t>(height));
+  parallel_for(p.exact.size(), [&](size_t n) {
+    const int x = static_cast<int>(n % static_cast<size_t>(width));
+    const int y = static_cast<int>(n / static_cast<size_t>(width));
+    const double sx = (2.0 * (x + 0.5) / width - 1.0) * t;
+    const double sy = (1.0 - 2.0 * (y + 0.5) / height) * t * height / width;
+    const Vec3 v = add(add(f, scale(r, sx)), scale(u, sy));
+    p.exact[n] = ref::exact_exit(radial, p.camera.eye, v);
+  });
+  return p;
+}
+
+// Renders the picture's view with `walker` (through the Camera, as `spacetrace render` does) and
+// scores every pixel against its exact exit.
+void picture_stats(const PackedMesh& packed, const PointLocator& locator, const Picture& picture,
+                   LaunchModel launch, Walker& walker, ErrorStats& s) {
+  CameraSpec spec = picture.camera;
+  spec.launch = launch;
+  const Camera camera(packed, locator, spec);
+  const std::vector<RayHit> hits = walker.walk(camera.all_rays(), kMaxSteps);
+  size_t within_small = 0, within_large = 0;
+  s.picture_pixels = 0;
+  s.picture_mismatched = 0;
+  for (size_t n = 0; n < hits.size(); ++n) {
+    const ref::ExitResult& exact = picture.exact[n];
+    if (exact.boundary == ref::ExitBoundary::kNoExit) continue;
+    ++s.picture_pixels;
+    if (hits[n].status != RayStatus::kBoundary) continue;
+    if (hits[n].boundary_id != static_cast<int32_t>(exact.boundary)) {
+      ++s.picture_mismatched;
+      continue;
+    }
+    const double degrees =
+        angle3(chart_point(packed, hits[n].base, hits[n].position), exact.point) * 180 / M_PI;
+    within_small += degrees <= 0.1;
+    within_large += degrees <= 0.5;
+  }
+  const double pixels = static_cast<double>(std::max<size_t>(1, s.picture_pixels));
+  s.picture_within_0_1_deg = static_cast<double>(within_small) / pixels;
+  s.picture_within_0_5_deg = static_cast<double>(within_large) / pixels;
 }
 
 double order(double e_prev, double e, size_t n_prev, size_t n) {
@@ -259,6 +367,10 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
     std::vector<ref::ExitResult> exact;
     exact.reserve(rays.size());
     for (const StudyRay& r : rays) exact.push_back(ref::exact_exit(radial, r.start, r.direction));
+    const bool with_picture = options.picture_width > 0 && options.picture_height > 0;
+    const Picture picture = with_picture ? exact_picture(space, radial, options.picture_width,
+                                                         options.picture_height)
+                                         : Picture{};
 
     for (const std::string series : {"uniform", "tolerance"}) {
       const auto& given = series == std::string("uniform") ? options.uniform : options.tolerance;
@@ -324,6 +436,45 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
                              : exact[n];
           row.engines["cpu-double-matched-start"] =
               compare(packed, rays, matched, starts, hits, &dirs);
+          if (with_picture)
+            picture_stats(packed, locator, picture, LaunchModel::kAffine, *cpu,
+                          row.engines["cpu-double"]);
+        }
+        if (options.models) {
+          std::vector<std::optional<RayStart>> smooth_starts;
+          std::vector<RayStart> smooth_walk_rays;
+          for (const StudyRay& r : rays) {
+            smooth_starts.push_back(
+                chart_ray(packed, locator, r.start, r.direction, "direction", LaunchModel::kSmooth));
+            if (smooth_starts.back()) smooth_walk_rays.push_back(*smooth_starts.back());
+          }
+          std::optional<PackedMesh> estimated;
+          for (const FidelityEngine& engine : fidelity_model_engines()) {
+            if (engine.name == "cpu-double") continue;  // measured above
+            const GeodesicModel model = parse_geodesic_model(engine.geodesics, "geodesics");
+            const LaunchModel launch = parse_launch_model(engine.launch, "launch");
+            const PackedMesh* mesh = &packed;
+            if (engine.estimated_normals) {
+              if (!estimated) {
+                estimated = packed;
+                estimated->vertex_normals = estimate_vertex_normals(result.mesh);
+              }
+              mesh = &*estimated;
+            }
+            const bool smooth_launch = launch == LaunchModel::kSmooth;
+            const auto& engine_starts = smooth_launch ? smooth_starts : starts;
+            auto walker = make_cpu_walker(*mesh, Precision::kDouble, options.threads, model);
+            auto t = std::chrono::steady_clock::now();
+            const std::vector<RayHit> hits =
+                walker->walk(smooth_launch ? smooth_walk_rays : walk_rays, kMaxSteps);
+            const double secs = seconds_since(t);
+            const std::vector<KernelExit> engine_dirs =
+                kernel_exit_directions(*mesh, engine_starts, kMaxSteps, model);
+            ErrorStats e = compare(*mesh, rays, exact, engine_starts, hits, &engine_dirs);
+            e.trace_seconds = secs;
+            if (with_picture) picture_stats(*mesh, locator, picture, launch, *walker, e);
+            row.engines[engine.name] = e;
+          }
         }
         if (options.cpu_float)
           row.engines["cpu-float"] =
@@ -341,6 +492,12 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
           row.order_direction =
               order(a.direction_median, b.direction_median, previous->tets, row.tets);
           row.order_length = order(a.length_median, b.length_median, previous->tets, row.tets);
+          for (auto& [name, e] : row.engines) {
+            auto before = previous->engines.find(name);
+            if (before != previous->engines.end())
+              e.order_position = order(before->second.position_median, e.position_median,
+                                       previous->tets, row.tets);
+          }
           row.order_position_matched = order(
               previous->engines.at("cpu-double-matched-start").position_median,
               row.engines.at("cpu-double-matched-start").position_median, previous->tets, row.tets);
@@ -348,6 +505,8 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
         std::ostringstream line;
         line << space << " " << series << " " << value << ": " << row.tets << " tets, median "
              << "position error " << row.engines.at("cpu-double").position_median << " rad";
+        if (row.engines.count("smooth"))
+          line << " (smooth: " << row.engines.at("smooth").position_median << " rad)";
         say(line.str());
         table.rows.push_back(row);
         previous_index = static_cast<long>(table.rows.size()) - 1;
@@ -398,6 +557,38 @@ std::string fidelity_markdown(const FidelityTable& table) {
        << (r.order_position_matched != 0 ? fixed(r.order_position_matched) : "") << " | "
        << e.mismatched << " | " << e.failed << " |\n";
   }
+  bool any_models = false;
+  for (const FidelityRow& r : table.rows) any_models = any_models || r.engines.count("smooth");
+  if (any_models) {
+    md << "\nGeodesic models side by side on the same rays and meshes (CPU double). Engines: ";
+    for (const FidelityEngine& e : fidelity_model_engines())
+      md << "`" << e.name << "` = " << e.geodesics << " geodesics, " << e.launch << " launch"
+         << (e.estimated_normals ? ", normals estimated from the mesh" : "") << "; ";
+    md << "near = the near-horizon rays (aimed to graze the inner sphere); picture = a "
+          "pinhole view from a fixed eye (see docs/tracer.md), the share of pixels within 0.1 "
+          "and 0.5 degrees of the exact exit (wrong boundary = outside). p = observed order of "
+          "the pos median.\n\n";
+    md << "| space | series | parameter | tets | engine | pos median | pos p95 | dir median | "
+          "near pos median | near pos p95 | p(pos) | mismatched | near mismatched | failed | "
+          "picture <= 0.1 deg | picture <= 0.5 deg | picture wrong boundary |\n";
+    md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const FidelityRow& r : table.rows)
+      for (const FidelityEngine& engine : fidelity_model_engines()) {
+        auto it = r.engines.find(engine.name);
+        if (it == r.engines.end()) continue;
+        const ErrorStats& e = it->second;
+        const bool pic = e.picture_within_0_1_deg >= 0;
+        md << "| " << r.space << " | " << r.series << " | " << r.parameter << " | " << r.tets
+           << " | " << engine.name << " | " << sci(e.position_median) << " | "
+           << sci(e.position_p95) << " | " << sci(e.direction_median) << " | "
+           << sci(e.near_position_median) << " | " << sci(e.near_position_p95) << " | "
+           << (e.order_position != 0 ? fixed(e.order_position) : "") << " | " << e.mismatched
+           << " | " << e.near_mismatched << " | " << e.failed << " | "
+           << (pic ? fixed(100 * e.picture_within_0_1_deg, 1) + "%" : "-") << " | "
+           << (pic ? fixed(100 * e.picture_within_0_5_deg, 1) + "%" : "-") << " | "
+           << (pic ? std::to_string(e.picture_mismatched) : "-") << " |\n";
+      }
+  }
   md << "\nThe same rays in float, on the CPU reference and on OpenCL (position and length "
         "medians):\n\n";
   md << "| space | series | parameter | tets | cpu-double pos | cpu-float pos | opencl-float pos | "
@@ -445,7 +636,17 @@ std::string fidelity_json(const FidelityTable& table) {
                        {"length_rel_median", e.length_median},
                        {"length_rel_p95", e.length_p95},
                        {"near_position_median_rad", e.near_position_median},
+                       {"near_position_p95_rad", e.near_position_p95},
+                       {"near_rays", e.near_rays},
+                       {"near_mismatched", e.near_mismatched},
+                       {"order_position", e.order_position},
                        {"trace_seconds", e.trace_seconds}};
+      if (e.picture_within_0_1_deg >= 0) {
+        s["picture_pixels"] = e.picture_pixels;
+        s["picture_mismatched"] = e.picture_mismatched;
+        s["picture_within_0_1_deg"] = e.picture_within_0_1_deg;
+        s["picture_within_0_5_deg"] = e.picture_within_0_5_deg;
+      }
       if (e.direction_median >= 0) {
         s["direction_median_rad"] = e.direction_median;
         s["direction_p95_rad"] = e.direction_p95;

@@ -195,6 +195,23 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
       say(m.space + ": opencl " + std::to_string(report.tracing.back().crossings_per_s) + " crossings/s");
       if (cl_out) *cl_out = std::move(wc);
     }
+    // The smooth geodesic model on the same rays and engines, for its cost against flat.
+    if (has_vertex_normals(m.packed)) {
+      auto s1 = make_cpu_walker(m.packed, Precision::kDouble, 1, GeodesicModel::kSmooth);
+      report.tracing.push_back(entry("cpu-1thread-smooth", m, 1, "double", rays.size(),
+                                     time_walk(*s1, rays, o.min_seconds)));
+      auto sa = make_cpu_walker(m.packed, Precision::kDouble, 0, GeodesicModel::kSmooth);
+      report.tracing.push_back(entry("cpu-all-threads-smooth", m, all_threads, "double",
+                                     rays.size(), time_walk(*sa, rays, o.min_seconds)));
+      if (device) {
+        auto sc = make_opencl_walker(m.packed, device->platform, device->device,
+                                     Precision::kFloat, std::nullopt, GeodesicModel::kSmooth);
+        report.tracing.push_back(entry("opencl-smooth", m, all_threads, "float", rays.size(),
+                                       time_walk(*sc, rays, o.min_seconds)));
+      }
+      say(m.space + ": smooth cpu-1thread " +
+          std::to_string(report.tracing.back().crossings_per_s) + " crossings/s (last engine)");
+    }
     if (one_thread_out) *one_thread_out = std::move(t1);
     if (all_out) *all_out = std::move(wa);
   };
@@ -446,6 +463,16 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
     report.targets.push_back({"OpenCL / 1-thread reference", report.opencl_vs_1thread, 3.0,
                               report.opencl_vs_1thread >= 3.0});
   }
+  for (const char* space : {"blackhole", "wormhole"})
+    for (const char* engine : {"cpu-1thread", "cpu-all-threads", "opencl"}) {
+      const TracingEntry* flat = find(engine, space);
+      const TracingEntry* smooth = find(std::string(engine) + "-smooth", space);
+      if (!flat || !smooth) continue;
+      const double ratio = smooth->crossings_per_s / flat->crossings_per_s;
+      report.targets.push_back({std::string("smooth / flat crossings/s (") + engine + ", " +
+                                    space + ")",
+                                ratio, 0.6, ratio >= 0.6});
+    }
   for (const FrameEntry& f : report.frames)
     if (f.engine == "opencl" || !wc)
       report.targets.push_back({"frame seconds (" + f.engine + ", " + std::to_string(f.width) + "x" +

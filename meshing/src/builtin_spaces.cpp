@@ -3,10 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/recipes.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 
@@ -14,6 +15,11 @@ namespace {
 
 double norm3(const Vec3& p) {
   return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+}
+
+// The Jacobian of a graph (x, y, z, w(x, y, z)): the chart axes plus the gradient in w.
+std::array<Vec4, 3> graph_jacobian(const Vec3& gradient) {
+  return {Vec4{1, 0, 0, gradient[0]}, Vec4{0, 1, 0, gradient[1]}, Vec4{0, 0, 1, gradient[2]}};
 }
 
 std::vector<SpaceInfo> make_tetgen_spaces() {
@@ -130,8 +136,8 @@ void default_volume(BuiltinSpace& s, double tets) {
   const Resolution& r = s.resolution;
   if (r.max_volume <= 0 && r.max_edge <= 0 && r.tolerance <= 0) {
     const double v = domain_volume(s.domain);
-    require(std::isfinite(v), "the chart domain's volume is not finite (" + number(v) +
-                                  "); use a bounded domain");
+    require(std::isfinite(v),
+            "the chart domain's volume is not finite (" + number(v) + "); use a bounded domain");
     if (v > 0) s.resolution.max_volume = v / tets;
   }
 }
@@ -180,6 +186,7 @@ BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
     s.domain = domain_or_default(spec, info);
     plan_domain_spheres(s);
     s.embedding.map = [](const Vec3& p) { return Vec4{p[0], p[1], p[2], 0.0}; };
+    s.embedding.jacobian = [](const Vec3&) { return graph_jacobian({0, 0, 0}); };
     s.embedding.linear = true;
     s.chart = info.chart;
     default_volume(s, 3000);
@@ -202,6 +209,19 @@ BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
     s.embedding.map = [rs](const Vec3& p) {
       const double r = norm3(p);
       return Vec4{p[0], p[1], p[2], 2.0 * std::sqrt(rs * std::max(0.0, r - rs))};
+    };
+    // w = 2 sqrt(rs (r - rs)): grad w = sqrt(rs / (r - rs)) p / r, unbounded at the horizon,
+    // where the normal (-sqrt(rs / r) p / r, sqrt((r - rs) / r)) is still defined.
+    s.embedding.jacobian = [rs](const Vec3& p) {
+      const double r = norm3(p);
+      const double slope = std::sqrt(rs / (r - rs)) / r;
+      return graph_jacobian({slope * p[0], slope * p[1], slope * p[2]});
+    };
+    s.embedding.normal = [rs](const Vec3& p) {
+      const double r = norm3(p);
+      const double radial = -std::sqrt(rs / r) / r;
+      return Vec4{radial * p[0], radial * p[1], radial * p[2],
+                  std::sqrt(std::max(0.0, r - rs) / r)};
     };
     s.chart = info.chart;
     if (s.resolution.max_volume <= 0 && s.resolution.max_edge <= 0 && s.resolution.tolerance <= 0)
@@ -230,6 +250,23 @@ BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
       const double scale = areal / rho;
       return Vec4{p[0] * scale, p[1] * scale, p[2] * scale, w};
     };
+    // d(s(rho) p) = s I + s'(rho) p p^T / rho and grad w = w'(rho) p / rho, with
+    // s = (1 + rs/(4 rho))^2 and w = 2 sqrt(rs) (sqrt(rho) - rs / (4 sqrt(rho))).
+    s.embedding.jacobian = [rs](const Vec3& p) {
+      const double rho = norm3(p);
+      const double q = 1.0 + rs / (4.0 * rho);
+      const double scale = q * q;
+      const double scale_slope = -q * rs / (2.0 * rho * rho);
+      const double w_slope =
+          std::sqrt(rs) * (1.0 / std::sqrt(rho) + rs / (4.0 * rho * std::sqrt(rho)));
+      std::array<Vec4, 3> columns{};
+      for (int axis = 0; axis < 3; ++axis) {
+        for (int c = 0; c < 3; ++c)
+          columns[axis][c] = (c == axis ? scale : 0.0) + scale_slope * p[c] * p[axis] / rho;
+        columns[axis][3] = w_slope * p[axis] / rho;
+      }
+      return columns;
+    };
     s.chart = info.chart + " Mouth radii in the chart: rho_a = " + number(rho_a) +
               ", rho_b = " + number(rho_b) + ".";
     if (s.resolution.max_volume <= 0 && s.resolution.max_edge <= 0 && s.resolution.tolerance <= 0)
@@ -242,6 +279,12 @@ BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
             "hypercone: --domain must be ball:R or shell:R0,R1");
     plan_domain_spheres(s);
     s.embedding.map = [k](const Vec3& p) { return Vec4{p[0], p[1], p[2], k * norm3(p)}; };
+    // grad w = k p / |p|, undefined at the apex p = 0 (NaN there: no normal, no Jacobian).
+    s.embedding.jacobian = [k](const Vec3& p) {
+      const double r = norm3(p);
+      const double slope = r > 0 ? k / r : std::numeric_limits<double>::quiet_NaN();
+      return graph_jacobian({slope * p[0], slope * p[1], slope * p[2]});
+    };
     s.chart = info.chart;
     default_volume(s, 4000);
   } else if (name == "expr" || name == "surfaces") {
@@ -294,8 +337,8 @@ BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
   // Level L has 20 * 4^L triangles: 8 is already 1.3 million, and larger levels overflow.
   require(r.sphere_subdivisions >= -1 && r.sphere_subdivisions <= 8,
           "sphere_subdivisions must be in [0, 8], got " + std::to_string(r.sphere_subdivisions));
-  require(r.max_refine_passes >= 0, "max_refine_passes must be >= 0, got " +
-                                        std::to_string(r.max_refine_passes));
+  require(r.max_refine_passes >= 0,
+          "max_refine_passes must be >= 0, got " + std::to_string(r.max_refine_passes));
   require(r.min_dihedral >= 0 && r.min_dihedral < 30,
           "min_dihedral must be in [0, 30) degrees, got " + number(r.min_dihedral));
   return s;

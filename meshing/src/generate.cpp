@@ -516,6 +516,7 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
                std::to_string(mesh.tets.size()) + " tets");
       if (mesh.tets.size() == before) break;  // TetGen can do no more
     }
+    lift_vertex_frames(mesh, space.embedding);
     const std::vector<double> dev = tet_deviations(mesh, space.embedding);
     result.max_deviation = dev.empty() ? 0.0 : *std::max_element(dev.begin(), dev.end());
     if (by_deviation && result.max_deviation > res.tolerance)

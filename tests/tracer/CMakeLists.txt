@@ -17,6 +17,7 @@ spacemesh_tracer_test(test_opencl)
 spacemesh_tracer_test(test_blackhole)
 spacemesh_tracer_test(test_render)
 spacemesh_tracer_test(test_walk_bounds)
+spacemesh_tracer_test(test_smooth_walk)
 
 # The spacetrace executable end to end (JSON parsed, files written, exit codes 0/1/2).
 add_executable(test_spacetrace_cli test_spacetrace_cli.cpp)

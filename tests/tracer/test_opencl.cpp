@@ -97,6 +97,40 @@ TEST_P(OpenClAgainstCpu, DoubleKernelMatchesTheDoubleReference) {
   EXPECT_EQ(c.far_hits, 0u);
 }
 
+// The smooth model (walk_smooth.h) on the device against the host's builds of the same code:
+// bit-level agreement with the host's float build, and the float device within 1e-4 of the double
+// reference except, as for the flat walk, the odd ray that grazes an edge.
+TEST_P(OpenClAgainstCpu, SmoothFloatKernelMatchesTheFloatCpuBuild) {
+  const auto starts = rays();
+  const auto device =
+      make_opencl_walker(mesh(), 0, 0, Precision::kFloat, std::nullopt, GeodesicModel::kSmooth)
+          ->walk(starts, 20000);
+  const auto host =
+      make_cpu_walker(mesh(), Precision::kFloat, 0, GeodesicModel::kSmooth)->walk(starts, 20000);
+  const Comparison c = compare(mesh(), device, host, 1e-4);
+  std::printf(
+      "%s smooth float OpenCL vs float CPU: %zu status mismatches, %zu far hits, max %.3g\n",
+      GetParam().c_str(), c.status_mismatches, c.far_hits, c.max_distance);
+  EXPECT_EQ(c.status_mismatches, 0u);
+  EXPECT_EQ(c.far_hits, 0u);
+}
+
+TEST_P(OpenClAgainstCpu, SmoothFloatKernelMatchesTheDoubleReferenceExceptNearEdges) {
+  const auto starts = rays();
+  const auto device =
+      make_opencl_walker(mesh(), 0, 0, Precision::kFloat, std::nullopt, GeodesicModel::kSmooth)
+          ->walk(starts, 20000);
+  const auto reference =
+      make_cpu_walker(mesh(), Precision::kDouble, 0, GeodesicModel::kSmooth)->walk(starts, 20000);
+  const Comparison c = compare(mesh(), device, reference, 1e-4);
+  std::printf(
+      "%s smooth float OpenCL vs double CPU: %zu status mismatches, %zu far hits, max "
+      "%.3g\n",
+      GetParam().c_str(), c.status_mismatches, c.far_hits, c.max_distance);
+  EXPECT_LE(c.status_mismatches, starts.size() / 500);
+  EXPECT_LE(c.far_hits, starts.size() / 500);
+}
+
 INSTANTIATE_TEST_SUITE_P(Spaces, OpenClAgainstCpu, ::testing::Values("blackhole", "wormhole"));
 
 TEST(OpenCl, BadDeviceIndicesAreUsageErrors) {

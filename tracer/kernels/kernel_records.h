@@ -4,10 +4,12 @@
 #pragma once
 
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
-#include "spacemesh/util/parallel.h"
 #include "spacemesh/tracer/bases.h"
+#include "spacemesh/tracer/smooth.h"
+#include "spacemesh/util/parallel.h"
 
 namespace spacemesh {
 // The kernel's per-base records (walk.h's sm_base, in either precision) from the packed bases:
@@ -32,6 +34,25 @@ std::vector<Base> make_kernel_bases(const std::vector<PackedBase>& packed) {
     const bool inside = b.cpair >= 0 && static_cast<size_t>(b.cpair) < packed.size();
     k.k_ratio = inside ? static_cast<R>(b.k / packed[static_cast<size_t>(b.cpair)].k) : R(0);
     k.cpair = b.cpair;
+  });
+  return out;
+}
+
+// The kernel's per-tet smooth records (walk_smooth.h's sm_tet_smooth, in either precision) from
+// the double records, rounded once.
+template <typename Smooth>
+std::vector<Smooth> make_kernel_smooth(const std::vector<SmoothTet>& records) {
+  using R = std::remove_reference_t<decltype(Smooth{}.normal[0])>;
+  std::vector<Smooth> out(records.size());
+  parallel_for(records.size(), [&](size_t n) {
+    const SmoothTet& r = records[n];
+    Smooth& k = out[n];
+    for (int i = 0; i < 4; ++i) {
+      k.normal[i] = static_cast<R>(r.normal[i]);
+      k.hinge_cos[i] = static_cast<R>(r.hinge_cos[i]);
+      k.hinge_sin[i] = static_cast<R>(r.hinge_sin[i]);
+    }
+    for (int i = 0; i < 16; ++i) k.tangent[i] = static_cast<R>(r.tangent[i]);
   });
   return out;
 }

@@ -4,6 +4,7 @@
  * source; with SPACEMESH_KERNEL_DIR set, the host passes -I <dir> instead. */
 #include "walk_common.h"
 #include "walk.h"
+#include "walk_smooth.h"
 
 /* One work-item per ray. */
 __kernel void sm_walk_rays(__global const sm_base* bases, __global const int* face_boundary,
@@ -24,4 +25,23 @@ __kernel void sm_layout(__global int* out) {
   out[2] = (int)sizeof(sm_ray_hit);
   out[3] = (int)((__private char*)&b.cpair - (__private char*)&b);
   out[4] = (int)((__private char*)&hit.steps - (__private char*)&hit);
+}
+
+/* One work-item per ray in a geodesic model (SM_GEODESIC_*, walk_smooth.h). */
+__kernel void sm_walk_rays_model(__global const sm_base* bases,
+                                 __global const sm_tet_smooth* smooth,
+                                 __global const int* face_boundary, const int base_count,
+                                 __global const sm_ray_start* starts, __global sm_ray_hit* hits,
+                                 const int ray_count, const int max_steps, const int model) {
+  const int id = (int)get_global_id(0);
+  if (id >= ray_count) return;
+  hits[id] = sm_walk_ray_model(bases, smooth, face_boundary, base_count, starts[id], max_steps,
+                               model);
+}
+
+/* The smooth records' layout, checked by the host like sm_layout's. */
+__kernel void sm_layout_smooth(__global int* out) {
+  sm_tet_smooth s;
+  out[0] = (int)sizeof(sm_tet_smooth);
+  out[1] = (int)((__private char*)&s.hinge_sin[0] - (__private char*)&s);
 }

@@ -5,18 +5,21 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+
 #include "kernel_records.h"
 #include "walk_common.h"
 
 namespace spacemesh::kernel_double {
 #define SM_REAL double
 #include "walk.h"
+#include "walk_smooth.h"
 #undef SM_REAL
 }  // namespace spacemesh::kernel_double
 
 namespace spacemesh::kernel_float {
 #define SM_REAL float
 #include "walk.h"
+#include "walk_smooth.h"
 #undef SM_REAL
 }  // namespace spacemesh::kernel_float
 
@@ -35,4 +38,10 @@ static_assert(sizeof(kernel_float::sm_ray_hit) == 40, "sm_ray_hit<float> layout"
 static_assert(offsetof(kernel_float::sm_ray_hit, steps) == 32, "sm_ray_hit<float> layout");
 static_assert(sizeof(kernel_double::sm_ray_hit) == 56, "sm_ray_hit<double> layout");
 static_assert(offsetof(kernel_double::sm_ray_hit, steps) == 48, "sm_ray_hit<double> layout");
+static_assert(sizeof(kernel_double::sm_tet_smooth) == 224, "sm_tet_smooth<double> layout");
+static_assert(offsetof(kernel_double::sm_tet_smooth, hinge_sin) == 192,
+              "sm_tet_smooth<double> layout");
+static_assert(sizeof(kernel_float::sm_tet_smooth) == 112, "sm_tet_smooth<float> layout");
+static_assert(offsetof(kernel_float::sm_tet_smooth, hinge_sin) == 96,
+              "sm_tet_smooth<float> layout");
 }  // namespace spacemesh

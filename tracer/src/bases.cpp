@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "spacemesh/meshing/embedding.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/parallel.h"
 #include "walk_host.h"
@@ -138,6 +139,15 @@ PackedMesh pack_bases(const SpaceMesh& mesh) {
       if (vertex < 0 || static_cast<size_t>(vertex) >= mesh.chart.size())
         throw Error("space-mesh tet " + describe_tet(tet) + " names vertex " +
                     std::to_string(vertex) + ", out of range");
+
+  // The smooth space at the vertices: the definition's where it came with the mesh, else normals
+  // estimated from the mesh (and no Jacobians: the launch is then affine).
+  if (mesh.vertex_normals.size() == mesh.chart.size())
+    packed.vertex_normals = mesh.vertex_normals;
+  else
+    packed.vertex_normals = estimate_vertex_normals(mesh);
+  if (mesh.vertex_jacobians.size() == mesh.chart.size())
+    packed.vertex_jacobians = mesh.vertex_jacobians;
 
   const auto& links = canonical_links();
   // Tets are independent (each writes only its own 12 bases), so they are packed in parallel;

@@ -27,8 +27,9 @@ std::string format(const Vec3& p) {
 // The affine chart map of a tet in the frame of base slot `slot`: chart point = a + M (u,v,w).
 struct ChartFrame {
   Eigen::Vector3d origin;
-  Eigen::Matrix3d edges;   // columns b-a, c-a, e-a in the chart
-  Eigen::Matrix3d metric;  // Gram matrix of the same edges in R^4
+  Eigen::Matrix3d edges;           // columns b-a, c-a, e-a in the chart
+  Eigen::Matrix3d metric;          // Gram matrix of the same edges in R^4
+  Eigen::Matrix<double, 4, 3> r4;  // the same edges in R^4
 };
 
 ChartFrame chart_frame(const PackedMesh& mesh, int32_t tet, int slot) {
@@ -43,7 +44,39 @@ ChartFrame chart_frame(const PackedMesh& mesh, int32_t tet, int slot) {
     r4.col(n) = to_eigen(mesh.embedding[t[others[n]]]) - to_eigen(mesh.embedding[t[v.a]]);
   }
   f.metric = r4.transpose() * r4;
+  f.r4 = r4;
   return f;
+}
+
+// The smooth launch at a point of a tet: J (4x3) interpolated from the vertex Jacobians, and the
+// map from chart vectors to barycentric directions of the start slot that takes J v and projects
+// it orthogonally onto the tet's 3-plane, (E^T E)^-1 E^T J v with E the slot's R^4 edges.
+struct SmoothLaunch {
+  Eigen::Matrix<double, 4, 3> jacobian;
+  Eigen::Matrix3d chart_to_barycentric;
+};
+
+std::optional<SmoothLaunch> smooth_launch(const PackedMesh& mesh, const PointLocation& where,
+                                          const ChartFrame& frame) {
+  if (!smooth_launch_available(mesh, where.tet)) return std::nullopt;
+  SmoothLaunch s;
+  s.jacobian.setZero();
+  const Tet& tet = mesh.tets[where.tet];
+  for (int k = 0; k < 4; ++k)
+    for (int axis = 0; axis < 3; ++axis)
+      for (int c = 0; c < 4; ++c)
+        s.jacobian(c, axis) += where.weights[k] * mesh.vertex_jacobians[tet[k]][axis][c];
+  s.chart_to_barycentric = frame.metric.ldlt().solve(frame.r4.transpose() * s.jacobian);
+  if (!s.chart_to_barycentric.allFinite()) return std::nullopt;
+  return s;
+}
+
+void require_usable_vector(const Vec3& vector, const char* what) {
+  const Eigen::Vector3d v = to_eigen(vector);
+  if (!v.allFinite())
+    throw Error(std::string(what) + " " + format(vector) + " is not finite", ErrorKind::kUsage);
+  if (v.norm() == 0)
+    throw Error(std::string(what) + " must not be the zero vector", ErrorKind::kUsage);
 }
 
 double metric_dot(const Eigen::Matrix3d& g, const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
@@ -167,12 +200,30 @@ RayStart start_at(const PointLocation& where) {
 
 }  // namespace
 
+bool smooth_launch_available(const PackedMesh& mesh, int32_t tet) {
+  if (!has_vertex_jacobians(mesh)) return false;
+  for (int32_t v : mesh.tets[tet])
+    for (const Vec4& column : mesh.vertex_jacobians[v])
+      for (double x : column)
+        if (!std::isfinite(x)) return false;
+  return true;
+}
+
 std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& locator,
-                                  const Vec3& from, const Vec3& direction, const char* what) {
+                                  const Vec3& from, const Vec3& direction, const char* what,
+                                  LaunchModel launch) {
   const auto where = locator.locate(from);
   if (!where) return std::nullopt;
   const ChartFrame frame = chart_frame(mesh, where->tet, kStartSlot);
-  Eigen::Vector3d d = chart_to_barycentric(frame, direction, what);
+  std::optional<SmoothLaunch> smooth;
+  if (launch == LaunchModel::kSmooth) smooth = smooth_launch(mesh, *where, frame);
+  Eigen::Vector3d d;
+  if (smooth) {
+    require_usable_vector(direction, what);
+    d = smooth->chart_to_barycentric * to_eigen(direction);
+  } else {
+    d = chart_to_barycentric(frame, direction, what);
+  }
   d /= std::sqrt(metric_dot(frame.metric, d, d));
   RayStart start = start_at(*where);
   start.direction = {d[0], d[1], d[2]};
@@ -214,6 +265,34 @@ Camera::Camera(const PackedMesh& mesh, const PointLocator& locator, const Camera
   forward_ = {f[0], f[1], f[2]};
   up_ = {u[0], u[1], u[2]};
   right_ = {r[0], r[1], r[2]};
+  if (spec.launch == LaunchModel::kSmooth) {
+    if (const auto smooth = smooth_launch(mesh, *where, frame)) {
+      // Gram-Schmidt of the chart vectors in the smooth metric J^T J, then each mapped to the
+      // barycentric direction of its projected exact tangent (linear, so per pixel the same
+      // combination of the three as in the affine camera).
+      const Eigen::Matrix3d gs = smooth->jacobian.transpose() * smooth->jacobian;
+      const Eigen::Vector3d look_chart = to_eigen(spec.look);
+      const Eigen::Vector3d up_chart = to_eigen(spec.up);
+      const Eigen::Vector3d fc = look_chart / std::sqrt(metric_dot(gs, look_chart, look_chart));
+      Eigen::Vector3d uc = up_chart - metric_dot(gs, up_chart, fc) * fc;
+      const double uc_norm = std::sqrt(metric_dot(gs, uc, uc));
+      if (!(uc_norm > 1e-9 * std::sqrt(metric_dot(gs, up_chart, up_chart))))
+        throw Error("--look " + format(spec.look) + " and --up " + format(spec.up) +
+                        " are parallel in the space's metric; the camera has no up direction",
+                    ErrorKind::kUsage);
+      uc /= uc_norm;
+      Eigen::Vector3d rc =
+          chart_cross - metric_dot(gs, chart_cross, fc) * fc - metric_dot(gs, chart_cross, uc) * uc;
+      rc /= std::sqrt(metric_dot(gs, rc, rc));
+      const Eigen::Vector3d fb = smooth->chart_to_barycentric * fc;
+      const Eigen::Vector3d ub = smooth->chart_to_barycentric * uc;
+      const Eigen::Vector3d rb = smooth->chart_to_barycentric * rc;
+      forward_ = {fb[0], fb[1], fb[2]};
+      up_ = {ub[0], ub[1], ub[2]};
+      right_ = {rb[0], rb[1], rb[2]};
+      launch_ = LaunchModel::kSmooth;
+    }
+  }
   tan_half_fov_ = std::tan(spec.fov_degrees * M_PI / 360.0);
   start_ = start_at(*where);
   // Normalising each pixel's direction needs the metric; keep it with the start.
@@ -282,7 +361,8 @@ double frame_memory_bytes(int width, int height, double bytes_per_pixel_extra) {
   const double pixels = static_cast<double>(width) * static_cast<double>(height);
   // The hits, the walk order, the RGB image; one chunk of rays and its hits besides.
   const double per_pixel = sizeof(RayHit) + sizeof(uint32_t) + 3 + bytes_per_pixel_extra;
-  const double chunk = static_cast<double>(size_t{1} << 16) * (sizeof(RayStart) + 2 * sizeof(RayHit));
+  const double chunk =
+      static_cast<double>(size_t{1} << 16) * (sizeof(RayStart) + 2 * sizeof(RayHit));
   return pixels * per_pixel + chunk;
 }
 

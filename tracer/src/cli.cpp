@@ -31,6 +31,53 @@ std::optional<Precision> precision_of(const std::string& text) {
   return parse_precision(text);
 }
 
+// The geodesic and launch models a command runs with: as asked, else smooth where the mesh has
+// what the smooth model needs (vertex normals; Jacobians for the launch), else flat/affine with
+// a notice. Asking for smooth geodesics on a mesh without normals is an error.
+struct Models {
+  GeodesicModel geodesics = GeodesicModel::kFlat;
+  LaunchModel launch = LaunchModel::kAffine;
+};
+
+// Parsed before the mesh is loaded, so that a bad name fails fast.
+struct ModelRequest {
+  std::optional<GeodesicModel> geodesics;
+  std::optional<LaunchModel> launch;
+};
+ModelRequest parse_models(const std::string& geodesics, const std::string& launch) {
+  ModelRequest r;
+  if (!geodesics.empty()) r.geodesics = parse_geodesic_model(geodesics, "--geodesics");
+  if (!launch.empty()) r.launch = parse_launch_model(launch, "--launch");
+  return r;
+}
+
+Models choose_models(const PackedMesh& mesh, const std::string& source, const ModelRequest& request,
+                     std::ostream& log) {
+  Models m;
+  const bool normals = has_vertex_normals(mesh);
+  if (request.geodesics) {
+    m.geodesics = *request.geodesics;
+    if (m.geodesics != GeodesicModel::kFlat && !normals)
+      throw Error(source + ": --geodesics " + geodesic_model_name(m.geodesics) +
+                  " needs vertex normals, and this mesh has none (an older .bases file?); use "
+                  "--geodesics flat");
+  } else if (normals) {
+    m.geodesics = GeodesicModel::kSmooth;
+  } else {
+    log << "spacetrace: " << source
+        << " carries no vertex normals (an older .bases file?); walking flat geodesics\n";
+  }
+  const bool jacobians = has_vertex_jacobians(mesh);
+  const LaunchModel asked = request.launch.value_or(LaunchModel::kSmooth);
+  if (asked == LaunchModel::kSmooth && jacobians) {
+    m.launch = LaunchModel::kSmooth;
+  } else if (asked == LaunchModel::kSmooth && request.launch) {
+    log << "spacetrace: " << source
+        << " carries no vertex Jacobians; launching along the start tet's affine map\n";
+  }
+  return m;
+}
+
 void check_max_steps(int max_steps) {
   if (max_steps < 1)
     throw Error("--max-steps must be at least 1, got " + std::to_string(max_steps),
@@ -141,6 +188,7 @@ void run_render(const RenderCommand& command, std::ostream& log) {
   spec.width = size.width;
   spec.height = size.height;
   const std::optional<Precision> precision = precision_of(command.precision);
+  const ModelRequest request = parse_models(command.geodesics, command.launch);
   // Refused before the mesh is loaded or anything per pixel is allocated.
   const uint64_t memory_limit = command.max_memory.empty()
                                     ? default_memory_limit()
@@ -151,13 +199,17 @@ void run_render(const RenderCommand& command, std::ostream& log) {
                  "use a smaller --size");
 
   const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const Models models = choose_models(mesh, command.mesh, request, log);
+  spec.launch = models.launch;
   const PointLocator locator(mesh);
   const Camera camera(mesh, locator, spec);
-  auto walker = make_walker(mesh, command.device, precision, [&log](const std::string& notice) {
-    log << "spacetrace: " << notice << "\n";
-  });
+  auto walker = make_walker(
+      mesh, command.device, precision,
+      [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
+      models.geodesics);
   log << "spacetrace: rendering " << size.width << "x" << size.height << " on "
-      << walker->description() << " (geodesics of a spatial slice, not light in spacetime)\n";
+      << walker->description() << ", " << launch_model_name(camera.launch())
+      << " launch (geodesics of a spatial slice, not light in spacetime)\n";
   const auto start = std::chrono::steady_clock::now();
   FrameOptions frame;
   frame.max_steps = command.max_steps;
@@ -189,6 +241,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
     throw Error("ray needs --from X,Y,Z and --dir DX,DY,DZ (or --rays FILE --json)",
                 ErrorKind::kUsage);
   const std::optional<Precision> precision = precision_of(command.precision);
+  const ModelRequest request = parse_models(command.geodesics, command.launch);
 
   // Parse all input before the (possibly slow) mesh load, so bad input fails fast.
   std::vector<std::pair<Vec3, Vec3>> requests;
@@ -225,20 +278,22 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
   }
 
   const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const Models models = choose_models(mesh, command.mesh, request, log);
   const PointLocator locator(mesh);
   std::vector<RayStart> starts;
   std::vector<int> start_of(requests.size(), -1);  // index into starts, or -1 for outside/zero
   for (size_t n = 0; n < requests.size(); ++n) {
     const Vec3& d = requests[n].second;
     if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;  // reported as degenerate
-    if (auto ray = chart_ray(mesh, locator, requests[n].first, d)) {
+    if (auto ray = chart_ray(mesh, locator, requests[n].first, d, "--dir", models.launch)) {
       start_of[n] = static_cast<int>(starts.size());
       starts.push_back(*ray);
     }
   }
-  auto walker = make_walker(mesh, command.device, precision, [&log](const std::string& notice) {
-    log << "spacetrace: " << notice << "\n";
-  });
+  auto walker = make_walker(
+      mesh, command.device, precision,
+      [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
+      models.geodesics);
   const std::vector<RayHit> hits = walker->walk(
       starts, command.max_steps, many ? progress_printer(log, "traced") : ProgressCallback{});
   for (size_t n = 0; n < requests.size(); ++n) {
@@ -264,11 +319,13 @@ void run_path(const PathCommand& command, std::ostream& log) {
   check_max_steps(command.max_steps);
   const Vec3 from = parse_vec3(command.from, "--from");
   const Vec3 dir = parse_vec3(command.dir, "--dir");
+  const ModelRequest request = parse_models(command.geodesics, command.launch);
   const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const Models models = choose_models(mesh, command.mesh, request, log);
   const PointLocator locator(mesh);
-  const auto ray = chart_ray(mesh, locator, from, dir);
+  const auto ray = chart_ray(mesh, locator, from, dir, "--dir", models.launch);
   if (!ray) throw Error("--from " + command.from + " is outside the mesh (chart coordinates)");
-  const TracedPath path = trace_path(mesh, *ray, command.max_steps);
+  const TracedPath path = trace_path(mesh, *ray, command.max_steps, models.geodesics);
   GeodesicPolyline line;
   for (const PathPoint& p : path.points) {
     line.chart.push_back(chart_point(mesh, p.base, p.position));

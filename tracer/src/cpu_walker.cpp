@@ -5,8 +5,8 @@
 #include <thread>
 
 #include "kernel_buffers.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 
@@ -35,8 +35,12 @@ namespace {
 template <typename Kernel>
 class CpuWalker : public Walker {
  public:
-  CpuWalker(const PackedMesh& mesh, unsigned threads, const char* precision_name)
+  CpuWalker(const PackedMesh& mesh, unsigned threads, const char* precision_name,
+            GeodesicModel model)
       : bases_(kernel_bases<Kernel>(mesh)),
+        smooth_(model == GeodesicModel::kFlat ? std::vector<typename Kernel::sm_tet_smooth>{}
+                                              : kernel_smooth<Kernel>(mesh)),
+        model_(model),
         face_boundary_(mesh.face_boundary),
         threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
         precision_name_(precision_name) {}
@@ -57,8 +61,12 @@ class CpuWalker : public Walker {
         const size_t last = std::min(rays.size(), first + kChunk);
         for (size_t n = first; n < last; ++n) {
           const auto start = to_kernel_start<Kernel>(rays[n]);
-          const auto hit = Kernel::sm_walk_ray(bases_.data(), face_boundary_.data(), base_count,
-                                               start, max_steps);
+          const auto hit =
+              model_ == GeodesicModel::kFlat
+                  ? Kernel::sm_walk_ray(bases_.data(), face_boundary_.data(), base_count, start,
+                                        max_steps)
+                  : Kernel::sm_walk_ray_model(bases_.data(), smooth_.data(), face_boundary_.data(),
+                                              base_count, start, max_steps, kernel_model(model_));
           hits[n] = from_kernel_hit(hit);
         }
         const size_t now = done.fetch_add(last - first) + (last - first);
@@ -77,11 +85,13 @@ class CpuWalker : public Walker {
 
   std::string description() const override {
     return std::string("CPU reference (") + precision_name_ + ", " + std::to_string(threads_) +
-           " threads)";
+           " threads" + model_suffix(model_) + ")";
   }
 
  private:
   std::vector<typename Kernel::sm_base> bases_;
+  std::vector<typename Kernel::sm_tet_smooth> smooth_;  // empty for the flat model
+  GeodesicModel model_;
   std::vector<int32_t> face_boundary_;
   unsigned threads_;
   const char* precision_name_;
@@ -90,15 +100,18 @@ class CpuWalker : public Walker {
 }  // namespace
 
 std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh, Precision precision,
-                                        unsigned threads) {
+                                        unsigned threads, GeodesicModel geodesics) {
   if (precision == Precision::kFloat)
-    return std::make_unique<CpuWalker<KernelFloat>>(mesh, threads, "float");
-  return std::make_unique<CpuWalker<KernelDouble>>(mesh, threads, "double");
+    return std::make_unique<CpuWalker<KernelFloat>>(mesh, threads, "float", geodesics);
+  return std::make_unique<CpuWalker<KernelDouble>>(mesh, threads, "double", geodesics);
 }
 
-TracedPath trace_path(const PackedMesh& mesh, const RayStart& ray, int32_t max_steps) {
+TracedPath trace_path(const PackedMesh& mesh, const RayStart& ray, int32_t max_steps,
+                      GeodesicModel geodesics) {
   using K = KernelDouble;
   const std::vector<K::sm_base> bases = kernel_bases<K>(mesh);
+  const std::vector<K::sm_tet_smooth> smooth =
+      geodesics == GeodesicModel::kFlat ? std::vector<K::sm_tet_smooth>{} : kernel_smooth<K>(mesh);
   TracedPath path;
   K::sm_ray state;
   K::sm_ray_init(&state, to_kernel_start<K>(ray), static_cast<int32_t>(bases.size()));
@@ -111,7 +124,11 @@ TracedPath trace_path(const PackedMesh& mesh, const RayStart& ray, int32_t max_s
       state.status = SM_STATUS_MAX_STEPS;
       break;
     }
-    K::sm_walk_step(bases.data(), mesh.face_boundary.data(), &state);
+    if (geodesics == GeodesicModel::kFlat)
+      K::sm_walk_step(bases.data(), mesh.face_boundary.data(), &state);
+    else
+      K::sm_walk_step_smooth(bases.data(), smooth.data(), mesh.face_boundary.data(), &state,
+                             kernel_model(geodesics));
     if (state.status != SM_STATUS_DEGENERATE) record();
   }
   path.hit = from_kernel_hit(K::sm_ray_result(&state));

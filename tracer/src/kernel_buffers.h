@@ -2,9 +2,11 @@
 // host instantiation of walk.h (double or float).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "spacemesh/tracer/bases.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
 #include "walk_host.h"
 
@@ -29,6 +31,17 @@ namespace spacemesh {
       NS::sm_walk_step(bases, face_boundary, ray);                                              \
     }                                                                                           \
     static sm_ray_hit sm_ray_result(const sm_ray* ray) { return NS::sm_ray_result(ray); }       \
+    using sm_tet_smooth = NS::sm_tet_smooth;                                                    \
+    static sm_ray_hit sm_walk_ray_model(const sm_base* bases, const sm_tet_smooth* smooth,      \
+                                        const int32_t* face_boundary, int32_t base_count,       \
+                                        sm_ray_start start, int32_t max_steps, int32_t model) { \
+      return NS::sm_walk_ray_model(bases, smooth, face_boundary, base_count, start, max_steps,  \
+                                   model);                                                      \
+    }                                                                                           \
+    static void sm_walk_step_smooth(const sm_base* bases, const sm_tet_smooth* smooth,          \
+                                    const int32_t* face_boundary, sm_ray* ray, int32_t model) { \
+      NS::sm_walk_step_smooth(bases, smooth, face_boundary, ray, model);                        \
+    }                                                                                           \
   };
 SPACEMESH_KERNEL_TRAITS(KernelDouble, kernel_double, double)
 SPACEMESH_KERNEL_TRAITS(KernelFloat, kernel_float, float)
@@ -37,6 +50,30 @@ SPACEMESH_KERNEL_TRAITS(KernelFloat, kernel_float, float)
 template <typename K>
 std::vector<typename K::sm_base> kernel_bases(const PackedMesh& mesh) {
   return make_kernel_bases<typename K::sm_base>(mesh.bases);
+}
+
+template <typename K>
+std::vector<typename K::sm_tet_smooth> kernel_smooth(const PackedMesh& mesh) {
+  return make_kernel_smooth<typename K::sm_tet_smooth>(smooth_tets(mesh));
+}
+
+// The kernel's model code (walk_smooth.h's SM_GEODESIC_*).
+inline int32_t kernel_model(GeodesicModel model) {
+  switch (model) {
+    case GeodesicModel::kFlat:
+      return SM_GEODESIC_FLAT;
+    case GeodesicModel::kSmooth:
+      return SM_GEODESIC_SMOOTH;
+    case GeodesicModel::kSmoothUnlifted:
+      return SM_GEODESIC_SMOOTH_UNLIFTED;
+  }
+  return SM_GEODESIC_FLAT;
+}
+
+// A walker description's note of its model: nothing for the flat walk, ", smooth geodesics" etc.
+inline std::string model_suffix(GeodesicModel model) {
+  if (model == GeodesicModel::kFlat) return "";
+  return std::string(", ") + geodesic_model_name(model) + " geodesics";
 }
 
 template <typename K>

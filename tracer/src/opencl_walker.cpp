@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "kernel_buffers.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 namespace {
@@ -74,8 +74,12 @@ template <typename K>
 class OpenClWalker : public Walker {
  public:
   OpenClWalker(const PackedMesh& mesh, cl_platform_id platform, cl_device_id device,
-               const std::string& device_name, bool use_double, size_t work_group_size)
-      : device_name_(device_name), use_double_(use_double), local_size_(work_group_size) {
+               const std::string& device_name, bool use_double, size_t work_group_size,
+               GeodesicModel model)
+      : device_name_(device_name),
+        use_double_(use_double),
+        local_size_(work_group_size),
+        model_(model) {
     cl_int status = CL_SUCCESS;
     const cl_context_properties properties[] = {
         CL_CONTEXT_PLATFORM, reinterpret_cast<cl_context_properties>(platform), 0};
@@ -84,9 +88,18 @@ class OpenClWalker : public Walker {
     queue_ = clCreateCommandQueue(context_, device, 0, &status);
     check(status, "clCreateCommandQueue");
     build_program(device);
-    walk_kernel_ = clCreateKernel(program_, "sm_walk_rays", &status);
-    check(status, "clCreateKernel(sm_walk_rays)");
+    const char* entry = model == GeodesicModel::kFlat ? "sm_walk_rays" : "sm_walk_rays_model";
+    walk_kernel_ = clCreateKernel(program_, entry, &status);
+    check(status, (std::string("clCreateKernel(") + entry + ")").c_str());
     check_layout();
+    if (model != GeodesicModel::kFlat) {
+      check_smooth_layout();
+      const auto smooth = kernel_smooth<K>(mesh);
+      smooth_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                               smooth.size() * sizeof(smooth[0]),
+                               const_cast<void*>(static_cast<const void*>(smooth.data())), &status);
+      check(status, "clCreateBuffer(smooth)");
+    }
 
     const auto bases = kernel_bases<K>(mesh);
     base_count_ = static_cast<cl_int>(bases.size());
@@ -104,6 +117,7 @@ class OpenClWalker : public Walker {
   ~OpenClWalker() override {
     if (bases_) clReleaseMemObject(bases_);
     if (face_boundary_) clReleaseMemObject(face_boundary_);
+    if (smooth_) clReleaseMemObject(smooth_);
     if (walk_kernel_) clReleaseKernel(walk_kernel_);
     if (program_) clReleaseProgram(program_);
     if (queue_) clReleaseCommandQueue(queue_);
@@ -131,13 +145,18 @@ class OpenClWalker : public Walker {
       check(status, "clCreateBuffer(hits)");
       const cl_int ray_count = static_cast<cl_int>(count);
       const cl_int steps = max_steps;
+      // The model entry takes the smooth records after the bases and the model code last.
+      const cl_uint shift = model_ == GeodesicModel::kFlat ? 0 : 1;
       status = clSetKernelArg(walk_kernel_, 0, sizeof(cl_mem), &bases_);
-      status |= clSetKernelArg(walk_kernel_, 1, sizeof(cl_mem), &face_boundary_);
-      status |= clSetKernelArg(walk_kernel_, 2, sizeof(cl_int), &base_count_);
-      status |= clSetKernelArg(walk_kernel_, 3, sizeof(cl_mem), &start_buffer);
-      status |= clSetKernelArg(walk_kernel_, 4, sizeof(cl_mem), &hit_buffer);
-      status |= clSetKernelArg(walk_kernel_, 5, sizeof(cl_int), &ray_count);
-      status |= clSetKernelArg(walk_kernel_, 6, sizeof(cl_int), &steps);
+      if (shift) status |= clSetKernelArg(walk_kernel_, 1, sizeof(cl_mem), &smooth_);
+      status |= clSetKernelArg(walk_kernel_, 1 + shift, sizeof(cl_mem), &face_boundary_);
+      status |= clSetKernelArg(walk_kernel_, 2 + shift, sizeof(cl_int), &base_count_);
+      status |= clSetKernelArg(walk_kernel_, 3 + shift, sizeof(cl_mem), &start_buffer);
+      status |= clSetKernelArg(walk_kernel_, 4 + shift, sizeof(cl_mem), &hit_buffer);
+      status |= clSetKernelArg(walk_kernel_, 5 + shift, sizeof(cl_int), &ray_count);
+      status |= clSetKernelArg(walk_kernel_, 6 + shift, sizeof(cl_int), &steps);
+      const cl_int model_code = kernel_model(model_);
+      if (shift) status |= clSetKernelArg(walk_kernel_, 8, sizeof(cl_int), &model_code);
       // A work-group size of 0 leaves the choice to the implementation; with one, the global
       // size is rounded up to a whole number of groups (the kernel skips ids >= ray_count).
       const size_t local = local_size_;
@@ -158,7 +177,8 @@ class OpenClWalker : public Walker {
   }
 
   std::string description() const override {
-    return "OpenCL " + device_name_ + " (" + (use_double_ ? "double" : "float") + ")";
+    return "OpenCL " + device_name_ + " (" + (use_double_ ? "double" : "float") +
+           model_suffix(model_) + ")";
   }
 
  private:
@@ -222,6 +242,36 @@ class OpenClWalker : public Walker {
                     std::to_string(expected[n]) + " bytes)");
   }
 
+  // The smooth records must be laid out on the device as on the host, too.
+  void check_smooth_layout() {
+    cl_int status = CL_SUCCESS;
+    cl_kernel layout = clCreateKernel(program_, "sm_layout_smooth", &status);
+    check(status, "clCreateKernel(sm_layout_smooth)");
+    cl_mem out = clCreateBuffer(context_, CL_MEM_WRITE_ONLY, 2 * sizeof(cl_int), nullptr, &status);
+    check(status, "clCreateBuffer(layout)");
+    cl_int sizes[2] = {0, 0};
+    const size_t one = 1;
+    status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
+    if (status == CL_SUCCESS)
+      status =
+          clEnqueueNDRangeKernel(queue_, layout, 1, nullptr, &one, nullptr, 0, nullptr, nullptr);
+    if (status == CL_SUCCESS)
+      status =
+          clEnqueueReadBuffer(queue_, out, CL_TRUE, 0, sizeof sizes, sizes, 0, nullptr, nullptr);
+    clReleaseMemObject(out);
+    clReleaseKernel(layout);
+    check(status, "running sm_layout_smooth");
+    const cl_int expected[2] = {
+        static_cast<cl_int>(sizeof(typename K::sm_tet_smooth)),
+        static_cast<cl_int>(offsetof(typename K::sm_tet_smooth, hinge_sin))};
+    for (int n = 0; n < 2; ++n)
+      if (sizes[n] != expected[n])
+        throw Error("OpenCL: device " + device_name_ +
+                    " lays out the smooth records differently from the host (field " +
+                    std::to_string(n) + ": " + std::to_string(sizes[n]) + " vs " +
+                    std::to_string(expected[n]) + " bytes)");
+  }
+
   std::string device_name_;
   bool use_double_;
   cl_context context_ = nullptr;
@@ -230,8 +280,10 @@ class OpenClWalker : public Walker {
   cl_kernel walk_kernel_ = nullptr;
   cl_mem bases_ = nullptr;
   cl_mem face_boundary_ = nullptr;
+  cl_mem smooth_ = nullptr;
   cl_int base_count_ = 0;
   size_t local_size_ = 0;
+  GeodesicModel model_ = GeodesicModel::kFlat;
 };
 
 }  // namespace
@@ -252,7 +304,8 @@ std::vector<OpenClDeviceInfo> list_opencl_devices() {
 
 std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform, int device,
                                            Precision precision,
-                                           std::optional<size_t> work_group_size) {
+                                           std::optional<size_t> work_group_size,
+                                           GeodesicModel geodesics) {
   const auto platform_ids = platforms();
   if (platform_ids.empty()) throw Error("OpenCL: no OpenCL platform is installed");
   if (platform < 0 || static_cast<size_t>(platform) >= platform_ids.size())
@@ -281,31 +334,33 @@ std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform,
     if (!device_has_fp64(id))
       throw Error("OpenCL: device " + name + " has no cl_khr_fp64; use --precision float");
     return std::make_unique<OpenClWalker<KernelDouble>>(mesh, platform_ids[platform], id, name,
-                                                        true, local);
+                                                        true, local, geodesics);
   }
   return std::make_unique<OpenClWalker<KernelFloat>>(mesh, platform_ids[platform], id, name, false,
-                                                     local);
+                                                     local, geodesics);
 }
 
 std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const std::string& device_spec,
                                     std::optional<Precision> precision,
-                                    const std::function<void(const std::string&)>& notice) {
+                                    const std::function<void(const std::string&)>& notice,
+                                    GeodesicModel geodesics) {
   const Precision cpu_precision = precision.value_or(Precision::kDouble);
   const Precision device_precision = precision.value_or(Precision::kFloat);
-  if (device_spec == "cpu") return make_cpu_walker(mesh, cpu_precision);
+  if (device_spec == "cpu") return make_cpu_walker(mesh, cpu_precision, 0, geodesics);
   if (device_spec == "auto") {
     if (list_opencl_devices().empty()) {
       if (notice) notice("no OpenCL device found; using the CPU reference");
-      return make_cpu_walker(mesh, cpu_precision);
+      return make_cpu_walker(mesh, cpu_precision, 0, geodesics);
     }
-    return make_opencl_walker(mesh, 0, 0, device_precision);
+    return make_opencl_walker(mesh, 0, 0, device_precision, std::nullopt, geodesics);
   }
-  if (device_spec == "opencl") return make_opencl_walker(mesh, 0, 0, device_precision);
+  if (device_spec == "opencl")
+    return make_opencl_walker(mesh, 0, 0, device_precision, std::nullopt, geodesics);
   if (device_spec.rfind("opencl:", 0) == 0) {
     int platform = -1, device = -1;
     char trailing = 0;
     if (std::sscanf(device_spec.c_str() + 7, "%d:%d%c", &platform, &device, &trailing) == 2)
-      return make_opencl_walker(mesh, platform, device, device_precision);
+      return make_opencl_walker(mesh, platform, device, device_precision, std::nullopt, geodesics);
   }
   throw Error("--device must be auto, cpu, opencl or opencl:P:D, not '" + device_spec + "'",
               ErrorKind::kUsage);

@@ -15,6 +15,8 @@ struct FidelityCommand {
   bool quick = false;       // the ctest's coarse series (seconds, not minutes)
   bool opencl = true;       // false: skip the OpenCL path even if a platform exists
   bool json = false;        // print the JSON instead of the markdown table
+  bool models = true;       // also the smooth-launch and smooth-geodesic engines
+  int picture_width = 160, picture_height = 120;  // the picture row (0 x 0: none; --quick: 80x60)
   // Files updated: the generated part of the markdown (between the fidelity markers, the rest
   // of the file is kept) and the JSON copy. Empty: write nothing.
   std::string markdown = "docs/fidelity.md";

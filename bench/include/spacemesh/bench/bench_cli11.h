@@ -33,6 +33,13 @@ inline BenchApps add_bench_subcommands(CLI::App& parent, BenchCommand& bench,
   apps.fidelity->add_flag("--quick", fidelity.quick, "coarse series only");
   apps.fidelity->add_flag("!--no-opencl", fidelity.opencl, "skip OpenCL");
   apps.fidelity->add_flag("--json", fidelity.json, "print the JSON instead of the table");
+  apps.fidelity->add_flag("!--no-models", fidelity.models,
+                          "flat geodesics with the affine launch only (no smooth engines)");
+  apps.fidelity->add_option("--picture-width", fidelity.picture_width,
+                            "picture row width (0: no picture row)")
+      ->capture_default_str();
+  apps.fidelity->add_option("--picture-height", fidelity.picture_height, "picture row height")
+      ->capture_default_str();
   apps.fidelity->add_option("--markdown", fidelity.markdown, "markdown file to update ('' = none)")
       ->capture_default_str();
   apps.fidelity->add_option("--json-file", fidelity.json_file, "JSON copy ('' = none)")

@@ -24,6 +24,10 @@ struct FidelityOptions {
   bool opencl = true;              // also walk on the first OpenCL device, in float
   bool cpu_float = true;           // also the CPU reference in float (what OpenCL computes)
   unsigned threads = 0;            // CPU walker threads; 0 = all
+  bool models = true;              // also the smooth-launch and smooth-geodesic engines
+  // The picture row: a pinhole view from a fixed eye per space, every pixel against its exact
+  // geodesic; 0 x 0 skips it.
+  int picture_width = 160, picture_height = 120;
   std::function<void(const std::string&)> progress;  // one line per mesh
 };
 
@@ -47,8 +51,27 @@ struct ErrorStats {
   double direction_median = -1, direction_p95 = -1;
   double length_median = 0, length_p95 = 0;  // |L_mesh - L_exact| / L_exact
   double near_position_median = 0;           // position error over the near-horizon rays only
+  double near_position_p95 = 0;
+  size_t near_rays = 0, near_mismatched = 0;
   double trace_seconds = 0;
+  // Observed order of position_median against the previous row (0 on a series' first row).
+  double order_position = 0;
+  // The picture row (engines that ran it): of the pixels whose exact geodesic leaves the space,
+  // the share whose exit point is within 0.1 and 0.5 degrees of the exact one (a pixel leaving
+  // through the other boundary counts as outside both), and how many left through the other one.
+  size_t picture_pixels = 0, picture_mismatched = 0;
+  double picture_within_0_1_deg = -1, picture_within_0_5_deg = -1;
 };
+
+// The engines of the model comparison, all CPU double on the same rays: geodesic model, launch,
+// and where the vertex normals come from. "cpu-double" is flat geodesics with the affine launch.
+struct FidelityEngine {
+  std::string name;
+  std::string geodesics;  // "flat" | "smooth" | "smooth-unlifted"
+  std::string launch;     // "affine" | "smooth"
+  bool estimated_normals = false;  // normals from the mesh (estimate_vertex_normals), not exact
+};
+const std::vector<FidelityEngine>& fidelity_model_engines();
 
 struct FidelityRow {
   std::string space;

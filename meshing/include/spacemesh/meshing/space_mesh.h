@@ -50,6 +50,11 @@ struct SpaceMesh {
   // Geometry, one entry per vertex.
   std::vector<Vec3> chart;      // coordinates in the chart that was tetrahedralized
   std::vector<Vec4> embedding;  // position in R^4
+  // The smooth space at each vertex, where its definition gives it (empty otherwise): the unit
+  // normal of the embedded hypersurface in R^4 and the embedding's Jacobian (the R^4 images of
+  // the chart axes x, y, z). Smooth geodesics and the smooth launch use them.
+  std::vector<Vec4> vertex_normals;
+  std::vector<std::array<Vec4, 3>> vertex_jacobians;
 
   // Connectivity.
   std::vector<Tet> tets;       // positively oriented in the chart (VTK convention)

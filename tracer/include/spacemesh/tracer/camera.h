@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "spacemesh/tracer/bases.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
 
 namespace spacemesh {
@@ -41,9 +42,17 @@ inline constexpr int kStartSlot = 0;
 // A ray from a chart point along a chart vector, normalised to unit R^4 length so that the walk
 // parameter is arc length. Returns nullopt if the point is outside the mesh; throws Error
 // (naming `what`) for a zero or non-finite vector.
+// With LaunchModel::kSmooth and Jacobians at the start tet's vertices, the direction is the exact
+// tangent J(p) v projected orthogonally onto the start tet (smooth.h); otherwise the tet's affine
+// image of v.
 std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& locator,
                                   const Vec3& from, const Vec3& direction,
-                                  const char* what = "--dir");
+                                  const char* what = "--dir",
+                                  LaunchModel launch = LaunchModel::kAffine);
+
+// Whether a smooth launch is possible from tet `tet`: the mesh has Jacobians and all four of the
+// tet's are finite.
+bool smooth_launch_available(const PackedMesh& mesh, int32_t tet);
 
 struct CameraSpec {
   Vec3 eye{0, 0, 0};
@@ -52,6 +61,10 @@ struct CameraSpec {
   double fov_degrees = 60;  // horizontal
   int width = 640;
   int height = 480;
+  // kSmooth: the frame is made orthonormal in the smooth metric J^T J at the eye and each pixel's
+  // chart direction launched along its exact tangent (chart_ray); kAffine, or an eye tet without
+  // Jacobians: the eye tet's affine map and R^4 metric.
+  LaunchModel launch = LaunchModel::kAffine;
 };
 
 // A pinhole camera: pixel (x, y) (x right, y down, centres at +0.5) looks along
@@ -67,6 +80,7 @@ class Camera {
   int width() const { return spec_.width; }
   int height() const { return spec_.height; }
   int32_t eye_tet() const { return start_.base / kBasesPerTet; }
+  LaunchModel launch() const { return launch_; }  // the launch in effect (see CameraSpec)
 
  private:
   CameraSpec spec_;
@@ -74,6 +88,7 @@ class Camera {
   std::array<double, 3> forward_{}, right_{}, up_{};  // barycentric, unit in the R^4 metric
   std::array<double, 9> metric_{};  // R^4 Gram matrix of the eye base's edges, row-major
   double tan_half_fov_ = 0;
+  LaunchModel launch_ = LaunchModel::kAffine;
 };
 
 // The pixel order a frame is walked in: kFrameTile x kFrameTile tiles, row-major inside a tile

@@ -25,8 +25,10 @@ struct RenderCommand {
   std::string hits;  // optional .exr
   int max_steps = kDefaultMaxSteps;
   std::string device = "auto";
-  std::string precision;  // empty: float on OpenCL, double on the CPU
+  std::string precision;   // empty: float on OpenCL, double on the CPU
   std::string max_memory;  // "4G"; empty: $SPACEMESH_MAX_MEMORY, else half the RAM
+  std::string geodesics;   // flat | smooth | smooth-unlifted; empty: smooth where the mesh can
+  std::string launch;      // affine | smooth; empty: smooth where the mesh has Jacobians
 };
 void run_render(const RenderCommand& command, std::ostream& log);
 
@@ -38,6 +40,7 @@ struct RayCommand {
   int max_steps = kDefaultMaxSteps;
   std::string device = "cpu";
   std::string precision;
+  std::string geodesics, launch;  // as in RenderCommand
 };
 void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log);
 
@@ -46,6 +49,7 @@ struct PathCommand {
   std::string from, dir;
   std::string output;
   int max_steps = kDefaultMaxSteps;
+  std::string geodesics, launch;  // as in RenderCommand
 };
 void run_path(const PathCommand& command, std::ostream& log);
 

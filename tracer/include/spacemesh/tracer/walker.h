@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "spacemesh/tracer/bases.h"
+#include "spacemesh/tracer/smooth.h"
 
 namespace spacemesh {
 
@@ -58,7 +59,8 @@ class Walker {
 // The CPU reference; threads = 0 means all hardware threads.
 std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh,
                                         Precision precision = Precision::kDouble,
-                                        unsigned threads = 0);
+                                        unsigned threads = 0,
+                                        GeodesicModel geodesics = GeodesicModel::kFlat);
 
 struct OpenClDeviceInfo {
   int platform = 0;
@@ -79,14 +81,16 @@ std::vector<OpenClDeviceInfo> list_opencl_devices();
 inline constexpr size_t kDefaultWorkGroupSize = 0;
 std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform, int device,
                                            Precision precision = Precision::kFloat,
-                                           std::optional<size_t> work_group_size = std::nullopt);
+                                           std::optional<size_t> work_group_size = std::nullopt,
+                                           GeodesicModel geodesics = GeodesicModel::kFlat);
 
 // --device auto|cpu|opencl[:P:D]. auto takes the first OpenCL device, else the CPU reference
 // and calls `notice` to say so. Without a precision the CPU reference runs in double and OpenCL
 // in float.
 std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const std::string& device_spec,
                                     std::optional<Precision> precision,
-                                    const std::function<void(const std::string&)>& notice);
+                                    const std::function<void(const std::string&)>& notice,
+                                    GeodesicModel geodesics = GeodesicModel::kFlat);
 
 // One ray, recording every face crossing: points[0] is the start, the last the end.
 struct PathPoint {
@@ -98,6 +102,7 @@ struct TracedPath {
   RayHit hit;
   std::vector<PathPoint> points;
 };
-TracedPath trace_path(const PackedMesh& mesh, const RayStart& ray, int32_t max_steps);
+TracedPath trace_path(const PackedMesh& mesh, const RayStart& ray, int32_t max_steps,
+                      GeodesicModel geodesics = GeodesicModel::kFlat);
 
 }  // namespace spacemesh

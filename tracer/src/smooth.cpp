@@ -1,0 +1,123 @@
+#include "spacemesh/tracer/smooth.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "spacemesh/meshing/embedding.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/parallel.h"
+
+namespace spacemesh {
+
+GeodesicModel parse_geodesic_model(const std::string& text, const std::string& parameter) {
+  if (text == "flat") return GeodesicModel::kFlat;
+  if (text == "smooth") return GeodesicModel::kSmooth;
+  if (text == "smooth-unlifted") return GeodesicModel::kSmoothUnlifted;
+  throw Error(parameter + " must be flat, smooth or smooth-unlifted, not '" + text + "'",
+              ErrorKind::kUsage);
+}
+
+LaunchModel parse_launch_model(const std::string& text, const std::string& parameter) {
+  if (text == "affine") return LaunchModel::kAffine;
+  if (text == "smooth") return LaunchModel::kSmooth;
+  throw Error(parameter + " must be affine or smooth, not '" + text + "'", ErrorKind::kUsage);
+}
+
+const char* geodesic_model_name(GeodesicModel model) {
+  switch (model) {
+    case GeodesicModel::kFlat:
+      return "flat";
+    case GeodesicModel::kSmooth:
+      return "smooth";
+    case GeodesicModel::kSmoothUnlifted:
+      return "smooth-unlifted";
+  }
+  return "flat";
+}
+
+const char* launch_model_name(LaunchModel model) {
+  return model == LaunchModel::kSmooth ? "smooth" : "affine";
+}
+
+namespace {
+
+bool finite(const Vec4& v) {
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && std::isfinite(v[3]);
+}
+
+Eigen::Vector4d to_eigen(const Vec4& p) {
+  return {p[0], p[1], p[2], p[3]};
+}
+
+// The component of x orthogonal to the plane spanned by the orthonormal f1, f2.
+Eigen::Vector4d off_plane(const Eigen::Vector4d& x, const Eigen::Vector4d& f1,
+                          const Eigen::Vector4d& f2) {
+  return x - x.dot(f1) * f1 - x.dot(f2) * f2;
+}
+
+}  // namespace
+
+bool has_vertex_normals(const PackedMesh& mesh) {
+  if (mesh.vertex_normals.size() != mesh.vertex_count()) return false;
+  for (const Vec4& n : mesh.vertex_normals)
+    if (finite(n)) return true;
+  return false;
+}
+
+bool has_vertex_jacobians(const PackedMesh& mesh) {
+  return !mesh.vertex_jacobians.empty() && mesh.vertex_jacobians.size() == mesh.vertex_count();
+}
+
+Vec4 tet_facet_normal(const PackedMesh& mesh, int32_t tet) {
+  const Tet& v = mesh.tets[tet];
+  return normalized(facet_normal_unnormalized(mesh.embedding[v[0]], mesh.embedding[v[1]],
+                                              mesh.embedding[v[2]], mesh.embedding[v[3]]));
+}
+
+std::vector<SmoothTet> smooth_tets(const PackedMesh& mesh) {
+  std::vector<SmoothTet> out(mesh.tet_count());
+  if (mesh.vertex_normals.size() != mesh.vertex_count()) return out;
+  parallel_for(mesh.tet_count(), [&](size_t t) {
+    const Tet& tet = mesh.tets[t];
+    Eigen::Vector4d corner[4];
+    for (int k = 0; k < 4; ++k) corner[k] = to_eigen(mesh.embedding[tet[k]]);
+    Eigen::Matrix<double, 4, 3> edges;
+    for (int k = 0; k < 3; ++k) edges.col(k) = corner[k + 1] - corner[0];
+    const Eigen::Vector4d facet = to_eigen(tet_facet_normal(mesh, static_cast<int32_t>(t)));
+    const Eigen::Matrix3d gram = edges.transpose() * edges;
+    const Eigen::LDLT<Eigen::Matrix3d> solver(gram);
+    SmoothTet record;
+    for (int i = 0; i < 4; ++i) {
+      const Vec4& n = mesh.vertex_normals[tet[i]];
+      const double along = finite(n) ? to_eigen(n).dot(facet) : 0.0;
+      if (!(along > kMinNormalAlignment)) return;  // the record stays flat
+      record.normal[i] = along;
+      // The tangential part as weight changes at vertices 1..3, and at 0 what keeps the sum 0.
+      const Eigen::Vector3d weights =
+          solver.solve(edges.transpose() * (to_eigen(n) - along * facet));
+      record.tangent[4 * 0 + i] = -weights.sum();
+      for (int j = 1; j < 4; ++j) record.tangent[4 * j + i] = weights[j - 1];
+    }
+    for (int face = 0; face < 4; ++face) {
+      const int32_t cpair = mesh.bases[t * kBasesPerTet + 3 * face].cpair;
+      if (cpair < 0) continue;
+      const Eigen::Vector4d q0 = corner[kTetFaceVertices[face][0]];
+      const Eigen::Vector4d f1 = (corner[kTetFaceVertices[face][1]] - q0).normalized();
+      Eigen::Vector4d f2 = corner[kTetFaceVertices[face][2]] - q0;
+      f2 = (f2 - f2.dot(f1) * f1).normalized();
+      const Eigen::Vector4d outward = -off_plane(corner[face] - q0, f1, f2).normalized();
+      const int32_t other = cpair / kBasesPerTet;
+      const BaseVertices there = base_vertices(cpair % kBasesPerTet);
+      const Eigen::Vector4d apex = to_eigen(mesh.embedding[mesh.tets[other][there.e]]);
+      const Eigen::Vector4d rise = off_plane(apex - q0, f1, f2);
+      const double height = rise.norm();
+      const Eigen::Vector4d inward = rise / height;
+      record.hinge_cos[face] = outward.dot(inward);
+      record.hinge_sin[face] = facet.dot(inward) / height;
+    }
+    out[t] = record;
+  });
+  return out;
+}
+
+}  // namespace spacemesh
