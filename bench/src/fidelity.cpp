@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "bench_internal.h"
+#include "spacemesh/meshing/embedding.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/reference/radial_geodesic.h"
 #include "spacemesh/tracer/bases.h"
@@ -21,7 +22,6 @@
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/parallel.h"
-#include "spacemesh/meshing/embedding.h"
 #include "spacemesh/util/timing.h"
 #include "walk_host.h"
 
@@ -152,6 +152,9 @@ Vec4 base_direction(const PackedMesh& packed, int32_t base, const double d[3]) {
 struct KernelExit {
   bool ok = false;
   Vec4 direction{};
+  int32_t base = -1;
+  int32_t boundary = -1;
+  std::array<double, 3> position{}, barycentric_direction{};
 };
 std::vector<KernelExit> kernel_exit_directions(const PackedMesh& packed,
                                                const std::vector<std::optional<RayStart>>& starts,
@@ -181,12 +184,36 @@ std::vector<KernelExit> kernel_exit_directions(const PackedMesh& packed,
     }
     if (ray.status != SM_STATUS_BOUNDARY) continue;
     const double d[3] = {ray.dir.u, ray.dir.v, ray.dir.w};
-    out[n] = {true, base_direction(packed, ray.base, d)};
+    out[n] = {true,         base_direction(packed, ray.base, d), ray.base,
+              ray.boundary, {ray.pos.u, ray.pos.v, ray.pos.w},   {ray.dir.u, ray.dir.v, ray.dir.w}};
   }
   return out;
 }
 
 constexpr int32_t kMaxSteps = 200000;
+
+// The mesh's boundary is polyhedral, its faces inside the true spheres, so a mesh ray stops
+// short of (outer) or past (inner) the sphere where the exact geodesic ends; at 1e5 tets that
+// alone moves the exit by ~1e-3 rad for an oblique exit. The exit point moved along the ray's
+// exit direction (in the chart) onto the true sphere removes that boundary error and leaves the
+// walk's.
+Vec3 exit_on_true_sphere(const PackedMesh& packed, const KernelExit& exit, double radius) {
+  const Vec3 p = chart_point(packed, exit.base, exit.position);
+  const BaseVertices v = base_vertices(exit.base % kBasesPerTet);
+  const Tet& tet = packed.tets[exit.base / kBasesPerTet];
+  const int others[3] = {v.b, v.c, v.e};
+  Vec3 d{0, 0, 0};
+  for (int k = 0; k < 3; ++k)
+    d = add(d, scale(sub(packed.chart[tet[others[k]]], packed.chart[tet[v.a]]),
+                     exit.barycentric_direction[k]));
+  // |p + t d| = radius, the root nearest t = 0.
+  const double a = dot(d, d), b = dot(p, d), c = dot(p, p) - radius * radius;
+  const double disc = b * b - a * c;
+  if (!(a > 0) || !(disc >= 0)) return p;
+  const double root = std::sqrt(disc);
+  const double t1 = (-b + root) / a, t2 = (-b - root) / a;
+  return add(p, scale(d, std::abs(t1) < std::abs(t2) ? t1 : t2));
+}
 
 // The chart vector whose smooth R^4 image is closest to the mesh ray's first R^4 direction D:
 // the least-squares v = g^-1 J^T D with J = [I; f' rhat^T] and g^-1 = I - f'^2/(1+f'^2) rhat
@@ -209,9 +236,10 @@ Vec3 matched_chart_direction(const ref::RadialProfile& profile, const PackedMesh
 ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
                    const std::vector<ref::ExitResult>& exact,
                    const std::vector<std::optional<RayStart>>& starts,
-                   const std::vector<RayHit>& hits, const std::vector<KernelExit>* directions) {
+                   const std::vector<RayHit>& hits, const std::vector<KernelExit>* directions,
+                   const ref::RadialSpace* radial = nullptr) {
   ErrorStats s;
-  std::vector<double> pos, dir, len, near_pos;
+  std::vector<double> pos, dir, len, near_pos, sphere_pos;
   size_t hit_index = 0;
   s.near_mismatched = 0;
   for (size_t n = 0; n < rays.size(); ++n) {
@@ -232,6 +260,12 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
     const Vec3 p = chart_point(packed, h.base, h.position);
     const double e_pos = angle3(p, exact[n].point);
     pos.push_back(e_pos);
+    if (radial && directions && (*directions)[n].ok) {
+      const double radius =
+          exact[n].boundary == ref::ExitBoundary::kOuter ? radial->r_out : radial->r_in;
+      sphere_pos.push_back(
+          angle3(exit_on_true_sphere(packed, (*directions)[n], radius), exact[n].point));
+    }
     if (rays[n].near) near_pos.push_back(e_pos);
     len.push_back(std::abs(h.length - exact[n].length) / exact[n].length);
     if (directions && (*directions)[n].ok)
@@ -244,6 +278,7 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
   s.length_p95 = quantile(len, 0.95);
   s.near_position_median = quantile(near_pos, 0.5);
   s.near_position_p95 = quantile(near_pos, 0.95);
+  if (!sphere_pos.empty()) s.sphere_position_median = quantile(sphere_pos, 0.5);
   s.near_rays = near_pos.size();
   if (directions) {
     s.direction_median = quantile(dir, 0.5);
@@ -300,34 +335,44 @@ Picture exact_picture(const std::string& space, const ref::RadialSpace& radial, 
   return p;
 }
 
-// Renders the picture's view with `walker` (through the Camera, as `spacetrace render` does) and
-// scores every pixel against its exact exit.
-void picture_stats(const PackedMesh& packed, const PointLocator& locator, const Picture& picture,
-                   LaunchModel launch, Walker& walker, ErrorStats& s) {
+// Renders the picture's view (through the Camera, as `spacetrace render` does, walked by the
+// double kernel of `model`) and scores every pixel against its exact exit: by the exit point on
+// the mesh boundary, and by that point moved onto the true sphere (exit_on_true_sphere).
+void picture_stats(const PackedMesh& packed, const PointLocator& locator,
+                   const ref::RadialSpace& radial, const Picture& picture, LaunchModel launch,
+                   GeodesicModel model, ErrorStats& s) {
   CameraSpec spec = picture.camera;
   spec.launch = launch;
   const Camera camera(packed, locator, spec);
-  const std::vector<RayHit> hits = walker.walk(camera.all_rays(), kMaxSteps);
-  size_t within_small = 0, within_large = 0;
+  std::vector<std::optional<RayStart>> rays;
+  for (const RayStart& r : camera.all_rays()) rays.push_back(r);
+  const std::vector<KernelExit> exits = kernel_exit_directions(packed, rays, kMaxSteps, model);
+  size_t within[2][2] = {{0, 0}, {0, 0}};
   s.picture_pixels = 0;
   s.picture_mismatched = 0;
-  for (size_t n = 0; n < hits.size(); ++n) {
+  for (size_t n = 0; n < exits.size(); ++n) {
     const ref::ExitResult& exact = picture.exact[n];
     if (exact.boundary == ref::ExitBoundary::kNoExit) continue;
     ++s.picture_pixels;
-    if (hits[n].status != RayStatus::kBoundary) continue;
-    if (hits[n].boundary_id != static_cast<int32_t>(exact.boundary)) {
+    if (!exits[n].ok) continue;
+    if (exits[n].boundary != static_cast<int32_t>(exact.boundary)) {
       ++s.picture_mismatched;
       continue;
     }
-    const double degrees =
-        angle3(chart_point(packed, hits[n].base, hits[n].position), exact.point) * 180 / M_PI;
-    within_small += degrees <= 0.1;
-    within_large += degrees <= 0.5;
+    const double radius = exact.boundary == ref::ExitBoundary::kOuter ? radial.r_out : radial.r_in;
+    const Vec3 points[2] = {chart_point(packed, exits[n].base, exits[n].position),
+                            exit_on_true_sphere(packed, exits[n], radius)};
+    for (int k = 0; k < 2; ++k) {
+      const double degrees = angle3(points[k], exact.point) * 180 / M_PI;
+      within[k][0] += degrees <= 0.1;
+      within[k][1] += degrees <= 0.5;
+    }
   }
   const double pixels = static_cast<double>(std::max<size_t>(1, s.picture_pixels));
-  s.picture_within_0_1_deg = static_cast<double>(within_small) / pixels;
-  s.picture_within_0_5_deg = static_cast<double>(within_large) / pixels;
+  s.picture_within_0_1_deg = static_cast<double>(within[0][0]) / pixels;
+  s.picture_within_0_5_deg = static_cast<double>(within[0][1]) / pixels;
+  s.picture_sphere_within_0_1_deg = static_cast<double>(within[1][0]) / pixels;
+  s.picture_sphere_within_0_5_deg = static_cast<double>(within[1][1]) / pixels;
 }
 
 double order(double e_prev, double e, size_t n_prev, size_t n) {
@@ -368,9 +413,9 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
     exact.reserve(rays.size());
     for (const StudyRay& r : rays) exact.push_back(ref::exact_exit(radial, r.start, r.direction));
     const bool with_picture = options.picture_width > 0 && options.picture_height > 0;
-    const Picture picture = with_picture ? exact_picture(space, radial, options.picture_width,
-                                                         options.picture_height)
-                                         : Picture{};
+    const Picture picture =
+        with_picture ? exact_picture(space, radial, options.picture_width, options.picture_height)
+                     : Picture{};
 
     for (const std::string series : {"uniform", "tolerance"}) {
       const auto& given = series == std::string("uniform") ? options.uniform : options.tolerance;
@@ -424,7 +469,7 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
           auto t = std::chrono::steady_clock::now();
           const std::vector<RayHit> hits = cpu->walk(walk_rays, kMaxSteps);
           const double secs = seconds_since(t);
-          row.engines["cpu-double"] = compare(packed, rays, exact, starts, hits, &dirs);
+          row.engines["cpu-double"] = compare(packed, rays, exact, starts, hits, &dirs, &radial);
           row.engines["cpu-double"].trace_seconds = secs;
           // The same hits against exact geodesics started along the mesh's own first direction.
           std::vector<ref::ExitResult> matched(rays.size());
@@ -437,15 +482,15 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
           row.engines["cpu-double-matched-start"] =
               compare(packed, rays, matched, starts, hits, &dirs);
           if (with_picture)
-            picture_stats(packed, locator, picture, LaunchModel::kAffine, *cpu,
-                          row.engines["cpu-double"]);
+            picture_stats(packed, locator, radial, picture, LaunchModel::kAffine,
+                          GeodesicModel::kFlat, row.engines["cpu-double"]);
         }
         if (options.models) {
           std::vector<std::optional<RayStart>> smooth_starts;
           std::vector<RayStart> smooth_walk_rays;
           for (const StudyRay& r : rays) {
-            smooth_starts.push_back(
-                chart_ray(packed, locator, r.start, r.direction, "direction", LaunchModel::kSmooth));
+            smooth_starts.push_back(chart_ray(packed, locator, r.start, r.direction, "direction",
+                                              LaunchModel::kSmooth));
             if (smooth_starts.back()) smooth_walk_rays.push_back(*smooth_starts.back());
           }
           std::optional<PackedMesh> estimated;
@@ -470,9 +515,9 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
             const double secs = seconds_since(t);
             const std::vector<KernelExit> engine_dirs =
                 kernel_exit_directions(*mesh, engine_starts, kMaxSteps, model);
-            ErrorStats e = compare(*mesh, rays, exact, engine_starts, hits, &engine_dirs);
+            ErrorStats e = compare(*mesh, rays, exact, engine_starts, hits, &engine_dirs, &radial);
             e.trace_seconds = secs;
-            if (with_picture) picture_stats(*mesh, locator, picture, launch, *walker, e);
+            if (with_picture) picture_stats(*mesh, locator, radial, picture, launch, model, e);
             row.engines[engine.name] = e;
           }
         }
@@ -568,10 +613,11 @@ std::string fidelity_markdown(const FidelityTable& table) {
           "pinhole view from a fixed eye (see docs/tracer.md), the share of pixels within 0.1 "
           "and 0.5 degrees of the exact exit (wrong boundary = outside). p = observed order of "
           "the pos median.\n\n";
-    md << "| space | series | parameter | tets | engine | pos median | pos p95 | dir median | "
-          "near pos median | near pos p95 | p(pos) | mismatched | near mismatched | failed | "
-          "picture <= 0.1 deg | picture <= 0.5 deg | picture wrong boundary |\n";
-    md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    md << "| space | series | parameter | tets | engine | pos median | pos median, on sphere | "
+          "pos p95 | dir median | near pos median | near pos p95 | p(pos) | mismatched | near "
+          "mismatched | failed | picture <= 0.1 deg | picture <= 0.5 deg | on sphere <= 0.1 deg | "
+          "on sphere <= 0.5 deg | picture wrong boundary |\n";
+    md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const FidelityRow& r : table.rows)
       for (const FidelityEngine& engine : fidelity_model_engines()) {
         auto it = r.engines.find(engine.name);
@@ -580,12 +626,15 @@ std::string fidelity_markdown(const FidelityTable& table) {
         const bool pic = e.picture_within_0_1_deg >= 0;
         md << "| " << r.space << " | " << r.series << " | " << r.parameter << " | " << r.tets
            << " | " << engine.name << " | " << sci(e.position_median) << " | "
-           << sci(e.position_p95) << " | " << sci(e.direction_median) << " | "
-           << sci(e.near_position_median) << " | " << sci(e.near_position_p95) << " | "
+           << sci(e.sphere_position_median) << " | " << sci(e.position_p95) << " | "
+           << sci(e.direction_median) << " | " << sci(e.near_position_median) << " | "
+           << sci(e.near_position_p95) << " | "
            << (e.order_position != 0 ? fixed(e.order_position) : "") << " | " << e.mismatched
            << " | " << e.near_mismatched << " | " << e.failed << " | "
            << (pic ? fixed(100 * e.picture_within_0_1_deg, 1) + "%" : "-") << " | "
            << (pic ? fixed(100 * e.picture_within_0_5_deg, 1) + "%" : "-") << " | "
+           << (pic ? fixed(100 * e.picture_sphere_within_0_1_deg, 1) + "%" : "-") << " | "
+           << (pic ? fixed(100 * e.picture_sphere_within_0_5_deg, 1) + "%" : "-") << " | "
            << (pic ? std::to_string(e.picture_mismatched) : "-") << " |\n";
       }
   }
@@ -638,6 +687,7 @@ std::string fidelity_json(const FidelityTable& table) {
                        {"near_position_median_rad", e.near_position_median},
                        {"near_position_p95_rad", e.near_position_p95},
                        {"near_rays", e.near_rays},
+                       {"position_on_sphere_median_rad", e.sphere_position_median},
                        {"near_mismatched", e.near_mismatched},
                        {"order_position", e.order_position},
                        {"trace_seconds", e.trace_seconds}};
@@ -646,6 +696,8 @@ std::string fidelity_json(const FidelityTable& table) {
         s["picture_mismatched"] = e.picture_mismatched;
         s["picture_within_0_1_deg"] = e.picture_within_0_1_deg;
         s["picture_within_0_5_deg"] = e.picture_within_0_5_deg;
+        s["picture_on_sphere_within_0_1_deg"] = e.picture_sphere_within_0_1_deg;
+        s["picture_on_sphere_within_0_5_deg"] = e.picture_sphere_within_0_5_deg;
       }
       if (e.direction_median >= 0) {
         s["direction_median_rad"] = e.direction_median;

@@ -22,6 +22,8 @@ class Fidelity : public ::testing::Test {
   static void SetUpTestSuite() {
     bench::FidelityOptions o;
     o.rays = 300;
+    o.picture_width = 40;  // the picture row, small: the exact pixels cost a quadrature each
+    o.picture_height = 30;
     for (const std::string& s : o.spaces) {
       o.uniform[s] = bench::quick_uniform_series(s);
       o.tolerance[s] = {};
@@ -69,6 +71,34 @@ TEST_F(Fidelity, ErrorFallsWithRefinementAtOrderAboveOneHalf) {
     // Errors are real numbers of the right scale, not zeros from a comparison that never ran.
     EXPECT_GT(last.position_median, 1e-5);
     EXPECT_LT(last.position_median, 0.1);
+  }
+}
+
+// The smooth model on the same rays and meshes: at the finest quick mesh its median exit error is
+// less than half the flat walk's in both spaces, and it converges faster over the series; the
+// unlifted variant is worse than the lifted one.
+TEST_F(Fidelity, SmoothGeodesicsBeatTheFlatWalkOnTheSameRays) {
+  for (const std::string space : {"blackhole", "hypercone"}) {
+    SCOPED_TRACE(space);
+    const auto series = rows(space);
+    ASSERT_GE(series.size(), 4u);
+    const auto& last = series.back()->engines;
+    const auto& first = series.front()->engines;
+    const double flat = last.at("cpu-double").position_median;
+    const double smooth = last.at("smooth").position_median;
+    EXPECT_LT(smooth, flat / 2);
+    EXPECT_LT(smooth, last.at("smooth-unlifted").position_median);
+    EXPECT_GT(smooth, 1e-5);  // a real error, not a comparison that never ran
+    const double h_ratio = std::cbrt(static_cast<double>(series.back()->tets) /
+                                     static_cast<double>(series.front()->tets));
+    auto order = [&](const char* engine) {
+      return std::log(first.at(engine).position_median / last.at(engine).position_median) /
+             std::log(h_ratio);
+    };
+    EXPECT_GT(order("smooth"), order("cpu-double"));
+    // The picture row ran and counted pixels.
+    EXPECT_GT(last.at("smooth").picture_pixels, 1000u);
+    EXPECT_GE(last.at("smooth").picture_within_0_5_deg, 0.0);
   }
 }
 

@@ -161,7 +161,10 @@ SM_FUNC void sm_walk_step_smooth(const SM_GLOBAL sm_base* bases,
   const SM_REAL w = -crossed->k_ratio * s->hinge_cos[face] * d.w + normal_part * s->hinge_sin[face];
   const SM_REAL v = (c.v - cpair->j * w) * cpair->inv_h;
   const SM_REAL u = (-c.u - cpair->g * v - cpair->i * w) * cpair->inv_d;
-  d = sm_vec(u, v, w);
+  /* A ray that meets the face almost tangentially can be turned back across it by the
+   * projection (its normal part outweighs its tiny out-of-face part). The face is then crossed
+   * as the flat walk crosses it, unfolded, which keeps the ray going. */
+  d = w > (SM_REAL)0 ? sm_vec(u, v, w) : sm_direction_passage(crossed, cpair, d);
   ray->pos = sm_position_passage(p);
   ray->dir = d;
   ray->base = next_base;

@@ -1,6 +1,6 @@
 // Header-only CLI11 wiring of the bench subcommands, shared by spacemesh_bench and (once wired)
-// spacetrace: `bench [--json] [--quick] [--meshing-1m] [--no-opencl] [--markdown F] [--json-file F]`
-// and `bench fidelity [--rays N] [--seed S] [--quick] [--no-opencl] [--json] [--markdown F]
+// spacetrace: `bench [--json] [--quick] [--meshing-1m] [--no-opencl] [--markdown F] [--json-file
+// F]` and `bench fidelity [--rays N] [--seed S] [--quick] [--no-opencl] [--json] [--markdown F]
 // [--json-file F]`.
 #pragma once
 
@@ -35,8 +35,9 @@ inline BenchApps add_bench_subcommands(CLI::App& parent, BenchCommand& bench,
   apps.fidelity->add_flag("--json", fidelity.json, "print the JSON instead of the table");
   apps.fidelity->add_flag("!--no-models", fidelity.models,
                           "flat geodesics with the affine launch only (no smooth engines)");
-  apps.fidelity->add_option("--picture-width", fidelity.picture_width,
-                            "picture row width (0: no picture row)")
+  apps.fidelity
+      ->add_option("--picture-width", fidelity.picture_width,
+                   "picture row width (0: no picture row)")
       ->capture_default_str();
   apps.fidelity->add_option("--picture-height", fidelity.picture_height, "picture row height")
       ->capture_default_str();

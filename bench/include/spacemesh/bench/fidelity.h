@@ -18,13 +18,13 @@ struct FidelityOptions {
   // are Resolution::max_edge (R^4 edge bound), "tolerance" values Resolution::tolerance.
   std::map<std::string, std::vector<double>> uniform;
   std::map<std::string, std::vector<double>> tolerance;
-  int rays = 1000;                 // per space, the same set at every resolution
+  int rays = 1000;  // per space, the same set at every resolution
   uint64_t seed = 20240605;
-  double near_fraction = 0.3;      // share of rays aimed to graze the inner sphere (the horizon)
-  bool opencl = true;              // also walk on the first OpenCL device, in float
-  bool cpu_float = true;           // also the CPU reference in float (what OpenCL computes)
-  unsigned threads = 0;            // CPU walker threads; 0 = all
-  bool models = true;              // also the smooth-launch and smooth-geodesic engines
+  double near_fraction = 0.3;  // share of rays aimed to graze the inner sphere (the horizon)
+  bool opencl = true;          // also walk on the first OpenCL device, in float
+  bool cpu_float = true;       // also the CPU reference in float (what OpenCL computes)
+  unsigned threads = 0;        // CPU walker threads; 0 = all
+  bool models = true;          // also the smooth-launch and smooth-geodesic engines
   // The picture row: a pinhole view from a fixed eye per space, every pixel against its exact
   // geodesic; 0 x 0 skips it.
   int picture_width = 160, picture_height = 120;
@@ -61,22 +61,27 @@ struct ErrorStats {
   // through the other boundary counts as outside both), and how many left through the other one.
   size_t picture_pixels = 0, picture_mismatched = 0;
   double picture_within_0_1_deg = -1, picture_within_0_5_deg = -1;
+  // The same with the mesh exit point moved along the exit direction onto the true boundary
+  // sphere, which removes the polyhedral boundary's own error (the mesh's faces lie inside the
+  // spheres) and leaves the walk's.
+  double picture_sphere_within_0_1_deg = -1, picture_sphere_within_0_5_deg = -1;
+  double sphere_position_median = -1;  // position_median, likewise moved onto the sphere
 };
 
 // The engines of the model comparison, all CPU double on the same rays: geodesic model, launch,
 // and where the vertex normals come from. "cpu-double" is flat geodesics with the affine launch.
 struct FidelityEngine {
   std::string name;
-  std::string geodesics;  // "flat" | "smooth" | "smooth-unlifted"
-  std::string launch;     // "affine" | "smooth"
+  std::string geodesics;           // "flat" | "smooth" | "smooth-unlifted"
+  std::string launch;              // "affine" | "smooth"
   bool estimated_normals = false;  // normals from the mesh (estimate_vertex_normals), not exact
 };
 const std::vector<FidelityEngine>& fidelity_model_engines();
 
 struct FidelityRow {
   std::string space;
-  std::string series;     // "uniform" | "tolerance"
-  double parameter = 0;   // max_edge or tolerance
+  std::string series;    // "uniform" | "tolerance"
+  double parameter = 0;  // max_edge or tolerance
   size_t tets = 0, vertices = 0;
   double mesh_seconds = 0;
   double achieved_deviation = 0;  // GenerateResult::max_deviation
