@@ -168,8 +168,9 @@ std::vector<KernelExit> kernel_exit_directions(const PackedMesh& packed,
                              : model == GeodesicModel::kSmoothUnlifted ? SM_GEODESIC_SMOOTH_UNLIFTED
                                                                        : SM_GEODESIC_FLAT;
   std::vector<KernelExit> out(starts.size());
-  for (size_t n = 0; n < starts.size(); ++n) {
-    if (!starts[n]) continue;
+  // Rays are independent: walked on all cores.
+  parallel_for(starts.size(), [&](size_t n) {
+    if (!starts[n]) return;
     const RayStart& r = *starts[n];
     kd::sm_ray_start s{r.position[0],  r.position[1],  r.position[2], r.direction[0],
                        r.direction[1], r.direction[2], r.base,        0};
@@ -182,11 +183,11 @@ std::vector<KernelExit> kernel_exit_directions(const PackedMesh& packed,
         kd::sm_walk_step_smooth(bases.data(), smooth.data(), packed.face_boundary.data(), &ray,
                                 model_code);
     }
-    if (ray.status != SM_STATUS_BOUNDARY) continue;
+    if (ray.status != SM_STATUS_BOUNDARY) return;
     const double d[3] = {ray.dir.u, ray.dir.v, ray.dir.w};
     out[n] = {true,         base_direction(packed, ray.base, d), ray.base,
               ray.boundary, {ray.pos.u, ray.pos.v, ray.pos.w},   {ray.dir.u, ray.dir.v, ray.dir.w}};
-  }
+  });
   return out;
 }
 
@@ -496,6 +497,8 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
           std::optional<PackedMesh> estimated;
           for (const FidelityEngine& engine : fidelity_model_engines()) {
             if (engine.name == "cpu-double") continue;  // measured above
+            if (!options.variants && engine.name != "smooth" && engine.name != "flat-smooth-launch")
+              continue;
             const GeodesicModel model = parse_geodesic_model(engine.geodesics, "geodesics");
             const LaunchModel launch = parse_launch_model(engine.launch, "launch");
             const PackedMesh* mesh = &packed;

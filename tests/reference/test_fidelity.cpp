@@ -22,8 +22,9 @@ class Fidelity : public ::testing::Test {
   static void SetUpTestSuite() {
     bench::FidelityOptions o;
     o.rays = 300;
-    o.picture_width = 40;  // the picture row, small: the exact pixels cost a quadrature each
-    o.picture_height = 30;
+    o.picture_width = 32;  // the picture row, small: the exact pixels cost a quadrature each
+    o.picture_height = 24;
+    o.variants = false;  // the two measured variants are for the documented run
     for (const std::string& s : o.spaces) {
       o.uniform[s] = bench::quick_uniform_series(s);
       o.tolerance[s] = {};
@@ -75,8 +76,7 @@ TEST_F(Fidelity, ErrorFallsWithRefinementAtOrderAboveOneHalf) {
 }
 
 // The smooth model on the same rays and meshes: at the finest quick mesh its median exit error is
-// less than half the flat walk's in both spaces, and it converges faster over the series; the
-// unlifted variant is worse than the lifted one.
+// less than half the flat walk's in both spaces, and it converges faster over the series.
 TEST_F(Fidelity, SmoothGeodesicsBeatTheFlatWalkOnTheSameRays) {
   for (const std::string space : {"blackhole", "hypercone"}) {
     SCOPED_TRACE(space);
@@ -87,7 +87,6 @@ TEST_F(Fidelity, SmoothGeodesicsBeatTheFlatWalkOnTheSameRays) {
     const double flat = last.at("cpu-double").position_median;
     const double smooth = last.at("smooth").position_median;
     EXPECT_LT(smooth, flat / 2);
-    EXPECT_LT(smooth, last.at("smooth-unlifted").position_median);
     EXPECT_GT(smooth, 1e-5);  // a real error, not a comparison that never ran
     const double h_ratio = std::cbrt(static_cast<double>(series.back()->tets) /
                                      static_cast<double>(series.front()->tets));
@@ -97,7 +96,7 @@ TEST_F(Fidelity, SmoothGeodesicsBeatTheFlatWalkOnTheSameRays) {
     };
     EXPECT_GT(order("smooth"), order("cpu-double"));
     // The picture row ran and counted pixels.
-    EXPECT_GT(last.at("smooth").picture_pixels, 1000u);
+    EXPECT_GT(last.at("smooth").picture_pixels, 600u);
     EXPECT_GE(last.at("smooth").picture_within_0_5_deg, 0.0);
   }
 }

@@ -25,6 +25,8 @@ struct FidelityOptions {
   bool cpu_float = true;       // also the CPU reference in float (what OpenCL computes)
   unsigned threads = 0;        // CPU walker threads; 0 = all
   bool models = true;          // also the smooth-launch and smooth-geodesic engines
+  bool variants = true;        // with models: also the measured variants (smooth-unlifted,
+                               // smooth-estimated-normals)
   // The picture row: a pinhole view from a fixed eye per space, every pixel against its exact
   // geodesic; 0 x 0 skips it.
   int picture_width = 160, picture_height = 120;
