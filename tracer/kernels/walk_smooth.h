@@ -44,24 +44,19 @@ SM_CONSTANT SM_INT sm_slot_vertices[48] = {1, 2, 3, 0, 2, 3, 1, 0, 3, 1, 2, 0, 0
  * facet normal (returned) and its tangential part as a barycentric direction of the slot. */
 SM_FUNC SM_REAL sm_interpolated_normal(const SM_GLOBAL sm_tet_smooth* s, SM_INT slot, sm_vec3 p,
                                        sm_vec3* tangent) {
+  /* Read through the slot's vertex indices rather than scattering the weights into an indexed
+   * private array, which a GPU compiler would have to keep in memory. */
   const SM_INT va = sm_slot_vertices[4 * slot + 0];
   const SM_INT vb = sm_slot_vertices[4 * slot + 1];
   const SM_INT vc = sm_slot_vertices[4 * slot + 2];
   const SM_INT ve = sm_slot_vertices[4 * slot + 3];
-  SM_REAL weight[4];
-  weight[va] = (SM_REAL)1 - p.u - p.v - p.w;
-  weight[vb] = p.u;
-  weight[vc] = p.v;
-  weight[ve] = p.w;
-  SM_REAL along = (SM_REAL)0, du = (SM_REAL)0, dv = (SM_REAL)0, dw = (SM_REAL)0;
-  for (SM_INT i = 0; i < 4; ++i) {
-    along += weight[i] * s->normal[i];
-    du += weight[i] * s->tangent[4 * vb + i];
-    dv += weight[i] * s->tangent[4 * vc + i];
-    dw += weight[i] * s->tangent[4 * ve + i];
-  }
-  *tangent = sm_vec(du, dv, dw);
-  return along;
+  const SM_REAL wa = (SM_REAL)1 - p.u - p.v - p.w;
+  const SM_GLOBAL SM_REAL* t = s->tangent;
+  *tangent = sm_vec(
+      wa * t[4 * vb + va] + p.u * t[4 * vb + vb] + p.v * t[4 * vb + vc] + p.w * t[4 * vb + ve],
+      wa * t[4 * vc + va] + p.u * t[4 * vc + vb] + p.v * t[4 * vc + vc] + p.w * t[4 * vc + ve],
+      wa * t[4 * ve + va] + p.u * t[4 * ve + vb] + p.v * t[4 * ve + vc] + p.w * t[4 * ve + ve]);
+  return wa * s->normal[va] + p.u * s->normal[vb] + p.v * s->normal[vc] + p.w * s->normal[ve];
 }
 
 SM_FUNC SM_REAL sm_dot3(sm_vec3 x, sm_vec3 y) {
