@@ -15,42 +15,47 @@
 
 #include "bench_internal.h"
 #include "spacemesh/meshing/embedding.h"
+#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/reference/radial_geodesic.h"
-#include "spacemesh/tracer/bases.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/parallel.h"
 #include "spacemesh/util/timing.h"
-#include "walk_host.h"
 
 namespace spacemesh::bench {
 
 namespace ref = spacemesh::reference;
-namespace kd = spacemesh::kernel_double;
+
+namespace {
+
+// A series the registry (meshing's space table) states for a space, or an error naming it.
+std::vector<double> registered_series(const std::string& space, const char* kind,
+                                      std::vector<double> FidelityDefaults::*series) {
+  std::vector<double> values = space_info(space).fidelity.*series;
+  if (values.empty())
+    throw std::invalid_argument("fidelity: no " + std::string(kind) + " series for '" + space +
+                                "'");
+  return values;
+}
+
+}  // namespace
+
+std::vector<std::string> default_fidelity_spaces() {
+  return spaces_with_radial_reference();
+}
 
 std::vector<double> default_uniform_series(const std::string& space) {
-  // R^4 edge bounds; TetGen's sphere subdivision levels follow from them, so tet counts grow
-  // unevenly and the order is measured against tets^(-1/3), not against the bound.
-  // Chosen so the tet counts grow monotonically (some neighbouring bounds give coarser meshes).
-  if (space == "blackhole") return {5.0, 3.5, 1.8, 1.25, 0.9};
-  if (space == "hypercone") return {0.45, 0.3, 0.2, 0.16};
-  throw std::invalid_argument("fidelity: no default series for '" + space + "'");
+  return registered_series(space, "default", &FidelityDefaults::uniform_max_edges);
 }
 
 std::vector<double> default_tolerance_series(const std::string& space) {
-  if (space == "blackhole") return {0.3, 0.2, 0.15, 0.1};
-  if (space == "hypercone") return {0.03, 0.01, 0.003, 0.001};
-  throw std::invalid_argument("fidelity: no default series for '" + space + "'");
+  return registered_series(space, "default", &FidelityDefaults::tolerances);
 }
 
 std::vector<double> quick_uniform_series(const std::string& space) {
-  // Steps of 1.5x or more in tets^(1/3): with a few hundred rays the median's sampling noise is
-  // a few per cent, so finer steps than that could invert by chance.
-  if (space == "blackhole") return {10.0, 3.5, 1.8, 1.25};
-  if (space == "hypercone") return {0.6, 0.35, 0.25, 0.2};
-  throw std::invalid_argument("fidelity: no quick series for '" + space + "'");
+  return registered_series(space, "quick", &FidelityDefaults::quick_uniform_max_edges);
 }
 
 const std::vector<FidelityEngine>& fidelity_model_engines() {
@@ -133,80 +138,19 @@ double angle3(const Vec3& a, const Vec3& b) {
   return ref::angle_between(a, b);
 }
 
-// The R^4 vector of barycentric direction (du, dv, dw) in `base`: du (B-A) + dv (C-A) + dw (E-A).
-Vec4 base_direction(const PackedMesh& packed, int32_t base, const double d[3]) {
-  const BaseVertices v = base_vertices(base % kBasesPerTet);
-  const Tet& tet = packed.tets[base / kBasesPerTet];
-  const Vec4& a = packed.embedding[tet[v.a]];
-  const Vec4* others[3] = {&packed.embedding[tet[v.b]], &packed.embedding[tet[v.c]],
-                           &packed.embedding[tet[v.e]]};
-  Vec4 out{0, 0, 0, 0};
-  for (int k = 0; k < 3; ++k)
-    for (int c = 0; c < 4; ++c) out[c] += d[k] * ((*others[k])[c] - a[c]);
-  return out;
-}
-
-// The walk kernel in double, run here rather than through the Walker API because the study
-// also needs the final direction, which RayHit does not carry. It is the same code
-// (tracer/kernels/walk.h) that make_cpu_walker runs; the ctest checks the hits agree.
-struct KernelExit {
-  bool ok = false;
-  Vec4 direction{};
-  int32_t base = -1;
-  int32_t boundary = -1;
-  std::array<double, 3> position{}, barycentric_direction{};
-};
-std::vector<KernelExit> kernel_exit_directions(const PackedMesh& packed,
-                                               const std::vector<std::optional<RayStart>>& starts,
-                                               int32_t max_steps,
-                                               GeodesicModel model = GeodesicModel::kFlat) {
-  const std::vector<kd::sm_base> bases = make_kernel_bases<kd::sm_base>(packed.bases);
-  const std::vector<kd::sm_tet_smooth> smooth =
-      model == GeodesicModel::kFlat ? std::vector<kd::sm_tet_smooth>{}
-                                    : make_kernel_smooth<kd::sm_tet_smooth>(smooth_tets(packed));
-  const int32_t model_code = model == GeodesicModel::kSmooth           ? SM_GEODESIC_SMOOTH
-                             : model == GeodesicModel::kSmoothUnlifted ? SM_GEODESIC_SMOOTH_UNLIFTED
-                                                                       : SM_GEODESIC_FLAT;
-  std::vector<KernelExit> out(starts.size());
-  // Rays are independent: walked on all cores.
-  parallel_for(starts.size(), [&](size_t n) {
-    if (!starts[n]) return;
-    const RayStart& r = *starts[n];
-    kd::sm_ray_start s{r.position[0],  r.position[1],  r.position[2], r.direction[0],
-                       r.direction[1], r.direction[2], r.base,        0};
-    kd::sm_ray ray;
-    kd::sm_ray_init(&ray, s, static_cast<int32_t>(bases.size()));
-    while (ray.status == SM_STATUS_RUNNING && ray.steps < max_steps) {
-      if (model == GeodesicModel::kFlat)
-        kd::sm_walk_step(bases.data(), packed.face_boundary.data(), &ray);
-      else
-        kd::sm_walk_step_smooth(bases.data(), smooth.data(), packed.face_boundary.data(), &ray,
-                                model_code);
-    }
-    if (ray.status != SM_STATUS_BOUNDARY) return;
-    const double d[3] = {ray.dir.u, ray.dir.v, ray.dir.w};
-    out[n] = {true,         base_direction(packed, ray.base, d), ray.base,
-              ray.boundary, {ray.pos.u, ray.pos.v, ray.pos.w},   {ray.dir.u, ray.dir.v, ray.dir.w}};
-  });
-  return out;
-}
-
-constexpr int32_t kMaxSteps = 200000;
-
 // The mesh's boundary is polyhedral, its faces inside the true spheres, so a mesh ray stops
 // short of (outer) or past (inner) the sphere where the exact geodesic ends; at 1e5 tets that
 // alone moves the exit by ~1e-3 rad for an oblique exit. The exit point moved along the ray's
 // exit direction (in the chart) onto the true sphere removes that boundary error and leaves the
 // walk's.
-Vec3 exit_on_true_sphere(const PackedMesh& packed, const KernelExit& exit, double radius) {
+Vec3 exit_on_true_sphere(const PackedMesh& packed, const RayHit& exit, double radius) {
   const Vec3 p = chart_point(packed, exit.base, exit.position);
   const BaseVertices v = base_vertices(exit.base % kBasesPerTet);
   const Tet& tet = packed.tets[exit.base / kBasesPerTet];
   const int others[3] = {v.b, v.c, v.e};
   Vec3 d{0, 0, 0};
   for (int k = 0; k < 3; ++k)
-    d = add(d, scale(sub(packed.chart[tet[others[k]]], packed.chart[tet[v.a]]),
-                     exit.barycentric_direction[k]));
+    d = add(d, scale(sub(packed.chart[tet[others[k]]], packed.chart[tet[v.a]]), exit.direction[k]));
   // |p + t d| = radius, the root nearest t = 0.
   const double a = dot(d, d), b = dot(p, d), c = dot(p, p) - radius * radius;
   const double disc = b * b - a * c;
@@ -222,8 +166,7 @@ Vec3 exit_on_true_sphere(const PackedMesh& packed, const KernelExit& exit, doubl
 // error of turning the chart direction into a direction in the start tet.
 Vec3 matched_chart_direction(const ref::RadialProfile& profile, const PackedMesh& packed,
                              const Vec3& start, const RayStart& ray) {
-  const double d[3] = {ray.direction[0], ray.direction[1], ray.direction[2]};
-  const Vec4 D = base_direction(packed, ray.base, d);
+  const Vec4 D = tangent_direction(packed, ray.base, ray.direction).embedding;
   const double r = std::sqrt(start[0] * start[0] + start[1] * start[1] + start[2] * start[2]);
   const Vec3 rhat{start[0] / r, start[1] / r, start[2] / r};
   const double fp = profile.df(r);
@@ -237,8 +180,7 @@ Vec3 matched_chart_direction(const ref::RadialProfile& profile, const PackedMesh
 ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
                    const std::vector<ref::ExitResult>& exact,
                    const std::vector<std::optional<RayStart>>& starts,
-                   const std::vector<RayHit>& hits, const std::vector<KernelExit>* directions,
-                   const ref::RadialSpace* radial = nullptr) {
+                   const std::vector<RayHit>& hits, const ref::RadialSpace* radial = nullptr) {
   ErrorStats s;
   std::vector<double> pos, dir, len, near_pos, sphere_pos;
   size_t hit_index = 0;
@@ -249,6 +191,10 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
       continue;
     }
     const RayHit& h = hits[hit_index++];
+    if (h.status == RayStatus::kMaxSteps) {
+      ++s.max_steps;
+      continue;
+    }
     if (h.status != RayStatus::kBoundary) {
       ++s.failed;
       continue;
@@ -261,16 +207,14 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
     const Vec3 p = chart_point(packed, h.base, h.position);
     const double e_pos = angle3(p, exact[n].point);
     pos.push_back(e_pos);
-    if (radial && directions && (*directions)[n].ok) {
+    if (radial && h.status == RayStatus::kBoundary) {
       const double radius =
           exact[n].boundary == ref::ExitBoundary::kOuter ? radial->r_out : radial->r_in;
-      sphere_pos.push_back(
-          angle3(exit_on_true_sphere(packed, (*directions)[n], radius), exact[n].point));
+      sphere_pos.push_back(angle3(exit_on_true_sphere(packed, h, radius), exact[n].point));
     }
     if (rays[n].near) near_pos.push_back(e_pos);
     len.push_back(std::abs(h.length - exact[n].length) / exact[n].length);
-    if (directions && (*directions)[n].ok)
-      dir.push_back(ref::angle_between((*directions)[n].direction, exact[n].tangent));
+    dir.push_back(ref::angle_between(h.embedding_direction, exact[n].tangent));
   }
   s.rays = pos.size();
   s.position_median = quantile(pos, 0.5);
@@ -281,7 +225,7 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
   s.near_position_p95 = quantile(near_pos, 0.95);
   if (!sphere_pos.empty()) s.sphere_position_median = quantile(sphere_pos, 0.5);
   s.near_rays = near_pos.size();
-  if (directions) {
+  if (!dir.empty()) {
     s.direction_median = quantile(dir, 0.5);
     s.direction_p95 = quantile(dir, 0.95);
   }
@@ -341,13 +285,12 @@ Picture exact_picture(const std::string& space, const ref::RadialSpace& radial, 
 // the mesh boundary, and by that point moved onto the true sphere (exit_on_true_sphere).
 void picture_stats(const PackedMesh& packed, const PointLocator& locator,
                    const ref::RadialSpace& radial, const Picture& picture, LaunchModel launch,
-                   GeodesicModel model, ErrorStats& s) {
+                   GeodesicModel model, const FidelityOptions& options, ErrorStats& s) {
   CameraSpec spec = picture.camera;
   spec.launch = launch;
   const Camera camera(packed, locator, spec);
-  std::vector<std::optional<RayStart>> rays;
-  for (const RayStart& r : camera.all_rays()) rays.push_back(r);
-  const std::vector<KernelExit> exits = kernel_exit_directions(packed, rays, kMaxSteps, model);
+  auto walker = make_cpu_walker(packed, Precision::kDouble, options.threads, model);
+  const std::vector<RayHit> exits = walker->walk(camera.all_rays(), options.max_steps);
   size_t within[2][2] = {{0, 0}, {0, 0}};
   s.picture_pixels = 0;
   s.picture_mismatched = 0;
@@ -355,8 +298,8 @@ void picture_stats(const PackedMesh& packed, const PointLocator& locator,
     const ref::ExitResult& exact = picture.exact[n];
     if (exact.boundary == ref::ExitBoundary::kNoExit) continue;
     ++s.picture_pixels;
-    if (!exits[n].ok) continue;
-    if (exits[n].boundary != static_cast<int32_t>(exact.boundary)) {
+    if (exits[n].status != RayStatus::kBoundary) continue;
+    if (exits[n].boundary_id != static_cast<int32_t>(exact.boundary)) {
       ++s.picture_mismatched;
       continue;
     }
@@ -406,7 +349,7 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
   };
 
   for (const std::string& space : options.spaces) {
-    const ref::RadialSpace radial = ref::radial_space(space, {});
+    const ref::RadialSpace radial = radial_reference(space);
     const std::vector<StudyRay> rays =
         study_rays(radial, options.rays, options.near_fraction, options.seed);
     // The exact exits do not depend on the mesh: once per space.
@@ -456,21 +399,20 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
           if (starts.back()) walk_rays.push_back(*starts.back());
         }
 
-        auto run = [&](Walker& walker, const std::vector<KernelExit>* dirs) {
+        auto run = [&](Walker& walker) {
           auto t = std::chrono::steady_clock::now();
-          const std::vector<RayHit> hits = walker.walk(walk_rays, kMaxSteps);
+          const std::vector<RayHit> hits = walker.walk(walk_rays, options.max_steps);
           const double secs = seconds_since(t);
-          ErrorStats s = compare(packed, rays, exact, starts, hits, dirs);
+          ErrorStats s = compare(packed, rays, exact, starts, hits);
           s.trace_seconds = secs;
           return s;
         };
-        const std::vector<KernelExit> dirs = kernel_exit_directions(packed, starts, kMaxSteps);
         {
           auto cpu = make_cpu_walker(packed, Precision::kDouble, options.threads);
           auto t = std::chrono::steady_clock::now();
-          const std::vector<RayHit> hits = cpu->walk(walk_rays, kMaxSteps);
+          const std::vector<RayHit> hits = cpu->walk(walk_rays, options.max_steps);
           const double secs = seconds_since(t);
-          row.engines["cpu-double"] = compare(packed, rays, exact, starts, hits, &dirs, &radial);
+          row.engines["cpu-double"] = compare(packed, rays, exact, starts, hits, &radial);
           row.engines["cpu-double"].trace_seconds = secs;
           // The same hits against exact geodesics started along the mesh's own first direction.
           std::vector<ref::ExitResult> matched(rays.size());
@@ -480,11 +422,10 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
                                                matched_chart_direction(radial.profile, packed,
                                                                        rays[n].start, *starts[n]))
                              : exact[n];
-          row.engines["cpu-double-matched-start"] =
-              compare(packed, rays, matched, starts, hits, &dirs);
+          row.engines["cpu-double-matched-start"] = compare(packed, rays, matched, starts, hits);
           if (with_picture)
             picture_stats(packed, locator, radial, picture, LaunchModel::kAffine,
-                          GeodesicModel::kFlat, row.engines["cpu-double"]);
+                          GeodesicModel::kFlat, options, row.engines["cpu-double"]);
         }
         if (options.models) {
           std::vector<std::optional<RayStart>> smooth_starts;
@@ -514,23 +455,21 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
             auto walker = make_cpu_walker(*mesh, Precision::kDouble, options.threads, model);
             auto t = std::chrono::steady_clock::now();
             const std::vector<RayHit> hits =
-                walker->walk(smooth_launch ? smooth_walk_rays : walk_rays, kMaxSteps);
+                walker->walk(smooth_launch ? smooth_walk_rays : walk_rays, options.max_steps);
             const double secs = seconds_since(t);
-            const std::vector<KernelExit> engine_dirs =
-                kernel_exit_directions(*mesh, engine_starts, kMaxSteps, model);
-            ErrorStats e = compare(*mesh, rays, exact, engine_starts, hits, &engine_dirs, &radial);
+            ErrorStats e = compare(*mesh, rays, exact, engine_starts, hits, &radial);
             e.trace_seconds = secs;
-            if (with_picture) picture_stats(*mesh, locator, radial, picture, launch, model, e);
+            if (with_picture)
+              picture_stats(*mesh, locator, radial, picture, launch, model, options, e);
             row.engines[engine.name] = e;
           }
         }
         if (options.cpu_float)
           row.engines["cpu-float"] =
-              run(*make_cpu_walker(packed, Precision::kFloat, options.threads), nullptr);
+              run(*make_cpu_walker(packed, Precision::kFloat, options.threads));
         if (device)
           row.engines["opencl-float"] =
-              run(*make_opencl_walker(packed, device->platform, device->device, Precision::kFloat),
-                  nullptr);
+              run(*make_opencl_walker(packed, device->platform, device->device, Precision::kFloat));
         if (previous_index >= 0) {
           const FidelityRow* previous = &table.rows[static_cast<size_t>(previous_index)];
           const ErrorStats& a = previous->engines.at("cpu-double");
@@ -590,8 +529,8 @@ std::string fidelity_markdown(const FidelityTable& table) {
   md << "| space | series | parameter | tets | pos median | pos p95 | dir median | dir p95 | len "
         "median | len p95 | near pos median | pos median, start matched | p(pos) | p(dir) | p(len) "
         "| "
-        "p(pos, start matched) | mismatched | failed |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "p(pos, start matched) | mismatched | failed | max_steps |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const FidelityRow& r : table.rows) {
     const ErrorStats& e = r.engines.at("cpu-double");
     const ErrorStats& m = r.engines.at("cpu-double-matched-start");
@@ -603,7 +542,7 @@ std::string fidelity_markdown(const FidelityTable& table) {
        << " | " << (r.order_direction != 0 ? fixed(r.order_direction) : "") << " | "
        << (r.order_length != 0 ? fixed(r.order_length) : "") << " | "
        << (r.order_position_matched != 0 ? fixed(r.order_position_matched) : "") << " | "
-       << e.mismatched << " | " << e.failed << " |\n";
+       << e.mismatched << " | " << e.failed << " | " << e.max_steps << " |\n";
   }
   bool any_models = false;
   for (const FidelityRow& r : table.rows) any_models = any_models || r.engines.count("smooth");
@@ -683,6 +622,7 @@ std::string fidelity_json(const FidelityTable& table) {
       nlohmann::json s{{"rays", e.rays},
                        {"mismatched", e.mismatched},
                        {"failed", e.failed},
+                       {"max_steps", e.max_steps},
                        {"position_median_rad", e.position_median},
                        {"position_p95_rad", e.position_p95},
                        {"length_rel_median", e.length_median},

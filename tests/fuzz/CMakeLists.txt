@@ -7,16 +7,6 @@
 # docs/errors.md); they are not replayed here until the fix lands and they move to corpus/.
 set(FUZZ_TARGETS bases_file vtu spec surface rays)
 
-if(SPACEMESH_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND
-   CMAKE_CXX_COMPILER_VERSION VERSION_LESS 16)
-  # clang < 16 cannot compile meshing/src/extrude_recipes.cpp: a lambda there captures a
-  # structured binding, which C++17 does not allow (gcc accepts it). No fuzz target needs the
-  # extrusion recipes or generate_space, so this build leaves that file out; the static library's
-  # other objects link without it. Remove once that file captures a plain variable instead.
-  set_source_files_properties(${PROJECT_SOURCE_DIR}/meshing/src/extrude_recipes.cpp
-                              DIRECTORY ${PROJECT_SOURCE_DIR}/meshing
-                              PROPERTIES HEADER_FILE_ONLY ON)
-endif()
 foreach(target ${FUZZ_TARGETS})
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
@@ -35,7 +25,9 @@ foreach(target ${FUZZ_TARGETS})
   set_tests_properties(fuzz.${target}.corpus PROPERTIES LABELS fuzz ENVIRONMENT
       "ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endforeach()
-# The ray-file target traces against a fixed box mesh from the .bases corpus.
+# The ray-file target drives spacetrace's ray command (the app library) against a fixed box mesh
+# from the .bases corpus.
+target_link_libraries(fuzz_rays PRIVATE spacemesh::app)
 target_compile_definitions(fuzz_rays PRIVATE
                            SPACEMESH_FUZZ_BOX="${CMAKE_CURRENT_SOURCE_DIR}/corpus/bases_file/flat_tiny.bases")
 list(TRANSFORM FUZZ_TARGETS PREPEND fuzz_ OUTPUT_VARIABLE fuzz_executables)

@@ -3,6 +3,7 @@
 // CPU table. The documented run (docs/fidelity.md) uses finer meshes and more rays.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 
 #include "spacemesh/bench/bench_cli.h"
 #include "spacemesh/bench/fidelity.h"
+#include "spacemesh/meshing/spaces.h"
 
 namespace bench = spacemesh::bench;
 
@@ -47,6 +49,25 @@ bench::FidelityTable* Fidelity::table_ = nullptr;
 
 }  // namespace
 
+// Rays cut off by the step cap are reported as max_steps, not compared and not called failed.
+TEST(FidelityStepCap, CappedRaysAreReportedAsMaxSteps) {
+  bench::FidelityOptions o;
+  o.spaces = {"blackhole"};
+  o.rays = 40;
+  o.uniform["blackhole"] = {10.0};
+  o.tolerance["blackhole"] = {};
+  o.opencl = false;
+  o.cpu_float = false;
+  o.max_steps = 2;  // nearly every ray crosses more faces than this before it leaves the shell
+  const bench::FidelityTable table = bench::run_fidelity_study(o);
+  ASSERT_EQ(table.rows.size(), 1u);
+  const bench::ErrorStats& e = table.rows[0].engines.at("cpu-double");
+  EXPECT_EQ(e.failed, 0u);
+  EXPECT_GT(e.max_steps, 30u);
+  EXPECT_EQ(e.rays + e.failed + e.mismatched + e.max_steps, 40u);
+  EXPECT_NE(bench::fidelity_json(table).find("\"max_steps\""), std::string::npos);
+}
+
 TEST_F(Fidelity, ErrorFallsWithRefinementAtOrderAboveOneHalf) {
   for (const std::string space : {"blackhole", "hypercone"}) {
     SCOPED_TRACE(space);
@@ -56,6 +77,7 @@ TEST_F(Fidelity, ErrorFallsWithRefinementAtOrderAboveOneHalf) {
       const bench::ErrorStats& e = series[n]->engines.at("cpu-double");
       EXPECT_GE(e.rays, 240u);  // nearly every ray started and left by the right boundary
       EXPECT_EQ(e.failed, 0u);
+      EXPECT_EQ(e.max_steps, 0u);  // counted apart from failed; none in these open shells
       if (n == 0) continue;
       const bench::ErrorStats& p = series[n - 1]->engines.at("cpu-double");
       EXPECT_GT(series[n]->tets, series[n - 1]->tets);
@@ -158,4 +180,29 @@ TEST(FidelityDocs, GeneratedSectionIsReplacedAndTheRestKept) {
   EXPECT_EQ(text.find("one\n"), std::string::npos);
   EXPECT_NE(text.find("hand-written notes"), std::string::npos);
   std::filesystem::remove(path);
+}
+
+// The study's spaces and series are the registry's (meshing/spaces.h), not a list of its own.
+TEST(FidelityRegistry, SpacesAndSeriesComeFromTheSpaceTable) {
+  const std::vector<std::string> spaces = bench::FidelityOptions{}.spaces;
+  EXPECT_EQ(spaces, spacemesh::spaces_with_radial_reference());
+  ASSERT_FALSE(spaces.empty());
+  for (const spacemesh::SpaceInfo& info : spacemesh::list_spaces()) {
+    SCOPED_TRACE(info.name);
+    const bool listed = std::find(spaces.begin(), spaces.end(), info.name) != spaces.end();
+    EXPECT_EQ(listed, !info.fidelity.radial_reference.empty());
+    if (!listed) {
+      EXPECT_THROW(bench::default_uniform_series(info.name), std::invalid_argument);
+      continue;
+    }
+    EXPECT_EQ(bench::default_uniform_series(info.name), info.fidelity.uniform_max_edges);
+    EXPECT_EQ(bench::default_tolerance_series(info.name), info.fidelity.tolerances);
+    EXPECT_EQ(bench::quick_uniform_series(info.name), info.fidelity.quick_uniform_max_edges);
+    // Coarse to fine, with at least four resolutions, as the order estimate needs.
+    for (const auto* series : {&info.fidelity.uniform_max_edges, &info.fidelity.tolerances,
+                               &info.fidelity.quick_uniform_max_edges}) {
+      EXPECT_GE(series->size(), 4u);
+      EXPECT_TRUE(std::is_sorted(series->rbegin(), series->rend()));
+    }
+  }
 }

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "space_fixtures.h"
+#include "spacemesh/tracer/backends.h"
 #include "spacemesh/util/error.h"
 #include "test_meshes.h"
 #include "tracer_test_util.h"
@@ -20,7 +21,7 @@ namespace {
 
 struct Comparison {
   size_t status_mismatches = 0;
-  size_t far_hits = 0;  // boundary hits more than the tolerance apart in R^4
+  size_t far_hits = 0;  // boundary hits more than the tolerance apart in R^4 (10x for directions)
   double max_distance = 0;
 };
 
@@ -38,8 +39,11 @@ Comparison compare(const PackedMesh& mesh, const std::vector<RayHit>& a,
                               embedding_point(mesh, b[n].base, b[n].position));
     const double dc = distance(chart_point(mesh, a[n].base, a[n].position),
                                chart_point(mesh, b[n].base, b[n].position));
-    c.max_distance = std::max({c.max_distance, d, dc});
-    if (d > tolerance || dc > tolerance || std::abs(a[n].length - b[n].length) > tolerance)
+    // The exit direction comes back from the device too (sm_ray_hit's du, dv, dw).
+    const double dd = distance(a[n].embedding_direction, b[n].embedding_direction);
+    c.max_distance = std::max({c.max_distance, d, dc, dd});
+    if (d > tolerance || dc > tolerance || dd > 10 * tolerance ||
+        std::abs(a[n].length - b[n].length) > tolerance)
       ++c.far_hits;
   }
   return c;
@@ -164,13 +168,13 @@ TEST(OpenCl, BadDeviceIndicesAreUsageErrors) {
   if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
   const PackedMesh mesh = pack_bases(grid_mesh({0, 0, 0}, {1, 1, 1}, {2, 2, 2}));
   try {
-    make_walker(mesh, "opencl:7:0", std::nullopt, {});
+    make_walker(mesh, parse_device_spec("opencl:7:0"), std::nullopt, {});
     FAIL() << "opencl:7:0 was accepted";
   } catch (const Error& e) {
     EXPECT_EQ(e.exit_code(), 2);
   }
-  EXPECT_THROW(make_walker(mesh, "gpu", std::nullopt, {}), Error);
-  EXPECT_THROW(make_walker(mesh, "opencl:0", std::nullopt, {}), Error);
+  EXPECT_THROW(parse_device_spec("gpu"), Error);
+  EXPECT_THROW(parse_device_spec("opencl:0"), Error);
 }
 
 // SPACEMESH_KERNEL_DIR loads the kernel from disk; a kernel that does not compile must report

@@ -175,6 +175,60 @@ TEST(SmoothWalk, EqualsTheFlatWalkOnAFlatMesh) {
   }
 }
 
+// Smooth hits carry their exit direction as flat ones do: the kernel's own entry point (what
+// OpenCL runs) and the host walk loop (CPU walker, trace_path) agree bit for bit on it, the chart
+// and R^4 directions are the unit images of the barycentric one, and the bent direction differs
+// from the flat walk's on the same ray.
+TEST(SmoothWalk, HitsReportTheExitDirectionOnEveryPath) {
+  const PackedMesh mesh = pack_bases(bumpy_mesh_with_exact_normals(5));
+  ASSERT_TRUE(has_vertex_normals(mesh));
+  const auto bases = make_kernel_bases<K::sm_base>(mesh.bases);
+  const auto smooth = make_kernel_smooth<K::sm_tet_smooth>(smooth_tets(mesh));
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> unit(0.05, 0.3);
+  std::vector<RayStart> rays;
+  for (int n = 0; n < 300; ++n) {
+    RayStart r;
+    r.base = static_cast<int32_t>(rng() % mesh.bases.size());
+    r.position = {unit(rng), unit(rng), unit(rng)};
+    r.direction = {normal(rng), normal(rng), normal(rng)};
+    rays.push_back(r);
+  }
+  const int32_t max_steps = 10000;
+  const auto hits =
+      make_cpu_walker(mesh, Precision::kDouble, 1, GeodesicModel::kSmooth)->walk(rays, max_steps);
+  const auto flat = make_cpu_walker(mesh, Precision::kDouble, 1)->walk(rays, max_steps);
+  size_t boundary = 0, bent = 0;
+  for (size_t n = 0; n < rays.size(); ++n) {
+    const RayStart& r = rays[n];
+    const K::sm_ray_start start{r.position[0],  r.position[1],  r.position[2], r.direction[0],
+                                r.direction[1], r.direction[2], r.base,        0};
+    const K::sm_ray_hit kernel = K::sm_walk_ray_model(
+        bases.data(), smooth.data(), mesh.face_boundary.data(), static_cast<int32_t>(bases.size()),
+        start, max_steps, SM_GEODESIC_SMOOTH);
+    const RayHit& hit = hits[n];
+    ASSERT_EQ(static_cast<int32_t>(hit.status), kernel.status);
+    EXPECT_EQ(hit.direction, (Bary{kernel.du, kernel.dv, kernel.dw}));
+    const TracedPath path = trace_path(mesh, r, max_steps, GeodesicModel::kSmooth);
+    EXPECT_EQ(path.hit.direction, hit.direction);
+    EXPECT_EQ(path.hit.position, hit.position);
+    if (hit.status != RayStatus::kBoundary) continue;
+    ++boundary;
+    EXPECT_EQ(path.points.back().base, hit.base);
+    const Vec4 r4 = r4_direction(mesh, hit.base, hit.direction);
+    const double length = norm(r4);
+    ASSERT_GT(length, 0);
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(hit.embedding_direction[c], r4[c] / length, 1e-12);
+    EXPECT_NEAR(norm(hit.embedding_direction), 1.0, 1e-12);
+    if (flat[n].status == RayStatus::kBoundary &&
+        distance(hit.embedding_direction, flat[n].embedding_direction) > 1e-6)
+      ++bent;
+  }
+  EXPECT_GT(boundary, rays.size() / 2);
+  EXPECT_GT(bent, boundary / 2);
+}
+
 // A vertex without a normal makes its tets walk flat: one smooth step there is one flat step.
 TEST(SmoothWalk, TetsTouchingAVertexWithoutNormalWalkFlat) {
   SpaceMesh space = bumpy_mesh_with_exact_normals(3);
@@ -310,15 +364,15 @@ TEST(SmoothLaunch, ProjectsTheExactTangentOntoTheStartTet) {
   const PointLocator flat_locator(flat);
   const auto affine = chart_ray(flat, flat_locator, {0.4, 0.3, 0.6}, {1, 2, -0.5});
   const auto smooth =
-      chart_ray(flat, flat_locator, {0.4, 0.3, 0.6}, {1, 2, -0.5}, "--dir", LaunchModel::kSmooth);
+      chart_ray(flat, flat_locator, {0.4, 0.3, 0.6}, {1, 2, -0.5}, "dir", LaunchModel::kSmooth);
   ASSERT_TRUE(affine && smooth);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(affine->direction[c], smooth->direction[c], 1e-12);
 
   const PackedMesh curved = pack_bases(bumpy_mesh_with_exact_normals(4));
   const PointLocator locator(curved);
   const Vec3 from{0.13, -0.41, 0.37}, v{0.3, 1.0, -0.6};
-  const auto ray = chart_ray(curved, locator, from, v, "--dir", LaunchModel::kSmooth);
-  const auto old = chart_ray(curved, locator, from, v, "--dir", LaunchModel::kAffine);
+  const auto ray = chart_ray(curved, locator, from, v, "dir", LaunchModel::kSmooth);
+  const auto old = chart_ray(curved, locator, from, v, "dir", LaunchModel::kAffine);
   ASSERT_TRUE(ray && old);
   // J at the start point, interpolated from the vertex Jacobians with the start's weights.
   const BaseVertices bv = base_vertices(ray->base % kBasesPerTet);
@@ -375,7 +429,7 @@ TEST(SmoothWalk, ConvergesOnACylinderWhoseGeodesicsAreKnown) {
       // Where the chart line leaves the box [-1, 1]^3.
       double t = INFINITY;
       for (int c = 0; c < 3; ++c) t = std::min(t, ((dir[c] > 0 ? 1.0 : -1.0) - from[c]) / dir[c]);
-      const auto ray = chart_ray(mesh, locator, from, dir, "--dir", LaunchModel::kSmooth);
+      const auto ray = chart_ray(mesh, locator, from, dir, "dir", LaunchModel::kSmooth);
       if (!ray) continue;
       rays.push_back(*ray);
       exact.push_back({from[0] + t * dir[0], from[1] + t * dir[1], from[2] + t * dir[2]});

@@ -7,7 +7,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/util/parallel.h"
 

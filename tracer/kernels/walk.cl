@@ -25,6 +25,7 @@ __kernel void sm_layout(__global int* out) {
   out[2] = (int)sizeof(sm_ray_hit);
   out[3] = (int)((__private char*)&b.cpair - (__private char*)&b);
   out[4] = (int)((__private char*)&hit.steps - (__private char*)&hit);
+  out[5] = (int)((__private char*)&hit.du - (__private char*)&hit);
 }
 
 /* One work-item per ray in a geodesic model (SM_GEODESIC_*, walk_smooth.h). */

@@ -177,12 +177,7 @@ SM_FUNC sm_ray_hit sm_walk_ray_model(const SM_GLOBAL sm_base* bases,
     return sm_walk_ray(bases, face_boundary, base_count, start, max_steps);
   sm_ray ray;
   sm_ray_init(&ray, start, base_count);
-  while (ray.status == SM_STATUS_RUNNING) {
-    if (ray.steps >= max_steps) {
-      ray.status = SM_STATUS_MAX_STEPS;
-      break;
-    }
+  while (sm_walk_continues(&ray, max_steps))
     sm_walk_step_smooth(bases, smooth, face_boundary, &ray, model);
-  }
   return sm_ray_result(&ray);
 }

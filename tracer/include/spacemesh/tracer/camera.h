@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "spacemesh/tracer/bases.h"
+#include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
 
@@ -46,8 +46,7 @@ inline constexpr int kStartSlot = 0;
 // tangent J(p) v projected orthogonally onto the start tet (smooth.h); otherwise the tet's affine
 // image of v.
 std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& locator,
-                                  const Vec3& from, const Vec3& direction,
-                                  const char* what = "--dir",
+                                  const Vec3& from, const Vec3& direction, const char* what = "dir",
                                   LaunchModel launch = LaunchModel::kAffine);
 
 // Whether a smooth launch is possible from tet `tet`: the mesh has Jacobians and all four of the
@@ -109,8 +108,8 @@ struct FrameOptions {
 std::vector<RayHit> trace_frame(const Camera& camera, Walker& walker, const FrameOptions& options);
 
 // Bytes a frame of width x height needs in memory while it is traced and shaded (the hits, the
-// image and a chunk of rays), plus `bytes_per_pixel_extra` per pixel for other layers (the
-// OpenEXR floats). Used to refuse absurd sizes before anything is allocated.
+// image and a chunk of rays), plus `bytes_per_pixel_extra` per pixel for other layers (the hit
+// layers). Used to refuse absurd sizes before anything is allocated.
 double frame_memory_bytes(int width, int height, double bytes_per_pixel_extra = 0);
 
 }  // namespace spacemesh

@@ -1,5 +1,5 @@
 // The spacetrace subcommands: render, ray and path.
-#include "spacemesh/tracer/cli.h"
+#include "spacemesh/app/trace_commands.h"
 
 #include <chrono>
 #include <cmath>
@@ -10,25 +10,59 @@
 #include <ostream>
 #include <sstream>
 
+#include "spacemesh/app/options.h"
+#include "spacemesh/io/bases_file.h"
+#include "spacemesh/io/image_io.h"
 #include "spacemesh/io/path_io.h"
+#include "spacemesh/tracer/backends.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/render.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/limits.h"
 #include "spacemesh/util/numbers.h"
 #include "spacemesh/util/timing.h"
 
-namespace spacemesh {
+namespace spacemesh::app {
 
 namespace {
 
-double parse_number(const std::string& text, const std::string& what) {
-  return parse_finite(text, what, ErrorKind::kUsage);
+// Library errors name the parameter ("device must be ..."); the command line names the flag.
+template <typename Parse>
+auto parse_flag(const std::string& parameter, const std::string& flag, const Parse& parse) {
+  try {
+    return parse();
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    if (message.rfind(parameter, 0) != 0) throw;
+    throw Error(flag + message.substr(parameter.size()), e.kind());
+  }
 }
 
 std::optional<Precision> precision_of(const std::string& text) {
   if (text.empty()) return std::nullopt;
-  return parse_precision(text);
+  return parse_flag("precision", "--precision", [&] { return parse_precision(text); });
+}
+
+DeviceSpec device_of(const std::string& text) {
+  return parse_flag("device", "--device", [&] { return parse_device_spec(text); });
+}
+
+// The geodesic and launch models as asked on the command line (nullopt: the mesh decides).
+// Parsed before the mesh is loaded, so that a bad name fails fast.
+struct ModelRequest {
+  std::optional<GeodesicModel> geodesics;
+  std::optional<LaunchModel> launch;
+};
+ModelRequest parse_models(const std::string& geodesics, const std::string& launch) {
+  ModelRequest r;
+  if (!geodesics.empty())
+    r.geodesics = parse_flag("geodesics", "--geodesics",
+                             [&] { return parse_geodesic_model(geodesics, "geodesics"); });
+  if (!launch.empty())
+    r.launch =
+        parse_flag("launch", "--launch", [&] { return parse_launch_model(launch, "launch"); });
+  return r;
 }
 
 // The geodesic and launch models a command runs with: as asked, else smooth where the mesh has
@@ -38,19 +72,6 @@ struct Models {
   GeodesicModel geodesics = GeodesicModel::kFlat;
   LaunchModel launch = LaunchModel::kAffine;
 };
-
-// Parsed before the mesh is loaded, so that a bad name fails fast.
-struct ModelRequest {
-  std::optional<GeodesicModel> geodesics;
-  std::optional<LaunchModel> launch;
-};
-ModelRequest parse_models(const std::string& geodesics, const std::string& launch) {
-  ModelRequest r;
-  if (!geodesics.empty()) r.geodesics = parse_geodesic_model(geodesics, "--geodesics");
-  if (!launch.empty()) r.launch = parse_launch_model(launch, "--launch");
-  return r;
-}
-
 Models choose_models(const PackedMesh& mesh, const std::string& source, const ModelRequest& request,
                      std::ostream& log) {
   Models m;
@@ -76,12 +97,6 @@ Models choose_models(const PackedMesh& mesh, const std::string& source, const Mo
         << " carries no vertex Jacobians; launching along the start tet's affine map\n";
   }
   return m;
-}
-
-void check_max_steps(int max_steps) {
-  if (max_steps < 1)
-    throw Error("--max-steps must be at least 1, got " + std::to_string(max_steps),
-                ErrorKind::kUsage);
 }
 
 // Prints "traced N/M rays" roughly every 10%, from whichever thread reports.
@@ -121,6 +136,13 @@ nlohmann::ordered_json ray_json(const PackedMesh& mesh, const RayHit& hit) {
                                                         : nlohmann::ordered_json(nullptr)},
         {"tet", hit.base / kBasesPerTet}};
   }
+  const Vec4& d = hit.embedding_direction;
+  if (j["hit"].is_null() || (d[0] == 0 && d[1] == 0 && d[2] == 0 && d[3] == 0)) {
+    j["direction"] = nullptr;
+  } else {
+    const Vec3& c = hit.chart_direction;
+    j["direction"] = {{"chart", {c[0], c[1], c[2]}}, {"embedding", {d[0], d[1], d[2], d[3]}}};
+  }
   j["length"] = hit.length;
   j["crossings"] = hit.crossings;
   return j;
@@ -142,96 +164,88 @@ std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
   return s.str();
 }
 
-struct Size {
-  int width, height;
-};
-
-Size parse_size(const std::string& text) {
-  const size_t x = text.find('x');
-  if (x == std::string::npos)
-    throw Error("--size must be WxH, not '" + text + "'", ErrorKind::kUsage);
-  const double w = parse_number(text.substr(0, x), "--size width");
-  const double h = parse_number(text.substr(x + 1), "--size height");
-  if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw Error("--size must be WxH with whole numbers 1..16384, not '" + text + "'",
-                ErrorKind::kUsage);
-  return {static_cast<int>(w), static_cast<int>(h)};
-}
-
 }  // namespace
 
-Vec3 parse_vec3(const std::string& text, const std::string& option) {
-  Vec3 v{};
-  std::stringstream s(text);
-  std::string part;
-  int n = 0;
-  while (std::getline(s, part, ',')) {
-    if (n == 3)
-      throw Error(option + " must be X,Y,Z (three numbers), not '" + text + "'", ErrorKind::kUsage);
-    v[n++] = parse_number(part, option);
-  }
-  if (n != 3)
-    throw Error(option + " must be X,Y,Z (three numbers), not '" + text + "'", ErrorKind::kUsage);
-  return v;
+RenderOptions render_options(const RenderCommand& command) {
+  if (command.output.empty()) throw Error("render needs -o out.png", ErrorKind::kUsage);
+  RenderOptions options;
+  require_positive_steps(command.max_steps, "--max-steps");
+  options.max_steps = command.max_steps;
+  options.shade = parse_shade(command.shade, "--shade");
+  const ImageSize size = parse_size(command.size, "--size");
+  options.camera.eye = parse_vec3(command.eye, "--eye");
+  options.camera.look = parse_vec3(command.look, "--look");
+  options.camera.up = parse_vec3(command.up, "--up");
+  options.camera.fov_degrees = command.fov_degrees;
+  options.camera.width = size.width;
+  options.camera.height = size.height;
+  options.precision = precision_of(command.precision);
+  options.memory_limit = command.max_memory.empty()
+                             ? default_memory_limit()
+                             : parse_memory_size(command.max_memory, "--max-memory");
+  options.mesh = command.mesh;
+  options.output = command.output;
+  options.hits = command.hits;
+  options.device = device_of(command.device);
+  const ModelRequest models = parse_models(command.geodesics, command.launch);
+  options.geodesics = models.geodesics;
+  options.launch = models.launch;
+  return options;
 }
 
-void run_render(const RenderCommand& command, std::ostream& log) {
-  if (command.output.empty()) throw Error("render needs -o out.png", ErrorKind::kUsage);
-  check_max_steps(command.max_steps);
-  const ShadeSpec shade = parse_shade(command.shade);
-  const Size size = parse_size(command.size);
-  CameraSpec spec;
-  spec.eye = parse_vec3(command.eye, "--eye");
-  spec.look = parse_vec3(command.look, "--look");
-  spec.up = parse_vec3(command.up, "--up");
-  spec.fov_degrees = command.fov_degrees;
-  spec.width = size.width;
-  spec.height = size.height;
-  const std::optional<Precision> precision = precision_of(command.precision);
-  const ModelRequest request = parse_models(command.geodesics, command.launch);
+void run_render(const RenderOptions& options, std::ostream& log) {
+  const int width = options.camera.width, height = options.camera.height;
   // Refused before the mesh is loaded or anything per pixel is allocated.
-  const uint64_t memory_limit = command.max_memory.empty()
-                                    ? default_memory_limit()
-                                    : parse_memory_size(command.max_memory, "--max-memory");
-  const double exr_bytes_per_pixel = command.hits.empty() ? 0 : 11 * sizeof(float) * 2;
-  require_memory(frame_memory_bytes(size.width, size.height, exr_bytes_per_pixel), memory_limit,
-                 "a " + std::to_string(size.width) + "x" + std::to_string(size.height) + " frame",
+  const double layer_bytes_per_pixel =
+      options.hits.empty() ? 0 : kHitLayerCount * sizeof(float) * 2;
+  require_memory(frame_memory_bytes(width, height, layer_bytes_per_pixel), options.memory_limit,
+                 "a " + std::to_string(width) + "x" + std::to_string(height) + " frame",
                  "use a smaller --size");
 
-  const PackedMesh mesh = load_tracer_mesh(command.mesh);
-  const Models models = choose_models(mesh, command.mesh, request, log);
-  spec.launch = models.launch;
+  ShadeSpec shade;
+  shade.kind = options.shade.kind;
+  // Read before the mesh is loaded and the frame traced, so a bad texture fails fast.
+  if (shade.kind == ShadeKind::kTexture) shade.texture = read_image(options.shade.texture_path);
+
+  const PackedMesh mesh = load_tracer_mesh(options.mesh);
+  const Models models = choose_models(mesh, options.mesh, {options.geodesics, options.launch}, log);
+  CameraSpec camera_spec = options.camera;
+  camera_spec.launch = models.launch;
   const PointLocator locator(mesh);
-  const Camera camera(mesh, locator, spec);
+  const Camera camera = [&] {
+    try {
+      return Camera(mesh, locator, camera_spec);
+    } catch (const Error& e) {
+      throw with_flag_names(e, {{"fov", "--fov"}, {"look", "--look"}, {"up", "--up"}});
+    }
+  }();
   auto walker = make_walker(
-      mesh, command.device, precision,
+      mesh, options.device, options.precision,
       [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
       models.geodesics);
-  log << "spacetrace: rendering " << size.width << "x" << size.height << " on "
-      << walker->description() << ", " << launch_model_name(camera.launch())
+  log << "spacetrace: rendering " << width << "x" << height << " on " << walker->description()
+      << ", " << launch_model_name(camera.launch())
       << " launch (geodesics of a spatial slice, not light in spacetime)\n";
   const auto start = std::chrono::steady_clock::now();
   FrameOptions frame;
-  frame.max_steps = command.max_steps;
+  frame.max_steps = options.max_steps;
   frame.progress = progress_printer(log, "traced");
   const std::vector<RayHit> hits = trace_frame(camera, *walker, frame);
   const double seconds = seconds_since(start);
-  size_t counts[5] = {0, 0, 0, 0, 0};
+  const RayStatusCounts counts(hits);
   double crossings = 0;
-  for (const RayHit& h : hits) {
-    ++counts[static_cast<int>(h.status)];
-    crossings += h.crossings;
-  }
-  write_png(shade_hits(mesh, hits, size.width, size.height, shade), command.output);
-  if (!command.hits.empty()) write_hits_exr(mesh, hits, size.width, size.height, command.hits);
-  log << "spacetrace: wrote " << command.output << ": " << counts[1] << " boundary, " << counts[2]
-      << " max_steps, " << counts[3] << " degenerate rays in " << std::setprecision(3) << seconds
+  for (const RayHit& h : hits) crossings += h.crossings;
+  write_png(shade_hits(mesh, hits, width, height, shade), options.output);
+  if (!options.hits.empty()) write_exr(hit_layers(mesh, hits, width, height), options.hits);
+  log << "spacetrace: wrote " << options.output << ": " << counts[RayStatus::kBoundary]
+      << " boundary, " << counts[RayStatus::kMaxSteps] << " max_steps, "
+      << counts[RayStatus::kDegenerate] << " degenerate rays in " << std::setprecision(3) << seconds
       << " s (" << hits.size() / std::max(seconds, 1e-9) << " rays/s, "
       << crossings / std::max(seconds, 1e-9) << " crossings/s)\n";
 }
 
 void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
-  check_max_steps(command.max_steps);
+  require_positive_steps(command.max_steps, "--max-steps");
   const bool many = !command.rays_file.empty();
   if (many && (!command.from.empty() || !command.dir.empty()))
     throw Error("ray takes either --from/--dir or --rays, not both", ErrorKind::kUsage);
@@ -241,6 +255,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
     throw Error("ray needs --from X,Y,Z and --dir DX,DY,DZ (or --rays FILE --json)",
                 ErrorKind::kUsage);
   const std::optional<Precision> precision = precision_of(command.precision);
+  const DeviceSpec device = device_of(command.device);
   const ModelRequest request = parse_models(command.geodesics, command.launch);
 
   // Parse all input before the (possibly slow) mesh load, so bad input fails fast.
@@ -261,12 +276,8 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       Vec3 from{}, dir{};
       for (int c = 0; c < 3; ++c) {
         const std::string where = command.rays_file + ":" + std::to_string(number);
-        try {
-          from[c] = parse_number(words[c], where);
-          dir[c] = parse_number(words[c + 3], where);
-        } catch (const Error& e) {
-          throw Error(e.what(), ErrorKind::kInvalidInput);  // bad file content, not bad usage
-        }
+        from[c] = parse_finite(words[c], where);  // bad file content: invalid input, not usage
+        dir[c] = parse_finite(words[c + 3], where);
       }
       requests.emplace_back(from, dir);
     }
@@ -291,7 +302,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
     }
   }
   auto walker = make_walker(
-      mesh, command.device, precision,
+      mesh, device, precision,
       [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
       models.geodesics);
   const std::vector<RayHit> hits = walker->walk(
@@ -316,7 +327,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
 
 void run_path(const PathCommand& command, std::ostream& log) {
   if (command.output.empty()) throw Error("path needs -o path.vtp", ErrorKind::kUsage);
-  check_max_steps(command.max_steps);
+  require_positive_steps(command.max_steps, "--max-steps");
   const Vec3 from = parse_vec3(command.from, "--from");
   const Vec3 dir = parse_vec3(command.dir, "--dir");
   const ModelRequest request = parse_models(command.geodesics, command.launch);
@@ -337,4 +348,4 @@ void run_path(const PathCommand& command, std::ostream& log) {
       << ray_status_name(path.hit.status) << ", length " << path.hit.length << "\n";
 }
 
-}  // namespace spacemesh
+}  // namespace spacemesh::app

@@ -1,0 +1,82 @@
+// The spacetrace subcommands as calls, so apps/spacetrace_main.cpp only declares its options.
+// Each command holds the option text as given; the calls convert it to the libraries' typed
+// options, naming the flag on bad text. Every failure is a spacemesh::Error (usage errors:
+// ErrorKind::kUsage) whose message speaks in flags.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "spacemesh/app/options.h"
+#include "spacemesh/tracer/backends.h"
+#include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/smooth.h"
+#include "spacemesh/tracer/walker.h"
+
+namespace spacemesh::app {
+
+inline constexpr int kDefaultMaxSteps = 100000;
+
+struct RenderCommand {
+  std::string mesh;
+  std::string eye, look, up = "0,0,1";
+  double fov_degrees = 60;
+  std::string size = "640x480";
+  std::string output;
+  std::string shade = "checker";
+  std::string hits;  // optional .exr
+  int max_steps = kDefaultMaxSteps;
+  std::string device = "auto";
+  std::string precision;   // empty: float on OpenCL, double on the CPU
+  std::string max_memory;  // "4G"; empty: $SPACEMESH_MAX_MEMORY, else half the RAM
+  std::string geodesics;   // flat | smooth | smooth-unlifted; empty: smooth where the mesh can
+  std::string launch;      // affine | smooth; empty: smooth where the mesh has Jacobians
+};
+
+// What render does, in the libraries' types: the camera, the shade and the bounds, with the
+// files it reads and writes.
+struct RenderOptions {
+  std::string mesh;
+  CameraSpec camera;
+  ShadeChoice shade;
+  std::string output;
+  std::string hits;  // optional .exr
+  int max_steps = kDefaultMaxSteps;
+  DeviceSpec device;
+  std::optional<Precision> precision;  // nullopt: float on OpenCL, double on the CPU
+  uint64_t memory_limit = 0;           // bytes
+  // nullopt: smooth where the mesh has vertex normals, else flat.
+  std::optional<GeodesicModel> geodesics;
+  // nullopt: smooth where the mesh has vertex Jacobians, else affine. run_render sets
+  // camera.launch from it once the mesh is loaded.
+  std::optional<LaunchModel> launch;
+};
+// The option text converted, naming the flag of any bad value; reads no file.
+RenderOptions render_options(const RenderCommand& command);
+// Refuses a frame over the memory bound, reads the texture, then the mesh, and traces.
+void run_render(const RenderOptions& options, std::ostream& log);
+
+struct RayCommand {
+  std::string mesh;
+  std::string from, dir;  // one ray
+  std::string rays_file;  // or many: "x y z dx dy dz" per line
+  bool json = false;
+  int max_steps = kDefaultMaxSteps;
+  std::string device = "cpu";
+  std::string precision;
+  std::string geodesics, launch;  // as in RenderCommand
+};
+void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log);
+
+struct PathCommand {
+  std::string mesh;
+  std::string from, dir;
+  std::string output;
+  int max_steps = kDefaultMaxSteps;
+  std::string geodesics, launch;  // as in RenderCommand
+};
+void run_path(const PathCommand& command, std::ostream& log);
+
+}  // namespace spacemesh::app
