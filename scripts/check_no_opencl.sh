@@ -16,7 +16,7 @@ fi
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSPACEMESH_OPENCL=OFF \
   -DSPACEMESH_BUILD_BENCHMARKS=OFF "${launcher[@]}"
 cmake --build "$build" -j2 --target spacetrace test_walk_kernel test_flat_space test_bases_file \
-  test_blackhole test_render test_walk_bounds test_backends test_spacetrace_cli \
+  test_blackhole test_render test_walk_bounds test_smooth_walk test_backends test_spacetrace_cli \
   test_radial_geodesic test_fidelity
 
 if grep -qi "opencl" "$build/apps/CMakeFiles/spacetrace.dir/link.txt"; then

@@ -14,11 +14,14 @@
 #include <stdexcept>
 
 #include "bench_internal.h"
+#include "spacemesh/meshing/embedding.h"
 #include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/reference/radial_geodesic.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/parallel.h"
 #include "spacemesh/util/timing.h"
 
 namespace spacemesh::bench {
@@ -53,6 +56,17 @@ std::vector<double> default_tolerance_series(const std::string& space) {
 
 std::vector<double> quick_uniform_series(const std::string& space) {
   return registered_series(space, "quick", &FidelityDefaults::quick_uniform_max_edges);
+}
+
+const std::vector<FidelityEngine>& fidelity_model_engines() {
+  static const std::vector<FidelityEngine> engines{
+      {"cpu-double", "flat", "affine", false},
+      {"flat-smooth-launch", "flat", "smooth", false},
+      {"smooth", "smooth", "smooth", false},
+      {"smooth-unlifted", "smooth-unlifted", "smooth", false},
+      {"smooth-estimated-normals", "smooth", "smooth", true},
+  };
+  return engines;
 }
 
 namespace {
@@ -124,6 +138,28 @@ double angle3(const Vec3& a, const Vec3& b) {
   return ref::angle_between(a, b);
 }
 
+// The mesh's boundary is polyhedral, its faces inside the true spheres, so a mesh ray stops
+// short of (outer) or past (inner) the sphere where the exact geodesic ends; at 1e5 tets that
+// alone moves the exit by ~1e-3 rad for an oblique exit. The exit point moved along the ray's
+// exit direction (in the chart) onto the true sphere removes that boundary error and leaves the
+// walk's.
+Vec3 exit_on_true_sphere(const PackedMesh& packed, const RayHit& exit, double radius) {
+  const Vec3 p = chart_point(packed, exit.base, exit.position);
+  const BaseVertices v = base_vertices(exit.base % kBasesPerTet);
+  const Tet& tet = packed.tets[exit.base / kBasesPerTet];
+  const int others[3] = {v.b, v.c, v.e};
+  Vec3 d{0, 0, 0};
+  for (int k = 0; k < 3; ++k)
+    d = add(d, scale(sub(packed.chart[tet[others[k]]], packed.chart[tet[v.a]]), exit.direction[k]));
+  // |p + t d| = radius, the root nearest t = 0.
+  const double a = dot(d, d), b = dot(p, d), c = dot(p, p) - radius * radius;
+  const double disc = b * b - a * c;
+  if (!(a > 0) || !(disc >= 0)) return p;
+  const double root = std::sqrt(disc);
+  const double t1 = (-b + root) / a, t2 = (-b - root) / a;
+  return add(p, scale(d, std::abs(t1) < std::abs(t2) ? t1 : t2));
+}
+
 // The chart vector whose smooth R^4 image is closest to the mesh ray's first R^4 direction D:
 // the least-squares v = g^-1 J^T D with J = [I; f' rhat^T] and g^-1 = I - f'^2/(1+f'^2) rhat
 // rhat^T. Exact geodesics from it measure the walk's propagation error alone, without the O(h)
@@ -144,10 +180,11 @@ Vec3 matched_chart_direction(const ref::RadialProfile& profile, const PackedMesh
 ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
                    const std::vector<ref::ExitResult>& exact,
                    const std::vector<std::optional<RayStart>>& starts,
-                   const std::vector<RayHit>& hits) {
+                   const std::vector<RayHit>& hits, const ref::RadialSpace* radial = nullptr) {
   ErrorStats s;
-  std::vector<double> pos, dir, len, near_pos;
+  std::vector<double> pos, dir, len, near_pos, sphere_pos;
   size_t hit_index = 0;
+  s.near_mismatched = 0;
   for (size_t n = 0; n < rays.size(); ++n) {
     if (!starts[n] || exact[n].boundary == ref::ExitBoundary::kNoExit) {
       ++s.failed;
@@ -164,11 +201,17 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
     }
     if (h.boundary_id != static_cast<int32_t>(exact[n].boundary)) {
       ++s.mismatched;
+      if (rays[n].near) ++s.near_mismatched;
       continue;
     }
     const Vec3 p = chart_point(packed, h.base, h.position);
     const double e_pos = angle3(p, exact[n].point);
     pos.push_back(e_pos);
+    if (radial && h.status == RayStatus::kBoundary) {
+      const double radius =
+          exact[n].boundary == ref::ExitBoundary::kOuter ? radial->r_out : radial->r_in;
+      sphere_pos.push_back(angle3(exit_on_true_sphere(packed, h, radius), exact[n].point));
+    }
     if (rays[n].near) near_pos.push_back(e_pos);
     len.push_back(std::abs(h.length - exact[n].length) / exact[n].length);
     dir.push_back(ref::angle_between(h.embedding_direction, exact[n].tangent));
@@ -179,11 +222,101 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
   s.length_median = quantile(len, 0.5);
   s.length_p95 = quantile(len, 0.95);
   s.near_position_median = quantile(near_pos, 0.5);
+  s.near_position_p95 = quantile(near_pos, 0.95);
+  if (!sphere_pos.empty()) s.sphere_position_median = quantile(sphere_pos, 0.5);
+  s.near_rays = near_pos.size();
   if (!dir.empty()) {
     s.direction_median = quantile(dir, 0.5);
     s.direction_p95 = quantile(dir, 0.95);
   }
   return s;
+}
+
+// The picture row's fixed view of a space and the exact exit of every pixel's geodesic.
+struct Picture {
+  CameraSpec camera;
+  std::vector<ref::ExitResult> exact;  // row-major
+};
+
+// The eye sits at areal radius 7 in the black hole (where the ragged rings were seen) and
+// half-way through the shell elsewhere, looking at the centre. Each pixel's chart direction is
+// the Camera's formula with the frame orthonormal in the exact metric J^T J at the eye.
+Picture exact_picture(const std::string& space, const ref::RadialSpace& radial, int width,
+                      int height) {
+  Picture p;
+  const double eye_radius =
+      space == "blackhole" ? 7.0 : radial.r_in + 0.5 * (radial.r_out - radial.r_in);
+  p.camera.eye = {eye_radius, 0, 0};
+  p.camera.look = {-1, 0, 0};
+  p.camera.up = {0, 0, 1};
+  p.camera.fov_degrees = 60;
+  p.camera.width = width;
+  p.camera.height = height;
+  SpaceSpec spec;
+  spec.space = space;
+  const std::array<Vec4, 3> j = embedding_jacobian(space_embedding(spec), p.camera.eye);
+  auto image = [&](const Vec3& v) {
+    Vec4 out{0, 0, 0, 0};
+    for (int axis = 0; axis < 3; ++axis) out = add(out, scale(j[axis], v[axis]));
+    return out;
+  };
+  auto g = [&](const Vec3& a, const Vec3& b) { return dot(image(a), image(b)); };
+  const Vec3 f = scale(p.camera.look, 1 / std::sqrt(g(p.camera.look, p.camera.look)));
+  Vec3 u = sub(p.camera.up, scale(f, g(p.camera.up, f)));
+  u = scale(u, 1 / std::sqrt(g(u, u)));
+  const Vec3 side = cross(p.camera.look, p.camera.up);
+  Vec3 r = sub(sub(side, scale(f, g(side, f))), scale(u, g(side, u)));
+  r = scale(r, 1 / std::sqrt(g(r, r)));
+  const double t = std::tan(p.camera.fov_degrees * M_PI / 360.0);
+  p.exact.resize(static_cast<size_t>(width) * static_cast<size_t>(height));
+  parallel_for(p.exact.size(), [&](size_t n) {
+    const int x = static_cast<int>(n % static_cast<size_t>(width));
+    const int y = static_cast<int>(n / static_cast<size_t>(width));
+    const double sx = (2.0 * (x + 0.5) / width - 1.0) * t;
+    const double sy = (1.0 - 2.0 * (y + 0.5) / height) * t * height / width;
+    const Vec3 v = add(add(f, scale(r, sx)), scale(u, sy));
+    p.exact[n] = ref::exact_exit(radial, p.camera.eye, v);
+  });
+  return p;
+}
+
+// Renders the picture's view (through the Camera, as `spacetrace render` does, walked by the
+// double kernel of `model`) and scores every pixel against its exact exit: by the exit point on
+// the mesh boundary, and by that point moved onto the true sphere (exit_on_true_sphere).
+void picture_stats(const PackedMesh& packed, const PointLocator& locator,
+                   const ref::RadialSpace& radial, const Picture& picture, LaunchModel launch,
+                   GeodesicModel model, const FidelityOptions& options, ErrorStats& s) {
+  CameraSpec spec = picture.camera;
+  spec.launch = launch;
+  const Camera camera(packed, locator, spec);
+  auto walker = make_cpu_walker(packed, Precision::kDouble, options.threads, model);
+  const std::vector<RayHit> exits = walker->walk(camera.all_rays(), options.max_steps);
+  size_t within[2][2] = {{0, 0}, {0, 0}};
+  s.picture_pixels = 0;
+  s.picture_mismatched = 0;
+  for (size_t n = 0; n < exits.size(); ++n) {
+    const ref::ExitResult& exact = picture.exact[n];
+    if (exact.boundary == ref::ExitBoundary::kNoExit) continue;
+    ++s.picture_pixels;
+    if (exits[n].status != RayStatus::kBoundary) continue;
+    if (exits[n].boundary_id != static_cast<int32_t>(exact.boundary)) {
+      ++s.picture_mismatched;
+      continue;
+    }
+    const double radius = exact.boundary == ref::ExitBoundary::kOuter ? radial.r_out : radial.r_in;
+    const Vec3 points[2] = {chart_point(packed, exits[n].base, exits[n].position),
+                            exit_on_true_sphere(packed, exits[n], radius)};
+    for (int k = 0; k < 2; ++k) {
+      const double degrees = angle3(points[k], exact.point) * 180 / M_PI;
+      within[k][0] += degrees <= 0.1;
+      within[k][1] += degrees <= 0.5;
+    }
+  }
+  const double pixels = static_cast<double>(std::max<size_t>(1, s.picture_pixels));
+  s.picture_within_0_1_deg = static_cast<double>(within[0][0]) / pixels;
+  s.picture_within_0_5_deg = static_cast<double>(within[0][1]) / pixels;
+  s.picture_sphere_within_0_1_deg = static_cast<double>(within[1][0]) / pixels;
+  s.picture_sphere_within_0_5_deg = static_cast<double>(within[1][1]) / pixels;
 }
 
 double order(double e_prev, double e, size_t n_prev, size_t n) {
@@ -223,6 +356,10 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
     std::vector<ref::ExitResult> exact;
     exact.reserve(rays.size());
     for (const StudyRay& r : rays) exact.push_back(ref::exact_exit(radial, r.start, r.direction));
+    const bool with_picture = options.picture_width > 0 && options.picture_height > 0;
+    const Picture picture =
+        with_picture ? exact_picture(space, radial, options.picture_width, options.picture_height)
+                     : Picture{};
 
     for (const std::string series : {"uniform", "tolerance"}) {
       const auto& given = series == std::string("uniform") ? options.uniform : options.tolerance;
@@ -275,7 +412,7 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
           auto t = std::chrono::steady_clock::now();
           const std::vector<RayHit> hits = cpu->walk(walk_rays, options.max_steps);
           const double secs = seconds_since(t);
-          row.engines["cpu-double"] = compare(packed, rays, exact, starts, hits);
+          row.engines["cpu-double"] = compare(packed, rays, exact, starts, hits, &radial);
           row.engines["cpu-double"].trace_seconds = secs;
           // The same hits against exact geodesics started along the mesh's own first direction.
           std::vector<ref::ExitResult> matched(rays.size());
@@ -286,6 +423,46 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
                                                                        rays[n].start, *starts[n]))
                              : exact[n];
           row.engines["cpu-double-matched-start"] = compare(packed, rays, matched, starts, hits);
+          if (with_picture)
+            picture_stats(packed, locator, radial, picture, LaunchModel::kAffine,
+                          GeodesicModel::kFlat, options, row.engines["cpu-double"]);
+        }
+        if (options.models) {
+          std::vector<std::optional<RayStart>> smooth_starts;
+          std::vector<RayStart> smooth_walk_rays;
+          for (const StudyRay& r : rays) {
+            smooth_starts.push_back(chart_ray(packed, locator, r.start, r.direction, "direction",
+                                              LaunchModel::kSmooth));
+            if (smooth_starts.back()) smooth_walk_rays.push_back(*smooth_starts.back());
+          }
+          std::optional<PackedMesh> estimated;
+          for (const FidelityEngine& engine : fidelity_model_engines()) {
+            if (engine.name == "cpu-double") continue;  // measured above
+            if (!options.variants && engine.name != "smooth" && engine.name != "flat-smooth-launch")
+              continue;
+            const GeodesicModel model = parse_geodesic_model(engine.geodesics, "geodesics");
+            const LaunchModel launch = parse_launch_model(engine.launch, "launch");
+            const PackedMesh* mesh = &packed;
+            if (engine.estimated_normals) {
+              if (!estimated) {
+                estimated = packed;
+                estimated->vertex_normals = estimate_vertex_normals(result.mesh);
+              }
+              mesh = &*estimated;
+            }
+            const bool smooth_launch = launch == LaunchModel::kSmooth;
+            const auto& engine_starts = smooth_launch ? smooth_starts : starts;
+            auto walker = make_cpu_walker(*mesh, Precision::kDouble, options.threads, model);
+            auto t = std::chrono::steady_clock::now();
+            const std::vector<RayHit> hits =
+                walker->walk(smooth_launch ? smooth_walk_rays : walk_rays, options.max_steps);
+            const double secs = seconds_since(t);
+            ErrorStats e = compare(*mesh, rays, exact, engine_starts, hits, &radial);
+            e.trace_seconds = secs;
+            if (with_picture)
+              picture_stats(*mesh, locator, radial, picture, launch, model, options, e);
+            row.engines[engine.name] = e;
+          }
         }
         if (options.cpu_float)
           row.engines["cpu-float"] =
@@ -302,6 +479,12 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
           row.order_direction =
               order(a.direction_median, b.direction_median, previous->tets, row.tets);
           row.order_length = order(a.length_median, b.length_median, previous->tets, row.tets);
+          for (auto& [name, e] : row.engines) {
+            auto before = previous->engines.find(name);
+            if (before != previous->engines.end())
+              e.order_position = order(before->second.position_median, e.position_median,
+                                       previous->tets, row.tets);
+          }
           row.order_position_matched = order(
               previous->engines.at("cpu-double-matched-start").position_median,
               row.engines.at("cpu-double-matched-start").position_median, previous->tets, row.tets);
@@ -309,6 +492,8 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
         std::ostringstream line;
         line << space << " " << series << " " << value << ": " << row.tets << " tets, median "
              << "position error " << row.engines.at("cpu-double").position_median << " rad";
+        if (row.engines.count("smooth"))
+          line << " (smooth: " << row.engines.at("smooth").position_median << " rad)";
         say(line.str());
         table.rows.push_back(row);
         previous_index = static_cast<long>(table.rows.size()) - 1;
@@ -359,6 +544,42 @@ std::string fidelity_markdown(const FidelityTable& table) {
        << (r.order_position_matched != 0 ? fixed(r.order_position_matched) : "") << " | "
        << e.mismatched << " | " << e.failed << " | " << e.max_steps << " |\n";
   }
+  bool any_models = false;
+  for (const FidelityRow& r : table.rows) any_models = any_models || r.engines.count("smooth");
+  if (any_models) {
+    md << "\nGeodesic models side by side on the same rays and meshes (CPU double). Engines: ";
+    for (const FidelityEngine& e : fidelity_model_engines())
+      md << "`" << e.name << "` = " << e.geodesics << " geodesics, " << e.launch << " launch"
+         << (e.estimated_normals ? ", normals estimated from the mesh" : "") << "; ";
+    md << "near = the near-horizon rays (aimed to graze the inner sphere); picture = a "
+          "pinhole view from a fixed eye (see docs/tracer.md), the share of pixels within 0.1 "
+          "and 0.5 degrees of the exact exit (wrong boundary = outside). p = observed order of "
+          "the pos median.\n\n";
+    md << "| space | series | parameter | tets | engine | pos median | pos median, on sphere | "
+          "pos p95 | dir median | near pos median | near pos p95 | p(pos) | mismatched | near "
+          "mismatched | failed | picture <= 0.1 deg | picture <= 0.5 deg | on sphere <= 0.1 deg | "
+          "on sphere <= 0.5 deg | picture wrong boundary |\n";
+    md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const FidelityRow& r : table.rows)
+      for (const FidelityEngine& engine : fidelity_model_engines()) {
+        auto it = r.engines.find(engine.name);
+        if (it == r.engines.end()) continue;
+        const ErrorStats& e = it->second;
+        const bool pic = e.picture_within_0_1_deg >= 0;
+        md << "| " << r.space << " | " << r.series << " | " << r.parameter << " | " << r.tets
+           << " | " << engine.name << " | " << sci(e.position_median) << " | "
+           << sci(e.sphere_position_median) << " | " << sci(e.position_p95) << " | "
+           << sci(e.direction_median) << " | " << sci(e.near_position_median) << " | "
+           << sci(e.near_position_p95) << " | "
+           << (e.order_position != 0 ? fixed(e.order_position) : "") << " | " << e.mismatched
+           << " | " << e.near_mismatched << " | " << e.failed << " | "
+           << (pic ? fixed(100 * e.picture_within_0_1_deg, 1) + "%" : "-") << " | "
+           << (pic ? fixed(100 * e.picture_within_0_5_deg, 1) + "%" : "-") << " | "
+           << (pic ? fixed(100 * e.picture_sphere_within_0_1_deg, 1) + "%" : "-") << " | "
+           << (pic ? fixed(100 * e.picture_sphere_within_0_5_deg, 1) + "%" : "-") << " | "
+           << (pic ? std::to_string(e.picture_mismatched) : "-") << " |\n";
+      }
+  }
   md << "\nThe same rays in float, on the CPU reference and on OpenCL (position and length "
         "medians):\n\n";
   md << "| space | series | parameter | tets | cpu-double pos | cpu-float pos | opencl-float pos | "
@@ -407,7 +628,20 @@ std::string fidelity_json(const FidelityTable& table) {
                        {"length_rel_median", e.length_median},
                        {"length_rel_p95", e.length_p95},
                        {"near_position_median_rad", e.near_position_median},
+                       {"near_position_p95_rad", e.near_position_p95},
+                       {"near_rays", e.near_rays},
+                       {"position_on_sphere_median_rad", e.sphere_position_median},
+                       {"near_mismatched", e.near_mismatched},
+                       {"order_position", e.order_position},
                        {"trace_seconds", e.trace_seconds}};
+      if (e.picture_within_0_1_deg >= 0) {
+        s["picture_pixels"] = e.picture_pixels;
+        s["picture_mismatched"] = e.picture_mismatched;
+        s["picture_within_0_1_deg"] = e.picture_within_0_1_deg;
+        s["picture_within_0_5_deg"] = e.picture_within_0_5_deg;
+        s["picture_on_sphere_within_0_1_deg"] = e.picture_sphere_within_0_1_deg;
+        s["picture_on_sphere_within_0_5_deg"] = e.picture_sphere_within_0_5_deg;
+      }
       if (e.direction_median >= 0) {
         s["direction_median_rad"] = e.direction_median;
         s["direction_p95_rad"] = e.direction_p95;

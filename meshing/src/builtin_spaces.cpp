@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "space_registry.h"
 #include "spacemesh/util/error.h"
@@ -16,6 +17,11 @@ namespace {
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw Error(message);
+}
+
+// The Jacobian of a graph (x, y, z, w(x, y, z)): the chart axes plus the gradient in w.
+std::array<Vec4, 3> graph_jacobian(const Vec3& gradient) {
+  return {Vec4{1, 0, 0, gradient[0]}, Vec4{0, 1, 0, gradient[1]}, Vec4{0, 0, 1, gradient[2]}};
 }
 
 std::string number(double v) {
@@ -85,6 +91,7 @@ void flat_chart_space(const SpaceSpec& spec, const ParameterValues&, BuiltinSpac
   s.domain = domain_or_default(spec);
   plan_domain_spheres(s);
   s.embedding.map = [](const Vec3& p) { return Vec4{p[0], p[1], p[2], 0.0}; };
+  s.embedding.jacobian = [](const Vec3&) { return graph_jacobian({0, 0, 0}); };
   s.embedding.linear = true;
   default_volume(s, 3000);
 }
@@ -107,6 +114,18 @@ void blackhole_chart_space(const SpaceSpec& spec, const ParameterValues& values,
   s.embedding.map = [rs](const Vec3& p) {
     const double r = norm(p);
     return Vec4{p[0], p[1], p[2], 2.0 * std::sqrt(rs * std::max(0.0, r - rs))};
+  };
+  // w = 2 sqrt(rs (r - rs)): grad w = sqrt(rs / (r - rs)) p / r, unbounded at the horizon,
+  // where the normal (-sqrt(rs / r) p / r, sqrt((r - rs) / r)) is still defined.
+  s.embedding.jacobian = [rs](const Vec3& p) {
+    const double r = norm(p);
+    const double slope = std::sqrt(rs / (r - rs)) / r;
+    return graph_jacobian({slope * p[0], slope * p[1], slope * p[2]});
+  };
+  s.embedding.normal = [rs](const Vec3& p) {
+    const double r = norm(p);
+    const double radial = -std::sqrt(rs / r) / r;
+    return Vec4{radial * p[0], radial * p[1], radial * p[2], std::sqrt(std::max(0.0, r - rs) / r)};
   };
   if (!resolution_given(s.resolution)) s.resolution.max_edge = r_out / 8.0;
 }
@@ -135,6 +154,23 @@ void wormhole_chart_space(const SpaceSpec& spec, const ParameterValues& values, 
     const double scale = areal / rho;
     return Vec4{p[0] * scale, p[1] * scale, p[2] * scale, w};
   };
+  // d(s(rho) p) = s I + s'(rho) p p^T / rho and grad w = w'(rho) p / rho, with
+  // s = (1 + rs/(4 rho))^2 and w = 2 sqrt(rs) (sqrt(rho) - rs / (4 sqrt(rho))).
+  s.embedding.jacobian = [rs](const Vec3& p) {
+    const double rho = norm(p);
+    const double q = 1.0 + rs / (4.0 * rho);
+    const double scale = q * q;
+    const double scale_slope = -q * rs / (2.0 * rho * rho);
+    const double w_slope =
+        std::sqrt(rs) * (1.0 / std::sqrt(rho) + rs / (4.0 * rho * std::sqrt(rho)));
+    std::array<Vec4, 3> columns{};
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int c = 0; c < 3; ++c)
+        columns[axis][c] = (c == axis ? scale : 0.0) + scale_slope * p[c] * p[axis] / rho;
+      columns[axis][3] = w_slope * p[axis] / rho;
+    }
+    return columns;
+  };
   s.chart +=
       " Mouth radii in the chart: rho_a = " + number(rho_a) + ", rho_b = " + number(rho_b) + ".";
   if (!resolution_given(s.resolution)) s.resolution.max_edge = r_out / 8.0;
@@ -147,6 +183,12 @@ void hypercone_chart_space(const SpaceSpec& spec, const ParameterValues& values,
           "hypercone: the domain must be ball:R or shell:R0,R1, got '" + spec.domain + "'");
   plan_domain_spheres(s);
   s.embedding.map = [k](const Vec3& p) { return Vec4{p[0], p[1], p[2], k * norm(p)}; };
+  // grad w = k p / |p|, undefined at the apex p = 0 (NaN there: no normal, no Jacobian).
+  s.embedding.jacobian = [k](const Vec3& p) {
+    const double r = norm(p);
+    const double slope = r > 0 ? k / r : std::numeric_limits<double>::quiet_NaN();
+    return graph_jacobian({slope * p[0], slope * p[1], slope * p[2]});
+  };
   default_volume(s, 4000);
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "spacemesh/meshing/smooth_data.h"
+#include "spacemesh/meshing/embedding.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/parallel.h"
 
@@ -130,8 +131,6 @@ PackedMesh pack_bases(const SpaceMesh& mesh) {
   packed.tets = mesh.tets;
   packed.chart = mesh.chart;
   packed.embedding = mesh.embedding;
-  packed.vertex_normals = mesh.vertex_normals;
-  packed.vertex_jacobians = mesh.vertex_jacobians;
   packed.boundary_names = mesh.boundary_names;
   packed.space = mesh.metadata.space;
   packed.bases.resize(tet_count * kBasesPerTet);
@@ -142,6 +141,17 @@ PackedMesh pack_bases(const SpaceMesh& mesh) {
       if (vertex < 0 || static_cast<size_t>(vertex) >= mesh.chart.size())
         throw Error("space-mesh tet " + describe_tet(tet) + " names vertex " +
                     std::to_string(vertex) + ", out of range");
+
+  // The smooth space at the vertices: the definition's where it came with the mesh, else normals
+  // estimated from the mesh (and no Jacobians: the launch is then affine).
+  for (const auto& [count, what] : {std::pair{mesh.vertex_normals.size(), "vertex normals"},
+                                     std::pair{mesh.vertex_jacobians.size(), "vertex Jacobians"}})
+    if (count != 0 && count != mesh.chart.size())
+      throw Error("space-mesh has " + std::to_string(count) + " " + what + " for " +
+                  std::to_string(mesh.chart.size()) + " vertices");
+  packed.vertex_normals =
+      mesh.vertex_normals.empty() ? estimate_vertex_normals(mesh) : mesh.vertex_normals;
+  packed.vertex_jacobians = mesh.vertex_jacobians;
 
   const auto& links = canonical_links();
   // Tets are independent (each writes only its own 12 bases), so they are packed in parallel;

@@ -70,10 +70,16 @@ std::string vertex_smooth_data_problem(const Vec4* normal, const std::array<Vec4
     undefined = undefined || nan;
     defined = defined || finite;
   }
-  if (undefined && defined)
-    return "the normal and the Jacobian disagree on whether the vertex has a smooth normal (one "
-           "is all-NaN, the other is not)";
-  if (undefined || !normal) return "";
+  // A normal without a Jacobian is valid: where the embedding's Jacobian is infinite but the
+  // hypersurface is smooth (the black hole's horizon) the normal has a limit and the Jacobian
+  // does not. A Jacobian without a normal is not: the normal follows from the Jacobian.
+  const bool normal_missing = normal && all_nan(*normal);
+  const bool jacobian_missing =
+      jacobian && std::all_of(jacobian->begin(), jacobian->end(), all_nan);
+  if (undefined && defined && normal_missing)
+    return "the vertex has a Jacobian but no normal (all-NaN), which the Jacobian determines";
+  if (normal_missing || !normal) return "";
+  if (jacobian_missing) jacobian = nullptr;
   const double length = norm(*normal);
   if (!(std::abs(length - 1) <= kNormalUnitTolerance))
     return "the normal is not unit: its length is " + text(length) + " (tolerance " +
@@ -94,20 +100,6 @@ std::string vertex_smooth_data_problem(const Vec4* normal, const std::array<Vec4
     return "the normal points against the orientation of the Jacobian: det(J_x, J_y, J_z, n) "
            "<= 0";
   return "";
-}
-
-std::array<Vec4, 3> embedding_jacobian(const Embedding& embedding, const Vec3& chart_point) {
-  if (embedding.jacobian) return embedding.jacobian(chart_point);
-  const double step = 1e-6 * std::max({1.0, std::abs(chart_point[0]), std::abs(chart_point[1]),
-                                       std::abs(chart_point[2])});
-  std::array<Vec4, 3> columns{};
-  for (int axis = 0; axis < 3; ++axis) {
-    Vec3 ahead = chart_point, behind = chart_point;
-    ahead[axis] += step;
-    behind[axis] -= step;
-    columns[axis] = scale(sub(embedding.map(ahead), embedding.map(behind)), 0.5 / step);
-  }
-  return columns;
 }
 
 }  // namespace spacemesh

@@ -38,11 +38,16 @@ if "normal" in mesh.point_data:
         jac = mesh.point_data["jacobian"]
         assert jac.shape == (len(p), 12), f"{path}: jacobian has shape {jac.shape}"
         columns = jac.reshape(len(p), 3, 4)
-        assert np.isnan(jac[undefined]).all() and np.isfinite(jac[defined]).all()
-        along = np.abs(np.einsum("vk,vck->vc", n[defined], columns[defined]))
-        assert (along <= 1e-6 * np.linalg.norm(columns[defined], axis=2)).all(), \
+        # A vertex without a normal has no Jacobian either; one with a normal may lack only the
+        # Jacobian (at the black hole's horizon the Jacobian is infinite, the normal is not).
+        no_jacobian = np.isnan(jac).all(axis=1)
+        assert no_jacobian[undefined].all(), f"{path}: Jacobians where there is no normal"
+        assert (no_jacobian | np.isfinite(jac).all(axis=1)).all(), f"{path}: Jacobians mixing NaN"
+        both = defined & ~no_jacobian
+        along = np.abs(np.einsum("vk,vck->vc", n[both], columns[both]))
+        assert (along <= 1e-6 * np.linalg.norm(columns[both], axis=2)).all(), \
             f"{path}: normals off their Jacobians by up to {along.max()}"
-        frames = np.concatenate([columns[defined], n[defined][:, None, :]], axis=1)
+        frames = np.concatenate([columns[both], n[both][:, None, :]], axis=1)
         assert (np.linalg.det(frames) > 0).all(), f"{path}: normals against the Jacobian's orientation"
     # Each tet's R^4 normal: the last right-singular vector of its edge matrix, oriented like the
     # chart's positive orientation (det(edges, n) > 0).

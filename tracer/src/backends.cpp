@@ -29,7 +29,7 @@ std::vector<OpenClDeviceInfo> list_opencl_devices() {
 }
 
 std::unique_ptr<Walker> make_opencl_walker(const PackedMesh&, int, int, Precision,
-                                           std::optional<size_t>) {
+                                           std::optional<size_t>, GeodesicModel) {
   throw Error(not_built("opencl", "SPACEMESH_OPENCL"));
 }
 #endif
@@ -61,12 +61,14 @@ Precision parse_precision(const std::string& text) {
 const std::vector<WalkerBackend>& walker_backends() {
   static const std::vector<WalkerBackend> backends = {
       {"cpu", true, nullptr, Precision::kDouble,
-       [](const PackedMesh& mesh, const DeviceSpec&, Precision precision) {
-         return make_cpu_walker(mesh, precision);
+       [](const PackedMesh& mesh, const DeviceSpec&, Precision precision, GeodesicModel geodesics) {
+         return make_cpu_walker(mesh, precision, 0, geodesics);
        }},
       {"opencl", kOpenClBuilt, "SPACEMESH_OPENCL", Precision::kFloat,
-       [](const PackedMesh& mesh, const DeviceSpec& spec, Precision precision) {
-         return make_opencl_walker(mesh, spec.platform, spec.device, precision);
+       [](const PackedMesh& mesh, const DeviceSpec& spec, Precision precision,
+          GeodesicModel geodesics) {
+         return make_opencl_walker(mesh, spec.platform, spec.device, precision, std::nullopt,
+                                   geodesics);
        }},
   };
   return backends;
@@ -80,12 +82,13 @@ const WalkerBackend& walker_backend(const std::string& name) {
 
 std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const DeviceSpec& spec,
                                     std::optional<Precision> precision,
-                                    const std::function<void(const std::string&)>& notice) {
+                                    const std::function<void(const std::string&)>& notice,
+                                    GeodesicModel geodesics) {
   const WalkerBackend& cpu = walker_backend("cpu");
   const WalkerBackend& opencl = walker_backend("opencl");
   auto make = [&](const WalkerBackend& backend, const DeviceSpec& on) {
     if (!backend.built) throw Error(not_built(backend.name, backend.build_option));
-    return backend.make(mesh, on, precision.value_or(backend.default_precision));
+    return backend.make(mesh, on, precision.value_or(backend.default_precision), geodesics);
   };
   switch (spec.kind) {
     case DeviceSpec::Kind::kCpu:

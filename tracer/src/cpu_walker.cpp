@@ -29,8 +29,10 @@ namespace {
 template <typename Kernel>
 class CpuWalker : public Walker {
  public:
-  CpuWalker(const PackedMesh& mesh, unsigned threads, const char* precision_name)
-      : mesh_(mesh),
+  CpuWalker(const PackedMesh& mesh, unsigned threads, const char* precision_name,
+            GeodesicModel model)
+      : mesh_(mesh, model),
+        model_(model),
         threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
         precision_name_(precision_name) {}
 
@@ -39,6 +41,7 @@ class CpuWalker : public Walker {
     std::vector<RayHit> hits(rays.size());
     WalkOptions options;
     options.max_steps = max_steps;
+    options.geodesics = model_;
     // Rays are handed out in chunks from a shared counter so that threads which draw short rays
     // pick up more work.
     constexpr size_t kChunk = 256;
@@ -66,11 +69,12 @@ class CpuWalker : public Walker {
 
   std::string description() const override {
     return std::string("CPU reference (") + precision_name_ + ", " + std::to_string(threads_) +
-           " threads)";
+           " threads" + model_suffix(model_) + ")";
   }
 
  private:
-  KernelMesh<Kernel> mesh_;
+  KernelMesh<Kernel> mesh_;  // with the smooth records when model_ is not flat
+  GeodesicModel model_;
   unsigned threads_;
   const char* precision_name_;
 };
@@ -78,10 +82,10 @@ class CpuWalker : public Walker {
 }  // namespace
 
 std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh, Precision precision,
-                                        unsigned threads) {
+                                        unsigned threads, GeodesicModel geodesics) {
   if (precision == Precision::kFloat)
-    return std::make_unique<CpuWalker<KernelFloat>>(mesh, threads, "float");
-  return std::make_unique<CpuWalker<KernelDouble>>(mesh, threads, "double");
+    return std::make_unique<CpuWalker<KernelFloat>>(mesh, threads, "float", geodesics);
+  return std::make_unique<CpuWalker<KernelDouble>>(mesh, threads, "double", geodesics);
 }
 
 TangentDirection tangent_direction(const PackedMesh& mesh, int32_t base,
@@ -89,10 +93,12 @@ TangentDirection tangent_direction(const PackedMesh& mesh, int32_t base,
   return tangent_direction_in(mesh, base, direction);
 }
 
-TracedPath trace_path(const PackedMesh& mesh, const RayStart& ray, int32_t max_steps) {
-  const KernelMesh<KernelDouble> kernel_mesh(mesh);
+TracedPath trace_path(const PackedMesh& mesh, const RayStart& ray, int32_t max_steps,
+                      GeodesicModel geodesics) {
+  const KernelMesh<KernelDouble> kernel_mesh(mesh, geodesics);
   WalkOptions options;
   options.max_steps = max_steps;
+  options.geodesics = geodesics;
   TracedPath path;
   path.points.push_back({ray.base, ray.position, 0.0});
   path.hit = walk_ray(kernel_mesh, ray, options,

@@ -3,11 +3,14 @@
 #pragma once
 
 #include <cmath>
+#include <string>
 #include <type_traits>
 #include <vector>
 
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/util/vec.h"
 #include "walk_host.h"
 
@@ -32,6 +35,17 @@ namespace spacemesh {
       NS::sm_walk_step(bases, face_boundary, ray);                                              \
     }                                                                                           \
     static sm_ray_hit sm_ray_result(const sm_ray* ray) { return NS::sm_ray_result(ray); }       \
+    using sm_tet_smooth = NS::sm_tet_smooth;                                                    \
+    static sm_ray_hit sm_walk_ray_model(const sm_base* bases, const sm_tet_smooth* smooth,      \
+                                        const int32_t* face_boundary, int32_t base_count,       \
+                                        sm_ray_start start, int32_t max_steps, int32_t model) { \
+      return NS::sm_walk_ray_model(bases, smooth, face_boundary, base_count, start, max_steps,  \
+                                   model);                                                      \
+    }                                                                                           \
+    static void sm_walk_step_smooth(const sm_base* bases, const sm_tet_smooth* smooth,          \
+                                    const int32_t* face_boundary, sm_ray* ray, int32_t model) { \
+      NS::sm_walk_step_smooth(bases, smooth, face_boundary, ray, model);                        \
+    }                                                                                           \
     static bool sm_walk_continues(sm_ray* ray, int32_t max_steps) {                             \
       return NS::sm_walk_continues(ray, max_steps) != 0;                                        \
     }                                                                                           \
@@ -43,6 +57,30 @@ SPACEMESH_KERNEL_TRAITS(KernelFloat, kernel_float, float)
 template <typename K>
 std::vector<typename K::sm_base> kernel_bases(const PackedMesh& mesh) {
   return make_kernel_bases<typename K::sm_base>(mesh.bases);
+}
+
+template <typename K>
+std::vector<typename K::sm_tet_smooth> kernel_smooth(const PackedMesh& mesh) {
+  return make_kernel_smooth<typename K::sm_tet_smooth>(smooth_tets(mesh));
+}
+
+// The kernel's model code (walk_smooth.h's SM_GEODESIC_*).
+inline int32_t kernel_model(GeodesicModel model) {
+  switch (model) {
+    case GeodesicModel::kFlat:
+      return SM_GEODESIC_FLAT;
+    case GeodesicModel::kSmooth:
+      return SM_GEODESIC_SMOOTH;
+    case GeodesicModel::kSmoothUnlifted:
+      return SM_GEODESIC_SMOOTH_UNLIFTED;
+  }
+  return SM_GEODESIC_FLAT;
+}
+
+// A walker description's note of its model: nothing for the flat walk, ", smooth geodesics" etc.
+inline std::string model_suffix(GeodesicModel model) {
+  if (model == GeodesicModel::kFlat) return "";
+  return std::string(", ") + geodesic_model_name(model) + " geodesics";
 }
 
 template <typename K>
@@ -124,21 +162,28 @@ RayHit from_kernel_hit(const Hit& hit, const TetGeometry& geometry) {
   return out;
 }
 
-// The walk kernel's bases in one precision, the face boundary ids and what turns an exit
-// direction into chart and R^4 vectors: everything walk_ray reads.
+// The walk kernel's bases in one precision, the face boundary ids, the smooth records (built
+// only for a mesh walked in a smooth model) and what turns an exit direction into chart and R^4
+// vectors: everything walk_ray reads.
 template <typename K>
 struct KernelMesh {
   std::vector<typename K::sm_base> bases;
+  std::vector<typename K::sm_tet_smooth> smooth;  // one per tet, or empty (flat walks only)
   std::vector<int32_t> face_boundary;
   TetGeometry geometry;
-  explicit KernelMesh(const PackedMesh& mesh)
+  explicit KernelMesh(const PackedMesh& mesh, GeodesicModel geodesics = GeodesicModel::kFlat)
       : bases(make_kernel_bases<typename K::sm_base>(mesh.bases)),
+        smooth(geodesics == GeodesicModel::kFlat ? std::vector<typename K::sm_tet_smooth>{}
+                                                 : kernel_smooth<K>(mesh)),
         face_boundary(mesh.face_boundary),
         geometry(mesh) {}
+  bool has_smooth() const { return smooth.size() * kBasesPerTet == bases.size(); }
 };
 
 struct WalkOptions {
   int32_t max_steps = 0;
+  // A smooth model needs a KernelMesh built for one (its smooth records).
+  GeodesicModel geodesics = GeodesicModel::kFlat;
 };
 
 // walk_ray's observer when nobody watches the steps (compiled out of the loop).
@@ -146,16 +191,26 @@ struct NoStepObserver {
   void operator()(const PathPoint&) const {}
 };
 
-// The host's walk loop, shared by the CPU walker and trace_path; the OpenCL device runs the same
-// rule (sm_walk_continues) in sm_walk_ray. `on_step` sees the ray after every step that leaves it
-// usable: each face crossing and, at a boundary, the exit point.
+// The host's walk loop, shared by the CPU walker, trace_path and the fidelity study, in every
+// geodesic model; the OpenCL device runs the same rule (sm_walk_continues) in sm_walk_ray and
+// sm_walk_ray_model. `on_step` sees the ray after every step that leaves it usable: each face
+// crossing and, at a boundary, the exit point.
 template <typename K, typename StepObserver = NoStepObserver>
 RayHit walk_ray(const KernelMesh<K>& mesh, const RayStart& start, const WalkOptions& options,
                 StepObserver&& on_step = {}) {
+  const bool flat = options.geodesics == GeodesicModel::kFlat;
+  if (!flat && !mesh.has_smooth())
+    throw Error(std::string("geodesics: the kernel mesh has no smooth records for the ") +
+                geodesic_model_name(options.geodesics) + " model");
+  const int32_t model = kernel_model(options.geodesics);
   typename K::sm_ray ray;
   K::sm_ray_init(&ray, to_kernel_start<K>(start), static_cast<int32_t>(mesh.bases.size()));
   while (K::sm_walk_continues(&ray, options.max_steps)) {
-    K::sm_walk_step(mesh.bases.data(), mesh.face_boundary.data(), &ray);
+    if (flat)
+      K::sm_walk_step(mesh.bases.data(), mesh.face_boundary.data(), &ray);
+    else
+      K::sm_walk_step_smooth(mesh.bases.data(), mesh.smooth.data(), mesh.face_boundary.data(), &ray,
+                             model);
     if constexpr (!std::is_same_v<std::decay_t<StepObserver>, NoStepObserver>) {
       if (ray.status != SM_STATUS_DEGENERATE)
         on_step(PathPoint{ray.base,

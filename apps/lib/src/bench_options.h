@@ -45,6 +45,15 @@ inline BenchApps add_bench_subcommands(CLI::App& parent, bench::BenchCommand& be
       ->delimiter(',');
   apps.fidelity->add_flag("--no-uniform", fidelity_command.skip_uniform, "no uniform series");
   apps.fidelity->add_flag("--no-tolerance", fidelity_command.skip_tolerance, "no tolerance series");
+  apps.fidelity->add_flag("!--no-models", fidelity_command.models,
+                          "flat geodesics with the affine launch only (no smooth engines)");
+  apps.fidelity
+      ->add_option("--picture-width", fidelity_command.picture_width,
+                   "picture row width (0: no picture row)")
+      ->capture_default_str();
+  apps.fidelity
+      ->add_option("--picture-height", fidelity_command.picture_height, "picture row height")
+      ->capture_default_str();
   apps.fidelity
       ->add_option("--markdown", fidelity_command.markdown, "markdown file to update ('' = none)")
       ->capture_default_str();

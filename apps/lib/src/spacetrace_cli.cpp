@@ -23,6 +23,14 @@ void add_device_options(CLI::App* command, std::string& device, std::string& pre
                       "float | double (default: float on OpenCL, double on the CPU reference)");
 }
 
+void add_model_options(CLI::App* command, std::string& geodesics, std::string& launch) {
+  command->add_option("--geodesics", geodesics,
+                      "flat | smooth | smooth-unlifted (default: smooth where the mesh has vertex "
+                      "normals, else flat)");
+  command->add_option("--launch", launch,
+                      "affine | smooth (default: smooth where the mesh has vertex Jacobians)");
+}
+
 struct SpacetraceCommands {
   RenderCommand render;
   RayCommand ray;
@@ -66,6 +74,7 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   apps.render->add_option("--max-steps", render.max_steps, "step cap per ray")
       ->capture_default_str();
   add_device_options(apps.render, render.device, render.precision);
+  add_model_options(apps.render, render.geodesics, render.launch);
 
   RayCommand& ray = commands.ray;
   apps.ray = app.add_subcommand("ray", "Trace single rays and report where they end");
@@ -77,6 +86,7 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   apps.ray->add_option("--max-steps", ray.max_steps, "step cap per ray")->capture_default_str();
   ray.device = "cpu";
   add_device_options(apps.ray, ray.device, ray.precision);
+  add_model_options(apps.ray, ray.geodesics, ray.launch);
 
   PathCommand& path = commands.path;
   apps.path = app.add_subcommand("path", "Write one geodesic as a VTK polyline (.vtp)");
@@ -85,6 +95,7 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   apps.path->add_option("--dir", path.dir, "direction DX,DY,DZ (chart)")->required();
   apps.path->add_option("-o,--output", path.output, "output .vtp")->required();
   apps.path->add_option("--max-steps", path.max_steps, "step cap")->capture_default_str();
+  add_model_options(apps.path, path.geodesics, path.launch);
 
   apps.bench = add_bench_subcommands(app, commands.bench, commands.fidelity);
   for (CLI::App* command : {apps.render, apps.ray, apps.path, apps.bench.bench})

@@ -17,6 +17,7 @@
 #include "spacemesh/tracer/backends.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/render.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/limits.h"
 #include "spacemesh/util/numbers.h"
@@ -47,6 +48,58 @@ DeviceSpec device_of(const std::string& text) {
   return parse_flag("device", "--device", [&] { return parse_device_spec(text); });
 }
 
+// The geodesic and launch models as asked on the command line (nullopt: the mesh decides).
+// Parsed before the mesh is loaded, so that a bad name fails fast.
+struct ModelRequest {
+  std::optional<GeodesicModel> geodesics;
+  std::optional<LaunchModel> launch;
+};
+ModelRequest parse_models(const std::string& geodesics, const std::string& launch) {
+  ModelRequest r;
+  if (!geodesics.empty())
+    r.geodesics = parse_flag("geodesics", "--geodesics",
+                             [&] { return parse_geodesic_model(geodesics, "geodesics"); });
+  if (!launch.empty())
+    r.launch =
+        parse_flag("launch", "--launch", [&] { return parse_launch_model(launch, "launch"); });
+  return r;
+}
+
+// The geodesic and launch models a command runs with: as asked, else smooth where the mesh has
+// what the smooth model needs (vertex normals; Jacobians for the launch), else flat/affine with
+// a notice. Asking for smooth geodesics on a mesh without normals is an error.
+struct Models {
+  GeodesicModel geodesics = GeodesicModel::kFlat;
+  LaunchModel launch = LaunchModel::kAffine;
+};
+Models choose_models(const PackedMesh& mesh, const std::string& source, const ModelRequest& request,
+                     std::ostream& log) {
+  Models m;
+  const bool normals = has_vertex_normals(mesh);
+  if (request.geodesics) {
+    m.geodesics = *request.geodesics;
+    if (m.geodesics != GeodesicModel::kFlat && !normals)
+      throw Error(source + ": --geodesics " + geodesic_model_name(m.geodesics) +
+                  " needs vertex normals, and this mesh has none (an older .bases file?); use "
+                  "--geodesics flat");
+  } else if (normals) {
+    m.geodesics = GeodesicModel::kSmooth;
+  } else {
+    log << "spacetrace: " << source
+        << " carries no vertex normals (a version-1 .bases file, or a mesh without them): flat "
+           "geodesics will be used\n";
+  }
+  const bool jacobians = has_vertex_jacobians(mesh);
+  const LaunchModel asked = request.launch.value_or(LaunchModel::kSmooth);
+  if (asked == LaunchModel::kSmooth && jacobians) {
+    m.launch = LaunchModel::kSmooth;
+  } else if (asked == LaunchModel::kSmooth && request.launch) {
+    log << "spacetrace: " << source
+        << " carries no vertex Jacobians; launching along the start tet's affine map\n";
+  }
+  return m;
+}
+
 // Prints "traced N/M rays" roughly every 10%, from whichever thread reports.
 ProgressCallback progress_printer(std::ostream& log, const std::string& what) {
   auto state = std::make_shared<std::pair<std::mutex, int>>();
@@ -64,15 +117,6 @@ ProgressCallback progress_printer(std::ostream& log, const std::string& what) {
 
 // Loads a mesh for tracing and says, in one line, when it carries no vertex normals (a version-1
 // .bases file): its rays then follow the flat model whatever is asked.
-PackedMesh load_mesh_for_tracing(const std::string& path, std::ostream& log) {
-  PackedMesh mesh = load_tracer_mesh(path);
-  if (mesh.vertex_normals.empty())
-    log << "spacetrace: " << path
-        << " carries no vertex normals (a version-1 .bases file, or a .vtu without them): flat "
-           "geodesics will be used\n";
-  return mesh;
-}
-
 nlohmann::ordered_json boundary_label(const PackedMesh& mesh, int32_t id) {
   if (id >= 0 && static_cast<size_t>(id) < mesh.boundary_names.size() &&
       !mesh.boundary_names[id].empty())
@@ -146,6 +190,9 @@ RenderOptions render_options(const RenderCommand& command) {
   options.output = command.output;
   options.hits = command.hits;
   options.device = device_of(command.device);
+  const ModelRequest models = parse_models(command.geodesics, command.launch);
+  options.geodesics = models.geodesics;
+  options.launch = models.launch;
   return options;
 }
 
@@ -163,20 +210,25 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   // Read before the mesh is loaded and the frame traced, so a bad texture fails fast.
   if (shade.kind == ShadeKind::kTexture) shade.texture = read_image(options.shade.texture_path);
 
-  const PackedMesh mesh = load_mesh_for_tracing(options.mesh, log);
+  const PackedMesh mesh = load_tracer_mesh(options.mesh);
+  const Models models = choose_models(mesh, options.mesh, {options.geodesics, options.launch}, log);
+  CameraSpec camera_spec = options.camera;
+  camera_spec.launch = models.launch;
   const PointLocator locator(mesh);
   const Camera camera = [&] {
     try {
-      return Camera(mesh, locator, options.camera);
+      return Camera(mesh, locator, camera_spec);
     } catch (const Error& e) {
       throw with_flag_names(e, {{"fov", "--fov"}, {"look", "--look"}, {"up", "--up"}});
     }
   }();
-  auto walker =
-      make_walker(mesh, options.device, options.precision,
-                  [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; });
+  auto walker = make_walker(
+      mesh, options.device, options.precision,
+      [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
+      models.geodesics);
   log << "spacetrace: rendering " << width << "x" << height << " on " << walker->description()
-      << " (geodesics of a spatial slice, not light in spacetime)\n";
+      << ", " << launch_model_name(camera.launch())
+      << " launch (geodesics of a spatial slice, not light in spacetime)\n";
   const auto start = std::chrono::steady_clock::now();
   FrameOptions frame;
   frame.max_steps = options.max_steps;
@@ -207,6 +259,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
                 ErrorKind::kUsage);
   const std::optional<Precision> precision = precision_of(command.precision);
   const DeviceSpec device = device_of(command.device);
+  const ModelRequest request = parse_models(command.geodesics, command.launch);
 
   // Parse all input before the (possibly slow) mesh load, so bad input fails fast.
   std::vector<std::pair<Vec3, Vec3>> requests;
@@ -238,21 +291,23 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
   }
 
-  const PackedMesh mesh = load_mesh_for_tracing(command.mesh, log);
+  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const Models models = choose_models(mesh, command.mesh, request, log);
   const PointLocator locator(mesh);
   std::vector<RayStart> starts;
   std::vector<int> start_of(requests.size(), -1);  // index into starts, or -1 for outside/zero
   for (size_t n = 0; n < requests.size(); ++n) {
     const Vec3& d = requests[n].second;
     if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;  // reported as degenerate
-    if (auto ray = chart_ray(mesh, locator, requests[n].first, d, "--dir")) {
+    if (auto ray = chart_ray(mesh, locator, requests[n].first, d, "--dir", models.launch)) {
       start_of[n] = static_cast<int>(starts.size());
       starts.push_back(*ray);
     }
   }
-  auto walker = make_walker(mesh, device, precision, [&log](const std::string& notice) {
-    log << "spacetrace: " << notice << "\n";
-  });
+  auto walker = make_walker(
+      mesh, device, precision,
+      [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
+      models.geodesics);
   const std::vector<RayHit> hits = walker->walk(
       starts, command.max_steps, many ? progress_printer(log, "traced") : ProgressCallback{});
   for (size_t n = 0; n < requests.size(); ++n) {
@@ -278,11 +333,13 @@ void run_path(const PathCommand& command, std::ostream& log) {
   require_positive_steps(command.max_steps, "--max-steps");
   const Vec3 from = parse_vec3(command.from, "--from");
   const Vec3 dir = parse_vec3(command.dir, "--dir");
-  const PackedMesh mesh = load_mesh_for_tracing(command.mesh, log);
+  const ModelRequest request = parse_models(command.geodesics, command.launch);
+  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const Models models = choose_models(mesh, command.mesh, request, log);
   const PointLocator locator(mesh);
-  const auto ray = chart_ray(mesh, locator, from, dir, "--dir");
+  const auto ray = chart_ray(mesh, locator, from, dir, "--dir", models.launch);
   if (!ray) throw Error("--from " + command.from + " is outside the mesh (chart coordinates)");
-  const TracedPath path = trace_path(mesh, *ray, command.max_steps);
+  const TracedPath path = trace_path(mesh, *ray, command.max_steps, models.geodesics);
   GeodesicPolyline line;
   for (const PathPoint& p : path.points) {
     line.chart.push_back(chart_point(mesh, p.base, p.position));

@@ -21,6 +21,8 @@ struct FidelityCommand {
   std::vector<std::string> spaces;
   std::vector<double> uniform, tolerance;
   bool skip_uniform = false, skip_tolerance = false;
+  bool models = true;  // also the smooth-launch and smooth-geodesic engines
+  int picture_width = 160, picture_height = 120;  // the picture row (0 x 0: none; --quick: 80x60)
   // Files updated: the generated part of the markdown (between the fidelity markers, the rest
   // of the file is kept) and the JSON copy. Empty: write nothing.
   std::string markdown = "docs/fidelity.md";

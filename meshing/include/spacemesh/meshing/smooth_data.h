@@ -23,13 +23,13 @@ inline constexpr double kNormalJacobianTolerance = 1e-6;
 Vec4 hyperplane_normal(const Vec4& a, const Vec4& b, const Vec4& c);
 
 // What is wrong with one vertex's smooth data, or "" if nothing. Either pointer may be null (that
-// array is absent). A vertex without a smooth normal stores all-NaN in both arrays; otherwise
-// every entry is finite, the normal is unit (kNormalUnitTolerance), orthogonal to the Jacobian's
-// columns (kNormalJacobianTolerance) and oriented with them (det(J_x, J_y, J_z, n) > 0).
+// array is absent). A vertex without a smooth normal stores all-NaN in both arrays; a vertex
+// whose Jacobian is undefined but whose normal has a limit (the black hole's horizon) stores
+// all-NaN in the Jacobian only. Otherwise every entry is finite, the normal is unit
+// (kNormalUnitTolerance), orthogonal to the Jacobian's columns (kNormalJacobianTolerance) and
+// oriented with them (det(J_x, J_y, J_z, n) > 0).
 std::string vertex_smooth_data_problem(const Vec4* normal, const std::array<Vec4, 3>* jacobian);
 
-// The embedding's Jacobian at a chart point: Embedding::jacobian where the space defines one,
-// central differences of Embedding::map otherwise (a step of 1e-6 of the point's scale).
-std::array<Vec4, 3> embedding_jacobian(const Embedding& embedding, const Vec3& chart_point);
+// embedding_jacobian (the Jacobian of a space at a chart point) is declared in embedding.h.
 
 }  // namespace spacemesh

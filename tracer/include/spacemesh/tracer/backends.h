@@ -33,7 +33,9 @@ struct WalkerBackend {
   const char* build_option;  // the CMake option that builds it, or nullptr if always built
   // The precision a backend runs in when none is asked for.
   Precision default_precision;
-  std::function<std::unique_ptr<Walker>(const PackedMesh&, const DeviceSpec&, Precision)> make;
+  std::function<std::unique_ptr<Walker>(const PackedMesh&, const DeviceSpec&, Precision,
+                                        GeodesicModel)>
+      make;
 };
 // Every backend this code base knows, built in or not: cpu, then opencl.
 const std::vector<WalkerBackend>& walker_backends();
@@ -41,9 +43,11 @@ const WalkerBackend& walker_backend(const std::string& name);  // Error if unkno
 
 // The walker for `spec`. `auto` takes the first OpenCL device if OpenCL is built and has one,
 // else the CPU reference, and calls `notice` to say so. A backend that is not built throws Error
-// (usage) "<name>: not built". Without a precision each backend runs its default.
+// (usage) "<name>: not built". Without a precision each backend runs its default. Every backend
+// walks in the geodesic model `geodesics` (smooth.h).
 std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const DeviceSpec& spec,
                                     std::optional<Precision> precision,
-                                    const std::function<void(const std::string&)>& notice);
+                                    const std::function<void(const std::string&)>& notice,
+                                    GeodesicModel geodesics = GeodesicModel::kFlat);
 
 }  // namespace spacemesh

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/util/vec.h"
 
 namespace spacemesh {
@@ -93,7 +94,8 @@ class Walker {
 // The CPU reference; threads = 0 means all hardware threads.
 std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh,
                                         Precision precision = Precision::kDouble,
-                                        unsigned threads = 0);
+                                        unsigned threads = 0,
+                                        GeodesicModel geodesics = GeodesicModel::kFlat);
 
 struct OpenClDeviceInfo {
   int platform = 0;
@@ -115,7 +117,8 @@ std::vector<OpenClDeviceInfo> list_opencl_devices();
 inline constexpr size_t kDefaultWorkGroupSize = 0;
 std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform, int device,
                                            Precision precision = Precision::kFloat,
-                                           std::optional<size_t> work_group_size = std::nullopt);
+                                           std::optional<size_t> work_group_size = std::nullopt,
+                                           GeodesicModel geodesics = GeodesicModel::kFlat);
 
 // One ray on the CPU reference in double, recording every face crossing: points[0] is the start,
 // the last the end.
@@ -128,6 +131,7 @@ struct TracedPath {
   RayHit hit;
   std::vector<PathPoint> points;
 };
-TracedPath trace_path(const PackedMesh& mesh, const RayStart& ray, int32_t max_steps);
+TracedPath trace_path(const PackedMesh& mesh, const RayStart& ray, int32_t max_steps,
+                      GeodesicModel geodesics = GeodesicModel::kFlat);
 
 }  // namespace spacemesh

@@ -12,6 +12,7 @@
 #include "spacemesh/app/options.h"
 #include "spacemesh/tracer/backends.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
 
 namespace spacemesh::app {
@@ -30,6 +31,8 @@ struct RenderCommand {
   std::string device = "auto";
   std::string precision;   // empty: float on OpenCL, double on the CPU
   std::string max_memory;  // "4G"; empty: $SPACEMESH_MAX_MEMORY, else half the RAM
+  std::string geodesics;   // flat | smooth | smooth-unlifted; empty: smooth where the mesh can
+  std::string launch;      // affine | smooth; empty: smooth where the mesh has Jacobians
 };
 
 // What render does, in the libraries' types: the camera, the shade and the bounds, with the
@@ -44,6 +47,11 @@ struct RenderOptions {
   DeviceSpec device;
   std::optional<Precision> precision;  // nullopt: float on OpenCL, double on the CPU
   uint64_t memory_limit = 0;           // bytes
+  // nullopt: smooth where the mesh has vertex normals, else flat.
+  std::optional<GeodesicModel> geodesics;
+  // nullopt: smooth where the mesh has vertex Jacobians, else affine. run_render sets
+  // camera.launch from it once the mesh is loaded.
+  std::optional<LaunchModel> launch;
 };
 // The option text converted, naming the flag of any bad value; reads no file.
 RenderOptions render_options(const RenderCommand& command);
@@ -58,6 +66,7 @@ struct RayCommand {
   int max_steps = kDefaultMaxSteps;
   std::string device = "cpu";
   std::string precision;
+  std::string geodesics, launch;  // as in RenderCommand
 };
 void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log);
 
@@ -66,6 +75,7 @@ struct PathCommand {
   std::string from, dir;
   std::string output;
   int max_steps = kDefaultMaxSteps;
+  std::string geodesics, launch;  // as in RenderCommand
 };
 void run_path(const PathCommand& command, std::ostream& log);
 
