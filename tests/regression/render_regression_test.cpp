@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,11 @@ struct RegressionCase {
   Vec3 eye, look, up;
   double fov_degrees;
 };
+
+// gtest names a failing case by its space instead of dumping its bytes.
+void PrintTo(const RegressionCase& c, std::ostream* out) {
+  *out << c.space;
+}
 
 void tetgen_max_edge(SpaceSpec& spec, double max_edge) {
   spec.resolution.max_volume = 0;
@@ -231,8 +238,8 @@ TEST_P(RenderRegression, BothModelsMatchTheReferencesAndAOneDegreeTurnDoesNot) {
       write_png(difference_image(expected, image), diff.string());
       diff_note = " (differing pixels in white: " + diff.string() + ")";
     }
-    ADD_FAILURE() << c.space << ", " << model.name << " geodesics with the " << model.name
-                  << " launch: "
+    ADD_FAILURE() << c.space << ", " << model.name << " geodesics with the "
+                  << launch_model_name(model.launch) << " launch: "
                   << (differing < 0
                           ? std::string("the image size differs from the reference")
                           : std::to_string(differing) + " of " + std::to_string(kWidth * kHeight) +
