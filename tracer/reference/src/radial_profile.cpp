@@ -268,12 +268,4 @@ double angular_momentum(const RadialProfile& profile, const Vec3& start, const V
   return detail::start_frame(whole, start, direction).angular_momentum;
 }
 
-Vec4 embedding_tangent(const RadialProfile& profile, const Vec3& point, const Vec3& direction) {
-  RadialSpace whole{profile, 0.0, std::numeric_limits<double>::max()};
-  const detail::StartFrame f = detail::start_frame(whole, point, direction);
-  ExitResult e;
-  detail::fill_exit(profile, f, f.r0, 0.0, f.cos_alpha >= 0 ? 1.0 : -1.0, e);
-  return e.tangent;
-}
-
 }  // namespace spacemesh::reference

@@ -128,9 +128,6 @@ ExitResult odeint_exit(const RadialSpace& space, const Vec3& start, const Vec3& 
 // The angular momentum L = r0 sin(alpha) of a start, alpha measured in the metric.
 double angular_momentum(const RadialProfile& profile, const Vec3& start, const Vec3& direction);
 
-// The R^4 unit tangent at `point` of chart vector `direction` (normalised in the metric).
-Vec4 embedding_tangent(const RadialProfile& profile, const Vec3& point, const Vec3& direction);
-
 // Angle in radians between two vectors of R^4 (or R^3), robust near 0 and pi.
 double angle_between(const Vec4& a, const Vec4& b);
 double angle_between(const Vec3& a, const Vec3& b);
