@@ -15,16 +15,16 @@ if command -v ccache >/dev/null; then
 fi
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSPACEMESH_OPENCL=OFF \
   -DSPACEMESH_BUILD_BENCHMARKS=OFF "${launcher[@]}"
-cmake --build "$build" -j2 --target spacetrace test_walk_kernel test_flat_space test_bases_file \
-  test_blackhole test_render test_walk_bounds test_smooth_walk test_backends test_spacetrace_cli \
-  test_radial_geodesic test_fidelity
+cmake --build "$build" -j2 --target spacetrace walk_kernel_test flat_space_test bases_file_test \
+  blackhole_test render_test walk_bounds_test smooth_walk_test backends_test spacetrace_cli_test \
+  radial_geodesic_test fidelity_test
 
 if grep -qi "opencl" "$build/apps/CMakeFiles/spacetrace.dir/link.txt"; then
   echo "check_no_opencl: spacetrace links OpenCL in a SPACEMESH_OPENCL=OFF build" >&2
   exit 1
 fi
-if [ -e "$build/tests/tracer/test_opencl" ]; then
-  echo "check_no_opencl: test_opencl was built although OpenCL is off" >&2
+if [ -e "$build/tests/tracer/opencl_test" ]; then
+  echo "check_no_opencl: opencl_test was built although OpenCL is off" >&2
   exit 1
 fi
 ctest --test-dir "$build" --output-on-failure -j2 -L "tracer|reference"

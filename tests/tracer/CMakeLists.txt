@@ -11,32 +11,32 @@ function(spacemesh_tracer_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracer)
 endfunction()
 
-spacemesh_tracer_test(test_walk_kernel)
-spacemesh_tracer_test(test_flat_space)
-spacemesh_tracer_test(test_bases_file)
+spacemesh_tracer_test(walk_kernel_test)
+spacemesh_tracer_test(flat_space_test)
+spacemesh_tracer_test(bases_file_test)
 # A committed version-1 file (written before the smooth data), to prove old files still load.
-target_compile_definitions(test_bases_file PRIVATE
+target_compile_definitions(bases_file_test PRIVATE
                            SPACEMESH_VERSION1_BASES="${CMAKE_CURRENT_SOURCE_DIR}/data/version1_flat_tiny.bases")
 # The OpenCL walker against the CPU reference, only where it is built.
 if(SPACEMESH_OPENCL)
-  spacemesh_tracer_test(test_opencl)
+  spacemesh_tracer_test(opencl_test)
 endif()
-spacemesh_tracer_test(test_backends)
-spacemesh_tracer_test(test_blackhole)
-spacemesh_tracer_test(test_render)
-spacemesh_tracer_test(test_walk_bounds)
-spacemesh_tracer_test(test_smooth_walk)
+spacemesh_tracer_test(backends_test)
+spacemesh_tracer_test(blackhole_test)
+spacemesh_tracer_test(render_test)
+spacemesh_tracer_test(walk_bounds_test)
+spacemesh_tracer_test(smooth_walk_test)
 
 # The spacetrace executable end to end (JSON parsed, files written, exit codes 0/1/2).
-add_executable(test_spacetrace_cli test_spacetrace_cli.cpp)
-target_link_libraries(test_spacetrace_cli PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
+add_executable(spacetrace_cli_test spacetrace_cli_test.cpp)
+target_link_libraries(spacetrace_cli_test PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
                       spacemesh_warnings nlohmann_json::nlohmann_json OpenEXR::OpenEXR
                       GTest::gtest_main)
-target_compile_definitions(test_spacetrace_cli PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>"
+target_compile_definitions(spacetrace_cli_test PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>"
                            SPACEMESH_VERSION1_BASES="${CMAKE_CURRENT_SOURCE_DIR}/data/version1_flat_tiny.bases"
                            SPACEMESH_TEST_OPENCL_BUILT=$<BOOL:${SPACEMESH_OPENCL}>)
-add_dependencies(test_spacetrace_cli spacetrace)
-gtest_discover_tests(test_spacetrace_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "tracer;cli")
+add_dependencies(spacetrace_cli_test spacetrace)
+gtest_discover_tests(spacetrace_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "tracer;cli")
 
 # Plain ctest checks of the binary itself.
 add_test(NAME spacetrace_help_states_the_physics COMMAND spacetrace --help)
