@@ -211,8 +211,8 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
       report.tracing.push_back(entry("cpu-all-threads-smooth", m, all_threads, "double",
                                      rays.size(), time_walk(*sa, rays, o.min_seconds)));
       if (device) {
-        auto sc = make_opencl_walker(m.packed, device->platform, device->device,
-                                     Precision::kFloat, std::nullopt, GeodesicModel::kSmooth);
+        auto sc = make_opencl_walker(m.packed, device->platform, device->device, Precision::kFloat,
+                                     std::nullopt, GeodesicModel::kSmooth);
         report.tracing.push_back(entry("opencl-smooth", m, all_threads, "float", rays.size(),
                                        time_walk(*sc, rays, o.min_seconds)));
       }
@@ -480,9 +480,9 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
       const TracingEntry* smooth = find(std::string(engine) + "-smooth", space);
       if (!flat || !smooth) continue;
       const double ratio = smooth->crossings_per_s / flat->crossings_per_s;
-      report.targets.push_back({std::string("smooth / flat crossings/s (") + engine + ", " +
-                                    space + ")",
-                                ratio, 0.6, ratio >= 0.6});
+      report.targets.push_back(
+          {std::string("smooth / flat crossings/s (") + engine + ", " + space + ")", ratio, 0.6,
+           ratio >= 0.6});
     }
   for (const FrameEntry& f : report.frames)
     if (f.engine == "opencl" || !wc)

@@ -25,8 +25,8 @@ AtomicOutput::AtomicOutput(const std::string& target_path) : target_path_(target
   // is kept because some writers (VTK) look at it.
   std::random_device rd;
   const std::string tag = std::to_string(getpid()) + "-" + std::to_string(rd() % 1000000);
-  temp_path_ = (dir / ("." + target.stem().string() + ".tmp-" + tag + target.extension().string()))
-                   .string();
+  temp_path_ =
+      (dir / ("." + target.stem().string() + ".tmp-" + tag + target.extension().string())).string();
 }
 
 AtomicOutput::~AtomicOutput() {

@@ -11,7 +11,8 @@ namespace {
 nlohmann::json histogram_json(const std::vector<HistogramBin>& bins) {
   nlohmann::json a = nlohmann::json::array();
   for (const HistogramBin& b : bins)
-    a.push_back({{"lo", b.lo}, {"hi", std::isinf(b.hi) ? nlohmann::json(nullptr) : nlohmann::json(b.hi)},
+    a.push_back({{"lo", b.lo},
+                 {"hi", std::isinf(b.hi) ? nlohmann::json(nullptr) : nlohmann::json(b.hi)},
                  {"count", b.count}});
   return a;
 }
@@ -65,16 +66,15 @@ std::string mesh_info_text(const MeshInfo& info, const MeshMetadata& metadata) {
   s << std::setprecision(6);
   s << "space        " << (metadata.space.empty() ? "(unknown)" : metadata.space);
   for (const auto& [k, v] : metadata.parameters) s << "  " << k << "=" << v;
-  s << "\nvertices     " << info.vertices << "\ntets         " << info.tets
-    << "\nfaces        " << info.boundary_faces << " boundary, " << info.interior_faces
-    << " interior\n";
+  s << "\nvertices     " << info.vertices << "\ntets         " << info.tets << "\nfaces        "
+    << info.boundary_faces << " boundary, " << info.interior_faces << " interior\n";
   s << "chart bbox   [" << info.chart_min[0] << ", " << info.chart_min[1] << ", "
     << info.chart_min[2] << "] .. [" << info.chart_max[0] << ", " << info.chart_max[1] << ", "
     << info.chart_max[2] << "]\n";
   s << "R^4 bbox     [" << info.embedding_min[0] << ", " << info.embedding_min[1] << ", "
-    << info.embedding_min[2] << ", " << info.embedding_min[3] << "] .. ["
-    << info.embedding_max[0] << ", " << info.embedding_max[1] << ", " << info.embedding_max[2]
-    << ", " << info.embedding_max[3] << "]\n";
+    << info.embedding_min[2] << ", " << info.embedding_min[3] << "] .. [" << info.embedding_max[0]
+    << ", " << info.embedding_max[1] << ", " << info.embedding_max[2] << ", "
+    << info.embedding_max[3] << "]\n";
   s << "volume       " << info.chart_volume << " in the chart, " << info.embedding_volume
     << " in R^4\n";
   s << "quality (R^4) worst min dihedral " << info.worst_min_dihedral_deg
@@ -87,8 +87,8 @@ std::string mesh_info_text(const MeshInfo& info, const MeshMetadata& metadata) {
     s << "  [" << b.lo << "," << b.hi << ") " << b.count;
   s << "\nboundaries\n";
   for (const BoundarySummary& b : info.boundaries)
-    s << "  " << b.id << " " << std::left << std::setw(10) << b.name << std::right << " "
-      << b.faces << " faces, area " << b.area << "\n";
+    s << "  " << b.id << " " << std::left << std::setw(10) << b.name << std::right << " " << b.faces
+      << " faces, area " << b.area << "\n";
   return s.str();
 }
 

@@ -3,7 +3,6 @@
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -114,8 +113,8 @@ void check_ply_header(const std::string& path) {
             std::vector<std::string> d;
             do {
               if (!std::getline(in, line))
-                fail("the file ends inside element '" + e.name + "' (" + std::to_string(n) + " of " +
-                     std::to_string(e.count) + " lines)");
+                fail("the file ends inside element '" + e.name + "' (" + std::to_string(n) +
+                     " of " + std::to_string(e.count) + " lines)");
               ++number;
               std::istringstream data(line);
               d.clear();
@@ -176,8 +175,8 @@ void check_ply_header(const std::string& path) {
       if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126)
         fail("the header must be printable ASCII");
     static const std::set<std::string> kTypes = {
-        "char",  "uchar", "short", "ushort", "int",    "uint",   "float",   "double",
-        "int8",  "uint8", "int16", "uint16", "int32",  "uint32", "float32", "float64"};
+        "char", "uchar", "short", "ushort", "int",   "uint",   "float",   "double",
+        "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
     const bool count = w.size() == 3 && w[2].size() <= 9 &&
                        w[2].find_first_not_of("0123456789") == std::string::npos;
     if (w[0] == "format" && w.size() == 3 && w[2] == "1.0" &&
@@ -240,8 +239,9 @@ void check_off_file(const std::string& path) {
   const long long faces = integer(w[1], 0, 100000000);
   integer(w[2], 0, 300000000);
   for (long long v = 0; v < vertices; ++v) {
-    if (!next(w)) fail("the file ends after " + std::to_string(v) + " of " +
-                       std::to_string(vertices) + " vertices");
+    if (!next(w))
+      fail("the file ends after " + std::to_string(v) + " of " + std::to_string(vertices) +
+           " vertices");
     // Exactly three: OpenMesh reads the tokens as a stream, so an extra one would shift every
     // later line (and send its reader into the loop this check exists to prevent).
     if (w.size() != 3) fail("a vertex line of plain OFF holds exactly three coordinates");
@@ -254,8 +254,8 @@ void check_off_file(const std::string& path) {
     }
   }
   for (long long f = 0; f < faces; ++f) {
-    if (!next(w)) fail("the file ends after " + std::to_string(f) + " of " +
-                       std::to_string(faces) + " faces");
+    if (!next(w))
+      fail("the file ends after " + std::to_string(f) + " of " + std::to_string(faces) + " faces");
     const long long corners = integer(w[0], 3, 1000);
     const long long extra = static_cast<long long>(w.size()) - corners - 1;
     if (extra < 0)
@@ -290,9 +290,8 @@ void check_obj_file(const std::string& path) {
     for (std::string ref; words >> ref; ++corners) {
       char* end = nullptr;
       const long long index = std::strtoll(ref.c_str(), &end, 10);
-      const bool ok = end != ref.c_str() &&
-                      (end == ref.c_str() + ref.size() || *end == '/') && index != 0 &&
-                      (index > 0 ? index <= vertices : -index <= vertices);
+      const bool ok = end != ref.c_str() && (end == ref.c_str() + ref.size() || *end == '/') &&
+                      index != 0 && (index > 0 ? index <= vertices : -index <= vertices);
       if (!ok)
         throw Error(path + ": malformed OBJ face, line " + std::to_string(number) + ": '" +
                     ref.substr(0, 40) + "' is not one of the " + std::to_string(vertices) +
@@ -315,7 +314,9 @@ void check_obj_file(const std::string& path) {
 #endif
 #endif
 #if defined(__SANITIZE_ADDRESS__) || defined(SPACEMESH_ASAN)
-extern "C" const char* __lsan_default_suppressions() { return "leak:libOpenMeshCore\n"; }
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOpenMeshCore\n";
+}
 #endif
 
 TriangleSurface read_surface(const std::string& path) {

@@ -15,8 +15,8 @@
 #include <map>
 #include <sstream>
 
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/surface.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 

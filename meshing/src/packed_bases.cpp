@@ -4,8 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "spacemesh/meshing/smooth_data.h"
 #include "spacemesh/meshing/embedding.h"
+#include "spacemesh/meshing/smooth_data.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/parallel.h"
 
@@ -145,7 +145,7 @@ PackedMesh pack_bases(const SpaceMesh& mesh) {
   // The smooth space at the vertices: the definition's where it came with the mesh, else normals
   // estimated from the mesh (and no Jacobians: the launch is then affine).
   for (const auto& [count, what] : {std::pair{mesh.vertex_normals.size(), "vertex normals"},
-                                     std::pair{mesh.vertex_jacobians.size(), "vertex Jacobians"}})
+                                    std::pair{mesh.vertex_jacobians.size(), "vertex Jacobians"}})
     if (count != 0 && count != mesh.chart.size())
       throw Error("space-mesh has " + std::to_string(count) + " " + what + " for " +
                   std::to_string(mesh.chart.size()) + " vertices");

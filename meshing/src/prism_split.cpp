@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <string>
 
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/extrude.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 

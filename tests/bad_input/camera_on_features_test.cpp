@@ -7,11 +7,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "spacemesh/util/error.h"
-#include "spacemesh/meshing/spaces.h"
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 namespace {
@@ -40,9 +40,9 @@ class CameraOnFeatures : public ::testing::Test {
     CameraSpec spec;
     spec.eye = eye;
     for (int c = 0; c < 3; ++c) spec.look[c] = target[c] - eye[c];
-    spec.up = std::abs(spec.look[2]) > 0.9 * std::sqrt(spec.look[0] * spec.look[0] +
-                                                         spec.look[1] * spec.look[1] +
-                                                         spec.look[2] * spec.look[2])
+    spec.up = std::abs(spec.look[2]) >
+                      0.9 * std::sqrt(spec.look[0] * spec.look[0] + spec.look[1] * spec.look[1] +
+                                      spec.look[2] * spec.look[2])
                   ? Vec3{1, 0, 0}
                   : Vec3{0, 0, 1};
     spec.fov_degrees = 70;
@@ -50,7 +50,8 @@ class CameraOnFeatures : public ::testing::Test {
     spec.height = 9;
     const Camera camera(*mesh_, locator, spec);
     const std::vector<RayStart> rays = camera.all_rays();
-    const std::vector<RayHit> hits = make_cpu_walker(*mesh_, Precision::kDouble, 1)->walk(rays, 100000);
+    const std::vector<RayHit> hits =
+        make_cpu_walker(*mesh_, Precision::kDouble, 1)->walk(rays, 100000);
     ASSERT_EQ(hits.size(), rays.size());
     int boundary = 0;
     for (size_t n = 0; n < hits.size(); ++n) {
@@ -60,9 +61,9 @@ class CameraOnFeatures : public ::testing::Test {
       ++boundary;
       const Vec3 end = chart_point(*mesh_, hit.base, hit.position);
       EXPECT_TRUE(on_box(end)) << "pixel " << n << " ended inside the box";
-      const double straight = std::sqrt((end[0] - eye[0]) * (end[0] - eye[0]) +
-                                        (end[1] - eye[1]) * (end[1] - eye[1]) +
-                                        (end[2] - eye[2]) * (end[2] - eye[2]));
+      const double straight =
+          std::sqrt((end[0] - eye[0]) * (end[0] - eye[0]) + (end[1] - eye[1]) * (end[1] - eye[1]) +
+                    (end[2] - eye[2]) * (end[2] - eye[2]));
       EXPECT_NEAR(hit.length, straight, 1e-9) << "pixel " << n;
     }
     // Every ray of a flat box reaches its boundary; a tie broken badly shows up as degenerate.

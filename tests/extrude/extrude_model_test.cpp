@@ -7,8 +7,8 @@
 #include <set>
 
 #include "spacemesh/meshing/checks.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/extrude.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 namespace {

@@ -7,8 +7,8 @@
 #include <numeric>
 #include <set>
 
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/extrude.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 namespace {

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/util/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -4,8 +4,8 @@
 // OpenMesh chooses its reader by the file extension.
 #include "fuzz_input_file.h"
 #include "spacemesh/io/surface_io.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/surface.h"
+#include "spacemesh/util/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;

@@ -8,10 +8,10 @@
 #include <string>
 
 #include "spacemesh/meshing/checks.h"
-#include "spacemesh/util/parallel.h"
 #include "spacemesh/meshing/recipes.h"
 #include "spacemesh/meshing/space_mesh.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/util/parallel.h"
 
 namespace spacemesh {
 namespace {
@@ -51,7 +51,8 @@ void expect_same_mesh_renumbered(const SpaceMesh& before, const SpaceMesh& after
     EXPECT_EQ(after.tets[n], before.tets[order[n]]);
     for (int f = 0; f < 4; ++f) {
       const int32_t old_neighbour = before.neighbors[order[n]][f];
-      EXPECT_EQ(after.neighbors[n][f], old_neighbour < 0 ? old_neighbour : new_index[old_neighbour]);
+      EXPECT_EQ(after.neighbors[n][f],
+                old_neighbour < 0 ? old_neighbour : new_index[old_neighbour]);
     }
   }
   // The stored neighbours are the ones a fresh computation finds.
@@ -88,7 +89,8 @@ TEST(Locality, PrismRecordFollowsTheTets) {
 
 TEST(ParallelFor, VisitsEveryIndexOnce) {
   std::vector<std::atomic<int>> seen(100000);
-  parallel_for(seen.size(), [&](size_t n) { ++seen[n]; }, 4, 1000);
+  parallel_for(
+      seen.size(), [&](size_t n) { ++seen[n]; }, 4, 1000);
   for (const auto& s : seen) ASSERT_EQ(s.load(), 1);
 }
 

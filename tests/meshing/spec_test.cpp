@@ -3,8 +3,8 @@
 
 #include <filesystem>
 
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 namespace {

@@ -8,8 +8,8 @@
 #include <filesystem>
 
 #include "spacemesh/io/surface_io.h"
-#include "spacemesh/util/error.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 namespace {

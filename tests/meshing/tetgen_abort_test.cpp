@@ -11,8 +11,10 @@ namespace {
 // The unit cube as a PLC: 8 corners, 12 triangles.
 Plc unit_cube() {
   Plc plc;
-  for (int n = 0; n < 8; ++n) plc.points.push_back({double(n & 1), double(n >> 1 & 1), double(n >> 2)});
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (int n = 0; n < 8; ++n)
+    plc.points.push_back({double(n & 1), double(n >> 1 & 1), double(n >> 2)});
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& q : quads) {
     plc.facets.push_back({q[0], q[1], q[2]});
     plc.facets.push_back({q[0], q[2], q[3]});

@@ -1,6 +1,8 @@
 // The fidelity study on coarse meshes: the mesh tracer's error against the exact reference must
 // fall with refinement, at an observed order above 0.5, and the OpenCL path must reproduce the
 // CPU table. The documented run (docs/fidelity.md) uses finer meshes and more rays.
+#include "spacemesh/bench/fidelity.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,7 +14,6 @@
 #include <sstream>
 
 #include "spacemesh/bench/bench_cli.h"
-#include "spacemesh/bench/fidelity.h"
 #include "spacemesh/meshing/spaces.h"
 
 namespace bench = spacemesh::bench;

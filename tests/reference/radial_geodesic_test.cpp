@@ -1,5 +1,7 @@
 // The radial reference on its own. Every expected value here is independent of the code under
 // test: line-sphere intersections, closed forms, or the other reference.
+#include "spacemesh/reference/radial_geodesic.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,20 +9,30 @@
 #include <stdexcept>
 #include <vector>
 
-#include "spacemesh/reference/radial_geodesic.h"
-
 namespace ref = spacemesh::reference;
 using ref::Vec3;
 using ref::Vec4;
 
 namespace {
 
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-Vec3 scale(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-double dist(const Vec3& a, const Vec3& b) { return norm(add(a, scale(b, -1))); }
-Vec3 chart_of(const Vec4& t) { return {t[0], t[1], t[2]}; }
+double dot(const Vec3& a, const Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+double norm(const Vec3& a) {
+  return std::sqrt(dot(a, a));
+}
+Vec3 scale(const Vec3& a, double s) {
+  return {a[0] * s, a[1] * s, a[2] * s};
+}
+Vec3 add(const Vec3& a, const Vec3& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+double dist(const Vec3& a, const Vec3& b) {
+  return norm(add(a, scale(b, -1)));
+}
+Vec3 chart_of(const Vec4& t) {
+  return {t[0], t[1], t[2]};
+}
 
 Vec3 random_unit(std::mt19937_64& rng) {
   std::normal_distribution<double> n;
@@ -35,7 +47,8 @@ struct Ray {
 };
 
 // A start at radius r0 whose metric angle to the outward radial direction is alpha.
-Ray ray_with_angle(const ref::RadialProfile& profile, std::mt19937_64& rng, double r0, double alpha) {
+Ray ray_with_angle(const ref::RadialProfile& profile, std::mt19937_64& rng, double r0,
+                   double alpha) {
   const Vec3 e1 = random_unit(rng);
   Vec3 t = random_unit(rng);
   t = add(t, scale(e1, -dot(t, e1)));
@@ -58,7 +71,8 @@ std::vector<Ray> seeded_rays(const ref::RadialSpace& s, unsigned count, uint64_t
   std::mt19937_64 rng2(seed + 1);
   // On the outer sphere only clearly outward (leaves at once) or clearly inward starts: a start
   // tangent to the sphere within rounding of it has an ill-conditioned exit (length ~ sqrt(ulp)).
-  for (double alpha : {0.0, 0.3, 2.0, 2.9, M_PI}) rays.push_back(ray_with_angle(s.profile, rng2, s.r_out, alpha));
+  for (double alpha : {0.0, 0.3, 2.0, 2.9, M_PI})
+    rays.push_back(ray_with_angle(s.profile, rng2, s.r_out, alpha));
   for (double alpha : {0.0, 0.3, 1.2, M_PI / 2, 2.0, 2.9, M_PI})
     rays.push_back(ray_with_angle(s.profile, rng2, 0.5 * (s.r_in + s.r_out), alpha));
   if (s.profile.kind() == ref::ProfileKind::kBlackhole) {
@@ -67,7 +81,8 @@ std::vector<Ray> seeded_rays(const ref::RadialSpace& s, unsigned count, uint64_t
       for (double r0 : {std::max(1.5 * rs, 1.2 * s.r_in), 0.4 * s.r_out, s.r_out}) {
         // L = rs (1 + eps): turns just above the horizon. L = r_in (1 - eps): hits it grazing.
         rays.push_back(ray_with_angle(s.profile, rng2, r0, M_PI - std::asin(rs * (1 + eps) / r0)));
-        rays.push_back(ray_with_angle(s.profile, rng2, r0, M_PI - std::asin(s.r_in * (1 - eps) / r0)));
+        rays.push_back(
+            ray_with_angle(s.profile, rng2, r0, M_PI - std::asin(s.r_in * (1 - eps) / r0)));
       }
     }
     // Starts just off the inner sphere (the horizon itself when r_in = rs).
@@ -166,10 +181,13 @@ TEST(RadialReference, HyperconeMatchesItsClosedForm) {
 }
 
 TEST(RadialReference, BlackHoleRadialLengthMatchesClosedForm) {
-  // L = 0: s = integral of sqrt(r / (r - rs)) dr = [sqrt(r (r - rs)) + rs ln(sqrt r + sqrt(r - rs))].
+  // L = 0: s = integral of sqrt(r / (r - rs)) dr = [sqrt(r (r - rs)) + rs ln(sqrt r + sqrt(r -
+  // rs))].
   const double rs = 1.3;
   const ref::RadialSpace s = ref::radial_space("blackhole", {{"rs", rs}, {"r_out", 9.0}});
-  auto F = [&](double r) { return std::sqrt(r * (r - rs)) + rs * std::log(std::sqrt(r) + std::sqrt(r - rs)); };
+  auto F = [&](double r) {
+    return std::sqrt(r * (r - rs)) + rs * std::log(std::sqrt(r) + std::sqrt(r - rs));
+  };
   for (double r0 : {rs, 1.01 * rs, 2.0, 5.0, 8.9}) {
     const ref::ExitResult in = ref::exact_exit(s, {0, r0, 0}, {0, -1, 0});
     if (r0 > rs) {
@@ -186,8 +204,8 @@ TEST(RadialReference, BlackHoleRadialLengthMatchesClosedForm) {
 }
 
 // The core agreement: two independent methods, 1e-9 on exit points, directions and lengths.
-void expect_references_agree(const ref::RadialSpace& s, const std::vector<Ray>& rays,
-                             int& turned, int& inner) {
+void expect_references_agree(const ref::RadialSpace& s, const std::vector<Ray>& rays, int& turned,
+                             int& inner) {
   // 1e-14: rays that wind near the throat amplify the ODE's local error by d(phi)/dL ~ 1/(L - rs);
   // at 1e-13 the L = rs (1 + 1e-4) rays drift 5e-8, at 1e-14 5e-10 (the quadrature is stable to
   // 1e-15 under its own tolerance changes).
@@ -225,7 +243,8 @@ TEST(RadialReference, QuadratureAndOdeintAgreeOnTheBlackHole) {
   EXPECT_GT(turned, 40);
   EXPECT_GT(inner, 25);
   // And with the inner boundary off the horizon.
-  const ref::RadialSpace s2 = ref::radial_space("blackhole", {{"rs", 0.5}, {"r_in", 0.8}, {"r_out", 4}});
+  const ref::RadialSpace s2 =
+      ref::radial_space("blackhole", {{"rs", 0.5}, {"r_in", 0.8}, {"r_out", 4}});
   expect_references_agree(s2, seeded_rays(s2, 150, 6), turned, inner);
 }
 
@@ -305,7 +324,8 @@ TEST(RadialReference, GeodesicsAreReversible) {
     for (int i = 0; i < 200; ++i) {
       const Ray ray = ray_with_angle(s.profile, rng, s.r_out, M_PI / 2 + 0.999 * u(rng) * M_PI / 2);
       const ref::ExitResult e = ref::exact_exit(s, ray.start, ray.direction);
-      if (e.boundary == ref::ExitBoundary::kInner && s.profile.kind() == ref::ProfileKind::kBlackhole)
+      if (e.boundary == ref::ExitBoundary::kInner &&
+          s.profile.kind() == ref::ProfileKind::kBlackhole)
         continue;  // at the horizon the chart direction is degenerate (purely tangential)
       const Vec3 back = scale(chart_of(e.tangent), -1);
       const ref::ExitResult r = ref::exact_exit(s, e.point, back);
@@ -331,7 +351,10 @@ TEST(RadialReference, OdeToleranceTradesStepsForAccuracy) {
     for (const Ray& ray : rays) {
       const ref::ExitResult q = ref::exact_exit(s, ray.start, ray.direction);
       const ref::ExitResult e = ref::odeint_exit(s, ray.start, ray.direction, o);
-      if (e.boundary != q.boundary) { worst = 1e9; continue; }
+      if (e.boundary != q.boundary) {
+        worst = 1e9;
+        continue;
+      }
       worst = std::max(worst, dist(q.point, e.point));
       steps += e.steps;
     }

@@ -19,14 +19,14 @@
 #include <string>
 #include <vector>
 
-#include "spacemesh/io/image_io.h"     // RgbImage, read_image, write_png
-#include "spacemesh/io/surface_io.h"   // read_surface (the surfaces space)
-#include "spacemesh/meshing/spaces.h"  // list_spaces, parse_spec_file, generate_space
-#include "spacemesh/meshing/packed_bases.h"    // PackedMesh, pack_bases
-#include "spacemesh/tracer/camera.h"   // PointLocator, CameraSpec, Camera, trace_frame
-#include "spacemesh/tracer/render.h"   // shade_hits, ShadeSpec
-#include "spacemesh/tracer/smooth.h"   // GeodesicModel, LaunchModel, has_vertex_normals
-#include "spacemesh/tracer/walker.h"   // make_cpu_walker, Precision
+#include "spacemesh/io/image_io.h"           // RgbImage, read_image, write_png
+#include "spacemesh/io/surface_io.h"         // read_surface (the surfaces space)
+#include "spacemesh/meshing/packed_bases.h"  // PackedMesh, pack_bases
+#include "spacemesh/meshing/spaces.h"        // list_spaces, parse_spec_file, generate_space
+#include "spacemesh/tracer/camera.h"         // PointLocator, CameraSpec, Camera, trace_frame
+#include "spacemesh/tracer/render.h"         // shade_hits, ShadeSpec
+#include "spacemesh/tracer/smooth.h"         // GeodesicModel, LaunchModel, has_vertex_normals
+#include "spacemesh/tracer/walker.h"         // make_cpu_walker, Precision
 
 namespace spacemesh {
 namespace {

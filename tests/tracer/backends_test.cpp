@@ -1,12 +1,13 @@
 // The tracer's seams: the walker backend table and device specs, status counting, and the one
 // walk loop (trace_path and the walkers agree hit for hit, max_steps included).
+#include "spacemesh/tracer/backends.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 #include <string>
 #include <vector>
 
-#include "spacemesh/tracer/backends.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/util/error.h"
 #include "test_meshes.h"

@@ -1,4 +1,6 @@
 // The .bases file: round trip, and rejection of corrupt files with errors that name the problem.
+#include "spacemesh/io/bases_file.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include <fstream>
 #include <iterator>
 
-#include "spacemesh/io/bases_file.h"
 #include "spacemesh/meshing/embedding.h"
 #include "spacemesh/meshing/smooth_data.h"
 #include "spacemesh/util/error.h"

@@ -1,5 +1,7 @@
 // Rendering without golden images: from inside the flat box, every pixel's hit and checker
 // colour must be where an analytic pinhole projection puts them.
+#include "spacemesh/tracer/render.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include "spacemesh/io/image_io.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/camera.h"
-#include "spacemesh/tracer/render.h"
 #include "spacemesh/util/error.h"
 #include "test_meshes.h"
 #include "tracer_test_util.h"

@@ -10,16 +10,16 @@
 #include <filesystem>
 #include <string>
 
-#include "spacemesh/util/error.h"
 #include "spacemesh/io/bases_file.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/util/error.h"
 #include "test_meshes.h"
 
 #ifndef SM_BOUNDS_CHECKS
 #define SM_BOUNDS_CHECKS
 #endif
-#include "walk_common.h"
 #include "kernel_records.h"
+#include "walk_common.h"
 namespace spacemesh::test::checked {
 #define SM_REAL double
 #include "walk.h"
@@ -44,8 +44,8 @@ struct CorruptSlab {
     // A ray along +x from the first cell; its path crosses the face between cells 0 and 1.
     const PointLocator locator(mesh);
     const RayStart ray = chart_ray(mesh, locator, {0.5, 0.41, 0.37}, {1, 0.01, 0.02}).value();
-    start = {ray.position[0], ray.position[1], ray.position[2], ray.direction[0],
-             ray.direction[1], ray.direction[2], ray.base, 0};
+    start = {ray.position[0],  ray.position[1],  ray.position[2], ray.direction[0],
+             ray.direction[1], ray.direction[2], ray.base,        0};
     auto bases = checked_bases(mesh);
     C::sm_ray walk;
     C::sm_ray_init(&walk, start, static_cast<int32_t>(bases.size()));
@@ -74,10 +74,10 @@ TEST(WalkBoundsChecks, CpairPastTheEndAbortsAtTheRead) {
   auto bases = checked_bases(slab.mesh);
   const int32_t count = static_cast<int32_t>(bases.size());
   bases[slab.crossed_base].cpair = count + 12;  // plausible: a tet index just past the end
-  EXPECT_DEATH(C::sm_walk_ray(bases.data(), slab.mesh.face_boundary.data(), count, slab.start,
-                              1000),
-               "walk kernel bounds check: cpair " + std::to_string(count + 12) + " outside \\[0, " +
-                   std::to_string(count) + "\\)");
+  EXPECT_DEATH(
+      C::sm_walk_ray(bases.data(), slab.mesh.face_boundary.data(), count, slab.start, 1000),
+      "walk kernel bounds check: cpair " + std::to_string(count + 12) + " outside \\[0, " +
+          std::to_string(count) + "\\)");
 }
 
 TEST(WalkBoundsChecks, NegativeStartIsDegenerateNotARead) {

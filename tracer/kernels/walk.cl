@@ -1,10 +1,13 @@
 /* OpenCL entry point of the geodesic walk. The walk itself is in walk.h, shared with the C++ CPU
  * reference. The host builds this with -DSM_REAL=float (or double plus -DSM_USE_DOUBLE where the
- * device has cl_khr_fp64). At build time CMake inlines the two includes below into the embedded
+ * device has cl_khr_fp64). At build time CMake inlines the includes below into the embedded
  * source; with SPACEMESH_KERNEL_DIR set, the host passes -I <dir> instead. */
+/* The macro layer must come first, so include sorting stays off here. */
+/* clang-format off */
 #include "walk_common.h"
 #include "walk.h"
 #include "walk_smooth.h"
+/* clang-format on */
 
 /* One work-item per ray. */
 __kernel void sm_walk_rays(__global const sm_base* bases, __global const int* face_boundary,
@@ -36,8 +39,8 @@ __kernel void sm_walk_rays_model(__global const sm_base* bases,
                                  const int ray_count, const int max_steps, const int model) {
   const int id = (int)get_global_id(0);
   if (id >= ray_count) return;
-  hits[id] = sm_walk_ray_model(bases, smooth, face_boundary, base_count, starts[id], max_steps,
-                               model);
+  hits[id] =
+      sm_walk_ray_model(bases, smooth, face_boundary, base_count, starts[id], max_steps, model);
 }
 
 /* The smooth records' layout, checked by the host like sm_layout's. */

@@ -29,14 +29,19 @@ SM_CONSTANT SM_INT sm_slot_prev[12] = {2, 0, 1, 5, 3, 4, 8, 6, 7, 11, 9, 10};
 SM_CONSTANT SM_INT sm_slot_pair[12] = {10, 4, 7, 8, 1, 9, 11, 2, 3, 5, 0, 6};
 /* The slot whose base face is exit face f (SM_EXIT_*) of slot s, at 4 s + f: s itself, pair(s),
  * pair(prev(s)) and pair(next(s)). */
-SM_CONSTANT SM_INT sm_exit_slot[48] = {0,  10, 7,  4,  1,  4,  10, 7,  2,  7,  4,  10,
-                                       3,  8,  9,  1,  4,  1,  8,  9,  5,  9,  1,  8,
-                                       6,  11, 3,  2,  7,  2,  11, 3,  8,  3,  2,  11,
-                                       9,  5,  6,  0,  10, 0,  5,  6,  11, 6,  0,  5};
+SM_CONSTANT SM_INT sm_exit_slot[48] = {0, 10, 7, 4,  1, 4, 10, 7, 2,  7,  4, 10, 3,  8, 9,  1,
+                                       4, 1,  8, 9,  5, 9, 1,  8, 6,  11, 3, 2,  7,  2, 11, 3,
+                                       8, 3,  2, 11, 9, 5, 6,  0, 10, 0,  5, 6,  11, 6, 0,  5};
 
-SM_FUNC SM_INT sm_next(SM_INT base) { return base - base % 12 + sm_slot_next[base % 12]; }
-SM_FUNC SM_INT sm_prev(SM_INT base) { return base - base % 12 + sm_slot_prev[base % 12]; }
-SM_FUNC SM_INT sm_pair(SM_INT base) { return base - base % 12 + sm_slot_pair[base % 12]; }
+SM_FUNC SM_INT sm_next(SM_INT base) {
+  return base - base % 12 + sm_slot_next[base % 12];
+}
+SM_FUNC SM_INT sm_prev(SM_INT base) {
+  return base - base % 12 + sm_slot_prev[base % 12];
+}
+SM_FUNC SM_INT sm_pair(SM_INT base) {
+  return base - base % 12 + sm_slot_pair[base % 12];
+}
 
 typedef struct {
   SM_REAL u, v, w;
@@ -119,9 +124,15 @@ SM_FUNC sm_vec3 sm_position_to_prev(sm_vec3 p) {
 SM_FUNC sm_vec3 sm_position_to_pair(sm_vec3 p) {
   return sm_vec((SM_REAL)1 - p.u - p.v - p.w, p.w, p.v);
 }
-SM_FUNC sm_vec3 sm_direction_to_next(sm_vec3 d) { return sm_vec(d.v, -d.u - d.v - d.w, d.w); }
-SM_FUNC sm_vec3 sm_direction_to_prev(sm_vec3 d) { return sm_vec(-d.u - d.v - d.w, d.u, d.w); }
-SM_FUNC sm_vec3 sm_direction_to_pair(sm_vec3 d) { return sm_vec(-d.u - d.v - d.w, d.w, d.v); }
+SM_FUNC sm_vec3 sm_direction_to_next(sm_vec3 d) {
+  return sm_vec(d.v, -d.u - d.v - d.w, d.w);
+}
+SM_FUNC sm_vec3 sm_direction_to_prev(sm_vec3 d) {
+  return sm_vec(-d.u - d.v - d.w, d.u, d.w);
+}
+SM_FUNC sm_vec3 sm_direction_to_pair(sm_vec3 d) {
+  return sm_vec(-d.u - d.v - d.w, d.w, d.v);
+}
 
 /* Frame passage across the base face into cpair (b->a in the neighbour, same third vertex c).
  * The shared triangle is congruent on both sides, so the neighbour's frame is this frame turned
@@ -217,8 +228,8 @@ SM_FUNC void sm_walk_step(const SM_GLOBAL sm_base* bases, const SM_GLOBAL SM_INT
   SM_CHECK_INDEX(ray->base, ray->base_count, "base");
   const SM_GLOBAL sm_base* b = &bases[ray->base];
   ray->length += t * sm_cartesian_norm(b, ray->dir);
-  sm_vec3 p = sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v,
-                     ray->pos.w + t * ray->dir.w);
+  sm_vec3 p =
+      sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v, ray->pos.w + t * ray->dir.w);
   sm_vec3 d = ray->dir;
   if (exit_face == SM_EXIT_PREV_PAIR) {
     p = sm_position_to_prev(p);

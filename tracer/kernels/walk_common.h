@@ -36,14 +36,13 @@
 #ifdef SM_BOUNDS_CHECKS
 #include <cstdio>
 #include <cstdlib>
-#define SM_CHECK_INDEX(index, count, what)                                                   \
-  do {                                                                                      \
-    if ((index) < 0 || (index) >= (count)) {                                                \
-      std::fprintf(stderr, "walk kernel bounds check: %s %ld outside [0, %ld) at %s:%d\n", \
-                   what, static_cast<long>(index), static_cast<long>(count), __FILE__,      \
-                   __LINE__);                                                               \
-      std::abort();                                                                         \
-    }                                                                                       \
+#define SM_CHECK_INDEX(index, count, what)                                                       \
+  do {                                                                                           \
+    if ((index) < 0 || (index) >= (count)) {                                                     \
+      std::fprintf(stderr, "walk kernel bounds check: %s %ld outside [0, %ld) at %s:%d\n", what, \
+                   static_cast<long>(index), static_cast<long>(count), __FILE__, __LINE__);      \
+      std::abort();                                                                              \
+    }                                                                                            \
   } while (0)
 #else
 #define SM_CHECK_INDEX(index, count, what)

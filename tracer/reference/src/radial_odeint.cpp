@@ -71,11 +71,12 @@ ExitResult odeint_exit(const RadialSpace& space, const Vec3& start, const Vec3& 
     out.boundary = b;
     out.point = detail::scale(rhat, R);
     out.position = {out.point[0], out.point[1], out.point[2], profile.w_of_q(q)};
-    const Vec3 v = detail::add(detail::scale(rhat, profile.dr_dq(q) * x[2]),
-                               detail::scale(phat, R * x[3]));
+    const Vec3 v =
+        detail::add(detail::scale(rhat, profile.dr_dq(q) * x[2]), detail::scale(phat, R * x[3]));
     out.tangent = {v[0], v[1], v[2], profile.dw_dq(q) * x[2]};
     const double n = detail::norm(v);
-    out.chart_direction = n > 0 ? detail::scale(v, 1.0 / n) : detail::scale(rhat, x[2] < 0 ? -1 : 1);
+    out.chart_direction =
+        n > 0 ? detail::scale(v, 1.0 / n) : detail::scale(rhat, x[2] < 0 ? -1 : 1);
     out.length = s;
     out.swept_angle = x[1];
     return out;
@@ -160,8 +161,10 @@ ExitResult odeint_exit(const RadialSpace& space, const Vec3& start, const Vec3& 
       }
       // Snap q onto the sphere: the residual is below the tolerance and the exit point is
       // defined on the boundary.
-      if (b == ExitBoundary::kInner) x[0] = bounds.q_in;
-      else x[0] = (ball && x[0] < 0) ? -bounds.q_out : bounds.q_out;
+      if (b == ExitBoundary::kInner)
+        x[0] = bounds.q_in;
+      else
+        x[0] = (ball && x[0] < 0) ? -bounds.q_out : bounds.q_out;
       return finish(x, s_event, b);
     }
   }

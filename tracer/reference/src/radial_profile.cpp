@@ -9,7 +9,9 @@
 
 namespace spacemesh::reference {
 
-RadialProfile RadialProfile::flat() { return RadialProfile(ProfileKind::kFlat, 0.0); }
+RadialProfile RadialProfile::flat() {
+  return RadialProfile(ProfileKind::kFlat, 0.0);
+}
 
 RadialProfile RadialProfile::blackhole(double rs) {
   if (!(rs > 0) || !std::isfinite(rs))
@@ -24,59 +26,74 @@ RadialProfile RadialProfile::hypercone(double k) {
 
 std::string RadialProfile::name() const {
   switch (kind_) {
-    case ProfileKind::kFlat: return "flat";
-    case ProfileKind::kBlackhole: return "blackhole";
-    case ProfileKind::kHypercone: return "hypercone";
+    case ProfileKind::kFlat:
+      return "flat";
+    case ProfileKind::kBlackhole:
+      return "blackhole";
+    case ProfileKind::kHypercone:
+      return "hypercone";
   }
   return "?";
 }
 
 double RadialProfile::f(double r) const {
   switch (kind_) {
-    case ProfileKind::kFlat: return 0.0;
+    case ProfileKind::kFlat:
+      return 0.0;
     // max(): the horizon sphere itself is stored with rounding that may put r a hair below rs.
-    case ProfileKind::kBlackhole: return 2.0 * std::sqrt(p_ * std::max(0.0, r - p_));
-    case ProfileKind::kHypercone: return p_ * r;
+    case ProfileKind::kBlackhole:
+      return 2.0 * std::sqrt(p_ * std::max(0.0, r - p_));
+    case ProfileKind::kHypercone:
+      return p_ * r;
   }
   return 0.0;
 }
 
 double RadialProfile::df(double r) const {
   switch (kind_) {
-    case ProfileKind::kFlat: return 0.0;
+    case ProfileKind::kFlat:
+      return 0.0;
     case ProfileKind::kBlackhole:
       return r > p_ ? std::sqrt(p_ / (r - p_)) : std::numeric_limits<double>::infinity();
-    case ProfileKind::kHypercone: return p_;
+    case ProfileKind::kHypercone:
+      return p_;
   }
   return 0.0;
 }
 
 double RadialProfile::d2f(double r) const {
   switch (kind_) {
-    case ProfileKind::kFlat: return 0.0;
+    case ProfileKind::kFlat:
+      return 0.0;
     case ProfileKind::kBlackhole:
       return r > p_ ? -0.5 * std::sqrt(p_) * std::pow(r - p_, -1.5)
                     : -std::numeric_limits<double>::infinity();
-    case ProfileKind::kHypercone: return 0.0;
+    case ProfileKind::kHypercone:
+      return 0.0;
   }
   return 0.0;
 }
 
 double RadialProfile::metric_a(double r) const {
   switch (kind_) {
-    case ProfileKind::kFlat: return 1.0;
+    case ProfileKind::kFlat:
+      return 1.0;
     case ProfileKind::kBlackhole:
       return r > p_ ? r / (r - p_) : std::numeric_limits<double>::infinity();
-    case ProfileKind::kHypercone: return 1.0 + p_ * p_;
+    case ProfileKind::kHypercone:
+      return 1.0 + p_ * p_;
   }
   return 1.0;
 }
 
 double RadialProfile::inverse_metric_a(double r) const {
   switch (kind_) {
-    case ProfileKind::kFlat: return 1.0;
-    case ProfileKind::kBlackhole: return std::max(0.0, 1.0 - p_ / r);
-    case ProfileKind::kHypercone: return 1.0 / (1.0 + p_ * p_);
+    case ProfileKind::kFlat:
+      return 1.0;
+    case ProfileKind::kBlackhole:
+      return std::max(0.0, 1.0 - p_ / r);
+    case ProfileKind::kHypercone:
+      return 1.0 / (1.0 + p_ * p_);
   }
   return 1.0;
 }
@@ -92,9 +109,12 @@ double RadialProfile::singular_radius() const {
 
 double RadialProfile::sqrt_a_regular(double r) const {
   switch (kind_) {
-    case ProfileKind::kFlat: return 1.0;
-    case ProfileKind::kBlackhole: return std::sqrt(r);
-    case ProfileKind::kHypercone: return std::sqrt(1.0 + p_ * p_);
+    case ProfileKind::kFlat:
+      return 1.0;
+    case ProfileKind::kBlackhole:
+      return std::sqrt(r);
+    case ProfileKind::kHypercone:
+      return std::sqrt(1.0 + p_ * p_);
   }
   return 1.0;
 }
@@ -122,18 +142,24 @@ double RadialProfile::db_dq(double q) const {
 
 double RadialProfile::w_of_q(double q) const {
   switch (kind_) {
-    case ProfileKind::kFlat: return 0.0;
-    case ProfileKind::kBlackhole: return q;
-    case ProfileKind::kHypercone: return p_ * q;
+    case ProfileKind::kFlat:
+      return 0.0;
+    case ProfileKind::kBlackhole:
+      return q;
+    case ProfileKind::kHypercone:
+      return p_ * q;
   }
   return 0.0;
 }
 
 double RadialProfile::dw_dq(double /*q*/) const {
   switch (kind_) {
-    case ProfileKind::kFlat: return 0.0;
-    case ProfileKind::kBlackhole: return 1.0;
-    case ProfileKind::kHypercone: return p_;
+    case ProfileKind::kFlat:
+      return 0.0;
+    case ProfileKind::kBlackhole:
+      return 1.0;
+    case ProfileKind::kHypercone:
+      return p_;
   }
   return 0.0;
 }

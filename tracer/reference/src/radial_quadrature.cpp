@@ -39,7 +39,8 @@ double adaptive_gauss_kronrod(F f, double a, double b, const QuadratureOptions& 
   while (error > options.tolerance * std::abs(value) && pieces.size() < options.max_intervals) {
     const Piece worst = pieces.top();
     // Rounding floor: a piece this small or this accurate cannot be improved by splitting.
-    if (worst.error <= 4 * eps * std::abs(worst.value) || worst.b - worst.a <= 8 * eps * std::abs(worst.a))
+    if (worst.error <= 4 * eps * std::abs(worst.value) ||
+        worst.b - worst.a <= 8 * eps * std::abs(worst.a))
       break;
     pieces.pop();
     const double mid = 0.5 * (worst.a + worst.b);

@@ -22,12 +22,12 @@ struct SpeedOptions {
 struct TracingEntry {
   std::string engine;  // "cpu-1thread" | "cpu-all-threads" | "opencl" | "odeint"
   std::string space;
-  size_t tets = 0;     // of the mesh the rays were traced in (odeint: the mesh it is matched to)
+  size_t tets = 0;  // of the mesh the rays were traced in (odeint: the mesh it is matched to)
   unsigned threads = 1;
   std::string precision;  // "double" | "float"
   size_t rays = 0;
-  double crossings = 0;   // face crossings per ray walk, summed (odeint: the mesh tracer's)
-  double seconds = 0;     // per pass over the rays
+  double crossings = 0;  // face crossings per ray walk, summed (odeint: the mesh tracer's)
+  double seconds = 0;    // per pass over the rays
   double rays_per_s = 0, crossings_per_s = 0, ns_per_crossing = 0;
   // Black hole only: median exit-position error (rad) on the fidelity-style rays, and for
   // odeint the tolerance that matches the mesh's error and its mean steps per ray.
@@ -48,13 +48,13 @@ struct FrameEntry {
 struct MemoryEntry {
   std::string space;
   size_t tets = 0, vertices = 0;
-  double packed_bases = 0;      // PackedMesh::bases (double), bytes per tet
+  double packed_bases = 0;        // PackedMesh::bases (double), bytes per tet
   double kernel_float_bases = 0;  // what the float walkers upload/hold
-  double face_boundary = 0;     // per half-face boundary ids
-  double connectivity = 0;      // PackedMesh::tets
-  double vertex_data = 0;       // chart + embedding per vertex, spread over the tets
-  double locator = 0;           // PointLocator grid (heap growth while building it)
-  double cpu_walker = 0;        // heap growth of make_cpu_walker (its own copy of the bases)
+  double face_boundary = 0;       // per half-face boundary ids
+  double connectivity = 0;        // PackedMesh::tets
+  double vertex_data = 0;         // chart + embedding per vertex, spread over the tets
+  double locator = 0;             // PointLocator grid (heap growth while building it)
+  double cpu_walker = 0;          // heap growth of make_cpu_walker (its own copy of the bases)
 };
 
 struct MeshingEntry {
@@ -64,8 +64,8 @@ struct MeshingEntry {
   double tetgen_seconds = 0;
   double lift_refine_seconds = 0;  // GenerateResult::overhead_seconds
   double check_seconds = 0, bases_seconds = 0, vtu_seconds = 0;
-  double overhead_seconds = 0;     // the sum of the four above
-  double overhead_ratio = 0;       // overhead / TetGen
+  double overhead_seconds = 0;  // the sum of the four above
+  double overhead_ratio = 0;    // overhead / TetGen
   double check_tets_per_s = 0;
 };
 

@@ -43,15 +43,15 @@ struct SlotLinks {
 SlotLinks slot_links(int slot);
 
 struct PackedMesh {
-  std::vector<PackedBase> bases;            // 12 per tet
-  std::vector<Tet> tets;                    // global vertex indices, as in the space-mesh
-  std::vector<int32_t> face_boundary;       // per half-face (4 per tet): boundary id, or -1 inside
-  std::vector<Vec3> chart;                  // per vertex
-  std::vector<Vec4> embedding;              // per vertex
-  std::vector<Vec4> vertex_normals;                   // per vertex, or empty (see SpaceMesh)
+  std::vector<PackedBase> bases;       // 12 per tet
+  std::vector<Tet> tets;               // global vertex indices, as in the space-mesh
+  std::vector<int32_t> face_boundary;  // per half-face (4 per tet): boundary id, or -1 inside
+  std::vector<Vec3> chart;             // per vertex
+  std::vector<Vec4> embedding;         // per vertex
+  std::vector<Vec4> vertex_normals;    // per vertex, or empty (see SpaceMesh)
   std::vector<std::array<Vec4, 3>> vertex_jacobians;  // per vertex, or empty
-  std::vector<std::string> boundary_names;  // boundary id -> name
-  std::string space;                        // the generator's space name, if known
+  std::vector<std::string> boundary_names;            // boundary id -> name
+  std::string space;                                  // the generator's space name, if known
 
   size_t tet_count() const { return tets.size(); }
   size_t vertex_count() const { return chart.size(); }

@@ -8,8 +8,8 @@
 namespace spacemesh {
 
 struct TetQuality {
-  double radius_edge_ratio = 0;   // circumradius / shortest edge; sqrt(6)/4 = 0.612 is regular
-  double min_dihedral_deg = 0;    // 70.53 is regular
+  double radius_edge_ratio = 0;  // circumradius / shortest edge; sqrt(6)/4 = 0.612 is regular
+  double min_dihedral_deg = 0;   // 70.53 is regular
 };
 
 TetQuality tet_quality(const SpaceMesh& mesh, int32_t t);

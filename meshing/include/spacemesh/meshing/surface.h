@@ -19,8 +19,8 @@ struct SurfaceReport {
   bool closed = true;
   bool manifold = true;
   bool self_intersecting = false;
-  std::vector<int32_t> border_faces;       // faces with an edge that has no partner
-  std::vector<int32_t> non_manifold_faces; // faces on an edge shared by more than two faces
+  std::vector<int32_t> border_faces;        // faces with an edge that has no partner
+  std::vector<int32_t> non_manifold_faces;  // faces on an edge shared by more than two faces
   std::vector<std::pair<int32_t, int32_t>> intersecting_pairs;
   bool ok() const { return closed && manifold && !self_intersecting && !empty; }
   bool empty = false;

@@ -20,12 +20,13 @@ struct Plc {
 
 // Decides, from a tet's four chart corners, whether TetGen must split it further (TetGen's
 // tetunsuitable hook; it is consulted during quality refinement).
-using TetUnsuitable = std::function<bool(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)>;
+using TetUnsuitable =
+    std::function<bool(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)>;
 
 struct TetgenOptions {
-  double quality = 1.5;    // radius-edge bound, 0 = none
+  double quality = 1.5;      // radius-edge bound, 0 = none
   double min_dihedral = 10;  // degrees; TetGen's -q R/D second value, removes chart slivers
-  double max_volume = 0;   // 0 = none
+  double max_volume = 0;     // 0 = none
   bool quiet = true;
   TetUnsuitable unsuitable;  // optional user refinement criterion
 };
