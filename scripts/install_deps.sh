@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config clang-format
   libcgal-dev libtet1.5-dev libopenmesh-dev libeigen3-dev libvtk9-dev
   pocl-opencl-icd ocl-icd-opencl-dev opencl-clhpp-headers opencl-c-headers clinfo
   libcli11-dev libmuparser-dev libtomlplusplus-dev nlohmann-json3-dev libboost-dev libopenexr-dev
