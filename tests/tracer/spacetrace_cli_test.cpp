@@ -6,6 +6,7 @@
 #include <ImfInputFile.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -29,11 +30,18 @@ struct CommandResult {
   std::string out;
 };
 
+// Where spacetrace's stderr goes: one file per test process, since ctest -j runs several of
+// these tests at once and a shared file let one test read another's stderr.
+std::string stderr_path() {
+  return (fs::temp_directory_path() / ("spacetrace_cli_stderr_" + std::to_string(getpid())))
+      .string();
+}
+
 // Runs spacetrace with `arguments` (already shell-quoted), capturing stdout; stderr goes to a
 // file so that it can be shown on failure.
 CommandResult spacetrace(const std::string& arguments) {
   const std::string command =
-      std::string("'") + SPACETRACE + "' " + arguments + " 2>/tmp/spacetrace_cli_stderr";
+      std::string("'") + SPACETRACE + "' " + arguments + " 2>'" + stderr_path() + "'";
   FILE* pipe = popen(command.c_str(), "r");
   CommandResult run{-1, ""};
   if (!pipe) return run;
@@ -60,6 +68,7 @@ class SpacetraceCli : public ::testing::Test {
     write_bases_file(mesh, (*dir_ / "box.bases").string());
   }
   static void TearDownTestSuite() {
+    fs::remove(stderr_path());
     fs::remove_all(*dir_);
     delete dir_;
   }
@@ -68,7 +77,7 @@ class SpacetraceCli : public ::testing::Test {
 };
 
 std::string last_stderr() {
-  std::ifstream in("/tmp/spacetrace_cli_stderr");
+  std::ifstream in(stderr_path());
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
