@@ -182,7 +182,8 @@ TEST(Checks, InconsistentPrismSplitFails) {
 using testing::curved_graph_grid;
 
 TEST(VertexNormals, NotApplicableWithoutSmoothData) {
-  const CheckResult& c = result(check_mesh(cube_grid(2)), "vertex_normals");
+  const CheckReport report = check_mesh(cube_grid(2));
+  const CheckResult& c = result(report, "vertex_normals");
   EXPECT_FALSE(c.applicable);
   EXPECT_TRUE(c.passed());
 }
@@ -199,7 +200,8 @@ TEST(VertexNormals, AllNaNMarksAVertexWithoutANormalAndPasses) {
   SpaceMesh m = curved_graph_grid(3);
   m.vertex_normals[7].fill(NAN);
   for (Vec4& column : m.vertex_jacobians[7]) column.fill(NAN);
-  const CheckResult& c = result(check_mesh(m), "vertex_normals");
+  const CheckReport report = check_mesh(m);
+  const CheckResult& c = result(report, "vertex_normals");
   EXPECT_TRUE(c.passed()) << c.note;
   EXPECT_NE(c.note.find("1 vertices without a smooth normal"), std::string::npos) << c.note;
 }
@@ -250,7 +252,8 @@ TEST(VertexNormals, UnitButWrongNormalFailsTheFacetAngle) {
 TEST(VertexNormals, WrongCountIsReported) {
   SpaceMesh m = curved_graph_grid(2);
   m.vertex_normals.pop_back();
-  const CheckResult& c = result(check_mesh(m), "vertex_normals");
+  const CheckReport report = check_mesh(m);
+  const CheckResult& c = result(report, "vertex_normals");
   EXPECT_FALSE(c.passed());
   EXPECT_NE(c.note.find("for " + std::to_string(m.chart.size()) + " vertices"), std::string::npos)
       << c.note;
