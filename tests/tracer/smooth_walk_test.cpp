@@ -219,10 +219,11 @@ TEST(SmoothWalk, HitsReportTheExitDirectionOnEveryPath) {
     const Vec4 r4 = r4_direction(mesh, hit.base, hit.direction);
     const double length = norm(r4);
     ASSERT_GT(length, 0);
-    for (int c = 0; c < 4; ++c) EXPECT_NEAR(hit.embedding_direction[c], r4[c] / length, 1e-12);
-    EXPECT_NEAR(norm(hit.embedding_direction), 1.0, 1e-12);
+    const Vec4 exit = exit_direction(mesh, hit).embedding;
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(exit[c], r4[c] / length, 1e-12);
+    EXPECT_NEAR(norm(exit), 1.0, 1e-12);
     if (flat[n].status == RayStatus::kBoundary &&
-        distance(hit.embedding_direction, flat[n].embedding_direction) > 1e-6)
+        distance(exit, exit_direction(mesh, flat[n]).embedding) > 1e-6)
       ++bent;
   }
   EXPECT_GT(boundary, rays.size() / 2);
@@ -230,6 +231,33 @@ TEST(SmoothWalk, HitsReportTheExitDirectionOnEveryPath) {
 }
 
 // A vertex without a normal makes its tets walk flat: one smooth step there is one flat step.
+// Inside the cubic wormhole's tunnel, where the extrusion's creases turn rays hard, some rays
+// meet a face almost tangentially and their turn carries them back into the tet they were
+// leaving. The walk keeps them going inside that tet; before, it lost them as degenerate (83 of
+// the 3072 pixels of the regression view were red).
+TEST(SmoothWalk, GrazingRaysTurnedBackIntoTheirTetAreNotLost) {
+  SpaceSpec spec = parse_spec_file(std::string(SPACEMESH_DATA_DIR) + "/spaces/cubic-wormhole.toml");
+  GenerateOptions options;
+  options.quiet = true;
+  options.run_checks = false;
+  const PackedMesh mesh = pack_bases(generate_space(spec, options).mesh);
+  const PointLocator locator(mesh);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> any(-1, 1);
+  std::vector<RayStart> rays;
+  for (int n = 0; n < 3000; ++n) {
+    // About the regression view's directions: along the tunnel (+y), fanned out widely.
+    const Vec3 dir{any(rng), 1.0, any(rng)};
+    rays.push_back(
+        chart_ray(mesh, locator, {3.75, 0, 0}, dir, "direction", LaunchModel::kSmooth).value());
+  }
+  const auto hits =
+      make_cpu_walker(mesh, Precision::kDouble, 1, GeodesicModel::kSmooth)->walk(rays, 20000);
+  const RayStatusCounts counts(hits);
+  EXPECT_EQ(counts[RayStatus::kDegenerate], 0u);
+  EXPECT_GT(counts[RayStatus::kBoundary], rays.size() * 9 / 10);
+}
+
 TEST(SmoothWalk, TetsTouchingAVertexWithoutNormalWalkFlat) {
   SpaceMesh space = bumpy_mesh_with_exact_normals(3);
   const int32_t apex = space.tets[20][1];

@@ -134,6 +134,16 @@ SM_FUNC void sm_walk_step_smooth(const SM_GLOBAL sm_base* bases,
   }
   const SM_INT h = ray->base - slot + sm_exit_slot[4 * slot + exit_face];
   p = sm_clamp_to_face(p);
+  if (!(d.w < (SM_REAL)0)) {
+    /* The turn carried a ray that met the face almost tangentially back into this tet (in the
+     * frame of h, whose base face is the exit face, leaving means d.w < 0): the smooth geodesic
+     * grazes the face here without crossing it. It goes on inside this tet, from the face, and
+     * the next step picks another exit (a ray stopped here instead was lost as degenerate). */
+    ray->pos = p;
+    ray->dir = d;
+    ray->base = h;
+    return;
+  }
   const SM_INT next_base = bases[h].cpair;
   if (next_base < 0) {
     SM_CHECK_INDEX(h / 3, ray->base_count / 3, "face_boundary index");
