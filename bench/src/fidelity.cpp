@@ -134,32 +134,6 @@ double quantile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];
 }
 
-double angle3(const Vec3& a, const Vec3& b) {
-  return ref::angle_between(a, b);
-}
-
-// The mesh's boundary is polyhedral, its faces inside the true spheres, so a mesh ray stops
-// short of (outer) or past (inner) the sphere where the exact geodesic ends; at 1e5 tets that
-// alone moves the exit by ~1e-3 rad for an oblique exit. The exit point moved along the ray's
-// exit direction (in the chart) onto the true sphere removes that boundary error and leaves the
-// walk's.
-Vec3 exit_on_true_sphere(const PackedMesh& packed, const RayHit& exit, double radius) {
-  const Vec3 p = chart_point(packed, exit.base, exit.position);
-  const BaseVertices v = base_vertices(exit.base % kBasesPerTet);
-  const Tet& tet = packed.tets[exit.base / kBasesPerTet];
-  const int others[3] = {v.b, v.c, v.e};
-  Vec3 d{0, 0, 0};
-  for (int k = 0; k < 3; ++k)
-    d = add(d, scale(sub(packed.chart[tet[others[k]]], packed.chart[tet[v.a]]), exit.direction[k]));
-  // |p + t d| = radius, the root nearest t = 0.
-  const double a = dot(d, d), b = dot(p, d), c = dot(p, p) - radius * radius;
-  const double disc = b * b - a * c;
-  if (!(a > 0) || !(disc >= 0)) return p;
-  const double root = std::sqrt(disc);
-  const double t1 = (-b + root) / a, t2 = (-b - root) / a;
-  return add(p, scale(d, std::abs(t1) < std::abs(t2) ? t1 : t2));
-}
-
 // The chart vector whose smooth R^4 image is closest to the mesh ray's first R^4 direction D:
 // the least-squares v = g^-1 J^T D with J = [I; f' rhat^T] and g^-1 = I - f'^2/(1+f'^2) rhat
 // rhat^T. Exact geodesics from it measure the walk's propagation error alone, without the O(h)
@@ -214,7 +188,7 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
     }
     if (rays[n].near) near_pos.push_back(e_pos);
     len.push_back(std::abs(h.length - exact[n].length) / exact[n].length);
-    dir.push_back(ref::angle_between(h.embedding_direction, exact[n].tangent));
+    dir.push_back(ref::angle_between(exit_direction(packed, h).embedding, exact[n].tangent));
   }
   s.rays = pos.size();
   s.position_median = quantile(pos, 0.5);
@@ -239,8 +213,7 @@ struct Picture {
 };
 
 // The eye sits at areal radius 7 in the black hole (where the ragged rings were seen) and
-// half-way through the shell elsewhere, looking at the centre. Each pixel's chart direction is
-// the Camera's formula with the frame orthonormal in the exact metric J^T J at the eye.
+// half-way through the shell elsewhere, looking at the centre.
 Picture exact_picture(const std::string& space, const ref::RadialSpace& radial, int width,
                       int height) {
   Picture p;
@@ -254,29 +227,7 @@ Picture exact_picture(const std::string& space, const ref::RadialSpace& radial, 
   p.camera.height = height;
   SpaceSpec spec;
   spec.space = space;
-  const std::array<Vec4, 3> j = embedding_jacobian(space_embedding(spec), p.camera.eye);
-  auto image = [&](const Vec3& v) {
-    Vec4 out{0, 0, 0, 0};
-    for (int axis = 0; axis < 3; ++axis) out = add(out, scale(j[axis], v[axis]));
-    return out;
-  };
-  auto g = [&](const Vec3& a, const Vec3& b) { return dot(image(a), image(b)); };
-  const Vec3 f = scale(p.camera.look, 1 / std::sqrt(g(p.camera.look, p.camera.look)));
-  Vec3 u = sub(p.camera.up, scale(f, g(p.camera.up, f)));
-  u = scale(u, 1 / std::sqrt(g(u, u)));
-  const Vec3 side = cross(p.camera.look, p.camera.up);
-  Vec3 r = sub(sub(side, scale(f, g(side, f))), scale(u, g(side, u)));
-  r = scale(r, 1 / std::sqrt(g(r, r)));
-  const double t = std::tan(p.camera.fov_degrees * M_PI / 360.0);
-  p.exact.resize(static_cast<size_t>(width) * static_cast<size_t>(height));
-  parallel_for(p.exact.size(), [&](size_t n) {
-    const int x = static_cast<int>(n % static_cast<size_t>(width));
-    const int y = static_cast<int>(n / static_cast<size_t>(width));
-    const double sx = (2.0 * (x + 0.5) / width - 1.0) * t;
-    const double sy = (1.0 - 2.0 * (y + 0.5) / height) * t * height / width;
-    const Vec3 v = add(add(f, scale(r, sx)), scale(u, sy));
-    p.exact[n] = ref::exact_exit(radial, p.camera.eye, v);
-  });
+  p.exact = exact_view(spec, radial, p.camera);
   return p;
 }
 
@@ -291,32 +242,13 @@ void picture_stats(const PackedMesh& packed, const PointLocator& locator,
   const Camera camera(packed, locator, spec);
   auto walker = make_cpu_walker(packed, Precision::kDouble, options.threads, model);
   const std::vector<RayHit> exits = walker->walk(camera.all_rays(), options.max_steps);
-  size_t within[2][2] = {{0, 0}, {0, 0}};
-  s.picture_pixels = 0;
-  s.picture_mismatched = 0;
-  for (size_t n = 0; n < exits.size(); ++n) {
-    const ref::ExitResult& exact = picture.exact[n];
-    if (exact.boundary == ref::ExitBoundary::kNoExit) continue;
-    ++s.picture_pixels;
-    if (exits[n].status != RayStatus::kBoundary) continue;
-    if (exits[n].boundary_id != static_cast<int32_t>(exact.boundary)) {
-      ++s.picture_mismatched;
-      continue;
-    }
-    const double radius = exact.boundary == ref::ExitBoundary::kOuter ? radial.r_out : radial.r_in;
-    const Vec3 points[2] = {chart_point(packed, exits[n].base, exits[n].position),
-                            exit_on_true_sphere(packed, exits[n], radius)};
-    for (int k = 0; k < 2; ++k) {
-      const double degrees = angle3(points[k], exact.point) * 180 / M_PI;
-      within[k][0] += degrees <= 0.1;
-      within[k][1] += degrees <= 0.5;
-    }
-  }
-  const double pixels = static_cast<double>(std::max<size_t>(1, s.picture_pixels));
-  s.picture_within_0_1_deg = static_cast<double>(within[0][0]) / pixels;
-  s.picture_within_0_5_deg = static_cast<double>(within[0][1]) / pixels;
-  s.picture_sphere_within_0_1_deg = static_cast<double>(within[1][0]) / pixels;
-  s.picture_sphere_within_0_5_deg = static_cast<double>(within[1][1]) / pixels;
+  const ViewScore score = score_view(packed, radial, picture.exact, exits);
+  s.picture_pixels = score.pixels;
+  s.picture_mismatched = score.wrong_boundary;
+  s.picture_within_0_1_deg = score.within_0_1_deg;
+  s.picture_within_0_5_deg = score.within_0_5_deg;
+  s.picture_sphere_within_0_1_deg = score.sphere_within_0_1_deg;
+  s.picture_sphere_within_0_5_deg = score.sphere_within_0_5_deg;
 }
 
 double order(double e_prev, double e, size_t n_prev, size_t n) {

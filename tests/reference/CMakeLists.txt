@@ -10,3 +10,10 @@ add_executable(fidelity_test fidelity_test.cpp)
 target_link_libraries(fidelity_test PRIVATE spacemesh::bench spacemesh_warnings
                       nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(fidelity_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reference TIMEOUT 120)
+
+# The flat | smooth | exact figure (bench figure) on small views: exact in flat space, the smooth
+# model closer to exact than the flat walk in the black hole.
+add_executable(figure_test figure_test.cpp)
+target_link_libraries(figure_test PRIVATE spacemesh::bench spacemesh::io spacemesh_warnings
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+gtest_discover_tests(figure_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reference)

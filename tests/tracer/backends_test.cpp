@@ -140,7 +140,7 @@ TEST(WalkLoop, TracePathAndTheWalkerAgreeHitForHit) {
       EXPECT_EQ(a.base, b.base);
       EXPECT_EQ(a.position, b.position);
       EXPECT_EQ(a.direction, b.direction);
-      EXPECT_EQ(a.embedding_direction, b.embedding_direction);
+      EXPECT_EQ(exit_direction(mesh, a).embedding, exit_direction(mesh, b).embedding);
       EXPECT_EQ(a.length, b.length);
       EXPECT_EQ(a.steps, b.steps);
       EXPECT_EQ(path.points.size(), static_cast<size_t>(a.steps) + 1) << "one point per step";
@@ -151,7 +151,8 @@ TEST(WalkLoop, TracePathAndTheWalkerAgreeHitForHit) {
       const Vec4 segment = sub(embedding_point(mesh, to.base, to.position),
                                embedding_point(mesh, from.base, from.position));
       if (b.status == RayStatus::kBoundary && norm(segment) > 1e-3) {
-        EXPECT_LT(norm(sub(normalized(segment), b.embedding_direction)), 1e-9) << "ray " << n;
+        EXPECT_LT(norm(sub(normalized(segment), exit_direction(mesh, b).embedding)), 1e-9)
+            << "ray " << n;
         ++segments;
       }
       if (b.status == RayStatus::kMaxSteps) {

@@ -44,7 +44,8 @@ TEST(BlackHole, ExitDirectionIsAUnitTangentOfTheExitTet) {
   for (size_t n = 0; n < hits.size(); ++n) {
     const RayHit& hit = hits[n];
     ASSERT_EQ(hit.status, RayStatus::kBoundary) << "ray " << n;
-    const Vec4& d = hit.embedding_direction;
+    const TangentDirection exit = exit_direction(mesh, hit);
+    const Vec4& d = exit.embedding;
     EXPECT_NEAR(norm(d), 1.0, 1e-12) << "ray " << n;
     // Tangent to the exit tet: d lies in the span of its edge vectors (the residual of the
     // least-squares fit vanishes).
@@ -59,7 +60,7 @@ TEST(BlackHole, ExitDirectionIsAUnitTangentOfTheExitTet) {
     const Eigen::Vector4d target(d[0], d[1], d[2], d[3]);
     const Eigen::Vector3d weights = edges.colPivHouseholderQr().solve(target);
     EXPECT_LT((edges * weights - target).norm(), 1e-10) << "ray " << n;
-    const Vec3& c = hit.chart_direction;
+    const Vec3& c = exit.chart;
     const Eigen::Vector3d chart_weights = chart_edges.lu().solve(Eigen::Vector3d(c[0], c[1], c[2]));
     EXPECT_LT((edges * chart_weights - target).norm(), 1e-10) << "ray " << n;
   }

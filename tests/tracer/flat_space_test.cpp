@@ -141,8 +141,9 @@ TEST(FlatSpace, ExitDirectionIsTheLaunchDirection) {
     ASSERT_EQ(hits[n].status, RayStatus::kBoundary) << "ray " << n;
     const Vec4 image =
         normalized(sub(rotated_flat_embedding(launch[n]), rotated_flat_embedding({0, 0, 0})));
-    EXPECT_LT(distance(hits[n].chart_direction, launch[n]), 1e-12) << "ray " << n;
-    EXPECT_LT(distance(hits[n].embedding_direction, image), 1e-12) << "ray " << n;
+    const TangentDirection exit = exit_direction(mesh, hits[n]);
+    EXPECT_LT(distance(exit.chart, launch[n]), 1e-12) << "ray " << n;
+    EXPECT_LT(distance(exit.embedding, image), 1e-12) << "ray " << n;
     // At a boundary the direction leaves through the exit base's face (w = 0): dw < 0.
     EXPECT_LT(hits[n].direction[2], 0) << "ray " << n;
   }

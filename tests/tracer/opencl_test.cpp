@@ -40,7 +40,8 @@ Comparison compare(const PackedMesh& mesh, const std::vector<RayHit>& a,
     const double dc = distance(chart_point(mesh, a[n].base, a[n].position),
                                chart_point(mesh, b[n].base, b[n].position));
     // The exit direction comes back from the device too (sm_ray_hit's du, dv, dw).
-    const double dd = distance(a[n].embedding_direction, b[n].embedding_direction);
+    const double dd =
+        distance(exit_direction(mesh, a[n]).embedding, exit_direction(mesh, b[n]).embedding);
     c.max_distance = std::max({c.max_distance, d, dc, dd});
     if (d > tolerance || dc > tolerance || dd > 10 * tolerance ||
         std::abs(a[n].length - b[n].length) > tolerance)

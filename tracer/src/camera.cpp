@@ -342,15 +342,17 @@ std::vector<RayHit> trace_frame(const Camera& camera, Walker& walker, const Fram
   const size_t tile = static_cast<size_t>(kFrameTile) * kFrameTile;
   const size_t chunk = std::max(tile, options.chunk_rays / tile * tile);
   std::vector<RayHit> hits(pixels);
-  std::vector<RayStart> rays;
+  // One chunk of rays and its hits, reused: the hits are walked in tile order and scattered to
+  // their pixels.
+  std::vector<RayStart> rays(std::min(chunk, pixels));
+  std::vector<RayHit> part(rays.size());
   for (size_t first = 0; first < pixels; first += chunk) {
     const size_t count = std::min(chunk, pixels - first);
-    rays.resize(count);
     for (size_t n = 0; n < count; ++n) {
       const uint32_t pixel = order[first + n];
       rays[n] = camera.pixel_ray(static_cast<int>(pixel % width), static_cast<int>(pixel / width));
     }
-    const std::vector<RayHit> part = walker.walk(rays, options.max_steps);
+    walker.walk_into(rays.data(), count, options.max_steps, part.data());
     for (size_t n = 0; n < count; ++n) hits[order[first + n]] = part[n];
     if (options.progress) options.progress(first + count, pixels);
   }

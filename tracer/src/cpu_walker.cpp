@@ -36,9 +36,8 @@ class CpuWalker : public Walker {
         threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
         precision_name_(precision_name) {}
 
-  std::vector<RayHit> walk(const std::vector<RayStart>& rays, int32_t max_steps,
-                           const ProgressCallback& progress) override {
-    std::vector<RayHit> hits(rays.size());
+  void walk_into(const RayStart* rays, size_t count, int32_t max_steps, RayHit* hits,
+                 const ProgressCallback& progress) override {
     WalkOptions options;
     options.max_steps = max_steps;
     options.geodesics = model_;
@@ -50,21 +49,20 @@ class CpuWalker : public Walker {
     auto worker = [&](bool reports) {
       for (;;) {
         const size_t first = next_chunk.fetch_add(kChunk);
-        if (first >= rays.size()) break;
-        const size_t last = std::min(rays.size(), first + kChunk);
+        if (first >= count) break;
+        const size_t last = std::min(count, first + kChunk);
         for (size_t n = first; n < last; ++n) hits[n] = walk_ray(mesh_, rays[n], options);
         const size_t now = done.fetch_add(last - first) + (last - first);
-        if (reports && progress) progress(now, rays.size());
+        if (reports && progress) progress(now, count);
       }
     };
-    const unsigned count = static_cast<unsigned>(
-        std::min<size_t>(threads_, std::max<size_t>(1, rays.size() / kChunk)));
+    const unsigned thread_count =
+        static_cast<unsigned>(std::min<size_t>(threads_, std::max<size_t>(1, count / kChunk)));
     std::vector<std::thread> pool;
-    for (unsigned n = 1; n < count; ++n) pool.emplace_back(worker, false);
+    for (unsigned n = 1; n < thread_count; ++n) pool.emplace_back(worker, false);
     worker(true);
     for (std::thread& t : pool) t.join();
-    if (progress) progress(rays.size(), rays.size());
-    return hits;
+    if (progress) progress(count, count);
   }
 
   std::string description() const override {
@@ -88,9 +86,32 @@ std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh, Precision precis
   return std::make_unique<CpuWalker<KernelDouble>>(mesh, threads, "double", geodesics);
 }
 
+// The direction d = du (b-a) + dv (c-a) + dw (e-a) of base `base`, in the chart and in R^4, both
+// divided by its R^4 length: the mesh is affine per tet, so that length is the chart vector's
+// metric length.
 TangentDirection tangent_direction(const PackedMesh& mesh, int32_t base,
-                                   const std::array<double, 3>& direction) {
-  return tangent_direction_in(mesh, base, direction);
+                                   const std::array<double, 3>& d) {
+  const BaseVertices v = base_vertices(base % kBasesPerTet);
+  const Tet& tet = mesh.tets[static_cast<size_t>(base / kBasesPerTet)];
+  const int32_t towards[3] = {tet[v.b], tet[v.c], tet[v.e]};
+  const Vec3& chart_a = mesh.chart[tet[v.a]];
+  const Vec4& embedding_a = mesh.embedding[tet[v.a]];
+  TangentDirection out;
+  for (int k = 0; k < 3; ++k) {
+    for (int c = 0; c < 3; ++c) out.chart[c] += d[k] * (mesh.chart[towards[k]][c] - chart_a[c]);
+    for (int c = 0; c < 4; ++c)
+      out.embedding[c] += d[k] * (mesh.embedding[towards[k]][c] - embedding_a[c]);
+  }
+  const double length = norm(out.embedding);
+  if (!(length > 0) || !std::isfinite(length)) return {};
+  for (double& x : out.chart) x /= length;
+  for (double& x : out.embedding) x /= length;
+  return out;
+}
+
+TangentDirection exit_direction(const PackedMesh& mesh, const RayHit& hit) {
+  if (hit.base < 0 || static_cast<size_t>(hit.base / kBasesPerTet) >= mesh.tets.size()) return {};
+  return tangent_direction(mesh, hit.base, hit.direction);
 }
 
 TracedPath trace_path(const PackedMesh& mesh, const RayStart& ray, int32_t max_steps,

@@ -105,42 +105,8 @@ static_assert(static_cast<int32_t>(RayStatus::kDegenerate) == SM_STATUS_DEGENERA
 static_assert(static_cast<int32_t>(RayStatus::kOutside) > SM_STATUS_DEGENERATE,
               "kOutside is the host's own code, after every kernel code");
 
-// What turning a barycentric direction into chart and R^4 vectors needs of a mesh: a PackedMesh,
-// or the walkers' copy of these three fields (TetGeometry).
-struct TetGeometry {
-  std::vector<Tet> tets;
-  std::vector<Vec3> chart;
-  std::vector<Vec4> embedding;
-  explicit TetGeometry(const PackedMesh& mesh)
-      : tets(mesh.tets), chart(mesh.chart), embedding(mesh.embedding) {}
-};
-
-// The direction d = du (b-a) + dv (c-a) + dw (e-a) of base `base`, in the chart and in R^4, both
-// divided by its R^4 length: the mesh is affine per tet, so that length is the chart vector's
-// metric length.
-template <typename Mesh>
-TangentDirection tangent_direction_in(const Mesh& mesh, int32_t base,
-                                      const std::array<double, 3>& d) {
-  const BaseVertices v = base_vertices(base % kBasesPerTet);
-  const Tet& tet = mesh.tets[static_cast<size_t>(base / kBasesPerTet)];
-  const int32_t towards[3] = {tet[v.b], tet[v.c], tet[v.e]};
-  const Vec3& chart_a = mesh.chart[tet[v.a]];
-  const Vec4& embedding_a = mesh.embedding[tet[v.a]];
-  TangentDirection out;
-  for (int k = 0; k < 3; ++k) {
-    for (int c = 0; c < 3; ++c) out.chart[c] += d[k] * (mesh.chart[towards[k]][c] - chart_a[c]);
-    for (int c = 0; c < 4; ++c)
-      out.embedding[c] += d[k] * (mesh.embedding[towards[k]][c] - embedding_a[c]);
-  }
-  const double length = norm(out.embedding);
-  if (!(length > 0) || !std::isfinite(length)) return {};
-  for (double& x : out.chart) x /= length;
-  for (double& x : out.embedding) x /= length;
-  return out;
-}
-
 template <typename Hit>
-RayHit from_kernel_hit(const Hit& hit, const TetGeometry& geometry) {
+RayHit from_kernel_hit(const Hit& hit) {
   RayHit out;
   const bool walked = hit.status == SM_STATUS_BOUNDARY || hit.status == SM_STATUS_MAX_STEPS ||
                       hit.status == SM_STATUS_DEGENERATE;
@@ -150,11 +116,6 @@ RayHit from_kernel_hit(const Hit& hit, const TetGeometry& geometry) {
                   static_cast<double>(hit.w)};
   out.direction = {static_cast<double>(hit.du), static_cast<double>(hit.dv),
                    static_cast<double>(hit.dw)};
-  if (hit.base >= 0 && static_cast<size_t>(hit.base / kBasesPerTet) < geometry.tets.size()) {
-    const TangentDirection tangent = tangent_direction_in(geometry, hit.base, out.direction);
-    out.chart_direction = tangent.chart;
-    out.embedding_direction = tangent.embedding;
-  }
   out.length = static_cast<double>(hit.length);
   out.crossings = hit.crossings;
   out.steps = hit.steps;
@@ -163,20 +124,17 @@ RayHit from_kernel_hit(const Hit& hit, const TetGeometry& geometry) {
 }
 
 // The walk kernel's bases in one precision, the face boundary ids, the smooth records (built
-// only for a mesh walked in a smooth model) and what turns an exit direction into chart and R^4
-// vectors: everything walk_ray reads.
+// only for a mesh walked in a smooth model): everything walk_ray reads.
 template <typename K>
 struct KernelMesh {
   std::vector<typename K::sm_base> bases;
   std::vector<typename K::sm_tet_smooth> smooth;  // one per tet, or empty (flat walks only)
   std::vector<int32_t> face_boundary;
-  TetGeometry geometry;
   explicit KernelMesh(const PackedMesh& mesh, GeodesicModel geodesics = GeodesicModel::kFlat)
       : bases(make_kernel_bases<typename K::sm_base>(mesh.bases)),
         smooth(geodesics == GeodesicModel::kFlat ? std::vector<typename K::sm_tet_smooth>{}
                                                  : kernel_smooth<K>(mesh)),
-        face_boundary(mesh.face_boundary),
-        geometry(mesh) {}
+        face_boundary(mesh.face_boundary) {}
   bool has_smooth() const { return smooth.size() * kBasesPerTet == bases.size(); }
 };
 
@@ -219,7 +177,7 @@ RayHit walk_ray(const KernelMesh<K>& mesh, const RayStart& start, const WalkOpti
                           static_cast<double>(ray.length)});
     }
   }
-  return from_kernel_hit(K::sm_ray_result(&ray), mesh.geometry);
+  return from_kernel_hit(K::sm_ray_result(&ray));
 }
 
 // The embedded OpenCL source (generated at build time from tracer/kernels/walk.cl).

@@ -78,7 +78,6 @@ class OpenClWalker : public Walker {
                GeodesicModel model)
       : device_name_(device_name),
         use_double_(use_double),
-        geometry_(mesh),
         local_size_(work_group_size),
         model_(model) {
     cl_int status = CL_SUCCESS;
@@ -125,14 +124,13 @@ class OpenClWalker : public Walker {
     if (context_) clReleaseContext(context_);
   }
 
-  std::vector<RayHit> walk(const std::vector<RayStart>& rays, int32_t max_steps,
-                           const ProgressCallback& progress) override {
-    std::vector<RayHit> hits(rays.size());
+  void walk_into(const RayStart* rays, size_t ray_total, int32_t max_steps, RayHit* hits,
+                 const ProgressCallback& progress) override {
     constexpr size_t kChunk = size_t{1} << 16;  // rays per launch: a progress report each
     std::vector<typename K::sm_ray_start> starts;
     std::vector<typename K::sm_ray_hit> results;
-    for (size_t first = 0; first < rays.size(); first += kChunk) {
-      const size_t count = std::min(kChunk, rays.size() - first);
+    for (size_t first = 0; first < ray_total; first += kChunk) {
+      const size_t count = std::min(kChunk, ray_total - first);
       starts.resize(count);
       results.resize(count);
       for (size_t n = 0; n < count; ++n) starts[n] = to_kernel_start<K>(rays[first + n]);
@@ -171,10 +169,9 @@ class OpenClWalker : public Walker {
       clReleaseMemObject(start_buffer);
       clReleaseMemObject(hit_buffer);
       check(status, "running sm_walk_rays");
-      for (size_t n = 0; n < count; ++n) hits[first + n] = from_kernel_hit(results[n], geometry_);
-      if (progress) progress(first + count, rays.size());
+      for (size_t n = 0; n < count; ++n) hits[first + n] = from_kernel_hit(results[n]);
+      if (progress) progress(first + count, ray_total);
     }
-    return hits;
   }
 
   std::string description() const override {
@@ -278,7 +275,6 @@ class OpenClWalker : public Walker {
 
   std::string device_name_;
   bool use_double_;
-  TetGeometry geometry_;
   cl_context context_ = nullptr;
   cl_command_queue queue_ = nullptr;
   cl_program program_ = nullptr;

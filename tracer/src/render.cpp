@@ -43,6 +43,14 @@ int checker_parity(const Vec3& chart_hit, const Vec3& boundary_centre) {
   return static_cast<int>(((i + j) % 2 + 2) % 2);
 }
 
+void checker_colour(int32_t boundary_id, const Vec3& chart_hit, const Vec3& boundary_centre,
+                    uint8_t* rgb) {
+  const uint8_t* base_colour = palette(boundary_id);
+  const double scale = checker_parity(chart_hit, boundary_centre) ? 1.0 : 0.3;
+  put(rgb, scale * base_colour[0] / 255.0, scale * base_colour[1] / 255.0,
+      scale * base_colour[2] / 255.0);
+}
+
 std::vector<Vec3> boundary_centres(const PackedMesh& mesh) {
   int32_t max_id = static_cast<int32_t>(mesh.boundary_names.size()) - 1;
   for (int32_t id : mesh.face_boundary) max_id = std::max(max_id, id);
@@ -109,13 +117,10 @@ RgbImage shade_hits(const PackedMesh& mesh, const std::vector<RayHit>& hits, int
       }
       const uint8_t* base_colour = palette(hit.boundary_id);
       switch (shade.kind) {
-        case ShadeKind::kChecker: {
-          const Vec3 p = chart_point(mesh, hit.base, hit.position);
-          const double scale = checker_parity(p, centres[hit.boundary_id]) ? 1.0 : 0.3;
-          put(px, scale * base_colour[0] / 255.0, scale * base_colour[1] / 255.0,
-              scale * base_colour[2] / 255.0);
+        case ShadeKind::kChecker:
+          checker_colour(hit.boundary_id, chart_point(mesh, hit.base, hit.position),
+                         centres[hit.boundary_id], px);
           break;
-        }
         case ShadeKind::kPosition: {
           // As in the dissertation: the colour encodes where in R^4 the ray ended.
           const Vec4 p = embedding_point(mesh, hit.base, hit.position);

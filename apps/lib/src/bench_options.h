@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "spacemesh/app/options.h"
 #include "spacemesh/bench/bench_cli.h"
 
 namespace spacemesh::app {
@@ -13,10 +14,31 @@ namespace spacemesh::app {
 struct BenchApps {
   CLI::App* bench = nullptr;
   CLI::App* fidelity = nullptr;
+  CLI::App* figure = nullptr;
 };
 
+// An X,Y,Z option parsed by parse_vec3 into `target`; its errors become CLI11 usage errors.
+inline CLI::Option* add_vec3_option(CLI::App& app, const std::string& name,
+                                    std::array<double, 3>& target, const std::string& help) {
+  return app
+      .add_option_function<std::string>(
+          name,
+          [&target, name](const std::string& text) {
+            try {
+              const Vec3 v = parse_vec3(text, name);
+              target = {v[0], v[1], v[2]};
+            } catch (const Error& e) {
+              throw CLI::ValidationError(name, e.what());
+            }
+          },
+          help)
+      ->default_str(std::to_string(target[0]) + "," + std::to_string(target[1]) + "," +
+                    std::to_string(target[2]));
+}
+
 inline BenchApps add_bench_subcommands(CLI::App& parent, bench::BenchCommand& bench_command,
-                                       bench::FidelityCommand& fidelity_command) {
+                                       bench::FidelityCommand& fidelity_command,
+                                       bench::FigureCommand& figure_command) {
   BenchApps apps;
   apps.bench = parent.add_subcommand(
       "bench", "Speed benchmark: tracing, memory, meshing, one run with its baselines");
@@ -59,6 +81,26 @@ inline BenchApps add_bench_subcommands(CLI::App& parent, bench::BenchCommand& be
       ->capture_default_str();
   apps.fidelity->add_option("--json-file", fidelity_command.json_file, "JSON copy ('' = none)")
       ->capture_default_str();
+  apps.figure = apps.bench->add_subcommand(
+      "figure",
+      "One view three ways, side by side: flat walk | smooth geodesics | exact (reference)");
+  apps.figure->add_option("--spec", figure_command.spec, "space spec with an exact reference")
+      ->capture_default_str();
+  add_vec3_option(*apps.figure, "--eye", figure_command.eye, "camera position X,Y,Z (chart)");
+  add_vec3_option(*apps.figure, "--look", figure_command.look, "view direction (chart)");
+  add_vec3_option(*apps.figure, "--up", figure_command.up, "up direction (chart)");
+  apps.figure->add_option("--fov", figure_command.fov_degrees, "horizontal field of view, degrees")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 179.0));
+  apps.figure->add_option("--width", figure_command.width, "width of each panel")
+      ->capture_default_str()
+      ->check(CLI::Range(8, 4096));
+  apps.figure->add_option("--height", figure_command.height, "height of each panel")
+      ->capture_default_str()
+      ->check(CLI::Range(8, 4096));
+  apps.figure->add_option("-o,--output", figure_command.output, "PNG file to write")
+      ->capture_default_str();
+  apps.figure->add_flag("--json", figure_command.json, "print the scores as JSON");
   return apps;
 }
 

@@ -37,6 +37,7 @@ struct SpacetraceCommands {
   PathCommand path;
   bench::BenchCommand bench;
   bench::FidelityCommand fidelity;
+  bench::FigureCommand figure;
 };
 
 struct SpacetraceApps {
@@ -97,7 +98,7 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   apps.path->add_option("--max-steps", path.max_steps, "step cap")->capture_default_str();
   add_model_options(apps.path, path.geodesics, path.launch);
 
-  apps.bench = add_bench_subcommands(app, commands.bench, commands.fidelity);
+  apps.bench = add_bench_subcommands(app, commands.bench, commands.fidelity, commands.figure);
   for (CLI::App* command : {apps.render, apps.ray, apps.path, apps.bench.bench})
     command->footer(kPhysicsNote);
   return apps;
@@ -126,6 +127,7 @@ std::optional<int> SpacetraceCli::parse(int argc, char** argv) {
 int SpacetraceCli::run(std::ostream& out, std::ostream& log) {
   const SpacetraceApps& apps = parser_->apps;
   const SpacetraceCommands& commands = parser_->commands;
+  if (apps.bench.figure->parsed()) return bench::run_figure_command(commands.figure, out, log);
   if (apps.bench.fidelity->parsed())
     return bench::run_fidelity_command(commands.fidelity, out, log);
   if (apps.bench.bench->parsed()) return bench::run_bench_command(commands.bench, out, log);

@@ -139,11 +139,12 @@ nlohmann::ordered_json ray_json(const PackedMesh& mesh, const RayHit& hit) {
                                                         : nlohmann::ordered_json(nullptr)},
         {"tet", hit.base / kBasesPerTet}};
   }
-  const Vec4& d = hit.embedding_direction;
+  const TangentDirection exit = exit_direction(mesh, hit);
+  const Vec4& d = exit.embedding;
   if (j["hit"].is_null() || (d[0] == 0 && d[1] == 0 && d[2] == 0 && d[3] == 0)) {
     j["direction"] = nullptr;
   } else {
-    const Vec3& c = hit.chart_direction;
+    const Vec3& c = exit.chart;
     j["direction"] = {{"chart", {c[0], c[1], c[2]}}, {"embedding", {d[0], d[1], d[2], d[3]}}};
   }
   j["length"] = hit.length;

@@ -3,6 +3,7 @@
 // failures (they print the reason to `log`).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <iosfwd>
 #include <string>
@@ -39,6 +40,20 @@ struct BenchCommand {
   std::string json_file;  // if set, also write the JSON object there
 };
 int run_bench_command(const BenchCommand& command, std::ostream& out, std::ostream& log);
+
+// `spacetrace bench figure`: one pinhole view of a space with an exact reference, three panels
+// side by side (flat walk with the affine launch | smooth geodesics with the smooth launch |
+// the exact image from the reference), checker shade, and each walked panel's pixel scores
+// against the exact one printed to `out`.
+struct FigureCommand {
+  std::string spec = "data/spaces/blackhole.toml";  // the space and its mesh resolution
+  std::array<double, 3> eye{0, -7, 0}, look{0, 1, 0}, up{0, 0, 1};  // the demo's black hole view
+  double fov_degrees = 90;
+  int width = 640, height = 480;  // each panel
+  std::string output = "docs/blackhole_flat_smooth_exact.png";
+  bool json = false;  // print the scores as one JSON object
+};
+int run_figure_command(const FigureCommand& command, std::ostream& out, std::ostream& log);
 
 // Replaces the text between "<!-- NAME:begin -->" and "<!-- NAME:end -->" in `path` with
 // `generated`, keeping everything else; creates the file with `preamble` if it does not exist.

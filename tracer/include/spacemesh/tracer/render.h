@@ -26,6 +26,11 @@ inline constexpr uint8_t kDegenerateColor[3] = {255, 0, 0};
 // boundary's vertices).
 inline constexpr double kCheckerCellDegrees = 15.0;
 int checker_parity(const Vec3& chart_hit, const Vec3& boundary_centre);
+// The checker shade's colour (3 bytes into rgb) of a hit at chart_hit on boundary `boundary_id`:
+// the boundary's palette colour, darkened on odd squares. Shared by shade_hits and by pictures
+// made without a walk (the exact image of the fidelity figure).
+void checker_colour(int32_t boundary_id, const Vec3& chart_hit, const Vec3& boundary_centre,
+                    uint8_t* rgb);
 
 // Chart centre of every boundary id (index = id), from the boundary faces' vertices.
 std::vector<Vec3> boundary_centres(const PackedMesh& mesh);

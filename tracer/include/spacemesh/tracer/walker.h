@@ -42,12 +42,10 @@ struct RayHit {
   int32_t base = -1;                 // where the walk stopped
   std::array<double, 3> position{};  // barycentric in `base`; on its base face at a boundary
   // The direction where the walk stopped (at a boundary: arriving at the exit face), as the
-  // walk's barycentric direction in `base` (any length), as a chart vector of unit metric length
-  // and as a unit R^4 tangent of the exit tet. Both unit vectors are zero when the direction has
-  // no length (a degenerate ray, a ray that never started).
+  // walk's barycentric direction in `base` (any length). exit_direction() turns it into a chart
+  // vector and an R^4 tangent; the hit does not carry those, because every pixel of a frame holds
+  // a hit and most callers never ask (a leaner hit keeps the frame's memory traffic down).
   std::array<double, 3> direction{};
-  Vec3 chart_direction{};
-  Vec4 embedding_direction{};
   double length = 0;         // geodesic length, in R^4 units
   int32_t crossings = 0;     // interior faces crossed
   int32_t steps = 0;         // exit selections made
@@ -77,6 +75,9 @@ struct TangentDirection {
 };
 TangentDirection tangent_direction(const PackedMesh& mesh, int32_t base,
                                    const std::array<double, 3>& direction);
+// The exit direction of `hit` (walked on `mesh`): zero vectors when the hit has no usable base or
+// its direction has no length (a degenerate ray, a ray that never started).
+TangentDirection exit_direction(const PackedMesh& mesh, const RayHit& hit);
 
 enum class Precision { kFloat, kDouble };
 
@@ -85,9 +86,17 @@ using ProgressCallback = std::function<void(size_t done, size_t total)>;
 class Walker {
  public:
   virtual ~Walker() = default;
-  // Walks every ray up to max_steps exit selections each.
-  virtual std::vector<RayHit> walk(const std::vector<RayStart>& rays, int32_t max_steps,
-                                   const ProgressCallback& progress = {}) = 0;
+  // Walks rays[0..count) up to max_steps exit selections each, writing hits[0..count). Callers
+  // that walk in chunks (a frame) reuse one hit buffer this way instead of a vector per chunk.
+  virtual void walk_into(const RayStart* rays, size_t count, int32_t max_steps, RayHit* hits,
+                         const ProgressCallback& progress = {}) = 0;
+  // The same, returning the hits.
+  std::vector<RayHit> walk(const std::vector<RayStart>& rays, int32_t max_steps,
+                           const ProgressCallback& progress = {}) {
+    std::vector<RayHit> hits(rays.size());
+    walk_into(rays.data(), rays.size(), max_steps, hits.data(), progress);
+    return hits;
+  }
   virtual std::string description() const = 0;  // e.g. "CPU reference (double, 2 threads)"
 };
 
