@@ -374,6 +374,24 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
         say("wormhole ablation (" + engine + "): " + std::to_string(scan_tetgen) + " -> " +
             std::to_string(scan_morton) + " -> " + std::to_string(tiled_morton) + " crossings/s");
       }
+      // Rays in flight per CPU thread (interleaved walks, kDefaultCpuRaysInFlight shipped)
+      // against one ray at a time, in both geodesic models, on the production configuration.
+      for (const GeodesicModel model : {GeodesicModel::kFlat, GeodesicModel::kSmooth}) {
+        if (model != GeodesicModel::kFlat && !has_vertex_normals(m->packed)) continue;
+        auto lanes_rate = [&](int lanes) {
+          auto w = make_cpu_walker(m->packed, Precision::kDouble, 1, model, lanes);
+          const Timed t = time_walk(*w, rays, o.min_seconds);
+          return t.crossings / t.seconds;
+        };
+        const double one = lanes_rate(1);
+        const std::string engine =
+            model == GeodesicModel::kFlat ? "cpu-1thread" : "cpu-1thread-smooth";
+        for (int lanes : {2, 4, 8}) {
+          const double r = lanes_rate(lanes);
+          report.ablation.push_back({std::to_string(lanes) + " rays in flight per thread (vs 1)",
+                                     engine, one, r, r / one});
+        }
+      }
       // PoCL's work-group size against the driver's own choice (the shipped default is
       // kDefaultWorkGroupSize), on the production configuration.
       if (device) {

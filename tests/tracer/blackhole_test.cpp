@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "space_fixtures.h"
+#include "spacemesh/util/error.h"
 #include "tracer_test_util.h"
 
 namespace spacemesh::test {
@@ -64,6 +65,66 @@ TEST(BlackHole, ExitDirectionIsAUnitTangentOfTheExitTet) {
     const Eigen::Vector3d chart_weights = chart_edges.lu().solve(Eigen::Vector3d(c[0], c[1], c[2]));
     EXPECT_LT((edges * chart_weights - target).norm(), 1e-10) << "ray " << n;
   }
+}
+
+// Several rays in flight per thread interleave the walks but not their arithmetic: every hit is
+// the one-ray-at-a-time walk's, bit for bit, in both models and precisions, for rays that reach a
+// boundary, rays cut off at max_steps and rays that never start (a bad base).
+size_t differing_hits(const std::vector<RayHit>& one, const std::vector<RayHit>& many) {
+  size_t differing = 0;
+  for (size_t n = 0; n < one.size(); ++n) {
+    const RayHit& a = one[n];
+    const RayHit& b = many[n];
+    const bool differs = a.status != b.status || a.base != b.base || a.position != b.position ||
+                         a.direction != b.direction || a.length != b.length ||
+                         a.crossings != b.crossings || a.steps != b.steps ||
+                         a.boundary_id != b.boundary_id;
+    if (differs && differing == 0)
+      ADD_FAILURE() << "ray " << n << ": status " << static_cast<int>(a.status) << " / "
+                    << static_cast<int>(b.status) << ", base " << a.base << " / " << b.base
+                    << ", steps " << a.steps << " / " << b.steps << ", length " << a.length << " / "
+                    << b.length << " pos " << a.position[0] << "/" << b.position[0] << " "
+                    << a.position[1] << "/" << b.position[1] << " dir " << a.direction[0] << "/"
+                    << b.direction[0] << " bid " << a.boundary_id << "/" << b.boundary_id << " p2 "
+                    << a.position[2] << "/" << b.position[2] << " d1 " << a.direction[1] << "/"
+                    << b.direction[1] << " d2 " << a.direction[2] << "/" << b.direction[2] << " c "
+                    << a.crossings << "/" << b.crossings;
+    differing += differs;
+  }
+  return differing;
+}
+
+TEST(BlackHole, RaysInFlightLeaveEveryHitUnchanged) {
+  const PackedMesh& mesh = blackhole_mesh();
+  std::vector<RayStart> rays = seeded_rays(mesh, 700, 1.05, 9.5, 23);
+  RayStart bad = rays.front();
+  bad.base = -5;
+  rays.insert(rays.begin() + 100, bad);
+  struct Config {
+    int lanes;
+    unsigned threads;
+  };
+  const Config configs[] = {{3, 1}, {16, 1}, {4, 2}};
+  for (const GeodesicModel model : {GeodesicModel::kFlat, GeodesicModel::kSmooth})
+    for (const Precision precision : {Precision::kDouble, Precision::kFloat}) {
+      const auto one_walker = make_cpu_walker(mesh, precision, 1, model, 1);
+      std::vector<std::unique_ptr<Walker>> walkers;
+      for (const Config& c : configs)
+        walkers.push_back(make_cpu_walker(mesh, precision, c.threads, model, c.lanes));
+      for (const int32_t max_steps : {20000, 9}) {
+        const auto one = one_walker->walk(rays, max_steps);
+        for (size_t k = 0; k < walkers.size(); ++k) {
+          SCOPED_TRACE(walkers[k]->description() + ", max_steps " + std::to_string(max_steps));
+          const auto many = walkers[k]->walk(rays, max_steps);
+          ASSERT_EQ(many.size(), one.size());
+          EXPECT_EQ(differing_hits(one, many), 0u);
+        }
+        const RayStatusCounts counts(one);
+        EXPECT_EQ(counts[RayStatus::kDegenerate], 1u);  // the bad base
+        if (max_steps == 9) EXPECT_GT(counts[RayStatus::kMaxSteps], 100u);
+      }
+    }
+  EXPECT_THROW(make_cpu_walker(mesh, Precision::kDouble, 1, GeodesicModel::kFlat, -1), Error);
 }
 
 TEST(BlackHole, RotatedRaysHitRotatedPoints) {

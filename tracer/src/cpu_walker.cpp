@@ -30,9 +30,10 @@ template <typename Kernel>
 class CpuWalker : public Walker {
  public:
   CpuWalker(const PackedMesh& mesh, unsigned threads, const char* precision_name,
-            GeodesicModel model)
+            GeodesicModel model, int rays_in_flight)
       : mesh_(mesh, model),
         model_(model),
+        rays_in_flight_(rays_in_flight > 0 ? rays_in_flight : kDefaultCpuRaysInFlight),
         threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
         precision_name_(precision_name) {}
 
@@ -51,7 +52,7 @@ class CpuWalker : public Walker {
         const size_t first = next_chunk.fetch_add(kChunk);
         if (first >= count) break;
         const size_t last = std::min(count, first + kChunk);
-        for (size_t n = first; n < last; ++n) hits[n] = walk_ray(mesh_, rays[n], options);
+        walk_rays_in_flight(mesh_, rays, first, last, options, rays_in_flight_, hits);
         const size_t now = done.fetch_add(last - first) + (last - first);
         if (reports && progress) progress(now, count);
       }
@@ -67,12 +68,16 @@ class CpuWalker : public Walker {
 
   std::string description() const override {
     return std::string("CPU reference (") + precision_name_ + ", " + std::to_string(threads_) +
-           " threads" + model_suffix(model_) + ")";
+           " threads" +
+           (rays_in_flight_ > 1 ? ", " + std::to_string(rays_in_flight_) + " rays in flight"
+                                : std::string()) +
+           model_suffix(model_) + ")";
   }
 
  private:
   KernelMesh<Kernel> mesh_;  // with the smooth records when model_ is not flat
   GeodesicModel model_;
+  int rays_in_flight_;
   unsigned threads_;
   const char* precision_name_;
 };
@@ -80,10 +85,16 @@ class CpuWalker : public Walker {
 }  // namespace
 
 std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh, Precision precision,
-                                        unsigned threads, GeodesicModel geodesics) {
+                                        unsigned threads, GeodesicModel geodesics,
+                                        int rays_in_flight) {
+  if (rays_in_flight < 0)
+    throw Error("rays_in_flight must be 0 (the default) or more, not " +
+                std::to_string(rays_in_flight));
   if (precision == Precision::kFloat)
-    return std::make_unique<CpuWalker<KernelFloat>>(mesh, threads, "float", geodesics);
-  return std::make_unique<CpuWalker<KernelDouble>>(mesh, threads, "double", geodesics);
+    return std::make_unique<CpuWalker<KernelFloat>>(mesh, threads, "float", geodesics,
+                                                    rays_in_flight);
+  return std::make_unique<CpuWalker<KernelDouble>>(mesh, threads, "double", geodesics,
+                                                   rays_in_flight);
 }
 
 // The direction d = du (b-a) + dv (c-a) + dw (e-a) of base `base`, in the chart and in R^4, both

@@ -2,6 +2,7 @@
 // host instantiation of walk.h (double or float).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -178,6 +179,70 @@ RayHit walk_ray(const KernelMesh<K>& mesh, const RayStart& start, const WalkOpti
     }
   }
   return from_kernel_hit(K::sm_ray_result(&ray));
+}
+
+// Several rays in flight on one thread: up to `lanes` rays walk in turn, one step each, and a
+// lane whose ray has ended takes the next ray. Each ray's arithmetic is walk_ray's, in the same
+// order, so the hits are identical; what changes is that one ray's load of its next base
+// overlaps another ray's arithmetic (the walk is a chain of dependent loads per ray).
+// Writes hits[first..last) for rays[first..last).
+template <typename K>
+void walk_rays_in_flight(const KernelMesh<K>& mesh, const RayStart* rays, size_t first, size_t last,
+                         const WalkOptions& options, int lanes, RayHit* hits) {
+  constexpr int kMaxLanes = 16;
+  const int lane_count = std::max(1, std::min(lanes, kMaxLanes));
+  if (lane_count == 1) {
+    for (size_t n = first; n < last; ++n) hits[n] = walk_ray(mesh, rays[n], options);
+    return;
+  }
+  const bool flat = options.geodesics == GeodesicModel::kFlat;
+  if (!flat && !mesh.has_smooth())
+    throw Error(std::string("geodesics: the kernel mesh has no smooth records for the ") +
+                geodesic_model_name(options.geodesics) + " model");
+  const int32_t model = kernel_model(options.geodesics);
+  const int32_t base_count = static_cast<int32_t>(mesh.bases.size());
+  typename K::sm_ray lane_ray[kMaxLanes];
+  size_t lane_index[kMaxLanes];
+  bool lane_busy[kMaxLanes] = {};
+  size_t next = first;
+  int busy = 0;
+  // Starts rays in a lane until one is still running (rays can end at their start: a degenerate
+  // start, or max_steps 0).
+  auto refill = [&](int l) {
+    while (next < last) {
+      const size_t n = next++;
+      K::sm_ray_init(&lane_ray[l], to_kernel_start<K>(rays[n]), base_count);
+      if (K::sm_walk_continues(&lane_ray[l], options.max_steps)) {
+        lane_index[l] = n;
+        lane_busy[l] = true;
+        ++busy;
+        return;
+      }
+      // A ray that ends where it starts (a bad base, max_steps 0) takes walk_ray's own result,
+      // so that it is bit for bit the one-lane hit: in the float build, the hit of such a ray
+      // read back from the lane array kept the start's double digits (observed with GCC 12 at
+      // -O2), where walk_ray's returns them rounded to float.
+      hits[n] = walk_ray(mesh, rays[n], options);
+    }
+  };
+  for (int l = 0; l < lane_count; ++l) refill(l);
+  while (busy > 0) {
+    for (int l = 0; l < lane_count; ++l) {
+      if (!lane_busy[l]) continue;
+      typename K::sm_ray* ray = &lane_ray[l];
+      if (flat)
+        K::sm_walk_step(mesh.bases.data(), mesh.face_boundary.data(), ray);
+      else
+        K::sm_walk_step_smooth(mesh.bases.data(), mesh.smooth.data(), mesh.face_boundary.data(),
+                               ray, model);
+      if (!K::sm_walk_continues(ray, options.max_steps)) {
+        hits[lane_index[l]] = from_kernel_hit(K::sm_ray_result(ray));
+        lane_busy[l] = false;
+        --busy;
+        refill(l);
+      }
+    }
+  }
 }
 
 // The embedded OpenCL source (generated at build time from tracer/kernels/walk.cl).

@@ -100,11 +100,15 @@ class Walker {
   virtual std::string description() const = 0;  // e.g. "CPU reference (double, 2 threads)"
 };
 
-// The CPU reference; threads = 0 means all hardware threads.
+// The CPU reference; threads = 0 means all hardware threads. Each thread walks up to
+// rays_in_flight rays in turn, one step each (0: kDefaultCpuRaysInFlight), which hides the
+// latency of one ray's next load behind another's arithmetic; the hits do not depend on it.
+inline constexpr int kDefaultCpuRaysInFlight = 4;
 std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh,
                                         Precision precision = Precision::kDouble,
                                         unsigned threads = 0,
-                                        GeodesicModel geodesics = GeodesicModel::kFlat);
+                                        GeodesicModel geodesics = GeodesicModel::kFlat,
+                                        int rays_in_flight = 0);
 
 struct OpenClDeviceInfo {
   int platform = 0;
