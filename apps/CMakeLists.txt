@@ -15,6 +15,9 @@ target_link_libraries(spacemesh_app_mesh
 add_library(spacemesh_app lib/src/options.cpp lib/src/trace_commands.cpp
             lib/src/spacetrace_cli.cpp)
 add_library(spacemesh::app ALIAS spacemesh_app)
+# spacetrace --version prints the project version.
+set_property(SOURCE lib/src/spacetrace_cli.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             SPACEMESH_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(spacemesh_app
   PUBLIC spacemesh_app_mesh spacemesh::tracer spacemesh::bench
   PRIVATE spacemesh_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

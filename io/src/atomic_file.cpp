@@ -45,6 +45,14 @@ void AtomicOutput::commit() {
   committed_ = true;
 }
 
+void commit_all(const std::vector<AtomicOutput*>& outputs) {
+  std::error_code ec;
+  for (const AtomicOutput* output : outputs)
+    if (!fs::is_regular_file(output->temp_path(), ec))
+      throw Error(output->target_path() + ": nothing was written (the writer produced no file)");
+  for (AtomicOutput* output : outputs) output->commit();
+}
+
 void write_file_atomically(const std::string& path, const std::string& bytes) {
   AtomicOutput out(path);
   {

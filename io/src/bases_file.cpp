@@ -10,6 +10,7 @@
 
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/vtu_io.h"
+#include "spacemesh/meshing/checks.h"
 #include "spacemesh/util/error.h"
 
 namespace spacemesh {
@@ -420,19 +421,82 @@ PackedMesh read_bases_file(const std::string& path) {
   return packed;
 }
 
-PackedMesh load_tracer_mesh(const std::string& path) {
+SpaceMesh unpack_space_mesh(const PackedMesh& packed) {
+  SpaceMesh mesh;
+  mesh.chart = packed.chart;
+  mesh.embedding = packed.embedding;
+  mesh.vertex_normals = packed.vertex_normals;
+  mesh.vertex_jacobians = packed.vertex_jacobians;
+  mesh.tets = packed.tets;
+  mesh.boundary_names = packed.boundary_names;
+  mesh.metadata.space = packed.space;
+  mesh.neighbors.assign(packed.tets.size(),
+                        Tet{kNoNeighbor, kNoNeighbor, kNoNeighbor, kNoNeighbor});
+  for (size_t t = 0; t < packed.tets.size(); ++t)
+    for (int f = 0; f < 4; ++f) {
+      // Base 12t + 3f is the first half-edge of local face f; its cpair lies in the tet across.
+      const int32_t cpair = packed.bases[kBasesPerTet * t + 3 * f].cpair;
+      if (cpair >= 0) {
+        mesh.neighbors[t][f] = cpair / kBasesPerTet;
+        continue;
+      }
+      BoundaryFace face;
+      for (int k = 0; k < 3; ++k) face.vertices[k] = packed.tets[t][kTetFaceVertices[f][k]];
+      face.tet = static_cast<int32_t>(t);
+      face.local_face = static_cast<int8_t>(f);
+      face.boundary_id = packed.face_boundary[4 * t + f];
+      mesh.boundary_faces.push_back(face);
+    }
+  return mesh;
+}
+
+namespace {
+
+void require_checks_pass(const SpaceMesh& mesh, const std::string& path) {
+  const CheckReport report = check_mesh(mesh);
+  if (report.passed()) return;
+  std::string failed;
+  for (const CheckResult& r : report.results) {
+    if (!r.applicable || r.passed()) continue;
+    if (!failed.empty()) failed += "; ";
+    failed += r.name + " (" + std::to_string(r.violations) + " violation" +
+              (r.violations == 1 ? "" : "s");
+    if (!r.first_offenders.empty()) {
+      failed += ", first " +
+                (r.offender_kind == "vertex" ? std::string("vertices") : r.offender_kind + "s");
+      for (size_t n = 0; n < r.first_offenders.size() && n < 5; ++n)
+        failed += (n ? ", " : " ") + std::to_string(r.first_offenders[n]);
+    }
+    if (!r.note.empty()) failed += ": " + r.note;
+    failed += ")";
+  }
+  throw MeshCheckFailed(path + ": the mesh fails spacemesh's checks: " + failed);
+}
+
+}  // namespace
+
+PackedMesh load_tracer_mesh(const std::string& path, const TracerMeshOptions& options) {
   auto ends_with = [&](const std::string& suffix) {
     return path.size() >= suffix.size() &&
            path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
-  if (ends_with(".bases")) return read_bases_file(path);
+  // The packing and the file's own validation come first, so their (more specific) messages
+  // win; the checks then catch what a readable mesh can still get wrong.
+  if (ends_with(".bases")) {
+    PackedMesh packed = read_bases_file(path);
+    if (options.check) require_checks_pass(unpack_space_mesh(packed), path);
+    return packed;
+  }
   if (ends_with(".vtu")) {
     const SpaceMesh mesh = read_vtu(path);
+    PackedMesh packed;
     try {
-      return pack_bases(mesh);
+      packed = pack_bases(mesh);
     } catch (const Error& e) {
       throw Error(path + ": " + e.what());
     }
+    if (options.check) require_checks_pass(mesh, path);
+    return packed;
   }
   throw Error(path + ": unknown mesh file type (expected .bases or .vtu)");
 }

@@ -193,10 +193,15 @@ void check_ply_header(const std::string& path) {
 }
 
 // OpenMesh's ASCII OFF reader never returns on some truncated face lines (tests/fuzz found
-// "3 0" with the indices missing), so OFF files are checked here first: plain "OFF", the three
-// counts, one line of exactly three finite coordinates per vertex, then one line per face holding
-// its vertex count (>= 3) and that many indices into the vertices (an RGB/RGBA colour may follow).
-void check_off_file(const std::string& path) {
+// "3 0" with the indices missing), misreads comment lines before the header, reads no COFF or
+// NOFF colours and normals in the layouts other writers use, and refuses polygons it cannot add.
+// So OFF files are read here and handed to OpenMesh as plain triangulated OFF text: the header
+// (OFF, COFF, NOFF or CNOFF, after any '#' comment lines), the three counts, one line per vertex
+// of three finite coordinates (then the normal and/or colour the header announces, which are
+// dropped), then one line per face holding its vertex count (>= 3) and that many indices into the
+// vertices (an RGB/RGBA colour may follow). Polygons are split into a fan of triangles around
+// their first vertex (exact for the convex planar faces that OFF writers emit).
+std::string plain_triangle_off(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
   int number = 0;
@@ -226,33 +231,49 @@ void check_off_file(const std::string& path) {
            std::to_string(hi) + "]");
     return v;
   };
+  auto finite = [&](const std::string& word) {
+    char* end = nullptr;
+    const double x = std::strtod(word.c_str(), &end);
+    return end != word.c_str() && end == word.c_str() + word.size() && std::isfinite(x);
+  };
   std::vector<std::string> w;
-  if (!next(w) || w[0] != "OFF") fail("only plain ASCII OFF (first word 'OFF') is supported");
-  // OpenMesh consumes the whole header line and reads the counts from the lines after it, so
-  // counts written beside "OFF" would be skipped and the first vertex read as the counts
-  // (tests/fuzz: "OFF 01 0" and "OFF\r8 12 0" made it reserve 137 GB from a "-1" or "-2").
-  if (w.size() != 1) fail("'OFF' must stand alone on its line, with the counts on the next");
+  static const std::set<std::string> kHeaders = {"OFF", "COFF", "NOFF", "CNOFF"};
+  if (!next(w) || !kHeaders.count(w[0]))
+    fail("only ASCII OFF, COFF, NOFF or CNOFF (the first word) is supported");
+  const bool normals = w[0].find('N') != std::string::npos;
+  const bool colours = w[0][0] == 'C';
+  // Counts beside the header are refused as they were when OpenMesh read the file itself, which
+  // skipped them (tests/fuzz: "OFF 01 0" and "OFF\r8 12 0").
+  if (w.size() != 1)
+    fail("'" + w[0] + "' must stand alone on its line, with the counts on the next");
   if (!next(w)) fail("missing the vertex, face and edge counts");
-  // All three, as OpenMesh reads three numbers from the stream.
   if (w.size() != 3) fail("expected exactly the vertex, face and edge counts");
   const long long vertices = integer(w[0], 0, 100000000);
   const long long faces = integer(w[1], 0, 100000000);
   integer(w[2], 0, 300000000);
+  std::ostringstream off;
+  off << "OFF\n";
+  std::ostringstream body;
+  const size_t base_words = normals ? 6 : 3;
   for (long long v = 0; v < vertices; ++v) {
     if (!next(w))
       fail("the file ends after " + std::to_string(v) + " of " + std::to_string(vertices) +
            " vertices");
-    // Exactly three: OpenMesh reads the tokens as a stream, so an extra one would shift every
-    // later line (and send its reader into the loop this check exists to prevent).
-    if (w.size() != 3) fail("a vertex line of plain OFF holds exactly three coordinates");
-    for (int c = 0; c < 3; ++c) {
-      char* end = nullptr;
-      const double x = std::strtod(w[c].c_str(), &end);
-      if (end == w[c].c_str() || end != w[c].c_str() + w[c].size() || !std::isfinite(x))
-        fail("vertex " + std::to_string(v) + " has a coordinate '" + w[c] +
-             "' that is not a finite number");
-    }
+    const bool size_ok = colours ? (w.size() == base_words + 3 || w.size() == base_words + 4)
+                                 : w.size() == base_words;
+    if (!size_ok)
+      fail(std::string("a vertex line of ") + (colours ? "C" : "") + (normals ? "N" : "") +
+           "OFF holds " + std::to_string(base_words) +
+           (normals ? " numbers (point, normal)" : " coordinates") +
+           (colours ? " and an RGB or RGBA colour" : "") + ", not " + std::to_string(w.size()) +
+           " words");
+    for (size_t c = 0; c < w.size(); ++c)
+      if (!finite(w[c]))
+        fail("vertex " + std::to_string(v) + " has " + (c < 3 ? "a coordinate" : "a value") + " '" +
+             w[c] + "' that is not a finite number");
+    body << w[0] << ' ' << w[1] << ' ' << w[2] << '\n';
   }
+  long long triangles = 0;
   for (long long f = 0; f < faces; ++f) {
     if (!next(w))
       fail("the file ends after " + std::to_string(f) + " of " + std::to_string(faces) + " faces");
@@ -265,7 +286,11 @@ void check_off_file(const std::string& path) {
       fail("face " + std::to_string(f) + " has " + std::to_string(extra) +
            " words after its vertices (only an RGB or RGBA colour may follow)");
     for (long long k = 1; k <= corners; ++k) integer(w[k], 0, vertices - 1);
+    for (long long k = 2; k < corners; ++k, ++triangles)
+      body << "3 " << w[1] << ' ' << w[k] << ' ' << w[k + 1] << '\n';
   }
+  off << vertices << ' ' << triangles << " 0\n" << body.str();
+  return off.str();
 }
 
 // OpenMesh's OBJ reader aborts the process (an assertion) on a face without usable vertices
@@ -324,7 +349,8 @@ TriangleSurface read_surface(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such surface file");
   const std::string extension = std::filesystem::path(path).extension().string();
   if (extension == ".ply" || extension == ".PLY") check_ply_header(path);
-  if (extension == ".off" || extension == ".OFF") check_off_file(path);
+  const bool off = extension == ".off" || extension == ".OFF";
+  const std::string off_text = off ? plain_triangle_off(path) : std::string();
   if (extension == ".obj" || extension == ".OBJ") check_obj_file(path);
   Mesh mesh;
   mesh.request_face_status();
@@ -332,7 +358,10 @@ TriangleSurface read_surface(const std::string& path) {
   mesh.request_vertex_status();
   OpenMeshMessages messages;
   OpenMesh::IO::Options options;
-  if (!OpenMesh::IO::read_mesh(mesh, path, options)) {
+  std::istringstream off_stream(off_text);
+  const bool read = off ? OpenMesh::IO::read_mesh(mesh, off_stream, ".off", options)
+                        : OpenMesh::IO::read_mesh(mesh, path, options);
+  if (!read) {
     std::string why = messages.text();
     throw Error(path + ": OpenMesh could not read the surface (supported: OFF, OBJ, STL, PLY)" +
                 (why.empty() ? std::string() : ": " + why));

@@ -399,6 +399,8 @@ SpaceMesh read_vtu(const std::string& path) {
   auto reader = make<vtkXMLUnstructuredGridReader>();
   auto errors = vtkSmartPointer<VtkErrorCollector>::New();
   errors->watch(reader);
+  // The XML parser is made inside the reader; its errors reach the collector through this.
+  reader->SetParserErrorObserver(errors);
   if (!reader->CanReadFile(path.c_str()))
     throw Error(path + ": not a VTK XML unstructured grid (.vtu)");
   reader->SetFileName(path.c_str());

@@ -12,9 +12,9 @@ set(SURFACES ${PROJECT_SOURCE_DIR}/data/surfaces)
 file(MAKE_DIRECTORY ${W})
 
 function(bad_input_test name rc)
-  cmake_parse_arguments(T "" "OUTPUT;ABSENT;KEEP;PRESENT" "CMD" ${ARGN})
+  cmake_parse_arguments(T "" "OUTPUT;ABSENT;KEEP;PRESENT;FORBID" "CMD" ${ARGN})
   set(defs -DRC=${rc} -DCLI_EXPECT=${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
-  foreach(key OUTPUT ABSENT KEEP PRESENT)
+  foreach(key OUTPUT ABSENT KEEP PRESENT FORBID)
     if(DEFINED T_${key})
       list(APPEND defs "-D${key}=${T_${key}}")
     endif()
@@ -113,14 +113,20 @@ foreach(row ${vtu_rows})
   bad_input_test(vtu_render_${name} 1 CMD ${ST} ${RENDER} ${D}/${name}.vtu -o ${W}/vtu_${name}.png
                  OUTPUT "${name}.vtu: ${message}" KEEP ${W}/vtu_${name}.png)
 endforeach()
+# VTK's own log (coloured, with its source paths and object addresses) must not reach the user:
+# one line names the file and what VTK said.
+set(VTK_LOG "\\.cxx|ERROR: In|\\(0x[0-9a-f]+\\)|\\[0m")
 bad_input_test(vtu_check_truncated 1 CMD ${SM} check ${W}/truncated.vtu
-               OUTPUT "truncated.vtu: VTK could not read it")
+               OUTPUT "truncated.vtu: VTK could not read it" FORBID "${VTK_LOG}")
+bad_input_test(vtu_render_truncated 1 CMD ${ST} ${RENDER} ${W}/truncated.vtu -o ${W}/vtu_trunc.png
+               OUTPUT "truncated.vtu: VTK could not read it"
+               FORBID "${VTK_LOG}" KEEP ${W}/vtu_trunc.png)
 bad_input_test(vtu_check_nan_embedding 1 CMD ${SM} check ${W}/nan_embedding.vtu
                OUTPUT "nan_embedding.vtu: \"embedding\" of point 3 is not finite")
 bad_input_test(vtu_render_nan_embedding 1 CMD ${ST} ${RENDER} ${W}/nan_embedding.vtu
                -o ${W}/vtu_nan_embedding.png OUTPUT "nan_embedding.vtu: \"embedding\" of point 3"
                KEEP ${W}/vtu_nan_embedding.png)
-needs_generated_inputs(vtu_check_truncated vtu_check_nan_embedding vtu_render_nan_embedding)
+needs_generated_inputs(vtu_check_truncated vtu_render_truncated vtu_check_nan_embedding vtu_render_nan_embedding)
 # A zero-volume tet is read, then fails its check (exit 1) and cannot be traced.
 bad_input_test(vtu_check_zero_volume_tet 1 CMD ${SM} check ${D}/zero_volume_tet.vtu
                OUTPUT "FAIL +embedding_nondegenerate: 1 violation. first tets: 0")
@@ -138,7 +144,7 @@ set(surface_rows
     "empty.off|the surface has no faces \\(0 vertices\\)"
     "bad_index.off|malformed OFF file, line 12 \\('3 0 6 99'\\): '99' is not an integer in .0, 7."
     "nan_vertex.off|malformed OFF file, line 10 \\('1 1 nan'\\): vertex 7 has a coordinate 'nan' that is not a finite number"
-    "garbage.off|malformed OFF file, line 1 .*only plain ASCII OFF"
+    "garbage.off|malformed OFF file, line 1 .*only ASCII OFF, COFF, NOFF or CNOFF"
     "garbage.stl|the surface has no faces"
     "missing.off|no such surface file"
     "truncated_face.off|malformed OFF file, line 12 \\('3 0'\\): face 1 lists fewer than its 3 vertices"
@@ -155,6 +161,14 @@ foreach(row ${surface_rows})
                  -o ${W}/surface_${name}.vtu --bases ${W}/surface_${name}.bases
                  OUTPUT "${file}: ${message}" KEEP ${W}/surface_${name}.vtu
                  ABSENT ${W}/surface_${name}.bases)
+endforeach()
+# OFF variants other tools write (tests/io/data) are meshed, not refused: comment lines before
+# the header, COFF colours, NOFF normals, quads beside triangles.
+foreach(file cube_comments cube_coff cube_noff cube_quads)
+  bad_input_test(surface_variant_${file} 0
+                 CMD ${SM} generate surfaces --outer ${PROJECT_SOURCE_DIR}/tests/io/data/${file}.off
+                     --max-volume 0.05 --quiet -o ${W}/surface_variant_${file}.vtu
+                 PRESENT ${W}/surface_variant_${file}.vtu)
 endforeach()
 bad_input_test(surface_inner_pokes_out 1
                CMD ${SM} generate surfaces --outer ${SURFACES}/cube_outer.off --inner ${D}/big_cube.off
@@ -342,6 +356,80 @@ needs_generated_inputs(max_steps_zero path_outside)
 bad_input_test(texture_missing 1 CMD ${ST} render ${W}/no_such_mesh.bases --size 8x8 --eye 0,0,0
                --look 1,0,0 --shade texture:${W}/no_such_texture.png -o ${W}/texture.png
                OUTPUT "no_such_texture.png" KEEP ${W}/texture.png)
+
+# Textures are read before the mesh and traced frame: cut short (a PNG cut at 2000 bytes crashed
+# VTK's reader), not an image.
+set(TEXTURE_RENDER ${ST} ${RENDER} ${W}/box.bases)
+bad_input_test(texture_truncated_png 1
+               CMD ${TEXTURE_RENDER} --shade texture:${W}/truncated_texture.png -o ${W}/tex_png.png
+               OUTPUT "truncated_texture.png: cannot read PNG \\(truncated or corrupt\\?\\): Read Error"
+               KEEP ${W}/tex_png.png)
+bad_input_test(texture_truncated_jpeg 1
+               CMD ${TEXTURE_RENDER} --shade texture:${W}/truncated_texture.jpg -o ${W}/tex_jpg.png
+               OUTPUT "truncated_texture.jpg: cannot read JPEG \\(truncated or corrupt\\?\\): Premature end"
+               KEEP ${W}/tex_jpg.png)
+bad_input_test(texture_not_an_image 1
+               CMD ${TEXTURE_RENDER} --shade texture:${W}/not_an_image.png -o ${W}/tex_text.png
+               OUTPUT "not_an_image.png: not a PNG or JPEG image" KEEP ${W}/tex_text.png)
+bad_input_test(texture_good_jpeg 0
+               CMD ${TEXTURE_RENDER} --shade texture:${W}/texture.jpg -o ${W}/tex_good.png
+               PRESENT ${W}/tex_good.png)
+needs_generated_inputs(texture_truncated_png texture_truncated_jpeg texture_not_an_image
+                       texture_good_jpeg)
+
+# --- render outputs: checked before the mesh is read or a ray traced (the mesh named here does
+# not exist, so a run that got as far as loading it would say so instead), and written all or
+# none: a --hits file that cannot be written leaves no picture behind.
+set(NO_MESH_RENDER ${ST} ${RENDER} ${W}/no_such_mesh.bases)
+bad_input_test(render_output_missing_directory 1
+               CMD ${NO_MESH_RENDER} -o ${W}/no/such/dir/x.png
+               OUTPUT "x.png: the output directory '.*no/such/dir' does not exist")
+bad_input_test(render_output_is_directory 1 CMD ${NO_MESH_RENDER} -o ${W}
+               OUTPUT "work: is a directory")
+bad_input_test(render_output_extension 2 CMD ${NO_MESH_RENDER} -o ${W}/render_ext.bmp
+               OUTPUT "-o .*render_ext.bmp: unsupported image extension '.bmp'. images are written as .png, .jpg or .jpeg"
+               ABSENT ${W}/render_ext.bmp)
+bad_input_test(render_hits_missing_directory 1
+               CMD ${NO_MESH_RENDER} -o ${W}/render_hits.png --hits ${W}/no/such/dir/h.exr
+               OUTPUT "h.exr: the output directory '.*no/such/dir' does not exist"
+               KEEP ${W}/render_hits.png)
+bad_input_test(render_hits_missing_directory_box 1
+               CMD ${ST} ${RENDER} ${W}/box.bases -o ${W}/render_hits_box.png
+                   --hits ${W}/no/such/dir/h.exr
+               OUTPUT "h.exr: the output directory" ABSENT ${W}/render_hits_box.png)
+bad_input_test(render_hits_not_exr 2 CMD ${NO_MESH_RENDER} -o ${W}/render_hx.png --hits ${W}/h.png
+               OUTPUT "--hits .*h.png: the per-pixel layers are written as OpenEXR"
+               KEEP ${W}/render_hx.png)
+needs_generated_inputs(render_hits_missing_directory_box)
+# One ray from outside the mesh is invalid input (exit 1), as it is for path and render.
+bad_input_test(ray_outside 1 CMD ${ST} ray ${W}/box.bases --from 5,5,5 --dir 1,0,0
+               OUTPUT "--from 5,5,5 is outside the mesh")
+needs_generated_inputs(ray_outside)
+
+# --- Meshes that read but fail spacemesh's checks are refused by render, ray and path (exit 1)
+# unless --no-check is given.
+bad_input_test(checks_render_negative_tets_vtu 1
+               CMD ${ST} ${RENDER} ${W}/negative_tets.vtu -o ${W}/checks_neg_vtu.png
+               OUTPUT "negative_tets.vtu: the mesh fails spacemesh's checks: chart_orientation \\([0-9]+ violations, first tets 0, 1, 2.*--no-check traces it anyway"
+               KEEP ${W}/checks_neg_vtu.png)
+bad_input_test(checks_render_negative_tets_bases 1
+               CMD ${ST} ${RENDER} ${W}/negative_tets.bases -o ${W}/checks_neg_bases.png
+               OUTPUT "negative_tets.bases: the mesh fails spacemesh's checks: chart_orientation"
+               KEEP ${W}/checks_neg_bases.png)
+bad_input_test(checks_ray_moved_chart_point 1
+               CMD ${ST} ray ${W}/moved_chart_point.bases --from 0.1,0.1,0.1 --dir 1,0,0
+               OUTPUT "moved_chart_point.bases: the mesh fails spacemesh's checks: chart_orientation")
+bad_input_test(checks_path_split_boundary 1
+               CMD ${ST} path ${W}/split_boundary.vtu --from 0.1,0.1,0.1 --dir 1,0,0
+                   -o ${W}/checks_split.vtp
+               OUTPUT "split_boundary.vtu: the mesh fails spacemesh's checks: boundary \\([0-9]+ violations?.*boundary 'inner' is not a closed, oriented 2-manifold"
+               KEEP ${W}/checks_split.vtp)
+bad_input_test(checks_skipped 0
+               CMD ${ST} path ${W}/split_boundary.vtu --from 0.1,0.1,0.1 --dir 1,0,0 --no-check
+                   -o ${W}/checks_skipped.vtp
+               PRESENT ${W}/checks_skipped.vtp)
+needs_generated_inputs(checks_render_negative_tets_vtu checks_render_negative_tets_bases
+                       checks_ray_moved_chart_point checks_path_split_boundary checks_skipped)
 
 # --- Ray files (spacetrace ray --rays FILE --json).
 set(ray_rows

@@ -1,8 +1,9 @@
 // Writes the generated rows of the bad-input matrix into a work directory: a good flat box mesh
-// (box.vtu, box.bases) and, from it, one corrupt file per row. The .bases variants are edited
-// byte by byte following docs/bases_format.md (not the tracer's own reader), and most are
-// resealed with a fresh FNV-1a checksum so that the edit reaches the validation behind the
-// checksum: a corrupt-but-plausible file, not just a damaged one.
+// (box.vtu, box.bases) and, from it, one corrupt file per row, and textures (good, cut short, not
+// an image). The .bases variants are edited byte by byte following docs/bases_format.md (not the
+// tracer's own reader), and most are resealed with a fresh FNV-1a checksum so that the edit
+// reaches the validation behind the checksum: a corrupt-but-plausible file, not just a damaged
+// one.
 //
 // usage: make_bad_inputs WORK_DIR
 #include <cmath>
@@ -17,6 +18,7 @@
 #include <string>
 
 #include "spacemesh/io/bases_file.h"
+#include "spacemesh/io/image_io.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/spaces.h"
 
@@ -236,6 +238,52 @@ int main(int argc, char** argv) {
     write_file(dir / "truncated.vtu", vtu.substr(0, vtu.size() / 2));
     mesh.embedding[3][1] = std::numeric_limits<double>::quiet_NaN();
     write_vtu(mesh, (dir / "nan_embedding.vtu").string());
+
+    // Meshes that read and pack but that spacemesh's checks reject, as .vtu and .bases: every tet
+    // negatively oriented in the chart, one interior vertex's chart point moved far outside
+    // (its tets turn over), and a boundary that is not closed.
+    mesh.embedding[3][1] = 0;  // the NaN above was for nan_embedding.vtu only
+    {
+      SpaceMesh negative = mesh;
+      for (Tet& t : negative.tets) std::swap(t[1], t[2]);
+      compute_neighbors(negative);
+      rebuild_boundary_faces(negative);
+      write_vtu(negative, (dir / "negative_tets.vtu").string());
+      write_bases_file(negative, (dir / "negative_tets.bases").string());
+    }
+    {
+      SpaceMesh moved = mesh;
+      size_t interior = 0;
+      while (std::abs(moved.chart[interior][0]) > 0.9 || std::abs(moved.chart[interior][1]) > 0.9 ||
+             std::abs(moved.chart[interior][2]) > 0.9)
+        ++interior;
+      moved.chart[interior] = {50, 50, 50};
+      write_vtu(moved, (dir / "moved_chart_point.vtu").string());
+      write_bases_file(moved, (dir / "moved_chart_point.bases").string());
+    }
+    {
+      // One face of the box's boundary tagged as a second boundary: both are then open.
+      SpaceMesh split = mesh;
+      split.boundary_names.push_back("inner");
+      split.boundary_faces.back().boundary_id = 1;
+      write_vtu(split, (dir / "split_boundary.vtu").string());
+    }
+
+    // Textures: noise, so that the files are large enough to cut (a PNG cut at 2000 bytes made
+    // VTK's reader crash), a JPEG cut in half, and a text file named .png.
+    RgbImage noise;
+    noise.width = noise.height = 64;
+    uint32_t state = 12345;
+    for (int n = 0; n < 3 * 64 * 64; ++n) {
+      state = state * 1664525u + 1013904223u;
+      noise.pixels.push_back(static_cast<uint8_t>(state >> 24));
+    }
+    write_image(noise, (dir / "texture.png").string());
+    write_image(noise, (dir / "texture.jpg").string());
+    write_file(dir / "truncated_texture.png", read_file(dir / "texture.png").substr(0, 2000));
+    const std::string jpeg = read_file(dir / "texture.jpg");
+    write_file(dir / "truncated_texture.jpg", jpeg.substr(0, jpeg.size() / 2));
+    write_file(dir / "not_an_image.png", "this is text, not a picture\n");
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "make_bad_inputs: " << e.what() << "\n";

@@ -1,5 +1,6 @@
 # Runs CMD (arguments joined by |) and checks its exit code (RC), optionally that stdout+stderr match OUTPUT
-# (a regex), that file ABSENT does not exist afterwards, and that file PRESENT does.
+# (a regex) and do not match FORBID (a regex: e.g. VTK's raw log), that file ABSENT does not exist
+# afterwards, and that file PRESENT does.
 if(DEFINED ABSENT)
   file(REMOVE ${ABSENT})
 endif()
@@ -11,6 +12,9 @@ if(NOT rc STREQUAL RC)
 endif()
 if(DEFINED OUTPUT AND NOT all MATCHES "${OUTPUT}")
   message(FATAL_ERROR "output does not match '${OUTPUT}'\n--- output ---\n${all}")
+endif()
+if(DEFINED FORBID AND all MATCHES "${FORBID}")
+  message(FATAL_ERROR "output matches '${FORBID}', which it must not\n--- output ---\n${all}")
 endif()
 if(DEFINED ABSENT AND EXISTS ${ABSENT})
   message(FATAL_ERROR "${ABSENT} must not exist after a failed run")

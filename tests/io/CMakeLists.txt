@@ -1,6 +1,8 @@
-add_executable(io_tests vtu_test.cpp atomic_file_test.cpp)
+add_executable(io_tests vtu_test.cpp atomic_file_test.cpp image_io_test.cpp surface_io_test.cpp)
 target_link_libraries(io_tests PRIVATE spacemesh::io spacemesh::meshing spacemesh_warnings
                       GTest::gtest_main)
+target_compile_definitions(io_tests PRIVATE
+                           SPACEMESH_IO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(io_tests PROPERTIES LABELS io DISCOVERY_TIMEOUT 60)
 
 # An independent reader (meshio, from Debian's python3-meshio) loads what we wrote and finds every

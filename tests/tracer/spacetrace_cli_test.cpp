@@ -163,6 +163,59 @@ TEST_F(SpacetraceCli, RaysFileGivesOneJsonObjectPerLine) {
   EXPECT_NEAR(objects[1]["direction"]["chart"][1].get<double>(), -1.0, 1e-12);
 }
 
+// Without --json, --rays gives one plain line per ray, in order, with the same statuses.
+TEST_F(SpacetraceCli, RaysFileGivesOnePlainLinePerRayWithoutJson) {
+  {
+    std::ofstream rays((*dir_ / "plain_rays.txt").string());
+    rays << "0 0 0 1 0 0\n5 5 5 1 0 0\n0 0 0 0 0 0\n";
+  }
+  const CommandResult run =
+      spacetrace("ray " + file("box.bases") + " --rays " + file("plain_rays.txt"));
+  ASSERT_EQ(run.exit_code, 0) << last_stderr();
+  std::istringstream lines(run.out);
+  std::vector<std::string> text;
+  for (std::string line; std::getline(lines, line);) text.push_back(line);
+  ASSERT_EQ(text.size(), 3u) << run.out;
+  EXPECT_EQ(text[0].rfind("boundary \"outer\" at chart (1, ", 0), 0u) << text[0];
+  EXPECT_EQ(text[1], "outside: the start point is outside the mesh");
+  EXPECT_EQ(text[2], "degenerate: the direction is the zero vector");
+}
+
+// One ray from a point outside the mesh is invalid input (exit 1), as for path and render, and
+// prints no answer; in a --rays batch it is that line's answer.
+TEST_F(SpacetraceCli, OneRayFromOutsideTheMeshExitsOne) {
+  for (const char* json : {"", " --json"}) {
+    const CommandResult run =
+        spacetrace("ray " + file("box.bases") + " --from 5,5,5 --dir 1,0,0" + json);
+    EXPECT_EQ(run.exit_code, 1) << run.out;
+    EXPECT_EQ(run.out, "");
+    EXPECT_NE(last_stderr().find("--from 5,5,5 is outside the mesh"), std::string::npos)
+        << last_stderr();
+  }
+  EXPECT_EQ(
+      spacetrace("path " + file("box.bases") + " --from 5,5,5 --dir 1,0,0 -o " + file("o.vtp"))
+          .exit_code,
+      1);
+}
+
+// -o names the picture's format: .jpg writes a JPEG (it used to write PNG bytes under any name),
+// and a name of no known format is refused before the frame is traced.
+TEST_F(SpacetraceCli, RenderWritesTheFormatTheOutputNameSays) {
+  const std::string render =
+      "render " + file("box.bases") + " --eye 0,0,0 --look 1,0,0 --size 16x12 --device cpu -o ";
+  ASSERT_EQ(spacetrace(render + file("view.jpg")).exit_code, 0) << last_stderr();
+  std::ifstream jpeg((*dir_ / "view.jpg").string(), std::ios::binary);
+  char magic[3] = {};
+  jpeg.read(magic, 3);
+  EXPECT_EQ(std::string(magic, 3), "\xff\xd8\xff");
+  EXPECT_EQ(read_image((*dir_ / "view.jpg").string()).width, 16);
+  EXPECT_EQ(spacetrace(render + file("view.tiff")).exit_code, 2);
+  EXPECT_NE(last_stderr().find("images are written as .png, .jpg or .jpeg"), std::string::npos)
+      << last_stderr();
+  EXPECT_EQ(last_stderr().find("rendering"), std::string::npos) << last_stderr();
+  EXPECT_FALSE(fs::exists(*dir_ / "view.tiff"));
+}
+
 // Device and precision errors from the library name parameters; the CLI shows its flags.
 TEST_F(SpacetraceCli, DeviceErrorsNameTheFlags) {
   const std::string ray = "ray " + file("box.bases") + " --from 0,0,0 --dir 1,0,0";

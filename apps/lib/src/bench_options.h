@@ -46,7 +46,9 @@ inline BenchApps add_bench_subcommands(CLI::App& parent, bench::BenchCommand& be
   apps.bench->add_flag("--quick", bench_command.quick, "small meshes and ray counts (smoke test)");
   apps.bench->add_flag("--meshing-1m", bench_command.meshing_1m,
                        "also mesh ~1M tets (slow on 2 cores)");
-  apps.bench->add_flag("!--no-opencl", bench_command.opencl, "skip OpenCL");
+  // Callbacks, not "!--no-opencl" on the bool: CLI11 showed that as "--no-opencl{false}".
+  apps.bench->add_flag_callback(
+      "--no-opencl", [&bench_command] { bench_command.opencl = false; }, "skip OpenCL");
   apps.bench->add_option("--markdown", bench_command.markdown,
                          "update the generated part of this file");
   apps.bench->add_option("--json-file", bench_command.json_file, "also write the JSON here");
@@ -56,7 +58,8 @@ inline BenchApps add_bench_subcommands(CLI::App& parent, bench::BenchCommand& be
       ->capture_default_str();
   apps.fidelity->add_option("--seed", fidelity_command.seed, "ray seed")->capture_default_str();
   apps.fidelity->add_flag("--quick", fidelity_command.quick, "coarse series only");
-  apps.fidelity->add_flag("!--no-opencl", fidelity_command.opencl, "skip OpenCL");
+  apps.fidelity->add_flag_callback(
+      "--no-opencl", [&fidelity_command] { fidelity_command.opencl = false; }, "skip OpenCL");
   apps.fidelity->add_flag("--json", fidelity_command.json, "print the JSON instead of the table");
   apps.fidelity->add_option("--space", fidelity_command.spaces, "only these spaces (repeatable)");
   apps.fidelity
@@ -67,8 +70,9 @@ inline BenchApps add_bench_subcommands(CLI::App& parent, bench::BenchCommand& be
       ->delimiter(',');
   apps.fidelity->add_flag("--no-uniform", fidelity_command.skip_uniform, "no uniform series");
   apps.fidelity->add_flag("--no-tolerance", fidelity_command.skip_tolerance, "no tolerance series");
-  apps.fidelity->add_flag("!--no-models", fidelity_command.models,
-                          "flat geodesics with the affine launch only (no smooth engines)");
+  apps.fidelity->add_flag_callback(
+      "--no-models", [&fidelity_command] { fidelity_command.models = false; },
+      "flat geodesics with the affine launch only (no smooth engines)");
   apps.fidelity
       ->add_option("--picture-width", fidelity_command.picture_width,
                    "picture row width (0: no picture row)")

@@ -18,9 +18,15 @@ constexpr const char* kPhysicsNote =
     "tet in barycentric coordinates; they are not light in spacetime (no time, no redshift).";
 
 void add_device_options(CLI::App* command, std::string& device, std::string& precision) {
-  command->add_option("--device", device, "auto | cpu | opencl | opencl:P:D (platform:device)");
+  command->add_option("--device", device, "auto | cpu | opencl | opencl:P:D (platform:device)")
+      ->capture_default_str();
   command->add_option("--precision", precision,
                       "float | double (default: float on OpenCL, double on the CPU reference)");
+}
+
+void add_check_option(CLI::App* command, bool& no_check) {
+  command->add_flag("--no-check", no_check,
+                    "trace a mesh that spacemesh's checks reject (by default it is refused)");
 }
 
 void add_model_options(CLI::App* command, std::string& geodesics, std::string& launch) {
@@ -52,6 +58,7 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   app.description(std::string("spacetrace: render what an observer inside a space-mesh sees.\n") +
                   kPhysicsNote);
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("spacetrace ") + SPACEMESH_VERSION_STRING);
   SpacetraceApps apps;
   RenderCommand& render = commands.render;
   apps.render = app.add_subcommand("render", "Render a pinhole image from inside the mesh");
@@ -76,18 +83,31 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
       ->capture_default_str();
   add_device_options(apps.render, render.device, render.precision);
   add_model_options(apps.render, render.geodesics, render.launch);
+  add_check_option(apps.render, render.no_check);
 
   RayCommand& ray = commands.ray;
   apps.ray = app.add_subcommand("ray", "Trace single rays and report where they end");
   apps.ray->add_option("MESH", ray.mesh, "space-mesh: .bases or .vtu")->required();
-  apps.ray->add_option("--from", ray.from, "start X,Y,Z (chart)");
-  apps.ray->add_option("--dir", ray.dir, "direction DX,DY,DZ (chart vector at the start)");
-  apps.ray->add_option("--rays", ray.rays_file, "file of 'x y z dx dy dz' lines (needs --json)");
+  // One ray (--from and --dir, both required) or a file of them (--rays): CLI11 cannot mark an
+  // option required-unless-another, so the pairing is declared and said in the help.
+  CLI::Option* from =
+      apps.ray->add_option("--from", ray.from, "REQUIRED (unless --rays): start X,Y,Z (chart)");
+  CLI::Option* dir = apps.ray->add_option(
+      "--dir", ray.dir, "REQUIRED (unless --rays): direction DX,DY,DZ (chart vector at the start)");
+  from->needs(dir);
+  dir->needs(from);
+  apps.ray
+      ->add_option("--rays", ray.rays_file,
+                   "file of 'x y z dx dy dz' lines: one answer per line, in order (plain text, "
+                   "or JSON with --json)")
+      ->excludes(from)
+      ->excludes(dir);
   apps.ray->add_flag("--json", ray.json, "one JSON object per ray");
   apps.ray->add_option("--max-steps", ray.max_steps, "step cap per ray")->capture_default_str();
   ray.device = "cpu";
   add_device_options(apps.ray, ray.device, ray.precision);
   add_model_options(apps.ray, ray.geodesics, ray.launch);
+  add_check_option(apps.ray, ray.no_check);
 
   PathCommand& path = commands.path;
   apps.path = app.add_subcommand("path", "Write one geodesic as a VTK polyline (.vtp)");
@@ -97,6 +117,7 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   apps.path->add_option("-o,--output", path.output, "output .vtp")->required();
   apps.path->add_option("--max-steps", path.max_steps, "step cap")->capture_default_str();
   add_model_options(apps.path, path.geodesics, path.launch);
+  add_check_option(apps.path, path.no_check);
 
   apps.bench = add_bench_subcommands(app, commands.bench, commands.fidelity, commands.figure);
   for (CLI::App* command : {apps.render, apps.ray, apps.path, apps.bench.bench})

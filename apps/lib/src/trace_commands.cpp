@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <mutex>
@@ -11,6 +12,7 @@
 #include <sstream>
 
 #include "spacemesh/app/options.h"
+#include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/bases_file.h"
 #include "spacemesh/io/image_io.h"
 #include "spacemesh/io/path_io.h"
@@ -115,6 +117,19 @@ ProgressCallback progress_printer(std::ostream& log, const std::string& what) {
   };
 }
 
+// Loads a mesh for tracing; unless `check` is off it must pass spacemesh's checks, and the
+// refusal says how to trace it anyway.
+PackedMesh load_checked_mesh(const std::string& path, bool check) {
+  TracerMeshOptions options;
+  options.check = check;
+  try {
+    return load_tracer_mesh(path, options);
+  } catch (const MeshCheckFailed& e) {
+    throw Error(std::string(e.what()) + " (`spacemesh check` shows the report; --no-check traces " +
+                "it anyway)");
+  }
+}
+
 // Loads a mesh for tracing and says, in one line, when it carries no vertex normals (a version-1
 // .bases file): its rays then follow the flat model whatever is asked.
 nlohmann::ordered_json boundary_label(const PackedMesh& mesh, int32_t id) {
@@ -159,6 +174,10 @@ std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
     s << ": the start point is outside the mesh";
     return s.str();
   }
+  if (hit.base < 0) {  // a zero direction inside the mesh: nothing was traced
+    s << ": the direction is the zero vector";
+    return s.str();
+  }
   const Vec3 c = chart_point(mesh, hit.base, hit.position);
   const Vec4 e = embedding_point(mesh, hit.base, hit.position);
   if (hit.status == RayStatus::kBoundary) s << " " << boundary_label(mesh, hit.boundary_id).dump();
@@ -172,6 +191,15 @@ std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
 
 RenderOptions render_options(const RenderCommand& command) {
   if (command.output.empty()) throw Error("render needs -o out.png", ErrorKind::kUsage);
+  if (!command.hits.empty()) {
+    if (std::filesystem::path(command.hits).extension() != ".exr")
+      throw Error("--hits " + command.hits +
+                      ": the per-pixel layers are written as OpenEXR; name the file .exr",
+                  ErrorKind::kUsage);
+    if (std::filesystem::path(command.hits).lexically_normal() ==
+        std::filesystem::path(command.output).lexically_normal())
+      throw Error("--hits and -o name the same file, " + command.output, ErrorKind::kUsage);
+  }
   RenderOptions options;
   require_positive_steps(command.max_steps, "--max-steps");
   options.max_steps = command.max_steps;
@@ -194,11 +222,24 @@ RenderOptions render_options(const RenderCommand& command) {
   const ModelRequest models = parse_models(command.geodesics, command.launch);
   options.geodesics = models.geodesics;
   options.launch = models.launch;
+  options.check = !command.no_check;
   return options;
 }
 
 void run_render(const RenderOptions& options, std::ostream& log) {
   const int width = options.camera.width, height = options.camera.height;
+  // Every output is checked (its folder exists, it is not a folder) before anything is read or
+  // traced, and written to a temporary file that is moved into place only once all are written:
+  // a run writes all of its outputs or none.
+  AtomicOutput image_output(options.output);
+  // The picture is written in the format its name promises, or refused before any work.
+  try {
+    image_format_for_path(options.output);
+  } catch (const Error& e) {
+    throw Error(std::string("-o ") + e.what(), ErrorKind::kUsage);
+  }
+  std::optional<AtomicOutput> hits_output;
+  if (!options.hits.empty()) hits_output.emplace(options.hits);
   // Refused before the mesh is loaded or anything per pixel is allocated.
   const double layer_bytes_per_pixel =
       options.hits.empty() ? 0 : kHitLayerCount * sizeof(float) * 2;
@@ -211,7 +252,7 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   // Read before the mesh is loaded and the frame traced, so a bad texture fails fast.
   if (shade.kind == ShadeKind::kTexture) shade.texture = read_image(options.shade.texture_path);
 
-  const PackedMesh mesh = load_tracer_mesh(options.mesh);
+  const PackedMesh mesh = load_checked_mesh(options.mesh, options.check);
   const Models models = choose_models(mesh, options.mesh, {options.geodesics, options.launch}, log);
   CameraSpec camera_spec = options.camera;
   camera_spec.launch = models.launch;
@@ -239,8 +280,13 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   const RayStatusCounts counts(hits);
   double crossings = 0;
   for (const RayHit& h : hits) crossings += h.crossings;
-  write_png(shade_hits(mesh, hits, width, height, shade), options.output);
-  if (!options.hits.empty()) write_exr(hit_layers(mesh, hits, width, height), options.hits);
+  write_image(shade_hits(mesh, hits, width, height, shade), image_output);
+  std::vector<AtomicOutput*> outputs = {&image_output};
+  if (hits_output) {
+    write_exr(hit_layers(mesh, hits, width, height), *hits_output);
+    outputs.push_back(&*hits_output);
+  }
+  commit_all(outputs);
   log << "spacetrace: wrote " << options.output << ": " << counts[RayStatus::kBoundary]
       << " boundary, " << counts[RayStatus::kMaxSteps] << " max_steps, "
       << counts[RayStatus::kDegenerate] << " degenerate rays in " << std::setprecision(3) << seconds
@@ -253,11 +299,8 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
   const bool many = !command.rays_file.empty();
   if (many && (!command.from.empty() || !command.dir.empty()))
     throw Error("ray takes either --from/--dir or --rays, not both", ErrorKind::kUsage);
-  if (many && !command.json)
-    throw Error("ray --rays needs --json (one JSON object per line)", ErrorKind::kUsage);
   if (!many && (command.from.empty() || command.dir.empty()))
-    throw Error("ray needs --from X,Y,Z and --dir DX,DY,DZ (or --rays FILE --json)",
-                ErrorKind::kUsage);
+    throw Error("ray needs --from X,Y,Z and --dir DX,DY,DZ (or --rays FILE)", ErrorKind::kUsage);
   const std::optional<Precision> precision = precision_of(command.precision);
   const DeviceSpec device = device_of(command.device);
   const ModelRequest request = parse_models(command.geodesics, command.launch);
@@ -292,7 +335,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
   }
 
-  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check);
   const Models models = choose_models(mesh, command.mesh, request, log);
   const PointLocator locator(mesh);
   std::vector<RayStart> starts;
@@ -303,6 +346,10 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
     if (auto ray = chart_ray(mesh, locator, requests[n].first, d, "--dir", models.launch)) {
       start_of[n] = static_cast<int>(starts.size());
       starts.push_back(*ray);
+    } else if (!many) {
+      // One ray from outside is bad input, as it is for path and render (exit 1); in a --rays
+      // batch it is one line's answer ("outside") and the others still run.
+      throw Error("--from " + command.from + " is outside the mesh (chart coordinates)");
     }
   }
   auto walker = make_walker(
@@ -335,7 +382,7 @@ void run_path(const PathCommand& command, std::ostream& log) {
   const Vec3 from = parse_vec3(command.from, "--from");
   const Vec3 dir = parse_vec3(command.dir, "--dir");
   const ModelRequest request = parse_models(command.geodesics, command.launch);
-  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check);
   const Models models = choose_models(mesh, command.mesh, request, log);
   const PointLocator locator(mesh);
   const auto ray = chart_ray(mesh, locator, from, dir, "--dir", models.launch);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace spacemesh {
 
@@ -22,6 +23,11 @@ class AtomicOutput {
   std::string temp_path_;
   bool committed_ = false;
 };
+
+// Commits several outputs of one run together: every temporary file is checked to exist before
+// any is moved into place, so a writer that failed leaves all targets untouched. (Only a file
+// system failure between the check and the last rename could leave some moved and some not.)
+void commit_all(const std::vector<AtomicOutput*>& outputs);
 
 // Writes `bytes` to `path` atomically.
 void write_file_atomically(const std::string& path, const std::string& bytes);

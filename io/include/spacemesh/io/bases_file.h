@@ -5,6 +5,7 @@
 #include <string>
 
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh {
 
@@ -15,8 +16,26 @@ void write_bases_file(const SpaceMesh& mesh, const std::string& path);
 // Reads and fully validates a .bases file; corrupt or truncated files throw Error naming the file.
 PackedMesh read_bases_file(const std::string& path);
 
+struct TracerMeshOptions {
+  // Run spacemesh's checks (meshing/checks.h, as `spacemesh check` does) on the loaded mesh: a
+  // mesh they reject (tets negatively oriented, an open or untagged boundary, a vertex link that
+  // is not a ball...) would be traced without a word, into a wrong picture.
+  bool check = false;
+};
+
+// Thrown by load_tracer_mesh when the mesh was read but fails its checks; the message names the
+// file and every failed check with its first offenders.
+class MeshCheckFailed : public Error {
+ public:
+  using Error::Error;
+};
+
 // What spacetrace can trace: a .bases file, or a .vtu space-mesh (bases packed on load), chosen
-// by the file's extension.
-PackedMesh load_tracer_mesh(const std::string& path);
+// by the file's extension; checked first with options.check.
+PackedMesh load_tracer_mesh(const std::string& path, const TracerMeshOptions& options = {});
+
+// The space-mesh that a packed mesh was made from, as far as the checks need it: vertices, tets,
+// their neighbours (from the cpair links) and the tagged boundary faces. No prism records.
+SpaceMesh unpack_space_mesh(const PackedMesh& packed);
 
 }  // namespace spacemesh

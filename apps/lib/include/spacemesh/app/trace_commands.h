@@ -33,6 +33,7 @@ struct RenderCommand {
   std::string max_memory;  // "4G"; empty: $SPACEMESH_MAX_MEMORY, else half the RAM
   std::string geodesics;   // flat | smooth | smooth-unlifted; empty: smooth where the mesh can
   std::string launch;      // affine | smooth; empty: smooth where the mesh has Jacobians
+  bool no_check = false;   // skip spacemesh's checks of the mesh on load
 };
 
 // What render does, in the libraries' types: the camera, the shade and the bounds, with the
@@ -52,10 +53,12 @@ struct RenderOptions {
   // nullopt: smooth where the mesh has vertex Jacobians, else affine. run_render sets
   // camera.launch from it once the mesh is loaded.
   std::optional<LaunchModel> launch;
+  bool check = true;  // refuse a mesh that spacemesh's checks reject
 };
 // The option text converted, naming the flag of any bad value; reads no file.
 RenderOptions render_options(const RenderCommand& command);
-// Refuses a frame over the memory bound, reads the texture, then the mesh, and traces.
+// Checks every output path (and the picture's extension), refuses a frame over the memory bound,
+// reads the texture, then the mesh, and traces; writes all of its outputs or none.
 void run_render(const RenderOptions& options, std::ostream& log);
 
 struct RayCommand {
@@ -67,6 +70,7 @@ struct RayCommand {
   std::string device = "cpu";
   std::string precision;
   std::string geodesics, launch;  // as in RenderCommand
+  bool no_check = false;
 };
 void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log);
 
@@ -76,6 +80,7 @@ struct PathCommand {
   std::string output;
   int max_steps = kDefaultMaxSteps;
   std::string geodesics, launch;  // as in RenderCommand
+  bool no_check = false;
 };
 void run_path(const PathCommand& command, std::ostream& log);
 
