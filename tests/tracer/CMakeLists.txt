@@ -34,7 +34,8 @@ target_link_libraries(spacetrace_cli_test PRIVATE spacemesh::tracer spacemesh::i
                       GTest::gtest_main)
 target_compile_definitions(spacetrace_cli_test PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>"
                            SPACEMESH_VERSION1_BASES="${CMAKE_CURRENT_SOURCE_DIR}/data/version1_flat_tiny.bases"
-                           SPACEMESH_TEST_OPENCL_BUILT=$<BOOL:${SPACEMESH_OPENCL}>)
+                           SPACEMESH_TEST_OPENCL_BUILT=$<BOOL:${SPACEMESH_OPENCL}>
+                           SPACEMESH_TEST_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(spacetrace_cli_test spacetrace)
 gtest_discover_tests(spacetrace_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "tracer;cli")
 

@@ -216,6 +216,24 @@ TEST_F(SpacetraceCli, RenderWritesTheFormatTheOutputNameSays) {
   EXPECT_FALSE(fs::exists(*dir_ / "view.tiff"));
 }
 
+// The help says what a newcomer needs: the version, which options a ray needs, the defaults,
+// and no CLI11 internals ("--no-opencl{false}").
+TEST_F(SpacetraceCli, HelpShowsVersionRequiredOptionsAndDefaults) {
+  const CommandResult version = spacetrace("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out, std::string("spacetrace ") + SPACEMESH_TEST_PROJECT_VERSION + "\n");
+  const CommandResult ray = spacetrace("ray --help");
+  EXPECT_NE(ray.out.find("REQUIRED (unless --rays): start"), std::string::npos) << ray.out;
+  EXPECT_NE(ray.out.find("--device TEXT=cpu"), std::string::npos) << ray.out;
+  EXPECT_EQ(ray.out.find("needs --json"), std::string::npos) << ray.out;
+  EXPECT_NE(spacetrace("render --help").out.find("--device TEXT=auto"), std::string::npos);
+  for (const char* command : {"bench --help", "bench fidelity --help"}) {
+    const CommandResult help = spacetrace(command);
+    EXPECT_NE(help.out.find("--no-opencl"), std::string::npos) << help.out;
+    EXPECT_EQ(help.out.find("{false}"), std::string::npos) << help.out;
+  }
+}
+
 // Device and precision errors from the library name parameters; the CLI shows its flags.
 TEST_F(SpacetraceCli, DeviceErrorsNameTheFlags) {
   const std::string ray = "ray " + file("box.bases") + " --from 0,0,0 --dir 1,0,0";
