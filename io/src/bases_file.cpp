@@ -259,10 +259,30 @@ void write_bases_file(const SpaceMesh& mesh, const std::string& path) {
 }
 
 PackedMesh read_bases_file(const std::string& path) {
+  return read_bases_file(path, {});
+}
+
+PackedMesh read_bases_file(const std::string& path, const LoadProgress& progress) {
+  auto report = [&](const char* stage, double fraction) {
+    if (progress) progress(stage, fraction);
+  };
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open the .bases file");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw Error(path + ": read error");
+  // Read in blocks of known size (a .bases file can be a gigabyte), so that progress can be told.
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (size < 0 || !in) throw Error(path + ": cannot tell the size of the .bases file");
+  std::string bytes(static_cast<size_t>(size), '\0');
+  constexpr size_t kBlock = size_t{16} << 20;
+  for (size_t at = 0; at < bytes.size(); at += kBlock) {
+    report("reading", static_cast<double>(at) / static_cast<double>(bytes.size()));
+    const size_t n = std::min(kBlock, bytes.size() - at);
+    in.read(&bytes[at], static_cast<std::streamsize>(n));
+    if (static_cast<size_t>(in.gcount()) != n) throw Error(path + ": read error");
+  }
+  report("reading", 1);
+  report("validating", -1);
   auto fail = [&](const std::string& what) { throw Error(path + ": " + what); };
 
   if (bytes.size() < kHeaderSize + kTrailerSize)
@@ -482,20 +502,31 @@ PackedMesh load_tracer_mesh(const std::string& path, const TracerMeshOptions& op
   };
   // The packing and the file's own validation come first, so their (more specific) messages
   // win; the checks then catch what a readable mesh can still get wrong.
+  auto report = [&](const char* stage, double fraction) {
+    if (options.progress) options.progress(stage, fraction);
+  };
   if (ends_with(".bases")) {
-    PackedMesh packed = read_bases_file(path);
-    if (options.check) require_checks_pass(unpack_space_mesh(packed), path);
+    PackedMesh packed = read_bases_file(path, options.progress);
+    if (options.check) {
+      report("checking", -1);
+      require_checks_pass(unpack_space_mesh(packed), path);
+    }
     return packed;
   }
   if (ends_with(".vtu")) {
-    const SpaceMesh mesh = read_vtu(path);
+    const SpaceMesh mesh =
+        read_vtu(path, [&](double fraction) { report("reading", std::min(fraction, 1.0)); });
     PackedMesh packed;
+    report("packing", -1);
     try {
       packed = pack_bases(mesh);
     } catch (const Error& e) {
       throw Error(path + ": " + e.what());
     }
-    if (options.check) require_checks_pass(mesh, path);
+    if (options.check) {
+      report("checking", -1);
+      require_checks_pass(mesh, path);
+    }
     return packed;
   }
   throw Error(path + ": unknown mesh file type (expected .bases or .vtu)");

@@ -1,6 +1,7 @@
 // .vtu and boundary .vtp through VTK's XML writers and readers.
 #include "spacemesh/io/vtu_io.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -386,6 +387,10 @@ void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOpt
 }
 
 SpaceMesh read_vtu(const std::string& path) {
+  return read_vtu(path, {});
+}
+
+SpaceMesh read_vtu(const std::string& path, const std::function<void(double)>& progress) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such file");
   {
@@ -401,6 +406,13 @@ SpaceMesh read_vtu(const std::string& path) {
   errors->watch(reader);
   // The XML parser is made inside the reader; its errors reach the collector through this.
   reader->SetParserErrorObserver(errors);
+  auto progress_observer = vtkSmartPointer<vtkCallbackCommand>::New();
+  progress_observer->SetClientData(const_cast<std::function<void(double)>*>(&progress));
+  progress_observer->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
+    (*static_cast<std::function<void(double)>*>(client))(
+        static_cast<vtkAlgorithm*>(caller)->GetProgress());
+  });
+  if (progress) reader->AddObserver(vtkCommand::ProgressEvent, progress_observer);
   if (!reader->CanReadFile(path.c_str()))
     throw Error(path + ": not a VTK XML unstructured grid (.vtu)");
   reader->SetFileName(path.c_str());

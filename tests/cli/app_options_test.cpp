@@ -2,11 +2,15 @@
 // exit-code policy both CLIs share.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "spacemesh/app/exit_codes.h"
 #include "spacemesh/app/options.h"
+#include "spacemesh/app/trace_commands.h"
 
 using namespace spacemesh;
 using namespace spacemesh::app;
@@ -102,4 +106,48 @@ TEST(AppExitCodes, ErrorsMapToTheirKindAndOtherExceptionsToOne) {
             kExitInvalidInput);
   EXPECT_EQ(log.str(),
             "tool: error: x.vtu: bad\ntool: error: --size is bad\ntool: internal error: oops\n");
+}
+
+// Load progress: nothing for a load quicker than the quiet time; past it, plain lines (one per
+// stage, throttled within one) and a closing line with each stage's time; on a terminal, one
+// line rewritten in place.
+TEST(LoadReporter, QuietForQuickLoadsThenPlainLinesAndATimedSummary) {
+  {
+    std::ostringstream log;
+    LoadReporter quick(log, "m.vtu", false, 60.0);
+    quick.callback()("reading", 0.5);
+    quick.finish();
+    EXPECT_EQ(log.str(), "");
+  }
+  std::ostringstream log;
+  LoadReporter slow(log, "m.vtu", false, 0.0);
+  const LoadProgress progress = slow.callback();
+  progress("reading", 0.5);
+  progress("reading", 0.75);  // within 2 s of the last line: not printed
+  progress("packing", -1);
+  slow.finish();
+  std::istringstream lines(log.str());
+  std::vector<std::string> text;
+  for (std::string line; std::getline(lines, line);) text.push_back(line);
+  ASSERT_EQ(text.size(), 3u) << log.str();
+  EXPECT_EQ(text[0].rfind("spacetrace: loading m.vtu: reading 50% (", 0), 0u) << text[0];
+  EXPECT_EQ(text[1].rfind("spacetrace: loading m.vtu: packing (", 0), 0u) << text[1];
+  EXPECT_EQ(text[2].rfind("spacetrace: loaded m.vtu in ", 0), 0u) << text[2];
+  EXPECT_NE(text[2].find("(reading "), std::string::npos) << text[2];
+  EXPECT_NE(text[2].find(" s, packing "), std::string::npos) << text[2];
+}
+
+TEST(LoadReporter, OnATerminalRewritesOneLineAndEndsIt) {
+  std::ostringstream log;
+  {
+    LoadReporter reporter(log, "m.bases", true, 0.0);
+    reporter.callback()("reading", 0.25);
+    reporter.callback()("validating", -1);
+    // No finish(): a failed load; the open line is still ended.
+  }
+  const std::string text = log.str();
+  EXPECT_EQ(text.rfind("\rspacetrace: loading m.bases: reading 25% (", 0), 0u) << text;
+  EXPECT_NE(text.find("\rspacetrace: loading m.bases: validating ("), std::string::npos) << text;
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  EXPECT_EQ(text.back(), '\n');
 }

@@ -1,11 +1,14 @@
 // The spacetrace subcommands: render, ray and path.
 #include "spacemesh/app/trace_commands.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -117,13 +120,17 @@ ProgressCallback progress_printer(std::ostream& log, const std::string& what) {
   };
 }
 
-// Loads a mesh for tracing; unless `check` is off it must pass spacemesh's checks, and the
-// refusal says how to trace it anyway.
-PackedMesh load_checked_mesh(const std::string& path, bool check) {
+// Loads a mesh for tracing, with progress on `log` when it is slow; unless `check` is off it
+// must pass spacemesh's checks, and the refusal says how to trace it anyway.
+PackedMesh load_checked_mesh(const std::string& path, bool check, std::ostream& log) {
+  LoadReporter reporter(log, path, &log == &std::cerr && isatty(STDERR_FILENO));
   TracerMeshOptions options;
   options.check = check;
+  options.progress = reporter.callback();
   try {
-    return load_tracer_mesh(path, options);
+    PackedMesh mesh = load_tracer_mesh(path, options);
+    reporter.finish();
+    return mesh;
   } catch (const MeshCheckFailed& e) {
     throw Error(std::string(e.what()) + " (`spacemesh check` shows the report; --no-check traces " +
                 "it anyway)");
@@ -189,6 +196,65 @@ std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
 
 }  // namespace
 
+LoadReporter::LoadReporter(std::ostream& log, std::string path, bool terminal, double quiet_seconds)
+    : log_(log), path_(std::move(path)), terminal_(terminal), quiet_seconds_(quiet_seconds) {}
+
+LoadReporter::~LoadReporter() {
+  if (line_open_) log_ << "\n" << std::flush;
+}
+
+LoadProgress LoadReporter::callback() {
+  return [this](const std::string& stage, double fraction) { update(stage, fraction); };
+}
+
+// The first stage counts from the reporter's start, so the stages add up to the whole load.
+void LoadReporter::close_stage(Clock::time_point now) {
+  if (stage_.empty()) return;
+  stages_.emplace_back(stage_, std::chrono::duration<double>(now - stage_start_).count());
+  stage_start_ = now;
+}
+
+void LoadReporter::update(const std::string& stage, double fraction) {
+  const auto now = Clock::now();
+  if (stage != stage_) {
+    close_stage(now);
+    stage_ = stage;
+  }
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  if (elapsed < quiet_seconds_) return;
+  const double since_print = std::chrono::duration<double>(now - last_print_).count();
+  const bool new_stage = stage != printed_stage_;
+  if (!new_stage && since_print < (terminal_ ? 0.1 : 2.0)) return;
+  std::ostringstream line;
+  line << "spacetrace: loading " << path_ << ": " << stage;
+  if (fraction >= 0) line << " " << static_cast<int>(100 * fraction) << "%";
+  line << " (" << std::fixed << std::setprecision(1) << elapsed << " s)";
+  if (terminal_) {
+    log_ << "\r" << line.str() << "\x1b[K" << std::flush;  // erase the rest of the old line
+    line_open_ = true;
+  } else {
+    log_ << line.str() << "\n" << std::flush;
+  }
+  printed_stage_ = stage;
+  last_print_ = now;
+}
+
+void LoadReporter::finish() {
+  const auto now = Clock::now();
+  close_stage(now);
+  stage_.clear();
+  if (line_open_) log_ << "\n";
+  line_open_ = false;
+  const double total = std::chrono::duration<double>(now - start_).count();
+  if (total < quiet_seconds_) return;
+  log_ << "spacetrace: loaded " << path_ << " in " << std::fixed << std::setprecision(1) << total
+       << " s (";
+  for (size_t n = 0; n < stages_.size(); ++n)
+    log_ << (n ? ", " : "") << stages_[n].first << " " << std::setprecision(2) << stages_[n].second
+         << " s";
+  log_ << ")\n" << std::defaultfloat << std::flush;
+}
+
 RenderOptions render_options(const RenderCommand& command) {
   if (command.output.empty()) throw Error("render needs -o out.png", ErrorKind::kUsage);
   if (!command.hits.empty()) {
@@ -252,7 +318,7 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   // Read before the mesh is loaded and the frame traced, so a bad texture fails fast.
   if (shade.kind == ShadeKind::kTexture) shade.texture = read_image(options.shade.texture_path);
 
-  const PackedMesh mesh = load_checked_mesh(options.mesh, options.check);
+  const PackedMesh mesh = load_checked_mesh(options.mesh, options.check, log);
   const Models models = choose_models(mesh, options.mesh, {options.geodesics, options.launch}, log);
   CameraSpec camera_spec = options.camera;
   camera_spec.launch = models.launch;
@@ -335,7 +401,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
   }
 
-  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check);
+  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
   const Models models = choose_models(mesh, command.mesh, request, log);
   const PointLocator locator(mesh);
   std::vector<RayStart> starts;
@@ -382,7 +448,7 @@ void run_path(const PathCommand& command, std::ostream& log) {
   const Vec3 from = parse_vec3(command.from, "--from");
   const Vec3 dir = parse_vec3(command.dir, "--dir");
   const ModelRequest request = parse_models(command.geodesics, command.launch);
-  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check);
+  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
   const Models models = choose_models(mesh, command.mesh, request, log);
   const PointLocator locator(mesh);
   const auto ray = chart_ray(mesh, locator, from, dir, "--dir", models.launch);

@@ -2,6 +2,7 @@
 // ids, chart and R^4 positions they came from, so the tracer can start without repacking.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "spacemesh/meshing/packed_bases.h"
@@ -16,11 +17,20 @@ void write_bases_file(const SpaceMesh& mesh, const std::string& path);
 // Reads and fully validates a .bases file; corrupt or truncated files throw Error naming the file.
 PackedMesh read_bases_file(const std::string& path);
 
+// How far a load has got: its stage ("reading", "validating", "packing", "checking") and the
+// fraction of that stage done (0..1), or -1 where the stage cannot tell. Called on the loading
+// thread, often: the caller decides what to print and when.
+using LoadProgress = std::function<void(const std::string& stage, double fraction)>;
+
+// As read_bases_file(path), telling `progress` how far it is.
+PackedMesh read_bases_file(const std::string& path, const LoadProgress& progress);
+
 struct TracerMeshOptions {
   // Run spacemesh's checks (meshing/checks.h, as `spacemesh check` does) on the loaded mesh: a
   // mesh they reject (tets negatively oriented, an open or untagged boundary, a vertex link that
   // is not a ball...) would be traced without a word, into a wrong picture.
   bool check = false;
+  LoadProgress progress;  // optional
 };
 
 // Thrown by load_tracer_mesh when the mesh was read but fails its checks; the message names the

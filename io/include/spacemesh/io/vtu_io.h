@@ -12,6 +12,7 @@
 //                     "boundary_names", "prism_vertices" (only for prism meshes)
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "spacemesh/meshing/space_mesh.h"
@@ -28,6 +29,8 @@ void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOpt
 // Reads and validates a .vtu written by write_vtu (or any tetrahedral .vtu with an "embedding"
 // array). Throws Error naming the file and what is wrong. Recomputes neighbours.
 SpaceMesh read_vtu(const std::string& path);
+// As above, telling `progress` how much of the file VTK has parsed (0..1) as it goes.
+SpaceMesh read_vtu(const std::string& path, const std::function<void(double)>& progress);
 
 // Boundary triangles with cell data "boundary_id" and field data "boundary_names"; points are
 // chart coordinates with point data "embedding".
