@@ -1,16 +1,21 @@
 // The spacetrace subcommands: render, ray and path.
 #include "spacemesh/app/trace_commands.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 
 #include "spacemesh/app/options.h"
+#include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/bases_file.h"
 #include "spacemesh/io/image_io.h"
 #include "spacemesh/io/path_io.h"
@@ -115,6 +120,23 @@ ProgressCallback progress_printer(std::ostream& log, const std::string& what) {
   };
 }
 
+// Loads a mesh for tracing, with progress on `log` when it is slow; unless `check` is off it
+// must pass spacemesh's checks, and the refusal says how to trace it anyway.
+PackedMesh load_checked_mesh(const std::string& path, bool check, std::ostream& log) {
+  LoadReporter reporter(log, path, &log == &std::cerr && isatty(STDERR_FILENO));
+  TracerMeshOptions options;
+  options.check = check;
+  options.progress = reporter.callback();
+  try {
+    PackedMesh mesh = load_tracer_mesh(path, options);
+    reporter.finish();
+    return mesh;
+  } catch (const MeshCheckFailed& e) {
+    throw Error(std::string(e.what()) + " (`spacemesh check` shows the report; --no-check traces " +
+                "it anyway)");
+  }
+}
+
 // Loads a mesh for tracing and says, in one line, when it carries no vertex normals (a version-1
 // .bases file): its rays then follow the flat model whatever is asked.
 nlohmann::ordered_json boundary_label(const PackedMesh& mesh, int32_t id) {
@@ -159,6 +181,10 @@ std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
     s << ": the start point is outside the mesh";
     return s.str();
   }
+  if (hit.base < 0) {  // a zero direction inside the mesh: nothing was traced
+    s << ": the direction is the zero vector";
+    return s.str();
+  }
   const Vec3 c = chart_point(mesh, hit.base, hit.position);
   const Vec4 e = embedding_point(mesh, hit.base, hit.position);
   if (hit.status == RayStatus::kBoundary) s << " " << boundary_label(mesh, hit.boundary_id).dump();
@@ -170,8 +196,76 @@ std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
 
 }  // namespace
 
+LoadReporter::LoadReporter(std::ostream& log, std::string path, bool terminal, double quiet_seconds)
+    : log_(log), path_(std::move(path)), terminal_(terminal), quiet_seconds_(quiet_seconds) {}
+
+LoadReporter::~LoadReporter() {
+  if (line_open_) log_ << "\n" << std::flush;
+}
+
+LoadProgress LoadReporter::callback() {
+  return [this](const std::string& stage, double fraction) { update(stage, fraction); };
+}
+
+// The first stage counts from the reporter's start, so the stages add up to the whole load.
+void LoadReporter::close_stage(Clock::time_point now) {
+  if (stage_.empty()) return;
+  stages_.emplace_back(stage_, std::chrono::duration<double>(now - stage_start_).count());
+  stage_start_ = now;
+}
+
+void LoadReporter::update(const std::string& stage, double fraction) {
+  const auto now = Clock::now();
+  if (stage != stage_) {
+    close_stage(now);
+    stage_ = stage;
+  }
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  if (elapsed < quiet_seconds_) return;
+  const double since_print = std::chrono::duration<double>(now - last_print_).count();
+  const bool new_stage = stage != printed_stage_;
+  if (!new_stage && since_print < (terminal_ ? 0.1 : 2.0)) return;
+  std::ostringstream line;
+  line << "spacetrace: loading " << path_ << ": " << stage;
+  if (fraction >= 0) line << " " << static_cast<int>(100 * fraction) << "%";
+  line << " (" << std::fixed << std::setprecision(1) << elapsed << " s)";
+  if (terminal_) {
+    log_ << "\r" << line.str() << "\x1b[K" << std::flush;  // erase the rest of the old line
+    line_open_ = true;
+  } else {
+    log_ << line.str() << "\n" << std::flush;
+  }
+  printed_stage_ = stage;
+  last_print_ = now;
+}
+
+void LoadReporter::finish() {
+  const auto now = Clock::now();
+  close_stage(now);
+  stage_.clear();
+  if (line_open_) log_ << "\n";
+  line_open_ = false;
+  const double total = std::chrono::duration<double>(now - start_).count();
+  if (total < quiet_seconds_) return;
+  log_ << "spacetrace: loaded " << path_ << " in " << std::fixed << std::setprecision(1) << total
+       << " s (";
+  for (size_t n = 0; n < stages_.size(); ++n)
+    log_ << (n ? ", " : "") << stages_[n].first << " " << std::setprecision(2) << stages_[n].second
+         << " s";
+  log_ << ")\n" << std::defaultfloat << std::flush;
+}
+
 RenderOptions render_options(const RenderCommand& command) {
   if (command.output.empty()) throw Error("render needs -o out.png", ErrorKind::kUsage);
+  if (!command.hits.empty()) {
+    if (std::filesystem::path(command.hits).extension() != ".exr")
+      throw Error("--hits " + command.hits +
+                      ": the per-pixel layers are written as OpenEXR; name the file .exr",
+                  ErrorKind::kUsage);
+    if (std::filesystem::path(command.hits).lexically_normal() ==
+        std::filesystem::path(command.output).lexically_normal())
+      throw Error("--hits and -o name the same file, " + command.output, ErrorKind::kUsage);
+  }
   RenderOptions options;
   require_positive_steps(command.max_steps, "--max-steps");
   options.max_steps = command.max_steps;
@@ -194,11 +288,24 @@ RenderOptions render_options(const RenderCommand& command) {
   const ModelRequest models = parse_models(command.geodesics, command.launch);
   options.geodesics = models.geodesics;
   options.launch = models.launch;
+  options.check = !command.no_check;
   return options;
 }
 
 void run_render(const RenderOptions& options, std::ostream& log) {
   const int width = options.camera.width, height = options.camera.height;
+  // Every output is checked (its folder exists, it is not a folder) before anything is read or
+  // traced, and written to a temporary file that is moved into place only once all are written:
+  // a run writes all of its outputs or none.
+  AtomicOutput image_output(options.output);
+  // The picture is written in the format its name promises, or refused before any work.
+  try {
+    image_format_for_path(options.output);
+  } catch (const Error& e) {
+    throw Error(std::string("-o ") + e.what(), ErrorKind::kUsage);
+  }
+  std::optional<AtomicOutput> hits_output;
+  if (!options.hits.empty()) hits_output.emplace(options.hits);
   // Refused before the mesh is loaded or anything per pixel is allocated.
   const double layer_bytes_per_pixel =
       options.hits.empty() ? 0 : kHitLayerCount * sizeof(float) * 2;
@@ -211,7 +318,7 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   // Read before the mesh is loaded and the frame traced, so a bad texture fails fast.
   if (shade.kind == ShadeKind::kTexture) shade.texture = read_image(options.shade.texture_path);
 
-  const PackedMesh mesh = load_tracer_mesh(options.mesh);
+  const PackedMesh mesh = load_checked_mesh(options.mesh, options.check, log);
   const Models models = choose_models(mesh, options.mesh, {options.geodesics, options.launch}, log);
   CameraSpec camera_spec = options.camera;
   camera_spec.launch = models.launch;
@@ -239,8 +346,13 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   const RayStatusCounts counts(hits);
   double crossings = 0;
   for (const RayHit& h : hits) crossings += h.crossings;
-  write_png(shade_hits(mesh, hits, width, height, shade), options.output);
-  if (!options.hits.empty()) write_exr(hit_layers(mesh, hits, width, height), options.hits);
+  write_image(shade_hits(mesh, hits, width, height, shade), image_output);
+  std::vector<AtomicOutput*> outputs = {&image_output};
+  if (hits_output) {
+    write_exr(hit_layers(mesh, hits, width, height), *hits_output);
+    outputs.push_back(&*hits_output);
+  }
+  commit_all(outputs);
   log << "spacetrace: wrote " << options.output << ": " << counts[RayStatus::kBoundary]
       << " boundary, " << counts[RayStatus::kMaxSteps] << " max_steps, "
       << counts[RayStatus::kDegenerate] << " degenerate rays in " << std::setprecision(3) << seconds
@@ -253,11 +365,8 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
   const bool many = !command.rays_file.empty();
   if (many && (!command.from.empty() || !command.dir.empty()))
     throw Error("ray takes either --from/--dir or --rays, not both", ErrorKind::kUsage);
-  if (many && !command.json)
-    throw Error("ray --rays needs --json (one JSON object per line)", ErrorKind::kUsage);
   if (!many && (command.from.empty() || command.dir.empty()))
-    throw Error("ray needs --from X,Y,Z and --dir DX,DY,DZ (or --rays FILE --json)",
-                ErrorKind::kUsage);
+    throw Error("ray needs --from X,Y,Z and --dir DX,DY,DZ (or --rays FILE)", ErrorKind::kUsage);
   const std::optional<Precision> precision = precision_of(command.precision);
   const DeviceSpec device = device_of(command.device);
   const ModelRequest request = parse_models(command.geodesics, command.launch);
@@ -292,7 +401,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
   }
 
-  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
   const Models models = choose_models(mesh, command.mesh, request, log);
   const PointLocator locator(mesh);
   std::vector<RayStart> starts;
@@ -303,6 +412,10 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
     if (auto ray = chart_ray(mesh, locator, requests[n].first, d, "--dir", models.launch)) {
       start_of[n] = static_cast<int>(starts.size());
       starts.push_back(*ray);
+    } else if (!many) {
+      // One ray from outside is bad input, as it is for path and render (exit 1); in a --rays
+      // batch it is one line's answer ("outside") and the others still run.
+      throw Error("--from " + command.from + " is outside the mesh (chart coordinates)");
     }
   }
   auto walker = make_walker(
@@ -335,7 +448,7 @@ void run_path(const PathCommand& command, std::ostream& log) {
   const Vec3 from = parse_vec3(command.from, "--from");
   const Vec3 dir = parse_vec3(command.dir, "--dir");
   const ModelRequest request = parse_models(command.geodesics, command.launch);
-  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
   const Models models = choose_models(mesh, command.mesh, request, log);
   const PointLocator locator(mesh);
   const auto ray = chart_ray(mesh, locator, from, dir, "--dir", models.launch);
