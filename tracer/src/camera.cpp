@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "spacemesh/util/error.h"
+#include "spacemesh/util/parallel.h"
 
 namespace spacemesh {
 namespace {
@@ -348,12 +349,14 @@ std::vector<RayHit> trace_frame(const Camera& camera, Walker& walker, const Fram
   std::vector<RayHit> part(rays.size());
   for (size_t first = 0; first < pixels; first += chunk) {
     const size_t count = std::min(chunk, pixels - first);
-    for (size_t n = 0; n < count; ++n) {
+    // Ray generation and the scatter run on all cores too: serial, they cost a tenth of a
+    // flat frame's time on 2 cores.
+    parallel_for(count, [&](size_t n) {
       const uint32_t pixel = order[first + n];
       rays[n] = camera.pixel_ray(static_cast<int>(pixel % width), static_cast<int>(pixel / width));
-    }
+    });
     walker.walk_into(rays.data(), count, options.max_steps, part.data());
-    for (size_t n = 0; n < count; ++n) hits[order[first + n]] = part[n];
+    parallel_for(count, [&](size_t n) { hits[order[first + n]] = part[n]; });
     if (options.progress) options.progress(first + count, pixels);
   }
   return hits;

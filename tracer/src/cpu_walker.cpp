@@ -1,6 +1,7 @@
 // The CPU reference: the shared walk kernel compiled as C++, run on all cores.
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <cstring>
 #include <thread>
 
@@ -90,6 +91,17 @@ std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh, Precision precis
   if (rays_in_flight < 0)
     throw Error("rays_in_flight must be 0 (the default) or more, not " +
                 std::to_string(rays_in_flight));
+  if (rays_in_flight == 0) {
+    if (const char* text = std::getenv("SPACEMESH_CPU_RAYS_IN_FLIGHT"); text && *text) {
+      char* end = nullptr;
+      const long value = std::strtol(text, &end, 10);
+      if (*end != '\0' || value < 1 || value > 16)
+        throw Error(
+            std::string("SPACEMESH_CPU_RAYS_IN_FLIGHT must be a whole number 1..16, not '") + text +
+            "'");
+      rays_in_flight = static_cast<int>(value);
+    }
+  }
   if (precision == Precision::kFloat)
     return std::make_unique<CpuWalker<KernelFloat>>(mesh, threads, "float", geodesics,
                                                     rays_in_flight);

@@ -164,18 +164,27 @@ RayHit walk_ray(const KernelMesh<K>& mesh, const RayStart& start, const WalkOpti
   const int32_t model = kernel_model(options.geodesics);
   typename K::sm_ray ray;
   K::sm_ray_init(&ray, to_kernel_start<K>(start), static_cast<int32_t>(mesh.bases.size()));
-  while (K::sm_walk_continues(&ray, options.max_steps)) {
-    if (flat)
-      K::sm_walk_step(mesh.bases.data(), mesh.face_boundary.data(), &ray);
-    else
-      K::sm_walk_step_smooth(mesh.bases.data(), mesh.smooth.data(), mesh.face_boundary.data(), &ray,
-                             model);
+  // One loop per model, so that the flat walk's loop is the kernel step alone (the model is
+  // fixed for the whole walk; a test inside the loop cost the flat walk a few percent).
+  auto observe = [&] {
     if constexpr (!std::is_same_v<std::decay_t<StepObserver>, NoStepObserver>) {
       if (ray.status != SM_STATUS_DEGENERATE)
         on_step(PathPoint{ray.base,
                           {static_cast<double>(ray.pos.u), static_cast<double>(ray.pos.v),
                            static_cast<double>(ray.pos.w)},
                           static_cast<double>(ray.length)});
+    }
+  };
+  if (flat) {
+    while (K::sm_walk_continues(&ray, options.max_steps)) {
+      K::sm_walk_step(mesh.bases.data(), mesh.face_boundary.data(), &ray);
+      observe();
+    }
+  } else {
+    while (K::sm_walk_continues(&ray, options.max_steps)) {
+      K::sm_walk_step_smooth(mesh.bases.data(), mesh.smooth.data(), mesh.face_boundary.data(), &ray,
+                             model);
+      observe();
     }
   }
   return from_kernel_hit(K::sm_ray_result(&ray));

@@ -101,9 +101,11 @@ class Walker {
 };
 
 // The CPU reference; threads = 0 means all hardware threads. Each thread walks up to
-// rays_in_flight rays in turn, one step each (0: kDefaultCpuRaysInFlight), which hides the
-// latency of one ray's next load behind another's arithmetic; the hits do not depend on it.
-inline constexpr int kDefaultCpuRaysInFlight = 4;
+// rays_in_flight rays in turn, one step each (0: $SPACEMESH_CPU_RAYS_IN_FLIGHT, 1..16, else
+// kDefaultCpuRaysInFlight), meant to hide the latency of one ray's next load behind another's
+// arithmetic; the hits do not depend on it. One by default: on this project's 2-core machine the
+// interleaving did not pay (docs/performance.md, the bench's "rays in flight" ablation rows).
+inline constexpr int kDefaultCpuRaysInFlight = 1;
 std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh,
                                         Precision precision = Precision::kDouble,
                                         unsigned threads = 0,
