@@ -1,7 +1,5 @@
 // The generate pipeline: spec -> chart domain (PLC) -> TetGen -> lift to R^4 -> refinement driven
 // by R^4 edge length and embedding deviation -> checks.
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -237,9 +235,6 @@ constexpr double kBytesPerTet = 3200;
 constexpr double kTetsPerVolumeBound = 2.0;
 // With every R^4 edge at most h, about this many tets per volume of a regular tet of edge h.
 constexpr double kTetsPerEdgeBound = 5.0;
-// TetGen's own resident bytes per tet while it refines (its pools, before spacemesh copies the
-// mesh out); a tenth of the whole run's peak, which comes after TetGen.
-constexpr double kTetgenBytesPerTet = 150;
 
 double regular_tet_volume(double edge) {
   return edge * edge * edge / (6.0 * std::sqrt(2.0));
@@ -310,6 +305,14 @@ double embedded_volume(const Plc& plc, const Embedding& embedding) {
   return volume;
 }
 
+// The mean edge length of the PLC's facets.
+double mean_facet_edge(const Plc& plc) {
+  double sum = 0;
+  for (const Tri& f : plc.facets)
+    for (int k = 0; k < 3; ++k) sum += norm(sub(plc.points[f[k]], plc.points[f[(k + 1) % 3]]));
+  return plc.facets.empty() ? 0 : sum / (3.0 * static_cast<double>(plc.facets.size()));
+}
+
 // Refuses a TetGen space whose tet count, estimated from its volume and edge bounds, would not
 // fit in `limit` bytes. The cheap estimates come first, so an absurd request is refused before
 // even the coarse mesh for the R^4 volume is built.
@@ -326,6 +329,27 @@ void require_tetgen_memory(const Plc& plc, const BuiltinSpace& space, uint64_t l
                  "meshing " + fmt(chart_volume) + " of chart volume with max_volume " +
                      fmt(res.max_volume) + " (about " + fmt(tets) + " tets)",
                  "use a larger max_volume");
+  // A shell thinner than its boundary facets' edges: TetGen's quality bounds (radius-edge and
+  // minimum dihedral) force tets about as thin as the shell all through it, which the bounds
+  // above do not see (a 0.001 thick black-hole shell grew to 12 GB in TetGen). Counted with
+  // tets of edge twice the thickness, and the shell's true volume (its inscribed polyhedra can
+  // enclose almost nothing).
+  if (space.domain.kind == Domain::Kind::kShell && res.quality > 0) {
+    const double r0 = space.domain.inner_radius, r1 = space.domain.outer_radius;
+    const double thickness = r1 - r0;
+    const double edge = mean_facet_edge(plc);
+    if (thickness < edge) {
+      const double shell_volume = 4.0 / 3.0 * M_PI * (r1 * r1 * r1 - r0 * r0 * r0);
+      tets = std::max(tets, kTetsPerEdgeBound * shell_volume / regular_tet_volume(2 * thickness));
+      require_memory(tets * kBytesPerTet, limit,
+                     "meshing a chart shell " + fmt(r0) + ".." + fmt(r1) + " of thickness " +
+                         fmt(thickness) + ", far below its boundary facets' edge of " + fmt(edge) +
+                         " (TetGen's quality bounds need tets about as thin as the "
+                         "shell: about " +
+                         fmt(tets) + " tets)",
+                     "use a thicker shell");
+    }
+  }
   if (res.max_edge > 0) {
     const double volume = embedded_volume(plc, space.embedding);
     tets = std::max(tets, kTetsPerEdgeBound * volume / regular_tet_volume(res.max_edge));
@@ -344,49 +368,89 @@ void require_mesh_memory(const SpaceMesh& mesh, uint64_t limit) {
                  "use a coarser resolution");
 }
 
-// Resident memory of this process (Linux /proc); 0 where it cannot be read.
-double resident_bytes() {
-  long pages = 0, resident = 0;
-  FILE* f = std::fopen("/proc/self/statm", "r");
-  if (!f) return 0;
-  const bool ok = std::fscanf(f, "%ld %ld", &pages, &resident) == 2;
-  std::fclose(f);
-  return ok ? static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGE_SIZE)) : 0;
+// Tets per TetGen point: a Delaunay quality mesh has 5-7; the point budget assumes 4, so a mesh
+// that fits the bound never meets its budget.
+constexpr double kTetsPerPointAtMost = 4;
+
+// The most points TetGen may add (its -S budget) to a mesh of `points` points so that the result
+// could still fit `limit` bytes; at least 1, since 0 would mean "no budget" to TetGen.
+long point_budget(uint64_t limit, size_t points) {
+  const double max_tets = static_cast<double>(limit) / kBytesPerTet;
+  const double budget = max_tets / kTetsPerPointAtMost - static_cast<double>(points);
+  return static_cast<long>(std::clamp(budget, 1.0, 2e9));
 }
 
-// Stops TetGen's refinement once the memory it has grown by implies a finished mesh over the
-// bound. This catches what no estimate can: a tolerance so small that refinement would not end.
-// From then on the hook answers "suitable", so TetGen finishes its (bounded) quality pass and
-// returns, and generate_space refuses the mesh: throwing through TetGen instead would leak its
-// refinement queues (LeakSanitizer found 2.5 MB). Sampled every 1024 "split" answers of the hook,
-// so reading /proc costs nothing measurable.
-class RefinementGuard {
+// Tets TetGen ends up with per "split" answer of the hook: 6.4-8.3 measured (black hole, thin
+// shell, tanh and sine graphs), so progress counts are estimates within about 25%.
+constexpr double kTetsPerSplit = 6.5;
+
+// Watches one TetGen call through its refinement hook: about once a second, the tets so far
+// (estimated from the hook's split answers) and their rate go to the progress callback. The
+// clock is read every 1024 hook calls only.
+class RefinementMonitor {
  public:
-  explicit RefinementGuard(uint64_t limit) : limit_(limit), start_(resident_bytes()) {}
-  bool stopped() const { return !message_.empty(); }
-  void on_split() {
-    if (stopped() || ++splits_ % 1024 != 0) return;
-    const double tets = (resident_bytes() - start_) / kTetgenBytesPerTet;
-    try {
-      require_memory(tets * kBytesPerTet, limit_,
-                     "refinement for max_edge/tolerance was stopped: TetGen's mesh had grown to "
-                     "about " +
-                         fmt(tets) + " tets, and the finished mesh",
-                     "use a larger max_edge or tolerance");
-    } catch (const Error& e) {
-      message_ = e.what();
-    }
+  RefinementMonitor(const GenerateOptions& options, uint64_t limit)
+      : options_(options), limit_(limit) {}
+  void begin(size_t tets) {
+    start_ = Clock::now();
+    last_report_ = 0;
+    start_tets_ = static_cast<double>(tets);
+    tets_ = start_tets_;
+    calls_ = 0;
+    splits_ = 0;
+    reported_ = false;
   }
-  void throw_if_stopped() const {
-    if (stopped()) throw Error(message_);
+  void on_split() { ++splits_; }
+  void on_hook_call() {
+    if (++calls_ % 1024 != 0 || !wanted()) return;
+    const double elapsed = seconds_since(start_);
+    if (elapsed - last_report_ < 1.0) return;
+    last_report_ = elapsed;
+    tets_ = start_tets_ + kTetsPerSplit * static_cast<double>(splits_);
+    report(elapsed, false);
+  }
+  // The last report, with the exact count, only when a report was made during the call.
+  void end(size_t tets) {
+    if (!reported_) return;
+    tets_ = static_cast<double>(tets);
+    report(seconds_since(start_), true);
   }
 
  private:
+  bool wanted() const { return !options_.quiet && options_.refinement_progress; }
+  void report(double elapsed, bool done) {
+    RefinementProgress p;
+    p.tets = tets_;
+    p.max_tets = static_cast<double>(limit_) / kBytesPerTet;
+    p.memory_limit = limit_;
+    p.seconds = elapsed;
+    p.tets_per_second = elapsed > 0 ? (tets_ - start_tets_) / elapsed : 0;
+    p.done = done;
+    reported_ = true;
+    options_.refinement_progress(p);
+  }
+  const GenerateOptions& options_;
   uint64_t limit_;
-  double start_;
-  long splits_ = 0;
-  std::string message_;
+  Clock::time_point start_ = Clock::now();
+  double last_report_ = 0, start_tets_ = 0, tets_ = 0;
+  long calls_ = 0, splits_ = 0;
+  bool reported_ = false;
 };
+
+// TetGen spent its point budget: the finished mesh cannot fit the bound, so it is refused now,
+// naming how far TetGen got.
+void refuse_if_budget_reached(const TetgenStats& stats, const SpaceMesh& mesh, uint64_t limit,
+                              bool by_hook) {
+  if (!stats.point_budget_reached) return;
+  const double tets = static_cast<double>(mesh.tets.size());
+  require_memory(
+      std::max(tets * kBytesPerTet, static_cast<double>(limit) + 1), limit,
+      std::string(by_hook ? "refinement for max_edge/tolerance" : "TetGen's refinement") +
+          " was stopped: TetGen's mesh had grown to about " + fmt(tets) + " tets and " +
+          std::to_string(mesh.chart.size()) +
+          " points (all the memory bound allows), and the finished mesh",
+      by_hook ? "use a larger max_edge or tolerance" : "use a coarser resolution");
+}
 
 }  // namespace
 
@@ -421,6 +485,7 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
   const uint64_t memory_limit =
       options.max_memory_bytes ? options.max_memory_bytes : default_memory_limit();
   const SpaceDefinition& definition = space_definition(spec.space);
+  require_applicable_settings(spec);
   if (definition.is_recipe()) {
     const ParameterValues parameters = resolve_parameters(spec, definition);
     const ExtrusionResolution resolution = resolve_extrusion_resolution(spec, definition);
@@ -441,22 +506,27 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     tg.quality = res.quality;
     tg.min_dihedral = res.min_dihedral;
     tg.max_volume = res.max_volume;
-    RefinementGuard guard(memory_limit);
-    if (by_edge || by_deviation)
+    RefinementMonitor monitor(options, memory_limit);
+    const bool by_hook = by_edge || by_deviation;
+    if (by_hook)
       tg.unsuitable = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-        if (guard.stopped()) return false;
+        monitor.on_hook_call();
         const auto& sp = space.spheres;
         const bool split =
             tet_needs_refinement({clamp_to_hole_spheres(a, sp), clamp_to_hole_spheres(b, sp),
                                   clamp_to_hole_spheres(c, sp), clamp_to_hole_spheres(d, sp)},
                                  space.embedding, res);
-        if (split) guard.on_split();
+        if (split) monitor.on_split();
         return split;
       };
     progress("tetrahedralizing " + spec.space + " (" + std::to_string(plc.facets.size()) +
              " boundary facets)");
-    SpaceMesh mesh = tetrahedralize_plc(plc, tg, &result.tetgen_seconds);
-    guard.throw_if_stopped();
+    TetgenStats stats;
+    tg.max_added_points = point_budget(memory_limit, plc.points.size());
+    monitor.begin(0);
+    SpaceMesh mesh = tetrahedralize_plc(plc, tg, &stats);
+    monitor.end(mesh.tets.size());
+    refuse_if_budget_reached(stats, mesh, memory_limit, by_hook);
     require_mesh_memory(mesh, memory_limit);
     mesh.boundary_names = space.boundary_names;
     project_sphere_boundaries(mesh, space.spheres);
@@ -487,8 +557,11 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
         break;
       }
       const size_t before = mesh.tets.size();
-      mesh = refine_mesh(mesh, {}, tg, &result.tetgen_seconds);
-      guard.throw_if_stopped();
+      tg.max_added_points = point_budget(memory_limit, mesh.chart.size());
+      monitor.begin(mesh.tets.size());
+      mesh = refine_mesh(mesh, {}, tg, &stats);
+      monitor.end(mesh.tets.size());
+      refuse_if_budget_reached(stats, mesh, memory_limit, by_hook);
       require_mesh_memory(mesh, memory_limit);
       project_sphere_boundaries(mesh, space.spheres);
       lift_vertices(mesh, space.embedding);
@@ -520,6 +593,7 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     opt("quality", res.quality);
     opt("min_dihedral", res.min_dihedral);
     meta.options["max_deviation"] = fmt(result.max_deviation);
+    result.tetgen_seconds = stats.seconds;
     result.mesh = std::move(mesh);
   }
   SpaceSpec reproducible = spec;

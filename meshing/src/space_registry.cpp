@@ -36,9 +36,11 @@ ExtrusionDefaults extrusion_defaults(int steps, const std::string& spacing, int 
 
 std::vector<SpaceDefinition> make_definitions() {
   std::vector<SpaceDefinition> all;
-  auto tetgen = [&](SpaceInfo info, ChartSpaceBuilder builder, bool free_parameters = false) {
+  auto tetgen = [&](SpaceInfo info, std::vector<std::string> settings, ChartSpaceBuilder builder,
+                    bool free_parameters = false) {
     SpaceDefinition d;
     d.info = std::move(info);
+    d.info.settings = std::move(settings);
     d.chart_space = std::move(builder);
     d.free_parameters = free_parameters;
     all.push_back(std::move(d));
@@ -48,6 +50,7 @@ std::vector<SpaceDefinition> make_definitions() {
     SpaceDefinition d;
     d.info = std::move(info);
     d.info.extrusion_recipe = true;
+    d.info.settings = {"steps", "spacing", "subdivisions"};
     d.extrusion = std::move(defaults);
     d.extrude = std::move(builder);
     d.estimate_tets = std::move(estimate);
@@ -55,6 +58,20 @@ std::vector<SpaceDefinition> make_definitions() {
   };
   const std::vector<std::string> outer_inner = {"outer", "inner"};
   const std::vector<std::string> mouths = {"mouth_a", "mouth_b"};
+  // What TetGen spaces take: resolution keys, plus a domain where the space does not fix its own.
+  // Flat space is linear, so a tolerance has nothing to bound there.
+  const std::vector<std::string> radial = {"max_volume",       "quality",   "min_dihedral",
+                                           "max_edge",         "tolerance", "sphere_subdivisions",
+                                           "max_refine_passes"};
+  std::vector<std::string> with_domain = radial;
+  with_domain.insert(with_domain.begin(), "domain");
+  std::vector<std::string> flat_settings = with_domain;
+  flat_settings.erase(std::find(flat_settings.begin(), flat_settings.end(), "tolerance"));
+  std::vector<std::string> expr_settings = with_domain;
+  expr_settings.insert(expr_settings.begin() + 1, {"w", "map"});
+  const std::vector<std::string> surfaces_settings = {
+      "outer",   "inner",        "w",        "map",       "max_volume",
+      "quality", "min_dihedral", "max_edge", "tolerance", "max_refine_passes"};
 
   // -- TetGen spaces: a chart domain and an embedding ------------------------------------------
 
@@ -64,7 +81,7 @@ std::vector<SpaceDefinition> make_definitions() {
           {},
           "box:-1,-1,-1,1,1,1",
           {"outer"}},
-         flat_chart_space);
+         flat_settings, flat_chart_space);
 
   SpaceInfo blackhole{
       "blackhole",
@@ -84,7 +101,7 @@ std::vector<SpaceDefinition> make_definitions() {
                         {0.1, 0.05, 0.03, 0.02, 0.015},
                         {10.0, 3.5, 1.8, 1.25}};
   blackhole.view = view_from(-8);
-  tetgen(blackhole, blackhole_chart_space);
+  tetgen(blackhole, radial, blackhole_chart_space);
 
   SpaceInfo wormhole{
       "wormhole",
@@ -99,7 +116,7 @@ std::vector<SpaceDefinition> make_definitions() {
       "",
       mouths};
   wormhole.view = view_from(-6);
-  tetgen(wormhole, wormhole_chart_space);
+  tetgen(wormhole, radial, wormhole_chart_space);
 
   SpaceInfo hypercone{"hypercone",
                       "The hyper-cone w = k |p|: a cone over the 2-sphere, curved everywhere but "
@@ -110,7 +127,7 @@ std::vector<SpaceDefinition> make_definitions() {
                       outer_inner};
   hypercone.fidelity = {
       "hypercone", {0.45, 0.3, 0.2, 0.16}, {0.03, 0.01, 0.003, 0.001}, {0.6, 0.35, 0.25, 0.2}};
-  tetgen(hypercone, hypercone_chart_space);
+  tetgen(hypercone, with_domain, hypercone_chart_space);
 
   tetgen({"expr",
           "Any graph w = f(x, y, z, r; params) or full map to R^4 given as muparser "
@@ -119,7 +136,7 @@ std::vector<SpaceDefinition> make_definitions() {
           {},
           "box:-1,-1,-1,1,1,1",
           outer_inner},
-         expression_chart_space, /*free_parameters=*/true);
+         expr_settings, expression_chart_space, /*free_parameters=*/true);
 
   tetgen({"surfaces",
           "The region bounded by an outer surface and optional inner surfaces (holes), read "
@@ -128,7 +145,7 @@ std::vector<SpaceDefinition> make_definitions() {
           {},
           "",
           {"outer", "inner_1", "..."}},
-         surfaces_chart_space, /*free_parameters=*/true);
+         surfaces_settings, surfaces_chart_space, /*free_parameters=*/true);
 
   // -- Extrusion recipes: a generator, extrusions, clean-up, triangulation ---------------------
 
@@ -265,6 +282,42 @@ std::string spaces_help_text() {
     if (!info.default_domain.empty()) s << "    default domain: " << info.default_domain << "\n";
   }
   return s.str();
+}
+
+std::vector<std::string> spec_settings_given(const SpaceSpec& spec) {
+  const Resolution defaults;
+  const Resolution& r = spec.resolution;
+  std::vector<std::string> given;
+  auto add = [&](bool set, const char* key) {
+    if (set) given.push_back(key);
+  };
+  add(!spec.domain.empty(), "domain");
+  add(!spec.w_expression.empty(), "w");
+  add(!spec.map_expressions.empty(), "map");
+  add(!spec.outer_surface.empty(), "outer");
+  add(!spec.inner_surfaces.empty(), "inner");
+  add(r.max_volume != defaults.max_volume, "max_volume");
+  add(r.quality != defaults.quality, "quality");
+  add(r.min_dihedral != defaults.min_dihedral, "min_dihedral");
+  add(r.max_edge != defaults.max_edge, "max_edge");
+  add(r.tolerance != defaults.tolerance, "tolerance");
+  add(r.sphere_subdivisions != defaults.sphere_subdivisions, "sphere_subdivisions");
+  add(r.max_refine_passes != defaults.max_refine_passes, "max_refine_passes");
+  add(spec.steps != 0, "steps");
+  add(!spec.spacing.empty(), "spacing");
+  add(spec.subdivisions >= 0, "subdivisions");
+  return given;
+}
+
+void require_applicable_settings(const SpaceSpec& spec) {
+  const SpaceInfo& info = space_info(spec.space);
+  for (const std::string& key : spec_settings_given(spec)) {
+    if (std::find(info.settings.begin(), info.settings.end(), key) != info.settings.end()) continue;
+    std::string list;
+    for (const std::string& s : info.settings) list += (list.empty() ? "" : ", ") + s;
+    throw Error("space '" + spec.space + "' does not take " + key + " (it takes " + list +
+                (info.parameters.empty() ? "" : "; parameters " + names_of(info.parameters)) + ")");
+  }
 }
 
 ParameterValues resolve_parameters(const SpaceSpec& spec, const SpaceDefinition& definition) {

@@ -182,6 +182,12 @@ SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
     if (auto n = x->get("subdivisions"))
       spec.subdivisions = in.integer(*n, "extrusion.subdivisions", 0, 64);
   }
+  // A key the space would ignore is refused here, with the file's name.
+  try {
+    require_applicable_settings(spec);
+  } catch (const Error& e) {
+    in.fail("", e.what());
+  }
   return spec;
 }
 

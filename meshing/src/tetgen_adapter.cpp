@@ -17,7 +17,8 @@ namespace spacemesh {
 
 namespace {
 
-std::string tetgen_switches(const TetgenOptions& options, bool refine, bool volume_list) {
+std::string tetgen_switches(const TetgenOptions& options, bool refine, bool volume_list,
+                            long extra_points = 0) {
   std::ostringstream s;
   s.precision(17);
   s << (refine ? "r" : "p") << "z";  // zero-based indices
@@ -28,6 +29,7 @@ std::string tetgen_switches(const TetgenOptions& options, bool refine, bool volu
     s << "q" << 1e3;
   if (volume_list) s << "a";  // per-tet bounds from tetrahedronvolumelist
   if (options.max_volume > 0) s << "a" << options.max_volume;
+  if (options.max_added_points > 0) s << "S" << options.max_added_points + extra_points;
   if (options.quiet) s << "Q";
   return s.str();
 }
@@ -73,7 +75,8 @@ struct AbortAsErrorScope {
 };
 
 // Runs TetGen, turning its exit codes (thrown as int with TETLIBRARY) into Errors.
-void run_tetgen(const std::string& switches, tetgenio& in, tetgenio& out, double* seconds) {
+void run_tetgen(const std::string& switches, long max_added_points, tetgenio& in, tetgenio& out,
+                TetgenStats* stats) {
   std::vector<char> buffer(switches.begin(), switches.end());
   buffer.push_back('\0');
   const auto start = std::chrono::steady_clock::now();
@@ -107,8 +110,13 @@ void run_tetgen(const std::string& switches, tetgenio& in, tetgenio& out, double
     }
     throw Error("TetGen failed (switches '" + switches + "'): " + reason);
   }
-  if (seconds)
-    *seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (stats) {
+    stats->seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // TetGen spends its -S budget to the last point only when it had more to insert.
+    stats->point_budget_reached =
+        max_added_points > 0 && out.numberofpoints - in.numberofpoints >= max_added_points;
+  }
 }
 
 SpaceMesh mesh_from_tetgen(const tetgenio& out) {
@@ -147,7 +155,7 @@ SpaceMesh mesh_from_tetgen(const tetgenio& out) {
 
 }  // namespace
 
-SpaceMesh tetrahedralize_plc(const Plc& plc, const TetgenOptions& options, double* seconds) {
+SpaceMesh tetrahedralize_plc(const Plc& plc, const TetgenOptions& options, TetgenStats* stats) {
   if (plc.points.empty() || plc.facets.empty()) throw Error("cannot tetrahedralize an empty PLC");
   tetgenio in, out;
   in.firstnumber = 0;
@@ -176,12 +184,12 @@ SpaceMesh tetrahedralize_plc(const Plc& plc, const TetgenOptions& options, doubl
       for (int c = 0; c < 3; ++c) in.holelist[3 * h + c] = plc.holes[h][c];
   }
   UnsuitableScope scope(options, in);
-  run_tetgen(tetgen_switches(options, false, false), in, out, seconds);
+  run_tetgen(tetgen_switches(options, false, false), options.max_added_points, in, out, stats);
   return mesh_from_tetgen(out);
 }
 
 SpaceMesh refine_mesh(const SpaceMesh& mesh, const std::vector<double>& volume_bounds,
-                      const TetgenOptions& options, double* seconds) {
+                      const TetgenOptions& options, TetgenStats* stats) {
   tetgenio in, out;
   in.firstnumber = 0;
   in.numberofpoints = static_cast<int>(mesh.chart.size());
@@ -206,8 +214,16 @@ SpaceMesh refine_mesh(const SpaceMesh& mesh, const std::vector<double>& volume_b
     for (int k = 0; k < 3; ++k) in.trifacelist[3 * f + k] = mesh.boundary_faces[f].vertices[k];
     in.trifacemarkerlist[f] = mesh.boundary_faces[f].boundary_id + 1;
   }
+  // TetGen -r counts the input's boundary points off its -S budget (all but the corners: a cube
+  // mesh with 50 boundary points added 42 fewer than asked), so the budget is raised by their
+  // number and "reached" still means the caller's budget of new points was spent.
+  std::vector<char> on_boundary(mesh.chart.size(), 0);
+  for (const BoundaryFace& f : mesh.boundary_faces)
+    for (int32_t v : f.vertices) on_boundary[v] = 1;
+  const long boundary_points = std::count(on_boundary.begin(), on_boundary.end(), 1);
   UnsuitableScope scope(options, in);
-  run_tetgen(tetgen_switches(options, true, volume_list), in, out, seconds);
+  run_tetgen(tetgen_switches(options, true, volume_list, boundary_points), options.max_added_points,
+             in, out, stats);
   SpaceMesh refined = mesh_from_tetgen(out);
   refined.boundary_names = mesh.boundary_names;
   refined.metadata = mesh.metadata;

@@ -49,7 +49,38 @@ cli_test(check_missing_file 1 CMD ${SM} check ${W}/does_not_exist.vtu OUTPUT "do
 cli_test(spec_unknown_key 1 CMD ${SM} generate --spec ${CMAKE_CURRENT_SOURCE_DIR}/bad_spec.toml
          -o ${W}/s.vtu OUTPUT "bad_spec.toml.*resolution.max_vol" ABSENT ${W}/s.vtu)
 
+# Options the chosen space would ignore are usage errors that list what it takes (issue 12,
+# item 9), and a space named beside --spec must be the spec file's.
+cli_test(option_not_for_space_outer 2 CMD ${SM} generate hypercone --outer x.off -o ${W}/na.vtu
+         OUTPUT "--outer does not apply to space 'hypercone' \\(it takes --domain, .*--k\\)"
+         ABSENT ${W}/na.vtu)
+cli_test(option_not_for_space_steps 2 CMD ${SM} generate hypercone --steps 3 -o ${W}/na.vtu
+         OUTPUT "--steps does not apply to space 'hypercone'" ABSENT ${W}/na.vtu)
+cli_test(option_not_for_space_map 2 CMD ${SM} generate hypercone --map x -o ${W}/na.vtu
+         OUTPUT "--map does not apply" ABSENT ${W}/na.vtu)
+cli_test(option_not_for_recipe_volume 2
+         CMD ${SM} generate blackhole-extruded --max-volume 1 -o ${W}/na.vtu
+         OUTPUT "--max-volume does not apply to space 'blackhole-extruded' \\(it takes --steps, --spacing, --subdivisions, --rs, --r-in, --r-out\\)"
+         ABSENT ${W}/na.vtu)
+cli_test(option_not_for_recipe_tolerance 2
+         CMD ${SM} generate blackhole-extruded --tolerance 0.1 -o ${W}/na.vtu
+         OUTPUT "--tolerance does not apply" ABSENT ${W}/na.vtu)
+cli_test(option_not_for_flat_w 2 CMD ${SM} generate flat --w x -o ${W}/na.vtu
+         OUTPUT "--w does not apply to space 'flat'" ABSENT ${W}/na.vtu)
+cli_test(space_differs_from_spec 2
+         CMD ${SM} generate blackhole --spec ${PROJECT_SOURCE_DIR}/data/spaces/wormhole.toml
+             -o ${W}/na.vtu
+         OUTPUT "the space 'blackhole' is not the spec file's space 'wormhole'" ABSENT ${W}/na.vtu)
+
 # The app library's option parsing, flag naming and exit-code policy, without a process.
 add_executable(app_options_test app_options_test.cpp)
 target_link_libraries(app_options_test PRIVATE spacemesh::app spacemesh_warnings GTest::gtest_main)
 gtest_discover_tests(app_options_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# The memory bound during TetGen (issue 12, item 3): children's exit code, time and peak RSS.
+add_executable(memory_bound_test memory_bound_test.cpp)
+target_link_libraries(memory_bound_test PRIVATE spacemesh_warnings GTest::gtest_main)
+target_compile_definitions(memory_bound_test PRIVATE SPACEMESH_EXE="$<TARGET_FILE:spacemesh>"
+                                                     MEMORY_TEST_WORK_DIR="${W}")
+add_dependencies(memory_bound_test spacemesh)
+gtest_discover_tests(memory_bound_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

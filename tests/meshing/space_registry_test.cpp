@@ -141,7 +141,7 @@ TEST(SpaceRegistry, GeneratedMeshesRecordTheRegistryDefaults) {
     SCOPED_TRACE(name);
     SpaceSpec spec;
     spec.space = name;
-    spec.resolution.max_edge = 6;
+    if (!space_info(name).extrusion_recipe) spec.resolution.max_edge = 6;  // recipes take none
     GenerateOptions options;
     options.quiet = true;
     options.run_checks = false;
@@ -165,9 +165,10 @@ TEST(SpaceRegistry, SpaceErrorsNameParametersNotFlags) {
   SpaceSpec s;
   s.space = "blackhole";
   s.domain = "ball:3";
-  cases.push_back({s, "r_in and r_out"});
+  // Spaces that fix their own domain do not take one; the message lists what they take.
+  cases.push_back({s, "does not take domain (it takes max_volume"});
   s.space = "wormhole";
-  cases.push_back({s, "r_out"});
+  cases.push_back({s, "parameters rs, r_out"});
   s = {};
   s.space = "hypercone";
   s.domain = "box:-1,-1,-1,1,1,1";
@@ -197,6 +198,58 @@ TEST(SpaceRegistry, SpaceErrorsNameParametersNotFlags) {
     const std::string own = message.substr(0, message.find(", or raise the bound"));
     EXPECT_EQ(own.find("--"), std::string::npos) << spec.space << ": " << message;
   }
+}
+
+}  // namespace
+}  // namespace spacemesh
+
+namespace spacemesh {
+namespace {
+
+// Settings a space would silently ignore are refused, naming the space, the setting and what
+// the space takes (issue 12, item 9).
+TEST(SpaceRegistry, SettingsASpaceDoesNotTakeAreRefused) {
+  auto refused = [](const std::string& space, const std::function<void(SpaceSpec&)>& set) {
+    SpaceSpec spec;
+    spec.space = space;
+    set(spec);
+    return error_of([&] { require_applicable_settings(spec); });
+  };
+  const std::string outer =
+      refused("hypercone", [](SpaceSpec& s) { s.outer_surface = "cube.off"; });
+  EXPECT_NE(outer.find("space 'hypercone' does not take outer (it takes domain, max_volume"),
+            std::string::npos)
+      << outer;
+  EXPECT_NE(outer.find("parameters k"), std::string::npos) << outer;
+  EXPECT_NE(refused("hypercone", [](SpaceSpec& s) { s.steps = 3; }).find("does not take steps"),
+            std::string::npos);
+  EXPECT_NE(refused("hypercone",
+                    [](SpaceSpec& s) {
+                      s.map_expressions = {"x", "y", "z", "0"};
+                    })
+                .find("does not take map"),
+            std::string::npos);
+  EXPECT_NE(refused("blackhole-extruded", [](SpaceSpec& s) { s.resolution.max_volume = 1; })
+                .find("does not take max_volume"),
+            std::string::npos);
+  EXPECT_NE(refused("blackhole-extruded", [](SpaceSpec& s) { s.resolution.tolerance = 0.1; })
+                .find("does not take tolerance"),
+            std::string::npos);
+  EXPECT_NE(refused("flat", [](SpaceSpec& s) { s.w_expression = "x"; }).find("does not take w"),
+            std::string::npos);
+  // What a space takes passes, and so does every shipped spec file.
+  EXPECT_EQ(refused("expr", [](SpaceSpec& s) { s.w_expression = "x"; }), "no error");
+  for (const SpaceInfo& info : list_spaces()) {
+    SCOPED_TRACE(info.name);
+    EXPECT_FALSE(info.settings.empty());
+    const SpaceSpec spec = parse_spec_file(spec_path(info.name));
+    EXPECT_EQ(error_of([&] { require_applicable_settings(spec); }), "no error");
+  }
+  // A spec file names itself.
+  const std::string file = error_of(
+      [] { parse_spec_text("space = \"hypercone\"\n[extrusion]\nsteps = 4\n", "cone.toml"); });
+  EXPECT_NE(file.find("cone.toml: space 'hypercone' does not take steps"), std::string::npos)
+      << file;
 }
 
 }  // namespace

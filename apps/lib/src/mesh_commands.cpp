@@ -1,8 +1,12 @@
 // The spacemesh subcommands: generate, check and info.
 #include "spacemesh/app/mesh_commands.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
+#include <functional>
+#include <iostream>
 #include <ostream>
 #include <sstream>
 
@@ -19,6 +23,28 @@
 #include "spacemesh/util/timing.h"
 
 namespace spacemesh::app {
+
+namespace {
+
+// Prints TetGen's refinement progress: one line rewritten in place when `log` is a terminal,
+// plain lines otherwise (a log file or a pipe gets no carriage returns).
+std::function<void(const RefinementProgress&)> refinement_printer(std::ostream& log,
+                                                                  bool terminal) {
+  return [&log, terminal](const RefinementProgress& p) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "spacemesh: refining: %s%.0f tets, %.0f tets/s, %.1f s (the memory bound %s "
+                  "allows about %.0f tets)",
+                  p.done ? "" : "about ", p.tets, p.tets_per_second, p.seconds,
+                  format_bytes(static_cast<double>(p.memory_limit)).c_str(), p.max_tets);
+    if (terminal)
+      log << "\r" << line << "\033[K" << (p.done ? "\n" : "") << std::flush;
+    else
+      log << line << std::endl;
+  };
+}
+
+}  // namespace
 
 void run_generate(const GenerateCommand& command, std::ostream& out, std::ostream& log) {
   SpaceSpec spec = command.spec;
@@ -40,12 +66,20 @@ void run_generate(const GenerateCommand& command, std::ostream& out, std::ostrea
   if (!command.max_memory.empty())
     options.max_memory_bytes = parse_memory_size(command.max_memory, "--max-memory");
   options.progress = [&log](const std::string& m) { log << "spacemesh: " << m << std::endl; };
+  // The log is stderr in the app; a terminal there gets one updating line.
+  options.refinement_progress =
+      refinement_printer(log, &log == &std::cerr && isatty(STDERR_FILENO));
   const GenerateResult result = generate_space(spec, options, read_surface);
-  log << result.checks.summary();
+  // --quiet keeps the table only when it explains a refusal.
+  if (!command.quiet || !result.checks.passed()) log << result.checks.summary();
   if (!result.checks.passed() && !command.no_check)
     throw Error(command.output +
                 ": not written, the mesh fails its checks (use --no-check to force)");
   const auto write_start = std::chrono::steady_clock::now();
+  // Writing a large mesh takes seconds (about 2 s per 100k tets with --bases); say so first.
+  if (!command.quiet && result.mesh.tets.size() >= 100000)
+    log << "spacemesh: writing " << command.output << " (" << result.mesh.tets.size() << " tets)"
+        << std::endl;
   // Packed before anything is written, so a mesh the tracer cannot use leaves no .vtu either.
   const PackedMesh packed = command.bases_output.empty() ? PackedMesh{} : pack_bases(result.mesh);
   write_vtu(result.mesh, command.output, {command.compress, true});

@@ -1,6 +1,7 @@
 #include "spacemesh/app/spacemesh_cli.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <ostream>
@@ -9,6 +10,7 @@
 #include "spacemesh/app/exit_codes.h"
 #include "spacemesh/app/mesh_commands.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/util/limits.h"
 
 namespace spacemesh::app {
@@ -29,6 +31,55 @@ constexpr const char* kParameterShortcuts[][3] = {{"--rs", "rs", "Schwarzschild 
                                                   {"--r-in", "r_in", "inner radius"},
                                                   {"--r-out", "r_out", "outer radius"},
                                                   {"--k", "k", "hypercone slope"}};
+
+// Generate's flags for spec settings, by the setting's key (SpaceInfo::settings).
+constexpr const char* kSettingFlags[][2] = {{"--domain", "domain"},
+                                            {"--w", "w"},
+                                            {"--map", "map"},
+                                            {"--outer", "outer"},
+                                            {"--inner", "inner"},
+                                            {"--max-volume", "max_volume"},
+                                            {"--quality", "quality"},
+                                            {"--min-dihedral", "min_dihedral"},
+                                            {"--max-edge", "max_edge"},
+                                            {"--tolerance", "tolerance"},
+                                            {"--sphere-subdivisions", "sphere_subdivisions"},
+                                            {"--steps", "steps"},
+                                            {"--spacing", "spacing"},
+                                            {"--subdivisions", "subdivisions"}};
+
+// What the space takes, in flags: its settings' flags and its parameters.
+std::string flags_taken(const SpaceInfo& info) {
+  std::string list;
+  for (const auto& [flag, key] : kSettingFlags)
+    if (std::find(info.settings.begin(), info.settings.end(), key) != info.settings.end())
+      list += (list.empty() ? "" : ", ") + std::string(flag);
+  for (const ParameterInfo& p : info.parameters) {
+    std::string flag = "--param " + p.name + "=V";
+    for (const auto& [option, name, meaning] : kParameterShortcuts)
+      if (p.name == name) flag = option;
+    list += (list.empty() ? "" : ", ") + flag;
+  }
+  if (info.name == "expr" || info.name == "surfaces") list += ", --param NAME=V";
+  return list;
+}
+
+// A flag the chosen space would ignore is a usage error that says what the space takes; a space
+// named on the command line must be the spec file's.
+void require_applicable_flags(const CLI::App& generate, const GenerateCommand& g) {
+  if (g.has_spec_file && !g.space_name.empty() && g.space_name != g.spec.space)
+    throw Error("the space '" + g.space_name + "' is not the spec file's space '" + g.spec.space +
+                    "'; name one space (leave out the name to use the spec file's)",
+                ErrorKind::kUsage);
+  const std::string space = g.space_name.empty() ? g.spec.space : g.space_name;
+  const SpaceInfo& info = space_info(space);
+  for (const auto& [flag, key] : kSettingFlags)
+    if (generate.count(flag) > 0 &&
+        std::find(info.settings.begin(), info.settings.end(), key) == info.settings.end())
+      throw Error(std::string(flag) + " does not apply to space '" + space + "' (it takes " +
+                      flags_taken(info) + ")",
+                  ErrorKind::kUsage);
+}
 
 struct SpacemeshCommands {
   GenerateCommand generate;
@@ -137,6 +188,7 @@ int SpacemeshCli::run(std::ostream& out, std::ostream& log) {
     }
     for (const auto& [option, name, meaning] : kParameterShortcuts)
       if (apps.generate->count(option)) g.shortcuts[name] = commands.shortcut_values[name];
+    if (!g.space_name.empty() || g.has_spec_file) require_applicable_flags(*apps.generate, g);
     run_generate(g, out, log);
     return kExitOk;
   }

@@ -77,6 +77,10 @@ struct SpaceInfo {
   bool extrusion_recipe = false;  // built by extrusion (meshing/extrude.h) rather than TetGen
   FidelityDefaults fidelity = {};
   std::optional<ViewPoint> view = {};
+  // The spec settings the space takes, by their spec-file key (domain, w, map, outer, inner, the
+  // resolution keys, steps, spacing, subdivisions); parameters are listed above. A spec that sets
+  // any other is refused (spec_settings_given, require_applicable_settings).
+  std::vector<std::string> settings = {};
 };
 
 const std::vector<SpaceInfo>& list_spaces();
@@ -91,14 +95,34 @@ std::vector<std::string> spaces_with_radial_reference();
 std::map<std::string, double> parameter_values(const std::string& space,
                                                const std::map<std::string, double>& given = {});
 
+// The settings (spec-file keys, as in SpaceInfo::settings) that `spec` gives a value: strings and
+// lists that are not empty, bounds that are set, quality and min_dihedral that differ from their
+// defaults.
+std::vector<std::string> spec_settings_given(const SpaceSpec& spec);
+// Throws Error, naming the space, the setting and the settings the space takes, when the spec
+// gives a setting that its space does not take (they would be silently ignored).
+void require_applicable_settings(const SpaceSpec& spec);
+
 // Sets one parameter from "NAME=VALUE" (VALUE a finite number). A missing NAME or '=' is a usage
 // error, a VALUE that is not a finite number invalid input; both name `option` and the text.
 void set_parameter(SpaceSpec& spec, const std::string& name_equals_value,
                    const std::string& option);
 
+// Where a long TetGen refinement stands: reported about once a second while it runs (only for
+// max_edge/tolerance refinement, whose hook sees TetGen's progress), and once when it ends.
+struct RefinementProgress {
+  double tets = 0;      // tets so far (estimated from TetGen's memory growth while it runs)
+  double max_tets = 0;  // the most tets the memory bound allows
+  uint64_t memory_limit = 0;
+  double seconds = 0;          // since this TetGen call began
+  double tets_per_second = 0;  // over that time
+  bool done = false;           // the last report of this TetGen call
+};
+
 struct GenerateOptions {
   bool quiet = false;
   std::function<void(const std::string&)> progress;  // called with one-line progress messages
+  std::function<void(const RefinementProgress&)> refinement_progress;  // optional
   bool run_checks = true;
   CheckOptions check_options;
   // Generation is refused, before TetGen or an extrusion runs, when the mesh's memory estimate
