@@ -437,6 +437,11 @@ SpaceMesh read_vtu(const std::string& path) {
       if (!std::isfinite(c))
         throw Error(path + ": \"embedding\" of point " + std::to_string(i) + " is not finite");
   }
+  // The viewers' copy of w is kept as read, so that the checks can compare it with the embedding.
+  if (vtkDataArray* w = grid->GetPointData()->GetArray("w")) {
+    mesh.stored_w.resize(static_cast<size_t>(w->GetNumberOfTuples()));
+    for (vtkIdType i = 0; i < w->GetNumberOfTuples(); ++i) mesh.stored_w[i] = w->GetComponent(i, 0);
+  }
   std::vector<double> values;
   read_smooth_array(grid, path, "normal", 4, values);
   mesh.vertex_normals.resize(values.size() / 4);

@@ -17,7 +17,10 @@
 
 #include "cgal_adapter.h"
 #include "face_key.h"
+#include "spacemesh/meshing/embedding.h"
 #include "spacemesh/meshing/smooth_data.h"
+#include "spacemesh/meshing/spaces.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/util/parallel.h"
 
 namespace spacemesh {
@@ -362,6 +365,83 @@ CheckResult check_finite(const SpaceMesh& m, const CheckOptions& o) {
                              [](double x) { return std::isfinite(x); });
     if (!ok) rec.add(static_cast<int64_t>(v));
   }
+  return r;
+}
+
+// The tolerance of the embedding checks, relative to 1 + |X|: far above the rounding of one
+// evaluation of the map, far below any edit that changes a coordinate's digits.
+constexpr double kEmbeddingTolerance = 1e-9;
+
+bool close(double a, double b) {
+  return std::abs(a - b) <= kEmbeddingTolerance * (1 + std::abs(b));
+}
+
+CheckResult check_w_array(const SpaceMesh& m, const CheckOptions& o) {
+  CheckResult r =
+      make("w_array", "the file's w point array equals the embedding's w (within 1e-9)", "vertex");
+  if (m.stored_w.empty()) {
+    r.applicable = false;
+    r.note = "no w array";
+    return r;
+  }
+  if (m.stored_w.size() != m.embedding.size()) {
+    r.note = "w has " + std::to_string(m.stored_w.size()) + " values for " +
+             std::to_string(m.embedding.size()) + " points";
+    ++r.violations;
+    return r;
+  }
+  Recorder rec{r, o.max_offenders};
+  for (size_t v = 0; v < m.embedding.size(); ++v)
+    if (!close(m.stored_w[v], m.embedding[v][3])) rec.add(static_cast<int64_t>(v));
+  return r;
+}
+
+// Every vertex's R^4 position is the space's embedding of its chart point, when the mesh
+// carries its spec and the space has a closed-form embedding (TetGen spaces; extrusion recipes
+// place their vertices by modelling steps instead).
+CheckResult check_embedding_matches_space(const SpaceMesh& m, const CheckOptions& o) {
+  CheckResult r =
+      make("embedding_matches_space",
+           "every vertex's R^4 position is the space's embedding of its chart point (within 1e-9 "
+           "(1 + |X|) per coordinate)",
+           "vertex");
+  if (m.metadata.spec_toml.empty()) {
+    r.applicable = false;
+    r.note = "no spec stored";
+    return r;
+  }
+  Embedding embedding;
+  try {
+    const SpaceSpec spec = parse_spec_text(m.metadata.spec_toml, "the stored spec");
+    if (space_info(spec.space).extrusion_recipe) {
+      r.applicable = false;
+      r.note = spec.space + " is an extrusion recipe, without a closed-form embedding";
+      return r;
+    }
+    embedding = space_embedding(spec);
+  } catch (const Error& e) {
+    r.note = std::string("the stored spec cannot be used: ") + e.what();
+    ++r.violations;
+    return r;
+  }
+  Recorder rec{r, o.max_offenders};
+  double worst = 0;
+  for (size_t v = 0; v < m.chart.size() && v < m.embedding.size(); ++v) {
+    Vec4 expected{};
+    bool ok = true;
+    try {
+      expected = embedding.map(m.chart[v]);
+    } catch (const Error&) {
+      ok = false;
+    }
+    for (int c = 0; c < 4 && ok; ++c) {
+      ok = close(m.embedding[v][c], expected[c]);
+      if (std::isfinite(expected[c]))
+        worst = std::max(worst, std::abs(m.embedding[v][c] - expected[c]));
+    }
+    if (!ok) rec.add(static_cast<int64_t>(v));
+  }
+  if (r.violations) r.note = "largest difference " + std::to_string(worst);
   return r;
 }
 
@@ -735,6 +815,8 @@ CheckReport check_mesh(const SpaceMesh& mesh, const CheckOptions& options) {
   CheckReport report;
   report.results.push_back(check_indices(mesh, options));
   report.results.push_back(check_finite(mesh, options));
+  report.results.push_back(check_w_array(mesh, options));
+  report.results.push_back(check_embedding_matches_space(mesh, options));
   if (report.results[0].passed()) {
     const TetScan tets = scan_tets(mesh);
     const VertexScan vertices = scan_vertices(mesh, options.max_offenders);

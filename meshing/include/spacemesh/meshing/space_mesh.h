@@ -50,6 +50,9 @@ struct SpaceMesh {
   // Geometry, one entry per vertex.
   std::vector<Vec3> chart;      // coordinates in the chart that was tetrahedralized
   std::vector<Vec4> embedding;  // position in R^4
+  // The separate `w` point array of a file read back (a copy of embedding[v][3] for viewers);
+  // empty for meshes built in memory. The checks compare the two.
+  std::vector<double> stored_w;
   // The smooth space at each vertex, where its definition gives it (empty otherwise): the unit
   // normal of the embedded hypersurface in R^4 and the embedding's Jacobian (the R^4 images of
   // the chart axes x, y, z). Smooth geodesics and the smooth launch use them.
