@@ -9,7 +9,10 @@ add_library(spacemesh_app_mesh lib/src/exit_codes.cpp lib/src/mesh_commands.cpp
 target_include_directories(spacemesh_app_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)
 target_link_libraries(spacemesh_app_mesh
   PUBLIC spacemesh::io spacemesh::meshing spacemesh::util
-  PRIVATE spacemesh_warnings CLI11::CLI11)
+  PRIVATE spacemesh_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+# For --version.
+set_source_files_properties(lib/src/spacemesh_cli.cpp PROPERTIES COMPILE_DEFINITIONS
+                            SPACEMESH_VERSION="${PROJECT_VERSION}")
 
 # What spacetrace adds: the tracer and the bench.
 add_library(spacemesh_app lib/src/options.cpp lib/src/trace_commands.cpp

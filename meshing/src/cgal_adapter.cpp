@@ -102,7 +102,21 @@ SurfaceReport check_surface(const TriangleSurface& surface) {
           std::minmax(surface.faces[f][k], surface.faces[f][(k + 1) % 3]);
       edge_faces[e].push_back(static_cast<int32_t>(f));
     }
+  // Whether face f runs along edge (a, b) from a to b.
+  auto runs_forward = [&](int32_t f, int32_t a, int32_t b) {
+    const Tri& t = surface.faces[f];
+    for (int k = 0; k < 3; ++k)
+      if (t[k] == a && t[(k + 1) % 3] == b) return true;
+    return false;
+  };
+  std::map<int32_t, int> misoriented_count;
   for (const auto& [edge, faces] : edge_faces) {
+    if (faces.size() == 2 && runs_forward(faces[0], edge.first, edge.second) ==
+                                 runs_forward(faces[1], edge.first, edge.second)) {
+      report.consistently_oriented = false;
+      ++misoriented_count[faces[0]];
+      ++misoriented_count[faces[1]];
+    }
     if (faces.size() == 1) {
       report.closed = false;
       report.border_faces.push_back(faces[0]);
@@ -117,9 +131,14 @@ SurfaceReport check_surface(const TriangleSurface& surface) {
   };
   unique_sorted(report.border_faces);
   unique_sorted(report.non_manifold_faces);
+  for (const auto& [face, count] : misoriented_count) report.misoriented_faces.push_back(face);
+  std::stable_sort(
+      report.misoriented_faces.begin(), report.misoriented_faces.end(),
+      [&](int32_t a, int32_t b) { return misoriented_count.at(a) > misoriented_count.at(b); });
+  if (!report.consistently_oriented) return report;
   Mesh mesh;
   if (!build_mesh(surface, mesh)) {
-    // Not an oriented manifold soup: non-manifold vertices or inconsistent orientation.
+    // Consistently oriented, so CGAL refused a non-manifold vertex (two fans meeting at a point).
     report.manifold = false;
     return report;
   }
@@ -153,11 +172,19 @@ std::string SurfaceReport::describe() const {
     }
     s << ". ";
   }
+  if (!consistently_oriented) {
+    s << "the surface is inconsistently oriented: neighbouring faces traverse a shared edge the "
+         "same way; faces (the most often involved, a flipped one, first): ";
+    list(misoriented_faces);
+    s << ". ";
+  }
   if (!manifold) {
-    s << "the surface is non-manifold or inconsistently oriented";
+    s << "the surface is non-manifold";
     if (!non_manifold_faces.empty()) {
       s << "; faces on edges shared by more than two faces: ";
       list(non_manifold_faces);
+    } else {
+      s << " (faces meeting only at a vertex)";
     }
     s << ". ";
   }

@@ -72,6 +72,27 @@ cli_test(space_differs_from_spec 2
              -o ${W}/na.vtu
          OUTPUT "the space 'blackhole' is not the spec file's space 'wormhole'" ABSENT ${W}/na.vtu)
 
+# Help, version and quiet (issue 12, items 13 and 14).
+cli_test(help_subcommand 0 CMD ${SM} help OUTPUT "Subcommands:.*generate.*check.*info")
+cli_test(help_of_generate 0 CMD ${SM} help generate OUTPUT "--max-edge.*Spaces:.*blackhole")
+cli_test(help_unknown_topic 2 CMD ${SM} help bogus OUTPUT "unknown subcommand 'bogus'")
+cli_test(version 0 CMD ${SM} --version OUTPUT "spacemesh [0-9]+\\.[0-9]+\\.[0-9]+")
+cli_test(generate_help_defaults 0 CMD ${SM} generate --help
+         OUTPUT "--quality FLOAT=1.5.*--min-dihedral FLOAT=10.*--sphere-subdivisions INT +icosphere level")
+add_test(NAME cli.check_help_without_spaces
+         COMMAND ${CMAKE_COMMAND} -DCMD=${SM}|check|--help -DRC=0 -DABSENT_TEXT=Spaces:
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_absent_text.cmake)
+add_test(NAME cli.info_help_without_spaces
+         COMMAND ${CMAKE_COMMAND} -DCMD=${SM}|info|--help -DRC=0 -DABSENT_TEXT=Spaces:
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_absent_text.cmake)
+add_test(NAME cli.generate_quiet_prints_no_table
+         COMMAND ${CMAKE_COMMAND} -DCMD=${SM}|generate|flat|--quiet|-o|${W}/quiet.vtu -DRC=0
+                 "-DABSENT_TEXT=tet_indices" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_absent_text.cmake)
+set_tests_properties(cli.check_help_without_spaces cli.info_help_without_spaces
+                     cli.generate_quiet_prints_no_table PROPERTIES LABELS cli)
+cli_test(check_json_unreadable 1 CMD ${SM} check ${W}/no_such_mesh.vtu --json
+         OUTPUT "\"error\": \"[^\"]*no_such_mesh.vtu: no such file" JSON_PASSED OFF)
+
 # The app library's option parsing, flag naming and exit-code policy, without a process.
 add_executable(app_options_test app_options_test.cpp)
 target_link_libraries(app_options_test PRIVATE spacemesh::app spacemesh_warnings GTest::gtest_main)

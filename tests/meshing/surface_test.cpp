@@ -48,6 +48,32 @@ TEST(Surfaces, OpenSurfaceNamesBorderFaces) {
   EXPECT_NE(r.describe().find("open"), std::string::npos);
 }
 
+// An open cube with one flipped face is open and inconsistently oriented, not "non-manifold"
+// (issue 12, item 13), and the flipped face leads the list.
+TEST(Surfaces, FlippedFaceIsReportedAsInconsistentlyOriented) {
+  TriangleSurface s = make_box_surface({0, 0, 0}, {1, 1, 1}, 1);
+  s.faces.erase(s.faces.begin() + 4);
+  std::swap(s.faces[7][1], s.faces[7][2]);
+  const SurfaceReport r = check_surface(s);
+  EXPECT_FALSE(r.closed);
+  EXPECT_TRUE(r.manifold);
+  EXPECT_FALSE(r.consistently_oriented);
+  ASSERT_FALSE(r.misoriented_faces.empty());
+  EXPECT_EQ(r.misoriented_faces[0], 7);
+  const std::string text = r.describe();
+  EXPECT_NE(text.find("open"), std::string::npos) << text;
+  EXPECT_NE(text.find("inconsistently oriented"), std::string::npos) << text;
+  EXPECT_EQ(text.find("non-manifold"), std::string::npos) << text;
+  // Closed, with the flip alone, the same.
+  TriangleSurface closed = make_box_surface({0, 0, 0}, {1, 1, 1}, 1);
+  std::swap(closed.faces[3][0], closed.faces[3][1]);
+  const SurfaceReport c = check_surface(closed);
+  EXPECT_TRUE(c.closed);
+  EXPECT_FALSE(c.ok());
+  EXPECT_EQ(c.misoriented_faces.at(0), 3);
+  EXPECT_EQ(c.describe().find("non-manifold"), std::string::npos) << c.describe();
+}
+
 TEST(Surfaces, SelfIntersectionNamesFacePairs) {
   TriangleSurface a = make_box_surface({0, 0, 0}, {1, 1, 1}, 1);
   const TriangleSurface b = make_box_surface({0.5, 0.5, 0.5}, {1.5, 1.5, 1.5}, 1);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <functional>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 
@@ -97,7 +98,20 @@ void run_generate(const GenerateCommand& command, std::ostream& out, std::ostrea
 }
 
 bool run_check(const std::string& mesh_path, bool json, std::ostream& out) {
-  const SpaceMesh mesh = read_vtu(mesh_path);
+  SpaceMesh mesh;
+  try {
+    mesh = read_vtu(mesh_path);
+  } catch (const Error& e) {
+    // A reader of --json gets JSON for every outcome; the message also goes to stderr.
+    if (json) {
+      nlohmann::json j;
+      j["file"] = mesh_path;
+      j["passed"] = false;
+      j["error"] = e.what();
+      out << j.dump(2) << "\n" << std::flush;
+    }
+    throw;
+  }
   const CheckReport report = check_mesh(mesh);
   out << (json ? check_report_json(report, mesh_path) + "\n" : report.summary());
   return report.passed();

@@ -86,6 +86,7 @@ struct SpacemeshCommands {
   std::map<std::string, double> shortcut_values;  // every --rs, --r-in, ... (given or not)
   std::string spec_file;
   std::string mesh;  // check and info
+  std::string help_topic;
   bool json = false;
 };
 
@@ -93,6 +94,7 @@ struct SpacemeshApps {
   CLI::App* generate = nullptr;
   CLI::App* check = nullptr;
   CLI::App* info = nullptr;
+  CLI::App* help = nullptr;
 };
 
 // Declares the subcommands on `app`, writing what is given into `commands`.
@@ -100,12 +102,14 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
   app.description(
       "spacemesh: build piecewise-linear space-meshes of curved 3D spaces embedded in R^4");
   app.require_subcommand(1);
-  app.footer(spaces_help_text());
+  app.set_version_flag("--version", std::string("spacemesh ") + SPACEMESH_VERSION);
   SpacemeshApps apps;
   GenerateCommand& g = commands.generate;
   SpaceSpec& spec = g.spec;
   CLI::App* gen = apps.generate =
       app.add_subcommand("generate", "generate a space-mesh and write it as .vtu");
+  // The space list belongs to generate only: check and info read meshes.
+  gen->footer(spaces_help_text());
   gen->add_option("space", g.space_name, "space name (see below); optional with --spec");
   gen->add_option("--spec", commands.spec_file, "TOML space file (data/spaces/*.toml)");
   gen->add_option("--domain", spec.domain, "box:X0,Y0,Z0,X1,Y1,Z1 | ball:R | shell:R0,R1");
@@ -117,19 +121,30 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
   gen->add_option("--map", g.map_text, "expr: full map \"X;Y;Z;W\" of four expressions");
   gen->add_option("--outer", spec.outer_surface, "surfaces: outer boundary (OFF/OBJ/STL/PLY)");
   gen->add_option("--inner", spec.inner_surfaces, "surfaces: a hole's boundary (repeatable)");
-  gen->add_option("--max-volume", spec.resolution.max_volume, "TetGen max tet volume (chart)")
+  // The resolution bounds have no single default: without any of --max-volume, --max-edge and
+  // --tolerance each space uses its own (README, "Resolution").
+  const std::string per_space =
+      " (default: the space's own when none of --max-volume, --max-edge, "
+      "--tolerance is given; see README)";
+  gen->add_option("--max-volume", spec.resolution.max_volume,
+                  "TetGen max tet volume, in the chart" + per_space)
       ->check(kPositive);
-  gen->add_option("--quality", spec.resolution.quality, "TetGen radius-edge bound (0 = off)");
+  gen->add_option("--quality", spec.resolution.quality, "TetGen radius-edge bound (0 = off)")
+      ->capture_default_str();
   gen->add_option("--min-dihedral", spec.resolution.min_dihedral,
-                  "TetGen minimum dihedral angle, degrees (against slivers)");
-  gen->add_option("--max-edge", spec.resolution.max_edge, "max tet edge length, in R^4")
+                  "TetGen minimum dihedral angle, degrees (against slivers)")
+      ->capture_default_str();
+  gen->add_option("--max-edge", spec.resolution.max_edge, "max tet edge length, in R^4" + per_space)
       ->check(kPositive);
   gen->add_option("--tolerance", spec.resolution.tolerance,
-                  "refine until |embedding - linear interpolation| <= E inside every tet")
+                  "refine until every tet's linear interpolation is within E of the space, along "
+                  "its normal in R^4" +
+                      per_space)
       ->check(kPositive);
   gen->add_option("--sphere-subdivisions", spec.resolution.sphere_subdivisions,
-                  "icosphere level of spherical boundaries")
-      ->check(CLI::Range(0, 8));
+                  "icosphere level (0-8; level L has 20 4^L triangles) of spherical chart "
+                  "boundaries (default: from --max-edge or --max-volume, else 3)")
+      ->check(CLI::Range(0, 8).description(""));
   gen->add_option("--max-memory", g.max_memory,
                   "refuse meshes estimated to need more memory than SIZE (512M, 4G; default: $" +
                       std::string(kMaxMemoryVariable) + " or half the RAM)");
@@ -149,6 +164,10 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
   apps.info = app.add_subcommand("info", "counts, bounding boxes, quality and boundaries");
   apps.info->add_option("mesh", commands.mesh, "mesh .vtu")->required();
   apps.info->add_flag("--json", commands.json, "print as JSON");
+  apps.help = app.add_subcommand("help", "print this help, or a subcommand's (help generate)");
+  apps.help->add_option("subcommand", commands.help_topic, "generate, check or info");
+  // Set last: subcommands copy their parent's footer when they are added.
+  app.footer("The spaces and their parameters: spacemesh help generate");
   return apps;
 }
 
@@ -191,6 +210,22 @@ int SpacemeshCli::run(std::ostream& out, std::ostream& log) {
     if (!g.space_name.empty() || g.has_spec_file) require_applicable_flags(*apps.generate, g);
     run_generate(g, out, log);
     return kExitOk;
+  }
+  if (apps.help->parsed()) {
+    const std::string& topic = commands.help_topic;
+    if (topic.empty()) {
+      // App::help() would show the parsed subcommand's help, which is help's own.
+      CLI::App& app = parser_->app;
+      out << app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal);
+      return kExitOk;
+    }
+    for (CLI::App* sub : {apps.generate, apps.check, apps.info})
+      if (sub->get_name() == topic) {
+        out << sub->help(parser_->app.get_name());
+        return kExitOk;
+      }
+    throw Error("help: unknown subcommand '" + topic + "' (generate, check, info)",
+                ErrorKind::kUsage);
   }
   if (apps.check->parsed())
     return run_check(commands.mesh, commands.json, out) ? kExitOk : kExitInvalidInput;

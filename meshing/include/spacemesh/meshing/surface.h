@@ -19,10 +19,16 @@ struct SurfaceReport {
   bool closed = true;
   bool manifold = true;
   bool self_intersecting = false;
-  std::vector<int32_t> border_faces;        // faces with an edge that has no partner
+  bool consistently_oriented = true;  // every edge of two faces is traversed once each way
+  std::vector<int32_t> border_faces;  // faces with an edge that has no partner
+  // Faces on an edge that both its faces traverse the same way; a single flipped face appears
+  // once per edge it shares, so it leads the list.
+  std::vector<int32_t> misoriented_faces;
   std::vector<int32_t> non_manifold_faces;  // faces on an edge shared by more than two faces
   std::vector<std::pair<int32_t, int32_t>> intersecting_pairs;
-  bool ok() const { return closed && manifold && !self_intersecting && !empty; }
+  bool ok() const {
+    return closed && manifold && consistently_oriented && !self_intersecting && !empty;
+  }
   bool empty = false;
   std::string describe() const;  // one paragraph naming the offenders
 };

@@ -1,0 +1,12 @@
+# Runs CMD (arguments joined by |), checks its exit code (RC) and that ABSENT_TEXT (plain text)
+# appears nowhere in stdout+stderr.
+string(REPLACE "|" ";" CMD "${CMD}")
+execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(all "${out}${err}")
+if(NOT rc STREQUAL RC)
+  message(FATAL_ERROR "expected exit code ${RC}, got ${rc}\n--- output ---\n${all}")
+endif()
+string(FIND "${all}" "${ABSENT_TEXT}" at)
+if(NOT at EQUAL -1)
+  message(FATAL_ERROR "'${ABSENT_TEXT}' must not appear\n--- output ---\n${all}")
+endif()
