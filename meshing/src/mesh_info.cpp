@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "spacemesh/meshing/quality.h"
 
@@ -60,6 +61,22 @@ MeshInfo mesh_info(const SpaceMesh& mesh) {
     info.boundaries[f.boundary_id].area += embedding_area(mesh, f);
   }
   return info;
+}
+
+std::string r4_quality_warning(const MeshInfo& info) {
+  if (info.tets == 0) return "";
+  const bool dihedral = info.worst_min_dihedral_deg < kPoorR4MinDihedralDeg;
+  const bool radius_edge = info.worst_radius_edge > kPoorR4RadiusEdge;
+  if (!dihedral && !radius_edge) return "";
+  std::ostringstream s;
+  s.precision(3);
+  s << "poor tet quality in R^4: worst minimum dihedral " << info.worst_min_dihedral_deg
+    << " deg (warned below " << kPoorR4MinDihedralDeg << " deg), worst radius-edge ratio "
+    << info.worst_radius_edge << " (warned above " << kPoorR4RadiusEdge
+    << "); TetGen bounds quality in the chart only, so steep embeddings flatten tets in R^4 and "
+       "rays through them bend; a smaller max_edge (measured in R^4) or a gentler embedding "
+       "helps";
+  return s.str();
 }
 
 }  // namespace spacemesh

@@ -93,6 +93,13 @@ set_tests_properties(cli.check_help_without_spaces cli.info_help_without_spaces
 cli_test(check_json_unreadable 1 CMD ${SM} check ${W}/no_such_mesh.vtu --json
          OUTPUT "\"error\": \"[^\"]*no_such_mesh.vtu: no such file" JSON_PASSED OFF)
 
+# Poor R^4 quality is warned about by info (issue 12, item 12).
+cli_test(generate_steep_graph 0 CMD ${SM} generate expr --w "2*tanh(x/0.05)" --no-check --quiet
+         -o ${W}/steep.vtu OUTPUT "warning: poor tet quality in R\\^4")
+cli_test(info_warns_poor_quality 0 CMD ${SM} info ${W}/steep.vtu
+         OUTPUT "warning: poor tet quality in R\\^4: worst minimum dihedral [0-9.]+ deg \\(warned below 1 deg\\)")
+set_tests_properties(cli.info_warns_poor_quality PROPERTIES DEPENDS cli.generate_steep_graph)
+
 # The app library's option parsing, flag naming and exit-code policy, without a process.
 add_executable(app_options_test app_options_test.cpp)
 target_link_libraries(app_options_test PRIVATE spacemesh::app spacemesh_warnings GTest::gtest_main)

@@ -1,5 +1,6 @@
 add_executable(meshing_tests spaces_test.cpp checks_test.cpp spec_test.cpp surface_test.cpp
                tetgen_abort_test.cpp tetgen_budget_test.cpp embedding_checks_test.cpp
+               quality_warning_test.cpp
                locality_test.cpp
                space_registry_test.cpp)
 target_link_libraries(meshing_tests PRIVATE spacemesh::meshing spacemesh::io spacemesh_warnings

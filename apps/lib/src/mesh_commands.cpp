@@ -76,6 +76,9 @@ void run_generate(const GenerateCommand& command, std::ostream& out, std::ostrea
   if (!result.checks.passed() && !command.no_check)
     throw Error(command.output +
                 ": not written, the mesh fails its checks (use --no-check to force)");
+  // Poor R^4 quality is worth a word even under --quiet: the mesh is written, but rays bend.
+  const std::string warning = r4_quality_warning(mesh_info(result.mesh));
+  if (!warning.empty()) log << "spacemesh: warning: " << warning << std::endl;
   const auto write_start = std::chrono::steady_clock::now();
   // Writing a large mesh takes seconds (about 2 s per 100k tets with --bases); say so first.
   if (!command.quiet && result.mesh.tets.size() >= 100000)
@@ -120,8 +123,16 @@ bool run_check(const std::string& mesh_path, bool json, std::ostream& out) {
 void run_info(const std::string& mesh_path, bool json, std::ostream& out) {
   const SpaceMesh mesh = read_vtu(mesh_path);
   const MeshInfo summary = mesh_info(mesh);
-  out << (json ? mesh_info_json(summary, mesh.metadata) + "\n"
-               : mesh_info_text(summary, mesh.metadata));
+  const std::string warning = r4_quality_warning(summary);
+  if (json) {
+    nlohmann::json j = nlohmann::json::parse(mesh_info_json(summary, mesh.metadata));
+    j["warnings"] = nlohmann::json::array();
+    if (!warning.empty()) j["warnings"].push_back(warning);
+    out << j.dump(2) << "\n";
+  } else {
+    out << mesh_info_text(summary, mesh.metadata);
+    if (!warning.empty()) out << "warning: " << warning << "\n";
+  }
 }
 
 }  // namespace spacemesh::app

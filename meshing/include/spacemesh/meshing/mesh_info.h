@@ -34,4 +34,15 @@ struct MeshInfo {
 
 MeshInfo mesh_info(const SpaceMesh& mesh);
 
+// Below these, a mesh's R^4 tets are poor enough to bend rays visibly (a steep graph such as
+// w = 2 tanh(x/0.05) reaches 0.29 deg and 2296): TetGen bounds the tets' quality in the chart
+// only, and the lift to R^4 can flatten them. The built-in spaces' defaults stay above them
+// (the black hole's horizon tets, the worst, reach 2.6 deg and 12.6).
+inline constexpr double kPoorR4MinDihedralDeg = 1.0;
+inline constexpr double kPoorR4RadiusEdge = 50.0;
+
+// A one-line warning naming the worst R^4 quality and the thresholds it passes; empty when the
+// mesh is within both.
+std::string r4_quality_warning(const MeshInfo& info);
+
 }  // namespace spacemesh
