@@ -173,7 +173,9 @@ void wormhole_chart_space(const SpaceSpec& spec, const ParameterValues& values, 
   };
   s.chart +=
       " Mouth radii in the chart: rho_a = " + number(rho_a) + ", rho_b = " + number(rho_b) + ".";
-  if (!resolution_given(s.resolution)) s.resolution.max_edge = r_out / 8.0;
+  // Error-driven by default (SpaceInfo::default_resolution): small tets at the throat, where the
+  // space bends most, instead of a uniform edge that over-refines the flat mouths.
+  if (!resolution_given(s.resolution)) s.resolution.tolerance = 0.05 * rs;
 }
 
 void hypercone_chart_space(const SpaceSpec& spec, const ParameterValues& values, BuiltinSpace& s) {
@@ -199,7 +201,9 @@ void expression_chart_space(const SpaceSpec& spec, const ParameterValues&, Built
   s.domain = domain_or_default(spec);
   s.embedding = make_expression_embedding(e);
   plan_domain_spheres(s);
-  default_volume(s, 3000);
+  // Error-driven by default (SpaceInfo::default_resolution): a volume bound alone places no
+  // vertex near a bump's peak (a 0.5 high bump came out 0.454 high).
+  if (!resolution_given(s.resolution)) s.resolution.tolerance = 0.01;
 }
 
 void surfaces_chart_space(const SpaceSpec& spec, const ParameterValues&, BuiltinSpace& s) {

@@ -36,11 +36,13 @@ ExtrusionDefaults extrusion_defaults(int steps, const std::string& spacing, int 
 
 std::vector<SpaceDefinition> make_definitions() {
   std::vector<SpaceDefinition> all;
-  auto tetgen = [&](SpaceInfo info, std::vector<std::string> settings, ChartSpaceBuilder builder,
+  auto tetgen = [&](SpaceInfo info, std::vector<std::string> settings,
+                    std::string default_resolution, ChartSpaceBuilder builder,
                     bool free_parameters = false) {
     SpaceDefinition d;
     d.info = std::move(info);
     d.info.settings = std::move(settings);
+    d.info.default_resolution = std::move(default_resolution);
     d.chart_space = std::move(builder);
     d.free_parameters = free_parameters;
     all.push_back(std::move(d));
@@ -51,6 +53,9 @@ std::vector<SpaceDefinition> make_definitions() {
     d.info = std::move(info);
     d.info.extrusion_recipe = true;
     d.info.settings = {"steps", "spacing", "subdivisions"};
+    const ExtrusionResolution& r = defaults.resolution;
+    d.info.default_resolution = "steps = " + std::to_string(r.steps) + ", spacing = " + r.spacing +
+                                ", subdivisions = " + std::to_string(r.subdivisions);
     d.extrusion = std::move(defaults);
     d.extrude = std::move(builder);
     d.estimate_tets = std::move(estimate);
@@ -81,7 +86,7 @@ std::vector<SpaceDefinition> make_definitions() {
           {},
           "box:-1,-1,-1,1,1,1",
           {"outer"}},
-         flat_settings, flat_chart_space);
+         flat_settings, "max_volume = domain volume / 3000", flat_chart_space);
 
   SpaceInfo blackhole{
       "blackhole",
@@ -101,7 +106,7 @@ std::vector<SpaceDefinition> make_definitions() {
                         {0.1, 0.05, 0.03, 0.02, 0.015},
                         {10.0, 3.5, 1.8, 1.25}};
   blackhole.view = view_from(-8);
-  tetgen(blackhole, radial, blackhole_chart_space);
+  tetgen(blackhole, radial, "max_edge = r_out / 8", blackhole_chart_space);
 
   SpaceInfo wormhole{
       "wormhole",
@@ -116,7 +121,7 @@ std::vector<SpaceDefinition> make_definitions() {
       "",
       mouths};
   wormhole.view = view_from(-6);
-  tetgen(wormhole, radial, wormhole_chart_space);
+  tetgen(wormhole, radial, "tolerance = 0.05 rs", wormhole_chart_space);
 
   SpaceInfo hypercone{"hypercone",
                       "The hyper-cone w = k |p|: a cone over the 2-sphere, curved everywhere but "
@@ -127,7 +132,7 @@ std::vector<SpaceDefinition> make_definitions() {
                       outer_inner};
   hypercone.fidelity = {
       "hypercone", {0.45, 0.3, 0.2, 0.16}, {0.03, 0.01, 0.003, 0.001}, {0.6, 0.35, 0.25, 0.2}};
-  tetgen(hypercone, with_domain, hypercone_chart_space);
+  tetgen(hypercone, with_domain, "max_volume = domain volume / 4000", hypercone_chart_space);
 
   tetgen({"expr",
           "Any graph w = f(x, y, z, r; params) or full map to R^4 given as muparser "
@@ -136,7 +141,7 @@ std::vector<SpaceDefinition> make_definitions() {
           {},
           "box:-1,-1,-1,1,1,1",
           outer_inner},
-         expr_settings, expression_chart_space, /*free_parameters=*/true);
+         expr_settings, "tolerance = 0.01", expression_chart_space, /*free_parameters=*/true);
 
   tetgen({"surfaces",
           "The region bounded by an outer surface and optional inner surfaces (holes), read "
@@ -145,7 +150,8 @@ std::vector<SpaceDefinition> make_definitions() {
           {},
           "",
           {"outer", "inner_1", "..."}},
-         surfaces_settings, surfaces_chart_space, /*free_parameters=*/true);
+         surfaces_settings, "none: TetGen's quality mesh of the surfaces", surfaces_chart_space,
+         /*free_parameters=*/true);
 
   // -- Extrusion recipes: a generator, extrusions, clean-up, triangulation ---------------------
 
@@ -280,6 +286,9 @@ std::string spaces_help_text() {
     for (const ParameterInfo& p : info.parameters)
       s << "    --param " << p.name << "=" << p.default_value << "  " << p.meaning << "\n";
     if (!info.default_domain.empty()) s << "    default domain: " << info.default_domain << "\n";
+    if (!info.default_resolution.empty())
+      s << "    default resolution: " << info.default_resolution
+        << (info.extrusion_recipe ? "" : " (with quality 1.5, min_dihedral 10)") << "\n";
   }
   return s.str();
 }

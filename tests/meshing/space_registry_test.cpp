@@ -254,3 +254,44 @@ TEST(SpaceRegistry, SettingsASpaceDoesNotTakeAreRefused) {
 
 }  // namespace
 }  // namespace spacemesh
+
+namespace spacemesh {
+namespace {
+
+// One set of defaults (issue 12, item 10): every shipped spec file of a TetGen space resolves to
+// the resolution that the space uses when none is given, and the help states it.
+TEST(SpaceRegistry, ShippedSpecsUseTheBuiltInDefaultResolution) {
+  for (const SpaceInfo& info : list_spaces()) {
+    if (info.extrusion_recipe || info.name == "surfaces") continue;  // surfaces: no default yet
+    SCOPED_TRACE(info.name);
+    const SpaceSpec shipped = parse_spec_file(spec_path(info.name));
+    SpaceSpec plain;
+    plain.space = shipped.space;
+    plain.parameters = shipped.parameters;
+    plain.domain = shipped.domain;
+    plain.w_expression = shipped.w_expression;
+    GenerateOptions options;
+    options.quiet = true;
+    options.run_checks = false;
+    const MeshMetadata a = generate_space(shipped, options).mesh.metadata;
+    const SpaceMesh plain_mesh = generate_space(plain, options).mesh;
+    const MeshMetadata& b = plain_mesh.metadata;
+    if (info.name == "expr") {
+      // The shipped bump is 0.5 high; the default resolution must find its peak (it found 0.454).
+      double top = 0;
+      for (const Vec4& e : plain_mesh.embedding) top = std::max(top, e[3]);
+      EXPECT_NEAR(top, 0.5, 0.01);
+    }
+    for (const char* key : {"max_volume", "max_edge", "tolerance", "quality", "min_dihedral"}) {
+      const auto ia = a.options.find(key), ib = b.options.find(key);
+      EXPECT_EQ(ia == a.options.end() ? "" : ia->second, ib == b.options.end() ? "" : ib->second)
+          << key;
+    }
+    EXPECT_FALSE(info.default_resolution.empty());
+    EXPECT_NE(spaces_help_text().find("default resolution: " + info.default_resolution),
+              std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace spacemesh

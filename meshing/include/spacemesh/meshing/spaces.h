@@ -81,6 +81,9 @@ struct SpaceInfo {
   // resolution keys, steps, spacing, subdivisions); parameters are listed above. A spec that sets
   // any other is refused (spec_settings_given, require_applicable_settings).
   std::vector<std::string> settings = {};
+  // What the space uses when none of max_volume, max_edge and tolerance is given (its builder
+  // implements it; the shipped spec file gives the same or leaves it out), for --help and docs.
+  std::string default_resolution = {};
 };
 
 const std::vector<SpaceInfo>& list_spaces();
