@@ -207,6 +207,12 @@ bool tet_needs_refinement(const std::array<Vec3, 4>& corners, const Embedding& e
                           const Resolution& res) {
   Vec4 e[4];
   for (int k = 0; k < 4; ++k) e[k] = embedding.map(corners[k]);
+  // Where the embedding is singular (1/x at x = 0) no split can meet a bound: refinement would
+  // chase the singularity until the memory bound stops it. Such tets are left alone, and the
+  // lift names the vertex where the embedding is not finite.
+  for (const Vec4& p : e)
+    for (double c : p)
+      if (!std::isfinite(c)) return false;
   if (res.max_edge > 0) {
     for (int a = 0; a < 4; ++a)
       for (int b = a + 1; b < 4; ++b) {
@@ -215,8 +221,10 @@ bool tet_needs_refinement(const std::array<Vec3, 4>& corners, const Embedding& e
         if (sq > res.max_edge * res.max_edge) return true;
       }
   }
-  if (res.tolerance > 0 && !embedding.linear)
-    return sampled_deviation(corners, e, embedding, res.tolerance) > res.tolerance;
+  if (res.tolerance > 0 && !embedding.linear) {
+    const double deviation = sampled_deviation(corners, e, embedding, res.tolerance);
+    return std::isfinite(deviation) && deviation > res.tolerance;
+  }
   return false;
 }
 
