@@ -1,8 +1,13 @@
 // The spacemesh subcommands: generate, check and info.
 #include "spacemesh/app/mesh_commands.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
+#include <functional>
+#include <iostream>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 
@@ -19,6 +24,28 @@
 #include "spacemesh/util/timing.h"
 
 namespace spacemesh::app {
+
+namespace {
+
+// Prints TetGen's refinement progress: one line rewritten in place when `log` is a terminal,
+// plain lines otherwise (a log file or a pipe gets no carriage returns).
+std::function<void(const RefinementProgress&)> refinement_printer(std::ostream& log,
+                                                                  bool terminal) {
+  return [&log, terminal](const RefinementProgress& p) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "spacemesh: refining: %s%.0f tets, %.0f tets/s, %.1f s (the memory bound %s "
+                  "allows about %.0f tets)",
+                  p.done ? "" : "about ", p.tets, p.tets_per_second, p.seconds,
+                  format_bytes(static_cast<double>(p.memory_limit)).c_str(), p.max_tets);
+    if (terminal)
+      log << "\r" << line << "\033[K" << (p.done ? "\n" : "") << std::flush;
+    else
+      log << line << std::endl;
+  };
+}
+
+}  // namespace
 
 void run_generate(const GenerateCommand& command, std::ostream& out, std::ostream& log) {
   SpaceSpec spec = command.spec;
@@ -40,12 +67,23 @@ void run_generate(const GenerateCommand& command, std::ostream& out, std::ostrea
   if (!command.max_memory.empty())
     options.max_memory_bytes = parse_memory_size(command.max_memory, "--max-memory");
   options.progress = [&log](const std::string& m) { log << "spacemesh: " << m << std::endl; };
+  // The log is stderr in the app; a terminal there gets one updating line.
+  options.refinement_progress =
+      refinement_printer(log, &log == &std::cerr && isatty(STDERR_FILENO));
   const GenerateResult result = generate_space(spec, options, read_surface);
-  log << result.checks.summary();
+  // --quiet keeps the table only when it explains a refusal.
+  if (!command.quiet || !result.checks.passed()) log << result.checks.summary();
   if (!result.checks.passed() && !command.no_check)
     throw Error(command.output +
                 ": not written, the mesh fails its checks (use --no-check to force)");
+  // Poor R^4 quality is worth a word even under --quiet: the mesh is written, but rays bend.
+  const std::string warning = r4_quality_warning(mesh_info(result.mesh));
+  if (!warning.empty()) log << "spacemesh: warning: " << warning << std::endl;
   const auto write_start = std::chrono::steady_clock::now();
+  // Writing a large mesh takes seconds (about 2 s per 100k tets with --bases); say so first.
+  if (!command.quiet && result.mesh.tets.size() >= 100000)
+    log << "spacemesh: writing " << command.output << " (" << result.mesh.tets.size() << " tets)"
+        << std::endl;
   // Packed before anything is written, so a mesh the tracer cannot use leaves no .vtu either.
   const PackedMesh packed = command.bases_output.empty() ? PackedMesh{} : pack_bases(result.mesh);
   write_vtu(result.mesh, command.output, {command.compress, true});
@@ -63,7 +101,20 @@ void run_generate(const GenerateCommand& command, std::ostream& out, std::ostrea
 }
 
 bool run_check(const std::string& mesh_path, bool json, std::ostream& out) {
-  const SpaceMesh mesh = read_vtu(mesh_path);
+  SpaceMesh mesh;
+  try {
+    mesh = read_vtu(mesh_path);
+  } catch (const Error& e) {
+    // A reader of --json gets JSON for every outcome; the message also goes to stderr.
+    if (json) {
+      nlohmann::json j;
+      j["file"] = mesh_path;
+      j["passed"] = false;
+      j["error"] = e.what();
+      out << j.dump(2) << "\n" << std::flush;
+    }
+    throw;
+  }
   const CheckReport report = check_mesh(mesh);
   out << (json ? check_report_json(report, mesh_path) + "\n" : report.summary());
   return report.passed();
@@ -72,8 +123,16 @@ bool run_check(const std::string& mesh_path, bool json, std::ostream& out) {
 void run_info(const std::string& mesh_path, bool json, std::ostream& out) {
   const SpaceMesh mesh = read_vtu(mesh_path);
   const MeshInfo summary = mesh_info(mesh);
-  out << (json ? mesh_info_json(summary, mesh.metadata) + "\n"
-               : mesh_info_text(summary, mesh.metadata));
+  const std::string warning = r4_quality_warning(summary);
+  if (json) {
+    nlohmann::json j = nlohmann::json::parse(mesh_info_json(summary, mesh.metadata));
+    j["warnings"] = nlohmann::json::array();
+    if (!warning.empty()) j["warnings"].push_back(warning);
+    out << j.dump(2) << "\n";
+  } else {
+    out << mesh_info_text(summary, mesh.metadata);
+    if (!warning.empty()) out << "warning: " << warning << "\n";
+  }
 }
 
 }  // namespace spacemesh::app

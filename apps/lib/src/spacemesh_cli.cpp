@@ -1,6 +1,7 @@
 #include "spacemesh/app/spacemesh_cli.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <ostream>
@@ -9,6 +10,7 @@
 #include "spacemesh/app/exit_codes.h"
 #include "spacemesh/app/mesh_commands.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/util/limits.h"
 
 namespace spacemesh::app {
@@ -30,11 +32,61 @@ constexpr const char* kParameterShortcuts[][3] = {{"--rs", "rs", "Schwarzschild 
                                                   {"--r-out", "r_out", "outer radius"},
                                                   {"--k", "k", "hypercone slope"}};
 
+// Generate's flags for spec settings, by the setting's key (SpaceInfo::settings).
+constexpr const char* kSettingFlags[][2] = {{"--domain", "domain"},
+                                            {"--w", "w"},
+                                            {"--map", "map"},
+                                            {"--outer", "outer"},
+                                            {"--inner", "inner"},
+                                            {"--max-volume", "max_volume"},
+                                            {"--quality", "quality"},
+                                            {"--min-dihedral", "min_dihedral"},
+                                            {"--max-edge", "max_edge"},
+                                            {"--tolerance", "tolerance"},
+                                            {"--sphere-subdivisions", "sphere_subdivisions"},
+                                            {"--steps", "steps"},
+                                            {"--spacing", "spacing"},
+                                            {"--subdivisions", "subdivisions"}};
+
+// What the space takes, in flags: its settings' flags and its parameters.
+std::string flags_taken(const SpaceInfo& info) {
+  std::string list;
+  for (const auto& [flag, key] : kSettingFlags)
+    if (std::find(info.settings.begin(), info.settings.end(), key) != info.settings.end())
+      list += (list.empty() ? "" : ", ") + std::string(flag);
+  for (const ParameterInfo& p : info.parameters) {
+    std::string flag = "--param " + p.name + "=V";
+    for (const auto& [option, name, meaning] : kParameterShortcuts)
+      if (p.name == name) flag = option;
+    list += (list.empty() ? "" : ", ") + flag;
+  }
+  if (info.name == "expr" || info.name == "surfaces") list += ", --param NAME=V";
+  return list;
+}
+
+// A flag the chosen space would ignore is a usage error that says what the space takes; a space
+// named on the command line must be the spec file's.
+void require_applicable_flags(const CLI::App& generate, const GenerateCommand& g) {
+  if (g.has_spec_file && !g.space_name.empty() && g.space_name != g.spec.space)
+    throw Error("the space '" + g.space_name + "' is not the spec file's space '" + g.spec.space +
+                    "'; name one space (leave out the name to use the spec file's)",
+                ErrorKind::kUsage);
+  const std::string space = g.space_name.empty() ? g.spec.space : g.space_name;
+  const SpaceInfo& info = space_info(space);
+  for (const auto& [flag, key] : kSettingFlags)
+    if (generate.count(flag) > 0 &&
+        std::find(info.settings.begin(), info.settings.end(), key) == info.settings.end())
+      throw Error(std::string(flag) + " does not apply to space '" + space + "' (it takes " +
+                      flags_taken(info) + ")",
+                  ErrorKind::kUsage);
+}
+
 struct SpacemeshCommands {
   GenerateCommand generate;
   std::map<std::string, double> shortcut_values;  // every --rs, --r-in, ... (given or not)
   std::string spec_file;
   std::string mesh;  // check and info
+  std::string help_topic;
   bool json = false;
 };
 
@@ -42,6 +94,7 @@ struct SpacemeshApps {
   CLI::App* generate = nullptr;
   CLI::App* check = nullptr;
   CLI::App* info = nullptr;
+  CLI::App* help = nullptr;
 };
 
 // Declares the subcommands on `app`, writing what is given into `commands`.
@@ -49,12 +102,14 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
   app.description(
       "spacemesh: build piecewise-linear space-meshes of curved 3D spaces embedded in R^4");
   app.require_subcommand(1);
-  app.footer(spaces_help_text());
+  app.set_version_flag("--version", std::string("spacemesh ") + SPACEMESH_VERSION);
   SpacemeshApps apps;
   GenerateCommand& g = commands.generate;
   SpaceSpec& spec = g.spec;
   CLI::App* gen = apps.generate =
       app.add_subcommand("generate", "generate a space-mesh and write it as .vtu");
+  // The space list belongs to generate only: check and info read meshes.
+  gen->footer(spaces_help_text());
   gen->add_option("space", g.space_name, "space name (see below); optional with --spec");
   gen->add_option("--spec", commands.spec_file, "TOML space file (data/spaces/*.toml)");
   gen->add_option("--domain", spec.domain, "box:X0,Y0,Z0,X1,Y1,Z1 | ball:R | shell:R0,R1");
@@ -66,19 +121,30 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
   gen->add_option("--map", g.map_text, "expr: full map \"X;Y;Z;W\" of four expressions");
   gen->add_option("--outer", spec.outer_surface, "surfaces: outer boundary (OFF/OBJ/STL/PLY)");
   gen->add_option("--inner", spec.inner_surfaces, "surfaces: a hole's boundary (repeatable)");
-  gen->add_option("--max-volume", spec.resolution.max_volume, "TetGen max tet volume (chart)")
+  // The resolution bounds have no single default: without any of --max-volume, --max-edge and
+  // --tolerance each space uses its own (README, "Resolution").
+  const std::string per_space =
+      " (default: the space's own when none of --max-volume, --max-edge, "
+      "--tolerance is given; see README)";
+  gen->add_option("--max-volume", spec.resolution.max_volume,
+                  "TetGen max tet volume, in the chart" + per_space)
       ->check(kPositive);
-  gen->add_option("--quality", spec.resolution.quality, "TetGen radius-edge bound (0 = off)");
+  gen->add_option("--quality", spec.resolution.quality, "TetGen radius-edge bound (0 = off)")
+      ->capture_default_str();
   gen->add_option("--min-dihedral", spec.resolution.min_dihedral,
-                  "TetGen minimum dihedral angle, degrees (against slivers)");
-  gen->add_option("--max-edge", spec.resolution.max_edge, "max tet edge length, in R^4")
+                  "TetGen minimum dihedral angle, degrees (against slivers)")
+      ->capture_default_str();
+  gen->add_option("--max-edge", spec.resolution.max_edge, "max tet edge length, in R^4" + per_space)
       ->check(kPositive);
   gen->add_option("--tolerance", spec.resolution.tolerance,
-                  "refine until |embedding - linear interpolation| <= E inside every tet")
+                  "refine until every tet's linear interpolation is within E of the space, along "
+                  "its normal in R^4" +
+                      per_space)
       ->check(kPositive);
   gen->add_option("--sphere-subdivisions", spec.resolution.sphere_subdivisions,
-                  "icosphere level of spherical boundaries")
-      ->check(CLI::Range(0, 8));
+                  "icosphere level (0-8; level L has 20 4^L triangles) of spherical chart "
+                  "boundaries (default: from --max-edge or --max-volume, else 3)")
+      ->check(CLI::Range(0, 8).description(""));
   gen->add_option("--max-memory", g.max_memory,
                   "refuse meshes estimated to need more memory than SIZE (512M, 4G; default: $" +
                       std::string(kMaxMemoryVariable) + " or half the RAM)");
@@ -98,6 +164,10 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
   apps.info = app.add_subcommand("info", "counts, bounding boxes, quality and boundaries");
   apps.info->add_option("mesh", commands.mesh, "mesh .vtu")->required();
   apps.info->add_flag("--json", commands.json, "print as JSON");
+  apps.help = app.add_subcommand("help", "print this help, or a subcommand's (help generate)");
+  apps.help->add_option("subcommand", commands.help_topic, "generate, check or info");
+  // Set last: subcommands copy their parent's footer when they are added.
+  app.footer("The spaces and their parameters: spacemesh help generate");
   return apps;
 }
 
@@ -137,8 +207,25 @@ int SpacemeshCli::run(std::ostream& out, std::ostream& log) {
     }
     for (const auto& [option, name, meaning] : kParameterShortcuts)
       if (apps.generate->count(option)) g.shortcuts[name] = commands.shortcut_values[name];
+    if (!g.space_name.empty() || g.has_spec_file) require_applicable_flags(*apps.generate, g);
     run_generate(g, out, log);
     return kExitOk;
+  }
+  if (apps.help->parsed()) {
+    const std::string& topic = commands.help_topic;
+    if (topic.empty()) {
+      // App::help() would show the parsed subcommand's help, which is help's own.
+      CLI::App& app = parser_->app;
+      out << app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal);
+      return kExitOk;
+    }
+    for (CLI::App* sub : {apps.generate, apps.check, apps.info})
+      if (sub->get_name() == topic) {
+        out << sub->help(parser_->app.get_name());
+        return kExitOk;
+      }
+    throw Error("help: unknown subcommand '" + topic + "' (generate, check, info)",
+                ErrorKind::kUsage);
   }
   if (apps.check->parsed())
     return run_check(commands.mesh, commands.json, out) ? kExitOk : kExitInvalidInput;
