@@ -13,7 +13,7 @@ target_link_libraries(spacemesh_app_mesh
 
 # What spacetrace adds: the tracer and the bench.
 add_library(spacemesh_app lib/src/options.cpp lib/src/trace_commands.cpp
-            lib/src/spacetrace_cli.cpp)
+            lib/src/spacetrace_cli.cpp lib/src/fly_command.cpp)
 add_library(spacemesh::app ALIAS spacemesh_app)
 # spacetrace --version prints the project version.
 set_property(SOURCE lib/src/spacetrace_cli.cpp APPEND PROPERTY COMPILE_DEFINITIONS

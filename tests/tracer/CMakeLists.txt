@@ -40,6 +40,15 @@ target_compile_definitions(spacetrace_cli_test PRIVATE SPACETRACE="$<TARGET_FILE
 add_dependencies(spacetrace_cli_test spacetrace)
 gtest_discover_tests(spacetrace_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "tracer;cli")
 
+# spacetrace fly and animate end to end.
+add_executable(spacetrace_fly_test spacetrace_fly_test.cpp)
+target_link_libraries(spacetrace_fly_test PRIVATE spacemesh::io spacemesh::meshing spacemesh_warnings
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(spacetrace_fly_test PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>"
+                           SPACEMESH_VERSION1_BASES="${CMAKE_CURRENT_SOURCE_DIR}/data/version1_flat_tiny.bases")
+add_dependencies(spacetrace_fly_test spacetrace)
+gtest_discover_tests(spacetrace_fly_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "tracer;cli")
+
 # Plain ctest checks of the binary itself.
 add_test(NAME spacetrace_help_states_the_physics COMMAND spacetrace --help)
 set_tests_properties(spacetrace_help_states_the_physics PROPERTIES

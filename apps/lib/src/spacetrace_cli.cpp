@@ -6,6 +6,7 @@
 
 #include "bench_options.h"
 #include "spacemesh/app/exit_codes.h"
+#include "spacemesh/app/fly_command.h"
 #include "spacemesh/app/trace_commands.h"
 #include "spacemesh/bench/bench_cli.h"
 
@@ -41,6 +42,8 @@ struct SpacetraceCommands {
   RenderCommand render;
   RayCommand ray;
   PathCommand path;
+  FlyCommand fly;
+  AnimateCommand animate;
   bench::BenchCommand bench;
   bench::FidelityCommand fidelity;
   bench::FigureCommand figure;
@@ -50,6 +53,8 @@ struct SpacetraceApps {
   CLI::App* render = nullptr;
   CLI::App* ray = nullptr;
   CLI::App* path = nullptr;
+  CLI::App* fly = nullptr;
+  CLI::App* animate = nullptr;
   BenchApps bench;
 };
 
@@ -119,8 +124,12 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   add_model_options(apps.path, path.geodesics, path.launch);
   add_check_option(apps.path, path.no_check);
 
+  apps.fly = add_fly_subcommand(app, commands.fly);
+  apps.animate = add_animate_subcommand(app, commands.animate);
+
   apps.bench = add_bench_subcommands(app, commands.bench, commands.fidelity, commands.figure);
-  for (CLI::App* command : {apps.render, apps.ray, apps.path, apps.bench.bench})
+  for (CLI::App* command :
+       {apps.render, apps.ray, apps.path, apps.fly, apps.animate, apps.bench.bench})
     command->footer(kPhysicsNote);
   return apps;
 }
@@ -152,6 +161,8 @@ int SpacetraceCli::run(std::ostream& out, std::ostream& log) {
   if (apps.bench.fidelity->parsed())
     return bench::run_fidelity_command(commands.fidelity, out, log);
   if (apps.bench.bench->parsed()) return bench::run_bench_command(commands.bench, out, log);
+  if (apps.fly->parsed()) return run_fly(commands.fly, out, log);
+  if (apps.animate->parsed()) return run_animate(commands.animate, log);
   if (apps.render->parsed()) run_render(render_options(commands.render), log);
   if (apps.ray->parsed()) run_ray(commands.ray, out, log);
   if (apps.path->parsed()) run_path(commands.path, log);

@@ -1,0 +1,209 @@
+// `spacetrace fly` and `spacetrace animate` end to end: the printed camera parsed as JSON and
+// checked against straight lines in a flat box, the order of the moves, exit codes (invalid input
+// 1, usage 2), and the animation's frames against `render` of the cameras `fly` prints, resuming
+// and refusing another flight's directory. SPACETRACE is the path of the built binary.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "spacemesh/io/bases_file.h"
+#include "test_meshes.h"
+
+namespace spacemesh::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code;
+  std::string out;
+};
+
+// stderr goes to one file per test process (ctest -j runs these tests in parallel).
+std::string stderr_path() {
+  return (fs::temp_directory_path() / ("spacetrace_fly_stderr_" + std::to_string(getpid())))
+      .string();
+}
+
+CommandResult spacetrace(const std::string& arguments) {
+  const std::string command =
+      std::string("'") + SPACETRACE + "' " + arguments + " 2>'" + stderr_path() + "'";
+  FILE* pipe = popen(command.c_str(), "r");
+  CommandResult run{-1, ""};
+  if (!pipe) return run;
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string last_stderr() {
+  std::ifstream in(stderr_path());
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string read_bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+std::string vec_text(const nlohmann::json& v) {
+  char text[128];
+  std::snprintf(text, sizeof text, "%.17g,%.17g,%.17g", v[0].get<double>(), v[1].get<double>(),
+                v[2].get<double>());
+  return text;
+}
+
+class SpacetraceFly : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(fs::temp_directory_path() / ("spacetrace_fly_" + std::to_string(getpid())));
+    fs::create_directories(*dir_);
+    // A flat box [0,4] x [0,3] x [0,2], chart = R^3: flights are straight chart lines.
+    write_bases_file(grid_mesh({0, 0, 0}, {4, 3, 2}, {5, 4, 3}), (*dir_ / "box.bases").string());
+  }
+  static void TearDownTestSuite() {
+    fs::remove(stderr_path());
+    fs::remove_all(*dir_);
+    delete dir_;
+  }
+  static std::string file(const std::string& name) { return "'" + (*dir_ / name).string() + "'"; }
+  static nlohmann::json fly(const std::string& arguments) {
+    const CommandResult r = spacetrace("fly " + file("box.bases") + " " + arguments + " --json");
+    EXPECT_EQ(r.exit_code, 0) << last_stderr();
+    return nlohmann::json::parse(r.out);
+  }
+  static inline fs::path* dir_ = nullptr;
+};
+
+TEST_F(SpacetraceFly, ForwardMovesTheEyeAlongLookAndPrintsTheCamera) {
+  const nlohmann::json j = fly("--eye 0.5,1,0.7 --look 3,4,0 --up 0,0,1 --forward 2");
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_NEAR(j["distance"].get<double>(), 2, 1e-12);
+  EXPECT_GE(j["tet"].get<int>(), 0);
+  EXPECT_GT(j["crossings"].get<int>(), 0);
+  const double expected_eye[3] = {0.5 + 2 * 0.6, 1 + 2 * 0.8, 0.7};
+  const double expected_look[3] = {0.6, 0.8, 0};
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(j["eye"][c].get<double>(), expected_eye[c], 1e-12);
+    EXPECT_NEAR(j["look"][c].get<double>(), expected_look[c], 1e-12);
+    EXPECT_NEAR(j["up"][c].get<double>(), c == 2 ? 1 : 0, 1e-12);
+  }
+}
+
+// Turns come first, then forward, strafe and vertical: a quarter yaw makes forward go right.
+TEST_F(SpacetraceFly, TurnsComeFirstThenForwardStrafeVertical) {
+  const nlohmann::json j =
+      fly("--eye 2,1.5,1 --look 1,0,0 --up 0,0,1 --yaw 90 --forward 0.5 --strafe 0.25 "
+          "--vertical -0.5");
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_NEAR(j["distance"].get<double>(), 1.25, 1e-12);
+  // after the yaw, look = old right = (1,0,0) x (0,0,1) = (0,-1,0) and right = (-1,0,0)
+  const double expected_eye[3] = {2 - 0.25, 1.5 - 0.5, 1 - 0.5};
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(j["eye"][c].get<double>(), expected_eye[c], 1e-12);
+  EXPECT_NEAR(j["look"][1].get<double>(), -1, 1e-12);
+}
+
+TEST_F(SpacetraceFly, StopsAtTheBoundaryWithStatusBoundary) {
+  const nlohmann::json j = fly("--eye 1,1,1 --look 1,0,0 --forward 10 --strafe 1");
+  EXPECT_EQ(j["status"], "boundary");
+  EXPECT_EQ(j["boundary"], "outer");
+  EXPECT_NEAR(j["distance"].get<double>(), 3, 1e-12);  // the strafe never ran
+  EXPECT_NEAR(j["eye"][0].get<double>(), 4, 1e-12);
+  EXPECT_NEAR(j["eye"][1].get<double>(), 1, 1e-12);
+}
+
+TEST_F(SpacetraceFly, ReadableLineWithoutJson) {
+  const CommandResult r = spacetrace("fly " + file("box.bases") + " --eye 1,1,1 --look 1,0,0");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("eye 1,1,1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" ok"), std::string::npos) << r.out;
+}
+
+TEST_F(SpacetraceFly, BadInputExitsOneAndBadFlagsTwo) {
+  const std::string mesh = file("box.bases");
+  EXPECT_EQ(spacetrace("fly " + mesh + " --eye 9,9,9 --look 1,0,0 --forward 1").exit_code, 1);
+  EXPECT_NE(last_stderr().find("--eye 9,9,9 is outside the mesh"), std::string::npos)
+      << last_stderr();
+  EXPECT_EQ(spacetrace("fly " + file("missing.bases") + " --eye 1,1,1 --look 1,0,0").exit_code, 1);
+  for (const char* bad :
+       {"--eye 1,1,1 --look 1,0,0 --up 2,0,0", "--eye 1,1,1 --look 0,0,0",
+        "--eye 1,1,1 --look 1,0,0 --forward nan", "--eye 1,1,1 --look 1,0,0 --forward x",
+        "--eye 1,1 --look 1,0,0", "--look 1,0,0", "--eye 1,1,1 --look 1,0,0 --geodesics curly",
+        "--eye 1,1,1 --look 1,0,0 --max-steps 0", "--eye 1,1,1 --look 1,0,0 --bogus"})
+    EXPECT_EQ(spacetrace("fly " + mesh + " " + bad).exit_code, 2) << bad << ": " << last_stderr();
+  // Smooth geodesics need normals, which a version-1 .bases file lacks: invalid input; without
+  // --geodesics it flies flat with a notice.
+  const std::string old = "'" + std::string(SPACEMESH_VERSION1_BASES) + "'";
+  EXPECT_EQ(
+      spacetrace("fly " + old + " --eye 0.5,0.5,0.5 --look 1,0,0 --geodesics smooth").exit_code, 1);
+  EXPECT_NE(last_stderr().find("needs vertex normals"), std::string::npos) << last_stderr();
+  EXPECT_EQ(spacetrace("fly " + old + " --eye 0.5,0.5,0.5 --look 1,0,0 --forward 0.1").exit_code, 0)
+      << last_stderr();
+  EXPECT_NE(last_stderr().find("flat geodesics will be used"), std::string::npos);
+}
+
+// Frame k of an animation is `render` of the camera `fly --forward k*V/N` prints; a rerun
+// resumes (writes nothing new), another flight into the same directory is refused.
+TEST_F(SpacetraceFly, AnimateRendersTheFlownCamerasAndResumes) {
+  const std::string mesh = file("box.bases");
+  const fs::path out = *dir_ / "frames";
+  auto flight_at = [](const std::string& speed) {
+    return "--eye 0.5,1.2,0.9 --look 1,0.2,0.1 --up 0,0,1 --speed " + speed +
+           " --duration 1 --fps 3 --size 24x16 --fov 80 --shade position --device cpu";
+  };
+  const std::string flight = flight_at("1.5");
+  ASSERT_EQ(spacetrace("animate " + mesh + " " + flight + " -o '" + out.string() + "'").exit_code,
+            0)
+      << last_stderr();
+  for (int k = 0; k < 3; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", k);
+    ASSERT_TRUE(fs::exists(out / name)) << name;
+    const nlohmann::json cam = fly("--eye 0.5,1.2,0.9 --look 1,0.2,0.1 --up 0,0,1 --forward " +
+                                   std::to_string(k * 1.5 / 3));
+    const fs::path single = *dir_ / ("single_" + std::to_string(k) + ".png");
+    ASSERT_EQ(spacetrace("render " + mesh + " --eye " + vec_text(cam["eye"]) + " --look " +
+                         vec_text(cam["look"]) + " --up " + vec_text(cam["up"]) +
+                         " --size 24x16 --fov 80 --shade position --device cpu -o '" +
+                         single.string() + "'")
+                  .exit_code,
+              0)
+        << last_stderr();
+    EXPECT_EQ(read_bytes(out / name), read_bytes(single)) << "frame " << k;
+  }
+  EXPECT_FALSE(fs::exists(out / "frame_0003.png"));
+  // A rerun after losing the last frame writes only that one.
+  fs::remove(out / "frame_0002.png");
+  ASSERT_EQ(spacetrace("animate " + mesh + " " + flight + " -o '" + out.string() + "'").exit_code,
+            0);
+  EXPECT_NE(last_stderr().find("wrote 1 frames"), std::string::npos) << last_stderr();
+  EXPECT_NE(last_stderr().find("2 were already there"), std::string::npos) << last_stderr();
+  EXPECT_TRUE(fs::exists(out / "frame_0002.png"));
+  // Another flight into the same directory would mix frames: refused.
+  EXPECT_EQ(
+      spacetrace("animate " + mesh + " " + flight_at("2") + " -o '" + out.string() + "'").exit_code,
+      1);
+  EXPECT_NE(last_stderr().find("another flight"), std::string::npos) << last_stderr();
+  // Usage errors: no frames, bad fps.
+  EXPECT_EQ(spacetrace("animate " + mesh + " --eye 1,1,1 --look 1,0,0 --fps 0 -o '" +
+                       (*dir_ / "none").string() + "'")
+                .exit_code,
+            2);
+  EXPECT_FALSE(fs::exists(*dir_ / "none"));
+}
+
+}  // namespace
+}  // namespace spacemesh::test
