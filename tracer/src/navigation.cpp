@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "kernel_buffers.h"
 #include "spacemesh/util/error.h"
@@ -317,14 +318,18 @@ ChartView chart_view(const PackedMesh& mesh, const NavigationState& state, Launc
                                               : std::nullopt;
   ChartView view;
   view.eye = chart_point(mesh, state.base, state.position);
+  std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> smooth_vectors;
   if (smooth) {
     // The chart vectors whose projected exact tangents are look and up, of unit length in J^T J.
     const auto lu = smooth->chart_to_barycentric.partialPivLu();
     Eigen::Vector3d lc = lu.solve(l), uc = lu.solve(u);
     lc /= std::sqrt(gram_dot(smooth->chart_metric, lc, lc));
     uc /= std::sqrt(gram_dot(smooth->chart_metric, uc, uc));
-    view.look = to_vec3(lc);
-    view.up = to_vec3(uc);
+    if (lc.allFinite() && uc.allFinite()) smooth_vectors = {lc, uc};
+  }
+  if (smooth_vectors) {
+    view.look = to_vec3(smooth_vectors->first);
+    view.up = to_vec3(smooth_vectors->second);
   } else {
     // look and up have unit R^4 length, so their chart images have unit metric length.
     view.look = to_vec3(edges.chart * l);
