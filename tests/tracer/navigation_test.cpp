@@ -281,6 +281,12 @@ TEST(Navigation, RadialFlightInTheBlackHoleCoversTheProperDistance) {
     // on this mesh (max edge 1.3) both models overshoot by about 0.011 from r0 = 1.6.
     double tolerance;
   };
+  // The closed form is the integral of ds/dr = 1 / sqrt(1 - rs/r).
+  for (double r : {1.2, 2.0, 7.5}) {
+    const double h = 1e-5;
+    EXPECT_NEAR((flamm_distance(r + h, rs) - flamm_distance(r - h, rs)) / (2 * h),
+                1 / std::sqrt(1 - rs / r), 1e-8);
+  }
   for (const Case& c : {Case{GeodesicModel::kFlat, LaunchModel::kAffine, 0.02},
                         Case{GeodesicModel::kSmooth, LaunchModel::kSmooth, 0.02}})
     for (const auto& [r0, r1] : {std::pair{1.6, 8.0}, std::pair{3.0, 9.0}}) {
@@ -335,6 +341,23 @@ TEST(Navigation, FlightStopsAtTheBoundary) {
       move(nav, navigation_state(bh, bh_locator, {{0, -5, 0.3}, {0, 1, 0}, {0, 0, 1}}), inward);
   EXPECT_EQ(fell.status, MoveStatus::kBoundary);
   EXPECT_EQ(bh.boundary_names[static_cast<size_t>(fell.boundary_id)], "inner");
+}
+
+// A step cap ends a flight that would go on (a looping space, here a short cap) with its own
+// status and the distance covered so far.
+TEST(Navigation, TheStepCapEndsAFlight) {
+  const PackedMesh mesh = flat_box();
+  const PointLocator locator(mesh);
+  const NavigationMesh nav(mesh, GeodesicModel::kFlat);
+  MoveOptions options;
+  options.distance = 3;
+  options.max_steps = 4;
+  const MoveResult r = move(
+      nav, navigation_state(mesh, locator, {{0.3, 0.2, 0.1}, {1, 0.7, 0.4}, {0, 0, 1}}), options);
+  EXPECT_EQ(r.status, MoveStatus::kMaxSteps);
+  EXPECT_GT(r.distance, 0);
+  EXPECT_LT(r.distance, 3);
+  EXPECT_EQ(std::string(move_status_name(r.status)), "max_steps");
 }
 
 TEST(Navigation, ChartViewsRoundTripAndRenderTheState) {

@@ -365,8 +365,7 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
       [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
       models.geodesics);
   log << "spacetrace: animating " << frames << " frames of " << size.width << "x" << size.height
-      << " on " << walker->description() << ", " << geodesic_model_name(models.geodesics)
-      << " geodesics\n";
+      << " on " << walker->description() << ", " << launch_model_name(models.launch) << " launch\n";
   int written = 0, resumed = 0;
   bool told_boundary = false;
   for (int k = 0; k < frames; ++k) {
