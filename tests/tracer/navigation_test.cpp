@@ -308,6 +308,36 @@ TEST(Navigation, RadialFlightInTheBlackHoleCoversTheProperDistance) {
     }
 }
 
+// Through the wormhole's throat: two Flamm sheets glued at r = rs, chart in isotropic radius
+// rho (areal radius r = rho (1 + rs / (4 rho))^2 on both sheets, the throat at rho = rs / 4). A
+// radial flight from areal radius r0 on sheet A of proper length (s(r0) - s(rs)) + (s(r1) - s(rs))
+// comes out on sheet B (rho < rs / 4) at areal radius r1.
+TEST(Navigation, RadialFlightThroughTheWormholeComesOutOnTheOtherSheet) {
+  const PackedMesh& mesh = wormhole_mesh();
+  const PointLocator locator(mesh);
+  const double rs = 1;
+  auto areal = [&](double rho) { return rho * std::pow(1 + rs / (4 * rho), 2); };
+  const Vec3 radial = normalized(Vec3{0.3, -0.8, 0.52});
+  const double rho0 = 3, r1 = 5;
+  for (GeodesicModel model : kModels) {
+    const NavigationMesh nav(mesh, model);
+    const NavigationState start = navigation_state(
+        mesh, locator, {scale(radial, rho0), scale(radial, -1), {1, 0, 0}}, LaunchModel::kSmooth);
+    MoveOptions options;
+    options.distance =
+        flamm_distance(areal(rho0), rs) + flamm_distance(r1, rs) - 2 * flamm_distance(rs, rs);
+    const MoveResult flown = move(nav, start, options);
+    ASSERT_EQ(flown.status, MoveStatus::kOk);
+    const double rho = spacemesh::norm(chart_view(mesh, flown.state).eye);
+    EXPECT_LT(rho, rs / 4) << "still on sheet A";
+    // On this coarse mesh (max edge 3) the flat walk comes out at 4.87, the smooth one at 5.01.
+    EXPECT_NEAR(areal(rho), r1, model == GeodesicModel::kFlat ? 0.2 : 0.05)
+        << geodesic_model_name(model);
+    std::printf("wormhole %s: out at areal radius %.4f of %.1f\n", geodesic_model_name(model),
+                areal(rho), r1);
+  }
+}
+
 TEST(Navigation, FlightStopsAtTheBoundary) {
   const PackedMesh mesh = flat_box();
   const PointLocator locator(mesh);
