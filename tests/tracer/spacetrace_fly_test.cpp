@@ -130,6 +130,9 @@ TEST_F(SpacetraceFly, ReadableLineWithoutJson) {
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("eye 1,1,1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(" ok"), std::string::npos) << r.out;
+  // The mesh is checked on load as for render; --no-check skips that.
+  EXPECT_EQ(
+      spacetrace("fly " + file("box.bases") + " --eye 1,1,1 --look 1,0,0 --no-check").exit_code, 0);
 }
 
 TEST_F(SpacetraceFly, BadInputExitsOneAndBadFlagsTwo) {

@@ -1,11 +1,14 @@
 // spacetrace fly and animate: camera moves through the tracer's navigation.
 #include "spacemesh/app/fly_command.h"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
@@ -13,6 +16,7 @@
 
 #include "spacemesh/app/exit_codes.h"
 #include "spacemesh/app/options.h"
+#include "spacemesh/app/trace_commands.h"
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/bases_file.h"
 #include "spacemesh/io/image_io.h"
@@ -93,6 +97,22 @@ Models choose_models(const PackedMesh& mesh, const std::string& source, const Mo
         << " carries no vertex Jacobians; launching along the start tet's affine map\n";
   }
   return m;
+}
+
+// Loads and checks the mesh as render does (trace_commands.cpp), with its progress on `log`.
+PackedMesh load_checked_mesh(const std::string& path, bool check, std::ostream& log) {
+  LoadReporter reporter(log, path, &log == &std::cerr && isatty(STDERR_FILENO));
+  TracerMeshOptions options;
+  options.check = check;
+  options.progress = reporter.callback();
+  try {
+    PackedMesh mesh = load_tracer_mesh(path, options);
+    reporter.finish();
+    return mesh;
+  } catch (const MeshCheckFailed& e) {
+    throw Error(std::string(e.what()) + " (`spacemesh check` shows the report; --no-check traces " +
+                "it anyway)");
+  }
 }
 
 const FlagNames kCameraFlags = {{"eye", "--eye"}, {"look", "--look"}, {"up", "--up"}};
@@ -190,6 +210,8 @@ CLI::App* add_fly_subcommand(CLI::App& app, FlyCommand& command) {
   fly->add_option("--max-steps", command.max_steps, "tets visited at most per move")
       ->capture_default_str();
   fly->add_flag("--json", command.json, "print one JSON object");
+  fly->add_flag("--no-check", command.no_check,
+                "fly through a mesh that spacemesh's checks reject (by default it is refused)");
   return fly;
 }
 
@@ -221,6 +243,8 @@ CLI::App* add_animate_subcommand(CLI::App& app, AnimateCommand& command) {
   animate->add_option("--launch", command.launch,
                       "affine | smooth (default: smooth where the mesh has vertex Jacobians)");
   animate->add_option("--max-steps", command.max_steps, "step cap per ray")->capture_default_str();
+  animate->add_flag("--no-check", command.no_check,
+                    "trace a mesh that spacemesh's checks reject (by default it is refused)");
   return animate;
 }
 
@@ -240,7 +264,7 @@ int run_fly(const FlyCommand& command, std::ostream& out, std::ostream& log) {
   plan.max_steps = command.max_steps;
   const ModelRequest request = parse_models(command.geodesics, command.launch);
 
-  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
   const Models models = choose_models(mesh, command.mesh, request, log);
   const PointLocator locator(mesh);
   const NavigationState start = start_state(mesh, locator, view, models.launch);
@@ -310,7 +334,7 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
   shade.kind = shade_choice.kind;
   if (shade.kind == ShadeKind::kTexture) shade.texture = read_image(shade_choice.texture_path);
 
-  const PackedMesh mesh = load_tracer_mesh(command.mesh);
+  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
   const Models models = choose_models(mesh, command.mesh, request, log);
   const PointLocator locator(mesh);
   const NavigationState start = start_state(mesh, locator, view, models.launch);

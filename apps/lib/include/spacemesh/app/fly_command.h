@@ -25,6 +25,7 @@ struct FlyCommand {
   std::string geodesics, launch;  // empty: smooth where the mesh can, as render
   int max_steps = kDefaultFlightSteps;
   bool json = false;
+  bool no_check = false;  // trace a mesh that spacemesh's checks reject
 };
 
 // A straight flight along look: `fps * duration` frames, frame k from the camera that
@@ -41,6 +42,7 @@ struct AnimateCommand {
   std::string precision;
   std::string geodesics, launch;
   int max_steps = 100000;  // per ray
+  bool no_check = false;
 };
 
 CLI::App* add_fly_subcommand(CLI::App& app, FlyCommand& command);
