@@ -26,6 +26,7 @@ spacemesh_tracer_test(blackhole_test)
 spacemesh_tracer_test(render_test)
 spacemesh_tracer_test(walk_bounds_test)
 spacemesh_tracer_test(smooth_walk_test)
+spacemesh_tracer_test(navigation_test)
 
 # The spacetrace executable end to end (JSON parsed, files written, exit codes 0/1/2).
 add_executable(spacetrace_cli_test spacetrace_cli_test.cpp)
@@ -38,6 +39,15 @@ target_compile_definitions(spacetrace_cli_test PRIVATE SPACETRACE="$<TARGET_FILE
                            SPACEMESH_TEST_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(spacetrace_cli_test spacetrace)
 gtest_discover_tests(spacetrace_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "tracer;cli")
+
+# spacetrace fly and animate end to end.
+add_executable(spacetrace_fly_test spacetrace_fly_test.cpp)
+target_link_libraries(spacetrace_fly_test PRIVATE spacemesh::io spacemesh::meshing spacemesh_warnings
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(spacetrace_fly_test PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>"
+                           SPACEMESH_VERSION1_BASES="${CMAKE_CURRENT_SOURCE_DIR}/data/version1_flat_tiny.bases")
+add_dependencies(spacetrace_fly_test spacetrace)
+gtest_discover_tests(spacetrace_fly_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "tracer;cli")
 
 # Plain ctest checks of the binary itself.
 add_test(NAME spacetrace_help_states_the_physics COMMAND spacetrace --help)
