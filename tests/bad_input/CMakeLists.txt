@@ -410,7 +410,7 @@ needs_generated_inputs(ray_outside)
 # unless --no-check is given.
 bad_input_test(checks_render_negative_tets_vtu 1
                CMD ${ST} ${RENDER} ${W}/negative_tets.vtu -o ${W}/checks_neg_vtu.png
-               OUTPUT "negative_tets.vtu: the mesh fails spacemesh's checks: chart_orientation \\([0-9]+ violations, first tets 0, 1, 2.*--no-check traces it anyway"
+               OUTPUT "negative_tets.vtu: the mesh fails spacemesh's checks: .*chart_orientation \\([0-9]+ violations, first tets 0, 1, 2.*--no-check traces it anyway"
                KEEP ${W}/checks_neg_vtu.png)
 bad_input_test(checks_render_negative_tets_bases 1
                CMD ${ST} ${RENDER} ${W}/negative_tets.bases -o ${W}/checks_neg_bases.png
@@ -422,7 +422,7 @@ bad_input_test(checks_ray_moved_chart_point 1
 bad_input_test(checks_path_split_boundary 1
                CMD ${ST} path ${W}/split_boundary.vtu --from 0.1,0.1,0.1 --dir 1,0,0
                    -o ${W}/checks_split.vtp
-               OUTPUT "split_boundary.vtu: the mesh fails spacemesh's checks: boundary \\([0-9]+ violations?.*boundary 'inner' is not a closed, oriented 2-manifold"
+               OUTPUT "split_boundary.vtu: the mesh fails spacemesh's checks: .*boundary \\([0-9]+ violations?.*boundary 'inner' is not a closed, oriented 2-manifold"
                KEEP ${W}/checks_split.vtp)
 bad_input_test(checks_skipped 0
                CMD ${ST} path ${W}/split_boundary.vtu --from 0.1,0.1,0.1 --dir 1,0,0 --no-check

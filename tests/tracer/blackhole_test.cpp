@@ -121,7 +121,9 @@ TEST(BlackHole, RaysInFlightLeaveEveryHitUnchanged) {
         }
         const RayStatusCounts counts(one);
         EXPECT_EQ(counts[RayStatus::kDegenerate], 1u);  // the bad base
-        if (max_steps == 9) EXPECT_GT(counts[RayStatus::kMaxSteps], 100u);
+        if (max_steps == 9) {
+          EXPECT_GT(counts[RayStatus::kMaxSteps], 100u);
+        }
       }
     }
   EXPECT_THROW(make_cpu_walker(mesh, Precision::kDouble, 1, GeodesicModel::kFlat, -1), Error);
