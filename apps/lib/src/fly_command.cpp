@@ -26,6 +26,7 @@
 #include "spacemesh/tracer/render.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/limits.h"
+#include "trace_support.h"
 
 namespace spacemesh::app {
 
@@ -33,86 +34,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Library errors name the parameter ("device must be ..."); the command line names the flag.
-template <typename Parse>
-auto parse_flag(const std::string& parameter, const std::string& flag, const Parse& parse) {
-  try {
-    return parse();
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    if (message.rfind(parameter, 0) != 0) throw;
-    throw Error(flag + message.substr(parameter.size()), e.kind());
-  }
-}
-
 void require_finite(double value, const std::string& flag) {
   if (!std::isfinite(value))
     throw Error(flag + " must be a finite number, got " + std::to_string(value), ErrorKind::kUsage);
-}
-
-// The geodesic and launch models, chosen as render chooses them (trace_commands.cpp): as asked,
-// else smooth where the mesh carries what the smooth model needs, so that `render` of a printed
-// camera with the same flags shows the view the flight ends with.
-struct Models {
-  GeodesicModel geodesics = GeodesicModel::kFlat;
-  LaunchModel launch = LaunchModel::kAffine;
-};
-struct ModelRequest {
-  std::optional<GeodesicModel> geodesics;
-  std::optional<LaunchModel> launch;
-};
-ModelRequest parse_models(const std::string& geodesics, const std::string& launch) {
-  ModelRequest r;
-  if (!geodesics.empty())
-    r.geodesics = parse_flag("geodesics", "--geodesics",
-                             [&] { return parse_geodesic_model(geodesics, "geodesics"); });
-  if (!launch.empty())
-    r.launch =
-        parse_flag("launch", "--launch", [&] { return parse_launch_model(launch, "launch"); });
-  return r;
-}
-Models choose_models(const PackedMesh& mesh, const std::string& source, const ModelRequest& request,
-                     std::ostream& log) {
-  Models m;
-  const bool normals = has_vertex_normals(mesh);
-  if (request.geodesics) {
-    m.geodesics = *request.geodesics;
-    if (m.geodesics != GeodesicModel::kFlat && !normals)
-      throw Error(source + ": --geodesics " + geodesic_model_name(m.geodesics) +
-                  " needs vertex normals, and this mesh has none (an older .bases file?); use "
-                  "--geodesics flat");
-  } else if (normals) {
-    m.geodesics = GeodesicModel::kSmooth;
-  } else {
-    log << "spacetrace: " << source
-        << " carries no vertex normals (a version-1 .bases file, or a mesh without them): flat "
-           "geodesics will be used\n";
-  }
-  const bool jacobians = has_vertex_jacobians(mesh);
-  const LaunchModel asked = request.launch.value_or(LaunchModel::kSmooth);
-  if (asked == LaunchModel::kSmooth && jacobians) {
-    m.launch = LaunchModel::kSmooth;
-  } else if (asked == LaunchModel::kSmooth && request.launch) {
-    log << "spacetrace: " << source
-        << " carries no vertex Jacobians; launching along the start tet's affine map\n";
-  }
-  return m;
-}
-
-// Loads and checks the mesh as render does (trace_commands.cpp), with its progress on `log`.
-PackedMesh load_checked_mesh(const std::string& path, bool check, std::ostream& log) {
-  LoadReporter reporter(log, path, &log == &std::cerr && isatty(STDERR_FILENO));
-  TracerMeshOptions options;
-  options.check = check;
-  options.progress = reporter.callback();
-  try {
-    PackedMesh mesh = load_tracer_mesh(path, options);
-    reporter.finish();
-    return mesh;
-  } catch (const MeshCheckFailed& e) {
-    throw Error(std::string(e.what()) + " (`spacemesh check` shows the report; --no-check traces " +
-                "it anyway)");
-  }
 }
 
 const FlagNames kCameraFlags = {{"eye", "--eye"}, {"look", "--look"}, {"up", "--up"}};

@@ -27,22 +27,11 @@
 #include "spacemesh/util/limits.h"
 #include "spacemesh/util/numbers.h"
 #include "spacemesh/util/timing.h"
+#include "trace_support.h"
 
 namespace spacemesh::app {
 
 namespace {
-
-// Library errors name the parameter ("device must be ..."); the command line names the flag.
-template <typename Parse>
-auto parse_flag(const std::string& parameter, const std::string& flag, const Parse& parse) {
-  try {
-    return parse();
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    if (message.rfind(parameter, 0) != 0) throw;
-    throw Error(flag + message.substr(parameter.size()), e.kind());
-  }
-}
 
 std::optional<Precision> precision_of(const std::string& text) {
   if (text.empty()) return std::nullopt;
@@ -51,58 +40,6 @@ std::optional<Precision> precision_of(const std::string& text) {
 
 DeviceSpec device_of(const std::string& text) {
   return parse_flag("device", "--device", [&] { return parse_device_spec(text); });
-}
-
-// The geodesic and launch models as asked on the command line (nullopt: the mesh decides).
-// Parsed before the mesh is loaded, so that a bad name fails fast.
-struct ModelRequest {
-  std::optional<GeodesicModel> geodesics;
-  std::optional<LaunchModel> launch;
-};
-ModelRequest parse_models(const std::string& geodesics, const std::string& launch) {
-  ModelRequest r;
-  if (!geodesics.empty())
-    r.geodesics = parse_flag("geodesics", "--geodesics",
-                             [&] { return parse_geodesic_model(geodesics, "geodesics"); });
-  if (!launch.empty())
-    r.launch =
-        parse_flag("launch", "--launch", [&] { return parse_launch_model(launch, "launch"); });
-  return r;
-}
-
-// The geodesic and launch models a command runs with: as asked, else smooth where the mesh has
-// what the smooth model needs (vertex normals; Jacobians for the launch), else flat/affine with
-// a notice. Asking for smooth geodesics on a mesh without normals is an error.
-struct Models {
-  GeodesicModel geodesics = GeodesicModel::kFlat;
-  LaunchModel launch = LaunchModel::kAffine;
-};
-Models choose_models(const PackedMesh& mesh, const std::string& source, const ModelRequest& request,
-                     std::ostream& log) {
-  Models m;
-  const bool normals = has_vertex_normals(mesh);
-  if (request.geodesics) {
-    m.geodesics = *request.geodesics;
-    if (m.geodesics != GeodesicModel::kFlat && !normals)
-      throw Error(source + ": --geodesics " + geodesic_model_name(m.geodesics) +
-                  " needs vertex normals, and this mesh has none (an older .bases file?); use "
-                  "--geodesics flat");
-  } else if (normals) {
-    m.geodesics = GeodesicModel::kSmooth;
-  } else {
-    log << "spacetrace: " << source
-        << " carries no vertex normals (a version-1 .bases file, or a mesh without them): flat "
-           "geodesics will be used\n";
-  }
-  const bool jacobians = has_vertex_jacobians(mesh);
-  const LaunchModel asked = request.launch.value_or(LaunchModel::kSmooth);
-  if (asked == LaunchModel::kSmooth && jacobians) {
-    m.launch = LaunchModel::kSmooth;
-  } else if (asked == LaunchModel::kSmooth && request.launch) {
-    log << "spacetrace: " << source
-        << " carries no vertex Jacobians; launching along the start tet's affine map\n";
-  }
-  return m;
 }
 
 // Prints "traced N/M rays" roughly every 10%, from whichever thread reports.
@@ -121,21 +58,6 @@ ProgressCallback progress_printer(std::ostream& log, const std::string& what) {
 }
 
 // Loads a mesh for tracing, with progress on `log` when it is slow; unless `check` is off it
-// must pass spacemesh's checks, and the refusal says how to trace it anyway.
-PackedMesh load_checked_mesh(const std::string& path, bool check, std::ostream& log) {
-  LoadReporter reporter(log, path, &log == &std::cerr && isatty(STDERR_FILENO));
-  TracerMeshOptions options;
-  options.check = check;
-  options.progress = reporter.callback();
-  try {
-    PackedMesh mesh = load_tracer_mesh(path, options);
-    reporter.finish();
-    return mesh;
-  } catch (const MeshCheckFailed& e) {
-    throw Error(std::string(e.what()) + " (`spacemesh check` shows the report; --no-check traces " +
-                "it anyway)");
-  }
-}
 
 // Loads a mesh for tracing and says, in one line, when it carries no vertex normals (a version-1
 // .bases file): its rays then follow the flat model whatever is asked.
