@@ -374,8 +374,8 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
         say("wormhole ablation (" + engine + "): " + std::to_string(scan_tetgen) + " -> " +
             std::to_string(scan_morton) + " -> " + std::to_string(tiled_morton) + " crossings/s");
       }
-      // Rays in flight per CPU thread (interleaved walks) against one ray at a time (the shipped
-      // kDefaultCpuRaysInFlight), in both geodesic models, on the production configuration.
+      // Rays in flight per CPU thread (interleaved walks; kDefaultCpuRaysInFlight shipped)
+      // against one ray at a time, in both geodesic models, on the production configuration.
       for (const GeodesicModel model : {GeodesicModel::kFlat, GeodesicModel::kSmooth}) {
         if (model != GeodesicModel::kFlat && !has_vertex_normals(m->packed)) continue;
         auto lanes_rate = [&](int lanes) {

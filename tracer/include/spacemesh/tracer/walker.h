@@ -103,9 +103,11 @@ class Walker {
 // The CPU reference; threads = 0 means all hardware threads. Each thread walks up to
 // rays_in_flight rays in turn, one step each (0: $SPACEMESH_CPU_RAYS_IN_FLIGHT, 1..16, else
 // kDefaultCpuRaysInFlight), meant to hide the latency of one ray's next load behind another's
-// arithmetic; the hits do not depend on it. One by default: on this project's 2-core machine the
-// interleaving did not pay (docs/performance.md, the bench's "rays in flight" ablation rows).
-inline constexpr int kDefaultCpuRaysInFlight = 1;
+// arithmetic; the hits do not depend on it. Two by default: on the 122k-tet wormhole, one thread,
+// two rays in flight gained 1.13x and 1.17x for the flat walk over two bench runs (1.24x and
+// 0.96x for the smooth model), four and eight less (docs/performance.md, the "rays in flight"
+// ablation rows); on meshes that fit in cache the interleaving gains nothing.
+inline constexpr int kDefaultCpuRaysInFlight = 2;
 std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh,
                                         Precision precision = Precision::kDouble,
                                         unsigned threads = 0,
