@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "builtin_spaces.h"
 #include "cgal_adapter.h"
@@ -483,6 +484,35 @@ Embedding space_embedding(const SpaceSpec& spec) {
   return resolve_builtin_space(spec).embedding;
 }
 
+// `spec` with what resolve_builtin_space settled: the parameters (defaults and relative defaults
+// included), the domain and resolution where the space takes those settings, and the surface
+// files as absolute paths, so that the stored spec does not depend on the working directory or
+// on defaults that may change.
+static SpaceSpec resolved_spec(const SpaceSpec& spec, const BuiltinSpace& space) {
+  SpaceSpec out = spec;
+  const SpaceInfo& info = space_info(spec.space);
+  auto takes = [&](const char* key) {
+    return std::find(info.settings.begin(), info.settings.end(), key) != info.settings.end();
+  };
+  out.parameters = space.parameters;
+  if (takes("domain")) out.domain = format_domain(space.domain);
+  const Resolution& res = space.resolution;
+  Resolution& r = out.resolution;
+  r.max_volume = takes("max_volume") ? res.max_volume : 0;
+  r.max_edge = takes("max_edge") ? res.max_edge : 0;
+  r.tolerance = takes("tolerance") ? res.tolerance : 0;
+  r.quality = res.quality;
+  r.min_dihedral = res.min_dihedral;
+  r.sphere_subdivisions = takes("sphere_subdivisions") ? res.sphere_subdivisions : -1;
+  r.max_refine_passes = res.max_refine_passes;
+  auto absolute = [](const std::string& path) {
+    return path.empty() ? path : std::filesystem::absolute(path).lexically_normal().string();
+  };
+  out.outer_surface = absolute(spec.outer_surface);
+  for (std::string& inner : out.inner_surfaces) inner = absolute(inner);
+  return out;
+}
+
 GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& options,
                               const SurfaceLoader& load_surface) {
   const auto start = Clock::now();
@@ -494,6 +524,9 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
       options.max_memory_bytes ? options.max_memory_bytes : default_memory_limit();
   const SpaceDefinition& definition = space_definition(spec.space);
   require_applicable_settings(spec);
+  // The spec stored with the mesh regenerates it (`spacemesh generate --from`): the values the
+  // run resolved (defaults included) where the space takes them, surface files by absolute path.
+  SpaceSpec reproducible = spec;
   if (definition.is_recipe()) {
     const ParameterValues parameters = resolve_parameters(spec, definition);
     const ExtrusionResolution resolution = resolve_extrusion_resolution(spec, definition);
@@ -506,6 +539,7 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
   } else {
     const BuiltinSpace space = resolve_builtin_space(spec);
     const Resolution& res = space.resolution;
+    reproducible = resolved_spec(spec, space);
     const Plc plc = build_plc(space, load_surface);
     require_tetgen_memory(plc, space, memory_limit);
     const bool by_edge = res.max_edge > 0;
@@ -604,7 +638,6 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     result.tetgen_seconds = stats.seconds;
     result.mesh = std::move(mesh);
   }
-  SpaceSpec reproducible = spec;
   result.mesh.metadata.spec_toml = spec_to_toml(reproducible);
   if (result.mesh.metadata.space.empty()) result.mesh.metadata.space = spec.space;
   if (options.reorder_for_locality) reorder_tets_for_locality(result.mesh);

@@ -112,3 +112,13 @@ target_compile_definitions(memory_bound_test PRIVATE SPACEMESH_EXE="$<TARGET_FIL
                                                      MEMORY_TEST_WORK_DIR="${W}")
 add_dependencies(memory_bound_test spacemesh)
 gtest_discover_tests(memory_bound_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# generate --from regenerates a mesh from the spec its .vtu stores (other options go on top);
+# it excludes --spec, and a .vtu without a stored spec is refused by name.
+cli_test(generate_from_stored_spec 0 CMD ${SM} generate --from ${W}/flat.vtu --quiet
+         -o ${W}/flat_again.vtu PRESENT ${W}/flat_again.vtu)
+set_tests_properties(cli.generate_from_stored_spec PROPERTIES DEPENDS cli.generate_flat)
+cli_test(generate_from_with_spec 2
+         CMD ${SM} generate --from ${W}/flat.vtu --spec ${PROJECT_SOURCE_DIR}/data/spaces/flat.toml
+             -o ${W}/never_from.vtu OUTPUT "--from excludes --spec|--spec excludes --from"
+         ABSENT ${W}/never_from.vtu)

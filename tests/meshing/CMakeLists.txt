@@ -1,4 +1,5 @@
 add_executable(meshing_tests spaces_test.cpp checks_test.cpp spec_test.cpp surface_test.cpp
+               stored_spec_test.cpp
                tetgen_abort_test.cpp tetgen_budget_test.cpp embedding_checks_test.cpp
                quality_warning_test.cpp
                locality_test.cpp

@@ -9,6 +9,7 @@
 
 #include "spacemesh/app/exit_codes.h"
 #include "spacemesh/app/mesh_commands.h"
+#include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/limits.h"
@@ -64,6 +65,16 @@ std::string flags_taken(const SpaceInfo& info) {
   return list;
 }
 
+// The spec a .vtu written by `spacemesh generate` stores (its field data "spec").
+SpaceSpec stored_spec(const std::string& path) {
+  const SpaceMesh mesh = read_vtu(path);
+  if (mesh.metadata.spec_toml.empty())
+    throw Error(path +
+                ": carries no stored spec (not written by spacemesh generate?), so "
+                "--from cannot regenerate it");
+  return parse_spec_text(mesh.metadata.spec_toml, path + " (its stored spec)");
+}
+
 // A flag the chosen space would ignore is a usage error that says what the space takes; a space
 // named on the command line must be the spec file's.
 void require_applicable_flags(const CLI::App& generate, const GenerateCommand& g) {
@@ -85,7 +96,8 @@ struct SpacemeshCommands {
   GenerateCommand generate;
   std::map<std::string, double> shortcut_values;  // every --rs, --r-in, ... (given or not)
   std::string spec_file;
-  std::string mesh;  // check and info
+  std::string from_mesh;  // generate --from: the spec stored in this .vtu
+  std::string mesh;       // check and info
   std::string help_topic;
   bool json = false;
 };
@@ -111,7 +123,11 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
   // The space list belongs to generate only: check and info read meshes.
   gen->footer(spaces_help_text());
   gen->add_option("space", g.space_name, "space name (see below); optional with --spec");
-  gen->add_option("--spec", commands.spec_file, "TOML space file (data/spaces/*.toml)");
+  CLI::Option* spec_option =
+      gen->add_option("--spec", commands.spec_file, "TOML space file (data/spaces/*.toml)");
+  gen->add_option("--from", commands.from_mesh,
+                  "regenerate from the spec a .vtu stored (other options change it)")
+      ->excludes(spec_option);
   gen->add_option("--domain", spec.domain, "box:X0,Y0,Z0,X1,Y1,Z1 | ball:R | shell:R0,R1");
   gen->add_option("--param", g.params, "space or expression parameter NAME=VALUE (repeatable)");
   for (const auto& [option, name, meaning] : kParameterShortcuts)
@@ -200,9 +216,11 @@ int SpacemeshCli::run(std::ostream& out, std::ostream& log) {
   SpacemeshCommands& commands = parser_->commands;
   if (apps.generate->parsed()) {
     GenerateCommand& g = commands.generate;
-    if (!commands.spec_file.empty()) {
-      g.spec = parse_spec_file(commands.spec_file);
+    if (!commands.spec_file.empty() || !commands.from_mesh.empty()) {
+      g.spec = commands.from_mesh.empty() ? parse_spec_file(commands.spec_file)
+                                          : stored_spec(commands.from_mesh);
       g.has_spec_file = true;
+      // The options given on the command line go on top of the file's.
       parser_->app.parse(parser_->argc, parser_->argv);
     }
     for (const auto& [option, name, meaning] : kParameterShortcuts)
