@@ -101,8 +101,10 @@ SpaceMesh extrude_blackhole(const RecipeInput& input) {
   toward_horizon.offset = flamm_offset(rs);
   toward_horizon.chart = chart_from_xyz();
   const ExtrudeResult sheet = extrude_faces(model, lone_faces(model), toward_horizon);
-  set_boundary(model, sheet.top_faces, "inner");
+  // Boundary ids follow the order names are first given: outer first, so that the ids (outer 0,
+  // horizon 1) and hence the render colours are those of the TetGen `blackhole`.
   set_boundary(model, sheet.bottom_faces, "outer");
+  set_boundary(model, sheet.top_faces, "inner");
   remove_lone_faces(model);
   SpaceMesh mesh = triangulate(model);
   fill_metadata(mesh, name, p, res, info.chart);

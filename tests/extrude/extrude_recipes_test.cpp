@@ -156,6 +156,17 @@ TEST(BlackholeExtruded, DefaultsFollowTheTetgenBlackhole) {
       build_extrusion_recipe(recipe("blackhole-extruded", 2, 0, "", {{"rs", 2}}), {});
   EXPECT_EQ(scaled.metadata.parameters.at("r_in"), 2);
   EXPECT_EQ(scaled.metadata.parameters.at("r_out"), 20);
+  // The same boundary ids as the TetGen blackhole (outer 0, horizon 1), so that renders colour
+  // the sky and the horizon alike in both (they were swapped).
+  const std::vector<std::string> ids = {"outer", "inner"};
+  EXPECT_EQ(mesh.boundary_names, ids);
+  SpaceSpec tetgen;
+  tetgen.space = "blackhole";
+  tetgen.resolution.max_edge = 5;
+  GenerateOptions quiet;
+  quiet.quiet = true;
+  quiet.run_checks = false;
+  EXPECT_EQ(generate_space(tetgen, quiet).mesh.boundary_names, ids);
 }
 
 TEST(BlackholeExtruded, QuadraticSpacingCrowdsLayersAtTheHorizon) {
