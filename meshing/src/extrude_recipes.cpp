@@ -125,22 +125,22 @@ SpaceMesh extrude_wormhole(const RecipeInput& input) {
   if (!(rs > 0)) throw Error(name + ": rs must be > 0, got " + number_text(rs));
   if (!(r_out > rs)) throw Error(name + ": r_out must be > rs, got " + number_text(r_out));
 
-  // Sheet A's chart is sheet B's inverted in the throat sphere (rho = rs^2 / r), so that the chart
-  // radius grows monotonically from mouth_a through the throat to mouth_b.
+  // Sheet B's chart is sheet A's inverted in the throat sphere (rho = rs^2 / r), as in the TetGen
+  // `wormhole`'s isotropic chart: sheet A holds the chart radii above rs (a chart point such as
+  // (0, -4, 0) is on sheet A in both), and the chart radius falls monotonically from mouth_a
+  // through the throat to mouth_b.
   auto inverted = [rs](const Vec3&, const Vec4& q, double) {
     const double r = xyz_norm(q);
     return Vec3{q[0] * rs * rs / (r * r), q[1] * rs * rs / (r * r), q[2] * rs * rs / (r * r)};
   };
   ExtrusionModel model = make_icosphere_model(r_out, res.subdivisions);
   lift_lone_vertices(model, flamm_offset(rs, +1));
-  for (size_t v = 0; v < model.vertex_count(); ++v)
-    model.chart[v] = inverted(model.chart[v], model.positions[v], 0);
 
   ExtrudeOptions sheet_a;
   sheet_a.steps = res.steps;
   sheet_a.scale = quadratic_scale(rs / r_out, density(res.spacing, StepDensity::kDenseAtEnd));
   sheet_a.offset = flamm_offset(rs, +1);
-  sheet_a.chart = inverted;
+  sheet_a.chart = chart_from_xyz();
   const ExtrudeResult a = extrude_faces(model, lone_faces(model), sheet_a);
 
   // The second, mirrored extrusion grows from the throat (the first one's front), so the two
@@ -149,7 +149,7 @@ SpaceMesh extrude_wormhole(const RecipeInput& input) {
   sheet_b.steps = res.steps;
   sheet_b.scale = quadratic_scale(r_out / rs, density(res.spacing, StepDensity::kDenseAtStart));
   sheet_b.offset = flamm_offset(rs, -1);
-  sheet_b.chart = chart_from_xyz();
+  sheet_b.chart = inverted;
   const ExtrudeResult b = extrude_faces(model, a.top_faces, sheet_b);
 
   set_boundary(model, a.bottom_faces, "mouth_a");

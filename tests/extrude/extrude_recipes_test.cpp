@@ -212,6 +212,42 @@ TEST(WormholeExtruded, TwoMirroredSheetsJoinedAtTheThroat) {
   EXPECT_EQ(tets_reached_from_first(mesh), mesh.tet_count());
 }
 
+// One chart convention for both wormholes: chart radii above rs are sheet A (w > 0), so a chart
+// point such as the demo's eye (0, -4, 0) lies on the same sheet in either mesh (it was on sheet
+// B of the extruded one).
+TEST(WormholeExtruded, SheetsAsTheTetgenWormhole) {
+  auto w_near = [](const SpaceMesh& mesh, const Vec3& point) {
+    size_t best = 0;
+    double best_d = INFINITY;
+    for (size_t v = 0; v < mesh.chart.size(); ++v) {
+      double d = 0;
+      for (int c = 0; c < 3; ++c)
+        d += (mesh.chart[v][c] - point[c]) * (mesh.chart[v][c] - point[c]);
+      if (d < best_d) {
+        best_d = d;
+        best = v;
+      }
+    }
+    return mesh.embedding[best][3];
+  };
+  const SpaceMesh extruded = build_extrusion_recipe(recipe("wormhole-extruded", 0, -1), {});
+  SpaceSpec tetgen;
+  tetgen.space = "wormhole";
+  GenerateOptions quiet;
+  quiet.quiet = true;
+  quiet.run_checks = false;
+  const SpaceMesh mesh = generate_space(tetgen, quiet).mesh;
+  for (const Vec3& p : {Vec3{0, -4, 0}, Vec3{3, 2, 1}}) {
+    EXPECT_GT(w_near(mesh, p), 0);
+    EXPECT_GT(w_near(extruded, p), 0);
+  }
+  // And inside the throat sphere, sheet B. The charts differ there (the TetGen wormhole's is
+  // isotropic, its throat at chart radius rs/4; the extruded one's is areal on sheet A, inverted
+  // on sheet B, its throat at rs), but the side is the same.
+  EXPECT_LT(w_near(mesh, {0, -0.1, 0}), 0);
+  EXPECT_LT(w_near(extruded, {0, -0.5, 0}), 0);
+}
+
 TEST(CubicWormhole, IsATesseractTunnelBetweenTwoFlatSheets) {
   const double throat = 0.5, mouth = 2, length = 3;
   const SpaceMesh mesh =
