@@ -16,14 +16,15 @@ set_source_files_properties(lib/src/spacemesh_cli.cpp PROPERTIES COMPILE_DEFINIT
 
 # What spacetrace adds: the tracer and the bench.
 add_library(spacemesh_app lib/src/options.cpp lib/src/trace_commands.cpp
-            lib/src/spacetrace_cli.cpp lib/src/fly_command.cpp lib/src/trace_support.cpp)
+            lib/src/spacetrace_cli.cpp lib/src/fly_command.cpp lib/src/trace_support.cpp
+            lib/src/camera_path_file.cpp)
 add_library(spacemesh::app ALIAS spacemesh_app)
 # spacetrace --version prints the project version.
 set_property(SOURCE lib/src/spacetrace_cli.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              SPACEMESH_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(spacemesh_app
   PUBLIC spacemesh_app_mesh spacemesh::tracer spacemesh::bench
-  PRIVATE spacemesh_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+  PRIVATE spacemesh_warnings CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 
 add_executable(spacemesh spacemesh_main.cpp)
 target_link_libraries(spacemesh PRIVATE spacemesh_app_mesh spacemesh_warnings)

@@ -11,6 +11,8 @@ packages=(
   libcli11-dev libmuparser-dev libtomlplusplus-dev nlohmann-json3-dev libboost-dev libopenexr-dev
   libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-meshio
+  # `spacetrace animate --video` encodes through ffmpeg (its test runs where ffmpeg is).
+  ffmpeg
 )
 
 missing=()

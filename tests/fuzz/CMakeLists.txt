@@ -5,7 +5,7 @@
 #
 # crashes/<target>/ holds reproducers of findings in code this folder cannot fix (see
 # docs/errors.md); they are not replayed here until the fix lands and they move to corpus/.
-set(FUZZ_TARGETS bases_file vtu spec surface rays image)
+set(FUZZ_TARGETS bases_file vtu spec surface rays image camera_path)
 
 foreach(target ${FUZZ_TARGETS})
   add_executable(fuzz_${target} fuzz_${target}.cpp)
@@ -30,5 +30,7 @@ endforeach()
 target_link_libraries(fuzz_rays PRIVATE spacemesh::app)
 target_compile_definitions(fuzz_rays PRIVATE
                            SPACEMESH_FUZZ_BOX="${CMAKE_CURRENT_SOURCE_DIR}/corpus/bases_file/flat_tiny.bases")
+# The camera path parser lives in the app library too.
+target_link_libraries(fuzz_camera_path PRIVATE spacemesh::app)
 list(TRANSFORM FUZZ_TARGETS PREPEND fuzz_ OUTPUT_VARIABLE fuzz_executables)
 add_custom_target(fuzz_targets DEPENDS ${fuzz_executables})

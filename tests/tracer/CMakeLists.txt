@@ -56,3 +56,9 @@ set_tests_properties(spacetrace_help_states_the_physics PROPERTIES
 add_test(NAME spacetrace_without_subcommand_is_a_usage_error COMMAND spacetrace)
 set_tests_properties(spacetrace_without_subcommand_is_a_usage_error PROPERTIES WILL_FAIL TRUE
                      LABELS "tracer;cli")
+
+# Camera paths: keyframe interpolation (tracer) and the TOML file (app library).
+add_executable(camera_path_test camera_path_test.cpp)
+target_link_libraries(camera_path_test PRIVATE spacemesh::app spacemesh_warnings GTest::gtest_main)
+target_compile_definitions(camera_path_test PRIVATE SPACEMESH_DATA_DIR="${SPACEMESH_DATA_DIR}")
+gtest_discover_tests(camera_path_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracer)

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -31,9 +32,10 @@ std::string stderr_path() {
       .string();
 }
 
-CommandResult spacetrace(const std::string& arguments) {
-  const std::string command =
-      std::string("'") + SPACETRACE + "' " + arguments + " 2>'" + stderr_path() + "'";
+// `environment` is prepended to the command line (e.g. "PATH=/nowhere").
+CommandResult spacetrace(const std::string& arguments, const std::string& environment = "") {
+  const std::string command = environment + (environment.empty() ? "" : " ") + "'" + SPACETRACE +
+                              "' " + arguments + " 2>'" + stderr_path() + "'";
   FILE* pipe = popen(command.c_str(), "r");
   CommandResult run{-1, ""};
   if (!pipe) return run;
@@ -206,6 +208,161 @@ TEST_F(SpacetraceFly, AnimateRendersTheFlownCamerasAndResumes) {
                 .exit_code,
             2);
   EXPECT_FALSE(fs::exists(*dir_ / "none"));
+}
+
+// Writes `text` to a file in the test directory and returns its quoted path.
+std::string write_text(const fs::path& dir, const std::string& name, const std::string& text) {
+  std::ofstream(dir / name) << text;
+  return "'" + (dir / name).string() + "'";
+}
+
+std::string frame_file(int k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04d.png", k);
+  return name;
+}
+
+// A [flight] in a path file is the command line's straight flight, frame for frame.
+TEST_F(SpacetraceFly, AnimatePathFlightIsTheCommandLineFlight) {
+  const std::string mesh = file("box.bases");
+  const std::string common = " --fps 3 --size 24x16 --shade position --device cpu";
+  const fs::path cli = *dir_ / "cli_frames", from_file = *dir_ / "path_frames";
+  ASSERT_EQ(spacetrace("animate " + mesh +
+                       " --eye 0.5,1.2,0.9 --look 1,0.2,0.1 --up 0,0,1 --speed 1.5 --duration 1"
+                       " --fov 80" +
+                       common + " -o '" + cli.string() + "'")
+                .exit_code,
+            0)
+      << last_stderr();
+  const std::string path = write_text(*dir_, "flight.toml",
+                                      "[flight]\neye = [0.5, 1.2, 0.9]\nlook = [1, 0.2, 0.1]\n"
+                                      "up = [0, 0, 1]\nspeed = 1.5\nduration = 1\nfov = 80\n");
+  ASSERT_EQ(spacetrace("animate " + mesh + " --path " + path + common + " -o '" +
+                       from_file.string() + "'")
+                .exit_code,
+            0)
+      << last_stderr();
+  for (int k = 0; k < 3; ++k)
+    EXPECT_EQ(read_bytes(cli / frame_file(k)), read_bytes(from_file / frame_file(k))) << k;
+  EXPECT_FALSE(fs::exists(from_file / frame_file(3)));
+  // --path and --eye together, or --fov beside a path: usage errors.
+  EXPECT_EQ(spacetrace("animate " + mesh + " --path " + path + " --eye 1,1,1 -o '" +
+                       (*dir_ / "none").string() + "'")
+                .exit_code,
+            2);
+  EXPECT_EQ(spacetrace("animate " + mesh + " --path " + path + " --fov 50 -o '" +
+                       (*dir_ / "none").string() + "'")
+                .exit_code,
+            2);
+  EXPECT_NE(last_stderr().find("--fov"), std::string::npos) << last_stderr();
+  EXPECT_FALSE(fs::exists(*dir_ / "none"));
+}
+
+// Keyframed paths show each keyframe's camera at its time, first and last included.
+TEST_F(SpacetraceFly, AnimateKeyframesRenderEachKeyframeCameraAtItsTime) {
+  const std::string mesh = file("box.bases");
+  const std::string path = write_text(*dir_, "keys.toml",
+                                      "[[keyframe]]\ntime = 0\neye = [0.5, 1.2, 0.9]\n"
+                                      "look = [1, 0.2, 0.1]\nfov = 70\n\n"
+                                      "[[keyframe]]\ntime = 1\neye = [2.5, 1.5, 1.1]\n"
+                                      "look = [1, -0.3, 0]\nup = [0, 0.1, 1]\nfov = 90\n");
+  const fs::path out = *dir_ / "key_frames";
+  const std::string common = " --size 24x16 --shade position --device cpu";
+  ASSERT_EQ(spacetrace("animate " + mesh + " --path " + path + " --fps 2" + common + " -o '" +
+                       out.string() + "'")
+                .exit_code,
+            0)
+      << last_stderr();
+  EXPECT_TRUE(fs::exists(out / frame_file(1)));  // t = 0.5
+  EXPECT_FALSE(fs::exists(out / frame_file(3)));
+  const std::pair<int, std::string> cameras[] = {
+      {0, "--eye 0.5,1.2,0.9 --look 1,0.2,0.1 --up 0,0,1 --fov 70"},
+      {2, "--eye 2.5,1.5,1.1 --look 1,-0.3,0 --up 0,0.1,1 --fov 90"}};
+  for (const auto& [k, camera] : cameras) {
+    const fs::path single = *dir_ / ("key_single_" + std::to_string(k) + ".png");
+    ASSERT_EQ(spacetrace("render " + mesh + " " + camera + common + " -o '" + single.string() + "'")
+                  .exit_code,
+              0)
+        << last_stderr();
+    EXPECT_EQ(read_bytes(out / frame_file(k)), read_bytes(single)) << "frame " << k;
+  }
+  // A path file with an error names its line and key; nothing is written.
+  const std::string bad = write_text(*dir_, "bad.toml",
+                                     "[[keyframe]]\ntime = 0\neye = [0.5, 1.2, 0.9]\n"
+                                     "look = [1, 0.2, 0.1]\n\n[[keyframe]]\ntime = 1\n"
+                                     "eye = [2.5, 1.5]\nlook = [1, 0, 0]\n");
+  EXPECT_EQ(
+      spacetrace("animate " + mesh + " --path " + bad + " -o '" + (*dir_ / "none").string() + "'")
+          .exit_code,
+      1);
+  EXPECT_NE(last_stderr().find("bad.toml:8: key 'keyframe[2].eye'"), std::string::npos)
+      << last_stderr();
+  EXPECT_FALSE(fs::exists(*dir_ / "none"));
+}
+
+// A turning flight turns and moves one frame's worth at a time: frame 1 is `fly --yaw r/N
+// --forward V/N` from the start.
+TEST_F(SpacetraceFly, AnimateTurningFlightStepsOneFrameAtATime) {
+  const std::string mesh = file("box.bases");
+  const std::string path = write_text(*dir_, "turning.toml",
+                                      "[flight]\neye = [0.5, 1.2, 0.9]\nlook = [1, 0.2, 0.1]\n"
+                                      "speed = 1\nduration = 1\nfov = 80\nyaw_rate = 40\n");
+  const fs::path out = *dir_ / "turn_frames";
+  const std::string common = " --size 24x16 --shade position --device cpu";
+  ASSERT_EQ(spacetrace("animate " + mesh + " --path " + path + " --fps 4" + common + " -o '" +
+                       out.string() + "'")
+                .exit_code,
+            0)
+      << last_stderr();
+  const nlohmann::json cam =
+      fly("--eye 0.5,1.2,0.9 --look 1,0.2,0.1 --up 0,0,1 --yaw 10 --forward 0.25");
+  const fs::path single = *dir_ / "turn_single.png";
+  ASSERT_EQ(spacetrace("render " + mesh + " --eye " + vec_text(cam["eye"]) + " --look " +
+                       vec_text(cam["look"]) + " --up " + vec_text(cam["up"]) + " --fov 80" +
+                       common + " -o '" + single.string() + "'")
+                .exit_code,
+            0)
+      << last_stderr();
+  EXPECT_EQ(read_bytes(out / frame_file(1)), read_bytes(single));
+  EXPECT_NE(read_bytes(out / frame_file(1)), read_bytes(out / frame_file(2)));
+}
+
+// --video needs ffmpeg: without it on PATH the command says so before rendering anything; with
+// it, the .mp4 holds every frame.
+TEST_F(SpacetraceFly, AnimateVideoNeedsFfmpegAndHoldsEveryFrame) {
+  const std::string mesh = file("box.bases");
+  const std::string flight =
+      " --eye 0.5,1.2,0.9 --look 1,0.2,0.1 --speed 1 --duration 1 --fps 5 --size 24x16"
+      " --device cpu";
+  const fs::path none = *dir_ / "no_ffmpeg";
+  EXPECT_EQ(spacetrace("animate " + mesh + flight + " -o '" + none.string() + "' --video '" +
+                           (*dir_ / "none.mp4").string() + "'",
+                       "PATH=/nonexistent")
+                .exit_code,
+            1);
+  EXPECT_NE(last_stderr().find("ffmpeg is not on PATH"), std::string::npos) << last_stderr();
+  EXPECT_FALSE(fs::exists(none));
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "ffmpeg is not installed (scripts/install_deps.sh installs it)";
+  const fs::path video = *dir_ / "flight.mp4";
+  ASSERT_EQ(spacetrace("animate " + mesh + flight + " -o '" + (*dir_ / "video_frames").string() +
+                       "' --video '" + video.string() + "'")
+                .exit_code,
+            0)
+      << last_stderr();
+  ASSERT_TRUE(fs::exists(video));
+  EXPECT_FALSE(fs::exists(video.string() + ".partial"));
+  if (std::system("command -v ffprobe >/dev/null 2>&1") != 0) return;
+  const std::string probe =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames -of csv=p=0 '" +
+      video.string() + "'";
+  FILE* pipe = popen(probe.c_str(), "r");
+  ASSERT_TRUE(pipe);
+  char text[64] = {};
+  const size_t n = fread(text, 1, sizeof text - 1, pipe);
+  pclose(pipe);
+  EXPECT_EQ(std::atoi(std::string(text, n).c_str()), 5) << text;
 }
 
 }  // namespace

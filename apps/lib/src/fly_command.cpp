@@ -1,11 +1,14 @@
 // spacetrace fly and animate: camera moves through the tracer's navigation.
 #include "spacemesh/app/fly_command.h"
 
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -13,7 +16,9 @@
 #include <optional>
 #include <ostream>
 #include <sstream>
+#include <vector>
 
+#include "spacemesh/app/camera_path_file.h"
 #include "spacemesh/app/exit_codes.h"
 #include "spacemesh/app/options.h"
 #include "spacemesh/app/trace_commands.h"
@@ -22,6 +27,7 @@
 #include "spacemesh/io/image_io.h"
 #include "spacemesh/tracer/backends.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/camera_path.h"
 #include "spacemesh/tracer/navigation.h"
 #include "spacemesh/tracer/render.h"
 #include "spacemesh/util/error.h"
@@ -102,6 +108,12 @@ std::string text(const Vec3& v) {
   return s.str();
 }
 
+std::string number_text(double v) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
 std::string frame_name(int k) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%04d.png", k);
@@ -141,18 +153,24 @@ CLI::App* add_fly_subcommand(CLI::App& app, FlyCommand& command) {
 
 CLI::App* add_animate_subcommand(CLI::App& app, AnimateCommand& command) {
   CLI::App* animate = app.add_subcommand(
-      "animate", "Render the frames of a straight geodesic flight along look into a directory");
+      "animate",
+      "Render the frames of a geodesic flight along look, or of a camera path, into a directory");
   animate->add_option("MESH", command.mesh, "space-mesh: .bases or .vtu")->required();
-  animate->add_option("--eye", command.eye, "start position X,Y,Z (chart)")->required();
-  animate->add_option("--look", command.look, "flight and view direction (chart)")->required();
+  animate->add_option("--eye", command.eye, "start position X,Y,Z (chart)");
+  animate->add_option("--look", command.look, "flight and view direction (chart)");
+  animate->add_option("--path", command.path,
+                      "camera path file (TOML keyframes or a flight, docs/camera_paths.md) "
+                      "instead of --eye/--look/--speed/--duration/--fov");
   animate->add_option("--up", command.up, "up direction (chart)")->capture_default_str();
   animate->add_option("--speed", command.speed, "R^4 length per second")->capture_default_str();
   animate->add_option("--duration", command.duration, "seconds")->capture_default_str();
   animate->add_option("--fps", command.fps, "frames per second")->capture_default_str();
-  animate->add_option("--fov", command.fov_degrees, "horizontal field of view, degrees")
-      ->capture_default_str();
+  animate->add_option("--fov", command.fov_degrees,
+                      "horizontal field of view, degrees (default 60)");
   animate->add_option("--size", command.size, "frame size WxH")->capture_default_str();
   animate->add_option("-o,--output", command.output, "directory for frame_%04d.png")->required();
+  animate->add_option("--video", command.video,
+                      "also encode the frames into this .mp4 (needs ffmpeg on PATH)");
   animate
       ->add_option("--shade", command.shade,
                    "checker | position | boundary | depth | steps | texture:FILE")
@@ -226,18 +244,162 @@ int run_fly(const FlyCommand& command, std::ostream& out, std::ostream& log) {
   return kExitOk;
 }
 
-int run_animate(const AnimateCommand& command, std::ostream& log) {
-  const ChartView view = parse_view(command.eye, command.look, command.up);
+namespace {
+
+// The cameras of an animation, frame by frame: the command line's straight flight, a path
+// file's flight (straight, or turning in steps of one frame) or its keyframes.
+class FrameCameras {
+ public:
+  FrameCameras(const NavigationMesh& nav, const PointLocator& locator, LaunchModel launch,
+               const CameraPath& path, double fps)
+      : nav_(nav), launch_(launch), path_(path), fps_(fps) {
+    if (path_.flight) {
+      start_ = start_state(nav.mesh(), locator, path_.flight->start, launch);
+      current_.state = start_;
+    }
+  }
+
+  // Frames are asked for in increasing order (a turning flight steps from the frame before).
+  struct Frame {
+    ChartView view;
+    double fov_degrees = 60;
+    std::optional<Flight> flight;  // for flights
+  };
+  Frame at(int k) {
+    Frame frame;
+    if (!path_.flight) {
+      const double t = path_.keyframes.front().time + k / fps_;
+      const CameraKeyframe key = keyframe_camera_at(path_.keyframes, t);
+      frame.view = key.view;
+      frame.fov_degrees = key.fov_degrees;
+      return frame;
+    }
+    const GeodesicFlight& g = *path_.flight;
+    frame.fov_degrees = g.fov_degrees;
+    if (!g.turns()) {
+      // From the start every time, as `fly --forward k*V/N` would (a flight in pieces differs
+      // from one flight by the smooth model's accuracy).
+      FlightPlan plan;
+      plan.forward = k * g.speed / fps_;
+      frame.flight = fly(nav_, start_, plan);
+    } else {
+      for (; stepped_ < k; ++stepped_) {
+        FlightPlan plan;
+        plan.turns = {g.rates.yaw_degrees / fps_, g.rates.pitch_degrees / fps_,
+                      g.rates.roll_degrees / fps_};
+        plan.forward = g.speed / fps_;
+        const Flight step = fly(nav_, current_.state, plan);
+        current_.state = step.state;
+        current_.status = step.status;
+        current_.distance += step.distance;
+        current_.crossings += step.crossings;
+        current_.boundary_id = step.boundary_id;
+        if (step.status == MoveStatus::kMaxSteps || step.status == MoveStatus::kDegenerate) break;
+      }
+      frame.flight = current_;
+    }
+    frame.view = chart_view(nav_.mesh(), frame.flight->state, launch_);
+    return frame;
+  }
+
+ private:
+  const NavigationMesh& nav_;
+  LaunchModel launch_;
+  const CameraPath& path_;
+  double fps_;
+  NavigationState start_;
+  Flight current_;  // a turning flight's last stepped frame
+  int stepped_ = 0;
+};
+
+// The path the command describes: the file's, or the straight flight of --eye/--look/--speed.
+CameraPath animation_path(const AnimateCommand& command) {
+  if (!command.path.empty()) {
+    if (!command.eye.empty() || !command.look.empty())
+      throw Error("--path gives the cameras: leave out --eye and --look", ErrorKind::kUsage);
+    if (command.fov_degrees)
+      throw Error("--path gives the field of view: leave out --fov (or set fov in the file)",
+                  ErrorKind::kUsage);
+    return read_camera_path(command.path);
+  }
+  if (command.eye.empty() || command.look.empty())
+    throw Error("animate needs --eye and --look (a straight flight) or --path FILE",
+                ErrorKind::kUsage);
   for (const auto& [value, flag] :
-       {std::pair{command.speed, "--speed"}, std::pair{command.duration, "--duration"},
-        std::pair{command.fps, "--fps"}})
+       {std::pair{command.speed, "--speed"}, std::pair{command.duration, "--duration"}})
     require_finite(value, flag);
-  if (!(command.fps > 0)) throw Error("--fps must be positive", ErrorKind::kUsage);
   if (!(command.duration > 0)) throw Error("--duration must be positive", ErrorKind::kUsage);
-  const double frames_wanted = std::round(command.fps * command.duration);
+  GeodesicFlight flight;
+  flight.start = parse_view(command.eye, command.look, command.up);
+  flight.speed = command.speed;
+  flight.duration = command.duration;
+  flight.fov_degrees = command.fov_degrees.value_or(60);
+  CameraPath path;
+  path.flight = flight;
+  return path;
+}
+
+// An executable's path through $PATH, or empty.
+std::string find_on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  if (!path) return {};
+  std::stringstream dirs(path);
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (dir.empty()) continue;
+    const fs::path candidate = fs::path(dir) / name;
+    if (access(candidate.c_str(), X_OK) == 0 && fs::is_regular_file(candidate))
+      return candidate.string();
+  }
+  return {};
+}
+
+// Runs a program with arguments (no shell) and returns its exit status, -1 if it could not run.
+int run_program(const std::vector<std::string>& arguments) {
+  std::vector<char*> argv;
+  for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t child = -1;
+  if (posix_spawn(&child, arguments[0].c_str(), nullptr, nullptr, argv.data(), environ) != 0)
+    return -1;
+  int status = 0;
+  if (waitpid(child, &status, 0) != child) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Encodes the frames into an H.264 .mp4 through a temporary file, renamed when ffmpeg succeeds.
+void encode_video(const std::string& ffmpeg, const fs::path& dir, double fps,
+                  const std::string& video, std::ostream& log) {
+  const std::string partial = video + ".partial";
+  const int status = run_program({ffmpeg, "-nostdin", "-y", "-loglevel", "error", "-framerate",
+                                  number_text(fps), "-i", (dir / "frame_%04d.png").string(), "-c:v",
+                                  "libx264", "-pix_fmt", "yuv420p",
+                                  // yuv420p needs even sizes.
+                                  "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-f", "mp4", partial});
+  if (status != 0) {
+    std::error_code ignored;
+    fs::remove(partial, ignored);
+    throw Error(video + ": ffmpeg failed (exit " + std::to_string(status) +
+                "); the frames are complete in " + dir.string());
+  }
+  std::error_code ec;
+  fs::rename(partial, video, ec);
+  if (ec) throw Error(video + ": cannot rename the encoded video (" + ec.message() + ")");
+  log << "spacetrace: wrote " << video << "\n";
+}
+
+}  // namespace
+
+int run_animate(const AnimateCommand& command, std::ostream& log) {
+  const CameraPath path = animation_path(command);
+  require_finite(command.fps, "--fps");
+  if (!(command.fps > 0)) throw Error("--fps must be positive", ErrorKind::kUsage);
+  // A straight flight shows N*T frames (frame k at k/N s, the CLI's contract); keyframes show
+  // their last keyframe too.
+  const double frames_wanted = std::round(command.fps * path.duration()) + (path.flight ? 0 : 1);
   constexpr double kMaxFrames = 100000;
   if (!(frames_wanted >= 1 && frames_wanted <= kMaxFrames))
-    throw Error("--fps x --duration must give 1.." + std::to_string(static_cast<int>(kMaxFrames)) +
+    throw Error("--fps x duration must give 1.." + std::to_string(static_cast<int>(kMaxFrames)) +
                     " frames, got " + std::to_string(frames_wanted),
                 ErrorKind::kUsage);
   const int frames = static_cast<int>(frames_wanted);
@@ -252,6 +414,14 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
         parse_flag("precision", "--precision", [&] { return parse_precision(command.precision); });
   const ModelRequest request = parse_models(command.geodesics, command.launch);
   if (command.output.empty()) throw Error("--output must name a directory", ErrorKind::kUsage);
+  std::string ffmpeg;
+  if (!command.video.empty()) {
+    ffmpeg = find_on_path("ffmpeg");
+    if (ffmpeg.empty())
+      throw Error("--video " + command.video +
+                  ": ffmpeg is not on PATH (on Debian: apt-get install ffmpeg); the frames alone "
+                  "need no --video");
+  }
   require_memory(frame_memory_bytes(size.width, size.height), default_memory_limit(),
                  "a " + command.size + " frame", "use a smaller --size");
   ShadeSpec shade;
@@ -261,18 +431,26 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
   const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
   const Models models = choose_models(mesh, command.mesh, request, log);
   const PointLocator locator(mesh);
-  const NavigationState start = start_state(mesh, locator, view, models.launch);
+  const NavigationMesh nav(mesh, models.geodesics);
+  FrameCameras cameras(nav, locator, models.launch, path, command.fps);
   CameraSpec base;
-  base.fov_degrees = command.fov_degrees;
   base.width = size.width;
   base.height = size.height;
-  // Checked once up front (fov, size), so a bad value fails before any frame is written.
-  try {
-    (void)Camera(mesh, locator,
-                 camera_spec(chart_view(mesh, start, models.launch), models.launch, base));
-  } catch (const Error& e) {
-    throw with_flag_names(e, {{"fov", "--fov"}, {"look", "--look"}, {"up", "--up"}});
-  }
+  auto frame_camera = [&](const FrameCameras::Frame& frame, int k) {
+    CameraSpec spec = camera_spec(frame.view, models.launch, base);
+    spec.fov_degrees = frame.fov_degrees;
+    try {
+      return Camera(mesh, locator, spec);
+    } catch (const Error& e) {
+      const std::string flags = path.flight && command.path.empty() ? "" : " (the camera path's)";
+      throw Error(
+          "frame " + std::to_string(k) + flags + ": " +
+              with_flag_names(e, {{"fov", "--fov"}, {"look", "--look"}, {"up", "--up"}}).what(),
+          e.kind());
+    }
+  };
+  // Checked once up front (fov, size, the first camera), so a bad value fails before any frame.
+  (void)frame_camera(cameras.at(0), 0);
 
   // What the frames depend on: a rerun into the same directory resumes only the same flight.
   const fs::path dir(command.output);
@@ -283,13 +461,18 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
                 (ec ? " (" + ec.message() + ")" : std::string()));
   nlohmann::json manifest;
   manifest["mesh"] = fs::absolute(command.mesh).lexically_normal().string();
-  manifest["eye"] = to_json(view.eye);
-  manifest["look"] = to_json(view.look);
-  manifest["up"] = to_json(view.up);
-  manifest["speed"] = command.speed;
+  if (command.path.empty()) {
+    const GeodesicFlight& g = *path.flight;
+    manifest["eye"] = to_json(g.start.eye);
+    manifest["look"] = to_json(g.start.look);
+    manifest["up"] = to_json(g.start.up);
+    manifest["speed"] = g.speed;
+    manifest["fov"] = g.fov_degrees;
+  } else {
+    manifest["path"] = camera_path_toml(path);
+  }
   manifest["fps"] = command.fps;
   manifest["frames"] = frames;
-  manifest["fov"] = command.fov_degrees;
   manifest["size"] = command.size;
   manifest["shade"] = command.shade;
   manifest["geodesics"] = geodesic_model_name(models.geodesics);
@@ -307,7 +490,6 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
     write_file_atomically(manifest_path.string(), manifest.dump(2) + "\n");
   }
 
-  const NavigationMesh nav(mesh, models.geodesics);
   auto walker = make_walker(
       mesh, device, precision,
       [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
@@ -317,39 +499,38 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
   int written = 0, resumed = 0;
   bool told_boundary = false;
   for (int k = 0; k < frames; ++k) {
-    const fs::path path = dir / frame_name(k);
-    // Frames are written atomically, so any frame already there is complete.
-    if (fs::exists(path)) {
+    const fs::path frame_path = dir / frame_name(k);
+    // Frames are written atomically, so any frame already there is complete. A turning flight
+    // still steps through the skipped frames (cameras.at steps from the frame before).
+    if (fs::exists(frame_path)) {
       ++resumed;
       continue;
     }
-    // From the start every time, as `fly --forward k*V/N` would (a flight in pieces differs from
-    // one flight by the smooth model's accuracy).
-    FlightPlan plan;
-    plan.forward = k * command.speed / command.fps;
-    const Flight flight = fly(nav, start, plan);
-    if (flight.status == MoveStatus::kMaxSteps || flight.status == MoveStatus::kDegenerate)
-      throw Error("the flight stopped early (" + std::string(move_status_name(flight.status)) +
-                  ") at frame " + std::to_string(k) + " in tet " +
-                  std::to_string(flight.state.tet()));
-    if (flight.status == MoveStatus::kBoundary && !told_boundary) {
-      log << "spacetrace: the flight reaches the boundary after " << flight.distance << " (frame "
-          << k << "); later frames look from there\n";
-      told_boundary = true;
+    const FrameCameras::Frame frame = cameras.at(k);
+    if (frame.flight) {
+      const Flight& flight = *frame.flight;
+      if (flight.status == MoveStatus::kMaxSteps || flight.status == MoveStatus::kDegenerate)
+        throw Error("the flight stopped early (" + std::string(move_status_name(flight.status)) +
+                    ") at frame " + std::to_string(k) + " in tet " +
+                    std::to_string(flight.state.tet()));
+      if (flight.status == MoveStatus::kBoundary && !told_boundary) {
+        log << "spacetrace: the flight reaches the boundary after " << flight.distance << " (frame "
+            << k << "); later frames look from there\n";
+        told_boundary = true;
+      }
     }
-    const Camera camera(
-        mesh, locator,
-        camera_spec(chart_view(mesh, flight.state, models.launch), models.launch, base));
+    const Camera camera = frame_camera(frame, k);
     FrameOptions options;
     options.max_steps = command.max_steps;
     const std::vector<RayHit> hits = trace_frame(camera, *walker, options);
-    write_png(shade_hits(mesh, hits, size.width, size.height, shade), path.string());
+    write_png(shade_hits(mesh, hits, size.width, size.height, shade), frame_path.string());
     ++written;
     log << "spacetrace: frame " << k + 1 << "/" << frames << "\n";
   }
   log << "spacetrace: wrote " << written << " frames to " << command.output;
   if (resumed) log << " (" << resumed << " were already there)";
   log << "\n";
+  if (!command.video.empty()) encode_video(ffmpeg, dir, command.fps, command.video, log);
   return kExitOk;
 }
 

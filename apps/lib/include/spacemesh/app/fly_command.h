@@ -4,6 +4,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 
 namespace CLI {
@@ -34,9 +35,11 @@ struct AnimateCommand {
   std::string mesh;
   std::string eye, look, up = "0,0,1";
   double speed = 1, duration = 2, fps = 24;
-  double fov_degrees = 60;
+  std::optional<double> fov_degrees;  // default 60; a camera path gives its own
   std::string size = "640x360";
   std::string output;  // a directory
+  std::string path;    // a camera path file (keyframes or a flight) instead of --eye/--look
+  std::string video;   // an .mp4 made from the frames by ffmpeg
   std::string shade = "checker";
   std::string device = "auto";
   std::string precision;
