@@ -258,6 +258,47 @@ TEST(SmoothWalk, GrazingRaysTurnedBackIntoTheirTetAreNotLost) {
   EXPECT_GT(counts[RayStatus::kBoundary], rays.size() * 9 / 10);
 }
 
+// The extruded black hole's base mesh is symmetric about the coordinate planes, which hold many
+// of its faces and edges; a piecewise-flat mesh carries its curvature on those edges, and flat-walk
+// rays running close to and along such a plane are deflected coherently towards it, so from an eye
+// on the plane it shows as a band through the image (the "cross-shaped seam", issue 12, explained
+// in docs/extrusion.md). The smooth model follows the interpolated normals instead: across the
+// plane z = 0 the exit height changes smoothly and monotonically with the launch elevation.
+TEST(SmoothWalk, ExtrudedBlackHoleShowsNoSeamAcrossItsSymmetryPlane) {
+  SpaceSpec spec;
+  spec.space = "blackhole-extruded";
+  GenerateOptions options;
+  options.quiet = true;
+  options.run_checks = false;
+  const PackedMesh mesh = pack_bases(generate_space(spec, options).mesh);
+  const PointLocator locator(mesh);
+  std::vector<RayStart> rays;
+  std::vector<double> elevations;
+  for (int i = -10; i <= 10; ++i) {
+    elevations.push_back(0.004 * i);
+    rays.push_back(chart_ray(mesh, locator, {0, -7, 0}, {0.3, 1, elevations.back()}, "direction",
+                             LaunchModel::kSmooth)
+                       .value());
+  }
+  const auto hits =
+      make_cpu_walker(mesh, Precision::kDouble, 1, GeodesicModel::kSmooth)->walk(rays, 20000);
+  std::vector<double> height;  // exit z over exit radius
+  for (const RayHit& hit : hits) {
+    ASSERT_EQ(hit.status, RayStatus::kBoundary);
+    const Vec3 c = chart_point(mesh, hit.base, hit.position);
+    height.push_back(c[2] / std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]));
+  }
+  // The mesh is mirror symmetric in z, so the ray at elevation 0 exits at height ~0 and the fan
+  // maps monotonically (the lensing reverses it: rays launched up leave low).
+  EXPECT_NEAR(height[10], 0, 1e-4);  // (a ray along faces in the plane: ties broken by rounding)
+  for (size_t i = 1; i < height.size(); ++i)
+    EXPECT_LT(height[i], height[i - 1]) << "elevation " << elevations[i];
+  // And smoothly: no step between neighbours more than twice the mean step.
+  const double mean_step = (height.front() - height.back()) / (height.size() - 1);
+  for (size_t i = 1; i < height.size(); ++i)
+    EXPECT_LT(height[i - 1] - height[i], 2 * mean_step) << "elevation " << elevations[i];
+}
+
 TEST(SmoothWalk, TetsTouchingAVertexWithoutNormalWalkFlat) {
   SpaceMesh space = bumpy_mesh_with_exact_normals(3);
   const int32_t apex = space.tets[20][1];
