@@ -13,6 +13,7 @@
 #include "spacemesh/meshing/smooth_data.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/meshing/tetrahedralize.h"
+#include "spacemesh/util/content_hash.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/limits.h"
 #include "spacemesh/util/numbers.h"
@@ -510,7 +511,30 @@ static SpaceSpec resolved_spec(const SpaceSpec& spec, const BuiltinSpace& space)
   };
   out.outer_surface = absolute(spec.outer_surface);
   for (std::string& inner : out.inner_surfaces) inner = absolute(inner);
+  // And what the surfaces held, so a regeneration can tell a changed file from the one meshed.
+  out.outer_surface_hash =
+      out.outer_surface.empty() ? std::string() : file_content_hash(out.outer_surface);
+  out.inner_surface_hashes.clear();
+  for (const std::string& inner : out.inner_surfaces)
+    out.inner_surface_hashes.push_back(file_content_hash(inner));
   return out;
+}
+
+// A spec that records its surfaces' hashes (one stored with a mesh) regenerates that mesh only
+// from the same files: a changed surface would give another mesh under the same spec.
+static void require_unchanged_surfaces(const SpaceSpec& spec) {
+  auto require = [](const std::string& file, const std::string& stored) {
+    if (stored.empty()) return;
+    const std::string now = file_content_hash(file);
+    if (now != stored)
+      throw Error(file + ": the surface changed since the mesh was made (content hash " + now +
+                  ", the spec records " + stored +
+                  "): regenerating would not give the same mesh; restore the file, or generate "
+                  "from a spec without the hash to mesh the new surface");
+  };
+  require(spec.outer_surface, spec.outer_surface_hash);
+  for (size_t i = 0; i < spec.inner_surface_hashes.size() && i < spec.inner_surfaces.size(); ++i)
+    require(spec.inner_surfaces[i], spec.inner_surface_hashes[i]);
 }
 
 GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& options,
@@ -524,6 +548,7 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
       options.max_memory_bytes ? options.max_memory_bytes : default_memory_limit();
   const SpaceDefinition& definition = space_definition(spec.space);
   require_applicable_settings(spec);
+  require_unchanged_surfaces(spec);
   // The spec stored with the mesh regenerates it (`spacemesh generate --from`): the values the
   // run resolved (defaults included) where the space takes them, surface files by absolute path.
   SpaceSpec reproducible = spec;

@@ -152,12 +152,24 @@ SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
     return p.is_absolute() ? file : (base_dir / p).lexically_normal().string();
   };
   if (const toml::table* s = in.table(root, "surfaces")) {
-    in.only_keys(*s, "surfaces.", {"outer", "inner"});
+    in.only_keys(*s, "surfaces.", {"outer", "inner", "outer_hash", "inner_hashes"});
     if (const toml::node* o = s->get("outer"))
       spec.outer_surface = resolve(in.string(*o, "surfaces.outer"));
     if (const toml::node* i = s->get("inner"))
       for (const auto& f : in.strings(*i, "surfaces.inner"))
         spec.inner_surfaces.push_back(resolve(f));
+    if (const toml::node* h = s->get("outer_hash")) {
+      if (spec.outer_surface.empty())
+        in.fail("surfaces.outer_hash", "is the hash of surfaces.outer, which is not given");
+      spec.outer_surface_hash = in.string(*h, "surfaces.outer_hash");
+    }
+    if (const toml::node* h = s->get("inner_hashes")) {
+      spec.inner_surface_hashes = in.strings(*h, "surfaces.inner_hashes");
+      if (spec.inner_surface_hashes.size() != spec.inner_surfaces.size())
+        in.fail("surfaces.inner_hashes",
+                "needs one hash per inner surface (" + std::to_string(spec.inner_surfaces.size()) +
+                    "), got " + std::to_string(spec.inner_surface_hashes.size()));
+    }
   }
   if (const toml::table* r = in.table(root, "resolution")) {
     in.only_keys(*r, "resolution.",
@@ -252,6 +264,10 @@ std::string spec_to_toml(const SpaceSpec& spec) {
     toml::array inner;
     for (const auto& f : spec.inner_surfaces) inner.push_back(f);
     if (!inner.empty()) s.insert("inner", inner);
+    if (!spec.outer_surface_hash.empty()) s.insert("outer_hash", spec.outer_surface_hash);
+    toml::array inner_hashes;
+    for (const auto& h : spec.inner_surface_hashes) inner_hashes.push_back(h);
+    if (!inner_hashes.empty()) s.insert("inner_hashes", inner_hashes);
     root.insert("surfaces", s);
   }
   const Resolution& r = spec.resolution;

@@ -2,13 +2,16 @@
 // again from the stored spec (what `spacemesh generate --from` does) gives the same vertices and
 // tets, from another working directory too, and the stored spec names every resolved value.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "spacemesh/io/surface_io.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/util/error.h"
 
 namespace spacemesh::test {
 namespace {
@@ -50,7 +53,9 @@ TEST_P(StoredSpec, RegeneratesTheSameMeshFromAnotherDirectory) {
   // The resolved values are stored, not left to defaults that could change: the domain where the
   // space takes one, and the resolution bound TetGen ran with.
   const SpaceInfo& info = space_info(spec.space);
-  if (!info.default_domain.empty()) EXPECT_FALSE(again.domain.empty()) << stored;
+  if (!info.default_domain.empty()) {
+    EXPECT_FALSE(again.domain.empty()) << stored;
+  }
   const bool recipe =
       std::find(info.settings.begin(), info.settings.end(), "steps") != info.settings.end();
   if (!recipe) {
@@ -59,7 +64,9 @@ TEST_P(StoredSpec, RegeneratesTheSameMeshFromAnotherDirectory) {
   }
   for (const std::string& surface : again.inner_surfaces)
     EXPECT_TRUE(fs::path(surface).is_absolute()) << surface;
-  if (!again.outer_surface.empty()) EXPECT_TRUE(fs::path(again.outer_surface).is_absolute());
+  if (!again.outer_surface.empty()) {
+    EXPECT_TRUE(fs::path(again.outer_surface).is_absolute());
+  }
 }
 
 // Surface files given relative to the working directory (as on the command line) are stored by
@@ -90,12 +97,61 @@ TEST(StoredSpecSurfaces, RelativeSurfacePathsAreStoredAbsolute) {
   EXPECT_TRUE(fs::path(again.outer_surface).is_absolute()) << stored;
 }
 
+// The stored spec records what the surface files held: regenerating after a surface file changed
+// is refused with a message naming the file (the same spec would give another mesh), and a spec
+// without hashes (hand-written) meshes whatever the files hold.
+TEST(StoredSpecSurfaces, ChangedSurfaceFileIsRefusedByItsContentHash) {
+  const fs::path dir = fs::temp_directory_path() / ("stored_spec_hash_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path surfaces = fs::path(SPACEMESH_DATA_DIR) / "surfaces";
+  fs::copy_file(surfaces / "cube_outer.off", dir / "outer.off",
+                fs::copy_options::overwrite_existing);
+  fs::copy_file(surfaces / "sphere_hole.off", dir / "hole.off",
+                fs::copy_options::overwrite_existing);
+  SpaceSpec spec = parse_spec_file(std::string(SPACEMESH_DATA_DIR) + "/spaces/surfaces.toml");
+  spec.outer_surface = (dir / "outer.off").string();
+  spec.inner_surfaces = {(dir / "hole.off").string()};
+  const std::string stored =
+      generate_space(spec, quiet_options(), read_surface).mesh.metadata.spec_toml;
+  const SpaceSpec again = parse_spec_text(stored, "the stored spec");
+  EXPECT_EQ(again.outer_surface_hash.rfind("fnv1a64:", 0), 0u) << stored;
+  ASSERT_EQ(again.inner_surface_hashes.size(), 1u) << stored;
+  // Unchanged files: regenerates.
+  EXPECT_GT(generate_space(again, quiet_options(), read_surface).mesh.tet_count(), 0u);
+  // The hole's file gains a comment line: the same geometry, another file, so still refused
+  // (the hash is of the bytes).
+  {
+    std::ofstream append(dir / "hole.off", std::ios::app);
+    append << "# edited\n";
+  }
+  try {
+    (void)generate_space(again, quiet_options(), read_surface);
+    ADD_FAILURE() << "a changed surface was meshed under the old spec";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find((dir / "hole.off").string() + ": the surface changed"),
+              std::string::npos)
+        << message;
+  }
+  // Without the hashes the spec meshes the file as it is now.
+  SpaceSpec unhashed = again;
+  unhashed.outer_surface_hash.clear();
+  unhashed.inner_surface_hashes.clear();
+  EXPECT_GT(generate_space(unhashed, quiet_options(), read_surface).mesh.tet_count(), 0u);
+  // One hash per inner surface, or the spec is refused.
+  const std::string wrong_count = "space = \"surfaces\"\n[surfaces]\nouter = \"" +
+                                  (dir / "outer.off").string() +
+                                  "\"\ninner_hashes = [\"fnv1a64:0\"]\n";
+  EXPECT_THROW((void)parse_spec_text(wrong_count, "x.toml"), Error);
+  fs::remove_all(dir);
+}
+
 INSTANTIATE_TEST_SUITE_P(ShippedSpaces, StoredSpec,
                          ::testing::Values("flat", "blackhole", "wormhole", "hypercone", "expr",
                                            "surfaces", "blackhole-extruded", "wormhole-extruded",
                                            "hypercone-extruded", "cubic-wormhole"),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           std::string name = param_info.param;
                            for (char& c : name)
                              if (c == '-') c = '_';
                            return name;

@@ -34,6 +34,11 @@ struct SpaceSpec {
   std::vector<std::string> map_expressions;  // expr: four expressions for (X,Y,Z,W) instead
   std::string outer_surface;                 // surfaces: file of the outer boundary
   std::vector<std::string> inner_surfaces;   // surfaces: files of holes
+  // The surfaces' content hashes (util/content_hash.h) as the spec stored with a mesh records
+  // them; when given, generating refuses a surface file that changed since. Empty: not recorded
+  // (a hand-written spec); otherwise one per inner surface.
+  std::string outer_surface_hash;
+  std::vector<std::string> inner_surface_hashes;
   Resolution resolution;
   // Extrusion recipes (meshing/extrude.h) read these; others ignore them.
   int steps = 0;
