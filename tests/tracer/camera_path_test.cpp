@@ -90,10 +90,12 @@ TEST(KeyframeCamera, RefusesOppositeLooksAndUnorderedTimes) {
 
 TEST(CameraPathFile, RoundTripsKeyframesAndFlightsExactly) {
   CameraPath keys;
+  keys.mesh = "dir/a \"quoted\" mesh.vtu";
   keys.keyframes = {key(0, {0.1, -7, 1.0 / 3}, {0, 1, 0}, {0, 0, 1}, 75.5),
                     key(2.5, {M_PI, -5, 0}, {-0.5, 1, 1e-17}, {0, 0.1, 1}, 90)};
   const CameraPath k2 = app::parse_camera_path(app::camera_path_toml(keys), "k.toml");
   ASSERT_EQ(k2.keyframes.size(), 2u);
+  EXPECT_EQ(k2.mesh, keys.mesh);
   for (size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(k2.keyframes[i].time, keys.keyframes[i].time);
     EXPECT_EQ(k2.keyframes[i].view.eye, keys.keyframes[i].view.eye);

@@ -103,7 +103,7 @@ CameraPath parse_camera_path(const std::string& text, const std::string& source)
                 std::string(e.description()));
   }
   const PathReader in(source);
-  in.only_keys(root, "", {"fov", "keyframe", "flight"});
+  in.only_keys(root, "", {"fov", "keyframe", "flight", "mesh"});
   const double default_fov = in.number(root, "fov", "", kDefaultFov);
   const toml::node* keyframes = root.get("keyframe");
   const toml::node* flight = root.get("flight");
@@ -113,6 +113,11 @@ CameraPath parse_camera_path(const std::string& text, const std::string& source)
     in.fail(nullptr, "", "no [[keyframe]] tables and no [flight] table: nothing to animate");
 
   CameraPath path;
+  if (const toml::node* mesh = root.get("mesh")) {
+    const auto text_value = mesh->value_exact<std::string>();
+    if (!text_value) in.fail(mesh, "mesh", "must be a string (the mesh the path was recorded in)");
+    path.mesh = *text_value;
+  }
   if (flight) {
     const toml::table* f = flight->as_table();
     if (!f) in.fail(flight, "flight", "must be a table ([flight])");
@@ -171,6 +176,7 @@ CameraPath read_camera_path(const std::string& path) {
 std::string camera_path_toml(const CameraPath& path) {
   std::ostringstream out;
   out << "# spacemesh camera path (docs/camera_paths.md); chart coordinates\n";
+  if (!path.mesh.empty()) out << "mesh = " << toml::value<std::string>(path.mesh) << "\n";
   if (path.flight) {
     const GeodesicFlight& f = *path.flight;
     out << "[flight]\n"

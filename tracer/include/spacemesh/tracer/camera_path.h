@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "spacemesh/tracer/navigation.h"
@@ -36,6 +37,9 @@ struct GeodesicFlight {
 struct CameraPath {
   std::vector<CameraKeyframe> keyframes;  // at least two, times increasing
   std::optional<GeodesicFlight> flight;
+  // The mesh the path was recorded in (the viewer writes it), for the reader's information: the
+  // animation runs in whatever mesh it is given.
+  std::string mesh;
   double duration() const;  // seconds from the first keyframe (or the flight's start) to the end
 };
 
