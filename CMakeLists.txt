@@ -32,6 +32,7 @@ add_subdirectory(io)
 add_subdirectory(tracer)
 add_subdirectory(tracer/reference)
 add_subdirectory(bench)
+add_subdirectory(viewer)
 add_subdirectory(apps)
 
 if(SPACEMESH_BUILD_TESTS)

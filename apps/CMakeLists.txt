@@ -30,3 +30,30 @@ target_link_libraries(spacemesh PRIVATE spacemesh_app_mesh spacemesh_warnings)
 
 add_executable(spacetrace spacetrace_main.cpp)
 target_link_libraries(spacetrace PRIVATE spacemesh::app spacemesh_warnings)
+
+# spaceview, the desktop viewer: built only where GLFW 3 and Dear ImGui (with its GLFW and
+# OpenGL 3 backends) are installed (Debian: libglfw3-dev libimgui-dev; scripts/install_deps.sh).
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(SPACEMESH_GLFW IMPORTED_TARGET QUIET glfw3)
+  pkg_check_modules(SPACEMESH_IMGUI IMPORTED_TARGET QUIET imgui)
+endif()
+find_package(OpenGL QUIET)
+if(SPACEMESH_GLFW_FOUND AND SPACEMESH_IMGUI_FOUND AND OpenGL_FOUND)
+  set(SPACEMESH_SPACEVIEW ON CACHE INTERNAL "spaceview is built")
+  add_library(spacemesh_app_view lib/src/spaceview_cli.cpp)
+  target_link_libraries(spacemesh_app_view
+    PUBLIC spacemesh::app spacemesh::viewer
+    PRIVATE spacemesh_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+  add_executable(spaceview spaceview_main.cpp)
+  target_link_libraries(spaceview PRIVATE spacemesh_app_view PkgConfig::SPACEMESH_IMGUI
+                        PkgConfig::SPACEMESH_GLFW OpenGL::GL ${CMAKE_DL_LIBS} CLI11::CLI11
+                        spacemesh_warnings)
+  message(STATUS "spaceview: building the viewer (GLFW ${SPACEMESH_GLFW_VERSION}, "
+                 "Dear ImGui ${SPACEMESH_IMGUI_VERSION})")
+else()
+  set(SPACEMESH_SPACEVIEW OFF CACHE INTERNAL "spaceview is built")
+  message(STATUS "spaceview: NOT building the viewer: it needs GLFW 3, Dear ImGui and OpenGL "
+                 "(Debian: apt-get install libglfw3-dev libimgui-dev libgl-dev; "
+                 "scripts/install_deps.sh installs them)")
+endif()

@@ -1,0 +1,542 @@
+#include "spacemesh/viewer/viewer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "spacemesh/io/atomic_file.h"
+#include "spacemesh/io/surface_io.h"
+#include "spacemesh/util/error.h"
+
+namespace spacemesh::viewer {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string number_text(double x) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  return text;
+}
+
+std::string vec_text(const Vec3& v) {
+  return "[" + number_text(v[0]) + ", " + number_text(v[1]) + ", " + number_text(v[2]) + "]";
+}
+
+double parse_number(const std::string& text, const std::string& name) {
+  size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(value))
+    throw Error(name + " must be a finite number, got '" + text + "'", ErrorKind::kUsage);
+  return value;
+}
+
+}  // namespace
+
+// ---- Space -------------------------------------------------------------------------------------
+
+Space::Space(PackedMesh mesh, std::optional<SpaceSpec> spec, std::string source)
+    : mesh_(std::move(mesh)), spec_(std::move(spec)), source_(std::move(source)) {
+  locator_ = std::make_unique<PointLocator>(mesh_);
+  Vec4 lo{}, hi{};
+  for (size_t i = 0; i < mesh_.embedding.size(); ++i)
+    for (int k = 0; k < 4; ++k) {
+      const double x = mesh_.embedding[i][k];
+      if (i == 0 || x < lo[k]) lo[k] = x;
+      if (i == 0 || x > hi[k]) hi[k] = x;
+    }
+  double d2 = 0;
+  for (int k = 0; k < 4; ++k) d2 += (hi[k] - lo[k]) * (hi[k] - lo[k]);
+  if (d2 > 0) size_ = std::sqrt(d2);
+}
+
+const NavigationMesh& Space::navigation(GeodesicModel geodesics) const {
+  auto& slot = navigation_[geodesics];
+  if (!slot) slot = std::make_unique<NavigationMesh>(mesh_, geodesics);
+  return *slot;
+}
+
+std::shared_ptr<const Space> generate_space_for_viewer(const SpaceSpec& spec,
+                                                       const std::string& source) {
+  GenerateOptions options;
+  options.quiet = true;
+  options.run_checks = true;
+  GenerateResult result = generate_space(spec, options, read_surface);
+  if (!result.checks.passed())
+    throw Error("the re-meshed space fails spacemesh's checks:\n" + result.checks.summary());
+  return std::make_shared<const Space>(pack_bases(result.mesh), spec, source);
+}
+
+void scaled_size(const ViewSettings& settings, double scale, int& width, int& height) {
+  width = std::max(1, static_cast<int>(std::lround(settings.width * scale)));
+  height = std::max(1, static_cast<int>(std::lround(settings.height * scale)));
+}
+
+RgbImage render_view(const Space& space, const CameraSpec& spec, Walker& walker,
+                     const ShadeSpec& shade, int32_t max_steps) {
+  const Camera camera(space.mesh(), space.locator(), spec);
+  FrameOptions options;
+  options.max_steps = max_steps;
+  const std::vector<RayHit> hits = trace_frame(camera, walker, options);
+  return shade_hits(space.mesh(), hits, spec.width, spec.height, shade);
+}
+
+// ---- RenderWorker ------------------------------------------------------------------------------
+
+RenderWorker::RenderWorker() : thread_([this] { run(); }) {}
+
+RenderWorker::~RenderWorker() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    quit_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void RenderWorker::submit(Job job) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job_ = std::move(job);
+    working_ = true;
+  }
+  wake_.notify_all();
+}
+
+std::optional<RenderWorker::Result> RenderWorker::poll() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::optional<Result> r = std::move(result_);
+  result_.reset();
+  return r;
+}
+
+std::optional<RenderWorker::Result> RenderWorker::wait() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  done_.wait(lock, [&] { return !working_; });
+  std::optional<Result> r = std::move(result_);
+  result_.reset();
+  return r;
+}
+
+bool RenderWorker::busy() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return working_;
+}
+
+void RenderWorker::run() {
+  // The walker of the last frame, kept while space, device and model stay the same (an OpenCL
+  // walker compiles its kernel and uploads the mesh once).
+  std::unique_ptr<Walker> walker;
+  std::shared_ptr<const Space> walker_space;
+  DeviceSpec walker_device;
+  GeodesicModel walker_geodesics = GeodesicModel::kFlat;
+  std::optional<Precision> walker_precision;
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [&] { return quit_ || job_.has_value(); });
+      if (quit_) return;
+      job = std::move(*job_);
+      job_.reset();
+    }
+    Result result;
+    result.request = job.request;
+    const Clock::time_point start = Clock::now();
+    try {
+      const bool same = walker && walker_space == job.space &&
+                        walker_device.kind == job.device.kind &&
+                        walker_device.platform == job.device.platform &&
+                        walker_device.device == job.device.device &&
+                        walker_geodesics == job.geodesics && walker_precision == job.precision;
+      if (!same) {
+        walker.reset();
+        std::string notice;
+        walker = make_walker(
+            job.space->mesh(), job.device, job.precision,
+            [&notice](const std::string& text) { notice += (notice.empty() ? "" : "; ") + text; },
+            job.geodesics);
+        walker_space = job.space;
+        walker_device = job.device;
+        walker_geodesics = job.geodesics;
+        walker_precision = job.precision;
+        result.notice = notice;
+      }
+      result.walker = walker->description();
+      result.image = render_view(*job.space, job.camera, *walker, job.shade, job.max_steps);
+    } catch (const std::exception& e) {
+      result.error = e.what();
+      walker.reset();
+      walker_space.reset();
+    }
+    result.seconds = seconds_since(start);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      result_ = std::move(result);
+      working_ = false;
+    }
+    done_.notify_all();
+  }
+}
+
+// ---- Viewer ------------------------------------------------------------------------------------
+
+struct Viewer::Remesh {
+  std::mutex mutex;
+  bool done = false;
+  std::shared_ptr<const Space> space;
+  std::string error;
+  SpaceSpec spec;
+};
+
+Viewer::Viewer(std::shared_ptr<const Space> space, ViewSettings settings, const ChartView& start,
+               MotionParams motion)
+    : space_(std::move(space)), settings_(std::move(settings)), motion_(motion) {
+  state_ = navigation_state(space_->mesh(), space_->locator(), start, settings_.launch);
+  (void)space_->navigation(settings_.geodesics);
+  // Fails here, not in the worker, for a bad fov or size.
+  (void)Camera(space_->mesh(), space_->locator(), camera_spec_at(settings_.scale));
+}
+
+Viewer::~Viewer() {
+  if (remesh_thread_.joinable()) remesh_thread_.join();
+}
+
+ChartView Viewer::camera() const {
+  return chart_view(space_->mesh(), state_, settings_.launch);
+}
+
+CameraSpec Viewer::camera_spec_at(double scale) const {
+  CameraSpec base;
+  base.fov_degrees = settings_.fov_degrees;
+  scaled_size(settings_, scale, base.width, base.height);
+  return camera_spec(camera(), settings_.launch, base);
+}
+
+std::optional<double> Viewer::areal_radius() const {
+  if (space_->mesh().space.empty()) return std::nullopt;
+  try {
+    if (space_info(space_->mesh().space).fidelity.radial_reference.empty()) return std::nullopt;
+  } catch (const Error&) {
+    return std::nullopt;
+  }
+  const Vec4 p = embedding_point(space_->mesh(), state_.base, state_.position);
+  return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+}
+
+void Viewer::changed() {
+  refinement_.view_changed();
+  if (recording()) record_keyframe();
+}
+
+void Viewer::turn(double yaw, double pitch, double roll) {
+  if (yaw == 0 && pitch == 0 && roll == 0) return;
+  state_ = spacemesh::turn(space_->mesh(), state_, {yaw, pitch, roll});
+  changed();
+}
+
+void Viewer::step(const MotionInput& input, double yaw, double pitch, double dt) {
+  clock_ += dt;
+  bool moved = false;
+  if (yaw != 0 || pitch != 0) {
+    state_ = spacemesh::turn(space_->mesh(), state_, {yaw, pitch, 0});
+    moved = true;
+  }
+  const std::array<double, 3> displacement = motion_.step(input, dt);
+  static constexpr MoveDirection kAxes[3] = {MoveDirection::kForward, MoveDirection::kStrafe,
+                                             MoveDirection::kVertical};
+  for (int axis = 0; axis < 3; ++axis) {
+    if (displacement[axis] == 0) continue;
+    MoveOptions options;
+    options.distance = displacement[axis];
+    options.direction = kAxes[axis];
+    const MoveResult r = move(space_->navigation(settings_.geodesics), state_, options);
+    state_ = r.state;
+    travelled_ += r.distance;
+    move_status_ = move_status_name(r.status);
+    if (r.distance > 0) moved = true;
+    // At a boundary the camera stops on it; pressing on gains nothing.
+    if (r.status != MoveStatus::kOk) motion_.stop_axis(axis);
+  }
+  if (moved) changed();
+  pump();
+}
+
+void Viewer::pump() {
+  if (std::optional<RenderWorker::Result> r = worker_.poll()) {
+    const bool ok = r->error.empty();
+    refinement_.delivered(r->request, ok);
+    if (ok) {
+      render_error_.clear();
+      if (!r->walker.empty()) walker_description_ = r->walker;
+      last_frame_seconds_ = r->seconds;
+      shown_ = std::move(r);
+      ++image_serial_;
+    } else {
+      render_error_ = r->error;
+    }
+  }
+  collect_remesh();
+  if (!render_error_.empty() && !refinement_.in_flight() && refinement_.refined() == false) {
+    // A failed frame is not retried until something changes (it would fail again).
+  }
+  if (const std::optional<RefinementRequest> request = refinement_.next(moving())) {
+    RenderWorker::Job job;
+    job.space = space_;
+    job.camera =
+        camera_spec_at(request->full ? settings_.scale : settings_.scale * settings_.preview_scale);
+    job.shade = settings_.shade;
+    job.geodesics = settings_.geodesics;
+    job.device = settings_.device;
+    job.precision = settings_.precision;
+    job.max_steps = settings_.max_steps;
+    job.request = *request;
+    worker_.submit(std::move(job));
+  }
+}
+
+bool Viewer::settled() const {
+  return refinement_.refined() && !moving() && !remeshing();
+}
+
+bool Viewer::wait_settled(double timeout_seconds) {
+  const Clock::time_point start = Clock::now();
+  for (;;) {
+    pump();
+    if (settled()) return true;
+    // A frame that failed leaves nothing to wait for.
+    if (!render_error_.empty() && !refinement_.in_flight() && !remeshing()) return false;
+    if (seconds_since(start) > timeout_seconds) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+// ---- settings ----------------------------------------------------------------------------------
+
+void Viewer::set(const std::string& name, const std::string& value) {
+  if (name == "fov") {
+    set_fov(parse_number(value, "fov"));
+  } else if (name == "shade") {
+    set_shade(value);
+  } else if (name == "scale") {
+    set_scale(parse_number(value, "scale"));
+  } else if (name == "geodesics") {
+    set_geodesics(parse_geodesic_model(value, "geodesics"));
+  } else if (name == "device") {
+    set_device(parse_device_spec(value));
+  } else if (name == "speed") {
+    const double speed = parse_number(value, "speed");
+    if (!(speed > 0)) throw Error("speed must be positive, got " + value, ErrorKind::kUsage);
+    set_speed(speed);
+  } else {
+    throw Error("unknown setting '" + name + "'", ErrorKind::kUsage);
+  }
+}
+
+void Viewer::set_fov(double degrees) {
+  if (!(degrees > 0 && degrees < 180))
+    throw Error("fov must be between 0 and 180 degrees, got " + number_text(degrees),
+                ErrorKind::kUsage);
+  settings_.fov_degrees = degrees;
+  changed();
+}
+
+void Viewer::set_shade(const std::string& name) {
+  static const std::pair<const char*, ShadeKind> kinds[] = {{"checker", ShadeKind::kChecker},
+                                                            {"position", ShadeKind::kPosition},
+                                                            {"boundary", ShadeKind::kBoundary},
+                                                            {"depth", ShadeKind::kDepth},
+                                                            {"steps", ShadeKind::kSteps}};
+  for (const auto& [text, kind] : kinds)
+    if (name == text) {
+      settings_.shade = ShadeSpec{};
+      settings_.shade.kind = kind;
+      settings_.shade_name = name;
+      changed();
+      return;
+    }
+  throw Error("shade must be checker, position, boundary, depth or steps, got '" + name + "'",
+              ErrorKind::kUsage);
+}
+
+void Viewer::set_scale(double scale) {
+  if (!(scale > 0 && scale <= 1))
+    throw Error("scale must be in (0, 1], got " + number_text(scale), ErrorKind::kUsage);
+  settings_.scale = scale;
+  changed();
+}
+
+void Viewer::set_geodesics(GeodesicModel model) {
+  if (model != GeodesicModel::kFlat && space_->mesh().vertex_normals.empty())
+    throw Error(std::string("geodesics ") + geodesic_model_name(model) +
+                    " needs vertex normals, which this mesh does not have",
+                ErrorKind::kUsage);
+  (void)space_->navigation(model);
+  settings_.geodesics = model;
+  changed();
+}
+
+void Viewer::set_device(const DeviceSpec& device) {
+  settings_.device = device;
+  changed();
+}
+
+// ---- live re-mesh ------------------------------------------------------------------------------
+
+std::map<std::string, double> Viewer::parameters() const {
+  const SpaceSpec* spec = pending_spec_    ? &*pending_spec_
+                          : remesh_        ? &remesh_->spec
+                          : space_->spec() ? &*space_->spec()
+                                           : nullptr;
+  if (!spec) return {};
+  try {
+    return parameter_values(spec->space, spec->parameters);
+  } catch (const Error&) {
+    return spec->parameters;
+  }
+}
+
+void Viewer::set_parameter(const std::string& name, double value) {
+  if (!space_->spec())
+    throw Error(space_->source() +
+                    " carries no spec to re-mesh from (open a spec file, or a .vtu that "
+                    "spacemesh generate wrote)",
+                ErrorKind::kUsage);
+  SpaceSpec spec = pending_spec_ ? *pending_spec_ : remesh_ ? remesh_->spec : *space_->spec();
+  std::map<std::string, double> given = spec.parameters;
+  given[name] = value;
+  // Unknown names fail now, naming the parameter; a value the generator rejects fails in the
+  // re-mesh and keeps the old mesh.
+  (void)parameter_values(spec.space, given);
+  spec.parameters = given;
+  start_remesh(std::move(spec));
+}
+
+bool Viewer::remeshing() const {
+  return remesh_ != nullptr || pending_spec_.has_value();
+}
+
+void Viewer::start_remesh(SpaceSpec spec) {
+  if (remesh_) {
+    pending_spec_ = std::move(spec);  // the newest wins; the running one is not interrupted
+    return;
+  }
+  if (remesh_thread_.joinable()) remesh_thread_.join();
+  remesh_ = std::make_shared<Remesh>();
+  remesh_->spec = spec;
+  remesh_error_.clear();
+  remesh_thread_ = std::thread([remesh = remesh_, spec, source = space_->source()] {
+    std::shared_ptr<const Space> space;
+    std::string error;
+    try {
+      space = generate_space_for_viewer(spec, source);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    std::lock_guard<std::mutex> lock(remesh->mutex);
+    remesh->space = std::move(space);
+    remesh->error = std::move(error);
+    remesh->done = true;
+  });
+}
+
+void Viewer::collect_remesh() {
+  if (!remesh_) return;
+  {
+    std::lock_guard<std::mutex> lock(remesh_->mutex);
+    if (!remesh_->done) return;
+  }
+  remesh_thread_.join();
+  std::shared_ptr<Remesh> done = std::move(remesh_);
+  remesh_.reset();
+  if (done->error.empty()) {
+    try {
+      swap_space(done->space);
+    } catch (const std::exception& e) {
+      remesh_error_ = e.what();
+    }
+  } else {
+    remesh_error_ = "re-mesh failed, the old mesh is kept: " + done->error;
+  }
+  if (pending_spec_) {
+    SpaceSpec next = std::move(*pending_spec_);
+    pending_spec_.reset();
+    start_remesh(std::move(next));
+  }
+}
+
+void Viewer::swap_space(std::shared_ptr<const Space> space) {
+  const ChartView view = camera();
+  NavigationState state;
+  try {
+    state = navigation_state(space->mesh(), space->locator(), view, settings_.launch);
+  } catch (const Error& e) {
+    throw Error(
+        std::string("the new mesh is not used, the camera's chart position is not in it (") +
+        e.what() + ")");
+  }
+  GeodesicModel geodesics = settings_.geodesics;
+  if (geodesics != GeodesicModel::kFlat && space->mesh().vertex_normals.empty())
+    geodesics = GeodesicModel::kFlat;
+  (void)space->navigation(geodesics);
+  space_ = std::move(space);
+  settings_.geodesics = geodesics;
+  state_ = state;
+  motion_.stop();
+  changed();
+}
+
+// ---- recording ---------------------------------------------------------------------------------
+
+void Viewer::start_recording(const std::string& path) {
+  if (path.empty()) throw Error("record needs a file name", ErrorKind::kUsage);
+  record_path_ = path;
+  keyframes_.clear();
+  record_keyframe();
+}
+
+void Viewer::record_keyframe() {
+  keyframes_.push_back({clock_, camera(), settings_.fov_degrees});
+}
+
+void Viewer::stop_recording() {
+  if (!recording()) return;
+  std::vector<PathKeyframe> keyframes;
+  for (const Keyframe& k : keyframes_) keyframes.push_back({k.time, k.view, k.fov});
+  const std::string path = record_path_;
+  record_path_.clear();
+  keyframes_.clear();
+  write_file_atomically(path, camera_path_toml(keyframes, space_->source()));
+}
+
+std::string camera_path_toml(const std::vector<PathKeyframe>& keyframes, const std::string& mesh) {
+  std::string text =
+      "# spaceview camera path (docs/spaceview.md): keyframes in time order; eye is a chart "
+      "point,\n# look and up are chart vectors of unit metric length, time in seconds, fov "
+      "horizontal degrees.\n";
+  std::string quoted;
+  for (char c : mesh) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
+  }
+  text += "mesh = \"" + quoted + "\"\n";
+  for (const PathKeyframe& k : keyframes) {
+    text += "\n[[keyframe]]\ntime = " + number_text(k.time) + "\neye = " + vec_text(k.view.eye) +
+            "\nlook = " + vec_text(k.view.look) + "\nup = " + vec_text(k.view.up) +
+            "\nfov = " + number_text(k.fov_degrees) + "\n";
+  }
+  return text;
+}
+
+}  // namespace spacemesh::viewer
