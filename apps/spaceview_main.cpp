@@ -311,6 +311,7 @@ int run_window(const app::SpaceviewCommand& command, app::SpaceviewSetup& setup)
     bool want_window_shot = false;
     std::string window_shot;
     bool p_down = false, f12_down = false;
+    std::string told_remesh_error;
     while (!glfwWindowShouldClose(window)) {
       glfwPollEvents();
       const auto now = std::chrono::steady_clock::now();
@@ -386,6 +387,11 @@ int run_window(const app::SpaceviewCommand& command, app::SpaceviewSetup& setup)
         if (view.settled()) glfwWaitEventsTimeout(0.05);
       }
 
+      // The panel shows re-mesh failures; a script has only its log.
+      if (view.remesh_error() != told_remesh_error) {
+        told_remesh_error = view.remesh_error();
+        if (!told_remesh_error.empty()) std::cerr << "spaceview: " << told_remesh_error << "\n";
+      }
       if (view.image() && view.image_serial() != uploaded) {
         texture.upload(*view.image());
         uploaded = view.image_serial();

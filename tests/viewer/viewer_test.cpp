@@ -218,6 +218,12 @@ TEST(Viewer, ScriptedForwardMoveShowsThePredictedView) {
   const double travelled = view.travelled();
   EXPECT_GT(travelled, 0.3);
   EXPECT_EQ(view.move_status(), "ok");
+  // Sheet A at chart radius rho = 4 - travelled (on the y axis): areal r = rho (1 + 1/(4 rho))^2.
+  ASSERT_TRUE(view.areal_radius());
+  const double rho = std::sqrt(view.camera().eye[0] * view.camera().eye[0] +
+                               view.camera().eye[1] * view.camera().eye[1] +
+                               view.camera().eye[2] * view.camera().eye[2]);
+  EXPECT_NEAR(*view.areal_radius(), rho * std::pow(1 + 1 / (4 * rho), 2), 0.05);
 
   // The prediction: one move of the whole distance from the start, as `spacetrace fly` does.
   const ViewSettings s = small_settings();

@@ -225,12 +225,13 @@ CameraSpec Viewer::camera_spec_at(double scale) const {
 }
 
 std::optional<double> Viewer::areal_radius() const {
-  if (space_->mesh().space.empty()) return std::nullopt;
-  try {
-    if (space_info(space_->mesh().space).fidelity.radial_reference.empty()) return std::nullopt;
-  } catch (const Error&) {
-    return std::nullopt;
-  }
+  // The radial spaces, whose embeddings put the sphere of areal radius r at |(X,Y,Z)| = r on
+  // every sheet (meshing's space registry).
+  static const char* const radial[] = {"blackhole", "wormhole", "blackhole-extruded",
+                                       "wormhole-extruded"};
+  bool is_radial = false;
+  for (const char* name : radial) is_radial = is_radial || space_->mesh().space == name;
+  if (!is_radial) return std::nullopt;
   const Vec4 p = embedding_point(space_->mesh(), state_.base, state_.position);
   return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
 }
@@ -288,9 +289,8 @@ void Viewer::pump() {
     }
   }
   collect_remesh();
-  if (!render_error_.empty() && !refinement_.in_flight() && refinement_.refined() == false) {
-    // A failed frame is not retried until something changes (it would fail again).
-  }
+  // A failed frame is not retried until the view changes (it would fail again): Refinement
+  // has it as requested.
   if (const std::optional<RefinementRequest> request = refinement_.next(moving())) {
     RenderWorker::Job job;
     job.space = space_;

@@ -178,6 +178,20 @@ SpaceviewSetup prepare_spaceview(const SpaceviewCommand& c, std::ostream& log) {
   }
   s.fov_degrees = c.fov_degrees > 0 ? c.fov_degrees : fov;
   setup.motion.max_speed = c.speed > 0 ? c.speed : setup.space->size() / 8;
+  // The start camera and the view are checked here, so that their errors name the flags.
+  try {
+    const NavigationState state =
+        navigation_state(mesh, setup.space->locator(), setup.start, s.launch);
+    CameraSpec spec;
+    spec.fov_degrees = s.fov_degrees;
+    spec.width = s.width;
+    spec.height = s.height;
+    (void)Camera(mesh, setup.space->locator(),
+                 camera_spec(chart_view(mesh, state, s.launch), s.launch, spec));
+  } catch (const Error& e) {
+    throw with_flag_names(e,
+                          {{"eye", "--eye"}, {"look", "--look"}, {"up", "--up"}, {"fov", "--fov"}});
+  }
   return setup;
 }
 

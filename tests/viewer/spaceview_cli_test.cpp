@@ -1,0 +1,56 @@
+// spaceview without a display: the message that names the offscreen option, usage errors, and
+// the headless --benchmark.
+#include <nlohmann/json.hpp>
+
+#include "spaceview_test_support.h"
+
+namespace spacemesh::test {
+namespace {
+
+class SpaceviewCli : public SpaceviewFixture {};
+
+TEST_F(SpaceviewCli, NoDisplayNamesTheOffscreenOption) {
+  const CommandResult r =
+      run_command("env -u DISPLAY -u WAYLAND_DISPLAY " + quoted(SPACEVIEW) + " " + quoted(mesh()));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("cannot open a window"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("xvfb-run"), std::string::npos) << r.err;
+}
+
+TEST_F(SpaceviewCli, BenchmarkPrintsFramesPerSecondPerScale) {
+  const CommandResult r =
+      run_command("env -u DISPLAY " + quoted(SPACEVIEW) + " " + quoted(mesh()) +
+                  " --eye 0,-4,0.3 --look 0,1,0 --size 64x36 --device cpu --benchmark "
+                  "--benchmark-frames 2 --benchmark-scales 0.5,1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["scales"].size(), 2u);
+  EXPECT_EQ(j["scales"][0]["width"], 32);
+  EXPECT_EQ(j["scales"][1]["height"], 36);
+  for (const auto& row : j["scales"]) EXPECT_GT(row["frames_per_second"].get<double>(), 0);
+  EXPECT_GT(j["tets"].get<int>(), 1000);
+}
+
+TEST_F(SpaceviewCli, BadOptionsAreUsageErrorsNamingTheFlag) {
+  const std::string base = "env -u DISPLAY " + quoted(SPACEVIEW) + " " + quoted(mesh()) +
+                           " --eye 0,-4,0.3 --look 0,1,0 --benchmark ";
+  CommandResult r = run_command(base + "--size 0x10");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
+  r = run_command(base + "--benchmark-scales 0.5,2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--benchmark-scales"), std::string::npos) << r.err;
+  r = run_command(base + "--script " + quoted(file("missing.txt")));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("missing.txt: cannot read the script"), std::string::npos) << r.err;
+  r = run_command(base + "--script " + quoted(script("bad.txt", "key w 1\nfly away\n")));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("bad.txt:2: unknown command 'fly'"), std::string::npos) << r.err;
+  r = run_command("env -u DISPLAY " + quoted(SPACEVIEW) + " " + quoted(mesh()) +
+                  " --eye 0,-40,0 --look 0,1,0 --benchmark");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--eye 0,-40,0 is outside the mesh"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace spacemesh::test
