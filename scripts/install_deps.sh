@@ -10,6 +10,8 @@ packages=(
   pocl-opencl-icd ocl-icd-opencl-dev opencl-clhpp-headers opencl-c-headers clinfo
   libcli11-dev libmuparser-dev libtomlplusplus-dev nlohmann-json3-dev libboost-dev libopenexr-dev
   libgtest-dev libbenchmark-dev
+  # spaceview (the viewer) and its tests under a virtual X server with Mesa's llvmpipe
+  libglfw3-dev libimgui-dev libgl-dev xvfb xauth libgl1-mesa-dri
   python3 python3-numpy python3-meshio
 )
 
