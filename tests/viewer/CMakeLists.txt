@@ -25,6 +25,12 @@ if(SPACEMESH_SPACEVIEW)
                                SPACEMESH="$<TARGET_FILE:spacemesh>"
                                XVFB_RUN="${SPACEMESH_XVFB_RUN}")
     add_dependencies(${name} spaceview spacetrace spacemesh)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "viewer;cli")
+    # xvfb-run -a picks a free display by looking, so two started at once can pick the same one.
+    if(name STREQUAL "spaceview_xvfb_test")
+      gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer
+                           RESOURCE_LOCK xvfb)
+    else()
+      gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer)
+    endif()
   endforeach()
 endif()

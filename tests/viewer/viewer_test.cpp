@@ -135,6 +135,20 @@ TEST(Script, KeysHoldForTheirStepsAndWaitRefinedWaits) {
   EXPECT_TRUE(player.tick(kDt, true).finished);
 }
 
+TEST(Script, ArrowKeysTurnAtTheirRate) {
+  ScriptPlayer player(parse_script("key left 0.1\nkey up 0.1\n", "s", kDt));
+  double yaw = 0, pitch = 0;
+  for (int k = 0; k < 6; ++k) {
+    const auto tick = player.tick(kDt, true);
+    EXPECT_EQ(tick.motion.forward, 0);
+    yaw += tick.yaw;
+    pitch += tick.pitch;
+  }
+  EXPECT_NEAR(yaw, -0.1 * kArrowTurnDegreesPerSecond, 1e-9);
+  EXPECT_NEAR(pitch, 0.1 * kArrowTurnDegreesPerSecond, 1e-9);
+  EXPECT_TRUE(player.tick(kDt, true).finished);
+}
+
 TEST(Refinement, PreviewWhileMovingFullOnceStill) {
   Refinement r;
   auto a = r.next(true);
