@@ -31,6 +31,22 @@ TEST_F(SpaceviewCli, BenchmarkPrintsFramesPerSecondPerScale) {
   EXPECT_GT(j["tets"].get<int>(), 1000);
 }
 
+TEST_F(SpaceviewCli, OpensASpecFileByMeshingIt) {
+  const CommandResult r =
+      run_command("env -u DISPLAY " + quoted(SPACEVIEW) + " " + quoted(file("small.toml")) +
+                  " --eye 0,-4,0.3 --look 0,1,0 --size 32x18 --device cpu --benchmark "
+                  "--benchmark-frames 1 --benchmark-scales 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("generating wormhole from"), std::string::npos) << r.err;
+  EXPECT_GT(nlohmann::json::parse(r.out)["tets"].get<int>(), 1000);
+  // A spec with an error names it, and nothing is opened.
+  std::ofstream(file("bad.toml")) << "space = \"wormhole\"\n[parameters]\nbanana = 1\n";
+  const CommandResult bad = run_command("env -u DISPLAY " + quoted(SPACEVIEW) + " " +
+                                        quoted(file("bad.toml")) + " --benchmark");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("banana"), std::string::npos) << bad.err;
+}
+
 TEST_F(SpaceviewCli, BadOptionsAreUsageErrorsNamingTheFlag) {
   const std::string base = "env -u DISPLAY " + quoted(SPACEVIEW) + " " + quoted(mesh()) +
                            " --eye 0,-4,0.3 --look 0,1,0 --benchmark ";
