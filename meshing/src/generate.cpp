@@ -511,12 +511,16 @@ static SpaceSpec resolved_spec(const SpaceSpec& spec, const BuiltinSpace& space)
   };
   out.outer_surface = absolute(spec.outer_surface);
   for (std::string& inner : out.inner_surfaces) inner = absolute(inner);
-  // And what the surfaces held, so a regeneration can tell a changed file from the one meshed.
-  out.outer_surface_hash =
-      out.outer_surface.empty() ? std::string() : file_content_hash(out.outer_surface);
+  // And what the surfaces held, so a regeneration can tell a changed file from the one meshed. A
+  // missing file is left to the surface reader, whose message says so.
+  auto hash = [](const std::string& path) {
+    return path.empty() || !std::filesystem::is_regular_file(path) ? std::string()
+                                                                   : file_content_hash(path);
+  };
+  out.outer_surface_hash = hash(out.outer_surface);
   out.inner_surface_hashes.clear();
   for (const std::string& inner : out.inner_surfaces)
-    out.inner_surface_hashes.push_back(file_content_hash(inner));
+    out.inner_surface_hashes.push_back(hash(inner));
   return out;
 }
 
@@ -524,7 +528,8 @@ static SpaceSpec resolved_spec(const SpaceSpec& spec, const BuiltinSpace& space)
 // from the same files: a changed surface would give another mesh under the same spec.
 static void require_unchanged_surfaces(const SpaceSpec& spec) {
   auto require = [](const std::string& file, const std::string& stored) {
-    if (stored.empty()) return;
+    // A missing file is the surface reader's to report.
+    if (stored.empty() || !std::filesystem::is_regular_file(file)) return;
     const std::string now = file_content_hash(file);
     if (now != stored)
       throw Error(file + ": the surface changed since the mesh was made (content hash " + now +
