@@ -6,4 +6,7 @@ target_include_directories(spacemesh_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 find_package(Threads REQUIRED)
 target_link_libraries(spacemesh_viewer
   PUBLIC spacemesh::tracer spacemesh::io spacemesh::meshing spacemesh::util Threads::Threads
+  # The camera-path file (apps/lib camera_path_file.h), the format `spacetrace animate --path`
+  # reads: the recorder writes it through the same code.
+         spacemesh::app
   PRIVATE spacemesh_warnings)

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "spacemesh/app/camera_path_file.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
@@ -332,17 +333,18 @@ TEST(Viewer, RecordsTheCameraPath) {
   for (int k = 0; k < 5; ++k) view.step({1, 0, 0}, 2, 0, kDt);
   EXPECT_EQ(view.recorded_keyframes(), 6u);
   view.stop_recording();
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
-  size_t count = 0;
-  for (size_t at = s.find("[[keyframe]]"); at != std::string::npos;
-       at = s.find("[[keyframe]]", at + 1))
-    ++count;
-  EXPECT_EQ(count, 6u);
-  EXPECT_NE(s.find("time = 0.16666666666666666"), std::string::npos) << s;
-  EXPECT_NE(s.find("mesh = \"small wormhole\""), std::string::npos);
+  // The file is a camera path `spacetrace animate --path` reads.
+  const CameraPath recorded = app::read_camera_path(path.string());
+  ASSERT_EQ(recorded.keyframes.size(), 6u);
+  EXPECT_DOUBLE_EQ(recorded.keyframes[5].time - recorded.keyframes[0].time, 5 * kDt);
+  EXPECT_EQ(recorded.mesh, "small wormhole");
+  EXPECT_EQ(recorded.keyframes.back().view.eye, view.camera().eye);
+  // A recording in which the camera stood still is still a path: the start camera at both ends.
+  view.start_recording(path.string());
+  view.stop_recording();
+  const CameraPath still = app::read_camera_path(path.string());
+  ASSERT_EQ(still.keyframes.size(), 2u);
+  EXPECT_EQ(still.keyframes[0].view.eye, still.keyframes[1].view.eye);
   fs::remove(path);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "spacemesh/app/camera_path_file.h"
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/surface_io.h"
 #include "spacemesh/util/error.h"
@@ -23,10 +24,6 @@ std::string number_text(double x) {
   char text[40];
   std::snprintf(text, sizeof text, "%.17g", x);
   return text;
-}
-
-std::string vec_text(const Vec3& v) {
-  return "[" + number_text(v[0]) + ", " + number_text(v[1]) + ", " + number_text(v[2]) + "]";
 }
 
 double parse_number(const std::string& text, const std::string& name) {
@@ -507,36 +504,27 @@ void Viewer::start_recording(const std::string& path) {
 }
 
 void Viewer::record_keyframe() {
+  // Keyframe times must increase: a second change within the same instant replaces the first.
+  if (!keyframes_.empty() && keyframes_.back().time == clock_) keyframes_.pop_back();
   keyframes_.push_back({clock_, camera(), settings_.fov_degrees});
 }
 
 void Viewer::stop_recording() {
   if (!recording()) return;
-  std::vector<PathKeyframe> keyframes;
-  for (const Keyframe& k : keyframes_) keyframes.push_back({k.time, k.view, k.fov});
-  const std::string path = record_path_;
+  CameraPath path;
+  for (const Keyframe& k : keyframes_) path.keyframes.push_back({k.time, k.view, k.fov});
+  path.mesh = space_->source();
+  const std::string file = record_path_;
   record_path_.clear();
   keyframes_.clear();
-  write_file_atomically(path, camera_path_toml(keyframes, space_->source()));
-}
-
-std::string camera_path_toml(const std::vector<PathKeyframe>& keyframes, const std::string& mesh) {
-  std::string text =
-      "# spaceview camera path (docs/spaceview.md): keyframes in time order; eye is a chart "
-      "point,\n# look and up are chart vectors of unit metric length, time in seconds, fov "
-      "horizontal degrees.\n";
-  std::string quoted;
-  for (char c : mesh) {
-    if (c == '"' || c == '\\') quoted += '\\';
-    quoted += c;
+  // A path needs two keyframes: a recording in which the camera never moved holds the start
+  // camera at both ends.
+  if (path.keyframes.size() == 1) {
+    CameraKeyframe end = path.keyframes.front();
+    end.time += 1;
+    path.keyframes.push_back(end);
   }
-  text += "mesh = \"" + quoted + "\"\n";
-  for (const PathKeyframe& k : keyframes) {
-    text += "\n[[keyframe]]\ntime = " + number_text(k.time) + "\neye = " + vec_text(k.view.eye) +
-            "\nlook = " + vec_text(k.view.look) + "\nup = " + vec_text(k.view.up) +
-            "\nfov = " + number_text(k.fov_degrees) + "\n";
-  }
-  return text;
+  app::write_camera_path(path, file);
 }
 
 }  // namespace spacemesh::viewer

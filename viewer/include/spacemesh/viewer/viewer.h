@@ -220,12 +220,4 @@ class Viewer {
   std::vector<Keyframe> keyframes_;
 };
 
-// The camera-path file's text (TOML keyframes).
-struct PathKeyframe {
-  double time = 0;
-  ChartView view;
-  double fov_degrees = 60;
-};
-std::string camera_path_toml(const std::vector<PathKeyframe>& keyframes, const std::string& mesh);
-
 }  // namespace spacemesh::viewer
