@@ -231,10 +231,35 @@ std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& lo
   return start;
 }
 
+Projection parse_projection(const std::string& text, const std::string& parameter) {
+  for (Projection p : {Projection::kPinhole, Projection::kPanorama, Projection::kFisheye})
+    if (text == projection_name(p)) return p;
+  throw Error(parameter + " must be pinhole, panorama or fisheye, not '" + text + "'",
+              ErrorKind::kUsage);
+}
+
+const char* projection_name(Projection projection) {
+  switch (projection) {
+    case Projection::kPinhole:
+      return "pinhole";
+    case Projection::kPanorama:
+      return "panorama";
+    case Projection::kFisheye:
+      return "fisheye";
+  }
+  return "pinhole";
+}
+
 Camera::Camera(const PackedMesh& mesh, const PointLocator& locator, const CameraSpec& spec)
     : spec_(spec) {
-  if (!(spec.fov_degrees > 0 && spec.fov_degrees < 180))
+  if (spec.projection == Projection::kPinhole && !(spec.fov_degrees > 0 && spec.fov_degrees < 180))
     throw Error("fov must be between 0 and 180 degrees (exclusive), got " +
+                    std::to_string(spec.fov_degrees) +
+                    " (the pinhole's image plane cannot reach 180; the fisheye and panorama "
+                    "cameras see wider)",
+                ErrorKind::kUsage);
+  if (spec.projection == Projection::kFisheye && !(spec.fov_degrees > 0 && spec.fov_degrees <= 360))
+    throw Error("fov must be over 0 and at most 360 degrees for the fisheye camera, got " +
                     std::to_string(spec.fov_degrees),
                 ErrorKind::kUsage);
   if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384)
@@ -294,7 +319,9 @@ Camera::Camera(const PackedMesh& mesh, const PointLocator& locator, const Camera
       launch_ = LaunchModel::kSmooth;
     }
   }
-  tan_half_fov_ = std::tan(spec.fov_degrees * M_PI / 360.0);
+  if (spec.projection == Projection::kPinhole)
+    tan_half_fov_ = std::tan(spec.fov_degrees * M_PI / 360.0);
+  half_fov_radians_ = spec.fov_degrees * M_PI / 360.0;
   start_ = start_at(*where);
   // Normalising each pixel's direction needs the metric; keep it with the start.
   for (int row = 0; row < 3; ++row)
@@ -302,11 +329,48 @@ Camera::Camera(const PackedMesh& mesh, const PointLocator& locator, const Camera
 }
 
 RayStart Camera::pixel_ray(int x, int y) const {
-  const double sx = (2.0 * (x + 0.5) / spec_.width - 1.0) * tan_half_fov_;
-  const double sy =
-      (1.0 - 2.0 * (y + 0.5) / spec_.height) * tan_half_fov_ * spec_.height / spec_.width;
+  return image_ray(x + 0.5, y + 0.5);
+}
+
+bool Camera::sees(double px, double py) const {
+  if (spec_.projection != Projection::kFisheye) return true;
+  const double half = 0.5 * std::min(spec_.width, spec_.height);
+  const double dx = px - 0.5 * spec_.width, dy = py - 0.5 * spec_.height;
+  return dx * dx + dy * dy <= half * half;
+}
+
+RayStart Camera::image_ray(double px, double py) const {
+  // The direction as f F + r R + u U (F, R, U orthonormal in the metric the walk measures in).
+  double f = 1, r = 0, u = 0;
+  switch (spec_.projection) {
+    case Projection::kPinhole:
+      r = (2.0 * px / spec_.width - 1.0) * tan_half_fov_;
+      u = (1.0 - 2.0 * py / spec_.height) * tan_half_fov_ * spec_.height / spec_.width;
+      break;
+    case Projection::kPanorama: {
+      const double longitude = 2 * M_PI * (px / spec_.width - 0.5);
+      const double latitude = M_PI * (0.5 - py / spec_.height);
+      f = std::cos(latitude) * std::cos(longitude);
+      r = std::cos(latitude) * std::sin(longitude);
+      u = std::sin(latitude);
+      break;
+    }
+    case Projection::kFisheye: {
+      const double half = 0.5 * std::min(spec_.width, spec_.height);
+      const double dx = (px - 0.5 * spec_.width) / half, dy = (0.5 * spec_.height - py) / half;
+      const double rho = std::sqrt(dx * dx + dy * dy);
+      // Outside the circle the rim's ray (sees() tells the frame not to walk it).
+      const double angle = std::min(rho, 1.0) * half_fov_radians_;
+      f = std::cos(angle);
+      if (rho > 0) {
+        r = std::sin(angle) * dx / rho;
+        u = std::sin(angle) * dy / rho;
+      }
+      break;
+    }
+  }
   std::array<double, 3> d{};
-  for (int c = 0; c < 3; ++c) d[c] = forward_[c] + sx * right_[c] + sy * up_[c];
+  for (int c = 0; c < 3; ++c) d[c] = f * forward_[c] + r * right_[c] + u * up_[c];
   double norm2 = 0;
   for (int row = 0; row < 3; ++row)
     for (int col = 0; col < 3; ++col) norm2 += d[row] * metric_[3 * row + col] * d[col];
@@ -336,36 +400,82 @@ std::vector<uint32_t> frame_walk_order(int width, int height) {
   return order;
 }
 
+std::array<double, 2> sample_offset(int samples, int s) {
+  int rows = static_cast<int>(std::sqrt(static_cast<double>(samples)));
+  while (rows > 1 && samples % rows != 0) --rows;
+  const int columns = samples / rows;
+  return {(s % columns + 0.5) / columns, (s / columns + 0.5) / rows};
+}
+
 std::vector<RayHit> trace_frame(const Camera& camera, Walker& walker, const FrameOptions& options) {
+  const int samples = options.samples;
+  if (samples < 1 || samples > kMaxSamples)
+    throw Error(
+        "samples must be 1.." + std::to_string(kMaxSamples) + ", got " + std::to_string(samples),
+        ErrorKind::kUsage);
   const size_t width = static_cast<size_t>(camera.width());
   const size_t pixels = width * static_cast<size_t>(camera.height());
+  const size_t per_pixel = static_cast<size_t>(samples);
+  const size_t total = pixels * per_pixel;
   const std::vector<uint32_t> order = frame_walk_order(camera.width(), camera.height());
-  const size_t tile = static_cast<size_t>(kFrameTile) * kFrameTile;
+  // Chunks of whole tiles, each pixel with all of its samples.
+  const size_t tile = static_cast<size_t>(kFrameTile) * kFrameTile * per_pixel;
   const size_t chunk = std::max(tile, options.chunk_rays / tile * tile);
-  std::vector<RayHit> hits(pixels);
+  std::vector<std::array<double, 2>> offsets(per_pixel);
+  for (int s = 0; s < samples; ++s) offsets[s] = sample_offset(samples, s);
+  // Only a fisheye has image points without a ray; the others walk every sample.
+  const bool may_skip = camera.projection() == Projection::kFisheye;
+  std::vector<RayHit> hits(total);
   // One chunk of rays and its hits, reused: the hits are walked in tile order and scattered to
   // their pixels.
-  std::vector<RayStart> rays(std::min(chunk, pixels));
+  std::vector<RayStart> rays(std::min(chunk, total));
   std::vector<RayHit> part(rays.size());
-  for (size_t first = 0; first < pixels; first += chunk) {
-    const size_t count = std::min(chunk, pixels - first);
+  std::vector<uint8_t> seen(may_skip ? rays.size() : 0);
+  std::vector<uint32_t> walked(may_skip ? rays.size() : 0);  // chunk index of each walked ray
+  auto slot = [&](size_t sample) {
+    return order[sample / per_pixel] * per_pixel + sample % per_pixel;
+  };
+  for (size_t first = 0; first < total; first += chunk) {
+    const size_t count = std::min(chunk, total - first);
     // Ray generation and the scatter run on all cores too: serial, they cost a tenth of a
     // flat frame's time on 2 cores.
     parallel_for(count, [&](size_t n) {
-      const uint32_t pixel = order[first + n];
-      rays[n] = camera.pixel_ray(static_cast<int>(pixel % width), static_cast<int>(pixel / width));
+      const size_t sample = first + n;
+      const uint32_t pixel = order[sample / per_pixel];
+      const std::array<double, 2>& o = offsets[sample % per_pixel];
+      const double px = static_cast<double>(pixel % width) + o[0];
+      const double py = static_cast<double>(pixel / width) + o[1];
+      rays[n] = camera.image_ray(px, py);
+      if (may_skip) seen[n] = camera.sees(px, py);
     });
-    walker.walk_into(rays.data(), count, options.max_steps, part.data());
-    parallel_for(count, [&](size_t n) { hits[order[first + n]] = part[n]; });
-    if (options.progress) options.progress(first + count, pixels);
+    if (!may_skip) {
+      walker.walk_into(rays.data(), count, options.max_steps, part.data());
+      parallel_for(count, [&](size_t n) { hits[slot(first + n)] = part[n]; });
+    } else {
+      // Compacted, so that the pixels outside the circle cost no walk.
+      size_t kept = 0;
+      for (size_t n = 0; n < count; ++n)
+        if (seen[n]) {
+          rays[kept] = rays[n];
+          walked[kept++] = static_cast<uint32_t>(n);
+        }
+      walker.walk_into(rays.data(), kept, options.max_steps, part.data());
+      RayHit background;
+      background.status = RayStatus::kOutside;
+      parallel_for(count, [&](size_t n) { hits[slot(first + n)] = background; });
+      parallel_for(kept, [&](size_t k) { hits[slot(first + walked[k])] = part[k]; });
+    }
+    if (options.progress) options.progress(first + count, total);
   }
   return hits;
 }
 
-double frame_memory_bytes(int width, int height, double bytes_per_pixel_extra) {
+double frame_memory_bytes(int width, int height, double bytes_per_pixel_extra, int samples) {
   const double pixels = static_cast<double>(width) * static_cast<double>(height);
-  // The hits, the walk order, the RGB image; one chunk of rays and its hits besides.
-  const double per_pixel = sizeof(RayHit) + sizeof(uint32_t) + 3 + bytes_per_pixel_extra;
+  // The hits, the walk order, the RGB image; one chunk of rays and its hits besides. With more
+  // than one sample, every sample's hit, and the shading's linear sum (three floats a pixel).
+  const double per_pixel = static_cast<double>(samples) * sizeof(RayHit) + sizeof(uint32_t) + 3 +
+                           (samples > 1 ? 3 * sizeof(float) : 0) + bytes_per_pixel_extra;
   const double chunk =
       static_cast<double>(size_t{1} << 16) * (sizeof(RayStart) + 2 * sizeof(RayHit));
   return pixels * per_pixel + chunk;

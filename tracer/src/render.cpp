@@ -33,7 +33,77 @@ void put(uint8_t* px, double r, double g, double b) {
   px[2] = static_cast<uint8_t>(std::lround(255 * std::clamp(b, 0.0, 1.0)));
 }
 
+// The sRGB decoding of every 8-bit code, for averaging samples.
+const std::array<double, 256>& linear_of_code() {
+  static const std::array<double, 256> table = [] {
+    std::array<double, 256> t{};
+    for (int c = 0; c < 256; ++c) t[c] = srgb_to_linear(c / 255.0);
+    return t;
+  }();
+  return table;
+}
+
+// R^T v for R = Rz(yaw) Ry(pitch) Rx(roll): the direction in the unturned sky's frame.
+struct SkyTurn {
+  double m[3][3];
+  explicit SkyTurn(const std::array<double, 3>& degrees) {
+    const double y = degrees[0] * M_PI / 180, p = degrees[1] * M_PI / 180,
+                 r = degrees[2] * M_PI / 180;
+    const double cy = std::cos(y), sy = std::sin(y), cp = std::cos(p), sp = std::sin(p),
+                 cr = std::cos(r), sr = std::sin(r);
+    const double rot[3][3] = {{cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr},
+                              {sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr},
+                              {-sp, cp * sr, cp * cr}};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m[i][j] = rot[j][i];
+  }
+  Vec3 apply(const Vec3& v) const {
+    return {m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
+            m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
+            m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2]};
+  }
+};
+
+void require_texture(const RgbImage& texture) {
+  if (texture.width < 1 || texture.height < 1 ||
+      texture.pixels.size() != 3 * static_cast<size_t>(texture.width) * texture.height)
+    throw Error("texture: the texture shade needs a non-empty RGB image, got " +
+                std::to_string(texture.width) + "x" + std::to_string(texture.height));
+}
+
 }  // namespace
+
+double srgb_to_linear(double encoded) {
+  return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
+}
+
+double linear_to_srgb(double linear) {
+  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+}
+
+std::array<double, 3> sample_equirectangular(const RgbImage& image, double theta, double phi) {
+  const int w = image.width, h = image.height;
+  // Texel (i, j) has its centre at u = i + 1/2, v = j + 1/2.
+  const double u = (phi + M_PI) / (2 * M_PI) * w - 0.5;
+  const double v = theta / M_PI * h - 0.5;
+  const double fu = std::floor(u), fv = std::floor(v);
+  const double tu = u - fu, tv = v - fv;
+  const long i0 = ((static_cast<long>(fu) % w) + w) % w, i1 = (i0 + 1) % w;
+  const long j0 = std::clamp(static_cast<long>(fv), 0L, static_cast<long>(h - 1));
+  const long j1 = std::clamp(static_cast<long>(fv) + 1, 0L, static_cast<long>(h - 1));
+  const auto& linear = linear_of_code();
+  const uint8_t* a = image.at(static_cast<int>(i0), static_cast<int>(j0));
+  const uint8_t* b = image.at(static_cast<int>(i1), static_cast<int>(j0));
+  const uint8_t* c = image.at(static_cast<int>(i0), static_cast<int>(j1));
+  const uint8_t* d = image.at(static_cast<int>(i1), static_cast<int>(j1));
+  std::array<double, 3> out{};
+  for (int k = 0; k < 3; ++k) {
+    const double top = (1 - tu) * linear[a[k]] + tu * linear[b[k]];
+    const double bottom = (1 - tu) * linear[c[k]] + tu * linear[d[k]];
+    out[k] = linear_to_srgb((1 - tv) * top + tv * bottom);
+  }
+  return out;
+}
 
 int checker_parity(const Vec3& chart_hit, const Vec3& boundary_centre) {
   const Angles a = angles_about(chart_hit, boundary_centre);
@@ -78,17 +148,27 @@ RgbImage shade_hits(const PackedMesh& mesh, const std::vector<RayHit>& hits, int
   if (hits.size() != static_cast<size_t>(width) * height)
     throw Error("shade_hits: " + std::to_string(hits.size()) + " hits for a " +
                 std::to_string(width) + "x" + std::to_string(height) + " image");
+  return shade_samples(mesh, hits, width, height, 1, shade);
+}
+
+RgbImage shade_samples(const PackedMesh& mesh, const std::vector<RayHit>& hits, int width,
+                       int height, int samples, const ShadeSpec& shade) {
+  if (samples < 1 || hits.size() != static_cast<size_t>(width) * height * samples)
+    throw Error("shade_samples: " + std::to_string(hits.size()) + " hits for a " +
+                std::to_string(width) + "x" + std::to_string(height) + " image of " +
+                std::to_string(samples) + " samples a pixel");
   RgbImage image;
   image.width = width;
   image.height = height;
-  image.pixels.assign(3 * hits.size(), 0);
+  image.pixels.assign(3 * static_cast<size_t>(width) * height, 0);
   const std::vector<Vec3> centres = boundary_centres(mesh);
-  const RgbImage& texture = shade.texture;
-  if (shade.kind == ShadeKind::kTexture &&
-      (texture.width < 1 || texture.height < 1 ||
-       texture.pixels.size() != 3 * static_cast<size_t>(texture.width) * texture.height))
-    throw Error("texture: the texture shade needs a non-empty RGB image, got " +
-                std::to_string(texture.width) + "x" + std::to_string(texture.height));
+  if (shade.kind == ShadeKind::kTexture) {
+    if (shade.boundary_textures.empty()) require_texture(shade.texture);
+    if (!shade.texture.pixels.empty() || shade.texture.width || shade.texture.height)
+      require_texture(shade.texture);
+    for (const auto& entry : shade.boundary_textures) require_texture(entry.second);
+  }
+  const SkyTurn sky_turn(shade.sky_yaw_pitch_roll_degrees);
 
   // Ranges for the normalised shades.
   Vec4 lower{INFINITY, INFINITY, INFINITY, INFINITY},
@@ -106,57 +186,79 @@ RgbImage shade_hits(const PackedMesh& mesh, const std::vector<RayHit>& hits, int
       max_crossings = std::max(max_crossings, h.crossings);
     }
 
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      const RayHit& hit = hits[static_cast<size_t>(y) * width + x];
-      uint8_t* px = image.at(x, y);
-      if (hit.status != RayStatus::kBoundary) {
-        const uint8_t* c = hit.status == RayStatus::kMaxSteps ? kMaxStepsColor : kDegenerateColor;
-        std::copy(c, c + 3, px);
-        continue;
+  auto shade_one = [&](const RayHit& hit, uint8_t* px) {
+    if (hit.status != RayStatus::kBoundary) {
+      const uint8_t* c = hit.status == RayStatus::kMaxSteps  ? kMaxStepsColor
+                         : hit.status == RayStatus::kOutside ? kBackgroundColor
+                                                             : kDegenerateColor;
+      std::copy(c, c + 3, px);
+      return;
+    }
+    const uint8_t* base_colour = palette(hit.boundary_id);
+    switch (shade.kind) {
+      case ShadeKind::kChecker:
+        checker_colour(hit.boundary_id, chart_point(mesh, hit.base, hit.position),
+                       centres[hit.boundary_id], px);
+        break;
+      case ShadeKind::kPosition: {
+        // As in the dissertation: the colour encodes where in R^4 the ray ended.
+        const Vec4 p = embedding_point(mesh, hit.base, hit.position);
+        double t[4];
+        for (int c = 0; c < 4; ++c)
+          t[c] = upper[c] > lower[c] ? (p[c] - lower[c]) / (upper[c] - lower[c]) : 0.5;
+        put(px, 0.8 * t[0] + 0.2 * t[3], 0.8 * t[1] + 0.2 * t[3], 0.8 * t[2] + 0.2 * t[3]);
+        break;
       }
-      const uint8_t* base_colour = palette(hit.boundary_id);
-      switch (shade.kind) {
-        case ShadeKind::kChecker:
-          checker_colour(hit.boundary_id, chart_point(mesh, hit.base, hit.position),
-                         centres[hit.boundary_id], px);
-          break;
-        case ShadeKind::kPosition: {
-          // As in the dissertation: the colour encodes where in R^4 the ray ended.
-          const Vec4 p = embedding_point(mesh, hit.base, hit.position);
-          double t[4];
-          for (int c = 0; c < 4; ++c)
-            t[c] = upper[c] > lower[c] ? (p[c] - lower[c]) / (upper[c] - lower[c]) : 0.5;
-          put(px, 0.8 * t[0] + 0.2 * t[3], 0.8 * t[1] + 0.2 * t[3], 0.8 * t[2] + 0.2 * t[3]);
-          break;
-        }
-        case ShadeKind::kBoundary:
-          std::copy(base_colour, base_colour + 3, px);
-          break;
-        case ShadeKind::kDepth: {
-          const double t = max_length > 0 ? hit.length / max_length : 0;
-          put(px, 1 - t, 1 - t, 1 - t);
-          break;
-        }
-        case ShadeKind::kSteps: {
-          const double t =
-              max_crossings > 0 ? static_cast<double>(hit.crossings) / max_crossings : 0;
-          put(px, t, 1 - std::abs(2 * t - 1), 1 - t);
+      case ShadeKind::kBoundary:
+        std::copy(base_colour, base_colour + 3, px);
+        break;
+      case ShadeKind::kDepth: {
+        const double t = max_length > 0 ? hit.length / max_length : 0;
+        put(px, 1 - t, 1 - t, 1 - t);
+        break;
+      }
+      case ShadeKind::kSteps: {
+        const double t = max_crossings > 0 ? static_cast<double>(hit.crossings) / max_crossings : 0;
+        put(px, t, 1 - std::abs(2 * t - 1), 1 - t);
+        break;
+      }
+      case ShadeKind::kTexture: {
+        const auto own = shade.boundary_textures.find(hit.boundary_id);
+        const RgbImage* texture = own != shade.boundary_textures.end() ? &own->second
+                                  : shade.texture.width > 0            ? &shade.texture
+                                                                       : nullptr;
+        const Vec3 p = chart_point(mesh, hit.base, hit.position);
+        if (!texture) {
+          checker_colour(hit.boundary_id, p, centres[hit.boundary_id], px);
           break;
         }
-        case ShadeKind::kTexture: {
-          // Equirectangular: longitude across, latitude down, seen from the boundary's centre.
-          const Angles a =
-              angles_about(chart_point(mesh, hit.base, hit.position), centres[hit.boundary_id]);
-          const int tx = std::clamp(static_cast<int>((a.phi + M_PI) / (2 * M_PI) * texture.width),
-                                    0, texture.width - 1);
-          const int ty =
-              std::clamp(static_cast<int>(a.theta / M_PI * texture.height), 0, texture.height - 1);
-          std::copy(texture.at(tx, ty), texture.at(tx, ty) + 3, px);
-          break;
-        }
+        // Equirectangular: longitude across, latitude down, seen from the boundary's centre.
+        const Vec3& o = centres[hit.boundary_id];
+        const Vec3 v = sky_turn.apply({p[0] - o[0], p[1] - o[1], p[2] - o[2]});
+        const Angles a = angles_about(v, {0, 0, 0});
+        const std::array<double, 3> rgb = sample_equirectangular(*texture, a.theta, a.phi);
+        put(px, rgb[0], rgb[1], rgb[2]);
+        break;
       }
     }
+  };
+
+  const size_t pixels = static_cast<size_t>(width) * height;
+  if (samples == 1) {
+    for (size_t n = 0; n < pixels; ++n) shade_one(hits[n], &image.pixels[3 * n]);
+    return image;
+  }
+  const auto& linear = linear_of_code();
+  for (size_t n = 0; n < pixels; ++n) {
+    double sum[3] = {0, 0, 0};
+    for (int s = 0; s < samples; ++s) {
+      uint8_t rgb[3];
+      shade_one(hits[n * samples + s], rgb);
+      for (int c = 0; c < 3; ++c) sum[c] += linear[rgb[c]];
+    }
+    put(&image.pixels[3 * n], linear_to_srgb(sum[0] / samples), linear_to_srgb(sum[1] / samples),
+        linear_to_srgb(sum[2] / samples));
+  }
   return image;
 }
 

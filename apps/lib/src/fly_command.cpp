@@ -171,10 +171,8 @@ CLI::App* add_animate_subcommand(CLI::App& app, AnimateCommand& command) {
   animate->add_option("-o,--output", command.output, "directory for frame_%04d.png")->required();
   animate->add_option("--video", command.video,
                       "also encode the frames into this .mp4 (needs ffmpeg on PATH)");
-  animate
-      ->add_option("--shade", command.shade,
-                   "checker | position | boundary | depth | steps | texture:FILE")
-      ->capture_default_str();
+  animate->add_option("--shade", command.shade, kShadeHelp)->capture_default_str();
+  add_view_options(animate, command.camera, command.samples, command.sky_rotate);
   animate->add_option("--device", command.device, "auto | cpu | opencl | opencl:P:D")
       ->capture_default_str();
   animate->add_option("--precision", command.precision,
@@ -422,13 +420,20 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
                   ": ffmpeg is not on PATH (on Debian: apt-get install ffmpeg); the frames alone "
                   "need no --video");
   }
-  require_memory(frame_memory_bytes(size.width, size.height), default_memory_limit(),
-                 "a " + command.size + " frame", "use a smaller --size");
-  ShadeSpec shade;
-  shade.kind = shade_choice.kind;
-  if (shade.kind == ShadeKind::kTexture) shade.texture = read_image(shade_choice.texture_path);
+  // The command line's fov is checked here; a camera path's with its first frame below.
+  const Projection projection =
+      parse_camera(command.camera, path.flight && command.path.empty() ? path.flight->fov_degrees
+                                                                       : std::optional<double>());
+  const int samples = checked_samples(command.samples);
+  const std::array<double, 3> sky_rotation = parse_sky_rotate(command.sky_rotate, shade_choice);
+  require_memory(frame_memory_bytes(size.width, size.height, 0, samples), default_memory_limit(),
+                 "a " + command.size + " frame" +
+                     (samples > 1 ? " of " + std::to_string(samples) + " samples a pixel" : ""),
+                 samples > 1 ? "use a smaller --size or fewer --samples" : "use a smaller --size");
+  ReadShade read = read_shade(shade_choice, sky_rotation);
 
   const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
+  const ShadeSpec shade = attach_textures(std::move(read), mesh, command.mesh);
   const Models models = choose_models(mesh, command.mesh, request, log);
   const PointLocator locator(mesh);
   const NavigationMesh nav(mesh, models.geodesics);
@@ -436,6 +441,7 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
   CameraSpec base;
   base.width = size.width;
   base.height = size.height;
+  base.projection = projection;
   auto frame_camera = [&](const FrameCameras::Frame& frame, int k) {
     CameraSpec spec = camera_spec(frame.view, models.launch, base);
     spec.fov_degrees = frame.fov_degrees;
@@ -478,6 +484,11 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
   manifest["geodesics"] = geodesic_model_name(models.geodesics);
   manifest["launch"] = launch_model_name(models.launch);
   manifest["max_steps"] = command.max_steps;
+  // Only when not the default, so that directories written before these options still resume.
+  if (projection != Projection::kPinhole) manifest["camera"] = projection_name(projection);
+  if (samples > 1) manifest["samples"] = samples;
+  if (!command.sky_rotate.empty())
+    manifest["sky_rotate"] = {sky_rotation[0], sky_rotation[1], sky_rotation[2]};
   const fs::path manifest_path = dir / "flight.json";
   if (fs::exists(manifest_path)) {
     std::ifstream in(manifest_path);
@@ -522,8 +533,10 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
     const Camera camera = frame_camera(frame, k);
     FrameOptions options;
     options.max_steps = command.max_steps;
+    options.samples = samples;
     const std::vector<RayHit> hits = trace_frame(camera, *walker, options);
-    write_png(shade_hits(mesh, hits, size.width, size.height, shade), frame_path.string());
+    write_png(shade_samples(mesh, hits, size.width, size.height, samples, shade),
+              frame_path.string());
     ++written;
     log << "spacetrace: frame " << k + 1 << "/" << frames << "\n";
   }

@@ -43,12 +43,54 @@ ShadeChoice parse_shade(const std::string& text, const std::string& flag) {
                                                              {"depth", ShadeKind::kDepth},
                                                              {"steps", ShadeKind::kSteps}};
   for (const auto& [name, kind] : kNames)
-    if (text == name) return {kind, ""};
+    if (text == name) return {kind, "", {}};
   const std::string texture_prefix = "texture:";
-  if (text.rfind(texture_prefix, 0) == 0 && text.size() > texture_prefix.size())
-    return {ShadeKind::kTexture, text.substr(texture_prefix.size())};
+  if (text.rfind(texture_prefix, 0) == 0 && text.size() > texture_prefix.size()) {
+    const std::string list = text.substr(texture_prefix.size());
+    if (list.find('=') == std::string::npos) return {ShadeKind::kTexture, list, {}};
+    ShadeChoice choice{ShadeKind::kTexture, "", {}};
+    auto bad = [&](const std::string& why) {
+      return Error(flag + " " + text + ": " + why +
+                       " (the list is KEY=FILE,... with KEY a boundary id or name, and at most "
+                       "one FILE without a key for the other boundaries)",
+                   ErrorKind::kUsage);
+    };
+    std::stringstream entries(list);
+    std::string entry;
+    bool any = false;
+    while (std::getline(entries, entry, ',')) {
+      any = true;
+      const size_t eq = entry.find('=');
+      if (entry.empty()) throw bad("an entry is empty");
+      if (eq == std::string::npos) {
+        if (!choice.texture_path.empty()) throw bad("two files without a boundary key");
+        choice.texture_path = entry;
+        continue;
+      }
+      const std::string key = entry.substr(0, eq), file = entry.substr(eq + 1);
+      if (key.empty()) throw bad("entry '" + entry + "' has no boundary key");
+      if (file.empty()) throw bad("entry '" + entry + "' has no file");
+      for (const auto& [other, unused] : choice.boundary_textures)
+        if (other == key) throw bad("boundary '" + key + "' is named twice");
+      choice.boundary_textures.emplace_back(key, file);
+    }
+    if (!any || list.back() == ',') throw bad("an entry is empty");
+    return choice;
+  }
   throw Error(flag + " must be checker, position, boundary, depth, steps or texture:FILE, not '" +
                   text + "'",
+              ErrorKind::kUsage);
+}
+
+std::array<double, 3> parse_sky_rotation(const std::string& text, const std::string& flag) {
+  std::vector<double> values;
+  std::stringstream s(text);
+  for (std::string part; std::getline(s, part, ',');)
+    values.push_back(parse_finite(part, flag, ErrorKind::kUsage));
+  if (!text.empty() && text.back() == ',') values.clear();
+  if (values.size() == 1) return {values[0], 0, 0};
+  if (values.size() == 3) return {values[0], values[1], values[2]};
+  throw Error(flag + " must be DEG (a yaw) or YAW,PITCH,ROLL in degrees, not '" + text + "'",
               ErrorKind::kUsage);
 }
 

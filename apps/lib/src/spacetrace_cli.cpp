@@ -9,6 +9,7 @@
 #include "spacemesh/app/fly_command.h"
 #include "spacemesh/app/trace_commands.h"
 #include "spacemesh/bench/bench_cli.h"
+#include "trace_support.h"
 
 namespace spacemesh::app {
 
@@ -66,7 +67,8 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   app.set_version_flag("--version", std::string("spacetrace ") + SPACEMESH_VERSION_STRING);
   SpacetraceApps apps;
   RenderCommand& render = commands.render;
-  apps.render = app.add_subcommand("render", "Render a pinhole image from inside the mesh");
+  apps.render = app.add_subcommand(
+      "render", "Render what the camera sees from inside the mesh (pinhole, panorama or fisheye)");
   apps.render->add_option("MESH", render.mesh, "space-mesh: .bases or .vtu")->required();
   apps.render->add_option("--eye", render.eye, "camera position X,Y,Z (chart)")->required();
   apps.render->add_option("--look", render.look, "view direction DX,DY,DZ (chart)")->required();
@@ -76,11 +78,11 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
       ->capture_default_str();
   apps.render->add_option("--size", render.size, "image size WxH")->capture_default_str();
   apps.render->add_option("-o,--output", render.output, "output PNG")->required();
-  apps.render
-      ->add_option("--shade", render.shade,
-                   "checker | position | boundary | depth | steps | texture:FILE")
-      ->capture_default_str();
-  apps.render->add_option("--hits", render.hits, "also write per-pixel floats (OpenEXR)");
+  apps.render->add_option("--shade", render.shade, kShadeHelp)->capture_default_str();
+  add_view_options(apps.render, render.camera, render.samples, render.sky_rotate);
+  apps.render->add_option("--hits", render.hits,
+                          "also write per-pixel floats (OpenEXR; with --samples, of each pixel's "
+                          "centre ray)");
   apps.render->add_option("--max-memory", render.max_memory,
                           "refuse frames needing more (e.g. 4G; default $SPACEMESH_MAX_MEMORY, "
                           "else half the RAM)");

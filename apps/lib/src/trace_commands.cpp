@@ -197,6 +197,9 @@ RenderOptions render_options(const RenderCommand& command) {
   options.camera.look = parse_vec3(command.look, "--look");
   options.camera.up = parse_vec3(command.up, "--up");
   options.camera.fov_degrees = command.fov_degrees;
+  options.camera.projection = parse_camera(command.camera, command.fov_degrees);
+  options.samples = checked_samples(command.samples);
+  options.sky_rotation = parse_sky_rotate(command.sky_rotate, options.shade);
   options.camera.width = size.width;
   options.camera.height = size.height;
   options.precision = precision_of(command.precision);
@@ -229,18 +232,23 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   std::optional<AtomicOutput> hits_output;
   if (!options.hits.empty()) hits_output.emplace(options.hits);
   // Refused before the mesh is loaded or anything per pixel is allocated.
+  // With several samples the layers come from a second, centre-of-pixel pass (its hits too).
+  const int samples = options.samples;
   const double layer_bytes_per_pixel =
-      options.hits.empty() ? 0 : kHitLayerCount * sizeof(float) * 2;
-  require_memory(frame_memory_bytes(width, height, layer_bytes_per_pixel), options.memory_limit,
-                 "a " + std::to_string(width) + "x" + std::to_string(height) + " frame",
-                 "use a smaller --size");
+      options.hits.empty()
+          ? 0
+          : kHitLayerCount * sizeof(float) * 2 + (samples > 1 ? sizeof(RayHit) : 0);
+  require_memory(frame_memory_bytes(width, height, layer_bytes_per_pixel, samples),
+                 options.memory_limit,
+                 "a " + std::to_string(width) + "x" + std::to_string(height) + " frame" +
+                     (samples > 1 ? " of " + std::to_string(samples) + " samples a pixel" : ""),
+                 samples > 1 ? "use a smaller --size or fewer --samples" : "use a smaller --size");
 
-  ShadeSpec shade;
-  shade.kind = options.shade.kind;
   // Read before the mesh is loaded and the frame traced, so a bad texture fails fast.
-  if (shade.kind == ShadeKind::kTexture) shade.texture = read_image(options.shade.texture_path);
+  ReadShade read = read_shade(options.shade, options.sky_rotation);
 
   const PackedMesh mesh = load_checked_mesh(options.mesh, options.check, log);
+  const ShadeSpec shade = attach_textures(std::move(read), mesh, options.mesh);
   const Models models = choose_models(mesh, options.mesh, {options.geodesics, options.launch}, log);
   CameraSpec camera_spec = options.camera;
   camera_spec.launch = models.launch;
@@ -256,30 +264,45 @@ void run_render(const RenderOptions& options, std::ostream& log) {
       mesh, options.device, options.precision,
       [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
       models.geodesics);
-  log << "spacetrace: rendering " << width << "x" << height << " on " << walker->description()
-      << ", " << launch_model_name(camera.launch())
+  log << "spacetrace: rendering " << width << "x" << height;
+  if (camera.projection() != Projection::kPinhole)
+    log << " " << projection_name(camera.projection());
+  if (samples > 1) log << " at " << samples << " samples a pixel";
+  log << " on " << walker->description() << ", " << launch_model_name(camera.launch())
       << " launch (geodesics of a spatial slice, not light in spacetime)\n";
   const auto start = std::chrono::steady_clock::now();
   FrameOptions frame;
   frame.max_steps = options.max_steps;
+  frame.samples = samples;
   frame.progress = progress_printer(log, "traced");
   const std::vector<RayHit> hits = trace_frame(camera, *walker, frame);
   const double seconds = seconds_since(start);
   const RayStatusCounts counts(hits);
   double crossings = 0;
   for (const RayHit& h : hits) crossings += h.crossings;
-  write_image(shade_hits(mesh, hits, width, height, shade), image_output);
+  write_image(shade_samples(mesh, hits, width, height, samples, shade), image_output);
   std::vector<AtomicOutput*> outputs = {&image_output};
   if (hits_output) {
-    write_exr(hit_layers(mesh, hits, width, height), *hits_output);
+    if (samples == 1) {
+      write_exr(hit_layers(mesh, hits, width, height), *hits_output);
+    } else {
+      FrameOptions centres;
+      centres.max_steps = options.max_steps;
+      write_exr(hit_layers(mesh, trace_frame(camera, *walker, centres), width, height),
+                *hits_output);
+    }
     outputs.push_back(&*hits_output);
   }
   commit_all(outputs);
   log << "spacetrace: wrote " << options.output << ": " << counts[RayStatus::kBoundary]
       << " boundary, " << counts[RayStatus::kMaxSteps] << " max_steps, "
-      << counts[RayStatus::kDegenerate] << " degenerate rays in " << std::setprecision(3) << seconds
-      << " s (" << hits.size() / std::max(seconds, 1e-9) << " rays/s, "
-      << crossings / std::max(seconds, 1e-9) << " crossings/s)\n";
+      << counts[RayStatus::kDegenerate] << " degenerate rays";
+  if (counts[RayStatus::kOutside])
+    log << " (and " << counts[RayStatus::kOutside] << " outside the fisheye's circle)";
+  // The walked rays only: those outside a fisheye's circle cost nothing.
+  const double walked = static_cast<double>(hits.size() - counts[RayStatus::kOutside]);
+  log << " in " << std::setprecision(3) << seconds << " s (" << walked / std::max(seconds, 1e-9)
+      << " rays/s, " << crossings / std::max(seconds, 1e-9) << " crossings/s)\n";
 }
 
 void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {

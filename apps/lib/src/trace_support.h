@@ -3,15 +3,34 @@
 // models, and the checked mesh load. Private to the app library.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <ostream>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "spacemesh/app/options.h"
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/render.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/util/error.h"
 
+namespace CLI {
+class App;
+}
+
 namespace spacemesh::app {
+
+// The --shade help of render and animate.
+inline constexpr const char* kShadeHelp =
+    "checker | position | boundary | depth | steps | texture:FILE | texture:ID=FILE,... (bilinear "
+    "equirectangular sky images; KEY a boundary id or name, a FILE without a key for the rest)";
+
+// --camera, --samples and --sky-rotate, shared by render and animate.
+void add_view_options(CLI::App* command, std::string& camera, int& samples,
+                      std::string& sky_rotate);
 
 // Library errors name the parameter ("device must be ..."); the command line names the flag.
 template <typename Parse>
@@ -42,6 +61,26 @@ struct Models {
 };
 Models choose_models(const PackedMesh& mesh, const std::string& source, const ModelRequest& request,
                      std::ostream& log);
+
+// --camera, with the --fov that camera allows (nullopt: no fov to check here, as for a camera
+// path's); checked before the mesh is read.
+Projection parse_camera(const std::string& camera, std::optional<double> fov_degrees);
+
+// --samples: 1..kMaxSamples (the memory bound then refuses what would not fit).
+int checked_samples(int samples);
+
+// A shade with its images read, before the mesh is loaded so that a bad file fails fast; the
+// per-boundary images wait for the mesh (attach_textures) to match their keys to boundary ids.
+struct ReadShade {
+  ShadeSpec spec;
+  std::vector<std::pair<std::string, RgbImage>> keyed;  // KEY (id or name), image
+};
+// The --sky-rotate text (empty: none) as yaw, pitch, roll; it needs a texture shade.
+std::array<double, 3> parse_sky_rotate(const std::string& sky_rotate, const ShadeChoice& choice);
+ReadShade read_shade(const ShadeChoice& choice, const std::array<double, 3>& sky_rotation);
+// The shade with every keyed image given to its boundary id; an unknown key is a usage error
+// naming --shade and the mesh's boundaries.
+ShadeSpec attach_textures(ReadShade shade, const PackedMesh& mesh, const std::string& source);
 
 // must pass spacemesh's checks, and the refusal says how to trace it anyway.
 PackedMesh load_checked_mesh(const std::string& path, bool check, std::ostream& log);

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "spacemesh/meshing/packed_bases.h"
@@ -53,11 +54,24 @@ std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& lo
 // tet's are finite.
 bool smooth_launch_available(const PackedMesh& mesh, int32_t tet);
 
+// How a camera maps image points to directions in its orthonormal frame (look F, right R, up U).
+// kPinhole: a plane at distance 1 (fov, horizontal, under 180 degrees). kPanorama: equirectangular,
+// 360 degrees of longitude across the width and 180 of latitude down the height, the image centre
+// on look and the top row straight up (fov unused). kFisheye: equidistant and circular; the
+// angle from look grows linearly with the distance from the image centre, and the circle of
+// diameter min(width, height) spans fov degrees (up to 360: its rim then looks straight back);
+// image points outside the circle have no ray.
+enum class Projection { kPinhole, kPanorama, kFisheye };
+// "pinhole" | "panorama" | "fisheye"; a bad name is a usage Error naming `parameter`.
+Projection parse_projection(const std::string& text, const std::string& parameter);
+const char* projection_name(Projection projection);
+
 struct CameraSpec {
   Vec3 eye{0, 0, 0};
   Vec3 look{1, 0, 0};
   Vec3 up{0, 0, 1};
-  double fov_degrees = 60;  // horizontal
+  double fov_degrees = 60;  // pinhole: horizontal, (0, 180); fisheye: the circle's, (0, 360]
+  Projection projection = Projection::kPinhole;
   int width = 640;
   int height = 480;
   // kSmooth: the frame is made orthonormal in the smooth metric J^T J at the eye and each pixel's
@@ -66,15 +80,24 @@ struct CameraSpec {
   LaunchModel launch = LaunchModel::kAffine;
 };
 
-// A pinhole camera: pixel (x, y) (x right, y down, centres at +0.5) looks along
-// F + sx R + sy U with sx = (2(x+0.5)/W - 1) tan(fov/2) and sy = (1 - 2(y+0.5)/H) tan(fov/2) H/W,
-// where F, U, R are the look, up and right (= look x up) vectors made orthonormal in the eye
-// tet's R^4 metric.
+// A camera: pixel (x, y) (x right, y down) covers the image points [x, x+1) x [y, y+1) and its
+// centre is (x+0.5, y+0.5). The pinhole's image point (px, py) looks along F + sx R + sy U with
+// sx = (2 px/W - 1) tan(fov/2) and sy = (1 - 2 py/H) tan(fov/2) H/W; the panorama's along
+// cos(lat) (cos(lon) F + sin(lon) R) + sin(lat) U with lon = 2 pi (px/W - 1/2) and
+// lat = pi (1/2 - py/H); the fisheye's at angle rho fov/2 from F towards the image direction of
+// the point, rho its distance from the centre over min(W, H)/2. F, U, R are the look, up and
+// right (= look x up) vectors made orthonormal in the eye tet's R^4 metric.
 class Camera {
  public:
   // Throws Error for an eye outside the mesh, zero or parallel look/up, a bad FOV or size.
   Camera(const PackedMesh& mesh, const PointLocator& locator, const CameraSpec& spec);
-  RayStart pixel_ray(int x, int y) const;
+  RayStart pixel_ray(int x, int y) const;  // image_ray at the pixel's centre
+  // The ray through image point (px, py). For a fisheye point outside the circle (sees() false)
+  // it is the ray of the circle's rim in the point's image direction.
+  RayStart image_ray(double px, double py) const;
+  // Whether the image point has a ray of its own (false only outside a fisheye's circle).
+  bool sees(double px, double py) const;
+  Projection projection() const { return spec_.projection; }
   std::vector<RayStart> all_rays() const;  // row-major, top row first
   int width() const { return spec_.width; }
   int height() const { return spec_.height; }
@@ -87,6 +110,7 @@ class Camera {
   std::array<double, 3> forward_{}, right_{}, up_{};  // barycentric, unit in the R^4 metric
   std::array<double, 9> metric_{};  // R^4 Gram matrix of the eye base's edges, row-major
   double tan_half_fov_ = 0;
+  double half_fov_radians_ = 0;
   LaunchModel launch_ = LaunchModel::kAffine;
 };
 
@@ -100,16 +124,26 @@ std::vector<uint32_t> frame_walk_order(int width, int height);
 // Walks a whole frame and returns its hits row-major. Rays are made and walked in tile order, in
 // chunks of at most `chunk_rays` (whole tiles), so the rays in flight stay bounded for any size;
 // on OpenCL each chunk is one launch (tiling a large frame).
+// With samples > 1 each pixel is traced by that many rays on a stratified grid of its area:
+// rows x columns with rows the largest divisor of samples not above its square root (4 -> 2x2,
+// 6 -> 2x3, 7 -> 1x7), one ray at the centre of each stratum (no jitter, so a frame is
+// reproducible). The hits are then pixel-major: hit p * samples + s is sample s (row-major in the
+// pixel's grid) of row-major pixel p. Pixels outside a fisheye's circle are not walked: their
+// hits have status kOutside and base -1.
+inline constexpr int kMaxSamples = 1024;
+// The image offset in [0, 1)^2 of sample s of `samples` inside its pixel.
+std::array<double, 2> sample_offset(int samples, int s);
 struct FrameOptions {
   int32_t max_steps = 100000;
+  int samples = 1;  // rays per pixel, 1..kMaxSamples
   size_t chunk_rays = size_t{1} << 16;
   ProgressCallback progress;
 };
 std::vector<RayHit> trace_frame(const Camera& camera, Walker& walker, const FrameOptions& options);
 
-// Bytes a frame of width x height needs in memory while it is traced and shaded (the hits, the
-// image and a chunk of rays), plus `bytes_per_pixel_extra` per pixel for other layers (the hit
-// layers). Used to refuse absurd sizes before anything is allocated.
-double frame_memory_bytes(int width, int height, double bytes_per_pixel_extra = 0);
+// Bytes a frame of width x height needs in memory while it is traced and shaded (the hits of
+// `samples` rays per pixel, the image and a chunk of rays), plus `bytes_per_pixel_extra` per pixel
+// for other layers (the hit layers). Used to refuse absurd sizes before anything is allocated.
+double frame_memory_bytes(int width, int height, double bytes_per_pixel_extra = 0, int samples = 1);
 
 }  // namespace spacemesh

@@ -1,6 +1,8 @@
 // Turning per-pixel ray hits into an in-memory picture and per-pixel float layers; io writes them.
 #pragma once
 
+#include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -14,12 +16,31 @@ enum class ShadeKind { kChecker, kPosition, kBoundary, kDepth, kSteps, kTexture 
 
 struct ShadeSpec {
   ShadeKind kind = ShadeKind::kChecker;
-  RgbImage texture;  // for kTexture: equirectangular, longitude across and latitude down
+  // For kTexture: equirectangular sky images, longitude across and latitude down, seen from the
+  // centre of the boundary they are on (the checker's angles), sampled bilinearly (see
+  // sample_equirectangular). `texture` is the image of every boundary without one of its own in
+  // `boundary_textures`; a boundary with neither is shaded with the checker.
+  RgbImage texture;
+  std::map<int32_t, RgbImage> boundary_textures;
+  // The sky turned by roll about +x, then pitch about +y, then yaw about +z (chart axes at the
+  // boundary's centre), degrees: a yaw of 90 moves what was seen along +x to +y.
+  std::array<double, 3> sky_yaw_pitch_roll_degrees{0, 0, 0};
 };
+
+// sRGB transfer (IEC 61966-2-1) for values in [0, 1].
+double srgb_to_linear(double encoded);
+double linear_to_srgb(double linear);
+
+// The colour (sRGB-encoded, 0..1 per channel) of an equirectangular image in the direction of
+// polar angle theta (from +z, 0..pi; rows) and azimuth phi (-pi..pi; columns, -pi at the left
+// edge): bilinear between the four nearest texel centres, blended in linear light, wrapping
+// around in longitude and clamped to the first and last row at the poles.
+std::array<double, 3> sample_equirectangular(const RgbImage& image, double theta, double phi);
 
 // Colours for rays that did not reach a boundary.
 inline constexpr uint8_t kMaxStepsColor[3] = {255, 0, 255};
 inline constexpr uint8_t kDegenerateColor[3] = {255, 0, 0};
+inline constexpr uint8_t kBackgroundColor[3] = {0, 0, 0};
 
 // The checkerboard: squares of kCheckerCellDegrees in the polar angle theta (from +z) and the
 // azimuth phi of the hit point seen from its boundary's centre (the mean chart position of that
@@ -36,13 +57,20 @@ void checker_colour(int32_t boundary_id, const Vec3& chart_hit, const Vec3& boun
 std::vector<Vec3> boundary_centres(const PackedMesh& mesh);
 
 // Shades width x height hits (row-major, top row first). Throws Error naming `texture` for the
-// texture shade without a texture.
+// texture shade without a texture. A pixel whose ray was never walked (status kOutside: outside
+// a fisheye's circle) gets kBackgroundColor.
 RgbImage shade_hits(const PackedMesh& mesh, const std::vector<RayHit>& hits, int width, int height,
                     const ShadeSpec& shade);
+// Shades `samples` hits per pixel (pixel-major, as trace_frame makes them) and averages each
+// pixel's colours in linear light: an edge half covered by black and half by white is then as
+// bright as a 50% grey patch looks, where averaging the sRGB codes would make it darker. The
+// depth and steps shades are normalised over all samples. samples == 1 is shade_hits.
+RgbImage shade_samples(const PackedMesh& mesh, const std::vector<RayHit>& hits, int width,
+                       int height, int samples, const ShadeSpec& shade);
 
 // Per-pixel floats of a render, in this order: embedding.{x,y,z,w}, chart.{x,y,z}, boundary,
-// length, crossings, status (1 boundary, 2 max_steps, 3 degenerate); boundary and the positions
-// are NaN where the ray did not reach a boundary.
+// length, crossings, status (1 boundary, 2 max_steps, 3 degenerate, 4 outside a fisheye's circle);
+// boundary and the positions are NaN where the ray did not reach a boundary.
 inline constexpr int kHitLayerCount = 11;
 FloatImage hit_layers(const PackedMesh& mesh, const std::vector<RayHit>& hits, int width,
                       int height);

@@ -41,6 +41,9 @@ struct AnimateCommand {
   std::string path;    // a camera path file (keyframes or a flight) instead of --eye/--look
   std::string video;   // an .mp4 made from the frames by ffmpeg
   std::string shade = "checker";
+  std::string camera = "pinhole";  // as in RenderCommand
+  int samples = 1;
+  std::string sky_rotate;
   std::string device = "auto";
   std::string precision;
   std::string geodesics, launch;

@@ -2,6 +2,7 @@
 // (ErrorKind::kUsage), since only apps/ speaks in flags.
 #pragma once
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,13 +23,19 @@ inline constexpr int kMaxImageSide = 16384;
 // "WxH" with whole numbers 1..kMaxImageSide.
 ImageSize parse_size(const std::string& text, const std::string& flag);
 
-// "checker|position|boundary|depth|steps|texture:FILE". The texture itself is read by the caller
-// (through io) into ShadeSpec::texture.
+// "checker|position|boundary|depth|steps|texture:LIST". LIST is one FILE (taken whole, for
+// every boundary), or, when it holds an '=', comma-separated entries KEY=FILE (KEY a boundary id
+// or name) with at most one bare FILE for the boundaries not named. The images themselves are
+// read by the caller (through io) into ShadeSpec; keys are matched to the mesh once it is loaded.
 struct ShadeChoice {
   ShadeKind kind = ShadeKind::kChecker;
-  std::string texture_path;  // for kTexture
+  std::string texture_path;                                            // for kTexture; may be empty
+  std::vector<std::pair<std::string, std::string>> boundary_textures;  // KEY, FILE
 };
 ShadeChoice parse_shade(const std::string& text, const std::string& flag);
+
+// "DEG" (a yaw) or "YAW,PITCH,ROLL", degrees, for ShadeSpec::sky_yaw_pitch_roll_degrees.
+std::array<double, 3> parse_sky_rotation(const std::string& text, const std::string& flag);
 
 void require_positive_steps(int max_steps, const std::string& flag);
 

@@ -4,6 +4,7 @@
 // ErrorKind::kUsage) whose message speaks in flags.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <iosfwd>
@@ -58,7 +59,10 @@ struct RenderCommand {
   std::string size = "640x480";
   std::string output;
   std::string shade = "checker";
-  std::string hits;  // optional .exr
+  std::string camera = "pinhole";  // pinhole | panorama | fisheye
+  int samples = 1;                 // rays per pixel
+  std::string sky_rotate;          // "DEG" or "YAW,PITCH,ROLL"; empty: none
+  std::string hits;                // optional .exr
   int max_steps = kDefaultMaxSteps;
   std::string device = "auto";
   std::string precision;   // empty: float on OpenCL, double on the CPU
@@ -74,6 +78,8 @@ struct RenderOptions {
   std::string mesh;
   CameraSpec camera;
   ShadeChoice shade;
+  std::array<double, 3> sky_rotation{0, 0, 0};  // yaw, pitch, roll of the sky images, degrees
+  int samples = 1;                              // rays per pixel (stratified, trace_frame)
   std::string output;
   std::string hits;  // optional .exr
   int max_steps = kDefaultMaxSteps;
