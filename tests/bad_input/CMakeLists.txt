@@ -327,6 +327,65 @@ bad_input_test(camera_on_corner 0 CMD ${EYE} --eye 1,1,1 --look -1,-1,-1 -o ${W}
 needs_generated_inputs(camera_outside camera_zero_up camera_parallel camera_not_finite
                        camera_fov_0 camera_fov_-10 camera_fov_180 camera_fov_200 camera_on_corner)
 
+# --- Cameras beyond the pinhole, supersampling and sky maps (issue 14): checked before the mesh is
+# read, so the rows also run with a mesh that does not exist where the flag alone decides.
+bad_input_test(camera_unknown 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --camera orthographic
+               -o ${W}/cam_kind.png KEEP ${W}/cam_kind.png
+               OUTPUT "--camera must be pinhole, panorama or fisheye, not 'orthographic'")
+bad_input_test(camera_pinhole_wide_names_fisheye 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --fov 270
+               -o ${W}/cam_wide.png KEEP ${W}/cam_wide.png
+               OUTPUT "--fov must be between 0 and 180 degrees .*got 270.*--camera fisheye .*--camera panorama")
+foreach(fov 0 400)
+  bad_input_test(camera_fisheye_fov_${fov} 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --camera fisheye
+                 --fov=${fov} -o ${W}/cam_fish_${fov}.png KEEP ${W}/cam_fish_${fov}.png
+                 OUTPUT "--fov must be over 0 and at most 360 degrees for --camera fisheye, got ${fov}")
+endforeach()
+foreach(samples 0 -3 5000)
+  bad_input_test(samples_${samples} 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --samples=${samples}
+                 -o ${W}/samples_${samples}.png KEEP ${W}/samples_${samples}.png
+                 OUTPUT "--samples must be 1..1024 rays per pixel, got ${samples}")
+endforeach()
+bad_input_test(samples_over_memory 1 CMD ${EYE_ANY_SIZE} --eye 0,0,0 --look 1,0,0 --size 4000x4000
+               --samples 1024 --max-memory 4G -o ${W}/samples_mem.png KEEP ${W}/samples_mem.png
+               OUTPUT "a 4000x4000 frame of 1024 samples a pixel needs about .* more than the bound of 4.00 GiB.*fewer --samples")
+bad_input_test(texture_list_empty_entry 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0
+               --shade texture:0=${W}/texture.jpg,,x.png -o ${W}/tex_list.png KEEP ${W}/tex_list.png
+               OUTPUT "--shade texture:0=.*texture.jpg,,x.png: an entry is empty")
+bad_input_test(texture_list_two_defaults 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0
+               --shade texture:a.png,0=b.png,c.png -o ${W}/tex_two.png KEEP ${W}/tex_two.png
+               OUTPUT "--shade texture:a.png,0=b.png,c.png: two files without a boundary key")
+bad_input_test(texture_list_missing_file 1 CMD ${EYE} --eye 0,0,0 --look 1,0,0
+               --shade texture:0=${W}/no_such_sky.png -o ${W}/tex_nofile.png KEEP ${W}/tex_nofile.png
+               OUTPUT "no_such_sky.png")
+bad_input_test(texture_list_unknown_boundary 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0
+               --shade texture:7=${W}/texture.jpg -o ${W}/tex_id.png KEEP ${W}/tex_id.png
+               OUTPUT "--shade: .*box.bases has no boundary '7'; its boundaries are 0")
+bad_input_test(texture_list_good 0 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --samples 4
+               --shade texture:0=${W}/texture.jpg --sky-rotate 90,10,0 -o ${W}/tex_list_good.png
+               PRESENT ${W}/tex_list_good.png)
+bad_input_test(sky_rotate_without_texture 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --sky-rotate 90
+               -o ${W}/sky_rot.png KEEP ${W}/sky_rot.png
+               OUTPUT "--sky-rotate 90 turns the sky images of --shade texture:...; this shade has none")
+bad_input_test(sky_rotate_malformed 2 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --sky-rotate 1,2
+               --shade texture:${W}/texture.jpg -o ${W}/sky_bad.png KEEP ${W}/sky_bad.png
+               OUTPUT "--sky-rotate must be DEG \\(a yaw\\) or YAW,PITCH,ROLL in degrees, not '1,2'")
+bad_input_test(camera_panorama_good 0 CMD ${EYE_ANY_SIZE} --eye 0,0,0 --look 1,0,0 --size 16x8
+               --camera panorama -o ${W}/cam_pano.png PRESENT ${W}/cam_pano.png)
+bad_input_test(camera_fisheye_good 0 CMD ${EYE} --eye 0,0,0 --look 1,0,0 --camera fisheye --fov 360
+               --samples 3 -o ${W}/cam_fish.png PRESENT ${W}/cam_fish.png)
+bad_input_test(animate_camera_unknown 2 CMD ${ST} animate ${W}/box.bases --eye 0,0,0 --look 1,0,0
+               --camera sphere --size 8x8 -o ${W}/anim_cam
+               OUTPUT "--camera must be pinhole, panorama or fisheye, not 'sphere'" ABSENT ${W}/anim_cam)
+bad_input_test(animate_samples_zero 2 CMD ${ST} animate ${W}/box.bases --eye 0,0,0 --look 1,0,0
+               --samples 0 --size 8x8 -o ${W}/anim_samples
+               OUTPUT "--samples must be 1..1024 rays per pixel, got 0" ABSENT ${W}/anim_samples)
+needs_generated_inputs(camera_unknown camera_pinhole_wide_names_fisheye camera_fisheye_fov_0
+                       camera_fisheye_fov_400 samples_0 samples_-3 samples_5000 samples_over_memory
+                       texture_list_empty_entry texture_list_two_defaults texture_list_missing_file
+                       texture_list_unknown_boundary texture_list_good sky_rotate_without_texture
+                       sky_rotate_malformed camera_panorama_good camera_fisheye_good
+                       animate_camera_unknown animate_samples_zero)
+
 # --- Absurd image sizes and step caps.
 foreach(size 0x0 100000x100000 -4x4 8x 1.5x8)
   string(MAKE_C_IDENTIFIER "${size}" id)

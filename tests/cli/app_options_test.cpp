@@ -67,6 +67,33 @@ TEST(AppOptions, ShadeNamesAndTheTexturePath) {
             "--max-steps must be at least 1, got 0");
 }
 
+TEST(AppOptions, TextureListsGiveOneImagePerBoundaryAndOneForTheRest) {
+  const ShadeChoice one = parse_shade("texture:a,b.png", "--shade");  // no '=': one whole path
+  EXPECT_EQ(one.texture_path, "a,b.png");
+  EXPECT_TRUE(one.boundary_textures.empty());
+  const ShadeChoice list = parse_shade("texture:0=sky.png,horizon=h.jpg,rest.png", "--shade");
+  EXPECT_EQ(list.kind, ShadeKind::kTexture);
+  EXPECT_EQ(list.texture_path, "rest.png");
+  EXPECT_EQ(list.boundary_textures, (std::vector<std::pair<std::string, std::string>>{
+                                        {"0", "sky.png"}, {"horizon", "h.jpg"}}));
+  for (const char* bad :
+       {"texture:0=a.png,,b.png", "texture:=a.png", "texture:0=", "texture:a.png,0=b.png,c.png",
+        "texture:0=a.png,0=b.png", "texture:0=a.png,"}) {
+    const auto [message, kind] = error_of([&] { parse_shade(bad, "--shade"); });
+    EXPECT_EQ(message.rfind(std::string("--shade ") + bad + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find("KEY=FILE"), std::string::npos) << message;
+    EXPECT_EQ(kind, ErrorKind::kUsage);
+  }
+  EXPECT_EQ(parse_sky_rotation("90", "--sky-rotate"), (std::array<double, 3>{90, 0, 0}));
+  EXPECT_EQ(parse_sky_rotation("10,-20,30.5", "--sky-rotate"),
+            (std::array<double, 3>{10, -20, 30.5}));
+  for (const char* bad : {"", "1,2", "1,2,3,4", "x", "nan", "1,2,"}) {
+    const auto [message, kind] = error_of([&] { parse_sky_rotation(bad, "--sky-rotate"); });
+    EXPECT_EQ(message.rfind("--sky-rotate", 0), 0u) << bad << ": " << message;
+    EXPECT_EQ(kind, ErrorKind::kUsage);
+  }
+}
+
 TEST(AppOptions, LibraryParameterNamesBecomeFlagsOnlyWhereTheyNameTheParameter) {
   const FlagNames flags = {{"look", "--look"}, {"up", "--up"}, {"fov", "--fov"}};
   const Error parallel(
