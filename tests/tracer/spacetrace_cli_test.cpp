@@ -285,6 +285,37 @@ TEST_F(SpacetraceCli, RenderAndPathWriteTheirFiles) {
   EXPECT_NE(text.find("<Lines>"), std::string::npos);
 }
 
+// With --samples the picture averages the samples, and the --hits layers stay those of each
+// pixel's centre ray (the same file as without --samples); outside a fisheye's circle the status
+// layer is 4 (outside) and the picture black.
+TEST_F(SpacetraceCli, SupersampledFisheyeKeepsCentreRayLayers) {
+  const std::string view = "render " + file("box.bases") +
+                           " --eye 0.1,0.2,0 --look 1,0,0 --size 30x20 --camera fisheye --fov 300 "
+                           "--device cpu";
+  ASSERT_EQ(
+      spacetrace(view + " -o " + file("fish1.png") + " --hits " + file("fish1.exr")).exit_code, 0);
+  ASSERT_EQ(
+      spacetrace(view + " --samples 9 -o " + file("fish9.png") + " --hits " + file("fish9.exr"))
+          .exit_code,
+      0);
+  auto bytes = [&](const std::string& name) {
+    std::ifstream in((*dir_ / name).string(), std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(bytes("fish1.exr"), bytes("fish9.exr"));
+  EXPECT_NE(bytes("fish1.png"), bytes("fish9.png"));
+  Imf::InputFile hits((*dir_ / "fish9.exr").string().c_str());
+  std::vector<float> status(30 * 20);
+  Imf::FrameBuffer frame;
+  frame.insert("status", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(status.data()), 4, 4 * 30));
+  hits.setFrameBuffer(frame);
+  hits.readPixels(0, 19);
+  EXPECT_EQ(status[0], 4.0f);             // a corner, outside the circle
+  EXPECT_EQ(status[10 * 30 + 15], 1.0f);  // the centre
+  const RgbImage image = read_image((*dir_ / "fish9.png").string());
+  EXPECT_EQ(image.pixels[0] + image.pixels[1] + image.pixels[2], 0);
+}
+
 TEST_F(SpacetraceCli, ExitCodesSeparateUsageFromInvalidInput) {
   // Usage errors: 2.
   EXPECT_EQ(spacetrace("").exit_code, 2);
