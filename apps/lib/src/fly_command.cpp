@@ -166,7 +166,8 @@ CLI::App* add_animate_subcommand(CLI::App& app, AnimateCommand& command) {
   animate->add_option("--duration", command.duration, "seconds")->capture_default_str();
   animate->add_option("--fps", command.fps, "frames per second")->capture_default_str();
   animate->add_option("--fov", command.fov_degrees,
-                      "horizontal field of view, degrees (default 60)");
+                      "field of view, degrees (default 60): the pinhole's horizontal (under 180), "
+                      "the fisheye circle's (up to 360)");
   animate->add_option("--size", command.size, "frame size WxH")->capture_default_str();
   animate->add_option("-o,--output", command.output, "directory for frame_%04d.png")->required();
   animate->add_option("--video", command.video,

@@ -74,7 +74,10 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   apps.render->add_option("--look", render.look, "view direction DX,DY,DZ (chart)")->required();
   apps.render->add_option("--up", render.up, "up direction UX,UY,UZ (chart)")
       ->capture_default_str();
-  apps.render->add_option("--fov", render.fov_degrees, "horizontal field of view, degrees")
+  apps.render
+      ->add_option("--fov", render.fov_degrees,
+                   "field of view, degrees: the pinhole's horizontal (under 180), the fisheye "
+                   "circle's (up to 360)")
       ->capture_default_str();
   apps.render->add_option("--size", render.size, "image size WxH")->capture_default_str();
   apps.render->add_option("-o,--output", render.output, "output PNG")->required();

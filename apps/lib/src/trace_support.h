@@ -25,7 +25,7 @@ namespace spacemesh::app {
 
 // The --shade help of render and animate.
 inline constexpr const char* kShadeHelp =
-    "checker | position | boundary | depth | steps | texture:FILE | texture:ID=FILE,... (bilinear "
+    "checker | position | boundary | depth | steps | texture:FILE | texture:KEY=FILE,... (bilinear "
     "equirectangular sky images; KEY a boundary id or name, a FILE without a key for the rest)";
 
 // --camera, --samples and --sky-rotate, shared by render and animate.
