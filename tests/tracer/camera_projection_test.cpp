@@ -493,6 +493,27 @@ TEST(CameraProjections, OpenClPanoramaFrameMatchesTheCpu) {
   EXPECT_EQ(mismatched, 0u);
   EXPECT_EQ(far, 0u);
 }
+
+// A wide fisheye frame in chunks of one tile on the device: the chunks left and right of the
+// circle have no ray to walk, and every pixel still gets its hit.
+TEST(CameraProjections, OpenClFisheyeChunksWithoutRaysAreSkipped) {
+  if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const PackedMesh mesh = pack_bases(grid_mesh({-1, -1, -1}, {1, 1, 1}, {2, 2, 2}));
+  const PointLocator locator(mesh);
+  CameraSpec s;
+  s.projection = Projection::kFisheye;
+  s.fov_degrees = 180;
+  s.width = 64;
+  s.height = 8;
+  const Camera camera(mesh, locator, s);
+  FrameOptions options;
+  options.max_steps = 1000;
+  options.chunk_rays = 64;
+  const auto device = make_opencl_walker(mesh, 0, 0, Precision::kFloat);
+  const std::vector<RayHit> hits = trace_frame(camera, *device, options);
+  EXPECT_EQ(hits.front().status, RayStatus::kOutside);
+  EXPECT_EQ(hits[4 * 64 + 32].status, RayStatus::kBoundary);
+}
 #endif
 
 }  // namespace

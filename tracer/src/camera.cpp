@@ -459,7 +459,8 @@ std::vector<RayHit> trace_frame(const Camera& camera, Walker& walker, const Fram
           rays[kept] = rays[n];
           walked[kept++] = static_cast<uint32_t>(n);
         }
-      walker.walk_into(rays.data(), kept, options.max_steps, part.data());
+      // A chunk wholly outside the circle has nothing to walk.
+      if (kept > 0) walker.walk_into(rays.data(), kept, options.max_steps, part.data());
       RayHit background;
       background.status = RayStatus::kOutside;
       parallel_for(count, [&](size_t n) { hits[slot(first + n)] = background; });
