@@ -363,41 +363,42 @@ TEST_F(SpacetraceFly, AnimateVideoNeedsFfmpegAndHoldsEveryFrame) {
   const size_t n = fread(text, 1, sizeof text - 1, pipe);
   pclose(pipe);
   EXPECT_EQ(std::atoi(std::string(text, n).c_str()), 5) << text;
+}
 
-  // The cameras and supersampling of render apply to every frame: frame 0 of a fisheye flight at 4
-  // samples a pixel is render's picture of the start camera; the manifest records them, so that a
-  // rerun with another camera is refused rather than resumed.
-  TEST_F(SpacetraceFly, AnimateFramesUseTheCameraAndSamplesOfRender) {
-    const std::string mesh = file("box.bases");
-    const fs::path out = *dir_ / "fisheye_frames";
-    const std::string view =
-        "--eye 0.5,1.2,0.9 --look 1,0.2,0.1 --up 0,0,1 --size 24x16 --device cpu";
-    const std::string flight =
-        view + " --speed 1 --duration 1 --fps 2 --camera fisheye --fov 250 --samples 4";
-    ASSERT_EQ(spacetrace("animate " + mesh + " " + flight + " -o '" + out.string() + "'").exit_code,
-              0)
-        << last_stderr();
-    const fs::path single = *dir_ / "fisheye_single.png";
-    ASSERT_EQ(spacetrace("render " + mesh + " " + view +
-                         " --camera fisheye --fov 250 --samples 4 -o '" + single.string() + "'")
-                  .exit_code,
-              0)
-        << last_stderr();
-    EXPECT_EQ(read_bytes(out / "frame_0000.png"), read_bytes(single));
-    const fs::path pinhole = *dir_ / "pinhole_single.png";
-    ASSERT_EQ(spacetrace("render " + mesh + " " + view + " --fov 80 -o '" + pinhole.string() + "'")
-                  .exit_code,
-              0);
-    EXPECT_NE(read_bytes(single), read_bytes(pinhole));
-    std::ifstream manifest(out / "flight.json");
-    const nlohmann::json j = nlohmann::json::parse(manifest);
-    EXPECT_EQ(j["camera"], "fisheye");
-    EXPECT_EQ(j["samples"], 4);
-    const std::string panorama = view + " --speed 1 --duration 1 --fps 2 --camera panorama";
-    EXPECT_EQ(
-        spacetrace("animate " + mesh + " " + panorama + " -o '" + out.string() + "'").exit_code, 1);
-    EXPECT_NE(last_stderr().find("another flight"), std::string::npos) << last_stderr();
-  }
+// The cameras and supersampling of render apply to every frame: frame 0 of a fisheye flight at 4
+// samples a pixel is render's picture of the start camera; the manifest records them, so that a
+// rerun with another camera is refused rather than resumed.
+TEST_F(SpacetraceFly, AnimateFramesUseTheCameraAndSamplesOfRender) {
+  const std::string mesh = file("box.bases");
+  const fs::path out = *dir_ / "fisheye_frames";
+  const std::string view =
+      "--eye 0.5,1.2,0.9 --look 1,0.2,0.1 --up 0,0,1 --size 24x16 --device cpu";
+  const std::string flight =
+      view + " --speed 1 --duration 1 --fps 2 --camera fisheye --fov 250 --samples 4";
+  ASSERT_EQ(spacetrace("animate " + mesh + " " + flight + " -o '" + out.string() + "'").exit_code,
+            0)
+      << last_stderr();
+  const fs::path single = *dir_ / "fisheye_single.png";
+  ASSERT_EQ(spacetrace("render " + mesh + " " + view +
+                       " --camera fisheye --fov 250 --samples 4 -o '" + single.string() + "'")
+                .exit_code,
+            0)
+      << last_stderr();
+  EXPECT_EQ(read_bytes(out / "frame_0000.png"), read_bytes(single));
+  const fs::path pinhole = *dir_ / "pinhole_single.png";
+  ASSERT_EQ(spacetrace("render " + mesh + " " + view + " --fov 80 -o '" + pinhole.string() + "'")
+                .exit_code,
+            0);
+  EXPECT_NE(read_bytes(single), read_bytes(pinhole));
+  std::ifstream manifest(out / "flight.json");
+  const nlohmann::json j = nlohmann::json::parse(manifest);
+  EXPECT_EQ(j["camera"], "fisheye");
+  EXPECT_EQ(j["samples"], 4);
+  const std::string panorama = view + " --speed 1 --duration 1 --fps 2 --camera panorama";
+  EXPECT_EQ(spacetrace("animate " + mesh + " " + panorama + " -o '" + out.string() + "'").exit_code,
+            1);
+  EXPECT_NE(last_stderr().find("another flight"), std::string::npos) << last_stderr();
+}
 
 }  // namespace
 }  // namespace spacemesh::test
