@@ -5,7 +5,7 @@
 # What spacemesh needs: meshing and io only. It writes .bases through meshing's pack_bases and
 # io's writer, so neither it nor this library links the tracer or OpenCL.
 add_library(spacemesh_app_mesh lib/src/exit_codes.cpp lib/src/mesh_commands.cpp
-            lib/src/spacemesh_cli.cpp)
+            lib/src/spacemesh_cli.cpp lib/src/mesh_2d_commands.cpp)
 target_include_directories(spacemesh_app_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)
 target_link_libraries(spacemesh_app_mesh
   PUBLIC spacemesh::io spacemesh::meshing spacemesh::util
@@ -17,7 +17,7 @@ set_source_files_properties(lib/src/spacemesh_cli.cpp PROPERTIES COMPILE_DEFINIT
 # What spacetrace adds: the tracer and the bench.
 add_library(spacemesh_app lib/src/options.cpp lib/src/trace_commands.cpp
             lib/src/spacetrace_cli.cpp lib/src/fly_command.cpp lib/src/trace_support.cpp
-            lib/src/camera_path_file.cpp)
+            lib/src/camera_path_file.cpp lib/src/trace_2d_commands.cpp)
 add_library(spacemesh::app ALIAS spacemesh_app)
 # spacetrace --version prints the project version.
 set_property(SOURCE lib/src/spacetrace_cli.cpp APPEND PROPERTY COMPILE_DEFINITIONS

@@ -6,4 +6,11 @@ target_include_directories(spacemesh_meshing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(spacemesh_meshing
   PUBLIC spacemesh::util
   PRIVATE spacemesh_warnings spacemesh_tetgen CGAL::CGAL muparser::muparser
-          tomlplusplus::tomlplusplus Eigen3::Eigen Threads::Threads)
+          tomlplusplus::tomlplusplus Eigen3::Eigen Threads::Threads spacemesh_openmesh)
+# The 2D space-meshes are assembled in OpenMesh; GCC 12 reports a false -Wmaybe-uninitialized
+# inside OpenMesh's property containers (as in io/src/surface_io.cpp).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/surface_space_2d.cpp
+                              ${CMAKE_CURRENT_SOURCE_DIR}/src/checks_2d.cpp
+                              PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()

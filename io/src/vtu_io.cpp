@@ -426,6 +426,13 @@ SpaceMesh read_vtu(const std::string& path, const std::function<void(double)>& p
   vtkUnstructuredGrid* grid = reader->GetOutput();
   if (!errors->messages.empty() || !grid)
     throw Error(path + ": VTK could not read it: " + errors->messages);
+  // A 2D space-mesh (io/vtu_2d_io.h) is a valid .vtu but not this command's input.
+  if (auto* dim = vtkIntArray::SafeDownCast(
+          grid->GetFieldData() ? grid->GetFieldData()->GetAbstractArray("dim") : nullptr))
+    if (dim->GetNumberOfValues() == 1 && dim->GetValue(0) == 2)
+      throw Error(path +
+                  ": is a 2D space-mesh (field data dim = 2: triangles embedded in R^3), but this "
+                  "command takes a 3D space-mesh");
 
   SpaceMesh mesh;
   const vtkIdType np = grid->GetNumberOfPoints();

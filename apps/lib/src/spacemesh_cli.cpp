@@ -5,10 +5,13 @@
 #include <cmath>
 #include <map>
 #include <ostream>
+#include <set>
 #include <string>
 
 #include "spacemesh/app/exit_codes.h"
+#include "spacemesh/app/mesh_2d_commands.h"
 #include "spacemesh/app/mesh_commands.h"
+#include "spacemesh/io/vtu_2d_io.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/util/error.h"
@@ -100,6 +103,7 @@ struct SpacemeshCommands {
   std::string mesh;       // check and info
   std::string help_topic;
   bool json = false;
+  int dim = 3;  // generate --dim
 };
 
 struct SpacemeshApps {
@@ -173,6 +177,10 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
   gen->add_flag("--compress", g.compress, "zlib-compress the .vtu appended data");
   gen->add_flag("--no-check", g.no_check, "write the mesh even if a check fails");
   gen->add_flag("--quiet", g.quiet, "no progress on stderr");
+  gen->add_option("--dim", commands.dim,
+                  "2: a 2D space, a surface in R^3 (flat, blackhole; docs/spaces_2d.md)")
+      ->check(CLI::Range(2, 3).description(""))
+      ->capture_default_str();
 
   apps.check = app.add_subcommand("check", "run every validity check; exit 0 only if all pass");
   apps.check->add_option("mesh", commands.mesh, "mesh .vtu")->required();
@@ -185,6 +193,32 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
   // Set last: subcommands copy their parent's footer when they are added.
   app.footer("The spaces and their parameters: spacemesh help generate");
   return apps;
+}
+
+// generate --dim 2: the flags a 2D space takes, handed to the 2D generator.
+void run_generate_2d_from(const CLI::App& generate, const SpacemeshCommands& commands,
+                          std::ostream& out, std::ostream& log) {
+  static const std::set<std::string> kTaken = {
+      "--dim",    "space",      "--domain", "--param",    "--rs",   "--r-in",
+      "--r-out",  "--max-edge", "--output", "--no-check", "--quiet"};
+  for (const CLI::Option* option : generate.get_options())
+    if (option->count() > 0 && kTaken.count(option->get_name()) == 0)
+      throw Error(option->get_name() +
+                      " does not apply to 2D spaces (generate --dim 2 takes --domain, --param, "
+                      "--rs, --r-in, --r-out, --max-edge, -o, --no-check, --quiet)",
+                  ErrorKind::kUsage);
+  const GenerateCommand& g = commands.generate;
+  Generate2DCommand c;
+  c.space = g.space_name;
+  c.params = g.params;
+  for (const auto& [option, name, meaning] : kParameterShortcuts)
+    if (generate.count(option)) c.shortcuts[name] = commands.shortcut_values.at(name);
+  c.domain = g.spec.domain;
+  c.max_edge = g.spec.resolution.max_edge;
+  c.output = g.output;
+  c.no_check = g.no_check;
+  c.quiet = g.quiet;
+  run_generate_2d(c, out, log);
 }
 
 }  // namespace
@@ -214,6 +248,10 @@ std::optional<int> SpacemeshCli::parse(int argc, char** argv) {
 int SpacemeshCli::run(std::ostream& out, std::ostream& log) {
   const SpacemeshApps& apps = parser_->apps;
   SpacemeshCommands& commands = parser_->commands;
+  if (apps.generate->parsed() && commands.dim == 2) {
+    run_generate_2d_from(*apps.generate, commands, out, log);
+    return kExitOk;
+  }
   if (apps.generate->parsed()) {
     GenerateCommand& g = commands.generate;
     if (!commands.spec_file.empty() || !commands.from_mesh.empty()) {
@@ -244,6 +282,13 @@ int SpacemeshCli::run(std::ostream& out, std::ostream& log) {
       }
     throw Error("help: unknown subcommand '" + topic + "' (generate, check, info)",
                 ErrorKind::kUsage);
+  }
+  // A 2D space-mesh (field data "dim") has its own checks and summary.
+  if (apps.check->parsed() && is_vtu_2d(commands.mesh))
+    return run_check_2d(commands.mesh, commands.json, out) ? kExitOk : kExitInvalidInput;
+  if (apps.info->parsed() && is_vtu_2d(commands.mesh)) {
+    run_info_2d(commands.mesh, commands.json, out);
+    return kExitOk;
   }
   if (apps.check->parsed())
     return run_check(commands.mesh, commands.json, out) ? kExitOk : kExitInvalidInput;

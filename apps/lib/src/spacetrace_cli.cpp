@@ -7,6 +7,7 @@
 #include "bench_options.h"
 #include "spacemesh/app/exit_codes.h"
 #include "spacemesh/app/fly_command.h"
+#include "spacemesh/app/trace_2d_commands.h"
 #include "spacemesh/app/trace_commands.h"
 #include "spacemesh/bench/bench_cli.h"
 
@@ -47,6 +48,7 @@ struct SpacetraceCommands {
   bench::BenchCommand bench;
   bench::FidelityCommand fidelity;
   bench::FigureCommand figure;
+  FanCommand fan;  // 2D spaces only
 };
 
 struct SpacetraceApps {
@@ -55,6 +57,7 @@ struct SpacetraceApps {
   CLI::App* path = nullptr;
   CLI::App* fly = nullptr;
   CLI::App* animate = nullptr;
+  CLI::App* fan = nullptr;
   BenchApps bench;
 };
 
@@ -124,6 +127,19 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   add_model_options(apps.path, path.geodesics, path.launch);
   add_check_option(apps.path, path.no_check);
 
+  FanCommand& fan = commands.fan;
+  apps.fan = app.add_subcommand(
+      "fan", "2D spaces: write a fan of geodesics as polylines on the surface in R^3 (.vtp)");
+  apps.fan->add_option("MESH", fan.mesh, "2D space-mesh .vtu (spacemesh generate --dim 2)")
+      ->required();
+  apps.fan->add_option("--from", fan.from, "start X,Y (chart)")->required();
+  apps.fan->add_option("--dir", fan.dir, "central direction DX,DY (chart)")->required();
+  apps.fan->add_option("--spread", fan.spread_deg, "total opening, degrees on the surface")
+      ->capture_default_str();
+  apps.fan->add_option("--count", fan.count, "number of geodesics")->capture_default_str();
+  apps.fan->add_option("-o,--output", fan.output, "output .vtp")->required();
+  apps.fan->add_option("--max-steps", fan.max_steps, "step cap per ray")->capture_default_str();
+
   apps.fly = add_fly_subcommand(app, commands.fly);
   apps.animate = add_animate_subcommand(app, commands.animate);
 
@@ -164,6 +180,7 @@ int SpacetraceCli::run(std::ostream& out, std::ostream& log) {
   if (apps.fly->parsed()) return run_fly(commands.fly, out, log);
   if (apps.animate->parsed()) return run_animate(commands.animate, log);
   if (apps.render->parsed()) run_render(render_options(commands.render), log);
+  if (apps.fan->parsed()) run_fan(commands.fan, log);
   if (apps.ray->parsed()) run_ray(commands.ray, out, log);
   if (apps.path->parsed()) run_path(commands.path, log);
   return kExitOk;

@@ -14,6 +14,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "spacemesh/app/trace_2d_commands.h"
 #include "spacemesh/app/options.h"
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/bases_file.h"
@@ -283,6 +284,7 @@ void run_render(const RenderOptions& options, std::ostream& log) {
 }
 
 void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
+  if (ray_is_2d(command)) return run_ray_2d(command, out, log);  // a 2D space-mesh (issue 16)
   require_positive_steps(command.max_steps, "--max-steps");
   const bool many = !command.rays_file.empty();
   if (many && (!command.from.empty() || !command.dir.empty()))
@@ -365,6 +367,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
 }
 
 void run_path(const PathCommand& command, std::ostream& log) {
+  if (path_is_2d(command)) return run_path_2d(command, log);  // a 2D space-mesh (issue 16)
   if (command.output.empty()) throw Error("path needs -o path.vtp", ErrorKind::kUsage);
   require_positive_steps(command.max_steps, "--max-steps");
   const Vec3 from = parse_vec3(command.from, "--from");

@@ -1,0 +1,34 @@
+// spacetrace on 2D space-meshes (issue 16): ray and path dispatch here when the mesh is a 2D
+// .vtu (io's is_vtu_2d); fan is 2D only.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "spacemesh/app/trace_commands.h"
+
+namespace spacemesh::app {
+
+// Whether `command` is for a 2D mesh; when it is not, refuses 2D-shaped input (a 2-component
+// --from) given with a 3D mesh, saying so.
+bool ray_is_2d(const RayCommand& command);
+bool path_is_2d(const PathCommand& command);
+
+// `spacetrace ray` on a 2D mesh: --from X,Y --dir DX,DY, or --rays FILE of "x y dx dy" lines;
+// JSON shaped like the 3D answer with 2-component chart vectors and 3-component embeddings.
+void run_ray_2d(const RayCommand& command, std::ostream& out, std::ostream& log);
+
+// `spacetrace path` on a 2D mesh: the geodesic as a polyline at its R^3 positions.
+void run_path_2d(const PathCommand& command, std::ostream& log);
+
+struct FanCommand {
+  std::string mesh;
+  std::string from, dir;
+  double spread_deg = 30;  // total opening, measured on the surface at the start
+  int count = 9;
+  std::string output;  // .vtp
+  int max_steps = kDefaultMaxSteps;
+};
+void run_fan(const FanCommand& command, std::ostream& log);
+
+}  // namespace spacemesh::app

@@ -1,0 +1,106 @@
+#include "spacemesh/app/mesh_2d_commands.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "spacemesh/io/atomic_file.h"
+#include "spacemesh/io/vtu_2d_io.h"
+#include "spacemesh/meshing/space_mesh_2d.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/numbers.h"
+
+namespace spacemesh::app {
+
+namespace {
+
+nlohmann::ordered_json report_json(const Check2DReport& report, const std::string& path) {
+  nlohmann::ordered_json j;
+  j["file"] = path;
+  j["dim"] = 2;
+  j["passed"] = report.passed();
+  j["boundary_loops"] = report.boundary_loops;
+  j["checks"] = nlohmann::ordered_json::array();
+  for (const Check2DItem& i : report.items)
+    j["checks"].push_back({{"name", i.name}, {"passed", i.passed}, {"detail", i.detail}});
+  return j;
+}
+
+}  // namespace
+
+void run_generate_2d(const Generate2DCommand& command, std::ostream& out, std::ostream& log) {
+  if (command.space.empty())
+    throw Error("generate --dim 2 needs a space (flat or blackhole)", ErrorKind::kUsage);
+  Space2DOptions options;
+  options.space = command.space;
+  options.domain = command.domain;
+  options.max_edge = command.max_edge;
+  for (const std::string& p : command.params) {
+    const size_t eq = p.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw Error("--param expects NAME=VALUE, got '" + p + "'", ErrorKind::kUsage);
+    options.parameters[p.substr(0, eq)] =
+        parse_finite(p.substr(eq + 1), "--param " + p.substr(0, eq), ErrorKind::kUsage);
+  }
+  for (const auto& [name, value] : command.shortcuts) options.parameters[name] = value;
+  AtomicOutput probe(command.output);  // a bad output path fails before the meshing
+  if (!command.quiet) log << "spacemesh: meshing the 2D space '" << command.space << "'\n";
+  const SpaceMesh2D mesh = generate_space_2d(options);
+  const Check2DReport report = check_space_mesh_2d(mesh);
+  if (!command.quiet || !report.passed()) log << report.summary();
+  if (!report.passed() && !command.no_check)
+    throw Error(command.output +
+                " not written: the 2D mesh failed its checks (--no-check writes it)");
+  write_vtu_2d(mesh, command.output);
+  out << "wrote " << command.output << ": " << mesh.chart.size() << " vertices, "
+      << mesh.triangles.size() << " triangles (2D, max edge " << mesh.max_edge << " in R^3)\n";
+}
+
+bool run_check_2d(const std::string& mesh_path, bool json, std::ostream& out) {
+  SpaceMesh2D mesh;
+  try {
+    mesh = read_vtu_2d(mesh_path);
+  } catch (const Error& e) {
+    if (json) {
+      nlohmann::json j;
+      j["file"] = mesh_path;
+      j["passed"] = false;
+      j["error"] = e.what();
+      out << j.dump(2) << "\n" << std::flush;
+    }
+    throw;
+  }
+  const Check2DReport report = check_space_mesh_2d(mesh);
+  if (json)
+    out << report_json(report, mesh_path).dump(2) << "\n";
+  else
+    out << mesh_path << " (2D space-mesh)\n" << report.summary();
+  return report.passed();
+}
+
+void run_info_2d(const std::string& mesh_path, bool json, std::ostream& out) {
+  const SpaceMesh2D mesh = read_vtu_2d(mesh_path);
+  const Check2DReport report = check_space_mesh_2d(mesh);
+  if (json) {
+    nlohmann::ordered_json j;
+    j["dim"] = 2;
+    j["space"] = mesh.space;
+    j["parameters"] = mesh.parameters;
+    j["vertices"] = mesh.chart.size();
+    j["triangles"] = mesh.triangles.size();
+    j["max_edge"] = mesh.max_edge;
+    j["boundary_names"] = mesh.boundary_names;
+    j["boundary_loops"] = report.boundary_loops;
+    out << j.dump(2) << "\n";
+    return;
+  }
+  out << "space        " << mesh.space << " (2D)\n"
+      << "vertices     " << mesh.chart.size() << "\n"
+      << "triangles    " << mesh.triangles.size() << "\n"
+      << "max edge     " << mesh.max_edge << " (R^3)\n"
+      << "boundaries   ";
+  for (size_t b = 0; b < mesh.boundary_names.size(); ++b)
+    out << (b ? ", " : "") << mesh.boundary_names[b];
+  out << " (" << report.boundary_loops << " loops)\n";
+}
+
+}  // namespace spacemesh::app

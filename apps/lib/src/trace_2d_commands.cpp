@@ -1,0 +1,209 @@
+#include "spacemesh/app/trace_2d_commands.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+#include "spacemesh/app/options.h"
+#include "spacemesh/io/vtu_2d_io.h"
+#include "spacemesh/tracer/walker2d.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/numbers.h"
+
+namespace spacemesh::app {
+
+namespace {
+
+int components(const std::string& text) {
+  return text.empty() ? 0 : 1 + static_cast<int>(std::count(text.begin(), text.end(), ','));
+}
+
+Vec2 parse_vec2(const std::string& text, const std::string& flag) {
+  std::vector<std::string> parts;
+  std::stringstream s(text);
+  for (std::string part; std::getline(s, part, ',');) parts.push_back(part);
+  if (parts.size() != 2 || text.back() == ',')
+    throw Error(flag + " on a 2D space-mesh expects X,Y (2 components), got '" + text + "'",
+                ErrorKind::kUsage);
+  return {parse_finite(parts[0], flag, ErrorKind::kUsage),
+          parse_finite(parts[1], flag, ErrorKind::kUsage)};
+}
+
+// A 2D mesh is read and checked before tracing, as the 3D loader does: a failed check is invalid
+// input, not something to walk across.
+SpaceMesh2D load_checked_2d(const std::string& path, bool check) {
+  SpaceMesh2D mesh = read_vtu_2d(path);
+  if (check) {
+    const Check2DReport report = check_space_mesh_2d(mesh);
+    if (!report.passed())
+      throw Error(path + ": the 2D mesh fails its checks (`spacemesh check` shows the report; " +
+                  "--no-check traces it anyway)");
+  }
+  return mesh;
+}
+
+void refuse_3d(const std::string& mesh, const std::string& from) {
+  if (components(from) == 2)
+    throw Error(mesh + " is a 3D space-mesh, but --from " + from +
+                " has 2 components (a start on a 2D space); a 3D mesh takes X,Y,Z");
+}
+
+nlohmann::ordered_json hit_json(const SpaceMesh2D& mesh, const Ray2DHit& hit) {
+  nlohmann::ordered_json j;
+  j["status"] = ray_2d_status_name(hit.status);
+  if (hit.status == Ray2DStatus::kOutside) {
+    j["hit"] = nullptr;
+    j["direction"] = nullptr;
+  } else {
+    nlohmann::ordered_json boundary = nullptr;
+    if (hit.status == Ray2DStatus::kBoundary && hit.boundary >= 0)
+      boundary = static_cast<size_t>(hit.boundary) < mesh.boundary_names.size()
+                     ? nlohmann::ordered_json(mesh.boundary_names[hit.boundary])
+                     : nlohmann::ordered_json(hit.boundary);
+    j["hit"] = {{"chart", {hit.chart[0], hit.chart[1]}},
+                {"embedding", {hit.embedding[0], hit.embedding[1], hit.embedding[2]}},
+                {"boundary", boundary},
+                {"triangle", hit.at.triangle}};
+    const Vec2& c = hit.chart_direction;
+    const Vec3& e = hit.embedding_direction;
+    if (c[0] == 0 && c[1] == 0)
+      j["direction"] = nullptr;
+    else
+      j["direction"] = {{"chart", {c[0], c[1]}}, {"embedding", {e[0], e[1], e[2]}}};
+  }
+  j["length"] = hit.length;
+  j["crossings"] = hit.crossings;
+  return j;
+}
+
+std::string hit_text(const SpaceMesh2D& mesh, const Ray2DHit& hit) {
+  std::ostringstream s;
+  s << std::setprecision(10) << ray_2d_status_name(hit.status);
+  if (hit.status == Ray2DStatus::kOutside) return s.str() + ": the start point is off the surface";
+  if (hit.status == Ray2DStatus::kBoundary && hit.boundary >= 0 &&
+      static_cast<size_t>(hit.boundary) < mesh.boundary_names.size())
+    s << " " << mesh.boundary_names[hit.boundary];
+  s << " at chart (" << hit.chart[0] << ", " << hit.chart[1] << "), R^3 (" << hit.embedding[0]
+    << ", " << hit.embedding[1] << ", " << hit.embedding[2] << "), length " << hit.length << ", "
+    << hit.crossings << " crossings";
+  return s.str();
+}
+
+SurfacePolyline polyline(const SurfaceWalker& walker, const Vec2& from, const Vec2& dir,
+                         double turn, int max_steps) {
+  SurfacePolyline line;
+  walker.trace_turned(from, dir, turn, max_steps, [&](const SurfacePoint& p, double length) {
+    line.chart.push_back(walker.chart_point(p));
+    line.embedding.push_back(walker.embedding_point(p));
+    line.length.push_back(length);
+  });
+  return line;
+}
+
+}  // namespace
+
+bool ray_is_2d(const RayCommand& command) {
+  if (is_vtu_2d(command.mesh)) return true;
+  refuse_3d(command.mesh, command.from);
+  return false;
+}
+
+bool path_is_2d(const PathCommand& command) {
+  if (is_vtu_2d(command.mesh)) return true;
+  refuse_3d(command.mesh, command.from);
+  return false;
+}
+
+void run_ray_2d(const RayCommand& command, std::ostream& out, std::ostream& log) {
+  require_positive_steps(command.max_steps, "--max-steps");
+  const bool many = !command.rays_file.empty();
+  if (many && (!command.from.empty() || !command.dir.empty()))
+    throw Error("ray takes either --from/--dir or --rays, not both", ErrorKind::kUsage);
+  if (!many && (command.from.empty() || command.dir.empty()))
+    throw Error("ray needs --from X,Y and --dir DX,DY (or --rays FILE) on a 2D space-mesh",
+                ErrorKind::kUsage);
+  if (command.device != "cpu")
+    throw Error("2D space-meshes are traced on the CPU only (--device cpu)", ErrorKind::kUsage);
+  std::vector<std::pair<Vec2, Vec2>> requests;
+  if (many) {
+    std::ifstream in(command.rays_file);
+    if (!in) throw Error(command.rays_file + ": cannot open the rays file");
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+      const std::string where = command.rays_file + ":" + std::to_string(number);
+      std::istringstream fields(line);
+      std::vector<std::string> words;
+      for (std::string w; fields >> w;) words.push_back(w);
+      if (words.empty()) throw Error(where + ": empty line");
+      if (words.size() != 4)
+        throw Error(where + ": expected 'x y dx dy' (a 2D space-mesh), got " +
+                    std::to_string(words.size()) + " fields");
+      requests.push_back({{parse_finite(words[0], where), parse_finite(words[1], where)},
+                          {parse_finite(words[2], where), parse_finite(words[3], where)}});
+    }
+  } else {
+    requests.push_back({parse_vec2(command.from, "--from"), parse_vec2(command.dir, "--dir")});
+    if (requests[0].second[0] == 0 && requests[0].second[1] == 0)
+      throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
+  }
+  const SpaceMesh2D mesh = load_checked_2d(command.mesh, !command.no_check);
+  const SurfaceWalker walker(mesh);
+  for (const auto& [from, dir] : requests) {
+    const Ray2DHit hit = walker.trace(from, dir, command.max_steps);
+    if (!many && hit.status == Ray2DStatus::kOutside)
+      throw Error("--from " + command.from + " is off the surface (outside the chart domain of " +
+                  command.mesh + ")");
+    out << (command.json ? hit_json(mesh, hit).dump() : hit_text(mesh, hit)) << "\n";
+  }
+  (void)log;
+}
+
+void run_path_2d(const PathCommand& command, std::ostream& log) {
+  require_positive_steps(command.max_steps, "--max-steps");
+  const Vec2 from = parse_vec2(command.from, "--from");
+  const Vec2 dir = parse_vec2(command.dir, "--dir");
+  if (dir[0] == 0 && dir[1] == 0)
+    throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
+  const SpaceMesh2D mesh = load_checked_2d(command.mesh, !command.no_check);
+  const SurfaceWalker walker(mesh);
+  if (!walker.locate(from))
+    throw Error("--from " + command.from + " is off the surface (outside the chart domain of " +
+                command.mesh + ")");
+  write_polylines_2d({polyline(walker, from, dir, 0, command.max_steps)}, command.output);
+  log << "spacetrace: wrote " << command.output << "\n";
+}
+
+void run_fan(const FanCommand& command, std::ostream& log) {
+  require_positive_steps(command.max_steps, "--max-steps");
+  if (command.count < 1 || command.count > 100000)
+    throw Error("--count must be between 1 and 100000, got " + std::to_string(command.count),
+                ErrorKind::kUsage);
+  if (!(command.spread_deg >= 0 && command.spread_deg <= 360))
+    throw Error("--spread must be between 0 and 360 degrees", ErrorKind::kUsage);
+  if (!is_vtu_2d(command.mesh))
+    throw Error(command.mesh +
+                ": fan draws geodesics on a 2D space-mesh (spacemesh generate --dim 2); this is "
+                "not one");
+  const Vec2 from = parse_vec2(command.from, "--from");
+  const Vec2 dir = parse_vec2(command.dir, "--dir");
+  if (dir[0] == 0 && dir[1] == 0)
+    throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
+  const SpaceMesh2D mesh = load_checked_2d(command.mesh, true);
+  const SurfaceWalker walker(mesh);
+  if (!walker.locate(from))
+    throw Error("--from " + command.from + " is off the surface (outside the chart domain of " +
+                command.mesh + ")");
+  std::vector<SurfacePolyline> lines;
+  const double spread = command.spread_deg * M_PI / 180;
+  for (int i = 0; i < command.count; ++i) {
+    const double turn = command.count == 1 ? 0 : -0.5 * spread + spread * i / (command.count - 1);
+    lines.push_back(polyline(walker, from, dir, turn, command.max_steps));
+  }
+  write_polylines_2d(lines, command.output);
+  log << "spacetrace: wrote " << command.count << " geodesics to " << command.output << "\n";
+}
+
+}  // namespace spacemesh::app

@@ -1,0 +1,78 @@
+// Two-dimensional space-meshes: triangle meshes over a planar chart, embedded in R^3 (issue 16;
+// dissertation §3.5.1 and §4.2). The generator and the checks hold the mesh in OpenMesh (a TriMesh
+// whose points are the R^3 embedding, with the chart position as a vertex property); this header
+// exposes plain arrays only, so no caller sees OpenMesh or CGAL.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "spacemesh/util/vec.h"
+
+namespace spacemesh {
+
+using Vec2 = std::array<double, 2>;
+
+struct SpaceMesh2D {
+  std::vector<Vec2> chart;      // chart position of each vertex
+  std::vector<Vec3> embedding;  // its R^3 position
+  // Vertex indices, counter-clockwise in the chart. Edge e of a triangle runs from vertex e to
+  // vertex (e + 1) % 3.
+  std::vector<std::array<int32_t, 3>> triangles;
+  // Per triangle and edge: the boundary id of edge e, or -1 for an interior edge.
+  std::vector<std::array<int32_t, 3>> edge_boundary;
+  std::vector<std::string> boundary_names;  // indexed by boundary id
+  std::string space;                        // "flat", "blackhole"
+  std::map<std::string, double> parameters;
+  double max_edge = 0;  // the resolution it was generated with (R^3 edge length)
+};
+
+// What `generate --dim 2` builds.
+//   flat:      z = 0 over a disc (domain "disc:R", default "disc:1") or a box
+//              ("box:X0,Y0,X1,Y1"); one boundary "outer".
+//   blackhole: Flamm's paraboloid z = 2 sqrt(rs (r - rs)) over the annulus r_in <= r <= r_out
+//              (rs = 1, r_in = rs, r_out = 10 rs by default); boundaries "outer" (0), "inner" (1).
+struct Space2DOptions {
+  std::string space;
+  std::map<std::string, double> parameters;  // rs, r_in, r_out; unknown names are refused
+  std::string domain;                        // flat only; empty: disc:1
+  double max_edge = 0;                       // R^3 edge bound; 0: the space's default
+};
+
+// Meshes the chart domain with CGAL's constrained Delaunay mesher (boundary circles discretised
+// at the edge size), with a size criterion measured on the lifted triangle: a triangle is refined
+// while one of its edges is longer than max_edge in R^3. Throws Error (parameters named as in
+// Space2DOptions) for an unknown space, bad parameters or a bad domain.
+SpaceMesh2D generate_space_2d(const Space2DOptions& options);
+
+// The names generate_space_2d knows, for messages and help.
+std::vector<std::string> space_2d_names();
+
+struct Check2DItem {
+  std::string name;  // "manifold", "orientation", ...
+  bool passed = true;
+  std::string detail;  // what failed, naming the triangle / edge / vertex
+};
+
+struct Check2DReport {
+  std::vector<Check2DItem> items;
+  int boundary_loops = 0;
+  bool passed() const;
+  std::string summary() const;  // one line per check
+};
+
+// Every validity check of a 2D space-mesh: indices in range, manifoldness (every edge in at most
+// two triangles, every vertex link one path or one cycle, as OpenMesh's half-edge structure
+// requires), consistent orientation (neighbours traverse their shared edge in opposite senses; a
+// Möbius strip fails here), positive chart orientation, non-degenerate triangles in R^3, boundary
+// loops counted and every boundary edge carrying a boundary id.
+Check2DReport check_space_mesh_2d(const SpaceMesh2D& mesh);
+
+// Per triangle and edge: the neighbouring triangle across edge e, or -1 on the boundary. Requires
+// a manifold, consistently oriented mesh (check first); throws Error otherwise.
+std::vector<std::array<int32_t, 3>> triangle_neighbours_2d(const SpaceMesh2D& mesh);
+
+}  // namespace spacemesh

@@ -1,0 +1,334 @@
+// 2D space-meshes (issue 16): the chart domain meshed by CGAL's 2D constrained Delaunay mesher,
+// lifted to R^3 and held in OpenMesh while it is assembled.
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesh_vertex_base_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <list>
+#include <map>
+#include <sstream>
+
+#include "openmesh_2d.h"
+#include "spacemesh/meshing/space_mesh_2d.h"
+#include "spacemesh/util/error.h"
+
+namespace spacemesh {
+
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Delaunay_mesh_vertex_base_2<K>;
+using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+using Point2 = CDT::Point;
+using Lift = std::function<Vec3(double, double)>;
+
+// CGAL's size criterion measures edges in the chart. A 2D space's resolution is an R^3 edge
+// length, so this criterion lifts the three vertices and compares the lifted edges with the
+// bound (the chart's stretch varies: on Flamm's paraboloid a radial chart step dr is
+// sqrt(r / (r - rs)) dr long, unbounded at the horizon). The shape bound stays in the chart,
+// where Delaunay refinement is guaranteed to terminate.
+class LiftedSizeCriteria : public CGAL::Delaunay_mesh_criteria_2<CDT> {
+ public:
+  using Base = CGAL::Delaunay_mesh_criteria_2<CDT>;
+  using Quality = CGAL::Delaunay_mesh_size_criteria_2<CDT>::Quality;
+
+  LiftedSizeCriteria(double aspect_bound, double size_bound, const Lift* lift)
+      : Base(aspect_bound), size_bound_(size_bound), lift_(lift) {}
+
+  class Is_bad : public Base::Is_bad {
+   public:
+    Is_bad(double aspect_bound, double size_bound, const Lift* lift, const Geom_traits& geom_traits)
+        : Base::Is_bad(aspect_bound, geom_traits),
+          squared_size_(size_bound * size_bound),
+          lift_(lift) {}
+
+    CGAL::Mesh_2::Face_badness operator()(const Quality q) const {
+      if (q.size() > 1) return CGAL::Mesh_2::IMPERATIVELY_BAD;
+      return q.sine() < this->B ? CGAL::Mesh_2::BAD : CGAL::Mesh_2::NOT_BAD;
+    }
+
+    CGAL::Mesh_2::Face_badness operator()(const CDT::Face_handle& fh, Quality& q) const {
+      Vec3 lifted[3];
+      double chart_sq[3];
+      for (int i = 0; i < 3; ++i) {
+        const Point2& p = fh->vertex(i)->point();
+        lifted[i] = (*lift_)(p.x(), p.y());
+      }
+      double max_lifted = 0;
+      for (int i = 0; i < 3; ++i) {
+        const Point2& a = fh->vertex((i + 1) % 3)->point();
+        const Point2& b = fh->vertex((i + 2) % 3)->point();
+        chart_sq[i] = CGAL::to_double(CGAL::squared_distance(a, b));
+        const Vec3 d = sub(lifted[(i + 1) % 3], lifted[(i + 2) % 3]);
+        max_lifted = std::max(max_lifted, dot(d, d));
+      }
+      q.second = max_lifted / squared_size_;
+      if (q.size() > 1) {
+        q.first = 1;
+        return CGAL::Mesh_2::IMPERATIVELY_BAD;
+      }
+      std::sort(chart_sq, chart_sq + 3);
+      const double area =
+          2 * CGAL::to_double(CGAL::area(fh->vertex(0)->point(), fh->vertex(1)->point(),
+                                         fh->vertex(2)->point()));
+      q.first = area * area / (chart_sq[2] * chart_sq[1]);
+      return q.sine() < this->B ? CGAL::Mesh_2::BAD : CGAL::Mesh_2::NOT_BAD;
+    }
+
+   private:
+    double squared_size_;
+    const Lift* lift_;
+  };
+
+  Is_bad is_bad_object() const { return Is_bad(bound(), size_bound_, lift_, traits); }
+
+ private:
+  double size_bound_;
+  const Lift* lift_;
+};
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// A circle of the chart boundary, exact, so that boundary vertices can be put back on it after
+// the mesher splits its chords.
+struct Circle {
+  double radius;
+  int32_t boundary_id;
+};
+
+struct ChartDomain {
+  std::vector<std::vector<Point2>> loops;  // closed polygons, constrained
+  std::list<Point2> hole_seeds;            // points inside holes
+  std::vector<Circle> circles;             // empty for a box
+  Lift lift;
+  std::vector<std::string> boundary_names;
+};
+
+std::vector<Point2> circle_polygon(double radius, double segment) {
+  const int n = std::max(8, static_cast<int>(std::ceil(2 * M_PI * radius / segment)));
+  std::vector<Point2> loop;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * M_PI * k / n;
+    loop.emplace_back(radius * std::cos(a), radius * std::sin(a));
+  }
+  return loop;
+}
+
+double parameter(const std::map<std::string, double>& p, const std::string& name, double fallback) {
+  const auto it = p.find(name);
+  return it == p.end() ? fallback : it->second;
+}
+
+void refuse_unknown(const Space2DOptions& o, const std::vector<std::string>& known) {
+  for (const auto& [name, value] : o.parameters) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw Error("2D space '" + o.space + "' has no parameter '" + name + "'" +
+                  (list.empty() ? " (it takes none)" : " (it takes " + list + ")"));
+    }
+    if (!std::isfinite(value))
+      throw Error("parameter " + name + " must be finite, got " + number(value));
+  }
+}
+
+ChartDomain flat_domain(const Space2DOptions& o, double h) {
+  refuse_unknown(o, {});
+  ChartDomain d;
+  d.lift = [](double x, double y) { return Vec3{x, y, 0}; };
+  d.boundary_names = {"outer"};
+  const std::string text = o.domain.empty() ? "disc:1" : o.domain;
+  const size_t colon = text.find(':');
+  const std::string kind = text.substr(0, colon);
+  std::vector<double> values;
+  if (colon != std::string::npos) {
+    std::stringstream s(text.substr(colon + 1));
+    for (std::string item; std::getline(s, item, ',');) {
+      char* end = nullptr;
+      const double v = std::strtod(item.c_str(), &end);
+      if (item.empty() || *end != '\0' || !std::isfinite(v))
+        throw Error("domain '" + text + "': '" + item + "' is not a finite number");
+      values.push_back(v);
+    }
+  }
+  if (kind == "disc" && values.size() == 1) {
+    if (values[0] <= 0) throw Error("domain '" + text + "': the radius must be > 0");
+    d.loops.push_back(circle_polygon(values[0], h));
+    d.circles.push_back({values[0], 0});
+    return d;
+  }
+  if (kind == "box" && values.size() == 4) {
+    const double x0 = values[0], y0 = values[1], x1 = values[2], y1 = values[3];
+    if (!(x1 > x0 && y1 > y0)) throw Error("domain '" + text + "': needs X0 < X1 and Y0 < Y1");
+    const Point2 corners[4] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    std::vector<Point2> loop;
+    for (int c = 0; c < 4; ++c) {
+      const Point2& a = corners[c];
+      const Point2& b = corners[(c + 1) % 4];
+      const double length = std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)));
+      const int n = std::max(1, static_cast<int>(std::ceil(length / h)));
+      for (int k = 0; k < n; ++k) {
+        const double t = static_cast<double>(k) / n;
+        loop.emplace_back(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()));
+      }
+    }
+    d.loops.push_back(loop);
+    return d;
+  }
+  throw Error("domain '" + text + "': a 2D flat space takes disc:R or box:X0,Y0,X1,Y1");
+}
+
+ChartDomain blackhole_domain(const Space2DOptions& o, double h) {
+  refuse_unknown(o, {"rs", "r_in", "r_out"});
+  if (!o.domain.empty()) throw Error("domain does not apply to 2D space 'blackhole' (r_in, r_out)");
+  const double rs = parameter(o.parameters, "rs", 1);
+  const double r_in = parameter(o.parameters, "r_in", rs);
+  const double r_out = parameter(o.parameters, "r_out", 10 * rs);
+  if (!(rs > 0)) throw Error("rs must be > 0, got " + number(rs));
+  if (r_in < rs) throw Error("r_in must be >= rs (" + number(rs) + "), got " + number(r_in));
+  if (!(r_out > r_in))
+    throw Error("r_out must be > r_in (" + number(r_in) + "), got " + number(r_out));
+  ChartDomain d;
+  d.lift = [rs](double x, double y) {
+    const double r = std::hypot(x, y);
+    // Chart points a rounding error inside the horizon lift onto it.
+    return Vec3{x, y, 2 * std::sqrt(rs * std::max(0.0, r - rs))};
+  };
+  d.boundary_names = {"outer", "inner"};
+  // At the inner circle a chart step dr is lifted to sqrt(dr^2 + dw^2), so the first ring of
+  // triangles is only delta wide in the chart (delta: the step whose lifted length is h). Chords
+  // longer than ~2 delta would be encroached and split by the mesher; start with them that short.
+  const auto w = [rs](double r) { return 2 * std::sqrt(rs * std::max(0.0, r - rs)); };
+  double lo = 0, hi = h;
+  for (int i = 0; i < 80; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (std::hypot(mid, w(r_in + mid) - w(r_in)) > h ? hi : lo) = mid;
+  }
+  d.loops.push_back(circle_polygon(r_out, h));
+  d.loops.push_back(circle_polygon(r_in, std::min(h, 2 * lo)));
+  d.circles = {{r_out, 0}, {r_in, 1}};
+  d.hole_seeds.emplace_back(0, 0);
+  return d;
+}
+
+double twice_chart_area(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+}  // namespace
+
+std::vector<std::string> space_2d_names() {
+  return {"flat", "blackhole"};
+}
+
+SpaceMesh2D generate_space_2d(const Space2DOptions& o) {
+  const std::vector<std::string> names = space_2d_names();
+  if (std::find(names.begin(), names.end(), o.space) == names.end())
+    throw Error("unknown 2D space '" + o.space + "' (2D spaces: flat, blackhole)");
+  if (o.max_edge < 0 || !std::isfinite(o.max_edge))
+    throw Error("max_edge must be a finite number > 0, got " + number(o.max_edge));
+  const double rs = parameter(o.parameters, "rs", 1);
+  const double h = o.max_edge > 0 ? o.max_edge : (o.space == "flat" ? 0.125 : 0.5 * rs);
+  const ChartDomain domain = o.space == "flat" ? flat_domain(o, h) : blackhole_domain(o, h);
+
+  CDT cdt;
+  for (const auto& loop : domain.loops) {
+    std::vector<CDT::Vertex_handle> v;
+    for (const Point2& p : loop) v.push_back(cdt.insert(p));
+    for (size_t k = 0; k < v.size(); ++k) cdt.insert_constraint(v[k], v[(k + 1) % v.size()]);
+  }
+  LiftedSizeCriteria criteria(0.125, h, &domain.lift);
+  CGAL::refine_Delaunay_mesh_2(cdt, domain.hole_seeds.begin(), domain.hole_seeds.end(), criteria,
+                               false);
+
+  // The mesher splits constrained chords at their midpoints; those vertices go back onto the
+  // exact circle (they moved by at most chord^2 / (8 r), far below the adjacent triangles'
+  // heights, and the orientation check below would catch an inversion).
+  std::map<CDT::Vertex_handle, int32_t> index;
+  SpaceMesh2D mesh;
+  mesh.space = o.space;
+  mesh.max_edge = h;
+  mesh.boundary_names = domain.boundary_names;
+  for (const auto& [name, value] : o.parameters) mesh.parameters[name] = value;
+  if (o.space == "blackhole") {
+    mesh.parameters["rs"] = rs;
+    mesh.parameters["r_in"] = domain.circles[1].radius;
+    mesh.parameters["r_out"] = domain.circles[0].radius;
+  }
+  const auto vertex_index = [&](CDT::Vertex_handle v) {
+    const auto [it, inserted] = index.emplace(v, static_cast<int32_t>(mesh.chart.size()));
+    if (inserted) mesh.chart.push_back({v->point().x(), v->point().y()});
+    return it->second;
+  };
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (!f->is_in_domain()) continue;
+    std::array<int32_t, 3> tri{};
+    std::array<int32_t, 3> boundary{-1, -1, -1};
+    for (int e = 0; e < 3; ++e) tri[e] = vertex_index(f->vertex(e));
+    for (int e = 0; e < 3; ++e) {
+      // Our edge e (vertex e to e + 1) is CGAL's edge opposite vertex e + 2.
+      const int cgal_edge = (e + 2) % 3;
+      const auto n = f->neighbor(cgal_edge);
+      if (!cdt.is_infinite(n) && n->is_in_domain()) continue;
+      boundary[e] = 0;
+      if (domain.circles.size() > 1) {
+        const Point2& a = f->vertex(e)->point();
+        const Point2& b = f->vertex((e + 1) % 3)->point();
+        const double r = std::hypot(0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y()));
+        const Circle* nearest = &domain.circles[0];
+        for (const Circle& c : domain.circles)
+          if (std::abs(r - c.radius) < std::abs(r - nearest->radius)) nearest = &c;
+        boundary[e] = nearest->boundary_id;
+      }
+    }
+    mesh.triangles.push_back(tri);
+    mesh.edge_boundary.push_back(boundary);
+  }
+  if (mesh.triangles.empty()) throw Error("the 2D mesher produced no triangles");
+  if (!domain.circles.empty()) {
+    for (size_t t = 0; t < mesh.triangles.size(); ++t)
+      for (int e = 0; e < 3; ++e) {
+        const int32_t id = mesh.edge_boundary[t][e];
+        if (id < 0) continue;
+        const Circle& c = *std::find_if(domain.circles.begin(), domain.circles.end(),
+                                        [id](const Circle& k) { return k.boundary_id == id; });
+        for (int32_t v : {mesh.triangles[t][e], mesh.triangles[t][(e + 1) % 3]}) {
+          Vec2& p = mesh.chart[v];
+          const double r = std::hypot(p[0], p[1]);
+          p = {p[0] * c.radius / r, p[1] * c.radius / r};
+        }
+      }
+  }
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    if (!(twice_chart_area(mesh.chart[tri[0]], mesh.chart[tri[1]], mesh.chart[tri[2]]) > 0))
+      throw Error("2D meshing failed: triangle " + std::to_string(t) +
+                  " is not positively oriented after putting the boundary on its circles (try "
+                  "a smaller max_edge)");
+  }
+  mesh.embedding.reserve(mesh.chart.size());
+  for (const Vec2& p : mesh.chart) mesh.embedding.push_back(domain.lift(p[0], p[1]));
+
+  // Assembled once in OpenMesh: it refuses a non-manifold result outright, which the mesher
+  // should never produce; the checks then run on the plain arrays.
+  detail::OpenMesh2D held;
+  detail::build_openmesh_2d(mesh, held);
+  if (held.refused_triangle >= 0)
+    throw Error("2D meshing failed: OpenMesh refused triangle " +
+                std::to_string(held.refused_triangle) + " (non-manifold)");
+  return mesh;
+}
+
+}  // namespace spacemesh

@@ -1,0 +1,76 @@
+// Geodesics on 2D space-meshes: the CPU host of the 2D walk kernel (tracer/kernels/walk2d.h),
+// run in double.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spacemesh/meshing/space_mesh_2d.h"
+
+namespace spacemesh {
+
+enum class Ray2DStatus { kBoundary, kMaxSteps, kDegenerate, kOutside };
+const char* ray_2d_status_name(Ray2DStatus status);  // "boundary", "max_steps", ...
+
+// A point of a geodesic on the surface: its triangle and barycentric weights.
+struct SurfacePoint {
+  int32_t triangle = -1;
+  std::array<double, 3> weights{};
+};
+
+struct Ray2DHit {
+  Ray2DStatus status = Ray2DStatus::kOutside;
+  SurfacePoint at;             // where the walk ended
+  Vec2 chart{};                // that point in the chart
+  Vec3 embedding{};            // and in R^3
+  Vec2 chart_direction{};      // unit (Euclidean, in the chart) exit direction
+  Vec3 embedding_direction{};  // unit exit tangent in R^3
+  int32_t boundary = -1;       // boundary id reached
+  double length = 0;           // metric length of the geodesic
+  int32_t crossings = 0;
+};
+
+// A 2D space-mesh prepared for walking: each triangle's frame from its R^3 edge lengths, the
+// adjacency, and a chart grid for locating start points.
+class SurfaceWalker {
+ public:
+  // Throws Error when the mesh is not a manifold, consistently oriented triangulation.
+  explicit SurfaceWalker(const SpaceMesh2D& mesh);
+  ~SurfaceWalker();
+  SurfaceWalker(const SurfaceWalker&) = delete;
+  SurfaceWalker& operator=(const SurfaceWalker&) = delete;
+
+  const SpaceMesh2D& mesh() const { return mesh_; }
+
+  // The triangle holding chart point p (and its weights), or none off the chart domain.
+  std::optional<SurfacePoint> locate(const Vec2& p) const;
+
+  // The geodesic from chart point `from` along chart vector `direction` (pushed forward by the
+  // piecewise-linear map of the start triangle). status kOutside when `from` is off the surface;
+  // kDegenerate for a zero direction. `visit` (optional) sees every point where the ray crosses
+  // an edge, the start and the end included, with the length so far.
+  Ray2DHit trace(const Vec2& from, const Vec2& direction, int max_steps,
+                 const std::function<void(const SurfacePoint&, double)>& visit = {}) const {
+    return trace_turned(from, direction, 0, max_steps, visit);
+  }
+  // The same, with the start direction turned by `turn` radians (counter-clockwise, measured on
+  // the surface, not in the chart): the rays of a fan.
+  Ray2DHit trace_turned(const Vec2& from, const Vec2& direction, double turn, int max_steps,
+                        const std::function<void(const SurfacePoint&, double)>& visit = {}) const;
+
+  Vec2 chart_point(const SurfacePoint& p) const;
+  Vec3 embedding_point(const SurfacePoint& p) const;
+
+  struct Impl;
+
+ private:
+  SpaceMesh2D mesh_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace spacemesh

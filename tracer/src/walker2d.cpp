@@ -1,0 +1,237 @@
+// The CPU host of the 2D walk: frames and adjacency from the mesh, point location in the chart,
+// and the kernel's loop (walk2d.h) compiled in double.
+#include "spacemesh/tracer/walker2d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "spacemesh/util/error.h"
+
+#define SM_REAL double
+#include "walk2d.h"
+#undef SM_REAL
+
+namespace spacemesh {
+
+const char* ray_2d_status_name(Ray2DStatus status) {
+  switch (status) {
+    case Ray2DStatus::kBoundary:
+      return "boundary";
+    case Ray2DStatus::kMaxSteps:
+      return "max_steps";
+    case Ray2DStatus::kDegenerate:
+      return "degenerate";
+    case Ray2DStatus::kOutside:
+      return "outside";
+  }
+  return "unknown";
+}
+
+struct SurfaceWalker::Impl {
+  std::vector<Sm2Triangle> triangles;
+  // A uniform grid over the chart's bounding box; each cell lists the triangles whose chart
+  // bounding boxes meet it.
+  double x0 = 0, y0 = 0, cell = 1;
+  int32_t nx = 1, ny = 1;
+  std::vector<std::vector<int32_t>> cells;
+};
+
+namespace {
+
+double chart_weight(const Vec2& a, const Vec2& b, const Vec2& p) {
+  return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+}
+
+}  // namespace
+
+SurfaceWalker::SurfaceWalker(const SpaceMesh2D& mesh)
+    : mesh_(mesh), impl_(std::make_unique<Impl>()) {
+  const auto neighbours = triangle_neighbours_2d(mesh_);
+  const size_t n = mesh_.triangles.size();
+  impl_->triangles.resize(n);
+  for (size_t t = 0; t < n; ++t) {
+    const auto& tri = mesh_.triangles[t];
+    const Vec3 &e0 = mesh_.embedding[tri[0]], &e1 = mesh_.embedding[tri[1]],
+               &e2 = mesh_.embedding[tri[2]];
+    const double l01 = norm(sub(e1, e0)), l02 = norm(sub(e2, e0)), l12 = norm(sub(e2, e1));
+    Sm2Triangle& k = impl_->triangles[t];
+    k.x1 = l01;
+    k.x2 = (l01 * l01 + l02 * l02 - l12 * l12) / (2 * l01);
+    k.y2 = std::sqrt(std::max(0.0, l02 * l02 - k.x2 * k.x2));
+    if (!(l01 > 0) || !(k.y2 > 0))
+      throw Error("triangle " + std::to_string(t) + " is degenerate in R^3 (run spacemesh check)");
+    for (int e = 0; e < 3; ++e) {
+      k.neighbour[e] = neighbours[t][e];
+      k.boundary[e] = mesh_.edge_boundary[t][e];
+      k.neighbour_edge[e] = -1;
+      if (neighbours[t][e] >= 0) {
+        const auto& other = mesh_.triangles[neighbours[t][e]];
+        for (int f = 0; f < 3; ++f)
+          if (other[f] == tri[(e + 1) % 3] && other[(f + 1) % 3] == tri[e]) k.neighbour_edge[e] = f;
+      }
+    }
+  }
+  double x1 = -1e300, y1 = -1e300;
+  impl_->x0 = impl_->y0 = 1e300;
+  for (const Vec2& p : mesh_.chart) {
+    impl_->x0 = std::min(impl_->x0, p[0]);
+    impl_->y0 = std::min(impl_->y0, p[1]);
+    x1 = std::max(x1, p[0]);
+    y1 = std::max(y1, p[1]);
+  }
+  const double area = std::max((x1 - impl_->x0) * (y1 - impl_->y0), 1e-300);
+  impl_->cell = std::max(std::sqrt(area / static_cast<double>(n)), 1e-300);
+  impl_->nx = std::clamp(static_cast<int32_t>((x1 - impl_->x0) / impl_->cell) + 1, 1, 4096);
+  impl_->ny = std::clamp(static_cast<int32_t>((y1 - impl_->y0) / impl_->cell) + 1, 1, 4096);
+  impl_->cell = std::max((x1 - impl_->x0) / impl_->nx, (y1 - impl_->y0) / impl_->ny) * (1 + 1e-12);
+  if (!(impl_->cell > 0)) impl_->cell = 1;
+  impl_->cells.resize(static_cast<size_t>(impl_->nx) * impl_->ny);
+  for (size_t t = 0; t < n; ++t) {
+    double lx = 1e300, ly = 1e300, hx = -1e300, hy = -1e300;
+    for (int32_t v : mesh_.triangles[t]) {
+      lx = std::min(lx, mesh_.chart[v][0]);
+      ly = std::min(ly, mesh_.chart[v][1]);
+      hx = std::max(hx, mesh_.chart[v][0]);
+      hy = std::max(hy, mesh_.chart[v][1]);
+    }
+    const auto cx = [&](double x) {
+      return std::clamp(static_cast<int32_t>((x - impl_->x0) / impl_->cell), 0, impl_->nx - 1);
+    };
+    const auto cy = [&](double y) {
+      return std::clamp(static_cast<int32_t>((y - impl_->y0) / impl_->cell), 0, impl_->ny - 1);
+    };
+    for (int32_t j = cy(ly); j <= cy(hy); ++j)
+      for (int32_t i = cx(lx); i <= cx(hx); ++i)
+        impl_->cells[static_cast<size_t>(j) * impl_->nx + i].push_back(static_cast<int32_t>(t));
+  }
+}
+
+SurfaceWalker::~SurfaceWalker() = default;
+
+std::optional<SurfacePoint> SurfaceWalker::locate(const Vec2& p) const {
+  if (!std::isfinite(p[0]) || !std::isfinite(p[1])) return std::nullopt;
+  const double fx = (p[0] - impl_->x0) / impl_->cell, fy = (p[1] - impl_->y0) / impl_->cell;
+  if (fx < 0 || fy < 0 || fx > impl_->nx || fy > impl_->ny) return std::nullopt;
+  const int32_t i = std::min(static_cast<int32_t>(fx), impl_->nx - 1);
+  const int32_t j = std::min(static_cast<int32_t>(fy), impl_->ny - 1);
+  std::optional<SurfacePoint> best;
+  double best_min = -1e-12;  // a point on an edge (to rounding) is on the surface
+  for (int32_t t : impl_->cells[static_cast<size_t>(j) * impl_->nx + i]) {
+    const auto& tri = mesh_.triangles[t];
+    const Vec2 &a = mesh_.chart[tri[0]], &b = mesh_.chart[tri[1]], &c = mesh_.chart[tri[2]];
+    const double twice = chart_weight(a, b, c);
+    const std::array<double, 3> w{chart_weight(b, c, p) / twice, chart_weight(c, a, p) / twice,
+                                  chart_weight(a, b, p) / twice};
+    const double lowest = std::min({w[0], w[1], w[2]});
+    if (lowest >= best_min) {
+      best_min = lowest;
+      best = SurfacePoint{t, w};
+    }
+  }
+  if (best)
+    for (double& w : best->weights) w = std::max(w, 0.0);
+  if (best) {
+    const double sum = best->weights[0] + best->weights[1] + best->weights[2];
+    for (double& w : best->weights) w /= sum;
+  }
+  return best;
+}
+
+Vec2 SurfaceWalker::chart_point(const SurfacePoint& p) const {
+  Vec2 c{0, 0};
+  for (int k = 0; k < 3; ++k)
+    for (int d = 0; d < 2; ++d)
+      c[d] += p.weights[k] * mesh_.chart[mesh_.triangles[p.triangle][k]][d];
+  return c;
+}
+
+Vec3 SurfaceWalker::embedding_point(const SurfacePoint& p) const {
+  Vec3 e{0, 0, 0};
+  for (int k = 0; k < 3; ++k)
+    e = add(e, scale(mesh_.embedding[mesh_.triangles[p.triangle][k]], p.weights[k]));
+  return e;
+}
+
+Ray2DHit SurfaceWalker::trace_turned(
+    const Vec2& from, const Vec2& direction, double turn, int max_steps,
+    const std::function<void(const SurfacePoint&, double)>& visit) const {
+  Ray2DHit hit;
+  const std::optional<SurfacePoint> start = locate(from);
+  if (!start) return hit;  // kOutside
+  hit.at = *start;
+  hit.chart = chart_point(*start);
+  hit.embedding = embedding_point(*start);
+  const Sm2Triangle& t0 = impl_->triangles[start->triangle];
+  // The chart vector pushed forward by the start triangle's affine map: the rates of its chart
+  // barycentric weights, applied to the frame's vertices.
+  const auto& tri = mesh_.triangles[start->triangle];
+  const Vec2 &a = mesh_.chart[tri[0]], &b = mesh_.chart[tri[1]], &c = mesh_.chart[tri[2]];
+  const double twice = chart_weight(a, b, c);
+  const Vec2 corners[3] = {a, b, c};
+  double dx = 0, dy = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Vec2& p = corners[(k + 1) % 3];
+    const Vec2& q = corners[(k + 2) % 3];
+    const double rate = (-(q[1] - p[1]) * direction[0] + (q[0] - p[0]) * direction[1]) / twice;
+    double vx = 0, vy = 0;
+    sm2_vertex(&t0, k, &vx, &vy);
+    dx += rate * vx;
+    dy += rate * vy;
+  }
+  const double length = std::hypot(dx, dy);
+  if (!(length > 0) || !std::isfinite(length)) {
+    hit.status = Ray2DStatus::kDegenerate;
+    return hit;
+  }
+  Sm2Ray ray{};
+  ray.triangle = start->triangle;
+  for (int k = 0; k < 3; ++k) ray.b[k] = start->weights[k];
+  // The frame is an isometric picture of the triangle, so a rotation there is one on the surface.
+  ray.dx = (dx * std::cos(turn) - dy * std::sin(turn)) / length;
+  ray.dy = (dx * std::sin(turn) + dy * std::cos(turn)) / length;
+  ray.boundary = -1;
+  ray.status = SM_STATUS_RUNNING;
+  const auto point = [&ray] { return SurfacePoint{ray.triangle, {ray.b[0], ray.b[1], ray.b[2]}}; };
+  if (visit) visit(point(), 0);
+  const int32_t count = static_cast<int32_t>(impl_->triangles.size());
+  if (visit) {
+    // The kernel's loop, one step at a time so that each crossing can be recorded.
+    int step = 0;
+    for (; step < max_steps; ++step) {
+      const SM_INT status = sm2_step(impl_->triangles.data(), count, &ray);
+      visit(point(), ray.length);
+      if (status != SM_STATUS_RUNNING) break;
+    }
+    if (step == max_steps) ray.status = SM_STATUS_MAX_STEPS;
+  } else {
+    sm2_walk(impl_->triangles.data(), count, &ray, max_steps);
+  }
+  hit.status = ray.status == SM_STATUS_BOUNDARY    ? Ray2DStatus::kBoundary
+               : ray.status == SM_STATUS_MAX_STEPS ? Ray2DStatus::kMaxSteps
+                                                   : Ray2DStatus::kDegenerate;
+  hit.at = point();
+  hit.chart = chart_point(hit.at);
+  hit.embedding = embedding_point(hit.at);
+  hit.boundary = ray.boundary;
+  hit.length = ray.length;
+  hit.crossings = ray.crossings;
+  double rate[3];
+  const Sm2Triangle& tk = impl_->triangles[ray.triangle];
+  sm2_barycentric_rates(&tk, ray.dx, ray.dy, rate);
+  const auto& end = mesh_.triangles[ray.triangle];
+  Vec2 cd{0, 0};
+  Vec3 ed{0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    cd[0] += rate[k] * mesh_.chart[end[k]][0];
+    cd[1] += rate[k] * mesh_.chart[end[k]][1];
+    ed = add(ed, scale(mesh_.embedding[end[k]], rate[k]));
+  }
+  const double cn = std::hypot(cd[0], cd[1]), en = norm(ed);
+  if (cn > 0) hit.chart_direction = {cd[0] / cn, cd[1] / cn};
+  if (en > 0) hit.embedding_direction = scale(ed, 1 / en);
+  return hit;
+}
+
+}  // namespace spacemesh
