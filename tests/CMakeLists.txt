@@ -5,7 +5,7 @@ include(GoogleTest)
 set(SPACEMESH_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
 # A plain list, not a cache variable: a cached list outlives new parts in old build folders and
 # silently drops their tests from the README's test command.
-set(parts meshing io tracer extrude cli bad_input fuzz reference regression)
+set(parts meshing io tracer extrude cli bad_input fuzz reference regression twod)
 # A fuzz build (SPACEMESH_FUZZ, clang) builds the fuzz targets only: `--target fuzz_targets`.
 if(SPACEMESH_FUZZ)
   set(parts fuzz)

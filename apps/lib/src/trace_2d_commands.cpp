@@ -21,11 +21,17 @@ int components(const std::string& text) {
   return text.empty() ? 0 : 1 + static_cast<int>(std::count(text.begin(), text.end(), ','));
 }
 
-Vec2 parse_vec2(const std::string& text, const std::string& flag) {
+// "X,Y". A 3-component vector is the wrong shape for this file (invalid input, as a 2D start on
+// a 3D mesh is); unreadable numbers are usage errors.
+Vec2 parse_vec2(const std::string& text, const std::string& flag, const std::string& mesh) {
   std::vector<std::string> parts;
   std::stringstream s(text);
   for (std::string part; std::getline(s, part, ',');) parts.push_back(part);
-  if (parts.size() != 2 || text.back() == ',')
+  if (!text.empty() && text.back() == ',') parts.push_back("");
+  if (parts.size() == 3)
+    throw Error(flag + " " + text + " has 3 components, but " + mesh +
+                " is a 2D space-mesh: it takes X,Y (a chart point or vector of the surface)");
+  if (parts.size() != 2)
     throw Error(flag + " on a 2D space-mesh expects X,Y (2 components), got '" + text + "'",
                 ErrorKind::kUsage);
   return {parse_finite(parts[0], flag, ErrorKind::kUsage),
@@ -145,7 +151,8 @@ void run_ray_2d(const RayCommand& command, std::ostream& out, std::ostream& log)
                           {parse_finite(words[2], where), parse_finite(words[3], where)}});
     }
   } else {
-    requests.push_back({parse_vec2(command.from, "--from"), parse_vec2(command.dir, "--dir")});
+    requests.push_back({parse_vec2(command.from, "--from", command.mesh),
+                        parse_vec2(command.dir, "--dir", command.mesh)});
     if (requests[0].second[0] == 0 && requests[0].second[1] == 0)
       throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
   }
@@ -163,8 +170,8 @@ void run_ray_2d(const RayCommand& command, std::ostream& out, std::ostream& log)
 
 void run_path_2d(const PathCommand& command, std::ostream& log) {
   require_positive_steps(command.max_steps, "--max-steps");
-  const Vec2 from = parse_vec2(command.from, "--from");
-  const Vec2 dir = parse_vec2(command.dir, "--dir");
+  const Vec2 from = parse_vec2(command.from, "--from", command.mesh);
+  const Vec2 dir = parse_vec2(command.dir, "--dir", command.mesh);
   if (dir[0] == 0 && dir[1] == 0)
     throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
   const SpaceMesh2D mesh = load_checked_2d(command.mesh, !command.no_check);
@@ -187,8 +194,8 @@ void run_fan(const FanCommand& command, std::ostream& log) {
     throw Error(command.mesh +
                 ": fan draws geodesics on a 2D space-mesh (spacemesh generate --dim 2); this is "
                 "not one");
-  const Vec2 from = parse_vec2(command.from, "--from");
-  const Vec2 dir = parse_vec2(command.dir, "--dir");
+  const Vec2 from = parse_vec2(command.from, "--from", command.mesh);
+  const Vec2 dir = parse_vec2(command.dir, "--dir", command.mesh);
   if (dir[0] == 0 && dir[1] == 0)
     throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
   const SpaceMesh2D mesh = load_checked_2d(command.mesh, true);

@@ -1,0 +1,95 @@
+# 2D spaces (issue 16): library tests, and the command line on 2D meshes (exit codes, messages,
+# no partial outputs), in the style of tests/cli.
+add_executable(twod_tests twod_test.cpp)
+target_link_libraries(twod_tests PRIVATE spacemesh::meshing spacemesh::io spacemesh::tracer
+                      spacemesh::reference spacemesh_warnings GTest::gtest_main)
+gtest_discover_tests(twod_tests PROPERTIES LABELS twod DISCOVERY_TIMEOUT 60)
+
+set(SM $<TARGET_FILE:spacemesh>)
+set(ST $<TARGET_FILE:spacetrace>)
+set(W ${CMAKE_CURRENT_BINARY_DIR})
+set(D ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(EXPECT ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
+
+function(twod_cli_test name rc)
+  cmake_parse_arguments(T "" "OUTPUT;ABSENT;PRESENT;JSON_PASSED;DEPENDS" "CMD" ${ARGN})
+  set(defs -DRC=${rc})
+  foreach(key OUTPUT ABSENT PRESENT JSON_PASSED)
+    if(DEFINED T_${key})
+      list(APPEND defs "-D${key}=${T_${key}}")
+    endif()
+  endforeach()
+  string(REPLACE ";" "|" cmd "${T_CMD}")
+  add_test(NAME twod.${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs} -P ${EXPECT})
+  set_tests_properties(twod.${name} PROPERTIES LABELS twod)
+  if(DEFINED T_DEPENDS)
+    set_tests_properties(twod.${name} PROPERTIES DEPENDS twod.${T_DEPENDS})
+  endif()
+endfunction()
+
+twod_cli_test(generate_blackhole 0
+              CMD ${SM} generate --dim 2 blackhole --rs 1 --r-in 1 --r-out 10 --max-edge 1 --quiet
+                  -o ${W}/bh2.vtu
+              PRESENT ${W}/bh2.vtu)
+twod_cli_test(generate_flat_box 0
+              CMD ${SM} generate --dim 2 flat --domain box:0,0,2,1 --max-edge 0.2 --quiet
+                  -o ${W}/box2.vtu
+              PRESENT ${W}/box2.vtu)
+twod_cli_test(generate_3d_flat 0
+              CMD ${SM} generate flat --max-volume 0.05 --quiet -o ${W}/flat3.vtu
+              PRESENT ${W}/flat3.vtu)
+twod_cli_test(check_blackhole_json 0 CMD ${SM} check ${W}/bh2.vtu --json JSON_PASSED ON
+              DEPENDS generate_blackhole)
+twod_cli_test(check_blackhole_text 0 CMD ${SM} check ${W}/bh2.vtu
+              OUTPUT "2D space-mesh.*manifold.*2 boundary loops" DEPENDS generate_blackhole)
+twod_cli_test(info_blackhole 0 CMD ${SM} info ${W}/bh2.vtu
+              OUTPUT "blackhole \\(2D\\).*triangles +[0-9]+" DEPENDS generate_blackhole)
+twod_cli_test(ray_json 0
+              CMD ${ST} ray ${W}/bh2.vtu --from 5,0 --dir 0,1 --json
+              OUTPUT "\"hit\":{\"chart\":\\[[-0-9.e]+,[-0-9.e]+\\],\"embedding\":\\[[-0-9.e]+,[-0-9.e]+,[-0-9.e]+\\],\"boundary\":\"outer\""
+              DEPENDS generate_blackhole)
+twod_cli_test(rays_file_json 0
+              CMD ${ST} ray ${W}/bh2.vtu --rays ${D}/rays2d.txt --json
+              OUTPUT "\"outer\".*\"inner\".*\"status\":\"outside\".*\"outer\""
+              DEPENDS generate_blackhole)
+twod_cli_test(fan 0
+              CMD ${ST} fan ${W}/bh2.vtu --from 8,-3 --dir -1,0.2 --spread 40 --count 7
+                  -o ${W}/fan.vtp
+              PRESENT ${W}/fan.vtp DEPENDS generate_blackhole)
+twod_cli_test(path 0
+              CMD ${ST} path ${W}/bh2.vtu --from 8,-3 --dir -1,0.2 -o ${W}/path2.vtp
+              PRESENT ${W}/path2.vtp DEPENDS generate_blackhole)
+
+# Bad input: clear message, exit 1 (2 for usage), nothing written.
+twod_cli_test(ray_off_surface 1 CMD ${ST} ray ${W}/bh2.vtu --from 0.5,0 --dir 1,0
+              OUTPUT "--from 0.5,0 is off the surface" DEPENDS generate_blackhole)
+twod_cli_test(fan_off_surface 1
+              CMD ${ST} fan ${W}/bh2.vtu --from 20,0 --dir 1,0 -o ${W}/fan_off.vtp
+              OUTPUT "off the surface" ABSENT ${W}/fan_off.vtp DEPENDS generate_blackhole)
+twod_cli_test(ray_3d_start_on_2d_mesh 1 CMD ${ST} ray ${W}/bh2.vtu --from 5,0,0 --dir 0,1,0
+              OUTPUT "has 3 components, but .*bh2.vtu is a 2D space-mesh"
+              DEPENDS generate_blackhole)
+twod_cli_test(rays_file_3d_lines_on_2d_mesh 1
+              CMD ${ST} ray ${W}/bh2.vtu --rays ${D}/rays3d_on_2d.txt
+              OUTPUT "rays3d_on_2d.txt:1: expected 'x y dx dy' \\(a 2D space-mesh\\), got 6"
+              DEPENDS generate_blackhole)
+twod_cli_test(ray_2d_start_on_3d_mesh 1 CMD ${ST} ray ${W}/flat3.vtu --from 0.1,0.2 --dir 1,0
+              OUTPUT "flat3.vtu is a 3D space-mesh, but --from 0.1,0.2 has 2 components"
+              DEPENDS generate_3d_flat)
+twod_cli_test(fan_on_3d_mesh 1
+              CMD ${ST} fan ${W}/flat3.vtu --from 0.1,0.2 --dir 1,0 -o ${W}/fan3.vtp
+              OUTPUT "fan draws geodesics on a 2D space-mesh" ABSENT ${W}/fan3.vtp
+              DEPENDS generate_3d_flat)
+twod_cli_test(render_2d_mesh 1
+              CMD ${ST} render ${W}/bh2.vtu --eye 5,0,0 --look 0,1,0 -o ${W}/render2d.png
+              OUTPUT "is a 2D space-mesh .*takes a 3D space-mesh" ABSENT ${W}/render2d.png
+              DEPENDS generate_blackhole)
+twod_cli_test(generate_unknown_space 1
+              CMD ${SM} generate --dim 2 torus --quiet -o ${W}/torus2.vtu
+              OUTPUT "unknown 2D space 'torus'" ABSENT ${W}/torus2.vtu)
+twod_cli_test(generate_bad_parameter 1
+              CMD ${SM} generate --dim 2 blackhole --r-in 0.5 --quiet -o ${W}/bad2.vtu
+              OUTPUT "r_in must be >= rs" ABSENT ${W}/bad2.vtu)
+twod_cli_test(generate_flag_not_2d 2
+              CMD ${SM} generate --dim 2 flat --max-volume 0.1 -o ${W}/vol2.vtu
+              OUTPUT "--max-volume does not apply to 2D spaces" ABSENT ${W}/vol2.vtu)

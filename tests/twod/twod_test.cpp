@@ -1,0 +1,353 @@
+// 2D spaces (issue 16): generation, checks, the 2D .vtu, and the door-in/door-out walk against
+// straight lines (flat) and the exact geodesics of Flamm's paraboloid (Clairaut's relation, by
+// the radial quadrature reference in its equatorial plane, which is the same 2D geometry).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "spacemesh/io/vtu_2d_io.h"
+#include "spacemesh/io/vtu_io.h"
+#include "spacemesh/meshing/space_mesh_2d.h"
+#include "spacemesh/reference/radial_geodesic.h"
+#include "spacemesh/tracer/walker2d.h"
+#include "spacemesh/util/error.h"
+
+namespace spacemesh {
+namespace {
+
+std::string temp_path(const std::string& name) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return (std::filesystem::temp_directory_path() /
+          ("twod_" + std::string(info->name()) + "_" + name))
+      .string();
+}
+
+bool has_failed(const Check2DReport& r, const std::string& name, const std::string& text = "") {
+  for (const Check2DItem& i : r.items)
+    if (i.name == name) return !i.passed && i.detail.find(text) != std::string::npos;
+  return false;
+}
+
+SpaceMesh2D flat_disc(double h) {
+  Space2DOptions o;
+  o.space = "flat";
+  o.max_edge = h;
+  return generate_space_2d(o);
+}
+
+SpaceMesh2D flamm(double h, double r_out = 10) {
+  Space2DOptions o;
+  o.space = "blackhole";
+  o.parameters = {{"rs", 1}, {"r_in", 1}, {"r_out", r_out}};
+  o.max_edge = h;
+  return generate_space_2d(o);
+}
+
+double max_lifted_edge(const SpaceMesh2D& m) {
+  double longest = 0;
+  for (const auto& t : m.triangles)
+    for (int e = 0; e < 3; ++e)
+      longest = std::max(longest, norm(sub(m.embedding[t[e]], m.embedding[t[(e + 1) % 3]])));
+  return longest;
+}
+
+TEST(Generate2D, FlatDiscAndBoxPassTheChecks) {
+  const SpaceMesh2D disc = flat_disc(0.2);
+  const Check2DReport r = check_space_mesh_2d(disc);
+  EXPECT_TRUE(r.passed()) << r.summary();
+  EXPECT_EQ(r.boundary_loops, 1);
+  EXPECT_LE(max_lifted_edge(disc), 0.2 + 1e-12);
+  for (const Vec2& p : disc.chart) EXPECT_LE(std::hypot(p[0], p[1]), 1 + 1e-12);
+  Space2DOptions o;
+  o.space = "flat";
+  o.domain = "box:-1,-0.5,2,0.5";
+  o.max_edge = 0.25;
+  const SpaceMesh2D box = generate_space_2d(o);
+  const Check2DReport rb = check_space_mesh_2d(box);
+  EXPECT_TRUE(rb.passed()) << rb.summary();
+  EXPECT_EQ(rb.boundary_loops, 1);
+}
+
+TEST(Generate2D, FlammParaboloidIsLiftedAndRefinedInR3) {
+  const SpaceMesh2D m = flamm(0.5);
+  const Check2DReport r = check_space_mesh_2d(m);
+  EXPECT_TRUE(r.passed()) << r.summary();
+  EXPECT_EQ(r.boundary_loops, 2);
+  // The size bound holds for the lifted edges, which near the horizon are much longer than
+  // their chart edges.
+  EXPECT_LE(max_lifted_edge(m), 0.5 * (1 + 1e-9));
+  for (size_t v = 0; v < m.chart.size(); ++v) {
+    const double r_chart = std::hypot(m.chart[v][0], m.chart[v][1]);
+    EXPECT_GE(r_chart, 1 - 1e-12);
+    EXPECT_LE(r_chart, 10 + 1e-12);
+    EXPECT_NEAR(m.embedding[v][2], 2 * std::sqrt(std::max(0.0, r_chart - 1)), 1e-12);
+  }
+  // Boundary edges lie on their circles, with their ids.
+  for (size_t t = 0; t < m.triangles.size(); ++t)
+    for (int e = 0; e < 3; ++e) {
+      const int32_t id = m.edge_boundary[t][e];
+      if (id < 0) continue;
+      const double radius = id == 0 ? 10 : 1;
+      for (int32_t v : {m.triangles[t][e], m.triangles[t][(e + 1) % 3]})
+        EXPECT_NEAR(std::hypot(m.chart[v][0], m.chart[v][1]), radius, 1e-12);
+    }
+}
+
+TEST(Generate2D, BadParametersAreRefusedByName) {
+  Space2DOptions o;
+  o.space = "blackhole";
+  o.parameters = {{"r_in", 0.5}};
+  EXPECT_THROW(generate_space_2d(o), Error);
+  o.parameters = {{"k", 1}};
+  try {
+    generate_space_2d(o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no parameter 'k'"), std::string::npos) << e.what();
+  }
+  o.space = "torus";
+  EXPECT_THROW(generate_space_2d(o), Error);
+  o.space = "flat";
+  o.parameters.clear();
+  o.domain = "disc:-1";
+  EXPECT_THROW(generate_space_2d(o), Error);
+}
+
+// Two triangles of a unit square, in the conventions of SpaceMesh2D.
+SpaceMesh2D square() {
+  SpaceMesh2D m;
+  m.chart = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (const Vec2& p : m.chart) m.embedding.push_back({p[0], p[1], 0});
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  m.edge_boundary = {{0, 0, -1}, {-1, 0, 0}};
+  m.boundary_names = {"outer"};
+  return m;
+}
+
+TEST(Check2D, CatchesEachKindOfBrokenSurface) {
+  EXPECT_TRUE(check_space_mesh_2d(square()).passed()) << check_space_mesh_2d(square()).summary();
+  {
+    SpaceMesh2D m = square();  // a flipped triangle
+    m.triangles[1] = {0, 3, 2};
+    const Check2DReport r = check_space_mesh_2d(m);
+    EXPECT_TRUE(has_failed(r, "consistent_orientation", "same sense")) << r.summary();
+    EXPECT_TRUE(has_failed(r, "chart_orientation")) << r.summary();
+  }
+  {
+    SpaceMesh2D m = square();  // a third triangle on edge (0, 2)
+    m.chart.push_back({2, 2});
+    m.embedding.push_back({0.5, 0.5, 1});
+    m.triangles.push_back({0, 4, 2});
+    m.edge_boundary.push_back({0, 0, -1});
+    const Check2DReport r = check_space_mesh_2d(m);
+    EXPECT_TRUE(has_failed(r, "manifold", "in 3 triangles")) << r.summary();
+  }
+  {
+    SpaceMesh2D m = square();  // two fans meeting at vertex 2 (a bow tie)
+    m.chart.push_back({2, 1});
+    m.chart.push_back({2, 2});
+    m.embedding.push_back({2, 1, 0});
+    m.embedding.push_back({2, 2, 0});
+    m.triangles.push_back({2, 4, 5});
+    m.edge_boundary.push_back({0, 0, 0});
+    const Check2DReport r = check_space_mesh_2d(m);
+    EXPECT_TRUE(has_failed(r, "manifold", "vertex 2")) << r.summary();
+  }
+  {
+    SpaceMesh2D m = square();  // collapsed in R^3
+    m.embedding[2] = {0.5, 0.5, 0};
+    m.embedding[1] = {0.25, 0.25, 0};
+    const Check2DReport r = check_space_mesh_2d(m);
+    EXPECT_TRUE(has_failed(r, "nondegenerate", "triangle 0")) << r.summary();
+  }
+  {
+    SpaceMesh2D m = square();  // a boundary edge without an id
+    m.edge_boundary[0][0] = -1;
+    EXPECT_TRUE(has_failed(check_space_mesh_2d(m), "boundary_ids"));
+  }
+  {
+    SpaceMesh2D m = square();
+    m.triangles[0][2] = 9;
+    EXPECT_TRUE(has_failed(check_space_mesh_2d(m), "indices", "vertex 9"));
+  }
+}
+
+TEST(Check2D, AMoebiusStripIsNamedNonOrientable) {
+  // A strip of 2 x n squares whose ends are glued with a half twist.
+  const int n = 6;
+  SpaceMesh2D m;
+  m.boundary_names = {"edge"};
+  for (int i = 0; i < n; ++i)
+    for (int s = 0; s < 2; ++s) {
+      const double a = 2 * M_PI * i / n, w = s ? 0.3 : -0.3;
+      m.chart.push_back({static_cast<double>(i), static_cast<double>(s)});
+      m.embedding.push_back({(1 + w * std::cos(a / 2)) * std::cos(a),
+                             (1 + w * std::cos(a / 2)) * std::sin(a), w * std::sin(a / 2)});
+    }
+  for (int i = 0; i < n; ++i) {
+    const int a0 = 2 * i, a1 = 2 * i + 1;
+    // The last column meets the first with its two sides swapped: the twist.
+    const int b0 = i + 1 < n ? 2 * (i + 1) : 1, b1 = i + 1 < n ? 2 * (i + 1) + 1 : 0;
+    m.triangles.push_back({a0, b0, b1});
+    m.triangles.push_back({a0, b1, a1});
+    m.edge_boundary.push_back({0, -1, -1});
+    m.edge_boundary.push_back({-1, 0, -1});
+  }
+  const Check2DReport r = check_space_mesh_2d(m);
+  EXPECT_TRUE(has_failed(r, "consistent_orientation", "Moebius")) << r.summary();
+}
+
+TEST(Vtu2D, RoundTripsAndIsToldFromA3DFile) {
+  const SpaceMesh2D m = flamm(2);
+  const std::string path = temp_path("bh2.vtu");
+  write_vtu_2d(m, path);
+  EXPECT_TRUE(is_vtu_2d(path));
+  const SpaceMesh2D back = read_vtu_2d(path);
+  EXPECT_EQ(back.chart, m.chart);
+  EXPECT_EQ(back.embedding, m.embedding);
+  EXPECT_EQ(back.triangles, m.triangles);
+  EXPECT_EQ(back.edge_boundary, m.edge_boundary);
+  EXPECT_EQ(back.boundary_names, m.boundary_names);
+  EXPECT_EQ(back.space, "blackhole");
+  EXPECT_EQ(back.parameters.at("r_out"), 10);
+  EXPECT_EQ(back.max_edge, 2);
+  try {
+    read_vtu(path);  // the 3D reader
+    FAIL() << "a 2D file read as 3D";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("is a 2D space-mesh"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(Walk2D, FlatRaysAreStraightTo1e12) {
+  const SpaceMesh2D m = flat_disc(0.1);
+  const SurfaceWalker walker(m);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int traced = 0;
+  double worst_line = 0, worst_dir = 0, worst_length = 0;
+  while (traced < 200) {
+    const Vec2 from{0.6 * u(rng), 0.6 * u(rng)};
+    const double a = M_PI * u(rng);
+    const Vec2 dir{std::cos(a), std::sin(a)};
+    const Ray2DHit hit = walker.trace(from, dir, 100000);
+    ASSERT_EQ(hit.status, Ray2DStatus::kBoundary);
+    EXPECT_EQ(hit.boundary, 0);
+    const Vec2 d{hit.chart[0] - from[0], hit.chart[1] - from[1]};
+    worst_line = std::max(worst_line, std::abs(d[0] * dir[1] - d[1] * dir[0]));
+    worst_dir = std::max(
+        worst_dir, std::hypot(hit.chart_direction[0] - dir[0], hit.chart_direction[1] - dir[1]));
+    worst_length = std::max(worst_length, std::abs(hit.length - std::hypot(d[0], d[1])));
+    EXPECT_GT(hit.crossings, 0);
+    ++traced;
+  }
+  EXPECT_LT(worst_line, 1e-12);
+  EXPECT_LT(worst_dir, 1e-12);
+  EXPECT_LT(worst_length, 1e-12);
+  // Off the surface, and a zero direction.
+  EXPECT_EQ(walker.trace({1.5, 0}, {1, 0}, 100).status, Ray2DStatus::kOutside);
+  EXPECT_EQ(walker.trace({0.1, 0}, {0, 0}, 100).status, Ray2DStatus::kDegenerate);
+}
+
+// The mean chart distance between the walked exit point and the exact one, over rays from
+// r = 4 on Flamm's paraboloid cut at r_out = 6 (some leave outward, some fall through the
+// horizon). The rays keep away from the critical angular momentum L = rs, where the exit point
+// is arbitrarily sensitive to the start direction (those dominate the maximum error; see the
+// study below).
+double flamm_exit_error(double h, bool matched_launch = false) {
+  const SpaceMesh2D m = flamm(h, 6);
+  const SurfaceWalker walker(m);
+  const reference::RadialSpace exact{reference::RadialProfile::blackhole(1), 1, 6};
+  double sum = 0;
+  int n = 0;
+  for (double deg = 30; deg <= 150; deg += 15) {
+    const double a = deg * M_PI / 180;
+    const Vec2 from{4 * std::cos(0.3), 4 * std::sin(0.3)};
+    // The direction at angle `a` from the outward radial, in the chart.
+    const Vec2 dir{std::cos(0.3 + a), std::sin(0.3 + a)};
+    Ray2DHit hit = walker.trace(from, dir, 1000000);
+    Vec3 ref_dir{dir[0], dir[1], 0};
+    if (matched_launch) {
+      // The same angle a from the radial, measured on the surface in both: the walk turns the
+      // pushed-forward radial by a, the reference gets the chart vector at metric angle a.
+      const double sqrt_a = std::sqrt(4.0 / 3.0);  // A = r / (r - rs) at r = 4
+      hit = walker.trace_turned(from, {std::cos(0.3), std::sin(0.3)}, a, 1000000);
+      ref_dir = {std::cos(a) / sqrt_a * std::cos(0.3) - std::sin(a) * std::sin(0.3),
+                 std::cos(a) / sqrt_a * std::sin(0.3) + std::sin(a) * std::cos(0.3), 0};
+    }
+    EXPECT_EQ(hit.status, Ray2DStatus::kBoundary);
+    const reference::ExitResult ref = reference::exact_exit(exact, {from[0], from[1], 0}, ref_dir);
+    EXPECT_EQ(hit.boundary, static_cast<int32_t>(ref.boundary)) << "at " << deg << " degrees";
+    sum += std::hypot(hit.chart[0] - ref.point[0], hit.chart[1] - ref.point[1]);
+    ++n;
+  }
+  return sum / n;
+}
+
+// The walk itself (the piecewise-flat surface's geodesics) against the exact ones, launched at
+// the same angle from the radial on both. The affine launch (a chart vector pushed forward by the
+// start triangle's linear map) adds a first-order, mesh-dependent error on top; the study below
+// measures both (docs/spaces_2d.md).
+TEST(Walk2D, FlammExitPointsConvergeToTheExactGeodesic) {
+  std::vector<double> e;
+  for (double h : {0.5, 0.25, 0.125}) e.push_back(flamm_exit_error(h, true));
+  const double order = std::log2(e[0] / e[2]) / 2;
+  std::printf("Flamm mean exit error (chart): h=0.5 %.3g, h=0.25 %.3g, h=0.125 %.3g; order %.2f\n",
+              e[0], e[1], e[2], order);
+  EXPECT_LT(e[1], e[0]);
+  EXPECT_LT(e[2], e[1]);
+  EXPECT_GT(order, 1.2);  // measured 1.46 (1.6 then 1.3)
+  EXPECT_LT(e[2], 0.002);
+}
+
+}  // namespace
+}  // namespace spacemesh
+
+namespace spacemesh {
+namespace {
+
+// The fidelity study behind docs/spaces_2d.md (slow at the finest levels, so not in ctest):
+//   build/tests/twod/twod_tests --gtest_also_run_disabled_tests --gtest_filter='*Study*'
+TEST(Walk2D, DISABLED_FlammConvergenceStudy) {
+  for (double h : {0.5, 0.25, 0.125, 0.0625})
+    std::printf(
+        "r_out 6, mean exit error: h %.4f  pushed-forward launch %.4g  matched launch %.4g\n", h,
+        flamm_exit_error(h), flamm_exit_error(h, true));
+  const reference::RadialSpace exact{reference::RadialProfile::blackhole(1), 1, 10};
+  std::printf("%8s %8s %10s %12s %12s\n", "h", "tris", "rays", "max_err", "mean_err");
+  double previous_max = 0, previous_mean = 0;
+  for (double h : {1.0, 0.5, 0.25, 0.125, 0.0625}) {
+    const SpaceMesh2D m = flamm(h);
+    const SurfaceWalker walker(m);
+    double worst = 0, sum = 0;
+    int n = 0;
+    for (double r0 : {3.0, 5.0, 7.0})
+      for (double deg = 10; deg < 180; deg += 10) {
+        const double a = deg * M_PI / 180, phi = 0.3 + 0.1 * r0;
+        const Vec2 from{r0 * std::cos(phi), r0 * std::sin(phi)};
+        const Vec2 dir{std::cos(phi + a), std::sin(phi + a)};
+        const Ray2DHit hit = walker.trace(from, dir, 1000000);
+        const reference::ExitResult ref =
+            reference::exact_exit(exact, {from[0], from[1], 0}, {dir[0], dir[1], 0});
+        const double e = std::hypot(hit.chart[0] - ref.point[0], hit.chart[1] - ref.point[1]);
+        worst = std::max(worst, e);
+        sum += e;
+        ++n;
+      }
+    std::printf("%8.4f %8zu %10d %12.4g %12.4g", h, m.triangles.size(), n, worst, sum / n);
+    if (previous_max > 0)
+      std::printf("   orders: max %.2f mean %.2f", std::log2(previous_max / worst),
+                  std::log2(previous_mean / (sum / n)));
+    std::printf("\n");
+    previous_max = worst;
+    previous_mean = sum / n;
+  }
+}
+
+}  // namespace
+}  // namespace spacemesh
