@@ -198,9 +198,9 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
 // generate --dim 2: the flags a 2D space takes, handed to the 2D generator.
 void run_generate_2d_from(const CLI::App& generate, const SpacemeshCommands& commands,
                           std::ostream& out, std::ostream& log) {
-  static const std::set<std::string> kTaken = {
-      "--dim",    "space",      "--domain", "--param",    "--rs",   "--r-in",
-      "--r-out",  "--max-edge", "--output", "--no-check", "--quiet"};
+  static const std::set<std::string> kTaken = {"--dim",    "space",      "--domain", "--param",
+                                               "--rs",     "--r-in",     "--r-out",  "--max-edge",
+                                               "--output", "--no-check", "--quiet"};
   for (const CLI::Option* option : generate.get_options())
     if (option->count() > 0 && kTaken.count(option->get_name()) == 0)
       throw Error(option->get_name() +

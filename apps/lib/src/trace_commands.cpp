@@ -14,8 +14,8 @@
 #include <ostream>
 #include <sstream>
 
-#include "spacemesh/app/trace_2d_commands.h"
 #include "spacemesh/app/options.h"
+#include "spacemesh/app/trace_2d_commands.h"
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/bases_file.h"
 #include "spacemesh/io/image_io.h"
