@@ -254,11 +254,11 @@ TEST(Walk2D, FlatRaysAreStraightTo1e12) {
   EXPECT_EQ(walker.trace({0.1, 0}, {0, 0}, 100).status, Ray2DStatus::kDegenerate);
 }
 
-// The mean chart distance between the walked exit point and the exact one, over rays from
-// r = 4 on Flamm's paraboloid cut at r_out = 6 (some leave outward, some fall through the
-// horizon). The rays keep away from the critical angular momentum L = rs, where the exit point
-// is arbitrarily sensitive to the start direction (those dominate the maximum error; see the
-// study below).
+// The mean chart distance between the walked exit point and the exact one, over 9 rays from
+// r = 4 on Flamm's paraboloid cut at r_out = 6, at 30..150 degrees from the outward radial. All
+// leave by the outer circle (L = 4 sin(a) >= 2 keeps them off the horizon); rays near the
+// critical angular momentum L = rs, whose exit points are arbitrarily sensitive to the start
+// direction, are left to the study below.
 double flamm_exit_error(double h, bool matched_launch = false) {
   const SpaceMesh2D m = flamm(h, 6);
   const SurfaceWalker walker(m);
