@@ -30,6 +30,9 @@ using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predi
 using Point2 = CDT::Point;
 using Lift = std::function<Vec3(double, double)>;
 
+// About 2 GB of CGAL triangulation; far more than a 2D picture or a fidelity study needs.
+constexpr double kMaxTriangles2D = 2e7;
+
 // CGAL's size criterion measures edges in the chart. A 2D space's resolution is an R^3 edge
 // length, so this criterion lifts the three vertices and compares the lifted edges with the
 // bound (the chart's stretch varies: on Flamm's paraboloid a radial chart step dr is
@@ -109,6 +112,7 @@ struct Circle {
 };
 
 struct ChartDomain {
+  double surface_area = 0;                 // in R^3, for the size estimate
   std::vector<std::vector<Point2>> loops;  // closed polygons, constrained
   std::list<Point2> hole_seeds;            // points inside holes
   std::vector<Circle> circles;             // empty for a box
@@ -144,6 +148,18 @@ void refuse_unknown(const Space2DOptions& o, const std::vector<std::string>& kno
   }
 }
 
+// A tiny max_edge would have the boundary polygons and the mesher allocate without bound; each
+// domain refuses it from its R^3 area before it builds anything. An equilateral triangle of edge
+// h has area sqrt(3)/4 h^2, and the mesher's average triangle is smaller (edges are at most h),
+// hence the factor 2.
+void refuse_oversized(double surface_area, double h) {
+  const double estimate = 2 * surface_area / (std::sqrt(3.0) / 4 * h * h);
+  if (estimate > kMaxTriangles2D)
+    throw Error("max_edge " + number(h) + " would make about " + number(std::round(estimate)) +
+                " triangles, more than the 2D mesher's limit of " + number(kMaxTriangles2D) +
+                "; use a larger max_edge");
+}
+
 ChartDomain flat_domain(const Space2DOptions& o, double h) {
   refuse_unknown(o, {});
   ChartDomain d;
@@ -165,6 +181,8 @@ ChartDomain flat_domain(const Space2DOptions& o, double h) {
   }
   if (kind == "disc" && values.size() == 1) {
     if (values[0] <= 0) throw Error("domain '" + text + "': the radius must be > 0");
+    d.surface_area = M_PI * values[0] * values[0];
+    refuse_oversized(d.surface_area, h);
     d.loops.push_back(circle_polygon(values[0], h));
     d.circles.push_back({values[0], 0});
     return d;
@@ -201,6 +219,15 @@ ChartDomain blackhole_domain(const Space2DOptions& o, double h) {
   if (!(r_out > r_in))
     throw Error("r_out must be > r_in (" + number(r_in) + "), got " + number(r_out));
   ChartDomain d;
+  // Area of the lifted annulus, int 2 pi r sqrt(r / (r - rs)) dr, in u = sqrt(r - rs) where the
+  // horizon's inverse square root cancels: int 4 pi r^(3/2) du (midpoint rule).
+  const double u0 = std::sqrt(r_in - rs), u1 = std::sqrt(r_out - rs);
+  const int steps = 2000;
+  for (int i = 0; i < steps; ++i) {
+    const double u = u0 + (u1 - u0) * (i + 0.5) / steps, r = rs + u * u;
+    d.surface_area += 4 * M_PI * r * std::sqrt(r) * (u1 - u0) / steps;
+  }
+  refuse_oversized(d.surface_area, h);
   d.lift = [rs](double x, double y) {
     const double r = std::hypot(x, y);
     // Chart points a rounding error inside the horizon lift onto it.

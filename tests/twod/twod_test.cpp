@@ -109,6 +109,15 @@ TEST(Generate2D, BadParametersAreRefusedByName) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("no parameter 'k'"), std::string::npos) << e.what();
   }
+  o.parameters.clear();
+  o.max_edge = 1e-4;  // about 2e10 triangles: refused before the mesher allocates
+  try {
+    generate_space_2d(o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("would make about"), std::string::npos) << e.what();
+  }
+  o.max_edge = 0;
   o.space = "torus";
   EXPECT_THROW(generate_space_2d(o), Error);
   o.space = "flat";
