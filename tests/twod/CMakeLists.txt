@@ -60,20 +60,21 @@ twod_cli_test(path 0
               CMD ${ST} path ${W}/bh2.vtu --from 8,-3 --dir -1,0.2 -o ${W}/path2.vtp
               PRESENT ${W}/path2.vtp DEPENDS generate_blackhole)
 
-# Bad input: clear message, exit 1 (2 for usage), nothing written.
+# Bad input: clear message, exit 1 (2 for usage: a vector of the wrong shape for the file, as in
+# 3D), nothing written.
 twod_cli_test(ray_off_surface 1 CMD ${ST} ray ${W}/bh2.vtu --from 0.5,0 --dir 1,0
               OUTPUT "--from 0.5,0 is off the surface" DEPENDS generate_blackhole)
 twod_cli_test(fan_off_surface 1
               CMD ${ST} fan ${W}/bh2.vtu --from 20,0 --dir 1,0 -o ${W}/fan_off.vtp
               OUTPUT "off the surface" ABSENT ${W}/fan_off.vtp DEPENDS generate_blackhole)
-twod_cli_test(ray_3d_start_on_2d_mesh 1 CMD ${ST} ray ${W}/bh2.vtu --from 5,0,0 --dir 0,1,0
+twod_cli_test(ray_3d_start_on_2d_mesh 2 CMD ${ST} ray ${W}/bh2.vtu --from 5,0,0 --dir 0,1,0
               OUTPUT "has 3 components, but .*bh2.vtu is a 2D space-mesh"
               DEPENDS generate_blackhole)
 twod_cli_test(rays_file_3d_lines_on_2d_mesh 1
               CMD ${ST} ray ${W}/bh2.vtu --rays ${D}/rays3d_on_2d.txt
               OUTPUT "rays3d_on_2d.txt:1: expected 'x y dx dy' \\(a 2D space-mesh\\), got 6"
               DEPENDS generate_blackhole)
-twod_cli_test(ray_2d_start_on_3d_mesh 1 CMD ${ST} ray ${W}/flat3.vtu --from 0.1,0.2 --dir 1,0
+twod_cli_test(ray_2d_start_on_3d_mesh 2 CMD ${ST} ray ${W}/flat3.vtu --from 0.1,0.2 --dir 1,0
               OUTPUT "flat3.vtu is a 3D space-mesh, but --from 0.1,0.2 has 2 components"
               DEPENDS generate_3d_flat)
 twod_cli_test(fan_on_3d_mesh 1

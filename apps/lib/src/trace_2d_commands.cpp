@@ -21,8 +21,9 @@ int components(const std::string& text) {
   return text.empty() ? 0 : 1 + static_cast<int>(std::count(text.begin(), text.end(), ','));
 }
 
-// "X,Y". A 3-component vector is the wrong shape for this file (invalid input, as a 2D start on
-// a 3D mesh is); unreadable numbers are usage errors.
+// "X,Y". A vector of the wrong shape is a usage error, as it is for the 3D commands
+// (SpacetraceCli.ExitCodesSeparateUsageFromInvalidInput); the message says which shape the file
+// takes.
 Vec2 parse_vec2(const std::string& text, const std::string& flag, const std::string& mesh) {
   std::vector<std::string> parts;
   std::stringstream s(text);
@@ -30,7 +31,8 @@ Vec2 parse_vec2(const std::string& text, const std::string& flag, const std::str
   if (!text.empty() && text.back() == ',') parts.push_back("");
   if (parts.size() == 3)
     throw Error(flag + " " + text + " has 3 components, but " + mesh +
-                " is a 2D space-mesh: it takes X,Y (a chart point or vector of the surface)");
+                    " is a 2D space-mesh: it takes X,Y (a chart point or vector of the surface)",
+                ErrorKind::kUsage);
   if (parts.size() != 2)
     throw Error(flag + " on a 2D space-mesh expects X,Y (2 components), got '" + text + "'",
                 ErrorKind::kUsage);
@@ -54,7 +56,8 @@ SpaceMesh2D load_checked_2d(const std::string& path, bool check) {
 void refuse_3d(const std::string& mesh, const std::string& from) {
   if (components(from) == 2)
     throw Error(mesh + " is a 3D space-mesh, but --from " + from +
-                " has 2 components (a start on a 2D space); a 3D mesh takes X,Y,Z");
+                    " has 2 components (a start on a 2D space); a 3D mesh takes X,Y,Z",
+                ErrorKind::kUsage);
 }
 
 nlohmann::ordered_json hit_json(const SpaceMesh2D& mesh, const Ray2DHit& hit) {
