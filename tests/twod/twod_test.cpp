@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 
@@ -231,6 +233,51 @@ TEST(Vtu2D, RoundTripsAndIsToldFromA3DFile) {
     EXPECT_NE(std::string(e.what()).find("is a 2D space-mesh"), std::string::npos) << e.what();
   }
   std::filesystem::remove(path);
+}
+
+// A written file with one header name changed (same length, so the appended data still lines
+// up), or cut short: each is refused with the file and the missing part named.
+TEST(Vtu2D, BrokenFilesAreRefusedByName) {
+  const std::string path = temp_path("good.vtu");
+  write_vtu_2d(flamm(2), path);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const auto variant = [&](const std::string& name, const std::string& from,
+                           const std::string& to) {
+    std::string text = bytes;
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    const std::string out = temp_path(name);
+    std::ofstream(out, std::ios::binary) << text;
+    return out;
+  };
+  const auto message = [](const std::string& file) {
+    try {
+      read_vtu_2d(file);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const std::string no_chart = variant("no_chart.vtu", "Name=\"chart\"", "Name=\"chxrt\"");
+  EXPECT_NE(message(no_chart).find("point data \"chart\" must exist"), std::string::npos)
+      << message(no_chart);
+  const std::string no_ids =
+      variant("no_ids.vtu", "Name=\"edge_boundary_id\"", "Name=\"edge_boundary_ix\"");
+  EXPECT_NE(message(no_ids).find("\"edge_boundary_id\" must exist"), std::string::npos)
+      << message(no_ids);
+  const std::string no_dim = variant("no_dim.vtu", "Name=\"dim\"", "Name=\"dix\"");
+  EXPECT_FALSE(is_vtu_2d(no_dim));
+  EXPECT_NE(message(no_dim).find("is not a 2D space-mesh"), std::string::npos) << message(no_dim);
+  const std::string cut = temp_path("cut.vtu");
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  EXPECT_NE(message(cut).find(cut), std::string::npos) << message(cut);
+  EXPECT_NE(message(temp_path("missing.vtu")).find("no such file"), std::string::npos);
+  for (const std::string& f : {path, no_chart, no_ids, no_dim, cut}) std::filesystem::remove(f);
 }
 
 TEST(Walk2D, FlatRaysAreStraightTo1e12) {
