@@ -7,6 +7,7 @@
 #include "walk_common.h"
 #include "walk.h"
 #include "walk_smooth.h"
+#include "walk_objects.h"
 /* clang-format on */
 
 /* One work-item per ray. */
@@ -48,4 +49,28 @@ __kernel void sm_layout_smooth(__global int* out) {
   sm_tet_smooth s;
   out[0] = (int)sizeof(sm_tet_smooth);
   out[1] = (int)((__private char*)&s.hinge_sin[0] - (__private char*)&s);
+}
+
+/* One work-item per ray among objects (walk_objects.h), in any geodesic model; `smooth` may be
+ * null for the flat model. */
+__kernel void sm_walk_rays_objects(__global const sm_base* bases,
+                                   __global const sm_tet_smooth* smooth,
+                                   __global const int* face_boundary, const int base_count,
+                                   __global const sm_object* objects,
+                                   __global const int* tet_start, __global const int* tet_objects,
+                                   __global const sm_tet_chart* tet_chart,
+                                   __global const sm_ray_start* starts, __global sm_ray_hit* hits,
+                                   const int ray_count, const int max_steps, const int model) {
+  const int id = (int)get_global_id(0);
+  if (id >= ray_count) return;
+  hits[id] = sm_walk_ray_objects(bases, smooth, face_boundary, base_count, objects, tet_start,
+                                 tet_objects, tet_chart, starts[id], max_steps, model);
+}
+
+/* The object records' layout, checked by the host like sm_layout's. */
+__kernel void sm_layout_objects(__global int* out) {
+  sm_object o;
+  out[0] = (int)sizeof(sm_object);
+  out[1] = (int)((__private char*)&o.shape - (__private char*)&o);
+  out[2] = (int)sizeof(sm_tet_chart);
 }

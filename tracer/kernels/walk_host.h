@@ -12,6 +12,7 @@
 namespace spacemesh::kernel_double {
 #define SM_REAL double
 #include "walk.h"
+#include "walk_objects.h"
 #include "walk_smooth.h"
 #undef SM_REAL
 }  // namespace spacemesh::kernel_double
@@ -19,6 +20,7 @@ namespace spacemesh::kernel_double {
 namespace spacemesh::kernel_float {
 #define SM_REAL float
 #include "walk.h"
+#include "walk_objects.h"
 #include "walk_smooth.h"
 #undef SM_REAL
 }  // namespace spacemesh::kernel_float
@@ -46,4 +48,10 @@ static_assert(offsetof(kernel_double::sm_tet_smooth, hinge_sin) == 192,
 static_assert(sizeof(kernel_float::sm_tet_smooth) == 112, "sm_tet_smooth<float> layout");
 static_assert(offsetof(kernel_float::sm_tet_smooth, hinge_sin) == 96,
               "sm_tet_smooth<float> layout");
+static_assert(sizeof(kernel_double::sm_object) == 136, "sm_object<double> layout");
+static_assert(offsetof(kernel_double::sm_object, shape) == 128, "sm_object<double> layout");
+static_assert(sizeof(kernel_float::sm_object) == 72, "sm_object<float> layout");
+static_assert(offsetof(kernel_float::sm_object, shape) == 64, "sm_object<float> layout");
+static_assert(sizeof(kernel_double::sm_tet_chart) == 96, "sm_tet_chart<double> layout");
+static_assert(sizeof(kernel_float::sm_tet_chart) == 48, "sm_tet_chart<float> layout");
 }  // namespace spacemesh

@@ -21,6 +21,8 @@ const char* ray_status_name(RayStatus status) {
       return "degenerate";
     case RayStatus::kOutside:
       return "outside";
+    case RayStatus::kObject:
+      return "object";
   }
   return "degenerate";
 }
@@ -65,6 +67,11 @@ class CpuWalker : public Walker {
     worker(true);
     for (std::thread& t : pool) t.join();
     if (progress) progress(count, count);
+  }
+
+  void set_objects(std::shared_ptr<const ObjectIndex> index) override {
+    require_object_index(index.get(), mesh_.bases.size() / kBasesPerTet);
+    mesh_.objects = index ? kernel_objects<Kernel>(*index) : nullptr;
   }
 
   std::string description() const override {

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/tracer/scene.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
@@ -18,38 +20,47 @@
 namespace spacemesh {
 
 // Namespaces cannot be template arguments, so each instantiation is wrapped in a traits struct.
-#define SPACEMESH_KERNEL_TRAITS(TRAITS, NS, REAL)                                               \
-  struct TRAITS {                                                                               \
-    using real = REAL;                                                                          \
-    using sm_base = NS::sm_base;                                                                \
-    using sm_ray_start = NS::sm_ray_start;                                                      \
-    using sm_ray_hit = NS::sm_ray_hit;                                                          \
-    using sm_ray = NS::sm_ray;                                                                  \
-    static sm_ray_hit sm_walk_ray(const sm_base* bases, const int32_t* face_boundary,           \
-                                  int32_t base_count, sm_ray_start start, int32_t max_steps) {  \
-      return NS::sm_walk_ray(bases, face_boundary, base_count, start, max_steps);               \
-    }                                                                                           \
-    static void sm_ray_init(sm_ray* ray, sm_ray_start start, int32_t base_count) {              \
-      NS::sm_ray_init(ray, start, base_count);                                                  \
-    }                                                                                           \
-    static void sm_walk_step(const sm_base* bases, const int32_t* face_boundary, sm_ray* ray) { \
-      NS::sm_walk_step(bases, face_boundary, ray);                                              \
-    }                                                                                           \
-    static sm_ray_hit sm_ray_result(const sm_ray* ray) { return NS::sm_ray_result(ray); }       \
-    using sm_tet_smooth = NS::sm_tet_smooth;                                                    \
-    static sm_ray_hit sm_walk_ray_model(const sm_base* bases, const sm_tet_smooth* smooth,      \
-                                        const int32_t* face_boundary, int32_t base_count,       \
-                                        sm_ray_start start, int32_t max_steps, int32_t model) { \
-      return NS::sm_walk_ray_model(bases, smooth, face_boundary, base_count, start, max_steps,  \
-                                   model);                                                      \
-    }                                                                                           \
-    static void sm_walk_step_smooth(const sm_base* bases, const sm_tet_smooth* smooth,          \
-                                    const int32_t* face_boundary, sm_ray* ray, int32_t model) { \
-      NS::sm_walk_step_smooth(bases, smooth, face_boundary, ray, model);                        \
-    }                                                                                           \
-    static bool sm_walk_continues(sm_ray* ray, int32_t max_steps) {                             \
-      return NS::sm_walk_continues(ray, max_steps) != 0;                                        \
-    }                                                                                           \
+#define SPACEMESH_KERNEL_TRAITS(TRAITS, NS, REAL)                                                 \
+  struct TRAITS {                                                                                 \
+    using real = REAL;                                                                            \
+    using sm_base = NS::sm_base;                                                                  \
+    using sm_ray_start = NS::sm_ray_start;                                                        \
+    using sm_ray_hit = NS::sm_ray_hit;                                                            \
+    using sm_ray = NS::sm_ray;                                                                    \
+    static sm_ray_hit sm_walk_ray(const sm_base* bases, const int32_t* face_boundary,             \
+                                  int32_t base_count, sm_ray_start start, int32_t max_steps) {    \
+      return NS::sm_walk_ray(bases, face_boundary, base_count, start, max_steps);                 \
+    }                                                                                             \
+    static void sm_ray_init(sm_ray* ray, sm_ray_start start, int32_t base_count) {                \
+      NS::sm_ray_init(ray, start, base_count);                                                    \
+    }                                                                                             \
+    static void sm_walk_step(const sm_base* bases, const int32_t* face_boundary, sm_ray* ray) {   \
+      NS::sm_walk_step(bases, face_boundary, ray);                                                \
+    }                                                                                             \
+    static sm_ray_hit sm_ray_result(const sm_ray* ray) { return NS::sm_ray_result(ray); }         \
+    using sm_tet_smooth = NS::sm_tet_smooth;                                                      \
+    static sm_ray_hit sm_walk_ray_model(const sm_base* bases, const sm_tet_smooth* smooth,        \
+                                        const int32_t* face_boundary, int32_t base_count,         \
+                                        sm_ray_start start, int32_t max_steps, int32_t model) {   \
+      return NS::sm_walk_ray_model(bases, smooth, face_boundary, base_count, start, max_steps,    \
+                                   model);                                                        \
+    }                                                                                             \
+    static void sm_walk_step_smooth(const sm_base* bases, const sm_tet_smooth* smooth,            \
+                                    const int32_t* face_boundary, sm_ray* ray, int32_t model) {   \
+      NS::sm_walk_step_smooth(bases, smooth, face_boundary, ray, model);                          \
+    }                                                                                             \
+    static bool sm_walk_continues(sm_ray* ray, int32_t max_steps) {                               \
+      return NS::sm_walk_continues(ray, max_steps) != 0;                                          \
+    }                                                                                             \
+    using sm_object = NS::sm_object;                                                              \
+    using sm_tet_chart = NS::sm_tet_chart;                                                        \
+    static void sm_walk_step_objects(const sm_base* bases, const sm_tet_smooth* smooth,           \
+                                     const int32_t* face_boundary, const sm_object* objects,      \
+                                     const int32_t* tet_start, const int32_t* tet_objects,        \
+                                     const sm_tet_chart* tet_chart, sm_ray* ray, int32_t model) { \
+      NS::sm_walk_step_objects(bases, smooth, face_boundary, objects, tet_start, tet_objects,     \
+                               tet_chart, ray, model);                                            \
+    }                                                                                             \
   };
 SPACEMESH_KERNEL_TRAITS(KernelDouble, kernel_double, double)
 SPACEMESH_KERNEL_TRAITS(KernelFloat, kernel_float, float)
@@ -103,14 +114,16 @@ typename K::sm_ray_start to_kernel_start(const RayStart& ray) {
 static_assert(static_cast<int32_t>(RayStatus::kBoundary) == SM_STATUS_BOUNDARY, "status codes");
 static_assert(static_cast<int32_t>(RayStatus::kMaxSteps) == SM_STATUS_MAX_STEPS, "status codes");
 static_assert(static_cast<int32_t>(RayStatus::kDegenerate) == SM_STATUS_DEGENERATE, "status codes");
-static_assert(static_cast<int32_t>(RayStatus::kOutside) > SM_STATUS_DEGENERATE,
-              "kOutside is the host's own code, after every kernel code");
+static_assert(static_cast<int32_t>(RayStatus::kObject) == SM_STATUS_OBJECT, "status codes");
+static_assert(static_cast<int32_t>(RayStatus::kOutside) > SM_STATUS_DEGENERATE &&
+                  static_cast<int32_t>(RayStatus::kOutside) != SM_STATUS_OBJECT,
+              "kOutside is the host's own code, no kernel code");
 
 template <typename Hit>
 RayHit from_kernel_hit(const Hit& hit) {
   RayHit out;
   const bool walked = hit.status == SM_STATUS_BOUNDARY || hit.status == SM_STATUS_MAX_STEPS ||
-                      hit.status == SM_STATUS_DEGENERATE;
+                      hit.status == SM_STATUS_DEGENERATE || hit.status == SM_STATUS_OBJECT;
   out.status = walked ? static_cast<RayStatus>(hit.status) : RayStatus::kDegenerate;
   out.base = hit.base;
   out.position = {static_cast<double>(hit.u), static_cast<double>(hit.v),
@@ -120,7 +133,88 @@ RayHit from_kernel_hit(const Hit& hit) {
   out.length = static_cast<double>(hit.length);
   out.crossings = hit.crossings;
   out.steps = hit.steps;
-  out.boundary_id = hit.boundary;
+  // An object hit carries the object's index in the kernel's boundary field (walk_objects.h).
+  const bool object = hit.status == SM_STATUS_OBJECT;
+  out.boundary_id = object ? -1 : hit.boundary;
+  out.object = object ? hit.boundary : -1;
+  return out;
+}
+
+// Refuses an object index built for another mesh (the kernel would read past its arrays).
+inline void require_object_index(const ObjectIndex* index, size_t tet_count) {
+  if (!index || index->empty()) return;
+  if (index->tet_start.size() != tet_count + 1 || index->tet_chart.size() != tet_count ||
+      index->tet_objects.size() != static_cast<size_t>(index->tet_start.back()))
+    throw Error("objects: the object index was built for a mesh of " +
+                std::to_string(index->tet_chart.size()) + " tets, not this one of " +
+                std::to_string(tet_count));
+  for (int32_t id : index->tet_objects)
+    if (id < 0 || static_cast<size_t>(id) >= index->objects.size())
+      throw Error("objects: the object index names object " + std::to_string(id) + " of " +
+                  std::to_string(index->objects.size()));
+}
+
+// The objects of a scene in the kernel's records (walk_objects.h), in one precision.
+template <typename K>
+struct KernelObjects {
+  std::vector<typename K::sm_object> objects;
+  std::vector<int32_t> tet_start, tet_objects;
+  std::vector<typename K::sm_tet_chart> tet_chart;
+};
+template <typename K>
+std::shared_ptr<const KernelObjects<K>> kernel_objects(const ObjectIndex& index) {
+  if (index.empty()) return nullptr;
+  using R = typename K::real;
+  auto out = std::make_shared<KernelObjects<K>>();
+  for (const SceneObject& o : index.objects) {
+    typename K::sm_object k{};
+    double p[16] = {};
+    switch (o.shape) {
+      case ObjectShape::kSphere:
+        k.shape = SM_SHAPE_SPHERE;
+        for (int c = 0; c < 3; ++c) p[c] = o.center[c];
+        p[3] = o.radius;
+        break;
+      case ObjectShape::kBox:
+        k.shape = SM_SHAPE_BOX;
+        for (int c = 0; c < 3; ++c) {
+          p[c] = o.center[c];
+          p[3 + c] = o.half_size[c];
+          for (int a = 0; a < 3; ++a) p[6 + 3 * a + c] = o.axes[a][c];
+        }
+        break;
+      case ObjectShape::kCylinder: {
+        k.shape = SM_SHAPE_CYLINDER;
+        const Vec3 axis = sub(o.to, o.from);
+        const double length = norm(axis);
+        for (int c = 0; c < 3; ++c) {
+          p[c] = o.from[c];
+          p[3 + c] = axis[c] / length;
+        }
+        p[6] = length;
+        p[7] = o.radius;
+        break;
+      }
+      case ObjectShape::kDisc: {
+        k.shape = SM_SHAPE_DISC;
+        const Vec3 n = normalized(o.normal);
+        for (int c = 0; c < 3; ++c) {
+          p[c] = o.center[c];
+          p[3 + c] = n[c];
+        }
+        p[6] = o.radius;
+        break;
+      }
+    }
+    for (int n = 0; n < 16; ++n) k.p[n] = static_cast<R>(p[n]);
+    k.padding = 0;
+    out->objects.push_back(k);
+  }
+  out->tet_start = index.tet_start;
+  out->tet_objects = index.tet_objects;
+  out->tet_chart.resize(index.tet_chart.size());
+  for (size_t t = 0; t < index.tet_chart.size(); ++t)
+    for (int n = 0; n < 12; ++n) out->tet_chart[t].x[n] = static_cast<R>(index.tet_chart[t][n]);
   return out;
 }
 
@@ -131,6 +225,8 @@ struct KernelMesh {
   std::vector<typename K::sm_base> bases;
   std::vector<typename K::sm_tet_smooth> smooth;  // one per tet, or empty (flat walks only)
   std::vector<int32_t> face_boundary;
+  // The scene's objects (Walker::set_objects); null: none, and the walk never looks for any.
+  std::shared_ptr<const KernelObjects<K>> objects;
   explicit KernelMesh(const PackedMesh& mesh, GeodesicModel geodesics = GeodesicModel::kFlat)
       : bases(make_kernel_bases<typename K::sm_base>(mesh.bases)),
         smooth(geodesics == GeodesicModel::kFlat ? std::vector<typename K::sm_tet_smooth>{}
@@ -175,7 +271,15 @@ RayHit walk_ray(const KernelMesh<K>& mesh, const RayStart& start, const WalkOpti
                           static_cast<double>(ray.length)});
     }
   };
-  if (flat) {
+  if (mesh.objects) {
+    const KernelObjects<K>& o = *mesh.objects;
+    while (K::sm_walk_continues(&ray, options.max_steps)) {
+      K::sm_walk_step_objects(mesh.bases.data(), flat ? nullptr : mesh.smooth.data(),
+                              mesh.face_boundary.data(), o.objects.data(), o.tet_start.data(),
+                              o.tet_objects.data(), o.tet_chart.data(), &ray, model);
+      observe();
+    }
+  } else if (flat) {
     while (K::sm_walk_continues(&ray, options.max_steps)) {
       K::sm_walk_step(mesh.bases.data(), mesh.face_boundary.data(), &ray);
       observe();
@@ -239,7 +343,11 @@ void walk_rays_in_flight(const KernelMesh<K>& mesh, const RayStart* rays, size_t
     for (int l = 0; l < lane_count; ++l) {
       if (!lane_busy[l]) continue;
       typename K::sm_ray* ray = &lane_ray[l];
-      if (flat)
+      if (const KernelObjects<K>* o = mesh.objects.get())
+        K::sm_walk_step_objects(mesh.bases.data(), flat ? nullptr : mesh.smooth.data(),
+                                mesh.face_boundary.data(), o->objects.data(), o->tet_start.data(),
+                                o->tet_objects.data(), o->tet_chart.data(), ray, model);
+      else if (flat)
         K::sm_walk_step(mesh.bases.data(), mesh.face_boundary.data(), ray);
       else
         K::sm_walk_step_smooth(mesh.bases.data(), mesh.smooth.data(), mesh.face_boundary.data(),

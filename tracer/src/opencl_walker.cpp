@@ -118,6 +118,8 @@ class OpenClWalker : public Walker {
     if (bases_) clReleaseMemObject(bases_);
     if (face_boundary_) clReleaseMemObject(face_boundary_);
     if (smooth_) clReleaseMemObject(smooth_);
+    release_objects();
+    if (objects_kernel_) clReleaseKernel(objects_kernel_);
     if (walk_kernel_) clReleaseKernel(walk_kernel_);
     if (program_) clReleaseProgram(program_);
     if (queue_) clReleaseCommandQueue(queue_);
@@ -144,24 +146,44 @@ class OpenClWalker : public Walker {
       check(status, "clCreateBuffer(hits)");
       const cl_int ray_count = static_cast<cl_int>(count);
       const cl_int steps = max_steps;
-      // The model entry takes the smooth records after the bases and the model code last.
-      const cl_uint shift = model_ == GeodesicModel::kFlat ? 0 : 1;
-      status = clSetKernelArg(walk_kernel_, 0, sizeof(cl_mem), &bases_);
-      if (shift) status |= clSetKernelArg(walk_kernel_, 1, sizeof(cl_mem), &smooth_);
-      status |= clSetKernelArg(walk_kernel_, 1 + shift, sizeof(cl_mem), &face_boundary_);
-      status |= clSetKernelArg(walk_kernel_, 2 + shift, sizeof(cl_int), &base_count_);
-      status |= clSetKernelArg(walk_kernel_, 3 + shift, sizeof(cl_mem), &start_buffer);
-      status |= clSetKernelArg(walk_kernel_, 4 + shift, sizeof(cl_mem), &hit_buffer);
-      status |= clSetKernelArg(walk_kernel_, 5 + shift, sizeof(cl_int), &ray_count);
-      status |= clSetKernelArg(walk_kernel_, 6 + shift, sizeof(cl_int), &steps);
       const cl_int model_code = kernel_model(model_);
-      if (shift) status |= clSetKernelArg(walk_kernel_, 8, sizeof(cl_int), &model_code);
+      cl_kernel kernel = walk_kernel_;
+      if (object_count_ > 0) {
+        // sm_walk_rays_objects: the model entry's arguments with the four object buffers after
+        // the base count (smooth is null for the flat model).
+        kernel = objects_kernel_;
+        status = clSetKernelArg(kernel, 0, sizeof(cl_mem), &bases_);
+        status |= clSetKernelArg(kernel, 1, sizeof(cl_mem), &smooth_);
+        status |= clSetKernelArg(kernel, 2, sizeof(cl_mem), &face_boundary_);
+        status |= clSetKernelArg(kernel, 3, sizeof(cl_int), &base_count_);
+        status |= clSetKernelArg(kernel, 4, sizeof(cl_mem), &objects_);
+        status |= clSetKernelArg(kernel, 5, sizeof(cl_mem), &tet_start_);
+        status |= clSetKernelArg(kernel, 6, sizeof(cl_mem), &tet_objects_);
+        status |= clSetKernelArg(kernel, 7, sizeof(cl_mem), &tet_chart_);
+        status |= clSetKernelArg(kernel, 8, sizeof(cl_mem), &start_buffer);
+        status |= clSetKernelArg(kernel, 9, sizeof(cl_mem), &hit_buffer);
+        status |= clSetKernelArg(kernel, 10, sizeof(cl_int), &ray_count);
+        status |= clSetKernelArg(kernel, 11, sizeof(cl_int), &steps);
+        status |= clSetKernelArg(kernel, 12, sizeof(cl_int), &model_code);
+      } else {
+        // The model entry takes the smooth records after the bases and the model code last.
+        const cl_uint shift = model_ == GeodesicModel::kFlat ? 0 : 1;
+        status = clSetKernelArg(walk_kernel_, 0, sizeof(cl_mem), &bases_);
+        if (shift) status |= clSetKernelArg(walk_kernel_, 1, sizeof(cl_mem), &smooth_);
+        status |= clSetKernelArg(walk_kernel_, 1 + shift, sizeof(cl_mem), &face_boundary_);
+        status |= clSetKernelArg(walk_kernel_, 2 + shift, sizeof(cl_int), &base_count_);
+        status |= clSetKernelArg(walk_kernel_, 3 + shift, sizeof(cl_mem), &start_buffer);
+        status |= clSetKernelArg(walk_kernel_, 4 + shift, sizeof(cl_mem), &hit_buffer);
+        status |= clSetKernelArg(walk_kernel_, 5 + shift, sizeof(cl_int), &ray_count);
+        status |= clSetKernelArg(walk_kernel_, 6 + shift, sizeof(cl_int), &steps);
+        if (shift) status |= clSetKernelArg(walk_kernel_, 8, sizeof(cl_int), &model_code);
+      }
       // A work-group size of 0 leaves the choice to the implementation; with one, the global
       // size is rounded up to a whole number of groups (the kernel skips ids >= ray_count).
       const size_t local = local_size_;
       const size_t global = local ? (count + local - 1) / local * local : count;
       if (status == CL_SUCCESS)
-        status = clEnqueueNDRangeKernel(queue_, walk_kernel_, 1, nullptr, &global,
+        status = clEnqueueNDRangeKernel(queue_, kernel, 1, nullptr, &global,
                                         local ? &local : nullptr, 0, nullptr, nullptr);
       if (status == CL_SUCCESS)
         status = clEnqueueReadBuffer(queue_, hit_buffer, CL_TRUE, 0, count * sizeof(results[0]),
@@ -172,6 +194,41 @@ class OpenClWalker : public Walker {
       for (size_t n = 0; n < count; ++n) hits[first + n] = from_kernel_hit(results[n]);
       if (progress) progress(first + count, ray_total);
     }
+  }
+
+  void set_objects(std::shared_ptr<const ObjectIndex> index) override {
+    require_object_index(index.get(), static_cast<size_t>(base_count_) / kBasesPerTet);
+    release_objects();
+    if (!index || index->empty()) return;
+    const auto records = kernel_objects<K>(*index);
+    cl_int status = CL_SUCCESS;
+    if (!objects_kernel_) {
+      objects_kernel_ = clCreateKernel(program_, "sm_walk_rays_objects", &status);
+      check(status, "clCreateKernel(sm_walk_rays_objects)");
+      check_objects_layout();
+    }
+    auto upload = [&](const void* data, size_t bytes, const char* what) {
+      cl_mem buffer = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes,
+                                     const_cast<void*>(data), &status);
+      check(status, what);
+      return buffer;
+    };
+    objects_ =
+        upload(records->objects.data(), records->objects.size() * sizeof(records->objects[0]),
+               "clCreateBuffer(objects)");
+    tet_start_ = upload(records->tet_start.data(), records->tet_start.size() * sizeof(cl_int),
+                        "clCreateBuffer(tet_start)");
+    // A buffer may not be empty; a scene whose objects reach no tet still gets one entry.
+    const cl_int none = 0;
+    tet_objects_ =
+        records->tet_objects.empty()
+            ? upload(&none, sizeof none, "clCreateBuffer(tet_objects)")
+            : upload(records->tet_objects.data(), records->tet_objects.size() * sizeof(cl_int),
+                     "clCreateBuffer(tet_objects)");
+    tet_chart_ =
+        upload(records->tet_chart.data(), records->tet_chart.size() * sizeof(records->tet_chart[0]),
+               "clCreateBuffer(tet_chart)");
+    object_count_ = static_cast<cl_int>(records->objects.size());
   }
 
   std::string description() const override {
@@ -243,6 +300,45 @@ class OpenClWalker : public Walker {
                     std::to_string(expected[n]) + " bytes)");
   }
 
+  void release_objects() {
+    for (cl_mem* buffer : {&objects_, &tet_start_, &tet_objects_, &tet_chart_})
+      if (*buffer) {
+        clReleaseMemObject(*buffer);
+        *buffer = nullptr;
+      }
+    object_count_ = 0;
+  }
+
+  // The object records, too.
+  void check_objects_layout() {
+    cl_int status = CL_SUCCESS;
+    cl_kernel layout = clCreateKernel(program_, "sm_layout_objects", &status);
+    check(status, "clCreateKernel(sm_layout_objects)");
+    cl_mem out = clCreateBuffer(context_, CL_MEM_WRITE_ONLY, 3 * sizeof(cl_int), nullptr, &status);
+    check(status, "clCreateBuffer(layout)");
+    cl_int sizes[3] = {0, 0, 0};
+    const size_t one = 1;
+    status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
+    if (status == CL_SUCCESS)
+      status =
+          clEnqueueNDRangeKernel(queue_, layout, 1, nullptr, &one, nullptr, 0, nullptr, nullptr);
+    if (status == CL_SUCCESS)
+      status =
+          clEnqueueReadBuffer(queue_, out, CL_TRUE, 0, sizeof sizes, sizes, 0, nullptr, nullptr);
+    clReleaseMemObject(out);
+    clReleaseKernel(layout);
+    check(status, "running sm_layout_objects");
+    const cl_int expected[3] = {static_cast<cl_int>(sizeof(typename K::sm_object)),
+                                static_cast<cl_int>(offsetof(typename K::sm_object, shape)),
+                                static_cast<cl_int>(sizeof(typename K::sm_tet_chart))};
+    for (int n = 0; n < 3; ++n)
+      if (sizes[n] != expected[n])
+        throw Error("OpenCL: device " + device_name_ +
+                    " lays out the object records differently from the host (field " +
+                    std::to_string(n) + ": " + std::to_string(sizes[n]) + " vs " +
+                    std::to_string(expected[n]) + " bytes)");
+  }
+
   // The smooth records must be laid out on the device as on the host, too.
   void check_smooth_layout() {
     cl_int status = CL_SUCCESS;
@@ -282,6 +378,9 @@ class OpenClWalker : public Walker {
   cl_mem bases_ = nullptr;
   cl_mem face_boundary_ = nullptr;
   cl_mem smooth_ = nullptr;
+  cl_kernel objects_kernel_ = nullptr;  // built on the first set_objects
+  cl_mem objects_ = nullptr, tet_start_ = nullptr, tet_objects_ = nullptr, tet_chart_ = nullptr;
+  cl_int object_count_ = 0;
   cl_int base_count_ = 0;
   size_t local_size_ = 0;
   GeodesicModel model_ = GeodesicModel::kFlat;

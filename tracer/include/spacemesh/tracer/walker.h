@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/tracer/scene.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/util/vec.h"
 
@@ -25,9 +26,11 @@ enum class RayStatus : int32_t {
   kMaxSteps = 2,    // step cap reached (closed or looping spaces)
   kDegenerate = 3,  // zero/non-finite direction or a ray lost to rounding
   kOutside = 4,     // the start point is not in the mesh (set by the host, never by a walk)
+  kObject = 5,      // met an object of the scene (RayHit::object; see scene.h)
 };
-inline constexpr std::array<RayStatus, 4> kRayStatuses = {
-    RayStatus::kBoundary, RayStatus::kMaxSteps, RayStatus::kDegenerate, RayStatus::kOutside};
+inline constexpr std::array<RayStatus, 5> kRayStatuses = {
+    RayStatus::kBoundary, RayStatus::kMaxSteps, RayStatus::kDegenerate, RayStatus::kOutside,
+    RayStatus::kObject};
 const char* ray_status_name(RayStatus status);
 
 // A ray in a base: barycentric position and barycentric direction (see walk.h).
@@ -50,6 +53,9 @@ struct RayHit {
   int32_t crossings = 0;     // interior faces crossed
   int32_t steps = 0;         // exit selections made
   int32_t boundary_id = -1;  // boundary id of the exit face, or -1
+  // The object met (an index into the walker's ObjectIndex) when status is kObject, else -1;
+  // position is then the hit point in `base`. It fills what was padding: RayHit stays 80 bytes.
+  int32_t object = -1;
 };
 
 // How many hits ended in each status.
@@ -98,6 +104,10 @@ class Walker {
     return hits;
   }
   virtual std::string description() const = 0;  // e.g. "CPU reference (double, 2 threads)"
+  // Objects for the following walks (index_objects of the same mesh), which then end a ray at
+  // the first object surface it meets (RayStatus::kObject); null or empty: none, and the walk
+  // runs exactly as without objects. The walker keeps the index alive.
+  virtual void set_objects(std::shared_ptr<const ObjectIndex> index) = 0;
 };
 
 // The CPU reference; threads = 0 means all hardware threads. Each thread walks up to

@@ -1,0 +1,313 @@
+// Scene files (toml++): strict parsing that names the file, the object and the key of every
+// problem, as the space spec reader does.
+#include "spacemesh/io/scene_file.h"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "spacemesh/util/error.h"
+
+namespace spacemesh {
+
+namespace {
+
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
+    default:
+      return "a date or time";
+  }
+}
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// Reads one table; `where` ("camera", "objects[2] 'ball'") prefixes every message after the file.
+class Reader {
+ public:
+  Reader(std::string source, std::string where)
+      : source_(std::move(source)), where_(std::move(where)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw Error(source_ + ": " + (where_.empty() ? "" : where_ + ": ") +
+                (key.empty() ? "" : "key '" + key + "': ") + what);
+  }
+
+  void only_keys(const toml::table& t, const std::set<std::string>& allowed,
+                 const std::string& context = "") const {
+    for (const auto& [k, v] : t) {
+      const std::string key(k.str());
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(key, "unknown key (allowed" + context + ": " + list + ")");
+      }
+    }
+  }
+
+  double number(const toml::node& n, const std::string& key) const {
+    if (auto i = n.value_exact<int64_t>()) return static_cast<double>(*i);
+    if (auto d = n.value_exact<double>()) {
+      if (!std::isfinite(*d)) fail(key, "must be a finite number");
+      return *d;
+    }
+    fail(key, "must be a number, got " + type_name(n));
+  }
+
+  double positive(const toml::node& n, const std::string& key) const {
+    const double v = number(n, key);
+    if (!(v > 0)) fail(key, "must be > 0, got " + number_text(v));
+    return v;
+  }
+
+  std::string string(const toml::node& n, const std::string& key) const {
+    if (auto s = n.value_exact<std::string>()) return *s;
+    fail(key, "must be a string, got " + type_name(n));
+  }
+
+  Vec3 vec3(const toml::node& n, const std::string& key) const {
+    const toml::array* a = n.as_array();
+    if (!a || a->size() != 3)
+      fail(key, "must be an array of 3 numbers [x, y, z], got " +
+                    (a ? "an array of " + std::to_string(a->size()) : type_name(n)));
+    Vec3 v{};
+    for (size_t i = 0; i < 3; ++i) v[i] = number(*a->get(i), key + "[" + std::to_string(i) + "]");
+    return v;
+  }
+
+  Vec3 nonzero(const toml::node& n, const std::string& key) const {
+    const Vec3 v = vec3(n, key);
+    if (v[0] == 0 && v[1] == 0 && v[2] == 0) fail(key, "must not be the zero vector");
+    return v;
+  }
+
+  const toml::node& need(const toml::table& t, const std::string& key,
+                         const std::string& what) const {
+    const toml::node* n = t.get(key);
+    if (!n) fail(key, "missing (" + what + ")");
+    return *n;
+  }
+
+ private:
+  std::string source_, where_;
+};
+
+std::string resolve(const std::string& path, const std::filesystem::path& base_dir) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute() || base_dir.empty()) return p.lexically_normal().string();
+  return (base_dir / p).lexically_normal().string();
+}
+
+// The box's axes after rotating the chart axes by rx about x, then ry about y, then rz about z
+// (degrees): R = Rz Ry Rx, and axis a is column a of R.
+std::array<Vec3, 3> rotated_axes(const Vec3& degrees) {
+  const double rx = degrees[0] * M_PI / 180, ry = degrees[1] * M_PI / 180,
+               rz = degrees[2] * M_PI / 180;
+  const double cx = std::cos(rx), sx = std::sin(rx), cy = std::cos(ry), sy = std::sin(ry),
+               cz = std::cos(rz), sz = std::sin(rz);
+  const double r[3][3] = {{cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx},
+                          {sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx},
+                          {-sy, cy * sx, cy * cx}};
+  std::array<Vec3, 3> axes{};
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) axes[a][c] = r[c][a];
+  return axes;
+}
+
+SceneObject read_object(const toml::table& t, const Reader& in) {
+  SceneObject o;
+  o.name = in.string(in.need(t, "name", "every object has a name"), "name");
+  const std::string shape =
+      in.string(in.need(t, "shape", "sphere, box, cylinder, pole or disc"), "shape");
+  std::set<std::string> keys = {"name", "shape", "color"};
+  if (shape == "sphere") {
+    o.shape = ObjectShape::kSphere;
+    keys.insert({"center", "radius"});
+    in.only_keys(t, keys, " for a sphere");
+    o.center = in.vec3(in.need(t, "center", "the sphere's centre, chart coordinates"), "center");
+    o.radius = in.positive(in.need(t, "radius", "the sphere's radius, in the chart"), "radius");
+  } else if (shape == "box") {
+    o.shape = ObjectShape::kBox;
+    keys.insert({"min", "max", "center", "size", "rotation"});
+    in.only_keys(t, keys, " for a box");
+    const bool corners = t.get("min") || t.get("max");
+    const bool centred = t.get("center") || t.get("size");
+    if (corners && centred)
+      in.fail(t.get("min") ? "min" : "max",
+              "a box takes either min and max or center and size, not both");
+    if (corners) {
+      const Vec3 lo = in.vec3(in.need(t, "min", "the box's lowest corner"), "min");
+      const Vec3 hi = in.vec3(in.need(t, "max", "the box's highest corner"), "max");
+      for (int c = 0; c < 3; ++c)
+        if (!(hi[c] > lo[c]))
+          in.fail("max", "must exceed min in every coordinate (a degenerate box), got max[" +
+                             std::to_string(c) + "] = " + number_text(hi[c]) + " <= min[" +
+                             std::to_string(c) + "] = " + number_text(lo[c]));
+      for (int c = 0; c < 3; ++c) {
+        o.center[c] = 0.5 * (lo[c] + hi[c]);
+        o.half_size[c] = 0.5 * (hi[c] - lo[c]);
+      }
+    } else {
+      o.center =
+          in.vec3(in.need(t, "center", "a box takes min and max, or center and size"), "center");
+      const Vec3 size =
+          in.vec3(in.need(t, "size", "the box's edge lengths along its axes"), "size");
+      for (int c = 0; c < 3; ++c) {
+        if (!(size[c] > 0))
+          in.fail("size", "every edge length must be > 0 (a degenerate box), got size[" +
+                              std::to_string(c) + "] = " + number_text(size[c]));
+        o.half_size[c] = 0.5 * size[c];
+      }
+    }
+    if (const toml::node* r = t.get("rotation")) o.axes = rotated_axes(in.vec3(*r, "rotation"));
+  } else if (shape == "cylinder" || shape == "pole") {
+    o.shape = ObjectShape::kCylinder;
+    keys.insert({"from", "to", "radius"});
+    in.only_keys(t, keys, " for a " + shape);
+    o.from = in.vec3(in.need(t, "from", "the centre of one end, chart coordinates"), "from");
+    o.to = in.vec3(in.need(t, "to", "the centre of the other end"), "to");
+    if (o.from == o.to) in.fail("to", "must differ from 'from' (a cylinder of length 0)");
+    o.radius = in.positive(in.need(t, "radius", "the cylinder's radius, in the chart"), "radius");
+  } else if (shape == "disc") {
+    o.shape = ObjectShape::kDisc;
+    keys.insert({"center", "normal", "radius"});
+    in.only_keys(t, keys, " for a disc");
+    o.center = in.vec3(in.need(t, "center", "the disc's centre, chart coordinates"), "center");
+    o.normal = normalized(in.nonzero(in.need(t, "normal", "the disc's normal"), "normal"));
+    o.radius = in.positive(in.need(t, "radius", "the disc's radius, in the chart"), "radius");
+  } else {
+    in.fail("shape", "unknown shape '" + shape + "' (known: sphere, box, cylinder, pole, disc)");
+  }
+  if (const toml::node* c = t.get("color")) {
+    o.color = in.vec3(*c, "color");
+    for (int k = 0; k < 3; ++k)
+      if (o.color[k] < 0 || o.color[k] > 1)
+        in.fail("color", "every channel must be in [0, 1], got " + number_text(o.color[k]));
+  }
+  return o;
+}
+
+Scene scene_from_table(const toml::table& root, const std::string& source,
+                       const std::filesystem::path& base_dir) {
+  const Reader top(source, "");
+  top.only_keys(root, {"space", "camera", "sky", "objects"});
+  Scene scene;
+  scene.source = source;
+  if (const toml::node* n = root.get("space")) {
+    const toml::table* t = n->as_table();
+    if (!t) top.fail("space", "must be a table [space]");
+    const Reader in(source, "space");
+    in.only_keys(*t, {"mesh", "spec"});
+    if (t->get("mesh") && t->get("spec"))
+      in.fail("spec", "a space is either a mesh file or a spec, not both");
+    if (const toml::node* m = t->get("mesh"))
+      scene.space_mesh = resolve(in.string(*m, "mesh"), base_dir);
+    if (const toml::node* s = t->get("spec"))
+      scene.space_spec = resolve(in.string(*s, "spec"), base_dir);
+  }
+  if (const toml::node* n = root.get("camera")) {
+    const toml::table* t = n->as_table();
+    if (!t) top.fail("camera", "must be a table [camera]");
+    const Reader in(source, "camera");
+    in.only_keys(*t, {"eye", "look", "up", "fov", "size"});
+    if (const toml::node* v = t->get("eye")) scene.eye = in.vec3(*v, "eye");
+    if (const toml::node* v = t->get("look")) scene.look = in.nonzero(*v, "look");
+    if (const toml::node* v = t->get("up")) scene.up = in.nonzero(*v, "up");
+    if (const toml::node* v = t->get("fov")) scene.fov_degrees = in.positive(*v, "fov");
+    if (const toml::node* v = t->get("size")) {
+      const toml::array* a = v->as_array();
+      if (!a || a->size() != 2) in.fail("size", "must be [width, height] in pixels");
+      int wh[2];
+      for (size_t i = 0; i < 2; ++i) {
+        const auto x = a->get(i)->value_exact<int64_t>();
+        if (!x || *x < 1 || *x > 65536)
+          in.fail("size", "width and height must be whole numbers of pixels, 1..65536");
+        wh[i] = static_cast<int>(*x);
+      }
+      scene.width = wh[0];
+      scene.height = wh[1];
+    }
+  }
+  if (const toml::node* n = root.get("sky")) {
+    const toml::table* t = n->as_table();
+    if (!t) top.fail("sky", "must be a table [sky]");
+    const Reader in(source, "sky");
+    in.only_keys(*t, {"shade"});
+    if (const toml::node* s = t->get("shade")) {
+      std::string shade = in.string(*s, "shade");
+      // A texture path is relative to the scene file, as every other path in it.
+      const std::string prefix = "texture:";
+      if (shade.rfind(prefix, 0) == 0 && shade.size() > prefix.size())
+        shade = prefix + resolve(shade.substr(prefix.size()), base_dir);
+      scene.shade = shade;
+    }
+  }
+  if (const toml::node* n = root.get("objects")) {
+    const toml::array* a = n->as_array();
+    if (!a || !a->is_array_of_tables())
+      top.fail("objects", "must be an array of tables, one [[objects]] per object");
+    std::set<std::string> names;
+    for (size_t i = 0; i < a->size(); ++i) {
+      const toml::table& t = *a->get(i)->as_table();
+      std::string where = "objects[" + std::to_string(i) + "]";
+      if (const toml::node* name = t.get("name"))
+        if (auto s = name->value_exact<std::string>()) where += " '" + *s + "'";
+      const Reader in(source, where);
+      SceneObject o = read_object(t, in);
+      if (o.name.empty()) in.fail("name", "must not be empty");
+      if (!names.insert(o.name).second)
+        in.fail("name", "another object is already called '" + o.name + "'");
+      scene.objects.push_back(std::move(o));
+    }
+  }
+  return scene;
+}
+
+[[noreturn]] void rethrow_parse_error(const toml::parse_error& e, const std::string& source) {
+  std::ostringstream msg;
+  msg << source << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
+      << e.description();
+  throw Error(msg.str());
+}
+
+}  // namespace
+
+Scene parse_scene_text(const std::string& text, const std::string& source,
+                       const std::string& base_dir) {
+  try {
+    return scene_from_table(toml::parse(text, source), source, base_dir);
+  } catch (const toml::parse_error& e) {
+    rethrow_parse_error(e, source);
+  }
+}
+
+Scene read_scene_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such scene file");
+  try {
+    return scene_from_table(toml::parse_file(path), path,
+                            std::filesystem::path(path).parent_path());
+  } catch (const toml::parse_error& e) {
+    rethrow_parse_error(e, path);
+  }
+}
+
+}  // namespace spacemesh

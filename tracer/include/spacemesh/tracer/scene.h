@@ -1,0 +1,96 @@
+// Things inside the space: objects given in chart coordinates, and the scene that places them
+// (space, camera, sky). io reads scene files into these structs; the tracer bins the objects per
+// tet and the walk kernel stops a ray at the first object surface it meets (docs/scenes.md).
+//
+// An object given in chart coordinates is the region of the space that those chart points fill:
+// it is deformed by the space exactly as the space is (curved space has no rigid bodies), and
+// its surface is intersected exactly, tet by tet, with the ray's straight chart segment there.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/util/vec.h"
+
+namespace spacemesh {
+
+struct RayHit;
+
+enum class ObjectShape { kSphere, kBox, kCylinder, kDisc };
+const char* object_shape_name(ObjectShape shape);
+
+// One object, all in chart coordinates. Only the fields of its shape are read.
+struct SceneObject {
+  std::string name;
+  ObjectShape shape = ObjectShape::kSphere;
+  Vec3 color{0.8, 0.8, 0.8};  // linear RGB in [0, 1]
+  // sphere: center, radius. box: center, half_size, axes (the box's own x, y, z axes in the
+  // chart, orthonormal). cylinder: from, to (the centres of its two flat ends), radius.
+  // disc: center, normal (unit), radius.
+  Vec3 center{};
+  double radius = 0;
+  Vec3 half_size{};
+  std::array<Vec3, 3> axes{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  Vec3 from{}, to{};
+  Vec3 normal{0, 0, 1};
+};
+
+// The outward unit chart normal of `object` at the chart point `p` on (or very near) its surface.
+// For a disc this is its own normal; a caller that wants the side facing a ray flips it.
+Vec3 object_normal(const SceneObject& object, const Vec3& p);
+
+// A sphere in the chart that holds the whole object (used to bin it into tets).
+struct BoundingSphere {
+  Vec3 center{};
+  double radius = 0;
+};
+BoundingSphere object_bounds(const SceneObject& object);
+
+// A scene file's contents (io/scene_file.h reads it). Paths are resolved against the scene
+// file's folder. Unset optionals are left to the command line or its defaults.
+struct Scene {
+  std::string source;      // the file it was read from, for messages
+  std::string space_mesh;  // [space] mesh: a .vtu or .bases file
+  std::string space_spec;  // [space] spec: a space spec (.toml) to generate the mesh from
+  std::optional<Vec3> eye, look, up;
+  std::optional<double> fov_degrees;
+  std::optional<int> width, height;
+  std::optional<std::string> shade;  // [sky] shade, as --shade takes it (texture path resolved)
+  std::vector<SceneObject> objects;
+};
+
+// The objects binned per tet for the walk: tet t's candidates are
+// tet_objects[tet_start[t] .. tet_start[t + 1]), every object whose bounding sphere reaches the
+// tet (its chart box first, then the exact distance from the sphere's centre to the tet), so a
+// ray tests only the few objects near the tets it walks. tet_chart holds each tet's four chart
+// vertices (12 numbers, local vertex order), which the kernel maps its barycentric segment with.
+struct ObjectIndex {
+  std::vector<SceneObject> objects;
+  std::vector<int32_t> tet_start;    // tet count + 1 (all zero without objects)
+  std::vector<int32_t> tet_objects;  // object ids
+  std::vector<std::array<double, 12>> tet_chart;
+  bool empty() const { return objects.empty(); }
+};
+ObjectIndex index_objects(const PackedMesh& mesh, std::vector<SceneObject> objects);
+
+// What a ray that ended on an object hit: the object, the hit point in the chart and in R^4, the
+// chart normal (unit, on the side the ray came from) and the same normal as a unit R^4 tangent of
+// the hit tet (orthogonal to the surface in the space's metric), and the cosine between the ray's
+// arrival direction and that normal in the metric (the headlight's Lambert factor, in [0, 1]).
+struct ObjectHit {
+  int32_t object = -1;
+  Vec3 chart{};
+  Vec4 embedding{};
+  Vec3 normal{};
+  Vec4 normal_embedding{};
+  double cosine = 0;
+};
+// Throws Error when `hit` is not an object hit of `index`.
+ObjectHit object_hit(const PackedMesh& mesh, const ObjectIndex& index, const RayHit& hit);
+
+}  // namespace spacemesh

@@ -1,0 +1,213 @@
+/* Objects inside the space: the walk of walk.h and walk_smooth.h, stopped at the first object
+ * surface the ray meets (docs/scenes.md). Included after walk.h and walk_smooth.h, in the same C
+ * subset and with the same SM_REAL; no include guard for the same reason.
+ *
+ * Inside one tet both geodesic models move the ray along p + t d with a constant barycentric d
+ * (the smooth model turns d only at the exit), and the chart map is affine per tet, so the ray's
+ * piece in the tet is a straight chart segment P0 + t V, t in [0, t_exit]. That segment is
+ * intersected exactly with every candidate object of the tet (the host bins them: a CSR list
+ * from tet to object ids), and the smallest t wins. Tets without candidates go straight to the
+ * model's own step, and a scene without objects never runs this code (its own entry points). */
+
+/* Shapes and the meaning of sm_object.p for each (all chart coordinates):
+ * sphere   p[0..2] centre, p[3] radius
+ * box      p[0..2] centre, p[3..5] half sizes, p[6..14] the box's unit axes (rows of a rotation)
+ * cylinder p[0..2] the centre of one flat end, p[3..5] the unit axis towards the other,
+ *          p[6] the length, p[7] the radius (capped)
+ * disc     p[0..2] centre, p[3..5] unit normal, p[6] radius */
+#define SM_SHAPE_SPHERE 0
+#define SM_SHAPE_BOX 1
+#define SM_SHAPE_CYLINDER 2
+#define SM_SHAPE_DISC 3
+
+typedef struct {
+  SM_REAL p[16];
+  SM_INT shape;
+  SM_INT padding; /* keeps the layout identical on host and device */
+} sm_object;
+
+/* The four chart vertices of a tet, in its local vertex order (x0 y0 z0 x1 ...). */
+typedef struct {
+  SM_REAL x[12];
+} sm_tet_chart;
+
+SM_FUNC sm_vec3 sm_chart_vertex(const SM_GLOBAL sm_tet_chart* c, SM_INT v) {
+  return sm_vec(c->x[3 * v], c->x[3 * v + 1], c->x[3 * v + 2]);
+}
+
+/* The smaller of the crossings t0, t1 of a surface that lie in [0, t_max], or SM_INFINITY. */
+SM_FUNC SM_REAL sm_first_in(SM_REAL t0, SM_REAL t1, SM_REAL t_max) {
+  SM_REAL best = SM_INFINITY;
+  if (t0 >= (SM_REAL)0 && t0 <= t_max) best = t0;
+  if (t1 >= (SM_REAL)0 && t1 <= t_max && t1 < best) best = t1;
+  return best;
+}
+
+/* The real roots t0 <= t1 of a t^2 + 2 b t + c = 0 (a > 0); returns 0 when there are none. The
+ * stable form q = -(b + sign(b) sqrt(b^2 - a c)), t = q / a and c / q, avoids cancellation. */
+SM_FUNC SM_INT sm_quadratic(SM_REAL a, SM_REAL b, SM_REAL c, SM_REAL* t0, SM_REAL* t1) {
+  if (!(a > (SM_REAL)0)) return 0;
+  const SM_REAL disc = b * b - a * c;
+  if (disc < (SM_REAL)0) return 0;
+  const SM_REAL s = SM_SQRT(disc);
+  const SM_REAL q = b >= (SM_REAL)0 ? -(b + s) : -(b - s);
+  if (q == (SM_REAL)0) {
+    *t0 = (SM_REAL)0;
+    *t1 = (SM_REAL)0;
+    return 1;
+  }
+  const SM_REAL r0 = q / a, r1 = c / q;
+  *t0 = r0 < r1 ? r0 : r1;
+  *t1 = r0 < r1 ? r1 : r0;
+  return 1;
+}
+
+/* The first crossing of the chart segment P0 + t V (t in [0, t_max]) with the object's surface,
+ * or SM_INFINITY. A segment that starts inside a solid object meets its surface from within
+ * (a camera inside a ball sees the ball's inside). */
+SM_FUNC SM_REAL sm_intersect_object(const SM_GLOBAL sm_object* o, sm_vec3 P0, sm_vec3 V,
+                                    SM_REAL t_max) {
+  const SM_GLOBAL SM_REAL* p = o->p;
+  if (o->shape == SM_SHAPE_SPHERE) {
+    const sm_vec3 oc = sm_vec(P0.u - p[0], P0.v - p[1], P0.w - p[2]);
+    SM_REAL t0, t1;
+    if (!sm_quadratic(sm_dot3(V, V), sm_dot3(oc, V), sm_dot3(oc, oc) - p[3] * p[3], &t0, &t1))
+      return SM_INFINITY;
+    return sm_first_in(t0, t1, t_max);
+  }
+  if (o->shape == SM_SHAPE_BOX) {
+    /* Slabs in the box's own axes: the segment is inside for t in [t_near, t_far]. */
+    const sm_vec3 oc = sm_vec(P0.u - p[0], P0.v - p[1], P0.w - p[2]);
+    SM_REAL t_near = -SM_INFINITY, t_far = SM_INFINITY;
+    for (SM_INT a = 0; a < 3; ++a) {
+      const sm_vec3 axis = sm_vec(p[6 + 3 * a], p[7 + 3 * a], p[8 + 3 * a]);
+      const SM_REAL q = sm_dot3(axis, oc), r = sm_dot3(axis, V), h = p[3 + a];
+      if (r == (SM_REAL)0) {
+        if (q < -h || q > h) return SM_INFINITY;
+        continue;
+      }
+      SM_REAL s0 = (-h - q) / r, s1 = (h - q) / r;
+      if (s0 > s1) {
+        const SM_REAL swap = s0;
+        s0 = s1;
+        s1 = swap;
+      }
+      if (s0 > t_near) t_near = s0;
+      if (s1 < t_far) t_far = s1;
+    }
+    if (!(t_near <= t_far)) return SM_INFINITY;
+    return sm_first_in(t_near, t_far, t_max);
+  }
+  if (o->shape == SM_SHAPE_CYLINDER) {
+    const sm_vec3 axis = sm_vec(p[3], p[4], p[5]);
+    const SM_REAL length = p[6], radius = p[7];
+    const sm_vec3 oc = sm_vec(P0.u - p[0], P0.v - p[1], P0.w - p[2]);
+    const SM_REAL qa = sm_dot3(oc, axis), va = sm_dot3(V, axis);
+    const sm_vec3 qp = sm_vec(oc.u - qa * axis.u, oc.v - qa * axis.v, oc.w - qa * axis.w);
+    const sm_vec3 vp = sm_vec(V.u - va * axis.u, V.v - va * axis.v, V.w - va * axis.w);
+    SM_REAL best = SM_INFINITY;
+    SM_REAL t0, t1;
+    /* The side, where the axial coordinate lies between the ends. */
+    if (sm_quadratic(sm_dot3(vp, vp), sm_dot3(qp, vp), sm_dot3(qp, qp) - radius * radius, &t0,
+                     &t1)) {
+      const SM_REAL s0 = qa + t0 * va, s1 = qa + t1 * va;
+      if (s0 >= (SM_REAL)0 && s0 <= length) best = sm_first_in(t0, best, t_max);
+      if (s1 >= (SM_REAL)0 && s1 <= length) best = sm_first_in(t1, best, t_max);
+    }
+    /* The two flat ends, inside the radius. */
+    if (va != (SM_REAL)0) {
+      for (SM_INT e = 0; e < 2; ++e) {
+        const SM_REAL t = ((e ? length : (SM_REAL)0) - qa) / va;
+        const sm_vec3 r = sm_vec(qp.u + t * vp.u, qp.v + t * vp.v, qp.w + t * vp.w);
+        if (sm_dot3(r, r) <= radius * radius) best = sm_first_in(t, best, t_max);
+      }
+    }
+    return best;
+  }
+  if (o->shape == SM_SHAPE_DISC) {
+    const sm_vec3 n = sm_vec(p[3], p[4], p[5]);
+    const SM_REAL rate = sm_dot3(n, V);
+    if (rate == (SM_REAL)0) return SM_INFINITY;
+    const sm_vec3 oc = sm_vec(P0.u - p[0], P0.v - p[1], P0.w - p[2]);
+    const SM_REAL t = -sm_dot3(n, oc) / rate;
+    const sm_vec3 r = sm_vec(oc.u + t * V.u, oc.v + t * V.v, oc.w + t * V.w);
+    if (sm_dot3(r, r) > p[6] * p[6]) return SM_INFINITY;
+    return sm_first_in(t, SM_INFINITY, t_max);
+  }
+  return SM_INFINITY;
+}
+
+/* One step with objects: if the ray's tet holds candidate objects, its chart segment up to the
+ * exit face is intersected with each, and the first hit ends the ray there with status object
+ * (the object's index in `boundary`; the position is the hit point in the same base). Otherwise,
+ * or when the segment meets none, the model's own step runs unchanged. */
+SM_FUNC void sm_walk_step_objects(
+    const SM_GLOBAL sm_base* bases, const SM_GLOBAL sm_tet_smooth* smooth,
+    const SM_GLOBAL SM_INT* face_boundary, const SM_GLOBAL sm_object* objects,
+    const SM_GLOBAL SM_INT* tet_start, const SM_GLOBAL SM_INT* tet_objects,
+    const SM_GLOBAL sm_tet_chart* tet_chart, sm_ray* ray, SM_INT model) {
+  SM_CHECK_INDEX(ray->base, ray->base_count, "base");
+  const SM_INT tet = ray->base / 12;
+  const SM_INT first = tet_start[tet], last = tet_start[tet + 1];
+  if (first < last) {
+    SM_REAL t_exit;
+    const SM_INT exit_face = sm_select_exit(ray->pos, ray->dir, &t_exit);
+    if (exit_face >= 0 && SM_ISFINITE(t_exit)) {
+      /* The segment in the chart: the slot's vertices a, b, c, e carry weights
+       * (1-u-v-w, u, v, w), so P = a + u (b-a) + v (c-a) + w (e-a). */
+      const SM_INT slot = ray->base % 12;
+      const SM_GLOBAL sm_tet_chart* c = &tet_chart[tet];
+      const sm_vec3 xa = sm_chart_vertex(c, sm_slot_vertices[4 * slot + 0]);
+      const sm_vec3 xb = sm_chart_vertex(c, sm_slot_vertices[4 * slot + 1]);
+      const sm_vec3 xc = sm_chart_vertex(c, sm_slot_vertices[4 * slot + 2]);
+      const sm_vec3 xe = sm_chart_vertex(c, sm_slot_vertices[4 * slot + 3]);
+      const sm_vec3 eb = sm_vec(xb.u - xa.u, xb.v - xa.v, xb.w - xa.w);
+      const sm_vec3 ec = sm_vec(xc.u - xa.u, xc.v - xa.v, xc.w - xa.w);
+      const sm_vec3 ee = sm_vec(xe.u - xa.u, xe.v - xa.v, xe.w - xa.w);
+      const sm_vec3 q = ray->pos, d = ray->dir;
+      const sm_vec3 P0 = sm_vec(xa.u + q.u * eb.u + q.v * ec.u + q.w * ee.u,
+                                xa.v + q.u * eb.v + q.v * ec.v + q.w * ee.v,
+                                xa.w + q.u * eb.w + q.v * ec.w + q.w * ee.w);
+      const sm_vec3 V =
+          sm_vec(d.u * eb.u + d.v * ec.u + d.w * ee.u, d.u * eb.v + d.v * ec.v + d.w * ee.v,
+                 d.u * eb.w + d.v * ec.w + d.w * ee.w);
+      SM_REAL best = SM_INFINITY;
+      SM_INT hit = -1;
+      for (SM_INT k = first; k < last; ++k) {
+        const SM_INT id = tet_objects[k];
+        const SM_REAL t = sm_intersect_object(&objects[id], P0, V, t_exit);
+        if (t < best) {
+          best = t;
+          hit = id;
+        }
+      }
+      if (hit >= 0) {
+        ray->steps += 1;
+        ray->length += best * sm_cartesian_norm(&bases[ray->base], d);
+        ray->pos = sm_vec(q.u + best * d.u, q.v + best * d.v, q.w + best * d.w);
+        ray->boundary = hit;
+        ray->status = SM_STATUS_OBJECT;
+        return;
+      }
+    }
+  }
+  if (model == SM_GEODESIC_FLAT)
+    sm_walk_step(bases, face_boundary, ray);
+  else
+    sm_walk_step_smooth(bases, smooth, face_boundary, ray, model);
+}
+
+/* The whole walk of one ray among objects, in a geodesic model (smooth may be null when the model
+ * is flat). */
+SM_FUNC sm_ray_hit sm_walk_ray_objects(
+    const SM_GLOBAL sm_base* bases, const SM_GLOBAL sm_tet_smooth* smooth,
+    const SM_GLOBAL SM_INT* face_boundary, SM_INT base_count, const SM_GLOBAL sm_object* objects,
+    const SM_GLOBAL SM_INT* tet_start, const SM_GLOBAL SM_INT* tet_objects,
+    const SM_GLOBAL sm_tet_chart* tet_chart, sm_ray_start start, SM_INT max_steps, SM_INT model) {
+  sm_ray ray;
+  sm_ray_init(&ray, start, base_count);
+  while (sm_walk_continues(&ray, max_steps))
+    sm_walk_step_objects(bases, smooth, face_boundary, objects, tet_start, tet_objects, tet_chart,
+                         &ray, model);
+  return sm_ray_result(&ray);
+}

@@ -1,0 +1,308 @@
+// Objects in the chart: their normals and bounds, binning them per tet for the walk kernel, and
+// what a ray that met one hit.
+#include "spacemesh/tracer/scene.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/error.h"
+#include "spacemesh/util/parallel.h"
+
+namespace spacemesh {
+
+const char* object_shape_name(ObjectShape shape) {
+  switch (shape) {
+    case ObjectShape::kSphere:
+      return "sphere";
+    case ObjectShape::kBox:
+      return "box";
+    case ObjectShape::kCylinder:
+      return "cylinder";
+    case ObjectShape::kDisc:
+      return "disc";
+  }
+  return "sphere";
+}
+
+Vec3 object_normal(const SceneObject& o, const Vec3& p) {
+  switch (o.shape) {
+    case ObjectShape::kSphere:
+      return normalized(sub(p, o.center));
+    case ObjectShape::kBox: {
+      // The face the point is on: the axis where it is furthest out relative to the half size.
+      const Vec3 q = sub(p, o.center);
+      int best = 0;
+      double best_ratio = -1;
+      for (int a = 0; a < 3; ++a) {
+        const double ratio = std::abs(dot(o.axes[a], q)) / o.half_size[a];
+        if (ratio > best_ratio) {
+          best_ratio = ratio;
+          best = a;
+        }
+      }
+      return scale(o.axes[best], dot(o.axes[best], q) >= 0 ? 1.0 : -1.0);
+    }
+    case ObjectShape::kCylinder: {
+      const Vec3 axis_full = sub(o.to, o.from);
+      const double length = norm(axis_full);
+      const Vec3 axis = scale(axis_full, 1.0 / length);
+      const Vec3 q = sub(p, o.from);
+      const double s = dot(q, axis);
+      const Vec3 radial = sub(q, scale(axis, s));
+      const double rho = norm(radial);
+      // The nearest of the three surfaces: the side, or either flat end.
+      const double to_side = std::abs(rho - o.radius);
+      const double to_start = std::abs(s), to_end = std::abs(length - s);
+      if (to_side <= to_start && to_side <= to_end && rho > 0) return scale(radial, 1.0 / rho);
+      return to_start < to_end ? scale(axis, -1.0) : axis;
+    }
+    case ObjectShape::kDisc:
+      return normalized(o.normal);
+  }
+  return {0, 0, 0};
+}
+
+namespace {
+
+struct Box3 {
+  Vec3 lo{}, hi{};
+  bool overlaps(const Box3& b) const {
+    for (int c = 0; c < 3; ++c)
+      if (lo[c] > b.hi[c] || b.lo[c] > hi[c]) return false;
+    return true;
+  }
+};
+
+// The chart box of an object, tight for each shape (a pole's box is thin, not its sphere's).
+Box3 object_box(const SceneObject& o) {
+  Box3 b;
+  auto disc_extent = [](const Vec3& n, double r, int c) {
+    return r * std::sqrt(std::max(0.0, 1.0 - n[c] * n[c]));
+  };
+  switch (o.shape) {
+    case ObjectShape::kSphere:
+      for (int c = 0; c < 3; ++c) {
+        b.lo[c] = o.center[c] - o.radius;
+        b.hi[c] = o.center[c] + o.radius;
+      }
+      break;
+    case ObjectShape::kBox:
+      for (int c = 0; c < 3; ++c) {
+        double e = 0;
+        for (int a = 0; a < 3; ++a) e += std::abs(o.axes[a][c]) * o.half_size[a];
+        b.lo[c] = o.center[c] - e;
+        b.hi[c] = o.center[c] + e;
+      }
+      break;
+    case ObjectShape::kCylinder: {
+      const Vec3 axis = normalized(sub(o.to, o.from));
+      for (int c = 0; c < 3; ++c) {
+        const double e = disc_extent(axis, o.radius, c);
+        b.lo[c] = std::min(o.from[c], o.to[c]) - e;
+        b.hi[c] = std::max(o.from[c], o.to[c]) + e;
+      }
+      break;
+    }
+    case ObjectShape::kDisc: {
+      const Vec3 n = normalized(o.normal);
+      for (int c = 0; c < 3; ++c) {
+        const double e = disc_extent(n, o.radius, c);
+        b.lo[c] = o.center[c] - e;
+        b.hi[c] = o.center[c] + e;
+      }
+      break;
+    }
+  }
+  return b;
+}
+
+// The point of triangle (a, b, c) closest to p (Ericson, Real-Time Collision Detection, 5.1.5).
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = sub(p, b);
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return add(a, scale(ab, d1 / (d1 - d3)));
+  const Vec3 cp = sub(p, c);
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return add(a, scale(ac, d2 / (d2 - d6)));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return add(b, scale(sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6))));
+  const double denom = 1.0 / (va + vb + vc);
+  return add(a, add(scale(ab, vb * denom), scale(ac, vc * denom)));
+}
+
+// The chart distance from p to the solid tet with vertices x[0..3] (0 inside).
+double distance_to_tet(const Vec3& p, const std::array<Vec3, 4>& x) {
+  Eigen::Matrix3d m;
+  for (int k = 0; k < 3; ++k)
+    for (int c = 0; c < 3; ++c) m(c, k) = x[k + 1][c] - x[0][c];
+  const Eigen::Vector3d l =
+      m.fullPivLu().solve(Eigen::Vector3d(p[0] - x[0][0], p[1] - x[0][1], p[2] - x[0][2]));
+  if (l.minCoeff() >= 0 && l.sum() <= 1) return 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (int f = 0; f < 4; ++f) {
+    const Vec3& a = x[(f + 1) % 4];
+    const Vec3& b = x[(f + 2) % 4];
+    const Vec3& c = x[(f + 3) % 4];
+    best = std::min(best, norm(sub(p, closest_on_triangle(p, a, b, c))));
+  }
+  return best;
+}
+
+}  // namespace
+
+BoundingSphere object_bounds(const SceneObject& o) {
+  switch (o.shape) {
+    case ObjectShape::kSphere:
+      return {o.center, o.radius};
+    case ObjectShape::kBox:
+      return {o.center, norm(o.half_size)};
+    case ObjectShape::kCylinder: {
+      const double half = 0.5 * norm(sub(o.to, o.from));
+      return {scale(add(o.from, o.to), 0.5), std::sqrt(half * half + o.radius * o.radius)};
+    }
+    case ObjectShape::kDisc:
+      return {o.center, o.radius};
+  }
+  return {};
+}
+
+ObjectIndex index_objects(const PackedMesh& mesh, std::vector<SceneObject> objects) {
+  ObjectIndex index;
+  const size_t tet_count = mesh.tets.size();
+  index.objects = std::move(objects);
+  index.tet_start.assign(tet_count + 1, 0);
+  if (index.objects.empty()) return index;
+  index.tet_chart.resize(tet_count);
+  parallel_for(tet_count, [&](size_t t) {
+    for (int v = 0; v < 4; ++v)
+      for (int c = 0; c < 3; ++c) index.tet_chart[t][3 * v + c] = mesh.chart[mesh.tets[t][v]][c];
+  });
+
+  // A uniform grid over the objects' boxes, so each tet looks only at the objects near it.
+  const size_t n = index.objects.size();
+  std::vector<Box3> boxes(n);
+  std::vector<BoundingSphere> spheres(n);
+  Box3 all{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+  for (size_t k = 0; k < n; ++k) {
+    boxes[k] = object_box(index.objects[k]);
+    spheres[k] = object_bounds(index.objects[k]);
+    for (int c = 0; c < 3; ++c) {
+      all.lo[c] = std::min(all.lo[c], boxes[k].lo[c]);
+      all.hi[c] = std::max(all.hi[c], boxes[k].hi[c]);
+    }
+  }
+  const int cells = std::clamp(static_cast<int>(std::ceil(2 * std::cbrt(double(n)))), 1, 64);
+  Vec3 cell_size{};
+  for (int c = 0; c < 3; ++c) cell_size[c] = std::max(all.hi[c] - all.lo[c], 1e-300) / cells;
+  auto cell_of = [&](double x, int c) {
+    return std::clamp(static_cast<int>(std::floor((x - all.lo[c]) / cell_size[c])), 0, cells - 1);
+  };
+  std::vector<std::vector<int32_t>> grid(static_cast<size_t>(cells) * cells * cells);
+  auto cell_index = [cells](int i, int j, int k) {
+    return (static_cast<size_t>(k) * cells + j) * cells + i;
+  };
+  for (size_t k = 0; k < n; ++k) {
+    int lo[3], hi[3];
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = cell_of(boxes[k].lo[c], c);
+      hi[c] = cell_of(boxes[k].hi[c], c);
+    }
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int x = lo[0]; x <= hi[0]; ++x)
+          grid[cell_index(x, y, z)].push_back(static_cast<int32_t>(k));
+  }
+
+  // Per tet: the grid's candidates whose box overlaps the tet's, then those whose bounding
+  // sphere reaches the tet itself (exact for a sphere).
+  std::vector<std::vector<int32_t>> per_tet(tet_count);
+  parallel_for(tet_count, [&](size_t t) {
+    std::array<Vec3, 4> x;
+    Box3 box{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+    for (int v = 0; v < 4; ++v) {
+      x[v] = mesh.chart[mesh.tets[t][v]];
+      for (int c = 0; c < 3; ++c) {
+        box.lo[c] = std::min(box.lo[c], x[v][c]);
+        box.hi[c] = std::max(box.hi[c], x[v][c]);
+      }
+    }
+    if (!box.overlaps(all)) return;
+    int lo[3], hi[3];
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = cell_of(box.lo[c], c);
+      hi[c] = cell_of(box.hi[c], c);
+    }
+    std::vector<int32_t>& out = per_tet[t];
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int xx = lo[0]; xx <= hi[0]; ++xx)
+          for (int32_t k : grid[cell_index(xx, y, z)])
+            if (boxes[k].overlaps(box)) out.push_back(k);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    out.erase(std::remove_if(out.begin(), out.end(),
+                             [&](int32_t k) {
+                               return distance_to_tet(spheres[k].center, x) > spheres[k].radius;
+                             }),
+              out.end());
+  });
+  for (size_t t = 0; t < tet_count; ++t)
+    index.tet_start[t + 1] = index.tet_start[t] + static_cast<int32_t>(per_tet[t].size());
+  index.tet_objects.reserve(static_cast<size_t>(index.tet_start.back()));
+  for (const auto& ids : per_tet)
+    index.tet_objects.insert(index.tet_objects.end(), ids.begin(), ids.end());
+  return index;
+}
+
+ObjectHit object_hit(const PackedMesh& mesh, const ObjectIndex& index, const RayHit& hit) {
+  if (hit.status != RayStatus::kObject || hit.object < 0 ||
+      static_cast<size_t>(hit.object) >= index.objects.size() || hit.base < 0 ||
+      static_cast<size_t>(hit.base / kBasesPerTet) >= mesh.tets.size())
+    throw Error("object_hit: the hit is not on an object of this scene");
+  ObjectHit out;
+  out.object = hit.object;
+  out.chart = chart_point(mesh, hit.base, hit.position);
+  out.embedding = embedding_point(mesh, hit.base, hit.position);
+  Vec3 n = object_normal(index.objects[static_cast<size_t>(hit.object)], out.chart);
+  // The tet's affine maps: chart = x0 + C l and R^4 = X0 + E l, so R^4 vectors are M = E C^-1
+  // times chart vectors, and the metric on chart vectors is G = M^T M.
+  const Tet& tet = mesh.tets[static_cast<size_t>(hit.base / kBasesPerTet)];
+  Eigen::Matrix3d chart_edges;
+  Eigen::Matrix<double, 4, 3> embedding_edges;
+  for (int k = 0; k < 3; ++k) {
+    for (int c = 0; c < 3; ++c)
+      chart_edges(c, k) = mesh.chart[tet[k + 1]][c] - mesh.chart[tet[0]][c];
+    for (int c = 0; c < 4; ++c)
+      embedding_edges(c, k) = mesh.embedding[tet[k + 1]][c] - mesh.embedding[tet[0]][c];
+  }
+  const Eigen::Matrix<double, 4, 3> m = embedding_edges * chart_edges.inverse();
+  const Eigen::Matrix3d g_inverse = (m.transpose() * m).inverse();
+  const TangentDirection arrival = tangent_direction(mesh, hit.base, hit.direction);
+  if (dot(n, arrival.chart) > 0) n = scale(n, -1.0);  // the side the ray came from
+  out.normal = n;
+  const Eigen::Vector3d gradient(n[0], n[1], n[2]);
+  const double length = std::sqrt(gradient.dot(g_inverse * gradient));
+  if (length > 0 && std::isfinite(length)) {
+    // The metric normal: the chart vector G^-1 n of unit metric length, orthogonal in G to every
+    // chart vector tangent to the surface (those with n . v = 0).
+    const Eigen::Vector4d r4 = m * (g_inverse * gradient) / length;
+    for (int c = 0; c < 4; ++c) out.normal_embedding[c] = r4[c];
+    // arrival.chart has unit metric length, so <v, N>_G = v . n / |n|_{G^-1}.
+    const bool arrived = arrival.chart[0] != 0 || arrival.chart[1] != 0 || arrival.chart[2] != 0;
+    out.cosine = arrived ? std::clamp(-dot(arrival.chart, n) / length, 0.0, 1.0) : 1.0;
+  }
+  return out;
+}
+
+}  // namespace spacemesh
