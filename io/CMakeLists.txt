@@ -1,6 +1,5 @@
 # io: every file format: VTK XML readers/writers, OpenMesh surface import, PNG/JPEG and OpenEXR
-# images, the .bases file, atomic output files, scene files (whose model, scene.h, is the
-# tracer's: io links it).
+# images, the .bases file, atomic output files, scene files.
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # Images are read with libpng's and libjpeg's own error reporting (VTK's PNG reader crashes on a
 # truncated file); VTK still encodes the images written.
@@ -10,7 +9,7 @@ add_library(spacemesh_io ${IO_SOURCES})
 add_library(spacemesh::io ALIAS spacemesh_io)
 target_include_directories(spacemesh_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(spacemesh_io
-  PUBLIC spacemesh::meshing spacemesh::tracer
+  PUBLIC spacemesh::meshing
   PRIVATE spacemesh_warnings spacemesh_openmesh ${VTK_LIBRARIES} nlohmann_json::nlohmann_json
           tomlplusplus::tomlplusplus
           OpenEXR::OpenEXR PNG::PNG JPEG::JPEG)

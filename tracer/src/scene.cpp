@@ -13,20 +13,6 @@
 
 namespace spacemesh {
 
-const char* object_shape_name(ObjectShape shape) {
-  switch (shape) {
-    case ObjectShape::kSphere:
-      return "sphere";
-    case ObjectShape::kBox:
-      return "box";
-    case ObjectShape::kCylinder:
-      return "cylinder";
-    case ObjectShape::kDisc:
-      return "disc";
-  }
-  return "sphere";
-}
-
 Vec3 object_normal(const SceneObject& o, const Vec3& p) {
   switch (o.shape) {
     case ObjectShape::kSphere:

@@ -67,9 +67,16 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   SpacetraceApps apps;
   RenderCommand& render = commands.render;
   apps.render = app.add_subcommand("render", "Render a pinhole image from inside the mesh");
-  apps.render->add_option("MESH", render.mesh, "space-mesh: .bases or .vtu")->required();
-  apps.render->add_option("--eye", render.eye, "camera position X,Y,Z (chart)")->required();
-  apps.render->add_option("--look", render.look, "view direction DX,DY,DZ (chart)")->required();
+  // MESH, --eye and --look may come from --scene instead; render_options says when none does.
+  apps.render->add_option("MESH", render.mesh,
+                          "space-mesh: .bases or .vtu (REQUIRED unless --scene names a space)");
+  apps.render->add_option("--eye", render.eye,
+                          "camera position X,Y,Z (chart; REQUIRED unless given by --scene)");
+  apps.render->add_option("--look", render.look,
+                          "view direction DX,DY,DZ (chart; REQUIRED unless given by --scene)");
+  apps.render->add_option("--scene", render.scene,
+                          "scene file (TOML, docs/scenes.md): space, camera, sky and objects; "
+                          "the command line overrides it");
   apps.render->add_option("--up", render.up, "up direction UX,UY,UZ (chart)")
       ->capture_default_str();
   apps.render->add_option("--fov", render.fov_degrees, "horizontal field of view, degrees")
@@ -92,7 +99,10 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
 
   RayCommand& ray = commands.ray;
   apps.ray = app.add_subcommand("ray", "Trace single rays and report where they end");
-  apps.ray->add_option("MESH", ray.mesh, "space-mesh: .bases or .vtu")->required();
+  apps.ray->add_option("MESH", ray.mesh,
+                       "space-mesh: .bases or .vtu (REQUIRED unless --scene names a space)");
+  apps.ray->add_option("--scene", ray.scene,
+                       "scene file (docs/scenes.md): rays end on its objects ('object' status)");
   // One ray (--from and --dir, both required) or a file of them (--rays): CLI11 cannot mark an
   // option required-unless-another, so the pairing is declared and said in the help.
   CLI::Option* from =
@@ -163,7 +173,13 @@ int SpacetraceCli::run(std::ostream& out, std::ostream& log) {
   if (apps.bench.bench->parsed()) return bench::run_bench_command(commands.bench, out, log);
   if (apps.fly->parsed()) return run_fly(commands.fly, out, log);
   if (apps.animate->parsed()) return run_animate(commands.animate, log);
-  if (apps.render->parsed()) run_render(render_options(commands.render), log);
+  if (apps.render->parsed()) {
+    // Which options the command line gave, so that a --scene file fills in only the others.
+    RenderCommand render = commands.render;
+    for (const CLI::Option* option : apps.render->get_options())
+      if (option->count() > 0) render.given.insert(option->get_name());
+    run_render(render_options(render), log);
+  }
   if (apps.ray->parsed()) run_ray(commands.ray, out, log);
   if (apps.path->parsed()) run_path(commands.path, log);
   return kExitOk;

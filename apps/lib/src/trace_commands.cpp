@@ -14,6 +14,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "scene_support.h"
 #include "spacemesh/app/options.h"
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/bases_file.h"
@@ -21,6 +22,7 @@
 #include "spacemesh/io/path_io.h"
 #include "spacemesh/tracer/backends.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/object_shading.h"
 #include "spacemesh/tracer/render.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/util/error.h"
@@ -68,7 +70,8 @@ nlohmann::ordered_json boundary_label(const PackedMesh& mesh, int32_t id) {
   return id;
 }
 
-nlohmann::ordered_json ray_json(const PackedMesh& mesh, const RayHit& hit) {
+nlohmann::ordered_json ray_json(const PackedMesh& mesh, const RayHit& hit,
+                                const ObjectIndex* objects = nullptr) {
   nlohmann::ordered_json j;
   j["status"] = ray_status_name(hit.status);
   if (hit.status == RayStatus::kOutside || hit.base < 0) {
@@ -82,6 +85,8 @@ nlohmann::ordered_json ray_json(const PackedMesh& mesh, const RayHit& hit) {
         {"boundary", hit.status == RayStatus::kBoundary ? boundary_label(mesh, hit.boundary_id)
                                                         : nlohmann::ordered_json(nullptr)},
         {"tet", hit.base / kBasesPerTet}};
+    if (hit.status == RayStatus::kObject && objects)
+      add_object_hit_json(mesh, *objects, hit, j["hit"]);
   }
   const TangentDirection exit = exit_direction(mesh, hit);
   const Vec4& d = exit.embedding;
@@ -110,6 +115,7 @@ std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
   const Vec3 c = chart_point(mesh, hit.base, hit.position);
   const Vec4 e = embedding_point(mesh, hit.base, hit.position);
   if (hit.status == RayStatus::kBoundary) s << " " << boundary_label(mesh, hit.boundary_id).dump();
+  if (hit.status == RayStatus::kObject) s << " (object " << hit.object << ")";
   s << " at chart (" << c[0] << ", " << c[1] << ", " << c[2] << "), R^4 (" << e[0] << ", " << e[1]
     << ", " << e[2] << ", " << e[3] << "), tet " << hit.base / kBasesPerTet << "; length "
     << hit.length << ", " << hit.crossings << " crossings";
@@ -177,7 +183,18 @@ void LoadReporter::finish() {
   log_ << ")\n" << std::defaultfloat << std::flush;
 }
 
-RenderOptions render_options(const RenderCommand& command) {
+RenderOptions render_options(const RenderCommand& command_line) {
+  RenderCommand command = command_line;
+  std::optional<Scene> scene;
+  if (!command.scene.empty()) {
+    scene = load_scene(command.scene);
+    apply_scene(*scene, command);
+  }
+  if (command.eye.empty() || command.look.empty())
+    throw Error(std::string("render needs ") +
+                    (command.eye.empty() ? "--eye X,Y,Z" : "--look DX,DY,DZ") +
+                    " (or the camera of a --scene file)",
+                ErrorKind::kUsage);
   if (command.output.empty()) throw Error("render needs -o out.png", ErrorKind::kUsage);
   if (!command.hits.empty()) {
     if (std::filesystem::path(command.hits).extension() != ".exr")
@@ -203,7 +220,10 @@ RenderOptions render_options(const RenderCommand& command) {
   options.memory_limit = command.max_memory.empty()
                              ? default_memory_limit()
                              : parse_memory_size(command.max_memory, "--max-memory");
-  options.mesh = command.mesh;
+  const SpaceSource space = scene_space(command.mesh, scene ? &*scene : nullptr, "render");
+  options.mesh = space.mesh;
+  options.space_spec = space.spec;
+  if (scene) options.objects = scene->objects;
   options.output = command.output;
   options.hits = command.hits;
   options.device = device_of(command.device);
@@ -240,8 +260,9 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   // Read before the mesh is loaded and the frame traced, so a bad texture fails fast.
   if (shade.kind == ShadeKind::kTexture) shade.texture = read_image(options.shade.texture_path);
 
-  const PackedMesh mesh = load_checked_mesh(options.mesh, options.check, log);
-  const Models models = choose_models(mesh, options.mesh, {options.geodesics, options.launch}, log);
+  const SpaceSource space{options.mesh, options.space_spec};
+  const PackedMesh mesh = load_space(space, options.check, log);
+  const Models models = choose_models(mesh, space.name(), {options.geodesics, options.launch}, log);
   CameraSpec camera_spec = options.camera;
   camera_spec.launch = models.launch;
   const PointLocator locator(mesh);
@@ -256,6 +277,7 @@ void run_render(const RenderOptions& options, std::ostream& log) {
       mesh, options.device, options.precision,
       [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
       models.geodesics);
+  const auto objects = attach_objects(mesh, options.objects, *walker, log);
   log << "spacetrace: rendering " << width << "x" << height << " on " << walker->description()
       << ", " << launch_model_name(camera.launch())
       << " launch (geodesics of a spatial slice, not light in spacetime)\n";
@@ -268,7 +290,9 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   const RayStatusCounts counts(hits);
   double crossings = 0;
   for (const RayHit& h : hits) crossings += h.crossings;
-  write_image(shade_hits(mesh, hits, width, height, shade), image_output);
+  RgbImage image = shade_hits(mesh, hits, width, height, shade);
+  if (objects) shade_objects(mesh, *objects, hits, image);
+  write_image(image, image_output);
   std::vector<AtomicOutput*> outputs = {&image_output};
   if (hits_output) {
     write_exr(hit_layers(mesh, hits, width, height), *hits_output);
@@ -277,9 +301,11 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   commit_all(outputs);
   log << "spacetrace: wrote " << options.output << ": " << counts[RayStatus::kBoundary]
       << " boundary, " << counts[RayStatus::kMaxSteps] << " max_steps, "
-      << counts[RayStatus::kDegenerate] << " degenerate rays in " << std::setprecision(3) << seconds
-      << " s (" << hits.size() / std::max(seconds, 1e-9) << " rays/s, "
-      << crossings / std::max(seconds, 1e-9) << " crossings/s)\n";
+      << counts[RayStatus::kDegenerate] << " degenerate"
+      << (objects ? ", " + std::to_string(counts[RayStatus::kObject]) + " object" : std::string())
+      << " rays in " << std::setprecision(3) << seconds << " s ("
+      << hits.size() / std::max(seconds, 1e-9) << " rays/s, " << crossings / std::max(seconds, 1e-9)
+      << " crossings/s)\n";
 }
 
 void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
@@ -292,6 +318,9 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
   const std::optional<Precision> precision = precision_of(command.precision);
   const DeviceSpec device = device_of(command.device);
   const ModelRequest request = parse_models(command.geodesics, command.launch);
+  std::optional<Scene> scene;
+  if (!command.scene.empty()) scene = load_scene(command.scene);
+  const SpaceSource space = scene_space(command.mesh, scene ? &*scene : nullptr, "ray");
 
   // Parse all input before the (possibly slow) mesh load, so bad input fails fast.
   std::vector<std::pair<Vec3, Vec3>> requests;
@@ -323,8 +352,8 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
   }
 
-  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
-  const Models models = choose_models(mesh, command.mesh, request, log);
+  const PackedMesh mesh = load_space(space, !command.no_check, log);
+  const Models models = choose_models(mesh, space.name(), request, log);
   const PointLocator locator(mesh);
   std::vector<RayStart> starts;
   std::vector<int> start_of(requests.size(), -1);  // index into starts, or -1 for outside/zero
@@ -344,6 +373,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       mesh, device, precision,
       [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
       models.geodesics);
+  const auto objects = scene ? attach_objects(mesh, scene->objects, *walker, log) : nullptr;
   const std::vector<RayHit> hits = walker->walk(
       starts, command.max_steps, many ? progress_printer(log, "traced") : ProgressCallback{});
   for (size_t n = 0; n < requests.size(); ++n) {
@@ -358,7 +388,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       hit.base = -1;
     }
     if (command.json)
-      out << ray_json(mesh, hit).dump() << "\n";
+      out << ray_json(mesh, hit, objects.get()).dump() << "\n";
     else
       out << ray_text(mesh, hit) << "\n";
   }

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "spacemesh/tracer/scene.h"
+#include "spacemesh/util/scene.h"
 
 namespace spacemesh {
 

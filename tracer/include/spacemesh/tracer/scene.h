@@ -1,6 +1,6 @@
-// Things inside the space: objects given in chart coordinates, and the scene that places them
-// (space, camera, sky). io reads scene files into these structs; the tracer bins the objects per
-// tet and the walk kernel stops a ray at the first object surface it meets (docs/scenes.md).
+// Things inside the space: the objects of a scene (util/scene.h, which io reads from scene files)
+// binned per tet for the walk kernel, which stops a ray at the first object surface it meets, and
+// what such a ray hit (docs/scenes.md).
 //
 // An object given in chart coordinates is the region of the space that those chart points fill:
 // it is deformed by the space exactly as the space is (curved space has no rigid bodies), and
@@ -15,30 +15,12 @@
 #include <vector>
 
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/util/scene.h"
 #include "spacemesh/util/vec.h"
 
 namespace spacemesh {
 
 struct RayHit;
-
-enum class ObjectShape { kSphere, kBox, kCylinder, kDisc };
-const char* object_shape_name(ObjectShape shape);
-
-// One object, all in chart coordinates. Only the fields of its shape are read.
-struct SceneObject {
-  std::string name;
-  ObjectShape shape = ObjectShape::kSphere;
-  Vec3 color{0.8, 0.8, 0.8};  // linear RGB in [0, 1]
-  // sphere: center, radius. box: center, half_size, axes (the box's own x, y, z axes in the
-  // chart, orthonormal). cylinder: from, to (the centres of its two flat ends), radius.
-  // disc: center, normal (unit), radius.
-  Vec3 center{};
-  double radius = 0;
-  Vec3 half_size{};
-  std::array<Vec3, 3> axes{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-  Vec3 from{}, to{};
-  Vec3 normal{0, 0, 1};
-};
 
 // The outward unit chart normal of `object` at the chart point `p` on (or very near) its surface.
 // For a disc this is its own normal; a caller that wants the side facing a ray flips it.
@@ -50,19 +32,6 @@ struct BoundingSphere {
   double radius = 0;
 };
 BoundingSphere object_bounds(const SceneObject& object);
-
-// A scene file's contents (io/scene_file.h reads it). Paths are resolved against the scene
-// file's folder. Unset optionals are left to the command line or its defaults.
-struct Scene {
-  std::string source;      // the file it was read from, for messages
-  std::string space_mesh;  // [space] mesh: a .vtu or .bases file
-  std::string space_spec;  // [space] spec: a space spec (.toml) to generate the mesh from
-  std::optional<Vec3> eye, look, up;
-  std::optional<double> fov_degrees;
-  std::optional<int> width, height;
-  std::optional<std::string> shade;  // [sky] shade, as --shade takes it (texture path resolved)
-  std::vector<SceneObject> objects;
-};
 
 // The objects binned per tet for the walk: tet t's candidates are
 // tet_objects[tet_start[t] .. tet_start[t + 1]), every object whose bounding sphere reaches the

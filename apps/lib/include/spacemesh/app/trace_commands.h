@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/scene.h"
 
 namespace spacemesh::app {
 
@@ -66,6 +68,11 @@ struct RenderCommand {
   std::string geodesics;   // flat | smooth | smooth-unlifted; empty: smooth where the mesh can
   std::string launch;      // affine | smooth; empty: smooth where the mesh has Jacobians
   bool no_check = false;   // skip spacemesh's checks of the mesh on load
+  // A scene file (docs/scenes.md): its space, camera, size and shade apply where the command
+  // line does not give them (`given` holds the flags it gave, e.g. "--fov"; "MESH" for the
+  // mesh), and its objects are traced.
+  std::string scene;
+  std::set<std::string> given;
 };
 
 // What render does, in the libraries' types: the camera, the shade and the bounds, with the
@@ -85,7 +92,9 @@ struct RenderOptions {
   // nullopt: smooth where the mesh has vertex Jacobians, else affine. run_render sets
   // camera.launch from it once the mesh is loaded.
   std::optional<LaunchModel> launch;
-  bool check = true;  // refuse a mesh that spacemesh's checks reject
+  bool check = true;                 // refuse a mesh that spacemesh's checks reject
+  std::string space_spec;            // with an empty mesh: the scene's spec, generated on load
+  std::vector<SceneObject> objects;  // the scene's objects, if any
 };
 // The option text converted, naming the flag of any bad value; reads no file.
 RenderOptions render_options(const RenderCommand& command);
@@ -103,6 +112,7 @@ struct RayCommand {
   std::string precision;
   std::string geodesics, launch;  // as in RenderCommand
   bool no_check = false;
+  std::string scene;  // its objects are traced; its space is used when MESH is not given
 };
 void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log);
 

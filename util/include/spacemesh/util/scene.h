@@ -1,0 +1,62 @@
+// A scene: the space, the camera, the sky and the objects in it, as plain structs that one layer
+// makes and another uses (io reads scene files into them, the tracer walks rays among the
+// objects, the app applies the camera). All positions are chart coordinates (docs/scenes.md).
+//
+// An object given in chart coordinates is the region of the space that those chart points fill:
+// it is deformed by the space exactly as the space is (curved space has no rigid bodies).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spacemesh/util/vec.h"
+
+namespace spacemesh {
+
+enum class ObjectShape { kSphere, kBox, kCylinder, kDisc };
+inline const char* object_shape_name(ObjectShape shape) {
+  switch (shape) {
+    case ObjectShape::kSphere:
+      return "sphere";
+    case ObjectShape::kBox:
+      return "box";
+    case ObjectShape::kCylinder:
+      return "cylinder";
+    case ObjectShape::kDisc:
+      return "disc";
+  }
+  return "sphere";
+}
+
+// One object, all in chart coordinates. Only the fields of its shape are read.
+struct SceneObject {
+  std::string name;
+  ObjectShape shape = ObjectShape::kSphere;
+  Vec3 color{0.8, 0.8, 0.8};  // linear RGB in [0, 1]
+  // sphere: center, radius. box: center, half_size, axes (the box's own x, y, z axes in the
+  // chart, orthonormal). cylinder: from, to (the centres of its two flat ends), radius.
+  // disc: center, normal (unit), radius.
+  Vec3 center{};
+  double radius = 0;
+  Vec3 half_size{};
+  std::array<Vec3, 3> axes{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  Vec3 from{}, to{};
+  Vec3 normal{0, 0, 1};
+};
+
+// A scene file's contents (io/scene_file.h reads it). Paths are resolved against the scene
+// file's folder. Unset optionals are left to the command line or its defaults.
+struct Scene {
+  std::string source;      // the file it was read from, for messages
+  std::string space_mesh;  // [space] mesh: a .vtu or .bases file
+  std::string space_spec;  // [space] spec: a space spec (.toml) to generate the mesh from
+  std::optional<Vec3> eye, look, up;
+  std::optional<double> fov_degrees;
+  std::optional<int> width, height;
+  std::optional<std::string> shade;  // [sky] shade, as --shade takes it (texture path resolved)
+  std::vector<SceneObject> objects;
+};
+
+}  // namespace spacemesh
