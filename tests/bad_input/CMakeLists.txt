@@ -453,3 +453,44 @@ add_executable(bad_input_tests camera_on_features_test.cpp)
 target_link_libraries(bad_input_tests PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
                       spacemesh_warnings GTest::gtest_main)
 gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS bad_input)
+
+# --- Scene files (--scene, docs/scenes.md): every row names the file, the object and the key,
+# exits 1 and writes nothing. The scene is read before the mesh, so MESH is never opened.
+set(scene_rows
+    "unknown_key|objects\\[0\\] 'ball': key 'colour': unknown key \\(allowed for a sphere: center, color, name, radius, shape\\)"
+    "unknown_shape|objects\\[0\\] 'ring': key 'shape': unknown shape 'torus'"
+    "negative_radius|objects\\[0\\] 'ball': key 'radius': must be > 0, got -0.2"
+    "degenerate_box|objects\\[0\\] 'flat_crate': key 'max': must exceed min in every coordinate \\(a degenerate box\\)"
+    "negative_size_box|objects\\[0\\] 'crate': key 'size': every edge length must be > 0"
+    "duplicate_name|objects\\[1\\] 'ball': key 'name': another object is already called 'ball'"
+    "unknown_table|key 'lights': unknown key"
+    "bad_color|objects\\[0\\] 'ball': key 'color': every channel must be in \\[0, 1\\], got 2"
+    "bad_shade|sky: key 'shade': must be checker, position"
+    "zero_look|camera: key 'look': must not be the zero vector"
+    "zero_length_pole|objects\\[0\\] 'pole': key 'to': must differ from 'from'"
+    "zero_normal_disc|objects\\[0\\] 'disc': key 'normal': must not be the zero vector"
+    "missing_center|objects\\[0\\] 'ball': key 'center': missing")
+foreach(row ${scene_rows})
+  string(FIND "${row}" "|" bar)
+  string(SUBSTRING "${row}" 0 ${bar} name)
+  math(EXPR rest "${bar} + 1")
+  string(SUBSTRING "${row}" ${rest} -1 message)
+  bad_input_test(scene_${name} 1 CMD ${ST} render ${D}/one_tet.vtu --scene ${D}/scene_${name}.toml
+                 --eye 0.1,0.1,0.1 --look 1,0,0 --size 8x8 -o ${W}/scene_${name}.png
+                 OUTPUT "scene_${name}.toml: ${message}" KEEP ${W}/scene_${name}.png)
+  # ray reads the objects and the space, not the camera or the sky.
+  if(NOT name STREQUAL "bad_shade")
+    bad_input_test(scene_ray_${name} 1 CMD ${ST} ray ${D}/one_tet.vtu --scene ${D}/scene_${name}.toml
+                   --from 0.1,0.1,0.1 --dir 1,0,0 OUTPUT "scene_${name}.toml: ${message}")
+  endif()
+endforeach()
+bad_input_test(scene_syntax_error 1 CMD ${ST} ${RENDER} ${D}/one_tet.vtu
+               --scene ${D}/scene_syntax_error.toml -o ${W}/scene_syntax.png
+               OUTPUT "scene_syntax_error.toml:3:[0-9]+: " KEEP ${W}/scene_syntax.png)
+bad_input_test(scene_missing_file 1 CMD ${ST} ${RENDER} ${D}/one_tet.vtu
+               --scene ${D}/no_such_scene.toml -o ${W}/scene_nf.png OUTPUT "no_such_scene.toml: no such scene file"
+               KEEP ${W}/scene_nf.png)
+# A scene without a space, and no MESH: a usage error (exit 2).
+bad_input_test(scene_no_space 2 CMD ${ST} render --scene ${D}/scene_no_space.toml --size 8x8
+               -o ${W}/scene_no_space.png OUTPUT "render needs MESH, or --scene FILE whose \\[space\\]"
+               KEEP ${W}/scene_no_space.png)

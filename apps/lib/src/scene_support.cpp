@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "spacemesh/app/options.h"
 #include "spacemesh/app/trace_commands.h"
 #include "spacemesh/io/scene_file.h"
 #include "spacemesh/io/surface_io.h"
@@ -33,7 +34,15 @@ void apply_scene(const Scene& scene, RenderCommand& command) {
   if (scene.fov_degrees && unset("--fov")) command.fov_degrees = *scene.fov_degrees;
   if (scene.width && scene.height && unset("--size"))
     command.size = std::to_string(*scene.width) + "x" + std::to_string(*scene.height);
-  if (scene.shade && unset("--shade")) command.shade = *scene.shade;
+  if (scene.shade && unset("--shade")) {
+    // A bad shade in the file is bad input (exit 1) named by file and key, not a usage error.
+    try {
+      parse_shade(*scene.shade, scene.source + ": sky: key 'shade':");
+    } catch (const Error& e) {
+      throw Error(e.what(), ErrorKind::kInvalidInput);
+    }
+    command.shade = *scene.shade;
+  }
 }
 
 SpaceSource scene_space(const std::string& mesh_path, const Scene* scene, const char* command) {

@@ -101,7 +101,8 @@ nlohmann::ordered_json ray_json(const PackedMesh& mesh, const RayHit& hit,
   return j;
 }
 
-std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
+std::string ray_text(const PackedMesh& mesh, const RayHit& hit,
+                     const ObjectIndex* objects = nullptr) {
   std::ostringstream s;
   s << std::setprecision(10) << ray_status_name(hit.status);
   if (hit.status == RayStatus::kOutside) {
@@ -115,7 +116,8 @@ std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
   const Vec3 c = chart_point(mesh, hit.base, hit.position);
   const Vec4 e = embedding_point(mesh, hit.base, hit.position);
   if (hit.status == RayStatus::kBoundary) s << " " << boundary_label(mesh, hit.boundary_id).dump();
-  if (hit.status == RayStatus::kObject) s << " (object " << hit.object << ")";
+  if (hit.status == RayStatus::kObject && objects)
+    s << " '" << objects->objects[static_cast<size_t>(hit.object)].name << "'";
   s << " at chart (" << c[0] << ", " << c[1] << ", " << c[2] << "), R^4 (" << e[0] << ", " << e[1]
     << ", " << e[2] << ", " << e[3] << "), tet " << hit.base / kBasesPerTet << "; length "
     << hit.length << ", " << hit.crossings << " crossings";
@@ -390,7 +392,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
     if (command.json)
       out << ray_json(mesh, hit, objects.get()).dump() << "\n";
     else
-      out << ray_text(mesh, hit) << "\n";
+      out << ray_text(mesh, hit, objects.get()) << "\n";
   }
 }
 
