@@ -1,0 +1,152 @@
+// spacetrace render and ray with --scene: the object status and hit in the ray JSON, the
+// camera, size and space taken from the scene file, and the command line overriding each.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "spacemesh/io/image_io.h"
+#include "spacemesh/io/vtu_io.h"
+#include "spacemesh/meshing/spaces.h"
+
+namespace spacemesh::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code;
+  std::string out;
+};
+
+CommandResult spacetrace(const std::string& arguments) {
+  const std::string command = std::string("'") + SPACETRACE + "' " + arguments + " 2>/dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  CommandResult run{-1, ""};
+  if (!pipe) return run;
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+class SpacetraceScene : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ =
+        new fs::path(fs::temp_directory_path() / ("spacetrace_scene_" + std::to_string(getpid())));
+    fs::create_directories(*dir_);
+    SpaceSpec spec;
+    spec.space = "flat";
+    spec.resolution.max_volume = 0.01;
+    GenerateOptions options;
+    options.quiet = true;
+    write_vtu(generate_space(spec, options).mesh, (*dir_ / "box.vtu").string());
+    // A red ball ahead of the eye, and the camera looking at it from x = -0.8.
+    std::ofstream(*dir_ / "ball.toml") << R"([space]
+mesh = "box.vtu"
+
+[camera]
+eye = [-0.8, 0.0, 0.0]
+look = [1.0, 0.0, 0.0]
+fov = 60
+size = [16, 12]
+
+[sky]
+shade = "boundary"
+
+[[objects]]
+name = "ball"
+shape = "sphere"
+center = [0.5, 0.0, 0.0]
+radius = 0.2
+color = [1.0, 0.0, 0.0]
+)";
+    // The same objects in a scene whose space is a spec file, generated on load.
+    std::ofstream(*dir_ / "flat.toml") << "space = \"flat\"\n[resolution]\nmax_volume = 0.05\n";
+    std::ofstream(*dir_ / "from_spec.toml") << R"([space]
+spec = "flat.toml"
+
+[[objects]]
+name = "ball"
+shape = "sphere"
+center = [0.5, 0.0, 0.0]
+radius = 0.2
+)";
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+  }
+  static std::string file(const std::string& name) { return "'" + (*dir_ / name).string() + "'"; }
+  static inline fs::path* dir_ = nullptr;
+};
+
+TEST_F(SpacetraceScene, RayReportsTheObjectItsHitPointAndNormal) {
+  const CommandResult run = spacetrace("ray " + file("box.vtu") + " --scene " + file("ball.toml") +
+                                       " --from -0.5,0.05,0 --dir 1,0,0 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["status"], "object");
+  EXPECT_EQ(j["hit"]["object"], "ball");
+  EXPECT_TRUE(j["hit"]["boundary"].is_null());
+  // The line y = 0.05 meets the ball at x = 0.5 - sqrt(0.04 - 0.0025).
+  const double x = 0.5 - std::sqrt(0.04 - 0.0025);
+  EXPECT_NEAR(j["hit"]["chart"][0].get<double>(), x, 1e-9);
+  EXPECT_NEAR(j["hit"]["chart"][1].get<double>(), 0.05, 1e-9);
+  EXPECT_NEAR(j["hit"]["embedding"][3].get<double>(), 0, 1e-12);
+  EXPECT_NEAR(j["hit"]["normal"][0].get<double>(), (x - 0.5) / 0.2, 1e-9);
+  EXPECT_NEAR(j["hit"]["normal"][1].get<double>(), 0.05 / 0.2, 1e-9);
+  EXPECT_NEAR(j["length"].get<double>(), x + 0.5, 1e-9);
+  // Without the scene the same ray reaches the boundary.
+  const CommandResult plain =
+      spacetrace("ray " + file("box.vtu") + " --from -0.5,0.05,0 --dir 1,0,0 --json");
+  EXPECT_EQ(nlohmann::json::parse(plain.out)["status"], "boundary");
+}
+
+TEST_F(SpacetraceScene, RayTakesTheScenesSpaceWhenNoMeshIsGiven) {
+  for (const char* scene : {"ball.toml", "from_spec.toml"}) {
+    const CommandResult run =
+        spacetrace("ray --scene " + file(scene) + " --from -0.5,0,0 --dir 1,0,0 --json");
+    ASSERT_EQ(run.exit_code, 0) << scene;
+    const auto j = nlohmann::json::parse(run.out);
+    EXPECT_EQ(j["status"], "object") << scene;
+    EXPECT_NEAR(j["hit"]["chart"][0].get<double>(), 0.3, 1e-9) << scene;
+  }
+}
+
+TEST_F(SpacetraceScene, RenderTakesTheCameraFromTheSceneAndTheCommandLineOverridesIt) {
+  const fs::path out = *dir_ / "ball.png";
+  ASSERT_EQ(
+      spacetrace("render --scene " + file("ball.toml") + " -o '" + out.string() + "'").exit_code,
+      0);
+  RgbImage image = read_image(out.string());
+  ASSERT_EQ(image.width, 16);
+  ASSERT_EQ(image.height, 12);
+  // The centre looks straight at the red ball (full headlight), a corner at the boundary.
+  EXPECT_GT(image.at(8, 6)[0], 240);
+  EXPECT_EQ(image.at(8, 6)[1], 0);
+  EXPECT_LT(image.at(0, 0)[0], 240);
+  // --size and --look override the file; MESH overrides its space (the same box here).
+  ASSERT_EQ(spacetrace("render " + file("box.vtu") + " --scene " + file("ball.toml") +
+                       " --size 8x6 --look -1,0,0 -o '" + out.string() + "'")
+                .exit_code,
+            0);
+  image = read_image(out.string());
+  ASSERT_EQ(image.width, 8);
+  EXPECT_NE(image.at(4, 3)[1], 0);  // looking away from the ball: the boundary's colour
+  // A scene without a camera needs --eye and --look (usage error).
+  EXPECT_EQ(spacetrace("render --scene " + file("from_spec.toml") + " -o '" + out.string() + "'")
+                .exit_code,
+            2);
+}
+
+}  // namespace
+}  // namespace spacemesh::test
