@@ -1,0 +1,102 @@
+// Scene files: what parses, with every path resolved against the file's folder; the errors are
+// rows of tests/bad_input (they name the file, the object and the key).
+#include "spacemesh/io/scene_file.h"
+
+#include <gtest/gtest.h>
+
+#include "spacemesh/util/error.h"
+
+namespace spacemesh {
+namespace {
+
+TEST(SceneFile, ReadsTheSpaceCameraSkyAndEveryShape) {
+  const Scene scene = parse_scene_text(R"([space]
+mesh = "meshes/box.vtu"
+[camera]
+eye = [0.0, -0.9, 0]
+look = [0, 1, 0]
+fov = 70
+size = [32, 24]
+[sky]
+shade = "texture:sky.png"
+[[objects]]
+name = "ball"
+shape = "sphere"
+center = [0.5, 0.0, 0.0]   # chart coordinates
+radius = 0.2
+color = [1.0, 0.2, 0.2]
+[[objects]]
+name = "crate"
+shape = "box"
+center = [0.3, 0.0, 0.0]
+size = [0.1, 0.2, 0.3]
+rotation = [0.0, 0.0, 90.0]
+[[objects]]
+name = "corners"
+shape = "box"
+min = [-0.5, -0.5, -0.5]
+max = [-0.4, -0.3, -0.2]
+[[objects]]
+name = "pole"
+shape = "pole"
+from = [0.0, 0.5, -1.0]
+to = [0.0, 0.5, 1.0]
+radius = 0.05
+[[objects]]
+name = "plate"
+shape = "disc"
+center = [0.0, 0.0, -0.5]
+normal = [0.0, 0.0, 2.0]
+radius = 0.4
+)",
+                                       "test.toml", "/scenes");
+  EXPECT_EQ(scene.space_mesh, "/scenes/meshes/box.vtu");
+  EXPECT_TRUE(scene.space_spec.empty());
+  EXPECT_EQ(*scene.eye, (Vec3{0, -0.9, 0}));
+  EXPECT_EQ(*scene.fov_degrees, 70);
+  EXPECT_EQ(*scene.width, 32);
+  EXPECT_EQ(*scene.height, 24);
+  EXPECT_FALSE(scene.up.has_value());
+  EXPECT_EQ(*scene.shade, "texture:/scenes/sky.png");
+  ASSERT_EQ(scene.objects.size(), 5u);
+  const SceneObject& ball = scene.objects[0];
+  EXPECT_EQ(ball.name, "ball");
+  EXPECT_EQ(ball.shape, ObjectShape::kSphere);
+  EXPECT_EQ(ball.center, (Vec3{0.5, 0, 0}));
+  EXPECT_EQ(ball.radius, 0.2);
+  EXPECT_EQ(ball.color, (Vec3{1.0, 0.2, 0.2}));
+  // Rotated a quarter turn about z: the box's own x axis is the chart's y.
+  const SceneObject& crate = scene.objects[1];
+  EXPECT_EQ(crate.half_size, (Vec3{0.05, 0.1, 0.15}));
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(crate.axes[0][c], (Vec3{0, 1, 0})[c], 1e-15);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(crate.axes[1][c], (Vec3{-1, 0, 0})[c], 1e-15);
+  const SceneObject& corners = scene.objects[2];
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(corners.center[c], (Vec3{-0.45, -0.4, -0.35})[c], 1e-15);
+    EXPECT_NEAR(corners.half_size[c], (Vec3{0.05, 0.1, 0.15})[c], 1e-15);
+  }
+  EXPECT_EQ(scene.objects[3].shape, ObjectShape::kCylinder);  // a pole is a cylinder
+  EXPECT_EQ(scene.objects[4].normal, (Vec3{0, 0, 1}));        // normalised
+  EXPECT_EQ(scene.objects[4].color, (Vec3{0.8, 0.8, 0.8}));   // the default grey
+}
+
+TEST(SceneFile, ASpaceIsAMeshOrASpecNotBoth) {
+  const Scene scene = parse_scene_text("[space]\nspec = \"../spaces/blackhole.toml\"\n",
+                                       "test.toml", "/data/scenes");
+  EXPECT_EQ(scene.space_spec, "/data/spaces/blackhole.toml");
+  try {
+    parse_scene_text("[space]\nspec = \"a.toml\"\nmesh = \"a.vtu\"\n", "test.toml", "");
+    FAIL() << "both were accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("test.toml: space: key 'spec': a space is either"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(SceneFile, AnEmptySceneHasNoObjects) {
+  EXPECT_TRUE(parse_scene_text("", "empty.toml", "").objects.empty());
+}
+
+}  // namespace
+}  // namespace spacemesh
