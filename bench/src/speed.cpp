@@ -24,6 +24,7 @@
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/reference/radial_geodesic.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/scene.h"
 #include "spacemesh/tracer/walker.h"
 
 namespace spacemesh::bench {
@@ -163,6 +164,34 @@ CameraSpec camera_for(const std::string& space, int width, int height) {
   return c;
 }
 
+// `count` balls in the black hole's space (the chart shell 1 < |p| < 10): a ring of radius 4 in
+// the plane z = 0 for up to a dozen, else small balls scattered through the shell (seeded), so
+// that the rows with objects walk the same rays among more and more candidates.
+std::vector<SceneObject> bench_balls(int count) {
+  std::vector<SceneObject> balls;
+  uint64_t state = 12345;
+  auto uniform = [&state] {  // a fixed LCG, so every run places the same balls
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int k = 0; k < count; ++k) {
+    SceneObject b;
+    b.name = "ball" + std::to_string(k);
+    if (count <= 12) {
+      const double a = 2 * M_PI * k / count;
+      b.center = {4 * std::cos(a), 4 * std::sin(a), 0};
+      b.radius = 0.5;
+    } else {
+      const double r = 1.8 + 7.4 * uniform(), z = 2 * uniform() - 1, phi = 2 * M_PI * uniform();
+      const double s = std::sqrt(1 - z * z);
+      b.center = {r * s * std::cos(phi), r * s * std::sin(phi), r * z};
+      b.radius = 0.08;
+    }
+    balls.push_back(b);
+  }
+  return balls;
+}
+
 }  // namespace
 
 SpeedReport run_speed_benchmark(const SpeedOptions& o) {
@@ -276,6 +305,26 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
     const double mesh_median = median(mesh_err);
     for (TracingEntry& e : report.tracing)
       if (e.space == "blackhole") e.median_error = mesh_median;
+
+    // Objects (docs/scenes.md): the same rays among 0, 10 and 1000 balls, flat walk, in this run.
+    for (const bool opencl : {false, true}) {
+      if (opencl && !device) continue;
+      for (const int count : {0, 10, 1000}) {
+        std::unique_ptr<Walker> w = opencl ? make_opencl_walker(m->packed, device->platform,
+                                                                device->device, Precision::kFloat)
+                                           : make_cpu_walker(m->packed, Precision::kDouble, 1);
+        const auto index =
+            std::make_shared<const ObjectIndex>(index_objects(m->packed, bench_balls(count)));
+        w->set_objects(index);
+        const std::string engine = std::string(opencl ? "opencl" : "cpu-1thread") + "-" +
+                                   std::to_string(count) + "-objects";
+        report.tracing.push_back(entry(engine, *m, opencl ? all_threads : 1,
+                                       opencl ? "float" : "double", rays.size(),
+                                       time_walk(*w, rays, o.min_seconds)));
+        say("blackhole: " + engine + " " + std::to_string(report.tracing.back().rays_per_s) +
+            " rays/s (" + std::to_string(index->tet_objects.size()) + " tet entries)");
+      }
+    }
     // The loosest odeint tolerance whose median error is no worse than the mesh's.
     double matched = 1e-12, matched_err = 0;
     // Half-decade steps from 1e-1: the mesh tracer's error (1e-2 rad) is reached at loose
@@ -502,6 +551,15 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
           {std::string("smooth / flat crossings/s (") + engine + ", " + space + ")", ratio, 0.6,
            ratio >= 0.6});
     }
+  for (const char* engine : {"cpu-1thread", "opencl"}) {
+    const TracingEntry* none = find(std::string(engine) + "-0-objects", "blackhole");
+    const TracingEntry* many = find(std::string(engine) + "-1000-objects", "blackhole");
+    if (!none || !many) continue;
+    const double ratio = many->rays_per_s / none->rays_per_s;
+    report.targets.push_back(
+        {std::string("rays/s with 1000 objects / with none (") + engine + ", blackhole)", ratio,
+         0.8, ratio >= 0.8});
+  }
   for (const FrameEntry& f : report.frames)
     if (f.engine == "opencl" || !wc)
       report.targets.push_back({"frame seconds (" + f.engine + ", " + std::to_string(f.width) +
