@@ -56,8 +56,8 @@ __kernel void sm_layout_smooth(__global int* out) {
 __kernel void sm_walk_rays_objects(__global const sm_base* bases,
                                    __global const sm_tet_smooth* smooth,
                                    __global const int* face_boundary, const int base_count,
-                                   __global const sm_object* objects,
-                                   __global const int* tet_start, __global const int* tet_objects,
+                                   __global const sm_object* objects, __global const int* tet_start,
+                                   __global const int* tet_objects,
                                    __global const sm_tet_chart* tet_chart,
                                    __global const sm_ray_start* starts, __global sm_ray_hit* hits,
                                    const int ray_count, const int max_steps, const int model) {
