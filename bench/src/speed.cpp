@@ -307,22 +307,35 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
       if (e.space == "blackhole") e.median_error = mesh_median;
 
     // Objects (docs/scenes.md): the same rays among 0, 10 and 1000 balls, flat walk, in this run.
+    // The three are timed in turn, three rounds, each keeping its fastest: on a shared machine a
+    // change of load between one row and the next would otherwise read as the objects' cost.
     for (const bool opencl : {false, true}) {
       if (opencl && !device) continue;
-      for (const int count : {0, 10, 1000}) {
-        std::unique_ptr<Walker> w = opencl ? make_opencl_walker(m->packed, device->platform,
-                                                                device->device, Precision::kFloat)
-                                           : make_cpu_walker(m->packed, Precision::kDouble, 1);
+      const int counts[3] = {0, 10, 1000};
+      std::unique_ptr<Walker> walkers[3];
+      size_t entries[3] = {};
+      for (int c = 0; c < 3; ++c) {
+        walkers[c] = opencl ? make_opencl_walker(m->packed, device->platform, device->device,
+                                                 Precision::kFloat)
+                            : make_cpu_walker(m->packed, Precision::kDouble, 1);
         const auto index =
-            std::make_shared<const ObjectIndex>(index_objects(m->packed, bench_balls(count)));
-        w->set_objects(index);
+            std::make_shared<const ObjectIndex>(index_objects(m->packed, bench_balls(counts[c])));
+        entries[c] = index->tet_objects.size();
+        walkers[c]->set_objects(index);
+      }
+      Timed best[3];
+      for (int round = 0; round < 3; ++round)
+        for (int c = 0; c < 3; ++c) {
+          Timed t = time_walk(*walkers[c], rays, o.min_seconds);
+          if (round == 0 || t.seconds < best[c].seconds) best[c] = std::move(t);
+        }
+      for (int c = 0; c < 3; ++c) {
         const std::string engine = std::string(opencl ? "opencl" : "cpu-1thread") + "-" +
-                                   std::to_string(count) + "-objects";
+                                   std::to_string(counts[c]) + "-objects";
         report.tracing.push_back(entry(engine, *m, opencl ? all_threads : 1,
-                                       opencl ? "float" : "double", rays.size(),
-                                       time_walk(*w, rays, o.min_seconds)));
+                                       opencl ? "float" : "double", rays.size(), best[c]));
         say("blackhole: " + engine + " " + std::to_string(report.tracing.back().rays_per_s) +
-            " rays/s (" + std::to_string(index->tet_objects.size()) + " tet entries)");
+            " rays/s (" + std::to_string(entries[c]) + " tet entries)");
       }
     }
     // The loosest odeint tolerance whose median error is no worse than the mesh's.

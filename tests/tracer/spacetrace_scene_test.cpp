@@ -1,5 +1,9 @@
 // spacetrace render and ray with --scene: the object status and hit in the ray JSON, the
 // camera, size and space taken from the scene file, and the command line overriding each.
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -146,6 +150,29 @@ TEST_F(SpacetraceScene, RenderTakesTheCameraFromTheSceneAndTheCommandLineOverrid
   EXPECT_EQ(spacetrace("render --scene " + file("from_spec.toml") + " -o '" + out.string() + "'")
                 .exit_code,
             2);
+}
+
+TEST_F(SpacetraceScene, HitsExrCarriesTheObjectStatusPointAndIndex) {
+  ASSERT_EQ(spacetrace("render --scene " + file("ball.toml") + " -o " + file("exr.png") +
+                       " --hits " + file("exr.exr") + " --device cpu")
+                .exit_code,
+            0);
+  Imf::InputFile hits((*dir_ / "exr.exr").string().c_str());
+  std::vector<float> status(16 * 12), object(16 * 12), chart_x(16 * 12), boundary(16 * 12);
+  Imf::FrameBuffer frame;
+  const std::pair<const char*, std::vector<float>*> layers[] = {
+      {"status", &status}, {"object", &object}, {"chart.x", &chart_x}, {"boundary", &boundary}};
+  for (const auto& [name, values] : layers)
+    frame.insert(name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(values->data()), 4, 4 * 16));
+  hits.setFrameBuffer(frame);
+  hits.readPixels(0, 11);
+  const size_t centre = 6 * 16 + 8, corner = 0;
+  EXPECT_EQ(status[centre], 5.0f);
+  EXPECT_EQ(object[centre], 0.0f);
+  EXPECT_NEAR(chart_x[centre], 0.3f, 0.01f);  // the ball's near side
+  EXPECT_TRUE(std::isnan(boundary[centre]));
+  EXPECT_EQ(status[corner], 1.0f);
+  EXPECT_TRUE(std::isnan(object[corner]));
 }
 
 }  // namespace

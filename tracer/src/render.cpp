@@ -167,7 +167,7 @@ FloatImage hit_layers(const PackedMesh& mesh, const std::vector<RayHit>& hits, i
                 std::to_string(width) + "x" + std::to_string(height) + " image");
   const char* const names[kHitLayerCount] = {
       "embedding.x", "embedding.y", "embedding.z", "embedding.w", "chart.x", "chart.y",
-      "chart.z",     "boundary",    "length",      "crossings",   "status"};
+      "chart.z",     "boundary",    "length",      "crossings",   "status",  "object"};
   FloatImage image;
   image.width = width;
   image.height = height;
@@ -176,13 +176,14 @@ FloatImage hit_layers(const PackedMesh& mesh, const std::vector<RayHit>& hits, i
   auto layer = [&image](int k) -> std::vector<float>& { return image.channels[k].values; };
   for (size_t n = 0; n < hits.size(); ++n) {
     const RayHit& h = hits[n];
-    if (h.status == RayStatus::kBoundary) {
+    if (h.status == RayStatus::kBoundary || h.status == RayStatus::kObject) {
       const Vec4 e = embedding_point(mesh, h.base, h.position);
       const Vec3 c = chart_point(mesh, h.base, h.position);
       for (int k = 0; k < 4; ++k) layer(k)[n] = static_cast<float>(e[k]);
       for (int k = 0; k < 3; ++k) layer(4 + k)[n] = static_cast<float>(c[k]);
-      layer(7)[n] = static_cast<float>(h.boundary_id);
+      if (h.status == RayStatus::kBoundary) layer(7)[n] = static_cast<float>(h.boundary_id);
     }
+    if (h.status == RayStatus::kObject) layer(11)[n] = static_cast<float>(h.object);
     layer(8)[n] = static_cast<float>(h.length);
     layer(9)[n] = static_cast<float>(h.crossings);
     layer(10)[n] = static_cast<float>(static_cast<int>(h.status));

@@ -41,9 +41,10 @@ RgbImage shade_hits(const PackedMesh& mesh, const std::vector<RayHit>& hits, int
                     const ShadeSpec& shade);
 
 // Per-pixel floats of a render, in this order: embedding.{x,y,z,w}, chart.{x,y,z}, boundary,
-// length, crossings, status (1 boundary, 2 max_steps, 3 degenerate); boundary and the positions
-// are NaN where the ray did not reach a boundary.
-inline constexpr int kHitLayerCount = 11;
+// length, crossings, status (1 boundary, 2 max_steps, 3 degenerate, 5 object), object (the
+// scene's object index); the positions are NaN where the ray reached neither a boundary nor an
+// object, boundary where it reached no boundary and object where it met no object.
+inline constexpr int kHitLayerCount = 12;
 FloatImage hit_layers(const PackedMesh& mesh, const std::vector<RayHit>& hits, int width,
                       int height);
 
