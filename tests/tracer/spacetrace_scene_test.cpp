@@ -152,6 +152,22 @@ TEST_F(SpacetraceScene, RenderTakesTheCameraFromTheSceneAndTheCommandLineOverrid
             2);
 }
 
+TEST_F(SpacetraceScene, PathEndsOnTheFirstObject) {
+  const fs::path out = *dir_ / "path.vtp";
+  ASSERT_EQ(spacetrace("path --scene " + file("ball.toml") + " --from -0.5,0,0 --dir 1,0,0 -o '" +
+                       out.string() + "'")
+                .exit_code,
+            0);
+  std::ifstream vtp(out);
+  const std::string text((std::istreambuf_iterator<char>(vtp)), std::istreambuf_iterator<char>());
+  // The path's largest length is the distance to the ball's near side, 0.8 (not 1.5 to the wall).
+  const size_t at = text.find("Name=\"length\"");
+  ASSERT_NE(at, std::string::npos);
+  const size_t range = text.find("RangeMax=\"", at);
+  ASSERT_NE(range, std::string::npos);
+  EXPECT_NEAR(std::stod(text.substr(range + 10, 24)), 0.8, 1e-9) << text.substr(at, 200);
+}
+
 TEST_F(SpacetraceScene, HitsExrCarriesTheObjectStatusPointAndIndex) {
   ASSERT_EQ(spacetrace("render --scene " + file("ball.toml") + " -o " + file("exr.png") +
                        " --hits " + file("exr.exr") + " --device cpu")

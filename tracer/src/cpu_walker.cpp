@@ -145,8 +145,10 @@ TangentDirection exit_direction(const PackedMesh& mesh, const RayHit& hit) {
 }
 
 TracedPath trace_path(const PackedMesh& mesh, const RayStart& ray, int32_t max_steps,
-                      GeodesicModel geodesics) {
-  const KernelMesh<KernelDouble> kernel_mesh(mesh, geodesics);
+                      GeodesicModel geodesics, const ObjectIndex* objects) {
+  KernelMesh<KernelDouble> kernel_mesh(mesh, geodesics);
+  require_object_index(objects, mesh.tets.size());
+  if (objects && !objects->empty()) kernel_mesh.objects = kernel_objects<KernelDouble>(*objects);
   WalkOptions options;
   options.max_steps = max_steps;
   options.geodesics = geodesics;

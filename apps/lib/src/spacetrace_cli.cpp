@@ -126,7 +126,10 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
 
   PathCommand& path = commands.path;
   apps.path = app.add_subcommand("path", "Write one geodesic as a VTK polyline (.vtp)");
-  apps.path->add_option("MESH", path.mesh, "space-mesh: .bases or .vtu")->required();
+  apps.path->add_option("MESH", path.mesh,
+                        "space-mesh: .bases or .vtu (REQUIRED unless --scene names a space)");
+  apps.path->add_option("--scene", path.scene,
+                        "scene file (docs/scenes.md): the path ends on the first object it meets");
   apps.path->add_option("--from", path.from, "start X,Y,Z (chart)")->required();
   apps.path->add_option("--dir", path.dir, "direction DX,DY,DZ (chart)")->required();
   apps.path->add_option("-o,--output", path.output, "output .vtp")->required();

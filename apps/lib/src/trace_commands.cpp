@@ -402,12 +402,17 @@ void run_path(const PathCommand& command, std::ostream& log) {
   const Vec3 from = parse_vec3(command.from, "--from");
   const Vec3 dir = parse_vec3(command.dir, "--dir");
   const ModelRequest request = parse_models(command.geodesics, command.launch);
-  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
-  const Models models = choose_models(mesh, command.mesh, request, log);
+  std::optional<Scene> scene;
+  if (!command.scene.empty()) scene = load_scene(command.scene);
+  const SpaceSource space = scene_space(command.mesh, scene ? &*scene : nullptr, "path");
+  const PackedMesh mesh = load_space(space, !command.no_check, log);
+  const Models models = choose_models(mesh, space.name(), request, log);
   const PointLocator locator(mesh);
   const auto ray = chart_ray(mesh, locator, from, dir, "--dir", models.launch);
   if (!ray) throw Error("--from " + command.from + " is outside the mesh (chart coordinates)");
-  const TracedPath path = trace_path(mesh, *ray, command.max_steps, models.geodesics);
+  const ObjectIndex objects =
+      index_objects(mesh, scene ? scene->objects : std::vector<SceneObject>{});
+  const TracedPath path = trace_path(mesh, *ray, command.max_steps, models.geodesics, &objects);
   GeodesicPolyline line;
   for (const PathPoint& p : path.points) {
     line.chart.push_back(chart_point(mesh, p.base, p.position));

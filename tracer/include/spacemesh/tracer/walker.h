@@ -158,7 +158,9 @@ struct TracedPath {
   RayHit hit;
   std::vector<PathPoint> points;
 };
+// With `objects` (index_objects of the same mesh) the path ends on the first object it meets.
 TracedPath trace_path(const PackedMesh& mesh, const RayStart& ray, int32_t max_steps,
-                      GeodesicModel geodesics = GeodesicModel::kFlat);
+                      GeodesicModel geodesics = GeodesicModel::kFlat,
+                      const ObjectIndex* objects = nullptr);
 
 }  // namespace spacemesh

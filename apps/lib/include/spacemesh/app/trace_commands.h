@@ -123,6 +123,7 @@ struct PathCommand {
   int max_steps = kDefaultMaxSteps;
   std::string geodesics, launch;  // as in RenderCommand
   bool no_check = false;
+  std::string scene;  // the path ends on its objects; its space is used when MESH is not given
 };
 void run_path(const PathCommand& command, std::ostream& log);
 
