@@ -28,6 +28,7 @@ spacemesh_tracer_test(walk_bounds_test)
 spacemesh_tracer_test(smooth_walk_test)
 spacemesh_tracer_test(navigation_test)
 spacemesh_tracer_test(camera_projection_test)
+spacemesh_tracer_test(objects_test)
 
 # The spacetrace executable end to end (JSON parsed, files written, exit codes 0/1/2).
 add_executable(spacetrace_cli_test spacetrace_cli_test.cpp)
@@ -40,6 +41,15 @@ target_compile_definitions(spacetrace_cli_test PRIVATE SPACETRACE="$<TARGET_FILE
                            SPACEMESH_TEST_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(spacetrace_cli_test spacetrace)
 gtest_discover_tests(spacetrace_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "tracer;cli")
+
+# spacetrace render and ray with --scene files.
+add_executable(spacetrace_scene_test spacetrace_scene_test.cpp)
+target_link_libraries(spacetrace_scene_test PRIVATE spacemesh::io spacemesh::meshing
+                      spacemesh_warnings nlohmann_json::nlohmann_json OpenEXR::OpenEXR
+                      GTest::gtest_main)
+target_compile_definitions(spacetrace_scene_test PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>")
+add_dependencies(spacetrace_scene_test spacetrace)
+gtest_discover_tests(spacetrace_scene_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "tracer;cli")
 
 # spacetrace fly and animate end to end.
 add_executable(spacetrace_fly_test spacetrace_fly_test.cpp)

@@ -11,15 +11,23 @@
 
 namespace spacemesh::kernel_double {
 #define SM_REAL double
+// walk_objects.h builds on walk_smooth.h, so include sorting stays off here.
+// clang-format off
 #include "walk.h"
 #include "walk_smooth.h"
+#include "walk_objects.h"
+// clang-format on
 #undef SM_REAL
 }  // namespace spacemesh::kernel_double
 
 namespace spacemesh::kernel_float {
 #define SM_REAL float
+// walk_objects.h builds on walk_smooth.h, so include sorting stays off here.
+// clang-format off
 #include "walk.h"
 #include "walk_smooth.h"
+#include "walk_objects.h"
+// clang-format on
 #undef SM_REAL
 }  // namespace spacemesh::kernel_float
 
@@ -46,4 +54,10 @@ static_assert(offsetof(kernel_double::sm_tet_smooth, hinge_sin) == 192,
 static_assert(sizeof(kernel_float::sm_tet_smooth) == 112, "sm_tet_smooth<float> layout");
 static_assert(offsetof(kernel_float::sm_tet_smooth, hinge_sin) == 96,
               "sm_tet_smooth<float> layout");
+static_assert(sizeof(kernel_double::sm_object) == 136, "sm_object<double> layout");
+static_assert(offsetof(kernel_double::sm_object, shape) == 128, "sm_object<double> layout");
+static_assert(sizeof(kernel_float::sm_object) == 72, "sm_object<float> layout");
+static_assert(offsetof(kernel_float::sm_object, shape) == 64, "sm_object<float> layout");
+static_assert(sizeof(kernel_double::sm_tet_chart) == 96, "sm_tet_chart<double> layout");
+static_assert(sizeof(kernel_float::sm_tet_chart) == 48, "sm_tet_chart<float> layout");
 }  // namespace spacemesh

@@ -14,6 +14,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "scene_support.h"
 #include "spacemesh/app/options.h"
 #include "spacemesh/app/trace_2d_commands.h"
 #include "spacemesh/io/atomic_file.h"
@@ -22,6 +23,7 @@
 #include "spacemesh/io/path_io.h"
 #include "spacemesh/tracer/backends.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/object_shading.h"
 #include "spacemesh/tracer/render.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/util/error.h"
@@ -69,7 +71,8 @@ nlohmann::ordered_json boundary_label(const PackedMesh& mesh, int32_t id) {
   return id;
 }
 
-nlohmann::ordered_json ray_json(const PackedMesh& mesh, const RayHit& hit) {
+nlohmann::ordered_json ray_json(const PackedMesh& mesh, const RayHit& hit,
+                                const ObjectIndex* objects = nullptr) {
   nlohmann::ordered_json j;
   j["status"] = ray_status_name(hit.status);
   if (hit.status == RayStatus::kOutside || hit.base < 0) {
@@ -83,6 +86,8 @@ nlohmann::ordered_json ray_json(const PackedMesh& mesh, const RayHit& hit) {
         {"boundary", hit.status == RayStatus::kBoundary ? boundary_label(mesh, hit.boundary_id)
                                                         : nlohmann::ordered_json(nullptr)},
         {"tet", hit.base / kBasesPerTet}};
+    if (hit.status == RayStatus::kObject && objects)
+      add_object_hit_json(mesh, *objects, hit, j["hit"]);
   }
   const TangentDirection exit = exit_direction(mesh, hit);
   const Vec4& d = exit.embedding;
@@ -97,7 +102,8 @@ nlohmann::ordered_json ray_json(const PackedMesh& mesh, const RayHit& hit) {
   return j;
 }
 
-std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
+std::string ray_text(const PackedMesh& mesh, const RayHit& hit,
+                     const ObjectIndex* objects = nullptr) {
   std::ostringstream s;
   s << std::setprecision(10) << ray_status_name(hit.status);
   if (hit.status == RayStatus::kOutside) {
@@ -111,6 +117,8 @@ std::string ray_text(const PackedMesh& mesh, const RayHit& hit) {
   const Vec3 c = chart_point(mesh, hit.base, hit.position);
   const Vec4 e = embedding_point(mesh, hit.base, hit.position);
   if (hit.status == RayStatus::kBoundary) s << " " << boundary_label(mesh, hit.boundary_id).dump();
+  if (hit.status == RayStatus::kObject && objects)
+    s << " '" << objects->objects[static_cast<size_t>(hit.object)].name << "'";
   s << " at chart (" << c[0] << ", " << c[1] << ", " << c[2] << "), R^4 (" << e[0] << ", " << e[1]
     << ", " << e[2] << ", " << e[3] << "), tet " << hit.base / kBasesPerTet << "; length "
     << hit.length << ", " << hit.crossings << " crossings";
@@ -178,7 +186,18 @@ void LoadReporter::finish() {
   log_ << ")\n" << std::defaultfloat << std::flush;
 }
 
-RenderOptions render_options(const RenderCommand& command) {
+RenderOptions render_options(const RenderCommand& command_line) {
+  RenderCommand command = command_line;
+  std::optional<Scene> scene;
+  if (!command.scene.empty()) {
+    scene = load_scene(command.scene);
+    apply_scene(*scene, command);
+  }
+  if (command.eye.empty() || command.look.empty())
+    throw Error(std::string("render needs ") +
+                    (command.eye.empty() ? "--eye X,Y,Z" : "--look DX,DY,DZ") +
+                    " (or the camera of a --scene file)",
+                ErrorKind::kUsage);
   if (command.output.empty()) throw Error("render needs -o out.png", ErrorKind::kUsage);
   if (!command.hits.empty()) {
     if (std::filesystem::path(command.hits).extension() != ".exr")
@@ -207,7 +226,10 @@ RenderOptions render_options(const RenderCommand& command) {
   options.memory_limit = command.max_memory.empty()
                              ? default_memory_limit()
                              : parse_memory_size(command.max_memory, "--max-memory");
-  options.mesh = command.mesh;
+  const SpaceSource space = scene_space(command.mesh, scene ? &*scene : nullptr, "render");
+  options.mesh = space.mesh;
+  options.space_spec = space.spec;
+  if (scene) options.objects = scene->objects;
   options.output = command.output;
   options.hits = command.hits;
   options.device = device_of(command.device);
@@ -248,9 +270,10 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   // Read before the mesh is loaded and the frame traced, so a bad texture fails fast.
   ReadShade read = read_shade(options.shade, options.sky_rotation);
 
-  const PackedMesh mesh = load_checked_mesh(options.mesh, options.check, log);
-  const ShadeSpec shade = attach_textures(std::move(read), mesh, options.mesh);
-  const Models models = choose_models(mesh, options.mesh, {options.geodesics, options.launch}, log);
+  const SpaceSource space{options.mesh, options.space_spec};
+  const PackedMesh mesh = load_space(space, options.check, log);
+  ShadeSpec shade = attach_textures(std::move(read), mesh, space.name());
+  const Models models = choose_models(mesh, space.name(), {options.geodesics, options.launch}, log);
   CameraSpec camera_spec = options.camera;
   camera_spec.launch = models.launch;
   const PointLocator locator(mesh);
@@ -265,6 +288,8 @@ void run_render(const RenderOptions& options, std::ostream& log) {
       mesh, options.device, options.precision,
       [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
       models.geodesics);
+  const auto objects = attach_objects(mesh, options.objects, *walker, log);
+  shade.objects = objects.get();
   log << "spacetrace: rendering " << width << "x" << height;
   if (camera.projection() != Projection::kPinhole)
     log << " " << projection_name(camera.projection());
@@ -297,7 +322,9 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   commit_all(outputs);
   log << "spacetrace: wrote " << options.output << ": " << counts[RayStatus::kBoundary]
       << " boundary, " << counts[RayStatus::kMaxSteps] << " max_steps, "
-      << counts[RayStatus::kDegenerate] << " degenerate rays";
+      << counts[RayStatus::kDegenerate] << " degenerate";
+  if (objects) log << ", " << counts[RayStatus::kObject] << " object";
+  log << " rays";
   if (counts[RayStatus::kOutside])
     log << " (and " << counts[RayStatus::kOutside] << " outside the fisheye's circle)";
   // The walked rays only: those outside a fisheye's circle cost nothing.
@@ -317,6 +344,9 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
   const std::optional<Precision> precision = precision_of(command.precision);
   const DeviceSpec device = device_of(command.device);
   const ModelRequest request = parse_models(command.geodesics, command.launch);
+  std::optional<Scene> scene;
+  if (!command.scene.empty()) scene = load_scene(command.scene);
+  const SpaceSource space = scene_space(command.mesh, scene ? &*scene : nullptr, "ray");
 
   // Parse all input before the (possibly slow) mesh load, so bad input fails fast.
   std::vector<std::pair<Vec3, Vec3>> requests;
@@ -348,8 +378,8 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
   }
 
-  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
-  const Models models = choose_models(mesh, command.mesh, request, log);
+  const PackedMesh mesh = load_space(space, !command.no_check, log);
+  const Models models = choose_models(mesh, space.name(), request, log);
   const PointLocator locator(mesh);
   std::vector<RayStart> starts;
   std::vector<int> start_of(requests.size(), -1);  // index into starts, or -1 for outside/zero
@@ -369,6 +399,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       mesh, device, precision,
       [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
       models.geodesics);
+  const auto objects = scene ? attach_objects(mesh, scene->objects, *walker, log) : nullptr;
   const std::vector<RayHit> hits = walker->walk(
       starts, command.max_steps, many ? progress_printer(log, "traced") : ProgressCallback{});
   for (size_t n = 0; n < requests.size(); ++n) {
@@ -383,9 +414,9 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
       hit.base = -1;
     }
     if (command.json)
-      out << ray_json(mesh, hit).dump() << "\n";
+      out << ray_json(mesh, hit, objects.get()).dump() << "\n";
     else
-      out << ray_text(mesh, hit) << "\n";
+      out << ray_text(mesh, hit, objects.get()) << "\n";
   }
 }
 
@@ -396,12 +427,17 @@ void run_path(const PathCommand& command, std::ostream& log) {
   const Vec3 from = parse_vec3(command.from, "--from");
   const Vec3 dir = parse_vec3(command.dir, "--dir");
   const ModelRequest request = parse_models(command.geodesics, command.launch);
-  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
-  const Models models = choose_models(mesh, command.mesh, request, log);
+  std::optional<Scene> scene;
+  if (!command.scene.empty()) scene = load_scene(command.scene);
+  const SpaceSource space = scene_space(command.mesh, scene ? &*scene : nullptr, "path");
+  const PackedMesh mesh = load_space(space, !command.no_check, log);
+  const Models models = choose_models(mesh, space.name(), request, log);
   const PointLocator locator(mesh);
   const auto ray = chart_ray(mesh, locator, from, dir, "--dir", models.launch);
   if (!ray) throw Error("--from " + command.from + " is outside the mesh (chart coordinates)");
-  const TracedPath path = trace_path(mesh, *ray, command.max_steps, models.geodesics);
+  const ObjectIndex objects =
+      index_objects(mesh, scene ? scene->objects : std::vector<SceneObject>{});
+  const TracedPath path = trace_path(mesh, *ray, command.max_steps, models.geodesics, &objects);
   GeodesicPolyline line;
   for (const PathPoint& p : path.points) {
     line.chart.push_back(chart_point(mesh, p.base, p.position));

@@ -12,6 +12,8 @@
 
 namespace spacemesh {
 
+struct ObjectIndex;  // tracer/scene.h
+
 enum class ShadeKind { kChecker, kPosition, kBoundary, kDepth, kSteps, kTexture };
 
 struct ShadeSpec {
@@ -25,6 +27,9 @@ struct ShadeSpec {
   // The sky turned by roll about +x, then pitch about +y, then yaw about +z (chart axes at the
   // boundary's centre), degrees: a yaw of 90 moves what was seen along +x to +y.
   std::array<double, 3> sky_yaw_pitch_roll_degrees{0, 0, 0};
+  // The scene's objects (object_shading.h), when the walker had any: object hits take their
+  // object's headlit colour, inside supersampled pixels too. Must outlive the shading call.
+  const ObjectIndex* objects = nullptr;
 };
 
 // sRGB transfer (IEC 61966-2-1) for values in [0, 1].
@@ -69,9 +74,11 @@ RgbImage shade_samples(const PackedMesh& mesh, const std::vector<RayHit>& hits, 
                        int height, int samples, const ShadeSpec& shade);
 
 // Per-pixel floats of a render, in this order: embedding.{x,y,z,w}, chart.{x,y,z}, boundary,
-// length, crossings, status (1 boundary, 2 max_steps, 3 degenerate, 4 outside a fisheye's circle);
-// boundary and the positions are NaN where the ray did not reach a boundary.
-inline constexpr int kHitLayerCount = 11;
+// length, crossings, status (1 boundary, 2 max_steps, 3 degenerate, 4 outside a fisheye's circle,
+// 5 object), object (the scene's object index); the positions are NaN where the ray reached
+// neither a boundary nor an object, boundary where it reached no boundary and object where it met
+// no object.
+inline constexpr int kHitLayerCount = 12;
 FloatImage hit_layers(const PackedMesh& mesh, const std::vector<RayHit>& hits, int width,
                       int height);
 
