@@ -10,6 +10,7 @@
 #include "space_fixtures.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/object_shading.h"
+#include "spacemesh/tracer/render.h"
 #include "spacemesh/tracer/scene.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
@@ -351,6 +352,57 @@ TEST(Objects, ShadingLightsObjectPixelsByTheHeadlight) {
   EXPECT_EQ(centre[2], 0);
   // A corner pixel misses it and keeps its shade.
   EXPECT_EQ(image.at(0, 0)[0], 7);
+}
+
+// Supersampled pixels average objects too: with the objects in the shade, a 4-sample frame's
+// centre pixel (all four samples on the ball) has the ball's colour, and a pixel on the ball's
+// rim lies strictly between the ball's and the background's colours; without them the ball's
+// samples would shade as degenerate rays.
+TEST(Objects, SupersampledShadingAveragesObjectColours) {
+  const PackedMesh& mesh = flat_box();
+  const PointLocator locator(mesh);
+  SceneObject ball = sphere("ball", {0.5, 0, 0}, 0.5);
+  ball.color = {1, 0.5, 0};
+  auto objects = indexed(mesh, {ball});
+  CameraSpec spec;
+  spec.eye = {-1.5, 0, 0};
+  spec.look = {1, 0, 0};
+  spec.width = 32;
+  spec.height = 24;
+  const Camera camera(mesh, locator, spec);
+  auto walker = make_cpu_walker(mesh);
+  walker->set_objects(objects);
+  FrameOptions options;
+  options.samples = 4;
+  const auto hits = trace_frame(camera, *walker, options);
+  ShadeSpec shade;
+  shade.kind = ShadeKind::kBoundary;
+  shade.objects = objects.get();
+  const RgbImage image = shade_samples(mesh, hits, 32, 24, 4, shade);
+  const uint8_t* centre = image.at(16, 12);
+  EXPECT_GE(centre[0], 250);
+  EXPECT_NEAR(centre[1], 127, 3);
+  EXPECT_EQ(centre[2], 0);
+  // A pixel partly on the ball blends the ball's and the background's colours (the corner pixel
+  // sees only the background).
+  const uint8_t* background = image.at(0, 0);
+  int mixed = 0;
+  for (size_t p = 0; p < 32 * 24; ++p) {
+    const int x = static_cast<int>(p % 32), y = static_cast<int>(p / 32);
+    int on = 0;
+    for (int k = 0; k < 4; ++k) on += hits[p * 4 + k].status == RayStatus::kObject;
+    if (on == 0 || on == 4) continue;
+    ++mixed;
+    const uint8_t* px = image.at(x, y);
+    EXPECT_FALSE(std::equal(px, px + 3, centre)) << x << "," << y;
+    EXPECT_FALSE(std::equal(px, px + 3, background)) << x << "," << y;
+  }
+  EXPECT_GT(mixed, 0);
+  // Without the objects in the shade the ball's samples are degenerate-coloured.
+  shade.objects = nullptr;
+  const RgbImage without = shade_samples(mesh, hits, 32, 24, 4, shade);
+  EXPECT_EQ(without.at(16, 12)[0], kDegenerateColor[0]);
+  EXPECT_EQ(without.at(16, 12)[1], kDegenerateColor[1]);
 }
 
 #if SPACEMESH_TEST_OPENCL_BUILT
