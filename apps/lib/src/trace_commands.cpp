@@ -60,10 +60,7 @@ ProgressCallback progress_printer(std::ostream& log, const std::string& what) {
   };
 }
 
-// Loads a mesh for tracing, with progress on `log` when it is slow; unless `check` is off it
-
-// Loads a mesh for tracing and says, in one line, when it carries no vertex normals (a version-1
-// .bases file): its rays then follow the flat model whatever is asked.
+// A boundary's name for the ray JSON, or its id where the mesh names none.
 nlohmann::ordered_json boundary_label(const PackedMesh& mesh, int32_t id) {
   if (id >= 0 && static_cast<size_t>(id) < mesh.boundary_names.size() &&
       !mesh.boundary_names[id].empty())
