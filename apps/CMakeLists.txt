@@ -4,7 +4,7 @@
 
 # What spacemesh needs: meshing and io only. It writes .bases through meshing's pack_bases and
 # io's writer, so neither it nor this library links the tracer or OpenCL.
-add_library(spacemesh_app_mesh lib/src/exit_codes.cpp lib/src/mesh_commands.cpp
+add_library(spacemesh_app_mesh lib/src/exit_codes.cpp lib/src/mesh_commands.cpp lib/src/stage_reporter.cpp
             lib/src/spacemesh_cli.cpp lib/src/mesh_2d_commands.cpp)
 target_include_directories(spacemesh_app_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)
 target_link_libraries(spacemesh_app_mesh

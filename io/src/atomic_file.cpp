@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -53,12 +54,19 @@ void commit_all(const std::vector<AtomicOutput*>& outputs) {
   for (AtomicOutput* output : outputs) output->commit();
 }
 
-void write_file_atomically(const std::string& path, const std::string& bytes) {
+void write_file_atomically(const std::string& path, const std::string& bytes,
+                           const std::function<void(double)>& progress) {
   AtomicOutput out(path);
   {
     std::ofstream f(out.temp_path(), std::ios::binary);
     if (!f) throw Error(path + ": cannot open for writing");
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    // In pieces, so that a large file (a .bases can be gigabytes) can tell how far it is.
+    constexpr size_t kPiece = size_t{64} << 20;
+    for (size_t at = 0; at < bytes.size() && f; at += kPiece) {
+      const size_t n = std::min(kPiece, bytes.size() - at);
+      f.write(bytes.data() + at, static_cast<std::streamsize>(n));
+      if (progress) progress(static_cast<double>(at + n) / static_cast<double>(bytes.size()));
+    }
     f.flush();
     if (!f) throw Error(path + ": write failed (disk full?)");
   }

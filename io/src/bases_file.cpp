@@ -11,6 +11,7 @@
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/checks.h"
+#include "spacemesh/util/content_hash.h"
 #include "spacemesh/util/error.h"
 
 namespace spacemesh {
@@ -41,15 +42,6 @@ enum SectionId : uint32_t {
 };
 
 constexpr size_t kBaseRecordSize = 6 * 8 + 4 * 4;
-
-uint64_t fnv1a64(const char* data, size_t size) {
-  uint64_t hash = 0xcbf29ce484222325ull;
-  for (size_t n = 0; n < size; ++n) {
-    hash ^= static_cast<unsigned char>(data[n]);
-    hash *= 0x100000001b3ull;
-  }
-  return hash;
-}
 
 bool host_is_little_endian() {
   const uint32_t probe = 1;
@@ -152,14 +144,34 @@ std::string encode_strings(const std::vector<std::string>& strings) {
 }  // namespace
 
 void write_bases_file(const PackedMesh& packed, const std::string& path) {
+  write_bases_file(packed, path, {});
+}
+
+void write_bases_file(const PackedMesh& packed, const std::string& path,
+                      const LoadProgress& progress) {
+  auto report = [&](const char* stage, double fraction) {
+    if (progress) progress(stage, fraction);
+  };
+  report("validating", -1);
   validate_packed_mesh(packed, path);
+  // The encoded size, so that encoding can tell its fraction section by section.
+  const double expected =
+      static_cast<double>(packed.bases.size() * kBaseRecordSize + packed.tets.size() * 16 +
+                          packed.face_boundary.size() * 4 + packed.chart.size() * 24 +
+                          packed.embedding.size() * 32 + packed.vertex_normals.size() * 32 +
+                          packed.vertex_jacobians.size() * 96) +
+      1;
+  double encoded = 0;
+  report("encoding", 0);
   std::vector<std::pair<Section, std::string>> sections;
   auto add = [&](uint32_t id, uint32_t element_size, std::string payload) {
     Section s;
     s.id = id;
     s.element_size = element_size;
     s.size = payload.size();
+    encoded += static_cast<double>(payload.size());
     sections.emplace_back(s, std::move(payload));
+    report("encoding", std::min(1.0, encoded / expected));
   };
   // The in-memory records are exactly the file's records (no padding), so on little-endian
   // hosts they are copied whole: byte-at-a-time encoding dominated writing large meshes.
@@ -221,6 +233,7 @@ void write_bases_file(const PackedMesh& packed, const std::string& path) {
     flags |= kFlagVertexJacobians;
   }
 
+  report("assembling", -1);
   ByteWriter out;
   size_t total = kHeaderSize + kSectionEntrySize * sections.size() + kTrailerSize;
   for (const auto& section : sections) total += section.second.size() + 8;
@@ -250,8 +263,10 @@ void write_bases_file(const PackedMesh& packed, const std::string& path) {
     out.raw(payload);
   }
   out.patch_u64(file_size_at, out.size() + kTrailerSize);
+  report("checksumming", -1);
   out.u64(fnv1a64(out.bytes().data(), out.size()));
-  write_file_atomically(path, out.bytes());
+  report("writing", 0);
+  write_file_atomically(path, out.bytes(), [&](double fraction) { report("writing", fraction); });
 }
 
 void write_bases_file(const SpaceMesh& mesh, const std::string& path) {

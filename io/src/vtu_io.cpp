@@ -1,6 +1,7 @@
 // .vtu and boundary .vtp through VTK's XML writers and readers.
 #include "spacemesh/io/vtu_io.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -133,10 +134,29 @@ vtkSmartPointer<vtkUnsignedCharArray> boundary_names_array(const SpaceMesh& mesh
   return text_array("boundary_names", nlohmann::json(mesh.boundary_names).dump());
 }
 
-void write_with(vtkXMLWriter* writer, const std::string& path) {
+using WriteProgress = std::function<void(const std::string& stage, double fraction)>;
+
+void write_with(vtkXMLWriter* writer, const std::string& path, const WriteProgress& progress = {}) {
   AtomicOutput out(path);
   auto errors = vtkSmartPointer<VtkErrorCollector>::New();
   errors->watch(writer);
+  // VTK reports its progress (ProgressEvent, 0..1) once per pass over the data, so it can start
+  // again from 0; what is told is the furthest it has got.
+  struct Told {
+    const WriteProgress* tell;
+    double furthest = 0;
+  } told{&progress};
+  auto observer = vtkSmartPointer<vtkCallbackCommand>::New();
+  observer->SetClientData(&told);
+  observer->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
+    auto& t = *static_cast<Told*>(client);
+    t.furthest = std::max(t.furthest, static_cast<vtkAlgorithm*>(caller)->GetProgress());
+    (*t.tell)("writing", t.furthest);
+  });
+  if (progress) {
+    progress("writing", 0);
+    writer->AddObserver(vtkCommand::ProgressEvent, observer);
+  }
   writer->SetFileName(out.temp_path().c_str());
   if (writer->Write() != 1 || !errors->messages.empty())
     throw Error(path + ": VTK could not write the file: " + errors->messages);
@@ -305,6 +325,7 @@ void check_declared_sizes(const std::string& path) {
 }  // namespace
 
 void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOptions& options) {
+  if (options.progress) options.progress("building arrays", -1);
   auto grid = make<vtkUnstructuredGrid>();
   grid->SetPoints(chart_points(mesh));
   auto cells = make<vtkCellArray>();
@@ -383,7 +404,7 @@ void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOpt
     writer->SetCompressorTypeToZLib();
   else
     writer->SetCompressorTypeToNone();
-  write_with(writer, path);
+  write_with(writer, path, options.progress);
 }
 
 SpaceMesh read_vtu(const std::string& path) {

@@ -164,6 +164,25 @@ TEST(LoadReporter, QuietForQuickLoadsThenPlainLinesAndATimedSummary) {
   EXPECT_NE(text[2].find(" s, packing "), std::string::npos) << text[2];
 }
 
+// A stage that tells its fraction also says about how long it has left, from its own rate; the
+// closing line uses the operation's own words.
+TEST(StageReporter, FractionsGiveTheTimeLeftAndTheWordsAreTheOperations) {
+  std::ostringstream log;
+  StageReporter writing(log, {"spacemesh", "writing", "wrote"}, "m.vtu", false, 0.0);
+  writing.update("writing", 0.5);
+  writing.update("writing", 0.01);  // throttled: within 2 s of the last line
+  writing.update("checksumming", -1);
+  writing.finish();
+  std::istringstream lines(log.str());
+  std::vector<std::string> text;
+  for (std::string line; std::getline(lines, line);) text.push_back(line);
+  ASSERT_EQ(text.size(), 3u) << log.str();
+  EXPECT_EQ(text[0].rfind("spacemesh: writing m.vtu: writing 50% (", 0), 0u) << text[0];
+  EXPECT_NE(text[0].find(" s left)"), std::string::npos) << text[0];
+  EXPECT_EQ(text[1].find("left"), std::string::npos) << text[1];  // no fraction, no estimate
+  EXPECT_EQ(text[2].rfind("spacemesh: wrote m.vtu in ", 0), 0u) << text[2];
+}
+
 TEST(LoadReporter, OnATerminalRewritesOneLineAndEndsIt) {
   std::ostringstream log;
   {

@@ -1,6 +1,6 @@
 add_executable(io_tests vtu_test.cpp atomic_file_test.cpp image_io_test.cpp surface_io_test.cpp
                         scene_file_test.cpp
-                        tracer_mesh_test.cpp)
+                        tracer_mesh_test.cpp write_progress_test.cpp)
 target_link_libraries(io_tests PRIVATE spacemesh::io spacemesh::meshing spacemesh_warnings
                       GTest::gtest_main)
 target_compile_definitions(io_tests PRIVATE

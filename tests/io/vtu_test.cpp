@@ -53,7 +53,7 @@ TEST(Vtu, RoundTripKeepsCountsArraysAndMetadata) {
   const SpaceMesh m = sample("wormhole", 3.0);
   for (bool compress : {false, true}) {
     const std::string path = temp(compress ? "rt_z.vtu" : "rt.vtu");
-    write_vtu(m, path, {compress, true});
+    write_vtu(m, path, {compress, true, {}});
     expect_same_mesh(m, read_vtu(path));
     fs::remove(path);
   }
@@ -161,7 +161,7 @@ TEST(Vtu, RoundTripKeepsVertexNormalsAndJacobians) {
   for (Vec4& column : m.vertex_jacobians[4]) column.fill(NAN);
   for (bool compress : {false, true}) {
     const std::string path = temp(compress ? "smooth_z.vtu" : "smooth.vtu");
-    write_vtu(m, path, {compress, false});
+    write_vtu(m, path, {compress, false, {}});
     const SpaceMesh back = read_vtu(path);
     expect_same_mesh(m, back);
     ASSERT_EQ(back.vertex_normals.size(), m.vertex_normals.size());

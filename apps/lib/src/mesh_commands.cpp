@@ -7,10 +7,12 @@
 #include <cstdio>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 
+#include "spacemesh/app/stage_reporter.h"
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/bases_file.h"
 #include "spacemesh/io/reports.h"
@@ -80,15 +82,41 @@ void run_generate(const GenerateCommand& command, std::ostream& out, std::ostrea
   const std::string warning = r4_quality_warning(mesh_info(result.mesh));
   if (!warning.empty()) log << "spacemesh: warning: " << warning << std::endl;
   const auto write_start = std::chrono::steady_clock::now();
-  // Writing a large mesh takes seconds (about 2 s per 100k tets with --bases); say so first.
-  if (!command.quiet && result.mesh.tets.size() >= 100000)
-    log << "spacemesh: writing " << command.output << " (" << result.mesh.tets.size() << " tets)"
-        << std::endl;
+  // Writing a large mesh takes seconds (about 2 s per 100k tets with --bases): past a second,
+  // each stage is told with its fraction and the time left (quiet runs print nothing).
+  const bool terminal = &log == &std::cerr && isatty(STDERR_FILENO);
+  auto reporter = [&](const std::string& file,
+                      StageWords words = {"spacemesh", "writing", "wrote"}) {
+    return std::make_unique<StageReporter>(log, std::move(words), file, terminal,
+                                           command.quiet ? 1e300 : 1.0);
+  };
   // Packed before anything is written, so a mesh the tracer cannot use leaves no .vtu either.
-  const PackedMesh packed = command.bases_output.empty() ? PackedMesh{} : pack_bases(result.mesh);
-  write_vtu(result.mesh, command.output, {command.compress, true});
+  const PackedMesh packed = [&] {
+    if (command.bases_output.empty()) return PackedMesh{};
+    // Packing tells no fraction: a large mesh says first that it is packing (2 s per 200k tets).
+    if (!command.quiet && result.mesh.tets.size() >= 200000)
+      log << "spacemesh: packing the bases of " << result.mesh.tets.size() << " tets for "
+          << command.bases_output << std::endl;
+    const auto packing = reporter(command.bases_output, {"spacemesh", "packing", "packed"});
+    packing->update("packing", -1);
+    PackedMesh p = pack_bases(result.mesh);
+    packing->finish();
+    return p;
+  }();
+  {
+    const auto writing = reporter(command.output);
+    VtuWriteOptions vtu;
+    vtu.compress = command.compress;
+    vtu.progress = writing->callback();
+    write_vtu(result.mesh, command.output, vtu);
+    writing->finish();
+  }
   if (!command.boundary_output.empty()) write_boundary_vtp(result.mesh, command.boundary_output);
-  if (!command.bases_output.empty()) write_bases_file(packed, command.bases_output);
+  if (!command.bases_output.empty()) {
+    const auto writing = reporter(command.bases_output);
+    write_bases_file(packed, command.bases_output, writing->callback());
+    writing->finish();
+  }
   const double writing = seconds_since(write_start);
   char line[512];
   std::snprintf(line, sizeof line,

@@ -2,6 +2,7 @@
 // run never leaves half a file and never clobbers an existing output.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,7 @@ class AtomicOutput {
 void commit_all(const std::vector<AtomicOutput*>& outputs);
 
 // Writes `bytes` to `path` atomically.
-void write_file_atomically(const std::string& path, const std::string& bytes);
+void write_file_atomically(const std::string& path, const std::string& bytes,
+                           const std::function<void(double)>& progress = {});
 
 }  // namespace spacemesh

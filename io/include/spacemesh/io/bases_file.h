@@ -24,6 +24,10 @@ using LoadProgress = std::function<void(const std::string& stage, double fractio
 
 // As read_bases_file(path), telling `progress` how far it is.
 PackedMesh read_bases_file(const std::string& path, const LoadProgress& progress);
+// As write_bases_file(packed, path), telling `progress` each stage (validating, encoding,
+// assembling, checksumming, writing) with the fraction done where the stage can tell.
+void write_bases_file(const PackedMesh& packed, const std::string& path,
+                      const LoadProgress& progress);
 
 struct TracerMeshOptions {
   // Run spacemesh's checks (meshing/checks.h, as `spacemesh check` does) on the loaded mesh: a

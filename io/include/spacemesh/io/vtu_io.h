@@ -22,6 +22,9 @@ namespace spacemesh {
 struct VtuWriteOptions {
   bool compress = false;      // zlib-compress the appended data
   bool write_quality = true;  // cell data quality arrays
+  // Told the stage ("building arrays", then "writing" with the fraction VTK has written, 0..1)
+  // as the write goes; optional.
+  std::function<void(const std::string& stage, double fraction)> progress;
 };
 
 void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOptions& options = {});

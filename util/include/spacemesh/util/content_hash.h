@@ -3,9 +3,16 @@
 // it is not a cryptographic digest and does not try to be one.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace spacemesh {
+
+inline constexpr uint64_t kFnv1a64Offset = 0xcbf29ce484222325ull;  // the FNV-1a offset basis
+
+// FNV-1a 64 of `size` bytes, continuing from `hash` (so a long input can be hashed in pieces).
+uint64_t fnv1a64(const void* data, size_t size, uint64_t hash = kFnv1a64Offset);
 
 // "fnv1a64:" followed by 16 lower-case hex digits. Throws Error naming the file if it cannot be
 // read.

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "spacemesh/app/options.h"
+#include "spacemesh/app/stage_reporter.h"
 #include "spacemesh/io/bases_file.h"
 #include "spacemesh/tracer/backends.h"
 #include "spacemesh/tracer/camera.h"
@@ -26,32 +27,15 @@ namespace spacemesh::app {
 
 inline constexpr int kDefaultMaxSteps = 100000;
 
-// Prints how a mesh load is going once it has taken longer than `quiet_seconds`: on a terminal
-// one line rewritten in place, otherwise plain lines (one per stage, and within a stage at most
-// one every 2 s); at the end of a load that took longer, the time each stage took. A load that
-// is over sooner prints nothing.
-class LoadReporter {
+// Prints how a mesh load for the tracer is going (StageReporter's lines, as "spacetrace:
+// loading PATH: ..."), once it has taken longer than `quiet_seconds`.
+class LoadReporter : public StageReporter {
  public:
-  LoadReporter(std::ostream& log, std::string path, bool terminal, double quiet_seconds = 1.0);
-  ~LoadReporter();  // ends a terminal line left open by a failed load
-  LoadReporter(const LoadReporter&) = delete;
-  LoadReporter& operator=(const LoadReporter&) = delete;
+  LoadReporter(std::ostream& log, std::string path, bool terminal, double quiet_seconds = 1.0)
+      : StageReporter(log, {"spacetrace", "loading", "loaded"}, std::move(path), terminal,
+                      quiet_seconds) {}
   // For TracerMeshOptions::progress; valid while this reporter lives.
-  LoadProgress callback();
-  void finish();
-
- private:
-  using Clock = std::chrono::steady_clock;
-  void update(const std::string& stage, double fraction);
-  void close_stage(Clock::time_point now);
-  std::ostream& log_;
-  std::string path_;
-  bool terminal_;
-  double quiet_seconds_;
-  Clock::time_point start_ = Clock::now(), stage_start_ = start_, last_print_{};
-  std::string stage_, printed_stage_;
-  std::vector<std::pair<std::string, double>> stages_;  // finished stages and their seconds
-  bool line_open_ = false;
+  LoadProgress callback() { return StageReporter::callback(); }
 };
 
 struct RenderCommand {
