@@ -45,18 +45,30 @@ DeviceSpec device_of(const std::string& text) {
   return parse_flag("device", "--device", [&] { return parse_device_spec(text); });
 }
 
-// Prints "traced N/M rays" roughly every 10%, from whichever thread reports.
+// Prints "traced N/M rays (P%, T s, about L s left)" roughly every 10%, from whichever thread
+// reports; the time left is extrapolated from the rate so far.
 ProgressCallback progress_printer(std::ostream& log, const std::string& what) {
-  auto state = std::make_shared<std::pair<std::mutex, int>>();
-  state->second = -1;
+  struct State {
+    std::mutex mutex;
+    int decile = -1;
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  };
+  auto state = std::make_shared<State>();
   return [&log, what, state](size_t done, size_t total) {
     const int decile = total ? static_cast<int>(10 * done / total) : 10;
-    std::lock_guard<std::mutex> lock(state->first);
-    if (decile <= state->second) return;
-    state->second = decile;
-    log << "spacetrace: " << what << " " << done << "/" << total << " rays (" << 10 * decile
-        << "%)\n"
-        << std::flush;
+    std::lock_guard<std::mutex> lock(state->mutex);
+    if (decile <= state->decile) return;
+    state->decile = decile;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - state->start).count();
+    std::ostringstream line;
+    line << "spacetrace: " << what << " " << done << "/" << total << " rays (" << 10 * decile
+         << "%, " << std::fixed << std::setprecision(1) << elapsed << " s";
+    if (done > 0 && done < total)
+      line << ", about " << elapsed * static_cast<double>(total - done) / static_cast<double>(done)
+           << " s left";
+    line << ")\n";
+    log << line.str() << std::flush;
   };
 }
 
