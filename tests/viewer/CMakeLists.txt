@@ -27,8 +27,17 @@ if(SPACEMESH_SPACEVIEW)
     add_dependencies(${name} spaceview spacetrace spacemesh)
     # xvfb-run -a picks a free display by looking, so two started at once can pick the same one.
     if(name STREQUAL "spaceview_xvfb_test")
+      # In a sanitizer build, spaceview's window runs on Mesa's GL driver, which is unloaded before
+      # LeakSanitizer reports at exit, so its allocations show up from an "<unknown module>" that
+      # no suppression can name. The window tests run there without leak detection (ASan and UBSan
+      # stay on); the viewer library's own logic is leak-checked in viewer_test.
+      set(window_environment "")
+      if(SPACEMESH_SANITIZE)
+        set(window_environment ENVIRONMENT
+            "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
+      endif()
       gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer
-                           RESOURCE_LOCK xvfb)
+                           RESOURCE_LOCK xvfb ${window_environment})
     else()
       gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS viewer)
     endif()
