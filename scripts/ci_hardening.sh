@@ -38,7 +38,8 @@ CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DSPACE
 cmake --build build-fuzz -j2 --target fuzz_targets
 ctest --test-dir build-fuzz --output-on-failure -L fuzz
 # CI fuzzing is a reproducible regression run: a fixed seed and a fixed number of runs per target
-# (about 30 s each here), from the checked-in seeds and an emptied scratch corpus, so a clean run
+# (about 30 s each here; rays traces every accepted file through the whole `ray` command, mesh
+# load included, so it gets fewer runs for the same time), from the checked-in seeds and an emptied scratch corpus, so a clean run
 # on one machine is a clean run on any machine with the same toolchain. Finding new bugs is the
 # job of the long campaigns run by hand (docs/errors.md gives their totals);
 # SPACEMESH_FUZZ_SCALE multiplies the runs (e.g. 10 for a longer local check).
@@ -49,7 +50,7 @@ scale=${SPACEMESH_FUZZ_SCALE:-1}
 # builds) instead of aborting ASan; the RSS limit still catches memory that is really used.
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
-for entry in bases_file:40000 vtu:2500 spec:250000 surface:40000 rays:50000 camera_path:150000; do
+for entry in bases_file:40000 vtu:2500 spec:250000 surface:40000 rays:10000 camera_path:150000; do
   target=${entry%%:*}
   runs=$(( ${entry##*:} * scale ))
   # New inputs go to the scratch corpus and reproducers to the artifact folder; the checked-in
