@@ -108,6 +108,14 @@ void write_vtu_2d(const SpaceMesh2D& mesh, const std::string& path) {
   max_edge->SetName("max_edge");
   max_edge->InsertNextValue(mesh.max_edge);
   fd->AddArray(max_edge);
+  if (mesh.period[0] > 0 || mesh.period[1] > 0) {
+    // Only a periodic chart (the torus) has it; files without it read as not periodic.
+    auto period = make<vtkDoubleArray>();
+    period->SetName("period");
+    period->InsertNextValue(mesh.period[0]);
+    period->InsertNextValue(mesh.period[1]);
+    fd->AddArray(period);
+  }
   auto writer = make<vtkXMLUnstructuredGridWriter>();
   writer->SetInputData(grid);
   write_with(writer, path);
@@ -212,6 +220,18 @@ SpaceMesh2D read_vtu_2d(const std::string& path) {
   }
   if (auto* h = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray("max_edge")))
     if (h->GetNumberOfValues() == 1) mesh.max_edge = h->GetValue(0);
+  if (vtkAbstractArray* a = fd->GetAbstractArray("period")) {
+    auto* period = vtkDoubleArray::SafeDownCast(a);
+    if (!period || period->GetNumberOfValues() != 2)
+      throw Error(path + ": field data \"period\" must be 2 doubles (the chart's periods)");
+    for (int d = 0; d < 2; ++d) {
+      const double v = period->GetValue(d);
+      if (!(v >= 0) || !std::isfinite(v))
+        throw Error(path + ": field data \"period\" has " + std::to_string(v) +
+                    " (a period is >= 0; 0: not periodic)");
+      mesh.period[d] = v;
+    }
+  }
   return mesh;
 }
 

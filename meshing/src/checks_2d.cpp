@@ -90,6 +90,10 @@ Check2DReport check_space_mesh_2d(const SpaceMesh2D& m) {
         !std::isfinite(m.embedding[v][0]) || !std::isfinite(m.embedding[v][1]) ||
         !std::isfinite(m.embedding[v][2]))
       bad = "vertex " + std::to_string(v) + " has a non-finite coordinate";
+  for (int d = 0; bad.empty() && d < 2; ++d)
+    if (!(m.period[d] >= 0) || !std::isfinite(m.period[d]))
+      bad = "chart period " + std::to_string(d) + " is " + std::to_string(m.period[d]) +
+            " (must be >= 0; 0: not periodic)";
   if (m.triangles.empty()) bad = "the mesh has no triangles";
   if (!add("indices", bad)) return report;
 
@@ -157,7 +161,10 @@ Check2DReport check_space_mesh_2d(const SpaceMesh2D& m) {
   std::string chart_orientation, degenerate;
   for (size_t t = 0; t < m.triangles.size(); ++t) {
     const auto& tri = m.triangles[t];
-    const Vec2 &a = m.chart[tri[0]], &b = m.chart[tri[1]], &c = m.chart[tri[2]];
+    // Across a periodic chart's seam the corners are a period apart; unwrapped, they lie together.
+    const Vec2& a = m.chart[tri[0]];
+    const Vec2 b = unwrap_chart_2d(m, m.chart[tri[1]], a),
+               c = unwrap_chart_2d(m, m.chart[tri[2]], a);
     const double twice_area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
     if (!(twice_area > 0) && chart_orientation.empty()) {
       std::ostringstream s;

@@ -115,6 +115,7 @@ struct ChartDomain {
   double surface_area = 0;                 // in R^3, for the size estimate
   std::vector<std::vector<Point2>> loops;  // closed polygons, constrained
   std::list<Point2> hole_seeds;            // points inside holes
+  std::vector<Point2> fixed_points;        // vertices the mesh must have (the cone's apex)
   std::vector<Circle> circles;             // empty for a box
   Lift lift;
   std::vector<std::string> boundary_names;
@@ -250,6 +251,122 @@ ChartDomain blackhole_domain(const Space2DOptions& o, double h) {
   return d;
 }
 
+// Both sheets of Flamm's paraboloid in the isotropic chart of the 3D wormhole: the spatial metric
+// is (1 + rs / (4 rho))^4 (d rho^2 + rho^2 d phi^2), conformal to the chart, so the mesher's
+// chart-shape bound gives well-shaped lifted triangles from mouth to mouth, and one annulus covers
+// both sheets (the throat rho = rs / 4 is an interior circle, not a boundary).
+ChartDomain wormhole_domain(const Space2DOptions& o, double h) {
+  refuse_unknown(o, {"rs", "r_out"});
+  if (!o.domain.empty()) throw Error("domain does not apply to 2D space 'wormhole' (r_out)");
+  const double rs = parameter(o.parameters, "rs", 1);
+  const double r_out = parameter(o.parameters, "r_out", 10 * rs);
+  if (!(rs > 0)) throw Error("rs must be > 0, got " + number(rs));
+  if (!(r_out > rs)) throw Error("r_out must be > rs (" + number(rs) + "), got " + number(r_out));
+  // The mouth of sheet A: rho (1 + rs / (4 rho))^2 = r_out, the larger root; B's is its inversion.
+  const double c = r_out - rs / 2;
+  const double rho_a = 0.5 * (c + std::sqrt(c * c - rs * rs / 4));
+  const double rho_b = rs * rs / (16 * rho_a);
+  ChartDomain d;
+  // Lifted area: int (1 + rs / (4 rho))^4 2 pi rho d rho, in log rho (midpoint rule).
+  const int steps = 4000;
+  const double t0 = std::log(rho_b), t1 = std::log(rho_a);
+  for (int i = 0; i < steps; ++i) {
+    const double rho = std::exp(t0 + (t1 - t0) * (i + 0.5) / steps);
+    d.surface_area += std::pow(1 + rs / (4 * rho), 4) * 2 * M_PI * rho * rho * (t1 - t0) / steps;
+  }
+  refuse_oversized(d.surface_area, h);
+  d.lift = [rs](double x, double y) {
+    const double rho = std::hypot(x, y);
+    const double scale = std::pow(1 + rs / (4 * rho), 2);
+    const double w = 2 * std::sqrt(rs) * (std::sqrt(rho) - rs / (4 * std::sqrt(rho)));
+    return Vec3{x * scale, y * scale, w};
+  };
+  d.boundary_names = {"mouth_a", "mouth_b"};
+  // Both mouths are circles of areal radius r_out: the same number of chords on each.
+  d.loops.push_back(circle_polygon(rho_a, h * rho_a / r_out));
+  d.loops.push_back(circle_polygon(rho_b, h * rho_b / r_out));
+  d.circles = {{rho_a, 0}, {rho_b, 1}};
+  d.hole_seeds.emplace_back(0, 0);
+  return d;
+}
+
+// The cone z = k r: flat (it unrolls to a sector of angle 2 pi / sqrt(1 + k^2)) except at the
+// apex, which is a mesh vertex so that the whole angle deficit sits there, as on the smooth cone.
+ChartDomain hypercone_domain(const Space2DOptions& o, double h) {
+  refuse_unknown(o, {"k", "r_in", "r_out"});
+  if (!o.domain.empty()) throw Error("domain does not apply to 2D space 'hypercone' (r_in, r_out)");
+  const double k = parameter(o.parameters, "k", 1);
+  const double r_in = parameter(o.parameters, "r_in", 0);
+  const double r_out = parameter(o.parameters, "r_out", 1);
+  if (!(k >= 0)) throw Error("k must be >= 0, got " + number(k));
+  if (!(r_in >= 0)) throw Error("r_in must be >= 0, got " + number(r_in));
+  if (!(r_out > r_in))
+    throw Error("r_out must be > r_in (" + number(r_in) + "), got " + number(r_out));
+  ChartDomain d;
+  const double slant = std::sqrt(1 + k * k);
+  d.surface_area = M_PI * (r_out * r_out - r_in * r_in) * slant;
+  refuse_oversized(d.surface_area, h);
+  d.lift = [k](double x, double y) { return Vec3{x, y, k * std::hypot(x, y)}; };
+  // A radial chart step dr is sqrt(1 + k^2) dr long; circles are not stretched.
+  d.loops.push_back(circle_polygon(r_out, h));
+  d.circles.push_back({r_out, 0});
+  if (r_in > 0) {
+    d.boundary_names = {"outer", "inner"};
+    d.loops.push_back(circle_polygon(r_in, h));
+    d.circles.push_back({r_in, 1});
+    d.hole_seeds.emplace_back(0, 0);
+  } else {
+    d.boundary_names = {"outer"};
+    d.fixed_points.emplace_back(0, 0);
+  }
+  return d;
+}
+
+// The torus of revolution. CGAL's 2D mesher has no periodic mode (it would split the seam's
+// chords differently on the two sides), so the periodic chart is a structured grid: n_u by n_v
+// vertices, each chart quad cut along alternating diagonals (no preferred direction), with the
+// last row and column glued to the first by sharing their vertices. The rows sit at half steps
+// v = (j + 1/2) dv, so that the outer (v = 0) and inner (v = pi) equators run through triangles,
+// not along edges.
+SpaceMesh2D torus_mesh(const Space2DOptions& o, double h) {
+  refuse_unknown(o, {"R", "a"});
+  if (!o.domain.empty()) throw Error("domain does not apply to 2D space 'torus' (R, a)");
+  const double big = parameter(o.parameters, "R", 3);
+  const double a = parameter(o.parameters, "a", 1);
+  if (!(a > 0)) throw Error("a must be > 0, got " + number(a));
+  if (!(big > a)) throw Error("R must be > a (" + number(a) + "), got " + number(big));
+  refuse_oversized(4 * M_PI * M_PI * big * a, h);
+  // The diagonals are at most sqrt(2) times the longer of a quad's sides.
+  const int nu = std::max(3, static_cast<int>(std::ceil(2 * M_PI * (big + a) * std::sqrt(2) / h)));
+  const int nv = std::max(3, static_cast<int>(std::ceil(2 * M_PI * a * std::sqrt(2) / h)));
+  SpaceMesh2D mesh;
+  mesh.space = "torus";
+  mesh.max_edge = h;
+  mesh.parameters = {{"R", big}, {"a", a}};
+  mesh.period = {2 * M_PI, 2 * M_PI};
+  const auto id = [nu, nv](int i, int j) { return ((j % nv) * nu) + (i % nu); };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const double u = 2 * M_PI * i / nu, v = 2 * M_PI * (j + 0.5) / nv;
+      mesh.chart.push_back({u, v});
+      mesh.embedding.push_back({(big + a * std::cos(v)) * std::cos(u),
+                                (big + a * std::cos(v)) * std::sin(u), a * std::sin(v)});
+    }
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const int32_t p00 = id(i, j), p10 = id(i + 1, j), p11 = id(i + 1, j + 1), p01 = id(i, j + 1);
+      if ((i + j) % 2 == 0) {
+        mesh.triangles.push_back({p00, p10, p11});
+        mesh.triangles.push_back({p00, p11, p01});
+      } else {
+        mesh.triangles.push_back({p00, p10, p01});
+        mesh.triangles.push_back({p10, p11, p01});
+      }
+    }
+  mesh.edge_boundary.assign(mesh.triangles.size(), {-1, -1, -1});
+  return mesh;
+}
+
 double twice_chart_area(const Vec2& a, const Vec2& b, const Vec2& c) {
   return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
 }
@@ -257,18 +374,41 @@ double twice_chart_area(const Vec2& a, const Vec2& b, const Vec2& c) {
 }  // namespace
 
 std::vector<std::string> space_2d_names() {
-  return {"flat", "blackhole"};
+  return {"flat", "blackhole", "wormhole", "hypercone", "torus"};
 }
 
 SpaceMesh2D generate_space_2d(const Space2DOptions& o) {
   const std::vector<std::string> names = space_2d_names();
-  if (std::find(names.begin(), names.end(), o.space) == names.end())
-    throw Error("unknown 2D space '" + o.space + "' (2D spaces: flat, blackhole)");
+  if (std::find(names.begin(), names.end(), o.space) == names.end()) {
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw Error("unknown 2D space '" + o.space + "' (2D spaces: " + list + ")");
+  }
   if (o.max_edge < 0 || !std::isfinite(o.max_edge))
     throw Error("max_edge must be a finite number > 0, got " + number(o.max_edge));
   const double rs = parameter(o.parameters, "rs", 1);
-  const double h = o.max_edge > 0 ? o.max_edge : (o.space == "flat" ? 0.125 : 0.5 * rs);
-  const ChartDomain domain = o.space == "flat" ? flat_domain(o, h) : blackhole_domain(o, h);
+  // Default resolutions: 1/8 of the disc's radius (flat, hypercone), rs / 2 (blackhole,
+  // wormhole), a / 4 (torus).
+  double h = o.max_edge;
+  if (!(h > 0)) {
+    if (o.space == "flat") h = 0.125;
+    if (o.space == "blackhole" || o.space == "wormhole") h = 0.5 * rs;
+    if (o.space == "hypercone") h = 0.125 * parameter(o.parameters, "r_out", 1);
+    if (o.space == "torus") h = 0.25 * parameter(o.parameters, "a", 1);
+  }
+  if (o.space == "torus") {
+    SpaceMesh2D torus = torus_mesh(o, h);
+    detail::OpenMesh2D held;
+    detail::build_openmesh_2d(torus, held);
+    if (held.refused_triangle >= 0)
+      throw Error("2D meshing failed: OpenMesh refused triangle " +
+                  std::to_string(held.refused_triangle) + " of the torus (non-manifold)");
+    return torus;
+  }
+  const ChartDomain domain = o.space == "flat"        ? flat_domain(o, h)
+                             : o.space == "blackhole" ? blackhole_domain(o, h)
+                             : o.space == "wormhole"  ? wormhole_domain(o, h)
+                                                      : hypercone_domain(o, h);
 
   CDT cdt;
   for (const auto& loop : domain.loops) {
@@ -276,6 +416,7 @@ SpaceMesh2D generate_space_2d(const Space2DOptions& o) {
     for (const Point2& p : loop) v.push_back(cdt.insert(p));
     for (size_t k = 0; k < v.size(); ++k) cdt.insert_constraint(v[k], v[(k + 1) % v.size()]);
   }
+  for (const Point2& p : domain.fixed_points) cdt.insert(p);
   LiftedSizeCriteria criteria(0.125, h, &domain.lift);
   CGAL::refine_Delaunay_mesh_2(cdt, domain.hole_seeds.begin(), domain.hole_seeds.end(), criteria,
                                false);
@@ -292,6 +433,15 @@ SpaceMesh2D generate_space_2d(const Space2DOptions& o) {
   if (o.space == "blackhole") {
     mesh.parameters["rs"] = rs;
     mesh.parameters["r_in"] = domain.circles[1].radius;
+    mesh.parameters["r_out"] = domain.circles[0].radius;
+  }
+  if (o.space == "wormhole") {
+    mesh.parameters["rs"] = rs;
+    mesh.parameters["r_out"] = parameter(o.parameters, "r_out", 10 * rs);
+  }
+  if (o.space == "hypercone") {
+    mesh.parameters["k"] = parameter(o.parameters, "k", 1);
+    mesh.parameters["r_in"] = parameter(o.parameters, "r_in", 0);
     mesh.parameters["r_out"] = domain.circles[0].radius;
   }
   const auto vertex_index = [&](CDT::Vertex_handle v) {

@@ -86,7 +86,7 @@ twod_cli_test(render_2d_mesh 1
               OUTPUT "is a 2D space-mesh .*takes a 3D space-mesh" ABSENT ${W}/render2d.png
               DEPENDS generate_blackhole)
 twod_cli_test(generate_unknown_space 1
-              CMD ${SM} generate --dim 2 torus --quiet -o ${W}/torus2.vtu
+              CMD ${SM} generate --dim 2 klein --quiet -o ${W}/klein2.vtu
               OUTPUT "unknown 2D space 'torus'" ABSENT ${W}/torus2.vtu)
 twod_cli_test(generate_bad_parameter 1
               CMD ${SM} generate --dim 2 blackhole --r-in 0.5 --quiet -o ${W}/bad2.vtu

@@ -3,12 +3,15 @@
 // the radial quadrature reference in its equatorial plane, which is the same 2D geometry).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <random>
+#include <set>
 #include <string>
 
 #include "spacemesh/io/vtu_2d_io.h"
@@ -403,6 +406,195 @@ TEST(Walk2D, DISABLED_FlammConvergenceStudy) {
     previous_max = worst;
     previous_mean = sum / n;
   }
+}
+
+}  // namespace
+}  // namespace spacemesh
+
+// The other 2D spaces (issue 16): the wormhole's two sheets, the cone and the torus.
+namespace spacemesh {
+namespace {
+
+SpaceMesh2D space_2d(const std::string& space, double h,
+                     const std::map<std::string, double>& parameters = {}) {
+  Space2DOptions o;
+  o.space = space;
+  o.parameters = parameters;
+  o.max_edge = h;
+  return generate_space_2d(o);
+}
+
+// Proper radial distance from the throat to areal radius r on Flamm's paraboloid (rs = 1).
+double flamm_proper_radius(double r) {
+  return std::sqrt(r * (r - 1)) + std::log(std::sqrt(r) + std::sqrt(r - 1));
+}
+
+TEST(Generate2D, WormholeIsOneSurfaceWithBothSheets) {
+  const SpaceMesh2D m = space_2d("wormhole", 1.0);
+  const Check2DReport r = check_space_mesh_2d(m);
+  EXPECT_TRUE(r.passed()) << r.summary();
+  EXPECT_EQ(r.boundary_loops, 2);  // one mouth per sheet
+  EXPECT_LE(max_lifted_edge(m), 1.0 + 1e-12);
+  double lowest = 0, highest = 0, smallest_areal = 1e9;
+  for (const Vec3& e : m.embedding) {
+    lowest = std::min(lowest, e[2]);
+    highest = std::max(highest, e[2]);
+    smallest_areal = std::min(smallest_areal, std::hypot(e[0], e[1]));
+  }
+  EXPECT_NEAR(highest, 6, 1e-9);        // w = 2 sqrt(rs (r_out - rs)) on sheet A's mouth
+  EXPECT_NEAR(lowest, -6, 1e-9);        // and minus that on sheet B's
+  EXPECT_GE(smallest_areal, 1 - 1e-9);  // nothing inside the throat's areal radius rs
+  for (const Vec3& e : m.embedding) EXPECT_LE(std::hypot(e[0], e[1]), 10 + 1e-9);
+}
+
+// A radial ray on sheet A goes down through the throat and out of sheet B's mouth, along the
+// meridian: its length is the proper distance from its start to the throat plus the throat to
+// the mouth (Flamm's paraboloid, both sheets).
+TEST(Walk2D, WormholeRadialRayPassesThroughTheThroat) {
+  const SpaceMesh2D m = space_2d("wormhole", 0.5);
+  const SurfaceWalker walker(m);
+  const double rho0 = 5, areal0 = rho0 * std::pow(1 + 1 / (4 * rho0), 2);
+  double lowest = 1e9;
+  const Ray2DHit hit =
+      walker.trace_turned({rho0, 0}, {-1, 0}, 0, 100000, [&](const SurfacePoint& p, double) {
+        lowest = std::min(lowest, walker.embedding_point(p)[2]);
+      });
+  ASSERT_EQ(hit.status, Ray2DStatus::kBoundary);
+  EXPECT_EQ(m.boundary_names.at(hit.boundary), "mouth_b");
+  EXPECT_NEAR(lowest, -6, 1e-6);  // it reached sheet B's mouth, at w = -6
+  const double exact = flamm_proper_radius(areal0) + flamm_proper_radius(10);
+  EXPECT_NEAR(hit.length, exact, 0.005 * exact);
+  // Along the meridian: the exit's areal radius is r_out, at (nearly) the start's angle.
+  EXPECT_NEAR(std::hypot(hit.embedding[0], hit.embedding[1]), 10, 0.01);  // on a chord
+  EXPECT_LT(std::abs(std::atan2(hit.chart[1], hit.chart[0])), 0.05);
+}
+
+// The cone z = k r unrolls to a flat sector of angle 2 pi / c, c = sqrt(1 + k^2): a point at chart
+// radius r and angle phi lands at radius r c and angle phi / c, and geodesics are straight lines
+// there. The exact exit point of a ray at surface angle `alpha` from the outward radial is where
+// that line meets the circle of radius r_out c.
+Vec2 cone_exact_exit(double k, double r0, double phi0, double alpha, double r_out) {
+  const double c = std::sqrt(1 + k * k);
+  const double psi0 = phi0 / c;
+  const double px = r0 * c * std::cos(psi0), py = r0 * c * std::sin(psi0);
+  const double dx = std::cos(psi0 + alpha), dy = std::sin(psi0 + alpha);
+  const double pd = px * dx + py * dy, s_out = r_out * c;
+  const double t = -pd + std::sqrt(pd * pd - (px * px + py * py) + s_out * s_out);
+  const double qx = px + t * dx, qy = py + t * dy;
+  const double swept = std::atan2(px * qy - py * qx, px * qx + py * qy);  // < pi: one sheet
+  const double phi1 = (psi0 + swept) * c;
+  return {r_out * std::cos(phi1), r_out * std::sin(phi1)};
+}
+
+double cone_exit_error(double h) {
+  const double k = 1, r0 = 0.5, phi0 = 0.4;
+  const SpaceMesh2D m = space_2d("hypercone", h, {{"k", k}});
+  const SurfaceWalker walker(m);
+  double sum = 0;
+  int n = 0;
+  // 30..150 degrees: the line passes the apex at r0 c sin(alpha) >= r0 c / 2, well clear of it.
+  for (double deg = 30; deg <= 150; deg += 20) {
+    const double alpha = deg * M_PI / 180;
+    const Ray2DHit hit = walker.trace_turned({r0 * std::cos(phi0), r0 * std::sin(phi0)},
+                                             {std::cos(phi0), std::sin(phi0)}, alpha, 100000);
+    EXPECT_EQ(hit.status, Ray2DStatus::kBoundary);
+    const Vec2 exact = cone_exact_exit(k, r0, phi0, alpha, 1);
+    sum += std::hypot(hit.chart[0] - exact[0], hit.chart[1] - exact[1]);
+    ++n;
+  }
+  return sum / n;
+}
+
+TEST(Walk2D, ConeExitPointsConvergeToTheUnrolledStraightLine) {
+  const SpaceMesh2D m = space_2d("hypercone", 0.2);
+  const Check2DReport r = check_space_mesh_2d(m);
+  EXPECT_TRUE(r.passed()) << r.summary();
+  EXPECT_EQ(r.boundary_loops, 1);
+  // The apex is a vertex, at the cone's tip.
+  EXPECT_TRUE(std::any_of(m.embedding.begin(), m.embedding.end(),
+                          [](const Vec3& e) { return norm(e) == 0; }));
+  std::vector<double> e;
+  for (double h : {0.2, 0.1, 0.05}) e.push_back(cone_exit_error(h));
+  std::printf("cone mean exit error (chart): h=0.2 %.3g, h=0.1 %.3g, h=0.05 %.3g; order %.2f\n",
+              e[0], e[1], e[2], std::log2(e[0] / e[2]) / 2);
+  EXPECT_LT(e[1], e[0]);
+  EXPECT_LT(e[2], e[1]);
+  EXPECT_LT(e[2], 0.01);
+}
+
+// The torus is closed: glued across both seams (shared vertices), no boundary, Euler
+// characteristic 0, and its chart reported in the fundamental domain [0, 2 pi)^2.
+TEST(Generate2D, TorusIsClosedAndPeriodic) {
+  const SpaceMesh2D m = space_2d("torus", 0.5);
+  const Check2DReport r = check_space_mesh_2d(m);
+  EXPECT_TRUE(r.passed()) << r.summary();
+  EXPECT_EQ(r.boundary_loops, 0);
+  std::set<std::pair<int32_t, int32_t>> edges;
+  for (const auto& t : m.triangles)
+    for (int e = 0; e < 3; ++e)
+      edges.insert({std::min(t[e], t[(e + 1) % 3]), std::max(t[e], t[(e + 1) % 3])});
+  EXPECT_EQ(static_cast<long>(m.chart.size()) - static_cast<long>(edges.size()) +
+                static_cast<long>(m.triangles.size()),
+            0);
+  EXPECT_LE(max_lifted_edge(m), 0.5 + 1e-12);
+  for (const Vec2& p : m.chart)
+    for (int d = 0; d < 2; ++d) {
+      EXPECT_GE(p[d], 0);
+      EXPECT_LT(p[d], 2 * M_PI);
+    }
+  // The period survives the file; without it the seam's triangles would be inside out.
+  const std::string path = temp_path("torus.vtu");
+  write_vtu_2d(m, path);
+  const SpaceMesh2D back = read_vtu_2d(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(back.period[0], 2 * M_PI);
+  EXPECT_EQ(back.period[1], 2 * M_PI);
+  EXPECT_TRUE(check_space_mesh_2d(back).passed());
+  // A chart point is found from any of its copies.
+  const SurfaceWalker walker(m);
+  const auto a = walker.locate({0.3, 0.01}), b = walker.locate({0.3 + 2 * M_PI, 0.01 - 4 * M_PI});
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->triangle, b->triangle);
+  EXPECT_NEAR(walker.chart_point(*b)[0], 0.3, 1e-12);
+}
+
+// The outer equator is a geodesic of the torus of revolution: the walk started along it stays on
+// it (|z| and the distance from the axis within the tessellation error) and comes back to its
+// start after one turn, of length 2 pi (R + a).
+double torus_equator_error(double h, double* length_error) {
+  const double big = 3, a = 1;
+  const SpaceMesh2D m = space_2d("torus", h, {{"R", big}, {"a", a}});
+  const SurfaceWalker walker(m);
+  double worst = 0, previous_u = 0.5, turned = 0, turn_length = -1, previous_length = 0;
+  walker.trace_turned({0.5, 0}, {1, 0}, 0, 100000, [&](const SurfacePoint& p, double length) {
+    const Vec3 e = walker.embedding_point(p);
+    if (turn_length >= 0) return;
+    worst = std::max({worst, std::abs(e[2]), std::abs(std::hypot(e[0], e[1]) - (big + a))});
+    const Vec2 c = walker.chart_point(p);
+    double du = c[0] - previous_u;
+    du -= 2 * M_PI * std::round(du / (2 * M_PI));
+    if (turned + du >= 2 * M_PI)  // back at u = 0.5: interpolate the length there
+      turn_length = previous_length + (length - previous_length) * (2 * M_PI - turned) / du;
+    turned += du;
+    previous_u = c[0];
+    previous_length = length;
+  });
+  EXPECT_GT(turn_length, 0) << "the walk did not go once round";
+  *length_error = std::abs(turn_length - 2 * M_PI * (big + a));
+  return worst;
+}
+
+TEST(Walk2D, TorusOuterEquatorIsAClosedGeodesic) {
+  double length_coarse = 0, length_fine = 0;
+  const double coarse = torus_equator_error(0.5, &length_coarse);
+  const double fine = torus_equator_error(0.25, &length_fine);
+  std::printf("torus outer equator: off it by %.3g, %.3g; length error %.3g, %.3g (h 0.5, 0.25)\n",
+              coarse, fine, length_coarse, length_fine);
+  // The polyhedral equator runs between vertex rows dv / 2 away: a (1 - cos(dv / 2)) inside.
+  EXPECT_LT(coarse, 0.03);
+  EXPECT_LT(fine, 0.008);
+  EXPECT_LT(length_coarse, 0.01 * 2 * M_PI * 4);
+  EXPECT_LT(length_fine, length_coarse);
 }
 
 }  // namespace

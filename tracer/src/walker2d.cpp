@@ -31,6 +31,9 @@ const char* ray_2d_status_name(Ray2DStatus status) {
 
 struct SurfaceWalker::Impl {
   std::vector<Sm2Triangle> triangles;
+  // Each triangle's chart corners, unwrapped across a periodic chart's seam so that they lie
+  // together (the first corner at its stored position in the fundamental domain).
+  std::vector<std::array<Vec2, 3>> corners;
   // A uniform grid over the chart's bounding box; each cell lists the triangles whose chart
   // bounding boxes meet it.
   double x0 = 0, y0 = 0, cell = 1;
@@ -57,6 +60,9 @@ SurfaceWalker::SurfaceWalker(const SpaceMesh2D& mesh)
                &e2 = mesh_.embedding[tri[2]];
     const double l01 = norm(sub(e1, e0)), l02 = norm(sub(e2, e0)), l12 = norm(sub(e2, e1));
     Sm2Triangle& k = impl_->triangles[t];
+    const Vec2& c0 = mesh_.chart[tri[0]];
+    impl_->corners.push_back({c0, unwrap_chart_2d(mesh_, mesh_.chart[tri[1]], c0),
+                              unwrap_chart_2d(mesh_, mesh_.chart[tri[2]], c0)});
     k.x1 = l01;
     k.x2 = (l01 * l01 + l02 * l02 - l12 * l12) / (2 * l01);
     k.y2 = std::sqrt(std::max(0.0, l02 * l02 - k.x2 * k.x2));
@@ -75,12 +81,13 @@ SurfaceWalker::SurfaceWalker(const SpaceMesh2D& mesh)
   }
   double x1 = -1e300, y1 = -1e300;
   impl_->x0 = impl_->y0 = 1e300;
-  for (const Vec2& p : mesh_.chart) {
-    impl_->x0 = std::min(impl_->x0, p[0]);
-    impl_->y0 = std::min(impl_->y0, p[1]);
-    x1 = std::max(x1, p[0]);
-    y1 = std::max(y1, p[1]);
-  }
+  for (const auto& corners : impl_->corners)
+    for (const Vec2& p : corners) {
+      impl_->x0 = std::min(impl_->x0, p[0]);
+      impl_->y0 = std::min(impl_->y0, p[1]);
+      x1 = std::max(x1, p[0]);
+      y1 = std::max(y1, p[1]);
+    }
   const double area = std::max((x1 - impl_->x0) * (y1 - impl_->y0), 1e-300);
   impl_->cell = std::max(std::sqrt(area / static_cast<double>(n)), 1e-300);
   impl_->nx = std::clamp(static_cast<int32_t>((x1 - impl_->x0) / impl_->cell) + 1, 1, 4096);
@@ -90,11 +97,11 @@ SurfaceWalker::SurfaceWalker(const SpaceMesh2D& mesh)
   impl_->cells.resize(static_cast<size_t>(impl_->nx) * impl_->ny);
   for (size_t t = 0; t < n; ++t) {
     double lx = 1e300, ly = 1e300, hx = -1e300, hy = -1e300;
-    for (int32_t v : mesh_.triangles[t]) {
-      lx = std::min(lx, mesh_.chart[v][0]);
-      ly = std::min(ly, mesh_.chart[v][1]);
-      hx = std::max(hx, mesh_.chart[v][0]);
-      hy = std::max(hy, mesh_.chart[v][1]);
+    for (const Vec2& p : impl_->corners[t]) {
+      lx = std::min(lx, p[0]);
+      ly = std::min(ly, p[1]);
+      hx = std::max(hx, p[0]);
+      hy = std::max(hy, p[1]);
     }
     const auto cx = [&](double x) {
       return std::clamp(static_cast<int32_t>((x - impl_->x0) / impl_->cell), 0, impl_->nx - 1);
@@ -110,26 +117,34 @@ SurfaceWalker::SurfaceWalker(const SpaceMesh2D& mesh)
 
 SurfaceWalker::~SurfaceWalker() = default;
 
-std::optional<SurfacePoint> SurfaceWalker::locate(const Vec2& p) const {
-  if (!std::isfinite(p[0]) || !std::isfinite(p[1])) return std::nullopt;
-  const double fx = (p[0] - impl_->x0) / impl_->cell, fy = (p[1] - impl_->y0) / impl_->cell;
-  if (fx < 0 || fy < 0 || fx > impl_->nx || fy > impl_->ny) return std::nullopt;
-  const int32_t i = std::min(static_cast<int32_t>(fx), impl_->nx - 1);
-  const int32_t j = std::min(static_cast<int32_t>(fy), impl_->ny - 1);
+std::optional<SurfacePoint> SurfaceWalker::locate(const Vec2& point) const {
+  if (!std::isfinite(point[0]) || !std::isfinite(point[1])) return std::nullopt;
   std::optional<SurfacePoint> best;
   double best_min = -1e-12;  // a point on an edge (to rounding) is on the surface
-  for (int32_t t : impl_->cells[static_cast<size_t>(j) * impl_->nx + i]) {
-    const auto& tri = mesh_.triangles[t];
-    const Vec2 &a = mesh_.chart[tri[0]], &b = mesh_.chart[tri[1]], &c = mesh_.chart[tri[2]];
-    const double twice = chart_weight(a, b, c);
-    const std::array<double, 3> w{chart_weight(b, c, p) / twice, chart_weight(c, a, p) / twice,
-                                  chart_weight(a, b, p) / twice};
-    const double lowest = std::min({w[0], w[1], w[2]});
-    if (lowest >= best_min) {
-      best_min = lowest;
-      best = SurfacePoint{t, w};
+  // On a periodic chart the point is taken into the fundamental domain; the unwrapped triangles
+  // reach up to a period's fraction beyond it on either side, so its copies one period away are
+  // looked up too.
+  const Vec2 base = wrap_chart_2d(mesh_, point);
+  for (int sx = -1; sx <= 1; ++sx)
+    for (int sy = -1; sy <= 1; ++sy) {
+      if ((sx != 0 && !(mesh_.period[0] > 0)) || (sy != 0 && !(mesh_.period[1] > 0))) continue;
+      const Vec2 p{base[0] + sx * mesh_.period[0], base[1] + sy * mesh_.period[1]};
+      const double fx = (p[0] - impl_->x0) / impl_->cell, fy = (p[1] - impl_->y0) / impl_->cell;
+      if (fx < 0 || fy < 0 || fx > impl_->nx || fy > impl_->ny) continue;
+      const int32_t i = std::min(static_cast<int32_t>(fx), impl_->nx - 1);
+      const int32_t j = std::min(static_cast<int32_t>(fy), impl_->ny - 1);
+      for (int32_t t : impl_->cells[static_cast<size_t>(j) * impl_->nx + i]) {
+        const auto& [a, b, c] = impl_->corners[t];
+        const double twice = chart_weight(a, b, c);
+        const std::array<double, 3> w{chart_weight(b, c, p) / twice, chart_weight(c, a, p) / twice,
+                                      chart_weight(a, b, p) / twice};
+        const double lowest = std::min({w[0], w[1], w[2]});
+        if (lowest >= best_min) {
+          best_min = lowest;
+          best = SurfacePoint{t, w};
+        }
+      }
     }
-  }
   if (best)
     for (double& w : best->weights) w = std::max(w, 0.0);
   if (best) {
@@ -142,9 +157,8 @@ std::optional<SurfacePoint> SurfaceWalker::locate(const Vec2& p) const {
 Vec2 SurfaceWalker::chart_point(const SurfacePoint& p) const {
   Vec2 c{0, 0};
   for (int k = 0; k < 3; ++k)
-    for (int d = 0; d < 2; ++d)
-      c[d] += p.weights[k] * mesh_.chart[mesh_.triangles[p.triangle][k]][d];
-  return c;
+    for (int d = 0; d < 2; ++d) c[d] += p.weights[k] * impl_->corners[p.triangle][k][d];
+  return wrap_chart_2d(mesh_, c);
 }
 
 Vec3 SurfaceWalker::embedding_point(const SurfacePoint& p) const {
@@ -166,8 +180,7 @@ Ray2DHit SurfaceWalker::trace_turned(
   const Sm2Triangle& t0 = impl_->triangles[start->triangle];
   // The chart vector pushed forward by the start triangle's affine map: the rates of its chart
   // barycentric weights, applied to the frame's vertices.
-  const auto& tri = mesh_.triangles[start->triangle];
-  const Vec2 &a = mesh_.chart[tri[0]], &b = mesh_.chart[tri[1]], &c = mesh_.chart[tri[2]];
+  const auto& [a, b, c] = impl_->corners[start->triangle];
   const double twice = chart_weight(a, b, c);
   const Vec2 corners[3] = {a, b, c};
   double dx = 0, dy = 0;
@@ -224,8 +237,8 @@ Ray2DHit SurfaceWalker::trace_turned(
   Vec2 cd{0, 0};
   Vec3 ed{0, 0, 0};
   for (int k = 0; k < 3; ++k) {
-    cd[0] += rate[k] * mesh_.chart[end[k]][0];
-    cd[1] += rate[k] * mesh_.chart[end[k]][1];
+    cd[0] += rate[k] * impl_->corners[ray.triangle][k][0];
+    cd[1] += rate[k] * impl_->corners[ray.triangle][k][1];
     ed = add(ed, scale(mesh_.embedding[end[k]], rate[k]));
   }
   const double cn = std::hypot(cd[0], cd[1]), en = norm(ed);

@@ -29,7 +29,7 @@ nlohmann::ordered_json report_json(const Check2DReport& report, const std::strin
 
 void run_generate_2d(const Generate2DCommand& command, std::ostream& out, std::ostream& log) {
   if (command.space.empty())
-    throw Error("generate --dim 2 needs a space (flat or blackhole)", ErrorKind::kUsage);
+    throw Error("generate --dim 2 needs a space (flat, blackhole, wormhole, hypercone or torus)", ErrorKind::kUsage);
   Space2DOptions options;
   options.space = command.space;
   options.domain = command.domain;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -28,13 +29,48 @@ struct SpaceMesh2D {
   std::string space;                        // "flat", "blackhole"
   std::map<std::string, double> parameters;
   double max_edge = 0;  // the resolution it was generated with (R^3 edge length)
+  // Chart periods (the torus): a chart coordinate with a period P > 0 is defined modulo P, and the
+  // mesh is glued across the seam (the seam's vertices are shared), so the stored chart position
+  // of each vertex lies in the fundamental domain [0, P) and a triangle across the seam has
+  // corners a period apart. 0: not periodic.
+  Vec2 period{0, 0};
 };
+
+// p moved by whole periods to the copy nearest `near` (unchanged in a non-periodic coordinate):
+// the chart corners of a triangle across the seam, unwrapped to lie together.
+inline Vec2 unwrap_chart_2d(const SpaceMesh2D& mesh, Vec2 p, const Vec2& near) {
+  for (int d = 0; d < 2; ++d)
+    if (mesh.period[d] > 0) p[d] -= mesh.period[d] * std::round((p[d] - near[d]) / mesh.period[d]);
+  return p;
+}
+
+// p in the fundamental domain [0, P) of each periodic coordinate.
+inline Vec2 wrap_chart_2d(const SpaceMesh2D& mesh, Vec2 p) {
+  for (int d = 0; d < 2; ++d)
+    if (mesh.period[d] > 0) {
+      p[d] -= mesh.period[d] * std::floor(p[d] / mesh.period[d]);
+      if (p[d] >= mesh.period[d]) p[d] = 0;  // -tiny wraps to P in floating point
+    }
+  return p;
+}
 
 // What `generate --dim 2` builds.
 //   flat:      z = 0 over a disc (domain "disc:R", default "disc:1") or a box
 //              ("box:X0,Y0,X1,Y1"); one boundary "outer".
 //   blackhole: Flamm's paraboloid z = 2 sqrt(rs (r - rs)) over the annulus r_in <= r <= r_out
 //              (rs = 1, r_in = rs, r_out = 10 rs by default); boundaries "outer" (0), "inner" (1).
+//   wormhole:  both sheets of Flamm's paraboloid as one surface (the equatorial plane of the 3D
+//              wormhole), in the isotropic chart: chart radius rho, areal radius
+//              r = rho (1 + rs / (4 rho))^2, height w = 2 sqrt(rs) (sqrt(rho) - rs / (4
+//              sqrt(rho))), negative on sheet B. The throat is the circle rho = rs / 4, and rho ->
+//              rs^2 / (16 rho) swaps the sheets. Parameters rs (1) and r_out (10 rs, the areal
+//              radius of both mouths); boundaries "mouth_a" (0, sheet A) and "mouth_b" (1, sheet
+//              B).
+//   hypercone: the cone z = k r over a disc (r_in = 0: the apex is a vertex) or an annulus
+//              (k = 1, r_in = 0, r_out = 1 by default); boundaries "outer" (0), "inner" (1).
+//   torus:     the torus of revolution with radii R and a (3 and 1 by default) over the periodic
+//              chart (u, v) in [0, 2 pi)^2, embedded at ((R + a cos v) cos u, (R + a cos v) sin u,
+//              a sin v): v = 0 is the outer equator, v = pi the inner one. No boundary.
 struct Space2DOptions {
   std::string space;
   std::map<std::string, double> parameters;  // rs, r_in, r_out; unknown names are refused
