@@ -94,3 +94,30 @@ twod_cli_test(generate_bad_parameter 1
 twod_cli_test(generate_flag_not_2d 2
               CMD ${SM} generate --dim 2 flat --max-volume 0.1 -o ${W}/vol2.vtu
               OUTPUT "--max-volume does not apply to 2D spaces" ABSENT ${W}/vol2.vtu)
+
+# The wormhole, the cone and the torus (closed: no boundary, so a ray runs to --max-steps; its
+# chart is reported in the fundamental domain [0, 2 pi)^2).
+twod_cli_test(generate_wormhole 0
+              CMD ${SM} generate --dim 2 wormhole --rs 1 --r-out 6 --max-edge 1 --quiet
+                  -o ${W}/wh2.vtu
+              PRESENT ${W}/wh2.vtu)
+twod_cli_test(ray_wormhole_through_throat 0
+              CMD ${ST} ray ${W}/wh2.vtu --from 4,0 --dir -1,0 --json
+              OUTPUT "\"boundary\":\"mouth_b\"" DEPENDS generate_wormhole)
+twod_cli_test(generate_hypercone 0
+              CMD ${SM} generate --dim 2 hypercone --param k=0.5 --r-out 2 --max-edge 0.5 --quiet
+                  -o ${W}/cone2.vtu
+              PRESENT ${W}/cone2.vtu)
+twod_cli_test(generate_torus 0
+              CMD ${SM} generate --dim 2 torus --param R=2 --param a=1 --max-edge 0.6 --quiet
+                  -o ${W}/torus2.vtu
+              PRESENT ${W}/torus2.vtu)
+twod_cli_test(check_torus 0 CMD ${SM} check ${W}/torus2.vtu
+              OUTPUT "all checks passed \\(0 boundary loops\\)" DEPENDS generate_torus)
+twod_cli_test(ray_torus_wraps 0
+              CMD ${ST} ray ${W}/torus2.vtu --from 6,0.2 --dir 1,0.3 --max-steps 500 --json
+              OUTPUT "\"status\":\"max_steps\",\"hit\":{\"chart\":\\[[0-6]\\.[0-9e-]+,[0-6]\\.[0-9e-]+\\]"
+              DEPENDS generate_torus)
+twod_cli_test(generate_torus_bad_radii 1
+              CMD ${SM} generate --dim 2 torus --param R=1 --param a=2 --quiet -o ${W}/torus_bad.vtu
+              OUTPUT "R must be > a" ABSENT ${W}/torus_bad.vtu)

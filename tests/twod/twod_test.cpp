@@ -123,8 +123,27 @@ TEST(Generate2D, BadParametersAreRefusedByName) {
     EXPECT_NE(std::string(e.what()).find("would make about"), std::string::npos) << e.what();
   }
   o.max_edge = 0;
-  o.space = "torus";
+  o.space = "klein";
   EXPECT_THROW(generate_space_2d(o), Error);
+  const auto refused = [](const std::string& space, const std::map<std::string, double>& p,
+                          const std::string& text, double h = 0) {
+    Space2DOptions bad;
+    bad.space = space;
+    bad.parameters = p;
+    bad.max_edge = h;
+    try {
+      generate_space_2d(bad);
+      ADD_FAILURE() << space << " accepted bad parameters";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+  };
+  refused("torus", {{"R", 1}, {"a", 1}}, "R must be > a");
+  refused("torus", {{"rs", 1}}, "no parameter 'rs'");
+  refused("torus", {}, "would make about", 1e-4);
+  refused("wormhole", {{"r_out", 0.5}}, "r_out must be > rs");
+  refused("hypercone", {{"k", -1}}, "k must be >= 0");
+  refused("hypercone", {{"r_in", 2}}, "r_out must be > r_in");
   o.space = "flat";
   o.parameters.clear();
   o.domain = "disc:-1";
