@@ -81,13 +81,35 @@ twod_cli_test(fan_on_3d_mesh 1
               CMD ${ST} fan ${W}/flat3.vtu --from 0.1,0.2 --dir 1,0 -o ${W}/fan3.vtp
               OUTPUT "fan draws geodesics on a 2D space-mesh" ABSENT ${W}/fan3.vtp
               DEPENDS generate_3d_flat)
-twod_cli_test(render_2d_mesh 1
-              CMD ${ST} render ${W}/bh2.vtu --eye 5,0,0 --look 0,1,0 -o ${W}/render2d.png
-              OUTPUT "is a 2D space-mesh .*takes a 3D space-mesh" ABSENT ${W}/render2d.png
+twod_cli_test(render_2d_mesh 0
+              CMD ${ST} render ${W}/bh2.vtu --eye 5,0 --look 0,1 --size 120x8 -o ${W}/render2d.png
+              OUTPUT "wrote .*render2d.png \\(120 rays, 120 reached a boundary\\)"
+              PRESENT ${W}/render2d.png DEPENDS generate_blackhole)
+twod_cli_test(render_2d_panorama 0
+              CMD ${ST} render ${W}/bh2.vtu --eye 5,0 --look 0,1 --camera panorama --size 90x4
+                  -o ${W}/render2d_pano.png
+              PRESENT ${W}/render2d_pano.png DEPENDS generate_blackhole)
+twod_cli_test(render_2d_3d_eye 2
+              CMD ${ST} render ${W}/bh2.vtu --eye 5,0,0 --look 0,1,0 -o ${W}/render2d_3d.png
+              OUTPUT "has 3 components, but .*bh2.vtu is a 2D space-mesh"
+              ABSENT ${W}/render2d_3d.png DEPENDS generate_blackhole)
+twod_cli_test(render_2d_fisheye 2
+              CMD ${ST} render ${W}/bh2.vtu --eye 5,0 --look 0,1 --camera fisheye
+                  -o ${W}/render2d_fish.png
+              OUTPUT "--camera fisheye does not apply to a 2D space-mesh"
+              ABSENT ${W}/render2d_fish.png DEPENDS generate_blackhole)
+twod_cli_test(render_2d_up 2
+              CMD ${ST} render ${W}/bh2.vtu --eye 5,0 --look 0,1 --up 0,0,1
+                  -o ${W}/render2d_up.png
+              OUTPUT "--up does not apply to a 2D space-mesh" ABSENT ${W}/render2d_up.png
+              DEPENDS generate_blackhole)
+twod_cli_test(render_2d_off_surface 1
+              CMD ${ST} render ${W}/bh2.vtu --eye 0.5,0 --look 0,1 -o ${W}/render2d_off.png
+              OUTPUT "--eye 0.5,0 is off the surface" ABSENT ${W}/render2d_off.png
               DEPENDS generate_blackhole)
 twod_cli_test(generate_unknown_space 1
               CMD ${SM} generate --dim 2 klein --quiet -o ${W}/klein2.vtu
-              OUTPUT "unknown 2D space 'torus'" ABSENT ${W}/torus2.vtu)
+              OUTPUT "unknown 2D space 'klein'" ABSENT ${W}/klein2.vtu)
 twod_cli_test(generate_bad_parameter 1
               CMD ${SM} generate --dim 2 blackhole --r-in 0.5 --quiet -o ${W}/bad2.vtu
               OUTPUT "r_in must be >= rs" ABSENT ${W}/bad2.vtu)

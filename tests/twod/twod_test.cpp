@@ -18,6 +18,7 @@
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/space_mesh_2d.h"
 #include "spacemesh/reference/radial_geodesic.h"
+#include "spacemesh/tracer/view2d.h"
 #include "spacemesh/tracer/walker2d.h"
 #include "spacemesh/util/error.h"
 
@@ -614,6 +615,77 @@ TEST(Walk2D, TorusOuterEquatorIsAClosedGeodesic) {
   EXPECT_LT(fine, 0.008);
   EXPECT_LT(length_coarse, 0.01 * 2 * M_PI * 4);
   EXPECT_LT(length_fine, length_coarse);
+}
+
+}  // namespace
+}  // namespace spacemesh
+
+// The 1D view from inside (spacetrace render on a 2D mesh).
+namespace spacemesh {
+namespace {
+
+// From the centre of the unit disc, every column's ray reaches the outer circle after length 1,
+// in the direction the column looks (the disc is flat: its rays are straight to rounding), and
+// the panorama's columns cross the 16 stripes of the hit's angle: 16 changes of colour round it.
+TEST(View2D, FlatDiscPanoramaSeesTheOuterCircleAllRound) {
+  const SpaceMesh2D disc = flat_disc(0.2);
+  const SurfaceWalker walker(disc);
+  View2DOptions o;
+  o.eye = {1e-3, 2e-3};  // off the vertex at the centre, if there is one
+  o.look = {1, 0};
+  o.fov_degrees = 360;
+  o.width = 160;
+  o.height = 5;
+  const View2D view = render_view_2d(walker, o);
+  ASSERT_EQ(view.columns.size(), 160u);
+  EXPECT_EQ(view.image.width, 160);
+  EXPECT_EQ(view.image.height, 5);
+  int changes = 0;
+  for (int c = 0; c < o.width; ++c) {
+    const Ray2DHit& hit = view.columns[c];
+    ASSERT_EQ(hit.status, Ray2DStatus::kBoundary) << "column " << c;
+    EXPECT_EQ(hit.boundary, 0);
+    // The column looks at angle turn from +x (counter-clockwise); the first is at +180 - 1.125.
+    const double turn = view.turns[c];
+    EXPECT_NEAR(turn, M_PI - (c + 0.5) * 2 * M_PI / 160, 1e-12);
+    const double seen = std::atan2(hit.chart[1] - o.eye[1], hit.chart[0] - o.eye[0]);
+    EXPECT_NEAR(std::remainder(seen - turn, 2 * M_PI), 0, 1e-9) << "column " << c;
+    EXPECT_LT(std::abs(std::hypot(hit.chart[0], hit.chart[1]) - 1), 0.01);  // on a chord
+    for (int r = 1; r < o.height; ++r)
+      EXPECT_EQ(std::vector<uint8_t>(view.image.at(c, r), view.image.at(c, r) + 3),
+                std::vector<uint8_t>(view.image.at(c, 0), view.image.at(c, 0) + 3));
+    const int next = (c + 1) % o.width;
+    // A stripe's edge (light 1, dark 0.7); not the chord-length differences of the depth shade.
+    changes += std::abs(view.image.at(c, 0)[0] - view.image.at(next, 0)[0]) > 10;
+    // Orange (boundary 0): red > green > blue.
+    EXPECT_GT(view.image.at(c, 0)[0], view.image.at(c, 0)[1]);
+    EXPECT_GT(view.image.at(c, 0)[1], view.image.at(c, 0)[2]);
+  }
+  EXPECT_EQ(changes, 16);
+  // A 60 degree view is the middle sixth of the panorama, centred on `look`.
+  o.fov_degrees = 60;
+  o.width = 3;
+  const View2D narrow = render_view_2d(walker, o);
+  EXPECT_NEAR(narrow.turns[0], M_PI / 6 - M_PI / 18, 1e-12);
+  EXPECT_NEAR(narrow.turns[1], 0, 1e-12);
+  o.eye = {2, 0};
+  EXPECT_THROW(render_view_2d(walker, o), Error);
+}
+
+// On the torus nothing is reached: every column runs to its step bound (dark grey).
+TEST(View2D, TorusViewReachesNoBoundary) {
+  const SpaceMesh2D m = space_2d("torus", 0.6, {{"R", 2}, {"a", 1}});
+  const SurfaceWalker walker(m);
+  View2DOptions o;
+  o.eye = {0.2, 0.1};
+  o.width = 8;
+  o.height = 1;
+  o.max_steps = 200;
+  const View2D view = render_view_2d(walker, o);
+  for (int c = 0; c < 8; ++c) {
+    EXPECT_EQ(view.columns[c].status, Ray2DStatus::kMaxSteps);
+    EXPECT_EQ(view.image.at(c, 0)[0], 40);
+  }
 }
 
 }  // namespace

@@ -202,7 +202,10 @@ int SpacetraceCli::run(std::ostream& out, std::ostream& log) {
     RenderCommand render = commands.render;
     for (const CLI::Option* option : apps.render->get_options())
       if (option->count() > 0) render.given.insert(option->get_name());
-    run_render(render_options(render), log);
+    if (render_is_2d(render))
+      run_render_2d(render, log);
+    else
+      run_render(render_options(render), log);
   }
   if (apps.fan->parsed()) run_fan(commands.fan, log);
   if (apps.ray->parsed()) run_ray(commands.ray, out, log);

@@ -8,7 +8,10 @@
 #include <vector>
 
 #include "spacemesh/app/options.h"
+#include "spacemesh/io/atomic_file.h"
+#include "spacemesh/io/image_io.h"
 #include "spacemesh/io/vtu_2d_io.h"
+#include "spacemesh/tracer/view2d.h"
 #include "spacemesh/tracer/walker2d.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/numbers.h"
@@ -184,6 +187,66 @@ void run_path_2d(const PathCommand& command, std::ostream& log) {
                 command.mesh + ")");
   write_polylines_2d({polyline(walker, from, dir, 0, command.max_steps)}, command.output);
   log << "spacetrace: wrote " << command.output << "\n";
+}
+
+bool render_is_2d(const RenderCommand& command) {
+  return command.scene.empty() && !command.mesh.empty() && is_vtu_2d(command.mesh);
+}
+
+void run_render_2d(const RenderCommand& command, std::ostream& log) {
+  // The 3D render's flags that mean nothing on a surface: refused by name, not ignored.
+  for (const char* flag : {"--up", "--hits", "--samples", "--sky-rotate", "--shade", "--device",
+                           "--precision", "--geodesics", "--launch", "--max-memory"})
+    if (command.given.count(flag))
+      throw Error(std::string(flag) + " does not apply to a 2D space-mesh (render of " +
+                      command.mesh + " takes --eye X,Y, --look DX,DY, --fov, --size, --camera " +
+                      "pinhole|panorama, --max-steps, --no-check and -o)",
+                  ErrorKind::kUsage);
+  require_positive_steps(command.max_steps, "--max-steps");
+  if (command.eye.empty() || command.look.empty())
+    throw Error("render on a 2D space-mesh needs --eye X,Y and --look DX,DY", ErrorKind::kUsage);
+  if (command.output.empty()) throw Error("render needs -o out.png", ErrorKind::kUsage);
+  if (command.camera != "pinhole" && command.camera != "panorama")
+    throw Error("--camera " + command.camera +
+                    " does not apply to a 2D space-mesh: its view is a strip (pinhole, with "
+                    "--fov) or the full circle (panorama)",
+                ErrorKind::kUsage);
+  View2DOptions options;
+  options.eye = parse_vec2(command.eye, "--eye", command.mesh);
+  options.look = parse_vec2(command.look, "--look", command.mesh);
+  if (options.look[0] == 0 && options.look[1] == 0)
+    throw Error("--look must not be the zero vector", ErrorKind::kUsage);
+  const bool panorama = command.camera == "panorama";
+  if (panorama && command.given.count("--fov"))
+    throw Error("--fov does not apply to --camera panorama (it sees all 360 degrees)",
+                ErrorKind::kUsage);
+  options.fov_degrees = panorama ? 360 : command.fov_degrees;
+  if (!(options.fov_degrees > 0 && options.fov_degrees <= 360))
+    throw Error("--fov must be in (0, 360] degrees on a 2D space-mesh", ErrorKind::kUsage);
+  // A strip: unless --size is given, 640 columns by 64 rows (the 3D default is 640x480).
+  const ImageSize size =
+      parse_size(command.given.count("--size") ? command.size : "640x64", "--size");
+  options.width = size.width;
+  options.height = size.height;
+  options.max_steps = command.max_steps;
+  AtomicOutput image_output(command.output);  // a bad output path fails before any work
+  try {
+    image_format_for_path(command.output);
+  } catch (const Error& e) {
+    throw Error(std::string("-o ") + e.what(), ErrorKind::kUsage);
+  }
+  const SpaceMesh2D mesh = load_checked_2d(command.mesh, !command.no_check);
+  const SurfaceWalker walker(mesh);
+  if (!walker.locate(options.eye))
+    throw Error("--eye " + command.eye + " is off the surface (outside the chart domain of " +
+                command.mesh + ")");
+  const View2D view = render_view_2d(walker, options);
+  write_image(view.image, image_output);
+  image_output.commit();
+  int hits = 0;
+  for (const Ray2DHit& h : view.columns) hits += h.status == Ray2DStatus::kBoundary;
+  log << "spacetrace: wrote " << command.output << " (" << options.width << " rays, " << hits
+      << " reached a boundary)\n";
 }
 
 void run_fan(const FanCommand& command, std::ostream& log) {

@@ -21,6 +21,13 @@ void run_ray_2d(const RayCommand& command, std::ostream& out, std::ostream& log)
 // `spacetrace path` on a 2D mesh: the geodesic as a polyline at its R^3 positions.
 void run_path_2d(const PathCommand& command, std::ostream& log);
 
+// `spacetrace render` on a 2D mesh: the 1D view from inside as an image strip, one column per
+// ray (--eye X,Y, --look DX,DY, --fov, --size WxH, --camera pinhole|panorama, -o). Flags of the
+// 3D render that have no 2D meaning are usage errors. `given` holds the flags given, as
+// RenderCommand::given.
+bool render_is_2d(const RenderCommand& command);
+void run_render_2d(const RenderCommand& command, std::ostream& log);
+
 struct FanCommand {
   std::string mesh;
   std::string from, dir;
