@@ -10,11 +10,14 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <list>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "openmesh_2d.h"
+#include "spacemesh/meshing/embedding.h"
 #include "spacemesh/meshing/space_mesh_2d.h"
 #include "spacemesh/util/error.h"
 
@@ -161,8 +164,9 @@ void refuse_oversized(double surface_area, double h) {
                 "; use a larger max_edge");
 }
 
-ChartDomain flat_domain(const Space2DOptions& o, double h) {
-  refuse_unknown(o, {});
+// The planar domains of flat and expr: "disc:R", "annulus:R0,R1" or "box:X0,Y0,X1,Y1". The
+// surface area (for the size estimate) is the chart's; expr replaces it with the lifted one.
+ChartDomain plane_domain(const Space2DOptions& o, double h) {
   ChartDomain d;
   d.lift = [](double x, double y) { return Vec3{x, y, 0}; };
   d.boundary_names = {"outer"};
@@ -188,9 +192,22 @@ ChartDomain flat_domain(const Space2DOptions& o, double h) {
     d.circles.push_back({values[0], 0});
     return d;
   }
+  if (kind == "annulus" && values.size() == 2) {
+    if (!(values[0] > 0 && values[1] > values[0]))
+      throw Error("domain '" + text + "': needs 0 < R0 < R1");
+    d.surface_area = M_PI * (values[1] * values[1] - values[0] * values[0]);
+    refuse_oversized(d.surface_area, h);
+    d.loops.push_back(circle_polygon(values[1], h));
+    d.loops.push_back(circle_polygon(values[0], h));
+    d.circles = {{values[1], 0}, {values[0], 1}};
+    d.hole_seeds.emplace_back(0, 0);
+    d.boundary_names = {"outer", "inner"};
+    return d;
+  }
   if (kind == "box" && values.size() == 4) {
     const double x0 = values[0], y0 = values[1], x1 = values[2], y1 = values[3];
     if (!(x1 > x0 && y1 > y0)) throw Error("domain '" + text + "': needs X0 < X1 and Y0 < Y1");
+    refuse_oversized((x1 - x0) * (y1 - y0), h);
     const Point2 corners[4] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
     std::vector<Point2> loop;
     for (int c = 0; c < 4; ++c) {
@@ -204,9 +221,72 @@ ChartDomain flat_domain(const Space2DOptions& o, double h) {
       }
     }
     d.loops.push_back(loop);
+    d.surface_area = (x1 - x0) * (y1 - y0);
     return d;
   }
-  throw Error("domain '" + text + "': a 2D flat space takes disc:R or box:X0,Y0,X1,Y1");
+  throw Error("domain '" + text + "': a 2D " + o.space +
+              " space takes disc:R, annulus:R0,R1 or box:X0,Y0,X1,Y1");
+}
+
+ChartDomain flat_domain(const Space2DOptions& o, double h) {
+  refuse_unknown(o, {});
+  return plane_domain(o, h);
+}
+
+// z = f(x, y): the 3D expr space's muparser embedding (w of x, y, z = 0, r), its W component the
+// height. The lifted area is estimated on a 100 x 100 grid over the domain's bounding box before
+// anything is meshed, which also finds a NaN or infinite f by its chart point.
+ChartDomain expr_domain(const Space2DOptions& o, double h) {
+  if (o.expression.empty()) throw Error("2D space 'expr' needs an expression: z = f(x, y) (w)");
+  for (const auto& [name, value] : o.parameters)
+    if (!std::isfinite(value))
+      throw Error("parameter " + name + " must be finite, got " + number(value));
+  ExpressionSpec spec;
+  spec.w = o.expression;
+  spec.parameters = o.parameters;
+  const auto embedding = std::make_shared<Embedding>(make_expression_embedding(spec));
+  const Lift height = [embedding](double x, double y) {
+    const double z = embedding->map(Vec3{x, y, 0})[3];
+    if (!std::isfinite(z))
+      throw Error("the expression z = " + std::string("f(x, y) is ") +
+                  (std::isnan(z) ? "NaN" : "infinite") + " at chart point (" + number(x) + ", " +
+                  number(y) + ")");
+    return Vec3{x, y, z};
+  };
+  // The chart domain alone first (its loops, and its size bound in the chart).
+  ChartDomain d = plane_domain(o, std::numeric_limits<double>::max());
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const auto& loop : d.loops)
+    for (const Point2& p : loop) {
+      x0 = std::min(x0, p.x());
+      y0 = std::min(y0, p.y());
+      x1 = std::max(x1, p.x());
+      y1 = std::max(y1, p.y());
+    }
+  const bool round = !d.circles.empty();
+  const double r_out = round ? d.circles[0].radius : 0;
+  const double r_in = d.circles.size() > 1 ? d.circles[1].radius : 0;
+  const int n = 100;
+  const double dx = (x1 - x0) / n, dy = (y1 - y0) / n;
+  double area = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double cx = x0 + (i + 0.5) * dx, cy = y0 + (j + 0.5) * dy;
+      const double r = std::hypot(cx, cy);
+      if (round && (r > r_out || r < r_in)) continue;
+      const Vec3 a = height(cx - 0.5 * dx, cy - 0.5 * dy), b = height(cx + 0.5 * dx, cy - 0.5 * dy),
+                 c = height(cx - 0.5 * dx, cy + 0.5 * dy);
+      const Vec3 u = sub(b, a), v = sub(c, a);
+      area += norm(
+          Vec3{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]});
+    }
+  d.surface_area = std::max(area, d.surface_area);
+  refuse_oversized(d.surface_area, h);
+  // The loops again at the real edge size.
+  ChartDomain sized = plane_domain(o, h);
+  sized.surface_area = d.surface_area;
+  sized.lift = height;
+  return sized;
 }
 
 ChartDomain blackhole_domain(const Space2DOptions& o, double h) {
@@ -374,7 +454,7 @@ double twice_chart_area(const Vec2& a, const Vec2& b, const Vec2& c) {
 }  // namespace
 
 std::vector<std::string> space_2d_names() {
-  return {"flat", "blackhole", "wormhole", "hypercone", "torus"};
+  return {"flat", "blackhole", "wormhole", "hypercone", "torus", "expr"};
 }
 
 SpaceMesh2D generate_space_2d(const Space2DOptions& o) {
@@ -391,7 +471,7 @@ SpaceMesh2D generate_space_2d(const Space2DOptions& o) {
   // wormhole), a / 4 (torus).
   double h = o.max_edge;
   if (!(h > 0)) {
-    if (o.space == "flat") h = 0.125;
+    if (o.space == "flat" || o.space == "expr") h = 0.125;
     if (o.space == "blackhole" || o.space == "wormhole") h = 0.5 * rs;
     if (o.space == "hypercone") h = 0.125 * parameter(o.parameters, "r_out", 1);
     if (o.space == "torus") h = 0.25 * parameter(o.parameters, "a", 1);
@@ -405,7 +485,10 @@ SpaceMesh2D generate_space_2d(const Space2DOptions& o) {
                   std::to_string(held.refused_triangle) + " of the torus (non-manifold)");
     return torus;
   }
-  const ChartDomain domain = o.space == "flat"        ? flat_domain(o, h)
+  if (o.space != "expr" && !o.expression.empty())
+    throw Error("an expression applies to 2D space 'expr' only, not '" + o.space + "'");
+  const ChartDomain domain = o.space == "expr"        ? expr_domain(o, h)
+                             : o.space == "flat"      ? flat_domain(o, h)
                              : o.space == "blackhole" ? blackhole_domain(o, h)
                              : o.space == "wormhole"  ? wormhole_domain(o, h)
                                                       : hypercone_domain(o, h);

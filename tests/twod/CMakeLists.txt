@@ -143,3 +143,10 @@ twod_cli_test(ray_torus_wraps 0
 twod_cli_test(generate_torus_bad_radii 1
               CMD ${SM} generate --dim 2 torus --param R=1 --param a=2 --quiet -o ${W}/torus_bad.vtu
               OUTPUT "R must be > a" ABSENT ${W}/torus_bad.vtu)
+twod_cli_test(generate_expr 0
+              CMD ${SM} generate --dim 2 expr --w "0.3*(x^2+y^2)" --domain disc:1 --max-edge 0.3
+                  --quiet -o ${W}/expr2.vtu
+              PRESENT ${W}/expr2.vtu)
+twod_cli_test(generate_expr_nan 1
+              CMD ${SM} generate --dim 2 expr --w "log(x)" --quiet -o ${W}/expr_nan.vtu
+              OUTPUT "is NaN at chart point" ABSENT ${W}/expr_nan.vtu)

@@ -690,3 +690,76 @@ TEST(View2D, TorusViewReachesNoBoundary) {
 
 }  // namespace
 }  // namespace spacemesh
+
+// expr: z = f(x, y) over a planar domain.
+namespace spacemesh {
+namespace {
+
+SpaceMesh2D expr_surface(const std::string& f, const std::string& domain, double h,
+                         const std::map<std::string, double>& parameters = {}) {
+  Space2DOptions o;
+  o.space = "expr";
+  o.expression = f;
+  o.domain = domain;
+  o.parameters = parameters;
+  o.max_edge = h;
+  return generate_space_2d(o);
+}
+
+TEST(Generate2D, ExprLiftsEveryVertexByItsExpression) {
+  const SpaceMesh2D m = expr_surface("c*(x^2 + y^2) + 0.1*x", "annulus:0.5,2", 0.3, {{"c", 0.25}});
+  const Check2DReport r = check_space_mesh_2d(m);
+  EXPECT_TRUE(r.passed()) << r.summary();
+  EXPECT_EQ(r.boundary_loops, 2);
+  EXPECT_LE(max_lifted_edge(m), 0.3 + 1e-12);
+  for (size_t v = 0; v < m.chart.size(); ++v) {
+    const Vec2& p = m.chart[v];
+    EXPECT_EQ(m.embedding[v][0], p[0]);
+    EXPECT_EQ(m.embedding[v][1], p[1]);
+    EXPECT_NEAR(m.embedding[v][2], 0.25 * (p[0] * p[0] + p[1] * p[1]) + 0.1 * p[0], 1e-12);
+  }
+  EXPECT_EQ(m.parameters.at("c"), 0.25);
+  // A steep surface gets more triangles than its chart would: the edge bound is in R^3.
+  EXPECT_GT(expr_surface("3*x", "box:0,0,1,1", 0.2).triangles.size(),
+            2 * expr_surface("0", "box:0,0,1,1", 0.2).triangles.size());
+  // Bad expressions and domains are refused by name.
+  const auto refused = [](const std::string& f, const std::string& domain,
+                          const std::string& text) {
+    try {
+      expr_surface(f, domain, 0.3);
+      ADD_FAILURE() << f << " on " << domain << " accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+  };
+  refused("sqrt(x)", "disc:1", "is NaN at chart point");
+  refused("x +", "disc:1", "expression w");
+  refused("", "disc:1", "needs an expression");
+  refused("x", "annulus:2,1", "needs 0 < R0 < R1");
+}
+
+// A tilted plane is flat: its geodesics are straight lines in R^3, so the exit tangent in R^3 is
+// the start's, and the exit point lies on the line from the start.
+TEST(Walk2D, ExprTiltedPlaneRaysAreStraightInR3) {
+  const SpaceMesh2D m = expr_surface("0.5*x - 0.25*y", "disc:1", 0.15);
+  const SurfaceWalker walker(m);
+  double worst = 0;
+  for (int k = 0; k < 12; ++k) {
+    const double a = 2 * M_PI * k / 12 + 0.1;
+    const Vec2 from{0.2, -0.1};
+    const Ray2DHit hit = walker.trace(from, {std::cos(a), std::sin(a)}, 100000);
+    ASSERT_EQ(hit.status, Ray2DStatus::kBoundary);
+    const Vec3 start{from[0], from[1], 0.5 * from[0] - 0.25 * from[1]};
+    const Vec3 tangent =
+        scale(Vec3{std::cos(a), std::sin(a), 0.5 * std::cos(a) - 0.25 * std::sin(a)},
+              1 / std::sqrt(1 + std::pow(0.5 * std::cos(a) - 0.25 * std::sin(a), 2)));
+    worst = std::max(worst, norm(sub(hit.embedding_direction, tangent)));
+    const Vec3 d = sub(hit.embedding, start);
+    worst = std::max(worst, norm(sub(d, scale(tangent, dot(d, tangent)))));
+    worst = std::max(worst, std::abs(hit.length - norm(d)));
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+}  // namespace
+}  // namespace spacemesh

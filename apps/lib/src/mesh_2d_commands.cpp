@@ -29,10 +29,13 @@ nlohmann::ordered_json report_json(const Check2DReport& report, const std::strin
 
 void run_generate_2d(const Generate2DCommand& command, std::ostream& out, std::ostream& log) {
   if (command.space.empty())
-    throw Error("generate --dim 2 needs a space (flat, blackhole, wormhole, hypercone or torus)", ErrorKind::kUsage);
+    throw Error(
+        "generate --dim 2 needs a space (flat, blackhole, wormhole, hypercone, torus or expr)",
+        ErrorKind::kUsage);
   Space2DOptions options;
   options.space = command.space;
   options.domain = command.domain;
+  options.expression = command.w;
   options.max_edge = command.max_edge;
   for (const std::string& p : command.params) {
     const size_t eq = p.find('=');

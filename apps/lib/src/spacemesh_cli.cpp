@@ -200,12 +200,12 @@ void run_generate_2d_from(const CLI::App& generate, const SpacemeshCommands& com
                           std::ostream& out, std::ostream& log) {
   static const std::set<std::string> kTaken = {"--dim",    "space",      "--domain", "--param",
                                                "--rs",     "--r-in",     "--r-out",  "--max-edge",
-                                               "--output", "--no-check", "--quiet"};
+                                               "--output", "--no-check", "--quiet",  "--w"};
   for (const CLI::Option* option : generate.get_options())
     if (option->count() > 0 && kTaken.count(option->get_name()) == 0)
       throw Error(option->get_name() +
                       " does not apply to 2D spaces (generate --dim 2 takes --domain, --param, "
-                      "--rs, --r-in, --r-out, --max-edge, -o, --no-check, --quiet)",
+                      "--rs, --r-in, --r-out, --w, --max-edge, -o, --no-check, --quiet)",
                   ErrorKind::kUsage);
   const GenerateCommand& g = commands.generate;
   Generate2DCommand c;
@@ -214,6 +214,7 @@ void run_generate_2d_from(const CLI::App& generate, const SpacemeshCommands& com
   for (const auto& [option, name, meaning] : kParameterShortcuts)
     if (generate.count(option)) c.shortcuts[name] = commands.shortcut_values.at(name);
   c.domain = g.spec.domain;
+  c.w = g.spec.w_expression;
   c.max_edge = g.spec.resolution.max_edge;
   c.output = g.output;
   c.no_check = g.no_check;

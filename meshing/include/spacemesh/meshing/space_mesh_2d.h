@@ -68,13 +68,18 @@ inline Vec2 wrap_chart_2d(const SpaceMesh2D& mesh, Vec2 p) {
 //              B).
 //   hypercone: the cone z = k r over a disc (r_in = 0: the apex is a vertex) or an annulus
 //              (k = 1, r_in = 0, r_out = 1 by default); boundaries "outer" (0), "inner" (1).
+//   expr:      z = f(x, y) over a disc, an annulus or a box (domain "disc:R", default "disc:1",
+//              "annulus:R0,R1" or "box:X0,Y0,X1,Y1"), f a muparser expression in x, y, r = |(x, y)|
+//              and the parameters (any names); boundaries "outer" (0) and, for an annulus,
+//              "inner" (1).
 //   torus:     the torus of revolution with radii R and a (3 and 1 by default) over the periodic
 //              chart (u, v) in [0, 2 pi)^2, embedded at ((R + a cos v) cos u, (R + a cos v) sin u,
 //              a sin v): v = 0 is the outer equator, v = pi the inner one. No boundary.
 struct Space2DOptions {
   std::string space;
   std::map<std::string, double> parameters;  // rs, r_in, r_out; unknown names are refused
-  std::string domain;                        // flat only; empty: disc:1
+  std::string domain;                        // flat and expr; empty: disc:1
+  std::string expression;                    // expr: z = f(x, y) (muparser)
   double max_edge = 0;                       // R^3 edge bound; 0: the space's default
 };
 

@@ -13,7 +13,8 @@ struct Generate2DCommand {
   std::string space;
   std::vector<std::string> params;          // "NAME=VALUE", from --param
   std::map<std::string, double> shortcuts;  // --rs, --r-in, --r-out given
-  std::string domain;                       // flat: disc:R | box:X0,Y0,X1,Y1
+  std::string domain;                       // flat, expr: disc:R | annulus:R0,R1 | box:X0,Y0,X1,Y1
+  std::string w;                            // expr: z = f(x, y), from --w
   double max_edge = 0;                      // 0: the space's default
   std::string output;
   bool no_check = false, quiet = false;
