@@ -23,6 +23,7 @@
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/util/error.h"
 #include "vtk_errors.h"
+#include "vtu_checks.h"
 
 namespace spacemesh {
 
@@ -139,6 +140,8 @@ bool is_vtu_2d(const std::string& path) {
 SpaceMesh2D read_vtu_2d(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such file");
+  // VTK crashes or allocates without bound on some corrupt files; the 3D reader's guards first.
+  detail::check_vtu_before_parse(path);
   auto reader = make<vtkXMLUnstructuredGridReader>();
   auto errors = vtkSmartPointer<VtkErrorCollector>::New();
   errors->watch(reader);

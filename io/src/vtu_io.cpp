@@ -35,6 +35,7 @@
 #include "spacemesh/meshing/quality.h"
 #include "spacemesh/util/error.h"
 #include "vtk_errors.h"
+#include "vtu_checks.h"
 
 namespace spacemesh {
 
@@ -323,6 +324,10 @@ void check_declared_sizes(const std::string& path) {
 }
 
 }  // namespace
+
+void detail::check_vtu_before_parse(const std::string& path) {
+  check_declared_sizes(path);
+}
 
 void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOptions& options) {
   if (options.progress) options.progress("building arrays", -1);

@@ -300,7 +300,19 @@ TEST(Vtu2D, BrokenFilesAreRefusedByName) {
   std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   EXPECT_NE(message(cut).find(cut), std::string::npos) << message(cut);
   EXPECT_NE(message(temp_path("missing.vtu")).find("no such file"), std::string::npos);
-  for (const std::string& f : {path, no_chart, no_ids, no_dim, cut}) std::filesystem::remove(f);
+  // What VTK itself would crash on or allocate gigabytes for (the 3D reader's guards, found by
+  // tests/fuzz): an unknown array type, a stray element, a huge count.
+  const std::string bad_type =
+      variant("bad_type.vtu", "type=\"Float64\" Name=\"chart\"", "type=\"FLoat64\" Name=\"chart\"");
+  EXPECT_NE(message(bad_type).find("unknown type \"FLoat64\""), std::string::npos)
+      << message(bad_type);
+  const std::string stray = variant("stray.vtu", "<PointData>", "<PointData><DaArray/>");
+  EXPECT_NE(message(stray).find("unexpected XML element <DaArray>"), std::string::npos)
+      << message(stray);
+  const std::string huge = variant("huge.vtu", "NumberOfCells=\"", "NumberOfCells=\"99999999");
+  EXPECT_NE(message(huge).find("declares NumberOfCells"), std::string::npos) << message(huge);
+  for (const std::string& f : {path, no_chart, no_ids, no_dim, cut, bad_type, stray, huge})
+    std::filesystem::remove(f);
 }
 
 TEST(Walk2D, FlatRaysAreStraightTo1e12) {
