@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "spacemesh/io/surface_io.h"
 #include "spacemesh/util/error.h"
 
 namespace spacemesh {
@@ -132,11 +133,63 @@ std::array<Vec3, 3> rotated_axes(const Vec3& degrees) {
   return axes;
 }
 
-SceneObject read_object(const toml::table& t, const Reader& in) {
+// A mesh object's surface, read with OpenMesh (surface_io) and placed in the chart: each vertex
+// scaled (per axis), then rotated as a box is, then moved to `center`. A file that cannot be
+// read, is non-manifold or has no faces is refused with the surface reader's message, which names
+// the file.
+void read_mesh_object(const toml::table& t, const Reader& in, const std::filesystem::path& base_dir,
+                      SceneObject& o) {
+  o.file =
+      resolve(in.string(in.need(t, "file", "an OBJ, OFF, PLY or STL surface"), "file"), base_dir);
+  if (const toml::node* c = t.get("center")) o.center = in.vec3(*c, "center");
+  Vec3 factor{1, 1, 1};
+  if (const toml::node* f = t.get("scale")) {
+    if (f->is_array()) {
+      factor = in.vec3(*f, "scale");
+      for (int c = 0; c < 3; ++c)
+        if (!(factor[c] > 0))
+          in.fail("scale", "every factor must be > 0, got scale[" + std::to_string(c) +
+                               "] = " + number_text(factor[c]));
+    } else {
+      const double k = in.positive(*f, "scale");
+      factor = {k, k, k};
+    }
+  }
+  const std::array<Vec3, 3> axes = t.get("rotation")
+                                       ? rotated_axes(in.vec3(*t.get("rotation"), "rotation"))
+                                       : std::array<Vec3, 3>{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  TriangleSurface surface;
+  try {
+    surface = read_surface(o.file);
+  } catch (const Error& e) {
+    in.fail("file", e.what());
+  }
+  o.mesh_vertices.reserve(surface.vertices.size());
+  for (const Vec3& v : surface.vertices) {
+    Vec3 x = o.center;
+    for (int a = 0; a < 3; ++a) x = add(x, scale(axes[a], factor[a] * v[a]));
+    o.mesh_vertices.push_back(x);
+  }
+  o.mesh_faces.reserve(surface.faces.size());
+  for (const Tri& f : surface.faces) {
+    const Vec3 e1 = sub(o.mesh_vertices[f[0]], o.mesh_vertices[f[1]]);
+    const Vec3 e2 = sub(o.mesh_vertices[f[0]], o.mesh_vertices[f[2]]);
+    const Vec3 n{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                 e1[0] * e2[1] - e1[1] * e2[0]};
+    // A triangle of no area has no normal to shade with and is never hit; drop it.
+    if (n[0] == 0 && n[1] == 0 && n[2] == 0) continue;
+    o.mesh_faces.push_back({f[0], f[1], f[2]});
+  }
+  if (o.mesh_faces.empty())
+    in.fail("file", o.file + ": the surface has no triangle of non-zero area");
+}
+
+SceneObject read_object(const toml::table& t, const Reader& in,
+                        const std::filesystem::path& base_dir) {
   SceneObject o;
   o.name = in.string(in.need(t, "name", "every object has a name"), "name");
   const std::string shape =
-      in.string(in.need(t, "shape", "sphere, box, cylinder, pole or disc"), "shape");
+      in.string(in.need(t, "shape", "sphere, box, cylinder, pole, disc or mesh"), "shape");
   std::set<std::string> keys = {"name", "shape", "color"};
   if (shape == "sphere") {
     o.shape = ObjectShape::kSphere;
@@ -193,8 +246,14 @@ SceneObject read_object(const toml::table& t, const Reader& in) {
     o.center = in.vec3(in.need(t, "center", "the disc's centre, chart coordinates"), "center");
     o.normal = normalized(in.nonzero(in.need(t, "normal", "the disc's normal"), "normal"));
     o.radius = in.positive(in.need(t, "radius", "the disc's radius, in the chart"), "radius");
+  } else if (shape == "mesh") {
+    o.shape = ObjectShape::kMesh;
+    keys.insert({"file", "center", "scale", "rotation"});
+    in.only_keys(t, keys, " for a mesh");
+    read_mesh_object(t, in, base_dir, o);
   } else {
-    in.fail("shape", "unknown shape '" + shape + "' (known: sphere, box, cylinder, pole, disc)");
+    in.fail("shape",
+            "unknown shape '" + shape + "' (known: sphere, box, cylinder, pole, disc, mesh)");
   }
   if (const toml::node* c = t.get("color")) {
     o.color = in.vec3(*c, "color");
@@ -271,7 +330,7 @@ Scene scene_from_table(const toml::table& root, const std::string& source,
       if (const toml::node* name = t.get("name"))
         if (auto s = name->value_exact<std::string>()) where += " '" + *s + "'";
       const Reader in(source, where);
-      SceneObject o = read_object(t, in);
+      SceneObject o = read_object(t, in, base_dir);
       if (o.name.empty()) in.fail("name", "must not be empty");
       if (!names.insert(o.name).second)
         in.fail("name", "another object is already called '" + o.name + "'");

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "space_fixtures.h"
+#include "spacemesh/meshing/surface.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/object_shading.h"
 #include "spacemesh/tracer/render.h"
@@ -32,6 +33,16 @@ SceneObject sphere(const std::string& name, const Vec3& c, double r) {
   o.shape = ObjectShape::kSphere;
   o.center = c;
   o.radius = r;
+  return o;
+}
+
+SceneObject mesh_object(const std::string& name, const TriangleSurface& surface, const Vec3& at) {
+  SceneObject o;
+  o.name = name;
+  o.shape = ObjectShape::kMesh;
+  o.file = surface.source;
+  for (const Vec3& v : surface.vertices) o.mesh_vertices.push_back(add(v, at));
+  for (const Tri& f : surface.faces) o.mesh_faces.push_back(f);
   return o;
 }
 
@@ -165,6 +176,96 @@ TEST(Objects, FlatRotatedBoxIsHitWhereRayBoxIntersectionSays) {
     EXPECT_LT(norm(sub(h.normal, normal)), 1e-9) << n;
   }
   EXPECT_GT(object_hits, 100);
+}
+
+// A cube given as 12 triangles is hit exactly where the box object with the same corners is, with
+// the same normal.
+TEST(Objects, ACubeMeshIsHitWhereTheBoxObjectIs) {
+  const PackedMesh& mesh = flat_box();
+  const PointLocator locator(mesh);
+  const Vec3 lo{-0.4, -0.3, -0.5}, hi{0.6, 0.5, 0.3};
+  SceneObject box;
+  box.name = "crate";
+  box.shape = ObjectShape::kBox;
+  box.center = scale(add(lo, hi), 0.5);
+  box.half_size = scale(sub(hi, lo), 0.5);
+  auto as_box = indexed(mesh, {box});
+  auto as_mesh = indexed(mesh, {mesh_object("cube", make_box_surface(lo, hi, 1), {0, 0, 0})});
+  ASSERT_EQ(as_mesh->objects[0].mesh_faces.size(), 12u);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> spread(-0.9, 0.9);
+  std::vector<RayStart> rays;
+  for (int n = 0; n < 300; ++n) {
+    const Vec3 p{spread(rng), -1.8, spread(rng)};
+    const Vec3 target{spread(rng), spread(rng), spread(rng)};
+    rays.push_back(*chart_ray(mesh, locator, p, normalized(sub(target, p))));
+  }
+  const auto a = walk(mesh, rays, as_box);
+  const auto b = walk(mesh, rays, as_mesh);
+  int object_hits = 0;
+  for (size_t n = 0; n < rays.size(); ++n) {
+    ASSERT_EQ(a[n].status, b[n].status) << n;
+    if (a[n].status != RayStatus::kObject) continue;
+    ++object_hits;
+    const ObjectHit ha = object_hit(mesh, *as_box, a[n]);
+    const ObjectHit hb = object_hit(mesh, *as_mesh, b[n]);
+    EXPECT_LT(norm(sub(ha.chart, hb.chart)), 1e-9) << n;
+    EXPECT_LT(norm(sub(ha.normal, hb.normal)), 1e-9) << n;
+    EXPECT_NEAR(a[n].length, b[n].length, 1e-9) << n;
+  }
+  EXPECT_GT(object_hits, 100);
+}
+
+// An icosphere (1280 triangles, vertices on the sphere) is hit within its tessellation error of
+// the analytic sphere on the same rays: the gap between sphere and facets, over the cosine of
+// the ray's incidence. Its hierarchy finds the same nearest triangle as testing all of them.
+TEST(Objects, ATessellatedSphereIsHitWithinItsTessellationErrorOfTheSphere) {
+  const PackedMesh& mesh = flat_box();
+  const PointLocator locator(mesh);
+  const Vec3 centre{0.2, 0.1, -0.1};
+  const double radius = 0.8;
+  const TriangleSurface ico = make_icosphere(radius, 3);
+  double gap = 0;  // the largest distance from the sphere in to a facet's plane
+  for (const Tri& f : ico.faces) {
+    const Vec3 n = normalized(cross(sub(ico.vertices[f[1]], ico.vertices[f[0]]),
+                                    sub(ico.vertices[f[2]], ico.vertices[f[0]])));
+    gap = std::max(gap, radius - std::abs(dot(n, ico.vertices[f[0]])));
+  }
+  auto as_sphere = indexed(mesh, {sphere("ball", centre, radius)});
+  auto as_mesh = indexed(mesh, {mesh_object("ico", ico, centre)});
+  ASSERT_FALSE(as_mesh->meshes[0].nodes.empty());
+  std::mt19937 rng(10);
+  std::uniform_real_distribution<double> spread(-0.5, 0.5);
+  std::vector<RayStart> rays;
+  for (int n = 0; n < 300; ++n) {
+    const Vec3 p{-1.8, spread(rng), spread(rng)};
+    const Vec3 target{centre[0] + spread(rng), centre[1] + spread(rng), centre[2] + spread(rng)};
+    rays.push_back(*chart_ray(mesh, locator, p, normalized(sub(target, p))));
+  }
+  const auto a = walk(mesh, rays, as_sphere);
+  const auto b = walk(mesh, rays, as_mesh);
+  int compared = 0;
+  for (size_t n = 0; n < rays.size(); ++n) {
+    if (a[n].status != RayStatus::kObject) continue;
+    const ObjectHit ha = object_hit(mesh, *as_sphere, a[n]);
+    if (ha.cosine < 0.5) continue;  // near the silhouette a facet may be missed altogether
+    ASSERT_EQ(b[n].status, RayStatus::kObject) << n;
+    ++compared;
+    const ObjectHit hb = object_hit(mesh, *as_mesh, b[n]);
+    EXPECT_LE(norm(sub(ha.chart, hb.chart)), gap / ha.cosine + 1e-12) << n;
+    EXPECT_GE(b[n].length, a[n].length - 1e-12) << n;  // the facets lie inside the sphere
+    // The facet's normal is within the facets' angular size of the sphere's.
+    EXPECT_GT(dot(ha.normal, hb.normal), 0.99) << n;
+    EXPECT_LT(std::abs(dot(hb.normal, object_normal(as_mesh->objects[0], hb.chart))), 1 + 1e-12);
+    EXPECT_LT(
+        norm(sub(hb.normal, scale(object_normal(as_mesh->objects[0], hb.chart),
+                                  dot(hb.normal, object_normal(as_mesh->objects[0], hb.chart))))),
+        1e-12)
+        << n;
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_GT(gap, 0);
+  EXPECT_LT(gap, 0.01);
 }
 
 TEST(Objects, CylinderAndDiscAreHitWhereAnalyticIntersectionSays) {
@@ -453,6 +554,47 @@ TEST(Objects, OpenClAndCpuAgreeOnObjectHits) {
                    object_hit(mesh, *objects, c[n]).chart)) < 1e-3)
         ++agree;
     EXPECT_GT(agree, 0.98 * object_hits);
+  }
+}
+
+// The same for mesh objects: a ring of icospheres, in float on the device and on the CPU.
+TEST(Objects, OpenClAndCpuAgreeOnMeshObjectHits) {
+  if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const PackedMesh& mesh = blackhole_mesh();
+  const PointLocator locator(mesh);
+  std::vector<SceneObject> ring;
+  for (int k = 0; k < 6; ++k) {
+    const double a = 2 * M_PI * k / 6;
+    ring.push_back(mesh_object("ico" + std::to_string(k), make_icosphere(0.7, 2),
+                               {4 * std::cos(a), 4 * std::sin(a), 0}));
+  }
+  auto objects = indexed(mesh, ring);
+  CameraSpec spec;
+  spec.eye = {0, -7, 1};
+  spec.look = {0, 1, -0.1};
+  spec.fov_degrees = 90;
+  spec.width = 64;
+  spec.height = 48;
+  const Camera camera(mesh, locator, spec);
+  for (GeodesicModel model : {GeodesicModel::kFlat, GeodesicModel::kSmooth}) {
+    auto cpu = make_cpu_walker(mesh, Precision::kFloat, 0, model);
+    auto device = make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, model);
+    cpu->set_objects(objects);
+    device->set_objects(objects);
+    const auto a = trace_frame(camera, *cpu, {});
+    const auto b = trace_frame(camera, *device, {});
+    int object_hits = 0;
+    for (size_t n = 0; n < a.size(); ++n) {
+      ASSERT_EQ(a[n].status, b[n].status) << n;
+      if (a[n].status != RayStatus::kObject) continue;
+      ++object_hits;
+      EXPECT_EQ(a[n].object, b[n].object) << n;
+      EXPECT_LT(
+          norm(sub(object_hit(mesh, *objects, a[n]).chart, object_hit(mesh, *objects, b[n]).chart)),
+          1e-4)
+          << n;
+    }
+    EXPECT_GT(object_hits, 50) << geodesic_model_name(model);
   }
 }
 #endif

@@ -14,11 +14,24 @@
  * box      p[0..2] centre, p[3..5] half sizes, p[6..14] the box's unit axes (rows of a rotation)
  * cylinder p[0..2] the centre of one flat end, p[3..5] the unit axis towards the other,
  *          p[6] the length, p[7] the radius (capped)
- * disc     p[0..2] centre, p[3..5] unit normal, p[6] radius */
+ * disc     p[0..2] centre, p[3..5] unit normal, p[6] radius
+ * mesh     p[0..5] the chart box of its triangles (lo, hi); `padding` is the record index of
+ *          the root of its triangle hierarchy.
+ *
+ * A mesh's hierarchy and triangles are records of the same buffer, after every object (so object
+ * ids stay the scene's order and the kernel's arguments are those of the analytic shapes):
+ * node     p[0..5] the chart box of its triangles (lo, hi); `shape` is the number of triangles
+ *          of a leaf, 0 for an inner node; `padding` is the record of a leaf's first triangle
+ *          (its triangles are consecutive records), or an inner node's second child (the first
+ *          is the next record)
+ * triangle p[0..8] its three vertices */
 #define SM_SHAPE_SPHERE 0
 #define SM_SHAPE_BOX 1
 #define SM_SHAPE_CYLINDER 2
 #define SM_SHAPE_DISC 3
+#define SM_SHAPE_MESH 4
+/* Deep enough for any median-split hierarchy the host builds (depth <= log2 of the triangles). */
+#define SM_MESH_STACK 64
 
 typedef struct {
   SM_REAL p[16];
@@ -137,6 +150,77 @@ SM_FUNC SM_REAL sm_intersect_object(const SM_GLOBAL sm_object* o, sm_vec3 P0, sm
   return SM_INFINITY;
 }
 
+/* Whether the chart segment P0 + t V, t in [0, t_max], meets the box p[0..5] (slabs). */
+SM_FUNC SM_INT sm_segment_meets_box(const SM_GLOBAL SM_REAL* p, sm_vec3 P0, sm_vec3 V,
+                                    SM_REAL t_max) {
+  SM_REAL t_near = (SM_REAL)0, t_far = t_max;
+  const SM_REAL q[3] = {P0.u, P0.v, P0.w}, r[3] = {V.u, V.v, V.w};
+  for (SM_INT a = 0; a < 3; ++a) {
+    if (r[a] == (SM_REAL)0) {
+      if (q[a] < p[a] || q[a] > p[3 + a]) return 0;
+      continue;
+    }
+    SM_REAL s0 = (p[a] - q[a]) / r[a], s1 = (p[3 + a] - q[a]) / r[a];
+    if (s0 > s1) {
+      const SM_REAL swap = s0;
+      s0 = s1;
+      s1 = swap;
+    }
+    if (s0 > t_near) t_near = s0;
+    if (s1 < t_far) t_far = s1;
+    if (t_near > t_far) return 0;
+  }
+  return 1;
+}
+
+/* The crossing t in [0, t_max] of P0 + t V with the triangle p[0..8] (Moller-Trumbore, seen
+ * from both sides), or SM_INFINITY. */
+SM_FUNC SM_REAL sm_intersect_triangle(const SM_GLOBAL SM_REAL* p, sm_vec3 P0, sm_vec3 V,
+                                      SM_REAL t_max) {
+  const sm_vec3 e1 = sm_vec(p[3] - p[0], p[4] - p[1], p[5] - p[2]);
+  const sm_vec3 e2 = sm_vec(p[6] - p[0], p[7] - p[1], p[8] - p[2]);
+  const sm_vec3 pv =
+      sm_vec(V.v * e2.w - V.w * e2.v, V.w * e2.u - V.u * e2.w, V.u * e2.v - V.v * e2.u);
+  const SM_REAL det = sm_dot3(e1, pv);
+  if (det == (SM_REAL)0) return SM_INFINITY;
+  const SM_REAL inv = (SM_REAL)1 / det;
+  const sm_vec3 s = sm_vec(P0.u - p[0], P0.v - p[1], P0.w - p[2]);
+  const SM_REAL u = sm_dot3(s, pv) * inv;
+  if (u < (SM_REAL)0 || u > (SM_REAL)1) return SM_INFINITY;
+  const sm_vec3 qv =
+      sm_vec(s.v * e1.w - s.w * e1.v, s.w * e1.u - s.u * e1.w, s.u * e1.v - s.v * e1.u);
+  const SM_REAL v = sm_dot3(V, qv) * inv;
+  if (v < (SM_REAL)0 || u + v > (SM_REAL)1) return SM_INFINITY;
+  const SM_REAL t = sm_dot3(e2, qv) * inv;
+  return sm_first_in(t, SM_INFINITY, t_max);
+}
+
+/* The first crossing of P0 + t V (t in [0, t_max]) with a mesh object's triangles: its
+ * hierarchy walked with a stack, skipping every node whose box the segment misses up to the
+ * nearest crossing found so far. */
+SM_FUNC SM_REAL sm_intersect_mesh(const SM_GLOBAL sm_object* objects, const SM_GLOBAL sm_object* o,
+                                  sm_vec3 P0, sm_vec3 V, SM_REAL t_max) {
+  SM_REAL best = SM_INFINITY;
+  SM_INT stack[SM_MESH_STACK];
+  SM_INT top = 0;
+  stack[top++] = o->padding;
+  while (top > 0) {
+    const SM_GLOBAL sm_object* node = &objects[stack[--top]];
+    const SM_REAL reach = best < t_max ? best : t_max;
+    if (!sm_segment_meets_box(node->p, P0, V, reach)) continue;
+    if (node->shape > 0) {
+      for (SM_INT k = 0; k < node->shape; ++k) {
+        const SM_REAL t = sm_intersect_triangle(objects[node->padding + k].p, P0, V, reach);
+        if (t < best) best = t;
+      }
+    } else if (top + 2 <= SM_MESH_STACK) {
+      stack[top++] = node->padding;
+      stack[top++] = (SM_INT)(node - objects) + 1;
+    }
+  }
+  return best;
+}
+
 /* One step with objects: if the ray's tet holds candidate objects, its chart segment up to the
  * exit face is intersected with each, and the first hit ends the ray there with status object
  * (the object's index in `boundary`; the position is the hit point in the same base). Otherwise,
@@ -175,7 +259,9 @@ SM_FUNC void sm_walk_step_objects(
       SM_INT hit = -1;
       for (SM_INT k = first; k < last; ++k) {
         const SM_INT id = tet_objects[k];
-        const SM_REAL t = sm_intersect_object(&objects[id], P0, V, t_exit);
+        const SM_REAL t = objects[id].shape == SM_SHAPE_MESH
+                              ? sm_intersect_mesh(objects, &objects[id], P0, V, t_exit)
+                              : sm_intersect_object(&objects[id], P0, V, t_exit);
         if (t < best) {
           best = t;
           hit = id;

@@ -205,10 +205,50 @@ std::shared_ptr<const KernelObjects<K>> kernel_objects(const ObjectIndex& index)
         p[6] = o.radius;
         break;
       }
+      case ObjectShape::kMesh:
+        // Its hierarchy's records follow every object (below); padding is set there.
+        k.shape = SM_SHAPE_MESH;
+        break;
     }
     for (int n = 0; n < 16; ++n) k.p[n] = static_cast<R>(p[n]);
     k.padding = 0;
     out->objects.push_back(k);
+  }
+  // Mesh objects: their hierarchy nodes, then their triangles in leaf order, as records after the
+  // objects (walk_objects.h), each pointer a record index.
+  for (size_t id = 0; id < index.objects.size(); ++id) {
+    const SceneObject& o = index.objects[id];
+    if (o.shape != ObjectShape::kMesh) continue;
+    if (id >= index.meshes.size() || index.meshes[id].nodes.empty())
+      throw Error("objects: mesh object '" + o.name + "' has no triangle hierarchy");
+    const MeshBvh& bvh = index.meshes[id];
+    const size_t node_base = out->objects.size();
+    const size_t triangle_base = node_base + bvh.nodes.size();
+    if (triangle_base + bvh.faces.size() > static_cast<size_t>(INT32_MAX))
+      throw Error("objects: mesh object '" + o.name + "' has too many triangles");
+    out->objects[id].padding = static_cast<int32_t>(node_base);
+    for (int c = 0; c < 3; ++c) {
+      out->objects[id].p[c] = static_cast<R>(bvh.nodes[0].lo[c]);
+      out->objects[id].p[3 + c] = static_cast<R>(bvh.nodes[0].hi[c]);
+    }
+    for (const MeshBvhNode& node : bvh.nodes) {
+      typename K::sm_object k{};
+      for (int c = 0; c < 3; ++c) {
+        k.p[c] = static_cast<R>(node.lo[c]);
+        k.p[3 + c] = static_cast<R>(node.hi[c]);
+      }
+      k.shape = node.count;
+      k.padding = static_cast<int32_t>(node.count > 0 ? triangle_base + node.first
+                                                      : node_base + node.first);
+      out->objects.push_back(k);
+    }
+    for (int32_t f : bvh.faces) {
+      typename K::sm_object k{};
+      const auto& face = o.mesh_faces[static_cast<size_t>(f)];
+      for (int v = 0; v < 3; ++v)
+        for (int c = 0; c < 3; ++c) k.p[3 * v + c] = static_cast<R>(o.mesh_vertices[face[v]][c]);
+      out->objects.push_back(k);
+    }
   }
   out->tet_start = index.tet_start;
   out->tet_objects = index.tet_objects;

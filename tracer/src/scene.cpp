@@ -13,6 +13,63 @@
 
 namespace spacemesh {
 
+namespace {
+
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
+Vec3 triangle_normal(const SceneObject& o, int32_t f) {
+  const auto& t = o.mesh_faces[static_cast<size_t>(f)];
+  return normalized(cross(sub(o.mesh_vertices[t[1]], o.mesh_vertices[t[0]]),
+                          sub(o.mesh_vertices[t[2]], o.mesh_vertices[t[0]])));
+}
+
+double triangle_distance(const SceneObject& o, int32_t f, const Vec3& p) {
+  const auto& t = o.mesh_faces[static_cast<size_t>(f)];
+  return norm(sub(p, closest_on_triangle(p, o.mesh_vertices[t[0]], o.mesh_vertices[t[1]],
+                                         o.mesh_vertices[t[2]])));
+}
+
+// The chart distance from p to the box [lo, hi] (0 inside).
+double box_distance(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  double s = 0;
+  for (int c = 0; c < 3; ++c) {
+    const double d = std::max({lo[c] - p[c], 0.0, p[c] - hi[c]});
+    s += d * d;
+  }
+  return std::sqrt(s);
+}
+
+// The normal of the mesh triangle nearest p, through the hierarchy (nearest first, pruned by
+// the nodes' box distances).
+Vec3 mesh_normal(const SceneObject& o, const MeshBvh& bvh, const Vec3& p) {
+  if (bvh.nodes.empty()) return object_normal(o, p);
+  double best = INFINITY;
+  int32_t best_face = -1;
+  std::vector<int32_t> stack{0};
+  while (!stack.empty()) {
+    const MeshBvhNode& node = bvh.nodes[static_cast<size_t>(stack.back())];
+    const int32_t k = stack.back();
+    stack.pop_back();
+    if (box_distance(p, node.lo, node.hi) >= best) continue;
+    if (node.count > 0) {
+      for (int32_t i = node.first; i < node.first + node.count; ++i) {
+        const int32_t f = bvh.faces[static_cast<size_t>(i)];
+        const double d = triangle_distance(o, f, p);
+        if (d < best) {
+          best = d;
+          best_face = f;
+        }
+      }
+    } else {
+      stack.push_back(node.first);
+      stack.push_back(k + 1);
+    }
+  }
+  return best_face >= 0 ? triangle_normal(o, best_face) : Vec3{0, 0, 0};
+}
+
+}  // namespace
+
 Vec3 object_normal(const SceneObject& o, const Vec3& p) {
   switch (o.shape) {
     case ObjectShape::kSphere:
@@ -47,6 +104,20 @@ Vec3 object_normal(const SceneObject& o, const Vec3& p) {
     }
     case ObjectShape::kDisc:
       return normalized(o.normal);
+    case ObjectShape::kMesh: {
+      // The normal of the triangle nearest p (a hit lies on one), by brute force: callers with
+      // an ObjectIndex (object_hit) use its hierarchy instead.
+      double best = INFINITY;
+      Vec3 n{0, 0, 0};
+      for (size_t f = 0; f < o.mesh_faces.size(); ++f) {
+        const double d = triangle_distance(o, static_cast<int32_t>(f), p);
+        if (d < best) {
+          best = d;
+          n = triangle_normal(o, static_cast<int32_t>(f));
+        }
+      }
+      return n;
+    }
   }
   return {0, 0, 0};
 }
@@ -101,6 +172,16 @@ Box3 object_box(const SceneObject& o) {
       }
       break;
     }
+    case ObjectShape::kMesh:
+      b.lo = {INFINITY, INFINITY, INFINITY};
+      b.hi = {-INFINITY, -INFINITY, -INFINITY};
+      for (const auto& f : o.mesh_faces)
+        for (int32_t v : f)
+          for (int c = 0; c < 3; ++c) {
+            b.lo[c] = std::min(b.lo[c], o.mesh_vertices[v][c]);
+            b.hi[c] = std::max(b.hi[c], o.mesh_vertices[v][c]);
+          }
+      break;
   }
   return b;
 }
@@ -159,8 +240,76 @@ BoundingSphere object_bounds(const SceneObject& o) {
     }
     case ObjectShape::kDisc:
       return {o.center, o.radius};
+    case ObjectShape::kMesh: {
+      const Box3 b = object_box(o);
+      const Vec3 c = scale(add(b.lo, b.hi), 0.5);
+      double r = 0;
+      for (const auto& f : o.mesh_faces)
+        for (int32_t v : f) r = std::max(r, norm(sub(o.mesh_vertices[v], c)));
+      return {c, r};
+    }
   }
   return {};
+}
+
+namespace {
+
+// Splits faces[begin, end) at the median centroid along the widest axis of their centroids,
+// until at most 4 are left; each node's box holds its triangles exactly.
+void build_bvh_node(const SceneObject& o, const std::vector<Vec3>& centroids, int32_t begin,
+                    int32_t end, MeshBvh& bvh) {
+  const size_t k = bvh.nodes.size();
+  bvh.nodes.emplace_back();
+  MeshBvhNode node;
+  node.lo = {INFINITY, INFINITY, INFINITY};
+  node.hi = {-INFINITY, -INFINITY, -INFINITY};
+  Vec3 clo = node.lo, chi = node.hi;
+  for (int32_t i = begin; i < end; ++i) {
+    const int32_t f = bvh.faces[static_cast<size_t>(i)];
+    for (int32_t v : o.mesh_faces[static_cast<size_t>(f)])
+      for (int c = 0; c < 3; ++c) {
+        node.lo[c] = std::min(node.lo[c], o.mesh_vertices[v][c]);
+        node.hi[c] = std::max(node.hi[c], o.mesh_vertices[v][c]);
+      }
+    for (int c = 0; c < 3; ++c) {
+      clo[c] = std::min(clo[c], centroids[f][c]);
+      chi[c] = std::max(chi[c], centroids[f][c]);
+    }
+  }
+  if (end - begin <= 4) {
+    node.first = begin;
+    node.count = end - begin;
+    bvh.nodes[k] = node;
+    return;
+  }
+  int axis = 0;
+  for (int c = 1; c < 3; ++c)
+    if (chi[c] - clo[c] > chi[axis] - clo[axis]) axis = c;
+  const int32_t middle = begin + (end - begin) / 2;
+  std::nth_element(bvh.faces.begin() + begin, bvh.faces.begin() + middle, bvh.faces.begin() + end,
+                   [&](int32_t a, int32_t b) { return centroids[a][axis] < centroids[b][axis]; });
+  build_bvh_node(o, centroids, begin, middle, bvh);  // the left child is node k + 1
+  node.first = static_cast<int32_t>(bvh.nodes.size());
+  node.count = 0;
+  build_bvh_node(o, centroids, middle, end, bvh);
+  bvh.nodes[k] = node;
+}
+
+}  // namespace
+
+MeshBvh build_mesh_bvh(const SceneObject& o) {
+  MeshBvh bvh;
+  if (o.shape != ObjectShape::kMesh || o.mesh_faces.empty()) return bvh;
+  std::vector<Vec3> centroids(o.mesh_faces.size());
+  for (size_t f = 0; f < o.mesh_faces.size(); ++f) {
+    Vec3 c{0, 0, 0};
+    for (int32_t v : o.mesh_faces[f]) c = add(c, o.mesh_vertices[v]);
+    centroids[f] = scale(c, 1.0 / 3);
+  }
+  bvh.faces.resize(o.mesh_faces.size());
+  for (size_t f = 0; f < bvh.faces.size(); ++f) bvh.faces[f] = static_cast<int32_t>(f);
+  build_bvh_node(o, centroids, 0, static_cast<int32_t>(bvh.faces.size()), bvh);
+  return bvh;
 }
 
 ObjectIndex index_objects(const PackedMesh& mesh, std::vector<SceneObject> objects) {
@@ -169,6 +318,9 @@ ObjectIndex index_objects(const PackedMesh& mesh, std::vector<SceneObject> objec
   index.objects = std::move(objects);
   index.tet_start.assign(tet_count + 1, 0);
   if (index.objects.empty()) return index;
+  index.meshes.resize(index.objects.size());
+  for (size_t k = 0; k < index.objects.size(); ++k)
+    index.meshes[k] = build_mesh_bvh(index.objects[k]);
   index.tet_chart.resize(tet_count);
   parallel_for(tet_count, [&](size_t t) {
     for (int v = 0; v < 4; ++v)
@@ -260,7 +412,10 @@ ObjectHit object_hit(const PackedMesh& mesh, const ObjectIndex& index, const Ray
   out.object = hit.object;
   out.chart = chart_point(mesh, hit.base, hit.position);
   out.embedding = embedding_point(mesh, hit.base, hit.position);
-  Vec3 n = object_normal(index.objects[static_cast<size_t>(hit.object)], out.chart);
+  const SceneObject& object = index.objects[static_cast<size_t>(hit.object)];
+  Vec3 n = object.shape == ObjectShape::kMesh && index.meshes.size() == index.objects.size()
+               ? mesh_normal(object, index.meshes[static_cast<size_t>(hit.object)], out.chart)
+               : object_normal(object, out.chart);
   // The tet's affine maps: chart = x0 + C l and R^4 = X0 + E l, so R^4 vectors are M = E C^-1
   // times chart vectors, and the metric on chart vectors is G = M^T M.
   const Tet& tet = mesh.tets[static_cast<size_t>(hit.base / kBasesPerTet)];

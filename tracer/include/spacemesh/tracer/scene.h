@@ -33,6 +33,20 @@ struct BoundingSphere {
 };
 BoundingSphere object_bounds(const SceneObject& object);
 
+// A mesh object's triangles in a bounding volume hierarchy, so a ray tests the few triangles
+// near it, not all of them. Node k is a leaf when count > 0 (triangles faces[first ..
+// first + count)); otherwise its children are nodes k + 1 and `first`. Node 0 is the root.
+struct MeshBvhNode {
+  Vec3 lo{}, hi{};
+  int32_t first = 0, count = 0;
+};
+struct MeshBvh {
+  std::vector<MeshBvhNode> nodes;
+  std::vector<int32_t> faces;  // face ids of the object, in leaf order
+};
+// Empty for an object that is not a mesh. Leaves hold at most 4 triangles.
+MeshBvh build_mesh_bvh(const SceneObject& object);
+
 // The objects binned per tet for the walk: tet t's candidates are
 // tet_objects[tet_start[t] .. tet_start[t + 1]), every object whose bounding sphere reaches the
 // tet (its chart box first, then the exact distance from the sphere's centre to the tet), so a
@@ -43,6 +57,7 @@ struct ObjectIndex {
   std::vector<int32_t> tet_start;    // tet count + 1 (all zero without objects)
   std::vector<int32_t> tet_objects;  // object ids
   std::vector<std::array<double, 12>> tet_chart;
+  std::vector<MeshBvh> meshes;  // per object; empty for the analytic shapes
   bool empty() const { return objects.empty(); }
 };
 ObjectIndex index_objects(const PackedMesh& mesh, std::vector<SceneObject> objects);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,7 +16,7 @@
 
 namespace spacemesh {
 
-enum class ObjectShape { kSphere, kBox, kCylinder, kDisc };
+enum class ObjectShape { kSphere, kBox, kCylinder, kDisc, kMesh };
 inline const char* object_shape_name(ObjectShape shape) {
   switch (shape) {
     case ObjectShape::kSphere:
@@ -26,6 +27,8 @@ inline const char* object_shape_name(ObjectShape shape) {
       return "cylinder";
     case ObjectShape::kDisc:
       return "disc";
+    case ObjectShape::kMesh:
+      return "mesh";
   }
   return "sphere";
 }
@@ -44,6 +47,11 @@ struct SceneObject {
   std::array<Vec3, 3> axes{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
   Vec3 from{}, to{};
   Vec3 normal{0, 0, 1};
+  // mesh: the triangles of a surface file, already placed in the chart (scaled, rotated and
+  // moved as the scene says), so every layer after the reader sees chart coordinates only.
+  std::string file;  // the surface file, for messages
+  std::vector<Vec3> mesh_vertices;
+  std::vector<std::array<int32_t, 3>> mesh_faces;
 };
 
 // A scene file's contents (io/scene_file.h reads it). Paths are resolved against the scene
