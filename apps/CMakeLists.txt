@@ -17,7 +17,8 @@ set_source_files_properties(lib/src/spacemesh_cli.cpp PROPERTIES COMPILE_DEFINIT
 # What spacetrace adds: the tracer and the bench.
 add_library(spacemesh_app lib/src/options.cpp lib/src/trace_commands.cpp
             lib/src/spacetrace_cli.cpp lib/src/fly_command.cpp lib/src/trace_support.cpp
-            lib/src/camera_path_file.cpp lib/src/trace_2d_commands.cpp lib/src/scene_support.cpp)
+            lib/src/camera_path_file.cpp lib/src/trace_2d_commands.cpp lib/src/scene_support.cpp
+            lib/src/scene_export_command.cpp)
 add_library(spacemesh::app ALIAS spacemesh_app)
 # spacetrace --version prints the project version.
 set_property(SOURCE lib/src/spacetrace_cli.cpp APPEND PROPERTY COMPILE_DEFINITIONS

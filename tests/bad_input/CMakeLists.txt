@@ -528,7 +528,13 @@ set(scene_rows
     "zero_look|camera: key 'look': must not be the zero vector"
     "zero_length_pole|objects\\[0\\] 'pole': key 'to': must differ from 'from'"
     "zero_normal_disc|objects\\[0\\] 'disc': key 'normal': must not be the zero vector"
-    "missing_center|objects\\[0\\] 'ball': key 'center': missing")
+    "missing_center|objects\\[0\\] 'ball': key 'center': missing"
+    "bad_fov|camera: key 'fov': must be between 0 and 180 degrees \\(exclusive\\), got 200"
+    "mesh_missing|objects\\[0\\] 'thing': key 'file': .*no_such_surface.obj: no such surface file"
+    "mesh_empty|objects\\[0\\] 'thing': key 'file': .*empty.off: the surface has no faces"
+    "mesh_garbage|objects\\[0\\] 'thing': key 'file': .*garbage.stl: the surface has no faces"
+    "mesh_non_manifold|objects\\[0\\] 'thing': key 'file': .*non_manifold.off: the surface is non-manifold"
+    "mesh_bad_scale|objects\\[0\\] 'thing': key 'scale': every factor must be > 0, got scale\\[1\\] = 0")
 foreach(row ${scene_rows})
   string(FIND "${row}" "|" bar)
   string(SUBSTRING "${row}" 0 ${bar} name)
@@ -538,7 +544,7 @@ foreach(row ${scene_rows})
                  --eye 0.1,0.1,0.1 --look 1,0,0 --size 8x8 -o ${W}/scene_${name}.png
                  OUTPUT "scene_${name}.toml: ${message}" KEEP ${W}/scene_${name}.png)
   # ray reads the objects and the space, not the camera or the sky.
-  if(NOT name STREQUAL "bad_shade")
+  if(NOT name STREQUAL "bad_shade" AND NOT name STREQUAL "bad_fov")
     bad_input_test(scene_ray_${name} 1 CMD ${ST} ray ${D}/one_tet.vtu --scene ${D}/scene_${name}.toml
                    --from 0.1,0.1,0.1 --dir 1,0,0 OUTPUT "scene_${name}.toml: ${message}")
   endif()

@@ -3,6 +3,10 @@
 #include "spacemesh/io/scene_file.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "spacemesh/util/error.h"
 
@@ -96,6 +100,45 @@ TEST(SceneFile, ASpaceIsAMeshOrASpecNotBoth) {
 
 TEST(SceneFile, AnEmptySceneHasNoObjects) {
   EXPECT_TRUE(parse_scene_text("", "empty.toml", "").objects.empty());
+}
+
+// A mesh object: its surface read with OpenMesh, relative to the scene's folder, and placed in the
+// chart: scaled, rotated like a box, then moved to its centre.
+TEST(SceneFile, AMeshObjectIsReadAndPlacedInTheChart) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("scene_mesh_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "shapes");
+  std::ofstream(dir / "shapes" / "tri.off") << "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                                               "3 0 1 2\n3 1 0 3\n";
+  const Scene scene = parse_scene_text(R"([[objects]]
+name = "wedge"
+shape = "mesh"
+file = "shapes/tri.off"
+center = [1.0, 0.0, 0.0]
+scale = 2.0
+rotation = [0.0, 0.0, 90.0]
+color = [0.1, 0.2, 0.3]
+[[objects]]
+name = "squashed"
+shape = "mesh"
+file = "shapes/tri.off"
+scale = [1.0, 3.0, 0.5]
+)",
+                                       "mesh.toml", dir.string());
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(scene.objects.size(), 2u);
+  const SceneObject& o = scene.objects[0];
+  EXPECT_EQ(o.shape, ObjectShape::kMesh);
+  EXPECT_EQ(o.file, (dir / "shapes" / "tri.off").string());
+  ASSERT_EQ(o.mesh_vertices.size(), 4u);
+  ASSERT_EQ(o.mesh_faces.size(), 2u);
+  const Vec3 expected[4] = {{1, 0, 0}, {1, 2, 0}, {-1, 0, 0}, {1, 0, 2}};
+  for (int v = 0; v < 4; ++v)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(o.mesh_vertices[v][c], expected[v][c], 1e-12) << v;
+  EXPECT_EQ(o.color, (Vec3{0.1, 0.2, 0.3}));
+  const SceneObject& q = scene.objects[1];
+  EXPECT_EQ(q.mesh_vertices[2], (Vec3{0, 3, 0}));
+  EXPECT_EQ(q.mesh_vertices[3], (Vec3{0, 0, 0.5}));
 }
 
 }  // namespace

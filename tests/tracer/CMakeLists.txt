@@ -46,7 +46,7 @@ gtest_discover_tests(spacetrace_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 add_executable(spacetrace_scene_test spacetrace_scene_test.cpp)
 target_link_libraries(spacetrace_scene_test PRIVATE spacemesh::io spacemesh::meshing
                       spacemesh_warnings nlohmann_json::nlohmann_json OpenEXR::OpenEXR
-                      GTest::gtest_main)
+                      VTK::IOXML VTK::CommonDataModel GTest::gtest_main)
 target_compile_definitions(spacetrace_scene_test PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>")
 add_dependencies(spacetrace_scene_test spacetrace)
 gtest_discover_tests(spacetrace_scene_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "tracer;cli")

@@ -7,6 +7,14 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <cmath>
 #include <cstdio>
@@ -39,6 +47,19 @@ CommandResult spacetrace(const std::string& arguments) {
   const int status = pclose(pipe);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
+}
+
+// What spacetrace says on stderr (its stdout dropped).
+std::string spacetrace_log(const std::string& arguments) {
+  const std::string command = std::string("'") + SPACETRACE + "' " + arguments + " 2>&1 >/dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  if (!pipe) return out;
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
+  pclose(pipe);
+  return out;
 }
 
 class SpacetraceScene : public ::testing::Test {
@@ -84,6 +105,36 @@ shape = "sphere"
 center = [0.5, 0.0, 0.0]
 radius = 0.2
 )";
+    // A unit cube (quads, fanned by OpenMesh) placed as a mesh object, an inner ball and one
+    // across the box's boundary.
+    std::ofstream(*dir_ / "cube.off")
+        << "OFF\n8 6 0\n"
+           "-0.5 -0.5 -0.5\n0.5 -0.5 -0.5\n0.5 0.5 -0.5\n-0.5 0.5 -0.5\n"
+           "-0.5 -0.5 0.5\n0.5 -0.5 0.5\n0.5 0.5 0.5\n-0.5 0.5 0.5\n"
+           "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n"
+           "4 1 2 6 5\n4 0 4 7 3\n";
+    std::ofstream(*dir_ / "cube.toml") << R"([space]
+mesh = "box.vtu"
+
+[[objects]]
+name = "cube"
+shape = "mesh"
+file = "cube.off"
+center = [0.5, 0.0, 0.0]
+scale = 0.4
+
+[[objects]]
+name = "inner"
+shape = "sphere"
+center = [0.0, 0.6, 0.0]
+radius = 0.2
+
+[[objects]]
+name = "edge_ball"
+shape = "sphere"
+center = [0.0, 0.0, 0.9]
+radius = 0.2
+)";
   }
   static void TearDownTestSuite() {
     fs::remove_all(*dir_);
@@ -113,6 +164,97 @@ TEST_F(SpacetraceScene, RayReportsTheObjectItsHitPointAndNormal) {
   const CommandResult plain =
       spacetrace("ray " + file("box.vtu") + " --from -0.5,0.05,0 --dir 1,0,0 --json");
   EXPECT_EQ(nlohmann::json::parse(plain.out)["status"], "boundary");
+}
+
+// A mesh object from an OFF file (a unit cube scaled to 0.4 and moved to x = 0.5) is hit where
+// the cube's face is; a ball across the box's boundary is warned of by name, an inner one not.
+TEST_F(SpacetraceScene, AMeshObjectIsHitAndAnObjectAcrossTheBoundaryIsWarnedOf) {
+  const std::string args =
+      "ray --scene " + file("cube.toml") + " --from -0.5,0.05,0.02 --dir 1,0,0";
+  const CommandResult run = spacetrace(args + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["status"], "object");
+  EXPECT_EQ(j["hit"]["object"], "cube");
+  EXPECT_NEAR(j["hit"]["chart"][0].get<double>(), 0.3, 1e-9);
+  EXPECT_NEAR(j["hit"]["normal"][0].get<double>(), -1, 1e-9);
+  EXPECT_NEAR(j["length"].get<double>(), 0.8, 1e-9);
+  const std::string log = spacetrace_log(args);
+  EXPECT_NE(log.find("warning: object 'edge_ball' overlaps the boundary"), std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("'inner' overlaps"), std::string::npos) << log;
+  EXPECT_EQ(log.find("'cube' overlaps"), std::string::npos) << log;
+}
+
+// scene-export writes every object as triangles in chart coordinates: read back with VTK, the
+// counts (1280 for the ball's icosphere, 12 for the cube) and each object's bounds are right,
+// the embedding is the chart point with w = 0 in flat space, and nothing is written on error.
+TEST_F(SpacetraceScene, SceneExportWritesTheObjectsAsTriangles) {
+  const fs::path out = *dir_ / "objects.vtp";
+  const CommandResult run = spacetrace("scene-export " + file("cube.toml") + " --mesh " +
+                                       file("box.vtu") + " -o '" + out.string() + "'");
+  ASSERT_EQ(run.exit_code, 0);
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName(out.c_str());
+  reader->Update();
+  vtkPolyData* poly = reader->GetOutput();
+  ASSERT_EQ(poly->GetNumberOfPolys(), 12 + 1280 + 1280);
+  vtkDataArray* object = poly->GetCellData()->GetArray("object");
+  vtkDataArray* color = poly->GetCellData()->GetArray("color");
+  vtkDataArray* embedding = poly->GetPointData()->GetArray("embedding");
+  ASSERT_TRUE(object && color && embedding);
+  EXPECT_EQ(embedding->GetNumberOfComponents(), 4);
+  auto* names =
+      vtkStringArray::SafeDownCast(poly->GetFieldData()->GetAbstractArray("object_names"));
+  ASSERT_TRUE(names);
+  ASSERT_EQ(names->GetNumberOfValues(), 3);
+  EXPECT_EQ(names->GetValue(0), "cube");
+  EXPECT_EQ(names->GetValue(2), "edge_ball");
+  // Per object: its triangle count and the chart box of its points.
+  int count[3] = {0, 0, 0};
+  double lo[3][3], hi[3][3];
+  for (auto& l : lo) std::fill(l, l + 3, INFINITY);
+  for (auto& h : hi) std::fill(h, h + 3, -INFINITY);
+  for (vtkIdType c = 0; c < poly->GetNumberOfCells(); ++c) {
+    const int k = static_cast<int>(object->GetTuple1(c));
+    ASSERT_GE(k, 0);
+    ASSERT_LT(k, 3);
+    ++count[k];
+    const vtkIdType* ids;
+    vtkIdType n;
+    poly->GetCellPoints(c, n, ids);
+    ASSERT_EQ(n, 3);
+    for (int v = 0; v < 3; ++v) {
+      double p[3];
+      poly->GetPoint(ids[v], p);
+      for (int a = 0; a < 3; ++a) {
+        lo[k][a] = std::min(lo[k][a], p[a]);
+        hi[k][a] = std::max(hi[k][a], p[a]);
+      }
+    }
+  }
+  EXPECT_EQ(count[0], 12);
+  EXPECT_EQ(count[1], 1280);
+  const double cube_lo[3] = {0.3, -0.2, -0.2}, cube_hi[3] = {0.7, 0.2, 0.2};
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(lo[0][a], cube_lo[a], 1e-12);
+    EXPECT_NEAR(hi[0][a], cube_hi[a], 1e-12);
+    const double centre = a == 1 ? 0.6 : 0.0;
+    EXPECT_NEAR(lo[1][a], centre - 0.2, 1e-9);
+    EXPECT_NEAR(hi[1][a], centre + 0.2, 1e-9);
+  }
+  EXPECT_NEAR(color->GetComponent(0, 0), 204, 0.5);  // default grey 0.8
+  // In flat space a point inside the box embeds as (x, y, z, 0).
+  double p[3], e[4];
+  poly->GetPoint(0, p);
+  embedding->GetTuple(0, e);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(e[a], p[a], 1e-9);
+  EXPECT_NEAR(e[3], 0, 1e-12);
+  // A bad output name is a usage error and writes nothing.
+  const fs::path bad = *dir_ / "objects.vtu";
+  EXPECT_EQ(
+      spacetrace("scene-export " + file("cube.toml") + " -o '" + bad.string() + "'").exit_code, 2);
+  EXPECT_FALSE(fs::exists(bad));
 }
 
 TEST_F(SpacetraceScene, RayTakesTheScenesSpaceWhenNoMeshIsGiven) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "spacemesh/meshing/surface.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/parallel.h"
@@ -401,6 +402,131 @@ ObjectIndex index_objects(const PackedMesh& mesh, std::vector<SceneObject> objec
   for (const auto& ids : per_tet)
     index.tet_objects.insert(index.tet_objects.end(), ids.begin(), ids.end());
   return index;
+}
+
+namespace {
+
+// Two unit vectors that make a right-handed orthonormal frame with the unit vector n.
+std::array<Vec3, 2> frame_around(const Vec3& n) {
+  const Vec3 other = std::abs(n[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 a = normalized(cross(n, other));
+  return {a, cross(n, a)};
+}
+
+}  // namespace
+
+ObjectSurface object_surface(const SceneObject& o) {
+  ObjectSurface s;
+  constexpr int kAround = 64;
+  auto from_surface = [&s](const TriangleSurface& t, auto place) {
+    for (const Vec3& v : t.vertices) s.vertices.push_back(place(v));
+    for (const Tri& f : t.faces) s.faces.push_back(f);
+  };
+  switch (o.shape) {
+    case ObjectShape::kSphere:
+      from_surface(make_icosphere(o.radius, 3), [&](const Vec3& v) { return add(o.center, v); });
+      break;
+    case ObjectShape::kBox:
+      from_surface(make_box_surface(scale(o.half_size, -1.0), o.half_size, 1), [&](const Vec3& v) {
+        Vec3 x = o.center;
+        for (int a = 0; a < 3; ++a) x = add(x, scale(o.axes[a], v[a]));
+        return x;
+      });
+      break;
+    case ObjectShape::kCylinder: {
+      const Vec3 axis = normalized(sub(o.to, o.from));
+      const auto [u, w] = frame_around(axis);
+      // Rings at both ends, then the two cap centres.
+      for (const Vec3& end : {o.from, o.to})
+        for (int k = 0; k < kAround; ++k) {
+          const double a = 2 * M_PI * k / kAround;
+          s.vertices.push_back(
+              add(end, add(scale(u, o.radius * std::cos(a)), scale(w, o.radius * std::sin(a)))));
+        }
+      const int32_t c0 = 2 * kAround, c1 = c0 + 1;
+      s.vertices.push_back(o.from);
+      s.vertices.push_back(o.to);
+      for (int32_t k = 0; k < kAround; ++k) {
+        const int32_t n = (k + 1) % kAround;
+        s.faces.push_back({k, n, kAround + n});
+        s.faces.push_back({k, kAround + n, kAround + k});
+        s.faces.push_back({c0, n, k});
+        s.faces.push_back({c1, kAround + k, kAround + n});
+      }
+      break;
+    }
+    case ObjectShape::kDisc: {
+      const auto [u, w] = frame_around(normalized(o.normal));
+      for (int k = 0; k < kAround; ++k) {
+        const double a = 2 * M_PI * k / kAround;
+        s.vertices.push_back(
+            add(o.center, add(scale(u, o.radius * std::cos(a)), scale(w, o.radius * std::sin(a)))));
+      }
+      s.vertices.push_back(o.center);
+      for (int32_t k = 0; k < kAround; ++k) s.faces.push_back({kAround, k, (k + 1) % kAround});
+      break;
+    }
+    case ObjectShape::kMesh:
+      s.vertices = o.mesh_vertices;
+      s.faces = o.mesh_faces;
+      break;
+  }
+  return s;
+}
+
+namespace {
+
+// Whether the triangle (a, b, c) meets the box [lo, hi]: no separating axis among the box's
+// three, the triangle's normal and the nine edge-axis cross products (Akenine-Moller).
+bool box_meets_triangle(const Box3& box, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 centre = scale(add(box.lo, box.hi), 0.5), half = scale(sub(box.hi, box.lo), 0.5);
+  const Vec3 v[3] = {sub(a, centre), sub(b, centre), sub(c, centre)};
+  const Vec3 e[3] = {sub(v[1], v[0]), sub(v[2], v[1]), sub(v[0], v[2])};
+  auto separated = [&](const Vec3& axis) {
+    if (axis[0] == 0 && axis[1] == 0 && axis[2] == 0) return false;
+    const double p0 = dot(axis, v[0]), p1 = dot(axis, v[1]), p2 = dot(axis, v[2]);
+    const double r =
+        half[0] * std::abs(axis[0]) + half[1] * std::abs(axis[1]) + half[2] * std::abs(axis[2]);
+    return std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r;
+  };
+  const Vec3 unit[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (const Vec3& u : unit)
+    if (separated(u)) return false;
+  if (separated(cross(e[0], e[1]))) return false;
+  for (const Vec3& u : unit)
+    for (const Vec3& edge : e)
+      if (separated(cross(u, edge))) return false;
+  return true;
+}
+
+}  // namespace
+
+std::vector<int32_t> objects_on_boundaries(const PackedMesh& mesh, const ObjectIndex& index) {
+  std::vector<int32_t> out(index.objects.size(), -1);
+  if (index.objects.empty() || index.tet_start.size() != mesh.tets.size() + 1) return out;
+  std::vector<Box3> boxes(index.objects.size());
+  for (size_t k = 0; k < boxes.size(); ++k) boxes[k] = object_box(index.objects[k]);
+  // Only the tets an object was binned into can hold a boundary face it reaches.
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    for (int f = 0; f < 4; ++f) {
+      const int32_t boundary = mesh.face_boundary[4 * t + f];
+      if (boundary < 0) continue;
+      Vec3 x[3];
+      for (int i = 0, n = 0; i < 4; ++i)
+        if (i != f) x[n++] = mesh.chart[mesh.tets[t][i]];
+      for (int32_t k = index.tet_start[t]; k < index.tet_start[t + 1]; ++k) {
+        const size_t id = static_cast<size_t>(index.tet_objects[static_cast<size_t>(k)]);
+        if (out[id] >= 0) continue;
+        const SceneObject& o = index.objects[id];
+        const bool meets =
+            o.shape == ObjectShape::kSphere
+                ? norm(sub(o.center, closest_on_triangle(o.center, x[0], x[1], x[2]))) < o.radius
+                : box_meets_triangle(boxes[id], x[0], x[1], x[2]);
+        if (meets) out[id] = boundary;
+      }
+    }
+  }
+  return out;
 }
 
 ObjectHit object_hit(const PackedMesh& mesh, const ObjectIndex& index, const RayHit& hit) {

@@ -31,7 +31,20 @@ void apply_scene(const Scene& scene, RenderCommand& command) {
   if (scene.eye && unset("--eye")) command.eye = vec3_text(*scene.eye);
   if (scene.look && unset("--look")) command.look = vec3_text(*scene.look);
   if (scene.up && unset("--up")) command.up = vec3_text(*scene.up);
-  if (scene.fov_degrees && unset("--fov")) command.fov_degrees = *scene.fov_degrees;
+  if (scene.fov_degrees && unset("--fov")) {
+    // The file's fov is checked against the camera here, so a bad one is named by the file and
+    // its key (exit 1), not as the --fov it never was; a bad --camera stays a usage error.
+    parse_camera(command.camera, std::nullopt);
+    try {
+      parse_camera(command.camera, *scene.fov_degrees);
+    } catch (const Error& e) {
+      std::string why = e.what();
+      const std::string flag = "--fov ";
+      if (why.rfind(flag, 0) == 0) why = why.substr(flag.size());
+      throw Error(scene.source + ": camera: key 'fov': " + why, ErrorKind::kInvalidInput);
+    }
+    command.fov_degrees = *scene.fov_degrees;
+  }
   if (scene.width && scene.height && unset("--size"))
     command.size = std::to_string(*scene.width) + "x" + std::to_string(*scene.height);
   if (scene.shade && unset("--shade")) {
@@ -85,6 +98,17 @@ std::shared_ptr<const ObjectIndex> attach_objects(const PackedMesh& mesh,
     if (!reached[k])
       log << "spacetrace: warning: object '" << index->objects[k].name
           << "' lies outside the space (no tet reaches it)\n";
+  // An object across a boundary is cut off there (rays end at the boundary): a likely mistake.
+  const std::vector<int32_t> crossed = objects_on_boundaries(mesh, *index);
+  for (size_t k = 0; k < crossed.size(); ++k)
+    if (crossed[k] >= 0) {
+      const size_t b = static_cast<size_t>(crossed[k]);
+      log << "spacetrace: warning: object '" << index->objects[k].name << "' overlaps the boundary "
+          << (b < mesh.boundary_names.size() && !mesh.boundary_names[b].empty()
+                  ? "'" + mesh.boundary_names[b] + "'"
+                  : std::to_string(b))
+          << " of the space; rays end at the boundary, so the object is cut off there\n";
+    }
   log << "spacetrace: " << index->objects.size() << " objects, " << index->tet_objects.size()
       << " tet entries\n";
   walker.set_objects(index);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "bench_options.h"
+#include "scene_export_command.h"
 #include "spacemesh/app/exit_codes.h"
 #include "spacemesh/app/fly_command.h"
 #include "spacemesh/app/trace_2d_commands.h"
@@ -50,6 +51,7 @@ struct SpacetraceCommands {
   bench::FidelityCommand fidelity;
   bench::FigureCommand figure;
   FanCommand fan;  // 2D spaces only
+  SceneExportCommand scene_export;
 };
 
 struct SpacetraceApps {
@@ -59,6 +61,7 @@ struct SpacetraceApps {
   CLI::App* fly = nullptr;
   CLI::App* animate = nullptr;
   CLI::App* fan = nullptr;
+  CLI::App* scene_export = nullptr;
   BenchApps bench;
 };
 
@@ -158,6 +161,8 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   apps.fan->add_option("-o,--output", fan.output, "output .vtp")->required();
   apps.fan->add_option("--max-steps", fan.max_steps, "step cap per ray")->capture_default_str();
 
+  apps.scene_export = add_scene_export_subcommand(app, commands.scene_export);
+
   apps.fly = add_fly_subcommand(app, commands.fly);
   apps.animate = add_animate_subcommand(app, commands.animate);
 
@@ -207,6 +212,7 @@ int SpacetraceCli::run(std::ostream& out, std::ostream& log) {
   if (apps.fan->parsed()) run_fan(commands.fan, log);
   if (apps.ray->parsed()) run_ray(commands.ray, out, log);
   if (apps.path->parsed()) run_path(commands.path, log);
+  if (apps.scene_export->parsed()) run_scene_export(commands.scene_export, log);
   return kExitOk;
 }
 

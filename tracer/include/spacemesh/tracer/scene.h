@@ -62,6 +62,21 @@ struct ObjectIndex {
 };
 ObjectIndex index_objects(const PackedMesh& mesh, std::vector<SceneObject> objects);
 
+// An object's surface as chart triangles, for export (spacetrace scene-export): a mesh's own
+// triangles, the others tessellated (a sphere as an icosphere of 1280 triangles, a box as 12, a
+// cylinder and a disc with 64 segments around).
+struct ObjectSurface {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<int32_t, 3>> faces;
+};
+ObjectSurface object_surface(const SceneObject& object);
+
+// Per object of `index`: the id of a boundary of the space that it overlaps, or -1. A sphere
+// overlaps a boundary face that passes closer to its centre than its radius; every other shape
+// when its chart box meets the face (a conservative test). Such an object is cut off where it
+// crosses the boundary, since rays end there.
+std::vector<int32_t> objects_on_boundaries(const PackedMesh& mesh, const ObjectIndex& index);
+
 // What a ray that ended on an object hit: the object, the hit point in the chart and in R^4, the
 // chart normal (unit, on the side the ray came from) and the same normal as a unit R^4 tangent of
 // the hit tet (orthogonal to the surface in the space's metric), and the cosine between the ray's
