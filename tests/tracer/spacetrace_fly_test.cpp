@@ -223,6 +223,36 @@ std::string frame_file(int k) {
 }
 
 // A [flight] in a path file is the command line's straight flight, frame for frame.
+// animate --scene: the scene's objects are in the frames. Frame 0 is the picture render --scene
+// makes from the same camera, and it differs from the frame without the scene.
+TEST_F(SpacetraceFly, AnimateWithASceneDrawsItsObjects) {
+  std::ofstream(*dir_ / "ball.toml") << "[[objects]]\nname = \"ball\"\nshape = \"sphere\"\n"
+                                        "center = [2.5, 1.4, 1.0]\nradius = 0.4\n"
+                                        "color = [1.0, 0.0, 0.0]\n";
+  const std::string mesh = file("box.bases");
+  const std::string camera = " --eye 0.5,1.2,0.9 --look 1,0.2,0.1 --up 0,0,1 --fov 80";
+  const std::string flight =
+      camera + " --speed 1 --duration 1 --fps 1 --size 24x16 --shade position --device cpu";
+  const fs::path with = *dir_ / "with_scene", without = *dir_ / "without_scene";
+  ASSERT_EQ(spacetrace("animate " + mesh + flight + " --scene " + file("ball.toml") + " -o '" +
+                       with.string() + "'")
+                .exit_code,
+            0)
+      << last_stderr();
+  ASSERT_EQ(spacetrace("animate " + mesh + flight + " -o '" + without.string() + "'").exit_code, 0)
+      << last_stderr();
+  const fs::path single = *dir_ / "scene_single.png";
+  ASSERT_EQ(spacetrace("render " + mesh + camera + " --scene " + file("ball.toml") +
+                       " --size 24x16 --shade position --device cpu -o '" + single.string() + "'")
+                .exit_code,
+            0)
+      << last_stderr();
+  EXPECT_EQ(read_bytes(with / "frame_0000.png"), read_bytes(single));
+  EXPECT_NE(read_bytes(with / "frame_0000.png"), read_bytes(without / "frame_0000.png"));
+  // The scene is part of what the frames depend on: resuming without it is refused.
+  EXPECT_EQ(spacetrace("animate " + mesh + flight + " -o '" + with.string() + "'").exit_code, 1);
+}
+
 TEST_F(SpacetraceFly, AnimatePathFlightIsTheCommandLineFlight) {
   const std::string mesh = file("box.bases");
   const std::string common = " --fps 3 --size 24x16 --shade position --device cpu";

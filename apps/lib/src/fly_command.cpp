@@ -18,6 +18,7 @@
 #include <sstream>
 #include <vector>
 
+#include "scene_support.h"
 #include "spacemesh/app/camera_path_file.h"
 #include "spacemesh/app/exit_codes.h"
 #include "spacemesh/app/options.h"
@@ -155,7 +156,11 @@ CLI::App* add_animate_subcommand(CLI::App& app, AnimateCommand& command) {
   CLI::App* animate = app.add_subcommand(
       "animate",
       "Render the frames of a geodesic flight along look, or of a camera path, into a directory");
-  animate->add_option("MESH", command.mesh, "space-mesh: .bases or .vtu")->required();
+  animate->add_option("MESH", command.mesh,
+                      "space-mesh: .bases or .vtu (REQUIRED unless --scene names a space)");
+  animate->add_option("--scene", command.scene,
+                      "scene file (docs/scenes.md): its objects appear in the frames (its camera "
+                      "and sky do not: the flight and --shade give them)");
   animate->add_option("--eye", command.eye, "start position X,Y,Z (chart)");
   animate->add_option("--look", command.look, "flight and view direction (chart)");
   animate->add_option("--path", command.path,
@@ -433,9 +438,14 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
                  samples > 1 ? "use a smaller --size or fewer --samples" : "use a smaller --size");
   ReadShade read = read_shade(shade_choice, sky_rotation);
 
-  const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
-  const ShadeSpec shade = attach_textures(std::move(read), mesh, command.mesh);
-  const Models models = choose_models(mesh, command.mesh, request, log);
+  // The scene (read before the mesh, so a bad file fails fast) gives the objects, and the space
+  // when no MESH is given.
+  std::optional<Scene> scene;
+  if (!command.scene.empty()) scene = load_scene(command.scene);
+  const SpaceSource space = scene_space(command.mesh, scene ? &*scene : nullptr, "animate");
+  const PackedMesh mesh = load_space(space, !command.no_check, log);
+  ShadeSpec shade = attach_textures(std::move(read), mesh, space.name());
+  const Models models = choose_models(mesh, space.name(), request, log);
   const PointLocator locator(mesh);
   const NavigationMesh nav(mesh, models.geodesics);
   FrameCameras cameras(nav, locator, models.launch, path, command.fps);
@@ -467,7 +477,9 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
     throw Error(command.output + ": cannot create the output directory" +
                 (ec ? " (" + ec.message() + ")" : std::string()));
   nlohmann::json manifest;
-  manifest["mesh"] = fs::absolute(command.mesh).lexically_normal().string();
+  manifest["mesh"] = fs::absolute(space.name()).lexically_normal().string();
+  // Only with a scene, so that directories written before --scene still resume.
+  if (scene) manifest["scene"] = fs::absolute(command.scene).lexically_normal().string();
   if (command.path.empty()) {
     const GeodesicFlight& g = *path.flight;
     manifest["eye"] = to_json(g.start.eye);
@@ -506,6 +518,8 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
       mesh, device, precision,
       [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
       models.geodesics);
+  const auto objects = scene ? attach_objects(mesh, scene->objects, *walker, log) : nullptr;
+  shade.objects = objects.get();
   log << "spacetrace: animating " << frames << " frames of " << size.width << "x" << size.height
       << " on " << walker->description() << ", " << launch_model_name(models.launch) << " launch\n";
   int written = 0, resumed = 0;

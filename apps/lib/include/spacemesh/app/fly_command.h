@@ -39,6 +39,7 @@ struct AnimateCommand {
   std::string size = "640x360";
   std::string output;  // a directory
   std::string path;    // a camera path file (keyframes or a flight) instead of --eye/--look
+  std::string scene;   // a scene file (docs/scenes.md): its objects, and its space without MESH
   std::string video;   // an .mp4 made from the frames by ffmpeg
   std::string shade = "checker";
   std::string camera = "pinhole";  // as in RenderCommand

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Regenerates the example scene pictures in docs/ from data/scenes/: the wormhole with poles on
+# both sheets, and the cubic wormhole with a lattice of cubes. Each scene names its space as a
+# spec, generated when the scene loads (a few seconds each). These are geodesics of a spatial
+# slice (a Riemannian 3-space), not light in spacetime.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${BUILD_DIR:-build}
+spacetrace="$build/apps/spacetrace"
+
+# The wormhole (rs = 1) from sheet A, 2.4 chart units from the throat: warm poles on sheet A in
+# the throat's plane, cool poles on sheet B seen through the throat. 4 samples a pixel.
+"$spacetrace" render --scene data/scenes/wormhole_poles.toml --samples 4 -o docs/wormhole_poles.png
+
+# The cubic wormhole from inside its tunnel, looking down it (along w) at a lattice of 32 small
+# cubes on sheet B.
+"$spacetrace" render --scene data/scenes/cubic_lattice.toml --samples 4 -o docs/cubic_lattice.png
+
+echo "render_scenes: wrote docs/wormhole_poles.png and docs/cubic_lattice.png"
