@@ -241,8 +241,12 @@ TEST_F(SpacetraceFly, AnimateWithASceneDrawsItsObjects) {
       << last_stderr();
   ASSERT_EQ(spacetrace("animate " + mesh + flight + " -o '" + without.string() + "'").exit_code, 0)
       << last_stderr();
+  // The flight's frame 0 camera, as fly gives it (the frame's look and up are orthonormalized).
+  const nlohmann::json cam = fly("--eye 0.5,1.2,0.9 --look 1,0.2,0.1 --up 0,0,1 --forward 0");
   const fs::path single = *dir_ / "scene_single.png";
-  ASSERT_EQ(spacetrace("render " + mesh + camera + " --scene " + file("ball.toml") +
+  ASSERT_EQ(spacetrace("render " + mesh + " --eye " + vec_text(cam["eye"]) + " --look " +
+                       vec_text(cam["look"]) + " --up " + vec_text(cam["up"]) +
+                       " --fov 80 --scene " + file("ball.toml") +
                        " --size 24x16 --shade position --device cpu -o '" + single.string() + "'")
                 .exit_code,
             0)
