@@ -33,6 +33,20 @@ struct BoundingSphere {
 };
 BoundingSphere object_bounds(const SceneObject& object);
 
+// A mesh object's triangles in a bounding volume hierarchy, so a ray tests the few triangles
+// near it, not all of them. Node k is a leaf when count > 0 (triangles faces[first ..
+// first + count)); otherwise its children are nodes k + 1 and `first`. Node 0 is the root.
+struct MeshBvhNode {
+  Vec3 lo{}, hi{};
+  int32_t first = 0, count = 0;
+};
+struct MeshBvh {
+  std::vector<MeshBvhNode> nodes;
+  std::vector<int32_t> faces;  // face ids of the object, in leaf order
+};
+// Empty for an object that is not a mesh. Leaves hold at most 4 triangles.
+MeshBvh build_mesh_bvh(const SceneObject& object);
+
 // The objects binned per tet for the walk: tet t's candidates are
 // tet_objects[tet_start[t] .. tet_start[t + 1]), every object whose bounding sphere reaches the
 // tet (its chart box first, then the exact distance from the sphere's centre to the tet), so a
@@ -43,9 +57,25 @@ struct ObjectIndex {
   std::vector<int32_t> tet_start;    // tet count + 1 (all zero without objects)
   std::vector<int32_t> tet_objects;  // object ids
   std::vector<std::array<double, 12>> tet_chart;
+  std::vector<MeshBvh> meshes;  // per object; empty for the analytic shapes
   bool empty() const { return objects.empty(); }
 };
 ObjectIndex index_objects(const PackedMesh& mesh, std::vector<SceneObject> objects);
+
+// An object's surface as chart triangles, for export (spacetrace scene-export): a mesh's own
+// triangles, the others tessellated (a sphere as an icosphere of 1280 triangles, a box as 12, a
+// cylinder and a disc with 64 segments around).
+struct ObjectSurface {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<int32_t, 3>> faces;
+};
+ObjectSurface object_surface(const SceneObject& object);
+
+// Per object of `index`: the id of a boundary of the space that it overlaps, or -1. A sphere
+// overlaps a boundary face that passes closer to its centre than its radius; every other shape
+// when its chart box meets the face (a conservative test). Such an object is cut off where it
+// crosses the boundary, since rays end there.
+std::vector<int32_t> objects_on_boundaries(const PackedMesh& mesh, const ObjectIndex& index);
 
 // What a ray that ended on an object hit: the object, the hit point in the chart and in R^4, the
 // chart normal (unit, on the side the ray came from) and the same normal as a unit R^4 tangent of
