@@ -18,12 +18,15 @@
 #include <thread>
 
 #include "bench_internal.h"
+#include "spacemesh/io/image_io.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/checks.h"
 #include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/reference/radial_geodesic.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/footprint.h"
+#include "spacemesh/tracer/render.h"
 #include "spacemesh/tracer/scene.h"
 #include "spacemesh/tracer/walker.h"
 
@@ -264,6 +267,14 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
     e.connectivity = static_cast<double>(m.packed.tets.size() * sizeof(Tet)) / t;
     e.vertex_data = static_cast<double>(e.vertices * (sizeof(Vec3) + sizeof(Vec4))) / t;
     e.locator = m.locator_bytes / t;
+    e.float_walk = walk_footprint(m.packed, Precision::kFloat).total();
+    e.double_walk = walk_footprint(m.packed, Precision::kDouble).total();
+    if (has_vertex_normals(m.packed)) {
+      e.float_smooth_walk =
+          walk_footprint(m.packed, Precision::kFloat, GeodesicModel::kSmooth).total();
+      e.double_smooth_walk =
+          walk_footprint(m.packed, Precision::kDouble, GeodesicModel::kSmooth).total();
+    }
     const size_t before = heap_bytes();
     auto w = make_cpu_walker(m.packed, Precision::kDouble, 1);
     e.cpu_walker = static_cast<double>(heap_bytes() - std::min(heap_bytes(), before)) / t;
@@ -454,6 +465,29 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
                                      engine, one, r, r / one});
         }
       }
+      // Rays in flight per OpenCL work-item (sm_walk_rays_lanes) against one ray per
+      // work-item, flat and smooth, in the same run.
+      if (device) {
+        for (const GeodesicModel model : {GeodesicModel::kFlat, GeodesicModel::kSmooth}) {
+          if (model != GeodesicModel::kFlat && !has_vertex_normals(m->packed)) continue;
+          auto lanes_rate = [&](int lanes) {
+            auto w = make_opencl_walker(m->packed, device->platform, device->device,
+                                        Precision::kFloat, std::nullopt, model, lanes);
+            const Timed t = time_walk(*w, rays, o.min_seconds);
+            return t.crossings / t.seconds;
+          };
+          const double one = lanes_rate(1);
+          const std::string engine = model == GeodesicModel::kFlat ? "opencl" : "opencl-smooth";
+          for (int lanes : {2, 4, 8}) {
+            const double r = lanes_rate(lanes);
+            report.ablation.push_back(
+                {std::to_string(lanes) + " rays in flight per work-item (vs 1)", engine, one, r,
+                 r / one});
+            say("wormhole: " + engine + " " + std::to_string(lanes) + " rays in flight " +
+                std::to_string(r / one) + "x");
+          }
+        }
+      }
       // PoCL's work-group size against the driver's own choice (the shipped default is
       // kDefaultWorkGroupSize), on the production configuration.
       if (device) {
@@ -488,9 +522,21 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
       const auto t1 = Clock::now();
       FrameOptions fo;
       fo.max_steps = kMaxSteps;
-      trace_frame(frame, *w, fo);
+      const std::vector<RayHit> hits = trace_frame(frame, *w, fo);
       f.walk_seconds = since(t1);
-      f.total_seconds = f.ray_setup_seconds + f.walk_seconds;
+      // The rest of a render (spacetrace render's path): shading, then the PNG.
+      const auto t2 = Clock::now();
+      const RgbImage image = shade_samples(m->packed, hits, fw, fh, 1, ShadeSpec{});
+      f.shade_seconds = since(t2);
+      const std::string png = (std::filesystem::temp_directory_path() /
+                               ("spacemesh_bench_frame_" + std::to_string(::getpid()) + ".png"))
+                                  .string();
+      const auto t3 = Clock::now();
+      write_png(image, png);
+      f.png_seconds = since(t3);
+      std::error_code removed;
+      std::filesystem::remove(png, removed);
+      f.total_seconds = f.ray_setup_seconds + f.walk_seconds + f.shade_seconds + f.png_seconds;
       report.frames.push_back(f);
       say("wormhole: " + std::to_string(fw) + "x" + std::to_string(fh) + " frame on " + f.engine +
           " in " + std::to_string(f.total_seconds) + " s");
@@ -578,6 +624,12 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
       report.targets.push_back({"frame seconds (" + f.engine + ", " + std::to_string(f.width) +
                                     "x" + std::to_string(f.height) + ")",
                                 f.total_seconds, 1.0, f.total_seconds <= 1.0});
+  for (const MemoryEntry& m : report.memory) {
+    report.targets.push_back(
+        {"float walk bytes/tet (" + m.space + ")", m.float_walk, 128, m.float_walk <= 128});
+    report.targets.push_back(
+        {"double walk bytes/tet (" + m.space + ")", m.double_walk, 256, m.double_walk <= 256});
+  }
   for (const MeshingEntry& e : report.meshing) {
     report.targets.push_back({"meshing overhead / TetGen (" + std::to_string(e.tets) + " tets)",
                               e.overhead_ratio, 0.5, e.overhead_ratio <= 0.5});
@@ -614,21 +666,24 @@ std::string speed_markdown(const SpeedReport& r) {
      << "x, all threads / 1 thread " << g(r.all_threads_vs_1thread)
      << "x (wormhole crossings/s); mesh tracer (1 thread) / odeint at equal median error "
      << g(r.mesh_vs_odeint) << "x (black hole rays/s).\n\n### Frame\n\n";
-  md << "| engine | space | tets | size | camera setup (s) | rays + walk (s) | total (s) "
-        "|\n|---|---|---|---|---|---|---|\n";
+  md << "| engine | space | tets | size | camera setup (s) | rays + walk (s) | shading (s) | PNG "
+        "(s) | total (s) |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const FrameEntry& f : r.frames)
     md << "| " << f.engine << " | " << f.space << " | " << f.tets << " | " << f.width << "x"
        << f.height << " | " << g(f.ray_setup_seconds) << " | " << g(f.walk_seconds) << " | "
-       << g(f.total_seconds) << " |\n";
+       << g(f.shade_seconds) << " | " << g(f.png_seconds) << " | " << g(f.total_seconds) << " |\n";
   md << "\n### Memory (bytes per tet)\n\n";
   md << "| space | tets | packed bases (double) | float bases (OpenCL / float walker) | face "
         "boundary "
-        "| tets | vertex data | point locator | CPU walker copy "
-        "|\n|---|---|---|---|---|---|---|---|---|\n";
+        "| tets | vertex data | point locator | CPU walker copy | float walk reads | double walk "
+        "reads | float smooth walk reads | double smooth walk reads "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const MemoryEntry& m : r.memory)
     md << "| " << m.space << " | " << m.tets << " | " << g(m.packed_bases) << " | "
        << g(m.kernel_float_bases) << " | " << g(m.face_boundary) << " | " << g(m.connectivity)
-       << " | " << g(m.vertex_data) << " | " << g(m.locator) << " | " << g(m.cpu_walker) << " |\n";
+       << " | " << g(m.vertex_data) << " | " << g(m.locator) << " | " << g(m.cpu_walker) << " | "
+       << g(m.float_walk) << " | " << g(m.double_walk) << " | " << g(m.float_smooth_walk) << " | "
+       << g(m.double_smooth_walk) << " |\n";
   md << "\n### Meshing (black hole)\n\n";
   md << "| max_edge | tets | TetGen (s) | lift+refine (s) | checks (s) | bases (s) | .vtu (s) | "
         "overhead (s) | overhead / TetGen | check tets/s "
@@ -684,6 +739,8 @@ std::string speed_json(const SpeedReport& r) {
                            {"height", f.height},
                            {"ray_setup_seconds", f.ray_setup_seconds},
                            {"walk_seconds", f.walk_seconds},
+                           {"shade_seconds", f.shade_seconds},
+                           {"png_seconds", f.png_seconds},
                            {"seconds", f.total_seconds}});
   j["memory"] = nlohmann::json::array();
   for (const MemoryEntry& m : r.memory)
@@ -696,7 +753,11 @@ std::string speed_json(const SpeedReport& r) {
                            {"tets_bytes_per_tet", m.connectivity},
                            {"vertex_data_bytes_per_tet", m.vertex_data},
                            {"locator_bytes_per_tet", m.locator},
-                           {"cpu_walker_bytes_per_tet", m.cpu_walker}});
+                           {"cpu_walker_bytes_per_tet", m.cpu_walker},
+                           {"float_walk_bytes_per_tet", m.float_walk},
+                           {"double_walk_bytes_per_tet", m.double_walk},
+                           {"float_smooth_walk_bytes_per_tet", m.float_smooth_walk},
+                           {"double_smooth_walk_bytes_per_tet", m.double_smooth_walk}});
   j["meshing"] = nlohmann::json::array();
   for (const MeshingEntry& e : r.meshing)
     j["meshing"].push_back({{"space", e.space},

@@ -165,6 +165,68 @@ TEST_P(OpenClAgainstCpu, SmoothFloatKernelMatchesTheDoubleReferenceOnWellConditi
 
 INSTANTIATE_TEST_SUITE_P(Spaces, OpenClAgainstCpu, ::testing::Values("blackhole", "wormhole"));
 
+// Several rays in flight per work-item (sm_walk_rays_lanes) interleave the walks, not their
+// arithmetic: every hit is the one-ray-per-work-item hit bit for bit, in both models, for rays
+// that reach a boundary, rays cut off at max_steps and a ray that never starts (a bad base), with
+// ray counts that leave the last work-item's range short.
+size_t differing_hits(const std::vector<RayHit>& one, const std::vector<RayHit>& many) {
+  size_t differing = 0;
+  for (size_t n = 0; n < one.size(); ++n) {
+    const RayHit& a = one[n];
+    const RayHit& b = many[n];
+    const bool differs = a.status != b.status || a.base != b.base || a.position != b.position ||
+                         a.direction != b.direction || a.length != b.length ||
+                         a.crossings != b.crossings || a.steps != b.steps ||
+                         a.boundary_id != b.boundary_id;
+    if (differs && differing == 0)
+      ADD_FAILURE() << "ray " << n << ": status " << static_cast<int>(a.status) << " / "
+                    << static_cast<int>(b.status) << ", base " << a.base << " / " << b.base
+                    << ", steps " << a.steps << " / " << b.steps << ", length " << a.length << " / "
+                    << b.length;
+    differing += differs;
+  }
+  return differing;
+}
+
+TEST(OpenCl, RaysInFlightLeaveEveryHitUnchanged) {
+  if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const PackedMesh& mesh = blackhole_mesh();
+  std::vector<RayStart> rays = seeded_rays(mesh, 397, 1.05, 9.5, 29);
+  RayStart bad = rays.front();
+  bad.base = -5;
+  rays.insert(rays.begin() + 50, bad);
+  // Float only: each walker is a kernel build, and the lane loop does not depend on SM_REAL.
+  for (const GeodesicModel model : {GeodesicModel::kFlat, GeodesicModel::kSmooth})
+    for (const Precision precision : {Precision::kFloat}) {
+      const auto one_walker = make_opencl_walker(mesh, 0, 0, precision, std::nullopt, model, 1);
+      std::vector<std::unique_ptr<Walker>> walkers;
+      for (const int lanes : {3, kMaxOpenClRaysInFlight})  // 3: a range of 12 rays per item
+        walkers.push_back(make_opencl_walker(mesh, 0, 0, precision, std::nullopt, model, lanes));
+      for (const int32_t max_steps : {20000, 9}) {
+        const auto one = one_walker->walk(rays, max_steps);
+        for (const auto& walker : walkers) {
+          SCOPED_TRACE(walker->description() + ", max_steps " + std::to_string(max_steps));
+          const auto many = walker->walk(rays, max_steps);
+          ASSERT_EQ(many.size(), one.size());
+          EXPECT_EQ(differing_hits(one, many), 0u);
+        }
+        const RayStatusCounts counts(one);
+        EXPECT_EQ(counts[RayStatus::kDegenerate], 1u);  // the bad base
+        if (max_steps == 9) {
+          EXPECT_GT(counts[RayStatus::kMaxSteps], 50u);
+        } else {
+          EXPECT_GT(counts[RayStatus::kBoundary], 300u);
+        }
+      }
+    }
+  EXPECT_THROW(make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, GeodesicModel::kFlat,
+                                  kMaxOpenClRaysInFlight + 1),
+               Error);
+  EXPECT_THROW(
+      make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, GeodesicModel::kFlat, -1),
+      Error);
+}
+
 TEST(OpenCl, BadDeviceIndicesAreUsageErrors) {
   if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
   const PackedMesh mesh = pack_bases(grid_mesh({0, 0, 0}, {1, 1, 1}, {2, 2, 2}));

@@ -74,3 +74,60 @@ __kernel void sm_layout_objects(__global int* out) {
   out[1] = (int)((__private char*)&o.shape - (__private char*)&o);
   out[2] = (int)sizeof(sm_tet_chart);
 }
+
+/* Several rays in flight per work-item (issue 17): work-item g walks rays
+ * [g * rays_per_item, (g + 1) * rays_per_item), up to `lanes` (<= SM_MAX_LANES) at a time, one
+ * step of each in turn; a lane whose ray has ended takes the next ray of the work-item's range.
+ * Each ray's arithmetic is sm_walk_ray's (or sm_walk_ray_model's), in the same order, so the hits
+ * are the one-ray-per-work-item hits bit for bit. The gain sought is that one ray's load of its
+ * next record overlaps another ray's arithmetic: on a CPU device (PoCL) a work-item is scalar
+ * code walking one dependent chain, as on the host. `smooth` may be null for the flat model. */
+#define SM_MAX_LANES 8
+
+/* Starts rays of [*next, last) in `ray` until one is still running; returns its index, or -1
+ * when the range is used up. A ray that ends where it starts gets its hit at once. */
+static inline int sm_lane_refill(sm_ray* ray, __global const sm_ray_start* starts,
+                                 __global sm_ray_hit* hits, int* next, const int last,
+                                 const int base_count, const int max_steps) {
+  while (*next < last) {
+    const int n = (*next)++;
+    sm_ray_init(ray, starts[n], base_count);
+    if (sm_walk_continues(ray, max_steps)) return n;
+    hits[n] = sm_ray_result(ray);
+  }
+  return -1;
+}
+
+__kernel void sm_walk_rays_lanes(__global const sm_base* bases,
+                                 __global const sm_tet_smooth* smooth,
+                                 __global const int* face_boundary, const int base_count,
+                                 __global const sm_ray_start* starts, __global sm_ray_hit* hits,
+                                 const int ray_count, const int max_steps, const int model,
+                                 const int lanes, const int rays_per_item) {
+  const int first = (int)get_global_id(0) * rays_per_item;
+  if (first >= ray_count) return;
+  const int last = min(first + rays_per_item, ray_count);
+  const int lane_count = clamp(lanes, 1, SM_MAX_LANES);
+  sm_ray ray[SM_MAX_LANES];
+  int index[SM_MAX_LANES];
+  int next = first;
+  int busy = 0;
+  for (int l = 0; l < lane_count; ++l) {
+    index[l] = sm_lane_refill(&ray[l], starts, hits, &next, last, base_count, max_steps);
+    busy += index[l] >= 0;
+  }
+  while (busy > 0) {
+    for (int l = 0; l < lane_count; ++l) {
+      if (index[l] < 0) continue;
+      if (model == SM_GEODESIC_FLAT)
+        sm_walk_step(bases, face_boundary, &ray[l]);
+      else
+        sm_walk_step_smooth(bases, smooth, face_boundary, &ray[l], model);
+      if (!sm_walk_continues(&ray[l], max_steps)) {
+        hits[index[l]] = sm_ray_result(&ray[l]);
+        index[l] = sm_lane_refill(&ray[l], starts, hits, &next, last, base_count, max_steps);
+        busy -= index[l] < 0;
+      }
+    }
+  }
+}

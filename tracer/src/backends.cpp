@@ -29,7 +29,7 @@ std::vector<OpenClDeviceInfo> list_opencl_devices() {
 }
 
 std::unique_ptr<Walker> make_opencl_walker(const PackedMesh&, int, int, Precision,
-                                           std::optional<size_t>, GeodesicModel) {
+                                           std::optional<size_t>, GeodesicModel, int) {
   throw Error(not_built("opencl", "SPACEMESH_OPENCL"));
 }
 #endif

@@ -75,11 +75,12 @@ class OpenClWalker : public Walker {
  public:
   OpenClWalker(const PackedMesh& mesh, cl_platform_id platform, cl_device_id device,
                const std::string& device_name, bool use_double, size_t work_group_size,
-               GeodesicModel model)
+               GeodesicModel model, int rays_in_flight)
       : device_name_(device_name),
         use_double_(use_double),
         local_size_(work_group_size),
-        model_(model) {
+        model_(model),
+        rays_in_flight_(rays_in_flight) {
     cl_int status = CL_SUCCESS;
     const cl_context_properties properties[] = {
         CL_CONTEXT_PLATFORM, reinterpret_cast<cl_context_properties>(platform), 0};
@@ -91,6 +92,10 @@ class OpenClWalker : public Walker {
     const char* entry = model == GeodesicModel::kFlat ? "sm_walk_rays" : "sm_walk_rays_model";
     walk_kernel_ = clCreateKernel(program_, entry, &status);
     check(status, (std::string("clCreateKernel(") + entry + ")").c_str());
+    if (rays_in_flight_ > 1) {
+      lanes_kernel_ = clCreateKernel(program_, "sm_walk_rays_lanes", &status);
+      check(status, "clCreateKernel(sm_walk_rays_lanes)");
+    }
     check_layout();
     if (model != GeodesicModel::kFlat) {
       check_smooth_layout();
@@ -121,6 +126,7 @@ class OpenClWalker : public Walker {
     release_objects();
     if (objects_kernel_) clReleaseKernel(objects_kernel_);
     if (walk_kernel_) clReleaseKernel(walk_kernel_);
+    if (lanes_kernel_) clReleaseKernel(lanes_kernel_);
     if (program_) clReleaseProgram(program_);
     if (queue_) clReleaseCommandQueue(queue_);
     if (context_) clReleaseContext(context_);
@@ -148,7 +154,27 @@ class OpenClWalker : public Walker {
       const cl_int steps = max_steps;
       const cl_int model_code = kernel_model(model_);
       cl_kernel kernel = walk_kernel_;
-      if (object_count_ > 0) {
+      // Work-items, each walking `per_item` rays (several in flight with the lanes kernel).
+      size_t items = count;
+      if (object_count_ == 0 && lanes_kernel_) {
+        // sm_walk_rays_lanes: the model entry's arguments (smooth null for the flat model), then
+        // the lanes and the rays per work-item.
+        const cl_int lanes = rays_in_flight_;
+        const cl_int per_item = lanes * kOpenClRaysPerLane;
+        items = (count + static_cast<size_t>(per_item) - 1) / static_cast<size_t>(per_item);
+        kernel = lanes_kernel_;
+        status = clSetKernelArg(kernel, 0, sizeof(cl_mem), &bases_);
+        status |= clSetKernelArg(kernel, 1, sizeof(cl_mem), &smooth_);
+        status |= clSetKernelArg(kernel, 2, sizeof(cl_mem), &face_boundary_);
+        status |= clSetKernelArg(kernel, 3, sizeof(cl_int), &base_count_);
+        status |= clSetKernelArg(kernel, 4, sizeof(cl_mem), &start_buffer);
+        status |= clSetKernelArg(kernel, 5, sizeof(cl_mem), &hit_buffer);
+        status |= clSetKernelArg(kernel, 6, sizeof(cl_int), &ray_count);
+        status |= clSetKernelArg(kernel, 7, sizeof(cl_int), &steps);
+        status |= clSetKernelArg(kernel, 8, sizeof(cl_int), &model_code);
+        status |= clSetKernelArg(kernel, 9, sizeof(cl_int), &lanes);
+        status |= clSetKernelArg(kernel, 10, sizeof(cl_int), &per_item);
+      } else if (object_count_ > 0) {
         // sm_walk_rays_objects: the model entry's arguments with the four object buffers after
         // the base count (smooth is null for the flat model).
         kernel = objects_kernel_;
@@ -181,7 +207,7 @@ class OpenClWalker : public Walker {
       // A work-group size of 0 leaves the choice to the implementation; with one, the global
       // size is rounded up to a whole number of groups (the kernel skips ids >= ray_count).
       const size_t local = local_size_;
-      const size_t global = local ? (count + local - 1) / local * local : count;
+      const size_t global = local ? (items + local - 1) / local * local : items;
       if (status == CL_SUCCESS)
         status = clEnqueueNDRangeKernel(queue_, kernel, 1, nullptr, &global,
                                         local ? &local : nullptr, 0, nullptr, nullptr);
@@ -233,6 +259,8 @@ class OpenClWalker : public Walker {
 
   std::string description() const override {
     return "OpenCL " + device_name_ + " (" + (use_double_ ? "double" : "float") +
+           (rays_in_flight_ > 1 ? ", " + std::to_string(rays_in_flight_) + " rays in flight"
+                                : std::string()) +
            model_suffix(model_) + ")";
   }
 
@@ -375,6 +403,7 @@ class OpenClWalker : public Walker {
   cl_command_queue queue_ = nullptr;
   cl_program program_ = nullptr;
   cl_kernel walk_kernel_ = nullptr;
+  cl_kernel lanes_kernel_ = nullptr;  // sm_walk_rays_lanes, built when rays_in_flight_ > 1
   cl_mem bases_ = nullptr;
   cl_mem face_boundary_ = nullptr;
   cl_mem smooth_ = nullptr;
@@ -384,7 +413,14 @@ class OpenClWalker : public Walker {
   cl_int base_count_ = 0;
   size_t local_size_ = 0;
   GeodesicModel model_ = GeodesicModel::kFlat;
+  int rays_in_flight_ = 1;
 };
+
+bool is_cpu_device(cl_device_id id) {
+  cl_device_type type = 0;
+  clGetDeviceInfo(id, CL_DEVICE_TYPE, sizeof type, &type, nullptr);
+  return (type & CL_DEVICE_TYPE_CPU) != 0;
+}
 
 }  // namespace
 
@@ -405,7 +441,10 @@ std::vector<OpenClDeviceInfo> list_opencl_devices() {
 std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform, int device,
                                            Precision precision,
                                            std::optional<size_t> work_group_size,
-                                           GeodesicModel geodesics) {
+                                           GeodesicModel geodesics, int rays_in_flight) {
+  if (rays_in_flight < 0 || rays_in_flight > kMaxOpenClRaysInFlight)
+    throw Error("rays_in_flight must be 0 (the default) to " +
+                std::to_string(kMaxOpenClRaysInFlight) + ", not " + std::to_string(rays_in_flight));
   const auto platform_ids = platforms();
   if (platform_ids.empty()) throw Error("OpenCL: no OpenCL platform is installed");
   if (platform < 0 || static_cast<size_t>(platform) >= platform_ids.size())
@@ -430,14 +469,27 @@ std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform,
                   text + "'");
     local = static_cast<size_t>(value);
   }
+  if (rays_in_flight == 0) {
+    if (const char* text = std::getenv("SPACEMESH_OPENCL_RAYS_IN_FLIGHT"); text && *text) {
+      char* end = nullptr;
+      const long value = std::strtol(text, &end, 10);
+      if (*end != '\0' || value < 1 || value > kMaxOpenClRaysInFlight)
+        throw Error(std::string("SPACEMESH_OPENCL_RAYS_IN_FLIGHT must be a whole number 1..") +
+                    std::to_string(kMaxOpenClRaysInFlight) + ", not '" + text + "'");
+      rays_in_flight = static_cast<int>(value);
+    } else {
+      // A GPU hides latency with more work-items; fewer, longer ones only cost it occupancy.
+      rays_in_flight = is_cpu_device(id) ? kDefaultOpenClCpuRaysInFlight : 1;
+    }
+  }
   if (precision == Precision::kDouble) {
     if (!device_has_fp64(id))
       throw Error("OpenCL: device " + name + " has no cl_khr_fp64; use precision float");
     return std::make_unique<OpenClWalker<KernelDouble>>(mesh, platform_ids[platform], id, name,
-                                                        true, local, geodesics);
+                                                        true, local, geodesics, rays_in_flight);
   }
   return std::make_unique<OpenClWalker<KernelFloat>>(mesh, platform_ids[platform], id, name, false,
-                                                     local, geodesics);
+                                                     local, geodesics, rays_in_flight);
 }
 
 }  // namespace spacemesh

@@ -42,7 +42,9 @@ struct FrameEntry {
   int width = 1920, height = 1080;
   double ray_setup_seconds = 0;  // the Camera (eye location and frame)
   double walk_seconds = 0;       // trace_frame: making the rays and walking them
-  double total_seconds = 0;
+  double shade_seconds = 0;      // shade_samples, the default checker shade
+  double png_seconds = 0;        // encoding the image as PNG and writing it (a temporary file)
+  double total_seconds = 0;      // all four
 };
 
 struct MemoryEntry {
@@ -55,6 +57,11 @@ struct MemoryEntry {
   double vertex_data = 0;         // chart + embedding per vertex, spread over the tets
   double locator = 0;             // PointLocator grid (heap growth while building it)
   double cpu_walker = 0;          // heap growth of make_cpu_walker (its own copy of the bases)
+  // Everything each walk reads per tet (walk_footprint: kernel records, face ids, smooth records
+  // for the smooth model, vertex data amortised): the float walk (OpenCL, float CPU build) and
+  // the double CPU walk, flat and smooth.
+  double float_walk = 0, double_walk = 0;
+  double float_smooth_walk = 0, double_smooth_walk = 0;
 };
 
 struct MeshingEntry {

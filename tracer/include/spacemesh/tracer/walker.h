@@ -142,10 +142,19 @@ std::vector<OpenClDeviceInfo> list_opencl_devices();
 // $SPACEMESH_OPENCL_LOCAL_SIZE, else kDefaultWorkGroupSize (docs/performance.md measures the
 // choice).
 inline constexpr size_t kDefaultWorkGroupSize = 0;
+// rays_in_flight: rays each work-item walks in turn, one step each (the kernel's
+// sm_walk_rays_lanes, kOpenClRaysPerLane rays per lane and work-item), as the CPU reference's
+// rays_in_flight; the hits do not depend on it. 0: $SPACEMESH_OPENCL_RAYS_IN_FLIGHT
+// (1..kMaxOpenClRaysInFlight), else kDefaultOpenClCpuRaysInFlight on a CPU device and 1 (one ray
+// per work-item) on a GPU. Scenes with objects always walk one ray per work-item.
+inline constexpr int kMaxOpenClRaysInFlight = 8;
+inline constexpr int kOpenClRaysPerLane = 4;
+inline constexpr int kDefaultOpenClCpuRaysInFlight = 1;
 std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform, int device,
                                            Precision precision = Precision::kFloat,
                                            std::optional<size_t> work_group_size = std::nullopt,
-                                           GeodesicModel geodesics = GeodesicModel::kFlat);
+                                           GeodesicModel geodesics = GeodesicModel::kFlat,
+                                           int rays_in_flight = 0);
 
 // One ray on the CPU reference in double, recording every face crossing: points[0] is the start,
 // the last the end.

@@ -1,0 +1,28 @@
+// Bytes per tet of what the walks read, from the kernel structs themselves, so that a change of
+// record layout changes the reported figure with it.
+#include "spacemesh/tracer/footprint.h"
+
+#include "kernel_buffers.h"
+
+namespace spacemesh {
+namespace {
+
+template <typename K>
+WalkFootprint footprint(const PackedMesh& mesh, GeodesicModel geodesics) {
+  WalkFootprint f;
+  const double tets = static_cast<double>(mesh.tet_count());
+  if (!(tets > 0)) return f;
+  f.bases = static_cast<double>(mesh.bases.size() * sizeof(typename K::sm_base)) / tets;
+  f.face_boundary = static_cast<double>(mesh.face_boundary.size() * sizeof(int32_t)) / tets;
+  if (geodesics != GeodesicModel::kFlat) f.smooth = sizeof(typename K::sm_tet_smooth);
+  return f;
+}
+
+}  // namespace
+
+WalkFootprint walk_footprint(const PackedMesh& mesh, Precision precision, GeodesicModel geodesics) {
+  return precision == Precision::kFloat ? footprint<KernelFloat>(mesh, geodesics)
+                                        : footprint<KernelDouble>(mesh, geodesics);
+}
+
+}  // namespace spacemesh
