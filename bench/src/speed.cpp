@@ -447,45 +447,48 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
         say("wormhole ablation (" + engine + "): " + std::to_string(scan_tetgen) + " -> " +
             std::to_string(scan_morton) + " -> " + std::to_string(tiled_morton) + " crossings/s");
       }
-      // Rays in flight per CPU thread (interleaved walks; kDefaultCpuRaysInFlight shipped)
-      // against one ray at a time, in both geodesic models, on the production configuration.
-      for (const GeodesicModel model : {GeodesicModel::kFlat, GeodesicModel::kSmooth}) {
-        if (model != GeodesicModel::kFlat && !has_vertex_normals(m->packed)) continue;
-        auto lanes_rate = [&](int lanes) {
-          auto w = make_cpu_walker(m->packed, Precision::kDouble, 1, model, lanes);
-          const Timed t = time_walk(*w, rays, o.min_seconds);
-          return t.crossings / t.seconds;
-        };
-        const double one = lanes_rate(1);
-        const std::string engine =
-            model == GeodesicModel::kFlat ? "cpu-1thread" : "cpu-1thread-smooth";
-        for (int lanes : {2, 4, 8}) {
-          const double r = lanes_rate(lanes);
-          report.ablation.push_back({std::to_string(lanes) + " rays in flight per thread (vs 1)",
-                                     engine, one, r, r / one});
-        }
-      }
-      // Rays in flight per OpenCL work-item (sm_walk_rays_lanes) against one ray per
-      // work-item, flat and smooth, in the same run.
+      // Rays in flight (interleaved walks) against one ray at a time, per engine and geodesic
+      // model, on the production configuration: 1, 2, 4 and 8 per CPU thread
+      // (kDefaultCpuRaysInFlight shipped) and per OpenCL work-item (sm_walk_rays_lanes). The four
+      // of a row are timed in turn over three rounds, each keeping its fastest, as the object
+      // rows are: on a shared machine a change of load between one configuration and the next
+      // would otherwise read as the change's gain.
+      struct LanesEngine {
+        std::string name;
+        bool opencl;
+        unsigned threads;
+        GeodesicModel model;
+      };
+      std::vector<LanesEngine> lanes_engines = {
+          {"cpu-1thread", false, 1, GeodesicModel::kFlat},
+          {"cpu-all-threads", false, 0, GeodesicModel::kFlat},
+          {"cpu-1thread-smooth", false, 1, GeodesicModel::kSmooth}};
       if (device) {
-        for (const GeodesicModel model : {GeodesicModel::kFlat, GeodesicModel::kSmooth}) {
-          if (model != GeodesicModel::kFlat && !has_vertex_normals(m->packed)) continue;
-          auto lanes_rate = [&](int lanes) {
-            auto w = make_opencl_walker(m->packed, device->platform, device->device,
-                                        Precision::kFloat, std::nullopt, model, lanes);
-            const Timed t = time_walk(*w, rays, o.min_seconds);
-            return t.crossings / t.seconds;
-          };
-          const double one = lanes_rate(1);
-          const std::string engine = model == GeodesicModel::kFlat ? "opencl" : "opencl-smooth";
-          for (int lanes : {2, 4, 8}) {
-            const double r = lanes_rate(lanes);
-            report.ablation.push_back(
-                {std::to_string(lanes) + " rays in flight per work-item (vs 1)", engine, one, r,
-                 r / one});
-            say("wormhole: " + engine + " " + std::to_string(lanes) + " rays in flight " +
-                std::to_string(r / one) + "x");
+        lanes_engines.push_back({"opencl", true, 0, GeodesicModel::kFlat});
+        lanes_engines.push_back({"opencl-smooth", true, 0, GeodesicModel::kSmooth});
+      }
+      for (const LanesEngine& le : lanes_engines) {
+        if (le.model != GeodesicModel::kFlat && !has_vertex_normals(m->packed)) continue;
+        const int lanes[4] = {1, 2, 4, 8};
+        std::unique_ptr<Walker> walkers[4];
+        for (int k = 0; k < 4; ++k)
+          walkers[k] =
+              le.opencl
+                  ? make_opencl_walker(m->packed, device->platform, device->device,
+                                       Precision::kFloat, std::nullopt, le.model, lanes[k])
+                  : make_cpu_walker(m->packed, Precision::kDouble, le.threads, le.model, lanes[k]);
+        double best[4] = {};
+        for (int round = 0; round < 3; ++round)
+          for (int k = 0; k < 4; ++k) {
+            const Timed t = time_walk(*walkers[k], rays, o.min_seconds);
+            best[k] = std::max(best[k], t.crossings / t.seconds);
           }
+        const std::string per = le.opencl ? " per work-item (vs 1)" : " per thread (vs 1)";
+        for (int k = 1; k < 4; ++k) {
+          report.ablation.push_back({std::to_string(lanes[k]) + " rays in flight" + per, le.name,
+                                     best[0], best[k], best[k] / best[0]});
+          say("wormhole: " + le.name + " " + std::to_string(lanes[k]) + " rays in flight " +
+              std::to_string(best[k] / best[0]) + "x");
         }
       }
       // PoCL's work-group size against the driver's own choice (the shipped default is
