@@ -84,9 +84,9 @@ SM_FUNC void sm_walk_step_compact(const SM_GLOBAL sm_tet_compact* tets,
     const sm_vec3 ac = sm_sub3(sm_compact_vertex(tet, sm_slot_vertices[4 * slot + 2]), a);
     const sm_vec3 ae = sm_sub3(sm_compact_vertex(tet, sm_slot_vertices[4 * slot + 3]), a);
     const sm_vec3 dr = ray->dir;
-    const sm_vec3 c = sm_vec(dr.u * ab.u + dr.v * ac.u + dr.w * ae.u,
-                             dr.u * ab.v + dr.v * ac.v + dr.w * ae.v,
-                             dr.u * ab.w + dr.v * ac.w + dr.w * ae.w);
+    const sm_vec3 c =
+        sm_vec(dr.u * ab.u + dr.v * ac.u + dr.w * ae.u, dr.u * ab.v + dr.v * ac.v + dr.w * ae.v,
+               dr.u * ab.w + dr.v * ac.w + dr.w * ae.w);
     ray->length += t * SM_SQRT(sm_dot3(c, c));
   }
   sm_vec3 p =
