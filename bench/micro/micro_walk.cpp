@@ -9,6 +9,7 @@
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
+#include "walk_compact_host.h"
 #include "walk_host.h"
 
 // The division-based selection and passage (bench/micro/dividing_walk.h), as the baseline of the
@@ -184,6 +185,79 @@ SPACEMESH_WALK_BENCHMARK(BM_WalkRayFloatDividingBaseline, bf, sm_walk_ray_dividi
 SPACEMESH_WALK_BENCHMARK(BM_WalkRayDouble, kd, sm_walk_ray)
 SPACEMESH_WALK_BENCHMARK(BM_WalkRayFloat, kf, sm_walk_ray)
 #undef SPACEMESH_WALK_BENCHMARK
+
+// The compact layout (walk_compact.h, one 40 B / 64 B record per tet, frames derived on the fly)
+// against the twelve-record layout on the same rays, on the in-cache black hole above and on the
+// bench's ~122k-tet wormhole (58 MB of float records, 4.9 MB compact).
+const spacemesh::PackedMesh& wormhole_packed() {
+  static const spacemesh::PackedMesh p = [] {
+    spacemesh::SpaceSpec spec;
+    spec.space = "wormhole";
+    spec.resolution.max_edge = 1.7;
+    spacemesh::GenerateOptions o;
+    o.quiet = true;
+    o.run_checks = false;
+    return spacemesh::pack_bases(spacemesh::generate_space(spec, o).mesh);
+  }();
+  return p;
+}
+
+// The registry's view of the space (as the speed bench's frames), 160x90 rays in scanline order.
+template <typename Start, typename Walk>
+void layout_benchmark(benchmark::State& state, const spacemesh::PackedMesh& mesh, const char* space,
+                      const Walk& walk_ray) {
+  const spacemesh::PointLocator locator(mesh);
+  const spacemesh::ViewPoint& view = *spacemesh::space_info(space).view;
+  spacemesh::CameraSpec c;
+  c.eye = view.eye;
+  c.look = view.look;
+  c.up = view.up;
+  c.fov_degrees = view.fov_degrees;
+  c.width = 160;
+  c.height = 90;
+  const spacemesh::Camera camera(mesh, locator, c);
+  const std::vector<spacemesh::RayStart> rays = camera.all_rays();
+  using R = decltype(Start{}.u);
+  int64_t crossings = 0;
+  size_t k = 0;
+  for (auto _ : state) {
+    const spacemesh::RayStart& r = rays[k++ % rays.size()];
+    Start s{static_cast<R>(r.position[0]),
+            static_cast<R>(r.position[1]),
+            static_cast<R>(r.position[2]),
+            static_cast<R>(r.direction[0]),
+            static_cast<R>(r.direction[1]),
+            static_cast<R>(r.direction[2]),
+            r.base,
+            0};
+    crossings += walk_ray(s).crossings;
+  }
+  state.SetItemsProcessed(crossings);
+}
+
+#define SPACEMESH_LAYOUT_BENCHMARK(NAME, NS, MESH, EYE)                                      \
+  void NAME##Records(benchmark::State& s) {                                                  \
+    const auto& m = MESH;                                                                    \
+    const auto bases = spacemesh::make_kernel_bases<NS::sm_base>(m.bases);                   \
+    const auto n = static_cast<int32_t>(bases.size());                                       \
+    layout_benchmark<NS::sm_ray_start>(s, m, EYE, [&](NS::sm_ray_start start) {              \
+      return NS::sm_walk_ray(bases.data(), m.face_boundary.data(), n, start, 100000);        \
+    });                                                                                      \
+  }                                                                                          \
+  void NAME##Compact(benchmark::State& s) {                                                  \
+    const auto& m = MESH;                                                                    \
+    const auto tets = spacemesh::make_compact_tets<NS::sm_tet_compact>(m.bases);             \
+    const auto n = static_cast<int32_t>(m.bases.size());                                     \
+    layout_benchmark<NS::sm_ray_start>(s, m, EYE, [&](NS::sm_ray_start start) {              \
+      return NS::sm_walk_ray_compact(tets.data(), m.face_boundary.data(), n, start, 100000); \
+    });                                                                                      \
+  }                                                                                          \
+  BENCHMARK(NAME##Records);                                                                  \
+  BENCHMARK(NAME##Compact);
+SPACEMESH_LAYOUT_BENCHMARK(BM_LayoutBlackholeFloat, kf, packed(), "blackhole")
+SPACEMESH_LAYOUT_BENCHMARK(BM_LayoutWormholeFloat, kf, wormhole_packed(), "wormhole")
+SPACEMESH_LAYOUT_BENCHMARK(BM_LayoutWormholeDouble, kd, wormhole_packed(), "wormhole")
+#undef SPACEMESH_LAYOUT_BENCHMARK
 
 // The base computation: 12 frames per tet from R^4 edge lengths, plus the cpair links.
 void BM_PackBases(benchmark::State& state) {
