@@ -479,7 +479,9 @@ std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform,
       rays_in_flight = static_cast<int>(value);
     } else {
       // A GPU hides latency with more work-items; fewer, longer ones only cost it occupancy.
-      rays_in_flight = is_cpu_device(id) ? kDefaultOpenClCpuRaysInFlight : 1;
+      rays_in_flight = !is_cpu_device(id)                  ? 1
+                       : geodesics == GeodesicModel::kFlat ? kDefaultOpenClCpuRaysInFlight
+                                                           : kDefaultOpenClCpuSmoothRaysInFlight;
     }
   }
   if (precision == Precision::kDouble) {

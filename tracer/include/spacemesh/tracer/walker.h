@@ -145,11 +145,15 @@ inline constexpr size_t kDefaultWorkGroupSize = 0;
 // rays_in_flight: rays each work-item walks in turn, one step each (the kernel's
 // sm_walk_rays_lanes, kOpenClRaysPerLane rays per lane and work-item), as the CPU reference's
 // rays_in_flight; the hits do not depend on it. 0: $SPACEMESH_OPENCL_RAYS_IN_FLIGHT
-// (1..kMaxOpenClRaysInFlight), else kDefaultOpenClCpuRaysInFlight on a CPU device and 1 (one ray
-// per work-item) on a GPU. Scenes with objects always walk one ray per work-item.
+// (1..kMaxOpenClRaysInFlight), else on a CPU device kDefaultOpenClCpuRaysInFlight for the flat
+// walk and kDefaultOpenClCpuSmoothRaysInFlight for a smooth model, and 1 (one ray per work-item)
+// on a GPU. On PoCL here the flat walk lost with 2-8 in flight (0.64-0.92x) and the smooth
+// model gained with 4 (1.37x, 1.20x) in two bench runs (docs/performance.md). Scenes with objects
+// always walk one ray per work-item. kMaxOpenClRaysInFlight is walk.cl's SM_MAX_LANES.
 inline constexpr int kMaxOpenClRaysInFlight = 8;
 inline constexpr int kOpenClRaysPerLane = 4;
 inline constexpr int kDefaultOpenClCpuRaysInFlight = 1;
+inline constexpr int kDefaultOpenClCpuSmoothRaysInFlight = 4;
 std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform, int device,
                                            Precision precision = Precision::kFloat,
                                            std::optional<size_t> work_group_size = std::nullopt,
