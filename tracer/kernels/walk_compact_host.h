@@ -20,21 +20,33 @@ namespace spacemesh::kernel_float {
 }  // namespace spacemesh::kernel_float
 
 namespace spacemesh {
-static_assert(sizeof(kernel_float::sm_tet_compact) == 40, "sm_tet_compact<float> layout");
-static_assert(sizeof(kernel_double::sm_tet_compact) == 64, "sm_tet_compact<double> layout");
+static_assert(sizeof(kernel_float::sm_tet_compact) == 96, "sm_tet_compact<float> layout");
+static_assert(sizeof(kernel_double::sm_tet_compact) == 176, "sm_tet_compact<double> layout");
 
 // One compact record per tet (Compact: kernel_float or kernel_double::sm_tet_compact): slot 0's
-// frame, rounded once from the double packed bases, and each face's first cpair.
+// frame and the reciprocals, computed in double from the packed bases and rounded once, and each
+// face's first cpair.
 template <typename Compact>
 std::vector<Compact> make_compact_tets(const std::vector<PackedBase>& packed) {
   using R = std::remove_reference_t<decltype(Compact{}.frame0[0])>;
   std::vector<Compact> out(packed.size() / kBasesPerTet);
   parallel_for(out.size(), [&](size_t t) {
-    const PackedBase& b = packed[kBasesPerTet * t];
+    const PackedBase* bases = &packed[kBasesPerTet * t];
     Compact& c = out[t];
-    const double frame[6] = {b.d, b.g, b.h, b.i, b.j, b.k};
+    const double frame[6] = {bases[0].d, bases[0].g, bases[0].h,
+                             bases[0].i, bases[0].j, bases[0].k};
     for (int n = 0; n < 6; ++n) c.frame0[n] = static_cast<R>(frame[n]);
-    for (int f = 0; f < 4; ++f) c.cpair0[f] = packed[kBasesPerTet * t + 3 * f].cpair;
+    for (int s = 0; s < kBasesPerTet; ++s) {
+      const int32_t a = kernel_double::sm_slot_vertices[4 * s];
+      const int32_t b = kernel_double::sm_slot_vertices[4 * s + 1];
+      c.inv_edge[kernel_double::sm_edge_index[4 * a + b]] = static_cast<R>(1.0 / bases[s].d);
+    }
+    for (int f = 0; f < 4; ++f) {
+      const PackedBase& first = bases[3 * f];
+      c.inv_two_area[f] = static_cast<R>(1.0 / (first.d * first.h));
+      c.inv_height[f] = static_cast<R>(1.0 / first.k);
+      c.cpair0[f] = first.cpair;
+    }
   });
   return out;
 }
