@@ -24,6 +24,9 @@ constexpr uint32_t kVersion = 2;
 constexpr uint32_t kOldestVersion = 1;
 constexpr uint64_t kFlagVertexNormals = 1;
 constexpr uint64_t kFlagVertexJacobians = 2;
+// An intrinsic (edge-length) mesh: the embedding section is present but empty, and the frames
+// are checked against each other instead of against R^4 positions.
+constexpr uint64_t kFlagNoEmbedding = 4;
 constexpr size_t kHeaderSize = 64;
 constexpr size_t kSectionEntrySize = 24;
 constexpr size_t kTrailerSize = 8;
@@ -214,7 +217,7 @@ void write_bases_file(const PackedMesh& packed, const std::string& path,
   add(kSectionBoundaryNames, 1, encode_strings(packed.boundary_names));
   add(kSectionMetadata, 1, encode_strings({"space=" + packed.space}));
   static_assert(sizeof(std::array<Vec4, 3>) == 96, "Jacobian record");
-  uint64_t flags = 0;
+  uint64_t flags = packed.has_embedding() ? 0 : kFlagNoEmbedding;
   if (!packed.vertex_normals.empty()) {
     ByteWriter w;
     w.records(packed.vertex_normals, [](ByteWriter& out, const Vec4& n) {
@@ -322,10 +325,10 @@ PackedMesh read_bases_file(const std::string& path, const LoadProgress& progress
   const uint64_t stored_checksum = ByteReader(bytes, bytes.size() - kTrailerSize).u64();
   if (fnv1a64(bytes.data(), bytes.size() - kTrailerSize) != stored_checksum)
     fail("checksum mismatch: the file is corrupt");
-  if (flags & ~(kFlagVertexNormals | kFlagVertexJacobians))
+  if (flags & ~(kFlagVertexNormals | kFlagVertexJacobians | kFlagNoEmbedding))
     fail("unknown flags " + std::to_string(flags) +
          " in the header (this build knows 1: vertex "
-         "normals, 2: vertex Jacobians)");
+         "normals, 2: vertex Jacobians, 4: no embedding)");
   if (section_count > kMaxSections)
     fail("implausible section count " + std::to_string(section_count));
   const uint64_t table_end = kHeaderSize + kSectionEntrySize * uint64_t{section_count};
@@ -397,8 +400,9 @@ PackedMesh read_bases_file(const std::string& path, const LoadProgress& progress
                [](ByteReader& r, Vec3& p) {
                  for (double& x : p) x = r.f64();
                });
-  packed.embedding.resize(vertex_count);
-  read_records(find(kSectionEmbedding, 32, vertex_count, "embedding"), packed.embedding,
+  const uint64_t embedded_count = (flags & kFlagNoEmbedding) ? 0 : vertex_count;
+  packed.embedding.resize(embedded_count);
+  read_records(find(kSectionEmbedding, 32, embedded_count, "embedding"), packed.embedding,
                [](ByteReader& r, Vec4& p) {
                  for (double& x : p) x = r.f64();
                });
@@ -460,6 +464,12 @@ SpaceMesh unpack_space_mesh(const PackedMesh& packed) {
   SpaceMesh mesh;
   mesh.chart = packed.chart;
   mesh.embedding = packed.embedding;
+  // An intrinsic mesh's geometry is its frames' edge lengths.
+  if (!packed.has_embedding()) {
+    mesh.edge_lengths.resize(packed.tets.size());
+    for (size_t t = 0; t < packed.tets.size(); ++t)
+      mesh.edge_lengths[t] = packed_edge_lengths(packed, static_cast<int32_t>(t));
+  }
   mesh.vertex_normals = packed.vertex_normals;
   mesh.vertex_jacobians = packed.vertex_jacobians;
   mesh.tets = packed.tets;

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "spacemesh/io/atomic_file.h"
+#include "spacemesh/meshing/metric.h"
 #include "spacemesh/meshing/quality.h"
 #include "spacemesh/util/error.h"
 #include "vtk_errors.h"
@@ -337,13 +338,40 @@ void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOpt
   }
   grid->SetCells(VTK_TETRA, cells);
 
-  grid->GetPointData()->AddArray(embedding_array(mesh));
-  auto w = make<vtkDoubleArray>();
-  w->SetName("w");
-  w->SetNumberOfTuples(static_cast<vtkIdType>(mesh.embedding.size()));
-  for (size_t i = 0; i < mesh.embedding.size(); ++i)
-    w->SetValue(static_cast<vtkIdType>(i), mesh.embedding[i][3]);
-  grid->GetPointData()->AddArray(w);
+  // A metric space has no embedding: its points are the chart and its geometry the edge lengths.
+  if (mesh.has_embedding()) {
+    grid->GetPointData()->AddArray(embedding_array(mesh));
+    auto w = make<vtkDoubleArray>();
+    w->SetName("w");
+    w->SetNumberOfTuples(static_cast<vtkIdType>(mesh.embedding.size()));
+    for (size_t i = 0; i < mesh.embedding.size(); ++i)
+      w->SetValue(static_cast<vtkIdType>(i), mesh.embedding[i][3]);
+    grid->GetPointData()->AddArray(w);
+  }
+  if (mesh.has_edge_lengths()) {
+    // Six lengths per tet in VTK's edge order (kTetEdgeVertices), and for ParaView the
+    // determinant of each tet's chart metric (from its lengths), which shows where the chart
+    // is stretched.
+    auto lengths = make<vtkDoubleArray>();
+    lengths->SetName("edge_lengths");
+    lengths->SetNumberOfComponents(6);
+    lengths->SetNumberOfTuples(static_cast<vtkIdType>(mesh.edge_lengths.size()));
+    auto det = make<vtkDoubleArray>();
+    det->SetName("metric_det");
+    det->SetNumberOfTuples(static_cast<vtkIdType>(mesh.edge_lengths.size()));
+    for (size_t t = 0; t < mesh.edge_lengths.size() && t < mesh.tets.size(); ++t) {
+      lengths->SetTypedTuple(static_cast<vtkIdType>(t), mesh.edge_lengths[t].data());
+      const Tet& v = mesh.tets[t];
+      const MetricComponents g =
+          tet_chart_metric({mesh.chart[v[0]], mesh.chart[v[1]], mesh.chart[v[2]], mesh.chart[v[3]]},
+                           mesh.edge_lengths[t]);
+      det->SetValue(static_cast<vtkIdType>(t), g[0] * (g[3] * g[5] - g[4] * g[4]) -
+                                                   g[1] * (g[1] * g[5] - g[4] * g[2]) +
+                                                   g[2] * (g[1] * g[4] - g[3] * g[2]));
+    }
+    grid->GetCellData()->AddArray(lengths);
+    grid->GetCellData()->AddArray(det);
+  }
   if (!mesh.vertex_normals.empty()) grid->GetPointData()->AddArray(normal_array(mesh));
   if (!mesh.vertex_jacobians.empty()) grid->GetPointData()->AddArray(jacobian_array(mesh));
 
@@ -379,6 +407,8 @@ void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOpt
   fd->AddArray(text_array("options", nlohmann::json(mesh.metadata.options).dump()));
   fd->AddArray(text_array("spec", mesh.metadata.spec_toml));
   fd->AddArray(boundary_names_array(mesh));
+  if (auto metric = mesh.metadata.options.find("metric"); metric != mesh.metadata.options.end())
+    fd->AddArray(text_array("metric", metric->second));
   if (!mesh.prisms.prism_vertices.empty()) {
     auto prism_id = make<vtkIntArray>();
     prism_id->SetName("prism_id");
@@ -466,14 +496,36 @@ SpaceMesh read_vtu(const std::string& path, const std::function<void(double)>& p
       if (!std::isfinite(c))
         throw Error(path + ": point " + std::to_string(i) + " has a non-finite coordinate");
   }
+  // Edge lengths (a metric space) stand in for the embedding; with neither there is no geometry.
+  vtkDataArray* lengths = grid->GetCellData()->GetArray("edge_lengths");
+  if (lengths) {
+    if (lengths->GetNumberOfComponents() != 6 || lengths->GetNumberOfTuples() != nc)
+      throw Error(path +
+                  ": cell data \"edge_lengths\" must have 6 components and one tuple per "
+                  "cell (has " +
+                  std::to_string(lengths->GetNumberOfComponents()) + " x " +
+                  std::to_string(lengths->GetNumberOfTuples()) + ")");
+    mesh.edge_lengths.resize(nc);
+    for (vtkIdType c = 0; c < nc; ++c) {
+      lengths->GetTuple(c, mesh.edge_lengths[c].data());
+      for (int e = 0; e < 6; ++e)
+        if (!std::isfinite(mesh.edge_lengths[c][e]) || !(mesh.edge_lengths[c][e] > 0))
+          throw Error(path + ": \"edge_lengths\" of cell " + std::to_string(c) + ", edge " +
+                      std::to_string(e) + " is " + std::to_string(mesh.edge_lengths[c][e]) +
+                      " (lengths must be finite and > 0)");
+    }
+  }
   vtkDataArray* emb = grid->GetPointData()->GetArray("embedding");
-  if (!emb) throw Error(path + ": point data array \"embedding\" is missing");
-  if (emb->GetNumberOfComponents() != 4 || emb->GetNumberOfTuples() != np)
+  if (!emb && !lengths)
+    throw Error(path +
+                ": point data array \"embedding\" is missing (and there is no cell data "
+                "\"edge_lengths\" to give the geometry instead)");
+  if (emb && (emb->GetNumberOfComponents() != 4 || emb->GetNumberOfTuples() != np))
     throw Error(path + ": \"embedding\" must have 4 components and one tuple per point (has " +
                 std::to_string(emb->GetNumberOfComponents()) + " x " +
                 std::to_string(emb->GetNumberOfTuples()) + ")");
-  mesh.embedding.resize(np);
-  for (vtkIdType i = 0; i < np; ++i) {
+  mesh.embedding.resize(emb ? np : 0);
+  for (vtkIdType i = 0; emb && i < np; ++i) {
     emb->GetTuple(i, mesh.embedding[i].data());
     for (double c : mesh.embedding[i])
       if (!std::isfinite(c))
@@ -533,6 +585,8 @@ SpaceMesh read_vtu(const std::string& path, const std::function<void(double)>& p
                 std::string(e.what()));
   }
   if (mesh.boundary_names.empty()) mesh.boundary_names.push_back("boundary");
+  if (const std::string metric = field_text(fd, "metric"); !metric.empty())
+    mesh.metadata.options["metric"] = metric;
 
   compute_neighbors(mesh);
   // Boundary tags from "face_boundary_id", when present; otherwise every face gets id 0.
@@ -579,7 +633,7 @@ void write_boundary_vtp(const SpaceMesh& mesh, const std::string& path) {
   }
   poly->SetPolys(tris);
   poly->GetCellData()->AddArray(ids);
-  poly->GetPointData()->AddArray(embedding_array(mesh));
+  if (mesh.has_embedding()) poly->GetPointData()->AddArray(embedding_array(mesh));
   poly->GetFieldData()->AddArray(boundary_names_array(mesh));
   poly->GetFieldData()->AddArray(text_array("space", mesh.metadata.space));
   auto writer = make<vtkXMLPolyDataWriter>();

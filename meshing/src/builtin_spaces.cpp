@@ -223,6 +223,52 @@ void surfaces_chart_space(const SpaceSpec& spec, const ParameterValues&, Builtin
     s.boundary_names.push_back("inner_" + std::to_string(i + 1));
 }
 
+void metric_chart_space(const SpaceSpec& spec, const ParameterValues&, BuiltinSpace& s) {
+  require(!spec.metric_expressions.empty(),
+          "space 'metric' needs a metric: six expressions g11;g12;g13;g22;g23;g33");
+  s.domain = domain_or_default(spec);
+  s.metric = make_expression_metric(spec.metric_expressions, spec.parameters);
+  plan_domain_spheres(s);
+  // A sphere's subdivision level follows its size in the metric: its chart radius times the
+  // tangential scale sqrt(g22) at one of its points (exact for conformally flat, radial metrics).
+  for (SpherePlan& sphere : s.spheres) {
+    try {
+      const MetricComponents g = s.metric.tensor({sphere.chart_radius, 0, 0});
+      if (std::isfinite(g[3]) && g[3] > 0)
+        sphere.areal_radius = sphere.chart_radius * std::sqrt(g[3]);
+    } catch (const Error&) {
+      // Left at the chart radius; assign_metric_edge_lengths names the point later.
+    }
+  }
+  default_volume(s, 3000);
+}
+
+void hyperbolic_chart_space(const SpaceSpec& spec, const ParameterValues& values, BuiltinSpace& s) {
+  const double R = values.at("R");
+  const double rho = values.at("rho");
+  require(R > 0 && std::isfinite(R), "hyperbolic: R must be > 0, got " + number(R));
+  require(rho > 0 && std::isfinite(rho), "hyperbolic: rho must be > 0, got " + number(rho));
+  require(spec.domain.empty(),
+          "hyperbolic fixes its own domain (the Poincare ball of hyperbolic radius rho); set the "
+          "parameter rho instead of a domain");
+  // A point at hyperbolic distance rho from the centre sits at |p| = tanh(rho / (2 R)).
+  const double chart_radius = std::tanh(rho / (2 * R));
+  require(chart_radius < 1 - 1e-12,
+          "hyperbolic: rho / R = " + number(rho / R) +
+              " puts the ball's boundary at the chart's ideal sphere |p| = 1; use a smaller rho");
+  s.domain.kind = Domain::Kind::kBall;
+  s.domain.outer_radius = chart_radius;
+  s.boundary_names = {"outer"};
+  // The boundary sphere's own radius (its area is 4 pi (R sinh(rho / R))^2) sets its level.
+  s.spheres = {{0, chart_radius, R * std::sinh(rho / R), false}};
+  s.metric.tensor = [R](const Vec3& p) {
+    const double q = 1 - (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    const double f = q > 0 ? 4 * R * R / (q * q) : std::numeric_limits<double>::quiet_NaN();
+    return MetricComponents{f, 0, 0, f, 0, f};
+  };
+  if (!resolution_given(s.resolution)) s.resolution.max_edge = R / 2;
+}
+
 BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
   const SpaceDefinition& definition = space_definition(spec.space);
   if (!definition.chart_space) throw Error("space '" + spec.space + "' is not a TetGen space");

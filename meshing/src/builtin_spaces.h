@@ -8,6 +8,7 @@
 
 #include "spacemesh/meshing/domain.h"
 #include "spacemesh/meshing/embedding.h"
+#include "spacemesh/meshing/metric.h"
 #include "spacemesh/meshing/spaces.h"
 
 namespace spacemesh {
@@ -22,6 +23,9 @@ struct SpherePlan {
 struct BuiltinSpace {
   Domain domain;
   Embedding embedding;
+  // Set for a metric space: the chart metric, from which the edge lengths come; `embedding` is
+  // then unset and the mesh has no R^4 positions.
+  Metric metric;
   std::vector<std::string> boundary_names;   // by boundary id
   std::vector<SpherePlan> spheres;           // boundaries that lie on chart spheres
   Resolution resolution;                     // the spec's, with the space's defaults filled in

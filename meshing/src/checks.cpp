@@ -18,6 +18,7 @@
 #include "cgal_adapter.h"
 #include "face_key.h"
 #include "spacemesh/meshing/embedding.h"
+#include "spacemesh/meshing/metric.h"
 #include "spacemesh/meshing/smooth_data.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/util/error.h"
@@ -333,7 +334,11 @@ CheckResult check_indices(const SpaceMesh& m, const CheckOptions& o) {
   CheckResult r = make("tet_indices", "every tet names four distinct, existing vertices", "tet");
   Recorder rec{r, o.max_offenders};
   const auto n = static_cast<int64_t>(m.chart.size());
-  if (m.embedding.size() != m.chart.size()) {
+  if (m.has_edge_lengths() && m.edge_lengths.size() != m.tets.size()) {
+    r.note = std::to_string(m.edge_lengths.size()) + " edge-length records for " +
+             std::to_string(m.tets.size()) + " tets";
+    ++r.violations;
+  } else if ((m.has_embedding() || !m.has_edge_lengths()) && m.embedding.size() != m.chart.size()) {
     r.note = "embedding has " + std::to_string(m.embedding.size()) + " points, chart has " +
              std::to_string(m.chart.size());
     ++r.violations;
@@ -408,6 +413,11 @@ CheckResult check_embedding_matches_space(const SpaceMesh& m, const CheckOptions
   if (m.metadata.spec_toml.empty()) {
     r.applicable = false;
     r.note = "no spec stored";
+    return r;
+  }
+  if (!m.has_embedding()) {
+    r.applicable = false;
+    r.note = "no embedding: the geometry is the tets' edge lengths";
     return r;
   }
   Embedding embedding;
@@ -490,6 +500,15 @@ double six_embedding_volume(const Vec4& p0, const Vec4& p1, const Vec4& p2, cons
 // The R^4 volume of tet t relative to its edges: volume * 6 sqrt(2) / (rms edge)^3, which is 1
 // for a regular tet.
 double relative_embedding_volume(const SpaceMesh& m, size_t t) {
+  if (m.has_edge_lengths()) {
+    // From the lengths: 288 V^2 is the Cayley-Menger determinant.
+    const TetEdgeLengths& l = m.edge_lengths[t];
+    double sum_sq = 0;
+    for (double x : l) sum_sq += x * x;
+    const double rms = std::sqrt(sum_sq / 6.0);
+    const double volume = std::sqrt(std::max(0.0, cayley_menger_tet(l)) / 288.0);
+    return rms > 0 ? 6.0 * volume * std::sqrt(2.0) / (rms * rms * rms) : 0.0;
+  }
   const Tet& v = m.tets[t];
   const Vec4* p[4] = {&m.embedding[v[0]], &m.embedding[v[1]], &m.embedding[v[2]],
                       &m.embedding[v[3]]};
@@ -712,6 +731,86 @@ CheckResult check_prism_splits(const SpaceMesh& m, const CheckOptions& o) {
   return r;
 }
 
+// Edge-length geometry: every face and tet realisable by its lengths. Each Cayley-Menger
+// determinant is normalised by the mean squared edge length (to the power 2 for a triangle, 3
+// for a tet) and by its value for the regular simplex, so that a regular face or tet gives 1 and
+// the bound kMinRelativeCayleyMenger is scale-free.
+constexpr double kMinRelativeCayleyMenger = 1e-12;
+
+CheckResult check_edge_lengths_realisable(const SpaceMesh& m, const CheckOptions& o) {
+  CheckResult r = make("edge_lengths_realisable",
+                       "every tet's six edge lengths are those of a real tet: positive "
+                       "Cayley-Menger determinants for its four faces and itself (relative to the "
+                       "regular simplex, above 1e-12)",
+                       "tet");
+  if (!m.has_edge_lengths()) {
+    r.applicable = false;
+    r.note = "the mesh has no edge lengths (its geometry is the embedding)";
+    return r;
+  }
+  Recorder rec{r, o.max_offenders};
+  double worst = INFINITY;
+  for (size_t t = 0; t < m.edge_lengths.size(); ++t) {
+    const TetEdgeLengths& l = m.edge_lengths[t];
+    bool ok = std::all_of(l.begin(), l.end(), [](double x) { return std::isfinite(x) && x > 0; });
+    double relative = ok ? INFINITY : -INFINITY;
+    for (int f = 0; f < 4 && ok; ++f) {
+      const int* v = kTetFaceVertices[f];
+      const double a = l[tet_edge_index(v[0], v[1])], b = l[tet_edge_index(v[1], v[2])],
+                   c = l[tet_edge_index(v[0], v[2])];
+      const double mean = (a * a + b * b + c * c) / 3.0;
+      relative = std::min(relative, cayley_menger_triangle(a, b, c) / (3.0 * mean * mean));
+    }
+    if (ok) {
+      double mean = 0;
+      for (double x : l) mean += x * x / 6.0;
+      relative = std::min(relative, cayley_menger_tet(l) / (4.0 * mean * mean * mean));
+    }
+    worst = std::min(worst, relative);
+    if (!(relative > kMinRelativeCayleyMenger)) rec.add(static_cast<int64_t>(t));
+  }
+  std::ostringstream note;
+  note << "smallest relative determinant " << worst;
+  r.note = note.str();
+  return r;
+}
+
+// An edge shared by several tets has one length: per-tet records must agree (within 1e-9
+// relative, far above the rounding of a file round trip, far below any real difference).
+CheckResult check_edge_lengths_shared(const SpaceMesh& m, const CheckOptions& o) {
+  CheckResult r = make("edge_lengths_shared",
+                       "tets sharing an edge (hence the two sides of every interior face) give it "
+                       "the same length, within 1e-9 relative",
+                       "tet");
+  if (!m.has_edge_lengths()) {
+    r.applicable = false;
+    r.note = "the mesh has no edge lengths";
+    return r;
+  }
+  Recorder rec{r, o.max_offenders};
+  std::unordered_map<uint64_t, double> first;
+  first.reserve(m.tets.size() * 2);
+  double worst = 0;
+  for (size_t t = 0; t < m.tets.size() && t < m.edge_lengths.size(); ++t) {
+    bool bad = false;
+    for (int e = 0; e < 6; ++e) {
+      int32_t a = m.tets[t][kTetEdgeVertices[e][0]], b = m.tets[t][kTetEdgeVertices[e][1]];
+      if (a > b) std::swap(a, b);
+      const double length = m.edge_lengths[t][e];
+      const auto [it, added] = first.emplace(pack_pair(a, b), length);
+      if (added) continue;
+      const double difference = std::abs(it->second - length);
+      worst = std::max(worst, difference / std::max(std::abs(it->second), 1e-300));
+      if (!(difference <= 1e-9 * std::abs(it->second))) bad = true;
+    }
+    if (bad) rec.add(static_cast<int64_t>(t));
+  }
+  std::ostringstream note;
+  note << "largest relative difference " << worst;
+  r.note = note.str();
+  return r;
+}
+
 // The smooth data, where the mesh carries it: every vertex's normal and Jacobian pass
 // vertex_smooth_data_problem, and the normal lies within kMaxNormalFacetAngleDeg of the
 // volume-weighted mean of the R^4 normals of the tets around the vertex (README, "Checks", gives
@@ -828,6 +927,8 @@ CheckReport check_mesh(const SpaceMesh& mesh, const CheckOptions& options) {
     report.results.push_back(check_vertex_links(mesh, vertices, options));
     report.results.push_back(check_prism_splits(mesh, options));
     report.results.push_back(check_vertex_normals(mesh, options));
+    report.results.push_back(check_edge_lengths_realisable(mesh, options));
+    report.results.push_back(check_edge_lengths_shared(mesh, options));
   } else {
     CheckResult skipped;
     skipped.name = "remaining_checks";

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "spacemesh/meshing/metric.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/parallel.h"
 
@@ -126,6 +127,29 @@ void lift_vertices(SpaceMesh& mesh, const Embedding& embedding) {
         mesh.embedding[v] = q;
       },
       embedding.thread_safe ? 0 : 1);
+}
+
+Metric make_expression_metric(const std::vector<std::string>& components,
+                              const std::map<std::string, double>& parameters) {
+  static const char* kNames[6] = {"g11", "g12", "g13", "g22", "g23", "g33"};
+  if (components.size() != 6)
+    throw Error("metric needs six expressions g11;g12;g13;g22;g23;g33, got " +
+                std::to_string(components.size()));
+  auto program = std::make_shared<ExpressionProgram>();
+  for (int c = 0; c < 6; ++c) {
+    if (components[c].empty())
+      throw Error(std::string("metric component ") + kNames[c] + " is empty");
+    program->add(std::string("metric ") + kNames[c], components[c], parameters);
+  }
+  Metric m;
+  m.thread_safe = false;  // one parser stack, as for expression embeddings
+  m.source = components;
+  m.tensor = [program](const Vec3& p) {
+    MetricComponents g;
+    for (int c = 0; c < 6; ++c) g[c] = program->eval(c, p);
+    return g;
+  };
+  return m;
 }
 
 }  // namespace spacemesh

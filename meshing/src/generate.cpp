@@ -230,6 +230,29 @@ bool tet_needs_refinement(const std::array<Vec3, 4>& corners, const Embedding& e
   return false;
 }
 
+// A metric space's refinement criterion: a tet is split when one of its edges is longer than
+// max_edge in the metric (each edge by Gauss-Legendre quadrature along its chart segment). Where
+// the metric cannot be evaluated or is not positive definite the tet is left alone: refinement
+// could not cure it, and assign_metric_edge_lengths names the point afterwards.
+bool metric_tet_needs_refinement(const std::array<Vec3, 4>& corners, const Metric& metric,
+                                 const Resolution& res) {
+  if (!(res.max_edge > 0)) return false;
+  try {
+    for (const auto& edge : kTetEdgeVertices)
+      if (metric_segment_length(metric, corners[edge[0]], corners[edge[1]]) > res.max_edge)
+        return true;
+  } catch (const Error&) {
+    return false;
+  }
+  return false;
+}
+
+bool needs_refinement(const std::array<Vec3, 4>& corners, const BuiltinSpace& space,
+                      const Resolution& res) {
+  return space.metric ? metric_tet_needs_refinement(corners, space.metric, res)
+                      : tet_needs_refinement(corners, space.embedding, res);
+}
+
 std::string fmt(double v) {
   return format_number(v, 4);
 }
@@ -315,6 +338,30 @@ double embedded_volume(const Plc& plc, const Embedding& embedding) {
   return volume;
 }
 
+// The domain's volume in a metric: a coarse Delaunay mesh of the PLC, each tet's chart volume
+// times sqrt(det g) at its centroid. Tets where the metric fails are skipped (reported later).
+double metric_volume(const Plc& plc, const Metric& metric) {
+  TetgenOptions coarse;
+  coarse.quality = 0;
+  const SpaceMesh mesh = tetrahedralize_plc(plc, coarse, nullptr);
+  double volume = 0;
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    const Tet& v = mesh.tets[t];
+    Vec3 centroid{0, 0, 0};
+    for (int k = 0; k < 4; ++k)
+      for (int c = 0; c < 3; ++c) centroid[c] += 0.25 * mesh.chart[v[k]][c];
+    try {
+      const MetricComponents g = metric.tensor(centroid);
+      const double det = g[0] * (g[3] * g[5] - g[4] * g[4]) - g[1] * (g[1] * g[5] - g[4] * g[2]) +
+                         g[2] * (g[1] * g[4] - g[3] * g[2]);
+      if (std::isfinite(det) && det > 0)
+        volume += std::abs(chart_volume(mesh, static_cast<int32_t>(t))) * std::sqrt(det);
+    } catch (const Error&) {
+    }
+  }
+  return volume;
+}
+
 // The mean edge length of the PLC's facets.
 double mean_facet_edge(const Plc& plc) {
   double sum = 0;
@@ -361,11 +408,13 @@ void require_tetgen_memory(const Plc& plc, const BuiltinSpace& space, uint64_t l
     }
   }
   if (res.max_edge > 0) {
-    const double volume = embedded_volume(plc, space.embedding);
+    const double volume =
+        space.metric ? metric_volume(plc, space.metric) : embedded_volume(plc, space.embedding);
     tets = std::max(tets, kTetsPerEdgeBound * volume / regular_tet_volume(res.max_edge));
     require_memory(tets * kBytesPerTet, limit,
-                   "meshing " + fmt(volume) + " of R^4 volume with max_edge " + fmt(res.max_edge) +
-                       " (about " + fmt(tets) + " tets)",
+                   "meshing " + fmt(volume) + (space.metric ? " of metric" : " of R^4") +
+                       " volume with max_edge " + fmt(res.max_edge) + " (about " + fmt(tets) +
+                       " tets)",
                    "use a larger max_edge");
   }
 }
@@ -573,7 +622,8 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     const Plc plc = build_plc(space, load_surface);
     require_tetgen_memory(plc, space, memory_limit);
     const bool by_edge = res.max_edge > 0;
-    const bool by_deviation = res.tolerance > 0 && !space.embedding.linear;
+    const bool intrinsic = static_cast<bool>(space.metric);
+    const bool by_deviation = !intrinsic && res.tolerance > 0 && !space.embedding.linear;
     TetgenOptions tg;
     tg.quality = res.quality;
     tg.min_dihedral = res.min_dihedral;
@@ -585,9 +635,9 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
         monitor.on_hook_call();
         const auto& sp = space.spheres;
         const bool split =
-            tet_needs_refinement({clamp_to_hole_spheres(a, sp), clamp_to_hole_spheres(b, sp),
-                                  clamp_to_hole_spheres(c, sp), clamp_to_hole_spheres(d, sp)},
-                                 space.embedding, res);
+            needs_refinement({clamp_to_hole_spheres(a, sp), clamp_to_hole_spheres(b, sp),
+                              clamp_to_hole_spheres(c, sp), clamp_to_hole_spheres(d, sp)},
+                             space, res);
         if (split) monitor.on_split();
         return split;
       };
@@ -602,7 +652,8 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     require_mesh_memory(mesh, memory_limit);
     mesh.boundary_names = space.boundary_names;
     project_sphere_boundaries(mesh, space.spheres);
-    lift_vertices(mesh, space.embedding);
+    // A metric space gets its geometry as edge lengths below, once the vertices are final.
+    if (!intrinsic) lift_vertices(mesh, space.embedding);
     progress("mesh: " + std::to_string(mesh.tets.size()) + " tets");
 
     // Moving Steiner points onto the true spheres can push a few boundary tets back over the
@@ -610,9 +661,9 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     for (int pass = 0; (by_edge || by_deviation) && pass < res.max_refine_passes; ++pass) {
       size_t flagged = 0;
       for (const Tet& t : mesh.tets)
-        if (tet_needs_refinement(
-                {mesh.chart[t[0]], mesh.chart[t[1]], mesh.chart[t[2]], mesh.chart[t[3]]},
-                space.embedding, res))
+        if (needs_refinement(
+                {mesh.chart[t[0]], mesh.chart[t[1]], mesh.chart[t[2]], mesh.chart[t[3]]}, space,
+                res))
           ++flagged;
       if (flagged == 0) break;
       // Moving points onto a sphere can invert tets smaller than the gap between the sphere and
@@ -636,15 +687,22 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
       refuse_if_budget_reached(stats, mesh, memory_limit, by_hook);
       require_mesh_memory(mesh, memory_limit);
       project_sphere_boundaries(mesh, space.spheres);
-      lift_vertices(mesh, space.embedding);
+      if (!intrinsic) lift_vertices(mesh, space.embedding);
       result.refine_passes = pass + 1;
       progress("refine pass " + std::to_string(pass + 1) + ": " + std::to_string(flagged) +
                " tets were over the bounds after projection; now " +
                std::to_string(mesh.tets.size()) + " tets");
       if (mesh.tets.size() == before) break;  // TetGen can do no more
     }
-    lift_vertex_frames(mesh, space.embedding);
-    const std::vector<double> dev = tet_deviations(mesh, space.embedding);
+    if (intrinsic) {
+      progress("edge lengths from the metric (" + std::to_string(kMetricQuadraturePoints) +
+               "-point Gauss-Legendre per edge)");
+      assign_metric_edge_lengths(mesh, space.metric);
+    } else {
+      lift_vertex_frames(mesh, space.embedding);
+    }
+    const std::vector<double> dev =
+        intrinsic ? std::vector<double>{} : tet_deviations(mesh, space.embedding);
     result.max_deviation = dev.empty() ? 0.0 : *std::max_element(dev.begin(), dev.end());
     if (by_deviation && result.max_deviation > res.tolerance)
       progress("warning: tolerance " + fmt(res.tolerance) + " not met after " +
@@ -664,7 +722,12 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     opt("tolerance", res.tolerance);
     opt("quality", res.quality);
     opt("min_dihedral", res.min_dihedral);
-    meta.options["max_deviation"] = fmt(result.max_deviation);
+    if (!intrinsic) meta.options["max_deviation"] = fmt(result.max_deviation);
+    if (intrinsic && !space.metric.source.empty()) {
+      std::string joined;
+      for (const std::string& g : space.metric.source) joined += (joined.empty() ? "" : ";") + g;
+      meta.options["metric"] = joined;
+    }
     result.tetgen_seconds = stats.seconds;
     result.mesh = std::move(mesh);
   }

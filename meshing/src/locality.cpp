@@ -77,6 +77,7 @@ std::vector<int32_t> reorder_tets_for_locality(SpaceMesh& mesh) {
                      return a.tet != b.tet ? a.tet < b.tet : a.local_face < b.local_face;
                    });
   if (mesh.prisms.tet_prism.size() == n) mesh.prisms.tet_prism = permuted(mesh.prisms.tet_prism);
+  if (mesh.edge_lengths.size() == n) mesh.edge_lengths = permuted(mesh.edge_lengths);
   return order;
 }
 

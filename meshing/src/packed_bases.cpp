@@ -54,19 +54,10 @@ const std::array<SlotLinks, kBasesPerTet>& canonical_links() {
 // which is the Cholesky factor of the Gram matrix of (B, C, E). Spelled out rather than through
 // a general 3x3 factorisation because it runs 12 times per tet on every load (validation
 // recomputes it), where the general routine dominated pack_bases.
-bool frame_of_slot(const std::array<Vec4, 4>& corners, int slot, PackedBase& out) {
-  const BaseVertices v = base_vertices(slot);
-  double edge_b[4], edge_c[4], edge_e[4];
-  for (int n = 0; n < 4; ++n) {
-    edge_b[n] = corners[v.b][n] - corners[v.a][n];
-    edge_c[n] = corners[v.c][n] - corners[v.a][n];
-    edge_e[n] = corners[v.e][n] - corners[v.a][n];
-  }
-  auto dot = [](const double* x, const double* y) {
-    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2] + x[3] * y[3];
-  };
-  const double bb = dot(edge_b, edge_b), cc = dot(edge_c, edge_c), ee = dot(edge_e, edge_e);
-  const double cb = dot(edge_c, edge_b), eb = dot(edge_e, edge_b), ec = dot(edge_e, edge_c);
+// The Cholesky factor of a slot's Gram matrix (bb = B.B, cb = C.B, ...), with the tet's size
+// setting the degeneracy floor.
+bool frame_of_gram(double bb, double cc, double ee, double cb, double eb, double ec,
+                   PackedBase& out) {
   // A tet that is flat in R^4 has a (near-)zero pivot; relative to its size it is degenerate.
   const double scale = std::sqrt(bb + cc + ee);
   const double floor = 1e-12 * scale;
@@ -83,6 +74,34 @@ bool frame_of_slot(const std::array<Vec4, 4>& corners, int slot, PackedBase& out
   out.k = std::sqrt(kk);
   return std::isfinite(out.k) && std::isfinite(out.j) && out.d > floor && out.h > floor &&
          out.k > floor;
+}
+
+bool frame_of_slot(const std::array<Vec4, 4>& corners, int slot, PackedBase& out) {
+  const BaseVertices v = base_vertices(slot);
+  double edge_b[4], edge_c[4], edge_e[4];
+  for (int n = 0; n < 4; ++n) {
+    edge_b[n] = corners[v.b][n] - corners[v.a][n];
+    edge_c[n] = corners[v.c][n] - corners[v.a][n];
+    edge_e[n] = corners[v.e][n] - corners[v.a][n];
+  }
+  auto dot = [](const double* x, const double* y) {
+    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2] + x[3] * y[3];
+  };
+  return frame_of_gram(dot(edge_b, edge_b), dot(edge_c, edge_c), dot(edge_e, edge_e),
+                       dot(edge_c, edge_b), dot(edge_e, edge_b), dot(edge_e, edge_c), out);
+}
+
+// The same frame from the tet's six edge lengths alone: the Gram matrix of the edges from a by
+// the polarisation identity, B.C = (|ab|^2 + |ac|^2 - |bc|^2) / 2.
+bool frame_of_slot(const TetEdgeLengths& lengths, int slot, PackedBase& out) {
+  const BaseVertices v = base_vertices(slot);
+  auto sq = [&](int x, int y) {
+    const double l = lengths[tet_edge_index(x, y)];
+    return l * l;
+  };
+  const double ab = sq(v.a, v.b), ac = sq(v.a, v.c), ae = sq(v.a, v.e);
+  return frame_of_gram(ab, ac, ae, 0.5 * (ab + ac - sq(v.b, v.c)), 0.5 * (ab + ae - sq(v.b, v.e)),
+                       0.5 * (ac + ae - sq(v.c, v.e)), out);
 }
 
 std::array<Vec4, 4> tet_corners(const std::vector<Vec4>& embedding, const Tet& tet) {
@@ -122,7 +141,11 @@ SlotLinks slot_links(int slot) {
 
 PackedMesh pack_bases(const SpaceMesh& mesh) {
   const size_t tet_count = mesh.tets.size();
-  if (mesh.embedding.size() != mesh.chart.size())
+  const bool intrinsic = mesh.has_edge_lengths();
+  if (intrinsic && mesh.edge_lengths.size() != tet_count)
+    throw Error("space-mesh has " + std::to_string(mesh.edge_lengths.size()) +
+                " edge-length records for " + std::to_string(tet_count) + " tets");
+  if (!intrinsic && mesh.embedding.size() != mesh.chart.size())
     throw Error("space-mesh has " + std::to_string(mesh.chart.size()) + " chart positions but " +
                 std::to_string(mesh.embedding.size()) + " embedding positions");
   if (mesh.neighbors.size() != tet_count)
@@ -130,7 +153,9 @@ PackedMesh pack_bases(const SpaceMesh& mesh) {
   PackedMesh packed;
   packed.tets = mesh.tets;
   packed.chart = mesh.chart;
-  packed.embedding = mesh.embedding;
+  // An intrinsic mesh's frames come from its lengths; an embedding beside them would be checked
+  // against frames it did not make, so the packed mesh carries none.
+  if (!intrinsic) packed.embedding = mesh.embedding;
   packed.boundary_names = mesh.boundary_names;
   packed.space = mesh.metadata.space;
   packed.bases.resize(tet_count * kBasesPerTet);
@@ -149,8 +174,11 @@ PackedMesh pack_bases(const SpaceMesh& mesh) {
     if (count != 0 && count != mesh.chart.size())
       throw Error("space-mesh has " + std::to_string(count) + " " + what + " for " +
                   std::to_string(mesh.chart.size()) + " vertices");
-  packed.vertex_normals =
-      mesh.vertex_normals.empty() ? estimate_vertex_normals(mesh) : mesh.vertex_normals;
+  // Normals are estimated only from an embedding: an intrinsic mesh has none (the smooth model
+  // then falls back to flat).
+  packed.vertex_normals = !mesh.vertex_normals.empty() ? mesh.vertex_normals
+                          : intrinsic                  ? std::vector<Vec4>{}
+                                                       : estimate_vertex_normals(mesh);
   packed.vertex_jacobians = mesh.vertex_jacobians;
 
   const auto& links = canonical_links();
@@ -158,13 +186,17 @@ PackedMesh pack_bases(const SpaceMesh& mesh) {
   // the first error is the serial loop's.
   parallel_for(tet_count, [&](size_t t) {
     const Tet& tet = mesh.tets[t];
-    const std::array<Vec4, 4> corners = tet_corners(mesh.embedding, tet);
+    const std::array<Vec4, 4> corners =
+        intrinsic ? std::array<Vec4, 4>{} : tet_corners(mesh.embedding, tet);
     const int32_t first = static_cast<int32_t>(t) * kBasesPerTet;
     for (int slot = 0; slot < kBasesPerTet; ++slot) {
       PackedBase& base = packed.bases[first + slot];
-      if (!frame_of_slot(corners, slot, base))
+      if (intrinsic ? !frame_of_slot(mesh.edge_lengths[t], slot, base)
+                    : !frame_of_slot(corners, slot, base))
         throw Error("space-mesh tet " + std::to_string(t) + " " + describe_tet(tet) +
-                    " is degenerate in R^4 (zero volume); the tracer cannot build its frames");
+                    (intrinsic ? " has edge lengths that no tet of non-zero volume has"
+                               : " is degenerate in R^4 (zero volume)") +
+                    "; the tracer cannot build its frames");
       base.next = first + links[slot].next;
       base.prev = first + links[slot].prev;
       base.pair = first + links[slot].pair;
@@ -218,7 +250,9 @@ void validate_packed_structure(const PackedMesh& packed, const std::string& sour
   if (packed.face_boundary.size() != tet_count * 4)
     fail(std::to_string(packed.face_boundary.size()) + " face boundary ids for " +
          std::to_string(tet_count) + " tets (need 4 per tet)");
-  if (packed.embedding.size() != vertex_count)
+  // No embedding at all is an intrinsic (edge-length) mesh.
+  const bool intrinsic = packed.embedding.empty();
+  if (!intrinsic && packed.embedding.size() != vertex_count)
     fail(std::to_string(vertex_count) + " chart positions but " +
          std::to_string(packed.embedding.size()) + " embedding positions");
   if (tet_count == 0) fail("the mesh has no tets");
@@ -240,7 +274,7 @@ void validate_packed_structure(const PackedMesh& packed, const std::string& sour
     for (double x : packed.chart[p])
       if (!std::isfinite(x))
         fail("chart position of vertex " + std::to_string(p) + " is not finite");
-    for (double x : packed.embedding[p])
+    for (double x : intrinsic ? Vec4{} : packed.embedding[p])
       if (!std::isfinite(x))
         fail("embedding position of vertex " + std::to_string(p) + " is not finite");
   }
@@ -255,7 +289,11 @@ void validate_packed_structure(const PackedMesh& packed, const std::string& sour
   // Per tet in parallel (every check reads only), reporting the serial loop's first failure.
   parallel_for(tet_count, [&](size_t tet_index) {
     const int32_t tet = static_cast<int32_t>(tet_index);
-    const std::array<Vec4, 4> corners = tet_corners(packed.embedding, packed.tets[tet]);
+    const std::array<Vec4, 4> corners =
+        intrinsic ? std::array<Vec4, 4>{} : tet_corners(packed.embedding, packed.tets[tet]);
+    // Without an embedding the frames must all be those of one set of six lengths (slot 0's).
+    const TetEdgeLengths lengths =
+        intrinsic && recompute_frames ? packed_edge_lengths(packed, tet) : TetEdgeLengths{};
     for (int slot = 0; slot < kBasesPerTet; ++slot) {
       const int32_t index = tet * kBasesPerTet + slot;
       const PackedBase& base = packed.bases[index];
@@ -277,8 +315,9 @@ void validate_packed_structure(const PackedMesh& packed, const std::string& sour
       // Frames must be those of the stored embedding: recompute and compare.
       PackedBase expected{};
       if (recompute_frames) {
-        if (!frame_of_slot(corners, slot, expected))
-          fail("tet " + std::to_string(tet) + " is degenerate in R^4");
+        if (intrinsic ? !frame_of_slot(lengths, slot, expected)
+                      : !frame_of_slot(corners, slot, expected))
+          fail("tet " + std::to_string(tet) + " is degenerate" + (intrinsic ? "" : " in R^4"));
         const double tolerance = 1e-9 * (expected.d + std::abs(expected.g) + expected.h +
                                          std::abs(expected.i) + std::abs(expected.j) + expected.k);
         if (std::abs(base.d - expected.d) > tolerance ||
@@ -286,7 +325,10 @@ void validate_packed_structure(const PackedMesh& packed, const std::string& sour
             std::abs(base.h - expected.h) > tolerance ||
             std::abs(base.i - expected.i) > tolerance ||
             std::abs(base.j - expected.j) > tolerance || std::abs(base.k - expected.k) > tolerance)
-          fail(name_of() + " has a frame that does not match the R^4 positions of its tet");
+          fail(name_of() + (intrinsic ? " has a frame that does not match the edge lengths of its "
+                                        "other frames"
+                                      : " has a frame that does not match the R^4 positions of "
+                                        "its tet"));
       }
 
       const int32_t boundary = packed.face_boundary[index / 3];
@@ -317,6 +359,18 @@ void validate_packed_structure(const PackedMesh& packed, const std::string& sour
           here_tet[here.c] != there_tet[there.c])
         fail(name_of() + " and its cpair " + std::to_string(base.cpair) +
              " do not run the same edge in opposite directions on the same face");
+      // Without an embedding nothing else makes a shared face congruent: its three lengths must
+      // agree on both sides (ab = ba, ac = bc', bc = ac').
+      if (intrinsic && recompute_frames) {
+        const double ac = std::hypot(base.g, base.h), bc = std::hypot(base.g - base.d, base.h);
+        const double ac2 = std::hypot(other.g, other.h),
+                     bc2 = std::hypot(other.g - other.d, other.h);
+        const double tolerance = 1e-9 * (base.d + ac + bc);
+        if (std::abs(base.d - other.d) > tolerance || std::abs(ac - bc2) > tolerance ||
+            std::abs(bc - ac2) > tolerance)
+          fail(name_of() + " and its cpair " + std::to_string(base.cpair) +
+               " give their shared face different edge lengths");
+      }
       if (packed.bases[base.next].cpair != other.prev)
         fail(name_of() +
              ": the cpair links of its face are not consistent (cpair(next) != "
@@ -339,6 +393,7 @@ Vec3 chart_point(const PackedMesh& packed, int32_t base, const std::array<double
 }
 
 Vec4 embedding_point(const PackedMesh& packed, int32_t base, const std::array<double, 3>& uvw) {
+  if (packed.embedding.empty()) return Vec4{NAN, NAN, NAN, NAN};
   const BaseVertices v = base_vertices(base % kBasesPerTet);
   const Tet& tet = packed.tets[base / kBasesPerTet];
   const double weights[4] = {1.0 - uvw[0] - uvw[1] - uvw[2], uvw[0], uvw[1], uvw[2]};
@@ -347,6 +402,37 @@ Vec4 embedding_point(const PackedMesh& packed, int32_t base, const std::array<do
   for (int n = 0; n < 4; ++n)
     for (int c = 0; c < 4; ++c) result[c] += weights[n] * packed.embedding[tet[locals[n]]][c];
   return result;
+}
+
+TetEdgeLengths packed_edge_lengths(const PackedMesh& packed, int32_t tet) {
+  // Slot 0 is the half-edge 1->2 of face (1, 2, 3) with apex 0: a = 1, b = 2, c = 3, e = 0 at
+  // (0,0,0), (d,0,0), (g,h,0), (i,j,k).
+  const PackedBase& f = packed.bases[static_cast<size_t>(tet) * kBasesPerTet];
+  const BaseVertices v = base_vertices(0);
+  Vec3 at[4];
+  at[v.a] = {0, 0, 0};
+  at[v.b] = {f.d, 0, 0};
+  at[v.c] = {f.g, f.h, 0};
+  at[v.e] = {f.i, f.j, f.k};
+  TetEdgeLengths lengths{};
+  for (int e = 0; e < 6; ++e)
+    lengths[e] = norm(sub(at[kTetEdgeVertices[e][0]], at[kTetEdgeVertices[e][1]]));
+  return lengths;
+}
+
+std::array<Vec4, 4> tet_corner_positions(const PackedMesh& packed, int32_t tet) {
+  const Tet& t = packed.tets[static_cast<size_t>(tet)];
+  if (!packed.embedding.empty())
+    return {packed.embedding[t[0]], packed.embedding[t[1]], packed.embedding[t[2]],
+            packed.embedding[t[3]]};
+  const PackedBase& f = packed.bases[static_cast<size_t>(tet) * kBasesPerTet];
+  const BaseVertices v = base_vertices(0);
+  std::array<Vec4, 4> at{};
+  at[v.a] = {0, 0, 0, 0};
+  at[v.b] = {f.d, 0, 0, 0};
+  at[v.c] = {f.g, f.h, 0, 0};
+  at[v.e] = {f.i, f.j, f.k, 0};
+  return at;
 }
 
 }  // namespace spacemesh

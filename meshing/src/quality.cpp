@@ -14,6 +14,19 @@ namespace {
 // Edge vectors of tet t expressed in a 3D orthonormal frame of the tet's own hyperplane in R^4:
 // the columns of the Cholesky factor R of the Gram matrix E^T E (E = Q R).
 bool local_edges(const SpaceMesh& mesh, int32_t t, Eigen::Matrix3d& local) {
+  if (mesh.has_edge_lengths()) {
+    // The same factor from the lengths: R^T R is the Gram matrix of the edges from vertex 0.
+    const TetEdgeLengths& l = mesh.edge_lengths[static_cast<size_t>(t)];
+    auto sq = [&](int a, int b) { return l[tet_edge_index(a, b)] * l[tet_edge_index(a, b)]; };
+    Eigen::Matrix3d gram;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        gram(i, j) = i == j ? sq(0, i + 1) : 0.5 * (sq(0, i + 1) + sq(0, j + 1) - sq(i + 1, j + 1));
+    Eigen::LLT<Eigen::Matrix3d> llt(gram);
+    if (llt.info() != Eigen::Success) return false;
+    local = llt.matrixU();
+    return std::abs(local.determinant()) > 0;
+  }
   const Tet& v = mesh.tets[t];
   Eigen::Matrix<double, 4, 3> e;
   for (int k = 0; k < 3; ++k)

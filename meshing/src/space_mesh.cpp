@@ -60,6 +60,13 @@ size_t orient_tets_positively(SpaceMesh& mesh) {
     if (chart_volume(mesh, static_cast<int32_t>(t)) < 0) {
       std::swap(mesh.tets[t][2], mesh.tets[t][3]);
       if (t < mesh.neighbors.size()) std::swap(mesh.neighbors[t][2], mesh.neighbors[t][3]);
+      // Swapping vertices 2 and 3 swaps edges (0,2) <-> (0,3) and (1,2) <-> (1,3).
+      if (t < mesh.edge_lengths.size()) {
+        std::swap(mesh.edge_lengths[t][tet_edge_index(0, 2)],
+                  mesh.edge_lengths[t][tet_edge_index(0, 3)]);
+        std::swap(mesh.edge_lengths[t][tet_edge_index(1, 2)],
+                  mesh.edge_lengths[t][tet_edge_index(1, 3)]);
+      }
       ++flipped;
     }
   }
@@ -73,6 +80,17 @@ Eigen::Vector4d to_eigen(const Vec4& p) {
 }  // namespace
 
 double embedding_volume(const SpaceMesh& mesh, int32_t t) {
+  // An edge-length mesh's volume is its tets' own: sqrt(CM / 288) from the Cayley-Menger
+  // determinant, written out as the Gram determinant of the edges from vertex 0.
+  if (mesh.has_edge_lengths()) {
+    const TetEdgeLengths& l = mesh.edge_lengths[static_cast<size_t>(t)];
+    auto sq = [&](int a, int b) { return l[tet_edge_index(a, b)] * l[tet_edge_index(a, b)]; };
+    Eigen::Matrix3d gram;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        gram(i, j) = i == j ? sq(0, i + 1) : 0.5 * (sq(0, i + 1) + sq(0, j + 1) - sq(i + 1, j + 1));
+    return std::sqrt(std::max(0.0, gram.determinant())) / 6.0;
+  }
   const Tet& v = mesh.tets[t];
   Eigen::Matrix<double, 4, 3> e;
   const Eigen::Vector4d p0 = to_eigen(mesh.embedding[v[0]]);
@@ -85,6 +103,17 @@ double embedding_volume(const SpaceMesh& mesh, int32_t t) {
 }
 
 double embedding_area(const SpaceMesh& mesh, const BoundaryFace& face) {
+  if (mesh.has_edge_lengths() && face.tet >= 0 &&
+      static_cast<size_t>(face.tet) < mesh.edge_lengths.size() && face.local_face >= 0) {
+    const TetEdgeLengths& l = mesh.edge_lengths[static_cast<size_t>(face.tet)];
+    const int* v = kTetFaceVertices[face.local_face];
+    const double a = l[tet_edge_index(v[0], v[1])], b = l[tet_edge_index(v[1], v[2])],
+                 c = l[tet_edge_index(v[0], v[2])];
+    // Heron's formula in Cayley-Menger form: 16 A^2.
+    const double sixteen_a2 = 2 * (a * a * b * b + b * b * c * c + c * c * a * a) - a * a * a * a -
+                              b * b * b * b - c * c * c * c;
+    return 0.25 * std::sqrt(std::max(0.0, sixteen_a2));
+  }
   const Eigen::Vector4d p0 = to_eigen(mesh.embedding[face.vertices[0]]);
   const Eigen::Vector4d a = to_eigen(mesh.embedding[face.vertices[1]]) - p0;
   const Eigen::Vector4d b = to_eigen(mesh.embedding[face.vertices[2]]) - p0;
@@ -96,6 +125,16 @@ int32_t boundary_id_of(const SpaceMesh& mesh, const std::string& name) {
   for (size_t i = 0; i < mesh.boundary_names.size(); ++i)
     if (mesh.boundary_names[i] == name) return static_cast<int32_t>(i);
   return -1;
+}
+
+TetEdgeLengths tet_edge_lengths(const SpaceMesh& mesh, int32_t t) {
+  if (!mesh.edge_lengths.empty()) return mesh.edge_lengths[static_cast<size_t>(t)];
+  const Tet& v = mesh.tets[static_cast<size_t>(t)];
+  TetEdgeLengths lengths{};
+  for (int e = 0; e < 6; ++e)
+    lengths[e] = norm(
+        sub(mesh.embedding[v[kTetEdgeVertices[e][0]]], mesh.embedding[v[kTetEdgeVertices[e][1]]]));
+  return lengths;
 }
 
 }  // namespace spacemesh

@@ -153,6 +153,38 @@ std::vector<SpaceDefinition> make_definitions() {
          surfaces_settings, "none: TetGen's quality mesh of the surfaces", surfaces_chart_space,
          /*free_parameters=*/true);
 
+  // -- Metric spaces: a chart domain and a metric tensor, meshed by edge lengths ----------------
+  // (meshing/metric.h). No tolerance: there is no embedding to deviate from; max_edge is
+  // measured in the metric.
+
+  std::vector<std::string> metric_settings = flat_settings;
+  metric_settings.insert(metric_settings.begin() + 1, "metric");
+  tetgen({"metric",
+          "Any Riemannian 3-metric g_ij(x, y, z, r; params) given as six muparser expressions "
+          "(metric = g11;g12;g13;g22;g23;g33) over a box, ball or shell; meshed by edge lengths "
+          "(5-point Gauss-Legendre), with no embedding.",
+          "chart = (x, y, z); ds^2 = g_ij dx^i dx^j; no embedding",
+          {},
+          "box:-1,-1,-1,1,1,1",
+          outer_inner},
+         metric_settings, "max_volume = domain volume / 3000", metric_chart_space,
+         /*free_parameters=*/true);
+
+  std::vector<std::string> ball_metric_settings = radial;
+  ball_metric_settings.erase(
+      std::find(ball_metric_settings.begin(), ball_metric_settings.end(), "tolerance"));
+  tetgen({"hyperbolic",
+          "Hyperbolic space of curvature -1/R^2 in the Poincare ball: a ball of hyperbolic "
+          "radius rho about the centre. No embedding in R^4 holds it; it is meshed by edge "
+          "lengths.",
+          "Poincare ball chart |p| < tanh(rho / (2 R)); ds^2 = 4 R^2 |dp|^2 / (1 - |p|^2)^2; no "
+          "embedding",
+          {{"R", 1.0, "curvature radius (sectional curvature -1/R^2)"},
+           {"rho", 2.0, "hyperbolic radius of the meshed ball (default 2 R)", "R"}},
+          "",
+          {"outer"}},
+         ball_metric_settings, "max_edge = R / 2", hyperbolic_chart_space);
+
   // -- Extrusion recipes: a generator, extrusions, clean-up, triangulation ---------------------
 
   const auto one_sheet = [](const ParameterValues&, const ExtrusionResolution& r) {
@@ -303,6 +335,7 @@ std::vector<std::string> spec_settings_given(const SpaceSpec& spec) {
   add(!spec.domain.empty(), "domain");
   add(!spec.w_expression.empty(), "w");
   add(!spec.map_expressions.empty(), "map");
+  add(!spec.metric_expressions.empty(), "metric");
   add(!spec.outer_surface.empty(), "outer");
   add(!spec.inner_surfaces.empty(), "inner");
   add(r.max_volume != defaults.max_volume, "max_volume");

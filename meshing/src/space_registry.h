@@ -77,6 +77,9 @@ ExtrusionResolution resolve_extrusion_resolution(const SpaceSpec& spec,
 
 // The builders the table names.
 void flat_chart_space(const SpaceSpec& spec, const ParameterValues& values, BuiltinSpace& space);
+void metric_chart_space(const SpaceSpec& spec, const ParameterValues& values, BuiltinSpace& space);
+void hyperbolic_chart_space(const SpaceSpec& spec, const ParameterValues& values,
+                            BuiltinSpace& space);
 void blackhole_chart_space(const SpaceSpec& spec, const ParameterValues& values,
                            BuiltinSpace& space);
 void wormhole_chart_space(const SpaceSpec& spec, const ParameterValues& values,

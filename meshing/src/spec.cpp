@@ -112,9 +112,9 @@ class SpecReader {
 SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
                           const std::filesystem::path& base_dir) {
   SpecReader in(source);
-  in.only_keys(
-      root, "",
-      {"space", "domain", "parameters", "embedding", "surfaces", "resolution", "extrusion"});
+  in.only_keys(root, "",
+               {"space", "domain", "parameters", "embedding", "metric", "surfaces", "resolution",
+                "extrusion"});
   SpaceSpec spec;
   const toml::node* space = root.get("space");
   if (!space) in.fail("space", "missing (the name of a space, e.g. space = \"blackhole\")");
@@ -146,6 +146,12 @@ SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
       if (spec.map_expressions.size() != 4)
         in.fail("embedding.map", "needs exactly four expressions [X, Y, Z, W]");
     }
+  }
+  if (const toml::node* m = root.get("metric")) {
+    spec.metric_expressions = in.strings(*m, "metric");
+    if (spec.metric_expressions.size() != 6)
+      in.fail("metric", "needs exactly six expressions [g11, g12, g13, g22, g23, g33], got " +
+                            std::to_string(spec.metric_expressions.size()));
   }
   auto resolve = [&](const std::string& file) {
     const std::filesystem::path p(file);
@@ -257,6 +263,11 @@ std::string spec_to_toml(const SpaceSpec& spec) {
       e.insert("map", a);
     }
     root.insert("embedding", e);
+  }
+  if (!spec.metric_expressions.empty()) {
+    toml::array a;
+    for (const auto& m : spec.metric_expressions) a.push_back(m);
+    root.insert("metric", a);
   }
   if (!spec.outer_surface.empty()) {
     toml::table s;

@@ -122,3 +122,29 @@ cli_test(generate_from_with_spec 2
          CMD ${SM} generate --from ${W}/flat.vtu --spec ${PROJECT_SOURCE_DIR}/data/spaces/flat.toml
              -o ${W}/never_from.vtu OUTPUT "--from excludes --spec|--spec excludes --from"
          ABSENT ${W}/never_from.vtu)
+
+# Metric spaces (issue 15): meshes from a metric tensor, with edge lengths and no embedding.
+cli_test(generate_hyperbolic 0
+         CMD ${SM} generate hyperbolic --param rho=1 --max-edge 1 --quiet -o ${W}/hyp.vtu
+             --boundary ${W}/hyp.vtp --bases ${W}/hyp.bases PRESENT ${W}/hyp.bases)
+cli_test(check_hyperbolic 0 CMD ${SM} check ${W}/hyp.vtu --json JSON_PASSED ON)
+set_tests_properties(cli.check_hyperbolic PROPERTIES DEPENDS cli.generate_hyperbolic)
+cli_test(check_hyperbolic_text 0 CMD ${SM} check ${W}/hyp.vtu
+         OUTPUT "ok +edge_lengths_realisable.*ok +edge_lengths_shared")
+set_tests_properties(cli.check_hyperbolic_text PROPERTIES DEPENDS cli.generate_hyperbolic)
+cli_test(generate_metric_flat 0
+         CMD ${SM} generate metric --metric "1;0;0;1;0;1" --max-volume 0.05 --quiet
+             -o ${W}/mflat.vtu PRESENT ${W}/mflat.vtu)
+cli_test(metric_wrong_count 1 CMD ${SM} generate metric --metric "1;0;0;1;0" -o ${W}/mbad1.vtu
+         OUTPUT "six expressions g11;g12;g13;g22;g23;g33, got 5" ABSENT ${W}/mbad1.vtu)
+cli_test(metric_nan 1 CMD ${SM} generate metric --metric "sqrt(x);0;0;1;0;1" -o ${W}/mbad2.vtu
+         OUTPUT "metric is NaN in g11 at chart point \\(" ABSENT ${W}/mbad2.vtu)
+cli_test(metric_indefinite 1
+         CMD ${SM} generate metric --metric "1;0;0;-1;0;1" -o ${W}/mbad3.vtu
+         OUTPUT "not positive definite at chart point \\(.*smallest eigenvalue is -1" ABSENT
+             ${W}/mbad3.vtu)
+cli_test(metric_parse_error 1 CMD ${SM} generate metric --metric "1;0;0;1;0;x+*y" -o ${W}/mbad4.vtu
+         OUTPUT "expression metric g33 = \"x\\+\\*y\".*position" ABSENT ${W}/mbad4.vtu)
+cli_test(metric_not_for_tolerance 2
+         CMD ${SM} generate hyperbolic --tolerance 0.1 -o ${W}/mbad5.vtu
+         OUTPUT "--tolerance does not apply to space 'hyperbolic'" ABSENT ${W}/mbad5.vtu)

@@ -31,7 +31,7 @@ std::string error_of(const std::function<void()>& run) {
 }
 
 bool is_expression_space(const std::string& name) {
-  return name == "expr" || name == "surfaces";
+  return name == "expr" || name == "surfaces" || name == "metric";
 }
 
 TEST(SpaceRegistry, EverySpaceHasASpecFileThatNamesIt) {
@@ -270,6 +270,7 @@ TEST(SpaceRegistry, ShippedSpecsUseTheBuiltInDefaultResolution) {
     plain.parameters = shipped.parameters;
     plain.domain = shipped.domain;
     plain.w_expression = shipped.w_expression;
+    plain.metric_expressions = shipped.metric_expressions;
     GenerateOptions options;
     options.quiet = true;
     options.run_checks = false;

@@ -48,6 +48,7 @@ TEST_P(StoredSpec, RegeneratesTheSameMeshFromAnotherDirectory) {
   ASSERT_EQ(second.vertex_count(), first.vertex_count()) << stored;
   ASSERT_EQ(second.tet_count(), first.tet_count()) << stored;
   EXPECT_EQ(second.embedding, first.embedding);
+  EXPECT_EQ(second.edge_lengths, first.edge_lengths);
   EXPECT_EQ(second.tets, first.tets);
   EXPECT_EQ(second.metadata.spec_toml, stored) << "the stored spec is a fixed point";
   // The resolved values are stored, not left to defaults that could change: the domain where the
@@ -149,7 +150,8 @@ TEST(StoredSpecSurfaces, ChangedSurfaceFileIsRefusedByItsContentHash) {
 INSTANTIATE_TEST_SUITE_P(ShippedSpaces, StoredSpec,
                          ::testing::Values("flat", "blackhole", "wormhole", "hypercone", "expr",
                                            "surfaces", "blackhole-extruded", "wormhole-extruded",
-                                           "hypercone-extruded", "cubic-wormhole"),
+                                           "hypercone-extruded", "cubic-wormhole", "hyperbolic",
+                                           "metric"),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
                            std::string name = param_info.param;
                            for (char& c : name)

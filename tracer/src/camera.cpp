@@ -40,9 +40,12 @@ ChartFrame chart_frame(const PackedMesh& mesh, int32_t tet, int slot) {
   f.origin = to_eigen(mesh.chart[t[v.a]]);
   Eigen::Matrix<double, 4, 3> r4;
   const int others[3] = {v.b, v.c, v.e};
+  // The R^4 corners, or for an edge-length mesh an isometric placement of the tet: either way
+  // r4^T r4 is the Gram matrix of the edges, the tet's metric, which orthonormalises the frame.
+  const std::array<Vec4, 4> corners = tet_corner_positions(mesh, tet);
   for (int n = 0; n < 3; ++n) {
     f.edges.col(n) = to_eigen(mesh.chart[t[others[n]]]) - f.origin;
-    r4.col(n) = to_eigen(mesh.embedding[t[others[n]]]) - to_eigen(mesh.embedding[t[v.a]]);
+    r4.col(n) = to_eigen(corners[others[n]]) - to_eigen(corners[v.a]);
   }
   f.metric = r4.transpose() * r4;
   f.r4 = r4;

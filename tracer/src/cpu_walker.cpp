@@ -124,13 +124,17 @@ TangentDirection tangent_direction(const PackedMesh& mesh, int32_t base,
   const BaseVertices v = base_vertices(base % kBasesPerTet);
   const Tet& tet = mesh.tets[static_cast<size_t>(base / kBasesPerTet)];
   const int32_t towards[3] = {tet[v.b], tet[v.c], tet[v.e]};
+  const int local_towards[3] = {v.b, v.c, v.e};
   const Vec3& chart_a = mesh.chart[tet[v.a]];
-  const Vec4& embedding_a = mesh.embedding[tet[v.a]];
+  // Without an embedding the corners are the tet's isometric placement: the length is right,
+  // the R^4 direction means nothing outside the tet (callers report only the chart direction).
+  const std::array<Vec4, 4> corners = tet_corner_positions(mesh, base / kBasesPerTet);
+  const Vec4& embedding_a = corners[v.a];
   TangentDirection out;
   for (int k = 0; k < 3; ++k) {
     for (int c = 0; c < 3; ++c) out.chart[c] += d[k] * (mesh.chart[towards[k]][c] - chart_a[c]);
     for (int c = 0; c < 4; ++c)
-      out.embedding[c] += d[k] * (mesh.embedding[towards[k]][c] - embedding_a[c]);
+      out.embedding[c] += d[k] * (corners[local_towards[k]][c] - embedding_a[c]);
   }
   const double length = norm(out.embedding);
   if (!(length > 0) || !std::isfinite(length)) return {};

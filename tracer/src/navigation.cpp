@@ -67,11 +67,12 @@ BaseEdges base_edges(const PackedMesh& mesh, int32_t base) {
   const Tet& tet = mesh.tets[static_cast<size_t>(base / kBasesPerTet)];
   const int others[3] = {v.b, v.c, v.e};
   BaseEdges e;
+  // Isometric corners (the embedding, or a placement from the edge lengths; packed_bases.h).
+  const std::array<Vec4, 4> corners = tet_corner_positions(mesh, base / kBasesPerTet);
   for (int n = 0; n < 3; ++n) {
     for (int c = 0; c < 3; ++c)
       e.chart(c, n) = mesh.chart[tet[others[n]]][c] - mesh.chart[tet[v.a]][c];
-    for (int c = 0; c < 4; ++c)
-      e.r4(c, n) = mesh.embedding[tet[others[n]]][c] - mesh.embedding[tet[v.a]][c];
+    for (int c = 0; c < 4; ++c) e.r4(c, n) = corners[others[n]][c] - corners[v.a][c];
   }
   e.metric = e.r4.transpose() * e.r4;
   return e;

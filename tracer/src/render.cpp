@@ -174,11 +174,23 @@ RgbImage shade_samples(const PackedMesh& mesh, const std::vector<RayHit>& hits, 
   // Ranges for the normalised shades.
   Vec4 lower{INFINITY, INFINITY, INFINITY, INFINITY},
       upper{-INFINITY, -INFINITY, -INFINITY, -INFINITY};
+  // Without an embedding (a metric space) the position shade colours the chart point.
+  auto position_of = [&](const RayHit& hit) {
+    if (mesh.has_embedding()) return embedding_point(mesh, hit.base, hit.position);
+    const Vec3 c = chart_point(mesh, hit.base, hit.position);
+    return Vec4{c[0], c[1], c[2], 0.0};
+  };
   for (const Vec4& p : mesh.embedding)
     for (int c = 0; c < 4; ++c) {
       lower[c] = std::min(lower[c], p[c]);
       upper[c] = std::max(upper[c], p[c]);
     }
+  if (!mesh.has_embedding())
+    for (const Vec3& p : mesh.chart)
+      for (int c = 0; c < 3; ++c) {
+        lower[c] = std::min(lower[c], p[c]);
+        upper[c] = std::max(upper[c], p[c]);
+      }
   double max_length = 0;
   int32_t max_crossings = 0;
   for (const RayHit& h : hits)
@@ -208,7 +220,7 @@ RgbImage shade_samples(const PackedMesh& mesh, const std::vector<RayHit>& hits, 
         break;
       case ShadeKind::kPosition: {
         // As in the dissertation: the colour encodes where in R^4 the ray ended.
-        const Vec4 p = embedding_point(mesh, hit.base, hit.position);
+        const Vec4 p = position_of(hit);
         double t[4];
         for (int c = 0; c < 4; ++c)
           t[c] = upper[c] > lower[c] ? (p[c] - lower[c]) / (upper[c] - lower[c]) : 0.5;

@@ -266,11 +266,13 @@ ObjectHit object_hit(const PackedMesh& mesh, const ObjectIndex& index, const Ray
   const Tet& tet = mesh.tets[static_cast<size_t>(hit.base / kBasesPerTet)];
   Eigen::Matrix3d chart_edges;
   Eigen::Matrix<double, 4, 3> embedding_edges;
+  // An edge-length mesh has no R^4 positions; its tet's isometric placement gives the same G.
+  const std::array<Vec4, 4> corners =
+      tet_corner_positions(mesh, static_cast<int32_t>(hit.base / kBasesPerTet));
   for (int k = 0; k < 3; ++k) {
     for (int c = 0; c < 3; ++c)
       chart_edges(c, k) = mesh.chart[tet[k + 1]][c] - mesh.chart[tet[0]][c];
-    for (int c = 0; c < 4; ++c)
-      embedding_edges(c, k) = mesh.embedding[tet[k + 1]][c] - mesh.embedding[tet[0]][c];
+    for (int c = 0; c < 4; ++c) embedding_edges(c, k) = corners[k + 1][c] - corners[0][c];
   }
   const Eigen::Matrix<double, 4, 3> m = embedding_edges * chart_edges.inverse();
   const Eigen::Matrix3d g_inverse = (m.transpose() * m).inverse();
@@ -283,7 +285,7 @@ ObjectHit object_hit(const PackedMesh& mesh, const ObjectIndex& index, const Ray
     // The metric normal: the chart vector G^-1 n of unit metric length, orthogonal in G to every
     // chart vector tangent to the surface (those with n . v = 0).
     const Eigen::Vector4d r4 = m * (g_inverse * gradient) / length;
-    for (int c = 0; c < 4; ++c) out.normal_embedding[c] = r4[c];
+    for (int c = 0; c < 4; ++c) out.normal_embedding[c] = mesh.has_embedding() ? r4[c] : NAN;
     // arrival.chart has unit metric length, so <v, N>_G = v . n / |n|_{G^-1}.
     const bool arrived = arrival.chart[0] != 0 || arrival.chart[1] != 0 || arrival.chart[2] != 0;
     out.cosine = arrived ? std::clamp(-dot(arrival.chart, n) / length, 0.0, 1.0) : 1.0;

@@ -53,6 +53,13 @@ Space::Space(PackedMesh mesh, std::optional<SpaceSpec> spec, std::string source)
       if (i == 0 || x < lo[k]) lo[k] = x;
       if (i == 0 || x > hi[k]) hi[k] = x;
     }
+  // A metric space has no embedding: its size is the chart's (a scale for motion only).
+  for (size_t i = 0; mesh_.embedding.empty() && i < mesh_.chart.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const double x = mesh_.chart[i][k];
+      if (i == 0 || x < lo[k]) lo[k] = x;
+      if (i == 0 || x > hi[k]) hi[k] = x;
+    }
   double d2 = 0;
   for (int k = 0; k < 4; ++k) d2 += (hi[k] - lo[k]) * (hi[k] - lo[k]);
   if (d2 > 0) size_ = std::sqrt(d2);

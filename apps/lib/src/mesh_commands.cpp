@@ -61,6 +61,15 @@ void run_generate(const GenerateCommand& command, std::ostream& out, std::ostrea
     std::string part;
     while (std::getline(in, part, ';')) spec.map_expressions.push_back(part);
   }
+  if (!command.metric_text.empty()) {
+    // Every ';' separates, so an empty or missing component is counted and refused by name.
+    spec.metric_expressions.clear();
+    size_t begin = 0;
+    for (size_t end; (end = command.metric_text.find(';', begin)) != std::string::npos;
+         begin = end + 1)
+      spec.metric_expressions.push_back(command.metric_text.substr(begin, end - begin));
+    spec.metric_expressions.push_back(command.metric_text.substr(begin));
+  }
   // Bad output paths fail now rather than after a long generation (nothing is created).
   for (const std::string* path : {&command.output, &command.boundary_output, &command.bases_output})
     if (!path->empty()) AtomicOutput probe(*path);

@@ -40,6 +40,7 @@ constexpr const char* kParameterShortcuts[][3] = {{"--rs", "rs", "Schwarzschild 
 constexpr const char* kSettingFlags[][2] = {{"--domain", "domain"},
                                             {"--w", "w"},
                                             {"--map", "map"},
+                                            {"--metric", "metric"},
                                             {"--outer", "outer"},
                                             {"--inner", "inner"},
                                             {"--max-volume", "max_volume"},
@@ -139,6 +140,9 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
                     std::string(meaning) + " (same as --param " + name + "=...)");
   gen->add_option("--w", spec.w_expression, "expr/surfaces: w = f(x,y,z,r; params) (muparser)");
   gen->add_option("--map", g.map_text, "expr: full map \"X;Y;Z;W\" of four expressions");
+  gen->add_option("--metric", g.metric_text,
+                  "metric: the chart metric \"g11;g12;g13;g22;g23;g33\" as six expressions "
+                  "(muparser; x, y, z, r and parameters)");
   gen->add_option("--outer", spec.outer_surface, "surfaces: outer boundary (OFF/OBJ/STL/PLY)");
   gen->add_option("--inner", spec.inner_surfaces, "surfaces: a hole's boundary (repeatable)");
   // The resolution bounds have no single default: without any of --max-volume, --max-edge and

@@ -89,9 +89,11 @@ nlohmann::ordered_json ray_json(const PackedMesh& mesh, const RayHit& hit,
   } else {
     const Vec3 c = chart_point(mesh, hit.base, hit.position);
     const Vec4 e = embedding_point(mesh, hit.base, hit.position);
+    // A metric space has no embedding: "embedding" is null there.
     j["hit"] = {
         {"chart", {c[0], c[1], c[2]}},
-        {"embedding", {e[0], e[1], e[2], e[3]}},
+        {"embedding", mesh.has_embedding() ? nlohmann::ordered_json{e[0], e[1], e[2], e[3]}
+                                           : nlohmann::ordered_json(nullptr)},
         {"boundary", hit.status == RayStatus::kBoundary ? boundary_label(mesh, hit.boundary_id)
                                                         : nlohmann::ordered_json(nullptr)},
         {"tet", hit.base / kBasesPerTet}};
@@ -104,7 +106,10 @@ nlohmann::ordered_json ray_json(const PackedMesh& mesh, const RayHit& hit,
     j["direction"] = nullptr;
   } else {
     const Vec3& c = exit.chart;
-    j["direction"] = {{"chart", {c[0], c[1], c[2]}}, {"embedding", {d[0], d[1], d[2], d[3]}}};
+    j["direction"] = {
+        {"chart", {c[0], c[1], c[2]}},
+        {"embedding", mesh.has_embedding() ? nlohmann::ordered_json{d[0], d[1], d[2], d[3]}
+                                           : nlohmann::ordered_json(nullptr)}};
   }
   j["length"] = hit.length;
   j["crossings"] = hit.crossings;
@@ -128,9 +133,11 @@ std::string ray_text(const PackedMesh& mesh, const RayHit& hit,
   if (hit.status == RayStatus::kBoundary) s << " " << boundary_label(mesh, hit.boundary_id).dump();
   if (hit.status == RayStatus::kObject && objects)
     s << " '" << objects->objects[static_cast<size_t>(hit.object)].name << "'";
-  s << " at chart (" << c[0] << ", " << c[1] << ", " << c[2] << "), R^4 (" << e[0] << ", " << e[1]
-    << ", " << e[2] << ", " << e[3] << "), tet " << hit.base / kBasesPerTet << "; length "
-    << hit.length << ", " << hit.crossings << " crossings";
+  s << " at chart (" << c[0] << ", " << c[1] << ", " << c[2] << ")";
+  if (mesh.has_embedding())
+    s << ", R^4 (" << e[0] << ", " << e[1] << ", " << e[2] << ", " << e[3] << ")";
+  s << ", tet " << hit.base / kBasesPerTet << "; length " << hit.length << ", " << hit.crossings
+    << " crossings";
   return s.str();
 }
 

@@ -31,10 +31,17 @@ Models choose_models(const PackedMesh& mesh, const std::string& source, const Mo
     m.geodesics = *request.geodesics;
     if (m.geodesics != GeodesicModel::kFlat && !normals)
       throw Error(source + ": --geodesics " + geodesic_model_name(m.geodesics) +
-                  " needs vertex normals, and this mesh has none (an older .bases file?); use "
-                  "--geodesics flat");
+                  " needs vertex normals, and this mesh has none (" +
+                  (mesh.has_embedding()
+                       ? "an older .bases file?"
+                       : "an edge-length mesh has no embedding to take them from") +
+                  "); use --geodesics flat");
   } else if (normals) {
     m.geodesics = GeodesicModel::kSmooth;
+  } else if (!mesh.has_embedding()) {
+    log << "spacetrace: " << source
+        << " is an edge-length mesh (a metric space, no embedding), so the smooth model has no "
+           "vertex normals: flat geodesics (exact in the piecewise-flat mesh) will be used\n";
   } else {
     log << "spacetrace: " << source
         << " carries no vertex normals (a version-1 .bases file, or a mesh without them): flat "
@@ -46,7 +53,9 @@ Models choose_models(const PackedMesh& mesh, const std::string& source, const Mo
     m.launch = LaunchModel::kSmooth;
   } else if (asked == LaunchModel::kSmooth && request.launch) {
     log << "spacetrace: " << source
-        << " carries no vertex Jacobians; launching along the start tet's affine map\n";
+        << " carries no vertex Jacobians; launching along the start tet's affine map"
+        << (mesh.has_embedding() ? "" : " (orthonormal in the tet's metric, from its edge lengths)")
+        << "\n";
   }
   return m;
 }

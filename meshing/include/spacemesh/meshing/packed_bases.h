@@ -47,7 +47,7 @@ struct PackedMesh {
   std::vector<Tet> tets;               // global vertex indices, as in the space-mesh
   std::vector<int32_t> face_boundary;  // per half-face (4 per tet): boundary id, or -1 inside
   std::vector<Vec3> chart;             // per vertex
-  std::vector<Vec4> embedding;         // per vertex
+  std::vector<Vec4> embedding;         // per vertex, or empty for an intrinsic (edge-length) mesh
   std::vector<Vec4> vertex_normals;    // per vertex, or empty (see SpaceMesh)
   std::vector<std::array<Vec4, 3>> vertex_jacobians;  // per vertex, or empty
   std::vector<std::string> boundary_names;            // boundary id -> name
@@ -55,11 +55,14 @@ struct PackedMesh {
 
   size_t tet_count() const { return tets.size(); }
   size_t vertex_count() const { return chart.size(); }
+  bool has_embedding() const { return !embedding.empty(); }
 };
 
 // Computes all bases from the R^4 edge lengths (the Gram matrix of each tet's edge vectors) and
 // the cpair links from mesh.neighbors. Throws Error for a tet that is degenerate in R^4 or for
 // neighbour information that does not match the tets.
+// A mesh with edge lengths (SpaceMesh::edge_lengths) is packed from those instead, and its
+// packed embedding is left empty: the tracer then walks the intrinsic geometry alone.
 PackedMesh pack_bases(const SpaceMesh& mesh);
 
 // Checks sizes, index ranges, the fixed next/prev/pair layout, cpair∘cpair = id (into another
@@ -67,8 +70,18 @@ PackedMesh pack_bases(const SpaceMesh& mesh);
 // Throws Error starting with `source` (a file name) and naming what is wrong.
 void validate_packed_mesh(const PackedMesh& packed, const std::string& source);
 
+// The four corners of a tet placed isometrically: its R^4 positions where the mesh has an
+// embedding, else the frame of base slot 0 laid out in R^3 x {0} (vertex 1 at the origin, 2 on
+// the x axis, 3 in the xy plane). Without an embedding only differences within one tet mean
+// anything, which is all the launch, the camera frame and exit directions need.
+std::array<Vec4, 4> tet_corner_positions(const PackedMesh& packed, int32_t tet);
+
+// The six edge lengths of a packed tet (kTetEdgeVertices order), read off its slot-0 frame.
+TetEdgeLengths packed_edge_lengths(const PackedMesh& packed, int32_t tet);
+
 // Chart and R^4 positions of a barycentric point (u,v,w) in base `base`.
 Vec3 chart_point(const PackedMesh& packed, int32_t base, const std::array<double, 3>& uvw);
+// embedding_point needs an embedding (all-NaN without one; callers check has_embedding()).
 Vec4 embedding_point(const PackedMesh& packed, int32_t base, const std::array<double, 3>& uvw);
 
 }  // namespace spacemesh

@@ -22,6 +22,18 @@ inline constexpr int kTetFaceVertices[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, 
 
 inline constexpr int32_t kNoNeighbor = -1;
 
+// The six edges of a tet in VTK's order (vtkTetra::GetEdgeArray): edge e joins local vertices
+// kTetEdgeVertices[e][0] and [1]. SpaceMesh::edge_lengths and the .vtu's edge_lengths cell
+// array list a tet's lengths in this order.
+inline constexpr int kTetEdgeVertices[6][2] = {{0, 1}, {1, 2}, {0, 2}, {0, 3}, {1, 3}, {2, 3}};
+using TetEdgeLengths = std::array<double, 6>;
+
+// The index (0..5) of the edge joining local vertices a and b (a != b, both in 0..3).
+constexpr int tet_edge_index(int a, int b) {
+  const int lo = a < b ? a : b, hi = a < b ? b : a;
+  return lo == 0 ? (hi == 1 ? 0 : hi == 2 ? 2 : 3) : lo == 1 ? (hi == 2 ? 1 : 4) : 5;
+}
+
 // A triangle on the boundary of the mesh, oriented outward.
 struct BoundaryFace {
   Tri vertices{};
@@ -58,6 +70,11 @@ struct SpaceMesh {
   // the chart axes x, y, z). Smooth geodesics and the smooth launch use them.
   std::vector<Vec4> vertex_normals;
   std::vector<std::array<Vec4, 3>> vertex_jacobians;
+  // Intrinsic geometry: per tet, its six edge lengths in kTetEdgeVertices order, or empty. A
+  // metric space (meshing/metric.h) has these and no embedding, since no map into R^4 need exist.
+  // When present the bases come from them (a tet's frames depend only on its edge lengths), and
+  // `embedding` may be empty.
+  std::vector<TetEdgeLengths> edge_lengths;
 
   // Connectivity.
   std::vector<Tet> tets;       // positively oriented in the chart (VTK convention)
@@ -70,7 +87,13 @@ struct SpaceMesh {
 
   size_t vertex_count() const { return chart.size(); }
   size_t tet_count() const { return tets.size(); }
+  bool has_embedding() const { return !embedding.empty(); }
+  bool has_edge_lengths() const { return !edge_lengths.empty(); }
 };
+
+// The six edge lengths of tet t: the stored ones where the mesh has edge lengths, else the R^4
+// distances between its embedded corners.
+TetEdgeLengths tet_edge_lengths(const SpaceMesh& mesh, int32_t t);
 
 // Recomputes `neighbors` from `tets` by matching faces. Faces shared by more than two tets are
 // left unmatched beyond the first pair; check_mesh reports them.

@@ -32,8 +32,10 @@ struct SpaceSpec {
   std::string domain;        // "box:...", "ball:R", "shell:R0,R1"; empty = the space's default
   std::string w_expression;  // expr/surfaces: w = f(x,y,z,r; params)
   std::vector<std::string> map_expressions;  // expr: four expressions for (X,Y,Z,W) instead
-  std::string outer_surface;                 // surfaces: file of the outer boundary
-  std::vector<std::string> inner_surfaces;   // surfaces: files of holes
+  // metric: the six components g11;g12;g13;g22;g23;g33 of the chart metric (meshing/metric.h)
+  std::vector<std::string> metric_expressions;
+  std::string outer_surface;                // surfaces: file of the outer boundary
+  std::vector<std::string> inner_surfaces;  // surfaces: files of holes
   // The surfaces' content hashes (util/content_hash.h) as the spec stored with a mesh records
   // them; when given, generating refuses a surface file that changed since. Empty: not recorded
   // (a hand-written spec); otherwise one per inner surface.

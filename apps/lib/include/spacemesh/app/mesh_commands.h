@@ -18,6 +18,7 @@ struct GenerateCommand {
   std::vector<std::string> params;          // "NAME=VALUE", from --param
   std::map<std::string, double> shortcuts;  // parameters given through --rs, --r-in, ...
   std::string map_text;                     // "X;Y;Z;W"
+  std::string metric_text;                  // "g11;g12;g13;g22;g23;g33"
   std::string output, boundary_output, bases_output;
   std::string max_memory;  // "4G"; empty: $SPACEMESH_MAX_MEMORY, else half the RAM
   bool compress = false, no_check = false, quiet = false;
