@@ -1,5 +1,6 @@
 #include "spacemesh/io/reports.h"
 
+#include <cmath>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -71,12 +72,17 @@ std::string mesh_info_text(const MeshInfo& info, const MeshMetadata& metadata) {
   s << "chart bbox   [" << info.chart_min[0] << ", " << info.chart_min[1] << ", "
     << info.chart_min[2] << "] .. [" << info.chart_max[0] << ", " << info.chart_max[1] << ", "
     << info.chart_max[2] << "]\n";
-  s << "R^4 bbox     [" << info.embedding_min[0] << ", " << info.embedding_min[1] << ", "
-    << info.embedding_min[2] << ", " << info.embedding_min[3] << "] .. [" << info.embedding_max[0]
-    << ", " << info.embedding_max[1] << ", " << info.embedding_max[2] << ", "
-    << info.embedding_max[3] << "]\n";
+  // A metric space has no embedding (its bbox stays empty); its volume is from the edge lengths.
+  const bool embedded = std::isfinite(info.embedding_min[0]);
+  if (embedded)
+    s << "R^4 bbox     [" << info.embedding_min[0] << ", " << info.embedding_min[1] << ", "
+      << info.embedding_min[2] << ", " << info.embedding_min[3] << "] .. [" << info.embedding_max[0]
+      << ", " << info.embedding_max[1] << ", " << info.embedding_max[2] << ", "
+      << info.embedding_max[3] << "]\n";
+  else
+    s << "R^4 bbox     none: the geometry is edge lengths (a metric space)\n";
   s << "volume       " << info.chart_volume << " in the chart, " << info.embedding_volume
-    << " in R^4\n";
+    << (embedded ? " in R^4\n" : " in the metric\n");
   s << "quality (R^4) worst min dihedral " << info.worst_min_dihedral_deg
     << " deg, worst radius-edge " << info.worst_radius_edge << "\n";
   s << "  min dihedral (deg):";

@@ -15,6 +15,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "builtin_spaces.h"
 #include "cgal_adapter.h"
 #include "face_key.h"
 #include "spacemesh/meshing/embedding.h"
@@ -775,6 +776,61 @@ CheckResult check_edge_lengths_realisable(const SpaceMesh& m, const CheckOptions
   return r;
 }
 
+// A metric space's lengths are its metric's: with the spec stored, every edge's length is
+// recomputed (the same 5-point Gauss-Legendre quadrature) and compared within 1e-9 relative, far
+// above the rounding of a file round trip, far below a changed digit.
+CheckResult check_edge_lengths_match_space(const SpaceMesh& m, const CheckOptions& o) {
+  CheckResult r = make("edge_lengths_match_space",
+                       "every edge length is the stored metric's length of its chart segment "
+                       "(within 1e-9 relative)",
+                       "tet");
+  if (!m.has_edge_lengths() || m.metadata.spec_toml.empty()) {
+    r.applicable = false;
+    r.note = m.has_edge_lengths() ? "no spec stored" : "the mesh has no edge lengths";
+    return r;
+  }
+  Metric metric;
+  try {
+    const SpaceSpec spec = parse_spec_text(m.metadata.spec_toml, "the stored spec");
+    if (space_info(spec.space).extrusion_recipe) {
+      r.applicable = false;
+      r.note = spec.space + " is an extrusion recipe, without a metric";
+      return r;
+    }
+    metric = resolve_builtin_space(spec).metric;
+  } catch (const Error& e) {
+    r.note = std::string("the stored spec cannot be used: ") + e.what();
+    ++r.violations;
+    return r;
+  }
+  if (!metric) {
+    r.applicable = false;
+    r.note = "the stored space has no metric";
+    return r;
+  }
+  Recorder rec{r, o.max_offenders};
+  double worst = 0;
+  for (size_t t = 0; t < m.tets.size() && t < m.edge_lengths.size(); ++t) {
+    bool bad = false;
+    for (int e = 0; e < 6; ++e) {
+      double expected = NAN;
+      try {
+        expected = metric_segment_length(metric, m.chart[m.tets[t][kTetEdgeVertices[e][0]]],
+                                         m.chart[m.tets[t][kTetEdgeVertices[e][1]]]);
+      } catch (const Error&) {
+      }
+      const double difference = std::abs(m.edge_lengths[t][e] - expected);
+      if (std::isfinite(difference)) worst = std::max(worst, difference / expected);
+      if (!(difference <= 1e-9 * expected)) bad = true;
+    }
+    if (bad) rec.add(static_cast<int64_t>(t));
+  }
+  std::ostringstream note;
+  note << "largest relative difference " << worst;
+  r.note = note.str();
+  return r;
+}
+
 // An edge shared by several tets has one length: per-tet records must agree (within 1e-9
 // relative, far above the rounding of a file round trip, far below any real difference).
 CheckResult check_edge_lengths_shared(const SpaceMesh& m, const CheckOptions& o) {
@@ -929,6 +985,7 @@ CheckReport check_mesh(const SpaceMesh& mesh, const CheckOptions& options) {
     report.results.push_back(check_vertex_normals(mesh, options));
     report.results.push_back(check_edge_lengths_realisable(mesh, options));
     report.results.push_back(check_edge_lengths_shared(mesh, options));
+    report.results.push_back(check_edge_lengths_match_space(mesh, options));
   } else {
     CheckResult skipped;
     skipped.name = "remaining_checks";

@@ -134,7 +134,15 @@ void run_generate(const GenerateCommand& command, std::ostream& out, std::ostrea
                 command.output.c_str(), result.mesh.chart.size(), result.mesh.tets.size(),
                 result.tetgen_seconds, result.overhead_seconds, result.checks.seconds, writing,
                 result.max_deviation);
-  out << line << std::flush;
+  std::string summary = line;
+  // A metric space has no embedding to be distant from: say what its geometry is instead.
+  if (!result.mesh.has_embedding()) {
+    const size_t cut = summary.find("; max distance from the space");
+    if (cut != std::string::npos)
+      summary =
+          summary.substr(0, cut) + "; edge lengths from the metric (5-point Gauss-Legendre)\n";
+  }
+  out << summary << std::flush;
 }
 
 bool run_check(const std::string& mesh_path, bool json, std::ostream& out) {
