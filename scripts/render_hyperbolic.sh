@@ -10,12 +10,12 @@ spacemesh="$build/apps/spacemesh"
 spacetrace="$build/apps/spacetrace"
 mkdir -p out
 
-# The ball of hyperbolic radius 2.2 (chart radius tanh(1.1) = 0.8005), every edge at most 0.45
+# The ball of hyperbolic radius 1.6 (chart radius tanh(0.8) = 0.664), every edge at most 0.2
 # long in the metric; and a flat ball of the same chart radius.
-"$spacemesh" generate hyperbolic --param rho=2.2 --max-edge 0.45 -o out/hyperbolic.vtu \
+"$spacemesh" generate hyperbolic --param rho=1.6 --max-edge 0.2 -o out/hyperbolic.vtu \
   --bases out/hyperbolic.bases --quiet
 "$spacemesh" check out/hyperbolic.vtu
-"$spacemesh" generate flat --domain ball:0.800499 --max-volume 0.0005 -o out/hyperbolic_flat.vtu \
+"$spacemesh" generate flat --domain ball:0.664037 --max-volume 0.0005 -o out/hyperbolic_flat.vtu \
   --bases out/hyperbolic_flat.bases --quiet
 
 # data/scenes/hyperbolic_lattice.toml: the camera near the ball's edge, looking in along x.

@@ -148,3 +148,13 @@ cli_test(metric_parse_error 1 CMD ${SM} generate metric --metric "1;0;0;1;0;x+*y
 cli_test(metric_not_for_tolerance 2
          CMD ${SM} generate hyperbolic --tolerance 0.1 -o ${W}/mbad5.vtu
          OUTPUT "--tolerance does not apply to space 'hyperbolic'" ABSENT ${W}/mbad5.vtu)
+# The tracer walks an edge-length mesh: flat geodesics with a notice, hits in chart coordinates
+# only (no R^4 point), and --geodesics smooth is refused with the reason.
+set(ST_METRIC $<TARGET_FILE:spacetrace>)
+cli_test(ray_hyperbolic 0 CMD ${ST_METRIC} ray ${W}/hyp.bases --from 0.1,0,0 --dir 0,1,0
+         OUTPUT "edge-length mesh.*flat geodesics.*boundary \"outer\" at chart \\([^)]*\\), tet")
+set_tests_properties(cli.ray_hyperbolic PROPERTIES DEPENDS cli.generate_hyperbolic)
+cli_test(ray_hyperbolic_smooth 1
+         CMD ${ST_METRIC} ray ${W}/hyp.bases --from 0.1,0,0 --dir 0,1,0 --geodesics smooth
+         OUTPUT "needs vertex normals.*edge-length mesh has no embedding")
+set_tests_properties(cli.ray_hyperbolic_smooth PROPERTIES DEPENDS cli.generate_hyperbolic)
