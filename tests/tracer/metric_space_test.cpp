@@ -100,6 +100,37 @@ TEST(MetricSpace, FlatMetricWalksStraightLines) {
   }
 }
 
+// In the constant metric diag(4, 1, 1) the camera's frame must be orthonormal in the metric, not
+// in the chart: look (1,0,0) is the chart vector (1/2, 0, 0) of unit length, right (0,-1,0), and
+// the pinhole's right-edge ray at fov 90 runs along look + right = chart (1/2, -1, 0), at metric
+// length sqrt(4/4 + 1) = sqrt 2 per unit of chart y. A chart-orthonormal frame would send it
+// along (1, -1, 0) instead.
+TEST(MetricSpace, CameraFrameIsOrthonormalInTheTetsMetric) {
+  SpaceSpec spec;
+  spec.space = "metric";
+  spec.metric_expressions = {"4", "0", "0", "1", "0", "1"};
+  spec.resolution.max_volume = 0.05;
+  const PackedMesh mesh = pack_bases(generate(spec));
+  const PointLocator locator(mesh);
+  CameraSpec view;
+  view.eye = {0.013, 0.021, 0.034};  // off the mesh's vertices and faces
+  view.look = {1, 0, 0};
+  view.up = {0, 0, 1};
+  view.fov_degrees = 90;
+  view.width = 2;
+  view.height = 2;
+  const Camera camera(mesh, locator, view);
+  auto walker = make_cpu_walker(mesh, Precision::kDouble);
+  const RayHit hit = walker->walk({camera.image_ray(2.0, 1.0)}, 100000)[0];
+  ASSERT_EQ(hit.status, RayStatus::kBoundary);
+  const Vec3 end = chart_point(mesh, hit.base, hit.position);
+  const double t = 1.021;  // from y = 0.021 to the face y = -1
+  EXPECT_NEAR(end[0], 0.013 + 0.5 * t, 1e-9);
+  EXPECT_NEAR(end[1], -1.0, 1e-9);
+  EXPECT_NEAR(end[2], 0.034, 1e-9);
+  EXPECT_NEAR(hit.length, t * std::sqrt(2.0), 1e-9);
+}
+
 // The ray's length against the closed-form distance of its ends, at three resolutions: the error
 // must fall with refinement (measured order printed; docs/metric_spaces.md states it).
 TEST(MetricSpace, HyperbolicDistancesConvergeToTheClosedForm) {
