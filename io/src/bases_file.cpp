@@ -26,7 +26,7 @@ constexpr uint64_t kFlagVertexNormals = 1;
 constexpr uint64_t kFlagVertexJacobians = 2;
 // An intrinsic (edge-length) mesh: the embedding section is present but empty, and the frames
 // are checked against each other instead of against R^4 positions.
-constexpr uint64_t kFlagNoEmbedding = 4;
+constexpr uint64_t kFlagNoEmbedding = 8;
 constexpr size_t kHeaderSize = 64;
 constexpr size_t kSectionEntrySize = 24;
 constexpr size_t kTrailerSize = 8;
@@ -328,7 +328,7 @@ PackedMesh read_bases_file(const std::string& path, const LoadProgress& progress
   if (flags & ~(kFlagVertexNormals | kFlagVertexJacobians | kFlagNoEmbedding))
     fail("unknown flags " + std::to_string(flags) +
          " in the header (this build knows 1: vertex "
-         "normals, 2: vertex Jacobians, 4: no embedding)");
+         "normals, 2: vertex Jacobians, 8: no embedding)");
   if (section_count > kMaxSections)
     fail("implausible section count " + std::to_string(section_count));
   const uint64_t table_end = kHeaderSize + kSectionEntrySize * uint64_t{section_count};

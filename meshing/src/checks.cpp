@@ -752,21 +752,7 @@ CheckResult check_edge_lengths_realisable(const SpaceMesh& m, const CheckOptions
   Recorder rec{r, o.max_offenders};
   double worst = INFINITY;
   for (size_t t = 0; t < m.edge_lengths.size(); ++t) {
-    const TetEdgeLengths& l = m.edge_lengths[t];
-    bool ok = std::all_of(l.begin(), l.end(), [](double x) { return std::isfinite(x) && x > 0; });
-    double relative = ok ? INFINITY : -INFINITY;
-    for (int f = 0; f < 4 && ok; ++f) {
-      const int* v = kTetFaceVertices[f];
-      const double a = l[tet_edge_index(v[0], v[1])], b = l[tet_edge_index(v[1], v[2])],
-                   c = l[tet_edge_index(v[0], v[2])];
-      const double mean = (a * a + b * b + c * c) / 3.0;
-      relative = std::min(relative, cayley_menger_triangle(a, b, c) / (3.0 * mean * mean));
-    }
-    if (ok) {
-      double mean = 0;
-      for (double x : l) mean += x * x / 6.0;
-      relative = std::min(relative, cayley_menger_tet(l) / (4.0 * mean * mean * mean));
-    }
+    const double relative = relative_cayley_menger(m.edge_lengths[t]);
     worst = std::min(worst, relative);
     if (!(relative > kMinRelativeCayleyMenger)) rec.add(static_cast<int64_t>(t));
   }

@@ -230,21 +230,32 @@ bool tet_needs_refinement(const std::array<Vec3, 4>& corners, const Embedding& e
   return false;
 }
 
+// Tets whose metric lengths are this close to unrealisable (relative_cayley_menger) are split.
+constexpr double kMinMetricTetShape = 1e-5;
+
 // A metric space's refinement criterion: a tet is split when one of its edges is longer than
-// max_edge in the metric (each edge by Gauss-Legendre quadrature along its chart segment). Where
+// max_edge in the metric (each edge by Gauss-Legendre quadrature along its chart segment), or when
+// its lengths are nearly those of no tet. Where
 // the metric cannot be evaluated or is not positive definite the tet is left alone: refinement
 // could not cure it, and assign_metric_edge_lengths names the point afterwards.
 bool metric_tet_needs_refinement(const std::array<Vec3, 4>& corners, const Metric& metric,
                                  const Resolution& res) {
-  if (!(res.max_edge > 0)) return false;
+  TetEdgeLengths lengths{};
   try {
-    for (const auto& edge : kTetEdgeVertices)
-      if (metric_segment_length(metric, corners[edge[0]], corners[edge[1]]) > res.max_edge)
-        return true;
+    for (int e = 0; e < 6; ++e)
+      lengths[e] = metric_segment_length(metric, corners[kTetEdgeVertices[e][0]],
+                                         corners[kTetEdgeVertices[e][1]]);
   } catch (const Error&) {
     return false;
   }
-  return false;
+  if (res.max_edge > 0)
+    for (double l : lengths)
+      if (l > res.max_edge) return true;
+  // A chart tet that is thin in the metric (the metric stretches it across its short height) can
+  // get six lengths that no flat tet has, which edge_lengths_realisable refuses. Splitting it
+  // cures that: on smaller tets the metric is nearly constant, under which a chart tet of
+  // TetGen's quality keeps a shape well above this bound.
+  return relative_cayley_menger(lengths) < kMinMetricTetShape;
 }
 
 bool needs_refinement(const std::array<Vec3, 4>& corners, const BuiltinSpace& space,
@@ -629,7 +640,9 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     tg.min_dihedral = res.min_dihedral;
     tg.max_volume = res.max_volume;
     RefinementMonitor monitor(options, memory_limit);
-    const bool by_hook = by_edge || by_deviation;
+    // A metric space always refines through the hook, which also splits tets whose lengths are
+    // nearly unrealisable.
+    const bool by_hook = by_edge || by_deviation || intrinsic;
     if (by_hook)
       tg.unsuitable = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
         monitor.on_hook_call();
@@ -658,7 +671,7 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
 
     // Moving Steiner points onto the true spheres can push a few boundary tets back over the
     // bounds; re-refine (TetGen -r with the same hook) until every tet meets them.
-    for (int pass = 0; (by_edge || by_deviation) && pass < res.max_refine_passes; ++pass) {
+    for (int pass = 0; by_hook && pass < res.max_refine_passes; ++pass) {
       size_t flagged = 0;
       for (const Tet& t : mesh.tets)
         if (needs_refinement(

@@ -156,4 +156,22 @@ double cayley_menger_tet(const TetEdgeLengths& l) {
   return m.determinant();
 }
 
+double relative_cayley_menger(const TetEdgeLengths& l) {
+  for (double x : l)
+    if (!std::isfinite(x) || !(x > 0)) return -INFINITY;
+  double relative = INFINITY;
+  for (int f = 0; f < 4; ++f) {
+    const int* v = kTetFaceVertices[f];
+    const double a = l[tet_edge_index(v[0], v[1])], b = l[tet_edge_index(v[1], v[2])],
+                 c = l[tet_edge_index(v[0], v[2])];
+    const double mean = (a * a + b * b + c * c) / 3.0;
+    // The regular triangle of side s has 16 A^2 = 3 s^4.
+    relative = std::min(relative, cayley_menger_triangle(a, b, c) / (3.0 * mean * mean));
+  }
+  double mean = 0;
+  for (double x : l) mean += x * x / 6.0;
+  // The regular tet of edge s has 288 V^2 = 4 s^6.
+  return std::min(relative, cayley_menger_tet(l) / (4.0 * mean * mean * mean));
+}
+
 }  // namespace spacemesh

@@ -132,18 +132,20 @@ set_tests_properties(cli.check_hyperbolic PROPERTIES DEPENDS cli.generate_hyperb
 cli_test(check_hyperbolic_text 0 CMD ${SM} check ${W}/hyp.vtu
          OUTPUT "ok +edge_lengths_realisable.*ok +edge_lengths_shared")
 set_tests_properties(cli.check_hyperbolic_text PROPERTIES DEPENDS cli.generate_hyperbolic)
-cli_test(generate_metric_flat 0
-         CMD ${SM} generate metric --metric "1;0;0;1;0;1" --max-volume 0.05 --quiet
-             -o ${W}/mflat.vtu PRESENT ${W}/mflat.vtu)
-cli_test(metric_wrong_count 1 CMD ${SM} generate metric --metric "1;0;0;1;0" -o ${W}/mbad1.vtu
-         OUTPUT "six expressions g11;g12;g13;g22;g23;g33, got 5" ABSENT ${W}/mbad1.vtu)
-cli_test(metric_nan 1 CMD ${SM} generate metric --metric "sqrt(x);0;0;1;0;1" -o ${W}/mbad2.vtu
+# ctest's lists would split the ';' of --metric, so the six-expression metrics come from specs.
+set(MSPEC ${CMAKE_CURRENT_SOURCE_DIR}/metric)
+cli_test(generate_metric_flat 0 CMD ${SM} generate --spec ${MSPEC}/flat.toml --quiet
+         -o ${W}/mflat.vtu PRESENT ${W}/mflat.vtu)
+cli_test(metric_wrong_count 1 CMD ${SM} generate metric --metric "1" -o ${W}/mbad1.vtu
+         OUTPUT "six expressions g11.g12.g13.g22.g23.g33, got 1" ABSENT ${W}/mbad1.vtu)
+cli_test(metric_wrong_count_spec 1 CMD ${SM} generate --spec ${MSPEC}/five.toml -o ${W}/mbad0.vtu
+         OUTPUT "five.toml.*metric.*six expressions.*got 5" ABSENT ${W}/mbad0.vtu)
+cli_test(metric_nan 1 CMD ${SM} generate --spec ${MSPEC}/nan.toml -o ${W}/mbad2.vtu
          OUTPUT "metric is NaN in g11 at chart point \\(" ABSENT ${W}/mbad2.vtu)
-cli_test(metric_indefinite 1
-         CMD ${SM} generate metric --metric "1;0;0;-1;0;1" -o ${W}/mbad3.vtu
+cli_test(metric_indefinite 1 CMD ${SM} generate --spec ${MSPEC}/indefinite.toml -o ${W}/mbad3.vtu
          OUTPUT "not positive definite at chart point \\(.*smallest eigenvalue is -1" ABSENT
              ${W}/mbad3.vtu)
-cli_test(metric_parse_error 1 CMD ${SM} generate metric --metric "1;0;0;1;0;x+*y" -o ${W}/mbad4.vtu
+cli_test(metric_parse_error 1 CMD ${SM} generate --spec ${MSPEC}/parse_error.toml -o ${W}/mbad4.vtu
          OUTPUT "expression metric g33 = \"x\\+\\*y\".*position" ABSENT ${W}/mbad4.vtu)
 cli_test(metric_not_for_tolerance 2
          CMD ${SM} generate hyperbolic --tolerance 0.1 -o ${W}/mbad5.vtu
@@ -152,7 +154,7 @@ cli_test(metric_not_for_tolerance 2
 # only (no R^4 point), and --geodesics smooth is refused with the reason.
 set(ST_METRIC $<TARGET_FILE:spacetrace>)
 cli_test(ray_hyperbolic 0 CMD ${ST_METRIC} ray ${W}/hyp.bases --from 0.1,0,0 --dir 0,1,0
-         OUTPUT "edge-length mesh.*flat geodesics.*boundary \"outer\" at chart \\([^)]*\\), tet")
+         OUTPUT "boundary \"outer\" at chart \\([^)]*\\), tet.*edge-length mesh.*flat geodesics")
 set_tests_properties(cli.ray_hyperbolic PROPERTIES DEPENDS cli.generate_hyperbolic)
 cli_test(ray_hyperbolic_smooth 1
          CMD ${ST_METRIC} ray ${W}/hyp.bases --from 0.1,0,0 --dir 0,1,0 --geodesics smooth

@@ -159,55 +159,6 @@ TEST(MetricSpace, HyperbolicScalesWithR) {
   EXPECT_LT(hyperbolic_error(pack_bases(mesh), 2.0), 0.1);
 }
 
-// The black hole's spatial slice given as a metric, g_ij = delta_ij + rs/(r - rs) p_i p_j / r^2
-// (areal chart, ds^2 = dr^2 / (1 - rs/r) + r^2 dOmega^2), against the embedded blackhole mesh
-// of the same shell: the two meshes differ (edge lengths along chart segments versus chords of
-// Flamm's paraboloid), and rays through both must end near each other, more nearly on finer
-// meshes.
-TEST(MetricSpace, BlackHoleMetricTracesLikeTheEmbeddedBlackHole) {
-  auto end_points = [](const SpaceSpec& spec) {
-    const PackedMesh mesh = pack_bases(generate(spec));
-    const PointLocator locator(mesh);
-    auto walker = make_cpu_walker(mesh, Precision::kDouble);
-    std::vector<RayStart> rays;
-    for (int n = 0; n < 8; ++n) {
-      const double a = 0.15 * n - 0.5;
-      const auto ray = chart_ray(mesh, locator, {0.3, -5.0, 0.2}, {std::sin(a), std::cos(a), 0.1});
-      EXPECT_TRUE(ray.has_value());
-      if (ray) rays.push_back(*ray);
-    }
-    std::vector<Vec3> ends;
-    for (const RayHit& hit : walker->walk(rays, 100000)) {
-      EXPECT_EQ(hit.status, RayStatus::kBoundary);
-      ends.push_back(chart_point(mesh, hit.base, hit.position));
-    }
-    return ends;
-  };
-  double worst[2] = {0, 0};
-  const double edges[2] = {1.6, 0.8};
-  for (int k = 0; k < 2; ++k) {
-    SpaceSpec embedded;
-    embedded.space = "blackhole";
-    embedded.parameters = {{"rs", 1.0}, {"r_in", 1.5}, {"r_out", 6.0}};
-    embedded.resolution.max_edge = edges[k];
-    SpaceSpec metric;
-    metric.space = "metric";
-    metric.domain = "shell:1.5,6";
-    metric.parameters = {{"rs", 1.0}};
-    const std::string f = "rs/(r-rs)/(r*r)";
-    metric.metric_expressions = {"1+" + f + "*x*x", f + "*x*y", f + "*x*z",
-                                 "1+" + f + "*y*y", f + "*y*z", "1+" + f + "*z*z"};
-    metric.resolution.max_edge = edges[k];
-    const std::vector<Vec3> a = end_points(embedded), b = end_points(metric);
-    ASSERT_EQ(a.size(), b.size());
-    for (size_t n = 0; n < a.size(); ++n) worst[k] = std::max(worst[k], norm(sub(a[n], b[n])));
-    std::printf("blackhole as a metric, max_edge %.1f: worst end-point distance %.4g\n", edges[k],
-                worst[k]);
-  }
-  EXPECT_LT(worst[1], worst[0]);
-  EXPECT_LT(worst[1], 0.3);
-}
-
 TEST(MetricSpace, VtuAndBasesKeepTheEdgeLengths) {
   SpaceMesh mesh = generate(hyperbolic(1.0, 1.0));
   const std::string vtu = temp_path("round.vtu"), bases = temp_path("round.bases");

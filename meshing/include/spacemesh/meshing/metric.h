@@ -63,4 +63,9 @@ MetricComponents tet_chart_metric(const std::array<Vec3, 4>& chart, const TetEdg
 double cayley_menger_triangle(double a, double b, double c);
 double cayley_menger_tet(const TetEdgeLengths& lengths);
 
+// The smallest of a tet's five Cayley–Menger determinants (four faces, the tet), each divided by
+// its value for the regular simplex of the same mean squared edge: 1 for a regular tet, <= 0 for
+// lengths no tet has. -inf for a non-finite or non-positive length.
+double relative_cayley_menger(const TetEdgeLengths& lengths);
+
 }  // namespace spacemesh
