@@ -98,6 +98,21 @@ const std::vector<RegressionCase>& regression_cases() {
        {0, 1, 0},
        {0, 0, 1},
        90},
+      // Metric spaces (edge lengths, no embedding; both models walk flat geodesics there): the
+      // Poincare ball off its centre, looking across it, and the isotropic Schwarzschild shell
+      // from r = 3 at its inner sphere.
+      {"hyperbolic",
+       [](SpaceSpec& s) { tetgen_max_edge(s, 1.0); },
+       {0.2, -0.3, 0.1},
+       {0.3, 1, 0.2},
+       {0, 0, 1},
+       90},
+      {"metric",
+       [](SpaceSpec& s) { tetgen_max_edge(s, 1.5); },
+       {0.2, -3, 0.3},
+       {0, 1, 0},
+       {0, 0, 1},
+       90},
       {"blackhole-extruded", [](SpaceSpec&) {}, {0, -7, 0}, {0, 1, 0}, {0, 0, 1}, 90},
       // Sheet B is the xyz of R^4 (|c| > rs): from r = 4 through the throat to mouth_a.
       {"wormhole-extruded", [](SpaceSpec&) {}, {0, -4, 0}, {0, 1, 0}, {0, 0, 1}, 90},
@@ -210,10 +225,13 @@ class RenderRegression : public ::testing::TestWithParam<RegressionCase> {};
 TEST_P(RenderRegression, BothModelsMatchTheReferencesAndAOneDegreeTurnDoesNot) {
   const RegressionCase& c = GetParam();
   const PackedMesh mesh = coarse_mesh(c);
-  ASSERT_TRUE(has_vertex_normals(mesh)) << c.space << ": the smooth model needs vertex normals";
+  // A metric space has no embedding, hence no normals: only the flat model applies to it.
+  if (mesh.has_embedding())
+    ASSERT_TRUE(has_vertex_normals(mesh)) << c.space << ": the smooth model needs vertex normals";
   const PointLocator locator(mesh);
   RgbImage flat_image;
   for (const ModelChoice& model : kModels) {
+    if (!mesh.has_embedding() && model.geodesics != GeodesicModel::kFlat) continue;
     SCOPED_TRACE(c.space + " " + model.name);
     const RgbImage image = render(mesh, locator, camera_spec(c, model.launch), model.geodesics);
     if (model.geodesics == GeodesicModel::kFlat) flat_image = image;
@@ -274,9 +292,12 @@ TEST(RegressionImages, EveryBuiltInSpaceHasACameraAndReferences) {
                                      [&](const RegressionCase& c) { return c.space == info.name; });
     EXPECT_TRUE(covered) << info.name << " has no regression camera in render_regression_test.cpp";
     if (updating_references()) continue;
+    // Metric spaces (their chart says "no embedding") have only the flat model's reference.
+    const bool metric_space = info.chart.find("no embedding") != std::string::npos;
     for (const ModelChoice& model : kModels)
-      EXPECT_TRUE(std::filesystem::exists(reference_path(info.name, model.name)))
-          << reference_path(info.name, model.name);
+      if (!metric_space || model.geodesics == GeodesicModel::kFlat)
+        EXPECT_TRUE(std::filesystem::exists(reference_path(info.name, model.name)))
+            << reference_path(info.name, model.name);
   }
 }
 
