@@ -61,6 +61,15 @@ void run_generate(const GenerateCommand& command, std::ostream& out, std::ostrea
     std::string part;
     while (std::getline(in, part, ';')) spec.map_expressions.push_back(part);
   }
+  if (!command.metric_text.empty()) {
+    // Every ';' separates, so an empty or missing component is counted and refused by name.
+    spec.metric_expressions.clear();
+    size_t begin = 0;
+    for (size_t end; (end = command.metric_text.find(';', begin)) != std::string::npos;
+         begin = end + 1)
+      spec.metric_expressions.push_back(command.metric_text.substr(begin, end - begin));
+    spec.metric_expressions.push_back(command.metric_text.substr(begin));
+  }
   // Bad output paths fail now rather than after a long generation (nothing is created).
   for (const std::string* path : {&command.output, &command.boundary_output, &command.bases_output})
     if (!path->empty()) AtomicOutput probe(*path);
@@ -125,7 +134,15 @@ void run_generate(const GenerateCommand& command, std::ostream& out, std::ostrea
                 command.output.c_str(), result.mesh.chart.size(), result.mesh.tets.size(),
                 result.tetgen_seconds, result.overhead_seconds, result.checks.seconds, writing,
                 result.max_deviation);
-  out << line << std::flush;
+  std::string summary = line;
+  // A metric space has no embedding to be distant from: say what its geometry is instead.
+  if (!result.mesh.has_embedding()) {
+    const size_t cut = summary.find("; max distance from the space");
+    if (cut != std::string::npos)
+      summary =
+          summary.substr(0, cut) + "; edge lengths from the metric (5-point Gauss-Legendre)\n";
+  }
+  out << summary << std::flush;
 }
 
 bool run_check(const std::string& mesh_path, bool json, std::ostream& out) {
