@@ -39,6 +39,9 @@ enum SectionId : uint32_t {
   kSectionMetadata = 7,
   kSectionVertexNormals = 8,
   kSectionVertexJacobians = 9,
+  // Optional (readers before it skip it): per vertex, its gluing representative
+  // (PackedMesh::glued_vertex); present only for glued meshes.
+  kSectionGluedVertices = 11,
 };
 
 constexpr size_t kBaseRecordSize = 6 * 8 + 4 * 4;
@@ -231,6 +234,11 @@ void write_bases_file(const PackedMesh& packed, const std::string& path,
     });
     add(kSectionVertexJacobians, 96, std::move(w.bytes()));
     flags |= kFlagVertexJacobians;
+  }
+  if (!packed.glued_vertex.empty()) {
+    ByteWriter w;
+    w.records(packed.glued_vertex, [](ByteWriter& out, int32_t x) { out.i32(x); });
+    add(kSectionGluedVertices, 4, std::move(w.bytes()));
   }
 
   report("assembling", -1);
@@ -447,6 +455,12 @@ PackedMesh read_bases_file(const std::string& path, const LoadProgress& progress
                      for (double& x : column) x = r.f64();
                  });
   }
+  if (std::any_of(table.begin(), table.end(),
+                  [](const Section& s) { return s.id == kSectionGluedVertices; })) {
+    packed.glued_vertex.resize(vertex_count);
+    read_records(find(kSectionGluedVertices, 4, vertex_count, "glued_vertices"),
+                 packed.glued_vertex, [](ByteReader& r, int32_t& x) { x = r.i32(); });
+  }
   for (const Section& s : table) {
     if (s.id != kSectionMetadata) continue;
     for (const std::string& entry : read_strings(s, "metadata"))
@@ -465,6 +479,7 @@ SpaceMesh unpack_space_mesh(const PackedMesh& packed) {
   mesh.tets = packed.tets;
   mesh.boundary_names = packed.boundary_names;
   mesh.metadata.space = packed.space;
+  mesh.glued_vertex = packed.glued_vertex;
   mesh.neighbors.assign(packed.tets.size(),
                         Tet{kNoNeighbor, kNoNeighbor, kNoNeighbor, kNoNeighbor});
   for (size_t t = 0; t < packed.tets.size(); ++t)

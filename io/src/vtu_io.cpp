@@ -324,6 +324,72 @@ void check_declared_sizes(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+// Gluing (docs/gluing.md): point data "glued_vertex" (each point's representative) is what the
+// reader restores; cell data "glued_neighbor" (per local face, the cell across a glued face, or
+// -1) spells the face pairing out for ParaView and is checked against it on reading.
+void add_gluing_arrays(const SpaceMesh& mesh, vtkUnstructuredGrid* grid) {
+  auto glued = make<vtkIntArray>();
+  glued->SetName("glued_vertex");
+  glued->SetNumberOfTuples(static_cast<vtkIdType>(mesh.glued_vertex.size()));
+  for (size_t v = 0; v < mesh.glued_vertex.size(); ++v)
+    glued->SetValue(static_cast<vtkIdType>(v), mesh.glued_vertex[v]);
+  grid->GetPointData()->AddArray(glued);
+  auto across = make<vtkIntArray>();
+  across->SetName("glued_neighbor");
+  across->SetNumberOfComponents(4);
+  across->SetNumberOfTuples(static_cast<vtkIdType>(mesh.tets.size()));
+  across->Fill(-1);
+  for (size_t t = 0; t < mesh.tets.size(); ++t)
+    for (int f = 0; f < 4; ++f)
+      if (is_glued_face(mesh, static_cast<int32_t>(t), f))
+        across->SetComponent(static_cast<vtkIdType>(t), f, mesh.neighbors[t][f]);
+  grid->GetCellData()->AddArray(across);
+}
+
+void read_gluing(vtkUnstructuredGrid* grid, const std::string& path, SpaceMesh& mesh) {
+  vtkDataArray* glued = grid->GetPointData()->GetArray("glued_vertex");
+  if (!glued) return;
+  const vtkIdType np = grid->GetNumberOfPoints();
+  if (glued->GetNumberOfComponents() != 1 || glued->GetNumberOfTuples() != np)
+    throw Error(path + ": point data \"glued_vertex\" must have 1 component per point");
+  mesh.glued_vertex.resize(static_cast<size_t>(np));
+  for (vtkIdType v = 0; v < np; ++v) {
+    const double g = glued->GetComponent(v, 0);
+    if (!(g >= 0) || g >= static_cast<double>(np) || g != std::floor(g))
+      throw Error(path + ": point data \"glued_vertex\" of point " + std::to_string(v) + " is " +
+                  number_text(g) + ", not a point index");
+    mesh.glued_vertex[v] = static_cast<int32_t>(g);
+  }
+  for (vtkIdType v = 0; v < np; ++v)
+    if (mesh.glued_vertex[mesh.glued_vertex[v]] != mesh.glued_vertex[v])
+      throw Error(path + ": point data \"glued_vertex\" glues point " + std::to_string(v) +
+                  " to point " + std::to_string(mesh.glued_vertex[v]) +
+                  ", which is not its own representative");
+}
+
+void check_glued_neighbors(vtkUnstructuredGrid* grid, const std::string& path,
+                           const SpaceMesh& mesh) {
+  vtkDataArray* across = grid->GetCellData()->GetArray("glued_neighbor");
+  if (!across) return;
+  if (across->GetNumberOfComponents() != 4 ||
+      across->GetNumberOfTuples() != static_cast<vtkIdType>(mesh.tets.size()))
+    throw Error(path + ": cell data \"glued_neighbor\" must have 4 components per cell");
+  for (size_t t = 0; t < mesh.tets.size(); ++t)
+    for (int f = 0; f < 4; ++f) {
+      const double stored = across->GetComponent(static_cast<vtkIdType>(t), f);
+      const double found =
+          is_glued_face(mesh, static_cast<int32_t>(t), f) ? mesh.neighbors[t][f] : -1;
+      if (stored != found)
+        throw Error(path + ": cell data \"glued_neighbor\" of cell " + std::to_string(t) +
+                    " face " + std::to_string(f) + " is " + number_text(stored) +
+                    " but \"glued_vertex\" glues that face to " + number_text(found));
+    }
+}
+
+}  // namespace
+
 void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOptions& options) {
   if (options.progress) options.progress("building arrays", -1);
   auto grid = make<vtkUnstructuredGrid>();
@@ -356,6 +422,7 @@ void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOpt
   for (const BoundaryFace& f : mesh.boundary_faces)
     if (f.tet >= 0 && f.local_face >= 0) face_ids->SetComponent(f.tet, f.local_face, f.boundary_id);
   grid->GetCellData()->AddArray(face_ids);
+  if (!mesh.glued_vertex.empty()) add_gluing_arrays(mesh, grid);
 
   if (options.write_quality) {
     auto ratio = make<vtkDoubleArray>();
@@ -534,7 +601,9 @@ SpaceMesh read_vtu(const std::string& path, const std::function<void(double)>& p
   }
   if (mesh.boundary_names.empty()) mesh.boundary_names.push_back("boundary");
 
+  read_gluing(grid, path, mesh);
   compute_neighbors(mesh);
+  check_glued_neighbors(grid, path, mesh);
   // Boundary tags from "face_boundary_id", when present; otherwise every face gets id 0.
   vtkDataArray* face_ids = grid->GetCellData()->GetArray("face_boundary_id");
   if (face_ids && (face_ids->GetNumberOfComponents() != 4 || face_ids->GetNumberOfTuples() != nc))

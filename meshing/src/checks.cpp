@@ -628,8 +628,11 @@ CheckResult check_vertex_links(const SpaceMesh& m, const VertexScan& scan, const
                        "disc",
                        "vertex");
   Recorder rec{r, o.max_offenders};
+  // A glued copy has no tets of its own in the glued topology: its representative stands for it.
   for (size_t v = 0; v < m.chart.size(); ++v)
-    if (!scan.manifold_link[v]) rec.add(static_cast<int64_t>(v));
+    if (!scan.manifold_link[v] &&
+        (m.glued_vertex.size() != m.chart.size() || m.glued_vertex[v] == static_cast<int32_t>(v)))
+      rec.add(static_cast<int64_t>(v));
   return r;
 }
 
@@ -786,6 +789,100 @@ CheckResult check_vertex_normals(const SpaceMesh& m, const CheckOptions& o) {
   return r;
 }
 
+// The glued (quotient) topology of a mesh with gluing: vertices replaced by their
+// representatives, in the tets and the boundary faces. The face, boundary and link checks run on
+// it, since on the glued space a face glued to its copy is interior and a vertex's link runs
+// through the tets around all of its copies.
+SpaceMesh glued_topology(const SpaceMesh& m) {
+  SpaceMesh q;
+  q.chart.resize(m.chart.size());
+  q.tets = glued_tets(m);
+  q.boundary_names = m.boundary_names;
+  q.boundary_faces = m.boundary_faces;
+  for (BoundaryFace& f : q.boundary_faces)
+    for (int32_t& v : f.vertices) v = m.glued_vertex[v];
+  return q;
+}
+
+bool valid_gluing_map(const SpaceMesh& m) {
+  if (m.glued_vertex.size() != m.chart.size()) return false;
+  for (int32_t g : m.glued_vertex)
+    if (g < 0 || static_cast<size_t>(g) >= m.chart.size() || m.glued_vertex[g] != g) return false;
+  return true;
+}
+
+// Every glued face is paired exactly once, with a face of its neighbour made of the glued copies
+// of its vertices, and the two copies are congruent: their three R^4 edge lengths agree within
+// 1e-9 of the longest (the walk's passage assumes the shared triangle is the same on both sides).
+CheckResult check_glued_faces(const SpaceMesh& m, const CheckOptions& o) {
+  CheckResult r = make("glued_faces",
+                       "each glued face is paired exactly once, with a congruent copy (R^4 edge "
+                       "lengths within 1e-9)",
+                       "tet");
+  if (m.glued_vertex.empty()) {
+    r.applicable = false;
+    r.note = "nothing is glued";
+    return r;
+  }
+  Recorder rec{r, o.max_offenders};
+  if (!valid_gluing_map(m) || m.neighbors.size() != m.tets.size()) {
+    r.note = "the gluing map is out of range or not idempotent, or neighbours are missing";
+    ++r.violations;
+    return r;
+  }
+  size_t pairs = 0;
+  double worst = 0;
+  for (size_t t = 0; t < m.tets.size(); ++t) {
+    bool bad = false;
+    for (int f = 0; f < 4; ++f) {
+      if (!is_glued_face(m, static_cast<int32_t>(t), f)) continue;
+      const int32_t u = m.neighbors[t][f];
+      // The faces of u made of the same representatives: exactly one, and it points back at t.
+      int32_t here[3], rep[3];
+      for (int k = 0; k < 3; ++k) {
+        here[k] = m.tets[t][kTetFaceVertices[f][k]];
+        rep[k] = m.glued_vertex[here[k]];
+      }
+      int matches = 0, match_face = -1;
+      for (int g = 0; g < 4; ++g) {
+        int found = 0;
+        for (int k = 0; k < 3; ++k)
+          for (int l = 0; l < 3; ++l)
+            found += m.glued_vertex[m.tets[u][kTetFaceVertices[g][l]]] == rep[k];
+        if (found == 3) {
+          ++matches;
+          match_face = g;
+        }
+      }
+      if (matches != 1 || m.neighbors[u][match_face] != static_cast<int32_t>(t)) {
+        bad = true;
+        continue;
+      }
+      if (static_cast<int32_t>(t) < u) ++pairs;
+      int32_t there[3];
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) {
+          const int32_t v = m.tets[u][kTetFaceVertices[match_face][l]];
+          if (m.glued_vertex[v] == rep[k]) there[k] = v;
+        }
+      double longest = 0, diff = 0;
+      for (int k = 0; k < 3; ++k) {
+        const double a = norm(sub(m.embedding[here[k]], m.embedding[here[(k + 1) % 3]]));
+        const double b = norm(sub(m.embedding[there[k]], m.embedding[there[(k + 1) % 3]]));
+        longest = std::max(longest, std::max(a, b));
+        diff = std::max(diff, std::abs(a - b));
+      }
+      worst = std::max(worst, longest > 0 ? diff / longest : 0.0);
+      if (!(diff <= 1e-9 * longest)) bad = true;
+    }
+    if (bad) rec.add(static_cast<int64_t>(t));
+  }
+  std::ostringstream note;
+  note << pairs << " glued face pairs; largest relative edge-length difference " << worst;
+  r.note = note.str();
+  return r;
+}
+
 }  // namespace
 
 bool CheckReport::passed() const {
@@ -819,15 +916,19 @@ CheckReport check_mesh(const SpaceMesh& mesh, const CheckOptions& options) {
   report.results.push_back(check_embedding_matches_space(mesh, options));
   if (report.results[0].passed()) {
     const TetScan tets = scan_tets(mesh);
-    const VertexScan vertices = scan_vertices(mesh, options.max_offenders);
+    const bool glued = valid_gluing_map(mesh);
+    const SpaceMesh quotient = glued ? glued_topology(mesh) : SpaceMesh{};
+    const SpaceMesh& topology = glued ? quotient : mesh;
+    const VertexScan vertices = scan_vertices(topology, options.max_offenders);
     report.results.push_back(check_orientation(tets.chart_signs, options));
     report.results.push_back(check_face_consistency(vertices.faces, options));
     report.results.push_back(check_embedding_volume(tets.relative_volumes, options));
     report.results.push_back(check_face_manifold(vertices.faces, options));
-    report.results.push_back(check_boundary(mesh, vertices.faces, options));
+    report.results.push_back(check_boundary(topology, vertices.faces, options));
     report.results.push_back(check_vertex_links(mesh, vertices, options));
     report.results.push_back(check_prism_splits(mesh, options));
     report.results.push_back(check_vertex_normals(mesh, options));
+    report.results.push_back(check_glued_faces(mesh, options));
   } else {
     CheckResult skipped;
     skipped.name = "remaining_checks";

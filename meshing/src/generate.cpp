@@ -9,6 +9,7 @@
 #include "builtin_spaces.h"
 #include "cgal_adapter.h"
 #include "space_registry.h"
+#include "spacemesh/meshing/periodic.h"
 #include "spacemesh/meshing/quality.h"
 #include "spacemesh/meshing/smooth_data.h"
 #include "spacemesh/meshing/spaces.h"
@@ -566,6 +567,35 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
                    "use fewer steps or a lower subdivisions level");
     progress("building extrusion recipe " + spec.space);
     result.mesh = definition.extrude({definition.info, parameters, resolution, options});
+  } else if (!spec.periodic.empty()) {
+    // A glued box is not given to TetGen: its Kuhn grid is invariant under the lattice, so the
+    // glued faces match exactly, which TetGen's refinement could not promise (meshing/periodic.h).
+    const BuiltinSpace space = resolve_builtin_space(spec);
+    const Resolution& res = space.resolution;
+    reproducible = resolved_spec(spec, space);
+    const std::array<bool, 3> axes = parse_periodic_axes(spec.periodic);
+    const std::array<int, 3> cells =
+        periodic_grid_cells(space.domain, axes, res.max_volume, res.max_edge);
+    const double tets = 6.0 * cells[0] * cells[1] * cells[2];
+    require_memory(tets * kBytesPerTet, memory_limit, "the periodic box (" + fmt(tets) + " tets)",
+                   "use a coarser resolution");
+    progress("building the periodic box (" + std::to_string(cells[0]) + " x " +
+             std::to_string(cells[1]) + " x " + std::to_string(cells[2]) + " cells)");
+    SpaceMesh mesh = periodic_box_mesh(space.domain, axes, cells);
+    lift_vertices(mesh, space.embedding);
+    lift_vertex_frames(mesh, space.embedding);
+    MeshMetadata& meta = mesh.metadata;
+    meta.space = spec.space;
+    meta.parameters = space.parameters;
+    meta.options["chart"] = space.chart;
+    meta.options["domain"] = format_domain(space.domain);
+    meta.options["periodic"] = spec.periodic;
+    meta.options["periodic_cells"] =
+        std::to_string(cells[0]) + "," + std::to_string(cells[1]) + "," + std::to_string(cells[2]);
+    if (res.max_volume > 0) meta.options["max_volume"] = fmt(res.max_volume);
+    if (res.max_edge > 0) meta.options["max_edge"] = fmt(res.max_edge);
+    meta.options["max_deviation"] = "0";
+    result.mesh = std::move(mesh);
   } else {
     const BuiltinSpace space = resolve_builtin_space(spec);
     const Resolution& res = space.resolution;

@@ -89,13 +89,24 @@ std::array<Vec4, 4> tet_corners(const std::vector<Vec4>& embedding, const Tet& t
   return {embedding[tet[0]], embedding[tet[1]], embedding[tet[2]], embedding[tet[3]]};
 }
 
-// The half-edge b->a (global vertex ids) with third vertex c in tet `tet`, or -1.
-int32_t find_matching_base(const std::vector<Tet>& tets, int32_t tet, int32_t global_a,
-                           int32_t global_b, int32_t global_c) {
+// The vertex's gluing representative (itself where nothing is glued).
+inline int32_t representative(const std::vector<int32_t>& glued, int32_t v) {
+  return glued.empty() ? v : glued[v];
+}
+
+// The half-edge b->a (global vertex ids, compared by gluing representative) with third vertex c
+// in tet `tet`, or -1.
+int32_t find_matching_base(const std::vector<Tet>& tets, const std::vector<int32_t>& glued,
+                           int32_t tet, int32_t global_a, int32_t global_b, int32_t global_c) {
   const Tet& v = tets[tet];
+  global_a = representative(glued, global_a);
+  global_b = representative(glued, global_b);
+  global_c = representative(glued, global_c);
   for (int slot = 0; slot < kBasesPerTet; ++slot) {
     const BaseVertices local = base_vertices(slot);
-    if (v[local.a] == global_b && v[local.b] == global_a && v[local.c] == global_c)
+    if (representative(glued, v[local.a]) == global_b &&
+        representative(glued, v[local.b]) == global_a &&
+        representative(glued, v[local.c]) == global_c)
       return tet * kBasesPerTet + slot;
   }
   return -1;
@@ -133,6 +144,13 @@ PackedMesh pack_bases(const SpaceMesh& mesh) {
   packed.embedding = mesh.embedding;
   packed.boundary_names = mesh.boundary_names;
   packed.space = mesh.metadata.space;
+  packed.glued_vertex = mesh.glued_vertex;
+  if (!mesh.glued_vertex.empty() && mesh.glued_vertex.size() != mesh.chart.size())
+    throw Error("space-mesh has " + std::to_string(mesh.glued_vertex.size()) +
+                " gluing entries for " + std::to_string(mesh.chart.size()) + " vertices");
+  for (int32_t g : mesh.glued_vertex)
+    if (g < 0 || static_cast<size_t>(g) >= mesh.chart.size())
+      throw Error("space-mesh glues a vertex to " + std::to_string(g) + ", out of range");
   packed.bases.resize(tet_count * kBasesPerTet);
   packed.face_boundary.assign(tet_count * 4, -1);
 
@@ -176,7 +194,8 @@ PackedMesh pack_bases(const SpaceMesh& mesh) {
         throw Error("space-mesh neighbour " + std::to_string(neighbor) + " of tet " +
                     std::to_string(t) + " is out of range");
       const BaseVertices v = base_vertices(slot);
-      base.cpair = find_matching_base(mesh.tets, neighbor, tet[v.a], tet[v.b], tet[v.c]);
+      base.cpair =
+          find_matching_base(mesh.tets, mesh.glued_vertex, neighbor, tet[v.a], tet[v.b], tet[v.c]);
       if (base.cpair < 0)
         throw Error("space-mesh tets " + std::to_string(t) + " and " + std::to_string(neighbor) +
                     " are neighbours but do not share face " + std::to_string(face) +
@@ -236,6 +255,15 @@ void validate_packed_structure(const PackedMesh& packed, const std::string& sour
   }
   if (tet_count * kBasesPerTet > static_cast<size_t>(INT32_MAX))
     fail("too many tets for 32-bit base indices");
+  const std::vector<int32_t>& glued = packed.glued_vertex;
+  if (!glued.empty() && glued.size() != vertex_count)
+    fail(std::to_string(glued.size()) + " gluing entries for " + std::to_string(vertex_count) +
+         " vertices (need one per vertex, or none)");
+  for (size_t p = 0; p < glued.size(); ++p)
+    if (glued[p] < 0 || static_cast<size_t>(glued[p]) >= vertex_count ||
+        glued[glued[p]] != glued[p])
+      fail("vertex " + std::to_string(p) + " is glued to " + std::to_string(glued[p]) +
+           ", which is out of range or not its own representative");
   for (size_t p = 0; p < vertex_count; ++p) {
     for (double x : packed.chart[p])
       if (!std::isfinite(x))
@@ -313,10 +341,19 @@ void validate_packed_structure(const PackedMesh& packed, const std::string& sour
       const BaseVertices there = base_vertices(base.cpair % kBasesPerTet);
       const Tet& here_tet = packed.tets[tet];
       const Tet& there_tet = packed.tets[base.cpair / kBasesPerTet];
-      if (here_tet[here.a] != there_tet[there.b] || here_tet[here.b] != there_tet[there.a] ||
-          here_tet[here.c] != there_tet[there.c])
+      auto rep = [&](int32_t v) { return representative(glued, v); };
+      if (rep(here_tet[here.a]) != rep(there_tet[there.b]) ||
+          rep(here_tet[here.b]) != rep(there_tet[there.a]) ||
+          rep(here_tet[here.c]) != rep(there_tet[there.c]))
         fail(name_of() + " and its cpair " + std::to_string(base.cpair) +
              " do not run the same edge in opposite directions on the same face");
+      // Across a glued face the two sides are separate copies: the walk's passage assumes they
+      // are congruent (same d and h of the shared triangle), which is checked here.
+      if (here_tet[here.a] != there_tet[there.b] && (std::abs(base.d - other.d) > 1e-9 * base.d ||
+                                                     std::abs(base.h - other.h) > 1e-9 * base.h))
+        fail(name_of() + " and its cpair " + std::to_string(base.cpair) +
+             " lie on a glued face whose two sides are not congruent (edge " +
+             std::to_string(base.d) + " vs " + std::to_string(other.d) + ")");
       if (packed.bases[base.next].cpair != other.prev)
         fail(name_of() +
              ": the cpair links of its face are not consistent (cpair(next) != "

@@ -9,10 +9,31 @@
 
 namespace spacemesh {
 
+std::vector<Tet> glued_tets(const SpaceMesh& mesh) {
+  std::vector<Tet> tets = mesh.tets;
+  if (mesh.glued_vertex.empty()) return tets;
+  for (Tet& t : tets)
+    for (int32_t& v : t) v = mesh.glued_vertex[v];
+  return tets;
+}
+
+bool is_glued_face(const SpaceMesh& mesh, int32_t t, int f) {
+  if (mesh.glued_vertex.empty() || static_cast<size_t>(t) >= mesh.neighbors.size()) return false;
+  const int32_t other = mesh.neighbors[t][f];
+  if (other == kNoNeighbor) return false;
+  // A face shared without gluing names the same three vertex ids on both sides.
+  for (int k = 0; k < 3; ++k) {
+    const int32_t v = mesh.tets[t][kTetFaceVertices[f][k]];
+    if (std::find(mesh.tets[other].begin(), mesh.tets[other].end(), v) == mesh.tets[other].end())
+      return true;
+  }
+  return false;
+}
+
 void compute_neighbors(SpaceMesh& mesh) {
   const size_t n = mesh.tets.size();
   mesh.neighbors.assign(n, Tet{kNoNeighbor, kNoNeighbor, kNoNeighbor, kNoNeighbor});
-  std::vector<FaceSlot> slots = sorted_face_slots(mesh.tets);
+  std::vector<FaceSlot> slots = sorted_face_slots(glued_tets(mesh));
   for (size_t i = 0; i < slots.size();) {
     size_t j = i + 1;
     while (j < slots.size() && slots[j].key == slots[i].key) ++j;
@@ -29,6 +50,7 @@ void compute_neighbors(SpaceMesh& mesh) {
 void rebuild_boundary_faces(SpaceMesh& mesh, int32_t default_id) {
   std::unordered_map<FaceKey, int32_t, FaceKeyHash> old_ids;
   old_ids.reserve(mesh.boundary_faces.size() * 2);
+  // Faces that gluing closed are no longer boundary; an old tag on them is simply not reused.
   for (const BoundaryFace& f : mesh.boundary_faces)
     old_ids[make_face_key(f.vertices[0], f.vertices[1], f.vertices[2])] = f.boundary_id;
   mesh.boundary_faces.clear();

@@ -112,9 +112,9 @@ class SpecReader {
 SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
                           const std::filesystem::path& base_dir) {
   SpecReader in(source);
-  in.only_keys(
-      root, "",
-      {"space", "domain", "parameters", "embedding", "surfaces", "resolution", "extrusion"});
+  in.only_keys(root, "",
+               {"space", "domain", "periodic", "parameters", "embedding", "surfaces", "resolution",
+                "extrusion"});
   SpaceSpec spec;
   const toml::node* space = root.get("space");
   if (!space) in.fail("space", "missing (the name of a space, e.g. space = \"blackhole\")");
@@ -127,6 +127,7 @@ SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
     in.fail("space", e.what());
   }
   if (const toml::node* d = root.get("domain")) spec.domain = in.string(*d, "domain");
+  if (const toml::node* d = root.get("periodic")) spec.periodic = in.string(*d, "periodic");
   if (const toml::table* p = in.table(root, "parameters"))
     for (const auto& [k, v] : *p) {
       const std::string key = "parameters." + std::string(k.str());
@@ -243,6 +244,7 @@ std::string spec_to_toml(const SpaceSpec& spec) {
   toml::table root;
   root.insert("space", spec.space);
   if (!spec.domain.empty()) root.insert("domain", spec.domain);
+  if (!spec.periodic.empty()) root.insert("periodic", spec.periodic);
   if (!spec.parameters.empty()) {
     toml::table p;
     for (const auto& [k, v] : spec.parameters) p.insert(k, v);

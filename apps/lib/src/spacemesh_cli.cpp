@@ -38,6 +38,7 @@ constexpr const char* kParameterShortcuts[][3] = {{"--rs", "rs", "Schwarzschild 
 
 // Generate's flags for spec settings, by the setting's key (SpaceInfo::settings).
 constexpr const char* kSettingFlags[][2] = {{"--domain", "domain"},
+                                            {"--periodic", "periodic"},
                                             {"--w", "w"},
                                             {"--map", "map"},
                                             {"--outer", "outer"},
@@ -133,6 +134,9 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
                   "regenerate from the spec a .vtu stored (other options change it)")
       ->excludes(spec_option);
   gen->add_option("--domain", spec.domain, "box:X0,Y0,Z0,X1,Y1,Z1 | ball:R | shell:R0,R1");
+  gen->add_option("--periodic", spec.periodic,
+                  "flat box: glue opposite faces along x | y | z | xy | xz | yz | xyz "
+                  "(xyz: the 3-torus; docs/gluing.md)");
   gen->add_option("--param", g.params, "space or expression parameter NAME=VALUE (repeatable)");
   for (const auto& [option, name, meaning] : kParameterShortcuts)
     gen->add_option(option, commands.shortcut_values[name],

@@ -52,6 +52,9 @@ struct PackedMesh {
   std::vector<std::array<Vec4, 3>> vertex_jacobians;  // per vertex, or empty
   std::vector<std::string> boundary_names;            // boundary id -> name
   std::string space;                                  // the generator's space name, if known
+  // Per vertex, its gluing representative (SpaceMesh::glued_vertex), or empty: a cpair across a
+  // glued face links half-edges whose vertices are glued copies rather than the same ids.
+  std::vector<int32_t> glued_vertex;
 
   size_t tet_count() const { return tets.size(); }
   size_t vertex_count() const { return chart.size(); }
@@ -63,8 +66,9 @@ struct PackedMesh {
 PackedMesh pack_bases(const SpaceMesh& mesh);
 
 // Checks sizes, index ranges, the fixed next/prev/pair layout, cpair∘cpair = id (into another
-// tet, matching vertices and congruent faces), boundary ids, finite values and d, h, k > 0.
-// Throws Error starting with `source` (a file name) and naming what is wrong.
+// tet, matching vertices, or glued copies of them, and congruent faces), the gluing map, boundary
+// ids, finite values and d, h, k > 0. Throws Error starting with `source` (a file name) and naming
+// what is wrong.
 void validate_packed_mesh(const PackedMesh& packed, const std::string& source);
 
 // Chart and R^4 positions of a barycentric point (u,v,w) in base `base`.

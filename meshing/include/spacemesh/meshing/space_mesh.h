@@ -68,11 +68,27 @@ struct SpaceMesh {
   PrismRecord prisms;  // empty unless built from prisms
   MeshMetadata metadata;
 
+  // Gluing (docs/gluing.md): per vertex, the representative of the vertices glued to it (itself
+  // for a representative), or empty when nothing is glued. Glued copies keep their own chart and
+  // R^4 positions (a periodic box keeps both sides of each glued face), so every tet's frames
+  // come from its own corners; faces match, and so neighbours are found, by representatives.
+  std::vector<int32_t> glued_vertex;
+
   size_t vertex_count() const { return chart.size(); }
   size_t tet_count() const { return tets.size(); }
 };
 
-// Recomputes `neighbors` from `tets` by matching faces. Faces shared by more than two tets are
+// The vertex that `v` is glued to (its representative), or v itself when nothing is glued.
+inline int32_t glue_representative(const SpaceMesh& mesh, int32_t v) {
+  return mesh.glued_vertex.empty() ? v : mesh.glued_vertex[v];
+}
+// The tets with every vertex replaced by its representative: the glued (quotient) topology.
+std::vector<Tet> glued_tets(const SpaceMesh& mesh);
+// Whether local face f of tet t is glued: it has a neighbour whose face has other vertex ids.
+bool is_glued_face(const SpaceMesh& mesh, int32_t t, int f);
+
+// Recomputes `neighbors` from `tets` by matching faces (by representatives, so glued faces
+// become neighbours). Faces shared by more than two tets are
 // left unmatched beyond the first pair; check_mesh reports them.
 void compute_neighbors(SpaceMesh& mesh);
 

@@ -29,8 +29,11 @@ struct Resolution {
 struct SpaceSpec {
   std::string space = "flat";                // see list_spaces()
   std::map<std::string, double> parameters;  // space parameters, e.g. rs, r_in, r_out, k
-  std::string domain;        // "box:...", "ball:R", "shell:R0,R1"; empty = the space's default
-  std::string w_expression;  // expr/surfaces: w = f(x,y,z,r; params)
+  std::string domain;  // "box:...", "ball:R", "shell:R0,R1"; empty = the space's default
+  // flat only: the box's axes whose opposite faces are glued ("x", "xy", "xyz", ...; empty =
+  // none); see meshing/periodic.h and docs/gluing.md.
+  std::string periodic;
+  std::string w_expression;                  // expr/surfaces: w = f(x,y,z,r; params)
   std::vector<std::string> map_expressions;  // expr: four expressions for (X,Y,Z,W) instead
   std::string outer_surface;                 // surfaces: file of the outer boundary
   std::vector<std::string> inner_surfaces;   // surfaces: files of holes
