@@ -51,6 +51,7 @@ typedef struct {
 typedef struct {
   SM_REAL u, v, w;
   SM_REAL du, dv, dw;
+  SM_REAL max_length; /* the walk ends (status length) at this geodesic length; <= 0: no bound */
   SM_INT base;
   SM_INT padding; /* keeps the layout identical on host and device */
 } sm_ray_start;
@@ -75,6 +76,7 @@ typedef struct {
   sm_vec3 pos;
   sm_vec3 dir;
   SM_REAL length;
+  SM_REAL max_length; /* from sm_ray_start; <= 0: no bound */
   SM_INT base;
   SM_INT status;
   SM_INT crossings;
@@ -206,12 +208,30 @@ SM_FUNC void sm_ray_init(sm_ray* ray, sm_ray_start start, SM_INT base_count) {
   ray->dir = sm_vec(start.du, start.dv, start.dw);
   ray->base = start.base;
   ray->length = (SM_REAL)0;
+  ray->max_length = start.max_length;
   ray->crossings = 0;
   ray->boundary = -1;
   ray->steps = 0;
   ray->status = SM_STATUS_RUNNING;
   ray->base_count = base_count;
   if (start.base < 0 || start.base >= base_count) ray->status = SM_STATUS_DEGENERATE;
+}
+
+/* Ends the walk inside the current tet where its length reaches max_length, when that comes
+ * no later than parameter t (the exit face): the ray moves there along its direction, in the
+ * same base, with status length. Both geodesic models and the object walk call it before they
+ * add a segment's length, so a closed space's rays end by length wherever they are. */
+SM_FUNC SM_INT sm_stop_at_length(const SM_GLOBAL sm_base* b, sm_ray* ray, SM_REAL t) {
+  if (!(ray->max_length > (SM_REAL)0)) return 0;
+  const SM_REAL speed = sm_cartesian_norm(b, ray->dir);
+  const SM_REAL left = ray->max_length - ray->length;
+  if (!(t * speed >= left)) return 0;
+  const SM_REAL s = left > (SM_REAL)0 ? left / speed : (SM_REAL)0;
+  ray->pos =
+      sm_vec(ray->pos.u + s * ray->dir.u, ray->pos.v + s * ray->dir.v, ray->pos.w + s * ray->dir.w);
+  ray->length = ray->max_length;
+  ray->status = SM_STATUS_LENGTH;
+  return 1;
 }
 
 /* One step: choose the door-out face, move to it, rotate the frame to a base of that face, then
@@ -227,6 +247,7 @@ SM_FUNC void sm_walk_step(const SM_GLOBAL sm_base* bases, const SM_GLOBAL SM_INT
   }
   SM_CHECK_INDEX(ray->base, ray->base_count, "base");
   const SM_GLOBAL sm_base* b = &bases[ray->base];
+  if (sm_stop_at_length(b, ray, t)) return;
   ray->length += t * sm_cartesian_norm(b, ray->dir);
   sm_vec3 p =
       sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v, ray->pos.w + t * ray->dir.w);

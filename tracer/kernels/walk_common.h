@@ -57,6 +57,8 @@
 #define SM_STATUS_DEGENERATE 3
 /* The ray met an object (walk_objects.h); 4 is the host's own "outside". */
 #define SM_STATUS_OBJECT 5
+/* The ray reached its length bound (sm_ray_start.max_length) inside a tet. */
+#define SM_STATUS_LENGTH 6
 
 /* Exit faces, in the fixed order that also breaks ties (first wins): the base face (w = 0), the
  * pair's face (v = 0), the prev-pair's face (u = 0) and the next-pair's face (1-u-v-w = 0). */

@@ -181,9 +181,13 @@ SM_FUNC void sm_walk_step_objects(
           hit = id;
         }
       }
+      /* An object beyond the length bound is not reached: the model's step below ends the ray
+       * by length first, in this tet. */
+      const SM_REAL object_length = ray->length + best * sm_cartesian_norm(&bases[ray->base], d);
+      if (hit >= 0 && ray->max_length > (SM_REAL)0 && object_length > ray->max_length) hit = -1;
       if (hit >= 0) {
         ray->steps += 1;
-        ray->length += best * sm_cartesian_norm(&bases[ray->base], d);
+        ray->length = object_length;
         ray->pos = sm_vec(q.u + best * d.u, q.v + best * d.v, q.w + best * d.w);
         ray->boundary = hit;
         ray->status = SM_STATUS_OBJECT;

@@ -116,6 +116,7 @@ SM_FUNC void sm_walk_step_smooth(const SM_GLOBAL sm_base* bases,
     return;
   }
   const SM_GLOBAL sm_base* b = &bases[ray->base];
+  if (sm_stop_at_length(b, ray, t)) return;
   ray->length += t * sm_cartesian_norm(b, ray->dir);
   sm_vec3 p =
       sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v, ray->pos.w + t * ray->dir.w);

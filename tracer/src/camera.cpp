@@ -446,6 +446,7 @@ std::vector<RayHit> trace_frame(const Camera& camera, Walker& walker, const Fram
       const double px = static_cast<double>(pixel % width) + o[0];
       const double py = static_cast<double>(pixel / width) + o[1];
       rays[n] = camera.image_ray(px, py);
+      rays[n].max_length = options.max_length;
       if (may_skip) seen[n] = camera.sees(px, py);
     });
     if (!may_skip) {

@@ -23,6 +23,8 @@ const char* ray_status_name(RayStatus status) {
       return "outside";
     case RayStatus::kObject:
       return "object";
+    case RayStatus::kLength:
+      return "length";
   }
   return "degenerate";
 }

@@ -105,6 +105,7 @@ typename K::sm_ray_start to_kernel_start(const RayStart& ray) {
   s.du = static_cast<R>(ray.direction[0]);
   s.dv = static_cast<R>(ray.direction[1]);
   s.dw = static_cast<R>(ray.direction[2]);
+  s.max_length = static_cast<R>(ray.max_length);
   s.base = ray.base;
   s.padding = 0;
   return s;
@@ -115,6 +116,7 @@ static_assert(static_cast<int32_t>(RayStatus::kBoundary) == SM_STATUS_BOUNDARY, 
 static_assert(static_cast<int32_t>(RayStatus::kMaxSteps) == SM_STATUS_MAX_STEPS, "status codes");
 static_assert(static_cast<int32_t>(RayStatus::kDegenerate) == SM_STATUS_DEGENERATE, "status codes");
 static_assert(static_cast<int32_t>(RayStatus::kObject) == SM_STATUS_OBJECT, "status codes");
+static_assert(static_cast<int32_t>(RayStatus::kLength) == SM_STATUS_LENGTH, "status codes");
 static_assert(static_cast<int32_t>(RayStatus::kOutside) > SM_STATUS_DEGENERATE &&
                   static_cast<int32_t>(RayStatus::kOutside) != SM_STATUS_OBJECT,
               "kOutside is the host's own code, no kernel code");
@@ -123,7 +125,8 @@ template <typename Hit>
 RayHit from_kernel_hit(const Hit& hit) {
   RayHit out;
   const bool walked = hit.status == SM_STATUS_BOUNDARY || hit.status == SM_STATUS_MAX_STEPS ||
-                      hit.status == SM_STATUS_DEGENERATE || hit.status == SM_STATUS_OBJECT;
+                      hit.status == SM_STATUS_DEGENERATE || hit.status == SM_STATUS_OBJECT ||
+                      hit.status == SM_STATUS_LENGTH;
   out.status = walked ? static_cast<RayStatus>(hit.status) : RayStatus::kDegenerate;
   out.base = hit.base;
   out.position = {static_cast<double>(hit.u), static_cast<double>(hit.v),

@@ -94,6 +94,14 @@ std::array<double, 3> parse_sky_rotation(const std::string& text, const std::str
               ErrorKind::kUsage);
 }
 
+double checked_max_length(double max_length) {
+  if (!std::isfinite(max_length) || max_length < 0)
+    throw Error(
+        "--max-length must be a finite length >= 0 (0: no bound), got " + format_number(max_length),
+        ErrorKind::kUsage);
+  return max_length;
+}
+
 void require_positive_steps(int max_steps, const std::string& flag) {
   if (max_steps < 1)
     throw Error(flag + " must be at least 1, got " + std::to_string(max_steps), ErrorKind::kUsage);

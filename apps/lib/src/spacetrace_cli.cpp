@@ -99,6 +99,9 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   apps.render->add_option("--max-memory", render.max_memory,
                           "refuse frames needing more (e.g. 4G; default $SPACEMESH_MAX_MEMORY, "
                           "else half the RAM)");
+  apps.render->add_option("--max-length", render.max_length,
+                          "end every ray at this geodesic length (status 'length'; for closed "
+                          "spaces)");
   apps.render->add_option("--max-steps", render.max_steps, "step cap per ray")
       ->capture_default_str();
   add_device_options(apps.render, render.device, render.precision);
@@ -127,6 +130,9 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
       ->excludes(dir);
   apps.ray->add_flag("--json", ray.json, "one JSON object per ray");
   apps.ray->add_option("--max-steps", ray.max_steps, "step cap per ray")->capture_default_str();
+  apps.ray->add_option("--max-length", ray.max_length,
+                       "end the ray at this geodesic length (status 'length', hit.chart the end "
+                       "point)");
   ray.device = "cpu";
   add_device_options(apps.ray, ray.device, ray.precision);
   add_model_options(apps.ray, ray.geodesics, ray.launch);
@@ -142,6 +148,7 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   apps.path->add_option("--dir", path.dir, "direction DX,DY,DZ (chart)")->required();
   apps.path->add_option("-o,--output", path.output, "output .vtp")->required();
   apps.path->add_option("--max-steps", path.max_steps, "step cap")->capture_default_str();
+  apps.path->add_option("--max-length", path.max_length, "end the path at this geodesic length");
   add_model_options(apps.path, path.geodesics, path.launch);
   add_check_option(apps.path, path.no_check);
 

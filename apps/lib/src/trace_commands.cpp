@@ -161,6 +161,7 @@ RenderOptions render_options(const RenderCommand& command_line) {
   RenderOptions options;
   require_positive_steps(command.max_steps, "--max-steps");
   options.max_steps = command.max_steps;
+  options.max_length = checked_max_length(command.max_length);
   options.shade = parse_shade(command.shade, "--shade");
   const ImageSize size = parse_size(command.size, "--size");
   options.camera.eye = parse_vec3(command.eye, "--eye");
@@ -249,6 +250,7 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   const auto start = std::chrono::steady_clock::now();
   FrameOptions frame;
   frame.max_steps = options.max_steps;
+  frame.max_length = options.max_length;
   frame.samples = samples;
   frame.progress = progress_printer(log, "traced");
   const std::vector<RayHit> hits = trace_frame(camera, *walker, frame);
@@ -264,6 +266,7 @@ void run_render(const RenderOptions& options, std::ostream& log) {
     } else {
       FrameOptions centres;
       centres.max_steps = options.max_steps;
+      centres.max_length = options.max_length;
       write_exr(hit_layers(mesh, trace_frame(camera, *walker, centres), width, height),
                 *hits_output);
     }
@@ -274,6 +277,7 @@ void run_render(const RenderOptions& options, std::ostream& log) {
       << " boundary, " << counts[RayStatus::kMaxSteps] << " max_steps, "
       << counts[RayStatus::kDegenerate] << " degenerate";
   if (objects) log << ", " << counts[RayStatus::kObject] << " object";
+  if (options.max_length > 0) log << ", " << counts[RayStatus::kLength] << " length";
   log << " rays";
   if (counts[RayStatus::kOutside])
     log << " (and " << counts[RayStatus::kOutside] << " outside the fisheye's circle)";
@@ -286,6 +290,7 @@ void run_render(const RenderOptions& options, std::ostream& log) {
 void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
   if (ray_is_2d(command)) return run_ray_2d(command, out, log);  // a 2D space-mesh (issue 16)
   require_positive_steps(command.max_steps, "--max-steps");
+  const double max_length = checked_max_length(command.max_length);
   const bool many = !command.rays_file.empty();
   if (many && (!command.from.empty() || !command.dir.empty()))
     throw Error("ray takes either --from/--dir or --rays, not both", ErrorKind::kUsage);
@@ -339,6 +344,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
     if (auto ray = chart_ray(mesh, locator, requests[n].first, d, "--dir", models.launch)) {
       start_of[n] = static_cast<int>(starts.size());
       starts.push_back(*ray);
+      starts.back().max_length = max_length;
     } else if (!many) {
       // One ray from outside is bad input, as it is for path and render (exit 1); in a --rays
       // batch it is one line's answer ("outside") and the others still run.
@@ -374,6 +380,7 @@ void run_path(const PathCommand& command, std::ostream& log) {
   if (path_is_2d(command)) return run_path_2d(command, log);  // a 2D space-mesh (issue 16)
   if (command.output.empty()) throw Error("path needs -o path.vtp", ErrorKind::kUsage);
   require_positive_steps(command.max_steps, "--max-steps");
+  const double max_length = checked_max_length(command.max_length);
   const Vec3 from = parse_vec3(command.from, "--from");
   const Vec3 dir = parse_vec3(command.dir, "--dir");
   const ModelRequest request = parse_models(command.geodesics, command.launch);
@@ -383,8 +390,9 @@ void run_path(const PathCommand& command, std::ostream& log) {
   const PackedMesh mesh = load_space(space, !command.no_check, log);
   const Models models = choose_models(mesh, space.name(), request, log);
   const PointLocator locator(mesh);
-  const auto ray = chart_ray(mesh, locator, from, dir, "--dir", models.launch);
+  auto ray = chart_ray(mesh, locator, from, dir, "--dir", models.launch);
   if (!ray) throw Error("--from " + command.from + " is outside the mesh (chart coordinates)");
+  ray->max_length = max_length;
   const ObjectIndex objects =
       index_objects(mesh, scene ? scene->objects : std::vector<SceneObject>{});
   const TracedPath path = trace_path(mesh, *ray, command.max_steps, models.geodesics, &objects);

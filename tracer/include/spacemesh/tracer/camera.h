@@ -135,7 +135,8 @@ inline constexpr int kMaxSamples = 1024;
 std::array<double, 2> sample_offset(int samples, int s);
 struct FrameOptions {
   int32_t max_steps = 100000;
-  int samples = 1;  // rays per pixel, 1..kMaxSamples
+  double max_length = 0;  // every ray ends at this geodesic length (RayStart::max_length); 0: none
+  int samples = 1;        // rays per pixel, 1..kMaxSamples
   size_t chunk_rays = size_t{1} << 16;
   ProgressCallback progress;
 };

@@ -27,10 +27,11 @@ enum class RayStatus : int32_t {
   kDegenerate = 3,  // zero/non-finite direction or a ray lost to rounding
   kOutside = 4,     // the start point is not in the mesh (set by the host, never by a walk)
   kObject = 5,      // met an object of the scene (RayHit::object; see scene.h)
+  kLength = 6,      // walked RayStart::max_length (closed spaces have no boundary to reach)
 };
-inline constexpr std::array<RayStatus, 5> kRayStatuses = {
-    RayStatus::kBoundary, RayStatus::kMaxSteps, RayStatus::kDegenerate, RayStatus::kOutside,
-    RayStatus::kObject};
+inline constexpr std::array<RayStatus, 6> kRayStatuses = {
+    RayStatus::kBoundary, RayStatus::kMaxSteps, RayStatus::kDegenerate,
+    RayStatus::kOutside,  RayStatus::kObject,   RayStatus::kLength};
 const char* ray_status_name(RayStatus status);
 
 // A ray in a base: barycentric position and barycentric direction (see walk.h).
@@ -38,6 +39,9 @@ struct RayStart {
   int32_t base = 0;
   std::array<double, 3> position{};
   std::array<double, 3> direction{};
+  // The walk ends at this geodesic length (status kLength), inside whatever tet it is in; 0 (or
+  // less): no bound.
+  double max_length = 0;
 };
 
 struct RayHit {

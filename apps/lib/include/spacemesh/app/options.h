@@ -38,6 +38,8 @@ ShadeChoice parse_shade(const std::string& text, const std::string& flag);
 std::array<double, 3> parse_sky_rotation(const std::string& text, const std::string& flag);
 
 void require_positive_steps(int max_steps, const std::string& flag);
+// --max-length: a finite length >= 0 (0: no bound), else a usage error naming the flag.
+double checked_max_length(double max_length);
 
 // A library parameter name and the flag that sets it.
 using FlagNames = std::vector<std::pair<std::string, std::string>>;

@@ -50,6 +50,7 @@ struct RenderCommand {
   std::string sky_rotate;          // "DEG" or "YAW,PITCH,ROLL"; empty: none
   std::string hits;                // optional .exr
   int max_steps = kDefaultMaxSteps;
+  double max_length = 0;  // geodesic length at which every ray ends; 0: none
   std::string device = "auto";
   std::string precision;   // empty: float on OpenCL, double on the CPU
   std::string max_memory;  // "4G"; empty: $SPACEMESH_MAX_MEMORY, else half the RAM
@@ -74,6 +75,7 @@ struct RenderOptions {
   std::string output;
   std::string hits;  // optional .exr
   int max_steps = kDefaultMaxSteps;
+  double max_length = 0;  // geodesic length at which every ray ends; 0: none
   DeviceSpec device;
   std::optional<Precision> precision;  // nullopt: float on OpenCL, double on the CPU
   uint64_t memory_limit = 0;           // bytes
@@ -98,6 +100,7 @@ struct RayCommand {
   std::string rays_file;  // or many: "x y z dx dy dz" per line
   bool json = false;
   int max_steps = kDefaultMaxSteps;
+  double max_length = 0;  // geodesic length at which every ray ends; 0: none
   std::string device = "cpu";
   std::string precision;
   std::string geodesics, launch;  // as in RenderCommand
@@ -111,6 +114,7 @@ struct PathCommand {
   std::string from, dir;
   std::string output;
   int max_steps = kDefaultMaxSteps;
+  double max_length = 0;          // geodesic length at which the path ends; 0: none
   std::string geodesics, launch;  // as in RenderCommand
   bool no_check = false;
   std::string scene;  // the path ends on its objects; its space is used when MESH is not given
