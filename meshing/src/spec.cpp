@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "spacemesh/meshing/periodic.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/numbers.h"
@@ -127,7 +128,14 @@ SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
     in.fail("space", e.what());
   }
   if (const toml::node* d = root.get("domain")) spec.domain = in.string(*d, "domain");
-  if (const toml::node* d = root.get("periodic")) spec.periodic = in.string(*d, "periodic");
+  if (const toml::node* d = root.get("periodic")) {
+    spec.periodic = in.string(*d, "periodic");
+    try {
+      parse_periodic_axes(spec.periodic);
+    } catch (const Error& e) {
+      in.fail("periodic", e.what());
+    }
+  }
   if (const toml::table* p = in.table(root, "parameters"))
     for (const auto& [k, v] : *p) {
       const std::string key = "parameters." + std::string(k.str());

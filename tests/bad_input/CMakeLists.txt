@@ -553,3 +553,28 @@ bad_input_test(scene_missing_file 1 CMD ${ST} ${RENDER} ${D}/one_tet.vtu
 bad_input_test(scene_no_space 2 CMD ${ST} render --scene ${D}/scene_no_space.toml --size 8x8
                -o ${W}/scene_no_space.png OUTPUT "render needs MESH, or --scene FILE whose \\[space\\]"
                KEEP ${W}/scene_no_space.png)
+# Gluing (docs/gluing.md): --periodic needs a flat box fine enough for 3 cells per glued axis.
+set(periodic_rows
+    "ball|flat --domain ball:1 --periodic xyz|periodic needs a box domain"
+    "too_small|flat --domain box:0,0,0,1,1,1 --periodic xyz --max-edge 1|periodic box too small for the mesh size: along x"
+    "bad_axes|flat --domain box:0,0,0,1,1,1 --periodic xq|--periodic must be one of x, y, z, xy, xz, yz, xyz, got 'xq'|2"
+    "not_flat|hypercone --periodic xyz|--periodic does not apply to space 'hypercone'|2")
+foreach(row ${periodic_rows})
+  string(REPLACE "|" ";" parts "${row}")
+  list(GET parts 0 name)
+  list(GET parts 1 args)
+  list(GET parts 2 message)
+  # Usage errors (a malformed value, a flag the space does not take) exit 2, the rest 1.
+  set(rc 1)
+  list(LENGTH parts fields)
+  if(fields GREATER 3)
+    list(GET parts 3 rc)
+  endif()
+  separate_arguments(args)
+  bad_input_test(periodic_${name} ${rc} CMD ${SM} generate ${args} --quiet -o ${W}/periodic_${name}.vtu
+                 --bases ${W}/periodic_${name}.bases OUTPUT "${message}"
+                 KEEP ${W}/periodic_${name}.vtu ABSENT ${W}/periodic_${name}.bases)
+endforeach()
+# --max-length must be a finite length >= 0 (usage, exit 2).
+bad_input_test(max_length_negative 2 CMD ${ST} ray ${D}/one_tet.vtu --from 0.1,0.1,0.1 --dir 1,0,0
+               --max-length -1 OUTPUT "--max-length must be a finite length >= 0")

@@ -21,6 +21,7 @@
 #include "spacemesh/meshing/checks.h"
 #include "spacemesh/meshing/mesh_info.h"
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/meshing/periodic.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/limits.h"
 #include "spacemesh/util/timing.h"
@@ -61,6 +62,12 @@ void run_generate(const GenerateCommand& command, std::ostream& out, std::ostrea
     std::string part;
     while (std::getline(in, part, ';')) spec.map_expressions.push_back(part);
   }
+  // A malformed --periodic is a bad command line (the spec reader names its own key).
+  if (!command.spec.periodic.empty()) try {
+      parse_periodic_axes(command.spec.periodic, "--periodic");
+    } catch (const Error& e) {
+      throw Error(e.what(), ErrorKind::kUsage);
+    }
   // Bad output paths fail now rather than after a long generation (nothing is created).
   for (const std::string* path : {&command.output, &command.boundary_output, &command.bases_output})
     if (!path->empty()) AtomicOutput probe(*path);
