@@ -196,6 +196,7 @@ RgbImage shade_samples(const PackedMesh& mesh, const std::vector<RayHit>& hits, 
     if (hit.status != RayStatus::kBoundary) {
       const uint8_t* c = hit.status == RayStatus::kMaxSteps  ? kMaxStepsColor
                          : hit.status == RayStatus::kOutside ? kBackgroundColor
+                         : hit.status == RayStatus::kLength  ? kLengthColor
                                                              : kDegenerateColor;
       std::copy(c, c + 3, px);
       return;

@@ -45,6 +45,9 @@ std::array<double, 3> sample_equirectangular(const RgbImage& image, double theta
 // Colours for rays that did not reach a boundary.
 inline constexpr uint8_t kMaxStepsColor[3] = {255, 0, 255};
 inline constexpr uint8_t kDegenerateColor[3] = {255, 0, 0};
+// A ray that walked its --max-length without meeting anything: the dark of a closed space's
+// far distance, not an error colour.
+inline constexpr uint8_t kLengthColor[3] = {12, 12, 24};
 inline constexpr uint8_t kBackgroundColor[3] = {0, 0, 0};
 
 // The checkerboard: squares of kCheckerCellDegrees in the polar angle theta (from +z) and the
