@@ -7,7 +7,9 @@
 //                     for a vertex without a smooth normal
 //   cell data         "radius_edge_ratio", "min_dihedral_deg" (in R^4),
 //                     "face_boundary_id" (4 comps: boundary id of local face f, or -1),
-//                     "prism_id" (only for meshes built from prisms)
+//                     "prism_id" (only for meshes built from prisms),
+//                     "glued_neighbor" (4 comps; glued meshes only, docs/gluing.md)
+//   point data (glued meshes only) "glued_vertex": each point's gluing representative
 //   field data        "space", "parameters" (JSON), "options" (JSON), "spec" (TOML),
 //                     "boundary_names", "prism_vertices" (only for prism meshes)
 #pragma once
