@@ -51,9 +51,11 @@ typedef struct {
 typedef struct {
   SM_REAL u, v, w;
   SM_REAL du, dv, dw;
-  SM_REAL max_length; /* the walk ends (status length) at this geodesic length; <= 0: no bound */
   SM_INT base;
   SM_INT padding; /* keeps the layout identical on host and device */
+  /* The walk ends (status length) at this geodesic length; <= 0: no bound. Last, so that a
+   * start written as {u, v, w, du, dv, dw, base} has none. */
+  SM_REAL max_length;
 } sm_ray_start;
 
 /* What a walk ends with: the base it stopped in, the barycentric position in that base (on the

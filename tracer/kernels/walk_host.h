@@ -40,7 +40,7 @@ static_assert(offsetof(kernel_float::sm_base, inv_d) == 24, "sm_base<float> layo
 static_assert(sizeof(kernel_float::sm_base) == 40, "sm_base<float> layout");
 static_assert(offsetof(kernel_float::sm_base, cpair) == 36, "sm_base<float> layout");
 static_assert(sizeof(kernel_float::sm_ray_start) == 36, "sm_ray_start<float> layout");
-static_assert(offsetof(kernel_float::sm_ray_start, base) == 28, "sm_ray_start<float> layout");
+static_assert(offsetof(kernel_float::sm_ray_start, base) == 24, "sm_ray_start<float> layout");
 static_assert(sizeof(kernel_double::sm_ray_start) == 64, "sm_ray_start<double> layout");
 static_assert(sizeof(kernel_float::sm_ray_hit) == 52, "sm_ray_hit<float> layout");
 static_assert(offsetof(kernel_float::sm_ray_hit, du) == 12, "sm_ray_hit<float> layout");
