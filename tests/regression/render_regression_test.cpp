@@ -226,8 +226,9 @@ TEST_P(RenderRegression, BothModelsMatchTheReferencesAndAOneDegreeTurnDoesNot) {
   const RegressionCase& c = GetParam();
   const PackedMesh mesh = coarse_mesh(c);
   // A metric space has no embedding, hence no normals: only the flat model applies to it.
-  if (mesh.has_embedding())
+  if (mesh.has_embedding()) {
     ASSERT_TRUE(has_vertex_normals(mesh)) << c.space << ": the smooth model needs vertex normals";
+  }
   const PointLocator locator(mesh);
   RgbImage flat_image;
   for (const ModelChoice& model : kModels) {
@@ -295,9 +296,10 @@ TEST(RegressionImages, EveryBuiltInSpaceHasACameraAndReferences) {
     // Metric spaces (their chart says "no embedding") have only the flat model's reference.
     const bool metric_space = info.chart.find("no embedding") != std::string::npos;
     for (const ModelChoice& model : kModels)
-      if (!metric_space || model.geodesics == GeodesicModel::kFlat)
+      if (!metric_space || model.geodesics == GeodesicModel::kFlat) {
         EXPECT_TRUE(std::filesystem::exists(reference_path(info.name, model.name)))
             << reference_path(info.name, model.name);
+      }
   }
 }
 

@@ -229,8 +229,12 @@ TEST(MetricSpace, LengthsAreCheckedAgainstTheStoredMetric) {
     }
   const CheckReport report = check_mesh(mesh);
   for (const CheckResult& r : report.results) {
-    if (r.name == "edge_lengths_shared") EXPECT_TRUE(r.passed());
-    if (r.name == "edge_lengths_match_space") EXPECT_FALSE(r.passed());
+    if (r.name == "edge_lengths_shared") {
+      EXPECT_TRUE(r.passed());
+    }
+    if (r.name == "edge_lengths_match_space") {
+      EXPECT_FALSE(r.passed());
+    }
   }
 }
 
