@@ -392,7 +392,8 @@ MoveResult move(const NavigationMesh& nav, const NavigationState& state,
     for (double& x : walked) x = -x;
   sm_vec3 look = to_sm(barycentric(b0, frame.look)), up = to_sm(barycentric(b0, frame.up));
 
-  kd::sm_ray_start start;
+  // Value-initialised, so fields this move does not use (max_length: no bound) are zero.
+  kd::sm_ray_start start{};
   start.u = state.position[0];
   start.v = state.position[1];
   start.w = state.position[2];
