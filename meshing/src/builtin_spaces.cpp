@@ -269,6 +269,35 @@ void hyperbolic_chart_space(const SpaceSpec& spec, const ParameterValues& values
   if (!resolution_given(s.resolution)) s.resolution.max_edge = R / 2;
 }
 
+void spherical_chart_space(const SpaceSpec& spec, const ParameterValues& values, BuiltinSpace& s) {
+  const double R = values.at("R");
+  const double rho = values.at("rho");
+  require(R > 0 && std::isfinite(R), "spherical: R must be > 0, got " + number(R));
+  require(rho > 0 && std::isfinite(rho), "spherical: rho must be > 0, got " + number(rho));
+  require(spec.domain.empty(),
+          "spherical fixes its own domain (the cap of geodesic radius rho about the chart "
+          "origin); set the parameter rho instead of a domain");
+  // Stereographic from the antipode of the centre: a point at geodesic distance rho from the
+  // centre sits at |p| = tan(rho / (2 R)); rho = pi R is the antipode itself, at infinity.
+  const double kPi = 3.14159265358979323846;
+  require(rho < 0.95 * kPi * R,
+          "spherical: rho / R = " + number(rho / R) +
+              " must be under 0.95 pi (the antipode of the centre is at chart infinity, and the "
+              "chart stretches without bound toward it); use a smaller rho");
+  const double chart_radius = std::tan(rho / (2 * R));
+  s.domain.kind = Domain::Kind::kBall;
+  s.domain.outer_radius = chart_radius;
+  s.boundary_names = {"outer"};
+  // The boundary sphere's own radius (its area is 4 pi (R sin(rho / R))^2) sets its level.
+  s.spheres = {{0, chart_radius, R * std::sin(rho / R), false}};
+  s.metric.tensor = [R](const Vec3& p) {
+    const double q = 1 + (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    const double f = 4 * R * R / (q * q);
+    return MetricComponents{f, 0, 0, f, 0, f};
+  };
+  if (!resolution_given(s.resolution)) s.resolution.max_edge = R / 2;
+}
+
 BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
   const SpaceDefinition& definition = space_definition(spec.space);
   if (!definition.chart_space) throw Error("space '" + spec.space + "' is not a TetGen space");

@@ -185,6 +185,17 @@ std::vector<SpaceDefinition> make_definitions() {
           "",
           {"outer"}},
          ball_metric_settings, "max_edge = R / 2", hyperbolic_chart_space);
+  tetgen({"spherical",
+          "The round 3-sphere S^3 of radius R (curvature +1/R^2) in the stereographic chart: the "
+          "cap of geodesic radius rho about the chart origin (rho > pi R / 2 holds whole great "
+          "circles). Meshed by edge lengths, with no embedding.",
+          "stereographic chart |p| < tan(rho / (2 R)), p = 0 the centre of the cap; ds^2 = 4 R^2 "
+          "|dp|^2 / (1 + |p|^2)^2; no embedding",
+          {{"R", 1.0, "radius of the sphere (sectional curvature +1/R^2)"},
+           {"rho", 2.0, "geodesic radius of the meshed cap (default 2 R; under 0.95 pi R)", "R"}},
+          "",
+          {"outer"}},
+         ball_metric_settings, "max_edge = R / 2", spherical_chart_space);
 
   // -- Extrusion recipes: a generator, extrusions, clean-up, triangulation ---------------------
 

@@ -80,6 +80,8 @@ void flat_chart_space(const SpaceSpec& spec, const ParameterValues& values, Buil
 void metric_chart_space(const SpaceSpec& spec, const ParameterValues& values, BuiltinSpace& space);
 void hyperbolic_chart_space(const SpaceSpec& spec, const ParameterValues& values,
                             BuiltinSpace& space);
+void spherical_chart_space(const SpaceSpec& spec, const ParameterValues& values,
+                           BuiltinSpace& space);
 void blackhole_chart_space(const SpaceSpec& spec, const ParameterValues& values,
                            BuiltinSpace& space);
 void wormhole_chart_space(const SpaceSpec& spec, const ParameterValues& values,

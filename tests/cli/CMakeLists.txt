@@ -132,6 +132,14 @@ set_tests_properties(cli.check_hyperbolic PROPERTIES DEPENDS cli.generate_hyperb
 cli_test(check_hyperbolic_text 0 CMD ${SM} check ${W}/hyp.vtu
          OUTPUT "ok +edge_lengths_realisable.*ok +edge_lengths_shared")
 set_tests_properties(cli.check_hyperbolic_text PROPERTIES DEPENDS cli.generate_hyperbolic)
+# The round S^3's cap (space spherical): meshed, checked, and refused past the antipode.
+cli_test(generate_spherical 0
+         CMD ${SM} generate spherical --max-edge 1 --quiet -o ${W}/sph.vtu --bases ${W}/sph.bases
+         PRESENT ${W}/sph.bases)
+cli_test(check_spherical 0 CMD ${SM} check ${W}/sph.vtu --json JSON_PASSED ON)
+set_tests_properties(cli.check_spherical PROPERTIES DEPENDS cli.generate_spherical)
+cli_test(spherical_past_antipode 1 CMD ${SM} generate spherical --param rho=3.1 -o ${W}/sbad.vtu
+         OUTPUT "spherical: rho / R = 3.1 must be under 0.95 pi" ABSENT ${W}/sbad.vtu)
 # ctest's lists would split the ';' of --metric, so the six-expression metrics come from specs.
 set(MSPEC ${CMAKE_CURRENT_SOURCE_DIR}/metric)
 cli_test(generate_metric_flat 0 CMD ${SM} generate --spec ${MSPEC}/flat.toml --quiet

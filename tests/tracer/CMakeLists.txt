@@ -31,6 +31,7 @@ spacemesh_tracer_test(navigation_test)
 spacemesh_tracer_test(camera_projection_test)
 spacemesh_tracer_test(objects_test)
 spacemesh_tracer_test(periodic_test)
+spacemesh_tracer_test(spherical_space_test)
 
 # The spacetrace executable end to end (JSON parsed, files written, exit codes 0/1/2).
 add_executable(spacetrace_cli_test spacetrace_cli_test.cpp)
