@@ -17,3 +17,10 @@ add_executable(figure_test figure_test.cpp)
 target_link_libraries(figure_test PRIVATE spacemesh::bench spacemesh::io spacemesh_warnings
                       nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(figure_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reference)
+
+# The closed-form rows (bench closed-forms) on one coarse mesh per space: hyperbolic distances,
+# great circles of S^3, straight lines in the 3-torus.
+add_executable(closed_forms_test closed_forms_test.cpp)
+target_link_libraries(closed_forms_test PRIVATE spacemesh::bench spacemesh_warnings
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+gtest_discover_tests(closed_forms_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reference)

@@ -15,6 +15,7 @@ struct BenchApps {
   CLI::App* bench = nullptr;
   CLI::App* fidelity = nullptr;
   CLI::App* figure = nullptr;
+  CLI::App* closed_forms = nullptr;
 };
 
 // An X,Y,Z option parsed by parse_vec3 into `target`; its errors become CLI11 usage errors.
@@ -38,7 +39,8 @@ inline CLI::Option* add_vec3_option(CLI::App& app, const std::string& name,
 
 inline BenchApps add_bench_subcommands(CLI::App& parent, bench::BenchCommand& bench_command,
                                        bench::FidelityCommand& fidelity_command,
-                                       bench::FigureCommand& figure_command) {
+                                       bench::FigureCommand& figure_command,
+                                       bench::ClosedFormCommand& closed_form_command) {
   BenchApps apps;
   apps.bench = parent.add_subcommand(
       "bench", "Speed benchmark: tracing, memory, meshing, one run with its baselines");
@@ -105,6 +107,18 @@ inline BenchApps add_bench_subcommands(CLI::App& parent, bench::BenchCommand& be
   apps.figure->add_option("-o,--output", figure_command.output, "PNG file to write")
       ->capture_default_str();
   apps.figure->add_flag("--json", figure_command.json, "print the scores as JSON");
+  apps.closed_forms = apps.bench->add_subcommand(
+      "closed-forms",
+      "Metric and glued spaces against closed forms: hyperbolic distances, great circles of S^3, "
+      "straight lines in the 3-torus");
+  apps.closed_forms->add_flag("--quick", closed_form_command.quick, "two resolutions per space");
+  apps.closed_forms->add_flag("--json", closed_form_command.json, "print the JSON, not the table");
+  apps.closed_forms
+      ->add_option("--markdown", closed_form_command.markdown,
+                   "markdown file to update ('' = none)")
+      ->capture_default_str();
+  apps.closed_forms->add_option("--json-file", closed_form_command.json_file,
+                                "also write the JSON here ('' = none)");
   return apps;
 }
 

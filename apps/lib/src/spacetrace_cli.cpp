@@ -50,6 +50,7 @@ struct SpacetraceCommands {
   bench::BenchCommand bench;
   bench::FidelityCommand fidelity;
   bench::FigureCommand figure;
+  bench::ClosedFormCommand closed_forms;
   FanCommand fan;  // 2D spaces only
   SceneExportCommand scene_export;
 };
@@ -173,7 +174,8 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   apps.fly = add_fly_subcommand(app, commands.fly);
   apps.animate = add_animate_subcommand(app, commands.animate);
 
-  apps.bench = add_bench_subcommands(app, commands.bench, commands.fidelity, commands.figure);
+  apps.bench = add_bench_subcommands(app, commands.bench, commands.fidelity, commands.figure,
+                                     commands.closed_forms);
   for (CLI::App* command :
        {apps.render, apps.ray, apps.path, apps.fly, apps.animate, apps.bench.bench})
     command->footer(kPhysicsNote);
@@ -204,6 +206,8 @@ int SpacetraceCli::run(std::ostream& out, std::ostream& log) {
   const SpacetraceApps& apps = parser_->apps;
   const SpacetraceCommands& commands = parser_->commands;
   if (apps.bench.figure->parsed()) return bench::run_figure_command(commands.figure, out, log);
+  if (apps.bench.closed_forms->parsed())
+    return bench::run_closed_form_command(commands.closed_forms, out, log);
   if (apps.bench.fidelity->parsed())
     return bench::run_fidelity_command(commands.fidelity, out, log);
   if (apps.bench.bench->parsed()) return bench::run_bench_command(commands.bench, out, log);

@@ -31,6 +31,16 @@ struct FidelityCommand {
 };
 int run_fidelity_command(const FidelityCommand& command, std::ostream& out, std::ostream& log);
 
+// `spacetrace bench closed-forms`: the metric and glued spaces against their closed forms
+// (closed_forms.h), as a table, written between the closed-forms markers of `markdown`.
+struct ClosedFormCommand {
+  bool quick = false;                         // two resolutions per space (the ctest)
+  bool json = false;                          // print the JSON instead of the markdown table
+  std::string markdown = "docs/fidelity.md";  // '' = none
+  std::string json_file;                      // '' = none
+};
+int run_closed_form_command(const ClosedFormCommand& command, std::ostream& out, std::ostream& log);
+
 struct BenchCommand {
   bool json = false;        // print one JSON object instead of the table
   bool quick = false;       // smaller meshes and ray counts (for smoke tests)

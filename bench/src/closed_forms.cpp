@@ -1,0 +1,314 @@
+// The closed-form fidelity rows (closed_forms.h): each space's rays are walked by the CPU
+// reference in double with flat geodesics (the only model an edge-length mesh has) and compared
+// with a formula: the hyperbolic distance, the great circle of S^3, the straight line modulo the
+// lattice.
+#include "spacemesh/bench/closed_forms.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "bench_internal.h"
+#include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/meshing/spaces.h"
+#include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/error.h"
+
+namespace spacemesh::bench {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+using Vec4d = std::array<double, 4>;
+
+// cosh d = 1 + 2 |p - q|^2 / ((1 - |p|^2)(1 - |q|^2)) in the unit Poincare ball.
+double poincare_distance(const Vec3& p, const Vec3& q) {
+  const double pq = norm(sub(p, q)), pp = norm(p), qq = norm(q);
+  return std::acosh(1 + 2 * pq * pq / ((1 - pp * pp) * (1 - qq * qq)));
+}
+
+// Inverse stereographic projection onto the unit S^3 (chart origin -> (0, 0, 0, 1)), its unit
+// tangent along a chart vector, and the projection back from (0, 0, 0, -1).
+Vec4d to_sphere(const Vec3& p) {
+  const double s = 1 + dot(p, p);
+  return {2 * p[0] / s, 2 * p[1] / s, 2 * p[2] / s, 2 / s - 1};
+}
+Vec4d unit_tangent(const Vec3& p, const Vec3& d) {
+  const double s = 1 + dot(p, p), pd = dot(p, d);
+  Vec4d t{};
+  for (int c = 0; c < 3; ++c) t[c] = 2 * d[c] / s - 4 * p[c] * pd / (s * s);
+  t[3] = -4 * pd / (s * s);
+  const double n = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2] + t[3] * t[3]);
+  for (double& c : t) c /= n;
+  return t;
+}
+Vec3 to_chart(const Vec4d& y) {
+  return {y[0] / (1 + y[3]), y[1] / (1 + y[3]), y[2] / (1 + y[3])};
+}
+Vec3 great_circle_point(const Vec3& p, const Vec3& d, double L) {
+  const Vec4d P = to_sphere(p), V = unit_tangent(p, d);
+  Vec4d y{};
+  for (int c = 0; c < 4; ++c) y[c] = std::cos(L) * P[c] + std::sin(L) * V[c];
+  return to_chart(y);
+}
+double sphere_distance(const Vec3& p, const Vec3& q) {
+  const Vec4d P = to_sphere(p), Q = to_sphere(q);
+  double d = 0;
+  for (int c = 0; c < 4; ++c) d += P[c] * Q[c];
+  return std::acos(std::max(-1.0, std::min(1.0, d)));
+}
+
+// The distance in the unit 3-torus between two points of its fundamental domain.
+double torus_distance(const Vec3& a, const Vec3& b) {
+  double sum = 0;
+  for (int c = 0; c < 3; ++c) {
+    double d = a[c] - b[c];
+    d -= std::round(d);
+    sum += d * d;
+  }
+  return std::sqrt(sum);
+}
+
+struct RayCase {
+  Vec3 from, dir;
+  double max_length = 0;  // 0: to the boundary
+};
+
+// What a walked ray is compared with: writes the end-point error and the length error (either
+// negative: not measured) of a hit that ended at chart point `end`.
+using Compare = std::function<void(const RayCase&, const RayHit&, const Vec3& end,
+                                   double& end_error, double& length_error)>;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return -1;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+ClosedFormRow measure(const SpaceSpec& spec, const std::vector<RayCase>& cases, RayStatus expected,
+                      const Compare& compare) {
+  GenerateOptions options;
+  options.quiet = true;
+  GenerateResult generated = generate_space(spec, options);
+  if (!generated.checks.passed())
+    throw Error("closed forms: the " + spec.space +
+                " mesh fails its checks: " + generated.checks.summary());
+  ClosedFormRow row;
+  row.space = spec.space;
+  row.max_edge = spec.resolution.max_edge;
+  row.tets = generated.mesh.tets.size();
+  const PackedMesh mesh = pack_bases(generated.mesh);
+  const PointLocator locator(mesh);
+  auto walker = make_cpu_walker(mesh, Precision::kDouble);
+  std::vector<RayStart> starts;
+  std::vector<size_t> which;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    auto ray = chart_ray(mesh, locator, cases[i].from, cases[i].dir);
+    if (!ray) {
+      ++row.failed;
+      continue;
+    }
+    ray->max_length = cases[i].max_length;
+    starts.push_back(*ray);
+    which.push_back(i);
+  }
+  const std::vector<RayHit> hits = walker->walk(starts, 1000000);
+  std::vector<double> ends, lengths;
+  for (size_t k = 0; k < hits.size(); ++k) {
+    if (hits[k].status != expected) {
+      ++row.failed;
+      continue;
+    }
+    double end_error = -1, length_error = -1;
+    compare(cases[which[k]], hits[k], chart_point(mesh, hits[k].base, hits[k].position), end_error,
+            length_error);
+    if (end_error >= 0) ends.push_back(end_error);
+    if (length_error >= 0) lengths.push_back(length_error);
+  }
+  row.rays = hits.size();
+  if (!ends.empty()) {
+    row.end_worst = *std::max_element(ends.begin(), ends.end());
+    row.end_median = median(ends);
+  }
+  if (!lengths.empty()) {
+    row.length_worst = *std::max_element(lengths.begin(), lengths.end());
+    row.length_median = median(lengths);
+  }
+  return row;
+}
+
+std::vector<Vec3> gaussian_directions(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss;
+  std::vector<Vec3> dirs;
+  for (int i = 0; i < n; ++i) dirs.push_back({gauss(rng), gauss(rng), gauss(rng)});
+  return dirs;
+}
+
+// Observed order of the worst error against the previous row of the same space and rays.
+void fill_orders(std::vector<ClosedFormRow>& rows) {
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const ClosedFormRow &a = rows[i - 1], &b = rows[i];
+    if (a.space != b.space || a.rays_kind != b.rays_kind) continue;
+    const double ea = a.end_worst >= 0 ? a.end_worst : a.length_worst;
+    const double eb = b.end_worst >= 0 ? b.end_worst : b.length_worst;
+    if (ea > 1e-9 && eb > 1e-9 && a.max_edge != b.max_edge)
+      rows[i].order = std::log(ea / eb) / std::log(a.max_edge / b.max_edge);
+  }
+}
+
+std::string fmt(double v, const char* format = "%.3g") {
+  if (v < 0) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
+}  // namespace
+
+ClosedFormTable run_closed_form_study(const ClosedFormOptions& options) {
+  ClosedFormTable table;
+  table.machine = machine_description();
+  const auto progress = [&](const ClosedFormRow& row) {
+    if (options.progress)
+      options.progress(row.space + " " + row.setting + ", max_edge " + fmt(row.max_edge) + ": " +
+                       std::to_string(row.tets) + " tets, worst end " + fmt(row.end_worst) +
+                       ", worst length " + fmt(row.length_worst));
+  };
+
+  // Hyperbolic: 40 rays to the boundary; the length against the distance of the ends.
+  {
+    std::vector<RayCase> cases;
+    for (const Vec3& d : gaussian_directions(40, 5)) cases.push_back({{0.15, -0.1, 0.05}, d, 0});
+    const std::vector<double> edges =
+        options.quick ? std::vector<double>{1.0} : std::vector<double>{1.0, 0.7, 0.5};
+    for (double h : edges) {
+      SpaceSpec spec;
+      spec.space = "hyperbolic";
+      spec.parameters["rho"] = 1.5;
+      spec.resolution.max_edge = h;
+      ClosedFormRow row = measure(
+          spec, cases, RayStatus::kBoundary,
+          [](const RayCase& c, const RayHit& hit, const Vec3& end, double&, double& length_error) {
+            length_error = std::abs(hit.length - poincare_distance(c.from, end));
+          });
+      row.setting = "R 1, rho 1.5";
+      row.rays_kind = "40 to the boundary from (0.15, -0.1, 0.05)";
+      progress(row);
+      table.rows.push_back(row);
+    }
+  }
+
+  // Spherical: rays of length 1.2 (end point and distance), and whole great circles (2 pi).
+  {
+    // Not 0.5 or 0.4: TetGen's quality refinement of the stretched chart cascades there (29950
+    // and 45071 tets, more than 0.3 gives).
+    const std::vector<double> edges =
+        options.quick ? std::vector<double>{0.6} : std::vector<double>{0.6, 0.3};
+    std::vector<RayCase> arcs;
+    for (const Vec3& d : gaussian_directions(24, 11)) arcs.push_back({{0.2, -0.1, 0.15}, d, 1.2});
+    // Great circles through the chart's unit sphere (the centre's equator): a point on it and a
+    // tangent direction, from seeded Gaussians.
+    std::vector<RayCase> circles;
+    {
+      const std::vector<Vec3> g = gaussian_directions(24, 13);
+      for (size_t i = 0; i + 1 < g.size(); i += 2) {
+        const Vec3 p = normalized(g[i]);
+        const Vec3 t = normalized(sub(g[i + 1], scale(p, dot(g[i + 1], p))));
+        circles.push_back({p, t, 2 * kPi});
+      }
+    }
+    for (int kind = 0; kind < 2; ++kind)
+      for (double h : edges) {
+        SpaceSpec spec;
+        spec.space = "spherical";
+        spec.parameters["rho"] = 2.0;
+        spec.resolution.max_edge = h;
+        ClosedFormRow row = measure(
+            spec, kind == 0 ? arcs : circles, RayStatus::kLength,
+            [kind](const RayCase& c, const RayHit&, const Vec3& end, double& end_error,
+                   double& length_error) {
+              end_error = sphere_distance(end, great_circle_point(c.from, c.dir, c.max_length));
+              if (kind == 0) length_error = std::abs(c.max_length - sphere_distance(c.from, end));
+            });
+        row.setting = "R 1, rho 2";
+        row.rays_kind = kind == 0
+                            ? "24 arcs of length 1.2 from (0.2, -0.1, 0.15)"
+                            : "12 great circles of length 2 pi through the chart's unit sphere";
+        progress(row);
+        table.rows.push_back(row);
+      }
+  }
+
+  // The flat 3-torus: rays of length 2.5 against p + L d modulo the lattice.
+  {
+    std::vector<RayCase> cases;
+    for (const Vec3& d : gaussian_directions(40, 17))
+      cases.push_back({{0.3, 0.4, 0.45}, normalized(d), 2.5});
+    const std::vector<double> edges =
+        options.quick ? std::vector<double>{0.5} : std::vector<double>{0.5, 0.25};
+    for (double h : edges) {
+      SpaceSpec spec;
+      spec.space = "flat";
+      spec.domain = "box:0,0,0,1,1,1";
+      spec.periodic = "xyz";
+      spec.resolution.max_edge = h;
+      ClosedFormRow row =
+          measure(spec, cases, RayStatus::kLength,
+                  [](const RayCase& c, const RayHit&, const Vec3& end, double& end_error, double&) {
+                    end_error = torus_distance(end, add(c.from, scale(c.dir, c.max_length)));
+                  });
+      row.space = "torus3";
+      row.setting = "unit box, xyz glued";
+      row.rays_kind = "40 of length 2.5 from (0.3, 0.4, 0.45), against p + L d mod the lattice";
+      progress(row);
+      table.rows.push_back(row);
+    }
+  }
+  fill_orders(table.rows);
+  return table;
+}
+
+std::string closed_form_markdown(const ClosedFormTable& table) {
+  std::ostringstream md;
+  md << "Machine: " << table.machine
+     << ". CPU reference walker, double, flat geodesics; errors in units of R (the unit box for "
+        "the torus).\n\n";
+  md << "| space | setting | rays | max_edge | tets | worst end error | median end error | worst "
+        "\\|L − d\\| | median \\|L − d\\| | order | failed |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const ClosedFormRow& r : table.rows)
+    md << "| " << r.space << " | " << r.setting << " | " << r.rays_kind << " | " << fmt(r.max_edge)
+       << " | " << r.tets << " | " << fmt(r.end_worst) << " | " << fmt(r.end_median) << " | "
+       << fmt(r.length_worst) << " | " << fmt(r.length_median) << " | "
+       << (r.order != 0 ? fmt(r.order, "%.2f") : std::string()) << " | " << r.failed << " |\n";
+  return md.str();
+}
+
+std::string closed_form_json(const ClosedFormTable& table) {
+  nlohmann::json j;
+  j["machine"] = table.machine;
+  j["rows"] = nlohmann::json::array();
+  const auto value = [](double v) { return v < 0 ? nlohmann::json(nullptr) : nlohmann::json(v); };
+  for (const ClosedFormRow& r : table.rows)
+    j["rows"].push_back({{"space", r.space},
+                         {"setting", r.setting},
+                         {"rays_kind", r.rays_kind},
+                         {"max_edge", r.max_edge},
+                         {"tets", r.tets},
+                         {"rays", r.rays},
+                         {"failed", r.failed},
+                         {"end_worst", value(r.end_worst)},
+                         {"end_median", value(r.end_median)},
+                         {"length_worst", value(r.length_worst)},
+                         {"length_median", value(r.length_median)},
+                         {"order", r.order}});
+  return j.dump(2) + "\n";
+}
+
+}  // namespace spacemesh::bench
