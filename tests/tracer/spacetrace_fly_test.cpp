@@ -434,5 +434,43 @@ TEST_F(SpacetraceFly, AnimateFramesUseTheCameraAndSamplesOfRender) {
   EXPECT_NE(last_stderr().find("another flight"), std::string::npos) << last_stderr();
 }
 
+// animate --max-length ends every ray of every frame at that length, as render's does: frame 0
+// is render's picture with the same bound, which differs from the unbounded one (no ray of this
+// view meets a wall within 1.3, so the bounded frame is the length colour throughout); the
+// manifest keeps the bound, and a bad one is a usage error.
+TEST_F(SpacetraceFly, AnimateMaxLengthIsRendersMaxLength) {
+  const std::string mesh = file("box.bases");
+  const fs::path out = *dir_ / "length_frames";
+  const std::string view =
+      "--eye 0.5,1.2,0.9 --look 1,0.2,0.1 --up 0,0,1 --size 24x16 --fov 80 --shade position "
+      "--device cpu";
+  const std::string flight = view + " --speed 1 --duration 1 --fps 2";
+  ASSERT_EQ(
+      spacetrace("animate " + mesh + " " + flight + " --max-length 1.3 -o '" + out.string() + "'")
+          .exit_code,
+      0)
+      << last_stderr();
+  const fs::path bounded = *dir_ / "length_single.png", unbounded = *dir_ / "free_single.png";
+  ASSERT_EQ(
+      spacetrace("render " + mesh + " " + view + " --max-length 1.3 -o '" + bounded.string() + "'")
+          .exit_code,
+      0)
+      << last_stderr();
+  ASSERT_EQ(
+      spacetrace("render " + mesh + " " + view + " -o '" + unbounded.string() + "'").exit_code, 0)
+      << last_stderr();
+  EXPECT_EQ(read_bytes(out / "frame_0000.png"), read_bytes(bounded));
+  EXPECT_NE(read_bytes(bounded), read_bytes(unbounded));
+  std::ifstream manifest(out / "flight.json");
+  EXPECT_EQ(nlohmann::json::parse(manifest)["max_length"], 1.3);
+  EXPECT_EQ(spacetrace("animate " + mesh + " " + flight + " --max-length -1 -o '" +
+                       (*dir_ / "never_length").string() + "'")
+                .exit_code,
+            2);
+  EXPECT_NE(last_stderr().find("--max-length must be a finite length >= 0"), std::string::npos)
+      << last_stderr();
+  EXPECT_FALSE(fs::exists(*dir_ / "never_length"));
+}
+
 }  // namespace
 }  // namespace spacemesh::test

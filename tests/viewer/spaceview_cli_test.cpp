@@ -56,6 +56,9 @@ TEST_F(SpaceviewCli, BadOptionsAreUsageErrorsNamingTheFlag) {
   r = run_command(base + "--benchmark-scales 0.5,2");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--benchmark-scales"), std::string::npos) << r.err;
+  r = run_command(base + "--max-length -2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--max-length must be a finite length >= 0"), std::string::npos) << r.err;
   r = run_command(base + "--script " + quoted(file("missing.txt")));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("missing.txt: cannot read the script"), std::string::npos) << r.err;

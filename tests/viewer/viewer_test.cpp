@@ -15,6 +15,7 @@
 
 #include "spacemesh/app/camera_path_file.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/tracer/render.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/viewer/motion.h"
@@ -219,6 +220,29 @@ size_t differing_pixels(const RgbImage& a, const RgbImage& b) {
         a.pixels[i + 2] != b.pixels[i + 2])
       ++n;
   return n;
+}
+
+size_t length_coloured_pixels(const RgbImage& image) {
+  size_t n = 0;
+  for (size_t i = 0; i + 2 < image.pixels.size(); i += 3)
+    n += image.pixels[i] == kLengthColor[0] && image.pixels[i + 1] == kLengthColor[1] &&
+         image.pixels[i + 2] == kLengthColor[2];
+  return n;
+}
+
+// ViewSettings::max_length (spaceview --max-length) reaches every ray of the frame: from the
+// start eye, 2.5 from the throat and about 2 inside the outer sphere r_out = 6, rays of length 0.5
+// all end by length (the length colour everywhere); unbounded, none does.
+TEST(Viewer, MaxLengthEndsEveryRayOfTheFrame) {
+  ViewSettings bounded = small_settings();
+  bounded.max_length = 0.5;
+  Viewer view(small_wormhole(), bounded, kStart, {});
+  ASSERT_TRUE(view.wait_settled(60));
+  const RgbImage& image = *view.image();
+  EXPECT_EQ(length_coloured_pixels(image), image.pixels.size() / 3);
+  Viewer unbounded(small_wormhole(), small_settings(), kStart, {});
+  ASSERT_TRUE(unbounded.wait_settled(60));
+  EXPECT_EQ(length_coloured_pixels(*unbounded.image()), 0u);
 }
 
 TEST(Viewer, ScriptedForwardMoveShowsThePredictedView) {

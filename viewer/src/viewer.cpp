@@ -88,10 +88,11 @@ void scaled_size(const ViewSettings& settings, double scale, int& width, int& he
 }
 
 RgbImage render_view(const Space& space, const CameraSpec& spec, Walker& walker,
-                     const ShadeSpec& shade, int32_t max_steps) {
+                     const ShadeSpec& shade, int32_t max_steps, double max_length) {
   const Camera camera(space.mesh(), space.locator(), spec);
   FrameOptions options;
   options.max_steps = max_steps;
+  options.max_length = max_length;
   const std::vector<RayHit> hits = trace_frame(camera, walker, options);
   return shade_hits(space.mesh(), hits, spec.width, spec.height, shade);
 }
@@ -178,7 +179,8 @@ void RenderWorker::run() {
         result.notice = notice;
       }
       result.walker = walker->description();
-      result.image = render_view(*job.space, job.camera, *walker, job.shade, job.max_steps);
+      result.image =
+          render_view(*job.space, job.camera, *walker, job.shade, job.max_steps, job.max_length);
     } catch (const std::exception& e) {
       result.error = e.what();
       walker.reset();
@@ -305,6 +307,7 @@ void Viewer::pump() {
     job.device = settings_.device;
     job.precision = settings_.precision;
     job.max_steps = settings_.max_steps;
+    job.max_length = settings_.max_length;
     job.request = *request;
     worker_.submit(std::move(job));
   }

@@ -189,6 +189,9 @@ CLI::App* add_animate_subcommand(CLI::App& app, AnimateCommand& command) {
   animate->add_option("--launch", command.launch,
                       "affine | smooth (default: smooth where the mesh has vertex Jacobians)");
   animate->add_option("--max-steps", command.max_steps, "step cap per ray")->capture_default_str();
+  animate->add_option("--max-length", command.max_length,
+                      "end every ray at this geodesic length (0: no bound; closed spaces have no "
+                      "boundary to reach)");
   animate->add_flag("--no-check", command.no_check,
                     "trace a mesh that spacemesh's checks reject (by default it is refused)");
   return animate;
@@ -408,6 +411,7 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
                 ErrorKind::kUsage);
   const int frames = static_cast<int>(frames_wanted);
   require_positive_steps(command.max_steps, "--max-steps");
+  const double max_length = checked_max_length(command.max_length);
   const ImageSize size = parse_size(command.size, "--size");
   const ShadeChoice shade_choice = parse_shade(command.shade, "--shade");
   const DeviceSpec device =
@@ -497,6 +501,7 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
   manifest["geodesics"] = geodesic_model_name(models.geodesics);
   manifest["launch"] = launch_model_name(models.launch);
   manifest["max_steps"] = command.max_steps;
+  if (command.max_length > 0) manifest["max_length"] = command.max_length;
   // Only when not the default, so that directories written before these options still resume.
   if (projection != Projection::kPinhole) manifest["camera"] = projection_name(projection);
   if (samples > 1) manifest["samples"] = samples;
@@ -548,6 +553,7 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
     const Camera camera = frame_camera(frame, k);
     FrameOptions options;
     options.max_steps = command.max_steps;
+    options.max_length = max_length;
     options.samples = samples;
     const std::vector<RayHit> hits = trace_frame(camera, *walker, options);
     write_png(shade_samples(mesh, hits, size.width, size.height, samples, shade),

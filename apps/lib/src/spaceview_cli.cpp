@@ -78,6 +78,10 @@ void add_spaceview_options(CLI::App& app, SpaceviewCommand& c) {
                  "resolution of the preview while moving, relative to the refined view")
       ->capture_default_str();
   app.add_option("--max-steps", c.max_steps, "step cap per ray")->capture_default_str();
+  app.add_option("--max-length", c.max_length,
+                 "end every ray at this geodesic length (0: no bound; closed spaces have no "
+                 "boundary to reach)")
+      ->capture_default_str();
   app.add_option("--script", c.script, "play scripted input from FILE, then exit");
   app.add_option("--script-timeout", c.script_timeout, "seconds one wait-refined may take")
       ->capture_default_str();
@@ -116,6 +120,7 @@ SpaceviewSetup prepare_spaceview(const SpaceviewCommand& c, std::ostream& log) {
   s.scale = c.scale;
   s.preview_scale = c.preview_scale;
   s.max_steps = c.max_steps;
+  s.max_length = checked_max_length(c.max_length);
   const ShadeChoice shade = parse_shade(c.shade, "--shade");
   if (shade.kind == ShadeKind::kTexture)
     throw Error("--shade texture is not offered by spaceview (use spacetrace render)",
@@ -218,11 +223,11 @@ int run_spaceview_benchmark(const SpaceviewCommand& c, const SpaceviewSetup& set
     const CameraSpec camera = view.camera_spec_at(scale);
     // One frame first, so that kernel compilation and the mesh upload are not timed.
     (void)viewer::render_view(*setup.space, camera, *walker, setup.settings.shade,
-                              setup.settings.max_steps);
+                              setup.settings.max_steps, setup.settings.max_length);
     const auto start = std::chrono::steady_clock::now();
     for (int k = 0; k < c.benchmark_frames; ++k)
       (void)viewer::render_view(*setup.space, camera, *walker, setup.settings.shade,
-                                setup.settings.max_steps);
+                                setup.settings.max_steps, setup.settings.max_length);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     nlohmann::json row;

@@ -71,6 +71,7 @@ struct ViewSettings {
   DeviceSpec device;
   std::optional<Precision> precision;
   int32_t max_steps = 100000;
+  double max_length = 0;  // every ray ends at this geodesic length (closed spaces); 0: none
 };
 
 // The frame size at a resolution scale (at least 1x1).
@@ -88,6 +89,7 @@ class RenderWorker {
     DeviceSpec device;
     std::optional<Precision> precision;
     int32_t max_steps = 100000;
+    double max_length = 0;
     RefinementRequest request;
   };
   struct Result {
@@ -117,7 +119,7 @@ class RenderWorker {
 
 // Renders a frame on the calling thread, as the worker does (the benchmark and the tests).
 RgbImage render_view(const Space& space, const CameraSpec& camera, Walker& walker,
-                     const ShadeSpec& shade, int32_t max_steps);
+                     const ShadeSpec& shade, int32_t max_steps, double max_length = 0);
 
 class Viewer {
  public:

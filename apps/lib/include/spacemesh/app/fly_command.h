@@ -49,6 +49,7 @@ struct AnimateCommand {
   std::string precision;
   std::string geodesics, launch;
   int max_steps = 100000;  // per ray
+  double max_length = 0;   // every ray ends at this geodesic length; 0: none
   bool no_check = false;
 };
 

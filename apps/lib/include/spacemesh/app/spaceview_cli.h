@@ -30,6 +30,7 @@ struct SpaceviewCommand {
   double speed = 0;  // 0: an eighth of the space's R^4 size per second
   double scale = 1, preview_scale = 0.25;
   int max_steps = 100000;
+  double max_length = 0;  // every ray ends at this geodesic length; 0: none
   std::string script;
   double script_timeout = 120;  // seconds a wait-refined may take
   bool benchmark = false;
