@@ -226,6 +226,16 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
     report.tracing.push_back(entry("cpu-all-threads", m, all_threads, "double", rays.size(), ta));
     say(m.space + ": cpu-all-threads " + std::to_string(report.tracing.back().crossings_per_s) +
         " crossings/s");
+    // The compact layout (walk_compact.h, WalkLayout::kCompact) on the same rays and threads.
+    for (const unsigned threads : {1u, 0u}) {
+      auto wk = make_cpu_walker(m.packed, Precision::kDouble, threads, GeodesicModel::kFlat, 0,
+                                WalkLayout::kCompact);
+      const std::string engine = threads == 1 ? "cpu-1thread-compact" : "cpu-all-threads-compact";
+      report.tracing.push_back(entry(engine, m, threads == 1 ? 1 : all_threads, "double",
+                                     rays.size(), time_walk(*wk, rays, o.min_seconds)));
+      say(m.space + ": " + engine + " " + std::to_string(report.tracing.back().crossings_per_s) +
+          " crossings/s");
+    }
     if (device) {
       auto wc = make_opencl_walker(m.packed, device->platform, device->device, Precision::kFloat);
       Timed tc = time_walk(*wc, rays, o.min_seconds);
@@ -269,6 +279,12 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
     e.locator = m.locator_bytes / t;
     e.float_walk = walk_footprint(m.packed, Precision::kFloat).total();
     e.double_walk = walk_footprint(m.packed, Precision::kDouble).total();
+    e.float_compact_walk =
+        walk_footprint(m.packed, Precision::kFloat, GeodesicModel::kFlat, WalkLayout::kCompact)
+            .total();
+    e.double_compact_walk =
+        walk_footprint(m.packed, Precision::kDouble, GeodesicModel::kFlat, WalkLayout::kCompact)
+            .total();
     if (has_vertex_normals(m.packed)) {
       e.float_smooth_walk =
           walk_footprint(m.packed, Precision::kFloat, GeodesicModel::kSmooth).total();
@@ -276,8 +292,15 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
           walk_footprint(m.packed, Precision::kDouble, GeodesicModel::kSmooth).total();
     }
     const size_t before = heap_bytes();
-    auto w = make_cpu_walker(m.packed, Precision::kDouble, 1);
-    e.cpu_walker = static_cast<double>(heap_bytes() - std::min(heap_bytes(), before)) / t;
+    {
+      auto w = make_cpu_walker(m.packed, Precision::kDouble, 1);
+      e.cpu_walker = static_cast<double>(heap_bytes() - std::min(heap_bytes(), before)) / t;
+    }
+    const size_t before_compact = heap_bytes();
+    auto wk = make_cpu_walker(m.packed, Precision::kDouble, 1, GeodesicModel::kFlat, 0,
+                              WalkLayout::kCompact);
+    e.cpu_walker_compact =
+        static_cast<double>(heap_bytes() - std::min(heap_bytes(), before_compact)) / t;
     return e;
   };
 
@@ -491,6 +514,24 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
               std::to_string(best[k] / best[0]) + "x");
         }
       }
+      // The compact layout against the bases records, both timed in turn over three rounds
+      // (each keeping its fastest), so that the load of a shared machine falls on both.
+      for (const unsigned threads : {1u, 0u}) {
+        std::unique_ptr<Walker> layouts[2] = {
+            make_cpu_walker(m->packed, Precision::kDouble, threads),
+            make_cpu_walker(m->packed, Precision::kDouble, threads, GeodesicModel::kFlat, 0,
+                            WalkLayout::kCompact)};
+        double best[2] = {};
+        for (int round = 0; round < 3; ++round)
+          for (int k = 0; k < 2; ++k) {
+            const Timed t = time_walk(*layouts[k], rays, o.min_seconds);
+            best[k] = std::max(best[k], t.crossings / t.seconds);
+          }
+        const std::string engine = threads == 1 ? "cpu-1thread" : "cpu-all-threads";
+        report.ablation.push_back(
+            {"compact layout (vs bases, double)", engine, best[0], best[1], best[1] / best[0]});
+        say("wormhole: " + engine + " compact layout " + std::to_string(best[1] / best[0]) + "x");
+      }
       // PoCL's work-group size against the driver's own choice (the shipped default is
       // kDefaultWorkGroupSize), on the production configuration.
       if (device) {
@@ -632,6 +673,8 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
         {"float walk bytes/tet (" + m.space + ")", m.float_walk, 128, m.float_walk <= 128});
     report.targets.push_back(
         {"double walk bytes/tet (" + m.space + ")", m.double_walk, 256, m.double_walk <= 256});
+    report.targets.push_back({"double walk bytes/tet, compact layout (" + m.space + ")",
+                              m.double_compact_walk, 256, m.double_compact_walk <= 256});
   }
   for (const MeshingEntry& e : report.meshing) {
     report.targets.push_back({"meshing overhead / TetGen (" + std::to_string(e.tets) + " tets)",
@@ -678,15 +721,17 @@ std::string speed_markdown(const SpeedReport& r) {
   md << "\n### Memory (bytes per tet)\n\n";
   md << "| space | tets | packed bases (double) | float bases (OpenCL / float walker) | face "
         "boundary "
-        "| tets | vertex data | point locator | CPU walker copy | float walk reads | double walk "
-        "reads | float smooth walk reads | double smooth walk reads "
-        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "| tets | vertex data | point locator | CPU walker copy | CPU walker copy, compact | float "
+        "walk reads | double walk reads | float compact walk reads | double compact walk reads | "
+        "float smooth walk reads | double smooth walk reads "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const MemoryEntry& m : r.memory)
     md << "| " << m.space << " | " << m.tets << " | " << g(m.packed_bases) << " | "
        << g(m.kernel_float_bases) << " | " << g(m.face_boundary) << " | " << g(m.connectivity)
        << " | " << g(m.vertex_data) << " | " << g(m.locator) << " | " << g(m.cpu_walker) << " | "
-       << g(m.float_walk) << " | " << g(m.double_walk) << " | " << g(m.float_smooth_walk) << " | "
-       << g(m.double_smooth_walk) << " |\n";
+       << g(m.cpu_walker_compact) << " | " << g(m.float_walk) << " | " << g(m.double_walk) << " | "
+       << g(m.float_compact_walk) << " | " << g(m.double_compact_walk) << " | "
+       << g(m.float_smooth_walk) << " | " << g(m.double_smooth_walk) << " |\n";
   md << "\n### Meshing (black hole)\n\n";
   md << "| max_edge | tets | TetGen (s) | lift+refine (s) | checks (s) | bases (s) | .vtu (s) | "
         "overhead (s) | overhead / TetGen | check tets/s "
@@ -759,6 +804,9 @@ std::string speed_json(const SpeedReport& r) {
                            {"cpu_walker_bytes_per_tet", m.cpu_walker},
                            {"float_walk_bytes_per_tet", m.float_walk},
                            {"double_walk_bytes_per_tet", m.double_walk},
+                           {"cpu_walker_compact_bytes_per_tet", m.cpu_walker_compact},
+                           {"float_compact_walk_bytes_per_tet", m.float_compact_walk},
+                           {"double_compact_walk_bytes_per_tet", m.double_compact_walk},
                            {"float_smooth_walk_bytes_per_tet", m.float_smooth_walk},
                            {"double_smooth_walk_bytes_per_tet", m.double_smooth_walk}});
   j["meshing"] = nlohmann::json::array();

@@ -7,6 +7,10 @@
 #include <cmath>
 
 #include "space_fixtures.h"
+#include "spacemesh/meshing/spaces.h"
+#include "spacemesh/tracer/backends.h"
+#include "spacemesh/tracer/footprint.h"
+#include "spacemesh/util/error.h"
 #include "tracer_test_util.h"
 #include "walk_compact_host.h"
 
@@ -67,6 +71,7 @@ void expect_same_hits(const PackedMesh& mesh, const std::vector<RayStart>& rays,
                   static_cast<R>(r.direction[1]),
                   static_cast<R>(r.direction[2]),
                   r.base,
+                  0,
                   0};
     const Hit a = walk_records(s);
     const Hit b = walk_compact(s);
@@ -116,6 +121,185 @@ TEST(CompactWalk, WalksGiveTheRecordWalksHits) {
           return k::sm_walk_ray_compact(tets.data(), fb, count, s, 20000);
         });
   }
+}
+
+// The CPU walker in both layouts (WalkLayout, make_cpu_walker): the same hit for every ray, to
+// 1e-12 in double, in the black hole, the wormhole (boundary exits), the flat 3-torus (every face
+// glued, rays ended by length) and the periodic slab (glued along x, boundary elsewhere).
+PackedMesh periodic_packed(const std::string& axes) {
+  SpaceSpec spec;
+  spec.space = "flat";
+  spec.domain = "box:0,0,0,1,1,1";
+  spec.periodic = axes;
+  spec.resolution.max_edge = 0.5;
+  GenerateOptions options;
+  options.quiet = true;
+  options.run_checks = false;
+  return pack_bases(generate_space(spec, options).mesh);
+}
+
+std::vector<RayStart> box_rays(const PackedMesh& mesh, size_t count, double max_length,
+                               unsigned seed) {
+  const PointLocator locator(mesh);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coordinate(0.05, 0.95);
+  std::vector<RayStart> rays;
+  while (rays.size() < count) {
+    const Vec3 p{coordinate(rng), coordinate(rng), coordinate(rng)};
+    if (auto ray = chart_ray(mesh, locator, p, random_unit(rng))) {
+      ray->max_length = max_length;
+      rays.push_back(*ray);
+    }
+  }
+  return rays;
+}
+
+struct LayoutCounts {
+  size_t boundary = 0, length = 0, crossings = 0;
+};
+
+LayoutCounts expect_layouts_agree(const PackedMesh& mesh, const std::vector<RayStart>& rays,
+                                  const char* what) {
+  const auto bases = make_cpu_walker(mesh, Precision::kDouble, 0);
+  const auto compact =
+      make_cpu_walker(mesh, Precision::kDouble, 0, GeodesicModel::kFlat, 0, WalkLayout::kCompact);
+  EXPECT_NE(compact->description().find("compact layout"), std::string::npos);
+  const std::vector<RayHit> a = bases->walk(rays, 100000);
+  const std::vector<RayHit> b = compact->walk(rays, 100000);
+  LayoutCounts counts;
+  size_t wrong = 0;
+  double worst = 0;
+  for (size_t n = 0; n < rays.size(); ++n) {
+    const RayHit& x = a[n];
+    const RayHit& y = b[n];
+    // The exit point in R^4, the unit exit tangent and the length: what a caller reads off a hit.
+    double far = distance(embedding_point(mesh, x.base, x.position),
+                          embedding_point(mesh, y.base, y.position));
+    far = std::max(far,
+                   distance(exit_direction(mesh, x).embedding, exit_direction(mesh, y).embedding));
+    far = std::max(far, std::abs(x.length - y.length) / std::max(1.0, x.length));
+    worst = std::max(worst, far);
+    if (x.status != y.status || x.base != y.base || x.boundary_id != y.boundary_id ||
+        x.crossings != y.crossings || x.steps != y.steps || !(far <= 1e-12)) {
+      if (wrong == 0)
+        ADD_FAILURE() << what << " ray " << n << ": bases " << ray_status_name(x.status) << " base "
+                      << x.base << " length " << x.length << ", compact "
+                      << ray_status_name(y.status) << " base " << y.base << " length " << y.length
+                      << " (largest difference " << far << ")";
+      ++wrong;
+    }
+    counts.boundary += x.status == RayStatus::kBoundary;
+    counts.length += x.status == RayStatus::kLength;
+    counts.crossings += static_cast<size_t>(x.crossings);
+  }
+  std::printf("%s: %zu rays, %zu boundary, %zu by length, %zu crossings, worst difference %.3g\n",
+              what, rays.size(), counts.boundary, counts.length, counts.crossings, worst);
+  EXPECT_EQ(wrong, 0u) << what;
+  return counts;
+}
+
+TEST(CompactLayout, CpuWalkerGivesTheBasesWalkersHitsInEverySpace) {
+  {
+    const LayoutCounts c = expect_layouts_agree(
+        wormhole_mesh(), seeded_rays(wormhole_mesh(), 250, 0.3, 9.0, 5), "wormhole");
+    EXPECT_GT(c.boundary, 225u);  // the rays leave through the mouths
+  }
+  {
+    const LayoutCounts c = expect_layouts_agree(
+        blackhole_mesh(), seeded_rays(blackhole_mesh(), 250, 1.5, 9.0, 6), "black hole");
+    EXPECT_GT(c.boundary, 225u);
+  }
+  {
+    // Every face glued: no boundary, so each ray ends by length after many glued crossings.
+    const PackedMesh torus = periodic_packed("xyz");
+    const LayoutCounts c = expect_layouts_agree(torus, box_rays(torus, 200, 3.5, 7), "3-torus");
+    EXPECT_EQ(c.length, 200u);
+    EXPECT_GT(c.crossings, 200u * 20u);
+  }
+  {
+    const PackedMesh slab = periodic_packed("x");
+    const LayoutCounts c = expect_layouts_agree(slab, box_rays(slab, 200, 0, 8), "slab");
+    EXPECT_EQ(c.boundary, 200u);
+  }
+}
+
+TEST(CompactLayout, RefusesWhatItCannotWalk) {
+  const PackedMesh& mesh = wormhole_mesh();
+  for (GeodesicModel model : {GeodesicModel::kSmooth, GeodesicModel::kSmoothUnlifted}) {
+    try {
+      make_cpu_walker(mesh, Precision::kDouble, 1, model, 0, WalkLayout::kCompact);
+      ADD_FAILURE() << "the compact layout took a smooth model";
+    } catch (const Error& e) {
+      const std::string message = e.what();
+      EXPECT_EQ(e.kind(), ErrorKind::kUsage);
+      EXPECT_NE(message.find("layout compact"), std::string::npos) << message;
+      EXPECT_NE(message.find(std::string("geodesics ") + geodesic_model_name(model)),
+                std::string::npos)
+          << message;
+    }
+  }
+  EXPECT_THROW(
+      walk_footprint(mesh, Precision::kDouble, GeodesicModel::kSmooth, WalkLayout::kCompact),
+      Error);
+  // Objects: the object walk reads the bases records.
+  const auto compact =
+      make_cpu_walker(mesh, Precision::kDouble, 1, GeodesicModel::kFlat, 0, WalkLayout::kCompact);
+  SceneObject ball;
+  ball.name = "ball";
+  ball.center = {5, 0, 0};
+  ball.radius = 0.5;
+  const auto index = std::make_shared<const ObjectIndex>(index_objects(mesh, {ball}));
+  try {
+    compact->set_objects(index);
+    ADD_FAILURE() << "the compact layout took objects";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("layout compact"), std::string::npos) << e.what();
+  }
+  compact->set_objects(nullptr);  // none is fine
+  // OpenCL has only the bases records; auto falls back to the CPU reference.
+  DeviceSpec opencl;
+  opencl.kind = DeviceSpec::Kind::kOpenCl;
+  if (walker_backend("opencl").built) {
+    EXPECT_THROW(
+        make_walker(mesh, opencl, std::nullopt, {}, GeodesicModel::kFlat, WalkLayout::kCompact),
+        Error);
+  }
+  std::string notice;
+  const auto automatic = make_walker(
+      mesh, DeviceSpec{}, std::nullopt, [&](const std::string& s) { notice = s; },
+      GeodesicModel::kFlat, WalkLayout::kCompact);
+  EXPECT_NE(automatic->description().find("compact layout"), std::string::npos);
+  EXPECT_NE(notice.find("CPU reference only"), std::string::npos) << notice;
+  // A mesh whose face links do not follow cpair(next(s)) = prev(cpair(s)) cannot be held by one
+  // link per face, and is refused by name rather than walked wrong.
+  PackedMesh odd = mesh;
+  for (size_t n = 0; n < odd.bases.size(); ++n)
+    if (n % 3 == 1 && odd.bases[n].cpair >= 0) {
+      odd.bases[n].cpair = kernel_double::sm_next(odd.bases[n].cpair);
+      try {
+        make_cpu_walker(odd, Precision::kDouble, 1, GeodesicModel::kFlat, 0, WalkLayout::kCompact);
+        ADD_FAILURE() << "the compact layout took a mesh it cannot hold";
+      } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("base " + std::to_string(n) + " links"),
+                  std::string::npos)
+            << e.what();
+      }
+      break;
+    }
+  EXPECT_EQ(parse_walk_layout("compact"), WalkLayout::kCompact);
+  EXPECT_EQ(parse_walk_layout("bases"), WalkLayout::kBases);
+  EXPECT_THROW(parse_walk_layout("records"), Error);
+}
+
+TEST(CompactLayout, FootprintIsOneRecordPerTet) {
+  const PackedMesh& mesh = wormhole_mesh();
+  EXPECT_EQ(
+      walk_footprint(mesh, Precision::kDouble, GeodesicModel::kFlat, WalkLayout::kCompact).total(),
+      176.0 + 16.0);
+  EXPECT_EQ(
+      walk_footprint(mesh, Precision::kFloat, GeodesicModel::kFlat, WalkLayout::kCompact).total(),
+      96.0 + 16.0);
+  EXPECT_EQ(walk_footprint(mesh, Precision::kDouble).total(), 12 * 80.0 + 16.0);
 }
 
 }  // namespace

@@ -251,6 +251,44 @@ TEST_F(SpacetraceCli, DeviceErrorsNameTheFlags) {
   }
 }
 
+// --layout compact (the CPU walker's one record per tet) answers as the bases layout does, and
+// the flags it cannot go with are refused by name before any work.
+TEST_F(SpacetraceCli, LayoutCompactGivesTheSameRayAndRefusesSmoothGeodesics) {
+  const std::string ray =
+      "ray " + file("box.bases") + " --from 0.1,0.2,0.3 --dir 1,0.5,0.25 --json";
+  const CommandResult bases = spacetrace(ray + " --layout bases");
+  const CommandResult compact = spacetrace(ray + " --layout compact");
+  ASSERT_EQ(bases.exit_code, 0) << last_stderr();
+  ASSERT_EQ(compact.exit_code, 0) << last_stderr();
+  const auto a = nlohmann::json::parse(bases.out);
+  const auto b = nlohmann::json::parse(compact.out);
+  EXPECT_EQ(b["status"], "boundary");
+  EXPECT_EQ(a["crossings"], b["crossings"]);
+  EXPECT_EQ(a["hit"]["tet"], b["hit"]["tet"]);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(a["hit"]["chart"][c].get<double>(), b["hit"]["chart"][c].get<double>(), 1e-12);
+  EXPECT_NEAR(a["length"].get<double>(), b["length"].get<double>(), 1e-12);
+  EXPECT_EQ(spacetrace(ray + " --layout compact --geodesics smooth").exit_code, 2);
+  EXPECT_NE(
+      last_stderr().find("--layout compact walks flat geodesics only, not --geodesics smooth"),
+      std::string::npos)
+      << last_stderr();
+  EXPECT_EQ(spacetrace(ray + " --layout compact --device opencl").exit_code, 2);
+  EXPECT_NE(last_stderr().find("--layout compact runs on the CPU reference only"),
+            std::string::npos)
+      << last_stderr();
+  EXPECT_EQ(spacetrace(ray + " --layout tets").exit_code, 2);
+  EXPECT_NE(last_stderr().find("--layout must be bases or compact, not 'tets'"), std::string::npos)
+      << last_stderr();
+  const std::string png = file("compact.png");
+  EXPECT_EQ(spacetrace("render " + file("box.bases") +
+                       " --eye 0.5,0.5,0.5 --look 1,0,0 --size 16x12 --layout compact -o " + png)
+                .exit_code,
+            0)
+      << last_stderr();
+  EXPECT_NE(last_stderr().find("compact layout"), std::string::npos) << last_stderr();
+}
+
 TEST_F(SpacetraceCli, RenderAndPathWriteTheirFiles) {
   const CommandResult render = spacetrace(
       "render " + file("box.bases") + " --eye 0,0,0 --look 1,0,0 --size 40x30 --device cpu -o " +

@@ -221,11 +221,9 @@ SM_FUNC void sm_ray_init(sm_ray* ray, sm_ray_start start, SM_INT base_count) {
 
 /* Ends the walk inside the current tet where its length reaches max_length, when that comes
  * no later than parameter t (the exit face): the ray moves there along its direction, in the
- * same base, with status length. Both geodesic models and the object walk call it before they
- * add a segment's length, so a closed space's rays end by length wherever they are. */
-SM_FUNC SM_INT sm_stop_at_length(const SM_GLOBAL sm_base* b, sm_ray* ray, SM_REAL t) {
-  if (!(ray->max_length > (SM_REAL)0)) return 0;
-  const SM_REAL speed = sm_cartesian_norm(b, ray->dir);
+ * same base, with status length. `speed` is the direction's Cartesian norm (geodesic length per
+ * unit of t), however the layout finds it. */
+SM_FUNC SM_INT sm_stop_at_length_speed(sm_ray* ray, SM_REAL t, SM_REAL speed) {
   const SM_REAL left = ray->max_length - ray->length;
   if (!(t * speed >= left)) return 0;
   const SM_REAL s = left > (SM_REAL)0 ? left / speed : (SM_REAL)0;
@@ -236,21 +234,31 @@ SM_FUNC SM_INT sm_stop_at_length(const SM_GLOBAL sm_base* b, sm_ray* ray, SM_REA
   return 1;
 }
 
-/* One step: choose the door-out face, move to it, rotate the frame to a base of that face, then
- * either stop on the boundary or pass into the neighbouring tet. */
-SM_FUNC void sm_walk_step(const SM_GLOBAL sm_base* bases, const SM_GLOBAL SM_INT* face_boundary,
-                          sm_ray* ray) {
+/* sm_stop_at_length_speed in base b's frame. Both geodesic models and the object walk call it
+ * before they add a segment's length, so a closed space's rays end by length wherever they
+ * are. */
+SM_FUNC SM_INT sm_stop_at_length(const SM_GLOBAL sm_base* b, sm_ray* ray, SM_REAL t) {
+  if (!(ray->max_length > (SM_REAL)0)) return 0;
+  return sm_stop_at_length_speed(ray, t, sm_cartesian_norm(b, ray->dir));
+}
+
+/* The parts of a flat step that do not depend on how the frames are stored, shared with the
+ * compact layout's step (walk_compact.h). sm_step_select counts the step and picks the exit face
+ * and its parameter t (-1, and status degenerate, when there is none). */
+SM_FUNC SM_INT sm_step_select(sm_ray* ray, SM_REAL* t) {
   ray->steps += 1;
-  SM_REAL t;
-  const SM_INT exit_face = sm_select_exit(ray->pos, ray->dir, &t);
-  if (exit_face < 0 || !SM_ISFINITE(t)) {
+  const SM_INT exit_face = sm_select_exit(ray->pos, ray->dir, t);
+  if (exit_face < 0 || !SM_ISFINITE(*t)) {
     ray->status = SM_STATUS_DEGENERATE;
-    return;
+    return -1;
   }
-  SM_CHECK_INDEX(ray->base, ray->base_count, "base");
-  const SM_GLOBAL sm_base* b = &bases[ray->base];
-  if (sm_stop_at_length(b, ray, t)) return;
-  ray->length += t * sm_cartesian_norm(b, ray->dir);
+  return exit_face;
+}
+
+/* Moves the ray to its exit face (parameter t) and turns position and direction to the base h
+ * whose base face that is, which it returns; *p is then on the face (w = 0 exactly). */
+SM_FUNC SM_INT sm_step_to_exit(const sm_ray* ray, SM_INT exit_face, SM_REAL t, sm_vec3* p_out,
+                               sm_vec3* d_out) {
   sm_vec3 p =
       sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v, ray->pos.w + t * ray->dir.w);
   sm_vec3 d = ray->dir;
@@ -266,20 +274,25 @@ SM_FUNC void sm_walk_step(const SM_GLOBAL sm_base* bases, const SM_GLOBAL SM_INT
     d = sm_direction_to_pair(d);
   }
   const SM_INT slot = ray->base % 12;
-  const SM_INT h = ray->base - slot + sm_exit_slot[4 * slot + exit_face];
-  p = sm_clamp_to_face(p); /* the exit face is now the base face: w = 0 exactly */
-  const SM_INT next_base = bases[h].cpair;
-  if (next_base < 0) {
-    SM_CHECK_INDEX(h / 3, ray->base_count / 3, "face_boundary index");
-    ray->pos = p;
-    ray->dir = d;
-    ray->base = h;
-    ray->boundary = face_boundary[h / 3];
-    ray->status = SM_STATUS_BOUNDARY;
-    return;
-  }
-  SM_CHECK_INDEX(next_base, ray->base_count, "cpair");
-  d = sm_direction_passage(&bases[h], &bases[next_base], d);
+  *p_out = sm_clamp_to_face(p);
+  *d_out = d;
+  return ray->base - slot + sm_exit_slot[4 * slot + exit_face];
+}
+
+/* Ends the walk on the boundary face of base h, at p with direction d (in h's frame). */
+SM_FUNC void sm_step_boundary(const SM_GLOBAL SM_INT* face_boundary, sm_ray* ray, SM_INT h,
+                              sm_vec3 p, sm_vec3 d) {
+  SM_CHECK_INDEX(h / 3, ray->base_count / 3, "face_boundary index");
+  ray->pos = p;
+  ray->dir = d;
+  ray->base = h;
+  ray->boundary = face_boundary[h / 3];
+  ray->status = SM_STATUS_BOUNDARY;
+}
+
+/* Enters next_base across the face: p on the face in the crossed frame, d already passed into
+ * next_base's frame. */
+SM_FUNC void sm_step_enter(sm_ray* ray, SM_INT next_base, sm_vec3 p, sm_vec3 d) {
   ray->pos = sm_position_passage(p);
   ray->dir = d;
   ray->base = next_base;
@@ -288,6 +301,28 @@ SM_FUNC void sm_walk_step(const SM_GLOBAL sm_base* bases, const SM_GLOBAL SM_INT
    * all meaning to rounding (e.g. a ray grazing along the face). */
   if (!(d.w > (SM_REAL)0) || !SM_ISFINITE(d.u) || !SM_ISFINITE(d.v))
     ray->status = SM_STATUS_DEGENERATE;
+}
+
+/* One step: choose the door-out face, move to it, rotate the frame to a base of that face, then
+ * either stop on the boundary or pass into the neighbouring tet. */
+SM_FUNC void sm_walk_step(const SM_GLOBAL sm_base* bases, const SM_GLOBAL SM_INT* face_boundary,
+                          sm_ray* ray) {
+  SM_REAL t;
+  const SM_INT exit_face = sm_step_select(ray, &t);
+  if (exit_face < 0) return;
+  SM_CHECK_INDEX(ray->base, ray->base_count, "base");
+  const SM_GLOBAL sm_base* b = &bases[ray->base];
+  if (sm_stop_at_length(b, ray, t)) return;
+  ray->length += t * sm_cartesian_norm(b, ray->dir);
+  sm_vec3 p, d;
+  const SM_INT h = sm_step_to_exit(ray, exit_face, t, &p, &d);
+  const SM_INT next_base = bases[h].cpair;
+  if (next_base < 0) {
+    sm_step_boundary(face_boundary, ray, h, p, d);
+    return;
+  }
+  SM_CHECK_INDEX(next_base, ray->base_count, "cpair");
+  sm_step_enter(ray, next_base, p, sm_direction_passage(&bases[h], &bases[next_base], d));
 }
 
 SM_FUNC sm_ray_hit sm_ray_result(const sm_ray* ray) {

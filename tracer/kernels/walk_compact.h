@@ -1,8 +1,9 @@
 /* A compact layout for the flat walk (issue 17): one record per tet instead of twelve sm_base
  * records, the frames derived on the fly. Included after walk.h and walk_smooth.h (for
  * sm_slot_vertices and sm_dot3), in the same C subset and with the same SM_REAL; no include
- * guard for the same reason. Not yet wired into the walkers: the micro-benchmarks and
- * tests/tracer/compact_walk_test.cpp measure and check it against the record layout.
+ * guard for the same reason. The CPU walker runs it with layout compact (walker.h's WalkLayout,
+ * spacetrace's --layout compact, flat geodesics only); tests/tracer/compact_walk_test.cpp checks
+ * it against the record layout.
  *
  * The record holds slot 0's frame (d, g, h, i, j, k), which places the tet's four local vertices
  * in one Cartesian frame: slot 0's (a, b, c, e) are local vertices (1, 2, 3, 0), so vertex 1 is
@@ -75,18 +76,15 @@ SM_FUNC SM_INT sm_compact_cpair(const SM_GLOBAL sm_tet_compact* tets, SM_INT bas
   return turn == 0 ? first : turn == 1 ? sm_prev(first) : sm_next(first);
 }
 
-/* walk.h's sm_walk_step on the compact records: the same selection and frame turns; the length
- * from the direction's Cartesian norm in slot 0's frame (the same vector in any frame of the
- * tet), and the passage from the two derived frames. */
+/* walk.h's sm_walk_step on the compact records, with its layout-free parts (walk.h's sm_step_*):
+ * the same selection, length bound and frame turns; the length from the direction's Cartesian
+ * norm in slot 0's frame (the same vector in any frame of the tet), and the passage from the two
+ * derived frames. */
 SM_FUNC void sm_walk_step_compact(const SM_GLOBAL sm_tet_compact* tets,
                                   const SM_GLOBAL SM_INT* face_boundary, sm_ray* ray) {
-  ray->steps += 1;
   SM_REAL t;
-  const SM_INT exit_face = sm_select_exit(ray->pos, ray->dir, &t);
-  if (exit_face < 0 || !SM_ISFINITE(t)) {
-    ray->status = SM_STATUS_DEGENERATE;
-    return;
-  }
+  const SM_INT exit_face = sm_step_select(ray, &t);
+  if (exit_face < 0) return;
   SM_CHECK_INDEX(ray->base, ray->base_count, "base");
   const SM_INT slot = ray->base % 12;
   const SM_GLOBAL sm_tet_compact* tet = &tets[ray->base / 12];
@@ -99,32 +97,15 @@ SM_FUNC void sm_walk_step_compact(const SM_GLOBAL sm_tet_compact* tets,
     const sm_vec3 c =
         sm_vec(dr.u * ab.u + dr.v * ac.u + dr.w * ae.u, dr.u * ab.v + dr.v * ac.v + dr.w * ae.v,
                dr.u * ab.w + dr.v * ac.w + dr.w * ae.w);
-    ray->length += t * SM_SQRT(sm_dot3(c, c));
+    const SM_REAL speed = SM_SQRT(sm_dot3(c, c));
+    if (ray->max_length > (SM_REAL)0 && sm_stop_at_length_speed(ray, t, speed)) return;
+    ray->length += t * speed;
   }
-  sm_vec3 p =
-      sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v, ray->pos.w + t * ray->dir.w);
-  sm_vec3 d = ray->dir;
-  if (exit_face == SM_EXIT_PREV_PAIR) {
-    p = sm_position_to_prev(p);
-    d = sm_direction_to_prev(d);
-  } else if (exit_face == SM_EXIT_NEXT_PAIR) {
-    p = sm_position_to_next(p);
-    d = sm_direction_to_next(d);
-  }
-  if (exit_face != SM_EXIT_BASE) {
-    p = sm_position_to_pair(p);
-    d = sm_direction_to_pair(d);
-  }
-  const SM_INT h = ray->base - slot + sm_exit_slot[4 * slot + exit_face];
-  p = sm_clamp_to_face(p);
+  sm_vec3 p, d;
+  const SM_INT h = sm_step_to_exit(ray, exit_face, t, &p, &d);
   const SM_INT next_base = sm_compact_cpair(tets, h);
   if (next_base < 0) {
-    SM_CHECK_INDEX(h / 3, ray->base_count / 3, "face_boundary index");
-    ray->pos = p;
-    ray->dir = d;
-    ray->base = h;
-    ray->boundary = face_boundary[h / 3];
-    ray->status = SM_STATUS_BOUNDARY;
+    sm_step_boundary(face_boundary, ray, h, p, d);
     return;
   }
   SM_CHECK_INDEX(next_base, ray->base_count, "cpair");
@@ -136,13 +117,7 @@ SM_FUNC void sm_walk_step_compact(const SM_GLOBAL sm_tet_compact* tets,
   const SM_REAL w = -c.w * tets[next_base / 12].inv_height[(next_base % 12) / 3];
   const SM_REAL v = (c.v - cpair.j * w) * cpair.inv_h;
   const SM_REAL u = (-c.u - cpair.g * v - cpair.i * w) * cpair.inv_d;
-  d = sm_vec(u, v, w);
-  ray->pos = sm_position_passage(p);
-  ray->dir = d;
-  ray->base = next_base;
-  ray->crossings += 1;
-  if (!(d.w > (SM_REAL)0) || !SM_ISFINITE(d.u) || !SM_ISFINITE(d.v))
-    ray->status = SM_STATUS_DEGENERATE;
+  sm_step_enter(ray, next_base, p, sm_vec(u, v, w));
 }
 
 /* The whole flat walk of one ray on the compact records (base_count = 12 tets). */

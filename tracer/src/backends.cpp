@@ -61,12 +61,15 @@ Precision parse_precision(const std::string& text) {
 const std::vector<WalkerBackend>& walker_backends() {
   static const std::vector<WalkerBackend> backends = {
       {"cpu", true, nullptr, Precision::kDouble,
-       [](const PackedMesh& mesh, const DeviceSpec&, Precision precision, GeodesicModel geodesics) {
-         return make_cpu_walker(mesh, precision, 0, geodesics);
-       }},
+       [](const PackedMesh& mesh, const DeviceSpec&, Precision precision, GeodesicModel geodesics,
+          WalkLayout layout) { return make_cpu_walker(mesh, precision, 0, geodesics, 0, layout); }},
       {"opencl", kOpenClBuilt, "SPACEMESH_OPENCL", Precision::kFloat,
        [](const PackedMesh& mesh, const DeviceSpec& spec, Precision precision,
-          GeodesicModel geodesics) {
+          GeodesicModel geodesics, WalkLayout layout) {
+         if (layout != WalkLayout::kBases)
+           throw Error(std::string("layout ") + walk_layout_name(layout) +
+                           " runs on the CPU reference only, not on OpenCL (use device cpu)",
+                       ErrorKind::kUsage);
          return make_opencl_walker(mesh, spec.platform, spec.device, precision, std::nullopt,
                                    geodesics);
        }},
@@ -83,12 +86,12 @@ const WalkerBackend& walker_backend(const std::string& name) {
 std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const DeviceSpec& spec,
                                     std::optional<Precision> precision,
                                     const std::function<void(const std::string&)>& notice,
-                                    GeodesicModel geodesics) {
+                                    GeodesicModel geodesics, WalkLayout layout) {
   const WalkerBackend& cpu = walker_backend("cpu");
   const WalkerBackend& opencl = walker_backend("opencl");
   auto make = [&](const WalkerBackend& backend, const DeviceSpec& on) {
     if (!backend.built) throw Error(not_built(backend.name, backend.build_option));
-    return backend.make(mesh, on, precision.value_or(backend.default_precision), geodesics);
+    return backend.make(mesh, on, precision.value_or(backend.default_precision), geodesics, layout);
   };
   switch (spec.kind) {
     case DeviceSpec::Kind::kCpu:
@@ -97,6 +100,12 @@ std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const DeviceSpec& sp
       return make(opencl, spec);
     case DeviceSpec::Kind::kAuto:
       break;
+  }
+  if (layout != WalkLayout::kBases) {
+    if (notice)
+      notice(std::string("layout ") + walk_layout_name(layout) +
+             " runs on the CPU reference only; using it");
+    return make(cpu, spec);
   }
   if (!opencl.built) {
     if (notice) notice(not_built(opencl.name, opencl.build_option) + "; using the CPU reference");

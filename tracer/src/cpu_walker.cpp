@@ -29,14 +29,31 @@ const char* ray_status_name(RayStatus status) {
   return "degenerate";
 }
 
+const char* walk_layout_name(WalkLayout layout) {
+  return layout == WalkLayout::kCompact ? "compact" : "bases";
+}
+
+WalkLayout parse_walk_layout(const std::string& text) {
+  if (text == "bases") return WalkLayout::kBases;
+  if (text == "compact") return WalkLayout::kCompact;
+  throw Error("layout must be bases or compact, not '" + text + "'", ErrorKind::kUsage);
+}
+
+void require_layout_supports(WalkLayout layout, GeodesicModel geodesics) {
+  if (layout == WalkLayout::kCompact && geodesics != GeodesicModel::kFlat)
+    throw Error(std::string("layout compact walks flat geodesics only, not geodesics ") +
+                    geodesic_model_name(geodesics) + " (use layout bases, or geodesics flat)",
+                ErrorKind::kUsage);
+}
+
 namespace {
 
 template <typename Kernel>
 class CpuWalker : public Walker {
  public:
   CpuWalker(const PackedMesh& mesh, unsigned threads, const char* precision_name,
-            GeodesicModel model, int rays_in_flight)
-      : mesh_(mesh, model),
+            GeodesicModel model, int rays_in_flight, WalkLayout layout)
+      : mesh_(mesh, model, layout),
         model_(model),
         rays_in_flight_(rays_in_flight > 0 ? rays_in_flight : kDefaultCpuRaysInFlight),
         threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
@@ -72,7 +89,10 @@ class CpuWalker : public Walker {
   }
 
   void set_objects(std::shared_ptr<const ObjectIndex> index) override {
-    require_object_index(index.get(), mesh_.bases.size() / kBasesPerTet);
+    if (mesh_.layout == WalkLayout::kCompact && index && !index->empty())
+      throw Error("objects: the compact layout walks no objects (layout compact); use layout bases",
+                  ErrorKind::kUsage);
+    require_object_index(index.get(), static_cast<size_t>(mesh_.base_count) / kBasesPerTet);
     mesh_.objects = index ? kernel_objects<Kernel>(*index) : nullptr;
   }
 
@@ -81,7 +101,8 @@ class CpuWalker : public Walker {
            " threads" +
            (rays_in_flight_ > 1 ? ", " + std::to_string(rays_in_flight_) + " rays in flight"
                                 : std::string()) +
-           model_suffix(model_) + ")";
+           model_suffix(model_) + (mesh_.layout == WalkLayout::kCompact ? ", compact layout" : "") +
+           ")";
   }
 
  private:
@@ -96,7 +117,8 @@ class CpuWalker : public Walker {
 
 std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh, Precision precision,
                                         unsigned threads, GeodesicModel geodesics,
-                                        int rays_in_flight) {
+                                        int rays_in_flight, WalkLayout layout) {
+  require_layout_supports(layout, geodesics);
   if (rays_in_flight < 0)
     throw Error("rays_in_flight must be 0 (the default) or more, not " +
                 std::to_string(rays_in_flight));
@@ -113,9 +135,9 @@ std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh, Precision precis
   }
   if (precision == Precision::kFloat)
     return std::make_unique<CpuWalker<KernelFloat>>(mesh, threads, "float", geodesics,
-                                                    rays_in_flight);
+                                                    rays_in_flight, layout);
   return std::make_unique<CpuWalker<KernelDouble>>(mesh, threads, "double", geodesics,
-                                                   rays_in_flight);
+                                                   rays_in_flight, layout);
 }
 
 // The direction d = du (b-a) + dv (c-a) + dw (e-a) of base `base`, in the chart and in R^4, both

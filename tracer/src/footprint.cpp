@@ -8,11 +8,13 @@ namespace spacemesh {
 namespace {
 
 template <typename K>
-WalkFootprint footprint(const PackedMesh& mesh, GeodesicModel geodesics) {
+WalkFootprint footprint(const PackedMesh& mesh, GeodesicModel geodesics, WalkLayout layout) {
   WalkFootprint f;
   const double tets = static_cast<double>(mesh.tet_count());
   if (!(tets > 0)) return f;
-  f.bases = static_cast<double>(mesh.bases.size() * sizeof(typename K::sm_base)) / tets;
+  f.bases = layout == WalkLayout::kCompact
+                ? static_cast<double>(sizeof(typename K::sm_tet_compact))
+                : static_cast<double>(mesh.bases.size() * sizeof(typename K::sm_base)) / tets;
   f.face_boundary = static_cast<double>(mesh.face_boundary.size() * sizeof(int32_t)) / tets;
   if (geodesics != GeodesicModel::kFlat) f.smooth = sizeof(typename K::sm_tet_smooth);
   return f;
@@ -20,9 +22,11 @@ WalkFootprint footprint(const PackedMesh& mesh, GeodesicModel geodesics) {
 
 }  // namespace
 
-WalkFootprint walk_footprint(const PackedMesh& mesh, Precision precision, GeodesicModel geodesics) {
-  return precision == Precision::kFloat ? footprint<KernelFloat>(mesh, geodesics)
-                                        : footprint<KernelDouble>(mesh, geodesics);
+WalkFootprint walk_footprint(const PackedMesh& mesh, Precision precision, GeodesicModel geodesics,
+                             WalkLayout layout) {
+  require_layout_supports(layout, geodesics);
+  return precision == Precision::kFloat ? footprint<KernelFloat>(mesh, geodesics, layout)
+                                        : footprint<KernelDouble>(mesh, geodesics, layout);
 }
 
 }  // namespace spacemesh

@@ -15,6 +15,7 @@
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/vec.h"
+#include "walk_compact_host.h"
 #include "walk_host.h"
 
 namespace spacemesh {
@@ -36,6 +37,14 @@ namespace spacemesh {
     }                                                                                             \
     static void sm_walk_step(const sm_base* bases, const int32_t* face_boundary, sm_ray* ray) {   \
       NS::sm_walk_step(bases, face_boundary, ray);                                                \
+    }                                                                                             \
+    using sm_tet_compact = NS::sm_tet_compact;                                                    \
+    static void sm_walk_step_compact(const sm_tet_compact* tets, const int32_t* face_boundary,    \
+                                     sm_ray* ray) {                                               \
+      NS::sm_walk_step_compact(tets, face_boundary, ray);                                         \
+    }                                                                                             \
+    static int32_t sm_compact_cpair(const sm_tet_compact* tets, int32_t base) {                   \
+      return NS::sm_compact_cpair(tets, base);                                                    \
     }                                                                                             \
     static sm_ray_hit sm_ray_result(const sm_ray* ray) { return NS::sm_ray_result(ray); }         \
     using sm_tet_smooth = NS::sm_tet_smooth;                                                      \
@@ -261,21 +270,54 @@ std::shared_ptr<const KernelObjects<K>> kernel_objects(const ObjectIndex& index)
   return out;
 }
 
-// The walk kernel's bases in one precision, the face boundary ids, the smooth records (built
-// only for a mesh walked in a smooth model): everything walk_ray reads.
+// The compact records (walk_compact.h) of a mesh, checked: every face link the records imply
+// (one stored per face, the other two by cpair(next(s)) = prev(cpair(s))) must be the packed
+// base's own, or the mesh cannot use the layout.
+template <typename K>
+std::vector<typename K::sm_tet_compact> kernel_compact(const PackedMesh& mesh) {
+  std::vector<typename K::sm_tet_compact> tets =
+      make_compact_tets<typename K::sm_tet_compact>(mesh.bases);
+  for (size_t n = 0; n < mesh.bases.size(); ++n) {
+    const int32_t implied = K::sm_compact_cpair(tets.data(), static_cast<int32_t>(n));
+    if (implied != mesh.bases[n].cpair)
+      throw Error("layout: the compact layout cannot hold this mesh: base " + std::to_string(n) +
+                  " links to base " + std::to_string(mesh.bases[n].cpair) +
+                  ", but its face's first link implies " + std::to_string(implied) +
+                  "; use layout bases");
+  }
+  return tets;
+}
+
+// The walk kernel's bases in one precision (or, in the compact layout, its one record per tet
+// instead), the face boundary ids, the smooth records (built only for a mesh walked in a smooth
+// model): everything walk_ray reads.
 template <typename K>
 struct KernelMesh {
-  std::vector<typename K::sm_base> bases;
-  std::vector<typename K::sm_tet_smooth> smooth;  // one per tet, or empty (flat walks only)
+  std::vector<typename K::sm_base> bases;           // empty in the compact layout
+  std::vector<typename K::sm_tet_compact> compact;  // one per tet in the compact layout, else empty
+  std::vector<typename K::sm_tet_smooth> smooth;    // one per tet, or empty (flat walks only)
   std::vector<int32_t> face_boundary;
+  int32_t base_count = 0;  // 12 per tet, whichever layout holds them
+  WalkLayout layout = WalkLayout::kBases;
   // The scene's objects (Walker::set_objects); null: none, and the walk never looks for any.
   std::shared_ptr<const KernelObjects<K>> objects;
-  explicit KernelMesh(const PackedMesh& mesh, GeodesicModel geodesics = GeodesicModel::kFlat)
-      : bases(make_kernel_bases<typename K::sm_base>(mesh.bases)),
+  explicit KernelMesh(const PackedMesh& mesh, GeodesicModel geodesics = GeodesicModel::kFlat,
+                      WalkLayout walk_layout = WalkLayout::kBases)
+      : bases(walk_layout == WalkLayout::kBases ? make_kernel_bases<typename K::sm_base>(mesh.bases)
+                                                : std::vector<typename K::sm_base>{}),
+        compact(walk_layout == WalkLayout::kCompact ? kernel_compact<K>(mesh)
+                                                    : std::vector<typename K::sm_tet_compact>{}),
         smooth(geodesics == GeodesicModel::kFlat ? std::vector<typename K::sm_tet_smooth>{}
                                                  : kernel_smooth<K>(mesh)),
-        face_boundary(mesh.face_boundary) {}
-  bool has_smooth() const { return smooth.size() * kBasesPerTet == bases.size(); }
+        face_boundary(mesh.face_boundary),
+        base_count(static_cast<int32_t>(mesh.bases.size())),
+        layout(walk_layout) {
+    require_layout_supports(walk_layout, geodesics);
+  }
+  bool has_smooth() const {
+    return layout == WalkLayout::kBases &&
+           smooth.size() * kBasesPerTet == static_cast<size_t>(base_count);
+  }
 };
 
 struct WalkOptions {
@@ -302,7 +344,7 @@ RayHit walk_ray(const KernelMesh<K>& mesh, const RayStart& start, const WalkOpti
                 geodesic_model_name(options.geodesics) + " model");
   const int32_t model = kernel_model(options.geodesics);
   typename K::sm_ray ray;
-  K::sm_ray_init(&ray, to_kernel_start<K>(start), static_cast<int32_t>(mesh.bases.size()));
+  K::sm_ray_init(&ray, to_kernel_start<K>(start), mesh.base_count);
   // One loop per model, so that the flat walk's loop is the kernel step alone (the model is
   // fixed for the whole walk; a test inside the loop cost the flat walk a few percent).
   auto observe = [&] {
@@ -320,6 +362,11 @@ RayHit walk_ray(const KernelMesh<K>& mesh, const RayStart& start, const WalkOpti
       K::sm_walk_step_objects(mesh.bases.data(), flat ? nullptr : mesh.smooth.data(),
                               mesh.face_boundary.data(), o.objects.data(), o.tet_start.data(),
                               o.tet_objects.data(), o.tet_chart.data(), &ray, model);
+      observe();
+    }
+  } else if (flat && mesh.layout == WalkLayout::kCompact) {
+    while (K::sm_walk_continues(&ray, options.max_steps)) {
+      K::sm_walk_step_compact(mesh.compact.data(), mesh.face_boundary.data(), &ray);
       observe();
     }
   } else if (flat) {
@@ -356,7 +403,8 @@ void walk_rays_in_flight(const KernelMesh<K>& mesh, const RayStart* rays, size_t
     throw Error(std::string("geodesics: the kernel mesh has no smooth records for the ") +
                 geodesic_model_name(options.geodesics) + " model");
   const int32_t model = kernel_model(options.geodesics);
-  const int32_t base_count = static_cast<int32_t>(mesh.bases.size());
+  const int32_t base_count = mesh.base_count;
+  const bool compact = mesh.layout == WalkLayout::kCompact;
   typename K::sm_ray lane_ray[kMaxLanes];
   size_t lane_index[kMaxLanes];
   bool lane_busy[kMaxLanes] = {};
@@ -390,6 +438,8 @@ void walk_rays_in_flight(const KernelMesh<K>& mesh, const RayStart* rays, size_t
         K::sm_walk_step_objects(mesh.bases.data(), flat ? nullptr : mesh.smooth.data(),
                                 mesh.face_boundary.data(), o->objects.data(), o->tet_start.data(),
                                 o->tet_objects.data(), o->tet_chart.data(), ray, model);
+      else if (flat && compact)
+        K::sm_walk_step_compact(mesh.compact.data(), mesh.face_boundary.data(), ray);
       else if (flat)
         K::sm_walk_step(mesh.bases.data(), mesh.face_boundary.data(), ray);
       else

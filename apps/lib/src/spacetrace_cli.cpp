@@ -28,6 +28,12 @@ void add_device_options(CLI::App* command, std::string& device, std::string& pre
                       "float | double (default: float on OpenCL, double on the CPU reference)");
 }
 
+void add_layout_option(CLI::App* command, std::string& layout) {
+  command->add_option("--layout", layout,
+                      "bases | compact: how the CPU reference holds the mesh (compact: one record "
+                      "per tet, flat geodesics only; default bases)");
+}
+
 void add_check_option(CLI::App* command, bool& no_check) {
   command->add_flag("--no-check", no_check,
                     "trace a mesh that spacemesh's checks reject (by default it is refused)");
@@ -109,6 +115,7 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
       ->capture_default_str();
   add_device_options(apps.render, render.device, render.precision);
   add_model_options(apps.render, render.geodesics, render.launch);
+  add_layout_option(apps.render, render.layout);
   add_check_option(apps.render, render.no_check);
 
   RayCommand& ray = commands.ray;
@@ -139,6 +146,7 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   ray.device = "cpu";
   add_device_options(apps.ray, ray.device, ray.precision);
   add_model_options(apps.ray, ray.geodesics, ray.launch);
+  add_layout_option(apps.ray, ray.layout);
   add_check_option(apps.ray, ray.no_check);
 
   PathCommand& path = commands.path;

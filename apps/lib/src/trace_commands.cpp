@@ -191,9 +191,11 @@ RenderOptions render_options(const RenderCommand& command_line) {
   options.output = command.output;
   options.hits = command.hits;
   options.device = device_of(command.device);
-  const ModelRequest models = parse_models(command.geodesics, command.launch);
+  ModelRequest models = parse_models(command.geodesics, command.launch);
+  parse_layout(command.layout, models, options.device, !options.objects.empty());
   options.geodesics = models.geodesics;
   options.launch = models.launch;
+  options.layout = models.layout;
   options.check = !command.no_check;
   return options;
 }
@@ -231,7 +233,8 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   const SpaceSource space{options.mesh, options.space_spec};
   const PackedMesh mesh = load_space(space, options.check, log);
   ShadeSpec shade = attach_textures(std::move(read), mesh, space.name());
-  const Models models = choose_models(mesh, space.name(), {options.geodesics, options.launch}, log);
+  const Models models =
+      choose_models(mesh, space.name(), {options.geodesics, options.launch, options.layout}, log);
   CameraSpec camera_spec = options.camera;
   camera_spec.launch = models.launch;
   const PointLocator locator(mesh);
@@ -245,7 +248,7 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   auto walker = make_walker(
       mesh, options.device, options.precision,
       [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
-      models.geodesics);
+      models.geodesics, options.layout);
   const auto objects = attach_objects(mesh, options.objects, *walker, log);
   shade.objects = objects.get();
   log << "spacetrace: rendering " << width << "x" << height;
@@ -305,9 +308,10 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
     throw Error("ray needs --from X,Y,Z and --dir DX,DY,DZ (or --rays FILE)", ErrorKind::kUsage);
   const std::optional<Precision> precision = precision_of(command.precision);
   const DeviceSpec device = device_of(command.device);
-  const ModelRequest request = parse_models(command.geodesics, command.launch);
+  ModelRequest request = parse_models(command.geodesics, command.launch);
   std::optional<Scene> scene;
   if (!command.scene.empty()) scene = load_scene(command.scene);
+  parse_layout(command.layout, request, device, scene && !scene->objects.empty());
   const SpaceSource space = scene_space(command.mesh, scene ? &*scene : nullptr, "ray");
 
   // Parse all input before the (possibly slow) mesh load, so bad input fails fast.
@@ -361,7 +365,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
   auto walker = make_walker(
       mesh, device, precision,
       [&log](const std::string& notice) { log << "spacetrace: " << notice << "\n"; },
-      models.geodesics);
+      models.geodesics, request.layout);
   const auto objects = scene ? attach_objects(mesh, scene->objects, *walker, log) : nullptr;
   const std::vector<RayHit> hits = walker->walk(
       starts, command.max_steps, many ? progress_printer(log, "traced") : ProgressCallback{});

@@ -23,11 +23,35 @@ ModelRequest parse_models(const std::string& geodesics, const std::string& launc
   return r;
 }
 
+void parse_layout(const std::string& layout, ModelRequest& request, const DeviceSpec& device,
+                  bool objects) {
+  if (layout.empty()) return;
+  request.layout = parse_flag("layout", "--layout", [&] { return parse_walk_layout(layout); });
+  if (request.layout == WalkLayout::kBases) return;
+  if (request.geodesics && *request.geodesics != GeodesicModel::kFlat)
+    throw Error(std::string("--layout compact walks flat geodesics only, not --geodesics ") +
+                    geodesic_model_name(*request.geodesics) +
+                    " (use --geodesics flat, or --layout bases)",
+                ErrorKind::kUsage);
+  if (device.kind == DeviceSpec::Kind::kOpenCl)
+    throw Error(
+        "--layout compact runs on the CPU reference only, not --device opencl (use --device cpu, "
+        "or --layout bases)",
+        ErrorKind::kUsage);
+  if (objects)
+    throw Error(
+        "--layout compact walks no objects, and --scene has some (use --layout bases, or a scene "
+        "without objects)",
+        ErrorKind::kUsage);
+}
+
 Models choose_models(const PackedMesh& mesh, const std::string& source, const ModelRequest& request,
                      std::ostream& log) {
   Models m;
   const bool normals = has_vertex_normals(mesh);
-  if (request.geodesics) {
+  if (!request.geodesics && request.layout == WalkLayout::kCompact) {
+    log << "spacetrace: --layout compact walks flat geodesics: using --geodesics flat\n";
+  } else if (request.geodesics) {
     m.geodesics = *request.geodesics;
     if (m.geodesics != GeodesicModel::kFlat && !normals)
       throw Error(source + ": --geodesics " + geodesic_model_name(m.geodesics) +

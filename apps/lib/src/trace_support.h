@@ -12,9 +12,11 @@
 
 #include "spacemesh/app/options.h"
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/tracer/backends.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/render.h"
 #include "spacemesh/tracer/smooth.h"
+#include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
 
 namespace CLI {
@@ -49,12 +51,21 @@ auto parse_flag(const std::string& parameter, const std::string& flag, const Par
 struct ModelRequest {
   std::optional<GeodesicModel> geodesics;
   std::optional<LaunchModel> launch;
+  WalkLayout layout = WalkLayout::kBases;  // --layout (parse_layout); compact means flat
 };
 ModelRequest parse_models(const std::string& geodesics, const std::string& launch);
 
+// --layout (bases | compact; empty: bases) into request.layout, checked against the flags it
+// cannot go with before the mesh is read: the compact layout is the CPU reference's flat walk,
+// so --geodesics smooth(-unlifted), --device opencl and a scene with objects are usage errors
+// naming both flags.
+void parse_layout(const std::string& layout, ModelRequest& request, const DeviceSpec& device,
+                  bool objects);
+
 // The geodesic and launch models a command runs with: as asked, else smooth where the mesh has
 // what the smooth model needs (vertex normals; Jacobians for the launch), else flat/affine with
-// a notice on `log`. Asking for smooth geodesics on a mesh without normals is an error.
+// a notice on `log`. Asking for smooth geodesics on a mesh without normals is an error. With
+// the compact layout and no --geodesics, flat (with a notice).
 struct Models {
   GeodesicModel geodesics = GeodesicModel::kFlat;
   LaunchModel launch = LaunchModel::kAffine;

@@ -57,11 +57,15 @@ struct MemoryEntry {
   double vertex_data = 0;         // chart + embedding per vertex, spread over the tets
   double locator = 0;             // PointLocator grid (heap growth while building it)
   double cpu_walker = 0;          // heap growth of make_cpu_walker (its own copy of the bases)
+  double cpu_walker_compact = 0;  // the same with WalkLayout::kCompact (one record per tet)
   // Everything each walk reads per tet (walk_footprint: kernel records, face ids, smooth records
   // for the smooth model, vertex data amortised): the float walk (OpenCL, float CPU build) and
   // the double CPU walk, flat and smooth.
   double float_walk = 0, double_walk = 0;
   double float_smooth_walk = 0, double_smooth_walk = 0;
+  // The flat walk in the compact layout (walk_compact.h): the double one is the CPU walker's
+  // WalkLayout::kCompact; no float walker runs it yet.
+  double float_compact_walk = 0, double_compact_walk = 0;
 };
 
 struct MeshingEntry {

@@ -19,8 +19,11 @@ struct WalkFootprint {
   double total() const { return bases + face_boundary + smooth + vertex_data; }
 };
 
-// The footprint of a walk of `mesh` in `precision` and `geodesics`, per tet.
+// The footprint of a walk of `mesh` in `precision`, `geodesics` and `layout`, per tet. In the
+// compact layout `bases` is the one sm_tet_compact record per tet; Error (usage) for a layout that
+// cannot walk `geodesics` (require_layout_supports).
 WalkFootprint walk_footprint(const PackedMesh& mesh, Precision precision,
-                             GeodesicModel geodesics = GeodesicModel::kFlat);
+                             GeodesicModel geodesics = GeodesicModel::kFlat,
+                             WalkLayout layout = WalkLayout::kBases);
 
 }  // namespace spacemesh

@@ -91,6 +91,18 @@ TangentDirection exit_direction(const PackedMesh& mesh, const RayHit& hit);
 
 enum class Precision { kFloat, kDouble };
 
+// How the CPU walker holds the mesh. kBases: walk.h's twelve frame records per tet (960 B/tet in
+// double, 480 in float). kCompact: walk_compact.h's one record per tet, the frames derived on the
+// fly at each passage (176 B/tet in double, 96 in float); the hits agree with kBases' to rounding
+// (tests/tracer/compact_walk_test.cpp). The compact layout walks flat geodesics only and no
+// objects; the OpenCL walker has only kBases. docs/performance.md measures both.
+enum class WalkLayout { kBases, kCompact };
+const char* walk_layout_name(WalkLayout layout);  // "bases" | "compact"
+// "bases" | "compact"; Error (usage) naming `layout` else.
+WalkLayout parse_walk_layout(const std::string& text);
+// Error (usage) naming `layout` and `geodesics` when `layout` cannot walk `geodesics`.
+void require_layout_supports(WalkLayout layout, GeodesicModel geodesics);
+
 using ProgressCallback = std::function<void(size_t done, size_t total)>;
 
 class Walker {
@@ -120,13 +132,16 @@ class Walker {
 // arithmetic; the hits do not depend on it. Two by default: on the 122k-tet wormhole, one thread,
 // two rays in flight gained 1.13x and 1.17x for the flat walk over two bench runs (1.24x and
 // 0.96x for the smooth model), four and eight less (docs/performance.md, the "rays in flight"
-// ablation rows); on meshes that fit in cache the interleaving gains nothing.
+// ablation rows); on meshes that fit in cache the interleaving gains nothing. `layout`
+// (WalkLayout above) must support `geodesics` (require_layout_supports, Error otherwise), and a
+// compact walker refuses set_objects with objects.
 inline constexpr int kDefaultCpuRaysInFlight = 2;
 std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh,
                                         Precision precision = Precision::kDouble,
                                         unsigned threads = 0,
                                         GeodesicModel geodesics = GeodesicModel::kFlat,
-                                        int rays_in_flight = 0);
+                                        int rays_in_flight = 0,
+                                        WalkLayout layout = WalkLayout::kBases);
 
 struct OpenClDeviceInfo {
   int platform = 0;
