@@ -330,6 +330,109 @@ TEST(SmoothWalk, TetsTouchingAVertexWithoutNormalWalkFlat) {
   EXPECT_GT(flat_tets, 0);
 }
 
+// The entry normal a smooth step carries from the previous tet's exit (walk_smooth.h) is the
+// normal the step would interpolate at its entry point: checked after every step of random walks
+// on the bumpy mesh (exact normals everywhere) and on the cubic wormhole (creases, flat tets,
+// grazing rays, glued faces), and the carrying walk ends where a walk that interpolates at every
+// step ends.
+void check_carried_normals(const PackedMesh& mesh, const std::vector<RayStart>& rays,
+                           int32_t max_steps, double walk_tolerance, double min_carried_share,
+                           double min_agreeing_share) {
+  const auto bases = make_kernel_bases<K::sm_base>(mesh.bases);
+  const auto smooth = make_kernel_smooth<K::sm_tet_smooth>(smooth_tets(mesh));
+  const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-12 * (1 + std::abs(b)); };
+  size_t carried = 0, smooth_steps = 0, agreeing = 0;
+  for (const RayStart& r : rays) {
+    const K::sm_ray_start start{r.position[0],
+                                r.position[1],
+                                r.position[2],
+                                r.direction[0],
+                                r.direction[1],
+                                r.direction[2],
+                                r.base,
+                                0,
+                                0};
+    K::sm_ray ray, fresh;
+    K::sm_ray_init(&ray, start, static_cast<int32_t>(bases.size()));
+    K::sm_ray_init(&fresh, start, static_cast<int32_t>(bases.size()));
+    while (K::sm_walk_continues(&ray, max_steps)) {
+      K::sm_walk_step_smooth(bases.data(), smooth.data(), mesh.face_boundary.data(), &ray,
+                             SM_GEODESIC_SMOOTH);
+      if (ray.status != SM_STATUS_RUNNING) break;
+      const K::sm_tet_smooth* s = &smooth[static_cast<size_t>(ray.base / kBasesPerTet)];
+      if (!(s->normal[0] > 0)) continue;
+      ++smooth_steps;
+      if (!(ray.normal_alpha > 0)) continue;
+      ++carried;
+      const K::sm_normal n = K::sm_normal_at(&bases[static_cast<size_t>(ray.base)], s,
+                                             ray.base % kBasesPerTet, ray.pos);
+      ASSERT_TRUE(near(ray.normal_alpha, n.alpha)) << ray.normal_alpha << " vs " << n.alpha;
+      ASSERT_TRUE(near(ray.normal_inv, n.inv)) << ray.normal_inv << " vs " << n.inv;
+      ASSERT_TRUE(near(ray.normal_t.u, n.t.u) && near(ray.normal_t.v, n.t.v) &&
+                  near(ray.normal_t.w, n.t.w))
+          << "tangent at base " << ray.base;
+      ASSERT_TRUE(near(ray.normal_c.u, n.c.u) && near(ray.normal_c.v, n.c.v) &&
+                  near(ray.normal_c.w, n.c.w))
+          << "Cartesian tangent at base " << ray.base;
+    }
+    // The same ray, interpolating the entry normal at every step.
+    while (K::sm_walk_continues(&fresh, max_steps)) {
+      fresh.normal_alpha = 0;
+      K::sm_walk_step_smooth(bases.data(), smooth.data(), mesh.face_boundary.data(), &fresh,
+                             SM_GEODESIC_SMOOTH);
+    }
+    const double scale = 1 + std::abs(fresh.dir.u) + std::abs(fresh.dir.v) + std::abs(fresh.dir.w);
+    const bool same = ray.status == fresh.status && ray.base == fresh.base &&
+                      std::abs(ray.pos.u - fresh.pos.u) <= walk_tolerance &&
+                      std::abs(ray.pos.v - fresh.pos.v) <= walk_tolerance &&
+                      std::abs(ray.pos.w - fresh.pos.w) <= walk_tolerance &&
+                      std::abs(ray.dir.u - fresh.dir.u) <= walk_tolerance * scale &&
+                      std::abs(ray.dir.v - fresh.dir.v) <= walk_tolerance * scale &&
+                      std::abs(ray.dir.w - fresh.dir.w) <= walk_tolerance * scale;
+    agreeing += same;
+  }
+  // Most smooth steps start from a carried normal (not from a fresh interpolation: after a flat
+  // tet, a glued face or the launch they do), and the rays end where the interpolating walk ends.
+  EXPECT_GE(carried, smooth_steps * min_carried_share);
+  EXPECT_GE(agreeing, rays.size() * min_agreeing_share);
+}
+
+TEST(SmoothWalk, CarriedEntryNormalIsTheInterpolatedOne) {
+  const PackedMesh mesh = pack_bases(bumpy_mesh_with_exact_normals(5));
+  std::mt19937 rng(17);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> unit(0.05, 0.3);
+  std::vector<RayStart> rays;
+  for (int n = 0; n < 400; ++n) {
+    RayStart r;
+    r.base = static_cast<int32_t>(rng() % mesh.bases.size());
+    r.position = {unit(rng), unit(rng), unit(rng)};
+    r.direction = {normal(rng), normal(rng), normal(rng)};
+    rays.push_back(r);
+  }
+  check_carried_normals(mesh, rays, 10000, 1e-12, 0.95, 1.0);
+}
+
+TEST(SmoothWalk, CarriedEntryNormalIsTheInterpolatedOneInTheCubicWormhole) {
+  SpaceSpec spec = parse_spec_file(std::string(SPACEMESH_DATA_DIR) + "/spaces/cubic-wormhole.toml");
+  GenerateOptions options;
+  options.quiet = true;
+  options.run_checks = false;
+  const PackedMesh mesh = pack_bases(generate_space(spec, options).mesh);
+  const PointLocator locator(mesh);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> any(-1, 1);
+  std::vector<RayStart> rays;
+  for (int n = 0; n < 400; ++n)
+    rays.push_back(chart_ray(mesh, locator, {3.75, 0, 0}, {any(rng), 1.0, any(rng)}, "direction",
+                             LaunchModel::kSmooth)
+                       .value());
+  // Its creases make many tets walk flat, so fewer steps carry; rays that lap the tunnel for
+  // thousands of steps amplify rounding into visible differences, so the per-step check is the
+  // tight one here.
+  check_carried_normals(mesh, rays, 20000, 1e-9, 0.8, 0.95);
+}
+
 // Normals estimated from the mesh approach the exact ones as the mesh is refined, with the same
 // orientation; a crease (w = 2|x|, facets 127 degrees apart) has none.
 TEST(VertexNormals, EstimatesConvergeToTheExactNormalsAndCreasesHaveNone) {

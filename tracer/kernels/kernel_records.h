@@ -53,6 +53,7 @@ std::vector<Smooth> make_kernel_smooth(const std::vector<SmoothTet>& records) {
       k.hinge_sin[i] = static_cast<R>(r.hinge_sin[i]);
     }
     for (int i = 0; i < 16; ++i) k.tangent[i] = static_cast<R>(r.tangent[i]);
+    k.carry = r.carry;
   });
   return out;
 }

@@ -49,6 +49,7 @@ __kernel void sm_layout_smooth(__global int* out) {
   sm_tet_smooth s;
   out[0] = (int)sizeof(sm_tet_smooth);
   out[1] = (int)((__private char*)&s.hinge_sin[0] - (__private char*)&s);
+  out[2] = (int)((__private char*)&s.carry - (__private char*)&s);
 }
 
 /* One work-item per ray among objects (walk_objects.h), in any geodesic model; `smooth` may be

@@ -85,6 +85,14 @@ typedef struct {
   SM_INT boundary;
   SM_INT steps;
   SM_INT base_count; /* for SM_CHECK_INDEX in bounds-checked host builds */
+  /* The smooth model's entry normal (walk_smooth.h), carried from the previous tet's exit so
+   * that a step interpolates the normal once: its tangential part as a barycentric direction of
+   * `base` and in the Cartesian frame of `base`, its component along the tet's facet normal, and
+   * the reciprocal of its length. normal_alpha <= 0: none carried (the step interpolates it). */
+  sm_vec3 normal_t;
+  sm_vec3 normal_c;
+  SM_REAL normal_alpha;
+  SM_REAL normal_inv;
 } sm_ray;
 
 SM_FUNC sm_vec3 sm_vec(SM_REAL u, SM_REAL v, SM_REAL w) {
@@ -216,6 +224,10 @@ SM_FUNC void sm_ray_init(sm_ray* ray, sm_ray_start start, SM_INT base_count) {
   ray->steps = 0;
   ray->status = SM_STATUS_RUNNING;
   ray->base_count = base_count;
+  ray->normal_t = sm_vec((SM_REAL)0, (SM_REAL)0, (SM_REAL)0);
+  ray->normal_c = ray->normal_t;
+  ray->normal_alpha = (SM_REAL)0;
+  ray->normal_inv = (SM_REAL)0;
   if (start.base < 0 || start.base >= base_count) ray->status = SM_STATUS_DEGENERATE;
 }
 

@@ -48,12 +48,14 @@ static_assert(offsetof(kernel_float::sm_ray_hit, steps) == 44, "sm_ray_hit<float
 static_assert(sizeof(kernel_double::sm_ray_hit) == 80, "sm_ray_hit<double> layout");
 static_assert(offsetof(kernel_double::sm_ray_hit, du) == 24, "sm_ray_hit<double> layout");
 static_assert(offsetof(kernel_double::sm_ray_hit, steps) == 72, "sm_ray_hit<double> layout");
-static_assert(sizeof(kernel_double::sm_tet_smooth) == 224, "sm_tet_smooth<double> layout");
+static_assert(sizeof(kernel_double::sm_tet_smooth) == 232, "sm_tet_smooth<double> layout");
 static_assert(offsetof(kernel_double::sm_tet_smooth, hinge_sin) == 192,
               "sm_tet_smooth<double> layout");
-static_assert(sizeof(kernel_float::sm_tet_smooth) == 112, "sm_tet_smooth<float> layout");
+static_assert(offsetof(kernel_double::sm_tet_smooth, carry) == 224, "sm_tet_smooth<double> layout");
+static_assert(sizeof(kernel_float::sm_tet_smooth) == 116, "sm_tet_smooth<float> layout");
 static_assert(offsetof(kernel_float::sm_tet_smooth, hinge_sin) == 96,
               "sm_tet_smooth<float> layout");
+static_assert(offsetof(kernel_float::sm_tet_smooth, carry) == 112, "sm_tet_smooth<float> layout");
 static_assert(sizeof(kernel_double::sm_object) == 136, "sm_object<double> layout");
 static_assert(offsetof(kernel_double::sm_object, shape) == 128, "sm_object<double> layout");
 static_assert(sizeof(kernel_float::sm_object) == 72, "sm_object<float> layout");

@@ -18,14 +18,31 @@
  * hinge_cos = 1 and hinge_sin = 0. Boundary faces hold 1 and 0.
  *
  * normal[0] == 0 marks a tet that walks flat (a vertex without a smooth normal, or a normal more
- * than ~84 degrees from the facet normal). */
+ * than ~84 degrees from the facet normal).
+ *
+ * carry: bit f set where the exit normal at face f, turned through the hinge, is the neighbour's
+ * own interpolated normal there (the face's three vertices are the same on both sides, and the
+ * neighbour's facet normal is the hinge's turn of N), so the step may carry it into the
+ * neighbour instead of interpolating it again. Clear at glued faces (copies of vertices may have
+ * other normals) and at the boundary. */
 
 typedef struct {
   SM_REAL normal[4];
   SM_REAL tangent[16];
   SM_REAL hinge_cos[4];
   SM_REAL hinge_sin[4];
+  SM_INT carry;
 } sm_tet_smooth;
+
+/* A unit normal n / |n| of the smooth space at a point of a tet, in the tet's terms: alpha = n.N,
+ * t its tangential part as a barycentric direction of a base and c the same in that base's
+ * Cartesian frame, inv = 1 / |n|. */
+typedef struct {
+  sm_vec3 t;
+  sm_vec3 c;
+  SM_REAL alpha;
+  SM_REAL inv;
+} sm_normal;
 
 /* The geodesic models (the launch's `model` argument). SM_GEODESIC_SMOOTH lifts the in-tet
  * direction to the tangent 3-space of the interpolated normal before turning it (so that the
@@ -63,40 +80,91 @@ SM_FUNC SM_REAL sm_dot3(sm_vec3 x, sm_vec3 y) {
   return x.u * y.u + x.v * y.v + x.w * y.w;
 }
 
-/* The turn inside one tet, from the entry position p0 to the exit position p1 (both in the frame
- * of `b`, slot `slot`): the minimal rotation carrying the unit normal a = n(p0) to b = n(p1),
+/* The interpolated normal at p in the frame of `b` (slot `slot`), with its length. */
+SM_FUNC sm_normal sm_normal_at(const SM_GLOBAL sm_base* b, const SM_GLOBAL sm_tet_smooth* s,
+                               SM_INT slot, sm_vec3 p) {
+  sm_normal n;
+  n.alpha = sm_interpolated_normal(s, slot, p, &n.t);
+  n.c = sm_to_cartesian(b, n.t);
+  n.inv = (SM_REAL)1 / SM_SQRT(n.alpha * n.alpha + sm_dot3(n.c, n.c));
+  return n;
+}
+
+/* The normal where a smooth step of `ray` starts: the one the previous step carried in, else
+ * the interpolated normal at the ray's position. */
+SM_FUNC sm_normal sm_entry_normal(const SM_GLOBAL sm_base* b, const SM_GLOBAL sm_tet_smooth* s,
+                                  SM_INT slot, const sm_ray* ray) {
+  if (!(ray->normal_alpha > (SM_REAL)0)) return sm_normal_at(b, s, slot, ray->pos);
+  sm_normal n;
+  n.t = ray->normal_t;
+  n.c = ray->normal_c;
+  n.alpha = ray->normal_alpha;
+  n.inv = ray->normal_inv;
+  return n;
+}
+
+/* The turn inside one tet from the unit normal a (at the entry) to b (at the exit), both in the
+ * frame of one base: the minimal rotation carrying a to b,
  *   S' = S - ((a+b).S / (1 + a.b)) (a+b) + 2 (a.S) b,
- * applied to the direction S = D + sigma N (sigma chosen so that S . a = 0 when lifting, else 0).
+ * applied to the direction S = D + sigma N, with sigma = -(D.a) / (N.a) when lifting (so that
+ * a.S = 0), else 0. d is D as a barycentric direction and cd the same in Cartesian terms.
  * Returns S' as its barycentric tangential part (the new direction before the passage) and its
- * component along the facet normal (*normal_part). */
-SM_FUNC sm_vec3 sm_smooth_turn(const SM_GLOBAL sm_base* b, const SM_GLOBAL sm_tet_smooth* s,
-                               SM_INT slot, sm_vec3 p0, sm_vec3 p1, sm_vec3 d, SM_INT model,
-                               SM_REAL* normal_part) {
-  sm_vec3 ta, tb;
-  const SM_REAL alpha_a = sm_interpolated_normal(s, slot, p0, &ta);
-  const SM_REAL alpha_b = sm_interpolated_normal(s, slot, p1, &tb);
-  const sm_vec3 ca = sm_to_cartesian(b, ta);
-  const sm_vec3 cb = sm_to_cartesian(b, tb);
-  const sm_vec3 cd = sm_to_cartesian(b, d);
-  const SM_REAL inv_a = (SM_REAL)1 / SM_SQRT(alpha_a * alpha_a + sm_dot3(ca, ca));
-  const SM_REAL inv_b = (SM_REAL)1 / SM_SQRT(alpha_b * alpha_b + sm_dot3(cb, cb));
-  const SM_REAL ta_d = sm_dot3(ca, cd);
-  const SM_REAL sigma = model == SM_GEODESIC_SMOOTH ? -ta_d / alpha_a : (SM_REAL)0;
-  const SM_REAL a_s = inv_a * (ta_d + sigma * alpha_a);
-  const SM_REAL b_s = inv_b * (sm_dot3(cb, cd) + sigma * alpha_b);
-  const SM_REAL a_b = inv_a * inv_b * (alpha_a * alpha_b + sm_dot3(ca, cb));
-  const SM_REAL x = -(a_s + b_s) / ((SM_REAL)1 + a_b);
-  const SM_REAL y = (SM_REAL)2 * a_s;
-  const SM_REAL xa = x * inv_a;
-  const SM_REAL xb = (x + y) * inv_b;
-  *normal_part = sigma + xa * alpha_a + xb * alpha_b;
-  return sm_vec(d.u + xa * ta.u + xb * tb.u, d.v + xa * ta.v + xb * tb.v,
-                d.w + xa * ta.w + xb * tb.w);
+ * component along the facet normal (*normal_part). Lifted, a.S = 0 and the turn needs one
+ * division: q = 1 / ((N.a) (1 + a.b)) gives both sigma and the coefficient of (a+b). */
+SM_FUNC sm_vec3 sm_smooth_turn_cartesian(const sm_normal* a, const sm_normal* b, sm_vec3 d,
+                                         sm_vec3 cd, SM_INT model, SM_REAL* normal_part) {
+  const SM_REAL ta_d = sm_dot3(a->c, cd);
+  const SM_REAL tb_d = sm_dot3(b->c, cd);
+  const SM_REAL one_ab = (SM_REAL)1 + a->inv * b->inv * (a->alpha * b->alpha + sm_dot3(a->c, b->c));
+  SM_REAL sigma, xa, xb;
+  if (model == SM_GEODESIC_SMOOTH) {
+    const SM_REAL q = (SM_REAL)1 / (a->alpha * one_ab);
+    sigma = -ta_d * one_ab * q;
+    const SM_REAL x = -b->inv * (a->alpha * tb_d - ta_d * b->alpha) * q;
+    xa = x * a->inv;
+    xb = x * b->inv;
+  } else {
+    sigma = (SM_REAL)0;
+    const SM_REAL a_s = a->inv * ta_d;
+    const SM_REAL x = -(a_s + b->inv * tb_d) / one_ab;
+    xa = x * a->inv;
+    xb = (x + (SM_REAL)2 * a_s) * b->inv;
+  }
+  *normal_part = sigma + xa * a->alpha + xb * b->alpha;
+  return sm_vec(d.u + xa * a->t.u + xb * b->t.u, d.v + xa * a->t.v + xb * b->t.v,
+                d.w + xa * a->t.w + xb * b->t.w);
+}
+
+/* sm_smooth_turn_cartesian for a barycentric direction d of base `b`. */
+SM_FUNC sm_vec3 sm_smooth_turn(const SM_GLOBAL sm_base* b, const sm_normal* na, const sm_normal* nb,
+                               sm_vec3 d, SM_INT model, SM_REAL* normal_part) {
+  return sm_smooth_turn_cartesian(na, nb, d, sm_to_cartesian(b, d), model, normal_part);
+}
+
+/* The turn between two positions p0, p1 of slot `slot`, both normals interpolated. */
+SM_FUNC sm_vec3 sm_smooth_turn_between(const SM_GLOBAL sm_base* b, const SM_GLOBAL sm_tet_smooth* s,
+                                       SM_INT slot, sm_vec3 p0, sm_vec3 p1, sm_vec3 d, SM_INT model,
+                                       SM_REAL* normal_part) {
+  const sm_normal na = sm_normal_at(b, s, slot, p0);
+  const sm_normal nb = sm_normal_at(b, s, slot, p1);
+  return sm_smooth_turn(b, &na, &nb, d, model, normal_part);
+}
+
+/* The slot rotation of walk.h's step to the base of exit face `exit_face`, for a direction. */
+SM_FUNC sm_vec3 sm_direction_to_exit(SM_INT exit_face, sm_vec3 d) {
+  if (exit_face == SM_EXIT_PREV_PAIR)
+    d = sm_direction_to_prev(d);
+  else if (exit_face == SM_EXIT_NEXT_PAIR)
+    d = sm_direction_to_next(d);
+  if (exit_face != SM_EXIT_BASE) d = sm_direction_to_pair(d);
+  return d;
 }
 
 /* One step of the smooth model: walk.h's sm_walk_step, with the direction turned from the entry
  * to the exit normal and, at the passage, projected onto the neighbour's 3-plane through the
- * hinge. A tet marked flat takes walk.h's step unchanged. */
+ * hinge. A tet marked flat takes walk.h's step unchanged. The exit normal goes on in the ray as
+ * the next step's entry normal, through the same hinge (or in the exit base, for a ray that
+ * stays in its tet). */
 SM_FUNC void sm_walk_step_smooth(const SM_GLOBAL sm_base* bases,
                                  const SM_GLOBAL sm_tet_smooth* smooth,
                                  const SM_GLOBAL SM_INT* face_boundary, sm_ray* ray, SM_INT model) {
@@ -105,6 +173,7 @@ SM_FUNC void sm_walk_step_smooth(const SM_GLOBAL sm_base* bases,
   const SM_INT tet = ray->base / 12;
   const SM_GLOBAL sm_tet_smooth* s = &smooth[tet];
   if (!(s->normal[0] > (SM_REAL)0)) {
+    ray->normal_alpha = (SM_REAL)0; /* the next smooth tet interpolates its entry normal */
     sm_walk_step(bases, face_boundary, ray);
     return;
   }
@@ -117,23 +186,28 @@ SM_FUNC void sm_walk_step_smooth(const SM_GLOBAL sm_base* bases,
   }
   const SM_GLOBAL sm_base* b = &bases[ray->base];
   if (sm_stop_at_length(b, ray, t)) return;
-  ray->length += t * sm_cartesian_norm(b, ray->dir);
+  /* D in Cartesian terms, once: for the length (sm_cartesian_norm's sum) and the turn. */
+  const sm_vec3 cd = sm_to_cartesian(b, ray->dir);
+  ray->length += t * SM_SQRT(sm_dot3(cd, cd));
   sm_vec3 p =
       sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v, ray->pos.w + t * ray->dir.w);
+  const sm_normal na = sm_entry_normal(b, s, slot, ray);
+  const sm_normal nb = sm_normal_at(b, s, slot, p);
   SM_REAL normal_part;
-  sm_vec3 d = sm_smooth_turn(b, s, slot, ray->pos, p, ray->dir, model, &normal_part);
+  sm_vec3 d = sm_smooth_turn_cartesian(&na, &nb, ray->dir, cd, model, &normal_part);
   if (exit_face == SM_EXIT_PREV_PAIR) {
     p = sm_position_to_prev(p);
-    d = sm_direction_to_prev(d);
   } else if (exit_face == SM_EXIT_NEXT_PAIR) {
     p = sm_position_to_next(p);
-    d = sm_direction_to_next(d);
   }
-  if (exit_face != SM_EXIT_BASE) {
-    p = sm_position_to_pair(p);
-    d = sm_direction_to_pair(d);
-  }
+  if (exit_face != SM_EXIT_BASE) p = sm_position_to_pair(p);
+  d = sm_direction_to_exit(exit_face, d);
+  /* The exit normal's tangential part in the exit base's barycentric terms. */
+  const sm_vec3 tn = sm_direction_to_exit(exit_face, nb.t);
   const SM_INT h = ray->base - slot + sm_exit_slot[4 * slot + exit_face];
+  const SM_GLOBAL sm_base* crossed = &bases[h];
+  const sm_vec3 cn = sm_to_cartesian(crossed, tn);
+  ray->normal_inv = nb.inv;
   p = sm_clamp_to_face(p);
   if (!(d.w < (SM_REAL)0)) {
     /* The turn carried a ray that met the face almost tangentially back into this tet (in the
@@ -143,14 +217,18 @@ SM_FUNC void sm_walk_step_smooth(const SM_GLOBAL sm_base* bases,
     ray->pos = p;
     ray->dir = d;
     ray->base = h;
+    ray->normal_t = tn;
+    ray->normal_c = cn;
+    ray->normal_alpha = nb.alpha;
     return;
   }
-  const SM_INT next_base = bases[h].cpair;
+  const SM_INT next_base = crossed->cpair;
   if (next_base < 0) {
     SM_CHECK_INDEX(h / 3, ray->base_count / 3, "face_boundary index");
     ray->pos = p;
     ray->dir = d;
     ray->base = h;
+    ray->normal_alpha = (SM_REAL)0;
     ray->boundary = face_boundary[h / 3];
     ray->status = SM_STATUS_BOUNDARY;
     return;
@@ -160,13 +238,29 @@ SM_FUNC void sm_walk_step_smooth(const SM_GLOBAL sm_base* bases,
    * neighbour's 3-plane: the out-of-face part -z and the normal part combine through the hinge
    * into the neighbour's height, z' = (-z cos + normal_part sin) (one division folded into
    * hinge_sin on the host, and k / k' into the kernel base's k_ratio). */
-  const SM_GLOBAL sm_base* crossed = &bases[h];
   const SM_GLOBAL sm_base* cpair = &bases[next_base];
   const SM_INT face = (h % 12) / 3;
+  const SM_REAL hinge_cos = s->hinge_cos[face];
+  const SM_REAL hinge_sin = s->hinge_sin[face];
+  const SM_REAL k_cos = crossed->k_ratio * hinge_cos;
   const sm_vec3 c = sm_to_cartesian(crossed, d);
-  const SM_REAL w = -crossed->k_ratio * s->hinge_cos[face] * d.w + normal_part * s->hinge_sin[face];
+  const SM_REAL w = -k_cos * d.w + normal_part * hinge_sin;
   const SM_REAL v = (c.v - cpair->j * w) * cpair->inv_h;
   const SM_REAL u = (-c.u - cpair->g * v - cpair->i * w) * cpair->inv_d;
+  /* The exit normal n = (x, y, z) + alpha N (Cartesian in the frame of h) in the neighbour's
+   * terms: the hinge turns the plane of m = -e_z and N into that of m' and N' = cos N - sin' m
+   * (sin' = N.m' = hinge_sin k'), so n.m' = -z cos + alpha sin' and n.N' = alpha cos + z sin';
+   * the in-face part goes as a direction does in the passage, and |n| is unchanged. */
+  if ((s->carry >> face) & 1) {
+    const SM_REAL wn = -k_cos * tn.w + nb.alpha * hinge_sin;
+    const SM_REAL vn = (cn.v - cpair->j * wn) * cpair->inv_h;
+    const SM_REAL un = (-cn.u - cpair->g * vn - cpair->i * wn) * cpair->inv_d;
+    ray->normal_t = sm_vec(un, vn, wn);
+    ray->normal_c = sm_vec(-cn.u, cn.v, cpair->k * wn);
+    ray->normal_alpha = nb.alpha * hinge_cos + cn.w * hinge_sin * cpair->k;
+  } else {
+    ray->normal_alpha = (SM_REAL)0;
+  }
   /* A ray that meets the face almost tangentially can be turned back across it by the
    * projection (its normal part outweighs its tiny out-of-face part). The face is then crossed
    * as the flat walk crosses it, unfolded, which keeps the ray going. */

@@ -180,8 +180,14 @@ void carry_step(const KernelMesh<KernelDouble>& km, bool smooth_model, int32_t m
   const sm_vec3 exit = kd::sm_vec(before.pos.u + t * before.dir.u, before.pos.v + t * before.dir.v,
                                   before.pos.w + t * before.dir.w);
   double normal_part[4] = {0, 0, 0, 0};
+  // The kernel's normals: the entry normal the ray carries (or interpolates), the exit's.
+  kd::sm_normal na{}, nb{};
+  if (s) {
+    na = kd::sm_entry_normal(b, s, slot, &before);
+    nb = kd::sm_normal_at(b, s, slot, exit);
+  }
   for (int n = 0; n < count; ++n) {
-    if (s) v[n] = kd::sm_smooth_turn(b, s, slot, before.pos, exit, v[n], model, &normal_part[n]);
+    if (s) v[n] = kd::sm_smooth_turn(b, &na, &nb, v[n], model, &normal_part[n]);
     v[n] = rotate_to_exit(exit_face, v[n]);
   }
   const int32_t h = before.base - slot + kd::sm_exit_slot[4 * slot + exit_face];
@@ -433,9 +439,11 @@ MoveResult move(const NavigationMesh& nav, const NavigationState& state,
                                      ray.pos.w + part * ray.dir.w);
       if (s) {
         double unused = 0;
-        ray.dir = kd::sm_smooth_turn(b, s, slot, ray.pos, end, ray.dir, model, &unused);
-        look = kd::sm_smooth_turn(b, s, slot, ray.pos, end, look, model, &unused);
-        up = kd::sm_smooth_turn(b, s, slot, ray.pos, end, up, model, &unused);
+        const kd::sm_normal na = kd::sm_entry_normal(b, s, slot, &ray);
+        const kd::sm_normal nb = kd::sm_normal_at(b, s, slot, end);
+        ray.dir = kd::sm_smooth_turn(b, &na, &nb, ray.dir, model, &unused);
+        look = kd::sm_smooth_turn(b, &na, &nb, look, model, &unused);
+        up = kd::sm_smooth_turn(b, &na, &nb, up, model, &unused);
       }
       ray.pos = end;
       ray.length += remaining;

@@ -372,9 +372,9 @@ class OpenClWalker : public Walker {
     cl_int status = CL_SUCCESS;
     cl_kernel layout = clCreateKernel(program_, "sm_layout_smooth", &status);
     check(status, "clCreateKernel(sm_layout_smooth)");
-    cl_mem out = clCreateBuffer(context_, CL_MEM_WRITE_ONLY, 2 * sizeof(cl_int), nullptr, &status);
+    cl_mem out = clCreateBuffer(context_, CL_MEM_WRITE_ONLY, 3 * sizeof(cl_int), nullptr, &status);
     check(status, "clCreateBuffer(layout)");
-    cl_int sizes[2] = {0, 0};
+    cl_int sizes[3] = {0, 0, 0};
     const size_t one = 1;
     status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
     if (status == CL_SUCCESS)
@@ -386,10 +386,10 @@ class OpenClWalker : public Walker {
     clReleaseMemObject(out);
     clReleaseKernel(layout);
     check(status, "running sm_layout_smooth");
-    const cl_int expected[2] = {
-        static_cast<cl_int>(sizeof(typename K::sm_tet_smooth)),
-        static_cast<cl_int>(offsetof(typename K::sm_tet_smooth, hinge_sin))};
-    for (int n = 0; n < 2; ++n)
+    const cl_int expected[3] = {static_cast<cl_int>(sizeof(typename K::sm_tet_smooth)),
+                                static_cast<cl_int>(offsetof(typename K::sm_tet_smooth, hinge_sin)),
+                                static_cast<cl_int>(offsetof(typename K::sm_tet_smooth, carry))};
+    for (int n = 0; n < 3; ++n)
       if (sizes[n] != expected[n])
         throw Error("OpenCL: device " + device_name_ +
                     " lays out the smooth records differently from the host (field " +

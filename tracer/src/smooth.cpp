@@ -114,6 +114,20 @@ std::vector<SmoothTet> smooth_tets(const PackedMesh& mesh) {
       const Eigen::Vector4d inward = rise / height;
       record.hinge_cos[face] = outward.dot(inward);
       record.hinge_sin[face] = facet.dot(inward) / height;
+      // The kernel may carry the exit normal across this face (walk_smooth.h's `carry`) where
+      // the neighbour has the same three vertices (glued copies may carry other normals) and
+      // its facet normal is the hinge's turn of this one, cos N - (N.m') m, not its opposite.
+      bool same_face = true;
+      for (int k = 0; k < 3; ++k) {
+        const int32_t mine = tet[kTetFaceVertices[face][k]];
+        const Tet& theirs = mesh.tets[other];
+        same_face = same_face &&
+                    (mine == theirs[there.a] || mine == theirs[there.b] || mine == theirs[there.c]);
+      }
+      const Eigen::Vector4d turned = record.hinge_cos[face] * facet - facet.dot(inward) * outward;
+      const Eigen::Vector4d theirs_facet =
+          to_eigen(tet_facet_normal(mesh, static_cast<int32_t>(other)));
+      if (same_face && turned.dot(theirs_facet) > 0) record.carry |= 1 << face;
     }
     out[t] = record;
   });

@@ -42,6 +42,8 @@ struct SmoothTet {
   std::array<double, 16> tangent{};
   std::array<double, 4> hinge_cos{1, 1, 1, 1};
   std::array<double, 4> hinge_sin{};
+  // Bit f: the exit normal at face f may be carried into the neighbour through the hinge.
+  int32_t carry = 0;
   bool walks_smooth() const { return normal[0] > 0; }
 };
 // The records of every tet from the packed mesh's vertex normals (all flat without them).
