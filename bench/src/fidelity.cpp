@@ -64,6 +64,7 @@ const std::vector<FidelityEngine>& fidelity_model_engines() {
       {"flat-smooth-launch", "flat", "smooth", false},
       {"smooth", "smooth", "smooth", false},
       {"smooth-unlifted", "smooth-unlifted", "smooth", false},
+      {"smooth-quadratic", "smooth-quadratic", "smooth", false},
       {"smooth-estimated-normals", "smooth", "smooth", true},
   };
   return engines;

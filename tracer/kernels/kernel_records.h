@@ -56,4 +56,22 @@ std::vector<Smooth> make_kernel_smooth(const std::vector<SmoothTet>& records) {
   });
   return out;
 }
+
+// The kernel's quadratic-normal records (walk_smooth_quadratic.h), rounded once.
+template <typename Smooth>
+std::vector<Smooth> make_kernel_smooth_quadratic(const std::vector<SmoothQuadraticTet>& records) {
+  using R = std::remove_reference_t<decltype(Smooth{}.normal[0])>;
+  std::vector<Smooth> out(records.size());
+  parallel_for(records.size(), [&](size_t n) {
+    const SmoothQuadraticTet& r = records[n];
+    Smooth& k = out[n];
+    for (int i = 0; i < 10; ++i) k.normal[i] = static_cast<R>(r.normal[i]);
+    for (int i = 0; i < 40; ++i) k.tangent[i] = static_cast<R>(r.tangent[i]);
+    for (int i = 0; i < 4; ++i) {
+      k.hinge_cos[i] = static_cast<R>(r.hinge_cos[i]);
+      k.hinge_sin[i] = static_cast<R>(r.hinge_sin[i]);
+    }
+  });
+  return out;
+}
 }  // namespace spacemesh

@@ -16,6 +16,7 @@ namespace spacemesh::kernel_double {
 #include "walk.h"
 #include "walk_smooth.h"
 #include "walk_objects.h"
+#include "walk_smooth_quadratic.h"
 // clang-format on
 #undef SM_REAL
 }  // namespace spacemesh::kernel_double
@@ -27,6 +28,7 @@ namespace spacemesh::kernel_float {
 #include "walk.h"
 #include "walk_smooth.h"
 #include "walk_objects.h"
+#include "walk_smooth_quadratic.h"
 // clang-format on
 #undef SM_REAL
 }  // namespace spacemesh::kernel_float
@@ -54,6 +56,12 @@ static_assert(offsetof(kernel_double::sm_tet_smooth, hinge_sin) == 192,
 static_assert(sizeof(kernel_float::sm_tet_smooth) == 112, "sm_tet_smooth<float> layout");
 static_assert(offsetof(kernel_float::sm_tet_smooth, hinge_sin) == 96,
               "sm_tet_smooth<float> layout");
+static_assert(sizeof(kernel_double::sm_tet_smooth_quadratic) == 464,
+              "sm_tet_smooth_quadratic<double> layout");
+static_assert(offsetof(kernel_double::sm_tet_smooth_quadratic, hinge_cos) == 400,
+              "sm_tet_smooth_quadratic<double> layout");
+static_assert(sizeof(kernel_float::sm_tet_smooth_quadratic) == 232,
+              "sm_tet_smooth_quadratic<float> layout");
 static_assert(sizeof(kernel_double::sm_object) == 136, "sm_object<double> layout");
 static_assert(offsetof(kernel_double::sm_object, shape) == 128, "sm_object<double> layout");
 static_assert(sizeof(kernel_float::sm_object) == 72, "sm_object<float> layout");

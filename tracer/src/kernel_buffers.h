@@ -52,6 +52,12 @@ namespace spacemesh {
     static bool sm_walk_continues(sm_ray* ray, int32_t max_steps) {                               \
       return NS::sm_walk_continues(ray, max_steps) != 0;                                          \
     }                                                                                             \
+    using sm_tet_smooth_quadratic = NS::sm_tet_smooth_quadratic;                                  \
+    static void sm_walk_step_smooth_quadratic(const sm_base* bases,                               \
+                                              const sm_tet_smooth_quadratic* smooth,              \
+                                              const int32_t* face_boundary, sm_ray* ray) {        \
+      NS::sm_walk_step_smooth_quadratic(bases, smooth, face_boundary, ray);                       \
+    }                                                                                             \
     using sm_object = NS::sm_object;                                                              \
     using sm_tet_chart = NS::sm_tet_chart;                                                        \
     static void sm_walk_step_objects(const sm_base* bases, const sm_tet_smooth* smooth,           \
@@ -76,6 +82,16 @@ std::vector<typename K::sm_tet_smooth> kernel_smooth(const PackedMesh& mesh) {
   return make_kernel_smooth<typename K::sm_tet_smooth>(smooth_tets(mesh));
 }
 
+// The quadratic-normal records, with the edge-midpoint normals from the mesh's named space
+// (exact_chart_normal throws where there is none).
+template <typename K>
+std::vector<typename K::sm_tet_smooth_quadratic> kernel_smooth_quadratic(const PackedMesh& mesh) {
+  bool thread_safe = true;
+  const ChartNormal normal = exact_chart_normal(mesh, &thread_safe);
+  return make_kernel_smooth_quadratic<typename K::sm_tet_smooth_quadratic>(
+      smooth_quadratic_tets(mesh, normal, thread_safe));
+}
+
 // The kernel's model code (walk_smooth.h's SM_GEODESIC_*).
 inline int32_t kernel_model(GeodesicModel model) {
   switch (model) {
@@ -85,6 +101,8 @@ inline int32_t kernel_model(GeodesicModel model) {
       return SM_GEODESIC_SMOOTH;
     case GeodesicModel::kSmoothUnlifted:
       return SM_GEODESIC_SMOOTH_UNLIFTED;
+    case GeodesicModel::kSmoothQuadratic:
+      return SM_GEODESIC_SMOOTH_QUADRATIC;
   }
   return SM_GEODESIC_FLAT;
 }
@@ -267,15 +285,32 @@ template <typename K>
 struct KernelMesh {
   std::vector<typename K::sm_base> bases;
   std::vector<typename K::sm_tet_smooth> smooth;  // one per tet, or empty (flat walks only)
+  // One per tet for the smooth-quadratic model (then `smooth` is empty), else empty.
+  std::vector<typename K::sm_tet_smooth_quadratic> smooth_quadratic;
   std::vector<int32_t> face_boundary;
   // The scene's objects (Walker::set_objects); null: none, and the walk never looks for any.
   std::shared_ptr<const KernelObjects<K>> objects;
   explicit KernelMesh(const PackedMesh& mesh, GeodesicModel geodesics = GeodesicModel::kFlat)
       : bases(make_kernel_bases<typename K::sm_base>(mesh.bases)),
-        smooth(geodesics == GeodesicModel::kFlat ? std::vector<typename K::sm_tet_smooth>{}
-                                                 : kernel_smooth<K>(mesh)),
+        smooth(geodesics == GeodesicModel::kFlat || geodesics == GeodesicModel::kSmoothQuadratic
+                   ? std::vector<typename K::sm_tet_smooth>{}
+                   : kernel_smooth<K>(mesh)),
+        smooth_quadratic(geodesics == GeodesicModel::kSmoothQuadratic
+                             ? kernel_smooth_quadratic<K>(mesh)
+                             : std::vector<typename K::sm_tet_smooth_quadratic>{}),
         face_boundary(mesh.face_boundary) {}
   bool has_smooth() const { return smooth.size() * kBasesPerTet == bases.size(); }
+  bool has_smooth_quadratic() const {
+    return smooth_quadratic.size() * kBasesPerTet == bases.size();
+  }
+  // Whether the records a walk in `model` reads are here; an Error naming the model if not.
+  void require_records(GeodesicModel model) const {
+    const bool quadratic = model == GeodesicModel::kSmoothQuadratic;
+    if (model == GeodesicModel::kFlat || (quadratic ? has_smooth_quadratic() : has_smooth()))
+      return;
+    throw Error(std::string("geodesics: the kernel mesh has no smooth records for the ") +
+                geodesic_model_name(model) + " model");
+  }
 };
 
 struct WalkOptions {
@@ -297,9 +332,10 @@ template <typename K, typename StepObserver = NoStepObserver>
 RayHit walk_ray(const KernelMesh<K>& mesh, const RayStart& start, const WalkOptions& options,
                 StepObserver&& on_step = {}) {
   const bool flat = options.geodesics == GeodesicModel::kFlat;
-  if (!flat && !mesh.has_smooth())
-    throw Error(std::string("geodesics: the kernel mesh has no smooth records for the ") +
-                geodesic_model_name(options.geodesics) + " model");
+  const bool quadratic = options.geodesics == GeodesicModel::kSmoothQuadratic;
+  mesh.require_records(options.geodesics);
+  if (quadratic && mesh.objects)
+    throw Error("geodesics: smooth-quadratic does not walk scenes with objects yet");
   const int32_t model = kernel_model(options.geodesics);
   typename K::sm_ray ray;
   K::sm_ray_init(&ray, to_kernel_start<K>(start), static_cast<int32_t>(mesh.bases.size()));
@@ -327,6 +363,12 @@ RayHit walk_ray(const KernelMesh<K>& mesh, const RayStart& start, const WalkOpti
       K::sm_walk_step(mesh.bases.data(), mesh.face_boundary.data(), &ray);
       observe();
     }
+  } else if (quadratic) {
+    while (K::sm_walk_continues(&ray, options.max_steps)) {
+      K::sm_walk_step_smooth_quadratic(mesh.bases.data(), mesh.smooth_quadratic.data(),
+                                       mesh.face_boundary.data(), &ray);
+      observe();
+    }
   } else {
     while (K::sm_walk_continues(&ray, options.max_steps)) {
       K::sm_walk_step_smooth(mesh.bases.data(), mesh.smooth.data(), mesh.face_boundary.data(), &ray,
@@ -352,9 +394,10 @@ void walk_rays_in_flight(const KernelMesh<K>& mesh, const RayStart* rays, size_t
     return;
   }
   const bool flat = options.geodesics == GeodesicModel::kFlat;
-  if (!flat && !mesh.has_smooth())
-    throw Error(std::string("geodesics: the kernel mesh has no smooth records for the ") +
-                geodesic_model_name(options.geodesics) + " model");
+  const bool quadratic = options.geodesics == GeodesicModel::kSmoothQuadratic;
+  mesh.require_records(options.geodesics);
+  if (quadratic && mesh.objects)
+    throw Error("geodesics: smooth-quadratic does not walk scenes with objects yet");
   const int32_t model = kernel_model(options.geodesics);
   const int32_t base_count = static_cast<int32_t>(mesh.bases.size());
   typename K::sm_ray lane_ray[kMaxLanes];
@@ -392,6 +435,9 @@ void walk_rays_in_flight(const KernelMesh<K>& mesh, const RayStart* rays, size_t
                                 o->tet_objects.data(), o->tet_chart.data(), ray, model);
       else if (flat)
         K::sm_walk_step(mesh.bases.data(), mesh.face_boundary.data(), ray);
+      else if (quadratic)
+        K::sm_walk_step_smooth_quadratic(mesh.bases.data(), mesh.smooth_quadratic.data(),
+                                         mesh.face_boundary.data(), ray);
       else
         K::sm_walk_step_smooth(mesh.bases.data(), mesh.smooth.data(), mesh.face_boundary.data(),
                                ray, model);

@@ -442,6 +442,11 @@ std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform,
                                            Precision precision,
                                            std::optional<size_t> work_group_size,
                                            GeodesicModel geodesics, int rays_in_flight) {
+  if (geodesics == GeodesicModel::kSmoothQuadratic)
+    throw Error(
+        "OpenCL: the smooth-quadratic geodesic model runs on the CPU walkers only (--backend "
+        "cpu); the OpenCL kernel has flat, smooth and smooth-unlifted",
+        ErrorKind::kUsage);
   if (rays_in_flight < 0 || rays_in_flight > kMaxOpenClRaysInFlight)
     throw Error("rays_in_flight must be 0 (the default) to " +
                 std::to_string(kMaxOpenClRaysInFlight) + ", not " + std::to_string(rays_in_flight));

@@ -1,9 +1,12 @@
 #include "spacemesh/tracer/smooth.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "spacemesh/meshing/embedding.h"
+#include "spacemesh/meshing/spaces.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/parallel.h"
 
@@ -13,8 +16,10 @@ GeodesicModel parse_geodesic_model(const std::string& text, const std::string& p
   if (text == "flat") return GeodesicModel::kFlat;
   if (text == "smooth") return GeodesicModel::kSmooth;
   if (text == "smooth-unlifted") return GeodesicModel::kSmoothUnlifted;
-  throw Error(parameter + " must be flat, smooth or smooth-unlifted, not '" + text + "'",
-              ErrorKind::kUsage);
+  if (text == "smooth-quadratic") return GeodesicModel::kSmoothQuadratic;
+  throw Error(
+      parameter + " must be flat, smooth, smooth-unlifted or smooth-quadratic, not '" + text + "'",
+      ErrorKind::kUsage);
 }
 
 LaunchModel parse_launch_model(const std::string& text, const std::string& parameter) {
@@ -31,6 +36,8 @@ const char* geodesic_model_name(GeodesicModel model) {
       return "smooth";
     case GeodesicModel::kSmoothUnlifted:
       return "smooth-unlifted";
+    case GeodesicModel::kSmoothQuadratic:
+      return "smooth-quadratic";
   }
   return "flat";
 }
@@ -118,6 +125,90 @@ std::vector<SmoothTet> smooth_tets(const PackedMesh& mesh) {
     out[t] = record;
   });
   return out;
+}
+
+// The quadratic field's records: the linear records' vertex nodes and hinges (a tet the linear
+// model walks flat walks flat here too), plus the six edge-midpoint nodes in the same terms.
+std::vector<SmoothQuadraticTet> smooth_quadratic_tets(const PackedMesh& mesh,
+                                                      const ChartNormal& normal, bool thread_safe) {
+  const std::vector<SmoothTet> linear = smooth_tets(mesh);
+  std::vector<SmoothQuadraticTet> out(mesh.tet_count());
+  if (mesh.chart.size() != mesh.vertex_count() || !normal) return out;
+  parallel_for(
+      mesh.tet_count(),
+      [&](size_t t) {
+        const SmoothTet& lin = linear[t];
+        if (!lin.walks_smooth()) return;
+        const Tet& tet = mesh.tets[t];
+        Eigen::Matrix<double, 4, 3> edges;
+        for (int k = 0; k < 3; ++k)
+          edges.col(k) = to_eigen(mesh.embedding[tet[k + 1]]) - to_eigen(mesh.embedding[tet[0]]);
+        const Eigen::Vector4d facet = to_eigen(tet_facet_normal(mesh, static_cast<int32_t>(t)));
+        const Eigen::LDLT<Eigen::Matrix3d> solver(edges.transpose() * edges);
+        SmoothQuadraticTet record;
+        for (int i = 0; i < 4; ++i) {
+          record.normal[i] = lin.normal[i];
+          for (int j = 0; j < 4; ++j) record.tangent[10 * j + i] = lin.tangent[4 * j + i];
+        }
+        static constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+        for (int e = 0; e < 6; ++e) {
+          const Vec3& p = mesh.chart[tet[kEdge[e][0]]];
+          const Vec3& q = mesh.chart[tet[kEdge[e][1]]];
+          const Vec4 n = normal({0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])});
+          if (!finite(n) || !(std::abs(norm(n) - 1.0) < 1e-6)) return;  // the record stays flat
+          const double along = to_eigen(n).dot(facet);
+          if (!(along > kMinNormalAlignment)) return;
+          const int k = 4 + e;
+          record.normal[k] = along;
+          const Eigen::Vector3d weights =
+              solver.solve(edges.transpose() * (to_eigen(n) - along * facet));
+          record.tangent[10 * 0 + k] = -weights.sum();
+          for (int j = 1; j < 4; ++j) record.tangent[10 * j + k] = weights[j - 1];
+        }
+        record.hinge_cos = lin.hinge_cos;
+        record.hinge_sin = lin.hinge_sin;
+        out[t] = record;
+      },
+      thread_safe ? 0 : 1);
+  return out;
+}
+
+ChartNormal exact_chart_normal(const PackedMesh& mesh, bool* thread_safe) {
+  const std::string why =
+      "geodesics: smooth-quadratic needs the space's exact definition (the normal at the edge "
+      "midpoints), ";
+  if (mesh.space.empty() || mesh.embedding.size() != mesh.vertex_count() ||
+      mesh.chart.size() != mesh.vertex_count())
+    throw Error(why + "and this mesh names no built-in space with an embedding");
+  SpaceSpec spec;
+  spec.space = mesh.space;
+  auto embedding = std::make_shared<Embedding>();
+  try {
+    *embedding = space_embedding(spec);
+  } catch (const Error& e) {
+    throw Error(why + "and space '" + mesh.space + "' gives none: " + e.what());
+  }
+  // The default parameters must be the mesh's: the embedding reproduces every vertex.
+  for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+    const Vec4 x = embedding->map(mesh.chart[v]);
+    const Vec4& y = mesh.embedding[v];
+    if (!(norm(sub(x, y)) <= 1e-9 * std::max(1.0, norm(y))))
+      throw Error(why + "and space '" + mesh.space +
+                  "' with its default parameters does not reproduce vertex " + std::to_string(v) +
+                  " of this mesh (other parameters?)");
+  }
+  *thread_safe = embedding->thread_safe;
+  // A chart midpoint can lie just outside the domain: the midpoint of a chord of the black hole's
+  // horizon sphere has r < rs, where its (clamped) normal formula gives the horizontal normal a
+  // little longer than 1. A finite normal within 5% of unit length is normalised; any other
+  // (NaN, or far from unit) leaves the tet flat.
+  return [embedding](const Vec3& p) {
+    const Vec4 n = embedding->normal ? embedding->normal(p)
+                                     : normal_of_jacobian(embedding_jacobian(*embedding, p));
+    const double length = norm(n);
+    if (!std::isfinite(length) || !(std::abs(length - 1.0) < 0.05)) return Vec4{NAN, NAN, NAN, NAN};
+    return scale(n, 1.0 / length);
+  };
 }
 
 }  // namespace spacemesh

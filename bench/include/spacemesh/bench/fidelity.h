@@ -79,7 +79,7 @@ struct ErrorStats {
 // and where the vertex normals come from. "cpu-double" is flat geodesics with the affine launch.
 struct FidelityEngine {
   std::string name;
-  std::string geodesics;           // "flat" | "smooth" | "smooth-unlifted"
+  std::string geodesics;           // "flat" | "smooth" | "smooth-unlifted" | "smooth-quadratic"
   std::string launch;              // "affine" | "smooth"
   bool estimated_normals = false;  // normals from the mesh (estimate_vertex_normals), not exact
 };

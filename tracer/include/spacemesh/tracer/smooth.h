@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,7 @@ enum class GeodesicModel { kFlat, kSmooth, kSmoothUnlifted };
 // interpolated from the vertex Jacobians, and projects it orthogonally onto the start tet.
 enum class LaunchModel { kAffine, kSmooth };
 
-// "flat" | "smooth" | "smooth-unlifted"; Error naming `parameter` otherwise.
+// "flat" | "smooth" | "smooth-unlifted" | "smooth-quadratic"; Error naming `parameter` otherwise.
 GeodesicModel parse_geodesic_model(const std::string& text, const std::string& parameter);
 // "affine" | "smooth"; Error naming `parameter` otherwise.
 LaunchModel parse_launch_model(const std::string& text, const std::string& parameter);
@@ -46,6 +47,30 @@ struct SmoothTet {
 };
 // The records of every tet from the packed mesh's vertex normals (all flat without them).
 std::vector<SmoothTet> smooth_tets(const PackedMesh& mesh);
+
+// One tet's quadratic-normal record in double (walk_smooth_quadratic.h's sm_tet_smooth_quadratic
+// describes the fields): nodes 0..3 the vertices, 4..9 the edge midpoints (0,1), (0,2), (0,3),
+// (1,2), (1,3), (2,3). Flat (normal all zero) where a vertex or midpoint has no normal or one is
+// more than acos(kMinNormalAlignment) from the facet normal.
+struct SmoothQuadraticTet {
+  std::array<double, 10> normal{};
+  std::array<double, 40> tangent{};
+  std::array<double, 4> hinge_cos{1, 1, 1, 1};
+  std::array<double, 4> hinge_sin{};
+  bool walks_smooth() const { return normal[0] > 0; }
+};
+// The unit normal of the smooth space at a chart point (all-NaN or non-finite where it has none).
+using ChartNormal = std::function<Vec4(const Vec3&)>;
+// The records of every tet: the vertex normals of the packed mesh and `normal` at the chart
+// midpoint of every edge (called from several threads at once when `thread_safe`).
+std::vector<SmoothQuadraticTet> smooth_quadratic_tets(const PackedMesh& mesh,
+                                                      const ChartNormal& normal,
+                                                      bool thread_safe = true);
+// The exact normal of the mesh's named built-in space (its `space`, default parameters), checked
+// against the mesh: the embedding must reproduce every vertex to 1e-9 (relative), else (an
+// unnamed space, other parameters, an expression) an Error saying that smooth-quadratic needs the
+// space's exact definition. Sets *thread_safe from the embedding.
+ChartNormal exact_chart_normal(const PackedMesh& mesh, bool* thread_safe);
 
 // The unit facet normal of tet t (orthogonal to its R^4 edges; (v1-v0, v2-v0, v3-v0, N) positive).
 Vec4 tet_facet_normal(const PackedMesh& mesh, int32_t tet);
