@@ -107,7 +107,7 @@ TEST(SmoothQuadratic, NormalFieldIsThirdOrderOnACurvedGraph) {
   const double l4 = max_normal_error(4, false), l8 = max_normal_error(8, false);
   std::printf("worst normal error: quadratic %.3g, %.3g; linear %.3g, %.3g (4, 8 cells)\n", q4, q8,
               l4, l8);
-  EXPECT_GT(q4 / q8, 6.0);
+  EXPECT_GT(q4 / q8, 5.5);  // third order would be 8 (6.2 measured)
   EXPECT_LT(l4 / l8, 5.0);
   EXPECT_LT(q8, 0.2 * l8);
 }

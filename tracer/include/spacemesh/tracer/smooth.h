@@ -15,8 +15,10 @@ namespace spacemesh {
 // How a ray bends between tets. kFlat is the dissertation's piecewise-flat walk (straight in each
 // tet, unfolded across each face); kSmooth turns the direction by the interpolated vertex normals
 // in every tet, following the smooth hypersurface; kSmoothUnlifted is the same turn applied to the
-// in-tet direction without first lifting it to the smooth tangent space (a measured variant).
-enum class GeodesicModel { kFlat, kSmooth, kSmoothUnlifted };
+// in-tet direction without first lifting it to the smooth tangent space (a measured variant);
+// kSmoothQuadratic is kSmooth with a quadratic (P2) normal field from the vertex normals and the
+// exact normals at the edges' chart midpoints (CPU walkers only; walk_smooth_quadratic.h).
+enum class GeodesicModel { kFlat, kSmooth, kSmoothUnlifted, kSmoothQuadratic };
 // How a chart direction becomes a ray. kAffine maps it through the start tet's affine chart map
 // (the dissertation's launch); kSmooth takes the exact tangent J(p) v of the space, with J
 // interpolated from the vertex Jacobians, and projects it orthogonally onto the start tet.
