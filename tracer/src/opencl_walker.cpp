@@ -444,7 +444,7 @@ std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform,
                                            GeodesicModel geodesics, int rays_in_flight) {
   if (geodesics == GeodesicModel::kSmoothQuadratic)
     throw Error(
-        "OpenCL: the smooth-quadratic geodesic model runs on the CPU walkers only (--backend "
+        "OpenCL: the smooth-quadratic geodesic model runs on the CPU walkers only (--device "
         "cpu); the OpenCL kernel has flat, smooth and smooth-unlifted",
         ErrorKind::kUsage);
   if (rays_in_flight < 0 || rays_in_flight > kMaxOpenClRaysInFlight)

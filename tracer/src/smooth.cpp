@@ -154,8 +154,13 @@ std::vector<SmoothQuadraticTet> smooth_quadratic_tets(const PackedMesh& mesh,
         for (int e = 0; e < 6; ++e) {
           const Vec3& p = mesh.chart[tet[kEdge[e][0]]];
           const Vec3& q = mesh.chart[tet[kEdge[e][1]]];
-          const Vec4 n = normal({0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])});
-          if (!finite(n) || !(std::abs(norm(n) - 1.0) < 1e-6)) return;  // the record stays flat
+          Vec4 n = normal({0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])});
+          // A midpoint without a normal (outside the space's domain: the midpoint of a long
+          // chord of the black hole's horizon sphere) takes the linear field's value there, the
+          // normalised mean of the edge's end normals, so that the tet still walks smooth.
+          if (!finite(n) || !(std::abs(norm(n) - 1.0) < 1e-6))
+            n = normalized(
+                add(mesh.vertex_normals[tet[kEdge[e][0]]], mesh.vertex_normals[tet[kEdge[e][1]]]));
           const double along = to_eigen(n).dot(facet);
           if (!(along > kMinNormalAlignment)) return;
           const int k = 4 + e;
@@ -198,16 +203,9 @@ ChartNormal exact_chart_normal(const PackedMesh& mesh, bool* thread_safe) {
                   " of this mesh (other parameters?)");
   }
   *thread_safe = embedding->thread_safe;
-  // A chart midpoint can lie just outside the domain: the midpoint of a chord of the black hole's
-  // horizon sphere has r < rs, where its (clamped) normal formula gives the horizontal normal a
-  // little longer than 1. A finite normal within 5% of unit length is normalised; any other
-  // (NaN, or far from unit) leaves the tet flat.
   return [embedding](const Vec3& p) {
-    const Vec4 n = embedding->normal ? embedding->normal(p)
-                                     : normal_of_jacobian(embedding_jacobian(*embedding, p));
-    const double length = norm(n);
-    if (!std::isfinite(length) || !(std::abs(length - 1.0) < 0.05)) return Vec4{NAN, NAN, NAN, NAN};
-    return scale(n, 1.0 / length);
+    return embedding->normal ? embedding->normal(p)
+                             : normal_of_jacobian(embedding_jacobian(*embedding, p));
   };
 }
 
