@@ -127,6 +127,9 @@ std::vector<SmoothTet> smooth_tets(const PackedMesh& mesh) {
   return out;
 }
 
+// Edges whose end normals are further apart than this keep the linear field (radians).
+constexpr double kMaxQuadraticEdgeTurn = 30.0 * M_PI / 180.0;
+
 // The quadratic field's records: the linear records' vertex nodes and hinges (a tet the linear
 // model walks flat walks flat here too), plus the six edge-midpoint nodes in the same terms.
 std::vector<SmoothQuadraticTet> smooth_quadratic_tets(const PackedMesh& mesh,
@@ -154,13 +157,18 @@ std::vector<SmoothQuadraticTet> smooth_quadratic_tets(const PackedMesh& mesh,
         for (int e = 0; e < 6; ++e) {
           const Vec3& p = mesh.chart[tet[kEdge[e][0]]];
           const Vec3& q = mesh.chart[tet[kEdge[e][1]]];
+          const Vec4& ni = mesh.vertex_normals[tet[kEdge[e][0]]];
+          const Vec4& nj = mesh.vertex_normals[tet[kEdge[e][1]]];
           Vec4 n = normal({0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])});
-          // A midpoint without a normal (outside the space's domain: the midpoint of a long
-          // chord of the black hole's horizon sphere) takes the linear field's value there, the
-          // normalised mean of the edge's end normals, so that the tet still walks smooth.
-          if (!finite(n) || !(std::abs(norm(n) - 1.0) < 1e-6))
-            n = normalized(
-                add(mesh.vertex_normals[tet[kEdge[e][0]]], mesh.vertex_normals[tet[kEdge[e][1]]]));
+          // The linear field's value at the midpoint (the raw mean of the end normals, with
+          // which the P2 field reproduces the linear one along the edge) where the midpoint has
+          // no normal (outside the space's domain: the midpoint of a long chord of the black
+          // hole's horizon sphere) or where the end normals are more than kMaxQuadraticEdgeTurn
+          // apart (the P2 field's negative vertex weights would overshoot). Decided from the
+          // edge alone, so that every tet around the edge agrees and the field stays continuous.
+          if (!finite(n) || !(std::abs(norm(n) - 1.0) < 1e-6) ||
+              !(dot(ni, nj) > std::cos(kMaxQuadraticEdgeTurn)))
+            n = scale(add(ni, nj), 0.5);
           const double along = to_eigen(n).dot(facet);
           if (!(along > kMinNormalAlignment)) return;
           const int k = 4 + e;
