@@ -145,6 +145,8 @@ void draw_panel(viewer::Viewer& view, PanelState& panel, float x, float height) 
   ImGui::TextWrapped("%s", view.space().source().c_str());
   ImGui::Text("%zu tets, %s", view.space().mesh().tet_count(),
               view.space().mesh().space.empty() ? "?" : view.space().mesh().space.c_str());
+  if (const auto& objects = view.space().objects())
+    ImGui::Text("%zu scene objects", objects->objects.size());
   if (const RgbImage* image = view.image())
     ImGui::Text("%s %dx%d, %.0f ms", view.image_full() ? "refined" : "preview", image->width,
                 image->height, 1000 * view.last_frame_seconds());

@@ -1,5 +1,6 @@
 // spaceview without a display: the message that names the offscreen option, usage errors, and
-// the headless --benchmark.
+// the headless --benchmark, --scene's space and its errors.
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "spaceview_test_support.h"
@@ -66,6 +67,41 @@ TEST_F(SpaceviewCli, BadOptionsAreUsageErrorsNamingTheFlag) {
                   " --eye 0,-40,0 --look 0,1,0 --benchmark");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("--eye 0,-40,0 is outside the mesh"), std::string::npos) << r.err;
+}
+
+// --scene: the file's space is meshed and its objects binned (the benchmark renders them); a MESH
+// on the command line wins over the file's space; a file without a space and no MESH is a usage
+// error; a bad object is named by file, object and key (exit 1).
+TEST_F(SpaceviewCli, SceneGivesTheSpaceAndTheObjects) {
+  std::ofstream(file("scene.toml")) << "[space]\nspec = \"small.toml\"\n"
+                                       "[camera]\neye = [0.0, -4.0, 0.3]\nlook = [0.0, 1.0, 0.0]\n"
+                                       "[[objects]]\nname = \"ball\"\nshape = \"sphere\"\n"
+                                       "center = [0.0, -3.0, 0.3]\nradius = 0.3\n";
+  const std::string bench =
+      " --size 32x18 --device cpu --benchmark --benchmark-frames 1 --benchmark-scales 1";
+  CommandResult r = run_command("env -u DISPLAY " + quoted(SPACEVIEW) + " --scene " +
+                                quoted(file("scene.toml")) + bench);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("generating wormhole from"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 objects"), std::string::npos) << r.err;
+  r = run_command("env -u DISPLAY " + quoted(SPACEVIEW) + " " + quoted(mesh()) + " --scene " +
+                  quoted(file("scene.toml")) + bench);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("generating"), std::string::npos) << "MESH overrides [space]: " << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["mesh"], mesh());
+
+  std::ofstream(file("no_space.toml")) << "[[objects]]\nname = \"ball\"\nshape = \"sphere\"\n"
+                                          "center = [0.0, -3.0, 0.3]\nradius = 0.3\n";
+  r = run_command("env -u DISPLAY " + quoted(SPACEVIEW) + " --scene " +
+                  quoted(file("no_space.toml")) + bench);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("spaceview needs MESH, or --scene FILE"), std::string::npos) << r.err;
+  std::ofstream(file("bad_scene.toml")) << "[[objects]]\nname = \"ball\"\nshape = \"sphere\"\n"
+                                           "center = [0.0, -3.0, 0.3]\nradius = -0.3\n";
+  r = run_command("env -u DISPLAY " + quoted(SPACEVIEW) + " " + quoted(mesh()) + " --scene " +
+                  quoted(file("bad_scene.toml")) + bench);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("'ball': key 'radius': must be > 0"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
 // spaceview in a window, under Xvfb: a scripted forward move screenshots the view that
 // `spacetrace fly` predicts for the same distance, as `spacetrace render` draws it; a live
 // re-mesh changes the picture; script errors at run time name the line; the window screenshot
-// shows the panel.
+// shows the panel; --scene draws the scene's objects, before and after a flight.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -127,6 +128,72 @@ TEST_F(SpaceviewXvfb, WindowScreenshotShowsViewAndPanel) {
   const RgbImage window = read_image(shot);
   EXPECT_EQ(window.width, 320 + 340);
   EXPECT_EQ(window.height, 560);
+}
+
+bool red(const RgbImage& image, int x, int y) {
+  const uint8_t* p = image.at(x, y);
+  return p[0] >= 250 && p[1] <= 5 && p[2] <= 5;
+}
+// Pixels of the ball, lit at any angle (red, no green or blue).
+size_t red_count(const RgbImage& image) {
+  size_t n = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const uint8_t* p = image.at(x, y);
+      n += p[0] >= 60 && p[1] <= 5 && p[2] <= 5 ? 1 : 0;
+    }
+  return n;
+}
+
+// A scene (docs/scenes.md) with a red ball in flat space, its space a spec the viewer meshes and
+// its camera looking at the ball: the centre pixel is the ball's colour (the headlight's cos is
+// 1 there), and after flying forward the ball covers more pixels. The same view without the
+// scene shows no red. The file's size and camera are used; the command line overrides them.
+TEST_F(SpaceviewXvfb, SceneObjectsAreDrawnWhileFlying) {
+  std::ofstream(file("flat.toml")) << "space = \"flat\"\n[resolution]\nmax_volume = 0.05\n";
+  std::ofstream(file("ball_scene.toml")) << R"([space]
+spec = "flat.toml"
+
+[camera]
+eye = [-0.8, 0.0, 0.0]
+look = [1.0, 0.0, 0.0]
+fov = 60
+size = [48, 32]
+
+[sky]
+shade = "boundary"
+
+[[objects]]
+name = "ball"
+shape = "sphere"
+center = [0.5, 0.0, 0.0]
+radius = 0.2
+color = [1.0, 0.0, 0.0]
+)";
+  const std::string far = file("scene_far.png"), near = file("scene_near.png");
+  const std::string s =
+      script("scene.txt", "wait-refined\nscreenshot " + far +
+                              "\nkey w 0.4\nwait-refined\nscreenshot " + near + "\nquit\n");
+  CommandResult r = spaceview("--scene " + quoted(file("ball_scene.toml")) +
+                              " --device cpu --speed 1 --script " + quoted(s));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("1 objects"), std::string::npos) << r.err;
+  const RgbImage a = read_image(far), b = read_image(near);
+  ASSERT_EQ(a.width, 48);
+  ASSERT_EQ(a.height, 32);
+  EXPECT_TRUE(red(a, 24, 16));
+  EXPECT_FALSE(red(a, 0, 0));
+  EXPECT_TRUE(red(b, 24, 16));
+  EXPECT_GT(red_count(b), red_count(a) * 3 / 2) << red_count(a) << " then " << red_count(b);
+
+  // Without the scene: the same space and camera, no ball.
+  const std::string plain = file("scene_plain.png");
+  r = spaceview(quoted(file("flat.toml")) +
+                " --eye -0.8,0,0 --look 1,0,0 --fov 60 --size 48x32 --shade boundary "
+                "--device cpu --script " +
+                quoted(script("plain.txt", "wait-refined\nscreenshot " + plain + "\nquit\n")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(red_count(read_image(plain)), 0u);
 }
 
 }  // namespace

@@ -2,16 +2,19 @@
 // parsing and playing, the progressive-refinement state machine, and the viewer core on a small
 // wormhole: a scripted forward move renders the view that navigation predicts for the distance
 // moved, a re-mesh changes the picture and keeps the camera's chart position, a failing re-mesh
-// keeps the old mesh, and the recorder writes the camera path.
+// keeps the old mesh, and the recorder writes the camera path; a scene's objects show in the view,
+// while flying and after a re-mesh.
 #include "spacemesh/viewer/viewer.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "spacemesh/app/camera_path_file.h"
 #include "spacemesh/meshing/spaces.h"
@@ -346,6 +349,98 @@ TEST(Viewer, RecordsTheCameraPath) {
   ASSERT_EQ(still.keyframes.size(), 2u);
   EXPECT_EQ(still.keyframes[0].view.eye, still.keyframes[1].view.eye);
   fs::remove(path);
+}
+
+// A red ball of chart radius `radius` at `center` (a scene's object, chart coordinates).
+SceneObject red_ball(const Vec3& center, double radius) {
+  SceneObject ball;
+  ball.name = "ball";
+  ball.shape = ObjectShape::kSphere;
+  ball.center = center;
+  ball.radius = radius;
+  ball.color = {1, 0, 0};
+  return ball;
+}
+
+bool is_red(const RgbImage& image, int x, int y) {
+  const uint8_t* p = image.at(x, y);
+  return p[0] >= 250 && p[1] <= 5 && p[2] <= 5;
+}
+
+// Pixels of the ball, lit at any angle (red, no green or blue).
+size_t red_pixels(const RgbImage& image) {
+  size_t n = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const uint8_t* p = image.at(x, y);
+      n += p[0] >= 60 && p[1] <= 5 && p[2] <= 5 ? 1 : 0;
+    }
+  return n;
+}
+
+// Flat space, the eye at x = -0.8 looking along +x at a red ball of radius 0.2 centred at
+// x = 0.5: the centre pixel looks straight at the ball (the headlight's cos is 1 there, so the
+// colour is the ball's own, sRGB 255, 0, 0). Without the object the same pixel sees the box's
+// far wall. Moving forward, the ball fills more of the view (its angular radius grows from
+// asin(0.2 / 1.3) towards asin(0.2 / d)).
+TEST(Viewer, SceneObjectsShowInTheViewAndGrowAsTheCameraApproaches) {
+  SpaceSpec spec = parse_spec_file(std::string(SPACEMESH_DATA_DIR) + "/spaces/flat.toml");
+  spec.resolution.max_volume = 0.05;
+  const auto with_ball =
+      generate_space_for_viewer(spec, "flat with a ball", {red_ball({0.5, 0, 0}, 0.2)});
+  const auto without = generate_space_for_viewer(spec, "flat");
+  ASSERT_TRUE(with_ball->objects());
+  EXPECT_FALSE(without->objects());
+  ViewSettings s = small_settings();
+  s.fov_degrees = 60;
+  s.shade.kind = ShadeKind::kBoundary;
+  const ChartView eye{{-0.8, 0, 0}, {1, 0, 0}, {0, 0, 1}};
+  MotionParams motion;
+  motion.max_speed = 1;
+  Viewer plain(without, s, eye, motion);
+  ASSERT_TRUE(plain.wait_settled(60)) << plain.render_error();
+  EXPECT_FALSE(is_red(*plain.image(), 32, 20));
+  EXPECT_EQ(red_pixels(*plain.image()), 0u);
+
+  Viewer view(with_ball, s, eye, motion);
+  ASSERT_TRUE(view.wait_settled(60)) << view.render_error();
+  const RgbImage far = *view.image();
+  EXPECT_TRUE(is_red(far, 32, 20));
+  EXPECT_TRUE(is_red(far, 31, 19));
+  EXPECT_FALSE(is_red(far, 0, 0)) << "the corners see the walls";
+  // Flying towards the ball: the previews on the way show it too, and the settled view shows
+  // more of it.
+  bool preview_shows_ball = false;
+  for (int k = 0; k < 10 || view.moving(); ++k) {
+    view.step({k < 10 ? 1.0 : 0.0, 0, 0}, 0, 0, kDt);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (view.image() && !view.image_full())
+      preview_shows_ball = preview_shows_ball || red_pixels(*view.image()) > 0;
+  }
+  ASSERT_TRUE(view.wait_settled(60)) << view.render_error();
+  EXPECT_GT(view.travelled(), 0.1);
+  EXPECT_EQ(view.move_status(), "ok");
+  EXPECT_TRUE(preview_shows_ball);
+  const RgbImage near = *view.image();
+  EXPECT_TRUE(is_red(near, 32, 20));
+  EXPECT_GT(red_pixels(near), red_pixels(far) * 3 / 2)
+      << "far " << red_pixels(far) << ", near " << red_pixels(near);
+}
+
+// A re-mesh bins the scene's objects into the new mesh: the ball in front of the eye stays.
+TEST(Viewer, RemeshKeepsTheScenesObjects) {
+  const auto space = generate_space_for_viewer(small_wormhole_spec(), "wormhole with a ball",
+                                               {red_ball({0, -3, 0.3}, 0.3)});
+  Viewer view(space, small_settings(), kStart, {});
+  ASSERT_TRUE(view.wait_settled(60)) << view.render_error();
+  EXPECT_TRUE(is_red(*view.image(), 32, 20));
+  view.set_parameter("r_out", 5);
+  ASSERT_TRUE(view.wait_settled(120)) << view.remesh_error() << view.render_error();
+  ASSERT_TRUE(view.remesh_error().empty()) << view.remesh_error();
+  ASSERT_NE(&view.space(), space.get());
+  ASSERT_TRUE(view.space().objects());
+  EXPECT_EQ(view.space().objects()->objects.size(), 1u);
+  EXPECT_TRUE(is_red(*view.image(), 32, 20));
 }
 
 }  // namespace

@@ -43,9 +43,12 @@ double parse_number(const std::string& text, const std::string& name) {
 
 // ---- Space -------------------------------------------------------------------------------------
 
-Space::Space(PackedMesh mesh, std::optional<SpaceSpec> spec, std::string source)
+Space::Space(PackedMesh mesh, std::optional<SpaceSpec> spec, std::string source,
+             std::vector<SceneObject> objects)
     : mesh_(std::move(mesh)), spec_(std::move(spec)), source_(std::move(source)) {
   locator_ = std::make_unique<PointLocator>(mesh_);
+  if (!objects.empty())
+    objects_ = std::make_shared<const ObjectIndex>(index_objects(mesh_, std::move(objects)));
   Vec4 lo{}, hi{};
   for (size_t i = 0; i < mesh_.embedding.size(); ++i)
     for (int k = 0; k < 4; ++k) {
@@ -72,14 +75,15 @@ const NavigationMesh& Space::navigation(GeodesicModel geodesics) const {
 }
 
 std::shared_ptr<const Space> generate_space_for_viewer(const SpaceSpec& spec,
-                                                       const std::string& source) {
+                                                       const std::string& source,
+                                                       std::vector<SceneObject> objects) {
   GenerateOptions options;
   options.quiet = true;
   options.run_checks = true;
   GenerateResult result = generate_space(spec, options, read_surface);
   if (!result.checks.passed())
     throw Error("the re-meshed space fails spacemesh's checks:\n" + result.checks.summary());
-  return std::make_shared<const Space>(pack_bases(result.mesh), spec, source);
+  return std::make_shared<const Space>(pack_bases(result.mesh), spec, source, std::move(objects));
 }
 
 void scaled_size(const ViewSettings& settings, double scale, int& width, int& height) {
@@ -93,7 +97,13 @@ RgbImage render_view(const Space& space, const CameraSpec& spec, Walker& walker,
   FrameOptions options;
   options.max_steps = max_steps;
   const std::vector<RayHit> hits = trace_frame(camera, walker, options);
-  return shade_hits(space.mesh(), hits, spec.width, spec.height, shade);
+  ShadeSpec with_objects = shade;
+  with_objects.objects = space.objects().get();
+  return shade_hits(space.mesh(), hits, spec.width, spec.height, with_objects);
+}
+
+void attach_space_objects(const Space& space, Walker& walker) {
+  walker.set_objects(space.objects());
 }
 
 // ---- RenderWorker ------------------------------------------------------------------------------
@@ -171,6 +181,7 @@ void RenderWorker::run() {
             job.space->mesh(), job.device, job.precision,
             [&notice](const std::string& text) { notice += (notice.empty() ? "" : "; ") + text; },
             job.geodesics);
+        attach_space_objects(*job.space, *walker);
         walker_space = job.space;
         walker_device = job.device;
         walker_geodesics = job.geodesics;
@@ -440,19 +451,22 @@ void Viewer::start_remesh(SpaceSpec spec) {
   remesh_ = std::make_shared<Remesh>();
   remesh_->spec = spec;
   remesh_error_.clear();
-  remesh_thread_ = std::thread([remesh = remesh_, spec, source = space_->source()] {
-    std::shared_ptr<const Space> space;
-    std::string error;
-    try {
-      space = generate_space_for_viewer(spec, source);
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-    std::lock_guard<std::mutex> lock(remesh->mutex);
-    remesh->space = std::move(space);
-    remesh->error = std::move(error);
-    remesh->done = true;
-  });
+  std::vector<SceneObject> objects;
+  if (space_->objects()) objects = space_->objects()->objects;
+  remesh_thread_ = std::thread(
+      [remesh = remesh_, spec, source = space_->source(), objects = std::move(objects)]() mutable {
+        std::shared_ptr<const Space> space;
+        std::string error;
+        try {
+          space = generate_space_for_viewer(spec, source, std::move(objects));
+        } catch (const std::exception& e) {
+          error = e.what();
+        }
+        std::lock_guard<std::mutex> lock(remesh->mutex);
+        remesh->space = std::move(space);
+        remesh->error = std::move(error);
+        remesh->done = true;
+      });
 }
 
 void Viewer::collect_remesh() {

@@ -86,31 +86,36 @@ PackedMesh load_space(const SpaceSource& space, bool check, std::ostream& log) {
   return pack_bases(result.mesh);
 }
 
-std::shared_ptr<const ObjectIndex> attach_objects(const PackedMesh& mesh,
-                                                  const std::vector<SceneObject>& objects,
-                                                  Walker& walker, std::ostream& log) {
-  if (objects.empty()) return nullptr;
-  auto index = std::make_shared<const ObjectIndex>(index_objects(mesh, objects));
+void report_objects(const PackedMesh& mesh, const ObjectIndex& index, std::ostream& log,
+                    const char* program) {
   // An object no tet reaches lies outside the space: it can never be seen, which is worth a word.
-  std::vector<bool> reached(index->objects.size(), false);
-  for (int32_t id : index->tet_objects) reached[static_cast<size_t>(id)] = true;
+  std::vector<bool> reached(index.objects.size(), false);
+  for (int32_t id : index.tet_objects) reached[static_cast<size_t>(id)] = true;
   for (size_t k = 0; k < reached.size(); ++k)
     if (!reached[k])
-      log << "spacetrace: warning: object '" << index->objects[k].name
+      log << program << ": warning: object '" << index.objects[k].name
           << "' lies outside the space (no tet reaches it)\n";
   // An object across a boundary is cut off there (rays end at the boundary): a likely mistake.
-  const std::vector<int32_t> crossed = objects_on_boundaries(mesh, *index);
+  const std::vector<int32_t> crossed = objects_on_boundaries(mesh, index);
   for (size_t k = 0; k < crossed.size(); ++k)
     if (crossed[k] >= 0) {
       const size_t b = static_cast<size_t>(crossed[k]);
-      log << "spacetrace: warning: object '" << index->objects[k].name << "' overlaps the boundary "
+      log << program << ": warning: object '" << index.objects[k].name << "' overlaps the boundary "
           << (b < mesh.boundary_names.size() && !mesh.boundary_names[b].empty()
                   ? "'" + mesh.boundary_names[b] + "'"
                   : std::to_string(b))
           << " of the space; rays end at the boundary, so the object is cut off there\n";
     }
-  log << "spacetrace: " << index->objects.size() << " objects, " << index->tet_objects.size()
+  log << program << ": " << index.objects.size() << " objects, " << index.tet_objects.size()
       << " tet entries\n";
+}
+
+std::shared_ptr<const ObjectIndex> attach_objects(const PackedMesh& mesh,
+                                                  const std::vector<SceneObject>& objects,
+                                                  Walker& walker, std::ostream& log) {
+  if (objects.empty()) return nullptr;
+  auto index = std::make_shared<const ObjectIndex>(index_objects(mesh, objects));
+  report_objects(mesh, *index, log);
   walker.set_objects(index);
   return index;
 }

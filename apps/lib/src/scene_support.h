@@ -36,6 +36,11 @@ struct SpaceSource {
 SpaceSource scene_space(const std::string& mesh_path, const Scene* scene, const char* command);
 PackedMesh load_space(const SpaceSource& space, bool check, std::ostream& log);
 
+// Warns on `log` of each object that lies outside the space or overlaps one of its boundaries,
+// and says how many objects and tet entries there are (lines begin with `program`).
+void report_objects(const PackedMesh& mesh, const ObjectIndex& index, std::ostream& log,
+                    const char* program = "spacetrace");
+
 // Bins the objects into the mesh's tets and sets them on the walker; null (and nothing set)
 // when there are none. Says on `log` how many objects and tet entries there are.
 std::shared_ptr<const ObjectIndex> attach_objects(const PackedMesh& mesh,

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "scene_support.h"
 #include "spacemesh/app/exit_codes.h"
 #include "spacemesh/app/options.h"
 #include "spacemesh/io/image_io.h"
@@ -58,7 +59,12 @@ std::string read_text(const std::string& path, const std::string& what) {
 }  // namespace
 
 void add_spaceview_options(CLI::App& app, SpaceviewCommand& c) {
-  app.add_option("MESH", c.mesh, "space-mesh (.vtu, .bases) or spec file (.toml)")->required();
+  app.add_option("MESH", c.mesh,
+                 "space-mesh (.vtu, .bases) or spec file (.toml); REQUIRED unless --scene names "
+                 "a space");
+  app.add_option("--scene", c.scene,
+                 "scene file (TOML, docs/scenes.md): its objects are drawn; its space, camera "
+                 "and sky are used where the command line gives none");
   app.add_option("--eye", c.eye, "camera position X,Y,Z (chart; default: the space's view)");
   app.add_option("--look", c.look, "view direction DX,DY,DZ (chart)");
   app.add_option("--up", c.up, "up direction (chart)")->capture_default_str();
@@ -88,6 +94,11 @@ void add_spaceview_options(CLI::App& app, SpaceviewCommand& c) {
   app.add_option("--benchmark-scales", c.benchmark_scales, "resolution scales, comma-separated")
       ->capture_default_str();
   app.add_flag("--no-check", c.no_check, "view a mesh that spacemesh's checks reject");
+  // What the command line gave, so that a scene file fills in only the rest.
+  app.callback([&app, &c] {
+    for (const CLI::Option* option : app.get_options())
+      if (option->count() > 0) c.given.insert(option->get_name());
+  });
 }
 
 std::string no_display_message(const std::string& detail) {
@@ -97,7 +108,65 @@ std::string no_display_message(const std::string& detail) {
          "--benchmark to time it headless";
 }
 
-SpaceviewSetup prepare_spaceview(const SpaceviewCommand& c, std::ostream& log) {
+namespace {
+
+std::string vec3_option(const Vec3& v) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%.17g,%.17g,%.17g", v[0], v[1], v[2]);
+  return text;
+}
+
+// Fills the command's space, camera and sky from the scene wherever the command line gave none
+// (as spacetrace render --scene does); the file's bad values are named by file and key.
+void apply_scene_to_spaceview(const Scene& scene, SpaceviewCommand& c, std::ostream& log) {
+  auto unset = [&](const char* name) { return c.given.count(name) == 0; };
+  if (unset("MESH")) c.mesh = scene_space("", &scene, "spaceview").name();
+  if (scene.eye && unset("--eye")) c.eye = vec3_option(*scene.eye);
+  if (scene.look && unset("--look")) c.look = vec3_option(*scene.look);
+  if (scene.up && unset("--up")) c.up = vec3_option(*scene.up);
+  if (scene.fov_degrees && unset("--fov")) {
+    const double fov = *scene.fov_degrees;
+    if (!(fov > 0 && fov < 180))
+      throw Error(scene.source +
+                      ": camera: key 'fov': spaceview's pinhole camera needs a fov between 0 and "
+                      "180 degrees (exclusive), got " +
+                      std::to_string(fov),
+                  ErrorKind::kInvalidInput);
+    c.fov_degrees = fov;
+  }
+  if (scene.width && scene.height && unset("--size"))
+    c.size = std::to_string(*scene.width) + "x" + std::to_string(*scene.height);
+  if (scene.shade && unset("--shade")) {
+    ShadeChoice shade;
+    try {
+      shade = parse_shade(*scene.shade, scene.source + ": sky: key 'shade':");
+    } catch (const Error& e) {
+      throw Error(e.what(), ErrorKind::kInvalidInput);
+    }
+    if (shade.kind == ShadeKind::kTexture)
+      log << "spaceview: " << scene.source
+          << ": the sky's texture is not drawn by spaceview (spacetrace render draws it); the "
+             "checker is shown instead\n";
+    else
+      c.shade = *scene.shade;
+  }
+}
+
+}  // namespace
+
+SpaceviewSetup prepare_spaceview(const SpaceviewCommand& command, std::ostream& log) {
+  // The scene first: its errors come before any mesh is loaded, and it may name the space.
+  SpaceviewCommand c = command;
+  std::optional<Scene> scene;
+  if (!c.scene.empty()) {
+    scene = load_scene(c.scene);
+    apply_scene_to_spaceview(*scene, c, log);
+  }
+  if (c.mesh.empty())
+    throw Error("spaceview needs MESH, or --scene FILE whose [space] names a mesh or a spec",
+                ErrorKind::kUsage);
+  std::vector<SceneObject> objects;
+  if (scene) objects = scene->objects;
   SpaceviewSetup setup;
   viewer::ViewSettings& s = setup.settings;
   const ImageSize size = parse_size(c.size, "--size");
@@ -136,7 +205,7 @@ SpaceviewSetup prepare_spaceview(const SpaceviewCommand& c, std::ostream& log) {
   if (ends_with(c.mesh, ".toml")) {
     const SpaceSpec spec = parse_spec_file(c.mesh);
     log << "spaceview: generating " << spec.space << " from " << c.mesh << "\n";
-    setup.space = viewer::generate_space_for_viewer(spec, c.mesh);
+    setup.space = viewer::generate_space_for_viewer(spec, c.mesh, std::move(objects));
   } else {
     PackedMesh mesh = load_checked_mesh(c.mesh, !c.no_check, log);
     std::optional<SpaceSpec> spec;
@@ -151,8 +220,10 @@ SpaceviewSetup prepare_spaceview(const SpaceviewCommand& c, std::ostream& log) {
         }
       }
     }
-    setup.space = std::make_shared<const viewer::Space>(std::move(mesh), spec, c.mesh);
+    setup.space =
+        std::make_shared<const viewer::Space>(std::move(mesh), spec, c.mesh, std::move(objects));
   }
+  if (setup.space->objects()) report_objects(setup.space->mesh(), *setup.space->objects(), log);
   const PackedMesh& mesh = setup.space->mesh();
   const Models models = choose_models(mesh, c.mesh, request, log);
   s.geodesics = models.geodesics;
@@ -206,6 +277,7 @@ int run_spaceview_benchmark(const SpaceviewCommand& c, const SpaceviewSetup& set
       setup.space->mesh(), setup.settings.device, setup.settings.precision,
       [&log](const std::string& notice) { log << "spaceview: " << notice << "\n"; },
       setup.settings.geodesics);
+  viewer::attach_space_objects(*setup.space, *walker);
   nlohmann::json j;
   j["mesh"] = c.mesh;
   j["tets"] = setup.space->mesh().tet_count();

@@ -21,6 +21,7 @@
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/navigation.h"
 #include "spacemesh/tracer/render.h"
+#include "spacemesh/tracer/scene.h"
 #include "spacemesh/util/image.h"
 #include "spacemesh/viewer/motion.h"
 #include "spacemesh/viewer/refinement.h"
@@ -32,14 +33,19 @@ namespace spacemesh::viewer {
 class Space {
  public:
   // `spec`: the spec the mesh was generated from (a spec file, or the .vtu's stored spec), which
-  // makes its parameters editable; nullopt for a .bases or a mesh without one.
-  Space(PackedMesh mesh, std::optional<SpaceSpec> spec, std::string source);
+  // makes its parameters editable; nullopt for a .bases or a mesh without one. `objects`: a
+  // scene's objects (chart coordinates, docs/scenes.md), binned into this mesh's tets here, so
+  // that every frame shows them; a re-mesh bins the same objects into the new mesh.
+  Space(PackedMesh mesh, std::optional<SpaceSpec> spec, std::string source,
+        std::vector<SceneObject> objects = {});
   Space(const Space&) = delete;
   Space& operator=(const Space&) = delete;
   const PackedMesh& mesh() const { return mesh_; }
   const PointLocator& locator() const { return *locator_; }
   const std::optional<SpaceSpec>& spec() const { return spec_; }
   const std::string& source() const { return source_; }
+  // The scene's objects binned into this mesh (index_objects); null without objects.
+  const std::shared_ptr<const ObjectIndex>& objects() const { return objects_; }
   // Built on first use per model (O(mesh)); main thread only.
   const NavigationMesh& navigation(GeodesicModel geodesics) const;
   // R^4 diagonal of the embedding's bounding box: the scale of default speeds.
@@ -50,14 +56,16 @@ class Space {
   std::unique_ptr<PointLocator> locator_;
   std::optional<SpaceSpec> spec_;
   std::string source_;
+  std::shared_ptr<const ObjectIndex> objects_;
   double size_ = 1;
   mutable std::map<GeodesicModel, std::unique_ptr<NavigationMesh>> navigation_;
 };
 
-// Generates the space of `spec` and packs it (what a re-mesh does); throws Error naming what
-// failed (a bad parameter, failed checks).
+// Generates the space of `spec` and packs it (what a re-mesh does), with `objects` binned into
+// it; throws Error naming what failed (a bad parameter, failed checks).
 std::shared_ptr<const Space> generate_space_for_viewer(const SpaceSpec& spec,
-                                                       const std::string& source);
+                                                       const std::string& source,
+                                                       std::vector<SceneObject> objects = {});
 
 struct ViewSettings {
   ShadeSpec shade;
@@ -115,9 +123,14 @@ class RenderWorker {
   std::thread thread_;
 };
 
-// Renders a frame on the calling thread, as the worker does (the benchmark and the tests).
+// Renders a frame on the calling thread, as the worker does (the benchmark and the tests). The
+// space's objects, if any, are drawn (headlit, as spacetrace render draws them): the walker must
+// have them set (attach_space_objects).
 RgbImage render_view(const Space& space, const CameraSpec& camera, Walker& walker,
                      const ShadeSpec& shade, int32_t max_steps);
+
+// Sets the space's objects (or none) on a walker made for its mesh.
+void attach_space_objects(const Space& space, Walker& walker);
 
 class Viewer {
  public:

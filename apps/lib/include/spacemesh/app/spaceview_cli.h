@@ -6,6 +6,7 @@
 #include <iosfwd>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,8 @@ class App;
 namespace spacemesh::app {
 
 struct SpaceviewCommand {
-  std::string mesh;  // .vtu, .bases or a spec .toml
+  std::string mesh;   // .vtu, .bases or a spec .toml; may come from --scene's [space]
+  std::string scene;  // --scene: a scene file (docs/scenes.md): space, camera, sky, objects
   std::string eye, look, up = "0,0,1";
   double fov_degrees = 0;  // 0: the space's default view, else 60
   std::string size = "640x360";
@@ -36,6 +38,7 @@ struct SpaceviewCommand {
   int benchmark_frames = 10;
   std::string benchmark_scales = "0.25,0.5,1";
   bool no_check = false;
+  std::set<std::string> given;  // the options given on the command line ("--eye", "MESH", ...)
 };
 
 void add_spaceview_options(CLI::App& app, SpaceviewCommand& command);
