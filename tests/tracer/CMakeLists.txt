@@ -76,3 +76,16 @@ target_link_libraries(camera_path_test PRIVATE spacemesh::app spacemesh_warnings
 target_compile_definitions(camera_path_test PRIVATE SPACEMESH_DATA_DIR="${SPACEMESH_DATA_DIR}")
 gtest_discover_tests(camera_path_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS tracer)
 spacemesh_tracer_test(metric_space_test)
+
+# scene-export's .vtp read back by a reader of the VTK XML format written without VTK (meshio
+# reads no .vtp): counts, names, colours, each object's points on its shape, the embedding.
+find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(DEBIAN_PYTHON3)
+  add_test(NAME tracer.scene_export_read_without_vtk
+           COMMAND ${CMAKE_COMMAND} -DSPACEMESH=$<TARGET_FILE:spacemesh>
+                   -DSPACETRACE=$<TARGET_FILE:spacetrace> -DPYTHON=${DEBIAN_PYTHON3}
+                   -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/read_objects_vtp.py
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/objects_vtp_check
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_objects_vtp_reader.cmake)
+  set_tests_properties(tracer.scene_export_read_without_vtk PROPERTIES LABELS "tracer;cli")
+endif()
