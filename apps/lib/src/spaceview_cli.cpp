@@ -223,7 +223,8 @@ SpaceviewSetup prepare_spaceview(const SpaceviewCommand& command, std::ostream& 
     setup.space =
         std::make_shared<const viewer::Space>(std::move(mesh), spec, c.mesh, std::move(objects));
   }
-  if (setup.space->objects()) report_objects(setup.space->mesh(), *setup.space->objects(), log);
+  if (setup.space->objects())
+    report_objects(setup.space->mesh(), *setup.space->objects(), log, "spaceview");
   const PackedMesh& mesh = setup.space->mesh();
   const Models models = choose_models(mesh, c.mesh, request, log);
   s.geodesics = models.geodesics;
