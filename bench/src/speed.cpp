@@ -195,6 +195,23 @@ std::vector<SceneObject> bench_balls(int count) {
   return balls;
 }
 
+// The same balls as triangle meshes (mesh objects: each an icosphere of 1280 triangles, walked
+// through its bounding volume hierarchy and intersected with Moller-Trumbore in the kernel).
+std::vector<SceneObject> bench_mesh_balls(int count) {
+  std::vector<SceneObject> meshes;
+  for (const SceneObject& ball : bench_balls(count)) {
+    const ObjectSurface surface = object_surface(ball);
+    SceneObject m;
+    m.name = ball.name + "_mesh";
+    m.shape = ObjectShape::kMesh;
+    m.file = "icosphere";
+    m.mesh_vertices = surface.vertices;
+    m.mesh_faces = surface.faces;
+    meshes.push_back(std::move(m));
+  }
+  return meshes;
+}
+
 }  // namespace
 
 SpeedReport run_speed_benchmark(const SpeedOptions& o) {
@@ -317,32 +334,36 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
     for (TracingEntry& e : report.tracing)
       if (e.space == "blackhole") e.median_error = mesh_median;
 
-    // Objects (docs/scenes.md): the same rays among 0, 10 and 1000 balls, flat walk, in this run.
-    // The three are timed in turn, three rounds, each keeping its fastest: on a shared machine a
-    // change of load between one row and the next would otherwise read as the objects' cost.
+    // Objects (docs/scenes.md): the same rays among 0, 10 and 1000 balls, and among the 10 balls
+    // as icosphere meshes (12,800 triangles), flat walk, in this run. The four are timed in turn,
+    // three rounds, each keeping its fastest: on a shared machine a change of load between one
+    // row and the next would otherwise read as the objects' cost.
     for (const bool opencl : {false, true}) {
       if (opencl && !device) continue;
-      const int counts[3] = {0, 10, 1000};
-      std::unique_ptr<Walker> walkers[3];
-      size_t entries[3] = {};
-      for (int c = 0; c < 3; ++c) {
+      constexpr int kRows = 4;
+      const int counts[kRows] = {0, 10, 1000, 10};
+      const bool as_meshes[kRows] = {false, false, false, true};
+      std::unique_ptr<Walker> walkers[kRows];
+      size_t entries[kRows] = {};
+      for (int c = 0; c < kRows; ++c) {
         walkers[c] = opencl ? make_opencl_walker(m->packed, device->platform, device->device,
                                                  Precision::kFloat)
                             : make_cpu_walker(m->packed, Precision::kDouble, 1);
-        const auto index =
-            std::make_shared<const ObjectIndex>(index_objects(m->packed, bench_balls(counts[c])));
+        const auto index = std::make_shared<const ObjectIndex>(index_objects(
+            m->packed, as_meshes[c] ? bench_mesh_balls(counts[c]) : bench_balls(counts[c])));
         entries[c] = index->tet_objects.size();
         walkers[c]->set_objects(index);
       }
-      Timed best[3];
+      Timed best[kRows];
       for (int round = 0; round < 3; ++round)
-        for (int c = 0; c < 3; ++c) {
+        for (int c = 0; c < kRows; ++c) {
           Timed t = time_walk(*walkers[c], rays, o.min_seconds);
           if (round == 0 || t.seconds < best[c].seconds) best[c] = std::move(t);
         }
-      for (int c = 0; c < 3; ++c) {
+      for (int c = 0; c < kRows; ++c) {
         const std::string engine = std::string(opencl ? "opencl" : "cpu-1thread") + "-" +
-                                   std::to_string(counts[c]) + "-objects";
+                                   std::to_string(counts[c]) +
+                                   (as_meshes[c] ? "-mesh-objects" : "-objects");
         report.tracing.push_back(entry(engine, *m, opencl ? all_threads : 1,
                                        opencl ? "float" : "double", rays.size(), best[c]));
         say("blackhole: " + engine + " " + std::to_string(report.tracing.back().rays_per_s) +
@@ -621,6 +642,15 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
     report.targets.push_back(
         {std::string("rays/s with 1000 objects / with none (") + engine + ", blackhole)", ratio,
          0.8, ratio >= 0.8});
+    // The ring of ten balls as meshes against no objects: a mesh object should cost little more
+    // than the analytic ball it stands for (the same 0.8 as a thousand balls).
+    if (const TracingEntry* meshes = find(std::string(engine) + "-10-mesh-objects", "blackhole")) {
+      const double mesh_ratio = meshes->rays_per_s / none->rays_per_s;
+      report.targets.push_back({std::string("rays/s with 10 icosphere meshes (12,800 triangles) / "
+                                            "with none (") +
+                                    engine + ", blackhole)",
+                                mesh_ratio, 0.8, mesh_ratio >= 0.8});
+    }
   }
   for (const FrameEntry& f : report.frames)
     if (f.engine == "opencl" || !wc)
