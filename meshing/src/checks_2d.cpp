@@ -166,7 +166,7 @@ Check2DReport check_space_mesh_2d(const SpaceMesh2D& m) {
     const Vec2 b = unwrap_chart_2d(m, m.chart[tri[1]], a),
                c = unwrap_chart_2d(m, m.chart[tri[2]], a);
     const double twice_area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-    if (!(twice_area > 0) && chart_orientation.empty()) {
+    if (!(twice_area > 0) && chart_orientation.empty() && has_chart_2d(m)) {
       std::ostringstream s;
       s << "triangle " << t << " has chart area " << 0.5 * twice_area
         << " (must be > 0: counter-clockwise)";
@@ -185,7 +185,9 @@ Check2DReport check_space_mesh_2d(const SpaceMesh2D& m) {
       degenerate = s.str();
     }
   }
-  add("chart_orientation", chart_orientation);
+  // An imported surface has no chart to be oriented in; its orientation is the faces' own,
+  // which consistent_orientation checks.
+  if (has_chart_2d(m)) add("chart_orientation", chart_orientation);
   add("nondegenerate", degenerate);
   add("boundary_ids", boundary_ids);
 

@@ -462,7 +462,10 @@ SpaceMesh2D generate_space_2d(const Space2DOptions& o) {
   if (std::find(names.begin(), names.end(), o.space) == names.end()) {
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw Error("unknown 2D space '" + o.space + "' (2D spaces: " + list + ")");
+    throw Error("unknown 2D space '" + o.space + "' (2D spaces: " + list +
+                (o.space == "surface" ? "; an imported surface is surface_space_2d's"
+                                      : ", and surface, an imported file: --surface FILE") +
+                ")");
   }
   if (o.max_edge < 0 || !std::isfinite(o.max_edge))
     throw Error("max_edge must be a finite number > 0, got " + number(o.max_edge));

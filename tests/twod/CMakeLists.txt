@@ -1,6 +1,6 @@
 # 2D spaces (issue 16): library tests, and the command line on 2D meshes (exit codes, messages,
 # no partial outputs), in the style of tests/cli.
-add_executable(twod_tests twod_test.cpp)
+add_executable(twod_tests twod_test.cpp surface_2d_test.cpp equatorial_slice_test.cpp)
 target_link_libraries(twod_tests PRIVATE spacemesh::meshing spacemesh::io spacemesh::tracer
                       spacemesh::reference spacemesh_warnings GTest::gtest_main)
 gtest_discover_tests(twod_tests PROPERTIES LABELS twod DISCOVERY_TIMEOUT 60)
@@ -150,3 +150,46 @@ twod_cli_test(generate_expr 0
 twod_cli_test(generate_expr_nan 1
               CMD ${SM} generate --dim 2 expr --w "log(x)" --quiet -o ${W}/expr_nan.vtu
               OUTPUT "is NaN at chart point" ABSENT ${W}/expr_nan.vtu)
+
+# The imported surface (`surface`): an icosphere file is the space; points and directions are R^3.
+twod_cli_test(generate_surface 0
+              CMD ${SM} generate --dim 2 surface --surface ${D}/icosphere2.off --quiet
+                  -o ${W}/sphere2.vtu
+              OUTPUT "162 vertices, 320 triangles .*0 boundary loops" PRESENT ${W}/sphere2.vtu)
+twod_cli_test(check_surface 0 CMD ${SM} check ${W}/sphere2.vtu
+              OUTPUT "all checks passed \\(0 boundary loops\\)" DEPENDS generate_surface)
+twod_cli_test(ray_surface 0
+              CMD ${ST} ray ${W}/sphere2.vtu --from 0,0,1 --dir 1,0,0 --max-steps 40 --json
+              OUTPUT "\"status\":\"max_steps\"" DEPENDS generate_surface)
+twod_cli_test(ray_surface_2d_start 2
+              CMD ${ST} ray ${W}/sphere2.vtu --from 0,1 --dir 1,0
+              OUTPUT "--from on an imported surface .* expects X,Y,Z" DEPENDS generate_surface)
+twod_cli_test(ray_surface_off 1
+              CMD ${ST} ray ${W}/sphere2.vtu --from 0,0,3 --dir 1,0,0
+              OUTPUT "--from 0,0,3 is off the surface \\(the nearest point of .*sphere2.vtu is 2"
+              DEPENDS generate_surface)
+twod_cli_test(fan_surface 0
+              CMD ${ST} fan ${W}/sphere2.vtu --from 0,0,1 --dir 1,0,0 --spread 90 --count 5
+                  --max-steps 60 -o ${W}/sphere_fan.vtp
+              OUTPUT "wrote 5 geodesics" PRESENT ${W}/sphere_fan.vtp DEPENDS generate_surface)
+twod_cli_test(render_surface 1
+              CMD ${ST} render ${W}/sphere2.vtu --eye 0,1 --look 1,0 -o ${W}/sphere_view.png
+              OUTPUT "an imported surface has no chart" ABSENT ${W}/sphere_view.png
+              DEPENDS generate_surface)
+twod_cli_test(generate_surface_missing 1
+              CMD ${SM} generate --dim 2 surface --surface ${W}/no_such.off --quiet
+                  -o ${W}/missing2.vtu
+              OUTPUT "no_such.off: no such surface file" ABSENT ${W}/missing2.vtu)
+twod_cli_test(generate_surface_non_manifold 1
+              CMD ${SM} generate --dim 2 surface --surface ${D}/fin.off --quiet -o ${W}/fin2.vtu
+              OUTPUT "fin.off: the surface is non-manifold" ABSENT ${W}/fin2.vtu)
+twod_cli_test(generate_surface_no_file 2
+              CMD ${SM} generate --dim 2 surface --quiet -o ${W}/nofile2.vtu
+              OUTPUT "needs --surface FILE" ABSENT ${W}/nofile2.vtu)
+twod_cli_test(generate_surface_max_edge 2
+              CMD ${SM} generate --dim 2 surface --surface ${D}/icosphere2.off --max-edge 0.1
+                  -o ${W}/me2.vtu
+              OUTPUT "takes --surface, -o" ABSENT ${W}/me2.vtu)
+twod_cli_test(generate_surface_3d 2
+              CMD ${SM} generate flat --surface ${D}/icosphere2.off -o ${W}/s3.vtu
+              OUTPUT "--surface applies to --dim 2 surface" ABSENT ${W}/s3.vtu)

@@ -26,8 +26,10 @@ typedef struct {
   SM_REAL dx, dy; /* unit direction in the triangle's frame */
   SM_REAL length; /* metric length travelled */
   SM_INT crossings;
-  SM_INT status;   /* SM_STATUS_* */
-  SM_INT boundary; /* boundary id reached, or -1 */
+  SM_INT status;      /* SM_STATUS_* */
+  SM_INT boundary;    /* boundary id reached, or -1 */
+  SM_REAL max_length; /* the walk ends where its length reaches this (SM_STATUS_LENGTH); <= 0:
+                         no bound */
 } Sm2Ray;
 
 /* Vertex k of the triangle's frame. */
@@ -75,6 +77,20 @@ SM_FUNC SM_INT sm2_step(SM_GLOBAL const Sm2Triangle* triangles, SM_INT triangle_
   }
   if (exit_weight < 0 || !SM_ISFINITE(best)) {
     ray->status = SM_STATUS_DEGENERATE;
+    return ray->status;
+  }
+  if (ray->max_length > (SM_REAL)0 && ray->length + best >= ray->max_length) {
+    /* The length bound comes first: stop inside this triangle, where it is reached. */
+    const SM_REAL s = ray->max_length - ray->length;
+    SM_REAL sum = 0;
+    for (k = 0; k < 3; ++k) {
+      ray->b[k] += s * rate[k];
+      if (ray->b[k] < 0) ray->b[k] = 0;
+      sum += ray->b[k];
+    }
+    for (k = 0; k < 3; ++k) ray->b[k] /= sum;
+    ray->length = ray->max_length;
+    ray->status = SM_STATUS_LENGTH;
     return ray->status;
   }
   for (k = 0; k < 3; ++k) ray->b[k] += best * rate[k];
@@ -134,7 +150,8 @@ SM_FUNC SM_INT sm2_step(SM_GLOBAL const Sm2Triangle* triangles, SM_INT triangle_
   return SM_STATUS_RUNNING;
 }
 
-/* Walks until the ray leaves the surface, degenerates or takes max_steps steps. */
+/* Walks until the ray leaves the surface, reaches its max_length, degenerates or takes max_steps
+ * steps. */
 SM_FUNC void sm2_walk(SM_GLOBAL const Sm2Triangle* triangles, SM_INT triangle_count, Sm2Ray* ray,
                       SM_INT max_steps) {
   SM_INT step;

@@ -25,6 +25,8 @@ const char* ray_2d_status_name(Ray2DStatus status) {
       return "degenerate";
     case Ray2DStatus::kOutside:
       return "outside";
+    case Ray2DStatus::kLength:
+      return "length";
   }
   return "unknown";
 }
@@ -45,6 +47,37 @@ namespace {
 
 double chart_weight(const Vec2& a, const Vec2& b, const Vec2& p) {
   return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+}
+
+// Barycentric weights of the point of triangle abc nearest to p: the projection onto the plane
+// when it falls inside, else the nearest point of the nearest edge.
+std::array<double, 3> closest_weights(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p) {
+  const Vec3 ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
+  const double d00 = dot(ab, ab), d01 = dot(ab, ac), d11 = dot(ac, ac);
+  const double d20 = dot(ap, ab), d21 = dot(ap, ac);
+  const double det = d00 * d11 - d01 * d01;
+  if (det > 0) {
+    const double v = (d11 * d20 - d01 * d21) / det, w = (d00 * d21 - d01 * d20) / det;
+    if (v >= 0 && w >= 0 && v + w <= 1) return {1 - v - w, v, w};
+  }
+  // On an edge: the segment's nearest point, for each of the three, and the nearest of those.
+  const Vec3* corner[3] = {&a, &b, &c};
+  std::array<double, 3> best{1, 0, 0};
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (int e = 0; e < 3; ++e) {
+    const Vec3 &s = *corner[e], &t = *corner[(e + 1) % 3];
+    const Vec3 st = sub(t, s);
+    const double len2 = dot(st, st);
+    const double f = len2 > 0 ? std::clamp(dot(sub(p, s), st) / len2, 0.0, 1.0) : 0.0;
+    const double d = norm(sub(add(s, scale(st, f)), p));
+    if (d < best_distance) {
+      best_distance = d;
+      best = {0, 0, 0};
+      best[e] = 1 - f;
+      best[(e + 1) % 3] = f;
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -117,8 +150,16 @@ SurfaceWalker::SurfaceWalker(const SpaceMesh2D& mesh)
 
 SurfaceWalker::~SurfaceWalker() = default;
 
+void SurfaceWalker::set_max_length(double max_length) {
+  if (!(max_length >= 0) || !std::isfinite(max_length))
+    throw Error("the 2D walk's max length must be a finite number >= 0 (0: no bound), got " +
+                std::to_string(max_length));
+  max_length_ = max_length;
+}
+
 std::optional<SurfacePoint> SurfaceWalker::locate(const Vec2& point) const {
-  if (!std::isfinite(point[0]) || !std::isfinite(point[1])) return std::nullopt;
+  if (!std::isfinite(point[0]) || !std::isfinite(point[1]) || !has_chart_2d(mesh_))
+    return std::nullopt;
   std::optional<SurfacePoint> best;
   double best_min = -1e-12;  // a point on an edge (to rounding) is on the surface
   // On a periodic chart the point is taken into the fundamental domain; the unwrapped triangles
@@ -174,9 +215,6 @@ Ray2DHit SurfaceWalker::trace_turned(
   Ray2DHit hit;
   const std::optional<SurfacePoint> start = locate(from);
   if (!start) return hit;  // kOutside
-  hit.at = *start;
-  hit.chart = chart_point(*start);
-  hit.embedding = embedding_point(*start);
   const Sm2Triangle& t0 = impl_->triangles[start->triangle];
   // The chart vector pushed forward by the start triangle's affine map: the rates of its chart
   // barycentric weights, applied to the frame's vertices.
@@ -193,19 +231,65 @@ Ray2DHit SurfaceWalker::trace_turned(
     dx += rate * vx;
     dy += rate * vy;
   }
+  return walk_from(*start, dx, dy, turn, max_steps, visit);
+}
+
+std::optional<SurfacePoint> SurfaceWalker::locate_embedding(const Vec3& p) const {
+  if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) return std::nullopt;
+  std::optional<SurfacePoint> best;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (size_t t = 0; t < mesh_.triangles.size(); ++t) {
+    const auto& tri = mesh_.triangles[t];
+    const Vec3 &a = mesh_.embedding[tri[0]], &b = mesh_.embedding[tri[1]],
+               &c = mesh_.embedding[tri[2]];
+    const std::array<double, 3> w = closest_weights(a, b, c, p);
+    const Vec3 q = add(add(scale(a, w[0]), scale(b, w[1])), scale(c, w[2]));
+    const double d = norm(sub(q, p));
+    if (d < best_distance) {
+      best_distance = d;
+      best = SurfacePoint{static_cast<int32_t>(t), w};
+    }
+  }
+  return best;
+}
+
+Ray2DHit SurfaceWalker::trace_embedded(
+    const SurfacePoint& start, const Vec3& direction, double turn, int max_steps,
+    const std::function<void(const SurfacePoint&, double)>& visit) const {
+  Ray2DHit hit;
+  if (start.triangle < 0 || static_cast<size_t>(start.triangle) >= mesh_.triangles.size())
+    return hit;  // kOutside
+  // The frame's axes in R^3: x along the edge from vertex 0 to vertex 1, y towards vertex 2.
+  const auto& tri = mesh_.triangles[start.triangle];
+  const Vec3& e0 = mesh_.embedding[tri[0]];
+  const Vec3 u = sub(mesh_.embedding[tri[1]], e0), w = sub(mesh_.embedding[tri[2]], e0);
+  const Vec3 ex = scale(u, 1 / norm(u));
+  const Vec3 across = sub(w, scale(ex, dot(w, ex)));
+  const Vec3 ey = scale(across, 1 / norm(across));
+  return walk_from(start, dot(direction, ex), dot(direction, ey), turn, max_steps, visit);
+}
+
+Ray2DHit SurfaceWalker::walk_from(
+    const SurfacePoint& start, double dx, double dy, double turn, int max_steps,
+    const std::function<void(const SurfacePoint&, double)>& visit) const {
+  Ray2DHit hit;
+  hit.at = start;
+  hit.chart = chart_point(start);
+  hit.embedding = embedding_point(start);
   const double length = std::hypot(dx, dy);
   if (!(length > 0) || !std::isfinite(length)) {
     hit.status = Ray2DStatus::kDegenerate;
     return hit;
   }
   Sm2Ray ray{};
-  ray.triangle = start->triangle;
-  for (int k = 0; k < 3; ++k) ray.b[k] = start->weights[k];
+  ray.triangle = start.triangle;
+  for (int k = 0; k < 3; ++k) ray.b[k] = start.weights[k];
   // The frame is an isometric picture of the triangle, so a rotation there is one on the surface.
   ray.dx = (dx * std::cos(turn) - dy * std::sin(turn)) / length;
   ray.dy = (dx * std::sin(turn) + dy * std::cos(turn)) / length;
   ray.boundary = -1;
   ray.status = SM_STATUS_RUNNING;
+  ray.max_length = max_length_;
   const auto point = [&ray] { return SurfacePoint{ray.triangle, {ray.b[0], ray.b[1], ray.b[2]}}; };
   if (visit) visit(point(), 0);
   const int32_t count = static_cast<int32_t>(impl_->triangles.size());
@@ -223,6 +307,7 @@ Ray2DHit SurfaceWalker::trace_turned(
   }
   hit.status = ray.status == SM_STATUS_BOUNDARY    ? Ray2DStatus::kBoundary
                : ray.status == SM_STATUS_MAX_STEPS ? Ray2DStatus::kMaxSteps
+               : ray.status == SM_STATUS_LENGTH    ? Ray2DStatus::kLength
                                                    : Ray2DStatus::kDegenerate;
   hit.at = point();
   hit.chart = chart_point(hit.at);

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "spacemesh/io/atomic_file.h"
+#include "spacemesh/io/surface_io.h"
 #include "spacemesh/io/vtu_2d_io.h"
 #include "spacemesh/meshing/space_mesh_2d.h"
 #include "spacemesh/util/error.h"
@@ -25,13 +26,47 @@ nlohmann::ordered_json report_json(const Check2DReport& report, const std::strin
   return j;
 }
 
+// generate --dim 2 surface --surface FILE: the imported surface is the space.
+void run_import_2d(const Generate2DCommand& command, std::ostream& out, std::ostream& log) {
+  if (command.space != "surface")
+    throw Error("--surface applies to the 2D space 'surface' only, not '" + command.space + "'",
+                ErrorKind::kUsage);
+  if (command.surface.empty())
+    throw Error("generate --dim 2 surface needs --surface FILE (OFF, OBJ, STL or PLY)",
+                ErrorKind::kUsage);
+  if (!command.params.empty() || !command.shortcuts.empty() || !command.domain.empty() ||
+      !command.w.empty() || command.max_edge > 0)
+    throw Error(
+        "the 2D space 'surface' is the file's own triangles: it takes --surface, -o, "
+        "--no-check and --quiet (no --param, --rs, --domain, --w or --max-edge)",
+        ErrorKind::kUsage);
+  AtomicOutput probe(command.output);  // a bad output path fails before the reading
+  if (!command.quiet) log << "spacemesh: reading the surface " << command.surface << "\n";
+  const SpaceMesh2D mesh = surface_space_2d(read_surface(command.surface));
+  const Check2DReport report = check_space_mesh_2d(mesh);
+  if (!command.quiet || !report.passed()) log << report.summary();
+  if (!report.passed() && !command.no_check)
+    throw Error(command.output +
+                " not written: the 2D mesh failed its checks (--no-check writes it)");
+  write_vtu_2d(mesh, command.output);
+  out << "wrote " << command.output << ": " << mesh.embedding.size() << " vertices, "
+      << mesh.triangles.size() << " triangles (2D, the surface " << command.surface
+      << ", longest edge " << mesh.max_edge << ", " << report.boundary_loops
+      << " boundary loops)\n";
+}
+
 }  // namespace
 
 void run_generate_2d(const Generate2DCommand& command, std::ostream& out, std::ostream& log) {
   if (command.space.empty())
     throw Error(
-        "generate --dim 2 needs a space (flat, blackhole, wormhole, hypercone, torus or expr)",
+        "generate --dim 2 needs a space (flat, blackhole, wormhole, hypercone, torus, expr or "
+        "surface)",
         ErrorKind::kUsage);
+  if (command.space == "surface" || !command.surface.empty()) {
+    run_import_2d(command, out, log);
+    return;
+  }
   Space2DOptions options;
   options.space = command.space;
   options.domain = command.domain;

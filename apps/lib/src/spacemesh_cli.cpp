@@ -105,7 +105,8 @@ struct SpacemeshCommands {
   std::string mesh;       // check and info
   std::string help_topic;
   bool json = false;
-  int dim = 3;  // generate --dim
+  int dim = 3;               // generate --dim
+  std::string surface_file;  // generate --dim 2 surface --surface FILE
 };
 
 struct SpacemeshApps {
@@ -189,6 +190,8 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
                   "2: a 2D space, a surface in R^3 (flat, blackhole; docs/spaces_2d.md)")
       ->check(CLI::Range(2, 3).description(""))
       ->capture_default_str();
+  gen->add_option("--surface", commands.surface_file,
+                  "--dim 2 surface: the triangle surface (OFF/OBJ/STL/PLY) that is the space");
 
   apps.check = app.add_subcommand("check", "run every validity check; exit 0 only if all pass");
   apps.check->add_option("mesh", commands.mesh, "mesh .vtu")->required();
@@ -206,14 +209,14 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
 // generate --dim 2: the flags a 2D space takes, handed to the 2D generator.
 void run_generate_2d_from(const CLI::App& generate, const SpacemeshCommands& commands,
                           std::ostream& out, std::ostream& log) {
-  static const std::set<std::string> kTaken = {"--dim",    "space",      "--domain", "--param",
-                                               "--rs",     "--r-in",     "--r-out",  "--max-edge",
-                                               "--output", "--no-check", "--quiet",  "--w"};
+  static const std::set<std::string> kTaken = {
+      "--dim",      "space",    "--domain",   "--param", "--rs", "--r-in",   "--r-out",
+      "--max-edge", "--output", "--no-check", "--quiet", "--w",  "--surface"};
   for (const CLI::Option* option : generate.get_options())
     if (option->count() > 0 && kTaken.count(option->get_name()) == 0)
       throw Error(option->get_name() +
                       " does not apply to 2D spaces (generate --dim 2 takes --domain, --param, "
-                      "--rs, --r-in, --r-out, --w, --max-edge, -o, --no-check, --quiet)",
+                      "--rs, --r-in, --r-out, --w, --surface, --max-edge, -o, --no-check, --quiet)",
                   ErrorKind::kUsage);
   const GenerateCommand& g = commands.generate;
   Generate2DCommand c;
@@ -227,6 +230,7 @@ void run_generate_2d_from(const CLI::App& generate, const SpacemeshCommands& com
   c.output = g.output;
   c.no_check = g.no_check;
   c.quiet = g.quiet;
+  c.surface = commands.surface_file;
   run_generate_2d(c, out, log);
 }
 
@@ -262,6 +266,11 @@ int SpacemeshCli::run(std::ostream& out, std::ostream& log) {
     return kExitOk;
   }
   if (apps.generate->parsed()) {
+    if (apps.generate->count("--surface"))
+      throw Error(
+          "--surface applies to --dim 2 surface (a 2D space); a 3D space bounded by "
+          "surfaces takes --outer and --inner",
+          ErrorKind::kUsage);
     GenerateCommand& g = commands.generate;
     if (!commands.spec_file.empty() || !commands.from_mesh.empty()) {
       g.spec = commands.from_mesh.empty() ? parse_spec_file(commands.spec_file)

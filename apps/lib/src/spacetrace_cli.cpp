@@ -160,13 +160,18 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
       "fan", "2D spaces: write a fan of geodesics as polylines on the surface in R^3 (.vtp)");
   apps.fan->add_option("MESH", fan.mesh, "2D space-mesh .vtu (spacemesh generate --dim 2)")
       ->required();
-  apps.fan->add_option("--from", fan.from, "start X,Y (chart)")->required();
-  apps.fan->add_option("--dir", fan.dir, "central direction DX,DY (chart)")->required();
+  apps.fan->add_option("--from", fan.from, "start X,Y (chart; X,Y,Z on an imported surface)")
+      ->required();
+  apps.fan
+      ->add_option("--dir", fan.dir,
+                   "central direction DX,DY (chart; DX,DY,DZ on an imported surface)")
+      ->required();
   apps.fan->add_option("--spread", fan.spread_deg, "total opening, degrees on the surface")
       ->capture_default_str();
   apps.fan->add_option("--count", fan.count, "number of geodesics")->capture_default_str();
   apps.fan->add_option("-o,--output", fan.output, "output .vtp")->required();
   apps.fan->add_option("--max-steps", fan.max_steps, "step cap per ray")->capture_default_str();
+  apps.fan->add_option("--max-length", fan.max_length, "end every ray at this geodesic length");
 
   apps.scene_export = add_scene_export_subcommand(app, commands.scene_export);
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -56,6 +57,67 @@ SpaceMesh2D load_checked_2d(const std::string& path, bool check) {
   return mesh;
 }
 
+// "X,Y,Z" on an imported surface, which has no chart: an R^3 point or vector.
+Vec3 parse_vec3(const std::string& text, const std::string& flag) {
+  std::vector<std::string> parts;
+  std::stringstream s(text);
+  for (std::string part; std::getline(s, part, ',');) parts.push_back(part);
+  if (!text.empty() && text.back() == ',') parts.push_back("");
+  if (parts.size() != 3)
+    throw Error(flag + " on an imported surface (a 2D space-mesh without a chart) expects X,Y,Z " +
+                    "in R^3, got '" + text + "'",
+                ErrorKind::kUsage);
+  return {parse_finite(parts[0], flag, ErrorKind::kUsage),
+          parse_finite(parts[1], flag, ErrorKind::kUsage),
+          parse_finite(parts[2], flag, ErrorKind::kUsage)};
+}
+
+// Where a ray starts on a 2D mesh and which way it goes, in the mesh's own terms: a chart point
+// and chart vector (X,Y and DX,DY), or, on an imported surface (no chart), an R^3 point and
+// vector (X,Y,Z and DX,DY,DZ): the surface point nearest to it, and the vector projected onto
+// that point's triangle. A point farther from the surface than its longest edge is off it.
+class Launch2D {
+ public:
+  Launch2D(const SurfaceWalker& walker, const std::string& from, const std::string& dir,
+           const std::string& mesh_path, const std::string& from_flag = "--from",
+           const std::string& dir_flag = "--dir")
+      : walker_(walker), chart_(has_chart_2d(walker.mesh())) {
+    const std::string off = from_flag + " " + from + " is off the surface (";
+    if (chart_) {
+      from_ = parse_vec2(from, from_flag, mesh_path);
+      dir_ = parse_vec2(dir, dir_flag, mesh_path);
+      if (dir_[0] == 0 && dir_[1] == 0)
+        throw Error(dir_flag + " must not be the zero vector", ErrorKind::kUsage);
+      if (!walker.locate(from_))
+        throw Error(off + "outside the chart domain of " + mesh_path + ")");
+      return;
+    }
+    const Vec3 p = parse_vec3(from, from_flag);
+    dir3_ = parse_vec3(dir, dir_flag);
+    if (dir3_[0] == 0 && dir3_[1] == 0 && dir3_[2] == 0)
+      throw Error(dir_flag + " must not be the zero vector", ErrorKind::kUsage);
+    at_ = *walker.locate_embedding(p);
+    const double distance = norm(sub(walker.embedding_point(at_), p));
+    if (distance > walker.mesh().max_edge)
+      throw Error(off + "the nearest point of " + mesh_path + " is " + format_number(distance) +
+                  " away, more than its longest edge, " + format_number(walker.mesh().max_edge) +
+                  ")");
+  }
+
+  Ray2DHit trace(double turn, int max_steps,
+                 const std::function<void(const SurfacePoint&, double)>& visit = {}) const {
+    return chart_ ? walker_.trace_turned(from_, dir_, turn, max_steps, visit)
+                  : walker_.trace_embedded(at_, dir3_, turn, max_steps, visit);
+  }
+
+ private:
+  const SurfaceWalker& walker_;
+  bool chart_;
+  Vec2 from_{}, dir_{};
+  SurfacePoint at_;
+  Vec3 dir3_{};
+};
+
 void refuse_3d(const std::string& mesh, const std::string& from) {
   if (components(from) == 2)
     throw Error(mesh + " is a 3D space-mesh, but --from " + from +
@@ -104,10 +166,10 @@ std::string hit_text(const SpaceMesh2D& mesh, const Ray2DHit& hit) {
   return s.str();
 }
 
-SurfacePolyline polyline(const SurfaceWalker& walker, const Vec2& from, const Vec2& dir,
-                         double turn, int max_steps) {
+SurfacePolyline polyline(const SurfaceWalker& walker, const Launch2D& launch, double turn,
+                         int max_steps) {
   SurfacePolyline line;
-  walker.trace_turned(from, dir, turn, max_steps, [&](const SurfacePoint& p, double length) {
+  launch.trace(turn, max_steps, [&](const SurfacePoint& p, double length) {
     line.chart.push_back(walker.chart_point(p));
     line.embedding.push_back(walker.embedding_point(p));
     line.length.push_back(length);
@@ -139,36 +201,56 @@ void run_ray_2d(const RayCommand& command, std::ostream& out, std::ostream& log)
                 ErrorKind::kUsage);
   if (command.device != "cpu")
     throw Error("2D space-meshes are traced on the CPU only (--device cpu)", ErrorKind::kUsage);
-  std::vector<std::pair<Vec2, Vec2>> requests;
+  // A single ray's vectors are parsed before the mesh is read (a usage error comes first), but on
+  // an imported surface they have 3 components, which only the mesh can tell.
+  if (!many && components(command.from) != 3) {
+    parse_vec2(command.from, "--from", command.mesh);
+    parse_vec2(command.dir, "--dir", command.mesh);
+  }
+  std::vector<std::vector<std::string>> lines;
   if (many) {
     std::ifstream in(command.rays_file);
     if (!in) throw Error(command.rays_file + ": cannot open the rays file");
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
-      const std::string where = command.rays_file + ":" + std::to_string(number);
       std::istringstream fields(line);
       std::vector<std::string> words;
       for (std::string w; fields >> w;) words.push_back(w);
-      if (words.empty()) throw Error(where + ": empty line");
-      if (words.size() != 4)
-        throw Error(where + ": expected 'x y dx dy' (a 2D space-mesh), got " +
-                    std::to_string(words.size()) + " fields");
-      requests.push_back({{parse_finite(words[0], where), parse_finite(words[1], where)},
-                          {parse_finite(words[2], where), parse_finite(words[3], where)}});
+      if (words.empty())
+        throw Error(command.rays_file + ":" + std::to_string(number) + ": empty line");
+      lines.push_back(words);
     }
-  } else {
-    requests.push_back({parse_vec2(command.from, "--from", command.mesh),
-                        parse_vec2(command.dir, "--dir", command.mesh)});
-    if (requests[0].second[0] == 0 && requests[0].second[1] == 0)
-      throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
   }
   const SpaceMesh2D mesh = load_checked_2d(command.mesh, !command.no_check);
-  const SurfaceWalker walker(mesh);
-  for (const auto& [from, dir] : requests) {
-    const Ray2DHit hit = walker.trace(from, dir, command.max_steps);
-    if (!many && hit.status == Ray2DStatus::kOutside)
-      throw Error("--from " + command.from + " is off the surface (outside the chart domain of " +
-                  command.mesh + ")");
+  SurfaceWalker walker(mesh);
+  walker.set_max_length(checked_max_length(command.max_length));
+  const bool chart = has_chart_2d(mesh);
+  if (!many) {
+    const Ray2DHit hit =
+        Launch2D(walker, command.from, command.dir, command.mesh).trace(0, command.max_steps);
+    out << (command.json ? hit_json(mesh, hit).dump() : hit_text(mesh, hit)) << "\n";
+    return;
+  }
+  for (size_t number = 1; number <= lines.size(); ++number) {
+    const std::vector<std::string>& words = lines[number - 1];
+    const std::string where = command.rays_file + ":" + std::to_string(number);
+    const size_t expected = chart ? 4 : 6;
+    if (words.size() != expected)
+      throw Error(where + ": expected " +
+                  (chart ? std::string("'x y dx dy' (a 2D space-mesh)")
+                         : std::string("'x y z dx dy dz' (an imported surface, in R^3)")) +
+                  ", got " + std::to_string(words.size()) + " fields");
+    std::vector<double> v;
+    for (const std::string& w : words) v.push_back(parse_finite(w, where));
+    Ray2DHit hit;
+    if (chart) {
+      hit = walker.trace({v[0], v[1]}, {v[2], v[3]}, command.max_steps);
+    } else {
+      // A start farther from the surface than its longest edge is off it, as for --from.
+      const SurfacePoint at = *walker.locate_embedding({v[0], v[1], v[2]});
+      if (norm(sub(walker.embedding_point(at), {v[0], v[1], v[2]})) <= mesh.max_edge)
+        hit = walker.trace_embedded(at, {v[3], v[4], v[5]}, 0, command.max_steps);
+    }
     out << (command.json ? hit_json(mesh, hit).dump() : hit_text(mesh, hit)) << "\n";
   }
   (void)log;
@@ -176,16 +258,15 @@ void run_ray_2d(const RayCommand& command, std::ostream& out, std::ostream& log)
 
 void run_path_2d(const PathCommand& command, std::ostream& log) {
   require_positive_steps(command.max_steps, "--max-steps");
-  const Vec2 from = parse_vec2(command.from, "--from", command.mesh);
-  const Vec2 dir = parse_vec2(command.dir, "--dir", command.mesh);
-  if (dir[0] == 0 && dir[1] == 0)
-    throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
+  if (components(command.from) != 3) {  // usage errors before the mesh is read
+    parse_vec2(command.from, "--from", command.mesh);
+    parse_vec2(command.dir, "--dir", command.mesh);
+  }
   const SpaceMesh2D mesh = load_checked_2d(command.mesh, !command.no_check);
-  const SurfaceWalker walker(mesh);
-  if (!walker.locate(from))
-    throw Error("--from " + command.from + " is off the surface (outside the chart domain of " +
-                command.mesh + ")");
-  write_polylines_2d({polyline(walker, from, dir, 0, command.max_steps)}, command.output);
+  SurfaceWalker walker(mesh);
+  walker.set_max_length(checked_max_length(command.max_length));
+  const Launch2D launch(walker, command.from, command.dir, command.mesh);
+  write_polylines_2d({polyline(walker, launch, 0, command.max_steps)}, command.output);
   log << "spacetrace: wrote " << command.output << "\n";
 }
 
@@ -236,6 +317,10 @@ void run_render_2d(const RenderCommand& command, std::ostream& log) {
     throw Error(std::string("-o ") + e.what(), ErrorKind::kUsage);
   }
   const SpaceMesh2D mesh = load_checked_2d(command.mesh, !command.no_check);
+  if (!has_chart_2d(mesh))
+    throw Error(command.mesh +
+                ": render draws the 1D view from a chart point, and an imported surface has no "
+                "chart (trace it with ray, path or fan and R^3 points: --from X,Y,Z)");
   const SurfaceWalker walker(mesh);
   if (!walker.locate(options.eye))
     throw Error("--eye " + command.eye + " is off the surface (outside the chart domain of " +
@@ -260,20 +345,19 @@ void run_fan(const FanCommand& command, std::ostream& log) {
     throw Error(command.mesh +
                 ": fan draws geodesics on a 2D space-mesh (spacemesh generate --dim 2); this is "
                 "not one");
-  const Vec2 from = parse_vec2(command.from, "--from", command.mesh);
-  const Vec2 dir = parse_vec2(command.dir, "--dir", command.mesh);
-  if (dir[0] == 0 && dir[1] == 0)
-    throw Error("--dir must not be the zero vector", ErrorKind::kUsage);
+  if (components(command.from) != 3) {  // usage errors before the mesh is read
+    parse_vec2(command.from, "--from", command.mesh);
+    parse_vec2(command.dir, "--dir", command.mesh);
+  }
   const SpaceMesh2D mesh = load_checked_2d(command.mesh, true);
-  const SurfaceWalker walker(mesh);
-  if (!walker.locate(from))
-    throw Error("--from " + command.from + " is off the surface (outside the chart domain of " +
-                command.mesh + ")");
+  SurfaceWalker walker(mesh);
+  walker.set_max_length(checked_max_length(command.max_length));
+  const Launch2D launch(walker, command.from, command.dir, command.mesh);
   std::vector<SurfacePolyline> lines;
   const double spread = command.spread_deg * M_PI / 180;
   for (int i = 0; i < command.count; ++i) {
     const double turn = command.count == 1 ? 0 : -0.5 * spread + spread * i / (command.count - 1);
-    lines.push_back(polyline(walker, from, dir, turn, command.max_steps));
+    lines.push_back(polyline(walker, launch, turn, command.max_steps));
   }
   write_polylines_2d(lines, command.output);
   log << "spacetrace: wrote " << command.count << " geodesics to " << command.output << "\n";

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "spacemesh/meshing/surface.h"
 #include "spacemesh/util/vec.h"
 
 namespace spacemesh {
@@ -54,6 +55,13 @@ inline Vec2 wrap_chart_2d(const SpaceMesh2D& mesh, Vec2 p) {
   return p;
 }
 
+// Whether the mesh has a chart. Every generated space has one; an imported surface (space
+// "surface") has none: its chart positions are all zero, its points are located in R^3 and its
+// directions are R^3 tangents.
+inline bool has_chart_2d(const SpaceMesh2D& mesh) {
+  return mesh.space != "surface";
+}
+
 // What `generate --dim 2` builds.
 //   flat:      z = 0 over a disc (domain "disc:R", default "disc:1") or a box
 //              ("box:X0,Y0,X1,Y1"); one boundary "outer".
@@ -88,6 +96,16 @@ struct Space2DOptions {
 // while one of its edges is longer than max_edge in R^3. Throws Error (parameters named as in
 // Space2DOptions) for an unknown space, bad parameters or a bad domain.
 SpaceMesh2D generate_space_2d(const Space2DOptions& options);
+
+// The `surface` space: an imported triangle surface (read_surface in io) is the 2D space-mesh
+// itself. Its triangles are the cells, with their R^3 edge lengths as the metric, in the file's
+// winding; there is no chart (has_chart_2d is false). Open surfaces are allowed: every border
+// edge gets boundary id 0, "boundary". Vertices that no face uses are dropped. Throws Error naming
+// surface.source for a surface with no faces, a degenerate face (a repeated vertex, or an area
+// below 1e-10 times its longest edge squared, the check's bound), an edge in more than two faces,
+// a vertex where two fans meet, and faces that do not agree on their orientation (a flipped face,
+// or a non-orientable surface such as a Moebius strip).
+SpaceMesh2D surface_space_2d(const TriangleSurface& surface);
 
 // The names generate_space_2d knows, for messages and help.
 std::vector<std::string> space_2d_names();

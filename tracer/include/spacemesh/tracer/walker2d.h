@@ -14,8 +14,9 @@
 
 namespace spacemesh {
 
-enum class Ray2DStatus { kBoundary, kMaxSteps, kDegenerate, kOutside };
-const char* ray_2d_status_name(Ray2DStatus status);  // "boundary", "max_steps", ...
+// kLength: the geodesic reached the walker's max_length (set_max_length) inside a triangle.
+enum class Ray2DStatus { kBoundary, kMaxSteps, kDegenerate, kOutside, kLength };
+const char* ray_2d_status_name(Ray2DStatus status);  // "boundary", "max_steps", "length", ...
 
 // A point of a geodesic on the surface: its triangle and barycentric weights.
 struct SurfacePoint {
@@ -47,7 +48,13 @@ class SurfaceWalker {
 
   const SpaceMesh2D& mesh() const { return mesh_; }
 
-  // The triangle holding chart point p (and its weights), or none off the chart domain.
+  // Every later trace ends where its metric length reaches `max_length` (status kLength);
+  // 0 (the default): no bound. Throws Error for a negative or non-finite length.
+  void set_max_length(double max_length);
+  double max_length() const { return max_length_; }
+
+  // The triangle holding chart point p (and its weights), or none off the chart domain (and
+  // always none on a mesh without a chart, an imported surface: see locate_embedding).
   std::optional<SurfacePoint> locate(const Vec2& p) const;
 
   // The geodesic from chart point `from` along chart vector `direction` (pushed forward by the
@@ -63,14 +70,31 @@ class SurfaceWalker {
   Ray2DHit trace_turned(const Vec2& from, const Vec2& direction, double turn, int max_steps,
                         const std::function<void(const SurfacePoint&, double)>& visit = {}) const;
 
+  // The point of the surface nearest to R^3 point p, over every triangle (a linear search, for
+  // starts; meant for an imported surface, which has no chart). None only for a non-finite p.
+  std::optional<SurfacePoint> locate_embedding(const Vec3& p) const;
+
+  // The geodesic from surface point `start` along R^3 vector `direction`, projected onto the
+  // start triangle's plane (its component along the normal is dropped), turned by `turn` radians
+  // about the normal (counter-clockwise seen against the triangles' winding). status kDegenerate
+  // for a direction along the normal or zero; kOutside for a start that names no triangle.
+  Ray2DHit trace_embedded(const SurfacePoint& start, const Vec3& direction, double turn,
+                          int max_steps,
+                          const std::function<void(const SurfacePoint&, double)>& visit = {}) const;
+
   Vec2 chart_point(const SurfacePoint& p) const;
   Vec3 embedding_point(const SurfacePoint& p) const;
 
   struct Impl;
 
  private:
+  // The walk from `start` along the unit frame direction (dx, dy) of its triangle, turned.
+  Ray2DHit walk_from(const SurfacePoint& start, double dx, double dy, double turn, int max_steps,
+                     const std::function<void(const SurfacePoint&, double)>& visit) const;
+
   SpaceMesh2D mesh_;
   std::unique_ptr<Impl> impl_;
+  double max_length_ = 0;
 };
 
 }  // namespace spacemesh

@@ -16,6 +16,7 @@ struct Generate2DCommand {
   std::string domain;                       // flat, expr: disc:R | annulus:R0,R1 | box:X0,Y0,X1,Y1
   std::string w;                            // expr: z = f(x, y), from --w
   double max_edge = 0;                      // 0: the space's default
+  std::string surface;                      // surface: the triangle surface file (--surface)
   std::string output;
   bool no_check = false, quiet = false;
 };

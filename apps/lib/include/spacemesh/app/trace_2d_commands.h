@@ -35,6 +35,7 @@ struct FanCommand {
   int count = 9;
   std::string output;  // .vtp
   int max_steps = kDefaultMaxSteps;
+  double max_length = 0;  // geodesic length at which every ray ends; 0: none
 };
 void run_fan(const FanCommand& command, std::ostream& log);
 
