@@ -1,6 +1,7 @@
 #!/bin/sh
 # Makes the 2D pictures of docs/spaces_2d.md (issue 16): geodesics through the 2D wormhole's
-# throat, parallel geodesics on the torus, and the 1D view from inside the wormhole. Needs the
+# throat, parallel geodesics on the torus, the 1D view from inside the wormhole, and great circles
+# on an imported icosphere. Needs the
 # built spacemesh and spacetrace (BUILD, default build) and python3-vtk9; without a display it
 # runs the VTK renders under xvfb-run. About 30 s.
 #   scripts/render_2d_pictures.sh [OUT_DIR]     (default docs)
@@ -35,6 +36,16 @@ for v in 3.08159265 3.11159265 3.14159265 3.17159265 3.20159265; do
 done
 $RENDER "$WORK/torus.vtu" "$WORK"/outer*.vtp "$WORK"/inner*.vtp "$OUT/torus_2d_parallel.png" \
   --camera 0,-7,9 --focal 0,0.6,0 --zoom 1.4 --tube 0.035
+
+# An imported surface (the 2D space `surface`): the level-4 icosphere (5120 triangles) from
+# scripts/icosphere_off.py, and a fan of 11 geodesics of length pi (half a great circle) from one
+# point, 30 degrees apart: they meet again at the antipode.
+python3 "$(dirname "$0")/icosphere_off.py" 4 "$WORK/ico4.off"
+$SM generate --dim 2 surface --surface "$WORK/ico4.off" --quiet -o "$WORK/ico4.vtu"
+$ST fan "$WORK/ico4.vtu" --from 0.3,-0.5,0.81 --dir 1,0.2,0 --spread 300 --count 11 \
+  --max-length 3.14159265 -o "$WORK/ico4_fan.vtp"
+$RENDER "$WORK/ico4.vtu" "$WORK/ico4_fan.vtp" "$OUT/sphere_2d_fan.png" \
+  --camera 2.5,-3,2 --focal 0,0,0 --zoom 1.5 --tube 0.012
 
 # The 1D view from inside: a panorama from sheet A of the wormhole, 720 rays.
 $ST render "$WORK/wh.vtu" --eye 3,0 --look -1,0 --camera panorama --size 720x60 \

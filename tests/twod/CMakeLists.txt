@@ -160,7 +160,7 @@ twod_cli_test(check_surface 0 CMD ${SM} check ${W}/sphere2.vtu
               OUTPUT "all checks passed \\(0 boundary loops\\)" DEPENDS generate_surface)
 twod_cli_test(ray_surface 0
               CMD ${ST} ray ${W}/sphere2.vtu --from 0,0,1 --dir 1,0,0 --max-steps 40 --json
-              OUTPUT "\"status\":\"max_steps\"" DEPENDS generate_surface)
+              OUTPUT "\"status\":\"max_steps\",\"hit\":{\"chart\":null,\"embedding\":" DEPENDS generate_surface)
 twod_cli_test(ray_surface_2d_start 2
               CMD ${ST} ray ${W}/sphere2.vtu --from 0,1 --dir 1,0
               OUTPUT "--from on an imported surface .* expects X,Y,Z" DEPENDS generate_surface)
@@ -193,3 +193,7 @@ twod_cli_test(generate_surface_max_edge 2
 twod_cli_test(generate_surface_3d 2
               CMD ${SM} generate flat --surface ${D}/icosphere2.off -o ${W}/s3.vtu
               OUTPUT "--surface applies to --dim 2 surface" ABSENT ${W}/s3.vtu)
+twod_cli_test(ray_surface_max_length 0
+              CMD ${ST} ray ${W}/sphere2.vtu --from 0,0,1 --dir 1,0,0 --max-length 1.5
+              OUTPUT "^length at R\\^3 \\([0-9.e-]+, [0-9.e-]+, [0-9.e-]+\\), length 1.5, "
+              DEPENDS generate_surface)

@@ -137,16 +137,22 @@ nlohmann::ordered_json hit_json(const SpaceMesh2D& mesh, const Ray2DHit& hit) {
       boundary = static_cast<size_t>(hit.boundary) < mesh.boundary_names.size()
                      ? nlohmann::ordered_json(mesh.boundary_names[hit.boundary])
                      : nlohmann::ordered_json(hit.boundary);
-    j["hit"] = {{"chart", {hit.chart[0], hit.chart[1]}},
+    // An imported surface has no chart: its points and directions are R^3 only.
+    const bool chart = has_chart_2d(mesh);
+    const nlohmann::ordered_json chart_point =
+        chart ? nlohmann::ordered_json{hit.chart[0], hit.chart[1]} : nlohmann::ordered_json();
+    j["hit"] = {{"chart", chart_point},
                 {"embedding", {hit.embedding[0], hit.embedding[1], hit.embedding[2]}},
                 {"boundary", boundary},
                 {"triangle", hit.at.triangle}};
     const Vec2& c = hit.chart_direction;
     const Vec3& e = hit.embedding_direction;
-    if (c[0] == 0 && c[1] == 0)
+    if (chart ? (c[0] == 0 && c[1] == 0) : (e[0] == 0 && e[1] == 0 && e[2] == 0))
       j["direction"] = nullptr;
-    else
+    else if (chart)
       j["direction"] = {{"chart", {c[0], c[1]}}, {"embedding", {e[0], e[1], e[2]}}};
+    else
+      j["direction"] = {{"chart", nullptr}, {"embedding", {e[0], e[1], e[2]}}};
   }
   j["length"] = hit.length;
   j["crossings"] = hit.crossings;
@@ -160,9 +166,10 @@ std::string hit_text(const SpaceMesh2D& mesh, const Ray2DHit& hit) {
   if (hit.status == Ray2DStatus::kBoundary && hit.boundary >= 0 &&
       static_cast<size_t>(hit.boundary) < mesh.boundary_names.size())
     s << " " << mesh.boundary_names[hit.boundary];
-  s << " at chart (" << hit.chart[0] << ", " << hit.chart[1] << "), R^3 (" << hit.embedding[0]
-    << ", " << hit.embedding[1] << ", " << hit.embedding[2] << "), length " << hit.length << ", "
-    << hit.crossings << " crossings";
+  s << " at";
+  if (has_chart_2d(mesh)) s << " chart (" << hit.chart[0] << ", " << hit.chart[1] << "),";
+  s << " R^3 (" << hit.embedding[0] << ", " << hit.embedding[1] << ", " << hit.embedding[2]
+    << "), length " << hit.length << ", " << hit.crossings << " crossings";
   return s.str();
 }
 
