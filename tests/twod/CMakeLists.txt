@@ -1,6 +1,7 @@
 # 2D spaces (issue 16): library tests, and the command line on 2D meshes (exit codes, messages,
 # no partial outputs), in the style of tests/cli.
-add_executable(twod_tests twod_test.cpp surface_2d_test.cpp equatorial_slice_test.cpp)
+add_executable(twod_tests twod_test.cpp surface_2d_test.cpp equatorial_slice_test.cpp
+                          bases_2d_test.cpp)
 target_link_libraries(twod_tests PRIVATE spacemesh::meshing spacemesh::io spacemesh::tracer
                       spacemesh::reference spacemesh_warnings GTest::gtest_main)
 gtest_discover_tests(twod_tests PROPERTIES LABELS twod DISCOVERY_TIMEOUT 60)
@@ -197,3 +198,9 @@ twod_cli_test(ray_surface_max_length 0
               CMD ${ST} ray ${W}/sphere2.vtu --from 0,0,1 --dir 1,0,0 --max-length 1.5
               OUTPUT "^length at R\\^3 \\([0-9.e-]+, [0-9.e-]+, [0-9.e-]+\\), length 1.5, "
               DEPENDS generate_surface)
+
+# The 2D .bases file beside the .vtu.
+twod_cli_test(generate_with_bases 0
+              CMD ${SM} generate --dim 2 flat --max-edge 0.3 --bases ${W}/flat2.bases2d --quiet
+                  -o ${W}/flat2b.vtu
+              PRESENT ${W}/flat2.bases2d)

@@ -1,9 +1,11 @@
 #include "spacemesh/app/mesh_2d_commands.h"
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "spacemesh/io/atomic_file.h"
+#include "spacemesh/io/bases_2d_file.h"
 #include "spacemesh/io/surface_io.h"
 #include "spacemesh/io/vtu_2d_io.h"
 #include "spacemesh/meshing/space_mesh_2d.h"
@@ -24,6 +26,18 @@ nlohmann::ordered_json report_json(const Check2DReport& report, const std::strin
   for (const Check2DItem& i : report.items)
     j["checks"].push_back({{"name", i.name}, {"passed", i.passed}, {"detail", i.detail}});
   return j;
+}
+
+// The .vtu, and the 2D .bases file when asked; the .bases first, so that a failure there leaves
+// neither (a .vtu without its asked-for .bases would look like a finished run).
+void write_outputs_2d(const SpaceMesh2D& mesh, const Generate2DCommand& command) {
+  if (!command.bases_output.empty()) write_bases_2d(mesh, command.bases_output);
+  try {
+    write_vtu_2d(mesh, command.output);
+  } catch (...) {
+    if (!command.bases_output.empty()) std::remove(command.bases_output.c_str());
+    throw;
+  }
 }
 
 // generate --dim 2 surface --surface FILE: the imported surface is the space.
@@ -48,7 +62,7 @@ void run_import_2d(const Generate2DCommand& command, std::ostream& out, std::ost
   if (!report.passed() && !command.no_check)
     throw Error(command.output +
                 " not written: the 2D mesh failed its checks (--no-check writes it)");
-  write_vtu_2d(mesh, command.output);
+  write_outputs_2d(mesh, command);
   out << "wrote " << command.output << ": " << mesh.embedding.size() << " vertices, "
       << mesh.triangles.size() << " triangles (2D, the surface " << command.surface
       << ", longest edge " << mesh.max_edge << ", " << report.boundary_loops
@@ -88,7 +102,7 @@ void run_generate_2d(const Generate2DCommand& command, std::ostream& out, std::o
   if (!report.passed() && !command.no_check)
     throw Error(command.output +
                 " not written: the 2D mesh failed its checks (--no-check writes it)");
-  write_vtu_2d(mesh, command.output);
+  write_outputs_2d(mesh, command);
   out << "wrote " << command.output << ": " << mesh.chart.size() << " vertices, "
       << mesh.triangles.size() << " triangles (2D, max edge " << mesh.max_edge << " in R^3)\n";
 }

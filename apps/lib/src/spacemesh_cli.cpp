@@ -210,13 +210,14 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
 void run_generate_2d_from(const CLI::App& generate, const SpacemeshCommands& commands,
                           std::ostream& out, std::ostream& log) {
   static const std::set<std::string> kTaken = {
-      "--dim",      "space",    "--domain",   "--param", "--rs", "--r-in",   "--r-out",
-      "--max-edge", "--output", "--no-check", "--quiet", "--w",  "--surface"};
+      "--dim",      "space",    "--domain",   "--param", "--rs", "--r-in",    "--r-out",
+      "--max-edge", "--output", "--no-check", "--quiet", "--w",  "--surface", "--bases"};
   for (const CLI::Option* option : generate.get_options())
     if (option->count() > 0 && kTaken.count(option->get_name()) == 0)
       throw Error(option->get_name() +
                       " does not apply to 2D spaces (generate --dim 2 takes --domain, --param, "
-                      "--rs, --r-in, --r-out, --w, --surface, --max-edge, -o, --no-check, --quiet)",
+                      "--rs, --r-in, --r-out, --w, --surface, --max-edge, -o, --bases, --no-check, "
+                      "--quiet)",
                   ErrorKind::kUsage);
   const GenerateCommand& g = commands.generate;
   Generate2DCommand c;
@@ -231,6 +232,7 @@ void run_generate_2d_from(const CLI::App& generate, const SpacemeshCommands& com
   c.no_check = g.no_check;
   c.quiet = g.quiet;
   c.surface = commands.surface_file;
+  c.bases_output = g.bases_output;
   run_generate_2d(c, out, log);
 }
 

@@ -18,6 +18,7 @@ struct Generate2DCommand {
   double max_edge = 0;                      // 0: the space's default
   std::string surface;                      // surface: the triangle surface file (--surface)
   std::string output;
+  std::string bases_output;  // --bases: also the 2D .bases file (io/bases_2d_file.h)
   bool no_check = false, quiet = false;
 };
 // Generates, checks and writes the 2D mesh; a failed check writes nothing (unless no_check).

@@ -1,0 +1,30 @@
+// The 2D .bases file (docs/spaces_2d.md, "The 2D .bases file"): a 2D space-mesh with what the 2D
+// walk needs precomputed, each triangle's neighbours and R^3 edge lengths (its metric), so that a
+// reader has the walk's adjacency without rebuilding it. Its own magic number ("SMBAS2D"), so the
+// 3D reader refuses it by name and the reverse.
+#pragma once
+
+#include <string>
+
+#include "spacemesh/meshing/space_mesh_2d.h"
+
+namespace spacemesh {
+
+// Written atomically (io/atomic_file.h). Throws Error for a mesh that is not a manifold,
+// consistently oriented triangulation (its neighbours are undefined).
+void write_bases_2d(const SpaceMesh2D& mesh, const std::string& path);
+
+// Reads and fully validates a 2D .bases file: every count against the file's size before
+// anything is allocated, a checksum over the whole file, indices in range, the neighbours and
+// edge lengths against those recomputed from the triangles and the embedding. A corrupt,
+// truncated or foreign file throws Error naming the file and what is wrong.
+SpaceMesh2D read_bases_2d(const std::string& path);
+
+// The same from the file's bytes in memory (`name` names it in messages): what read_bases_2d does
+// after reading the file, and what a fuzzer calls.
+SpaceMesh2D parse_bases_2d(const std::string& bytes, const std::string& name);
+
+// Whether the file starts with the 2D .bases magic number (false for a missing file).
+bool is_bases_2d(const std::string& path);
+
+}  // namespace spacemesh

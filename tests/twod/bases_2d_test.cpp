@@ -1,0 +1,152 @@
+// The 2D .bases file: written atomically and read back equal; every truncation, every flipped
+// byte, and a count or neighbour altered under a recomputed checksum is refused naming the file.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "spacemesh/io/bases_2d_file.h"
+#include "spacemesh/meshing/space_mesh_2d.h"
+#include "spacemesh/util/content_hash.h"
+#include "spacemesh/util/error.h"
+
+namespace spacemesh {
+namespace {
+
+std::string temp_path(const std::string& name) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return (std::filesystem::temp_directory_path() /
+          ("bases2d_" + std::string(info->name()) + "_" + name))
+      .string();
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void spit(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// The bytes with their checksum recomputed, as a forger (or a buggy writer) would leave them.
+std::string resealed(std::string bytes) {
+  const uint64_t sum = fnv1a64(bytes.data(), bytes.size() - 8);
+  for (int i = 0; i < 8; ++i) bytes[bytes.size() - 8 + i] = static_cast<char>(sum >> (8 * i));
+  return bytes;
+}
+
+std::string refusal(const std::string& path) {
+  try {
+    read_bases_2d(path);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+// The same reader on bytes in memory (the file-level loop would spend its time on the disk).
+std::string refusal_of_bytes(const std::string& bytes) {
+  try {
+    parse_bases_2d(bytes, "mem.bases2d");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+SpaceMesh2D small_mesh(const std::string& space, double max_edge) {
+  Space2DOptions options;
+  options.space = space;
+  options.max_edge = max_edge;
+  if (space == "blackhole") options.parameters["r_out"] = 4;
+  return generate_space_2d(options);
+}
+
+void expect_equal(const SpaceMesh2D& a, const SpaceMesh2D& b) {
+  EXPECT_EQ(a.space, b.space);
+  EXPECT_EQ(a.parameters, b.parameters);
+  EXPECT_EQ(a.boundary_names, b.boundary_names);
+  EXPECT_EQ(a.max_edge, b.max_edge);
+  EXPECT_EQ(a.period, b.period);
+  EXPECT_EQ(a.chart, b.chart);
+  EXPECT_EQ(a.embedding, b.embedding);
+  EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_EQ(a.edge_boundary, b.edge_boundary);
+}
+
+TEST(Bases2D, RoundTripsEverySpaceKind) {
+  // An annulus with two boundaries, the periodic torus, and an imported surface (no chart).
+  TriangleSurface tetra;
+  tetra.source = "tetrahedron";
+  tetra.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  tetra.faces = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  for (const SpaceMesh2D& mesh :
+       {small_mesh("blackhole", 0.8), small_mesh("torus", 0.8), surface_space_2d(tetra)}) {
+    SCOPED_TRACE(mesh.space);
+    const std::string path = temp_path(mesh.space + ".bases2d");
+    write_bases_2d(mesh, path);
+    EXPECT_TRUE(is_bases_2d(path));
+    expect_equal(read_bases_2d(path), mesh);
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(Bases2D, CorruptFilesAreRefusedNamingTheFile) {
+  const SpaceMesh2D mesh = small_mesh("flat", 0.5);
+  const std::string good_path = temp_path("good.bases2d"), bad = temp_path("bad.bases2d");
+  write_bases_2d(mesh, good_path);
+  const std::string good = slurp(good_path);
+  ASSERT_GT(good.size(), 100u);
+  EXPECT_EQ(refusal_of_bytes(good), "(accepted)");
+  // Every truncation, and every byte with one bit flipped.
+  for (size_t n = 0; n < good.size(); ++n) {
+    const std::string why = refusal_of_bytes(good.substr(0, n));
+    ASSERT_EQ(why.rfind("mem.bases2d: ", 0), 0u) << "cut to " << n << " bytes: " << why;
+  }
+  for (size_t i = 0; i < good.size(); ++i) {
+    std::string bytes = good;
+    bytes[i] = static_cast<char>(bytes[i] ^ 0x10);
+    const std::string why = refusal_of_bytes(bytes);
+    ASSERT_EQ(why.rfind("mem.bases2d: ", 0), 0u) << "byte " << i << " flipped: " << why;
+  }
+  spit(bad, good.substr(0, good.size() / 2));  // and once through a file
+  EXPECT_NE(refusal(bad).find(bad + ": corrupt 2D .bases file (checksum mismatch"),
+            std::string::npos)
+      << refusal(bad);
+  // Altered under a recomputed checksum: the contents are validated, not only the sum.
+  // The vertex count (offset 16) made huge: refused before anything is allocated.
+  std::string bytes = good;
+  bytes[16 + 6] = 0x7f;
+  spit(bad, resealed(bytes));
+  EXPECT_NE(refusal(bad).find("do not fill"), std::string::npos) << refusal(bad);
+  // The first triangle's first neighbour (after the header, strings and vertex records).
+  size_t header = 8 + 4 + 4 + 8 + 8 + 3 * 8 + 4 + mesh.space.size() + 4;
+  for (const auto& [name, value] : mesh.parameters) header += 4 + name.size() + 8;
+  header += 4;
+  for (const std::string& name : mesh.boundary_names) header += 4 + name.size();
+  const size_t neighbour = header + 40 * mesh.embedding.size() + 6 * 4;
+  bytes = good;
+  bytes[neighbour] = static_cast<char>(bytes[neighbour] + 1);
+  spit(bad, resealed(bytes));
+  EXPECT_NE(refusal(bad).find("neighbours are not those of its edges"), std::string::npos)
+      << refusal(bad);
+  // An edge length (the next field after the neighbours).
+  bytes = good;
+  bytes[neighbour + 12] = static_cast<char>(bytes[neighbour + 12] ^ 1);
+  spit(bad, resealed(bytes));
+  EXPECT_NE(refusal(bad).find("edge lengths are not those of its vertices"), std::string::npos)
+      << refusal(bad);
+  EXPECT_NE(refusal(temp_path("missing.bases2d")).find("cannot open"), std::string::npos);
+  spit(bad, std::string("SMBASES") + '\0' + std::string(64, '\0'));
+  EXPECT_NE(refusal(bad).find("is a 3D .bases file"), std::string::npos) << refusal(bad);
+  std::filesystem::remove(good_path);
+  std::filesystem::remove(bad);
+}
+
+}  // namespace
+}  // namespace spacemesh
