@@ -5,7 +5,7 @@
 #
 # crashes/<target>/ holds reproducers of findings in code this folder cannot fix (see
 # docs/errors.md); they are not replayed here until the fix lands and they move to corpus/.
-set(FUZZ_TARGETS bases_file vtu spec surface rays image camera_path scene vtu2d)
+set(FUZZ_TARGETS bases_file vtu spec surface rays image camera_path scene vtu2d bases2d)
 
 foreach(target ${FUZZ_TARGETS})
   add_executable(fuzz_${target} fuzz_${target}.cpp)
