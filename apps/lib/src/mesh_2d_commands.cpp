@@ -1,9 +1,12 @@
 #include "spacemesh/app/mesh_2d_commands.h"
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "spacemesh/io/atomic_file.h"
+#include "spacemesh/io/bases_2d_file.h"
+#include "spacemesh/io/surface_io.h"
 #include "spacemesh/io/vtu_2d_io.h"
 #include "spacemesh/meshing/space_mesh_2d.h"
 #include "spacemesh/util/error.h"
@@ -25,13 +28,59 @@ nlohmann::ordered_json report_json(const Check2DReport& report, const std::strin
   return j;
 }
 
+// The .vtu, and the 2D .bases file when asked; the .bases first, so that a failure there leaves
+// neither (a .vtu without its asked-for .bases would look like a finished run).
+void write_outputs_2d(const SpaceMesh2D& mesh, const Generate2DCommand& command) {
+  if (!command.bases_output.empty()) write_bases_2d(mesh, command.bases_output);
+  try {
+    write_vtu_2d(mesh, command.output);
+  } catch (...) {
+    if (!command.bases_output.empty()) std::remove(command.bases_output.c_str());
+    throw;
+  }
+}
+
+// generate --dim 2 surface --surface FILE: the imported surface is the space.
+void run_import_2d(const Generate2DCommand& command, std::ostream& out, std::ostream& log) {
+  if (command.space != "surface")
+    throw Error("--surface applies to the 2D space 'surface' only, not '" + command.space + "'",
+                ErrorKind::kUsage);
+  if (command.surface.empty())
+    throw Error("generate --dim 2 surface needs --surface FILE (OFF, OBJ, STL or PLY)",
+                ErrorKind::kUsage);
+  if (!command.params.empty() || !command.shortcuts.empty() || !command.domain.empty() ||
+      !command.w.empty() || command.max_edge > 0)
+    throw Error(
+        "the 2D space 'surface' is the file's own triangles: it takes --surface, -o, "
+        "--no-check and --quiet (no --param, --rs, --domain, --w or --max-edge)",
+        ErrorKind::kUsage);
+  AtomicOutput probe(command.output);  // a bad output path fails before the reading
+  if (!command.quiet) log << "spacemesh: reading the surface " << command.surface << "\n";
+  const SpaceMesh2D mesh = surface_space_2d(read_surface(command.surface));
+  const Check2DReport report = check_space_mesh_2d(mesh);
+  if (!command.quiet || !report.passed()) log << report.summary();
+  if (!report.passed() && !command.no_check)
+    throw Error(command.output +
+                " not written: the 2D mesh failed its checks (--no-check writes it)");
+  write_outputs_2d(mesh, command);
+  out << "wrote " << command.output << ": " << mesh.embedding.size() << " vertices, "
+      << mesh.triangles.size() << " triangles (2D, the surface " << command.surface
+      << ", longest edge " << mesh.max_edge << ", " << report.boundary_loops
+      << " boundary loops)\n";
+}
+
 }  // namespace
 
 void run_generate_2d(const Generate2DCommand& command, std::ostream& out, std::ostream& log) {
   if (command.space.empty())
     throw Error(
-        "generate --dim 2 needs a space (flat, blackhole, wormhole, hypercone, torus or expr)",
+        "generate --dim 2 needs a space (flat, blackhole, wormhole, hypercone, torus, expr or "
+        "surface)",
         ErrorKind::kUsage);
+  if (command.space == "surface" || !command.surface.empty()) {
+    run_import_2d(command, out, log);
+    return;
+  }
   Space2DOptions options;
   options.space = command.space;
   options.domain = command.domain;
@@ -53,7 +102,7 @@ void run_generate_2d(const Generate2DCommand& command, std::ostream& out, std::o
   if (!report.passed() && !command.no_check)
     throw Error(command.output +
                 " not written: the 2D mesh failed its checks (--no-check writes it)");
-  write_vtu_2d(mesh, command.output);
+  write_outputs_2d(mesh, command);
   out << "wrote " << command.output << ": " << mesh.chart.size() << " vertices, "
       << mesh.triangles.size() << " triangles (2D, max edge " << mesh.max_edge << " in R^3)\n";
 }

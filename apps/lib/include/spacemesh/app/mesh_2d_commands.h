@@ -16,7 +16,9 @@ struct Generate2DCommand {
   std::string domain;                       // flat, expr: disc:R | annulus:R0,R1 | box:X0,Y0,X1,Y1
   std::string w;                            // expr: z = f(x, y), from --w
   double max_edge = 0;                      // 0: the space's default
+  std::string surface;                      // surface: the triangle surface file (--surface)
   std::string output;
+  std::string bases_output;  // --bases: also the 2D .bases file (io/bases_2d_file.h)
   bool no_check = false, quiet = false;
 };
 // Generates, checks and writes the 2D mesh; a failed check writes nothing (unless no_check).
