@@ -161,6 +161,7 @@ void walk_benchmark(benchmark::State& state, const Walk& walk_ray) {
             static_cast<R>(r.direction[1]),
             static_cast<R>(r.direction[2]),
             r.base,
+            0,
             0};
     const auto hit = walk_ray(bases.data(), packed().face_boundary.data(),
                               static_cast<int32_t>(bases.size()), s, 100000);
@@ -229,6 +230,7 @@ void layout_benchmark(benchmark::State& state, const spacemesh::PackedMesh& mesh
             static_cast<R>(r.direction[1]),
             static_cast<R>(r.direction[2]),
             r.base,
+            0,
             0};
     crossings += walk_ray(s).crossings;
   }

@@ -100,7 +100,7 @@ void check_one_turn(GeodesicModel model) {
     std::uniform_real_distribution<double> unit(0.05, 0.3);
     const Bary start{unit(rng), unit(rng), unit(rng)};
     const Bary dir{normal(rng), normal(rng), normal(rng)};
-    K::sm_ray_start s{start[0], start[1], start[2], dir[0], dir[1], dir[2], base, 0};
+    K::sm_ray_start s{start[0], start[1], start[2], dir[0], dir[1], dir[2], base, 0, 0};
     K::sm_ray ray;
     K::sm_ray_init(&ray, s, static_cast<int32_t>(bases.size()));
     K::sm_walk_step_smooth(
@@ -203,7 +203,7 @@ TEST(SmoothWalk, HitsReportTheExitDirectionOnEveryPath) {
   for (size_t n = 0; n < rays.size(); ++n) {
     const RayStart& r = rays[n];
     const K::sm_ray_start start{r.position[0],  r.position[1],  r.position[2], r.direction[0],
-                                r.direction[1], r.direction[2], r.base,        0};
+                                r.direction[1], r.direction[2], r.base,        0, 0};
     const K::sm_ray_hit kernel = K::sm_walk_ray_model(
         bases.data(), smooth.data(), mesh.face_boundary.data(), static_cast<int32_t>(bases.size()),
         start, max_steps, SM_GEODESIC_SMOOTH);
@@ -315,7 +315,7 @@ TEST(SmoothWalk, TetsTouchingAVertexWithoutNormalWalkFlat) {
     EXPECT_EQ(records[t].walks_smooth(), !touches) << "tet " << t;
     if (!touches) continue;
     ++flat_tets;
-    K::sm_ray_start s{0.2, 0.25, 0.3, 0.3, -0.5, 0.4, static_cast<int32_t>(t * 12 + 4), 0};
+    K::sm_ray_start s{0.2, 0.25, 0.3, 0.3, -0.5, 0.4, static_cast<int32_t>(t * 12 + 4), 0, 0};
     K::sm_ray by_flat, by_smooth;
     K::sm_ray_init(&by_flat, s, static_cast<int32_t>(bases.size()));
     K::sm_ray_init(&by_smooth, s, static_cast<int32_t>(bases.size()));
