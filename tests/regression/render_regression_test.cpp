@@ -99,11 +99,20 @@ const std::vector<RegressionCase>& regression_cases() {
        {0, 0, 1},
        90},
       // Metric spaces (edge lengths, no embedding; both models walk flat geodesics there): the
-      // Poincare ball off its centre, looking across it, and the isotropic Schwarzschild shell
-      // from r = 3 at its inner sphere.
+      // Poincare ball off its centre, looking across it, a cap of the 3-sphere, and the isotropic
+      // Schwarzschild shell from r = 3 at its inner sphere.
       {"hyperbolic",
        [](SpaceSpec& s) { tetgen_max_edge(s, 1.0); },
        {0.2, -0.3, 0.1},
+       {0.3, 1, 0.2},
+       {0, 0, 1},
+       90},
+      // The cap of S^3 (geodesic radius 2, chart radius tan 1) from near its pole, so that every
+      // ray leaves before the eye's antipode (length pi), where all geodesics refocus and the
+      // image turns to noise.
+      {"spherical",
+       [](SpaceSpec& s) { tetgen_max_edge(s, 0.6); },
+       {0.1, -0.1, 0.05},
        {0.3, 1, 0.2},
        {0, 0, 1},
        90},
