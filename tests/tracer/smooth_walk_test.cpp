@@ -202,8 +202,15 @@ TEST(SmoothWalk, HitsReportTheExitDirectionOnEveryPath) {
   size_t boundary = 0, bent = 0;
   for (size_t n = 0; n < rays.size(); ++n) {
     const RayStart& r = rays[n];
-    const K::sm_ray_start start{r.position[0],  r.position[1],  r.position[2], r.direction[0],
-                                r.direction[1], r.direction[2], r.base,        0, 0};
+    const K::sm_ray_start start{r.position[0],
+                                r.position[1],
+                                r.position[2],
+                                r.direction[0],
+                                r.direction[1],
+                                r.direction[2],
+                                r.base,
+                                0,
+                                0};
     const K::sm_ray_hit kernel = K::sm_walk_ray_model(
         bases.data(), smooth.data(), mesh.face_boundary.data(), static_cast<int32_t>(bases.size()),
         start, max_steps, SM_GEODESIC_SMOOTH);

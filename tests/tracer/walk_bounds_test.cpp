@@ -44,8 +44,15 @@ struct CorruptSlab {
     // A ray along +x from the first cell; its path crosses the face between cells 0 and 1.
     const PointLocator locator(mesh);
     const RayStart ray = chart_ray(mesh, locator, {0.5, 0.41, 0.37}, {1, 0.01, 0.02}).value();
-    start = {ray.position[0],  ray.position[1],  ray.position[2], ray.direction[0],
-             ray.direction[1], ray.direction[2], ray.base,        0, 0};
+    start = {ray.position[0],
+             ray.position[1],
+             ray.position[2],
+             ray.direction[0],
+             ray.direction[1],
+             ray.direction[2],
+             ray.base,
+             0,
+             0};
     auto bases = checked_bases(mesh);
     C::sm_ray walk;
     C::sm_ray_init(&walk, start, static_cast<int32_t>(bases.size()));
