@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "spacemesh/io/image_io.h"
 #include "spacemesh/io/surface_io.h"
 #include "spacemesh/util/error.h"
 
@@ -164,6 +165,7 @@ void read_mesh_object(const toml::table& t, const Reader& in, const std::filesys
   } catch (const Error& e) {
     in.fail("file", e.what());
   }
+  o.axes = axes;  // the mesh's own frame, which checkers and textures are laid out in
   o.mesh_vertices.reserve(surface.vertices.size());
   for (const Vec3& v : surface.vertices) {
     Vec3 x = o.center;
@@ -184,6 +186,54 @@ void read_mesh_object(const toml::table& t, const Reader& in, const std::filesys
     in.fail("file", o.file + ": the surface has no triangle of non-zero area");
 }
 
+Vec3 unit_colour(const toml::node& n, const Reader& in, const std::string& key) {
+  const Vec3 colour = in.vec3(n, key);
+  for (int k = 0; k < 3; ++k)
+    if (colour[k] < 0 || colour[k] > 1)
+      in.fail(key, "every channel must be in [0, 1], got " + number_text(colour[k]));
+  return colour;
+}
+
+// The keys that colour an object's surface beyond its plain `color`, on every shape (one place,
+// so that the shape keys above stay as they are): checker = { size = S, color2 = [r, g, b] }, or
+// texture = "FILE" (PNG or JPEG, relative to the scene file), not both.
+const std::set<std::string> kPatternKeys = {"checker", "texture"};
+
+void read_object_pattern(const toml::table& t, const Reader& in,
+                         const std::filesystem::path& base_dir, SceneObject& o) {
+  const toml::node* checker = t.get("checker");
+  const toml::node* texture = t.get("texture");
+  if (checker && texture) in.fail("texture", "an object takes either checker or texture, not both");
+  if (checker) {
+    const toml::table* c = checker->as_table();
+    if (!c)
+      in.fail("checker",
+              "must be a table { size = S, color2 = [r, g, b] }, got " + type_name(*checker));
+    for (const auto& [k, v] : *c) {
+      const std::string key(k.str());
+      if (key != "size" && key != "color2")
+        in.fail("checker." + key, "unknown key (allowed in checker: color2, size)");
+    }
+    const toml::node* size = c->get("size");
+    if (!size) in.fail("checker.size", "missing (the edge of the checker's cubes, in the chart)");
+    o.checker_size = in.positive(*size, "checker.size");
+    if (const toml::node* c2 = c->get("color2"))
+      o.checker_color2 = unit_colour(*c2, in, "checker.color2");
+    o.pattern = SceneObject::Pattern::kChecker;
+  }
+  if (texture) {
+    const std::string file = in.string(*texture, "texture");
+    if (file.empty()) in.fail("texture", "must name an image file (PNG or JPEG)");
+    o.texture_file = resolve(file, base_dir);
+    try {
+      o.texture = std::make_shared<const RgbImage>(read_image(o.texture_file));
+    } catch (const Error& e) {
+      in.fail("texture", e.what());
+    }
+    o.pattern = SceneObject::Pattern::kTexture;
+  }
+}
+
 SceneObject read_object(const toml::table& t, const Reader& in,
                         const std::filesystem::path& base_dir) {
   SceneObject o;
@@ -191,6 +241,7 @@ SceneObject read_object(const toml::table& t, const Reader& in,
   const std::string shape =
       in.string(in.need(t, "shape", "sphere, box, cylinder, pole, disc or mesh"), "shape");
   std::set<std::string> keys = {"name", "shape", "color"};
+  keys.insert(kPatternKeys.begin(), kPatternKeys.end());
   if (shape == "sphere") {
     o.shape = ObjectShape::kSphere;
     keys.insert({"center", "radius"});
@@ -255,12 +306,8 @@ SceneObject read_object(const toml::table& t, const Reader& in,
     in.fail("shape",
             "unknown shape '" + shape + "' (known: sphere, box, cylinder, pole, disc, mesh)");
   }
-  if (const toml::node* c = t.get("color")) {
-    o.color = in.vec3(*c, "color");
-    for (int k = 0; k < 3; ++k)
-      if (o.color[k] < 0 || o.color[k] > 1)
-        in.fail("color", "every channel must be in [0, 1], got " + number_text(o.color[k]));
-  }
+  if (const toml::node* c = t.get("color")) o.color = unit_colour(*c, in, "color");
+  read_object_pattern(t, in, base_dir, o);
   return o;
 }
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "spacemesh/io/image_io.h"
 #include "spacemesh/util/error.h"
 
 namespace spacemesh {
@@ -139,6 +140,106 @@ scale = [1.0, 3.0, 0.5]
   const SceneObject& q = scene.objects[1];
   EXPECT_EQ(q.mesh_vertices[2], (Vec3{0, 3, 0}));
   EXPECT_EQ(q.mesh_vertices[3], (Vec3{0, 0, 0.5}));
+}
+
+// Checker and texture colours: the checker's size and second colour, the texture read (relative to
+// the scene's folder) into the object; every shape takes them.
+TEST(SceneFile, CheckerAndTextureObjectsAreRead) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("scene_pattern_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "maps");
+  RgbImage image;
+  image.width = 4;
+  image.height = 2;
+  image.pixels.assign(3 * 8, 0);
+  image.at(3, 1)[0] = 200;
+  write_png(image, (dir / "maps" / "two.png").string());
+  const Scene scene = parse_scene_text(R"([[objects]]
+name = "ball"
+shape = "sphere"
+center = [0.0, 0.0, 0.0]
+radius = 1.0
+color = [1.0, 0.0, 0.0]
+checker = { size = 0.25, color2 = [0.0, 0.0, 1.0] }
+[[objects]]
+name = "crate"
+shape = "box"
+min = [0.0, 0.0, 0.0]
+max = [1.0, 1.0, 1.0]
+checker = { size = 2 }
+[[objects]]
+name = "globe"
+shape = "disc"
+center = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+radius = 1.0
+texture = "maps/two.png"
+)",
+                                       "pattern.toml", dir.string());
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(scene.objects.size(), 3u);
+  const SceneObject& ball = scene.objects[0];
+  EXPECT_EQ(ball.pattern, SceneObject::Pattern::kChecker);
+  EXPECT_EQ(ball.checker_size, 0.25);
+  EXPECT_EQ(ball.checker_color2, (Vec3{0, 0, 1}));
+  EXPECT_EQ(ball.color, (Vec3{1, 0, 0}));
+  const SceneObject& crate = scene.objects[1];
+  EXPECT_EQ(crate.pattern, SceneObject::Pattern::kChecker);
+  EXPECT_EQ(crate.checker_size, 2.0);
+  EXPECT_EQ(crate.checker_color2, (SceneObject{}.checker_color2));  // the default
+  const SceneObject& globe = scene.objects[2];
+  EXPECT_EQ(globe.pattern, SceneObject::Pattern::kTexture);
+  EXPECT_EQ(globe.texture_file, (dir / "maps" / "two.png").string());
+  ASSERT_TRUE(globe.texture);
+  EXPECT_EQ(globe.texture->width, 4);
+  EXPECT_EQ(globe.texture->height, 2);
+  EXPECT_EQ(globe.texture->at(3, 1)[0], 200);
+  EXPECT_EQ(globe.texture->at(2, 1)[0], 0);
+  EXPECT_EQ(SceneObject{}.pattern, SceneObject::Pattern::kPlain);
+}
+
+// Every bad checker or texture names the file, the object and the key (the CLI rows of
+// tests/bad_input check the exit status).
+TEST(SceneFile, BadCheckersAndTexturesNameTheObjectAndKey) {
+  const std::string head =
+      "[[objects]]\nname = \"ball\"\nshape = \"sphere\"\n"
+      "center = [0.0, 0.0, 0.0]\nradius = 1.0\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"checker = { size = -1 }", "key 'checker.size': must be > 0, got -1"},
+      {"checker = { size = 0 }", "key 'checker.size': must be > 0, got 0"},
+      {"checker = { size = nan }", "key 'checker.size': must be a finite number"},
+      {"checker = { size = inf }", "key 'checker.size': must be a finite number"},
+      {"checker = { size = \"big\" }", "key 'checker.size': must be a number, got a string"},
+      {"checker = { color2 = [0.0, 0.0, 0.0] }", "key 'checker.size': missing"},
+      {"checker = { size = 1, colour2 = [0.0, 0.0, 0.0] }",
+       "key 'checker.colour2': unknown key (allowed in checker: color2, size)"},
+      {"checker = { size = 1, color2 = [0.0, 2.0, 0.0] }",
+       "key 'checker.color2': every channel must be in [0, 1], got 2"},
+      {"checker = \"stripes\"", "key 'checker': must be a table { size = S, color2 = [r, g, b] }"},
+      {"texture = \"no_such_map.png\"", "key 'texture': "},
+      {"texture = 3", "key 'texture': must be a string, got an integer"},
+      {"texture = \"\"", "key 'texture': must name an image file"},
+      {"checker = { size = 1 }\ntexture = \"a.png\"",
+       "key 'texture': an object takes either checker or texture, not both"},
+      {"pattern = \"checker\"",
+       "key 'pattern': unknown key (allowed for a sphere: center, checker, "
+       "color, name, radius, shape, texture)"},
+  };
+  for (const auto& [line, message] : cases) {
+    try {
+      parse_scene_text(head + line + "\n", "bad.toml", "/nonexistent_dir");
+      ADD_FAILURE() << line << ": accepted";
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind("bad.toml: objects[0] 'ball': " + message, 0), 0u)
+          << line << ": " << what;
+      if (line.find("no_such_map") != std::string::npos) {
+        EXPECT_NE(what.find("/nonexistent_dir/no_such_map.png: no such image file"),
+                  std::string::npos)
+            << what;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -8,10 +8,12 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "spacemesh/util/image.h"
 #include "spacemesh/util/vec.h"
 
 namespace spacemesh {
@@ -38,6 +40,16 @@ struct SceneObject {
   std::string name;
   ObjectShape shape = ObjectShape::kSphere;
   Vec3 color{0.8, 0.8, 0.8};  // linear RGB in [0, 1]
+  // How the surface is coloured (docs/scenes.md, "Colours, checkers and textures"): the plain
+  // colour, a solid checker of `color` and `checker_color2` in cubes of edge `checker_size` in
+  // the object's frame (object_frame in tracer/scene.h), or `texture` mapped by the shape's
+  // own parametrisation (texture_file is its path, for messages).
+  enum class Pattern { kPlain, kChecker, kTexture };
+  Pattern pattern = Pattern::kPlain;
+  double checker_size = 0;
+  Vec3 checker_color2{0.2, 0.2, 0.2};
+  std::string texture_file;
+  std::shared_ptr<const RgbImage> texture;
   // sphere: center, radius. box: center, half_size, axes (the box's own x, y, z axes in the
   // chart, orthonormal). cylinder: from, to (the centres of its two flat ends), radius.
   // disc: center, normal (unit), radius.
