@@ -516,7 +516,7 @@ gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS bad_
 # --- Scene files (--scene, docs/scenes.md): every row names the file, the object and the key,
 # exits 1 and writes nothing. The scene is read before the mesh, so MESH is never opened.
 set(scene_rows
-    "unknown_key|objects\\[0\\] 'ball': key 'colour': unknown key \\(allowed for a sphere: center, color, name, radius, shape\\)"
+    "unknown_key|objects\\[0\\] 'ball': key 'colour': unknown key \\(allowed for a sphere: center, checker, color, name, radius, shape, texture\\)"
     "unknown_shape|objects\\[0\\] 'ring': key 'shape': unknown shape 'torus'"
     "negative_radius|objects\\[0\\] 'ball': key 'radius': must be > 0, got -0.2"
     "degenerate_box|objects\\[0\\] 'flat_crate': key 'max': must exceed min in every coordinate \\(a degenerate box\\)"
@@ -534,7 +534,13 @@ set(scene_rows
     "mesh_empty|objects\\[0\\] 'thing': key 'file': .*empty.off: the surface has no faces"
     "mesh_garbage|objects\\[0\\] 'thing': key 'file': .*garbage.stl: the surface has no faces"
     "mesh_non_manifold|objects\\[0\\] 'thing': key 'file': .*non_manifold.off: the surface is non-manifold"
-    "mesh_bad_scale|objects\\[0\\] 'thing': key 'scale': every factor must be > 0, got scale\\[1\\] = 0")
+    "mesh_bad_scale|objects\\[0\\] 'thing': key 'scale': every factor must be > 0, got scale\\[1\\] = 0"
+    "checker_bad_size|objects\\[0\\] 'ball': key 'checker.size': must be > 0, got -0.5"
+    "checker_nan_size|objects\\[0\\] 'ball': key 'checker.size': must be a finite number"
+    "checker_unknown_key|objects\\[0\\] 'ball': key 'checker.pattern': unknown key \\(allowed in checker: color2, size\\)"
+    "checker_and_texture|objects\\[0\\] 'ball': key 'texture': an object takes either checker or texture, not both"
+    "texture_missing|objects\\[0\\] 'ball': key 'texture': .*no_such_texture.png: no such image file"
+    "texture_garbage|objects\\[0\\] 'ball': key 'texture': .*garbage.stl: not a PNG or JPEG image")
 foreach(row ${scene_rows})
   string(FIND "${row}" "|" bar)
   string(SUBSTRING "${row}" 0 ${bar} name)
