@@ -184,19 +184,34 @@ void read_mesh_object(const toml::table& t, const Reader& in, const std::filesys
     in.fail("file", o.file + ": the surface has no triangle of non-zero area");
 }
 
+// The object's `frame`: "chart" (the default: its lengths are chart lengths) or "local" (its
+// lengths are metric, in the tangent frame of the tet that holds its centre; the tracer places it).
+// Only shapes whose local form the kernel draws exactly take "local".
+ObjectFrame read_frame(const toml::table& t, const Reader& in, const std::string& shape) {
+  const toml::node* f = t.get("frame");
+  if (!f) return ObjectFrame::kChart;
+  const std::string frame = in.string(*f, "frame");
+  if (frame == "chart") return ObjectFrame::kChart;
+  if (frame != "local") in.fail("frame", "unknown frame '" + frame + "' (known: chart, local)");
+  if (shape != "sphere" && shape != "box" && shape != "mesh")
+    in.fail("frame", "frame = \"local\" is for a sphere, a box or a mesh, not a " + shape);
+  return ObjectFrame::kLocal;
+}
+
 SceneObject read_object(const toml::table& t, const Reader& in,
                         const std::filesystem::path& base_dir) {
   SceneObject o;
   o.name = in.string(in.need(t, "name", "every object has a name"), "name");
   const std::string shape =
       in.string(in.need(t, "shape", "sphere, box, cylinder, pole, disc or mesh"), "shape");
-  std::set<std::string> keys = {"name", "shape", "color"};
+  std::set<std::string> keys = {"name", "shape", "color", "frame"};
   if (shape == "sphere") {
     o.shape = ObjectShape::kSphere;
     keys.insert({"center", "radius"});
     in.only_keys(t, keys, " for a sphere");
     o.center = in.vec3(in.need(t, "center", "the sphere's centre, chart coordinates"), "center");
-    o.radius = in.positive(in.need(t, "radius", "the sphere's radius, in the chart"), "radius");
+    o.radius = in.positive(in.need(t, "radius", "the sphere's radius: chart, or metric when local"),
+                           "radius");
   } else if (shape == "box") {
     o.shape = ObjectShape::kBox;
     keys.insert({"min", "max", "center", "size", "rotation"});
@@ -255,6 +270,7 @@ SceneObject read_object(const toml::table& t, const Reader& in,
     in.fail("shape",
             "unknown shape '" + shape + "' (known: sphere, box, cylinder, pole, disc, mesh)");
   }
+  o.frame = read_frame(t, in, shape);
   if (const toml::node* c = t.get("color")) {
     o.color = in.vec3(*c, "color");
     for (int k = 0; k < 3; ++k)
@@ -331,6 +347,7 @@ Scene scene_from_table(const toml::table& root, const std::string& source,
         if (auto s = name->value_exact<std::string>()) where += " '" + *s + "'";
       const Reader in(source, where);
       SceneObject o = read_object(t, in, base_dir);
+      o.origin = source + ": " + where;
       if (o.name.empty()) in.fail("name", "must not be empty");
       if (!names.insert(o.name).second)
         in.fail("name", "another object is already called '" + o.name + "'");

@@ -516,7 +516,7 @@ gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS bad_
 # --- Scene files (--scene, docs/scenes.md): every row names the file, the object and the key,
 # exits 1 and writes nothing. The scene is read before the mesh, so MESH is never opened.
 set(scene_rows
-    "unknown_key|objects\\[0\\] 'ball': key 'colour': unknown key \\(allowed for a sphere: center, color, name, radius, shape\\)"
+    "unknown_key|objects\\[0\\] 'ball': key 'colour': unknown key \\(allowed for a sphere: center, color, frame, name, radius, shape\\)"
     "unknown_shape|objects\\[0\\] 'ring': key 'shape': unknown shape 'torus'"
     "negative_radius|objects\\[0\\] 'ball': key 'radius': must be > 0, got -0.2"
     "degenerate_box|objects\\[0\\] 'flat_crate': key 'max': must exceed min in every coordinate \\(a degenerate box\\)"
@@ -534,7 +534,10 @@ set(scene_rows
     "mesh_empty|objects\\[0\\] 'thing': key 'file': .*empty.off: the surface has no faces"
     "mesh_garbage|objects\\[0\\] 'thing': key 'file': .*garbage.stl: the surface has no faces"
     "mesh_non_manifold|objects\\[0\\] 'thing': key 'file': .*non_manifold.off: the surface is non-manifold"
-    "mesh_bad_scale|objects\\[0\\] 'thing': key 'scale': every factor must be > 0, got scale\\[1\\] = 0")
+    "mesh_bad_scale|objects\\[0\\] 'thing': key 'scale': every factor must be > 0, got scale\\[1\\] = 0"
+    "unknown_frame|objects\\[0\\] 'ball': key 'frame': unknown frame 'tangent' \\(known: chart, local\\)"
+    "local_pole|objects\\[0\\] 'pole': key 'frame': frame = \"local\" is for a sphere, a box or a mesh, not a pole"
+    "local_outside|objects\\[0\\] 'ball': key 'center': frame = \"local\" needs the centre inside the space .*, but \\(5, 5, 5\\) is in no tet")
 foreach(row ${scene_rows})
   string(FIND "${row}" "|" bar)
   string(SUBSTRING "${row}" 0 ${bar} name)

@@ -31,6 +31,7 @@ spacemesh_tracer_test(smooth_quadratic_test)
 spacemesh_tracer_test(navigation_test)
 spacemesh_tracer_test(camera_projection_test)
 spacemesh_tracer_test(objects_test)
+spacemesh_tracer_test(local_objects_test)
 spacemesh_tracer_test(periodic_test)
 spacemesh_tracer_test(spherical_space_test)
 

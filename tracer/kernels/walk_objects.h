@@ -11,12 +11,16 @@
 
 /* Shapes and the meaning of sm_object.p for each (all chart coordinates):
  * sphere   p[0..2] centre, p[3] radius
- * box      p[0..2] centre, p[3..5] half sizes, p[6..14] the box's unit axes (rows of a rotation)
+ * box      p[0..2] centre, p[3..5] half sizes, p[6..14] its three slab normals n_a (the box is
+ *          |n_a . (p - centre)| <= half size a): a chart box's unit axes (rows of a rotation),
+ *          a local box's rows of the inverse of its chart edge frame (a parallelepiped)
  * cylinder p[0..2] the centre of one flat end, p[3..5] the unit axis towards the other,
  *          p[6] the length, p[7] the radius (capped)
  * disc     p[0..2] centre, p[3..5] unit normal, p[6] radius
  * mesh     p[0..5] the chart box of its triangles (lo, hi); `padding` is the record index of
  *          the root of its triangle hierarchy.
+ * ellipsoid p[0..2] centre, p[3..11] the rows of W, which maps it to the unit ball
+ *          (u = W (p - centre), surface |u| = 1): a local sphere placed in the chart.
  *
  * A mesh's hierarchy and triangles are records of the same buffer, after every object (so object
  * ids stay the scene's order and the kernel's arguments are those of the analytic shapes):
@@ -30,6 +34,7 @@
 #define SM_SHAPE_CYLINDER 2
 #define SM_SHAPE_DISC 3
 #define SM_SHAPE_MESH 4
+#define SM_SHAPE_ELLIPSOID 5
 /* Deep enough for any median-split hierarchy the host builds (depth <= log2 of the triangles). */
 #define SM_MESH_STACK 64
 
@@ -85,6 +90,18 @@ SM_FUNC SM_REAL sm_intersect_object(const SM_GLOBAL sm_object* o, sm_vec3 P0, sm
     const sm_vec3 oc = sm_vec(P0.u - p[0], P0.v - p[1], P0.w - p[2]);
     SM_REAL t0, t1;
     if (!sm_quadratic(sm_dot3(V, V), sm_dot3(oc, V), sm_dot3(oc, oc) - p[3] * p[3], &t0, &t1))
+      return SM_INFINITY;
+    return sm_first_in(t0, t1, t_max);
+  }
+  if (o->shape == SM_SHAPE_ELLIPSOID) {
+    /* The unit sphere in u = W (p - c): the segment is u0 + t U there, with the same t. */
+    const sm_vec3 oc = sm_vec(P0.u - p[0], P0.v - p[1], P0.w - p[2]);
+    const sm_vec3 r0 = sm_vec(p[3], p[4], p[5]), r1 = sm_vec(p[6], p[7], p[8]),
+                  r2 = sm_vec(p[9], p[10], p[11]);
+    const sm_vec3 u0 = sm_vec(sm_dot3(r0, oc), sm_dot3(r1, oc), sm_dot3(r2, oc));
+    const sm_vec3 U = sm_vec(sm_dot3(r0, V), sm_dot3(r1, V), sm_dot3(r2, V));
+    SM_REAL t0, t1;
+    if (!sm_quadratic(sm_dot3(U, U), sm_dot3(u0, U), sm_dot3(u0, u0) - (SM_REAL)1, &t0, &t1))
       return SM_INFINITY;
     return sm_first_in(t0, t1, t_max);
   }

@@ -205,14 +205,25 @@ std::shared_ptr<const KernelObjects<K>> kernel_objects(const ObjectIndex& index)
         for (int c = 0; c < 3; ++c) p[c] = o.center[c];
         p[3] = o.radius;
         break;
-      case ObjectShape::kBox:
+      case ObjectShape::kBox: {
         k.shape = SM_SHAPE_BOX;
+        const std::array<Vec3, 3> slabs = object_inverse_axes(o);
         for (int c = 0; c < 3; ++c) {
           p[c] = o.center[c];
           p[3 + c] = o.half_size[c];
-          for (int a = 0; a < 3; ++a) p[6 + 3 * a + c] = o.axes[a][c];
+          for (int a = 0; a < 3; ++a) p[6 + 3 * a + c] = slabs[a][c];
         }
         break;
+      }
+      case ObjectShape::kEllipsoid: {
+        k.shape = SM_SHAPE_ELLIPSOID;
+        const std::array<Vec3, 3> w = object_inverse_axes(o);
+        for (int c = 0; c < 3; ++c) {
+          p[c] = o.center[c];
+          for (int a = 0; a < 3; ++a) p[3 + 3 * a + c] = w[a][c];
+        }
+        break;
+      }
       case ObjectShape::kCylinder: {
         k.shape = SM_SHAPE_CYLINDER;
         const Vec3 axis = sub(o.to, o.from);

@@ -6,8 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <sstream>
 
 #include "spacemesh/meshing/surface.h"
+#include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/parallel.h"
@@ -71,23 +74,45 @@ Vec3 mesh_normal(const SceneObject& o, const MeshBvh& bvh, const Vec3& p) {
 
 }  // namespace
 
+std::array<Vec3, 3> object_inverse_axes(const SceneObject& o) {
+  if (o.shape == ObjectShape::kBox && o.frame == ObjectFrame::kChart) return o.axes;
+  Eigen::Matrix3d m;
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) m(c, a) = o.axes[a][c];
+  const Eigen::Matrix3d w = m.inverse();
+  std::array<Vec3, 3> rows{};
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) rows[a][c] = w(a, c);
+  return rows;
+}
+
 Vec3 object_normal(const SceneObject& o, const Vec3& p) {
   switch (o.shape) {
     case ObjectShape::kSphere:
       return normalized(sub(p, o.center));
     case ObjectShape::kBox: {
-      // The face the point is on: the axis where it is furthest out relative to the half size.
+      // The face the point is on: the slab where it is furthest out relative to the half size.
+      // A slab normal is the gradient of that slab's coordinate n_a . (p - c).
+      const std::array<Vec3, 3> slabs = object_inverse_axes(o);
       const Vec3 q = sub(p, o.center);
       int best = 0;
       double best_ratio = -1;
       for (int a = 0; a < 3; ++a) {
-        const double ratio = std::abs(dot(o.axes[a], q)) / o.half_size[a];
+        const double ratio = std::abs(dot(slabs[a], q)) / o.half_size[a];
         if (ratio > best_ratio) {
           best_ratio = ratio;
           best = a;
         }
       }
-      return scale(o.axes[best], dot(o.axes[best], q) >= 0 ? 1.0 : -1.0);
+      return scale(normalized(slabs[best]), dot(slabs[best], q) >= 0 ? 1.0 : -1.0);
+    }
+    case ObjectShape::kEllipsoid: {
+      // The gradient of |W (p - c)|^2 is 2 W^T W (p - c).
+      const std::array<Vec3, 3> w = object_inverse_axes(o);
+      const Vec3 q = sub(p, o.center);
+      Vec3 g{0, 0, 0};
+      for (int a = 0; a < 3; ++a) g = add(g, scale(w[a], dot(w[a], q)));
+      return normalized(g);
     }
     case ObjectShape::kCylinder: {
       const Vec3 axis_full = sub(o.to, o.from);
@@ -153,6 +178,15 @@ Box3 object_box(const SceneObject& o) {
         for (int a = 0; a < 3; ++a) e += std::abs(o.axes[a][c]) * o.half_size[a];
         b.lo[c] = o.center[c] - e;
         b.hi[c] = o.center[c] + e;
+      }
+      break;
+    case ObjectShape::kEllipsoid:
+      // The support of {c + M u : |u| <= 1} along chart axis c is the norm of row c of M.
+      for (int c = 0; c < 3; ++c) {
+        double e = 0;
+        for (int a = 0; a < 3; ++a) e += o.axes[a][c] * o.axes[a][c];
+        b.lo[c] = o.center[c] - std::sqrt(e);
+        b.hi[c] = o.center[c] + std::sqrt(e);
       }
       break;
     case ObjectShape::kCylinder: {
@@ -229,12 +263,141 @@ double distance_to_tet(const Vec3& p, const std::array<Vec3, 4>& x) {
 
 }  // namespace
 
+std::array<Vec3, 3> tet_tangent_frame(const PackedMesh& mesh, int32_t tet) {
+  // The tet's affine maps: chart = x0 + C l and R^4 = X0 + Y l, so J = Y C^-1 and G = J^T J.
+  // An edge-length mesh has no R^4 positions; its tet's isometric placement gives the same G.
+  const Tet& t = mesh.tets[static_cast<size_t>(tet)];
+  const std::array<Vec4, 4> corners = tet_corner_positions(mesh, tet);
+  Eigen::Matrix3d chart_edges;
+  Eigen::Matrix<double, 4, 3> embedding_edges;
+  for (int k = 0; k < 3; ++k) {
+    for (int c = 0; c < 3; ++c) chart_edges(c, k) = mesh.chart[t[k + 1]][c] - mesh.chart[t[0]][c];
+    for (int c = 0; c < 4; ++c) embedding_edges(c, k) = corners[k + 1][c] - corners[0][c];
+  }
+  const Eigen::Matrix<double, 4, 3> j = embedding_edges * chart_edges.inverse();
+  const Eigen::Matrix3d g = j.transpose() * j;
+  // G = L L^T with L lower triangular; E = L^-T is upper triangular with E^T G E = I, so its
+  // columns are the Gram-Schmidt of the chart axes in G, in the order x, y, z.
+  const Eigen::Matrix3d l = Eigen::LLT<Eigen::Matrix3d>(g).matrixL();
+  const Eigen::Matrix3d e = l.transpose().inverse();
+  std::array<Vec3, 3> frame{};
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) frame[a][c] = e(c, a);
+  return frame;
+}
+
+namespace {
+
+std::string object_where(const SceneObject& o) {
+  return o.origin.empty() ? "object '" + o.name + "'" : o.origin;
+}
+
+// The smallest barycentric weight, over the placed object, of the tet with chart vertices x:
+// negative when the object leaves the tet. Each weight is affine in the chart point, l_i(p) =
+// a_i . (p - x0) + b_i, so its minimum over an ellipsoid or a parallelepiped is exact.
+double smallest_weight(const SceneObject& o, const std::array<Vec3, 4>& x) {
+  Eigen::Matrix3d c;
+  for (int k = 0; k < 3; ++k)
+    for (int r = 0; r < 3; ++r) c(r, k) = x[k + 1][r] - x[0][r];
+  const Eigen::Matrix3d inv = c.inverse();
+  std::array<Vec3, 4> a{};
+  std::array<double, 4> b{1, 0, 0, 0};
+  for (int i = 1; i < 4; ++i)
+    for (int r = 0; r < 3; ++r) {
+      a[i][r] = inv(i - 1, r);
+      a[0][r] -= inv(i - 1, r);
+    }
+  auto weight = [&](int i, const Vec3& p) { return dot(a[i], sub(p, x[0])) + b[i]; };
+  double least = INFINITY;
+  for (int i = 0; i < 4; ++i) {
+    double w = weight(i, o.center);
+    if (o.shape == ObjectShape::kEllipsoid) {
+      double s = 0;
+      for (int k = 0; k < 3; ++k) s += dot(a[i], o.axes[k]) * dot(a[i], o.axes[k]);
+      w -= std::sqrt(s);
+    } else if (o.shape == ObjectShape::kBox) {
+      for (int k = 0; k < 3; ++k) w -= o.half_size[k] * std::abs(dot(a[i], o.axes[k]));
+    } else {
+      for (const Vec3& v : o.mesh_vertices) w = std::min(w, weight(i, v));
+    }
+    least = std::min(least, w);
+  }
+  return least;
+}
+
+}  // namespace
+
+SceneObject place_local_object(const PackedMesh& mesh, const SceneObject& object,
+                               LocalPlacement* placement) {
+  LocalPlacement where;
+  if (object.frame != ObjectFrame::kLocal) {
+    if (placement) *placement = where;
+    return object;
+  }
+  const PointLocator locator(mesh);
+  const std::optional<PointLocation> at = locator.locate(object.center);
+  if (!at) {
+    std::ostringstream c;
+    c << "(" << object.center[0] << ", " << object.center[1] << ", " << object.center[2] << ")";
+    throw Error(object_where(object) +
+                ": key 'center': frame = \"local\" needs the centre inside "
+                "the space (it is placed in the tet that holds it), but " +
+                c.str() + " is in no tet");
+  }
+  where.tet = at->tet;
+  const std::array<Vec3, 3> e = tet_tangent_frame(mesh, at->tet);
+  // A chart vector from metric frame coordinates u: E u.
+  auto to_chart = [&e](const Vec3& u) {
+    return add(add(scale(e[0], u[0]), scale(e[1], u[1])), scale(e[2], u[2]));
+  };
+  SceneObject placed = object;
+  switch (object.shape) {
+    case ObjectShape::kSphere:
+      placed.shape = ObjectShape::kEllipsoid;
+      for (int a = 0; a < 3; ++a) placed.axes[a] = scale(e[a], object.radius);
+      break;
+    case ObjectShape::kBox:
+      for (int a = 0; a < 3; ++a) placed.axes[a] = to_chart(object.axes[a]);
+      break;
+    case ObjectShape::kMesh:
+      for (Vec3& v : placed.mesh_vertices) v = add(object.center, to_chart(sub(v, object.center)));
+      break;
+    default:
+      throw Error(object_where(object) +
+                  ": key 'frame': frame = \"local\" is for a sphere, a box "
+                  "or a mesh, not a " +
+                  std::string(object_shape_name(object.shape)));
+  }
+  std::array<Vec3, 4> x;
+  for (int v = 0; v < 4; ++v) x[v] = mesh.chart[mesh.tets[static_cast<size_t>(at->tet)][v]];
+  where.overflows = smallest_weight(placed, x) < -1e-12;
+  if (placement) *placement = where;
+  return placed;
+}
+
 BoundingSphere object_bounds(const SceneObject& o) {
   switch (o.shape) {
     case ObjectShape::kSphere:
       return {o.center, o.radius};
-    case ObjectShape::kBox:
-      return {o.center, norm(o.half_size)};
+    case ObjectShape::kBox: {
+      if (o.frame == ObjectFrame::kChart) return {o.center, norm(o.half_size)};
+      // A parallelepiped: its farthest corner from the centre.
+      double r = 0;
+      for (int corner = 0; corner < 8; ++corner) {
+        Vec3 q{0, 0, 0};
+        for (int a = 0; a < 3; ++a)
+          q = add(q, scale(o.axes[a], (corner >> a & 1 ? 1.0 : -1.0) * o.half_size[a]));
+        r = std::max(r, norm(q));
+      }
+      return {o.center, r};
+    }
+    case ObjectShape::kEllipsoid: {
+      // The longest semi-axis: the largest singular value of M.
+      Eigen::Matrix3d m;
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) m(c, a) = o.axes[a][c];
+      return {o.center, Eigen::JacobiSVD<Eigen::Matrix3d>(m).singularValues()[0]};
+    }
     case ObjectShape::kCylinder: {
       const double half = 0.5 * norm(sub(o.to, o.from));
       return {scale(add(o.from, o.to), 0.5), std::sqrt(half * half + o.radius * o.radius)};
@@ -319,6 +482,10 @@ ObjectIndex index_objects(const PackedMesh& mesh, std::vector<SceneObject> objec
   index.objects = std::move(objects);
   index.tet_start.assign(tet_count + 1, 0);
   if (index.objects.empty()) return index;
+  index.placements.resize(index.objects.size());
+  for (size_t k = 0; k < index.objects.size(); ++k)
+    if (index.objects[k].frame == ObjectFrame::kLocal)
+      index.objects[k] = place_local_object(mesh, index.objects[k], &index.placements[k]);
   index.meshes.resize(index.objects.size());
   for (size_t k = 0; k < index.objects.size(); ++k)
     index.meshes[k] = build_mesh_bvh(index.objects[k]);
@@ -425,6 +592,13 @@ ObjectSurface object_surface(const SceneObject& o) {
   switch (o.shape) {
     case ObjectShape::kSphere:
       from_surface(make_icosphere(o.radius, 3), [&](const Vec3& v) { return add(o.center, v); });
+      break;
+    case ObjectShape::kEllipsoid:
+      from_surface(make_icosphere(1.0, 3), [&](const Vec3& v) {
+        Vec3 x = o.center;
+        for (int a = 0; a < 3; ++a) x = add(x, scale(o.axes[a], v[a]));
+        return x;
+      });
       break;
     case ObjectShape::kBox:
       from_surface(make_box_surface(scale(o.half_size, -1.0), o.half_size, 1), [&](const Vec3& v) {

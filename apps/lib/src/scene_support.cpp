@@ -106,6 +106,14 @@ void report_objects(const PackedMesh& mesh, const ObjectIndex& index, std::ostre
                   : std::to_string(b))
           << " of the space; rays end at the boundary, so the object is cut off there\n";
     }
+  // A local object is exact only in the flat geometry of the tet that holds its centre.
+  for (size_t k = 0; k < index.placements.size(); ++k)
+    if (index.placements[k].overflows)
+      log << program << ": warning: object '" << index.objects[k].name
+          << "' (frame = \"local\") overflows tet " << index.placements[k].tet
+          << ", which holds its centre; it is sized in that tet's flat metric, and beyond the tet "
+             "it is drawn as the same chart region (its affine continuation), not in the metric "
+             "there\n";
   log << program << ": " << index.objects.size() << " objects, " << index.tet_objects.size()
       << " tet entries\n";
 }

@@ -26,6 +26,33 @@ struct RayHit;
 // For a disc this is its own normal; a caller that wants the side facing a ray flips it.
 Vec3 object_normal(const SceneObject& object, const Vec3& p);
 
+// The rows of the inverse of the matrix whose columns are `object.axes`. For an ellipsoid they are
+// the map W that sends it to the unit ball (u = W (p - center), the surface is |u| = 1); for a box
+// its slab normals (its faces are n_a . (p - center) = +-half_size[a]): a chart box's axes
+// themselves (they are orthonormal), a placed local box's the inverse of its frame.
+std::array<Vec3, 3> object_inverse_axes(const SceneObject& object);
+
+// The orthonormal tangent frame of a tet: three chart vectors, orthonormal in the metric
+// G = J^T J of the tet's affine chart-to-R^4 map J (constant in the tet), made by Gram-Schmidt
+// of the chart axes x, y, z in G, so frame[0] is along chart x and frame[1] in the chart xy plane.
+// In columns, E = L^-T for the Cholesky factor G = L L^T.
+std::array<Vec3, 3> tet_tangent_frame(const PackedMesh& mesh, int32_t tet);
+
+// Where a frame = "local" object went: the tet that holds its centre, and whether the placed
+// object's chart region leaves that tet (it is exact in the tet's flat geometry only).
+struct LocalPlacement {
+  int32_t tet = -1;
+  bool overflows = false;
+};
+// A frame = "local" object placed in the chart through tet_tangent_frame of the tet that holds
+// its centre: a sphere of metric radius r becomes the ellipsoid {c + r E u : |u| <= 1}, which is
+// {p : (p - c)^T G (p - c) <= r^2}; a box's axes become E R (R its rotation, in the tet's frame),
+// so the box is a chart parallelepiped with metric edge lengths `size`; a mesh's vertex
+// c + R (s v) becomes c + E R (s v). Throws Error naming the object and the key 'center' when the
+// centre is in no tet. A chart object is returned as it is (placement->tet = -1).
+SceneObject place_local_object(const PackedMesh& mesh, const SceneObject& object,
+                               LocalPlacement* placement);
+
 // A sphere in the chart that holds the whole object (used to bin it into tets).
 struct BoundingSphere {
   Vec3 center{};
@@ -58,8 +85,12 @@ struct ObjectIndex {
   std::vector<int32_t> tet_objects;  // object ids
   std::vector<std::array<double, 12>> tet_chart;
   std::vector<MeshBvh> meshes;  // per object; empty for the analytic shapes
+  // Per object: where a frame = "local" one was placed (tet -1 for a chart object).
+  std::vector<LocalPlacement> placements;
   bool empty() const { return objects.empty(); }
 };
+// `objects` as a scene gives them: frame = "local" ones are placed here (place_local_object),
+// against this mesh, and `objects` of the index are the placed, chart-only objects.
 ObjectIndex index_objects(const PackedMesh& mesh, std::vector<SceneObject> objects);
 
 // An object's surface as chart triangles, for export (spacetrace scene-export): a mesh's own

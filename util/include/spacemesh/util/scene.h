@@ -16,7 +16,9 @@
 
 namespace spacemesh {
 
-enum class ObjectShape { kSphere, kBox, kCylinder, kDisc, kMesh };
+// kEllipsoid is not a shape a scene file names: a sphere of frame = "local" becomes one when it is
+// placed in the chart (the tracer's index_objects).
+enum class ObjectShape { kSphere, kBox, kCylinder, kDisc, kMesh, kEllipsoid };
 inline const char* object_shape_name(ObjectShape shape) {
   switch (shape) {
     case ObjectShape::kSphere:
@@ -29,18 +31,34 @@ inline const char* object_shape_name(ObjectShape shape) {
       return "disc";
     case ObjectShape::kMesh:
       return "mesh";
+    case ObjectShape::kEllipsoid:
+      return "ellipsoid";
   }
   return "sphere";
 }
 
+// How an object's sizes are read (docs/scenes.md). kChart: every length is a chart length, and
+// the object is the region those chart points fill. kLocal (a single-cell object, dissertation
+// 4.6.2): `center` is a chart point, but radius, half sizes and a mesh's offsets from its centre
+// are metric lengths along an orthonormal frame of the flat tet that holds the centre;
+// index_objects places such an object in the chart through that tet's affine map.
+enum class ObjectFrame { kChart, kLocal };
+
 // One object, all in chart coordinates. Only the fields of its shape are read.
 struct SceneObject {
   std::string name;
+  // Where the object was given, for messages ("scene.toml: objects[2] 'ball'"); may be empty.
+  std::string origin;
   ObjectShape shape = ObjectShape::kSphere;
+  ObjectFrame frame = ObjectFrame::kChart;
   Vec3 color{0.8, 0.8, 0.8};  // linear RGB in [0, 1]
   // sphere: center, radius. box: center, half_size, axes (the box's own x, y, z axes in the
   // chart, orthonormal). cylinder: from, to (the centres of its two flat ends), radius.
   // disc: center, normal (unit), radius.
+  // ellipsoid: center, axes (its three semi-axes as chart vectors, any lengths, independent).
+  // A box whose frame is kLocal has, once placed, `axes` that are the chart images of the
+  // tet's orthonormal frame: of unit metric length, not of unit chart length, nor orthogonal in
+  // the chart (the box is a chart parallelepiped).
   Vec3 center{};
   double radius = 0;
   Vec3 half_size{};
