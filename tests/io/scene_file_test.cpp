@@ -98,6 +98,57 @@ TEST(SceneFile, ASpaceIsAMeshOrASpecNotBoth) {
   }
 }
 
+// frame = "local" is read as such (the tracer places the object in its tet's frame); "chart" and
+// no frame at all are today's chart objects. Every object records where it came from.
+TEST(SceneFile, AnObjectsFrameIsChartUnlessItSaysLocal) {
+  const Scene scene = parse_scene_text(R"([[objects]]
+name = "plain"
+shape = "sphere"
+center = [0.1, 0.1, 0.1]
+radius = 0.2
+[[objects]]
+name = "charted"
+shape = "box"
+frame = "chart"
+center = [0.1, 0.1, 0.1]
+size = [0.1, 0.1, 0.1]
+[[objects]]
+name = "metric"
+shape = "sphere"
+frame = "local"
+center = [0.1, 0.2, 0.3]
+radius = 0.05
+)",
+                                       "frames.toml", "");
+  ASSERT_EQ(scene.objects.size(), 3u);
+  EXPECT_EQ(scene.objects[0].frame, ObjectFrame::kChart);
+  EXPECT_EQ(scene.objects[1].frame, ObjectFrame::kChart);
+  EXPECT_EQ(scene.objects[2].frame, ObjectFrame::kLocal);
+  EXPECT_EQ(scene.objects[2].radius, 0.05);
+  EXPECT_EQ(scene.objects[2].origin, "frames.toml: objects[2] 'metric'");
+}
+
+TEST(SceneFile, AnUnknownFrameOrALocalCylinderIsRefusedNamingTheKey) {
+  auto message = [](const std::string& text) {
+    try {
+      parse_scene_text(text, "bad.toml", "");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("[[objects]]\nname = \"b\"\nshape = \"sphere\"\nframe = \"metric\"\n"
+                    "center = [0, 0, 0]\nradius = 1\n"),
+            "bad.toml: objects[0] 'b': key 'frame': unknown frame 'metric' (known: chart, local)");
+  EXPECT_EQ(message("[[objects]]\nname = \"d\"\nshape = \"disc\"\nframe = \"local\"\n"
+                    "center = [0, 0, 0]\nnormal = [0, 0, 1]\nradius = 1\n"),
+            "bad.toml: objects[0] 'd': key 'frame': frame = \"local\" is for a sphere, a box or a "
+            "mesh, not a disc");
+  EXPECT_EQ(message("[[objects]]\nname = \"b\"\nshape = \"sphere\"\nframe = 1\n"
+                    "center = [0, 0, 0]\nradius = 1\n"),
+            "bad.toml: objects[0] 'b': key 'frame': must be a string, got an integer");
+}
+
 TEST(SceneFile, AnEmptySceneHasNoObjects) {
   EXPECT_TRUE(parse_scene_text("", "empty.toml", "").objects.empty());
 }
