@@ -253,5 +253,52 @@ TEST(LocalObjects, ACentreOutsideTheSpaceIsRefusedNamingTheObjectAndTheKey) {
   }
 }
 
+#if SPACEMESH_TEST_OPENCL_BUILT
+// The OpenCL kernel's ellipsoid and parallelepiped are the CPU reference's: the same status,
+// object, base and hit position for every ray, in float (PoCL's float is the host's).
+TEST(LocalObjects, OpenClAndCpuAgreeOnLocalObjectHits) {
+  if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const PackedMesh& mesh = sheared_box();
+  const HoldingTet a = holding_tet(mesh, {0.4, 0.3, -0.2});
+  const HoldingTet b = holding_tet(mesh, {-0.6, 0.2, 0.5});
+  SceneObject box;
+  box.name = "crate";
+  box.shape = ObjectShape::kBox;
+  box.frame = ObjectFrame::kLocal;
+  box.center = b.centroid;
+  box.half_size = scale(Vec3{0.5, 0.4, 0.3}, b.inner);
+  auto index = std::make_shared<const ObjectIndex>(
+      index_objects(mesh, {ball("ball", a.centroid, 0.7 * a.inner, ObjectFrame::kLocal), box}));
+  const PointLocator locator(mesh);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::vector<RayStart> rays;
+  for (int n = 0; n < 2000; ++n) {
+    const Vec3 from = scale(Vec3{unit(rng), unit(rng), unit(rng)}, 0.9);
+    const Vec3& c = n % 2 ? a.centroid : b.centroid;
+    const Vec3 target = add(c, scale(Vec3{unit(rng), unit(rng), unit(rng)}, 0.3 * a.inner));
+    if (norm(sub(target, from)) < 0.3) continue;
+    rays.push_back(*chart_ray(mesh, locator, from, normalized(sub(target, from))));
+  }
+  auto cpu = make_cpu_walker(mesh, Precision::kFloat, 0, GeodesicModel::kFlat);
+  auto device =
+      make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, GeodesicModel::kFlat);
+  cpu->set_objects(index);
+  device->set_objects(index);
+  const auto x = cpu->walk(rays, 100000);
+  const auto y = device->walk(rays, 100000);
+  int hits[2] = {0, 0};
+  for (size_t n = 0; n < rays.size(); ++n) {
+    ASSERT_EQ(x[n].status, y[n].status) << n;
+    EXPECT_EQ(x[n].object, y[n].object) << n;
+    EXPECT_EQ(x[n].base, y[n].base) << n;
+    EXPECT_EQ(x[n].position, y[n].position) << n;
+    if (x[n].status == RayStatus::kObject) ++hits[x[n].object];
+  }
+  EXPECT_GT(hits[0], 100);
+  EXPECT_GT(hits[1], 100);
+}
+#endif
+
 }  // namespace
 }  // namespace spacemesh::test
