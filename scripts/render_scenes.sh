@@ -16,4 +16,8 @@ spacetrace="$build/apps/spacetrace"
 # cubes on sheet B.
 "$spacetrace" render --scene data/scenes/cubic_lattice.toml --samples 4 -o docs/cubic_lattice.png
 
-echo "render_scenes: wrote docs/wormhole_poles.png and docs/cubic_lattice.png"
+# The black hole beside its horizon: a chart ball and a frame = "local" ball of the same radius
+# (one sample a pixel, as docs/scenes.md says).
+"$spacetrace" render --scene data/scenes/blackhole_local.toml -o docs/blackhole_local.png
+
+echo "render_scenes: wrote docs/wormhole_poles.png, docs/cubic_lattice.png and docs/blackhole_local.png"
