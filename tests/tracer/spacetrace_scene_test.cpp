@@ -186,6 +186,41 @@ TEST_F(SpacetraceScene, AMeshObjectIsHitAndAnObjectAcrossTheBoundaryIsWarnedOf) 
   EXPECT_EQ(log.find("'cube' overlaps"), std::string::npos) << log;
 }
 
+// frame = "local" through the CLI: in flat space with the identity chart a local ball is the chart
+// ball of the same radius; one that leaves the tet holding its centre is warned of, naming it,
+// and one that fits (a tiny ball) is not.
+TEST_F(SpacetraceScene, ALocalObjectThatOverflowsItsTetIsWarnedOfAndOneThatFitsIsNot) {
+  std::ofstream(*dir_ / "local.toml") << R"([space]
+mesh = "box.vtu"
+
+[[objects]]
+name = "big"
+shape = "sphere"
+frame = "local"
+center = [0.5, 0.0, 0.0]
+radius = 0.3
+
+[[objects]]
+name = "tiny"
+shape = "sphere"
+frame = "local"
+center = [0.123, 0.457, -0.311]
+radius = 1e-5
+)";
+  const std::string args =
+      "ray --scene " + file("local.toml") + " --from -0.5,0.01,0.02 --dir 1,0,0";
+  const CommandResult run = spacetrace(args + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["hit"]["object"], "big");
+  EXPECT_NEAR(j["hit"]["chart"][0].get<double>(),
+              0.5 - std::sqrt(0.3 * 0.3 - 0.01 * 0.01 - 0.02 * 0.02), 1e-9);
+  const std::string log = spacetrace_log(args);
+  EXPECT_NE(log.find("warning: object 'big' (frame = \"local\") overflows tet "), std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("'tiny' (frame"), std::string::npos) << log;
+}
+
 // scene-export writes every object as triangles in chart coordinates: read back with VTK, the
 // counts (1280 for the ball's icosphere, 12 for the cube) and each object's bounds are right,
 // the embedding is the chart point with w = 0 in flat space, and nothing is written on error.
