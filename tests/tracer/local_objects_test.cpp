@@ -94,7 +94,8 @@ SceneObject ball(const std::string& name, const Vec3& c, double r, ObjectFrame f
 // Rays from points around `c` aimed near it, walked among `objects`; returns the R^4 distances
 // from sheared(c) of the object hits (and the count of rays).
 std::vector<double> hit_distances(const PackedMesh& mesh, const ObjectIndex& index, const Vec3& c,
-                                  double aim, std::vector<Vec4>* hit_points = nullptr) {
+                                  double aim, std::vector<Vec4>* hit_points = nullptr,
+                                  std::vector<ObjectHit>* object_hits = nullptr) {
   const PointLocator locator(mesh);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> unit(-1, 1);
@@ -115,6 +116,7 @@ std::vector<double> hit_distances(const PackedMesh& mesh, const ObjectIndex& ind
     const ObjectHit h = object_hit(mesh, index, hit);
     out.push_back(distance4(h.embedding, sheared(c)));
     if (hit_points) hit_points->push_back(h.embedding);
+    if (object_hits) object_hits->push_back(h);
   }
   return out;
 }
@@ -146,9 +148,24 @@ TEST(LocalObjects, ALocalSphereIsHitAtItsMetricRadiusAndAChartSphereIsNot) {
   ASSERT_EQ(local.placements.size(), 1u);
   EXPECT_EQ(local.placements[0].tet, h.tet);
   EXPECT_FALSE(local.placements[0].overflows);
-  const std::vector<double> d_local = hit_distances(mesh, local, h.centroid, 0.3 * r);
+  std::vector<ObjectHit> local_hits;
+  const std::vector<double> d_local =
+      hit_distances(mesh, local, h.centroid, 0.3 * r, nullptr, &local_hits);
   ASSERT_GT(d_local.size(), 100u);
   for (double d : d_local) EXPECT_NEAR(d, r, 1e-9);
+  // The surface normal, as an R^4 tangent, is the metric sphere's: radial, towards the eye.
+  for (const ObjectHit& hit : local_hits) {
+    const Vec4 radial = minus4(hit.embedding, sheared(h.centroid));
+    EXPECT_NEAR(dot4(radial, hit.normal_embedding), r, 1e-9);
+  }
+  // Exported (and bounded) where it is drawn: the placed icosphere's vertices at metric
+  // distance r, inside the bounding sphere.
+  const ObjectSurface surface = object_surface(local.objects[0]);
+  const BoundingSphere bounds = object_bounds(local.objects[0]);
+  for (const Vec3& v : surface.vertices) {
+    EXPECT_NEAR(distance4(sheared(v), sheared(h.centroid)), r, 1e-12);
+    EXPECT_LE(norm(sub(v, bounds.center)), bounds.radius * (1 + 1e-12));
+  }
 
   // The same numbers as a chart sphere: a chart ball of radius r, which this chart stretches.
   const ObjectIndex chart =
@@ -236,6 +253,27 @@ TEST(LocalObjects, AnObjectThatLeavesItsTetIsFlaggedAndOneThatFitsIsNot) {
   const ObjectIndex chart = index_objects(mesh, {ball("big", h.centroid, 5, ObjectFrame::kChart)});
   EXPECT_EQ(chart.placements[0].tet, -1);
   EXPECT_FALSE(chart.placements[0].overflows);
+}
+
+// A local object that overflows is binned into every tet its chart region reaches (the flat
+// space here makes that region the metric ball everywhere, so a vertex within metric distance r
+// of the centre is inside it).
+TEST(LocalObjects, AnOverflowingLocalObjectIsBinnedIntoEveryTetItReaches) {
+  const PackedMesh mesh = pack_bases(grid_mesh({-1, -1, -1}, {1, 1, 1}, {6, 6, 6}, sheared));
+  const HoldingTet h = holding_tet(mesh, {0.1, 0.05, -0.1});
+  const double r = 0.6;
+  const ObjectIndex index = index_objects(mesh, {ball("big", h.centroid, r, ObjectFrame::kLocal)});
+  EXPECT_TRUE(index.placements[0].overflows);
+  int reached = 0;
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    bool inside = false;
+    for (int v = 0; v < 4; ++v)
+      inside |= distance4(sheared(mesh.chart[mesh.tets[t][v]]), sheared(h.centroid)) < r;
+    if (!inside) continue;
+    ++reached;
+    EXPECT_LT(index.tet_start[t], index.tet_start[t + 1]) << "tet " << t;
+  }
+  EXPECT_GT(reached, 50);
 }
 
 TEST(LocalObjects, ACentreOutsideTheSpaceIsRefusedNamingTheObjectAndTheKey) {
