@@ -195,6 +195,11 @@ ObjectFrame read_frame(const toml::table& t, const Reader& in, const std::string
   if (frame != "local") in.fail("frame", "unknown frame '" + frame + "' (known: chart, local)");
   if (shape != "sphere" && shape != "box" && shape != "mesh")
     in.fail("frame", "frame = \"local\" is for a sphere, a box or a mesh, not a " + shape);
+  // Corners are chart points; a local box's extent is metric, so it is given by its size.
+  if (shape == "box" && (t.get("min") || t.get("max")))
+    in.fail(t.get("min") ? "min" : "max",
+            "a box of frame = \"local\" takes center and size (metric edge lengths), not min "
+            "and max");
   return ObjectFrame::kLocal;
 }
 

@@ -147,6 +147,10 @@ TEST(SceneFile, AnUnknownFrameOrALocalCylinderIsRefusedNamingTheKey) {
   EXPECT_EQ(message("[[objects]]\nname = \"b\"\nshape = \"sphere\"\nframe = 1\n"
                     "center = [0, 0, 0]\nradius = 1\n"),
             "bad.toml: objects[0] 'b': key 'frame': must be a string, got an integer");
+  EXPECT_EQ(message("[[objects]]\nname = \"c\"\nshape = \"box\"\nframe = \"local\"\n"
+                    "min = [0, 0, 0]\nmax = [1, 1, 1]\n"),
+            "bad.toml: objects[0] 'c': key 'min': a box of frame = \"local\" takes center and size "
+            "(metric edge lengths), not min and max");
 }
 
 TEST(SceneFile, AnEmptySceneHasNoObjects) {

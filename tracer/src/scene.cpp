@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -329,12 +330,20 @@ double smallest_weight(const SceneObject& o, const std::array<Vec3, 4>& x) {
 
 SceneObject place_local_object(const PackedMesh& mesh, const SceneObject& object,
                                LocalPlacement* placement) {
+  if (object.frame != ObjectFrame::kLocal) {
+    if (placement) *placement = LocalPlacement{};
+    return object;
+  }
+  return place_local_object(mesh, PointLocator(mesh), object, placement);
+}
+
+SceneObject place_local_object(const PackedMesh& mesh, const PointLocator& locator,
+                               const SceneObject& object, LocalPlacement* placement) {
   LocalPlacement where;
   if (object.frame != ObjectFrame::kLocal) {
     if (placement) *placement = where;
     return object;
   }
-  const PointLocator locator(mesh);
   const std::optional<PointLocation> at = locator.locate(object.center);
   if (!at) {
     std::ostringstream c;
@@ -483,9 +492,12 @@ ObjectIndex index_objects(const PackedMesh& mesh, std::vector<SceneObject> objec
   index.tet_start.assign(tet_count + 1, 0);
   if (index.objects.empty()) return index;
   index.placements.resize(index.objects.size());
+  std::unique_ptr<PointLocator> locator;  // built once, only for a scene with local objects
   for (size_t k = 0; k < index.objects.size(); ++k)
-    if (index.objects[k].frame == ObjectFrame::kLocal)
-      index.objects[k] = place_local_object(mesh, index.objects[k], &index.placements[k]);
+    if (index.objects[k].frame == ObjectFrame::kLocal) {
+      if (!locator) locator = std::make_unique<PointLocator>(mesh);
+      index.objects[k] = place_local_object(mesh, *locator, index.objects[k], &index.placements[k]);
+    }
   index.meshes.resize(index.objects.size());
   for (size_t k = 0; k < index.objects.size(); ++k)
     index.meshes[k] = build_mesh_bvh(index.objects[k]);

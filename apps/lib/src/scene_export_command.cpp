@@ -40,7 +40,7 @@ void run_scene_export(const SceneExportCommand& command, std::ostream& log) {
   ObjectSurfaces out;
   for (size_t k = 0; k < scene.objects.size(); ++k) {
     // A frame = "local" object is exported where the tracer draws it: placed through its tet.
-    const SceneObject o = place_local_object(mesh, scene.objects[k], nullptr);
+    const SceneObject o = place_local_object(mesh, locator, scene.objects[k], nullptr);
     const ObjectSurface s = object_surface(o);
     const int32_t first = static_cast<int32_t>(out.chart.size());
     for (const Vec3& p : s.vertices) {

@@ -52,6 +52,10 @@ struct LocalPlacement {
 // centre is in no tet. A chart object is returned as it is (placement->tet = -1).
 SceneObject place_local_object(const PackedMesh& mesh, const SceneObject& object,
                                LocalPlacement* placement);
+// The same with a locator of `mesh` that the caller keeps (one for many objects).
+class PointLocator;
+SceneObject place_local_object(const PackedMesh& mesh, const PointLocator& locator,
+                               const SceneObject& object, LocalPlacement* placement);
 
 // A sphere in the chart that holds the whole object (used to bin it into tets).
 struct BoundingSphere {
