@@ -516,7 +516,7 @@ gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS bad_
 # --- Scene files (--scene, docs/scenes.md): every row names the file, the object and the key,
 # exits 1 and writes nothing. The scene is read before the mesh, so MESH is never opened.
 set(scene_rows
-    "unknown_key|objects\\[0\\] 'ball': key 'colour': unknown key \\(allowed for a sphere: center, checker, color, name, radius, shape, texture\\)"
+    "unknown_key|objects\\[0\\] 'ball': key 'colour': unknown key \\(allowed for a sphere: center, checker, color, frame, name, radius, shape, texture\\)"
     "unknown_shape|objects\\[0\\] 'ring': key 'shape': unknown shape 'torus'"
     "negative_radius|objects\\[0\\] 'ball': key 'radius': must be > 0, got -0.2"
     "degenerate_box|objects\\[0\\] 'flat_crate': key 'max': must exceed min in every coordinate \\(a degenerate box\\)"
@@ -540,7 +540,10 @@ set(scene_rows
     "checker_unknown_key|objects\\[0\\] 'ball': key 'checker.pattern': unknown key \\(allowed in checker: color2, size\\)"
     "checker_and_texture|objects\\[0\\] 'ball': key 'texture': an object takes either checker or texture, not both"
     "texture_missing|objects\\[0\\] 'ball': key 'texture': .*no_such_texture.png: no such image file"
-    "texture_garbage|objects\\[0\\] 'ball': key 'texture': .*garbage.stl: not a PNG or JPEG image")
+    "texture_garbage|objects\\[0\\] 'ball': key 'texture': .*garbage.stl: not a PNG or JPEG image"
+    "unknown_frame|objects\\[0\\] 'ball': key 'frame': unknown frame 'tangent' \\(known: chart, local\\)"
+    "local_pole|objects\\[0\\] 'pole': key 'frame': frame = \"local\" is for a sphere, a box or a mesh, not a pole"
+    "local_outside|objects\\[0\\] 'ball': key 'center': frame = \"local\" needs the centre inside the space .*, but \\(5, 5, 5\\) is in no tet")
 foreach(row ${scene_rows})
   string(FIND "${row}" "|" bar)
   string(SUBSTRING "${row}" 0 ${bar} name)
