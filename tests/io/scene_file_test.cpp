@@ -278,7 +278,7 @@ TEST(SceneFile, BadCheckersAndTexturesNameTheObjectAndKey) {
        "key 'texture': an object takes either checker or texture, not both"},
       {"pattern = \"checker\"",
        "key 'pattern': unknown key (allowed for a sphere: center, checker, "
-       "color, name, radius, shape, texture)"},
+       "color, frame, name, radius, shape, texture)"},
   };
   for (const auto& [line, message] : cases) {
     try {

@@ -258,7 +258,7 @@ TEST(ObjectPatterns, CylinderAndDiscTexturesUseAngleAndHeightOrRadius) {
   // Turned end for end, axis 2 points the other way and the frame stays right-handed.
   SceneObject flipped = pole;
   std::swap(flipped.from, flipped.to);
-  const ObjectFrame f = object_frame(flipped);
+  const PatternFrame f = pattern_frame(flipped);
   EXPECT_NEAR(f.axes[2][2], -1, 1e-12);
   EXPECT_NEAR(dot(cross(f.axes[0], f.axes[1]), f.axes[2]), 1, 1e-12);  // right-handed
 

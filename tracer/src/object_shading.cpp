@@ -25,23 +25,24 @@ void shade_objects(const PackedMesh& mesh, const ObjectIndex& index,
 
 namespace {
 
-// Axis 0 and 1 of a frame whose axis 2 is the unit vector `z` (object_frame's rule).
-ObjectFrame frame_with_axis(const Vec3& origin, const Vec3& z) {
+// Axis 0 and 1 of a frame whose axis 2 is the unit vector `z` (pattern_frame's rule).
+PatternFrame frame_with_axis(const Vec3& origin, const Vec3& z) {
   const Vec3 seed = std::abs(z[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
   const Vec3 x = normalized(sub(seed, scale(z, dot(seed, z))));
   return {origin, {x, cross(z, x), z}};
 }
 
-Vec3 in_frame(const ObjectFrame& f, const Vec3& p) {
+Vec3 in_frame(const PatternFrame& f, const Vec3& p) {
   const Vec3 q = sub(p, f.origin);
   return {dot(q, f.axes[0]), dot(q, f.axes[1]), dot(q, f.axes[2])};
 }
 
 }  // namespace
 
-ObjectFrame object_frame(const SceneObject& o) {
+PatternFrame pattern_frame(const SceneObject& o) {
   switch (o.shape) {
     case ObjectShape::kSphere:
+    case ObjectShape::kEllipsoid:  // a local sphere: the pattern is laid out in the chart
       return {o.center, {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}};
     case ObjectShape::kBox:
     case ObjectShape::kMesh:
@@ -61,7 +62,7 @@ Vec3 object_surface_colour(const SceneObject& o, const Vec3& p, const Vec3& norm
     case SceneObject::Pattern::kChecker: {
       const double s = o.checker_size;
       // The cube that holds the point just behind the surface; cube 0 is centred on the origin.
-      const Vec3 q = in_frame(object_frame(o), sub(p, scale(normal, 1e-4 * s)));
+      const Vec3 q = in_frame(pattern_frame(o), sub(p, scale(normal, 1e-4 * s)));
       long parity = 0;
       for (int c = 0; c < 3; ++c) parity += static_cast<long>(std::floor(q[c] / s + 0.5));
       return (parity % 2 + 2) % 2 == 0 ? o.color : o.checker_color2;
@@ -69,7 +70,7 @@ Vec3 object_surface_colour(const SceneObject& o, const Vec3& p, const Vec3& norm
     case SceneObject::Pattern::kTexture: {
       if (!o.texture || o.texture->width < 1 || o.texture->height < 1)
         throw Error("object '" + o.name + "': texture " + o.texture_file + " is not loaded");
-      const Vec3 q = in_frame(object_frame(o), p);
+      const Vec3 q = in_frame(pattern_frame(o), p);
       const double phi = std::atan2(q[1], q[0]);
       double theta = 0;
       switch (o.shape) {

@@ -141,8 +141,11 @@ std::vector<SmoothTet> smooth_tets(const PackedMesh& mesh) {
   return out;
 }
 
-// Edges whose end normals are further apart than this keep the linear field (radians).
-constexpr double kMaxQuadraticEdgeTurn = 30.0 * M_PI / 180.0;
+// Edges whose end normals are further apart than this keep the linear field (radians). Near the
+// black hole's horizon the P2 field overshoots on edges whose normals turn fast; on the default
+// black hole (docs/fidelity.md) 30 degrees left 45 wrong-boundary rays of 1000 (the linear field:
+// 18), 15 degrees 20, with a median of 1.04e-3 against 0.98e-3; 8 degrees lost most of the gain.
+constexpr double kMaxQuadraticEdgeTurn = 15.0 * M_PI / 180.0;
 
 // The quadratic field's records: the linear records' vertex nodes and hinges (a tet the linear
 // model walks flat walks flat here too), plus the six edge-midpoint nodes in the same terms.

@@ -21,16 +21,17 @@ namespace spacemesh {
 inline constexpr double kObjectAmbient = 0.15;
 
 // An object's own frame in the chart, which its checker and texture are laid out in: an origin
-// and a right-handed orthonormal basis. Sphere: its centre, the chart axes. Box: its centre, its
+// and a right-handed orthonormal basis. Sphere (and a local sphere, an ellipsoid in the chart):
+// its centre, the chart axes. Box: its centre, its
 // axes. Mesh: its `center`, its rotated axes (the chart axes without `rotation`). Cylinder: the
 // centre of its `from` end, with axis 2 along from -> to. Disc: its centre, with axis 2 along its
 // normal. For those two, axis 0 is the chart x axis made orthogonal to axis 2 (the chart y axis
 // when axis 2 is within about 25 degrees of x), and axis 1 = axis 2 x axis 0.
-struct ObjectFrame {
+struct PatternFrame {
   Vec3 origin{};
   std::array<Vec3, 3> axes{};
 };
-ObjectFrame object_frame(const SceneObject& object);
+PatternFrame pattern_frame(const SceneObject& object);
 
 // The unlit colour of `object` at the chart point `p` of its surface, `normal` being the surface's
 // unit chart normal there on the side the ray came from (ObjectHit::normal):
