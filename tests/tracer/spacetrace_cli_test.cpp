@@ -10,8 +10,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -232,6 +234,29 @@ TEST_F(SpacetraceCli, HelpShowsVersionRequiredOptionsAndDefaults) {
     EXPECT_NE(help.out.find("--no-opencl"), std::string::npos) << help.out;
     EXPECT_EQ(help.out.find("{false}"), std::string::npos) << help.out;
   }
+}
+
+// A --quick study is a smoke run: it leaves docs/fidelity.md alone unless --markdown names a file
+// (it once replaced the committed closed-form table with its two-row quick one).
+TEST_F(SpacetraceCli, QuickStudiesRewriteNoDocsUnlessAsked) {
+  const fs::path docs = *dir_ / "docs";
+  fs::create_directories(docs);
+  const std::string page =
+      "# Fidelity\n<!-- closed-forms:begin -->\nthe committed table\n<!-- closed-forms:end -->\n";
+  { std::ofstream(docs / "fidelity.md") << page; }
+  auto read_page = [&] {
+    std::ifstream in(docs / "fidelity.md");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string in_dir = "cd '" + dir_->string() + "' && '" + SPACETRACE + "' ";
+  auto run_in_dir = [&](const std::string& arguments) {
+    return std::system((in_dir + arguments + " >/dev/null 2>'" + stderr_path() + "'").c_str());
+  };
+  ASSERT_EQ(run_in_dir("bench closed-forms --quick"), 0) << last_stderr();
+  EXPECT_EQ(read_page(), page);
+  ASSERT_EQ(run_in_dir("bench closed-forms --quick --markdown docs/fidelity.md"), 0)
+      << last_stderr();
+  EXPECT_NE(read_page().find("| torus3 |"), std::string::npos) << read_page();
 }
 
 // Device and precision errors from the library name parameters; the CLI shows its flags.

@@ -220,10 +220,20 @@ int SpacetraceCli::run(std::ostream& out, std::ostream& log) {
   const SpacetraceApps& apps = parser_->apps;
   const SpacetraceCommands& commands = parser_->commands;
   if (apps.bench.figure->parsed()) return bench::run_figure_command(commands.figure, out, log);
-  if (apps.bench.closed_forms->parsed())
-    return bench::run_closed_form_command(commands.closed_forms, out, log);
-  if (apps.bench.fidelity->parsed())
-    return bench::run_fidelity_command(commands.fidelity, out, log);
+  // A --quick study is a smoke run: it rewrites docs/fidelity.md only when --markdown asks.
+  const auto markdown_given = [](const CLI::App* app) {
+    return app->get_option("--markdown")->count() > 0;
+  };
+  if (apps.bench.closed_forms->parsed()) {
+    bench::ClosedFormCommand command = commands.closed_forms;
+    if (command.quick && !markdown_given(apps.bench.closed_forms)) command.markdown.clear();
+    return bench::run_closed_form_command(command, out, log);
+  }
+  if (apps.bench.fidelity->parsed()) {
+    bench::FidelityCommand command = commands.fidelity;
+    if (command.quick && !markdown_given(apps.bench.fidelity)) command.markdown.clear();
+    return bench::run_fidelity_command(command, out, log);
+  }
   if (apps.bench.bench->parsed()) return bench::run_bench_command(commands.bench, out, log);
   if (apps.fly->parsed()) return run_fly(commands.fly, out, log);
   if (apps.animate->parsed()) return run_animate(commands.animate, log);
