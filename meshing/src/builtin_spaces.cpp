@@ -298,6 +298,42 @@ void spherical_chart_space(const SpaceSpec& spec, const ParameterValues& values,
   if (!resolution_given(s.resolution)) s.resolution.max_edge = R / 2;
 }
 
+void ellis_chart_space(const SpaceSpec& spec, const ParameterValues& values, BuiltinSpace& s) {
+  const double b = values.at("b");
+  const double l_max = values.at("l_max");
+  require(b > 0 && std::isfinite(b),
+          "ellis: b (throat radius) must be a finite number > 0, got " + number(b));
+  require(l_max > 0 && std::isfinite(l_max),
+          "ellis: l_max (proper distance from the throat to each mouth) must be a finite number "
+          "> 0, got " +
+              number(l_max));
+  require(spec.domain.empty(),
+          "ellis fixes its own domain (the shell between the two mouths); set the parameter "
+          "l_max instead of a domain");
+  // ds^2 = dl^2 + (l^2 + b^2) dOmega^2 with l = (rho - b^2/rho) / 2 is conformally flat:
+  // ds^2 = (1 + b^2/|p|^2)^2 |dp|^2 / 4. The throat l = 0 is |p| = b; l = l_max solves
+  // rho^2 - 2 l_max rho - b^2 = 0, and sheet B's mouth (l = -l_max) is its inversion b^2 / rho.
+  const double rho_a = l_max + std::sqrt(l_max * l_max + b * b);
+  const double rho_b = b * b / rho_a;
+  require(rho_b > 1e-9 * rho_a,
+          "ellis: l_max / b = " + number(l_max / b) +
+              " spans more than nine decades of chart radius; use a smaller l_max or a larger b");
+  s.domain.kind = Domain::Kind::kShell;
+  s.domain.inner_radius = rho_b;
+  s.domain.outer_radius = rho_a;
+  s.boundary_names = {"mouth_a", "mouth_b"};
+  // Both mouths are spheres of areal radius sqrt(l_max^2 + b^2); that sets their levels.
+  const double mouth_radius = std::sqrt(l_max * l_max + b * b);
+  s.spheres = {{0, rho_a, mouth_radius, false}, {1, rho_b, mouth_radius, true}};
+  s.metric.tensor = [b](const Vec3& p) {
+    const double r2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+    const double q = r2 > 0 ? 0.5 * (1 + b * b / r2) : std::numeric_limits<double>::quiet_NaN();
+    const double f = q * q;
+    return MetricComponents{f, 0, 0, f, 0, f};
+  };
+  if (!resolution_given(s.resolution)) s.resolution.max_edge = b;
+}
+
 BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
   const SpaceDefinition& definition = space_definition(spec.space);
   if (!definition.chart_space) throw Error("space '" + spec.space + "' is not a TetGen space");

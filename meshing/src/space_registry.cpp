@@ -196,6 +196,20 @@ std::vector<SpaceDefinition> make_definitions() {
           "",
           {"outer"}},
          ball_metric_settings, "max_edge = R / 2", spherical_chart_space);
+  tetgen(
+      {"ellis",
+       "The Ellis drainhole (Morris-Thorne wormhole) of throat radius b: ds^2 = dl^2 + (l^2 + "
+       "b^2) dOmega^2, two sheets l > 0 and l < 0 joined at the throat l = 0, with mouths at "
+       "proper distance l_max from it on both sides. Meshed by edge lengths, with no "
+       "embedding.",
+       "conformally flat chart: rho = |p| with l = (rho - b^2/rho) / 2, ds^2 = (1 + "
+       "b^2/|p|^2)^2 |dp|^2 / 4; the throat is the sphere rho = b, sheet A is rho > b, sheet "
+       "B is rho < b (the inversion p -> b^2 p / |p|^2 swaps them); no embedding",
+       {{"b", 1.0, "throat radius (areal radius of the throat sphere)"},
+        {"l_max", 6.0, "proper radial distance from the throat to each mouth (default 6 b)", "b"}},
+       "",
+       mouths},
+      ball_metric_settings, "max_edge = b", ellis_chart_space);
 
   // -- Extrusion recipes: a generator, extrusions, clean-up, triangulation ---------------------
 

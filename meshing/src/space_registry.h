@@ -82,6 +82,7 @@ void hyperbolic_chart_space(const SpaceSpec& spec, const ParameterValues& values
                             BuiltinSpace& space);
 void spherical_chart_space(const SpaceSpec& spec, const ParameterValues& values,
                            BuiltinSpace& space);
+void ellis_chart_space(const SpaceSpec& spec, const ParameterValues& values, BuiltinSpace& space);
 void blackhole_chart_space(const SpaceSpec& spec, const ParameterValues& values,
                            BuiltinSpace& space);
 void wormhole_chart_space(const SpaceSpec& spec, const ParameterValues& values,
