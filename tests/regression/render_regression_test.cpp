@@ -122,6 +122,14 @@ const std::vector<RegressionCase>& regression_cases() {
        {0, 1, 0},
        {0, 0, 1},
        90},
+      // The Ellis drainhole from l = l_max / 2 on sheet A (chart radius 3 + sqrt 10) toward the
+      // throat: mouth B (orange) through it, ringed by sheet A's mouth (blue).
+      {"ellis",
+       [](SpaceSpec& s) { tetgen_max_edge(s, 3); },
+       {0.1, -6.1623, 0.2},
+       {0, 1, 0},
+       {0, 0, 1},
+       90},
       {"blackhole-extruded", [](SpaceSpec&) {}, {0, -7, 0}, {0, 1, 0}, {0, 0, 1}, 90},
       // Sheet B is the xyz of R^4 (|c| > rs): from r = 4 through the throat to mouth_a.
       {"wormhole-extruded", [](SpaceSpec&) {}, {0, -4, 0}, {0, 1, 0}, {0, 0, 1}, 90},
