@@ -140,6 +140,18 @@ cli_test(check_spherical 0 CMD ${SM} check ${W}/sph.vtu --json JSON_PASSED ON)
 set_tests_properties(cli.check_spherical PROPERTIES DEPENDS cli.generate_spherical)
 cli_test(spherical_past_antipode 1 CMD ${SM} generate spherical --param rho=3.1 -o ${W}/sbad.vtu
          OUTPUT "spherical: rho / R = 3.1 must be under 0.95 pi" ABSENT ${W}/sbad.vtu)
+# The Ellis drainhole (space ellis): meshed, checked, with both mouths; bad parameters refused.
+cli_test(generate_ellis 0
+         CMD ${SM} generate ellis --max-edge 3 --quiet -o ${W}/ellis.vtu PRESENT ${W}/ellis.vtu)
+cli_test(check_ellis 0 CMD ${SM} check ${W}/ellis.vtu --json JSON_PASSED ON)
+set_tests_properties(cli.check_ellis PROPERTIES DEPENDS cli.generate_ellis)
+cli_test(info_ellis 0 CMD ${SM} info ${W}/ellis.vtu OUTPUT "0 mouth_a .*1 mouth_b ")
+set_tests_properties(cli.info_ellis PROPERTIES DEPENDS cli.generate_ellis)
+cli_test(ellis_bad_b 1 CMD ${SM} generate ellis --param b=0 -o ${W}/ebad1.vtu
+         OUTPUT "ellis: b \\(throat radius\\) must be a finite number > 0, got 0"
+         ABSENT ${W}/ebad1.vtu)
+cli_test(ellis_bad_l_max 1 CMD ${SM} generate ellis --param l_max=-2 -o ${W}/ebad2.vtu
+         OUTPUT "ellis: l_max .* must be a finite number > 0, got -2" ABSENT ${W}/ebad2.vtu)
 # ctest's lists would split the ';' of --metric, so the six-expression metrics come from specs.
 set(MSPEC ${CMAKE_CURRENT_SOURCE_DIR}/metric)
 cli_test(generate_metric_flat 0 CMD ${SM} generate --spec ${MSPEC}/flat.toml --quiet
