@@ -5,7 +5,8 @@
 set(TRACER_KERNEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/kernels)
 file(GLOB TRACER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # The OpenCL host is added below, only when OpenCL is built.
-list(REMOVE_ITEM TRACER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/opencl_walker.cpp)
+list(REMOVE_ITEM TRACER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/opencl_walker.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/opencl_walker2d.cpp)
 add_library(spacemesh_tracer ${TRACER_SOURCES})
 add_library(spacemesh::tracer ALIAS spacemesh_tracer)
 target_include_directories(spacemesh_tracer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -26,8 +27,21 @@ if(SPACEMESH_OPENCL)
             ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
     COMMENT "Embedding the OpenCL walk kernel"
     VERBATIM)
+  # The 2D walk's entry (walk2d.cl), embedded the same way.
+  set(TRACER_EMBEDDED_KERNEL_2D ${CMAKE_CURRENT_BINARY_DIR}/embedded_walk2d_kernel.cpp)
+  add_custom_command(
+    OUTPUT ${TRACER_EMBEDDED_KERNEL_2D}
+    COMMAND ${CMAKE_COMMAND} -DKERNEL_DIR=${TRACER_KERNEL_DIR} -DKERNEL=walk2d.cl
+            -DFUNCTION=embedded_walk2d_kernel_source -DOUTPUT=${TRACER_EMBEDDED_KERNEL_2D}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
+    DEPENDS ${TRACER_KERNEL_DIR}/walk2d.cl ${TRACER_KERNEL_DIR}/walk2d.h
+            ${TRACER_KERNEL_DIR}/walk_common.h
+            ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
+    COMMENT "Embedding the OpenCL 2D walk kernel"
+    VERBATIM)
   target_sources(spacemesh_tracer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/opencl_walker.cpp
-                 ${TRACER_EMBEDDED_KERNEL})
+                 ${CMAKE_CURRENT_SOURCE_DIR}/src/opencl_walker2d.cpp ${TRACER_EMBEDDED_KERNEL}
+                 ${TRACER_EMBEDDED_KERNEL_2D})
   # Private: only backends.cpp and the OpenCL host look at it; the public API is the same either way.
   target_compile_definitions(spacemesh_tracer PRIVATE SPACEMESH_WITH_OPENCL
                              CL_TARGET_OPENCL_VERSION=120)

@@ -5,6 +5,13 @@ add_executable(twod_tests twod_test.cpp surface_2d_test.cpp equatorial_slice_tes
 target_link_libraries(twod_tests PRIVATE spacemesh::meshing spacemesh::io spacemesh::tracer
                       spacemesh::reference spacemesh_warnings GTest::gtest_main)
 gtest_discover_tests(twod_tests PROPERTIES LABELS twod DISCOVERY_TIMEOUT 60)
+# The OpenCL 2D walk against the CPU one, only where OpenCL is built (skipped without a device).
+if(SPACEMESH_OPENCL)
+  add_executable(opencl_2d_tests opencl_2d_test.cpp)
+  target_link_libraries(opencl_2d_tests PRIVATE spacemesh::meshing spacemesh::tracer
+                        spacemesh_warnings GTest::gtest_main)
+  gtest_discover_tests(opencl_2d_tests PROPERTIES LABELS twod DISCOVERY_TIMEOUT 60)
+endif()
 
 set(SM $<TARGET_FILE:spacemesh>)
 set(ST $<TARGET_FILE:spacetrace>)
@@ -90,6 +97,38 @@ twod_cli_test(render_2d_panorama 0
               CMD ${ST} render ${W}/bh2.vtu --eye 5,0 --look 0,1 --camera panorama --size 90x4
                   -o ${W}/render2d_pano.png
               PRESENT ${W}/render2d_pano.png DEPENDS generate_blackhole)
+# --device on 2D: the OpenCL walk where it is built (float: the same exit as the CPU's), a usage
+# error for a bad device or for --precision, and "not built" where OpenCL is off.
+if(SPACEMESH_OPENCL)
+  twod_cli_test(ray_opencl 0
+                CMD ${ST} ray ${W}/bh2.vtu --from 5,0 --dir 0,1 --device opencl --json
+                OUTPUT "\"boundary\":\"outer\"" DEPENDS generate_blackhole)
+  twod_cli_test(rays_file_opencl 0
+                CMD ${ST} ray ${W}/bh2.vtu --rays ${D}/rays2d.txt --device opencl --json
+                OUTPUT "\"outer\".*\"inner\".*\"status\":\"outside\".*\"outer\""
+                DEPENDS generate_blackhole)
+  twod_cli_test(render_2d_opencl 0
+                CMD ${ST} render ${W}/bh2.vtu --eye 5,0 --look 0,1 --size 120x8 --device opencl
+                    -o ${W}/render2d_cl.png
+                OUTPUT "120 reached a boundary.*walked 120 rays on OpenCL .*\\(float\\)"
+                PRESENT ${W}/render2d_cl.png DEPENDS generate_blackhole)
+else()
+  twod_cli_test(ray_opencl_not_built 1
+                CMD ${ST} ray ${W}/bh2.vtu --from 5,0 --dir 0,1 --device opencl
+                OUTPUT "opencl: not built" DEPENDS generate_blackhole)
+endif()
+twod_cli_test(render_2d_default_cpu 0
+              CMD ${ST} render ${W}/bh2.vtu --eye 5,0 --look 0,1 --size 60x4
+                  -o ${W}/render2d_cpu.png
+              OUTPUT "walked 60 rays on CPU \\(double\\)" DEPENDS generate_blackhole)
+twod_cli_test(render_2d_bad_device 2
+              CMD ${ST} render ${W}/bh2.vtu --eye 5,0 --look 0,1 --device gpu
+                  -o ${W}/render2d_gpu.png
+              OUTPUT "--device: device must be auto, cpu, opencl" ABSENT ${W}/render2d_gpu.png
+              DEPENDS generate_blackhole)
+twod_cli_test(ray_2d_precision 2
+              CMD ${ST} ray ${W}/bh2.vtu --from 5,0 --dir 0,1 --precision double
+              OUTPUT "--precision does not apply to a 2D space-mesh" DEPENDS generate_blackhole)
 twod_cli_test(render_2d_3d_eye 2
               CMD ${ST} render ${W}/bh2.vtu --eye 5,0,0 --look 0,1,0 -o ${W}/render2d_3d.png
               OUTPUT "has 3 components, but .*bh2.vtu is a 2D space-mesh"

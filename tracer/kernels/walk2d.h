@@ -6,11 +6,11 @@
  * (counter-clockwise, as in the chart). A ray is a point (barycentric weights) and a unit
  * direction in that frame. It runs straight to the edge it leaves by (door out); the
  * neighbour's frame holds the same edge with the same length, so the direction is unfolded
- * isometrically: its components along the edge and across it are kept (door in). */
-#ifndef SPACEMESH_WALK2D_H
-#define SPACEMESH_WALK2D_H
-
-#include "walk_common.h"
+ * isometrically: its components along the edge and across it are kept (door in).
+ *
+ * No include guard, as walk.h: the host includes it once per precision, each in its own namespace
+ * (walk2d_host.h); walk2d.cl includes it once. Both include walk_common.h (the macro layer) first:
+ * the embedded kernel inlines only walk2d.cl's own includes, so this file includes nothing. */
 
 /* One triangle: its frame and its edges. Edge e runs from vertex e to vertex (e + 1) % 3. */
 typedef struct {
@@ -160,5 +160,3 @@ SM_FUNC void sm2_walk(SM_GLOBAL const Sm2Triangle* triangles, SM_INT triangle_co
     if (sm2_step(triangles, triangle_count, ray) != SM_STATUS_RUNNING) return;
   ray->status = SM_STATUS_MAX_STEPS;
 }
-
-#endif /* SPACEMESH_WALK2D_H */

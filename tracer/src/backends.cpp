@@ -32,6 +32,10 @@ std::unique_ptr<Walker> make_opencl_walker(const PackedMesh&, int, int, Precisio
                                            std::optional<size_t>, GeodesicModel, int) {
   throw Error(not_built("opencl", "SPACEMESH_OPENCL"));
 }
+
+std::unique_ptr<SurfaceRayWalker> make_opencl_surface_ray_walker(const SurfaceWalker&, int, int) {
+  throw Error(not_built("opencl", "SPACEMESH_OPENCL"));
+}
 #endif
 
 DeviceSpec parse_device_spec(const std::string& text) {
@@ -118,6 +122,28 @@ std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const DeviceSpec& sp
   DeviceSpec first;
   first.kind = DeviceSpec::Kind::kOpenCl;
   return make(opencl, first);
+}
+
+std::unique_ptr<SurfaceRayWalker> make_surface_ray_walker(
+    const SurfaceWalker& walker, const DeviceSpec& spec,
+    const std::function<void(const std::string&)>& notice) {
+  switch (spec.kind) {
+    case DeviceSpec::Kind::kCpu:
+      return make_cpu_surface_ray_walker(walker);
+    case DeviceSpec::Kind::kOpenCl:
+      return make_opencl_surface_ray_walker(walker, spec.platform, spec.device);
+    case DeviceSpec::Kind::kAuto:
+      break;
+  }
+  if (!kOpenClBuilt) {
+    if (notice) notice(not_built("opencl", "SPACEMESH_OPENCL") + "; using the CPU walker");
+    return make_cpu_surface_ray_walker(walker);
+  }
+  if (list_opencl_devices().empty()) {
+    if (notice) notice("no OpenCL device found; using the CPU walker");
+    return make_cpu_surface_ray_walker(walker);
+  }
+  return make_opencl_surface_ray_walker(walker, 0, 0);
 }
 
 }  // namespace spacemesh

@@ -19,7 +19,7 @@ const uint8_t kPalette[4][3] = {{235, 150, 60}, {70, 130, 230}, {90, 190, 110}, 
 
 }  // namespace
 
-View2D render_view_2d(const SurfaceWalker& walker, const View2DOptions& o) {
+View2D render_view_2d(const SurfaceWalker& walker, const View2DOptions& o, SurfaceRayWalker* rays) {
   if (o.width < 1 || o.width > kMaxColumns || o.height < 1 || o.height > kMaxRows)
     throw Error("a 2D view is 1 to " + std::to_string(kMaxColumns) + " columns by 1 to " +
                 std::to_string(kMaxRows) + " rows, got " + std::to_string(o.width) + "x" +
@@ -30,14 +30,20 @@ View2D render_view_2d(const SurfaceWalker& walker, const View2DOptions& o) {
   if (!walker.locate(o.eye)) throw Error("the eye is off the surface (outside the chart domain)");
   View2D view;
   const double fov = o.fov_degrees * M_PI / 180;
-  double longest = 0;
+  std::vector<SurfaceRay> launched;
   for (int c = 0; c < o.width; ++c) {
     const double turn = 0.5 * fov - (c + 0.5) * fov / o.width;
     view.turns.push_back(turn);
-    view.columns.push_back(walker.trace_turned(o.eye, o.look, turn, o.max_steps));
-    if (view.columns.back().status == Ray2DStatus::kBoundary)
-      longest = std::max(longest, view.columns.back().length);
+    launched.push_back(*walker.launch(o.eye, o.look, turn));  // the eye is on the surface
   }
+  if (rays) {
+    view.columns = rays->walk(launched, o.max_steps);
+  } else {
+    for (const SurfaceRay& ray : launched) view.columns.push_back(walker.walk(ray, o.max_steps));
+  }
+  double longest = 0;
+  for (const Ray2DHit& hit : view.columns)
+    if (hit.status == Ray2DStatus::kBoundary) longest = std::max(longest, hit.length);
   view.image.width = o.width;
   view.image.height = o.height;
   view.image.pixels.assign(3 * static_cast<size_t>(o.width) * o.height, 0);

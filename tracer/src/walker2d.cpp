@@ -8,10 +8,7 @@
 #include <limits>
 
 #include "spacemesh/util/error.h"
-
-#define SM_REAL double
-#include "walk2d.h"
-#undef SM_REAL
+#include "walker2d_impl.h"
 
 namespace spacemesh {
 
@@ -31,17 +28,12 @@ const char* ray_2d_status_name(Ray2DStatus status) {
   return "unknown";
 }
 
-struct SurfaceWalker::Impl {
-  std::vector<Sm2Triangle> triangles;
-  // Each triangle's chart corners, unwrapped across a periodic chart's seam so that they lie
-  // together (the first corner at its stored position in the fundamental domain).
-  std::vector<std::array<Vec2, 3>> corners;
-  // A uniform grid over the chart's bounding box; each cell lists the triangles whose chart
-  // bounding boxes meet it.
-  double x0 = 0, y0 = 0, cell = 1;
-  int32_t nx = 1, ny = 1;
-  std::vector<std::vector<int32_t>> cells;
-};
+using kernel2d_double::sm2_barycentric_rates;
+using kernel2d_double::sm2_step;
+using kernel2d_double::sm2_vertex;
+using kernel2d_double::sm2_walk;
+using kernel2d_double::Sm2Ray;
+using kernel2d_double::Sm2Triangle;
 
 namespace {
 
@@ -212,9 +204,15 @@ Vec3 SurfaceWalker::embedding_point(const SurfacePoint& p) const {
 Ray2DHit SurfaceWalker::trace_turned(
     const Vec2& from, const Vec2& direction, double turn, int max_steps,
     const std::function<void(const SurfacePoint&, double)>& visit) const {
-  Ray2DHit hit;
+  const std::optional<SurfaceRay> ray = launch(from, direction, turn);
+  if (!ray) return Ray2DHit{};  // kOutside
+  return walk(*ray, max_steps, visit);
+}
+
+std::optional<SurfaceRay> SurfaceWalker::launch(const Vec2& from, const Vec2& direction,
+                                                double turn) const {
   const std::optional<SurfacePoint> start = locate(from);
-  if (!start) return hit;  // kOutside
+  if (!start) return std::nullopt;
   const Sm2Triangle& t0 = impl_->triangles[start->triangle];
   // The chart vector pushed forward by the start triangle's affine map: the rates of its chart
   // barycentric weights, applied to the frame's vertices.
@@ -231,7 +229,7 @@ Ray2DHit SurfaceWalker::trace_turned(
     dx += rate * vx;
     dy += rate * vy;
   }
-  return walk_from(*start, dx, dy, turn, max_steps, visit);
+  return frame_ray(*start, dx, dy, turn);
 }
 
 std::optional<SurfacePoint> SurfaceWalker::locate_embedding(const Vec3& p) const {
@@ -256,9 +254,15 @@ std::optional<SurfacePoint> SurfaceWalker::locate_embedding(const Vec3& p) const
 Ray2DHit SurfaceWalker::trace_embedded(
     const SurfacePoint& start, const Vec3& direction, double turn, int max_steps,
     const std::function<void(const SurfacePoint&, double)>& visit) const {
-  Ray2DHit hit;
+  const std::optional<SurfaceRay> ray = launch_embedded(start, direction, turn);
+  if (!ray) return Ray2DHit{};  // kOutside
+  return walk(*ray, max_steps, visit);
+}
+
+std::optional<SurfaceRay> SurfaceWalker::launch_embedded(const SurfacePoint& start,
+                                                         const Vec3& direction, double turn) const {
   if (start.triangle < 0 || static_cast<size_t>(start.triangle) >= mesh_.triangles.size())
-    return hit;  // kOutside
+    return std::nullopt;
   // The frame's axes in R^3: x along the edge from vertex 0 to vertex 1, y towards vertex 2.
   const auto& tri = mesh_.triangles[start.triangle];
   const Vec3& e0 = mesh_.embedding[tri[0]];
@@ -266,30 +270,44 @@ Ray2DHit SurfaceWalker::trace_embedded(
   const Vec3 ex = scale(u, 1 / norm(u));
   const Vec3 across = sub(w, scale(ex, dot(w, ex)));
   const Vec3 ey = scale(across, 1 / norm(across));
-  return walk_from(start, dot(direction, ex), dot(direction, ey), turn, max_steps, visit);
+  return frame_ray(start, dot(direction, ex), dot(direction, ey), turn);
 }
 
-Ray2DHit SurfaceWalker::walk_from(
-    const SurfacePoint& start, double dx, double dy, double turn, int max_steps,
-    const std::function<void(const SurfacePoint&, double)>& visit) const {
-  Ray2DHit hit;
-  hit.at = start;
-  hit.chart = chart_point(start);
-  hit.embedding = embedding_point(start);
+SurfaceRay SurfaceWalker::frame_ray(const SurfacePoint& start, double dx, double dy,
+                                    double turn) const {
+  SurfaceRay ray;
+  ray.at = start;
   const double length = std::hypot(dx, dy);
-  if (!(length > 0) || !std::isfinite(length)) {
-    hit.status = Ray2DStatus::kDegenerate;
-    return hit;
-  }
-  Sm2Ray ray{};
-  ray.triangle = start.triangle;
-  for (int k = 0; k < 3; ++k) ray.b[k] = start.weights[k];
+  if (!(length > 0) || !std::isfinite(length)) return ray;  // a zero direction: degenerate
   // The frame is an isometric picture of the triangle, so a rotation there is one on the surface.
   ray.dx = (dx * std::cos(turn) - dy * std::sin(turn)) / length;
   ray.dy = (dx * std::sin(turn) + dy * std::cos(turn)) / length;
+  return ray;
+}
+
+Sm2Ray surface_kernel_ray(const SurfaceRay& start, double max_length) {
+  Sm2Ray ray{};
+  ray.triangle = start.at.triangle;
+  for (int k = 0; k < 3; ++k) ray.b[k] = start.at.weights[k];
+  ray.dx = start.dx;
+  ray.dy = start.dy;
   ray.boundary = -1;
   ray.status = SM_STATUS_RUNNING;
-  ray.max_length = max_length_;
+  ray.max_length = max_length;
+  return ray;
+}
+
+Ray2DHit SurfaceWalker::walk(const SurfaceRay& start, int max_steps,
+                             const std::function<void(const SurfacePoint&, double)>& visit) const {
+  if (!(start.dx != 0 || start.dy != 0)) {
+    Ray2DHit hit;
+    hit.status = Ray2DStatus::kDegenerate;
+    hit.at = start.at;
+    hit.chart = chart_point(start.at);
+    hit.embedding = embedding_point(start.at);
+    return hit;
+  }
+  Sm2Ray ray = surface_kernel_ray(start, max_length_);
   const auto point = [&ray] { return SurfacePoint{ray.triangle, {ray.b[0], ray.b[1], ray.b[2]}}; };
   if (visit) visit(point(), 0);
   const int32_t count = static_cast<int32_t>(impl_->triangles.size());
@@ -305,31 +323,61 @@ Ray2DHit SurfaceWalker::walk_from(
   } else {
     sm2_walk(impl_->triangles.data(), count, &ray, max_steps);
   }
+  return surface_hit(*this, ray);
+}
+
+Ray2DHit surface_hit(const SurfaceWalker& walker, const Sm2Ray& ray) {
+  const SpaceMesh2D& mesh = walker.mesh();
+  const SurfaceWalker::Impl& impl = walker.impl();
+  Ray2DHit hit;
   hit.status = ray.status == SM_STATUS_BOUNDARY    ? Ray2DStatus::kBoundary
                : ray.status == SM_STATUS_MAX_STEPS ? Ray2DStatus::kMaxSteps
                : ray.status == SM_STATUS_LENGTH    ? Ray2DStatus::kLength
                                                    : Ray2DStatus::kDegenerate;
-  hit.at = point();
-  hit.chart = chart_point(hit.at);
-  hit.embedding = embedding_point(hit.at);
+  hit.at = SurfacePoint{ray.triangle, {ray.b[0], ray.b[1], ray.b[2]}};
+  hit.chart = walker.chart_point(hit.at);
+  hit.embedding = walker.embedding_point(hit.at);
   hit.boundary = ray.boundary;
   hit.length = ray.length;
   hit.crossings = ray.crossings;
   double rate[3];
-  const Sm2Triangle& tk = impl_->triangles[ray.triangle];
+  const Sm2Triangle& tk = impl.triangles[ray.triangle];
   sm2_barycentric_rates(&tk, ray.dx, ray.dy, rate);
-  const auto& end = mesh_.triangles[ray.triangle];
+  const auto& end = mesh.triangles[ray.triangle];
   Vec2 cd{0, 0};
   Vec3 ed{0, 0, 0};
   for (int k = 0; k < 3; ++k) {
-    cd[0] += rate[k] * impl_->corners[ray.triangle][k][0];
-    cd[1] += rate[k] * impl_->corners[ray.triangle][k][1];
-    ed = add(ed, scale(mesh_.embedding[end[k]], rate[k]));
+    cd[0] += rate[k] * impl.corners[ray.triangle][k][0];
+    cd[1] += rate[k] * impl.corners[ray.triangle][k][1];
+    ed = add(ed, scale(mesh.embedding[end[k]], rate[k]));
   }
   const double cn = std::hypot(cd[0], cd[1]), en = norm(ed);
   if (cn > 0) hit.chart_direction = {cd[0] / cn, cd[1] / cn};
   if (en > 0) hit.embedding_direction = scale(ed, 1 / en);
   return hit;
+}
+
+namespace {
+
+class CpuSurfaceRayWalker : public SurfaceRayWalker {
+ public:
+  explicit CpuSurfaceRayWalker(const SurfaceWalker& walker) : walker_(walker) {}
+  std::vector<Ray2DHit> walk(const std::vector<SurfaceRay>& rays, int max_steps) override {
+    std::vector<Ray2DHit> hits;
+    hits.reserve(rays.size());
+    for (const SurfaceRay& ray : rays) hits.push_back(walker_.walk(ray, max_steps));
+    return hits;
+  }
+  std::string description() const override { return "CPU (double)"; }
+
+ private:
+  const SurfaceWalker& walker_;
+};
+
+}  // namespace
+
+std::unique_ptr<SurfaceRayWalker> make_cpu_surface_ray_walker(const SurfaceWalker& walker) {
+  return std::make_unique<CpuSurfaceRayWalker>(walker);
 }
 
 }  // namespace spacemesh

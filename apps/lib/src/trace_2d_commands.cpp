@@ -1,5 +1,6 @@
 #include "spacemesh/app/trace_2d_commands.h"
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -12,10 +13,12 @@
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/image_io.h"
 #include "spacemesh/io/vtu_2d_io.h"
+#include "spacemesh/tracer/backends.h"
 #include "spacemesh/tracer/view2d.h"
 #include "spacemesh/tracer/walker2d.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/numbers.h"
+#include "trace_support.h"
 
 namespace spacemesh::app {
 
@@ -42,6 +45,20 @@ Vec2 parse_vec2(const std::string& text, const std::string& flag, const std::str
                 ErrorKind::kUsage);
   return {parse_finite(parts[0], flag, ErrorKind::kUsage),
           parse_finite(parts[1], flag, ErrorKind::kUsage)};
+}
+
+// --device on a 2D space-mesh: cpu walks the kernel in double, opencl (or auto, where a device is
+// found) in float (walk2d.cl). --precision follows the device there, so it is refused.
+DeviceSpec device_2d(const std::string& device, bool precision_given, const std::string& mesh) {
+  if (precision_given)
+    throw Error("--precision does not apply to a 2D space-mesh (" + mesh +
+                    "): --device cpu walks in double, --device opencl in float",
+                ErrorKind::kUsage);
+  return parse_flag("device", "--device", [&] { return parse_device_spec(device); });
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // A 2D mesh is read and checked before tracing, as the 3D loader does: a failed check is invalid
@@ -108,6 +125,11 @@ class Launch2D {
                  const std::function<void(const SurfacePoint&, double)>& visit = {}) const {
     return chart_ ? walker_.trace_turned(from_, dir_, turn, max_steps, visit)
                   : walker_.trace_embedded(at_, dir3_, turn, max_steps, visit);
+  }
+  // The ray `trace` walks, for a batch walker (the start is on the surface: checked above).
+  SurfaceRay ray(double turn) const {
+    return *(chart_ ? walker_.launch(from_, dir_, turn)
+                    : walker_.launch_embedded(at_, dir3_, turn));
   }
 
  private:
@@ -206,8 +228,7 @@ void run_ray_2d(const RayCommand& command, std::ostream& out, std::ostream& log)
   if (!many && (command.from.empty() || command.dir.empty()))
     throw Error("ray needs --from X,Y and --dir DX,DY (or --rays FILE) on a 2D space-mesh",
                 ErrorKind::kUsage);
-  if (command.device != "cpu")
-    throw Error("2D space-meshes are traced on the CPU only (--device cpu)", ErrorKind::kUsage);
+  const DeviceSpec device = device_2d(command.device, !command.precision.empty(), command.mesh);
   // A single ray's vectors are parsed before the mesh is read (a usage error comes first), but on
   // an imported surface they have 3 components, which only the mesh can tell.
   if (!many && components(command.from) != 3) {
@@ -232,12 +253,19 @@ void run_ray_2d(const RayCommand& command, std::ostream& out, std::ostream& log)
   SurfaceWalker walker(mesh);
   walker.set_max_length(checked_max_length(command.max_length));
   const bool chart = has_chart_2d(mesh);
+  const auto notice = [&log](const std::string& text) { log << "spacetrace: " << text << "\n"; };
+  // The device is set up after the input is read: a bad start or line fails before that work.
   if (!many) {
-    const Ray2DHit hit =
-        Launch2D(walker, command.from, command.dir, command.mesh).trace(0, command.max_steps);
+    const Launch2D launch(walker, command.from, command.dir, command.mesh);
+    const std::unique_ptr<SurfaceRayWalker> rays = make_surface_ray_walker(walker, device, notice);
+    const Ray2DHit hit = rays->walk({launch.ray(0)}, command.max_steps)[0];
     out << (command.json ? hit_json(mesh, hit).dump() : hit_text(mesh, hit)) << "\n";
     return;
   }
+  // Every line is read and launched first, then all are walked in one batch; a start off the
+  // surface is reported as such (status outside) in its place.
+  std::vector<SurfaceRay> launched;
+  std::vector<int> launched_line(lines.size(), -1);
   for (size_t number = 1; number <= lines.size(); ++number) {
     const std::vector<std::string>& words = lines[number - 1];
     const std::string where = command.rays_file + ":" + std::to_string(number);
@@ -249,15 +277,24 @@ void run_ray_2d(const RayCommand& command, std::ostream& out, std::ostream& log)
                   ", got " + std::to_string(words.size()) + " fields");
     std::vector<double> v;
     for (const std::string& w : words) v.push_back(parse_finite(w, where));
-    Ray2DHit hit;
+    std::optional<SurfaceRay> ray;
     if (chart) {
-      hit = walker.trace({v[0], v[1]}, {v[2], v[3]}, command.max_steps);
+      ray = walker.launch({v[0], v[1]}, {v[2], v[3]}, 0);
     } else {
       // A start farther from the surface than its longest edge is off it, as for --from.
       const SurfacePoint at = *walker.locate_embedding({v[0], v[1], v[2]});
       if (norm(sub(walker.embedding_point(at), {v[0], v[1], v[2]})) <= mesh.max_edge)
-        hit = walker.trace_embedded(at, {v[3], v[4], v[5]}, 0, command.max_steps);
+        ray = walker.launch_embedded(at, {v[3], v[4], v[5]}, 0);
     }
+    if (ray) {
+      launched_line[number - 1] = static_cast<int>(launched.size());
+      launched.push_back(*ray);
+    }
+  }
+  const std::unique_ptr<SurfaceRayWalker> rays = make_surface_ray_walker(walker, device, notice);
+  const std::vector<Ray2DHit> hits = rays->walk(launched, command.max_steps);
+  for (size_t n = 0; n < lines.size(); ++n) {
+    const Ray2DHit hit = launched_line[n] >= 0 ? hits[launched_line[n]] : Ray2DHit{};
     out << (command.json ? hit_json(mesh, hit).dump() : hit_text(mesh, hit)) << "\n";
   }
   (void)log;
@@ -283,12 +320,12 @@ bool render_is_2d(const RenderCommand& command) {
 
 void run_render_2d(const RenderCommand& command, std::ostream& log) {
   // The 3D render's flags that mean nothing on a surface: refused by name, not ignored.
-  for (const char* flag : {"--up", "--hits", "--samples", "--sky-rotate", "--shade", "--device",
-                           "--precision", "--geodesics", "--launch", "--max-memory"})
+  for (const char* flag : {"--up", "--hits", "--samples", "--sky-rotate", "--shade", "--precision",
+                           "--geodesics", "--launch", "--max-memory"})
     if (command.given.count(flag))
       throw Error(std::string(flag) + " does not apply to a 2D space-mesh (render of " +
                       command.mesh + " takes --eye X,Y, --look DX,DY, --fov, --size, --camera " +
-                      "pinhole|panorama, --max-steps, --no-check and -o)",
+                      "pinhole|panorama, --device, --max-steps, --no-check and -o)",
                   ErrorKind::kUsage);
   require_positive_steps(command.max_steps, "--max-steps");
   if (command.eye.empty() || command.look.empty())
@@ -299,6 +336,11 @@ void run_render_2d(const RenderCommand& command, std::ostream& log) {
                     " does not apply to a 2D space-mesh: its view is a strip (pinhole, with "
                     "--fov) or the full circle (panorama)",
                 ErrorKind::kUsage);
+  // A 2D view is a few hundred rays, fewer than an OpenCL program build is worth: without
+  // --device it walks on the CPU, in double (docs/spaces_2d.md has the measurement).
+  DeviceSpec device;
+  device.kind = DeviceSpec::Kind::kCpu;
+  if (command.given.count("--device")) device = device_2d(command.device, false, command.mesh);
   View2DOptions options;
   options.eye = parse_vec2(command.eye, "--eye", command.mesh);
   options.look = parse_vec2(command.look, "--look", command.mesh);
@@ -332,13 +374,22 @@ void run_render_2d(const RenderCommand& command, std::ostream& log) {
   if (!walker.locate(options.eye))
     throw Error("--eye " + command.eye + " is off the surface (outside the chart domain of " +
                 command.mesh + ")");
-  const View2D view = render_view_2d(walker, options);
+  const auto notice = [&log](const std::string& text) { log << "spacetrace: " << text << "\n"; };
+  const auto setup_start = std::chrono::steady_clock::now();
+  const std::unique_ptr<SurfaceRayWalker> rays = make_surface_ray_walker(walker, device, notice);
+  const double setup = seconds_since(setup_start);
+  const auto walk_start = std::chrono::steady_clock::now();
+  const View2D view = render_view_2d(walker, options, rays.get());
+  const double walk = seconds_since(walk_start);
   write_image(view.image, image_output);
   image_output.commit();
   int hits = 0;
   for (const Ray2DHit& h : view.columns) hits += h.status == Ray2DStatus::kBoundary;
   log << "spacetrace: wrote " << command.output << " (" << options.width << " rays, " << hits
       << " reached a boundary)\n";
+  log << "spacetrace: walked " << options.width << " rays on " << rays->description() << " in "
+      << format_number(walk) << " s (" << format_number(options.width / std::max(walk, 1e-9))
+      << " rays/s; walker set up in " << format_number(setup) << " s)\n";
 }
 
 void run_fan(const FanCommand& command, std::ostream& log) {

@@ -11,6 +11,7 @@
 
 #include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/tracer/walker2d.h"
 
 namespace spacemesh {
 
@@ -52,5 +53,13 @@ std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const DeviceSpec& sp
                                     const std::function<void(const std::string&)>& notice,
                                     GeodesicModel geodesics = GeodesicModel::kFlat,
                                     WalkLayout layout = WalkLayout::kBases);
+
+// The batch walker of a 2D space-mesh for `spec`: cpu runs the kernel in double, opencl in float
+// (walk2d.cl). `auto` takes the first OpenCL device if OpenCL is built and has one, else the CPU,
+// and calls `notice` to say so. opencl in a build without it throws Error "opencl: not
+// built ...".
+std::unique_ptr<SurfaceRayWalker> make_surface_ray_walker(
+    const SurfaceWalker& walker, const DeviceSpec& spec,
+    const std::function<void(const std::string&)>& notice);
 
 }  // namespace spacemesh

@@ -33,7 +33,9 @@ struct View2D {
 // sectors (what a checker sky is in 3D: it shows how the view is distorted), and darkened with
 // the geodesic's length (the nearest hit brightest). A ray that reaches no boundary (max_steps:
 // a closed surface such as the torus) is dark grey; one that degenerates, black. Throws Error for
-// an eye off the surface, a zero `look` or a bad size or fov.
-View2D render_view_2d(const SurfaceWalker& walker, const View2DOptions& options);
+// an eye off the surface, a zero `look` or a bad size or fov. The columns are walked by `rays`
+// (a batch walker of the same mesh: CPU or OpenCL) when given, else by `walker` itself.
+View2D render_view_2d(const SurfaceWalker& walker, const View2DOptions& options,
+                      SurfaceRayWalker* rays = nullptr);
 
 }  // namespace spacemesh

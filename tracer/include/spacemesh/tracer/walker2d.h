@@ -1,5 +1,6 @@
 // Geodesics on 2D space-meshes: the CPU host of the 2D walk kernel (tracer/kernels/walk2d.h),
-// run in double.
+// run in double, and the batch walkers that run the same kernel on the CPU or on OpenCL (float,
+// tracer/kernels/walk2d.cl).
 #pragma once
 
 #include <array>
@@ -34,6 +35,13 @@ struct Ray2DHit {
   int32_t boundary = -1;       // boundary id reached
   double length = 0;           // metric length of the geodesic
   int32_t crossings = 0;
+};
+
+// A geodesic ready to walk: its start point and unit direction in the start triangle's frame (the
+// kernel's frame, walk2d.h). A zero direction walks to kDegenerate at the start.
+struct SurfaceRay {
+  SurfacePoint at;
+  double dx = 0, dy = 0;
 };
 
 // A 2D space-mesh prepared for walking: each triangle's frame from its R^3 edge lengths, the
@@ -82,19 +90,48 @@ class SurfaceWalker {
                           int max_steps,
                           const std::function<void(const SurfacePoint&, double)>& visit = {}) const;
 
+  // The ray trace_turned walks, before it is walked: none when `from` is off the surface.
+  std::optional<SurfaceRay> launch(const Vec2& from, const Vec2& direction, double turn) const;
+  // The ray trace_embedded walks: none for a start that names no triangle.
+  std::optional<SurfaceRay> launch_embedded(const SurfacePoint& start, const Vec3& direction,
+                                            double turn) const;
+  // Walks a launched ray here, in double (trace_turned and trace_embedded are launch + walk).
+  Ray2DHit walk(const SurfaceRay& ray, int max_steps,
+                const std::function<void(const SurfacePoint&, double)>& visit = {}) const;
+
   Vec2 chart_point(const SurfacePoint& p) const;
   Vec3 embedding_point(const SurfacePoint& p) const;
 
+  // The kernel records (walker2d_impl.h), for the other hosts of the walk (OpenCL).
   struct Impl;
+  const Impl& impl() const { return *impl_; }
 
  private:
-  // The walk from `start` along the unit frame direction (dx, dy) of its triangle, turned.
-  Ray2DHit walk_from(const SurfacePoint& start, double dx, double dy, double turn, int max_steps,
-                     const std::function<void(const SurfacePoint&, double)>& visit) const;
+  // The launched ray of the start triangle's frame direction (dx, dy), turned.
+  SurfaceRay frame_ray(const SurfacePoint& start, double dx, double dy, double turn) const;
 
   SpaceMesh2D mesh_;
   std::unique_ptr<Impl> impl_;
   double max_length_ = 0;
 };
+
+// Walks batches of launched rays on one SurfaceWalker's mesh (with its max_length), each with the
+// kernel of walk2d.h: on the CPU in double (SurfaceWalker::walk, ray for ray) or on an OpenCL
+// device in float (walk2d.cl). Paths and fans, which record every crossing, walk on the CPU only.
+// The SurfaceWalker must outlive it.
+class SurfaceRayWalker {
+ public:
+  virtual ~SurfaceRayWalker() = default;
+  virtual std::vector<Ray2DHit> walk(const std::vector<SurfaceRay>& rays, int max_steps) = 0;
+  // "CPU (double)", "OpenCL <device name> (float)".
+  virtual std::string description() const = 0;
+};
+
+std::unique_ptr<SurfaceRayWalker> make_cpu_surface_ray_walker(const SurfaceWalker& walker);
+// Throws Error "opencl: not built ..." in a build without SPACEMESH_OPENCL, Error (usage) for a
+// platform or device that is not there, Error when the kernel does not build or the device lays
+// the records out differently from the host.
+std::unique_ptr<SurfaceRayWalker> make_opencl_surface_ray_walker(const SurfaceWalker& walker,
+                                                                 int platform, int device);
 
 }  // namespace spacemesh

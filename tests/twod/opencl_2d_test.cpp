@@ -1,0 +1,213 @@
+// The OpenCL 2D walk (walk2d.cl, float) against the CPU walk (walk2d.h in double) on the same
+// launched rays: on Flamm's paraboloid and on the torus the two agree in status and boundary, and
+// their end points and lengths to 1e-4, except on rays that the double walk itself shows to turn
+// on a change of their direction far below float rounding's reach (a ray through a vertex, a
+// near-critical orbit); on a flat disc the float rays are straight lines to float precision.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "spacemesh/meshing/space_mesh_2d.h"
+#include "spacemesh/tracer/backends.h"
+#include "spacemesh/tracer/walker2d.h"
+#include "spacemesh/util/error.h"
+
+namespace spacemesh {
+namespace {
+
+SpaceMesh2D space_2d(const std::string& space, double h,
+                     const std::map<std::string, double>& parameters = {}) {
+  Space2DOptions o;
+  o.space = space;
+  o.max_edge = h;
+  o.parameters = parameters;
+  return generate_space_2d(o);
+}
+
+bool have_device() {
+  return !list_opencl_devices().empty();
+}
+
+SurfaceRay turned(SurfaceRay ray, double turn) {
+  const double dx = ray.dx, dy = ray.dy;
+  ray.dx = dx * std::cos(turn) - dy * std::sin(turn);
+  ray.dy = dx * std::sin(turn) + dy * std::cos(turn);
+  return ray;
+}
+
+bool same_end(const Ray2DHit& a, const Ray2DHit& b, double tolerance) {
+  return a.status == b.status && a.boundary == b.boundary &&
+         norm(sub(a.embedding, b.embedding)) <= tolerance &&
+         std::abs(a.length - b.length) <= tolerance * std::max(1.0, a.length);
+}
+
+struct Agreement {
+  int rays = 0;
+  int sensitive = 0;  // the double walk's end moves by more than the tolerance under a 1e-6 turn
+  int disagree = 0;   // not sensitive, and float and double still differ
+  double worst_point = 0, worst_length = 0;
+};
+
+// Walks `rays` on both backends and compares them ray by ray.
+Agreement compare(const SurfaceWalker& walker, const std::vector<SurfaceRay>& rays, int max_steps) {
+  constexpr double kTolerance = 1e-4;
+  // Far more than float rounding of a unit direction (6e-8), so a ray that the double walk sends
+  // elsewhere at this turn is one whose end float rounding can move.
+  constexpr double kNudge = 1e-6;
+  const auto cpu = make_cpu_surface_ray_walker(walker);
+  const auto opencl = make_opencl_surface_ray_walker(walker, 0, 0);
+  const std::vector<Ray2DHit> reference = cpu->walk(rays, max_steps);
+  const std::vector<Ray2DHit> device = opencl->walk(rays, max_steps);
+  Agreement a;
+  a.rays = static_cast<int>(rays.size());
+  for (size_t n = 0; n < rays.size(); ++n) {
+    const Ray2DHit &r = reference[n], &d = device[n];
+    const bool sensitive =
+        !same_end(r, walker.walk(turned(rays[n], kNudge), max_steps), kTolerance) ||
+        !same_end(r, walker.walk(turned(rays[n], -kNudge), max_steps), kTolerance);
+    if (sensitive) {
+      ++a.sensitive;
+      continue;
+    }
+    if (!same_end(r, d, kTolerance)) {
+      ++a.disagree;
+      std::printf("ray %zu: cpu %s %d length %.9g, opencl %s %d length %.9g, %.3g apart\n", n,
+                  ray_2d_status_name(r.status), r.boundary, r.length, ray_2d_status_name(d.status),
+                  d.boundary, d.length, norm(sub(r.embedding, d.embedding)));
+      continue;
+    }
+    a.worst_point = std::max(a.worst_point, norm(sub(r.embedding, d.embedding)));
+    a.worst_length = std::max(a.worst_length, std::abs(r.length - d.length) / r.length);
+  }
+  std::printf(
+      "%d rays: %d sensitive at a 1e-6 turn, %d disagree; worst end point %.3g, length "
+      "%.3g relative\n",
+      a.rays, a.sensitive, a.disagree, a.worst_point, a.worst_length);
+  return a;
+}
+
+std::vector<SurfaceRay> random_rays(const SurfaceWalker& walker, int count, double r_min,
+                                    double r_max, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<SurfaceRay> rays;
+  while (static_cast<int>(rays.size()) < count) {
+    const double r = r_min + (r_max - r_min) * u(rng), phi = 2 * M_PI * u(rng);
+    const double a = 2 * M_PI * u(rng);
+    const auto ray =
+        walker.launch({r * std::cos(phi), r * std::sin(phi)}, {std::cos(a), std::sin(a)}, 0);
+    if (ray) rays.push_back(*ray);
+  }
+  return rays;
+}
+
+TEST(OpenCl2D, FlammRaysAgreeWithTheCpuDoubleWalk) {
+  if (!have_device()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const SpaceMesh2D m = space_2d("blackhole", 0.3, {{"rs", 1}, {"r_in", 1}, {"r_out", 10}});
+  const SurfaceWalker walker(m);
+  const std::vector<SurfaceRay> rays = random_rays(walker, 2000, 1.2, 9.5, 11);
+  const Agreement a = compare(walker, rays, 100000);
+  EXPECT_EQ(a.disagree, 0);
+  EXPECT_LE(a.sensitive, a.rays / 50);  // few rays are that close to a vertex or to capture
+  EXPECT_LT(a.worst_point, 1e-4);
+  EXPECT_LT(a.worst_length, 1e-4);
+}
+
+TEST(OpenCl2D, TorusRaysAgreeWithTheCpuDoubleWalkToALengthBound) {
+  if (!have_device()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const SpaceMesh2D m = space_2d("torus", 0.3, {{"R", 2}, {"a", 1}});
+  SurfaceWalker walker(m);
+  // Closed: every ray ends at the length bound (status length), about 25 crossings in.
+  walker.set_max_length(6);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 2 * M_PI);
+  std::vector<SurfaceRay> rays;
+  for (int n = 0; n < 1000; ++n) {
+    const double a = u(rng);
+    rays.push_back(*walker.launch({u(rng), u(rng)}, {std::cos(a), std::sin(a)}, 0));
+  }
+  const Agreement a = compare(walker, rays, 100000);
+  EXPECT_EQ(a.disagree, 0);
+  EXPECT_LE(a.sensitive, a.rays / 50);
+  EXPECT_LT(a.worst_point, 1e-4);
+  EXPECT_LT(a.worst_length, 1e-4);
+  for (const Ray2DHit& hit : make_opencl_surface_ray_walker(walker, 0, 0)->walk(rays, 100000)) {
+    ASSERT_EQ(hit.status, Ray2DStatus::kLength);
+    EXPECT_NEAR(hit.length, 6, 1e-5);
+  }
+}
+
+TEST(OpenCl2D, FlatDiscRaysAreStraightToFloatPrecision) {
+  if (!have_device()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const SpaceMesh2D m = space_2d("flat", 0.1);
+  const SurfaceWalker walker(m);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Vec2> from, dir;
+  std::vector<SurfaceRay> rays;
+  while (rays.size() < 500) {
+    const Vec2 p{0.6 * u(rng), 0.6 * u(rng)};
+    const double a = M_PI * u(rng);
+    from.push_back(p);
+    dir.push_back({std::cos(a), std::sin(a)});
+    rays.push_back(*walker.launch(p, dir.back(), 0));
+  }
+  // A zero direction is degenerate at its start, as on the CPU.
+  rays.push_back(*walker.launch({0.1, 0}, {0, 0}, 0));
+  const auto opencl = make_opencl_surface_ray_walker(walker, 0, 0);
+  EXPECT_NE(opencl->description().find("(float)"), std::string::npos);
+  const std::vector<Ray2DHit> hits = opencl->walk(rays, 100000);
+  double worst_line = 0, worst_dir = 0, worst_length = 0;
+  int crossings = 0;
+  for (size_t n = 0; n < from.size(); ++n) {
+    const Ray2DHit& hit = hits[n];
+    ASSERT_EQ(hit.status, Ray2DStatus::kBoundary) << "ray " << n;
+    EXPECT_EQ(hit.boundary, 0);
+    const Vec2 d{hit.chart[0] - from[n][0], hit.chart[1] - from[n][1]};
+    worst_line = std::max(worst_line, std::abs(d[0] * dir[n][1] - d[1] * dir[n][0]));
+    worst_dir = std::max(worst_dir, std::hypot(hit.chart_direction[0] - dir[n][0],
+                                               hit.chart_direction[1] - dir[n][1]));
+    worst_length = std::max(worst_length, std::abs(hit.length - std::hypot(d[0], d[1])));
+    // On the unit circle (to the polygon's sagitta, h^2/8).
+    EXPECT_NEAR(std::hypot(hit.chart[0], hit.chart[1]), 1, 0.1 * 0.1 / 8 + 1e-6);
+    crossings = std::max(crossings, hit.crossings);
+  }
+  std::printf(
+      "flat disc, float: off the line by %.3g, direction %.3g, length %.3g (up to %d "
+      "crossings)\n",
+      worst_line, worst_dir, worst_length, crossings);
+  // Float rounding of unit-scale numbers (6e-8), over a few dozen crossings.
+  EXPECT_LT(worst_line, 2e-6);
+  EXPECT_LT(worst_dir, 2e-6);
+  EXPECT_LT(worst_length, 2e-6);
+  // And not double: the float walk is not exact to 1e-12 as the CPU's is.
+  EXPECT_GT(worst_line + worst_dir + worst_length, 1e-10);
+  EXPECT_EQ(hits.back().status, Ray2DStatus::kDegenerate);
+}
+
+TEST(OpenCl2D, AutoPicksOpenClAndAMissingDeviceIsAUsageError) {
+  if (!have_device()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const SpaceMesh2D m = space_2d("flat", 0.3);
+  const SurfaceWalker walker(m);
+  EXPECT_NE(make_surface_ray_walker(walker, DeviceSpec{}, {})->description().find("OpenCL"),
+            std::string::npos);
+  DeviceSpec cpu;
+  cpu.kind = DeviceSpec::Kind::kCpu;
+  EXPECT_EQ(make_surface_ray_walker(walker, cpu, {})->description(), "CPU (double)");
+  try {
+    make_opencl_surface_ray_walker(walker, 0, 99);
+    FAIL() << "device 99 accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kUsage);
+    EXPECT_NE(std::string(e.what()).find("has no device 99"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace spacemesh

@@ -1,0 +1,30 @@
+/* OpenCL entry point of the 2D walk (walk2d.h, shared with the C++ CPU walker). The host builds
+ * it with -DSM_REAL=float. At build time CMake inlines the includes below into the embedded
+ * source; with SPACEMESH_KERNEL_DIR set, the host passes -I <dir> instead. */
+/* The macro layer must come first, so include sorting stays off here. */
+/* clang-format off */
+#include "walk_common.h"
+#include "walk2d.h"
+/* clang-format on */
+
+/* One work-item per ray: each ray is walked in place, from its start state to its end state. */
+__kernel void sm2_walk_rays(__global const Sm2Triangle* triangles, const int triangle_count,
+                            __global Sm2Ray* rays, const int ray_count, const int max_steps) {
+  const int id = (int)get_global_id(0);
+  if (id >= ray_count) return;
+  Sm2Ray ray = rays[id];
+  sm2_walk(triangles, triangle_count, &ray, max_steps);
+  rays[id] = ray;
+}
+
+/* Reports the device's layout of the shared structs, so that the host can refuse a device that
+ * lays them out differently from its own (static_asserted in walk2d_host.h). */
+__kernel void sm2_layout(__global int* out) {
+  Sm2Triangle t;
+  Sm2Ray r;
+  out[0] = (int)sizeof(Sm2Triangle);
+  out[1] = (int)((__private char*)&t.boundary[0] - (__private char*)&t);
+  out[2] = (int)sizeof(Sm2Ray);
+  out[3] = (int)((__private char*)&r.crossings - (__private char*)&r);
+  out[4] = (int)((__private char*)&r.max_length - (__private char*)&r);
+}
