@@ -124,7 +124,7 @@ twod_cli_test(render_2d_default_cpu 0
 twod_cli_test(render_2d_bad_device 2
               CMD ${ST} render ${W}/bh2.vtu --eye 5,0 --look 0,1 --device gpu
                   -o ${W}/render2d_gpu.png
-              OUTPUT "--device: device must be auto, cpu, opencl" ABSENT ${W}/render2d_gpu.png
+              OUTPUT "--device must be auto, cpu, opencl or opencl:P:D, not .gpu." ABSENT ${W}/render2d_gpu.png
               DEPENDS generate_blackhole)
 twod_cli_test(ray_2d_precision 2
               CMD ${ST} ray ${W}/bh2.vtu --from 5,0 --dir 0,1 --precision double
