@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -207,6 +208,37 @@ TEST(OpenCl2D, AutoPicksOpenClAndAMissingDeviceIsAUsageError) {
     EXPECT_EQ(e.kind(), ErrorKind::kUsage);
     EXPECT_NE(std::string(e.what()).find("has no device 99"), std::string::npos) << e.what();
   }
+}
+
+// The measurement in docs/spaces_2d.md (run by hand: --gtest_also_run_disabled_tests
+// --gtest_filter=*RaysPerSecond): a 16384-column panorama from r = 5 on Flamm's paraboloid
+// (max edge 0.2, r_out 10), walked three times on each backend in one process, so that the
+// first OpenCL launch (where PoCL compiles the kernel for its work-group size) is seen apart
+// from the later ones.
+TEST(OpenCl2D, DISABLED_RaysPerSecond) {
+  if (!have_device()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const SpaceMesh2D m = space_2d("blackhole", 0.2, {{"rs", 1}, {"r_in", 1}, {"r_out", 10}});
+  const SurfaceWalker walker(m);
+  constexpr int kColumns = 16384;
+  std::vector<SurfaceRay> rays;
+  for (int c = 0; c < kColumns; ++c)
+    rays.push_back(*walker.launch({5, 0}, {0, 1}, M_PI - (c + 0.5) * 2 * M_PI / kColumns));
+  const auto cpu = make_cpu_surface_ray_walker(walker);
+  const auto built = std::chrono::steady_clock::now();
+  const auto opencl = make_opencl_surface_ray_walker(walker, 0, 0);
+  std::printf("%zu triangles; OpenCL walker set up in %.3f s\n", m.triangles.size(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - built).count());
+  for (int round = 0; round < 3; ++round)
+    for (SurfaceRayWalker* backend : {cpu.get(), opencl.get()}) {
+      const auto start = std::chrono::steady_clock::now();
+      const std::vector<Ray2DHit> hits = backend->walk(rays, 100000);
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      long crossings = 0;
+      for (const Ray2DHit& h : hits) crossings += h.crossings;
+      std::printf("round %d, %s: %.4f s, %.0f rays/s (%ld crossings)\n", round,
+                  backend->description().c_str(), s, kColumns / s, crossings);
+    }
 }
 
 }  // namespace
