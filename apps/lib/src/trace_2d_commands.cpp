@@ -297,7 +297,6 @@ void run_ray_2d(const RayCommand& command, std::ostream& out, std::ostream& log)
     const Ray2DHit hit = launched_line[n] >= 0 ? hits[launched_line[n]] : Ray2DHit{};
     out << (command.json ? hit_json(mesh, hit).dump() : hit_text(mesh, hit)) << "\n";
   }
-  (void)log;
 }
 
 void run_path_2d(const PathCommand& command, std::ostream& log) {
