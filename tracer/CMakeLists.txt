@@ -22,7 +22,7 @@ if(SPACEMESH_OPENCL)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
     DEPENDS ${TRACER_KERNEL_DIR}/walk.cl ${TRACER_KERNEL_DIR}/walk.h
             ${TRACER_KERNEL_DIR}/walk_common.h ${TRACER_KERNEL_DIR}/walk_smooth.h
-            ${TRACER_KERNEL_DIR}/walk_objects.h
+            ${TRACER_KERNEL_DIR}/walk_objects.h ${TRACER_KERNEL_DIR}/walk_smooth_quadratic.h
             ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
     COMMENT "Embedding the OpenCL walk kernel"
     VERBATIM)

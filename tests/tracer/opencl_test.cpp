@@ -1,7 +1,7 @@
 // The OpenCL kernel (PoCL here) against the CPU reference on 12k seeded rays each in the black
 // hole and the wormhole: the same statuses and hits within 1e-4 (float device vs the host's float
-// build of the same kernel, and double vs double to 1e-9). Skips only where no OpenCL platform
-// exists at all.
+// build of the same kernel, and double vs double to 1e-9), in the flat walk and the smooth and
+// smooth-quadratic models. Skips only where no OpenCL platform exists at all.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -102,65 +102,92 @@ TEST_P(OpenClAgainstCpu, DoubleKernelMatchesTheDoubleReference) {
   EXPECT_EQ(c.far_hits, 0u);
 }
 
-// The smooth model (walk_smooth.h) on the device against the host's builds of the same code:
-// bit-level agreement with the host's float build, and the float device within 1e-4 of the double
-// reference except, as for the flat walk, the odd ray that grazes an edge.
-TEST_P(OpenClAgainstCpu, SmoothFloatKernelMatchesTheFloatCpuBuild) {
-  const auto starts = rays();
+// The smooth models on the device against the host's builds of the same code: agreement to
+// 1e-4 with the host's float build, and the float device within 1e-4 of the double reference on
+// the rays whose exit float rounding cannot move (below).
+void expect_float_device_matches_float_host(const PackedMesh& mesh,
+                                            const std::vector<RayStart>& starts,
+                                            GeodesicModel model, const std::string& space) {
   const auto device =
-      make_opencl_walker(mesh(), 0, 0, Precision::kFloat, std::nullopt, GeodesicModel::kSmooth)
-          ->walk(starts, 20000);
-  const auto host =
-      make_cpu_walker(mesh(), Precision::kFloat, 0, GeodesicModel::kSmooth)->walk(starts, 20000);
-  const Comparison c = compare(mesh(), device, host, 1e-4);
-  std::printf(
-      "%s smooth float OpenCL vs float CPU: %zu status mismatches, %zu far hits, max %.3g\n",
-      GetParam().c_str(), c.status_mismatches, c.far_hits, c.max_distance);
+      make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, model)->walk(starts, 20000);
+  const auto host = make_cpu_walker(mesh, Precision::kFloat, 0, model)->walk(starts, 20000);
+  const Comparison c = compare(mesh, device, host, 1e-4);
+  std::printf("%s %s float OpenCL vs float CPU: %zu status mismatches, %zu far hits, max %.3g\n",
+              space.c_str(), geodesic_model_name(model), c.status_mismatches, c.far_hits,
+              c.max_distance);
   EXPECT_EQ(c.status_mismatches, 0u);
   EXPECT_EQ(c.far_hits, 0u);
+}
+
+TEST_P(OpenClAgainstCpu, SmoothFloatKernelMatchesTheFloatCpuBuild) {
+  expect_float_device_matches_float_host(mesh(), rays(), GeodesicModel::kSmooth, GetParam());
+}
+
+// The quadratic-normal model (walk_smooth_quadratic.h) runs the same code on the device.
+TEST_P(OpenClAgainstCpu, SmoothQuadraticFloatKernelMatchesTheFloatCpuBuild) {
+  expect_float_device_matches_float_host(mesh(), rays(), GeodesicModel::kSmoothQuadratic,
+                                         GetParam());
 }
 
 // Smooth geodesics of the black hole and the wormhole diverge from their neighbours as the smooth
 // space does (negative curvature near the throat), where the flat walk's neighbours stay together
 // until they straddle an edge. So float rounding (1e-7 per step) is amplified on some rays as any
 // start perturbation of that size would be. Rays whose double exit moves by more than 1e-5 when
-// the start direction is changed by 1e-7 are ill-conditioned and left out; on the others float
-// must match double to 1e-4 as the flat walk does.
-TEST_P(OpenClAgainstCpu, SmoothFloatKernelMatchesTheDoubleReferenceOnWellConditionedRays) {
-  const auto starts = rays();
+// the start direction is changed by 1e-7 (in either of two directions: one alone let through a
+// ray that float moved by 1.5e-2) are ill-conditioned and left out; on the others float must
+// match double to 1e-4 as the flat walk does.
+void expect_float_device_matches_double_on_well_conditioned_rays(
+    const PackedMesh& mesh, const std::vector<RayStart>& starts, GeodesicModel model,
+    const std::string& space) {
   auto nudged = starts;
   for (RayStart& r : nudged) r.direction[0] += 1e-7 * std::abs(r.direction[1]) + 1e-9;
+  auto nudged_across = starts;
+  for (RayStart& r : nudged_across) r.direction[2] += 1e-7 * std::abs(r.direction[0]) + 1e-9;
   const auto device =
-      make_opencl_walker(mesh(), 0, 0, Precision::kFloat, std::nullopt, GeodesicModel::kSmooth)
-          ->walk(starts, 20000);
-  auto reference_walker = make_cpu_walker(mesh(), Precision::kDouble, 0, GeodesicModel::kSmooth);
+      make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, model)->walk(starts, 20000);
+  auto reference_walker = make_cpu_walker(mesh, Precision::kDouble, 0, model);
   const auto reference = reference_walker->walk(starts, 20000);
   const auto perturbed = reference_walker->walk(nudged, 20000);
+  const auto perturbed_across = reference_walker->walk(nudged_across, 20000);
+  auto stays = [&](const RayHit& a, const RayHit& b) {
+    return a.status == b.status && (a.status != RayStatus::kBoundary ||
+                                    distance(embedding_point(mesh, a.base, a.position),
+                                             embedding_point(mesh, b.base, b.position)) < 1e-5);
+  };
   std::vector<RayHit> device_kept, reference_kept;
   for (size_t n = 0; n < starts.size(); ++n) {
     const bool stable =
-        reference[n].status == perturbed[n].status &&
-        (reference[n].status != RayStatus::kBoundary ||
-         distance(embedding_point(mesh(), reference[n].base, reference[n].position),
-                  embedding_point(mesh(), perturbed[n].base, perturbed[n].position)) < 1e-5);
+        stays(reference[n], perturbed[n]) && stays(reference[n], perturbed_across[n]);
     if (!stable) continue;
     device_kept.push_back(device[n]);
     reference_kept.push_back(reference[n]);
   }
-  const Comparison all = compare(mesh(), device, reference, 1e-4);
-  const Comparison c = compare(mesh(), device_kept, reference_kept, 1e-4);
+  const Comparison all = compare(mesh, device, reference, 1e-4);
+  const Comparison c = compare(mesh, device_kept, reference_kept, 1e-4);
   std::printf(
-      "%s smooth float OpenCL vs double CPU: all rays %zu status mismatches, %zu far hits "
-      "(max %.3g); %zu well-conditioned rays: %zu status mismatches, %zu far hits\n",
-      GetParam().c_str(), all.status_mismatches, all.far_hits, all.max_distance, device_kept.size(),
-      c.status_mismatches, c.far_hits);
-  // Measured: 24 of 11900 black-hole rays and 7 of 11804 wormhole rays beyond 1e-4 (at most
-  // 2.1e-3, 3 rays beyond 1e-3), a few times the flat walk's 1-2: the start-direction test does
-  // not catch every ray that the float rounding of the per-tet normals moves.
+      "%s %s float OpenCL vs double CPU: all rays %zu status mismatches, %zu far hits "
+      "(max %.3g); %zu well-conditioned rays: %zu status mismatches, %zu far hits (max %.3g)\n",
+      space.c_str(), geodesic_model_name(model), all.status_mismatches, all.far_hits,
+      all.max_distance, device_kept.size(), c.status_mismatches, c.far_hits, c.max_distance);
+  // Measured, beyond 1e-4 among the well-conditioned rays: smooth 11 of 11847 (black hole) and
+  // 3 of 11720 (wormhole), smooth-quadratic 10 of 11850 and 6 of 11720, none beyond 2.6e-4; the
+  // flat walk has 1-2 in all rays.
   EXPECT_GT(device_kept.size(), starts.size() * 9 / 10);
   EXPECT_EQ(c.status_mismatches, 0u);
-  EXPECT_LE(c.far_hits, starts.size() / 200);
-  EXPECT_LT(c.max_distance, 1e-2);
+  EXPECT_LE(c.far_hits, starts.size() / 500);
+  EXPECT_LT(c.max_distance, 1e-3);
+}
+
+TEST_P(OpenClAgainstCpu, SmoothFloatKernelMatchesTheDoubleReferenceOnWellConditionedRays) {
+  expect_float_device_matches_double_on_well_conditioned_rays(mesh(), rays(),
+                                                              GeodesicModel::kSmooth, GetParam());
+}
+
+// The same bounds for the quadratic-normal model (issue 11: float on PoCL agrees with double on
+// the CPU, 1e-4 in hit position on the same rays).
+TEST_P(OpenClAgainstCpu, SmoothQuadraticFloatKernelMatchesTheDoubleReferenceOnWellConditionedRays) {
+  expect_float_device_matches_double_on_well_conditioned_rays(
+      mesh(), rays(), GeodesicModel::kSmoothQuadratic, GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(Spaces, OpenClAgainstCpu, ::testing::Values("blackhole", "wormhole"));
@@ -196,7 +223,8 @@ TEST(OpenCl, RaysInFlightLeaveEveryHitUnchanged) {
   bad.base = -5;
   rays.insert(rays.begin() + 50, bad);
   // Float only: each walker is a kernel build, and the lane loop does not depend on SM_REAL.
-  for (const GeodesicModel model : {GeodesicModel::kFlat, GeodesicModel::kSmooth})
+  for (const GeodesicModel model :
+       {GeodesicModel::kFlat, GeodesicModel::kSmooth, GeodesicModel::kSmoothQuadratic})
     for (const Precision precision : {Precision::kFloat}) {
       const auto one_walker = make_opencl_walker(mesh, 0, 0, precision, std::nullopt, model, 1);
       std::vector<std::unique_ptr<Walker>> walkers;

@@ -8,6 +8,7 @@
 #include "walk.h"
 #include "walk_smooth.h"
 #include "walk_objects.h"
+#include "walk_smooth_quadratic.h"
 /* clang-format on */
 
 /* One work-item per ray. */
@@ -52,6 +53,30 @@ __kernel void sm_layout_smooth(__global int* out) {
   out[2] = (int)((__private char*)&s.carry - (__private char*)&s);
 }
 
+/* One work-item per ray in the quadratic-normal model (walk_smooth_quadratic.h). */
+__kernel void sm_walk_rays_quadratic(__global const sm_base* bases,
+                                     __global const sm_tet_smooth_quadratic* quadratic,
+                                     __global const int* face_boundary, const int base_count,
+                                     __global const sm_ray_start* starts, __global sm_ray_hit* hits,
+                                     const int ray_count, const int max_steps) {
+  const int id = (int)get_global_id(0);
+  if (id >= ray_count) return;
+  sm_ray ray;
+  sm_ray_init(&ray, starts[id], base_count);
+  while (sm_walk_continues(&ray, max_steps))
+    sm_walk_step_smooth_quadratic(bases, quadratic, face_boundary, &ray);
+  hits[id] = sm_ray_result(&ray);
+}
+
+/* The quadratic records' layout, checked by the host like sm_layout's. */
+__kernel void sm_layout_smooth_quadratic(__global int* out) {
+  sm_tet_smooth_quadratic s;
+  out[0] = (int)sizeof(sm_tet_smooth_quadratic);
+  out[1] = (int)((__private char*)&s.tangent[0] - (__private char*)&s);
+  out[2] = (int)((__private char*)&s.hinge_cos[0] - (__private char*)&s);
+  out[3] = (int)((__private char*)&s.hinge_sin[0] - (__private char*)&s);
+}
+
 /* One work-item per ray among objects (walk_objects.h), in any geodesic model; `smooth` may be
  * null for the flat model. */
 __kernel void sm_walk_rays_objects(__global const sm_base* bases,
@@ -82,7 +107,9 @@ __kernel void sm_layout_objects(__global int* out) {
  * Each ray's arithmetic is sm_walk_ray's (or sm_walk_ray_model's), in the same order, so the hits
  * are the one-ray-per-work-item hits bit for bit. The gain sought is that one ray's load of its
  * next record overlaps another ray's arithmetic: on a CPU device (PoCL) a work-item is scalar
- * code walking one dependent chain, as on the host. `smooth` may be null for the flat model. */
+ * code walking one dependent chain, as on the host. `smooth` holds the records of the linear
+ * smooth models and `quadratic` those of the quadratic one; the other (both for the flat model)
+ * may be null. */
 #define SM_MAX_LANES 8
 
 /* Starts rays of [*next, last) in `ray` until one is still running; returns its index, or -1
@@ -101,6 +128,7 @@ static inline int sm_lane_refill(sm_ray* ray, __global const sm_ray_start* start
 
 __kernel void sm_walk_rays_lanes(__global const sm_base* bases,
                                  __global const sm_tet_smooth* smooth,
+                                 __global const sm_tet_smooth_quadratic* quadratic,
                                  __global const int* face_boundary, const int base_count,
                                  __global const sm_ray_start* starts, __global sm_ray_hit* hits,
                                  const int ray_count, const int max_steps, const int model,
@@ -122,6 +150,8 @@ __kernel void sm_walk_rays_lanes(__global const sm_base* bases,
       if (index[l] < 0) continue;
       if (model == SM_GEODESIC_FLAT)
         sm_walk_step(bases, face_boundary, &ray[l]);
+      else if (model == SM_GEODESIC_SMOOTH_QUADRATIC)
+        sm_walk_step_smooth_quadratic(bases, quadratic, face_boundary, &ray[l]);
       else
         sm_walk_step_smooth(bases, smooth, face_boundary, &ray[l], model);
       if (!sm_walk_continues(&ray[l], max_steps)) {

@@ -60,9 +60,19 @@ static_assert(offsetof(kernel_float::sm_tet_smooth, hinge_sin) == 96,
 static_assert(offsetof(kernel_float::sm_tet_smooth, carry) == 112, "sm_tet_smooth<float> layout");
 static_assert(sizeof(kernel_double::sm_tet_smooth_quadratic) == 464,
               "sm_tet_smooth_quadratic<double> layout");
+static_assert(offsetof(kernel_double::sm_tet_smooth_quadratic, tangent) == 80,
+              "sm_tet_smooth_quadratic<double> layout");
 static_assert(offsetof(kernel_double::sm_tet_smooth_quadratic, hinge_cos) == 400,
               "sm_tet_smooth_quadratic<double> layout");
+static_assert(offsetof(kernel_double::sm_tet_smooth_quadratic, hinge_sin) == 432,
+              "sm_tet_smooth_quadratic<double> layout");
 static_assert(sizeof(kernel_float::sm_tet_smooth_quadratic) == 232,
+              "sm_tet_smooth_quadratic<float> layout");
+static_assert(offsetof(kernel_float::sm_tet_smooth_quadratic, tangent) == 40,
+              "sm_tet_smooth_quadratic<float> layout");
+static_assert(offsetof(kernel_float::sm_tet_smooth_quadratic, hinge_cos) == 200,
+              "sm_tet_smooth_quadratic<float> layout");
+static_assert(offsetof(kernel_float::sm_tet_smooth_quadratic, hinge_sin) == 216,
               "sm_tet_smooth_quadratic<float> layout");
 static_assert(sizeof(kernel_double::sm_object) == 136, "sm_object<double> layout");
 static_assert(offsetof(kernel_double::sm_object, shape) == 128, "sm_object<double> layout");

@@ -3,8 +3,8 @@
  * replaced by a quadratic (P2) normal field, from the 4 vertex normals and 6 edge-midpoint
  * normals of each tet (the midpoint normals evaluated from the space's own definition at the
  * edge's chart midpoint). Included after walk_smooth.h, in the same C subset and with the same
- * SM_REAL; no include guard for the same reason. The CPU walkers use it; walk.cl does not include
- * it (the OpenCL walker refuses the model).
+ * SM_REAL; no include guard for the same reason. The CPU walkers and walk.cl (one ray per
+ * work-item and several in flight) both use it.
  *
  * Nodes k = 0..3 are the tet's local vertices, k = 4..9 the midpoints of its edges (0,1), (0,2),
  * (0,3), (1,2), (1,3), (2,3). Each node's unit normal is stored as walk_smooth.h stores a vertex

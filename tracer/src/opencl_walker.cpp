@@ -89,7 +89,9 @@ class OpenClWalker : public Walker {
     queue_ = clCreateCommandQueue(context_, device, 0, &status);
     check(status, "clCreateCommandQueue");
     build_program(device);
-    const char* entry = model == GeodesicModel::kFlat ? "sm_walk_rays" : "sm_walk_rays_model";
+    const char* entry = model == GeodesicModel::kFlat              ? "sm_walk_rays"
+                        : model == GeodesicModel::kSmoothQuadratic ? "sm_walk_rays_quadratic"
+                                                                   : "sm_walk_rays_model";
     walk_kernel_ = clCreateKernel(program_, entry, &status);
     check(status, (std::string("clCreateKernel(") + entry + ")").c_str());
     if (rays_in_flight_ > 1) {
@@ -97,7 +99,15 @@ class OpenClWalker : public Walker {
       check(status, "clCreateKernel(sm_walk_rays_lanes)");
     }
     check_layout();
-    if (model != GeodesicModel::kFlat) {
+    if (model == GeodesicModel::kSmoothQuadratic) {
+      check_smooth_quadratic_layout();
+      const auto quadratic = kernel_smooth_quadratic<K>(mesh);
+      quadratic_ =
+          clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                         quadratic.size() * sizeof(quadratic[0]),
+                         const_cast<void*>(static_cast<const void*>(quadratic.data())), &status);
+      check(status, "clCreateBuffer(smooth_quadratic)");
+    } else if (model != GeodesicModel::kFlat) {
       check_smooth_layout();
       const auto smooth = kernel_smooth<K>(mesh);
       smooth_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
@@ -123,6 +133,7 @@ class OpenClWalker : public Walker {
     if (bases_) clReleaseMemObject(bases_);
     if (face_boundary_) clReleaseMemObject(face_boundary_);
     if (smooth_) clReleaseMemObject(smooth_);
+    if (quadratic_) clReleaseMemObject(quadratic_);
     release_objects();
     if (objects_kernel_) clReleaseKernel(objects_kernel_);
     if (walk_kernel_) clReleaseKernel(walk_kernel_);
@@ -157,23 +168,25 @@ class OpenClWalker : public Walker {
       // Work-items, each walking `per_item` rays (several in flight with the lanes kernel).
       size_t items = count;
       if (object_count_ == 0 && lanes_kernel_) {
-        // sm_walk_rays_lanes: the model entry's arguments (smooth null for the flat model), then
-        // the lanes and the rays per work-item.
+        // sm_walk_rays_lanes: the model entry's arguments with the quadratic records after the
+        // smooth ones (each null where the model has none), then the lanes and the rays per
+        // work-item.
         const cl_int lanes = rays_in_flight_;
         const cl_int per_item = lanes * kOpenClRaysPerLane;
         items = (count + static_cast<size_t>(per_item) - 1) / static_cast<size_t>(per_item);
         kernel = lanes_kernel_;
         status = clSetKernelArg(kernel, 0, sizeof(cl_mem), &bases_);
         status |= clSetKernelArg(kernel, 1, sizeof(cl_mem), &smooth_);
-        status |= clSetKernelArg(kernel, 2, sizeof(cl_mem), &face_boundary_);
-        status |= clSetKernelArg(kernel, 3, sizeof(cl_int), &base_count_);
-        status |= clSetKernelArg(kernel, 4, sizeof(cl_mem), &start_buffer);
-        status |= clSetKernelArg(kernel, 5, sizeof(cl_mem), &hit_buffer);
-        status |= clSetKernelArg(kernel, 6, sizeof(cl_int), &ray_count);
-        status |= clSetKernelArg(kernel, 7, sizeof(cl_int), &steps);
-        status |= clSetKernelArg(kernel, 8, sizeof(cl_int), &model_code);
-        status |= clSetKernelArg(kernel, 9, sizeof(cl_int), &lanes);
-        status |= clSetKernelArg(kernel, 10, sizeof(cl_int), &per_item);
+        status |= clSetKernelArg(kernel, 2, sizeof(cl_mem), &quadratic_);
+        status |= clSetKernelArg(kernel, 3, sizeof(cl_mem), &face_boundary_);
+        status |= clSetKernelArg(kernel, 4, sizeof(cl_int), &base_count_);
+        status |= clSetKernelArg(kernel, 5, sizeof(cl_mem), &start_buffer);
+        status |= clSetKernelArg(kernel, 6, sizeof(cl_mem), &hit_buffer);
+        status |= clSetKernelArg(kernel, 7, sizeof(cl_int), &ray_count);
+        status |= clSetKernelArg(kernel, 8, sizeof(cl_int), &steps);
+        status |= clSetKernelArg(kernel, 9, sizeof(cl_int), &model_code);
+        status |= clSetKernelArg(kernel, 10, sizeof(cl_int), &lanes);
+        status |= clSetKernelArg(kernel, 11, sizeof(cl_int), &per_item);
       } else if (object_count_ > 0) {
         // sm_walk_rays_objects: the model entry's arguments with the four object buffers after
         // the base count (smooth is null for the flat model).
@@ -192,17 +205,22 @@ class OpenClWalker : public Walker {
         status |= clSetKernelArg(kernel, 11, sizeof(cl_int), &steps);
         status |= clSetKernelArg(kernel, 12, sizeof(cl_int), &model_code);
       } else {
-        // The model entry takes the smooth records after the bases and the model code last.
+        // The model entry takes the smooth records after the bases and the model code last; the
+        // quadratic entry takes its records there and no model code.
+        const bool quadratic = model_ == GeodesicModel::kSmoothQuadratic;
         const cl_uint shift = model_ == GeodesicModel::kFlat ? 0 : 1;
         status = clSetKernelArg(walk_kernel_, 0, sizeof(cl_mem), &bases_);
-        if (shift) status |= clSetKernelArg(walk_kernel_, 1, sizeof(cl_mem), &smooth_);
+        if (shift)
+          status |=
+              clSetKernelArg(walk_kernel_, 1, sizeof(cl_mem), quadratic ? &quadratic_ : &smooth_);
         status |= clSetKernelArg(walk_kernel_, 1 + shift, sizeof(cl_mem), &face_boundary_);
         status |= clSetKernelArg(walk_kernel_, 2 + shift, sizeof(cl_int), &base_count_);
         status |= clSetKernelArg(walk_kernel_, 3 + shift, sizeof(cl_mem), &start_buffer);
         status |= clSetKernelArg(walk_kernel_, 4 + shift, sizeof(cl_mem), &hit_buffer);
         status |= clSetKernelArg(walk_kernel_, 5 + shift, sizeof(cl_int), &ray_count);
         status |= clSetKernelArg(walk_kernel_, 6 + shift, sizeof(cl_int), &steps);
-        if (shift) status |= clSetKernelArg(walk_kernel_, 8, sizeof(cl_int), &model_code);
+        if (shift && !quadratic)
+          status |= clSetKernelArg(walk_kernel_, 8, sizeof(cl_int), &model_code);
       }
       // A work-group size of 0 leaves the choice to the implementation; with one, the global
       // size is rounded up to a whole number of groups (the kernel skips ids >= ray_count).
@@ -226,6 +244,10 @@ class OpenClWalker : public Walker {
     require_object_index(index.get(), static_cast<size_t>(base_count_) / kBasesPerTet);
     release_objects();
     if (!index || index->empty()) return;
+    // As on the CPU walkers: walk_objects.h's step has the linear normal field only.
+    if (model_ == GeodesicModel::kSmoothQuadratic)
+      throw Error("geodesics: smooth-quadratic does not walk scenes with objects yet",
+                  ErrorKind::kUsage);
     const auto records = kernel_objects<K>(*index);
     cl_int status = CL_SUCCESS;
     if (!objects_kernel_) {
@@ -367,6 +389,40 @@ class OpenClWalker : public Walker {
                     std::to_string(expected[n]) + " bytes)");
   }
 
+  // So must the quadratic records.
+  void check_smooth_quadratic_layout() {
+    using Record = typename K::sm_tet_smooth_quadratic;
+    constexpr int kFields = 4;
+    const cl_int expected[kFields] = {static_cast<cl_int>(sizeof(Record)),
+                                      static_cast<cl_int>(offsetof(Record, tangent)),
+                                      static_cast<cl_int>(offsetof(Record, hinge_cos)),
+                                      static_cast<cl_int>(offsetof(Record, hinge_sin))};
+    cl_int status = CL_SUCCESS;
+    cl_kernel layout = clCreateKernel(program_, "sm_layout_smooth_quadratic", &status);
+    check(status, "clCreateKernel(sm_layout_smooth_quadratic)");
+    cl_mem out =
+        clCreateBuffer(context_, CL_MEM_WRITE_ONLY, kFields * sizeof(cl_int), nullptr, &status);
+    check(status, "clCreateBuffer(layout)");
+    cl_int sizes[kFields] = {0, 0, 0, 0};
+    const size_t one = 1;
+    status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
+    if (status == CL_SUCCESS)
+      status =
+          clEnqueueNDRangeKernel(queue_, layout, 1, nullptr, &one, nullptr, 0, nullptr, nullptr);
+    if (status == CL_SUCCESS)
+      status =
+          clEnqueueReadBuffer(queue_, out, CL_TRUE, 0, sizeof sizes, sizes, 0, nullptr, nullptr);
+    clReleaseMemObject(out);
+    clReleaseKernel(layout);
+    check(status, "running sm_layout_smooth_quadratic");
+    for (int n = 0; n < kFields; ++n)
+      if (sizes[n] != expected[n])
+        throw Error("OpenCL: device " + device_name_ +
+                    " lays out the smooth-quadratic records differently from the host (field " +
+                    std::to_string(n) + ": " + std::to_string(sizes[n]) + " vs " +
+                    std::to_string(expected[n]) + " bytes)");
+  }
+
   // The smooth records must be laid out on the device as on the host, too.
   void check_smooth_layout() {
     cl_int status = CL_SUCCESS;
@@ -406,7 +462,8 @@ class OpenClWalker : public Walker {
   cl_kernel lanes_kernel_ = nullptr;  // sm_walk_rays_lanes, built when rays_in_flight_ > 1
   cl_mem bases_ = nullptr;
   cl_mem face_boundary_ = nullptr;
-  cl_mem smooth_ = nullptr;
+  cl_mem smooth_ = nullptr;             // sm_tet_smooth records (smooth, smooth-unlifted)
+  cl_mem quadratic_ = nullptr;          // sm_tet_smooth_quadratic records (smooth-quadratic)
   cl_kernel objects_kernel_ = nullptr;  // built on the first set_objects
   cl_mem objects_ = nullptr, tet_start_ = nullptr, tet_objects_ = nullptr, tet_chart_ = nullptr;
   cl_int object_count_ = 0;
@@ -442,11 +499,6 @@ std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform,
                                            Precision precision,
                                            std::optional<size_t> work_group_size,
                                            GeodesicModel geodesics, int rays_in_flight) {
-  if (geodesics == GeodesicModel::kSmoothQuadratic)
-    throw Error(
-        "OpenCL: the smooth-quadratic geodesic model runs on the CPU walkers only (--device "
-        "cpu); the OpenCL kernel has flat, smooth and smooth-unlifted",
-        ErrorKind::kUsage);
   if (rays_in_flight < 0 || rays_in_flight > kMaxOpenClRaysInFlight)
     throw Error("rays_in_flight must be 0 (the default) to " +
                 std::to_string(kMaxOpenClRaysInFlight) + ", not " + std::to_string(rays_in_flight));
