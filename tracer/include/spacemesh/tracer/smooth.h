@@ -17,7 +17,7 @@ namespace spacemesh {
 // in every tet, following the smooth hypersurface; kSmoothUnlifted is the same turn applied to the
 // in-tet direction without first lifting it to the smooth tangent space (a measured variant);
 // kSmoothQuadratic is kSmooth with a quadratic (P2) normal field from the vertex normals and the
-// exact normals at the edges' chart midpoints (CPU walkers only; walk_smooth_quadratic.h).
+// exact normals at the edges' chart midpoints (CPU walkers and OpenCL; walk_smooth_quadratic.h).
 enum class GeodesicModel { kFlat, kSmooth, kSmoothUnlifted, kSmoothQuadratic };
 // How a chart direction becomes a ray. kAffine maps it through the start tet's affine chart map
 // (the dissertation's launch); kSmooth takes the exact tangent J(p) v of the space, with J
