@@ -506,6 +506,32 @@ TEST(Objects, SupersampledShadingAveragesObjectColours) {
   EXPECT_EQ(without.at(16, 12)[1], kDegenerateColor[1]);
 }
 
+// walk_objects.h's step has the linear normal field only, so the quadratic model refuses objects
+// when they are set (a usage error naming the model), on the CPU and on OpenCL alike, and takes
+// an empty index.
+TEST(Objects, SmoothQuadraticRefusesObjectsWhenTheyAreSet) {
+  const PackedMesh& mesh = blackhole_mesh();
+  const auto objects = indexed(mesh, {sphere("ball", {4, 0, 0}, 0.7)});
+  std::vector<std::unique_ptr<Walker>> walkers;
+  walkers.push_back(make_cpu_walker(mesh, Precision::kDouble, 0, GeodesicModel::kSmoothQuadratic));
+#if SPACEMESH_TEST_OPENCL_BUILT
+  if (!list_opencl_devices().empty())
+    walkers.push_back(make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt,
+                                         GeodesicModel::kSmoothQuadratic));
+#endif
+  for (const auto& walker : walkers) {
+    SCOPED_TRACE(walker->description());
+    try {
+      walker->set_objects(objects);
+      ADD_FAILURE() << "objects were accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.exit_code(), 2);
+      EXPECT_NE(std::string(e.what()).find("smooth-quadratic"), std::string::npos) << e.what();
+    }
+    EXPECT_NO_THROW(walker->set_objects(indexed(mesh, {})));
+  }
+}
+
 #if SPACEMESH_TEST_OPENCL_BUILT
 // The OpenCL kernel and the CPU reference on a frame with objects: same status, object and hit
 // point (PoCL's float build is the host's float build bit for bit, so the float frames are equal).
