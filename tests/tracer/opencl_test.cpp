@@ -1,7 +1,7 @@
 // The OpenCL kernel (PoCL here) against the CPU reference on 12k seeded rays each in the black
 // hole and the wormhole: the same statuses and hits within 1e-4 (float device vs the host's float
 // build of the same kernel, and double vs double to 1e-9), in the flat walk and the smooth and
-// smooth-quadratic models. Skips only where no OpenCL platform exists at all.
+// smooth-quadratic models (double: flat and smooth-quadratic). Skips only where no OpenCL platform exists at all.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -188,6 +188,25 @@ TEST_P(OpenClAgainstCpu, SmoothFloatKernelMatchesTheDoubleReferenceOnWellConditi
 TEST_P(OpenClAgainstCpu, SmoothQuadraticFloatKernelMatchesTheDoubleReferenceOnWellConditionedRays) {
   expect_float_device_matches_double_on_well_conditioned_rays(
       mesh(), rays(), GeodesicModel::kSmoothQuadratic, GetParam());
+}
+
+// In double the device runs the reference's arithmetic: 1e-9, as for the flat walk.
+TEST_P(OpenClAgainstCpu, SmoothQuadraticDoubleKernelMatchesTheDoubleReference) {
+  if (!list_opencl_devices()[0].has_fp64) GTEST_SKIP() << "device has no cl_khr_fp64";
+  const auto starts = rays();
+  const auto device = make_opencl_walker(mesh(), 0, 0, Precision::kDouble, std::nullopt,
+                                         GeodesicModel::kSmoothQuadratic)
+                          ->walk(starts, 20000);
+  const auto reference =
+      make_cpu_walker(mesh(), Precision::kDouble, 0, GeodesicModel::kSmoothQuadratic)
+          ->walk(starts, 20000);
+  const Comparison c = compare(mesh(), device, reference, 1e-9);
+  std::printf(
+      "%s smooth-quadratic double OpenCL vs double CPU: %zu status mismatches, %zu far hits, "
+      "max %.3g\n",
+      GetParam().c_str(), c.status_mismatches, c.far_hits, c.max_distance);
+  EXPECT_EQ(c.status_mismatches, 0u);
+  EXPECT_EQ(c.far_hits, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Spaces, OpenClAgainstCpu, ::testing::Values("blackhole", "wormhole"));
