@@ -1,7 +1,8 @@
 // The OpenCL kernel (PoCL here) against the CPU reference on 12k seeded rays each in the black
 // hole and the wormhole: the same statuses and hits within 1e-4 (float device vs the host's float
 // build of the same kernel, and double vs double to 1e-9), in the flat walk and the smooth and
-// smooth-quadratic models (double: flat and smooth-quadratic). Skips only where no OpenCL platform exists at all.
+// smooth-quadratic models (double: flat and smooth-quadratic). Skips only where no OpenCL platform
+// exists at all.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
