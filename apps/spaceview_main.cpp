@@ -163,6 +163,17 @@ void draw_panel(viewer::Viewer& view, PanelState& panel, float x, float height) 
     float scale = static_cast<float>(s.scale);
     if (ImGui::SliderFloat("resolution", &scale, 0.1f, 1, "%.2f"))
       guarded([&] { view.set_scale(scale); });
+    // spacetrace render's supersampling, for the still view only: the preview that follows the
+    // moving camera stays at one ray a pixel, so flying is as fast as without it.
+    const std::string samples_text = std::to_string(s.samples);
+    if (ImGui::BeginCombo("samples", samples_text.c_str())) {
+      for (int n : {1, 4, 9, 16})
+        if (ImGui::Selectable(std::to_string(n).c_str(), n == s.samples))
+          guarded([&] { view.set_samples(n); });
+      ImGui::EndCombo();
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("rays per pixel of the refined (still) view; the preview takes one");
     static const char* models[] = {"flat", "smooth", "smooth-unlifted"};
     int model = static_cast<int>(s.geodesics);
     if (ImGui::Combo("geodesics", &model, models, 3))

@@ -72,6 +72,31 @@ TEST_F(SpaceviewCli, BadOptionsAreUsageErrorsNamingTheFlag) {
   EXPECT_NE(r.err.find("--eye 0,-40,0 is outside the mesh"), std::string::npos) << r.err;
 }
 
+// --samples takes what spacetrace render takes and refuses the rest with render's message and
+// exit status (usage, 2); the benchmark traces its frames at that many rays a pixel.
+TEST_F(SpaceviewCli, SamplesAreCheckedAsSpacetraceRenderChecksThem) {
+  const std::string camera = " --eye 0,-4,0.3 --look 0,1,0 --size 32x18 --device cpu";
+  for (const char* bad : {"0", "1025", "-4"}) {
+    const CommandResult view =
+        run_command("env -u DISPLAY " + quoted(SPACEVIEW) + " " + quoted(mesh()) + camera +
+                    " --benchmark --samples " + bad);
+    const CommandResult render =
+        run_command(quoted(SPACETRACE) + " render " + quoted(mesh()) + camera + " --samples " +
+                    bad + " -o " + quoted(file("never.png")));
+    EXPECT_EQ(view.exit_code, 2) << bad;
+    EXPECT_EQ(render.exit_code, 2) << bad;
+    const std::string message = std::string("--samples must be 1..1024 rays per pixel, got ") + bad;
+    EXPECT_NE(view.err.find(message), std::string::npos) << view.err;
+    EXPECT_NE(render.err.find(message), std::string::npos) << render.err;
+  }
+  const CommandResult r =
+      run_command("env -u DISPLAY " + quoted(SPACEVIEW) + " " + quoted(mesh()) + camera +
+                  " --benchmark --benchmark-frames 1 --benchmark-scales 1 "
+                  "--samples 9");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["samples"], 9);
+}
+
 // --scene: the file's space is meshed and its objects binned (the benchmark renders them); a MESH
 // on the command line wins over the file's space; a file without a space and no MESH is a usage
 // error; a bad object is named by file, object and key (exit 1).

@@ -1,7 +1,8 @@
 // spaceview in a window, under Xvfb: a scripted forward move screenshots the view that
 // `spacetrace fly` predicts for the same distance, as `spacetrace render` draws it; a live
-// re-mesh changes the picture; script errors at run time name the line; the window screenshot
-// shows the panel; --scene draws the scene's objects, before and after a flight.
+// re-mesh changes the picture; --samples supersamples the still view as spacetrace render does;
+// script errors at run time name the line; the window screenshot shows the panel; --scene draws the
+// scene's objects, before and after a flight.
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -85,6 +86,40 @@ TEST_F(SpaceviewXvfb, ScriptedFlightMatchesTheRenderOfTheFlyPrediction) {
   RecordProperty("smooth_identical_pixels", std::to_string(smooth));
   std::cout << "identical pixels: flat " << flat << ", smooth " << smooth << "\n";
   EXPECT_GE(smooth, 0.9);
+}
+
+// --samples 4: the refined view is spacetrace render --samples 4 of the camera the screenshot
+// prints, pixel for pixel (flat geodesics, CPU double, as in the test above), and differs from
+// the one-ray view along the checker's edges; `set samples 1` in the script gives render's
+// one-ray picture back.
+TEST_F(SpaceviewXvfb, SamplesRefineTheStillViewAsSpacetraceRenderDoes) {
+  const std::string four = file("samples_4.png"), one = file("samples_1.png");
+  const std::string s =
+      script("samples.txt", "wait-refined\nscreenshot " + four +
+                                "\nset samples 1\nwait-refined\nscreenshot " + one + "\nquit\n");
+  const std::string view = " --geodesics flat --fov 60 --size 96x54 --device cpu";
+  CommandResult r = spaceview(quoted(mesh()) + " --eye 0,-4,0.3 --look 0,1,0 --up 0,0,1" + view +
+                              " --samples 4 --script " + quoted(s));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json shown = nlohmann::json::parse(r.out.substr(0, r.out.find('\n')));
+  const std::string camera =
+      " --eye " + vec(shown["eye"]) + " --look " + vec(shown["look"]) + " --up " + vec(shown["up"]);
+  const std::string render = quoted(SPACETRACE) + " render " + quoted(mesh()) + camera + view;
+  r = run_command(render + " --samples 4 -o " + quoted(file("render_4.png")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_command(render + " -o " + quoted(file("render_1.png")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const RgbImage viewed4 = read_image(four), viewed1 = read_image(one);
+  const RgbImage rendered4 = read_image(file("render_4.png"));
+  const RgbImage rendered1 = read_image(file("render_1.png"));
+  ASSERT_EQ(viewed4.width, 96);
+  ASSERT_EQ(viewed4.height, 54);
+  EXPECT_EQ(differing_pixels(viewed4, rendered4), 0u);
+  EXPECT_EQ(differing_pixels(viewed1, rendered1), 0u);
+  const size_t softened = differing_pixels(viewed4, viewed1);
+  RecordProperty("pixels_changed_by_4_samples", std::to_string(softened));
+  std::cout << "4 samples change " << softened << " of " << 96 * 54 << " pixels\n";
+  EXPECT_GT(softened, 96u * 54 / 10);
 }
 
 TEST_F(SpaceviewXvfb, LiveRemeshChangesThePicture) {

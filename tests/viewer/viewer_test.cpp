@@ -3,7 +3,8 @@
 // wormhole: a scripted forward move renders the view that navigation predicts for the distance
 // moved, a re-mesh changes the picture and keeps the camera's chart position, a failing re-mesh
 // keeps the old mesh, and the recorder writes the camera path; a scene's objects show in the view,
-// while flying and after a re-mesh.
+// while flying and after a re-mesh; the refined frame is supersampled (--samples), the preview
+// not.
 #include "spacemesh/viewer/viewer.h"
 
 #include <gtest/gtest.h>
@@ -305,6 +306,54 @@ TEST(Viewer, SettingsChangeThePictureAndBadValuesAreRefused) {
   EXPECT_THROW(view.set("shade", "plaid"), Error);
   EXPECT_THROW(view.set("scale", "0"), Error);
   EXPECT_EQ(view.settings().fov_degrees, 70);
+}
+
+// ViewSettings::samples (spaceview --samples): the refined frame is spacetrace render's
+// supersampled frame (the tracer's trace_frame and shade_samples), pixel for pixel, and differs
+// from the one-ray frame along the checker's edges; the preview before it is traced at one ray a
+// pixel. Bad counts are refused and keep the old one.
+TEST(Viewer, RefinedFrameIsSupersampledAndThePreviewIsNot) {
+  const auto space = small_wormhole();
+  ViewSettings settings = small_settings();
+  settings.samples = 4;
+  Viewer view(space, settings, kStart, {});
+  auto walker = make_cpu_walker(space->mesh(), Precision::kDouble, 1, settings.geodesics);
+  // The first frame of a new view is always its preview.
+  const auto start = std::chrono::steady_clock::now();
+  while (!view.image() && std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+    view.pump();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_TRUE(view.image()) << view.render_error();
+  ASSERT_FALSE(view.image_full());
+  const CameraSpec preview = view.camera_spec_at(settings.scale * settings.preview_scale);
+  EXPECT_EQ(differing_pixels(*view.image(), render_view(*space, preview, *walker, settings.shade,
+                                                        settings.max_steps, 0, 1)),
+            0u)
+      << "the preview takes one ray a pixel";
+
+  ASSERT_TRUE(view.wait_settled(60)) << view.render_error();
+  const CameraSpec full = view.camera_spec_at(settings.scale);
+  const RgbImage four =
+      render_view(*space, full, *walker, settings.shade, settings.max_steps, 0, 4);
+  const RgbImage one = render_view(*space, full, *walker, settings.shade, settings.max_steps, 0, 1);
+  EXPECT_EQ(differing_pixels(*view.image(), four), 0u);
+  EXPECT_GT(differing_pixels(*view.image(), one), one.pixels.size() / 3 / 10)
+      << "four rays a pixel soften the checker's edges";
+
+  view.set("samples", "1");
+  ASSERT_TRUE(view.wait_settled(60));
+  EXPECT_EQ(differing_pixels(*view.image(), one), 0u);
+  for (const char* bad : {"0", "1025", "2.5", "four", ""})
+    EXPECT_THROW(view.set("samples", bad), Error) << bad;
+  EXPECT_EQ(view.settings().samples, 1);
+  try {
+    view.set_samples(0);
+    ADD_FAILURE() << "0 samples accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "samples must be 1..1024 rays per pixel, got 0");
+    EXPECT_EQ(e.kind(), ErrorKind::kUsage);
+  }
 }
 
 TEST(Viewer, FlyingIntoTheMouthStopsAtTheBoundary) {

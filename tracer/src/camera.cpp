@@ -403,6 +403,14 @@ std::vector<uint32_t> frame_walk_order(int width, int height) {
   return order;
 }
 
+int checked_samples(int samples, const std::string& name) {
+  if (samples < 1 || samples > kMaxSamples)
+    throw Error(name + " must be 1.." + std::to_string(kMaxSamples) + " rays per pixel, got " +
+                    std::to_string(samples),
+                ErrorKind::kUsage);
+  return samples;
+}
+
 std::array<double, 2> sample_offset(int samples, int s) {
   int rows = static_cast<int>(std::sqrt(static_cast<double>(samples)));
   while (rows > 1 && samples % rows != 0) --rows;

@@ -81,12 +81,13 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
       c.dy = number(w[2], where, "DY");
     } else if (op == "set") {
       arity(2, "NAME VALUE");
-      static const char* const names[] = {"fov", "shade", "scale", "geodesics", "device", "speed"};
+      static const char* const names[] = {"fov",       "shade",  "scale", "samples",
+                                          "geodesics", "device", "speed"};
       bool known = false;
       for (const char* n : names) known = known || w[1] == n;
       if (!known)
         throw Error(where + ": unknown setting '" + w[1] +
-                    "' (expected fov, shade, scale, geodesics, device or speed)");
+                    "' (expected fov, shade, scale, samples, geodesics, device or speed)");
       c.op = ScriptOp::kSet;
       c.name = w[1];
       c.value = w[2];

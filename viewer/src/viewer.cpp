@@ -9,6 +9,7 @@
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/surface_io.h"
 #include "spacemesh/util/error.h"
+#include "spacemesh/util/limits.h"
 
 namespace spacemesh::viewer {
 
@@ -92,15 +93,16 @@ void scaled_size(const ViewSettings& settings, double scale, int& width, int& he
 }
 
 RgbImage render_view(const Space& space, const CameraSpec& spec, Walker& walker,
-                     const ShadeSpec& shade, int32_t max_steps, double max_length) {
+                     const ShadeSpec& shade, int32_t max_steps, double max_length, int samples) {
   const Camera camera(space.mesh(), space.locator(), spec);
   FrameOptions options;
   options.max_steps = max_steps;
   options.max_length = max_length;
+  options.samples = samples;  // trace_frame refuses a bad count
   const std::vector<RayHit> hits = trace_frame(camera, walker, options);
   ShadeSpec with_objects = shade;
   with_objects.objects = space.objects().get();
-  return shade_hits(space.mesh(), hits, spec.width, spec.height, with_objects);
+  return shade_samples(space.mesh(), hits, spec.width, spec.height, samples, with_objects);
 }
 
 void attach_space_objects(const Space& space, Walker& walker) {
@@ -190,8 +192,8 @@ void RenderWorker::run() {
         result.notice = notice;
       }
       result.walker = walker->description();
-      result.image =
-          render_view(*job.space, job.camera, *walker, job.shade, job.max_steps, job.max_length);
+      result.image = render_view(*job.space, job.camera, *walker, job.shade, job.max_steps,
+                                 job.max_length, job.samples);
     } catch (const std::exception& e) {
       result.error = e.what();
       walker.reset();
@@ -319,6 +321,8 @@ void Viewer::pump() {
     job.precision = settings_.precision;
     job.max_steps = settings_.max_steps;
     job.max_length = settings_.max_length;
+    // Supersampling is for the still view: the preview stays fast at one ray a pixel.
+    job.samples = request->full ? settings_.samples : 1;
     job.request = *request;
     worker_.submit(std::move(job));
   }
@@ -349,6 +353,18 @@ void Viewer::set(const std::string& name, const std::string& value) {
     set_shade(value);
   } else if (name == "scale") {
     set_scale(parse_number(value, "scale"));
+  } else if (name == "samples") {
+    size_t used = 0;
+    int samples = 0;
+    try {
+      samples = std::stoi(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != value.size() || value.empty())
+      throw Error("samples must be a whole number of rays per pixel, got '" + value + "'",
+                  ErrorKind::kUsage);
+    set_samples(samples);
   } else if (name == "geodesics") {
     set_geodesics(parse_geodesic_model(value, "geodesics"));
   } else if (name == "device") {
@@ -392,6 +408,19 @@ void Viewer::set_scale(double scale) {
   if (!(scale > 0 && scale <= 1))
     throw Error("scale must be in (0, 1], got " + number_text(scale), ErrorKind::kUsage);
   settings_.scale = scale;
+  changed();
+}
+
+void Viewer::set_samples(int samples) {
+  (void)checked_samples(samples, "samples");
+  // Refused before a frame would allocate it, as spacetrace render refuses it.
+  int width = 0, height = 0;
+  scaled_size(settings_, settings_.scale, width, height);
+  require_memory(frame_memory_bytes(width, height, 0, samples), default_memory_limit(),
+                 "a " + std::to_string(width) + "x" + std::to_string(height) + " frame of " +
+                     std::to_string(samples) + " samples a pixel",
+                 "use fewer samples or a smaller resolution");
+  settings_.samples = samples;
   changed();
 }
 

@@ -83,6 +83,12 @@ void add_spaceview_options(CLI::App& app, SpaceviewCommand& c) {
   app.add_option("--preview-scale", c.preview_scale,
                  "resolution of the preview while moving, relative to the refined view")
       ->capture_default_str();
+  app.add_option("--samples", c.samples,
+                 "rays per pixel of the refined (still) view, on spacetrace render's stratified "
+                 "grid (4 = 2x2), averaged in linear light; the preview while moving takes one; "
+                 "1.." +
+                     std::to_string(kMaxSamples))
+      ->capture_default_str();
   app.add_option("--max-steps", c.max_steps, "step cap per ray")->capture_default_str();
   app.add_option("--max-length", c.max_length,
                  "end every ray at this geodesic length (0: no bound; closed spaces have no "
@@ -176,8 +182,12 @@ SpaceviewSetup prepare_spaceview(const SpaceviewCommand& command, std::ostream& 
   const ImageSize size = parse_size(c.size, "--size");
   s.width = size.width;
   s.height = size.height;
-  require_memory(frame_memory_bytes(size.width, size.height), default_memory_limit(),
-                 "a " + c.size + " view", "use a smaller --size");
+  s.samples = checked_samples(c.samples);
+  require_memory(
+      frame_memory_bytes(size.width, size.height, 0, s.samples), default_memory_limit(),
+      "a " + c.size + " view" +
+          (s.samples > 1 ? " of " + std::to_string(s.samples) + " samples a pixel" : ""),
+      s.samples > 1 ? "use a smaller --size or fewer --samples" : "use a smaller --size");
   if (!(c.scale > 0 && c.scale <= 1))
     throw Error("--scale must be in (0, 1], got " + std::to_string(c.scale), ErrorKind::kUsage);
   if (!(c.preview_scale > 0 && c.preview_scale <= 1))
@@ -291,16 +301,19 @@ int run_spaceview_benchmark(const SpaceviewCommand& c, const SpaceviewSetup& set
   j["geodesics"] = geodesic_model_name(setup.settings.geodesics);
   j["size"] = c.size;
   j["frames"] = c.benchmark_frames;
+  j["samples"] = setup.settings.samples;
   j["scales"] = nlohmann::json::array();
   for (double scale : scales) {
     const CameraSpec camera = view.camera_spec_at(scale);
     // One frame first, so that kernel compilation and the mesh upload are not timed.
     (void)viewer::render_view(*setup.space, camera, *walker, setup.settings.shade,
-                              setup.settings.max_steps, setup.settings.max_length);
+                              setup.settings.max_steps, setup.settings.max_length,
+                              setup.settings.samples);
     const auto start = std::chrono::steady_clock::now();
     for (int k = 0; k < c.benchmark_frames; ++k)
       (void)viewer::render_view(*setup.space, camera, *walker, setup.settings.shade,
-                                setup.settings.max_steps, setup.settings.max_length);
+                                setup.settings.max_steps, setup.settings.max_length,
+                                setup.settings.samples);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     nlohmann::json row;

@@ -120,11 +120,7 @@ Projection parse_camera(const std::string& camera, std::optional<double> fov_deg
 }
 
 int checked_samples(int samples) {
-  if (samples < 1 || samples > kMaxSamples)
-    throw Error("--samples must be 1.." + std::to_string(kMaxSamples) + " rays per pixel, got " +
-                    std::to_string(samples),
-                ErrorKind::kUsage);
-  return samples;
+  return spacemesh::checked_samples(samples, "--samples");
 }
 
 std::array<double, 3> parse_sky_rotate(const std::string& sky_rotate, const ShadeChoice& choice) {

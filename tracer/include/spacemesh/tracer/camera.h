@@ -131,6 +131,9 @@ std::vector<uint32_t> frame_walk_order(int width, int height);
 // pixel's grid) of row-major pixel p. Pixels outside a fisheye's circle are not walked: their
 // hits have status kOutside and base -1.
 inline constexpr int kMaxSamples = 1024;
+// `samples` if it is 1..kMaxSamples, else a usage Error naming `name` (spacetrace's --samples,
+// spaceview's --samples and its `set samples`).
+int checked_samples(int samples, const std::string& name);
 // The image offset in [0, 1)^2 of sample s of `samples` inside its pixel.
 std::array<double, 2> sample_offset(int samples, int s);
 struct FrameOptions {

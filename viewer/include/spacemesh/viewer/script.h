@@ -14,7 +14,7 @@ enum class ScriptOp {
   kKey,               // key K SECONDS: hold a key (w a s d q e, left right up down) for SECONDS
   kTurn,              // turn yaw|pitch|roll DEGREES
   kMouse,             // mouse DX DY: a mouse drag of DX, DY pixels
-  kSet,               // set NAME VALUE: fov, shade, scale, geodesics, device, speed
+  kSet,               // set NAME VALUE: fov, shade, scale, samples, geodesics, device, speed
   kSetParam,          // set-param NAME VALUE: a space parameter (re-meshes)
   kWait,              // wait SECONDS
   kWaitRefined,       // wait-refined: until the current view is shown at full resolution

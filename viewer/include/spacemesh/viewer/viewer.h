@@ -74,6 +74,9 @@ struct ViewSettings {
   int width = 640, height = 360;  // the full view
   double scale = 1;               // resolution scale of the refined frame (0 < scale <= 1)
   double preview_scale = 0.25;    // of the refined frame, while moving
+  // Rays per pixel of the refined frame, on spacetrace render's stratified grid (trace_frame's
+  // FrameOptions::samples, shade_samples); the preview while moving stays at one ray a pixel.
+  int samples = 1;
   GeodesicModel geodesics = GeodesicModel::kFlat;
   LaunchModel launch = LaunchModel::kAffine;
   DeviceSpec device;
@@ -98,6 +101,7 @@ class RenderWorker {
     std::optional<Precision> precision;
     int32_t max_steps = 100000;
     double max_length = 0;
+    int samples = 1;  // rays per pixel (the refined frame's; 1 for the preview)
     RefinementRequest request;
   };
   struct Result {
@@ -127,9 +131,11 @@ class RenderWorker {
 
 // Renders a frame on the calling thread, as the worker does (the benchmark and the tests). The
 // space's objects, if any, are drawn (headlit, as spacetrace render draws them): the walker must
-// have them set (attach_space_objects).
+// have them set (attach_space_objects). `samples` rays per pixel are traced and averaged by the
+// tracer's own supersampling (trace_frame, shade_samples), exactly as spacetrace render does.
 RgbImage render_view(const Space& space, const CameraSpec& camera, Walker& walker,
-                     const ShadeSpec& shade, int32_t max_steps, double max_length = 0);
+                     const ShadeSpec& shade, int32_t max_steps, double max_length = 0,
+                     int samples = 1);
 
 // Sets the space's objects (or none) on a walker made for its mesh.
 void attach_space_objects(const Space& space, Walker& walker);
@@ -168,6 +174,7 @@ class Viewer {
   void set_fov(double degrees);
   void set_shade(const std::string& name);  // checker | position | boundary | depth | steps
   void set_scale(double scale);
+  void set_samples(int samples);  // of the refined frame; the preview keeps one ray a pixel
   void set_geodesics(GeodesicModel model);
   void set_device(const DeviceSpec& device);
   void set_speed(double speed) { motion_.set_max_speed(speed); }

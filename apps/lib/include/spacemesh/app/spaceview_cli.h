@@ -31,6 +31,7 @@ struct SpaceviewCommand {
   std::string geodesics, launch;
   double speed = 0;  // 0: an eighth of the space's R^4 size per second
   double scale = 1, preview_scale = 0.25;
+  int samples = 1;  // rays per pixel of the refined view (the preview takes one)
   int max_steps = 100000;
   double max_length = 0;  // every ray ends at this geodesic length; 0: none
   std::string script;
