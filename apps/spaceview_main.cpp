@@ -148,8 +148,10 @@ void draw_panel(viewer::Viewer& view, PanelState& panel, float x, float height) 
   if (const auto& objects = view.space().objects())
     ImGui::Text("%zu scene objects", objects->objects.size());
   if (const RgbImage* image = view.image())
-    ImGui::Text("%s %dx%d, %.0f ms", view.image_full() ? "refined" : "preview", image->width,
-                image->height, 1000 * view.last_frame_seconds());
+    ImGui::Text("%s %dx%d, %d %s, %.0f ms", view.image_full() ? "refined" : "preview", image->width,
+                image->height, view.image_samples(),
+                view.image_samples() == 1 ? "ray a pixel" : "rays a pixel",
+                1000 * view.last_frame_seconds());
   ImGui::TextWrapped("%s", view.walker_description().c_str());
 
   if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {

@@ -326,6 +326,7 @@ TEST(Viewer, RefinedFrameIsSupersampledAndThePreviewIsNot) {
   }
   ASSERT_TRUE(view.image()) << view.render_error();
   ASSERT_FALSE(view.image_full());
+  EXPECT_EQ(view.image_samples(), 1);
   const CameraSpec preview = view.camera_spec_at(settings.scale * settings.preview_scale);
   EXPECT_EQ(differing_pixels(*view.image(), render_view(*space, preview, *walker, settings.shade,
                                                         settings.max_steps, 0, 1)),
@@ -337,6 +338,7 @@ TEST(Viewer, RefinedFrameIsSupersampledAndThePreviewIsNot) {
   const RgbImage four =
       render_view(*space, full, *walker, settings.shade, settings.max_steps, 0, 4);
   const RgbImage one = render_view(*space, full, *walker, settings.shade, settings.max_steps, 0, 1);
+  EXPECT_EQ(view.image_samples(), 4);
   EXPECT_EQ(differing_pixels(*view.image(), four), 0u);
   EXPECT_GT(differing_pixels(*view.image(), one), one.pixels.size() / 3 / 10)
       << "four rays a pixel soften the checker's edges";

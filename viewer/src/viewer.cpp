@@ -170,6 +170,7 @@ void RenderWorker::run() {
     }
     Result result;
     result.request = job.request;
+    result.samples = job.samples;
     const Clock::time_point start = Clock::now();
     try {
       const bool same = walker && walker_space == job.space &&

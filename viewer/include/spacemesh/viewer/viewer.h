@@ -107,6 +107,7 @@ class RenderWorker {
   struct Result {
     RgbImage image;
     RefinementRequest request;
+    int samples = 1;  // rays per pixel it was traced with
     double seconds = 0;
     std::string error;   // the frame failed (bad device, smooth model without normals...)
     std::string walker;  // the walker's description
@@ -162,6 +163,7 @@ class Viewer {
   // The newest frame shown (preview or full); nullptr before the first.
   const RgbImage* image() const { return shown_ ? &shown_->image : nullptr; }
   bool image_full() const { return shown_ && shown_->request.full; }
+  int image_samples() const { return shown_ ? shown_->samples : 0; }  // rays per pixel
   uint64_t image_serial() const { return image_serial_; }  // changes with every new frame
   const std::string& render_error() const { return render_error_; }
   const std::string& walker_description() const { return walker_description_; }
