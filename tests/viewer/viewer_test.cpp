@@ -358,6 +358,24 @@ TEST(Viewer, RefinedFrameIsSupersampledAndThePreviewIsNot) {
   }
 }
 
+// A sample count whose hits would not fit in memory at the full view size is refused before any
+// frame is traced (4000x4000 at 1024 rays a pixel is about a terabyte), and the old count kept.
+TEST(Viewer, SamplesBeyondTheMemoryBoundAreRefused) {
+  ViewSettings settings = small_settings();
+  settings.width = settings.height = 4000;
+  settings.scale = 0.01;
+  Viewer view(small_wormhole(), settings, kStart, {});
+  try {
+    view.set_samples(1024);
+    ADD_FAILURE() << "a terabyte frame accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("4000x4000 frame of 1024 samples a pixel"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(view.settings().samples, 1);
+}
+
 TEST(Viewer, FlyingIntoTheMouthStopsAtTheBoundary) {
   MotionParams motion;
   motion.max_speed = 20;

@@ -414,9 +414,10 @@ void Viewer::set_scale(double scale) {
 
 void Viewer::set_samples(int samples) {
   (void)checked_samples(samples, "samples");
-  // Refused before a frame would allocate it, as spacetrace render refuses it.
+  // Refused before a frame would allocate it, as spacetrace render refuses it; at the full view's
+  // size, which the resolution scale may reach later (spaceview checked it so at the start).
   int width = 0, height = 0;
-  scaled_size(settings_, settings_.scale, width, height);
+  scaled_size(settings_, 1, width, height);
   require_memory(frame_memory_bytes(width, height, 0, samples), default_memory_limit(),
                  "a " + std::to_string(width) + "x" + std::to_string(height) + " frame of " +
                      std::to_string(samples) + " samples a pixel",
