@@ -9,6 +9,7 @@
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/error.h"
 #include "test_meshes.h"
 #include "tracer_test_util.h"
 
@@ -117,6 +118,27 @@ TEST(FlatSpace, RandomRaysInAGridCubeAreStraight) {
     EXPECT_LT(distance(chart_point(mesh, hits[n].base, hits[n].position), answers[n].end), 1e-9);
     EXPECT_NEAR(hits[n].length, answers[n].length, 1e-9);
   }
+}
+
+// An exception thrown while the CPU walker's threads run (here by the progress callback, which
+// the calling thread runs between its chunks) reaches the caller after every thread has joined,
+// instead of ending the process; the walker stays usable.
+TEST(FlatSpace, AnExceptionDuringAThreadedWalkReachesTheCaller) {
+  const Vec3 lower{-1, -1, -1}, upper{1, 1, 1};
+  const PackedMesh mesh = pack_bases(grid_mesh(lower, upper, {6, 6, 6}, rotated_flat_embedding));
+  const PointLocator locator(mesh);
+  auto walker = make_cpu_walker(mesh, Precision::kDouble, 2);
+  const RayStart ray = chart_ray(mesh, locator, {0.1, 0.2, 0.3}, {1, 0.3, 0.2}).value();
+  const std::vector<RayStart> rays(20000, ray);
+  int calls = 0;
+  EXPECT_THROW(walker->walk(rays, 100000,
+                            [&](size_t, size_t) {
+                              if (++calls == 2) throw Error("stop: progress refused");
+                            }),
+               Error);
+  EXPECT_EQ(calls, 2);
+  const auto hits = walker->walk(rays, 100000);
+  EXPECT_EQ(hits.back().status, RayStatus::kBoundary);
 }
 
 // In flat space a geodesic keeps its direction: the exit direction RayHit carries is the launch

@@ -3,6 +3,8 @@
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
+#include <mutex>
 #include <thread>
 
 #include "kernel_buffers.h"
@@ -69,14 +71,24 @@ class CpuWalker : public Walker {
     constexpr size_t kChunk = 256;
     std::atomic<size_t> next_chunk{0};
     std::atomic<size_t> done{0};
+    // An exception in a pool thread would end the process (std::terminate): the first one is
+    // kept, the other threads stop drawing chunks, and it is rethrown here after the join.
+    std::mutex failure_mutex;
+    std::exception_ptr failure;
     auto worker = [&](bool reports) {
-      for (;;) {
-        const size_t first = next_chunk.fetch_add(kChunk);
-        if (first >= count) break;
-        const size_t last = std::min(count, first + kChunk);
-        walk_rays_in_flight(mesh_, rays, first, last, options, rays_in_flight_, hits);
-        const size_t now = done.fetch_add(last - first) + (last - first);
-        if (reports && progress) progress(now, count);
+      try {
+        for (;;) {
+          const size_t first = next_chunk.fetch_add(kChunk);
+          if (first >= count) break;
+          const size_t last = std::min(count, first + kChunk);
+          walk_rays_in_flight(mesh_, rays, first, last, options, rays_in_flight_, hits);
+          const size_t now = done.fetch_add(last - first) + (last - first);
+          if (reports && progress) progress(now, count);
+        }
+      } catch (...) {
+        next_chunk.store(count);
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
       }
     };
     const unsigned thread_count =
@@ -85,6 +97,7 @@ class CpuWalker : public Walker {
     for (unsigned n = 1; n < thread_count; ++n) pool.emplace_back(worker, false);
     worker(true);
     for (std::thread& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
     if (progress) progress(count, count);
   }
 
