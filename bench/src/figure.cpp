@@ -1,5 +1,6 @@
-// `spacetrace bench figure`: the flat walk, the smooth model and the exact geodesics of one view,
-// side by side, with each walked panel scored pixel by pixel against the exact one.
+// `spacetrace bench figure`: the flat walk, the smooth models (linear and quadratic normals) and
+// the exact geodesics of one view, side by side, with each walked panel scored pixel by pixel
+// against the exact one.
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -19,7 +20,7 @@ namespace {
 namespace ref = reference;
 
 struct Panel {
-  std::string name;  // "flat", "smooth"
+  std::string name;  // "flat", "smooth", "smooth-quadratic"
   GeodesicModel geodesics;
   LaunchModel launch;
 };
@@ -118,8 +119,10 @@ int run_figure_command(const FigureCommand& command, std::ostream& out, std::ost
                                      {"size", {command.width, command.height}},
                                      {"exact_seconds", exact_seconds}};
     std::vector<RgbImage> panels;
-    const Panel walked[] = {{"flat", GeodesicModel::kFlat, LaunchModel::kAffine},
-                            {"smooth", GeodesicModel::kSmooth, LaunchModel::kSmooth}};
+    const Panel walked[] = {
+        {"flat", GeodesicModel::kFlat, LaunchModel::kAffine},
+        {"smooth", GeodesicModel::kSmooth, LaunchModel::kSmooth},
+        {"smooth-quadratic", GeodesicModel::kSmoothQuadratic, LaunchModel::kSmooth}};
     for (const Panel& panel : walked) {
       CameraSpec view = camera;
       view.launch = panel.launch;
@@ -147,7 +150,7 @@ int run_figure_command(const FigureCommand& command, std::ostream& out, std::ost
     } else {
       out << "figure: " << command.output << " (" << spec.space << ", " << packed.tets.size()
           << " tets, " << command.width << "x" << command.height
-          << " per panel: flat | smooth | exact)\n";
+          << " per panel: flat | smooth | smooth-quadratic | exact)\n";
       out << "| panel | same colour as exact | exit within 0.1 deg | within 0.5 deg | median "
              "(deg) | wrong boundary | degenerate |\n|---|---|---|---|---|---|---|\n";
       for (const Panel& panel : walked) {

@@ -52,7 +52,7 @@ TEST(Figure, InFlatSpaceBothWalksMatchTheExactPanel) {
   command.json = true;
   const FigureRun run = run_figure(command);
   ASSERT_EQ(run.code, 0) << run.log;
-  for (const char* panel : {"flat", "smooth"}) {
+  for (const char* panel : {"flat", "smooth", "smooth-quadratic"}) {
     const auto& r = run.report[panel];
     EXPECT_EQ(r["wrong_boundary"].get<int>(), 0) << panel;
     EXPECT_EQ(r["degenerate"].get<int>(), 0) << panel;
@@ -61,7 +61,7 @@ TEST(Figure, InFlatSpaceBothWalksMatchTheExactPanel) {
     EXPECT_GE(r["same_colour_as_exact"].get<double>(), 0.97) << panel;
   }
   const RgbImage image = read_image(command.output);
-  EXPECT_EQ(image.width, 3 * 64 + 2 * 2);  // three panels, two 2-pixel gaps
+  EXPECT_EQ(image.width, 4 * 64 + 3 * 2);  // four panels, three 2-pixel gaps
   EXPECT_EQ(image.height, 48);
   fs::remove(spec);
   fs::remove(command.output);
@@ -84,6 +84,9 @@ TEST(Figure, InTheBlackHoleTheSmoothModelIsCloserToExactThanTheFlatWalk) {
             flat["same_colour_as_exact"].get<double>());
   EXPECT_GT(smooth["within_0_5_deg"].get<double>(), flat["within_0_5_deg"].get<double>());
   EXPECT_LT(smooth["median_degrees"].get<double>(), flat["median_degrees"].get<double>());
+  const auto& quadratic = run.report["smooth-quadratic"];
+  EXPECT_LT(quadratic["median_degrees"].get<double>(), flat["median_degrees"].get<double>());
+  EXPECT_GT(quadratic["within_0_5_deg"].get<double>(), flat["within_0_5_deg"].get<double>());
   fs::remove(spec);
   fs::remove(command.output);
 }

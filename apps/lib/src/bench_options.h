@@ -87,9 +87,9 @@ inline BenchApps add_bench_subcommands(CLI::App& parent, bench::BenchCommand& be
       ->capture_default_str();
   apps.fidelity->add_option("--json-file", fidelity_command.json_file, "JSON copy ('' = none)")
       ->capture_default_str();
-  apps.figure = apps.bench->add_subcommand(
-      "figure",
-      "One view three ways, side by side: flat walk | smooth geodesics | exact (reference)");
+  apps.figure = apps.bench->add_subcommand("figure",
+                                           "One view four ways, side by side: flat walk | smooth | "
+                                           "smooth-quadratic | exact (reference)");
   apps.figure->add_option("--spec", figure_command.spec, "space spec with an exact reference")
       ->capture_default_str();
   add_vec3_option(*apps.figure, "--eye", figure_command.eye, "camera position X,Y,Z (chart)");
