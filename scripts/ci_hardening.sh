@@ -11,8 +11,13 @@ start=$(date +%s)
 # suite runs again in it, and any sanitizer report fails its test (docs/errors.md). The walk
 # kernel's bounds assertions are on in this build too.
 stage=$(date +%s)
+# ccache where it is installed (a development machine; CI's fresh one has none).
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DSPACEMESH_SANITIZE="address;undefined" \
-  -DSPACEMESH_KERNEL_BOUNDS_CHECKS=ON -DSPACEMESH_BUILD_BENCHMARKS=OFF
+  -DSPACEMESH_KERNEL_BOUNDS_CHECKS=ON -DSPACEMESH_BUILD_BENCHMARKS=OFF "${launcher[@]}"
 cmake --build build-sanitize -j2
 echo ".ci/run: sanitizer build finished in $(( $(date +%s) - stage )) s"
 stage=$(date +%s)
@@ -34,7 +39,7 @@ if ! command -v clang++ >/dev/null ||
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev
 fi
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DSPACEMESH_FUZZ=ON \
-  -DSPACEMESH_SANITIZE="address;undefined" -DSPACEMESH_BUILD_BENCHMARKS=OFF
+  -DSPACEMESH_SANITIZE="address;undefined" -DSPACEMESH_BUILD_BENCHMARKS=OFF "${launcher[@]}"
 cmake --build build-fuzz -j2 --target fuzz_targets
 ctest --test-dir build-fuzz --output-on-failure -L fuzz
 # CI fuzzing is a reproducible regression run: a fixed seed and a fixed number of runs per target
