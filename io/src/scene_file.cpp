@@ -236,15 +236,14 @@ void read_object_pattern(const toml::table& t, const Reader& in,
 
 // The object's `frame`: "chart" (the default: its lengths are chart lengths) or "local" (its
 // lengths are metric, in the tangent frame of the tet that holds its centre; the tracer places it).
-// Only shapes whose local form the kernel draws exactly take "local".
+// Every shape takes "local" (a cylinder and a disc become elliptic ones in the chart, which the
+// kernel draws exactly); a local cylinder's own keys are read with its shape.
 ObjectFrame read_frame(const toml::table& t, const Reader& in, const std::string& shape) {
   const toml::node* f = t.get("frame");
   if (!f) return ObjectFrame::kChart;
   const std::string frame = in.string(*f, "frame");
   if (frame == "chart") return ObjectFrame::kChart;
   if (frame != "local") in.fail("frame", "unknown frame '" + frame + "' (known: chart, local)");
-  if (shape != "sphere" && shape != "box" && shape != "mesh")
-    in.fail("frame", "frame = \"local\" is for a sphere, a box or a mesh, not a " + shape);
   // Corners are chart points; a local box's extent is metric, so it is given by its size.
   if (shape == "box" && (t.get("min") || t.get("max")))
     in.fail(t.get("min") ? "min" : "max",
@@ -304,19 +303,45 @@ SceneObject read_object(const toml::table& t, const Reader& in,
     if (const toml::node* r = t.get("rotation")) o.axes = rotated_axes(in.vec3(*r, "rotation"));
   } else if (shape == "cylinder" || shape == "pole") {
     o.shape = ObjectShape::kCylinder;
-    keys.insert({"from", "to", "radius"});
-    in.only_keys(t, keys, " for a " + shape);
-    o.from = in.vec3(in.need(t, "from", "the centre of one end, chart coordinates"), "from");
-    o.to = in.vec3(in.need(t, "to", "the centre of the other end"), "to");
-    if (o.from == o.to) in.fail("to", "must differ from 'from' (a cylinder of length 0)");
-    o.radius = in.positive(in.need(t, "radius", "the cylinder's radius, in the chart"), "radius");
+    const toml::node* f = t.get("frame");
+    if (f && f->value<std::string>() == std::string("local")) {
+      // Its ends are not chart points: it is placed by its centre, with a metric length along
+      // an axis of the tet's frame (scene.h: from and to are then metric offsets from center).
+      if (t.get("from") || t.get("to"))
+        in.fail(t.get("from") ? "from" : "to",
+                "a " + shape +
+                    " of frame = \"local\" takes center, axis and length (metric), not from "
+                    "and to");
+      keys.insert({"center", "axis", "length", "radius"});
+      in.only_keys(t, keys, " for a local " + shape);
+      o.center =
+          in.vec3(in.need(t, "center", "the " + shape + "'s centre, chart coordinates"), "center");
+      const Vec3 axis = normalized(in.nonzero(
+          in.need(t, "axis", "the " + shape + "'s axis, in the tet's metric frame"), "axis"));
+      const double length = in.positive(
+          in.need(t, "length", "the " + shape + "'s metric length along its axis"), "length");
+      o.from = scale(axis, -0.5 * length);
+      o.to = scale(axis, 0.5 * length);
+      o.radius = in.positive(in.need(t, "radius", "the " + shape + "'s metric radius"), "radius");
+    } else {
+      keys.insert({"from", "to", "radius"});
+      in.only_keys(t, keys, " for a " + shape);
+      o.from = in.vec3(in.need(t, "from", "the centre of one end, chart coordinates"), "from");
+      o.to = in.vec3(in.need(t, "to", "the centre of the other end"), "to");
+      if (o.from == o.to) in.fail("to", "must differ from 'from' (a cylinder of length 0)");
+      o.radius = in.positive(
+          in.need(t, "radius", "the cylinder's radius: chart, or metric when local"), "radius");
+    }
   } else if (shape == "disc") {
     o.shape = ObjectShape::kDisc;
     keys.insert({"center", "normal", "radius"});
     in.only_keys(t, keys, " for a disc");
     o.center = in.vec3(in.need(t, "center", "the disc's centre, chart coordinates"), "center");
-    o.normal = normalized(in.nonzero(in.need(t, "normal", "the disc's normal"), "normal"));
-    o.radius = in.positive(in.need(t, "radius", "the disc's radius, in the chart"), "radius");
+    o.normal = normalized(in.nonzero(
+        in.need(t, "normal", "the disc's normal: chart, or in the tet's metric frame when local"),
+        "normal"));
+    o.radius = in.positive(in.need(t, "radius", "the disc's radius: chart, or metric when local"),
+                           "radius");
   } else if (shape == "mesh") {
     o.shape = ObjectShape::kMesh;
     keys.insert({"file", "center", "scale", "rotation"});

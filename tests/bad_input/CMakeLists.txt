@@ -542,7 +542,7 @@ set(scene_rows
     "texture_missing|objects\\[0\\] 'ball': key 'texture': .*no_such_texture.png: no such image file"
     "texture_garbage|objects\\[0\\] 'ball': key 'texture': .*garbage.stl: not a PNG or JPEG image"
     "unknown_frame|objects\\[0\\] 'ball': key 'frame': unknown frame 'tangent' \\(known: chart, local\\)"
-    "local_pole|objects\\[0\\] 'pole': key 'frame': frame = \"local\" is for a sphere, a box or a mesh, not a pole"
+    "local_pole_no_radius|objects\\[0\\] 'pole': key 'radius': missing \\(the pole's metric radius\\)"
     "local_outside|objects\\[0\\] 'ball': key 'center': frame = \"local\" needs the centre inside the space .*, but \\(5, 5, 5\\) is in no tet")
 foreach(row ${scene_rows})
   string(FIND "${row}" "|" bar)

@@ -129,7 +129,7 @@ radius = 0.05
   EXPECT_EQ(scene.objects[2].origin, "frames.toml: objects[2] 'metric'");
 }
 
-TEST(SceneFile, AnUnknownFrameOrALocalCylinderIsRefusedNamingTheKey) {
+TEST(SceneFile, AnUnknownFrameOrABadLocalObjectIsRefusedNamingTheKey) {
   auto message = [](const std::string& text) {
     try {
       parse_scene_text(text, "bad.toml", "");
@@ -141,10 +141,25 @@ TEST(SceneFile, AnUnknownFrameOrALocalCylinderIsRefusedNamingTheKey) {
   EXPECT_EQ(message("[[objects]]\nname = \"b\"\nshape = \"sphere\"\nframe = \"metric\"\n"
                     "center = [0, 0, 0]\nradius = 1\n"),
             "bad.toml: objects[0] 'b': key 'frame': unknown frame 'metric' (known: chart, local)");
-  EXPECT_EQ(message("[[objects]]\nname = \"d\"\nshape = \"disc\"\nframe = \"local\"\n"
-                    "center = [0, 0, 0]\nnormal = [0, 0, 1]\nradius = 1\n"),
-            "bad.toml: objects[0] 'd': key 'frame': frame = \"local\" is for a sphere, a box or a "
-            "mesh, not a disc");
+  EXPECT_EQ(message("[[objects]]\nname = \"p\"\nshape = \"pole\"\nframe = \"local\"\n"
+                    "from = [0, 0, 0]\nto = [0, 0, 1]\nradius = 1\n"),
+            "bad.toml: objects[0] 'p': key 'from': a pole of frame = \"local\" takes center, axis "
+            "and length (metric), not from and to");
+  EXPECT_EQ(message("[[objects]]\nname = \"p\"\nshape = \"cylinder\"\nframe = \"local\"\n"
+                    "center = [0, 0, 0]\naxis = [0, 0, 1]\nlength = 0.1\n"),
+            "bad.toml: objects[0] 'p': key 'radius': missing (the cylinder's metric radius)");
+  EXPECT_EQ(message("[[objects]]\nname = \"p\"\nshape = \"cylinder\"\nframe = \"local\"\n"
+                    "center = [0, 0, 0]\naxis = [0, 0, 0]\nlength = 0.1\nradius = 1\n"),
+            "bad.toml: objects[0] 'p': key 'axis': must not be the zero vector");
+  EXPECT_EQ(message("[[objects]]\nname = \"p\"\nshape = \"cylinder\"\nframe = \"local\"\n"
+                    "center = [0, 0, 0]\naxis = [0, 0, 1]\nlength = -1\nradius = 1\n"),
+            "bad.toml: objects[0] 'p': key 'length': must be > 0, got -1");
+  // A chart cylinder is still its two ends.
+  EXPECT_NE(
+      message("[[objects]]\nname = \"p\"\nshape = \"cylinder\"\n"
+              "center = [0, 0, 0]\naxis = [0, 0, 1]\nlength = 1\nradius = 1\n")
+          .find("bad.toml: objects[0] 'p': key 'axis': unknown key (allowed for a cylinder: "),
+      std::string::npos);
   EXPECT_EQ(message("[[objects]]\nname = \"b\"\nshape = \"sphere\"\nframe = 1\n"
                     "center = [0, 0, 0]\nradius = 1\n"),
             "bad.toml: objects[0] 'b': key 'frame': must be a string, got an integer");
@@ -152,6 +167,44 @@ TEST(SceneFile, AnUnknownFrameOrALocalCylinderIsRefusedNamingTheKey) {
                     "min = [0, 0, 0]\nmax = [1, 1, 1]\n"),
             "bad.toml: objects[0] 'c': key 'min': a box of frame = \"local\" takes center and size "
             "(metric edge lengths), not min and max");
+}
+
+// A local pole is its centre, a metric axis and length (read as the offsets of its ends from the
+// centre, scene.h) and a metric radius; a local disc keeps its keys, its normal in the tet frame.
+TEST(SceneFile, ALocalPoleAndALocalDiscAreRead) {
+  const Scene scene = parse_scene_text(R"([[objects]]
+name = "pole"
+shape = "pole"
+frame = "local"
+center = [0.1, 0.2, 0.3]
+axis = [0, 3, 4]
+length = 0.5
+radius = 0.02
+[[objects]]
+name = "plate"
+shape = "disc"
+frame = "local"
+center = [0.3, 0.2, 0.1]
+normal = [0, 0, 2]
+radius = 0.04
+)",
+                                       "local.toml", "");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  const SceneObject& pole = scene.objects[0];
+  EXPECT_EQ(pole.shape, ObjectShape::kCylinder);
+  EXPECT_EQ(pole.frame, ObjectFrame::kLocal);
+  EXPECT_EQ(pole.center, (Vec3{0.1, 0.2, 0.3}));
+  EXPECT_NEAR(pole.from[1], -0.15, 1e-15);
+  EXPECT_NEAR(pole.from[2], -0.2, 1e-15);
+  EXPECT_NEAR(pole.to[1], 0.15, 1e-15);
+  EXPECT_NEAR(pole.to[2], 0.2, 1e-15);
+  EXPECT_EQ(pole.from[0], 0);
+  EXPECT_EQ(pole.radius, 0.02);
+  const SceneObject& plate = scene.objects[1];
+  EXPECT_EQ(plate.shape, ObjectShape::kDisc);
+  EXPECT_EQ(plate.frame, ObjectFrame::kLocal);
+  EXPECT_EQ(plate.normal, (Vec3{0, 0, 1}));
+  EXPECT_EQ(plate.radius, 0.04);
 }
 
 TEST(SceneFile, AnEmptySceneHasNoObjects) {

@@ -214,6 +214,141 @@ TEST(LocalObjects, ALocalBoxIsAMetricBoxAlongTheRotatedTetFrame) {
   }
 }
 
+// A local cylinder along `axis` (the tet frame's coordinates) through `c`, and a local disc.
+SceneObject local_pole(const Vec3& c, const Vec3& axis, double length, double r) {
+  SceneObject o;
+  o.name = "pole";
+  o.shape = ObjectShape::kCylinder;
+  o.frame = ObjectFrame::kLocal;
+  o.center = c;
+  o.from = scale(normalized(axis), -0.5 * length);
+  o.to = scale(normalized(axis), 0.5 * length);
+  o.radius = r;
+  return o;
+}
+
+SceneObject local_disc(const Vec3& c, const Vec3& normal, double r) {
+  SceneObject o;
+  o.name = "plate";
+  o.shape = ObjectShape::kDisc;
+  o.frame = ObjectFrame::kLocal;
+  o.center = c;
+  o.normal = normalized(normal);
+  o.radius = r;
+  return o;
+}
+
+// The R^4 image of the tet-frame direction u: sum u_a (E e_a), E from the tangent frame.
+Vec4 frame_direction(const PackedMesh& mesh, int32_t tet, const Vec3& u) {
+  const std::array<Vec3, 3> e = tet_tangent_frame(mesh, tet);
+  Vec3 chart{0, 0, 0};
+  for (int a = 0; a < 3; ++a) chart = add(chart, scale(e[a], u[a]));
+  return minus4(sheared(chart), sheared({0, 0, 0}));
+}
+
+TEST(LocalObjects, ALocalCylinderIsHitAtItsMetricRadiusWithinItsLengthAndAChartOneIsNot) {
+  const PackedMesh& mesh = sheared_box();
+  const HoldingTet h = holding_tet(mesh, {-0.3, 0.4, 0.2});
+  const double r = 0.3 * h.inner, length = 0.8 * h.inner;
+  const Vec3 axis = normalized(Vec3{0.3, -0.5, 0.8});
+  const ObjectIndex index = index_objects(mesh, {local_pole(h.centroid, axis, length, r)});
+  EXPECT_EQ(index.placements[0].tet, h.tet);
+  EXPECT_FALSE(index.placements[0].overflows);
+  // The axis in R^4, computed from the frame apart from the placement; the first end's centre.
+  const Vec4 a4 = frame_direction(mesh, h.tet, axis);
+  ASSERT_NEAR(dot4(a4, a4), 1.0, 1e-12);
+  Vec4 start = sheared(h.centroid);
+  for (int c = 0; c < 4; ++c) start[c] -= 0.5 * length * a4[c];
+  std::vector<ObjectHit> hits;
+  hit_distances(mesh, index, h.centroid, 0.5 * h.inner, nullptr, &hits);
+  ASSERT_GT(hits.size(), 100u);
+  int side = 0, caps = 0;
+  for (const ObjectHit& hit : hits) {
+    const Vec4 q = minus4(hit.embedding, start);
+    const double s = dot4(q, a4);
+    Vec4 radial = q;
+    for (int c = 0; c < 4; ++c) radial[c] -= s * a4[c];
+    const double rho = std::sqrt(dot4(radial, radial));
+    EXPECT_GE(s, -1e-9);
+    EXPECT_LE(s, length + 1e-9);
+    EXPECT_LE(rho, r + 1e-9);
+    if (std::abs(rho - r) < 1e-9) {
+      ++side;  // the outward R^4 normal is radial
+      EXPECT_NEAR(dot4(radial, hit.normal_embedding), r, 1e-9);
+    } else {
+      ++caps;  // on an end, with the axis as its normal
+      EXPECT_TRUE(std::abs(s) < 1e-9 || std::abs(s - length) < 1e-9) << s;
+      EXPECT_NEAR(std::abs(dot4(a4, hit.normal_embedding)), 1.0, 1e-9);
+    }
+  }
+  EXPECT_GT(side, 50);
+  EXPECT_GT(caps, 10);
+  // Drawn and bounded where it is hit: the exported rings are at metric radius r.
+  const ObjectSurface surface = object_surface(index.objects[0]);
+  const BoundingSphere bounds = object_bounds(index.objects[0]);
+  for (const Vec3& v : surface.vertices) {
+    const Vec4 q = minus4(sheared(v), start);
+    const double s = dot4(q, a4);
+    Vec4 radial = q;
+    for (int c = 0; c < 4; ++c) radial[c] -= s * a4[c];
+    const double rho = std::sqrt(dot4(radial, radial));
+    EXPECT_TRUE(std::abs(rho - r) < 1e-9 || rho < 1e-9) << rho;  // a ring, or a cap's centre
+    EXPECT_TRUE(std::abs(s) < 1e-9 || std::abs(s - length) < 1e-9) << s;
+    EXPECT_LE(norm(sub(v, bounds.center)), bounds.radius * (1 + 1e-12));
+  }
+
+  // The same numbers as a chart cylinder: its hits are not at R^4 distance r from the axis.
+  SceneObject chart = local_pole(h.centroid, axis, length, r);
+  chart.frame = ObjectFrame::kChart;
+  chart.from = add(h.centroid, chart.from);
+  chart.to = add(h.centroid, chart.to);
+  std::vector<ObjectHit> chart_hits;
+  hit_distances(mesh, index_objects(mesh, {chart}), h.centroid, 0.5 * h.inner, nullptr,
+                &chart_hits);
+  ASSERT_GT(chart_hits.size(), 100u);
+  double worst = 0;
+  const Vec4 from4 = sheared(chart.from), along = minus4(sheared(chart.to), from4);
+  for (const ObjectHit& hit : chart_hits) {
+    const Vec4 q = minus4(hit.embedding, from4);
+    const double s = dot4(q, along) / dot4(along, along);
+    Vec4 radial = q;
+    for (int c = 0; c < 4; ++c) radial[c] -= s * along[c];
+    if (s > 0.05 && s < 0.95)
+      worst = std::max(worst, std::abs(std::sqrt(dot4(radial, radial)) - r));
+  }
+  EXPECT_GT(worst, 0.2 * r);
+  // A pole far longer than the tet leaves it.
+  EXPECT_TRUE(
+      index_objects(mesh, {local_pole(h.centroid, axis, 50 * h.inner, r)}).placements[0].overflows);
+}
+
+TEST(LocalObjects, ALocalDiscLiesInItsMetricPlaneWithinItsMetricRadius) {
+  const PackedMesh& mesh = sheared_box();
+  const HoldingTet h = holding_tet(mesh, {0.4, -0.3, -0.4});
+  const double r = 0.6 * h.inner;
+  const Vec3 normal = normalized(Vec3{-0.4, 0.7, 0.6});
+  const ObjectIndex index = index_objects(mesh, {local_disc(h.centroid, normal, r)});
+  EXPECT_FALSE(index.placements[0].overflows);
+  // The plane's R^4 normal: orthogonal (in R^4) to the frame images of the in-plane directions.
+  const Vec4 n4 = frame_direction(mesh, h.tet, normal);
+  std::vector<ObjectHit> hits;
+  hit_distances(mesh, index, h.centroid, 0.5 * h.inner, nullptr, &hits);
+  ASSERT_GT(hits.size(), 100u);
+  double widest = 0;
+  for (const ObjectHit& hit : hits) {
+    const Vec4 q = minus4(hit.embedding, sheared(h.centroid));
+    EXPECT_NEAR(dot4(q, n4), 0.0, 1e-9);
+    EXPECT_LE(std::sqrt(dot4(q, q)), r + 1e-9);
+    EXPECT_NEAR(std::abs(dot4(n4, hit.normal_embedding)), 1.0, 1e-9);
+    widest = std::max(widest, std::sqrt(dot4(q, q)));
+  }
+  EXPECT_GT(widest, 0.9 * r);
+  // Its outline is the metric circle.
+  const ObjectSurface surface = object_surface(index.objects[0]);
+  for (size_t k = 0; k + 1 < surface.vertices.size(); ++k)
+    EXPECT_NEAR(distance4(sheared(surface.vertices[k]), sheared(h.centroid)), r, 1e-12);
+}
+
 TEST(LocalObjects, AnObjectThatLeavesItsTetIsFlaggedAndOneThatFitsIsNot) {
   const PackedMesh& mesh = sheared_box();
   const HoldingTet h = holding_tet(mesh, {0.4, 0.3, -0.2});
@@ -315,6 +450,46 @@ TEST(LocalObjects, OpenClAndCpuAgreeOnLocalObjectHits) {
     const Vec3 from = scale(Vec3{unit(rng), unit(rng), unit(rng)}, 0.9);
     const Vec3& c = n % 2 ? a.centroid : b.centroid;
     const Vec3 target = add(c, scale(Vec3{unit(rng), unit(rng), unit(rng)}, 0.3 * a.inner));
+    if (norm(sub(target, from)) < 0.3) continue;
+    rays.push_back(*chart_ray(mesh, locator, from, normalized(sub(target, from))));
+  }
+  auto cpu = make_cpu_walker(mesh, Precision::kFloat, 0, GeodesicModel::kFlat);
+  auto device =
+      make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, GeodesicModel::kFlat);
+  cpu->set_objects(index);
+  device->set_objects(index);
+  const auto x = cpu->walk(rays, 100000);
+  const auto y = device->walk(rays, 100000);
+  int hits[2] = {0, 0};
+  for (size_t n = 0; n < rays.size(); ++n) {
+    ASSERT_EQ(x[n].status, y[n].status) << n;
+    EXPECT_EQ(x[n].object, y[n].object) << n;
+    EXPECT_EQ(x[n].base, y[n].base) << n;
+    EXPECT_EQ(x[n].position, y[n].position) << n;
+    if (x[n].status == RayStatus::kObject) ++hits[x[n].object];
+  }
+  EXPECT_GT(hits[0], 100);
+  EXPECT_GT(hits[1], 100);
+}
+// The same for the elliptic cylinder and disc: the kernel maps the segment into the turned tet
+// frame and runs the circular tests there, on the device as on the CPU.
+TEST(LocalObjects, OpenClAndCpuAgreeOnLocalCylinderAndDiscHits) {
+  if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const PackedMesh& mesh = sheared_box();
+  const HoldingTet a = holding_tet(mesh, {0.4, 0.3, -0.2});
+  const HoldingTet b = holding_tet(mesh, {-0.6, 0.2, 0.5});
+  auto index = std::make_shared<const ObjectIndex>(
+      index_objects(mesh, {local_pole(a.centroid, {0.2, 0.9, -0.3}, 1.2 * a.inner, 0.4 * a.inner),
+                           local_disc(b.centroid, {0.5, -0.2, 0.8}, 0.8 * b.inner)}));
+  const PointLocator locator(mesh);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::vector<RayStart> rays;
+  for (int n = 0; n < 2000; ++n) {
+    const Vec3 from = scale(Vec3{unit(rng), unit(rng), unit(rng)}, 0.9);
+    const HoldingTet& h = n % 2 ? a : b;
+    const Vec3 target =
+        add(h.centroid, scale(Vec3{unit(rng), unit(rng), unit(rng)}, 0.4 * h.inner));
     if (norm(sub(target, from)) < 0.3) continue;
     rays.push_back(*chart_ray(mesh, locator, from, normalized(sub(target, from))));
   }

@@ -21,6 +21,11 @@
  *          the root of its triangle hierarchy.
  * ellipsoid p[0..2] centre, p[3..11] the rows of W, which maps it to the unit ball
  *          (u = W (p - centre), surface |u| = 1): a local sphere placed in the chart.
+ * local cylinder p[0..2] the chart centre of one flat end, p[3..11] the rows of W, which maps
+ *          a chart offset from it to the tet's metric frame turned so the axis is the third
+ *          coordinate (u = W (p - end)), p[12] the metric length, p[13] the metric radius
+ * local disc p[0..2] chart centre, p[3..11] W as above (the normal is the third coordinate),
+ *          p[12] the metric radius
  *
  * A mesh's hierarchy and triangles are records of the same buffer, after every object (so object
  * ids stay the scene's order and the kernel's arguments are those of the analytic shapes):
@@ -35,6 +40,8 @@
 #define SM_SHAPE_DISC 3
 #define SM_SHAPE_MESH 4
 #define SM_SHAPE_ELLIPSOID 5
+#define SM_SHAPE_LOCAL_CYLINDER 6
+#define SM_SHAPE_LOCAL_DISC 7
 /* Deep enough for any median-split hierarchy the host builds (depth <= log2 of the triangles). */
 #define SM_MESH_STACK 64
 
@@ -78,6 +85,43 @@ SM_FUNC SM_INT sm_quadratic(SM_REAL a, SM_REAL b, SM_REAL c, SM_REAL* t0, SM_REA
   *t0 = r0 < r1 ? r0 : r1;
   *t1 = r0 < r1 ? r1 : r0;
   return 1;
+}
+
+/* The first crossing in [0, t_max] of oc + t V (oc relative to the centre of one flat end) with
+ * the capped cylinder along the unit axis, of the given length and radius, or SM_INFINITY. */
+SM_FUNC SM_REAL sm_cylinder_hit(sm_vec3 oc, sm_vec3 V, sm_vec3 axis, SM_REAL length, SM_REAL radius,
+                                SM_REAL t_max) {
+  const SM_REAL qa = sm_dot3(oc, axis), va = sm_dot3(V, axis);
+  const sm_vec3 qp = sm_vec(oc.u - qa * axis.u, oc.v - qa * axis.v, oc.w - qa * axis.w);
+  const sm_vec3 vp = sm_vec(V.u - va * axis.u, V.v - va * axis.v, V.w - va * axis.w);
+  SM_REAL best = SM_INFINITY;
+  SM_REAL t0, t1;
+  /* The side, where the axial coordinate lies between the ends. */
+  if (sm_quadratic(sm_dot3(vp, vp), sm_dot3(qp, vp), sm_dot3(qp, qp) - radius * radius, &t0, &t1)) {
+    const SM_REAL s0 = qa + t0 * va, s1 = qa + t1 * va;
+    if (s0 >= (SM_REAL)0 && s0 <= length) best = sm_first_in(t0, best, t_max);
+    if (s1 >= (SM_REAL)0 && s1 <= length) best = sm_first_in(t1, best, t_max);
+  }
+  /* The two flat ends, inside the radius. */
+  if (va != (SM_REAL)0) {
+    for (SM_INT e = 0; e < 2; ++e) {
+      const SM_REAL t = ((e ? length : (SM_REAL)0) - qa) / va;
+      const sm_vec3 r = sm_vec(qp.u + t * vp.u, qp.v + t * vp.v, qp.w + t * vp.w);
+      if (sm_dot3(r, r) <= radius * radius) best = sm_first_in(t, best, t_max);
+    }
+  }
+  return best;
+}
+
+/* The crossing in [0, t_max] of oc + t V (oc relative to the centre) with the disc of unit
+ * normal n and the given radius, or SM_INFINITY. */
+SM_FUNC SM_REAL sm_disc_hit(sm_vec3 oc, sm_vec3 V, sm_vec3 n, SM_REAL radius, SM_REAL t_max) {
+  const SM_REAL rate = sm_dot3(n, V);
+  if (rate == (SM_REAL)0) return SM_INFINITY;
+  const SM_REAL t = -sm_dot3(n, oc) / rate;
+  const sm_vec3 r = sm_vec(oc.u + t * V.u, oc.v + t * V.v, oc.w + t * V.w);
+  if (sm_dot3(r, r) > radius * radius) return SM_INFINITY;
+  return sm_first_in(t, SM_INFINITY, t_max);
 }
 
 /* The first crossing of the chart segment P0 + t V (t in [0, t_max]) with the object's surface,
@@ -129,40 +173,25 @@ SM_FUNC SM_REAL sm_intersect_object(const SM_GLOBAL sm_object* o, sm_vec3 P0, sm
     return sm_first_in(t_near, t_far, t_max);
   }
   if (o->shape == SM_SHAPE_CYLINDER) {
-    const sm_vec3 axis = sm_vec(p[3], p[4], p[5]);
-    const SM_REAL length = p[6], radius = p[7];
     const sm_vec3 oc = sm_vec(P0.u - p[0], P0.v - p[1], P0.w - p[2]);
-    const SM_REAL qa = sm_dot3(oc, axis), va = sm_dot3(V, axis);
-    const sm_vec3 qp = sm_vec(oc.u - qa * axis.u, oc.v - qa * axis.v, oc.w - qa * axis.w);
-    const sm_vec3 vp = sm_vec(V.u - va * axis.u, V.v - va * axis.v, V.w - va * axis.w);
-    SM_REAL best = SM_INFINITY;
-    SM_REAL t0, t1;
-    /* The side, where the axial coordinate lies between the ends. */
-    if (sm_quadratic(sm_dot3(vp, vp), sm_dot3(qp, vp), sm_dot3(qp, qp) - radius * radius, &t0,
-                     &t1)) {
-      const SM_REAL s0 = qa + t0 * va, s1 = qa + t1 * va;
-      if (s0 >= (SM_REAL)0 && s0 <= length) best = sm_first_in(t0, best, t_max);
-      if (s1 >= (SM_REAL)0 && s1 <= length) best = sm_first_in(t1, best, t_max);
-    }
-    /* The two flat ends, inside the radius. */
-    if (va != (SM_REAL)0) {
-      for (SM_INT e = 0; e < 2; ++e) {
-        const SM_REAL t = ((e ? length : (SM_REAL)0) - qa) / va;
-        const sm_vec3 r = sm_vec(qp.u + t * vp.u, qp.v + t * vp.v, qp.w + t * vp.w);
-        if (sm_dot3(r, r) <= radius * radius) best = sm_first_in(t, best, t_max);
-      }
-    }
-    return best;
+    return sm_cylinder_hit(oc, V, sm_vec(p[3], p[4], p[5]), p[6], p[7], t_max);
   }
   if (o->shape == SM_SHAPE_DISC) {
-    const sm_vec3 n = sm_vec(p[3], p[4], p[5]);
-    const SM_REAL rate = sm_dot3(n, V);
-    if (rate == (SM_REAL)0) return SM_INFINITY;
     const sm_vec3 oc = sm_vec(P0.u - p[0], P0.v - p[1], P0.w - p[2]);
-    const SM_REAL t = -sm_dot3(n, oc) / rate;
-    const sm_vec3 r = sm_vec(oc.u + t * V.u, oc.v + t * V.v, oc.w + t * V.w);
-    if (sm_dot3(r, r) > p[6] * p[6]) return SM_INFINITY;
-    return sm_first_in(t, SM_INFINITY, t_max);
+    return sm_disc_hit(oc, V, sm_vec(p[3], p[4], p[5]), p[6], t_max);
+  }
+  if (o->shape == SM_SHAPE_LOCAL_CYLINDER || o->shape == SM_SHAPE_LOCAL_DISC) {
+    /* In u = W (p - p0) the object is the circular one along the third axis; the segment is
+     * u0 + t U there, with the same t. */
+    const sm_vec3 oc = sm_vec(P0.u - p[0], P0.v - p[1], P0.w - p[2]);
+    const sm_vec3 r0 = sm_vec(p[3], p[4], p[5]), r1 = sm_vec(p[6], p[7], p[8]),
+                  r2 = sm_vec(p[9], p[10], p[11]);
+    const sm_vec3 u0 = sm_vec(sm_dot3(r0, oc), sm_dot3(r1, oc), sm_dot3(r2, oc));
+    const sm_vec3 U = sm_vec(sm_dot3(r0, V), sm_dot3(r1, V), sm_dot3(r2, V));
+    const sm_vec3 along = sm_vec((SM_REAL)0, (SM_REAL)0, (SM_REAL)1);
+    if (o->shape == SM_SHAPE_LOCAL_CYLINDER)
+      return sm_cylinder_hit(u0, U, along, p[12], p[13], t_max);
+    return sm_disc_hit(u0, U, along, p[12], t_max);
   }
   return SM_INFINITY;
 }

@@ -225,6 +225,19 @@ std::shared_ptr<const KernelObjects<K>> kernel_objects(const ObjectIndex& index)
         break;
       }
       case ObjectShape::kCylinder: {
+        if (o.frame == ObjectFrame::kLocal) {
+          // An elliptic cylinder in the chart: W maps it to the circular one (walk_objects.h).
+          k.shape = SM_SHAPE_LOCAL_CYLINDER;
+          const std::array<Vec3, 3> w = object_inverse_axes(o);
+          const Vec3 along = sub(o.to, o.from);
+          for (int c = 0; c < 3; ++c) {
+            p[c] = o.from[c];
+            for (int a = 0; a < 3; ++a) p[3 + 3 * a + c] = w[a][c];
+          }
+          p[12] = dot(w[2], along);
+          p[13] = o.radius;
+          break;
+        }
         k.shape = SM_SHAPE_CYLINDER;
         const Vec3 axis = sub(o.to, o.from);
         const double length = norm(axis);
@@ -237,6 +250,16 @@ std::shared_ptr<const KernelObjects<K>> kernel_objects(const ObjectIndex& index)
         break;
       }
       case ObjectShape::kDisc: {
+        if (o.frame == ObjectFrame::kLocal) {
+          k.shape = SM_SHAPE_LOCAL_DISC;
+          const std::array<Vec3, 3> w = object_inverse_axes(o);
+          for (int c = 0; c < 3; ++c) {
+            p[c] = o.center[c];
+            for (int a = 0; a < 3; ++a) p[3 + 3 * a + c] = w[a][c];
+          }
+          p[12] = o.radius;
+          break;
+        }
         k.shape = SM_SHAPE_DISC;
         const Vec3 n = normalized(o.normal);
         for (int c = 0; c < 3; ++c) {

@@ -48,8 +48,11 @@ PatternFrame pattern_frame(const SceneObject& o) {
     case ObjectShape::kMesh:
       return {o.center, o.axes};
     case ObjectShape::kCylinder:
+      // A local one: its turned tet frame's chart images (as a local box's), from one end.
+      if (o.frame == ObjectFrame::kLocal) return {o.from, o.axes};
       return frame_with_axis(o.from, normalized(sub(o.to, o.from)));
     case ObjectShape::kDisc:
+      if (o.frame == ObjectFrame::kLocal) return {o.center, o.axes};
       return frame_with_axis(o.center, normalized(o.normal));
   }
   return {o.center, o.axes};
@@ -75,7 +78,8 @@ Vec3 object_surface_colour(const SceneObject& o, const Vec3& p, const Vec3& norm
       double theta = 0;
       switch (o.shape) {
         case ObjectShape::kCylinder: {
-          const double length = norm(sub(o.to, o.from));
+          const double length = o.frame == ObjectFrame::kLocal ? dot(sub(o.to, o.from), o.axes[2])
+                                                               : norm(sub(o.to, o.from));
           theta = M_PI * (1 - std::clamp(q[2] / length, 0.0, 1.0));
           break;
         }

@@ -116,6 +116,20 @@ Vec3 object_normal(const SceneObject& o, const Vec3& p) {
       return normalized(g);
     }
     case ObjectShape::kCylinder: {
+      if (o.frame == ObjectFrame::kLocal) {
+        // In u = W (p - from) it is the circular cylinder along the third axis; the chart
+        // normal of a surface whose u-space normal is n is W^T n (the gradient).
+        const std::array<Vec3, 3> w = object_inverse_axes(o);
+        const Vec3 q = sub(p, o.from);
+        const Vec3 u{dot(w[0], q), dot(w[1], q), dot(w[2], q)};
+        const double length = dot(w[2], sub(o.to, o.from));
+        const double rho = std::hypot(u[0], u[1]);
+        const double to_side = std::abs(rho - o.radius);
+        const double to_start = std::abs(u[2]), to_end = std::abs(length - u[2]);
+        if (to_side <= to_start && to_side <= to_end && rho > 0)
+          return normalized(add(scale(w[0], u[0] / rho), scale(w[1], u[1] / rho)));
+        return normalized(scale(w[2], to_start < to_end ? -1.0 : 1.0));
+      }
       const Vec3 axis_full = sub(o.to, o.from);
       const double length = norm(axis_full);
       const Vec3 axis = scale(axis_full, 1.0 / length);
@@ -130,6 +144,7 @@ Vec3 object_normal(const SceneObject& o, const Vec3& p) {
       return to_start < to_end ? scale(axis, -1.0) : axis;
     }
     case ObjectShape::kDisc:
+      if (o.frame == ObjectFrame::kLocal) return normalized(object_inverse_axes(o)[2]);
       return normalized(o.normal);
     case ObjectShape::kMesh: {
       // The normal of the triangle nearest p (a hit lies on one), by brute force: callers with
@@ -193,7 +208,10 @@ Box3 object_box(const SceneObject& o) {
     case ObjectShape::kCylinder: {
       const Vec3 axis = normalized(sub(o.to, o.from));
       for (int c = 0; c < 3; ++c) {
-        const double e = disc_extent(axis, o.radius, c);
+        // A local one's end ellipses are {end + r (cos a axes[0] + sin a axes[1])}.
+        const double e = o.frame == ObjectFrame::kLocal
+                             ? o.radius * std::hypot(o.axes[0][c], o.axes[1][c])
+                             : disc_extent(axis, o.radius, c);
         b.lo[c] = std::min(o.from[c], o.to[c]) - e;
         b.hi[c] = std::max(o.from[c], o.to[c]) + e;
       }
@@ -202,7 +220,9 @@ Box3 object_box(const SceneObject& o) {
     case ObjectShape::kDisc: {
       const Vec3 n = normalized(o.normal);
       for (int c = 0; c < 3; ++c) {
-        const double e = disc_extent(n, o.radius, c);
+        const double e = o.frame == ObjectFrame::kLocal
+                             ? o.radius * std::hypot(o.axes[0][c], o.axes[1][c])
+                             : disc_extent(n, o.radius, c);
         b.lo[c] = o.center[c] - e;
         b.hi[c] = o.center[c] + e;
       }
@@ -289,6 +309,8 @@ std::array<Vec3, 3> tet_tangent_frame(const PackedMesh& mesh, int32_t tet) {
 
 namespace {
 
+std::array<Vec3, 2> frame_around(const Vec3& n);  // below, with the surfaces
+
 std::string object_where(const SceneObject& o) {
   return o.origin.empty() ? "object '" + o.name + "'" : o.origin;
 }
@@ -318,6 +340,11 @@ double smallest_weight(const SceneObject& o, const std::array<Vec3, 4>& x) {
       w -= std::sqrt(s);
     } else if (o.shape == ObjectShape::kBox) {
       for (int k = 0; k < 3; ++k) w -= o.half_size[k] * std::abs(dot(a[i], o.axes[k]));
+    } else if (o.shape == ObjectShape::kCylinder || o.shape == ObjectShape::kDisc) {
+      // The centre (midway along a cylinder) less the reach of the cross-section ellipse and,
+      // for a cylinder, of the half axis.
+      w -= o.radius * std::hypot(dot(a[i], o.axes[0]), dot(a[i], o.axes[1]));
+      if (o.shape == ObjectShape::kCylinder) w -= 0.5 * std::abs(dot(a[i], sub(o.to, o.from)));
     } else {
       for (const Vec3& v : o.mesh_vertices) w = std::min(w, weight(i, v));
     }
@@ -371,10 +398,27 @@ SceneObject place_local_object(const PackedMesh& mesh, const PointLocator& locat
     case ObjectShape::kMesh:
       for (Vec3& v : placed.mesh_vertices) v = add(object.center, to_chart(sub(v, object.center)));
       break;
+    case ObjectShape::kCylinder:
+    case ObjectShape::kDisc: {
+      // The metric frame turned so its third axis is the cylinder's axis or the disc's normal;
+      // `axes` are its chart images (of unit metric length).
+      const Vec3 along = object.shape == ObjectShape::kCylinder
+                             ? normalized(sub(object.to, object.from))
+                             : normalized(object.normal);
+      const auto [u, w] = frame_around(along);
+      placed.axes = {to_chart(u), to_chart(w), to_chart(along)};
+      if (object.shape == ObjectShape::kCylinder) {
+        placed.from = add(object.center, to_chart(object.from));
+        placed.to = add(object.center, to_chart(object.to));
+      } else {
+        placed.normal = normalized(object_inverse_axes(placed)[2]);
+      }
+      break;
+    }
     default:
       throw Error(object_where(object) +
-                  ": key 'frame': frame = \"local\" is for a sphere, a box "
-                  "or a mesh, not a " +
+                  ": key 'frame': frame = \"local\" is for a sphere, a box, a "
+                  "cylinder, a disc or a mesh, not a " +
                   std::string(object_shape_name(object.shape)));
   }
   std::array<Vec3, 4> x;
@@ -409,9 +453,16 @@ BoundingSphere object_bounds(const SceneObject& o) {
     }
     case ObjectShape::kCylinder: {
       const double half = 0.5 * norm(sub(o.to, o.from));
-      return {scale(add(o.from, o.to), 0.5), std::sqrt(half * half + o.radius * o.radius)};
+      // A local one's cross-section: r |cos a axes[0] + sin a axes[1]| <= r (|axes[0]|^2 +
+      // |axes[1]|^2)^(1/2), so the sphere holds it (not tightly).
+      const double across = o.frame == ObjectFrame::kLocal
+                                ? o.radius * std::hypot(norm(o.axes[0]), norm(o.axes[1]))
+                                : o.radius;
+      return {scale(add(o.from, o.to), 0.5), half + across};
     }
     case ObjectShape::kDisc:
+      if (o.frame == ObjectFrame::kLocal)
+        return {o.center, o.radius * std::hypot(norm(o.axes[0]), norm(o.axes[1]))};
       return {o.center, o.radius};
     case ObjectShape::kMesh: {
       const Box3 b = object_box(o);
@@ -621,7 +672,8 @@ ObjectSurface object_surface(const SceneObject& o) {
       break;
     case ObjectShape::kCylinder: {
       const Vec3 axis = normalized(sub(o.to, o.from));
-      const auto [u, w] = frame_around(axis);
+      const auto [u, w] = o.frame == ObjectFrame::kLocal ? std::array<Vec3, 2>{o.axes[0], o.axes[1]}
+                                                         : frame_around(axis);
       // Rings at both ends, then the two cap centres.
       for (const Vec3& end : {o.from, o.to})
         for (int k = 0; k < kAround; ++k) {
@@ -642,7 +694,8 @@ ObjectSurface object_surface(const SceneObject& o) {
       break;
     }
     case ObjectShape::kDisc: {
-      const auto [u, w] = frame_around(normalized(o.normal));
+      const auto [u, w] = o.frame == ObjectFrame::kLocal ? std::array<Vec3, 2>{o.axes[0], o.axes[1]}
+                                                         : frame_around(normalized(o.normal));
       for (int k = 0; k < kAround; ++k) {
         const double a = 2 * M_PI * k / kAround;
         s.vertices.push_back(

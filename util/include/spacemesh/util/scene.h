@@ -71,6 +71,12 @@ struct SceneObject {
   // A box whose frame is kLocal has, once placed, `axes` that are the chart images of the
   // tet's orthonormal frame: of unit metric length, not of unit chart length, nor orthogonal in
   // the chart (the box is a chart parallelepiped).
+  // A cylinder of frame kLocal is read with `center` (chart) and from, to the metric offsets of
+  // its end centres in the tet's frame (-L/2 and +L/2 along its axis); a local disc's normal is
+  // in the tet's frame. Once placed, from and to are chart points, `axes` are the chart images
+  // of a metric-orthonormal frame whose third axis is the cylinder's axis (the disc's normal,
+  // then `normal` is the chart normal of its plane), and the radius stays metric: an elliptic
+  // cylinder or disc in the chart.
   Vec3 center{};
   double radius = 0;
   Vec3 half_size{};
