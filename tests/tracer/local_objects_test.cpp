@@ -13,6 +13,7 @@
 
 #include "spacemesh/meshing/surface.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/object_shading.h"
 #include "spacemesh/tracer/scene.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
@@ -317,6 +318,15 @@ TEST(LocalObjects, ALocalCylinderIsHitAtItsMetricRadiusWithinItsLengthAndAChartO
       worst = std::max(worst, std::abs(std::sqrt(dot4(radial, radial)) - r));
   }
   EXPECT_GT(worst, 0.2 * r);
+  // Its checker frame starts at the first end and is the turned tet frame: R^4-orthonormal, the
+  // third axis the cylinder's.
+  const PatternFrame pattern = pattern_frame(index.objects[0]);
+  EXPECT_NEAR(distance4(sheared(pattern.origin), start), 0.0, 1e-12);
+  std::array<Vec4, 3> g;
+  for (int k = 0; k < 3; ++k) g[k] = minus4(sheared(pattern.axes[k]), sheared({0, 0, 0}));
+  for (int k = 0; k < 3; ++k)
+    for (int l = 0; l < 3; ++l) EXPECT_NEAR(dot4(g[k], g[l]), k == l ? 1.0 : 0.0, 1e-12);
+  EXPECT_NEAR(dot4(g[2], a4), 1.0, 1e-12);
   // A pole far longer than the tet leaves it.
   EXPECT_TRUE(
       index_objects(mesh, {local_pole(h.centroid, axis, 50 * h.inner, r)}).placements[0].overflows);
@@ -404,6 +414,31 @@ TEST(LocalObjects, AnOverflowingLocalObjectIsBinnedIntoEveryTetItReaches) {
     bool inside = false;
     for (int v = 0; v < 4; ++v)
       inside |= distance4(sheared(mesh.chart[mesh.tets[t][v]]), sheared(h.centroid)) < r;
+    if (!inside) continue;
+    ++reached;
+    EXPECT_LT(index.tet_start[t], index.tet_start[t + 1]) << "tet " << t;
+  }
+  EXPECT_GT(reached, 50);
+}
+
+// The same for a long local pole: every tet with a vertex inside the metric cylinder holds it.
+TEST(LocalObjects, AnOverflowingLocalPoleIsBinnedIntoEveryTetItReaches) {
+  const PackedMesh mesh = pack_bases(grid_mesh({-1, -1, -1}, {1, 1, 1}, {6, 6, 6}, sheared));
+  const HoldingTet h = holding_tet(mesh, {0.1, 0.05, -0.1});
+  const double r = 0.25, length = 1.2;
+  const Vec3 axis = normalized(Vec3{0.6, 0.2, -0.7});
+  const ObjectIndex index = index_objects(mesh, {local_pole(h.centroid, axis, length, r)});
+  EXPECT_TRUE(index.placements[0].overflows);
+  const Vec4 a4 = frame_direction(mesh, h.tet, axis);
+  const Vec4 centre = sheared(h.centroid);
+  int reached = 0;
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    bool inside = false;
+    for (int v = 0; v < 4; ++v) {
+      const Vec4 q = minus4(sheared(mesh.chart[mesh.tets[t][v]]), centre);
+      const double s = dot4(q, a4);
+      inside |= std::abs(s) < 0.5 * length && dot4(q, q) - s * s < r * r;
+    }
     if (!inside) continue;
     ++reached;
     EXPECT_LT(index.tet_start[t], index.tet_start[t + 1]) << "tet " << t;
