@@ -129,14 +129,22 @@ TEST(FlatSpace, AnExceptionDuringAThreadedWalkReachesTheCaller) {
   const PointLocator locator(mesh);
   auto walker = make_cpu_walker(mesh, Precision::kDouble, 2);
   const RayStart ray = chart_ray(mesh, locator, {0.1, 0.2, 0.3}, {1, 0.3, 0.2}).value();
-  const std::vector<RayStart> rays(20000, ray);
-  int calls = 0;
-  EXPECT_THROW(walker->walk(rays, 100000,
-                            [&](size_t, size_t) {
-                              if (++calls == 2) throw Error("stop: progress refused");
-                            }),
-               Error);
-  EXPECT_EQ(calls, 2);
+  const std::vector<RayStart> rays(200000, ray);
+  // Only a call between chunks (done < total) throws: that one runs while the other thread walks.
+  int calls_between_chunks = 0;
+  bool thrown = false;
+  try {
+    walker->walk(rays, 100000, [&](size_t done, size_t total) {
+      if (done < total && ++calls_between_chunks == 1) throw Error("stop: progress refused");
+    });
+  } catch (const Error& e) {
+    thrown = true;
+    EXPECT_STREQ(e.what(), "stop: progress refused");
+  }
+  // The calling thread walks its share of the chunks unless the other thread took them all first
+  // (a machine under load can deschedule it that long); then there was nothing to test.
+  if (calls_between_chunks == 0) GTEST_SKIP() << "the calling thread walked no chunk";
+  EXPECT_TRUE(thrown);
   const auto hits = walker->walk(rays, 100000);
   EXPECT_EQ(hits.back().status, RayStatus::kBoundary);
 }
