@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # CI stage: the tracer without OpenCL. Configures a second build folder with
-# -DSPACEMESH_OPENCL=OFF (no OpenCL headers or library used), builds spacetrace and the tests
-# that exercise the walkers (ctest labels tracer and reference), checks that nothing links
-# OpenCL, and runs those tests on the CPU walker alone. .ci/run calls it after the README's test
-# command; run it by hand with: bash scripts/check_no_opencl.sh
+# -DSPACEMESH_OPENCL=OFF (no OpenCL headers or library used), builds spacemesh (the script tests
+# mesh with it), spacetrace and the tests that exercise the walkers (ctest labels tracer and
+# reference), checks that nothing links OpenCL, and runs those tests on the CPU walker alone.
+# .ci/run calls it after the README's test command; run it by hand with:
+# bash scripts/check_no_opencl.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
@@ -15,7 +16,7 @@ if command -v ccache >/dev/null; then
 fi
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSPACEMESH_OPENCL=OFF \
   -DSPACEMESH_BUILD_BENCHMARKS=OFF "${launcher[@]}"
-cmake --build "$build" -j2 --target spacetrace walk_kernel_test flat_space_test bases_file_test \
+cmake --build "$build" -j2 --target spacemesh spacetrace walk_kernel_test flat_space_test bases_file_test \
   blackhole_test render_test walk_bounds_test smooth_walk_test backends_test spacetrace_cli_test \
   radial_geodesic_test fidelity_test objects_test spacetrace_scene_test
 
