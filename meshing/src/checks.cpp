@@ -20,6 +20,7 @@
 #include "face_key.h"
 #include "spacemesh/meshing/embedding.h"
 #include "spacemesh/meshing/metric.h"
+#include "spacemesh/meshing/periodic.h"
 #include "spacemesh/meshing/smooth_data.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/util/error.h"
@@ -1024,6 +1025,104 @@ CheckResult check_glued_faces(const SpaceMesh& m, const CheckOptions& o) {
   return r;
 }
 
+// Every glued face pair meets with opposite orientations: listed outward from its positively
+// oriented tet (kTetFaceVertices), the face's representatives run one way round and its partner's
+// the other, as across any interior face of an oriented mesh. A gluing by a reflection (the two
+// tets on the same side of the face they share) fails here though its faces are congruent.
+CheckResult check_glued_orientation(const SpaceMesh& m, const CheckOptions& o) {
+  CheckResult r = make("glued_orientation",
+                       "each glued face pair is listed oppositely by its two tets (the gluing "
+                       "keeps the orientation)",
+                       "tet");
+  if (m.glued_vertex.empty()) {
+    r.applicable = false;
+    r.note = "nothing is glued";
+    return r;
+  }
+  Recorder rec{r, o.max_offenders};
+  if (!valid_gluing_map(m) || m.neighbors.size() != m.tets.size()) {
+    r.note = "the gluing map is out of range or not idempotent, or neighbours are missing";
+    ++r.violations;
+    return r;
+  }
+  auto outward = [&](int32_t t, int f) {
+    std::array<int32_t, 3> rep{};
+    for (int k = 0; k < 3; ++k) rep[k] = m.glued_vertex[m.tets[t][kTetFaceVertices[f][k]]];
+    return rep;
+  };
+  for (size_t t = 0; t < m.tets.size(); ++t) {
+    bool bad = false;
+    for (int f = 0; f < 4; ++f) {
+      if (!is_glued_face(m, static_cast<int32_t>(t), f)) continue;
+      const int32_t u = m.neighbors[t][f];
+      const std::array<int32_t, 3> here = outward(static_cast<int32_t>(t), f);
+      bool opposite = false;
+      for (int g = 0; g < 4 && !opposite; ++g) {
+        const std::array<int32_t, 3> there = outward(u, g);
+        for (int k = 0; k < 3; ++k)
+          if (there[k] == here[0])
+            opposite = there[(k + 1) % 3] == here[2] && there[(k + 2) % 3] == here[1];
+      }
+      if (!opposite) bad = true;
+    }
+    if (bad) rec.add(static_cast<int64_t>(t));
+  }
+  return r;
+}
+
+// The recorded gluing (options periodic, twist and domain, as generate writes them) carries every
+// vertex's chart position to its representative's within 1e-9 of the box's size
+// (glued_chart_image): a representative that is some other copy (a pairing turned the wrong way,
+// or by translation where a turn is recorded) is caught here even where its faces still match.
+CheckResult check_gluing_map(const SpaceMesh& m, const CheckOptions& o) {
+  CheckResult r = make("gluing_map",
+                       "each glued copy's chart position goes to its representative's under the "
+                       "recorded gluing (periodic, twist)",
+                       "vertex");
+  const auto& options = m.metadata.options;
+  const auto periodic = options.find("periodic");
+  const auto domain = options.find("domain");
+  if (m.glued_vertex.empty() || periodic == options.end() || domain == options.end()) {
+    r.applicable = false;
+    r.note = m.glued_vertex.empty() ? "nothing is glued" : "no recorded periodic box";
+    return r;
+  }
+  Recorder rec{r, o.max_offenders};
+  Domain box;
+  std::array<bool, 3> axes{};
+  int quarter_turns = 0;
+  try {
+    box = parse_domain(domain->second);
+    axes = parse_periodic_axes(periodic->second);
+    const auto twist = options.find("twist");
+    quarter_turns = parse_twist(twist == options.end() ? "" : twist->second);
+  } catch (const Error& e) {
+    r.note = std::string("the recorded gluing does not parse: ") + e.what();
+    ++r.violations;
+    return r;
+  }
+  if (!valid_gluing_map(m)) {
+    r.note = "the gluing map is out of range or not idempotent";
+    ++r.violations;
+    return r;
+  }
+  double size = 0;
+  for (int axis = 0; axis < 3; ++axis) size = std::max(size, box.box_max[axis] - box.box_min[axis]);
+  double worst = 0;
+  for (size_t v = 0; v < m.chart.size(); ++v) {
+    const Vec3 image = glued_chart_image(box, axes, quarter_turns, m.chart[v]);
+    const double miss = norm(sub(image, m.chart[m.glued_vertex[v]]));
+    worst = std::max(worst, miss);
+    if (!(miss <= 1e-9 * size)) rec.add(static_cast<int64_t>(v));
+  }
+  std::ostringstream note;
+  note << "periodic " << periodic->second;
+  if (quarter_turns) note << ", twist " << options.at("twist");
+  note << "; largest miss " << worst;
+  r.note = note.str();
+  return r;
+}
+
 }  // namespace
 
 bool CheckReport::passed() const {
@@ -1073,6 +1172,8 @@ CheckReport check_mesh(const SpaceMesh& mesh, const CheckOptions& options) {
     report.results.push_back(check_edge_lengths_shared(mesh, options));
     report.results.push_back(check_edge_lengths_match_space(mesh, options));
     report.results.push_back(check_glued_faces(mesh, options));
+    report.results.push_back(check_glued_orientation(mesh, options));
+    report.results.push_back(check_gluing_map(mesh, options));
   } else {
     CheckResult skipped;
     skipped.name = "remaining_checks";

@@ -615,6 +615,8 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
   const SpaceDefinition& definition = space_definition(spec.space);
   require_applicable_settings(spec);
   require_unchanged_surfaces(spec);
+  if (!spec.twist.empty() && spec.periodic.empty())
+    throw Error("twist turns the glued z faces of a periodic box: give periodic (z or xyz) too");
   // The spec stored with the mesh regenerates it (`spacemesh generate --from`): the values the
   // run resolved (defaults included) where the space takes them, surface files by absolute path.
   SpaceSpec reproducible = spec;
@@ -634,14 +636,16 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     const Resolution& res = space.resolution;
     reproducible = resolved_spec(spec, space);
     const std::array<bool, 3> axes = parse_periodic_axes(spec.periodic);
+    const int quarter_turns = parse_twist(spec.twist);
+    require_twist_fits(space.domain, axes, quarter_turns);
     const std::array<int, 3> cells =
-        periodic_grid_cells(space.domain, axes, res.max_volume, res.max_edge);
+        periodic_grid_cells(space.domain, axes, res.max_volume, res.max_edge, quarter_turns);
     const double tets = 6.0 * cells[0] * cells[1] * cells[2];
     require_memory(tets * kBytesPerTet, memory_limit, "the periodic box (" + fmt(tets) + " tets)",
                    "use a coarser resolution");
     progress("building the periodic box (" + std::to_string(cells[0]) + " x " +
              std::to_string(cells[1]) + " x " + std::to_string(cells[2]) + " cells)");
-    SpaceMesh mesh = periodic_box_mesh(space.domain, axes, cells);
+    SpaceMesh mesh = periodic_box_mesh(space.domain, axes, cells, quarter_turns);
     lift_vertices(mesh, space.embedding);
     lift_vertex_frames(mesh, space.embedding);
     MeshMetadata& meta = mesh.metadata;
@@ -650,6 +654,7 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     meta.options["chart"] = space.chart;
     meta.options["domain"] = format_domain(space.domain);
     meta.options["periodic"] = spec.periodic;
+    if (quarter_turns != 0) meta.options["twist"] = spec.twist;
     meta.options["periodic_cells"] =
         std::to_string(cells[0]) + "," + std::to_string(cells[1]) + "," + std::to_string(cells[2]);
     if (res.max_volume > 0) meta.options["max_volume"] = fmt(res.max_volume);

@@ -72,7 +72,7 @@ std::vector<SpaceDefinition> make_definitions() {
   with_domain.insert(with_domain.begin(), "domain");
   std::vector<std::string> flat_settings = with_domain;
   flat_settings.erase(std::find(flat_settings.begin(), flat_settings.end(), "tolerance"));
-  flat_settings.insert(flat_settings.begin() + 1, "periodic");
+  flat_settings.insert(flat_settings.begin() + 1, {"periodic", "twist"});
   std::vector<std::string> expr_settings = with_domain;
   expr_settings.insert(expr_settings.begin() + 1, {"w", "map"});
   const std::vector<std::string> surfaces_settings = {
@@ -360,6 +360,7 @@ std::vector<std::string> spec_settings_given(const SpaceSpec& spec) {
   };
   add(!spec.domain.empty(), "domain");
   add(!spec.periodic.empty(), "periodic");
+  add(!spec.twist.empty(), "twist");
   add(!spec.w_expression.empty(), "w");
   add(!spec.map_expressions.empty(), "map");
   add(!spec.metric_expressions.empty(), "metric");

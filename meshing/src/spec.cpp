@@ -114,8 +114,8 @@ SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
                           const std::filesystem::path& base_dir) {
   SpecReader in(source);
   in.only_keys(root, "",
-               {"space", "domain", "periodic", "parameters", "embedding", "metric", "surfaces",
-                "resolution", "extrusion"});
+               {"space", "domain", "periodic", "twist", "parameters", "embedding", "metric",
+                "surfaces", "resolution", "extrusion"});
   SpaceSpec spec;
   const toml::node* space = root.get("space");
   if (!space) in.fail("space", "missing (the name of a space, e.g. space = \"blackhole\")");
@@ -134,6 +134,14 @@ SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
       parse_periodic_axes(spec.periodic);
     } catch (const Error& e) {
       in.fail("periodic", e.what());
+    }
+  }
+  if (const toml::node* d = root.get("twist")) {
+    spec.twist = in.string(*d, "twist");
+    try {
+      parse_twist(spec.twist);
+    } catch (const Error& e) {
+      in.fail("twist", e.what());
     }
   }
   if (const toml::table* p = in.table(root, "parameters"))
@@ -259,6 +267,7 @@ std::string spec_to_toml(const SpaceSpec& spec) {
   root.insert("space", spec.space);
   if (!spec.domain.empty()) root.insert("domain", spec.domain);
   if (!spec.periodic.empty()) root.insert("periodic", spec.periodic);
+  if (!spec.twist.empty()) root.insert("twist", spec.twist);
   if (!spec.parameters.empty()) {
     toml::table p;
     for (const auto& [k, v] : spec.parameters) p.insert(k, v);

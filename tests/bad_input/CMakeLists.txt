@@ -568,12 +568,17 @@ bad_input_test(scene_missing_file 1 CMD ${ST} ${RENDER} ${D}/one_tet.vtu
 bad_input_test(scene_no_space 2 CMD ${ST} render --scene ${D}/scene_no_space.toml --size 8x8
                -o ${W}/scene_no_space.png OUTPUT "render needs MESH, or --scene FILE whose \\[space\\]"
                KEEP ${W}/scene_no_space.png)
-# Gluing (docs/gluing.md): --periodic needs a flat box fine enough for 3 cells per glued axis.
+# Gluing (docs/gluing.md): --periodic needs a flat box fine enough for 3 cells per glued axis;
+# --twist needs periodic z, a square box for a quarter turn, and one of its four angles.
 set(periodic_rows
     "ball|flat --domain ball:1 --periodic xyz|periodic needs a box domain"
     "too_small|flat --domain box:0,0,0,1,1,1 --periodic xyz --max-edge 1|periodic box too small for the mesh size: along x"
     "bad_axes|flat --domain box:0,0,0,1,1,1 --periodic xq|--periodic must be one of x, y, z, xy, xz, yz, xyz, got 'xq'|2"
-    "not_flat|hypercone --periodic xyz|--periodic does not apply to space 'hypercone'|2")
+    "not_flat|hypercone --periodic xyz|--periodic does not apply to space 'hypercone'|2"
+    "twist_not_square|flat --domain box:0,0,0,1,2,1 --periodic xyz --twist z:90 --max-edge 0.5|a quarter-turn twist needs a box square in x and y, got 1 by 2"
+    "twist_no_z|flat --domain box:0,0,0,1,1,1 --periodic xy --twist z:90 --max-edge 0.5|twist turns the glued z faces, so periodic must include z"
+    "twist_alone|flat --domain box:0,0,0,1,1,1 --twist z:180 --max-edge 0.5|twist turns the glued z faces of a periodic box: give periodic"
+    "twist_angle|flat --domain box:0,0,0,1,1,1 --periodic xyz --twist z:45|--twist must be z:90, z:180, z:270 or z:-90 .a turn of the glued z faces., got 'z:45'|2")
 foreach(row ${periodic_rows})
   string(REPLACE "|" ";" parts "${row}")
   list(GET parts 0 name)

@@ -34,6 +34,7 @@ spacemesh_tracer_test(objects_test)
 spacemesh_tracer_test(object_patterns_test)
 spacemesh_tracer_test(local_objects_test)
 spacemesh_tracer_test(periodic_test)
+spacemesh_tracer_test(twisted_gluing_test)
 spacemesh_tracer_test(spherical_space_test)
 spacemesh_tracer_test(ellis_space_test)
 

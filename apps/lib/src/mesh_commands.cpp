@@ -77,6 +77,11 @@ void run_generate(const GenerateCommand& command, std::ostream& out, std::ostrea
     } catch (const Error& e) {
       throw Error(e.what(), ErrorKind::kUsage);
     }
+  if (!command.spec.twist.empty()) try {
+      parse_twist(command.spec.twist, "--twist");
+    } catch (const Error& e) {
+      throw Error(e.what(), ErrorKind::kUsage);
+    }
   // Bad output paths fail now rather than after a long generation (nothing is created).
   for (const std::string* path : {&command.output, &command.boundary_output, &command.bases_output})
     if (!path->empty()) AtomicOutput probe(*path);

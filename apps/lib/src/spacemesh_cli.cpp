@@ -39,6 +39,7 @@ constexpr const char* kParameterShortcuts[][3] = {{"--rs", "rs", "Schwarzschild 
 // Generate's flags for spec settings, by the setting's key (SpaceInfo::settings).
 constexpr const char* kSettingFlags[][2] = {{"--domain", "domain"},
                                             {"--periodic", "periodic"},
+                                            {"--twist", "twist"},
                                             {"--w", "w"},
                                             {"--map", "map"},
                                             {"--metric", "metric"},
@@ -139,6 +140,9 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
   gen->add_option("--periodic", spec.periodic,
                   "flat box: glue opposite faces along x | y | z | xy | xz | yz | xyz "
                   "(xyz: the 3-torus; docs/gluing.md)");
+  gen->add_option("--twist", spec.twist,
+                  "periodic box: glue the z faces turned by z:90 | z:180 | z:270 about the box's "
+                  "centre line (with --periodic xyz: the quarter- and half-turn spaces)");
   gen->add_option("--param", g.params, "space or expression parameter NAME=VALUE (repeatable)");
   for (const auto& [option, name, meaning] : kParameterShortcuts)
     gen->add_option(option, commands.shortcut_values[name],

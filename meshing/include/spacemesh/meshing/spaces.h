@@ -33,6 +33,9 @@ struct SpaceSpec {
   // flat only: the box's axes whose opposite faces are glued ("x", "xy", "xyz", ...; empty =
   // none); see meshing/periodic.h and docs/gluing.md.
   std::string periodic;
+  // flat with periodic z only: the z faces glued with a turn, "z:90" (the quarter-turn space with
+  // periodic xyz), "z:180" (the half-turn space), "z:270"; empty = by translation.
+  std::string twist;
   std::string w_expression;                  // expr/surfaces: w = f(x,y,z,r; params)
   std::vector<std::string> map_expressions;  // expr: four expressions for (X,Y,Z,W) instead
   // metric: the six components g11;g12;g13;g22;g23;g33 of the chart metric (meshing/metric.h)
