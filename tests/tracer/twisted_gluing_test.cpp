@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "spacemesh/io/bases_file.h"
 #include "spacemesh/io/vtu_io.h"
@@ -233,6 +234,27 @@ TEST(TwistedGluing, CheckRejectsAMisTurnedPairing) {
   EXPECT_EQ(check_named(reflected_report, "glued_faces").violations, 0u);
   EXPECT_GT(check_named(reflected_report, "glued_orientation").violations, 0u);
   EXPECT_GT(check_named(reflected_report, "gluing_map").violations, 0u);
+}
+
+TEST(TwistedGluing, OpenClTurnsLikeTheCpu) {
+  if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const PackedMesh packed = pack_bases(twisted_box("z:90"));
+  const PointLocator locator(packed);
+  std::vector<RayStart> rays;
+  for (int n = 0; n < 8; ++n) {
+    auto ray = chart_ray(packed, locator, {0.3, 0.2, 0.45}, {0.05 * n, 0.3 - 0.04 * n, 1});
+    ASSERT_TRUE(ray.has_value());
+    ray->max_length = 0.9 + 0.4 * n;  // up to four z periods
+    rays.push_back(*ray);
+  }
+  const auto cpu = make_cpu_walker(packed, Precision::kDouble)->walk(rays, 100000);
+  const auto device = make_opencl_walker(packed, 0, 0, Precision::kFloat)->walk(rays, 100000);
+  for (size_t n = 0; n < rays.size(); ++n) {
+    ASSERT_EQ(device[n].status, RayStatus::kLength) << "ray " << n;
+    const Vec3 a = chart_point(packed, cpu[n].base, cpu[n].position);
+    const Vec3 b = chart_point(packed, device[n].base, device[n].position);
+    EXPECT_LT(distance_mod_xy(a, b), 1e-4) << "ray " << n;
+  }
 }
 
 TEST(TwistedGluing, SpecFileTwistIsReadRecordedAndRoundTrips) {
