@@ -7,7 +7,7 @@ target_include_directories(spacemesh_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(spacemesh_bench
   PUBLIC spacemesh::tracer spacemesh::meshing
   PRIVATE spacemesh::reference spacemesh::io spacemesh_warnings
-          nlohmann_json::nlohmann_json Threads::Threads)
+          nlohmann_json::nlohmann_json Threads::Threads Boost::headers)
 
 if(SPACEMESH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

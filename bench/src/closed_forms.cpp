@@ -1,11 +1,13 @@
 // The closed-form fidelity rows (closed_forms.h): each space's rays are walked by the CPU
 // reference in double with flat geodesics (the only model an edge-length mesh has) and compared
 // with a formula: the hyperbolic distance, the great circle of S^3, the straight line modulo the
-// lattice.
+// lattice, the Ellis drainhole's swept angle (elliptic integrals).
 #include "spacemesh/bench/closed_forms.h"
 
 #include <algorithm>
 #include <array>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/special_functions/ellint_1.hpp>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -90,19 +92,32 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-ClosedFormRow measure(const SpaceSpec& spec, const std::vector<RayCase>& cases, RayStatus expected,
-                      const Compare& compare) {
+// A generated, checked and packed mesh, and what a row says of it.
+struct Meshed {
+  SpaceSpec spec;
+  size_t tets = 0;
+  PackedMesh mesh;
+};
+
+Meshed generate_checked(const SpaceSpec& spec) {
   GenerateOptions options;
   options.quiet = true;
   GenerateResult generated = generate_space(spec, options);
   if (!generated.checks.passed())
     throw Error("closed forms: the " + spec.space +
                 " mesh fails its checks: " + generated.checks.summary());
+  return {spec, generated.mesh.tets.size(), pack_bases(generated.mesh)};
+}
+
+// `expected_boundary` >= 0: a ray that ends on another boundary has failed too.
+ClosedFormRow measure_on(const Meshed& meshed, const std::vector<RayCase>& cases,
+                         RayStatus expected, const Compare& compare,
+                         int32_t expected_boundary = -1) {
   ClosedFormRow row;
-  row.space = spec.space;
-  row.max_edge = spec.resolution.max_edge;
-  row.tets = generated.mesh.tets.size();
-  const PackedMesh mesh = pack_bases(generated.mesh);
+  row.space = meshed.spec.space;
+  row.max_edge = meshed.spec.resolution.max_edge;
+  row.tets = meshed.tets;
+  const PackedMesh& mesh = meshed.mesh;
   const PointLocator locator(mesh);
   auto walker = make_cpu_walker(mesh, Precision::kDouble);
   std::vector<RayStart> starts;
@@ -120,7 +135,8 @@ ClosedFormRow measure(const SpaceSpec& spec, const std::vector<RayCase>& cases, 
   const std::vector<RayHit> hits = walker->walk(starts, 1000000);
   std::vector<double> ends, lengths;
   for (size_t k = 0; k < hits.size(); ++k) {
-    if (hits[k].status != expected) {
+    if (hits[k].status != expected ||
+        (expected_boundary >= 0 && hits[k].boundary_id != expected_boundary)) {
       ++row.failed;
       continue;
     }
@@ -140,6 +156,11 @@ ClosedFormRow measure(const SpaceSpec& spec, const std::vector<RayCase>& cases, 
     row.length_median = median(lengths);
   }
   return row;
+}
+
+ClosedFormRow measure(const SpaceSpec& spec, const std::vector<RayCase>& cases, RayStatus expected,
+                      const Compare& compare) {
+  return measure_on(generate_checked(spec), cases, expected, compare);
 }
 
 std::vector<Vec3> gaussian_directions(int n, unsigned seed) {
@@ -170,6 +191,56 @@ std::string fmt(double v, const char* format = "%.3g") {
 }
 
 }  // namespace
+
+EllisGeodesic ellis_geodesic(double b, double l_max, double L, double l0) {
+  if (!(b > 0) || !(l_max > 0) || !(L >= 0) || !(std::abs(l0) < l_max))
+    throw Error("ellis_geodesic: needs b > 0, l_max > 0, L >= 0 and |l0| < l_max");
+  if (L == b)
+    throw Error("ellis_geodesic: L = b is the throat's circular orbit; it reaches no mouth");
+  const auto r = [b](double l) { return std::sqrt(l * l + b * b); };
+  if (r(l0) < L)
+    throw Error("ellis_geodesic: no geodesic of angular momentum L starts at l0 (r(l0) < L)");
+  using GK = boost::math::quadrature::gauss_kronrod<double, 61>;
+  const auto integrate = [](const auto& f, double from, double to) {
+    return from == to ? 0.0 : GK::integrate(f, from, to, 20, 1e-14);
+  };
+  EllisGeodesic g;
+  if (L == 0) {  // radial: through the throat at constant angles, length l0 + l_max
+    g.length = l0 + l_max;
+    return g;
+  }
+  if (L < b) {
+    const double k = L / b, K = boost::math::ellint_1(k);
+    // The sweep from the throat to l (odd in l): r = b / sin t turns it into k dt / sqrt(1 -
+    // k^2 sin^2 t) over [asin(b / r(l)), pi / 2].
+    const auto G = [&](double l) {
+      const double sweep = k * (K - boost::math::ellint_1(k, std::asin(b / r(l))));
+      return l < 0 ? -sweep : sweep;
+    };
+    g.phi = G(l0) + G(l_max);
+    g.length =
+        integrate([&](double l) { return r(l) / std::sqrt(r(l) * r(l) - L * L); }, -l_max, l0);
+    return g;
+  }
+  // L > b: r = L / sin t turns the sweep from the turning point r = L out to r into
+  // dt / sqrt(1 - q^2 sin^2 t) over [asin(L / r), pi / 2]. The length in u = sqrt(r^2 - L^2)
+  // (l dl = u du): ds = sqrt(u^2 + L^2) / sqrt(u^2 + L^2 - b^2) du, smooth at u = 0.
+  const double q = b / L, K = boost::math::ellint_1(q);
+  const auto H = [&](double l) { return K - boost::math::ellint_1(q, std::asin(L / r(l))); };
+  const auto u = [&](double l) { return std::sqrt(std::max(0.0, r(l) * r(l) - L * L)); };
+  const auto ds = [&](double v) {
+    return std::sqrt(v * v + L * L) / std::sqrt(v * v + L * L - b * b);
+  };
+  g.through = l0 <= 0;
+  if (l0 > 0) {  // in to the turning point, back out by l = +l_max
+    g.phi = H(l0) + H(l_max);
+    g.length = integrate(ds, 0, u(l0)) + integrate(ds, 0, u(l_max));
+  } else {  // on sheet B moving away from the throat, out by l = -l_max
+    g.phi = H(l_max) - H(l0);
+    g.length = integrate(ds, u(l0), u(l_max));
+  }
+  return g;
+}
 
 ClosedFormTable run_closed_form_study(const ClosedFormOptions& options) {
   ClosedFormTable table;
@@ -270,6 +341,76 @@ ClosedFormTable run_closed_form_study(const ClosedFormOptions& options) {
       table.rows.push_back(row);
     }
   }
+  // The Ellis drainhole (b 1, l_max 6; the rays of tests/tracer/ellis_space_test.cpp): radial rays
+  // through the throat, and rays of angular momentum L = 0.5 b (through the throat) and 1.5 b
+  // (turned back), against ellis_geodesic. A geodesic stays in the chart plane through the
+  // centre that holds its start and direction (spherical symmetry), so the exit point is the
+  // start's chart direction e1 turned by the swept angle toward the direction's tangential part
+  // e2; a radial one leaves at the start's own angles, on the other sheet.
+  {
+    constexpr double b = 1, l_max = 6;
+    constexpr int32_t kMouthA = 0, kMouthB = 1;  // l = +l_max (sheet A), l = -l_max (sheet B)
+    const double mouth_radius = std::sqrt(l_max * l_max + b * b);  // both mouths' areal radius
+    const auto chart_radius = [&](double l) { return l + std::sqrt(l * l + b * b); };
+    const std::vector<double> edges =
+        options.quick ? std::vector<double>{3.0} : std::vector<double>{3.0, 1.5};
+    std::vector<Meshed> meshes;
+    for (double h : edges) {
+      SpaceSpec spec;
+      spec.space = "ellis";
+      spec.parameters["b"] = b;
+      spec.parameters["l_max"] = l_max;
+      spec.resolution.max_edge = h;
+      meshes.push_back(generate_checked(spec));
+    }
+    struct Kind {
+      double L, l0;
+      int rays;
+      unsigned seed;
+      const char* text;
+    };
+    // The radial rays start at l = l_max - 1, inside the coarse mesh's polyhedral mouth.
+    const Kind kinds[3] = {
+        {0, l_max - 1, 16, 5, "16 radial from l = 5: length 11, exit at the start's angles"},
+        {0.5, 3, 6, 17, "6 with L = 0.5 b from l = 3: through the throat, phi 1.4415"},
+        {1.5, 3, 6, 17, "6 with L = 1.5 b from l = 3: turned back, phi 2.8659"}};
+    for (const Kind& kind : kinds) {
+      const EllisGeodesic expected = ellis_geodesic(b, l_max, kind.L, kind.l0);
+      // The chart is conformal: the chart angle from the inward radial is the metric angle, and
+      // L = r sin(alpha).
+      const double alpha = std::asin(kind.L / std::sqrt(kind.l0 * kind.l0 + b * b));
+      const std::vector<Vec3> normals = gaussian_directions(kind.rays, kind.seed);
+      const std::vector<Vec3> others = gaussian_directions(kind.rays, kind.seed + 6);
+      std::vector<RayCase> cases;
+      for (int i = 0; i < kind.rays; ++i) {
+        const Vec3 e1 = normalized(normals[i]);
+        const Vec3 e2 = normalized(sub(others[i], scale(e1, dot(others[i], e1))));
+        cases.push_back({scale(e1, chart_radius(kind.l0)),
+                         add(scale(e1, -std::cos(alpha)), scale(e2, std::sin(alpha))), 0});
+      }
+      for (const Meshed& meshed : meshes) {
+        ClosedFormRow row = measure_on(
+            meshed, cases, RayStatus::kBoundary,
+            [&](const RayCase& c, const RayHit& hit, const Vec3& end, double& end_error,
+                double& length_error) {
+              const Vec3 e1 = normalized(c.from);
+              Vec3 exit = e1;
+              if (kind.L > 0) {
+                const Vec3 e2 = normalized(sub(c.dir, scale(e1, dot(c.dir, e1))));
+                exit = add(scale(e1, std::cos(expected.phi)), scale(e2, std::sin(expected.phi)));
+              }
+              const double cosine = std::max(-1.0, std::min(1.0, dot(normalized(end), exit)));
+              end_error = mouth_radius * std::acos(cosine);  // on the mouth's sphere
+              length_error = std::abs(hit.length - expected.length);
+            },
+            expected.through ? kMouthB : kMouthA);
+        row.setting = "b 1, l_max 6";
+        row.rays_kind = kind.text;
+        progress(row);
+        table.rows.push_back(row);
+      }
+    }
+  }
   fill_orders(table.rows);
   return table;
 }
@@ -278,7 +419,7 @@ std::string closed_form_markdown(const ClosedFormTable& table) {
   std::ostringstream md;
   md << "Machine: " << table.machine
      << ". CPU reference walker, double, flat geodesics; errors in units of R (the unit box for "
-        "the torus).\n\n";
+        "the torus, b for ellis).\n\n";
   md << "| space | setting | rays | max_edge | tets | worst end error | median end error | worst "
         "\\|L − d\\| | median \\|L − d\\| | order | failed |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|\n";

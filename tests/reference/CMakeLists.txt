@@ -22,5 +22,5 @@ gtest_discover_tests(figure_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS referenc
 # great circles of S^3, straight lines in the 3-torus.
 add_executable(closed_forms_test closed_forms_test.cpp)
 target_link_libraries(closed_forms_test PRIVATE spacemesh::bench spacemesh_warnings
-                      nlohmann_json::nlohmann_json GTest::gtest_main)
+                      nlohmann_json::nlohmann_json GTest::gtest_main Boost::headers)
 gtest_discover_tests(closed_forms_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reference)

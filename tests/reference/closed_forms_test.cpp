@@ -5,7 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <boost/math/quadrature/tanh_sinh.hpp>
+#include <cmath>
+#include <functional>
 #include <nlohmann/json.hpp>
+
+#include "spacemesh/util/error.h"
 
 namespace spacemesh::test {
 namespace {
@@ -14,7 +19,8 @@ TEST(ClosedForms, QuickStudyMeetsTheClosedForms) {
   bench::ClosedFormOptions options;
   options.quick = true;
   const bench::ClosedFormTable table = bench::run_closed_form_study(options);
-  ASSERT_EQ(table.rows.size(), 4u);  // hyperbolic, spherical arcs, great circles, torus
+  // hyperbolic, spherical arcs, great circles, torus, ellis radial, L = 0.5 b, L = 1.5 b
+  ASSERT_EQ(table.rows.size(), 7u);
   for (const bench::ClosedFormRow& row : table.rows) {
     EXPECT_EQ(row.failed, 0u) << row.space << " " << row.rays_kind;
     EXPECT_GT(row.rays, 0u);
@@ -31,12 +37,77 @@ TEST(ClosedForms, QuickStudyMeetsTheClosedForms) {
   EXPECT_EQ(circles.length_worst, -1);
   EXPECT_EQ(torus.space, "torus3");
   EXPECT_LT(torus.end_worst, 1e-9);
+  // The Ellis drainhole at max_edge 3 (docs/fidelity.md): every ray leaves by the right mouth
+  // (failed counts the others) within its coarse-mesh error on the mouth sphere and in length.
+  const double end_bound[3] = {6.5, 4.5, 2.0};      // measured 5.37, 3.76, 1.58
+  const double length_bound[3] = {0.55, 0.6, 0.4};  // measured 0.452, 0.493, 0.304
+  for (size_t i = 0; i < 3; ++i) {
+    const bench::ClosedFormRow& row = table.rows[4 + i];
+    EXPECT_EQ(row.space, "ellis");
+    EXPECT_GT(row.end_worst, 0);
+    EXPECT_LT(row.end_worst, end_bound[i]) << row.rays_kind;
+    EXPECT_LT(row.length_worst, length_bound[i]) << row.rays_kind;
+  }
   const std::string md = bench::closed_form_markdown(table);
-  for (const char* name : {"| hyperbolic |", "| spherical |", "| torus3 |"})
+  for (const char* name : {"| hyperbolic |", "| spherical |", "| torus3 |", "| ellis |"})
     EXPECT_NE(md.find(name), std::string::npos) << name;
   const nlohmann::json j = nlohmann::json::parse(bench::closed_form_json(table));
-  EXPECT_EQ(j["rows"].size(), 4u);
+  EXPECT_EQ(j["rows"].size(), 7u);
   EXPECT_TRUE(j["rows"][0]["end_worst"].is_null());
+}
+
+// ellis_geodesic's closed-form sweep (elliptic integrals) against tanh-sinh quadrature of
+// dphi/dl = L / (r sqrt(r^2 - L^2)) itself, r = sqrt(l^2 + b^2) (in l, or in w = sqrt(l - l_t)
+// about a turning point l_t: not ellis_geodesic's substitution), and its length against ds/dl = r /
+// sqrt(r^2 - L^2), over both branches (L < b through the throat, L > b turned back or, from sheet
+// B, straight out) and starts on both sheets.
+TEST(ClosedForms, EllisSweepMatchesQuadrature) {
+  const double b = 1.3, l_max = 5;
+  boost::math::quadrature::tanh_sinh<double> quadrature;
+  int checked = 0;
+  for (const double L : {0.05, 0.4, 0.9, 1.25, 1.35, 1.8, 3.0})
+    for (const double l0 : {4.0, 2.5, 0.3, -0.7, -3.0}) {
+      if (l0 * l0 + b * b < L * L) continue;  // no such geodesic starts there
+      SCOPED_TRACE("L " + std::to_string(L) + ", l0 " + std::to_string(l0));
+      const auto r = [&](double l) { return std::sqrt(l * l + b * b); };
+      const auto dphi = [&](double l) { return L / (r(l) * std::sqrt(r(l) * r(l) - L * L)); };
+      const auto ds = [&](double l) { return r(l) / std::sqrt(r(l) * r(l) - L * L); };
+      // Where the ray turns (L > b, l0 > 0), at l_t = sqrt(L^2 - b^2), l = l_t + w^2 removes the
+      // inverse square root: r^2 - L^2 = w^2 (2 l_t + w^2), and dl = 2 w dw.
+      const double lt = L > b ? std::sqrt(L * L - b * b) : 0;
+      const auto integral = [&](bool sweep) {
+        if (L < b || l0 <= 0)
+          return quadrature.integrate(sweep ? std::function<double(double)>(dphi) : ds, -l_max, l0,
+                                      1e-13);
+        const auto in_w = [&](double w) {
+          const double l = lt + w * w;
+          return 2 * (sweep ? L : r(l) * r(l)) / (r(l) * std::sqrt(2 * lt + w * w));
+        };
+        return quadrature.integrate(in_w, 0.0, std::sqrt(l0 - lt), 1e-13) +
+               quadrature.integrate(in_w, 0.0, std::sqrt(l_max - lt), 1e-13);
+      };
+      const bench::EllisGeodesic g = bench::ellis_geodesic(b, l_max, L, l0);
+      EXPECT_NEAR(g.phi, integral(true), 1e-10);
+      EXPECT_NEAR(g.length, integral(false), 1e-10);
+      EXPECT_EQ(g.through, L < b || l0 <= 0);
+      ++checked;
+    }
+  EXPECT_GT(checked, 25);
+  // Radial: no sweep, the length from l0 to the far mouth.
+  const bench::EllisGeodesic radial = bench::ellis_geodesic(b, l_max, 0, 2);
+  EXPECT_EQ(radial.phi, 0);
+  EXPECT_DOUBLE_EQ(radial.length, 2 + l_max);
+  EXPECT_TRUE(radial.through);
+  // The bench rows' rays (b 1, l_max 6, from l = 3): the Simpson values of
+  // tests/tracer/ellis_space_test.cpp, docs/metric_spaces.md.
+  EXPECT_NEAR(bench::ellis_geodesic(1, 6, 0.5, 3).phi, 1.4415, 5e-5);
+  EXPECT_NEAR(bench::ellis_geodesic(1, 6, 0.5, 3).length, 9.3754, 5e-5);
+  EXPECT_NEAR(bench::ellis_geodesic(1, 6, 1.5, 3).phi, 2.8659, 5e-5);
+  EXPECT_NEAR(bench::ellis_geodesic(1, 6, 1.5, 3).length, 9.7206, 5e-5);
+  // The throat's circular orbit reaches no mouth; a start inside the turning radius is no start.
+  EXPECT_THROW(bench::ellis_geodesic(b, l_max, b, 2), Error);
+  EXPECT_THROW(bench::ellis_geodesic(b, l_max, 3.0, 0.5), Error);
+  EXPECT_THROW(bench::ellis_geodesic(b, l_max, 0.5, l_max), Error);
 }
 
 }  // namespace
