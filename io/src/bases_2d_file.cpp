@@ -170,6 +170,11 @@ bool is_bases_2d(const std::string& path) {
   return in.read(magic, sizeof magic) && std::memcmp(magic, kMagic2D, sizeof magic) == 0;
 }
 
+bool starts_with_bases_2d_magic(const std::string& bytes) {
+  return bytes.size() >= sizeof kMagic2D &&
+         std::memcmp(bytes.data(), kMagic2D, sizeof kMagic2D) == 0;
+}
+
 SpaceMesh2D read_bases_2d(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open the 2D .bases file");

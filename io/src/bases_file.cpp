@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "spacemesh/io/atomic_file.h"
+#include "spacemesh/io/bases_2d_file.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/checks.h"
 #include "spacemesh/util/content_hash.h"
@@ -284,6 +285,12 @@ void write_bases_file(const SpaceMesh& mesh, const std::string& path) {
   write_bases_file(pack_bases(mesh), path);
 }
 
+bool is_bases_3d(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[sizeof kMagic] = {};
+  return in.read(magic, sizeof magic) && std::memcmp(magic, kMagic, sizeof magic) == 0;
+}
+
 PackedMesh read_bases_file(const std::string& path) {
   return read_bases_file(path, {});
 }
@@ -311,6 +318,11 @@ PackedMesh read_bases_file(const std::string& path, const LoadProgress& progress
   report("validating", -1);
   auto fail = [&](const std::string& what) { throw Error(path + ": " + what); };
 
+  // A 2D .bases file (its own format and magic) is named as such, before its size is judged.
+  if (starts_with_bases_2d_magic(bytes))
+    fail(
+        "is a 2D .bases file (spacemesh generate --dim 2 ... --bases: triangles embedded in R^3), "
+        "but this command takes a 3D space-mesh");
   if (bytes.size() < kHeaderSize + kTrailerSize)
     fail("too short for a .bases file (" + std::to_string(bytes.size()) + " bytes)");
   if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
@@ -545,6 +557,11 @@ PackedMesh load_tracer_mesh(const std::string& path, const TracerMeshOptions& op
   auto report = [&](const char* stage, double fraction) {
     if (options.progress) options.progress(stage, fraction);
   };
+  // A 2D .bases file is refused by name whatever it is called (its writer suggests .bases2d).
+  if (is_bases_2d(path))
+    throw Error(path +
+                ": is a 2D .bases file (spacemesh generate --dim 2 ... --bases: triangles embedded "
+                "in R^3), but this command takes a 3D space-mesh");
   if (ends_with(".bases")) {
     PackedMesh packed = read_bases_file(path, options.progress);
     if (options.check) {

@@ -86,6 +86,44 @@ bad_input_test(bases_missing_file 1 CMD ${ST} ${RENDER} ${W}/no_such.bases -o ${
 bad_input_test(mesh_unknown_extension 1 CMD ${ST} ${RENDER} ${D}/garbage.off -o ${W}/ext.png
                OUTPUT "garbage.off: unknown mesh file type" KEEP ${W}/ext.png)
 
+# --- 2D .bases files (docs/spaces_2d.md): a 2D file given to a 3D-only command and a 3D one to
+# fan are refused by name (exit 1); a start of the other dimension is a usage error (exit 2), as
+# with a .vtu; a corrupt, cut or empty 2D file names itself and what is wrong.
+set(DISC2 ${W}/disc2.bases2d)
+bad_input_test(bases2d_to_fly 1 CMD ${ST} fly ${DISC2} --eye 0.1,0.1,0.1 --look 1,0,0
+               OUTPUT "disc2.bases2d: is a 2D .bases file .*this command takes a 3D space-mesh")
+bad_input_test(bases3d_to_fan 1 CMD ${ST} fan ${W}/box.bases --from 0.1,0.1 --dir 1,0
+               -o ${W}/bases3d_fan.vtp
+               OUTPUT "box.bases: is a 3D .bases file; fan draws geodesics on a 2D space-mesh"
+               KEEP ${W}/bases3d_fan.vtp)
+bad_input_test(bases3d_2d_from 2 CMD ${ST} ray ${W}/box.bases --from 0.1,0.1 --dir 1,0
+               OUTPUT "box.bases is a 3D space-mesh, but --from 0.1,0.1 has 2 components")
+bad_input_test(bases2d_3d_from 2 CMD ${ST} ray ${DISC2} --from 0.1,0.1,0 --dir 1,0,0
+               OUTPUT "--from 0.1,0.1,0 has 3 components, but .*disc2.bases2d is a 2D space-mesh")
+bad_input_test(bases2d_off_surface 1 CMD ${ST} path ${DISC2} --from 3,0 --dir 1,0
+               -o ${W}/bases2d_off.vtp
+               OUTPUT "--from 3,0 is off the surface \\(outside the chart domain of .*disc2.bases2d"
+               KEEP ${W}/bases2d_off.vtp)
+set(bases2d_rows
+    "flipped_byte|corrupt 2D .bases file \\(checksum mismatch"
+    "truncated|corrupt 2D .bases file \\(checksum mismatch"
+    "empty|not a 2D .bases file \\(0 bytes\\)")
+foreach(row ${bases2d_rows})
+  string(FIND "${row}" "|" bar)
+  string(SUBSTRING "${row}" 0 ${bar} name)
+  math(EXPR rest "${bar} + 1")
+  string(SUBSTRING "${row}" ${rest} -1 message)
+  bad_input_test(bases2d_${name} 1 CMD ${ST} render ${W}/${name}.bases2d --eye 0.1,0.1 --look 1,0
+                 -o ${W}/bases2d_${name}.png OUTPUT "${name}.bases2d: ${message}"
+                 KEEP ${W}/bases2d_${name}.png)
+endforeach()
+bad_input_test(bases2d_missing 1 CMD ${ST} fan ${W}/no_such.bases2d --from 0.1,0.1 --dir 1,0
+               -o ${W}/bases2d_missing.vtp OUTPUT "no_such.bases2d: cannot open the 2D .bases file"
+               KEEP ${W}/bases2d_missing.vtp)
+needs_generated_inputs(bases2d_to_fly bases3d_to_fan bases3d_2d_from
+                       bases2d_3d_from bases2d_off_surface bases2d_flipped_byte bases2d_truncated
+                       bases2d_empty bases2d_missing)
+
 # --- .vtu: not XML, broken XML, truncated, missing "embedding", wrong/mixed cell types, NaN
 # points, indices out of range, zero-volume tets. Read by `spacemesh check` and by spacetrace.
 set(vtu_rows

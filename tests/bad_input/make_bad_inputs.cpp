@@ -17,9 +17,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "spacemesh/io/bases_2d_file.h"
 #include "spacemesh/io/bases_file.h"
 #include "spacemesh/io/image_io.h"
 #include "spacemesh/io/vtu_io.h"
+#include "spacemesh/meshing/space_mesh_2d.h"
 #include "spacemesh/meshing/spaces.h"
 
 namespace fs = std::filesystem;
@@ -267,6 +269,21 @@ int main(int argc, char** argv) {
       split.boundary_names.push_back("inner");
       split.boundary_faces.back().boundary_id = 1;
       write_vtu(split, (dir / "split_boundary.vtu").string());
+    }
+
+    // A 2D space-mesh (a flat disc) as a 2D .bases file, and that file with one byte flipped,
+    // cut short, and empty: spacetrace's 2D commands read it, the 3D ones refuse it by name.
+    {
+      Space2DOptions disc;
+      disc.space = "flat";
+      disc.max_edge = 0.5;
+      write_bases_2d(generate_space_2d(disc), (dir / "disc2.bases2d").string());
+      const std::string bases2d = read_file(dir / "disc2.bases2d");
+      std::string flipped = bases2d;
+      flipped[bases2d.size() / 2] = static_cast<char>(flipped[bases2d.size() / 2] ^ 0x10);
+      write_file(dir / "flipped_byte.bases2d", flipped);
+      write_file(dir / "truncated.bases2d", bases2d.substr(0, bases2d.size() - 100));
+      write_file(dir / "empty.bases2d", "");
     }
 
     // Textures: noise, so that the files are large enough to cut (a PNG cut at 2000 bytes made

@@ -5,6 +5,13 @@ add_executable(twod_tests twod_test.cpp surface_2d_test.cpp equatorial_slice_tes
 target_link_libraries(twod_tests PRIVATE spacemesh::meshing spacemesh::io spacemesh::tracer
                       spacemesh::reference spacemesh_warnings GTest::gtest_main)
 gtest_discover_tests(twod_tests PROPERTIES LABELS twod DISCOVERY_TIMEOUT 60)
+# spacetrace on a 2D .bases file against the .vtu of the same mesh (the built binary, end to end).
+add_executable(bases_2d_cli_test bases_2d_cli_test.cpp)
+target_link_libraries(bases_2d_cli_test PRIVATE spacemesh::meshing spacemesh::io spacemesh_warnings
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(bases_2d_cli_test PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>")
+add_dependencies(bases_2d_cli_test spacetrace)
+gtest_discover_tests(bases_2d_cli_test PROPERTIES LABELS "twod;cli" DISCOVERY_TIMEOUT 60)
 # The OpenCL 2D walk against the CPU one, only where OpenCL is built (skipped without a device).
 if(SPACEMESH_OPENCL)
   add_executable(opencl_2d_tests opencl_2d_test.cpp)

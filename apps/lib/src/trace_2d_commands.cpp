@@ -11,6 +11,8 @@
 
 #include "spacemesh/app/options.h"
 #include "spacemesh/io/atomic_file.h"
+#include "spacemesh/io/bases_2d_file.h"
+#include "spacemesh/io/bases_file.h"
 #include "spacemesh/io/image_io.h"
 #include "spacemesh/io/vtu_2d_io.h"
 #include "spacemesh/tracer/backends.h"
@@ -61,9 +63,22 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// A 2D space-mesh file: a 2D .vtu (field data dim = 2) or a 2D .bases file (its own magic
+// number, whatever the file is called). A file named .bases2d (what generate --dim 2 suggests)
+// is taken as 2D even when it is missing, empty or cut short, so the 2D reader names the fault.
+bool is_mesh_2d(const std::string& path) {
+  const std::string suffix = ".bases2d";
+  const bool named_2d = path.size() >= suffix.size() &&
+                        path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return named_2d || is_vtu_2d(path) || is_bases_2d(path);
+}
+
 // A 2D mesh is read and checked before tracing, as the 3D loader does: a failed check is invalid
-// input, not something to walk across.
+// input, not something to walk across. A 2D .bases file holds the whole mesh (chart, embedding,
+// boundaries, periods) and its reader runs the same checks as part of its validation, so
+// --no-check cannot skip them there.
 SpaceMesh2D load_checked_2d(const std::string& path, bool check) {
+  if (is_bases_2d(path) || !is_vtu_2d(path)) return read_bases_2d(path);  // a .bases2d name
   SpaceMesh2D mesh = read_vtu_2d(path);
   if (check) {
     const Check2DReport report = check_space_mesh_2d(mesh);
@@ -209,13 +224,13 @@ SurfacePolyline polyline(const SurfaceWalker& walker, const Launch2D& launch, do
 }  // namespace
 
 bool ray_is_2d(const RayCommand& command) {
-  if (is_vtu_2d(command.mesh)) return true;
+  if (is_mesh_2d(command.mesh)) return true;
   refuse_3d(command.mesh, command.from);
   return false;
 }
 
 bool path_is_2d(const PathCommand& command) {
-  if (is_vtu_2d(command.mesh)) return true;
+  if (is_mesh_2d(command.mesh)) return true;
   refuse_3d(command.mesh, command.from);
   return false;
 }
@@ -314,7 +329,7 @@ void run_path_2d(const PathCommand& command, std::ostream& log) {
 }
 
 bool render_is_2d(const RenderCommand& command) {
-  return command.scene.empty() && !command.mesh.empty() && is_vtu_2d(command.mesh);
+  return command.scene.empty() && !command.mesh.empty() && is_mesh_2d(command.mesh);
 }
 
 void run_render_2d(const RenderCommand& command, std::ostream& log) {
@@ -398,10 +413,14 @@ void run_fan(const FanCommand& command, std::ostream& log) {
                 ErrorKind::kUsage);
   if (!(command.spread_deg >= 0 && command.spread_deg <= 360))
     throw Error("--spread must be between 0 and 360 degrees", ErrorKind::kUsage);
-  if (!is_vtu_2d(command.mesh))
+  if (is_bases_3d(command.mesh))
     throw Error(command.mesh +
-                ": fan draws geodesics on a 2D space-mesh (spacemesh generate --dim 2); this is "
-                "not one");
+                ": is a 3D .bases file; fan draws geodesics on a 2D space-mesh (a 2D .vtu or 2D "
+                ".bases file from spacemesh generate --dim 2)");
+  if (!is_mesh_2d(command.mesh))
+    throw Error(command.mesh +
+                ": fan draws geodesics on a 2D space-mesh (a 2D .vtu or 2D .bases file from "
+                "spacemesh generate --dim 2); this is not one");
   if (components(command.from) != 3) {  // usage errors before the mesh is read
     parse_vec2(command.from, "--from", command.mesh);
     parse_vec2(command.dir, "--dir", command.mesh);

@@ -27,4 +27,8 @@ SpaceMesh2D parse_bases_2d(const std::string& bytes, const std::string& name);
 // Whether the file starts with the 2D .bases magic number (false for a missing file).
 bool is_bases_2d(const std::string& path);
 
+// Whether `bytes` (a file's contents, or its first bytes) start with that magic number: how the
+// 3D .bases reader tells a 2D file apart and says so by name.
+bool starts_with_bases_2d_magic(const std::string& bytes);
+
 }  // namespace spacemesh

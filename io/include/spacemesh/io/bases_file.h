@@ -17,6 +17,10 @@ void write_bases_file(const SpaceMesh& mesh, const std::string& path);
 // Reads and fully validates a .bases file; corrupt or truncated files throw Error naming the file.
 PackedMesh read_bases_file(const std::string& path);
 
+// Whether the file starts with the (3D) .bases magic number (false for a missing file): how the
+// 2D commands tell a 3D .bases file apart and say so by name.
+bool is_bases_3d(const std::string& path);
+
 // How far a load has got: its stage ("reading", "validating", "packing", "checking") and the
 // fraction of that stage done (0..1), or -1 where the stage cannot tell. Called on the loading
 // thread, often: the caller decides what to print and when.

@@ -1,5 +1,5 @@
-// spacetrace on 2D space-meshes (issue 16): ray and path dispatch here when the mesh is a 2D
-// .vtu (io's is_vtu_2d); fan is 2D only.
+// spacetrace on 2D space-meshes (issue 16): ray, path and render dispatch here when the mesh is
+// a 2D .vtu (io's is_vtu_2d) or a 2D .bases file (is_bases_2d); fan is 2D only.
 #pragma once
 
 #include <ostream>
