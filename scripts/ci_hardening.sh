@@ -55,7 +55,7 @@ scale=${SPACEMESH_FUZZ_SCALE:-1}
 # builds) instead of aborting ASan; the RSS limit still catches memory that is really used.
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
-for entry in bases_file:40000 bases2d:20000 vtu:2500 spec:250000 surface:40000 rays:10000 \
+for entry in bases_file:40000 bases2d:200000 vtu:2500 spec:250000 surface:40000 rays:10000 \
     camera_path:150000; do
   target=${entry%%:*}
   runs=$(( ${entry##*:} * scale ))

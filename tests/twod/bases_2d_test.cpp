@@ -5,11 +5,14 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 
 #include "spacemesh/io/bases_2d_file.h"
+#include "spacemesh/io/bases_file.h"
 #include "spacemesh/meshing/space_mesh_2d.h"
+#include "spacemesh/meshing/spaces.h"
 #include "spacemesh/util/content_hash.h"
 #include "spacemesh/util/error.h"
 
@@ -146,6 +149,49 @@ TEST(Bases2D, CorruptFilesAreRefusedNamingTheFile) {
   EXPECT_NE(refusal(bad).find("is a 3D .bases file"), std::string::npos) << refusal(bad);
   std::filesystem::remove(good_path);
   std::filesystem::remove(bad);
+}
+
+// The 3D readers refuse a 2D .bases file by name, under any file name (read_bases_file itself,
+// and load_tracer_mesh before it looks at the extension), and the 2D reader a 3D one; each file
+// is recognised by its own magic number only.
+TEST(Bases2D, EachDimensionsReaderRefusesTheOtherByName) {
+  const std::string two = temp_path("disc.bases");  // the 3D extension on a 2D file
+  const std::string two_named = temp_path("disc.bases2d");
+  write_bases_2d(small_mesh("flat", 0.5), two);
+  write_bases_2d(small_mesh("flat", 0.5), two_named);
+  SpaceSpec spec;
+  spec.space = "flat";
+  spec.resolution.max_volume = 0.2;
+  GenerateOptions options;
+  options.quiet = true;
+  const std::string three = temp_path("box.bases");
+  write_bases_file(generate_space(spec, options).mesh, three);
+  EXPECT_TRUE(is_bases_2d(two));
+  EXPECT_FALSE(is_bases_3d(two));
+  EXPECT_TRUE(is_bases_3d(three));
+  EXPECT_FALSE(is_bases_2d(three));
+  EXPECT_FALSE(is_bases_3d(temp_path("missing.bases")));
+  const auto message = [](const std::function<void()>& read) {
+    try {
+      read();
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  for (const std::string& path : {two, two_named}) {
+    SCOPED_TRACE(path);
+    const std::string expected = path + ": is a 2D .bases file";
+    EXPECT_EQ(message([&] { load_tracer_mesh(path); }).rfind(expected, 0), 0u)
+        << message([&] { load_tracer_mesh(path); });
+  }
+  const std::string direct = message([&] { read_bases_file(two); });
+  EXPECT_EQ(direct.rfind(two + ": is a 2D .bases file", 0), 0u) << direct;
+  EXPECT_NE(direct.find("this command takes a 3D space-mesh"), std::string::npos) << direct;
+  const std::string reverse = message([&] { read_bases_2d(three); });
+  EXPECT_EQ(reverse, three + ": is a 3D .bases file; this command takes a 2D space-mesh");
+  EXPECT_NO_THROW(load_tracer_mesh(three));
+  for (const std::string& path : {two, two_named, three}) std::filesystem::remove(path);
 }
 
 }  // namespace
