@@ -84,8 +84,9 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   apps.render = app.add_subcommand(
       "render", "Render what the camera sees from inside the mesh (pinhole, panorama or fisheye)");
   // MESH, --eye and --look may come from --scene instead; render_options says when none does.
-  apps.render->add_option("MESH", render.mesh,
-                          "space-mesh: .bases or .vtu (REQUIRED unless --scene names a space)");
+  apps.render->add_option(
+      "MESH", render.mesh,
+      "space-mesh: .bases or .vtu, 3D or 2D (REQUIRED unless --scene names a space)");
   apps.render->add_option("--eye", render.eye,
                           "camera position X,Y,Z (chart; REQUIRED unless given by --scene)");
   apps.render->add_option("--look", render.look,
@@ -122,8 +123,9 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
 
   RayCommand& ray = commands.ray;
   apps.ray = app.add_subcommand("ray", "Trace single rays and report where they end");
-  apps.ray->add_option("MESH", ray.mesh,
-                       "space-mesh: .bases or .vtu (REQUIRED unless --scene names a space)");
+  apps.ray->add_option(
+      "MESH", ray.mesh,
+      "space-mesh: .bases or .vtu, 3D or 2D (REQUIRED unless --scene names a space)");
   apps.ray->add_option("--scene", ray.scene,
                        "scene file (docs/scenes.md): rays end on its objects ('object' status)");
   // One ray (--from and --dir, both required) or a file of them (--rays): CLI11 cannot mark an
@@ -153,8 +155,9 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
 
   PathCommand& path = commands.path;
   apps.path = app.add_subcommand("path", "Write one geodesic as a VTK polyline (.vtp)");
-  apps.path->add_option("MESH", path.mesh,
-                        "space-mesh: .bases or .vtu (REQUIRED unless --scene names a space)");
+  apps.path->add_option(
+      "MESH", path.mesh,
+      "space-mesh: .bases or .vtu, 3D or 2D (REQUIRED unless --scene names a space)");
   apps.path->add_option("--scene", path.scene,
                         "scene file (docs/scenes.md): the path ends on the first object it meets");
   apps.path->add_option("--from", path.from, "start X,Y,Z (chart)")->required();
@@ -168,7 +171,9 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   FanCommand& fan = commands.fan;
   apps.fan = app.add_subcommand(
       "fan", "2D spaces: write a fan of geodesics as polylines on the surface in R^3 (.vtp)");
-  apps.fan->add_option("MESH", fan.mesh, "2D space-mesh .vtu (spacemesh generate --dim 2)")
+  apps.fan
+      ->add_option("MESH", fan.mesh,
+                   "2D space-mesh: .vtu or 2D .bases (spacemesh generate --dim 2)")
       ->required();
   apps.fan->add_option("--from", fan.from, "start X,Y (chart; X,Y,Z on an imported surface)")
       ->required();
