@@ -334,6 +334,55 @@ void ellis_chart_space(const SpaceSpec& spec, const ParameterValues& values, Bui
   if (!resolution_given(s.resolution)) s.resolution.max_edge = b;
 }
 
+double kerr_outer_horizon(double rs, double a) {
+  const double M = rs / 2;
+  return M + std::sqrt(std::max(0.0, M * M - a * a));
+}
+
+double kerr_slice_default_r_in(double rs, double a) {
+  return kKerrSliceInnerMargin * kerr_outer_horizon(rs, a);
+}
+
+void kerr_slice_chart_space(const SpaceSpec& spec, const ParameterValues& values, BuiltinSpace& s) {
+  const double rs = values.at("rs");
+  const double a = values.at("a");
+  require(rs > 0, "kerr-slice: rs (= 2M) must be > 0, got " + number(rs));
+  require(std::abs(a) < rs / 2, "kerr-slice: |a| must be < M = rs/2 = " + number(rs / 2) +
+                                    " (|a| >= M has no horizon "
+                                    "to mesh outside of: an extremal or naked Kerr), got a = " +
+                                    number(a));
+  require(spec.domain.empty(),
+          "kerr-slice fixes its own domain (the shell r_in..r_out); set the parameters r_in and "
+          "r_out instead of a domain");
+  const double r_plus = kerr_outer_horizon(rs, a);
+  // Unless given, r_in follows the horizon of the given rs and a (the registry's number is its
+  // value at the default rs and a); the mesh records the r_in it used.
+  double r_in = values.at("r_in");
+  if (spec.parameters.find("r_in") == spec.parameters.end()) {
+    r_in = kerr_slice_default_r_in(rs, a);
+    s.parameters["r_in"] = r_in;
+  }
+  const double r_out = values.at("r_out");
+  require(r_in > r_plus,
+          "kerr-slice: r_in must be > r_+ = M + sqrt(M^2 - a^2) = " + number(r_plus) +
+              " (the outer horizon, where g_rr = rho^2/Delta is infinite), got " + number(r_in));
+  require(r_out > r_in,
+          "kerr-slice: r_out must be > r_in (" + number(r_in) + "), got " + number(r_out));
+  s.domain.kind = Domain::Kind::kShell;
+  s.domain.inner_radius = r_in;
+  s.domain.outer_radius = r_out;
+  s.boundary_names = {"outer", "inner"};
+  // The sphere r = const has equatorial circumference 2 pi sqrt((r^2 + a^2)^2 - a^2 Delta) / r,
+  // close to 2 pi sqrt(r^2 + a^2); that radius sets its subdivision level (r itself at a = 0,
+  // as the metric space's shell gets).
+  s.spheres = {{0, r_out, std::sqrt(r_out * r_out + a * a), false},
+               {1, r_in, std::sqrt(r_in * r_in + a * a), true}};
+  s.metric.tensor = [rs, a](const Vec3& p) { return kerr_slice_metric(rs, a, p); };
+  // r_out / 6 (63100 tets at the defaults): TetGen's refinement near the stretched inner sphere
+  // cascades, and r_out / 8 gave 151542 tets, r_out / 5 135787 (its coarser outer sphere).
+  if (!resolution_given(s.resolution)) s.resolution.max_edge = r_out / 6.0;
+}
+
 BuiltinSpace resolve_builtin_space(const SpaceSpec& spec) {
   const SpaceDefinition& definition = space_definition(spec.space);
   if (!definition.chart_space) throw Error("space '" + spec.space + "' is not a TetGen space");

@@ -174,4 +174,23 @@ double relative_cayley_menger(const TetEdgeLengths& l) {
   return std::min(relative, cayley_menger_tet(l) / (4.0 * mean * mean * mean));
 }
 
+MetricComponents kerr_slice_metric(double rs, double a, const Vec3& p) {
+  const double r2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+  const double r = std::sqrt(r2);
+  const double a2 = a * a;
+  // rho^2 = r^2 + a^2 cos^2(theta) with cos(theta) = z / r.
+  const double rho2 = r2 + a2 * p[2] * p[2] / r2;
+  const double delta = r2 - rs * r + a2;
+  const double tangential = rho2 / r2;                               // g_thth / r^2
+  const double radial = (rho2 / delta - tangential) / r2;            // times p p^T (r^ = p / r)
+  const double azimuthal = a2 * (rho2 + rs * r) / (rho2 * r2 * r2);  // times q q^T
+  const Vec3 q{-p[1], p[0], 0.0};
+  MetricComponents g{};
+  int k = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j, ++k)
+      g[k] = (i == j ? tangential : 0.0) + radial * p[i] * p[j] + azimuthal * q[i] * q[j];
+  return g;
+}
+
 }  // namespace spacemesh

@@ -211,6 +211,24 @@ std::vector<SpaceDefinition> make_definitions() {
        mouths},
       ball_metric_settings, "max_edge = b", ellis_chart_space);
 
+  tetgen({"kerr-slice",
+          "The t = const slice of a Kerr black hole of mass M = rs/2 and spin a (|a| < M) in "
+          "Boyer-Lindquist coordinates, outside the outer horizon r_+ = M + sqrt(M^2 - a^2): "
+          "ds^2 = rho^2/Delta dr^2 + rho^2 dtheta^2 + Sigma^2/rho^2 sin^2(theta) dphi^2. Meshed "
+          "by edge lengths, with no embedding; frame dragging (g_t phi) is not in a spatial "
+          "slice.",
+          "chart = p with r = |p| the Boyer-Lindquist radius and the polar axis along z, r_in <= "
+          "|p| <= r_out; rho^2 = r^2 + a^2 cos^2(theta), Delta = r^2 - rs r + a^2, Sigma^2 = "
+          "(r^2 + a^2)^2 - a^2 Delta sin^2(theta); no embedding",
+          {{"rs", 1.0, "Schwarzschild radius 2M"},
+           {"a", 0.45, "spin (|a| < M = rs/2; default 0.9 M); only a^2 enters the slice", "rs"},
+           {"r_in", kerr_slice_default_r_in(1.0, 0.45),
+            "inner chart radius (> r_+; default 1.1 r_+ of the given rs and a)"},
+           {"r_out", 10.0, "outer chart radius (default 10 rs)", "rs"}},
+          "",
+          outer_inner},
+         ball_metric_settings, "max_edge = r_out / 6", kerr_slice_chart_space);
+
   // -- Extrusion recipes: a generator, extrusions, clean-up, triangulation ---------------------
 
   const auto one_sheet = [](const ParameterValues&, const ExtrusionResolution& r) {

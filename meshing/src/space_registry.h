@@ -83,6 +83,14 @@ void hyperbolic_chart_space(const SpaceSpec& spec, const ParameterValues& values
 void spherical_chart_space(const SpaceSpec& spec, const ParameterValues& values,
                            BuiltinSpace& space);
 void ellis_chart_space(const SpaceSpec& spec, const ParameterValues& values, BuiltinSpace& space);
+void kerr_slice_chart_space(const SpaceSpec& spec, const ParameterValues& values,
+                            BuiltinSpace& space);
+// Kerr's outer horizon r_+ = M + sqrt(M^2 - a^2) (M = rs/2), and kerr-slice's inner radius when
+// r_in is not given: kKerrSliceInnerMargin r_+, outside the horizon where the Boyer-Lindquist
+// g_rr is infinite.
+inline constexpr double kKerrSliceInnerMargin = 1.1;
+double kerr_outer_horizon(double rs, double a);
+double kerr_slice_default_r_in(double rs, double a);
 void blackhole_chart_space(const SpaceSpec& spec, const ParameterValues& values,
                            BuiltinSpace& space);
 void wormhole_chart_space(const SpaceSpec& spec, const ParameterValues& values,

@@ -199,6 +199,14 @@ bad_input_test(expr_divide_by_zero_at_a_vertex 1
 bad_input_test(expr_parameter_hides_variable 1
                CMD ${SM} generate expr --w "x" --param x=1 --quiet -o ${W}/expr_hide.vtu
                OUTPUT "parameter 'x' would hide the chart variable" KEEP ${W}/expr_hide.vtu)
+# kerr-slice: a spin with no horizon (|a| >= M) and an inner sphere at or inside the horizon.
+bad_input_test(kerr_slice_extremal_spin 1 CMD ${SM} generate kerr-slice --param a=0.5 --quiet
+               -o ${W}/kerr_a.vtu OUTPUT "kerr-slice: \\|a\\| must be < M = rs/2 = 0.5 .*got a = 0.5"
+               KEEP ${W}/kerr_a.vtu)
+bad_input_test(kerr_slice_r_in_inside_horizon 1 CMD ${SM} generate kerr-slice --param r_in=0.7
+               --quiet -o ${W}/kerr_r.vtu
+               OUTPUT "kerr-slice: r_in must be > r_\\+ = M \\+ sqrt\\(M\\^2 - a\\^2\\) = 0.717944947"
+               KEEP ${W}/kerr_r.vtu)
 bad_input_test(expr_param_not_finite 1 CMD ${SM} generate expr --w "a*x" --param a=inf --quiet
                -o ${W}/expr_inf.vtu OUTPUT "--param a=inf: 'inf' is not a finite number"
                KEEP ${W}/expr_inf.vtu)

@@ -152,6 +152,16 @@ cli_test(ellis_bad_b 1 CMD ${SM} generate ellis --param b=0 -o ${W}/ebad1.vtu
          ABSENT ${W}/ebad1.vtu)
 cli_test(ellis_bad_l_max 1 CMD ${SM} generate ellis --param l_max=-2 -o ${W}/ebad2.vtu
          OUTPUT "ellis: l_max .* must be a finite number > 0, got -2" ABSENT ${W}/ebad2.vtu)
+# The Kerr slice (space kerr-slice): meshed small, checked, with the blackhole's boundary names.
+cli_test(generate_kerr_slice 0
+         CMD ${SM} generate kerr-slice --param r_out=3 --max-edge 2 --quiet -o ${W}/kerr.vtu
+         PRESENT ${W}/kerr.vtu)
+cli_test(check_kerr_slice 0 CMD ${SM} check ${W}/kerr.vtu --json JSON_PASSED ON)
+set_tests_properties(cli.check_kerr_slice PROPERTIES DEPENDS cli.generate_kerr_slice)
+cli_test(info_kerr_slice 0 CMD ${SM} info ${W}/kerr.vtu OUTPUT "r_in=0.789739.*0 outer .*1 inner ")
+set_tests_properties(cli.info_kerr_slice PROPERTIES DEPENDS cli.generate_kerr_slice)
+cli_test(kerr_slice_bad_r_out 1 CMD ${SM} generate kerr-slice --param r_out=0.5 -o ${W}/kbad.vtu
+         OUTPUT "kerr-slice: r_out must be > r_in \\(0.78973944[0-9]*\\), got 0.5" ABSENT ${W}/kbad.vtu)
 # ctest's lists would split the ';' of --metric, so the six-expression metrics come from specs.
 set(MSPEC ${CMAKE_CURRENT_SOURCE_DIR}/metric)
 cli_test(generate_metric_flat 0 CMD ${SM} generate --spec ${MSPEC}/flat.toml --quiet

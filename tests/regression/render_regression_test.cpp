@@ -130,6 +130,14 @@ const std::vector<RegressionCase>& regression_cases() {
        {0, 1, 0},
        {0, 0, 1},
        90},
+      // The Kerr slice (a = 0.9 M) from r = 4.2, a little above the equator, at its inner sphere
+      // r_in = 1.1 r_+ (orange) in the outer sphere's lensed checker (blue).
+      {"kerr-slice",
+       [](SpaceSpec& s) { tetgen_max_edge(s, 2.5); },
+       {0, -4, 1.2},
+       {0, 1, -0.3},
+       {0, 0, 1},
+       90},
       {"blackhole-extruded", [](SpaceSpec&) {}, {0, -7, 0}, {0, 1, 0}, {0, 0, 1}, 90},
       // Sheet B is the xyz of R^4 (|c| > rs): from r = 4 through the throat to mouth_a.
       {"wormhole-extruded", [](SpaceSpec&) {}, {0, -4, 0}, {0, 1, 0}, {0, 0, 1}, 90},

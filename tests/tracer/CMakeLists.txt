@@ -36,6 +36,7 @@ spacemesh_tracer_test(local_objects_test)
 spacemesh_tracer_test(periodic_test)
 spacemesh_tracer_test(spherical_space_test)
 spacemesh_tracer_test(ellis_space_test)
+spacemesh_tracer_test(kerr_slice_test)
 
 # The spacetrace executable end to end (JSON parsed, files written, exit codes 0/1/2).
 add_executable(spacetrace_cli_test spacetrace_cli_test.cpp)

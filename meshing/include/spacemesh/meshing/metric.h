@@ -52,6 +52,18 @@ void assign_metric_edge_lengths(SpaceMesh& mesh, const Metric& metric);
 Metric make_expression_metric(const std::vector<std::string>& components,
                               const std::map<std::string, double>& parameters);
 
+// The spatial metric of Kerr's t = const slice in Boyer-Lindquist coordinates (space kerr-slice,
+// docs/metric_spaces.md), in the Cartesian-like chart p with r = |p| the BL radius and the polar
+// axis along z; rs = 2M and a is the spin (|a| < M). With rho^2 = r^2 + a^2 cos^2(theta),
+// Delta = r^2 - rs r + a^2 and the flat frame (r^, theta^, phi^):
+//   g = (rho^2/r^2) I + (rho^2/Delta - rho^2/r^2) r^ r^T
+//       + a^2 (rho^2 + rs r) / (rho^2 r^4) q q^T,   q = (-y, x, 0),
+// the last term being (g_phiphi/(r sin theta)^2 - rho^2/r^2) phi^ phi^T written without the
+// axis' 0/0. Only a^2 enters: the spin's sense lives in g_t phi, which a spatial slice drops. For
+// a = 0 it is the Schwarzschild slice I + rs/(r - rs) r^ r^T in areal coordinates. Positive
+// definite for r > r_+ = M + sqrt(M^2 - a^2); NaN components at r = 0.
+MetricComponents kerr_slice_metric(double rs, double a, const Vec3& p);
+
 // The constant metric of a tet in its chart coordinates implied by its edge lengths: with E the
 // chart edge vectors (v1-v0, v2-v0, v3-v0) as columns and M their Gram matrix from the lengths,
 // G = E^-T M E^-1. Components in MetricComponents order.
