@@ -84,6 +84,23 @@ void write_vtu_2d(const SpaceMesh2D& mesh, const std::string& path) {
   }
   grid->SetPoints(points);
   grid->GetPointData()->AddArray(chart);
+  if (!mesh.normals.empty() && !mesh.jacobians.empty()) {
+    // The smooth surface, for the smooth geodesics (SpaceMesh2D::normals, ::jacobians).
+    auto normal = make<vtkDoubleArray>();
+    normal->SetName("normal");
+    normal->SetNumberOfComponents(3);
+    auto jacobian = make<vtkDoubleArray>();
+    jacobian->SetName("jacobian");
+    jacobian->SetNumberOfComponents(6);
+    for (size_t i = 0; i < mesh.normals.size(); ++i) {
+      normal->InsertNextTypedTuple(mesh.normals[i].data());
+      const auto& j = mesh.jacobians[i];
+      const double six[6] = {j[0][0], j[0][1], j[0][2], j[1][0], j[1][1], j[1][2]};
+      jacobian->InsertNextTypedTuple(six);
+    }
+    grid->GetPointData()->AddArray(normal);
+    grid->GetPointData()->AddArray(jacobian);
+  }
   auto cells = make<vtkCellArray>();
   auto boundary = make<vtkIntArray>();
   boundary->SetName("edge_boundary_id");
@@ -220,6 +237,25 @@ SpaceMesh2D read_vtu_2d(const std::string& path) {
   } catch (const nlohmann::json::exception& e) {
     throw Error(path + ": field data \"boundary_names\" or \"parameters\" is not the JSON " +
                 "spacemesh writes: " + std::string(e.what()));
+  }
+  {
+    // Optional: files without them (an older file) walk with estimated normals.
+    vtkPointData* pd = grid->GetPointData();
+    auto* normal = vtkDoubleArray::SafeDownCast(pd->GetAbstractArray("normal"));
+    auto* jacobian = vtkDoubleArray::SafeDownCast(pd->GetAbstractArray("jacobian"));
+    if (normal && jacobian) {
+      if (normal->GetNumberOfComponents() != 3 || jacobian->GetNumberOfComponents() != 6 ||
+          normal->GetNumberOfTuples() != np || jacobian->GetNumberOfTuples() != np)
+        throw Error(path +
+                    ": point data \"normal\" must be 3 and \"jacobian\" 6 doubles per point");
+      for (vtkIdType i = 0; i < np; ++i) {
+        double n[3], j[6];
+        normal->GetTypedTuple(i, n);
+        jacobian->GetTypedTuple(i, j);
+        mesh.normals.push_back({n[0], n[1], n[2]});
+        mesh.jacobians.push_back({Vec3{j[0], j[1], j[2]}, Vec3{j[3], j[4], j[5]}});
+      }
+    }
   }
   if (auto* h = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray("max_edge")))
     if (h->GetNumberOfValues() == 1) mesh.max_edge = h->GetValue(0);

@@ -121,8 +121,46 @@ struct ChartDomain {
   std::vector<Point2> fixed_points;        // vertices the mesh must have (the cone's apex)
   std::vector<Circle> circles;             // empty for a box
   Lift lift;
+  // The exact differential of the lift (unset: central differences of the lift) and the unit
+  // normal (unset: the Jacobian's columns' cross product, normalised).
+  std::function<std::array<Vec3, 2>(double, double)> jacobian;
+  std::function<Vec3(double, double)> normal;
   std::vector<std::string> boundary_names;
 };
+
+// The Jacobian of a radial lift (x s(rho), y s(rho), w(rho)) with ds = s'(rho), dw = w'(rho).
+std::array<Vec3, 2> radial_jacobian(double x, double y, double s, double ds, double dw) {
+  const double rho = std::hypot(x, y);
+  return {Vec3{s + x * x * ds / rho, x * y * ds / rho, dw * x / rho},
+          Vec3{x * y * ds / rho, s + y * y * ds / rho, dw * y / rho}};
+}
+
+Vec3 unit_cross(const Vec3& a, const Vec3& b) {
+  const Vec3 c{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  return scale(c, 1 / norm(c));
+}
+
+// The smooth surface at every vertex: the domain's exact Jacobian and normal, or central
+// differences of the lift (step cbrt(eps) max(1, |x|), as the 3D spaces' Jacobians).
+void add_differentials(const ChartDomain& domain, SpaceMesh2D& mesh) {
+  const double step = std::cbrt(std::numeric_limits<double>::epsilon());
+  for (const Vec2& p : mesh.chart) {
+    std::array<Vec3, 2> j;
+    if (domain.jacobian) {
+      j = domain.jacobian(p[0], p[1]);
+    } else {
+      for (int d = 0; d < 2; ++d) {
+        const double hd = step * std::max(1.0, std::abs(p[d]));
+        Vec2 lo = p, hi = p;
+        lo[d] -= hd;
+        hi[d] += hd;
+        j[d] = scale(sub(domain.lift(hi[0], hi[1]), domain.lift(lo[0], lo[1])), 1 / (2 * hd));
+      }
+    }
+    mesh.jacobians.push_back(j);
+    mesh.normals.push_back(domain.normal ? domain.normal(p[0], p[1]) : unit_cross(j[0], j[1]));
+  }
+}
 
 std::vector<Point2> circle_polygon(double radius, double segment) {
   const int n = std::max(8, static_cast<int>(std::ceil(2 * M_PI * radius / segment)));
@@ -230,7 +268,9 @@ ChartDomain plane_domain(const Space2DOptions& o, double h) {
 
 ChartDomain flat_domain(const Space2DOptions& o, double h) {
   refuse_unknown(o, {});
-  return plane_domain(o, h);
+  ChartDomain d = plane_domain(o, h);
+  d.jacobian = [](double, double) { return std::array<Vec3, 2>{Vec3{1, 0, 0}, Vec3{0, 1, 0}}; };
+  return d;
 }
 
 // z = f(x, y): the 3D expr space's muparser embedding (w of x, y, z = 0, r), its W component the
@@ -314,6 +354,21 @@ ChartDomain blackhole_domain(const Space2DOptions& o, double h) {
     // Chart points a rounding error inside the horizon lift onto it.
     return Vec3{x, y, 2 * std::sqrt(rs * std::max(0.0, r - rs))};
   };
+  // dw/dr = sqrt(rs / (r - rs)) is unbounded on the horizon (no Jacobian there), but the normal
+  // (-sqrt(rs) p / r, sqrt(r - rs)) / sqrt(r) has a limit: horizontal, pointing at the axis.
+  d.jacobian = [rs](double x, double y) {
+    const double r = std::hypot(x, y);
+    if (!(r - rs > 1e-12 * rs)) {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      return std::array<Vec3, 2>{Vec3{nan, nan, nan}, Vec3{nan, nan, nan}};
+    }
+    return radial_jacobian(x, y, 1, 0, std::sqrt(rs / (r - rs)));
+  };
+  d.normal = [rs](double x, double y) {
+    const double r = std::hypot(x, y);
+    const double c = std::sqrt(rs) / r;
+    return scale(Vec3{-c * x, -c * y, std::sqrt(std::max(0.0, r - rs))}, 1 / std::sqrt(r));
+  };
   d.boundary_names = {"outer", "inner"};
   // At the inner circle a chart step dr is lifted to sqrt(dr^2 + dw^2), so the first ring of
   // triangles is only delta wide in the chart (delta: the step whose lifted length is h). Chords
@@ -361,6 +416,12 @@ ChartDomain wormhole_domain(const Space2DOptions& o, double h) {
     const double w = 2 * std::sqrt(rs) * (std::sqrt(rho) - rs / (4 * std::sqrt(rho)));
     return Vec3{x * scale, y * scale, w};
   };
+  // s = (1 + q)^2 with q = rs / (4 rho): s' = -2 (1 + q) q / rho, w' = sqrt(rs / rho) (1 + q).
+  d.jacobian = [rs](double x, double y) {
+    const double rho = std::hypot(x, y), q = rs / (4 * rho);
+    return radial_jacobian(x, y, (1 + q) * (1 + q), -2 * (1 + q) * q / rho,
+                           std::sqrt(rs / rho) * (1 + q));
+  };
   d.boundary_names = {"mouth_a", "mouth_b"};
   // Both mouths are circles of areal radius r_out: the same number of chords on each.
   d.loops.push_back(circle_polygon(rho_a, h * rho_a / r_out));
@@ -387,6 +448,8 @@ ChartDomain hypercone_domain(const Space2DOptions& o, double h) {
   d.surface_area = M_PI * (r_out * r_out - r_in * r_in) * slant;
   refuse_oversized(d.surface_area, h);
   d.lift = [k](double x, double y) { return Vec3{x, y, k * std::hypot(x, y)}; };
+  // No Jacobian and no normal at the apex (NaN from 0 / 0): the triangles round it walk flat.
+  d.jacobian = [k](double x, double y) { return radial_jacobian(x, y, 1, 0, k); };
   // A radial chart step dr is sqrt(1 + k^2) dr long; circles are not stretched.
   d.loops.push_back(circle_polygon(r_out, h));
   d.circles.push_back({r_out, 0});
@@ -431,6 +494,10 @@ SpaceMesh2D torus_mesh(const Space2DOptions& o, double h) {
       mesh.chart.push_back({u, v});
       mesh.embedding.push_back({(big + a * std::cos(v)) * std::cos(u),
                                 (big + a * std::cos(v)) * std::sin(u), a * std::sin(v)});
+      mesh.jacobians.push_back(
+          {Vec3{-(big + a * std::cos(v)) * std::sin(u), (big + a * std::cos(v)) * std::cos(u), 0},
+           Vec3{-a * std::sin(v) * std::cos(u), -a * std::sin(v) * std::sin(u), a * std::cos(v)}});
+      mesh.normals.push_back({std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v)});
     }
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
@@ -583,6 +650,7 @@ SpaceMesh2D generate_space_2d(const Space2DOptions& o) {
   }
   mesh.embedding.reserve(mesh.chart.size());
   for (const Vec2& p : mesh.chart) mesh.embedding.push_back(domain.lift(p[0], p[1]));
+  add_differentials(domain, mesh);
 
   // Assembled once in OpenMesh: it refuses a non-manifold result outright, which the mesher
   // should never produce; the checks then run on the plain arrays.

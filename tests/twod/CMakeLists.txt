@@ -1,6 +1,6 @@
 # 2D spaces (issue 16): library tests, and the command line on 2D meshes (exit codes, messages,
 # no partial outputs), in the style of tests/cli.
-add_executable(twod_tests twod_test.cpp surface_2d_test.cpp equatorial_slice_test.cpp
+add_executable(twod_tests twod_test.cpp surface_2d_test.cpp equatorial_slice_test.cpp smooth_2d_test.cpp
                           bases_2d_test.cpp)
 target_link_libraries(twod_tests PRIVATE spacemesh::meshing spacemesh::io spacemesh::tracer
                       spacemesh::reference spacemesh_warnings GTest::gtest_main)

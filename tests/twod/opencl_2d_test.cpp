@@ -120,6 +120,28 @@ TEST(OpenCl2D, FlammRaysAgreeWithTheCpuDoubleWalk) {
   EXPECT_LT(a.worst_length, 1e-4);
 }
 
+// The smooth model (sm2_step_smooth) in float against double, launched smooth, with the same
+// tolerances as the flat walk. More rays are sensitive than in the flat walk (72 and 136 of 1500
+// here, against 2 and 2 flat): all have angular momentum L in (1, 1.6) rs, and swing round the
+// throat, an unstable closed geodesic of the smooth surface, where the exit moves by about a
+// hundred times a change of the start direction; the flat walk bends them far less.
+TEST(OpenCl2D, SmoothFlammAndWormholeRaysAgreeWithTheCpuDoubleWalk) {
+  if (!have_device()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const SpaceMesh2D flamm = space_2d("blackhole", 0.3, {{"rs", 1}, {"r_in", 1}, {"r_out", 10}});
+  const SpaceMesh2D wormhole = space_2d("wormhole", 0.4);
+  for (const SpaceMesh2D* m : {&flamm, &wormhole}) {
+    SurfaceWalker walker(*m);
+    walker.set_geodesics(Geodesics2D::kSmooth);
+    ASSERT_GT(walker.smooth_triangle_count(), m->triangles.size() * 9 / 10);
+    const std::vector<SurfaceRay> rays = random_rays(walker, 1500, 1.2, 9.5, 13);
+    const Agreement a = compare(walker, rays, 100000);
+    EXPECT_EQ(a.disagree, 0);
+    EXPECT_LE(a.sensitive, a.rays / 8);
+    EXPECT_LT(a.worst_point, 1e-4);
+    EXPECT_LT(a.worst_length, 1e-4);
+  }
+}
+
 TEST(OpenCl2D, TorusRaysAgreeWithTheCpuDoubleWalkToALengthBound) {
   if (!have_device()) GTEST_SKIP() << "no OpenCL platform on this machine";
   const SpaceMesh2D m = space_2d("torus", 0.3, {{"R", 2}, {"a", 1}});

@@ -8,12 +8,14 @@
 /* clang-format on */
 
 /* One work-item per ray: each ray is walked in place, from its start state to its end state. */
-__kernel void sm2_walk_rays(__global const Sm2Triangle* triangles, const int triangle_count,
-                            __global Sm2Ray* rays, const int ray_count, const int max_steps) {
+/* model: SM2_GEODESIC_FLAT or SM2_GEODESIC_SMOOTH (smooth: one Sm2Smooth per triangle). */
+__kernel void sm2_walk_rays(__global const Sm2Triangle* triangles, __global const Sm2Smooth* smooth,
+                            const int triangle_count, __global Sm2Ray* rays, const int ray_count,
+                            const int max_steps, const int model) {
   const int id = (int)get_global_id(0);
   if (id >= ray_count) return;
   Sm2Ray ray = rays[id];
-  sm2_walk(triangles, triangle_count, &ray, max_steps);
+  sm2_walk_model(triangles, smooth, triangle_count, &ray, max_steps, model);
   rays[id] = ray;
 }
 
@@ -27,4 +29,8 @@ __kernel void sm2_layout(__global int* out) {
   out[2] = (int)sizeof(Sm2Ray);
   out[3] = (int)((__private char*)&r.crossings - (__private char*)&r);
   out[4] = (int)((__private char*)&r.max_length - (__private char*)&r);
+  Sm2Smooth s;
+  out[5] = (int)sizeof(Sm2Smooth);
+  out[6] = (int)((__private char*)&s.hinge_sin[0] - (__private char*)&s);
+  out[7] = (int)((__private char*)&s.smooth - (__private char*)&s);
 }

@@ -150,6 +150,169 @@ SM_FUNC SM_INT sm2_step(SM_GLOBAL const Sm2Triangle* triangles, SM_INT triangle_
   return SM_STATUS_RUNNING;
 }
 
+/* The smooth geodesic model (docs/spaces_2d.md, "Smooth geodesics"): the 2D form of walk_smooth.h.
+ * The surface carries one unit normal per vertex (exact from the space's definition, or
+ * estimated from the mesh), interpolated linearly inside each triangle. A ray entering a triangle
+ * at p0 with in-plane direction D leaves it at p1 (the flat walk's door out); with a and b the
+ * unit interpolated normals at p0 and p1 and N the triangle's own normal:
+ *   lift:    S = D + sigma N, sigma = -(D.a) / (N.a), the tangent of the smooth surface at p0;
+ *   turn:    S' = S - ((a+b).S / (1 + a.b)) (a+b) + 2 (a.S) b, the minimal rotation carrying a to
+ *            b (a.S = 0 here);
+ *   project: onto the next triangle's plane through the hinge of the shared edge.
+ *
+ * Per triangle, in its frame (x, y as sm2_vertex, z along N = x cross y): normal[3 k + c] is
+ * component c of vertex k's unit normal. Per edge e: with u the edge's unit vector (from vertex e
+ * to e + 1), m = u x N (in this plane, out of this triangle) and m' = u x N' (in the neighbour's
+ * plane, into it), hinge_cos[e] = m.m' and hinge_sin[e] = N.m'; a flat hinge (and a boundary
+ * edge) holds 1 and 0. smooth == 0 marks a triangle that walks flat (sm2_step): a vertex without
+ * a normal (the cone's apex, a crease) or one more than ~84 degrees from N. */
+typedef struct {
+  SM_REAL normal[9];
+  SM_REAL hinge_cos[3];
+  SM_REAL hinge_sin[3];
+  SM_INT smooth;
+} Sm2Smooth;
+
+#define SM2_GEODESIC_FLAT 0
+#define SM2_GEODESIC_SMOOTH 1
+
+/* The interpolated normal at weights w (not unit), in the triangle's frame. */
+SM_FUNC void sm2_interpolated_normal(const Sm2Smooth* s, const SM_REAL* w, SM_REAL* n) {
+  SM_INT c;
+  for (c = 0; c < 3; ++c)
+    n[c] = w[0] * s->normal[c] + w[1] * s->normal[3 + c] + w[2] * s->normal[6 + c];
+  {
+    const SM_REAL inv = (SM_REAL)1 / SM_SQRT(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (c = 0; c < 3; ++c) n[c] *= inv;
+  }
+}
+
+/* The lifted turn of the in-plane direction (dx, dy) from the unit normal a to the unit normal b:
+ * S' in the triangle's frame (its z component is along N). */
+SM_FUNC void sm2_smooth_turn(const SM_REAL* a, const SM_REAL* b, SM_REAL dx, SM_REAL dy,
+                             SM_REAL* turned) {
+  const SM_REAL sigma = -(dx * a[0] + dy * a[1]) / a[2];
+  const SM_REAL s[3] = {dx, dy, sigma};
+  const SM_REAL ab[3] = {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+  const SM_REAL one_ab = (SM_REAL)1 + a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const SM_REAL x = (ab[0] * s[0] + ab[1] * s[1] + ab[2] * s[2]) / one_ab;
+  /* a.S = 0 by the lift, so the 2 (a.S) b term drops out. */
+  SM_INT c;
+  for (c = 0; c < 3; ++c) turned[c] = s[c] - x * ab[c];
+}
+
+/* One step of the smooth model: sm2_step's door out, with the direction turned from the entry to
+ * the exit normal and, at the edge, projected onto the neighbour's plane (door in). The entry
+ * normal is interpolated again in each triangle: both sides of an edge hold the same two vertex
+ * normals, so it is the exit normal of the step before, seen through the hinge. */
+SM_FUNC SM_INT sm2_step_smooth(SM_GLOBAL const Sm2Triangle* triangles,
+                               SM_GLOBAL const Sm2Smooth* smooth, SM_INT triangle_count,
+                               Sm2Ray* ray) {
+  SM_CHECK_INDEX(ray->triangle, triangle_count, "triangle");
+  const Sm2Smooth s = smooth[ray->triangle];
+  if (s.smooth == 0) return sm2_step(triangles, triangle_count, ray);
+  const Sm2Triangle t = triangles[ray->triangle];
+  SM_REAL rate[3];
+  sm2_barycentric_rates(&t, ray->dx, ray->dy, rate);
+  SM_INT exit_weight = -1;
+  SM_REAL best = SM_INFINITY;
+  SM_INT k;
+  for (k = 0; k < 3; ++k) {
+    if (rate[k] < 0) {
+      const SM_REAL b = ray->b[k] > 0 ? ray->b[k] : (SM_REAL)0;
+      const SM_REAL step = -b / rate[k];
+      if (step < best) {
+        best = step;
+        exit_weight = k;
+      }
+    }
+  }
+  if (exit_weight < 0 || !SM_ISFINITE(best) ||
+      (ray->max_length > (SM_REAL)0 && ray->length + best >= ray->max_length))
+    return sm2_step(triangles, triangle_count, ray); /* degenerate or stopping inside: as flat */
+  SM_REAL a[3], bn[3], turned[3];
+  sm2_interpolated_normal(&s, ray->b, a);
+  for (k = 0; k < 3; ++k) ray->b[k] += best * rate[k];
+  ray->b[exit_weight] = 0;
+  ray->length += best;
+  const SM_INT edge = (exit_weight + 1) % 3;
+  const SM_INT from = edge, to = (edge + 1) % 3;
+  {
+    SM_REAL bf = ray->b[from] > 0 ? ray->b[from] : (SM_REAL)0;
+    SM_REAL bt = ray->b[to] > 0 ? ray->b[to] : (SM_REAL)0;
+    const SM_REAL sum = bf + bt;
+    ray->b[from] = bf / sum;
+    ray->b[to] = bt / sum;
+  }
+  sm2_interpolated_normal(&s, ray->b, bn);
+  sm2_smooth_turn(a, bn, ray->dx, ray->dy, turned);
+  SM_REAL fx, fy, tx, ty;
+  sm2_vertex(&t, from, &fx, &fy);
+  sm2_vertex(&t, to, &tx, &ty);
+  SM_REAL ux = tx - fx, uy = ty - fy;
+  SM_REAL len = SM_SQRT(ux * ux + uy * uy);
+  ux /= len;
+  uy /= len;
+  const SM_REAL along = turned[0] * ux + turned[1] * uy;
+  const SM_REAL across = turned[0] * uy - turned[1] * ux; /* along m = (uy, -ux), out of here */
+  if (!(across > (SM_REAL)0)) {
+    /* The turn carried a ray that met the edge almost tangentially back into this triangle: the
+     * smooth geodesic grazes the edge without crossing it. It goes on here, from the edge, and
+     * the next step picks another exit (the weight of this edge now grows). */
+    const SM_REAL norm = SM_SQRT(turned[0] * turned[0] + turned[1] * turned[1]);
+    if (!(norm > (SM_REAL)0)) {
+      ray->status = SM_STATUS_DEGENERATE;
+      return ray->status;
+    }
+    ray->dx = turned[0] / norm;
+    ray->dy = turned[1] / norm;
+    return SM_STATUS_RUNNING;
+  }
+  const SM_INT next = t.neighbour[edge];
+  if (next < 0) {
+    ray->status = SM_STATUS_BOUNDARY;
+    ray->boundary = t.boundary[edge];
+    return ray->status;
+  }
+  SM_CHECK_INDEX(next, triangle_count, "neighbour");
+  /* The projection onto the neighbour's plane: along the edge unchanged, across it through the
+   * hinge. A ray turned back across the edge by the projection (its normal part outweighs its
+   * tiny across part) crosses as the flat walk does, unfolded, which keeps it going. */
+  SM_REAL across_next = across * s.hinge_cos[edge] + turned[2] * s.hinge_sin[edge];
+  if (!(across_next > (SM_REAL)0)) across_next = across;
+  const Sm2Triangle n = triangles[next];
+  const SM_INT ne = t.neighbour_edge[edge];
+  SM_REAL ax, ay, bx, by;
+  sm2_vertex(&n, ne, &ax, &ay);
+  sm2_vertex(&n, (ne + 1) % 3, &bx, &by);
+  SM_REAL vx = ax - bx, vy = ay - by;
+  len = SM_SQRT(vx * vx + vy * vy);
+  vx /= len;
+  vy /= len;
+  ray->dx = along * vx + across_next * vy;
+  ray->dy = along * vy - across_next * vx;
+  {
+    const SM_REAL norm = SM_SQRT(ray->dx * ray->dx + ray->dy * ray->dy);
+    ray->dx /= norm;
+    ray->dy /= norm;
+  }
+  const SM_REAL b_from = ray->b[from], b_to = ray->b[to];
+  ray->b[ne] = b_to;
+  ray->b[(ne + 1) % 3] = b_from;
+  ray->b[(ne + 2) % 3] = 0;
+  ray->triangle = next;
+  ray->crossings += 1;
+  return SM_STATUS_RUNNING;
+}
+
+/* One step in a geodesic model (SM2_GEODESIC_*). */
+SM_FUNC SM_INT sm2_step_model(SM_GLOBAL const Sm2Triangle* triangles,
+                              SM_GLOBAL const Sm2Smooth* smooth, SM_INT triangle_count, Sm2Ray* ray,
+                              SM_INT model) {
+  if (model == SM2_GEODESIC_SMOOTH) return sm2_step_smooth(triangles, smooth, triangle_count, ray);
+  return sm2_step(triangles, triangle_count, ray);
+}
+
 /* Walks until the ray leaves the surface, reaches its max_length, degenerates or takes max_steps
  * steps. */
 SM_FUNC void sm2_walk(SM_GLOBAL const Sm2Triangle* triangles, SM_INT triangle_count, Sm2Ray* ray,
@@ -158,5 +321,16 @@ SM_FUNC void sm2_walk(SM_GLOBAL const Sm2Triangle* triangles, SM_INT triangle_co
   ray->status = SM_STATUS_RUNNING;
   for (step = 0; step < max_steps; ++step)
     if (sm2_step(triangles, triangle_count, ray) != SM_STATUS_RUNNING) return;
+  ray->status = SM_STATUS_MAX_STEPS;
+}
+
+/* sm2_walk in a geodesic model (SM2_GEODESIC_*). */
+SM_FUNC void sm2_walk_model(SM_GLOBAL const Sm2Triangle* triangles,
+                            SM_GLOBAL const Sm2Smooth* smooth, SM_INT triangle_count, Sm2Ray* ray,
+                            SM_INT max_steps, SM_INT model) {
+  SM_INT step;
+  ray->status = SM_STATUS_RUNNING;
+  for (step = 0; step < max_steps; ++step)
+    if (sm2_step_model(triangles, smooth, triangle_count, ray, model) != SM_STATUS_RUNNING) return;
   ray->status = SM_STATUS_MAX_STEPS;
 }

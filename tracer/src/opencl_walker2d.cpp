@@ -25,6 +25,7 @@ namespace {
 
 using FloatTriangle = kernel2d_float::Sm2Triangle;
 using FloatRay = kernel2d_float::Sm2Ray;
+using FloatSmooth = kernel2d_float::Sm2Smooth;
 
 void check(cl_int status, const std::string& what) {
   if (status != CL_SUCCESS)
@@ -58,6 +59,22 @@ std::vector<FloatTriangle> float_triangles(const SurfaceWalker::Impl& impl) {
   return out;
 }
 
+// The smooth records in float.
+std::vector<FloatSmooth> float_smooth(const SurfaceWalker::Impl& impl) {
+  std::vector<FloatSmooth> out(impl.smooth.size());
+  for (size_t t = 0; t < out.size(); ++t) {
+    const kernel2d_double::Sm2Smooth& d = impl.smooth[t];
+    FloatSmooth& f = out[t];
+    for (int c = 0; c < 9; ++c) f.normal[c] = static_cast<float>(d.normal[c]);
+    for (int e = 0; e < 3; ++e) {
+      f.hinge_cos[e] = static_cast<float>(d.hinge_cos[e]);
+      f.hinge_sin[e] = static_cast<float>(d.hinge_sin[e]);
+    }
+    f.smooth = d.smooth;
+  }
+  return out;
+}
+
 class OpenClSurfaceRayWalker : public SurfaceRayWalker {
  public:
   OpenClSurfaceRayWalker(const SurfaceWalker& walker, cl_platform_id platform, cl_device_id device)
@@ -79,10 +96,16 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
                                 triangles.size() * sizeof(FloatTriangle),
                                 const_cast<FloatTriangle*>(triangles.data()), &status);
     check(status, "clCreateBuffer(triangles)");
+    const std::vector<FloatSmooth> smooth = float_smooth(walker.impl());
+    smooth_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                             smooth.size() * sizeof(FloatSmooth),
+                             const_cast<FloatSmooth*>(smooth.data()), &status);
+    check(status, "clCreateBuffer(smooth)");
   }
 
   ~OpenClSurfaceRayWalker() override {
     if (triangles_) clReleaseMemObject(triangles_);
+    if (smooth_) clReleaseMemObject(smooth_);
     if (kernel_) clReleaseKernel(kernel_);
     if (program_) clReleaseProgram(program_);
     if (queue_) clReleaseCommandQueue(queue_);
@@ -121,11 +144,14 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
     check(status, "clCreateBuffer(rays)");
     const cl_int count = static_cast<cl_int>(states.size());
     const cl_int steps = max_steps;
+    const cl_int model = kernel_geodesics_2d(walker_.geodesics());
     status = clSetKernelArg(kernel_, 0, sizeof(cl_mem), &triangles_);
-    status |= clSetKernelArg(kernel_, 1, sizeof(cl_int), &triangle_count_);
-    status |= clSetKernelArg(kernel_, 2, sizeof(cl_mem), &buffer);
-    status |= clSetKernelArg(kernel_, 3, sizeof(cl_int), &count);
-    status |= clSetKernelArg(kernel_, 4, sizeof(cl_int), &steps);
+    status |= clSetKernelArg(kernel_, 1, sizeof(cl_mem), &smooth_);
+    status |= clSetKernelArg(kernel_, 2, sizeof(cl_int), &triangle_count_);
+    status |= clSetKernelArg(kernel_, 3, sizeof(cl_mem), &buffer);
+    status |= clSetKernelArg(kernel_, 4, sizeof(cl_int), &count);
+    status |= clSetKernelArg(kernel_, 5, sizeof(cl_int), &steps);
+    status |= clSetKernelArg(kernel_, 6, sizeof(cl_int), &model);
     const size_t global = states.size();
     if (status == CL_SUCCESS)
       status = clEnqueueNDRangeKernel(queue_, kernel_, 1, nullptr, &global, nullptr, 0, nullptr,
@@ -189,7 +215,7 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
     cl_int status = CL_SUCCESS;
     cl_kernel layout = clCreateKernel(program_, "sm2_layout", &status);
     check(status, "clCreateKernel(sm2_layout)");
-    constexpr int kFields = 5;
+    constexpr int kFields = 8;
     cl_mem out =
         clCreateBuffer(context_, CL_MEM_WRITE_ONLY, kFields * sizeof(cl_int), nullptr, &status);
     if (status != CL_SUCCESS) clReleaseKernel(layout);
@@ -210,7 +236,10 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
                                       static_cast<cl_int>(offsetof(FloatTriangle, boundary)),
                                       static_cast<cl_int>(sizeof(FloatRay)),
                                       static_cast<cl_int>(offsetof(FloatRay, crossings)),
-                                      static_cast<cl_int>(offsetof(FloatRay, max_length))};
+                                      static_cast<cl_int>(offsetof(FloatRay, max_length)),
+                                      static_cast<cl_int>(sizeof(FloatSmooth)),
+                                      static_cast<cl_int>(offsetof(FloatSmooth, hinge_sin)),
+                                      static_cast<cl_int>(offsetof(FloatSmooth, smooth))};
     for (int n = 0; n < kFields; ++n)
       if (sizes[n] != expected[n])
         throw Error("OpenCL: device " + device_name_ +
@@ -226,6 +255,7 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
   cl_program program_ = nullptr;
   cl_kernel kernel_ = nullptr;
   cl_mem triangles_ = nullptr;
+  cl_mem smooth_ = nullptr;
   cl_int triangle_count_ = 0;
 };
 

@@ -28,11 +28,16 @@ const char* ray_2d_status_name(Ray2DStatus status) {
   return "unknown";
 }
 
+const char* geodesics_2d_name(Geodesics2D model) {
+  return model == Geodesics2D::kSmooth ? "smooth" : "flat";
+}
+
 using kernel2d_double::sm2_barycentric_rates;
-using kernel2d_double::sm2_step;
+using kernel2d_double::sm2_step_model;
 using kernel2d_double::sm2_vertex;
-using kernel2d_double::sm2_walk;
+using kernel2d_double::sm2_walk_model;
 using kernel2d_double::Sm2Ray;
+using kernel2d_double::Sm2Smooth;
 using kernel2d_double::Sm2Triangle;
 
 namespace {
@@ -72,7 +77,59 @@ std::array<double, 3> closest_weights(const Vec3& a, const Vec3& b, const Vec3& 
   return best;
 }
 
+// A vertex whose incident triangle normals spread more than this from their mean is a crease (or
+// an apex): it gets no estimated normal and its triangles walk flat, as in 3D
+// (kNormalCreaseDegrees, docs/tracer.md).
+constexpr double kCreaseDegrees2D = 60;
+
+// A vertex normal closer than this (the cosine) to its triangle's plane walks that triangle flat:
+// the lift divides by n.N (acos(0.1), about 84 degrees, as walk_smooth.h's tets).
+constexpr double kMinNormalCosine2D = 0.1;
+
+// The unit vertex normals the smooth model walks with: the mesh's own (exact), oriented as the
+// triangles' winding, or the area-weighted mean of the incident triangles' normals. NaN where
+// there is none.
+std::vector<Vec3> walk_normals(const SpaceMesh2D& mesh) {
+  std::vector<Vec3> area_sum(mesh.chart.size(), Vec3{0, 0, 0});
+  for (const auto& tri : mesh.triangles) {
+    const Vec3 twice_area_normal = cross(sub(mesh.embedding[tri[1]], mesh.embedding[tri[0]]),
+                                         sub(mesh.embedding[tri[2]], mesh.embedding[tri[0]]));
+    for (int32_t v : tri) area_sum[v] = add(area_sum[v], twice_area_normal);
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Vec3> normals(mesh.chart.size(), Vec3{nan, nan, nan});
+  const bool exact = mesh.normals.size() == mesh.chart.size();
+  for (size_t v = 0; v < normals.size(); ++v) {
+    const double length = norm(area_sum[v]);
+    if (!(length > 0)) continue;
+    const Vec3 mean = scale(area_sum[v], 1 / length);
+    if (exact) {
+      const Vec3& n = mesh.normals[v];
+      // A normal given the other way round (a surface wound the other way) is turned over.
+      normals[v] = dot(n, mean) < 0 ? scale(n, -1) : n;
+    } else {
+      normals[v] = mean;
+    }
+  }
+  if (!exact) {
+    const double crease = std::cos(kCreaseDegrees2D * M_PI / 180);
+    for (const auto& tri : mesh.triangles) {
+      const Vec3 facet = cross(sub(mesh.embedding[tri[1]], mesh.embedding[tri[0]]),
+                               sub(mesh.embedding[tri[2]], mesh.embedding[tri[0]]));
+      const Vec3 unit = scale(facet, 1 / norm(facet));
+      for (int32_t v : tri)
+        if (dot(unit, normals[v]) < crease) normals[v] = {nan, nan, nan};
+    }
+  }
+  return normals;
+}
+
 }  // namespace
+
+size_t SurfaceWalker::smooth_triangle_count() const {
+  return static_cast<size_t>(std::count_if(impl_->smooth.begin(), impl_->smooth.end(),
+                                           [](const Sm2Smooth& s) { return s.smooth != 0; }));
+}
 
 SurfaceWalker::SurfaceWalker(const SpaceMesh2D& mesh)
     : mesh_(mesh), impl_(std::make_unique<Impl>()) {
@@ -103,6 +160,45 @@ SurfaceWalker::SurfaceWalker(const SpaceMesh2D& mesh)
           if (other[f] == tri[(e + 1) % 3] && other[(f + 1) % 3] == tri[e]) k.neighbour_edge[e] = f;
       }
     }
+  }
+  // The smooth model's records: the frames' axes in R^3, the vertex normals in them, the hinges.
+  impl_->axes.resize(n);
+  for (size_t t = 0; t < n; ++t) {
+    const auto& tri = mesh_.triangles[t];
+    const Vec3& e0 = mesh_.embedding[tri[0]];
+    const Vec3 u = sub(mesh_.embedding[tri[1]], e0), w = sub(mesh_.embedding[tri[2]], e0);
+    const Vec3 ex = scale(u, 1 / norm(u));
+    const Vec3 across = sub(w, scale(ex, dot(w, ex)));
+    const Vec3 ey = scale(across, 1 / norm(across));
+    impl_->axes[t] = {ex, ey, cross(ex, ey)};
+  }
+  const std::vector<Vec3> normals = walk_normals(mesh_);
+  impl_->smooth.resize(n);
+  for (size_t t = 0; t < n; ++t) {
+    const auto& tri = mesh_.triangles[t];
+    const auto& [ex, ey, nz] = impl_->axes[t];
+    Sm2Smooth& s = impl_->smooth[t];
+    s.smooth = 1;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& v = normals[tri[k]];
+      s.normal[3 * k + 0] = dot(v, ex);
+      s.normal[3 * k + 1] = dot(v, ey);
+      s.normal[3 * k + 2] = dot(v, nz);
+      if (!(s.normal[3 * k + 2] >= kMinNormalCosine2D)) s.smooth = 0;  // NaN too
+    }
+    for (int e = 0; e < 3; ++e) {
+      s.hinge_cos[e] = 1;
+      s.hinge_sin[e] = 0;
+      const int32_t next = impl_->triangles[t].neighbour[e];
+      if (next < 0) continue;
+      const Vec3 edge = sub(mesh_.embedding[tri[(e + 1) % 3]], mesh_.embedding[tri[e]]);
+      const Vec3 u = scale(edge, 1 / norm(edge));
+      const Vec3 m = cross(u, nz), m_next = cross(u, impl_->axes[next][2]);
+      s.hinge_cos[e] = dot(m, m_next);
+      s.hinge_sin[e] = dot(nz, m_next);
+    }
+    if (!s.smooth)
+      for (double& c : s.normal) c = 0;  // no NaN in a record, even one that is never read
   }
   double x1 = -1e300, y1 = -1e300;
   impl_->x0 = impl_->y0 = 1e300;
@@ -214,6 +310,21 @@ std::optional<SurfaceRay> SurfaceWalker::launch(const Vec2& from, const Vec2& di
   const std::optional<SurfacePoint> start = locate(from);
   if (!start) return std::nullopt;
   const Sm2Triangle& t0 = impl_->triangles[start->triangle];
+  if (geodesics_ == Geodesics2D::kSmooth && has_jacobians()) {
+    // The smooth launch: the exact tangent J(p) v (J interpolated from the vertex Jacobians),
+    // projected onto the start triangle's plane. Affine where a vertex has none (the horizon).
+    const auto& tri = mesh_.triangles[start->triangle];
+    Vec3 tangent{0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      const auto& j = mesh_.jacobians[tri[k]];
+      tangent = add(tangent, scale(add(scale(j[0], direction[0]), scale(j[1], direction[1])),
+                                   start->weights[k]));
+    }
+    if (std::isfinite(tangent[0]) && std::isfinite(tangent[1]) && std::isfinite(tangent[2])) {
+      const auto& axes = impl_->axes[start->triangle];
+      return frame_ray(*start, dot(tangent, axes[0]), dot(tangent, axes[1]), turn);
+    }
+  }
   // The chart vector pushed forward by the start triangle's affine map: the rates of its chart
   // barycentric weights, applied to the frame's vertices.
   const auto& [a, b, c] = impl_->corners[start->triangle];
@@ -311,17 +422,19 @@ Ray2DHit SurfaceWalker::walk(const SurfaceRay& start, int max_steps,
   const auto point = [&ray] { return SurfacePoint{ray.triangle, {ray.b[0], ray.b[1], ray.b[2]}}; };
   if (visit) visit(point(), 0);
   const int32_t count = static_cast<int32_t>(impl_->triangles.size());
+  const int32_t model = kernel_geodesics_2d(geodesics_);
   if (visit) {
     // The kernel's loop, one step at a time so that each crossing can be recorded.
     int step = 0;
     for (; step < max_steps; ++step) {
-      const SM_INT status = sm2_step(impl_->triangles.data(), count, &ray);
+      const SM_INT status =
+          sm2_step_model(impl_->triangles.data(), impl_->smooth.data(), count, &ray, model);
       visit(point(), ray.length);
       if (status != SM_STATUS_RUNNING) break;
     }
     if (step == max_steps) ray.status = SM_STATUS_MAX_STEPS;
   } else {
-    sm2_walk(impl_->triangles.data(), count, &ray, max_steps);
+    sm2_walk_model(impl_->triangles.data(), impl_->smooth.data(), count, &ray, max_steps, model);
   }
   return surface_hit(*this, ray);
 }

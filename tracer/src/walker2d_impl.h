@@ -13,6 +13,10 @@ namespace spacemesh {
 
 struct SurfaceWalker::Impl {
   std::vector<kernel2d_double::Sm2Triangle> triangles;
+  // The smooth model's records (walk2d.h's Sm2Smooth), one per triangle.
+  std::vector<kernel2d_double::Sm2Smooth> smooth;
+  // Each triangle's frame in R^3: x (vertex 0 to 1), y (towards vertex 2), its normal x cross y.
+  std::vector<std::array<Vec3, 3>> axes;
   // Each triangle's chart corners, unwrapped across a periodic chart's seam so that they lie
   // together (the first corner at its stored position in the fundamental domain).
   std::vector<std::array<Vec2, 3>> corners;
@@ -22,6 +26,11 @@ struct SurfaceWalker::Impl {
   int32_t nx = 1, ny = 1;
   std::vector<std::vector<int32_t>> cells;
 };
+
+// The kernel's model constant of a Geodesics2D.
+inline int32_t kernel_geodesics_2d(Geodesics2D model) {
+  return model == Geodesics2D::kSmooth ? SM2_GEODESIC_SMOOTH : SM2_GEODESIC_FLAT;
+}
 
 // The kernel's start state of a launched ray, with the walker's length bound.
 kernel2d_double::Sm2Ray surface_kernel_ray(const SurfaceRay& ray, double max_length);

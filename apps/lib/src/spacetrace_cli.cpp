@@ -43,7 +43,7 @@ void add_model_options(CLI::App* command, std::string& geodesics, std::string& l
   command->add_option("--geodesics", geodesics,
                       "flat | smooth | smooth-unlifted | smooth-quadratic (needs a built-in "
                       "space; no scenes with objects) (default: smooth where the mesh has vertex "
-                      "normals, else flat)");
+                      "normals, else flat; a 2D space-mesh takes flat | smooth, default smooth)");
   command->add_option("--launch", launch,
                       "affine | smooth (default: smooth where the mesh has vertex Jacobians)");
 }
@@ -182,6 +182,9 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   apps.fan->add_option("-o,--output", fan.output, "output .vtp")->required();
   apps.fan->add_option("--max-steps", fan.max_steps, "step cap per ray")->capture_default_str();
   apps.fan->add_option("--max-length", fan.max_length, "end every ray at this geodesic length");
+  apps.fan->add_option(
+      "--geodesics", fan.geodesics,
+      "flat | smooth (default: smooth; normals estimated where the mesh has none)");
 
   apps.scene_export = add_scene_export_subcommand(app, commands.scene_export);
 

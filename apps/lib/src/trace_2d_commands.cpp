@@ -57,6 +57,28 @@ DeviceSpec device_2d(const std::string& device, bool precision_given, const std:
   return parse_flag("device", "--device", [&] { return parse_device_spec(device); });
 }
 
+// --geodesics on a 2D space-mesh: flat, or smooth (the default). The smooth model walks with the
+// mesh's exact vertex normals and launches along the exact tangent where it has Jacobians; on a
+// mesh without normals (an imported surface, an older file) it estimates them, and says so.
+// --launch follows --geodesics here, so it is refused.
+void set_geodesics_2d(SurfaceWalker& walker, const std::string& geodesics, bool launch_given,
+                      const std::string& mesh, std::ostream& log) {
+  if (launch_given)
+    throw Error("--launch does not apply to a 2D space-mesh (" + mesh +
+                    "): --geodesics smooth launches along the exact tangent where the mesh has "
+                    "vertex Jacobians, --geodesics flat through the start triangle's affine map",
+                ErrorKind::kUsage);
+  if (!geodesics.empty() && geodesics != "flat" && geodesics != "smooth")
+    throw Error("--geodesics " + geodesics + " on a 2D space-mesh: expected flat or smooth",
+                ErrorKind::kUsage);
+  const Geodesics2D model = geodesics == "flat" ? Geodesics2D::kFlat : Geodesics2D::kSmooth;
+  walker.set_geodesics(model);
+  if (model == Geodesics2D::kSmooth && !walker.has_exact_normals())
+    log << "spacetrace: " << mesh
+        << " carries no vertex normals; smooth geodesics use normals estimated from its "
+           "triangles (area-weighted; none at creases, where they walk flat)\n";
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -252,6 +274,7 @@ void run_ray_2d(const RayCommand& command, std::ostream& out, std::ostream& log)
   const SpaceMesh2D mesh = load_checked_2d(command.mesh, !command.no_check);
   SurfaceWalker walker(mesh);
   walker.set_max_length(checked_max_length(command.max_length));
+  set_geodesics_2d(walker, command.geodesics, !command.launch.empty(), command.mesh, log);
   const bool chart = has_chart_2d(mesh);
   const auto notice = [&log](const std::string& text) { log << "spacetrace: " << text << "\n"; };
   // The device is set up after the input is read: a bad start or line fails before that work.
@@ -308,6 +331,7 @@ void run_path_2d(const PathCommand& command, std::ostream& log) {
   const SpaceMesh2D mesh = load_checked_2d(command.mesh, !command.no_check);
   SurfaceWalker walker(mesh);
   walker.set_max_length(checked_max_length(command.max_length));
+  set_geodesics_2d(walker, command.geodesics, !command.launch.empty(), command.mesh, log);
   const Launch2D launch(walker, command.from, command.dir, command.mesh);
   write_polylines_2d({polyline(walker, launch, 0, command.max_steps)}, command.output);
   log << "spacetrace: wrote " << command.output << "\n";
@@ -319,12 +343,12 @@ bool render_is_2d(const RenderCommand& command) {
 
 void run_render_2d(const RenderCommand& command, std::ostream& log) {
   // The 3D render's flags that mean nothing on a surface: refused by name, not ignored.
-  for (const char* flag : {"--up", "--hits", "--samples", "--sky-rotate", "--shade", "--precision",
-                           "--geodesics", "--launch", "--max-memory"})
+  for (const char* flag :
+       {"--up", "--hits", "--samples", "--sky-rotate", "--shade", "--precision", "--max-memory"})
     if (command.given.count(flag))
       throw Error(std::string(flag) + " does not apply to a 2D space-mesh (render of " +
                       command.mesh + " takes --eye X,Y, --look DX,DY, --fov, --size, --camera " +
-                      "pinhole|panorama, --device, --max-steps, --no-check and -o)",
+                      "pinhole|panorama, --geodesics, --device, --max-steps, --no-check and -o)",
                   ErrorKind::kUsage);
   require_positive_steps(command.max_steps, "--max-steps");
   if (command.eye.empty() || command.look.empty())
@@ -369,7 +393,9 @@ void run_render_2d(const RenderCommand& command, std::ostream& log) {
     throw Error(command.mesh +
                 ": render draws the 1D view from a chart point, and an imported surface has no "
                 "chart (trace it with ray, path or fan and R^3 points: --from X,Y,Z)");
-  const SurfaceWalker walker(mesh);
+  SurfaceWalker walker(mesh);
+  set_geodesics_2d(walker, command.geodesics, command.given.count("--launch") > 0, command.mesh,
+                   log);
   if (!walker.locate(options.eye))
     throw Error("--eye " + command.eye + " is off the surface (outside the chart domain of " +
                 command.mesh + ")");
@@ -409,6 +435,7 @@ void run_fan(const FanCommand& command, std::ostream& log) {
   const SpaceMesh2D mesh = load_checked_2d(command.mesh, true);
   SurfaceWalker walker(mesh);
   walker.set_max_length(checked_max_length(command.max_length));
+  set_geodesics_2d(walker, command.geodesics, false, command.mesh, log);
   const Launch2D launch(walker, command.from, command.dir, command.mesh);
   std::vector<SurfacePolyline> lines;
   const double spread = command.spread_deg * M_PI / 180;

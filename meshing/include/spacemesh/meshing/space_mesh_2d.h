@@ -35,6 +35,13 @@ struct SpaceMesh2D {
   // of each vertex lies in the fundamental domain [0, P) and a triangle across the seam has
   // corners a period apart. 0: not periodic.
   Vec2 period{0, 0};
+  // The smooth surface at each vertex, for the smooth geodesic model and launch (both empty when
+  // unknown: an imported surface, an older file). normals: the unit normal, oriented as the
+  // triangles' winding (NaN where the surface has none: the cone's apex). jacobians: the R^3
+  // images of the chart axes, d embedding / dx and / dy (NaN where unbounded: Flamm's horizon).
+  // Generated spaces carry both, exact from the space's definition.
+  std::vector<Vec3> normals;
+  std::vector<std::array<Vec3, 2>> jacobians;
 };
 
 // p moved by whole periods to the copy nearest `near` (unchanged in a non-periodic coordinate):

@@ -44,6 +44,15 @@ struct SurfaceRay {
   double dx = 0, dy = 0;
 };
 
+// The geodesic model of the 2D walk (docs/spaces_2d.md, "Smooth geodesics"). kFlat: the
+// piecewise-flat surface's geodesics, straight in each triangle and unfolded across each edge,
+// launched by the start triangle's affine chart map. kSmooth: the direction turned at every
+// crossing as the interpolated vertex normals turn (walk2d.h, sm2_step_smooth), launched along the
+// exact tangent J(p) v of the space where the mesh carries vertex Jacobians (projected onto the
+// start triangle), else affinely.
+enum class Geodesics2D { kFlat, kSmooth };
+const char* geodesics_2d_name(Geodesics2D model);  // "flat", "smooth"
+
 // A 2D space-mesh prepared for walking: each triangle's frame from its R^3 edge lengths, the
 // adjacency, and a chart grid for locating start points.
 class SurfaceWalker {
@@ -60,6 +69,17 @@ class SurfaceWalker {
   // 0 (the default): no bound. Throws Error for a negative or non-finite length.
   void set_max_length(double max_length);
   double max_length() const { return max_length_; }
+
+  // The geodesic model of every later launch and walk; kFlat by default.
+  void set_geodesics(Geodesics2D model) { geodesics_ = model; }
+  Geodesics2D geodesics() const { return geodesics_; }
+  // Whether the mesh carries the smooth surface's normals (SpaceMesh2D::normals; without them the
+  // smooth model walks with normals estimated from the mesh: the area-weighted mean of the
+  // incident triangles' normals, none at a crease) and its Jacobians (for the smooth launch).
+  bool has_exact_normals() const { return mesh_.normals.size() == mesh_.chart.size(); }
+  bool has_jacobians() const { return mesh_.jacobians.size() == mesh_.chart.size(); }
+  // How many triangles walk smooth (the rest, round a vertex without a normal, walk flat).
+  size_t smooth_triangle_count() const;
 
   // The triangle holding chart point p (and its weights), or none off the chart domain (and
   // always none on a mesh without a chart, an imported surface: see locate_embedding).
@@ -113,6 +133,7 @@ class SurfaceWalker {
   SpaceMesh2D mesh_;
   std::unique_ptr<Impl> impl_;
   double max_length_ = 0;
+  Geodesics2D geodesics_ = Geodesics2D::kFlat;
 };
 
 // Walks batches of launched rays on one SurfaceWalker's mesh (with its max_length), each with the

@@ -36,6 +36,7 @@ struct FanCommand {
   std::string output;  // .vtp
   int max_steps = kDefaultMaxSteps;
   double max_length = 0;  // geodesic length at which every ray ends; 0: none
+  std::string geodesics;  // flat | smooth; empty: smooth
 };
 void run_fan(const FanCommand& command, std::ostream& log);
 
