@@ -72,6 +72,27 @@ twod_cli_test(path 0
 # 3D), nothing written.
 twod_cli_test(ray_off_surface 1 CMD ${ST} ray ${W}/bh2.vtu --from 0.5,0 --dir 1,0
               OUTPUT "--from 0.5,0 is off the surface" DEPENDS generate_blackhole)
+# --geodesics on 2D files: flat and smooth are accepted by ray, path, fan and render; anything
+# else, and --launch (which follows --geodesics in 2D), is a usage error that writes nothing.
+twod_cli_test(ray_geodesics_flat 0
+              CMD ${ST} ray ${W}/bh2.vtu --from 5,0 --dir 0,1 --json --geodesics flat
+              OUTPUT "\"boundary\":\"outer\"" DEPENDS generate_blackhole)
+twod_cli_test(fan_geodesics_smooth 0
+              CMD ${ST} fan ${W}/bh2.vtu --from 8,-3 --dir -1,0.2 --count 3 --geodesics smooth
+                  -o ${W}/fan_smooth.vtp
+              PRESENT ${W}/fan_smooth.vtp DEPENDS generate_blackhole)
+twod_cli_test(render_geodesics_flat 0
+              CMD ${ST} render ${W}/bh2.vtu --eye 5,0 --look -1,0 --size 32x4 --geodesics flat
+                  -o ${W}/view_flat.png
+              PRESENT ${W}/view_flat.png DEPENDS generate_blackhole)
+twod_cli_test(path_geodesics_bad 2
+              CMD ${ST} path ${W}/bh2.vtu --from 5,0 --dir 0,1 --geodesics smooth-unlifted
+                  -o ${W}/path_bad.vtp
+              OUTPUT "--geodesics smooth-unlifted on a 2D space-mesh: expected flat or smooth"
+              ABSENT ${W}/path_bad.vtp DEPENDS generate_blackhole)
+twod_cli_test(ray_launch_refused 2
+              CMD ${ST} ray ${W}/bh2.vtu --from 5,0 --dir 0,1 --launch smooth
+              OUTPUT "--launch does not apply to a 2D space-mesh" DEPENDS generate_blackhole)
 twod_cli_test(fan_off_surface 1
               CMD ${ST} fan ${W}/bh2.vtu --from 20,0 --dir 1,0 -o ${W}/fan_off.vtp
               OUTPUT "off the surface" ABSENT ${W}/fan_off.vtp DEPENDS generate_blackhole)

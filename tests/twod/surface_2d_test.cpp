@@ -86,10 +86,12 @@ void write_off(const TriangleSurface& s, const std::string& path) {
 // The largest angle, over 12 geodesics of length L = 2.5 from several starts and directions,
 // between the walk's end (projected to the sphere) and the great-circle point
 // cos(L) p + sin(L) v.
-double worst_great_circle_error(int level, const std::string& path) {
+double worst_great_circle_error(int level, const std::string& path,
+                                Geodesics2D model = Geodesics2D::kFlat) {
   write_off(icosphere(level), path);
   const SpaceMesh2D mesh = surface_space_2d(read_surface(path));
   SurfaceWalker walker(mesh);
+  walker.set_geodesics(model);
   const double L = 2.5;
   walker.set_max_length(L);
   double worst = 0;
@@ -132,6 +134,24 @@ TEST(Surface2D, IcosphereGeodesicsFollowGreatCircles) {
       EXPECT_LT(error, previous / 2.5) << "level " << level;
     }
     previous = error;
+  }
+}
+
+// The smooth model on an imported surface walks with normals estimated from its triangles (the
+// area-weighted mean at each vertex). On the icosphere that is far closer to the great circles.
+TEST(Surface2D, SmoothGeodesicsWithEstimatedNormalsFollowGreatCirclesCloser) {
+  const std::string path = temp_path("icosphere_smooth.off");
+  double previous = 0;
+  for (int level = 2; level <= 4; ++level) {
+    const double flat = worst_great_circle_error(level, path);
+    const double smooth = worst_great_circle_error(level, path, Geodesics2D::kSmooth);
+    std::printf("level %d: largest angle off the great circle: flat %.3g, smooth %.3g rad\n", level,
+                flat, smooth);
+    EXPECT_LT(smooth, flat / 3) << "level " << level;
+    if (level > 2) {
+      EXPECT_LT(smooth, previous / 3) << "level " << level;
+    }
+    previous = smooth;
   }
 }
 
