@@ -69,10 +69,10 @@ TEST(Smooth2D, FlatDiscSmoothIsTheFlatWalkTo1e12) {
 // Exit-point errors (chart distance to the exact exit) on Flamm's paraboloid cut at r_out = 6:
 // rays from r = 4 and 5 at 30..150 degrees (chart angle) from the outward radial, which all leave
 // by the outer circle. The chart direction goes to both the walk and the reference.
-std::vector<double> flamm_exit_errors(double h, Geodesics2D model) {
+// `launch` picks the launch (kSmooth: along the exact tangent), `model` the walk.
+std::vector<double> flamm_exit_errors(double h, Geodesics2D model, Geodesics2D launch) {
   const SpaceMesh2D m = space_2d("blackhole", h, {{"rs", 1}, {"r_in", 1}, {"r_out", 6}});
   SurfaceWalker walker(m);
-  walker.set_geodesics(model);
   const reference::RadialSpace exact{reference::RadialProfile::blackhole(1), 1, 6};
   std::vector<double> errors;
   for (double r0 : {4.0, 5.0})
@@ -80,7 +80,10 @@ std::vector<double> flamm_exit_errors(double h, Geodesics2D model) {
       const double a = deg * M_PI / 180, phi = 0.3 + 0.2 * r0;
       const Vec2 from{r0 * std::cos(phi), r0 * std::sin(phi)};
       const Vec2 dir{std::cos(phi + a), std::sin(phi + a)};
-      const Ray2DHit hit = walker.trace(from, dir, 1000000);
+      walker.set_geodesics(launch);
+      const SurfaceRay ray = *walker.launch(from, dir, 0);
+      walker.set_geodesics(model);
+      const Ray2DHit hit = walker.walk(ray, 1000000);
       EXPECT_EQ(hit.status, Ray2DStatus::kBoundary);
       const reference::ExitResult ref =
           reference::exact_exit(exact, {from[0], from[1], 0}, {dir[0], dir[1], 0});
@@ -94,8 +97,8 @@ TEST(Smooth2D, FlammExitPointsAreFarBetterAndConvergeFaster) {
   const double hs[3] = {0.5, 0.25, 0.125};
   Errors flat[3], smooth[3];
   for (int i = 0; i < 3; ++i) {
-    flat[i] = summary(flamm_exit_errors(hs[i], Geodesics2D::kFlat));
-    smooth[i] = summary(flamm_exit_errors(hs[i], Geodesics2D::kSmooth));
+    flat[i] = summary(flamm_exit_errors(hs[i], Geodesics2D::kFlat, Geodesics2D::kFlat));
+    smooth[i] = summary(flamm_exit_errors(hs[i], Geodesics2D::kSmooth, Geodesics2D::kSmooth));
     std::printf("Flamm h %.3f: flat median %.3g p95 %.3g, smooth median %.3g p95 %.3g\n", hs[i],
                 flat[i].median, flat[i].p95, smooth[i].median, smooth[i].p95);
   }
@@ -108,6 +111,23 @@ TEST(Smooth2D, FlammExitPointsAreFarBetterAndConvergeFaster) {
   }
   EXPECT_GT(smooth_order, 1.7);
   EXPECT_GT(smooth_order, flat_order + 0.4);
+}
+
+// The study behind docs/spaces_2d.md's smooth table (slow at h = 0.0625, so not in ctest):
+//   build/tests/twod/twod_tests --gtest_also_run_disabled_tests --gtest_filter='*SmoothStudy*'
+// Each walk with each launch, on the rays above.
+TEST(Smooth2D, DISABLED_FlammSmoothStudy) {
+  const Geodesics2D flat = Geodesics2D::kFlat, smooth = Geodesics2D::kSmooth;
+  for (double h : {0.5, 0.25, 0.125, 0.0625}) {
+    std::printf("h %.4f", h);
+    for (const auto& [model, launch] : {std::pair{flat, flat}, std::pair{flat, smooth},
+                                        std::pair{smooth, flat}, std::pair{smooth, smooth}}) {
+      const Errors e = summary(flamm_exit_errors(h, model, launch));
+      std::printf(" | %s walk, %s launch: median %.3g p95 %.3g", geodesics_2d_name(model),
+                  launch == smooth ? "exact" : "affine", e.median, e.p95);
+    }
+    std::printf("\n");
+  }
 }
 
 // The cone z = r unrolls to a sector (twod_test.cpp's reference, written out again here): a ray
