@@ -1,5 +1,6 @@
 #!/bin/sh
-# Makes the 2D pictures of docs/spaces_2d.md (issue 16): geodesics through the 2D wormhole's
+# Makes the 2D pictures of docs/spaces_2d.md (issue 16), with the default smooth geodesics
+# (--geodesics smooth): a fan on Flamm's paraboloid, geodesics through the 2D wormhole's
 # throat, parallel geodesics on the torus, the 1D view from inside the wormhole, and great circles
 # on an imported icosphere. Needs the
 # built spacemesh and spacetrace (BUILD, default build) and python3-vtk9; without a display it
@@ -14,6 +15,12 @@ WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 RENDER="/usr/bin/python3 $(dirname "$0")/render_fan_2d.py"
 [ -n "${DISPLAY:-}" ] || RENDER="xvfb-run -a $RENDER"
+
+# Flamm's paraboloid (rs 1, r 1..10): a fan of 21 geodesics from (9, -3), 50 degrees about
+# (-1, 0.3), with the renderer's default camera.
+$SM generate --dim 2 blackhole --rs 1 --r-in 1 --r-out 10 --max-edge 0.4 --quiet -o "$WORK/bh2.vtu"
+$ST fan "$WORK/bh2.vtu" --from 9,-3 --dir -1,0.3 --spread 50 --count 21 -o "$WORK/bh2_fan.vtp"
+$RENDER "$WORK/bh2.vtu" "$WORK/bh2_fan.vtp" "$OUT/blackhole_2d_fan.png"
 
 # Wormhole: both sheets of Flamm's paraboloid (rs 1, mouths at areal radius 8), a fan of 19
 # geodesics from sheet A aimed past the throat.
