@@ -242,6 +242,25 @@ TEST(Smooth2D, TorusGeodesicsKeepClairautsConstant) {
   }
 }
 
+// expr's normals and Jacobians come from central differences of its lift: for
+// z = 0.25 r^2 + 0.1 x they are (-f_x, -f_y, 1) normalised and (1, 0, f_x), (0, 1, f_y).
+TEST(Smooth2D, ExprNormalsAreTheHeightsGradientsNormal) {
+  Space2DOptions o;
+  o.space = "expr";
+  o.expression = "0.25 * (x^2 + y^2) + 0.1 * x";
+  o.max_edge = 0.3;
+  const SpaceMesh2D m = generate_space_2d(o);
+  ASSERT_EQ(m.normals.size(), m.chart.size());
+  double worst = 0;
+  for (size_t v = 0; v < m.chart.size(); ++v) {
+    const double fx = 0.5 * m.chart[v][0] + 0.1, fy = 0.5 * m.chart[v][1];
+    const Vec3 n = scale(Vec3{-fx, -fy, 1}, 1 / std::sqrt(fx * fx + fy * fy + 1));
+    worst = std::max({worst, norm(sub(m.normals[v], n)), norm(sub(m.jacobians[v][0], {1, 0, fx})),
+                      norm(sub(m.jacobians[v][1], {0, 1, fy}))});
+  }
+  EXPECT_LT(worst, 1e-8);
+}
+
 // The normals and Jacobians survive the .vtu, so a walk from the file is the same walk.
 TEST(Smooth2D, NormalsAndJacobiansRoundTripThroughTheVtu) {
   const SpaceMesh2D m = space_2d("wormhole", 1.0);
