@@ -87,9 +87,10 @@ class SurfaceWalker {
 
   // The geodesic from chart point `from` along chart vector `direction` (pushed forward by the
   // piecewise-linear map of the start triangle; with kSmooth geodesics and vertex Jacobians, by
-  // the exact tangent map, projected onto the start triangle), in the walker's geodesic model. status kOutside when `from` is off the surface;
-  // kDegenerate for a zero direction. `visit` (optional) sees every point where the ray crosses
-  // an edge, the start and the end included, with the length so far.
+  // the exact tangent map, projected onto the start triangle), in the walker's geodesic model.
+  // status kOutside when `from` is off the surface; kDegenerate for a zero direction. `visit`
+  // (optional) sees every point where the ray crosses an edge, the start and the end included, with
+  // the length so far.
   Ray2DHit trace(const Vec2& from, const Vec2& direction, int max_steps,
                  const std::function<void(const SurfacePoint&, double)>& visit = {}) const {
     return trace_turned(from, direction, 0, max_steps, visit);
