@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <random>
 #include <string>
@@ -230,6 +231,256 @@ TEST(OpenCl2D, AutoPicksOpenClAndAMissingDeviceIsAUsageError) {
     EXPECT_EQ(e.kind(), ErrorKind::kUsage);
     EXPECT_NE(std::string(e.what()).find("has no device 99"), std::string::npos) << e.what();
   }
+}
+
+// Paths (sm2_trace_rays, float) against the CPU's (SurfaceWalker::walk's visit, double), ray by
+// ray. A well-conditioned ray is one whose double path a 1e-6 turn either way leaves with the same
+// number of points, each within 1e-4 in R^3: a crossing where the ray grazes an edge moves along
+// that edge by the ray's own error over the sine of the angle, so a path has more ill-conditioned
+// points than its end has. Such a ray must record the same number of points in float, each within
+// 1e-4 in R^3, with its length so far within 1e-4 relative (as the rays' ends, above).
+struct PathAgreement {
+  int rays = 0;
+  int sensitive = 0;
+  int disagree = 0;
+  long points = 0;
+  double worst_point = 0, worst_length = 0;
+};
+
+// The largest distance in R^3 between two paths' points, point for point; infinite when they
+// have different numbers of points. `length` gets the largest relative difference of lengths.
+double path_distance(const SurfaceWalker& walker, const SurfacePath& a, const SurfacePath& b,
+                     double* length = nullptr) {
+  if (a.points.size() != b.points.size()) return std::numeric_limits<double>::infinity();
+  double worst = 0, worst_length = 0;
+  for (size_t k = 0; k < a.points.size(); ++k) {
+    worst = std::max(
+        worst, norm(sub(walker.embedding_point(a.points[k]), walker.embedding_point(b.points[k]))));
+    worst_length =
+        std::max(worst_length, std::abs(a.lengths[k] - b.lengths[k]) / std::max(1.0, a.lengths[k]));
+  }
+  if (length) *length = worst_length;
+  return worst;
+}
+
+PathAgreement compare_paths(const SurfaceWalker& walker, const std::vector<SurfaceRay>& rays,
+                            int max_steps) {
+  constexpr double kTolerance = 1e-4;
+  constexpr double kNudge = 1e-6;
+  const auto cpu = make_cpu_surface_ray_walker(walker);
+  const auto opencl = make_opencl_surface_ray_walker(walker, 0, 0);
+  const std::vector<SurfacePath> reference = cpu->trace(rays, max_steps);
+  const std::vector<SurfacePath> device = opencl->trace(rays, max_steps);
+  PathAgreement a;
+  a.rays = static_cast<int>(rays.size());
+  for (size_t n = 0; n < rays.size(); ++n) {
+    const SurfacePath &r = reference[n], &d = device[n];
+    bool sensitive = false;
+    for (double nudge : {kNudge, -kNudge}) {
+      const SurfacePath moved = cpu->trace({turned(rays[n], nudge)}, max_steps)[0];
+      sensitive = sensitive || !(path_distance(walker, r, moved) <= kTolerance);
+    }
+    if (sensitive) {
+      ++a.sensitive;
+      continue;
+    }
+    double worst_length = 0;
+    const double worst_point = path_distance(walker, r, d, &worst_length);
+    if (!same_end(r.hit, d.hit, kTolerance) || !(worst_point <= kTolerance) ||
+        !(worst_length <= kTolerance)) {
+      ++a.disagree;
+      std::printf("path %zu: cpu %zu points, opencl %zu; worst point %.3g, length %.3g\n", n,
+                  r.points.size(), d.points.size(), worst_point, worst_length);
+      continue;
+    }
+    a.points += static_cast<long>(r.points.size());
+    a.worst_point = std::max(a.worst_point, worst_point);
+    a.worst_length = std::max(a.worst_length, worst_length);
+  }
+  std::printf(
+      "%d paths: %d sensitive at a 1e-6 turn, %d disagree; %ld points compared, worst "
+      "point %.3g, length %.3g relative\n",
+      a.rays, a.sensitive, a.disagree, a.points, a.worst_point, a.worst_length);
+  return a;
+}
+
+TEST(OpenCl2D, FlammPathsAgreeWithTheCpuDoubleWalkInBothModels) {
+  if (!have_device()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const SpaceMesh2D m = space_2d("blackhole", 0.3, {{"rs", 1}, {"r_in", 1}, {"r_out", 10}});
+  for (Geodesics2D model : {Geodesics2D::kFlat, Geodesics2D::kSmooth}) {
+    SurfaceWalker walker(m);
+    walker.set_geodesics(model);
+    const std::vector<SurfaceRay> rays = random_rays(walker, 400, 1.2, 9.5, 17);
+    const PathAgreement a = compare_paths(walker, rays, 100000);
+    EXPECT_EQ(a.disagree, 0) << geodesics_2d_name(model);
+    // 85 (flat) and 105 (smooth) of these 400: rays that swing round the throat, where a crossing
+    // moves by a hundred times a change of the start direction or more.
+    EXPECT_LE(a.sensitive, a.rays * 3 / 10) << geodesics_2d_name(model);
+    EXPECT_GT(a.points, 10L * a.rays);  // the paths cross many edges: the points are compared
+    EXPECT_LT(a.worst_point, 1e-4);
+    EXPECT_LT(a.worst_length, 1e-4);
+  }
+}
+
+TEST(OpenCl2D, TorusPathsAgreeWithTheCpuDoubleWalkInBothModels) {
+  if (!have_device()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const SpaceMesh2D m = space_2d("torus", 0.3, {{"R", 2}, {"a", 1}});
+  for (Geodesics2D model : {Geodesics2D::kFlat, Geodesics2D::kSmooth}) {
+    SurfaceWalker walker(m);
+    walker.set_geodesics(model);
+    walker.set_max_length(6);
+    std::mt19937 rng(19);
+    std::uniform_real_distribution<double> u(0, 2 * M_PI);
+    std::vector<SurfaceRay> rays;
+    for (int n = 0; n < 300; ++n) {
+      const double a = u(rng);
+      rays.push_back(*walker.launch({u(rng), u(rng)}, {std::cos(a), std::sin(a)}, 0));
+    }
+    const PathAgreement a = compare_paths(walker, rays, 100000);
+    EXPECT_EQ(a.disagree, 0) << geodesics_2d_name(model);
+    EXPECT_LE(a.sensitive, a.rays / 10) << geodesics_2d_name(model);  // 13 and 23 of 300
+    EXPECT_GT(a.points, 10L * a.rays);
+    EXPECT_LT(a.worst_point, 1e-4);
+    EXPECT_LT(a.worst_length, 1e-4);
+  }
+}
+
+// A first buffer too small for most paths: those rays are walked again with room for exactly the
+// longest path (the first pass counted it), and the result is the one a large buffer gives.
+TEST(OpenCl2D, PathsThatOverflowTheirBufferAreWalkedAgainWithRoomForTheLongest) {
+  if (!have_device()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const SpaceMesh2D m = space_2d("blackhole", 0.3, {{"rs", 1}, {"r_in", 1}, {"r_out", 10}});
+  SurfaceWalker walker(m);
+  walker.set_geodesics(Geodesics2D::kSmooth);
+  const std::vector<SurfaceRay> rays = random_rays(walker, 200, 1.2, 9.5, 23);
+  const auto opencl = make_opencl_surface_ray_walker(walker, 0, 0);
+  constexpr int kSteps = 20000;
+  const std::vector<SurfacePath> roomy = opencl->trace(rays, kSteps);
+  const SurfacePathBuffers first = opencl->last_path_buffers();
+  EXPECT_EQ(first.capacity, 2048);  // the default room: more than these paths need
+  EXPECT_EQ(first.overflowed, 0u);
+  // A path has at most max_steps + 1 points, so no more room is given than that, and none
+  // overflows it (a ray cut off by max_steps ends with status max_steps).
+  const std::vector<SurfacePath> cut = opencl->trace(rays, 10);
+  EXPECT_EQ(opencl->last_path_buffers().capacity, 11);
+  EXPECT_EQ(opencl->last_path_buffers().overflowed, 0u);
+  size_t cut_off = 0;
+  for (const SurfacePath& p : cut) {
+    ASSERT_LE(p.points.size(), 11u);
+    if (p.hit.status == Ray2DStatus::kMaxSteps) {
+      ++cut_off;
+      EXPECT_EQ(p.points.size(), 11u);
+    }
+  }
+  EXPECT_GT(cut_off, rays.size() / 2);
+  // Room for the median path: about half overflow, and both kinds are exercised.
+  std::vector<size_t> sizes;
+  for (const SurfacePath& p : roomy) sizes.push_back(p.points.size());
+  std::sort(sizes.begin(), sizes.end());
+  const int kRoom = static_cast<int>(sizes[sizes.size() / 2]);
+  size_t longer = 0;
+  for (size_t size : sizes) longer += size > static_cast<size_t>(kRoom);
+  const size_t longest = sizes.back();
+  ASSERT_GT(longer, rays.size() / 4);
+  ASSERT_LT(longer, rays.size());
+  opencl->set_path_capacity(kRoom);
+  const std::vector<SurfacePath> tight = opencl->trace(rays, kSteps);
+  const SurfacePathBuffers buffers = opencl->last_path_buffers();
+  EXPECT_EQ(buffers.capacity, kRoom);
+  EXPECT_EQ(buffers.overflowed, longer);
+  EXPECT_EQ(buffers.rerun_capacity, static_cast<int>(longest));
+  ASSERT_EQ(tight.size(), roomy.size());
+  for (size_t n = 0; n < rays.size(); ++n) {
+    ASSERT_EQ(tight[n].points.size(), roomy[n].points.size()) << "ray " << n;
+    for (size_t k = 0; k < roomy[n].points.size(); ++k) {
+      EXPECT_EQ(tight[n].points[k].triangle, roomy[n].points[k].triangle);
+      EXPECT_EQ(tight[n].points[k].weights, roomy[n].points[k].weights);
+      EXPECT_EQ(tight[n].lengths[k], roomy[n].lengths[k]);
+    }
+    EXPECT_EQ(tight[n].hit.length, roomy[n].hit.length);
+    EXPECT_EQ(tight[n].hit.crossings, roomy[n].hit.crossings);
+  }
+  // A path's points are the start, one per step, and the end: crossings + 2 on a boundary exit,
+  // and more where a smooth step grazed an edge without crossing it.
+  for (const SurfacePath& p : tight) {
+    if (p.hit.status == Ray2DStatus::kBoundary) {
+      EXPECT_GE(p.points.size(), static_cast<size_t>(p.hit.crossings) + 2);
+    }
+  }
+}
+
+TEST(OpenCl2D, FlatDiscPathsAreStraightLines) {
+  if (!have_device()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const SpaceMesh2D m = space_2d("flat", 0.1);
+  const SurfaceWalker walker(m);
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Vec2> from, dir;
+  std::vector<SurfaceRay> rays;
+  while (rays.size() < 200) {
+    const Vec2 p{0.6 * u(rng), 0.6 * u(rng)};
+    const double a = M_PI * u(rng);
+    from.push_back(p);
+    dir.push_back({std::cos(a), std::sin(a)});
+    rays.push_back(*walker.launch(p, dir.back(), 0));
+  }
+  const std::vector<SurfacePath> paths =
+      make_opencl_surface_ray_walker(walker, 0, 0)->trace(rays, 100000);
+  double worst_line = 0, worst_length = 0, worst_back = 0;
+  size_t points = 0;
+  for (size_t n = 0; n < rays.size(); ++n) {
+    const SurfacePath& path = paths[n];
+    ASSERT_EQ(path.hit.status, Ray2DStatus::kBoundary);
+    ASSERT_EQ(path.points.size(), static_cast<size_t>(path.hit.crossings) + 2);
+    points += path.points.size();
+    double along_before = -1;
+    for (size_t k = 0; k < path.points.size(); ++k) {
+      const Vec2 c = walker.chart_point(path.points[k]);
+      const Vec2 d{c[0] - from[n][0], c[1] - from[n][1]};
+      const double along = d[0] * dir[n][0] + d[1] * dir[n][1];
+      worst_line = std::max(worst_line, std::abs(d[0] * dir[n][1] - d[1] * dir[n][0]));
+      worst_length = std::max(worst_length, std::abs(path.lengths[k] - along));
+      worst_back = std::max(worst_back, along_before - along);  // the points run forwards
+      along_before = along;
+    }
+  }
+  std::printf("flat disc paths, float: %zu points off the line by %.3g, length %.3g\n", points,
+              worst_line, worst_length);
+  EXPECT_GT(points, 20 * rays.size());
+  EXPECT_LT(worst_line, 2e-6);
+  EXPECT_LT(worst_length, 2e-6);
+  EXPECT_LE(worst_back, 2e-6);
+}
+
+// The fan measurement in docs/spaces_2d.md (run by hand: --gtest_also_run_disabled_tests
+// --gtest_filter=*FanPathsPerSecond): 2000 rays of a 360-degree fan from r = 5 on Flamm's
+// paraboloid (max edge 0.2), smooth geodesics, recorded on each backend three times in one process.
+TEST(OpenCl2D, DISABLED_FanPathsPerSecond) {
+  if (!have_device()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const SpaceMesh2D m = space_2d("blackhole", 0.2, {{"rs", 1}, {"r_in", 1}, {"r_out", 10}});
+  SurfaceWalker walker(m);
+  walker.set_geodesics(Geodesics2D::kSmooth);
+  constexpr int kRays = 2000;
+  std::vector<SurfaceRay> rays;
+  for (int c = 0; c < kRays; ++c)
+    rays.push_back(*walker.launch({5, 0}, {0, 1}, M_PI - (c + 0.5) * 2 * M_PI / kRays));
+  const auto cpu = make_cpu_surface_ray_walker(walker);
+  const auto built = std::chrono::steady_clock::now();
+  const auto opencl = make_opencl_surface_ray_walker(walker, 0, 0);
+  std::printf("%zu triangles; OpenCL walker set up in %.3f s\n", m.triangles.size(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - built).count());
+  for (int round = 0; round < 3; ++round)
+    for (SurfaceRayWalker* backend : {cpu.get(), opencl.get()}) {
+      const auto start = std::chrono::steady_clock::now();
+      const std::vector<SurfacePath> paths = backend->trace(rays, 100000);
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      long points = 0;
+      for (const SurfacePath& p : paths) points += static_cast<long>(p.points.size());
+      std::printf("round %d, %s: %.4f s, %.0f paths/s (%ld points; first buffer %d points)\n",
+                  round, backend->description().c_str(), s, kRays / s, points,
+                  backend->last_path_buffers().capacity);
+    }
 }
 
 // The measurement in docs/spaces_2d.md (run by hand: --gtest_also_run_disabled_tests

@@ -334,3 +334,42 @@ SM_FUNC void sm2_walk_model(SM_GLOBAL const Sm2Triangle* triangles,
     if (sm2_step_model(triangles, smooth, triangle_count, ray, model) != SM_STATUS_RUNNING) return;
   ray->status = SM_STATUS_MAX_STEPS;
 }
+
+/* One recorded point of a path: where the ray is after a step (its triangle and weights) and the
+ * metric length so far. */
+typedef struct {
+  SM_INT triangle;
+  SM_REAL b[3];
+  SM_REAL length;
+} Sm2PathPoint;
+
+/* Point `index` of a path, kept only while it fits the `capacity` points the host gave the ray. */
+SM_FUNC void sm2_record_point(SM_GLOBAL Sm2PathPoint* points, SM_INT capacity, SM_INT index,
+                              const Sm2Ray* ray) {
+  if (index >= capacity) return;
+  points[index].triangle = ray->triangle;
+  points[index].b[0] = ray->b[0];
+  points[index].b[1] = ray->b[1];
+  points[index].b[2] = ray->b[2];
+  points[index].length = ray->length;
+}
+
+/* sm2_walk_model that records the start, the point after every step (each crossing) and the end
+ * into `points` (room for `capacity`). Returns how many points the path has: more than capacity
+ * when it overflowed, in which case the first `capacity` are kept and the walk still runs to its
+ * end, so that the end state is right and the host knows exactly how much room a rerun needs. */
+SM_FUNC SM_INT sm2_walk_recorded(SM_GLOBAL const Sm2Triangle* triangles,
+                                 SM_GLOBAL const Sm2Smooth* smooth, SM_INT triangle_count,
+                                 Sm2Ray* ray, SM_INT max_steps, SM_INT model,
+                                 SM_GLOBAL Sm2PathPoint* points, SM_INT capacity) {
+  SM_INT count = 0, step;
+  ray->status = SM_STATUS_RUNNING;
+  sm2_record_point(points, capacity, count++, ray);
+  for (step = 0; step < max_steps; ++step) {
+    const SM_INT status = sm2_step_model(triangles, smooth, triangle_count, ray, model);
+    sm2_record_point(points, capacity, count++, ray);
+    if (status != SM_STATUS_RUNNING) return count;
+  }
+  ray->status = SM_STATUS_MAX_STEPS;
+  return count;
+}

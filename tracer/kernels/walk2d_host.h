@@ -34,6 +34,8 @@ static_assert(sizeof(kernel2d_float::Sm2Smooth) == 64, "Sm2Smooth<float> layout"
 static_assert(offsetof(kernel2d_float::Sm2Smooth, hinge_cos) == 36, "Sm2Smooth<float> layout");
 static_assert(offsetof(kernel2d_float::Sm2Smooth, hinge_sin) == 48, "Sm2Smooth<float> layout");
 static_assert(offsetof(kernel2d_float::Sm2Smooth, smooth) == 60, "Sm2Smooth<float> layout");
+static_assert(sizeof(kernel2d_float::Sm2PathPoint) == 20, "Sm2PathPoint<float> layout");
+static_assert(offsetof(kernel2d_float::Sm2PathPoint, length) == 16, "Sm2PathPoint<float> layout");
 static_assert(sizeof(kernel2d_double::Sm2Smooth) == 128, "Sm2Smooth<double> layout");
 static_assert(offsetof(kernel2d_double::Sm2Smooth, smooth) == 120, "Sm2Smooth<double> layout");
 static_assert(sizeof(kernel2d_double::Sm2Triangle) == 64, "Sm2Triangle<double> layout");

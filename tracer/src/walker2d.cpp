@@ -481,6 +481,17 @@ class CpuSurfaceRayWalker : public SurfaceRayWalker {
     for (const SurfaceRay& ray : rays) hits.push_back(walker_.walk(ray, max_steps));
     return hits;
   }
+  std::vector<SurfacePath> trace(const std::vector<SurfaceRay>& rays, int max_steps) override {
+    std::vector<SurfacePath> paths(rays.size());
+    for (size_t n = 0; n < rays.size(); ++n) {
+      SurfacePath& path = paths[n];
+      path.hit = walker_.walk(rays[n], max_steps, [&path](const SurfacePoint& p, double length) {
+        path.points.push_back(p);
+        path.lengths.push_back(length);
+      });
+    }
+    return paths;
+  }
   std::string description() const override { return "CPU (double)"; }
 
  private:

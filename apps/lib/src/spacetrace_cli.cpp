@@ -166,6 +166,8 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   apps.path->add_option("--max-steps", path.max_steps, "step cap")->capture_default_str();
   apps.path->add_option("--max-length", path.max_length, "end the path at this geodesic length");
   add_model_options(apps.path, path.geodesics, path.launch);
+  apps.path->add_option("--device", path.device,
+                        "2D space-mesh only: cpu (default) | opencl | opencl:P:D | auto");
   add_check_option(apps.path, path.no_check);
 
   FanCommand& fan = commands.fan;
@@ -190,6 +192,7 @@ SpacetraceApps add_spacetrace_options(CLI::App& app, SpacetraceCommands& command
   apps.fan->add_option(
       "--geodesics", fan.geodesics,
       "flat | smooth (default: smooth; normals estimated where the mesh has none)");
+  apps.fan->add_option("--device", fan.device, "cpu (default) | opencl | opencl:P:D | auto");
 
   apps.scene_export = add_scene_export_subcommand(app, commands.scene_export);
 

@@ -232,15 +232,50 @@ std::string hit_text(const SpaceMesh2D& mesh, const Ray2DHit& hit) {
   return s.str();
 }
 
-SurfacePolyline polyline(const SurfaceWalker& walker, const Launch2D& launch, double turn,
-                         int max_steps) {
-  SurfacePolyline line;
-  launch.trace(turn, max_steps, [&](const SurfacePoint& p, double length) {
-    line.chart.push_back(walker.chart_point(p));
-    line.embedding.push_back(walker.embedding_point(p));
-    line.length.push_back(length);
-  });
-  return line;
+// The walked paths as polylines at their chart and R^3 positions.
+std::vector<SurfacePolyline> polylines(const SurfaceWalker& walker,
+                                       const std::vector<SurfacePath>& paths) {
+  std::vector<SurfacePolyline> lines(paths.size());
+  for (size_t n = 0; n < paths.size(); ++n) {
+    for (const SurfacePoint& p : paths[n].points) {
+      lines[n].chart.push_back(walker.chart_point(p));
+      lines[n].embedding.push_back(walker.embedding_point(p));
+    }
+    lines[n].length = paths[n].lengths;
+  }
+  return lines;
+}
+
+// --device on 2D path and fan: the CPU (double) unless --device is given; fans of a few thousand
+// rays walk faster on the CPU than on PoCL here (docs/spaces_2d.md, "Paths and fans on OpenCL").
+DeviceSpec path_device_2d(const std::string& device, const std::string& mesh) {
+  DeviceSpec spec;
+  spec.kind = DeviceSpec::Kind::kCpu;
+  if (!device.empty()) spec = device_2d(device, false, mesh);
+  return spec;
+}
+
+// Walks the launched rays on the device, recording every crossing, and says on `log` where they
+// walked and whether any path overflowed the device's first buffers (they are walked again).
+std::vector<SurfacePath> trace_paths(const SurfaceWalker& walker, const DeviceSpec& device,
+                                     const std::vector<SurfaceRay>& rays, int max_steps,
+                                     std::ostream& log) {
+  const auto notice = [&log](const std::string& text) { log << "spacetrace: " << text << "\n"; };
+  const auto setup_start = std::chrono::steady_clock::now();
+  const std::unique_ptr<SurfaceRayWalker> walking = make_surface_ray_walker(walker, device, notice);
+  const double setup = seconds_since(setup_start);
+  const auto walk_start = std::chrono::steady_clock::now();
+  std::vector<SurfacePath> paths = walking->trace(rays, max_steps);
+  const double walk = seconds_since(walk_start);
+  const SurfacePathBuffers buffers = walking->last_path_buffers();
+  if (buffers.overflowed > 0)
+    log << "spacetrace: " << buffers.overflowed << " of " << rays.size()
+        << " paths had more points than the device's first buffers hold (" << buffers.capacity
+        << " per ray); they were walked again with room for " << buffers.rerun_capacity << "\n";
+  log << "spacetrace: walked " << rays.size() << " paths on " << walking->description() << " in "
+      << format_number(walk) << " s (" << format_number(rays.size() / std::max(walk, 1e-9))
+      << " paths/s; walker set up in " << format_number(setup) << " s)\n";
+  return paths;
 }
 
 }  // namespace
@@ -339,6 +374,7 @@ void run_ray_2d(const RayCommand& command, std::ostream& out, std::ostream& log)
 
 void run_path_2d(const PathCommand& command, std::ostream& log) {
   require_positive_steps(command.max_steps, "--max-steps");
+  const DeviceSpec device = path_device_2d(command.device, command.mesh);
   if (components(command.from) != 3) {  // usage errors before the mesh is read
     parse_vec2(command.from, "--from", command.mesh);
     parse_vec2(command.dir, "--dir", command.mesh);
@@ -348,7 +384,9 @@ void run_path_2d(const PathCommand& command, std::ostream& log) {
   walker.set_max_length(checked_max_length(command.max_length));
   set_geodesics_2d(walker, command.geodesics, !command.launch.empty(), command.mesh, log);
   const Launch2D launch(walker, command.from, command.dir, command.mesh);
-  write_polylines_2d({polyline(walker, launch, 0, command.max_steps)}, command.output);
+  const std::vector<SurfacePath> paths =
+      trace_paths(walker, device, {launch.ray(0)}, command.max_steps, log);
+  write_polylines_2d(polylines(walker, paths), command.output);
   log << "spacetrace: wrote " << command.output << "\n";
 }
 
@@ -447,6 +485,7 @@ void run_fan(const FanCommand& command, std::ostream& log) {
     throw Error(command.mesh +
                 ": fan draws geodesics on a 2D space-mesh (a 2D .vtu or 2D .bases file from "
                 "spacemesh generate --dim 2); this is not one");
+  const DeviceSpec device = path_device_2d(command.device, command.mesh);
   if (components(command.from) != 3) {  // usage errors before the mesh is read
     parse_vec2(command.from, "--from", command.mesh);
     parse_vec2(command.dir, "--dir", command.mesh);
@@ -456,13 +495,14 @@ void run_fan(const FanCommand& command, std::ostream& log) {
   walker.set_max_length(checked_max_length(command.max_length));
   set_geodesics_2d(walker, command.geodesics, false, command.mesh, log);
   const Launch2D launch(walker, command.from, command.dir, command.mesh);
-  std::vector<SurfacePolyline> lines;
+  std::vector<SurfaceRay> rays;
   const double spread = command.spread_deg * M_PI / 180;
   for (int i = 0; i < command.count; ++i) {
     const double turn = command.count == 1 ? 0 : -0.5 * spread + spread * i / (command.count - 1);
-    lines.push_back(polyline(walker, launch, turn, command.max_steps));
+    rays.push_back(launch.ray(turn));
   }
-  write_polylines_2d(lines, command.output);
+  const std::vector<SurfacePath> paths = trace_paths(walker, device, rays, command.max_steps, log);
+  write_polylines_2d(polylines(walker, paths), command.output);
   log << "spacetrace: wrote " << command.count << " geodesics to " << command.output << "\n";
 }
 

@@ -389,6 +389,9 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
 
 void run_path(const PathCommand& command, std::ostream& log) {
   if (path_is_2d(command)) return run_path_2d(command, log);  // a 2D space-mesh (issue 16)
+  if (!command.device.empty())
+    throw Error("--device applies to path on a 2D space-mesh; a 3D path walks on the CPU",
+                ErrorKind::kUsage);
   if (command.output.empty()) throw Error("path needs -o path.vtp", ErrorKind::kUsage);
   require_positive_steps(command.max_steps, "--max-steps");
   const double max_length = checked_max_length(command.max_length);

@@ -138,14 +138,39 @@ class SurfaceWalker {
   Geodesics2D geodesics_ = Geodesics2D::kFlat;
 };
 
+// A walked geodesic with every point where it crossed an edge: the start, each crossing and the
+// end (what SurfaceWalker::walk's `visit` sees), with the length so far at each, and its end.
+struct SurfacePath {
+  std::vector<SurfacePoint> points;
+  std::vector<double> lengths;
+  Ray2DHit hit;
+};
+
+// How the last trace() of an OpenCL walker used its per-ray path buffers (docs/spaces_2d.md,
+// "Paths and fans on OpenCL"): each ray first records into room for `capacity` points; a ray
+// whose path has more (it still walks to its end, counting them) is `overflowed`, and all such
+// rays are walked again with room for the longest of them, `rerun_capacity` points. The CPU
+// walker records into growing vectors and reports zeros.
+struct SurfacePathBuffers {
+  int capacity = 0;
+  size_t overflowed = 0;
+  int rerun_capacity = 0;
+};
+
 // Walks batches of launched rays on one SurfaceWalker's mesh (with its max_length), each with the
 // kernel of walk2d.h: on the CPU in double (SurfaceWalker::walk, ray for ray) or on an OpenCL
-// device in float (walk2d.cl). Paths and fans, which record every crossing, walk on the CPU only.
-// The SurfaceWalker must outlive it.
+// device in float (walk2d.cl). The SurfaceWalker must outlive it.
 class SurfaceRayWalker {
  public:
   virtual ~SurfaceRayWalker() = default;
   virtual std::vector<Ray2DHit> walk(const std::vector<SurfaceRay>& rays, int max_steps) = 0;
+  // The same walks, recording every crossing (paths and fans): on OpenCL with sm2_trace_rays
+  // (walk2d.cl), whose step is walk's. Each path ends as walk's hit does.
+  virtual std::vector<SurfacePath> trace(const std::vector<SurfaceRay>& rays, int max_steps) = 0;
+  // The first pass's room per ray, in points (at least 1; at most max_steps + 1 is used); 0 (the
+  // default): 2048, or less where the batch's buffer would pass 256 MiB. The CPU ignores it.
+  virtual void set_path_capacity(int /*points*/) {}
+  virtual SurfacePathBuffers last_path_buffers() const { return {}; }
   // "CPU (double)", "OpenCL <device name> (float)".
   virtual std::string description() const = 0;
 };

@@ -37,6 +37,7 @@ struct FanCommand {
   int max_steps = kDefaultMaxSteps;
   double max_length = 0;  // geodesic length at which every ray ends; 0: none
   std::string geodesics;  // flat | smooth; empty: smooth
+  std::string device;     // as RayCommand's; empty: cpu
 };
 void run_fan(const FanCommand& command, std::ostream& log);
 

@@ -120,7 +120,8 @@ struct PathCommand {
   double max_length = 0;          // geodesic length at which the path ends; 0: none
   std::string geodesics, launch;  // as in RenderCommand
   bool no_check = false;
-  std::string scene;  // the path ends on its objects; its space is used when MESH is not given
+  std::string scene;   // the path ends on its objects; its space is used when MESH is not given
+  std::string device;  // 2D space-meshes only: as RayCommand's; empty: cpu
 };
 void run_path(const PathCommand& command, std::ostream& log);
 
