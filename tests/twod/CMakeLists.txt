@@ -135,6 +135,17 @@ if(SPACEMESH_OPENCL)
                 CMD ${ST} ray ${W}/bh2.vtu --rays ${D}/rays2d.txt --device opencl --json
                 OUTPUT "\"outer\".*\"inner\".*\"status\":\"outside\".*\"outer\""
                 DEPENDS generate_blackhole)
+  # path and fan on OpenCL: the same .vtp, and the log names the device.
+  twod_cli_test(fan_opencl 0
+                CMD ${ST} fan ${W}/bh2.vtu --from 8,-3 --dir -1,0.2 --spread 40 --count 7
+                    --device opencl -o ${W}/fan_cl.vtp
+                OUTPUT "walked 7 paths on OpenCL .*\\(float\\).*wrote 7 geodesics"
+                PRESENT ${W}/fan_cl.vtp DEPENDS generate_blackhole)
+  twod_cli_test(path_opencl 0
+                CMD ${ST} path ${W}/bh2.vtu --from 8,-3 --dir -1,0.2 --device opencl
+                    --geodesics flat -o ${W}/path2_cl.vtp
+                OUTPUT "walked 1 paths on OpenCL .*\\(float\\)" PRESENT ${W}/path2_cl.vtp
+                DEPENDS generate_blackhole)
   twod_cli_test(render_2d_opencl 0
                 CMD ${ST} render ${W}/bh2.vtu --eye 5,0 --look 0,1 --size 120x8 --device opencl
                     -o ${W}/render2d_cl.png
@@ -145,6 +156,18 @@ else()
                 CMD ${ST} ray ${W}/bh2.vtu --from 5,0 --dir 0,1 --device opencl
                 OUTPUT "opencl: not built" DEPENDS generate_blackhole)
 endif()
+twod_cli_test(fan_default_cpu 0
+              CMD ${ST} fan ${W}/bh2.vtu --from 8,-3 --dir -1,0.2 --count 3 -o ${W}/fan_cpu.vtp
+              OUTPUT "walked 3 paths on CPU \\(double\\)" DEPENDS generate_blackhole)
+twod_cli_test(fan_bad_device 2
+              CMD ${ST} fan ${W}/bh2.vtu --from 8,-3 --dir -1,0.2 --device gpu -o ${W}/fan_gpu.vtp
+              OUTPUT "--device must be auto, cpu, opencl or opencl:P:D, not .gpu." ABSENT ${W}/fan_gpu.vtp
+              DEPENDS generate_blackhole)
+twod_cli_test(path_3d_device 2
+              CMD ${ST} path ${W}/flat3.vtu --from 0.1,0.2,0.3 --dir 1,0,0 --device opencl
+                  -o ${W}/path3_cl.vtp
+              OUTPUT "--device applies to path on a 2D space-mesh" ABSENT ${W}/path3_cl.vtp
+              DEPENDS generate_3d_flat)
 twod_cli_test(render_2d_default_cpu 0
               CMD ${ST} render ${W}/bh2.vtu --eye 5,0 --look 0,1 --size 60x4
                   -o ${W}/render2d_cpu.png

@@ -236,14 +236,15 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
     std::vector<size_t> overflowed;  // indices into starts
     std::vector<int> counts;
     std::vector<FloatPathPoint> points;
+    std::vector<size_t> first_point;
     std::vector<FloatRay> ends = starts;
-    run_trace(ends, max_steps, capacity, counts, points);
+    run_trace(ends, max_steps, capacity, counts, points, first_point);
     for (size_t i = 0; i < ends.size(); ++i) {
       if (counts[i] > capacity) {
         overflowed.push_back(i);
         continue;
       }
-      store(paths[walked[i]], ends[i], &points[i * static_cast<size_t>(capacity)], counts[i]);
+      store(paths[walked[i]], ends[i], &points[first_point[i]], counts[i]);
     }
     buffers_.overflowed = overflowed.size();
     if (overflowed.empty()) return paths;
@@ -264,15 +265,14 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
       std::vector<FloatRay> again;
       for (size_t k = first; k < last; ++k) again.push_back(starts[overflowed[k]]);
       std::vector<int> again_counts;
-      run_trace(again, max_steps, rerun, again_counts, points);
+      run_trace(again, max_steps, rerun, again_counts, points, first_point);
       for (size_t k = first; k < last; ++k) {
         const size_t j = k - first;
         if (again_counts[j] != counts[overflowed[k]])
           throw Error("OpenCL: the rerun of a 2D path recorded " + std::to_string(again_counts[j]) +
                       " points, the first walk " + std::to_string(counts[overflowed[k]]) +
                       " (the device is not deterministic)");
-        store(paths[walked[overflowed[k]]], again[j], &points[j * static_cast<size_t>(rerun)],
-              again_counts[j]);
+        store(paths[walked[overflowed[k]]], again[j], &points[first_point[j]], again_counts[j]);
       }
     }
     return paths;
@@ -314,20 +314,21 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
   }
 
   // Walks `rays` in place with sm2_trace_rays, each with room for `capacity` points: counts
-  // gets each path's point count, points the recorded points (capacity per ray).
+  // gets each path's point count, points the points kept (those that fit), ray after ray, ray i's
+  // from first_point[i].
   void run_trace(std::vector<FloatRay>& rays, int max_steps, int capacity, std::vector<int>& counts,
-                 std::vector<FloatPathPoint>& points) {
+                 std::vector<FloatPathPoint>& points, std::vector<size_t>& first_point) {
     counts.assign(rays.size(), 0);
-    points.assign(rays.size() * static_cast<size_t>(capacity), FloatPathPoint{});
+    const size_t room = rays.size() * static_cast<size_t>(capacity);
     cl_int status = CL_SUCCESS;
     cl_mem ray_buffer = clCreateBuffer(context_, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR,
                                        rays.size() * sizeof(FloatRay), rays.data(), &status);
     check(status, "clCreateBuffer(path rays)");
     cl_mem point_buffer = clCreateBuffer(context_, CL_MEM_WRITE_ONLY | CL_MEM_ALLOC_HOST_PTR,
-                                         points.size() * sizeof(FloatPathPoint), nullptr, &status);
+                                         room * sizeof(FloatPathPoint), nullptr, &status);
     if (status != CL_SUCCESS) clReleaseMemObject(ray_buffer);
-    check(status, "clCreateBuffer(path points, " +
-                      std::to_string(points.size() * sizeof(FloatPathPoint)) + " bytes)");
+    check(status, "clCreateBuffer(path points, " + std::to_string(room * sizeof(FloatPathPoint)) +
+                      " bytes)");
     cl_mem count_buffer =
         clCreateBuffer(context_, CL_MEM_WRITE_ONLY, rays.size() * sizeof(cl_int), nullptr, &status);
     if (status != CL_SUCCESS) {
@@ -338,7 +339,7 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
     const cl_int count = static_cast<cl_int>(rays.size());
     const cl_int steps = max_steps;
     const cl_int model = kernel_geodesics_2d(walker_.geodesics());
-    const cl_int room = capacity;
+    const cl_int room_per_ray = capacity;
     status = clSetKernelArg(trace_kernel_, 0, sizeof(cl_mem), &triangles_);
     status |= clSetKernelArg(trace_kernel_, 1, sizeof(cl_mem), &smooth_);
     status |= clSetKernelArg(trace_kernel_, 2, sizeof(cl_int), &triangle_count_);
@@ -347,7 +348,7 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
     status |= clSetKernelArg(trace_kernel_, 5, sizeof(cl_int), &steps);
     status |= clSetKernelArg(trace_kernel_, 6, sizeof(cl_int), &model);
     status |= clSetKernelArg(trace_kernel_, 7, sizeof(cl_mem), &point_buffer);
-    status |= clSetKernelArg(trace_kernel_, 8, sizeof(cl_int), &room);
+    status |= clSetKernelArg(trace_kernel_, 8, sizeof(cl_int), &room_per_ray);
     status |= clSetKernelArg(trace_kernel_, 9, sizeof(cl_mem), &count_buffer);
     const size_t global = rays.size();
     if (status == CL_SUCCESS)
@@ -362,15 +363,20 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
     // Only the recorded points come back: the buffer is mapped (no copy on a CPU device) and each
     // ray's points are copied out, not the whole buffer with its unused room.
     if (status == CL_SUCCESS) {
-      const size_t bytes = points.size() * sizeof(FloatPathPoint);
+      const size_t bytes = room * sizeof(FloatPathPoint);
       void* mapped = clEnqueueMapBuffer(queue_, point_buffer, CL_TRUE, CL_MAP_READ, 0, bytes, 0,
                                         nullptr, nullptr, &status);
       if (status == CL_SUCCESS) {
         const FloatPathPoint* device_points = static_cast<const FloatPathPoint*>(mapped);
+        first_point.assign(rays.size() + 1, 0);
+        for (size_t i = 0; i < rays.size(); ++i)
+          first_point[i + 1] =
+              first_point[i] + static_cast<size_t>(std::min(std::max(counts[i], 0), capacity));
+        points.resize(first_point.back());
         for (size_t i = 0; i < rays.size(); ++i) {
-          const size_t first = i * static_cast<size_t>(capacity);
-          const size_t kept = static_cast<size_t>(std::min(std::max(counts[i], 0), capacity));
-          std::copy(device_points + first, device_points + first + kept, points.begin() + first);
+          const FloatPathPoint* from = device_points + i * static_cast<size_t>(capacity);
+          std::copy(from, from + (first_point[i + 1] - first_point[i]),
+                    points.begin() + static_cast<std::ptrdiff_t>(first_point[i]));
         }
         status = clEnqueueUnmapMemObject(queue_, point_buffer, mapped, 0, nullptr, nullptr);
         if (status == CL_SUCCESS) status = clFinish(queue_);
