@@ -2,7 +2,9 @@
 // launched rays: on Flamm's paraboloid and on the torus the two agree in status and boundary, and
 // their end points and lengths to 1e-4, except on rays that the double walk itself shows to turn
 // on a change of their direction far below float rounding's reach (a ray through a vertex, a
-// near-critical orbit); on a flat disc the float rays are straight lines to float precision.
+// near-critical orbit); on a flat disc the float rays are straight lines to float precision. The
+// same for paths (sm2_trace_rays, every crossing recorded), and a path that overflows its buffer
+// is walked again with the room it needs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
