@@ -226,8 +226,9 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
     if (starts.empty()) return paths;
     // A path has at most max_steps + 1 points (the start and one per step).
     const int most = max_steps < std::numeric_limits<int>::max() ? max_steps + 1 : max_steps;
+    const size_t budget = std::min(kPathBufferBudget, max_alloc_);
     const size_t fits =
-        std::min(kPathFirstCapacity, kPathBufferBudget / (starts.size() * sizeof(FloatPathPoint)));
+        std::min(kPathFirstCapacity, budget / (starts.size() * sizeof(FloatPathPoint)));
     const int capacity =
         path_capacity_ > 0
             ? std::min(path_capacity_, most)
@@ -259,7 +260,7 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
                   std::to_string(per_ray) + " bytes) does not fit one buffer of " + device_name_ +
                   " (" + std::to_string(max_alloc_) +
                   " bytes at most); lower --max-steps or trace it with --device cpu");
-    const size_t chunk = std::max<size_t>(1, std::min(kPathBufferBudget, max_alloc_) / per_ray);
+    const size_t chunk = std::max<size_t>(1, budget / per_ray);
     for (size_t first = 0; first < overflowed.size(); first += chunk) {
       const size_t last = std::min(overflowed.size(), first + chunk);
       std::vector<FloatRay> again;
