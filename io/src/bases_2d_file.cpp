@@ -1,11 +1,13 @@
 // The 2D .bases file. Layout (every value little-endian, as the 3D .bases file's):
-//   magic "SMBAS2D\0" (8 bytes), u32 version (1), u32 flags (bit 0: the mesh has a chart),
+//   magic "SMBAS2D\0" (8 bytes), u32 version (2; 1 is read too), u32 flags (bit 0: the mesh has
+//   a chart; bit 1, version 2 only: the smooth-surface records follow the triangles),
 //   u64 vertex count V, u64 triangle count T, f64 period[2], f64 max_edge,
 //   string space, u32 parameter count then (string name, f64 value) each, u32 boundary-name
 //   count then string each (a string: u32 length, then its bytes),
 //   V vertex records: f64 chart x, y, f64 embedding x, y, z (40 bytes),
 //   T triangle records: i32 vertex[3], i32 edge boundary id[3], i32 neighbour[3],
 //   f64 edge length[3] (edge e from vertex e to e + 1; 60 bytes),
+//   with flag bit 1, V smooth-surface records: f64 normal[3], f64 d/dx[3], f64 d/dy[3] (72 bytes),
 //   u64 FNV-1a 64 of every byte before it.
 #include "spacemesh/io/bases_2d_file.h"
 
@@ -14,6 +16,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/util/content_hash.h"
@@ -24,10 +27,16 @@ namespace {
 
 constexpr char kMagic2D[8] = {'S', 'M', 'B', 'A', 'S', '2', 'D', '\0'};
 constexpr char kMagic3D[8] = {'S', 'M', 'B', 'A', 'S', 'E', 'S', '\0'};
-constexpr uint32_t kVersion2D = 1;
+constexpr uint32_t kVersion2D = 2;
+constexpr uint32_t kOldestVersion2D = 1;  // no smooth-surface records: normals are estimated
 constexpr uint32_t kFlagChart = 1;
+constexpr uint32_t kFlagSmooth = 2;  // version 2: vertex normals and Jacobians follow
 constexpr size_t kVertexRecord = 5 * 8;
 constexpr size_t kTriangleRecord = 9 * 4 + 3 * 8;
+constexpr size_t kSmoothRecord = 9 * 8;
+// How far a stored unit normal's length may be from 1, and how far from orthogonal to a Jacobian
+// column (relative to the column's length): the 3D .bases file's bounds (docs/bases_format.md).
+constexpr double kUnitTolerance = 1e-6;
 constexpr uint32_t kMaxString = 1 << 16;
 
 class Writer {
@@ -114,6 +123,66 @@ class Reader {
   const std::string& path_;
 };
 
+// Whether the mesh carries the smooth surface (SpaceMesh2D::normals and ::jacobians) for every
+// vertex; a mesh with only part of it is a caller's bug, refused rather than written half.
+bool has_smooth_surface(const SpaceMesh2D& mesh, const std::string& path) {
+  if (mesh.normals.empty() && mesh.jacobians.empty()) return false;
+  if (mesh.normals.size() != mesh.embedding.size() ||
+      mesh.jacobians.size() != mesh.embedding.size())
+    throw Error(path + ": cannot write the 2D .bases file: the mesh has " +
+                std::to_string(mesh.normals.size()) + " vertex normals and " +
+                std::to_string(mesh.jacobians.size()) + " Jacobians for " +
+                std::to_string(mesh.embedding.size()) + " vertices");
+  return true;
+}
+
+bool all_finite(const Vec3& v) {
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+bool all_nan(const Vec3& v) {
+  return std::isnan(v[0]) && std::isnan(v[1]) && std::isnan(v[2]);
+}
+
+std::string vector_text(const Vec3& v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "(" << v[0] << ", " << v[1] << ", " << v[2] << ")";
+  return out.str();
+}
+
+// The smooth-surface records as the generator writes them (docs/spaces_2d.md): a vertex has a
+// unit normal, or none (all three NaN: the cone's apex); its Jacobian columns are both finite, or
+// both all NaN (Flamm's horizon, where dw/dr is unbounded), and a vertex without a normal has no
+// Jacobian. Where both exist the normal is orthogonal to the columns and on the side of the
+// triangles' winding, det(d/dx, d/dy, n) > 0. Anything else is refused naming the vertex.
+void validate_smooth_surface(const SpaceMesh2D& mesh, const std::string& path) {
+  const auto fail = [&](size_t v, const std::string& what) {
+    throw Error(path + ": corrupt 2D .bases file (vertex " + std::to_string(v) + "'s " + what +
+                ")");
+  };
+  for (size_t v = 0; v < mesh.normals.size(); ++v) {
+    const Vec3& n = mesh.normals[v];
+    const auto& j = mesh.jacobians[v];
+    const bool has_normal = all_finite(n);
+    if (!has_normal && !all_nan(n))
+      fail(v, "normal " + vector_text(n) + " is neither finite nor all NaN (no normal)");
+    if (has_normal && !(std::abs(norm(n) - 1) <= kUnitTolerance))
+      fail(v, "normal " + vector_text(n) + " has length " + std::to_string(norm(n)) + ", not 1");
+    const bool has_jacobian = all_finite(j[0]) && all_finite(j[1]);
+    if (!has_jacobian && !(all_nan(j[0]) && all_nan(j[1])))
+      fail(v, "Jacobian " + vector_text(j[0]) + ", " + vector_text(j[1]) +
+                  " is neither finite nor all NaN (no Jacobian)");
+    if (!has_jacobian) continue;
+    if (!has_normal) fail(v, "Jacobian is finite but it has no normal");
+    for (int c = 0; c < 2; ++c)
+      if (!(std::abs(dot(n, j[c])) <= kUnitTolerance * norm(j[c])))
+        fail(v, "normal " + vector_text(n) + " is not orthogonal to its Jacobian column " +
+                    (c == 0 ? "d/dx " : "d/dy ") + vector_text(j[c]));
+    if (!(dot(cross(j[0], j[1]), n) > 0))
+      fail(v, "normal " + vector_text(n) + " is on the wrong side (det(d/dx, d/dy, n) <= 0)");
+  }
+}
+
 std::array<double, 3> edge_lengths(const SpaceMesh2D& mesh, size_t t) {
   const auto& tri = mesh.triangles[t];
   std::array<double, 3> l{};
@@ -126,11 +195,12 @@ std::array<double, 3> edge_lengths(const SpaceMesh2D& mesh, size_t t) {
 
 void write_bases_2d(const SpaceMesh2D& mesh, const std::string& path) {
   const auto neighbours = triangle_neighbours_2d(mesh);
+  const bool smooth = has_smooth_surface(mesh, path);
   AtomicOutput output(path);
   Writer w;
   w.bytes(kMagic2D, sizeof kMagic2D);
   w.u32(kVersion2D);
-  w.u32(has_chart_2d(mesh) ? kFlagChart : 0);
+  w.u32((has_chart_2d(mesh) ? kFlagChart : 0) | (smooth ? kFlagSmooth : 0));
   w.u64(mesh.embedding.size());
   w.u64(mesh.triangles.size());
   w.f64(mesh.period[0]);
@@ -155,6 +225,12 @@ void write_bases_2d(const SpaceMesh2D& mesh, const std::string& path) {
     for (int32_t n : neighbours[t]) w.i32(n);
     for (double l : edge_lengths(mesh, t)) w.f64(l);
   }
+  if (smooth)
+    for (size_t v = 0; v < mesh.embedding.size(); ++v) {
+      for (double c : mesh.normals[v]) w.f64(c);
+      for (const Vec3& column : mesh.jacobians[v])
+        for (double c : column) w.f64(c);
+    }
   w.u64(fnv1a64(w.data().data(), w.data().size()));
   {
     std::ofstream out(output.temp_path(), std::ios::binary);
@@ -197,12 +273,17 @@ SpaceMesh2D parse_bases_2d(const std::string& data, const std::string& path) {
     throw Error(path + ": corrupt 2D .bases file (checksum mismatch: truncated or altered)");
   Reader r(data, end, path);
   const uint32_t version = r.u32("version");
-  if (version != kVersion2D)
+  if (version < kOldestVersion2D || version > kVersion2D)
     throw Error(path + ": unsupported 2D .bases version " + std::to_string(version) +
-                " (this build reads version " + std::to_string(kVersion2D) + ")");
+                " (this build reads versions " + std::to_string(kOldestVersion2D) + " to " +
+                std::to_string(kVersion2D) + ")");
   const uint32_t flags = r.u32("flags");
-  if ((flags & ~kFlagChart) != 0)
-    throw Error(path + ": corrupt 2D .bases file (unknown flags " + std::to_string(flags) + ")");
+  const uint32_t known = version >= 2 ? kFlagChart | kFlagSmooth : kFlagChart;
+  if ((flags & ~known) != 0)
+    throw Error(path + ": corrupt 2D .bases file (unknown flags " + std::to_string(flags) +
+                " for version " + std::to_string(version) + ")");
+  const bool smooth = (flags & kFlagSmooth) != 0;
+  const size_t vertex_bytes = kVertexRecord + (smooth ? kSmoothRecord : 0);
   const uint64_t vertices = r.u64("vertex count"), triangles = r.u64("triangle count");
   SpaceMesh2D mesh;
   mesh.period = {r.f64("period"), r.f64("period")};
@@ -220,9 +301,9 @@ SpaceMesh2D parse_bases_2d(const std::string& data, const std::string& path) {
     mesh.boundary_names.push_back(r.text("boundary name"));
   }
   // The records must fill the rest exactly; checked before anything is allocated.
-  if (vertices > r.left() / kVertexRecord ||
-      triangles > (r.left() - vertices * kVertexRecord) / kTriangleRecord ||
-      r.left() != vertices * kVertexRecord + triangles * kTriangleRecord)
+  if (vertices > r.left() / vertex_bytes ||
+      triangles > (r.left() - vertices * vertex_bytes) / kTriangleRecord ||
+      r.left() != vertices * vertex_bytes + triangles * kTriangleRecord)
     throw Error(path + ": corrupt 2D .bases file (" + std::to_string(vertices) + " vertices and " +
                 std::to_string(triangles) + " triangles do not fill the " +
                 std::to_string(r.left()) + " bytes of records)");
@@ -244,6 +325,16 @@ SpaceMesh2D parse_bases_2d(const std::string& data, const std::string& path) {
     for (int32_t& b : mesh.edge_boundary[t]) b = r.i32("edge boundary");
     for (int32_t& n : neighbours[t]) n = r.i32("neighbour");
     for (double& l : lengths[t]) l = r.f64("edge length");
+  }
+  if (smooth) {
+    mesh.normals.resize(vertices);
+    mesh.jacobians.resize(vertices);
+    for (uint64_t v = 0; v < vertices; ++v) {
+      for (double& c : mesh.normals[v]) c = r.f64("vertex normal");
+      for (Vec3& column : mesh.jacobians[v])
+        for (double& c : column) c = r.f64("vertex Jacobian");
+    }
+    validate_smooth_surface(mesh, path);
   }
   // The checks catch bad indices, non-manifold or flipped triangles and missing boundary ids;
   // then the stored walk data must be what the mesh gives.

@@ -4,12 +4,15 @@ add_executable(twod_tests twod_test.cpp surface_2d_test.cpp equatorial_slice_tes
                           bases_2d_test.cpp)
 target_link_libraries(twod_tests PRIVATE spacemesh::meshing spacemesh::io spacemesh::tracer
                       spacemesh::reference spacemesh_warnings GTest::gtest_main)
+# The 2D .bases reader reads a version-1 file from data/ (an older file must still load).
+target_compile_definitions(twod_tests PRIVATE TWOD_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(twod_tests PROPERTIES LABELS twod DISCOVERY_TIMEOUT 60)
 # spacetrace on a 2D .bases file against the .vtu of the same mesh (the built binary, end to end).
 add_executable(bases_2d_cli_test bases_2d_cli_test.cpp)
 target_link_libraries(bases_2d_cli_test PRIVATE spacemesh::meshing spacemesh::io spacemesh_warnings
                       nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(bases_2d_cli_test PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>")
+target_compile_definitions(bases_2d_cli_test PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>"
+                           TWOD_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(bases_2d_cli_test spacetrace)
 gtest_discover_tests(bases_2d_cli_test PROPERTIES LABELS "twod;cli" DISCOVERY_TIMEOUT 60)
 # The OpenCL 2D walk against the CPU one, only where OpenCL is built (skipped without a device).

@@ -168,9 +168,22 @@ TEST_F(Bases2DCli, RaysFromTheBasesFileMatchTheVtu) {
     ASSERT_EQ(vtu.exit_code, 0) << last_stderr();
     const CommandResult bases = spacetrace("ray " + quoted(c.mesh + ".bases") + tail);
     ASSERT_EQ(bases.exit_code, 0) << last_stderr();
+    // The generated meshes' .bases carry their exact normals: no estimate, no notice (the
+    // imported octahedron has none in either file).
+    EXPECT_EQ(last_stderr().find("carries no vertex normals") == std::string::npos,
+              c.mesh != "octa")
+        << last_stderr();
     const std::vector<nlohmann::json> a = json_lines(vtu.out), b = json_lines(bases.out);
     ASSERT_EQ(a.size(), b.size());
     ASSERT_GT(a.size(), 0u);
+    // The default is the smooth model, and on the curved meshes it differs from the flat one, so
+    // the match above is a match of smooth walks (a .bases without the normals would not give it).
+    if (c.mesh != "octa") {
+      const CommandResult flat =
+          spacetrace("ray " + quoted(c.mesh + ".bases") + tail + " --geodesics flat");
+      ASSERT_EQ(flat.exit_code, 0) << last_stderr();
+      EXPECT_NE(flat.out, bases.out);
+    }
     std::map<std::string, int> statuses;
     for (size_t i = 0; i < a.size(); ++i) {
       expect_same_answers(a[i], b[i], 1e-12, "ray " + std::to_string(i));
@@ -206,6 +219,7 @@ TEST_F(Bases2DCli, PathFanAndRenderOfTheBasesFileMatchTheVtu) {
                   .exit_code,
               0)
         << last_stderr();
+    EXPECT_EQ(last_stderr().find("carries no vertex normals"), std::string::npos) << last_stderr();
   }
   for (const std::string name : {"path_", "fan_", "view_"}) {
     SCOPED_TRACE(name);
@@ -215,6 +229,39 @@ TEST_F(Bases2DCli, PathFanAndRenderOfTheBasesFileMatchTheVtu) {
     EXPECT_GT(vtu.size(), 100u);
     EXPECT_EQ(vtu, bases);
   }
+}
+
+// A version-1 2D .bases file (written before the smooth-surface records existed; tests/twod/data)
+// still traces: its normals are estimated, and spacetrace says so in the line an older .vtu gets.
+// The same mesh as a .vtu without normals gives the same notice and the same answers.
+TEST_F(Bases2DCli, AnOldVersionFileTracesWithEstimatedNormalsAndSaysSo) {
+  const std::string old = std::string(TWOD_DATA_DIR) + "/blackhole_v1.bases2d";
+  const SpaceMesh2D mesh = read_bases_2d(old);
+  ASSERT_TRUE(mesh.normals.empty());
+  write_vtu_2d(mesh, at("old.vtu").string());
+  const std::string rays = write_rays(at("old.rays").string(), 40, -4, 4, false);
+  const CommandResult from_bases = spacetrace("ray '" + old + "' --rays '" + rays + "' --json");
+  ASSERT_EQ(from_bases.exit_code, 0) << last_stderr();
+  const std::string notice = last_stderr();
+  EXPECT_NE(notice.find(old + " carries no vertex normals; smooth geodesics use normals "
+                              "estimated from its triangles"),
+            std::string::npos)
+      << notice;
+  const CommandResult from_vtu =
+      spacetrace("ray " + quoted("old.vtu") + " --rays '" + rays + "' --json");
+  ASSERT_EQ(from_vtu.exit_code, 0) << last_stderr();
+  EXPECT_NE(last_stderr().find(at("old.vtu").string() + " carries no vertex normals"),
+            std::string::npos)
+      << last_stderr();
+  const std::vector<nlohmann::json> a = json_lines(from_bases.out), b = json_lines(from_vtu.out);
+  ASSERT_EQ(a.size(), 40u);
+  ASSERT_EQ(a.size(), b.size());
+  int boundary = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    expect_same_answers(a[i], b[i], 1e-12, "ray " + std::to_string(i));
+    boundary += a[i]["status"] == "boundary";
+  }
+  EXPECT_GT(boundary, 10);
 }
 
 // A 2D .bases file given to a 3D-only command, and a 3D .bases file given to fan: named, exit 1.

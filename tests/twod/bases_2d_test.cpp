@@ -2,12 +2,16 @@
 // byte, and a count or neighbour altered under a recomputed checksum is refused naming the file.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <limits>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "spacemesh/io/bases_2d_file.h"
 #include "spacemesh/io/bases_file.h"
@@ -80,6 +84,33 @@ void expect_equal(const SpaceMesh2D& a, const SpaceMesh2D& b) {
   EXPECT_EQ(a.embedding, b.embedding);
   EXPECT_EQ(a.triangles, b.triangles);
   EXPECT_EQ(a.edge_boundary, b.edge_boundary);
+  // The smooth surface bit for bit (NaN marks "none" and must come back NaN, so not ==).
+  ASSERT_EQ(a.normals.size(), b.normals.size());
+  ASSERT_EQ(a.jacobians.size(), b.jacobians.size());
+  EXPECT_EQ(std::memcmp(a.normals.data(), b.normals.data(), a.normals.size() * sizeof(Vec3)), 0);
+  EXPECT_EQ(std::memcmp(a.jacobians.data(), b.jacobians.data(),
+                        a.jacobians.size() * sizeof(std::array<Vec3, 2>)),
+            0);
+}
+
+SpaceMesh2D mesh_of(const std::string& space, double max_edge,
+                    const std::map<std::string, double>& parameters) {
+  Space2DOptions options;
+  options.space = space;
+  options.max_edge = max_edge;
+  options.parameters = parameters;
+  return generate_space_2d(options);
+}
+
+// Where the smooth-surface records start: just before the checksum, 72 bytes per vertex.
+size_t smooth_records(const std::string& bytes, const SpaceMesh2D& mesh) {
+  return bytes.size() - 8 - 72 * mesh.embedding.size();
+}
+
+void put_f64(std::string& bytes, size_t at, double value) {
+  uint64_t u = 0;
+  std::memcpy(&u, &value, 8);
+  for (int i = 0; i < 8; ++i) bytes[at + i] = static_cast<char>(u >> (8 * i));
 }
 
 TEST(Bases2D, RoundTripsEverySpaceKind) {
@@ -97,6 +128,121 @@ TEST(Bases2D, RoundTripsEverySpaceKind) {
     expect_equal(read_bases_2d(path), mesh);
     std::filesystem::remove(path);
   }
+}
+
+// Version 2 carries the generated spaces' exact normals and Jacobians, with the markers of "none"
+// where the generator leaves NaN: the cone's apex (no normal, no Jacobian) and Flamm's horizon
+// (r_in = rs: a normal but no Jacobian). Every generated kind reads back bit for bit.
+TEST(Bases2D, TheSmoothSurfaceRoundTripsWithItsMarkers) {
+  struct Kind {
+    SpaceMesh2D mesh;
+    bool apex, horizon;  // expects a vertex with no normal / with a normal and no Jacobian
+  };
+  const std::vector<Kind> kinds = {
+      {mesh_of("flat", 0.5, {}), false, false},
+      {mesh_of("blackhole", 0.6, {{"r_in", 1}, {"r_out", 4}}), false, true},
+      {mesh_of("wormhole", 0.8, {{"r_out", 4}}), false, false},
+      {mesh_of("hypercone", 0.3, {}), true, false},
+      {mesh_of("torus", 0.8, {}), false, false}};
+  for (const Kind& kind : kinds) {
+    const SpaceMesh2D& mesh = kind.mesh;
+    SCOPED_TRACE(mesh.space);
+    ASSERT_EQ(mesh.normals.size(), mesh.embedding.size());
+    const std::string path = temp_path(mesh.space + ".bases2d");
+    write_bases_2d(mesh, path);
+    const SpaceMesh2D back = read_bases_2d(path);
+    expect_equal(back, mesh);
+    int apexes = 0, horizons = 0;
+    for (size_t v = 0; v < back.normals.size(); ++v) {
+      const bool normal = std::isfinite(back.normals[v][0]);
+      const bool jacobian = std::isfinite(back.jacobians[v][0][0]);
+      apexes += !normal && !jacobian;
+      horizons += normal && !jacobian;
+    }
+    EXPECT_EQ(apexes > 0, kind.apex);
+    EXPECT_EQ(horizons > 0, kind.horizon);
+    std::filesystem::remove(path);
+  }
+}
+
+// The smooth-surface records are validated, not only checksummed: altered under a recomputed
+// checksum, each is refused naming the file, the vertex and the field.
+TEST(Bases2D, TamperedNormalsAndJacobiansAreRefused) {
+  const SpaceMesh2D mesh = mesh_of("blackhole", 0.8, {{"r_out", 4}});
+  const std::string path = temp_path("good.bases2d"), bad = temp_path("bad.bases2d");
+  write_bases_2d(mesh, path);
+  const std::string good = slurp(path);
+  const size_t at = smooth_records(good, mesh) + 72 * 5;  // vertex 5's normal, then d/dx, d/dy
+  const Vec3 n = mesh.normals[5];
+  const auto tampered = [&](const std::function<void(std::string&)>& alter) {
+    std::string bytes = good;
+    alter(bytes);
+    spit(bad, resealed(bytes));
+    return refusal(bad);
+  };
+  const std::string prefix = bad + ": corrupt 2D .bases file (vertex 5's ";
+  // A normal 1.01 long (still orthogonal and on the right side).
+  std::string why = tampered([&](std::string& b) {
+    for (int c = 0; c < 3; ++c) put_f64(b, at + 8 * c, 1.01 * n[c]);
+  });
+  EXPECT_EQ(why.rfind(prefix + "normal (", 0), 0u) << why;
+  EXPECT_NE(why.find("has length 1.01"), std::string::npos) << why;
+  EXPECT_NE(why.find(", not 1)"), std::string::npos) << why;
+  // Within the bound: 1 + 1e-7 is accepted.
+  why = tampered([&](std::string& b) {
+    for (int c = 0; c < 3; ++c) put_f64(b, at + 8 * c, (1 + 1e-7) * n[c]);
+  });
+  EXPECT_EQ(why, "(accepted)");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  why = tampered([&](std::string& b) { put_f64(b, at, inf); });
+  EXPECT_EQ(why.rfind(prefix + "normal (inf", 0), 0u) << why;
+  EXPECT_NE(why.find("neither finite nor all NaN"), std::string::npos) << why;
+  why = tampered([&](std::string& b) { put_f64(b, at + 8 * 4, nan); });  // one of d/dx's entries
+  EXPECT_EQ(why.rfind(prefix + "Jacobian (", 0), 0u) << why;
+  EXPECT_NE(why.find("neither finite nor all NaN"), std::string::npos) << why;
+  why = tampered([&](std::string& b) {
+    for (int c = 0; c < 3; ++c) put_f64(b, at + 8 * c, nan);
+  });
+  EXPECT_EQ(why, prefix + "Jacobian is finite but it has no normal)");
+  // A unit normal turned away from the surface: a rotation about z keeps it unit, not orthogonal.
+  why = tampered([&](std::string& b) {
+    put_f64(b, at, n[1]);
+    put_f64(b, at + 8, -n[0]);
+  });
+  EXPECT_NE(why.find("is not orthogonal to its Jacobian column d/d"), std::string::npos) << why;
+  why = tampered([&](std::string& b) {
+    for (int c = 0; c < 3; ++c) put_f64(b, at + 8 * c, -n[c]);
+  });
+  EXPECT_NE(why.find("on the wrong side"), std::string::npos) << why;
+  // The flag cleared: the records no longer fill the file as counted.
+  why = tampered([&](std::string& b) { b[12] = static_cast<char>(b[12] & ~2); });
+  EXPECT_NE(why.find("do not fill"), std::string::npos) << why;
+  std::filesystem::remove(path);
+  std::filesystem::remove(bad);
+}
+
+// A version-1 file (written by the reader's previous release: tests/twod/data) still loads, with
+// no normals, so the walk estimates them; a version-1 file that claims the smooth records, and a
+// version from the future, are refused by name.
+TEST(Bases2D, AVersionOneFileLoadsWithoutNormals) {
+  const std::string old_path = std::string(TWOD_DATA_DIR) + "/blackhole_v1.bases2d";
+  const std::string old = slurp(old_path);
+  ASSERT_EQ(old[8], 1);  // version 1 on disk
+  const SpaceMesh2D mesh = read_bases_2d(old_path);
+  EXPECT_EQ(mesh.space, "blackhole");
+  EXPECT_GT(mesh.triangles.size(), 100u);
+  EXPECT_TRUE(mesh.normals.empty());
+  EXPECT_TRUE(mesh.jacobians.empty());
+  EXPECT_EQ(refusal_of_bytes(old), "(accepted)");
+  std::string bytes = old;
+  bytes[12] = static_cast<char>(bytes[12] | 2);
+  EXPECT_EQ(refusal_of_bytes(resealed(bytes)),
+            "mem.bases2d: corrupt 2D .bases file (unknown flags 3 for version 1)");
+  bytes = old;
+  bytes[8] = 3;
+  EXPECT_EQ(refusal_of_bytes(resealed(bytes)),
+            "mem.bases2d: unsupported 2D .bases version 3 (this build reads versions 1 to 2)");
 }
 
 TEST(Bases2D, CorruptFilesAreRefusedNamingTheFile) {

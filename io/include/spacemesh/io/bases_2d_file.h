@@ -1,7 +1,8 @@
 // The 2D .bases file (docs/spaces_2d.md, "The 2D .bases file"): a 2D space-mesh with what the 2D
 // walk needs precomputed, each triangle's neighbours and R^3 edge lengths (its metric), so that a
-// reader has the walk's adjacency without rebuilding it. Its own magic number ("SMBAS2D"), so the
-// 3D reader refuses it by name and the reverse.
+// reader has the walk's adjacency without rebuilding it, and (version 2) the smooth surface's
+// vertex normals and Jacobians that the smooth geodesics and launch use, as the 2D .vtu has them.
+// Its own magic number ("SMBAS2D"), so the 3D reader refuses it by name and the reverse.
 #pragma once
 
 #include <string>
@@ -10,13 +11,17 @@
 
 namespace spacemesh {
 
-// Written atomically (io/atomic_file.h). Throws Error for a mesh that is not a manifold,
-// consistently oriented triangulation (its neighbours are undefined).
+// Written atomically (io/atomic_file.h), as version 2, with the smooth-surface records where the
+// mesh has normals and Jacobians. Throws Error for a mesh that is not a manifold, consistently
+// oriented triangulation (its neighbours are undefined), or that has normals or Jacobians for
+// only some vertices.
 void write_bases_2d(const SpaceMesh2D& mesh, const std::string& path);
 
 // Reads and fully validates a 2D .bases file: every count against the file's size before
 // anything is allocated, a checksum over the whole file, indices in range, the neighbours and
-// edge lengths against those recomputed from the triangles and the embedding. A corrupt,
+// edge lengths against those recomputed from the triangles and the embedding, the normals unit and
+// orthogonal to the Jacobians (or the NaN markers of "none"). A version-1 file has no normals: the
+// mesh comes back without them, as from an older .vtu. A corrupt,
 // truncated or foreign file throws Error naming the file and what is wrong.
 SpaceMesh2D read_bases_2d(const std::string& path);
 
