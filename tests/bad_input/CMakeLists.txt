@@ -107,7 +107,8 @@ bad_input_test(bases2d_off_surface 1 CMD ${ST} path ${DISC2} --from 3,0 --dir 1,
 set(bases2d_rows
     "flipped_byte|corrupt 2D .bases file \\(checksum mismatch"
     "truncated|corrupt 2D .bases file \\(checksum mismatch"
-    "empty|not a 2D .bases file \\(0 bytes\\)")
+    "empty|not a 2D .bases file \\(0 bytes\\)"
+    "long_normal|corrupt 2D .bases file \\(vertex 1's normal \\(0, 0, 1.5\\) has length 1.5")
 foreach(row ${bases2d_rows})
   string(FIND "${row}" "|" bar)
   string(SUBSTRING "${row}" 0 ${bar} name)
@@ -122,7 +123,7 @@ bad_input_test(bases2d_missing 1 CMD ${ST} fan ${W}/no_such.bases2d --from 0.1,0
                KEEP ${W}/bases2d_missing.vtp)
 needs_generated_inputs(bases2d_to_fly bases3d_to_fan bases3d_2d_from
                        bases2d_3d_from bases2d_off_surface bases2d_flipped_byte bases2d_truncated
-                       bases2d_empty bases2d_missing)
+                       bases2d_empty bases2d_long_normal bases2d_missing)
 
 # --- .vtu: not XML, broken XML, truncated, missing "embedding", wrong/mixed cell types, NaN
 # points, indices out of range, zero-volume tets. Read by `spacemesh check` and by spacetrace.

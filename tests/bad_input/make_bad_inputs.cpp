@@ -272,7 +272,8 @@ int main(int argc, char** argv) {
     }
 
     // A 2D space-mesh (a flat disc) as a 2D .bases file, and that file with one byte flipped,
-    // cut short, and empty: spacetrace's 2D commands read it, the 3D ones refuse it by name.
+    // cut short, empty, and with a normal that is not unit: spacetrace's 2D commands read it, the
+    // 3D ones refuse it by name.
     {
       Space2DOptions disc;
       disc.space = "flat";
@@ -284,6 +285,13 @@ int main(int argc, char** argv) {
       write_file(dir / "flipped_byte.bases2d", flipped);
       write_file(dir / "truncated.bases2d", bases2d.substr(0, bases2d.size() - 100));
       write_file(dir / "empty.bases2d", "");
+      // Vertex 1's normal (the disc's is (0, 0, 1); the smooth-surface records, 72 bytes a vertex,
+      // end just before the checksum) made 1.5 long, under a fresh checksum.
+      const size_t disc_vertices = read_bases_2d((dir / "disc2.bases2d").string()).embedding.size();
+      std::string long_normal = bases2d;
+      put_f64(long_normal, bases2d.size() - 8 - 72 * disc_vertices + 72 * 1 + 16, 1.5);
+      reseal(long_normal);
+      write_file(dir / "long_normal.bases2d", long_normal);
     }
 
     // Textures: noise, so that the files are large enough to cut (a PNG cut at 2000 bytes made

@@ -172,15 +172,22 @@ TEST(Bases2D, TamperedNormalsAndJacobiansAreRefused) {
   const std::string path = temp_path("good.bases2d"), bad = temp_path("bad.bases2d");
   write_bases_2d(mesh, path);
   const std::string good = slurp(path);
-  const size_t at = smooth_records(good, mesh) + 72 * 5;  // vertex 5's normal, then d/dx, d/dy
-  const Vec3 n = mesh.normals[5];
+  // A vertex off the horizon (it has a Jacobian) where the surface is tilted (so a normal turned
+  // about the z axis is no longer orthogonal to it).
+  size_t v = 0;
+  while (v < mesh.normals.size() &&
+         !(std::isfinite(mesh.jacobians[v][0][0]) && std::abs(mesh.normals[v][2]) < 0.95))
+    ++v;
+  ASSERT_LT(v, mesh.normals.size());
+  const size_t at = smooth_records(good, mesh) + 72 * v;  // its normal, then d/dx, d/dy
+  const Vec3 n = mesh.normals[v];
   const auto tampered = [&](const std::function<void(std::string&)>& alter) {
     std::string bytes = good;
     alter(bytes);
     spit(bad, resealed(bytes));
     return refusal(bad);
   };
-  const std::string prefix = bad + ": corrupt 2D .bases file (vertex 5's ";
+  const std::string prefix = bad + ": corrupt 2D .bases file (vertex " + std::to_string(v) + "'s ";
   // A normal 1.01 long (still orthogonal and on the right side).
   std::string why = tampered([&](std::string& b) {
     for (int c = 0; c < 3; ++c) put_f64(b, at + 8 * c, 1.01 * n[c]);
