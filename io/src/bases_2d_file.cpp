@@ -154,11 +154,12 @@ std::string vector_text(const Vec3& v) {
 // unit normal, or none (all three NaN: the cone's apex); its Jacobian columns are both finite, or
 // both all NaN (Flamm's horizon, where dw/dr is unbounded), and a vertex without a normal has no
 // Jacobian. Where both exist the normal is orthogonal to the columns and on the side of the
-// triangles' winding, det(d/dx, d/dy, n) > 0. Anything else is refused naming the vertex.
-void validate_smooth_surface(const SpaceMesh2D& mesh, const std::string& path) {
+// triangles' winding, det(d/dx, d/dy, n) > 0. Anything else is refused naming the vertex, after
+// `context` ("corrupt 2D .bases file" on read; on write, so that a file written is one read).
+void validate_smooth_surface(const SpaceMesh2D& mesh, const std::string& path,
+                             const std::string& context) {
   const auto fail = [&](size_t v, const std::string& what) {
-    throw Error(path + ": corrupt 2D .bases file (vertex " + std::to_string(v) + "'s " + what +
-                ")");
+    throw Error(path + ": " + context + " (vertex " + std::to_string(v) + "'s " + what + ")");
   };
   for (size_t v = 0; v < mesh.normals.size(); ++v) {
     const Vec3& n = mesh.normals[v];
@@ -196,6 +197,7 @@ std::array<double, 3> edge_lengths(const SpaceMesh2D& mesh, size_t t) {
 void write_bases_2d(const SpaceMesh2D& mesh, const std::string& path) {
   const auto neighbours = triangle_neighbours_2d(mesh);
   const bool smooth = has_smooth_surface(mesh, path);
+  if (smooth) validate_smooth_surface(mesh, path, "cannot write the 2D .bases file");
   AtomicOutput output(path);
   Writer w;
   w.bytes(kMagic2D, sizeof kMagic2D);
@@ -334,7 +336,7 @@ SpaceMesh2D parse_bases_2d(const std::string& data, const std::string& path) {
       for (Vec3& column : mesh.jacobians[v])
         for (double& c : column) c = r.f64("vertex Jacobian");
     }
-    validate_smooth_surface(mesh, path);
+    validate_smooth_surface(mesh, path, "corrupt 2D .bases file");
   }
   // The checks catch bad indices, non-manifold or flipped triangles and missing boundary ids;
   // then the stored walk data must be what the mesh gives.

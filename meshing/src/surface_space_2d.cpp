@@ -157,8 +157,19 @@ void add_differentials(const ChartDomain& domain, SpaceMesh2D& mesh) {
         j[d] = scale(sub(domain.lift(hi[0], hi[1]), domain.lift(lo[0], lo[1])), 1 / (2 * hd));
       }
     }
+    Vec3 normal = domain.normal ? domain.normal(p[0], p[1]) : unit_cross(j[0], j[1]);
+    // "None" is spelled one way, all NaN, in the .vtu and the 2D .bases (whose reader refuses a
+    // vector that mixes numbers and NaN): a normal or a Jacobian with any entry that is not finite
+    // is none, and a vertex without a normal has no Jacobian either.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const auto finite = [](const Vec3& v) {
+      return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+    };
+    if (!finite(normal)) normal = {nan, nan, nan};
+    if (!finite(normal) || !finite(j[0]) || !finite(j[1]))
+      j = {Vec3{nan, nan, nan}, Vec3{nan, nan, nan}};
     mesh.jacobians.push_back(j);
-    mesh.normals.push_back(domain.normal ? domain.normal(p[0], p[1]) : unit_cross(j[0], j[1]));
+    mesh.normals.push_back(normal);
   }
 }
 

@@ -225,8 +225,23 @@ TEST(Bases2D, TamperedNormalsAndJacobiansAreRefused) {
   // The flag cleared: the records no longer fill the file as counted.
   why = tampered([&](std::string& b) { b[12] = static_cast<char>(b[12] & ~2); });
   EXPECT_NE(why.find("do not fill"), std::string::npos) << why;
-  std::filesystem::remove(path);
+  // The writer checks the same, so that every file it writes is one the reader takes: a mesh
+  // with a normal off the unit sphere is refused before anything is written.
+  SpaceMesh2D off_unit = mesh;
+  off_unit.normals[v] = scale(off_unit.normals[v], 1.01);
   std::filesystem::remove(bad);
+  try {
+    write_bases_2d(off_unit, bad);
+    ADD_FAILURE() << "written";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(bad + ": cannot write the 2D .bases file (vertex " +
+                                              std::to_string(v) + "'s normal (",
+                                          0),
+              0u)
+        << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(bad));
+  std::filesystem::remove(path);
 }
 
 // A version-1 file (written by the reader's previous release: tests/twod/data) still loads, with
