@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "space_fixtures.h"
@@ -13,12 +14,29 @@
 #include "spacemesh/tracer/object_shading.h"
 #include "spacemesh/tracer/render.h"
 #include "spacemesh/tracer/scene.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
 #include "test_meshes.h"
+#include "walk_host.h"
 
 namespace spacemesh::test {
 namespace {
+
+namespace K = kernel_double;
+
+K::sm_ray_start to_kernel_start(const RayStart& r) {
+  K::sm_ray_start start{};
+  start.u = r.position[0];
+  start.v = r.position[1];
+  start.w = r.position[2];
+  start.du = r.direction[0];
+  start.dv = r.direction[1];
+  start.dw = r.direction[2];
+  start.max_length = r.max_length;
+  start.base = r.base;
+  return start;
+}
 
 const Vec3 kLower{-2, -2, -2}, kUpper{2, 2, 2};
 
@@ -506,30 +524,125 @@ TEST(Objects, SupersampledShadingAveragesObjectColours) {
   EXPECT_EQ(without.at(16, 12)[1], kDegenerateColor[1]);
 }
 
-// walk_objects.h's step has the linear normal field only, so the quadratic model refuses objects
-// when they are set (a usage error naming the model), on the CPU and on OpenCL alike, and takes
-// an empty index.
-TEST(Objects, SmoothQuadraticRefusesObjectsWhenTheyAreSet) {
+// The quadratic model among objects (walk_objects.h runs walk_smooth_quadratic.h's step): on a
+// frame of the black hole with a ring of balls, every ray that meets no ball ends exactly where
+// it ends without objects (the objects step runs the model's own step in every tet, candidate or
+// not), those that meet one end on its surface, and the quadratic walk is not the linear one
+// there (so the objects step cannot be walking the other model unnoticed).
+TEST(Objects, SmoothQuadraticAmongObjectsWalksAsWithoutThemUntilAnObjectIsMet) {
   const PackedMesh& mesh = blackhole_mesh();
-  const auto objects = indexed(mesh, {sphere("ball", {4, 0, 0}, 0.7)});
-  std::vector<std::unique_ptr<Walker>> walkers;
-  walkers.push_back(make_cpu_walker(mesh, Precision::kDouble, 0, GeodesicModel::kSmoothQuadratic));
-#if SPACEMESH_TEST_OPENCL_BUILT
-  if (!list_opencl_devices().empty())
-    walkers.push_back(make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt,
-                                         GeodesicModel::kSmoothQuadratic));
-#endif
-  for (const auto& walker : walkers) {
-    SCOPED_TRACE(walker->description());
-    try {
-      walker->set_objects(objects);
-      ADD_FAILURE() << "objects were accepted";
-    } catch (const Error& e) {
-      EXPECT_EQ(e.exit_code(), 2);
-      EXPECT_NE(std::string(e.what()).find("smooth-quadratic"), std::string::npos) << e.what();
-    }
-    EXPECT_NO_THROW(walker->set_objects(indexed(mesh, {})));
+  const PointLocator locator(mesh);
+  std::vector<SceneObject> ring;
+  for (int k = 0; k < 12; ++k) {
+    const double a = 2 * M_PI * k / 12;
+    ring.push_back(sphere("ball" + std::to_string(k), {4 * std::cos(a), 4 * std::sin(a), 0}, 0.7));
   }
+  const auto objects = indexed(mesh, ring);
+  CameraSpec spec;
+  spec.eye = {0, -7, 1};
+  spec.look = {0, 1, -0.1};
+  spec.fov_degrees = 90;
+  spec.width = 64;
+  spec.height = 48;
+  const Camera camera(mesh, locator, spec);
+  auto bare = make_cpu_walker(mesh, Precision::kDouble, 0, GeodesicModel::kSmoothQuadratic);
+  auto among = make_cpu_walker(mesh, Precision::kDouble, 0, GeodesicModel::kSmoothQuadratic);
+  among->set_objects(objects);
+  auto linear = make_cpu_walker(mesh, Precision::kDouble, 0, GeodesicModel::kSmooth);
+  linear->set_objects(objects);
+  const std::vector<RayStart> rays = camera.all_rays();
+  const auto bases = make_kernel_bases<K::sm_base>(mesh.bases);
+  bool thread_safe = true;
+  const auto records = make_kernel_smooth_quadratic<K::sm_tet_smooth_quadratic>(
+      smooth_quadratic_tets(mesh, exact_chart_normal(mesh, &thread_safe)));
+  const auto without = trace_frame(camera, *bare, {});
+  const auto with = trace_frame(camera, *among, {});
+  const auto with_linear = trace_frame(camera, *linear, {});
+  // Misses that crossed tets holding candidate balls exercise the objects step's fall-through to
+  // the quadratic step.
+  int object_hits = 0, misses_through_candidates = 0, differ_from_linear = 0;
+  for (size_t n = 0; n < with.size(); ++n) {
+    if (with[n].status == RayStatus::kObject) {
+      ++object_hits;
+      const ObjectHit h = object_hit(mesh, *objects, with[n]);
+      EXPECT_NEAR(norm(sub(h.chart, ring[static_cast<size_t>(with[n].object)].center)), 0.7, 1e-9)
+          << n;
+      // The walk without objects went on past the ball: it is at least as long.
+      EXPECT_GE(without[n].length, with[n].length - 1e-12) << n;
+    } else {
+      ASSERT_EQ(with[n].status, without[n].status) << n;
+      EXPECT_EQ(with[n].base, without[n].base) << n;
+      EXPECT_EQ(with[n].crossings, without[n].crossings) << n;
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(with[n].position[c], without[n].position[c], 1e-12) << n;
+        EXPECT_NEAR(with[n].direction[c], without[n].direction[c], 1e-12) << n;
+      }
+      EXPECT_NEAR(with[n].length, without[n].length, 1e-12) << n;
+      EXPECT_EQ(with[n].object, -1) << n;
+      // Its path without objects, stepped in the kernel: through a tet with candidates?
+      K::sm_ray ray;
+      K::sm_ray_init(&ray, to_kernel_start(rays[n]), static_cast<int32_t>(bases.size()));
+      bool through = false;
+      while (K::sm_walk_continues(&ray, 100000)) {
+        const size_t tet = static_cast<size_t>(ray.base / kBasesPerTet);
+        through = through || objects->tet_start[tet] < objects->tet_start[tet + 1];
+        K::sm_walk_step_smooth_quadratic(bases.data(), records.data(), mesh.face_boundary.data(),
+                                         &ray);
+      }
+      misses_through_candidates += through;
+    }
+  }
+  for (size_t n = 0; n < with.size(); ++n) {
+    if (with[n].status != with_linear[n].status ||
+        (with[n].status == RayStatus::kBoundary &&
+         norm(sub(chart_point(mesh, with[n].base, with[n].position),
+                  chart_point(mesh, with_linear[n].base, with_linear[n].position))) > 1e-6))
+      ++differ_from_linear;
+  }
+  std::printf("%zu rays: %d object hits, %d misses through candidate tets, %d differ from smooth\n",
+              with.size(), object_hits, misses_through_candidates, differ_from_linear);
+  EXPECT_GT(object_hits, 100);
+  EXPECT_GT(misses_through_candidates, 100);
+  EXPECT_GT(differ_from_linear, 100);
+}
+
+// In flat space (the built-in flat space, whose exact normal is the facet normal everywhere) the
+// quadratic model among objects hits a ball where ray-sphere intersection says, as the flat walk
+// does on the grid box.
+TEST(Objects, SmoothQuadraticHitsAFlatSphereWhereRaySphereIntersectionSays) {
+  const PackedMesh mesh = generate_packed("flat", 0.3);  // the box [-1, 1]^3
+  const PointLocator locator(mesh);
+  const Vec3 centre{0.2, -0.1, 0.05};
+  const double radius = 0.4;
+  const auto objects = indexed(mesh, {sphere("ball", centre, radius)});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> spread(-0.35, 0.35);
+  std::vector<RayStart> rays;
+  std::vector<Vec3> from, dir;
+  for (int n = 0; n < 300; ++n) {
+    const Vec3 p{-0.9, spread(rng), spread(rng)};
+    const Vec3 target{centre[0] + spread(rng), centre[1] + spread(rng), centre[2] + spread(rng)};
+    const Vec3 d = normalized(sub(target, p));
+    rays.push_back(*chart_ray(mesh, locator, p, d));
+    from.push_back(p);
+    dir.push_back(d);
+  }
+  const auto hits = walk(mesh, rays, objects, GeodesicModel::kSmoothQuadratic);
+  int object_hits = 0;
+  for (size_t n = 0; n < rays.size(); ++n) {
+    const double t = ray_sphere(from[n], dir[n], centre, radius);
+    if (!std::isfinite(t)) {
+      EXPECT_EQ(hits[n].status, RayStatus::kBoundary) << n;
+      continue;
+    }
+    ++object_hits;
+    ASSERT_EQ(hits[n].status, RayStatus::kObject) << n;
+    const ObjectHit h = object_hit(mesh, *objects, hits[n]);
+    EXPECT_LT(norm(sub(h.chart, add(from[n], scale(dir[n], t)))), 1e-9) << n;
+    EXPECT_NEAR(hits[n].length, t, 1e-9) << n;
+  }
+  EXPECT_GT(object_hits, 100);
+  EXPECT_LT(object_hits, 300);
 }
 
 #if SPACEMESH_TEST_OPENCL_BUILT
@@ -552,7 +665,9 @@ TEST(Objects, OpenClAndCpuAgreeOnObjectHits) {
   spec.width = 64;
   spec.height = 48;
   const Camera camera(mesh, locator, spec);
-  for (GeodesicModel model : {GeodesicModel::kFlat, GeodesicModel::kSmooth}) {
+  for (GeodesicModel model :
+       {GeodesicModel::kFlat, GeodesicModel::kSmooth, GeodesicModel::kSmoothQuadratic}) {
+    SCOPED_TRACE(geodesic_model_name(model));
     auto cpu = make_cpu_walker(mesh, Precision::kFloat, 0, model);
     auto device = make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, model);
     cpu->set_objects(objects);

@@ -7,8 +7,8 @@
 #include "walk_common.h"
 #include "walk.h"
 #include "walk_smooth.h"
-#include "walk_objects.h"
 #include "walk_smooth_quadratic.h"
+#include "walk_objects.h"
 /* clang-format on */
 
 /* One work-item per ray. */
@@ -77,10 +77,12 @@ __kernel void sm_layout_smooth_quadratic(__global int* out) {
   out[3] = (int)((__private char*)&s.hinge_sin[0] - (__private char*)&s);
 }
 
-/* One work-item per ray among objects (walk_objects.h), in any geodesic model; `smooth` may be
- * null for the flat model. */
+/* One work-item per ray among objects (walk_objects.h), in any geodesic model; `smooth` holds the
+ * linear smooth models' records and `quadratic` the quadratic one's (the other, both for the flat
+ * model, may be null). */
 __kernel void sm_walk_rays_objects(__global const sm_base* bases,
                                    __global const sm_tet_smooth* smooth,
+                                   __global const sm_tet_smooth_quadratic* quadratic,
                                    __global const int* face_boundary, const int base_count,
                                    __global const sm_object* objects, __global const int* tet_start,
                                    __global const int* tet_objects,
@@ -89,8 +91,8 @@ __kernel void sm_walk_rays_objects(__global const sm_base* bases,
                                    const int ray_count, const int max_steps, const int model) {
   const int id = (int)get_global_id(0);
   if (id >= ray_count) return;
-  hits[id] = sm_walk_ray_objects(bases, smooth, face_boundary, base_count, objects, tet_start,
-                                 tet_objects, tet_chart, starts[id], max_steps, model);
+  hits[id] = sm_walk_ray_objects(bases, smooth, quadratic, face_boundary, base_count, objects,
+                                 tet_start, tet_objects, tet_chart, starts[id], max_steps, model);
 }
 
 /* The object records' layout, checked by the host like sm_layout's. */

@@ -11,24 +11,26 @@
 
 namespace spacemesh::kernel_double {
 #define SM_REAL double
-// walk_objects.h builds on walk_smooth.h, so include sorting stays off here.
+// Each header builds on the ones before it (walk_objects.h on all three walks), so include
+// sorting stays off here.
 // clang-format off
 #include "walk.h"
 #include "walk_smooth.h"
-#include "walk_objects.h"
 #include "walk_smooth_quadratic.h"
+#include "walk_objects.h"
 // clang-format on
 #undef SM_REAL
 }  // namespace spacemesh::kernel_double
 
 namespace spacemesh::kernel_float {
 #define SM_REAL float
-// walk_objects.h builds on walk_smooth.h, so include sorting stays off here.
+// Each header builds on the ones before it (walk_objects.h on all three walks), so include
+// sorting stays off here.
 // clang-format off
 #include "walk.h"
 #include "walk_smooth.h"
-#include "walk_objects.h"
 #include "walk_smooth_quadratic.h"
+#include "walk_objects.h"
 // clang-format on
 #undef SM_REAL
 }  // namespace spacemesh::kernel_float

@@ -1,9 +1,10 @@
-/* Objects inside the space: the walk of walk.h and walk_smooth.h, stopped at the first object
- * surface the ray meets (docs/scenes.md). Included after walk.h and walk_smooth.h, in the same C
- * subset and with the same SM_REAL; no include guard for the same reason.
+/* Objects inside the space: the walk of walk.h, walk_smooth.h and walk_smooth_quadratic.h,
+ * stopped at the first object surface the ray meets (docs/scenes.md). Included after those three,
+ * in the same C subset and with the same SM_REAL; no include guard for the same reason.
  *
- * Inside one tet both geodesic models move the ray along p + t d with a constant barycentric d
- * (the smooth model turns d only at the exit), and the chart map is affine per tet, so the ray's
+ * Inside one tet every geodesic model moves the ray along p + t d with a constant barycentric d
+ * (the smooth models, linear or quadratic, turn d only at the exit), and the chart map is affine
+ * per tet, so the ray's
  * piece in the tet is a straight chart segment P0 + t V, t in [0, t_exit]. That segment is
  * intersected exactly with every candidate object of the tet (the host bins them: a CSR list
  * from tet to object ids), and the smallest t wins. Tets without candidates go straight to the
@@ -270,12 +271,15 @@ SM_FUNC SM_REAL sm_intersect_mesh(const SM_GLOBAL sm_object* objects, const SM_G
 /* One step with objects: if the ray's tet holds candidate objects, its chart segment up to the
  * exit face is intersected with each, and the first hit ends the ray there with status object
  * (the object's index in `boundary`; the position is the hit point in the same base). Otherwise,
- * or when the segment meets none, the model's own step runs unchanged. */
+ * or when the segment meets none, the model's own step runs unchanged: sm_walk_step,
+ * sm_walk_step_smooth (records `smooth`) or sm_walk_step_smooth_quadratic (records `quadratic`);
+ * the records the model does not read may be null. */
 SM_FUNC void sm_walk_step_objects(
     const SM_GLOBAL sm_base* bases, const SM_GLOBAL sm_tet_smooth* smooth,
-    const SM_GLOBAL SM_INT* face_boundary, const SM_GLOBAL sm_object* objects,
-    const SM_GLOBAL SM_INT* tet_start, const SM_GLOBAL SM_INT* tet_objects,
-    const SM_GLOBAL sm_tet_chart* tet_chart, sm_ray* ray, SM_INT model) {
+    const SM_GLOBAL sm_tet_smooth_quadratic* quadratic, const SM_GLOBAL SM_INT* face_boundary,
+    const SM_GLOBAL sm_object* objects, const SM_GLOBAL SM_INT* tet_start,
+    const SM_GLOBAL SM_INT* tet_objects, const SM_GLOBAL sm_tet_chart* tet_chart, sm_ray* ray,
+    SM_INT model) {
   SM_CHECK_INDEX(ray->base, ray->base_count, "base");
   const SM_INT tet = ray->base / 12;
   const SM_INT first = tet_start[tet], last = tet_start[tet + 1];
@@ -329,21 +333,24 @@ SM_FUNC void sm_walk_step_objects(
   }
   if (model == SM_GEODESIC_FLAT)
     sm_walk_step(bases, face_boundary, ray);
+  else if (model == SM_GEODESIC_SMOOTH_QUADRATIC)
+    sm_walk_step_smooth_quadratic(bases, quadratic, face_boundary, ray);
   else
     sm_walk_step_smooth(bases, smooth, face_boundary, ray, model);
 }
 
-/* The whole walk of one ray among objects, in a geodesic model (smooth may be null when the model
- * is flat). */
+/* The whole walk of one ray among objects, in a geodesic model (the records it does not read may
+ * be null, as in sm_walk_step_objects). */
 SM_FUNC sm_ray_hit sm_walk_ray_objects(
     const SM_GLOBAL sm_base* bases, const SM_GLOBAL sm_tet_smooth* smooth,
-    const SM_GLOBAL SM_INT* face_boundary, SM_INT base_count, const SM_GLOBAL sm_object* objects,
-    const SM_GLOBAL SM_INT* tet_start, const SM_GLOBAL SM_INT* tet_objects,
-    const SM_GLOBAL sm_tet_chart* tet_chart, sm_ray_start start, SM_INT max_steps, SM_INT model) {
+    const SM_GLOBAL sm_tet_smooth_quadratic* quadratic, const SM_GLOBAL SM_INT* face_boundary,
+    SM_INT base_count, const SM_GLOBAL sm_object* objects, const SM_GLOBAL SM_INT* tet_start,
+    const SM_GLOBAL SM_INT* tet_objects, const SM_GLOBAL sm_tet_chart* tet_chart,
+    sm_ray_start start, SM_INT max_steps, SM_INT model) {
   sm_ray ray;
   sm_ray_init(&ray, start, base_count);
   while (sm_walk_continues(&ray, max_steps))
-    sm_walk_step_objects(bases, smooth, face_boundary, objects, tet_start, tet_objects, tet_chart,
-                         &ray, model);
+    sm_walk_step_objects(bases, smooth, quadratic, face_boundary, objects, tet_start, tet_objects,
+                         tet_chart, &ray, model);
   return sm_ray_result(&ray);
 }

@@ -105,10 +105,6 @@ class CpuWalker : public Walker {
     if (mesh_.layout == WalkLayout::kCompact && index && !index->empty())
       throw Error("objects: the compact layout walks no objects (layout compact); use layout bases",
                   ErrorKind::kUsage);
-    // Refused here, not in the walk: a throw from the walk's worker threads ends the process.
-    if (model_ == GeodesicModel::kSmoothQuadratic && index && !index->empty())
-      throw Error("geodesics: smooth-quadratic does not walk scenes with objects yet",
-                  ErrorKind::kUsage);
     require_object_index(index.get(), static_cast<size_t>(mesh_.base_count) / kBasesPerTet);
     mesh_.objects = index ? kernel_objects<Kernel>(*index) : nullptr;
   }

@@ -70,11 +70,12 @@ namespace spacemesh {
     using sm_object = NS::sm_object;                                                              \
     using sm_tet_chart = NS::sm_tet_chart;                                                        \
     static void sm_walk_step_objects(const sm_base* bases, const sm_tet_smooth* smooth,           \
+                                     const sm_tet_smooth_quadratic* quadratic,                    \
                                      const int32_t* face_boundary, const sm_object* objects,      \
                                      const int32_t* tet_start, const int32_t* tet_objects,        \
                                      const sm_tet_chart* tet_chart, sm_ray* ray, int32_t model) { \
-      NS::sm_walk_step_objects(bases, smooth, face_boundary, objects, tet_start, tet_objects,     \
-                               tet_chart, ray, model);                                            \
+      NS::sm_walk_step_objects(bases, smooth, quadratic, face_boundary, objects, tet_start,       \
+                               tet_objects, tet_chart, ray, model);                               \
     }                                                                                             \
   };
 SPACEMESH_KERNEL_TRAITS(KernelDouble, kernel_double, double)
@@ -411,9 +412,12 @@ RayHit walk_ray(const KernelMesh<K>& mesh, const RayStart& start, const WalkOpti
   const bool flat = options.geodesics == GeodesicModel::kFlat;
   const bool quadratic = options.geodesics == GeodesicModel::kSmoothQuadratic;
   mesh.require_records(options.geodesics);
-  if (quadratic && mesh.objects)
-    throw Error("geodesics: smooth-quadratic does not walk scenes with objects yet");
   const int32_t model = kernel_model(options.geodesics);
+  // The records the model reads (the objects step takes both kinds; the other one is null).
+  const typename K::sm_tet_smooth* smooth_records =
+      flat || quadratic ? nullptr : mesh.smooth.data();
+  const typename K::sm_tet_smooth_quadratic* quadratic_records =
+      quadratic ? mesh.smooth_quadratic.data() : nullptr;
   typename K::sm_ray ray;
   K::sm_ray_init(&ray, to_kernel_start<K>(start), mesh.base_count);
   // One loop per model, so that the flat walk's loop is the kernel step alone (the model is
@@ -430,7 +434,7 @@ RayHit walk_ray(const KernelMesh<K>& mesh, const RayStart& start, const WalkOpti
   if (mesh.objects) {
     const KernelObjects<K>& o = *mesh.objects;
     while (K::sm_walk_continues(&ray, options.max_steps)) {
-      K::sm_walk_step_objects(mesh.bases.data(), flat ? nullptr : mesh.smooth.data(),
+      K::sm_walk_step_objects(mesh.bases.data(), smooth_records, quadratic_records,
                               mesh.face_boundary.data(), o.objects.data(), o.tet_start.data(),
                               o.tet_objects.data(), o.tet_chart.data(), &ray, model);
       observe();
@@ -478,9 +482,12 @@ void walk_rays_in_flight(const KernelMesh<K>& mesh, const RayStart* rays, size_t
   const bool flat = options.geodesics == GeodesicModel::kFlat;
   const bool quadratic = options.geodesics == GeodesicModel::kSmoothQuadratic;
   mesh.require_records(options.geodesics);
-  if (quadratic && mesh.objects)
-    throw Error("geodesics: smooth-quadratic does not walk scenes with objects yet");
   const int32_t model = kernel_model(options.geodesics);
+  // The records the model reads (the objects step takes both kinds; the other one is null).
+  const typename K::sm_tet_smooth* smooth_records =
+      flat || quadratic ? nullptr : mesh.smooth.data();
+  const typename K::sm_tet_smooth_quadratic* quadratic_records =
+      quadratic ? mesh.smooth_quadratic.data() : nullptr;
   const int32_t base_count = mesh.base_count;
   const bool compact = mesh.layout == WalkLayout::kCompact;
   typename K::sm_ray lane_ray[kMaxLanes];
@@ -513,7 +520,7 @@ void walk_rays_in_flight(const KernelMesh<K>& mesh, const RayStart* rays, size_t
       if (!lane_busy[l]) continue;
       typename K::sm_ray* ray = &lane_ray[l];
       if (const KernelObjects<K>* o = mesh.objects.get())
-        K::sm_walk_step_objects(mesh.bases.data(), flat ? nullptr : mesh.smooth.data(),
+        K::sm_walk_step_objects(mesh.bases.data(), smooth_records, quadratic_records,
                                 mesh.face_boundary.data(), o->objects.data(), o->tet_start.data(),
                                 o->tet_objects.data(), o->tet_chart.data(), ray, model);
       else if (flat && compact)

@@ -188,22 +188,24 @@ class OpenClWalker : public Walker {
         status |= clSetKernelArg(kernel, 10, sizeof(cl_int), &lanes);
         status |= clSetKernelArg(kernel, 11, sizeof(cl_int), &per_item);
       } else if (object_count_ > 0) {
-        // sm_walk_rays_objects: the model entry's arguments with the four object buffers after
-        // the base count (smooth is null for the flat model).
+        // sm_walk_rays_objects: the model entry's arguments with the quadratic records after the
+        // smooth ones (each null where the model has none) and the four object buffers after the
+        // base count.
         kernel = objects_kernel_;
         status = clSetKernelArg(kernel, 0, sizeof(cl_mem), &bases_);
         status |= clSetKernelArg(kernel, 1, sizeof(cl_mem), &smooth_);
-        status |= clSetKernelArg(kernel, 2, sizeof(cl_mem), &face_boundary_);
-        status |= clSetKernelArg(kernel, 3, sizeof(cl_int), &base_count_);
-        status |= clSetKernelArg(kernel, 4, sizeof(cl_mem), &objects_);
-        status |= clSetKernelArg(kernel, 5, sizeof(cl_mem), &tet_start_);
-        status |= clSetKernelArg(kernel, 6, sizeof(cl_mem), &tet_objects_);
-        status |= clSetKernelArg(kernel, 7, sizeof(cl_mem), &tet_chart_);
-        status |= clSetKernelArg(kernel, 8, sizeof(cl_mem), &start_buffer);
-        status |= clSetKernelArg(kernel, 9, sizeof(cl_mem), &hit_buffer);
-        status |= clSetKernelArg(kernel, 10, sizeof(cl_int), &ray_count);
-        status |= clSetKernelArg(kernel, 11, sizeof(cl_int), &steps);
-        status |= clSetKernelArg(kernel, 12, sizeof(cl_int), &model_code);
+        status |= clSetKernelArg(kernel, 2, sizeof(cl_mem), &quadratic_);
+        status |= clSetKernelArg(kernel, 3, sizeof(cl_mem), &face_boundary_);
+        status |= clSetKernelArg(kernel, 4, sizeof(cl_int), &base_count_);
+        status |= clSetKernelArg(kernel, 5, sizeof(cl_mem), &objects_);
+        status |= clSetKernelArg(kernel, 6, sizeof(cl_mem), &tet_start_);
+        status |= clSetKernelArg(kernel, 7, sizeof(cl_mem), &tet_objects_);
+        status |= clSetKernelArg(kernel, 8, sizeof(cl_mem), &tet_chart_);
+        status |= clSetKernelArg(kernel, 9, sizeof(cl_mem), &start_buffer);
+        status |= clSetKernelArg(kernel, 10, sizeof(cl_mem), &hit_buffer);
+        status |= clSetKernelArg(kernel, 11, sizeof(cl_int), &ray_count);
+        status |= clSetKernelArg(kernel, 12, sizeof(cl_int), &steps);
+        status |= clSetKernelArg(kernel, 13, sizeof(cl_int), &model_code);
       } else {
         // The model entry takes the smooth records after the bases and the model code last; the
         // quadratic entry takes its records there and no model code.
@@ -244,10 +246,6 @@ class OpenClWalker : public Walker {
     require_object_index(index.get(), static_cast<size_t>(base_count_) / kBasesPerTet);
     release_objects();
     if (!index || index->empty()) return;
-    // As on the CPU walkers: walk_objects.h's step has the linear normal field only.
-    if (model_ == GeodesicModel::kSmoothQuadratic)
-      throw Error("geodesics: smooth-quadratic does not walk scenes with objects yet",
-                  ErrorKind::kUsage);
     const auto records = kernel_objects<K>(*index);
     cl_int status = CL_SUCCESS;
     if (!objects_kernel_) {
