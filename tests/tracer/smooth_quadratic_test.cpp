@@ -10,6 +10,7 @@
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
+#include "space_fixtures.h"
 #include "test_meshes.h"
 #include "tracer_test_util.h"
 
@@ -215,6 +216,48 @@ TEST(SmoothQuadratic, ConvergesOnACylinderAtLeastAsFastAsTheLinearModel) {
   EXPECT_GT(quadratic_coarse / quadratic_fine, 0.9 * (linear_coarse / linear_fine));
   EXPECT_GT(quadratic_coarse / quadratic_fine, 3.0);
   EXPECT_LT(quadratic_fine, 1.05 * linear_fine);
+}
+
+// The default model (no geodesics asked for): smooth-quadratic on a built-in space that its
+// definition reproduces, with no reason given; smooth, saying why, where the mesh has normals
+// but no known space (the test meshes) or the caller walks the linear models only; flat, saying
+// why, without normals, and on an edge-length mesh.
+TEST(SmoothQuadratic, IsTheDefaultOnABuiltInSpaceWithFallbacksThatSayWhy) {
+  const GeodesicChoice hole = default_geodesic_model(blackhole_mesh());
+  EXPECT_EQ(hole.model, GeodesicModel::kSmoothQuadratic);
+  EXPECT_EQ(hole.reason, "");
+  const GeodesicChoice linear_only = default_geodesic_model(blackhole_mesh(), false);
+  EXPECT_EQ(linear_only.model, GeodesicModel::kSmooth);
+  EXPECT_EQ(linear_only.reason, "");
+
+  // A mesh of the black hole under another space's name is not reproduced by it.
+  PackedMesh renamed = blackhole_mesh();
+  renamed.space = "wormhole";
+  const GeodesicChoice other = default_geodesic_model(renamed);
+  EXPECT_EQ(other.model, GeodesicModel::kSmooth);
+  EXPECT_NE(other.reason.find("does not reproduce vertex"), std::string::npos) << other.reason;
+
+  const PackedMesh bumpy = pack_bases(bumpy_mesh(3));
+  const GeodesicChoice unnamed = default_geodesic_model(bumpy);
+  EXPECT_EQ(unnamed.model, GeodesicModel::kSmooth);
+  EXPECT_NE(unnamed.reason.find("smooth-quadratic needs the space's exact definition"),
+            std::string::npos)
+      << unnamed.reason;
+  EXPECT_NE(unnamed.reason.find("smooth geodesics (linear normals) will be used"),
+            std::string::npos)
+      << unnamed.reason;
+
+  PackedMesh no_normals = blackhole_mesh();
+  no_normals.vertex_normals.clear();
+  const GeodesicChoice flat = default_geodesic_model(no_normals);
+  EXPECT_EQ(flat.model, GeodesicModel::kFlat);
+  EXPECT_NE(flat.reason.find("carries no vertex normals"), std::string::npos) << flat.reason;
+  PackedMesh metric = no_normals;
+  metric.embedding.clear();
+  const GeodesicChoice edge_lengths = default_geodesic_model(metric);
+  EXPECT_EQ(edge_lengths.model, GeodesicModel::kFlat);
+  EXPECT_NE(edge_lengths.reason.find("edge-length mesh"), std::string::npos)
+      << edge_lengths.reason;
 }
 
 }  // namespace

@@ -114,6 +114,46 @@ TEST_F(SpacetraceCli, MeshWithoutNormalsTracesWithANoticeOfFlatGeodesics) {
   EXPECT_EQ(last_stderr().find(notice), std::string::npos) << last_stderr();
 }
 
+// Without --geodesics a ray takes smooth-quadratic where the mesh is a built-in space (no
+// notice; the same answer as asking for it, not smooth's), and smooth on a mesh whose space is
+// not known (one notice line saying why; smooth's answer). Asking for smooth-quadratic there is
+// invalid input naming the file.
+TEST_F(SpacetraceCli, DefaultGeodesicsAreSmoothQuadraticOnABuiltInSpaceElseSmoothWithANotice) {
+  SpaceSpec spec;
+  spec.space = "blackhole";
+  spec.resolution.max_edge = 1.5;
+  GenerateOptions options;
+  options.quiet = true;
+  SpaceMesh mesh = generate_space(spec, options).mesh;
+  write_bases_file(mesh, (*dir_ / "hole.bases").string());
+  mesh.metadata.space.clear();  // the same mesh, its space unknown (as an imported one's)
+  write_bases_file(mesh, (*dir_ / "unnamed.bases").string());
+  const std::string ray = " --from 0,-7,0.5 --dir 0.3,1,0 --json";
+  auto answer = [&](const std::string& mesh_file, const std::string& flags) {
+    const CommandResult run = spacetrace("ray " + file(mesh_file) + ray + flags);
+    EXPECT_EQ(run.exit_code, 0) << flags << ": " << last_stderr();
+    return run.out;
+  };
+  const std::string by_default = answer("hole.bases", "");
+  EXPECT_EQ(last_stderr().find("geodesics"), std::string::npos) << last_stderr();
+  EXPECT_EQ(by_default, answer("hole.bases", " --geodesics smooth-quadratic"));
+  const std::string smooth = answer("hole.bases", " --geodesics smooth");
+  EXPECT_NE(by_default, smooth);
+
+  EXPECT_EQ(answer("unnamed.bases", ""), smooth);
+  const std::string err = last_stderr();
+  EXPECT_NE(err.find("smooth-quadratic needs the space's exact definition"), std::string::npos)
+      << err;
+  EXPECT_NE(err.find("smooth geodesics (linear normals) will be used"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_EQ(spacetrace("ray " + file("unnamed.bases") + ray + " --geodesics smooth-quadratic")
+                .exit_code,
+            1);
+  EXPECT_NE(last_stderr().find("unnamed.bases: --geodesics: smooth-quadratic needs"),
+            std::string::npos)
+      << last_stderr();
+}
+
 TEST_F(SpacetraceCli, RayJsonReportsTheStraightLineAnswer) {
   for (const char* mesh : {"box.bases", "box.vtu"}) {
     const CommandResult run =

@@ -17,9 +17,21 @@ struct NavigationMesh::Data {
   KernelMesh<KernelDouble> kernel;
 };
 
+namespace {
+// Navigation mirrors the linear smooth step (carry_step) and the flat one, not the quadratic.
+GeodesicModel navigable(GeodesicModel geodesics) {
+  if (geodesics == GeodesicModel::kSmoothQuadratic)
+    throw Error(
+        "navigation: geodesics smooth-quadratic cannot move a camera yet (it mirrors the flat and "
+        "linear smooth steps only); use geodesics smooth or flat",
+        ErrorKind::kUsage);
+  return geodesics;
+}
+}  // namespace
+
 NavigationMesh::NavigationMesh(const PackedMesh& mesh, GeodesicModel geodesics)
     : mesh_(mesh),
-      geodesics_(geodesics),
+      geodesics_(navigable(geodesics)),
       data_(std::make_unique<Data>(Data{KernelMesh<KernelDouble>(mesh, geodesics)})) {}
 NavigationMesh::~NavigationMesh() = default;
 NavigationMesh::NavigationMesh(NavigationMesh&&) noexcept = default;

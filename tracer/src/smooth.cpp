@@ -203,6 +203,35 @@ std::vector<SmoothQuadraticTet> smooth_quadratic_tets(const PackedMesh& mesh,
   return out;
 }
 
+GeodesicChoice default_geodesic_model(const PackedMesh& mesh, bool quadratic) {
+  GeodesicChoice choice;
+  if (!has_vertex_normals(mesh)) {
+    choice.model = GeodesicModel::kFlat;
+    choice.reason =
+        mesh.has_embedding()
+            ? "the mesh carries no vertex normals (a version-1 .bases file, or a mesh without "
+              "them): flat geodesics will be used"
+            : "the mesh is an edge-length mesh (a metric space, no embedding), so the smooth "
+              "models have no vertex normals: flat geodesics (exact in the piecewise-flat mesh) "
+              "will be used";
+    return choice;
+  }
+  choice.model = GeodesicModel::kSmooth;
+  if (!quadratic) return choice;
+  try {
+    bool thread_safe = true;
+    (void)exact_chart_normal(mesh, &thread_safe);
+    choice.model = GeodesicModel::kSmoothQuadratic;
+  } catch (const Error& e) {
+    // exact_chart_normal's message begins "geodesics: smooth-quadratic needs ...".
+    std::string why = e.what();
+    const std::string prefix = "geodesics: ";
+    if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+    choice.reason = why + "; smooth geodesics (linear normals) will be used";
+  }
+  return choice;
+}
+
 ChartNormal exact_chart_normal(const PackedMesh& mesh, bool* thread_safe) {
   const std::string why =
       "geodesics: smooth-quadratic needs the space's exact definition (the normal at the edge "

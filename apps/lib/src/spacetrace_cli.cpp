@@ -42,8 +42,8 @@ void add_check_option(CLI::App* command, bool& no_check) {
 void add_model_options(CLI::App* command, std::string& geodesics, std::string& launch) {
   command->add_option("--geodesics", geodesics,
                       "flat | smooth | smooth-unlifted | smooth-quadratic (needs a built-in "
-                      "space; no scenes with objects) (default: smooth where the mesh has vertex "
-                      "normals, else flat)");
+                      "space) (default: smooth-quadratic on a built-in space, else smooth where "
+                      "the mesh has vertex normals, else flat, with a notice saying why)");
   command->add_option("--launch", launch,
                       "affine | smooth (default: smooth where the mesh has vertex Jacobians)");
 }

@@ -60,16 +60,20 @@ Models choose_models(const PackedMesh& mesh, const std::string& source, const Mo
                        ? "an older .bases file?"
                        : "an edge-length mesh has no embedding to take them from") +
                   "); use --geodesics flat");
-  } else if (normals) {
-    m.geodesics = GeodesicModel::kSmooth;
-  } else if (!mesh.has_embedding()) {
-    log << "spacetrace: " << source
-        << " is an edge-length mesh (a metric space, no embedding), so the smooth model has no "
-           "vertex normals: flat geodesics (exact in the piecewise-flat mesh) will be used\n";
+    if (m.geodesics == GeodesicModel::kSmoothQuadratic) {
+      // Refused here, naming the mesh, rather than when the walker builds its records.
+      try {
+        bool thread_safe = true;
+        (void)exact_chart_normal(mesh, &thread_safe);
+      } catch (const Error& e) {
+        throw Error(source + ": --" + e.what() + "; use --geodesics smooth (or flat)");
+      }
+    }
   } else {
-    log << "spacetrace: " << source
-        << " carries no vertex normals (a version-1 .bases file, or a mesh without them): flat "
-           "geodesics will be used\n";
+    // The library decides (smooth-quadratic, else smooth, else flat); a fallback says why.
+    const GeodesicChoice choice = default_geodesic_model(mesh, request.quadratic_default);
+    m.geodesics = choice.model;
+    if (!choice.reason.empty()) log << "spacetrace: " << source << ": " << choice.reason << "\n";
   }
   const bool jacobians = has_vertex_jacobians(mesh);
   const LaunchModel asked = request.launch.value_or(LaunchModel::kSmooth);

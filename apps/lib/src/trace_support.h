@@ -52,6 +52,9 @@ struct ModelRequest {
   std::optional<GeodesicModel> geodesics;
   std::optional<LaunchModel> launch;
   WalkLayout layout = WalkLayout::kBases;  // --layout (parse_layout); compact means flat
+  // Whether the default (no --geodesics) may be smooth-quadratic: false for the commands that
+  // navigate a camera (fly, animate, spaceview), whose navigation mirrors the linear step only.
+  bool quadratic_default = true;
 };
 ModelRequest parse_models(const std::string& geodesics, const std::string& launch);
 
@@ -62,10 +65,12 @@ ModelRequest parse_models(const std::string& geodesics, const std::string& launc
 void parse_layout(const std::string& layout, ModelRequest& request, const DeviceSpec& device,
                   bool objects);
 
-// The geodesic and launch models a command runs with: as asked, else smooth where the mesh has
-// what the smooth model needs (vertex normals; Jacobians for the launch), else flat/affine with
-// a notice on `log`. Asking for smooth geodesics on a mesh without normals is an error. With
-// the compact layout and no --geodesics, flat (with a notice).
+// The geodesic and launch models a command runs with: as asked, else the library's
+// default_geodesic_model (smooth-quadratic on a built-in space, else smooth where the mesh has
+// vertex normals, else flat, with a one-line notice on `log` saying why when it falls back) and
+// the smooth launch where the mesh has Jacobians. Asking for a smooth model on a mesh without
+// normals is an error (and smooth-quadratic without a built-in space, when the walker is made).
+// With the compact layout and no --geodesics, flat (with a notice).
 struct Models {
   GeodesicModel geodesics = GeodesicModel::kFlat;
   LaunchModel launch = LaunchModel::kAffine;
