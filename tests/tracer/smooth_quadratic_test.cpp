@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <random>
 
+#include "space_fixtures.h"
 #include "spacemesh/meshing/embedding.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
-#include "space_fixtures.h"
 #include "test_meshes.h"
 #include "tracer_test_util.h"
 
@@ -256,8 +256,7 @@ TEST(SmoothQuadratic, IsTheDefaultOnABuiltInSpaceWithFallbacksThatSayWhy) {
   metric.embedding.clear();
   const GeodesicChoice edge_lengths = default_geodesic_model(metric);
   EXPECT_EQ(edge_lengths.model, GeodesicModel::kFlat);
-  EXPECT_NE(edge_lengths.reason.find("edge-length mesh"), std::string::npos)
-      << edge_lengths.reason;
+  EXPECT_NE(edge_lengths.reason.find("edge-length mesh"), std::string::npos) << edge_lengths.reason;
 }
 
 }  // namespace

@@ -146,9 +146,9 @@ TEST_F(SpacetraceCli, DefaultGeodesicsAreSmoothQuadraticOnABuiltInSpaceElseSmoot
       << err;
   EXPECT_NE(err.find("smooth geodesics (linear normals) will be used"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-  EXPECT_EQ(spacetrace("ray " + file("unnamed.bases") + ray + " --geodesics smooth-quadratic")
-                .exit_code,
-            1);
+  EXPECT_EQ(
+      spacetrace("ray " + file("unnamed.bases") + ray + " --geodesics smooth-quadratic").exit_code,
+      1);
   EXPECT_NE(last_stderr().find("unnamed.bases: --geodesics: smooth-quadratic needs"),
             std::string::npos)
       << last_stderr();
