@@ -338,6 +338,19 @@ TEST(Navigation, RadialFlightThroughTheWormholeComesOutOnTheOtherSheet) {
   }
 }
 
+// Navigation mirrors the flat and linear smooth steps only: a navigation mesh in the quadratic
+// model is a usage error naming it (it read the linear records, which that model does not build).
+TEST(Navigation, SmoothQuadraticIsRefusedNamingTheModel) {
+  try {
+    const NavigationMesh nav(blackhole_mesh(), GeodesicModel::kSmoothQuadratic);
+    ADD_FAILURE() << "a smooth-quadratic navigation mesh was made";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exit_code(), 2);
+    EXPECT_NE(std::string(e.what()).find("smooth-quadratic"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(NavigationMesh(blackhole_mesh(), GeodesicModel::kSmooth));
+}
+
 TEST(Navigation, FlightStopsAtTheBoundary) {
   const PackedMesh mesh = flat_box();
   const PointLocator locator(mesh);
