@@ -176,9 +176,10 @@ void draw_panel(viewer::Viewer& view, PanelState& panel, float x, float height) 
     }
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("rays per pixel of the refined (still) view; the preview takes one");
-    static const char* models[] = {"flat", "smooth", "smooth-unlifted"};
+    // In GeodesicModel's order (the index is the enum's value).
+    static const char* models[] = {"flat", "smooth", "smooth-unlifted", "smooth-quadratic"};
     int model = static_cast<int>(s.geodesics);
-    if (ImGui::Combo("geodesics", &model, models, 3))
+    if (ImGui::Combo("geodesics", &model, models, 4))
       guarded([&] { view.set_geodesics(parse_geodesic_model(models[model], "geodesics")); });
     static const char* devices[] = {"auto", "cpu", "opencl"};
     int device = static_cast<int>(s.device.kind);

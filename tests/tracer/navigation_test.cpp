@@ -170,7 +170,11 @@ TEST(Navigation, FlightsSplitIntoPiecesEqualOneFlight) {
 // carried along as the ray's direction.
 TEST(Navigation, AFlightToTheBoundaryIsTheKernelsRay) {
   for (const PackedMesh* mesh : {&bumpy(), &blackhole_mesh()})
-    for (GeodesicModel model : kModels) {
+    for (GeodesicModel model :
+         {GeodesicModel::kFlat, GeodesicModel::kSmooth, GeodesicModel::kSmoothQuadratic}) {
+      // smooth-quadratic needs a built-in space (the black hole; bumpy() is a test mesh).
+      if (model == GeodesicModel::kSmoothQuadratic && mesh == &bumpy()) continue;
+      SCOPED_TRACE(geodesic_model_name(model));
       const PointLocator locator(*mesh);
       const NavigationMesh nav(*mesh, model);
       const Vec3 eye = mesh == &bumpy() ? Vec3{0.3, -0.2, 0.1} : Vec3{-6, 2.5, 0.5};
@@ -336,19 +340,6 @@ TEST(Navigation, RadialFlightThroughTheWormholeComesOutOnTheOtherSheet) {
     std::printf("wormhole %s: out at areal radius %.4f of %.1f\n", geodesic_model_name(model),
                 areal(rho), r1);
   }
-}
-
-// Navigation mirrors the flat and linear smooth steps only: a navigation mesh in the quadratic
-// model is a usage error naming it (it read the linear records, which that model does not build).
-TEST(Navigation, SmoothQuadraticIsRefusedNamingTheModel) {
-  try {
-    const NavigationMesh nav(blackhole_mesh(), GeodesicModel::kSmoothQuadratic);
-    ADD_FAILURE() << "a smooth-quadratic navigation mesh was made";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.exit_code(), 2);
-    EXPECT_NE(std::string(e.what()).find("smooth-quadratic"), std::string::npos) << e.what();
-  }
-  EXPECT_NO_THROW(NavigationMesh(blackhole_mesh(), GeodesicModel::kSmooth));
 }
 
 TEST(Navigation, FlightStopsAtTheBoundary) {

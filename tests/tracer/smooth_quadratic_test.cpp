@@ -220,15 +220,12 @@ TEST(SmoothQuadratic, ConvergesOnACylinderAtLeastAsFastAsTheLinearModel) {
 
 // The default model (no geodesics asked for): smooth-quadratic on a built-in space that its
 // definition reproduces, with no reason given; smooth, saying why, where the mesh has normals
-// but no known space (the test meshes) or the caller walks the linear models only; flat, saying
+// but no known space (the test meshes); flat, saying
 // why, without normals, and on an edge-length mesh.
 TEST(SmoothQuadratic, IsTheDefaultOnABuiltInSpaceWithFallbacksThatSayWhy) {
   const GeodesicChoice hole = default_geodesic_model(blackhole_mesh());
   EXPECT_EQ(hole.model, GeodesicModel::kSmoothQuadratic);
   EXPECT_EQ(hole.reason, "");
-  const GeodesicChoice linear_only = default_geodesic_model(blackhole_mesh(), false);
-  EXPECT_EQ(linear_only.model, GeodesicModel::kSmooth);
-  EXPECT_EQ(linear_only.reason, "");
 
   // A mesh of the black hole under another space's name is not reproduced by it.
   PackedMesh renamed = blackhole_mesh();

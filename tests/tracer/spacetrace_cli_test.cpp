@@ -145,7 +145,12 @@ TEST_F(SpacetraceCli, DefaultGeodesicsAreSmoothQuadraticOnABuiltInSpaceElseSmoot
   EXPECT_NE(err.find("smooth-quadratic needs the space's exact definition"), std::string::npos)
       << err;
   EXPECT_NE(err.find("smooth geodesics (linear normals) will be used"), std::string::npos) << err;
-  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  // One notice (a slow load under load adds progress lines, which name no model).
+  size_t notices = 0;
+  for (size_t at = err.find("will be used"); at != std::string::npos;
+       at = err.find("will be used", at + 1))
+    ++notices;
+  EXPECT_EQ(notices, 1u) << err;
   EXPECT_EQ(
       spacetrace("ray " + file("unnamed.bases") + ray + " --geodesics smooth-quadratic").exit_code,
       1);

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "spacemesh/io/bases_file.h"
+#include "spacemesh/meshing/spaces.h"
 #include "test_meshes.h"
 
 namespace spacemesh::test {
@@ -103,6 +104,26 @@ TEST_F(SpacetraceFly, ForwardMovesTheEyeAlongLookAndPrintsTheCamera) {
     EXPECT_NEAR(j["look"][c].get<double>(), expected_look[c], 1e-12);
     EXPECT_NEAR(j["up"][c].get<double>(), c == 2 ? 1 : 0, 1e-12);
   }
+}
+
+// Without --geodesics a flight in a built-in space takes smooth-quadratic, as render does: the
+// same camera as asking for it, not smooth's (the flight passes beside the horizon).
+TEST_F(SpacetraceFly, DefaultGeodesicsAreSmoothQuadraticOnABuiltInSpace) {
+  SpaceSpec spec;
+  spec.space = "blackhole";
+  spec.resolution.max_edge = 1.5;
+  GenerateOptions options;
+  options.quiet = true;
+  write_bases_file(generate_space(spec, options).mesh, (*dir_ / "hole.bases").string());
+  auto camera = [&](const std::string& flags) {
+    const CommandResult r = spacetrace("fly " + file("hole.bases") +
+                                       " --eye 0,-7,0.5 --look 0.3,1,0 --forward 8 --json" + flags);
+    EXPECT_EQ(r.exit_code, 0) << flags << ": " << last_stderr();
+    return r.out;
+  };
+  const std::string by_default = camera("");
+  EXPECT_EQ(by_default, camera(" --geodesics smooth-quadratic"));
+  EXPECT_NE(by_default, camera(" --geodesics smooth"));
 }
 
 // Turns come first, then forward, strafe and vertical: a quarter yaw makes forward go right.

@@ -17,21 +17,9 @@ struct NavigationMesh::Data {
   KernelMesh<KernelDouble> kernel;
 };
 
-namespace {
-// Navigation mirrors the linear smooth step (carry_step) and the flat one, not the quadratic.
-GeodesicModel navigable(GeodesicModel geodesics) {
-  if (geodesics == GeodesicModel::kSmoothQuadratic)
-    throw Error(
-        "navigation: geodesics smooth-quadratic cannot move a camera yet (it mirrors the flat and "
-        "linear smooth steps only); use geodesics smooth or flat",
-        ErrorKind::kUsage);
-  return geodesics;
-}
-}  // namespace
-
 NavigationMesh::NavigationMesh(const PackedMesh& mesh, GeodesicModel geodesics)
     : mesh_(mesh),
-      geodesics_(navigable(geodesics)),
+      geodesics_(geodesics),
       data_(std::make_unique<Data>(Data{KernelMesh<KernelDouble>(mesh, geodesics)})) {}
 NavigationMesh::~NavigationMesh() = default;
 NavigationMesh::NavigationMesh(NavigationMesh&&) noexcept = default;
@@ -177,16 +165,28 @@ const kd::sm_tet_smooth* smooth_record(const KernelMesh<KernelDouble>& km, bool 
   return s->normal[0] > 0 ? s : nullptr;
 }
 
+// The tet's quadratic record where this step walks smooth-quadratic, else null
+// (walk_smooth_quadratic.h's rule).
+const kd::sm_tet_smooth_quadratic* quadratic_record(const KernelMesh<KernelDouble>& km,
+                                                    bool quadratic, int32_t base) {
+  if (!quadratic) return nullptr;
+  const kd::sm_tet_smooth_quadratic* q =
+      &km.smooth_quadratic[static_cast<size_t>(base / kBasesPerTet)];
+  return q->normal[0] > 0 ? q : nullptr;
+}
+
 // What one full kernel step from `before` does to directions: v[0] is the walked direction,
 // whose outcome decides the branches (grazing, boundary, which passage), the rest go through the
-// same linear maps. Mirrors sm_walk_step / sm_walk_step_smooth operation for operation, so that
+// same linear maps. Mirrors sm_walk_step / sm_walk_step_smooth / sm_walk_step_smooth_quadratic
+// operation for operation (the quadratic turn is linear in the direction too), so that
 // v[0] comes out bit for bit as the kernel's own direction (move() checks it, so a kernel change
 // that this stops mirroring fails loudly instead of skewing the frame).
-void carry_step(const KernelMesh<KernelDouble>& km, bool smooth_model, int32_t model,
-                const kd::sm_ray& before, sm_vec3* v, int count) {
+void carry_step(const KernelMesh<KernelDouble>& km, bool smooth_model, bool quadratic,
+                int32_t model, const kd::sm_ray& before, sm_vec3* v, int count) {
   const int32_t slot = before.base % kBasesPerTet;
   const kd::sm_base* b = &km.bases[static_cast<size_t>(before.base)];
   const kd::sm_tet_smooth* s = smooth_record(km, smooth_model, before.base);
+  const kd::sm_tet_smooth_quadratic* q = quadratic_record(km, quadratic, before.base);
   double t = 0;
   const int exit_face = kd::sm_select_exit(before.pos, before.dir, &t);
   const sm_vec3 exit = kd::sm_vec(before.pos.u + t * before.dir.u, before.pos.v + t * before.dir.v,
@@ -200,22 +200,25 @@ void carry_step(const KernelMesh<KernelDouble>& km, bool smooth_model, int32_t m
   }
   for (int n = 0; n < count; ++n) {
     if (s) v[n] = kd::sm_smooth_turn(b, &na, &nb, v[n], model, &normal_part[n]);
+    if (q) v[n] = kd::sm_smooth_turn_quadratic(b, q, slot, before.pos, exit, v[n], &normal_part[n]);
     v[n] = rotate_to_exit(exit_face, v[n]);
   }
   const int32_t h = before.base - slot + kd::sm_exit_slot[4 * slot + exit_face];
-  if (s && !(v[0].w < 0)) return;  // grazing: the walk goes on inside this tet, in base h
+  if ((s || q) && !(v[0].w < 0)) return;  // grazing: the walk goes on inside this tet, in base h
   const int32_t next = km.bases[static_cast<size_t>(h)].cpair;
   if (next < 0) return;  // boundary: the frame stays in base h, on the exit face
   const kd::sm_base* crossed = &km.bases[static_cast<size_t>(h)];
   const kd::sm_base* cpair = &km.bases[static_cast<size_t>(next)];
-  if (!s) {
+  if (!s && !q) {
     for (int n = 0; n < count; ++n) v[n] = kd::sm_direction_passage(crossed, cpair, v[n]);
     return;
   }
   const int face = (h % kBasesPerTet) / 3;
+  const double hinge_cos = s ? s->hinge_cos[face] : q->hinge_cos[face];
+  const double hinge_sin = s ? s->hinge_sin[face] : q->hinge_sin[face];
   auto through_hinge = [&](sm_vec3 d, double nu) {
     const sm_vec3 c = kd::sm_to_cartesian(crossed, d);
-    const double w = -crossed->k_ratio * s->hinge_cos[face] * d.w + nu * s->hinge_sin[face];
+    const double w = -crossed->k_ratio * hinge_cos * d.w + nu * hinge_sin;
     const double dv = (c.v - cpair->j * w) * cpair->inv_h;
     const double du = (-c.u - cpair->g * dv - cpair->i * w) * cpair->inv_d;
     return kd::sm_vec(du, dv, w);
@@ -423,7 +426,8 @@ MoveResult move(const NavigationMesh& nav, const NavigationState& state,
   kd::sm_ray ray;
   kd::sm_ray_init(&ray, start, static_cast<int32_t>(km.bases.size()));
 
-  const bool smooth_model = nav.geodesics() != GeodesicModel::kFlat;
+  const bool quadratic = nav.geodesics() == GeodesicModel::kSmoothQuadratic;
+  const bool smooth_model = nav.geodesics() != GeodesicModel::kFlat && !quadratic;
   const int32_t model = kernel_model(nav.geodesics());
   MoveResult result;
   double remaining = std::abs(options.distance);
@@ -435,6 +439,7 @@ MoveResult move(const NavigationMesh& nav, const NavigationState& state,
     const int32_t slot = ray.base % kBasesPerTet;
     const kd::sm_base* b = &km.bases[static_cast<size_t>(ray.base)];
     const kd::sm_tet_smooth* s = smooth_record(km, smooth_model, ray.base);
+    const kd::sm_tet_smooth_quadratic* q = quadratic_record(km, quadratic, ray.base);
     double t = 0;
     const int exit_face = kd::sm_select_exit(ray.pos, ray.dir, &t);
     const double speed = kd::sm_cartesian_norm(b, ray.dir);
@@ -457,6 +462,14 @@ MoveResult move(const NavigationMesh& nav, const NavigationState& state,
         look = kd::sm_smooth_turn(b, &na, &nb, look, model, &unused);
         up = kd::sm_smooth_turn(b, &na, &nb, up, model, &unused);
       }
+      if (q) {
+        // The quadratic field bends along the segment, so a flight split inside a tet turns
+        // slightly differently from one that is not (the walk itself turns once per tet).
+        double unused = 0;
+        look = kd::sm_smooth_turn_quadratic(b, q, slot, ray.pos, end, look, &unused);
+        up = kd::sm_smooth_turn_quadratic(b, q, slot, ray.pos, end, up, &unused);
+        ray.dir = kd::sm_smooth_turn_quadratic(b, q, slot, ray.pos, end, ray.dir, &unused);
+      }
       ray.pos = end;
       ray.length += remaining;
       remaining = 0;
@@ -465,8 +478,11 @@ MoveResult move(const NavigationMesh& nav, const NavigationState& state,
     }
     const kd::sm_ray before = ray;
     sm_vec3 carried[3] = {ray.dir, look, up};
-    carry_step(km, smooth_model, model, before, carried, 3);
-    if (smooth_model)
+    carry_step(km, smooth_model, quadratic, model, before, carried, 3);
+    if (quadratic)
+      kd::sm_walk_step_smooth_quadratic(km.bases.data(), km.smooth_quadratic.data(),
+                                        km.face_boundary.data(), &ray);
+    else if (smooth_model)
       kd::sm_walk_step_smooth(km.bases.data(), km.smooth.data(), km.face_boundary.data(), &ray,
                               model);
     else

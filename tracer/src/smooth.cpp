@@ -203,7 +203,7 @@ std::vector<SmoothQuadraticTet> smooth_quadratic_tets(const PackedMesh& mesh,
   return out;
 }
 
-GeodesicChoice default_geodesic_model(const PackedMesh& mesh, bool quadratic) {
+GeodesicChoice default_geodesic_model(const PackedMesh& mesh) {
   GeodesicChoice choice;
   if (!has_vertex_normals(mesh)) {
     choice.model = GeodesicModel::kFlat;
@@ -217,7 +217,6 @@ GeodesicChoice default_geodesic_model(const PackedMesh& mesh, bool quadratic) {
     return choice;
   }
   choice.model = GeodesicModel::kSmooth;
-  if (!quadratic) return choice;
   try {
     bool thread_safe = true;
     (void)exact_chart_normal(mesh, &thread_safe);

@@ -8,6 +8,7 @@
 #include "spacemesh/app/camera_path_file.h"
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/surface_io.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/limits.h"
 
@@ -541,6 +542,10 @@ void Viewer::swap_space(std::shared_ptr<const Space> space) {
   GeodesicModel geodesics = settings_.geodesics;
   if (geodesics != GeodesicModel::kFlat && space->mesh().vertex_normals.empty())
     geodesics = GeodesicModel::kFlat;
+  // A new mesh that smooth-quadratic cannot walk (other parameters than the space's defaults,
+  // whose exact normals it would need) takes the library's default instead.
+  if (geodesics == GeodesicModel::kSmoothQuadratic)
+    geodesics = default_geodesic_model(space->mesh()).model;
   (void)space->navigation(geodesics);
   space_ = std::move(space);
   settings_.geodesics = geodesics;

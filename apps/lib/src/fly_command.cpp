@@ -139,8 +139,8 @@ CLI::App* add_fly_subcommand(CLI::App& app, FlyCommand& command) {
   fly->add_option("--pitch", command.pitch, "then look towards up, degrees");
   fly->add_option("--roll", command.roll, "then up towards right, degrees");
   fly->add_option("--geodesics", command.geodesics,
-                  "flat | smooth | smooth-unlifted (default: smooth where the mesh has vertex "
-                  "normals, else flat)");
+                  "flat | smooth | smooth-unlifted | smooth-quadratic (default: smooth-quadratic "
+                  "on a built-in space, else smooth where the mesh has vertex normals, else flat)");
   fly->add_option("--launch", command.launch,
                   "affine | smooth: how chart vectors map to the frame (default: smooth where the "
                   "mesh has vertex Jacobians)");
@@ -183,9 +183,10 @@ CLI::App* add_animate_subcommand(CLI::App& app, AnimateCommand& command) {
       ->capture_default_str();
   animate->add_option("--precision", command.precision,
                       "float | double (default: float on OpenCL, double on the CPU reference)");
-  animate->add_option("--geodesics", command.geodesics,
-                      "flat | smooth | smooth-unlifted (default: smooth where the mesh has vertex "
-                      "normals, else flat)");
+  animate->add_option(
+      "--geodesics", command.geodesics,
+      "flat | smooth | smooth-unlifted | smooth-quadratic (default: smooth-quadratic "
+      "on a built-in space, else smooth where the mesh has vertex normals, else flat)");
   animate->add_option("--launch", command.launch,
                       "affine | smooth (default: smooth where the mesh has vertex Jacobians)");
   animate->add_option("--max-steps", command.max_steps, "step cap per ray")->capture_default_str();
@@ -211,8 +212,7 @@ int run_fly(const FlyCommand& command, std::ostream& out, std::ostream& log) {
   plan.strafe = command.strafe;
   plan.vertical = command.vertical;
   plan.max_steps = command.max_steps;
-  ModelRequest request = parse_models(command.geodesics, command.launch);
-  request.quadratic_default = false;  // navigation walks the linear models only
+  const ModelRequest request = parse_models(command.geodesics, command.launch);
 
   const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
   const Models models = choose_models(mesh, command.mesh, request, log);
@@ -421,8 +421,7 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
   if (!command.precision.empty())
     precision =
         parse_flag("precision", "--precision", [&] { return parse_precision(command.precision); });
-  ModelRequest request = parse_models(command.geodesics, command.launch);
-  request.quadratic_default = false;  // navigation walks the linear models only
+  const ModelRequest request = parse_models(command.geodesics, command.launch);
   if (command.output.empty()) throw Error("--output must name a directory", ErrorKind::kUsage);
   std::string ffmpeg;
   if (!command.video.empty()) {

@@ -75,7 +75,8 @@ void add_spaceview_options(CLI::App& app, SpaceviewCommand& c) {
   app.add_option("--device", c.device, "auto | cpu | opencl | opencl:P:D")->capture_default_str();
   app.add_option("--precision", c.precision, "float | double");
   app.add_option("--geodesics", c.geodesics,
-                 "flat | smooth | smooth-unlifted (default: smooth where the mesh has normals)");
+                 "flat | smooth | smooth-unlifted | smooth-quadratic (default: smooth-quadratic "
+                 "on a built-in space, else smooth where the mesh has normals, else flat)");
   app.add_option("--launch", c.launch, "affine | smooth (default: smooth with Jacobians)");
   app.add_option("--speed", c.speed, "top speed, R^4 length per second (default: size/8)");
   app.add_option("--scale", c.scale, "resolution scale of the refined view, (0,1]")
@@ -210,8 +211,7 @@ SpaceviewSetup prepare_spaceview(const SpaceviewCommand& command, std::ostream& 
   if (!c.precision.empty())
     s.precision =
         parse_flag("precision", "--precision", [&] { return parse_precision(c.precision); });
-  ModelRequest request = parse_models(c.geodesics, c.launch);
-  request.quadratic_default = false;  // navigation walks the linear models only
+  const ModelRequest request = parse_models(c.geodesics, c.launch);
   if (c.eye.empty() != c.look.empty())
     throw Error("--eye and --look go together", ErrorKind::kUsage);
   if (!c.script.empty())

@@ -71,7 +71,7 @@ Models choose_models(const PackedMesh& mesh, const std::string& source, const Mo
     }
   } else {
     // The library decides (smooth-quadratic, else smooth, else flat); a fallback says why.
-    const GeodesicChoice choice = default_geodesic_model(mesh, request.quadratic_default);
+    const GeodesicChoice choice = default_geodesic_model(mesh);
     m.geodesics = choice.model;
     if (!choice.reason.empty()) log << "spacetrace: " << source << ": " << choice.reason << "\n";
   }

@@ -52,9 +52,6 @@ struct ModelRequest {
   std::optional<GeodesicModel> geodesics;
   std::optional<LaunchModel> launch;
   WalkLayout layout = WalkLayout::kBases;  // --layout (parse_layout); compact means flat
-  // Whether the default (no --geodesics) may be smooth-quadratic: false for the commands that
-  // navigate a camera (fly, animate, spaceview), whose navigation mirrors the linear step only.
-  bool quadratic_default = true;
 };
 ModelRequest parse_models(const std::string& geodesics, const std::string& launch);
 

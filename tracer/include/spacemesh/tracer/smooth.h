@@ -39,14 +39,12 @@ bool has_vertex_jacobians(const PackedMesh& mesh);
 // The geodesic model a walk takes where none is asked for: smooth-quadratic where the mesh is a
 // built-in space that its exact definition reproduces (exact_chart_normal accepts it), else
 // smooth where the mesh has vertex normals, else flat. `reason` is empty for smooth-quadratic
-// and otherwise says, in one line, why the better models are not used. With `quadratic` false
-// (a caller that walks the linear models only, such as camera navigation) the choice starts at
-// smooth, and a mesh that would have taken smooth-quadratic gets an empty reason too.
+// and otherwise says, in one line, why the better models are not used.
 struct GeodesicChoice {
   GeodesicModel model = GeodesicModel::kFlat;
   std::string reason;
 };
-GeodesicChoice default_geodesic_model(const PackedMesh& mesh, bool quadratic = true);
+GeodesicChoice default_geodesic_model(const PackedMesh& mesh);
 
 // One tet's smooth record in double (walk_smooth.h's sm_tet_smooth describes the fields). A tet
 // walks flat (normal all zero) where a vertex has no normal or where a vertex normal is more than
