@@ -170,7 +170,11 @@ TEST(Navigation, FlightsSplitIntoPiecesEqualOneFlight) {
 // carried along as the ray's direction.
 TEST(Navigation, AFlightToTheBoundaryIsTheKernelsRay) {
   for (const PackedMesh* mesh : {&bumpy(), &blackhole_mesh()})
-    for (GeodesicModel model : kModels) {
+    for (GeodesicModel model :
+         {GeodesicModel::kFlat, GeodesicModel::kSmooth, GeodesicModel::kSmoothQuadratic}) {
+      // smooth-quadratic needs a built-in space (the black hole; bumpy() is a test mesh).
+      if (model == GeodesicModel::kSmoothQuadratic && mesh == &bumpy()) continue;
+      SCOPED_TRACE(geodesic_model_name(model));
       const PointLocator locator(*mesh);
       const NavigationMesh nav(*mesh, model);
       const Vec3 eye = mesh == &bumpy() ? Vec3{0.3, -0.2, 0.1} : Vec3{-6, 2.5, 0.5};

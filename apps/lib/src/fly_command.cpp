@@ -139,8 +139,8 @@ CLI::App* add_fly_subcommand(CLI::App& app, FlyCommand& command) {
   fly->add_option("--pitch", command.pitch, "then look towards up, degrees");
   fly->add_option("--roll", command.roll, "then up towards right, degrees");
   fly->add_option("--geodesics", command.geodesics,
-                  "flat | smooth | smooth-unlifted (default: smooth where the mesh has vertex "
-                  "normals, else flat)");
+                  "flat | smooth | smooth-unlifted | smooth-quadratic (default: smooth-quadratic "
+                  "on a built-in space, else smooth where the mesh has vertex normals, else flat)");
   fly->add_option("--launch", command.launch,
                   "affine | smooth: how chart vectors map to the frame (default: smooth where the "
                   "mesh has vertex Jacobians)");
@@ -183,9 +183,10 @@ CLI::App* add_animate_subcommand(CLI::App& app, AnimateCommand& command) {
       ->capture_default_str();
   animate->add_option("--precision", command.precision,
                       "float | double (default: float on OpenCL, double on the CPU reference)");
-  animate->add_option("--geodesics", command.geodesics,
-                      "flat | smooth | smooth-unlifted (default: smooth where the mesh has vertex "
-                      "normals, else flat)");
+  animate->add_option(
+      "--geodesics", command.geodesics,
+      "flat | smooth | smooth-unlifted | smooth-quadratic (default: smooth-quadratic "
+      "on a built-in space, else smooth where the mesh has vertex normals, else flat)");
   animate->add_option("--launch", command.launch,
                       "affine | smooth (default: smooth where the mesh has vertex Jacobians)");
   animate->add_option("--max-steps", command.max_steps, "step cap per ray")->capture_default_str();
