@@ -235,8 +235,9 @@ bool tet_needs_refinement(const std::array<Vec3, 4>& corners, const Embedding& e
 constexpr double kMinMetricTetShape = 1e-5;
 
 // A metric space's refinement criterion: a tet is split when one of its edges is longer than
-// max_edge in the metric (each edge by Gauss-Legendre quadrature along its chart segment), or when
-// its lengths are nearly those of no tet. Where
+// max_edge in the metric (each edge by Gauss-Legendre quadrature along its chart segment), when
+// the metric varies over it by more than the tolerance (metric_relative_variation), or when its
+// lengths are nearly those of no tet. Where
 // the metric cannot be evaluated or is not positive definite the tet is left alone: refinement
 // could not cure it, and assign_metric_edge_lengths names the point afterwards.
 bool metric_tet_needs_refinement(const std::array<Vec3, 4>& corners, const Metric& metric,
@@ -252,6 +253,16 @@ bool metric_tet_needs_refinement(const std::array<Vec3, 4>& corners, const Metri
   if (res.max_edge > 0)
     for (double l : lengths)
       if (l > res.max_edge) return true;
+  // A tet is flat, so it carries one constant metric: the tolerance bounds how far the true metric
+  // strays from it over the tet, which is what a piecewise-flat mesh gets wrong where the metric
+  // changes fast (the throat of a wormhole, the stretched shell near a horizon).
+  if (res.tolerance > 0) {
+    try {
+      if (metric_relative_variation(metric, corners) > res.tolerance) return true;
+    } catch (const Error&) {
+      return false;
+    }
+  }
   // A chart tet that is thin in the metric (the metric stretches it across its short height) can
   // get six lengths that no flat tet has, which edge_lengths_realisable refuses. Splitting it
   // cures that: on smaller tets the metric is nearly constant, under which a chart tet of

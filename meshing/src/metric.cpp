@@ -4,6 +4,7 @@
 #include "spacemesh/meshing/metric.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -75,6 +76,29 @@ double metric_segment_length(const Metric& metric, const Vec3& a, const Vec3& b)
     length += kWeights[q] * std::sqrt(d.dot(as_matrix(evaluate(metric, x)) * d));
   }
   return length;
+}
+
+double metric_relative_variation(const Metric& metric, const std::array<Vec3, 4>& corners) {
+  Vec3 centroid{0, 0, 0};
+  for (const Vec3& p : corners)
+    for (int c = 0; c < 3; ++c) centroid[c] += 0.25 * p[c];
+  const Eigen::Matrix3d at_centroid = as_matrix(evaluate(metric, centroid));
+  std::array<Vec3, 10> samples;
+  for (int k = 0; k < 4; ++k) samples[k] = corners[k];
+  for (int e = 0; e < 6; ++e) {
+    const Vec3& a = corners[kTetEdgeVertices[e][0]];
+    const Vec3& b = corners[kTetEdgeVertices[e][1]];
+    samples[4 + e] = {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
+  }
+  double worst = 0;
+  for (const Vec3& q : samples) {
+    // Generalized eigenvalues of (g(q), g(c)): those of g(c)^-1/2 g(q) g(c)^-1/2.
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix3d> solver(
+        as_matrix(evaluate(metric, q)), at_centroid, Eigen::EigenvaluesOnly);
+    const Eigen::Vector3d lambda = solver.eigenvalues();
+    worst = std::max({worst, std::abs(lambda[0] - 1), std::abs(lambda[2] - 1)});
+  }
+  return worst;
 }
 
 void assign_metric_edge_lengths(SpaceMesh& mesh, const Metric& metric) {

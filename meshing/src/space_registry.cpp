@@ -155,11 +155,13 @@ std::vector<SpaceDefinition> make_definitions() {
          /*free_parameters=*/true);
 
   // -- Metric spaces: a chart domain and a metric tensor, meshed by edge lengths ----------------
-  // (meshing/metric.h). No tolerance: there is no embedding to deviate from; max_edge is
-  // measured in the metric.
+  // (meshing/metric.h). max_edge is measured in the metric, and tolerance bounds the metric's
+  // relative variation over a tet (metric_relative_variation), not a deviation from an embedding.
 
   std::vector<std::string> metric_settings = flat_settings;
   metric_settings.insert(metric_settings.begin() + 1, "metric");
+  metric_settings.insert(std::find(metric_settings.begin(), metric_settings.end(), "max_edge") + 1,
+                         "tolerance");
   tetgen({"metric",
           "Any Riemannian 3-metric g_ij(x, y, z, r; params) given as six muparser expressions "
           "(metric = g11;g12;g13;g22;g23;g33) over a box, ball or shell; meshed by edge lengths "
@@ -171,9 +173,7 @@ std::vector<SpaceDefinition> make_definitions() {
          metric_settings, "max_volume = domain volume / 3000", metric_chart_space,
          /*free_parameters=*/true);
 
-  std::vector<std::string> ball_metric_settings = radial;
-  ball_metric_settings.erase(
-      std::find(ball_metric_settings.begin(), ball_metric_settings.end(), "tolerance"));
+  const std::vector<std::string> ball_metric_settings = radial;
   tetgen({"hyperbolic",
           "Hyperbolic space of curvature -1/R^2 in the Poincare ball: a ball of hyperbolic "
           "radius rho about the centre. No embedding in R^4 holds it; it is meshed by edge "

@@ -177,9 +177,19 @@ cli_test(metric_indefinite 1 CMD ${SM} generate --spec ${MSPEC}/indefinite.toml 
              ${W}/mbad3.vtu)
 cli_test(metric_parse_error 1 CMD ${SM} generate --spec ${MSPEC}/parse_error.toml -o ${W}/mbad4.vtu
          OUTPUT "expression metric g33 = \"x\\+\\*y\".*position" ABSENT ${W}/mbad4.vtu)
-cli_test(metric_not_for_tolerance 2
-         CMD ${SM} generate hyperbolic --tolerance 0.1 -o ${W}/mbad5.vtu
-         OUTPUT "--tolerance does not apply to space 'hyperbolic'" ABSENT ${W}/mbad5.vtu)
+# --tolerance on a metric space bounds the metric's relative variation over a tet.
+cli_test(generate_hyperbolic_tolerance 0
+         CMD ${SM} generate hyperbolic --param rho=1 --tolerance 0.5 --quiet -o ${W}/htol.vtu
+         PRESENT ${W}/htol.vtu)
+cli_test(check_hyperbolic_tolerance 0 CMD ${SM} check ${W}/htol.vtu --json JSON_PASSED ON)
+set_tests_properties(cli.check_hyperbolic_tolerance PROPERTIES DEPENDS
+                     cli.generate_hyperbolic_tolerance)
+cli_test(metric_bad_tolerance 2
+         CMD ${SM} generate hyperbolic --tolerance -0.1 -o ${W}/mbad5.vtu
+         OUTPUT "--tolerance: must be a finite number > 0, got '-0.1'" ABSENT ${W}/mbad5.vtu)
+cli_test(metric_tolerance_not_finite 2
+         CMD ${SM} generate kerr-slice --tolerance inf -o ${W}/mbad6.vtu
+         OUTPUT "--tolerance: must be a finite number > 0, got 'inf'" ABSENT ${W}/mbad6.vtu)
 # The tracer walks an edge-length mesh: flat geodesics with a notice, hits in chart coordinates
 # only (no R^4 point), and --geodesics smooth is refused with the reason.
 set(ST_METRIC $<TARGET_FILE:spacetrace>)

@@ -279,6 +279,37 @@ double r_in() {
   return 1.1 * (kM + std::sqrt(kM * kM - kSpin * kSpin));
 }
 
+// --tolerance (the metric's relative variation over a tet) puts the tets where g_rr = rho^2/Delta
+// changes fastest, at the inner sphere r_in = 1.1 r_+: a larger share of the tets lies within
+// r < 1 (a fifth of the radial range 0.79..4) than with max_edge, where the tet counts are of the
+// same size.
+TEST(KerrSlice, ToleranceGathersTetsAtTheInnerSphere) {
+  const auto inner_share = [](const SpaceMesh& mesh) {
+    size_t inner = 0;
+    for (const Tet& t : mesh.tets) {
+      Vec3 c{0, 0, 0};
+      for (int k = 0; k < 4; ++k)
+        for (int a = 0; a < 3; ++a) c[a] += 0.25 * mesh.chart[t[k]][a];
+      inner += norm(c) < 1.0;
+    }
+    return double(inner) / double(mesh.tets.size());
+  };
+  SpaceSpec spec;
+  spec.space = "kerr-slice";
+  spec.parameters = {{"rs", kRs}, {"a", kSpin}, {"r_out", kROut}};
+  spec.resolution.tolerance = 1.0;
+  const SpaceMesh adapted = generate(spec);
+  spec.resolution.tolerance = 0;
+  spec.resolution.max_edge = 1.0;
+  const SpaceMesh uniform = generate(spec);
+  const double share_t = inner_share(adapted), share_u = inner_share(uniform);
+  std::printf("kerr-slice r_out 4: tolerance 1, %zu tets, %.3f of them at r < 1; max_edge 1, %zu "
+              "tets, %.3f\n",
+              adapted.tets.size(), share_t, uniform.tets.size(), share_u);
+  EXPECT_GT(share_t, 0.5);
+  EXPECT_GT(share_t, 5 * share_u);
+}
+
 TEST(KerrSlice, QuadraturesAgreeWithEachOther) {
   // Simpson against the equator's antiderivative (with a = 0 in g_rr's numerator the axis
   // integrand would differ; here both use their own closed forms on a smooth interval) and the

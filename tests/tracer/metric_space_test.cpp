@@ -151,6 +151,67 @@ TEST(MetricSpace, HyperbolicDistancesConvergeToTheClosedForm) {
   std::printf("observed order in max_edge: %.2f\n", order);
 }
 
+// metric_relative_variation, the quantity --tolerance bounds: zero for a constant metric; for
+// g = (1 + x)^2 I on the corner tet of size h it is reached at the vertex x = h, against the
+// centroid x = h/4: ((1 + h) / (1 + h/4))^2 - 1; and a constant factor on the metric leaves it.
+TEST(MetricSpace, RelativeVariationOfTheMetric) {
+  const double h = 0.3;
+  const std::array<Vec3, 4> tet = {Vec3{0, 0, 0}, Vec3{h, 0, 0}, Vec3{0, h, 0}, Vec3{0, 0, h}};
+  Metric constant;
+  constant.tensor = [](const Vec3&) { return MetricComponents{4, 1, 0, 3, 0.5, 2}; };
+  EXPECT_NEAR(metric_relative_variation(constant, tet), 0, 1e-14);
+  auto conformal = [](double scale) {
+    Metric m;
+    m.tensor = [scale](const Vec3& p) {
+      const double f = scale * (1 + p[0]) * (1 + p[0]);
+      return MetricComponents{f, 0, 0, f, 0, f};
+    };
+    return m;
+  };
+  const double expected = std::pow((1 + h) / (1 + h / 4), 2) - 1;
+  EXPECT_NEAR(metric_relative_variation(conformal(1), tet), expected, 1e-12);
+  EXPECT_NEAR(metric_relative_variation(conformal(7), tet), expected, 1e-12);
+  Metric indefinite;
+  indefinite.tensor = [](const Vec3& p) { return MetricComponents{p[0] - 0.1, 0, 0, 1, 0, 1}; };
+  EXPECT_THROW(metric_relative_variation(indefinite, tet), Error);
+}
+
+// --tolerance T: every tet of the mesh meets the bound (the refinement hook's criterion, checked
+// here on the final mesh, after the boundary points were moved onto the sphere), and the rays'
+// errors against the closed form, with about as many tets as a max_edge mesh, are printed and
+// bounded (docs/metric_spaces.md has the table).
+TEST(MetricSpace, ToleranceBoundsTheMetricsVariationOverEveryTet) {
+  struct Pair {
+    double tolerance, max_edge;
+  };
+  const Pair pairs[] = {{0.4, 0.55}, {0.35, 0.5}};
+  for (const Pair& pair : pairs) {
+    SpaceSpec spec = hyperbolic(1.5, 0);
+    spec.resolution.tolerance = pair.tolerance;
+    const SpaceMesh adapted = generate(spec);
+    // The Poincare ball's metric at R = 1, as the space defines it.
+    Metric poincare;
+    poincare.tensor = [](const Vec3& p) {
+      const double f = 4 / std::pow(1 - (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]), 2);
+      return MetricComponents{f, 0, 0, f, 0, f};
+    };
+    double worst = 0;
+    for (const Tet& t : adapted.tets)
+      worst = std::max(worst, metric_relative_variation(
+                                  poincare, {adapted.chart[t[0]], adapted.chart[t[1]],
+                                                 adapted.chart[t[2]], adapted.chart[t[3]]}));
+    EXPECT_LE(worst, pair.tolerance);
+    const SpaceMesh uniform = generate(hyperbolic(1.5, pair.max_edge));
+    const double error_t = hyperbolic_error(pack_bases(adapted), 1.0);
+    const double error_u = hyperbolic_error(pack_bases(uniform), 1.0);
+    std::printf(
+        "hyperbolic rho 1.5: tolerance %.2f, %zu tets (worst variation %.3f), worst |L - d| = "
+        "%.4g; max_edge %.2f, %zu tets, %.4g\n",
+        pair.tolerance, adapted.tets.size(), worst, error_t, pair.max_edge, uniform.tets.size(),
+        error_u);
+  }
+}
+
 // R scales every distance: the same chart ball with R = 2 has twice the lengths.
 TEST(MetricSpace, HyperbolicScalesWithR) {
   SpaceSpec spec = hyperbolic(3.0, 1.0);

@@ -171,7 +171,8 @@ SpacemeshApps add_spacemesh_options(CLI::App& app, SpacemeshCommands& commands) 
       ->check(kPositive);
   gen->add_option("--tolerance", spec.resolution.tolerance,
                   "refine until every tet's linear interpolation is within E of the space, along "
-                  "its normal in R^4" +
+                  "its normal in R^4 (metric spaces: until the metric's relative variation over "
+                  "every tet is at most E)" +
                       per_space)
       ->check(kPositive);
   gen->add_option("--sphere-subdivisions", spec.resolution.sphere_subdivisions,

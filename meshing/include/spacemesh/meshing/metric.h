@@ -39,6 +39,16 @@ double metric_segment_length(const Metric& metric, const Vec3& a, const Vec3& b)
 // eigenvalue (Eigen's self-adjoint solver).
 void require_positive_definite(const MetricComponents& g, const Vec3& point);
 
+// The metric's relative variation over a chart tet, the quantity `tolerance` bounds on a metric
+// space: with c the tet's chart centroid, the largest |lambda - 1| over the generalized
+// eigenvalues lambda of g(q) against g(c), q over the four vertices and six edge midpoints. That
+// is the spectral norm of g(c)^-1/2 g(q) g(c)^-1/2 - I: the metric length of any chart vector at
+// q is within a factor sqrt(1 +- T) of its length in the centroid's metric, so T bounds how far
+// the tet's one constant metric is from the true one anywhere it was sampled. It does not depend
+// on the chart's scale or on a linear change of chart. Throws Error where the metric fails
+// (require_positive_definite).
+double metric_relative_variation(const Metric& metric, const std::array<Vec3, 4>& corners);
+
 // Smallest eigenvalue of g (NaN if g is not finite).
 double smallest_eigenvalue(const MetricComponents& g);
 

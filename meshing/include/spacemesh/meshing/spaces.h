@@ -20,7 +20,9 @@ struct Resolution {
   double quality = 1.5;      // TetGen radius-edge bound (-q); 0 = no quality refinement
   double min_dihedral = 10;  // TetGen minimum dihedral angle in degrees (-q R/D), against slivers
   double max_edge = 0;       // bound on every tet's longest edge, measured in R^4; 0 = none
-  double tolerance = 0;      // bound on embedding vs linear interpolation, in R^4; 0 = none
+  // Embedded spaces: bound on embedding vs linear interpolation, in R^4. Metric spaces: bound on
+  // the metric's relative variation over a tet (metric_relative_variation). 0 = none.
+  double tolerance = 0;
   int sphere_subdivisions = -1;  // icosphere level for ball/shell boundaries; -1 = from sizes
   int max_refine_passes = 20;
 };
