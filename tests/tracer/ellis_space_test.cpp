@@ -223,8 +223,8 @@ Errors angular_errors(const PackedMesh& mesh, const Case& c, const char* label) 
   for (size_t i = 0; i < normals.size(); ++i) {
     const Vec3 e1 = normals[i];
     const double along = dot(others[i], e1);
-    const Vec3 e2 = unit({others[i][0] - along * e1[0], others[i][1] - along * e1[1],
-                          others[i][2] - along * e1[2]});
+    const Vec3 e2 = unit(
+        {others[i][0] - along * e1[0], others[i][1] - along * e1[1], others[i][2] - along * e1[2]});
     const double rho = chart_radius(l0);
     from.push_back({rho * e1[0], rho * e1[1], rho * e1[2]});
     Vec3 d{};

@@ -13,6 +13,7 @@
 
 #include "spacemesh/meshing/metric.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/reference/radial_geodesic.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
@@ -233,6 +234,103 @@ TEST(KerrSlice, NonSpinningMeshTracesAsTheBlackholeMetric) {
   EXPECT_LT(worst_length, 1e-6);
 }
 
+// The black hole given as a metric (kerr-slice at a = 0: the Schwarzschild slice in areal
+// coordinates) against the embedded `blackhole` mesh (Flamm's paraboloid in R^4) on the shell
+// 1.5 .. 4, both against the exact geodesics (tracer/reference: quadrature of the conserved
+// angular momentum). Both meshes come from TetGen's first pass at max_edge 1.2 (the metric mesh's
+// in metric length, the embedded one's in R^4, which is the induced metric's chord length), with
+// no re-refinement passes: those passes cascade differently on the two (14190 against 41840 tets;
+// docs/metric_spaces.md), while the first pass gives both the same PLC and about 7570 tets.
+// The metric mesh must be as accurate as the embedded one and its rays close to them, and a
+// metric with rs 10% too large (a wrong factor) must be clearly worse.
+TEST(KerrSlice, BlackholeMetricTracesAsTheEmbeddedBlackhole) {
+  const auto mesh_of = [](const std::string& space, double rs) {
+    SpaceSpec spec;
+    spec.space = space;
+    spec.parameters = {{"rs", rs}, {"r_in", 1.5}, {"r_out", 4.0}};
+    if (space == "kerr-slice") spec.parameters["a"] = 0.0;
+    spec.resolution.max_edge = 1.2;
+    spec.resolution.max_refine_passes = 0;
+    GenerateOptions options;
+    options.quiet = true;
+    GenerateResult result = generate_space(spec, options);
+    EXPECT_TRUE(result.checks.passed()) << space << ": " << result.checks.summary();
+    std::printf("%s rs %g, shell 1.5..4, max_edge 1.2, no re-refinement: %zu tets\n", space.c_str(),
+                rs, result.mesh.tets.size());
+    return pack_bases(result.mesh);
+  };
+  const PackedMesh embedded = mesh_of("blackhole", kRs);
+  const PackedMesh metric = mesh_of("kerr-slice", kRs);
+  const PackedMesh wrong = mesh_of("kerr-slice", 1.1 * kRs);
+  EXPECT_FALSE(embedded.embedding.empty());
+  EXPECT_TRUE(metric.embedding.empty());
+  // 32 rays from r = 3.5 in random directions (half of them turned inward).
+  std::mt19937 rng(29);
+  std::normal_distribution<double> gauss;
+  std::vector<Vec3> from, dirs;
+  for (int i = 0; i < 32; ++i) {
+    const Vec3 n = unit({gauss(rng), gauss(rng), gauss(rng)});
+    from.push_back({3.5 * n[0], 3.5 * n[1], 3.5 * n[2]});
+    const Vec3 d = unit({gauss(rng), gauss(rng), gauss(rng)});
+    const double s = (i % 2 ? 1.0 : -1.0) * (dot(d, n) < 0 ? -1.0 : 1.0);
+    dirs.push_back({s * d[0], s * d[1], s * d[2]});
+  }
+  const reference::RadialSpace exact_space{reference::RadialProfile::blackhole(kRs), 1.5, 4.0};
+  std::vector<reference::ExitResult> exact;
+  for (size_t i = 0; i < from.size(); ++i)
+    exact.push_back(reference::exact_exit(exact_space, from[i], dirs[i]));
+  const std::vector<Exit> e_emb = walk(embedded, from, dirs), e_met = walk(metric, from, dirs),
+                          e_wrong = walk(wrong, from, dirs);
+  ASSERT_EQ(e_emb.size(), from.size());
+  ASSERT_EQ(e_met.size(), from.size());
+  ASSERT_EQ(e_wrong.size(), from.size());
+  struct Stats {
+    double worst = 0, mean = 0;
+    void add(double x, size_t n) {
+      worst = std::max(worst, x);
+      mean += x / double(n);
+    }
+  };
+  Stats emb_point, met_point, wrong_point, between_point, wrong_between, emb_length, met_length,
+      between_length;
+  const size_t n = from.size();
+  for (size_t i = 0; i < n; ++i) {
+    const auto id = static_cast<int32_t>(exact[i].boundary);
+    EXPECT_EQ(e_emb[i].hit.boundary_id, id) << "ray " << i;
+    EXPECT_EQ(e_met[i].hit.boundary_id, id) << "ray " << i;
+    emb_point.add(norm(sub(e_emb[i].chart, exact[i].point)), n);
+    met_point.add(norm(sub(e_met[i].chart, exact[i].point)), n);
+    wrong_point.add(norm(sub(e_wrong[i].chart, exact[i].point)), n);
+    between_point.add(norm(sub(e_emb[i].chart, e_met[i].chart)), n);
+    wrong_between.add(norm(sub(e_emb[i].chart, e_wrong[i].chart)), n);
+    emb_length.add(std::abs(e_emb[i].hit.length - exact[i].length), n);
+    met_length.add(std::abs(e_met[i].hit.length - exact[i].length), n);
+    between_length.add(std::abs(e_emb[i].hit.length - e_met[i].hit.length), n);
+  }
+  std::printf(
+      "32 rays, end point vs exact (worst / mean): embedded %.3g / %.3g, metric %.3g / %.3g, "
+      "metric with rs 1.1 %.3g / %.3g; embedded vs metric %.3g / %.3g, vs rs 1.1 %.3g / %.3g\n"
+      "length vs exact: embedded %.3g / %.3g, metric %.3g / %.3g; embedded vs metric %.3g / "
+      "%.3g\n",
+      emb_point.worst, emb_point.mean, met_point.worst, met_point.mean, wrong_point.worst,
+      wrong_point.mean, between_point.worst, between_point.mean, wrong_between.worst,
+      wrong_between.mean, emb_length.worst, emb_length.mean, met_length.worst, met_length.mean,
+      between_length.worst, between_length.mean);
+  // Within the discretisation error: the two meshes differ by no more than their errors add up
+  // to (true ray by ray by the triangle inequality; asserted on the means as the issue words it),
+  // and the metric mesh is as accurate as the embedded one (within a factor 1.5).
+  EXPECT_LE(between_point.mean, emb_point.mean + met_point.mean);
+  EXPECT_LE(between_length.mean, emb_length.mean + met_length.mean);
+  EXPECT_LT(met_point.mean, 1.5 * emb_point.mean);
+  EXPECT_LT(met_length.mean, 1.5 * emb_length.mean);
+  // The two meshes share most of their error (the same PLC and nearly the same tets), so their
+  // rays are closer to each other than either is to the exact ones; a 10% wrong rs is not: its
+  // rays are farther from the embedded mesh's and from the exact ones.
+  EXPECT_LT(between_point.mean, 0.6 * std::min(emb_point.mean, met_point.mean));
+  EXPECT_GT(wrong_between.mean, 2.5 * between_point.mean);
+  EXPECT_GT(wrong_point.mean, 1.5 * met_point.mean);
+}
+
 // Composite Simpson on [lo, hi] with n (even) intervals.
 double simpson(const std::function<double(double)>& f, double lo, double hi, int n = 4000) {
   const double h = (hi - lo) / n;
@@ -303,9 +401,10 @@ TEST(KerrSlice, ToleranceGathersTetsAtTheInnerSphere) {
   spec.resolution.max_edge = 1.0;
   const SpaceMesh uniform = generate(spec);
   const double share_t = inner_share(adapted), share_u = inner_share(uniform);
-  std::printf("kerr-slice r_out 4: tolerance 1, %zu tets, %.3f of them at r < 1; max_edge 1, %zu "
-              "tets, %.3f\n",
-              adapted.tets.size(), share_t, uniform.tets.size(), share_u);
+  std::printf(
+      "kerr-slice r_out 4: tolerance 1, %zu tets, %.3f of them at r < 1; max_edge 1, %zu "
+      "tets, %.3f\n",
+      adapted.tets.size(), share_t, uniform.tets.size(), share_u);
   EXPECT_GT(share_t, 0.5);
   EXPECT_GT(share_t, 5 * share_u);
 }

@@ -197,9 +197,9 @@ TEST(MetricSpace, ToleranceBoundsTheMetricsVariationOverEveryTet) {
     };
     double worst = 0;
     for (const Tet& t : adapted.tets)
-      worst = std::max(worst, metric_relative_variation(
-                                  poincare, {adapted.chart[t[0]], adapted.chart[t[1]],
-                                                 adapted.chart[t[2]], adapted.chart[t[3]]}));
+      worst = std::max(
+          worst, metric_relative_variation(poincare, {adapted.chart[t[0]], adapted.chart[t[1]],
+                                                      adapted.chart[t[2]], adapted.chart[t[3]]}));
     EXPECT_LE(worst, pair.tolerance);
     const SpaceMesh uniform = generate(hyperbolic(1.5, pair.max_edge));
     const double error_t = hyperbolic_error(pack_bases(adapted), 1.0);
