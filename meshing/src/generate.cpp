@@ -107,58 +107,6 @@ Plc build_plc(const BuiltinSpace& space, const SurfaceLoader& load_surface) {
   return plc;
 }
 
-// The facet planes of the outer (non-hole) spheres' icospheres, so that the refinement hook can see
-// a point on one of those facets where project_sphere_boundaries will put it (on the true sphere).
-// Without that, TetGen's first pass meets the bounds only at the facet positions; moving the
-// points out lengthens a few boundary tets past them, and the re-refinement pass (TetGen -r, which
-// takes every boundary triangle as a facet of its own) then grew the mesh 2.5-3 times to fix a
-// handful of tets, so tet counts jumped with max_edge (docs/metric_spaces.md).
-struct OuterSpherePlanes {
-  double chart_radius = 0;
-  double inradius = INFINITY;                 // the nearest facet plane's distance from the centre
-  std::vector<std::array<double, 4>> planes;  // unit outward normal n and offset d: n.p = d
-};
-
-std::vector<OuterSpherePlanes> outer_sphere_planes(const Plc& plc,
-                                                   const std::vector<SpherePlan>& spheres) {
-  std::vector<OuterSpherePlanes> out;
-  for (const SpherePlan& sphere : spheres) {
-    if (sphere.hole) continue;
-    OuterSpherePlanes o;
-    o.chart_radius = sphere.chart_radius;
-    for (size_t f = 0; f < plc.facets.size(); ++f) {
-      if (plc.facet_boundary[f] != sphere.boundary_id) continue;
-      const Vec3& a = plc.points[plc.facets[f][0]];
-      Vec3 n = cross(sub(plc.points[plc.facets[f][1]], a), sub(plc.points[plc.facets[f][2]], a));
-      const double length = norm(n);
-      for (double& c : n) c /= length;
-      double offset = n[0] * a[0] + n[1] * a[1] + n[2] * a[2];
-      if (offset < 0) {  // the icosphere is about the origin, so outward means a positive offset
-        for (double& c : n) c = -c;
-        offset = -offset;
-      }
-      o.planes.push_back({n[0], n[1], n[2], offset});
-      o.inradius = std::min(o.inradius, offset);
-    }
-    out.push_back(std::move(o));
-  }
-  return out;
-}
-
-// A point on an outer sphere's facet (the polyhedron is convex and holds the domain, so a point of
-// the domain on a facet plane is on that facet) is moved radially onto the true sphere; others,
-// and every point closer to the centre than the nearest facet plane, are left alone.
-Vec3 clamp_to_outer_spheres(const Vec3& p, const std::vector<OuterSpherePlanes>& outer) {
-  const double r = norm(p);
-  for (const OuterSpherePlanes& o : outer) {
-    if (!(r >= o.inradius * (1 - 1e-9))) continue;
-    for (const auto& plane : o.planes)
-      if (plane[0] * p[0] + plane[1] * p[1] + plane[2] * p[2] - plane[3] > -1e-10 * o.chart_radius)
-        return {p[0] * o.chart_radius / r, p[1] * o.chart_radius / r, p[2] * o.chart_radius / r};
-  }
-  return p;
-}
-
 // The inscribed polyhedral spheres leave thin caps between their facets and the true spheres.
 // A point in the cap of a hole sphere (|p| < R) is moved radially onto it; this is what happens to
 // TetGen's Steiner points on that sphere's facets, and the refinement hook sees the same map.
@@ -741,18 +689,14 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
     // A metric space always refines through the hook, which also splits tets whose lengths are
     // nearly unrealisable.
     const bool by_hook = by_edge || by_deviation || intrinsic;
-    // Metric spaces only, so far: the embedded spaces' meshes (and the fidelity study's numbers)
-    // stay as they were; they have the same re-refinement cascade (docs/metric_spaces.md).
-    const std::vector<OuterSpherePlanes> outer =
-        intrinsic ? outer_sphere_planes(plc, space.spheres) : std::vector<OuterSpherePlanes>{};
     if (by_hook)
       tg.unsuitable = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
         monitor.on_hook_call();
         const auto& sp = space.spheres;
-        auto at = [&](const Vec3& p) {
-          return clamp_to_outer_spheres(clamp_to_hole_spheres(p, sp), outer);
-        };
-        const bool split = needs_refinement({at(a), at(b), at(c), at(d)}, space, res);
+        const bool split =
+            needs_refinement({clamp_to_hole_spheres(a, sp), clamp_to_hole_spheres(b, sp),
+                              clamp_to_hole_spheres(c, sp), clamp_to_hole_spheres(d, sp)},
+                             space, res);
         if (split) monitor.on_split();
         return split;
       };
