@@ -52,16 +52,10 @@ SM_FUNC void sm2_barycentric_rates(const Sm2Triangle* t, SM_REAL dx, SM_REAL dy,
   }
 }
 
-/* One step: from the ray's point to the edge it leaves by, and across it. Returns the status
- * (SM_STATUS_RUNNING while the ray goes on). */
-SM_FUNC SM_INT sm2_step(SM_GLOBAL const Sm2Triangle* triangles, SM_INT triangle_count,
-                        Sm2Ray* ray) {
-  SM_CHECK_INDEX(ray->triangle, triangle_count, "triangle");
-  const Sm2Triangle t = triangles[ray->triangle];
-  SM_REAL rate[3];
-  sm2_barycentric_rates(&t, ray->dx, ray->dy, rate);
-  /* Door out: the weight that reaches 0 first. Weight k vanishes on edge (k + 1) % 3. The edge
-   * the ray came in by has a weight of 0 that grows, so it is never chosen again. */
+/* Door out: the weight that reaches 0 first along `rate`, with the distance to it in *distance.
+ * Weight k vanishes on edge (k + 1) % 3. The edge the ray came in by has a weight of 0 that
+ * grows, so it is never chosen again. Returns -1 when no weight falls. */
+SM_FUNC SM_INT sm2_door_out(const Sm2Ray* ray, const SM_REAL* rate, SM_REAL* distance) {
   SM_INT exit_weight = -1;
   SM_REAL best = SM_INFINITY;
   SM_INT k;
@@ -75,10 +69,89 @@ SM_FUNC SM_INT sm2_step(SM_GLOBAL const Sm2Triangle* triangles, SM_INT triangle_
       }
     }
   }
+  *distance = best;
+  return exit_weight;
+}
+
+/* Moves the ray `distance` along `rate` onto the edge where weight `exit_weight` vanishes and
+ * returns that edge. The point is kept on the edge exactly: the two weights left are clamped and
+ * renormalised. */
+SM_FUNC SM_INT sm2_move_to_edge(Sm2Ray* ray, const SM_REAL* rate, SM_REAL distance,
+                                SM_INT exit_weight) {
+  SM_INT k;
+  for (k = 0; k < 3; ++k) ray->b[k] += distance * rate[k];
+  ray->b[exit_weight] = 0;
+  ray->length += distance;
+  {
+    const SM_INT edge = (exit_weight + 1) % 3;
+    const SM_INT from = edge, to = (edge + 1) % 3;
+    SM_REAL bf = ray->b[from] > 0 ? ray->b[from] : (SM_REAL)0;
+    SM_REAL bt = ray->b[to] > 0 ? ray->b[to] : (SM_REAL)0;
+    const SM_REAL sum = bf + bt;
+    ray->b[from] = bf / sum;
+    ray->b[to] = bt / sum;
+    return edge;
+  }
+}
+
+/* The unit vector (*ux, *uy) along the frame vector from vertex `from` to vertex `to`. */
+SM_FUNC void sm2_unit_between(const Sm2Triangle* t, SM_INT from, SM_INT to, SM_REAL* ux,
+                              SM_REAL* uy) {
+  SM_REAL fx, fy, tx, ty;
+  sm2_vertex(t, from, &fx, &fy);
+  sm2_vertex(t, to, &tx, &ty);
+  {
+    SM_REAL x = tx - fx, y = ty - fy;
+    const SM_REAL len = SM_SQRT(x * x + y * y);
+    *ux = x / len;
+    *uy = y / len;
+  }
+}
+
+/* Door in: the ray, on edge `edge` of t (from vertex `from` to `to`), enters the neighbour `next`
+ * with the components `along` the edge (unit u) and `across` it (out of t, into `next`). The
+ * neighbour's frame holds the same edge with the same length, running the other way: its vertex
+ * neighbour_edge is our `to`. */
+SM_FUNC SM_INT sm2_door_in(SM_GLOBAL const Sm2Triangle* triangles, const Sm2Triangle* t,
+                           SM_INT edge, SM_INT next, SM_REAL along, SM_REAL across, Sm2Ray* ray) {
+  const SM_INT from = edge, to = (edge + 1) % 3;
+  const Sm2Triangle n = triangles[next];
+  const SM_INT ne = t->neighbour_edge[edge];
+  SM_REAL vx, vy; /* our u, in the neighbour's frame */
+  sm2_unit_between(&n, (ne + 1) % 3, ne, &vx, &vy);
+  ray->dx = along * vx + across * vy;
+  ray->dy = along * vy - across * vx;
+  {
+    const SM_REAL norm = SM_SQRT(ray->dx * ray->dx + ray->dy * ray->dy);
+    ray->dx /= norm;
+    ray->dy /= norm;
+  }
+  {
+    const SM_REAL b_from = ray->b[from], b_to = ray->b[to];
+    ray->b[ne] = b_to;
+    ray->b[(ne + 1) % 3] = b_from;
+    ray->b[(ne + 2) % 3] = 0;
+  }
+  ray->triangle = next;
+  ray->crossings += 1;
+  return SM_STATUS_RUNNING;
+}
+
+/* One step: from the ray's point to the edge it leaves by, and across it. Returns the status
+ * (SM_STATUS_RUNNING while the ray goes on). */
+SM_FUNC SM_INT sm2_step(SM_GLOBAL const Sm2Triangle* triangles, SM_INT triangle_count,
+                        Sm2Ray* ray) {
+  SM_CHECK_INDEX(ray->triangle, triangle_count, "triangle");
+  const Sm2Triangle t = triangles[ray->triangle];
+  SM_REAL rate[3];
+  sm2_barycentric_rates(&t, ray->dx, ray->dy, rate);
+  SM_REAL best;
+  const SM_INT exit_weight = sm2_door_out(ray, rate, &best);
   if (exit_weight < 0 || !SM_ISFINITE(best)) {
     ray->status = SM_STATUS_DEGENERATE;
     return ray->status;
   }
+  SM_INT k;
   if (ray->max_length > (SM_REAL)0 && ray->length + best >= ray->max_length) {
     /* The length bound comes first: stop inside this triangle, where it is reached. */
     const SM_REAL s = ray->max_length - ray->length;
@@ -93,19 +166,7 @@ SM_FUNC SM_INT sm2_step(SM_GLOBAL const Sm2Triangle* triangles, SM_INT triangle_
     ray->status = SM_STATUS_LENGTH;
     return ray->status;
   }
-  for (k = 0; k < 3; ++k) ray->b[k] += best * rate[k];
-  ray->b[exit_weight] = 0;
-  ray->length += best;
-  const SM_INT edge = (exit_weight + 1) % 3;
-  const SM_INT from = edge, to = (edge + 1) % 3;
-  {
-    /* Keep the point on the edge exactly: clamp and renormalise the two weights left. */
-    SM_REAL bf = ray->b[from] > 0 ? ray->b[from] : (SM_REAL)0;
-    SM_REAL bt = ray->b[to] > 0 ? ray->b[to] : (SM_REAL)0;
-    const SM_REAL sum = bf + bt;
-    ray->b[from] = bf / sum;
-    ray->b[to] = bt / sum;
-  }
+  const SM_INT edge = sm2_move_to_edge(ray, rate, best, exit_weight);
   const SM_INT next = t.neighbour[edge];
   if (next < 0) {
     ray->status = SM_STATUS_BOUNDARY;
@@ -115,39 +176,11 @@ SM_FUNC SM_INT sm2_step(SM_GLOBAL const Sm2Triangle* triangles, SM_INT triangle_
   SM_CHECK_INDEX(next, triangle_count, "neighbour");
   /* Door in. Along the edge (unit u, from vertex `from` to `to`) and across it (n, pointing out
    * of this triangle, into the next). */
-  SM_REAL fx, fy, tx, ty;
-  sm2_vertex(&t, from, &fx, &fy);
-  sm2_vertex(&t, to, &tx, &ty);
-  SM_REAL ux = tx - fx, uy = ty - fy;
-  SM_REAL len = SM_SQRT(ux * ux + uy * uy);
-  ux /= len;
-  uy /= len;
+  SM_REAL ux, uy;
+  sm2_unit_between(&t, edge, (edge + 1) % 3, &ux, &uy);
   const SM_REAL along = ray->dx * ux + ray->dy * uy;
   const SM_REAL across = ray->dx * uy - ray->dy * ux; /* n = (uy, -ux): right of u */
-  const Sm2Triangle n = triangles[next];
-  const SM_INT ne = t.neighbour_edge[edge];
-  /* The neighbour runs the shared edge the other way: its vertex ne is our `to`. */
-  SM_REAL ax, ay, bx, by;
-  sm2_vertex(&n, ne, &ax, &ay);
-  sm2_vertex(&n, (ne + 1) % 3, &bx, &by);
-  SM_REAL vx = ax - bx, vy = ay - by; /* our u, in the neighbour's frame */
-  len = SM_SQRT(vx * vx + vy * vy);
-  vx /= len;
-  vy /= len;
-  ray->dx = along * vx + across * vy;
-  ray->dy = along * vy - across * vx;
-  {
-    const SM_REAL norm = SM_SQRT(ray->dx * ray->dx + ray->dy * ray->dy);
-    ray->dx /= norm;
-    ray->dy /= norm;
-  }
-  const SM_REAL b_from = ray->b[from], b_to = ray->b[to];
-  ray->b[ne] = b_to;
-  ray->b[(ne + 1) % 3] = b_from;
-  ray->b[(ne + 2) % 3] = 0;
-  ray->triangle = next;
-  ray->crossings += 1;
-  return SM_STATUS_RUNNING;
+  return sm2_door_in(triangles, &t, edge, next, along, across, ray);
 }
 
 /* The smooth geodesic model (docs/spaces_2d.md, "Smooth geodesics"): the 2D form of walk_smooth.h.
@@ -214,45 +247,18 @@ SM_FUNC SM_INT sm2_step_smooth(SM_GLOBAL const Sm2Triangle* triangles,
   const Sm2Triangle t = triangles[ray->triangle];
   SM_REAL rate[3];
   sm2_barycentric_rates(&t, ray->dx, ray->dy, rate);
-  SM_INT exit_weight = -1;
-  SM_REAL best = SM_INFINITY;
-  SM_INT k;
-  for (k = 0; k < 3; ++k) {
-    if (rate[k] < 0) {
-      const SM_REAL b = ray->b[k] > 0 ? ray->b[k] : (SM_REAL)0;
-      const SM_REAL step = -b / rate[k];
-      if (step < best) {
-        best = step;
-        exit_weight = k;
-      }
-    }
-  }
+  SM_REAL best;
+  const SM_INT exit_weight = sm2_door_out(ray, rate, &best);
   if (exit_weight < 0 || !SM_ISFINITE(best) ||
       (ray->max_length > (SM_REAL)0 && ray->length + best >= ray->max_length))
     return sm2_step(triangles, triangle_count, ray); /* degenerate or stopping inside: as flat */
   SM_REAL a[3], bn[3], turned[3];
   sm2_interpolated_normal(&s, ray->b, a);
-  for (k = 0; k < 3; ++k) ray->b[k] += best * rate[k];
-  ray->b[exit_weight] = 0;
-  ray->length += best;
-  const SM_INT edge = (exit_weight + 1) % 3;
-  const SM_INT from = edge, to = (edge + 1) % 3;
-  {
-    SM_REAL bf = ray->b[from] > 0 ? ray->b[from] : (SM_REAL)0;
-    SM_REAL bt = ray->b[to] > 0 ? ray->b[to] : (SM_REAL)0;
-    const SM_REAL sum = bf + bt;
-    ray->b[from] = bf / sum;
-    ray->b[to] = bt / sum;
-  }
+  const SM_INT edge = sm2_move_to_edge(ray, rate, best, exit_weight);
   sm2_interpolated_normal(&s, ray->b, bn);
   sm2_smooth_turn(a, bn, ray->dx, ray->dy, turned);
-  SM_REAL fx, fy, tx, ty;
-  sm2_vertex(&t, from, &fx, &fy);
-  sm2_vertex(&t, to, &tx, &ty);
-  SM_REAL ux = tx - fx, uy = ty - fy;
-  SM_REAL len = SM_SQRT(ux * ux + uy * uy);
-  ux /= len;
-  uy /= len;
+  SM_REAL ux, uy;
+  sm2_unit_between(&t, edge, (edge + 1) % 3, &ux, &uy);
   const SM_REAL along = turned[0] * ux + turned[1] * uy;
   const SM_REAL across = turned[0] * uy - turned[1] * ux; /* along m = (uy, -ux), out of here */
   if (!(across > (SM_REAL)0)) {
@@ -280,29 +286,7 @@ SM_FUNC SM_INT sm2_step_smooth(SM_GLOBAL const Sm2Triangle* triangles,
    * tiny across part) crosses as the flat walk does, unfolded, which keeps it going. */
   SM_REAL across_next = across * s.hinge_cos[edge] + turned[2] * s.hinge_sin[edge];
   if (!(across_next > (SM_REAL)0)) across_next = across;
-  const Sm2Triangle n = triangles[next];
-  const SM_INT ne = t.neighbour_edge[edge];
-  SM_REAL ax, ay, bx, by;
-  sm2_vertex(&n, ne, &ax, &ay);
-  sm2_vertex(&n, (ne + 1) % 3, &bx, &by);
-  SM_REAL vx = ax - bx, vy = ay - by;
-  len = SM_SQRT(vx * vx + vy * vy);
-  vx /= len;
-  vy /= len;
-  ray->dx = along * vx + across_next * vy;
-  ray->dy = along * vy - across_next * vx;
-  {
-    const SM_REAL norm = SM_SQRT(ray->dx * ray->dx + ray->dy * ray->dy);
-    ray->dx /= norm;
-    ray->dy /= norm;
-  }
-  const SM_REAL b_from = ray->b[from], b_to = ray->b[to];
-  ray->b[ne] = b_to;
-  ray->b[(ne + 1) % 3] = b_from;
-  ray->b[(ne + 2) % 3] = 0;
-  ray->triangle = next;
-  ray->crossings += 1;
-  return SM_STATUS_RUNNING;
+  return sm2_door_in(triangles, &t, edge, next, along, across_next, ray);
 }
 
 /* One step in a geodesic model (SM2_GEODESIC_*). */
