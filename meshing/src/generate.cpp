@@ -546,6 +546,10 @@ Embedding space_embedding(const SpaceSpec& spec) {
   return resolve_builtin_space(spec).embedding;
 }
 
+Metric space_metric(const SpaceSpec& spec) {
+  return resolve_builtin_space(spec).metric;
+}
+
 // `spec` with what resolve_builtin_space settled: the parameters (defaults and relative defaults
 // included), the domain and resolution where the space takes those settings, and the surface
 // files as absolute paths, so that the stored spec does not depend on the working directory or

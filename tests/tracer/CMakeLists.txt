@@ -38,6 +38,7 @@ spacemesh_tracer_test(twisted_gluing_test)
 spacemesh_tracer_test(spherical_space_test)
 spacemesh_tracer_test(ellis_space_test)
 spacemesh_tracer_test(kerr_slice_test)
+spacemesh_tracer_test(connection_test)
 
 # The spacetrace executable end to end (JSON parsed, files written, exit codes 0/1/2).
 add_executable(spacetrace_cli_test spacetrace_cli_test.cpp)

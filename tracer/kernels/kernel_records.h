@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "spacemesh/meshing/packed_bases.h"
+#include "spacemesh/tracer/connection.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/util/parallel.h"
 
@@ -72,6 +73,23 @@ std::vector<Smooth> make_kernel_smooth_quadratic(const std::vector<SmoothQuadrat
       k.hinge_cos[i] = static_cast<R>(r.hinge_cos[i]);
       k.hinge_sin[i] = static_cast<R>(r.hinge_sin[i]);
     }
+  });
+  return out;
+}
+
+// The kernel's connection records (walk_connection.h), rounded once.
+template <typename Connection>
+std::vector<Connection> make_kernel_connection(const std::vector<ConnectionTet>& records) {
+  using R = std::remove_reference_t<decltype(Connection{}.corner[0])>;
+  std::vector<Connection> out(records.size());
+  parallel_for(records.size(), [&](size_t n) {
+    const ConnectionTet& r = records[n];
+    Connection& k = out[n];
+    for (int i = 0; i < 12; ++i) k.corner[i] = static_cast<R>(r.corner[i]);
+    for (int i = 0; i < 9; ++i) k.inverse[i] = static_cast<R>(r.inverse[i]);
+    for (int i = 0; i < 24; ++i) k.metric[i] = static_cast<R>(r.metric[i]);
+    for (int i = 0; i < 72; ++i) k.christoffel[i] = static_cast<R>(r.christoffel[i]);
+    for (int i = 0; i < 72; ++i) k.gradient[i] = static_cast<R>(r.gradient[i]);
   });
   return out;
 }

@@ -17,6 +17,7 @@ namespace spacemesh::kernel_double {
 #include "walk_smooth.h"
 #include "walk_objects.h"
 #include "walk_smooth_quadratic.h"
+#include "walk_connection.h"
 // clang-format on
 #undef SM_REAL
 }  // namespace spacemesh::kernel_double
@@ -29,6 +30,7 @@ namespace spacemesh::kernel_float {
 #include "walk_smooth.h"
 #include "walk_objects.h"
 #include "walk_smooth_quadratic.h"
+#include "walk_connection.h"
 // clang-format on
 #undef SM_REAL
 }  // namespace spacemesh::kernel_float
@@ -74,6 +76,14 @@ static_assert(offsetof(kernel_float::sm_tet_smooth_quadratic, hinge_cos) == 200,
               "sm_tet_smooth_quadratic<float> layout");
 static_assert(offsetof(kernel_float::sm_tet_smooth_quadratic, hinge_sin) == 216,
               "sm_tet_smooth_quadratic<float> layout");
+static_assert(sizeof(kernel_double::sm_tet_connection) == 189 * 8, "sm_tet_connection layout");
+static_assert(offsetof(kernel_double::sm_tet_connection, metric) == 21 * 8,
+              "sm_tet_connection layout");
+static_assert(offsetof(kernel_double::sm_tet_connection, christoffel) == 45 * 8,
+              "sm_tet_connection layout");
+static_assert(sizeof(kernel_float::sm_tet_connection) == 189 * 4, "sm_tet_connection layout");
+static_assert(offsetof(kernel_float::sm_tet_connection, christoffel) == 45 * 4,
+              "sm_tet_connection layout");
 static_assert(sizeof(kernel_double::sm_object) == 136, "sm_object<double> layout");
 static_assert(offsetof(kernel_double::sm_object, shape) == 128, "sm_object<double> layout");
 static_assert(sizeof(kernel_float::sm_object) == 72, "sm_object<float> layout");

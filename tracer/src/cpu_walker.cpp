@@ -109,6 +109,8 @@ class CpuWalker : public Walker {
     if (model_ == GeodesicModel::kSmoothQuadratic && index && !index->empty())
       throw Error("geodesics: smooth-quadratic does not walk scenes with objects yet",
                   ErrorKind::kUsage);
+    if (model_ == GeodesicModel::kConnection && index && !index->empty())
+      throw Error("geodesics: connection does not walk scenes with objects yet", ErrorKind::kUsage);
     require_object_index(index.get(), static_cast<size_t>(mesh_.base_count) / kBasesPerTet);
     mesh_.objects = index ? kernel_objects<Kernel>(*index) : nullptr;
   }

@@ -16,7 +16,10 @@ WalkFootprint footprint(const PackedMesh& mesh, GeodesicModel geodesics, WalkLay
                 ? static_cast<double>(sizeof(typename K::sm_tet_compact))
                 : static_cast<double>(mesh.bases.size() * sizeof(typename K::sm_base)) / tets;
   f.face_boundary = static_cast<double>(mesh.face_boundary.size() * sizeof(int32_t)) / tets;
-  if (geodesics != GeodesicModel::kFlat) f.smooth = sizeof(typename K::sm_tet_smooth);
+  if (geodesics == GeodesicModel::kConnection)
+    f.smooth = sizeof(typename K::sm_tet_connection);
+  else if (geodesics != GeodesicModel::kFlat)
+    f.smooth = sizeof(typename K::sm_tet_smooth);
   return f;
 }
 

@@ -21,61 +21,66 @@
 namespace spacemesh {
 
 // Namespaces cannot be template arguments, so each instantiation is wrapped in a traits struct.
-#define SPACEMESH_KERNEL_TRAITS(TRAITS, NS, REAL)                                                 \
-  struct TRAITS {                                                                                 \
-    using real = REAL;                                                                            \
-    using sm_base = NS::sm_base;                                                                  \
-    using sm_ray_start = NS::sm_ray_start;                                                        \
-    using sm_ray_hit = NS::sm_ray_hit;                                                            \
-    using sm_ray = NS::sm_ray;                                                                    \
-    static sm_ray_hit sm_walk_ray(const sm_base* bases, const int32_t* face_boundary,             \
-                                  int32_t base_count, sm_ray_start start, int32_t max_steps) {    \
-      return NS::sm_walk_ray(bases, face_boundary, base_count, start, max_steps);                 \
-    }                                                                                             \
-    static void sm_ray_init(sm_ray* ray, sm_ray_start start, int32_t base_count) {                \
-      NS::sm_ray_init(ray, start, base_count);                                                    \
-    }                                                                                             \
-    static void sm_walk_step(const sm_base* bases, const int32_t* face_boundary, sm_ray* ray) {   \
-      NS::sm_walk_step(bases, face_boundary, ray);                                                \
-    }                                                                                             \
-    using sm_tet_compact = NS::sm_tet_compact;                                                    \
-    static void sm_walk_step_compact(const sm_tet_compact* tets, const int32_t* face_boundary,    \
-                                     sm_ray* ray) {                                               \
-      NS::sm_walk_step_compact(tets, face_boundary, ray);                                         \
-    }                                                                                             \
-    static int32_t sm_compact_cpair(const sm_tet_compact* tets, int32_t base) {                   \
-      return NS::sm_compact_cpair(tets, base);                                                    \
-    }                                                                                             \
-    static sm_ray_hit sm_ray_result(const sm_ray* ray) { return NS::sm_ray_result(ray); }         \
-    using sm_tet_smooth = NS::sm_tet_smooth;                                                      \
-    static sm_ray_hit sm_walk_ray_model(const sm_base* bases, const sm_tet_smooth* smooth,        \
-                                        const int32_t* face_boundary, int32_t base_count,         \
-                                        sm_ray_start start, int32_t max_steps, int32_t model) {   \
-      return NS::sm_walk_ray_model(bases, smooth, face_boundary, base_count, start, max_steps,    \
-                                   model);                                                        \
-    }                                                                                             \
-    static void sm_walk_step_smooth(const sm_base* bases, const sm_tet_smooth* smooth,            \
-                                    const int32_t* face_boundary, sm_ray* ray, int32_t model) {   \
-      NS::sm_walk_step_smooth(bases, smooth, face_boundary, ray, model);                          \
-    }                                                                                             \
-    static bool sm_walk_continues(sm_ray* ray, int32_t max_steps) {                               \
-      return NS::sm_walk_continues(ray, max_steps) != 0;                                          \
-    }                                                                                             \
-    using sm_tet_smooth_quadratic = NS::sm_tet_smooth_quadratic;                                  \
-    static void sm_walk_step_smooth_quadratic(const sm_base* bases,                               \
-                                              const sm_tet_smooth_quadratic* smooth,              \
-                                              const int32_t* face_boundary, sm_ray* ray) {        \
-      NS::sm_walk_step_smooth_quadratic(bases, smooth, face_boundary, ray);                       \
-    }                                                                                             \
-    using sm_object = NS::sm_object;                                                              \
-    using sm_tet_chart = NS::sm_tet_chart;                                                        \
-    static void sm_walk_step_objects(const sm_base* bases, const sm_tet_smooth* smooth,           \
-                                     const int32_t* face_boundary, const sm_object* objects,      \
-                                     const int32_t* tet_start, const int32_t* tet_objects,        \
-                                     const sm_tet_chart* tet_chart, sm_ray* ray, int32_t model) { \
-      NS::sm_walk_step_objects(bases, smooth, face_boundary, objects, tet_start, tet_objects,     \
-                               tet_chart, ray, model);                                            \
-    }                                                                                             \
+#define SPACEMESH_KERNEL_TRAITS(TRAITS, NS, REAL)                                                  \
+  struct TRAITS {                                                                                  \
+    using real = REAL;                                                                             \
+    using sm_base = NS::sm_base;                                                                   \
+    using sm_ray_start = NS::sm_ray_start;                                                         \
+    using sm_ray_hit = NS::sm_ray_hit;                                                             \
+    using sm_ray = NS::sm_ray;                                                                     \
+    static sm_ray_hit sm_walk_ray(const sm_base* bases, const int32_t* face_boundary,              \
+                                  int32_t base_count, sm_ray_start start, int32_t max_steps) {     \
+      return NS::sm_walk_ray(bases, face_boundary, base_count, start, max_steps);                  \
+    }                                                                                              \
+    static void sm_ray_init(sm_ray* ray, sm_ray_start start, int32_t base_count) {                 \
+      NS::sm_ray_init(ray, start, base_count);                                                     \
+    }                                                                                              \
+    static void sm_walk_step(const sm_base* bases, const int32_t* face_boundary, sm_ray* ray) {    \
+      NS::sm_walk_step(bases, face_boundary, ray);                                                 \
+    }                                                                                              \
+    using sm_tet_compact = NS::sm_tet_compact;                                                     \
+    static void sm_walk_step_compact(const sm_tet_compact* tets, const int32_t* face_boundary,     \
+                                     sm_ray* ray) {                                                \
+      NS::sm_walk_step_compact(tets, face_boundary, ray);                                          \
+    }                                                                                              \
+    static int32_t sm_compact_cpair(const sm_tet_compact* tets, int32_t base) {                    \
+      return NS::sm_compact_cpair(tets, base);                                                     \
+    }                                                                                              \
+    static sm_ray_hit sm_ray_result(const sm_ray* ray) { return NS::sm_ray_result(ray); }          \
+    using sm_tet_smooth = NS::sm_tet_smooth;                                                       \
+    static sm_ray_hit sm_walk_ray_model(const sm_base* bases, const sm_tet_smooth* smooth,         \
+                                        const int32_t* face_boundary, int32_t base_count,          \
+                                        sm_ray_start start, int32_t max_steps, int32_t model) {    \
+      return NS::sm_walk_ray_model(bases, smooth, face_boundary, base_count, start, max_steps,     \
+                                   model);                                                         \
+    }                                                                                              \
+    static void sm_walk_step_smooth(const sm_base* bases, const sm_tet_smooth* smooth,             \
+                                    const int32_t* face_boundary, sm_ray* ray, int32_t model) {    \
+      NS::sm_walk_step_smooth(bases, smooth, face_boundary, ray, model);                           \
+    }                                                                                              \
+    static bool sm_walk_continues(sm_ray* ray, int32_t max_steps) {                                \
+      return NS::sm_walk_continues(ray, max_steps) != 0;                                           \
+    }                                                                                              \
+    using sm_tet_smooth_quadratic = NS::sm_tet_smooth_quadratic;                                   \
+    static void sm_walk_step_smooth_quadratic(const sm_base* bases,                                \
+                                              const sm_tet_smooth_quadratic* smooth,               \
+                                              const int32_t* face_boundary, sm_ray* ray) {         \
+      NS::sm_walk_step_smooth_quadratic(bases, smooth, face_boundary, ray);                        \
+    }                                                                                              \
+    using sm_tet_connection = NS::sm_tet_connection;                                               \
+    static void sm_walk_step_connection(const sm_base* bases, const sm_tet_connection* connection, \
+                                        const int32_t* face_boundary, sm_ray* ray) {               \
+      NS::sm_walk_step_connection(bases, connection, face_boundary, ray);                          \
+    }                                                                                              \
+    using sm_object = NS::sm_object;                                                               \
+    using sm_tet_chart = NS::sm_tet_chart;                                                         \
+    static void sm_walk_step_objects(const sm_base* bases, const sm_tet_smooth* smooth,            \
+                                     const int32_t* face_boundary, const sm_object* objects,       \
+                                     const int32_t* tet_start, const int32_t* tet_objects,         \
+                                     const sm_tet_chart* tet_chart, sm_ray* ray, int32_t model) {  \
+      NS::sm_walk_step_objects(bases, smooth, face_boundary, objects, tet_start, tet_objects,      \
+                               tet_chart, ray, model);                                             \
+    }                                                                                              \
   };
 SPACEMESH_KERNEL_TRAITS(KernelDouble, kernel_double, double)
 SPACEMESH_KERNEL_TRAITS(KernelFloat, kernel_float, float)
@@ -101,6 +106,13 @@ std::vector<typename K::sm_tet_smooth_quadratic> kernel_smooth_quadratic(const P
       smooth_quadratic_tets(mesh, normal, thread_safe));
 }
 
+// The connection records, from the mesh's metric (connection_metric throws where there is none).
+template <typename K>
+std::vector<typename K::sm_tet_connection> kernel_connection(const PackedMesh& mesh) {
+  return make_kernel_connection<typename K::sm_tet_connection>(
+      connection_tets(mesh, connection_metric(mesh)));
+}
+
 // The kernel's model code (walk_smooth.h's SM_GEODESIC_*).
 inline int32_t kernel_model(GeodesicModel model) {
   switch (model) {
@@ -112,6 +124,8 @@ inline int32_t kernel_model(GeodesicModel model) {
       return SM_GEODESIC_SMOOTH_UNLIFTED;
     case GeodesicModel::kSmoothQuadratic:
       return SM_GEODESIC_SMOOTH_QUADRATIC;
+    case GeodesicModel::kConnection:
+      return SM_GEODESIC_CONNECTION;
   }
   return SM_GEODESIC_FLAT;
 }
@@ -350,6 +364,8 @@ struct KernelMesh {
   std::vector<typename K::sm_tet_smooth> smooth;    // one per tet, or empty (flat walks only)
   // One per tet for the smooth-quadratic model (then `smooth` is empty), else empty.
   std::vector<typename K::sm_tet_smooth_quadratic> smooth_quadratic;
+  // One per tet for the connection model, else empty.
+  std::vector<typename K::sm_tet_connection> connection;
   std::vector<int32_t> face_boundary;
   int32_t base_count = 0;  // 12 per tet, whichever layout holds them
   WalkLayout layout = WalkLayout::kBases;
@@ -361,12 +377,16 @@ struct KernelMesh {
                                                 : std::vector<typename K::sm_base>{}),
         compact(walk_layout == WalkLayout::kCompact ? kernel_compact<K>(mesh)
                                                     : std::vector<typename K::sm_tet_compact>{}),
-        smooth(geodesics == GeodesicModel::kFlat || geodesics == GeodesicModel::kSmoothQuadratic
+        smooth(geodesics == GeodesicModel::kFlat || geodesics == GeodesicModel::kSmoothQuadratic ||
+                       geodesics == GeodesicModel::kConnection
                    ? std::vector<typename K::sm_tet_smooth>{}
                    : kernel_smooth<K>(mesh)),
         smooth_quadratic(geodesics == GeodesicModel::kSmoothQuadratic
                              ? kernel_smooth_quadratic<K>(mesh)
                              : std::vector<typename K::sm_tet_smooth_quadratic>{}),
+        connection(geodesics == GeodesicModel::kConnection
+                       ? kernel_connection<K>(mesh)
+                       : std::vector<typename K::sm_tet_connection>{}),
         face_boundary(mesh.face_boundary),
         base_count(static_cast<int32_t>(mesh.bases.size())),
         layout(walk_layout) {
@@ -380,8 +400,16 @@ struct KernelMesh {
     return layout == WalkLayout::kBases &&
            smooth_quadratic.size() * kBasesPerTet == static_cast<size_t>(base_count);
   }
+  bool has_connection() const {
+    return layout == WalkLayout::kBases &&
+           connection.size() * kBasesPerTet == static_cast<size_t>(base_count);
+  }
   // Whether the records a walk in `model` reads are here; an Error naming the model if not.
   void require_records(GeodesicModel model) const {
+    if (model == GeodesicModel::kConnection) {
+      if (has_connection()) return;
+      throw Error("geodesics: the kernel mesh has no connection records");
+    }
     const bool quadratic = model == GeodesicModel::kSmoothQuadratic;
     if (model == GeodesicModel::kFlat || (quadratic ? has_smooth_quadratic() : has_smooth()))
       return;
@@ -410,9 +438,12 @@ RayHit walk_ray(const KernelMesh<K>& mesh, const RayStart& start, const WalkOpti
                 StepObserver&& on_step = {}) {
   const bool flat = options.geodesics == GeodesicModel::kFlat;
   const bool quadratic = options.geodesics == GeodesicModel::kSmoothQuadratic;
+  const bool connection = options.geodesics == GeodesicModel::kConnection;
   mesh.require_records(options.geodesics);
   if (quadratic && mesh.objects)
     throw Error("geodesics: smooth-quadratic does not walk scenes with objects yet");
+  if (connection && mesh.objects)
+    throw Error("geodesics: connection does not walk scenes with objects yet");
   const int32_t model = kernel_model(options.geodesics);
   typename K::sm_ray ray;
   K::sm_ray_init(&ray, to_kernel_start<K>(start), mesh.base_count);
@@ -443,6 +474,12 @@ RayHit walk_ray(const KernelMesh<K>& mesh, const RayStart& start, const WalkOpti
   } else if (flat) {
     while (K::sm_walk_continues(&ray, options.max_steps)) {
       K::sm_walk_step(mesh.bases.data(), mesh.face_boundary.data(), &ray);
+      observe();
+    }
+  } else if (connection) {
+    while (K::sm_walk_continues(&ray, options.max_steps)) {
+      K::sm_walk_step_connection(mesh.bases.data(), mesh.connection.data(),
+                                 mesh.face_boundary.data(), &ray);
       observe();
     }
   } else if (quadratic) {
@@ -477,9 +514,12 @@ void walk_rays_in_flight(const KernelMesh<K>& mesh, const RayStart* rays, size_t
   }
   const bool flat = options.geodesics == GeodesicModel::kFlat;
   const bool quadratic = options.geodesics == GeodesicModel::kSmoothQuadratic;
+  const bool connection = options.geodesics == GeodesicModel::kConnection;
   mesh.require_records(options.geodesics);
   if (quadratic && mesh.objects)
     throw Error("geodesics: smooth-quadratic does not walk scenes with objects yet");
+  if (connection && mesh.objects)
+    throw Error("geodesics: connection does not walk scenes with objects yet");
   const int32_t model = kernel_model(options.geodesics);
   const int32_t base_count = mesh.base_count;
   const bool compact = mesh.layout == WalkLayout::kCompact;
@@ -520,6 +560,9 @@ void walk_rays_in_flight(const KernelMesh<K>& mesh, const RayStart* rays, size_t
         K::sm_walk_step_compact(mesh.compact.data(), mesh.face_boundary.data(), ray);
       else if (flat)
         K::sm_walk_step(mesh.bases.data(), mesh.face_boundary.data(), ray);
+      else if (connection)
+        K::sm_walk_step_connection(mesh.bases.data(), mesh.connection.data(),
+                                   mesh.face_boundary.data(), ray);
       else if (quadratic)
         K::sm_walk_step_smooth_quadratic(mesh.bases.data(), mesh.smooth_quadratic.data(),
                                          mesh.face_boundary.data(), ray);

@@ -17,9 +17,16 @@ struct NavigationMesh::Data {
   KernelMesh<KernelDouble> kernel;
 };
 
+// The flights step the flat or normal-turning walk; the connection model has no flight yet.
+static GeodesicModel navigable(GeodesicModel geodesics) {
+  if (geodesics == GeodesicModel::kConnection)
+    throw Error("geodesics: navigation does not fly the connection model yet", ErrorKind::kUsage);
+  return geodesics;
+}
+
 NavigationMesh::NavigationMesh(const PackedMesh& mesh, GeodesicModel geodesics)
     : mesh_(mesh),
-      geodesics_(geodesics),
+      geodesics_(navigable(geodesics)),
       data_(std::make_unique<Data>(Data{KernelMesh<KernelDouble>(mesh, geodesics)})) {}
 NavigationMesh::~NavigationMesh() = default;
 NavigationMesh::NavigationMesh(NavigationMesh&&) noexcept = default;

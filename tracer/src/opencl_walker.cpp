@@ -81,6 +81,10 @@ class OpenClWalker : public Walker {
         local_size_(work_group_size),
         model_(model),
         rays_in_flight_(rays_in_flight) {
+    // walk.cl has no connection step yet (walk_connection.h runs on the CPU walkers).
+    if (model == GeodesicModel::kConnection)
+      throw Error("geodesics: connection runs on the CPU only for now (--device cpu)",
+                  ErrorKind::kUsage);
     cl_int status = CL_SUCCESS;
     const cl_context_properties properties[] = {
         CL_CONTEXT_PLATFORM, reinterpret_cast<cl_context_properties>(platform), 0};

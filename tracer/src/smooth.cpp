@@ -17,9 +17,11 @@ GeodesicModel parse_geodesic_model(const std::string& text, const std::string& p
   if (text == "smooth") return GeodesicModel::kSmooth;
   if (text == "smooth-unlifted") return GeodesicModel::kSmoothUnlifted;
   if (text == "smooth-quadratic") return GeodesicModel::kSmoothQuadratic;
-  throw Error(
-      parameter + " must be flat, smooth, smooth-unlifted or smooth-quadratic, not '" + text + "'",
-      ErrorKind::kUsage);
+  if (text == "connection") return GeodesicModel::kConnection;
+  throw Error(parameter +
+                  " must be flat, smooth, smooth-unlifted, smooth-quadratic or connection, not '" +
+                  text + "'",
+              ErrorKind::kUsage);
 }
 
 LaunchModel parse_launch_model(const std::string& text, const std::string& parameter) {
@@ -38,6 +40,8 @@ const char* geodesic_model_name(GeodesicModel model) {
       return "smooth-unlifted";
     case GeodesicModel::kSmoothQuadratic:
       return "smooth-quadratic";
+    case GeodesicModel::kConnection:
+      return "connection";
   }
   return "flat";
 }

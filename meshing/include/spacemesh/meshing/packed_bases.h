@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "spacemesh/meshing/metric.h"
 #include "spacemesh/meshing/space_mesh.h"
 
 namespace spacemesh {
@@ -55,6 +56,10 @@ struct PackedMesh {
   // Per vertex, its gluing representative (SpaceMesh::glued_vertex), or empty: a cpair across a
   // glued face links half-edges whose vertices are glued copies rather than the same ids.
   std::vector<int32_t> glued_vertex;
+  // The chart metric where the caller knows it (space_metric, or an induced one); empty
+  // otherwise. pack_bases leaves it empty; the connection geodesic model (tracer/connection.h)
+  // needs it.
+  Metric metric;
 
   size_t tet_count() const { return tets.size(); }
   size_t vertex_count() const { return chart.size(); }

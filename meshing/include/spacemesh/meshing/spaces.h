@@ -11,6 +11,7 @@
 
 #include "spacemesh/meshing/checks.h"
 #include "spacemesh/meshing/domain.h"
+#include "spacemesh/meshing/metric.h"
 #include "spacemesh/meshing/space_mesh.h"
 
 namespace spacemesh {
@@ -166,6 +167,9 @@ GenerateResult generate_space(const SpaceSpec& spec, const GenerateOptions& opti
 // The embedding of a named space with its parameters (throws for unknown spaces).
 struct Embedding;
 Embedding space_embedding(const SpaceSpec& spec);
+// The chart metric of a metric space (hyperbolic, spherical, ellis, kerr-slice, metric), with its
+// parameters resolved as generate_space resolves them; empty for a space given by an embedding.
+Metric space_metric(const SpaceSpec& spec);
 
 // Per tet, the largest distance of its linear interpolation from the embedded space, measured
 // along the space's normal (to first order) at lattice samples inside the tet: what the

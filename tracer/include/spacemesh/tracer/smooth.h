@@ -18,13 +18,17 @@ namespace spacemesh {
 // in-tet direction without first lifting it to the smooth tangent space (a measured variant);
 // kSmoothQuadratic is kSmooth with a quadratic (P2) normal field from the vertex normals and the
 // exact normals at the edges' chart midpoints (CPU walkers and OpenCL; walk_smooth_quadratic.h).
-enum class GeodesicModel { kFlat, kSmooth, kSmoothUnlifted, kSmoothQuadratic };
+// kConnection integrates the geodesic equation in the chart with the metric and Christoffel
+// symbols interpolated from the vertices (intrinsic: it needs the mesh's metric, no embedding;
+// CPU walkers; walk_connection.h, tracer/connection.h).
+enum class GeodesicModel { kFlat, kSmooth, kSmoothUnlifted, kSmoothQuadratic, kConnection };
 // How a chart direction becomes a ray. kAffine maps it through the start tet's affine chart map
 // (the dissertation's launch); kSmooth takes the exact tangent J(p) v of the space, with J
 // interpolated from the vertex Jacobians, and projects it orthogonally onto the start tet.
 enum class LaunchModel { kAffine, kSmooth };
 
-// "flat" | "smooth" | "smooth-unlifted" | "smooth-quadratic"; Error naming `parameter` otherwise.
+// "flat" | "smooth" | "smooth-unlifted" | "smooth-quadratic" | "connection"; Error naming
+// `parameter` otherwise.
 GeodesicModel parse_geodesic_model(const std::string& text, const std::string& parameter);
 // "affine" | "smooth"; Error naming `parameter` otherwise.
 LaunchModel parse_launch_model(const std::string& text, const std::string& parameter);

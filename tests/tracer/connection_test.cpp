@@ -1,0 +1,311 @@
+// The interpolated-connection geodesic model (GeodesicModel::kConnection, walk_connection.h):
+// the same rays walked flat and by the connection, against closed forms. The flat metric must
+// give straight lines to rounding; in the hyperbolic ball, the spherical cap and the Ellis
+// wormhole the connection's errors must be far below the flat walk's and fall with refinement.
+#include "spacemesh/tracer/connection.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <random>
+
+#include "spacemesh/meshing/spaces.h"
+#include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/error.h"
+
+namespace spacemesh::test {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+PackedMesh packed(const SpaceSpec& spec) {
+  GenerateOptions options;
+  options.quiet = true;
+  GenerateResult result = generate_space(spec, options);
+  EXPECT_TRUE(result.checks.passed()) << result.checks.summary();
+  PackedMesh mesh = pack_bases(result.mesh);
+  mesh.metric = space_metric(spec);
+  EXPECT_TRUE(static_cast<bool>(mesh.metric)) << spec.space;
+  return mesh;
+}
+
+SpaceSpec spec_of(const std::string& space, const std::map<std::string, double>& parameters,
+                  double max_edge) {
+  SpaceSpec spec;
+  spec.space = space;
+  spec.parameters = parameters;
+  spec.resolution.max_edge = max_edge;
+  return spec;
+}
+
+struct Walked {
+  std::vector<RayHit> hits;
+  std::vector<Vec3> ends;
+  double seconds = 0;
+};
+
+// The rays from[i] along dirs[i] (chart vectors), each with length bound L (0: none).
+Walked walk(const PackedMesh& mesh, GeodesicModel model, const std::vector<Vec3>& from,
+            const std::vector<Vec3>& dirs, double L) {
+  const PointLocator locator(mesh);
+  auto walker = make_cpu_walker(mesh, Precision::kDouble, 1, model);
+  std::vector<RayStart> rays;
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    auto ray = chart_ray(mesh, locator, from[i], dirs[i]);
+    EXPECT_TRUE(ray.has_value()) << "ray " << i;
+    if (!ray) return {};
+    ray->max_length = L;
+    rays.push_back(*ray);
+  }
+  Walked out;
+  const auto start = std::chrono::steady_clock::now();
+  out.hits = walker->walk(rays, 1000000);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const RayHit& hit : out.hits) out.ends.push_back(chart_point(mesh, hit.base, hit.position));
+  return out;
+}
+
+std::vector<Vec3> random_directions(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss;
+  std::vector<Vec3> dirs;
+  for (int i = 0; i < n; ++i) dirs.push_back(normalized(Vec3{gauss(rng), gauss(rng), gauss(rng)}));
+  return dirs;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? NAN : v[v.size() / 2];
+}
+double worst(const std::vector<double>& v) {
+  return v.empty() ? NAN : *std::max_element(v.begin(), v.end());
+}
+
+// Flat metric: Gamma = 0, so the connection's RK4 steps are exact straight lines; exits and
+// lengths agree with the straight line to rounding.
+TEST(Connection, FlatMetricWalksStraightLinesToRounding) {
+  SpaceSpec spec;
+  spec.space = "metric";
+  spec.metric_expressions = {"1", "0", "0", "1", "0", "1"};
+  spec.resolution.max_volume = 0.02;
+  const PackedMesh mesh = packed(spec);
+  const Vec3 p{0.1, -0.2, 0.3};
+  const std::vector<Vec3> dirs = {{1, 0.3, -0.2}, {-0.4, 1, 0.7}, {0.2, -0.3, -1}};
+  const Walked w =
+      walk(mesh, GeodesicModel::kConnection, std::vector<Vec3>(dirs.size(), p), dirs, 0);
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    ASSERT_EQ(w.hits[i].status, RayStatus::kBoundary);
+    double t = INFINITY;
+    for (int c = 0; c < 3; ++c) t = std::min(t, ((dirs[i][c] > 0 ? 1 : -1) - p[c]) / dirs[i][c]);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(w.ends[i][c], p[c] + t * dirs[i][c], 1e-12);
+    EXPECT_NEAR(w.hits[i].length, t * norm(dirs[i]), 1e-12);
+  }
+}
+
+// The Christoffel symbols by central differences against the closed form of a conformally flat
+// metric g = e^(2 phi) I, Gamma^k_ij = d_i phi delta_jk + d_j phi delta_ik - d_k phi delta_ij;
+// here the hyperbolic ball's phi = log(2 / (1 - |p|^2)), d_i phi = 2 p_i / (1 - |p|^2).
+TEST(Connection, ChristoffelSymbolsMatchTheConformalClosedForm) {
+  const Metric metric = space_metric(spec_of("hyperbolic", {{"rho", 1.5}}, 1.0));
+  const Vec3 p{0.3, -0.2, 0.45};
+  const std::array<double, 18> gamma = christoffel_symbols(metric, p);
+  const double q = 1 - dot(p, p);
+  const int pairs[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
+  for (int k = 0; k < 3; ++k)
+    for (int s = 0; s < 6; ++s) {
+      const int i = pairs[s][0], j = pairs[s][1];
+      const double expected =
+          (2 * p[i] / q) * (j == k) + (2 * p[j] / q) * (i == k) - (2 * p[k] / q) * (i == j);
+      EXPECT_NEAR(gamma[6 * k + s], expected, 1e-8) << "k " << k << " ij " << i << j;
+    }
+}
+
+// cosh d = 1 + 2 |p - q|^2 / ((1 - |p|^2)(1 - |q|^2)) in the unit Poincare ball.
+double poincare_distance(const Vec3& p, const Vec3& q) {
+  const double pq = norm(sub(p, q)), pp = norm(p), qq = norm(q);
+  return std::acosh(1 + 2 * pq * pq / ((1 - pp * pp) * (1 - qq * qq)));
+}
+
+// The exact end of the geodesic of length L from p along chart direction u in the unit Poincare
+// ball: from the origin it is tanh(L/2) u, and the Moebius translation x -> ((1 + 2 p.x + |x|^2)
+// p + (1 - |p|^2) x) / (1 + 2 p.x + |p|^2 |x|^2), an isometry taking 0 to p with differential
+// (1 - |p|^2) I there, carries it to p's geodesic along the same u.
+Vec3 poincare_geodesic_end(const Vec3& p, const Vec3& u, double L) {
+  const Vec3 x = scale(normalized(u), std::tanh(L / 2));
+  const double px = dot(p, x), xx = dot(x, x), pp = dot(p, p);
+  return scale(add(scale(p, 1 + 2 * px + xx), scale(x, 1 - pp)), 1 / (1 + 2 * px + pp * xx));
+}
+
+// Rays of length 0.9 from an off-centre point of the ball of hyperbolic radius 1.5 (at most 1.27
+// from the centre, so they stay inside the polyhedral boundary and end by length): |d(start, end)
+// - 0.9| and the distance of the end from the exact end, over 40 rays, flat and connection, at
+// three resolutions.
+TEST(Connection, HyperbolicEndsFarBelowTheFlatWalkAndFalling) {
+  const double edges[3] = {1.0, 0.7, 0.5};
+  const Vec3 p{0.15, -0.1, 0.05};
+  const std::vector<Vec3> dirs = random_directions(40, 5);
+  const std::vector<Vec3> from(dirs.size(), p);
+  const double L = 0.9;
+  double connection_worst[3];
+  for (int k = 0; k < 3; ++k) {
+    const PackedMesh mesh = packed(spec_of("hyperbolic", {{"rho", 1.5}}, edges[k]));
+    std::vector<double> distance[2], end[2];
+    double seconds[2];
+    for (int m = 0; m < 2; ++m) {
+      const Walked w =
+          walk(mesh, m ? GeodesicModel::kConnection : GeodesicModel::kFlat, from, dirs, L);
+      seconds[m] = w.seconds;
+      for (size_t i = 0; i < dirs.size(); ++i) {
+        EXPECT_EQ(w.hits[i].status, RayStatus::kLength) << "ray " << i;
+        distance[m].push_back(std::abs(poincare_distance(p, w.ends[i]) - L));
+        end[m].push_back(poincare_distance(w.ends[i], poincare_geodesic_end(p, dirs[i], L)));
+      }
+    }
+    std::printf(
+        "hyperbolic rho 1.5, max_edge %.2f, %zu tets: end error flat median %.3g worst %.3g, "
+        "connection median %.3g worst %.3g; |d - L| flat %.3g, connection %.3g (worst); "
+        "time connection/flat %.2f\n",
+        edges[k], mesh.tet_count(), median(end[0]), worst(end[0]), median(end[1]), worst(end[1]),
+        worst(distance[0]), worst(distance[1]), seconds[1] / seconds[0]);
+    EXPECT_LT(worst(end[1]), worst(end[0]) / 10) << "max_edge " << edges[k];
+    connection_worst[k] = worst(end[1]);
+  }
+  EXPECT_LT(connection_worst[2], connection_worst[0]);
+  std::printf("hyperbolic connection end error, observed order in max_edge: %.2f\n",
+              std::log(connection_worst[0] / connection_worst[2]) / std::log(edges[0] / edges[2]));
+  // The closed form's own check: the exact end is at distance L.
+  EXPECT_NEAR(poincare_distance(p, poincare_geodesic_end(p, dirs[0], L)), L, 1e-12);
+}
+
+// S^3 of radius 1 in the stereographic chart: a great circle through |p| = 1 has length 2 pi.
+Vec3 great_circle_end(const Vec3& p, const Vec3& d, double L) {
+  const double s = 1 + dot(p, p);
+  const std::array<double, 4> P = {2 * p[0] / s, 2 * p[1] / s, 2 * p[2] / s, 2 / s - 1};
+  const double pd = dot(p, d);
+  std::array<double, 4> V{};
+  for (int c = 0; c < 3; ++c) V[c] = 2 * d[c] / s - 4 * p[c] * pd / (s * s);
+  V[3] = -4 * pd / (s * s);
+  const double n = std::sqrt(V[0] * V[0] + V[1] * V[1] + V[2] * V[2] + V[3] * V[3]);
+  std::array<double, 4> y{};
+  for (int c = 0; c < 4; ++c) y[c] = std::cos(L) * P[c] + std::sin(L) * V[c] / n;
+  return {y[0] / (1 + y[3]), y[1] / (1 + y[3]), y[2] / (1 + y[3])};
+}
+
+TEST(Connection, SphericalGreatCircleCloses) {
+  const double edges[2] = {0.6, 0.3};
+  const Vec3 p{0.28, 0.96, 0.0};
+  const Vec3 along{0.0, 0.0, 1.0};
+  double closing[2][2];
+  for (int k = 0; k < 2; ++k) {
+    const PackedMesh mesh = packed(spec_of("spherical", {{"R", 1.0}, {"rho", 2.0}}, edges[k]));
+    for (int m = 0; m < 2; ++m) {
+      const Walked w =
+          walk(mesh, m ? GeodesicModel::kConnection : GeodesicModel::kFlat, {p}, {along}, 2 * kPi);
+      EXPECT_EQ(w.hits[0].status, RayStatus::kLength);
+      closing[k][m] = norm(sub(w.ends[0], p));
+    }
+    std::printf(
+        "spherical great circle, max_edge %.2f: chart closing error flat %.3g, "
+        "connection %.3g\n",
+        edges[k], closing[k][0], closing[k][1]);
+    EXPECT_LT(closing[k][1], closing[k][0] / 10);
+  }
+  EXPECT_LT(closing[1][1], closing[0][1]);
+  // The closed form used: 2 pi returns to p.
+  const Vec3 back = great_circle_end(p, along, 2 * kPi);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(back[c], p[c], 1e-12);
+}
+
+// Ellis: ds^2 = (1 + b^2/|p|^2)^2 |dp|^2 / 4, proper radius l = (rho - b^2/rho) / 2. A geodesic of
+// angular momentum L (b = 1) from l0 inward: dphi/dl = L / ((l^2+1) sqrt(1 - L^2/(l^2+1))).
+constexpr double kLMax = 6.0;
+double simpson(const std::function<double(double)>& f, double a, double c, int n = 4000) {
+  const double h = (c - a) / n;
+  double sum = f(a) + f(c);
+  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4 : 2) * f(a + i * h);
+  return sum * h / 3;
+}
+// The angle swept from l0 (moving inward) to proper radius l_end: L < 1 passes the throat (l_end
+// on the other sheet, negative), L > 1 turns back at sqrt(L^2 - 1) and leaves outward (l_end >
+// 0), integrated in u = sqrt(l^2 + 1 - L^2) there, as tests/tracer/ellis_space_test.cpp does. The
+// exit is compared at its own radius, so that the polyhedral mouths (a fixed subdivision of the
+// sphere) do not enter the error.
+double ellis_phi(double L, double l0, double l_end) {
+  if (L < 1)
+    return simpson([L](double l) { return L / ((l * l + 1) * std::sqrt(1 - L * L / (l * l + 1))); },
+                   l_end, l0);
+  const auto dphi = [L](double u) {
+    return L / (std::sqrt(u * u + L * L) * std::sqrt(u * u + L * L - 1));
+  };
+  const auto u_of = [L](double l) { return std::sqrt(std::max(0.0, l * l + 1 - L * L)); };
+  return simpson(dphi, 0, u_of(l0)) + simpson(dphi, 0, u_of(l_end));
+}
+
+TEST(Connection, EllisSweptAnglesFarBelowTheFlatWalk) {
+  const double edges[2] = {3.0, 1.5};
+  const double l0 = kLMax / 2;
+  const double rho0 = l0 + std::sqrt(l0 * l0 + 1), areal0 = std::sqrt(l0 * l0 + 1);
+  const std::vector<Vec3> normals = random_directions(6, 17), others = random_directions(6, 23);
+  for (double L : {0.5, 1.5}) {
+    const double expected = ellis_phi(L, l0, L < 1 ? -kLMax : kLMax);
+    const double alpha = std::asin(L / areal0);
+    std::vector<Vec3> from, dirs, e1s, e2s;
+    for (size_t i = 0; i < normals.size(); ++i) {
+      const Vec3 e1 = normals[i];
+      const Vec3 e2 = normalized(sub(others[i], scale(e1, dot(others[i], e1))));
+      from.push_back(scale(e1, rho0));
+      dirs.push_back(add(scale(e1, -std::cos(alpha)), scale(e2, std::sin(alpha))));
+      e1s.push_back(e1);
+      e2s.push_back(e2);
+    }
+    double worst_error[2][2];
+    for (int k = 0; k < 2; ++k) {
+      const PackedMesh mesh = packed(spec_of("ellis", {{"b", 1.0}, {"l_max", kLMax}}, edges[k]));
+      for (int m = 0; m < 2; ++m) {
+        const Walked w =
+            walk(mesh, m ? GeodesicModel::kConnection : GeodesicModel::kFlat, from, dirs, 0);
+        std::vector<double> errors;
+        for (size_t i = 0; i < dirs.size(); ++i) {
+          EXPECT_EQ(w.hits[i].status, RayStatus::kBoundary);
+          const double phi = std::atan2(dot(w.ends[i], e2s[i]), dot(w.ends[i], e1s[i]));
+          const double rho = norm(w.ends[i]);
+          errors.push_back(std::abs(phi - ellis_phi(L, l0, (rho - 1 / rho) / 2)));
+        }
+        worst_error[k][m] = worst(errors);
+      }
+      std::printf(
+          "ellis L %.1f b, max_edge %.1f, %zu tets: swept angle %.4f; worst |dphi| flat "
+          "%.3g, connection %.3g\n",
+          L, edges[k], mesh.tet_count(), expected, worst_error[k][0], worst_error[k][1]);
+      EXPECT_LT(worst_error[k][1], worst_error[k][0] / 5) << "L " << L;
+    }
+    EXPECT_LT(worst_error[1][1], worst_error[0][1]) << "L " << L;
+  }
+}
+
+// A mesh that names no metric and no space: the records cannot be built, and the message says so.
+TEST(Connection, MeshWithoutMetricIsRefused) {
+  SpaceSpec spec;
+  spec.space = "metric";
+  spec.metric_expressions = {"1", "0", "0", "1", "0", "1"};
+  spec.resolution.max_volume = 0.2;
+  GenerateOptions options;
+  options.quiet = true;
+  PackedMesh mesh = pack_bases(generate_space(spec, options).mesh);
+  mesh.space.clear();
+  try {
+    make_cpu_walker(mesh, Precision::kDouble, 1, GeodesicModel::kConnection);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("needs the space's metric"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace spacemesh::test
