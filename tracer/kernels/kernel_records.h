@@ -90,6 +90,8 @@ std::vector<Connection> make_kernel_connection(const std::vector<ConnectionTet>&
     for (int i = 0; i < 24; ++i) k.metric[i] = static_cast<R>(r.metric[i]);
     for (int i = 0; i < 72; ++i) k.christoffel[i] = static_cast<R>(r.christoffel[i]);
     for (int i = 0; i < 72; ++i) k.gradient[i] = static_cast<R>(r.gradient[i]);
+    for (int i = 0; i < 216; ++i)
+      k.christoffel_gradient[i] = static_cast<R>(r.christoffel_gradient[i]);
   });
   return out;
 }

@@ -18,11 +18,12 @@
  * preserving isometry of the chart keeps the cross product). */
 
 typedef struct {
-  SM_REAL corner[12];      /* chart positions of local vertices 0..3 */
-  SM_REAL inverse[9];      /* E^-1, E = (X1-X0, X2-X0, X3-X0) as columns, row major */
-  SM_REAL metric[24];      /* per corner: g11 g12 g13 g22 g23 g33 */
-  SM_REAL christoffel[72]; /* per corner, per k: Gamma^k_11 _12 _13 _22 _23 _33 */
-  SM_REAL gradient[72];    /* per corner, per m: d_m g11 ... d_m g33 */
+  SM_REAL corner[12];                /* chart positions of local vertices 0..3 */
+  SM_REAL inverse[9];                /* E^-1, E = (X1-X0, X2-X0, X3-X0) as columns, row major */
+  SM_REAL metric[24];                /* per corner: g11 g12 g13 g22 g23 g33 */
+  SM_REAL christoffel[72];           /* per corner, per k: Gamma^k_11 _12 _13 _22 _23 _33 */
+  SM_REAL gradient[72];              /* per corner, per m: d_m g11 ... d_m g33 */
+  SM_REAL christoffel_gradient[216]; /* per corner, per m: d_m of the 18 Christoffel values */
 } sm_tet_connection;
 
 /* The model code (beside walk_smooth.h's and walk_smooth_quadratic.h's). */
@@ -62,20 +63,29 @@ SM_FUNC void sm_connection_products(const SM_REAL* v, SM_REAL* vv) {
   vv[5] = v[2] * v[2];
 }
 
-/* The acceleration a^k = -Gamma^k_ij(x) v^i v^j, Gamma interpolated with x's weights. */
+/* The acceleration a^k = -Gamma^k_ij(x) v^i v^j, with Gamma at x the halved Taylor blend that
+ * sm_connection_normalise explains: sum_q l_q (Gamma_q + 1/2 dGamma_q (x - X_q)), third-order
+ * accurate where linear interpolation is second-order (it matters where a tet spans a large part
+ * of the scale on which Gamma changes, as at the Ellis throat). */
 SM_FUNC void sm_connection_acceleration(const SM_GLOBAL sm_tet_connection* c, const SM_REAL* x,
                                         const SM_REAL* v, SM_REAL* a) {
-  SM_REAL l[4], vv[6];
+  SM_REAL l[4], vv[6], gamma[18];
   sm_connection_weights(c, x, l);
   sm_connection_products(v, vv);
+  for (SM_INT s = 0; s < 18; ++s) gamma[s] = (SM_REAL)0;
+  for (SM_INT q = 0; q < 4; ++q) {
+    const SM_GLOBAL SM_REAL* g = &c->christoffel[18 * q];
+    const SM_GLOBAL SM_REAL* dg = &c->christoffel_gradient[54 * q];
+    const SM_REAL r0 = (SM_REAL)0.5 * (x[0] - c->corner[3 * q]);
+    const SM_REAL r1 = (SM_REAL)0.5 * (x[1] - c->corner[3 * q + 1]);
+    const SM_REAL r2 = (SM_REAL)0.5 * (x[2] - c->corner[3 * q + 2]);
+    for (SM_INT s = 0; s < 18; ++s)
+      gamma[s] += l[q] * (g[s] + r0 * dg[s] + r1 * dg[18 + s] + r2 * dg[36 + s]);
+  }
   for (SM_INT k = 0; k < 3; ++k) {
-    SM_REAL sum = (SM_REAL)0;
-    for (SM_INT q = 0; q < 4; ++q) {
-      const SM_GLOBAL SM_REAL* gamma = &c->christoffel[18 * q + 6 * k];
-      sum += l[q] * (gamma[0] * vv[0] + gamma[1] * vv[1] + gamma[2] * vv[2] + gamma[3] * vv[3] +
-                     gamma[4] * vv[4] + gamma[5] * vv[5]);
-    }
-    a[k] = -sum;
+    const SM_REAL* gk = &gamma[6 * k];
+    a[k] = -(gk[0] * vv[0] + gk[1] * vv[1] + gk[2] * vv[2] + gk[3] * vv[3] + gk[4] * vv[4] +
+             gk[5] * vv[5]);
   }
 }
 

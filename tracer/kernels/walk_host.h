@@ -76,12 +76,12 @@ static_assert(offsetof(kernel_float::sm_tet_smooth_quadratic, hinge_cos) == 200,
               "sm_tet_smooth_quadratic<float> layout");
 static_assert(offsetof(kernel_float::sm_tet_smooth_quadratic, hinge_sin) == 216,
               "sm_tet_smooth_quadratic<float> layout");
-static_assert(sizeof(kernel_double::sm_tet_connection) == 189 * 8, "sm_tet_connection layout");
+static_assert(sizeof(kernel_double::sm_tet_connection) == 405 * 8, "sm_tet_connection layout");
 static_assert(offsetof(kernel_double::sm_tet_connection, metric) == 21 * 8,
               "sm_tet_connection layout");
 static_assert(offsetof(kernel_double::sm_tet_connection, christoffel) == 45 * 8,
               "sm_tet_connection layout");
-static_assert(sizeof(kernel_float::sm_tet_connection) == 189 * 4, "sm_tet_connection layout");
+static_assert(sizeof(kernel_float::sm_tet_connection) == 405 * 4, "sm_tet_connection layout");
 static_assert(offsetof(kernel_float::sm_tet_connection, christoffel) == 45 * 4,
               "sm_tet_connection layout");
 static_assert(sizeof(kernel_double::sm_object) == 136, "sm_object<double> layout");

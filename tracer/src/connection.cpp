@@ -69,6 +69,20 @@ std::array<double, 18> christoffel_symbols(const Metric& metric, const Vec3& x) 
   return out;
 }
 
+std::array<double, 54> christoffel_gradient(const Metric& metric, const Vec3& x) {
+  const double h = kConnectionSecondDifferenceStep * std::max(1.0, norm(x));
+  std::array<double, 54> out{};
+  for (int m = 0; m < 3; ++m) {
+    Vec3 plus = x, minus = x;
+    plus[m] += h;
+    minus[m] -= h;
+    const std::array<double, 18> a = christoffel_symbols(metric, plus);
+    const std::array<double, 18> b = christoffel_symbols(metric, minus);
+    for (int s = 0; s < 18; ++s) out[18 * m + s] = (a[s] - b[s]) / (2 * h);
+  }
+  return out;
+}
+
 Metric induced_metric(const Embedding& embedding) {
   auto shared = std::make_shared<Embedding>(embedding);
   Metric out;
@@ -127,6 +141,7 @@ std::vector<ConnectionTet> connection_tets(const PackedMesh& mesh, const Metric&
   const size_t n = mesh.vertex_count();
   std::vector<MetricComponents> g(n);
   std::vector<std::array<double, 18>> gamma(n), gradient(n);
+  std::vector<std::array<double, 54>> gamma_gradient(n);
   std::mutex serial;  // muparser metrics are not thread-safe
   auto at_vertex = [&](size_t v) {
     std::unique_lock<std::mutex> lock(serial, std::defer_lock);
@@ -135,6 +150,7 @@ std::vector<ConnectionTet> connection_tets(const PackedMesh& mesh, const Metric&
     require_positive_definite(g[v], mesh.chart[v]);
     gamma[v] = christoffel_symbols(metric, mesh.chart[v]);
     gradient[v] = metric_gradient(metric, mesh.chart[v]);
+    gamma_gradient[v] = christoffel_gradient(metric, mesh.chart[v]);
     for (double x : gamma[v])
       if (!std::isfinite(x))
         throw Error("geodesics connection: the Christoffel symbols are not finite at vertex " +
@@ -155,6 +171,7 @@ std::vector<ConnectionTet> connection_tets(const PackedMesh& mesh, const Metric&
       for (int c = 0; c < 6; ++c) r.metric[6 * q + c] = g[v][c];
       for (int c = 0; c < 18; ++c) r.christoffel[18 * q + c] = gamma[v][c];
       for (int c = 0; c < 18; ++c) r.gradient[18 * q + c] = gradient[v][c];
+      for (int c = 0; c < 54; ++c) r.christoffel_gradient[54 * q + c] = gamma_gradient[v][c];
     }
     for (int q = 1; q < 4; ++q)
       for (int c = 0; c < 3; ++c) e(c, q - 1) = r.corner[3 * q + c] - r.corner[c];

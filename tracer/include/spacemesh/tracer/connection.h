@@ -16,6 +16,9 @@ namespace spacemesh {
 // error (h^2) and the rounding error (eps / h) of the Christoffel symbols are then both near
 // 1e-10 relative for a metric that varies on the chart's unit scale.
 inline constexpr double kConnectionDifferenceStep = 1e-5;
+// The step for the Christoffel symbols' own derivatives (differences of the differenced symbols):
+// larger, so that their rounding error (about 1e-10 / h) stays near 1e-6 relative.
+inline constexpr double kConnectionSecondDifferenceStep = 1e-4;
 
 // The metric's first derivatives at chart point x by central differences: 18 values, for m = 0..2
 // the six components d_m g_ij in MetricComponents order.
@@ -25,6 +28,10 @@ std::array<double, 18> metric_gradient(const Metric& metric, const Vec3& x);
 // d_j g_il - d_l g_ij), from central differences of the metric; 18 values, for k = 0..2 the six
 // symmetric pairs ij in MetricComponents order (11 12 13 22 23 33). Error if g is singular there.
 std::array<double, 18> christoffel_symbols(const Metric& metric, const Vec3& x);
+
+// The Christoffel symbols' derivatives: 54 values, for m = 0..2 the 18 of christoffel_symbols
+// differentiated along chart axis m (central differences, kConnectionSecondDifferenceStep).
+std::array<double, 54> christoffel_gradient(const Metric& metric, const Vec3& x);
 
 // The metric g = J^T J that an embedding induces on its chart (J the embedding's Jacobian,
 // embedding_jacobian), so that embedded spaces can be walked by the connection model too.
@@ -43,6 +50,7 @@ struct ConnectionTet {
   std::array<double, 24> metric{};
   std::array<double, 72> christoffel{};
   std::array<double, 72> gradient{};
+  std::array<double, 216> christoffel_gradient{};
 };
 
 // The records of every tet: the metric and its Christoffel symbols evaluated once per vertex (at
