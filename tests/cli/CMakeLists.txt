@@ -190,3 +190,9 @@ cli_test(ray_hyperbolic_smooth 1
          CMD ${ST_METRIC} ray ${W}/hyp.bases --from 0.1,0,0 --dir 0,1,0 --geodesics smooth
          OUTPUT "needs vertex normals.*edge-length mesh has no embedding")
 set_tests_properties(cli.ray_hyperbolic_smooth PROPERTIES DEPENDS cli.generate_hyperbolic)
+# The connection model takes the metric from the named space (R = 1 here, as its default), and
+# the ray stays in its plane z = 0 (the flat walk drifts to z = 0.015).
+cli_test(ray_hyperbolic_connection 0
+         CMD ${ST_METRIC} ray ${W}/hyp.bases --from 0.1,0,0 --dir 0,1,0 --geodesics connection
+         OUTPUT "boundary \"outer\" at chart \\([^,]*, [^,]*, -?[0-9.]*e-0[5-9]\\)")
+set_tests_properties(cli.ray_hyperbolic_connection PROPERTIES DEPENDS cli.generate_hyperbolic)

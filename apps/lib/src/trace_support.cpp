@@ -53,7 +53,10 @@ Models choose_models(const PackedMesh& mesh, const std::string& source, const Mo
     log << "spacetrace: --layout compact walks flat geodesics: using --geodesics flat\n";
   } else if (request.geodesics) {
     m.geodesics = *request.geodesics;
-    if (m.geodesics != GeodesicModel::kFlat && !normals)
+    // The connection model needs the space's metric, not normals (the walker builds its records
+    // from the named space and says so if it cannot).
+    if (m.geodesics != GeodesicModel::kFlat && m.geodesics != GeodesicModel::kConnection &&
+        !normals)
       throw Error(source + ": --geodesics " + geodesic_model_name(m.geodesics) +
                   " needs vertex normals, and this mesh has none (" +
                   (mesh.has_embedding()
