@@ -324,6 +324,37 @@ TEST(Connection, CarriesTheVelocityThroughATwistedGluing) {
   }
 }
 
+// The same kernel on OpenCL in float against the CPU in double (hyperbolic ball, 200 rays of
+// length 0.9): the end points agree to the float rounding of a few dozen RK4 steps.
+TEST(Connection, OpenClFloatMatchesCpuDouble) {
+  if (!SPACEMESH_TEST_OPENCL_BUILT || list_opencl_devices().empty())
+    GTEST_SKIP() << "no OpenCL here";
+  PackedMesh mesh = packed(spec_of("hyperbolic", {{"rho", 1.5}}, 0.7));
+  const PointLocator locator(mesh);
+  std::vector<RayStart> rays;
+  for (const Vec3& d : random_directions(200, 41)) {
+    auto ray = chart_ray(mesh, locator, Vec3{0.15, -0.1, 0.05}, d);
+    ASSERT_TRUE(ray.has_value());
+    ray->max_length = 0.9;
+    rays.push_back(*ray);
+  }
+  const auto device =
+      make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, GeodesicModel::kConnection)
+          ->walk(rays, 100000);
+  const auto host =
+      make_cpu_walker(mesh, Precision::kDouble, 0, GeodesicModel::kConnection)->walk(rays, 100000);
+  double worst_distance = 0;
+  for (size_t i = 0; i < rays.size(); ++i) {
+    ASSERT_EQ(device[i].status, host[i].status) << "ray " << i;
+    const Vec3 a = chart_point(mesh, device[i].base, device[i].position);
+    const Vec3 b = chart_point(mesh, host[i].base, host[i].position);
+    worst_distance = std::max(worst_distance, norm(sub(a, b)));
+  }
+  std::printf("connection, OpenCL float vs CPU double, 200 rays: worst chart distance %.3g\n",
+              worst_distance);
+  EXPECT_LT(worst_distance, 1e-4);
+}
+
 // A mesh that names no metric and no space: the records cannot be built, and the message says so.
 TEST(Connection, MeshWithoutMetricIsRefused) {
   SpaceSpec spec;

@@ -9,6 +9,7 @@
 #include "walk_smooth.h"
 #include "walk_objects.h"
 #include "walk_smooth_quadratic.h"
+#include "walk_connection.h"
 /* clang-format on */
 
 /* One work-item per ray. */
@@ -75,6 +76,27 @@ __kernel void sm_layout_smooth_quadratic(__global int* out) {
   out[1] = (int)((__private char*)&s.tangent[0] - (__private char*)&s);
   out[2] = (int)((__private char*)&s.hinge_cos[0] - (__private char*)&s);
   out[3] = (int)((__private char*)&s.hinge_sin[0] - (__private char*)&s);
+}
+
+/* One work-item per ray in the interpolated-connection model (walk_connection.h). */
+__kernel void sm_walk_rays_connection(__global const sm_base* bases,
+                                      __global const sm_tet_connection* connection,
+                                      __global const int* face_boundary, const int base_count,
+                                      __global const sm_ray_start* starts,
+                                      __global sm_ray_hit* hits, const int ray_count,
+                                      const int max_steps) {
+  const int id = (int)get_global_id(0);
+  if (id >= ray_count) return;
+  sm_ray ray;
+  sm_ray_init(&ray, starts[id], base_count);
+  while (sm_walk_continues(&ray, max_steps))
+    sm_walk_step_connection(bases, connection, face_boundary, &ray);
+  hits[id] = sm_ray_result(&ray);
+}
+
+/* The connection records' size, checked by the host like sm_layout's. */
+__kernel void sm_layout_connection(__global int* out) {
+  out[0] = (int)sizeof(sm_tet_connection);
 }
 
 /* One work-item per ray among objects (walk_objects.h), in any geodesic model; `smooth` may be

@@ -123,16 +123,16 @@ SM_FUNC void sm_connection_normalise(const SM_GLOBAL sm_tet_connection* c, const
 SM_FUNC void sm_connection_rk4(const SM_GLOBAL sm_tet_connection* c, const SM_REAL* x,
                                const SM_REAL* v, SM_REAL s, SM_REAL* x1, SM_REAL* v1) {
   SM_REAL a1[3], a2[3], a3[3], a4[3], xs[3], vs2[3], vs3[3], vs4[3];
-  const SM_REAL half = (SM_REAL)0.5 * s;
+  const SM_REAL half_step = (SM_REAL)0.5 * s;
   sm_connection_acceleration(c, x, v, a1);
   for (SM_INT i = 0; i < 3; ++i) {
-    xs[i] = x[i] + half * v[i];
-    vs2[i] = v[i] + half * a1[i];
+    xs[i] = x[i] + half_step * v[i];
+    vs2[i] = v[i] + half_step * a1[i];
   }
   sm_connection_acceleration(c, xs, vs2, a2);
   for (SM_INT i = 0; i < 3; ++i) {
-    xs[i] = x[i] + half * vs2[i];
-    vs3[i] = v[i] + half * a2[i];
+    xs[i] = x[i] + half_step * vs2[i];
+    vs3[i] = v[i] + half_step * a2[i];
   }
   sm_connection_acceleration(c, xs, vs3, a3);
   for (SM_INT i = 0; i < 3; ++i) {

@@ -81,10 +81,6 @@ class OpenClWalker : public Walker {
         local_size_(work_group_size),
         model_(model),
         rays_in_flight_(rays_in_flight) {
-    // walk.cl has no connection step yet (walk_connection.h runs on the CPU walkers).
-    if (model == GeodesicModel::kConnection)
-      throw Error("geodesics: connection runs on the CPU only for now (--device cpu)",
-                  ErrorKind::kUsage);
     cl_int status = CL_SUCCESS;
     const cl_context_properties properties[] = {
         CL_CONTEXT_PLATFORM, reinterpret_cast<cl_context_properties>(platform), 0};
@@ -95,15 +91,25 @@ class OpenClWalker : public Walker {
     build_program(device);
     const char* entry = model == GeodesicModel::kFlat              ? "sm_walk_rays"
                         : model == GeodesicModel::kSmoothQuadratic ? "sm_walk_rays_quadratic"
+                        : model == GeodesicModel::kConnection      ? "sm_walk_rays_connection"
                                                                    : "sm_walk_rays_model";
     walk_kernel_ = clCreateKernel(program_, entry, &status);
     check(status, (std::string("clCreateKernel(") + entry + ")").c_str());
-    if (rays_in_flight_ > 1) {
+    // The lanes kernel has no connection step: that model walks one ray per work-item.
+    if (rays_in_flight_ > 1 && model != GeodesicModel::kConnection) {
       lanes_kernel_ = clCreateKernel(program_, "sm_walk_rays_lanes", &status);
       check(status, "clCreateKernel(sm_walk_rays_lanes)");
     }
     check_layout();
-    if (model == GeodesicModel::kSmoothQuadratic) {
+    if (model == GeodesicModel::kConnection) {
+      check_connection_layout();
+      const auto connection = kernel_connection<K>(mesh);
+      connection_ =
+          clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                         connection.size() * sizeof(connection[0]),
+                         const_cast<void*>(static_cast<const void*>(connection.data())), &status);
+      check(status, "clCreateBuffer(connection)");
+    } else if (model == GeodesicModel::kSmoothQuadratic) {
       check_smooth_quadratic_layout();
       const auto quadratic = kernel_smooth_quadratic<K>(mesh);
       quadratic_ =
@@ -138,6 +144,7 @@ class OpenClWalker : public Walker {
     if (face_boundary_) clReleaseMemObject(face_boundary_);
     if (smooth_) clReleaseMemObject(smooth_);
     if (quadratic_) clReleaseMemObject(quadratic_);
+    if (connection_) clReleaseMemObject(connection_);
     release_objects();
     if (objects_kernel_) clReleaseKernel(objects_kernel_);
     if (walk_kernel_) clReleaseKernel(walk_kernel_);
@@ -211,19 +218,23 @@ class OpenClWalker : public Walker {
       } else {
         // The model entry takes the smooth records after the bases and the model code last; the
         // quadratic entry takes its records there and no model code.
+        // The connection entry takes its records likewise.
         const bool quadratic = model_ == GeodesicModel::kSmoothQuadratic;
+        const bool connection = model_ == GeodesicModel::kConnection;
         const cl_uint shift = model_ == GeodesicModel::kFlat ? 0 : 1;
         status = clSetKernelArg(walk_kernel_, 0, sizeof(cl_mem), &bases_);
         if (shift)
-          status |=
-              clSetKernelArg(walk_kernel_, 1, sizeof(cl_mem), quadratic ? &quadratic_ : &smooth_);
+          status |= clSetKernelArg(walk_kernel_, 1, sizeof(cl_mem),
+                                   quadratic    ? &quadratic_
+                                   : connection ? &connection_
+                                                : &smooth_);
         status |= clSetKernelArg(walk_kernel_, 1 + shift, sizeof(cl_mem), &face_boundary_);
         status |= clSetKernelArg(walk_kernel_, 2 + shift, sizeof(cl_int), &base_count_);
         status |= clSetKernelArg(walk_kernel_, 3 + shift, sizeof(cl_mem), &start_buffer);
         status |= clSetKernelArg(walk_kernel_, 4 + shift, sizeof(cl_mem), &hit_buffer);
         status |= clSetKernelArg(walk_kernel_, 5 + shift, sizeof(cl_int), &ray_count);
         status |= clSetKernelArg(walk_kernel_, 6 + shift, sizeof(cl_int), &steps);
-        if (shift && !quadratic)
+        if (shift && !quadratic && !connection)
           status |= clSetKernelArg(walk_kernel_, 8, sizeof(cl_int), &model_code);
       }
       // A work-group size of 0 leaves the choice to the implementation; with one, the global
@@ -252,6 +263,8 @@ class OpenClWalker : public Walker {
     if (model_ == GeodesicModel::kSmoothQuadratic)
       throw Error("geodesics: smooth-quadratic does not walk scenes with objects yet",
                   ErrorKind::kUsage);
+    if (model_ == GeodesicModel::kConnection)
+      throw Error("geodesics: connection does not walk scenes with objects yet", ErrorKind::kUsage);
     const auto records = kernel_objects<K>(*index);
     cl_int status = CL_SUCCESS;
     if (!objects_kernel_) {
@@ -393,6 +406,32 @@ class OpenClWalker : public Walker {
                     std::to_string(expected[n]) + " bytes)");
   }
 
+  // And the connection records (one size: every field is SM_REAL).
+  void check_connection_layout() {
+    cl_int status = CL_SUCCESS;
+    cl_kernel layout = clCreateKernel(program_, "sm_layout_connection", &status);
+    check(status, "clCreateKernel(sm_layout_connection)");
+    cl_mem out = clCreateBuffer(context_, CL_MEM_WRITE_ONLY, sizeof(cl_int), nullptr, &status);
+    check(status, "clCreateBuffer(layout)");
+    cl_int size = 0;
+    const size_t one = 1;
+    status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
+    if (status == CL_SUCCESS)
+      status =
+          clEnqueueNDRangeKernel(queue_, layout, 1, nullptr, &one, nullptr, 0, nullptr, nullptr);
+    if (status == CL_SUCCESS)
+      status =
+          clEnqueueReadBuffer(queue_, out, CL_TRUE, 0, sizeof size, &size, 0, nullptr, nullptr);
+    clReleaseMemObject(out);
+    clReleaseKernel(layout);
+    check(status, "running sm_layout_connection");
+    if (size != static_cast<cl_int>(sizeof(typename K::sm_tet_connection)))
+      throw Error("OpenCL: device " + device_name_ +
+                  " lays out the connection records differently from the host (" +
+                  std::to_string(size) + " vs " +
+                  std::to_string(sizeof(typename K::sm_tet_connection)) + " bytes)");
+  }
+
   // So must the quadratic records.
   void check_smooth_quadratic_layout() {
     using Record = typename K::sm_tet_smooth_quadratic;
@@ -468,6 +507,7 @@ class OpenClWalker : public Walker {
   cl_mem face_boundary_ = nullptr;
   cl_mem smooth_ = nullptr;             // sm_tet_smooth records (smooth, smooth-unlifted)
   cl_mem quadratic_ = nullptr;          // sm_tet_smooth_quadratic records (smooth-quadratic)
+  cl_mem connection_ = nullptr;         // sm_tet_connection records (connection)
   cl_kernel objects_kernel_ = nullptr;  // built on the first set_objects
   cl_mem objects_ = nullptr, tet_start_ = nullptr, tet_objects_ = nullptr, tet_chart_ = nullptr;
   cl_int object_count_ = 0;

@@ -44,7 +44,7 @@ void add_model_options(CLI::App* command, std::string& geodesics, std::string& l
                       "flat | smooth | smooth-unlifted | smooth-quadratic (needs a built-in "
                       "space; no scenes with objects) | connection (the chart's metric and "
                       "Christoffel symbols interpolated, RK4 in each tet; needs a built-in space "
-                      "with its default parameters, CPU only, no objects) (default: smooth where "
+                      "with its default parameters; no objects) (default: smooth where "
                       "the mesh has vertex normals, else flat; a 2D space-mesh takes flat | "
                       "smooth, default smooth)");
   command->add_option("--launch", launch,

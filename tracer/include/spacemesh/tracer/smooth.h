@@ -20,7 +20,7 @@ namespace spacemesh {
 // exact normals at the edges' chart midpoints (CPU walkers and OpenCL; walk_smooth_quadratic.h).
 // kConnection integrates the geodesic equation in the chart with the metric and Christoffel
 // symbols interpolated from the vertices (intrinsic: it needs the mesh's metric, no embedding;
-// CPU walkers; walk_connection.h, tracer/connection.h).
+// CPU walkers and OpenCL, one ray per work-item; walk_connection.h, tracer/connection.h).
 enum class GeodesicModel { kFlat, kSmooth, kSmoothUnlifted, kSmoothQuadratic, kConnection };
 // How a chart direction becomes a ray. kAffine maps it through the start tet's affine chart map
 // (the dissertation's launch); kSmooth takes the exact tangent J(p) v of the space, with J
