@@ -159,14 +159,27 @@ SM_FUNC SM_REAL sm_hermite(SM_REAL f0, SM_REAL m0, SM_REAL f1, SM_REAL m1, SM_RE
          f1 * ((SM_REAL)3 * t2 - (SM_REAL)2 * t3) + m1 * (t3 - t2);
 }
 
-/* A root in [0, 1] of the Hermite cubic with f0 >= 0 > f1: Newton from the secant's root, kept
- * inside the shrinking bracket (bisection where Newton would leave it). A straight line (the flat
- * metric) is solved exactly by the first secant. */
+/* The first falling crossing in [0, 1] of the Hermite cubic with f0 >= 0 > f1: the first of 8
+ * equal subintervals over which f goes from >= 0 to < 0 brackets it (so that a cubic which
+ * dips below 0 and comes back is cut where it leaves, not on its rising side, where the ray would
+ * cross the face inward), then Newton from the secant's root, kept inside the shrinking bracket
+ * (bisection where Newton would leave it). A straight line (the flat metric) is solved exactly by
+ * the first secant. */
 SM_FUNC SM_REAL sm_hermite_root(SM_REAL f0, SM_REAL m0, SM_REAL f1, SM_REAL m1) {
-  SM_REAL lo = (SM_REAL)0, hi = (SM_REAL)1;
-  SM_REAL tau = f0 / (f0 - f1);
+  SM_REAL lo = (SM_REAL)0, hi = (SM_REAL)1, f_lo = f0, f_hi = f1, slope;
+  for (SM_INT k = 1; k < 8; ++k) {
+    const SM_REAL tk = (SM_REAL)k / (SM_REAL)8;
+    const SM_REAL fk = sm_hermite(f0, m0, f1, m1, tk, &slope);
+    if (fk < (SM_REAL)0) {
+      hi = tk;
+      f_hi = fk;
+      break;
+    }
+    lo = tk;
+    f_lo = fk;
+  }
+  SM_REAL tau = lo + (hi - lo) * f_lo / (f_lo - f_hi);
   for (SM_INT n = 0; n < 40; ++n) {
-    SM_REAL slope;
     const SM_REAL f = sm_hermite(f0, m0, f1, m1, tau, &slope);
     if (f == (SM_REAL)0) break;
     if (f > (SM_REAL)0)
@@ -285,13 +298,15 @@ SM_FUNC void sm_walk_step_connection(const SM_GLOBAL sm_base* bases,
     sm_connection_rates(c, v1, dl1);
     /* A weight that ends at exactly 0 still falling counts as crossed (else a ray that starts
      * on a face it is leaving, s = 0, would never move), at the step's end; one that starts at
-     * or below 0 is crossed at once. */
+     * or below 0 and falling is crossed at once; one that starts at 0 rising (the entry face)
+     * is crossed where the cubic first falls below 0. */
     for (SM_INT q = 0; q < 4; ++q)
       if (l1[q] < (SM_REAL)0 || (l1[q] == (SM_REAL)0 && dl1[q] < (SM_REAL)0)) {
-        const SM_REAL r = !(l[q] > (SM_REAL)0) ? (SM_REAL)0
+        const SM_REAL f0 = l[q] > (SM_REAL)0 ? l[q] : (SM_REAL)0;
+        const SM_REAL r = (f0 == (SM_REAL)0 && dl[q] < (SM_REAL)0) ? (SM_REAL)0
                           : !(l1[q] < (SM_REAL)0)
                               ? (SM_REAL)1
-                              : sm_hermite_root(l[q], s * dl[q], l1[q], s * dl1[q]);
+                              : sm_hermite_root(f0, s * dl[q], l1[q], s * dl1[q]);
         if (r < tau) {
           tau = r;
           face = q;
