@@ -298,6 +298,25 @@ TEST(Connection, EllisSweptAnglesFarBelowTheFlatWalk) {
   }
 }
 
+// Rays in every direction from near the Ellis throat (l = 0.5, where Gamma bends rays hardest):
+// almost all must leave by a mouth. Rays that graze a face end degenerate; cutting the exit
+// cubic on a rising root, or crossing the entry face at once, made many more of them.
+TEST(Connection, FewRaysEndDegenerateNearTheEllisThroat) {
+  const PackedMesh mesh = packed(spec_of("ellis", {{"b", 1.0}, {"l_max", kLMax}}, 3.0));
+  const std::vector<Vec3> dirs = random_directions(4000, 53);
+  const double rho = 0.5 + std::sqrt(1.25);
+  const Walked w = walk(mesh, GeodesicModel::kConnection,
+                        std::vector<Vec3>(dirs.size(), Vec3{0.6 * rho, 0.0, 0.8 * rho}), dirs, 0);
+  int degenerate = 0, boundary = 0;
+  for (const RayHit& hit : w.hits) {
+    degenerate += hit.status == RayStatus::kDegenerate;
+    boundary += hit.status == RayStatus::kBoundary;
+  }
+  std::printf("ellis, 4000 rays from l = 0.5: %d boundary, %d degenerate\n", boundary, degenerate);
+  EXPECT_LE(degenerate, 4);
+  EXPECT_GE(boundary, 3990);
+}
+
 // The quarter-turn space (the unit box, x and y faces glued by translation, z faces by a quarter
 // turn): flat, so the flat walk is exact, and the connection (Gamma = 0) must end every ray where
 // it does, which needs the chart velocity carried through the turn at each glued z face.
