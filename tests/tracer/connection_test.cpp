@@ -374,6 +374,64 @@ TEST(Connection, OpenClFloatMatchesCpuDouble) {
   EXPECT_LT(worst_distance, 1e-4);
 }
 
+// With the mesh's metric attached, the camera's frame is orthonormal in the metric at the eye
+// (the connection model normalises in it), not in the eye tet's constant metric: in the coarse
+// hyperbolic ball the two differ by O(h).
+TEST(Connection, CameraFrameIsOrthonormalInTheMetricAtTheEye) {
+  PackedMesh mesh = packed(spec_of("hyperbolic", {{"rho", 1.5}}, 1.0));
+  const PointLocator locator(mesh);
+  CameraSpec view;
+  view.eye = {0.31, -0.22, 0.13};
+  view.look = {0.2, 1, 0.1};
+  view.up = {0, 0, 1};
+  view.fov_degrees = 90;
+  view.width = 2;
+  view.height = 2;
+  // Cosines, in the metric at the eye, of the angles between the centre ray and the right-edge
+  // ray, the centre and the top-edge ray, and the two edge rays: at fov 90 on a square image
+  // 45, 45 and 60 degrees when the frame is orthonormal in that metric.
+  auto frame_cosines = [&](const PackedMesh& m) {
+    const Camera camera(m, locator, view);
+    const RayStart rays[3] = {camera.image_ray(1.0, 1.0), camera.image_ray(2.0, 1.0),
+                              camera.image_ray(1.0, 0.0)};
+    const BaseVertices v = base_vertices(rays[0].base % kBasesPerTet);
+    const Tet& tet = m.tets[static_cast<size_t>(rays[0].base / kBasesPerTet)];
+    Vec3 chart[3]{};
+    for (int n = 0; n < 3; ++n) {
+      EXPECT_EQ(rays[n].base, rays[0].base);
+      const int32_t towards[3] = {tet[v.b], tet[v.c], tet[v.e]};
+      for (int k = 0; k < 3; ++k)
+        for (int c = 0; c < 3; ++c)
+          chart[n][c] += rays[n].direction[k] * (m.chart[towards[k]][c] - m.chart[tet[v.a]][c]);
+    }
+    const MetricComponents g = mesh.metric.tensor(view.eye);
+    auto gdot = [&](const Vec3& a, const Vec3& b) {
+      return g[0] * a[0] * b[0] + g[3] * a[1] * b[1] + g[5] * a[2] * b[2] +
+             g[1] * (a[0] * b[1] + a[1] * b[0]) + g[2] * (a[0] * b[2] + a[2] * b[0]) +
+             g[4] * (a[1] * b[2] + a[2] * b[1]);
+    };
+    auto cosine = [&](const Vec3& a, const Vec3& b) {
+      return gdot(a, b) / std::sqrt(gdot(a, a) * gdot(b, b));
+    };
+    return std::array<double, 3>{cosine(chart[0], chart[1]), cosine(chart[0], chart[2]),
+                                 cosine(chart[1], chart[2])};
+  };
+  const std::array<double, 3> with_metric = frame_cosines(mesh);
+  EXPECT_NEAR(with_metric[0], std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(with_metric[1], std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(with_metric[2], 0.5, 1e-12);
+  PackedMesh without = mesh;
+  without.metric = Metric{};
+  const std::array<double, 3> in_tet = frame_cosines(without);
+  std::printf(
+      "camera frame in the eye tet's metric: cosines %.5f %.5f %.5f (orthonormal in the "
+      "metric at the eye: 0.70711 0.70711 0.5)\n",
+      in_tet[0], in_tet[1], in_tet[2]);
+  EXPECT_GT(std::abs(in_tet[0] - std::sqrt(0.5)) + std::abs(in_tet[1] - std::sqrt(0.5)) +
+                std::abs(in_tet[2] - 0.5),
+            1e-3);
+}
+
 // A mesh that names no metric and no space: the records cannot be built, and the message says so.
 TEST(Connection, MeshWithoutMetricIsRefused) {
   SpaceSpec spec;

@@ -273,7 +273,19 @@ Camera::Camera(const PackedMesh& mesh, const PointLocator& locator, const Camera
   if (!where)
     throw Error("camera eye " + format(spec.eye) + " is outside the mesh (chart coordinates)");
   const ChartFrame frame = chart_frame(mesh, where->tet, kStartSlot);
-  const Eigen::Matrix3d& g = frame.metric;
+  // Where the mesh carries its chart metric (the connection model walks in it), the frame is
+  // orthonormal in that metric at the eye, E^T G(eye) E in the slot's barycentric terms, rather
+  // than in the eye tet's constant metric, which is O(h) off it.
+  Eigen::Matrix3d eye_metric = frame.metric;
+  if (mesh.metric) {
+    const MetricComponents c = mesh.metric.tensor(spec.eye);
+    Eigen::Matrix3d G;
+    G << c[0], c[1], c[2], c[1], c[3], c[4], c[2], c[4], c[5];
+    eye_metric = frame.edges.transpose() * G * frame.edges;
+    if (!eye_metric.allFinite())
+      throw Error("camera eye " + format(spec.eye) + ": the mesh's metric is not finite there");
+  }
+  const Eigen::Matrix3d& g = eye_metric;
   const Eigen::Vector3d look = chart_to_barycentric(frame, spec.look, "look");
   const Eigen::Vector3d up = chart_to_barycentric(frame, spec.up, "up");
   const Eigen::Vector3d side =

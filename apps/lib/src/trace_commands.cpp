@@ -23,6 +23,7 @@
 #include "spacemesh/io/path_io.h"
 #include "spacemesh/tracer/backends.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/connection.h"
 #include "spacemesh/tracer/object_shading.h"
 #include "spacemesh/tracer/render.h"
 #include "spacemesh/tracer/smooth.h"
@@ -231,10 +232,13 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   ReadShade read = read_shade(options.shade, options.sky_rotation);
 
   const SpaceSource space{options.mesh, options.space_spec};
-  const PackedMesh mesh = load_space(space, options.check, log);
+  PackedMesh mesh = load_space(space, options.check, log);
   ShadeSpec shade = attach_textures(std::move(read), mesh, space.name());
   const Models models =
       choose_models(mesh, space.name(), {options.geodesics, options.launch, options.layout}, log);
+  // The connection model walks in the space's metric: attached here, the camera's frame is made
+  // orthonormal in it at the eye, and the walker takes it from the mesh.
+  if (models.geodesics == GeodesicModel::kConnection) mesh.metric = connection_metric(mesh);
   CameraSpec camera_spec = options.camera;
   camera_spec.launch = models.launch;
   const PointLocator locator(mesh);
