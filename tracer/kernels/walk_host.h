@@ -17,6 +17,7 @@ namespace spacemesh::kernel_double {
 #include "walk.h"
 #include "walk_smooth.h"
 #include "walk_smooth_quadratic.h"
+#include "walk_connection.h"
 #include "walk_objects.h"
 // clang-format on
 #undef SM_REAL
@@ -30,6 +31,7 @@ namespace spacemesh::kernel_float {
 #include "walk.h"
 #include "walk_smooth.h"
 #include "walk_smooth_quadratic.h"
+#include "walk_connection.h"
 #include "walk_objects.h"
 // clang-format on
 #undef SM_REAL
@@ -76,6 +78,14 @@ static_assert(offsetof(kernel_float::sm_tet_smooth_quadratic, hinge_cos) == 200,
               "sm_tet_smooth_quadratic<float> layout");
 static_assert(offsetof(kernel_float::sm_tet_smooth_quadratic, hinge_sin) == 216,
               "sm_tet_smooth_quadratic<float> layout");
+static_assert(sizeof(kernel_double::sm_tet_connection) == 405 * 8, "sm_tet_connection layout");
+static_assert(offsetof(kernel_double::sm_tet_connection, metric) == 21 * 8,
+              "sm_tet_connection layout");
+static_assert(offsetof(kernel_double::sm_tet_connection, christoffel) == 45 * 8,
+              "sm_tet_connection layout");
+static_assert(sizeof(kernel_float::sm_tet_connection) == 405 * 4, "sm_tet_connection layout");
+static_assert(offsetof(kernel_float::sm_tet_connection, christoffel) == 45 * 4,
+              "sm_tet_connection layout");
 static_assert(sizeof(kernel_double::sm_object) == 136, "sm_object<double> layout");
 static_assert(offsetof(kernel_double::sm_object, shape) == 128, "sm_object<double> layout");
 static_assert(sizeof(kernel_float::sm_object) == 72, "sm_object<float> layout");

@@ -105,6 +105,9 @@ class CpuWalker : public Walker {
     if (mesh_.layout == WalkLayout::kCompact && index && !index->empty())
       throw Error("objects: the compact layout walks no objects (layout compact); use layout bases",
                   ErrorKind::kUsage);
+    // Refused before the walk starts, with a usage error naming the model.
+    if (model_ == GeodesicModel::kConnection && index && !index->empty())
+      throw Error("geodesics: connection does not walk scenes with objects yet", ErrorKind::kUsage);
     require_object_index(index.get(), static_cast<size_t>(mesh_.base_count) / kBasesPerTet);
     mesh_.objects = index ? kernel_objects<Kernel>(*index) : nullptr;
   }
