@@ -953,6 +953,22 @@ bool valid_gluing_map(const SpaceMesh& m) {
   return true;
 }
 
+// The glued-face checks apply only where something is glued, and can only run on a valid gluing
+// map with neighbours. Returns false, with r marked not applicable or failed, when they cannot.
+bool glued_face_check_can_run(const SpaceMesh& m, CheckResult& r) {
+  if (m.glued_vertex.empty()) {
+    r.applicable = false;
+    r.note = "nothing is glued";
+    return false;
+  }
+  if (!valid_gluing_map(m) || m.neighbors.size() != m.tets.size()) {
+    r.note = "the gluing map is out of range or not idempotent, or neighbours are missing";
+    ++r.violations;
+    return false;
+  }
+  return true;
+}
+
 // Every glued face is paired exactly once, with a face of its neighbour made of the glued copies
 // of its vertices, and the two copies are congruent: their three R^4 edge lengths agree within
 // 1e-9 of the longest (the walk's passage assumes the shared triangle is the same on both sides).
@@ -961,17 +977,8 @@ CheckResult check_glued_faces(const SpaceMesh& m, const CheckOptions& o) {
                        "each glued face is paired exactly once, with a congruent copy (R^4 edge "
                        "lengths within 1e-9)",
                        "tet");
-  if (m.glued_vertex.empty()) {
-    r.applicable = false;
-    r.note = "nothing is glued";
-    return r;
-  }
+  if (!glued_face_check_can_run(m, r)) return r;
   Recorder rec{r, o.max_offenders};
-  if (!valid_gluing_map(m) || m.neighbors.size() != m.tets.size()) {
-    r.note = "the gluing map is out of range or not idempotent, or neighbours are missing";
-    ++r.violations;
-    return r;
-  }
   size_t pairs = 0;
   double worst = 0;
   for (size_t t = 0; t < m.tets.size(); ++t) {
@@ -1034,17 +1041,8 @@ CheckResult check_glued_orientation(const SpaceMesh& m, const CheckOptions& o) {
                        "each glued face pair is listed oppositely by its two tets (the gluing "
                        "keeps the orientation)",
                        "tet");
-  if (m.glued_vertex.empty()) {
-    r.applicable = false;
-    r.note = "nothing is glued";
-    return r;
-  }
+  if (!glued_face_check_can_run(m, r)) return r;
   Recorder rec{r, o.max_offenders};
-  if (!valid_gluing_map(m) || m.neighbors.size() != m.tets.size()) {
-    r.note = "the gluing map is out of range or not idempotent, or neighbours are missing";
-    ++r.violations;
-    return r;
-  }
   auto outward = [&](int32_t t, int f) {
     std::array<int32_t, 3> rep{};
     for (int k = 0; k < 3; ++k) rep[k] = m.glued_vertex[m.tets[t][kTetFaceVertices[f][k]]];
