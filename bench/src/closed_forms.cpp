@@ -1,7 +1,8 @@
 // The closed-form fidelity rows (closed_forms.h): each space's rays are walked by the CPU
-// reference in double with flat geodesics (the only model an edge-length mesh has) and compared
-// with a formula: the hyperbolic distance, the great circle of S^3, the straight line modulo the
-// lattice, the Ellis drainhole's swept angle (elliptic integrals).
+// reference in double, on each mesh with flat geodesics and with the interpolated connection (the
+// intrinsic smooth model, from the space's metric), and compared with a formula: the hyperbolic
+// distance, the great circle of S^3, the straight line modulo the lattice, the Ellis drainhole's
+// swept angle (elliptic integrals).
 #include "spacemesh/bench/closed_forms.h"
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
 
@@ -76,6 +78,10 @@ double torus_distance(const Vec3& a, const Vec3& b) {
   return std::sqrt(sum);
 }
 
+// Every mesh is walked by both, flat first, so that each connection row follows the flat row of
+// the same mesh and rays.
+constexpr GeodesicModel kModels[2] = {GeodesicModel::kFlat, GeodesicModel::kConnection};
+
 struct RayCase {
   Vec3 from, dir;
   double max_length = 0;  // 0: to the boundary
@@ -110,16 +116,17 @@ Meshed generate_checked(const SpaceSpec& spec) {
 }
 
 // `expected_boundary` >= 0: a ray that ends on another boundary has failed too.
-ClosedFormRow measure_on(const Meshed& meshed, const std::vector<RayCase>& cases,
-                         RayStatus expected, const Compare& compare,
-                         int32_t expected_boundary = -1) {
+ClosedFormRow measure_on(const Meshed& meshed, GeodesicModel geodesics,
+                         const std::vector<RayCase>& cases, RayStatus expected,
+                         const Compare& compare, int32_t expected_boundary = -1) {
   ClosedFormRow row;
   row.space = meshed.spec.space;
+  row.geodesics = geodesic_model_name(geodesics);
   row.max_edge = meshed.spec.resolution.max_edge;
   row.tets = meshed.tets;
   const PackedMesh& mesh = meshed.mesh;
   const PointLocator locator(mesh);
-  auto walker = make_cpu_walker(mesh, Precision::kDouble);
+  auto walker = make_cpu_walker(mesh, Precision::kDouble, 0, geodesics);
   std::vector<RayStart> starts;
   std::vector<size_t> which;
   for (size_t i = 0; i < cases.size(); ++i) {
@@ -158,11 +165,6 @@ ClosedFormRow measure_on(const Meshed& meshed, const std::vector<RayCase>& cases
   return row;
 }
 
-ClosedFormRow measure(const SpaceSpec& spec, const std::vector<RayCase>& cases, RayStatus expected,
-                      const Compare& compare) {
-  return measure_on(generate_checked(spec), cases, expected, compare);
-}
-
 std::vector<Vec3> gaussian_directions(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> gauss;
@@ -171,11 +173,17 @@ std::vector<Vec3> gaussian_directions(int n, unsigned seed) {
   return dirs;
 }
 
-// Observed order of the worst error against the previous row of the same space and rays.
+// Observed order of the worst error against the nearest earlier row of the same space, rays and
+// geodesics (the rows of one mesh's two models sit between).
 void fill_orders(std::vector<ClosedFormRow>& rows) {
   for (size_t i = 1; i < rows.size(); ++i) {
-    const ClosedFormRow &a = rows[i - 1], &b = rows[i];
-    if (a.space != b.space || a.rays_kind != b.rays_kind) continue;
+    const ClosedFormRow& b = rows[i];
+    size_t j = i;
+    while (j > 0 && (rows[j - 1].space != b.space || rows[j - 1].rays_kind != b.rays_kind ||
+                     rows[j - 1].geodesics != b.geodesics))
+      --j;
+    if (j == 0) continue;
+    const ClosedFormRow& a = rows[j - 1];
     const double ea = a.end_worst >= 0 ? a.end_worst : a.length_worst;
     const double eb = b.end_worst >= 0 ? b.end_worst : b.length_worst;
     if (ea > 1e-9 && eb > 1e-9 && a.max_edge != b.max_edge)
@@ -187,6 +195,14 @@ std::string fmt(double v, const char* format = "%.3g") {
   if (v < 0) return "n/a";
   char text[32];
   std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
+// An order may be negative (the error grew with refinement), which fmt would print as n/a.
+std::string order_text(double order) {
+  if (order == 0) return "";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", order);
   return text;
 }
 
@@ -247,9 +263,9 @@ ClosedFormTable run_closed_form_study(const ClosedFormOptions& options) {
   table.machine = machine_description();
   const auto progress = [&](const ClosedFormRow& row) {
     if (options.progress)
-      options.progress(row.space + " " + row.setting + ", max_edge " + fmt(row.max_edge) + ": " +
-                       std::to_string(row.tets) + " tets, worst end " + fmt(row.end_worst) +
-                       ", worst length " + fmt(row.length_worst));
+      options.progress(row.space + " " + row.setting + ", " + row.geodesics + ", max_edge " +
+                       fmt(row.max_edge) + ": " + std::to_string(row.tets) + " tets, worst end " +
+                       fmt(row.end_worst) + ", worst length " + fmt(row.length_worst));
   };
 
   // Hyperbolic: 40 rays to the boundary; the length against the distance of the ends.
@@ -263,15 +279,19 @@ ClosedFormTable run_closed_form_study(const ClosedFormOptions& options) {
       spec.space = "hyperbolic";
       spec.parameters["rho"] = 1.5;
       spec.resolution.max_edge = h;
-      ClosedFormRow row = measure(
-          spec, cases, RayStatus::kBoundary,
-          [](const RayCase& c, const RayHit& hit, const Vec3& end, double&, double& length_error) {
-            length_error = std::abs(hit.length - poincare_distance(c.from, end));
-          });
-      row.setting = "R 1, rho 1.5";
-      row.rays_kind = "40 to the boundary from (0.15, -0.1, 0.05)";
-      progress(row);
-      table.rows.push_back(row);
+      const Meshed meshed = generate_checked(spec);
+      for (GeodesicModel model : kModels) {
+        ClosedFormRow row = measure_on(meshed, model, cases, RayStatus::kBoundary,
+                                       [](const RayCase& c, const RayHit& hit, const Vec3& end,
+                                          double&, double& length_error) {
+                                         length_error =
+                                             std::abs(hit.length - poincare_distance(c.from, end));
+                                       });
+        row.setting = "R 1, rho 1.5";
+        row.rays_kind = "40 to the boundary from (0.15, -0.1, 0.05)";
+        progress(row);
+        table.rows.push_back(row);
+      }
     }
   }
 
@@ -294,26 +314,31 @@ ClosedFormTable run_closed_form_study(const ClosedFormOptions& options) {
         circles.push_back({p, t, 2 * kPi});
       }
     }
+    std::vector<Meshed> meshes;
+    for (double h : edges) {
+      SpaceSpec spec;
+      spec.space = "spherical";
+      spec.parameters["rho"] = 2.0;
+      spec.resolution.max_edge = h;
+      meshes.push_back(generate_checked(spec));
+    }
     for (int kind = 0; kind < 2; ++kind)
-      for (double h : edges) {
-        SpaceSpec spec;
-        spec.space = "spherical";
-        spec.parameters["rho"] = 2.0;
-        spec.resolution.max_edge = h;
-        ClosedFormRow row = measure(
-            spec, kind == 0 ? arcs : circles, RayStatus::kLength,
-            [kind](const RayCase& c, const RayHit&, const Vec3& end, double& end_error,
-                   double& length_error) {
-              end_error = sphere_distance(end, great_circle_point(c.from, c.dir, c.max_length));
-              if (kind == 0) length_error = std::abs(c.max_length - sphere_distance(c.from, end));
-            });
-        row.setting = "R 1, rho 2";
-        row.rays_kind = kind == 0
-                            ? "24 arcs of length 1.2 from (0.2, -0.1, 0.15)"
-                            : "12 great circles of length 2 pi through the chart's unit sphere";
-        progress(row);
-        table.rows.push_back(row);
-      }
+      for (const Meshed& meshed : meshes)
+        for (GeodesicModel model : kModels) {
+          ClosedFormRow row = measure_on(
+              meshed, model, kind == 0 ? arcs : circles, RayStatus::kLength,
+              [kind](const RayCase& c, const RayHit&, const Vec3& end, double& end_error,
+                     double& length_error) {
+                end_error = sphere_distance(end, great_circle_point(c.from, c.dir, c.max_length));
+                if (kind == 0) length_error = std::abs(c.max_length - sphere_distance(c.from, end));
+              });
+          row.setting = "R 1, rho 2";
+          row.rays_kind = kind == 0
+                              ? "24 arcs of length 1.2 from (0.2, -0.1, 0.15)"
+                              : "12 great circles of length 2 pi through the chart's unit sphere";
+          progress(row);
+          table.rows.push_back(row);
+        }
   }
 
   // The flat 3-torus: rays of length 2.5 against p + L d modulo the lattice.
@@ -329,16 +354,19 @@ ClosedFormTable run_closed_form_study(const ClosedFormOptions& options) {
       spec.domain = "box:0,0,0,1,1,1";
       spec.periodic = "xyz";
       spec.resolution.max_edge = h;
-      ClosedFormRow row =
-          measure(spec, cases, RayStatus::kLength,
-                  [](const RayCase& c, const RayHit&, const Vec3& end, double& end_error, double&) {
-                    end_error = torus_distance(end, add(c.from, scale(c.dir, c.max_length)));
-                  });
-      row.space = "torus3";
-      row.setting = "unit box, xyz glued";
-      row.rays_kind = "40 of length 2.5 from (0.3, 0.4, 0.45), against p + L d mod the lattice";
-      progress(row);
-      table.rows.push_back(row);
+      const Meshed meshed = generate_checked(spec);
+      for (GeodesicModel model : kModels) {
+        ClosedFormRow row = measure_on(
+            meshed, model, cases, RayStatus::kLength,
+            [](const RayCase& c, const RayHit&, const Vec3& end, double& end_error, double&) {
+              end_error = torus_distance(end, add(c.from, scale(c.dir, c.max_length)));
+            });
+        row.space = "torus3";
+        row.setting = "unit box, xyz glued";
+        row.rays_kind = "40 of length 2.5 from (0.3, 0.4, 0.45), against p + L d mod the lattice";
+        progress(row);
+        table.rows.push_back(row);
+      }
     }
   }
   // The Ellis drainhole (b 1, l_max 6; the rays of tests/tracer/ellis_space_test.cpp): radial rays
@@ -388,27 +416,28 @@ ClosedFormTable run_closed_form_study(const ClosedFormOptions& options) {
         cases.push_back({scale(e1, chart_radius(kind.l0)),
                          add(scale(e1, -std::cos(alpha)), scale(e2, std::sin(alpha))), 0});
       }
-      for (const Meshed& meshed : meshes) {
-        ClosedFormRow row = measure_on(
-            meshed, cases, RayStatus::kBoundary,
-            [&](const RayCase& c, const RayHit& hit, const Vec3& end, double& end_error,
-                double& length_error) {
-              const Vec3 e1 = normalized(c.from);
-              Vec3 exit = e1;
-              if (kind.L > 0) {
-                const Vec3 e2 = normalized(sub(c.dir, scale(e1, dot(c.dir, e1))));
-                exit = add(scale(e1, std::cos(expected.phi)), scale(e2, std::sin(expected.phi)));
-              }
-              const double cosine = std::max(-1.0, std::min(1.0, dot(normalized(end), exit)));
-              end_error = mouth_radius * std::acos(cosine);  // on the mouth's sphere
-              length_error = std::abs(hit.length - expected.length);
-            },
-            expected.through ? kMouthB : kMouthA);
-        row.setting = "b 1, l_max 6";
-        row.rays_kind = kind.text;
-        progress(row);
-        table.rows.push_back(row);
-      }
+      for (const Meshed& meshed : meshes)
+        for (GeodesicModel model : kModels) {
+          ClosedFormRow row = measure_on(
+              meshed, model, cases, RayStatus::kBoundary,
+              [&](const RayCase& c, const RayHit& hit, const Vec3& end, double& end_error,
+                  double& length_error) {
+                const Vec3 e1 = normalized(c.from);
+                Vec3 exit = e1;
+                if (kind.L > 0) {
+                  const Vec3 e2 = normalized(sub(c.dir, scale(e1, dot(c.dir, e1))));
+                  exit = add(scale(e1, std::cos(expected.phi)), scale(e2, std::sin(expected.phi)));
+                }
+                const double cosine = std::max(-1.0, std::min(1.0, dot(normalized(end), exit)));
+                end_error = mouth_radius * std::acos(cosine);  // on the mouth's sphere
+                length_error = std::abs(hit.length - expected.length);
+              },
+              expected.through ? kMouthB : kMouthA);
+          row.setting = "b 1, l_max 6";
+          row.rays_kind = kind.text;
+          progress(row);
+          table.rows.push_back(row);
+        }
     }
   }
   fill_orders(table.rows);
@@ -418,16 +447,18 @@ ClosedFormTable run_closed_form_study(const ClosedFormOptions& options) {
 std::string closed_form_markdown(const ClosedFormTable& table) {
   std::ostringstream md;
   md << "Machine: " << table.machine
-     << ". CPU reference walker, double, flat geodesics; errors in units of R (the unit box for "
-        "the torus, b for ellis).\n\n";
-  md << "| space | setting | rays | max_edge | tets | worst end error | median end error | worst "
+     << ". CPU reference walker, double; each mesh walked with flat geodesics and with the "
+        "interpolated connection (`--geodesics connection`); errors in units of R (the unit box "
+        "for the torus, b for ellis).\n\n";
+  md << "| space | setting | rays | geodesics | max_edge | tets | worst end error | median end "
+        "error | worst "
         "\\|L − d\\| | median \\|L − d\\| | order | failed |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ClosedFormRow& r : table.rows)
-    md << "| " << r.space << " | " << r.setting << " | " << r.rays_kind << " | " << fmt(r.max_edge)
-       << " | " << r.tets << " | " << fmt(r.end_worst) << " | " << fmt(r.end_median) << " | "
-       << fmt(r.length_worst) << " | " << fmt(r.length_median) << " | "
-       << (r.order != 0 ? fmt(r.order, "%.2f") : std::string()) << " | " << r.failed << " |\n";
+    md << "| " << r.space << " | " << r.setting << " | " << r.rays_kind << " | " << r.geodesics
+       << " | " << fmt(r.max_edge) << " | " << r.tets << " | " << fmt(r.end_worst) << " | "
+       << fmt(r.end_median) << " | " << fmt(r.length_worst) << " | " << fmt(r.length_median)
+       << " | " << order_text(r.order) << " | " << r.failed << " |\n";
   return md.str();
 }
 
@@ -440,6 +471,7 @@ std::string closed_form_json(const ClosedFormTable& table) {
     j["rows"].push_back({{"space", r.space},
                          {"setting", r.setting},
                          {"rays_kind", r.rays_kind},
+                         {"geodesics", r.geodesics},
                          {"max_edge", r.max_edge},
                          {"tets", r.tets},
                          {"rays", r.rays},

@@ -1,6 +1,7 @@
 // `spacetrace bench closed-forms` on its quick series (one mesh per space): every ray starts and
 // ends as it should, the flat 3-torus walks its straight lines to rounding, the curved spaces are
-// within their documented coarse-mesh errors, and the table and JSON name every row.
+// within their documented coarse-mesh errors, the connection model's rows are well inside the
+// flat walk's on the same meshes, and the table and JSON name every row.
 #include "spacemesh/bench/closed_forms.h"
 
 #include <gtest/gtest.h>
@@ -19,41 +20,69 @@ TEST(ClosedForms, QuickStudyMeetsTheClosedForms) {
   bench::ClosedFormOptions options;
   options.quick = true;
   const bench::ClosedFormTable table = bench::run_closed_form_study(options);
-  // hyperbolic, spherical arcs, great circles, torus, ellis radial, L = 0.5 b, L = 1.5 b
-  ASSERT_EQ(table.rows.size(), 7u);
-  for (const bench::ClosedFormRow& row : table.rows) {
-    EXPECT_EQ(row.failed, 0u) << row.space << " " << row.rays_kind;
+  // hyperbolic, spherical arcs, great circles, torus, ellis radial, L = 0.5 b, L = 1.5 b: each
+  // walked flat, then by the connection, on the same mesh with the same rays.
+  ASSERT_EQ(table.rows.size(), 14u);
+  for (size_t i = 0; i < table.rows.size(); ++i) {
+    const bench::ClosedFormRow& row = table.rows[i];
+    EXPECT_EQ(row.failed, 0u) << row.space << " " << row.geodesics << " " << row.rays_kind;
     EXPECT_GT(row.rays, 0u);
+    EXPECT_EQ(row.geodesics, i % 2 == 0 ? "flat" : "connection") << i;
+    if (i % 2 == 1) {
+      EXPECT_EQ(row.rays_kind, table.rows[i - 1].rays_kind) << i;
+      EXPECT_EQ(row.tets, table.rows[i - 1].tets) << i;
+    }
   }
-  const bench::ClosedFormRow &hyperbolic = table.rows[0], &arcs = table.rows[1],
-                             &circles = table.rows[2], &torus = table.rows[3];
+  const bench::ClosedFormRow &hyperbolic = table.rows[0], &hyperbolic_c = table.rows[1],
+                             &arcs = table.rows[2], &arcs_c = table.rows[3],
+                             &circles = table.rows[4], &circles_c = table.rows[5],
+                             &torus = table.rows[6], &torus_c = table.rows[7];
   EXPECT_EQ(hyperbolic.space, "hyperbolic");
   EXPECT_LT(hyperbolic.length_worst, 0.15);  // 0.117 at max_edge 1 (docs/fidelity.md)
   EXPECT_GT(hyperbolic.length_worst, 0);     // a coarse mesh is not exact
+  // The connection: 0.0151 (7.7x better; the polyhedral boundary where the rays end is in both).
+  EXPECT_LT(hyperbolic_c.length_worst, 0.02);
+  EXPECT_LT(hyperbolic_c.length_worst, hyperbolic.length_worst / 4);
+  EXPECT_GT(hyperbolic_c.length_worst, 0);
   EXPECT_EQ(arcs.space, "spherical");
   EXPECT_LT(arcs.end_worst, 0.25);  // 0.186 at max_edge 0.6
   EXPECT_LT(arcs.length_worst, 0.04);
   EXPECT_LT(circles.end_worst, 0.5);  // 0.374
   EXPECT_EQ(circles.length_worst, -1);
+  // The connection: arcs 0.000682 in end point (270x better), circles 0.00588 (64x).
+  EXPECT_LT(arcs_c.end_worst, 0.001);
+  EXPECT_LT(arcs_c.end_worst, arcs.end_worst / 50);
+  EXPECT_LT(arcs_c.length_worst, arcs.length_worst / 10);
+  EXPECT_LT(circles_c.end_worst, 0.008);
+  EXPECT_LT(circles_c.end_worst, circles.end_worst / 20);
   EXPECT_EQ(torus.space, "torus3");
   EXPECT_LT(torus.end_worst, 1e-9);
+  EXPECT_LT(torus_c.end_worst, 1e-9);  // the flat metric's Christoffel symbols are zero
   // The Ellis drainhole at max_edge 3 (docs/fidelity.md): every ray leaves by the right mouth
-  // (failed counts the others) within its coarse-mesh error on the mouth sphere and in length.
-  const double end_bound[3] = {6.5, 4.5, 2.0};      // measured 5.37, 3.76, 1.58
-  const double length_bound[3] = {0.55, 0.6, 0.4};  // measured 0.452, 0.493, 0.304
+  // (failed counts the others) within its coarse-mesh error on the mouth sphere and in length;
+  // the connection's end errors are 5-40x smaller than the flat walk's.
+  const double end_bound[3] = {6.5, 4.5, 2.0};              // measured 5.37, 3.76, 1.58
+  const double length_bound[3] = {0.55, 0.6, 0.4};          // measured 0.452, 0.493, 0.304
+  const double connection_end_bound[3] = {0.4, 0.15, 0.3};  // measured 0.287, 0.0919, 0.199
   for (size_t i = 0; i < 3; ++i) {
-    const bench::ClosedFormRow& row = table.rows[4 + i];
+    const bench::ClosedFormRow &row = table.rows[8 + 2 * i], &row_c = table.rows[9 + 2 * i];
     EXPECT_EQ(row.space, "ellis");
     EXPECT_GT(row.end_worst, 0);
     EXPECT_LT(row.end_worst, end_bound[i]) << row.rays_kind;
     EXPECT_LT(row.length_worst, length_bound[i]) << row.rays_kind;
+    EXPECT_EQ(row_c.space, "ellis");
+    EXPECT_LT(row_c.end_worst, connection_end_bound[i]) << row_c.rays_kind;
+    EXPECT_LT(row_c.end_worst, row.end_worst / 5) << row_c.rays_kind;
+    EXPECT_LT(row_c.length_worst, row.length_worst) << row_c.rays_kind;
   }
   const std::string md = bench::closed_form_markdown(table);
-  for (const char* name : {"| hyperbolic |", "| spherical |", "| torus3 |", "| ellis |"})
+  for (const char* name : {"| hyperbolic |", "| spherical |", "| torus3 |", "| ellis |", "| flat |",
+                           "| connection |", "| geodesics |"})
     EXPECT_NE(md.find(name), std::string::npos) << name;
   const nlohmann::json j = nlohmann::json::parse(bench::closed_form_json(table));
-  EXPECT_EQ(j["rows"].size(), 7u);
+  EXPECT_EQ(j["rows"].size(), 14u);
   EXPECT_TRUE(j["rows"][0]["end_worst"].is_null());
+  EXPECT_EQ(j["rows"][1]["geodesics"], "connection");
 }
 
 // ellis_geodesic's closed-form sweep (elliptic integrals) against tanh-sinh quadrature of

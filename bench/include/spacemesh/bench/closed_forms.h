@@ -23,6 +23,7 @@ struct ClosedFormRow {
   std::string space;      // "hyperbolic" | "spherical" | "torus3" | "ellis"
   std::string setting;    // the space's parameters, e.g. "rho 1.5"
   std::string rays_kind;  // what the rays are and what they are compared with
+  std::string geodesics;  // the walk's geodesic model: "flat" | "connection"
   double max_edge = 0;    // Resolution::max_edge (metric length; torus: chart = metric)
   size_t tets = 0;
   size_t rays = 0;
@@ -31,7 +32,8 @@ struct ClosedFormRow {
   double end_median = -1;
   double length_worst = -1;  // worst |L - d(start, end)| against the closed-form distance (-1: n/a)
   double length_median = -1;
-  double order = 0;  // observed order of the worst error in max_edge against the previous row
+  double order = 0;  // observed order of the worst error in max_edge against the previous row of
+                     // the same space, rays and geodesics
 };
 
 struct ClosedFormTable {
