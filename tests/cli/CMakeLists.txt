@@ -5,9 +5,9 @@ set(W ${CMAKE_CURRENT_BINARY_DIR})
 set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
 
 function(cli_test name rc)
-  cmake_parse_arguments(T "" "OUTPUT;ABSENT;PRESENT;JSON_PASSED" "CMD" ${ARGN})
+  cmake_parse_arguments(T "" "OUTPUT;FORBID;ABSENT;PRESENT;JSON_PASSED" "CMD" ${ARGN})
   set(defs -DRC=${rc})
-  foreach(key OUTPUT ABSENT PRESENT JSON_PASSED)
+  foreach(key OUTPUT FORBID ABSENT PRESENT JSON_PASSED)
     if(DEFINED T_${key})
       list(APPEND defs "-D${key}=${T_${key}}")
     endif()
@@ -190,12 +190,25 @@ cli_test(metric_bad_tolerance 2
 cli_test(metric_tolerance_not_finite 2
          CMD ${SM} generate kerr-slice --tolerance inf -o ${W}/mbad6.vtu
          OUTPUT "--tolerance: must be a finite number > 0, got 'inf'" ABSENT ${W}/mbad6.vtu)
-# The tracer walks an edge-length mesh: flat geodesics with a notice, hits in chart coordinates
-# only (no R^4 point), and --geodesics smooth is refused with the reason.
+# The tracer walks an edge-length mesh: by default with the connection model (its metric from
+# the named space, whose default parameters made it), which keeps the ray in its plane z = 0
+# (the flat walk drifts to z = 0.015), hits in chart coordinates only (no R^4 point);
+# --geodesics smooth is refused with the reason.
 set(ST_METRIC $<TARGET_FILE:spacetrace>)
 cli_test(ray_hyperbolic 0 CMD ${ST_METRIC} ray ${W}/hyp.bases --from 0.1,0,0 --dir 0,1,0
-         OUTPUT "boundary \"outer\" at chart \\([^)]*\\), tet.*edge-length mesh.*flat geodesics")
+         OUTPUT "boundary \"outer\" at chart \\([^,]*, [^,]*, -?[0-9.]*e-0[5-9]\\)"
+         FORBID "will be used")
 set_tests_properties(cli.ray_hyperbolic PROPERTIES DEPENDS cli.generate_hyperbolic)
+# A mesh made with other parameters than the space's defaults (R = 2): the connection model cannot
+# take its metric from the name, so flat geodesics, with a notice saying why.
+cli_test(generate_hyperbolic_r2 0
+         CMD ${SM} generate hyperbolic --param R=2 --param rho=1 --max-edge 1 --quiet
+             -o ${W}/hyp_r2.vtu PRESENT ${W}/hyp_r2.vtu)
+cli_test(ray_hyperbolic_other_parameters 0
+         CMD ${ST_METRIC} ray ${W}/hyp_r2.vtu --from 0.1,0,0 --dir 0,1,0
+         OUTPUT "boundary \"outer\".*edge-length mesh.*does not give the mesh's edge lengths.*flat geodesics \\(exact in the piecewise-flat mesh\\) will be used")
+set_tests_properties(cli.ray_hyperbolic_other_parameters PROPERTIES DEPENDS
+                     cli.generate_hyperbolic_r2)
 cli_test(ray_hyperbolic_smooth 1
          CMD ${ST_METRIC} ray ${W}/hyp.bases --from 0.1,0,0 --dir 0,1,0 --geodesics smooth
          OUTPUT "needs vertex normals.*edge-length mesh has no embedding")

@@ -15,6 +15,7 @@
 
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
 
@@ -449,6 +450,41 @@ TEST(Connection, MeshWithoutMetricIsRefused) {
     EXPECT_NE(std::string(e.what()).find("needs the space's metric"), std::string::npos)
         << e.what();
   }
+}
+
+// default_geodesic_model on an edge-length mesh: the connection where the metric is known (the
+// named space's defaults give the mesh's edge lengths, or the mesh carries its metric), with no
+// reason; flat, saying why, for a mesh made with other parameters or naming no space.
+TEST(Connection, IsTheDefaultOnAMetricMeshWhoseMetricIsKnown) {
+  GenerateOptions options;
+  options.quiet = true;
+  const auto unattached = [&](const SpaceSpec& spec) {
+    return pack_bases(generate_space(spec, options).mesh);  // no mesh.metric: as read from a file
+  };
+  const PackedMesh hyperbolic = unattached(spec_of("hyperbolic", {{"rho", 1.5}}, 1.0));
+  ASSERT_FALSE(hyperbolic.has_embedding());
+  ASSERT_FALSE(static_cast<bool>(hyperbolic.metric));
+  const GeodesicChoice known = default_geodesic_model(hyperbolic);
+  EXPECT_EQ(known.model, GeodesicModel::kConnection);
+  EXPECT_EQ(known.reason, "");
+  const GeodesicChoice ellis = default_geodesic_model(unattached(spec_of("ellis", {}, 3.0)));
+  EXPECT_EQ(ellis.model, GeodesicModel::kConnection) << ellis.reason;
+
+  const SpaceSpec scaled = spec_of("hyperbolic", {{"R", 2.0}, {"rho", 1.5}}, 1.0);
+  PackedMesh other = unattached(scaled);
+  const GeodesicChoice refused = default_geodesic_model(other);
+  EXPECT_EQ(refused.model, GeodesicModel::kFlat);
+  for (const char* words : {"edge-length mesh", "does not give the mesh's edge lengths",
+                            "flat geodesics (exact in the piecewise-flat mesh) will be used"})
+    EXPECT_NE(refused.reason.find(words), std::string::npos) << refused.reason;
+  other.metric = space_metric(scaled);  // its own metric attached: the connection walks it
+  EXPECT_EQ(default_geodesic_model(other).model, GeodesicModel::kConnection);
+
+  PackedMesh unnamed = hyperbolic;
+  unnamed.space.clear();
+  const GeodesicChoice nameless = default_geodesic_model(unnamed);
+  EXPECT_EQ(nameless.model, GeodesicModel::kFlat);
+  EXPECT_NE(nameless.reason.find("names no built-in space"), std::string::npos) << nameless.reason;
 }
 
 }  // namespace

@@ -281,6 +281,56 @@ TEST_F(SpacetraceCli, HelpShowsVersionRequiredOptionsAndDefaults) {
   }
 }
 
+// An edge-length mesh of the hyperbolic ball (default parameters): with no --geodesics the
+// connection model walks it, with no notice; a scene with objects, which the connection does not
+// walk yet, falls back to flat geodesics with a notice naming the objects (ray and render), while
+// asking for --geodesics connection there is an error.
+TEST_F(SpacetraceCli, MetricMeshDefaultsToTheConnectionAndFallsBackForObjects) {
+  SpaceSpec spec;
+  spec.space = "hyperbolic";
+  spec.parameters["rho"] = 1.5;
+  spec.resolution.max_edge = 1;
+  GenerateOptions options;
+  options.quiet = true;
+  write_vtu(generate_space(spec, options).mesh, (*dir_ / "hyp.vtu").string());
+  {
+    std::ofstream scene(*dir_ / "ball.toml");
+    scene << "[[objects]]\nname = \"ball\"\nshape = \"sphere\"\ncenter = [0.1, 0.3, 0.0]\n"
+             "radius = 0.05\ncolor = [1.0, 0.0, 0.0]\n";
+  }
+  const std::string ray = "ray " + file("hyp.vtu") + " --from 0.1,0,0 --dir 0,1,0 --json";
+  const CommandResult plain = spacetrace(ray);
+  ASSERT_EQ(plain.exit_code, 0) << last_stderr();
+  EXPECT_EQ(last_stderr().find("will be used"), std::string::npos) << last_stderr();
+  const CommandResult connection = spacetrace(ray + " --geodesics connection");
+  ASSERT_EQ(connection.exit_code, 0) << last_stderr();
+  EXPECT_EQ(plain.out, connection.out);  // the same walk: the default is the connection
+  const CommandResult flat = spacetrace(ray + " --geodesics flat");
+  ASSERT_EQ(flat.exit_code, 0) << last_stderr();
+  EXPECT_NE(plain.out, flat.out);
+
+  const std::string notice =
+      "the connection model (the default on this metric mesh) does not walk a scene with objects "
+      "yet: flat geodesics";
+  const std::string scene = " --scene " + file("ball.toml");
+  const CommandResult with_objects = spacetrace(ray + scene);
+  ASSERT_EQ(with_objects.exit_code, 0) << last_stderr();
+  EXPECT_NE(last_stderr().find(notice), std::string::npos) << last_stderr();
+  const CommandResult flat_objects = spacetrace(ray + scene + " --geodesics flat");
+  ASSERT_EQ(flat_objects.exit_code, 0) << last_stderr();
+  EXPECT_EQ(with_objects.out, flat_objects.out);
+  EXPECT_EQ(last_stderr().find("will be used"), std::string::npos) << last_stderr();
+
+  const std::string render = "render " + file("hyp.vtu") +
+                             " --eye 0.1,0,0 --look 0,1,0 --size 32x24 --device cpu -o " +
+                             file("hyp.png") + scene;
+  ASSERT_EQ(spacetrace(render).exit_code, 0) << last_stderr();
+  EXPECT_NE(last_stderr().find(notice), std::string::npos) << last_stderr();
+  EXPECT_NE(spacetrace(render + " --geodesics connection").exit_code, 0);
+  EXPECT_NE(last_stderr().find("connection does not walk scenes with objects"), std::string::npos)
+      << last_stderr();
+}
+
 // A --quick study is a smoke run: it leaves docs/fidelity.md alone unless --markdown names a file
 // (it once replaced the committed closed-form table with its two-row quick one).
 TEST_F(SpacetraceCli, QuickStudiesRewriteNoDocsUnlessAsked) {

@@ -7,6 +7,7 @@
 
 #include "spacemesh/meshing/embedding.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/tracer/connection.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/parallel.h"
 
@@ -209,15 +210,29 @@ std::vector<SmoothQuadraticTet> smooth_quadratic_tets(const PackedMesh& mesh,
 
 GeodesicChoice default_geodesic_model(const PackedMesh& mesh) {
   GeodesicChoice choice;
+  if (!mesh.has_embedding()) {
+    // An edge-length mesh: the connection model where the space's metric is known (the mesh's
+    // own, or the named space's with default parameters, checked against the edge lengths).
+    try {
+      (void)connection_metric(mesh);
+      choice.model = GeodesicModel::kConnection;
+    } catch (const Error& e) {
+      choice.model = GeodesicModel::kFlat;
+      std::string why = e.what();
+      const std::string prefix = "geodesics connection: ";
+      if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+      choice.reason =
+          "the mesh is an edge-length mesh (a metric space, no embedding) and the connection "
+          "model cannot take its metric (" +
+          why + "): flat geodesics (exact in the piecewise-flat mesh) will be used";
+    }
+    return choice;
+  }
   if (!has_vertex_normals(mesh)) {
     choice.model = GeodesicModel::kFlat;
     choice.reason =
-        mesh.has_embedding()
-            ? "the mesh carries no vertex normals (a version-1 .bases file, or a mesh without "
-              "them): flat geodesics will be used"
-            : "the mesh is an edge-length mesh (a metric space, no embedding), so the smooth "
-              "models have no vertex normals: flat geodesics (exact in the piecewise-flat mesh) "
-              "will be used";
+        "the mesh carries no vertex normals (a version-1 .bases file, or a mesh without them): "
+        "flat geodesics will be used";
     return choice;
   }
   choice.model = GeodesicModel::kSmooth;

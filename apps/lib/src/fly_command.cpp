@@ -212,7 +212,8 @@ int run_fly(const FlyCommand& command, std::ostream& out, std::ostream& log) {
   plan.strafe = command.strafe;
   plan.vertical = command.vertical;
   plan.max_steps = command.max_steps;
-  const ModelRequest request = parse_models(command.geodesics, command.launch);
+  ModelRequest request = parse_models(command.geodesics, command.launch);
+  request.connection_refused = kNavigationRefused;
 
   const PackedMesh mesh = load_checked_mesh(command.mesh, !command.no_check, log);
   const Models models = choose_models(mesh, command.mesh, request, log);
@@ -421,7 +422,8 @@ int run_animate(const AnimateCommand& command, std::ostream& log) {
   if (!command.precision.empty())
     precision =
         parse_flag("precision", "--precision", [&] { return parse_precision(command.precision); });
-  const ModelRequest request = parse_models(command.geodesics, command.launch);
+  ModelRequest request = parse_models(command.geodesics, command.launch);
+  request.connection_refused = kNavigationRefused;
   if (command.output.empty()) throw Error("--output must name a directory", ErrorKind::kUsage);
   std::string ffmpeg;
   if (!command.video.empty()) {

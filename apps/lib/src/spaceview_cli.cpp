@@ -211,7 +211,8 @@ SpaceviewSetup prepare_spaceview(const SpaceviewCommand& command, std::ostream& 
   if (!c.precision.empty())
     s.precision =
         parse_flag("precision", "--precision", [&] { return parse_precision(c.precision); });
-  const ModelRequest request = parse_models(c.geodesics, c.launch);
+  ModelRequest request = parse_models(c.geodesics, c.launch);
+  request.connection_refused = kNavigationRefused;
   if (c.eye.empty() != c.look.empty())
     throw Error("--eye and --look go together", ErrorKind::kUsage);
   if (!c.script.empty())

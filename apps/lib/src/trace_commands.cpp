@@ -234,8 +234,10 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   const SpaceSource space{options.mesh, options.space_spec};
   PackedMesh mesh = load_space(space, options.check, log);
   ShadeSpec shade = attach_textures(std::move(read), mesh, space.name());
-  const Models models =
-      choose_models(mesh, space.name(), {options.geodesics, options.launch, options.layout}, log);
+  const Models models = choose_models(mesh, space.name(),
+                                      {options.geodesics, options.launch, options.layout,
+                                       options.objects.empty() ? std::string() : kObjectsRefused},
+                                      log);
   // The connection model walks in the space's metric: attached here, the camera's frame is made
   // orthonormal in it at the eye, and the walker takes it from the mesh.
   if (models.geodesics == GeodesicModel::kConnection) mesh.metric = connection_metric(mesh);
@@ -316,6 +318,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
   std::optional<Scene> scene;
   if (!command.scene.empty()) scene = load_scene(command.scene);
   parse_layout(command.layout, request, device, scene && !scene->objects.empty());
+  if (scene && !scene->objects.empty()) request.connection_refused = kObjectsRefused;
   const SpaceSource space = scene_space(command.mesh, scene ? &*scene : nullptr, "ray");
 
   // Parse all input before the (possibly slow) mesh load, so bad input fails fast.
@@ -401,9 +404,10 @@ void run_path(const PathCommand& command, std::ostream& log) {
   const double max_length = checked_max_length(command.max_length);
   const Vec3 from = parse_vec3(command.from, "--from");
   const Vec3 dir = parse_vec3(command.dir, "--dir");
-  const ModelRequest request = parse_models(command.geodesics, command.launch);
+  ModelRequest request = parse_models(command.geodesics, command.launch);
   std::optional<Scene> scene;
   if (!command.scene.empty()) scene = load_scene(command.scene);
+  if (scene && !scene->objects.empty()) request.connection_refused = kObjectsRefused;
   const SpaceSource space = scene_space(command.mesh, scene ? &*scene : nullptr, "path");
   const PackedMesh mesh = load_space(space, !command.no_check, log);
   const Models models = choose_models(mesh, space.name(), request, log);

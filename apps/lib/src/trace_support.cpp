@@ -73,8 +73,15 @@ Models choose_models(const PackedMesh& mesh, const std::string& source, const Mo
       }
     }
   } else {
-    // The library decides (smooth-quadratic, else smooth, else flat); a fallback says why.
-    const GeodesicChoice choice = default_geodesic_model(mesh);
+    // The library decides (smooth-quadratic, else smooth, connection on a metric mesh, else
+    // flat); a fallback says why.
+    GeodesicChoice choice = default_geodesic_model(mesh);
+    if (choice.model == GeodesicModel::kConnection && !request.connection_refused.empty()) {
+      choice.model = GeodesicModel::kFlat;
+      choice.reason = "the connection model (the default on this metric mesh) does not walk " +
+                      request.connection_refused +
+                      " yet: flat geodesics (exact in the piecewise-flat mesh) will be used";
+    }
     m.geodesics = choice.model;
     if (!choice.reason.empty()) log << "spacetrace: " << source << ": " << choice.reason << "\n";
   }

@@ -52,7 +52,15 @@ struct ModelRequest {
   std::optional<GeodesicModel> geodesics;
   std::optional<LaunchModel> launch;
   WalkLayout layout = WalkLayout::kBases;  // --layout (parse_layout); compact means flat
+  // What this command does that the connection model cannot ("a scene with objects", "the
+  // camera's navigation"); empty: nothing. Where the default would be the connection (a metric
+  // mesh, no --geodesics), choose_models takes flat instead, with a notice naming it.
+  std::string connection_refused;
 };
+// ModelRequest::connection_refused for a command whose scene has objects, and for one that flies
+// the camera (NavigationMesh).
+inline constexpr const char* kObjectsRefused = "a scene with objects";
+inline constexpr const char* kNavigationRefused = "the camera's navigation";
 ModelRequest parse_models(const std::string& geodesics, const std::string& launch);
 
 // --layout (bases | compact; empty: bases) into request.layout, checked against the flags it
@@ -64,7 +72,9 @@ void parse_layout(const std::string& layout, ModelRequest& request, const Device
 
 // The geodesic and launch models a command runs with: as asked, else the library's
 // default_geodesic_model (smooth-quadratic on a built-in space, else smooth where the mesh has
-// vertex normals, else flat, with a one-line notice on `log` saying why when it falls back) and
+// vertex normals, connection on a metric mesh whose metric is known, else flat, with a one-line
+// notice on `log` saying why when it falls back; flat with a notice where the default is the
+// connection and request.connection_refused says why this command cannot walk it) and
 // the smooth launch where the mesh has Jacobians. Asking for a smooth model on a mesh without
 // normals is an error (and smooth-quadratic without a built-in space, when the walker is made).
 // With the compact layout and no --geodesics, flat (with a notice).

@@ -40,10 +40,14 @@ const char* launch_model_name(LaunchModel model);
 bool has_vertex_normals(const PackedMesh& mesh);
 bool has_vertex_jacobians(const PackedMesh& mesh);
 
-// The geodesic model a walk takes where none is asked for: smooth-quadratic where the mesh is a
-// built-in space that its exact definition reproduces (exact_chart_normal accepts it), else
-// smooth where the mesh has vertex normals, else flat. `reason` is empty for smooth-quadratic
-// and otherwise says, in one line, why the better models are not used.
+// The geodesic model a walk takes where none is asked for. On an embedded mesh: smooth-quadratic
+// where the mesh is a built-in space that its exact definition reproduces (exact_chart_normal
+// accepts it), else smooth where the mesh has vertex normals, else flat. On an edge-length mesh
+// (a metric space, no embedding): connection where connection_metric finds its metric (the
+// mesh's own, or the named space's with default parameters that give the mesh's edge lengths),
+// else flat. `reason` is empty for smooth-quadratic and connection and otherwise says, in one
+// line, why the better models are not used. The connection does not walk objects or fly
+// navigation yet: a caller with either falls back to flat itself (choose_models in the apps).
 struct GeodesicChoice {
   GeodesicModel model = GeodesicModel::kFlat;
   std::string reason;
