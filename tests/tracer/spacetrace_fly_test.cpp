@@ -181,6 +181,27 @@ TEST_F(SpacetraceFly, BadInputExitsOneAndBadFlagsTwo) {
   EXPECT_NE(last_stderr().find("flat geodesics will be used"), std::string::npos);
 }
 
+// On a metric mesh whose metric the connection model could take (the hyperbolic ball, default
+// parameters), fly without --geodesics flies flat with a notice (navigation does not fly the
+// connection yet); --geodesics connection is a usage error saying so.
+TEST_F(SpacetraceFly, MetricMeshFliesFlatWithANotice) {
+  SpaceSpec spec;
+  spec.space = "hyperbolic";
+  spec.parameters["rho"] = 1.5;
+  spec.resolution.max_edge = 1;
+  GenerateOptions options;
+  options.quiet = true;
+  write_bases_file(generate_space(spec, options).mesh, (*dir_ / "hyp.bases").string());
+  const std::string fly = "fly " + file("hyp.bases") + " --eye 0.1,0,0 --look 0,1,0 --forward 0.2";
+  EXPECT_EQ(spacetrace(fly).exit_code, 0) << last_stderr();
+  EXPECT_NE(last_stderr().find("does not walk the camera's navigation yet: flat geodesics"),
+            std::string::npos)
+      << last_stderr();
+  EXPECT_EQ(spacetrace(fly + " --geodesics connection").exit_code, 2) << last_stderr();
+  EXPECT_NE(last_stderr().find("navigation does not fly the connection model"), std::string::npos)
+      << last_stderr();
+}
+
 // Frame k of an animation is `render` of the camera `fly --forward k*V/N` prints; a rerun
 // resumes (writes nothing new), another flight into the same directory is refused.
 TEST_F(SpacetraceFly, AnimateRendersTheFlownCamerasAndResumes) {
