@@ -43,10 +43,11 @@ void add_model_options(CLI::App* command, std::string& geodesics, std::string& l
   command->add_option("--geodesics", geodesics,
                       "flat | smooth | smooth-unlifted | smooth-quadratic (needs a built-in "
                       "space) | connection (the chart's metric and Christoffel symbols "
-                      "interpolated, RK4 in each tet; needs a built-in space with its default "
-                      "parameters; no objects) (default: smooth-quadratic on a built-in space, "
-                      "else smooth where the mesh has vertex normals, else flat, with a notice "
-                      "saying why; a 2D space-mesh takes flat | smooth, default smooth)");
+                      "interpolated, RK4 in each tet; needs the chart metric, which a metric "
+                      "mesh carries or its named space gives; no objects) (default: "
+                      "smooth-quadratic on a built-in space, connection on a metric mesh it can "
+                      "walk, else smooth where the mesh has vertex normals, else flat, with a "
+                      "notice saying why; a 2D space-mesh takes flat | smooth, default smooth)");
   command->add_option("--launch", launch,
                       "affine | smooth (default: smooth where the mesh has vertex Jacobians)");
 }
