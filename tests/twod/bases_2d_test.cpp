@@ -87,10 +87,15 @@ void expect_equal(const SpaceMesh2D& a, const SpaceMesh2D& b) {
   // The smooth surface bit for bit (NaN marks "none" and must come back NaN, so not ==).
   ASSERT_EQ(a.normals.size(), b.normals.size());
   ASSERT_EQ(a.jacobians.size(), b.jacobians.size());
-  EXPECT_EQ(std::memcmp(a.normals.data(), b.normals.data(), a.normals.size() * sizeof(Vec3)), 0);
-  EXPECT_EQ(std::memcmp(a.jacobians.data(), b.jacobians.data(),
-                        a.jacobians.size() * sizeof(std::array<Vec3, 2>)),
-            0);
+  // memcmp must not be given the null data() of an empty vector (a mesh without normals).
+  if (!a.normals.empty()) {
+    EXPECT_EQ(std::memcmp(a.normals.data(), b.normals.data(), a.normals.size() * sizeof(Vec3)), 0);
+  }
+  if (!a.jacobians.empty()) {
+    EXPECT_EQ(std::memcmp(a.jacobians.data(), b.jacobians.data(),
+                          a.jacobians.size() * sizeof(std::array<Vec3, 2>)),
+              0);
+  }
 }
 
 SpaceMesh2D mesh_of(const std::string& space, double max_edge,

@@ -23,6 +23,17 @@
 #include "spacemesh/util/error.h"
 
 namespace spacemesh {
+// In the sanitizer build, LeakSanitizer's end-of-process scan crashes ("Tracer caught signal
+// 11") when this binary runs PathsThatOverflowTheirBufferAreWalkedAgainWithRoomForTheLongest on
+// its own, as ctest runs it: the scan stops PoCL's worker threads, and its tracer faults on one of
+// them after the test has passed. It does not happen with leak detection off or with the other
+// tests in the same process. AddressSanitizer and UBSan stay on for every test here; only the
+// leak scan, whose PoCL reports tests/fuzz/lsan.supp suppresses anyway, is turned off in this
+// binary. LeakSanitizer calls this hook, where it exists, before its scan.
+extern "C" int __lsan_is_turned_off() {
+  return 1;
+}
+
 namespace {
 
 SpaceMesh2D space_2d(const std::string& space, double h,
