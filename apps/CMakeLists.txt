@@ -25,7 +25,7 @@ set_property(SOURCE lib/src/spacetrace_cli.cpp APPEND PROPERTY COMPILE_DEFINITIO
              SPACEMESH_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(spacemesh_app
   PUBLIC spacemesh_app_mesh spacemesh::tracer spacemesh::bench
-  PRIVATE spacemesh_warnings CLI11::CLI11 nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+  PRIVATE spacemesh_warnings CLI11::CLI11 nlohmann_json::nlohmann_json spacemesh_toml_reader)
 
 add_executable(spacemesh spacemesh_main.cpp)
 target_link_libraries(spacemesh PRIVATE spacemesh_app_mesh spacemesh_warnings)

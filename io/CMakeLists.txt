@@ -11,7 +11,7 @@ target_include_directories(spacemesh_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(spacemesh_io
   PUBLIC spacemesh::meshing
   PRIVATE spacemesh_warnings spacemesh_openmesh ${VTK_LIBRARIES} nlohmann_json::nlohmann_json
-          tomlplusplus::tomlplusplus
+          spacemesh_toml_reader
           OpenEXR::OpenEXR PNG::PNG JPEG::JPEG)
 vtk_module_autoinit(TARGETS spacemesh_io MODULES ${VTK_LIBRARIES})
 # GCC 12 reports a false -Wmaybe-uninitialized inside OpenMesh's PropertyT<Vec3d>::push_back,

@@ -6,7 +6,7 @@ target_include_directories(spacemesh_meshing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(spacemesh_meshing
   PUBLIC spacemesh::util
   PRIVATE spacemesh_warnings spacemesh_tetgen CGAL::CGAL muparser::muparser
-          tomlplusplus::tomlplusplus Eigen3::Eigen Threads::Threads spacemesh_openmesh)
+          spacemesh_toml_reader Eigen3::Eigen Threads::Threads spacemesh_openmesh)
 # The 2D space-meshes are assembled in OpenMesh; GCC 12 reports a false -Wmaybe-uninitialized
 # inside OpenMesh's property containers (as in io/src/surface_io.cpp).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

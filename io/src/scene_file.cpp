@@ -2,8 +2,6 @@
 // problem, as the space spec reader does.
 #include "spacemesh/io/scene_file.h"
 
-#include <toml++/toml.h>
-
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -12,29 +10,11 @@
 #include "spacemesh/io/image_io.h"
 #include "spacemesh/io/surface_io.h"
 #include "spacemesh/util/error.h"
+#include "spacemesh/util/strict_toml_reader.h"
 
 namespace spacemesh {
 
 namespace {
-
-std::string type_name(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a float";
-    case toml::node_type::boolean:
-      return "a boolean";
-    case toml::node_type::array:
-      return "an array";
-    case toml::node_type::table:
-      return "a table";
-    default:
-      return "a date or time";
-  }
-}
 
 std::string number_text(double v) {
   std::ostringstream s;
@@ -42,75 +22,9 @@ std::string number_text(double v) {
   return s.str();
 }
 
-// Reads one table; `where` ("camera", "objects[2] 'ball'") prefixes every message after the file.
-class Reader {
- public:
-  Reader(std::string source, std::string where)
-      : source_(std::move(source)), where_(std::move(where)) {}
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw Error(source_ + ": " + (where_.empty() ? "" : where_ + ": ") +
-                (key.empty() ? "" : "key '" + key + "': ") + what);
-  }
-
-  void only_keys(const toml::table& t, const std::set<std::string>& allowed,
-                 const std::string& context = "") const {
-    for (const auto& [k, v] : t) {
-      const std::string key(k.str());
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(key, "unknown key (allowed" + context + ": " + list + ")");
-      }
-    }
-  }
-
-  double number(const toml::node& n, const std::string& key) const {
-    if (auto i = n.value_exact<int64_t>()) return static_cast<double>(*i);
-    if (auto d = n.value_exact<double>()) {
-      if (!std::isfinite(*d)) fail(key, "must be a finite number");
-      return *d;
-    }
-    fail(key, "must be a number, got " + type_name(n));
-  }
-
-  double positive(const toml::node& n, const std::string& key) const {
-    const double v = number(n, key);
-    if (!(v > 0)) fail(key, "must be > 0, got " + number_text(v));
-    return v;
-  }
-
-  std::string string(const toml::node& n, const std::string& key) const {
-    if (auto s = n.value_exact<std::string>()) return *s;
-    fail(key, "must be a string, got " + type_name(n));
-  }
-
-  Vec3 vec3(const toml::node& n, const std::string& key) const {
-    const toml::array* a = n.as_array();
-    if (!a || a->size() != 3)
-      fail(key, "must be an array of 3 numbers [x, y, z], got " +
-                    (a ? "an array of " + std::to_string(a->size()) : type_name(n)));
-    Vec3 v{};
-    for (size_t i = 0; i < 3; ++i) v[i] = number(*a->get(i), key + "[" + std::to_string(i) + "]");
-    return v;
-  }
-
-  Vec3 nonzero(const toml::node& n, const std::string& key) const {
-    const Vec3 v = vec3(n, key);
-    if (v[0] == 0 && v[1] == 0 && v[2] == 0) fail(key, "must not be the zero vector");
-    return v;
-  }
-
-  const toml::node& need(const toml::table& t, const std::string& key,
-                         const std::string& what) const {
-    const toml::node* n = t.get(key);
-    if (!n) fail(key, "missing (" + what + ")");
-    return *n;
-  }
-
- private:
-  std::string source_, where_;
-};
+// Each table is read by its own reader, whose `where` ("camera", "objects[2] 'ball'") prefixes
+// every message after the file.
+using Reader = StrictTomlReader;
 
 std::string resolve(const std::string& path, const std::filesystem::path& base_dir) {
   const std::filesystem::path p(path);
@@ -208,7 +122,7 @@ void read_object_pattern(const toml::table& t, const Reader& in,
     const toml::table* c = checker->as_table();
     if (!c)
       in.fail("checker",
-              "must be a table { size = S, color2 = [r, g, b] }, got " + type_name(*checker));
+              "must be a table { size = S, color2 = [r, g, b] }, got " + toml_type_name(*checker));
     for (const auto& [k, v] : *c) {
       const std::string key(k.str());
       if (key != "size" && key != "color2")
@@ -263,14 +177,14 @@ SceneObject read_object(const toml::table& t, const Reader& in,
   if (shape == "sphere") {
     o.shape = ObjectShape::kSphere;
     keys.insert({"center", "radius"});
-    in.only_keys(t, keys, " for a sphere");
+    in.only_keys(t, keys, "", " for a sphere");
     o.center = in.vec3(in.need(t, "center", "the sphere's centre, chart coordinates"), "center");
     o.radius = in.positive(in.need(t, "radius", "the sphere's radius: chart, or metric when local"),
                            "radius");
   } else if (shape == "box") {
     o.shape = ObjectShape::kBox;
     keys.insert({"min", "max", "center", "size", "rotation"});
-    in.only_keys(t, keys, " for a box");
+    in.only_keys(t, keys, "", " for a box");
     const bool corners = t.get("min") || t.get("max");
     const bool centred = t.get("center") || t.get("size");
     if (corners && centred)
@@ -313,7 +227,7 @@ SceneObject read_object(const toml::table& t, const Reader& in,
                     " of frame = \"local\" takes center, axis and length (metric), not from "
                     "and to");
       keys.insert({"center", "axis", "length", "radius"});
-      in.only_keys(t, keys, " for a local " + shape);
+      in.only_keys(t, keys, "", " for a local " + shape);
       o.center =
           in.vec3(in.need(t, "center", "the " + shape + "'s centre, chart coordinates"), "center");
       const Vec3 axis = normalized(in.nonzero(
@@ -325,7 +239,7 @@ SceneObject read_object(const toml::table& t, const Reader& in,
       o.radius = in.positive(in.need(t, "radius", "the " + shape + "'s metric radius"), "radius");
     } else {
       keys.insert({"from", "to", "radius"});
-      in.only_keys(t, keys, " for a " + shape);
+      in.only_keys(t, keys, "", " for a " + shape);
       o.from = in.vec3(in.need(t, "from", "the centre of one end, chart coordinates"), "from");
       o.to = in.vec3(in.need(t, "to", "the centre of the other end"), "to");
       if (o.from == o.to) in.fail("to", "must differ from 'from' (a cylinder of length 0)");
@@ -335,7 +249,7 @@ SceneObject read_object(const toml::table& t, const Reader& in,
   } else if (shape == "disc") {
     o.shape = ObjectShape::kDisc;
     keys.insert({"center", "normal", "radius"});
-    in.only_keys(t, keys, " for a disc");
+    in.only_keys(t, keys, "", " for a disc");
     o.center = in.vec3(in.need(t, "center", "the disc's centre, chart coordinates"), "center");
     o.normal = normalized(in.nonzero(
         in.need(t, "normal", "the disc's normal: chart, or in the tet's metric frame when local"),
@@ -345,7 +259,7 @@ SceneObject read_object(const toml::table& t, const Reader& in,
   } else if (shape == "mesh") {
     o.shape = ObjectShape::kMesh;
     keys.insert({"file", "center", "scale", "rotation"});
-    in.only_keys(t, keys, " for a mesh");
+    in.only_keys(t, keys, "", " for a mesh");
     read_mesh_object(t, in, base_dir, o);
   } else {
     in.fail("shape",
@@ -359,14 +273,14 @@ SceneObject read_object(const toml::table& t, const Reader& in,
 
 Scene scene_from_table(const toml::table& root, const std::string& source,
                        const std::filesystem::path& base_dir) {
-  const Reader top(source, "");
+  const Reader top(source);
   top.only_keys(root, {"space", "camera", "sky", "objects"});
   Scene scene;
   scene.source = source;
   if (const toml::node* n = root.get("space")) {
     const toml::table* t = n->as_table();
     if (!t) top.fail("space", "must be a table [space]");
-    const Reader in(source, "space");
+    const Reader in(source, {"space"});
     in.only_keys(*t, {"mesh", "spec"});
     if (t->get("mesh") && t->get("spec"))
       in.fail("spec", "a space is either a mesh file or a spec, not both");
@@ -378,7 +292,7 @@ Scene scene_from_table(const toml::table& root, const std::string& source,
   if (const toml::node* n = root.get("camera")) {
     const toml::table* t = n->as_table();
     if (!t) top.fail("camera", "must be a table [camera]");
-    const Reader in(source, "camera");
+    const Reader in(source, {"camera"});
     in.only_keys(*t, {"eye", "look", "up", "fov", "size"});
     if (const toml::node* v = t->get("eye")) scene.eye = in.vec3(*v, "eye");
     if (const toml::node* v = t->get("look")) scene.look = in.nonzero(*v, "look");
@@ -401,7 +315,7 @@ Scene scene_from_table(const toml::table& root, const std::string& source,
   if (const toml::node* n = root.get("sky")) {
     const toml::table* t = n->as_table();
     if (!t) top.fail("sky", "must be a table [sky]");
-    const Reader in(source, "sky");
+    const Reader in(source, {"sky"});
     in.only_keys(*t, {"shade"});
     if (const toml::node* s = t->get("shade")) {
       std::string shade = in.string(*s, "shade");
@@ -422,7 +336,7 @@ Scene scene_from_table(const toml::table& root, const std::string& source,
       std::string where = "objects[" + std::to_string(i) + "]";
       if (const toml::node* name = t.get("name"))
         if (auto s = name->value_exact<std::string>()) where += " '" + *s + "'";
-      const Reader in(source, where);
+      const Reader in(source, {where});
       SceneObject o = read_object(t, in, base_dir);
       o.origin = source + ": " + where;
       if (o.name.empty()) in.fail("name", "must not be empty");
@@ -434,33 +348,17 @@ Scene scene_from_table(const toml::table& root, const std::string& source,
   return scene;
 }
 
-[[noreturn]] void rethrow_parse_error(const toml::parse_error& e, const std::string& source) {
-  std::ostringstream msg;
-  msg << source << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
-      << e.description();
-  throw Error(msg.str());
-}
-
 }  // namespace
 
 Scene parse_scene_text(const std::string& text, const std::string& source,
                        const std::string& base_dir) {
-  try {
-    return scene_from_table(toml::parse(text, source), source, base_dir);
-  } catch (const toml::parse_error& e) {
-    rethrow_parse_error(e, source);
-  }
+  return scene_from_table(parse_toml_text(text, source), source, base_dir);
 }
 
 Scene read_scene_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such scene file");
-  try {
-    return scene_from_table(toml::parse_file(path), path,
-                            std::filesystem::path(path).parent_path());
-  } catch (const toml::parse_error& e) {
-    rethrow_parse_error(e, path);
-  }
+  return scene_from_table(parse_toml_file(path), path, std::filesystem::path(path).parent_path());
 }
 
 }  // namespace spacemesh

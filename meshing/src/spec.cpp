@@ -1,6 +1,4 @@
 // TOML space files (toml++): strict parsing that names the file and key of every problem.
-#include <toml++/toml.h>
-
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -10,112 +8,22 @@
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/numbers.h"
+#include "spacemesh/util/strict_toml_reader.h"
 
 namespace spacemesh {
 
 namespace {
 
-class SpecReader {
- public:
-  explicit SpecReader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw Error(source_ + ": " + (key.empty() ? "" : "key '" + key + "': ") + what);
-  }
-
-  void only_keys(const toml::table& t, const std::string& prefix,
-                 const std::set<std::string>& allowed) const {
-    for (const auto& [k, v] : t) {
-      const std::string key(k.str());
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(prefix + key, "unknown key (allowed here: " + list + ")");
-      }
-    }
-  }
-
-  const toml::table* table(const toml::table& t, const std::string& key) const {
-    const toml::node* n = t.get(key);
-    if (!n) return nullptr;
-    if (!n->is_table()) fail(key, "must be a table [" + key + "]");
-    return n->as_table();
-  }
-
-  double number(const toml::node& n, const std::string& key) const {
-    if (auto i = n.value_exact<int64_t>()) return static_cast<double>(*i);
-    if (auto d = n.value_exact<double>()) {
-      if (!std::isfinite(*d)) fail(key, "must be a finite number");
-      return *d;
-    }
-    fail(key, "must be a number, got " + type_name(n));
-  }
-
-  // Every integer setting is stored in an int; range-checking here keeps a huge value from
-  // wrapping around into a small, plausible one.
-  int integer(const toml::node& n, const std::string& key, int64_t lo, int64_t hi) const {
-    const auto i = n.value_exact<int64_t>();
-    if (!i) fail(key, "must be an integer, got " + type_name(n));
-    if (*i < lo || *i > hi)
-      fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                    std::to_string(*i));
-    return static_cast<int>(*i);
-  }
-
-  // A bound that is given must bound something: 0 and negatives are refused (leaving the key
-  // out means no bound).
-  double positive(const toml::node& n, const std::string& key) const {
-    const double v = number(n, key);
-    if (!(v > 0)) {
-      std::ostringstream text;
-      text << v;
-      fail(key, "must be > 0, got " + text.str() + " (leave it out for no bound)");
-    }
-    return v;
-  }
-
-  std::string string(const toml::node& n, const std::string& key) const {
-    if (auto s = n.value_exact<std::string>()) return *s;
-    fail(key, "must be a string, got " + type_name(n));
-  }
-
-  std::vector<std::string> strings(const toml::node& n, const std::string& key) const {
-    const toml::array* a = n.as_array();
-    if (!a) fail(key, "must be an array of strings, got " + type_name(n));
-    std::vector<std::string> out;
-    for (size_t i = 0; i < a->size(); ++i)
-      out.push_back(string(*a->get(i), key + "[" + std::to_string(i) + "]"));
-    return out;
-  }
-
- private:
-  static std::string type_name(const toml::node& n) {
-    switch (n.type()) {
-      case toml::node_type::string:
-        return "a string";
-      case toml::node_type::integer:
-        return "an integer";
-      case toml::node_type::floating_point:
-        return "a float";
-      case toml::node_type::boolean:
-        return "a boolean";
-      case toml::node_type::array:
-        return "an array";
-      case toml::node_type::table:
-        return "a table";
-      default:
-        return "a date or time";
-    }
-  }
-  std::string source_;
-};
+// A bound that is given must bound something: 0 and negatives are refused.
+const char* const kNoBoundHint = " (leave it out for no bound)";
 
 SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
                           const std::filesystem::path& base_dir) {
-  SpecReader in(source);
-  in.only_keys(root, "",
+  const StrictTomlReader in(source);
+  in.only_keys(root,
                {"space", "domain", "periodic", "twist", "parameters", "embedding", "metric",
-                "surfaces", "resolution", "extrusion"});
+                "surfaces", "resolution", "extrusion"},
+               "", " here");
   SpaceSpec spec;
   const toml::node* space = root.get("space");
   if (!space) in.fail("space", "missing (the name of a space, e.g. space = \"blackhole\")");
@@ -156,7 +64,7 @@ SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
       spec.parameters[std::string(k.str())] = value;
     }
   if (const toml::table* e = in.table(root, "embedding")) {
-    in.only_keys(*e, "embedding.", {"w", "map"});
+    in.only_keys(*e, {"w", "map"}, "embedding.", " here");
     if (const toml::node* w = e->get("w")) spec.w_expression = in.string(*w, "embedding.w");
     if (const toml::node* m = e->get("map")) {
       spec.map_expressions = in.strings(*m, "embedding.map");
@@ -175,7 +83,7 @@ SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
     return p.is_absolute() ? file : (base_dir / p).lexically_normal().string();
   };
   if (const toml::table* s = in.table(root, "surfaces")) {
-    in.only_keys(*s, "surfaces.", {"outer", "inner", "outer_hash", "inner_hashes"});
+    in.only_keys(*s, {"outer", "inner", "outer_hash", "inner_hashes"}, "surfaces.", " here");
     if (const toml::node* o = s->get("outer"))
       spec.outer_surface = resolve(in.string(*o, "surfaces.outer"));
     if (const toml::node* i = s->get("inner"))
@@ -195,23 +103,27 @@ SpaceSpec spec_from_table(const toml::table& root, const std::string& source,
     }
   }
   if (const toml::table* r = in.table(root, "resolution")) {
-    in.only_keys(*r, "resolution.",
+    in.only_keys(*r,
                  {"max_volume", "max_edge", "quality", "min_dihedral", "tolerance",
-                  "sphere_subdivisions", "max_refine_passes"});
+                  "sphere_subdivisions", "max_refine_passes"},
+                 "resolution.", " here");
     Resolution& res = spec.resolution;
-    if (auto n = r->get("max_volume")) res.max_volume = in.positive(*n, "resolution.max_volume");
-    if (auto n = r->get("max_edge")) res.max_edge = in.positive(*n, "resolution.max_edge");
+    if (auto n = r->get("max_volume"))
+      res.max_volume = in.positive(*n, "resolution.max_volume", kNoBoundHint);
+    if (auto n = r->get("max_edge"))
+      res.max_edge = in.positive(*n, "resolution.max_edge", kNoBoundHint);
     if (auto n = r->get("quality")) res.quality = in.number(*n, "resolution.quality");
     if (auto n = r->get("min_dihedral"))
       res.min_dihedral = in.number(*n, "resolution.min_dihedral");
-    if (auto n = r->get("tolerance")) res.tolerance = in.positive(*n, "resolution.tolerance");
+    if (auto n = r->get("tolerance"))
+      res.tolerance = in.positive(*n, "resolution.tolerance", kNoBoundHint);
     if (auto n = r->get("sphere_subdivisions"))
       res.sphere_subdivisions = in.integer(*n, "resolution.sphere_subdivisions", 0, 8);
     if (auto n = r->get("max_refine_passes"))
       res.max_refine_passes = in.integer(*n, "resolution.max_refine_passes", 0, 1000);
   }
   if (const toml::table* x = in.table(root, "extrusion")) {
-    in.only_keys(*x, "extrusion.", {"steps", "spacing", "subdivisions"});
+    in.only_keys(*x, {"steps", "spacing", "subdivisions"}, "extrusion.", " here");
     if (auto n = x->get("steps")) spec.steps = in.integer(*n, "extrusion.steps", 1, 1000);
     if (auto n = x->get("spacing")) spec.spacing = in.string(*n, "extrusion.spacing");
     if (auto n = x->get("subdivisions"))
@@ -237,29 +149,14 @@ void set_parameter(SpaceSpec& spec, const std::string& text, const std::string& 
 }
 
 SpaceSpec parse_spec_text(const std::string& text, const std::string& source_name) {
-  try {
-    const toml::table root = toml::parse(text, source_name);
-    return spec_from_table(root, source_name, std::filesystem::path("."));
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << source_name << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
-        << e.description();
-    throw Error(msg.str());
-  }
+  return spec_from_table(parse_toml_text(text, source_name), source_name,
+                         std::filesystem::path("."));
 }
 
 SpaceSpec parse_spec_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such spec file");
-  try {
-    const toml::table root = toml::parse_file(path);
-    return spec_from_table(root, path, std::filesystem::path(path).parent_path());
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
-        << e.description();
-    throw Error(msg.str());
-  }
+  return spec_from_table(parse_toml_file(path), path, std::filesystem::path(path).parent_path());
 }
 
 std::string spec_to_toml(const SpaceSpec& spec) {

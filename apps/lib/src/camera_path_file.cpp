@@ -1,8 +1,6 @@
 // Camera path files through toml++: strict keys, errors with file, line and key.
 #include "spacemesh/app/camera_path_file.h"
 
-#include <toml++/toml.h>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -11,71 +9,46 @@
 
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/util/error.h"
+#include "spacemesh/util/strict_toml_reader.h"
 
 namespace spacemesh::app {
 
 namespace {
 
+// The camera path's keys are read from their table with a fallback for the optional ones; the
+// messages give the line.
 class PathReader {
  public:
-  explicit PathReader(std::string source) : source_(std::move(source)) {}
+  explicit PathReader(const std::string& source) : in_(source, {"", /*with_lines=*/true}) {}
 
   [[noreturn]] void fail(const toml::node* at, const std::string& key,
                          const std::string& what) const {
-    std::string where = source_;
-    if (at && at->source().begin.line > 0) where += ":" + std::to_string(at->source().begin.line);
-    throw Error(where + ": " + (key.empty() ? "" : "key '" + key + "': ") + what);
+    in_.fail(key, what, at);
   }
 
   void only_keys(const toml::table& t, const std::string& prefix,
                  const std::set<std::string>& allowed) const {
-    for (const auto& [k, v] : t) {
-      if (allowed.count(std::string(k.str()))) continue;
-      std::string list;
-      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(&v, prefix + std::string(k.str()), "unknown key (known here: " + list + ")");
-    }
+    in_.only_keys(t, allowed, prefix, " here");
   }
 
   double number(const toml::table& t, const std::string& key, const std::string& prefix,
                 std::optional<double> fallback = std::nullopt) const {
     const toml::node* n = t.get(key);
-    if (!n) {
-      if (fallback) return *fallback;
-      fail(&t, prefix + key, "missing");
-    }
-    return value_of(*n, prefix + key, "must be a number");
-  }
-
-  // toml++ refuses to convert an integer that a double cannot hold exactly, so integers are read
-  // as integers and rounded here.
-  double value_of(const toml::node& n, const std::string& key, const std::string& what) const {
-    if (auto i = n.value_exact<int64_t>()) return static_cast<double>(*i);
-    const auto d = n.value_exact<double>();
-    if (!d) fail(&n, key, what);
-    if (!std::isfinite(*d)) fail(&n, key, "must be finite");
-    return *d;
+    if (!n && fallback) return *fallback;
+    if (!n) in_.fail(prefix + key, "missing (a number)", &t);
+    return in_.number(*n, prefix + key);
   }
 
   Vec3 vec3(const toml::table& t, const std::string& key, const std::string& prefix,
             std::optional<Vec3> fallback = std::nullopt) const {
     const toml::node* n = t.get(key);
-    if (!n) {
-      if (fallback) return *fallback;
-      fail(&t, prefix + key, "missing (an array of 3 numbers)");
-    }
-    const toml::array* a = n->as_array();
-    if (!a || a->size() != 3) fail(n, prefix + key, "must be an array of 3 numbers");
-    Vec3 v{};
-    for (size_t i = 0; i < 3; ++i)
-      v[i] = value_of(*a->get(i), prefix + key, "must be an array of 3 numbers");
-    return v;
+    if (!n && fallback) return *fallback;
+    if (!n) in_.fail(prefix + key, "missing (an array of 3 numbers)", &t);
+    return in_.vec3(*n, prefix + key);
   }
 
-  const std::string& source() const { return source_; }
-
  private:
-  std::string source_;
+  StrictTomlReader in_;
 };
 
 constexpr Vec3 kDefaultUp{0, 0, 1};
@@ -95,13 +68,7 @@ std::string vec_text(const Vec3& v) {
 }  // namespace
 
 CameraPath parse_camera_path(const std::string& text, const std::string& source) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw Error(source + ":" + std::to_string(e.source().begin.line) + ": " +
-                std::string(e.description()));
-  }
+  const toml::table root = parse_toml_text(text, source);
   const PathReader in(source);
   in.only_keys(root, "", {"fov", "keyframe", "flight", "mesh"});
   const double default_fov = in.number(root, "fov", "", kDefaultFov);
