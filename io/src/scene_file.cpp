@@ -10,17 +10,12 @@
 #include "spacemesh/io/image_io.h"
 #include "spacemesh/io/surface_io.h"
 #include "spacemesh/util/error.h"
+#include "spacemesh/util/numbers.h"
 #include "spacemesh/util/strict_toml_reader.h"
 
 namespace spacemesh {
 
 namespace {
-
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // Each table is read by its own reader, whose `where` ("camera", "objects[2] 'ball'") prefixes
 // every message after the file.
@@ -64,7 +59,7 @@ void read_mesh_object(const toml::table& t, const Reader& in, const std::filesys
       for (int c = 0; c < 3; ++c)
         if (!(factor[c] > 0))
           in.fail("scale", "every factor must be > 0, got scale[" + std::to_string(c) +
-                               "] = " + number_text(factor[c]));
+                               "] = " + format_number(factor[c]));
     } else {
       const double k = in.positive(*f, "scale");
       factor = {k, k, k};
@@ -104,7 +99,7 @@ Vec3 unit_colour(const toml::node& n, const Reader& in, const std::string& key) 
   const Vec3 colour = in.vec3(n, key);
   for (int k = 0; k < 3; ++k)
     if (colour[k] < 0 || colour[k] > 1)
-      in.fail(key, "every channel must be in [0, 1], got " + number_text(colour[k]));
+      in.fail(key, "every channel must be in [0, 1], got " + format_number(colour[k]));
   return colour;
 }
 
@@ -196,8 +191,8 @@ SceneObject read_object(const toml::table& t, const Reader& in,
       for (int c = 0; c < 3; ++c)
         if (!(hi[c] > lo[c]))
           in.fail("max", "must exceed min in every coordinate (a degenerate box), got max[" +
-                             std::to_string(c) + "] = " + number_text(hi[c]) + " <= min[" +
-                             std::to_string(c) + "] = " + number_text(lo[c]));
+                             std::to_string(c) + "] = " + format_number(hi[c]) + " <= min[" +
+                             std::to_string(c) + "] = " + format_number(lo[c]));
       for (int c = 0; c < 3; ++c) {
         o.center[c] = 0.5 * (lo[c] + hi[c]);
         o.half_size[c] = 0.5 * (hi[c] - lo[c]);
@@ -210,7 +205,7 @@ SceneObject read_object(const toml::table& t, const Reader& in,
       for (int c = 0; c < 3; ++c) {
         if (!(size[c] > 0))
           in.fail("size", "every edge length must be > 0 (a degenerate box), got size[" +
-                              std::to_string(c) + "] = " + number_text(size[c]));
+                              std::to_string(c) + "] = " + format_number(size[c]));
         o.half_size[c] = 0.5 * size[c];
       }
     }

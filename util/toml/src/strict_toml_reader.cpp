@@ -4,16 +4,11 @@
 #include <sstream>
 
 #include "spacemesh/util/error.h"
+#include "spacemesh/util/numbers.h"
 
 namespace spacemesh {
 
 namespace {
-
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 [[noreturn]] void rethrow_parse_error(const toml::parse_error& e, const std::string& source) {
   std::ostringstream msg;
@@ -112,7 +107,7 @@ double StrictTomlReader::number(const toml::node& n, const std::string& key) con
 double StrictTomlReader::positive(const toml::node& n, const std::string& key,
                                   const std::string& hint) const {
   const double v = number(n, key);
-  if (!(v > 0)) fail(key, "must be > 0, got " + number_text(v) + hint, &n);
+  if (!(v > 0)) fail(key, "must be > 0, got " + format_number(v) + hint, &n);
   return v;
 }
 
