@@ -23,48 +23,19 @@
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/util/error.h"
 #include "vtk_errors.h"
+#include "vtk_xml_helpers.h"
 #include "vtu_checks.h"
 
 namespace spacemesh {
 
 namespace {
 
-template <typename T>
-vtkSmartPointer<T> make() {
-  return vtkSmartPointer<T>::New();
-}
-
-// Text goes into UInt8 arrays, as in vtu_io.cpp (readers outside VTK cannot find string arrays
-// in raw appended data).
-vtkSmartPointer<vtkUnsignedCharArray> text_array(const char* name, const std::string& text) {
-  auto a = make<vtkUnsignedCharArray>();
-  a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(text.size()));
-  for (size_t i = 0; i < text.size(); ++i)
-    a->SetValue(static_cast<vtkIdType>(i), static_cast<unsigned char>(text[i]));
-  return a;
-}
-
-std::string field_text(vtkFieldData* fd, const char* name) {
-  auto* bytes = vtkUnsignedCharArray::SafeDownCast(fd ? fd->GetAbstractArray(name) : nullptr);
-  if (!bytes) return "";
-  std::string text(static_cast<size_t>(bytes->GetNumberOfValues()), '\0');
-  for (vtkIdType i = 0; i < bytes->GetNumberOfValues(); ++i)
-    text[static_cast<size_t>(i)] = static_cast<char>(bytes->GetValue(i));
-  return text;
-}
-
+// Raw appended binary, uncompressed, as write_vtu writes by default.
 void write_with(vtkXMLWriter* writer, const std::string& path) {
-  AtomicOutput out(path);
-  auto errors = vtkSmartPointer<VtkErrorCollector>::New();
-  errors->watch(writer);
-  writer->SetFileName(out.temp_path().c_str());
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
   writer->SetCompressorTypeToNone();
-  if (writer->Write() != 1 || !errors->messages.empty())
-    throw Error(path + ": VTK could not write the file: " + errors->messages);
-  out.commit();
+  write_atomically_with(writer, path);
 }
 
 }  // namespace

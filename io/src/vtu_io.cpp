@@ -36,28 +36,12 @@
 #include "spacemesh/meshing/quality.h"
 #include "spacemesh/util/error.h"
 #include "vtk_errors.h"
+#include "vtk_xml_helpers.h"
 #include "vtu_checks.h"
 
 namespace spacemesh {
 
 namespace {
-
-template <typename T>
-vtkSmartPointer<T> make() {
-  return vtkSmartPointer<T>::New();
-}
-
-// Text metadata goes into UInt8 DataArrays (UTF-8 bytes) rather than vtkStringArray: VTK writes
-// string arrays as <Array> elements that other readers of raw appended data (meshio) cannot
-// locate, so such files would be unreadable outside VTK.
-vtkSmartPointer<vtkUnsignedCharArray> text_array(const char* name, const std::string& text) {
-  auto a = make<vtkUnsignedCharArray>();
-  a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(text.size()));
-  for (size_t i = 0; i < text.size(); ++i)
-    a->SetValue(static_cast<vtkIdType>(i), static_cast<unsigned char>(text[i]));
-  return a;
-}
 
 vtkSmartPointer<vtkPoints> chart_points(const SpaceMesh& mesh) {
   auto points = make<vtkPoints>();
@@ -134,48 +118,6 @@ void read_smooth_array(vtkUnstructuredGrid* grid, const std::string& path, const
 
 vtkSmartPointer<vtkUnsignedCharArray> boundary_names_array(const SpaceMesh& mesh) {
   return text_array("boundary_names", nlohmann::json(mesh.boundary_names).dump());
-}
-
-using WriteProgress = std::function<void(const std::string& stage, double fraction)>;
-
-void write_with(vtkXMLWriter* writer, const std::string& path, const WriteProgress& progress = {}) {
-  AtomicOutput out(path);
-  auto errors = vtkSmartPointer<VtkErrorCollector>::New();
-  errors->watch(writer);
-  // VTK reports its progress (ProgressEvent, 0..1) once per pass over the data, so it can start
-  // again from 0; what is told is the furthest it has got.
-  struct Told {
-    const WriteProgress* tell;
-    double furthest = 0;
-  } told{&progress};
-  auto observer = vtkSmartPointer<vtkCallbackCommand>::New();
-  observer->SetClientData(&told);
-  observer->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
-    auto& t = *static_cast<Told*>(client);
-    t.furthest = std::max(t.furthest, static_cast<vtkAlgorithm*>(caller)->GetProgress());
-    (*t.tell)("writing", t.furthest);
-  });
-  if (progress) {
-    progress("writing", 0);
-    writer->AddObserver(vtkCommand::ProgressEvent, observer);
-  }
-  writer->SetFileName(out.temp_path().c_str());
-  if (writer->Write() != 1 || !errors->messages.empty())
-    throw Error(path + ": VTK could not write the file: " + errors->messages);
-  out.commit();
-}
-
-std::string field_text(vtkFieldData* fd, const char* name) {
-  if (!fd) return "";
-  vtkAbstractArray* a = fd->GetAbstractArray(name);
-  if (auto* s = vtkStringArray::SafeDownCast(a))
-    return s->GetNumberOfValues() ? s->GetValue(0) : "";
-  auto* bytes = vtkUnsignedCharArray::SafeDownCast(a);
-  if (!bytes) return "";
-  std::string text(static_cast<size_t>(bytes->GetNumberOfValues()), '\0');
-  for (vtkIdType i = 0; i < bytes->GetNumberOfValues(); ++i)
-    text[static_cast<size_t>(i)] = static_cast<char>(bytes->GetValue(i));
-  return text;
 }
 
 // Shortest text for a value read from a file ("5", "0.5", "nan"), for messages.
@@ -506,7 +448,7 @@ void write_vtu(const SpaceMesh& mesh, const std::string& path, const VtuWriteOpt
     writer->SetCompressorTypeToZLib();
   else
     writer->SetCompressorTypeToNone();
-  write_with(writer, path, options.progress);
+  write_atomically_with(writer, path, options.progress);
 }
 
 SpaceMesh read_vtu(const std::string& path) {
@@ -714,7 +656,7 @@ void write_boundary_vtp(const SpaceMesh& mesh, const std::string& path) {
   writer->SetInputData(poly);
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
-  write_with(writer, path);
+  write_atomically_with(writer, path);
 }
 
 }  // namespace spacemesh
