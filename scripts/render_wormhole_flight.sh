@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates docs/wormhole_flight_frames.png: eight frames of a 2 s geodesic flight from sheet A
-# of the default wormhole through its throat onto sheet B (`spacetrace animate`, 4 frames/s),
+# of the default wormhole through its throat onto sheet B (`spacetrace animate`, 4 frames/s, the
+# default model: smooth-quadratic geodesics on this built-in space),
 # tiled by ffmpeg. Needs out/wormhole.bases from scripts/demo.sh and ffmpeg.
 set -euo pipefail
 cd "$(dirname "$0")/.."
