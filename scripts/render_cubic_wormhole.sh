@@ -24,8 +24,14 @@ mkdir -p out
 # degrees down the tunnel toward mouth B (chart x, R^4's w). Rays that leave the eye nearly level
 # lap the tunnel's cube cross-section again and again, so each band toward the horizon is one
 # more copy of the tunnel; up is mouth B (w = 2), down is mouth A (w = 0).
+# The walk is named: the flat walk is exact here, since every cell of this space is flat and its
+# curvature sits on lines (the cube's corners times the tunnel). The default on this mesh is smooth
+# geodesics with normals estimated from the mesh, which average the 90-degree folds between the
+# tesseract's cells (under the 60-degree crease limit) and so bend rays near every cube edge,
+# where the space does not: its render shows the straight cell edges wavy (docs/extrusion.md).
 "$spacetrace" render out/cubic-wormhole.bases --eye 3.875,0,0 --look 0.06,1,0 --up 1,0,0 \
-  --fov 100 --size 640x480 --shade position --device cpu -o out/cubic_wormhole_render.png
+  --fov 100 --size 640x480 --shade position --device cpu --geodesics flat \
+  -o out/cubic_wormhole_render.png
 
 cp out/cubic_wormhole_render.png docs/cubic_wormhole_render.png
 echo "render_cubic_wormhole: wrote docs/cubic_wormhole_render.png"
