@@ -3,7 +3,8 @@
 # the objects of data/scenes/wormhole_poles.toml (the wormhole is meshed from its spec on start,
 # about half a minute on 2 cores). A script screenshots the refined view at the scene's camera,
 # then again after holding W for 0.6 s (the camera glides through the throat to sheet B). Runs
-# under Xvfb; spaceview's default device and geodesics (smooth, where the mesh has normals).
+# under Xvfb; spaceview's default device (auto: OpenCL where there is one) and geodesics
+# (smooth-quadratic on this built-in space; the flight follows the same model).
 # These are geodesics of a spatial slice (a Riemannian 3-space), not light in spacetime.
 set -euo pipefail
 cd "$(dirname "$0")/.."
