@@ -286,6 +286,7 @@ std::vector<SpaceDefinition> make_definitions() {
           mouths},
          extrusion_defaults(4, "linear", 2, 1, 64, "cells per cube side"), extrude_cubic_wormhole,
          cubic_wormhole_tets);
+  all.back().info.flat_in_pieces = true;
 
   recipe({"hypercone-extruded",
           "the hyper-cone w = k |p| built by extrusion: an icosphere at r_out extruded toward "

@@ -256,5 +256,26 @@ TEST(SmoothQuadratic, IsTheDefaultOnABuiltInSpaceWithFallbacksThatSayWhy) {
   EXPECT_NE(edge_lengths.reason.find("edge-length mesh"), std::string::npos) << edge_lengths.reason;
 }
 
+// A polyhedral space walks flat by default. Its mesh carries normals estimated from the tets
+// (the cubic wormhole's folds are 90 degrees, under the 60-degree crease limit at each vertex),
+// so the smooth model could run, but it would round off the folds and bend rays that run
+// straight in the flat pieces.
+TEST(SmoothQuadratic, APolyhedralSpaceWalksFlatByDefaultThoughItsMeshHasNormals) {
+  SpaceSpec spec;
+  spec.space = "cubic-wormhole";
+  GenerateOptions options;
+  options.quiet = true;
+  options.run_checks = false;
+  const PackedMesh mesh = pack_bases(generate_space(spec, options).mesh);
+  ASSERT_TRUE(has_vertex_normals(mesh));
+  const GeodesicChoice choice = default_geodesic_model(mesh);
+  EXPECT_EQ(choice.model, GeodesicModel::kFlat);
+  EXPECT_EQ(choice.reason, "");
+  // The same mesh under a name this build does not know is judged by what it carries.
+  PackedMesh unnamed = mesh;
+  unnamed.space = "no-such-space";
+  EXPECT_EQ(default_geodesic_model(unnamed).model, GeodesicModel::kSmooth);
+}
+
 }  // namespace
 }  // namespace spacemesh::test

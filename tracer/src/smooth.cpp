@@ -228,6 +228,18 @@ GeodesicChoice default_geodesic_model(const PackedMesh& mesh) {
     }
     return choice;
   }
+  // A polyhedral space is walked exactly by the flat model; the normals its mesh carries are
+  // estimated, and smoothing them across its folds would bend rays that run straight.
+  bool flat_in_pieces = false;
+  try {
+    flat_in_pieces = !mesh.space.empty() && space_info(mesh.space).flat_in_pieces;
+  } catch (const Error&) {
+    // A space name this build does not know: the mesh is judged by what it carries.
+  }
+  if (flat_in_pieces) {
+    choice.model = GeodesicModel::kFlat;
+    return choice;
+  }
   if (!has_vertex_normals(mesh)) {
     choice.model = GeodesicModel::kFlat;
     choice.reason =

@@ -91,6 +91,10 @@ struct SpaceInfo {
   std::string default_domain;  // empty when the space fixes its own domain
   std::vector<std::string> boundaries;
   bool extrusion_recipe = false;  // built by extrusion (meshing/extrude.h) rather than TetGen
+  // Every piece of the space is flat and it bends only at creases (a polyhedral space such as
+  // the cubic wormhole): the piecewise-flat walk is exact in it, and normals that are smoothed
+  // across the creases would round off what is really a fold.
+  bool flat_in_pieces = false;
   FidelityDefaults fidelity = {};
   std::optional<ViewPoint> view = {};
   // The spec settings the space takes, by their spec-file key (domain, w, map, outer, inner, the
