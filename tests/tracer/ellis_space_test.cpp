@@ -13,6 +13,7 @@
 #include <random>
 #include <string>
 
+#include "chart_walk_fixtures.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
@@ -137,27 +138,6 @@ Quadrature closed_form(double L, double l0) {
   return q;
 }
 
-struct Exit {
-  RayHit hit;
-  Vec3 chart{};
-};
-std::vector<Exit> walk(const PackedMesh& mesh, const std::vector<Vec3>& from,
-                       const std::vector<Vec3>& dirs) {
-  const PointLocator locator(mesh);
-  auto walker = make_cpu_walker(mesh, Precision::kDouble);
-  std::vector<RayStart> rays;
-  for (size_t i = 0; i < from.size(); ++i) {
-    auto ray = chart_ray(mesh, locator, from[i], dirs[i]);
-    EXPECT_TRUE(ray.has_value()) << "ray " << i;
-    if (!ray) return {};
-    rays.push_back(*ray);
-  }
-  std::vector<Exit> exits;
-  for (const RayHit& hit : walker->walk(rays, 1000000))
-    exits.push_back({hit, chart_point(mesh, hit.base, hit.position)});
-  return exits;
-}
-
 std::vector<Vec3> random_directions(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> gauss;
@@ -184,7 +164,7 @@ Errors radial_errors(const PackedMesh& mesh, const char* label) {
     dirs.push_back({-n[0], -n[1], -n[2]});
   }
   Errors worst;
-  const std::vector<Exit> exits = walk(mesh, from, dirs);
+  const std::vector<ChartExit> exits = walk_chart_rays(mesh, from, dirs);
   EXPECT_EQ(exits.size(), from.size());
   for (size_t i = 0; i < exits.size(); ++i) {
     EXPECT_EQ(exits[i].hit.status, RayStatus::kBoundary) << "ray " << i;
@@ -234,7 +214,7 @@ Errors angular_errors(const PackedMesh& mesh, const Case& c, const char* label) 
     e2s.push_back(e2);
   }
   Errors worst;
-  const std::vector<Exit> exits = walk(mesh, from, dirs);
+  const std::vector<ChartExit> exits = walk_chart_rays(mesh, from, dirs);
   EXPECT_EQ(exits.size(), from.size());
   for (size_t i = 0; i < exits.size(); ++i) {
     EXPECT_EQ(exits[i].hit.status, RayStatus::kBoundary) << "L " << c.L << " ray " << i;

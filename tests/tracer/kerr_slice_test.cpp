@@ -11,6 +11,7 @@
 #include <functional>
 #include <random>
 
+#include "chart_walk_fixtures.h"
 #include "spacemesh/meshing/metric.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/reference/radial_geodesic.h"
@@ -139,27 +140,6 @@ SpaceMesh generate(const SpaceSpec& spec) {
   return std::move(result.mesh);
 }
 
-struct Exit {
-  RayHit hit;
-  Vec3 chart{};
-};
-std::vector<Exit> walk(const PackedMesh& mesh, const std::vector<Vec3>& from,
-                       const std::vector<Vec3>& dirs) {
-  const PointLocator locator(mesh);
-  auto walker = make_cpu_walker(mesh, Precision::kDouble);
-  std::vector<RayStart> rays;
-  for (size_t i = 0; i < from.size(); ++i) {
-    auto ray = chart_ray(mesh, locator, from[i], dirs[i]);
-    EXPECT_TRUE(ray.has_value()) << "ray " << i;
-    if (!ray) return {};
-    rays.push_back(*ray);
-  }
-  std::vector<Exit> exits;
-  for (const RayHit& hit : walker->walk(rays, 1000000))
-    exits.push_back({hit, chart_point(mesh, hit.base, hit.position)});
-  return exits;
-}
-
 Vec3 unit(const Vec3& v) {
   const double n = norm(v);
   return {v[0] / n, v[1] / n, v[2] / n};
@@ -196,7 +176,8 @@ TEST(KerrSlice, NonSpinningMeshTracesAsTheBlackholeMetric) {
     const double s = (i % 2 ? 1.0 : -1.0) * (dot(d, n) < 0 ? -1.0 : 1.0);
     dirs.push_back({s * d[0], s * d[1], s * d[2]});
   }
-  const std::vector<Exit> ea = walk(a, from, dirs), eb = walk(b, from, dirs);
+  const std::vector<ChartExit> ea = walk_chart_rays(a, from, dirs),
+                               eb = walk_chart_rays(b, from, dirs);
   ASSERT_EQ(ea.size(), from.size());
   ASSERT_EQ(eb.size(), from.size());
   double worst_point = 0, worst_length = 0;
@@ -219,7 +200,7 @@ TEST(KerrSlice, NonSpinningMeshTracesAsTheBlackholeMetric) {
     radial_dirs.push_back({sign * n[0], sign * n[1], sign * n[2]});
   }
   double worst_radial = 0;
-  const std::vector<Exit> er = walk(a, radial_from, radial_dirs);
+  const std::vector<ChartExit> er = walk_chart_rays(a, radial_from, radial_dirs);
   ASSERT_EQ(er.size(), radial_from.size());
   for (size_t i = 0; i < er.size(); ++i) {
     const double expected = i % 2 ? s(4.0) - s(3.5) : s(3.5) - s(1.5);
@@ -279,8 +260,9 @@ TEST(KerrSlice, BlackholeMetricTracesAsTheEmbeddedBlackhole) {
   std::vector<reference::ExitResult> exact;
   for (size_t i = 0; i < from.size(); ++i)
     exact.push_back(reference::exact_exit(exact_space, from[i], dirs[i]));
-  const std::vector<Exit> e_emb = walk(embedded, from, dirs), e_met = walk(metric, from, dirs),
-                          e_wrong = walk(wrong, from, dirs);
+  const std::vector<ChartExit> e_emb = walk_chart_rays(embedded, from, dirs),
+                               e_met = walk_chart_rays(metric, from, dirs),
+                               e_wrong = walk_chart_rays(wrong, from, dirs);
   ASSERT_EQ(e_emb.size(), from.size());
   ASSERT_EQ(e_met.size(), from.size());
   ASSERT_EQ(e_wrong.size(), from.size());
@@ -434,7 +416,7 @@ void check_polar_axis() {
   const double outward = axis_length(r0, kROut), inward = axis_length(r_in(), r0);
   double worst_length[2] = {0, 0}, worst_angle[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
-    const std::vector<Exit> exits = walk(spinning_mesh(k), from, dirs);
+    const std::vector<ChartExit> exits = walk_chart_rays(spinning_mesh(k), from, dirs);
     ASSERT_EQ(exits.size(), from.size());
     for (size_t i = 0; i < exits.size(); ++i) {
       const bool out = i % 2 == 0;
@@ -481,7 +463,7 @@ void check_equator() {
   }
   double worst_z[2] = {0, 0}, worst_length[2] = {0, 0}, worst_phi[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
-    const std::vector<Exit> exits = walk(spinning_mesh(k), from, dirs);
+    const std::vector<ChartExit> exits = walk_chart_rays(spinning_mesh(k), from, dirs);
     ASSERT_EQ(exits.size(), from.size());
     for (size_t i = 0; i < exits.size(); ++i) {
       EXPECT_EQ(exits[i].hit.status, RayStatus::kBoundary) << "ray " << i;

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "chart_walk_fixtures.h"
 #include "spacemesh/io/bases_file.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/packed_bases.h"
@@ -20,6 +21,9 @@
 
 namespace spacemesh {
 namespace {
+
+using test::distance_modulo;
+using test::walk_one;
 
 // The unit 3-torus (or a slab) at 4 x 4 x 4 cells: 384 tets.
 SpaceMesh periodic_box(const std::string& axes, const std::string& domain = "box:0,0,0,1,1,1") {
@@ -46,27 +50,6 @@ const CheckResult& check_named(const CheckReport& report, const std::string& nam
   for (const CheckResult& r : report.results)
     if (r.name == name) return r;
   throw Error("no check " + name);
-}
-
-// The distance between two points of the unit torus's fundamental domain, modulo the lattice
-// along the glued axes.
-double torus_distance(const Vec3& a, const Vec3& b, const std::array<bool, 3>& glued) {
-  double sum = 0;
-  for (int c = 0; c < 3; ++c) {
-    double d = a[c] - b[c];
-    if (glued[c]) d -= std::round(d);
-    sum += d * d;
-  }
-  return std::sqrt(sum);
-}
-
-RayHit walk_one(const PackedMesh& packed, const Vec3& from, const Vec3& dir, double max_length,
-                GeodesicModel model = GeodesicModel::kFlat) {
-  const PointLocator locator(packed);
-  auto ray = chart_ray(packed, locator, from, dir);
-  EXPECT_TRUE(ray.has_value());
-  ray->max_length = max_length;
-  return make_cpu_walker(packed, Precision::kDouble, 1, model)->walk({*ray}, 100000)[0];
 }
 
 TEST(Periodic, TorusIsClosedAndEveryGluedFaceIsPairedOnce) {
@@ -111,7 +94,7 @@ TEST(Periodic, GenericRayEndsAtTheStraightLineModuloTheLattice) {
   ASSERT_EQ(hit.status, RayStatus::kLength);
   const Vec3 end = chart_point(packed, hit.base, hit.position);
   const Vec3 expected = add(p, scale(d, length));
-  EXPECT_LT(torus_distance(end, expected, {true, true, true}), 1e-9);
+  EXPECT_LT(distance_modulo(end, expected, {true, true, true}), 1e-9);
   // Hits are in the fundamental domain.
   for (int c = 0; c < 3; ++c) {
     EXPECT_GE(end[c], -1e-12);
@@ -151,7 +134,7 @@ TEST(Periodic, VtuAndBasesCarryTheGluing) {
   const RayHit hit = walk_one(packed, {0.3, 0.4, 0.45}, {1, 1, 0}, std::sqrt(2.0));
   EXPECT_EQ(hit.status, RayStatus::kLength);
   const Vec3 end = chart_point(packed, hit.base, hit.position);
-  EXPECT_LT(torus_distance(end, {0.3, 0.4, 0.45}, {true, true, false}), 1e-9);
+  EXPECT_LT(distance_modulo(end, {0.3, 0.4, 0.45}, {true, true, false}), 1e-9);
   std::filesystem::remove(stem + ".vtu");
   std::filesystem::remove(stem + ".bases");
 }
@@ -217,7 +200,7 @@ TEST(MaxLength, OpenClAgreesWithTheCpuOnLengthEndedRays) {
     EXPECT_NEAR(device[n].length, rays[n].max_length, 1e-5);
     const Vec3 a = chart_point(packed, cpu[n].base, cpu[n].position);
     const Vec3 b = chart_point(packed, device[n].base, device[n].position);
-    EXPECT_LT(torus_distance(a, b, {true, true, true}), 1e-4) << "ray " << n;
+    EXPECT_LT(distance_modulo(a, b, {true, true, true}), 1e-4) << "ray " << n;
   }
 }
 

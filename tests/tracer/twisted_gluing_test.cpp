@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "chart_walk_fixtures.h"
 #include "spacemesh/io/bases_file.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/packed_bases.h"
@@ -24,6 +25,9 @@
 
 namespace spacemesh {
 namespace {
+
+using test::distance_modulo;
+using test::walk_one;
 
 SpaceSpec twisted_spec(const std::string& twist, const std::string& axes = "xyz",
                        const std::string& domain = "box:0,0,0,1,1,1", double max_edge = 0.5) {
@@ -67,26 +71,9 @@ Vec3 in_fundamental_domain(Vec3 p, int quarter_turns) {
   return p;
 }
 
-// The distance between two box points modulo the x and y lattice (z is not wrapped: the tests
-// keep their end points away from the z faces).
-double distance_mod_xy(const Vec3& a, const Vec3& b) {
-  double sum = 0;
-  for (int c = 0; c < 3; ++c) {
-    double d = a[c] - b[c];
-    if (c < 2) d -= std::round(d);
-    sum += d * d;
-  }
-  return std::sqrt(sum);
-}
-
-RayHit walk_one(const PackedMesh& packed, const Vec3& from, const Vec3& dir, double max_length,
-                GeodesicModel model = GeodesicModel::kFlat) {
-  const PointLocator locator(packed);
-  auto ray = chart_ray(packed, locator, from, dir);
-  EXPECT_TRUE(ray.has_value());
-  ray->max_length = max_length;
-  return make_cpu_walker(packed, Precision::kDouble, 1, model)->walk({*ray}, 100000)[0];
-}
+// Box points are compared modulo the x and y lattice (z is not wrapped: the tests keep their end
+// points away from the z faces).
+constexpr std::array<bool, 3> kGluedXY{true, true, false};
 
 TEST(TwistedGluing, QuarterTurnSpaceIsClosedAndItsPairingChecks) {
   const SpaceMesh mesh = twisted_box("z:90");
@@ -106,7 +93,7 @@ TEST(TwistedGluing, QuarterTurnSpaceIsClosedAndItsPairingChecks) {
     if (std::abs(p[2] - 1) > 1e-12 || p[0] >= 1 - 1e-12 || p[1] >= 1 - 1e-12) continue;
     const Vec3 expected = in_fundamental_domain(turned({p[0], p[1], 0}, 1), 0);
     const Vec3& rep = mesh.chart[mesh.glued_vertex[v]];
-    EXPECT_LT(distance_mod_xy(rep, expected), 1e-12) << "vertex " << v;
+    EXPECT_LT(distance_modulo(rep, expected, kGluedXY), 1e-12) << "vertex " << v;
     EXPECT_NEAR(rep[2], 0, 1e-12);
   }
 }
@@ -142,7 +129,7 @@ TEST(TwistedGluing, TiltedRayIsTurnedWithItsPosition) {
   ASSERT_EQ(hit.status, RayStatus::kLength);
   const Vec3 end = chart_point(packed, hit.base, hit.position);
   const Vec3 expected = in_fundamental_domain(add(p, scale(d, length)), 1);
-  EXPECT_LT(distance_mod_xy(end, expected), 1e-9);
+  EXPECT_LT(distance_modulo(end, expected, kGluedXY), 1e-9);
   const Vec3 out = normalized(exit_direction(packed, hit).chart);
   const Vec3 turned_d{-d[1], d[0], d[2]};
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(out[c], turned_d[c], 1e-9) << "axis " << c;
@@ -158,7 +145,7 @@ TEST(TwistedGluing, GenericRayEndsAtTheStraightLineInTheUniversalCover) {
     const Vec3 end = chart_point(packed, hit.base, hit.position);
     const Vec3 expected = in_fundamental_domain(add(p, scale(d, length)), 1);
     ASSERT_GT(std::abs(expected[2] - 0.5), 0.02);  // away from the z faces: no wrap ambiguity
-    EXPECT_LT(distance_mod_xy(end, expected), 1e-9) << "length " << length;
+    EXPECT_LT(distance_modulo(end, expected, kGluedXY), 1e-9) << "length " << length;
   }
 }
 
@@ -253,7 +240,7 @@ TEST(TwistedGluing, OpenClTurnsLikeTheCpu) {
     ASSERT_EQ(device[n].status, RayStatus::kLength) << "ray " << n;
     const Vec3 a = chart_point(packed, cpu[n].base, cpu[n].position);
     const Vec3 b = chart_point(packed, device[n].base, device[n].position);
-    EXPECT_LT(distance_mod_xy(a, b), 1e-4) << "ray " << n;
+    EXPECT_LT(distance_modulo(a, b, kGluedXY), 1e-4) << "ray " << n;
   }
 }
 
