@@ -24,7 +24,7 @@ if(SPACEMESH_OPENCL)
     DEPENDS ${TRACER_KERNEL_DIR}/walk.cl ${TRACER_KERNEL_DIR}/walk.h
             ${TRACER_KERNEL_DIR}/walk_common.h ${TRACER_KERNEL_DIR}/walk_smooth.h
             ${TRACER_KERNEL_DIR}/walk_objects.h ${TRACER_KERNEL_DIR}/walk_smooth_quadratic.h
-            ${TRACER_KERNEL_DIR}/walk_connection.h
+            ${TRACER_KERNEL_DIR}/walk_connection.h ${TRACER_KERNEL_DIR}/walk_compact.h
             ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
     COMMENT "Embedding the OpenCL walk kernel"
     VERBATIM)

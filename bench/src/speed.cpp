@@ -260,6 +260,13 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
       say(m.space + ": opencl " + std::to_string(report.tracing.back().crossings_per_s) +
           " crossings/s");
       if (cl_out) *cl_out = std::move(wc);
+      // The compact layout on the device (walk.cl's sm_walk_rays_compact), float as above.
+      auto wk = make_opencl_walker(m.packed, device->platform, device->device, Precision::kFloat,
+                                   std::nullopt, GeodesicModel::kFlat, 0, WalkLayout::kCompact);
+      report.tracing.push_back(entry("opencl-compact", m, all_threads, "float", rays.size(),
+                                     time_walk(*wk, rays, o.min_seconds)));
+      say(m.space + ": opencl-compact " + std::to_string(report.tracing.back().crossings_per_s) +
+          " crossings/s");
     }
     // The smooth geodesic model on the same rays and engines, for its cost against flat.
     if (has_vertex_normals(m.packed)) {
@@ -553,6 +560,24 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
             {"compact layout (vs bases, double)", engine, best[0], best[1], best[1] / best[0]});
         say("wormhole: " + engine + " compact layout " + std::to_string(best[1] / best[0]) + "x");
       }
+      // The same on the OpenCL device in float: sm_walk_rays_compact (one ray per work-item)
+      // against sm_walk_rays on the bases records (one ray per work-item too, the flat default).
+      if (device) {
+        std::unique_ptr<Walker> layouts[2] = {
+            make_opencl_walker(m->packed, device->platform, device->device, Precision::kFloat,
+                               std::nullopt, GeodesicModel::kFlat, 1),
+            make_opencl_walker(m->packed, device->platform, device->device, Precision::kFloat,
+                               std::nullopt, GeodesicModel::kFlat, 1, WalkLayout::kCompact)};
+        double best[2] = {};
+        for (int round = 0; round < 3; ++round)
+          for (int k = 0; k < 2; ++k) {
+            const Timed t = time_walk(*layouts[k], rays, o.min_seconds);
+            best[k] = std::max(best[k], t.crossings / t.seconds);
+          }
+        report.ablation.push_back(
+            {"compact layout (vs bases, float)", "opencl", best[0], best[1], best[1] / best[0]});
+        say("wormhole: opencl compact layout " + std::to_string(best[1] / best[0]) + "x");
+      }
       // PoCL's work-group size against the driver's own choice (the shipped default is
       // kDefaultWorkGroupSize), on the production configuration.
       if (device) {
@@ -705,6 +730,9 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
         {"double walk bytes/tet (" + m.space + ")", m.double_walk, 256, m.double_walk <= 256});
     report.targets.push_back({"double walk bytes/tet, compact layout (" + m.space + ")",
                               m.double_compact_walk, 256, m.double_compact_walk <= 256});
+    // What the OpenCL walker (or the float CPU build) reads with --layout compact.
+    report.targets.push_back({"float walk bytes/tet, compact layout (" + m.space + ")",
+                              m.float_compact_walk, 128, m.float_compact_walk <= 128});
   }
   for (const MeshingEntry& e : report.meshing) {
     report.targets.push_back({"meshing overhead / TetGen (" + std::to_string(e.tets) + " tets)",

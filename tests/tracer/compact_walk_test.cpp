@@ -256,20 +256,23 @@ TEST(CompactLayout, RefusesWhatItCannotWalk) {
     EXPECT_NE(std::string(e.what()).find("layout compact"), std::string::npos) << e.what();
   }
   compact->set_objects(nullptr);  // none is fine
-  // OpenCL has only the bases records; auto falls back to the CPU reference.
+  // OpenCL has the compact layout too (opencl_test checks its hits), so auto picks a device as
+  // for the bases, and either backend says which layout it walks.
   DeviceSpec opencl;
   opencl.kind = DeviceSpec::Kind::kOpenCl;
-  if (walker_backend("opencl").built) {
+  if (walker_backend("opencl").built && !list_opencl_devices().empty()) {
+    const auto device =
+        make_walker(mesh, opencl, std::nullopt, {}, GeodesicModel::kFlat, WalkLayout::kCompact);
+    EXPECT_NE(device->description().find("OpenCL"), std::string::npos) << device->description();
+    EXPECT_NE(device->description().find("compact layout"), std::string::npos)
+        << device->description();
     EXPECT_THROW(
-        make_walker(mesh, opencl, std::nullopt, {}, GeodesicModel::kFlat, WalkLayout::kCompact),
+        make_walker(mesh, opencl, std::nullopt, {}, GeodesicModel::kSmooth, WalkLayout::kCompact),
         Error);
   }
-  std::string notice;
-  const auto automatic = make_walker(
-      mesh, DeviceSpec{}, std::nullopt, [&](const std::string& s) { notice = s; },
-      GeodesicModel::kFlat, WalkLayout::kCompact);
+  const auto automatic =
+      make_walker(mesh, DeviceSpec{}, std::nullopt, {}, GeodesicModel::kFlat, WalkLayout::kCompact);
   EXPECT_NE(automatic->description().find("compact layout"), std::string::npos);
-  EXPECT_NE(notice.find("CPU reference only"), std::string::npos) << notice;
   // A mesh whose face links do not follow cpair(next(s)) = prev(cpair(s)) cannot be held by one
   // link per face, and is refused by name rather than walked wrong.
   PackedMesh odd = mesh;

@@ -103,6 +103,54 @@ TEST_P(OpenClAgainstCpu, DoubleKernelMatchesTheDoubleReference) {
   EXPECT_EQ(c.far_hits, 0u);
 }
 
+// The compact layout (walk_compact.h, walk.cl's sm_walk_rays_compact) on the device in float:
+// the host's float build of the same compact walk to 1e-4 with the same statuses (bit for bit on
+// PoCL), and the double records walk with the same statuses and exits within 1e-3, as
+// CompactWalk holds the host's float compact walk to. It fails when the kernel reverses the
+// cpair turn (sm_compact_cpair) or the host packs a record field wrong.
+TEST_P(OpenClAgainstCpu, CompactFloatKernelMatchesTheFloatCpuBuildAndTheDoubleRecords) {
+  const auto starts = rays();
+  const auto walker = make_opencl_walker(mesh(), 0, 0, Precision::kFloat, std::nullopt,
+                                         GeodesicModel::kFlat, 0, WalkLayout::kCompact);
+  EXPECT_NE(walker->description().find("compact layout"), std::string::npos)
+      << walker->description();
+  const auto device = walker->walk(starts, 20000);
+  const auto host =
+      make_cpu_walker(mesh(), Precision::kFloat, 0, GeodesicModel::kFlat, 0, WalkLayout::kCompact)
+          ->walk(starts, 20000);
+  size_t identical = 0;
+  for (size_t n = 0; n < device.size(); ++n)
+    identical += device[n].status == host[n].status && device[n].base == host[n].base &&
+                 device[n].steps == host[n].steps && device[n].position == host[n].position &&
+                 device[n].length == host[n].length;
+  const Comparison same = compare(mesh(), device, host, 1e-4);
+  std::printf(
+      "%s compact float OpenCL vs compact float CPU: %zu of %zu hits bit-identical, %zu status "
+      "mismatches, %zu far hits, max %.3g\n",
+      GetParam().c_str(), identical, device.size(), same.status_mismatches, same.far_hits,
+      same.max_distance);
+  EXPECT_EQ(same.status_mismatches, 0u);
+  EXPECT_EQ(same.far_hits, 0u);
+  // PoCL compiles the shared C subset as the host does (correctly rounded division and sqrt, no
+  // contraction the host lacks), and every hit here is the host's bit for bit; another device may
+  // fuse multiply-adds, which the 1e-4 above allows.
+  if (list_opencl_devices()[0].platform_name.find("Portable Computing Language") !=
+      std::string::npos)
+    EXPECT_EQ(identical, device.size());
+  const auto records = make_cpu_walker(mesh(), Precision::kDouble)->walk(starts, 20000);
+  const Comparison reference = compare(mesh(), device, records, 1e-3);
+  std::printf(
+      "%s compact float OpenCL vs double records CPU: %zu status mismatches, %zu far hits "
+      "at 1e-3, max %.3g\n",
+      GetParam().c_str(), reference.status_mismatches, reference.far_hits, reference.max_distance);
+  EXPECT_EQ(reference.status_mismatches, 0u);
+  // As the records' float walk against double (above): a ray that grazes an edge may go round
+  // the other side of it in float.
+  EXPECT_LE(reference.far_hits, starts.size() / 500);
+  const RayStatusCounts counts(device);
+  EXPECT_GT(counts[RayStatus::kBoundary], starts.size() * 9 / 10);
+}
+
 // The smooth models on the device against the host's builds of the same code: agreement to
 // 1e-4 with the host's float build, and the float device within 1e-4 of the double reference on
 // the rays whose exit float rounding cannot move (below).
@@ -273,6 +321,46 @@ TEST(OpenCl, RaysInFlightLeaveEveryHitUnchanged) {
   EXPECT_THROW(
       make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, GeodesicModel::kFlat, -1),
       Error);
+}
+
+// The compact layout refuses on the device what it refuses on the CPU, naming the layout: a
+// smooth model and objects. Rays in flight do not apply to it (one ray per work-item), and the
+// hits stay those of one ray per work-item.
+TEST(OpenCl, CompactLayoutRefusesWhatItCannotWalk) {
+  if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
+  const PackedMesh& mesh = wormhole_mesh();
+  for (const GeodesicModel model : {GeodesicModel::kSmooth, GeodesicModel::kSmoothQuadratic,
+                                    GeodesicModel::kSmoothUnlifted, GeodesicModel::kConnection}) {
+    try {
+      make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, model, 0,
+                         WalkLayout::kCompact);
+      ADD_FAILURE() << "the OpenCL compact layout took " << geodesic_model_name(model);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kUsage);
+      EXPECT_NE(std::string(e.what()).find("layout compact walks flat geodesics only"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  const auto compact = make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt,
+                                          GeodesicModel::kFlat, 4, WalkLayout::kCompact);
+  EXPECT_EQ(compact->description().find("rays in flight"), std::string::npos)
+      << compact->description();
+  const auto one = make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt,
+                                      GeodesicModel::kFlat, 1, WalkLayout::kCompact);
+  const std::vector<RayStart> rays = seeded_rays(mesh, 300, 0.3, 9.0, 31);
+  EXPECT_EQ(differing_hits(one->walk(rays, 20000), compact->walk(rays, 20000)), 0u);
+  SceneObject ball;
+  ball.name = "ball";
+  ball.center = {5, 0, 0};
+  ball.radius = 0.5;
+  try {
+    compact->set_objects(std::make_shared<const ObjectIndex>(index_objects(mesh, {ball})));
+    ADD_FAILURE() << "the OpenCL compact layout took objects";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("layout compact"), std::string::npos) << e.what();
+  }
+  compact->set_objects(nullptr);  // none is fine
 }
 
 TEST(OpenCl, BadDeviceIndicesAreUsageErrors) {

@@ -21,6 +21,7 @@
 #include "spacemesh/io/image_io.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/tracer/walker.h"
 
 namespace spacemesh::test {
 namespace {
@@ -371,8 +372,8 @@ TEST_F(SpacetraceCli, DeviceErrorsNameTheFlags) {
   }
 }
 
-// --layout compact (the CPU walker's one record per tet) answers as the bases layout does, and
-// the flags it cannot go with are refused by name before any work.
+// --layout compact (one record per tet, on the CPU walker or OpenCL) answers as the bases layout
+// does, and the flags it cannot go with are refused by name before any work.
 TEST_F(SpacetraceCli, LayoutCompactGivesTheSameRayAndRefusesSmoothGeodesics) {
   const std::string ray =
       "ray " + file("box.bases") + " --from 0.1,0.2,0.3 --dir 1,0.5,0.25 --json";
@@ -393,10 +394,24 @@ TEST_F(SpacetraceCli, LayoutCompactGivesTheSameRayAndRefusesSmoothGeodesics) {
       last_stderr().find("--layout compact walks flat geodesics only, not --geodesics smooth"),
       std::string::npos)
       << last_stderr();
-  EXPECT_EQ(spacetrace(ray + " --layout compact --device opencl").exit_code, 2);
-  EXPECT_NE(last_stderr().find("--layout compact runs on the CPU reference only"),
-            std::string::npos)
-      << last_stderr();
+  // On an OpenCL device, in float: the same exit to float rounding.
+  if (SPACEMESH_TEST_OPENCL_BUILT && !list_opencl_devices().empty()) {
+    const CommandResult device = spacetrace(ray + " --layout compact --device opencl");
+    ASSERT_EQ(device.exit_code, 0) << last_stderr();
+    const auto c = nlohmann::json::parse(device.out);
+    EXPECT_EQ(c["status"], "boundary");
+    EXPECT_EQ(a["crossings"], c["crossings"]);
+    EXPECT_EQ(a["hit"]["tet"], c["hit"]["tet"]);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(a["hit"]["chart"][k].get<double>(), c["hit"]["chart"][k].get<double>(), 1e-5);
+    EXPECT_NEAR(a["length"].get<double>(), c["length"].get<double>(), 1e-5);
+    EXPECT_EQ(spacetrace(ray + " --layout compact --device opencl --geodesics smooth").exit_code,
+              2);
+    EXPECT_NE(
+        last_stderr().find("--layout compact walks flat geodesics only, not --geodesics smooth"),
+        std::string::npos)
+        << last_stderr();
+  }
   EXPECT_EQ(spacetrace(ray + " --layout tets").exit_code, 2);
   EXPECT_NE(last_stderr().find("--layout must be bases or compact, not 'tets'"), std::string::npos)
       << last_stderr();

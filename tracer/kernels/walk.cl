@@ -10,6 +10,7 @@
 #include "walk_smooth_quadratic.h"
 #include "walk_connection.h"
 #include "walk_objects.h"
+#include "walk_compact.h"
 /* clang-format on */
 
 /* One work-item per ray. */
@@ -32,6 +33,25 @@ __kernel void sm_layout(__global int* out) {
   out[3] = (int)((__private char*)&b.cpair - (__private char*)&b);
   out[4] = (int)((__private char*)&hit.steps - (__private char*)&hit);
   out[5] = (int)((__private char*)&hit.du - (__private char*)&hit);
+}
+
+/* One work-item per ray on the compact records (walk_compact.h: one record per tet, the frames
+ * derived at each passage), flat geodesics only; base_count is 12 per tet as for the bases. */
+__kernel void sm_walk_rays_compact(__global const sm_tet_compact* tets,
+                                   __global const int* face_boundary, const int base_count,
+                                   __global const sm_ray_start* starts, __global sm_ray_hit* hits,
+                                   const int ray_count, const int max_steps) {
+  const int id = (int)get_global_id(0);
+  if (id >= ray_count) return;
+  hits[id] = sm_walk_ray_compact(tets, face_boundary, base_count, starts[id], max_steps);
+}
+
+/* The compact records' layout, checked by the host like sm_layout's. */
+__kernel void sm_layout_compact(__global int* out) {
+  sm_tet_compact t;
+  out[0] = (int)sizeof(sm_tet_compact);
+  out[1] = (int)((__private char*)&t.inv_two_area[0] - (__private char*)&t);
+  out[2] = (int)((__private char*)&t.cpair0[0] - (__private char*)&t);
 }
 
 /* One work-item per ray in a geodesic model (SM_GEODESIC_*, walk_smooth.h). */

@@ -29,7 +29,7 @@ std::vector<OpenClDeviceInfo> list_opencl_devices() {
 }
 
 std::unique_ptr<Walker> make_opencl_walker(const PackedMesh&, int, int, Precision,
-                                           std::optional<size_t>, GeodesicModel, int) {
+                                           std::optional<size_t>, GeodesicModel, int, WalkLayout) {
   throw Error(not_built("opencl", "SPACEMESH_OPENCL"));
 }
 
@@ -70,12 +70,8 @@ const std::vector<WalkerBackend>& walker_backends() {
       {"opencl", kOpenClBuilt, "SPACEMESH_OPENCL", Precision::kFloat,
        [](const PackedMesh& mesh, const DeviceSpec& spec, Precision precision,
           GeodesicModel geodesics, WalkLayout layout) {
-         if (layout != WalkLayout::kBases)
-           throw Error(std::string("layout ") + walk_layout_name(layout) +
-                           " runs on the CPU reference only, not on OpenCL (use device cpu)",
-                       ErrorKind::kUsage);
          return make_opencl_walker(mesh, spec.platform, spec.device, precision, std::nullopt,
-                                   geodesics);
+                                   geodesics, 0, layout);
        }},
   };
   return backends;
@@ -104,12 +100,6 @@ std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const DeviceSpec& sp
       return make(opencl, spec);
     case DeviceSpec::Kind::kAuto:
       break;
-  }
-  if (layout != WalkLayout::kBases) {
-    if (notice)
-      notice(std::string("layout ") + walk_layout_name(layout) +
-             " runs on the CPU reference only; using it");
-    return make(cpu, spec);
   }
   if (!opencl.built) {
     if (notice) notice(not_built(opencl.name, opencl.build_option) + "; using the CPU reference");

@@ -75,12 +75,15 @@ class OpenClWalker : public Walker {
  public:
   OpenClWalker(const PackedMesh& mesh, cl_platform_id platform, cl_device_id device,
                const std::string& device_name, bool use_double, size_t work_group_size,
-               GeodesicModel model, int rays_in_flight)
+               GeodesicModel model, int rays_in_flight, WalkLayout layout)
       : device_name_(device_name),
         use_double_(use_double),
         local_size_(work_group_size),
         model_(model),
-        rays_in_flight_(rays_in_flight) {
+        layout_(layout),
+        // The compact entry walks one ray per work-item (the lanes kernel reads the bases).
+        rays_in_flight_(layout == WalkLayout::kCompact ? 1 : rays_in_flight) {
+    require_layout_supports(layout, model);
     cl_int status = CL_SUCCESS;
     const cl_context_properties properties[] = {
         CL_CONTEXT_PLATFORM, reinterpret_cast<cl_context_properties>(platform), 0};
@@ -89,7 +92,9 @@ class OpenClWalker : public Walker {
     queue_ = clCreateCommandQueue(context_, device, 0, &status);
     check(status, "clCreateCommandQueue");
     build_program(device);
-    const char* entry = model == GeodesicModel::kFlat              ? "sm_walk_rays"
+    const bool compact = layout == WalkLayout::kCompact;
+    const char* entry = compact                                    ? "sm_walk_rays_compact"
+                        : model == GeodesicModel::kFlat            ? "sm_walk_rays"
                         : model == GeodesicModel::kSmoothQuadratic ? "sm_walk_rays_quadratic"
                         : model == GeodesicModel::kConnection      ? "sm_walk_rays_connection"
                                                                    : "sm_walk_rays_model";
@@ -126,12 +131,23 @@ class OpenClWalker : public Walker {
       check(status, "clCreateBuffer(smooth)");
     }
 
-    const auto bases = kernel_bases<K>(mesh);
-    base_count_ = static_cast<cl_int>(bases.size());
-    bases_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                            bases.size() * sizeof(bases[0]),
-                            const_cast<void*>(static_cast<const void*>(bases.data())), &status);
-    check(status, "clCreateBuffer(bases)");
+    base_count_ = static_cast<cl_int>(mesh.bases.size());
+    if (compact) {
+      // One record per tet instead of the twelve bases (walk_compact.h); kernel_compact refuses a
+      // mesh whose face links the records cannot hold.
+      check_compact_layout();
+      const auto tets = kernel_compact<K>(mesh);
+      bases_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                              tets.size() * sizeof(tets[0]),
+                              const_cast<void*>(static_cast<const void*>(tets.data())), &status);
+      check(status, "clCreateBuffer(compact)");
+    } else {
+      const auto bases = kernel_bases<K>(mesh);
+      bases_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                              bases.size() * sizeof(bases[0]),
+                              const_cast<void*>(static_cast<const void*>(bases.data())), &status);
+      check(status, "clCreateBuffer(bases)");
+    }
     std::vector<cl_int> face_boundary(mesh.face_boundary.begin(), mesh.face_boundary.end());
     face_boundary_ =
         clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
@@ -220,7 +236,8 @@ class OpenClWalker : public Walker {
       } else {
         // The model entry takes the smooth records after the bases and the model code last; the
         // quadratic entry takes its records there and no model code.
-        // The connection entry takes its records likewise.
+        // The connection entry takes its records likewise. The compact entry takes the flat
+        // entry's arguments, its records (held in bases_) first.
         const bool quadratic = model_ == GeodesicModel::kSmoothQuadratic;
         const bool connection = model_ == GeodesicModel::kConnection;
         const cl_uint shift = model_ == GeodesicModel::kFlat ? 0 : 1;
@@ -261,6 +278,9 @@ class OpenClWalker : public Walker {
     require_object_index(index.get(), static_cast<size_t>(base_count_) / kBasesPerTet);
     release_objects();
     if (!index || index->empty()) return;
+    if (layout_ == WalkLayout::kCompact)
+      throw Error("objects: the compact layout walks no objects (layout compact); use layout bases",
+                  ErrorKind::kUsage);
     // As on the CPU walkers: walk_objects.h has no connection step.
     if (model_ == GeodesicModel::kConnection)
       throw Error("geodesics: connection does not walk scenes with objects yet", ErrorKind::kUsage);
@@ -299,7 +319,7 @@ class OpenClWalker : public Walker {
     return "OpenCL " + device_name_ + " (" + (use_double_ ? "double" : "float") +
            (rays_in_flight_ > 1 ? ", " + std::to_string(rays_in_flight_) + " rays in flight"
                                 : std::string()) +
-           model_suffix(model_) + ")";
+           model_suffix(model_) + (layout_ == WalkLayout::kCompact ? ", compact layout" : "") + ")";
   }
 
  private:
@@ -364,6 +384,50 @@ class OpenClWalker : public Walker {
                     "from the host (field " +
                     std::to_string(n) + ": " + std::to_string(sizes[n]) + " vs " +
                     std::to_string(expected[n]) + " bytes)");
+  }
+
+  // Runs the one-work-item layout kernel `name`, which writes `fields` ints.
+  std::vector<cl_int> device_layout(const char* name, size_t fields) {
+    cl_int status = CL_SUCCESS;
+    cl_kernel layout = clCreateKernel(program_, name, &status);
+    check(status, (std::string("clCreateKernel(") + name + ")").c_str());
+    cl_mem out =
+        clCreateBuffer(context_, CL_MEM_WRITE_ONLY, fields * sizeof(cl_int), nullptr, &status);
+    if (status != CL_SUCCESS) clReleaseKernel(layout);
+    check(status, "clCreateBuffer(layout)");
+    std::vector<cl_int> values(fields, 0);
+    const size_t one = 1;
+    status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
+    if (status == CL_SUCCESS)
+      status =
+          clEnqueueNDRangeKernel(queue_, layout, 1, nullptr, &one, nullptr, 0, nullptr, nullptr);
+    if (status == CL_SUCCESS)
+      status = clEnqueueReadBuffer(queue_, out, CL_TRUE, 0, fields * sizeof(cl_int), values.data(),
+                                   0, nullptr, nullptr);
+    clReleaseMemObject(out);
+    clReleaseKernel(layout);
+    check(status, (std::string("running ") + name).c_str());
+    return values;
+  }
+
+  // Throws, naming `records` and the first field that differs, unless the device's layout
+  // (device_layout) is the host's.
+  void require_same_layout(const std::vector<cl_int>& device, const std::vector<cl_int>& host,
+                           const char* records) const {
+    for (size_t n = 0; n < host.size(); ++n)
+      if (device[n] != host[n])
+        throw Error("OpenCL: device " + device_name_ + " lays out the " + records +
+                    " differently from the host (field " + std::to_string(n) + ": " +
+                    std::to_string(device[n]) + " vs " + std::to_string(host[n]) + " bytes)");
+  }
+
+  // The compact records, too (walk_compact_host.h static_asserts the host's size).
+  void check_compact_layout() {
+    using Record = typename K::sm_tet_compact;
+    const std::vector<cl_int> host = {static_cast<cl_int>(sizeof(Record)),
+                                      static_cast<cl_int>(offsetof(Record, inv_two_area)),
+                                      static_cast<cl_int>(offsetof(Record, cpair0))};
+    require_same_layout(device_layout("sm_layout_compact", host.size()), host, "compact records");
   }
 
   void release_objects() {
@@ -502,7 +566,7 @@ class OpenClWalker : public Walker {
   cl_program program_ = nullptr;
   cl_kernel walk_kernel_ = nullptr;
   cl_kernel lanes_kernel_ = nullptr;  // sm_walk_rays_lanes, built when rays_in_flight_ > 1
-  cl_mem bases_ = nullptr;
+  cl_mem bases_ = nullptr;  // sm_base records, or sm_tet_compact ones in the compact layout
   cl_mem face_boundary_ = nullptr;
   cl_mem smooth_ = nullptr;             // sm_tet_smooth records (smooth, smooth-unlifted)
   cl_mem quadratic_ = nullptr;          // sm_tet_smooth_quadratic records (smooth-quadratic)
@@ -513,6 +577,7 @@ class OpenClWalker : public Walker {
   cl_int base_count_ = 0;
   size_t local_size_ = 0;
   GeodesicModel model_ = GeodesicModel::kFlat;
+  WalkLayout layout_ = WalkLayout::kBases;  // kCompact: bases_ holds sm_tet_compact records
   int rays_in_flight_ = 1;
 };
 
@@ -541,7 +606,9 @@ std::vector<OpenClDeviceInfo> list_opencl_devices() {
 std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform, int device,
                                            Precision precision,
                                            std::optional<size_t> work_group_size,
-                                           GeodesicModel geodesics, int rays_in_flight) {
+                                           GeodesicModel geodesics, int rays_in_flight,
+                                           WalkLayout layout) {
+  require_layout_supports(layout, geodesics);
   if (rays_in_flight < 0 || rays_in_flight > kMaxOpenClRaysInFlight)
     throw Error("rays_in_flight must be 0 (the default) to " +
                 std::to_string(kMaxOpenClRaysInFlight) + ", not " + std::to_string(rays_in_flight));
@@ -587,11 +654,11 @@ std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform,
   if (precision == Precision::kDouble) {
     if (!device_has_fp64(id))
       throw Error("OpenCL: device " + name + " has no cl_khr_fp64; use precision float");
-    return std::make_unique<OpenClWalker<KernelDouble>>(mesh, platform_ids[platform], id, name,
-                                                        true, local, geodesics, rays_in_flight);
+    return std::make_unique<OpenClWalker<KernelDouble>>(
+        mesh, platform_ids[platform], id, name, true, local, geodesics, rays_in_flight, layout);
   }
   return std::make_unique<OpenClWalker<KernelFloat>>(mesh, platform_ids[platform], id, name, false,
-                                                     local, geodesics, rays_in_flight);
+                                                     local, geodesics, rays_in_flight, layout);
 }
 
 }  // namespace spacemesh

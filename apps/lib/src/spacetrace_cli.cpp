@@ -30,8 +30,8 @@ void add_device_options(CLI::App* command, std::string& device, std::string& pre
 
 void add_layout_option(CLI::App* command, std::string& layout) {
   command->add_option("--layout", layout,
-                      "bases | compact: how the CPU reference holds the mesh (compact: one record "
-                      "per tet, flat geodesics only; default bases)");
+                      "bases | compact: how the walker (CPU or OpenCL) holds the mesh (compact: "
+                      "one record per tet, flat geodesics only; default bases)");
 }
 
 void add_check_option(CLI::App* command, bool& no_check) {

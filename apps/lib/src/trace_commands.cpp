@@ -193,7 +193,7 @@ RenderOptions render_options(const RenderCommand& command_line) {
   options.hits = command.hits;
   options.device = device_of(command.device);
   ModelRequest models = parse_models(command.geodesics, command.launch);
-  parse_layout(command.layout, models, options.device, !options.objects.empty());
+  parse_layout(command.layout, models, !options.objects.empty());
   options.geodesics = models.geodesics;
   options.launch = models.launch;
   options.layout = models.layout;
@@ -317,7 +317,7 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
   ModelRequest request = parse_models(command.geodesics, command.launch);
   std::optional<Scene> scene;
   if (!command.scene.empty()) scene = load_scene(command.scene);
-  parse_layout(command.layout, request, device, scene && !scene->objects.empty());
+  parse_layout(command.layout, request, scene && !scene->objects.empty());
   if (scene && !scene->objects.empty()) request.connection_refused = kObjectsRefused;
   const SpaceSource space = scene_space(command.mesh, scene ? &*scene : nullptr, "ray");
 

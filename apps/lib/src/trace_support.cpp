@@ -23,8 +23,7 @@ ModelRequest parse_models(const std::string& geodesics, const std::string& launc
   return r;
 }
 
-void parse_layout(const std::string& layout, ModelRequest& request, const DeviceSpec& device,
-                  bool objects) {
+void parse_layout(const std::string& layout, ModelRequest& request, bool objects) {
   if (layout.empty()) return;
   request.layout = parse_flag("layout", "--layout", [&] { return parse_walk_layout(layout); });
   if (request.layout == WalkLayout::kBases) return;
@@ -33,11 +32,6 @@ void parse_layout(const std::string& layout, ModelRequest& request, const Device
                     geodesic_model_name(*request.geodesics) +
                     " (use --geodesics flat, or --layout bases)",
                 ErrorKind::kUsage);
-  if (device.kind == DeviceSpec::Kind::kOpenCl)
-    throw Error(
-        "--layout compact runs on the CPU reference only, not --device opencl (use --device cpu, "
-        "or --layout bases)",
-        ErrorKind::kUsage);
   if (objects)
     throw Error(
         "--layout compact walks no objects, and --scene has some (use --layout bases, or a scene "

@@ -64,11 +64,10 @@ inline constexpr const char* kNavigationRefused = "the camera's navigation";
 ModelRequest parse_models(const std::string& geodesics, const std::string& launch);
 
 // --layout (bases | compact; empty: bases) into request.layout, checked against the flags it
-// cannot go with before the mesh is read: the compact layout is the CPU reference's flat walk,
-// so --geodesics smooth(-unlifted), --device opencl and a scene with objects are usage errors
-// naming both flags.
-void parse_layout(const std::string& layout, ModelRequest& request, const DeviceSpec& device,
-                  bool objects);
+// cannot go with before the mesh is read: the compact layout is a flat walk (on the CPU
+// reference or OpenCL), so --geodesics smooth(-unlifted) and a scene with objects are usage
+// errors naming both flags.
+void parse_layout(const std::string& layout, ModelRequest& request, bool objects);
 
 // The geodesic and launch models a command runs with: as asked, else the library's
 // default_geodesic_model (smooth-quadratic on a built-in space, else smooth where the mesh has

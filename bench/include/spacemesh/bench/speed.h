@@ -63,8 +63,8 @@ struct MemoryEntry {
   // the double CPU walk, flat and smooth.
   double float_walk = 0, double_walk = 0;
   double float_smooth_walk = 0, double_smooth_walk = 0;
-  // The flat walk in the compact layout (walk_compact.h): the double one is the CPU walker's
-  // WalkLayout::kCompact; no float walker runs it yet.
+  // The flat walk in the compact layout (walk_compact.h, WalkLayout::kCompact): the float one is
+  // what the OpenCL walker (and the float CPU build) reads, the double one the CPU walker's.
   double float_compact_walk = 0, double_compact_walk = 0;
 };
 

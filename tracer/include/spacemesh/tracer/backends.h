@@ -34,7 +34,7 @@ struct WalkerBackend {
   const char* build_option;  // the CMake option that builds it, or nullptr if always built
   // The precision a backend runs in when none is asked for.
   Precision default_precision;
-  // The last argument is the layout (walker.h's WalkLayout); OpenCL refuses all but kBases.
+  // The last argument is the layout (walker.h's WalkLayout); both backends have both.
   std::function<std::unique_ptr<Walker>(const PackedMesh&, const DeviceSpec&, Precision,
                                         GeodesicModel, WalkLayout)>
       make;
@@ -46,8 +46,7 @@ const WalkerBackend& walker_backend(const std::string& name);  // Error if unkno
 // The walker for `spec`. `auto` takes the first OpenCL device if OpenCL is built and has one,
 // else the CPU reference, and calls `notice` to say so. A backend that is not built throws Error
 // (usage) "<name>: not built". Without a precision each backend runs its default. Every backend
-// walks in the geodesic model `geodesics` (smooth.h). A layout other than kBases runs on the CPU
-// reference only: `auto` then takes it (with a notice), `opencl` throws Error (usage).
+// walks in the geodesic model `geodesics` (smooth.h) and either layout (kCompact: flat only).
 std::unique_ptr<Walker> make_walker(const PackedMesh& mesh, const DeviceSpec& spec,
                                     std::optional<Precision> precision,
                                     const std::function<void(const std::string&)>& notice,

@@ -91,11 +91,12 @@ TangentDirection exit_direction(const PackedMesh& mesh, const RayHit& hit);
 
 enum class Precision { kFloat, kDouble };
 
-// How the CPU walker holds the mesh. kBases: walk.h's twelve frame records per tet (960 B/tet in
+// How a walker holds the mesh. kBases: walk.h's twelve frame records per tet (960 B/tet in
 // double, 480 in float). kCompact: walk_compact.h's one record per tet, the frames derived on the
 // fly at each passage (176 B/tet in double, 96 in float); the hits agree with kBases' to rounding
 // (tests/tracer/compact_walk_test.cpp). The compact layout walks flat geodesics only and no
-// objects; the OpenCL walker has only kBases. docs/performance.md measures both.
+// objects. Both the CPU and the OpenCL walker have both (OpenCL's compact entry walks one ray per
+// work-item). docs/performance.md measures both.
 enum class WalkLayout { kBases, kCompact };
 const char* walk_layout_name(WalkLayout layout);  // "bases" | "compact"
 // "bases" | "compact"; Error (usage) naming `layout` else.
@@ -169,6 +170,8 @@ inline constexpr size_t kDefaultWorkGroupSize = 0;
 // on a GPU. On PoCL here the flat walk lost with 2-8 in flight (0.64-0.92x) and the smooth
 // model gained with 4 (1.37x, 1.20x) in two bench runs (docs/performance.md). Scenes with objects
 // always walk one ray per work-item. kMaxOpenClRaysInFlight is walk.cl's SM_MAX_LANES.
+// layout (WalkLayout above): kCompact walks walk.cl's sm_walk_rays_compact on one record per
+// tet, flat geodesics only (Error, usage, else), one ray per work-item whatever rays_in_flight.
 inline constexpr int kMaxOpenClRaysInFlight = 8;
 inline constexpr int kOpenClRaysPerLane = 4;
 inline constexpr int kDefaultOpenClCpuRaysInFlight = 1;
@@ -177,7 +180,8 @@ std::unique_ptr<Walker> make_opencl_walker(const PackedMesh& mesh, int platform,
                                            Precision precision = Precision::kFloat,
                                            std::optional<size_t> work_group_size = std::nullopt,
                                            GeodesicModel geodesics = GeodesicModel::kFlat,
-                                           int rays_in_flight = 0);
+                                           int rays_in_flight = 0,
+                                           WalkLayout layout = WalkLayout::kBases);
 
 // One ray on the CPU reference in double, recording every face crossing: points[0] is the start,
 // the last the end.

@@ -56,8 +56,8 @@ struct RenderCommand {
   std::string max_memory;  // "4G"; empty: $SPACEMESH_MAX_MEMORY, else half the RAM
   std::string geodesics;   // flat | smooth | smooth-unlifted; empty: smooth where the mesh can
   std::string launch;      // affine | smooth; empty: smooth where the mesh has Jacobians
-  std::string layout;     // bases | compact (the CPU walker's, walker.h's WalkLayout); empty: bases
-  bool no_check = false;  // skip spacemesh's checks of the mesh on load
+  std::string layout;      // bases | compact (walker.h's WalkLayout); empty: bases
+  bool no_check = false;   // skip spacemesh's checks of the mesh on load
   // A scene file (docs/scenes.md): its space, camera, size and shade apply where the command
   // line does not give them (`given` holds the flags it gave, e.g. "--fov"; "MESH" for the
   // mesh), and its objects are traced.
@@ -85,7 +85,7 @@ struct RenderOptions {
   // nullopt: smooth where the mesh has vertex Jacobians, else affine. run_render sets
   // camera.launch from it once the mesh is loaded.
   std::optional<LaunchModel> launch;
-  WalkLayout layout = WalkLayout::kBases;  // the CPU walker's (compact: flat geodesics only)
+  WalkLayout layout = WalkLayout::kBases;  // either walker's (compact: flat geodesics only)
   bool check = true;                       // refuse a mesh that spacemesh's checks reject
   std::string space_spec;            // with an empty mesh: the scene's spec, generated on load
   std::vector<SceneObject> objects;  // the scene's objects, if any
