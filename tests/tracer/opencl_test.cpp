@@ -135,8 +135,9 @@ TEST_P(OpenClAgainstCpu, CompactFloatKernelMatchesTheFloatCpuBuildAndTheDoubleRe
   // contraction the host lacks), and every hit here is the host's bit for bit; another device may
   // fuse multiply-adds, which the 1e-4 above allows.
   if (list_opencl_devices()[0].platform_name.find("Portable Computing Language") !=
-      std::string::npos)
+      std::string::npos) {
     EXPECT_EQ(identical, device.size());
+  }
   const auto records = make_cpu_walker(mesh(), Precision::kDouble)->walk(starts, 20000);
   const Comparison reference = compare(mesh(), device, records, 1e-3);
   std::printf(

@@ -12,16 +12,16 @@
 #include <sstream>
 
 #include "kernel_buffers.h"
+#include "opencl_program.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
 
 namespace spacemesh {
 namespace {
 
-void check(cl_int status, const char* what) {
-  if (status != CL_SUCCESS)
-    throw Error(std::string("OpenCL: ") + what + " failed with error " + std::to_string(status));
-}
+using opencl::check;
+using opencl::KernelArgs;
+using opencl::make_read_buffer;
 
 std::vector<cl_platform_id> platforms() {
   cl_uint count = 0;
@@ -99,7 +99,7 @@ class OpenClWalker : public Walker {
                         : model == GeodesicModel::kConnection      ? "sm_walk_rays_connection"
                                                                    : "sm_walk_rays_model";
     walk_kernel_ = clCreateKernel(program_, entry, &status);
-    check(status, (std::string("clCreateKernel(") + entry + ")").c_str());
+    check(status, std::string("clCreateKernel(") + entry + ")");
     // The lanes kernel has no connection step: that model walks one ray per work-item.
     if (rays_in_flight_ > 1 && model != GeodesicModel::kConnection) {
       lanes_kernel_ = clCreateKernel(program_, "sm_walk_rays_lanes", &status);
@@ -108,27 +108,13 @@ class OpenClWalker : public Walker {
     check_layout();
     if (model == GeodesicModel::kConnection) {
       check_connection_layout();
-      const auto connection = kernel_connection<K>(mesh);
-      connection_ =
-          clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                         connection.size() * sizeof(connection[0]),
-                         const_cast<void*>(static_cast<const void*>(connection.data())), &status);
-      check(status, "clCreateBuffer(connection)");
+      connection_ = make_read_buffer(context_, kernel_connection<K>(mesh), "connection");
     } else if (model == GeodesicModel::kSmoothQuadratic) {
       check_smooth_quadratic_layout();
-      const auto quadratic = kernel_smooth_quadratic<K>(mesh);
-      quadratic_ =
-          clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                         quadratic.size() * sizeof(quadratic[0]),
-                         const_cast<void*>(static_cast<const void*>(quadratic.data())), &status);
-      check(status, "clCreateBuffer(smooth_quadratic)");
+      quadratic_ = make_read_buffer(context_, kernel_smooth_quadratic<K>(mesh), "smooth_quadratic");
     } else if (model != GeodesicModel::kFlat) {
       check_smooth_layout();
-      const auto smooth = kernel_smooth<K>(mesh);
-      smooth_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                               smooth.size() * sizeof(smooth[0]),
-                               const_cast<void*>(static_cast<const void*>(smooth.data())), &status);
-      check(status, "clCreateBuffer(smooth)");
+      smooth_ = make_read_buffer(context_, kernel_smooth<K>(mesh), "smooth");
     }
 
     base_count_ = static_cast<cl_int>(mesh.bases.size());
@@ -136,23 +122,12 @@ class OpenClWalker : public Walker {
       // One record per tet instead of the twelve bases (walk_compact.h); kernel_compact refuses a
       // mesh whose face links the records cannot hold.
       check_compact_layout();
-      const auto tets = kernel_compact<K>(mesh);
-      bases_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                              tets.size() * sizeof(tets[0]),
-                              const_cast<void*>(static_cast<const void*>(tets.data())), &status);
-      check(status, "clCreateBuffer(compact)");
+      bases_ = make_read_buffer(context_, kernel_compact<K>(mesh), "compact");
     } else {
-      const auto bases = kernel_bases<K>(mesh);
-      bases_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                              bases.size() * sizeof(bases[0]),
-                              const_cast<void*>(static_cast<const void*>(bases.data())), &status);
-      check(status, "clCreateBuffer(bases)");
+      bases_ = make_read_buffer(context_, kernel_bases<K>(mesh), "bases");
     }
-    std::vector<cl_int> face_boundary(mesh.face_boundary.begin(), mesh.face_boundary.end());
-    face_boundary_ =
-        clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                       face_boundary.size() * sizeof(cl_int), face_boundary.data(), &status);
-    check(status, "clCreateBuffer(face_boundary)");
+    const std::vector<cl_int> face_boundary(mesh.face_boundary.begin(), mesh.face_boundary.end());
+    face_boundary_ = make_read_buffer(context_, face_boundary, "face_boundary");
   }
 
   ~OpenClWalker() override {
@@ -180,10 +155,8 @@ class OpenClWalker : public Walker {
       starts.resize(count);
       results.resize(count);
       for (size_t n = 0; n < count; ++n) starts[n] = to_kernel_start<K>(rays[first + n]);
+      cl_mem start_buffer = make_read_buffer(context_, starts, "rays");
       cl_int status = CL_SUCCESS;
-      cl_mem start_buffer = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                                           count * sizeof(starts[0]), starts.data(), &status);
-      check(status, "clCreateBuffer(rays)");
       cl_mem hit_buffer =
           clCreateBuffer(context_, CL_MEM_WRITE_ONLY, count * sizeof(results[0]), nullptr, &status);
       if (status != CL_SUCCESS) clReleaseMemObject(start_buffer);
@@ -202,37 +175,19 @@ class OpenClWalker : public Walker {
         const cl_int per_item = lanes * kOpenClRaysPerLane;
         items = (count + static_cast<size_t>(per_item) - 1) / static_cast<size_t>(per_item);
         kernel = lanes_kernel_;
-        status = clSetKernelArg(kernel, 0, sizeof(cl_mem), &bases_);
-        status |= clSetKernelArg(kernel, 1, sizeof(cl_mem), &smooth_);
-        status |= clSetKernelArg(kernel, 2, sizeof(cl_mem), &quadratic_);
-        status |= clSetKernelArg(kernel, 3, sizeof(cl_mem), &face_boundary_);
-        status |= clSetKernelArg(kernel, 4, sizeof(cl_int), &base_count_);
-        status |= clSetKernelArg(kernel, 5, sizeof(cl_mem), &start_buffer);
-        status |= clSetKernelArg(kernel, 6, sizeof(cl_mem), &hit_buffer);
-        status |= clSetKernelArg(kernel, 7, sizeof(cl_int), &ray_count);
-        status |= clSetKernelArg(kernel, 8, sizeof(cl_int), &steps);
-        status |= clSetKernelArg(kernel, 9, sizeof(cl_int), &model_code);
-        status |= clSetKernelArg(kernel, 10, sizeof(cl_int), &lanes);
-        status |= clSetKernelArg(kernel, 11, sizeof(cl_int), &per_item);
+        status =
+            KernelArgs(kernel)(bases_)(
+                smooth_)(quadratic_)(face_boundary_)(base_count_)(start_buffer)(hit_buffer)(ray_count)(steps)(model_code)(lanes)(per_item)
+                .status();
       } else if (object_count_ > 0) {
         // sm_walk_rays_objects: the model entry's arguments with the quadratic records after the
         // smooth ones (each null where the model has none) and the four object buffers after the
         // base count.
         kernel = objects_kernel_;
-        status = clSetKernelArg(kernel, 0, sizeof(cl_mem), &bases_);
-        status |= clSetKernelArg(kernel, 1, sizeof(cl_mem), &smooth_);
-        status |= clSetKernelArg(kernel, 2, sizeof(cl_mem), &quadratic_);
-        status |= clSetKernelArg(kernel, 3, sizeof(cl_mem), &face_boundary_);
-        status |= clSetKernelArg(kernel, 4, sizeof(cl_int), &base_count_);
-        status |= clSetKernelArg(kernel, 5, sizeof(cl_mem), &objects_);
-        status |= clSetKernelArg(kernel, 6, sizeof(cl_mem), &tet_start_);
-        status |= clSetKernelArg(kernel, 7, sizeof(cl_mem), &tet_objects_);
-        status |= clSetKernelArg(kernel, 8, sizeof(cl_mem), &tet_chart_);
-        status |= clSetKernelArg(kernel, 9, sizeof(cl_mem), &start_buffer);
-        status |= clSetKernelArg(kernel, 10, sizeof(cl_mem), &hit_buffer);
-        status |= clSetKernelArg(kernel, 11, sizeof(cl_int), &ray_count);
-        status |= clSetKernelArg(kernel, 12, sizeof(cl_int), &steps);
-        status |= clSetKernelArg(kernel, 13, sizeof(cl_int), &model_code);
+        status =
+            KernelArgs(kernel)(bases_)(
+                smooth_)(quadratic_)(face_boundary_)(base_count_)(objects_)(tet_start_)(tet_objects_)(tet_chart_)(start_buffer)(hit_buffer)(ray_count)(steps)(model_code)
+                .status();
       } else {
         // The model entry takes the smooth records after the bases and the model code last; the
         // quadratic entry takes its records there and no model code.
@@ -240,21 +195,13 @@ class OpenClWalker : public Walker {
         // entry's arguments, its records (held in bases_) first.
         const bool quadratic = model_ == GeodesicModel::kSmoothQuadratic;
         const bool connection = model_ == GeodesicModel::kConnection;
-        const cl_uint shift = model_ == GeodesicModel::kFlat ? 0 : 1;
-        status = clSetKernelArg(walk_kernel_, 0, sizeof(cl_mem), &bases_);
-        if (shift)
-          status |= clSetKernelArg(walk_kernel_, 1, sizeof(cl_mem),
-                                   quadratic    ? &quadratic_
-                                   : connection ? &connection_
-                                                : &smooth_);
-        status |= clSetKernelArg(walk_kernel_, 1 + shift, sizeof(cl_mem), &face_boundary_);
-        status |= clSetKernelArg(walk_kernel_, 2 + shift, sizeof(cl_int), &base_count_);
-        status |= clSetKernelArg(walk_kernel_, 3 + shift, sizeof(cl_mem), &start_buffer);
-        status |= clSetKernelArg(walk_kernel_, 4 + shift, sizeof(cl_mem), &hit_buffer);
-        status |= clSetKernelArg(walk_kernel_, 5 + shift, sizeof(cl_int), &ray_count);
-        status |= clSetKernelArg(walk_kernel_, 6 + shift, sizeof(cl_int), &steps);
-        if (shift && !quadratic && !connection)
-          status |= clSetKernelArg(walk_kernel_, 8, sizeof(cl_int), &model_code);
+        const bool flat = model_ == GeodesicModel::kFlat;
+        KernelArgs args(walk_kernel_);
+        args(bases_);
+        if (!flat) args(quadratic ? quadratic_ : connection ? connection_ : smooth_);
+        args(face_boundary_)(base_count_)(start_buffer)(hit_buffer)(ray_count)(steps);
+        if (!flat && !quadratic && !connection) args(model_code);
+        status = args.status();
       }
       // A work-group size of 0 leaves the choice to the implementation; with one, the global
       // size is rounded up to a whole number of groups (the kernel skips ids >= ray_count).
@@ -285,33 +232,27 @@ class OpenClWalker : public Walker {
     if (model_ == GeodesicModel::kConnection)
       throw Error("geodesics: connection does not walk scenes with objects yet", ErrorKind::kUsage);
     const auto records = kernel_objects<K>(*index);
-    cl_int status = CL_SUCCESS;
     if (!objects_kernel_) {
+      cl_int status = CL_SUCCESS;
       objects_kernel_ = clCreateKernel(program_, "sm_walk_rays_objects", &status);
       check(status, "clCreateKernel(sm_walk_rays_objects)");
       check_objects_layout();
     }
     auto upload = [&](const void* data, size_t bytes, const char* what) {
-      cl_mem buffer = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, bytes,
-                                     const_cast<void*>(data), &status);
-      check(status, what);
-      return buffer;
+      return make_read_buffer(context_, data, bytes, what);
     };
-    objects_ =
-        upload(records->objects.data(), records->objects.size() * sizeof(records->objects[0]),
-               "clCreateBuffer(objects)");
-    tet_start_ = upload(records->tet_start.data(), records->tet_start.size() * sizeof(cl_int),
-                        "clCreateBuffer(tet_start)");
+    objects_ = upload(records->objects.data(),
+                      records->objects.size() * sizeof(records->objects[0]), "objects");
+    tet_start_ =
+        upload(records->tet_start.data(), records->tet_start.size() * sizeof(cl_int), "tet_start");
     // A buffer may not be empty; a scene whose objects reach no tet still gets one entry.
     const cl_int none = 0;
-    tet_objects_ =
-        records->tet_objects.empty()
-            ? upload(&none, sizeof none, "clCreateBuffer(tet_objects)")
-            : upload(records->tet_objects.data(), records->tet_objects.size() * sizeof(cl_int),
-                     "clCreateBuffer(tet_objects)");
-    tet_chart_ =
-        upload(records->tet_chart.data(), records->tet_chart.size() * sizeof(records->tet_chart[0]),
-               "clCreateBuffer(tet_chart)");
+    tet_objects_ = records->tet_objects.empty()
+                       ? upload(&none, sizeof none, "tet_objects")
+                       : upload(records->tet_objects.data(),
+                                records->tet_objects.size() * sizeof(cl_int), "tet_objects");
+    tet_chart_ = upload(records->tet_chart.data(),
+                        records->tet_chart.size() * sizeof(records->tet_chart[0]), "tet_chart");
     object_count_ = static_cast<cl_int>(records->objects.size());
   }
 
@@ -350,54 +291,18 @@ class OpenClWalker : public Walker {
     }
   }
 
-  // The device must lay the shared structs out exactly as the host does.
-  void check_layout() {
-    cl_int status = CL_SUCCESS;
-    cl_kernel layout = clCreateKernel(program_, "sm_layout", &status);
-    check(status, "clCreateKernel(sm_layout)");
-    constexpr int kFields = 6;
-    cl_mem out =
-        clCreateBuffer(context_, CL_MEM_WRITE_ONLY, kFields * sizeof(cl_int), nullptr, &status);
-    check(status, "clCreateBuffer(layout)");
-    cl_int sizes[kFields] = {0, 0, 0, 0, 0, 0};
-    const size_t one = 1;
-    status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
-    if (status == CL_SUCCESS)
-      status =
-          clEnqueueNDRangeKernel(queue_, layout, 1, nullptr, &one, nullptr, 0, nullptr, nullptr);
-    if (status == CL_SUCCESS)
-      status =
-          clEnqueueReadBuffer(queue_, out, CL_TRUE, 0, sizeof sizes, sizes, 0, nullptr, nullptr);
-    clReleaseMemObject(out);
-    clReleaseKernel(layout);
-    check(status, "running sm_layout");
-    const cl_int expected[kFields] = {static_cast<cl_int>(sizeof(typename K::sm_base)),
-                                      static_cast<cl_int>(sizeof(typename K::sm_ray_start)),
-                                      static_cast<cl_int>(sizeof(typename K::sm_ray_hit)),
-                                      static_cast<cl_int>(offsetof(typename K::sm_base, cpair)),
-                                      static_cast<cl_int>(offsetof(typename K::sm_ray_hit, steps)),
-                                      static_cast<cl_int>(offsetof(typename K::sm_ray_hit, du))};
-    for (int n = 0; n < kFields; ++n)
-      if (sizes[n] != expected[n])
-        throw Error("OpenCL: device " + device_name_ +
-                    " lays out the kernel structs differently "
-                    "from the host (field " +
-                    std::to_string(n) + ": " + std::to_string(sizes[n]) + " vs " +
-                    std::to_string(expected[n]) + " bytes)");
-  }
-
   // Runs the one-work-item layout kernel `name`, which writes `fields` ints.
   std::vector<cl_int> device_layout(const char* name, size_t fields) {
     cl_int status = CL_SUCCESS;
     cl_kernel layout = clCreateKernel(program_, name, &status);
-    check(status, (std::string("clCreateKernel(") + name + ")").c_str());
+    check(status, std::string("clCreateKernel(") + name + ")");
     cl_mem out =
         clCreateBuffer(context_, CL_MEM_WRITE_ONLY, fields * sizeof(cl_int), nullptr, &status);
     if (status != CL_SUCCESS) clReleaseKernel(layout);
     check(status, "clCreateBuffer(layout)");
     std::vector<cl_int> values(fields, 0);
     const size_t one = 1;
-    status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
+    status = KernelArgs(layout)(out).status();
     if (status == CL_SUCCESS)
       status =
           clEnqueueNDRangeKernel(queue_, layout, 1, nullptr, &one, nullptr, 0, nullptr, nullptr);
@@ -406,14 +311,15 @@ class OpenClWalker : public Walker {
                                    0, nullptr, nullptr);
     clReleaseMemObject(out);
     clReleaseKernel(layout);
-    check(status, (std::string("running ") + name).c_str());
+    check(status, std::string("running ") + name);
     return values;
   }
 
-  // Throws, naming `records` and the first field that differs, unless the device's layout
-  // (device_layout) is the host's.
-  void require_same_layout(const std::vector<cl_int>& device, const std::vector<cl_int>& host,
-                           const char* records) const {
+  // The device must lay each record out exactly as the host does: the layout kernel `name`
+  // (walk.cl's sm_layout*) reports the sizes and offsets `host` holds, or Error names `records`
+  // and the first field that differs.
+  void require_same_layout(const char* name, const std::vector<cl_int>& host, const char* records) {
+    const std::vector<cl_int> device = device_layout(name, host.size());
     for (size_t n = 0; n < host.size(); ++n)
       if (device[n] != host[n])
         throw Error("OpenCL: device " + device_name_ + " lays out the " + records +
@@ -421,13 +327,62 @@ class OpenClWalker : public Walker {
                     std::to_string(device[n]) + " vs " + std::to_string(host[n]) + " bytes)");
   }
 
-  // The compact records, too (walk_compact_host.h static_asserts the host's size).
+  template <typename T>
+  static cl_int size_of() {
+    return static_cast<cl_int>(sizeof(T));
+  }
+
+  // The shared ray and base structs (sm_layout).
+  void check_layout() {
+    using Base = typename K::sm_base;
+    using Hit = typename K::sm_ray_hit;
+    require_same_layout(
+        "sm_layout",
+        {size_of<Base>(), size_of<typename K::sm_ray_start>(), size_of<Hit>(),
+         static_cast<cl_int>(offsetof(Base, cpair)), static_cast<cl_int>(offsetof(Hit, steps)),
+         static_cast<cl_int>(offsetof(Hit, du))},
+        "kernel structs");
+  }
+
+  // The compact records (walk_compact_host.h static_asserts the host's size).
   void check_compact_layout() {
     using Record = typename K::sm_tet_compact;
-    const std::vector<cl_int> host = {static_cast<cl_int>(sizeof(Record)),
-                                      static_cast<cl_int>(offsetof(Record, inv_two_area)),
-                                      static_cast<cl_int>(offsetof(Record, cpair0))};
-    require_same_layout(device_layout("sm_layout_compact", host.size()), host, "compact records");
+    require_same_layout("sm_layout_compact",
+                        {size_of<Record>(), static_cast<cl_int>(offsetof(Record, inv_two_area)),
+                         static_cast<cl_int>(offsetof(Record, cpair0))},
+                        "compact records");
+  }
+
+  // The object records and the per-tet chart maps.
+  void check_objects_layout() {
+    using Object = typename K::sm_object;
+    require_same_layout("sm_layout_objects",
+                        {size_of<Object>(), static_cast<cl_int>(offsetof(Object, shape)),
+                         size_of<typename K::sm_tet_chart>()},
+                        "object records");
+  }
+
+  // The connection records (one size: every field is SM_REAL).
+  void check_connection_layout() {
+    require_same_layout("sm_layout_connection", {size_of<typename K::sm_tet_connection>()},
+                        "connection records");
+  }
+
+  void check_smooth_quadratic_layout() {
+    using Record = typename K::sm_tet_smooth_quadratic;
+    require_same_layout("sm_layout_smooth_quadratic",
+                        {size_of<Record>(), static_cast<cl_int>(offsetof(Record, tangent)),
+                         static_cast<cl_int>(offsetof(Record, hinge_cos)),
+                         static_cast<cl_int>(offsetof(Record, hinge_sin))},
+                        "smooth-quadratic records");
+  }
+
+  void check_smooth_layout() {
+    using Record = typename K::sm_tet_smooth;
+    require_same_layout("sm_layout_smooth",
+                        {size_of<Record>(), static_cast<cl_int>(offsetof(Record, hinge_sin)),
+                         static_cast<cl_int>(offsetof(Record, carry))},
+                        "smooth records");
   }
 
   void release_objects() {
@@ -437,126 +392,6 @@ class OpenClWalker : public Walker {
         *buffer = nullptr;
       }
     object_count_ = 0;
-  }
-
-  // The object records, too.
-  void check_objects_layout() {
-    cl_int status = CL_SUCCESS;
-    cl_kernel layout = clCreateKernel(program_, "sm_layout_objects", &status);
-    check(status, "clCreateKernel(sm_layout_objects)");
-    cl_mem out = clCreateBuffer(context_, CL_MEM_WRITE_ONLY, 3 * sizeof(cl_int), nullptr, &status);
-    check(status, "clCreateBuffer(layout)");
-    cl_int sizes[3] = {0, 0, 0};
-    const size_t one = 1;
-    status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
-    if (status == CL_SUCCESS)
-      status =
-          clEnqueueNDRangeKernel(queue_, layout, 1, nullptr, &one, nullptr, 0, nullptr, nullptr);
-    if (status == CL_SUCCESS)
-      status =
-          clEnqueueReadBuffer(queue_, out, CL_TRUE, 0, sizeof sizes, sizes, 0, nullptr, nullptr);
-    clReleaseMemObject(out);
-    clReleaseKernel(layout);
-    check(status, "running sm_layout_objects");
-    const cl_int expected[3] = {static_cast<cl_int>(sizeof(typename K::sm_object)),
-                                static_cast<cl_int>(offsetof(typename K::sm_object, shape)),
-                                static_cast<cl_int>(sizeof(typename K::sm_tet_chart))};
-    for (int n = 0; n < 3; ++n)
-      if (sizes[n] != expected[n])
-        throw Error("OpenCL: device " + device_name_ +
-                    " lays out the object records differently from the host (field " +
-                    std::to_string(n) + ": " + std::to_string(sizes[n]) + " vs " +
-                    std::to_string(expected[n]) + " bytes)");
-  }
-
-  // And the connection records (one size: every field is SM_REAL).
-  void check_connection_layout() {
-    cl_int status = CL_SUCCESS;
-    cl_kernel layout = clCreateKernel(program_, "sm_layout_connection", &status);
-    check(status, "clCreateKernel(sm_layout_connection)");
-    cl_mem out = clCreateBuffer(context_, CL_MEM_WRITE_ONLY, sizeof(cl_int), nullptr, &status);
-    check(status, "clCreateBuffer(layout)");
-    cl_int size = 0;
-    const size_t one = 1;
-    status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
-    if (status == CL_SUCCESS)
-      status =
-          clEnqueueNDRangeKernel(queue_, layout, 1, nullptr, &one, nullptr, 0, nullptr, nullptr);
-    if (status == CL_SUCCESS)
-      status =
-          clEnqueueReadBuffer(queue_, out, CL_TRUE, 0, sizeof size, &size, 0, nullptr, nullptr);
-    clReleaseMemObject(out);
-    clReleaseKernel(layout);
-    check(status, "running sm_layout_connection");
-    if (size != static_cast<cl_int>(sizeof(typename K::sm_tet_connection)))
-      throw Error("OpenCL: device " + device_name_ +
-                  " lays out the connection records differently from the host (" +
-                  std::to_string(size) + " vs " +
-                  std::to_string(sizeof(typename K::sm_tet_connection)) + " bytes)");
-  }
-
-  // So must the quadratic records.
-  void check_smooth_quadratic_layout() {
-    using Record = typename K::sm_tet_smooth_quadratic;
-    constexpr int kFields = 4;
-    const cl_int expected[kFields] = {static_cast<cl_int>(sizeof(Record)),
-                                      static_cast<cl_int>(offsetof(Record, tangent)),
-                                      static_cast<cl_int>(offsetof(Record, hinge_cos)),
-                                      static_cast<cl_int>(offsetof(Record, hinge_sin))};
-    cl_int status = CL_SUCCESS;
-    cl_kernel layout = clCreateKernel(program_, "sm_layout_smooth_quadratic", &status);
-    check(status, "clCreateKernel(sm_layout_smooth_quadratic)");
-    cl_mem out =
-        clCreateBuffer(context_, CL_MEM_WRITE_ONLY, kFields * sizeof(cl_int), nullptr, &status);
-    check(status, "clCreateBuffer(layout)");
-    cl_int sizes[kFields] = {0, 0, 0, 0};
-    const size_t one = 1;
-    status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
-    if (status == CL_SUCCESS)
-      status =
-          clEnqueueNDRangeKernel(queue_, layout, 1, nullptr, &one, nullptr, 0, nullptr, nullptr);
-    if (status == CL_SUCCESS)
-      status =
-          clEnqueueReadBuffer(queue_, out, CL_TRUE, 0, sizeof sizes, sizes, 0, nullptr, nullptr);
-    clReleaseMemObject(out);
-    clReleaseKernel(layout);
-    check(status, "running sm_layout_smooth_quadratic");
-    for (int n = 0; n < kFields; ++n)
-      if (sizes[n] != expected[n])
-        throw Error("OpenCL: device " + device_name_ +
-                    " lays out the smooth-quadratic records differently from the host (field " +
-                    std::to_string(n) + ": " + std::to_string(sizes[n]) + " vs " +
-                    std::to_string(expected[n]) + " bytes)");
-  }
-
-  // The smooth records must be laid out on the device as on the host, too.
-  void check_smooth_layout() {
-    cl_int status = CL_SUCCESS;
-    cl_kernel layout = clCreateKernel(program_, "sm_layout_smooth", &status);
-    check(status, "clCreateKernel(sm_layout_smooth)");
-    cl_mem out = clCreateBuffer(context_, CL_MEM_WRITE_ONLY, 3 * sizeof(cl_int), nullptr, &status);
-    check(status, "clCreateBuffer(layout)");
-    cl_int sizes[3] = {0, 0, 0};
-    const size_t one = 1;
-    status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
-    if (status == CL_SUCCESS)
-      status =
-          clEnqueueNDRangeKernel(queue_, layout, 1, nullptr, &one, nullptr, 0, nullptr, nullptr);
-    if (status == CL_SUCCESS)
-      status =
-          clEnqueueReadBuffer(queue_, out, CL_TRUE, 0, sizeof sizes, sizes, 0, nullptr, nullptr);
-    clReleaseMemObject(out);
-    clReleaseKernel(layout);
-    check(status, "running sm_layout_smooth");
-    const cl_int expected[3] = {static_cast<cl_int>(sizeof(typename K::sm_tet_smooth)),
-                                static_cast<cl_int>(offsetof(typename K::sm_tet_smooth, hinge_sin)),
-                                static_cast<cl_int>(offsetof(typename K::sm_tet_smooth, carry))};
-    for (int n = 0; n < 3; ++n)
-      if (sizes[n] != expected[n])
-        throw Error("OpenCL: device " + device_name_ +
-                    " lays out the smooth records differently from the host (field " +
-                    std::to_string(n) + ": " + std::to_string(sizes[n]) + " vs " +
-                    std::to_string(expected[n]) + " bytes)");
   }
 
   std::string device_name_;
