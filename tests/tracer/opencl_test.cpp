@@ -152,6 +152,27 @@ TEST_P(OpenClAgainstCpu, CompactFloatKernelMatchesTheFloatCpuBuildAndTheDoubleRe
   EXPECT_GT(counts[RayStatus::kBoundary], starts.size() * 9 / 10);
 }
 
+// In double, where the device has cl_khr_fp64, the compact kernel gives the CPU walker's double
+// compact hits to 1e-9 (the same code in the same precision).
+TEST_P(OpenClAgainstCpu, CompactDoubleKernelMatchesTheDoubleCpuBuild) {
+  if (!list_opencl_devices()[0].has_fp64) GTEST_SKIP() << "device has no cl_khr_fp64";
+  const auto starts = rays();
+  const auto device = make_opencl_walker(mesh(), 0, 0, Precision::kDouble, std::nullopt,
+                                         GeodesicModel::kFlat, 0, WalkLayout::kCompact)
+                          ->walk(starts, 20000);
+  const auto host =
+      make_cpu_walker(mesh(), Precision::kDouble, 0, GeodesicModel::kFlat, 0, WalkLayout::kCompact)
+          ->walk(starts, 20000);
+  const Comparison c = compare(mesh(), device, host, 1e-9);
+  std::printf(
+      "%s compact double OpenCL vs compact double CPU: %zu status mismatches, %zu far "
+      "hits, max %.3g\n",
+      GetParam().c_str(), c.status_mismatches, c.far_hits, c.max_distance);
+  EXPECT_EQ(c.status_mismatches, 0u);
+  EXPECT_EQ(c.far_hits, 0u);
+  EXPECT_GT(RayStatusCounts(device)[RayStatus::kBoundary], starts.size() * 9 / 10);
+}
+
 // The smooth models on the device against the host's builds of the same code: agreement to
 // 1e-4 with the host's float build, and the float device within 1e-4 of the double reference on
 // the rays whose exit float rounding cannot move (below).
