@@ -19,7 +19,9 @@
 namespace spacemesh {
 namespace {
 
+using opencl::build_kernel_program;
 using opencl::check;
+using opencl::device_string;
 using opencl::KernelArgs;
 using opencl::make_read_buffer;
 
@@ -51,23 +53,8 @@ std::string platform_string(cl_platform_id id, cl_platform_info what) {
   return s;
 }
 
-std::string device_string(cl_device_id id, cl_device_info what) {
-  size_t size = 0;
-  clGetDeviceInfo(id, what, 0, nullptr, &size);
-  std::string s(size, '\0');
-  clGetDeviceInfo(id, what, size, s.data(), nullptr);
-  while (!s.empty() && s.back() == '\0') s.pop_back();
-  return s;
-}
-
 bool device_has_fp64(cl_device_id id) {
   return device_string(id, CL_DEVICE_EXTENSIONS).find("cl_khr_fp64") != std::string::npos;
-}
-
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("SPACEMESH_KERNEL_DIR: cannot read " + path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 template <typename K>
@@ -265,30 +252,12 @@ class OpenClWalker : public Walker {
 
  private:
   void build_program(cl_device_id device) {
-    std::string source;
     // Correctly rounded division and sqrt, as on the host (OpenCL's float default allows 2.5 ulp).
-    std::string options = use_double_ ? "-DSM_REAL=double -DSM_USE_DOUBLE"
-                                      : "-DSM_REAL=float -cl-fp32-correctly-rounded-divide-sqrt";
-    if (const char* dir = std::getenv("SPACEMESH_KERNEL_DIR"); dir && *dir) {
-      source = read_text_file(std::string(dir) + "/walk.cl");
-      options += std::string(" -I ") + dir;
-    } else {
-      source = embedded_walk_kernel_source();
-    }
-    const char* text = source.c_str();
-    const size_t length = source.size();
-    cl_int status = CL_SUCCESS;
-    program_ = clCreateProgramWithSource(context_, 1, &text, &length, &status);
-    check(status, "clCreateProgramWithSource");
-    status = clBuildProgram(program_, 1, &device, options.c_str(), nullptr, nullptr);
-    if (status != CL_SUCCESS) {
-      size_t size = 0;
-      clGetProgramBuildInfo(program_, device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &size);
-      std::string log(size, '\0');
-      clGetProgramBuildInfo(program_, device, CL_PROGRAM_BUILD_LOG, size, log.data(), nullptr);
-      throw Error("OpenCL: building the walk kernel failed (error " + std::to_string(status) +
-                  ", options '" + options + "'). Build log:\n" + log);
-    }
+    program_ =
+        build_kernel_program(context_, device, "walk.cl", embedded_walk_kernel_source(),
+                             use_double_ ? "-DSM_REAL=double -DSM_USE_DOUBLE"
+                                         : "-DSM_REAL=float -cl-fp32-correctly-rounded-divide-sqrt",
+                             "walk kernel");
   }
 
   // Runs the one-work-item layout kernel `name`, which writes `fields` ints.

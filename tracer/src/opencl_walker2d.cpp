@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "opencl_program.h"
 #include "spacemesh/tracer/walker2d.h"
 #include "spacemesh/util/error.h"
 #include "walker2d_impl.h"
@@ -29,18 +30,11 @@ using FloatTriangle = kernel2d_float::Sm2Triangle;
 using FloatRay = kernel2d_float::Sm2Ray;
 using FloatSmooth = kernel2d_float::Sm2Smooth;
 
-void check(cl_int status, const std::string& what) {
-  if (status != CL_SUCCESS)
-    throw Error("OpenCL: " + what + " failed with error " + std::to_string(status));
-}
+using opencl::check;
+using opencl::make_read_buffer;
 
 std::string device_name(cl_device_id id) {
-  size_t size = 0;
-  clGetDeviceInfo(id, CL_DEVICE_NAME, 0, nullptr, &size);
-  std::string s(size, '\0');
-  clGetDeviceInfo(id, CL_DEVICE_NAME, size, s.data(), nullptr);
-  while (!s.empty() && s.back() == '\0') s.pop_back();
-  return s;
+  return opencl::device_string(id, CL_DEVICE_NAME);
 }
 
 // The frames in float: what the device walks. Indices and boundary ids are copied as they are.
@@ -142,15 +136,9 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
     max_alloc_ = static_cast<size_t>(max_alloc);
     const std::vector<FloatTriangle> triangles = float_triangles(walker.impl());
     triangle_count_ = static_cast<cl_int>(triangles.size());
-    triangles_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                                triangles.size() * sizeof(FloatTriangle),
-                                const_cast<FloatTriangle*>(triangles.data()), &status);
-    check(status, "clCreateBuffer(triangles)");
+    triangles_ = make_read_buffer(context_, triangles, "triangles");
     const std::vector<FloatSmooth> smooth = float_smooth(walker.impl());
-    smooth_ = clCreateBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                             smooth.size() * sizeof(FloatSmooth),
-                             const_cast<FloatSmooth*>(smooth.data()), &status);
-    check(status, "clCreateBuffer(smooth)");
+    smooth_ = make_read_buffer(context_, smooth, "smooth");
   }
 
   ~OpenClSurfaceRayWalker() override {
@@ -186,13 +174,7 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
     const cl_int count = static_cast<cl_int>(states.size());
     const cl_int steps = max_steps;
     const cl_int model = kernel_geodesics_2d(walker_.geodesics());
-    status = clSetKernelArg(kernel_, 0, sizeof(cl_mem), &triangles_);
-    status |= clSetKernelArg(kernel_, 1, sizeof(cl_mem), &smooth_);
-    status |= clSetKernelArg(kernel_, 2, sizeof(cl_int), &triangle_count_);
-    status |= clSetKernelArg(kernel_, 3, sizeof(cl_mem), &buffer);
-    status |= clSetKernelArg(kernel_, 4, sizeof(cl_int), &count);
-    status |= clSetKernelArg(kernel_, 5, sizeof(cl_int), &steps);
-    status |= clSetKernelArg(kernel_, 6, sizeof(cl_int), &model);
+    status = walk_args(kernel_, buffer, count, steps, model).status();
     const size_t global = states.size();
     if (status == CL_SUCCESS)
       status = clEnqueueNDRangeKernel(queue_, kernel_, 1, nullptr, &global, nullptr, 0, nullptr,
@@ -286,32 +268,18 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
 
  private:
   void build_program(cl_device_id device) {
-    std::string source;
     // Correctly rounded division and sqrt, as on the host (OpenCL's float default allows 2.5 ulp).
-    std::string options = "-DSM_REAL=float -cl-fp32-correctly-rounded-divide-sqrt";
-    if (const char* dir = std::getenv("SPACEMESH_KERNEL_DIR"); dir && *dir) {
-      const std::string path = std::string(dir) + "/walk2d.cl";
-      std::ifstream in(path, std::ios::binary);
-      if (!in) throw Error("SPACEMESH_KERNEL_DIR: cannot read " + path);
-      source.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-      options += std::string(" -I ") + dir;
-    } else {
-      source = embedded_walk2d_kernel_source();
-    }
-    const char* text = source.c_str();
-    const size_t length = source.size();
-    cl_int status = CL_SUCCESS;
-    program_ = clCreateProgramWithSource(context_, 1, &text, &length, &status);
-    check(status, "clCreateProgramWithSource(walk2d.cl)");
-    status = clBuildProgram(program_, 1, &device, options.c_str(), nullptr, nullptr);
-    if (status != CL_SUCCESS) {
-      size_t size = 0;
-      clGetProgramBuildInfo(program_, device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &size);
-      std::string log(size, '\0');
-      clGetProgramBuildInfo(program_, device, CL_PROGRAM_BUILD_LOG, size, log.data(), nullptr);
-      throw Error("OpenCL: building the 2D walk kernel failed (error " + std::to_string(status) +
-                  ", options '" + options + "'). Build log:\n" + log);
-    }
+    program_ = opencl::build_kernel_program(
+        context_, device, "walk2d.cl", embedded_walk2d_kernel_source(),
+        "-DSM_REAL=float -cl-fp32-correctly-rounded-divide-sqrt", "2D walk kernel");
+  }
+
+  // The arguments sm2_walk_rays and sm2_trace_rays begin with: the mesh, then the rays.
+  opencl::KernelArgs walk_args(cl_kernel kernel, cl_mem rays, cl_int count, cl_int steps,
+                               cl_int model) const {
+    opencl::KernelArgs args(kernel);
+    args(triangles_)(smooth_)(triangle_count_)(rays)(count)(steps)(model);
+    return args;
   }
 
   // Walks `rays` in place with sm2_trace_rays, each with room for `capacity` points: counts
@@ -341,16 +309,9 @@ class OpenClSurfaceRayWalker : public SurfaceRayWalker {
     const cl_int steps = max_steps;
     const cl_int model = kernel_geodesics_2d(walker_.geodesics());
     const cl_int room_per_ray = capacity;
-    status = clSetKernelArg(trace_kernel_, 0, sizeof(cl_mem), &triangles_);
-    status |= clSetKernelArg(trace_kernel_, 1, sizeof(cl_mem), &smooth_);
-    status |= clSetKernelArg(trace_kernel_, 2, sizeof(cl_int), &triangle_count_);
-    status |= clSetKernelArg(trace_kernel_, 3, sizeof(cl_mem), &ray_buffer);
-    status |= clSetKernelArg(trace_kernel_, 4, sizeof(cl_int), &count);
-    status |= clSetKernelArg(trace_kernel_, 5, sizeof(cl_int), &steps);
-    status |= clSetKernelArg(trace_kernel_, 6, sizeof(cl_int), &model);
-    status |= clSetKernelArg(trace_kernel_, 7, sizeof(cl_mem), &point_buffer);
-    status |= clSetKernelArg(trace_kernel_, 8, sizeof(cl_int), &room_per_ray);
-    status |= clSetKernelArg(trace_kernel_, 9, sizeof(cl_mem), &count_buffer);
+    status = walk_args(trace_kernel_, ray_buffer, count, steps,
+                       model)(point_buffer)(room_per_ray)(count_buffer)
+                 .status();
     const size_t global = rays.size();
     if (status == CL_SUCCESS)
       status = clEnqueueNDRangeKernel(queue_, trace_kernel_, 1, nullptr, &global, nullptr, 0,
