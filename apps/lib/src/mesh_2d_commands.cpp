@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "check_input.h"
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/bases_2d_file.h"
 #include "spacemesh/io/surface_io.h"
@@ -108,19 +109,8 @@ void run_generate_2d(const Generate2DCommand& command, std::ostream& out, std::o
 }
 
 bool run_check_2d(const std::string& mesh_path, bool json, std::ostream& out) {
-  SpaceMesh2D mesh;
-  try {
-    mesh = read_vtu_2d(mesh_path);
-  } catch (const Error& e) {
-    if (json) {
-      nlohmann::json j;
-      j["file"] = mesh_path;
-      j["passed"] = false;
-      j["error"] = e.what();
-      out << j.dump(2) << "\n" << std::flush;
-    }
-    throw;
-  }
+  const SpaceMesh2D mesh = read_mesh_to_check(
+      mesh_path, json, out, [](const std::string& path) { return read_vtu_2d(path); });
   const Check2DReport report = check_space_mesh_2d(mesh);
   if (json)
     out << report_json(report, mesh_path).dump(2) << "\n";

@@ -12,6 +12,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "check_input.h"
 #include "spacemesh/app/stage_reporter.h"
 #include "spacemesh/io/atomic_file.h"
 #include "spacemesh/io/bases_file.h"
@@ -158,20 +159,8 @@ void run_generate(const GenerateCommand& command, std::ostream& out, std::ostrea
 }
 
 bool run_check(const std::string& mesh_path, bool json, std::ostream& out) {
-  SpaceMesh mesh;
-  try {
-    mesh = read_vtu(mesh_path);
-  } catch (const Error& e) {
-    // A reader of --json gets JSON for every outcome; the message also goes to stderr.
-    if (json) {
-      nlohmann::json j;
-      j["file"] = mesh_path;
-      j["passed"] = false;
-      j["error"] = e.what();
-      out << j.dump(2) << "\n" << std::flush;
-    }
-    throw;
-  }
+  const SpaceMesh mesh = read_mesh_to_check(mesh_path, json, out,
+                                            [](const std::string& path) { return read_vtu(path); });
   const CheckReport report = check_mesh(mesh);
   out << (json ? check_report_json(report, mesh_path) + "\n" : report.summary());
   return report.passed();
