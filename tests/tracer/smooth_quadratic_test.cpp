@@ -8,6 +8,7 @@
 
 #include "space_fixtures.h"
 #include "spacemesh/meshing/embedding.h"
+#include "spacemesh/reference/radial_geodesic.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
@@ -254,6 +255,112 @@ TEST(SmoothQuadratic, IsTheDefaultOnABuiltInSpaceWithFallbacksThatSayWhy) {
   const GeodesicChoice edge_lengths = default_geodesic_model(metric);
   EXPECT_EQ(edge_lengths.model, GeodesicModel::kFlat);
   EXPECT_NE(edge_lengths.reason.find("edge-length mesh"), std::string::npos) << edge_lengths.reason;
+}
+
+// The demo's black hole view (scripts/demo.sh: eye at chart (0, -7, 0), 90 degrees, 640x480)
+// on the demo's mesh. Left of the horizon's disk, around pixel (267, 240), the walk used to put
+// an orange spike: rays whose exact geodesics turn at areal radius 1.05..1.27 and go back out
+// passed a sliver at the horizon (tet 73468 of the 94,737: its 3-plane nearly contains the normal
+// there, so its vertex normals are ~90 degrees from its facet normal) that the model walked flat,
+// and the flat walk's in-plane direction there, a small remainder of the tangent, pointed down
+// into the horizon. Crossed unturned (walk_smooth_quadratic.h), every ray of that patch leaves
+// through the outer sphere, as the exact ones do.
+TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExactOnesDo) {
+  const SpaceSpec spec =
+      parse_spec_file(std::string(SPACEMESH_DATA_DIR) + "/spaces/blackhole.toml");
+  GenerateOptions options;
+  options.quiet = true;
+  options.run_checks = false;
+  const PackedMesh mesh = pack_bases(generate_space(spec, options).mesh);
+  bool thread_safe = true;
+  const std::vector<SmoothQuadraticTet> records =
+      smooth_quadratic_tets(mesh, exact_chart_normal(mesh, &thread_safe), thread_safe);
+  const auto bases = double_bases(mesh);
+  const auto kernel_records = make_kernel_smooth_quadratic<K::sm_tet_smooth_quadratic>(records);
+  size_t unturned = 0;
+  for (const SmoothQuadraticTet& r : records) unturned += r.unturned();
+  ASSERT_GE(unturned, 1u) << "the demo mesh has no sliver the model crosses unturned";
+
+  const PointLocator locator(mesh);
+  CameraSpec view;
+  view.eye = {0, -7, 0};
+  view.look = {0, 1, 0};
+  view.up = {0, 0, 1};
+  view.fov_degrees = 90;
+  view.width = 640;
+  view.height = 480;
+  view.launch = LaunchModel::kSmooth;
+  const Camera camera(mesh, locator, view);
+  // The exact geodesics of the same pixels, from the same frame (bench's exact_view): the frame
+  // orthonormal in J^T J at the eye.
+  const std::array<Vec4, 3> j = embedding_jacobian(space_embedding(spec), view.eye);
+  auto image = [&](const Vec3& v) {
+    Vec4 out{0, 0, 0, 0};
+    for (int axis = 0; axis < 3; ++axis) out = add(out, scale(j[axis], v[axis]));
+    return out;
+  };
+  auto g = [&](const Vec3& a, const Vec3& b) { return spacemesh::dot(image(a), image(b)); };
+  const Vec3 f = scale(view.look, 1 / std::sqrt(g(view.look, view.look)));
+  Vec3 u = sub(view.up, scale(f, g(view.up, f)));
+  u = scale(u, 1 / std::sqrt(g(u, u)));
+  const Vec3 side = cross(view.look, view.up);
+  Vec3 r = sub(sub(side, scale(f, g(side, f))), scale(u, g(side, u)));
+  r = scale(r, 1 / std::sqrt(g(r, r)));
+  const reference::RadialSpace radial =
+      reference::radial_space("blackhole", {{"rs", 1.0}, {"r_in", 1.0}, {"r_out", 10.0}});
+
+  std::vector<RayStart> rays;
+  std::vector<reference::ExitResult> exact;
+  for (int y = 226; y < 254; ++y)
+    for (int x = 262; x < 272; ++x) {
+      rays.push_back(camera.pixel_ray(x, y));
+      const double sx = 2.0 * (x + 0.5) / 640 - 1.0;
+      const double sy = (1.0 - 2.0 * (y + 0.5) / 480) * 0.75;
+      exact.push_back(
+          reference::exact_exit(radial, view.eye, add(add(f, scale(r, sx)), scale(u, sy))));
+    }
+  const auto walker = make_cpu_walker(mesh, Precision::kDouble, 1, GeodesicModel::kSmoothQuadratic);
+  const std::vector<RayHit> hits = walker->walk(rays, 100000);
+  size_t wrong = 0, past_sliver = 0;
+  std::vector<double> degrees;
+  for (size_t n = 0; n < rays.size(); ++n) {
+    ASSERT_EQ(exact[n].boundary, reference::ExitBoundary::kOuter) << "ray " << n;
+    ASSERT_EQ(hits[n].status, RayStatus::kBoundary) << "ray " << n;
+    if (hits[n].boundary_id != 0) {
+      ++wrong;
+      continue;
+    }
+    degrees.push_back(reference::angle_between(chart_point(mesh, hits[n].base, hits[n].position),
+                                               exact[n].point) *
+                      180 / M_PI);
+    // The kernel's own steps, to see which tets the ray passes.
+    K::sm_ray_start start{};
+    start.u = rays[n].position[0];
+    start.v = rays[n].position[1];
+    start.w = rays[n].position[2];
+    start.du = rays[n].direction[0];
+    start.dv = rays[n].direction[1];
+    start.dw = rays[n].direction[2];
+    start.base = rays[n].base;
+    K::sm_ray ray;
+    K::sm_ray_init(&ray, start, static_cast<int32_t>(bases.size()));
+    bool sliver = false;
+    while (K::sm_walk_continues(&ray, 100000)) {
+      sliver = sliver || records[static_cast<size_t>(ray.base / kBasesPerTet)].unturned();
+      K::sm_walk_step_smooth_quadratic(bases.data(), kernel_records.data(),
+                                       mesh.face_boundary.data(), &ray);
+    }
+    past_sliver += sliver;
+  }
+  // Walked flat, 95 of these 280 rays ended on the horizon.
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_GE(past_sliver, 50u) << "the patch no longer passes the sliver: the test shows nothing";
+  // These rays turn within 0.27 of the horizon, where the exit moves by ~1/(L - rs) per unit of
+  // L: the mirror patch right of the disk, which passes no sliver, has a median of 4.4 degrees.
+  if (!degrees.empty()) {
+    std::nth_element(degrees.begin(), degrees.begin() + degrees.size() / 2, degrees.end());
+    EXPECT_LT(degrees[degrees.size() / 2], 15.0);
+  }
 }
 
 }  // namespace

@@ -93,6 +93,10 @@ typedef struct {
   sm_vec3 normal_c;
   SM_REAL normal_alpha;
   SM_REAL normal_inv;
+  /* The quadratic model's component of the ray's tangent along the facet normal of `base`, as
+   * the last passage left it out of the in-tet direction (walk_smooth_quadratic.h): a tet whose
+   * normals are unusable carries it across unturned. 0 after a start or a flat passage. */
+  SM_REAL out_of_plane;
 } sm_ray;
 
 SM_FUNC sm_vec3 sm_vec(SM_REAL u, SM_REAL v, SM_REAL w) {
@@ -228,6 +232,7 @@ SM_FUNC void sm_ray_init(sm_ray* ray, sm_ray_start start, SM_INT base_count) {
   ray->normal_c = ray->normal_t;
   ray->normal_alpha = (SM_REAL)0;
   ray->normal_inv = (SM_REAL)0;
+  ray->out_of_plane = (SM_REAL)0;
   if (start.base < 0 || start.base >= base_count) ray->status = SM_STATUS_DEGENERATE;
 }
 

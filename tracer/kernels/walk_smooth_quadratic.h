@@ -14,7 +14,21 @@
  * unnormalised (the turn normalises it). On a face the field depends only on the face's three
  * vertex and three edge nodes, which both tets share, so it is continuous across faces and the
  * turns telescope as in the linear model. The hinges are walk_smooth.h's. normal[0] == 0 marks a
- * tet that walks flat. */
+ * tet that walks flat (a vertex without a normal, or no records at all).
+ *
+ * normal[0] == SM_QUADRATIC_UNTURNED marks a tet whose own 3-plane is too far from the space's
+ * normals for the field (a node's normal less than ~6 degrees from lying in the tet's 3-plane:
+ * the slivers at the black hole's horizon, whose plane nearly contains the normal there, so that
+ * the tangent direction along the facet normal N has no image in the tet). The ray crosses it
+ * unturned: its R^4 tangent S stays what the passage into the tet made it, the in-tet direction
+ * D plus the component sigma along N that the projection onto the tet's plane left out (sm_ray's
+ * out_of_plane), and it leaves through the hinges with sigma as a smooth tet's turn leaves with
+ * its normal part. Inside, the position moves along S's chart direction, not along D (which there
+ * is a small remainder of S, pointing anywhere: at the horizon, down into it): tangent[4 j + i]
+ * is the weight change at local vertex j of the chart direction of vertex i's R^4 position, and
+ * tangent[16 + j] that of N (the host's least-squares inverse of the space's Jacobian over the
+ * tet). Walking such a tet flat instead moves along D and unfolds D alone at the faces, which
+ * throws rays that pass the horizon's slivers into the horizon. */
 
 typedef struct {
   SM_REAL normal[10];
@@ -25,6 +39,8 @@ typedef struct {
 
 /* The model code of the quadratic field (beside walk_smooth.h's SM_GEODESIC_*). */
 #define SM_GEODESIC_SMOOTH_QUADRATIC 3
+/* normal[0] of a tet the ray crosses unturned (above). */
+#define SM_QUADRATIC_UNTURNED (-1)
 
 /* The quadratic field at barycentric position p of slot `slot`: its component along the facet
  * normal (returned) and its tangential part as a barycentric direction of the slot. */
@@ -81,8 +97,35 @@ SM_FUNC sm_vec3 sm_smooth_turn_quadratic(const SM_GLOBAL sm_base* b,
                 d.w + xa * ta.w + xb * tb.w);
 }
 
+/* The barycentric direction (slot `slot`) along which an unturned tet's ray with in-tet
+ * direction d and out-of-plane part sigma moves: the chart direction of S = D + sigma N. */
+SM_FUNC sm_vec3 sm_unturned_motion(const SM_GLOBAL sm_tet_smooth_quadratic* s, SM_INT slot,
+                                   sm_vec3 d, SM_REAL sigma) {
+  SM_REAL weight[4];
+  weight[sm_slot_vertices[4 * slot + 0]] = -(d.u + d.v + d.w);
+  weight[sm_slot_vertices[4 * slot + 1]] = d.u;
+  weight[sm_slot_vertices[4 * slot + 2]] = d.v;
+  weight[sm_slot_vertices[4 * slot + 3]] = d.w;
+  SM_REAL m[4];
+  for (SM_INT j = 0; j < 4; ++j) {
+    m[j] = sigma * s->tangent[16 + j];
+    for (SM_INT i = 0; i < 4; ++i) m[j] += s->tangent[4 * j + i] * weight[i];
+  }
+  return sm_vec(m[sm_slot_vertices[4 * slot + 1]], m[sm_slot_vertices[4 * slot + 2]],
+                m[sm_slot_vertices[4 * slot + 3]]);
+}
+
+/* The direction a quadratic step from `ray` moves its position along: the ray's own, or in an
+ * unturned tet sm_unturned_motion's. */
+SM_FUNC sm_vec3 sm_quadratic_motion(const SM_GLOBAL sm_tet_smooth_quadratic* s, const sm_ray* ray) {
+  if (!(s->normal[0] < (SM_REAL)0)) return ray->dir;
+  return sm_unturned_motion(s, ray->base % 12, ray->dir, ray->out_of_plane);
+}
+
 /* One step: walk_smooth.h's sm_walk_step_smooth (same grazing and passage rules) with the
- * quadratic turn. A tet marked flat takes walk.h's step unchanged. */
+ * quadratic turn. A tet marked flat takes walk.h's step unchanged; one marked unturned keeps the
+ * direction and the out-of-plane part it came in with. Every passage through a hinge leaves the
+ * ray the component of its tangent along the new tet's facet normal (out_of_plane). */
 SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
                                            const SM_GLOBAL sm_tet_smooth_quadratic* smooth,
                                            const SM_GLOBAL SM_INT* face_boundary, sm_ray* ray) {
@@ -90,24 +133,41 @@ SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
   const SM_INT slot = ray->base % 12;
   const SM_INT tet = ray->base / 12;
   const SM_GLOBAL sm_tet_smooth_quadratic* s = &smooth[tet];
-  if (!(s->normal[0] > (SM_REAL)0)) {
+  const SM_INT turns = s->normal[0] > (SM_REAL)0;
+  if (!turns && !(s->normal[0] < (SM_REAL)0)) {
+    ray->out_of_plane = (SM_REAL)0; /* the flat passage unfolds the in-tet direction alone */
     sm_walk_step(bases, face_boundary, ray);
     return;
   }
   ray->steps += 1;
   SM_REAL t;
-  const SM_INT exit_face = sm_select_exit(ray->pos, ray->dir, &t);
+  const sm_vec3 motion = sm_quadratic_motion(s, ray);
+  const SM_INT exit_face = sm_select_exit(ray->pos, motion, &t);
   if (exit_face < 0 || !SM_ISFINITE(t)) {
     ray->status = SM_STATUS_DEGENERATE;
     return;
   }
   const SM_GLOBAL sm_base* b = &bases[ray->base];
-  if (sm_stop_at_length(b, ray, t)) return;
-  ray->length += t * sm_cartesian_norm(b, ray->dir);
+  SM_REAL speed = sm_cartesian_norm(b, ray->dir);
+  if (!turns) {
+    /* |S| = |D + sigma N|, the length per unit of t along the motion. */
+    speed = SM_SQRT(speed * speed + ray->out_of_plane * ray->out_of_plane);
+    if (ray->max_length > (SM_REAL)0) {
+      const sm_vec3 d = ray->dir;
+      ray->dir = motion;
+      const SM_INT stopped = sm_stop_at_length_speed(ray, t, speed);
+      ray->dir = d;
+      if (stopped) return;
+    }
+  } else if (sm_stop_at_length(b, ray, t)) {
+    return;
+  }
+  ray->length += t * speed;
   sm_vec3 p =
-      sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v, ray->pos.w + t * ray->dir.w);
-  SM_REAL normal_part;
-  sm_vec3 d = sm_smooth_turn_quadratic(b, s, slot, ray->pos, p, ray->dir, &normal_part);
+      sm_vec(ray->pos.u + t * motion.u, ray->pos.v + t * motion.v, ray->pos.w + t * motion.w);
+  SM_REAL normal_part = ray->out_of_plane;
+  sm_vec3 d =
+      turns ? sm_smooth_turn_quadratic(b, s, slot, ray->pos, p, ray->dir, &normal_part) : ray->dir;
   if (exit_face == SM_EXIT_PREV_PAIR) {
     p = sm_position_to_prev(p);
     d = sm_direction_to_prev(d);
@@ -121,7 +181,10 @@ SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
   }
   const SM_INT h = ray->base - slot + sm_exit_slot[4 * slot + exit_face];
   p = sm_clamp_to_face(p);
-  if (!(d.w < (SM_REAL)0)) {
+  /* Grazing (the turn carried the direction back into the tet): the walk goes on inside it. An
+   * unturned tet's exit face is the motion's, which its direction need not point out of; it
+   * crosses, through the hinge or else unfolded. */
+  if (turns && !(d.w < (SM_REAL)0)) {
     ray->pos = p;
     ray->dir = d;
     ray->base = h;
@@ -142,9 +205,16 @@ SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
   const SM_GLOBAL sm_base* cpair = &bases[next_base];
   const SM_INT face = (h % 12) / 3;
   const sm_vec3 c = sm_to_cartesian(crossed, d);
-  const SM_REAL w = -crossed->k_ratio * s->hinge_cos[face] * d.w + normal_part * s->hinge_sin[face];
+  const SM_REAL hinge_cos = s->hinge_cos[face];
+  const SM_REAL hinge_sin = s->hinge_sin[face];
+  const SM_REAL w = -crossed->k_ratio * hinge_cos * d.w + normal_part * hinge_sin;
   const SM_REAL v = (c.v - cpair->j * w) * cpair->inv_h;
   const SM_REAL u = (-c.u - cpair->g * v - cpair->i * w) * cpair->inv_d;
+  /* The tangent's component along the neighbour's facet normal N' = cos N - sin' m, as
+   * walk_smooth.h carries a normal: alpha cos + z sin' (z the Cartesian out-of-face part, sin' =
+   * hinge_sin k'). The flat unfolding below keeps none. */
+  ray->out_of_plane =
+      w > (SM_REAL)0 ? normal_part * hinge_cos + c.w * hinge_sin * cpair->k : (SM_REAL)0;
   d = w > (SM_REAL)0 ? sm_vec(u, v, w) : sm_direction_passage(crossed, cpair, d);
   ray->pos = sm_position_passage(p);
   ray->dir = d;

@@ -172,14 +172,18 @@ const kd::sm_tet_smooth* smooth_record(const KernelMesh<KernelDouble>& km, bool 
   return s->normal[0] > 0 ? s : nullptr;
 }
 
-// The tet's quadratic record where this step walks smooth-quadratic, else null
-// (walk_smooth_quadratic.h's rule).
+// The tet's quadratic record where this step walks smooth-quadratic, turned or unturned, else
+// null (walk_smooth_quadratic.h's rule).
 const kd::sm_tet_smooth_quadratic* quadratic_record(const KernelMesh<KernelDouble>& km,
                                                     bool quadratic, int32_t base) {
   if (!quadratic) return nullptr;
   const kd::sm_tet_smooth_quadratic* q =
       &km.smooth_quadratic[static_cast<size_t>(base / kBasesPerTet)];
-  return q->normal[0] > 0 ? q : nullptr;
+  return q->normal[0] > 0 || q->normal[0] < 0 ? q : nullptr;
+}
+
+bool turns(const kd::sm_tet_smooth_quadratic* q) {
+  return q && q->normal[0] > 0;
 }
 
 // What one full kernel step from `before` does to directions: v[0] is the walked direction,
@@ -195,10 +199,14 @@ void carry_step(const KernelMesh<KernelDouble>& km, bool smooth_model, bool quad
   const kd::sm_tet_smooth* s = smooth_record(km, smooth_model, before.base);
   const kd::sm_tet_smooth_quadratic* q = quadratic_record(km, quadratic, before.base);
   double t = 0;
-  const int exit_face = kd::sm_select_exit(before.pos, before.dir, &t);
-  const sm_vec3 exit = kd::sm_vec(before.pos.u + t * before.dir.u, before.pos.v + t * before.dir.v,
-                                  before.pos.w + t * before.dir.w);
-  double normal_part[4] = {0, 0, 0, 0};
+  // An unturned quadratic tet moves the position along its own motion (the kernel's rule).
+  const sm_vec3 motion = q ? kd::sm_quadratic_motion(q, &before) : before.dir;
+  const int exit_face = kd::sm_select_exit(before.pos, motion, &t);
+  const sm_vec3 exit = kd::sm_vec(before.pos.u + t * motion.u, before.pos.v + t * motion.v,
+                                  before.pos.w + t * motion.w);
+  // An unturned quadratic tet passes the walked direction on with the out-of-plane part it came
+  // in with; the frame's other vectors, orthonormalised to it after the step, with none.
+  double normal_part[4] = {q ? before.out_of_plane : 0, 0, 0, 0};
   // The kernel's normals: the entry normal the ray carries (or interpolates), the exit's.
   kd::sm_normal na{}, nb{};
   if (s) {
@@ -207,11 +215,12 @@ void carry_step(const KernelMesh<KernelDouble>& km, bool smooth_model, bool quad
   }
   for (int n = 0; n < count; ++n) {
     if (s) v[n] = kd::sm_smooth_turn(b, &na, &nb, v[n], model, &normal_part[n]);
-    if (q) v[n] = kd::sm_smooth_turn_quadratic(b, q, slot, before.pos, exit, v[n], &normal_part[n]);
+    if (turns(q))
+      v[n] = kd::sm_smooth_turn_quadratic(b, q, slot, before.pos, exit, v[n], &normal_part[n]);
     v[n] = rotate_to_exit(exit_face, v[n]);
   }
   const int32_t h = before.base - slot + kd::sm_exit_slot[4 * slot + exit_face];
-  if ((s || q) && !(v[0].w < 0)) return;  // grazing: the walk goes on inside this tet, in base h
+  if ((s || turns(q)) && !(v[0].w < 0)) return;  // grazing: the walk goes on in this tet, base h
   const int32_t next = km.bases[static_cast<size_t>(h)].cpair;
   if (next < 0) return;  // boundary: the frame stays in base h, on the exit face
   const kd::sm_base* crossed = &km.bases[static_cast<size_t>(h)];
@@ -448,8 +457,10 @@ MoveResult move(const NavigationMesh& nav, const NavigationState& state,
     const kd::sm_tet_smooth* s = smooth_record(km, smooth_model, ray.base);
     const kd::sm_tet_smooth_quadratic* q = quadratic_record(km, quadratic, ray.base);
     double t = 0;
-    const int exit_face = kd::sm_select_exit(ray.pos, ray.dir, &t);
-    const double speed = kd::sm_cartesian_norm(b, ray.dir);
+    const sm_vec3 motion = q ? kd::sm_quadratic_motion(q, &ray) : ray.dir;
+    const int exit_face = kd::sm_select_exit(ray.pos, motion, &t);
+    double speed = kd::sm_cartesian_norm(b, ray.dir);
+    if (q && !turns(q)) speed = std::sqrt(speed * speed + ray.out_of_plane * ray.out_of_plane);
     if (exit_face < 0 || !std::isfinite(t) || !(speed > 0)) {
       result.status = MoveStatus::kDegenerate;
       break;
@@ -459,8 +470,8 @@ MoveResult move(const NavigationMesh& nav, const NavigationState& state,
       // model with the step's turn taken only as far as the end point (the normals interpolate
       // along one line, so the partial turns compose to the whole).
       const double part = remaining / speed;
-      const sm_vec3 end = kd::sm_vec(ray.pos.u + part * ray.dir.u, ray.pos.v + part * ray.dir.v,
-                                     ray.pos.w + part * ray.dir.w);
+      const sm_vec3 end = kd::sm_vec(ray.pos.u + part * motion.u, ray.pos.v + part * motion.v,
+                                     ray.pos.w + part * motion.w);
       if (s) {
         double unused = 0;
         const kd::sm_normal na = kd::sm_entry_normal(b, s, slot, &ray);
@@ -469,7 +480,7 @@ MoveResult move(const NavigationMesh& nav, const NavigationState& state,
         look = kd::sm_smooth_turn(b, &na, &nb, look, model, &unused);
         up = kd::sm_smooth_turn(b, &na, &nb, up, model, &unused);
       }
-      if (q) {
+      if (turns(q)) {
         // The quadratic field bends along the segment, so a flight split inside a tet turns
         // slightly differently from one that is not (the walk itself turns once per tet).
         double unused = 0;

@@ -99,16 +99,23 @@ std::vector<SmoothTet> smooth_tets(const PackedMesh& mesh) {
     const Eigen::Matrix3d gram = edges.transpose() * edges;
     const Eigen::LDLT<Eigen::Matrix3d> solver(gram);
     SmoothTet record;
-    for (int i = 0; i < 4; ++i) {
+    // A tet with a normal too far from its facet normal keeps normal[] zero (it walks flat) but
+    // gets its hinges, which the quadratic model's unturned tets pass through.
+    bool aligned = true;
+    for (int i = 0; i < 4 && aligned; ++i) {
       const Vec4& n = mesh.vertex_normals[tet[i]];
       const double along = finite(n) ? to_eigen(n).dot(facet) : 0.0;
-      if (!(along > kMinNormalAlignment)) return;  // the record stays flat
+      aligned = along > kMinNormalAlignment;
       record.normal[i] = along;
       // The tangential part as weight changes at vertices 1..3, and at 0 what keeps the sum 0.
       const Eigen::Vector3d weights =
           solver.solve(edges.transpose() * (to_eigen(n) - along * facet));
       record.tangent[4 * 0 + i] = -weights.sum();
       for (int j = 1; j < 4; ++j) record.tangent[4 * j + i] = weights[j - 1];
+    }
+    if (!aligned) {
+      record.normal = {};
+      record.tangent = {};
     }
     for (int face = 0; face < 4; ++face) {
       const int32_t cpair = mesh.bases[t * kBasesPerTet + 3 * face].cpair;
@@ -146,6 +153,57 @@ std::vector<SmoothTet> smooth_tets(const PackedMesh& mesh) {
   return out;
 }
 
+namespace {
+
+// The record of a tet the quadratic model crosses unturned (walk_smooth_quadratic.h): its
+// hinges and the map from an R^4 tangent S (as vertex weights and a facet-normal part) to S's
+// chart direction as weight changes, through the least-squares inverse of the mean of the
+// space's Jacobians at the tet's vertices that have one (at the black hole's horizon they are
+// infinite). Flat (all zero) where no vertex has a Jacobian or the tet's chart is degenerate.
+SmoothQuadraticTet unturned_record(const PackedMesh& mesh, size_t t, const SmoothTet& lin) {
+  SmoothQuadraticTet record;
+  if (!has_vertex_jacobians(mesh)) return record;
+  const Tet& tet = mesh.tets[t];
+  Eigen::Matrix<double, 4, 3> jacobian = Eigen::Matrix<double, 4, 3>::Zero();
+  int count = 0;
+  for (int k = 0; k < 4; ++k) {
+    const std::array<Vec4, 3>& j = mesh.vertex_jacobians[tet[k]];
+    if (!finite(j[0]) || !finite(j[1]) || !finite(j[2])) continue;
+    for (int a = 0; a < 3; ++a) jacobian.col(a) += to_eigen(j[a]);
+    ++count;
+  }
+  if (count == 0) return record;
+  jacobian /= count;
+  Eigen::Matrix3d chart_edges;
+  for (int k = 0; k < 3; ++k)
+    for (int a = 0; a < 3; ++a)
+      chart_edges(a, k) = mesh.chart[tet[k + 1]][a] - mesh.chart[tet[0]][a];
+  const Eigen::FullPivLU<Eigen::Matrix3d> chart(chart_edges);
+  const Eigen::Matrix3d gram = jacobian.transpose() * jacobian;
+  if (!chart.isInvertible() || !(gram.determinant() > 0)) return record;
+  // Rows 1..3: the weight changes at vertices 1..3 of an R^4 vector's chart direction.
+  const Eigen::Matrix<double, 3, 4> to_weights =
+      chart.inverse() * gram.inverse() * jacobian.transpose();
+  const Eigen::Vector4d facet = to_eigen(tet_facet_normal(mesh, static_cast<int32_t>(t)));
+  for (int j = 1; j < 4; ++j) {
+    for (int i = 0; i < 4; ++i) {
+      const double w = to_weights.row(j - 1).dot(to_eigen(mesh.embedding[tet[i]]));
+      record.tangent[4 * j + i] = w;
+      record.tangent[4 * 0 + i] -= w;
+    }
+    record.tangent[16 + j] = to_weights.row(j - 1).dot(facet);
+    record.tangent[16 + 0] -= record.tangent[16 + j];
+  }
+  for (double x : record.tangent)
+    if (!std::isfinite(x)) return SmoothQuadraticTet{};
+  record.normal[0] = kQuadraticUnturned;
+  record.hinge_cos = lin.hinge_cos;
+  record.hinge_sin = lin.hinge_sin;
+  return record;
+}
+
+}  // namespace
+
 // Edges whose end normals are further apart than this keep the linear field (radians). Near the
 // black hole's horizon the P2 field overshoots on edges whose normals turn fast; on the default
 // black hole (docs/fidelity.md) 30 degrees left 45 wrong-boundary rays of 1000 (the linear field:
@@ -163,8 +221,16 @@ std::vector<SmoothQuadraticTet> smooth_quadratic_tets(const PackedMesh& mesh,
       mesh.tet_count(),
       [&](size_t t) {
         const SmoothTet& lin = linear[t];
-        if (!lin.walks_smooth()) return;
         const Tet& tet = mesh.tets[t];
+        // A tet whose vertices all have normals but whose plane the field cannot use (a node's
+        // normal within kMinNormalAlignment of orthogonal to the facet normal) is crossed
+        // unturned (walk_smooth_quadratic.h); one without normals walks flat.
+        bool normals = true;
+        for (int i = 0; i < 4; ++i) normals = normals && finite(mesh.vertex_normals[tet[i]]);
+        if (!lin.walks_smooth()) {
+          if (normals) out[t] = unturned_record(mesh, t, lin);
+          return;
+        }
         Eigen::Matrix<double, 4, 3> edges;
         for (int k = 0; k < 3; ++k)
           edges.col(k) = to_eigen(mesh.embedding[tet[k + 1]]) - to_eigen(mesh.embedding[tet[0]]);
@@ -192,7 +258,10 @@ std::vector<SmoothQuadraticTet> smooth_quadratic_tets(const PackedMesh& mesh,
               !(dot(ni, nj) > std::cos(kMaxQuadraticEdgeTurn)))
             n = scale(add(ni, nj), 0.5);
           const double along = to_eigen(n).dot(facet);
-          if (!(along > kMinNormalAlignment)) return;
+          if (!(along > kMinNormalAlignment)) {
+            out[t] = unturned_record(mesh, t, lin);
+            return;
+          }
           const int k = 4 + e;
           record.normal[k] = along;
           const Eigen::Vector3d weights =

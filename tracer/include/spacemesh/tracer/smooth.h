@@ -55,8 +55,8 @@ struct GeodesicChoice {
 GeodesicChoice default_geodesic_model(const PackedMesh& mesh);
 
 // One tet's smooth record in double (walk_smooth.h's sm_tet_smooth describes the fields). A tet
-// walks flat (normal all zero) where a vertex has no normal or where a vertex normal is more than
-// acos(kMinNormalAlignment) from the tet's facet normal.
+// walks flat (normal and tangent all zero) where a vertex has no normal or where a vertex normal
+// is more than acos(kMinNormalAlignment) from the tet's facet normal; its hinges are still set.
 inline constexpr double kMinNormalAlignment = 0.1;
 struct SmoothTet {
   std::array<double, 4> normal{};
@@ -72,14 +72,19 @@ std::vector<SmoothTet> smooth_tets(const PackedMesh& mesh);
 
 // One tet's quadratic-normal record in double (walk_smooth_quadratic.h's sm_tet_smooth_quadratic
 // describes the fields): nodes 0..3 the vertices, 4..9 the edge midpoints (0,1), (0,2), (0,3),
-// (1,2), (1,3), (2,3). Flat (normal all zero) where a vertex or midpoint has no normal or one is
-// more than acos(kMinNormalAlignment) from the facet normal.
+// (1,2), (1,3), (2,3). Flat (normal all zero) where a vertex has no normal. Unturned
+// (normal[0] = kQuadraticUnturned, the hinges set, the rest zero) where every vertex has one but a
+// vertex or midpoint normal is more than acos(kMinNormalAlignment) from the facet normal: the
+// kernel crosses such a tet keeping the ray's R^4 tangent (walk_smooth_quadratic.h).
+inline constexpr double kQuadraticUnturned = -1.0;  // SM_QUADRATIC_UNTURNED
 struct SmoothQuadraticTet {
   std::array<double, 10> normal{};
   std::array<double, 40> tangent{};
   std::array<double, 4> hinge_cos{1, 1, 1, 1};
   std::array<double, 4> hinge_sin{};
   bool walks_smooth() const { return normal[0] > 0; }
+  // The kernel crosses the tet unturned through its hinges (walk_smooth_quadratic.h).
+  bool unturned() const { return normal[0] == kQuadraticUnturned; }
 };
 // The unit normal of the smooth space at a chart point (all-NaN or non-finite where it has none).
 using ChartNormal = std::function<Vec4(const Vec3&)>;
