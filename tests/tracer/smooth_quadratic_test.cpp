@@ -10,6 +10,7 @@
 #include "spacemesh/meshing/embedding.h"
 #include "spacemesh/reference/radial_geodesic.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/scene.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
 #include "test_meshes.h"
@@ -322,6 +323,11 @@ TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExact
   const auto walker = make_cpu_walker(mesh, Precision::kDouble, 1, GeodesicModel::kSmoothQuadratic);
   const std::vector<RayHit> hits = walker->walk(rays, 100000);
   size_t wrong = 0, past_sliver = 0;
+  // The ray of the patch whose segment in the sliver (the kernel's own step) is furthest, at its
+  // midpoint, from the line its in-tet direction would walk, and that midpoint.
+  std::vector<RayStart> first_pass;
+  Vec3 first_pass_mid{0, 0, 0};
+  double best_miss = 0;
   std::vector<double> degrees;
   for (size_t n = 0; n < rays.size(); ++n) {
     ASSERT_EQ(exact[n].boundary, reference::ExitBoundary::kOuter) << "ray " << n;
@@ -346,9 +352,27 @@ TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExact
     K::sm_ray_init(&ray, start, static_cast<int32_t>(bases.size()));
     bool sliver = false;
     while (K::sm_walk_continues(&ray, 100000)) {
-      sliver = sliver || records[static_cast<size_t>(ray.base / kBasesPerTet)].unturned();
+      const bool in_sliver = records[static_cast<size_t>(ray.base / kBasesPerTet)].unturned();
+      const Vec3 from = chart_point(mesh, ray.base, to_bary(ray.pos));
+      const Vec3 along =
+          sub(chart_point(mesh, ray.base,
+                          {ray.pos.u + ray.dir.u, ray.pos.v + ray.dir.v, ray.pos.w + ray.dir.w}),
+              from);
       K::sm_walk_step_smooth_quadratic(bases.data(), kernel_records.data(),
                                        mesh.face_boundary.data(), &ray);
+      if (in_sliver) {
+        // How far the segment's midpoint is from the line the in-tet direction would walk.
+        const Vec3 mid = scale(add(from, chart_point(mesh, ray.base, to_bary(ray.pos))), 0.5);
+        const Vec3 off = sub(mid, from);
+        const double s = std::max(0.0, spacemesh::dot(off, along) / spacemesh::dot(along, along));
+        const double miss = distance(mid, add(from, scale(along, s)));
+        if (miss > best_miss) {
+          best_miss = miss;
+          first_pass = {rays[n]};
+          first_pass_mid = mid;
+        }
+      }
+      sliver = sliver || in_sliver;
     }
     past_sliver += sliver;
   }
@@ -361,6 +385,20 @@ TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExact
     std::nth_element(degrees.begin(), degrees.begin() + degrees.size() / 2, degrees.end());
     EXPECT_LT(degrees[degrees.size() / 2], 15.0);
   }
+
+  // Objects see the segment the step walks: a small ball on that ray's segment in the sliver
+  // (its chart direction, not the in-tet one) stops the ray there.
+  ASSERT_EQ(first_pass.size(), 1u);
+  ASSERT_GT(best_miss, 0.02) << "the in-tet line passes the ball too: the check shows nothing";
+  SceneObject ball;
+  ball.name = "ball";
+  ball.shape = ObjectShape::kSphere;
+  ball.center = first_pass_mid;
+  ball.radius = 0.005;
+  walker->set_objects(std::make_shared<const ObjectIndex>(index_objects(mesh, {ball})));
+  const RayHit at_ball = walker->walk(first_pass, 100000)[0];
+  EXPECT_EQ(at_ball.status, RayStatus::kObject);
+  EXPECT_LT(distance(chart_point(mesh, at_ball.base, at_ball.position), first_pass_mid), 0.006);
 }
 
 }  // namespace

@@ -284,8 +284,13 @@ SM_FUNC void sm_walk_step_objects(
   const SM_INT tet = ray->base / 12;
   const SM_INT first = tet_start[tet], last = tet_start[tet + 1];
   if (first < last) {
+    /* The segment the model's step moves the position along: in the quadratic model's unturned
+     * tets the chart direction of the ray's tangent, not its in-tet direction. */
+    const SM_INT unturned =
+        model == SM_GEODESIC_SMOOTH_QUADRATIC && quadratic[tet].normal[0] < (SM_REAL)0;
+    const sm_vec3 d = unturned ? sm_quadratic_motion(&quadratic[tet], ray) : ray->dir;
     SM_REAL t_exit;
-    const SM_INT exit_face = sm_select_exit(ray->pos, ray->dir, &t_exit);
+    const SM_INT exit_face = sm_select_exit(ray->pos, d, &t_exit);
     if (exit_face >= 0 && SM_ISFINITE(t_exit)) {
       /* The segment in the chart: the slot's vertices a, b, c, e carry weights
        * (1-u-v-w, u, v, w), so P = a + u (b-a) + v (c-a) + w (e-a). */
@@ -298,7 +303,7 @@ SM_FUNC void sm_walk_step_objects(
       const sm_vec3 eb = sm_vec(xb.u - xa.u, xb.v - xa.v, xb.w - xa.w);
       const sm_vec3 ec = sm_vec(xc.u - xa.u, xc.v - xa.v, xc.w - xa.w);
       const sm_vec3 ee = sm_vec(xe.u - xa.u, xe.v - xa.v, xe.w - xa.w);
-      const sm_vec3 q = ray->pos, d = ray->dir;
+      const sm_vec3 q = ray->pos;
       const sm_vec3 P0 = sm_vec(xa.u + q.u * eb.u + q.v * ec.u + q.w * ee.u,
                                 xa.v + q.u * eb.v + q.v * ec.v + q.w * ee.v,
                                 xa.w + q.u * eb.w + q.v * ec.w + q.w * ee.w);
@@ -319,7 +324,9 @@ SM_FUNC void sm_walk_step_objects(
       }
       /* An object beyond the length bound is not reached: the model's step below ends the ray
        * by length first, in this tet. */
-      const SM_REAL object_length = ray->length + best * sm_cartesian_norm(&bases[ray->base], d);
+      SM_REAL speed = sm_cartesian_norm(&bases[ray->base], ray->dir);
+      if (unturned) speed = SM_SQRT(speed * speed + ray->out_of_plane * ray->out_of_plane);
+      const SM_REAL object_length = ray->length + best * speed;
       if (hit >= 0 && ray->max_length > (SM_REAL)0 && object_length > ray->max_length) hit = -1;
       if (hit >= 0) {
         ray->steps += 1;
