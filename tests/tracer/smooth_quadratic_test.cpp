@@ -10,6 +10,7 @@
 #include "spacemesh/meshing/embedding.h"
 #include "spacemesh/reference/radial_geodesic.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/navigation.h"
 #include "spacemesh/tracer/scene.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
@@ -312,9 +313,12 @@ TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExact
 
   std::vector<RayStart> rays;
   std::vector<reference::ExitResult> exact;
+  std::vector<Vec3> pixel_dirs;
   for (int y = 226; y < 254; ++y)
     for (int x = 262; x < 272; ++x) {
       rays.push_back(camera.pixel_ray(x, y));
+      pixel_dirs.push_back(add(add(f, scale(r, 2.0 * (x + 0.5) / 640 - 1.0)),
+                               scale(u, (1.0 - 2.0 * (y + 0.5) / 480) * 0.75)));
       const double sx = 2.0 * (x + 0.5) / 640 - 1.0;
       const double sy = (1.0 - 2.0 * (y + 0.5) / 480) * 0.75;
       exact.push_back(
@@ -326,7 +330,7 @@ TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExact
   // The ray of the patch whose segment in the sliver (the kernel's own step) is furthest, at its
   // midpoint, from the line its in-tet direction would walk, and that midpoint.
   std::vector<RayStart> first_pass;
-  Vec3 first_pass_mid{0, 0, 0};
+  Vec3 first_pass_mid{0, 0, 0}, first_pass_dir{0, 0, 0};
   double best_miss = 0;
   std::vector<double> degrees;
   for (size_t n = 0; n < rays.size(); ++n) {
@@ -369,6 +373,7 @@ TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExact
         if (miss > best_miss) {
           best_miss = miss;
           first_pass = {rays[n]};
+          first_pass_dir = pixel_dirs[n];
           first_pass_mid = mid;
         }
       }
@@ -399,6 +404,20 @@ TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExact
   const RayHit at_ball = walker->walk(first_pass, 100000)[0];
   EXPECT_EQ(at_ball.status, RayStatus::kObject);
   EXPECT_LT(distance(chart_point(mesh, at_ball.base, at_ball.position), first_pass_mid), 0.006);
+
+  // A navigation move from the eye along that pixel's direction crosses a sliver too (the mesh's
+  // other one, tet 32044, on this mesh) and mirrors the kernel's step there: move throws where
+  // the frame it carries leaves the kernel's direction (mutation: dropping the carried
+  // out-of-plane part in navigation.cpp throws). It leaves through the outer sphere.
+  const NavigationMesh nav(mesh, GeodesicModel::kSmoothQuadratic);
+  const NavigationState state =
+      navigation_state(mesh, locator, {view.eye, first_pass_dir, view.up}, LaunchModel::kSmooth);
+  MoveOptions forward;
+  forward.distance = 100;
+  MoveResult moved;
+  ASSERT_NO_THROW(moved = move(nav, state, forward));
+  EXPECT_EQ(moved.status, MoveStatus::kBoundary);
+  EXPECT_EQ(moved.boundary_id, 0);
 }
 
 }  // namespace
