@@ -19,8 +19,10 @@
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/reference/radial_geodesic.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/connection.h"
 #include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
+#include "spacemesh/util/error.h"
 #include "spacemesh/util/parallel.h"
 #include "spacemesh/util/timing.h"
 
@@ -66,6 +68,8 @@ const std::vector<FidelityEngine>& fidelity_model_engines() {
       {"smooth-unlifted", "smooth-unlifted", "smooth", false},
       {"smooth-quadratic", "smooth-quadratic", "smooth", false},
       {"smooth-estimated-normals", "smooth", "smooth", true},
+      // Chart-linear launch: the connection kernel reads the direction as a chart velocity.
+      {"connection", "connection", "affine", false},
   };
   return engines;
 }
@@ -382,6 +386,21 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
                 estimated->vertex_normals = estimate_vertex_normals(result.mesh);
               }
               mesh = &*estimated;
+            }
+            std::optional<PackedMesh> with_metric;
+            if (model == GeodesicModel::kConnection) {
+              // Where the space gives no regular chart metric on the mesh (the black hole's
+              // areal chart is infinite on the horizon) the connection model cannot run: no row.
+              try {
+                with_metric = *mesh;
+                // The camera's frame is then orthonormal in the metric at the eye.
+                with_metric->metric = connection_metric(*mesh);
+                (void)connection_tets(*with_metric, with_metric->metric);
+              } catch (const Error& e) {
+                say(space + ": no connection row (" + e.what() + ")");
+                continue;
+              }
+              mesh = &*with_metric;
             }
             const bool smooth_launch = launch == LaunchModel::kSmooth;
             const auto& engine_starts = smooth_launch ? smooth_starts : starts;

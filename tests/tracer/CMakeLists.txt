@@ -44,6 +44,7 @@ spacemesh_tracer_test(connection_test)
 # The spacetrace executable end to end (JSON parsed, files written, exit codes 0/1/2).
 add_executable(spacetrace_cli_test spacetrace_cli_test.cpp)
 target_link_libraries(spacetrace_cli_test PRIVATE spacemesh::tracer spacemesh::io spacemesh::meshing
+                      spacemesh::reference
                       spacemesh_warnings nlohmann_json::nlohmann_json OpenEXR::OpenEXR
                       GTest::gtest_main)
 target_compile_definitions(spacetrace_cli_test PRIVATE SPACETRACE="$<TARGET_FILE:spacetrace>"

@@ -15,12 +15,14 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 
 #include "spacemesh/io/bases_file.h"
 #include "spacemesh/io/image_io.h"
 #include "spacemesh/io/vtu_io.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/reference/radial_geodesic.h"
 #include "spacemesh/tracer/walker.h"
 
 namespace spacemesh::test {
@@ -522,6 +524,73 @@ TEST_F(SpacetraceCli, ExitCodesSeparateUsageFromInvalidInput) {
   EXPECT_EQ(spacetrace("--help").exit_code, 0);
   const CommandResult help = spacetrace("render --help");
   EXPECT_NE(help.out.find("not light in spacetime"), std::string::npos);
+}
+
+
+// The connection model on an embedded mesh (the hypercone, its metric the induced J^T J): seeded
+// rays from `spacetrace ray --geodesics connection` exit where the exact geodesics do. The
+// connection kernel reads the ray's direction as a chart velocity, so the launch must be the
+// chart-linear (affine) one; the smooth launch that an embedded mesh otherwise gets (its
+// direction projected onto the start tet's secant plane in R^4) put exits up to 0.1 rad off.
+// Asking for both is a usage error naming the mesh.
+TEST_F(SpacetraceCli, ConnectionOnAnEmbeddedHyperconeExitsWhereTheExactGeodesicsDo) {
+  SpaceSpec spec;
+  spec.space = "hypercone";  // k = 1 over the shell 0.2..1 (the reference's defaults)
+  spec.resolution.quality = 1.5;
+  GenerateOptions options;
+  options.quiet = true;
+  write_bases_file(generate_space(spec, options).mesh, (*dir_ / "cone.bases").string());
+  const reference::RadialSpace cone = reference::radial_space("hypercone", {});
+
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> radius(0.4, 0.8);
+  std::normal_distribution<double> normal;
+  auto random_vector = [&] { return Vec3{normal(rng), normal(rng), normal(rng)}; };
+  std::vector<std::pair<Vec3, Vec3>> rays;
+  std::ofstream list(*dir_ / "cone_rays.txt");
+  for (int n = 0; n < 40; ++n) {
+    Vec3 start = random_vector();
+    const double r = radius(rng) / std::sqrt(dot(start, start));
+    for (double& c : start) c *= r;
+    const Vec3 direction = random_vector();
+    rays.emplace_back(start, direction);
+    list << start[0] << " " << start[1] << " " << start[2] << " " << direction[0] << " "
+         << direction[1] << " " << direction[2] << "\n";
+  }
+  list.close();
+
+  const CommandResult run = spacetrace("ray " + file("cone.bases") + " --rays " +
+                                       file("cone_rays.txt") + " --geodesics connection --json");
+  ASSERT_EQ(run.exit_code, 0) << last_stderr();
+  std::istringstream lines(run.out);
+  std::string line;
+  double worst = 0;
+  int compared = 0;
+  for (const auto& [start, direction] : rays) {
+    ASSERT_TRUE(std::getline(lines, line));
+    const nlohmann::json hit = nlohmann::json::parse(line);
+    const reference::ExitResult exact = reference::exact_exit(cone, start, direction);
+    if (exact.boundary == reference::ExitBoundary::kNoExit) continue;
+    ASSERT_EQ(hit["status"], "boundary") << line;
+    const std::string boundary =
+        exact.boundary == reference::ExitBoundary::kOuter ? "outer" : "inner";
+    ASSERT_EQ(hit["hit"]["boundary"], boundary) << line;
+    const Vec3 p{hit["hit"]["chart"][0], hit["hit"]["chart"][1], hit["hit"]["chart"][2]};
+    // The exit's direction from the apex (the mesh's boundary is polyhedral, inside the sphere).
+    worst = std::max(worst, reference::angle_between(p, exact.point));
+    ++compared;
+  }
+  EXPECT_GE(compared, 30);
+  // Measured: worst 0.0058 rad over these 40 rays; with the smooth launch 0.136.
+  EXPECT_LT(worst, 0.02) << "worst " << worst << " over " << compared;
+
+  const CommandResult smooth = spacetrace("ray " + file("cone.bases") +
+                                          " --from 0.5,0.4,0.1 --dir 0.3,-1,0.1 --geodesics "
+                                          "connection --launch smooth");
+  EXPECT_EQ(smooth.exit_code, 2);
+  EXPECT_NE(last_stderr().find("cone.bases: --launch smooth cannot start the connection model"),
+            std::string::npos)
+      << last_stderr();
 }
 
 }  // namespace

@@ -80,6 +80,21 @@ Models choose_models(const PackedMesh& mesh, const std::string& source, const Mo
     if (!choice.reason.empty()) log << "spacetrace: " << source << ": " << choice.reason << "\n";
   }
   const bool jacobians = has_vertex_jacobians(mesh);
+  if (m.geodesics == GeodesicModel::kConnection) {
+    // The connection kernel reads a ray's barycentric direction as the chart velocity
+    // sum_q dl_q X_q, so the launch must be chart-linear (the affine map of the start tet). The
+    // smooth launch's direction is the exact tangent projected onto the tet's secant plane in
+    // R^4, which differs from that by O(h) (on the hypercone's 16822-tet shell, 4 degrees at a
+    // start point, and exits 0.15 off in the chart).
+    if (request.launch == LaunchModel::kSmooth)
+      throw Error(source +
+                      ": --launch smooth cannot start the connection model, which walks the chart "
+                      "velocity itself and launches along the chart direction (use --launch "
+                      "affine, or leave --launch out)",
+                  ErrorKind::kUsage);
+    m.launch = LaunchModel::kAffine;
+    return m;
+  }
   const LaunchModel asked = request.launch.value_or(LaunchModel::kSmooth);
   if (asked == LaunchModel::kSmooth && jacobians) {
     m.launch = LaunchModel::kSmooth;
