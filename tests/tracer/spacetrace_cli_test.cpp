@@ -526,7 +526,6 @@ TEST_F(SpacetraceCli, ExitCodesSeparateUsageFromInvalidInput) {
   EXPECT_NE(help.out.find("not light in spacetime"), std::string::npos);
 }
 
-
 // The connection model on an embedded mesh (the hypercone, its metric the induced J^T J): seeded
 // rays from `spacetrace ray --geodesics connection` exit where the exact geodesics do. The
 // connection kernel reads the ray's direction as a chart velocity, so the launch must be the
@@ -554,6 +553,7 @@ TEST_F(SpacetraceCli, ConnectionOnAnEmbeddedHyperconeExitsWhereTheExactGeodesics
     for (double& c : start) c *= r;
     const Vec3 direction = random_vector();
     rays.emplace_back(start, direction);
+    list.precision(17);
     list << start[0] << " " << start[1] << " " << start[2] << " " << direction[0] << " "
          << direction[1] << " " << direction[2] << "\n";
   }
@@ -591,6 +591,101 @@ TEST_F(SpacetraceCli, ConnectionOnAnEmbeddedHyperconeExitsWhereTheExactGeodesics
   EXPECT_NE(last_stderr().find("cone.bases: --launch smooth cannot start the connection model"),
             std::string::npos)
       << last_stderr();
+}
+
+// The Schwarzschild wormhole in its isotropic chart (metric psi^4 delta, psi = 1 + rs/(4 rho),
+// regular on the whole mesh, throat included): the exact exit of a start point and chart
+// direction by fine RK4 of x'' = |v|^2 grad f - 2 (grad f . v) v (g = e^(2f) delta, f = 2 ln psi)
+// in arclength, stopped where rho leaves [rho_b, rho_a]; {exit point, sheet: 0 = a, 1 = b}.
+std::pair<Vec3, int> wormhole_exact_exit(const Vec3& start, const Vec3& direction, double rho_a,
+                                         double rho_b) {
+  const double rs = 1;
+  using State = std::array<double, 6>;
+  auto rate = [&](const State& y) {
+    const Vec3 x{y[0], y[1], y[2]}, v{y[3], y[4], y[5]};
+    const double r = norm(x), psi = 1 + rs / (4 * r);
+    const double scale = 2 * (-rs / (4 * r * r)) / psi / r;  // grad f = scale x
+    const double gv = scale * dot(x, v), vv = dot(v, v);
+    State out{};
+    for (int i = 0; i < 3; ++i) {
+      out[i] = v[i];
+      out[3 + i] = vv * scale * x[i] - 2 * gv * v[i];
+    }
+    return out;
+  };
+  const double psi = 1 + rs / (4 * norm(start));
+  State y{};
+  for (int i = 0; i < 3; ++i) {
+    y[i] = start[i];
+    y[3 + i] = direction[i] / (psi * psi * norm(direction));
+  }
+  const double h = 2e-3;
+  for (;;) {
+    auto shifted = [&](const State& k, double t) {
+      State z;
+      for (int i = 0; i < 6; ++i) z[i] = y[i] + t * k[i];
+      return z;
+    };
+    const State k1 = rate(y), k2 = rate(shifted(k1, h / 2)), k3 = rate(shifted(k2, h / 2)),
+                k4 = rate(shifted(k3, h));
+    State next;
+    for (int i = 0; i < 6; ++i) next[i] = y[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    const double r = norm(Vec3{next[0], next[1], next[2]});
+    if (r >= rho_a || r <= rho_b) return {Vec3{next[0], next[1], next[2]}, r >= rho_a ? 0 : 1};
+    y = next;
+  }
+}
+
+// The same on the wormhole (embedded, isotropic chart, 26065 tets): the connection model's exits
+// agree with the exact geodesics' over 12 seeded rays from sheet a.
+TEST_F(SpacetraceCli, ConnectionOnTheEmbeddedWormholeExitsWhereTheExactGeodesicsDo) {
+  SpaceSpec spec;
+  spec.space = "wormhole";  // rs = 1, r_out = 10, as wormhole.toml
+  spec.resolution.tolerance = 0.05;
+  GenerateOptions options;
+  options.quiet = true;
+  write_bases_file(generate_space(spec, options).mesh, (*dir_ / "wormhole.bases").string());
+  const double rho_a = 0.5 * (9.5 + std::sqrt(9.5 * 9.5 - 0.25)), rho_b = 1 / (16 * rho_a);
+
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> radius(0.5, 4);
+  std::normal_distribution<double> normal;
+  auto random_vector = [&] { return Vec3{normal(rng), normal(rng), normal(rng)}; };
+  std::vector<std::pair<Vec3, Vec3>> rays;
+  std::ofstream list(*dir_ / "wormhole_rays.txt");
+  for (int n = 0; n < 12; ++n) {
+    Vec3 start = random_vector();
+    const double r = radius(rng) / norm(start);
+    for (double& c : start) c *= r;
+    const Vec3 direction = random_vector();
+    rays.emplace_back(start, direction);
+    list.precision(17);
+    list << start[0] << " " << start[1] << " " << start[2] << " " << direction[0] << " "
+         << direction[1] << " " << direction[2] << "\n";
+  }
+  list.close();
+  const CommandResult run =
+      spacetrace("ray " + file("wormhole.bases") + " --rays " + file("wormhole_rays.txt") +
+                 " --geodesics connection --json");
+  ASSERT_EQ(run.exit_code, 0) << last_stderr();
+  std::istringstream lines(run.out);
+  std::string line;
+  std::vector<double> errors;
+  for (const auto& [start, direction] : rays) {
+    ASSERT_TRUE(std::getline(lines, line));
+    const nlohmann::json hit = nlohmann::json::parse(line);
+    const auto [exact, sheet] = wormhole_exact_exit(start, direction, rho_a, rho_b);
+    ASSERT_EQ(hit["status"], "boundary") << line;
+    ASSERT_EQ(hit["hit"]["boundary"], sheet == 0 ? "mouth_a" : "mouth_b") << line;
+    const Vec3 p{hit["hit"]["chart"][0], hit["hit"]["chart"][1], hit["hit"]["chart"][2]};
+    errors.push_back(reference::angle_between(p, exact));
+  }
+  std::sort(errors.begin(), errors.end());
+  const double median = 0.5 * (errors[5] + errors[6]), worst = errors.back();
+  // Measured: median 0.0012 rad, worst 0.039 (a ray of length 19.6 that winds near the throat,
+  // where the exit is most sensitive); with the smooth launch 0.043 and 1.81.
+  EXPECT_LT(median, 0.005) << "median " << median;
+  EXPECT_LT(worst, 0.1) << "worst " << worst;
 }
 
 }  // namespace

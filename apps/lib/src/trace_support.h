@@ -75,9 +75,10 @@ void parse_layout(const std::string& layout, ModelRequest& request, bool objects
 // notice on `log` saying why when it falls back; flat with a notice where the default is the
 // connection and request.connection_refused says why this command cannot walk it) and
 // the smooth launch where the mesh has Jacobians (the affine launch for the connection model,
-// which reads the direction as a chart velocity; --launch smooth with it is an error). Asking for a smooth model on a mesh without
-// normals is an error (and smooth-quadratic without a built-in space, when the walker is made).
-// With the compact layout and no --geodesics, flat (with a notice).
+// which reads the direction as a chart velocity; --launch smooth with it is an error). Asking for a
+// smooth model on a mesh without normals is an error (and smooth-quadratic without a built-in
+// space, when the walker is made). With the compact layout and no --geodesics, flat (with a
+// notice).
 struct Models {
   GeodesicModel geodesics = GeodesicModel::kFlat;
   LaunchModel launch = LaunchModel::kAffine;
