@@ -27,6 +27,7 @@
 #include "spacemesh/tracer/render.h"         // shade_hits, ShadeSpec
 #include "spacemesh/tracer/smooth.h"         // GeodesicModel, LaunchModel, has_vertex_normals
 #include "spacemesh/tracer/walker.h"         // make_cpu_walker, Precision
+#include "spacemesh/util/error.h"            // Error
 
 namespace spacemesh {
 namespace {
@@ -155,8 +156,26 @@ struct ModelChoice {
   GeodesicModel geodesics;
   LaunchModel launch;
 };
-const ModelChoice kModels[] = {{"flat", GeodesicModel::kFlat, LaunchModel::kAffine},
-                               {"smooth", GeodesicModel::kSmooth, LaunchModel::kSmooth}};
+const ModelChoice kModels[] = {
+    {"flat", GeodesicModel::kFlat, LaunchModel::kAffine},
+    {"smooth", GeodesicModel::kSmooth, LaunchModel::kSmooth},
+    {"smooth-quadratic", GeodesicModel::kSmoothQuadratic, LaunchModel::kSmooth}};
+
+// The spaces whose own definition gives smooth-quadratic its edge-midpoint normals on their
+// regression mesh (exact_chart_normal): the default model there, so each has a third reference.
+// The others (the expression and surface spaces, the extrusion recipes, the metric spaces) have
+// none; the test checks this list against exact_chart_normal both ways.
+const char* const kQuadraticSpaces[] = {"flat", "blackhole", "wormhole", "hypercone"};
+
+bool has_quadratic_reference(const std::string& space) {
+  return std::any_of(std::begin(kQuadraticSpaces), std::end(kQuadraticSpaces),
+                     [&](const char* name) { return space == name; });
+}
+
+bool model_applies(const ModelChoice& model, const std::string& space, bool metric_space) {
+  if (metric_space) return model.geodesics == GeodesicModel::kFlat;
+  return model.geodesics != GeodesicModel::kSmoothQuadratic || has_quadratic_reference(space);
+}
 
 PackedMesh coarse_mesh(const RegressionCase& c) {
   SpaceSpec spec =
@@ -244,20 +263,29 @@ std::filesystem::path inspection_dir() {
 
 class RenderRegression : public ::testing::TestWithParam<RegressionCase> {};
 
-// One test per space, so that its mesh is made once: both models against their references, then
+// One test per space, so that its mesh is made once: each model against its reference, then
 // the tolerance's teeth for this camera: turned by one degree, the flat render moves more pixels
 // than the allowance (compared with the fresh render, so that it holds while updating too).
-TEST_P(RenderRegression, BothModelsMatchTheReferencesAndAOneDegreeTurnDoesNot) {
+TEST_P(RenderRegression, EveryModelMatchesItsReferenceAndAOneDegreeTurnDoesNot) {
   const RegressionCase& c = GetParam();
   const PackedMesh mesh = coarse_mesh(c);
   // A metric space has no embedding, hence no normals: only the flat model applies to it.
   if (mesh.has_embedding()) {
     ASSERT_TRUE(has_vertex_normals(mesh)) << c.space << ": the smooth model needs vertex normals";
   }
+  bool quadratic_runs = mesh.has_embedding();
+  try {
+    bool thread_safe = true;
+    if (quadratic_runs) (void)exact_chart_normal(mesh, &thread_safe);
+  } catch (const Error&) {
+    quadratic_runs = false;
+  }
+  EXPECT_EQ(quadratic_runs, has_quadratic_reference(c.space))
+      << c.space << ": kQuadraticSpaces disagrees with whether smooth-quadratic runs on its mesh";
   const PointLocator locator(mesh);
   RgbImage flat_image;
   for (const ModelChoice& model : kModels) {
-    if (!mesh.has_embedding() && model.geodesics != GeodesicModel::kFlat) continue;
+    if (!model_applies(model, c.space, !mesh.has_embedding())) continue;
     SCOPED_TRACE(c.space + " " + model.name);
     const RgbImage image = render(mesh, locator, camera_spec(c, model.launch), model.geodesics);
     if (model.geodesics == GeodesicModel::kFlat) flat_image = image;
@@ -321,7 +349,7 @@ TEST(RegressionImages, EveryBuiltInSpaceHasACameraAndReferences) {
     // Metric spaces (their chart says "no embedding") have only the flat model's reference.
     const bool metric_space = info.chart.find("no embedding") != std::string::npos;
     for (const ModelChoice& model : kModels)
-      if (!metric_space || model.geodesics == GeodesicModel::kFlat) {
+      if (model_applies(model, info.name, metric_space)) {
         EXPECT_TRUE(std::filesystem::exists(reference_path(info.name, model.name)))
             << reference_path(info.name, model.name);
       }
