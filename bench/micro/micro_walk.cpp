@@ -8,6 +8,7 @@
 #include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/camera.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/tracer/walker.h"
 #include "walk_compact_host.h"
 #include "walk_host.h"
@@ -260,6 +261,67 @@ SPACEMESH_LAYOUT_BENCHMARK(BM_LayoutBlackholeFloat, kf, packed(), "blackhole")
 SPACEMESH_LAYOUT_BENCHMARK(BM_LayoutWormholeFloat, kf, wormhole_packed(), "wormhole")
 SPACEMESH_LAYOUT_BENCHMARK(BM_LayoutWormholeDouble, kd, wormhole_packed(), "wormhole")
 #undef SPACEMESH_LAYOUT_BENCHMARK
+
+// The geodesic models' cost against the flat walk on the same rays (the target: smooth
+// crossings/s at least 0.6 of flat's): the black hole and the wormhole views above, the kernel's
+// step called directly, one thread. Run with --benchmark_enable_random_interleaving=true and
+// repetitions, and compare the Model*Flat and Model*Quadratic rows of one run.
+template <typename Base, typename Smooth, typename Quadratic>
+struct ModelRecords {
+  std::vector<Base> bases;
+  std::vector<Smooth> smooth;
+  std::vector<Quadratic> quadratic;
+  explicit ModelRecords(const spacemesh::PackedMesh& m)
+      : bases(spacemesh::make_kernel_bases<Base>(m.bases)),
+        smooth(spacemesh::make_kernel_smooth<Smooth>(spacemesh::smooth_tets(m))) {
+    bool thread_safe = true;
+    const spacemesh::ChartNormal normal = spacemesh::exact_chart_normal(m, &thread_safe);
+    quadratic = spacemesh::make_kernel_smooth_quadratic<Quadratic>(
+        spacemesh::smooth_quadratic_tets(m, normal, thread_safe));
+  }
+};
+
+// NAME##Flat, NAME##Smooth (linear normals) and NAME##Quadratic on one mesh in one precision.
+#define SPACEMESH_MODEL_BENCHMARK(NAME, NS, MESH, SPACE)                                         \
+  const ModelRecords<NS::sm_base, NS::sm_tet_smooth, NS::sm_tet_smooth_quadratic>&               \
+      NAME##Records() {                                                                          \
+    static const ModelRecords<NS::sm_base, NS::sm_tet_smooth, NS::sm_tet_smooth_quadratic> r(    \
+        MESH);                                                                                   \
+    return r;                                                                                    \
+  }                                                                                              \
+  void NAME##Run(benchmark::State& s, int32_t model) {                                           \
+    const auto& r = NAME##Records();                                                             \
+    const auto& m = MESH;                                                                        \
+    const auto n = static_cast<int32_t>(r.bases.size());                                         \
+    layout_benchmark<NS::sm_ray_start>(s, m, SPACE, [&](NS::sm_ray_start start) {                \
+      if (model != SM_GEODESIC_SMOOTH_QUADRATIC)                                                 \
+        return NS::sm_walk_ray_model(r.bases.data(), r.smooth.data(), m.face_boundary.data(), n, \
+                                     start, 100000, model);                                      \
+      NS::sm_ray ray;                                                                            \
+      NS::sm_ray_init(&ray, start, n);                                                           \
+      while (NS::sm_walk_continues(&ray, 100000))                                                \
+        NS::sm_walk_step_smooth_quadratic(r.bases.data(), r.quadratic.data(),                    \
+                                          m.face_boundary.data(), &ray);                         \
+      return NS::sm_ray_result(&ray);                                                            \
+    });                                                                                          \
+  }                                                                                              \
+  void NAME##Flat(benchmark::State& s) {                                                         \
+    NAME##Run(s, SM_GEODESIC_FLAT);                                                              \
+  }                                                                                              \
+  void NAME##Smooth(benchmark::State& s) {                                                       \
+    NAME##Run(s, SM_GEODESIC_SMOOTH);                                                            \
+  }                                                                                              \
+  void NAME##Quadratic(benchmark::State& s) {                                                    \
+    NAME##Run(s, SM_GEODESIC_SMOOTH_QUADRATIC);                                                  \
+  }                                                                                              \
+  BENCHMARK(NAME##Flat);                                                                         \
+  BENCHMARK(NAME##Smooth);                                                                       \
+  BENCHMARK(NAME##Quadratic);
+SPACEMESH_MODEL_BENCHMARK(BM_ModelBlackholeDouble, kd, packed(), "blackhole")
+SPACEMESH_MODEL_BENCHMARK(BM_ModelBlackholeFloat, kf, packed(), "blackhole")
+SPACEMESH_MODEL_BENCHMARK(BM_ModelWormholeDouble, kd, wormhole_packed(), "wormhole")
+SPACEMESH_MODEL_BENCHMARK(BM_ModelWormholeFloat, kf, wormhole_packed(), "wormhole")
+#undef SPACEMESH_MODEL_BENCHMARK
 
 // The base computation: 12 frames per tet from R^4 edge lengths, plus the cpair links.
 void BM_PackBases(benchmark::State& state) {

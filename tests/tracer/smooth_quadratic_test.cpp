@@ -14,6 +14,13 @@
 #include "test_meshes.h"
 #include "tracer_test_util.h"
 
+// The straightforward step, as the reference of the kernel's cheaper one.
+namespace spacemesh::kernel_double {
+#define SM_REAL double
+#include "walk_smooth_quadratic_reference.h"
+#undef SM_REAL
+}  // namespace spacemesh::kernel_double
+
 namespace spacemesh::test {
 namespace {
 
@@ -254,6 +261,68 @@ TEST(SmoothQuadratic, IsTheDefaultOnABuiltInSpaceWithFallbacksThatSayWhy) {
   const GeodesicChoice edge_lengths = default_geodesic_model(metric);
   EXPECT_EQ(edge_lengths.model, GeodesicModel::kFlat);
   EXPECT_NE(edge_lengths.reason.find("edge-length mesh"), std::string::npos) << edge_lengths.reason;
+}
+
+// The kernel's step (the field evaluated once, on the exit face's six nodes, the exit normal
+// carried into the next tet, the turn's divisions side by side) against the straightforward one
+// (walk_smooth_quadratic_reference.h: all ten nodes at both ends of every step), step by step from
+// the same state on the black hole and the wormhole: the same branches, and the same direction,
+// position and length to rounding. Each ray walks on in the kernel's state, so the comparison
+// covers whole walks without their divergence (chaotic near the photon sphere) adding up.
+void expect_steps_match_reference(const PackedMesh& mesh, unsigned seed) {
+  bool thread_safe = true;
+  const ChartNormal normal = exact_chart_normal(mesh, &thread_safe);
+  const auto bases = double_bases(mesh);
+  const auto records = make_kernel_smooth_quadratic<K::sm_tet_smooth_quadratic>(
+      smooth_quadratic_tets(mesh, normal, thread_safe));
+  const std::vector<RayStart> rays = seeded_rays(mesh, 300, 2.5, 8.0, seed);
+  size_t steps = 0, carried = 0, branch_mismatches = 0;
+  double worst = 0;
+  auto gap = [](const K::sm_vec3& a, const K::sm_vec3& b) {
+    const double scale = std::max({1.0, std::abs(b.u), std::abs(b.v), std::abs(b.w)});
+    return std::max({std::abs(a.u - b.u), std::abs(a.v - b.v), std::abs(a.w - b.w)}) / scale;
+  };
+  for (const RayStart& r : rays) {
+    K::sm_ray_start start{};
+    start.u = r.position[0];
+    start.v = r.position[1];
+    start.w = r.position[2];
+    start.du = r.direction[0];
+    start.dv = r.direction[1];
+    start.dw = r.direction[2];
+    start.base = r.base;
+    K::sm_ray ray;
+    K::sm_ray_init(&ray, start, static_cast<int32_t>(bases.size()));
+    while (K::sm_walk_continues(&ray, 4000)) {
+      K::sm_ray reference = ray;
+      if (ray.normal_alpha > 0) ++carried;
+      K::sm_walk_step_smooth_quadratic(bases.data(), records.data(), mesh.face_boundary.data(),
+                                       &ray);
+      K::sm_reference_step_quadratic(bases.data(), records.data(), mesh.face_boundary.data(),
+                                     &reference);
+      ++steps;
+      if (ray.base != reference.base || ray.status != reference.status ||
+          ray.crossings != reference.crossings) {
+        ++branch_mismatches;
+        continue;
+      }
+      worst = std::max({worst, gap(ray.dir, reference.dir), gap(ray.pos, reference.pos),
+                        std::abs(ray.length - reference.length) / std::max(1.0, reference.length)});
+    }
+  }
+  std::printf("%s: %zu steps (%zu with a carried normal), worst gap %.3g, %zu branch mismatches\n",
+              mesh.space.c_str(), steps, carried, worst, branch_mismatches);
+  EXPECT_GT(steps, 5000u);
+  EXPECT_GT(carried, steps / 2);  // the carried path is the common one
+  EXPECT_LT(worst, 1e-12);
+  // A branch (grazing, or the hinge's fallback) may go the other way only where its test sits
+  // at rounding distance from zero.
+  EXPECT_LE(branch_mismatches, steps / 10000);
+}
+
+TEST(SmoothQuadratic, StepEqualsTheStraightforwardEvaluationToRounding) {
+  expect_steps_match_reference(blackhole_mesh(), 21);
+  expect_steps_match_reference(wormhole_mesh(), 22);
 }
 
 }  // namespace

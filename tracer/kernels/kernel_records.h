@@ -73,6 +73,7 @@ std::vector<Smooth> make_kernel_smooth_quadratic(const std::vector<SmoothQuadrat
       k.hinge_cos[i] = static_cast<R>(r.hinge_cos[i]);
       k.hinge_sin[i] = static_cast<R>(r.hinge_sin[i]);
     }
+    k.carry = r.carry;
   });
   return out;
 }

@@ -76,6 +76,7 @@ __kernel void sm_layout_smooth_quadratic(__global int* out) {
   out[1] = (int)((__private char*)&s.tangent[0] - (__private char*)&s);
   out[2] = (int)((__private char*)&s.hinge_cos[0] - (__private char*)&s);
   out[3] = (int)((__private char*)&s.hinge_sin[0] - (__private char*)&s);
+  out[4] = (int)((__private char*)&s.carry - (__private char*)&s);
 }
 
 /* One work-item per ray in the interpolated-connection model (walk_connection.h). */

@@ -62,7 +62,7 @@ static_assert(sizeof(kernel_float::sm_tet_smooth) == 116, "sm_tet_smooth<float> 
 static_assert(offsetof(kernel_float::sm_tet_smooth, hinge_sin) == 96,
               "sm_tet_smooth<float> layout");
 static_assert(offsetof(kernel_float::sm_tet_smooth, carry) == 112, "sm_tet_smooth<float> layout");
-static_assert(sizeof(kernel_double::sm_tet_smooth_quadratic) == 464,
+static_assert(sizeof(kernel_double::sm_tet_smooth_quadratic) == 472,
               "sm_tet_smooth_quadratic<double> layout");
 static_assert(offsetof(kernel_double::sm_tet_smooth_quadratic, tangent) == 80,
               "sm_tet_smooth_quadratic<double> layout");
@@ -70,13 +70,17 @@ static_assert(offsetof(kernel_double::sm_tet_smooth_quadratic, hinge_cos) == 400
               "sm_tet_smooth_quadratic<double> layout");
 static_assert(offsetof(kernel_double::sm_tet_smooth_quadratic, hinge_sin) == 432,
               "sm_tet_smooth_quadratic<double> layout");
-static_assert(sizeof(kernel_float::sm_tet_smooth_quadratic) == 232,
+static_assert(offsetof(kernel_double::sm_tet_smooth_quadratic, carry) == 464,
+              "sm_tet_smooth_quadratic<double> layout");
+static_assert(sizeof(kernel_float::sm_tet_smooth_quadratic) == 236,
               "sm_tet_smooth_quadratic<float> layout");
 static_assert(offsetof(kernel_float::sm_tet_smooth_quadratic, tangent) == 40,
               "sm_tet_smooth_quadratic<float> layout");
 static_assert(offsetof(kernel_float::sm_tet_smooth_quadratic, hinge_cos) == 200,
               "sm_tet_smooth_quadratic<float> layout");
 static_assert(offsetof(kernel_float::sm_tet_smooth_quadratic, hinge_sin) == 216,
+              "sm_tet_smooth_quadratic<float> layout");
+static_assert(offsetof(kernel_float::sm_tet_smooth_quadratic, carry) == 232,
               "sm_tet_smooth_quadratic<float> layout");
 static_assert(sizeof(kernel_double::sm_tet_connection) == 405 * 8, "sm_tet_connection layout");
 static_assert(offsetof(kernel_double::sm_tet_connection, metric) == 21 * 8,

@@ -36,12 +36,14 @@ typedef struct {
 
 /* A unit normal n / |n| of the smooth space at a point of a tet, in the tet's terms: alpha = n.N,
  * t its tangential part as a barycentric direction of a base and c the same in that base's
- * Cartesian frame, inv = 1 / |n|. */
+ * Cartesian frame, inv = 1 / |n|, len = |n| (set where n is interpolated; a normal carried in
+ * from the previous step has only inv, which is all the turn reads of its entry normal). */
 typedef struct {
   sm_vec3 t;
   sm_vec3 c;
   SM_REAL alpha;
   SM_REAL inv;
+  SM_REAL len;
 } sm_normal;
 
 /* The geodesic models (the launch's `model` argument). SM_GEODESIC_SMOOTH lifts the in-tet
@@ -86,7 +88,8 @@ SM_FUNC sm_normal sm_normal_at(const SM_GLOBAL sm_base* b, const SM_GLOBAL sm_te
   sm_normal n;
   n.alpha = sm_interpolated_normal(s, slot, p, &n.t);
   n.c = sm_to_cartesian(b, n.t);
-  n.inv = (SM_REAL)1 / SM_SQRT(n.alpha * n.alpha + sm_dot3(n.c, n.c));
+  n.len = SM_SQRT(n.alpha * n.alpha + sm_dot3(n.c, n.c));
+  n.inv = (SM_REAL)1 / n.len;
   return n;
 }
 
@@ -100,6 +103,7 @@ SM_FUNC sm_normal sm_entry_normal(const SM_GLOBAL sm_base* b, const SM_GLOBAL sm
   n.c = ray->normal_c;
   n.alpha = ray->normal_alpha;
   n.inv = ray->normal_inv;
+  n.len = (SM_REAL)0; /* not carried: the turn reads only the exit normal's */
   return n;
 }
 
@@ -109,22 +113,26 @@ SM_FUNC sm_normal sm_entry_normal(const SM_GLOBAL sm_base* b, const SM_GLOBAL sm
  * applied to the direction S = D + sigma N, with sigma = -(D.a) / (N.a) when lifting (so that
  * a.S = 0), else 0. d is D as a barycentric direction and cd the same in Cartesian terms.
  * Returns S' as its barycentric tangential part (the new direction before the passage) and its
- * component along the facet normal (*normal_part). Lifted, a.S = 0 and the turn needs one
- * division: q = 1 / ((N.a) (1 + a.b)) gives both sigma and the coefficient of (a+b). */
+ * component along the facet normal (*normal_part). Lifted, a.S = 0 and sigma = -(D.a) / (N.a)
+ * comes from the entry normal alone; with P = |a| |b| (a.b) (a unit, b not), the coefficient of
+ * (a+b) is -(N.a (D.b) - (D.a) N.b) g / |b| with g = 1 / (N.a (|b| + P)), so that 1 / |b| and
+ * g are two divisions side by side on |b| rather than one after the other (the step's latency).
+ * b must be an interpolated normal (b->len set). */
 SM_FUNC sm_vec3 sm_smooth_turn_cartesian(const sm_normal* a, const sm_normal* b, sm_vec3 d,
                                          sm_vec3 cd, SM_INT model, SM_REAL* normal_part) {
   const SM_REAL ta_d = sm_dot3(a->c, cd);
   const SM_REAL tb_d = sm_dot3(b->c, cd);
-  const SM_REAL one_ab = (SM_REAL)1 + a->inv * b->inv * (a->alpha * b->alpha + sm_dot3(a->c, b->c));
+  const SM_REAL ab = a->alpha * b->alpha + sm_dot3(a->c, b->c);
   SM_REAL sigma, xa, xb;
   if (model == SM_GEODESIC_SMOOTH) {
-    const SM_REAL q = (SM_REAL)1 / (a->alpha * one_ab);
-    sigma = -ta_d * one_ab * q;
-    const SM_REAL x = -b->inv * (a->alpha * tb_d - ta_d * b->alpha) * q;
+    sigma = -ta_d / a->alpha;
+    const SM_REAL g = (SM_REAL)1 / (a->alpha * (b->len + a->inv * ab));
+    const SM_REAL x = -(a->alpha * tb_d - ta_d * b->alpha) * g;
     xa = x * a->inv;
     xb = x * b->inv;
   } else {
     sigma = (SM_REAL)0;
+    const SM_REAL one_ab = (SM_REAL)1 + a->inv * b->inv * ab;
     const SM_REAL a_s = a->inv * ta_d;
     const SM_REAL x = -(a_s + b->inv * tb_d) / one_ab;
     xa = x * a->inv;

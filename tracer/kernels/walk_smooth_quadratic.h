@@ -13,76 +13,163 @@
  *   n(l) = sum_k phi_k(l) n_k,  phi_i = l_i (2 l_i - 1) (vertices),  phi_ij = 4 l_i l_j (edges),
  * unnormalised (the turn normalises it). On a face the field depends only on the face's three
  * vertex and three edge nodes, which both tets share, so it is continuous across faces and the
- * turns telescope as in the linear model. The hinges are walk_smooth.h's. normal[0] == 0 marks a
- * tet that walks flat. */
+ * turns telescope as in the linear model. The hinges and `carry` are walk_smooth.h's. normal[0]
+ * == 0 marks a tet that walks flat.
+ *
+ * Cost (docs/tracer.md, "Quadratic normals"): a step evaluates the field once, at its exit, and
+ * only there on the exit face's six nodes with the three tangent rows the slot reads; the exit
+ * normal goes on in the ray as the next step's entry normal, as in the linear model (the field is
+ * the same vector on both sides of a carried face, so this changes results only by rounding). */
 
 typedef struct {
   SM_REAL normal[10];
   SM_REAL tangent[40];
   SM_REAL hinge_cos[4];
   SM_REAL hinge_sin[4];
+  SM_INT carry;
 } sm_tet_smooth_quadratic;
 
 /* The model code of the quadratic field (beside walk_smooth.h's SM_GEODESIC_*). */
 #define SM_GEODESIC_SMOOTH_QUADRATIC 3
 
+/* The edge node of local vertices i and j (either order) at 4 i + j; -1 on the diagonal. */
+SM_CONSTANT SM_INT sm_edge_node[16] = {-1, 4, 5, 6, 4, -1, 7, 8, 5, 7, -1, 9, 6, 8, 9, -1};
+
+/* The field's contribution of one node k with shape value phi: alpha and the tangential weight
+ * changes at the slot's vertices b, c, e (the slot's direction components; the weight change at
+ * its vertex a is their negated sum, which no step reads). */
+#define SM_QUADRATIC_NODE(k, phi)          \
+  do {                                     \
+    const SM_REAL phi_ = (phi);            \
+    const SM_INT k_ = (k);                 \
+    alpha += phi_ * s->normal[k_];         \
+    tu += phi_ * s->tangent[10 * vb + k_]; \
+    tv += phi_ * s->tangent[10 * vc + k_]; \
+    tw += phi_ * s->tangent[10 * ve + k_]; \
+  } while (0)
+
 /* The quadratic field at barycentric position p of slot `slot`: its component along the facet
- * normal (returned) and its tangential part as a barycentric direction of the slot. */
+ * normal (returned) and its tangential part as a barycentric direction of the slot. All ten
+ * nodes: for a point inside the tet (a ray's first step, or one after a face the normal is not
+ * carried across). */
 SM_FUNC SM_REAL sm_interpolated_normal_quadratic(const SM_GLOBAL sm_tet_smooth_quadratic* s,
                                                  SM_INT slot, sm_vec3 p, sm_vec3* tangent) {
-  SM_REAL l[4];
-  l[sm_slot_vertices[4 * slot + 0]] = (SM_REAL)1 - p.u - p.v - p.w;
-  l[sm_slot_vertices[4 * slot + 1]] = p.u;
-  l[sm_slot_vertices[4 * slot + 2]] = p.v;
-  l[sm_slot_vertices[4 * slot + 3]] = p.w;
-  SM_REAL phi[10];
-  for (SM_INT i = 0; i < 4; ++i) phi[i] = l[i] * ((SM_REAL)2 * l[i] - (SM_REAL)1);
-  phi[4] = (SM_REAL)4 * l[0] * l[1];
-  phi[5] = (SM_REAL)4 * l[0] * l[2];
-  phi[6] = (SM_REAL)4 * l[0] * l[3];
-  phi[7] = (SM_REAL)4 * l[1] * l[2];
-  phi[8] = (SM_REAL)4 * l[1] * l[3];
-  phi[9] = (SM_REAL)4 * l[2] * l[3];
-  SM_REAL alpha = (SM_REAL)0;
-  SM_REAL t[4] = {(SM_REAL)0, (SM_REAL)0, (SM_REAL)0, (SM_REAL)0};
-  for (SM_INT k = 0; k < 10; ++k) {
-    alpha += phi[k] * s->normal[k];
-    for (SM_INT j = 0; j < 4; ++j) t[j] += phi[k] * s->tangent[10 * j + k];
-  }
-  *tangent = sm_vec(t[sm_slot_vertices[4 * slot + 1]], t[sm_slot_vertices[4 * slot + 2]],
-                    t[sm_slot_vertices[4 * slot + 3]]);
+  /* Through the slot's vertex indices rather than an indexed private array of weights, which a
+   * GPU compiler would keep in memory (as walk_smooth.h's sm_interpolated_normal). */
+  const SM_INT va = sm_slot_vertices[4 * slot + 0];
+  const SM_INT vb = sm_slot_vertices[4 * slot + 1];
+  const SM_INT vc = sm_slot_vertices[4 * slot + 2];
+  const SM_INT ve = sm_slot_vertices[4 * slot + 3];
+  const SM_REAL la = (SM_REAL)1 - p.u - p.v - p.w;
+  SM_REAL alpha = (SM_REAL)0, tu = (SM_REAL)0, tv = (SM_REAL)0, tw = (SM_REAL)0;
+  SM_QUADRATIC_NODE(va, la * ((SM_REAL)2 * la - (SM_REAL)1));
+  SM_QUADRATIC_NODE(vb, p.u * ((SM_REAL)2 * p.u - (SM_REAL)1));
+  SM_QUADRATIC_NODE(vc, p.v * ((SM_REAL)2 * p.v - (SM_REAL)1));
+  SM_QUADRATIC_NODE(ve, p.w * ((SM_REAL)2 * p.w - (SM_REAL)1));
+  SM_QUADRATIC_NODE(sm_edge_node[4 * va + vb], (SM_REAL)4 * la * p.u);
+  SM_QUADRATIC_NODE(sm_edge_node[4 * va + vc], (SM_REAL)4 * la * p.v);
+  SM_QUADRATIC_NODE(sm_edge_node[4 * va + ve], (SM_REAL)4 * la * p.w);
+  SM_QUADRATIC_NODE(sm_edge_node[4 * vb + vc], (SM_REAL)4 * p.u * p.v);
+  SM_QUADRATIC_NODE(sm_edge_node[4 * vb + ve], (SM_REAL)4 * p.u * p.w);
+  SM_QUADRATIC_NODE(sm_edge_node[4 * vc + ve], (SM_REAL)4 * p.v * p.w);
+  *tangent = sm_vec(tu, tv, tw);
   return alpha;
 }
 
-/* walk_smooth.h's lifted turn (sm_smooth_turn with SM_GEODESIC_SMOOTH), from the quadratic
- * field's normal at p0 to its normal at p1. */
-SM_FUNC sm_vec3 sm_smooth_turn_quadratic(const SM_GLOBAL sm_base* b,
-                                         const SM_GLOBAL sm_tet_smooth_quadratic* s, SM_INT slot,
-                                         sm_vec3 p0, sm_vec3 p1, sm_vec3 d, SM_REAL* normal_part) {
-  sm_vec3 ta, tb;
-  const SM_REAL alpha_a = sm_interpolated_normal_quadratic(s, slot, p0, &ta);
-  const SM_REAL alpha_b = sm_interpolated_normal_quadratic(s, slot, p1, &tb);
-  const sm_vec3 ca = sm_to_cartesian(b, ta);
-  const sm_vec3 cb = sm_to_cartesian(b, tb);
-  const sm_vec3 cd = sm_to_cartesian(b, d);
-  const SM_REAL inv_a = (SM_REAL)1 / SM_SQRT(alpha_a * alpha_a + sm_dot3(ca, ca));
-  const SM_REAL inv_b = (SM_REAL)1 / SM_SQRT(alpha_b * alpha_b + sm_dot3(cb, cb));
-  const SM_REAL ta_d = sm_dot3(ca, cd);
-  const SM_REAL sigma = -ta_d / alpha_a;
-  const SM_REAL a_s = inv_a * (ta_d + sigma * alpha_a);
-  const SM_REAL b_s = inv_b * (sm_dot3(cb, cd) + sigma * alpha_b);
-  const SM_REAL a_b = inv_a * inv_b * (alpha_a * alpha_b + sm_dot3(ca, cb));
-  const SM_REAL x = -(a_s + b_s) / ((SM_REAL)1 + a_b);
-  const SM_REAL y = (SM_REAL)2 * a_s;
-  const SM_REAL xa = x * inv_a;
-  const SM_REAL xb = (x + y) * inv_b;
-  *normal_part = sigma + xa * alpha_a + xb * alpha_b;
-  return sm_vec(d.u + xa * ta.u + xb * tb.u, d.v + xa * ta.v + xb * tb.v,
-                d.w + xa * ta.w + xb * tb.w);
+/* The field at point p of exit face `exit_face` (SM_EXIT_*) of slot `slot`: only the face's three
+ * vertex and three edge nodes, whose shape values are the only ones not zero there (p is on the
+ * face up to rounding: its weight at the opposite vertex is taken as 0). Branch-free (the exit
+ * face is data), and the six terms summed pairwise, which shortens the step's dependency chain
+ * (one ray's steps follow each other, so their latency is what the walk pays). */
+SM_FUNC SM_REAL sm_face_normal_quadratic(const SM_GLOBAL sm_tet_smooth_quadratic* s, SM_INT slot,
+                                         SM_INT exit_face, sm_vec3 p, sm_vec3* tangent) {
+  const SM_INT va = sm_slot_vertices[4 * slot + 0];
+  const SM_INT vb = sm_slot_vertices[4 * slot + 1];
+  const SM_INT vc = sm_slot_vertices[4 * slot + 2];
+  const SM_INT ve = sm_slot_vertices[4 * slot + 3];
+  /* Exit face f leaves out slot vertex 3 - f (the base face w = 0, the pair face v = 0, the
+   * previous pair's u = 0, the next pair's 1 - u - v - w = 0); the face's vertices x, y, z are
+   * the other three in slot order, with their weights. */
+  const SM_INT drop = 3 - exit_face;
+  const SM_REAL wu = drop == 1 ? (SM_REAL)0 : p.u;
+  const SM_REAL wv = drop == 2 ? (SM_REAL)0 : p.v;
+  const SM_REAL ww = drop == 3 ? (SM_REAL)0 : p.w;
+  const SM_REAL wa = (SM_REAL)1 - wu - wv - ww;
+  const SM_INT x = drop == 0 ? vb : va;
+  const SM_INT y = drop <= 1 ? vc : vb;
+  const SM_INT z = drop <= 2 ? ve : vc;
+  const SM_REAL lx = drop == 0 ? wu : wa;
+  const SM_REAL ly = drop <= 1 ? wv : wu;
+  const SM_REAL lz = drop <= 2 ? ww : wv;
+  const SM_INT kxy = sm_edge_node[4 * x + y];
+  const SM_INT kxz = sm_edge_node[4 * x + z];
+  const SM_INT kyz = sm_edge_node[4 * y + z];
+  const SM_REAL px = lx * ((SM_REAL)2 * lx - (SM_REAL)1);
+  const SM_REAL py = ly * ((SM_REAL)2 * ly - (SM_REAL)1);
+  const SM_REAL pz = lz * ((SM_REAL)2 * lz - (SM_REAL)1);
+  const SM_REAL pxy = (SM_REAL)4 * lx * ly;
+  const SM_REAL pxz = (SM_REAL)4 * lx * lz;
+  const SM_REAL pyz = (SM_REAL)4 * ly * lz;
+#define SM_FACE_SUM(r) \
+  ((px * (r)[x] + py * (r)[y]) + (pz * (r)[z] + pxy * (r)[kxy]) + (pxz * (r)[kxz] + pyz * (r)[kyz]))
+  const SM_GLOBAL SM_REAL* n = s->normal;
+  const SM_GLOBAL SM_REAL* tb = s->tangent + 10 * vb;
+  const SM_GLOBAL SM_REAL* tc = s->tangent + 10 * vc;
+  const SM_GLOBAL SM_REAL* te = s->tangent + 10 * ve;
+  *tangent = sm_vec(SM_FACE_SUM(tb), SM_FACE_SUM(tc), SM_FACE_SUM(te));
+  return SM_FACE_SUM(n);
+#undef SM_FACE_SUM
+}
+#undef SM_QUADRATIC_NODE
+
+/* A unit normal of the quadratic field (walk_smooth.h's sm_normal) from its parts in the frame
+ * of base b. */
+SM_FUNC sm_normal sm_normal_from_parts(const SM_GLOBAL sm_base* b, SM_REAL alpha, sm_vec3 t) {
+  sm_normal n;
+  n.alpha = alpha;
+  n.t = t;
+  n.c = sm_to_cartesian(b, t);
+  n.len = SM_SQRT(alpha * alpha + sm_dot3(n.c, n.c));
+  n.inv = (SM_REAL)1 / n.len;
+  return n;
 }
 
-/* One step: walk_smooth.h's sm_walk_step_smooth (same grazing and passage rules) with the
- * quadratic turn. A tet marked flat takes walk.h's step unchanged. */
+/* The quadratic field's normal at a point p inside the tet of slot `slot` (base b). */
+SM_FUNC sm_normal sm_normal_at_quadratic(const SM_GLOBAL sm_base* b,
+                                         const SM_GLOBAL sm_tet_smooth_quadratic* s, SM_INT slot,
+                                         sm_vec3 p) {
+  sm_vec3 t;
+  const SM_REAL alpha = sm_interpolated_normal_quadratic(s, slot, p, &t);
+  return sm_normal_from_parts(b, alpha, t);
+}
+
+/* The quadratic field's normal at the exit point p on face `exit_face`. */
+SM_FUNC sm_normal sm_exit_normal_quadratic(const SM_GLOBAL sm_base* b,
+                                           const SM_GLOBAL sm_tet_smooth_quadratic* s, SM_INT slot,
+                                           SM_INT exit_face, sm_vec3 p) {
+  sm_vec3 t;
+  const SM_REAL alpha = sm_face_normal_quadratic(s, slot, exit_face, p, &t);
+  return sm_normal_from_parts(b, alpha, t);
+}
+
+/* The normal where a quadratic step of `ray` starts: the one the previous step carried in, else
+ * the field at the ray's position (sm_entry_normal of walk_smooth.h for this field). */
+SM_FUNC sm_normal sm_entry_normal_quadratic(const SM_GLOBAL sm_base* b,
+                                            const SM_GLOBAL sm_tet_smooth_quadratic* s, SM_INT slot,
+                                            const sm_ray* ray) {
+  if (!(ray->normal_alpha > (SM_REAL)0)) return sm_normal_at_quadratic(b, s, slot, ray->pos);
+  sm_normal n;
+  n.t = ray->normal_t;
+  n.c = ray->normal_c;
+  n.alpha = ray->normal_alpha;
+  n.inv = ray->normal_inv;
+  n.len = (SM_REAL)0; /* not carried: the turn reads only the exit normal's */
+  return n;
+}
+
+/* One step: walk_smooth.h's sm_walk_step_smooth (lifted turn, same grazing and passage rules,
+ * the exit normal carried on) with the quadratic field. A tet marked flat takes walk.h's step
+ * unchanged. */
 SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
                                            const SM_GLOBAL sm_tet_smooth_quadratic* smooth,
                                            const SM_GLOBAL SM_INT* face_boundary, sm_ray* ray) {
@@ -91,6 +178,7 @@ SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
   const SM_INT tet = ray->base / 12;
   const SM_GLOBAL sm_tet_smooth_quadratic* s = &smooth[tet];
   if (!(s->normal[0] > (SM_REAL)0)) {
+    ray->normal_alpha = (SM_REAL)0; /* the next smooth tet evaluates its entry normal */
     sm_walk_step(bases, face_boundary, ray);
     return;
   }
@@ -103,48 +191,69 @@ SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
   }
   const SM_GLOBAL sm_base* b = &bases[ray->base];
   if (sm_stop_at_length(b, ray, t)) return;
-  ray->length += t * sm_cartesian_norm(b, ray->dir);
+  const sm_vec3 cd = sm_to_cartesian(b, ray->dir);
+  ray->length += t * SM_SQRT(sm_dot3(cd, cd));
   sm_vec3 p =
       sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v, ray->pos.w + t * ray->dir.w);
+  const sm_normal na = sm_entry_normal_quadratic(b, s, slot, ray);
+  const sm_normal nb = sm_exit_normal_quadratic(b, s, slot, exit_face, p);
   SM_REAL normal_part;
-  sm_vec3 d = sm_smooth_turn_quadratic(b, s, slot, ray->pos, p, ray->dir, &normal_part);
+  sm_vec3 d = sm_smooth_turn_cartesian(&na, &nb, ray->dir, cd, SM_GEODESIC_SMOOTH, &normal_part);
   if (exit_face == SM_EXIT_PREV_PAIR) {
     p = sm_position_to_prev(p);
-    d = sm_direction_to_prev(d);
   } else if (exit_face == SM_EXIT_NEXT_PAIR) {
     p = sm_position_to_next(p);
-    d = sm_direction_to_next(d);
   }
-  if (exit_face != SM_EXIT_BASE) {
-    p = sm_position_to_pair(p);
-    d = sm_direction_to_pair(d);
-  }
+  if (exit_face != SM_EXIT_BASE) p = sm_position_to_pair(p);
+  d = sm_direction_to_exit(exit_face, d);
+  const sm_vec3 tn = sm_direction_to_exit(exit_face, nb.t);
   const SM_INT h = ray->base - slot + sm_exit_slot[4 * slot + exit_face];
+  const SM_GLOBAL sm_base* crossed = &bases[h];
+  const sm_vec3 cn = sm_to_cartesian(crossed, tn);
+  ray->normal_inv = nb.inv;
   p = sm_clamp_to_face(p);
   if (!(d.w < (SM_REAL)0)) {
+    /* Grazing (walk_smooth.h): on inside this tet from the face, in base h. */
     ray->pos = p;
     ray->dir = d;
     ray->base = h;
+    ray->normal_t = tn;
+    ray->normal_c = cn;
+    ray->normal_alpha = nb.alpha;
     return;
   }
-  const SM_INT next_base = bases[h].cpair;
+  const SM_INT next_base = crossed->cpair;
   if (next_base < 0) {
     SM_CHECK_INDEX(h / 3, ray->base_count / 3, "face_boundary index");
     ray->pos = p;
     ray->dir = d;
     ray->base = h;
+    ray->normal_alpha = (SM_REAL)0;
     ray->boundary = face_boundary[h / 3];
     ray->status = SM_STATUS_BOUNDARY;
     return;
   }
   SM_CHECK_INDEX(next_base, ray->base_count, "cpair");
-  const SM_GLOBAL sm_base* crossed = &bases[h];
+  /* The passage through the hinge and the exit normal carried across it, as walk_smooth.h. */
   const SM_GLOBAL sm_base* cpair = &bases[next_base];
   const SM_INT face = (h % 12) / 3;
+  const SM_REAL hinge_cos = s->hinge_cos[face];
+  const SM_REAL hinge_sin = s->hinge_sin[face];
+  const SM_REAL k_cos = crossed->k_ratio * hinge_cos;
   const sm_vec3 c = sm_to_cartesian(crossed, d);
-  const SM_REAL w = -crossed->k_ratio * s->hinge_cos[face] * d.w + normal_part * s->hinge_sin[face];
+  const SM_REAL w = -k_cos * d.w + normal_part * hinge_sin;
   const SM_REAL v = (c.v - cpair->j * w) * cpair->inv_h;
   const SM_REAL u = (-c.u - cpair->g * v - cpair->i * w) * cpair->inv_d;
+  if ((s->carry >> face) & 1) {
+    const SM_REAL wn = -k_cos * tn.w + nb.alpha * hinge_sin;
+    const SM_REAL vn = (cn.v - cpair->j * wn) * cpair->inv_h;
+    const SM_REAL un = (-cn.u - cpair->g * vn - cpair->i * wn) * cpair->inv_d;
+    ray->normal_t = sm_vec(un, vn, wn);
+    ray->normal_c = sm_vec(-cn.u, cn.v, cpair->k * wn);
+    ray->normal_alpha = nb.alpha * hinge_cos + cn.w * hinge_sin * cpair->k;
+  } else {
+    ray->normal_alpha = (SM_REAL)0;
+  }
   d = w > (SM_REAL)0 ? sm_vec(u, v, w) : sm_direction_passage(crossed, cpair, d);
   ray->pos = sm_position_passage(p);
   ray->dir = d;

@@ -205,9 +205,14 @@ void carry_step(const KernelMesh<KernelDouble>& km, bool smooth_model, bool quad
     na = kd::sm_entry_normal(b, s, slot, &before);
     nb = kd::sm_normal_at(b, s, slot, exit);
   }
+  if (q) {
+    na = kd::sm_entry_normal_quadratic(b, q, slot, &before);
+    nb = kd::sm_exit_normal_quadratic(b, q, slot, exit_face, exit);
+  }
+  // The quadratic step turns as the lifted linear one does, between its own two normals.
+  const int32_t turn_model = q ? SM_GEODESIC_SMOOTH : model;
   for (int n = 0; n < count; ++n) {
-    if (s) v[n] = kd::sm_smooth_turn(b, &na, &nb, v[n], model, &normal_part[n]);
-    if (q) v[n] = kd::sm_smooth_turn_quadratic(b, q, slot, before.pos, exit, v[n], &normal_part[n]);
+    if (s || q) v[n] = kd::sm_smooth_turn(b, &na, &nb, v[n], turn_model, &normal_part[n]);
     v[n] = rotate_to_exit(exit_face, v[n]);
   }
   const int32_t h = before.base - slot + kd::sm_exit_slot[4 * slot + exit_face];
@@ -473,9 +478,11 @@ MoveResult move(const NavigationMesh& nav, const NavigationState& state,
         // The quadratic field bends along the segment, so a flight split inside a tet turns
         // slightly differently from one that is not (the walk itself turns once per tet).
         double unused = 0;
-        look = kd::sm_smooth_turn_quadratic(b, q, slot, ray.pos, end, look, &unused);
-        up = kd::sm_smooth_turn_quadratic(b, q, slot, ray.pos, end, up, &unused);
-        ray.dir = kd::sm_smooth_turn_quadratic(b, q, slot, ray.pos, end, ray.dir, &unused);
+        const kd::sm_normal na = kd::sm_entry_normal_quadratic(b, q, slot, &ray);
+        const kd::sm_normal nb = kd::sm_normal_at_quadratic(b, q, slot, end);
+        look = kd::sm_smooth_turn(b, &na, &nb, look, SM_GEODESIC_SMOOTH, &unused);
+        up = kd::sm_smooth_turn(b, &na, &nb, up, SM_GEODESIC_SMOOTH, &unused);
+        ray.dir = kd::sm_smooth_turn(b, &na, &nb, ray.dir, SM_GEODESIC_SMOOTH, &unused);
       }
       ray.pos = end;
       ray.length += remaining;

@@ -434,18 +434,19 @@ class OpenClWalker : public Walker {
   // So must the quadratic records.
   void check_smooth_quadratic_layout() {
     using Record = typename K::sm_tet_smooth_quadratic;
-    constexpr int kFields = 4;
+    constexpr int kFields = 5;
     const cl_int expected[kFields] = {static_cast<cl_int>(sizeof(Record)),
                                       static_cast<cl_int>(offsetof(Record, tangent)),
                                       static_cast<cl_int>(offsetof(Record, hinge_cos)),
-                                      static_cast<cl_int>(offsetof(Record, hinge_sin))};
+                                      static_cast<cl_int>(offsetof(Record, hinge_sin)),
+                                      static_cast<cl_int>(offsetof(Record, carry))};
     cl_int status = CL_SUCCESS;
     cl_kernel layout = clCreateKernel(program_, "sm_layout_smooth_quadratic", &status);
     check(status, "clCreateKernel(sm_layout_smooth_quadratic)");
     cl_mem out =
         clCreateBuffer(context_, CL_MEM_WRITE_ONLY, kFields * sizeof(cl_int), nullptr, &status);
     check(status, "clCreateBuffer(layout)");
-    cl_int sizes[kFields] = {0, 0, 0, 0};
+    cl_int sizes[kFields] = {};
     const size_t one = 1;
     status = clSetKernelArg(layout, 0, sizeof(cl_mem), &out);
     if (status == CL_SUCCESS)

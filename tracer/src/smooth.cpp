@@ -202,6 +202,9 @@ std::vector<SmoothQuadraticTet> smooth_quadratic_tets(const PackedMesh& mesh,
         }
         record.hinge_cos = lin.hinge_cos;
         record.hinge_sin = lin.hinge_sin;
+        // The edge-midpoint nodes are decided from the edge alone (above), so a face whose three
+        // vertices the neighbour shares carries the same six node vectors there as here.
+        record.carry = lin.carry;
         out[t] = record;
       },
       thread_safe ? 0 : 1);

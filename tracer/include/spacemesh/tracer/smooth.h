@@ -79,6 +79,9 @@ struct SmoothQuadraticTet {
   std::array<double, 40> tangent{};
   std::array<double, 4> hinge_cos{1, 1, 1, 1};
   std::array<double, 4> hinge_sin{};
+  // SmoothTet's carry: the faces where the exit normal goes on into the neighbour (the field on
+  // a face depends only on its six nodes, the same vectors on both sides of such a face).
+  int32_t carry = 0;
   bool walks_smooth() const { return normal[0] > 0; }
 };
 // The unit normal of the smooth space at a chart point (all-NaN or non-finite where it has none).
