@@ -30,6 +30,19 @@ namespace baseline_float {
 #undef SM_REAL
 }  // namespace baseline_float
 
+// The straightforward smooth-quadratic step (the kernel's before its cost work), as the baseline
+// of the Model*Quadratic rows.
+namespace spacemesh::kernel_double {
+#define SM_REAL double
+#include "walk_smooth_quadratic_reference.h"
+#undef SM_REAL
+}  // namespace spacemesh::kernel_double
+namespace spacemesh::kernel_float {
+#define SM_REAL float
+#include "walk_smooth_quadratic_reference.h"
+#undef SM_REAL
+}  // namespace spacemesh::kernel_float
+
 namespace {
 
 namespace kd = spacemesh::kernel_double;
@@ -281,7 +294,11 @@ struct ModelRecords {
   }
 };
 
-// NAME##Flat, NAME##Smooth (linear normals) and NAME##Quadratic on one mesh in one precision.
+// The model code of the straightforward quadratic step (walk_smooth_quadratic_reference.h).
+constexpr int32_t kQuadraticReference = -1;
+
+// NAME##Flat, NAME##Smooth (linear normals), NAME##Quadratic and NAME##QuadraticReference on one
+// mesh in one precision.
 #define SPACEMESH_MODEL_BENCHMARK(NAME, NS, MESH, SPACE)                                         \
   const ModelRecords<NS::sm_base, NS::sm_tet_smooth, NS::sm_tet_smooth_quadratic>&               \
       NAME##Records() {                                                                          \
@@ -294,14 +311,19 @@ struct ModelRecords {
     const auto& m = MESH;                                                                        \
     const auto n = static_cast<int32_t>(r.bases.size());                                         \
     layout_benchmark<NS::sm_ray_start>(s, m, SPACE, [&](NS::sm_ray_start start) {                \
-      if (model != SM_GEODESIC_SMOOTH_QUADRATIC)                                                 \
+      if (model != SM_GEODESIC_SMOOTH_QUADRATIC && model != kQuadraticReference)                 \
         return NS::sm_walk_ray_model(r.bases.data(), r.smooth.data(), m.face_boundary.data(), n, \
                                      start, 100000, model);                                      \
       NS::sm_ray ray;                                                                            \
       NS::sm_ray_init(&ray, start, n);                                                           \
-      while (NS::sm_walk_continues(&ray, 100000))                                                \
-        NS::sm_walk_step_smooth_quadratic(r.bases.data(), r.quadratic.data(),                    \
+      while (NS::sm_walk_continues(&ray, 100000)) {                                              \
+        if (model == kQuadraticReference)                                                        \
+          NS::sm_reference_step_quadratic(r.bases.data(), r.quadratic.data(),                    \
                                           m.face_boundary.data(), &ray);                         \
+        else                                                                                     \
+          NS::sm_walk_step_smooth_quadratic(r.bases.data(), r.quadratic.data(),                  \
+                                            m.face_boundary.data(), &ray);                       \
+      }                                                                                          \
       return NS::sm_ray_result(&ray);                                                            \
     });                                                                                          \
   }                                                                                              \
@@ -314,9 +336,13 @@ struct ModelRecords {
   void NAME##Quadratic(benchmark::State& s) {                                                    \
     NAME##Run(s, SM_GEODESIC_SMOOTH_QUADRATIC);                                                  \
   }                                                                                              \
+  void NAME##QuadraticReference(benchmark::State& s) {                                           \
+    NAME##Run(s, kQuadraticReference);                                                           \
+  }                                                                                              \
   BENCHMARK(NAME##Flat);                                                                         \
   BENCHMARK(NAME##Smooth);                                                                       \
-  BENCHMARK(NAME##Quadratic);
+  BENCHMARK(NAME##Quadratic);                                                                    \
+  BENCHMARK(NAME##QuadraticReference);
 SPACEMESH_MODEL_BENCHMARK(BM_ModelBlackholeDouble, kd, packed(), "blackhole")
 SPACEMESH_MODEL_BENCHMARK(BM_ModelBlackholeFloat, kf, packed(), "blackhole")
 SPACEMESH_MODEL_BENCHMARK(BM_ModelWormholeDouble, kd, wormhole_packed(), "wormhole")

@@ -278,6 +278,26 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
       say(m.space + ": smooth cpu-1thread " +
           std::to_string(report.tracing.back().crossings_per_s) + " crossings/s (last engine)");
     }
+    // The quadratic-normal model, the default on a built-in space, on the same rays and engines.
+    if (has_vertex_normals(m.packed) &&
+        default_geodesic_model(m.packed).model == GeodesicModel::kSmoothQuadratic) {
+      for (const unsigned threads : {1u, 0u}) {
+        auto q =
+            make_cpu_walker(m.packed, Precision::kDouble, threads, GeodesicModel::kSmoothQuadratic);
+        report.tracing.push_back(entry(
+            threads == 1 ? "cpu-1thread-smooth-quadratic" : "cpu-all-threads-smooth-quadratic", m,
+            threads == 1 ? 1 : all_threads, "double", rays.size(),
+            time_walk(*q, rays, o.min_seconds)));
+      }
+      if (device) {
+        auto qc = make_opencl_walker(m.packed, device->platform, device->device, Precision::kFloat,
+                                     std::nullopt, GeodesicModel::kSmoothQuadratic);
+        report.tracing.push_back(entry("opencl-smooth-quadratic", m, all_threads, "float",
+                                       rays.size(), time_walk(*qc, rays, o.min_seconds)));
+      }
+      say(m.space + ": smooth-quadratic " + std::to_string(report.tracing.back().crossings_per_s) +
+          " crossings/s (last engine)");
+    }
     if (one_thread_out) *one_thread_out = std::move(t1);
     if (all_out) *all_out = std::move(wa);
   };
@@ -668,12 +688,15 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
   for (const char* space : {"blackhole", "wormhole"})
     for (const char* engine : {"cpu-1thread", "cpu-all-threads", "opencl"}) {
       const TracingEntry* flat = find(engine, space);
-      const TracingEntry* smooth = find(std::string(engine) + "-smooth", space);
-      if (!flat || !smooth) continue;
-      const double ratio = smooth->crossings_per_s / flat->crossings_per_s;
-      report.targets.push_back(
-          {std::string("smooth / flat crossings/s (") + engine + ", " + space + ")", ratio, 0.6,
-           ratio >= 0.6});
+      if (!flat) continue;
+      for (const char* model : {"smooth", "smooth-quadratic"}) {
+        const TracingEntry* smooth = find(std::string(engine) + "-" + model, space);
+        if (!smooth) continue;
+        const double ratio = smooth->crossings_per_s / flat->crossings_per_s;
+        report.targets.push_back(
+            {std::string(model) + " / flat crossings/s (" + engine + ", " + space + ")", ratio, 0.6,
+             ratio >= 0.6});
+      }
     }
   for (const char* engine : {"cpu-1thread", "opencl"}) {
     const TracingEntry* none = find(std::string(engine) + "-0-objects", "blackhole");
