@@ -113,11 +113,12 @@ SM_FUNC sm_normal sm_entry_normal(const SM_GLOBAL sm_base* b, const SM_GLOBAL sm
  * applied to the direction S = D + sigma N, with sigma = -(D.a) / (N.a) when lifting (so that
  * a.S = 0), else 0. d is D as a barycentric direction and cd the same in Cartesian terms.
  * Returns S' as its barycentric tangential part (the new direction before the passage) and its
- * component along the facet normal (*normal_part). Lifted, a.S = 0 and sigma = -(D.a) / (N.a)
- * comes from the entry normal alone; with P = |a| |b| (a.b) (a unit, b not), the coefficient of
- * (a+b) is -(N.a (D.b) - (D.a) N.b) g / |b| with g = 1 / (N.a (|b| + P)), so that 1 / |b| and
- * g are two divisions side by side on |b| rather than one after the other (the step's latency).
- * b must be an interpolated normal (b->len set). */
+ * component along the facet normal (*normal_part). In terms of the stored (unnormalised)
+ * normals n_a, n_b: lifted, a.S = 0 and sigma = -(D.n_a) / (N.n_a) comes from the entry normal
+ * alone, and with P = n_a.n_b the coefficient is -(N.n_a (D.n_b) - (D.n_a) N.n_b) g / |n_b|,
+ * g = 1 / (N.n_a (|n_b| + P / |n_a|)), so that 1 / |n_b| and g are two divisions side by side
+ * on |n_b| rather than one after the other (one ray's steps follow each other: the walk pays
+ * their latency). b must be an interpolated normal (b->len set). */
 SM_FUNC sm_vec3 sm_smooth_turn_cartesian(const sm_normal* a, const sm_normal* b, sm_vec3 d,
                                          sm_vec3 cd, SM_INT model, SM_REAL* normal_part) {
   const SM_REAL ta_d = sm_dot3(a->c, cd);

@@ -37,8 +37,8 @@ SM_FUNC SM_REAL sm_reference_normal_quadratic(const SM_GLOBAL sm_tet_smooth_quad
 
 /* The lifted turn from the field's normal at p0 to its normal at p1 (both evaluated here). */
 SM_FUNC sm_vec3 sm_reference_turn_quadratic(const SM_GLOBAL sm_base* b,
-                                            const SM_GLOBAL sm_tet_smooth_quadratic* s,
-                                            SM_INT slot, sm_vec3 p0, sm_vec3 p1, sm_vec3 d,
+                                            const SM_GLOBAL sm_tet_smooth_quadratic* s, SM_INT slot,
+                                            sm_vec3 p0, sm_vec3 p1, sm_vec3 d,
                                             SM_REAL* normal_part) {
   sm_vec3 ta, tb;
   const SM_REAL alpha_a = sm_reference_normal_quadratic(s, slot, p0, &ta);
