@@ -17,6 +17,13 @@
 #include "test_meshes.h"
 #include "tracer_test_util.h"
 
+// The straightforward step, as the reference of the kernel's cheaper one.
+namespace spacemesh::kernel_double {
+#define SM_REAL double
+#include "walk_smooth_quadratic_reference.h"
+#undef SM_REAL
+}  // namespace spacemesh::kernel_double
+
 namespace spacemesh::test {
 namespace {
 
@@ -259,6 +266,15 @@ TEST(SmoothQuadratic, IsTheDefaultOnABuiltInSpaceWithFallbacksThatSayWhy) {
   EXPECT_NE(edge_lengths.reason.find("edge-length mesh"), std::string::npos) << edge_lengths.reason;
 }
 
+// compare_steps_with_reference (below): the kernel's quadratic step against the straightforward
+// one.
+struct StepComparison {
+  size_t steps = 0, carried = 0, unturned = 0, after_unturned = 0, branch_mismatches = 0;
+  double worst = 0;
+};
+StepComparison compare_steps_with_reference(const PackedMesh& mesh,
+                                            const std::vector<RayStart>& rays);
+
 // The demo's black hole view (scripts/demo.sh: eye at chart (0, -7, 0), 90 degrees, 640x480)
 // on the demo's mesh. Left of the horizon's disk, around pixel (267, 240), the walk used to put
 // an orange spike: rays whose exact geodesics turn at areal radius 1.05..1.27 and go back out
@@ -381,6 +397,14 @@ TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExact
     }
     past_sliver += sliver;
   }
+  // These rays step as the straightforward step does, through the sliver too: an unturned tet
+  // drops the normal a smooth neighbour carried in (mutation: keeping it gives the next smooth
+  // step another tet's entry normal, a gap of order 1).
+  const StepComparison steps = compare_steps_with_reference(mesh, rays);
+  EXPECT_GT(steps.unturned, 0u);
+  EXPECT_GT(steps.after_unturned, 0u);
+  EXPECT_LT(steps.worst, 1e-12);
+  EXPECT_LE(steps.branch_mismatches, steps.steps / 10000);
   // Walked flat, 95 of these 280 rays ended on the horizon.
   EXPECT_EQ(wrong, 0u);
   EXPECT_GE(past_sliver, 50u) << "the patch no longer passes the sliver: the test shows nothing";
@@ -439,6 +463,86 @@ TEST(SmoothQuadratic, APolyhedralSpaceWalksFlatByDefaultThoughItsMeshHasNormals)
   PackedMesh unnamed = mesh;
   unnamed.space = "no-such-space";
   EXPECT_EQ(default_geodesic_model(unnamed).model, GeodesicModel::kSmooth);
+}
+
+// The kernel's step (the field evaluated once, on the exit face's six nodes, the exit normal
+// carried into the next tet, the turn's divisions side by side) against the straightforward one
+// (walk_smooth_quadratic_reference.h: all ten nodes at both ends of every step), step by step from
+// the same state: the same branches, and the same direction, position, length and out-of-plane
+// part to rounding. Each ray walks on in the kernel's state, so the comparison covers whole walks
+// without their divergence (chaotic near the photon sphere) adding up.
+StepComparison compare_steps_with_reference(const PackedMesh& mesh,
+                                            const std::vector<RayStart>& rays) {
+  bool thread_safe = true;
+  const ChartNormal normal = exact_chart_normal(mesh, &thread_safe);
+  const auto bases = double_bases(mesh);
+  const auto records = make_kernel_smooth_quadratic<K::sm_tet_smooth_quadratic>(
+      smooth_quadratic_tets(mesh, normal, thread_safe));
+  StepComparison out;
+  auto gap = [](const K::sm_vec3& a, const K::sm_vec3& b) {
+    const double scale = std::max({1.0, std::abs(b.u), std::abs(b.v), std::abs(b.w)});
+    return std::max({std::abs(a.u - b.u), std::abs(a.v - b.v), std::abs(a.w - b.w)}) / scale;
+  };
+  for (const RayStart& r : rays) {
+    K::sm_ray_start start{};
+    start.u = r.position[0];
+    start.v = r.position[1];
+    start.w = r.position[2];
+    start.du = r.direction[0];
+    start.dv = r.direction[1];
+    start.dw = r.direction[2];
+    start.base = r.base;
+    K::sm_ray ray;
+    K::sm_ray_init(&ray, start, static_cast<int32_t>(bases.size()));
+    bool left_unturned = false;
+    while (K::sm_walk_continues(&ray, 4000)) {
+      K::sm_ray reference = ray;
+      if (ray.normal_alpha > 0) ++out.carried;
+      const K::sm_tet_smooth_quadratic& here = records[static_cast<size_t>(ray.base / 12)];
+      const bool unturned = here.normal[0] < 0;
+      // The first smooth step after an unturned tet: the entry normal the kernel uses there must
+      // be this tet's own, not one a smooth neighbour carried into the unturned tet.
+      if (left_unturned && here.normal[0] > 0) ++out.after_unturned;
+      left_unturned = unturned || (left_unturned && !(here.normal[0] > 0));
+      out.unturned += unturned;
+      K::sm_walk_step_smooth_quadratic(bases.data(), records.data(), mesh.face_boundary.data(),
+                                       &ray);
+      K::sm_reference_step_quadratic(bases.data(), records.data(), mesh.face_boundary.data(),
+                                     &reference);
+      ++out.steps;
+      if (ray.base != reference.base || ray.status != reference.status ||
+          ray.crossings != reference.crossings) {
+        ++out.branch_mismatches;
+        continue;
+      }
+      out.worst =
+          std::max({out.worst, gap(ray.dir, reference.dir), gap(ray.pos, reference.pos),
+                    std::abs(ray.length - reference.length) / std::max(1.0, reference.length),
+                    std::abs(ray.out_of_plane - reference.out_of_plane)});
+    }
+  }
+  std::printf(
+      "%s: %zu steps (%zu with a carried normal, %zu in unturned tets, %zu smooth steps "
+      "after one), worst gap %.3g, %zu branch mismatches\n",
+      mesh.space.c_str(), out.steps, out.carried, out.unturned, out.after_unturned, out.worst,
+      out.branch_mismatches);
+  return out;
+}
+
+void expect_steps_match_reference(const PackedMesh& mesh, unsigned seed) {
+  const StepComparison c =
+      compare_steps_with_reference(mesh, seeded_rays(mesh, 300, 2.5, 8.0, seed));
+  EXPECT_GT(c.steps, 5000u);
+  EXPECT_GT(c.carried, c.steps / 2);  // the carried path is the common one
+  EXPECT_LT(c.worst, 1e-12);
+  // A branch (grazing, or the hinge's fallback) may go the other way only where its test sits
+  // at rounding distance from zero.
+  EXPECT_LE(c.branch_mismatches, c.steps / 10000);
+}
+
+TEST(SmoothQuadratic, StepEqualsTheStraightforwardEvaluationToRounding) {
+  expect_steps_match_reference(blackhole_mesh(), 21);
+  expect_steps_match_reference(wormhole_mesh(), 22);
 }
 
 }  // namespace
