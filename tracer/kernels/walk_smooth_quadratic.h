@@ -210,12 +210,86 @@ SM_FUNC sm_vec3 sm_quadratic_motion(const SM_GLOBAL sm_tet_smooth_quadratic* s, 
   return sm_unturned_motion(s, ray->base % 12, ray->dir, ray->out_of_plane);
 }
 
+/* The step through an unturned tet (sm_walk_step_smooth_quadratic's, apart so that its smooth
+ * path stays as short as it was): the position moves along the motion, the direction and the
+ * out-of-plane part stay what they came in as, and the ray crosses through the hinge or else
+ * unfolded (an unturned tet's exit face is the motion's, which its direction need not point out
+ * of, so there is no grazing). The tet has no field: a normal a smooth neighbour carried in is
+ * not its own, and none goes out. */
+SM_FUNC void sm_walk_step_unturned_quadratic(const SM_GLOBAL sm_base* bases,
+                                             const SM_GLOBAL sm_tet_smooth_quadratic* s,
+                                             const SM_GLOBAL SM_INT* face_boundary, sm_ray* ray) {
+  const SM_INT slot = ray->base % 12;
+  ray->steps += 1;
+  ray->normal_alpha = (SM_REAL)0;
+  SM_REAL t;
+  const sm_vec3 motion = sm_unturned_motion(s, slot, ray->dir, ray->out_of_plane);
+  const SM_INT exit_face = sm_select_exit(ray->pos, motion, &t);
+  if (exit_face < 0 || !SM_ISFINITE(t)) {
+    ray->status = SM_STATUS_DEGENERATE;
+    return;
+  }
+  const SM_GLOBAL sm_base* b = &bases[ray->base];
+  /* |S| = |D + sigma N|, the length per unit of t along the motion. */
+  SM_REAL speed = sm_cartesian_norm(b, ray->dir);
+  speed = SM_SQRT(speed * speed + ray->out_of_plane * ray->out_of_plane);
+  if (ray->max_length > (SM_REAL)0) {
+    const sm_vec3 d = ray->dir;
+    ray->dir = motion;
+    const SM_INT stopped = sm_stop_at_length_speed(ray, t, speed);
+    ray->dir = d;
+    if (stopped) return;
+  }
+  ray->length += t * speed;
+  sm_vec3 p =
+      sm_vec(ray->pos.u + t * motion.u, ray->pos.v + t * motion.v, ray->pos.w + t * motion.w);
+  const SM_REAL normal_part = ray->out_of_plane;
+  if (exit_face == SM_EXIT_PREV_PAIR) {
+    p = sm_position_to_prev(p);
+  } else if (exit_face == SM_EXIT_NEXT_PAIR) {
+    p = sm_position_to_next(p);
+  }
+  if (exit_face != SM_EXIT_BASE) p = sm_position_to_pair(p);
+  sm_vec3 d = sm_direction_to_exit(exit_face, ray->dir);
+  const SM_INT h = ray->base - slot + sm_exit_slot[4 * slot + exit_face];
+  p = sm_clamp_to_face(p);
+  const SM_GLOBAL sm_base* crossed = &bases[h];
+  const SM_INT next_base = crossed->cpair;
+  if (next_base < 0) {
+    SM_CHECK_INDEX(h / 3, ray->base_count / 3, "face_boundary index");
+    ray->pos = p;
+    ray->dir = d;
+    ray->base = h;
+    ray->boundary = face_boundary[h / 3];
+    ray->status = SM_STATUS_BOUNDARY;
+    return;
+  }
+  SM_CHECK_INDEX(next_base, ray->base_count, "cpair");
+  const SM_GLOBAL sm_base* cpair = &bases[next_base];
+  const SM_INT face = (h % 12) / 3;
+  const SM_REAL hinge_cos = s->hinge_cos[face];
+  const SM_REAL hinge_sin = s->hinge_sin[face];
+  const sm_vec3 c = sm_to_cartesian(crossed, d);
+  const SM_REAL w = -crossed->k_ratio * hinge_cos * d.w + normal_part * hinge_sin;
+  const SM_REAL v = (c.v - cpair->j * w) * cpair->inv_h;
+  const SM_REAL u = (-c.u - cpair->g * v - cpair->i * w) * cpair->inv_d;
+  /* As the smooth step's passage below. */
+  ray->out_of_plane =
+      w > (SM_REAL)0 ? normal_part * hinge_cos + c.w * hinge_sin * cpair->k : (SM_REAL)0;
+  d = w > (SM_REAL)0 ? sm_vec(u, v, w) : sm_direction_passage(crossed, cpair, d);
+  ray->pos = sm_position_passage(p);
+  ray->dir = d;
+  ray->base = next_base;
+  ray->crossings += 1;
+  if (!(d.w > (SM_REAL)0) || !SM_ISFINITE(d.u) || !SM_ISFINITE(d.v))
+    ray->status = SM_STATUS_DEGENERATE;
+}
+
 /* One step: walk_smooth.h's sm_walk_step_smooth (lifted turn, same grazing and passage rules,
  * the exit normal carried on) with the quadratic field. A tet marked flat takes walk.h's step
- * unchanged; one marked unturned keeps the direction and the out-of-plane part it came in with.
- * Every passage through a hinge leaves the ray the component of its tangent along the new tet's
- * facet normal (out_of_plane). Neither carries a normal out: they have no field, and a normal
- * carried into them (a smooth neighbour's carry bit) belongs to that neighbour's field. */
+ * unchanged; one marked unturned sm_walk_step_unturned_quadratic. Every passage through a hinge
+ * leaves the ray the component of its tangent along the new tet's facet normal (out_of_plane);
+ * neither a flat nor an unturned tet carries a normal out. */
 SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
                                            const SM_GLOBAL sm_tet_smooth_quadratic* smooth,
                                            const SM_GLOBAL SM_INT* face_boundary, sm_ray* ray) {
@@ -223,8 +297,11 @@ SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
   const SM_INT slot = ray->base % 12;
   const SM_INT tet = ray->base / 12;
   const SM_GLOBAL sm_tet_smooth_quadratic* s = &smooth[tet];
-  const SM_INT turns = s->normal[0] > (SM_REAL)0;
-  if (!turns && !(s->normal[0] < (SM_REAL)0)) {
+  if (!(s->normal[0] > (SM_REAL)0)) {
+    if (s->normal[0] < (SM_REAL)0) {
+      sm_walk_step_unturned_quadratic(bases, s, face_boundary, ray);
+      return;
+    }
     ray->out_of_plane = (SM_REAL)0; /* the flat passage unfolds the in-tet direction alone */
     ray->normal_alpha = (SM_REAL)0; /* the next smooth tet evaluates its entry normal */
     sm_walk_step(bases, face_boundary, ray);
@@ -232,45 +309,21 @@ SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
   }
   ray->steps += 1;
   SM_REAL t;
-  const sm_vec3 motion = sm_quadratic_motion(s, ray);
-  const SM_INT exit_face = sm_select_exit(ray->pos, motion, &t);
+  const SM_INT exit_face = sm_select_exit(ray->pos, ray->dir, &t);
   if (exit_face < 0 || !SM_ISFINITE(t)) {
     ray->status = SM_STATUS_DEGENERATE;
     return;
   }
   const SM_GLOBAL sm_base* b = &bases[ray->base];
+  if (sm_stop_at_length(b, ray, t)) return;
   const sm_vec3 cd = sm_to_cartesian(b, ray->dir);
-  SM_REAL speed = SM_SQRT(sm_dot3(cd, cd));
-  if (!turns) {
-    /* |S| = |D + sigma N|, the length per unit of t along the motion. */
-    speed = SM_SQRT(speed * speed + ray->out_of_plane * ray->out_of_plane);
-    if (ray->max_length > (SM_REAL)0) {
-      const sm_vec3 d = ray->dir;
-      ray->dir = motion;
-      const SM_INT stopped = sm_stop_at_length_speed(ray, t, speed);
-      ray->dir = d;
-      if (stopped) return;
-    }
-  } else if (ray->max_length > (SM_REAL)0 && sm_stop_at_length_speed(ray, t, speed)) {
-    return;
-  }
-  ray->length += t * speed;
+  ray->length += t * SM_SQRT(sm_dot3(cd, cd));
   sm_vec3 p =
-      sm_vec(ray->pos.u + t * motion.u, ray->pos.v + t * motion.v, ray->pos.w + t * motion.w);
-  /* The turn from the entry normal (carried in, or evaluated here) to the field at the exit;
-   * an unturned tet keeps its direction and out-of-plane part. */
-  SM_REAL normal_part = ray->out_of_plane;
-  sm_vec3 d = ray->dir;
-  sm_normal nb;
-  if (turns) {
-    const sm_normal na = sm_entry_normal_quadratic(b, s, slot, ray);
-    nb = sm_exit_normal_quadratic(b, s, slot, exit_face, p);
-    d = sm_smooth_turn_cartesian(&na, &nb, ray->dir, cd, SM_GEODESIC_SMOOTH, &normal_part);
-  } else {
-    nb.t = sm_vec((SM_REAL)0, (SM_REAL)0, (SM_REAL)0);
-    nb.alpha = (SM_REAL)0;
-    nb.inv = (SM_REAL)0;
-  }
+      sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v, ray->pos.w + t * ray->dir.w);
+  const sm_normal na = sm_entry_normal_quadratic(b, s, slot, ray);
+  const sm_normal nb = sm_exit_normal_quadratic(b, s, slot, exit_face, p);
+  SM_REAL normal_part;
+  sm_vec3 d = sm_smooth_turn_cartesian(&na, &nb, ray->dir, cd, SM_GEODESIC_SMOOTH, &normal_part);
   if (exit_face == SM_EXIT_PREV_PAIR) {
     p = sm_position_to_prev(p);
   } else if (exit_face == SM_EXIT_NEXT_PAIR) {
@@ -284,10 +337,8 @@ SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
   const sm_vec3 cn = sm_to_cartesian(crossed, tn);
   ray->normal_inv = nb.inv;
   p = sm_clamp_to_face(p);
-  /* Grazing (the turn carried the direction back into the tet): the walk goes on inside it from
-   * the face, in base h (walk_smooth.h). An unturned tet's exit face is the motion's, which its
-   * direction need not point out of; it crosses, through the hinge or else unfolded. */
-  if (turns && !(d.w < (SM_REAL)0)) {
+  if (!(d.w < (SM_REAL)0)) {
+    /* Grazing (walk_smooth.h): on inside this tet from the face, in base h. */
     ray->pos = p;
     ray->dir = d;
     ray->base = h;
@@ -318,7 +369,7 @@ SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
   const SM_REAL w = -k_cos * d.w + normal_part * hinge_sin;
   const SM_REAL v = (c.v - cpair->j * w) * cpair->inv_h;
   const SM_REAL u = (-c.u - cpair->g * v - cpair->i * w) * cpair->inv_d;
-  if (turns && ((s->carry >> face) & 1)) {
+  if ((s->carry >> face) & 1) {
     const SM_REAL wn = -k_cos * tn.w + nb.alpha * hinge_sin;
     const SM_REAL vn = (cn.v - cpair->j * wn) * cpair->inv_h;
     const SM_REAL un = (-cn.u - cpair->g * vn - cpair->i * wn) * cpair->inv_d;
