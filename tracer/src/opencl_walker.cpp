@@ -342,7 +342,8 @@ class OpenClWalker : public Walker {
     require_same_layout("sm_layout_smooth_quadratic",
                         {size_of<Record>(), static_cast<cl_int>(offsetof(Record, tangent)),
                          static_cast<cl_int>(offsetof(Record, hinge_cos)),
-                         static_cast<cl_int>(offsetof(Record, hinge_sin))},
+                         static_cast<cl_int>(offsetof(Record, hinge_sin)),
+                         static_cast<cl_int>(offsetof(Record, carry))},
                         "smooth-quadratic records");
   }
 
