@@ -51,11 +51,55 @@ Comparison compare(const PackedMesh& mesh, const std::vector<RayHit>& a,
   return c;
 }
 
-class OpenClAgainstCpu : public ::testing::TestWithParam<std::string> {
+// Every walk here is cut off at this many steps, far more than any of the rays needs.
+constexpr int32_t kMaxSteps = 20000;
+
+// The walk kernel built for the first OpenCL device, and the host's build of the same walk, with
+// the same settings.
+std::unique_ptr<Walker> device_walker(const PackedMesh& mesh, Precision precision,
+                                      GeodesicModel model = GeodesicModel::kFlat,
+                                      WalkLayout layout = WalkLayout::kBases,
+                                      int rays_in_flight = 0) {
+  return make_opencl_walker(mesh, 0, 0, precision, std::nullopt, model, rays_in_flight, layout);
+}
+
+std::unique_ptr<Walker> host_walker(const PackedMesh& mesh, Precision precision,
+                                    GeodesicModel model = GeodesicModel::kFlat,
+                                    WalkLayout layout = WalkLayout::kBases) {
+  return make_cpu_walker(mesh, precision, 0, model, 0, layout);
+}
+
+// Prints how the device's hits compare with the host's under `label`, and expects the same
+// statuses and every hit within `tolerance` (see compare).
+void expect_same_hits(const PackedMesh& mesh, const std::vector<RayHit>& device,
+                      const std::vector<RayHit>& host, double tolerance, const std::string& label) {
+  const Comparison c = compare(mesh, device, host, tolerance);
+  std::printf("%s: %zu status mismatches, %zu far hits, max %.3g\n", label.c_str(),
+              c.status_mismatches, c.far_hits, c.max_distance);
+  EXPECT_EQ(c.status_mismatches, 0u) << label;
+  EXPECT_EQ(c.far_hits, 0u) << label;
+}
+
+bool first_device_has_fp64() {
+  return list_opencl_devices()[0].has_fp64;
+}
+
+// The unit cube in 2 x 2 x 2 cells, for the tests that need a mesh but walk no rays.
+PackedMesh unit_cube_grid() {
+  return pack_bases(grid_mesh({0, 0, 0}, {1, 1, 1}, {2, 2, 2}));
+}
+
+// The tests skip, rather than fail, where no OpenCL platform exists at all.
+class OpenCl : public ::testing::Test {
  protected:
   void SetUp() override {
     if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
   }
+};
+
+// The black hole's and the wormhole's seeded rays, by the parameter.
+class OpenClAgainstCpu : public OpenCl, public ::testing::WithParamInterface<std::string> {
+ protected:
   const PackedMesh& mesh() const {
     return GetParam() == "blackhole" ? blackhole_mesh() : wormhole_mesh();
   }
@@ -63,17 +107,15 @@ class OpenClAgainstCpu : public ::testing::TestWithParam<std::string> {
     return GetParam() == "blackhole" ? seeded_rays(mesh(), 12000, 1.2, 9.5, 41)
                                      : seeded_rays(mesh(), 12000, 0.3, 9.0, 43);
   }
+  // The space's name, then what is compared, for the printed comparisons.
+  std::string label(const std::string& what) const { return GetParam() + " " + what; }
 };
 
 TEST_P(OpenClAgainstCpu, FloatKernelMatchesTheFloatCpuBuild) {
   const auto starts = rays();
-  const auto device = make_opencl_walker(mesh(), 0, 0, Precision::kFloat)->walk(starts, 20000);
-  const auto host = make_cpu_walker(mesh(), Precision::kFloat)->walk(starts, 20000);
-  const Comparison c = compare(mesh(), device, host, 1e-4);
-  std::printf("%s float OpenCL vs float CPU: %zu status mismatches, %zu far hits, max %.3g\n",
-              GetParam().c_str(), c.status_mismatches, c.far_hits, c.max_distance);
-  EXPECT_EQ(c.status_mismatches, 0u);
-  EXPECT_EQ(c.far_hits, 0u);
+  expect_same_hits(mesh(), device_walker(mesh(), Precision::kFloat)->walk(starts, kMaxSteps),
+                   host_walker(mesh(), Precision::kFloat)->walk(starts, kMaxSteps), 1e-4,
+                   label("float OpenCL vs float CPU"));
 }
 
 // Float against double cannot agree on every ray: the mesh's curvature sits on its edges, so a
@@ -82,8 +124,8 @@ TEST_P(OpenClAgainstCpu, FloatKernelMatchesTheFloatCpuBuild) {
 // rays in 12000; more than 0.2% would mean a real precision problem.
 TEST_P(OpenClAgainstCpu, FloatKernelMatchesTheDoubleReferenceExceptNearEdges) {
   const auto starts = rays();
-  const auto device = make_opencl_walker(mesh(), 0, 0, Precision::kFloat)->walk(starts, 20000);
-  const auto reference = make_cpu_walker(mesh(), Precision::kDouble)->walk(starts, 20000);
+  const auto device = device_walker(mesh(), Precision::kFloat)->walk(starts, kMaxSteps);
+  const auto reference = host_walker(mesh(), Precision::kDouble)->walk(starts, kMaxSteps);
   const Comparison c = compare(mesh(), device, reference, 1e-4);
   std::printf("%s float OpenCL vs double CPU: %zu status mismatches, %zu far hits, max %.3g\n",
               GetParam().c_str(), c.status_mismatches, c.far_hits, c.max_distance);
@@ -92,15 +134,11 @@ TEST_P(OpenClAgainstCpu, FloatKernelMatchesTheDoubleReferenceExceptNearEdges) {
 }
 
 TEST_P(OpenClAgainstCpu, DoubleKernelMatchesTheDoubleReference) {
-  if (!list_opencl_devices()[0].has_fp64) GTEST_SKIP() << "device has no cl_khr_fp64";
+  if (!first_device_has_fp64()) GTEST_SKIP() << "device has no cl_khr_fp64";
   const auto starts = rays();
-  const auto device = make_opencl_walker(mesh(), 0, 0, Precision::kDouble)->walk(starts, 20000);
-  const auto reference = make_cpu_walker(mesh(), Precision::kDouble)->walk(starts, 20000);
-  const Comparison c = compare(mesh(), device, reference, 1e-9);
-  std::printf("%s double OpenCL vs double CPU: %zu status mismatches, %zu far hits, max %.3g\n",
-              GetParam().c_str(), c.status_mismatches, c.far_hits, c.max_distance);
-  EXPECT_EQ(c.status_mismatches, 0u);
-  EXPECT_EQ(c.far_hits, 0u);
+  expect_same_hits(mesh(), device_walker(mesh(), Precision::kDouble)->walk(starts, kMaxSteps),
+                   host_walker(mesh(), Precision::kDouble)->walk(starts, kMaxSteps), 1e-9,
+                   label("double OpenCL vs double CPU"));
 }
 
 // The compact layout (walk_compact.h, walk.cl's sm_walk_rays_compact) on the device in float:
@@ -110,27 +148,23 @@ TEST_P(OpenClAgainstCpu, DoubleKernelMatchesTheDoubleReference) {
 // cpair turn (sm_compact_cpair) or the host packs a record field wrong.
 TEST_P(OpenClAgainstCpu, CompactFloatKernelMatchesTheFloatCpuBuildAndTheDoubleRecords) {
   const auto starts = rays();
-  const auto walker = make_opencl_walker(mesh(), 0, 0, Precision::kFloat, std::nullopt,
-                                         GeodesicModel::kFlat, 0, WalkLayout::kCompact);
+  const auto walker =
+      device_walker(mesh(), Precision::kFloat, GeodesicModel::kFlat, WalkLayout::kCompact);
   EXPECT_NE(walker->description().find("compact layout"), std::string::npos)
       << walker->description();
-  const auto device = walker->walk(starts, 20000);
+  const auto device = walker->walk(starts, kMaxSteps);
   const auto host =
-      make_cpu_walker(mesh(), Precision::kFloat, 0, GeodesicModel::kFlat, 0, WalkLayout::kCompact)
-          ->walk(starts, 20000);
+      host_walker(mesh(), Precision::kFloat, GeodesicModel::kFlat, WalkLayout::kCompact)
+          ->walk(starts, kMaxSteps);
+  const std::string compact_pair = label("compact float OpenCL vs compact float CPU");
+  expect_same_hits(mesh(), device, host, 1e-4, compact_pair);
   size_t identical = 0;
   for (size_t n = 0; n < device.size(); ++n)
     identical += device[n].status == host[n].status && device[n].base == host[n].base &&
                  device[n].steps == host[n].steps && device[n].position == host[n].position &&
                  device[n].length == host[n].length;
-  const Comparison same = compare(mesh(), device, host, 1e-4);
-  std::printf(
-      "%s compact float OpenCL vs compact float CPU: %zu of %zu hits bit-identical, %zu status "
-      "mismatches, %zu far hits, max %.3g\n",
-      GetParam().c_str(), identical, device.size(), same.status_mismatches, same.far_hits,
-      same.max_distance);
-  EXPECT_EQ(same.status_mismatches, 0u);
-  EXPECT_EQ(same.far_hits, 0u);
+  std::printf("%s: %zu of %zu hits bit-identical\n", compact_pair.c_str(), identical,
+              device.size());
   // PoCL compiles the shared C subset as the host does (correctly rounded division and sqrt, no
   // contraction the host lacks), and every hit here is the host's bit for bit; another device may
   // fuse multiply-adds, which the 1e-4 above allows.
@@ -138,7 +172,7 @@ TEST_P(OpenClAgainstCpu, CompactFloatKernelMatchesTheFloatCpuBuildAndTheDoubleRe
       std::string::npos) {
     EXPECT_EQ(identical, device.size());
   }
-  const auto records = make_cpu_walker(mesh(), Precision::kDouble)->walk(starts, 20000);
+  const auto records = host_walker(mesh(), Precision::kDouble)->walk(starts, kMaxSteps);
   const Comparison reference = compare(mesh(), device, records, 1e-3);
   std::printf(
       "%s compact float OpenCL vs double records CPU: %zu status mismatches, %zu far hits "
@@ -155,21 +189,16 @@ TEST_P(OpenClAgainstCpu, CompactFloatKernelMatchesTheFloatCpuBuildAndTheDoubleRe
 // In double, where the device has cl_khr_fp64, the compact kernel gives the CPU walker's double
 // compact hits to 1e-9 (the same code in the same precision).
 TEST_P(OpenClAgainstCpu, CompactDoubleKernelMatchesTheDoubleCpuBuild) {
-  if (!list_opencl_devices()[0].has_fp64) GTEST_SKIP() << "device has no cl_khr_fp64";
+  if (!first_device_has_fp64()) GTEST_SKIP() << "device has no cl_khr_fp64";
   const auto starts = rays();
-  const auto device = make_opencl_walker(mesh(), 0, 0, Precision::kDouble, std::nullopt,
-                                         GeodesicModel::kFlat, 0, WalkLayout::kCompact)
-                          ->walk(starts, 20000);
+  const auto device =
+      device_walker(mesh(), Precision::kDouble, GeodesicModel::kFlat, WalkLayout::kCompact)
+          ->walk(starts, kMaxSteps);
   const auto host =
-      make_cpu_walker(mesh(), Precision::kDouble, 0, GeodesicModel::kFlat, 0, WalkLayout::kCompact)
-          ->walk(starts, 20000);
-  const Comparison c = compare(mesh(), device, host, 1e-9);
-  std::printf(
-      "%s compact double OpenCL vs compact double CPU: %zu status mismatches, %zu far "
-      "hits, max %.3g\n",
-      GetParam().c_str(), c.status_mismatches, c.far_hits, c.max_distance);
-  EXPECT_EQ(c.status_mismatches, 0u);
-  EXPECT_EQ(c.far_hits, 0u);
+      host_walker(mesh(), Precision::kDouble, GeodesicModel::kFlat, WalkLayout::kCompact)
+          ->walk(starts, kMaxSteps);
+  expect_same_hits(mesh(), device, host, 1e-9,
+                   label("compact double OpenCL vs compact double CPU"));
   EXPECT_GT(RayStatusCounts(device)[RayStatus::kBoundary], starts.size() * 9 / 10);
 }
 
@@ -179,15 +208,9 @@ TEST_P(OpenClAgainstCpu, CompactDoubleKernelMatchesTheDoubleCpuBuild) {
 void expect_float_device_matches_float_host(const PackedMesh& mesh,
                                             const std::vector<RayStart>& starts,
                                             GeodesicModel model, const std::string& space) {
-  const auto device =
-      make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, model)->walk(starts, 20000);
-  const auto host = make_cpu_walker(mesh, Precision::kFloat, 0, model)->walk(starts, 20000);
-  const Comparison c = compare(mesh, device, host, 1e-4);
-  std::printf("%s %s float OpenCL vs float CPU: %zu status mismatches, %zu far hits, max %.3g\n",
-              space.c_str(), geodesic_model_name(model), c.status_mismatches, c.far_hits,
-              c.max_distance);
-  EXPECT_EQ(c.status_mismatches, 0u);
-  EXPECT_EQ(c.far_hits, 0u);
+  expect_same_hits(mesh, device_walker(mesh, Precision::kFloat, model)->walk(starts, kMaxSteps),
+                   host_walker(mesh, Precision::kFloat, model)->walk(starts, kMaxSteps), 1e-4,
+                   space + " " + geodesic_model_name(model) + " float OpenCL vs float CPU");
 }
 
 TEST_P(OpenClAgainstCpu, SmoothFloatKernelMatchesTheFloatCpuBuild) {
@@ -214,12 +237,11 @@ void expect_float_device_matches_double_on_well_conditioned_rays(
   for (RayStart& r : nudged) r.direction[0] += 1e-7 * std::abs(r.direction[1]) + 1e-9;
   auto nudged_across = starts;
   for (RayStart& r : nudged_across) r.direction[2] += 1e-7 * std::abs(r.direction[0]) + 1e-9;
-  const auto device =
-      make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, model)->walk(starts, 20000);
-  auto reference_walker = make_cpu_walker(mesh, Precision::kDouble, 0, model);
-  const auto reference = reference_walker->walk(starts, 20000);
-  const auto perturbed = reference_walker->walk(nudged, 20000);
-  const auto perturbed_across = reference_walker->walk(nudged_across, 20000);
+  const auto device = device_walker(mesh, Precision::kFloat, model)->walk(starts, kMaxSteps);
+  auto reference_walker = host_walker(mesh, Precision::kDouble, model);
+  const auto reference = reference_walker->walk(starts, kMaxSteps);
+  const auto perturbed = reference_walker->walk(nudged, kMaxSteps);
+  const auto perturbed_across = reference_walker->walk(nudged_across, kMaxSteps);
   auto stays = [&](const RayHit& a, const RayHit& b) {
     return a.status == b.status && (a.status != RayStatus::kBoundary ||
                                     distance(embedding_point(mesh, a.base, a.position),
@@ -263,21 +285,13 @@ TEST_P(OpenClAgainstCpu, SmoothQuadraticFloatKernelMatchesTheDoubleReferenceOnWe
 
 // In double the device runs the reference's arithmetic: 1e-9, as for the flat walk.
 TEST_P(OpenClAgainstCpu, SmoothQuadraticDoubleKernelMatchesTheDoubleReference) {
-  if (!list_opencl_devices()[0].has_fp64) GTEST_SKIP() << "device has no cl_khr_fp64";
+  if (!first_device_has_fp64()) GTEST_SKIP() << "device has no cl_khr_fp64";
   const auto starts = rays();
-  const auto device = make_opencl_walker(mesh(), 0, 0, Precision::kDouble, std::nullopt,
-                                         GeodesicModel::kSmoothQuadratic)
-                          ->walk(starts, 20000);
-  const auto reference =
-      make_cpu_walker(mesh(), Precision::kDouble, 0, GeodesicModel::kSmoothQuadratic)
-          ->walk(starts, 20000);
-  const Comparison c = compare(mesh(), device, reference, 1e-9);
-  std::printf(
-      "%s smooth-quadratic double OpenCL vs double CPU: %zu status mismatches, %zu far hits, "
-      "max %.3g\n",
-      GetParam().c_str(), c.status_mismatches, c.far_hits, c.max_distance);
-  EXPECT_EQ(c.status_mismatches, 0u);
-  EXPECT_EQ(c.far_hits, 0u);
+  const GeodesicModel model = GeodesicModel::kSmoothQuadratic;
+  expect_same_hits(mesh(),
+                   device_walker(mesh(), Precision::kDouble, model)->walk(starts, kMaxSteps),
+                   host_walker(mesh(), Precision::kDouble, model)->walk(starts, kMaxSteps), 1e-9,
+                   label("smooth-quadratic double OpenCL vs double CPU"));
 }
 
 INSTANTIATE_TEST_SUITE_P(Spaces, OpenClAgainstCpu, ::testing::Values("blackhole", "wormhole"));
@@ -305,8 +319,7 @@ size_t differing_hits(const std::vector<RayHit>& one, const std::vector<RayHit>&
   return differing;
 }
 
-TEST(OpenCl, RaysInFlightLeaveEveryHitUnchanged) {
-  if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
+TEST_F(OpenCl, RaysInFlightLeaveEveryHitUnchanged) {
   const PackedMesh& mesh = blackhole_mesh();
   std::vector<RayStart> rays = seeded_rays(mesh, 397, 1.05, 9.5, 29);
   RayStart bad = rays.front();
@@ -316,11 +329,11 @@ TEST(OpenCl, RaysInFlightLeaveEveryHitUnchanged) {
   for (const GeodesicModel model :
        {GeodesicModel::kFlat, GeodesicModel::kSmooth, GeodesicModel::kSmoothQuadratic})
     for (const Precision precision : {Precision::kFloat}) {
-      const auto one_walker = make_opencl_walker(mesh, 0, 0, precision, std::nullopt, model, 1);
+      const auto one_walker = device_walker(mesh, precision, model, WalkLayout::kBases, 1);
       std::vector<std::unique_ptr<Walker>> walkers;
       for (const int lanes : {3, kMaxOpenClRaysInFlight})  // 3: a range of 12 rays per item
-        walkers.push_back(make_opencl_walker(mesh, 0, 0, precision, std::nullopt, model, lanes));
-      for (const int32_t max_steps : {20000, 9}) {
+        walkers.push_back(device_walker(mesh, precision, model, WalkLayout::kBases, lanes));
+      for (const int32_t max_steps : {kMaxSteps, 9}) {
         const auto one = one_walker->walk(rays, max_steps);
         for (const auto& walker : walkers) {
           SCOPED_TRACE(walker->description() + ", max_steps " + std::to_string(max_steps));
@@ -337,25 +350,22 @@ TEST(OpenCl, RaysInFlightLeaveEveryHitUnchanged) {
         }
       }
     }
-  EXPECT_THROW(make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, GeodesicModel::kFlat,
-                                  kMaxOpenClRaysInFlight + 1),
-               Error);
-  EXPECT_THROW(
-      make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, GeodesicModel::kFlat, -1),
-      Error);
+  for (const int lanes : {kMaxOpenClRaysInFlight + 1, -1})
+    EXPECT_THROW(
+        device_walker(mesh, Precision::kFloat, GeodesicModel::kFlat, WalkLayout::kBases, lanes),
+        Error)
+        << lanes << " rays in flight";
 }
 
 // The compact layout refuses on the device what it refuses on the CPU, naming the layout: a
 // smooth model and objects. Rays in flight do not apply to it (one ray per work-item), and the
 // hits stay those of one ray per work-item.
-TEST(OpenCl, CompactLayoutRefusesWhatItCannotWalk) {
-  if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
+TEST_F(OpenCl, CompactLayoutRefusesWhatItCannotWalk) {
   const PackedMesh& mesh = wormhole_mesh();
   for (const GeodesicModel model : {GeodesicModel::kSmooth, GeodesicModel::kSmoothQuadratic,
                                     GeodesicModel::kSmoothUnlifted, GeodesicModel::kConnection}) {
     try {
-      make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, model, 0,
-                         WalkLayout::kCompact);
+      device_walker(mesh, Precision::kFloat, model, WalkLayout::kCompact);
       ADD_FAILURE() << "the OpenCL compact layout took " << geodesic_model_name(model);
     } catch (const Error& e) {
       EXPECT_EQ(e.kind(), ErrorKind::kUsage);
@@ -364,14 +374,14 @@ TEST(OpenCl, CompactLayoutRefusesWhatItCannotWalk) {
           << e.what();
     }
   }
-  const auto compact = make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt,
-                                          GeodesicModel::kFlat, 4, WalkLayout::kCompact);
+  const auto compact =
+      device_walker(mesh, Precision::kFloat, GeodesicModel::kFlat, WalkLayout::kCompact, 4);
   EXPECT_EQ(compact->description().find("rays in flight"), std::string::npos)
       << compact->description();
-  const auto one = make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt,
-                                      GeodesicModel::kFlat, 1, WalkLayout::kCompact);
+  const auto one =
+      device_walker(mesh, Precision::kFloat, GeodesicModel::kFlat, WalkLayout::kCompact, 1);
   const std::vector<RayStart> rays = seeded_rays(mesh, 300, 0.3, 9.0, 31);
-  EXPECT_EQ(differing_hits(one->walk(rays, 20000), compact->walk(rays, 20000)), 0u);
+  EXPECT_EQ(differing_hits(one->walk(rays, kMaxSteps), compact->walk(rays, kMaxSteps)), 0u);
   SceneObject ball;
   ball.name = "ball";
   ball.center = {5, 0, 0};
@@ -385,9 +395,8 @@ TEST(OpenCl, CompactLayoutRefusesWhatItCannotWalk) {
   compact->set_objects(nullptr);  // none is fine
 }
 
-TEST(OpenCl, BadDeviceIndicesAreUsageErrors) {
-  if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
-  const PackedMesh mesh = pack_bases(grid_mesh({0, 0, 0}, {1, 1, 1}, {2, 2, 2}));
+TEST_F(OpenCl, BadDeviceIndicesAreUsageErrors) {
+  const PackedMesh mesh = unit_cube_grid();
   try {
     make_walker(mesh, parse_device_spec("opencl:7:0"), std::nullopt, {});
     FAIL() << "opencl:7:0 was accepted";
@@ -400,9 +409,8 @@ TEST(OpenCl, BadDeviceIndicesAreUsageErrors) {
 
 // SPACEMESH_KERNEL_DIR loads the kernel from disk; a kernel that does not compile must report
 // the OpenCL build log.
-TEST(OpenCl, KernelDirOverrideLoadsFromDiskAndReportsTheBuildLog) {
-  if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
-  const PackedMesh mesh = pack_bases(grid_mesh({0, 0, 0}, {1, 1, 1}, {2, 2, 2}));
+TEST_F(OpenCl, KernelDirOverrideLoadsFromDiskAndReportsTheBuildLog) {
+  const PackedMesh mesh = unit_cube_grid();
   ASSERT_EQ(setenv("SPACEMESH_KERNEL_DIR", SPACEMESH_KERNEL_SOURCE_DIR, 1), 0);
   EXPECT_NO_THROW(make_opencl_walker(mesh, 0, 0, Precision::kFloat));
   const std::filesystem::path broken = std::filesystem::temp_directory_path() /
