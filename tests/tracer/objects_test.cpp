@@ -109,6 +109,56 @@ std::vector<RayHit> walk(const PackedMesh& mesh, const std::vector<RayStart>& ra
   return walker->walk(rays, 100000);
 }
 
+// The frames of the shading tests: 32 x 24 pixels from (-1.5, 0, 0) looking down +x in the flat
+// box, so the centre pixel looks straight at an orange ball of radius 0.5 at (0.5, 0, 0), walked
+// on the CPU among the objects.
+struct BallFrame {
+  std::shared_ptr<const ObjectIndex> objects;
+  Camera camera;
+  std::unique_ptr<Walker> walker;
+};
+
+BallFrame orange_ball_frame() {
+  const PackedMesh& mesh = flat_box();
+  SceneObject ball = sphere("ball", {0.5, 0, 0}, 0.5);
+  ball.color = {1, 0.5, 0};
+  auto objects = indexed(mesh, {ball});
+  CameraSpec spec;
+  spec.eye = {-1.5, 0, 0};
+  spec.look = {1, 0, 0};
+  spec.width = 32;
+  spec.height = 24;
+  auto walker = make_cpu_walker(mesh);
+  walker->set_objects(objects);
+  return {objects, Camera(mesh, PointLocator(mesh), spec), std::move(walker)};
+}
+
+// A 90-degree view of the black hole from (0, -7, 1), over the ring of radius 4 around it in the
+// z = 0 plane (64 x 48 pixels).
+Camera camera_over_the_ring(const PackedMesh& mesh) {
+  CameraSpec spec;
+  spec.eye = {0, -7, 1};
+  spec.look = {0, 1, -0.1};
+  spec.fov_degrees = 90;
+  spec.width = 64;
+  spec.height = 48;
+  return Camera(mesh, PointLocator(mesh), spec);
+}
+
+// Place k of `count` evenly spaced on that ring.
+Vec3 on_the_ring(int k, int count) {
+  const double a = 2 * M_PI * k / count;
+  return {4 * std::cos(a), 4 * std::sin(a), 0};
+}
+
+// Twelve balls of radius 0.7 on the ring.
+std::vector<SceneObject> ring_of_balls() {
+  std::vector<SceneObject> ring;
+  for (int k = 0; k < 12; ++k)
+    ring.push_back(sphere("ball" + std::to_string(k), on_the_ring(k, 12), 0.7));
+  return ring;
+}
+
 TEST(Objects, FlatSphereIsHitWhereRaySphereIntersectionSays) {
   const PackedMesh& mesh = flat_box();
   const PointLocator locator(mesh);
@@ -445,25 +495,13 @@ TEST(Objects, AnIndexForAnotherMeshIsRefused) {
 }
 
 TEST(Objects, ShadingLightsObjectPixelsByTheHeadlight) {
-  const PackedMesh& mesh = flat_box();
-  const PointLocator locator(mesh);
-  SceneObject ball = sphere("ball", {0.5, 0, 0}, 0.5);
-  ball.color = {1, 0.5, 0};
-  auto objects = indexed(mesh, {ball});
-  CameraSpec spec;
-  spec.eye = {-1.5, 0, 0};
-  spec.look = {1, 0, 0};
-  spec.width = 32;
-  spec.height = 24;
-  const Camera camera(mesh, locator, spec);
-  auto walker = make_cpu_walker(mesh);
-  walker->set_objects(objects);
-  const auto hits = trace_frame(camera, *walker, {});
+  const BallFrame frame = orange_ball_frame();
+  const auto hits = trace_frame(frame.camera, *frame.walker, {});
   RgbImage image;
   image.width = 32;
   image.height = 24;
   image.pixels.assign(3 * hits.size(), 7);
-  shade_objects(mesh, *objects, hits, image);
+  shade_objects(flat_box(), *frame.objects, hits, image);
   // The centre pixel looks straight at the ball: full light, the ball's colour.
   const uint8_t* centre = image.at(16, 12);
   EXPECT_GE(centre[0], 250);
@@ -479,24 +517,13 @@ TEST(Objects, ShadingLightsObjectPixelsByTheHeadlight) {
 // samples would shade as degenerate rays.
 TEST(Objects, SupersampledShadingAveragesObjectColours) {
   const PackedMesh& mesh = flat_box();
-  const PointLocator locator(mesh);
-  SceneObject ball = sphere("ball", {0.5, 0, 0}, 0.5);
-  ball.color = {1, 0.5, 0};
-  auto objects = indexed(mesh, {ball});
-  CameraSpec spec;
-  spec.eye = {-1.5, 0, 0};
-  spec.look = {1, 0, 0};
-  spec.width = 32;
-  spec.height = 24;
-  const Camera camera(mesh, locator, spec);
-  auto walker = make_cpu_walker(mesh);
-  walker->set_objects(objects);
+  const BallFrame frame = orange_ball_frame();
   FrameOptions options;
   options.samples = 4;
-  const auto hits = trace_frame(camera, *walker, options);
+  const auto hits = trace_frame(frame.camera, *frame.walker, options);
   ShadeSpec shade;
   shade.kind = ShadeKind::kBoundary;
-  shade.objects = objects.get();
+  shade.objects = frame.objects.get();
   const RgbImage image = shade_samples(mesh, hits, 32, 24, 4, shade);
   const uint8_t* centre = image.at(16, 12);
   EXPECT_GE(centre[0], 250);
@@ -531,20 +558,9 @@ TEST(Objects, SupersampledShadingAveragesObjectColours) {
 // there (so the objects step cannot be walking the other model unnoticed).
 TEST(Objects, SmoothQuadraticAmongObjectsWalksAsWithoutThemUntilAnObjectIsMet) {
   const PackedMesh& mesh = blackhole_mesh();
-  const PointLocator locator(mesh);
-  std::vector<SceneObject> ring;
-  for (int k = 0; k < 12; ++k) {
-    const double a = 2 * M_PI * k / 12;
-    ring.push_back(sphere("ball" + std::to_string(k), {4 * std::cos(a), 4 * std::sin(a), 0}, 0.7));
-  }
+  const std::vector<SceneObject> ring = ring_of_balls();
   const auto objects = indexed(mesh, ring);
-  CameraSpec spec;
-  spec.eye = {0, -7, 1};
-  spec.look = {0, 1, -0.1};
-  spec.fov_degrees = 90;
-  spec.width = 64;
-  spec.height = 48;
-  const Camera camera(mesh, locator, spec);
+  const Camera camera = camera_over_the_ring(mesh);
   auto bare = make_cpu_walker(mesh, Precision::kDouble, 0, GeodesicModel::kSmoothQuadratic);
   auto among = make_cpu_walker(mesh, Precision::kDouble, 0, GeodesicModel::kSmoothQuadratic);
   among->set_objects(objects);
@@ -651,20 +667,8 @@ TEST(Objects, SmoothQuadraticHitsAFlatSphereWhereRaySphereIntersectionSays) {
 TEST(Objects, OpenClAndCpuAgreeOnObjectHits) {
   if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
   const PackedMesh& mesh = blackhole_mesh();
-  const PointLocator locator(mesh);
-  std::vector<SceneObject> ring;
-  for (int k = 0; k < 12; ++k) {
-    const double a = 2 * M_PI * k / 12;
-    ring.push_back(sphere("ball" + std::to_string(k), {4 * std::cos(a), 4 * std::sin(a), 0}, 0.7));
-  }
-  auto objects = indexed(mesh, ring);
-  CameraSpec spec;
-  spec.eye = {0, -7, 1};
-  spec.look = {0, 1, -0.1};
-  spec.fov_degrees = 90;
-  spec.width = 64;
-  spec.height = 48;
-  const Camera camera(mesh, locator, spec);
+  auto objects = indexed(mesh, ring_of_balls());
+  const Camera camera = camera_over_the_ring(mesh);
   for (GeodesicModel model :
        {GeodesicModel::kFlat, GeodesicModel::kSmooth, GeodesicModel::kSmoothQuadratic}) {
     SCOPED_TRACE(geodesic_model_name(model));
@@ -702,21 +706,12 @@ TEST(Objects, OpenClAndCpuAgreeOnObjectHits) {
 TEST(Objects, OpenClAndCpuAgreeOnMeshObjectHits) {
   if (list_opencl_devices().empty()) GTEST_SKIP() << "no OpenCL platform on this machine";
   const PackedMesh& mesh = blackhole_mesh();
-  const PointLocator locator(mesh);
   std::vector<SceneObject> ring;
-  for (int k = 0; k < 6; ++k) {
-    const double a = 2 * M_PI * k / 6;
-    ring.push_back(mesh_object("ico" + std::to_string(k), make_icosphere(0.7, 2),
-                               {4 * std::cos(a), 4 * std::sin(a), 0}));
-  }
+  for (int k = 0; k < 6; ++k)
+    ring.push_back(
+        mesh_object("ico" + std::to_string(k), make_icosphere(0.7, 2), on_the_ring(k, 6)));
   auto objects = indexed(mesh, ring);
-  CameraSpec spec;
-  spec.eye = {0, -7, 1};
-  spec.look = {0, 1, -0.1};
-  spec.fov_degrees = 90;
-  spec.width = 64;
-  spec.height = 48;
-  const Camera camera(mesh, locator, spec);
+  const Camera camera = camera_over_the_ring(mesh);
   for (GeodesicModel model : {GeodesicModel::kFlat, GeodesicModel::kSmooth}) {
     auto cpu = make_cpu_walker(mesh, Precision::kFloat, 0, model);
     auto device = make_opencl_walker(mesh, 0, 0, Precision::kFloat, std::nullopt, model);
