@@ -47,6 +47,28 @@ CheckResult make(const char* name, const char* description, const char* kind) {
   return r;
 }
 
+// Marks a check as not applying to this mesh, the note saying why.
+CheckResult& not_applicable(CheckResult& r, std::string why) {
+  r.applicable = false;
+  r.note = std::move(why);
+  return r;
+}
+
+// Records one violation by the mesh as a whole (not by one of its items), the note saying what.
+CheckResult& violated(CheckResult& r, std::string what) {
+  r.note = std::move(what);
+  ++r.violations;
+  return r;
+}
+
+// Sets the note to the parts one after another, as a default std::ostream writes them.
+template <typename... Parts>
+void set_note(CheckResult& r, const Parts&... parts) {
+  std::ostringstream note;
+  (note << ... << parts);
+  r.note = note.str();
+}
+
 // Splits [0, n) into blocks of `block_size` items and runs them on up to one thread per core
 // (util's parallel_for starts the threads): make_worker() gives each thread its callable
 // worker(block, begin, end), with whatever scratch it keeps, and the threads take the next block
@@ -337,13 +359,11 @@ CheckResult check_indices(const SpaceMesh& m, const CheckOptions& o) {
   Recorder rec{r, o.max_offenders};
   const auto n = static_cast<int64_t>(m.chart.size());
   if (m.has_edge_lengths() && m.edge_lengths.size() != m.tets.size()) {
-    r.note = std::to_string(m.edge_lengths.size()) + " edge-length records for " +
-             std::to_string(m.tets.size()) + " tets";
-    ++r.violations;
+    violated(r, std::to_string(m.edge_lengths.size()) + " edge-length records for " +
+                    std::to_string(m.tets.size()) + " tets");
   } else if ((m.has_embedding() || !m.has_edge_lengths()) && m.embedding.size() != m.chart.size()) {
-    r.note = "embedding has " + std::to_string(m.embedding.size()) + " points, chart has " +
-             std::to_string(m.chart.size());
-    ++r.violations;
+    violated(r, "embedding has " + std::to_string(m.embedding.size()) + " points, chart has " +
+                    std::to_string(m.chart.size()));
   }
   for (size_t t = 0; t < m.tets.size(); ++t) {
     const Tet& v = m.tets[t];
@@ -354,10 +374,7 @@ CheckResult check_indices(const SpaceMesh& m, const CheckOptions& o) {
     }
     if (bad) rec.add(static_cast<int64_t>(t));
   }
-  if (m.tets.empty()) {
-    r.note = "the mesh has no tetrahedra";
-    ++r.violations;
-  }
+  if (m.tets.empty()) violated(r, "the mesh has no tetrahedra");
   return r;
 }
 
@@ -386,21 +403,35 @@ bool close(double a, double b) {
 CheckResult check_w_array(const SpaceMesh& m, const CheckOptions& o) {
   CheckResult r =
       make("w_array", "the file's w point array equals the embedding's w (within 1e-9)", "vertex");
-  if (m.stored_w.empty()) {
-    r.applicable = false;
-    r.note = "no w array";
-    return r;
-  }
-  if (m.stored_w.size() != m.embedding.size()) {
-    r.note = "w has " + std::to_string(m.stored_w.size()) + " values for " +
-             std::to_string(m.embedding.size()) + " points";
-    ++r.violations;
-    return r;
-  }
+  if (m.stored_w.empty()) return not_applicable(r, "no w array");
+  if (m.stored_w.size() != m.embedding.size())
+    return violated(r, "w has " + std::to_string(m.stored_w.size()) + " values for " +
+                           std::to_string(m.embedding.size()) + " points");
   Recorder rec{r, o.max_offenders};
   for (size_t v = 0; v < m.embedding.size(); ++v)
     if (!close(m.stored_w[v], m.embedding[v][3])) rec.add(static_cast<int64_t>(v));
   return r;
+}
+
+// For the checks against the stored space: resolve(spec) takes what the check needs (`needed`,
+// e.g. "a metric") from the mesh's stored spec. Returns false, with r marked, where it cannot:
+// not applicable for an extrusion recipe (built by modelling steps, it has no closed form), one
+// violation where the spec does not parse or resolve() throws.
+template <typename Resolve>
+bool resolve_stored_spec(const SpaceMesh& m, CheckResult& r, const char* needed,
+                         const Resolve& resolve) {
+  try {
+    const SpaceSpec spec = parse_spec_text(m.metadata.spec_toml, "the stored spec");
+    if (space_info(spec.space).extrusion_recipe) {
+      not_applicable(r, spec.space + " is an extrusion recipe, without " + needed);
+      return false;
+    }
+    resolve(spec);
+  } catch (const Error& e) {
+    violated(r, std::string("the stored spec cannot be used: ") + e.what());
+    return false;
+  }
+  return true;
 }
 
 // Every vertex's R^4 position is the space's embedding of its chart point, when the mesh
@@ -412,30 +443,13 @@ CheckResult check_embedding_matches_space(const SpaceMesh& m, const CheckOptions
            "every vertex's R^4 position is the space's embedding of its chart point (within 1e-9 "
            "(1 + |X|) per coordinate)",
            "vertex");
-  if (m.metadata.spec_toml.empty()) {
-    r.applicable = false;
-    r.note = "no spec stored";
-    return r;
-  }
-  if (!m.has_embedding()) {
-    r.applicable = false;
-    r.note = "no embedding: the geometry is the tets' edge lengths";
-    return r;
-  }
+  if (m.metadata.spec_toml.empty()) return not_applicable(r, "no spec stored");
+  if (!m.has_embedding())
+    return not_applicable(r, "no embedding: the geometry is the tets' edge lengths");
   Embedding embedding;
-  try {
-    const SpaceSpec spec = parse_spec_text(m.metadata.spec_toml, "the stored spec");
-    if (space_info(spec.space).extrusion_recipe) {
-      r.applicable = false;
-      r.note = spec.space + " is an extrusion recipe, without a closed-form embedding";
-      return r;
-    }
-    embedding = space_embedding(spec);
-  } catch (const Error& e) {
-    r.note = std::string("the stored spec cannot be used: ") + e.what();
-    ++r.violations;
+  if (!resolve_stored_spec(m, r, "a closed-form embedding",
+                           [&](const SpaceSpec& spec) { embedding = space_embedding(spec); }))
     return r;
-  }
   Recorder rec{r, o.max_offenders};
   double worst = 0;
   for (size_t v = 0; v < m.chart.size() && v < m.embedding.size(); ++v) {
@@ -555,9 +569,7 @@ CheckResult check_embedding_volume(const std::vector<double>& relative, const Ch
     worst = std::min(worst, relative[t]);
     if (!(relative[t] > o.min_relative_volume)) rec.add(static_cast<int64_t>(t));
   }
-  std::ostringstream note;
-  note << "threshold " << o.min_relative_volume << " (regular tet = 1); smallest " << worst;
-  r.note = note.str();
+  set_note(r, "threshold ", o.min_relative_volume, " (regular tet = 1); smallest ", worst);
   return r;
 }
 
@@ -673,17 +685,10 @@ CheckResult check_prism_splits(const SpaceMesh& m, const CheckOptions& o) {
            "every quad shared by two prisms is split by the same diagonal on both sides", "prism");
   Recorder rec{r, o.max_offenders};
   const PrismRecord& pr = m.prisms;
-  if (pr.prism_vertices.empty()) {
-    r.applicable = false;
-    r.note = "not built from prisms";
-    return r;
-  }
-  if (pr.tet_prism.size() != m.tets.size()) {
-    r.note = "tet_prism has " + std::to_string(pr.tet_prism.size()) + " entries for " +
-             std::to_string(m.tets.size()) + " tets";
-    ++r.violations;
-    return r;
-  }
+  if (pr.prism_vertices.empty()) return not_applicable(r, "not built from prisms");
+  if (pr.tet_prism.size() != m.tets.size())
+    return violated(r, "tet_prism has " + std::to_string(pr.tet_prism.size()) + " entries for " +
+                           std::to_string(m.tets.size()) + " tets");
   // Prism -> its tets, in tet order (CSR).
   const size_t np = pr.prism_vertices.size();
   std::vector<int32_t> start(np + 1, 0);
@@ -748,11 +753,8 @@ CheckResult check_edge_lengths_realisable(const SpaceMesh& m, const CheckOptions
                        "Cayley-Menger determinants for its four faces and itself (relative to the "
                        "regular simplex, above 1e-12)",
                        "tet");
-  if (!m.has_edge_lengths()) {
-    r.applicable = false;
-    r.note = "the mesh has no edge lengths (its geometry is the embedding)";
-    return r;
-  }
+  if (!m.has_edge_lengths())
+    return not_applicable(r, "the mesh has no edge lengths (its geometry is the embedding)");
   Recorder rec{r, o.max_offenders};
   double worst = INFINITY;
   for (size_t t = 0; t < m.edge_lengths.size(); ++t) {
@@ -760,9 +762,7 @@ CheckResult check_edge_lengths_realisable(const SpaceMesh& m, const CheckOptions
     worst = std::min(worst, relative);
     if (!(relative > kMinRelativeCayleyMenger)) rec.add(static_cast<int64_t>(t));
   }
-  std::ostringstream note;
-  note << "smallest relative determinant " << worst;
-  r.note = note.str();
+  set_note(r, "smallest relative determinant ", worst);
   return r;
 }
 
@@ -774,30 +774,15 @@ CheckResult check_edge_lengths_match_space(const SpaceMesh& m, const CheckOption
                        "every edge length is the stored metric's length of its chart segment "
                        "(within 1e-9 relative)",
                        "tet");
-  if (!m.has_edge_lengths() || m.metadata.spec_toml.empty()) {
-    r.applicable = false;
-    r.note = m.has_edge_lengths() ? "no spec stored" : "the mesh has no edge lengths";
-    return r;
-  }
+  if (!m.has_edge_lengths() || m.metadata.spec_toml.empty())
+    return not_applicable(r,
+                          m.has_edge_lengths() ? "no spec stored" : "the mesh has no edge lengths");
   Metric metric;
-  try {
-    const SpaceSpec spec = parse_spec_text(m.metadata.spec_toml, "the stored spec");
-    if (space_info(spec.space).extrusion_recipe) {
-      r.applicable = false;
-      r.note = spec.space + " is an extrusion recipe, without a metric";
-      return r;
-    }
-    metric = resolve_builtin_space(spec).metric;
-  } catch (const Error& e) {
-    r.note = std::string("the stored spec cannot be used: ") + e.what();
-    ++r.violations;
+  if (!resolve_stored_spec(m, r, "a metric", [&](const SpaceSpec& spec) {
+        metric = resolve_builtin_space(spec).metric;
+      }))
     return r;
-  }
-  if (!metric) {
-    r.applicable = false;
-    r.note = "the stored space has no metric";
-    return r;
-  }
+  if (!metric) return not_applicable(r, "the stored space has no metric");
   Recorder rec{r, o.max_offenders};
   double worst = 0;
   for (size_t t = 0; t < m.tets.size() && t < m.edge_lengths.size(); ++t) {
@@ -815,9 +800,7 @@ CheckResult check_edge_lengths_match_space(const SpaceMesh& m, const CheckOption
     }
     if (bad) rec.add(static_cast<int64_t>(t));
   }
-  std::ostringstream note;
-  note << "largest relative difference " << worst;
-  r.note = note.str();
+  set_note(r, "largest relative difference ", worst);
   return r;
 }
 
@@ -828,11 +811,7 @@ CheckResult check_edge_lengths_shared(const SpaceMesh& m, const CheckOptions& o)
                        "tets sharing an edge (hence the two sides of every interior face) give it "
                        "the same length, within 1e-9 relative",
                        "tet");
-  if (!m.has_edge_lengths()) {
-    r.applicable = false;
-    r.note = "the mesh has no edge lengths";
-    return r;
-  }
+  if (!m.has_edge_lengths()) return not_applicable(r, "the mesh has no edge lengths");
   Recorder rec{r, o.max_offenders};
   std::unordered_map<uint64_t, double> first;
   first.reserve(m.tets.size() * 2);
@@ -851,9 +830,7 @@ CheckResult check_edge_lengths_shared(const SpaceMesh& m, const CheckOptions& o)
     }
     if (bad) rec.add(static_cast<int64_t>(t));
   }
-  std::ostringstream note;
-  note << "largest relative difference " << worst;
-  r.note = note.str();
+  set_note(r, "largest relative difference ", worst);
   return r;
 }
 
@@ -870,19 +847,13 @@ CheckResult check_vertex_normals(const SpaceMesh& m, const CheckOptions& o) {
   Recorder rec{r, o.max_offenders};
   const size_t nv = m.chart.size();
   const bool has_normals = !m.vertex_normals.empty(), has_jacobians = !m.vertex_jacobians.empty();
-  if (!has_normals && !has_jacobians) {
-    r.applicable = false;
-    r.note = "the mesh carries no vertex normals";
-    return r;
-  }
+  if (!has_normals && !has_jacobians)
+    return not_applicable(r, "the mesh carries no vertex normals");
   if ((has_normals && m.vertex_normals.size() != nv) ||
-      (has_jacobians && m.vertex_jacobians.size() != nv)) {
-    r.note = std::to_string(m.vertex_normals.size()) + " normals and " +
-             std::to_string(m.vertex_jacobians.size()) + " Jacobians for " + std::to_string(nv) +
-             " vertices";
-    ++r.violations;
-    return r;
-  }
+      (has_jacobians && m.vertex_jacobians.size() != nv))
+    return violated(r, std::to_string(m.vertex_normals.size()) + " normals and " +
+                           std::to_string(m.vertex_jacobians.size()) + " Jacobians for " +
+                           std::to_string(nv) + " vertices");
   std::vector<uint8_t> bad(nv, 0);
   std::vector<uint8_t> defined(nv, 0);
   parallel_ranges(nv, [&](size_t begin, size_t end) {
@@ -957,16 +928,27 @@ bool valid_gluing_map(const SpaceMesh& m) {
 // map with neighbours. Returns false, with r marked not applicable or failed, when they cannot.
 bool glued_face_check_can_run(const SpaceMesh& m, CheckResult& r) {
   if (m.glued_vertex.empty()) {
-    r.applicable = false;
-    r.note = "nothing is glued";
+    not_applicable(r, "nothing is glued");
     return false;
   }
   if (!valid_gluing_map(m) || m.neighbors.size() != m.tets.size()) {
-    r.note = "the gluing map is out of range or not idempotent, or neighbours are missing";
-    ++r.violations;
+    violated(r, "the gluing map is out of range or not idempotent, or neighbours are missing");
     return false;
   }
   return true;
+}
+
+// Records each tet with a glued face f for which face_bad(t, f, u) holds, u the tet across f.
+// Every glued face is looked at, also after a bad one, so face_bad may gather figures.
+template <typename FaceBad>
+void record_tets_with_bad_glued_faces(const SpaceMesh& m, Recorder& rec, const FaceBad& face_bad) {
+  for (size_t t = 0; t < m.tets.size(); ++t) {
+    const auto tet = static_cast<int32_t>(t);
+    bool bad = false;
+    for (int f = 0; f < 4; ++f)
+      if (is_glued_face(m, tet, f)) bad = face_bad(tet, f, m.neighbors[t][f]) || bad;
+    if (bad) rec.add(tet);
+  }
 }
 
 // Every glued face is paired exactly once, with a face of its neighbour made of the glued copies
@@ -981,54 +963,43 @@ CheckResult check_glued_faces(const SpaceMesh& m, const CheckOptions& o) {
   Recorder rec{r, o.max_offenders};
   size_t pairs = 0;
   double worst = 0;
-  for (size_t t = 0; t < m.tets.size(); ++t) {
-    bool bad = false;
-    for (int f = 0; f < 4; ++f) {
-      if (!is_glued_face(m, static_cast<int32_t>(t), f)) continue;
-      const int32_t u = m.neighbors[t][f];
-      // The faces of u made of the same representatives: exactly one, and it points back at t.
-      int32_t here[3], rep[3];
-      for (int k = 0; k < 3; ++k) {
-        here[k] = m.tets[t][kTetFaceVertices[f][k]];
-        rep[k] = m.glued_vertex[here[k]];
-      }
-      int matches = 0, match_face = -1;
-      for (int g = 0; g < 4; ++g) {
-        int found = 0;
-        for (int k = 0; k < 3; ++k)
-          for (int l = 0; l < 3; ++l)
-            found += m.glued_vertex[m.tets[u][kTetFaceVertices[g][l]]] == rep[k];
-        if (found == 3) {
-          ++matches;
-          match_face = g;
-        }
-      }
-      if (matches != 1 || m.neighbors[u][match_face] != static_cast<int32_t>(t)) {
-        bad = true;
-        continue;
-      }
-      if (static_cast<int32_t>(t) < u) ++pairs;
-      int32_t there[3];
-      for (int k = 0; k < 3; ++k)
-        for (int l = 0; l < 3; ++l) {
-          const int32_t v = m.tets[u][kTetFaceVertices[match_face][l]];
-          if (m.glued_vertex[v] == rep[k]) there[k] = v;
-        }
-      double longest = 0, diff = 0;
-      for (int k = 0; k < 3; ++k) {
-        const double a = norm(sub(m.embedding[here[k]], m.embedding[here[(k + 1) % 3]]));
-        const double b = norm(sub(m.embedding[there[k]], m.embedding[there[(k + 1) % 3]]));
-        longest = std::max(longest, std::max(a, b));
-        diff = std::max(diff, std::abs(a - b));
-      }
-      worst = std::max(worst, longest > 0 ? diff / longest : 0.0);
-      if (!(diff <= 1e-9 * longest)) bad = true;
+  record_tets_with_bad_glued_faces(m, rec, [&](int32_t t, int f, int32_t u) {
+    // The faces of u made of the same representatives: exactly one, and it points back at t.
+    int32_t here[3], rep[3];
+    for (int k = 0; k < 3; ++k) {
+      here[k] = m.tets[t][kTetFaceVertices[f][k]];
+      rep[k] = m.glued_vertex[here[k]];
     }
-    if (bad) rec.add(static_cast<int64_t>(t));
-  }
-  std::ostringstream note;
-  note << pairs << " glued face pairs; largest relative edge-length difference " << worst;
-  r.note = note.str();
+    int matches = 0, match_face = -1;
+    for (int g = 0; g < 4; ++g) {
+      int found = 0;
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l)
+          found += m.glued_vertex[m.tets[u][kTetFaceVertices[g][l]]] == rep[k];
+      if (found == 3) {
+        ++matches;
+        match_face = g;
+      }
+    }
+    if (matches != 1 || m.neighbors[u][match_face] != t) return true;
+    if (t < u) ++pairs;
+    int32_t there[3];
+    for (int k = 0; k < 3; ++k)
+      for (int l = 0; l < 3; ++l) {
+        const int32_t v = m.tets[u][kTetFaceVertices[match_face][l]];
+        if (m.glued_vertex[v] == rep[k]) there[k] = v;
+      }
+    double longest = 0, diff = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double a = norm(sub(m.embedding[here[k]], m.embedding[here[(k + 1) % 3]]));
+      const double b = norm(sub(m.embedding[there[k]], m.embedding[there[(k + 1) % 3]]));
+      longest = std::max(longest, std::max(a, b));
+      diff = std::max(diff, std::abs(a - b));
+    }
+    worst = std::max(worst, longest > 0 ? diff / longest : 0.0);
+    return !(diff <= 1e-9 * longest);
+  });
+  set_note(r, pairs, " glued face pairs; largest relative edge-length difference ", worst);
   return r;
 }
 
@@ -1048,23 +1019,17 @@ CheckResult check_glued_orientation(const SpaceMesh& m, const CheckOptions& o) {
     for (int k = 0; k < 3; ++k) rep[k] = m.glued_vertex[m.tets[t][kTetFaceVertices[f][k]]];
     return rep;
   };
-  for (size_t t = 0; t < m.tets.size(); ++t) {
-    bool bad = false;
-    for (int f = 0; f < 4; ++f) {
-      if (!is_glued_face(m, static_cast<int32_t>(t), f)) continue;
-      const int32_t u = m.neighbors[t][f];
-      const std::array<int32_t, 3> here = outward(static_cast<int32_t>(t), f);
-      bool opposite = false;
-      for (int g = 0; g < 4 && !opposite; ++g) {
-        const std::array<int32_t, 3> there = outward(u, g);
-        for (int k = 0; k < 3; ++k)
-          if (there[k] == here[0])
-            opposite = there[(k + 1) % 3] == here[2] && there[(k + 2) % 3] == here[1];
-      }
-      if (!opposite) bad = true;
+  record_tets_with_bad_glued_faces(m, rec, [&](int32_t t, int f, int32_t u) {
+    const std::array<int32_t, 3> here = outward(t, f);
+    bool opposite = false;
+    for (int g = 0; g < 4 && !opposite; ++g) {
+      const std::array<int32_t, 3> there = outward(u, g);
+      for (int k = 0; k < 3; ++k)
+        if (there[k] == here[0])
+          opposite = there[(k + 1) % 3] == here[2] && there[(k + 2) % 3] == here[1];
     }
-    if (bad) rec.add(static_cast<int64_t>(t));
-  }
+    return !opposite;
+  });
   return r;
 }
 
@@ -1080,11 +1045,9 @@ CheckResult check_gluing_map(const SpaceMesh& m, const CheckOptions& o) {
   const auto& options = m.metadata.options;
   const auto periodic = options.find("periodic");
   const auto domain = options.find("domain");
-  if (m.glued_vertex.empty() || periodic == options.end() || domain == options.end()) {
-    r.applicable = false;
-    r.note = m.glued_vertex.empty() ? "nothing is glued" : "no recorded periodic box";
-    return r;
-  }
+  if (m.glued_vertex.empty() || periodic == options.end() || domain == options.end())
+    return not_applicable(r,
+                          m.glued_vertex.empty() ? "nothing is glued" : "no recorded periodic box");
   Recorder rec{r, o.max_offenders};
   Domain box;
   std::array<bool, 3> axes{};
@@ -1095,15 +1058,9 @@ CheckResult check_gluing_map(const SpaceMesh& m, const CheckOptions& o) {
     const auto twist = options.find("twist");
     quarter_turns = parse_twist(twist == options.end() ? "" : twist->second);
   } catch (const Error& e) {
-    r.note = std::string("the recorded gluing does not parse: ") + e.what();
-    ++r.violations;
-    return r;
+    return violated(r, std::string("the recorded gluing does not parse: ") + e.what());
   }
-  if (!valid_gluing_map(m)) {
-    r.note = "the gluing map is out of range or not idempotent";
-    ++r.violations;
-    return r;
-  }
+  if (!valid_gluing_map(m)) return violated(r, "the gluing map is out of range or not idempotent");
   double size = 0;
   for (int axis = 0; axis < 3; ++axis) size = std::max(size, box.box_max[axis] - box.box_min[axis]);
   double worst = 0;
@@ -1113,11 +1070,8 @@ CheckResult check_gluing_map(const SpaceMesh& m, const CheckOptions& o) {
     worst = std::max(worst, miss);
     if (!(miss <= 1e-9 * size)) rec.add(static_cast<int64_t>(v));
   }
-  std::ostringstream note;
-  note << "periodic " << periodic->second;
-  if (quarter_turns) note << ", twist " << options.at("twist");
-  note << "; largest miss " << worst;
-  r.note = note.str();
+  const std::string twist = quarter_turns ? ", twist " + options.at("twist") : "";
+  set_note(r, "periodic ", periodic->second, twist, "; largest miss ", worst);
   return r;
 }
 
