@@ -766,6 +766,21 @@ CheckResult check_edge_lengths_realisable(const SpaceMesh& m, const CheckOptions
   return r;
 }
 
+// Records each tet with an edge e (kTetEdgeVertices, from vertex a to b) for which
+// edge_bad(t, e, a, b) holds. Every edge is looked at, also after a bad one, so edge_bad may
+// gather figures.
+template <typename EdgeBad>
+void record_tets_with_bad_edges(const SpaceMesh& m, Recorder& rec, const EdgeBad& edge_bad) {
+  for (size_t t = 0; t < m.tets.size() && t < m.edge_lengths.size(); ++t) {
+    bool bad = false;
+    for (int e = 0; e < 6; ++e) {
+      const int32_t a = m.tets[t][kTetEdgeVertices[e][0]], b = m.tets[t][kTetEdgeVertices[e][1]];
+      bad = edge_bad(t, e, a, b) || bad;
+    }
+    if (bad) rec.add(static_cast<int64_t>(t));
+  }
+}
+
 // A metric space's lengths are its metric's: with the spec stored, every edge's length is
 // recomputed (the same 5-point Gauss-Legendre quadrature) and compared within 1e-9 relative, far
 // above the rounding of a file round trip, far below a changed digit.
@@ -785,21 +800,16 @@ CheckResult check_edge_lengths_match_space(const SpaceMesh& m, const CheckOption
   if (!metric) return not_applicable(r, "the stored space has no metric");
   Recorder rec{r, o.max_offenders};
   double worst = 0;
-  for (size_t t = 0; t < m.tets.size() && t < m.edge_lengths.size(); ++t) {
-    bool bad = false;
-    for (int e = 0; e < 6; ++e) {
-      double expected = NAN;
-      try {
-        expected = metric_segment_length(metric, m.chart[m.tets[t][kTetEdgeVertices[e][0]]],
-                                         m.chart[m.tets[t][kTetEdgeVertices[e][1]]]);
-      } catch (const Error&) {
-      }
-      const double difference = std::abs(m.edge_lengths[t][e] - expected);
-      if (std::isfinite(difference)) worst = std::max(worst, difference / expected);
-      if (!(difference <= 1e-9 * expected)) bad = true;
+  record_tets_with_bad_edges(m, rec, [&](size_t t, int e, int32_t a, int32_t b) {
+    double expected = NAN;
+    try {
+      expected = metric_segment_length(metric, m.chart[a], m.chart[b]);
+    } catch (const Error&) {
     }
-    if (bad) rec.add(static_cast<int64_t>(t));
-  }
+    const double difference = std::abs(m.edge_lengths[t][e] - expected);
+    if (std::isfinite(difference)) worst = std::max(worst, difference / expected);
+    return !(difference <= 1e-9 * expected);
+  });
   set_note(r, "largest relative difference ", worst);
   return r;
 }
@@ -816,20 +826,14 @@ CheckResult check_edge_lengths_shared(const SpaceMesh& m, const CheckOptions& o)
   std::unordered_map<uint64_t, double> first;
   first.reserve(m.tets.size() * 2);
   double worst = 0;
-  for (size_t t = 0; t < m.tets.size() && t < m.edge_lengths.size(); ++t) {
-    bool bad = false;
-    for (int e = 0; e < 6; ++e) {
-      int32_t a = m.tets[t][kTetEdgeVertices[e][0]], b = m.tets[t][kTetEdgeVertices[e][1]];
-      if (a > b) std::swap(a, b);
-      const double length = m.edge_lengths[t][e];
-      const auto [it, added] = first.emplace(pack_pair(a, b), length);
-      if (added) continue;
-      const double difference = std::abs(it->second - length);
-      worst = std::max(worst, difference / std::max(std::abs(it->second), 1e-300));
-      if (!(difference <= 1e-9 * std::abs(it->second))) bad = true;
-    }
-    if (bad) rec.add(static_cast<int64_t>(t));
-  }
+  record_tets_with_bad_edges(m, rec, [&](size_t t, int e, int32_t a, int32_t b) {
+    const double length = m.edge_lengths[t][e];
+    const auto [it, added] = first.emplace(pack_pair(std::min(a, b), std::max(a, b)), length);
+    if (added) return false;
+    const double difference = std::abs(it->second - length);
+    worst = std::max(worst, difference / std::max(std::abs(it->second), 1e-300));
+    return !(difference <= 1e-9 * std::abs(it->second));
+  });
   set_note(r, "largest relative difference ", worst);
   return r;
 }
