@@ -987,12 +987,15 @@ CheckResult check_glued_faces(const SpaceMesh& m, const CheckOptions& o) {
     }
     if (matches != 1 || m.neighbors[u][match_face] != t) return true;
     if (t < u) ++pairs;
-    int32_t there[3];
+    // A gluing map that sends two of the face's vertices to one representative still counts
+    // three matches above; a representative met by none of the partner's vertices is a bad face.
+    int32_t there[3] = {-1, -1, -1};
     for (int k = 0; k < 3; ++k)
       for (int l = 0; l < 3; ++l) {
         const int32_t v = m.tets[u][kTetFaceVertices[match_face][l]];
         if (m.glued_vertex[v] == rep[k]) there[k] = v;
       }
+    if (there[0] < 0 || there[1] < 0 || there[2] < 0) return true;
     double longest = 0, diff = 0;
     for (int k = 0; k < 3; ++k) {
       const double a = norm(sub(m.embedding[here[k]], m.embedding[here[(k + 1) % 3]]));

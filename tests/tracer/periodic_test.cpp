@@ -157,6 +157,30 @@ TEST(Periodic, BrokenGluingIsRejected) {
   EXPECT_THROW(pack_bases(moved), Error);
 }
 
+// A glued copy whose gluing map names the representative of another vertex of the same glued
+// face: that face's partner still matches it three times over (one representative twice), but a
+// representative of the partner is met by none of its vertices. The check counts the face as bad
+// (it used to read an unset vertex there and could crash).
+TEST(Periodic, GluingMapToTheWrongRepresentativeIsAViolationNotACrash) {
+  SpaceMesh mesh = periodic_box("xyz");
+  int32_t copy = -1, twin = -1;
+  for (size_t t = 0; t < mesh.tets.size() && copy < 0; ++t)
+    for (int f = 0; f < 4 && copy < 0; ++f) {
+      if (!is_glued_face(mesh, static_cast<int32_t>(t), f)) continue;
+      for (int k = 0; k < 3 && copy < 0; ++k) {
+        const int32_t v = mesh.tets[t][kTetFaceVertices[f][k]];
+        if (mesh.glued_vertex[v] == v) continue;
+        copy = v;
+        twin = mesh.tets[t][kTetFaceVertices[f][(k + 1) % 3]];
+      }
+    }
+  ASSERT_GE(copy, 0);
+  mesh.glued_vertex[copy] = mesh.glued_vertex[twin];
+  const CheckResult& glued = check_named(check_mesh(mesh), "glued_faces");
+  EXPECT_TRUE(glued.applicable);
+  EXPECT_GT(glued.violations, 0u) << glued.note;
+}
+
 TEST(Periodic, BadRequestsAreRefused) {
   auto refused = [](const std::string& space, const std::string& domain, const std::string& axes,
                     double max_edge, const std::string& words) {
