@@ -169,6 +169,125 @@ SM_FUNC sm_vec3 sm_direction_to_exit(SM_INT exit_face, sm_vec3 d) {
   return d;
 }
 
+/* The slot rotation of walk.h's step to the base of exit face `exit_face`, for a position. */
+SM_FUNC sm_vec3 sm_position_to_exit(SM_INT exit_face, sm_vec3 p) {
+  if (exit_face == SM_EXIT_PREV_PAIR) {
+    p = sm_position_to_prev(p);
+  } else if (exit_face == SM_EXIT_NEXT_PAIR) {
+    p = sm_position_to_next(p);
+  }
+  if (exit_face != SM_EXIT_BASE) p = sm_position_to_pair(p);
+  return p;
+}
+
+/* The start of a step through a tet with a normal field (base b): counts the step, picks the
+ * exit face along the ray's direction and moves the ray's length to it, giving the exit point *p
+ * and the direction D in Cartesian terms *cd (computed once: for the length, as
+ * sm_cartesian_norm's sum, and for the turn). Returns the exit face, or -1 where the step ends
+ * here (status degenerate, or length inside the tet). */
+SM_FUNC SM_INT sm_smooth_step_to_exit(const SM_GLOBAL sm_base* b, sm_ray* ray, sm_vec3* cd,
+                                      sm_vec3* p) {
+  SM_REAL t;
+  const SM_INT exit_face = sm_step_select(ray, &t);
+  if (exit_face < 0) return -1;
+  if (sm_stop_at_length(b, ray, t)) return -1;
+  *cd = sm_to_cartesian(b, ray->dir);
+  ray->length += t * SM_SQRT(sm_dot3(*cd, *cd));
+  *p =
+      sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v, ray->pos.w + t * ray->dir.w);
+  return exit_face;
+}
+
+/* The end of a step of the smooth models, shared by the linear and quadratic fields' steps and
+ * the quadratic model's unturned step: the ray is at p on exit face `exit_face` (in the step's
+ * slot terms) with direction d and normal part normal_part (its R^4 tangent's component along
+ * the tet's facet normal N). Turns p and d to the base h of the exit face, then grazes, stops on
+ * the boundary or passes through the hinge into the neighbour. hinge_cos, hinge_sin and carry
+ * are the tet record's. exit_normal is the field's normal at p (walk_smooth.h's sm_normal, in
+ * the step's slot terms), which goes on in the ray as the next step's entry normal; null for a
+ * tet without a field, whose step neither grazes (its exit face is chosen by the motion, which
+ * its direction need not point out of) nor carries a normal out (carry must be 0). */
+SM_FUNC void sm_smooth_step_exit(const SM_GLOBAL sm_base* bases,
+                                 const SM_GLOBAL SM_INT* face_boundary,
+                                 const SM_GLOBAL SM_REAL* hinge_cos_of,
+                                 const SM_GLOBAL SM_REAL* hinge_sin_of, SM_INT carry,
+                                 const sm_normal* exit_normal, SM_INT exit_face, sm_vec3 p,
+                                 sm_vec3 d, SM_REAL normal_part, sm_ray* ray) {
+  const SM_INT slot = ray->base % 12;
+  p = sm_clamp_to_face(sm_position_to_exit(exit_face, p));
+  d = sm_direction_to_exit(exit_face, d);
+  const SM_INT h = ray->base - slot + sm_exit_slot[4 * slot + exit_face];
+  const SM_GLOBAL sm_base* crossed = &bases[h];
+  /* The exit normal's tangential part in the exit base's barycentric and Cartesian terms. */
+  sm_vec3 tn = sm_vec((SM_REAL)0, (SM_REAL)0, (SM_REAL)0);
+  sm_vec3 cn = tn;
+  SM_REAL alpha = (SM_REAL)0;
+  if (exit_normal) {
+    tn = sm_direction_to_exit(exit_face, exit_normal->t);
+    cn = sm_to_cartesian(crossed, tn);
+    alpha = exit_normal->alpha;
+    ray->normal_inv = exit_normal->inv;
+    if (!(d.w < (SM_REAL)0)) {
+      /* The turn carried a ray that met the face almost tangentially back into this tet (in the
+       * frame of h, whose base face is the exit face, leaving means d.w < 0): the smooth
+       * geodesic grazes the face here without crossing it. It goes on inside this tet, from the
+       * face, and the next step picks another exit (a ray stopped here instead was lost as
+       * degenerate). */
+      ray->pos = p;
+      ray->dir = d;
+      ray->base = h;
+      ray->normal_t = tn;
+      ray->normal_c = cn;
+      ray->normal_alpha = alpha;
+      return;
+    }
+  }
+  const SM_INT next_base = crossed->cpair;
+  if (next_base < 0) {
+    ray->normal_alpha = (SM_REAL)0;
+    sm_step_boundary(face_boundary, ray, h, p, d);
+    return;
+  }
+  SM_CHECK_INDEX(next_base, ray->base_count, "cpair");
+  /* The passage of walk.h with the height over the face replaced by the projection onto the
+   * neighbour's 3-plane: the out-of-face part -z and the normal part combine through the hinge
+   * into the neighbour's height, z' = (-z cos + normal_part sin) (one division folded into
+   * hinge_sin on the host, and k / k' into the kernel base's k_ratio). */
+  const SM_GLOBAL sm_base* cpair = &bases[next_base];
+  const SM_INT face = (h % 12) / 3;
+  const SM_REAL hinge_cos = hinge_cos_of[face];
+  const SM_REAL hinge_sin = hinge_sin_of[face];
+  const SM_REAL k_cos = crossed->k_ratio * hinge_cos;
+  const sm_vec3 c = sm_to_cartesian(crossed, d);
+  const SM_REAL w = -k_cos * d.w + normal_part * hinge_sin;
+  const SM_REAL v = (c.v - cpair->j * w) * cpair->inv_h;
+  const SM_REAL u = (-c.u - cpair->g * v - cpair->i * w) * cpair->inv_d;
+  /* The exit normal n = (x, y, z) + alpha N (Cartesian in the frame of h) in the neighbour's
+   * terms: the hinge turns the plane of m = -e_z and N into that of m' and N' = cos N - sin' m
+   * (sin' = N.m' = hinge_sin k'), so n.m' = -z cos + alpha sin' and n.N' = alpha cos + z sin';
+   * the in-face part goes as a direction does in the passage, and |n| is unchanged. */
+  if ((carry >> face) & 1) {
+    const SM_REAL wn = -k_cos * tn.w + alpha * hinge_sin;
+    const SM_REAL vn = (cn.v - cpair->j * wn) * cpair->inv_h;
+    const SM_REAL un = (-cn.u - cpair->g * vn - cpair->i * wn) * cpair->inv_d;
+    ray->normal_t = sm_vec(un, vn, wn);
+    ray->normal_c = sm_vec(-cn.u, cn.v, cpair->k * wn);
+    ray->normal_alpha = alpha * hinge_cos + cn.w * hinge_sin * cpair->k;
+  } else {
+    ray->normal_alpha = (SM_REAL)0;
+  }
+  /* The tangent's component along the neighbour's facet normal N', as the normal's above:
+   * normal_part cos + z sin' (z the Cartesian out-of-face part). The quadratic model's unturned
+   * tets carry it across (sm_ray's out_of_plane); the flat unfolding below keeps none. A ray
+   * that meets the face almost tangentially can be turned back across it by the projection (its
+   * normal part outweighs its tiny out-of-face part). The face is then crossed as the flat walk
+   * crosses it, unfolded, which keeps the ray going. */
+  ray->out_of_plane =
+      w > (SM_REAL)0 ? normal_part * hinge_cos + c.w * hinge_sin * cpair->k : (SM_REAL)0;
+  sm_step_enter(ray, next_base, p,
+                w > (SM_REAL)0 ? sm_vec(u, v, w) : sm_direction_passage(crossed, cpair, d));
+}
+
 /* One step of the smooth model: walk.h's sm_walk_step, with the direction turned from the entry
  * to the exit normal and, at the passage, projected onto the neighbour's 3-plane through the
  * hinge. A tet marked flat takes walk.h's step unchanged. The exit normal goes on in the ray as
@@ -186,100 +305,16 @@ SM_FUNC void sm_walk_step_smooth(const SM_GLOBAL sm_base* bases,
     sm_walk_step(bases, face_boundary, ray);
     return;
   }
-  ray->steps += 1;
-  SM_REAL t;
-  const SM_INT exit_face = sm_select_exit(ray->pos, ray->dir, &t);
-  if (exit_face < 0 || !SM_ISFINITE(t)) {
-    ray->status = SM_STATUS_DEGENERATE;
-    return;
-  }
   const SM_GLOBAL sm_base* b = &bases[ray->base];
-  if (sm_stop_at_length(b, ray, t)) return;
-  /* D in Cartesian terms, once: for the length (sm_cartesian_norm's sum) and the turn. */
-  const sm_vec3 cd = sm_to_cartesian(b, ray->dir);
-  ray->length += t * SM_SQRT(sm_dot3(cd, cd));
-  sm_vec3 p =
-      sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v, ray->pos.w + t * ray->dir.w);
+  sm_vec3 cd, p;
+  const SM_INT exit_face = sm_smooth_step_to_exit(b, ray, &cd, &p);
+  if (exit_face < 0) return;
   const sm_normal na = sm_entry_normal(b, s, slot, ray);
   const sm_normal nb = sm_normal_at(b, s, slot, p);
   SM_REAL normal_part;
-  sm_vec3 d = sm_smooth_turn_cartesian(&na, &nb, ray->dir, cd, model, &normal_part);
-  if (exit_face == SM_EXIT_PREV_PAIR) {
-    p = sm_position_to_prev(p);
-  } else if (exit_face == SM_EXIT_NEXT_PAIR) {
-    p = sm_position_to_next(p);
-  }
-  if (exit_face != SM_EXIT_BASE) p = sm_position_to_pair(p);
-  d = sm_direction_to_exit(exit_face, d);
-  /* The exit normal's tangential part in the exit base's barycentric terms. */
-  const sm_vec3 tn = sm_direction_to_exit(exit_face, nb.t);
-  const SM_INT h = ray->base - slot + sm_exit_slot[4 * slot + exit_face];
-  const SM_GLOBAL sm_base* crossed = &bases[h];
-  const sm_vec3 cn = sm_to_cartesian(crossed, tn);
-  ray->normal_inv = nb.inv;
-  p = sm_clamp_to_face(p);
-  if (!(d.w < (SM_REAL)0)) {
-    /* The turn carried a ray that met the face almost tangentially back into this tet (in the
-     * frame of h, whose base face is the exit face, leaving means d.w < 0): the smooth geodesic
-     * grazes the face here without crossing it. It goes on inside this tet, from the face, and
-     * the next step picks another exit (a ray stopped here instead was lost as degenerate). */
-    ray->pos = p;
-    ray->dir = d;
-    ray->base = h;
-    ray->normal_t = tn;
-    ray->normal_c = cn;
-    ray->normal_alpha = nb.alpha;
-    return;
-  }
-  const SM_INT next_base = crossed->cpair;
-  if (next_base < 0) {
-    SM_CHECK_INDEX(h / 3, ray->base_count / 3, "face_boundary index");
-    ray->pos = p;
-    ray->dir = d;
-    ray->base = h;
-    ray->normal_alpha = (SM_REAL)0;
-    ray->boundary = face_boundary[h / 3];
-    ray->status = SM_STATUS_BOUNDARY;
-    return;
-  }
-  SM_CHECK_INDEX(next_base, ray->base_count, "cpair");
-  /* The passage of walk.h with the height over the face replaced by the projection onto the
-   * neighbour's 3-plane: the out-of-face part -z and the normal part combine through the hinge
-   * into the neighbour's height, z' = (-z cos + normal_part sin) (one division folded into
-   * hinge_sin on the host, and k / k' into the kernel base's k_ratio). */
-  const SM_GLOBAL sm_base* cpair = &bases[next_base];
-  const SM_INT face = (h % 12) / 3;
-  const SM_REAL hinge_cos = s->hinge_cos[face];
-  const SM_REAL hinge_sin = s->hinge_sin[face];
-  const SM_REAL k_cos = crossed->k_ratio * hinge_cos;
-  const sm_vec3 c = sm_to_cartesian(crossed, d);
-  const SM_REAL w = -k_cos * d.w + normal_part * hinge_sin;
-  const SM_REAL v = (c.v - cpair->j * w) * cpair->inv_h;
-  const SM_REAL u = (-c.u - cpair->g * v - cpair->i * w) * cpair->inv_d;
-  /* The exit normal n = (x, y, z) + alpha N (Cartesian in the frame of h) in the neighbour's
-   * terms: the hinge turns the plane of m = -e_z and N into that of m' and N' = cos N - sin' m
-   * (sin' = N.m' = hinge_sin k'), so n.m' = -z cos + alpha sin' and n.N' = alpha cos + z sin';
-   * the in-face part goes as a direction does in the passage, and |n| is unchanged. */
-  if ((s->carry >> face) & 1) {
-    const SM_REAL wn = -k_cos * tn.w + nb.alpha * hinge_sin;
-    const SM_REAL vn = (cn.v - cpair->j * wn) * cpair->inv_h;
-    const SM_REAL un = (-cn.u - cpair->g * vn - cpair->i * wn) * cpair->inv_d;
-    ray->normal_t = sm_vec(un, vn, wn);
-    ray->normal_c = sm_vec(-cn.u, cn.v, cpair->k * wn);
-    ray->normal_alpha = nb.alpha * hinge_cos + cn.w * hinge_sin * cpair->k;
-  } else {
-    ray->normal_alpha = (SM_REAL)0;
-  }
-  /* A ray that meets the face almost tangentially can be turned back across it by the
-   * projection (its normal part outweighs its tiny out-of-face part). The face is then crossed
-   * as the flat walk crosses it, unfolded, which keeps the ray going. */
-  d = w > (SM_REAL)0 ? sm_vec(u, v, w) : sm_direction_passage(crossed, cpair, d);
-  ray->pos = sm_position_passage(p);
-  ray->dir = d;
-  ray->base = next_base;
-  ray->crossings += 1;
-  if (!(d.w > (SM_REAL)0) || !SM_ISFINITE(d.u) || !SM_ISFINITE(d.v))
-    ray->status = SM_STATUS_DEGENERATE;
+  const sm_vec3 d = sm_smooth_turn_cartesian(&na, &nb, ray->dir, cd, model, &normal_part);
+  sm_smooth_step_exit(bases, face_boundary, s->hinge_cos, s->hinge_sin, s->carry, &nb, exit_face, p,
+                      d, normal_part, ray);
 }
 
 /* The whole walk of one ray in a geodesic model (SM_GEODESIC_*); flat is walk.h's sm_walk_ray. */

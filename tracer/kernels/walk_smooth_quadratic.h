@@ -241,48 +241,10 @@ SM_FUNC void sm_walk_step_unturned_quadratic(const SM_GLOBAL sm_base* bases,
     if (stopped) return;
   }
   ray->length += t * speed;
-  sm_vec3 p =
+  const sm_vec3 p =
       sm_vec(ray->pos.u + t * motion.u, ray->pos.v + t * motion.v, ray->pos.w + t * motion.w);
-  const SM_REAL normal_part = ray->out_of_plane;
-  if (exit_face == SM_EXIT_PREV_PAIR) {
-    p = sm_position_to_prev(p);
-  } else if (exit_face == SM_EXIT_NEXT_PAIR) {
-    p = sm_position_to_next(p);
-  }
-  if (exit_face != SM_EXIT_BASE) p = sm_position_to_pair(p);
-  sm_vec3 d = sm_direction_to_exit(exit_face, ray->dir);
-  const SM_INT h = ray->base - slot + sm_exit_slot[4 * slot + exit_face];
-  p = sm_clamp_to_face(p);
-  const SM_GLOBAL sm_base* crossed = &bases[h];
-  const SM_INT next_base = crossed->cpair;
-  if (next_base < 0) {
-    SM_CHECK_INDEX(h / 3, ray->base_count / 3, "face_boundary index");
-    ray->pos = p;
-    ray->dir = d;
-    ray->base = h;
-    ray->boundary = face_boundary[h / 3];
-    ray->status = SM_STATUS_BOUNDARY;
-    return;
-  }
-  SM_CHECK_INDEX(next_base, ray->base_count, "cpair");
-  const SM_GLOBAL sm_base* cpair = &bases[next_base];
-  const SM_INT face = (h % 12) / 3;
-  const SM_REAL hinge_cos = s->hinge_cos[face];
-  const SM_REAL hinge_sin = s->hinge_sin[face];
-  const sm_vec3 c = sm_to_cartesian(crossed, d);
-  const SM_REAL w = -crossed->k_ratio * hinge_cos * d.w + normal_part * hinge_sin;
-  const SM_REAL v = (c.v - cpair->j * w) * cpair->inv_h;
-  const SM_REAL u = (-c.u - cpair->g * v - cpair->i * w) * cpair->inv_d;
-  /* As the smooth step's passage below. */
-  ray->out_of_plane =
-      w > (SM_REAL)0 ? normal_part * hinge_cos + c.w * hinge_sin * cpair->k : (SM_REAL)0;
-  d = w > (SM_REAL)0 ? sm_vec(u, v, w) : sm_direction_passage(crossed, cpair, d);
-  ray->pos = sm_position_passage(p);
-  ray->dir = d;
-  ray->base = next_base;
-  ray->crossings += 1;
-  if (!(d.w > (SM_REAL)0) || !SM_ISFINITE(d.u) || !SM_ISFINITE(d.v))
-    ray->status = SM_STATUS_DEGENERATE;
+  sm_smooth_step_exit(bases, face_boundary, s->hinge_cos, s->hinge_sin, 0, 0, exit_face, p,
+                      ray->dir, ray->out_of_plane, ray);
 }
 
 /* One step: walk_smooth.h's sm_walk_step_smooth (lifted turn, same grazing and passage rules,
@@ -307,88 +269,15 @@ SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
     sm_walk_step(bases, face_boundary, ray);
     return;
   }
-  ray->steps += 1;
-  SM_REAL t;
-  const SM_INT exit_face = sm_select_exit(ray->pos, ray->dir, &t);
-  if (exit_face < 0 || !SM_ISFINITE(t)) {
-    ray->status = SM_STATUS_DEGENERATE;
-    return;
-  }
   const SM_GLOBAL sm_base* b = &bases[ray->base];
-  if (sm_stop_at_length(b, ray, t)) return;
-  const sm_vec3 cd = sm_to_cartesian(b, ray->dir);
-  ray->length += t * SM_SQRT(sm_dot3(cd, cd));
-  sm_vec3 p =
-      sm_vec(ray->pos.u + t * ray->dir.u, ray->pos.v + t * ray->dir.v, ray->pos.w + t * ray->dir.w);
+  sm_vec3 cd, p;
+  const SM_INT exit_face = sm_smooth_step_to_exit(b, ray, &cd, &p);
+  if (exit_face < 0) return;
   const sm_normal na = sm_entry_normal_quadratic(b, s, slot, ray);
   const sm_normal nb = sm_exit_normal_quadratic(b, s, slot, exit_face, p);
   SM_REAL normal_part;
-  sm_vec3 d = sm_smooth_turn_cartesian(&na, &nb, ray->dir, cd, SM_GEODESIC_SMOOTH, &normal_part);
-  if (exit_face == SM_EXIT_PREV_PAIR) {
-    p = sm_position_to_prev(p);
-  } else if (exit_face == SM_EXIT_NEXT_PAIR) {
-    p = sm_position_to_next(p);
-  }
-  if (exit_face != SM_EXIT_BASE) p = sm_position_to_pair(p);
-  d = sm_direction_to_exit(exit_face, d);
-  const sm_vec3 tn = sm_direction_to_exit(exit_face, nb.t);
-  const SM_INT h = ray->base - slot + sm_exit_slot[4 * slot + exit_face];
-  const SM_GLOBAL sm_base* crossed = &bases[h];
-  const sm_vec3 cn = sm_to_cartesian(crossed, tn);
-  ray->normal_inv = nb.inv;
-  p = sm_clamp_to_face(p);
-  if (!(d.w < (SM_REAL)0)) {
-    /* Grazing (walk_smooth.h): on inside this tet from the face, in base h. */
-    ray->pos = p;
-    ray->dir = d;
-    ray->base = h;
-    ray->normal_t = tn;
-    ray->normal_c = cn;
-    ray->normal_alpha = nb.alpha;
-    return;
-  }
-  const SM_INT next_base = crossed->cpair;
-  if (next_base < 0) {
-    SM_CHECK_INDEX(h / 3, ray->base_count / 3, "face_boundary index");
-    ray->pos = p;
-    ray->dir = d;
-    ray->base = h;
-    ray->normal_alpha = (SM_REAL)0;
-    ray->boundary = face_boundary[h / 3];
-    ray->status = SM_STATUS_BOUNDARY;
-    return;
-  }
-  SM_CHECK_INDEX(next_base, ray->base_count, "cpair");
-  /* The passage through the hinge and the exit normal carried across it, as walk_smooth.h. */
-  const SM_GLOBAL sm_base* cpair = &bases[next_base];
-  const SM_INT face = (h % 12) / 3;
-  const SM_REAL hinge_cos = s->hinge_cos[face];
-  const SM_REAL hinge_sin = s->hinge_sin[face];
-  const SM_REAL k_cos = crossed->k_ratio * hinge_cos;
-  const sm_vec3 c = sm_to_cartesian(crossed, d);
-  const SM_REAL w = -k_cos * d.w + normal_part * hinge_sin;
-  const SM_REAL v = (c.v - cpair->j * w) * cpair->inv_h;
-  const SM_REAL u = (-c.u - cpair->g * v - cpair->i * w) * cpair->inv_d;
-  if ((s->carry >> face) & 1) {
-    const SM_REAL wn = -k_cos * tn.w + nb.alpha * hinge_sin;
-    const SM_REAL vn = (cn.v - cpair->j * wn) * cpair->inv_h;
-    const SM_REAL un = (-cn.u - cpair->g * vn - cpair->i * wn) * cpair->inv_d;
-    ray->normal_t = sm_vec(un, vn, wn);
-    ray->normal_c = sm_vec(-cn.u, cn.v, cpair->k * wn);
-    ray->normal_alpha = nb.alpha * hinge_cos + cn.w * hinge_sin * cpair->k;
-  } else {
-    ray->normal_alpha = (SM_REAL)0;
-  }
-  /* The tangent's component along the neighbour's facet normal N' = cos N - sin' m, as the
-   * normal above: alpha cos + z sin' (z the Cartesian out-of-face part, sin' = hinge_sin k').
-   * The flat unfolding below keeps none. */
-  ray->out_of_plane =
-      w > (SM_REAL)0 ? normal_part * hinge_cos + c.w * hinge_sin * cpair->k : (SM_REAL)0;
-  d = w > (SM_REAL)0 ? sm_vec(u, v, w) : sm_direction_passage(crossed, cpair, d);
-  ray->pos = sm_position_passage(p);
-  ray->dir = d;
-  ray->base = next_base;
-  ray->crossings += 1;
-  if (!(d.w > (SM_REAL)0) || !SM_ISFINITE(d.u) || !SM_ISFINITE(d.v))
-    ray->status = SM_STATUS_DEGENERATE;
+  const sm_vec3 d =
+      sm_smooth_turn_cartesian(&na, &nb, ray->dir, cd, SM_GEODESIC_SMOOTH, &normal_part);
+  sm_smooth_step_exit(bases, face_boundary, s->hinge_cos, s->hinge_sin, s->carry, &nb, exit_face, p,
+                      d, normal_part, ray);
 }
