@@ -281,23 +281,31 @@ StepComparison compare_steps_with_reference(const PackedMesh& mesh,
 // passed a sliver at the horizon (tet 73468 of the 94,737: its 3-plane nearly contains the normal
 // there, so its vertex normals are ~90 degrees from its facet normal) that the model walked flat,
 // and the flat walk's in-plane direction there, a small remainder of the tangent, pointed down
-// into the horizon. Crossed unturned (walk_smooth_quadratic.h), every ray of that patch leaves
-// through the outer sphere, as the exact ones do.
-TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExactOnesDo) {
+// into the horizon. Crossed unturned (walk_smooth.h, walk_smooth_quadratic.h), every ray of that
+// patch leaves through the outer sphere, as the exact ones do, in both smooth models: this checks
+// that for `model` (kSmooth or kSmoothQuadratic) and returns the patch's rays.
+std::vector<RayStart> expect_sliver_patch_leaves_outward(const PackedMesh& mesh,
+                                                         GeodesicModel model) {
   const SpaceSpec spec =
       parse_spec_file(std::string(SPACEMESH_DATA_DIR) + "/spaces/blackhole.toml");
-  GenerateOptions options;
-  options.quiet = true;
-  options.run_checks = false;
-  const PackedMesh mesh = pack_bases(generate_space(spec, options).mesh);
+  const bool quadratic = model == GeodesicModel::kSmoothQuadratic;
   bool thread_safe = true;
   const std::vector<SmoothQuadraticTet> records =
-      smooth_quadratic_tets(mesh, exact_chart_normal(mesh, &thread_safe), thread_safe);
+      quadratic ? smooth_quadratic_tets(mesh, exact_chart_normal(mesh, &thread_safe), thread_safe)
+                : std::vector<SmoothQuadraticTet>{};
+  const std::vector<SmoothTet> linear_records =
+      quadratic ? std::vector<SmoothTet>{} : smooth_tets(mesh);
   const auto bases = double_bases(mesh);
   const auto kernel_records = make_kernel_smooth_quadratic<K::sm_tet_smooth_quadratic>(records);
+  const auto kernel_linear = make_kernel_smooth<K::sm_tet_smooth>(linear_records);
+  auto unturned_tet = [&](int32_t base) {
+    const size_t tet = static_cast<size_t>(base / kBasesPerTet);
+    return quadratic ? records[tet].unturned() : linear_records[tet].unturned();
+  };
   size_t unturned = 0;
-  for (const SmoothQuadraticTet& r : records) unturned += r.unturned();
-  ASSERT_GE(unturned, 1u) << "the demo mesh has no sliver the model crosses unturned";
+  for (size_t t = 0; t < mesh.tet_count(); ++t)
+    unturned += unturned_tet(static_cast<int32_t>(t * kBasesPerTet));
+  EXPECT_GE(unturned, 1u) << "the demo mesh has no sliver the model crosses unturned";
 
   const PointLocator locator(mesh);
   CameraSpec view;
@@ -340,7 +348,7 @@ TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExact
       exact.push_back(
           reference::exact_exit(radial, view.eye, add(add(f, scale(r, sx)), scale(u, sy))));
     }
-  const auto walker = make_cpu_walker(mesh, Precision::kDouble, 1, GeodesicModel::kSmoothQuadratic);
+  const auto walker = make_cpu_walker(mesh, Precision::kDouble, 1, model);
   const std::vector<RayHit> hits = walker->walk(rays, 100000);
   size_t wrong = 0, past_sliver = 0;
   // The ray of the patch whose segment in the sliver (the kernel's own step) is furthest, at its
@@ -350,8 +358,8 @@ TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExact
   double best_miss = 0;
   std::vector<double> degrees;
   for (size_t n = 0; n < rays.size(); ++n) {
-    ASSERT_EQ(exact[n].boundary, reference::ExitBoundary::kOuter) << "ray " << n;
-    ASSERT_EQ(hits[n].status, RayStatus::kBoundary) << "ray " << n;
+    EXPECT_EQ(exact[n].boundary, reference::ExitBoundary::kOuter) << "ray " << n;
+    EXPECT_EQ(hits[n].status, RayStatus::kBoundary) << "ray " << n;
     if (hits[n].boundary_id != 0) {
       ++wrong;
       continue;
@@ -372,14 +380,18 @@ TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExact
     K::sm_ray_init(&ray, start, static_cast<int32_t>(bases.size()));
     bool sliver = false;
     while (K::sm_walk_continues(&ray, 100000)) {
-      const bool in_sliver = records[static_cast<size_t>(ray.base / kBasesPerTet)].unturned();
+      const bool in_sliver = unturned_tet(ray.base);
       const Vec3 from = chart_point(mesh, ray.base, to_bary(ray.pos));
       const Vec3 along =
           sub(chart_point(mesh, ray.base,
                           {ray.pos.u + ray.dir.u, ray.pos.v + ray.dir.v, ray.pos.w + ray.dir.w}),
               from);
-      K::sm_walk_step_smooth_quadratic(bases.data(), kernel_records.data(),
-                                       mesh.face_boundary.data(), &ray);
+      if (quadratic)
+        K::sm_walk_step_smooth_quadratic(bases.data(), kernel_records.data(),
+                                         mesh.face_boundary.data(), &ray);
+      else
+        K::sm_walk_step_smooth(bases.data(), kernel_linear.data(), mesh.face_boundary.data(), &ray,
+                               SM_GEODESIC_SMOOTH);
       if (in_sliver) {
         // How far the segment's midpoint is from the line the in-tet direction would walk.
         const Vec3 mid = scale(add(from, chart_point(mesh, ray.base, to_bary(ray.pos))), 0.5);
@@ -397,15 +409,8 @@ TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExact
     }
     past_sliver += sliver;
   }
-  // These rays step as the straightforward step does, through the sliver too: an unturned tet
-  // drops the normal a smooth neighbour carried in (mutation: keeping it gives the next smooth
-  // step another tet's entry normal, a gap of order 1).
-  const StepComparison steps = compare_steps_with_reference(mesh, rays);
-  EXPECT_GT(steps.unturned, 0u);
-  EXPECT_GT(steps.after_unturned, 0u);
-  EXPECT_LT(steps.worst, 1e-12);
-  EXPECT_LE(steps.branch_mismatches, steps.steps / 10000);
-  // Walked flat, 95 of these 280 rays ended on the horizon.
+  // Walked flat, 95 of these 280 rays ended on the horizon in the quadratic model, 88 in the
+  // linear one.
   EXPECT_EQ(wrong, 0u);
   EXPECT_GE(past_sliver, 50u) << "the patch no longer passes the sliver: the test shows nothing";
   // These rays turn within 0.27 of the horizon, where the exit moves by ~1/(L - rs) per unit of
@@ -413,12 +418,19 @@ TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExact
   if (!degrees.empty()) {
     std::nth_element(degrees.begin(), degrees.begin() + degrees.size() / 2, degrees.end());
     EXPECT_LT(degrees[degrees.size() / 2], 15.0);
+    std::printf(
+        "%s: %zu of %zu rays on the horizon, %zu past a sliver, median exit %.2f degrees "
+        "from the exact one\n",
+        geodesic_model_name(model), wrong, rays.size(), past_sliver, degrees[degrees.size() / 2]);
   }
 
   // Objects see the segment the step walks: a small ball on that ray's segment in the sliver
   // (its chart direction, not the in-tet one) stops the ray there.
-  ASSERT_EQ(first_pass.size(), 1u);
-  ASSERT_GT(best_miss, 0.02) << "the in-tet line passes the ball too: the check shows nothing";
+  if (first_pass.size() != 1u) {
+    ADD_FAILURE() << "no ray of the patch passes a sliver";
+    return rays;
+  }
+  EXPECT_GT(best_miss, 0.02) << "the in-tet line passes the ball too: the check shows nothing";
   SceneObject ball;
   ball.name = "ball";
   ball.shape = ObjectShape::kSphere;
@@ -433,15 +445,51 @@ TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExact
   // other one, tet 32044, on this mesh) and mirrors the kernel's step there: move throws where
   // the frame it carries leaves the kernel's direction (mutation: dropping the carried
   // out-of-plane part in navigation.cpp throws). It leaves through the outer sphere.
-  const NavigationMesh nav(mesh, GeodesicModel::kSmoothQuadratic);
+  const NavigationMesh nav(mesh, model);
   const NavigationState state =
       navigation_state(mesh, locator, {view.eye, first_pass_dir, view.up}, LaunchModel::kSmooth);
   MoveOptions forward;
   forward.distance = 100;
   MoveResult moved;
-  ASSERT_NO_THROW(moved = move(nav, state, forward));
+  EXPECT_NO_THROW(moved = move(nav, state, forward));
   EXPECT_EQ(moved.status, MoveStatus::kBoundary);
   EXPECT_EQ(moved.boundary_id, 0);
+  return rays;
+}
+
+const PackedMesh& demo_black_hole() {
+  static const PackedMesh mesh = [] {
+    GenerateOptions options;
+    options.quiet = true;
+    options.run_checks = false;
+    return pack_bases(
+        generate_space(parse_spec_file(std::string(SPACEMESH_DATA_DIR) + "/spaces/blackhole.toml"),
+                       options)
+            .mesh);
+  }();
+  return mesh;
+}
+
+TEST(SmoothQuadratic, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExactOnesDo) {
+  const PackedMesh& mesh = demo_black_hole();
+  const std::vector<RayStart> rays =
+      expect_sliver_patch_leaves_outward(mesh, GeodesicModel::kSmoothQuadratic);
+  // These rays step as the straightforward step does, through the sliver too: an unturned tet
+  // drops the normal a smooth neighbour carried in (mutation: keeping it gives the next smooth
+  // step another tet's entry normal, a gap of order 1).
+  const StepComparison steps = compare_steps_with_reference(mesh, rays);
+  EXPECT_GT(steps.unturned, 0u);
+  EXPECT_GT(steps.after_unturned, 0u);
+  EXPECT_LT(steps.worst, 1e-12);
+  EXPECT_LE(steps.branch_mismatches, steps.steps / 10000);
+}
+
+// The linear model (walk_smooth.h) crosses the same slivers unturned: its records mark them
+// where the vertex normals fail the alignment with the facet normal (tet 73468 among them).
+TEST(SmoothWalk, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExactOnesDo) {
+  const PackedMesh& mesh = demo_black_hole();
+  EXPECT_TRUE(smooth_tets(mesh)[73468].unturned());
+  expect_sliver_patch_leaves_outward(mesh, GeodesicModel::kSmooth);
 }
 
 // A polyhedral space walks flat by default. Its mesh carries normals estimated from the tets

@@ -284,11 +284,15 @@ SM_FUNC void sm_walk_step_objects(
   const SM_INT tet = ray->base / 12;
   const SM_INT first = tet_start[tet], last = tet_start[tet + 1];
   if (first < last) {
-    /* The segment the model's step moves the position along: in the quadratic model's unturned
+    /* The segment the model's step moves the position along: in the smooth models' unturned
      * tets the chart direction of the ray's tangent, not its in-tet direction. */
+    const SM_INT quadratic_model = model == SM_GEODESIC_SMOOTH_QUADRATIC;
     const SM_INT unturned =
-        model == SM_GEODESIC_SMOOTH_QUADRATIC && quadratic[tet].normal[0] < (SM_REAL)0;
-    const sm_vec3 d = unturned ? sm_quadratic_motion(&quadratic[tet], ray) : ray->dir;
+        model != SM_GEODESIC_FLAT &&
+        (quadratic_model ? quadratic[tet].normal[0] : smooth[tet].normal[0]) < (SM_REAL)0;
+    const sm_vec3 d = !unturned         ? ray->dir
+                      : quadratic_model ? sm_quadratic_motion(&quadratic[tet], ray)
+                                        : sm_smooth_motion(&smooth[tet], ray);
     SM_REAL t_exit;
     const SM_INT exit_face = sm_select_exit(ray->pos, d, &t_exit);
     if (exit_face >= 0 && SM_ISFINITE(t_exit)) {

@@ -17,8 +17,17 @@
  * the neighbour's apex over the face (the division is done once on the host). A flat hinge has
  * hinge_cos = 1 and hinge_sin = 0. Boundary faces hold 1 and 0.
  *
- * normal[0] == 0 marks a tet that walks flat (a vertex without a smooth normal, or a normal more
- * than ~84 degrees from the facet normal).
+ * normal[0] == 0 marks a tet that walks flat (a vertex without a smooth normal, or no chart
+ * map for the crossing below).
+ *
+ * normal[0] == SM_SMOOTH_UNTURNED marks a tet whose vertices all have normals but one of them is
+ * more than ~84 degrees from the facet normal (the slivers at the black hole's horizon, whose
+ * 3-plane nearly contains the normal there): the ray crosses it unturned, as the quadratic
+ * model's unturned tets (walk_smooth_quadratic.h describes the crossing). Its R^4 tangent
+ * S = D + sigma N (sigma: sm_ray's out_of_plane) stays what the passage into the tet made it and
+ * the position moves along S's chart direction. tangent[4 j + i] then holds the weight change at
+ * local vertex j of the chart direction of vertex i's R^4 position, and normal[j] (j = 1..3)
+ * that of N (at vertex 0 the negated sum of the three, the weight changes summing to 0).
  *
  * carry: bit f set where the exit normal at face f, turned through the hinge, is the neighbour's
  * own interpolated normal there (the face's three vertices are the same on both sides, and the
@@ -53,6 +62,8 @@ typedef struct {
 #define SM_GEODESIC_FLAT 0
 #define SM_GEODESIC_SMOOTH 1
 #define SM_GEODESIC_SMOOTH_UNLIFTED 2
+/* normal[0] of a tet the ray crosses unturned (above; the quadratic records use the same mark). */
+#define SM_SMOOTH_UNTURNED (-1)
 
 /* The local vertices (a, b, c, e) of each slot: walk.h's frames, as bases.cpp's base_vertices. */
 SM_CONSTANT SM_INT sm_slot_vertices[48] = {1, 2, 3, 0, 2, 3, 1, 0, 3, 1, 2, 0, 0, 3, 2, 1,
@@ -277,8 +288,8 @@ SM_FUNC void sm_smooth_step_exit(const SM_GLOBAL sm_base* bases,
     ray->normal_alpha = (SM_REAL)0;
   }
   /* The tangent's component along the neighbour's facet normal N', as the normal's above:
-   * normal_part cos + z sin' (z the Cartesian out-of-face part). The quadratic model's unturned
-   * tets carry it across (sm_ray's out_of_plane); the flat unfolding below keeps none. A ray
+   * normal_part cos + z sin' (z the Cartesian out-of-face part). Unturned tets carry it across
+   * (sm_ray's out_of_plane); the flat unfolding below keeps none. A ray
    * that meets the face almost tangentially can be turned back across it by the projection (its
    * normal part outweighs its tiny out-of-face part). The face is then crossed as the flat walk
    * crosses it, unfolded, which keeps the ray going. */
@@ -288,9 +299,82 @@ SM_FUNC void sm_smooth_step_exit(const SM_GLOBAL sm_base* bases,
                 w > (SM_REAL)0 ? sm_vec(u, v, w) : sm_direction_passage(crossed, cpair, d));
 }
 
+/* The barycentric direction (slot `slot`) along which an unturned tet's ray with in-tet
+ * direction d and out-of-plane part sigma moves: the chart direction of S = D + sigma N, from
+ * the tet's rows position[4 j + i] (the weight change at local vertex j of the chart direction of
+ * vertex i's R^4 position) and facet_j (that of N). */
+SM_FUNC sm_vec3 sm_unturned_motion_of(const SM_GLOBAL SM_REAL* position, SM_REAL facet_0,
+                                      SM_REAL facet_1, SM_REAL facet_2, SM_REAL facet_3,
+                                      SM_INT slot, sm_vec3 d, SM_REAL sigma) {
+  SM_REAL weight[4];
+  weight[sm_slot_vertices[4 * slot + 0]] = -(d.u + d.v + d.w);
+  weight[sm_slot_vertices[4 * slot + 1]] = d.u;
+  weight[sm_slot_vertices[4 * slot + 2]] = d.v;
+  weight[sm_slot_vertices[4 * slot + 3]] = d.w;
+  const SM_REAL facet[4] = {facet_0, facet_1, facet_2, facet_3};
+  SM_REAL m[4];
+  for (SM_INT j = 0; j < 4; ++j) {
+    m[j] = sigma * facet[j];
+    for (SM_INT i = 0; i < 4; ++i) m[j] += position[4 * j + i] * weight[i];
+  }
+  return sm_vec(m[sm_slot_vertices[4 * slot + 1]], m[sm_slot_vertices[4 * slot + 2]],
+                m[sm_slot_vertices[4 * slot + 3]]);
+}
+
+/* sm_unturned_motion_of for an unturned tet of the linear records (N's row in normal[1..3]). */
+SM_FUNC sm_vec3 sm_unturned_motion(const SM_GLOBAL sm_tet_smooth* s, SM_INT slot, sm_vec3 d,
+                                   SM_REAL sigma) {
+  return sm_unturned_motion_of(s->tangent, -(s->normal[1] + s->normal[2] + s->normal[3]),
+                               s->normal[1], s->normal[2], s->normal[3], slot, d, sigma);
+}
+
+/* The direction a smooth step from `ray` (records s) moves its position along: the ray's own, or
+ * in an unturned tet sm_unturned_motion's. */
+SM_FUNC sm_vec3 sm_smooth_motion(const SM_GLOBAL sm_tet_smooth* s, const sm_ray* ray) {
+  if (!(s->normal[0] < (SM_REAL)0)) return ray->dir;
+  return sm_unturned_motion(s, ray->base % 12, ray->dir, ray->out_of_plane);
+}
+
+/* The step through an unturned tet (apart from the smooth steps so that their path stays as
+ * short as it was), of either field's records (their hinges): the position moves along `motion`
+ * (sm_unturned_motion_of's), the direction and the out-of-plane part stay what they came in as,
+ * and the ray crosses through the hinge or else unfolded. The tet has no field: a normal a smooth
+ * neighbour carried in is not its own, and none goes out. */
+SM_FUNC void sm_walk_step_unturned(const SM_GLOBAL sm_base* bases,
+                                   const SM_GLOBAL SM_INT* face_boundary,
+                                   const SM_GLOBAL SM_REAL* hinge_cos,
+                                   const SM_GLOBAL SM_REAL* hinge_sin, sm_vec3 motion,
+                                   sm_ray* ray) {
+  ray->steps += 1;
+  ray->normal_alpha = (SM_REAL)0;
+  SM_REAL t;
+  const SM_INT exit_face = sm_select_exit(ray->pos, motion, &t);
+  if (exit_face < 0 || !SM_ISFINITE(t)) {
+    ray->status = SM_STATUS_DEGENERATE;
+    return;
+  }
+  const SM_GLOBAL sm_base* b = &bases[ray->base];
+  /* |S| = |D + sigma N|, the length per unit of t along the motion. */
+  SM_REAL speed = sm_cartesian_norm(b, ray->dir);
+  speed = SM_SQRT(speed * speed + ray->out_of_plane * ray->out_of_plane);
+  if (ray->max_length > (SM_REAL)0) {
+    const sm_vec3 d = ray->dir;
+    ray->dir = motion;
+    const SM_INT stopped = sm_stop_at_length_speed(ray, t, speed);
+    ray->dir = d;
+    if (stopped) return;
+  }
+  ray->length += t * speed;
+  const sm_vec3 p =
+      sm_vec(ray->pos.u + t * motion.u, ray->pos.v + t * motion.v, ray->pos.w + t * motion.w);
+  sm_smooth_step_exit(bases, face_boundary, hinge_cos, hinge_sin, 0, 0, exit_face, p, ray->dir,
+                      ray->out_of_plane, ray);
+}
+
 /* One step of the smooth model: walk.h's sm_walk_step, with the direction turned from the entry
  * to the exit normal and, at the passage, projected onto the neighbour's 3-plane through the
- * hinge. A tet marked flat takes walk.h's step unchanged. The exit normal goes on in the ray as
+ * hinge. A tet marked flat takes walk.h's step unchanged, one marked unturned
+ * sm_walk_step_unturned. The exit normal goes on in the ray as
  * the next step's entry normal, through the same hinge (or in the exit base, for a ray that
  * stays in its tet). */
 SM_FUNC void sm_walk_step_smooth(const SM_GLOBAL sm_base* bases,
@@ -301,6 +385,12 @@ SM_FUNC void sm_walk_step_smooth(const SM_GLOBAL sm_base* bases,
   const SM_INT tet = ray->base / 12;
   const SM_GLOBAL sm_tet_smooth* s = &smooth[tet];
   if (!(s->normal[0] > (SM_REAL)0)) {
+    if (s->normal[0] < (SM_REAL)0) {
+      sm_walk_step_unturned(bases, face_boundary, s->hinge_cos, s->hinge_sin,
+                            sm_unturned_motion(s, slot, ray->dir, ray->out_of_plane), ray);
+      return;
+    }
+    ray->out_of_plane = (SM_REAL)0; /* the flat passage unfolds the in-tet direction alone */
     ray->normal_alpha = (SM_REAL)0; /* the next smooth tet interpolates its entry normal */
     sm_walk_step(bases, face_boundary, ray);
     return;

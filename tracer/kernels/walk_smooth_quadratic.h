@@ -48,7 +48,7 @@ typedef struct {
 /* The model code of the quadratic field (beside walk_smooth.h's SM_GEODESIC_*). */
 #define SM_GEODESIC_SMOOTH_QUADRATIC 3
 /* normal[0] of a tet the ray crosses unturned (above). */
-#define SM_QUADRATIC_UNTURNED (-1)
+#define SM_QUADRATIC_UNTURNED SM_SMOOTH_UNTURNED
 
 /* The edge node of local vertices i and j (either order) at 4 i + j; -1 on the diagonal. */
 SM_CONSTANT SM_INT sm_edge_node[16] = {-1, 4, 5, 6, 4, -1, 7, 8, 5, 7, -1, 9, 6, 8, 9, -1};
@@ -185,73 +185,26 @@ SM_FUNC sm_normal sm_entry_normal_quadratic(const SM_GLOBAL sm_base* b,
   return n;
 }
 
-/* The barycentric direction (slot `slot`) along which an unturned tet's ray with in-tet
- * direction d and out-of-plane part sigma moves: the chart direction of S = D + sigma N. */
-SM_FUNC sm_vec3 sm_unturned_motion(const SM_GLOBAL sm_tet_smooth_quadratic* s, SM_INT slot,
-                                   sm_vec3 d, SM_REAL sigma) {
-  SM_REAL weight[4];
-  weight[sm_slot_vertices[4 * slot + 0]] = -(d.u + d.v + d.w);
-  weight[sm_slot_vertices[4 * slot + 1]] = d.u;
-  weight[sm_slot_vertices[4 * slot + 2]] = d.v;
-  weight[sm_slot_vertices[4 * slot + 3]] = d.w;
-  SM_REAL m[4];
-  for (SM_INT j = 0; j < 4; ++j) {
-    m[j] = sigma * s->tangent[16 + j];
-    for (SM_INT i = 0; i < 4; ++i) m[j] += s->tangent[4 * j + i] * weight[i];
-  }
-  return sm_vec(m[sm_slot_vertices[4 * slot + 1]], m[sm_slot_vertices[4 * slot + 2]],
-                m[sm_slot_vertices[4 * slot + 3]]);
+/* sm_unturned_motion_of for an unturned tet of the quadratic records (N's row in
+ * tangent[16..19]). */
+SM_FUNC sm_vec3 sm_unturned_motion_quadratic(const SM_GLOBAL sm_tet_smooth_quadratic* s,
+                                             SM_INT slot, sm_vec3 d, SM_REAL sigma) {
+  return sm_unturned_motion_of(s->tangent, s->tangent[16], s->tangent[17], s->tangent[18],
+                               s->tangent[19], slot, d, sigma);
 }
 
 /* The direction a quadratic step from `ray` moves its position along: the ray's own, or in an
- * unturned tet sm_unturned_motion's. */
+ * unturned tet sm_unturned_motion_quadratic's. */
 SM_FUNC sm_vec3 sm_quadratic_motion(const SM_GLOBAL sm_tet_smooth_quadratic* s, const sm_ray* ray) {
   if (!(s->normal[0] < (SM_REAL)0)) return ray->dir;
-  return sm_unturned_motion(s, ray->base % 12, ray->dir, ray->out_of_plane);
-}
-
-/* The step through an unturned tet (sm_walk_step_smooth_quadratic's, apart so that its smooth
- * path stays as short as it was): the position moves along the motion, the direction and the
- * out-of-plane part stay what they came in as, and the ray crosses through the hinge or else
- * unfolded (an unturned tet's exit face is the motion's, which its direction need not point out
- * of, so there is no grazing). The tet has no field: a normal a smooth neighbour carried in is
- * not its own, and none goes out. */
-SM_FUNC void sm_walk_step_unturned_quadratic(const SM_GLOBAL sm_base* bases,
-                                             const SM_GLOBAL sm_tet_smooth_quadratic* s,
-                                             const SM_GLOBAL SM_INT* face_boundary, sm_ray* ray) {
-  const SM_INT slot = ray->base % 12;
-  ray->steps += 1;
-  ray->normal_alpha = (SM_REAL)0;
-  SM_REAL t;
-  const sm_vec3 motion = sm_unturned_motion(s, slot, ray->dir, ray->out_of_plane);
-  const SM_INT exit_face = sm_select_exit(ray->pos, motion, &t);
-  if (exit_face < 0 || !SM_ISFINITE(t)) {
-    ray->status = SM_STATUS_DEGENERATE;
-    return;
-  }
-  const SM_GLOBAL sm_base* b = &bases[ray->base];
-  /* |S| = |D + sigma N|, the length per unit of t along the motion. */
-  SM_REAL speed = sm_cartesian_norm(b, ray->dir);
-  speed = SM_SQRT(speed * speed + ray->out_of_plane * ray->out_of_plane);
-  if (ray->max_length > (SM_REAL)0) {
-    const sm_vec3 d = ray->dir;
-    ray->dir = motion;
-    const SM_INT stopped = sm_stop_at_length_speed(ray, t, speed);
-    ray->dir = d;
-    if (stopped) return;
-  }
-  ray->length += t * speed;
-  const sm_vec3 p =
-      sm_vec(ray->pos.u + t * motion.u, ray->pos.v + t * motion.v, ray->pos.w + t * motion.w);
-  sm_smooth_step_exit(bases, face_boundary, s->hinge_cos, s->hinge_sin, 0, 0, exit_face, p,
-                      ray->dir, ray->out_of_plane, ray);
+  return sm_unturned_motion_quadratic(s, ray->base % 12, ray->dir, ray->out_of_plane);
 }
 
 /* One step: walk_smooth.h's sm_walk_step_smooth (lifted turn, same grazing and passage rules,
  * the exit normal carried on) with the quadratic field. A tet marked flat takes walk.h's step
- * unchanged; one marked unturned sm_walk_step_unturned_quadratic. Every passage through a hinge
- * leaves the ray the component of its tangent along the new tet's facet normal (out_of_plane);
- * neither a flat nor an unturned tet carries a normal out. */
+ * unchanged; one marked unturned walk_smooth.h's sm_walk_step_unturned. Every passage through a
+ * hinge leaves the ray the component of its tangent along the new tet's facet normal
+ * (out_of_plane); neither a flat nor an unturned tet carries a normal out. */
 SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
                                            const SM_GLOBAL sm_tet_smooth_quadratic* smooth,
                                            const SM_GLOBAL SM_INT* face_boundary, sm_ray* ray) {
@@ -261,7 +214,9 @@ SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
   const SM_GLOBAL sm_tet_smooth_quadratic* s = &smooth[tet];
   if (!(s->normal[0] > (SM_REAL)0)) {
     if (s->normal[0] < (SM_REAL)0) {
-      sm_walk_step_unturned_quadratic(bases, s, face_boundary, ray);
+      sm_walk_step_unturned(bases, face_boundary, s->hinge_cos, s->hinge_sin,
+                            sm_unturned_motion_quadratic(s, slot, ray->dir, ray->out_of_plane),
+                            ray);
       return;
     }
     ray->out_of_plane = (SM_REAL)0; /* the flat passage unfolds the in-tet direction alone */

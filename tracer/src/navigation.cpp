@@ -172,6 +172,23 @@ const kd::sm_tet_smooth* smooth_record(const KernelMesh<KernelDouble>& km, bool 
   return s->normal[0] > 0 ? s : nullptr;
 }
 
+// The tet's smooth record where this step crosses it unturned in the smooth model, else null
+// (walk_smooth.h's rule).
+const kd::sm_tet_smooth* unturned_smooth_record(const KernelMesh<KernelDouble>& km,
+                                                bool smooth_model, int32_t base) {
+  if (!smooth_model) return nullptr;
+  const kd::sm_tet_smooth* s = &km.smooth[static_cast<size_t>(base / kBasesPerTet)];
+  return s->normal[0] < 0 ? s : nullptr;
+}
+
+// The direction a step of any smooth model moves the position along: in an unturned tet (of the
+// quadratic records q or the linear ones u) the chart direction of the ray's R^4 tangent.
+sm_vec3 step_motion(const kd::sm_tet_smooth_quadratic* q, const kd::sm_tet_smooth* u,
+                    const kd::sm_ray& ray) {
+  if (q) return kd::sm_quadratic_motion(q, &ray);
+  return u ? kd::sm_smooth_motion(u, &ray) : ray.dir;
+}
+
 // The tet's quadratic record where this step walks smooth-quadratic, turned or unturned, else
 // null (walk_smooth_quadratic.h's rule).
 const kd::sm_tet_smooth_quadratic* quadratic_record(const KernelMesh<KernelDouble>& km,
@@ -198,15 +215,16 @@ void carry_step(const KernelMesh<KernelDouble>& km, bool smooth_model, bool quad
   const kd::sm_base* b = &km.bases[static_cast<size_t>(before.base)];
   const kd::sm_tet_smooth* s = smooth_record(km, smooth_model, before.base);
   const kd::sm_tet_smooth_quadratic* q = quadratic_record(km, quadratic, before.base);
+  const kd::sm_tet_smooth* u = unturned_smooth_record(km, smooth_model, before.base);
   double t = 0;
-  // An unturned quadratic tet moves the position along its own motion (the kernel's rule).
-  const sm_vec3 motion = q ? kd::sm_quadratic_motion(q, &before) : before.dir;
+  // An unturned tet moves the position along its own motion (the kernel's rule).
+  const sm_vec3 motion = step_motion(q, u, before);
   const int exit_face = kd::sm_select_exit(before.pos, motion, &t);
   const sm_vec3 exit = kd::sm_vec(before.pos.u + t * motion.u, before.pos.v + t * motion.v,
                                   before.pos.w + t * motion.w);
-  // An unturned quadratic tet passes the walked direction on with the out-of-plane part it came
-  // in with; the frame's other vectors, orthonormalised to it after the step, with none.
-  double normal_part[4] = {q ? before.out_of_plane : 0, 0, 0, 0};
+  // An unturned tet passes the walked direction on with the out-of-plane part it came in with;
+  // the frame's other vectors, orthonormalised to it after the step, with none.
+  double normal_part[4] = {q || u ? before.out_of_plane : 0, 0, 0, 0};
   // The kernel's normals: the entry normal the ray carries (or interpolates), the exit's.
   kd::sm_normal na{}, nb{};
   if (s) {
@@ -230,13 +248,15 @@ void carry_step(const KernelMesh<KernelDouble>& km, bool smooth_model, bool quad
   if (next < 0) return;  // boundary: the frame stays in base h, on the exit face
   const kd::sm_base* crossed = &km.bases[static_cast<size_t>(h)];
   const kd::sm_base* cpair = &km.bases[static_cast<size_t>(next)];
-  if (!s && !q) {
+  if (!s && !q && !u) {
     for (int n = 0; n < count; ++n) v[n] = kd::sm_direction_passage(crossed, cpair, v[n]);
     return;
   }
   const int face = (h % kBasesPerTet) / 3;
-  const double hinge_cos = s ? s->hinge_cos[face] : q->hinge_cos[face];
-  const double hinge_sin = s ? s->hinge_sin[face] : q->hinge_sin[face];
+  const double* hinge_cos_of = s ? s->hinge_cos : q ? q->hinge_cos : u->hinge_cos;
+  const double* hinge_sin_of = s ? s->hinge_sin : q ? q->hinge_sin : u->hinge_sin;
+  const double hinge_cos = hinge_cos_of[face];
+  const double hinge_sin = hinge_sin_of[face];
   auto through_hinge = [&](sm_vec3 d, double nu) {
     const sm_vec3 c = kd::sm_to_cartesian(crossed, d);
     const double w = -crossed->k_ratio * hinge_cos * d.w + nu * hinge_sin;
@@ -461,11 +481,13 @@ MoveResult move(const NavigationMesh& nav, const NavigationState& state,
     const kd::sm_base* b = &km.bases[static_cast<size_t>(ray.base)];
     const kd::sm_tet_smooth* s = smooth_record(km, smooth_model, ray.base);
     const kd::sm_tet_smooth_quadratic* q = quadratic_record(km, quadratic, ray.base);
+    const kd::sm_tet_smooth* u = unturned_smooth_record(km, smooth_model, ray.base);
     double t = 0;
-    const sm_vec3 motion = q ? kd::sm_quadratic_motion(q, &ray) : ray.dir;
+    const sm_vec3 motion = step_motion(q, u, ray);
     const int exit_face = kd::sm_select_exit(ray.pos, motion, &t);
     double speed = kd::sm_cartesian_norm(b, ray.dir);
-    if (q && !turns(q)) speed = std::sqrt(speed * speed + ray.out_of_plane * ray.out_of_plane);
+    if ((q && !turns(q)) || u)
+      speed = std::sqrt(speed * speed + ray.out_of_plane * ray.out_of_plane);
     if (exit_face < 0 || !std::isfinite(t) || !(speed > 0)) {
       result.status = MoveStatus::kDegenerate;
       break;

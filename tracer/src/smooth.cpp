@@ -67,6 +67,56 @@ Eigen::Vector4d off_plane(const Eigen::Vector4d& x, const Eigen::Vector4d& f1,
   return x - x.dot(f1) * f1 - x.dot(f2) * f2;
 }
 
+// The rows with which the kernel crosses tet t unturned (walk_smooth.h): the map from an R^4
+// tangent S (as vertex weights and a facet-normal part) to S's chart direction as weight changes,
+// through the least-squares inverse of the mean of the space's Jacobians at the tet's vertices
+// that have one (at the black hole's horizon they are infinite). position[4 j + i] is the weight
+// change at local vertex j of the chart direction of vertex i's R^4 position, facet[j] that of the
+// facet normal. False (the tet walks flat) where no vertex has a Jacobian, the tet's chart is
+// degenerate or a row is not finite.
+bool unturned_rows(const PackedMesh& mesh, size_t t, std::array<double, 16>* position,
+                   std::array<double, 4>* facet_row) {
+  *position = {};
+  *facet_row = {};
+  if (!has_vertex_jacobians(mesh) || mesh.chart.size() != mesh.vertex_count()) return false;
+  const Tet& tet = mesh.tets[t];
+  Eigen::Matrix<double, 4, 3> jacobian = Eigen::Matrix<double, 4, 3>::Zero();
+  int count = 0;
+  for (int k = 0; k < 4; ++k) {
+    const std::array<Vec4, 3>& j = mesh.vertex_jacobians[tet[k]];
+    if (!finite(j[0]) || !finite(j[1]) || !finite(j[2])) continue;
+    for (int a = 0; a < 3; ++a) jacobian.col(a) += to_eigen(j[a]);
+    ++count;
+  }
+  if (count == 0) return false;
+  jacobian /= count;
+  Eigen::Matrix3d chart_edges;
+  for (int k = 0; k < 3; ++k)
+    for (int a = 0; a < 3; ++a)
+      chart_edges(a, k) = mesh.chart[tet[k + 1]][a] - mesh.chart[tet[0]][a];
+  const Eigen::FullPivLU<Eigen::Matrix3d> chart(chart_edges);
+  const Eigen::Matrix3d gram = jacobian.transpose() * jacobian;
+  if (!chart.isInvertible() || !(gram.determinant() > 0)) return false;
+  // Rows 1..3: the weight changes at vertices 1..3 of an R^4 vector's chart direction.
+  const Eigen::Matrix<double, 3, 4> to_weights =
+      chart.inverse() * gram.inverse() * jacobian.transpose();
+  const Eigen::Vector4d facet = to_eigen(tet_facet_normal(mesh, static_cast<int32_t>(t)));
+  for (int j = 1; j < 4; ++j) {
+    for (int i = 0; i < 4; ++i) {
+      const double w = to_weights.row(j - 1).dot(to_eigen(mesh.embedding[tet[i]]));
+      (*position)[4 * j + i] = w;
+      (*position)[4 * 0 + i] -= w;
+    }
+    (*facet_row)[j] = to_weights.row(j - 1).dot(facet);
+    (*facet_row)[0] -= (*facet_row)[j];
+  }
+  for (double x : *position)
+    if (!std::isfinite(x)) return false;
+  for (double x : *facet_row)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
 }  // namespace
 
 bool has_vertex_normals(const PackedMesh& mesh) {
@@ -99,8 +149,9 @@ std::vector<SmoothTet> smooth_tets(const PackedMesh& mesh) {
     const Eigen::Matrix3d gram = edges.transpose() * edges;
     const Eigen::LDLT<Eigen::Matrix3d> solver(gram);
     SmoothTet record;
-    // A tet with a normal too far from its facet normal keeps normal[] zero (it walks flat) but
-    // gets its hinges, which the quadratic model's unturned tets pass through.
+    // A tet with a normal too far from its facet normal is crossed unturned or walks flat; either
+    // way it gets its hinges, which unturned tets (of this model and the quadratic one) pass
+    // through.
     bool aligned = true;
     for (int i = 0; i < 4 && aligned; ++i) {
       const Vec4& n = mesh.vertex_normals[tet[i]];
@@ -114,8 +165,17 @@ std::vector<SmoothTet> smooth_tets(const PackedMesh& mesh) {
       for (int j = 1; j < 4; ++j) record.tangent[4 * j + i] = weights[j - 1];
     }
     if (!aligned) {
+      // Crossed unturned where every vertex has a normal (walk_smooth.h), else flat.
       record.normal = {};
       record.tangent = {};
+      bool normals = true;
+      for (int i = 0; i < 4; ++i) normals = normals && finite(mesh.vertex_normals[tet[i]]);
+      std::array<double, 4> facet_row{};
+      if (normals && unturned_rows(mesh, t, &record.tangent, &facet_row)) {
+        record.normal = {kSmoothUnturned, facet_row[1], facet_row[2], facet_row[3]};
+      } else {
+        record.tangent = {};
+      }
     }
     for (int face = 0; face < 4; ++face) {
       const int32_t cpair = mesh.bases[t * kBasesPerTet + 3 * face].cpair;
@@ -156,46 +216,14 @@ std::vector<SmoothTet> smooth_tets(const PackedMesh& mesh) {
 namespace {
 
 // The record of a tet the quadratic model crosses unturned (walk_smooth_quadratic.h): its
-// hinges and the map from an R^4 tangent S (as vertex weights and a facet-normal part) to S's
-// chart direction as weight changes, through the least-squares inverse of the mean of the
-// space's Jacobians at the tet's vertices that have one (at the black hole's horizon they are
-// infinite). Flat (all zero) where no vertex has a Jacobian or the tet's chart is degenerate.
+// hinges and unturned_rows' map; flat (all zero) where unturned_rows finds none.
 SmoothQuadraticTet unturned_record(const PackedMesh& mesh, size_t t, const SmoothTet& lin) {
   SmoothQuadraticTet record;
-  if (!has_vertex_jacobians(mesh)) return record;
-  const Tet& tet = mesh.tets[t];
-  Eigen::Matrix<double, 4, 3> jacobian = Eigen::Matrix<double, 4, 3>::Zero();
-  int count = 0;
-  for (int k = 0; k < 4; ++k) {
-    const std::array<Vec4, 3>& j = mesh.vertex_jacobians[tet[k]];
-    if (!finite(j[0]) || !finite(j[1]) || !finite(j[2])) continue;
-    for (int a = 0; a < 3; ++a) jacobian.col(a) += to_eigen(j[a]);
-    ++count;
-  }
-  if (count == 0) return record;
-  jacobian /= count;
-  Eigen::Matrix3d chart_edges;
-  for (int k = 0; k < 3; ++k)
-    for (int a = 0; a < 3; ++a)
-      chart_edges(a, k) = mesh.chart[tet[k + 1]][a] - mesh.chart[tet[0]][a];
-  const Eigen::FullPivLU<Eigen::Matrix3d> chart(chart_edges);
-  const Eigen::Matrix3d gram = jacobian.transpose() * jacobian;
-  if (!chart.isInvertible() || !(gram.determinant() > 0)) return record;
-  // Rows 1..3: the weight changes at vertices 1..3 of an R^4 vector's chart direction.
-  const Eigen::Matrix<double, 3, 4> to_weights =
-      chart.inverse() * gram.inverse() * jacobian.transpose();
-  const Eigen::Vector4d facet = to_eigen(tet_facet_normal(mesh, static_cast<int32_t>(t)));
-  for (int j = 1; j < 4; ++j) {
-    for (int i = 0; i < 4; ++i) {
-      const double w = to_weights.row(j - 1).dot(to_eigen(mesh.embedding[tet[i]]));
-      record.tangent[4 * j + i] = w;
-      record.tangent[4 * 0 + i] -= w;
-    }
-    record.tangent[16 + j] = to_weights.row(j - 1).dot(facet);
-    record.tangent[16 + 0] -= record.tangent[16 + j];
-  }
-  for (double x : record.tangent)
-    if (!std::isfinite(x)) return SmoothQuadraticTet{};
+  std::array<double, 16> position{};
+  std::array<double, 4> facet_row{};
+  if (!unturned_rows(mesh, t, &position, &facet_row)) return record;
+  for (int k = 0; k < 16; ++k) record.tangent[k] = position[k];
+  for (int j = 0; j < 4; ++j) record.tangent[16 + j] = facet_row[j];
   record.normal[0] = kQuadraticUnturned;
   record.hinge_cos = lin.hinge_cos;
   record.hinge_sin = lin.hinge_sin;

@@ -55,9 +55,13 @@ struct GeodesicChoice {
 GeodesicChoice default_geodesic_model(const PackedMesh& mesh);
 
 // One tet's smooth record in double (walk_smooth.h's sm_tet_smooth describes the fields). A tet
-// walks flat (normal and tangent all zero) where a vertex has no normal or where a vertex normal
-// is more than acos(kMinNormalAlignment) from the tet's facet normal; its hinges are still set.
+// walks flat (normal and tangent all zero) where a vertex has no normal. Where every vertex has
+// one but a vertex normal is more than acos(kMinNormalAlignment) from the tet's facet normal, it
+// is unturned (normal[0] = kSmoothUnturned, normal[1..3] and tangent the chart map of the ray's
+// R^4 tangent; flat where the mesh has no vertex Jacobians there): the kernel crosses it keeping
+// the ray's R^4 tangent, as the quadratic model's unturned tets. Its hinges are always set.
 inline constexpr double kMinNormalAlignment = 0.1;
+inline constexpr double kSmoothUnturned = -1.0;  // SM_SMOOTH_UNTURNED
 struct SmoothTet {
   std::array<double, 4> normal{};
   std::array<double, 16> tangent{};
@@ -66,6 +70,7 @@ struct SmoothTet {
   // Bit f: the exit normal at face f may be carried into the neighbour through the hinge.
   int32_t carry = 0;
   bool walks_smooth() const { return normal[0] > 0; }
+  bool unturned() const { return normal[0] == kSmoothUnturned; }
 };
 // The records of every tet from the packed mesh's vertex normals (all flat without them).
 std::vector<SmoothTet> smooth_tets(const PackedMesh& mesh);
@@ -76,7 +81,7 @@ std::vector<SmoothTet> smooth_tets(const PackedMesh& mesh);
 // (normal[0] = kQuadraticUnturned, the hinges set, the rest zero) where every vertex has one but a
 // vertex or midpoint normal is more than acos(kMinNormalAlignment) from the facet normal: the
 // kernel crosses such a tet keeping the ray's R^4 tangent (walk_smooth_quadratic.h).
-inline constexpr double kQuadraticUnturned = -1.0;  // SM_QUADRATIC_UNTURNED
+inline constexpr double kQuadraticUnturned = kSmoothUnturned;  // SM_QUADRATIC_UNTURNED
 struct SmoothQuadraticTet {
   std::array<double, 10> normal{};
   std::array<double, 40> tangent{};
