@@ -244,6 +244,7 @@ void picture_stats(const PackedMesh& packed, const PointLocator& locator,
                    GeodesicModel model, const FidelityOptions& options, ErrorStats& s) {
   CameraSpec spec = picture.camera;
   spec.launch = launch;
+  spec.geodesics = model;
   const Camera camera(packed, locator, spec);
   auto walker = make_cpu_walker(packed, Precision::kDouble, options.threads, model);
   const std::vector<RayHit> exits = walker->walk(camera.all_rays(), options.max_steps);
@@ -368,8 +369,9 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
           std::vector<std::optional<RayStart>> smooth_starts;
           std::vector<RayStart> smooth_walk_rays;
           for (const StudyRay& r : rays) {
+            // Walked by the smooth models only (an engine with the smooth launch).
             smooth_starts.push_back(chart_ray(packed, locator, r.start, r.direction, "direction",
-                                              LaunchModel::kSmooth));
+                                              LaunchModel::kSmooth, GeodesicModel::kSmooth));
             if (smooth_starts.back()) smooth_walk_rays.push_back(*smooth_starts.back());
           }
           std::optional<PackedMesh> estimated;

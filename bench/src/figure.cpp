@@ -126,6 +126,7 @@ int run_figure_command(const FigureCommand& command, std::ostream& out, std::ost
     for (const Panel& panel : walked) {
       CameraSpec view = camera;
       view.launch = panel.launch;
+      view.geodesics = panel.geodesics;
       const Camera walk_camera(packed, locator, view);
       auto walker = make_cpu_walker(packed, Precision::kDouble, 0, panel.geodesics);
       log << "bench figure: " << walker->description() << std::endl;

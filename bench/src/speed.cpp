@@ -285,9 +285,11 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
       say(m.space + ": smooth cpu-1thread " +
           std::to_string(report.tracing.back().crossings_per_s) + " crossings/s (last engine)");
     }
-    // The quadratic-normal model, the default on a built-in space, on the same rays and engines.
+    // The quadratic-normal model, the default on a built-in space (where the connection is not
+    // taken), on the same rays and engines.
     if (has_vertex_normals(m.packed) &&
-        default_geodesic_model(m.packed).model == GeodesicModel::kSmoothQuadratic) {
+        default_geodesic_model(m.packed, "is not timed here").model ==
+            GeodesicModel::kSmoothQuadratic) {
       for (const unsigned threads : {1u, 0u}) {
         auto q =
             make_cpu_walker(m.packed, Precision::kDouble, threads, GeodesicModel::kSmoothQuadratic);

@@ -122,6 +122,8 @@ std::vector<SpaceDefinition> make_definitions() {
       "",
       mouths};
   wormhole.view = view_from(-6);
+  // 12 seeded rays: exit error median 0.0012 rad, worst 0.039; smooth-quadratic 0.0067, 2.04.
+  wormhole.connection_default = true;
   tetgen(wormhole, radial, "tolerance = 0.05 rs", wormhole_chart_space);
 
   SpaceInfo hypercone{"hypercone",
@@ -133,6 +135,8 @@ std::vector<SpaceDefinition> make_definitions() {
                       outer_inner};
   hypercone.fidelity = {
       "hypercone", {0.45, 0.3, 0.2, 0.16}, {0.03, 0.01, 0.003, 0.001}, {0.6, 0.35, 0.25, 0.2}};
+  // 5.5-6.2x smaller median exit error than smooth-quadratic at every resolution (fidelity.md).
+  hypercone.connection_default = true;
   tetgen(hypercone, with_domain, "max_volume = domain volume / 4000", hypercone_chart_space);
 
   tetgen({"expr",

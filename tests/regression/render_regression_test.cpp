@@ -1,8 +1,11 @@
 // Regression images: for every built-in space, a coarse mesh made in-process from its shipped spec
-// file, seen from a fixed camera at 64x48 with the checker shade, in both geodesic models (flat
-// with the affine launch, smooth with the smooth launch) on the CPU double walker. Each render is
+// file, seen from a fixed camera at 64x48 with the checker shade, in the geodesic models (flat
+// with the affine launch, smooth with the smooth launch; smooth-quadratic with the smooth launch
+// where the space's exact normals run, and the connection with the affine launch where it is the
+// default, kQuadraticSpaces and kConnectionSpaces below) on the CPU double walker. Each render is
 // compared with a reference PNG under tests/regression/references/ (NAME_flat.png,
-// NAME_smooth.png). A kernel change that moves pixels moves checker edges and fails here.
+// NAME_smooth.png, NAME_smooth-quadratic.png, NAME_connection.png). A kernel change that moves
+// pixels moves checker edges and fails here.
 //
 // Tolerance: at most kMaxDifferingFraction (0.5%) of the pixels may differ in any channel. The
 // checker colours are discrete, so an unchanged walk gives the same image; the allowance is for
@@ -24,6 +27,7 @@
 #include "spacemesh/meshing/packed_bases.h"  // PackedMesh, pack_bases
 #include "spacemesh/meshing/spaces.h"        // list_spaces, parse_spec_file, generate_space
 #include "spacemesh/tracer/camera.h"         // PointLocator, CameraSpec, Camera, trace_frame
+#include "spacemesh/tracer/connection.h"     // connection_metric
 #include "spacemesh/tracer/render.h"         // shade_hits, ShadeSpec
 #include "spacemesh/tracer/smooth.h"         // GeodesicModel, LaunchModel, has_vertex_normals
 #include "spacemesh/tracer/walker.h"         // make_cpu_walker, Precision
@@ -159,7 +163,8 @@ struct ModelChoice {
 const ModelChoice kModels[] = {
     {"flat", GeodesicModel::kFlat, LaunchModel::kAffine},
     {"smooth", GeodesicModel::kSmooth, LaunchModel::kSmooth},
-    {"smooth-quadratic", GeodesicModel::kSmoothQuadratic, LaunchModel::kSmooth}};
+    {"smooth-quadratic", GeodesicModel::kSmoothQuadratic, LaunchModel::kSmooth},
+    {"connection", GeodesicModel::kConnection, LaunchModel::kAffine}};
 
 // The spaces whose own definition gives smooth-quadratic its edge-midpoint normals on their
 // regression mesh (exact_chart_normal): the default model there, so each has a third reference.
@@ -167,13 +172,25 @@ const ModelChoice kModels[] = {
 // none; the test checks this list against exact_chart_normal both ways.
 const char* const kQuadraticSpaces[] = {"flat", "blackhole", "wormhole", "hypercone"};
 
+// The embedded spaces where the connection is the default on their regression mesh
+// (default_geodesic_model, SpaceInfo::connection_default): a fourth reference each, rendered as
+// the commands render the default there (the affine launch, the camera's frame in the metric).
+// The test checks this list against default_geodesic_model both ways. (The metric spaces, where
+// the connection is the default too, keep their flat references only.)
+const char* const kConnectionSpaces[] = {"wormhole", "hypercone"};
+
 bool has_quadratic_reference(const std::string& space) {
   return std::any_of(std::begin(kQuadraticSpaces), std::end(kQuadraticSpaces),
+                     [&](const char* name) { return space == name; });
+}
+bool has_connection_reference(const std::string& space) {
+  return std::any_of(std::begin(kConnectionSpaces), std::end(kConnectionSpaces),
                      [&](const char* name) { return space == name; });
 }
 
 bool model_applies(const ModelChoice& model, const std::string& space, bool metric_space) {
   if (metric_space) return model.geodesics == GeodesicModel::kFlat;
+  if (model.geodesics == GeodesicModel::kConnection) return has_connection_reference(space);
   return model.geodesics != GeodesicModel::kSmoothQuadratic || has_quadratic_reference(space);
 }
 
@@ -187,7 +204,7 @@ PackedMesh coarse_mesh(const RegressionCase& c) {
   return pack_bases(generate_space(spec, options, read_surface).mesh);
 }
 
-CameraSpec camera_spec(const RegressionCase& c, LaunchModel launch) {
+CameraSpec camera_spec(const RegressionCase& c, LaunchModel launch, GeodesicModel geodesics) {
   CameraSpec spec;
   spec.eye = c.eye;
   spec.look = c.look;
@@ -196,6 +213,7 @@ CameraSpec camera_spec(const RegressionCase& c, LaunchModel launch) {
   spec.width = kWidth;
   spec.height = kHeight;
   spec.launch = launch;
+  spec.geodesics = geodesics;
   return spec;
 }
 
@@ -282,12 +300,25 @@ TEST_P(RenderRegression, EveryModelMatchesItsReferenceAndAOneDegreeTurnDoesNot) 
   }
   EXPECT_EQ(quadratic_runs, has_quadratic_reference(c.space))
       << c.space << ": kQuadraticSpaces disagrees with whether smooth-quadratic runs on its mesh";
+  const bool connection_default =
+      mesh.has_embedding() && default_geodesic_model(mesh).model == GeodesicModel::kConnection;
+  EXPECT_EQ(connection_default, has_connection_reference(c.space))
+      << c.space << ": kConnectionSpaces disagrees with whether the connection is its default";
+  // The connection walks in the space's metric, which the camera's frame is made orthonormal in
+  // (as spacetrace render attaches it).
+  PackedMesh with_metric;
+  if (has_connection_reference(c.space)) {
+    with_metric = mesh;
+    with_metric.metric = connection_metric(mesh);
+  }
   const PointLocator locator(mesh);
   RgbImage flat_image;
   for (const ModelChoice& model : kModels) {
     if (!model_applies(model, c.space, !mesh.has_embedding())) continue;
     SCOPED_TRACE(c.space + " " + model.name);
-    const RgbImage image = render(mesh, locator, camera_spec(c, model.launch), model.geodesics);
+    const bool connection = model.geodesics == GeodesicModel::kConnection;
+    const RgbImage image = render(connection ? with_metric : mesh, locator,
+                                  camera_spec(c, model.launch, model.geodesics), model.geodesics);
     if (model.geodesics == GeodesicModel::kFlat) flat_image = image;
     const std::string reference = reference_path(c.space, model.name);
     if (updating_references()) {
@@ -321,7 +352,7 @@ TEST_P(RenderRegression, EveryModelMatchesItsReferenceAndAOneDegreeTurnDoesNot) 
                   << ". If the change is intended, rerun with SPACEMESH_UPDATE_REFERENCES=1.";
   }
 
-  CameraSpec turned = camera_spec(c, LaunchModel::kAffine);
+  CameraSpec turned = camera_spec(c, LaunchModel::kAffine, GeodesicModel::kFlat);
   turned.look = turned_right(turned.look, turned.up, 1.0);
   const int moved =
       differing_pixels(flat_image, render(mesh, locator, turned, GeodesicModel::kFlat));

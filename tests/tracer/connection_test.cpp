@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <random>
 
 #include "spacemesh/meshing/spaces.h"
@@ -485,6 +486,102 @@ TEST(Connection, IsTheDefaultOnAMetricMeshWhoseMetricIsKnown) {
   const GeodesicChoice nameless = default_geodesic_model(unnamed);
   EXPECT_EQ(nameless.model, GeodesicModel::kFlat);
   EXPECT_NE(nameless.reason.find("names no built-in space"), std::string::npos) << nameless.reason;
+}
+
+// An embedded mesh of the space's shipped parameters, as read from a file (no mesh.metric).
+PackedMesh embedded(const std::string& space, const std::map<std::string, double>& parameters,
+                    double max_edge) {
+  GenerateOptions options;
+  options.quiet = true;
+  options.run_checks = false;
+  return pack_bases(generate_space(spec_of(space, parameters, max_edge), options).mesh);
+}
+
+// The connection reads a ray's direction as a chart velocity, so the library refuses the smooth
+// launch for it wherever a launch is made (chart_ray, Camera), not only the command line. The
+// pair is refused by the smooth launch alone: the affine launch starts the connection, and the
+// smooth launch starts smooth-quadratic with a direction that differs from the affine one here
+// (so a launch silently taken as smooth would be caught too).
+TEST(Connection, TheLibraryRefusesTheSmoothLaunchForIt) {
+  const PackedMesh mesh = embedded("hypercone", {}, 0.4);
+  ASSERT_TRUE(has_vertex_jacobians(mesh));
+  const PointLocator locator(mesh);
+  const Vec3 from{0.5, 0.4, 0.1}, dir{0.3, -1, 0.1};
+  const auto affine = chart_ray(mesh, locator, from, dir);
+  const auto connection =
+      chart_ray(mesh, locator, from, dir, "dir", LaunchModel::kAffine, GeodesicModel::kConnection);
+  const auto smooth = chart_ray(mesh, locator, from, dir, "dir", LaunchModel::kSmooth,
+                                GeodesicModel::kSmoothQuadratic);
+  ASSERT_TRUE(affine && connection && smooth);
+  double moved = 0;
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_EQ(connection->direction[c], affine->direction[c]);
+    moved = std::max(moved, std::abs(smooth->direction[c] - affine->direction[c]));
+  }
+  EXPECT_GT(moved, 1e-3) << "the smooth launch is the affine one here; the test shows nothing";
+
+  const auto refused = [](const std::function<void()>& launch) {
+    try {
+      launch();
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kUsage);
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const std::string words = "launch smooth cannot start the connection model";
+  const std::string by_ray = refused([&] {
+    (void)chart_ray(mesh, locator, from, dir, "dir", LaunchModel::kSmooth,
+                    GeodesicModel::kConnection);
+  });
+  EXPECT_EQ(by_ray.rfind(words, 0), 0u) << by_ray;
+  CameraSpec spec;
+  spec.eye = from;
+  spec.look = dir;
+  spec.width = 8;
+  spec.height = 6;
+  spec.launch = LaunchModel::kSmooth;
+  spec.geodesics = GeodesicModel::kConnection;
+  const std::string by_camera = refused([&] { (void)Camera(mesh, locator, spec); });
+  EXPECT_EQ(by_camera.rfind(words, 0), 0u) << by_camera;
+  spec.geodesics = GeodesicModel::kSmoothQuadratic;
+  EXPECT_EQ(Camera(mesh, locator, spec).launch(), LaunchModel::kSmooth);
+  spec.launch = LaunchModel::kAffine;
+  spec.geodesics = GeodesicModel::kConnection;
+  EXPECT_EQ(Camera(mesh, locator, spec).launch(), LaunchModel::kAffine);
+}
+
+// On the hypercone and the wormhole (SpaceInfo::connection_default) the connection is the default
+// with no reason; where the caller cannot walk it (objects, navigation) the default is
+// smooth-quadratic, not flat, with a reason naming what refused it. The black hole keeps
+// smooth-quadratic, and a hypercone of another slope (the connection's metric would not fit it)
+// gets the embedded models' default, smooth, with their reason.
+TEST(Connection, IsTheDefaultOnTheHyperconeAndTheWormholeElseSmoothQuadratic) {
+  EXPECT_TRUE(space_info("hypercone").connection_default);
+  EXPECT_TRUE(space_info("wormhole").connection_default);
+  EXPECT_FALSE(space_info("blackhole").connection_default);
+  for (const auto& [space, max_edge] :
+       std::vector<std::pair<std::string, double>>{{"hypercone", 0.4}, {"wormhole", 3.0}}) {
+    SCOPED_TRACE(space);
+    const PackedMesh mesh = embedded(space, {}, max_edge);
+    ASSERT_TRUE(mesh.has_embedding());
+    const GeodesicChoice best = default_geodesic_model(mesh);
+    EXPECT_EQ(best.model, GeodesicModel::kConnection);
+    EXPECT_EQ(best.reason, "");
+    for (const char* refused : {kConnectionRefusesObjects, kConnectionRefusesNavigation}) {
+      const GeodesicChoice next = default_geodesic_model(mesh, refused);
+      EXPECT_EQ(next.model, GeodesicModel::kSmoothQuadratic);
+      EXPECT_EQ(next.reason, "the connection model (the default on " + space + ") " + refused +
+                                 ": smooth-quadratic geodesics will be used");
+    }
+  }
+  const GeodesicChoice hole = default_geodesic_model(embedded("blackhole", {}, 3.0));
+  EXPECT_EQ(hole.model, GeodesicModel::kSmoothQuadratic);
+  EXPECT_EQ(hole.reason, "");
+  const GeodesicChoice steep = default_geodesic_model(embedded("hypercone", {{"k", 2.0}}, 0.4));
+  EXPECT_EQ(steep.model, GeodesicModel::kSmooth);
+  EXPECT_NE(steep.reason.find("smooth geodesics (linear normals) will be used"), std::string::npos)
+      << steep.reason;
 }
 
 }  // namespace

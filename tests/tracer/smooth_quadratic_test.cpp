@@ -196,7 +196,8 @@ TEST(SmoothQuadratic, ConvergesOnACylinderAtLeastAsFastAsTheLinearModel) {
       for (double& c : dir) c /= length;
       double t = INFINITY;
       for (int c = 0; c < 3; ++c) t = std::min(t, ((dir[c] > 0 ? 1.0 : -1.0) - from[c]) / dir[c]);
-      const auto ray = chart_ray(mesh, locator, from, dir, "dir", LaunchModel::kSmooth);
+      const auto ray = chart_ray(mesh, locator, from, dir, "dir", LaunchModel::kSmooth,
+                                 GeodesicModel::kSmoothQuadratic);
       if (!ray) continue;
       rays.push_back(*ray);
       exact.push_back({from[0] + t * dir[0], from[1] + t * dir[1], from[2] + t * dir[2]});

@@ -255,8 +255,9 @@ TEST(SmoothWalk, GrazingRaysTurnedBackIntoTheirTetAreNotLost) {
   for (int n = 0; n < 3000; ++n) {
     // About the regression view's directions: along the tunnel (+y), fanned out widely.
     const Vec3 dir{any(rng), 1.0, any(rng)};
-    rays.push_back(
-        chart_ray(mesh, locator, {3.75, 0, 0}, dir, "direction", LaunchModel::kSmooth).value());
+    rays.push_back(chart_ray(mesh, locator, {3.75, 0, 0}, dir, "direction", LaunchModel::kSmooth,
+                             GeodesicModel::kSmooth)
+                       .value());
   }
   const auto hits =
       make_cpu_walker(mesh, Precision::kDouble, 1, GeodesicModel::kSmooth)->walk(rays, 20000);
@@ -284,7 +285,7 @@ TEST(SmoothWalk, ExtrudedBlackHoleShowsNoSeamAcrossItsSymmetryPlane) {
   for (int i = -10; i <= 10; ++i) {
     elevations.push_back(0.004 * i);
     rays.push_back(chart_ray(mesh, locator, {0, -7, 0}, {0.3, 1, elevations.back()}, "direction",
-                             LaunchModel::kSmooth)
+                             LaunchModel::kSmooth, GeodesicModel::kSmooth)
                        .value());
   }
   const auto hits =
@@ -432,7 +433,7 @@ TEST(SmoothWalk, CarriedEntryNormalIsTheInterpolatedOneInTheCubicWormhole) {
   std::vector<RayStart> rays;
   for (int n = 0; n < 400; ++n)
     rays.push_back(chart_ray(mesh, locator, {3.75, 0, 0}, {any(rng), 1.0, any(rng)}, "direction",
-                             LaunchModel::kSmooth)
+                             LaunchModel::kSmooth, GeodesicModel::kSmooth)
                        .value());
   // Its creases make many tets walk flat, so fewer steps carry; rays that lap the tunnel for
   // thousands of steps amplify rounding into visible differences, so the per-step check is the
@@ -544,16 +545,18 @@ TEST(SmoothLaunch, ProjectsTheExactTangentOntoTheStartTet) {
   const PackedMesh flat = pack_bases(flat_space);
   const PointLocator flat_locator(flat);
   const auto affine = chart_ray(flat, flat_locator, {0.4, 0.3, 0.6}, {1, 2, -0.5});
-  const auto smooth =
-      chart_ray(flat, flat_locator, {0.4, 0.3, 0.6}, {1, 2, -0.5}, "dir", LaunchModel::kSmooth);
+  const auto smooth = chart_ray(flat, flat_locator, {0.4, 0.3, 0.6}, {1, 2, -0.5}, "dir",
+                                LaunchModel::kSmooth, GeodesicModel::kSmooth);
   ASSERT_TRUE(affine && smooth);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(affine->direction[c], smooth->direction[c], 1e-12);
 
   const PackedMesh curved = pack_bases(bumpy_mesh_with_exact_normals(4));
   const PointLocator locator(curved);
   const Vec3 from{0.13, -0.41, 0.37}, v{0.3, 1.0, -0.6};
-  const auto ray = chart_ray(curved, locator, from, v, "dir", LaunchModel::kSmooth);
-  const auto old = chart_ray(curved, locator, from, v, "dir", LaunchModel::kAffine);
+  const auto ray =
+      chart_ray(curved, locator, from, v, "dir", LaunchModel::kSmooth, GeodesicModel::kSmooth);
+  const auto old =
+      chart_ray(curved, locator, from, v, "dir", LaunchModel::kAffine, GeodesicModel::kSmooth);
   ASSERT_TRUE(ray && old);
   // J at the start point, interpolated from the vertex Jacobians with the start's weights.
   const BaseVertices bv = base_vertices(ray->base % kBasesPerTet);
@@ -610,7 +613,8 @@ TEST(SmoothWalk, ConvergesOnACylinderWhoseGeodesicsAreKnown) {
       // Where the chart line leaves the box [-1, 1]^3.
       double t = INFINITY;
       for (int c = 0; c < 3; ++c) t = std::min(t, ((dir[c] > 0 ? 1.0 : -1.0) - from[c]) / dir[c]);
-      const auto ray = chart_ray(mesh, locator, from, dir, "dir", LaunchModel::kSmooth);
+      const auto ray =
+          chart_ray(mesh, locator, from, dir, "dir", LaunchModel::kSmooth, GeodesicModel::kSmooth);
       if (!ray) continue;
       rays.push_back(*ray);
       exact.push_back({from[0] + t * dir[0], from[1] + t * dir[1], from[2] + t * dir[2]});

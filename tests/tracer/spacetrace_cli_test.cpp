@@ -526,71 +526,140 @@ TEST_F(SpacetraceCli, ExitCodesSeparateUsageFromInvalidInput) {
   EXPECT_NE(help.out.find("not light in spacetime"), std::string::npos);
 }
 
+// The embedded connection tests' set-up: a built-in space's mesh (its default parameters, the
+// given resolution) written once per test process as DIR/NAME.bases, and `count` seeded rays
+// (a random start direction scaled to a chart radius drawn from [r_min, r_max], a random chart
+// direction) written to DIR/NAME_rays.txt for `spacetrace ray --rays`.
+struct SeededRays {
+  std::string mesh;  // shell-quoted paths
+  std::string rays;
+  std::vector<std::pair<Vec3, Vec3>> rays_asked;
+};
+
+class SpacetraceEmbeddedConnection : public SpacetraceCli {
+ protected:
+  static SeededRays seeded_rays(const SpaceSpec& spec, const std::string& name, uint64_t seed,
+                                int count, double r_min, double r_max) {
+    const fs::path mesh = *dir_ / (name + ".bases");
+    if (!fs::exists(mesh)) {
+      GenerateOptions options;
+      options.quiet = true;
+      write_bases_file(generate_space(spec, options).mesh, mesh.string());
+    }
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> radius(r_min, r_max);
+    std::normal_distribution<double> normal;
+    auto random_vector = [&] { return Vec3{normal(rng), normal(rng), normal(rng)}; };
+    SeededRays out{file(name + ".bases"), file(name + "_rays.txt"), {}};
+    std::ofstream list(*dir_ / (name + "_rays.txt"));
+    list.precision(17);
+    for (int n = 0; n < count; ++n) {
+      Vec3 start = random_vector();
+      const double r = radius(rng) / norm(start);
+      for (double& c : start) c *= r;
+      const Vec3 direction = random_vector();
+      out.rays_asked.emplace_back(start, direction);
+      list << start[0] << " " << start[1] << " " << start[2] << " " << direction[0] << " "
+           << direction[1] << " " << direction[2] << "\n";
+    }
+    return out;
+  }
+  // `spacetrace ray MESH --rays RAYS FLAGS --json`: its output, checked to exit 0.
+  static std::string traced(const SeededRays& s, const std::string& flags) {
+    const CommandResult run = spacetrace("ray " + s.mesh + " --rays " + s.rays + flags + " --json");
+    EXPECT_EQ(run.exit_code, 0) << flags << ": " << last_stderr();
+    return run.out;
+  }
+  // One parsed hit per line of `out`, as many as rays were asked.
+  static std::vector<nlohmann::json> hits_of(const std::string& out, size_t rays) {
+    std::vector<nlohmann::json> hits;
+    std::istringstream lines(out);
+    for (std::string line; std::getline(lines, line);) hits.push_back(nlohmann::json::parse(line));
+    EXPECT_EQ(hits.size(), rays);
+    return hits;
+  }
+  static Vec3 exit_chart(const nlohmann::json& hit) {
+    return {hit["hit"]["chart"][0], hit["hit"]["chart"][1], hit["hit"]["chart"][2]};
+  }
+  static SeededRays cone_rays() {
+    SpaceSpec spec;
+    spec.space = "hypercone";  // k = 1 over the shell 0.2..1 (the reference's defaults)
+    spec.resolution.quality = 1.5;
+    return seeded_rays(spec, "cone", 11, 40, 0.4, 0.8);
+  }
+};
+
 // The connection model on an embedded mesh (the hypercone, its metric the induced J^T J): seeded
 // rays from `spacetrace ray --geodesics connection` exit where the exact geodesics do. The
 // connection kernel reads the ray's direction as a chart velocity, so the launch must be the
 // chart-linear (affine) one; the smooth launch that an embedded mesh otherwise gets (its
 // direction projected onto the start tet's secant plane in R^4) put exits up to 0.1 rad off.
-// Asking for both is a usage error naming the mesh.
-TEST_F(SpacetraceCli, ConnectionOnAnEmbeddedHyperconeExitsWhereTheExactGeodesicsDo) {
-  SpaceSpec spec;
-  spec.space = "hypercone";  // k = 1 over the shell 0.2..1 (the reference's defaults)
-  spec.resolution.quality = 1.5;
-  GenerateOptions options;
-  options.quiet = true;
-  write_bases_file(generate_space(spec, options).mesh, (*dir_ / "cone.bases").string());
-  const reference::RadialSpace cone = reference::radial_space("hypercone", {});
-
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> radius(0.4, 0.8);
-  std::normal_distribution<double> normal;
-  auto random_vector = [&] { return Vec3{normal(rng), normal(rng), normal(rng)}; };
-  std::vector<std::pair<Vec3, Vec3>> rays;
-  std::ofstream list(*dir_ / "cone_rays.txt");
-  for (int n = 0; n < 40; ++n) {
-    Vec3 start = random_vector();
-    const double r = radius(rng) / std::sqrt(dot(start, start));
-    for (double& c : start) c *= r;
-    const Vec3 direction = random_vector();
-    rays.emplace_back(start, direction);
-    list.precision(17);
-    list << start[0] << " " << start[1] << " " << start[2] << " " << direction[0] << " "
-         << direction[1] << " " << direction[2] << "\n";
-  }
-  list.close();
-
-  const CommandResult run = spacetrace("ray " + file("cone.bases") + " --rays " +
-                                       file("cone_rays.txt") + " --geodesics connection --json");
-  ASSERT_EQ(run.exit_code, 0) << last_stderr();
-  std::istringstream lines(run.out);
-  std::string line;
+// Asking for both is a usage error naming the mesh and the flag.
+TEST_F(SpacetraceEmbeddedConnection, OnTheHyperconeItExitsWhereTheExactGeodesicsDo) {
+  const SeededRays cone = cone_rays();
+  const reference::RadialSpace exact_cone = reference::radial_space("hypercone", {});
+  const std::vector<nlohmann::json> hits =
+      hits_of(traced(cone, " --geodesics connection"), cone.rays_asked.size());
   double worst = 0;
   int compared = 0;
-  for (const auto& [start, direction] : rays) {
-    ASSERT_TRUE(std::getline(lines, line));
-    const nlohmann::json hit = nlohmann::json::parse(line);
-    const reference::ExitResult exact = reference::exact_exit(cone, start, direction);
+  for (size_t n = 0; n < hits.size(); ++n) {
+    const auto& [start, direction] = cone.rays_asked[n];
+    const reference::ExitResult exact = reference::exact_exit(exact_cone, start, direction);
     if (exact.boundary == reference::ExitBoundary::kNoExit) continue;
-    ASSERT_EQ(hit["status"], "boundary") << line;
+    ASSERT_EQ(hits[n]["status"], "boundary") << hits[n];
     const std::string boundary =
         exact.boundary == reference::ExitBoundary::kOuter ? "outer" : "inner";
-    ASSERT_EQ(hit["hit"]["boundary"], boundary) << line;
-    const Vec3 p{hit["hit"]["chart"][0], hit["hit"]["chart"][1], hit["hit"]["chart"][2]};
+    ASSERT_EQ(hits[n]["hit"]["boundary"], boundary) << hits[n];
     // The exit's direction from the apex (the mesh's boundary is polyhedral, inside the sphere).
-    worst = std::max(worst, reference::angle_between(p, exact.point));
+    worst = std::max(worst, reference::angle_between(exit_chart(hits[n]), exact.point));
     ++compared;
   }
   EXPECT_GE(compared, 30);
   // Measured: worst 0.0058 rad over these 40 rays; with the smooth launch 0.136.
   EXPECT_LT(worst, 0.02) << "worst " << worst << " over " << compared;
 
-  const CommandResult smooth = spacetrace("ray " + file("cone.bases") +
+  const CommandResult smooth = spacetrace("ray " + cone.mesh +
                                           " --from 0.5,0.4,0.1 --dir 0.3,-1,0.1 --geodesics "
                                           "connection --launch smooth");
   EXPECT_EQ(smooth.exit_code, 2);
   EXPECT_NE(last_stderr().find("cone.bases: --launch smooth cannot start the connection model"),
             std::string::npos)
       << last_stderr();
+}
+
+// Without --geodesics the hypercone walks the connection, with no notice. Where the command
+// cannot walk it (a scene with objects, --launch smooth) it walks smooth-quadratic, not flat,
+// with a notice naming why: the same rays as asking for smooth-quadratic.
+TEST_F(SpacetraceEmbeddedConnection, IsTheHyperconesDefaultElseSmoothQuadraticWithANotice) {
+  const SeededRays cone = cone_rays();
+  const std::string plain = traced(cone, "");
+  EXPECT_EQ(last_stderr().find("will be used"), std::string::npos) << last_stderr();
+  EXPECT_EQ(plain, traced(cone, " --geodesics connection"));
+  const std::string quadratic = traced(cone, " --geodesics smooth-quadratic --launch affine");
+  EXPECT_NE(plain, quadratic);
+
+  const std::string notice = "cone.bases: the connection model (the default on hypercone) ";
+  const std::string smooth_launch = traced(cone, " --launch smooth");
+  EXPECT_NE(last_stderr().find(notice +
+                               "does not start from --launch smooth (it launches along the chart "
+                               "direction): smooth-quadratic geodesics will be used"),
+            std::string::npos)
+      << last_stderr();
+  EXPECT_EQ(smooth_launch, traced(cone, " --geodesics smooth-quadratic --launch smooth"));
+
+  {
+    std::ofstream scene(*dir_ / "cone_ball.toml");
+    scene << "[[objects]]\nname = \"ball\"\nshape = \"sphere\"\ncenter = [0.0, 0.6, 0.0]\n"
+             "radius = 0.25\ncolor = [1.0, 0.0, 0.0]\n";
+  }
+  const std::string scene = " --scene " + file("cone_ball.toml");
+  const std::string with_objects = traced(cone, scene);
+  EXPECT_NE(last_stderr().find(notice + "does not walk a scene with objects yet: smooth-quadratic "
+                                        "geodesics will be used"),
+            std::string::npos)
+      << last_stderr();
+  EXPECT_EQ(with_objects, traced(cone, scene + " --geodesics smooth-quadratic"));
+  EXPECT_NE(with_objects.find("\"object\""), std::string::npos) << "no ray meets the ball";
 }
 
 // The Schwarzschild wormhole in its isotropic chart (metric psi^4 delta, psi = 1 + rs/(4 rho),
@@ -637,55 +706,52 @@ std::pair<Vec3, int> wormhole_exact_exit(const Vec3& start, const Vec3& directio
 }
 
 // The same on the wormhole (embedded, isotropic chart, 26065 tets): the connection model's exits
-// agree with the exact geodesics' over 12 seeded rays from sheet a.
-TEST_F(SpacetraceCli, ConnectionOnTheEmbeddedWormholeExitsWhereTheExactGeodesicsDo) {
+// agree with the exact geodesics' over 12 seeded rays from sheet a, and it is the default there.
+TEST_F(SpacetraceEmbeddedConnection, OnTheWormholeItExitsWhereTheExactGeodesicsDo) {
   SpaceSpec spec;
   spec.space = "wormhole";  // rs = 1, r_out = 10, as wormhole.toml
   spec.resolution.tolerance = 0.05;
-  GenerateOptions options;
-  options.quiet = true;
-  write_bases_file(generate_space(spec, options).mesh, (*dir_ / "wormhole.bases").string());
+  const SeededRays wormhole = seeded_rays(spec, "wormhole", 5, 12, 0.5, 4);
   const double rho_a = 0.5 * (9.5 + std::sqrt(9.5 * 9.5 - 0.25)), rho_b = 1 / (16 * rho_a);
-
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> radius(0.5, 4);
-  std::normal_distribution<double> normal;
-  auto random_vector = [&] { return Vec3{normal(rng), normal(rng), normal(rng)}; };
-  std::vector<std::pair<Vec3, Vec3>> rays;
-  std::ofstream list(*dir_ / "wormhole_rays.txt");
-  for (int n = 0; n < 12; ++n) {
-    Vec3 start = random_vector();
-    const double r = radius(rng) / norm(start);
-    for (double& c : start) c *= r;
-    const Vec3 direction = random_vector();
-    rays.emplace_back(start, direction);
-    list.precision(17);
-    list << start[0] << " " << start[1] << " " << start[2] << " " << direction[0] << " "
-         << direction[1] << " " << direction[2] << "\n";
-  }
-  list.close();
-  const CommandResult run =
-      spacetrace("ray " + file("wormhole.bases") + " --rays " + file("wormhole_rays.txt") +
-                 " --geodesics connection --json");
-  ASSERT_EQ(run.exit_code, 0) << last_stderr();
-  std::istringstream lines(run.out);
-  std::string line;
+  const std::string connection = traced(wormhole, " --geodesics connection");
+  EXPECT_EQ(traced(wormhole, ""), connection);  // the default
+  const std::vector<nlohmann::json> hits = hits_of(connection, wormhole.rays_asked.size());
   std::vector<double> errors;
-  for (const auto& [start, direction] : rays) {
-    ASSERT_TRUE(std::getline(lines, line));
-    const nlohmann::json hit = nlohmann::json::parse(line);
+  for (size_t n = 0; n < hits.size(); ++n) {
+    const auto& [start, direction] = wormhole.rays_asked[n];
     const auto [exact, sheet] = wormhole_exact_exit(start, direction, rho_a, rho_b);
-    ASSERT_EQ(hit["status"], "boundary") << line;
-    ASSERT_EQ(hit["hit"]["boundary"], sheet == 0 ? "mouth_a" : "mouth_b") << line;
-    const Vec3 p{hit["hit"]["chart"][0], hit["hit"]["chart"][1], hit["hit"]["chart"][2]};
-    errors.push_back(reference::angle_between(p, exact));
+    ASSERT_EQ(hits[n]["status"], "boundary") << hits[n];
+    ASSERT_EQ(hits[n]["hit"]["boundary"], sheet == 0 ? "mouth_a" : "mouth_b") << hits[n];
+    errors.push_back(reference::angle_between(exit_chart(hits[n]), exact));
   }
+  ASSERT_EQ(errors.size(), 12u);
   std::sort(errors.begin(), errors.end());
   const double median = 0.5 * (errors[5] + errors[6]), worst = errors.back();
   // Measured: median 0.0012 rad, worst 0.039 (a ray of length 19.6 that winds near the throat,
   // where the exit is most sensitive); with the smooth launch 0.043 and 1.81.
   EXPECT_LT(median, 0.005) << "median " << median;
   EXPECT_LT(worst, 0.1) << "worst " << worst;
+
+  // Why it is the default: smooth-quadratic (the default before) on the same rays, scored the
+  // same way (its exit point against the exact one, whichever mouth it reached).
+  const std::vector<nlohmann::json> quadratic =
+      hits_of(traced(wormhole, " --geodesics smooth-quadratic"), wormhole.rays_asked.size());
+  std::vector<double> quadratic_errors;
+  for (size_t n = 0; n < quadratic.size(); ++n) {
+    const auto& [start, direction] = wormhole.rays_asked[n];
+    const Vec3 exact = wormhole_exact_exit(start, direction, rho_a, rho_b).first;
+    quadratic_errors.push_back(reference::angle_between(exit_chart(quadratic[n]), exact));
+  }
+  ASSERT_EQ(quadratic_errors.size(), 12u);
+  std::sort(quadratic_errors.begin(), quadratic_errors.end());
+  const double quadratic_median = 0.5 * (quadratic_errors[5] + quadratic_errors[6]);
+  // Measured: median 0.0067 rad, worst 2.04 (connection: 0.0012 and 0.039).
+  std::printf(
+      "wormhole, 12 rays: exit error median / worst: connection %.3g / %.3g rad, "
+      "smooth-quadratic %.3g / %.3g\n",
+      median, worst, quadratic_median, quadratic_errors.back());
+  EXPECT_LT(median, quadratic_median);
+  EXPECT_LT(worst, quadratic_errors.back());
 }
 
 }  // namespace

@@ -214,8 +214,15 @@ bool smooth_launch_available(const PackedMesh& mesh, int32_t tet) {
 }
 
 std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& locator,
+                                  const Vec3& from, const Vec3& direction, const char* what) {
+  return chart_ray(mesh, locator, from, direction, what, LaunchModel::kAffine,
+                   GeodesicModel::kFlat);
+}
+
+std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& locator,
                                   const Vec3& from, const Vec3& direction, const char* what,
-                                  LaunchModel launch) {
+                                  LaunchModel launch, GeodesicModel geodesics) {
+  require_launch_fits(launch, geodesics);
   const auto where = locator.locate(from);
   if (!where) return std::nullopt;
   const ChartFrame frame = chart_frame(mesh, where->tet, kStartSlot);
@@ -255,6 +262,7 @@ const char* projection_name(Projection projection) {
 
 Camera::Camera(const PackedMesh& mesh, const PointLocator& locator, const CameraSpec& spec)
     : spec_(spec) {
+  require_launch_fits(spec.launch, spec.geodesics);
   if (spec.projection == Projection::kPinhole && !(spec.fov_degrees > 0 && spec.fov_degrees < 180))
     throw Error("fov must be between 0 and 180 degrees (exclusive), got " +
                     std::to_string(spec.fov_degrees) +

@@ -51,6 +51,15 @@ const char* launch_model_name(LaunchModel model) {
   return model == LaunchModel::kSmooth ? "smooth" : "affine";
 }
 
+void require_launch_fits(LaunchModel launch, GeodesicModel geodesics,
+                         const std::string& parameter) {
+  if (launch == LaunchModel::kSmooth && geodesics == GeodesicModel::kConnection)
+    throw Error(parameter +
+                    " smooth cannot start the connection model, which walks the chart velocity "
+                    "itself and launches along the chart direction (the affine launch)",
+                ErrorKind::kUsage);
+}
+
 namespace {
 
 bool finite(const Vec4& v) {
@@ -280,26 +289,11 @@ std::vector<SmoothQuadraticTet> smooth_quadratic_tets(const PackedMesh& mesh,
   return out;
 }
 
-GeodesicChoice default_geodesic_model(const PackedMesh& mesh) {
+namespace {
+
+// default_geodesic_model without the connection on an embedded mesh.
+GeodesicChoice embedded_default_without_connection(const PackedMesh& mesh) {
   GeodesicChoice choice;
-  if (!mesh.has_embedding()) {
-    // An edge-length mesh: the connection model where the space's metric is known (the mesh's
-    // own, or the named space's with default parameters, checked against the edge lengths).
-    try {
-      (void)connection_metric(mesh);
-      choice.model = GeodesicModel::kConnection;
-    } catch (const Error& e) {
-      choice.model = GeodesicModel::kFlat;
-      std::string why = e.what();
-      const std::string prefix = "geodesics connection: ";
-      if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
-      choice.reason =
-          "the mesh is an edge-length mesh (a metric space, no embedding) and the connection "
-          "model cannot take its metric (" +
-          why + "): flat geodesics (exact in the piecewise-flat mesh) will be used";
-    }
-    return choice;
-  }
   // A polyhedral space is walked exactly by the flat model; the normals its mesh carries are
   // estimated, and smoothing them across its folds would bend rays that run straight.
   bool flat_in_pieces = false;
@@ -332,6 +326,75 @@ GeodesicChoice default_geodesic_model(const PackedMesh& mesh) {
     choice.reason = why + "; smooth geodesics (linear normals) will be used";
   }
   return choice;
+}
+
+// Whether the mesh's space (a known name) takes the connection as its default where it runs.
+bool connection_is_the_default(const PackedMesh& mesh) {
+  if (mesh.space.empty()) return false;
+  try {
+    return space_info(mesh.space).connection_default;
+  } catch (const Error&) {
+    return false;  // a space name this build does not know
+  }
+}
+
+}  // namespace
+
+GeodesicChoice default_geodesic_model(const PackedMesh& mesh,
+                                      const std::string& connection_refused) {
+  GeodesicChoice choice;
+  if (!mesh.has_embedding()) {
+    // An edge-length mesh: the connection model where the space's metric is known (the mesh's
+    // own, or the named space's with default parameters, checked against the edge lengths).
+    try {
+      (void)connection_metric(mesh);
+      choice.model = GeodesicModel::kConnection;
+    } catch (const Error& e) {
+      choice.model = GeodesicModel::kFlat;
+      std::string why = e.what();
+      const std::string prefix = "geodesics connection: ";
+      if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+      choice.reason =
+          "the mesh is an edge-length mesh (a metric space, no embedding) and the connection "
+          "model cannot take its metric (" +
+          why + "): flat geodesics (exact in the piecewise-flat mesh) will be used";
+      return choice;
+    }
+    if (!connection_refused.empty()) {
+      choice.model = GeodesicModel::kFlat;
+      choice.reason = "the connection model (the default on this metric mesh) " +
+                      connection_refused +
+                      ": flat geodesics (exact in the piecewise-flat mesh) will be used";
+    }
+    return choice;
+  }
+  // The spaces where the connection is measured better than smooth-quadratic take it wherever
+  // its metric fits the mesh (the induced metric of the space's default parameters); a mesh
+  // made with other parameters falls through to the embedded models quietly, as smooth-quadratic
+  // needs the same default parameters and says so itself.
+  if (connection_is_the_default(mesh)) {
+    bool connection_runs = true;
+    try {
+      (void)connection_metric(mesh);
+    } catch (const Error&) {
+      connection_runs = false;
+    }
+    if (connection_runs && connection_refused.empty()) {
+      choice.model = GeodesicModel::kConnection;
+      return choice;
+    }
+    if (connection_runs) {
+      choice = embedded_default_without_connection(mesh);
+      const std::string fallback =
+          choice.reason.empty()
+              ? std::string(geodesic_model_name(choice.model)) + " geodesics will be used"
+              : choice.reason;
+      choice.reason = "the connection model (the default on " + mesh.space + ") " +
+                      connection_refused + ": " + fallback;
+      return choice;
+    }
+  }
+  return embedded_default_without_connection(mesh);
 }
 
 ChartNormal exact_chart_normal(const PackedMesh& mesh, bool* thread_safe) {

@@ -545,7 +545,7 @@ void Viewer::swap_space(std::shared_ptr<const Space> space) {
   // A new mesh that smooth-quadratic cannot walk (other parameters than the space's defaults,
   // whose exact normals it would need) takes the library's default instead.
   if (geodesics == GeodesicModel::kSmoothQuadratic)
-    geodesics = default_geodesic_model(space->mesh()).model;
+    geodesics = default_geodesic_model(space->mesh(), kConnectionRefusesNavigation).model;
   (void)space->navigation(geodesics);
   space_ = std::move(space);
   settings_.geodesics = geodesics;

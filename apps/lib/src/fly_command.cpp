@@ -140,7 +140,9 @@ CLI::App* add_fly_subcommand(CLI::App& app, FlyCommand& command) {
   fly->add_option("--roll", command.roll, "then up towards right, degrees");
   fly->add_option("--geodesics", command.geodesics,
                   "flat | smooth | smooth-unlifted | smooth-quadratic (default: smooth-quadratic "
-                  "on a built-in space, else smooth where the mesh has vertex normals, else flat)");
+                  "on a built-in space, else smooth where the mesh has vertex normals, else flat; "
+                  "the connection, the default of render and ray on the hypercone and the "
+                  "wormhole, does not fly yet)");
   fly->add_option("--launch", command.launch,
                   "affine | smooth: how chart vectors map to the frame (default: smooth where the "
                   "mesh has vertex Jacobians)");

@@ -243,6 +243,7 @@ void run_render(const RenderOptions& options, std::ostream& log) {
   if (models.geodesics == GeodesicModel::kConnection) mesh.metric = connection_metric(mesh);
   CameraSpec camera_spec = options.camera;
   camera_spec.launch = models.launch;
+  camera_spec.geodesics = models.geodesics;
   const PointLocator locator(mesh);
   const Camera camera = [&] {
     try {
@@ -359,7 +360,8 @@ void run_ray(const RayCommand& command, std::ostream& out, std::ostream& log) {
   for (size_t n = 0; n < requests.size(); ++n) {
     const Vec3& d = requests[n].second;
     if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;  // reported as degenerate
-    if (auto ray = chart_ray(mesh, locator, requests[n].first, d, "--dir", models.launch)) {
+    if (auto ray = chart_ray(mesh, locator, requests[n].first, d, "--dir", models.launch,
+                             models.geodesics)) {
       start_of[n] = static_cast<int>(starts.size());
       starts.push_back(*ray);
       starts.back().max_length = max_length;
@@ -412,7 +414,7 @@ void run_path(const PathCommand& command, std::ostream& log) {
   const PackedMesh mesh = load_space(space, !command.no_check, log);
   const Models models = choose_models(mesh, space.name(), request, log);
   const PointLocator locator(mesh);
-  auto ray = chart_ray(mesh, locator, from, dir, "--dir", models.launch);
+  auto ray = chart_ray(mesh, locator, from, dir, "--dir", models.launch, models.geodesics);
   if (!ray) throw Error("--from " + command.from + " is outside the mesh (chart coordinates)");
   ray->max_length = max_length;
   const ObjectIndex objects =

@@ -67,31 +67,27 @@ Models choose_models(const PackedMesh& mesh, const std::string& source, const Mo
       }
     }
   } else {
-    // The library decides (smooth-quadratic, else smooth, connection on a metric mesh, else
-    // flat); a fallback says why.
-    GeodesicChoice choice = default_geodesic_model(mesh);
-    if (choice.model == GeodesicModel::kConnection && !request.connection_refused.empty()) {
-      choice.model = GeodesicModel::kFlat;
-      choice.reason = "the connection model (the default on this metric mesh) does not walk " +
-                      request.connection_refused +
-                      " yet: flat geodesics (exact in the piecewise-flat mesh) will be used";
-    }
+    // The library decides (the connection where it is measured best, else smooth-quadratic, else
+    // smooth, else flat), without the connection where this command cannot walk it; a fallback
+    // says why.
+    std::string refused = request.connection_refused;
+    if (refused.empty() && request.launch == LaunchModel::kSmooth) refused = kSmoothLaunchRefused;
+    const GeodesicChoice choice = default_geodesic_model(mesh, refused);
     m.geodesics = choice.model;
     if (!choice.reason.empty()) log << "spacetrace: " << source << ": " << choice.reason << "\n";
   }
   const bool jacobians = has_vertex_jacobians(mesh);
   if (m.geodesics == GeodesicModel::kConnection) {
-    // The connection kernel reads a ray's barycentric direction as the chart velocity
-    // sum_q dl_q X_q, so the launch must be chart-linear (the affine map of the start tet). The
-    // smooth launch's direction is the exact tangent projected onto the tet's secant plane in
-    // R^4, which differs from that by O(h) (on the hypercone's 16822-tet shell, 4 degrees at a
-    // start point, and exits 0.15 off in the chart).
-    if (request.launch == LaunchModel::kSmooth)
-      throw Error(source +
-                      ": --launch smooth cannot start the connection model, which walks the chart "
-                      "velocity itself and launches along the chart direction (use --launch "
-                      "affine, or leave --launch out)",
-                  ErrorKind::kUsage);
+    // The library's rule (require_launch_fits; chart_ray and Camera apply it too): the connection
+    // launches chart-linearly. Refused here, naming the mesh and the flag, before any ray is made.
+    if (request.launch) {
+      try {
+        require_launch_fits(*request.launch, m.geodesics, "--launch");
+      } catch (const Error& e) {
+        throw Error(source + ": " + e.what() + "; use --launch affine, or leave --launch out",
+                    e.kind());
+      }
+    }
     m.launch = LaunchModel::kAffine;
     return m;
   }

@@ -52,15 +52,20 @@ struct ModelRequest {
   std::optional<GeodesicModel> geodesics;
   std::optional<LaunchModel> launch;
   WalkLayout layout = WalkLayout::kBases;  // --layout (parse_layout); compact means flat
-  // What this command does that the connection model cannot ("a scene with objects", "the
-  // camera's navigation"); empty: nothing. Where the default would be the connection (a metric
-  // mesh, no --geodesics), choose_models takes flat instead, with a notice naming it.
+  // What this command does that the connection model cannot, as a clause after "the connection
+  // model" (default_geodesic_model's connection_refused); empty: nothing. Where the default
+  // would be the connection (no --geodesics), choose_models takes the next model instead
+  // (smooth-quadratic on the hypercone and the wormhole, flat on a metric mesh), with a notice
+  // naming it. --launch smooth without --geodesics refuses it too (kSmoothLaunchRefused).
   std::string connection_refused;
 };
 // ModelRequest::connection_refused for a command whose scene has objects, and for one that flies
 // the camera (NavigationMesh).
-inline constexpr const char* kObjectsRefused = "a scene with objects";
-inline constexpr const char* kNavigationRefused = "the camera's navigation";
+inline constexpr const char* kObjectsRefused = kConnectionRefusesObjects;
+inline constexpr const char* kNavigationRefused = kConnectionRefusesNavigation;
+// What choose_models refuses the default connection for where --launch smooth is given.
+inline constexpr const char* kSmoothLaunchRefused =
+    "does not start from --launch smooth (it launches along the chart direction)";
 ModelRequest parse_models(const std::string& geodesics, const std::string& launch);
 
 // --layout (bases | compact; empty: bases) into request.layout, checked against the flags it
@@ -70,12 +75,14 @@ ModelRequest parse_models(const std::string& geodesics, const std::string& launc
 void parse_layout(const std::string& layout, ModelRequest& request, bool objects);
 
 // The geodesic and launch models a command runs with: as asked, else the library's
-// default_geodesic_model (smooth-quadratic on a built-in space, else smooth where the mesh has
-// vertex normals, connection on a metric mesh whose metric is known, else flat, with a one-line
-// notice on `log` saying why when it falls back; flat with a notice where the default is the
-// connection and request.connection_refused says why this command cannot walk it) and
-// the smooth launch where the mesh has Jacobians (the affine launch for the connection model,
-// which reads the direction as a chart velocity; --launch smooth with it is an error). Asking for a
+// default_geodesic_model (the connection on the hypercone and the wormhole and on a metric mesh
+// whose metric is known, smooth-quadratic on another built-in space, else smooth where the mesh
+// has vertex normals, else flat, with a one-line notice on `log` saying why when it falls back;
+// the next of those with a notice where the default is the connection and this command cannot
+// walk it: request.connection_refused, or --launch smooth) and the smooth launch where the mesh
+// has Jacobians (the affine launch for the connection model, which reads the direction as a chart
+// velocity; --launch smooth with --geodesics connection is a usage error, require_launch_fits's
+// rule, naming the mesh and --launch). Asking for a
 // smooth model on a mesh without normals is an error (and smooth-quadratic without a built-in
 // space, when the walker is made). With the compact layout and no --geodesics, flat (with a
 // notice).

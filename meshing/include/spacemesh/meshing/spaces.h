@@ -95,6 +95,10 @@ struct SpaceInfo {
   // the cubic wormhole): the piecewise-flat walk is exact in it, and normals that are smoothed
   // across the creases would round off what is really a fold.
   bool flat_in_pieces = false;
+  // The connection geodesic model (tracer/connection.h) is the default on the space's meshes
+  // where it can walk them: measured better there than smooth-quadratic (docs/fidelity.md), so
+  // default_geodesic_model takes it over the embedded models.
+  bool connection_default = false;
   FidelityDefaults fidelity = {};
   std::optional<ViewPoint> view = {};
   // The spec settings the space takes, by their spec-file key (domain, w, map, outer, inner, the

@@ -43,12 +43,18 @@ inline constexpr int kStartSlot = 0;
 // A ray from a chart point along a chart vector, normalised to unit R^4 length so that the walk
 // parameter is arc length. Returns nullopt if the point is outside the mesh; throws Error
 // (naming `what`) for a zero or non-finite vector.
-// With LaunchModel::kSmooth and Jacobians at the start tet's vertices, the direction is the exact
-// tangent J(p) v projected orthogonally onto the start tet (smooth.h); otherwise the tet's affine
-// image of v.
+// Without a launch model the direction is the start tet's affine image of v. With one, the caller
+// names the geodesic model that will walk the ray too, since the launch must fit it
+// (require_launch_fits: the smooth launch cannot start the connection model, a usage Error
+// naming "launch"). With LaunchModel::kSmooth and Jacobians at the start tet's vertices, the
+// direction is the exact tangent J(p) v projected orthogonally onto the start tet (smooth.h);
+// otherwise the tet's affine image of v.
 std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& locator,
-                                  const Vec3& from, const Vec3& direction, const char* what = "dir",
-                                  LaunchModel launch = LaunchModel::kAffine);
+                                  const Vec3& from, const Vec3& direction,
+                                  const char* what = "dir");
+std::optional<RayStart> chart_ray(const PackedMesh& mesh, const PointLocator& locator,
+                                  const Vec3& from, const Vec3& direction, const char* what,
+                                  LaunchModel launch, GeodesicModel geodesics);
 
 // Whether a smooth launch is possible from tet `tet`: the mesh has Jacobians and all four of the
 // tet's are finite.
@@ -78,6 +84,10 @@ struct CameraSpec {
   // chart direction launched along its exact tangent (chart_ray); kAffine, or an eye tet without
   // Jacobians: the eye tet's affine map and R^4 metric.
   LaunchModel launch = LaunchModel::kAffine;
+  // The model the rays will be walked with: the launch must fit it (require_launch_fits, a usage
+  // Error naming "launch" when the camera is made: the smooth launch cannot start the
+  // connection model).
+  GeodesicModel geodesics = GeodesicModel::kFlat;
 };
 
 // A camera: pixel (x, y) (x right, y down) covers the image points [x, x+1) x [y, y+1) and its

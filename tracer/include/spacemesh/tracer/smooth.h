@@ -35,24 +35,45 @@ LaunchModel parse_launch_model(const std::string& text, const std::string& param
 const char* geodesic_model_name(GeodesicModel model);
 const char* launch_model_name(LaunchModel model);
 
+// Whether `launch` can start rays that `geodesics` walks; a usage Error naming `parameter`
+// otherwise. The connection model reads a ray's barycentric direction as the chart velocity
+// sum_q dl_q X_q, so it needs the chart-linear (affine) launch: the smooth launch's direction is
+// the exact tangent projected onto the start tet's secant plane in R^4, which differs from the
+// chart velocity by O(h) (on the hypercone's 16822-tet shell, 4 degrees at a start point, and
+// exits 0.15 off in the chart). chart_ray and Camera call this; every other pair is accepted.
+void require_launch_fits(LaunchModel launch, GeodesicModel geodesics,
+                         const std::string& parameter = "launch");
+
 // Whether the mesh has a finite unit normal at some vertex (so that the smooth model can bend
 // rays somewhere), and a Jacobian per vertex (so that the smooth launch can run).
 bool has_vertex_normals(const PackedMesh& mesh);
 bool has_vertex_jacobians(const PackedMesh& mesh);
 
-// The geodesic model a walk takes where none is asked for. On an embedded mesh: smooth-quadratic
-// where the mesh is a built-in space that its exact definition reproduces (exact_chart_normal
-// accepts it), else smooth where the mesh has vertex normals, else flat. On an edge-length mesh
-// (a metric space, no embedding): connection where connection_metric finds its metric (the
-// mesh's own, or the named space's with default parameters that give the mesh's edge lengths),
-// else flat. `reason` is empty for smooth-quadratic and connection and otherwise says, in one
-// line, why the better models are not used. The connection does not walk objects or fly
-// navigation yet: a caller with either falls back to flat itself (choose_models in the apps).
+// The geodesic model a walk takes where none is asked for. The connection where the mesh's space
+// measures it better (SpaceInfo::connection_default: the hypercone and the wormhole, docs/
+// fidelity.md) and connection_metric takes the mesh (the space's default parameters). Otherwise,
+// on an embedded mesh: smooth-quadratic where the mesh is a built-in space that its exact
+// definition reproduces (exact_chart_normal accepts it), else smooth where the mesh has vertex
+// normals, else flat. On an edge-length mesh (a metric space, no embedding): connection where
+// connection_metric finds its metric (the mesh's own, or the named space's with default
+// parameters that give the mesh's edge lengths), else flat.
+// `connection_refused` non-empty says what the caller does that the connection cannot (a clause
+// after "the connection model", e.g. kConnectionRefusesObjects): where the connection would be
+// the default, the next of the models above is taken instead (smooth-quadratic on the hypercone
+// and the wormhole, flat on an edge-length mesh), with a reason naming the clause.
+// `reason` is empty where the default is the best model for the mesh and otherwise says, in one
+// line, why the better models are not used.
 struct GeodesicChoice {
   GeodesicModel model = GeodesicModel::kFlat;
   std::string reason;
 };
-GeodesicChoice default_geodesic_model(const PackedMesh& mesh);
+GeodesicChoice default_geodesic_model(const PackedMesh& mesh,
+                                      const std::string& connection_refused = {});
+// The connection_refused clauses of what the connection model does not do yet: walk objects
+// (the walkers refuse set_objects) and fly the camera (NavigationMesh refuses it).
+inline constexpr const char* kConnectionRefusesObjects = "does not walk a scene with objects yet";
+inline constexpr const char* kConnectionRefusesNavigation =
+    "does not fly the camera's navigation yet";
 
 // One tet's smooth record in double (walk_smooth.h's sm_tet_smooth describes the fields). A tet
 // walks flat (normal and tangent all zero) where a vertex has no normal or where a vertex normal
