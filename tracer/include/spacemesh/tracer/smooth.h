@@ -73,7 +73,7 @@ GeodesicChoice default_geodesic_model(const PackedMesh& mesh,
 // (the walkers refuse set_objects) and fly the camera (NavigationMesh refuses it).
 inline constexpr const char* kConnectionRefusesObjects = "does not walk a scene with objects yet";
 inline constexpr const char* kConnectionRefusesNavigation =
-    "does not fly the camera's navigation yet";
+    "does not walk the camera's navigation yet";
 
 // One tet's smooth record in double (walk_smooth.h's sm_tet_smooth describes the fields). A tet
 // walks flat (normal and tangent all zero) where a vertex has no normal or where a vertex normal
