@@ -301,8 +301,10 @@ TEST(Connection, EllisSweptAnglesFarBelowTheFlatWalk) {
 }
 
 // Rays in every direction from near the Ellis throat (l = 0.5, where Gamma bends rays hardest):
-// almost all must leave by a mouth. Rays that graze a face end degenerate; cutting the exit
-// cubic on a rising root, or crossing the entry face at once, made many more of them.
+// almost all must leave by a mouth. Rays that graze a face ended degenerate; cutting the exit
+// cubic on a rising root, or crossing the entry face at once, made many more of them. Since a
+// weight rising at the crossing is not taken as the exit (RaysGrazingAFaceAreNotDegenerate)
+// none do: 3999 boundary, 0 degenerate (before, 3997 and 2).
 TEST(Connection, FewRaysEndDegenerateNearTheEllisThroat) {
   const PackedMesh mesh = packed(spec_of("ellis", {{"b", 1.0}, {"l_max", kLMax}}, 3.0));
   const std::vector<Vec3> dirs = random_directions(4000, 53);
@@ -315,7 +317,7 @@ TEST(Connection, FewRaysEndDegenerateNearTheEllisThroat) {
     boundary += hit.status == RayStatus::kBoundary;
   }
   std::printf("ellis, 4000 rays from l = 0.5: %d boundary, %d degenerate\n", boundary, degenerate);
-  EXPECT_LE(degenerate, 4);
+  EXPECT_EQ(degenerate, 0);
   EXPECT_GE(boundary, 3990);
 }
 
@@ -582,6 +584,62 @@ TEST(Connection, IsTheDefaultOnTheHyperconeAndTheWormholeElseSmoothQuadratic) {
   EXPECT_EQ(steep.model, GeodesicModel::kSmooth);
   EXPECT_NE(steep.reason.find("smooth geodesics (linear normals) will be used"), std::string::npos)
       << steep.reason;
+}
+
+// Rays that graze a face: on the demo wormhole (data/spaces/wormhole.toml's tolerance 0.05,
+// 26065 tets) a fan of 41 x 41 directions from sheet A at chart radius 4 about (0.5953, 1,
+// 0.6984) walked 2 rays into `degenerate` (the 640x480 demo render 20 in double): a weight at 0
+// and rising (the ray on its entry face, or at an edge) was taken as crossed at once, or a cubic
+// that starts at 0 rising was cut at 0, and the carried direction headed back out of the tet
+// entered. Every ray of the fan must now reach a mouth, as the flat walk's do.
+TEST(Connection, RaysGrazingAFaceAreNotDegenerate) {
+  SpaceSpec spec;
+  spec.space = "wormhole";
+  spec.resolution.tolerance = 0.05;
+  GenerateOptions options;
+  options.quiet = true;
+  options.run_checks = false;
+  PackedMesh mesh = pack_bases(generate_space(spec, options).mesh);
+  mesh.metric = connection_metric(mesh);
+  std::vector<Vec3> from, dirs;
+  for (int i = -20; i <= 20; ++i)
+    for (int j = -20; j <= 20; ++j) {
+      from.push_back({0, -4, 0});
+      dirs.push_back({0.5953 + 0.0005 * i, 1, 0.6984 + 0.0005 * j});
+    }
+  const Walked w = walk(mesh, GeodesicModel::kConnection, from, dirs, 0);
+  int degenerate = 0, boundary = 0;
+  for (const RayHit& hit : w.hits) {
+    degenerate += hit.status == RayStatus::kDegenerate;
+    boundary += hit.status == RayStatus::kBoundary;
+  }
+  EXPECT_EQ(degenerate, 0);
+  EXPECT_EQ(boundary, static_cast<int>(dirs.size()));
+  // One that went degenerate after 13 crossings (in tet 21622) leaves by mouth a.
+  EXPECT_EQ(w.hits[(-6 + 20) * 41 + (2 + 20)].status, RayStatus::kBoundary);
+
+  // The 20 pixels of the demo render (scripts/demo.sh's camera, CPU double) that were degenerate;
+  // with the entry-face rule only, (387, 150), (269, 167) and (540, 406) still were (a weight
+  // rising through the whole step, below 0 by rounding, taken as the exit).
+  const int pixels[][2] = {{510, 16},  {387, 150}, {314, 152}, {269, 167}, {200, 169},
+                           {442, 173}, {351, 176}, {262, 180}, {288, 182}, {363, 185},
+                           {268, 194}, {312, 219}, {250, 223}, {254, 273}, {267, 274},
+                           {264, 286}, {282, 303}, {327, 321}, {540, 406}, {310, 420}};
+  const PointLocator locator(mesh);
+  CameraSpec demo;
+  demo.eye = {0, -4, 0};
+  demo.look = {0, 1, 0};
+  demo.up = {0, 0, 1};
+  demo.fov_degrees = 90;
+  demo.geodesics = GeodesicModel::kConnection;
+  const Camera camera(mesh, locator, demo);
+  std::vector<RayStart> rays;
+  for (const auto& p : pixels) rays.push_back(camera.pixel_ray(p[0], p[1]));
+  const std::vector<RayHit> hits =
+      make_cpu_walker(mesh, Precision::kDouble, 1, GeodesicModel::kConnection)->walk(rays, 20000);
+  for (size_t n = 0; n < hits.size(); ++n)
+    EXPECT_NE(hits[n].status, RayStatus::kDegenerate)
+        << "pixel (" << pixels[n][0] << ", " << pixels[n][1] << ")";
 }
 
 }  // namespace

@@ -303,10 +303,16 @@ SM_FUNC void sm_walk_step_connection(const SM_GLOBAL sm_base* bases,
     for (SM_INT q = 0; q < 4; ++q)
       if (l1[q] < (SM_REAL)0 || (l1[q] == (SM_REAL)0 && dl1[q] < (SM_REAL)0)) {
         const SM_REAL f0 = l[q] > (SM_REAL)0 ? l[q] : (SM_REAL)0;
+        /* A weight rising at both ends of the step, or at 0 and rising where it would be crossed
+         * at once, is below 0 by rounding only (the ray is on that face, or at an edge beside
+         * the face it is leaving): crossing it would send the ray back through a face it is
+         * entering, a degenerate step. */
+        if (dl[q] > (SM_REAL)0 && dl1[q] > (SM_REAL)0) continue;
         const SM_REAL r = (f0 == (SM_REAL)0 && dl[q] < (SM_REAL)0) ? (SM_REAL)0
                           : !(l1[q] < (SM_REAL)0)
                               ? (SM_REAL)1
                               : sm_hermite_root(f0, s * dl[q], l1[q], s * dl1[q]);
+        if (r == (SM_REAL)0 && !(dl[q] < (SM_REAL)0)) continue;
         if (r < tau) {
           tau = r;
           face = q;
