@@ -55,6 +55,15 @@ reference::RadialSpace radial_reference(const SpaceSpec& spec) {
   return reference::radial_space(reference_name, parameters);
 }
 
+reference::ChartMap reference_chart(const SpaceSpec& spec) {
+  const std::string& chart = space_info(spec.space).fidelity.reference_chart;
+  if (chart.empty()) return reference::ChartMap::areal();
+  if (chart == "isotropic")
+    return reference::ChartMap::isotropic(parameter_values(spec.space, spec.parameters).at("rs"));
+  throw std::invalid_argument("bench: space '" + spec.space +
+                              "' names an unknown reference chart '" + chart + "'");
+}
+
 namespace ref = reference;
 
 double angle3(const Vec3& a, const Vec3& b) {
@@ -86,6 +95,7 @@ Vec3 exit_on_true_sphere(const PackedMesh& packed, const RayHit& exit, double ra
 std::vector<ref::ExitResult> exact_view(const SpaceSpec& spec, const ref::RadialSpace& radial,
                                         const CameraSpec& camera) {
   const std::array<Vec4, 3> j = embedding_jacobian(space_embedding(spec), camera.eye);
+  const ref::ChartMap chart = reference_chart(spec);
   auto image = [&](const Vec3& v) {
     Vec4 out{0, 0, 0, 0};
     for (int axis = 0; axis < 3; ++axis) out = add(out, scale(j[axis], v[axis]));
@@ -107,13 +117,15 @@ std::vector<ref::ExitResult> exact_view(const SpaceSpec& spec, const ref::Radial
     const double sx = (2.0 * (x + 0.5) / width - 1.0) * t;
     const double sy = (1.0 - 2.0 * (y + 0.5) / height) * t * height / width;
     const Vec3 v = add(add(f, scale(r, sx)), scale(u, sy));
-    exact[n] = ref::exact_exit(radial, camera.eye, v);
+    exact[n] = ref::exact_exit(radial, chart.areal_point(camera.eye),
+                               chart.areal_direction(camera.eye, v));
   });
   return exact;
 }
 
 ViewScore score_view(const PackedMesh& packed, const ref::RadialSpace& radial,
-                     const std::vector<ref::ExitResult>& exact, const std::vector<RayHit>& hits) {
+                     const ref::ChartMap& chart, const std::vector<ref::ExitResult>& exact,
+                     const std::vector<RayHit>& hits) {
   if (exact.size() != hits.size())
     throw std::invalid_argument("score_view: " + std::to_string(hits.size()) + " hits for " +
                                 std::to_string(exact.size()) + " exact exits");
@@ -131,8 +143,8 @@ ViewScore score_view(const PackedMesh& packed, const ref::RadialSpace& radial,
       ++score.wrong_boundary;
       continue;
     }
-    const double radius =
-        exact[n].boundary == ref::ExitBoundary::kOuter ? radial.r_out : radial.r_in;
+    const double radius = chart.chart_radius(
+        exact[n].boundary == ref::ExitBoundary::kOuter ? radial.r_out : radial.r_in);
     const Vec3 points[2] = {chart_point(packed, hits[n].base, hits[n].position),
                             exit_on_true_sphere(packed, hits[n], radius)};
     for (int k = 0; k < 2; ++k) {

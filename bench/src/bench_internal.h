@@ -6,6 +6,7 @@
 
 #include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/meshing/spaces.h"
+#include "spacemesh/reference/chart_map.h"
 #include "spacemesh/reference/radial_geodesic.h"
 #include "spacemesh/tracer/camera.h"
 #include "spacemesh/tracer/walker.h"
@@ -21,6 +22,10 @@ reference::RadialSpace radial_reference(const std::string& space);
 // The same at a spec's parameters (defaults for the ones it leaves out) and domain.
 reference::RadialSpace radial_reference(const SpaceSpec& spec);
 
+// How the mesh chart of a space with a radial reference relates to the reference's areal chart
+// (FidelityDefaults::reference_chart), at the spec's parameters: the identity for most.
+reference::ChartMap reference_chart(const SpaceSpec& spec);
+
 // The angle between two chart points seen from the origin (radians).
 double angle3(const Vec3& a, const Vec3& b);
 
@@ -28,9 +33,10 @@ double angle3(const Vec3& a, const Vec3& b);
 Vec3 exit_on_true_sphere(const PackedMesh& packed, const RayHit& exit, double radius);
 
 // The exact exit of every pixel's geodesic (row-major) of the pinhole view `camera` (its eye,
-// look, up, fov and size) in the space of `spec` (whose exact reference is `radial`). Each pixel's
-// chart direction is the Camera's formula with the frame orthonormal in the exact metric J^T J at
-// the eye, which is what the smooth launch aims at.
+// look, up, fov and size, in the mesh chart) in the space of `spec` (whose exact reference is
+// `radial`). Each pixel's chart direction is the Camera's formula with the frame orthonormal in
+// the exact metric J^T J at the eye, which is what the smooth launch aims at; it is taken to the
+// reference's chart by reference_chart(spec). The exits are in the reference's chart.
 std::vector<reference::ExitResult> exact_view(const SpaceSpec& spec,
                                               const reference::RadialSpace& radial,
                                               const CameraSpec& camera);
@@ -47,7 +53,10 @@ struct ViewScore {
   double sphere_within_0_1_deg = 0, sphere_within_0_5_deg = 0;
   double median_degrees = 0;  // over the pixels on the right boundary, on the mesh boundary
 };
+// `chart` is the mesh chart against the reference's (reference_chart): it places the true
+// spheres in the mesh chart.
 ViewScore score_view(const PackedMesh& packed, const reference::RadialSpace& radial,
+                     const reference::ChartMap& chart,
                      const std::vector<reference::ExitResult>& exact,
                      const std::vector<RayHit>& hits);
 

@@ -76,8 +76,10 @@ const std::vector<FidelityEngine>& fidelity_model_engines() {
 
 namespace {
 
+// A ray in the reference's areal chart (start, direction) and the same ray in the mesh chart.
 struct StudyRay {
   Vec3 start, direction;
+  Vec3 chart_start, chart_direction;
   bool near = false;
 };
 
@@ -94,8 +96,8 @@ Vec3 random_unit(std::mt19937_64& rng) {
 // sit inside the exact spheres) in uniform directions. Near rays start further out and aim
 // inward with angular momentum L = r_in (1 + delta), |delta| <= 0.1: half graze past the inner
 // sphere (for the black hole: turn just above the horizon), half hit it at a grazing angle.
-std::vector<StudyRay> study_rays(const ref::RadialSpace& s, int count, double near_fraction,
-                                 uint64_t seed) {
+std::vector<StudyRay> study_rays(const ref::RadialSpace& s, const ref::ChartMap& chart, int count,
+                                 double near_fraction, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
   const double span = s.r_out - s.r_in;
@@ -126,6 +128,8 @@ std::vector<StudyRay> study_rays(const ref::RadialSpace& s, int count, double ne
       ray.start = {r0 * e[0], r0 * e[1], r0 * e[2]};
       ray.direction = random_unit(rng);
     }
+    ray.chart_start = chart.chart_point(ray.start);
+    ray.chart_direction = chart.chart_direction(ray.start, ray.direction);
     rays.push_back(ray);
   }
   return rays;
@@ -156,10 +160,12 @@ Vec3 matched_chart_direction(const ref::RadialProfile& profile, const PackedMesh
   return {jt[0] - c * dr * rhat[0], jt[1] - c * dr * rhat[1], jt[2] - c * dr * rhat[2]};
 }
 
+// `chart` places the reference's true spheres in the mesh chart, for the exits moved onto them.
 ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
                    const std::vector<ref::ExitResult>& exact,
                    const std::vector<std::optional<RayStart>>& starts,
-                   const std::vector<RayHit>& hits, const ref::RadialSpace* radial = nullptr) {
+                   const std::vector<RayHit>& hits, const ref::RadialSpace* radial = nullptr,
+                   const ref::ChartMap& chart = ref::ChartMap::areal()) {
   ErrorStats s;
   std::vector<double> pos, dir, len, near_pos, sphere_pos;
   size_t hit_index = 0;
@@ -189,7 +195,8 @@ ErrorStats compare(const PackedMesh& packed, const std::vector<StudyRay>& rays,
     if (radial && h.status == RayStatus::kBoundary) {
       const double radius =
           exact[n].boundary == ref::ExitBoundary::kOuter ? radial->r_out : radial->r_in;
-      sphere_pos.push_back(angle3(exit_on_true_sphere(packed, h, radius), exact[n].point));
+      sphere_pos.push_back(
+          angle3(exit_on_true_sphere(packed, h, chart.chart_radius(radius)), exact[n].point));
     }
     if (rays[n].near) near_pos.push_back(e_pos);
     len.push_back(std::abs(h.length - exact[n].length) / exact[n].length);
@@ -217,14 +224,15 @@ struct Picture {
   std::vector<ref::ExitResult> exact;  // row-major
 };
 
-// The eye sits at areal radius 7 in the black hole (where the ragged rings were seen) and
-// half-way through the shell elsewhere, looking at the centre.
-Picture exact_picture(const std::string& space, const ref::RadialSpace& radial, int width,
-                      int height) {
+// The eye sits at areal radius 7 in the black hole (where the ragged rings were seen; the same
+// point in either chart of it) and half-way through the shell elsewhere, looking at the centre.
+Picture exact_picture(const std::string& space, const ref::RadialSpace& radial,
+                      const ref::ChartMap& chart, int width, int height) {
   Picture p;
-  const double eye_radius =
-      space == "blackhole" ? 7.0 : radial.r_in + 0.5 * (radial.r_out - radial.r_in);
-  p.camera.eye = {eye_radius, 0, 0};
+  const double eye_radius = radial.profile.kind() == ref::ProfileKind::kBlackhole
+                                ? 7.0
+                                : radial.r_in + 0.5 * (radial.r_out - radial.r_in);
+  p.camera.eye = chart.chart_point({eye_radius, 0, 0});
   p.camera.look = {-1, 0, 0};
   p.camera.up = {0, 0, 1};
   p.camera.fov_degrees = 60;
@@ -240,14 +248,15 @@ Picture exact_picture(const std::string& space, const ref::RadialSpace& radial, 
 // double kernel of `model`) and scores every pixel against its exact exit: by the exit point on
 // the mesh boundary, and by that point moved onto the true sphere (exit_on_true_sphere).
 void picture_stats(const PackedMesh& packed, const PointLocator& locator,
-                   const ref::RadialSpace& radial, const Picture& picture, LaunchModel launch,
-                   GeodesicModel model, const FidelityOptions& options, ErrorStats& s) {
+                   const ref::RadialSpace& radial, const ref::ChartMap& chart,
+                   const Picture& picture, LaunchModel launch, GeodesicModel model,
+                   const FidelityOptions& options, ErrorStats& s) {
   CameraSpec spec = picture.camera;
   spec.launch = launch;
   const Camera camera(packed, locator, spec);
   auto walker = make_cpu_walker(packed, Precision::kDouble, options.threads, model);
   const std::vector<RayHit> exits = walker->walk(camera.all_rays(), options.max_steps);
-  const ViewScore score = score_view(packed, radial, picture.exact, exits);
+  const ViewScore score = score_view(packed, radial, chart, picture.exact, exits);
   s.picture_pixels = score.pixels;
   s.picture_mismatched = score.wrong_boundary;
   s.picture_within_0_1_deg = score.within_0_1_deg;
@@ -287,16 +296,20 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
 
   for (const std::string& space : options.spaces) {
     const ref::RadialSpace radial = radial_reference(space);
+    SpaceSpec space_spec;
+    space_spec.space = space;
+    const ref::ChartMap chart = reference_chart(space_spec);
     const std::vector<StudyRay> rays =
-        study_rays(radial, options.rays, options.near_fraction, options.seed);
+        study_rays(radial, chart, options.rays, options.near_fraction, options.seed);
     // The exact exits do not depend on the mesh: once per space.
     std::vector<ref::ExitResult> exact;
     exact.reserve(rays.size());
     for (const StudyRay& r : rays) exact.push_back(ref::exact_exit(radial, r.start, r.direction));
     const bool with_picture = options.picture_width > 0 && options.picture_height > 0;
     const Picture picture =
-        with_picture ? exact_picture(space, radial, options.picture_width, options.picture_height)
-                     : Picture{};
+        with_picture
+            ? exact_picture(space, radial, chart, options.picture_width, options.picture_height)
+            : Picture{};
 
     for (const std::string series : {"uniform", "tolerance"}) {
       const auto& given = series == std::string("uniform") ? options.uniform : options.tolerance;
@@ -332,7 +345,7 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
         std::vector<std::optional<RayStart>> starts;
         std::vector<RayStart> walk_rays;
         for (const StudyRay& r : rays) {
-          starts.push_back(chart_ray(packed, locator, r.start, r.direction));
+          starts.push_back(chart_ray(packed, locator, r.chart_start, r.chart_direction));
           if (starts.back()) walk_rays.push_back(*starts.back());
         }
 
@@ -340,7 +353,7 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
           auto t = std::chrono::steady_clock::now();
           const std::vector<RayHit> hits = walker.walk(walk_rays, options.max_steps);
           const double secs = seconds_since(t);
-          ErrorStats s = compare(packed, rays, exact, starts, hits);
+          ErrorStats s = compare(packed, rays, exact, starts, hits, nullptr, chart);
           s.trace_seconds = secs;
           return s;
         };
@@ -349,9 +362,10 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
           auto t = std::chrono::steady_clock::now();
           const std::vector<RayHit> hits = cpu->walk(walk_rays, options.max_steps);
           const double secs = seconds_since(t);
-          row.engines["cpu-double"] = compare(packed, rays, exact, starts, hits, &radial);
+          row.engines["cpu-double"] = compare(packed, rays, exact, starts, hits, &radial, chart);
           row.engines["cpu-double"].trace_seconds = secs;
-          // The same hits against exact geodesics started along the mesh's own first direction.
+          // The same hits against exact geodesics started along the mesh's own first direction
+          // (an R^4 vector, so the areal chart's least squares at the areal start finds it).
           std::vector<ref::ExitResult> matched(rays.size());
           for (size_t n = 0; n < rays.size(); ++n)
             matched[n] = starts[n]
@@ -361,15 +375,15 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
                              : exact[n];
           row.engines["cpu-double-matched-start"] = compare(packed, rays, matched, starts, hits);
           if (with_picture)
-            picture_stats(packed, locator, radial, picture, LaunchModel::kAffine,
+            picture_stats(packed, locator, radial, chart, picture, LaunchModel::kAffine,
                           GeodesicModel::kFlat, options, row.engines["cpu-double"]);
         }
         if (options.models) {
           std::vector<std::optional<RayStart>> smooth_starts;
           std::vector<RayStart> smooth_walk_rays;
           for (const StudyRay& r : rays) {
-            smooth_starts.push_back(chart_ray(packed, locator, r.start, r.direction, "direction",
-                                              LaunchModel::kSmooth));
+            smooth_starts.push_back(chart_ray(packed, locator, r.chart_start, r.chart_direction,
+                                              "direction", LaunchModel::kSmooth));
             if (smooth_starts.back()) smooth_walk_rays.push_back(*smooth_starts.back());
           }
           std::optional<PackedMesh> estimated;
@@ -409,10 +423,10 @@ FidelityTable run_fidelity_study(const FidelityOptions& options) {
             const std::vector<RayHit> hits =
                 walker->walk(smooth_launch ? smooth_walk_rays : walk_rays, options.max_steps);
             const double secs = seconds_since(t);
-            ErrorStats e = compare(*mesh, rays, exact, engine_starts, hits, &radial);
+            ErrorStats e = compare(*mesh, rays, exact, engine_starts, hits, &radial, chart);
             e.trace_seconds = secs;
             if (with_picture)
-              picture_stats(*mesh, locator, radial, picture, launch, model, options, e);
+              picture_stats(*mesh, locator, radial, chart, picture, launch, model, options, e);
             row.engines[engine.name] = e;
           }
         }

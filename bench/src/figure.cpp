@@ -130,7 +130,7 @@ int run_figure_command(const FigureCommand& command, std::ostream& out, std::ost
       auto walker = make_cpu_walker(packed, Precision::kDouble, 0, panel.geodesics);
       log << "bench figure: " << walker->description() << std::endl;
       const std::vector<RayHit> hits = trace_frame(walk_camera, *walker, FrameOptions{});
-      const ViewScore score = score_view(packed, radial, exact, hits);
+      const ViewScore score = score_view(packed, radial, reference_chart(spec), exact, hits);
       const RgbImage image = shade_hits(packed, hits, command.width, command.height, ShadeSpec{});
       const RayStatusCounts counts(hits);
       report[panel.name] = {{"same_colour_as_exact", same_colour(image, exact_image)},

@@ -85,6 +85,57 @@ ExpressionSpec expression_of(const SpaceSpec& spec) {
   return e;
 }
 
+// Sheet A's isotropic radius of the areal radius r >= rs: rho (1 + rs/(4 rho))^2 = r, i.e.
+// rho^2 - (r - rs/2) rho + rs^2/16 = 0, the larger root (sheet B's is its inversion rs^2/(16 rho)).
+double isotropic_radius_of_areal(double r, double rs) {
+  const double b = r - rs / 2.0;
+  return 0.5 * (b + std::sqrt(std::max(0.0, b * b - rs * rs / 4.0)));
+}
+
+// Schwarzschild's spatial slice in the isotropic chart, rho = |p|: r(rho) = rho (1 + rs/(4 rho))^2
+// and the embedding (p/|p| r(rho), w(rho)) with w = 2 sqrt(rs) (sqrt(rho) - rs / (4 sqrt(rho))),
+// Flamm's paraboloid on sheet A (rho >= rs/4), its mirror w < 0 on sheet B. The map is smooth
+// through the throat rho = rs/4, where the areal chart's w = 2 sqrt(rs (r - rs)) is not.
+Embedding isotropic_schwarzschild_embedding(double rs, bool with_normal) {
+  Embedding e;
+  e.map = [rs](const Vec3& p) {
+    const double rho = norm(p);
+    const double areal = rho * std::pow(1.0 + rs / (4.0 * rho), 2);
+    const double w = 2.0 * std::sqrt(rs) * (std::sqrt(rho) - rs / (4.0 * std::sqrt(rho)));
+    const double scale = areal / rho;
+    return Vec4{p[0] * scale, p[1] * scale, p[2] * scale, w};
+  };
+  // d(s(rho) p) = s I + s'(rho) p p^T / rho and grad w = w'(rho) p / rho, with
+  // s = (1 + rs/(4 rho))^2 and w = 2 sqrt(rs) (sqrt(rho) - rs / (4 sqrt(rho))).
+  e.jacobian = [rs](const Vec3& p) {
+    const double rho = norm(p);
+    const double q = 1.0 + rs / (4.0 * rho);
+    const double scale = q * q;
+    const double scale_slope = -q * rs / (2.0 * rho * rho);
+    const double w_slope =
+        std::sqrt(rs) * (1.0 / std::sqrt(rho) + rs / (4.0 * rho * std::sqrt(rho)));
+    std::array<Vec4, 3> columns{};
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int c = 0; c < 3; ++c)
+        columns[axis][c] = (c == axis ? scale : 0.0) + scale_slope * p[c] * p[axis] / rho;
+      columns[axis][3] = w_slope * p[axis] / rho;
+    }
+    return columns;
+  };
+  if (with_normal) {
+    // In the (r, w) plane the profile's tangent is (r', w') = (1 + q) (1 - q, sqrt(rs / rho))
+    // with q = rs / (4 rho), of length (1 + q)^2 (as rs / rho = 4 q); the unit normal
+    // (-w', r') / |.| = (-sqrt(rs / rho) rhat, 1 - q) / (1 + q) is the horizontal -rhat at the
+    // throat and oriented as normal_of_jacobian (the map keeps the chart's orientation there).
+    e.normal = [rs](const Vec3& p) {
+      const double rho = norm(p);
+      const double q = rs / (4.0 * rho);
+      const double radial = -std::sqrt(rs / rho) / ((1.0 + q) * rho);
+      return Vec4{radial * p[0], radial * p[1], radial * p[2], (1.0 - q) / (1.0 + q)};
+    };
+  }
+  return e;
+}
 }  // namespace
 
 void flat_chart_space(const SpaceSpec& spec, const ParameterValues&, BuiltinSpace& s) {
@@ -137,45 +188,49 @@ void wormhole_chart_space(const SpaceSpec& spec, const ParameterValues& values, 
   require(r_out > rs, "wormhole: r_out must be > rs, got " + number(r_out));
   require(spec.domain.empty(),
           "wormhole fixes its own domain; set the parameter r_out instead of a domain");
-  // Isotropic radius of the mouth on sheet A: rho (1 + rs/(4 rho))^2 = r_out, i.e.
-  // rho^2 - (r_out - rs/2) rho + rs^2/16 = 0, larger root; sheet B's mouth is its inversion.
-  const double b = r_out - rs / 2.0;
-  const double rho_a = 0.5 * (b + std::sqrt(b * b - rs * rs / 4.0));
+  // Isotropic radius of the mouth on sheet A; sheet B's mouth is its inversion.
+  const double rho_a = isotropic_radius_of_areal(r_out, rs);
   const double rho_b = rs * rs / (16.0 * rho_a);
   s.domain.kind = Domain::Kind::kShell;
   s.domain.inner_radius = rho_b;
   s.domain.outer_radius = rho_a;
   s.boundary_names = {"mouth_a", "mouth_b"};
   s.spheres = {{0, rho_a, r_out, false}, {1, rho_b, r_out, true}};
-  s.embedding.map = [rs](const Vec3& p) {
-    const double rho = norm(p);
-    const double areal = rho * std::pow(1.0 + rs / (4.0 * rho), 2);
-    const double w = 2.0 * std::sqrt(rs) * (std::sqrt(rho) - rs / (4.0 * std::sqrt(rho)));
-    const double scale = areal / rho;
-    return Vec4{p[0] * scale, p[1] * scale, p[2] * scale, w};
-  };
-  // d(s(rho) p) = s I + s'(rho) p p^T / rho and grad w = w'(rho) p / rho, with
-  // s = (1 + rs/(4 rho))^2 and w = 2 sqrt(rs) (sqrt(rho) - rs / (4 sqrt(rho))).
-  s.embedding.jacobian = [rs](const Vec3& p) {
-    const double rho = norm(p);
-    const double q = 1.0 + rs / (4.0 * rho);
-    const double scale = q * q;
-    const double scale_slope = -q * rs / (2.0 * rho * rho);
-    const double w_slope =
-        std::sqrt(rs) * (1.0 / std::sqrt(rho) + rs / (4.0 * rho * std::sqrt(rho)));
-    std::array<Vec4, 3> columns{};
-    for (int axis = 0; axis < 3; ++axis) {
-      for (int c = 0; c < 3; ++c)
-        columns[axis][c] = (c == axis ? scale : 0.0) + scale_slope * p[c] * p[axis] / rho;
-      columns[axis][3] = w_slope * p[axis] / rho;
-    }
-    return columns;
-  };
+  s.embedding = isotropic_schwarzschild_embedding(rs, /*with_normal=*/false);
   s.chart +=
       " Mouth radii in the chart: rho_a = " + number(rho_a) + ", rho_b = " + number(rho_b) + ".";
   // Error-driven by default (SpaceInfo::default_resolution): small tets at the throat, where the
   // space bends most, instead of a uniform edge that over-refines the flat mouths.
   if (!resolution_given(s.resolution)) s.resolution.tolerance = 0.05 * rs;
+}
+
+void blackhole_isotropic_chart_space(const SpaceSpec& spec, const ParameterValues& values,
+                                     BuiltinSpace& s) {
+  const double rs = values.at("rs");
+  const double r_in = values.at("r_in");
+  const double r_out = values.at("r_out");
+  require(rs > 0, "blackhole-isotropic: rs must be > 0, got " + number(rs));
+  require(r_in >= rs, "blackhole-isotropic: r_in (areal) must be >= rs (" + number(rs) + "), got " +
+                          number(r_in));
+  require(r_out > r_in, "blackhole-isotropic: r_out must be > r_in, got " + number(r_out));
+  require(spec.domain.empty(),
+          "blackhole-isotropic fixes its own domain (the shell between the areal radii r_in and "
+          "r_out); set the parameters r_in and r_out instead of a domain");
+  // Sheet A of the wormhole's chart, cut at the areal radii: the horizon r_in = rs is the throat
+  // rho = rs/4, where this chart (unlike the areal one) and its metric are regular.
+  const double rho_in = isotropic_radius_of_areal(r_in, rs);
+  const double rho_out = isotropic_radius_of_areal(r_out, rs);
+  s.domain.kind = Domain::Kind::kShell;
+  s.domain.inner_radius = rho_in;
+  s.domain.outer_radius = rho_out;
+  s.boundary_names = {"outer", "inner"};
+  s.spheres = {{0, rho_out, r_out, false}, {1, rho_in, r_in, true}};
+  s.embedding = isotropic_schwarzschild_embedding(rs, /*with_normal=*/true);
+  s.chart += " Shell radii in the chart: rho_in = " + number(rho_in) +
+             ", rho_out = " + number(rho_out) + ".";
+  // Error-driven by default, as the wormhole: small tets at the horizon, where the space bends
+  // most. 0.012 rs gives 98117 tets at the defaults, beside blackhole's 94737 (max_edge 1.25).
+  if (!resolution_given(s.resolution)) s.resolution.tolerance = 0.012 * rs;
 }
 
 void hypercone_chart_space(const SpaceSpec& spec, const ParameterValues& values, BuiltinSpace& s) {

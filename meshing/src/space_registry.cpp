@@ -109,6 +109,27 @@ std::vector<SpaceDefinition> make_definitions() {
   blackhole.view = view_from(-8);
   tetgen(blackhole, radial, "max_edge = r_out / 8", blackhole_chart_space);
 
+  SpaceInfo blackhole_isotropic{
+      "blackhole-isotropic",
+      "The black hole's slice outside its horizon (blackhole's space) in the isotropic chart, "
+      "which stays regular at the horizon: the wormhole's sheet A cut at the areal radii r_in "
+      "and r_out.",
+      "isotropic chart: rho = |p| with r(rho) = rho (1 + rs/(4 rho))^2, rho_in <= rho <= rho_out "
+      "the sheet-A radii of r_in and r_out (the horizon r = rs is rho = rs/4); embedding "
+      "(p/|p| r(rho), 2 sqrt(rs) (sqrt(rho) - rs/(4 sqrt(rho)))), Flamm's paraboloid. The metric "
+      "(1 + rs/(4 rho))^4 |dp|^2 is conformally flat and finite on the horizon.",
+      {{"rs", 1.0, "Schwarzschild radius"},
+       {"r_in", 1.0, "inner areal radius (>= rs; default rs, the horizon)", "rs"},
+       {"r_out", 10.0, "outer areal radius (default 10 rs)", "rs"}},
+      "",
+      outer_inner};
+  blackhole_isotropic.fidelity = {"blackhole",
+                                  {5.0, 3.5, 1.8, 1.25, 0.9},
+                                  {0.1, 0.05, 0.03, 0.02, 0.012},
+                                  {10.0, 3.5, 1.8, 1.25},
+                                  "isotropic"};
+  tetgen(blackhole_isotropic, radial, "tolerance = 0.012 rs", blackhole_isotropic_chart_space);
+
   SpaceInfo wormhole{
       "wormhole",
       "Two Flamm sheets glued at the throat r = rs (Einstein-Rosen bridge), with mouths at "

@@ -93,6 +93,8 @@ double kerr_outer_horizon(double rs, double a);
 double kerr_slice_default_r_in(double rs, double a);
 void blackhole_chart_space(const SpaceSpec& spec, const ParameterValues& values,
                            BuiltinSpace& space);
+void blackhole_isotropic_chart_space(const SpaceSpec& spec, const ParameterValues& values,
+                                     BuiltinSpace& space);
 void wormhole_chart_space(const SpaceSpec& spec, const ParameterValues& values,
                           BuiltinSpace& space);
 void hypercone_chart_space(const SpaceSpec& spec, const ParameterValues& values,

@@ -79,9 +79,13 @@ TEST_P(BuiltinSpaces, GenerateAndPassEveryCheckAtTwoResolutions) {
 INSTANTIATE_TEST_SUITE_P(
     Spaces, BuiltinSpaces,
     ::testing::Values(Case{"flat", 0.05, 0.01, false}, Case{"blackhole", 3.0, 1.8, true},
-                      Case{"wormhole", 3.0, 1.8, true}, Case{"hypercone", 0.02, 0.005, false},
-                      Case{"expr", 0.05, 0.01, false}),
-    [](const auto& param_info) { return std::string(param_info.param.space); });
+                      Case{"wormhole", 3.0, 1.8, true}, Case{"blackhole-isotropic", 3.0, 1.8, true},
+                      Case{"hypercone", 0.02, 0.005, false}, Case{"expr", 0.05, 0.01, false}),
+    [](const auto& param_info) {
+      std::string name = param_info.param.space;
+      std::replace(name.begin(), name.end(), '-', '_');
+      return name;
+    });
 
 TEST(Flat, EveryWIsZeroAndBoxIsCovered) {
   SpaceSpec spec;
@@ -148,6 +152,72 @@ TEST(Wormhole, BothMouthsNoThroatBoundaryConnected) {
   }
   EXPECT_GT(near_throat_a, 10u);
   EXPECT_GT(near_throat_b, 10u);
+}
+
+// blackhole-isotropic is the black hole's own space in another chart: every vertex lies on
+// Flamm's paraboloid w = 2 sqrt(rs (r - rs)) at the areal radius r = rho (1 + rs/(4 rho))^2 of its
+// chart radius, in the direction of its chart point, and the boundaries are the areal spheres
+// r_in and r_out (the horizon r = rs is rho = rs/4).
+TEST(BlackholeIsotropic, EveryVertexIsOnFlammsParaboloidAtItsArealRadius) {
+  for (const double r_in : {2.0, 3.0}) {  // the horizon (default), and a sphere outside it
+    SCOPED_TRACE(r_in);
+    SpaceSpec spec;
+    spec.space = "blackhole-isotropic";
+    spec.parameters = {{"rs", 2.0}, {"r_out", 12.0}};
+    if (r_in != 2.0) spec.parameters["r_in"] = r_in;
+    spec.resolution.max_edge = 3.0;
+    const GenerateResult r = generate(spec);
+    expect_all_checks_pass(r);
+    const double rs = 2.0;
+    size_t near_horizon = 0;
+    for (size_t v = 0; v < r.mesh.chart.size(); ++v) {
+      const Vec3& p = r.mesh.chart[v];
+      const double rho = norm3(p);
+      const double areal = rho * std::pow(1 + rs / (4 * rho), 2);
+      const Vec4& e = r.mesh.embedding[v];
+      const double x_norm = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+      ASSERT_GE(areal, r_in * (1 - 1e-9));
+      ASSERT_LE(areal, 12.0 * (1 + 1e-9));
+      EXPECT_NEAR(x_norm, areal, 1e-9 * areal);
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(e[c] / x_norm, p[c] / rho, 1e-12);
+      EXPECT_NEAR(e[3], 2.0 * std::sqrt(rs * std::max(0.0, x_norm - rs)), 1e-6);
+      near_horizon += areal < r_in + 0.1;
+    }
+    EXPECT_GT(near_horizon, 10u);
+    ASSERT_EQ(r.mesh.boundary_names, (std::vector<std::string>{"outer", "inner"}));
+    for (const BoundaryFace& f : r.mesh.boundary_faces)
+      for (int32_t v : f.vertices) {
+        const Vec4& e = r.mesh.embedding[v];
+        EXPECT_NEAR(std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]),
+                    f.boundary_id == 1 ? r_in : 12.0, 1e-9);
+      }
+  }
+}
+
+// The space's normal formula, against the normal of its exact Jacobian and against Flamm's
+// normal (-sqrt(rs/r) rhat, sqrt(1 - rs/r)) at the same areal radius; on the horizon it is the
+// horizontal -rhat, where the areal chart's Jacobian is infinite.
+TEST(BlackholeIsotropic, NormalIsTheJacobiansAndFlammsUpToTheHorizon) {
+  SpaceSpec spec;
+  spec.space = "blackhole-isotropic";
+  spec.parameters = {{"rs", 2.0}};
+  const Embedding embedding = space_embedding(spec);
+  ASSERT_TRUE(embedding.normal);
+  const double rs = 2.0;
+  for (const double rho : {rs / 4, rs / 4 * 1.001, rs / 4 * 1.3, 1.7, 6.0, 11.0}) {
+    for (const Vec3& direction : {Vec3{1, 0, 0}, Vec3{0.6, -0.8, 0}, Vec3{0.36, 0.48, -0.8}}) {
+      const Vec3 p{rho * direction[0], rho * direction[1], rho * direction[2]};
+      const Vec4 n = embedding.normal(p);
+      const Vec4 from_jacobian = normal_of_jacobian(embedding_jacobian(embedding, p));
+      const double r = rho * std::pow(1 + rs / (4 * rho), 2);
+      const Vec4 flamm{-std::sqrt(rs / r) * direction[0], -std::sqrt(rs / r) * direction[1],
+                       -std::sqrt(rs / r) * direction[2], std::sqrt(std::max(0.0, 1 - rs / r))};
+      for (int c = 0; c < 4; ++c) {
+        EXPECT_NEAR(n[c], from_jacobian[c], 1e-12) << "rho " << rho << " component " << c;
+        EXPECT_NEAR(n[c], flamm[c], 1e-7) << "rho " << rho << " component " << c;
+      }
+    }
+  }
 }
 
 TEST(Tolerance, MeetsItsBoundWithFewerTetsThanUniformRefinement) {
@@ -242,7 +312,7 @@ TEST(Tolerance, NormalDistanceTracksTheTrueDistanceOnTheBlackHole) {
 // figures in README's "Checks").
 TEST(VertexNormals, BuiltinSpacesWithTheirOwnNormalsPassTheCheck) {
   const bool default_resolution = std::getenv("SPACEMESH_NORMALS_AT_DEFAULT_RESOLUTION") != nullptr;
-  for (const std::string name : {"blackhole", "wormhole", "hypercone"}) {
+  for (const std::string name : {"blackhole", "wormhole", "blackhole-isotropic", "hypercone"}) {
     SpaceSpec spec;
     spec.space = name;
     if (!default_resolution) spec.resolution.max_edge = 4.0;

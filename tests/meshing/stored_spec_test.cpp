@@ -148,10 +148,11 @@ TEST(StoredSpecSurfaces, ChangedSurfaceFileIsRefusedByItsContentHash) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedSpaces, StoredSpec,
-                         ::testing::Values("flat", "blackhole", "wormhole", "hypercone", "expr",
-                                           "surfaces", "blackhole-extruded", "wormhole-extruded",
-                                           "hypercone-extruded", "cubic-wormhole", "hyperbolic",
-                                           "spherical", "metric", "ellis", "kerr-slice"),
+                         ::testing::Values("flat", "blackhole", "wormhole", "blackhole-isotropic",
+                                           "hypercone", "expr", "surfaces", "blackhole-extruded",
+                                           "wormhole-extruded", "hypercone-extruded",
+                                           "cubic-wormhole", "hyperbolic", "spherical", "metric",
+                                           "ellis", "kerr-slice"),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
                            std::string name = param_info.param;
                            for (char& c : name)

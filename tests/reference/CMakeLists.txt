@@ -5,6 +5,12 @@ target_link_libraries(radial_geodesic_test PRIVATE spacemesh::reference spacemes
                       GTest::gtest_main)
 gtest_discover_tests(radial_geodesic_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reference)
 
+# The isotropic chart map of the black hole: inverse, derivative of its point map, isometry.
+add_executable(chart_map_test chart_map_test.cpp)
+target_link_libraries(chart_map_test PRIVATE spacemesh::reference spacemesh_warnings
+                      GTest::gtest_main)
+gtest_discover_tests(chart_map_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reference)
+
 # The fidelity study on coarse meshes (seconds): error falls with refinement, OpenCL = CPU.
 add_executable(fidelity_test fidelity_test.cpp)
 target_link_libraries(fidelity_test PRIVATE spacemesh::bench spacemesh_warnings

@@ -73,6 +73,10 @@ struct FidelityDefaults {
   std::vector<double> uniform_max_edges;        // the documented max_edge series, coarse to fine
   std::vector<double> tolerances;               // the documented tolerance series
   std::vector<double> quick_uniform_max_edges;  // a coarse max_edge series for the ctest
+  // The mesh's chart against the reference's areal one: empty for the same chart, "isotropic"
+  // for the isotropic chart of the Schwarzschild slice (reference/chart_map.h), whose rs is the
+  // space's parameter rs.
+  std::string reference_chart = {};
 };
 
 // A camera placement that shows the space's interesting part (used by the bench's frames).
