@@ -11,6 +11,13 @@ target_link_libraries(chart_map_test PRIVATE spacemesh::reference spacemesh_warn
                       GTest::gtest_main)
 gtest_discover_tests(chart_map_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reference)
 
+# The connection model on blackhole-isotropic against the areal exact reference through the chart
+# map, on 48 rays (mid-shell and near-horizon).
+add_executable(isotropic_blackhole_test isotropic_blackhole_test.cpp)
+target_link_libraries(isotropic_blackhole_test PRIVATE spacemesh::bench spacemesh::reference spacemesh_warnings
+                      GTest::gtest_main)
+gtest_discover_tests(isotropic_blackhole_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reference)
+
 # The fidelity study on coarse meshes (seconds): error falls with refinement, OpenCL = CPU.
 add_executable(fidelity_test fidelity_test.cpp)
 target_link_libraries(fidelity_test PRIVATE spacemesh::bench spacemesh_warnings
