@@ -70,7 +70,8 @@ TEST(FidelityStepCap, CappedRaysAreReportedAsMaxSteps) {
 }
 
 TEST_F(Fidelity, ErrorFallsWithRefinementAtOrderAboveOneHalf) {
-  for (const std::string space : {"blackhole", "hypercone"}) {
+  // blackhole-isotropic is measured against blackhole's exact reference through its chart map.
+  for (const std::string space : {"blackhole", "blackhole-isotropic", "hypercone"}) {
     SCOPED_TRACE(space);
     const auto series = rows(space);
     ASSERT_GE(series.size(), 4u);
@@ -101,7 +102,7 @@ TEST_F(Fidelity, ErrorFallsWithRefinementAtOrderAboveOneHalf) {
 // The smooth model on the same rays and meshes: at the finest quick mesh its median exit error is
 // less than half the flat walk's in both spaces, and it converges faster over the series.
 TEST_F(Fidelity, SmoothGeodesicsBeatTheFlatWalkOnTheSameRays) {
-  for (const std::string space : {"blackhole", "hypercone"}) {
+  for (const std::string space : {"blackhole", "blackhole-isotropic", "hypercone"}) {
     SCOPED_TRACE(space);
     const auto series = rows(space);
     ASSERT_GE(series.size(), 4u);

@@ -83,6 +83,14 @@ const std::vector<RegressionCase>& regression_cases() {
        {0, 1, 0},
        {0, 0, 1},
        90},
+      // The black hole in its isotropic chart, from areal radius 7 (chart radius 6.49037) at the
+      // horizon: blackhole's picture.
+      {"blackhole-isotropic",
+       [](SpaceSpec& s) { tetgen_max_edge(s, 3); },
+       {0, -6.49037, 0},
+       {0, 1, 0},
+       {0, 0, 1},
+       90},
       // From |p| = 0.7 at the inner sphere around the apex.
       {"hypercone",
        [](SpaceSpec& s) { tetgen_max_edge(s, 0.4); },
@@ -165,7 +173,8 @@ const ModelChoice kModels[] = {
 // regression mesh (exact_chart_normal): the default model there, so each has a third reference.
 // The others (the expression and surface spaces, the extrusion recipes, the metric spaces) have
 // none; the test checks this list against exact_chart_normal both ways.
-const char* const kQuadraticSpaces[] = {"flat", "blackhole", "wormhole", "hypercone"};
+const char* const kQuadraticSpaces[] = {"flat", "blackhole", "wormhole", "blackhole-isotropic",
+                                        "hypercone"};
 
 bool has_quadratic_reference(const std::string& space) {
   return std::any_of(std::begin(kQuadraticSpaces), std::end(kQuadraticSpaces),
