@@ -123,9 +123,8 @@ TEST(ChartMap, IsAnIsometrySoRadialStaysRadialAndMetricAnglesAreKept) {
     EXPECT_LT(norm(add(radial, scale(e, -dot(radial, e)))), 1e-14 * norm(radial))
         << "a radial vector maps to a radial vector";
     EXPECT_GT(dot(radial, e), 0) << "outward stays outward";
-    const double cos_areal =
-        areal_metric(x, ma, radial) /
-        std::sqrt(areal_metric(x, ma, ma) * areal_metric(x, radial, radial));
+    const double cos_areal = areal_metric(x, ma, radial) /
+                             std::sqrt(areal_metric(x, ma, ma) * areal_metric(x, radial, radial));
     EXPECT_NEAR(cos_areal, cos_iso, 1e-12);
     // Tangential vectors stay tangential.
     const Vec3 t = add(a, scale(e, -dot(a, e)));
