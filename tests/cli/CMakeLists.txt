@@ -162,6 +162,25 @@ cli_test(info_kerr_slice 0 CMD ${SM} info ${W}/kerr.vtu OUTPUT "r_in=0.789739.*0
 set_tests_properties(cli.info_kerr_slice PROPERTIES DEPENDS cli.generate_kerr_slice)
 cli_test(kerr_slice_bad_r_out 1 CMD ${SM} generate kerr-slice --param r_out=0.5 -o ${W}/kbad.vtu
          OUTPUT "kerr-slice: r_out must be > r_in \\(0.78973944[0-9]*\\), got 0.5" ABSENT ${W}/kbad.vtu)
+# The black hole in the isotropic chart (blackhole-isotropic): meshed small, checked, walked by the
+# connection model (which the areal blackhole cannot take: its metric is infinite on the horizon).
+cli_test(generate_blackhole_isotropic 0
+         CMD ${SM} generate blackhole-isotropic --max-edge 3 --quiet -o ${W}/bh_iso.vtu
+         PRESENT ${W}/bh_iso.vtu)
+cli_test(check_blackhole_isotropic 0 CMD ${SM} check ${W}/bh_iso.vtu --json JSON_PASSED ON)
+set_tests_properties(cli.check_blackhole_isotropic PROPERTIES DEPENDS cli.generate_blackhole_isotropic)
+cli_test(info_blackhole_isotropic 0 CMD ${SM} info ${W}/bh_iso.vtu
+         OUTPUT "blackhole-isotropic  r_in=1  r_out=10  rs=1.*chart bbox   \\[-9.49342.*0 outer .*1 inner ")
+set_tests_properties(cli.info_blackhole_isotropic PROPERTIES DEPENDS cli.generate_blackhole_isotropic)
+cli_test(ray_blackhole_isotropic_connection 0
+         CMD $<TARGET_FILE:spacetrace> ray ${W}/bh_iso.vtu --from 5,0,0 --dir -1,0.3,0 --geodesics connection
+         OUTPUT "boundary \"outer\" at chart")
+set_tests_properties(cli.ray_blackhole_isotropic_connection PROPERTIES
+                     DEPENDS cli.generate_blackhole_isotropic)
+cli_test(blackhole_isotropic_bad_r_in 1
+         CMD ${SM} generate blackhole-isotropic --param r_in=0.5 -o ${W}/bh_iso_bad.vtu
+         OUTPUT "blackhole-isotropic: r_in \\(areal\\) must be >= rs \\(1\\), got 0.5"
+         ABSENT ${W}/bh_iso_bad.vtu)
 # ctest's lists would split the ';' of --metric, so the six-expression metrics come from specs.
 set(MSPEC ${CMAKE_CURRENT_SOURCE_DIR}/metric)
 cli_test(generate_metric_flat 0 CMD ${SM} generate --spec ${MSPEC}/flat.toml --quiet
