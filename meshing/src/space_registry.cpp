@@ -128,6 +128,9 @@ std::vector<SpaceDefinition> make_definitions() {
                                   {0.1, 0.05, 0.03, 0.02, 0.012},
                                   {10.0, 3.5, 1.8, 1.25},
                                   "isotropic"};
+  // At its default mesh (docs/fidelity.md, 1000 rays): exit error median 8.2e-4 rad, p95 0.0146,
+  // picture 94.2% within 0.1 deg; smooth-quadratic on the same mesh 1.1e-3, 0.167, 67.6%.
+  blackhole_isotropic.connection_default = true;
   tetgen(blackhole_isotropic, radial, "tolerance = 0.012 rs", blackhole_isotropic_chart_space);
 
   SpaceInfo wormhole{
@@ -143,6 +146,8 @@ std::vector<SpaceDefinition> make_definitions() {
       "",
       mouths};
   wormhole.view = view_from(-6);
+  // 12 seeded rays: exit error median 0.0012 rad, worst 0.039; smooth-quadratic 0.0067, 2.04.
+  wormhole.connection_default = true;
   tetgen(wormhole, radial, "tolerance = 0.05 rs", wormhole_chart_space);
 
   SpaceInfo hypercone{"hypercone",
@@ -154,6 +159,8 @@ std::vector<SpaceDefinition> make_definitions() {
                       outer_inner};
   hypercone.fidelity = {
       "hypercone", {0.45, 0.3, 0.2, 0.16}, {0.03, 0.01, 0.003, 0.001}, {0.6, 0.35, 0.25, 0.2}};
+  // 5.5-6.2x smaller median exit error than smooth-quadratic at every resolution (fidelity.md).
+  hypercone.connection_default = true;
   tetgen(hypercone, with_domain, "max_volume = domain volume / 4000", hypercone_chart_space);
 
   tetgen({"expr",

@@ -103,7 +103,7 @@ TEST(IsotropicBlackhole, ConnectionWalkLandsOnTheExactExits) {
     for (const Ray& r : set) {
       const std::optional<RayStart> start =
           chart_ray(mesh, locator, chart.chart_point(r.start),
-                    chart.chart_direction(r.start, r.direction), "direction", launch);
+                    chart.chart_direction(r.start, r.direction), "direction", launch, model);
       EXPECT_TRUE(start.has_value());
       if (!start) return Errors{};
       starts.push_back(*start);
