@@ -493,6 +493,72 @@ TEST(SmoothWalk, RaysPastAHorizonSliverLeaveThroughTheOuterSphereAsTheExactOnesD
   expect_sliver_patch_leaves_outward(mesh, GeodesicModel::kSmooth);
 }
 
+// Rays that graze the horizon (angular momentum 1.0..1.2, turning at areal radius 1.0..1.2) and
+// cross an unturned tet there: 16 of 40,000 such rays on the demo mesh used to end degenerate,
+// because their direction, unfolded into the next tet, pointed back out of it (an unturned
+// tet's exit face is its motion's, which the direction need not point out of). They now go on
+// along the motion unfolded. Every one reaches a boundary in both smooth models; their exact
+// geodesics all leave through the outer sphere, which about two thirds of them do on this mesh
+// (the horizon's slivers are too coarse to decide such a near-critical ray).
+TEST(SmoothQuadratic, RaysGrazingTheHorizonThroughAnUnturnedTetAreNotLost) {
+  const PackedMesh& mesh = demo_black_hole();
+  const std::vector<std::pair<Vec3, Vec3>> grazing = {
+      {{-0.8738843298717027, -0.9610531973868975, 2.9626975035943657},
+       {-0.1210531612502089, 0.3936849825229307, -0.7508380074153352}},
+      {{-2.0140964971635777, -2.175482675724068, 2.361607605094645},
+       {0.1873602177161027, 0.629623585504242, -0.5732428746902276}},
+      {{-1.1237582017213976, -4.2351706479568, 1.0683580608621859},
+       {-0.003954869944792494, 0.8740674364471738, -0.16184478772336405}},
+      {{-1.6999197895747984, -1.1793911193342137, 4.954070196091384},
+       {0.10597341080040201, 0.2893500876953496, -0.8522635262806116}},
+      {{1.4344379603653652, -2.7181125966077193, 2.7890150612768916},
+       {-0.5292384713511351, 0.5551576571572272, -0.43428047610951337}},
+      {{1.355872256408015, 0.4566699960203653, -3.1696836831778796},
+       {-0.060778490483555214, -0.25363052622416665, 0.819291732379971}},
+      {{-2.472421292210278, -2.1373610059234323, 1.8825091765242332},
+       {0.3441110960649426, 0.6421206351262208, -0.47271066301883663}},
+      {{-3.714466028479958, 1.4860386188430752, 3.1371207655265234},
+       {0.7690670325860005, -0.26182624524165077, -0.3887190086973903}},
+      {{-1.7386515324939344, 0.8121941212929056, -2.7013966539992267},
+       {0.6494916751746187, -0.30761401258580484, 0.4609247679152685}},
+      {{-0.42443541939705487, -3.755130153203668, 4.138825337219934},
+       {-0.10205290421852473, 0.6467537597709897, -0.6313201391981088}},
+      {{3.882133155799944, -1.531367424131691, -2.9610456969317602},
+       {-0.5513445736943573, 0.19156767989544965, 0.6883360311520301}},
+      {{4.578343563900896, -2.072937893670223, -1.3506013229042526},
+       {-0.7501033083979283, 0.2769338121953504, 0.42039551002119396}},
+      {{4.109337968427034, -1.8873348764355953, -3.573214941085402},
+       {-0.5400500142078248, 0.22002346657039143, 0.7019792933217438}},
+      {{-1.8597969463654622, -1.8636984502151066, 2.1172872505553593},
+       {0.15281845097393665, 0.6143644723464707, -0.581748550844964}},
+      {{-4.047839460497884, 1.833297622988581, 3.6758302633851225},
+       {0.5089900880282814, -0.2891615057989094, -0.6994760880631847}},
+      {{-2.4308246690785045, 1.6470924283623325, -2.129671924571429},
+       {0.710781555424943, -0.4197872189681121, 0.2546510571347665}}};
+  const reference::RadialSpace radial =
+      reference::radial_space("blackhole", {{"rs", 1.0}, {"r_in", 1.0}, {"r_out", 10.0}});
+  const PointLocator locator(mesh);
+  for (const GeodesicModel model : {GeodesicModel::kSmoothQuadratic, GeodesicModel::kSmooth}) {
+    std::vector<RayStart> rays;
+    for (const auto& [from, dir] : grazing) {
+      ASSERT_EQ(reference::exact_exit(radial, from, dir).boundary, reference::ExitBoundary::kOuter);
+      const std::optional<RayStart> start =
+          chart_ray(mesh, locator, from, dir, "dir", LaunchModel::kSmooth, model);
+      ASSERT_TRUE(start.has_value());
+      rays.push_back(*start);
+    }
+    const auto walker = make_cpu_walker(mesh, Precision::kDouble, 1, model);
+    const std::vector<RayHit> hits = walker->walk(rays, 100000);
+    size_t outer = 0;
+    for (size_t n = 0; n < hits.size(); ++n) {
+      EXPECT_EQ(hits[n].status, RayStatus::kBoundary)
+          << geodesic_model_name(model) << " ray " << n << ": " << ray_status_name(hits[n].status);
+      outer += hits[n].status == RayStatus::kBoundary && hits[n].boundary_id == 0;
+    }
+    EXPECT_GE(outer, 8u) << geodesic_model_name(model);
+  }
+}
+
 // A polyhedral space walks flat by default. Its mesh carries normals estimated from the tets
 // (the cubic wormhole's folds are 90 degrees, under the 60-degree crease limit at each vertex),
 // so the smooth model could run, but it would round off the folds and bend rays that run

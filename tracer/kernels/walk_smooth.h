@@ -217,13 +217,14 @@ SM_FUNC SM_INT sm_smooth_step_to_exit(const SM_GLOBAL sm_base* b, sm_ray* ray, s
  * are the tet record's. exit_normal is the field's normal at p (walk_smooth.h's sm_normal, in
  * the step's slot terms), which goes on in the ray as the next step's entry normal; null for a
  * tet without a field, whose step neither grazes (its exit face is chosen by the motion, which
- * its direction need not point out of) nor carries a normal out (carry must be 0). */
+ * its direction need not point out of) nor carries a normal out (carry must be 0). motion is
+ * such a tet's (sm_unturned_motion_of); a smooth step passes its direction, which is not read. */
 SM_FUNC void sm_smooth_step_exit(const SM_GLOBAL sm_base* bases,
                                  const SM_GLOBAL SM_INT* face_boundary,
                                  const SM_GLOBAL SM_REAL* hinge_cos_of,
                                  const SM_GLOBAL SM_REAL* hinge_sin_of, SM_INT carry,
                                  const sm_normal* exit_normal, SM_INT exit_face, sm_vec3 p,
-                                 sm_vec3 d, SM_REAL normal_part, sm_ray* ray) {
+                                 sm_vec3 d, SM_REAL normal_part, sm_vec3 motion, sm_ray* ray) {
   const SM_INT slot = ray->base % 12;
   p = sm_clamp_to_face(sm_position_to_exit(exit_face, p));
   d = sm_direction_to_exit(exit_face, d);
@@ -295,8 +296,14 @@ SM_FUNC void sm_smooth_step_exit(const SM_GLOBAL sm_base* bases,
    * crosses it, unfolded, which keeps the ray going. */
   ray->out_of_plane =
       w > (SM_REAL)0 ? normal_part * hinge_cos + c.w * hinge_sin * cpair->k : (SM_REAL)0;
-  sm_step_enter(ray, next_base, p,
-                w > (SM_REAL)0 ? sm_vec(u, v, w) : sm_direction_passage(crossed, cpair, d));
+  sm_vec3 entry = w > (SM_REAL)0 ? sm_vec(u, v, w) : sm_direction_passage(crossed, cpair, d);
+  /* An unturned tet's direction need not point out of the face its motion leaves by, so
+   * unfolded it can point back out of the neighbour (seen on rays that graze the horizon). The
+   * ray then goes on along its motion unfolded, the way it was moving, instead of ending
+   * degenerate. */
+  if (!exit_normal && !(entry.w > (SM_REAL)0))
+    entry = sm_direction_passage(crossed, cpair, sm_direction_to_exit(exit_face, motion));
+  sm_step_enter(ray, next_base, p, entry);
 }
 
 /* The barycentric direction (slot `slot`) along which an unturned tet's ray with in-tet
@@ -368,7 +375,7 @@ SM_FUNC void sm_walk_step_unturned(const SM_GLOBAL sm_base* bases,
   const sm_vec3 p =
       sm_vec(ray->pos.u + t * motion.u, ray->pos.v + t * motion.v, ray->pos.w + t * motion.w);
   sm_smooth_step_exit(bases, face_boundary, hinge_cos, hinge_sin, 0, 0, exit_face, p, ray->dir,
-                      ray->out_of_plane, ray);
+                      ray->out_of_plane, motion, ray);
 }
 
 /* One step of the smooth model: walk.h's sm_walk_step, with the direction turned from the entry
@@ -404,7 +411,7 @@ SM_FUNC void sm_walk_step_smooth(const SM_GLOBAL sm_base* bases,
   SM_REAL normal_part;
   const sm_vec3 d = sm_smooth_turn_cartesian(&na, &nb, ray->dir, cd, model, &normal_part);
   sm_smooth_step_exit(bases, face_boundary, s->hinge_cos, s->hinge_sin, s->carry, &nb, exit_face, p,
-                      d, normal_part, ray);
+                      d, normal_part, d, ray);
 }
 
 /* The whole walk of one ray in a geodesic model (SM_GEODESIC_*); flat is walk.h's sm_walk_ray. */

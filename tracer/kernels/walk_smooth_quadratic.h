@@ -234,5 +234,5 @@ SM_FUNC void sm_walk_step_smooth_quadratic(const SM_GLOBAL sm_base* bases,
   const sm_vec3 d =
       sm_smooth_turn_cartesian(&na, &nb, ray->dir, cd, SM_GEODESIC_SMOOTH, &normal_part);
   sm_smooth_step_exit(bases, face_boundary, s->hinge_cos, s->hinge_sin, s->carry, &nb, exit_face, p,
-                      d, normal_part, ray);
+                      d, normal_part, d, ray);
 }
