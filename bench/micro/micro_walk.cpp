@@ -2,9 +2,11 @@
 // into the neighbouring tet, a whole walk step, and the base computation (pack_bases).
 #include <benchmark/benchmark.h>
 
+#include <cstring>
 #include <random>
 #include <vector>
 
+#include "lanes_target.h"
 #include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/camera.h"
@@ -12,6 +14,7 @@
 #include "spacemesh/tracer/walker.h"
 #include "walk_compact_host.h"
 #include "walk_host.h"
+#include "walk_lanes_host.h"
 
 // The division-based selection and passage (bench/micro/dividing_walk.h), as the baseline of the
 // division-free kernel.
@@ -32,16 +35,9 @@ namespace baseline_float {
 
 // The straightforward smooth-quadratic step (the kernel's before its cost work), as the baseline
 // of the Model*Quadratic rows.
-namespace spacemesh::kernel_double {
-#define SM_REAL double
-#include "walk_smooth_quadratic_reference.h"
-#undef SM_REAL
-}  // namespace spacemesh::kernel_double
-namespace spacemesh::kernel_float {
-#define SM_REAL float
-#include "walk_smooth_quadratic_reference.h"
-#undef SM_REAL
-}  // namespace spacemesh::kernel_float
+#define SM_INSTANCE_HEADER "walk_smooth_quadratic_reference.h"
+#include "walk_instances.h"
+#undef SM_INSTANCE_HEADER
 
 namespace {
 
@@ -150,6 +146,31 @@ void BM_PassageDoubleDividingBaseline(benchmark::State& s) {
 BENCHMARK(BM_PassageDouble);
 BENCHMARK(BM_PassageDoubleDividingBaseline);
 
+// The rays of a benchmark in one instance's start struct (every harness below walks these).
+template <typename Start>
+std::vector<Start> kernel_starts(const std::vector<spacemesh::RayStart>& rays) {
+  std::vector<Start> out;
+  out.reserve(rays.size());
+  for (const spacemesh::RayStart& r : rays) out.push_back(spacemesh::make_kernel_start<Start>(r));
+  return out;
+}
+
+// Walks the rays one per iteration, in turn, counting items per face crossing.
+template <typename Start, typename Walk>
+void rays_benchmark(benchmark::State& state, const std::vector<spacemesh::RayStart>& rays,
+                    const Walk& walk_ray) {
+  const std::vector<Start> starts = kernel_starts<Start>(rays);
+  int64_t crossings = 0;
+  size_t k = 0;
+  for (auto _ : state) {
+    crossings += walk_ray(starts[k]).crossings;
+    k = k + 1 == starts.size() ? 0 : k + 1;
+  }
+  state.SetItemsProcessed(crossings);
+  state.counters["crossings/ray"] =
+      benchmark::Counter(static_cast<double>(crossings) / static_cast<double>(state.iterations()));
+}
+
 // Whole walks on the mesh, counted per face crossing (selection + frame turns + passage).
 template <typename Base, typename Start, typename Walk>
 void walk_benchmark(benchmark::State& state, const Walk& walk_ray) {
@@ -162,28 +183,10 @@ void walk_benchmark(benchmark::State& state, const Walk& walk_ray) {
   c.height = 36;
   c.fov_degrees = 90;
   const spacemesh::Camera camera(packed(), locator, c);
-  const std::vector<spacemesh::RayStart> rays = camera.all_rays();
-  using R = decltype(Start{}.u);
-  int64_t crossings = 0;
-  size_t k = 0;
-  for (auto _ : state) {
-    const spacemesh::RayStart& r = rays[k++ % rays.size()];
-    Start s{static_cast<R>(r.position[0]),
-            static_cast<R>(r.position[1]),
-            static_cast<R>(r.position[2]),
-            static_cast<R>(r.direction[0]),
-            static_cast<R>(r.direction[1]),
-            static_cast<R>(r.direction[2]),
-            r.base,
-            0,
-            0};
-    const auto hit = walk_ray(bases.data(), packed().face_boundary.data(),
-                              static_cast<int32_t>(bases.size()), s, 100000);
-    crossings += hit.crossings;
-  }
-  state.SetItemsProcessed(crossings);
-  state.counters["crossings/ray"] =
-      benchmark::Counter(static_cast<double>(crossings) / static_cast<double>(state.iterations()));
+  rays_benchmark<Start>(state, camera.all_rays(), [&](const Start& s) {
+    return walk_ray(bases.data(), packed().face_boundary.data(), static_cast<int32_t>(bases.size()),
+                    s, 100000);
+  });
 }
 
 // One walk function of one instance, as a callable (the four namespaces share no type).
@@ -218,9 +221,7 @@ const spacemesh::PackedMesh& wormhole_packed() {
 }
 
 // The registry's view of the space (as the speed bench's frames), 160x90 rays in scanline order.
-template <typename Start, typename Walk>
-void layout_benchmark(benchmark::State& state, const spacemesh::PackedMesh& mesh, const char* space,
-                      const Walk& walk_ray) {
+std::vector<spacemesh::RayStart> view_rays(const spacemesh::PackedMesh& mesh, const char* space) {
   const spacemesh::PointLocator locator(mesh);
   const spacemesh::ViewPoint& view = *spacemesh::space_info(space).view;
   spacemesh::CameraSpec c;
@@ -230,25 +231,13 @@ void layout_benchmark(benchmark::State& state, const spacemesh::PackedMesh& mesh
   c.fov_degrees = view.fov_degrees;
   c.width = 160;
   c.height = 90;
-  const spacemesh::Camera camera(mesh, locator, c);
-  const std::vector<spacemesh::RayStart> rays = camera.all_rays();
-  using R = decltype(Start{}.u);
-  int64_t crossings = 0;
-  size_t k = 0;
-  for (auto _ : state) {
-    const spacemesh::RayStart& r = rays[k++ % rays.size()];
-    Start s{static_cast<R>(r.position[0]),
-            static_cast<R>(r.position[1]),
-            static_cast<R>(r.position[2]),
-            static_cast<R>(r.direction[0]),
-            static_cast<R>(r.direction[1]),
-            static_cast<R>(r.direction[2]),
-            r.base,
-            0,
-            0};
-    crossings += walk_ray(s).crossings;
-  }
-  state.SetItemsProcessed(crossings);
+  return spacemesh::Camera(mesh, locator, c).all_rays();
+}
+
+template <typename Start, typename Walk>
+void layout_benchmark(benchmark::State& state, const spacemesh::PackedMesh& mesh, const char* space,
+                      const Walk& walk_ray) {
+  rays_benchmark<Start>(state, view_rays(mesh, space), walk_ray);
 }
 
 #define SPACEMESH_LAYOUT_BENCHMARK(NAME, NS, MESH, EYE)                                      \
@@ -348,6 +337,88 @@ SPACEMESH_MODEL_BENCHMARK(BM_ModelBlackholeFloat, kf, packed(), "blackhole")
 SPACEMESH_MODEL_BENCHMARK(BM_ModelWormholeDouble, kd, wormhole_packed(), "wormhole")
 SPACEMESH_MODEL_BENCHMARK(BM_ModelWormholeFloat, kf, wormhole_packed(), "wormhole")
 #undef SPACEMESH_MODEL_BENCHMARK
+
+// The lane-group flat walk (walk_lanes.h: W rays in structure-of-arrays form, one loop over the
+// lanes per phase of a step, lanes refilled from the ray queue) against the scalar walk on the
+// same rays, the double records: at the project's flags (the host instance), and at an explicit
+// SIMD target, where the scalar walk and the lanes come from one object built for that target
+// (lanes_target.cpp). Each iteration walks the whole view; before timing, every variant's hits are
+// compared with the host's scalar walk field by field, and a variant that differs in any bit is
+// reported as an error instead of a time.
+enum class LanesBuild { kProject, kAvx2, kAvx512 };
+
+void lanes_benchmark(benchmark::State& state, const spacemesh::PackedMesh& (*mesh_of)(),
+                     const char* space, LanesBuild build, int lanes) {
+  const spacemesh::PackedMesh& mesh = mesh_of();
+  const std::vector<kd::sm_base> bases = spacemesh::make_kernel_bases<kd::sm_base>(mesh.bases);
+  const std::vector<kd::sm_ray_start> starts =
+      kernel_starts<kd::sm_ray_start>(view_rays(mesh, space));
+  const auto base_count = static_cast<int32_t>(bases.size());
+  const auto count = static_cast<int32_t>(starts.size());
+  const int32_t* fb = mesh.face_boundary.data();
+  constexpr int32_t kMaxSteps = 100000;
+  spacemesh_lanes_target::WalkFunction target = nullptr;
+#ifdef SPACEMESH_LANES_TARGETS
+  if (build == LanesBuild::kAvx2 && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+    target = spacemesh_lanes_target::walk_avx2;
+  if (build == LanesBuild::kAvx512 && __builtin_cpu_supports("avx512f") &&
+      __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq"))
+    target = spacemesh_lanes_target::walk_avx512;
+#endif
+  if (build != LanesBuild::kProject && !target) {
+    state.SkipWithError("this CPU (or build) lacks the SIMD target");
+    return;
+  }
+  auto walk = [&](kd::sm_ray_hit* hits) {
+    if (target)
+      target(bases.data(), fb, base_count, starts.data(), hits, count, kMaxSteps, lanes);
+    else if (lanes == 2)
+      kd::sm_walk_rays_lanes<2>(bases.data(), fb, base_count, starts.data(), hits, count,
+                                kMaxSteps);
+    else if (lanes == 4)
+      kd::sm_walk_rays_lanes<4>(bases.data(), fb, base_count, starts.data(), hits, count,
+                                kMaxSteps);
+    else if (lanes == 8)
+      kd::sm_walk_rays_lanes<8>(bases.data(), fb, base_count, starts.data(), hits, count,
+                                kMaxSteps);
+    else
+      for (int32_t n = 0; n < count; ++n)
+        hits[n] = kd::sm_walk_ray(bases.data(), fb, base_count, starts[n], kMaxSteps);
+  };
+  std::vector<kd::sm_ray_hit> expected(starts.size()), hits(starts.size());
+  for (int32_t n = 0; n < count; ++n)
+    expected[n] = kd::sm_walk_ray(bases.data(), fb, base_count, starts[n], kMaxSteps);
+  walk(hits.data());
+  int64_t crossings = 0;
+  for (size_t n = 0; n < hits.size(); ++n) {
+    if (std::memcmp(&hits[n], &expected[n], sizeof(kd::sm_ray_hit)) != 0) {
+      state.SkipWithError("the hits differ from the scalar walk's");
+      return;
+    }
+    crossings += hits[n].crossings;
+  }
+  for (auto _ : state) {
+    walk(hits.data());
+    benchmark::DoNotOptimize(hits.data());
+  }
+  state.SetItemsProcessed(crossings * state.iterations());
+  state.counters["rays"] = static_cast<double>(count);
+}
+#define SPACEMESH_LANES_BENCHMARK(NAME, MESH, SPACE)                                           \
+  BENCHMARK_CAPTURE(lanes_benchmark, NAME##Scalar, MESH, SPACE, LanesBuild::kProject, 1);      \
+  BENCHMARK_CAPTURE(lanes_benchmark, NAME##Lanes2, MESH, SPACE, LanesBuild::kProject, 2);      \
+  BENCHMARK_CAPTURE(lanes_benchmark, NAME##Lanes4, MESH, SPACE, LanesBuild::kProject, 4);      \
+  BENCHMARK_CAPTURE(lanes_benchmark, NAME##Lanes8, MESH, SPACE, LanesBuild::kProject, 8);      \
+  BENCHMARK_CAPTURE(lanes_benchmark, NAME##Avx2Scalar, MESH, SPACE, LanesBuild::kAvx2, 1);     \
+  BENCHMARK_CAPTURE(lanes_benchmark, NAME##Avx2Lanes2, MESH, SPACE, LanesBuild::kAvx2, 2);     \
+  BENCHMARK_CAPTURE(lanes_benchmark, NAME##Avx2Lanes4, MESH, SPACE, LanesBuild::kAvx2, 4);     \
+  BENCHMARK_CAPTURE(lanes_benchmark, NAME##Avx2Lanes8, MESH, SPACE, LanesBuild::kAvx2, 8);     \
+  BENCHMARK_CAPTURE(lanes_benchmark, NAME##Avx512Scalar, MESH, SPACE, LanesBuild::kAvx512, 1); \
+  BENCHMARK_CAPTURE(lanes_benchmark, NAME##Avx512Lanes4, MESH, SPACE, LanesBuild::kAvx512, 4); \
+  BENCHMARK_CAPTURE(lanes_benchmark, NAME##Avx512Lanes8, MESH, SPACE, LanesBuild::kAvx512, 8);
+SPACEMESH_LANES_BENCHMARK(BlackholeDouble, &packed, "blackhole")
+SPACEMESH_LANES_BENCHMARK(WormholeDouble, &wormhole_packed, "wormhole")
+#undef SPACEMESH_LANES_BENCHMARK
 
 // The base computation: 12 frames per tet from R^4 edge lengths, plus the cpair links.
 void BM_PackBases(benchmark::State& state) {

@@ -125,35 +125,8 @@ TEST(CompactWalk, WalksGiveTheRecordWalksHits) {
 
 // The CPU walker in both layouts (WalkLayout, make_cpu_walker): the same hit for every ray, to
 // 1e-12 in double, in the black hole, the wormhole (boundary exits), the flat 3-torus (every face
-// glued, rays ended by length) and the periodic slab (glued along x, boundary elsewhere).
-PackedMesh periodic_packed(const std::string& axes) {
-  SpaceSpec spec;
-  spec.space = "flat";
-  spec.domain = "box:0,0,0,1,1,1";
-  spec.periodic = axes;
-  spec.resolution.max_edge = 0.5;
-  GenerateOptions options;
-  options.quiet = true;
-  options.run_checks = false;
-  return pack_bases(generate_space(spec, options).mesh);
-}
-
-std::vector<RayStart> box_rays(const PackedMesh& mesh, size_t count, double max_length,
-                               unsigned seed) {
-  const PointLocator locator(mesh);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> coordinate(0.05, 0.95);
-  std::vector<RayStart> rays;
-  while (rays.size() < count) {
-    const Vec3 p{coordinate(rng), coordinate(rng), coordinate(rng)};
-    if (auto ray = chart_ray(mesh, locator, p, random_unit(rng))) {
-      ray->max_length = max_length;
-      rays.push_back(*ray);
-    }
-  }
-  return rays;
-}
-
+// glued, rays ended by length) and the periodic slab (glued along x, boundary elsewhere;
+// space_fixtures.h's periodic_packed and box_rays).
 struct LayoutCounts {
   size_t boundary = 0, length = 0, crossings = 0;
 };

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <random>
+#include <string>
 #include <vector>
 
 #include "spacemesh/meshing/spaces.h"
@@ -52,6 +53,36 @@ inline std::vector<RayStart> seeded_rays(const PackedMesh& mesh, size_t count, d
     const double r = radius(rng);
     const auto ray = chart_ray(mesh, locator, {u[0] * r, u[1] * r, u[2] * r}, random_unit(rng));
     if (ray) rays.push_back(*ray);  // points between the sphere and its polyhedron are skipped
+  }
+  return rays;
+}
+
+// A flat unit box glued along `axes` ("xyz": the 3-torus, every face glued; "x": a slab).
+inline PackedMesh periodic_packed(const std::string& axes) {
+  SpaceSpec spec;
+  spec.space = "flat";
+  spec.domain = "box:0,0,0,1,1,1";
+  spec.periodic = axes;
+  spec.resolution.max_edge = 0.5;
+  GenerateOptions options;
+  options.quiet = true;
+  options.run_checks = false;
+  return pack_bases(generate_space(spec, options).mesh);
+}
+
+// Seeded rays from random points of the unit box (in from its faces), each with max_length.
+inline std::vector<RayStart> box_rays(const PackedMesh& mesh, size_t count, double max_length,
+                                      unsigned seed) {
+  const PointLocator locator(mesh);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coordinate(0.05, 0.95);
+  std::vector<RayStart> rays;
+  while (rays.size() < count) {
+    const Vec3 p{coordinate(rng), coordinate(rng), coordinate(rng)};
+    if (auto ray = chart_ray(mesh, locator, p, random_unit(rng))) {
+      ray->max_length = max_length;
+      rays.push_back(*ray);
+    }
   }
   return rays;
 }

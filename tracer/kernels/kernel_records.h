@@ -10,9 +10,27 @@
 #include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/tracer/connection.h"
 #include "spacemesh/tracer/smooth.h"
+#include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/parallel.h"
 
 namespace spacemesh {
+// A ray start in the kernel's struct (Start: sm_ray_start of either instance), rounded once.
+template <typename Start>
+Start make_kernel_start(const RayStart& ray) {
+  using R = decltype(Start{}.u);
+  Start s;
+  s.u = static_cast<R>(ray.position[0]);
+  s.v = static_cast<R>(ray.position[1]);
+  s.w = static_cast<R>(ray.position[2]);
+  s.du = static_cast<R>(ray.direction[0]);
+  s.dv = static_cast<R>(ray.direction[1]);
+  s.dw = static_cast<R>(ray.direction[2]);
+  s.max_length = static_cast<R>(ray.max_length);
+  s.base = ray.base;
+  s.padding = 0;
+  return s;
+}
+
 // The kernel's per-base records (walk.h's sm_base, in either precision) from the packed bases:
 // the frame, its reciprocals and the apex-height ratio across the base face, computed in double
 // and then rounded once. Base is kernel_double::sm_base or kernel_float::sm_base (or another

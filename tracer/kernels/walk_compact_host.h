@@ -7,17 +7,9 @@
 
 #include "walk_host.h"
 
-namespace spacemesh::kernel_double {
-#define SM_REAL double
-#include "walk_compact.h"
-#undef SM_REAL
-}  // namespace spacemesh::kernel_double
-
-namespace spacemesh::kernel_float {
-#define SM_REAL float
-#include "walk_compact.h"
-#undef SM_REAL
-}  // namespace spacemesh::kernel_float
+#define SM_INSTANCE_HEADER "walk_compact.h"
+#include "walk_instances.h"
+#undef SM_INSTANCE_HEADER
 
 namespace spacemesh {
 static_assert(sizeof(kernel_float::sm_tet_compact) == 96, "sm_tet_compact<float> layout");

@@ -139,18 +139,7 @@ inline std::string model_suffix(GeodesicModel model) {
 
 template <typename K>
 typename K::sm_ray_start to_kernel_start(const RayStart& ray) {
-  using R = typename K::real;
-  typename K::sm_ray_start s;
-  s.u = static_cast<R>(ray.position[0]);
-  s.v = static_cast<R>(ray.position[1]);
-  s.w = static_cast<R>(ray.position[2]);
-  s.du = static_cast<R>(ray.direction[0]);
-  s.dv = static_cast<R>(ray.direction[1]);
-  s.dw = static_cast<R>(ray.direction[2]);
-  s.max_length = static_cast<R>(ray.max_length);
-  s.base = ray.base;
-  s.padding = 0;
-  return s;
+  return make_kernel_start<typename K::sm_ray_start>(ray);
 }
 
 // One status list: the host enum takes the kernel's codes.

@@ -1,0 +1,44 @@
+// One SIMD target's instance of the flat walk, scalar and in lane groups (lanes_target.h). Built
+// once per target (bench/CMakeLists.txt), with SPACEMESH_LANES_ENTRY naming the entry point and
+// SPACEMESH_LANES_NAMESPACE the instance's namespace. It includes nothing but the kernel and the
+// C++ headers the kernel needs, so the target's code stays in this namespace.
+#include "lanes_target.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+
+#include "walk_common.h"
+
+namespace SPACEMESH_LANES_NAMESPACE {
+#define SM_REAL double
+// walk_lanes.h builds on walk.h's instance
+// clang-format off
+#include "walk.h"
+#include "walk_lanes.h"
+// clang-format on
+#undef SM_REAL
+}  // namespace SPACEMESH_LANES_NAMESPACE
+
+namespace spacemesh_lanes_target {
+void SPACEMESH_LANES_ENTRY(const void* bases, const int32_t* face_boundary, int32_t base_count,
+                           const void* starts, void* hits, int32_t count, int32_t max_steps,
+                           int lanes) {
+  namespace k = SPACEMESH_LANES_NAMESPACE;
+  const auto* b = static_cast<const k::sm_base*>(bases);
+  const auto* s = static_cast<const k::sm_ray_start*>(starts);
+  auto* h = static_cast<k::sm_ray_hit*>(hits);
+  if (lanes == 2) {
+    k::sm_walk_rays_lanes<2>(b, face_boundary, base_count, s, h, count, max_steps);
+  } else if (lanes == 4) {
+    k::sm_walk_rays_lanes<4>(b, face_boundary, base_count, s, h, count, max_steps);
+  } else if (lanes == 8) {
+    k::sm_walk_rays_lanes<8>(b, face_boundary, base_count, s, h, count, max_steps);
+  } else {
+    for (int32_t n = 0; n < count; ++n)
+      h[n] = k::sm_walk_ray(b, face_boundary, base_count, s[n], max_steps);
+  }
+}
+}  // namespace spacemesh_lanes_target
