@@ -7,6 +7,8 @@ file(GLOB TRACER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
 # The OpenCL host is added below, only when OpenCL is built.
 list(REMOVE_ITEM TRACER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/opencl_walker.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/src/opencl_walker2d.cpp)
+# simd_walk.cpp is built once per SIMD target below, not with the project's flags.
+list(REMOVE_ITEM TRACER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/simd_walk.cpp)
 add_library(spacemesh_tracer ${TRACER_SOURCES})
 add_library(spacemesh::tracer ALIAS spacemesh_tracer)
 target_include_directories(spacemesh_tracer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -47,6 +49,27 @@ if(SPACEMESH_OPENCL)
   target_compile_definitions(spacemesh_tracer PRIVATE SPACEMESH_WITH_OPENCL
                              CL_TARGET_OPENCL_VERSION=120)
   target_link_libraries(spacemesh_tracer PRIVATE OpenCL::OpenCL)
+endif()
+
+# The lane-group flat walk of the CPU reference (simd_walk.h) at an explicit SIMD target, each
+# target in an object of its own so that no other code takes its instructions, chosen at run time
+# by what the CPU has (no global -march). No contraction into fused multiply-adds, so that the
+# hits stay the scalar walk's bit for bit.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(SPACEMESH_SIMD_FLAGS_avx2 -mavx2 -mfma)
+  set(SPACEMESH_SIMD_FLAGS_avx512 -mavx512f -mavx512vl -mavx512dq -mfma -mprefer-vector-width=512)
+  foreach(target avx2 avx512)
+    add_library(spacemesh_simd_walk_${target} OBJECT src/simd_walk.cpp)
+    target_compile_definitions(spacemesh_simd_walk_${target} PRIVATE
+                               SPACEMESH_LANES_ENTRY=walk_${target}
+                               SPACEMESH_LANES_NAMESPACE=lanes_${target})
+    target_compile_options(spacemesh_simd_walk_${target} PRIVATE ${SPACEMESH_SIMD_FLAGS_${target}}
+                           -ffp-contract=off)
+    target_include_directories(spacemesh_simd_walk_${target} PRIVATE ${TRACER_KERNEL_DIR})
+    target_link_libraries(spacemesh_simd_walk_${target} PRIVATE spacemesh_warnings)
+    target_sources(spacemesh_tracer PRIVATE $<TARGET_OBJECTS:spacemesh_simd_walk_${target}>)
+  endforeach()
+  target_compile_definitions(spacemesh_tracer PRIVATE SPACEMESH_SIMD_WALK=1)
 endif()
 
 # The kernel headers, for host-compiled unit tests of the shared walk code.

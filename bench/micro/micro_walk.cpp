@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "lanes_target.h"
+#include "simd_walk.h"
 #include "spacemesh/meshing/packed_bases.h"
 #include "spacemesh/meshing/spaces.h"
 #include "spacemesh/tracer/camera.h"
@@ -342,9 +342,9 @@ SPACEMESH_MODEL_BENCHMARK(BM_ModelWormholeFloat, kf, wormhole_packed(), "wormhol
 // lanes per phase of a step, lanes refilled from the ray queue) against the scalar walk on the
 // same rays, the double records: at the project's flags (the host instance), and at an explicit
 // SIMD target, where the scalar walk and the lanes come from one object built for that target
-// (lanes_target.cpp). Each iteration walks the whole view; before timing, every variant's hits are
-// compared with the host's scalar walk field by field, and a variant that differs in any bit is
-// reported as an error instead of a time.
+// (tracer/src/simd_walk.cpp, the CPU walker's). Each iteration walks the whole view; before timing,
+// every variant's hits are compared with the host's scalar walk field by field, and a variant that
+// differs in any bit is reported as an error instead of a time.
 enum class LanesBuild { kProject, kAvx2, kAvx512 };
 
 void lanes_benchmark(benchmark::State& state, const spacemesh::PackedMesh& (*mesh_of)(),
@@ -357,14 +357,10 @@ void lanes_benchmark(benchmark::State& state, const spacemesh::PackedMesh& (*mes
   const auto count = static_cast<int32_t>(starts.size());
   const int32_t* fb = mesh.face_boundary.data();
   constexpr int32_t kMaxSteps = 100000;
-  spacemesh_lanes_target::WalkFunction target = nullptr;
-#ifdef SPACEMESH_LANES_TARGETS
-  if (build == LanesBuild::kAvx2 && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
-    target = spacemesh_lanes_target::walk_avx2;
-  if (build == LanesBuild::kAvx512 && __builtin_cpu_supports("avx512f") &&
-      __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq"))
-    target = spacemesh_lanes_target::walk_avx512;
-#endif
+  const spacemesh::simd_walk::WalkFunction target =
+      build == LanesBuild::kAvx2     ? spacemesh::simd_walk::target_function("avx2")
+      : build == LanesBuild::kAvx512 ? spacemesh::simd_walk::target_function("avx512")
+                                     : nullptr;
   if (build != LanesBuild::kProject && !target) {
     state.SkipWithError("this CPU (or build) lacks the SIMD target");
     return;

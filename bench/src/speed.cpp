@@ -543,11 +543,11 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
         const int lanes[4] = {1, 2, 4, 8};
         std::unique_ptr<Walker> walkers[4];
         for (int k = 0; k < 4; ++k)
-          walkers[k] =
-              le.opencl
-                  ? make_opencl_walker(m->packed, device->platform, device->device,
-                                       Precision::kFloat, std::nullopt, le.model, lanes[k])
-                  : make_cpu_walker(m->packed, Precision::kDouble, le.threads, le.model, lanes[k]);
+          walkers[k] = le.opencl
+                           ? make_opencl_walker(m->packed, device->platform, device->device,
+                                                Precision::kFloat, std::nullopt, le.model, lanes[k])
+                           : make_cpu_walker(m->packed, Precision::kDouble, le.threads, le.model,
+                                             lanes[k], WalkLayout::kBases, CpuSimd::kOff);
         double best[4] = {};
         for (int round = 0; round < 3; ++round)
           for (int k = 0; k < 4; ++k) {
@@ -566,7 +566,8 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
       // (each keeping its fastest), so that the load of a shared machine falls on both.
       for (const unsigned threads : {1u, 0u}) {
         std::unique_ptr<Walker> layouts[2] = {
-            make_cpu_walker(m->packed, Precision::kDouble, threads),
+            make_cpu_walker(m->packed, Precision::kDouble, threads, GeodesicModel::kFlat, 0,
+                            WalkLayout::kBases, CpuSimd::kOff),
             make_cpu_walker(m->packed, Precision::kDouble, threads, GeodesicModel::kFlat, 0,
                             WalkLayout::kCompact)};
         double best[2] = {};
@@ -579,6 +580,30 @@ SpeedReport run_speed_benchmark(const SpeedOptions& o) {
         report.ablation.push_back(
             {"compact layout (vs bases, double)", engine, best[0], best[1], best[1] / best[0]});
         say("wormhole: " + engine + " compact layout " + std::to_string(best[1] / best[0]) + "x");
+      }
+      // The SIMD lane groups (walk_lanes.h at the CPU's widest target) against the scalar walk
+      // with its default rays in flight, both on the bases records, timed in turn over three
+      // rounds as above; only where the CPU has a target (the walker's description says which).
+      for (const unsigned threads : {1u, 0u}) {
+        std::unique_ptr<Walker> simd[2] = {
+            make_cpu_walker(m->packed, Precision::kDouble, threads, GeodesicModel::kFlat, 0,
+                            WalkLayout::kBases, CpuSimd::kOff),
+            make_cpu_walker(m->packed, Precision::kDouble, threads)};
+        const std::string description = simd[1]->description();
+        const size_t at = description.find("SIMD lanes: ");
+        if (at == std::string::npos) break;
+        const std::string target = description.substr(at + 12, description.find(')', at) - at - 12);
+        double best[2] = {};
+        for (int round = 0; round < 3; ++round)
+          for (int k = 0; k < 2; ++k) {
+            const Timed t = time_walk(*simd[k], rays, o.min_seconds);
+            best[k] = std::max(best[k], t.crossings / t.seconds);
+          }
+        const std::string engine = threads == 1 ? "cpu-1thread" : "cpu-all-threads";
+        report.ablation.push_back({"SIMD lanes, " + target + " (vs scalar, " +
+                                       std::to_string(kDefaultCpuRaysInFlight) + " rays in flight)",
+                                   engine, best[0], best[1], best[1] / best[0]});
+        say("wormhole: " + engine + " SIMD lanes " + std::to_string(best[1] / best[0]) + "x");
       }
       // The same on the OpenCL device in float: sm_walk_rays_compact (one ray per work-item)
       // against sm_walk_rays on the bases records (one ray per work-item too, the flat default).

@@ -7,8 +7,11 @@
 #include <array>
 #include <cstdio>
 #include <cstring>
+#include <string>
+#include <utility>
 
 #include "space_fixtures.h"
+#include "spacemesh/tracer/backends.h"
 #include "walk_lanes_host.h"
 
 namespace spacemesh::test {
@@ -142,6 +145,46 @@ TEST(LanesWalk, EveryQueueLengthAroundTheGroupSize) {
     EXPECT_EQ((differing_hits<Double, 8>(wormhole_mesh(), rays, 20000, &counts)), 0u) << count;
     EXPECT_EQ((differing_hits<Double, 4>(wormhole_mesh(), rays, 20000, &counts)), 0u) << count;
   }
+}
+
+// The CPU walker with its SIMD lane groups (CpuSimd::kAuto, where the CPU has a target) against
+// the same walker kept scalar: every RayHit field equal, on one thread and on all, in a space with
+// boundary exits and one whose rays end by length. Where the CPU has no target the two walkers
+// are the same scalar walk, and the test says so.
+TEST(LanesWalk, CpuWalkerSimdLanesGiveTheScalarHits) {
+  const PackedMesh torus = periodic_packed("xyz");
+  const std::pair<const PackedMesh*, std::vector<RayStart>> cases[] = {
+      {&wormhole_mesh(), seeded_rays(wormhole_mesh(), 1500, 0.3, 9.0, 21)},
+      {&torus, box_rays(torus, 600, 3.5, 22)}};
+  for (const auto& [mesh, rays] : cases) {
+    for (unsigned threads : {1u, 0u}) {
+      const auto scalar = make_cpu_walker(*mesh, Precision::kDouble, threads, GeodesicModel::kFlat,
+                                          0, WalkLayout::kBases, CpuSimd::kOff);
+      const auto lanes = make_cpu_walker(*mesh, Precision::kDouble, threads);
+      EXPECT_EQ(scalar->description().find("SIMD"), std::string::npos);
+      if (lanes->description().find("SIMD lanes") == std::string::npos)
+        std::printf("no SIMD target on this CPU: %s\n", lanes->description().c_str());
+      const std::vector<RayHit> a = scalar->walk(rays, 100000);
+      const std::vector<RayHit> b = lanes->walk(rays, 100000);
+      size_t differing = 0;
+      for (size_t n = 0; n < rays.size(); ++n) {
+        const RayHit& x = a[n];
+        const RayHit& y = b[n];
+        if (x.status != y.status || x.base != y.base || x.position != y.position ||
+            x.direction != y.direction || x.length != y.length || x.crossings != y.crossings ||
+            x.steps != y.steps || x.boundary_id != y.boundary_id || x.object != y.object)
+          ++differing;
+      }
+      EXPECT_EQ(differing, 0u) << lanes->description();
+    }
+  }
+  // The float walker and the smooth model stay scalar, and say nothing of lanes.
+  EXPECT_EQ(make_cpu_walker(wormhole_mesh(), Precision::kFloat, 1)->description().find("SIMD"),
+            std::string::npos);
+  EXPECT_EQ(make_cpu_walker(wormhole_mesh(), Precision::kDouble, 1, GeodesicModel::kSmooth)
+                ->description()
+                .find("SIMD"),
+            std::string::npos);
 }
 
 }  // namespace

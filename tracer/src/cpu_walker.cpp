@@ -5,9 +5,13 @@
 #include <cstring>
 #include <exception>
 #include <mutex>
+#include <string>
 #include <thread>
+#include <type_traits>
+#include <vector>
 
 #include "kernel_buffers.h"
+#include "simd_walk.h"
 #include "spacemesh/tracer/walker.h"
 #include "spacemesh/util/error.h"
 
@@ -54,12 +58,17 @@ template <typename Kernel>
 class CpuWalker : public Walker {
  public:
   CpuWalker(const PackedMesh& mesh, unsigned threads, const char* precision_name,
-            GeodesicModel model, int rays_in_flight, WalkLayout layout)
+            GeodesicModel model, int rays_in_flight, WalkLayout layout, bool simd)
       : mesh_(mesh, model, layout),
         model_(model),
         rays_in_flight_(rays_in_flight > 0 ? rays_in_flight : kDefaultCpuRaysInFlight),
         threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
-        precision_name_(precision_name) {}
+        precision_name_(precision_name) {
+    // The lane groups walk the double records, flat, on the bases layout.
+    if (simd && std::is_same_v<Kernel, KernelDouble> && model == GeodesicModel::kFlat &&
+        layout == WalkLayout::kBases)
+      simd_ = simd_walk::target_walk();
+  }
 
   void walk_into(const RayStart* rays, size_t count, int32_t max_steps, RayHit* hits,
                  const ProgressCallback& progress) override {
@@ -75,13 +84,28 @@ class CpuWalker : public Walker {
     // kept, the other threads stop drawing chunks, and it is rethrown here after the join.
     std::mutex failure_mutex;
     std::exception_ptr failure;
+    // Objects need the object step, which the lane groups do not take.
+    const bool lanes = simd_.walk && !mesh_.objects;
     auto worker = [&](bool reports) {
       try {
+        std::vector<typename Kernel::sm_ray_start> starts;
+        std::vector<typename Kernel::sm_ray_hit> kernel_hits;
         for (;;) {
           const size_t first = next_chunk.fetch_add(kChunk);
           if (first >= count) break;
           const size_t last = std::min(count, first + kChunk);
-          walk_rays_in_flight(mesh_, rays, first, last, options, rays_in_flight_, hits);
+          if (lanes) {
+            starts.resize(last - first);
+            kernel_hits.resize(last - first);
+            for (size_t n = first; n < last; ++n)
+              starts[n - first] = to_kernel_start<Kernel>(rays[n]);
+            simd_.walk(mesh_.bases.data(), mesh_.face_boundary.data(), mesh_.base_count,
+                       starts.data(), kernel_hits.data(), static_cast<int32_t>(last - first),
+                       max_steps, simd_.lanes);
+            for (size_t n = first; n < last; ++n) hits[n] = from_kernel_hit(kernel_hits[n - first]);
+          } else {
+            walk_rays_in_flight(mesh_, rays, first, last, options, rays_in_flight_, hits);
+          }
           const size_t now = done.fetch_add(last - first) + (last - first);
           if (reports && progress) progress(now, count);
         }
@@ -115,8 +139,10 @@ class CpuWalker : public Walker {
   std::string description() const override {
     return std::string("CPU reference (") + precision_name_ + ", " + std::to_string(threads_) +
            " threads" +
-           (rays_in_flight_ > 1 ? ", " + std::to_string(rays_in_flight_) + " rays in flight"
-                                : std::string()) +
+           (simd_.walk
+                ? std::string(", SIMD lanes: ") + simd_.name + " x" + std::to_string(simd_.lanes)
+            : rays_in_flight_ > 1 ? ", " + std::to_string(rays_in_flight_) + " rays in flight"
+                                  : std::string()) +
            model_suffix(model_) + (mesh_.layout == WalkLayout::kCompact ? ", compact layout" : "") +
            ")";
   }
@@ -127,13 +153,45 @@ class CpuWalker : public Walker {
   int rays_in_flight_;
   unsigned threads_;
   const char* precision_name_;
+  simd_walk::TargetWalk simd_;  // a null walk: the scalar walk
 };
 
 }  // namespace
 
+namespace simd_walk {
+#ifdef SPACEMESH_SIMD_WALK
+WalkFunction target_function(const char* name) {
+  const std::string target = name;
+  if (target == "avx2" && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+    return walk_avx2;
+  if (target == "avx512" && __builtin_cpu_supports("avx512f") &&
+      __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq") &&
+      __builtin_cpu_supports("fma"))
+    return walk_avx512;
+  return nullptr;
+}
+#else
+WalkFunction target_function(const char*) {
+  return nullptr;
+}
+#endif
+
+TargetWalk target_walk() {
+  TargetWalk t;
+  if ((t.walk = target_function("avx512"))) {
+    t.lanes = 8;
+    t.name = "avx512";
+  } else if ((t.walk = target_function("avx2"))) {
+    t.lanes = 4;
+    t.name = "avx2";
+  }
+  return t;
+}
+}  // namespace simd_walk
+
 std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh, Precision precision,
                                         unsigned threads, GeodesicModel geodesics,
-                                        int rays_in_flight, WalkLayout layout) {
+                                        int rays_in_flight, WalkLayout layout, CpuSimd simd) {
   require_layout_supports(layout, geodesics);
   if (rays_in_flight < 0)
     throw Error("rays_in_flight must be 0 (the default) or more, not " +
@@ -149,11 +207,18 @@ std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh, Precision precis
       rays_in_flight = static_cast<int>(value);
     }
   }
+  bool lanes = simd == CpuSimd::kAuto;
+  if (const char* text = std::getenv("SPACEMESH_CPU_SIMD"); text && *text) {
+    const std::string value = text;
+    if (value != "off" && value != "auto")
+      throw Error("SPACEMESH_CPU_SIMD must be off or auto, not '" + value + "'");
+    if (value == "off") lanes = false;
+  }
   if (precision == Precision::kFloat)
     return std::make_unique<CpuWalker<KernelFloat>>(mesh, threads, "float", geodesics,
-                                                    rays_in_flight, layout);
+                                                    rays_in_flight, layout, lanes);
   return std::make_unique<CpuWalker<KernelDouble>>(mesh, threads, "double", geodesics,
-                                                   rays_in_flight, layout);
+                                                   rays_in_flight, layout, lanes);
 }
 
 // The direction d = du (b-a) + dv (c-a) + dw (e-a) of base `base`, in the chart and in R^4, both

@@ -136,13 +136,18 @@ class Walker {
 // ablation rows); on meshes that fit in cache the interleaving gains nothing. `layout`
 // (WalkLayout above) must support `geodesics` (require_layout_supports, Error otherwise), and a
 // compact walker refuses set_objects with objects.
+//
+// `simd`: with kAuto, a double flat walk on the bases layout without objects runs in SIMD lane
+// groups (tracer/kernels/walk_lanes.h) where the CPU has AVX2 and FMA (4 rays per group) or
+// AVX-512 (8), from objects built for those targets and chosen at run time; the hits are the
+// scalar walk's bit for bit, and rays_in_flight does not apply then. $SPACEMESH_CPU_SIMD=off, or
+// kOff, keeps the scalar walk. docs/performance.md measures it (ablation row "SIMD lanes").
 inline constexpr int kDefaultCpuRaysInFlight = 2;
-std::unique_ptr<Walker> make_cpu_walker(const PackedMesh& mesh,
-                                        Precision precision = Precision::kDouble,
-                                        unsigned threads = 0,
-                                        GeodesicModel geodesics = GeodesicModel::kFlat,
-                                        int rays_in_flight = 0,
-                                        WalkLayout layout = WalkLayout::kBases);
+enum class CpuSimd { kAuto, kOff };
+std::unique_ptr<Walker> make_cpu_walker(
+    const PackedMesh& mesh, Precision precision = Precision::kDouble, unsigned threads = 0,
+    GeodesicModel geodesics = GeodesicModel::kFlat, int rays_in_flight = 0,
+    WalkLayout layout = WalkLayout::kBases, CpuSimd simd = CpuSimd::kAuto);
 
 struct OpenClDeviceInfo {
   int platform = 0;

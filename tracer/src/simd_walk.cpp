@@ -1,8 +1,10 @@
-// One SIMD target's instance of the flat walk, scalar and in lane groups (lanes_target.h). Built
-// once per target (bench/CMakeLists.txt), with SPACEMESH_LANES_ENTRY naming the entry point and
+// One SIMD target's instance of the flat walk, scalar and in lane groups (simd_walk.h). Built
+// once per target (tracer/CMakeLists.txt), with SPACEMESH_LANES_ENTRY naming the entry point and
 // SPACEMESH_LANES_NAMESPACE the instance's namespace. It includes nothing but the kernel and the
-// C++ headers the kernel needs, so the target's code stays in this namespace.
-#include "lanes_target.h"
+// C++ headers the kernel needs, so the target's code stays in this namespace (an inline function
+// or template of a shared header compiled here could be the one the linker keeps for the whole
+// program, with instructions that not every CPU has).
+#include "simd_walk.h"
 
 #include <cmath>
 #include <cstdint>
@@ -22,7 +24,7 @@ namespace SPACEMESH_LANES_NAMESPACE {
 #undef SM_REAL
 }  // namespace SPACEMESH_LANES_NAMESPACE
 
-namespace spacemesh_lanes_target {
+namespace spacemesh::simd_walk {
 void SPACEMESH_LANES_ENTRY(const void* bases, const int32_t* face_boundary, int32_t base_count,
                            const void* starts, void* hits, int32_t count, int32_t max_steps,
                            int lanes) {
@@ -41,4 +43,4 @@ void SPACEMESH_LANES_ENTRY(const void* bases, const int32_t* face_boundary, int3
       h[n] = k::sm_walk_ray(b, face_boundary, base_count, s[n], max_steps);
   }
 }
-}  // namespace spacemesh_lanes_target
+}  // namespace spacemesh::simd_walk
