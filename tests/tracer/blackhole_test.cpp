@@ -107,10 +107,15 @@ TEST(BlackHole, RaysInFlightLeaveEveryHitUnchanged) {
   const Config configs[] = {{3, 1}, {16, 1}, {4, 2}};
   for (const GeodesicModel model : {GeodesicModel::kFlat, GeodesicModel::kSmooth})
     for (const Precision precision : {Precision::kDouble, Precision::kFloat}) {
-      const auto one_walker = make_cpu_walker(mesh, precision, 1, model, 1);
+      const auto one_walker =
+          make_cpu_walker(mesh, precision, 1, model, 1, WalkLayout::kBases, CpuSimd::kOff);
       std::vector<std::unique_ptr<Walker>> walkers;
+      // The interleaved scalar walks, and the default walker, which walks the double flat rays
+      // in SIMD lane groups where the CPU has a target (walk_lanes.h).
       for (const Config& c : configs)
-        walkers.push_back(make_cpu_walker(mesh, precision, c.threads, model, c.lanes));
+        walkers.push_back(make_cpu_walker(mesh, precision, c.threads, model, c.lanes,
+                                          WalkLayout::kBases, CpuSimd::kOff));
+      walkers.push_back(make_cpu_walker(mesh, precision, 2, model));
       for (const int32_t max_steps : {20000, 9}) {
         const auto one = one_walker->walk(rays, max_steps);
         for (size_t k = 0; k < walkers.size(); ++k) {
