@@ -104,7 +104,8 @@ SM_FUNC void sm_lanes_candidate(const Real* weight, const Real* rate, SM_REAL co
 /* One straight-line flat step of all W lanes (each running). A lane it cannot finish has
  * special[l] set and its state left as it was. */
 template <int W>
-SM_FUNC void sm_lanes_step(const sm_base* bases, sm_lane_group<W>* g, SM_INT* special) {
+SM_FUNC void sm_lanes_step(const sm_base* bases, SM_INT base_count, sm_lane_group<W>* g,
+                           SM_INT* special) {
   typedef typename sm_lanes<W>::real real;
   typedef typename sm_lanes<W>::mask mask;
   const real zero = {};
@@ -118,6 +119,7 @@ SM_FUNC void sm_lanes_step(const sm_base* bases, sm_lane_group<W>* g, SM_INT* sp
   /* Phase 1: the current frames (a gather: one load per lane and field). */
   SM_REAL fd[W], fg[W], fh[W], fi[W], fj[W], fk[W];
   for (int l = 0; l < W; ++l) {
+    SM_CHECK_INDEX(g->base[l], base_count, "base");
     const sm_base* b = &bases[g->base[l]];
     fd[l] = b->d;
     fg[l] = b->g;
@@ -207,6 +209,7 @@ SM_FUNC void sm_lanes_step(const sm_base* bases, sm_lane_group<W>* g, SM_INT* sp
     xi[l] = x->i;
     xj[l] = x->j;
     xk_ratio[l] = x->k_ratio;
+    SM_CHECK_INDEX(x->cpair < 0 ? exit_base[l] : x->cpair, base_count, "cpair");
     const sm_base* n = &bases[x->cpair < 0 ? exit_base[l] : x->cpair];
     ng[l] = n->g;
     ni[l] = n->i;
@@ -285,7 +288,7 @@ SM_FUNC void sm_walk_rays_lanes(const sm_base* bases, const SM_INT* face_boundar
   if (live == W) {
     SM_INT special[W];
     for (;;) {
-      sm_lanes_step<W>(bases, &g, special);
+      sm_lanes_step<W>(bases, base_count, &g, special);
       bool full = true;
       for (int l = 0; l < W; ++l) {
         if (!special[l] && g.status[l] == SM_STATUS_RUNNING && g.steps[l] < max_steps) continue;
