@@ -1,15 +1,17 @@
 /* The flat walk on the bases records with W rays in structure-of-arrays form (issue 17, "SIMD on
- * the CPU walker"): C++ only, for the host. Included after walk.h inside the namespace of one of
- * its instances (walk_lanes_host.h; the micro-benchmark's target-specific object), with the same
- * SM_REAL, so it has no include guard.
+ * the CPU walker"): C++ only (GCC/Clang vector extensions), for the host. Included after walk.h
+ * inside the namespace of one of its instances (walk_lanes_host.h at the project's flags; the
+ * CPU walker's target objects, tracer/src/simd_walk.cpp), with the same SM_REAL, so it has no
+ * include guard.
  *
- * Each step runs every lane through the same straight-line code, one loop over the lanes per
- * phase, so that the compiler can turn the loops into vector instructions: gather the current
- * frames, select the exits and move to them (the barycentric arithmetic and the exit selection),
- * gather the crossed and the neighbour's frames, then pass. Every operation is sm_walk_step's, in
- * its order, and the lanes only choose between results with selects, so each ray's hit is the
- * scalar walk's bit for bit (no contraction into fused multiply-adds: the host build does not
- * contract, and the target-specific bench object is built with -ffp-contract=off).
+ * Each step runs every lane through the same straight-line code in phases: gather the current
+ * frames, select the exits and move to them (the barycentric arithmetic and the exit selection,
+ * in W-wide vectors), gather the crossed and the neighbour's frames, then pass (in vectors).
+ * Every operation is sm_walk_step's, in its order, and the lanes only choose between results
+ * with masks, so each ray's hit is the scalar walk's bit for bit (no contraction into fused
+ * multiply-adds: the host build does not contract, and the target objects are built with
+ * -ffp-contract=off). W pays only where it is the register width in reals (AVX2: 4 doubles,
+ * AVX-512: 8); wider vectors are split into pieces and lose (docs/performance.md).
  *
  * What the straight-line step does not do (a failed selection, the length bound inside the tet,
  * a boundary exit: once per ray at most, bar the rare degenerate ray) leaves the lane's state
@@ -67,7 +69,7 @@ SM_FUNC sm_ray sm_lane_load(const sm_lane_group<W>* g, int l, SM_INT base_count)
 }
 
 /* W lanes of reals as one GCC/Clang vector (lowered to whatever the target has: SSE2 pairs at
- * the project's flags, AVX2 or AVX-512 registers in the bench's target objects), and the integer
+ * the project's flags, AVX2 or AVX-512 registers in the CPU walker's target objects), and the integer
  * vector of the same element width that its comparisons give (-1 true, 0 false). Plain loops over
  * the lanes were tried first: GCC 12 vectorised the gathers and, with -fno-trapping-math, the
  * passage, but never the selection (it carries "no face yet" as a boolean of another width

@@ -1,6 +1,7 @@
 // Host instances of the lane-group flat walk (walk_lanes.h) beside walk_host.h's, in the same
-// namespaces. The CPU walker does not use it: docs/performance.md measures it against the scalar
-// walk (micro-benchmark rows BM_Lanes*), and tests/tracer/lanes_walk_test.cpp checks its hits.
+// namespaces, at the project's flags. The CPU walker runs its own instances, built for AVX2 and
+// AVX-512 (tracer/src/simd_walk.cpp); these are for tests/tracer/lanes_walk_test.cpp, which checks
+// the hits, and the micro-benchmark's project-flags rows (lanes_benchmark/*Lanes*).
 #pragma once
 
 #include <cmath>
