@@ -69,11 +69,12 @@ SM_FUNC sm_ray sm_lane_load(const sm_lane_group<W>* g, int l, SM_INT base_count)
 }
 
 /* W lanes of reals as one GCC/Clang vector (lowered to whatever the target has: SSE2 pairs at
- * the project's flags, AVX2 or AVX-512 registers in the CPU walker's target objects), and the integer
- * vector of the same element width that its comparisons give (-1 true, 0 false). Plain loops over
- * the lanes were tried first: GCC 12 vectorised the gathers and, with -fno-trapping-math, the
- * passage, but never the selection (it carries "no face yet" as a boolean of another width
- * than the reals' masks, which it cannot convert), so the arithmetic is written in vectors. */
+ * the project's flags, AVX2 or AVX-512 registers in the CPU walker's target objects), and the
+ * integer vector of the same element width that its comparisons give (-1 true, 0 false). Plain
+ * loops over the lanes were tried first: GCC 12 vectorised the gathers and, with
+ * -fno-trapping-math, the passage, but never the selection (it carries "no face yet" as a boolean
+ * of another width than the reals' masks, which it cannot convert), so the arithmetic is written in
+ * vectors. */
 template <int W>
 struct sm_lanes;
 #define SM_LANES_TYPES(LANES)                                                        \
