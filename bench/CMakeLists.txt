@@ -15,4 +15,6 @@ if(SPACEMESH_BUILD_BENCHMARKS)
   add_executable(spacemesh_microbench ${MICRO_SOURCES})
   target_link_libraries(spacemesh_microbench PRIVATE spacemesh::tracer spacemesh::meshing
                         spacemesh_walk_kernel spacemesh_warnings benchmark::benchmark)
+  # The lane-group walk's target objects (tracer/src/simd_walk.h) are the tracer library's.
+  target_include_directories(spacemesh_microbench PRIVATE ${PROJECT_SOURCE_DIR}/tracer/src)
 endif()
