@@ -11,6 +11,7 @@
 #include "spacemesh/bench/bench_cli.h"
 #include "spacemesh/io/image_io.h"
 #include "spacemesh/tracer/render.h"
+#include "spacemesh/tracer/smooth.h"
 #include "spacemesh/util/timing.h"
 
 namespace spacemesh::bench {
@@ -119,10 +120,16 @@ int run_figure_command(const FigureCommand& command, std::ostream& out, std::ost
                                      {"size", {command.width, command.height}},
                                      {"exact_seconds", exact_seconds}};
     std::vector<RgbImage> panels;
-    const Panel walked[] = {
+    std::vector<Panel> walked = {
         {"flat", GeodesicModel::kFlat, LaunchModel::kAffine},
         {"smooth", GeodesicModel::kSmooth, LaunchModel::kSmooth},
         {"smooth-quadratic", GeodesicModel::kSmoothQuadratic, LaunchModel::kSmooth}};
+    // Where the connection is the space's default (its chart metric is regular on the mesh), it
+    // gets a panel too, before the exact one; it starts with the affine launch, as it must.
+    if (default_geodesic_model(packed).model == GeodesicModel::kConnection)
+      walked.push_back({"connection", GeodesicModel::kConnection, LaunchModel::kAffine});
+    std::string panel_names;
+    for (const Panel& panel : walked) panel_names += panel.name + " | ";
     for (const Panel& panel : walked) {
       CameraSpec view = camera;
       view.launch = panel.launch;
@@ -150,8 +157,8 @@ int run_figure_command(const FigureCommand& command, std::ostream& out, std::ost
       out << report.dump(2) << "\n";
     } else {
       out << "figure: " << command.output << " (" << spec.space << ", " << packed.tets.size()
-          << " tets, " << command.width << "x" << command.height
-          << " per panel: flat | smooth | smooth-quadratic | exact)\n";
+          << " tets, " << command.width << "x" << command.height << " per panel: " << panel_names
+          << "exact)\n";
       out << "| panel | same colour as exact | exit within 0.1 deg | within 0.5 deg | median "
              "(deg) | wrong boundary | degenerate |\n|---|---|---|---|---|---|---|\n";
       for (const Panel& panel : walked) {

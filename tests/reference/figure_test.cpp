@@ -91,6 +91,35 @@ TEST(Figure, InTheBlackHoleTheSmoothModelIsCloserToExactThanTheFlatWalk) {
   fs::remove(command.output);
 }
 
+// Where the connection is the space's default (the black hole in its isotropic chart), the
+// figure gets a connection panel before the exact one, and it scores closest to exact. Its
+// camera frame is orthonormal in the chart metric at the eye (Camera does that for a connection
+// camera on an embedded mesh too); in the eye tet's flat metric the frame is O(h) off, and the
+// panel's median exit error was 3x smooth-quadratic's.
+TEST(Figure, WhereTheConnectionIsTheDefaultItHasAPanelAndIsClosestToExact) {
+  const fs::path spec = temp_path("blackhole_isotropic.toml");
+  std::ofstream(spec) << "space = \"blackhole-isotropic\"\n[resolution]\ntolerance = 0.03\n";
+  bench::FigureCommand command;
+  command.spec = spec.string();
+  command.eye = {0, -6.49037034920393, 0};  // areal radius 7
+  command.width = 80;
+  command.height = 60;
+  command.output = temp_path("blackhole_isotropic.png").string();
+  command.json = true;
+  const FigureRun run = run_figure(command);
+  ASSERT_EQ(run.code, 0) << run.log;
+  ASSERT_TRUE(run.report.contains("connection")) << run.report.dump();
+  const auto& connection = run.report["connection"];
+  const auto& quadratic = run.report["smooth-quadratic"];
+  EXPECT_EQ(connection["degenerate"].get<int>(), 0);
+  EXPECT_LT(connection["median_degrees"].get<double>(), quadratic["median_degrees"].get<double>());
+  EXPECT_GE(connection["within_0_1_deg"].get<double>(), quadratic["within_0_1_deg"].get<double>());
+  const RgbImage image = read_image(command.output);
+  EXPECT_EQ(image.width, 5 * 80 + 4 * 2);  // five panels, four 2-pixel gaps
+  fs::remove(spec);
+  fs::remove(command.output);
+}
+
 TEST(Figure, ASpaceWithoutAnExactReferenceIsRefusedByName) {
   const fs::path spec = temp_path("wormhole_ref.toml");
   std::ofstream(spec) << "space = \"wormhole\"\n";

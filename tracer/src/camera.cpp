@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "spacemesh/tracer/connection.h"
 #include "spacemesh/util/error.h"
 #include "spacemesh/util/parallel.h"
 
@@ -281,12 +282,16 @@ Camera::Camera(const PackedMesh& mesh, const PointLocator& locator, const Camera
   if (!where)
     throw Error("camera eye " + format(spec.eye) + " is outside the mesh (chart coordinates)");
   const ChartFrame frame = chart_frame(mesh, where->tet, kStartSlot);
-  // Where the mesh carries its chart metric (the connection model walks in it), the frame is
+  // Where the mesh carries its chart metric, or the connection model will walk the rays (in the
+  // metric connection_metric gives, the induced one on an embedded mesh), the frame is
   // orthonormal in that metric at the eye, E^T G(eye) E in the slot's barycentric terms, rather
   // than in the eye tet's constant metric, which is O(h) off it.
   Eigen::Matrix3d eye_metric = frame.metric;
-  if (mesh.metric) {
-    const MetricComponents c = mesh.metric.tensor(spec.eye);
+  const Metric chart_metric = mesh.metric || spec.geodesics != GeodesicModel::kConnection
+                                  ? mesh.metric
+                                  : connection_metric(mesh);
+  if (chart_metric) {
+    const MetricComponents c = chart_metric.tensor(spec.eye);
     Eigen::Matrix3d G;
     G << c[0], c[1], c[2], c[1], c[3], c[4], c[2], c[4], c[5];
     eye_metric = frame.edges.transpose() * G * frame.edges;

@@ -88,8 +88,9 @@ inline BenchApps add_bench_subcommands(CLI::App& parent, bench::BenchCommand& be
   apps.fidelity->add_option("--json-file", fidelity_command.json_file, "JSON copy ('' = none)")
       ->capture_default_str();
   apps.figure = apps.bench->add_subcommand("figure",
-                                           "One view four ways, side by side: flat walk | smooth | "
-                                           "smooth-quadratic | exact (reference)");
+                                           "One view side by side: flat walk | smooth | "
+                                           "smooth-quadratic | connection (where it is the "
+                                           "space's default) | exact (reference)");
   apps.figure->add_option("--spec", figure_command.spec, "space spec with an exact reference")
       ->capture_default_str();
   add_vec3_option(*apps.figure, "--eye", figure_command.eye, "camera position X,Y,Z (chart)");
