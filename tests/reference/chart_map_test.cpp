@@ -10,26 +10,19 @@
 #include <random>
 
 #include "spacemesh/reference/radial_geodesic.h"
+#include "spacemesh/util/vec.h"
 
 namespace ref = spacemesh::reference;
 using ref::Vec3;
 
 namespace {
 
-double dot(const Vec3& a, const Vec3& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-double norm(const Vec3& a) {
-  return std::sqrt(dot(a, a));
-}
-Vec3 scale(const Vec3& a, double s) {
-  return {a[0] * s, a[1] * s, a[2] * s};
-}
-Vec3 add(const Vec3& a, const Vec3& b) {
-  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
-}
+using spacemesh::add;
+using spacemesh::dot;
+using spacemesh::norm;
+using spacemesh::scale;
 double distance(const Vec3& a, const Vec3& b) {
-  return norm(add(a, scale(b, -1)));
+  return norm(spacemesh::sub(a, b));
 }
 
 Vec3 random_unit(std::mt19937_64& rng) {
