@@ -556,6 +556,19 @@ TEST(SmoothQuadratic, RaysGrazingTheHorizonThroughAnUnturnedTetAreNotLost) {
       outer += hits[n].status == RayStatus::kBoundary && hits[n].boundary_id == 0;
     }
     EXPECT_GE(outer, 8u) << geodesic_model_name(model);
+    // Navigation mirrors that step: a move along each ray takes the same fallback, and move
+    // throws where the frame it carries leaves the kernel's direction.
+    const NavigationMesh nav(mesh, model);
+    for (const auto& [from, dir] : grazing) {
+      const Vec3 up = normalized(cross(dir, Vec3{0, 0, 1}));
+      const NavigationState state =
+          navigation_state(mesh, locator, {from, dir, up}, LaunchModel::kSmooth);
+      MoveOptions forward;
+      forward.distance = 100;
+      MoveResult moved;
+      EXPECT_NO_THROW(moved = move(nav, state, forward)) << geodesic_model_name(model);
+      EXPECT_EQ(moved.status, MoveStatus::kBoundary) << geodesic_model_name(model);
+    }
   }
 }
 

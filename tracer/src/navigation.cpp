@@ -267,9 +267,15 @@ void carry_step(const KernelMesh<KernelDouble>& km, bool smooth_model, bool quad
   // The walked direction falls back to the flat unfolding where the hinge would turn it back
   // across the face; the frame takes the same map as it.
   const bool hinge = through_hinge(v[0], normal_part[0]).w > 0;
+  const bool unturned = u || (q && !turns(q));
   for (int n = 0; n < count; ++n)
     v[n] = hinge ? through_hinge(v[n], normal_part[n])
                  : kd::sm_direction_passage(crossed, cpair, v[n]);
+  // An unturned tet's walked direction that, unfolded, points back out of the next tet goes on
+  // along the motion unfolded (walk_smooth.h's sm_smooth_step_exit); the frame's other vectors
+  // keep the unfolding, and are orthonormalised to it after the step.
+  if (unturned && !(v[0].w > 0))
+    v[0] = kd::sm_direction_passage(crossed, cpair, rotate_to_exit(exit_face, motion));
 }
 
 bool same_bits(const sm_vec3& a, const sm_vec3& b) {
