@@ -113,7 +113,9 @@ SM_FUNC void sm_lanes_step(const sm_base* bases, SM_INT base_count, sm_lane_grou
   typedef typename sm_lanes<W>::mask mask;
   const real zero = {};
   const real one = zero + (SM_REAL)1;
-  const SM_REAL huge = std::numeric_limits<SM_REAL>::max();
+  /* Not std::numeric_limits: an unoptimised build would emit its inline max() in each SIMD
+   * target's object, with that target's instructions (simd_walk.cpp). */
+  const SM_REAL huge = sizeof(SM_REAL) == sizeof(double) ? (SM_REAL)DBL_MAX : (SM_REAL)FLT_MAX;
   /* Finite (as SM_ISFINITE: no infinity, no NaN) in every lane. */
 #define SM_LANES_FINITE(x) (((x) <= zero + huge) & ((x) >= zero - huge))
 #define SM_LANES_LOAD(name, array) \

@@ -4,6 +4,7 @@
 // the hits, and the micro-benchmark's project-flags rows (lanes_benchmark/*Lanes*).
 #pragma once
 
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstring>

@@ -139,10 +139,10 @@ class CpuWalker : public Walker {
   std::string description() const override {
     return std::string("CPU reference (") + precision_name_ + ", " + std::to_string(threads_) +
            " threads" +
-           (simd_.walk
+           (simd_.walk && !mesh_.objects  // objects take the scalar object step
                 ? std::string(", SIMD lanes: ") + simd_.name + " x" + std::to_string(simd_.lanes)
-            : rays_in_flight_ > 1 ? ", " + std::to_string(rays_in_flight_) + " rays in flight"
-                                  : std::string()) +
+                : rays_in_flight_ > 1 ? ", " + std::to_string(rays_in_flight_) + " rays in flight"
+                                      : std::string()) +
            model_suffix(model_) + (mesh_.layout == WalkLayout::kCompact ? ", compact layout" : "") +
            ")";
   }

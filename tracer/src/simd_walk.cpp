@@ -8,11 +8,20 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cfloat>
 #include <cstring>
 #include <limits>
 #include <type_traits>
 
 #include "walk_common.h"
+
+// std::isfinite and std::sqrt are inline functions of <cmath>; an unoptimised build emits them
+// here, as weak symbols with this target's instructions, which the linker may keep for every
+// caller in the program. The builtins expand in place instead.
+#undef SM_ISFINITE
+#define SM_ISFINITE(x) __builtin_isfinite(x)
+#undef SM_SQRT
+#define SM_SQRT(x) __builtin_sqrt(x)
 
 namespace SPACEMESH_LANES_NAMESPACE {
 #define SM_REAL double

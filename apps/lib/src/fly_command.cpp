@@ -141,8 +141,8 @@ CLI::App* add_fly_subcommand(CLI::App& app, FlyCommand& command) {
   fly->add_option("--geodesics", command.geodesics,
                   "flat | smooth | smooth-unlifted | smooth-quadratic (default: smooth-quadratic "
                   "on a built-in space, else smooth where the mesh has vertex normals, else flat; "
-                  "the connection, the default of render and ray on the hypercone and the "
-                  "wormhole, does not fly yet)");
+                  "the connection, the default of render and ray on the hypercone, the "
+                  "wormhole and blackhole-isotropic, does not fly yet)");
   fly->add_option("--launch", command.launch,
                   "affine | smooth: how chart vectors map to the frame (default: smooth where the "
                   "mesh has vertex Jacobians)");

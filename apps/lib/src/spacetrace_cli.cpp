@@ -40,17 +40,18 @@ void add_check_option(CLI::App* command, bool& no_check) {
 }
 
 void add_model_options(CLI::App* command, std::string& geodesics, std::string& launch) {
-  command->add_option("--geodesics", geodesics,
-                      "flat | smooth | smooth-unlifted | smooth-quadratic (needs a built-in "
-                      "space) | connection (the chart's metric and Christoffel symbols "
-                      "interpolated, RK4 in each tet; needs the chart metric, which a metric "
-                      "mesh carries or its named space gives; no objects; affine launch only) "
-                      "(default: connection on the hypercone and the wormhole and on a metric "
-                      "mesh it can walk, smooth-quadratic on another built-in space, else smooth "
-                      "where the mesh has vertex normals, else flat; where the connection would "
-                      "be the default but the command has objects or --launch smooth, "
-                      "smooth-quadratic, or flat on a metric mesh; a notice says why whenever "
-                      "it falls back; a 2D space-mesh takes flat | smooth, default smooth)");
+  command->add_option(
+      "--geodesics", geodesics,
+      "flat | smooth | smooth-unlifted | smooth-quadratic (needs a built-in "
+      "space) | connection (the chart's metric and Christoffel symbols "
+      "interpolated, RK4 in each tet; needs the chart metric, which a metric "
+      "mesh carries or its named space gives; no objects; affine launch only) "
+      "(default: connection on the hypercone, the wormhole and blackhole-isotropic and on a metric "
+      "mesh it can walk, smooth-quadratic on another built-in space, else smooth "
+      "where the mesh has vertex normals, else flat; where the connection would "
+      "be the default but the command has objects or --launch smooth, "
+      "smooth-quadratic, or flat on a metric mesh; a notice says why whenever "
+      "it falls back; a 2D space-mesh takes flat | smooth, default smooth)");
   command->add_option("--launch", launch,
                       "affine | smooth (default: affine for the connection model, else smooth "
                       "where the mesh has vertex Jacobians)");

@@ -77,7 +77,8 @@ void add_spaceview_options(CLI::App& app, SpaceviewCommand& c) {
   app.add_option("--geodesics", c.geodesics,
                  "flat | smooth | smooth-unlifted | smooth-quadratic (default: smooth-quadratic "
                  "on a built-in space, else smooth where the mesh has normals, else flat; the "
-                 "connection, spacetrace's default on the hypercone and the wormhole, does not "
+                 "connection, spacetrace's default on the hypercone, the wormhole and "
+                 "blackhole-isotropic, does not "
                  "fly yet)");
   app.add_option("--launch", c.launch, "affine | smooth (default: smooth with Jacobians)");
   app.add_option("--speed", c.speed, "top speed, R^4 length per second (default: size/8)");

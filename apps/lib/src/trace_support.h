@@ -55,8 +55,9 @@ struct ModelRequest {
   // What this command does that the connection model cannot, as a clause after "the connection
   // model" (default_geodesic_model's connection_refused); empty: nothing. Where the default
   // would be the connection (no --geodesics), choose_models takes the next model instead
-  // (smooth-quadratic on the hypercone and the wormhole, flat on a metric mesh), with a notice
-  // naming it. --launch smooth without --geodesics refuses it too (kSmoothLaunchRefused).
+  // (smooth-quadratic on the hypercone, the wormhole and blackhole-isotropic, flat on a metric
+  // mesh), with a notice naming it. --launch smooth without --geodesics refuses it too
+  // (kSmoothLaunchRefused).
   std::string connection_refused;
 };
 // ModelRequest::connection_refused for a command whose scene has objects, and for one that flies
@@ -75,17 +76,16 @@ ModelRequest parse_models(const std::string& geodesics, const std::string& launc
 void parse_layout(const std::string& layout, ModelRequest& request, bool objects);
 
 // The geodesic and launch models a command runs with: as asked, else the library's
-// default_geodesic_model (the connection on the hypercone and the wormhole and on a metric mesh
-// whose metric is known, smooth-quadratic on another built-in space, else smooth where the mesh
-// has vertex normals, else flat, with a one-line notice on `log` saying why when it falls back;
-// the next of those with a notice where the default is the connection and this command cannot
-// walk it: request.connection_refused, or --launch smooth) and the smooth launch where the mesh
-// has Jacobians (the affine launch for the connection model, which reads the direction as a chart
-// velocity; --launch smooth with --geodesics connection is a usage error, require_launch_fits's
-// rule, naming the mesh and --launch). Asking for a
-// smooth model on a mesh without normals is an error (and smooth-quadratic without a built-in
-// space, when the walker is made). With the compact layout and no --geodesics, flat (with a
-// notice).
+// default_geodesic_model (the connection on the hypercone, the wormhole and blackhole-isotropic and
+// on a metric mesh whose metric is known, smooth-quadratic on another built-in space, else smooth
+// where the mesh has vertex normals, else flat, with a one-line notice on `log` saying why when it
+// falls back; the next of those with a notice where the default is the connection and this command
+// cannot walk it: request.connection_refused, or --launch smooth) and the smooth launch where the
+// mesh has Jacobians (the affine launch for the connection model, which reads the direction as a
+// chart velocity; --launch smooth with --geodesics connection is a usage error,
+// require_launch_fits's rule, naming the mesh and --launch). Asking for a smooth model on a mesh
+// without normals is an error (and smooth-quadratic without a built-in space, when the walker is
+// made). With the compact layout and no --geodesics, flat (with a notice).
 struct Models {
   GeodesicModel geodesics = GeodesicModel::kFlat;
   LaunchModel launch = LaunchModel::kAffine;

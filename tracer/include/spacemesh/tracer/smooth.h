@@ -50,12 +50,12 @@ bool has_vertex_normals(const PackedMesh& mesh);
 bool has_vertex_jacobians(const PackedMesh& mesh);
 
 // The geodesic model a walk takes where none is asked for. The connection where the mesh's space
-// measures it better (SpaceInfo::connection_default: the hypercone and the wormhole, docs/
-// fidelity.md) and connection_metric takes the mesh (the space's default parameters). Otherwise,
-// on an embedded mesh: smooth-quadratic where the mesh is a built-in space that its exact
-// definition reproduces (exact_chart_normal accepts it), else smooth where the mesh has vertex
-// normals, else flat. On an edge-length mesh (a metric space, no embedding): connection where
-// connection_metric finds its metric (the mesh's own, or the named space's with default
+// measures it better (SpaceInfo::connection_default: the hypercone, the wormhole and
+// blackhole-isotropic, docs/ fidelity.md) and connection_metric takes the mesh (the space's default
+// parameters). Otherwise, on an embedded mesh: smooth-quadratic where the mesh is a built-in space
+// that its exact definition reproduces (exact_chart_normal accepts it), else smooth where the mesh
+// has vertex normals, else flat. On an edge-length mesh (a metric space, no embedding): connection
+// where connection_metric finds its metric (the mesh's own, or the named space's with default
 // parameters that give the mesh's edge lengths), else flat.
 // `connection_refused` non-empty says what the caller does that the connection cannot (a clause
 // after "the connection model", e.g. kConnectionRefusesObjects): where the connection would be
