@@ -18,7 +18,8 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSPACEMESH_OPENCL=OFF \
   -DSPACEMESH_BUILD_BENCHMARKS=OFF "${launcher[@]}"
 cmake --build "$build" -j2 --target spacemesh spacetrace walk_kernel_test flat_space_test bases_file_test \
   blackhole_test render_test walk_bounds_test smooth_walk_test backends_test spacetrace_cli_test \
-  radial_geodesic_test fidelity_test objects_test spacetrace_scene_test
+  radial_geodesic_test fidelity_test objects_test spacetrace_scene_test lanes_walk_test \
+  chart_map_test isotropic_blackhole_test
 
 if grep -qi "opencl" "$build/apps/CMakeFiles/spacetrace.dir/link.txt"; then
   echo "check_no_opencl: spacetrace links OpenCL in a SPACEMESH_OPENCL=OFF build" >&2

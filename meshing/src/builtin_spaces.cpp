@@ -209,10 +209,13 @@ void blackhole_isotropic_chart_space(const SpaceSpec& spec, const ParameterValue
   const double rs = values.at("rs");
   const double r_in = values.at("r_in");
   const double r_out = values.at("r_out");
-  require(rs > 0, "blackhole-isotropic: rs must be > 0, got " + number(rs));
+  require(rs > 0 && std::isfinite(rs),
+          "blackhole-isotropic: rs must be finite and > 0, got " + number(rs));
   require(r_in >= rs, "blackhole-isotropic: r_in (areal) must be >= rs (" + number(rs) + "), got " +
                           number(r_in));
-  require(r_out > r_in, "blackhole-isotropic: r_out must be > r_in, got " + number(r_out));
+  require(r_out > r_in && std::isfinite(r_out),
+          "blackhole-isotropic: r_out must be finite and > r_in (" + number(r_in) + "), got " +
+              number(r_out));
   require(spec.domain.empty(),
           "blackhole-isotropic fixes its own domain (the shell between the areal radii r_in and "
           "r_out); set the parameters r_in and r_out instead of a domain");
