@@ -6,9 +6,9 @@
 // program, with instructions that not every CPU has).
 #include "simd_walk.h"
 
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
-#include <cfloat>
 #include <cstring>
 #include <limits>
 #include <type_traits>
