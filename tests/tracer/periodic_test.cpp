@@ -176,7 +176,8 @@ TEST(Periodic, GluingMapToTheWrongRepresentativeIsAViolationNotACrash) {
     }
   ASSERT_GE(copy, 0);
   mesh.glued_vertex[copy] = mesh.glued_vertex[twin];
-  const CheckResult& glued = check_named(check_mesh(mesh), "glued_faces");
+  const CheckReport report = check_mesh(mesh);
+  const CheckResult& glued = check_named(report, "glued_faces");
   EXPECT_TRUE(glued.applicable);
   EXPECT_GT(glued.violations, 0u) << glued.note;
 }
